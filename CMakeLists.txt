@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.20)
+# C is required as well as CXX: Debian's VTK config resolves MPI::MPI_C.
+project(stepgraph VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STEPGRAPH_BUILD_GUI "Build the VTK views and the Qt studio" ON)
+option(STEPGRAPH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(STEPGRAPH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(STEPGRAPH_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(STEPGRAPH_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+set(STEPGRAPH_MOCAP_DIR "${CMAKE_SOURCE_DIR}/../shared/mocap" CACHE PATH
+    "Folder of the shared real takes (MANIFEST.tsv); tests skip where it is absent")
+
+# Warnings on for our own targets only (VTK and Qt headers are system includes).
+add_library(stepgraph_warnings INTERFACE)
+target_compile_options(stepgraph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                    -Wno-unknown-pragmas)
+if(STEPGRAPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+if(STEPGRAPH_BUILD_GUI)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Test)
+  find_package(VTK 9 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonColor ChartsCore ViewsContext2D RenderingCore
+    RenderingOpenGL2 RenderingFreeType RenderingContextOpenGL2 RenderingAnnotation
+    RenderingLabel InteractionStyle IOImage IOExport IOExportGL2PS IOExportPDF
+    FiltersSources FiltersCore FiltersGeneral ImagingCore GUISupportQt)
+  message(STATUS "stepgraph: VTK ${VTK_VERSION}, Qt ${Qt5_VERSION}")
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
+
+# Layers, with one-way dependencies: analytics <- io <- views <- studio; cli uses all.
+add_subdirectory(analytics)
+add_subdirectory(io)
+if(STEPGRAPH_BUILD_GUI)
+  add_subdirectory(gui)
+endif()
+add_subdirectory(cli)
+
+if(STEPGRAPH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  include(StepgraphTesting)
+  add_subdirectory(tests)
+endif()
+if(STEPGRAPH_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+if(STEPGRAPH_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -1,0 +1,69 @@
+#pragma once
+// The lookup table: everything the synthesis needs, produced by the analysis. Serialised as
+// JSON by io (LookupTableJson); this header knows no file format.
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "stepgraph/analytics/Steps.h"
+#include "stepgraph/analytics/TransitionGraph.h"
+
+namespace stepgraph {
+
+struct VelocityBounds {
+  double minMps = 0.0;
+  double maxMps = 0.0;
+  int stepCount = 0;  ///< how many classified steps support the bounds
+};
+
+/// Where a take's motion lives and how it was loaded, so synthesis can load its step clips.
+struct TakeSource {
+  std::string id;           ///< manifest file value (without "#mirror")
+  std::string path;         ///< relative to the table's folder, or absolute
+  std::string participant;
+  std::vector<std::string> actions;  ///< phases from the manifest, in order
+  double frameTimeS = 0.0;  ///< file frame time used on load (0 = file's own)
+  int skipFrames = 0;
+  double unitScaleM = 0.0;  ///< 0 = detected
+  int firstFrame = -1;      ///< -1 = whole take
+  int lastFrame = -1;
+};
+
+/// One real step clip that synthesis may blend.
+struct StepClip {
+  std::string take;         ///< TakeSource::id
+  bool mirrored = false;
+  std::string action;       ///< the phase/classification the step belongs to
+  std::string origin, target;  ///< transition it belongs to (empty outside any)
+  int alignedStep = 0;      ///< valid when origin/target are set
+  Foot foot = Foot::Left;
+  int startFrame = 0;       ///< analysis frames (at LookupTable::analysisFrameTimeS)
+  int endFrame = 0;
+  double speedMps = 0.0;
+  double durationS = 0.0;
+};
+
+struct Provenance {
+  std::string softwareVersion;
+  std::string createdUtc;
+  std::map<std::string, std::string> parameters;  ///< analysis parameters, as text
+  std::vector<TakeSource> takes;
+};
+
+struct LookupTable {
+  static constexpr int kSchemaVersion = 1;
+  double analysisFrameTimeS = 1.0 / 60.0;
+  std::map<std::pair<std::string, std::string>, TransitionGraph> graphs;  ///< (origin, target)
+  std::map<std::string, VelocityBounds> bounds;                           ///< per action
+  std::vector<StepClip> clips;
+  Provenance provenance;
+
+  const TransitionGraph* findGraph(const std::string& origin, const std::string& target) const {
+    const auto it = graphs.find({origin, target});
+    return it == graphs.end() ? nullptr : &it->second;
+  }
+};
+
+}  // namespace stepgraph

@@ -1,0 +1,90 @@
+#pragma once
+// A motion: a skeleton plus, per frame and joint, a local translation and a local rotation.
+// Storing a translation for every joint (not only the root) keeps files with 6-channel joints
+// (Bandai Namco, some game exports) exact; joints without position channels simply repeat their
+// rest offset. Units: metres and seconds. Axes: those of the source file (all our data is +Y up;
+// see upAxis).
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "stepgraph/analytics/Skeleton.h"
+
+namespace stepgraph {
+
+/// Something suspicious found on load (synthetic T-pose, root teleport). Reported, never dropped
+/// silently: the user skips frames explicitly.
+struct Anomaly {
+  enum class Kind { TPoseFrame, RootTeleport };
+  Kind kind;
+  int frame = 0;  ///< 0-based index in the file
+  std::string message;
+};
+
+/// Where a motion came from and how it was interpreted.
+struct MotionSource {
+  std::string path;                ///< file as given by the user
+  std::string format;              ///< "bvh", "asf/amc", "synthetic", ...
+  double unitScaleM = 1.0;         ///< metres per file unit
+  std::string unitsGuess;          ///< "cmu", "cm", "m", "inch", "mm" or "override"
+  int fileFrameOffset = 0;         ///< frames skipped at the start (file index of frame 0)
+  int fileFrameCount = 0;          ///< frames in the file, before skipping
+  std::vector<std::string> warnings;
+  std::vector<Anomaly> anomalies;
+};
+
+enum class Axis : unsigned char { X = 0, Y = 1, Z = 2 };
+
+class Motion {
+ public:
+  Motion() = default;
+  Motion(Skeleton skeleton, double frameTimeS, int frameCount);
+
+  const Skeleton& skeleton() const { return skeleton_; }
+  Skeleton& skeleton() { return skeleton_; }
+  double frameTimeS() const { return frameTimeS_; }
+  void setFrameTimeS(double frameTimeS) { frameTimeS_ = frameTimeS; }
+  int frameCount() const { return frameCount_; }
+  int jointCount() const { return skeleton_.jointCount(); }
+  double durationS() const { return frameCount_ > 0 ? (frameCount_ - 1) * frameTimeS_ : 0.0; }
+
+  Eigen::Vector3d& localTranslationM(int frame, int joint) { return translations_[index(frame, joint)]; }
+  const Eigen::Vector3d& localTranslationM(int frame, int joint) const {
+    return translations_[index(frame, joint)];
+  }
+  Eigen::Quaterniond& localRotation(int frame, int joint) { return rotations_[index(frame, joint)]; }
+  const Eigen::Quaterniond& localRotation(int frame, int joint) const {
+    return rotations_[index(frame, joint)];
+  }
+  /// Root translation (joint 0) in metres, parent = world.
+  const Eigen::Vector3d& rootTranslationM(int frame) const { return localTranslationM(frame, 0); }
+
+  /// Removes the first `count` frames (records them in source().fileFrameOffset).
+  void dropLeadingFrames(int count);
+  /// Keeps frames [first, last] inclusive (indices into the current frames).
+  void cropFrames(int first, int last);
+  /// Appends one frame copied from `other` (same skeleton layout).
+  void appendFrameFrom(const Motion& other, int frame);
+
+  MotionSource& source() { return source_; }
+  const MotionSource& source() const { return source_; }
+  Axis upAxis() const { return upAxis_; }
+  void setUpAxis(Axis axis) { upAxis_ = axis; }
+
+ private:
+  size_t index(int frame, int joint) const {
+    return static_cast<size_t>(frame) * static_cast<size_t>(skeleton_.jointCount()) +
+           static_cast<size_t>(joint);
+  }
+
+  Skeleton skeleton_;
+  double frameTimeS_ = 1.0 / 120.0;
+  int frameCount_ = 0;
+  std::vector<Eigen::Vector3d> translations_;
+  std::vector<Eigen::Quaterniond> rotations_;
+  MotionSource source_;
+  Axis upAxis_ = Axis::Y;
+};
+
+}  // namespace stepgraph

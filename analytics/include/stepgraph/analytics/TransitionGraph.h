@@ -1,0 +1,53 @@
+#pragma once
+// The paper's transition graph: takes of one (origin, target) transition aligned on their key
+// step (Table I: the step of maximum or minimum root velocity), trimmed to the mean window, and
+// summarised per aligned step.
+
+#include <string>
+#include <vector>
+
+#include "stepgraph/analytics/Steps.h"
+
+namespace stepgraph {
+
+enum class KeyExtreme : unsigned char { Max, Min };
+inline const char* keyExtremeName(KeyExtreme e) { return e == KeyExtreme::Max ? "max" : "min"; }
+
+/// One step of one take, as the alignment sees it (drawn in the paper's Fig. 2).
+struct AlignedStep {
+  int stepIndex = 0;     ///< index in the take (before alignment)
+  int alignedIndex = 0;  ///< relative to the key step (key = 0)
+  bool kept = true;      ///< inside the trimmed window
+  double speedMps = 0.0;
+  double durationS = 0.0;
+  double startS = 0.0;
+};
+
+/// How one take of a transition aligns.
+struct TakeAlignment {
+  std::string take;         ///< manifest file value, "#mirror" appended for a mirrored copy
+  std::string participant;
+  int keyStepIndex = 0;     ///< index in the take of the key step
+  std::vector<AlignedStep> steps;  ///< the steps inside the transition's window, in time order
+};
+
+/// Statistics of one aligned step across takes (the paper's Fig. 3).
+struct GraphPoint {
+  int alignedStep = 0;
+  double meanMps = 0.0, minMps = 0.0, maxMps = 0.0, stdMps = 0.0;
+  int count = 0;
+  double meanDurationS = 0.0;
+};
+
+struct TransitionGraph {
+  std::string origin, target;
+  KeyExtreme extreme = KeyExtreme::Max;
+  bool derived = false;       ///< built by inverting a measured graph (Table I's asterisks)
+  std::string derivedFrom;    ///< "origin>target" of the measured graph, when derived
+  int stepsBefore = 0;        ///< kept steps before the key (mean over takes, rounded)
+  int stepsAfter = 0;         ///< kept steps after the key
+  std::vector<GraphPoint> points;      ///< ordered by alignedStep, -stepsBefore..stepsAfter
+  std::vector<TakeAlignment> takes;    ///< empty for derived graphs
+};
+
+}  // namespace stepgraph

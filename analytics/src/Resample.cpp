@@ -1,0 +1,36 @@
+#include "stepgraph/analytics/Resample.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace stepgraph {
+
+void sampleFrame(const Motion& motion, double timeS, Motion& out, int outFrame) {
+  const int last = motion.frameCount() - 1;
+  const double position = std::clamp(timeS / motion.frameTimeS(), 0.0, static_cast<double>(last));
+  const int f0 = std::min(static_cast<int>(std::floor(position)), last);
+  const int f1 = std::min(f0 + 1, last);
+  const double alpha = position - f0;
+  for (int j = 0; j < motion.jointCount(); ++j) {
+    out.localTranslationM(outFrame, j) = (1.0 - alpha) * motion.localTranslationM(f0, j) +
+                                         alpha * motion.localTranslationM(f1, j);
+    // Eigen's slerp takes the short way round (it flips the sign of a negative dot product).
+    out.localRotation(outFrame, j) =
+        motion.localRotation(f0, j).slerp(alpha, motion.localRotation(f1, j));
+  }
+}
+
+Motion resample(const Motion& motion, double targetFrameTimeS) {
+  if (!(targetFrameTimeS > 0.0)) throw std::invalid_argument("resample: frame time must be > 0");
+  if (motion.frameCount() == 0) return motion;
+  // Keep the whole duration: the last output frame lands on or just before the last input.
+  const int frames = static_cast<int>(std::floor(motion.durationS() / targetFrameTimeS + 1e-9)) + 1;
+  Motion out(motion.skeleton(), targetFrameTimeS, frames);
+  for (int f = 0; f < frames; ++f) sampleFrame(motion, f * targetFrameTimeS, out, f);
+  out.source() = motion.source();
+  out.setUpAxis(motion.upAxis());
+  return out;
+}
+
+}  // namespace stepgraph

@@ -1,0 +1,1 @@
+# stepgraph-studio (Qt). Filled by the studio issue.

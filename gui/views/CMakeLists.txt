@@ -1,0 +1,6 @@
+find_package(X11 REQUIRED)
+add_library(stepgraph_views src/Display.cpp)
+target_include_directories(stepgraph_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(stepgraph_views PUBLIC stepgraph_analytics stepgraph_io ${VTK_LIBRARIES} X11::X11
+                      PRIVATE stepgraph_warnings)
+vtk_module_autoinit(TARGETS stepgraph_views MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,14 @@
+# Test support: locating the shared real takes and the bundled samples.
+add_library(stepgraph_test_support STATIC support/TestData.cpp)
+target_include_directories(stepgraph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(stepgraph_test_support PUBLIC GTest::gtest PRIVATE stepgraph_warnings)
+target_compile_definitions(stepgraph_test_support PRIVATE
+  STEPGRAPH_DEFAULT_MOCAP_DIR="${STEPGRAPH_MOCAP_DIR}"
+  STEPGRAPH_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_subdirectory(analytics)
+add_subdirectory(io)
+add_subdirectory(cli)
+if(STEPGRAPH_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

@@ -1,0 +1,55 @@
+#include "TestData.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace stepgraph::test {
+
+std::filesystem::path mocapDir() {
+  const char* env = std::getenv("STEPGRAPH_MOCAP_DIR");
+  std::filesystem::path dir = (env && *env) ? env : STEPGRAPH_DEFAULT_MOCAP_DIR;
+  if (!std::filesystem::exists(dir / "MANIFEST.tsv")) return {};
+  return dir;
+}
+
+std::filesystem::path sourceDir() {
+  const char* env = std::getenv("STEPGRAPH_SOURCE_DIR");
+  return (env && *env) ? env : STEPGRAPH_DEFAULT_SOURCE_DIR;
+}
+
+std::filesystem::path tempDir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "test";
+  for (char& c : name) {
+    if (c == '/') c = '_';
+  }
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("stepgraph-" + std::to_string(::getpid()) + "-" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::vector<ManifestTake> manifestTakes() {
+  std::vector<ManifestTake> takes;
+  const auto dir = mocapDir();
+  if (dir.empty()) return takes;
+  std::ifstream in(dir / "MANIFEST.tsv");
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> cols;
+    std::stringstream ss(line);
+    std::string col;
+    while (std::getline(ss, col, '\t')) cols.push_back(col);
+    if (cols.size() < 9 || cols[6] == "skeleton" || cols[6] == "doc") continue;
+    takes.push_back({cols[0], cols[5], cols[6], std::atof(cols[7].c_str()), std::atoi(cols[8].c_str())});
+  }
+  return takes;
+}
+
+}  // namespace stepgraph::test
