@@ -21,6 +21,9 @@ struct AlignedStep {
   double speedMps = 0.0;
   double durationS = 0.0;
   double startS = 0.0;
+  int startFrame = 0;    ///< analysis frames of the take's prepared motion
+  int endFrame = 0;
+  Foot foot = Foot::Left;
 };
 
 /// How one take of a transition aligns.
@@ -28,6 +31,10 @@ struct TakeAlignment {
   std::string take;         ///< manifest file value, "#mirror" appended for a mirrored copy
   std::string participant;
   int keyStepIndex = 0;     ///< index in the take of the key step
+  bool mirrored = false;
+  double keySpeedMps = 0.0;
+  int windowFirstStep = 0;  ///< the transition's window in the take (step indices, inclusive)
+  int windowLastStep = 0;
   std::vector<AlignedStep> steps;  ///< the steps inside the transition's window, in time order
 };
 
@@ -46,6 +53,8 @@ struct TransitionGraph {
   std::string derivedFrom;    ///< "origin>target" of the measured graph, when derived
   int stepsBefore = 0;        ///< kept steps before the key (mean over takes, rounded)
   int stepsAfter = 0;         ///< kept steps after the key
+  double meanStepsBefore = 0.0;  ///< the unrounded means behind stepsBefore/stepsAfter
+  double meanStepsAfter = 0.0;
   std::vector<GraphPoint> points;      ///< ordered by alignedStep, -stepsBefore..stepsAfter
   std::vector<TakeAlignment> takes;    ///< empty for derived graphs
 };

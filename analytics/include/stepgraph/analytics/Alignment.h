@@ -1,0 +1,59 @@
+#pragma once
+// The paper's alignment and trimming (steps 3 and 4 of the method).
+//
+// For each take of a transition, the key step is the step inside the transition's window where
+// the root velocity reaches the characteristic extreme of Table I. Steps are re-indexed
+// relative to it (key = 0); the index in the take is kept as well (the paper's Fig. 2 draws
+// both). The kept window is [-round(mean before), +round(mean after)] where "before"/"after"
+// count a take's window steps before/after its key; steps outside it are marked dropped and
+// kept in the output. Rounding is half away from zero (2.5 -> 3, 1.5 -> 2), see docs/method.md.
+
+#include <string>
+#include <vector>
+
+#include "stepgraph/analytics/Steps.h"
+#include "stepgraph/analytics/TransitionGraph.h"
+
+namespace stepgraph {
+
+/// One take's share of a transition: the steps of the take inside the transition's window, in
+/// time order. Step::index is the step's index in the take.
+struct TransitionTake {
+  std::string take;  ///< manifest file value, "#mirror" appended for a mirrored copy
+  std::string participant;
+  bool mirrored = false;
+  std::vector<Step> windowSteps;
+};
+
+/// Position (into `steps`) of the step with the extreme speedMps; ties go to the earliest
+/// step. -1 when `steps` is empty.
+int findKeyStep(const std::vector<Step>& steps, KeyExtreme extreme);
+
+/// Aligns one take: alignedIndex = stepIndex - key stepIndex; every step kept (no trimming yet).
+/// Throws std::invalid_argument on an empty window.
+TakeAlignment alignTake(const TransitionTake& take, KeyExtreme extreme);
+
+/// The kept window computed from the takes' own before/after counts.
+struct TrimWindow {
+  int stepsBefore = 0;
+  int stepsAfter = 0;
+  double meanBefore = 0.0;  ///< unrounded means, for the report
+  double meanAfter = 0.0;
+};
+
+/// Rounds half away from zero (the rule used for the mean window), exposed for tests/docs.
+int roundHalfAwayFromZero(double value);
+
+/// Mean before/after counts across alignments (each alignment counts once), rounded.
+TrimWindow meanTrimWindow(const std::vector<TakeAlignment>& takes);
+
+/// Marks steps outside [-stepsBefore, stepsAfter] as dropped.
+void applyTrim(std::vector<TakeAlignment>& takes, const TrimWindow& window);
+
+/// Steps 3-5 for one measured transition: align every take, trim to the mean window, and
+/// summarise per aligned step (Graph.h). Takes with an empty window are skipped. Throws
+/// std::invalid_argument when no take has a step.
+TransitionGraph alignTransition(const std::string& origin, const std::string& target,
+                                KeyExtreme extreme, const std::vector<TransitionTake>& takes);
+
+}  // namespace stepgraph

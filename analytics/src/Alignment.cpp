@@ -1,0 +1,112 @@
+#include "stepgraph/analytics/Alignment.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "stepgraph/analytics/Graph.h"
+
+namespace stepgraph {
+
+int findKeyStep(const std::vector<Step>& steps, KeyExtreme extreme) {
+  int best = -1;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const double v = steps[i].speedMps;
+    if (best < 0) {
+      best = static_cast<int>(i);
+      continue;
+    }
+    const double b = steps[static_cast<size_t>(best)].speedMps;
+    // Strict comparison: on a tie the earlier step stays the key (deterministic, and the
+    // earliest extreme is where the transition first reaches it).
+    if (extreme == KeyExtreme::Max ? v > b : v < b) best = static_cast<int>(i);
+  }
+  return best;
+}
+
+TakeAlignment alignTake(const TransitionTake& take, KeyExtreme extreme) {
+  const int key = findKeyStep(take.windowSteps, extreme);
+  if (key < 0) throw std::invalid_argument("alignTake: take " + take.take + " has no step");
+  TakeAlignment out;
+  out.take = take.take;
+  out.participant = take.participant;
+  out.mirrored = take.mirrored;
+  const Step& keyStep = take.windowSteps[static_cast<size_t>(key)];
+  out.keyStepIndex = keyStep.index;
+  out.keySpeedMps = keyStep.speedMps;
+  out.windowFirstStep = take.windowSteps.front().index;
+  out.windowLastStep = take.windowSteps.back().index;
+  out.steps.reserve(take.windowSteps.size());
+  for (const Step& s : take.windowSteps) {
+    AlignedStep a;
+    a.stepIndex = s.index;
+    a.alignedIndex = s.index - keyStep.index;
+    a.kept = true;
+    a.speedMps = s.speedMps;
+    a.durationS = s.durationS;
+    a.startS = s.startS;
+    a.startFrame = s.startFrame;
+    a.endFrame = s.endFrame;
+    a.foot = s.foot;
+    out.steps.push_back(a);
+  }
+  return out;
+}
+
+int roundHalfAwayFromZero(double value) {
+  return static_cast<int>(std::round(value));
+}
+
+TrimWindow meanTrimWindow(const std::vector<TakeAlignment>& takes) {
+  TrimWindow w;
+  if (takes.empty()) return w;
+  double before = 0.0, after = 0.0;
+  for (const TakeAlignment& t : takes) {
+    // Counted in aligned indices, so a window with a gap in step indices still counts the
+    // steps it actually has on each side.
+    int b = 0, a = 0;
+    for (const AlignedStep& s : t.steps) {
+      if (s.alignedIndex < 0) ++b;
+      if (s.alignedIndex > 0) ++a;
+    }
+    before += b;
+    after += a;
+  }
+  w.meanBefore = before / static_cast<double>(takes.size());
+  w.meanAfter = after / static_cast<double>(takes.size());
+  w.stepsBefore = roundHalfAwayFromZero(w.meanBefore);
+  w.stepsAfter = roundHalfAwayFromZero(w.meanAfter);
+  return w;
+}
+
+void applyTrim(std::vector<TakeAlignment>& takes, const TrimWindow& window) {
+  for (TakeAlignment& t : takes) {
+    for (AlignedStep& s : t.steps) {
+      s.kept = s.alignedIndex >= -window.stepsBefore && s.alignedIndex <= window.stepsAfter;
+    }
+  }
+}
+
+TransitionGraph alignTransition(const std::string& origin, const std::string& target,
+                                KeyExtreme extreme, const std::vector<TransitionTake>& takes) {
+  TransitionGraph g;
+  g.origin = origin;
+  g.target = target;
+  g.extreme = extreme;
+  for (const TransitionTake& t : takes) {
+    if (t.windowSteps.empty()) continue;
+    g.takes.push_back(alignTake(t, extreme));
+  }
+  if (g.takes.empty()) {
+    throw std::invalid_argument("transition " + origin + ">" + target + ": no take has a step");
+  }
+  const TrimWindow w = meanTrimWindow(g.takes);
+  applyTrim(g.takes, w);
+  g.stepsBefore = w.stepsBefore;
+  g.stepsAfter = w.stepsAfter;
+  g.meanStepsBefore = w.meanBefore;
+  g.meanStepsAfter = w.meanAfter;
+  g.points = computeGraphPoints(g.takes, w.stepsBefore, w.stepsAfter);
+  return g;
+}
+
+}  // namespace stepgraph

@@ -1,0 +1,153 @@
+// Table I defaults, overrides, inverse transitions and the robust velocity bounds.
+#include <gtest/gtest.h>
+
+#include "stepgraph/analytics/Alignment.h"
+#include "stepgraph/analytics/Graph.h"
+#include "stepgraph/analytics/GraphBounds.h"
+#include "stepgraph/analytics/TableI.h"
+
+namespace stepgraph {
+namespace {
+
+TEST(TableI, DefaultCoversEveryOrderedPairOfTheEightActions) {
+  const TableI t = TableI::paperDefault();
+  EXPECT_EQ(TableI::actions().size(), 8u);
+  EXPECT_EQ(t.size(), 56u);
+  for (const auto& o : TableI::actions()) {
+    EXPECT_FALSE(t.lookup(o, o).has_value());
+    for (const auto& g : TableI::actions()) {
+      if (o == g) continue;
+      const auto cell = t.lookup(o, g);
+      ASSERT_TRUE(cell) << o << ">" << g;
+      // Exactly one direction of each pair is asterisked.
+      EXPECT_NE(cell->derived, t.lookup(g, o)->derived) << o << ">" << g;
+    }
+  }
+}
+
+TEST(TableI, DefaultRuleAcceleratingMaxDeceleratingAndJumpsMin) {
+  const TableI t = TableI::paperDefault();
+  EXPECT_EQ(t.lookup("walk", "run")->extreme, KeyExtreme::Max);
+  EXPECT_EQ(t.lookup("stand", "walk")->extreme, KeyExtreme::Max);
+  EXPECT_EQ(t.lookup("stop", "run")->extreme, KeyExtreme::Max);
+  EXPECT_EQ(t.lookup("run", "walk")->extreme, KeyExtreme::Min);
+  EXPECT_EQ(t.lookup("run", "stop")->extreme, KeyExtreme::Min);
+  EXPECT_EQ(t.lookup("walk", "stop")->extreme, KeyExtreme::Min);
+  EXPECT_EQ(t.lookup("run", "jump")->extreme, KeyExtreme::Min);
+  EXPECT_EQ(t.lookup("jump", "run")->extreme, KeyExtreme::Min);
+  EXPECT_EQ(t.lookup("stairs_up", "stairs_down")->extreme, KeyExtreme::Min);
+  EXPECT_FALSE(t.lookup("walk", "run")->derived);
+  EXPECT_TRUE(t.lookup("run", "walk")->derived);
+  EXPECT_FALSE(t.lookup("run", "stop")->derived);
+  EXPECT_TRUE(t.lookup("stop", "run")->derived);
+}
+
+TEST(TableI, OverridesAndUnknownLabels) {
+  TableI t = TableI::paperDefault();
+  t.set({"walk", "run", KeyExtreme::Min, true});
+  EXPECT_EQ(t.lookup("walk", "run")->extreme, KeyExtreme::Min);
+  EXPECT_TRUE(t.lookup("walk", "run")->derived);
+  bool fromTable = true;
+  // hop is not in the table but the rule knows it (jump-like).
+  const TableIEntry hop = t.resolve("run", "hop", &fromTable);
+  EXPECT_FALSE(fromTable);
+  EXPECT_EQ(hop.extreme, KeyExtreme::Min);
+  // An unknown label falls back to Max.
+  EXPECT_EQ(t.resolve("walk", "moonwalk", &fromTable).extreme, KeyExtreme::Max);
+  EXPECT_FALSE(fromTable);
+  EXPECT_TRUE(t.erase("walk", "run"));
+  EXPECT_FALSE(t.lookup("walk", "run"));
+  KeyExtreme e;
+  EXPECT_TRUE(keyExtremeFromName("min", e));
+  EXPECT_EQ(e, KeyExtreme::Min);
+  EXPECT_FALSE(keyExtremeFromName("Maximum", e));
+}
+
+TransitionGraph measuredWalkRun() {
+  TransitionTake t;
+  t.take = "a";
+  const double speeds[] = {1.2, 1.5, 2.6, 4.2, 3.9};
+  for (int i = 0; i < 5; ++i) {
+    Step s;
+    s.index = i;
+    s.speedMps = speeds[i];
+    s.durationS = 0.6 - 0.05 * i;
+    t.windowSteps.push_back(s);
+  }
+  return alignTransition("walk", "run", KeyExtreme::Max, {t});
+}
+
+TEST(InverseGraph, ReverseAsWrittenMirrorsTheAlignedAxis) {
+  const TransitionGraph m = measuredWalkRun();
+  ASSERT_EQ(m.stepsBefore, 3);
+  ASSERT_EQ(m.stepsAfter, 1);
+  const TransitionGraph d = invertGraph(m, InverseMode::Reverse, KeyExtreme::Min);
+  EXPECT_EQ(d.origin, "run");
+  EXPECT_EQ(d.target, "walk");
+  EXPECT_TRUE(d.derived);
+  EXPECT_EQ(d.derivedFrom, "walk>run");
+  EXPECT_EQ(d.extreme, KeyExtreme::Max);  // as written: the key stays on the same step
+  EXPECT_EQ(d.stepsBefore, 1);
+  EXPECT_EQ(d.stepsAfter, 3);
+  ASSERT_EQ(d.points.size(), m.points.size());
+  for (size_t i = 0; i < d.points.size(); ++i) {
+    const GraphPoint& p = d.points[i];
+    const GraphPoint& q = m.points[m.points.size() - 1 - i];
+    EXPECT_EQ(p.alignedStep, -q.alignedStep);
+    EXPECT_DOUBLE_EQ(p.meanMps, q.meanMps);
+    EXPECT_DOUBLE_EQ(p.meanDurationS, q.meanDurationS);
+  }
+  EXPECT_TRUE(d.takes.empty());
+}
+
+TEST(InverseGraph, RekeyMovesTheKeyToTheTableExtreme) {
+  const TransitionGraph m = measuredWalkRun();
+  const TransitionGraph d = invertGraph(m, InverseMode::ReverseAndRekey, KeyExtreme::Min);
+  // Reversed means: 3.9, 4.2, 2.6, 1.5, 1.2 -> the minimum 1.2 is the last point.
+  EXPECT_EQ(d.extreme, KeyExtreme::Min);
+  EXPECT_EQ(d.stepsBefore, 4);
+  EXPECT_EQ(d.stepsAfter, 0);
+  EXPECT_EQ(d.points.back().alignedStep, 0);
+  EXPECT_DOUBLE_EQ(d.points.back().meanMps, 1.2);
+}
+
+TEST(InverseGraph, MeasuredDataWinsAndDerivedAreNotDerivedAgain) {
+  std::map<std::pair<std::string, std::string>, TransitionGraph> graphs;
+  graphs[{"walk", "run"}] = measuredWalkRun();
+  TransitionGraph runStop = measuredWalkRun();
+  runStop.origin = "run";
+  runStop.target = "stop";
+  graphs[{"run", "stop"}] = runStop;
+  TransitionGraph stopRun = runStop;
+  stopRun.origin = "stop";
+  stopRun.target = "run";
+  stopRun.points[0].meanMps = 99.0;  // a marker: must survive
+  graphs[{"stop", "run"}] = stopRun;
+  const auto added = addInverseGraphs(graphs, TableI::paperDefault(), InverseMode::Reverse);
+  ASSERT_EQ(added.size(), 1u);
+  EXPECT_EQ(added[0], std::make_pair(std::string("run"), std::string("walk")));
+  EXPECT_TRUE(graphs.at({"run", "walk"}).derived);
+  EXPECT_FALSE(graphs.at({"stop", "run"}).derived);
+  EXPECT_DOUBLE_EQ(graphs.at({"stop", "run"}).points[0].meanMps, 99.0);
+  // Running again adds nothing.
+  EXPECT_TRUE(addInverseGraphs(graphs, TableI::paperDefault(), InverseMode::Reverse).empty());
+}
+
+TEST(Bounds, PercentilesAreRobustToOneOutlier) {
+  std::vector<double> v;
+  for (int i = 0; i < 99; ++i) v.push_back(1.0 + 0.01 * i);  // 1.00 .. 1.98
+  v.push_back(9.0);                                          // one mis-detected step
+  const VelocityBounds b = boundsFromSpeeds(v, BoundsOptions{});
+  EXPECT_EQ(b.stepCount, 100);
+  EXPECT_NEAR(b.minMps, 1.0495, 1e-9);  // rank 4.95
+  EXPECT_NEAR(b.maxMps, 1.9405, 1e-9);  // rank 94.05
+  const VelocityBounds all = boundsFromSpeeds(v, BoundsOptions{0.0, 100.0});
+  EXPECT_DOUBLE_EQ(all.minMps, 1.0);
+  EXPECT_DOUBLE_EQ(all.maxMps, 9.0);
+  EXPECT_DOUBLE_EQ(percentile({3.0}, 50.0), 3.0);
+  EXPECT_DOUBLE_EQ(percentile({1.0, 2.0}, 50.0), 1.5);
+  EXPECT_EQ(boundsFromSpeeds({}, BoundsOptions{}).stepCount, 0);
+}
+
+}  // namespace
+}  // namespace stepgraph
