@@ -1,0 +1,71 @@
+#pragma once
+// Motion files <-> the analytics model: BVH (read and write) and CMU/Acclaim ASF+AMC (read).
+//
+// Loaded motions are in metres and seconds, in the file's own axes (+Y up for all our data).
+// Bad input throws ParseError naming the file, the line and what was expected.
+//
+// source() of a loaded motion records: path, format ("bvh" / "asf/amc" / "asf"), unitScaleM
+// (metres per file unit), unitsGuess ("cmu", "cm", "m", "inch", "mm" or "override"),
+// fileFrameCount, fileFrameOffset (= skipFrames), warnings and anomalies (detected on the full
+// motion before skipping; frame numbers are file frames).
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "stepgraph/analytics/Motion.h"
+#include "stepgraph/io/ParseError.h"
+
+namespace stepgraph::io {
+
+struct LoadOptions {
+  double frameTimeS = 0.0;             ///< > 0 overrides the file's (AMC has none: default 1/120 s)
+  double unitScaleM = 0.0;             ///< > 0 overrides the detected unit (metres per file unit)
+  int skipFrames = 0;                  ///< leading file frames to drop (after anomaly detection)
+  std::filesystem::path skeletonPath;  ///< AMC only: the .asf (default: the .asf in the folder)
+};
+
+/// AMC frame time when neither the file nor the options give one (CMU captures at 120 Hz).
+constexpr double kDefaultAmcFrameTimeS = 1.0 / 120.0;
+
+/// Loads by extension: .bvh; .amc (skeleton from options.skeletonPath or findAsfForAmc);
+/// .asf alone gives the skeleton as a one-frame rest-pose motion.
+Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options = {});
+
+Motion readBvh(const std::filesystem::path& path, const LoadOptions& options = {});
+/// Parses BVH text held in memory; `displayName` is used in errors and source().path.
+Motion readBvhText(std::string_view text, const std::string& displayName,
+                   const LoadOptions& options = {});
+
+Motion readAsfAmc(const std::filesystem::path& asf, const std::filesystem::path& amc,
+                  const LoadOptions& options = {});
+/// In-memory ASF + AMC. Errors in the ASF text name `asfName` (default: displayName with the
+/// extension replaced by .asf), errors in the AMC text name `displayName`.
+Motion readAsfAmcText(std::string_view asfText, std::string_view amcText,
+                      const std::string& displayName, const LoadOptions& options = {},
+                      const std::string& asfName = {});
+/// An ASF skeleton alone, as a one-frame motion in the rest pose.
+Motion readAsf(const std::filesystem::path& asf, const LoadOptions& options = {});
+Motion readAsfText(std::string_view asfText, const std::string& displayName,
+                   const LoadOptions& options = {});
+
+/// The skeleton of an AMC file: the only .asf in its folder, or, when there are several, the
+/// one whose stem prefixes the AMC's name (longest wins: "127.asf" for "127_04.amc").
+/// Throws ParseError(amc, 0, ...) when none fits.
+std::filesystem::path findAsfForAmc(const std::filesystem::path& amc);
+
+struct BvhWriteOptions {
+  double unitScaleM = 0.0;  ///< metres per written unit; 0: motion.source().unitScaleM
+  int precision = 10;       ///< significant digits of every number
+};
+
+/// BVH text of any motion (also one read from ASF/AMC). The root gets 6 channels; other joints
+/// 3 rotation channels in their own order when they had 3 (ZYX otherwise), plus 3 position
+/// channels when they had any or their translation is not the rest offset. End sites become
+/// "End Site" blocks. Re-reading gives the same world positions (to the written precision).
+std::string bvhToString(const Motion& motion, const BvhWriteOptions& options = {});
+/// Writes bvhToString atomically.
+void writeBvh(const Motion& motion, const std::filesystem::path& path,
+              const BvhWriteOptions& options = {});
+
+}  // namespace stepgraph::io

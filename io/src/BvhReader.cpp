@@ -1,0 +1,558 @@
+// BVH reader. The header is small and parsed with a line-aware tokenizer; the frame data is the
+// bulk of every file and goes through a hand-written pointer scanner (fast_float for numbers,
+// one pass, no iostreams, no per-line allocation), converting each frame to quaternions as it
+// is read.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "LoadCommon.h"
+#include "TextScan.h"
+#include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/Rotation.h"
+#include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/MotionIO.h"
+
+namespace stepgraph::io {
+
+namespace {
+
+using detail::isBlank;
+using detail::isEol;
+using detail::tokenAt;
+
+const char* const kChannelList = "Xposition Yposition Zposition Xrotation Yrotation Zrotation";
+
+// Where one joint's channels sit in a frame line, precomputed so that the hot loop is a few
+// indexed loads per joint.
+struct JointLayout {
+  int joint = 0;
+  uint8_t rotationCount = 0;
+  uint8_t positionCount = 0;
+  uint8_t rotationAxis[3] = {0, 0, 0};
+  uint8_t positionAxis[3] = {0, 0, 0};
+  int rotationValue[3] = {0, 0, 0};
+  int positionValue[3] = {0, 0, 0};
+};
+
+struct Header {
+  Skeleton skeleton;  // in file units
+  std::vector<JointLayout> layouts;
+  int channelCount = 0;
+  int framesDeclared = 0;
+  int framesLine = 0;
+  double frameTimeS = 0.0;
+  int frameTimeLine = 0;
+  const char* data = nullptr;  // first byte after the Frame Time line
+  int dataLine = 0;            // line number of `data`
+};
+
+class BvhParser {
+ public:
+  BvhParser(std::string_view text, const std::string& file) : tok_(text), file_(file) {}
+
+  [[noreturn]] void fail(int line, const std::string& message) const {
+    throw ParseError(file_, line, message);
+  }
+
+  Header parseHeader();
+
+ private:
+  double readNumber(const char* what);
+  void parseJointBody(int jointIndex, int openLine);
+  std::string jointName(std::string_view keyword, bool& braceOnLine);
+
+  detail::Tokenizer tok_;
+  const std::string& file_;
+  std::vector<Joint> joints_;
+};
+
+double BvhParser::readNumber(const char* what) {
+  if (!tok_.skipSpace()) fail(tok_.line(), std::string("unexpected end of file, expected ") + what);
+  const char* p = tok_.position();
+  double value = 0.0;
+  const char* after = detail::scanDouble(p, tok_.end(), value);
+  if (!after || (after < tok_.end() && !detail::isSpace(*after))) {
+    fail(tok_.line(), std::string("expected ") + what + ", found " + tokenAt(p, tok_.end()));
+  }
+  if (!std::isfinite(value)) {
+    fail(tok_.line(), std::string("expected ") + what + ", found " + tokenAt(p, tok_.end()) +
+                          " (NaN and infinity are not allowed)");
+  }
+  tok_.reset(after, tok_.line());
+  return value;
+}
+
+// The name after ROOT/JOINT is the rest of the line (names may hold spaces and colons); a
+// trailing "{" on the same line opens the block.
+std::string BvhParser::jointName(std::string_view keyword, bool& braceOnLine) {
+  const int line = tok_.line();
+  std::string_view name = tok_.restOfLine();
+  braceOnLine = false;
+  if (!name.empty() && name.back() == '{') {
+    braceOnLine = true;
+    name.remove_suffix(1);
+    name = detail::trim(name);
+  }
+  if (name.empty()) fail(line, "expected a joint name after " + std::string(keyword));
+  return std::string(name);
+}
+
+Header BvhParser::parseHeader() {
+  Header header;
+  std::string_view token = tok_.next();
+  if (token.empty()) fail(0, "empty file, expected a BVH file starting with HIERARCHY");
+  if (!detail::equalsIgnoreCase(token, "HIERARCHY")) {
+    fail(tok_.line(),
+         "expected HIERARCHY at the start of a BVH file, found '" + std::string(token) + "'");
+  }
+  token = tok_.next();
+  if (token.empty()) fail(tok_.line(), "unexpected end of file, expected ROOT <name>");
+  if (token != "ROOT") {
+    fail(tok_.line(), "expected ROOT <name>, found '" + std::string(token) + "'");
+  }
+  const int rootLine = tok_.line();
+  bool brace = false;
+  Joint root;
+  root.name = jointName("ROOT", brace);
+  joints_.push_back(root);
+  if (!brace) {
+    token = tok_.next();
+    if (token != "{") {
+      fail(tok_.line(),
+           "expected '{' after ROOT " + root.name + ", found " +
+               (token.empty() ? std::string("end of file") : "'" + std::string(token) + "'"));
+    }
+  }
+  parseJointBody(0, rootLine);
+
+  // After the root's block: MOTION. A second ROOT is a second skeleton, which the model (one
+  // skeleton per motion) cannot hold.
+  token = tok_.next();
+  if (token == "ROOT") {
+    fail(tok_.line(), "several ROOTs: a second skeleton starts here (first ROOT at line " +
+                          std::to_string(rootLine) +
+                          "); expected MOTION, stepgraph reads one skeleton per file");
+  }
+  if (token.empty())
+    fail(tok_.line(), "unexpected end of file, expected MOTION after the hierarchy");
+  if (!detail::equalsIgnoreCase(token, "MOTION")) {
+    fail(tok_.line(), "expected MOTION after the hierarchy, found '" + std::string(token) + "'");
+  }
+
+  token = tok_.next();
+  double frames = 0.0;
+  if (token.empty()) fail(tok_.line(), "unexpected end of file, expected 'Frames: <count>'");
+  header.framesLine = tok_.line();
+  if (token.size() > 7 && token.substr(0, 7) == "Frames:") {
+    // "Frames:149" without a blank
+    tok_.reset(token.data() + 7, tok_.line());
+    frames = readNumber("a frame count after 'Frames:'");
+  } else if (token == "Frames:") {
+    frames = readNumber("a frame count after 'Frames:'");
+  } else {
+    fail(tok_.line(),
+         "expected 'Frames: <count>' after MOTION, found '" + std::string(token) + "'");
+  }
+  if (frames < 0 || frames != std::floor(frames) || frames > std::numeric_limits<int>::max() / 2) {
+    fail(header.framesLine, "expected a whole, non-negative frame count after 'Frames:'");
+  }
+  if (frames == 0) fail(header.framesLine, "'Frames: 0': expected at least one frame");
+  header.framesDeclared = static_cast<int>(frames);
+
+  token = tok_.next();
+  const int timeLine = tok_.line();
+  if (token.empty()) {
+    fail(timeLine, "unexpected end of file, expected 'Frame Time: <seconds>' after 'Frames:'");
+  }
+  if (token != "Frame" || tok_.peek().substr(0, 5) != "Time:") {
+    fail(timeLine, "missing Frame Time: expected 'Frame Time: <seconds>' after 'Frames:', found '" +
+                       std::string(token) + "'");
+  }
+  const std::string_view timeToken = tok_.next();
+  if (timeToken.size() > 5) tok_.reset(timeToken.data() + 5, tok_.line());
+  if (tok_.atEndOfLine()) fail(timeLine, "expected a number of seconds after 'Frame Time:'");
+  header.frameTimeS = readNumber("a number of seconds after 'Frame Time:'");
+  header.frameTimeLine = timeLine;
+  if (!tok_.atEndOfLine()) {
+    fail(timeLine, "expected the end of the line after the frame time, found " +
+                       tokenAt(tok_.position(), tok_.end()));
+  }
+  // Data starts on the next line.
+  const char* p = tok_.position();
+  int line = tok_.line();
+  if (p < tok_.end()) {
+    p = detail::skipEol(p, tok_.end());
+    ++line;
+  }
+  header.data = p;
+  header.dataLine = line;
+
+  for (const Joint& joint : joints_) header.skeleton.addJoint(joint);
+  header.channelCount = 0;
+  for (size_t j = 0; j < joints_.size(); ++j) {
+    const Joint& joint = joints_[j];
+    if (joint.channels.empty()) continue;
+    JointLayout layout;
+    layout.joint = static_cast<int>(j);
+    for (size_t c = 0; c < joint.channels.size(); ++c) {
+      const int value = header.channelCount + static_cast<int>(c);
+      const int axis = static_cast<int>(joint.channels[c]) % 3;
+      if (isRotation(joint.channels[c])) {
+        layout.rotationAxis[layout.rotationCount] = static_cast<uint8_t>(axis);
+        layout.rotationValue[layout.rotationCount++] = value;
+      } else {
+        layout.positionAxis[layout.positionCount] = static_cast<uint8_t>(axis);
+        layout.positionValue[layout.positionCount++] = value;
+      }
+    }
+    header.channelCount += static_cast<int>(joint.channels.size());
+    header.layouts.push_back(layout);
+  }
+  if (header.channelCount == 0) {
+    fail(rootLine, "the skeleton has no channels: expected CHANNELS in at least the ROOT");
+  }
+  return header;
+}
+
+// Parses the inside of a joint block up to and including its '}', iteratively (a stack instead
+// of recursion: a hostile file cannot overflow the call stack).
+void BvhParser::parseJointBody(int rootIndex, int rootOpenLine) {
+  struct Open {
+    int joint;
+    int openLine;
+    bool hasOffset;
+    bool hasChannels;
+    int endSites;
+  };
+  std::vector<Open> stack{{rootIndex, rootOpenLine, false, false, 0}};
+  while (!stack.empty()) {
+    Open& top = stack.back();
+    Joint& joint = joints_[static_cast<size_t>(top.joint)];
+    const std::string_view token = tok_.next();
+    const int line = tok_.line();
+    const std::string kind = joint.isEndSite
+                                 ? "End Site of " + joints_[static_cast<size_t>(joint.parent)].name
+                                 : "joint '" + joint.name + "'";
+    if (token.empty()) {
+      fail(line, "unexpected end of file inside " + kind + " (opened at line " +
+                     std::to_string(top.openLine) + "): expected '}'");
+    }
+    if (token == "OFFSET") {
+      if (top.hasOffset) fail(line, "second OFFSET in " + kind + ": expected one");
+      for (int axis = 0; axis < 3; ++axis) {
+        static const char* const kWhat[3] = {"the OFFSET's x value", "the OFFSET's y value",
+                                             "the OFFSET's z value"};
+        joint.restOffsetM[axis] = readNumber(kWhat[axis]);
+      }
+      top.hasOffset = true;
+    } else if (token == "CHANNELS") {
+      if (joint.isEndSite) fail(line, "CHANNELS in an End Site: expected only OFFSET");
+      if (top.hasChannels) fail(line, "second CHANNELS in " + kind + ": expected one");
+      const double count = readNumber("a channel count after CHANNELS");
+      if (count < 0 || count > 6 || count != std::floor(count)) {
+        fail(line,
+             "expected a channel count from 0 to 6 after CHANNELS, found " + std::to_string(count));
+      }
+      unsigned seen = 0;
+      for (int c = 0; c < static_cast<int>(count); ++c) {
+        const std::string_view name = tok_.next();
+        const auto channel = channelFromName(name);
+        if (!channel) {
+          fail(tok_.line(),
+               "expected " + std::to_string(static_cast<int>(count)) + " channel names (" +
+                   kChannelList + "), found " +
+                   (name.empty() ? std::string("end of file") : "'" + std::string(name) + "'"));
+        }
+        const unsigned bit = 1u << static_cast<unsigned>(*channel);
+        if (seen & bit) {
+          fail(tok_.line(), "channel " + std::string(name) + " listed twice in " + kind +
+                                ": expected each channel at most once");
+        }
+        seen |= bit;
+        joint.channels.push_back(*channel);
+      }
+      top.hasChannels = true;
+    } else if (token == "JOINT") {
+      if (joint.isEndSite) fail(line, "JOINT inside an End Site: expected only OFFSET");
+      bool brace = false;
+      Joint child;
+      child.name = jointName("JOINT", brace);
+      child.parent = top.joint;
+      if (!brace) {
+        const std::string_view open = tok_.next();
+        if (open != "{") {
+          fail(tok_.line(),
+               "expected '{' after JOINT " + child.name + ", found " +
+                   (open.empty() ? std::string("end of file") : "'" + std::string(open) + "'"));
+        }
+      }
+      joints_.push_back(std::move(child));
+      stack.push_back({static_cast<int>(joints_.size()) - 1, line, false, false, 0});
+    } else if (token == "End") {
+      if (joint.isEndSite) fail(line, "End Site inside an End Site: expected only OFFSET");
+      std::string_view rest = tok_.restOfLine();
+      bool brace = false;
+      if (!rest.empty() && rest.back() == '{') {
+        brace = true;
+        rest.remove_suffix(1);
+        rest = detail::trim(rest);
+      }
+      if (rest != "Site") {
+        fail(line, "expected 'End Site', found 'End " + std::string(rest) + "'");
+      }
+      if (!brace) {
+        const std::string_view open = tok_.next();
+        if (open != "{") {
+          fail(tok_.line(),
+               "expected '{' after End Site, found " +
+                   (open.empty() ? std::string("end of file") : "'" + std::string(open) + "'"));
+        }
+      }
+      Joint site;
+      const int parent = top.joint;
+      site.parent = parent;
+      site.isEndSite = true;
+      const std::string& parentName = joints_[static_cast<size_t>(parent)].name;
+      ++top.endSites;
+      site.name = parentName + "_End" + (top.endSites > 1 ? std::to_string(top.endSites) : "");
+      joints_.push_back(std::move(site));
+      stack.push_back({static_cast<int>(joints_.size()) - 1, line, false, false, 0});
+    } else if (token == "}") {
+      if (!top.hasOffset) {
+        fail(line, kind + " (opened at line " + std::to_string(top.openLine) +
+                       ") has no OFFSET: expected 'OFFSET x y z'");
+      }
+      stack.pop_back();
+    } else if (token == "ROOT") {
+      fail(line, "several ROOTs: ROOT inside " + kind + "; expected JOINT, End Site or '}'");
+    } else {
+      fail(line, "expected OFFSET, CHANNELS, JOINT, End Site or '}' in " + kind + ", found '" +
+                     std::string(token) + "'");
+    }
+  }
+}
+
+// Joint names must be unique for name-based lookups (mirroring, foot detection): generated
+// End Site names can collide with real joints, so they get a numeric suffix.
+void makeNamesUnique(Skeleton& skeleton, std::vector<std::string>& warnings) {
+  for (int j = 0; j < skeleton.jointCount(); ++j) {
+    Joint& joint = skeleton.joint(j);
+    bool clash = false;
+    for (int k = 0; k < j; ++k) clash = clash || skeleton.joint(k).name == joint.name;
+    if (!clash) continue;
+    const std::string base = joint.name;
+    for (int n = 2;; ++n) {
+      const std::string candidate = base + "_" + std::to_string(n);
+      if (skeleton.find(candidate) < 0) {
+        joint.name = candidate;
+        break;
+      }
+    }
+    if (!joint.isEndSite) {
+      warnings.push_back("joint name '" + base + "' is used twice; the second is called '" +
+                         joint.name + "'");
+    }
+  }
+}
+
+// Quaternion of one frame's rotation channels for a joint, in channel order (BVH: the listed
+// order is the matrix product order, R = R1 * R2 * R3). Zero angles are common (CMU files
+// carry many unused DOFs) and skip their sin/cos.
+inline Eigen::Quaterniond channelRotation(const JointLayout& layout, const double* values) {
+  double w = 1.0, x = 0.0, y = 0.0, z = 0.0;
+  for (int r = 0; r < layout.rotationCount; ++r) {
+    const double angle = values[layout.rotationValue[r]];
+    if (angle == 0.0) continue;
+    const double half = 0.5 * kDegToRad * angle;
+    const double s = std::sin(half);
+    const double c = std::cos(half);
+    // (w, v) * (c, s e_axis)
+    double nw, nx, ny, nz;
+    switch (layout.rotationAxis[r]) {
+      case 0:
+        nw = w * c - x * s;
+        nx = x * c + w * s;
+        ny = y * c + z * s;
+        nz = z * c - y * s;
+        break;
+      case 1:
+        nw = w * c - y * s;
+        nx = x * c - z * s;
+        ny = y * c + w * s;
+        nz = z * c + x * s;
+        break;
+      default:
+        nw = w * c - z * s;
+        nx = x * c + y * s;
+        ny = y * c - x * s;
+        nz = z * c + w * s;
+        break;
+    }
+    w = nw;
+    x = nx;
+    y = ny;
+    z = nz;
+  }
+  return Eigen::Quaterniond(w, x, y, z);
+}
+
+inline void convertFrame(const std::vector<JointLayout>& layouts, const double* values,
+                         double scaleM, Eigen::Vector3d* translations,
+                         Eigen::Quaterniond* rotations) {
+  for (const JointLayout& layout : layouts) {
+    if (layout.rotationCount > 0) rotations[layout.joint] = channelRotation(layout, values);
+    for (int p = 0; p < layout.positionCount; ++p) {
+      translations[layout.joint][layout.positionAxis[p]] = values[layout.positionValue[p]] * scaleM;
+    }
+  }
+}
+
+}  // namespace
+
+Motion readBvhText(std::string_view text, const std::string& displayName,
+                   const LoadOptions& options) {
+  BvhParser parser(text, displayName);
+  Header header = parser.parseHeader();
+  std::vector<std::string> warnings;
+  makeNamesUnique(header.skeleton, warnings);
+
+  double frameTimeS = header.frameTimeS;
+  if (options.frameTimeS > 0.0) {
+    frameTimeS = options.frameTimeS;
+  } else if (!(header.frameTimeS > 0.0)) {
+    parser.fail(header.frameTimeLine, "Frame Time must be a positive number of seconds, found " +
+                                          std::to_string(header.frameTimeS) +
+                                          " (override with --frame-time)");
+  }
+
+  const int n = header.channelCount;
+  const int declared = header.framesDeclared;
+  const char* const end = text.data() + text.size();
+  // Every frame line needs at least one character and one separator per value; a Frames:
+  // count beyond that cannot be right, so nothing is allocated for it (the scan below still
+  // finds and reports the exact problem).
+  const auto remaining = static_cast<size_t>(end - header.data);
+  const bool plausible =
+      static_cast<size_t>(declared) <= remaining / (2 * static_cast<size_t>(n)) + 1;
+
+  std::vector<double> values(static_cast<size_t>(n));
+  Motion motion;
+  double scaleM = 1.0;
+  const int jointCount = header.skeleton.jointCount();
+
+  const char* p = header.data;
+  int line = header.dataLine;
+  int frame = 0;
+  int lastDataLine = header.frameTimeLine;
+  while (p < end) {
+    const char* q = p;
+    while (q < end && isBlank(*q)) ++q;
+    if (q == end) break;
+    if (isEol(*q)) {  // blank line
+      p = detail::skipEol(q, end);
+      ++line;
+      continue;
+    }
+    if (frame >= declared) {
+      parser.fail(line, "more frame lines than 'Frames: " + std::to_string(declared) + "' (line " +
+                            std::to_string(header.framesLine) +
+                            ") declares: expected the end of "
+                            "the file after " +
+                            std::to_string(declared) + " frames");
+    }
+    double* v = values.data();
+    for (int c = 0; c < n; ++c) {
+      if (q == end || isEol(*q)) {
+        parser.fail(line, "expected " + std::to_string(n) + " values in frame line " +
+                              std::to_string(frame) + " (one per channel), found " +
+                              std::to_string(c) +
+                              (q == end ? " (the file ends mid-frame: truncated?)" : ""));
+      }
+      const char* after = detail::scanDouble(q, end, v[c]);
+      if (!after || (after < end && !isBlank(*after) && !isEol(*after))) {
+        parser.fail(line, "expected a number for value " + std::to_string(c + 1) + " of " +
+                              std::to_string(n) + " in frame line " + std::to_string(frame) +
+                              ", found " + tokenAt(q, end));
+      }
+      if (!std::isfinite(v[c])) {
+        parser.fail(line, "expected a finite number for value " + std::to_string(c + 1) + " of " +
+                              std::to_string(n) + " in frame line " + std::to_string(frame) +
+                              ", found " + tokenAt(q, end) + " (NaN and infinity are not allowed)");
+      }
+      q = after;
+      while (q < end && isBlank(*q)) ++q;
+    }
+    if (q < end && !isEol(*q)) {
+      int extra = 0;
+      while (q < end && !isEol(*q)) {
+        ++extra;
+        while (q < end && !isBlank(*q) && !isEol(*q)) ++q;
+        while (q < end && isBlank(*q)) ++q;
+      }
+      parser.fail(line, "expected " + std::to_string(n) + " values in frame line " +
+                            std::to_string(frame) + " (one per channel), found " +
+                            std::to_string(n + extra));
+    }
+
+    if (frame == 0 && plausible) {
+      // Units from the skeleton height in file units: the rest pose and the first frame's
+      // pose (some rigs, e.g. Bandai Namco's, have a rest pose that is not standing).
+      Motion probe(header.skeleton, frameTimeS, 1);
+      convertFrame(header.layouts, values.data(), 1.0, &probe.localTranslationM(0, 0),
+                   &probe.localRotation(0, 0));
+      const double heightUnits =
+          std::max(restHeightUnits(header.skeleton), detail::poseHeight(probe, 0));
+      const detail::UnitChoice unit = detail::chooseUnit(heightUnits, options);
+      scaleM = unit.unitScaleM;
+      Skeleton scaled = header.skeleton;
+      for (int j = 0; j < jointCount; ++j) scaled.joint(j).restOffsetM *= scaleM;
+      motion = Motion(std::move(scaled), frameTimeS, declared);
+      MotionSource& source = motion.source();
+      source.unitScaleM = scaleM;
+      source.unitsGuess = unit.name;
+      if (!unit.warning.empty()) warnings.push_back(unit.warning);
+    }
+    if (plausible) {
+      convertFrame(header.layouts, values.data(), scaleM, &motion.localTranslationM(frame, 0),
+                   &motion.localRotation(frame, 0));
+    }
+    ++frame;
+    lastDataLine = line;
+    if (q < end) {
+      p = detail::skipEol(q, end);
+      ++line;
+    } else {
+      p = q;
+    }
+  }
+  if (frame < declared) {
+    parser.fail(lastDataLine, "the file ends after " + std::to_string(frame) +
+                                  " frame lines, expected " + std::to_string(declared) +
+                                  " ('Frames: " + std::to_string(declared) + "' at line " +
+                                  std::to_string(header.framesLine) + "): truncated file?");
+  }
+
+  MotionSource& source = motion.source();
+  source.path = displayName;
+  source.format = "bvh";
+  if (options.frameTimeS > 0.0 && header.frameTimeS > 0.0 &&
+      std::abs(options.frameTimeS - header.frameTimeS) > 1e-9) {
+    warnings.push_back("frame time " + std::to_string(options.frameTimeS) +
+                       " s overrides the file's " + std::to_string(header.frameTimeS) + " s");
+  }
+  source.warnings.insert(source.warnings.end(), warnings.begin(), warnings.end());
+  detail::finishLoad(motion, options, displayName);
+  return motion;
+}
+
+Motion readBvh(const std::filesystem::path& path, const LoadOptions& options) {
+  const std::string text = readFileText(path);
+  return readBvhText(text, path.string(), options);
+}
+
+}  // namespace stepgraph::io

@@ -1,0 +1,109 @@
+#include "LoadCommon.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "stepgraph/analytics/Anomalies.h"
+#include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/Units.h"
+
+namespace stepgraph::io::detail {
+
+namespace {
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+}  // namespace
+
+UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double preferredScaleM,
+                      const std::string& preferredName) {
+  UnitChoice choice;
+  if (options.unitScaleM > 0.0) {
+    choice.unitScaleM = options.unitScaleM;
+    choice.name = "override";
+    const double heightM = heightUnits * options.unitScaleM;
+    if (heightUnits > 0.0 && (heightM < 0.5 || heightM > 3.0)) {
+      choice.warning = "unit override " + formatNumber(options.unitScaleM) +
+                       " m per unit makes the skeleton " + formatNumber(heightM) +
+                       " m tall (expected a human height, 0.5-3 m)";
+    }
+    return choice;
+  }
+  // A human is 0.5-3 m tall (children and raised arms included); outside that band the file's
+  // own unit declaration is not trusted over the height guess.
+  if (preferredScaleM > 0.0) {
+    const double heightM = heightUnits * preferredScaleM;
+    if (heightM >= 0.5 && heightM <= 3.0) {
+      choice.unitScaleM = preferredScaleM;
+      choice.name = preferredName;
+      return choice;
+    }
+  }
+  const UnitGuess guess = guessUnit(heightUnits);
+  choice.unitScaleM = guess.unitScaleM;
+  choice.name = guess.name;
+  if (!(heightUnits > 0.0)) {
+    choice.warning =
+        "skeleton has no height along the up axis; assuming metres (override with "
+        "--unit-scale)";
+  } else if (guess.heightM < 0.5 || guess.heightM > 3.0) {
+    choice.warning = "skeleton height " + formatNumber(heightUnits) +
+                     " file units fits no known unit well; guessed " + guess.name + " (" +
+                     formatNumber(guess.heightM) + " m tall); override with --unit-scale";
+  }
+  if (preferredScaleM > 0.0) {
+    const std::string note = "the file's declared unit (" + formatNumber(preferredScaleM) +
+                             " m) gives an implausible height; using the height guess " +
+                             guess.name;
+    choice.warning = choice.warning.empty() ? note : note + "; " + choice.warning;
+  }
+  return choice;
+}
+
+double poseHeight(const Motion& motion, int frame) {
+  if (frame < 0 || frame >= motion.frameCount() || motion.jointCount() == 0) return 0.0;
+  const Pose pose = computePose(motion, frame);
+  const int up = static_cast<int>(motion.upAxis());
+  double lo = std::numeric_limits<double>::max();
+  double hi = std::numeric_limits<double>::lowest();
+  for (const Eigen::Vector3d& p : pose.positionsM) {
+    lo = std::min(lo, p[up]);
+    hi = std::max(hi, p[up]);
+  }
+  return std::isfinite(hi - lo) ? hi - lo : 0.0;
+}
+
+void finishLoad(Motion& motion, const LoadOptions& options, const std::string& file) {
+  MotionSource& source = motion.source();
+  source.fileFrameCount = motion.frameCount();
+  source.fileFrameOffset = 0;
+  source.anomalies = detectAnomalies(motion);
+  for (const Anomaly& anomaly : source.anomalies) source.warnings.push_back(anomaly.message);
+  const int suggested = suggestedSkipFrames(source.anomalies);
+  if (suggested > options.skipFrames) {
+    source.warnings.push_back("the first " + std::to_string(suggested) +
+                              (suggested == 1 ? " frame looks" : " frames look") +
+                              " anomalous: consider --skip-frames " + std::to_string(suggested));
+  }
+  if (options.skipFrames < 0) {
+    throw ParseError(
+        file, 0,
+        "cannot skip a negative number of frames (" + std::to_string(options.skipFrames) + ")");
+  }
+  if (options.skipFrames > 0) {
+    if (options.skipFrames >= motion.frameCount()) {
+      throw ParseError(file, 0,
+                       "cannot skip " + std::to_string(options.skipFrames) + " frames of a " +
+                           std::to_string(motion.frameCount()) +
+                           "-frame file (expected fewer skipped frames than frames)");
+    }
+    motion.dropLeadingFrames(options.skipFrames);
+  }
+}
+
+}  // namespace stepgraph::io::detail

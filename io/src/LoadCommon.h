@@ -1,0 +1,31 @@
+#pragma once
+// Internal: what every motion reader does after parsing (units, anomalies, skipping).
+
+#include <string>
+
+#include "stepgraph/analytics/Motion.h"
+#include "stepgraph/io/MotionIO.h"
+
+namespace stepgraph::io::detail {
+
+struct UnitChoice {
+  double unitScaleM = 1.0;
+  std::string name;     ///< unitsGuess
+  std::string warning;  ///< empty unless something looks off
+};
+
+/// Picks metres per file unit from the skeleton height in file units (guessUnit), or the
+/// override in options. `preferredScaleM` > 0 (e.g. from ASF :units) wins over the guess when
+/// it gives a plausible human height.
+UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double preferredScaleM = 0.0,
+                      const std::string& preferredName = {});
+
+/// Up-axis extent of one frame's pose (in whatever units the motion is in).
+double poseHeight(const Motion& motion, int frame);
+
+/// Detects anomalies on the full motion, records them (and a --skip-frames suggestion) in
+/// source(), then drops options.skipFrames leading frames. Throws ParseError(file, 0, ...) when
+/// asked to skip every frame.
+void finishLoad(Motion& motion, const LoadOptions& options, const std::string& file);
+
+}  // namespace stepgraph::io::detail
