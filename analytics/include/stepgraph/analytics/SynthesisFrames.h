@@ -1,0 +1,37 @@
+#pragma once
+// Ground-plane frames used by blending and stitching: the heading (yaw about the up axis) of a
+// joint, the pelvis joint that actually carries a take's trajectory, and its position.
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "stepgraph/analytics/Motion.h"
+
+namespace stepgraph {
+
+/// Indices of the horizontal axes for an up axis: {forward reference, lateral}. For +Y up:
+/// {Z, X}, so a yaw of theta turns +Z towards +X.
+struct GroundAxes {
+  int up = 1, forward = 2, lateral = 0;
+  explicit GroundAxes(Axis upAxis = Axis::Y);
+};
+
+/// Heading of an orientation: the yaw (radians) of its forward reference axis projected onto the
+/// ground plane (falls back to the lateral axis when the forward one points up).
+double headingRad(const Eigen::Quaterniond& orientation, const GroundAxes& axes);
+Eigen::Quaterniond yawRotation(double yawRad, const GroundAxes& axes);
+
+/// The joint that carries the take's trajectory: joint 0, unless joint 0 stays put and a child
+/// with position channels moves (Bandai: joint_Root stays at zero, Hips moves). Returned as the
+/// chain from joint 0 down to it.
+std::vector<int> pelvisChain(const Motion& motion);
+
+/// World position and orientation of the chain's last joint (FK along the chain only).
+void chainPose(const Motion& motion, int frame, const std::vector<int>& chain,
+               Eigen::Vector3d& positionM, Eigen::Quaterniond& orientation);
+
+/// "name/name/...": motions with equal signatures can exchange joint rotations index-wise.
+std::string skeletonSignature(const Skeleton& skeleton);
+
+}  // namespace stepgraph

@@ -1,0 +1,54 @@
+#pragma once
+// The synthesis plan: everything decided before any motion is touched. Validation, the step
+// window (nearest neighbour), the velocity profile, and per step its action, foot and clips.
+// The evaluation works on plans alone (profiles vs real takes); synthesize() turns a plan into
+// motion.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stepgraph/analytics/LookupTable.h"
+#include "stepgraph/analytics/SynthesisClipSelection.h"
+#include "stepgraph/analytics/SynthesisProfile.h"
+#include "stepgraph/analytics/SynthesisRequest.h"
+#include "stepgraph/analytics/SynthesisStepCount.h"
+
+namespace stepgraph {
+
+struct PlannedStep {
+  int step = 0;         ///< 0-based in the synthesised motion
+  int alignedStep = 0;  ///< index in the graph (key step = 0)
+  std::string action;   ///< the phase the step belongs to (clip pool)
+  Foot foot = Foot::Left;
+  double graphMeanMps = 0.0;  ///< v_mean(s)
+  double wantedMps = 0.0;     ///< the profile's velocity
+  double linearMps = 0.0;     ///< the ramp's velocity (baseline, for reports)
+  ClipChoice clips;           ///< empty (primary -1) when clips were not selected
+};
+
+struct SynthesisPlan {
+  SynthesisRequest request;  ///< validated (velocities clamped when --clamp applied)
+  const TransitionGraph* graph = nullptr;
+  StepWindow window;
+  VelocityProfile profile;
+  std::vector<PlannedStep> steps;
+  std::vector<std::string> warnings;
+};
+
+struct PlanOptions {
+  bool selectClips = true;  ///< false: profile only (no clip index needed)
+  ClipSelectionOptions clipSelection;
+  std::optional<Foot> firstFoot;  ///< default: the foot of the clip nearest the first velocity
+};
+
+/// The action a graph step belongs to: the majority action of the table's clips of this
+/// transition at this aligned step (of the measured graph, read backwards, for a derived one);
+/// without clips, the origin before the key step and the target from it on.
+std::string stepAction(const LookupTable& table, const TransitionGraph& graph, int alignedStep);
+
+/// Throws SynthesisError (validation, or NoClips naming the action and foot).
+SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& request,
+                            const PlanOptions& options = {});
+
+}  // namespace stepgraph

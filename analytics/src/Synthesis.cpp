@@ -1,0 +1,273 @@
+#include "stepgraph/analytics/Synthesis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "stepgraph/analytics/BlendStep.h"
+#include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/SynthesisFrames.h"
+
+namespace stepgraph {
+
+namespace {
+
+using TakeKey = std::pair<std::string, bool>;
+
+std::string takeLabel(const TakeKey& key) {
+  return key.first + (key.second ? "#mirror" : "");
+}
+
+double legLengthM(const Motion& motion) {
+  if (const auto legs = findLegChains(motion.skeleton())) {
+    return 0.5 * (legs->left.lengthM + legs->right.lengthM);
+  }
+  return restHeightM(motion);  // no legs found: the body height ratio is the next best scale
+}
+
+// Memoises skeleton signatures of the takes the provider hands out.
+class Signatures {
+ public:
+  explicit Signatures(ClipProvider& provider) : provider_(provider) {}
+  const std::string& of(const TakeKey& key) {
+    auto it = cache_.find(key);
+    if (it == cache_.end()) {
+      it =
+          cache_
+              .emplace(key,
+                       skeletonSignature(provider_.source(key.first, key.second).motion.skeleton()))
+              .first;
+    }
+    return it->second;
+  }
+
+ private:
+  ClipProvider& provider_;
+  std::map<TakeKey, std::string> cache_;
+};
+
+std::vector<std::pair<int, double>> weightedClips(const PlannedStep& step) {
+  std::vector<std::pair<int, double>> out;
+  if (step.clips.primary >= 0) out.emplace_back(step.clips.primary, step.clips.weight);
+  if (step.clips.secondary >= 0) out.emplace_back(step.clips.secondary, 1.0 - step.clips.weight);
+  return out;
+}
+
+}  // namespace
+
+Skeleton exportSkeleton(const Skeleton& skeleton) {
+  Skeleton out = skeleton;
+  for (int j = 0; j < out.jointCount(); ++j) {
+    Joint& joint = out.joint(j);
+    if (joint.isEndSite) continue;
+    std::vector<Channel> channels = joint.channels;
+    auto has = [&channels](Channel c) {
+      return std::find(channels.begin(), channels.end(), c) != channels.end();
+    };
+    if (j == 0) {
+      std::vector<Channel> positions;
+      for (Channel c : {Channel::Xposition, Channel::Yposition, Channel::Zposition}) {
+        if (!has(c)) positions.push_back(c);
+      }
+      channels.insert(channels.begin(), positions.begin(), positions.end());
+    }
+    for (Channel c : {Channel::Zrotation, Channel::Yrotation, Channel::Xrotation}) {
+      if (!has(c)) channels.push_back(c);
+    }
+    joint.channels = channels;
+  }
+  return out;
+}
+
+SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& request,
+                           ClipProvider& clips, const SynthesisOptions& options) {
+  Signatures signatures(clips);
+  PlanOptions planOptions;
+  planOptions.clipSelection.maxTimeScale = options.maxTimeScale;
+  planOptions.clipSelection.accept = options.accept;
+  planOptions.firstFoot = options.firstFoot;
+  SynthesisPlan plan = planSynthesis(table, request, planOptions);
+
+  // The database skeleton: the joint layout carrying most of the blend weight.
+  auto keyOf = [&table](int clip) {
+    const StepClip& c = table.clips[static_cast<size_t>(clip)];
+    return TakeKey{c.take, c.mirrored};
+  };
+  std::map<std::string, double> layoutWeight;
+  for (const PlannedStep& step : plan.steps) {
+    for (const auto& [clip, w] : weightedClips(step)) layoutWeight[signatures.of(keyOf(clip))] += w;
+  }
+  std::string layout;
+  double best = -1.0;
+  for (const auto& [signature, w] : layoutWeight) {
+    if (w > best) {
+      best = w;
+      layout = signature;
+    }
+  }
+  SynthesisResult result;
+  if (layoutWeight.size() > 1) {
+    std::set<std::string> excluded;
+    ClipFilter sameLayout = [&](const StepClip& clip) {
+      if (options.accept && !options.accept(clip)) return false;
+      if (signatures.of({clip.take, clip.mirrored}) == layout) return true;
+      excluded.insert(clip.take);
+      return false;
+    };
+    planOptions.clipSelection.accept = sameLayout;
+    plan = planSynthesis(table, request, planOptions);
+    result.excludedLayouts.assign(excluded.begin(), excluded.end());
+    std::string list;
+    for (const auto& t : excluded) list += (list.empty() ? "" : ", ") + t;
+    plan.warnings.push_back("clips of " + std::to_string(excluded.size()) +
+                            " take(s) with another skeleton layout were not used: " + list);
+  }
+
+  // Reference take: the heaviest clip on the chosen layout.
+  TakeKey reference;
+  best = -1.0;
+  for (const PlannedStep& step : plan.steps) {
+    for (const auto& [clip, w] : weightedClips(step)) {
+      if (w > best) {
+        best = w;
+        reference = keyOf(clip);
+      }
+    }
+  }
+  const ClipSource& referenceSource = clips.source(reference.first, reference.second);
+  const Motion& referenceMotion = referenceSource.motion;
+  const Skeleton skeleton = exportSkeleton(referenceMotion.skeleton());
+  const std::vector<int> pelvis = pelvisChain(referenceMotion);
+  const Axis up = referenceMotion.upAxis();
+  const double referenceLegM = legLengthM(referenceMotion);
+  const double dt =
+      table.analysisFrameTimeS > 0.0 ? table.analysisFrameTimeS : referenceMotion.frameTimeS();
+  const int halfWindow = seamHalfWindowFrames(options.stitch.blendWindowS, dt);
+
+  result.request = plan.request;
+  result.origin = plan.graph->origin;
+  result.target = plan.graph->target;
+  result.window = plan.window;
+  result.profile = plan.profile;
+  result.warnings = plan.warnings;
+  result.referenceTake = reference.first;
+  result.referenceMirrored = reference.second;
+  result.frameTimeS = dt;
+
+  std::map<TakeKey, double> retarget;
+  std::vector<StepSegment> segments;
+  segments.reserve(plan.steps.size());
+  for (const PlannedStep& step : plan.steps) {
+    SynthesizedStep out;
+    out.plan = step;
+    std::vector<BlendInput> inputs;
+    for (const auto& [clip, w] : weightedClips(step)) {
+      const StepClip& c = table.clips[static_cast<size_t>(clip)];
+      const TakeKey key{c.take, c.mirrored};
+      const ClipSource& source = clips.source(c.take, c.mirrored);
+      if (std::abs(source.motion.frameTimeS() - dt) > 1e-6) {
+        throw SynthesisError(SynthesisError::Kind::ClipSource,
+                             "take '" + takeLabel(key) + "' is prepared at " +
+                                 std::to_string(source.motion.frameTimeS()) +
+                                 " s per frame but the table's clips are at " + std::to_string(dt) +
+                                 " s");
+      }
+      auto it = retarget.find(key);
+      if (it == retarget.end()) {
+        const double leg = legLengthM(source.motion);
+        it = retarget.emplace(key, leg > 1e-6 ? referenceLegM / leg : 1.0).first;
+      }
+      inputs.push_back({&source, &c, w, it->second});
+      out.clips.push_back({clip, c.take, c.mirrored, c.startFrame, c.endFrame, c.speedMps, w});
+    }
+    BlendOptions blend;
+    blend.frameTimeS = dt;
+    blend.timeScale = step.clips.timeScale;
+    blend.wantedMps = step.wantedMps;
+    blend.pre = halfWindow;
+    blend.post = halfWindow;
+    segments.push_back(blendStep(inputs, skeleton, pelvis, up, blend));
+    out.sourceMps = segments.back().sourceMps;
+    out.speedScale = segments.back().speedScale;
+    out.timeScale = step.clips.timeScale;
+    if (segments.back().sourceMps < 1e-6 && step.wantedMps > 1e-3) {
+      result.warnings.push_back("step " + std::to_string(step.step) +
+                                ": the clips do not move, so the root speed cannot be scaled");
+    }
+    if (out.speedScale > 1.3 || out.speedScale < 0.77) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "step %d: the root speed is scaled by %.2f to reach %.2f m/s (no clips close "
+                    "to it); expect longer strides than the clips'",
+                    step.step, out.speedScale, step.wantedMps);
+      result.warnings.push_back(buf);
+    }
+    result.steps.push_back(std::move(out));
+  }
+
+  StitchedMotion stitched = stitchSteps(segments, pelvis, options.stitch);
+  result.motion = std::move(stitched.motion);
+  result.motion.source().path.clear();
+  result.motion.source().unitScaleM = referenceMotion.source().unitScaleM;
+  result.motion.source().unitsGuess = referenceMotion.source().unitsGuess;
+  result.motion.source().fileFrameCount = result.motion.frameCount();
+  result.seamFrames = stitched.seamFrames;
+  result.seamHalfWindows = stitched.seamHalfWindows;
+  result.leftContact = std::move(stitched.leftContact);
+  result.rightContact = std::move(stitched.rightContact);
+  result.supportLevelM = std::move(stitched.supportLevelM);
+  for (size_t s = 0; s < result.steps.size(); ++s) {
+    result.steps[s].startFrame = stitched.stepStartFrames[s];
+    result.steps[s].endFrame = stitched.stepStartFrames[s + 1];
+  }
+
+  const std::optional<LegChains> legs = findLegChains(skeleton);
+  if (legs) {
+    result.slidesBeforeIk =
+        measureContactSlides(result.motion, *legs, result.leftContact, result.rightContact);
+    for (const ContactSlide& c : result.slidesBeforeIk) {
+      result.meanSlideBeforeIkCm += c.slideCm;
+      result.maxSlideBeforeIkCm = std::max(result.maxSlideBeforeIkCm, c.slideCm);
+    }
+    if (!result.slidesBeforeIk.empty()) {
+      result.meanSlideBeforeIkCm /= static_cast<double>(result.slidesBeforeIk.size());
+    }
+    if (options.lockFeet) {
+      result.footLock =
+          lockFeet(result.motion, *legs, result.leftContact, result.rightContact, options.footLock);
+      result.footLocked = true;
+      if (result.footLock.unreachedFrames > 0) {
+        result.warnings.push_back(std::to_string(result.footLock.unreachedFrames) +
+                                  " frame(s) where a locked foot was out of the leg's reach");
+      }
+    }
+  } else {
+    result.warnings.push_back(
+        "no leg chains found by name: feet are not locked and skating is "
+        "not measured");
+  }
+
+  MetricsInput metrics;
+  metrics.motion = &result.motion;
+  metrics.pelvis = pelvis;
+  metrics.legs = legs;
+  metrics.leftContact = result.leftContact;
+  metrics.rightContact = result.rightContact;
+  metrics.stepStartFrames = stitched.stepStartFrames;
+  for (const auto& step : result.steps) metrics.wantedMps.push_back(step.plan.wantedMps);
+  metrics.seamFrames = result.seamFrames;
+  metrics.seamHalfWindows = result.seamHalfWindows;
+  metrics.supportLevelM = result.supportLevelM;
+  result.metrics = computeQualityMetrics(metrics);
+  for (size_t s = 0; s < result.steps.size() && s < result.metrics.stepAchievedMps.size(); ++s) {
+    result.steps[s].achievedMps = result.metrics.stepAchievedMps[s];
+  }
+  if (!result.metrics.finite) {
+    throw SynthesisError(SynthesisError::Kind::InvalidInput,
+                         "the synthesised motion contains NaN or Inf (a clip source is corrupt)");
+  }
+  return result;
+}
+
+}  // namespace stepgraph

@@ -1,0 +1,68 @@
+#include "stepgraph/analytics/SynthesisFrames.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stepgraph {
+
+GroundAxes::GroundAxes(Axis upAxis)
+    : up(static_cast<int>(upAxis)),
+      forward((static_cast<int>(upAxis) + 1) % 3),
+      lateral((static_cast<int>(upAxis) + 2) % 3) {}
+
+double headingRad(const Eigen::Quaterniond& orientation, const GroundAxes& axes) {
+  Eigen::Vector3d f = orientation * Eigen::Vector3d::Unit(axes.forward);
+  if (std::hypot(f[axes.forward], f[axes.lateral]) < 0.2) {
+    // Forward axis nearly vertical: use the lateral axis, a quarter turn behind.
+    const Eigen::Vector3d l = orientation * Eigen::Vector3d::Unit(axes.lateral);
+    return std::atan2(l[axes.lateral], l[axes.forward]) - 0.5 * M_PI;
+  }
+  return std::atan2(f[axes.lateral], f[axes.forward]);
+}
+
+Eigen::Quaterniond yawRotation(double yawRad, const GroundAxes& axes) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yawRad, Eigen::Vector3d::Unit(axes.up)));
+}
+
+std::vector<int> pelvisChain(const Motion& motion) {
+  std::vector<int> chain{0};
+  if (motion.jointCount() < 2 || motion.frameCount() < 2) return chain;
+  auto range = [&motion](int joint) {
+    Eigen::Vector3d lo = motion.localTranslationM(0, joint), hi = lo;
+    for (int f = 1; f < motion.frameCount(); ++f) {
+      lo = lo.cwiseMin(motion.localTranslationM(f, joint));
+      hi = hi.cwiseMax(motion.localTranslationM(f, joint));
+    }
+    return (hi - lo).maxCoeff();
+  };
+  constexpr double kStillM = 1e-3;
+  if (range(0) > kStillM) return chain;
+  for (int child : motion.skeleton().children(0)) {
+    const auto& channels = motion.skeleton().joint(child).channels;
+    const bool positional =
+        std::any_of(channels.begin(), channels.end(), [](Channel c) { return !isRotation(c); });
+    if (positional && range(child) > kStillM) return {0, child};
+  }
+  return chain;
+}
+
+void chainPose(const Motion& motion, int frame, const std::vector<int>& chain,
+               Eigen::Vector3d& positionM, Eigen::Quaterniond& orientation) {
+  positionM = motion.localTranslationM(frame, chain[0]);
+  orientation = motion.localRotation(frame, chain[0]);
+  for (size_t i = 1; i < chain.size(); ++i) {
+    positionM += orientation * motion.localTranslationM(frame, chain[i]);
+    orientation = orientation * motion.localRotation(frame, chain[i]);
+  }
+}
+
+std::string skeletonSignature(const Skeleton& skeleton) {
+  std::string s;
+  for (const Joint& joint : skeleton.joints()) {
+    s += joint.name;
+    s += '/';
+  }
+  return s;
+}
+
+}  // namespace stepgraph

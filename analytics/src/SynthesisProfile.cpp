@@ -1,0 +1,131 @@
+#include "stepgraph/analytics/SynthesisProfile.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace stepgraph {
+
+namespace {
+
+std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+}  // namespace
+
+const char* profileKindName(ProfileKind kind) {
+  switch (kind) {
+    case ProfileKind::Endpoint:
+      return "endpoint";
+    case ProfileKind::Literal:
+      return "literal";
+    case ProfileKind::Linear:
+      return "linear";
+  }
+  return "endpoint";
+}
+
+std::optional<ProfileKind> profileKindFromName(const std::string& name) {
+  if (name == "endpoint") return ProfileKind::Endpoint;
+  if (name == "literal") return ProfileKind::Literal;
+  if (name == "linear") return ProfileKind::Linear;
+  return std::nullopt;
+}
+
+VelocityProfile computeVelocityProfile(const std::vector<double>& meanMps, double v1Mps,
+                                       double vnMps, ProfileKind kind) {
+  if (meanMps.empty()) throw std::invalid_argument("velocity profile: the graph has no steps");
+  if (!std::isfinite(v1Mps) || !std::isfinite(vnMps)) {
+    throw std::invalid_argument("velocity profile: requested velocities must be finite");
+  }
+  for (double m : meanMps) {
+    if (!std::isfinite(m)) throw std::invalid_argument("velocity profile: non-finite graph mean");
+  }
+  VelocityProfile profile;
+  profile.kind = kind;
+  const size_t n = meanMps.size();
+  const double m1 = meanMps.front();
+  const double mn = meanMps.back();
+  profile.speedsMps.resize(n);
+  // Position of step s along the transition, 0 at the first step and 1 at the last.
+  auto t = [n](size_t s) {
+    return n > 1 ? static_cast<double>(s) / static_cast<double>(n - 1) : 0.0;
+  };
+
+  if (n == 1 && vnMps != v1Mps) {
+    profile.warnings.push_back(
+        format("the transition has a single step: only the origin velocity %.3f m/s can be met "
+               "(target %.3f m/s ignored)",
+               v1Mps, vnMps));
+  }
+
+  switch (kind) {
+    case ProfileKind::Literal: {
+      const double denominator = std::abs(m1 - mn);
+      if (denominator < 1e-9) {
+        // Eq. (1) is undefined; the closest pure scale matches the mean of the endpoints.
+        profile.lambda = (m1 + mn) > 1e-9 ? (v1Mps + vnMps) / (m1 + mn) : 1.0;
+        profile.warnings.push_back(
+            format("literal profile: |v1_mean - vn_mean| = 0, equation (1) is undefined; using "
+                   "lambda = (v1 + vn) / (v1_mean + vn_mean) = %.4f",
+                   profile.lambda));
+      } else {
+        profile.lambda = std::abs(v1Mps - vnMps) / denominator;
+      }
+      for (size_t s = 0; s < n; ++s) profile.speedsMps[s] = profile.lambda * meanMps[s];
+      break;
+    }
+    case ProfileKind::Endpoint: {
+      const double denominator = mn - m1;
+      if (n > 1 && std::abs(denominator) >= kProfileDenominatorEpsMps) {
+        profile.lambda = (vnMps - v1Mps) / denominator;
+        if (profile.lambda < 0.0) {
+          profile.warnings.push_back(
+              format("endpoint profile: the requested change (%.3f m/s) opposes the graph's "
+                     "(%.3f m/s): lambda' = %.4f mirrors the graph's shape",
+                     vnMps - v1Mps, denominator, profile.lambda));
+        }
+        for (size_t s = 0; s < n; ++s) {
+          profile.speedsMps[s] = v1Mps + profile.lambda * (meanMps[s] - m1);
+        }
+        // Guard the last step against rounding: the endpoints are exact by contract.
+        profile.speedsMps[n - 1] = vnMps;
+      } else {
+        profile.offsetFallback = true;
+        profile.lambda = 1.0;
+        if (n > 1) {
+          profile.warnings.push_back(
+              format("endpoint profile: |vn_mean - v1_mean| = %.4f m/s is below %.2f m/s, so "
+                     "lambda' is unstable; using the offset form v(s) = v_mean(s) + a ramp of "
+                     "offsets",
+                     std::abs(denominator), kProfileDenominatorEpsMps));
+        }
+        for (size_t s = 0; s < n; ++s) {
+          profile.speedsMps[s] = meanMps[s] + (1.0 - t(s)) * (v1Mps - m1) + t(s) * (vnMps - mn);
+        }
+        if (n > 1) profile.speedsMps[n - 1] = vnMps;
+      }
+      profile.speedsMps[0] = v1Mps;
+      break;
+    }
+    case ProfileKind::Linear: {
+      profile.lambda = 0.0;
+      for (size_t s = 0; s < n; ++s) profile.speedsMps[s] = v1Mps + t(s) * (vnMps - v1Mps);
+      break;
+    }
+  }
+
+  for (size_t s = 0; s < n; ++s) {
+    if (profile.speedsMps[s] < 0.0) {
+      profile.warnings.push_back(format("step %.0f: the profile gives %.3f m/s; clamped to 0",
+                                        static_cast<double>(s), profile.speedsMps[s]));
+      profile.speedsMps[s] = 0.0;
+    }
+  }
+  return profile;
+}
+
+}  // namespace stepgraph
