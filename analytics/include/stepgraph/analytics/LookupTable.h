@@ -29,6 +29,7 @@ struct TakeSource {
   double unitScaleM = 0.0;  ///< 0 = detected
   int firstFrame = -1;      ///< -1 = whole take
   int lastFrame = -1;
+  std::string repetition;   ///< manifest repetition column (free text), may be empty
 };
 
 /// One real step clip that synthesis may blend.
@@ -43,6 +44,8 @@ struct StepClip {
   int endFrame = 0;
   double speedMps = 0.0;
   double durationS = 0.0;
+  std::string stepClass;    ///< the step's own classification (actionClassName)
+  double frameTimeS = 0.0;  ///< frame time of startFrame/endFrame (the prepared motion's)
 };
 
 struct Provenance {

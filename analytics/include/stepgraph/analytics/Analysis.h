@@ -1,0 +1,117 @@
+#pragma once
+// The paper's measurement pipeline end to end (docs/method.md):
+//   prepare every take (resample to 60 fps, add a mirrored copy) -> contacts and steps ->
+//   phases from the labels -> one transition per pair of consecutive phases, over its own
+//   window of steps -> alignment on the Table I key step, trimming, graph statistics ->
+//   inverse graphs for pairs without captures -> per-action velocity bounds -> step-clip index
+//   and provenance, all in one LookupTable.
+// Takes are processed in parallel (one task per take and copy); a take that fails (feet not
+// found, too short) is reported in its TakeAnalysis and skipped.
+
+#include <functional>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "stepgraph/analytics/AnalysisInput.h"
+#include "stepgraph/analytics/Graph.h"
+#include "stepgraph/analytics/GraphBounds.h"
+#include "stepgraph/analytics/LookupTable.h"
+#include "stepgraph/analytics/Mirror.h"
+#include "stepgraph/analytics/Phases.h"
+#include "stepgraph/analytics/StepDetection.h"
+#include "stepgraph/analytics/TableI.h"
+
+namespace stepgraph {
+
+struct AnalysisOptions {
+  StepConfig steps;
+  bool mirror = true;    ///< add a mirrored copy of every take (the paper does)
+  bool resample = true;  ///< resample every take to targetFrameTimeS before analysis
+  double targetFrameTimeS = 1.0 / 60.0;
+  Axis mirrorLateralAxis = Axis::X;  ///< CMU and Bandai actors face +-Z: mirror across X
+  TableI tableI = TableI::paperDefault();
+  InverseMode inverseMode = InverseMode::Reverse;
+  BoundsOptions bounds;
+  PhaseConfig phases;
+  /// Per-take step-config overrides: take id (manifest file value) -> (key, value) pairs as
+  /// setStepConfigValue takes them ("contact.on_height_m" = "0.08").
+  std::map<std::string, std::vector<std::pair<std::string, std::string>>> takeOverrides;
+  int threads = 0;  ///< 0 = hardware concurrency
+  /// Recorded in the provenance (empty: the current UTC time).
+  std::string createdUtc;
+};
+
+/// One transition of a take: phases i and i+1, over the take's steps [firstStep, lastStep].
+struct TransitionWindow {
+  std::string origin, target;
+  int phase = 0;      ///< index of the origin phase
+  int firstStep = 0;  ///< inclusive; empty when firstStep > lastStep
+  int lastStep = -1;
+  int keyStepIndex = -1;          ///< filled by the alignment (-1: not aligned)
+  std::vector<int> alignedIndex;  ///< per window step (filled by the alignment)
+  std::vector<unsigned char> kept;
+  bool empty() const { return firstStep > lastStep; }
+};
+
+/// The windows of a take's transitions from its phase spans. A take with k phases has k-1
+/// transitions; transition i covers the end of phase i and the start of phase i+1: the
+/// first and last phases whole, a middle phase split in half (its middle step, for an odd
+/// count, goes to both neighbours, so a one-step jump or stop belongs to both transitions).
+/// Steps in no phase between two phases belong to the transition between them.
+std::vector<TransitionWindow> transitionWindows(const std::vector<PhaseSpan>& phases);
+
+/// Labels for a take without any: the per-step classes, run-length collapsed, with one-step
+/// runs between two runs of the same class (classification noise) merged into them.
+std::vector<std::string> labelsFromClassification(const std::vector<Step>& steps);
+
+struct TakeAnalysis {
+  std::string take;      ///< TakeSource::id, "#mirror" appended for the mirrored copy
+  std::string sourceId;  ///< TakeSource::id
+  int sourceIndex = 0;   ///< index into the analysed takes (and provenance.takes)
+  bool mirrored = false;
+  std::string participant;
+  std::vector<std::string> labels;        ///< the phases analysed
+  bool labelsFromClassification = false;  ///< no manifest actions: labels from the classes
+  double frameTimeS = 0.0;                ///< of the prepared motion
+  int frameCount = 0;
+  bool failed = false;  ///< the take could not be analysed (error says why); skipped
+  std::string error;
+  TakeSteps steps;
+  std::vector<PhaseSpan> phases;
+  std::vector<PhaseDisagreement> disagreements;
+  std::vector<TransitionWindow> transitions;
+  std::vector<Anomaly> anomalies;     ///< from loading (file frames)
+  std::vector<std::string> notes;     ///< from loading (skipped frames, ...)
+  std::vector<std::string> warnings;  ///< loading, detection and phase warnings
+  std::vector<std::pair<std::string, std::string>> overrides;  ///< step config applied
+
+  /// The phase label of a step ("" when it lies in no phase).
+  std::string phaseOf(int step) const;
+};
+
+struct AnalysisResult {
+  std::vector<TakeAnalysis> takes;  ///< per input take: the take, then its mirrored copy
+  LookupTable table;
+  int transitionsAnalysed = 0;  ///< take transitions that contributed to a measured graph
+  std::vector<std::string> warnings;
+};
+
+/// Called after each prepared take (done, total); from worker threads, serialised.
+using AnalysisProgress = std::function<void(int done, int total)>;
+
+/// The whole pipeline. Throws std::invalid_argument for inconsistent options only; bad takes
+/// are reported per take.
+AnalysisResult analyze(const std::vector<TakeInput>& takes, const AnalysisOptions& options,
+                       const AnalysisProgress& progress = {});
+
+/// The motion the analysis measured for a take (and so the one StepClip frames index):
+/// resampled when options.resample, then mirrored when `mirrored`. `loaded` is
+/// TakeInput::motion (io::loadTakeMotion reproduces it from a TakeSource).
+Motion prepareMotion(const Motion& loaded, bool mirrored, const AnalysisOptions& options);
+
+/// The provenance parameters of the options, as text (also stored in the table).
+std::map<std::string, std::string> analysisParameters(const AnalysisOptions& options);
+
+}  // namespace stepgraph

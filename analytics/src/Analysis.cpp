@@ -1,0 +1,382 @@
+#include "stepgraph/analytics/Analysis.h"
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <ctime>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "stepgraph/analytics/Alignment.h"
+#include "stepgraph/analytics/Resample.h"
+
+namespace stepgraph {
+
+namespace {
+
+std::string numberText(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+const char* axisName(Axis a) {
+  return a == Axis::X ? "x" : a == Axis::Y ? "y" : "z";
+}
+
+template <typename Fn>
+void parallelFor(int count, int threads, Fn&& fn) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min(threads, std::max(count, 1));
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int i = next++; i < count; i = next++) fn(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+}
+
+// Steps 1-2 and the phases of one take (or its mirrored copy).
+TakeAnalysis analyzeTake(const TakeInput& in, int index, bool mirrored,
+                         const AnalysisOptions& options) {
+  TakeAnalysis t;
+  t.sourceId = in.source.id;
+  t.take = mirrored ? in.source.id + "#mirror" : in.source.id;
+  t.sourceIndex = index;
+  t.mirrored = mirrored;
+  t.participant = in.source.participant;
+  t.anomalies = in.motion.source().anomalies;
+  t.notes = in.notes;
+  t.warnings = in.motion.source().warnings;
+  try {
+    StepConfig config = options.steps;
+    if (const auto it = options.takeOverrides.find(in.source.id);
+        it != options.takeOverrides.end()) {
+      for (const auto& kv : it->second) setStepConfigValue(config, kv.first, kv.second);
+      t.overrides = it->second;
+    }
+    const Motion motion = prepareMotion(in.motion, mirrored, options);
+    t.frameTimeS = motion.frameTimeS();
+    t.frameCount = motion.frameCount();
+    t.steps = detectSteps(motion, config);
+    for (const std::string& w : t.steps.warnings) t.warnings.push_back(w);
+    for (const std::string& w : t.steps.contacts.warnings) t.warnings.push_back(w);
+    t.labels = in.source.actions;
+    if (t.labels.empty()) {
+      t.labels = labelsFromClassification(t.steps.steps);
+      t.labelsFromClassification = true;
+    }
+    if (!t.labels.empty()) {
+      PhaseSegmentation seg = segmentPhasesDetailed(t.steps.steps, t.labels, options.phases);
+      t.phases = std::move(seg.phases);
+      t.disagreements = std::move(seg.disagreements);
+      for (const std::string& w : seg.warnings) t.warnings.push_back(w);
+    }
+    t.transitions = transitionWindows(t.phases);
+    for (const TransitionWindow& w : t.transitions) {
+      if (w.empty()) {
+        t.warnings.push_back("transition " + w.origin + ">" + w.target +
+                             " has no steps in this take: not measured");
+      }
+    }
+  } catch (const std::exception& e) {
+    t.failed = true;
+    t.error = e.what();
+  }
+  return t;
+}
+
+}  // namespace
+
+std::string TakeAnalysis::phaseOf(int step) const {
+  for (const PhaseSpan& p : phases) {
+    if (step >= p.firstStep && step <= p.lastStep) return p.action;
+  }
+  return {};
+}
+
+std::vector<TransitionWindow> transitionWindows(const std::vector<PhaseSpan>& phases) {
+  std::vector<TransitionWindow> out;
+  const int k = static_cast<int>(phases.size());
+  // Lower and upper halves of a middle phase; an odd middle step belongs to both.
+  auto lower = [](const PhaseSpan& p) {
+    const int n = p.stepCount();
+    return std::make_pair(p.firstStep, p.firstStep + (n + 1) / 2 - 1);
+  };
+  auto upper = [](const PhaseSpan& p) {
+    const int n = p.stepCount();
+    return std::make_pair(p.firstStep + n / 2, p.lastStep);
+  };
+  for (int i = 0; i + 1 < k; ++i) {
+    const PhaseSpan& o = phases[static_cast<size_t>(i)];
+    const PhaseSpan& g = phases[static_cast<size_t>(i + 1)];
+    const auto originPart = o.empty()
+                                ? std::make_pair(0, -1)
+                                : (i == 0 ? std::make_pair(o.firstStep, o.lastStep) : upper(o));
+    const auto targetPart =
+        g.empty() ? std::make_pair(0, -1)
+                  : (i + 1 == k - 1 ? std::make_pair(g.firstStep, g.lastStep) : lower(g));
+    const bool haveOrigin = originPart.first <= originPart.second;
+    const bool haveTarget = targetPart.first <= targetPart.second;
+    TransitionWindow w;
+    w.origin = o.action;
+    w.target = g.action;
+    w.phase = i;
+    if (haveOrigin || haveTarget) {
+      w.firstStep = haveOrigin ? originPart.first : targetPart.first;
+      w.lastStep = haveTarget ? targetPart.second : originPart.second;
+    }
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+std::vector<std::string> labelsFromClassification(const std::vector<Step>& steps) {
+  struct Run {
+    ActionClass action;
+    int length;
+  };
+  std::vector<Run> runs;
+  for (const Step& s : steps) {
+    const ActionClass a = s.actionClass;
+    if (a == ActionClass::Unknown) continue;
+    if (!runs.empty() && runs.back().action == a) {
+      ++runs.back().length;
+    } else {
+      runs.push_back({a, 1});
+    }
+  }
+  // One-step runs between two runs of the same class are classification noise (a walk step
+  // read as a jog in a steady walk). A jump is a one-step action: kept.
+  bool merged = true;
+  while (merged) {
+    merged = false;
+    for (size_t i = 1; i + 1 < runs.size(); ++i) {
+      if (runs[i].length == 1 && runs[i].action != ActionClass::Jump &&
+          runs[i - 1].action == runs[i + 1].action) {
+        runs[i - 1].length += 1 + runs[i + 1].length;
+        runs.erase(runs.begin() + static_cast<std::ptrdiff_t>(i),
+                   runs.begin() + static_cast<std::ptrdiff_t>(i + 2));
+        merged = true;
+        break;
+      }
+    }
+  }
+  std::vector<std::string> labels;
+  for (const Run& r : runs) labels.emplace_back(actionClassName(r.action));
+  return labels;
+}
+
+Motion prepareMotion(const Motion& loaded, bool mirrored, const AnalysisOptions& options) {
+  // Resample first: mirroring then touches half the frames (the two commute).
+  const bool needResample =
+      options.resample && loaded.frameCount() > 0 &&
+      std::abs(loaded.frameTimeS() - options.targetFrameTimeS) > 1e-9 * options.targetFrameTimeS;
+  if (!mirrored) return needResample ? resample(loaded, options.targetFrameTimeS) : loaded;
+  if (needResample)
+    return mirror(resample(loaded, options.targetFrameTimeS), options.mirrorLateralAxis);
+  return mirror(loaded, options.mirrorLateralAxis);
+}
+
+std::map<std::string, std::string> analysisParameters(const AnalysisOptions& options) {
+  std::map<std::string, std::string> p;
+  p["mirror"] = options.mirror ? "true" : "false";
+  p["mirror_lateral_axis"] = axisName(options.mirrorLateralAxis);
+  p["resample"] = options.resample ? "true" : "false";
+  p["target_frame_time_s"] = numberText(options.targetFrameTimeS);
+  p["inverse_mode"] = inverseModeName(options.inverseMode);
+  p["bounds.lower_percentile"] = numberText(options.bounds.lowerPercentile);
+  p["bounds.upper_percentile"] = numberText(options.bounds.upperPercentile);
+  p["phases.speed_tie_break"] = numberText(options.phases.speedTieBreak);
+  p["phases.speed_tie_break_scale_mps"] = numberText(options.phases.speedTieBreakScaleMps);
+  p["phases.major_cost"] = numberText(options.phases.majorCost);
+  for (const auto& kv : stepConfigValues(options.steps)) p["steps." + kv.first] = kv.second;
+  for (const TableIEntry& e : options.tableI.entries()) {
+    p["table_i." + e.origin + ">" + e.target] =
+        std::string(keyExtremeName(e.extreme)) + (e.derived ? "*" : "");
+  }
+  for (const auto& take : options.takeOverrides) {
+    for (const auto& kv : take.second)
+      p["take_override." + take.first + "." + kv.first] = kv.second;
+  }
+  return p;
+}
+
+AnalysisResult analyze(const std::vector<TakeInput>& takes, const AnalysisOptions& options,
+                       const AnalysisProgress& progress) {
+  if (options.resample && !(options.targetFrameTimeS > 0.0)) {
+    throw std::invalid_argument("analysis: target frame time must be > 0 s");
+  }
+  validateStepConfig(options.steps);
+  for (const auto& take : options.takeOverrides) {
+    StepConfig probe = options.steps;
+    for (const auto& kv : take.second) {
+      try {
+        setStepConfigValue(probe, kv.first, kv.second);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("override for take " + take.first + ": " + e.what());
+      }
+    }
+  }
+
+  AnalysisResult result;
+  const int copies = options.mirror ? 2 : 1;
+  const int jobs = static_cast<int>(takes.size()) * copies;
+  result.takes.resize(static_cast<size_t>(jobs));
+  std::mutex progressMutex;
+  int done = 0;
+  parallelFor(jobs, options.threads, [&](int j) {
+    const int index = j / copies;
+    const bool mirrored = j % copies == 1;
+    result.takes[static_cast<size_t>(j)] =
+        analyzeTake(takes[static_cast<size_t>(index)], index, mirrored, options);
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progressMutex);
+      progress(++done, jobs);
+    }
+  });
+
+  // Steps 3-5: group the take transitions by (origin, target) and align each group.
+  struct Member {
+    size_t take;
+    size_t transition;
+  };
+  std::map<std::pair<std::string, std::string>, std::vector<Member>> groups;
+  for (size_t ti = 0; ti < result.takes.size(); ++ti) {
+    const TakeAnalysis& t = result.takes[ti];
+    if (t.failed) continue;
+    for (size_t wi = 0; wi < t.transitions.size(); ++wi) {
+      if (!t.transitions[wi].empty()) {
+        groups[{t.transitions[wi].origin, t.transitions[wi].target}].push_back({ti, wi});
+      }
+    }
+  }
+  LookupTable& table = result.table;
+  for (const auto& group : groups) {
+    std::vector<TransitionTake> inputs;
+    for (const Member& m : group.second) {
+      const TakeAnalysis& t = result.takes[m.take];
+      const TransitionWindow& w = t.transitions[m.transition];
+      TransitionTake in;
+      in.take = t.take;
+      in.participant = t.participant;
+      in.mirrored = t.mirrored;
+      in.windowSteps.assign(t.steps.steps.begin() + w.firstStep,
+                            t.steps.steps.begin() + w.lastStep + 1);
+      inputs.push_back(std::move(in));
+    }
+    const TableIEntry cell = options.tableI.resolve(group.first.first, group.first.second);
+    TransitionGraph g =
+        alignTransition(group.first.first, group.first.second, cell.extreme, inputs);
+    // Write the alignment back into the takes (both indexings, kept flags) for the outputs.
+    for (size_t i = 0; i < group.second.size(); ++i) {
+      TransitionWindow& w =
+          result.takes[group.second[i].take].transitions[group.second[i].transition];
+      const TakeAlignment& a = g.takes[i];
+      w.keyStepIndex = a.keyStepIndex;
+      w.alignedIndex.clear();
+      w.kept.clear();
+      for (const AlignedStep& s : a.steps) {
+        w.alignedIndex.push_back(s.alignedIndex);
+        w.kept.push_back(s.kept ? 1 : 0);
+      }
+    }
+    result.transitionsAnalysed += static_cast<int>(group.second.size());
+    table.graphs.emplace(group.first, std::move(g));
+  }
+  addInverseGraphs(table.graphs, options.tableI, options.inverseMode);
+
+  // Per-action velocity bounds: each step once (original takes only: a mirrored copy has the
+  // same speeds). Class names from the step classes; other labels (stop, hop) from the steps of
+  // the phases they label.
+  std::map<std::string, std::vector<double>> speeds;
+  for (const TakeAnalysis& t : result.takes) {
+    if (t.failed || t.mirrored) continue;
+    for (const Step& s : t.steps.steps) {
+      if (s.actionClass != ActionClass::Unknown)
+        speeds[actionClassName(s.actionClass)].push_back(s.speedMps);
+    }
+    for (const PhaseSpan& p : t.phases) {
+      if (actionClassFromName(p.action) != ActionClass::Unknown || p.empty()) continue;
+      for (int i = p.firstStep; i <= p.lastStep; ++i) {
+        speeds[p.action].push_back(t.steps.steps[static_cast<size_t>(i)].speedMps);
+      }
+    }
+  }
+  for (const auto& kv : speeds)
+    table.bounds[kv.first] = boundsFromSpeeds(kv.second, options.bounds);
+
+  // The step-clip index: kept steps of every transition, and every step of single-action
+  // takes (steady walks and runs for the synthesis).
+  for (const TakeAnalysis& t : result.takes) {
+    if (t.failed) continue;
+    auto clipOf = [&](const Step& s) {
+      StepClip c;
+      c.take = t.sourceId;
+      c.mirrored = t.mirrored;
+      c.action = t.phaseOf(s.index);
+      c.stepClass = actionClassName(s.actionClass);
+      if (c.action.empty()) c.action = c.stepClass;
+      c.foot = s.foot;
+      c.startFrame = s.startFrame;
+      c.endFrame = s.endFrame;
+      c.frameTimeS = t.frameTimeS;
+      c.speedMps = s.speedMps;
+      c.durationS = s.durationS;
+      return c;
+    };
+    if (t.labels.size() == 1) {
+      for (const Step& s : t.steps.steps) table.clips.push_back(clipOf(s));
+      continue;
+    }
+    for (const TransitionWindow& w : t.transitions) {
+      if (w.empty() || w.keyStepIndex < 0) continue;
+      for (int i = w.firstStep; i <= w.lastStep; ++i) {
+        const size_t k = static_cast<size_t>(i - w.firstStep);
+        if (!w.kept[k]) continue;
+        StepClip c = clipOf(t.steps.steps[static_cast<size_t>(i)]);
+        c.origin = w.origin;
+        c.target = w.target;
+        c.alignedStep = w.alignedIndex[k];
+        table.clips.push_back(std::move(c));
+      }
+    }
+  }
+
+  table.analysisFrameTimeS = options.resample ? options.targetFrameTimeS : 0.0;
+  if (!options.resample) {
+    // One frame time for the whole table only when every take shares it.
+    double ft = 0.0;
+    bool same = true;
+    for (const TakeAnalysis& t : result.takes) {
+      if (t.failed) continue;
+      if (ft == 0.0) ft = t.frameTimeS;
+      same &= std::abs(t.frameTimeS - ft) <= 1e-9;
+    }
+    if (same) table.analysisFrameTimeS = ft;
+  }
+  table.provenance.softwareVersion = STEPGRAPH_VERSION;
+  table.provenance.createdUtc = options.createdUtc.empty() ? utcNow() : options.createdUtc;
+  table.provenance.parameters = analysisParameters(options);
+  for (const TakeInput& in : takes) table.provenance.takes.push_back(in.source);
+
+  for (const TakeAnalysis& t : result.takes) {
+    if (t.failed) result.warnings.push_back(t.take + ": not analysed: " + t.error);
+  }
+  return result;
+}
+
+}  // namespace stepgraph

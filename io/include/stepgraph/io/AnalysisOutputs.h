@@ -1,0 +1,52 @@
+#pragma once
+// The outputs of `stepgraph analyze`: steps.csv, graphs.csv, report.md (and lookup.json, see
+// LookupTableJson.h). Column sets are fixed (docs/method.md, "Outputs"):
+//   steps.csv   take,participant,origin,target,step,aligned_step,kept,foot,start_frame,
+//               end_frame,start_s,end_s,speed_mps,class
+//   graphs.csv  origin,target,aligned_step,mean_mps,min_mps,max_mps,std_mps,count,derived
+// Every file is written atomically.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/io/Dataset.h"
+
+namespace stepgraph::io {
+
+inline constexpr const char* kStepsCsvHeader =
+    "take,participant,origin,target,step,aligned_step,kept,foot,start_frame,end_frame,start_s,"
+    "end_s,speed_mps,class";
+inline constexpr const char* kGraphsCsvHeader =
+    "origin,target,aligned_step,mean_mps,min_mps,max_mps,std_mps,count,derived";
+
+/// One row per step of every analysed take (mirrored copies included, "#mirror" appended to
+/// the take). A step inside a transition's window gets that transition's origin, target and
+/// aligned index, and kept = 1 inside the trimmed window, 0 when dropped; a step shared by two
+/// transitions (the middle step of a middle phase) has one row per transition. Steps outside
+/// any transition have empty origin/target/aligned_step and kept = 1 when they are in the
+/// step-clip index (single-action takes), 0 otherwise.
+std::string stepsCsv(const AnalysisResult& result);
+/// One row per point of every graph (measured and derived).
+std::string graphsCsv(const LookupTable& table);
+
+/// Context for the report that the analysis does not know.
+struct ReportContext {
+  std::string input;                  ///< manifest or folder as given
+  std::vector<LoadFailure> failures;  ///< malformed rows and takes that failed to load
+  int ignoredRows = 0;
+  double loadSeconds = 0.0, analysisSeconds = 0.0;
+  std::string configPath;  ///< empty: built-in defaults
+};
+
+/// The analyst's report (Markdown): summary, load failures, Table I as used, per take the
+/// contacts, steps, classification, cadence, warnings, anomalies and label/classification
+/// disagreements, and per transition its graph in a small table.
+std::string reportMarkdown(const AnalysisResult& result, const ReportContext& context);
+
+/// Writes DIR/lookup.json, DIR/steps.csv, DIR/graphs.csv and DIR/report.md (each atomically).
+void writeAnalysisOutputs(const std::filesystem::path& dir, const AnalysisResult& result,
+                          const ReportContext& context);
+
+}  // namespace stepgraph::io

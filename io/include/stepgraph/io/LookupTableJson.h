@@ -1,0 +1,29 @@
+#pragma once
+// The lookup table as one JSON document, schema "stepgraph.lookup/1": every graph with its take
+// alignments, the per-action velocity bounds, the step-clip index and the provenance.
+// Reading validates the whole document (types, ranges, consistency) and rejects a corrupted
+// table with a ParseError naming the file, the line (syntax errors) or the JSON path
+// (e.g. "graphs[2].points[0].mean_mps") and what was expected. Format: docs/lookup-table.md.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "stepgraph/analytics/LookupTable.h"
+#include "stepgraph/io/ParseError.h"
+
+namespace stepgraph::io {
+
+inline constexpr const char* kLookupSchema = "stepgraph.lookup/1";
+
+/// Serialises the table (doubles round-trip exactly).
+std::string lookupTableToJson(const LookupTable& table);
+/// Parses and validates; `displayName` names the source in errors.
+LookupTable lookupTableFromJson(std::string_view text, const std::string& displayName);
+
+/// Writes atomically. Take paths are rewritten relative to the table's folder when possible.
+void writeLookupTable(const LookupTable& table, const std::filesystem::path& path);
+/// Reads and validates; take paths are left as stored (see resolveTakePath in Dataset.h).
+LookupTable readLookupTable(const std::filesystem::path& path);
+
+}  // namespace stepgraph::io

@@ -1,0 +1,326 @@
+// report.md (AnalysisOutputs.h): what an analyst validating captures reads first.
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "stepgraph/io/AnalysisOutputs.h"
+#include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/LookupTableJson.h"
+
+namespace stepgraph::io {
+
+namespace {
+
+std::string fixed(double v, int decimals = 2) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// Markdown table cells must not break the table.
+std::string cell(std::string s) {
+  for (char& c : s) {
+    if (c == '|') c = '/';
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return s;
+}
+
+double alternationRatio(const std::vector<Step>& steps) {
+  if (steps.size() < 2) return 1.0;
+  int alternating = 0;
+  for (size_t i = 1; i < steps.size(); ++i) alternating += steps[i].foot != steps[i - 1].foot;
+  return static_cast<double>(alternating) / static_cast<double>(steps.size() - 1);
+}
+
+std::string classHistogram(const std::vector<Step>& steps) {
+  std::map<std::string, int> counts;
+  for (const Step& s : steps) ++counts[actionClassName(s.actionClass)];
+  std::string out;
+  for (const auto& kv : counts) {
+    if (!out.empty()) out += ", ";
+    out += kv.first + " " + std::to_string(kv.second);
+  }
+  return out.empty() ? "none" : out;
+}
+
+std::string joinLabels(const std::vector<std::string>& labels) {
+  std::string out;
+  for (const std::string& l : labels) out += (out.empty() ? "" : ">") + l;
+  return out;
+}
+
+// Why an analyst should look at a take again (empty when nothing stands out).
+std::vector<std::string> concerns(const TakeAnalysis& t) {
+  std::vector<std::string> out;
+  if (t.failed) out.push_back("not analysed: " + t.error);
+  int major = 0;
+  for (const PhaseDisagreement& d : t.disagreements) major += d.major;
+  if (major > 0) {
+    out.push_back(std::to_string(major) + " step" + (major == 1 ? "" : "s") +
+                  " strongly disagree with the labels");
+  }
+  if (!t.anomalies.empty()) {
+    out.push_back(std::to_string(t.anomalies.size()) + " load anomal" +
+                  (t.anomalies.size() == 1 ? "y" : "ies"));
+  }
+  if (!t.failed && t.steps.steps.empty()) out.push_back("no steps detected");
+  if (!t.failed && t.steps.steps.size() >= 4 && alternationRatio(t.steps.steps) < 0.75) {
+    out.push_back("feet alternate on only " + fixed(100.0 * alternationRatio(t.steps.steps), 0) +
+                  "% of steps");
+  }
+  for (const TransitionWindow& w : t.transitions) {
+    if (w.empty()) out.push_back("transition " + w.origin + ">" + w.target + " has no steps");
+  }
+  return out;
+}
+
+void graphSection(std::ostringstream& md, const TransitionGraph& g) {
+  md << "### " << g.origin << " > " << g.target << (g.derived ? " (derived)" : "") << "\n\n";
+  md << "Key step at the velocity **" << keyExtremeName(g.extreme) << "**";
+  if (g.derived) {
+    md << "; derived by reversing the measured " << g.derivedFrom << " graph (no captures of "
+       << g.origin << ">" << g.target << ")";
+  } else {
+    md << "; " << g.takes.size() << " take alignment" << (g.takes.size() == 1 ? "" : "s")
+       << "; mean steps before/after the key " << fixed(g.meanStepsBefore) << " / "
+       << fixed(g.meanStepsAfter) << " -> kept window " << -g.stepsBefore << ".." << g.stepsAfter;
+  }
+  md << ".\n\n";
+  md << "| aligned step | mean m/s | min m/s | max m/s | std m/s | count | mean duration s |\n"
+        "|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const GraphPoint& p : g.points) {
+    md << "| " << p.alignedStep << " | " << fixed(p.meanMps) << " | " << fixed(p.minMps) << " | "
+       << fixed(p.maxMps) << " | " << fixed(p.stdMps) << " | " << p.count << " | "
+       << fixed(p.meanDurationS, 3) << " |\n";
+  }
+  md << "\n";
+  if (!g.takes.empty()) {
+    md << "| take | key step | key m/s | window steps | kept | dropped |\n"
+          "|---|---:|---:|---|---:|---:|\n";
+    for (const TakeAlignment& a : g.takes) {
+      int kept = 0;
+      for (const AlignedStep& s : a.steps) kept += s.kept;
+      md << "| " << cell(a.take) << " | " << a.keyStepIndex << " | " << fixed(a.keySpeedMps)
+         << " | " << a.windowFirstStep << ".." << a.windowLastStep << " | " << kept << " | "
+         << a.steps.size() - static_cast<size_t>(kept) << " |\n";
+    }
+    md << "\n";
+  }
+}
+
+void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalysis* mirror) {
+  md << "### " << cell(t.take) << "\n\n";
+  md << "- participant: " << (t.participant.empty() ? "(none)" : cell(t.participant))
+     << "; labels: " << (t.labels.empty() ? "(none)" : joinLabels(t.labels))
+     << (t.labelsFromClassification ? " (from the step classes: no manifest actions)" : "") << "\n";
+  for (const std::string& n : t.notes) md << "- load: " << cell(n) << "\n";
+  for (const Anomaly& a : t.anomalies)
+    md << "- anomaly (file frame " << a.frame << "): " << cell(a.message) << "\n";
+  if (t.failed) {
+    md << "- **not analysed**: " << cell(t.error) << "\n\n";
+    return;
+  }
+  md << "- analysed " << t.frameCount << " frames at " << fixed(1.0 / t.frameTimeS, 1) << " fps ("
+     << fixed(t.frameCount * t.frameTimeS, 2) << " s)";
+  for (const auto& o : t.overrides) md << "; override " << o.first << " = " << o.second;
+  md << "\n";
+  const FootContacts& c = t.steps.contacts;
+  auto fraction = [](const std::vector<unsigned char>& f) {
+    if (f.empty()) return 0.0;
+    return static_cast<double>(std::count(f.begin(), f.end(), 1)) / static_cast<double>(f.size());
+  };
+  md << "- contacts: left " << c.leftIntervals.size() << " (" << fixed(100.0 * fraction(c.left), 0)
+     << "% of frames), right " << c.rightIntervals.size() << " ("
+     << fixed(100.0 * fraction(c.right), 0) << "%); floor at " << fixed(c.floorHeightM, 3)
+     << " m\n";
+  const auto& steps = t.steps.steps;
+  int flights = 0;
+  for (const Step& s : steps) flights += s.flight;
+  md << "- steps: " << steps.size() << "; cadence " << fixed(t.steps.cadenceStepsPerS)
+     << " steps/s; feet alternate on " << fixed(100.0 * alternationRatio(steps), 0)
+     << "% of steps; " << flights << " with a flight phase\n";
+  md << "- classification: " << classHistogram(steps) << "\n";
+  if (!t.phases.empty()) {
+    md << "- phases:";
+    for (const PhaseSpan& p : t.phases) {
+      md << " " << p.action << " ";
+      if (p.empty()) {
+        md << "(no steps)";
+      } else {
+        md << p.firstStep << "-" << p.lastStep;
+      }
+      md << ";";
+    }
+    md << "\n";
+  }
+  for (const TransitionWindow& w : t.transitions) {
+    md << "- transition " << w.origin << ">" << w.target << ": ";
+    if (w.empty()) {
+      md << "no steps\n";
+      continue;
+    }
+    md << "window steps " << w.firstStep << "-" << w.lastStep;
+    if (w.keyStepIndex >= 0) {
+      md << ", key step " << w.keyStepIndex << " ("
+         << fixed(steps[static_cast<size_t>(w.keyStepIndex)].speedMps) << " m/s)";
+    }
+    md << "\n";
+  }
+  if (!t.disagreements.empty()) {
+    md << "- label/classification disagreements: " << t.disagreements.size() << "\n";
+    for (const PhaseDisagreement& d : t.disagreements) {
+      md << "  - " << (d.major ? "**major** " : "") << cell(d.message) << "\n";
+    }
+  }
+  for (const std::string& w : t.warnings) md << "- warning: " << cell(w) << "\n";
+  if (mirror) {
+    md << "- mirrored copy: ";
+    if (mirror->failed) {
+      md << "**not analysed**: " << cell(mirror->error) << "\n";
+    } else {
+      int sameClass = 0;
+      const size_t n = std::min(mirror->steps.steps.size(), steps.size());
+      for (size_t i = 0; i < n; ++i)
+        sameClass += mirror->steps.steps[i].actionClass == steps[i].actionClass;
+      md << mirror->steps.steps.size() << " steps";
+      if (mirror->steps.steps.size() != steps.size()) md << " (**differs** from the original)";
+      md << ", " << sameClass << " with the original's class\n";
+    }
+  }
+  if (!steps.empty()) {
+    md << "\n<details><summary>" << steps.size() << " steps</summary>\n\n"
+       << "| step | foot | frames | s | m/s | length m | rise m | flight | class | phase |\n"
+          "|---:|---|---|---|---:|---:|---:|---|---|---|\n";
+    for (const Step& s : steps) {
+      md << "| " << s.index << " | " << footName(s.foot) << " | " << s.startFrame << "-"
+         << s.endFrame << " | " << fixed(s.startS) << "-" << fixed(s.endS) << " | "
+         << fixed(s.speedMps) << " | " << fixed(s.lengthM) << " | " << fixed(s.rootRiseM) << " | "
+         << (s.flight ? "yes" : "") << " | " << actionClassName(s.actionClass) << " | "
+         << t.phaseOf(s.index) << " |\n";
+    }
+    md << "\n</details>\n";
+  }
+  md << "\n";
+}
+
+}  // namespace
+
+std::string reportMarkdown(const AnalysisResult& result, const ReportContext& context) {
+  const LookupTable& table = result.table;
+  std::ostringstream md;
+  md << "# stepgraph analysis report\n\n";
+  md << "- input: `" << context.input << "`\n";
+  md << "- software: stepgraph " << table.provenance.softwareVersion << "; created "
+     << table.provenance.createdUtc << "\n";
+  md << "- config: "
+     << (context.configPath.empty() ? "built-in defaults" : "`" + context.configPath + "`") << "\n";
+  auto param = [&](const char* key) {
+    const auto it = table.provenance.parameters.find(key);
+    return it == table.provenance.parameters.end() ? std::string("?") : it->second;
+  };
+  md << "- mirror: " << param("mirror") << "; resample: " << param("resample");
+  if (param("resample") == "true")
+    md << " (to " << fixed(1.0 / table.analysisFrameTimeS, 1) << " fps)";
+  md << "; inverse graphs: " << param("inverse_mode") << "\n";
+  if (context.loadSeconds > 0.0 || context.analysisSeconds > 0.0) {
+    md << "- time: load " << fixed(context.loadSeconds, 3) << " s, analysis "
+       << fixed(context.analysisSeconds, 3) << " s\n";
+  }
+
+  int originals = 0, failed = 0, measured = 0, derived = 0;
+  for (const TakeAnalysis& t : result.takes) {
+    if (t.mirrored) continue;
+    ++originals;
+    failed += t.failed;
+  }
+  for (const auto& kv : table.graphs) (kv.second.derived ? derived : measured)++;
+  md << "\n## Summary\n\n";
+  md << "| | |\n|---|---:|\n";
+  md << "| takes analysed | " << originals - failed << " |\n";
+  md << "| takes not analysed (detection failed) | " << failed << " |\n";
+  md << "| load failures and bad manifest rows | " << context.failures.size() << " |\n";
+  md << "| manifest rows ignored (skeleton, doc) | " << context.ignoredRows << " |\n";
+  md << "| take transitions measured (copies included) | " << result.transitionsAnalysed << " |\n";
+  md << "| graphs measured | " << measured << " |\n";
+  md << "| graphs derived by inversion | " << derived << " |\n";
+  md << "| step clips indexed | " << table.clips.size() << " |\n\n";
+
+  if (!context.failures.empty()) {
+    md << "## Load failures\n\nThese takes were skipped; everything else was analysed.\n\n";
+    for (const LoadFailure& f : context.failures) md << "- `" << cell(f.text()) << "`\n";
+    md << "\n";
+  }
+
+  md << "## Takes to check\n\n";
+  int flagged = 0;
+  for (const TakeAnalysis& t : result.takes) {
+    if (t.mirrored) continue;
+    const auto c = concerns(t);
+    if (c.empty()) continue;
+    ++flagged;
+    md << "- **" << cell(t.take) << "**: ";
+    for (size_t i = 0; i < c.size(); ++i) md << (i ? "; " : "") << cell(c[i]);
+    md << "\n";
+  }
+  if (flagged == 0) md << "Nothing stands out.\n";
+  md << "\n";
+
+  md << "## Velocity bounds\n\nPer action, from the steps classified as it (labels that are no "
+        "class, such as stop, from the steps of their phases); percentiles "
+     << param("bounds.lower_percentile") << " and " << param("bounds.upper_percentile")
+     << " of the step speeds.\n\n| action | vmin m/s | vmax m/s | steps |\n|---|---:|---:|---:|\n";
+  for (const auto& kv : table.bounds) {
+    md << "| " << cell(kv.first) << " | " << fixed(kv.second.minMps) << " | "
+       << fixed(kv.second.maxMps) << " | " << kv.second.stepCount << " |\n";
+  }
+  md << "\n## Transition graphs\n\n";
+  if (table.graphs.empty()) md << "No transition was measured.\n\n";
+  for (const auto& kv : table.graphs) {
+    if (!kv.second.derived) graphSection(md, kv.second);
+  }
+  for (const auto& kv : table.graphs) {
+    if (kv.second.derived) graphSection(md, kv.second);
+  }
+
+  md << "## Table I as used\n\nKey step at the velocity max or min per (origin, target); * = "
+        "the cell is derived by inversion in the table (measured captures still win).\n\n"
+        "| origin \\ target |";
+  std::vector<std::string> actions = TableI::actions();
+  for (const auto& a : actions) md << " " << a << " |";
+  md << "\n|---|";
+  for (size_t i = 0; i < actions.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& o : actions) {
+    md << "| **" << o << "** |";
+    for (const auto& g : actions) {
+      const auto it = table.provenance.parameters.find("table_i." + o + ">" + g);
+      md << " " << (it == table.provenance.parameters.end() ? "" : it->second) << " |";
+    }
+    md << "\n";
+  }
+  md << "\n## Takes\n\n";
+  for (size_t i = 0; i < result.takes.size(); ++i) {
+    const TakeAnalysis& t = result.takes[i];
+    if (t.mirrored) continue;
+    const TakeAnalysis* mirror = nullptr;
+    if (i + 1 < result.takes.size() && result.takes[i + 1].mirrored &&
+        result.takes[i + 1].sourceIndex == t.sourceIndex) {
+      mirror = &result.takes[i + 1];
+    }
+    takeSection(md, t, mirror);
+  }
+  return md.str();
+}
+
+void writeAnalysisOutputs(const std::filesystem::path& dir, const AnalysisResult& result,
+                          const ReportContext& context) {
+  writeLookupTable(result.table, dir / "lookup.json");
+  writeFileAtomic(dir / "steps.csv", stepsCsv(result));
+  writeFileAtomic(dir / "graphs.csv", graphsCsv(result.table));
+  writeFileAtomic(dir / "report.md", reportMarkdown(result, context));
+}
+
+}  // namespace stepgraph::io

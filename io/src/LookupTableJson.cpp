@@ -1,0 +1,484 @@
+#include "stepgraph/io/LookupTableJson.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "stepgraph/io/AtomicFile.h"
+
+namespace stepgraph::io {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json takeSourceToJson(const TakeSource& t) {
+  return {{"id", t.id},
+          {"path", t.path},
+          {"participant", t.participant},
+          {"actions", t.actions},
+          {"frame_time_s", t.frameTimeS},
+          {"skip_frames", t.skipFrames},
+          {"unit_scale_m", t.unitScaleM},
+          {"first_frame", t.firstFrame},
+          {"last_frame", t.lastFrame},
+          {"repetition", t.repetition}};
+}
+
+json graphToJson(const TransitionGraph& g) {
+  json points = json::array();
+  for (const GraphPoint& p : g.points) {
+    points.push_back({{"aligned_step", p.alignedStep},
+                      {"mean_mps", p.meanMps},
+                      {"min_mps", p.minMps},
+                      {"max_mps", p.maxMps},
+                      {"std_mps", p.stdMps},
+                      {"count", p.count},
+                      {"mean_duration_s", p.meanDurationS}});
+  }
+  json takes = json::array();
+  for (const TakeAlignment& t : g.takes) {
+    json steps = json::array();
+    for (const AlignedStep& s : t.steps) {
+      steps.push_back({{"step_index", s.stepIndex},
+                       {"aligned_index", s.alignedIndex},
+                       {"kept", s.kept},
+                       {"speed_mps", s.speedMps},
+                       {"duration_s", s.durationS},
+                       {"start_s", s.startS},
+                       {"start_frame", s.startFrame},
+                       {"end_frame", s.endFrame},
+                       {"foot", footName(s.foot)}});
+    }
+    takes.push_back({{"take", t.take},
+                     {"participant", t.participant},
+                     {"mirrored", t.mirrored},
+                     {"key_step_index", t.keyStepIndex},
+                     {"key_speed_mps", t.keySpeedMps},
+                     {"window_first_step", t.windowFirstStep},
+                     {"window_last_step", t.windowLastStep},
+                     {"steps", std::move(steps)}});
+  }
+  return {{"origin", g.origin},
+          {"target", g.target},
+          {"extreme", keyExtremeName(g.extreme)},
+          {"derived", g.derived},
+          {"derived_from", g.derivedFrom},
+          {"steps_before", g.stepsBefore},
+          {"steps_after", g.stepsAfter},
+          {"mean_steps_before", g.meanStepsBefore},
+          {"mean_steps_after", g.meanStepsAfter},
+          {"points", std::move(points)},
+          {"takes", std::move(takes)}};
+}
+
+// Validating reader: every accessor names the JSON path of what it reads, so a corrupted
+// table reports e.g. "graphs[2].points[0].mean_mps: expected a number, found string".
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw ParseError(file_, 0, path + ": " + what);
+  }
+
+  static std::string typeName(const json& v) { return std::string(v.type_name()); }
+
+  const json& member(const json& obj, const std::string& path, const char* key) const {
+    const auto it = obj.find(key);
+    if (it == obj.end()) fail(path, std::string("missing member \"") + key + "\"");
+    return *it;
+  }
+  const json& object(const json& obj, const std::string& path, const char* key) const {
+    const json& v = member(obj, path, key);
+    if (!v.is_object()) fail(join(path, key), "expected an object, found " + typeName(v));
+    return v;
+  }
+  const json& array(const json& obj, const std::string& path, const char* key) const {
+    const json& v = member(obj, path, key);
+    if (!v.is_array()) fail(join(path, key), "expected an array, found " + typeName(v));
+    return v;
+  }
+  std::string string(const json& obj, const std::string& path, const char* key,
+                     bool nonEmpty = false) const {
+    const json& v = member(obj, path, key);
+    if (!v.is_string()) fail(join(path, key), "expected a string, found " + typeName(v));
+    std::string s = v.get<std::string>();
+    if (nonEmpty && s.empty()) fail(join(path, key), "expected a non-empty string");
+    return s;
+  }
+  bool boolean(const json& obj, const std::string& path, const char* key) const {
+    const json& v = member(obj, path, key);
+    if (!v.is_boolean()) fail(join(path, key), "expected true or false, found " + typeName(v));
+    return v.get<bool>();
+  }
+  double number(const json& obj, const std::string& path, const char* key,
+                double min = -HUGE_VAL) const {
+    const json& v = member(obj, path, key);
+    if (!v.is_number()) fail(join(path, key), "expected a number, found " + typeName(v));
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail(join(path, key), "expected a finite number");
+    if (d < min) fail(join(path, key), "expected a number >= " + fmt(min) + ", found " + fmt(d));
+    return d;
+  }
+  int integer(const json& obj, const std::string& path, const char* key,
+              int min = -2147483647) const {
+    const json& v = member(obj, path, key);
+    if (!v.is_number_integer()) fail(join(path, key), "expected an integer, found " + typeName(v));
+    const auto i = v.get<long long>();
+    if (i < min || i > 2147483647LL) {
+      fail(join(path, key),
+           "expected an integer >= " + std::to_string(min) + ", found " + std::to_string(i));
+    }
+    return static_cast<int>(i);
+  }
+  Foot foot(const json& obj, const std::string& path, const char* key) const {
+    const std::string s = string(obj, path, key);
+    if (s == "left") return Foot::Left;
+    if (s == "right") return Foot::Right;
+    fail(join(path, key), "expected \"left\" or \"right\", found \"" + s + "\"");
+  }
+
+  static std::string join(const std::string& path, const char* key) {
+    return path.empty() ? std::string(key) : path + "." + key;
+  }
+  static std::string index(const std::string& path, const char* key, size_t i) {
+    return join(path, key) + "[" + std::to_string(i) + "]";
+  }
+  static std::string fmt(double d) {
+    std::string s = json(d).dump();
+    return s;
+  }
+
+ private:
+  std::string file_;
+};
+
+TakeSource readTakeSource(const Reader& r, const json& j, const std::string& p) {
+  if (!j.is_object()) r.fail(p, "expected an object, found " + Reader::typeName(j));
+  TakeSource t;
+  t.id = r.string(j, p, "id", true);
+  t.path = r.string(j, p, "path", true);
+  t.participant = r.string(j, p, "participant");
+  const json& actions = r.array(j, p, "actions");
+  for (size_t i = 0; i < actions.size(); ++i) {
+    if (!actions[i].is_string() || actions[i].get<std::string>().empty()) {
+      r.fail(Reader::index(p, "actions", i), "expected a non-empty string");
+    }
+    t.actions.push_back(actions[i].get<std::string>());
+  }
+  t.frameTimeS = r.number(j, p, "frame_time_s", 0.0);
+  t.skipFrames = r.integer(j, p, "skip_frames", 0);
+  t.unitScaleM = r.number(j, p, "unit_scale_m", 0.0);
+  t.firstFrame = r.integer(j, p, "first_frame", -1);
+  t.lastFrame = r.integer(j, p, "last_frame", -1);
+  t.repetition = r.string(j, p, "repetition");
+  return t;
+}
+
+TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) {
+  if (!j.is_object()) r.fail(p, "expected an object, found " + Reader::typeName(j));
+  TransitionGraph g;
+  g.origin = r.string(j, p, "origin", true);
+  g.target = r.string(j, p, "target", true);
+  if (g.origin == g.target) r.fail(p, "origin and target are both \"" + g.origin + "\"");
+  const std::string extreme = r.string(j, p, "extreme");
+  if (extreme == "max") {
+    g.extreme = KeyExtreme::Max;
+  } else if (extreme == "min") {
+    g.extreme = KeyExtreme::Min;
+  } else {
+    r.fail(Reader::join(p, "extreme"), "expected \"max\" or \"min\", found \"" + extreme + "\"");
+  }
+  g.derived = r.boolean(j, p, "derived");
+  g.derivedFrom = r.string(j, p, "derived_from");
+  if (g.derived && g.derivedFrom.empty()) {
+    r.fail(Reader::join(p, "derived_from"), "a derived graph must name its measured graph");
+  }
+  g.stepsBefore = r.integer(j, p, "steps_before", 0);
+  g.stepsAfter = r.integer(j, p, "steps_after", 0);
+  g.meanStepsBefore = r.number(j, p, "mean_steps_before", 0.0);
+  g.meanStepsAfter = r.number(j, p, "mean_steps_after", 0.0);
+  const json& points = r.array(j, p, "points");
+  if (points.empty()) r.fail(Reader::join(p, "points"), "expected at least one point");
+  for (size_t i = 0; i < points.size(); ++i) {
+    const std::string pp = Reader::index(p, "points", i);
+    const json& pj = points[i];
+    if (!pj.is_object()) r.fail(pp, "expected an object, found " + Reader::typeName(pj));
+    GraphPoint pt;
+    pt.alignedStep = r.integer(pj, pp, "aligned_step");
+    if (pt.alignedStep < -g.stepsBefore || pt.alignedStep > g.stepsAfter) {
+      r.fail(Reader::join(pp, "aligned_step"), "expected a step in -steps_before..steps_after (" +
+                                                   std::to_string(-g.stepsBefore) + ".." +
+                                                   std::to_string(g.stepsAfter) + "), found " +
+                                                   std::to_string(pt.alignedStep));
+    }
+    if (!g.points.empty() && pt.alignedStep <= g.points.back().alignedStep) {
+      r.fail(Reader::join(pp, "aligned_step"), "points must be in increasing aligned_step order");
+    }
+    pt.meanMps = r.number(pj, pp, "mean_mps", 0.0);
+    pt.minMps = r.number(pj, pp, "min_mps", 0.0);
+    pt.maxMps = r.number(pj, pp, "max_mps", 0.0);
+    pt.stdMps = r.number(pj, pp, "std_mps", 0.0);
+    pt.count = r.integer(pj, pp, "count", 1);
+    pt.meanDurationS = r.number(pj, pp, "mean_duration_s", 0.0);
+    const double tol = 1e-9 * std::max(1.0, pt.maxMps);
+    if (pt.minMps > pt.meanMps + tol || pt.meanMps > pt.maxMps + tol) {
+      r.fail(pp, "expected min_mps <= mean_mps <= max_mps, found " + Reader::fmt(pt.minMps) + ", " +
+                     Reader::fmt(pt.meanMps) + ", " + Reader::fmt(pt.maxMps));
+    }
+    g.points.push_back(pt);
+  }
+  const json& takes = r.array(j, p, "takes");
+  if (g.derived && !takes.empty()) {
+    r.fail(Reader::join(p, "takes"), "a derived graph has no take alignments");
+  }
+  if (!g.derived && takes.empty()) {
+    r.fail(Reader::join(p, "takes"), "a measured graph needs at least one take alignment");
+  }
+  for (size_t i = 0; i < takes.size(); ++i) {
+    const std::string tp = Reader::index(p, "takes", i);
+    const json& tj = takes[i];
+    if (!tj.is_object()) r.fail(tp, "expected an object, found " + Reader::typeName(tj));
+    TakeAlignment t;
+    t.take = r.string(tj, tp, "take", true);
+    t.participant = r.string(tj, tp, "participant");
+    t.mirrored = r.boolean(tj, tp, "mirrored");
+    t.keyStepIndex = r.integer(tj, tp, "key_step_index", 0);
+    t.keySpeedMps = r.number(tj, tp, "key_speed_mps", 0.0);
+    t.windowFirstStep = r.integer(tj, tp, "window_first_step", 0);
+    t.windowLastStep = r.integer(tj, tp, "window_last_step", 0);
+    if (t.keyStepIndex < t.windowFirstStep || t.keyStepIndex > t.windowLastStep) {
+      r.fail(Reader::join(tp, "key_step_index"), "expected a step inside the window " +
+                                                     std::to_string(t.windowFirstStep) + ".." +
+                                                     std::to_string(t.windowLastStep));
+    }
+    const json& steps = r.array(tj, tp, "steps");
+    if (steps.empty()) r.fail(Reader::join(tp, "steps"), "expected at least the key step");
+    for (size_t k = 0; k < steps.size(); ++k) {
+      const std::string sp = Reader::index(tp, "steps", k);
+      const json& sj = steps[k];
+      if (!sj.is_object()) r.fail(sp, "expected an object, found " + Reader::typeName(sj));
+      AlignedStep s;
+      s.stepIndex = r.integer(sj, sp, "step_index", 0);
+      s.alignedIndex = r.integer(sj, sp, "aligned_index");
+      if (s.alignedIndex != s.stepIndex - t.keyStepIndex) {
+        r.fail(Reader::join(sp, "aligned_index"), "expected step_index - key_step_index = " +
+                                                      std::to_string(s.stepIndex - t.keyStepIndex) +
+                                                      ", found " + std::to_string(s.alignedIndex));
+      }
+      s.kept = r.boolean(sj, sp, "kept");
+      s.speedMps = r.number(sj, sp, "speed_mps", 0.0);
+      s.durationS = r.number(sj, sp, "duration_s", 0.0);
+      s.startS = r.number(sj, sp, "start_s", 0.0);
+      s.startFrame = r.integer(sj, sp, "start_frame", 0);
+      s.endFrame = r.integer(sj, sp, "end_frame", 0);
+      if (s.endFrame <= s.startFrame) {
+        r.fail(Reader::join(sp, "end_frame"), "expected end_frame > start_frame");
+      }
+      s.foot = r.foot(sj, sp, "foot");
+      t.steps.push_back(s);
+    }
+    g.takes.push_back(std::move(t));
+  }
+  return g;
+}
+
+}  // namespace
+
+std::string lookupTableToJson(const LookupTable& table) {
+  json graphs = json::array();
+  for (const auto& kv : table.graphs) graphs.push_back(graphToJson(kv.second));
+  json bounds = json::object();
+  for (const auto& kv : table.bounds) {
+    bounds[kv.first] = {{"min_mps", kv.second.minMps},
+                        {"max_mps", kv.second.maxMps},
+                        {"step_count", kv.second.stepCount}};
+  }
+  json clips = json::array();
+  for (const StepClip& c : table.clips) {
+    clips.push_back({{"take", c.take},
+                     {"mirrored", c.mirrored},
+                     {"action", c.action},
+                     {"class", c.stepClass},
+                     {"origin", c.origin},
+                     {"target", c.target},
+                     {"aligned_step", c.alignedStep},
+                     {"foot", footName(c.foot)},
+                     {"start_frame", c.startFrame},
+                     {"end_frame", c.endFrame},
+                     {"frame_time_s", c.frameTimeS},
+                     {"speed_mps", c.speedMps},
+                     {"duration_s", c.durationS}});
+  }
+  json takes = json::array();
+  for (const TakeSource& t : table.provenance.takes) takes.push_back(takeSourceToJson(t));
+  json parameters = json::object();
+  for (const auto& kv : table.provenance.parameters) parameters[kv.first] = kv.second;
+  const json doc = {{"schema", kLookupSchema},
+                    {"analysis_frame_time_s", table.analysisFrameTimeS},
+                    {"provenance",
+                     {{"software_version", table.provenance.softwareVersion},
+                      {"created_utc", table.provenance.createdUtc},
+                      {"parameters", std::move(parameters)},
+                      {"takes", std::move(takes)}}},
+                    {"bounds", std::move(bounds)},
+                    {"graphs", std::move(graphs)},
+                    {"clips", std::move(clips)}};
+  return doc.dump(1) + "\n";
+}
+
+LookupTable lookupTableFromJson(std::string_view text, const std::string& displayName) {
+  json doc;
+  try {
+    doc = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    // Byte offset -> line, so editors can jump to the spot.
+    const size_t at = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    int line = 1;
+    for (size_t i = 0; i < at; ++i) line += text[i] == '\n';
+    std::string what = e.what();
+    const size_t colon = what.find("parse error");
+    if (colon != std::string::npos) what = what.substr(colon);
+    throw ParseError(displayName, line, "not valid JSON (" + what + ")");
+  }
+  const Reader r(displayName);
+  if (!doc.is_object())
+    r.fail("(document)", "expected a JSON object, found " + Reader::typeName(doc));
+  const json* schema = doc.contains("schema") ? &doc["schema"] : nullptr;
+  if (!schema || !schema->is_string()) {
+    r.fail("schema", std::string("missing; not a stepgraph lookup table (expected \"") +
+                         kLookupSchema + "\")");
+  }
+  const std::string s = schema->get<std::string>();
+  if (s != kLookupSchema) {
+    const std::string prefix = "stepgraph.lookup/";
+    if (s.rfind(prefix, 0) == 0) {
+      r.fail("schema",
+             "unsupported version \"" + s + "\" (this build reads " + kLookupSchema + ")");
+    }
+    r.fail("schema",
+           "\"" + s + "\" is not a stepgraph lookup table (expected \"" + kLookupSchema + "\")");
+  }
+  LookupTable t;
+  t.analysisFrameTimeS = r.number(doc, "", "analysis_frame_time_s", 0.0);
+
+  const json& prov = r.object(doc, "", "provenance");
+  t.provenance.softwareVersion = r.string(prov, "provenance", "software_version", true);
+  t.provenance.createdUtc = r.string(prov, "provenance", "created_utc");
+  const json& params = r.object(prov, "provenance", "parameters");
+  for (const auto& kv : params.items()) {
+    if (!kv.value().is_string()) {
+      r.fail("provenance.parameters." + kv.key(),
+             std::string("expected a string, found ") + kv.value().type_name());
+    }
+    t.provenance.parameters[kv.key()] = kv.value().get<std::string>();
+  }
+  const json& takes = r.array(prov, "provenance", "takes");
+  std::set<std::string> takeIds;
+  for (size_t i = 0; i < takes.size(); ++i) {
+    const std::string p = Reader::index("provenance", "takes", i);
+    TakeSource src = readTakeSource(r, takes[i], p);
+    if (!takeIds.insert(src.id).second) r.fail(p + ".id", "duplicate take \"" + src.id + "\"");
+    t.provenance.takes.push_back(std::move(src));
+  }
+
+  const json& bounds = r.object(doc, "", "bounds");
+  for (const auto& kv : bounds.items()) {
+    const std::string p = "bounds." + kv.key();
+    if (!kv.value().is_object())
+      r.fail(p, std::string("expected an object, found ") + Reader::typeName(kv.value()));
+    VelocityBounds b;
+    b.minMps = r.number(kv.value(), p, "min_mps", 0.0);
+    b.maxMps = r.number(kv.value(), p, "max_mps", 0.0);
+    b.stepCount = r.integer(kv.value(), p, "step_count", 0);
+    if (b.minMps > b.maxMps) r.fail(p, "expected min_mps <= max_mps");
+    t.bounds[kv.key()] = b;
+  }
+
+  const json& graphs = r.array(doc, "", "graphs");
+  for (size_t i = 0; i < graphs.size(); ++i) {
+    const std::string p = Reader::index("", "graphs", i);
+    TransitionGraph g = readGraph(r, graphs[i], p);
+    for (const TakeAlignment& a : g.takes) {
+      const std::string base =
+          a.mirrored && a.take.size() > 7 && a.take.compare(a.take.size() - 7, 7, "#mirror") == 0
+              ? a.take.substr(0, a.take.size() - 7)
+              : a.take;
+      if (!takeIds.count(base)) {
+        r.fail(p, "take \"" + a.take + "\" is not among provenance.takes");
+      }
+    }
+    auto key = std::make_pair(g.origin, g.target);
+    if (t.graphs.count(key)) {
+      r.fail(p, "duplicate graph " + g.origin + ">" + g.target);
+    }
+    t.graphs.emplace(std::move(key), std::move(g));
+  }
+  for (const auto& kv : t.graphs) {
+    const TransitionGraph& g = kv.second;
+    if (g.derived) {
+      const auto gt = g.derivedFrom.find('>');
+      const bool ok = gt != std::string::npos &&
+                      t.graphs.count({g.derivedFrom.substr(0, gt), g.derivedFrom.substr(gt + 1)});
+      if (!ok) {
+        r.fail("graphs", "derived graph " + g.origin + ">" + g.target + " names \"" +
+                             g.derivedFrom + "\", which is not a graph of this table");
+      }
+    }
+  }
+
+  const json& clips = r.array(doc, "", "clips");
+  t.clips.reserve(clips.size());
+  for (size_t i = 0; i < clips.size(); ++i) {
+    const std::string p = Reader::index("", "clips", i);
+    const json& c = clips[i];
+    if (!c.is_object()) r.fail(p, std::string("expected an object, found ") + Reader::typeName(c));
+    StepClip clip;
+    clip.take = r.string(c, p, "take", true);
+    if (!takeIds.count(clip.take)) {
+      r.fail(p + ".take", "\"" + clip.take + "\" is not among provenance.takes");
+    }
+    clip.mirrored = r.boolean(c, p, "mirrored");
+    clip.action = r.string(c, p, "action", true);
+    clip.stepClass = r.string(c, p, "class");
+    clip.origin = r.string(c, p, "origin");
+    clip.target = r.string(c, p, "target");
+    if (clip.origin.empty() != clip.target.empty()) {
+      r.fail(p, "origin and target must both be set or both be empty");
+    }
+    clip.alignedStep = r.integer(c, p, "aligned_step");
+    clip.foot = r.foot(c, p, "foot");
+    clip.startFrame = r.integer(c, p, "start_frame", 0);
+    clip.endFrame = r.integer(c, p, "end_frame", 0);
+    if (clip.endFrame <= clip.startFrame)
+      r.fail(p + ".end_frame", "expected end_frame > start_frame");
+    clip.frameTimeS = r.number(c, p, "frame_time_s", 0.0);
+    if (!(clip.frameTimeS > 0.0)) r.fail(p + ".frame_time_s", "expected a frame time > 0");
+    clip.speedMps = r.number(c, p, "speed_mps", 0.0);
+    clip.durationS = r.number(c, p, "duration_s", 0.0);
+    t.clips.push_back(std::move(clip));
+  }
+  return t;
+}
+
+void writeLookupTable(const LookupTable& table, const fs::path& path) {
+  // Take paths relative to the table's folder, so a results folder moved together with its
+  // data still resolves (resolveTakePath).
+  const fs::path dir = fs::absolute(path).parent_path().lexically_normal();
+  LookupTable out = table;
+  for (TakeSource& t : out.provenance.takes) {
+    const fs::path p(t.path);
+    if (!p.is_absolute()) continue;
+    const fs::path rel = p.lexically_normal().lexically_relative(dir);
+    if (!rel.empty()) t.path = rel.generic_string();
+  }
+  writeFileAtomic(path, lookupTableToJson(out));
+}
+
+LookupTable readLookupTable(const fs::path& path) {
+  return lookupTableFromJson(readFileText(path), path.string());
+}
+
+}  // namespace stepgraph::io
