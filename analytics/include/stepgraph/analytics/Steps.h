@@ -7,29 +7,48 @@
 namespace stepgraph {
 
 enum class Foot : unsigned char { Left, Right };
-inline const char* footName(Foot foot) { return foot == Foot::Left ? "left" : "right"; }
+inline const char* footName(Foot foot) {
+  return foot == Foot::Left ? "left" : "right";
+}
 
 /// Per-step action classes (strings in files: stand, walk, jog, run, jump, stairs_up,
 /// stairs_down). Manifests may also use other labels (hop, stop); labels are kept as strings.
-enum class ActionClass : unsigned char { Stand, Walk, Jog, Run, Jump, StairsUp, StairsDown, Unknown };
+enum class ActionClass : unsigned char {
+  Stand,
+  Walk,
+  Jog,
+  Run,
+  Jump,
+  StairsUp,
+  StairsDown,
+  Unknown
+};
 const char* actionClassName(ActionClass action);
 ActionClass actionClassFromName(const std::string& name);  ///< Unknown when not a class name
 
 struct Step {
-  int index = 0;                ///< 0-based within the take, before alignment
-  Foot foot = Foot::Left;       ///< the foot that strikes at the start of the step
-  int startFrame = 0;           ///< strike frame, analysis frames (after resampling)
-  int endFrame = 0;             ///< next strike frame (exclusive end of the step)
-  double startS = 0.0;          ///< seconds from the analysed motion's frame 0
+  int index = 0;           ///< 0-based within the take, before alignment
+  Foot foot = Foot::Left;  ///< the foot that strikes at the start of the step
+  int startFrame = 0;      ///< strike frame, analysis frames (after resampling)
+  int endFrame = 0;        ///< next strike frame (exclusive end of the step)
+  double startS = 0.0;     ///< seconds from the analysed motion's frame 0
   double endS = 0.0;
   double durationS = 0.0;
-  double lengthM = 0.0;         ///< horizontal distance between the two strike positions
-  double speedMps = 0.0;        ///< mean horizontal root speed: the paper's step velocity
-  double strikeSpeedMps = 0.0;  ///< horizontal root speed at the strike frame
-  double rootRiseM = 0.0;       ///< vertical root displacement over the step (end - start)
-  bool flight = false;          ///< a frame with neither foot in contact occurred
+  double lengthM = 0.0;             ///< horizontal distance between the two strike positions
+  double speedMps = 0.0;            ///< mean horizontal root speed: the paper's step velocity
+  double strikeSpeedMps = 0.0;      ///< horizontal root speed at the strike frame
+  double rootRiseM = 0.0;           ///< vertical root displacement over the step (end - start)
+  bool flight = false;              ///< a frame with neither foot in contact occurred
   double doubleSupportRatio = 0.0;  ///< fraction of the step with both feet in contact
   ActionClass actionClass = ActionClass::Unknown;
+
+  // Added by the step detector (StepDetection.h); the fields above are the paper's measures.
+  Foot endFoot = Foot::Right;    ///< the foot that strikes at endFrame (== foot for a hop)
+  bool bilateralStrike = false;  ///< both feet struck together at startFrame (two-footed landing)
+  double flightS = 0.0;          ///< total time inside the step with neither foot in contact
+  double rootApexRiseM = 0.0;    ///< highest root height inside the step minus that at the strike
+  double strikeLevelM = 0.0;     ///< support level of the strike contact above the take's floor
+  double supportRiseM = 0.0;     ///< support level at the end strike minus that at the start
 };
 
 }  // namespace stepgraph

@@ -1,0 +1,148 @@
+#pragma once
+// Foot contacts: per foot and frame, is the foot planted? The first stage of the paper's step
+// segmentation ("foot velocity and height").
+//
+// The rule, per foot (ankle and toe joints, found by name):
+//   1. A joint is *still* while its speed (m/s, 3D) is under onSpeedMps, and stays still until
+//      it exceeds offSpeedMps (hysteresis). The foot is still when its joints are, combined by
+//      ContactConfig::joints (default: ankle OR toe, because the heel is planted from heel
+//      strike to heel-off and the ball of the foot from foot-flat to toe-off; neither joint
+//      alone covers the whole stance).
+//   2. Each joint's height is measured from its own planted height on the floor: a robust low
+//      quantile of its heights over the take (floorQuantile). The floor is thus estimated per
+//      take and per joint (ankle and toe sit at different heights above the sole).
+//   3. A stretch of stillness is a candidate contact at a *level*: the median height of the
+//      still joints over it. Its height above the *local support level* must be under
+//      onHeightM (then, frame by frame, stay under offHeightM). The local support level is the
+//      floor or a level already carrying a foot (stairs: contact height rises step by step).
+//      A candidate at a new level (a stair, a box) becomes a support only with evidence that it
+//      carries weight: it lasts newLevelMinContactS and the other foot swings for
+//      weightTransferS meanwhile, or both feet are still at that level together. This is what
+//      tells a foot planted on a stair from one held still in the air (balancing on one leg,
+//      the apex of a jump), which the speed test alone cannot.
+//   4. The per-frame flags then pass a median filter (medianWindowS), gaps shorter than
+//      minGapS are closed and contacts shorter than minContactS are dropped.
+// Positions are world, metres; the up axis is Motion::upAxis().
+
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "stepgraph/analytics/Motion.h"
+#include "stepgraph/analytics/Steps.h"
+
+namespace stepgraph {
+
+/// Joint names of the feet. Empty = find automatically (FootJoints.h lists the names tried).
+/// Filled from a mapping file by io; names must match the skeleton exactly.
+struct FootJointNames {
+  std::string leftAnkle, leftToe, rightAnkle, rightToe;
+};
+
+/// Thrown when the feet cannot be found; what() names the missing joint and what was tried.
+class FootJointError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The joints a detector uses, resolved in one skeleton. A toe may equal its ankle when the
+/// skeleton has no toe (a warning says so).
+struct FootJoints {
+  int leftAnkle = -1, leftToe = -1, rightAnkle = -1, rightToe = -1;
+  std::vector<std::string> warnings;
+};
+
+/// Finds the foot joints: `names` where given (must exist), else by the usual names of CMU BVH
+/// (LeftFoot/LeftToeBase), CMU ASF (lfoot/ltoes), Bandai Namco (Foot_L/Toes_L) and common
+/// variants (LeftAnkle, l_ankle, Ankle_L, LeftToe, L_Toe, mixamorig:LeftFoot, Bip01 L Foot,
+/// ...), compared case-insensitively without separators. A missing toe falls back to the
+/// ankle's child, then to the ankle itself. Throws FootJointError when an ankle is missing.
+FootJoints findFootJoints(const Skeleton& skeleton, const FootJointNames& names = {});
+
+/// Which joints must be still (and low) for the foot to count as planted.
+enum class ContactJoints : unsigned char {
+  AnkleOrToe,   ///< heel or ball planted (default): covers heel strike to toe-off
+  AnkleAndToe,  ///< flat foot only: stricter, shorter contacts
+  AnkleOnly,
+  ToeOnly
+};
+const char* contactJointsName(ContactJoints joints);
+/// Parses "ankle_or_toe", "ankle_and_toe", "ankle", "toe"; throws std::invalid_argument.
+ContactJoints contactJointsFromName(const std::string& name);
+
+/// Contact thresholds. Defaults were tuned on the 79 real takes of ../shared/mocap (CMU at
+/// 120 Hz and resampled to 60 fps, Bandai Namco at 30 fps); the reasoning is given per field.
+/// A take can override any of them (StepConfig values, see StepConfigParams.h).
+struct ContactConfig {
+  /// A planted joint moves only by marker noise and the roll of the foot (a few cm/s), while a
+  /// swinging foot moves at 2-3 times the body speed. 0.45 m/s sits well above the first and
+  /// below the slowest swing (a slow walk), and still catches the short, rolling stance of a
+  /// sprint, whose ankle never quite stops.
+  double onSpeedMps = 0.45;
+  /// Leaving contact needs a clearly moving joint: heel-off and toe-off accelerate fast, while
+  /// 0.2-0.3 m/s of jitter in mid-stance must not split the contact.
+  double offSpeedMps = 0.75;
+  /// Height above the local support level (from each joint's own planted height). A planted
+  /// joint sits within 1-3 cm of its planted height (marker noise, foot roll); a swinging
+  /// foot clears the ground by 5-15 cm.
+  double onHeightM = 0.06;
+  double offHeightM = 0.10;
+  /// Span of the central difference used for speeds: 1/30 s smooths 120 Hz marker noise and
+  /// is one frame either side at 30 and 60 fps.
+  double speedSpanS = 1.0 / 30.0;
+  /// Median filter over the contact flags (rounded to an odd frame count, at least 3 frames
+  /// once it exceeds one frame): removes single-frame flickers at strike and toe-off.
+  double medianWindowS = 0.05;
+  /// Shortest contact kept. A sprint's stance is about 0.1 s; anything under 0.05 s is a
+  /// foot brushing the ground in swing, or noise.
+  double minContactS = 0.05;
+  /// Contacts separated by less than this are one contact (a flicker inside a stance).
+  double minGapS = 0.04;
+  /// Quantile of a joint's heights taken as its planted height on the floor. Low enough to
+  /// find the floor in takes that spend most of their time on stairs or in the air, high
+  /// enough to ignore a few glitched frames.
+  double floorQuantile = 0.05;
+  /// A candidate contact at a new support level (stair, box) must last this long: a jump's
+  /// apex holds the feet still for well under 0.1 s, a foot on a stair for 0.3 s or more.
+  double newLevelMinContactS = 0.15;
+  /// ... and the other foot must be moving (not still) this long meanwhile: weight transfer.
+  double weightTransferS = 0.08;
+  ContactJoints joints = ContactJoints::AnkleOrToe;
+};
+
+/// A contact of one foot: frames [first, last] inclusive, planted at `levelM` above the floor.
+struct ContactInterval {
+  int first = 0;
+  int last = 0;
+  double levelM = 0.0;
+};
+
+struct FootContacts {
+  std::vector<unsigned char> left, right;  ///< per frame: 1 = in contact
+  double floorHeightM = 0.0;               ///< planted height of the lowest foot joint (world up)
+  std::vector<double> supportHeightM;      ///< per frame local support level, world up (stairs)
+  int leftAnkle = -1, leftToe = -1, rightAnkle = -1, rightToe = -1;  ///< joint indices used
+  std::vector<ContactInterval> leftIntervals, rightIntervals;        ///< the contacts, in order
+  std::vector<std::string> warnings;
+
+  const std::vector<unsigned char>& flags(Foot foot) const {
+    return foot == Foot::Left ? left : right;
+  }
+  const std::vector<ContactInterval>& intervals(Foot foot) const {
+    return foot == Foot::Left ? leftIntervals : rightIntervals;
+  }
+};
+
+/// Throws std::invalid_argument naming the first inconsistent field (negative times, off
+/// thresholds below on thresholds, ...).
+void validateContactConfig(const ContactConfig& config);
+
+/// Detects contacts on a motion in metres. `positions` are computeAllPositions(motion).
+FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vector3d>& positions,
+                            const FootJoints& joints, const ContactConfig& config = {});
+/// Convenience: finds the feet and computes the positions itself.
+FootContacts detectContacts(const Motion& motion, const ContactConfig& config = {},
+                            const FootJointNames& names = {});
+
+}  // namespace stepgraph

@@ -1,0 +1,322 @@
+// Foot-contact detection: stillness, per-joint floor, stair-aware support levels, filtering.
+// The rules are documented in Contacts.h.
+
+#include "stepgraph/analytics/Contacts.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "StepSignals.h"
+#include "stepgraph/analytics/Kinematics.h"
+
+namespace stepgraph {
+
+namespace {
+
+using detail::Run;
+
+// Per-frame signals of one joint.
+struct JointSignal {
+  std::vector<double> heightM;       ///< above the joint's own planted height on the floor
+  std::vector<unsigned char> still;  ///< speed hysteresis
+};
+
+// Per-frame signals of one foot.
+struct FootSignal {
+  std::vector<unsigned char> still;  ///< combined per ContactJoints
+  std::vector<double> heightM;       ///< height of the still joint(s) above the floor
+};
+
+// A stretch of stillness at one level: a candidate contact.
+struct Candidate {
+  int foot = 0;  ///< 0 left, 1 right
+  Run run;
+  double levelM = 0.0;
+  bool accepted = false;
+};
+
+FootSignal combine(const JointSignal& ankle, const JointSignal& toe, ContactJoints mode) {
+  const size_t n = ankle.still.size();
+  FootSignal foot;
+  foot.still.assign(n, 0);
+  foot.heightM.assign(n, 0.0);
+  for (size_t f = 0; f < n; ++f) {
+    const bool a = ankle.still[f] != 0;
+    const bool t = toe.still[f] != 0;
+    const double ha = ankle.heightM[f];
+    const double ht = toe.heightM[f];
+    switch (mode) {
+      case ContactJoints::AnkleOrToe:
+        foot.still[f] = (a || t) ? 1 : 0;
+        // The planted joint is the still one; when both are (foot flat), the lower one.
+        foot.heightM[f] = (a && !t) ? ha : (t && !a) ? ht : std::min(ha, ht);
+        break;
+      case ContactJoints::AnkleAndToe:
+        foot.still[f] = (a && t) ? 1 : 0;
+        foot.heightM[f] = std::max(ha, ht);
+        break;
+      case ContactJoints::AnkleOnly:
+        foot.still[f] = a ? 1 : 0;
+        foot.heightM[f] = ha;
+        break;
+      case ContactJoints::ToeOnly:
+        foot.still[f] = t ? 1 : 0;
+        foot.heightM[f] = ht;
+        break;
+    }
+  }
+  return foot;
+}
+
+// Splits a run of stillness where the foot's height drifts by more than `bandM` (a foot
+// lowered or lifted slowly, still by the speed test): each part gets its own level.
+std::vector<Run> splitByLevel(const Run& run, const std::vector<double>& heightM, double bandM) {
+  std::vector<Run> parts;
+  int start = run.first;
+  double lo = heightM[static_cast<size_t>(start)];
+  double hi = lo;
+  for (int f = run.first + 1; f <= run.last; ++f) {
+    const double h = heightM[static_cast<size_t>(f)];
+    lo = std::min(lo, h);
+    hi = std::max(hi, h);
+    if (hi - lo > bandM) {
+      parts.push_back({start, f - 1});
+      start = f;
+      lo = hi = h;
+    }
+  }
+  parts.push_back({start, run.last});
+  return parts;
+}
+
+double levelOf(const Run& run, const std::vector<double>& heightM) {
+  std::vector<double> values(heightM.begin() + run.first, heightM.begin() + run.last + 1);
+  return detail::median(std::move(values));
+}
+
+}  // namespace
+
+const char* contactJointsName(ContactJoints joints) {
+  switch (joints) {
+    case ContactJoints::AnkleOrToe:
+      return "ankle_or_toe";
+    case ContactJoints::AnkleAndToe:
+      return "ankle_and_toe";
+    case ContactJoints::AnkleOnly:
+      return "ankle";
+    case ContactJoints::ToeOnly:
+      return "toe";
+  }
+  return "ankle_or_toe";
+}
+
+ContactJoints contactJointsFromName(const std::string& name) {
+  for (const ContactJoints j : {ContactJoints::AnkleOrToe, ContactJoints::AnkleAndToe,
+                                ContactJoints::AnkleOnly, ContactJoints::ToeOnly}) {
+    if (name == contactJointsName(j)) return j;
+  }
+  throw std::invalid_argument("unknown contact joints '" + name +
+                              "' (expected ankle_or_toe, ankle_and_toe, ankle or toe)");
+}
+
+void validateContactConfig(const ContactConfig& c) {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("contact config: ") + what);
+  };
+  require(c.onSpeedMps > 0.0, "on_speed_mps must be > 0");
+  require(c.offSpeedMps >= c.onSpeedMps, "off_speed_mps must be >= on_speed_mps");
+  require(c.onHeightM > 0.0, "on_height_m must be > 0");
+  require(c.offHeightM >= c.onHeightM, "off_height_m must be >= on_height_m");
+  require(c.speedSpanS > 0.0, "speed_span_s must be > 0");
+  require(c.medianWindowS >= 0.0, "median_window_s must be >= 0");
+  require(c.minContactS >= 0.0, "min_contact_s must be >= 0");
+  require(c.minGapS >= 0.0, "min_gap_s must be >= 0");
+  require(c.floorQuantile >= 0.0 && c.floorQuantile <= 0.5, "floor_quantile must be in [0, 0.5]");
+  require(c.newLevelMinContactS >= 0.0, "new_level_min_contact_s must be >= 0");
+  require(c.weightTransferS >= 0.0, "weight_transfer_s must be >= 0");
+}
+
+FootContacts detectContacts(const Motion& motion, const ContactConfig& config,
+                            const FootJointNames& names) {
+  const FootJoints joints = findFootJoints(motion.skeleton(), names);
+  return detectContacts(motion, computeAllPositions(motion), joints, config);
+}
+
+FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vector3d>& positions,
+                            const FootJoints& joints, const ContactConfig& config) {
+  validateContactConfig(config);
+  const int frames = motion.frameCount();
+  const int jointCount = motion.jointCount();
+  const double dt = motion.frameTimeS();
+  if (!(dt > 0.0)) throw std::invalid_argument("detectContacts: frame time must be > 0");
+  if (positions.size() != static_cast<size_t>(frames) * static_cast<size_t>(jointCount)) {
+    throw std::invalid_argument("detectContacts: positions do not match the motion");
+  }
+  const int up = static_cast<int>(motion.upAxis());
+
+  FootContacts out;
+  out.leftAnkle = joints.leftAnkle;
+  out.leftToe = joints.leftToe;
+  out.rightAnkle = joints.rightAnkle;
+  out.rightToe = joints.rightToe;
+  out.warnings = joints.warnings;
+  out.left.assign(static_cast<size_t>(frames), 0);
+  out.right.assign(static_cast<size_t>(frames), 0);
+  out.supportHeightM.assign(static_cast<size_t>(frames), 0.0);
+  if (frames < 2) {
+    out.warnings.push_back("fewer than 2 frames: no contacts can be measured");
+    return out;
+  }
+
+  // Joint signals: ankle and toe of each foot.
+  const std::array<int, 4> slots = {joints.leftAnkle, joints.leftToe, joints.rightAnkle,
+                                    joints.rightToe};
+  const int halfSpan = std::max(1, static_cast<int>(std::lround(0.5 * config.speedSpanS / dt)));
+  std::array<JointSignal, 4> signal;
+  std::array<double, 4> plantedM{};
+  for (size_t s = 0; s < slots.size(); ++s) {
+    std::vector<Eigen::Vector3d> track(static_cast<size_t>(frames));
+    std::vector<double> height(static_cast<size_t>(frames));
+    for (int f = 0; f < frames; ++f) {
+      track[static_cast<size_t>(f)] =
+          positions[static_cast<size_t>(f) * static_cast<size_t>(jointCount) +
+                    static_cast<size_t>(slots[s])];
+      height[static_cast<size_t>(f)] = track[static_cast<size_t>(f)][up];
+    }
+    const std::vector<double> speed =
+        detail::speedSeries(track, dt, halfSpan, [](const Eigen::Vector3d& d) { return d; });
+    signal[s].still = detail::hysteresis(
+        frames, [&](int f) { return speed[static_cast<size_t>(f)] < config.onSpeedMps; },
+        [&](int f) { return speed[static_cast<size_t>(f)] <= config.offSpeedMps; });
+    // The joint's planted height: a low quantile of its heights while still. Swing frames
+    // would only dilute the floor's share (a stair take visits the floor briefly).
+    std::vector<double> stillHeights;
+    for (int f = 0; f < frames; ++f) {
+      if (signal[s].still[static_cast<size_t>(f)])
+        stillHeights.push_back(height[static_cast<size_t>(f)]);
+    }
+    constexpr size_t kMinStillFrames = 10;
+    plantedM[s] = detail::quantile(stillHeights.size() >= kMinStillFrames ? stillHeights : height,
+                                   config.floorQuantile);
+    signal[s].heightM.resize(static_cast<size_t>(frames));
+    for (int f = 0; f < frames; ++f) {
+      signal[s].heightM[static_cast<size_t>(f)] = height[static_cast<size_t>(f)] - plantedM[s];
+    }
+  }
+  out.floorHeightM = *std::min_element(plantedM.begin(), plantedM.end());
+  const std::array<FootSignal, 2> foot = {combine(signal[0], signal[1], config.joints),
+                                          combine(signal[2], signal[3], config.joints)};
+
+  // Candidate contacts: stretches of stillness, split where the level drifts.
+  std::vector<Candidate> candidates;
+  for (int side = 0; side < 2; ++side) {
+    for (const Run& run : detail::runsOf(foot[static_cast<size_t>(side)].still)) {
+      for (const Run& part :
+           splitByLevel(run, foot[static_cast<size_t>(side)].heightM, config.onHeightM)) {
+        candidates.push_back(
+            {side, part, levelOf(part, foot[static_cast<size_t>(side)].heightM), false});
+      }
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.run.first != b.run.first ? a.run.first < b.run.first : a.foot < b.foot;
+  });
+
+  // Support levels, in time order. A candidate at the floor, or at a level one of the feet
+  // already stands on, is supported; a new level needs evidence of weight (Contacts.h).
+  const int newLevelFrames = detail::framesFor(config.newLevelMinContactS, dt);
+  const int transferFrames = detail::framesFor(config.weightTransferS, dt);
+  std::array<double, 2> footLevel = {0.0, 0.0};
+  std::array<bool, 2> footHasLevel = {false, false};
+  for (Candidate& c : candidates) {
+    const size_t self = static_cast<size_t>(c.foot);
+    const size_t other = 1 - self;
+    const auto near = [&](double level) { return std::abs(c.levelM - level) <= config.onHeightM; };
+    bool supported = near(0.0) || (footHasLevel[self] && near(footLevel[self])) ||
+                     (footHasLevel[other] && near(footLevel[other]));
+    if (!supported && c.run.length() >= newLevelFrames) {
+      int otherMoving = 0;
+      int otherTogether = 0;
+      for (int f = c.run.first; f <= c.run.last; ++f) {
+        const auto uf = static_cast<size_t>(f);
+        if (!foot[other].still[uf]) {
+          ++otherMoving;
+        } else if (std::abs(foot[other].heightM[uf] - c.levelM) <= config.onHeightM) {
+          ++otherTogether;
+        }
+      }
+      supported = otherMoving >= transferFrames || otherTogether >= newLevelFrames;
+    }
+    if (!supported) continue;
+    c.accepted = true;
+    footLevel[self] = c.levelM;
+    footHasLevel[self] = true;
+  }
+
+  // Per frame: still, and low above the candidate's (accepted) support level.
+  std::array<std::vector<unsigned char>*, 2> flags = {&out.left, &out.right};
+  for (const Candidate& c : candidates) {
+    if (!c.accepted) continue;
+    const FootSignal& fs = foot[static_cast<size_t>(c.foot)];
+    std::vector<unsigned char>& target = *flags[static_cast<size_t>(c.foot)];
+    bool on = false;
+    for (int f = c.run.first; f <= c.run.last; ++f) {
+      const double above = fs.heightM[static_cast<size_t>(f)] - c.levelM;
+      on = on ? above <= config.offHeightM : above < config.onHeightM;
+      if (on) target[static_cast<size_t>(f)] = 1;
+    }
+  }
+
+  // Filtering: median, gap closing, minimum contact time.
+  int window = detail::framesFor(config.medianWindowS, dt);
+  if (window > 1 && window % 2 == 0) ++window;
+  const int minGap = static_cast<int>(std::lround(config.minGapS / dt));
+  const int minContact = static_cast<int>(std::lround(config.minContactS / dt));
+  for (int side = 0; side < 2; ++side) {
+    std::vector<unsigned char>& target = *flags[static_cast<size_t>(side)];
+    target = detail::medianFilter(target, window);
+    detail::cleanRuns(target, minGap, minContact);
+  }
+
+  // Intervals with their levels, and the per-frame local support level: the level of the most
+  // recent contact to begin (before the first contact: the first contact's level).
+  std::array<std::vector<ContactInterval>*, 2> intervals = {&out.leftIntervals,
+                                                            &out.rightIntervals};
+  struct Start {
+    int frame;
+    double levelM;
+  };
+  std::vector<Start> starts;
+  for (int side = 0; side < 2; ++side) {
+    const FootSignal& fs = foot[static_cast<size_t>(side)];
+    for (const Run& r : detail::runsOf(*flags[static_cast<size_t>(side)])) {
+      const double level = levelOf(r, fs.heightM);
+      intervals[static_cast<size_t>(side)]->push_back({r.first, r.last, level});
+      starts.push_back({r.first, level});
+    }
+  }
+  std::sort(starts.begin(), starts.end(),
+            [](const Start& a, const Start& b) { return a.frame < b.frame; });
+  double level = starts.empty() ? 0.0 : starts.front().levelM;
+  size_t next = 0;
+  for (int f = 0; f < frames; ++f) {
+    while (next < starts.size() && starts[next].frame <= f) level = starts[next++].levelM;
+    out.supportHeightM[static_cast<size_t>(f)] = out.floorHeightM + level;
+  }
+
+  if (out.leftIntervals.empty() || out.rightIntervals.empty()) {
+    std::ostringstream msg;
+    msg << "no contacts found for the "
+        << (out.leftIntervals.empty() && out.rightIntervals.empty() ? "left and right feet"
+            : out.leftIntervals.empty()                             ? "left foot"
+                                                                    : "right foot")
+        << " (foot joints '" << motion.skeleton().joint(joints.leftAnkle).name << "', '"
+        << motion.skeleton().joint(joints.rightAnkle).name << "')";
+    out.warnings.push_back(msg.str());
+  }
+  return out;
+}
+
+}  // namespace stepgraph
