@@ -89,7 +89,8 @@ class Tokenizer {
     }
   }
 
-  /// Skips whitespace (counting lines). Returns false at the end of the text.
+  /// Skips whitespace (counting lines). Returns false at the end of the text, and then
+  /// line() is the last line with content (where "unexpected end of file" should point).
   bool skipSpace() {
     while (p_ < end_) {
       if (isBlank(*p_)) {
@@ -98,13 +99,16 @@ class Tokenizer {
         p_ = skipEol(p_, end_);
         ++line_;
       } else {
+        lastContentLine_ = line_;
         return true;
       }
     }
+    line_ = lastContentLine_;
     return false;
   }
 
-  /// Next token (empty at the end of the text); `line()` is then the token's line.
+  /// Next token (empty at the end of the text); `line()` is then the token's line, or at the
+  /// end of the text the last line with content (where "unexpected end of file" points).
   std::string_view next() {
     if (!skipSpace()) return {};
     const char* start = p_;
@@ -116,9 +120,11 @@ class Tokenizer {
   std::string_view peek() {
     const char* savedP = p_;
     const int savedLine = line_;
+    const int savedContent = lastContentLine_;
     const std::string_view token = next();
     p_ = savedP;
     line_ = savedLine;
+    lastContentLine_ = savedContent;
     return token;
   }
 
@@ -149,6 +155,7 @@ class Tokenizer {
   const char* p_;
   const char* end_;
   int line_ = 1;
+  int lastContentLine_ = 1;
 };
 
 }  // namespace stepgraph::io::detail

@@ -1,1 +1,5 @@
+# Tests of the motion readers and writer (helper "io"); other io areas live in subfolders.
+file(GLOB IO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+stepgraph_add_gtest(io_tests SOURCES ${IO_TESTS} LIBS stepgraph_io stepgraph_analytics LABELS io)
 
+add_subdirectory(graphs)
