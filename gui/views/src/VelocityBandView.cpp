@@ -1,0 +1,299 @@
+#include "stepgraph/views/VelocityBandView.h"
+
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContext2D.h>
+#include <vtkDoubleArray.h>
+#include <vtkPen.h>
+#include <vtkPlotArea.h>
+#include <vtkPlotLine.h>
+#include <vtkPlotPoints.h>
+#include <vtkTable.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "ChartStyle.h"
+#include "FigureItem.h"
+
+namespace stepgraph::views {
+
+using detail::HAlign;
+using detail::TextStyle;
+using detail::VAlign;
+
+namespace {
+
+vtkSmartPointer<vtkTable> makeTable(const std::vector<std::string>& names) {
+  auto table = vtkSmartPointer<vtkTable>::New();
+  for (const std::string& name : names) {
+    vtkNew<vtkDoubleArray> column;
+    column->SetName(name.c_str());
+    table->AddColumn(column);
+  }
+  return table;
+}
+
+vtkSmartPointer<vtkTable> profileTable(const SpeedProfile& profile) {
+  auto table = makeTable({"aligned step", "speed"});
+  table->SetNumberOfRows(static_cast<vtkIdType>(profile.alignedStep.size()));
+  for (size_t i = 0; i < profile.alignedStep.size(); ++i) {
+    table->SetValue(static_cast<vtkIdType>(i), 0, profile.alignedStep[i]);
+    table->SetValue(static_cast<vtkIdType>(i), 1, profile.speedMps[i]);
+  }
+  return table;
+}
+
+vtkPlotLine* addLine(vtkChartXY* chart, vtkTable* table, const std::string& label,
+                     const Rgb& colour, float widthPx, int lineType, bool legend) {
+  auto* line = vtkPlotLine::SafeDownCast(chart->AddPlot(vtkChart::LINE));
+  line->SetInputData(table, 0, 1);
+  line->SetLabel(label);
+  detail::setPenColour(line->GetPen(), colour);
+  line->GetPen()->SetWidth(widthPx);
+  line->GetPen()->SetLineType(lineType);
+  line->SetMarkerStyle(vtkPlotPoints::NONE);
+  line->SetLegendVisibility(legend);
+  line->SetTooltipLabelFormat("%l: aligned step %x, %y m/s");
+  return line;
+}
+
+void addMarkers(vtkPlotLine* line, const Theme& theme, double sizeFactor = 1.0) {
+  line->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+  line->SetMarkerSize(theme.px(theme.markerSizePx * sizeFactor));
+}
+
+}  // namespace
+
+VelocityBandView::VelocityBandView() {
+  chart_ = vtkSmartPointer<vtkChartXY>::New();
+  chart_->SetLayoutStrategy(vtkChart::FILL_RECT);
+  figure()->AddItem(chart_);
+  figure()->layout = [this](vtkContext2D* painter, float w, float h) { layout(painter, w, h); };
+  figure()->decorate = [this](vtkContext2D* painter, float w, float h) { decorate(painter, w, h); };
+}
+
+VelocityBandView::~VelocityBandView() {
+  figure()->layout = nullptr;
+  figure()->decorate = nullptr;
+}
+
+void VelocityBandView::setGraph(const TransitionGraph& graph) {
+  graph_ = graph;
+  if (highlighted_ >= static_cast<int>(graph_.takes.size())) highlighted_ = -1;
+  markDirty();
+}
+
+void VelocityBandView::setOverlay(std::optional<SynthesisOverlay> overlay) {
+  overlay_ = std::move(overlay);
+  markDirty();
+}
+
+void VelocityBandView::setOptions(const VelocityBandOptions& options) {
+  options_ = options;
+  markDirty();
+}
+
+void VelocityBandView::setHighlightedTake(int takeIndex) {
+  if (takeIndex < -1 || takeIndex >= static_cast<int>(graph_.takes.size())) return;
+  highlighted_ = takeIndex;
+  markDirty();
+}
+
+bool VelocityBandView::setHighlightedTake(const std::string& take) {
+  for (size_t i = 0; i < graph_.takes.size(); ++i) {
+    if (graph_.takes[i].take == take) {
+      setHighlightedTake(static_cast<int>(i));
+      return true;
+    }
+  }
+  setHighlightedTake(-1);
+  return false;
+}
+
+int VelocityBandView::plotCount() const {
+  return static_cast<int>(chart_->GetNumberOfPlots());
+}
+
+SpeedProfile VelocityBandView::takeProfile(const TakeAlignment& take) {
+  SpeedProfile profile;
+  profile.label = take.take;
+  for (const AlignedStep& step : take.steps) {
+    if (!step.kept) continue;
+    profile.alignedStep.push_back(step.alignedIndex);
+    profile.speedMps.push_back(step.speedMps);
+  }
+  return profile;
+}
+
+void VelocityBandView::rebuild() {
+  const Theme& t = theme();
+  applyBackground();
+  chart_->ClearPlots();
+  detail::styleChart(chart_, t);
+
+  double xLo = std::numeric_limits<double>::max(), xHi = std::numeric_limits<double>::lowest();
+  double yHi = 0.0;
+  const auto extend = [&](double x, double y) {
+    xLo = std::min(xLo, x);
+    xHi = std::max(xHi, x);
+    if (std::isfinite(y)) yHi = std::max(yHi, y);
+  };
+
+  // Band table: x, min, max, mean, mean - std, mean + std.
+  auto band = makeTable({"aligned step", "min", "max", "mean", "mean - std", "mean + std"});
+  band->SetNumberOfRows(static_cast<vtkIdType>(graph_.points.size()));
+  for (size_t i = 0; i < graph_.points.size(); ++i) {
+    const GraphPoint& p = graph_.points[i];
+    const auto row = static_cast<vtkIdType>(i);
+    band->SetValue(row, 0, p.alignedStep);
+    band->SetValue(row, 1, p.minMps);
+    band->SetValue(row, 2, p.maxMps);
+    band->SetValue(row, 3, p.meanMps);
+    // The std band is clipped to the min/max band: with few takes mean +/- std can reach past
+    // the observed extremes, and a band outside the data would claim speeds never measured.
+    band->SetValue(row, 4, std::clamp(p.meanMps - p.stdMps, p.minMps, p.maxMps));
+    band->SetValue(row, 5, std::clamp(p.meanMps + p.stdMps, p.minMps, p.maxMps));
+    extend(p.alignedStep, std::max(p.maxMps, p.meanMps));
+  }
+  const bool haveBand = band->GetNumberOfRows() > 0;
+  if (haveBand && options_.showMinMax) {
+    auto* area = vtkPlotArea::SafeDownCast(chart_->AddPlot(vtkChart::AREA));
+    area->SetInputData(band, "aligned step", "min");
+    area->SetInputArray(2, "max");
+    area->SetColor(t.band.r, t.band.g, t.band.b);
+    area->GetBrush()->SetOpacityF(t.bandOpacity);
+    area->SetLabel("min/max over takes");
+  }
+  if (haveBand && options_.showStd) {
+    auto* area = vtkPlotArea::SafeDownCast(chart_->AddPlot(vtkChart::AREA));
+    area->SetInputData(band, "aligned step", "mean - std");
+    area->SetInputArray(2, "mean + std");
+    area->SetColor(t.stdBand.r, t.stdBand.g, t.stdBand.b);
+    area->GetBrush()->SetOpacityF(t.bandOpacity);
+    area->SetLabel("mean +/- 1 std (within min/max)");
+  }
+  if (options_.showTakes) {
+    bool first = true;
+    for (size_t i = 0; i < graph_.takes.size(); ++i) {
+      if (static_cast<int>(i) == highlighted_) continue;
+      const SpeedProfile profile = takeProfile(graph_.takes[i]);
+      if (profile.empty()) continue;
+      for (size_t k = 0; k < profile.alignedStep.size(); ++k)
+        extend(profile.alignedStep[k], profile.speedMps[k]);
+      addLine(chart_, profileTable(profile), "takes (" + std::to_string(graph_.takes.size()) + ")",
+              t.takeLine, t.px(t.takeLineWidthPx), vtkPen::SOLID_LINE, first);
+      first = false;
+    }
+  }
+  if (overlay_ && options_.showLinear && !overlay_->linear.empty()) {
+    const SpeedProfile& p = overlay_->linear;
+    for (size_t k = 0; k < p.alignedStep.size(); ++k) extend(p.alignedStep[k], p.speedMps[k]);
+    addLine(chart_, profileTable(p), p.label, t.baseline, t.px(t.overlayLineWidthPx),
+            vtkPen::DASH_LINE, true);
+  }
+  if (overlay_ && options_.showRequested && !overlay_->requested.empty()) {
+    const SpeedProfile& p = overlay_->requested;
+    for (size_t k = 0; k < p.alignedStep.size(); ++k) extend(p.alignedStep[k], p.speedMps[k]);
+    addLine(chart_, profileTable(p), p.label, t.requested, t.px(t.overlayLineWidthPx),
+            vtkPen::DOT_LINE, true);
+  }
+  if (haveBand && options_.showMean) {
+    auto* mean =
+        addLine(chart_, band, "mean", t.mean, t.px(t.meanLineWidthPx), vtkPen::SOLID_LINE, true);
+    mean->SetInputData(band, "aligned step", "mean");
+    addMarkers(mean, t);
+  }
+  if (highlighted_ >= 0) {
+    const TakeAlignment& take = graph_.takes[static_cast<size_t>(highlighted_)];
+    const SpeedProfile profile = takeProfile(take);
+    if (!profile.empty()) {
+      for (size_t k = 0; k < profile.alignedStep.size(); ++k)
+        extend(profile.alignedStep[k], profile.speedMps[k]);
+      auto* line = addLine(chart_, profileTable(profile), "take " + take.take, t.highlight,
+                           t.px(t.highlightLineWidthPx), vtkPen::SOLID_LINE, true);
+      addMarkers(line, t, 0.8);
+    }
+  }
+  if (overlay_ && options_.showSynthesis && !overlay_->achieved.empty()) {
+    const SpeedProfile& p = overlay_->achieved;
+    for (size_t k = 0; k < p.alignedStep.size(); ++k) extend(p.alignedStep[k], p.speedMps[k]);
+    auto* line = addLine(chart_, profileTable(p), p.label, t.synthesis, t.px(t.overlayLineWidthPx),
+                         vtkPen::SOLID_LINE, true);
+    line->SetMarkerStyle(vtkPlotPoints::DIAMOND);
+    line->SetMarkerSize(t.px(t.markerSizePx * 1.2));
+  }
+
+  if (xLo > xHi) xLo = -1, xHi = 1;
+  const int lo = static_cast<int>(std::floor(xLo)), hi = static_cast<int>(std::ceil(xHi));
+  vtkAxis* bottom = chart_->GetAxis(vtkAxis::BOTTOM);
+  vtkAxis* left = chart_->GetAxis(vtkAxis::LEFT);
+  detail::styleAxis(bottom, t, "aligned step (key step = 0)");
+  detail::styleAxis(left, t, "root velocity (m/s)");
+  detail::setTicks(bottom, lo - 0.35, hi + 0.35, detail::integerTicks(lo, hi, 16));
+  // Velocity from zero (a standing start is part of the story), rounded up to 0.5 m/s.
+  const double top = std::max(0.5, std::ceil(yHi * 1.08 * 2.0) / 2.0);
+  // Ticks every 0.25, 0.5 or 1 m/s: about 5 to 10 labels whatever the size or scale.
+  const double tickStep = top <= 2.5 ? 0.25 : top <= 5.0 ? 0.5 : 1.0;
+  std::vector<double> yTicks;
+  for (double v = 0.0; v <= top + 1e-9; v += tickStep) yTicks.push_back(v);
+  detail::setTicks(left, 0.0, top, yTicks);
+  left->SetPrecision(tickStep < 0.5 ? 2 : 1);
+  bottom->SetGridVisible(true);
+  left->SetGridVisible(true);
+  for (int a : {vtkAxis::TOP, vtkAxis::RIGHT}) chart_->GetAxis(a)->SetVisible(false);
+
+  chart_->SetShowLegend(options_.showLegend && chart_->GetNumberOfPlots() > 0);
+  vtkChartLegend* legend = chart_->GetLegend();
+  detail::styleLegend(legend, t);
+  legend->SetInline(false);
+  legend->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  legend->SetVerticalAlignment(vtkChartLegend::TOP);
+}
+
+std::string VelocityBandView::subtitle() const {
+  std::string text;
+  if (graph_.derived) {
+    text = "derived by inverting " + graph_.derivedFrom + " (no captured takes)";
+  } else {
+    text = std::to_string(graph_.takes.size()) + " takes";
+  }
+  text += ", aligned on the step of ";
+  text += graph_.extreme == KeyExtreme::Max ? "maximum" : "minimum";
+  text += " root velocity; window " + std::to_string(-graph_.stepsBefore) + ".." +
+          std::to_string(graph_.stepsAfter);
+  if (overlay_ && !overlay_->description.empty()) text += "; synthesis: " + overlay_->description;
+  return text;
+}
+
+void VelocityBandView::layout(vtkContext2D* painter, float widthPx, float heightPx) {
+  const Theme& t = theme();
+  const float pad = t.px(14.0);
+  const TextStyle title{t.titleFontPt, t.text, true};
+  const TextStyle sub{t.annotationFontPt, t.text.mix(t.background, 0.3)};
+  const float top = pad + detail::measureText(painter, t, title, "Mg").GetY() + t.px(6.0) +
+                    detail::measureText(painter, t, sub, "Mg").GetY() + pad * 0.5f;
+  chart_->SetSize(vtkRectf(pad * 0.5f, pad * 0.5f, std::max(10.0f, widthPx - pad),
+                           std::max(10.0f, heightPx - top - pad * 0.5f)));
+}
+
+void VelocityBandView::decorate(vtkContext2D* painter, float, float heightPx) {
+  const Theme& t = theme();
+  const float pad = t.px(14.0);
+  const TextStyle title{t.titleFontPt, t.text, true, HAlign::Left, VAlign::Top};
+  const TextStyle sub{t.annotationFontPt, t.text.mix(t.background, 0.3), false, HAlign::Left,
+                      VAlign::Top};
+  std::string text = options_.title;
+  if (text.empty())
+    text = graph_.origin + " > " + graph_.target + ": root velocity per aligned step";
+  const float y = heightPx - pad;
+  detail::drawText(painter, t, title, pad, y, text);
+  const float subY = y - detail::measureText(painter, t, title, "Mg").GetY() - t.px(6.0);
+  detail::drawText(painter, t, sub, pad, subY, subtitle());
+}
+
+}  // namespace stepgraph::views

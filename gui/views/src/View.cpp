@@ -1,0 +1,46 @@
+#include "stepgraph/views/View.h"
+
+#include <stdexcept>
+
+#include "stepgraph/views/Display.h"
+
+namespace stepgraph::views {
+
+View::View() = default;
+
+View::~View() {
+  detach();
+}
+
+void View::setTheme(const Theme& theme) {
+  theme_ = theme;
+  markDirty();
+}
+
+void View::attach(vtkRenderWindow* window) {
+  if (window == window_) return;
+  detach();
+  window_ = window;
+  if (window_ != nullptr) window_->AddRenderer(renderer_);
+}
+
+void View::detach() {
+  if (window_ != nullptr) window_->RemoveRenderer(renderer_);
+  window_ = nullptr;
+}
+
+void View::update() {
+  if (!dirty_) return;
+  rebuild();
+  dirty_ = false;
+}
+
+void View::render() {
+  requireDisplay("render a view");
+  if (window_ == nullptr)
+    throw std::logic_error("View::render: the view is not attached to a window");
+  update();
+  window_->Render();
+}
+
+}  // namespace stepgraph::views
