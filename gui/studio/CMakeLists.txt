@@ -1,1 +1,17 @@
-# stepgraph-studio (Qt). Filled by the studio issue.
+# stepgraph-studio: the Qt application. Everything but main() lives in a static library so the
+# QTest suite (tests/gui/studio) drives the very same MainWindow the executable shows.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Concurrent)
+
+file(GLOB STEPGRAPH_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/*.h)
+add_library(stepgraph_studio STATIC ${STEPGRAPH_STUDIO_SOURCES})
+set_target_properties(stepgraph_studio PROPERTIES AUTOMOC ON)
+target_include_directories(stepgraph_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(stepgraph_studio
+  PUBLIC Qt5::Widgets Qt5::Concurrent stepgraph_views stepgraph_io stepgraph_analytics
+  PRIVATE stepgraph_warnings)
+vtk_module_autoinit(TARGETS stepgraph_studio MODULES ${VTK_LIBRARIES})
+
+add_executable(stepgraph-studio main.cpp)
+target_link_libraries(stepgraph-studio PRIVATE stepgraph_studio stepgraph_warnings)
+vtk_module_autoinit(TARGETS stepgraph-studio MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,164 @@
+#include "AnalysisDialog.h"
+
+#include <QCheckBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QVBoxLayout>
+#include <stdexcept>
+
+#include "stepgraph/analytics/StepDetection.h"
+
+namespace stepgraph::studio {
+
+namespace {
+
+QString groupOf(const QString& key) {
+  const int dot = key.indexOf(QLatin1Char('.'));
+  return dot < 0 ? QString() : key.left(dot);
+}
+
+QString groupTitle(const QString& group) {
+  if (group == QLatin1String("contact")) return QObject::tr("Foot contacts");
+  if (group == QLatin1String("classes")) return QObject::tr("Step classification");
+  if (group == QLatin1String("feet")) return QObject::tr("Foot joints (empty: find by name)");
+  if (group.isEmpty()) return QObject::tr("Steps");
+  return group;
+}
+
+}  // namespace
+
+AnalysisDialog::AnalysisDialog(const AnalysisOptions& options, QWidget* parent)
+    : QDialog(parent), options_(options) {
+  setWindowTitle(tr("Analysis parameters"));
+  setObjectName("analysisDialog");
+  auto* layout = new QVBoxLayout(this);
+
+  auto* general = new QGroupBox(tr("Preparation"), this);
+  auto* generalForm = new QFormLayout(general);
+  mirror_ = new QCheckBox(tr("Add a mirrored copy of every take"), general);
+  mirror_->setObjectName("mirror");
+  resample_ = new QCheckBox(tr("Resample before detecting steps"), general);
+  resample_->setObjectName("resample");
+  targetFps_ = new QDoubleSpinBox(general);
+  targetFps_->setObjectName("targetFps");
+  targetFps_->setRange(10.0, 480.0);
+  targetFps_->setDecimals(1);
+  targetFps_->setSuffix(tr(" fps"));
+  connect(resample_, &QCheckBox::toggled, targetFps_, &QWidget::setEnabled);
+  generalForm->addRow(mirror_);
+  generalForm->addRow(resample_);
+  generalForm->addRow(tr("Analysis frame rate"), targetFps_);
+  layout->addWidget(general);
+
+  // One group per key prefix, in the core's own order.
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  auto* inner = new QWidget(scroll);
+  auto* innerLayout = new QVBoxLayout(inner);
+  QMap<QString, QFormLayout*> forms;
+  for (const std::string& keyText : stepConfigKeys()) {
+    const QString key = QString::fromStdString(keyText);
+    const QString group = groupOf(key);
+    if (!forms.contains(group)) {
+      auto* box = new QGroupBox(groupTitle(group), inner);
+      forms[group] = new QFormLayout(box);
+      innerLayout->addWidget(box);
+    }
+    auto* edit = new QLineEdit(inner);
+    edit->setObjectName(key);
+    const QString label = group.isEmpty() ? key : key.mid(group.size() + 1);
+    forms[group]->addRow(label, edit);
+    edits_[key] = edit;
+  }
+  innerLayout->addStretch(1);
+  scroll->setWidget(inner);
+  layout->addWidget(scroll, 1);
+
+  error_ = new QLabel(this);
+  error_->setObjectName("errorLabel");
+  error_->setWordWrap(true);
+  error_->setStyleSheet(QStringLiteral("color: #b00020"));
+  error_->hide();
+  layout->addWidget(error_);
+
+  auto* buttons = new QDialogButtonBox(
+      QDialogButtonBox::Ok | QDialogButtonBox::Cancel | QDialogButtonBox::RestoreDefaults, this);
+  buttons->button(QDialogButtonBox::Ok)->setText(tr("Apply and re-run"));
+  connect(buttons, &QDialogButtonBox::accepted, this, &AnalysisDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, this, &AnalysisDialog::reject);
+  connect(buttons->button(QDialogButtonBox::RestoreDefaults), &QPushButton::clicked, this,
+          &AnalysisDialog::restoreDefaults);
+  layout->addWidget(buttons);
+  fill(options_);
+  resize(520, 640);
+}
+
+void AnalysisDialog::fill(const AnalysisOptions& options) {
+  mirror_->setChecked(options.mirror);
+  resample_->setChecked(options.resample);
+  targetFps_->setValue(options.targetFrameTimeS > 0.0 ? 1.0 / options.targetFrameTimeS : 60.0);
+  targetFps_->setEnabled(options.resample);
+  for (const auto& [key, value] : stepConfigValues(options.steps)) {
+    if (QLineEdit* edit = edits_.value(QString::fromStdString(key)))
+      edit->setText(QString::fromStdString(value));
+  }
+}
+
+void AnalysisDialog::restoreDefaults() {
+  AnalysisOptions defaults;
+  defaults.tableI = options_.tableI;  // Table I is not an analysis threshold: keep it
+  fill(defaults);
+  error_->hide();
+}
+
+bool AnalysisDialog::applyValues(const AnalysisOptions& base, const QMap<QString, QString>& values,
+                                 bool mirror, bool resample, double targetFps, AnalysisOptions& out,
+                                 QString& error) {
+  AnalysisOptions edited = base;
+  edited.mirror = mirror;
+  edited.resample = resample;
+  if (!(targetFps > 0.0)) {
+    error = tr("The analysis frame rate must be positive.");
+    return false;
+  }
+  edited.targetFrameTimeS = 1.0 / targetFps;
+  for (auto it = values.cbegin(); it != values.cend(); ++it) {
+    try {
+      setStepConfigValue(edited.steps, it.key().toStdString(), it.value().trimmed().toStdString());
+    } catch (const std::exception& e) {
+      error = QString::fromStdString(e.what());
+      return false;
+    }
+  }
+  try {
+    validateStepConfig(edited.steps);
+  } catch (const std::exception& e) {
+    error = QString::fromStdString(e.what());
+    return false;
+  }
+  out = std::move(edited);
+  return true;
+}
+
+void AnalysisDialog::accept() {
+  QMap<QString, QString> values;
+  for (auto it = edits_.cbegin(); it != edits_.cend(); ++it) values[it.key()] = it.value()->text();
+  QString error;
+  AnalysisOptions edited;
+  if (!applyValues(options_, values, mirror_->isChecked(), resample_->isChecked(),
+                   targetFps_->value(), edited, error)) {
+    error_->setText(error);
+    error_->show();
+    return;
+  }
+  options_ = std::move(edited);
+  QDialog::accept();
+}
+
+}  // namespace stepgraph::studio

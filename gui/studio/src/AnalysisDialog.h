@@ -1,0 +1,48 @@
+#pragma once
+// The analysis parameters: every step-detection key the analytics core exposes
+// (stepConfigKeys: contact thresholds, classification thresholds, foot joint names), plus
+// mirroring and resampling. The form is generated from the core's own key list, so a new
+// parameter appears here without a change to the studio.
+
+#include <QDialog>
+#include <QMap>
+
+#include "stepgraph/analytics/Analysis.h"
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+
+namespace stepgraph::studio {
+
+class AnalysisDialog : public QDialog {
+  Q_OBJECT
+ public:
+  explicit AnalysisDialog(const AnalysisOptions& options, QWidget* parent = nullptr);
+
+  /// The edited options (valid after accept()).
+  const AnalysisOptions& options() const { return options_; }
+
+  /// Applies text values to a copy of `base`; returns false and fills `error` (naming the key)
+  /// when a value is rejected by the core.
+  static bool applyValues(const AnalysisOptions& base, const QMap<QString, QString>& values,
+                          bool mirror, bool resample, double targetFps, AnalysisOptions& out,
+                          QString& error);
+
+ public slots:
+  void accept() override;
+  void restoreDefaults();
+
+ private:
+  void fill(const AnalysisOptions& options);
+
+  AnalysisOptions options_;
+  QMap<QString, QLineEdit*> edits_;
+  QCheckBox* mirror_ = nullptr;
+  QCheckBox* resample_ = nullptr;
+  QDoubleSpinBox* targetFps_ = nullptr;
+  QLabel* error_ = nullptr;
+};
+
+}  // namespace stepgraph::studio

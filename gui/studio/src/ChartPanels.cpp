@@ -1,0 +1,247 @@
+#include "ChartPanels.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QStackedWidget>
+#include <QToolTip>
+#include <QVBoxLayout>
+
+#include "VtkHost.h"
+
+namespace stepgraph::studio {
+
+ChartPanel::ChartPanel(std::unique_ptr<views::ChartView> view, const QString& placeholder,
+                       QWidget* parent)
+    : QWidget(parent), chart_(std::move(view)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  toolbar_ = new QWidget(this);
+  auto* bar = new QHBoxLayout(toolbar_);
+  bar->setContentsMargins(4, 2, 4, 2);
+  layout->addWidget(toolbar_);
+  stack_ = new QStackedWidget(this);
+  auto* label = new QLabel(placeholder, stack_);
+  label->setAlignment(Qt::AlignCenter);
+  label->setWordWrap(true);
+  label->setObjectName("placeholder");
+  host_ = new VtkHost(*chart_, stack_);
+  stack_->addWidget(label);
+  stack_->addWidget(host_);
+  layout->addWidget(stack_, 1);
+}
+
+// The host widget detaches the view in its destructor: delete it before the view.
+ChartPanel::~ChartPanel() {
+  delete host_;
+}
+
+void ChartPanel::showChart(bool show) {
+  hasGraph_ = show;
+  stack_->setCurrentIndex(show ? 1 : 0);
+  toolbar_->setEnabled(show);
+}
+
+void ChartPanel::refresh() {
+  if (hasGraph_) host_->refresh();
+}
+
+void ChartPanel::exportFigure(const std::filesystem::path& path,
+                              const views::ExportOptions& options) {
+  views::exportFigure(*chart_, path, options);
+  refresh();  // export rendered the view at another scale: redraw the on-screen copy
+}
+
+// ---------------------------------------------------------------------------------------------
+
+StepBarsPanel::StepBarsPanel(QWidget* parent)
+    : ChartPanel(std::make_unique<views::StepBarsView>(),
+                 tr("Select a transition or a take in the session browser to see its steps."),
+                 parent) {
+  view_ = static_cast<views::StepBarsView*>(&chart());
+  auto* bar = static_cast<QHBoxLayout*>(toolbar()->layout());
+  bar->addWidget(new QLabel(tr("Panels:"), toolbar()));
+  panelsBox_ = new QComboBox(toolbar());
+  panelsBox_->setObjectName("panelsBox");
+  panelsBox_->addItem(tr("Before alignment"), static_cast<int>(views::StepPanels::Before));
+  panelsBox_->addItem(tr("After alignment"), static_cast<int>(views::StepPanels::After));
+  panelsBox_->addItem(tr("Both"), static_cast<int>(views::StepPanels::Both));
+  panelsBox_->setCurrentIndex(2);
+  bar->addWidget(panelsBox_);
+  colourBox_ = new QCheckBox(tr("Colour by velocity"), toolbar());
+  colourBox_->setChecked(true);
+  bar->addWidget(colourBox_);
+  bar->addStretch(1);
+  auto* hint = new QLabel(tr("click a step to seek the 3D view"), toolbar());
+  hint->setEnabled(false);
+  bar->addWidget(hint);
+  connect(panelsBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int index) {
+    setPanels(static_cast<views::StepPanels>(panelsBox_->itemData(index).toInt()));
+  });
+  connect(colourBox_, &QCheckBox::toggled, this, [this](bool on) {
+    views::StepBarsOptions options = view_->options();
+    options.colourBySpeed = on;
+    view_->setOptions(options);
+    refresh();
+  });
+  host()->installEventFilter(this);
+  host()->setMouseTracking(true);
+  showChart(false);
+}
+
+StepBarsPanel::~StepBarsPanel() = default;
+
+void StepBarsPanel::setGraph(const TransitionGraph* graph) {
+  if (graph == nullptr) {
+    showChart(false);
+    return;
+  }
+  view_->setGraph(*graph);
+  showChart(true);
+  refresh();
+}
+
+void StepBarsPanel::setHighlightedTake(const std::string& take) {
+  if (take.empty())
+    view_->setHighlightedTake(-1);
+  else
+    view_->setHighlightedTake(take);
+  refresh();
+}
+
+void StepBarsPanel::setPanels(views::StepPanels panels) {
+  views::StepBarsOptions options = view_->options();
+  options.panels = panels;
+  view_->setOptions(options);
+  const int index = panelsBox_->findData(static_cast<int>(panels));
+  if (index >= 0 && index != panelsBox_->currentIndex()) panelsBox_->setCurrentIndex(index);
+  refresh();
+}
+
+views::ImageSize StepBarsPanel::defaultExportSize() const {
+  const auto [w, h] = views::StepBarsView::preferredSize(
+      static_cast<int>(view_->graph().takes.size()), view_->options().panels);
+  return {w, h};
+}
+
+std::optional<views::StepPick> StepBarsPanel::pickAt(const QPoint& widgetPos) const {
+  // Context scenes use pixels with the origin at the bottom left.
+  const double ratio = host()->devicePixelRatioF();
+  const float x = static_cast<float>(widgetPos.x() * ratio);
+  const float y = static_cast<float>((host()->height() - 1 - widgetPos.y()) * ratio);
+  return view_->pickAtScene(x, y);
+}
+
+bool StepBarsPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == host() && hasGraph()) {
+    switch (event->type()) {
+      case QEvent::MouseButtonPress: {
+        auto* mouse = static_cast<QMouseEvent*>(event);
+        if (mouse->button() == Qt::LeftButton) {
+          pressed_ = true;
+          pressPos_ = mouse->pos();
+        }
+        break;
+      }
+      case QEvent::MouseButtonRelease: {
+        auto* mouse = static_cast<QMouseEvent*>(event);
+        // A click, not the end of a pan: the chart pans on drag.
+        if (pressed_ && mouse->button() == Qt::LeftButton &&
+            (mouse->pos() - pressPos_).manhattanLength() <= 4) {
+          if (const auto pick = pickAt(mouse->pos()))
+            emit stepClicked(QString::fromStdString(pick->take), pick->stepIndex);
+        }
+        pressed_ = false;
+        break;
+      }
+      case QEvent::MouseMove: {
+        auto* mouse = static_cast<QMouseEvent*>(event);
+        if (mouse->buttons() != Qt::NoButton) break;
+        if (const auto pick = pickAt(mouse->pos())) {
+          const QString text =
+              tr("%1\nstep %2 (aligned %3%4)\n%5 m/s, %6 s%7")
+                  .arg(QString::fromStdString(pick->take))
+                  .arg(pick->stepIndex)
+                  .arg(pick->alignedIndex > 0 ? "+" : "")
+                  .arg(pick->alignedIndex)
+                  .arg(pick->speedMps, 0, 'f', 2)
+                  .arg(pick->durationS, 0, 'f', 3)
+                  .arg(pick->isKey ? tr("\nkey step") : (pick->kept ? QString() : tr("\ndropped")));
+          QToolTip::showText(mouse->globalPos(), text, host());
+        } else {
+          QToolTip::hideText();
+        }
+        break;
+      }
+      default:
+        break;
+    }
+  }
+  return ChartPanel::eventFilter(watched, event);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+VelocityBandPanel::VelocityBandPanel(QWidget* parent)
+    : ChartPanel(std::make_unique<views::VelocityBandView>(),
+                 tr("Select a transition to see its velocity band."), parent) {
+  view_ = static_cast<views::VelocityBandView*>(&chart());
+  auto* bar = static_cast<QHBoxLayout*>(toolbar()->layout());
+  auto addBox = [this, bar](const QString& text, const char* name) {
+    auto* box = new QCheckBox(text, toolbar());
+    box->setObjectName(name);
+    box->setChecked(true);
+    bar->addWidget(box);
+    connect(box, &QCheckBox::toggled, this, &VelocityBandPanel::applyOptions);
+    return box;
+  };
+  minMax_ = addBox(tr("Min/max"), "showMinMax");
+  std_ = addBox(tr("\u00b11 std"), "showStd");
+  takes_ = addBox(tr("Takes"), "showTakes");
+  synthesis_ = addBox(tr("Synthesis"), "showSynthesis");
+  linear_ = addBox(tr("Linear baseline"), "showLinear");
+  bar->addStretch(1);
+  showChart(false);
+}
+
+VelocityBandPanel::~VelocityBandPanel() = default;
+
+void VelocityBandPanel::applyOptions() {
+  views::VelocityBandOptions options = view_->options();
+  options.showMinMax = minMax_->isChecked();
+  options.showStd = std_->isChecked();
+  options.showTakes = takes_->isChecked();
+  options.showSynthesis = synthesis_->isChecked();
+  options.showRequested = synthesis_->isChecked();
+  options.showLinear = linear_->isChecked();
+  view_->setOptions(options);
+  refresh();
+}
+
+void VelocityBandPanel::setGraph(const TransitionGraph* graph) {
+  if (graph == nullptr) {
+    showChart(false);
+    return;
+  }
+  view_->setGraph(*graph);
+  showChart(true);
+  refresh();
+}
+
+void VelocityBandPanel::setHighlightedTake(const std::string& take) {
+  if (take.empty())
+    view_->setHighlightedTake(-1);
+  else
+    view_->setHighlightedTake(take);
+  refresh();
+}
+
+void VelocityBandPanel::setOverlay(std::optional<views::SynthesisOverlay> overlay) {
+  view_->setOverlay(std::move(overlay));
+  refresh();
+}
+
+}  // namespace stepgraph::studio

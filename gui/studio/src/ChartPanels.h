@@ -1,0 +1,104 @@
+#pragma once
+// The two linked charts of the selected transition, each a stepgraph view (the very code that
+// `stepgraph render bars|bands` draws with) hosted in a QVTKOpenGLNativeWidget, with the
+// options an analyst toggles while looking.
+
+#include <QWidget>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "stepgraph/views/Export.h"
+#include "stepgraph/views/StepBarsView.h"
+#include "stepgraph/views/VelocityBandView.h"
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QStackedWidget;
+
+namespace stepgraph::studio {
+
+class VtkHost;
+
+/// Shared shape: a toolbar row, the VTK chart, and a placeholder while nothing is selected.
+class ChartPanel : public QWidget {
+  Q_OBJECT
+ public:
+  ChartPanel(std::unique_ptr<views::ChartView> view, const QString& placeholder, QWidget* parent);
+  ~ChartPanel() override;
+
+  VtkHost* host() const { return host_; }
+  views::ChartView& chart() const { return *chart_; }
+  bool hasGraph() const { return hasGraph_; }
+  /// PNG, SVG or PDF by extension, through views::exportFigure (same as `stepgraph render`).
+  void exportFigure(const std::filesystem::path& path, const views::ExportOptions& options);
+  /// The size `stepgraph render` would use for the current graph.
+  virtual views::ImageSize defaultExportSize() const { return {}; }
+
+ protected:
+  QWidget* toolbar() const { return toolbar_; }
+  void showChart(bool show);
+  void refresh();
+
+ private:
+  std::unique_ptr<views::ChartView> chart_;
+  QWidget* toolbar_ = nullptr;
+  QStackedWidget* stack_ = nullptr;
+  VtkHost* host_ = nullptr;
+  bool hasGraph_ = false;
+};
+
+class StepBarsPanel : public ChartPanel {
+  Q_OBJECT
+ public:
+  explicit StepBarsPanel(QWidget* parent = nullptr);
+  ~StepBarsPanel() override;
+
+  void setGraph(const TransitionGraph* graph);       ///< nullptr: nothing selected
+  void setHighlightedTake(const std::string& take);  ///< empty: none
+  void setPanels(views::StepPanels panels);
+  views::StepPanels panels() const { return view_->options().panels; }
+  views::StepBarsView& view() const { return *view_; }
+  views::ImageSize defaultExportSize() const override;
+
+ signals:
+  /// A step was clicked: the take (TakeAlignment::take) and the step's index in that take.
+  void stepClicked(const QString& take, int stepIndex);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  std::optional<views::StepPick> pickAt(const QPoint& widgetPos) const;
+
+  views::StepBarsView* view_ = nullptr;  ///< owned by ChartPanel
+  QComboBox* panelsBox_ = nullptr;
+  QCheckBox* colourBox_ = nullptr;
+  QPoint pressPos_;
+  bool pressed_ = false;
+};
+
+class VelocityBandPanel : public ChartPanel {
+  Q_OBJECT
+ public:
+  explicit VelocityBandPanel(QWidget* parent = nullptr);
+  ~VelocityBandPanel() override;
+
+  void setGraph(const TransitionGraph* graph);
+  void setHighlightedTake(const std::string& take);
+  void setOverlay(std::optional<views::SynthesisOverlay> overlay);
+  views::VelocityBandView& view() const { return *view_; }
+
+ private:
+  void applyOptions();
+
+  views::VelocityBandView* view_ = nullptr;  ///< owned by ChartPanel
+  QCheckBox* minMax_ = nullptr;
+  QCheckBox* std_ = nullptr;
+  QCheckBox* takes_ = nullptr;
+  QCheckBox* synthesis_ = nullptr;
+  QCheckBox* linear_ = nullptr;
+};
+
+}  // namespace stepgraph::studio

@@ -1,0 +1,174 @@
+#include "PlaybackPanel.h"
+
+#include <QCheckBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QStackedWidget>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "Timeline.h"
+#include "VtkHost.h"
+#include "stepgraph/views/Export.h"
+
+namespace stepgraph::studio {
+
+PlaybackPanel::PlaybackPanel(QWidget* parent)
+    : QWidget(parent), view_(std::make_unique<views::SkeletonView>()) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+
+  auto* bar = new QWidget(this);
+  auto* barLayout = new QHBoxLayout(bar);
+  barLayout->setContentsMargins(4, 2, 4, 2);
+  auto addBox = [this, bar, barLayout](const QString& text, const char* name, bool on) {
+    auto* box = new QCheckBox(text, bar);
+    box->setObjectName(name);
+    box->setChecked(on);
+    barLayout->addWidget(box);
+    connect(box, &QCheckBox::toggled, this, &PlaybackPanel::applyOptions);
+    return box;
+  };
+  follow_ = addBox(tr("Camera follows root"), "followRoot", true);
+  follow_->setToolTip(tr("Off: a fixed camera you can orbit with the mouse"));
+  contacts_ = addBox(tr("Contacts"), "showContacts", true);
+  trail_ = addBox(tr("Root trail"), "showTrail", true);
+  labels_ = addBox(tr("Labels"), "showLabels", true);
+  barLayout->addStretch(1);
+  layout->addWidget(bar);
+
+  stack_ = new QStackedWidget(this);
+  auto* placeholder =
+      new QLabel(tr("Select a take in the session browser, or synthesise a transition."), stack_);
+  placeholder->setAlignment(Qt::AlignCenter);
+  placeholder->setObjectName("placeholder");
+  host_ = new VtkHost(*view_, stack_);
+  stack_->addWidget(placeholder);
+  stack_->addWidget(host_);
+  layout->addWidget(stack_, 1);
+
+  timeline_ = new Timeline(this);
+  layout->addWidget(timeline_);
+  connect(timeline_, &Timeline::frameChanged, this, &PlaybackPanel::showFrame);
+  applyOptions();
+}
+
+// The host detaches the view when destroyed: it must go before the view.
+PlaybackPanel::~PlaybackPanel() {
+  delete host_;
+}
+
+void PlaybackPanel::applyOptions() {
+  views::SkeletonViewOptions options = view_->options();
+  options.followRoot = follow_->isChecked();
+  options.showContacts = contacts_->isChecked();
+  options.showTrail = trail_->isChecked();
+  options.showLabels = labels_->isChecked();
+  view_->setOptions(options);
+  if (hasCharacters()) host_->refresh();
+}
+
+void PlaybackPanel::setFollowRoot(bool follow) {
+  follow_->setChecked(follow);
+}
+
+bool PlaybackPanel::followRoot() const {
+  return follow_->isChecked();
+}
+
+void PlaybackPanel::clear() {
+  timeline_->pause();
+  characters_.clear();
+  view_->clearCharacters();
+  timeline_->setClip(0, 1.0 / 60.0);
+  stack_->setCurrentIndex(0);
+}
+
+void PlaybackPanel::setCharacters(std::vector<PlaybackCharacter> characters, bool keepFrame) {
+  const int frame = keepFrame ? timeline_->frame() : 0;
+  view_->clearCharacters();
+  characters_.clear();
+  for (PlaybackCharacter& character : characters) {
+    if (!character.motion || character.motion->frameCount() == 0) continue;
+    views::CharacterStyle style;
+    style.label = character.label.toStdString();
+    style.offsetM = character.offsetM;
+    const int index = view_->addCharacter(*character.motion, style);
+    if (character.contacts) {
+      try {
+        view_->setContacts(index, *character.contacts);
+      } catch (const std::exception&) {
+        character.contacts.reset();  // flags from another frame rate: show no contacts
+      }
+    }
+    characters_.push_back(std::move(character));
+  }
+  if (characters_.empty()) {
+    clear();
+    return;
+  }
+  stack_->setCurrentIndex(1);
+  lastStep_ = -2;
+  const bool playing = timeline_->isPlaying();
+  timeline_->pause();
+  timeline_->setFrame(0);
+  timeline_->setClip(view_->frameCount(), view_->frameTimeS());
+  timeline_->setFrame(std::min(frame, view_->frameCount() - 1));
+  showFrame(timeline_->frame());
+  if (playing && keepFrame) timeline_->play();
+}
+
+int PlaybackPanel::currentStep() const {
+  if (characters_.empty()) return -1;
+  const auto& steps = characters_.front().steps;
+  const int frame = view_->characterFrame(0, timeline_->frame());
+  for (size_t i = 0; i < steps.size(); ++i) {
+    if (frame >= steps[i].startFrame && frame < steps[i].endFrame) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void PlaybackPanel::seekToStep(int stepIndex) {
+  if (characters_.empty()) return;
+  const auto& steps = characters_.front().steps;
+  if (stepIndex < 0 || stepIndex >= static_cast<int>(steps.size())) return;
+  timeline_->pause();
+  // The first character is the timeline's clock: its frames are timeline frames.
+  timeline_->setFrame(steps[static_cast<size_t>(stepIndex)].startFrame);
+}
+
+void PlaybackPanel::showFrame(int frame) {
+  if (characters_.empty()) return;
+  view_->setFrame(frame);
+  host_->refresh();
+  const int step = currentStep();
+  if (step != lastStep_) {
+    lastStep_ = step;
+    QString text;
+    if (step >= 0) {
+      const PlaybackCharacter& first = characters_.front();
+      const Step& s = first.steps[static_cast<size_t>(step)];
+      text = tr("step %1 (%2").arg(step).arg(QString::fromLatin1(footName(s.foot)));
+      if (static_cast<size_t>(step) < first.stepActions.size() &&
+          !first.stepActions[static_cast<size_t>(step)].empty())
+        text += QStringLiteral(", ") +
+                QString::fromStdString(first.stepActions[static_cast<size_t>(step)]);
+      text += tr(", %1 m/s)").arg(s.speedMps, 0, 'f', 2);
+    }
+    timeline_->setStepText(text);
+    emit stepChanged(step);
+  }
+  emit frameChanged(frame);
+}
+
+void PlaybackPanel::exportFramePng(const std::filesystem::path& path) {
+  views::ExportOptions options;
+  const double ratio = host_->devicePixelRatioF();
+  options.size = {std::max(16, static_cast<int>(host_->width() * ratio)),
+                  std::max(16, static_cast<int>(host_->height() * ratio))};
+  views::exportPng(*view_, path, options);
+  host_->refresh();
+}
+
+}  // namespace stepgraph::studio

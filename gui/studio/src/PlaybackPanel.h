@@ -1,0 +1,80 @@
+#pragma once
+// The 3D view: skeleton playback (views::SkeletonView in a QVTKOpenGLNativeWidget) with its
+// timeline. The first character drives the timeline and the step read-out; further characters
+// (a synthesis beside its nearest real take) play in sync by time.
+
+#include <QWidget>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "stepgraph/analytics/Contacts.h"
+#include "stepgraph/analytics/Motion.h"
+#include "stepgraph/analytics/Steps.h"
+#include "stepgraph/views/SkeletonView.h"
+
+class QCheckBox;
+class QLabel;
+class QStackedWidget;
+
+namespace stepgraph::studio {
+
+class Timeline;
+class VtkHost;
+
+struct PlaybackCharacter {
+  std::shared_ptr<const Motion> motion;
+  std::optional<FootContacts> contacts;
+  std::vector<Step> steps;               ///< for the read-out (first character only)
+  std::vector<std::string> stepActions;  ///< per step: the phase it belongs to (may be empty)
+  QString label;
+  Eigen::Vector3d offsetM = Eigen::Vector3d::Zero();  ///< drawn shifted (scene, Y up)
+};
+
+class PlaybackPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PlaybackPanel(QWidget* parent = nullptr);
+  ~PlaybackPanel() override;
+
+  /// Replaces what is shown; keeps the frame when `keepFrame` and it is still in range.
+  void setCharacters(std::vector<PlaybackCharacter> characters, bool keepFrame = false);
+  void clear();
+  bool hasCharacters() const { return !characters_.empty(); }
+  const std::vector<PlaybackCharacter>& characters() const { return characters_; }
+
+  Timeline* timeline() const { return timeline_; }
+  views::SkeletonView& view() const { return *view_; }
+  VtkHost* host() const { return host_; }
+
+  /// Seeks to the first frame of a step of the first character.
+  void seekToStep(int stepIndex);
+  /// Index of the first character's step at the current frame, -1 outside every step.
+  int currentStep() const;
+  void setFollowRoot(bool follow);
+  bool followRoot() const;
+  /// PNG of the current frame as shown (through views::exportPng at the widget's size).
+  void exportFramePng(const std::filesystem::path& path);
+
+ signals:
+  void frameChanged(int frame);
+  void stepChanged(int stepIndex);
+
+ private:
+  void showFrame(int frame);
+  void applyOptions();
+
+  std::unique_ptr<views::SkeletonView> view_;
+  std::vector<PlaybackCharacter> characters_;
+  QStackedWidget* stack_ = nullptr;
+  VtkHost* host_ = nullptr;
+  Timeline* timeline_ = nullptr;
+  QCheckBox* follow_ = nullptr;
+  QCheckBox* contacts_ = nullptr;
+  QCheckBox* trail_ = nullptr;
+  QCheckBox* labels_ = nullptr;
+  int lastStep_ = -2;
+};
+
+}  // namespace stepgraph::studio

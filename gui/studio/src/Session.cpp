@@ -1,0 +1,210 @@
+#include "Session.h"
+
+#include <QFileInfo>
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "stepgraph/io/ClipLoader.h"
+
+namespace stepgraph::studio {
+
+namespace {
+
+std::string countText(size_t n, const char* singular, const char* plural) {
+  return std::to_string(n) + " " + (n == 1 ? singular : plural);
+}
+
+TakeRow takeRow(const TakeAnalysis& t, const TransitionWindow* window,
+                const TransitionGraph* graph) {
+  TakeRow row;
+  row.take = t.take;
+  row.label = t.sourceId + (t.mirrored ? " (mirrored)" : "");
+  row.stepCount = static_cast<int>(t.steps.steps.size());
+  if (!t.labels.empty()) {
+    std::string labels;
+    for (const std::string& l : t.labels) labels += (labels.empty() ? "" : ">") + l;
+    row.details.push_back("labels: " + labels +
+                          (t.labelsFromClassification ? " (from the step classes)" : ""));
+  }
+  for (const std::string& note : t.notes) row.details.push_back(note);
+
+  if (t.failed) {
+    row.status = TakeStatus::Dropped;
+    row.summary = "dropped: not analysed";
+    row.details.push_back(t.error);
+    return row;
+  }
+  // Dropped from this transition: its window had no steps, or the alignment skipped it.
+  if (window) {
+    bool aligned = false;
+    if (graph) {
+      for (const TakeAlignment& a : graph->takes) aligned |= a.take == t.take;
+    }
+    if (window->empty() || !aligned) {
+      row.status = TakeStatus::Dropped;
+      row.summary = "dropped from this transition";
+      row.details.push_back(window->empty() ? "no steps fall in this transition's window"
+                                            : "the alignment skipped this take");
+    } else {
+      int dropped = 0;
+      for (unsigned char k : window->kept) dropped += k ? 0 : 1;
+      row.details.push_back(countText(window->kept.size(), "step", "steps") + " in the window, " +
+                            countText(static_cast<size_t>(dropped), "step", "steps") +
+                            " outside the trimmed window; key step " +
+                            std::to_string(window->keyStepIndex));
+    }
+  }
+  for (const PhaseDisagreement& d : t.disagreements) row.details.push_back(d.message);
+  for (const std::string& w : t.warnings) row.details.push_back("warning: " + w);
+  for (const Anomaly& a : t.anomalies) row.details.push_back("anomaly: " + a.message);
+  if (row.status == TakeStatus::Dropped) return row;
+
+  int major = 0;
+  for (const PhaseDisagreement& d : t.disagreements) major += d.major ? 1 : 0;
+  if (!t.disagreements.empty()) {
+    row.status = TakeStatus::Disagreements;
+    row.summary = countText(t.disagreements.size(), "disagreement", "disagreements");
+    if (major > 0) row.summary += " (" + std::to_string(major) + " major)";
+    if (!t.warnings.empty())
+      row.summary += ", " + countText(t.warnings.size(), "warning", "warnings");
+  } else if (!t.warnings.empty()) {
+    row.status = TakeStatus::Warnings;
+    row.summary = countText(t.warnings.size(), "warning", "warnings");
+  } else {
+    row.status = TakeStatus::Loaded;
+    row.summary = "loaded, " + countText(t.steps.steps.size(), "step", "steps");
+  }
+  return row;
+}
+
+}  // namespace
+
+std::pair<std::string, bool> Session::splitTakeName(const std::string& takeName) {
+  static const std::string suffix = "#mirror";
+  if (takeName.size() > suffix.size() &&
+      takeName.compare(takeName.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return {takeName.substr(0, takeName.size() - suffix.size()), true};
+  return {takeName, false};
+}
+
+std::string Session::takeName(const std::string& id, bool mirrored) {
+  return mirrored ? id + "#mirror" : id;
+}
+
+QString Session::title() const {
+  QString what;
+  if (inputs.size() == 1) {
+    what = QFileInfo(inputs.front()).fileName();
+    if (what.isEmpty()) what = inputs.front();
+  } else {
+    what = QObject::tr("%1 inputs").arg(inputs.size());
+  }
+  QString text = QObject::tr("%1: %2 takes, %3 transitions")
+                     .arg(what)
+                     .arg(takes.size())
+                     .arg(result.table.graphs.size());
+  if (!failures.empty()) text += QObject::tr(", %1 failed to load").arg(failures.size());
+  return text;
+}
+
+const TakeInput* Session::input(const std::string& id) const {
+  for (const TakeInput& t : takes) {
+    if (t.source.id == id) return &t;
+  }
+  return nullptr;
+}
+
+const TakeAnalysis* Session::analysis(const std::string& name) const {
+  for (const TakeAnalysis& t : result.takes) {
+    if (t.take == name) return &t;
+  }
+  return nullptr;
+}
+
+std::shared_ptr<const Motion> Session::prepared(const std::string& name) const {
+  {
+    const std::lock_guard<std::mutex> lock(cacheMutex_);
+    if (const auto it = prepared_.find(name); it != prepared_.end()) return it->second;
+  }
+  const auto [id, mirrored] = splitTakeName(name);
+  const TakeInput* in = input(id);
+  if (!in || in->motion.frameCount() == 0) return nullptr;
+  auto motion = std::make_shared<const Motion>(prepareMotion(in->motion, mirrored, options));
+  const std::lock_guard<std::mutex> lock(cacheMutex_);
+  return prepared_.emplace(name, std::move(motion)).first->second;
+}
+
+std::vector<std::pair<std::string, std::string>> Session::transitionsOf(
+    const std::string& name) const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [pair, graph] : result.table.graphs) {
+    for (const TakeAlignment& a : graph.takes) {
+      if (a.take == name) {
+        out.push_back(pair);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+ClipProvider& Session::clipProvider() const {
+  const std::lock_guard<std::mutex> lock(cacheMutex_);
+  // The same in-memory provider the command line's evaluation uses: prepared motions and
+  // contacts exactly as the analysis made them.
+  if (!clips_) clips_ = std::make_unique<io::DatasetClipProvider>(takes, options);
+  return *clips_;
+}
+
+SessionTree Session::tree() const {
+  SessionTree tree;
+  std::vector<std::string> order;  // participants in take order
+  std::map<std::string, ParticipantRow> participants;
+  std::map<std::string, std::map<std::pair<std::string, std::string>, TransitionRow>> transitions;
+  for (const TakeAnalysis& t : result.takes) {
+    const std::string who = t.participant.empty() ? std::string("(no participant)") : t.participant;
+    if (!participants.count(who)) {
+      order.push_back(who);
+      participants[who].name = who;
+    }
+    ++tree.takeCount;
+    bool placed = false;
+    for (const TransitionWindow& w : t.transitions) {
+      const auto key = std::make_pair(w.origin, w.target);
+      TransitionRow& row = transitions[who][key];
+      row.origin = w.origin;
+      row.target = w.target;
+      row.takes.push_back(takeRow(t, &w, result.table.findGraph(w.origin, w.target)));
+      placed = true;
+    }
+    if (!placed) participants[who].otherTakes.push_back(takeRow(t, nullptr, nullptr));
+  }
+  for (const std::string& who : order) {
+    ParticipantRow row = participants[who];
+    for (auto& [key, transition] : transitions[who]) {
+      if (const TransitionGraph* g = result.table.findGraph(key.first, key.second)) {
+        transition.note = "key at " + std::string(keyExtremeName(g->extreme)) + ", " +
+                          std::to_string(g->stepsBefore) + "+1+" + std::to_string(g->stepsAfter) +
+                          " steps";
+      } else {
+        transition.note = "not measured";
+      }
+      row.transitions.push_back(std::move(transition));
+    }
+    tree.participants.push_back(std::move(row));
+  }
+  for (const auto& [key, graph] : result.table.graphs) {
+    if (!graph.derived) continue;
+    TransitionRow row;
+    row.origin = key.first;
+    row.target = key.second;
+    row.derived = true;
+    row.note = "derived from " + graph.derivedFrom;
+    tree.derived.push_back(std::move(row));
+  }
+  for (const io::LoadFailure& f : failures) tree.failures.push_back({f.file, f.text()});
+  return tree;
+}
+
+}  // namespace stepgraph::studio

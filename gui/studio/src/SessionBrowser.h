@@ -1,0 +1,55 @@
+#pragma once
+// The session browser: a tree of participant > transition > take with each take's status
+// (loaded, warnings, classification disagreements, dropped) and, at the end, every file that
+// failed to load with its error.
+
+#include <QWidget>
+
+#include "SessionTree.h"
+
+class QLabel;
+class QLineEdit;
+class QTreeWidget;
+class QTreeWidgetItem;
+
+namespace stepgraph::studio {
+
+class SessionBrowser : public QWidget {
+  Q_OBJECT
+ public:
+  enum Kind { ParticipantItem = 1, TransitionItem, TakeItem, FailureItem, GroupItem };
+  enum Role { KindRole = Qt::UserRole + 1, OriginRole, TargetRole, TakeRole };
+
+  explicit SessionBrowser(QWidget* parent = nullptr);
+
+  void setTree(const SessionTree& tree, const QString& title);
+  void clear(const QString& message = {});
+  QTreeWidget* tree() const { return tree_; }
+
+  /// Selects (and scrolls to) a node without emitting the selection signals.
+  bool selectTransition(const QString& origin, const QString& target);
+  bool selectTake(const QString& take, const QString& origin, const QString& target);
+  /// The item of a take (under the given transition, or the first one anywhere).
+  QTreeWidgetItem* findTake(const QString& take, const QString& origin = {},
+                            const QString& target = {}) const;
+  QTreeWidgetItem* findTransition(const QString& origin, const QString& target) const;
+  QList<QTreeWidgetItem*> failureItems() const;
+
+ signals:
+  void transitionSelected(const QString& origin, const QString& target);
+  /// origin/target are empty for a take outside every transition.
+  void takeSelected(const QString& take, const QString& origin, const QString& target);
+
+ private:
+  void onSelectionChanged();
+  void applyFilter(const QString& text);
+  QTreeWidgetItem* addTake(QTreeWidgetItem* parent, const TakeRow& row, const TransitionRow* t);
+  QTreeWidgetItem* addTransition(QTreeWidgetItem* parent, const TransitionRow& row);
+
+  QLabel* title_ = nullptr;
+  QLineEdit* filter_ = nullptr;
+  QTreeWidget* tree_ = nullptr;
+  bool quiet_ = false;
+};
+
+}  // namespace stepgraph::studio

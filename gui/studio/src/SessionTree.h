@@ -1,0 +1,48 @@
+#pragma once
+// What the session browser shows, computed from a session without Qt widgets (so the rules
+// are testable): participant > transition > take, each take with its status, plus the derived
+// transitions and the files that failed to load.
+
+#include <string>
+#include <vector>
+
+namespace stepgraph::studio {
+
+enum class TakeStatus { Loaded, Warnings, Disagreements, Dropped, Failed };
+const char* takeStatusName(TakeStatus status);
+
+struct TakeRow {
+  std::string take;   ///< analysis name: manifest id, "#mirror" appended for a mirrored copy
+  std::string label;  ///< shown text
+  TakeStatus status = TakeStatus::Loaded;
+  std::string summary;               ///< one line for the status column
+  std::vector<std::string> details;  ///< warnings, disagreements, why dropped (tooltip)
+  int stepCount = 0;
+};
+
+struct TransitionRow {
+  std::string origin, target;
+  bool derived = false;
+  std::string note;  ///< "derived from run>walk", "3 takes, key at max"
+  std::vector<TakeRow> takes;
+};
+
+struct ParticipantRow {
+  std::string name;
+  std::vector<TransitionRow> transitions;
+  std::vector<TakeRow> otherTakes;  ///< takes in no transition (steady locomotion)
+};
+
+struct FailureRow {
+  std::string file;
+  std::string message;  ///< the full "file:line: message"
+};
+
+struct SessionTree {
+  std::vector<ParticipantRow> participants;
+  std::vector<TransitionRow> derived;  ///< graphs without takes of their own
+  std::vector<FailureRow> failures;
+  int takeCount = 0;
+};
+
+}  // namespace stepgraph::studio
