@@ -1,16 +1,349 @@
-// stepgraph inspect (placeholder until its issue lands)
+// stepgraph inspect FILE... [--json] [--frame N]... [--unit-scale M] [--frame-time S]
+//                  [--skip-frames N] [--skeleton F.asf]
+// What a motion file holds and how stepgraph reads it: format, frames and timing, the unit guess,
+// the skeleton, root speed, load warnings (synthetic T-pose, teleports) and, on request, world
+// joint positions at given file frames. Every file is reported even when others fail.
+// Exit codes: 0 when every file loaded (and every requested frame exists), 1 when any file
+// failed, 2 for usage errors.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "Commands.h"
+#include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/io/MotionIO.h"
 
 namespace stepgraph::cli {
 
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+struct InspectArgs {
+  std::vector<std::string> files;
+  bool json = false;
+  std::vector<int> frames;
+  double unitScaleM = 0.0;
+  double frameTimeS = 0.0;
+  int skipFrames = 0;
+  std::string skeleton;
+};
+
+const char* axisName(Axis axis) {
+  switch (axis) {
+    case Axis::X:
+      return "+X";
+    case Axis::Y:
+      return "+Y";
+    default:
+      return "+Z";
+  }
+}
+
+const char* anomalyKind(Anomaly::Kind kind) {
+  return kind == Anomaly::Kind::TPoseFrame ? "tpose" : "root_teleport";
+}
+
+// The joint that carries the capture's trajectory: the root, unless the root stays put and a
+// child with position channels moves instead (Bandai Namco's joint_Root / Hips).
+int trajectoryJoint(const Motion& motion, const std::vector<Eigen::Vector3d>& positions) {
+  const int n = motion.jointCount();
+  auto travel = [&](int j) {
+    double sum = 0.0;
+    for (int f = 1; f < motion.frameCount(); ++f) {
+      sum += (positions[static_cast<size_t>(f * n + j)] -
+              positions[static_cast<size_t>((f - 1) * n + j)])
+                 .norm();
+    }
+    return sum;
+  };
+  if (travel(0) > 1e-9 || motion.frameCount() < 2) return 0;
+  for (int j : motion.skeleton().children(0)) {
+    const auto& channels = motion.skeleton().joint(j).channels;
+    const bool positionsChannels =
+        std::any_of(channels.begin(), channels.end(), [](Channel c) { return !isRotation(c); });
+    if (positionsChannels && travel(j) > 1e-9) return j;
+  }
+  return 0;
+}
+
+struct Speed {
+  double meanMps = 0.0;
+  double maxMps = 0.0;
+  int joint = 0;
+};
+
+// Horizontal speed (the up axis removed) by central differences over +-50 ms, which keeps
+// marker jitter at 120 Hz from dominating the maximum.
+Speed rootSpeed(const Motion& motion, const std::vector<Eigen::Vector3d>& positions) {
+  Speed speed;
+  const int frames = motion.frameCount();
+  if (frames < 2 || motion.jointCount() == 0) return speed;
+  speed.joint = trajectoryJoint(motion, positions);
+  const int n = motion.jointCount();
+  const int up = static_cast<int>(motion.upAxis());
+  const int k = std::max(1, static_cast<int>(std::lround(0.05 / motion.frameTimeS())));
+  double sum = 0.0;
+  for (int f = 0; f < frames; ++f) {
+    const int a = std::max(0, f - k);
+    const int b = std::min(frames - 1, f + k);
+    Eigen::Vector3d d = positions[static_cast<size_t>(b * n + speed.joint)] -
+                        positions[static_cast<size_t>(a * n + speed.joint)];
+    d[up] = 0.0;
+    const double v = d.norm() / ((b - a) * motion.frameTimeS());
+    sum += v;
+    speed.maxMps = std::max(speed.maxMps, v);
+  }
+  speed.meanMps = sum / frames;
+  return speed;
+}
+
+// Standing height: the taller of the rest pose and the first frame (some rigs' rest poses do
+// not stand, e.g. Bandai Namco's).
+double standingHeightM(const Motion& motion, const std::vector<Eigen::Vector3d>& positions) {
+  double height = restHeightM(motion);
+  if (motion.frameCount() > 0) {
+    const int up = static_cast<int>(motion.upAxis());
+    double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
+    for (int j = 0; j < motion.jointCount(); ++j) {
+      lo = std::min(lo, positions[static_cast<size_t>(j)][up]);
+      hi = std::max(hi, positions[static_cast<size_t>(j)][up]);
+    }
+    height = std::max(height, hi - lo);
+  }
+  return height;
+}
+
+std::vector<std::string> channelNames(const Joint& joint) {
+  std::vector<std::string> names;
+  for (Channel c : joint.channels) names.emplace_back(channelName(c));
+  return names;
+}
+
+struct FileReport {
+  Json json;
+  bool ok = true;
+  std::vector<std::string> errors;
+};
+
+FileReport inspectFile(const std::string& file, const InspectArgs& args) {
+  FileReport report;
+  Json& out = report.json;
+  out["file"] = file;
+  io::LoadOptions options;
+  options.unitScaleM = args.unitScaleM;
+  options.frameTimeS = args.frameTimeS;
+  options.skipFrames = args.skipFrames;
+  options.skeletonPath = args.skeleton;
+  Motion motion;
+  try {
+    motion = io::loadMotion(file, options);
+  } catch (const std::exception& e) {
+    report.ok = false;
+    report.errors.push_back(e.what());
+    out["ok"] = false;
+    out["error"] = e.what();
+    return report;
+  }
+  const MotionSource& source = motion.source();
+  const auto positions = computeAllPositions(motion);
+  const Speed speed = rootSpeed(motion, positions);
+  const int n = motion.jointCount();
+
+  out["ok"] = true;
+  out["format"] = source.format;
+  out["frames"] = motion.frameCount();
+  out["file_frames"] = source.fileFrameCount;
+  out["first_file_frame"] = source.fileFrameOffset;
+  out["frame_time_s"] = motion.frameTimeS();
+  out["duration_s"] = motion.durationS();
+  out["unit_scale_m"] = source.unitScaleM;
+  out["units_guess"] = source.unitsGuess;
+  out["up_axis"] = axisName(motion.upAxis());
+  out["height_m"] = standingHeightM(motion, positions);
+  Json joints = Json::array();
+  for (const Joint& joint : motion.skeleton().joints()) {
+    Json j;
+    j["name"] = joint.name;
+    j["parent"] =
+        joint.parent < 0 ? Json(nullptr) : Json(motion.skeleton().joint(joint.parent).name);
+    j["channels"] = channelNames(joint);
+    j["end_site"] = joint.isEndSite;
+    joints.push_back(std::move(j));
+  }
+  out["joints"] = std::move(joints);
+  out["root_speed_mps"] = {{"mean", speed.meanMps},
+                           {"max", speed.maxMps},
+                           {"joint", motion.skeleton().joint(speed.joint).name}};
+  out["warnings"] = source.warnings;
+  Json anomalies = Json::array();
+  for (const Anomaly& a : source.anomalies) {
+    anomalies.push_back(
+        {{"kind", anomalyKind(a.kind)}, {"frame", a.frame}, {"message", a.message}});
+  }
+  out["anomalies"] = std::move(anomalies);
+
+  Json framePositions = Json::object();
+  for (int fileFrame : args.frames) {
+    const int f = fileFrame - source.fileFrameOffset;
+    if (fileFrame >= source.fileFrameCount) {
+      report.errors.push_back(file + ": frame " + std::to_string(fileFrame) +
+                              " does not exist: expected a file frame 0.." +
+                              std::to_string(source.fileFrameCount - 1));
+      continue;
+    }
+    if (f < 0) {
+      report.errors.push_back(file + ": frame " + std::to_string(fileFrame) +
+                              " was skipped (--skip-frames " + std::to_string(args.skipFrames) +
+                              "): expected a frame from " + std::to_string(source.fileFrameOffset));
+      continue;
+    }
+    Json pose = Json::object();
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector3d& p = positions[static_cast<size_t>(f * n + j)];
+      pose[motion.skeleton().joint(j).name] = {p.x(), p.y(), p.z()};
+    }
+    framePositions[std::to_string(fileFrame)] = std::move(pose);
+  }
+  out["positions"] = std::move(framePositions);
+  if (!report.errors.empty()) {
+    report.ok = false;
+    out["ok"] = false;
+    std::string all;
+    for (const auto& e : report.errors) all += (all.empty() ? "" : "; ") + e;
+    out["error"] = all;
+  }
+  return report;
+}
+
+std::string fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+std::string general(double value) {
+  std::ostringstream s;
+  s.precision(6);
+  s << value;
+  return s.str();
+}
+
+void printHuman(const Json& r, std::ostream& out) {
+  out << r["file"].get<std::string>() << "\n";
+  if (r.contains("format")) {
+    const int frames = r["frames"].get<int>();
+    const int first = r["first_file_frame"].get<int>();
+    const double dt = r["frame_time_s"].get<double>();
+    out << "  format      " << r["format"].get<std::string>() << "\n";
+    out << "  frames      " << frames << " (file frames " << first << ".." << first + frames - 1
+        << " of " << r["file_frames"].get<int>() << "), " << general(dt) << " s per frame ("
+        << fixed(1.0 / dt, 1) << " fps), " << fixed(r["duration_s"].get<double>(), 3) << " s\n";
+    out << "  units       " << r["units_guess"].get<std::string>() << ": "
+        << general(r["unit_scale_m"].get<double>()) << " m per file unit; up "
+        << r["up_axis"].get<std::string>() << "; height " << fixed(r["height_m"].get<double>(), 3)
+        << " m\n";
+    int animated = 0, sites = 0, channels = 0;
+    for (const auto& j : r["joints"]) {
+      sites += j["end_site"].get<bool>() ? 1 : 0;
+      animated += j["channels"].empty() ? 0 : 1;
+      channels += static_cast<int>(j["channels"].size());
+    }
+    out << "  skeleton    " << r["joints"].size() << " joints (" << animated << " animated, "
+        << sites << " end sites), " << channels << " channels\n";
+    const auto& speed = r["root_speed_mps"];
+    out << "  root speed  mean " << fixed(speed["mean"].get<double>(), 3) << " m/s, max "
+        << fixed(speed["max"].get<double>(), 3) << " m/s (horizontal, joint "
+        << speed["joint"].get<std::string>() << ")\n";
+    if (!r["warnings"].empty()) {
+      out << "  warnings\n";
+      for (const auto& w : r["warnings"]) out << "    - " << w.get<std::string>() << "\n";
+    }
+    out << "  joints\n";
+    // Indented by depth (joints are stored parents first).
+    std::vector<int> depth;
+    std::vector<std::string> names;
+    for (const auto& j : r["joints"]) {
+      int d = 0;
+      if (!j["parent"].is_null()) {
+        const std::string parent = j["parent"].get<std::string>();
+        for (size_t k = 0; k < names.size(); ++k) {
+          if (names[k] == parent) d = depth[k] + 1;
+        }
+      }
+      depth.push_back(d);
+      names.push_back(j["name"].get<std::string>());
+      out << "    " << std::string(static_cast<size_t>(2 * d), ' ') << names.back();
+      if (j["end_site"].get<bool>()) out << " (end site)";
+      for (const auto& c : j["channels"]) out << " " << c.get<std::string>();
+      out << "\n";
+    }
+    for (const auto& [frame, joints] : r["positions"].items()) {
+      out << "  positions at file frame " << frame << " (m)\n";
+      for (const auto& [name, p] : joints.items()) {
+        out << "    " << name << "  " << fixed(p[0].get<double>(), 6) << " "
+            << fixed(p[1].get<double>(), 6) << " " << fixed(p[2].get<double>(), 6) << "\n";
+      }
+    }
+  }
+  if (r.contains("error")) out << "  error       " << r["error"].get<std::string>() << "\n";
+}
+
+int runInspect(const InspectArgs& args) {
+  Json all = Json::array();
+  bool allOk = true;
+  for (size_t i = 0; i < args.files.size(); ++i) {
+    const FileReport report = inspectFile(args.files[i], args);
+    for (const auto& e : report.errors) std::cerr << "stepgraph inspect: " << e << "\n";
+    allOk = allOk && report.ok;
+    if (args.json) {
+      all.push_back(report.json);
+    } else {
+      if (i > 0) std::cout << "\n";
+      printHuman(report.json, std::cout);
+    }
+  }
+  if (args.json) std::cout << all.dump(2) << "\n";
+  std::cout.flush();
+  return allOk ? 0 : 1;
+}
+
+}  // namespace
+
 void addInspectCommand(CLI::App& app, int& exitCode) {
-  auto* cmd = app.add_subcommand("inspect", "(inspect: not built yet)");
-  cmd->callback([&exitCode] {
-    std::cerr << "stepgraph inspect: not available in this build\n";
-    exitCode = 2;
-  });
+  auto args = std::make_shared<InspectArgs>();
+  auto* cmd = app.add_subcommand(
+      "inspect", "Show what motion files hold (BVH, ASF/AMC) and how stepgraph reads them");
+  cmd->add_option("files", args->files,
+                  "Motion files: .bvh, .amc (skeleton: the .asf next to it), .asf")
+      ->required();
+  cmd->add_flag("--json", args->json, "One JSON object per file, in a JSON array on stdout");
+  cmd->add_option(
+         "--frame", args->frames,
+         "World joint positions (metres, file axes) at this 0-based file frame; repeatable")
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()))
+      ->allow_extra_args(false);
+  cmd->add_option("--unit-scale", args->unitScaleM,
+                  "Metres per file unit, overriding the unit guessed from skeleton height")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--frame-time", args->frameTimeS,
+                  "Seconds per frame, overriding the file's (AMC default: 1/120 s)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--skip-frames", args->skipFrames,
+                  "Drop this many leading file frames (e.g. the CMU BVH T-pose frame 0)")
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+  cmd->add_option("--skeleton", args->skeleton,
+                  "The .asf skeleton of .amc files (default: the "
+                  ".asf in the same folder)");
+  cmd->callback([args, &exitCode] { exitCode = runInspect(*args); });
 }
 
 }  // namespace stepgraph::cli

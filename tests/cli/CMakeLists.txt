@@ -1,1 +1,10 @@
-
+# End-to-end tests of the `stepgraph` executable: every *.cpp here joins cli_tests, which runs
+# the real binary (its path: STEPGRAPH_CLI_PATH; helpers in CliRunner.h).
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(CLI_TESTS AND TARGET stepgraph)
+  stepgraph_add_gtest(cli_tests SOURCES ${CLI_TESTS}
+                      LIBS stepgraph_io stepgraph_analytics nlohmann_json::nlohmann_json
+                      LABELS cli)
+  add_dependencies(cli_tests stepgraph)
+  target_compile_definitions(cli_tests PRIVATE STEPGRAPH_CLI_PATH="$<TARGET_FILE:stepgraph>")
+endif()

@@ -1,0 +1,64 @@
+#pragma once
+// Runs the real `stepgraph` executable (STEPGRAPH_CLI_PATH, or the environment variable of the
+// same name) and captures its exit code, stdout and stderr.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace stepgraph::test {
+
+struct CliResult {
+  int exitCode = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string cliPath() {
+  const char* env = std::getenv("STEPGRAPH_CLI_PATH");
+  return (env && *env) ? env : STEPGRAPH_CLI_PATH;
+}
+
+inline std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// Runs `stepgraph args...` with the given working folder (empty: the current one).
+inline CliResult runCli(const std::vector<std::string>& args,
+                        const std::filesystem::path& workDir = {}) {
+  static int counter = 0;
+  const auto errPath =
+      std::filesystem::temp_directory_path() /
+      ("stepgraph-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".err");
+  std::string command;
+  if (!workDir.empty()) command += "cd " + shellQuote(workDir.string()) + " && ";
+  command += shellQuote(cliPath());
+  for (const auto& a : args) command += " " + shellQuote(a);
+  command += " 2>" + shellQuote(errPath.string());
+  CliResult result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return result;
+  char buffer[65536];
+  size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(errPath);
+  std::stringstream ss;
+  ss << err.rdbuf();
+  result.err = ss.str();
+  std::error_code ec;
+  std::filesystem::remove(errPath, ec);
+  return result;
+}
+
+}  // namespace stepgraph::test
