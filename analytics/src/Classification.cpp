@@ -23,10 +23,10 @@ void validateClassificationConfig(const ClassificationConfig& c) {
 }
 
 ActionClass classifyStep(const Step& step, const ClassificationConfig& c) {
-  if (step.supportRiseM >= c.stairMinRiseM && step.rootRiseM >= c.stairMinRootRiseM) {
+  if (step.supportRiseM >= c.stairMinRiseM && step.stairRootRiseM >= c.stairMinRootRiseM) {
     return ActionClass::StairsUp;
   }
-  if (step.supportRiseM <= -c.stairMinRiseM && step.rootRiseM <= -c.stairMinRootRiseM) {
+  if (step.supportRiseM <= -c.stairMinRiseM && step.stairRootRiseM <= -c.stairMinRootRiseM) {
     return ActionClass::StairsDown;
   }
   if (step.flight) {

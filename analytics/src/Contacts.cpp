@@ -134,6 +134,9 @@ void validateContactConfig(const ContactConfig& c) {
   require(c.minContactS >= 0.0, "min_contact_s must be >= 0");
   require(c.minGapS >= 0.0, "min_gap_s must be >= 0");
   require(c.floorQuantile >= 0.0 && c.floorQuantile <= 0.5, "floor_quantile must be in [0, 0.5]");
+  require(c.slideSpeedMps >= 0.0, "slide_speed_mps must be >= 0");
+  require(c.slideHeightM >= 0.0, "slide_height_m must be >= 0");
+  require(c.slideMaxUpSpeedMps >= 0.0, "slide_max_up_speed_mps must be >= 0");
   require(c.newLevelMinContactS >= 0.0, "new_level_min_contact_s must be >= 0");
   require(c.weightTransferS >= 0.0, "weight_transfer_s must be >= 0");
 }
@@ -187,19 +190,31 @@ FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vecto
     }
     const std::vector<double> speed =
         detail::speedSeries(track, dt, halfSpan, [](const Eigen::Vector3d& d) { return d; });
-    signal[s].still = detail::hysteresis(
+    const std::vector<unsigned char> slow = detail::hysteresis(
         frames, [&](int f) { return speed[static_cast<size_t>(f)] < config.onSpeedMps; },
         [&](int f) { return speed[static_cast<size_t>(f)] <= config.offSpeedMps; });
-    // The joint's planted height: a low quantile of its heights while still. Swing frames
+    // The joint's planted height: a low quantile of its heights while slow. Swing frames
     // would only dilute the floor's share (a stair take visits the floor briefly).
-    std::vector<double> stillHeights;
+    std::vector<double> slowHeights;
     for (int f = 0; f < frames; ++f) {
-      if (signal[s].still[static_cast<size_t>(f)])
-        stillHeights.push_back(height[static_cast<size_t>(f)]);
+      if (slow[static_cast<size_t>(f)]) slowHeights.push_back(height[static_cast<size_t>(f)]);
     }
-    constexpr size_t kMinStillFrames = 10;
-    plantedM[s] = detail::quantile(stillHeights.size() >= kMinStillFrames ? stillHeights : height,
+    constexpr size_t kMinSlowFrames = 10;
+    plantedM[s] = detail::quantile(slowHeights.size() >= kMinSlowFrames ? slowHeights : height,
                                    config.floorQuantile);
+    // Still = slow, or right at the floor and moving along it: rolling or sliding (heel
+    // rocker, braking). A foot still coming down is not on the floor yet.
+    const std::vector<double> upSpeed = detail::speedSeries(
+        track, dt, halfSpan,
+        [up](const Eigen::Vector3d& d) { return Eigen::Vector3d(0, d[up], 0); });
+    signal[s].still = slow;
+    for (int f = 0; f < frames; ++f) {
+      const auto uf = static_cast<size_t>(f);
+      if (speed[uf] < config.slideSpeedMps && upSpeed[uf] < config.slideMaxUpSpeedMps &&
+          height[uf] - plantedM[s] < config.slideHeightM) {
+        signal[s].still[uf] = 1;
+      }
+    }
     signal[s].heightM.resize(static_cast<size_t>(frames));
     for (int f = 0; f < frames; ++f) {
       signal[s].heightM[static_cast<size_t>(f)] = height[static_cast<size_t>(f)] - plantedM[s];
@@ -224,6 +239,23 @@ FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vecto
     return a.run.first != b.run.first ? a.run.first < b.run.first : a.foot < b.foot;
   });
 
+  // Free fall: the root's vertical acceleration near -g. Second differences over +-0.05 s
+  // keep marker noise (about 1 mm) to a few tenths of a m/s^2.
+  const int root = locomotionRootJoint(motion, positions);
+  const int accSpan = detail::framesFor(0.05, dt);
+  constexpr double kGravityMps2 = 9.81;
+  std::vector<unsigned char> freeFall(static_cast<size_t>(frames), 0);
+  for (int f = accSpan; f + accSpan < frames; ++f) {
+    auto rootUp = [&](int g) {
+      return positions[static_cast<size_t>(g) * static_cast<size_t>(jointCount) +
+                       static_cast<size_t>(root)][up];
+    };
+    const double spanS = accSpan * dt;
+    const double accMps2 =
+        (rootUp(f + accSpan) - 2.0 * rootUp(f) + rootUp(f - accSpan)) / (spanS * spanS);
+    freeFall[static_cast<size_t>(f)] = accMps2 < -0.5 * kGravityMps2 ? 1 : 0;
+  }
+
   // Support levels, in time order. A candidate at the floor, or at a level one of the feet
   // already stands on, is supported; a new level needs evidence of weight (Contacts.h).
   const int newLevelFrames = detail::framesFor(config.newLevelMinContactS, dt);
@@ -237,10 +269,13 @@ FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vecto
     bool supported = near(0.0) || (footHasLevel[self] && near(footLevel[self])) ||
                      (footHasLevel[other] && near(footLevel[other]));
     if (!supported && c.run.length() >= newLevelFrames) {
+      // Weight on the candidate: the other foot swings, or stands at the same level, while
+      // the body is not in free fall (a hop's take-off or a jump's apex is no support).
       int otherMoving = 0;
       int otherTogether = 0;
       for (int f = c.run.first; f <= c.run.last; ++f) {
         const auto uf = static_cast<size_t>(f);
+        if (freeFall[uf]) continue;
         if (!foot[other].still[uf]) {
           ++otherMoving;
         } else if (std::abs(foot[other].heightM[uf] - c.levelM) <= config.onHeightM) {

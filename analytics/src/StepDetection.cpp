@@ -16,9 +16,21 @@ namespace {
 struct Strike {
   int frame = 0;
   Foot foot = Foot::Left;
-  double levelM = 0.0;
+  double levelM = 0.0;      ///< support level of the striking foot's contact
+  double fromLevelM = 0.0;  ///< level the body steps from (see Step::supportRiseM)
   bool bilateral = false;
 };
+
+// The level of `foot`'s most recent contact that began before `frame`; false when none.
+bool levelBefore(const FootContacts& contacts, Foot foot, int frame, double& levelM) {
+  bool found = false;
+  for (const ContactInterval& c : contacts.intervals(foot)) {
+    if (c.first >= frame) break;
+    levelM = c.levelM;
+    found = true;
+  }
+  return found;
+}
 
 // Horizontal components (the two axes other than up) as a vector with the up part zeroed.
 Eigen::Vector3d horizontal(const Eigen::Vector3d& v, int up) {
@@ -32,7 +44,11 @@ std::vector<Strike> findStrikes(const FootContacts& contacts, int separationFram
   for (const Foot foot : {Foot::Left, Foot::Right}) {
     for (const ContactInterval& c : contacts.intervals(foot)) {
       if (c.first == 0) continue;  // already in contact when the take starts
-      all.push_back({c.first, foot, c.levelM, false});
+      // Stepping from the other foot's support (in gait); in a hop, from the same foot's.
+      const Foot other = foot == Foot::Left ? Foot::Right : Foot::Left;
+      double from = c.levelM;
+      if (!levelBefore(contacts, other, c.first, from)) levelBefore(contacts, foot, c.first, from);
+      all.push_back({c.first, foot, c.levelM, from, false});
     }
   }
   std::sort(all.begin(), all.end(), [](const Strike& a, const Strike& b) {
@@ -59,42 +75,6 @@ void validateStepConfig(const StepConfig& config) {
   }
   if (!(config.minFlightS > 0.0))
     throw std::invalid_argument("step config: min_flight_s must be > 0");
-}
-
-int locomotionRootJoint(const Motion& motion, const std::vector<Eigen::Vector3d>& positions) {
-  const int frames = motion.frameCount();
-  const int joints = motion.jointCount();
-  if (frames == 0 || joints == 0) return 0;
-  auto range = [&](int joint) {
-    Eigen::Vector3d lo = positions[static_cast<size_t>(joint)];
-    Eigen::Vector3d hi = lo;
-    for (int f = 1; f < frames; ++f) {
-      const Eigen::Vector3d& p = positions[static_cast<size_t>(f) * static_cast<size_t>(joints) +
-                                           static_cast<size_t>(joint)];
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    return (hi - lo).maxCoeff();
-  };
-  // A root that never moves (Bandai's joint_Root at the origin) is a container: follow the
-  // child that moves most until a joint moves by more than a millimetre.
-  constexpr double kStaticM = 1e-3;
-  int joint = 0;
-  while (frames > 1 && range(joint) < kStaticM) {
-    const std::vector<int> children = motion.skeleton().children(joint);
-    if (children.empty()) break;
-    int best = children.front();
-    double bestRange = range(best);
-    for (const int c : children) {
-      const double r = range(c);
-      if (r > bestRange) {
-        best = c;
-        bestRange = r;
-      }
-    }
-    joint = best;
-  }
-  return joint;
 }
 
 TakeSteps detectSteps(const Motion& motion, const StepConfig& config) {
@@ -181,9 +161,38 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
     s.flight = flightFrames >= minFlightFrames;
     s.doubleSupportRatio = static_cast<double>(doubleFrames) / stepFrames;
     s.strikeLevelM = a.levelM;
-    s.supportRiseM = b.levelM - a.levelM;
+    s.supportRiseM = a.levelM - a.fromLevelM;
+    const int windowStart = i > 0 ? strikes[i - 1].frame : std::max(0, a.frame - stepFrames);
+    s.stairRootRiseM =
+        root[static_cast<size_t>(b.frame)][up] - root[static_cast<size_t>(windowStart)][up];
     s.actionClass = classifyStep(s, config.classes);
     out.steps.push_back(s);
+  }
+
+  // Flight phases over the whole take. Frames before the first and after the last contact
+  // do not count: a flight cut by the take's ends has no measurable length.
+  {
+    int firstContact = frames;
+    int lastContact = -1;
+    for (int f = 0; f < frames; ++f) {
+      if (left[static_cast<size_t>(f)] || right[static_cast<size_t>(f)]) {
+        firstContact = std::min(firstContact, f);
+        lastContact = f;
+      }
+    }
+    for (int f = firstContact; f <= lastContact;) {
+      if (left[static_cast<size_t>(f)] || right[static_cast<size_t>(f)]) {
+        ++f;
+        continue;
+      }
+      int g = f;
+      while (g + 1 <= lastContact && !left[static_cast<size_t>(g + 1)] &&
+             !right[static_cast<size_t>(g + 1)]) {
+        ++g;
+      }
+      if (g - f + 1 >= minFlightFrames) out.flights.push_back({f, g, (g - f + 1) * dt});
+      f = g + 1;
+    }
   }
 
   double locomotionS = 0.0;

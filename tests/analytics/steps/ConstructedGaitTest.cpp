@@ -141,7 +141,8 @@ TEST(ConstructedGait, RunnerHasFlightAndNoDoubleSupport) {
   for (const Step& s : t.steps) {
     EXPECT_NEAR(s.speedMps, p.speedMps, 0.01 * p.speedMps);
     EXPECT_TRUE(s.flight);
-    EXPECT_NEAR(s.flightS, p.stepS - p.stanceS, 2.0 * dt);
+    // The central difference blurs each contact edge by a frame; plants round to frames.
+    EXPECT_NEAR(s.flightS, p.stepS - p.stanceS, 3.0 * dt);
     EXPECT_EQ(s.doubleSupportRatio, 0.0);
     EXPECT_EQ(s.actionClass, ActionClass::Run);
   }
@@ -237,17 +238,16 @@ TEST(ConstructedGait, StairsUpRaiseTheSupportLevelStepByStep) {
   const TakeSteps t = detectSteps(gait.motion);
   SCOPED_TRACE(describe(t));
   expectStepsMatchStrikes(t, gait.strikes);
+  // Each step starts by placing a foot one stair above the other foot: one riser per step.
+  // (The closing strike, the trailing foot joining on the top stair, ends the last step.)
   ASSERT_EQ(t.steps.size(), static_cast<size_t>(p.stairs));
-  for (int i = 0; i + 1 < p.stairs; ++i) {
+  for (int i = 0; i < p.stairs; ++i) {
     const Step& s = t.steps[static_cast<size_t>(i)];
     EXPECT_NEAR(s.supportRiseM, p.riseM, 0.01) << i;
     EXPECT_NEAR(s.rootRiseM, p.riseM, 0.005) << i;
     EXPECT_NEAR(s.strikeLevelM, p.riseM * (i + 1), 0.01) << i;
     EXPECT_EQ(s.actionClass, ActionClass::StairsUp) << i;
   }
-  // The last step brings the trailing foot onto the top stair: no rise of the support.
-  EXPECT_NEAR(t.steps.back().supportRiseM, 0.0, 0.01);
-  EXPECT_NE(t.steps.back().actionClass, ActionClass::StairsUp);
   // Support level: the floor at the start, the top stair at the end.
   EXPECT_NEAR(t.contacts.supportHeightM.front(), t.contacts.floorHeightM, 0.01);
   EXPECT_NEAR(t.contacts.supportHeightM.back(), t.contacts.floorHeightM + p.stairs * p.riseM, 0.01);
@@ -267,7 +267,8 @@ TEST(ConstructedGait, StairsDownLowerTheSupportLevel) {
   const TakeSteps t = detectSteps(gait.motion);
   SCOPED_TRACE(describe(t));
   expectStepsMatchStrikes(t, gait.strikes);
-  for (int i = 0; i + 1 < p.stairs; ++i) {
+  ASSERT_EQ(t.steps.size(), static_cast<size_t>(p.stairs));
+  for (int i = 0; i < p.stairs; ++i) {
     const Step& s = t.steps[static_cast<size_t>(i)];
     EXPECT_NEAR(s.supportRiseM, -p.riseM, 0.01) << i;
     EXPECT_NEAR(s.rootRiseM, -p.riseM, 0.005) << i;

@@ -45,7 +45,8 @@ FootPose footPose(const GaitSpec& spec, const std::vector<Plant>& plants, int fr
     const Plant& a = plants[i - 1];
     const FootPose start = plantedPose(spec, a, a.last, true);
     const double tau = static_cast<double>(frame - a.last) / static_cast<double>(p.first - a.last);
-    const double s = 0.5 - 0.5 * std::cos(kPi * tau);
+    // Leaves at speed (toe-off is quick) and lands softly: a cubic with s'(0) = 1/2, s'(1) = 0.
+    const double s = 0.5 * tau + 2.0 * tau * tau - 1.5 * tau * tau * tau;
     Eigen::Vector3d ankle = start.ankle + (p.ankleM - start.ankle) * s;
     ankle.y() += spec.swingLiftM * std::sin(kPi * tau);
     const Eigen::Vector3d offStart = start.toe - start.ankle;

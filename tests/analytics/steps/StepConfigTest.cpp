@@ -106,12 +106,12 @@ TEST(Classification, RulesInOrder) {
   EXPECT_EQ(classifyStep(s), ActionClass::Jump);
   s.endFoot = Foot::Right;
   s.supportRiseM = 0.17;
-  s.rootRiseM = 0.15;
+  s.stairRootRiseM = 0.15;
   EXPECT_EQ(classifyStep(s), ActionClass::StairsUp);
-  s.rootRiseM = 0.0;  // the support rose but the body did not follow: not a stair
+  s.stairRootRiseM = 0.0;  // the support rose but the body did not follow: not a stair
   EXPECT_EQ(classifyStep(s), ActionClass::Jog);
   s.supportRiseM = -0.17;
-  s.rootRiseM = -0.2;
+  s.stairRootRiseM = -0.2;
   EXPECT_EQ(classifyStep(s), ActionClass::StairsDown);
 }
 

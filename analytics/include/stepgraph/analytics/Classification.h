@@ -2,9 +2,11 @@
 // Per-step action classes (stand, walk, jog, run, jump, stairs_up, stairs_down) from the
 // step's contact pattern (flight, double support, hops, two-footed landings), its speed and
 // its vertical motion. The rules, first match wins:
-//   1. stairs_up / stairs_down: the support level rose (fell) by at least stairMinRiseM over
-//      the step and the root followed by at least stairMinRootRiseM in the same direction.
-//      Stepping onto a stair is the only thing that raises the level carrying a foot.
+//   1. stairs_up / stairs_down: the strike put the foot at least stairMinRiseM above (below)
+//      the support the body stepped from (Step::supportRiseM), and the root moved at least
+//      stairMinRootRiseM the same way between the previous strike and the step's end
+//      (Step::stairRootRiseM). Stepping onto a stair is the only thing that raises the level
+//      carrying a foot.
 //   2. jump: a flight phase that is too long for running (flightS >= jumpMinFlightS), or one
 //      that lifts the root well above its height at the strike (rootApexRiseM >=
 //      jumpMinApexRiseM), or a flight ended by a hop (the same foot strikes again) or started
@@ -43,7 +45,9 @@ struct ClassificationConfig {
   /// Stair risers are 15-20 cm (building codes cap them near 0.18-0.2 m); half a riser keeps
   /// floor noise and kerbs of a few cm out.
   double stairMinRiseM = 0.08;
-  double stairMinRootRiseM = 0.04;
+  /// The body follows the foot onto the stair (by a riser over the two steps around the
+  /// strike); a couple of centimetres the right way rule out a foot set on a box alone.
+  double stairMinRootRiseM = 0.02;
 };
 
 /// Throws std::invalid_argument naming the first inconsistent field.

@@ -4,8 +4,10 @@
 //
 // The rule, per foot (ankle and toe joints, found by name):
 //   1. A joint is *still* while its speed (m/s, 3D) is under onSpeedMps, and stays still until
-//      it exceeds offSpeedMps (hysteresis). The foot is still when its joints are, combined by
-//      ContactConfig::joints (default: ankle OR toe, because the heel is planted from heel
+//      it exceeds offSpeedMps (hysteresis); or while it is within slideHeightM of its planted
+//      height on the floor, slower than slideSpeedMps and hardly moving vertically (rolling
+//      over the heel, braking on a sliding foot). The foot is still when its joints are, combined
+//      by ContactConfig::joints (default: ankle OR toe, because the heel is planted from heel
 //      strike to heel-off and the ball of the foot from foot-flat to toe-off; neither joint
 //      alone covers the whole stance).
 //   2. Each joint's height is measured from its own planted height on the floor: a robust low
@@ -17,9 +19,11 @@
 //      floor or a level already carrying a foot (stairs: contact height rises step by step).
 //      A candidate at a new level (a stair, a box) becomes a support only with evidence that it
 //      carries weight: it lasts newLevelMinContactS and the other foot swings for
-//      weightTransferS meanwhile, or both feet are still at that level together. This is what
-//      tells a foot planted on a stair from one held still in the air (balancing on one leg,
-//      the apex of a jump), which the speed test alone cannot.
+//      weightTransferS meanwhile, or both feet are still at that level together, counting only
+//      frames where the body is not in free fall (root vertical acceleration above -g/2). This
+//      is what tells a foot planted on a stair from one held still in the air (balancing or
+//      hopping on the other leg, the tucked feet at a jump's apex), which the speed test alone
+//      cannot.
 //   4. The per-frame flags then pass a median filter (medianWindowS), gaps shorter than
 //      minGapS are closed and contacts shorter than minContactS are dropped.
 // Positions are world, metres; the up axis is Motion::upAxis().
@@ -75,17 +79,30 @@ ContactJoints contactJointsFromName(const std::string& name);
 /// 120 Hz and resampled to 60 fps, Bandai Namco at 30 fps); the reasoning is given per field.
 /// A take can override any of them (StepConfig values, see StepConfigParams.h).
 struct ContactConfig {
-  /// A planted joint moves only by marker noise and the roll of the foot (a few cm/s), while a
-  /// swinging foot moves at 2-3 times the body speed. 0.45 m/s sits well above the first and
-  /// below the slowest swing (a slow walk), and still catches the short, rolling stance of a
-  /// sprint, whose ankle never quite stops.
-  double onSpeedMps = 0.45;
-  /// Leaving contact needs a clearly moving joint: heel-off and toe-off accelerate fast, while
-  /// 0.2-0.3 m/s of jitter in mid-stance must not split the contact.
-  double offSpeedMps = 0.75;
+  /// A planted joint moves only by marker noise and the roll of the foot (0.05-0.3 m/s in the
+  /// CMU and Bandai takes), while a swinging foot moves at 2-5 m/s. Tuned on the corpus: at
+  /// 0.45 m/s heel strikes of brisk walks (1.6-1.9 m/s) were found 3-5 frames (60 fps) late
+  /// and their double support vanished; at 0.8 m/s the short flights of 30 fps jogs closed
+  /// up. 0.6 m/s keeps 166 of 168 steady-walk steps walking and flight in 97 of 106 steady
+  /// run/jog steps (StepConfig defaults, resampled to 60 fps).
+  double onSpeedMps = 0.6;
+  /// Leaving contact needs a clearly moving joint: heel-off and toe-off accelerate through
+  /// 1 m/s within a frame or two, while 0.3-0.5 m/s of jitter and roll in mid-stance must not
+  /// split the contact.
+  double offSpeedMps = 0.9;
+  /// A joint right at its planted height on the floor (within slideHeightM) counts as still
+  /// up to slideSpeedMps: the ankle rolls over the heel at 0.5-0.8 m/s just after heel strike,
+  /// and a braking foot slides (CMU 127_05's quick stop). Swing feet pass this low (the toe
+  /// clears the floor by only 1-3 cm in mid-swing) but at 3-5 m/s.
+  double slideSpeedMps = 1.2;
+  double slideHeightM = 0.025;
+  /// ... moving along the floor: a foot whose last centimetres of descent still run at
+  /// 0.5-1 m/s has not landed yet (it would make strikes early by a frame or two).
+  double slideMaxUpSpeedMps = 0.3;
   /// Height above the local support level (from each joint's own planted height). A planted
-  /// joint sits within 1-3 cm of its planted height (marker noise, foot roll); a swinging
-  /// foot clears the ground by 5-15 cm.
+  /// joint stays within 1-3 cm of its planted height (marker noise, foot roll); a foot held
+  /// up (balancing, hopping on the other leg) or tucked at a jump's apex is 10 cm or more
+  /// above it. The swing is told apart by speed, not height.
   double onHeightM = 0.06;
   double offHeightM = 0.10;
   /// Span of the central difference used for speeds: 1/30 s smooths 120 Hz marker noise and
@@ -133,6 +150,11 @@ struct FootContacts {
     return foot == Foot::Left ? leftIntervals : rightIntervals;
   }
 };
+
+/// The joint that carries the body's trajectory: joint 0, or, when joint 0 never moves (a static
+/// container such as Bandai's joint_Root), its most moving descendant along the first moving
+/// chain (Bandai's Hips). Step velocities and the support checks follow it.
+int locomotionRootJoint(const Motion& motion, const std::vector<Eigen::Vector3d>& positions);
 
 /// Throws std::invalid_argument naming the first inconsistent field (negative times, off
 /// thresholds below on thresholds, ...).

@@ -34,13 +34,22 @@ struct StepConfig {
   double minFlightS = 0.03;
 };
 
+/// A stretch of frames with neither foot in contact (at least StepConfig::minFlightS long),
+/// inside or outside steps: a jump from standing has its flight before the first strike.
+struct FlightPhase {
+  int first = 0;  ///< inclusive
+  int last = 0;   ///< inclusive
+  double durationS = 0.0;
+};
+
 struct TakeSteps {
   FootContacts contacts;
   std::vector<Step> steps;
   /// Locomotion steps per second: steps that are not `stand`, divided by their summed
   /// duration (1 / mean step duration). 0 when there are none.
   double cadenceStepsPerS = 0.0;
-  int rootJoint = 0;  ///< joint whose horizontal motion gives the step velocity
+  std::vector<FlightPhase> flights;  ///< every flight phase of the take, in order
+  int rootJoint = 0;                 ///< joint whose horizontal motion gives the step velocity
   std::vector<std::string> warnings;
 };
 
@@ -53,9 +62,6 @@ TakeSteps detectSteps(const Motion& motion, const StepConfig& config = {});
 /// Same, with positions already computed (computeAllPositions(motion)).
 TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& positions,
                       const StepConfig& config);
-
-/// The joint the step velocity follows (see the header comment).
-int locomotionRootJoint(const Motion& motion, const std::vector<Eigen::Vector3d>& positions);
 
 // Named parameters for config files, per-take overrides and provenance. Keys are
 // "contact.on_speed_mps", "classes.run_min_speed_mps", "min_flight_s", "feet.left_ankle",

@@ -48,7 +48,14 @@ struct Step {
   double flightS = 0.0;          ///< total time inside the step with neither foot in contact
   double rootApexRiseM = 0.0;    ///< highest root height inside the step minus that at the strike
   double strikeLevelM = 0.0;     ///< support level of the strike contact above the take's floor
-  double supportRiseM = 0.0;     ///< support level at the end strike minus that at the start
+  /// Level of the strike's support minus the level the body steps from (the other foot's
+  /// current or last contact; in a hop, the same foot's last): + one riser on the way up a
+  /// stair, - one on the way down, 0 on the flat.
+  double supportRiseM = 0.0;
+  /// Root height at endFrame minus that at the previous strike (or one step duration before
+  /// startFrame for the first step): the body's rise onto, or drop from, a stair, which going
+  /// down starts before the strike.
+  double stairRootRiseM = 0.0;
 };
 
 }  // namespace stepgraph

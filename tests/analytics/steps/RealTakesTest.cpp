@@ -1,0 +1,234 @@
+// Steps on the real takes of ../shared/mocap (skipped with a message where absent): cadence,
+// alternation, flight, stair rise, Bandai takes, and the phases of 127_04 and 127_05.
+// Every test prints its per-take figures so that a failure can be diagnosed from the log.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+
+#include "RealTakes.h"
+#include "stepgraph/analytics/Phases.h"
+
+namespace stepgraph {
+namespace {
+
+using test::loadPreparedTake;
+using test::takeSummary;
+
+struct Analysed {
+  std::string file;
+  TakeSteps steps;
+};
+
+// Loads and analyses takes, reporting (not hiding) a take that fails to load.
+std::vector<Analysed> analyse(const std::vector<test::ManifestTake>& takes) {
+  std::vector<Analysed> out;
+  for (const test::ManifestTake& take : takes) {
+    try {
+      const Motion motion = loadPreparedTake(take.file);
+      out.push_back({take.file, detectSteps(motion)});
+      std::cout << takeSummary(take.file, out.back().steps) << "\n";
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << take.file << ": " << e.what();
+    }
+  }
+  return out;
+}
+
+TEST(RealTakes, EveryTakeOfTheManifestIsAnalysed) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const auto takes = test::manifestTakes();
+  ASSERT_GE(takes.size(), 79u);
+  const auto analysed = analyse(takes);
+  EXPECT_EQ(analysed.size(), takes.size());
+  for (const Analysed& a : analysed) {
+    SCOPED_TRACE(a.file);
+    // Every take of the corpus is locomotion or jumping: both feet touch the ground.
+    EXPECT_FALSE(a.steps.contacts.leftIntervals.empty());
+    EXPECT_FALSE(a.steps.contacts.rightIntervals.empty());
+  }
+}
+
+// Two CMU "slow walk" takes of subject 07 really walk under 1.4 steps/s: 0.7-0.77 m steps at
+// 0.95 m/s (the manifest's own speed) make 1.24-1.36 steps/s, and the autocorrelation of the
+// ankle height, which knows nothing of contacts, agrees. They are held to that instead; should
+// the detector ever report 1.4 or more for them, this list is wrong and the test says so.
+const std::vector<std::string> kSlowerThanRangeWalks = {"cmu_bvh/07/07_04.bvh",
+                                                        "cmu_bvh/07/07_05.bvh"};
+
+TEST(RealTakes, WalkingCadenceAndAlternation) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const auto takes = test::takesWithActions({"walk"});
+  ASSERT_GE(takes.size(), 20u);
+  for (const test::ManifestTake& take : takes) {
+    const Motion motion = loadPreparedTake(take.file);
+    const TakeSteps t = detectSteps(motion);
+    const double independent = test::autocorrelationCadence(motion, t.contacts.leftAnkle);
+    std::cout << takeSummary(take.file, t) << " | autocorrelation " << independent << "/s\n";
+    SCOPED_TRACE(takeSummary(take.file, t));
+    ASSERT_GE(t.steps.size(), 3u);
+    EXPECT_GE(test::alternationRatio(t.steps), 0.9);
+    // The detector's cadence agrees with the contact-free estimate (within 10 %).
+    if (independent > 0.0) {
+      EXPECT_NEAR(t.cadenceStepsPerS, independent, 0.1 * independent);
+    }
+    const bool slower = std::find(kSlowerThanRangeWalks.begin(), kSlowerThanRangeWalks.end(),
+                                  take.file) != kSlowerThanRangeWalks.end();
+    if (slower) {
+      EXPECT_LT(t.cadenceStepsPerS, 1.4);
+      EXPECT_GT(independent, 0.0);
+      continue;
+    }
+    EXPECT_GE(t.cadenceStepsPerS, 1.4);
+    EXPECT_LE(t.cadenceStepsPerS, 2.4);
+  }
+}
+
+TEST(RealTakes, RunningAndJoggingCadenceAndAlternation) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const auto takes = test::takesWithActions({"run", "jog"});
+  ASSERT_GE(takes.size(), 20u);
+  for (const Analysed& a : analyse(takes)) {
+    SCOPED_TRACE(takeSummary(a.file, a.steps));
+    // The CMU runs last about a second: two or three steps.
+    ASSERT_GE(a.steps.steps.size(), 2u);
+    EXPECT_GE(a.steps.cadenceStepsPerS, 2.2);
+    EXPECT_LE(a.steps.cadenceStepsPerS, 3.6);
+    EXPECT_GE(test::alternationRatio(a.steps.steps), 0.9);
+    // Running has a flight phase in most steps.
+    const auto flights = std::count_if(a.steps.steps.begin(), a.steps.steps.end(),
+                                       [](const Step& s) { return s.flight; });
+    EXPECT_GE(flights, 1);
+  }
+}
+
+TEST(RealTakes, JumpTakesShowAFlightPhase) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  std::vector<test::ManifestTake> takes;
+  for (const auto& t : test::manifestTakes()) {
+    if (t.actions.find("jump") != std::string::npos) takes.push_back(t);
+  }
+  ASSERT_GE(takes.size(), 10u);
+  for (const Analysed& a : analyse(takes)) {
+    SCOPED_TRACE(takeSummary(a.file, a.steps));
+    double longestS = 0.0;
+    for (const FlightPhase& f : a.steps.flights) longestS = std::max(longestS, f.durationS);
+    // Longer than any running flight (0.05-0.2 s).
+    EXPECT_GE(longestS, 0.2);
+  }
+}
+
+TEST(RealTakes, StairTakesRiseOneStairPerStepOnTheWayUp) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  for (const char* file :
+       {"cmu_asfamc/14/14_21.amc", "cmu_asfamc/14/14_22.amc", "cmu_asfamc/14/14_23.amc"}) {
+    const Motion motion = loadPreparedTake(file);
+    const TakeSteps t = detectSteps(motion);
+    std::cout << takeSummary(file, t) << "\n";
+    SCOPED_TRACE(takeSummary(file, t));
+    std::vector<const Step*> up;
+    for (const Step& s : t.steps) {
+      std::cout << "    step " << s.index << " " << footName(s.foot) << " " << s.startS << "-"
+                << s.endS << " s rise " << s.rootRiseM << " m support " << s.supportRiseM << " m v "
+                << s.speedMps << " " << actionClassName(s.actionClass) << "\n";
+      if (s.actionClass == ActionClass::StairsUp) up.push_back(&s);
+    }
+    // Three stairs: at least two steps up (the first may start from the floor mid-stride).
+    EXPECT_GE(up.size(), 2u);
+    for (const Step* s : up) {
+      EXPECT_GE(s->rootRiseM, 0.1) << "step " << s->index;
+      EXPECT_LE(s->rootRiseM, 0.3) << "step " << s->index;
+    }
+    const auto down = std::count_if(t.steps.begin(), t.steps.end(), [](const Step& s) {
+      return s.actionClass == ActionClass::StairsDown;
+    });
+    EXPECT_GE(down, 2);
+    // The phases: up first, then down.
+    const PhaseSegmentation seg = segmentPhasesDetailed(t.steps, {"stairs_up", "stairs_down"});
+    ASSERT_EQ(seg.phases.size(), 2u);
+    for (const Step* s : up) EXPECT_LE(s->index, seg.phases[0].lastStep);
+  }
+}
+
+TEST(RealTakes, BandaiTakesWork) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  std::vector<test::ManifestTake> takes;
+  for (const auto& t : test::manifestTakes()) {
+    if (t.file.rfind("bandai", 0) == 0) takes.push_back(t);
+  }
+  if (takes.empty()) GTEST_SKIP() << "no Bandai Namco takes in the shared folder";
+  for (const Analysed& a : analyse(takes)) {
+    SCOPED_TRACE(takeSummary(a.file, a.steps));
+    EXPECT_NE(a.steps.rootJoint, 0);  // joint_Root is a static container; Hips moves
+    EXPECT_GE(a.steps.steps.size(), 2u);
+  }
+}
+
+TEST(RealTakes, WalkToRunTakePhases) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const char* file = "cmu_asfamc/127/127_04.amc";
+  const TakeSteps t = detectSteps(loadPreparedTake(file));
+  std::cout << takeSummary(file, t) << "\n";
+  const PhaseSegmentation seg = segmentPhasesDetailed(t.steps, {"stand", "walk", "run"});
+  for (const PhaseSpan& p : seg.phases) {
+    std::cout << "    " << p.action << ": steps " << p.firstStep << ".." << p.lastStep << "\n";
+  }
+  for (const PhaseDisagreement& d : seg.disagreements) std::cout << "    " << d.message << "\n";
+  ASSERT_EQ(seg.phases.size(), 3u);
+  const PhaseSpan& walk = seg.phases[1];
+  const PhaseSpan& run = seg.phases[2];
+  // The take walks for one step only (0 -> 1.1 m/s), then runs (to 4.5 m/s) to its end.
+  ASSERT_GE(walk.stepCount(), 1);
+  ASSERT_GE(run.stepCount(), 2);
+  double walkMax = 0.0;
+  for (int i = walk.firstStep; i <= walk.lastStep; ++i) {
+    walkMax = std::max(walkMax, t.steps[static_cast<size_t>(i)].speedMps);
+  }
+  double runMax = 0.0;
+  for (int i = run.firstStep; i <= run.lastStep; ++i) {
+    runMax = std::max(runMax, t.steps[static_cast<size_t>(i)].speedMps);
+  }
+  EXPECT_LT(walkMax, 2.5);
+  EXPECT_GT(runMax, 3.5);  // the take reaches about 4.5 m/s
+  // The walk phase is mostly walking, the run phase mostly running.
+  int walkSteps = 0;
+  for (int i = walk.firstStep; i <= walk.lastStep; ++i) {
+    walkSteps += t.steps[static_cast<size_t>(i)].actionClass == ActionClass::Walk;
+  }
+  EXPECT_GE(2 * walkSteps, walk.stepCount());
+  int runSteps = 0;
+  for (int i = run.firstStep; i <= run.lastStep; ++i) {
+    const ActionClass c = t.steps[static_cast<size_t>(i)].actionClass;
+    runSteps += c == ActionClass::Run || c == ActionClass::Jog;
+  }
+  EXPECT_GE(2 * runSteps, run.stepCount());
+}
+
+TEST(RealTakes, RunToStopTakePhases) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const char* file = "cmu_asfamc/127/127_05.amc";
+  const TakeSteps t = detectSteps(loadPreparedTake(file));
+  std::cout << takeSummary(file, t) << "\n";
+  const PhaseSegmentation seg = segmentPhasesDetailed(t.steps, {"run", "stop"});
+  for (const PhaseSpan& p : seg.phases) {
+    std::cout << "    " << p.action << ": steps " << p.firstStep << ".." << p.lastStep << "\n";
+  }
+  for (const PhaseDisagreement& d : seg.disagreements) std::cout << "    " << d.message << "\n";
+  ASSERT_EQ(seg.phases.size(), 2u);
+  const PhaseSpan& run = seg.phases[0];
+  const PhaseSpan& stop = seg.phases[1];
+  ASSERT_GE(run.stepCount(), 2);
+  ASSERT_GE(stop.stepCount(), 1);
+  // The stop phase is slower than the run, and ends slower than it starts.
+  double runMean = 0.0;
+  for (int i = run.firstStep; i <= run.lastStep; ++i) {
+    runMean += t.steps[static_cast<size_t>(i)].speedMps / run.stepCount();
+  }
+  const double stopLast = t.steps[static_cast<size_t>(stop.lastStep)].speedMps;
+  EXPECT_GT(runMean, 3.0);
+  EXPECT_LT(stopLast, 1.5);
+}
+
+}  // namespace
+}  // namespace stepgraph
