@@ -1,0 +1,300 @@
+// The chart views rendered offscreen: picking agrees with what is drawn, highlights and
+// overlays add what they should, exports honour size, scale, format and atomicity.
+#include <gtest/gtest.h>
+
+#include <vtkImageData.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLUtilities.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "GuiScenes.h"
+#include "GuiTestSupport.h"
+#include "TestData.h"
+#include "stepgraph/views/Export.h"
+#include "stepgraph/views/StepBarsView.h"
+#include "stepgraph/views/VelocityBandView.h"
+
+namespace stepgraph::views {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void collectText(vtkXMLDataElement* element, std::vector<std::string>& out) {
+  if (element == nullptr) return;
+  if (std::string(element->GetName()) == "text" && element->GetCharacterData()) {
+    out.emplace_back(element->GetCharacterData());
+  }
+  for (int i = 0; i < element->GetNumberOfNestedElements(); ++i) {
+    collectText(element->GetNestedElement(i), out);
+  }
+}
+
+/// Every <text> element of an SVG file, parsed as XML.
+std::vector<std::string> svgTexts(const fs::path& path) {
+  vtkXMLDataElement* root = vtkXMLUtilities::ReadElementFromFile(path.string().c_str());
+  EXPECT_NE(root, nullptr) << path << " is not well-formed XML";
+  std::vector<std::string> texts;
+  if (root == nullptr) return texts;
+  EXPECT_STREQ(root->GetName(), "svg");
+  collectText(root, texts);
+  root->Delete();
+  return texts;
+}
+
+bool contains(const std::vector<std::string>& texts, const std::string& wanted) {
+  for (const std::string& t : texts) {
+    if (t.find(wanted) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(StepBarsView, PickInChartCoordinatesFindsEveryStep) {
+  StepBarsView view;
+  const TransitionGraph graph = test::sampleWalkRunGraph();
+  view.setGraph(graph);
+  int dropped = 0;
+  for (size_t ti = 0; ti < graph.takes.size(); ++ti) {
+    const TakeAlignment& take = graph.takes[ti];
+    const double y = view.rowY(static_cast<int>(ti));
+    for (size_t si = 0; si < take.steps.size(); ++si) {
+      const AlignedStep& step = take.steps[si];
+      for (StepPanel panel : {StepPanel::Before, StepPanel::After}) {
+        const double x = panel == StepPanel::Before ? step.stepIndex : step.alignedIndex;
+        const auto pick = view.pick(panel, x + 0.3, y - 0.3);  // off-centre, still inside
+        ASSERT_TRUE(pick) << take.take << " step " << step.stepIndex;
+        EXPECT_EQ(pick->takeIndex, static_cast<int>(ti));
+        EXPECT_EQ(pick->take, take.take);
+        EXPECT_EQ(pick->stepSlot, static_cast<int>(si));
+        EXPECT_EQ(pick->stepIndex, step.stepIndex);
+        EXPECT_EQ(pick->alignedIndex, step.alignedIndex);
+        EXPECT_EQ(pick->kept, step.kept);
+        EXPECT_EQ(pick->isKey, step.stepIndex == take.keyStepIndex);
+        EXPECT_EQ(pick->isKey, step.alignedIndex == 0);
+      }
+      dropped += step.kept ? 0 : 1;
+    }
+  }
+  EXPECT_GT(dropped, 0) << "the sample must exercise dropped steps";
+  EXPECT_FALSE(view.pick(StepPanel::Before, -5.0, 0.0));                      // left of all
+  EXPECT_FALSE(view.pick(StepPanel::Before, 0.0, graph.takes.size() + 1.0));  // above all
+  EXPECT_FALSE(view.pick(StepPanel::After, 99.0, view.rowY(0)));
+}
+
+TEST(StepBarsView, OnlyShownPanelsPick) {
+  StepBarsView view;
+  view.setGraph(test::sampleWalkRunGraph());
+  StepBarsOptions options;
+  options.panels = StepPanels::After;
+  view.setOptions(options);
+  view.update();
+  EXPECT_FALSE(view.pick(StepPanel::Before, 0.0, view.rowY(0)));
+  EXPECT_TRUE(view.pick(StepPanel::After, 0.0, view.rowY(0)));
+  EXPECT_EQ(view.chart(StepPanel::Before), nullptr);
+  EXPECT_NE(view.chart(StepPanel::After), nullptr);
+}
+
+TEST(StepBarsView, HighlightByName) {
+  StepBarsView view;
+  const TransitionGraph graph = test::sampleWalkRunGraph();
+  view.setGraph(graph);
+  EXPECT_TRUE(view.setHighlightedTake(graph.takes[5].take));
+  EXPECT_EQ(view.highlightedTake(), 5);
+  EXPECT_FALSE(view.setHighlightedTake("no such take"));
+  EXPECT_EQ(view.highlightedTake(), -1);
+  view.setHighlightedTake(99);  // ignored
+  EXPECT_EQ(view.highlightedTake(), -1);
+}
+
+TEST(StepBarsView, ScenePickMatchesTheDrawnPixels) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  StepBarsView view;
+  const TransitionGraph graph = test::sampleWalkRunGraph();
+  view.setGraph(graph);
+  ExportOptions options;
+  options.size = {1000, 480};
+  options.multiSamples = 0;
+  const auto image = renderImage(view, options);
+  int dims[3];
+  image->GetDimensions(dims);
+  ASSERT_EQ(dims[0], 1000);
+  ASSERT_EQ(dims[1], 480);
+  double speedLo = 1e9, speedHi = -1e9;
+  for (const auto& take : graph.takes) {
+    for (const auto& s : take.steps)
+      speedLo = std::min(speedLo, s.speedMps), speedHi = std::max(speedHi, s.speedMps);
+  }
+  int checked = 0;
+  for (StepPanel panel : {StepPanel::Before, StepPanel::After}) {
+    for (int ti = 0; ti < static_cast<int>(graph.takes.size()); ++ti) {
+      const TakeAlignment& take = graph.takes[static_cast<size_t>(ti)];
+      for (int si = 0; si < static_cast<int>(take.steps.size()); ++si) {
+        const auto centre = view.stepCentreInScene(panel, ti, si);
+        ASSERT_TRUE(centre);
+        const auto pick = view.pickAtScene(centre->first, centre->second);
+        ASSERT_TRUE(pick) << "nothing picked at the centre of " << take.take << " slot " << si;
+        EXPECT_EQ(pick->panel, panel);
+        EXPECT_EQ(pick->takeIndex, ti);
+        EXPECT_EQ(pick->stepSlot, si);
+        // The pixel there has the step's fill: darker for slow steps, lighter for fast ones.
+        const AlignedStep& step = take.steps[static_cast<size_t>(si)];
+        if (!step.kept) continue;
+        const int px = static_cast<int>(std::lround(centre->first));
+        const int py = static_cast<int>(std::lround(centre->second));
+        const auto* rgb = static_cast<unsigned char*>(image->GetScalarPointer(px, py, 0));
+        const double t = (step.speedMps - std::floor(speedLo * 2) / 2) /
+                         (std::ceil(speedHi * 2) / 2 - std::floor(speedLo * 2) / 2);
+        const Rgb expected = Theme::velocityColour(t);
+        EXPECT_NEAR(rgb[0], expected.r * 255, 3) << take.take << " slot " << si;
+        EXPECT_NEAR(rgb[1], expected.g * 255, 3);
+        EXPECT_NEAR(rgb[2], expected.b * 255, 3);
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 50);
+  EXPECT_FALSE(view.pickAtScene(2.0f, 2.0f));  // the margin holds no step
+}
+
+TEST(VelocityBandView, LayersFollowTheOptions) {
+  VelocityBandView view;
+  const TransitionGraph graph = test::sampleWalkRunGraph();
+  view.setGraph(graph);
+  view.update();
+  const int takes = static_cast<int>(graph.takes.size());
+  EXPECT_EQ(view.plotCount(), 2 + takes + 1);  // min/max, std, takes, mean
+  view.setOverlay(test::sampleOverlay(graph));
+  view.update();
+  EXPECT_EQ(view.plotCount(), 2 + takes + 1 + 3);  // + linear, requested, achieved
+  view.setHighlightedTake(1);
+  view.update();
+  EXPECT_EQ(view.plotCount(), 2 + takes + 1 + 3);  // the take's line moves to the top
+  VelocityBandOptions options;
+  options.showTakes = false;
+  options.showStd = false;
+  options.showLinear = false;
+  view.setOptions(options);
+  view.update();
+  EXPECT_EQ(view.plotCount(), 1 + 1 + 2 + 1);  // min/max, mean, requested + achieved, take
+}
+
+TEST(VelocityBandView, TakeProfileUsesKeptStepsOnly) {
+  const TransitionGraph graph = test::sampleWalkRunGraph();
+  for (const TakeAlignment& take : graph.takes) {
+    const SpeedProfile p = VelocityBandView::takeProfile(take);
+    size_t kept = 0;
+    for (const AlignedStep& s : take.steps) kept += s.kept ? 1 : 0;
+    EXPECT_EQ(p.alignedStep.size(), kept);
+    for (double x : p.alignedStep) {
+      EXPECT_GE(x, -graph.stepsBefore);
+      EXPECT_LE(x, graph.stepsAfter);
+    }
+  }
+}
+
+TEST(ChartExport, ScaleMultipliesPixels) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  VelocityBandView view;
+  view.setGraph(test::sampleWalkRunGraph());
+  ExportOptions options;
+  options.size = {640, 360};
+  options.scale = 2.5;
+  const auto image = renderImage(view, options);
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 1600);
+  EXPECT_EQ(dims[1], 900);
+  EXPECT_DOUBLE_EQ(view.theme().scale, 1.0) << "export must restore the view's theme";
+}
+
+TEST(ChartExport, SvgKeepsAxisTitlesAndTakeNamesAsText) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  const fs::path dir = test::tempDir();
+  const TransitionGraph graph = test::sampleWalkRunGraph();
+  VelocityBandView bands;
+  bands.setGraph(graph);
+  bands.setOverlay(test::sampleOverlay(graph));
+  ExportOptions options;
+  options.size = {900, 520};
+  exportFigure(bands, dir / "bands.svg", options);
+  const auto texts = svgTexts(dir / "bands.svg");
+  EXPECT_TRUE(contains(texts, "aligned step (key step = 0)"));
+  EXPECT_TRUE(contains(texts, "root velocity (m/s)"));
+  EXPECT_TRUE(contains(texts, "walk > run: root velocity per aligned step"));
+  EXPECT_TRUE(contains(texts, "synthesised"));  // legend entries too
+  EXPECT_EQ(slurp(dir / "bands.svg").find("<image"), std::string::npos) << "rasterised content";
+
+  StepBarsView bars;
+  bars.setGraph(graph);
+  exportFigure(bars, dir / "bars.svg", options);
+  const auto barTexts = svgTexts(dir / "bars.svg");
+  for (const TakeAlignment& take : graph.takes) EXPECT_TRUE(contains(barTexts, take.take));
+  EXPECT_TRUE(contains(barTexts, "step index in the take"));
+  EXPECT_TRUE(contains(barTexts, "Before alignment"));
+}
+
+TEST(ChartExport, PdfUsesFontsNotImages) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  const fs::path dir = test::tempDir();
+  VelocityBandView view;
+  view.setGraph(test::sampleWalkRunGraph());
+  exportFigure(view, dir / "bands.pdf", ExportOptions{});
+  const std::string pdf = slurp(dir / "bands.pdf");
+  ASSERT_EQ(pdf.rfind("%PDF-", 0), 0u);
+  EXPECT_NE(pdf.find("/BaseFont /Helvetica"), std::string::npos);
+  EXPECT_EQ(pdf.find("/Subtype /Image"), std::string::npos) << "text or plots were rasterised";
+}
+
+TEST(ChartExport, WritesAtomicallyAndLeavesNoTemporaries) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  const fs::path dir = test::tempDir();
+  VelocityBandView view;
+  view.setGraph(test::sampleWalkRunGraph());
+  {
+    std::ofstream old(dir / "figure.png");
+    old << "old content";
+  }
+  ExportOptions options;
+  options.size = {320, 200};
+  exportFigure(view, dir / "figure.png", options);
+  exportFigure(view, dir / "figure.svg", options);
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir))
+    names.insert(entry.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"figure.png", "figure.svg"}));
+  EXPECT_EQ(slurp(dir / "figure.png").substr(1, 3), "PNG");
+  // An output folder that cannot exist: a clear error, nothing written.
+  { std::ofstream blocker(dir / "file"); }
+  EXPECT_THROW(exportFigure(view, dir / "file" / "x.png", options), std::runtime_error);
+  EXPECT_THROW(exportFigure(view, dir / "x.gif", options), std::invalid_argument);
+}
+
+TEST(ChartExport, DerivedGraphDrawsANoteInsteadOfRows) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  TransitionGraph derived = test::sampleWalkRunGraph();
+  derived.takes.clear();
+  derived.derived = true;
+  derived.derivedFrom = "run>walk";
+  const fs::path dir = test::tempDir();
+  StepBarsView bars;
+  bars.setGraph(derived);
+  exportFigure(bars, dir / "bars.svg", ExportOptions{});
+  EXPECT_TRUE(contains(svgTexts(dir / "bars.svg"), "derived from run>walk"));
+  VelocityBandView bands;
+  bands.setGraph(derived);
+  exportFigure(bands, dir / "bands.svg", ExportOptions{});
+  EXPECT_TRUE(contains(svgTexts(dir / "bands.svg"), "derived by inverting run>walk"));
+}
+
+}  // namespace
+}  // namespace stepgraph::views

@@ -1,0 +1,139 @@
+// The skeleton view on the bundled CMU take 127_04: frame-exact playback, contacts, timeline
+// mapping between frame rates, frame sequences.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "GuiScenes.h"
+#include "GuiTestSupport.h"
+#include "ImageCompare.h"
+#include "TestData.h"
+#include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/Resample.h"
+#include "stepgraph/views/Export.h"
+#include "stepgraph/views/SkeletonView.h"
+
+namespace stepgraph::views {
+namespace {
+
+namespace fs = std::filesystem;
+
+const test::LoadedTake& take() {
+  static const test::LoadedTake loaded = test::loadWalkRunTake();
+  return loaded;
+}
+
+TEST(SkeletonView, ShowsTheMotionsPosesWithTheOffset) {
+  SkeletonView view;
+  CharacterStyle style;
+  style.offsetM = Eigen::Vector3d(0.5, 0.0, -2.0);
+  view.addCharacter(take().motion, style);
+  view.setFrame(123);
+  const Pose pose = computePose(take().motion, 123);
+  for (int j = 0; j < take().motion.jointCount(); ++j) {
+    const Eigen::Vector3d expected = pose.positionsM[static_cast<size_t>(j)] + style.offsetM;
+    EXPECT_LT((view.jointPositionM(0, j) - expected).norm(), 1e-9) << "joint " << j;
+  }
+  EXPECT_EQ(view.frameCount(), take().motion.frameCount());
+  view.setFrame(100000);
+  EXPECT_EQ(view.frame(), view.frameCount() - 1);
+  view.setFrame(-4);
+  EXPECT_EQ(view.frame(), 0);
+}
+
+TEST(SkeletonView, ContactsFollowTheFlags) {
+  SkeletonView view;
+  const int c = view.addCharacter(take().motion);
+  view.setContacts(c, take().steps.contacts);
+  int both = 0, none = 0;
+  for (int f = 0; f < view.frameCount(); f += 7) {
+    view.setFrame(f);
+    EXPECT_EQ(view.footInContact(c, Foot::Left),
+              take().steps.contacts.left[static_cast<size_t>(f)] != 0);
+    EXPECT_EQ(view.footInContact(c, Foot::Right),
+              take().steps.contacts.right[static_cast<size_t>(f)] != 0);
+    both += view.footInContact(c, Foot::Left) && view.footInContact(c, Foot::Right);
+    none += !view.footInContact(c, Foot::Left) && !view.footInContact(c, Foot::Right);
+  }
+  EXPECT_GT(both, 0) << "standing and walking have double support";
+  EXPECT_GT(none, 0) << "running has flight phases";
+  FootContacts wrong = take().steps.contacts;
+  wrong.left.pop_back();
+  EXPECT_THROW(view.setContacts(c, wrong), std::invalid_argument);
+}
+
+TEST(SkeletonView, TimelineMapsFrameRates) {
+  SkeletonView view;
+  view.addCharacter(take().motion);  // 120 Hz
+  const Motion at60 = resample(take().motion, 1.0 / 60.0);
+  view.addCharacter(at60);
+  EXPECT_DOUBLE_EQ(view.frameTimeS(), take().motion.frameTimeS());
+  EXPECT_EQ(view.characterFrame(1, 240), 120);
+  EXPECT_EQ(view.characterFrame(1, 242), 121);
+  EXPECT_EQ(view.characterFrame(1, 100000), at60.frameCount() - 1);
+  view.setFrame(240);
+  EXPECT_LT((view.jointPositionM(0, 0) - view.jointPositionM(1, 0)).norm(), 1e-6);
+}
+
+TEST(SkeletonView, FrameIsExactWhateverCameBefore) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  SkeletonView view;
+  const int c = view.addCharacter(take().motion);
+  view.setContacts(c, take().steps.contacts);
+  ExportOptions options;
+  options.size = {400, 260};
+  options.multiSamples = 0;
+  view.setFrame(200);
+  const auto direct = renderImage(view, options);
+  const Eigen::Vector3d focal = view.focalPointM();
+  view.setFrame(420);
+  const auto elsewhere = renderImage(view, options);
+  view.setFrame(10);
+  view.setFrame(200);
+  const auto again = renderImage(view, options);
+  EXPECT_LT((view.focalPointM() - focal).norm(), 1e-12);
+  EXPECT_EQ(test::compareImages(again, direct).error, 0.0);
+  EXPECT_GT(test::compareImages(elsewhere, direct).error, 1.0) << "frames must differ";
+}
+
+TEST(SkeletonView, FrameSequenceWritesTheRange) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  const fs::path dir = test::tempDir() / "frames";
+  SkeletonView view;
+  view.addCharacter(take().motion);
+  view.setFrame(77);
+  ExportOptions options;
+  options.size = {320, 200};
+  const auto files = exportFrameSequence(view, dir, FrameRange{100, 130, 15}, options);
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(files[0].filename(), "frame_000100.png");
+  EXPECT_EQ(files[2].filename(), "frame_000130.png");
+  for (const auto& f : files) {
+    const auto image = test::readPng(f);
+    int dims[3];
+    image->GetDimensions(dims);
+    EXPECT_EQ(dims[0], 320);
+    EXPECT_EQ(dims[1], 200);
+  }
+  EXPECT_EQ(view.frame(), 77) << "the sequence restores the view's frame";
+  // To the end: last < 0.
+  const auto tail =
+      exportFrameSequence(view, dir, FrameRange{view.frameCount() - 3, -1, 1}, options);
+  EXPECT_EQ(tail.size(), 3u);
+  EXPECT_THROW(exportFrameSequence(view, dir, FrameRange{view.frameCount() + 5, -1, 1}, options),
+               std::invalid_argument);
+  int stopped = 0;
+  const auto early = exportFrameSequence(view, dir, FrameRange{0, 50, 1}, options,
+                                         [&](int done, int) { return ++stopped, done < 2; });
+  EXPECT_EQ(early.size(), 2u);
+}
+
+TEST(SkeletonView, ChartFormatsAreRefused) {
+  SkeletonView view;
+  view.addCharacter(take().motion);
+  EXPECT_THROW(exportFigure(view, test::tempDir() / "x.svg", ExportOptions{}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace stepgraph::views

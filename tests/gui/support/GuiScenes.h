@@ -1,0 +1,33 @@
+#pragma once
+// Deterministic data for the view tests and the render baselines: a constructed walk > run
+// transition (steps made by hand, aligned by the real analytics code), a synthesis report
+// for it, and the bundled CMU take 127_04 (stand > walk > run) with detected contacts.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "stepgraph/analytics/Motion.h"
+#include "stepgraph/analytics/StepDetection.h"
+#include "stepgraph/analytics/TransitionGraph.h"
+#include "stepgraph/views/SynthesisOverlay.h"
+
+namespace stepgraph::test {
+
+/// Eight takes of a walk > run transition (1.3 -> 3.8 m/s) with different step counts before
+/// and after the key step, aligned on the step of maximum velocity and trimmed by
+/// alignTransition, so some steps are dropped.
+TransitionGraph sampleWalkRunGraph();
+/// A synthesis report (stepgraph.synthesis/1 JSON text) for sampleWalkRunGraph().
+std::string sampleSynthesisReportJson(const TransitionGraph& graph);
+views::SynthesisOverlay sampleOverlay(const TransitionGraph& graph);
+
+/// resources/samples/cmu_asfamc/127/127_04.amc (falls back to ../shared/mocap).
+std::filesystem::path bundledWalkRunTake();
+struct LoadedTake {
+  Motion motion;
+  TakeSteps steps;
+};
+LoadedTake loadWalkRunTake();
+
+}  // namespace stepgraph::test
