@@ -311,7 +311,7 @@ Eigen::Vector3d SkeletonView::focalPointM() const {
   if (options_.followRoot) {
     for (int i = 0; i < characterCount(); ++i) sum += smoothedRoot(i, frame_);
     sum /= characterCount();
-    sum.y() = std::max(groundM_ + 0.6, sum.y() - 0.1);
+    sum.y() = std::max(groundM_ + 0.5, sum.y() - 0.3);  // centre the whole body, not the pelvis
     return sum;
   }
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
@@ -654,7 +654,7 @@ void SkeletonView::updateCamera() {
       const double s = characters_[i].style.offsetM.dot(across);
       lo = std::min(lo, s), hi = std::max(hi, s);
     }
-    distance = 4.0 + 1.1 * (hi - lo);
+    distance = 4.5 + 1.1 * (hi - lo);
     if (!options_.followRoot && !characters_.empty()) {
       double pathLo = std::numeric_limits<double>::max(),
              pathHi = std::numeric_limits<double>::lowest();
