@@ -37,10 +37,10 @@ double typicalSpeedMps(ActionClass expected) {
   }
 }
 
-// Stand and stop phases may be empty; the others should hold a step.
+// A stand phase may be empty (a take can start walking on its first strike); every other
+// phase, stop included, should hold a step.
 bool mayBeEmpty(const std::string& label) {
-  const std::string l = lower(label);
-  return l == "stand" || l == "stop";
+  return lower(label) == "stand";
 }
 
 }  // namespace

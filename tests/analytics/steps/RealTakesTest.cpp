@@ -85,6 +85,35 @@ TEST(RealTakes, WalkingCadenceAndAlternation) {
   }
 }
 
+// The per-step classes agree with the labels of steady takes: walks walk, runs and jogs have
+// flight. Pooled over all steady takes, and per take with room for one odd step.
+TEST(RealTakes, SteadyTakesAreClassifiedAsLabelled) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  struct Tally {
+    int agree = 0, total = 0;
+  };
+  Tally walk, run;
+  for (const test::ManifestTake& take : test::takesWithActions({"walk", "run", "jog"})) {
+    const TakeSteps t = detectSteps(loadPreparedTake(take.file));
+    SCOPED_TRACE(takeSummary(take.file, t));
+    const bool walking = take.actions == "walk";
+    int agree = 0;
+    for (const Step& s : t.steps) {
+      const ActionClass c = s.actionClass;
+      agree += walking ? c == ActionClass::Walk : (c == ActionClass::Run || c == ActionClass::Jog);
+    }
+    Tally& tally = walking ? walk : run;
+    tally.agree += agree;
+    tally.total += static_cast<int>(t.steps.size());
+    EXPECT_GE(agree, static_cast<int>(t.steps.size()) - 1);
+  }
+  std::cout << "walk takes: " << walk.agree << " of " << walk.total
+            << " steps walk; run/jog takes: " << run.agree << " of " << run.total
+            << " steps run or jog\n";
+  EXPECT_GE(walk.agree, 0.95 * walk.total);
+  EXPECT_GE(run.agree, 0.95 * run.total);
+}
+
 TEST(RealTakes, RunningAndJoggingCadenceAndAlternation) {
   STEPGRAPH_REQUIRE_MOCAP();
   const auto takes = test::takesWithActions({"run", "jog"});
@@ -134,8 +163,8 @@ TEST(RealTakes, StairTakesRiseOneStairPerStepOnTheWayUp) {
                 << s.speedMps << " " << actionClassName(s.actionClass) << "\n";
       if (s.actionClass == ActionClass::StairsUp) up.push_back(&s);
     }
-    // Three stairs: at least two steps up (the first may start from the floor mid-stride).
-    EXPECT_GE(up.size(), 2u);
+    // Three stairs climbed step over step: three steps up, each a riser's rise.
+    EXPECT_EQ(up.size(), 3u);
     for (const Step* s : up) {
       EXPECT_GE(s->rootRiseM, 0.1) << "step " << s->index;
       EXPECT_LE(s->rootRiseM, 0.3) << "step " << s->index;
@@ -143,7 +172,7 @@ TEST(RealTakes, StairTakesRiseOneStairPerStepOnTheWayUp) {
     const auto down = std::count_if(t.steps.begin(), t.steps.end(), [](const Step& s) {
       return s.actionClass == ActionClass::StairsDown;
     });
-    EXPECT_GE(down, 2);
+    EXPECT_EQ(down, 3);
     // The phases: up first, then down.
     const PhaseSegmentation seg = segmentPhasesDetailed(t.steps, {"stairs_up", "stairs_down"});
     ASSERT_EQ(seg.phases.size(), 2u);

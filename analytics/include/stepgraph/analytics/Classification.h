@@ -37,9 +37,10 @@ struct ClassificationConfig {
   /// Jog/run boundary. Jogging is usually quoted at 2-3 m/s; CMU's "run/jog" takes (subject
   /// 16) move at 2.3-3 m/s while the "run" takes of subjects 09 and 127 exceed 3.3 m/s.
   double runMinSpeedMps = 3.0;
-  /// A running step's flight lasts 0.05-0.15 s (up to 0.2 s in a sprint); a jump or leap
-  /// flies for 0.3 s or more.
-  double jumpMinFlightS = 0.25;
+  /// A running step's flight lasts 0.05-0.15 s (up to 0.2 s in a sprint); the longest in the
+  /// corpus are 0.20-0.25 s (CMU 09 runs, a Bandai run at 30 fps), while jumps and leaps fly
+  /// for 0.43-0.62 s.
+  double jumpMinFlightS = 0.3;
   /// In running the root bobs 5-10 cm; a jump lifts it by 15 cm or more.
   double jumpMinApexRiseM = 0.15;
   /// Stair risers are 15-20 cm (building codes cap them near 0.18-0.2 m); half a riser keeps

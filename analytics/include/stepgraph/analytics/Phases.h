@@ -15,9 +15,9 @@
 //    towards the phase whose typical speed is nearest its own, so an ambiguous boundary lands
 //    where the speed crosses between the phases.
 //  - Dynamic programming finds the segmentation of minimum total cost; among segmentations
-//    of equal cost, each later phase starts as early as it can (deterministic). Every phase other
-//    than stand and stop gets at least one step when there are enough steps (a stand or stop phase
-//    may be empty: a take can start walking on its first strike).
+//    of equal cost, each later phase starts as early as it can (deterministic). Every phase
+//    other than stand (stop included) gets at least one step when there are enough steps; a
+//    stand phase may be empty, as a take can start walking on its first strike.
 //  - Disagreements: each step whose class is not its phase's expected class, with the cost.
 //    "major" when the cost is at least majorCost (a far miss such as run in a walk phase).
 
