@@ -1,16 +1,142 @@
-// stepgraph synth (placeholder until its issue lands)
+// stepgraph synth: a transition from a lookup table to a BVH file (and a JSON report).
+//   stepgraph synth --table DIR/lookup.json --from walk --to run --v-from 1.3 --v-to 3.8
+//                   --out walk_run.bvh [--report walk_run.json] [--profile endpoint|literal|linear]
+//                   [--clamp]
+// Exit codes: 0 success, 1 validation or data error (out-of-range velocity, unknown pair,
+// unreadable table, moved source take), 2 usage error.
+#include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "Commands.h"
+#include "stepgraph/analytics/Synthesis.h"
+#include "stepgraph/io/ClipLoader.h"
+#include "stepgraph/io/LookupTableJson.h"
+#include "stepgraph/io/MotionIO.h"
+#include "stepgraph/io/SynthesisReport.h"
 
 namespace stepgraph::cli {
 
+namespace {
+
+struct SynthArgs {
+  std::string table, origin, target, out, report, profile = "endpoint", skeleton;
+  double vFromMps = 0.0, vToMps = 0.0;
+  double blendWindowS = 0.1;
+  bool clamp = false, noFootLock = false, quiet = false;
+};
+
+void printSummary(const SynthesisResult& r, std::ostream& out) {
+  char line[1024];
+  std::snprintf(line, sizeof line,
+                "%s>%s, profile %s, %.3f -> %.3f m/s, lambda %.4f: %zu steps, "
+                "%d frames (%.2f s) on the skeleton of %s%s\n",
+                r.origin.c_str(), r.target.c_str(), profileKindName(r.request.profile),
+                r.request.vFromMps, r.request.vToMps, r.profile.lambda, r.steps.size(),
+                r.motion.frameCount(), r.motion.durationS(), r.referenceTake.c_str(),
+                r.referenceMirrored ? " (mirrored)" : "");
+  out << line;
+  out << "  step aligned action    foot   wanted achieved linear  clips\n";
+  for (const SynthesizedStep& s : r.steps) {
+    std::string clips;
+    for (const SynthesizedClip& c : s.clips) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s%s%s[%d-%d] w=%.2f", clips.empty() ? "" : " + ",
+                    c.take.c_str(), c.mirrored ? "#mirror" : "", c.startFrame, c.endFrame,
+                    c.weight);
+      clips += buf;
+    }
+    std::snprintf(line, sizeof line, "  %4d %7d %-9s %-5s %7.3f %8.3f %6.3f  ", s.plan.step,
+                  s.plan.alignedStep, s.plan.action.c_str(), footName(s.plan.foot),
+                  s.plan.wantedMps, s.achievedMps, s.plan.linearMps);
+    out << line << clips << "\n";
+  }
+  const QualityMetrics& m = r.metrics;
+  std::snprintf(line, sizeof line,
+                "  velocity error: RMSE %.3f m/s, max %.3f m/s\n"
+                "  foot skating: mean %.2f cm, max %.2f cm per contact (before IK: %.2f / %.2f)\n"
+                "  seams: max angular-velocity jump %.1f rad/s at seams vs %.1f inside the clips\n"
+                "  ground penetration: max %.2f cm, %.1f percent of frames below 1 cm\n",
+                m.velocityRmseMps, m.velocityMaxErrorMps, m.meanSlideCm, m.maxSlideCm,
+                r.meanSlideBeforeIkCm, r.maxSlideBeforeIkCm, m.seamAngularJumpRadPs,
+                m.interiorAngularJumpRadPs, m.penetrationMaxCm, 100.0 * m.penetrationFrameRatio);
+  out << line;
+}
+
+int runSynth(const SynthArgs& args) {
+  LookupTable table;
+  try {
+    table = io::readLookupTable(args.table);
+  } catch (const std::exception& e) {
+    std::cerr << "stepgraph synth: " << e.what() << "\n";
+    return 1;
+  }
+  SynthesisRequest request;
+  request.origin = args.origin;
+  request.target = args.target;
+  request.vFromMps = args.vFromMps;
+  request.vToMps = args.vToMps;
+  request.profile = profileKindFromName(args.profile).value_or(ProfileKind::Endpoint);
+  request.clamp = args.clamp;
+  SynthesisOptions options;
+  options.stitch.blendWindowS = args.blendWindowS;
+  options.lockFeet = !args.noFootLock;
+  options.referenceTake = args.skeleton;
+  try {
+    io::ClipLoader clips(args.table, table);
+    const SynthesisResult result = synthesize(table, request, clips, options);
+    for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
+    io::writeBvh(result.motion, args.out);
+    if (!args.report.empty()) {
+      io::writeSynthesisReport(result, args.report, {args.table, args.out});
+    }
+    if (!args.quiet) {
+      printSummary(result, std::cout);
+      std::cout << "wrote " << args.out << (args.report.empty() ? "" : " and " + args.report)
+                << "\n";
+    }
+    return 0;
+  } catch (const SynthesisError& e) {
+    std::cerr << "stepgraph synth: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "stepgraph synth: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
 void addSynthCommand(CLI::App& app, int& exitCode) {
-  auto* cmd = app.add_subcommand("synth", "(synth: not built yet)");
-  cmd->callback([&exitCode] {
-    std::cerr << "stepgraph synth: not available in this build\n";
-    exitCode = 2;
-  });
+  auto args = std::make_shared<SynthArgs>();
+  auto* cmd = app.add_subcommand(
+      "synth", "Synthesise a transition from a lookup table and export it as BVH");
+  cmd->add_option("--table", args->table, "Lookup table (DIR/lookup.json from `stepgraph analyze`)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--from", args->origin, "Origin action (e.g. walk)")->required();
+  cmd->add_option("--to", args->target, "Target action (e.g. run)")->required();
+  cmd->add_option("--v-from", args->vFromMps, "Origin velocity, m/s (within the action's bounds)")
+      ->required();
+  cmd->add_option("--v-to", args->vToMps, "Target velocity, m/s (within the action's bounds)")
+      ->required();
+  cmd->add_option("--out", args->out, "Output BVH file (written atomically)")->required();
+  cmd->add_option("--report", args->report, "Also write the synthesis report (JSON)");
+  cmd->add_option("--profile", args->profile,
+                  "Velocity profile: endpoint (default: meets both velocities), literal (the "
+                  "paper's eq. 1), linear (the ramp baseline)")
+      ->check(CLI::IsMember({"endpoint", "literal", "linear"}));
+  cmd->add_flag("--clamp", args->clamp,
+                "Clamp out-of-range velocities into the action's bounds (with a warning)");
+  cmd->add_option("--blend-window", args->blendWindowS, "Seam blend window, seconds (default 0.1)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option(
+      "--skeleton", args->skeleton,
+      "Take whose skeleton the output uses (a table take id, '#mirror' for its mirrored "
+      "copy); default: the one most of the blend weight fits");
+  cmd->add_flag("--no-foot-lock", args->noFootLock, "Do not lock planted feet with leg IK");
+  cmd->add_flag("--quiet,-q", args->quiet, "Print warnings and errors only");
+  cmd->callback([args, &exitCode] { exitCode = runSynth(*args); });
 }
 
 }  // namespace stepgraph::cli

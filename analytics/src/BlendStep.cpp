@@ -122,8 +122,23 @@ StepSegment blendStep(const std::vector<BlendInput>& inputs, const Skeleton& ske
       const double srcDt = src.frameTimeS();
       const double srcFrame = in.clip->startFrame + u * (in.clip->endFrame - in.clip->startFrame);
       sampleFrame(src, srcFrame * srcDt, scratch[c], 0);
-      // Into the step's ground frame, then retargeted (scaled about the anchor).
       Motion& s = scratch[c];
+      if (pelvis.size() > 1) {
+        // The trajectory sits on a child of a static root (Bandai: joint_Root > Hips, both
+        // with position channels, in the take's world coordinates). Fold it into joint 0 so
+        // that normalising joint 0 normalises the whole body, and takes can be blended.
+        const int p = pelvis.back();
+        Eigen::Vector3d t0 = s.localTranslationM(0, 0);
+        Eigen::Quaterniond q0 = s.localRotation(0, 0);
+        for (size_t i = 1; i + 1 < pelvis.size(); ++i) {
+          t0 += q0 * s.localTranslationM(0, pelvis[i]);
+          q0 = q0 * s.localRotation(0, pelvis[i]);
+        }
+        const Eigen::Vector3d rest = src.skeleton().joint(p).restOffsetM;
+        s.localTranslationM(0, 0) += q0 * (s.localTranslationM(0, p) - rest);
+        s.localTranslationM(0, p) = rest;
+      }
+      // Into the step's ground frame, then retargeted (scaled about the anchor).
       const Normaliser& n = normalisers[c];
       s.localTranslationM(0, 0) = n.unyaw * (s.localTranslationM(0, 0) - n.anchorM);
       s.localRotation(0, 0) = n.unyaw * s.localRotation(0, 0);

@@ -17,9 +17,8 @@ double smoothstep(double x) {
 
 }  // namespace
 
-std::vector<ContactInterval> contactIntervals(const std::vector<unsigned char>& contact,
-                                              Foot foot) {
-  std::vector<ContactInterval> out;
+std::vector<PlantSpan> plantSpans(const std::vector<unsigned char>& contact, Foot foot) {
+  std::vector<PlantSpan> out;
   const int n = static_cast<int>(contact.size());
   for (int f = 0; f < n;) {
     if (!contact[static_cast<size_t>(f)]) {
@@ -35,7 +34,7 @@ std::vector<ContactInterval> contactIntervals(const std::vector<unsigned char>& 
 }
 
 std::vector<int> contactPivots(const std::vector<Eigen::Vector3d>& positions, int jointCount,
-                               const LegChain& leg, const ContactInterval& interval, int upAxis) {
+                               const LegChain& leg, const PlantSpan& interval, int upAxis) {
   const int length = interval.lastFrame - interval.firstFrame + 1;
   std::vector<int> pivots(static_cast<size_t>(std::max(length, 0)), 0);
   if (leg.toe < 0 || length <= 0) return pivots;
@@ -88,11 +87,11 @@ FootLockReport lockFeet(Motion& motion, const LegChains& legs,
     if (static_cast<int>(flags.size()) != frames) continue;
     std::vector<Eigen::Vector3d> correction(static_cast<size_t>(frames), Eigen::Vector3d::Zero());
     std::vector<unsigned char> active(static_cast<size_t>(frames), 0);
-    const auto intervals = contactIntervals(flags, foot);
+    const auto intervals = plantSpans(flags, foot);
     report.contacts += static_cast<int>(intervals.size());
     Eigen::Vector3d carried = Eigen::Vector3d::Zero();  // correction still fading from before
     int lastEnd = -1;
-    for (const ContactInterval& interval : intervals) {
+    for (const PlantSpan& interval : intervals) {
       // Whatever is still fading in carries into the new contact, keeping the foot continuous.
       if (lastEnd >= 0 && interval.firstFrame - lastEnd < releaseFrames) {
         carried = correction[static_cast<size_t>(std::max(lastEnd, interval.firstFrame - 1))];

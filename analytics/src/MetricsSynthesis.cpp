@@ -44,7 +44,7 @@ std::vector<ContactSlide> measureContactSlides(const Motion& motion, const LegCh
     const auto& flags = foot == Foot::Left ? leftContact : rightContact;
     if (static_cast<int>(flags.size()) != motion.frameCount()) continue;
     const LegChain& leg = legs[foot];
-    for (const ContactInterval& interval : contactIntervals(flags, foot)) {
+    for (const PlantSpan& interval : plantSpans(flags, foot)) {
       const std::vector<int> pivots = contactPivots(positions, joints, leg, interval, up);
       double pathM = 0.0;
       for (int f = interval.firstFrame + 1; f <= interval.lastFrame; ++f) {
@@ -162,8 +162,11 @@ QualityMetrics computeQualityMetrics(const MetricsInput& input) {
                                 : input.supportLevelM[static_cast<size_t>(std::min(
                                       f, static_cast<int>(input.supportLevelM.size()) - 1))];
       double lowest = std::numeric_limits<double>::max();
+      // Ankle and toe joints: the support level is the planted height of the lowest foot
+      // joint (the contact detector's floor), so end sites would read as penetration.
       for (const LegChain* leg : {&input.legs->left, &input.legs->right}) {
-        for (int j : leg->footPoints) {
+        for (int j : {leg->ankle, leg->toe}) {
+          if (j < 0) continue;
           lowest = std::min(lowest, positions[static_cast<size_t>(f) * static_cast<size_t>(joints) +
                                               static_cast<size_t>(j)][axes.up]);
         }

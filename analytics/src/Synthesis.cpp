@@ -26,26 +26,38 @@ double legLengthM(const Motion& motion) {
   return restHeightM(motion);  // no legs found: the body height ratio is the next best scale
 }
 
-// Memoises skeleton signatures of the takes the provider hands out.
-class Signatures {
+// Memoises which takes can be blended with a reference take (skeletonsCompatible).
+class Compatibility {
  public:
-  explicit Signatures(ClipProvider& provider) : provider_(provider) {}
-  const std::string& of(const TakeKey& key) {
+  explicit Compatibility(ClipProvider& provider) : provider_(provider) {}
+  bool operator()(const TakeKey& reference, const TakeKey& other) {
+    if (reference == other) return true;
+    const auto key = std::make_pair(reference, other);
     auto it = cache_.find(key);
     if (it == cache_.end()) {
-      it =
-          cache_
-              .emplace(key,
-                       skeletonSignature(provider_.source(key.first, key.second).motion.skeleton()))
-              .first;
+      const Skeleton& a = provider_.source(reference.first, reference.second).motion.skeleton();
+      const Skeleton& b = provider_.source(other.first, other.second).motion.skeleton();
+      it = cache_.emplace(key, skeletonsCompatible(a, b)).first;
     }
     return it->second;
   }
 
  private:
   ClipProvider& provider_;
-  std::map<TakeKey, std::string> cache_;
+  std::map<std::pair<TakeKey, TakeKey>, bool> cache_;
 };
+
+// A gait step: the other foot strikes at the clip's end (within two frames), so the feet keep
+// alternating across the seam. Hops and two-footed landings end on the same foot.
+bool endsWithOtherFootStrike(const ClipSource& source, const StepClip& clip) {
+  const auto& other = clip.foot == Foot::Left ? source.rightContact : source.leftContact;
+  const int n = static_cast<int>(other.size());
+  if (n == 0) return true;  // no contacts to check against
+  for (int f = std::max(1, clip.endFrame - 2); f <= std::min(n - 1, clip.endFrame + 2); ++f) {
+    if (other[static_cast<size_t>(f)] && !other[static_cast<size_t>(f - 1)]) return true;
+  }
+  return false;
+}
 
 std::vector<std::pair<int, double>> weightedClips(const PlannedStep& step) {
   std::vector<std::pair<int, double>> out;
@@ -82,59 +94,79 @@ Skeleton exportSkeleton(const Skeleton& skeleton) {
 
 SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& request,
                            ClipProvider& clips, const SynthesisOptions& options) {
-  Signatures signatures(clips);
+  Compatibility compatible(clips);
   PlanOptions planOptions;
   planOptions.clipSelection.maxTimeScale = options.maxTimeScale;
   planOptions.clipSelection.accept = options.accept;
+  planOptions.clipSelection.prefer = [&clips](const StepClip& clip) {
+    return endsWithOtherFootStrike(clips.source(clip.take, clip.mirrored), clip);
+  };
   planOptions.firstFoot = options.firstFoot;
   SynthesisPlan plan = planSynthesis(table, request, planOptions);
 
-  // The database skeleton: the joint layout carrying most of the blend weight.
+  // The database skeleton: the take whose skeleton the largest share of the blend weight can
+  // be applied to. Clips that cannot be (another layout or convention) are planned out.
   auto keyOf = [&table](int clip) {
     const StepClip& c = table.clips[static_cast<size_t>(clip)];
     return TakeKey{c.take, c.mirrored};
   };
-  std::map<std::string, double> layoutWeight;
+  std::vector<std::pair<TakeKey, double>> used;  // planned clips' takes with their weights
   for (const PlannedStep& step : plan.steps) {
-    for (const auto& [clip, w] : weightedClips(step)) layoutWeight[signatures.of(keyOf(clip))] += w;
+    for (const auto& [clip, w] : weightedClips(step)) used.emplace_back(keyOf(clip), w);
   }
-  std::string layout;
+  TakeKey reference = used.front().first;
   double best = -1.0;
-  for (const auto& [signature, w] : layoutWeight) {
-    if (w > best) {
-      best = w;
-      layout = signature;
+  bool allCompatible = true;
+  std::vector<TakeKey> candidates;
+  if (!options.referenceTake.empty()) {
+    const std::string suffix = "#mirror";
+    const std::string& r = options.referenceTake;
+    const bool mirrored =
+        r.size() > suffix.size() && r.compare(r.size() - suffix.size(), suffix.size(), suffix) == 0;
+    candidates.push_back({mirrored ? r.substr(0, r.size() - suffix.size()) : r, mirrored});
+    clips.source(candidates.back().first, candidates.back().second);  // fails clearly if absent
+  } else {
+    for (const auto& u : used) candidates.push_back(u.first);
+  }
+  for (const TakeKey& candidate : candidates) {
+    double weight = 0.0;
+    bool all = true;
+    for (const auto& [other, w] : used) {
+      if (compatible(candidate, other)) {
+        weight += w;
+      } else {
+        all = false;
+      }
+    }
+    if (weight > best + 1e-12 || candidates.size() == 1) {
+      best = weight;
+      reference = candidate;
+      allCompatible = all;
     }
   }
   SynthesisResult result;
-  if (layoutWeight.size() > 1) {
+  if (!allCompatible) {
     std::set<std::string> excluded;
-    ClipFilter sameLayout = [&](const StepClip& clip) {
-      if (options.accept && !options.accept(clip)) return false;
-      if (signatures.of({clip.take, clip.mirrored}) == layout) return true;
-      excluded.insert(clip.take);
+    const ClipFilter userAccept = options.accept;
+    planOptions.clipSelection.accept = [&, userAccept](const StepClip& clip) {
+      if (userAccept && !userAccept(clip)) return false;
+      if (compatible(reference, {clip.take, clip.mirrored})) return true;
+      excluded.insert(takeLabel({clip.take, clip.mirrored}));
       return false;
     };
-    planOptions.clipSelection.accept = sameLayout;
     plan = planSynthesis(table, request, planOptions);
     result.excludedLayouts.assign(excluded.begin(), excluded.end());
     std::string list;
-    for (const auto& t : excluded) list += (list.empty() ? "" : ", ") + t;
-    plan.warnings.push_back("clips of " + std::to_string(excluded.size()) +
-                            " take(s) with another skeleton layout were not used: " + list);
+    for (auto it = excluded.begin();
+         it != excluded.end() && std::distance(excluded.begin(), it) < 3; ++it) {
+      list += (list.empty() ? "" : ", ") + *it;
+    }
+    if (excluded.size() > 3) list += ", ...";
+    plan.warnings.push_back(std::to_string(excluded.size()) +
+                            " take(s) whose skeleton does not match " + takeLabel(reference) +
+                            " were not blended (" + list + ")");
   }
 
-  // Reference take: the heaviest clip on the chosen layout.
-  TakeKey reference;
-  best = -1.0;
-  for (const PlannedStep& step : plan.steps) {
-    for (const auto& [clip, w] : weightedClips(step)) {
-      if (w > best) {
-        best = w;
-        reference = keyOf(clip);
-      }
-    }
-  }
   const ClipSource& referenceSource = clips.source(reference.first, reference.second);
   const Motion& referenceMotion = referenceSource.motion;
   const Skeleton skeleton = exportSkeleton(referenceMotion.skeleton());
@@ -145,6 +177,7 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
       table.analysisFrameTimeS > 0.0 ? table.analysisFrameTimeS : referenceMotion.frameTimeS();
   const int halfWindow = seamHalfWindowFrames(options.stitch.blendWindowS, dt);
 
+  result.requested = request;
   result.request = plan.request;
   result.origin = plan.graph->origin;
   result.target = plan.graph->target;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace stepgraph {
 
@@ -16,56 +15,67 @@ bool usableClip(const StepClip& clip) {
   return clip.endFrame > clip.startFrame && std::isfinite(clip.speedMps) && clip.speedMps >= 0.0;
 }
 
-std::optional<ClipChoice> selectClips(const std::vector<StepClip>& clips, const std::string& action,
-                                      Foot foot, double wantedMps,
-                                      const ClipSelectionOptions& options) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  int below = -1, above = -1, nearest = -1;
-  double belowMps = -kInf, aboveMps = kInf, nearestDistance = kInf;
+namespace {
+
+std::optional<ClipChoice> selectAccepted(const std::vector<StepClip>& clips,
+                                         const std::string& action, Foot foot, double wantedMps,
+                                         const ClipSelectionOptions& options,
+                                         const ClipFilter& accept) {
+  // Candidates below and above the wanted velocity, nearest first. The filter (which may load
+  // a take to check it) is only asked about candidates in that order, until one passes.
+  std::vector<int> below, above;
   for (size_t c = 0; c < clips.size(); ++c) {
     const StepClip& clip = clips[c];
     if (clip.action != action || clip.foot != foot || !usableClip(clip)) continue;
-    if (options.accept && !options.accept(clip)) continue;
-    const int index = static_cast<int>(c);
-    const double v = clip.speedMps;
-    // Ties keep the first clip in table order, so a selection is reproducible.
-    if (v <= wantedMps && v > belowMps) {
-      belowMps = v;
-      below = index;
-    }
-    if (v >= wantedMps && v < aboveMps) {
-      aboveMps = v;
-      above = index;
-    }
-    const double distance = std::abs(v - wantedMps);
-    if (distance < nearestDistance) {
-      nearestDistance = distance;
-      nearest = index;
-    }
+    (clip.speedMps <= wantedMps ? below : above).push_back(static_cast<int>(c));
   }
-  if (nearest < 0) return std::nullopt;
+  auto speed = [&clips](int c) { return clips[static_cast<size_t>(c)].speedMps; };
+  // Stable sorts: ties keep table order, so a selection is reproducible.
+  std::stable_sort(below.begin(), below.end(), [&](int a, int b) { return speed(a) > speed(b); });
+  std::stable_sort(above.begin(), above.end(), [&](int a, int b) { return speed(a) < speed(b); });
+  auto firstAccepted = [&](const std::vector<int>& list) {
+    for (int c : list) {
+      if (!accept || accept(clips[static_cast<size_t>(c)])) return c;
+    }
+    return -1;
+  };
+  const int lo = firstAccepted(below);
+  const int hi = firstAccepted(above);
+  if (lo < 0 && hi < 0) return std::nullopt;
 
   ClipChoice choice;
-  if (below >= 0 && above >= 0) {
+  if (lo >= 0 && hi >= 0) {
     choice.enclosed = true;
-    if (below == above || std::abs(aboveMps - belowMps) < 1e-12) {
-      choice.primary = below;
+    if (std::abs(speed(hi) - speed(lo)) < 1e-12) {
+      choice.primary = lo;
       return choice;
     }
     // Clip i is the nearer one, so w >= 0.5 and the primary dominates the blend.
-    const bool aboveNearer = (aboveMps - wantedMps) < (wantedMps - belowMps);
-    choice.primary = aboveNearer ? above : below;
-    choice.secondary = aboveNearer ? below : above;
-    const double vi = clips[static_cast<size_t>(choice.primary)].speedMps;
-    const double vj = clips[static_cast<size_t>(choice.secondary)].speedMps;
-    choice.weight = blendWeight(wantedMps, vi, vj);
+    const bool aboveNearer = (speed(hi) - wantedMps) < (wantedMps - speed(lo));
+    choice.primary = aboveNearer ? hi : lo;
+    choice.secondary = aboveNearer ? lo : hi;
+    choice.weight = blendWeight(wantedMps, speed(choice.primary), speed(choice.secondary));
     return choice;
   }
-  choice.primary = nearest;
-  const double v = clips[static_cast<size_t>(nearest)].speedMps;
+  choice.primary = lo >= 0 ? lo : hi;
+  const double v = speed(choice.primary);
   const double maxScale = std::max(1.0, options.maxTimeScale);
   choice.timeScale = v > 1e-6 ? std::clamp(wantedMps / v, 1.0 / maxScale, maxScale) : 1.0;
   return choice;
+}
+
+}  // namespace
+
+std::optional<ClipChoice> selectClips(const std::vector<StepClip>& clips, const std::string& action,
+                                      Foot foot, double wantedMps,
+                                      const ClipSelectionOptions& options) {
+  if (options.prefer) {
+    const ClipFilter both = [&options](const StepClip& clip) {
+      return (!options.accept || options.accept(clip)) && options.prefer(clip);
+    };
+    if (auto choice = selectAccepted(clips, action, foot, wantedMps, options, both)) return choice;
+  }
+  return selectAccepted(clips, action, foot, wantedMps, options, options.accept);
 }
 
 }  // namespace stepgraph

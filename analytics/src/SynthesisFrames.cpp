@@ -65,4 +65,17 @@ std::string skeletonSignature(const Skeleton& skeleton) {
   return s;
 }
 
+bool skeletonsCompatible(const Skeleton& a, const Skeleton& b) {
+  if (a.jointCount() != b.jointCount()) return false;
+  const double minCos = std::cos(35.0 * M_PI / 180.0);
+  for (int j = 0; j < a.jointCount(); ++j) {
+    if (a.joint(j).name != b.joint(j).name || a.joint(j).parent != b.joint(j).parent) return false;
+    const Eigen::Vector3d& oa = a.joint(j).restOffsetM;
+    const Eigen::Vector3d& ob = b.joint(j).restOffsetM;
+    if (oa.norm() < 0.01 || ob.norm() < 0.01) continue;
+    if (oa.normalized().dot(ob.normalized()) < minCos) return false;
+  }
+  return true;
+}
+
 }  // namespace stepgraph

@@ -1,7 +1,7 @@
 #include "stepgraph/analytics/SynthesisPlan.h"
 
+#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <map>
 
 namespace stepgraph {
@@ -117,14 +117,20 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
   if (options.firstFoot) {
     foot = *options.firstFoot;
   } else {
-    double best = std::numeric_limits<double>::infinity();
+    // Nearest first, so the filter (which may load takes) is asked as little as possible.
+    std::vector<const StepClip*> candidates;
     for (const StepClip& clip : table.clips) {
-      if (clip.action != plan.steps[0].action || !usableClip(clip) || (accept && !accept(clip)))
-        continue;
-      const double d = std::abs(clip.speedMps - plan.steps[0].wantedMps);
-      if (d < best) {
-        best = d;
-        foot = clip.foot;
+      if (clip.action == plan.steps[0].action && usableClip(clip)) candidates.push_back(&clip);
+    }
+    const double v0 = plan.steps[0].wantedMps;
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [v0](const StepClip* a, const StepClip* b) {
+                       return std::abs(a->speedMps - v0) < std::abs(b->speedMps - v0);
+                     });
+    for (const StepClip* clip : candidates) {
+      if (!accept || accept(*clip)) {
+        foot = clip->foot;
+        break;
       }
     }
   }

@@ -13,18 +13,18 @@
 
 namespace stepgraph {
 
-struct ContactInterval {
+struct PlantSpan {
   Foot foot = Foot::Left;
   int firstFrame = 0, lastFrame = 0;  ///< inclusive
 };
 
 /// Maximal runs of 1 in `contact`.
-std::vector<ContactInterval> contactIntervals(const std::vector<unsigned char>& contact, Foot foot);
+std::vector<PlantSpan> plantSpans(const std::vector<unsigned char>& contact, Foot foot);
 
 /// Per frame of an interval: 0 = the ankle is the pivot, 1 = the toe (legs without a toe: 0).
 /// `positions` are frame-major FK positions (computeAllPositions).
 std::vector<int> contactPivots(const std::vector<Eigen::Vector3d>& positions, int jointCount,
-                               const LegChain& leg, const ContactInterval& interval, int upAxis);
+                               const LegChain& leg, const PlantSpan& interval, int upAxis);
 
 struct FootLockOptions {
   /// Correction fade-out after a contact ends. 0.1 s (6 frames at 60 fps) is short next to a

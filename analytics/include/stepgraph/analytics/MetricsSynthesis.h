@@ -6,7 +6,9 @@
 //   seams       the largest frame-to-frame jump in joint angular velocity at the seams against
 //               the largest (and 95th percentile) jump inside the clips, in rad/s; the same for
 //               the root's linear velocity (m/s) and its largest frame-to-frame displacement;
-//   penetration how far the lowest foot point goes below the support level, in cm.
+//   penetration how far the lowest foot joint (ankle or toe) goes below the support level (the
+//               planted height of the lowest foot joint, as the contact detector defines the
+//               floor), in cm.
 
 #include <optional>
 #include <vector>

@@ -31,6 +31,9 @@ struct SynthesisOptions {
   double maxTimeScale = 1.5;  ///< see ClipSelectionOptions
   std::optional<Foot> firstFoot;
   ClipFilter accept;  ///< extra clip filter (e.g. leave-one-out); empty = all clips
+  /// The take whose skeleton the output uses ("take" or "take#mirror"); empty = the take that
+  /// the largest share of the planned blend weight is compatible with.
+  std::string referenceTake;
 };
 
 struct SynthesizedClip {
@@ -54,7 +57,8 @@ struct SynthesizedStep {
 
 struct SynthesisResult {
   Motion motion;  ///< on the database skeleton (exportSkeleton channels), metres, +up as source
-  SynthesisRequest request;  ///< as validated (clamped)
+  SynthesisRequest requested;  ///< as asked
+  SynthesisRequest request;    ///< as validated (velocities clamped under --clamp)
   std::string origin, target;
   StepWindow window;
   VelocityProfile profile;

@@ -35,7 +35,10 @@ struct ClipSelectionOptions {
   /// [1 / maxTimeScale, maxTimeScale]: faster playback beyond 1.5x stops looking like the same
   /// gait. The rest of the gap is closed by scaling the root's horizontal speed.
   double maxTimeScale = 1.5;
-  ClipFilter accept;  ///< extra predicate (skeleton compatibility, leave-one-out); empty = all
+  ClipFilter accept;  ///< hard predicate (skeleton compatibility, leave-one-out); empty = all
+  /// Soft predicate: clips passing it are chosen when any exist, the others only when none
+  /// does (synthesis prefers real gait steps, whose next strike is by the other foot).
+  ClipFilter prefer;
 };
 
 /// nullopt when no clip has this action and foot (and passes the filter).

@@ -31,7 +31,15 @@ std::vector<int> pelvisChain(const Motion& motion);
 void chainPose(const Motion& motion, int frame, const std::vector<int>& chain,
                Eigen::Vector3d& positionM, Eigen::Quaterniond& orientation);
 
-/// "name/name/...": motions with equal signatures can exchange joint rotations index-wise.
+/// "name/name/...": the joint layout by name.
 std::string skeletonSignature(const Skeleton& skeleton);
+
+/// Whether joint rotations of one skeleton mean the same on the other: the same joints by name
+/// and order, and every bone (rest offset over 1 cm) pointing the same way within 35 degrees.
+/// Other subjects of one database pass; a mirrored copy passes when the skeleton's joint
+/// frames are world-aligned (CMU), and fails when they are bone-aligned (Bandai: mirroring
+/// reflects "along the bone" offsets, so mirrored and original rotations are in different
+/// conventions and must not be blended).
+bool skeletonsCompatible(const Skeleton& a, const Skeleton& b);
 
 }  // namespace stepgraph

@@ -1,0 +1,180 @@
+#include "stepgraph/io/ClipLoader.h"
+
+#include <set>
+#include <stdexcept>
+
+#include "stepgraph/analytics/StepDetection.h"
+#include "stepgraph/analytics/SynthesisRequest.h"
+#include "stepgraph/io/Dataset.h"
+#include "stepgraph/io/ParseError.h"
+
+namespace stepgraph::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool parseBool(const std::string& key, const std::string& value) {
+  if (value == "true") return true;
+  if (value == "false") return false;
+  throw std::invalid_argument("table parameter " + key + " = '" + value +
+                              "': expected true or false");
+}
+
+double parseNumber(const std::string& key, const std::string& value) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(value, &used);
+    if (used == value.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument("table parameter " + key + " = '" + value + "': expected a number");
+}
+
+StepConfig takeConfig(const AnalysisOptions& options, const std::string& take) {
+  StepConfig config = options.steps;
+  const auto it = options.takeOverrides.find(take);
+  if (it != options.takeOverrides.end()) {
+    for (const auto& [key, value] : it->second) setStepConfigValue(config, key, value);
+  }
+  return config;
+}
+
+std::string label(const std::string& take, bool mirrored) {
+  return "'" + take + "'" + (mirrored ? " (mirrored)" : "");
+}
+
+}  // namespace
+
+AnalysisOptions analysisOptionsFromProvenance(const Provenance& provenance) {
+  AnalysisOptions options;
+  std::set<std::string> ids;
+  for (const TakeSource& t : provenance.takes) ids.insert(t.id);
+  for (const auto& [key, value] : provenance.parameters) {
+    if (key == "mirror") {
+      options.mirror = parseBool(key, value);
+    } else if (key == "resample") {
+      options.resample = parseBool(key, value);
+    } else if (key == "target_frame_time_s") {
+      options.targetFrameTimeS = parseNumber(key, value);
+    } else if (key == "mirror_lateral_axis") {
+      if (value == "x" || value == "X")
+        options.mirrorLateralAxis = Axis::X;
+      else if (value == "y" || value == "Y")
+        options.mirrorLateralAxis = Axis::Y;
+      else if (value == "z" || value == "Z")
+        options.mirrorLateralAxis = Axis::Z;
+      else
+        throw std::invalid_argument("table parameter " + key + " = '" + value +
+                                    "': expected x, y or z");
+    } else if (key.rfind("steps.", 0) == 0) {
+      setStepConfigValue(options.steps, key.substr(6), value);
+    } else if (key.rfind("take_override.", 0) == 0) {
+      // "take_override.<take id>.<key>": take ids contain dots, so match the known ids.
+      const std::string rest = key.substr(14);
+      for (const std::string& id : ids) {
+        if (rest.size() > id.size() + 1 && rest.compare(0, id.size(), id) == 0 &&
+            rest[id.size()] == '.') {
+          options.takeOverrides[id].emplace_back(rest.substr(id.size() + 1), value);
+          break;
+        }
+      }
+    }
+  }
+  return options;
+}
+
+ClipSource makeClipSource(Motion prepared, const StepConfig& config) {
+  ClipSource source;
+  const TakeSteps steps = detectSteps(prepared, config);
+  source.leftContact = steps.contacts.left;
+  source.rightContact = steps.contacts.right;
+  source.supportHeightM = steps.contacts.supportHeightM;
+  source.floorHeightM = steps.contacts.floorHeightM;
+  source.motion = std::move(prepared);
+  return source;
+}
+
+ClipLoader::ClipLoader(fs::path tablePath, const LookupTable& table)
+    : ClipLoader(std::move(tablePath), table, analysisOptionsFromProvenance(table.provenance)) {}
+
+ClipLoader::ClipLoader(fs::path tablePath, const LookupTable& table, AnalysisOptions options)
+    : tablePath_(std::move(tablePath)), options_(std::move(options)) {
+  for (const TakeSource& t : table.provenance.takes) takes_[t.id] = t;
+  std::set<std::pair<std::string, bool>> used;
+  for (const StepClip& clip : table.clips) used.insert({clip.take, clip.mirrored});
+  used_.assign(used.begin(), used.end());
+}
+
+void ClipLoader::preloadAll() {
+  for (const auto& [take, mirrored] : used_) source(take, mirrored);
+}
+
+const ClipSource& ClipLoader::source(const std::string& take, bool mirrored) {
+  const auto key = std::make_pair(take, mirrored);
+  if (const auto it = sources_.find(key); it != sources_.end()) return *it->second;
+
+  const auto t = takes_.find(take);
+  if (t == takes_.end()) {
+    throw SynthesisError(SynthesisError::Kind::ClipSource,
+                         tablePath_.string() + ": a step clip names take '" + take +
+                             "', which the table's provenance does not list");
+  }
+  auto& loaded = loaded_[take];
+  if (!loaded) {
+    const fs::path path = resolveTakePath(tablePath_, t->second);
+    if (!fs::exists(path)) {
+      throw SynthesisError(
+          SynthesisError::Kind::ClipSource,
+          "source take " + label(take, false) + " is not at " + path.string() + " (path '" +
+              t->second.path + "' in " + tablePath_.string() +
+              ", relative to the table's folder): the take has moved or the table was copied "
+              "without its takes; re-run `stepgraph analyze` or restore the file");
+    }
+    try {
+      TakeSource located = t->second;
+      located.path = path.string();
+      loaded = std::make_unique<Motion>(loadTakeMotion(located));
+    } catch (const std::exception& e) {
+      throw SynthesisError(
+          SynthesisError::Kind::ClipSource,
+          "source take " + label(take, false) + " could not be loaded: " + e.what());
+    }
+  }
+  try {
+    auto source = std::make_unique<ClipSource>(
+        makeClipSource(prepareMotion(*loaded, mirrored, options_), takeConfig(options_, take)));
+    return *sources_.emplace(key, std::move(source)).first->second;
+  } catch (const SynthesisError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw SynthesisError(SynthesisError::Kind::ClipSource,
+                         "source take " + label(take, mirrored) + ": " + e.what());
+  }
+}
+
+DatasetClipProvider::DatasetClipProvider(const std::vector<TakeInput>& takes,
+                                         AnalysisOptions options)
+    : options_(std::move(options)) {
+  for (const TakeInput& t : takes) takes_[t.source.id] = &t;
+}
+
+const ClipSource& DatasetClipProvider::source(const std::string& take, bool mirrored) {
+  const auto key = std::make_pair(take, mirrored);
+  if (const auto it = sources_.find(key); it != sources_.end()) return *it->second;
+  const auto t = takes_.find(take);
+  if (t == takes_.end()) {
+    throw SynthesisError(SynthesisError::Kind::ClipSource,
+                         "take '" + take + "' is not in the loaded dataset");
+  }
+  try {
+    auto source = std::make_unique<ClipSource>(makeClipSource(
+        prepareMotion(t->second->motion, mirrored, options_), takeConfig(options_, take)));
+    return *sources_.emplace(key, std::move(source)).first->second;
+  } catch (const std::exception& e) {
+    throw SynthesisError(SynthesisError::Kind::ClipSource,
+                         "source take " + label(take, mirrored) + ": " + e.what());
+  }
+}
+
+}  // namespace stepgraph::io

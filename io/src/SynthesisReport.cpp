@@ -1,0 +1,125 @@
+#include "stepgraph/io/SynthesisReport.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "stepgraph/io/AtomicFile.h"
+
+namespace stepgraph::io {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// JSON has no NaN or Inf: write null rather than an invalid document.
+Json number(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+Json metricsJson(const SynthesisResult& r) {
+  const QualityMetrics& m = r.metrics;
+  Json j;
+  j["velocity_rmse_mps"] = number(m.velocityRmseMps);
+  j["velocity_max_error_mps"] = number(m.velocityMaxErrorMps);
+  j["step_velocity_error_mps"] = Json::array();
+  for (double e : m.stepErrorMps) j["step_velocity_error_mps"].push_back(number(e));
+  j["skating_mean_cm"] = number(m.meanSlideCm);
+  j["skating_max_cm"] = number(m.maxSlideCm);
+  j["skating_before_ik_mean_cm"] = number(r.meanSlideBeforeIkCm);
+  j["skating_before_ik_max_cm"] = number(r.maxSlideBeforeIkCm);
+  j["contacts"] = Json::array();
+  for (const ContactSlide& c : m.contacts) {
+    j["contacts"].push_back({{"foot", footName(c.foot)},
+                             {"first_frame", c.firstFrame},
+                             {"last_frame", c.lastFrame},
+                             {"slide_cm", number(c.slideCm)}});
+  }
+  j["seam_angular_jump_radps"] = number(m.seamAngularJumpRadPs);
+  j["interior_angular_jump_radps"] = number(m.interiorAngularJumpRadPs);
+  j["interior_angular_jump_p95_radps"] = number(m.interiorAngularJumpP95RadPs);
+  j["seam_to_interior_ratio"] = number(
+      m.interiorAngularJumpRadPs > 0.0 ? m.seamAngularJumpRadPs / m.interiorAngularJumpRadPs : NAN);
+  j["seam_root_jump_mps"] = number(m.seamRootJumpMps);
+  j["interior_root_jump_mps"] = number(m.interiorRootJumpMps);
+  j["max_root_step_m"] = number(m.maxRootStepM);
+  j["penetration_max_cm"] = number(m.penetrationMaxCm);
+  j["penetration_frame_ratio"] = number(m.penetrationFrameRatio);
+  j["finite"] = m.finite;
+  j["foot_lock"] = {{"applied", r.footLocked},
+                    {"contacts", r.footLock.contacts},
+                    {"unreached_frames", r.footLock.unreachedFrames},
+                    {"max_residual_cm", number(r.footLock.maxResidualCm)}};
+  return j;
+}
+
+}  // namespace
+
+std::string synthesisReportToJson(const SynthesisResult& r, const SynthesisReportContext& context) {
+  Json j;
+  j["schema"] = kSynthesisReportSchema;
+  j["origin"] = r.origin;
+  j["target"] = r.target;
+  j["profile"] = profileKindName(r.request.profile);
+  j["v_from_mps"] = number(r.request.vFromMps);
+  j["v_to_mps"] = number(r.request.vToMps);
+  j["lambda"] = number(r.profile.lambda);
+  j["frame_time_s"] = number(r.frameTimeS);
+  j["requested_v_from_mps"] = number(r.requested.vFromMps);
+  j["requested_v_to_mps"] = number(r.requested.vToMps);
+  j["clamped"] =
+      r.requested.vFromMps != r.request.vFromMps || r.requested.vToMps != r.request.vToMps;
+  j["offset_fallback"] = r.profile.offsetFallback;
+  j["frames"] = r.motion.frameCount();
+  j["duration_s"] = number(r.motion.durationS());
+  j["table"] = context.tablePath;
+  j["motion_file"] = context.motionPath;
+  j["reference_take"] = r.referenceTake;
+  j["reference_mirrored"] = r.referenceMirrored;
+  j["step_window"] = {{"first_aligned_step", r.window.firstAligned},
+                      {"last_aligned_step", r.window.lastAligned},
+                      {"nearest_take", r.window.nearestTake},
+                      {"nearest_target_mps", number(r.window.nearestTargetMps)},
+                      {"from_takes", r.window.fromTakes}};
+  j["steps"] = Json::array();
+  for (const SynthesizedStep& s : r.steps) {
+    Json step;
+    step["step"] = s.plan.step;
+    step["aligned_step"] = s.plan.alignedStep;
+    step["action"] = s.plan.action;
+    step["foot"] = footName(s.plan.foot);
+    step["wanted_mps"] = number(s.plan.wantedMps);
+    step["achieved_mps"] = number(s.achievedMps);
+    step["linear_mps"] = number(s.plan.linearMps);
+    step["graph_mean_mps"] = number(s.plan.graphMeanMps);
+    step["clips"] = Json::array();
+    for (const SynthesizedClip& c : s.clips) {
+      step["clips"].push_back({{"take", c.take},
+                               {"mirrored", c.mirrored},
+                               {"start_frame", c.startFrame},
+                               {"end_frame", c.endFrame},
+                               {"weight", number(c.weight)},
+                               {"speed_mps", number(c.speedMps)},
+                               {"clip_index", c.clipIndex}});
+    }
+    step["enclosed"] = s.plan.clips.enclosed;
+    step["start_frame"] = s.startFrame;
+    step["end_frame"] = s.endFrame;
+    step["source_mps"] = number(s.sourceMps);
+    step["speed_scale"] = number(s.speedScale);
+    step["time_scale"] = number(s.timeScale);
+    j["steps"].push_back(std::move(step));
+  }
+  j["seams"] = r.seamFrames;
+  j["seam_half_windows"] = r.seamHalfWindows;
+  j["metrics"] = metricsJson(r);
+  j["excluded_takes"] = r.excludedLayouts;
+  j["warnings"] = r.warnings;
+  return j.dump(2) + "\n";
+}
+
+void writeSynthesisReport(const SynthesisResult& result, const std::filesystem::path& path,
+                          const SynthesisReportContext& context) {
+  writeFileAtomic(path, synthesisReportToJson(result, context));
+}
+
+}  // namespace stepgraph::io
