@@ -1,1 +1,23 @@
-# benchmarks
+# Google Benchmark programs: one executable per bench/*.cpp (speed targets live here, never in
+# timed unit tests). Each gets STEPGRAPH_MOCAP_DIR (the shared real takes) and
+# STEPGRAPH_SOURCE_DIR as compile-time defaults; the environment variables of the same names
+# override them at run time.
+file(GLOB STEPGRAPH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source ${STEPGRAPH_BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark stepgraph_io stepgraph_analytics
+                                        stepgraph_warnings)
+  target_compile_definitions(${name} PRIVATE
+    STEPGRAPH_DEFAULT_MOCAP_DIR="${STEPGRAPH_MOCAP_DIR}"
+    STEPGRAPH_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()
+
+# --- bench_render (owner: helper "views"): needs the VTK views and a display (xvfb-run). ---
+if(TARGET stepgraph_views AND TARGET bench_render)
+  target_link_libraries(bench_render PRIVATE stepgraph_views)
+  vtk_module_autoinit(TARGETS bench_render MODULES ${VTK_LIBRARIES})
+elseif(TARGET bench_render)
+  # Built without the GUI layer: nothing to render.
+  set_target_properties(bench_render PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
