@@ -23,6 +23,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "FastMath.h"
 #include "LoadCommon.h"
 #include "TextScan.h"
 #include "stepgraph/analytics/Kinematics.h"
@@ -608,7 +609,7 @@ struct AmcData {
 };
 
 AmcData parseAmc(std::string_view text, const std::string& file, const AsfModel& model,
-                 const Asf& asf, double& angleToRad) {
+                 const Asf& asf, double& angleToRad, size_t inputBytes) {
   AmcData data;
   const int n = model.valueCount;
   const char* p = text.data();
@@ -698,6 +699,9 @@ AmcData parseAmc(std::string_view text, const std::string& file, const AsfModel&
       lastFrameNumber = number;
       currentFrameLine = line;
       ++data.frames;
+      // Frames without bone lines are legal (values carry over), so a small file can declare
+      // very many: bound the memory by the input size.
+      detail::checkMotionSize(file, line, data.frames, model.skeleton.jointCount(), inputBytes);
       data.values.resize(static_cast<size_t>(data.frames) * static_cast<size_t>(n), 0.0);
       std::fill(seenLine.begin(), seenLine.end(), 0);
       continue;
@@ -747,7 +751,7 @@ AmcData parseAmc(std::string_view text, const std::string& file, const AsfModel&
                        std::to_string(expected + extra));
       }
       double value = 0.0;
-      const char* after = detail::scanDouble(s, eol, value);
+      const char* after = detail::scanDecimal(s, eol, value);
       if (!after || (after < eol && !isBlank(*after))) {
         fail(line, "expected a number for value " + std::to_string(count + 1) + " of bone '" +
                        std::string(name) + "', found " + detail::tokenAt(s, eol));
@@ -821,7 +825,10 @@ Motion readAsfAmcText(std::string_view asfText, std::string_view amcText,
   const Asf asf = AsfParser(asfText, skeletonName).parse();
   const AsfModel model = buildModel(asf);
   double angleToRad = model.angleToRad;
-  AmcData data = parseAmc(amcText, displayName, model, asf, angleToRad);
+  AmcData data =
+      parseAmc(amcText, displayName, model, asf, angleToRad, asfText.size() + amcText.size());
+  detail::checkMotionSize(displayName, 0, data.frames, model.skeleton.jointCount(),
+                          asfText.size() + amcText.size());
   std::vector<std::string> warnings = model.warnings;
   warnings.insert(warnings.end(), data.warnings.begin(), data.warnings.end());
   if (model.valueCount == 0) {

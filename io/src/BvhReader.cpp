@@ -8,8 +8,11 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
+#include "FastMath.h"
 #include "LoadCommon.h"
 #include "TextScan.h"
 #include "stepgraph/analytics/Kinematics.h"
@@ -93,7 +96,9 @@ std::string BvhParser::jointName(std::string_view keyword, bool& braceOnLine) {
   const int line = tok_.line();
   std::string_view name = tok_.restOfLine();
   braceOnLine = false;
-  if (!name.empty() && name.back() == '{') {
+  // "JOINT Chest {" opens the block; "JOINT a{" is a joint called "a{".
+  if (name == "{" ||
+      (name.size() >= 2 && name.back() == '{' && detail::isBlank(name[name.size() - 2]))) {
     braceOnLine = true;
     name.remove_suffix(1);
     name = detail::trim(name);
@@ -340,21 +345,26 @@ void BvhParser::parseJointBody(int rootIndex, int rootOpenLine) {
 // Joint names must be unique for name-based lookups (mirroring, foot detection): generated
 // End Site names can collide with real joints, so they get a numeric suffix.
 void makeNamesUnique(Skeleton& skeleton, std::vector<std::string>& warnings) {
+  // Hash sets keep this linear: a hostile file may repeat one name thousands of times.
+  std::unordered_set<std::string> used;
+  std::unordered_map<std::string, int> nextSuffix;
+  for (const Joint& joint : skeleton.joints()) used.insert(joint.name);
+  std::unordered_set<std::string> seen;
+  int reported = 0;
   for (int j = 0; j < skeleton.jointCount(); ++j) {
     Joint& joint = skeleton.joint(j);
-    bool clash = false;
-    for (int k = 0; k < j; ++k) clash = clash || skeleton.joint(k).name == joint.name;
-    if (!clash) continue;
+    if (seen.insert(joint.name).second) continue;
     const std::string base = joint.name;
-    for (int n = 2;; ++n) {
-      const std::string candidate = base + "_" + std::to_string(n);
-      if (skeleton.find(candidate) < 0) {
-        joint.name = candidate;
-        break;
-      }
-    }
-    if (!joint.isEndSite) {
-      warnings.push_back("joint name '" + base + "' is used twice; the second is called '" +
+    int& n = nextSuffix.emplace(base, 2).first->second;
+    std::string candidate;
+    do {
+      candidate = base + "_" + std::to_string(n++);
+    } while (used.count(candidate) > 0);
+    used.insert(candidate);
+    seen.insert(candidate);
+    joint.name = candidate;
+    if (!joint.isEndSite && reported++ < 5) {
+      warnings.push_back("joint name '" + base + "' is used more than once; this one is called '" +
                          joint.name + "'");
     }
   }
@@ -369,8 +379,8 @@ inline Eigen::Quaterniond channelRotation(const JointLayout& layout, const doubl
     const double angle = values[layout.rotationValue[r]];
     if (angle == 0.0) continue;
     const double half = 0.5 * kDegToRad * angle;
-    const double s = std::sin(half);
-    const double c = std::cos(half);
+    double s = 0.0, c = 1.0;
+    detail::sinCos(half, s, c);
     // (w, v) * (c, s e_axis)
     double nw, nx, ny, nz;
     switch (layout.rotationAxis[r]) {
@@ -473,7 +483,7 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
                               std::to_string(c) +
                               (q == end ? " (the file ends mid-frame: truncated?)" : ""));
       }
-      const char* after = detail::scanDouble(q, end, v[c]);
+      const char* after = detail::scanDecimal(q, end, v[c]);
       if (!after || (after < end && !isBlank(*after) && !isEol(*after))) {
         parser.fail(line, "expected a number for value " + std::to_string(c + 1) + " of " +
                               std::to_string(n) + " in frame line " + std::to_string(frame) +
@@ -500,6 +510,7 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
     }
 
     if (frame == 0 && plausible) {
+      detail::checkMotionSize(displayName, header.framesLine, declared, jointCount, text.size());
       // Units from the skeleton height in file units: the rest pose and the first frame's
       // pose (some rigs, e.g. Bandai Namco's, have a rest pose that is not standing).
       Motion probe(header.skeleton, frameTimeS, 1);

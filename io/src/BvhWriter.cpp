@@ -1,6 +1,7 @@
 // BVH writer: any motion of the model (BVH or ASF/AMC origin, synthesised) back to BVH text.
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -48,6 +49,23 @@ AxisOrder rotationOrderOf(const Joint& joint) {
     ++count;
   }
   return count == 3 ? order : AxisOrder{2, 1, 0};
+}
+
+// A name the reader gives back unchanged: one line, trimmed, not ending in a " {" the reader
+// would take for the opening brace, not empty.
+std::string writableName(const std::string& name, int index) {
+  std::string out = name;
+  for (char& c : out) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  const size_t first = out.find_first_not_of(" \t\f\v");
+  if (first == std::string::npos) return "joint" + std::to_string(index);
+  out = out.substr(first, out.find_last_not_of(" \t\f\v") - first + 1);
+  if (out.back() == '{' &&
+      (out.size() == 1 || std::isspace(static_cast<unsigned char>(out[out.size() - 2])))) {
+    out += '_';
+  }
+  return out;
 }
 
 const char* axisRotationName(int axis) {
@@ -133,11 +151,11 @@ std::string bvhToString(const Motion& motion, const BvhWriteOptions& options) {
     const Joint& joint = skeleton.joint(j);
     indent(depth);
     if (j == 0) {
-      out += "ROOT " + joint.name + "\n";
+      out += "ROOT " + writableName(joint.name, j) + "\n";
     } else if (plan.endSite) {
       out += "End Site\n";
     } else {
-      out += "JOINT " + joint.name + "\n";
+      out += "JOINT " + writableName(joint.name, j) + "\n";
     }
     indent(depth);
     out += "{\n";

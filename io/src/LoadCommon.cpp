@@ -78,6 +78,22 @@ double poseHeight(const Motion& motion, int frame) {
   return std::isfinite(hi - lo) ? hi - lo : 0.0;
 }
 
+void checkMotionSize(const std::string& file, int line, long long frames, long long joints,
+                     size_t inputBytes) {
+  constexpr double kBytesPerElement = sizeof(Eigen::Vector3d) + sizeof(Eigen::Quaterniond);
+  const double needed =
+      static_cast<double>(frames) * static_cast<double>(joints) * kBytesPerElement;
+  const double allowed = 64.0 * static_cast<double>(inputBytes) + 64.0 * 1024 * 1024;
+  if (needed > allowed) {
+    throw ParseError(file, line,
+                     std::to_string(frames) + " frames of " + std::to_string(joints) +
+                         " joints would need " + formatNumber(needed / (1024.0 * 1024.0)) +
+                         " MiB for " + formatNumber(static_cast<double>(inputBytes) / 1024.0) +
+                         " KiB of text: expected a motion whose size fits its file (are most "
+                         "joints without channels?)");
+  }
+}
+
 void finishLoad(Motion& motion, const LoadOptions& options, const std::string& file) {
   MotionSource& source = motion.source();
   source.fileFrameCount = motion.frameCount();

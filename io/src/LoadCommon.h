@@ -23,6 +23,12 @@ UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double pre
 /// Up-axis extent of one frame's pose (in whatever units the motion is in).
 double poseHeight(const Motion& motion, int frame);
 
+/// Guards memory against hostile input: a motion of `frames` x `joints` may take at most
+/// 64 bytes of model per byte of input text (real files need well under 20) plus 64 MiB.
+/// Throws ParseError(file, line, ...) otherwise.
+void checkMotionSize(const std::string& file, int line, long long frames, long long joints,
+                     size_t inputBytes);
+
 /// Detects anomalies on the full motion, records them (and a --skip-frames suggestion) in
 /// source(), then drops options.skipFrames leading frames. Throws ParseError(file, 0, ...) when
 /// asked to skip every frame.

@@ -1,0 +1,169 @@
+// BVH parsing speed: every CMU BVH take of ../shared/mocap/cmu_bvh, loaded into memory first,
+// parsed by readBvhText (the full reader: numbers, Euler -> quaternions, units, anomaly
+// detection) and optionally followed by forward kinematics of every frame. Reports bytes of BVH
+// text per second. Target: >= 300 MB/s parsing on one core.
+//
+//   build-dir/bench/bench_bvh_parse [--benchmark_repetitions=5]
+// Data: $STEPGRAPH_MOCAP_DIR (default: the configure-time ../shared/mocap); falls back to the
+// bundled resources/samples/cmu_bvh when the shared takes are absent.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/MotionIO.h"
+
+namespace {
+
+struct Corpus {
+  std::vector<std::string> names;
+  std::vector<std::string> texts;
+  int64_t bytes = 0;
+  std::string folder;
+};
+
+std::filesystem::path dataRoot(const char* envName, const char* fallback) {
+  const char* env = std::getenv(envName);
+  return (env && *env) ? env : fallback;
+}
+
+// Every file with `extension` below `folder`, sorted, read into memory.
+Corpus loadCorpus(const std::filesystem::path& folder, const std::string& extension) {
+  Corpus corpus;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) return corpus;
+  std::vector<std::filesystem::path> paths;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(folder, ec)) {
+    if (entry.path().extension() == extension) paths.push_back(entry.path());
+  }
+  std::sort(paths.begin(), paths.end());
+  for (const auto& p : paths) {
+    corpus.names.push_back(p.string());
+    corpus.texts.push_back(stepgraph::io::readFileText(p));
+    corpus.bytes += static_cast<int64_t>(corpus.texts.back().size());
+  }
+  corpus.folder = folder.string();
+  return corpus;
+}
+
+const Corpus& bvhCorpus() {
+  static const Corpus corpus = [] {
+    Corpus c = loadCorpus(dataRoot("STEPGRAPH_MOCAP_DIR", STEPGRAPH_DEFAULT_MOCAP_DIR) / "cmu_bvh",
+                          ".bvh");
+    if (c.texts.empty()) {
+      c = loadCorpus(dataRoot("STEPGRAPH_SOURCE_DIR", STEPGRAPH_DEFAULT_SOURCE_DIR) /
+                         "resources/samples/cmu_bvh",
+                     ".bvh");
+    }
+    return c;
+  }();
+  return corpus;
+}
+
+void describe(benchmark::State& state, const Corpus& corpus) {
+  state.SetLabel(std::to_string(corpus.texts.size()) + " files, " +
+                 std::to_string(corpus.bytes / 1024) + " KiB from " + corpus.folder);
+}
+
+void BM_ParseBvh(benchmark::State& state) {
+  const Corpus& corpus = bvhCorpus();
+  if (corpus.texts.empty()) {
+    state.SkipWithError("no BVH files found (set STEPGRAPH_MOCAP_DIR)");
+    return;
+  }
+  int64_t frames = 0;
+  for (auto _ : state) {
+    for (size_t i = 0; i < corpus.texts.size(); ++i) {
+      const stepgraph::Motion m = stepgraph::io::readBvhText(corpus.texts[i], corpus.names[i]);
+      frames += m.frameCount();
+      benchmark::DoNotOptimize(m.localRotation(m.frameCount() - 1, m.jointCount() - 1));
+    }
+  }
+  state.SetBytesProcessed(state.iterations() * corpus.bytes);
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  describe(state, corpus);
+}
+BENCHMARK(BM_ParseBvh)->Unit(benchmark::kMillisecond);
+
+void BM_ParseBvhAndForwardKinematics(benchmark::State& state) {
+  const Corpus& corpus = bvhCorpus();
+  if (corpus.texts.empty()) {
+    state.SkipWithError("no BVH files found (set STEPGRAPH_MOCAP_DIR)");
+    return;
+  }
+  int64_t frames = 0;
+  for (auto _ : state) {
+    for (size_t i = 0; i < corpus.texts.size(); ++i) {
+      const stepgraph::Motion m = stepgraph::io::readBvhText(corpus.texts[i], corpus.names[i]);
+      const auto positions = stepgraph::computeAllPositions(m);
+      frames += m.frameCount();
+      benchmark::DoNotOptimize(positions.back());
+    }
+  }
+  state.SetBytesProcessed(state.iterations() * corpus.bytes);
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  describe(state, corpus);
+}
+BENCHMARK(BM_ParseBvhAndForwardKinematics)->Unit(benchmark::kMillisecond);
+
+// Forward kinematics alone on the parsed corpus, to split the combined figure.
+void BM_ForwardKinematicsOnly(benchmark::State& state) {
+  const Corpus& corpus = bvhCorpus();
+  if (corpus.texts.empty()) {
+    state.SkipWithError("no BVH files found (set STEPGRAPH_MOCAP_DIR)");
+    return;
+  }
+  std::vector<stepgraph::Motion> motions;
+  for (size_t i = 0; i < corpus.texts.size(); ++i) {
+    motions.push_back(stepgraph::io::readBvhText(corpus.texts[i], corpus.names[i]));
+  }
+  int64_t frames = 0;
+  for (auto _ : state) {
+    for (const auto& m : motions) {
+      const auto positions = stepgraph::computeAllPositions(m);
+      frames += m.frameCount();
+      benchmark::DoNotOptimize(positions.back());
+    }
+  }
+  state.SetBytesProcessed(state.iterations() * corpus.bytes);
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  describe(state, corpus);
+}
+BENCHMARK(BM_ForwardKinematicsOnly)->Unit(benchmark::kMillisecond);
+
+// The ASF/AMC reader on the CMU AMC takes (for reference; no target).
+void BM_ParseAsfAmc(benchmark::State& state) {
+  static const Corpus amc = loadCorpus(
+      dataRoot("STEPGRAPH_MOCAP_DIR", STEPGRAPH_DEFAULT_MOCAP_DIR) / "cmu_asfamc", ".amc");
+  if (amc.texts.empty()) {
+    state.SkipWithError("no AMC files found (set STEPGRAPH_MOCAP_DIR)");
+    return;
+  }
+  std::vector<std::string> skeletons;
+  for (const auto& name : amc.names) {
+    skeletons.push_back(stepgraph::io::readFileText(stepgraph::io::findAsfForAmc(name)));
+  }
+  for (auto _ : state) {
+    for (size_t i = 0; i < amc.texts.size(); ++i) {
+      const stepgraph::Motion m =
+          stepgraph::io::readAsfAmcText(skeletons[i], amc.texts[i], amc.names[i]);
+      benchmark::DoNotOptimize(m.localRotation(m.frameCount() - 1, m.jointCount() - 1));
+    }
+  }
+  state.SetBytesProcessed(state.iterations() * amc.bytes);
+  describe(state, amc);
+}
+BENCHMARK(BM_ParseAsfAmc)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,156 @@
+#pragma once
+// Internal: the two numeric kernels of the BVH hot loop. Profiling the reader on the CMU BVH
+// corpus showed glibc's sincos and fast_float's general parser at about 30 % of the time each;
+// these specialisations keep full double accuracy for the inputs motion files hold.
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include "TextScan.h"
+
+namespace stepgraph::io::detail {
+
+namespace swar {
+inline uint64_t load8(const char* p) {
+  uint64_t v;
+  std::memcpy(&v, p, 8);
+  return v;
+}
+// Number of leading ASCII digits among 8 bytes read little-endian (0..8). Borrows and carries
+// can only corrupt bytes after the first non-digit, which are not counted.
+inline int leadingDigits(uint64_t v) {
+  const uint64_t x = v - 0x3030303030303030ULL;
+  const uint64_t nonDigit = (x | (x + 0x7676767676767676ULL)) & 0x8080808080808080ULL;
+  return nonDigit ? __builtin_ctzll(nonDigit) >> 3 : 8;
+}
+// Value of the first n (1..8) digits (fast_float's eight-digit reduction after shifting the
+// digits to the top bytes, the bottom bytes acting as leading zeros).
+inline uint64_t digitsValue(uint64_t v, int n) {
+  uint64_t x = (v - 0x3030303030303030ULL) << (8 * (8 - n));
+  x = (x * 2561) >> 8;
+  x = ((x & 0x00FF00FF00FF00FFULL) * 6553601) >> 16;
+  return ((x & 0x0000FFFF0000FFFFULL) * 42949672960001ULL) >> 32;
+}
+}  // namespace swar
+
+/// Decimal numbers without exponent and with at most 15 significant digits ("-0.3071",
+/// "17.6356", "0") are converted exactly like strtod (a 15-digit mantissa and 10^k, k <= 15,
+/// are exact doubles, so one correctly rounded division gives the correctly rounded result);
+/// anything else (exponents, long mantissas, nan/inf, a leading '+') goes to scanDouble.
+inline const char* scanDecimalScalar(const char* p, const char* end, double& out) {
+  static constexpr double kPow10[16] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  const char* q = p;
+  const bool negative = q < end && *q == '-';
+  if (negative) ++q;
+  uint64_t mantissa = 0;
+  int digits = 0;
+  while (q < end && static_cast<unsigned>(*q - '0') < 10u) {
+    mantissa = mantissa * 10 + static_cast<unsigned>(*q - '0');
+    ++q;
+    ++digits;
+  }
+  int fraction = 0;
+  if (q < end && *q == '.') {
+    ++q;
+    while (q < end && static_cast<unsigned>(*q - '0') < 10u) {
+      mantissa = mantissa * 10 + static_cast<unsigned>(*q - '0');
+      ++q;
+      ++fraction;
+    }
+  }
+  digits += fraction;
+  if (digits == 0 || digits > 15 || (q < end && (*q == 'e' || *q == 'E'))) {
+    return scanDouble(p, end, out);
+  }
+  double value = static_cast<double>(mantissa);
+  if (fraction > 0) value /= kPow10[fraction];
+  out = negative ? -value : value;
+  return q;
+}
+
+/// scanDecimal with the digits read 8 at a time (SWAR) while at least 24 bytes remain, so
+/// that every 8-byte load stays inside the text; same results as scanDecimalScalar.
+inline const char* scanDecimal(const char* p, const char* end, double& out) {
+  static constexpr double kPow10[8] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7};
+  static constexpr uint64_t kPow10Int[8] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
+  if (end - p < 24) return scanDecimalScalar(p, end, out);
+  const char* q = p;
+  const bool negative = *q == '-';
+  q += negative ? 1 : 0;
+  const uint64_t whole = swar::load8(q);
+  const int n = swar::leadingDigits(whole);
+  if (n == 8) return scanDecimalScalar(p, end, out);
+  uint64_t mantissa = n > 0 ? swar::digitsValue(whole, n) : 0;
+  q += n;
+  int fraction = 0;
+  if (*q == '.') {
+    ++q;
+    const uint64_t part = swar::load8(q);
+    fraction = swar::leadingDigits(part);
+    if (fraction == 8) return scanDecimalScalar(p, end, out);
+    if (fraction > 0) mantissa = mantissa * kPow10Int[fraction] + swar::digitsValue(part, fraction);
+    q += fraction;
+  }
+  if (n + fraction == 0 || *q == 'e' || *q == 'E') return scanDecimalScalar(p, end, out);
+  double value = static_cast<double>(mantissa);
+  if (fraction > 0) value /= kPow10[fraction];
+  out = negative ? -value : value;
+  return q;
+}
+
+/// sin and cos of x (radians), within about one ulp of std::sin/std::cos for |x| < 1e5
+/// (Cody-Waite reduction to [-pi/4, pi/4], Cephes minimax polynomials); larger arguments use
+/// the library.
+inline void sinCos(double x, double& s, double& c) {
+  if (!(std::abs(x) < 1e5)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kPiOver2Hi = 1.57079632673412561417e+00;  // fdlibm pio2_1
+  constexpr double kPiOver2Lo = 6.07710050650619224932e-11;  // fdlibm pio2_1t
+  // Round to nearest by truncation (nearbyint is a libm call without SSE4.1).
+  const double t = x * kTwoOverPi;
+  const auto ki = static_cast<int64_t>(t + (t >= 0.0 ? 0.5 : -0.5));
+  const double k = static_cast<double>(ki);
+  const double r = (x - k * kPiOver2Hi) - k * kPiOver2Lo;
+  const double z = r * r;
+  const double sr =
+      r + r * z *
+              (-1.66666666666666307295e-1 +
+               z * (8.33333333332211858878e-3 +
+                    z * (-1.98412698295895385996e-4 +
+                         z * (2.75573136213857245213e-6 +
+                              z * (-2.50507477628578072866e-8 + z * 1.58962301576546568060e-10)))));
+  const double cr =
+      1.0 - 0.5 * z +
+      z * z *
+          (4.16666666666665929218e-2 +
+           z * (-1.38888888888730564116e-3 +
+                z * (2.48015872888517045348e-5 +
+                     z * (-2.75573141792967388112e-7 +
+                          z * (2.08757008419747316778e-9 + z * -1.13585365213876817300e-11)))));
+  switch (ki & 3) {
+    case 0:
+      s = sr;
+      c = cr;
+      break;
+    case 1:
+      s = cr;
+      c = -sr;
+      break;
+    case 2:
+      s = -sr;
+      c = -cr;
+      break;
+    default:
+      s = -cr;
+      c = sr;
+      break;
+  }
+}
+
+}  // namespace stepgraph::io::detail
