@@ -32,8 +32,17 @@ stepgraph_add_render_test(NAME cli_skeleton_frame_220
 
 # View tests: parsing and themes (no display), charts, skeleton, export, no-display behaviour.
 file(GLOB GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
-stepgraph_add_gtest(gui_tests SOURCES ${GUI_TESTS}
-                    LIBS stepgraph_gui_test_support VTK::IOXMLParser LABELS gui)
+# Not stepgraph_add_gtest: its ENVIRONMENT list (two variables joined by ';') splits inside
+# gtest_discover_tests and swallows the LABELS, so `ctest -L gui` would not see these tests.
+# TestData.cpp has the same folders compiled in as defaults, so no environment is needed.
+add_executable(gui_tests ${GUI_TESTS})
+target_link_libraries(gui_tests PRIVATE stepgraph_gui_test_support VTK::IOXMLParser
+                      stepgraph_test_support GTest::gtest GTest::gtest_main stepgraph_warnings)
+gtest_discover_tests(gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 120)
 target_compile_definitions(gui_tests PRIVATE STEPGRAPH_CLI_PATH="$<TARGET_FILE:stepgraph>")
 add_dependencies(gui_tests stepgraph)
 vtk_module_autoinit(TARGETS gui_tests MODULES ${VTK_LIBRARIES})
+# The studio's tests (helper "studio"); guarded so this file also works before they land.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
+  add_subdirectory(studio)
+endif()
