@@ -1,0 +1,86 @@
+// The BVH reader's numeric kernels against the standard library: the number scanner must give
+// exactly strtod's double, sin/cos must stay within a few ulps.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <random>
+#include <string>
+
+#include "FastMath.h"
+
+namespace stepgraph::io::detail {
+namespace {
+
+TEST(FastMath, ScanDecimalEqualsStrtodOnRandomDecimals) {
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> digit(0, 9), length(0, 9), pick(0, 99);
+  const char* const tails[] = {" ", "\t", "\n", "\r\n", "", "x", ".", "e3", "E-2", ","};
+  for (int i = 0; i < 200000; ++i) {
+    std::string s;
+    if (pick(rng) < 40) s += '-';
+    for (int k = length(rng); k > 0; --k) s += static_cast<char>('0' + digit(rng));
+    if (pick(rng) < 80) {
+      s += '.';
+      for (int k = length(rng); k > 0; --k) s += static_cast<char>('0' + digit(rng));
+    }
+    const std::string number = s;
+    s += tails[pick(rng) % 10];
+    if (pick(rng) < 50) s += std::string(30, ' ');  // long enough for the 8-byte loads
+    double fast = -1.0;
+    const char* end = s.data() + s.size();
+    const char* after = scanDecimal(s.data(), end, fast);
+    double reference = 0.0;
+    const char* refAfter = scanDouble(s.data(), end, reference);
+    ASSERT_EQ(after, refAfter) << "[" << s << "]";
+    if (after) {
+      ASSERT_EQ(fast, reference) << "[" << s << "]";
+      // And both agree with strtod on the number itself (exponent tails included).
+      char* strtodEnd = nullptr;
+      const std::string consumed(s.c_str(), static_cast<size_t>(after - s.c_str()));
+      ASSERT_EQ(fast, std::strtod(consumed.c_str(), &strtodEnd)) << consumed;
+    }
+  }
+}
+
+TEST(FastMath, ScanDecimalHandlesEveryNumberShapeAtTheEndOfTheText) {
+  for (const char* text : {"0", "-0", "5.", ".5", "-.25", "17.6356", "123456789012345",
+                           "1234567890123456789", "0.000000000000001", "1e5", "+3"}) {
+    const std::string s(text);
+    double fast = 0.0, reference = 0.0;
+    const char* after = scanDecimal(s.data(), s.data() + s.size(), fast);
+    const char* refAfter = scanDouble(s.data(), s.data() + s.size(), reference);
+    EXPECT_EQ(after, refAfter) << text;
+    EXPECT_EQ(fast, reference) << text;
+  }
+  double v = 0.0;
+  for (const char* bad : {"", "-", ".", "-.", "abc", "+-1"}) {
+    const std::string s(bad);
+    EXPECT_EQ(scanDecimal(s.data(), s.data() + s.size(), v), nullptr) << bad;
+  }
+}
+
+TEST(FastMath, SinCosMatchesTheLibrary) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-4000.0, 4000.0);
+  double worst = 0.0;
+  for (int i = 0; i < 1000000; ++i) {
+    double x = angle(rng);
+    if (i % 3 == 0) x *= 1e-3;
+    if (i % 5 == 0) x = std::ldexp(x, -40);
+    double s = 0.0, c = 0.0;
+    sinCos(x, s, c);
+    worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
+  }
+  EXPECT_LT(worst, 1e-15);
+  for (double x : {0.0, M_PI / 4, M_PI / 2, M_PI, -M_PI, 1e6, -3e7}) {
+    double s = 0.0, c = 0.0;
+    sinCos(x, s, c);
+    EXPECT_NEAR(s, std::sin(x), 1e-15) << x;
+    EXPECT_NEAR(c, std::cos(x), 1e-15) << x;
+  }
+}
+
+}  // namespace
+}  // namespace stepgraph::io::detail
