@@ -1,15 +1,194 @@
-// stepgraph analyze (placeholder until its issue lands)
+// stepgraph analyze MANIFEST_OR_FOLDER --out DIR [--config C] [--no-mirror] [--no-resample]
+//                   [--json] [--threads N]   (or: stepgraph analyze --print-config [--config C])
+// The paper's measurement pipeline on a dataset: writes DIR/lookup.json, steps.csv, graphs.csv
+// and report.md. A bad take is reported and skipped. Exit codes: 0 when at least one
+// transition was analysed, 1 otherwise (or when nothing could be read or written), 2 for
+// usage errors (bad options, an unreadable or invalid config file).
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
 #include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
 
 #include "Commands.h"
+#include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/io/AnalysisConfig.h"
+#include "stepgraph/io/AnalysisOutputs.h"
+#include "stepgraph/io/Dataset.h"
 
 namespace stepgraph::cli {
 
+namespace {
+
+struct AnalyzeArgs {
+  std::string input;
+  std::string out;
+  std::string config;
+  bool noMirror = false;
+  bool noResample = false;
+  bool json = false;
+  bool printConfig = false;
+  int threads = -1;
+};
+
+// A one-line progress bar on stderr, only when stderr is a terminal (logs stay clean).
+class ProgressBar {
+ public:
+  ProgressBar() : enabled_(::isatty(STDERR_FILENO) == 1) {}
+  void update(const char* stage, int done, int total) {
+    if (!enabled_ || total <= 0) return;
+    constexpr int kWidth = 30;
+    const int filled = done * kWidth / total;
+    std::fprintf(stderr, "\r%-8s [%.*s%*s] %d/%d", stage, filled, "##############################",
+                 kWidth - filled, "", done, total);
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_) std::fprintf(stderr, "\r\033[K");
+  }
+
+ private:
+  bool enabled_;
+};
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int runAnalyze(const AnalyzeArgs& args) {
+  AnalysisOptions options;
+  if (!args.config.empty()) {
+    try {
+      io::readAnalysisConfigInto(args.config, options);
+    } catch (const io::ParseError& e) {
+      std::cerr << "stepgraph analyze: config: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  if (args.noMirror) options.mirror = false;
+  if (args.noResample) options.resample = false;
+  if (args.threads >= 0) options.threads = args.threads;
+  if (args.printConfig) {
+    std::cout << io::analysisConfigToJson(options);
+    return 0;
+  }
+
+  ProgressBar bar;
+  const auto t0 = std::chrono::steady_clock::now();
+  io::DatasetAnalysis run;
+  try {
+    // Each take is loaded and analysed in one task (both cores busy, no motion kept).
+    io::DatasetOptions load;
+    load.threads = options.threads;
+    load.progress = [&bar](int done, int total) { bar.update("analysing", done, total); };
+    run = io::analyzeDataset(args.input, options, load);
+  } catch (const io::ParseError& e) {
+    bar.finish();
+    std::cerr << "stepgraph analyze: " << e.what() << "\n";
+    return 1;
+  } catch (const std::invalid_argument& e) {
+    bar.finish();
+    std::cerr << "stepgraph analyze: " << e.what() << "\n";
+    return 2;
+  }
+  const double totalS = secondsSince(t0);
+  bar.finish();
+  const io::DatasetLoad& data = run.load;
+  const AnalysisResult& result = run.result;
+  for (const io::LoadFailure& f : data.failures) {
+    std::cerr << "stepgraph analyze: skipped: " << f.text() << "\n";
+  }
+  for (const std::string& w : result.warnings) {
+    std::cerr << "stepgraph analyze: skipped: " << w << "\n";
+  }
+
+  io::ReportContext context;
+  context.input = args.input;
+  context.failures = data.failures;
+  context.ignoredRows = data.ignoredRows;
+  context.analysisSeconds = totalS;
+  context.configPath = args.config;
+  try {
+    io::writeAnalysisOutputs(args.out, result, context);
+  } catch (const std::exception& e) {
+    std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what() << "\n";
+    return 1;
+  }
+
+  int measured = 0, derived = 0, analysed = 0, failed = 0;
+  for (const auto& kv : result.table.graphs) (kv.second.derived ? derived : measured)++;
+  for (const TakeAnalysis& t : result.takes) (t.failed ? failed : analysed)++;
+  if (args.json) {
+    nlohmann::ordered_json j;
+    j["input"] = args.input;
+    j["out"] = args.out;
+    j["takes_loaded"] = run.loadedTakes;
+    j["takes_analysed"] = analysed;  // copies included
+    j["load_failures"] = nlohmann::json::array();
+    for (const io::LoadFailure& f : data.failures) j["load_failures"].push_back(f.text());
+    j["analysis_failures"] = result.warnings;
+    j["transitions_analysed"] = result.transitionsAnalysed;
+    j["graphs"] = nlohmann::json::array();
+    for (const auto& kv : result.table.graphs) {
+      j["graphs"].push_back({{"origin", kv.second.origin},
+                             {"target", kv.second.target},
+                             {"extreme", keyExtremeName(kv.second.extreme)},
+                             {"derived", kv.second.derived},
+                             {"takes", kv.second.takes.size()},
+                             {"steps_before", kv.second.stepsBefore},
+                             {"steps_after", kv.second.stepsAfter}});
+    }
+    j["bounds"] = nlohmann::json::object();
+    for (const auto& kv : result.table.bounds) {
+      j["bounds"][kv.first] = {kv.second.minMps, kv.second.maxMps};
+    }
+    j["clips"] = result.table.clips.size();
+    j["seconds"] = totalS;
+    j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "report.md"};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "analysed " << analysed << " takes (" << failed << " failed, "
+              << data.failures.size() << " not loaded): " << result.transitionsAnalysed
+              << " transitions, " << measured << " measured graphs, " << derived
+              << " derived; wrote " << args.out
+              << "/{lookup.json,steps.csv,graphs.csv,report.md}\n";
+  }
+  if (result.transitionsAnalysed == 0) {
+    std::cerr << "stepgraph analyze: no transition was analysed (takes need at least two phases, "
+                 "e.g. actions walk>run)\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
 void addAnalyzeCommand(CLI::App& app, int& exitCode) {
-  auto* cmd = app.add_subcommand("analyze", "(analyze: not built yet)");
-  cmd->callback([&exitCode] {
-    std::cerr << "stepgraph analyze: not available in this build\n";
-    exitCode = 2;
+  auto args = std::make_shared<AnalyzeArgs>();
+  auto* cmd = app.add_subcommand(
+      "analyze", "Measure the transition graphs of a dataset (manifest TSV or folder)");
+  cmd->add_option("input", args->input, "MANIFEST.tsv, or a folder (with or without a manifest)")
+      ->required();
+  cmd->add_option("--out,-o", args->out,
+                  "Output folder (lookup.json, steps.csv, graphs.csv, report.md)")
+      ->required();
+  cmd->add_option("--config,-c", args->config, "Analysis config (JSON, docs/config.md)");
+  cmd->add_flag("--no-mirror", args->noMirror, "Do not add mirrored copies of the takes");
+  cmd->add_flag("--no-resample", args->noResample, "Analyse at each take's own frame rate");
+  cmd->add_flag("--json", args->json, "Print a JSON summary on stdout");
+  cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--print-config", args->printConfig,
+                "Print the effective config (defaults, --config, flags) as JSON and exit");
+  cmd->callback([args, &exitCode] {
+    if (!args->printConfig) {
+      if (args->input.empty()) throw CLI::RequiredError("input (MANIFEST_OR_FOLDER)");
+      if (args->out.empty()) throw CLI::RequiredError("--out");
+    }
+    exitCode = runAnalyze(*args);
   });
 }
 

@@ -1,15 +1,355 @@
-// stepgraph evaluate (placeholder until its issue lands)
+// stepgraph evaluate: leave-one-out evaluation of the synthesis against the real transition
+// takes of a dataset (issue 4), written as a Markdown report (docs/evaluation.md):
+//   stepgraph evaluate ../shared/mocap/MANIFEST.tsv --out docs/evaluation.md [--json F]
+// Exit codes: 0 when at least one take was evaluated, 1 when none could be, 2 usage error.
+#include <unistd.h>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
 #include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
 
 #include "Commands.h"
+#include "stepgraph/analytics/SynthesisEvaluation.h"
+#include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/ClipLoader.h"
+#include "stepgraph/io/Dataset.h"
 
 namespace stepgraph::cli {
 
+namespace {
+
+struct EvaluateArgs {
+  std::string dataset, out, json;
+  bool noMotion = false;
+  std::string command;  // as typed, for the report
+};
+
+std::string fmt(double v, int decimals = 3) {
+  if (!std::isfinite(v)) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string utcNow() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", std::gmtime(&t));
+  return buf;
+}
+
+std::string markdown(const EvaluationResult& r, const EvaluationOptions& options,
+                     const EvaluateArgs& args, const io::DatasetLoad& dataset, double seconds) {
+  std::ostringstream md;
+  const auto& profiles = options.profiles;
+  md << "# Evaluation: synthesised transitions against real ones (leave-one-out)\n\n";
+  md << "Reproduce (from the repository root, after building):\n\n```\n"
+     << args.command << "\n```\n\n";
+  md << "Generated " << utcNow() << " by stepgraph " << STEPGRAPH_VERSION << " in "
+     << fmt(seconds, 1) << " s: " << dataset.takes.size() << " takes loaded ("
+     << dataset.failures.size() << " failed), " << r.analysedTakes
+     << " analysed with their mirrored copies, " << r.folds.size()
+     << " held-out (take, transition) folds.\n\n";
+  md << "## What is measured\n\n"
+        "For every real take that contributes to a measured transition graph, the whole analysis "
+        "is re-run without that take and its mirrored copy (so its graph, bounds and step clips "
+        "are gone), and the same transition is synthesised with the take's own first and last "
+        "kept-step velocities. The synthesised per-step velocity profile is compared with the "
+        "take's real per-step velocities on the aligned steps both have (the key step is 0), as "
+        "an RMSE in m/s. The step count is the synthesis' own choice (nearest neighbour), so it "
+        "can differ from the real take's; only common aligned steps are compared. Velocities "
+        "outside the remaining takes' bounds are clamped (marked *clamped*).\n\n"
+        "- **endpoint**: v(s) = v1 + lambda' (v_mean(s) - v_mean(1)), meets both endpoints.\n"
+        "- **literal**: the paper's equation (1), v(s) = lambda v_mean(s), "
+        "lambda = |v1 - vn| / |v1_mean - vn_mean|.\n"
+        "- **linear**: the straight ramp from v1 to vn (the baseline the paper rejects).\n\n"
+        "Because endpoint and linear both meet the first and last velocity exactly, their "
+        "difference lies entirely in the interior steps; a transition of two or three kept steps "
+        "leaves them little or nothing to differ on.\n\n";
+
+  // Per transition.
+  std::set<std::pair<std::string, std::string>> pairs;
+  for (const FoldResult& f : r.folds) pairs.insert({f.origin, f.target});
+  md << "## Per-step velocity RMSE per transition (m/s, pooled over steps)\n\n";
+  md << "| transition | folds | steps |";
+  for (ProfileKind k : profiles) md << " " << profileKindName(k) << " |";
+  md << " best |\n|---|---:|---:|";
+  for (size_t k = 0; k < profiles.size(); ++k) md << "---:|";
+  md << "---|\n";
+  auto row = [&](const std::string& label, const std::string& o, const std::string& t) {
+    std::vector<PooledScore> pooled;
+    for (size_t k = 0; k < profiles.size(); ++k) pooled.push_back(poolScores(r.folds, k, o, t));
+    if (pooled.empty() || pooled[0].folds == 0) {
+      md << "| " << label << " | 0 | 0 |";
+      for (size_t k = 0; k < profiles.size(); ++k) md << " n/a |";
+      md << " |\n";
+      return;
+    }
+    size_t best = 0;
+    for (size_t k = 1; k < pooled.size(); ++k) {
+      if (pooled[k].rmseMps < pooled[best].rmseMps) best = k;
+    }
+    md << "| " << label << " | " << pooled[0].folds << " | " << pooled[0].steps << " |";
+    for (size_t k = 0; k < pooled.size(); ++k) {
+      md << " " << (k == best ? "**" : "") << fmt(pooled[k].rmseMps) << (k == best ? "**" : "")
+         << " |";
+    }
+    md << " " << profileKindName(profiles[best]) << " |\n";
+  };
+  for (const auto& [o, t] : pairs) row(o + ">" + t, o, t);
+  row("**all**", "", "");
+  md << "\nFolds won (lowest RMSE, ties count for each):";
+  for (size_t k = 0; k < profiles.size(); ++k) {
+    const PooledScore p = poolScores(r.folds, k);
+    md << " " << profileKindName(profiles[k]) << " " << p.wins << "/" << p.folds << ";";
+  }
+  md << "\n\n";
+
+  // Per fold.
+  md << "## Per take\n\n| take | transition | real steps | synth steps | v_from -> v_to (m/s) |";
+  for (ProfileKind k : profiles) md << " " << profileKindName(k) << " |";
+  md << " note |\n|---|---|---:|---:|---|";
+  for (size_t k = 0; k < profiles.size(); ++k) md << "---:|";
+  md << "---|\n";
+  for (const FoldResult& f : r.folds) {
+    const int synthSteps = f.scores.empty() ? 0 : f.scores[0].syntheticSteps;
+    md << "| " << f.take << " | " << f.origin << ">" << f.target << " | " << f.realSteps << " | "
+       << (f.scores.empty() ? "-" : std::to_string(synthSteps)) << " | " << fmt(f.vFromMps, 2)
+       << " -> " << fmt(f.vToMps, 2) << " |";
+    for (size_t k = 0; k < profiles.size(); ++k) {
+      md << " " << (k < f.scores.size() && f.scores[k].planned ? fmt(f.scores[k].rmseMps) : "-")
+         << " |";
+    }
+    std::string note = f.note;
+    if (f.derivedGraph) note += (note.empty() ? "" : "; ") + std::string("derived graph");
+    if (f.clamped) note += (note.empty() ? "" : "; ") + std::string("clamped");
+    if (!f.scores.empty() && !f.scores[0].error.empty()) {
+      note += (note.empty() ? "" : "; ") + f.scores[0].error;
+    }
+    md << " " << note << " |\n";
+  }
+
+  // Where the ramp wins.
+  md << "\n## Where the graph loses to the ramp\n\n";
+  size_t endpointIndex = profiles.size(), linearIndex = profiles.size();
+  for (size_t k = 0; k < profiles.size(); ++k) {
+    if (profiles[k] == ProfileKind::Endpoint) endpointIndex = k;
+    if (profiles[k] == ProfileKind::Linear) linearIndex = k;
+  }
+  int losses = 0, compared = 0, ties = 0;
+  std::ostringstream lossRows;
+  if (endpointIndex < profiles.size() && linearIndex < profiles.size()) {
+    for (const FoldResult& f : r.folds) {
+      if (f.scores.size() <= std::max(endpointIndex, linearIndex)) continue;
+      const ProfileScore& e = f.scores[endpointIndex];
+      const ProfileScore& l = f.scores[linearIndex];
+      if (!e.planned || !l.planned || !std::isfinite(e.rmseMps) || !std::isfinite(l.rmseMps))
+        continue;
+      ++compared;
+      if (std::abs(e.rmseMps - l.rmseMps) < 1e-9) {
+        ++ties;
+      } else if (l.rmseMps < e.rmseMps) {
+        ++losses;
+        lossRows << "- " << f.take << " (" << f.origin << ">" << f.target << "): endpoint "
+                 << fmt(e.rmseMps) << " vs linear " << fmt(l.rmseMps) << " m/s over " << f.realSteps
+                 << " real / " << e.syntheticSteps << " synthesised steps\n";
+      }
+    }
+  }
+  md << "The endpoint profile is worse than the ramp on " << losses << " of " << compared
+     << " folds (" << ties
+     << " ties, where the transition has no interior step both "
+        "profiles could differ on):\n\n"
+     << (losses ? lossRows.str() : std::string("- none\n")) << "\n";
+
+  // Motion quality.
+  if (options.synthesiseMotion) {
+    md << "## Motion quality of the synthesised transitions\n\n"
+          "Per fold and profile: achieved velocity (measured on the final motion) against the "
+          "real take, and against the profile's wanted velocity; foot skating per contact after "
+          "the IK foot lock (and before it, in brackets); the largest joint angular-velocity "
+          "jump at a seam against the largest inside the clips; the deepest ground penetration "
+          "of an ankle or toe joint; synthesis time.\n\n"
+          "| take | transition | profile | achieved vs real (m/s) | achieved vs wanted (m/s) | "
+          "skating mean / max cm (before IK) | seam / interior jump (rad/s) | penetration (cm) | "
+          "ms |\n|---|---|---|---:|---:|---|---|---:|---:|\n";
+    double sumSkate = 0, maxSkate = 0, sumBefore = 0, sumSeam = 0, sumInterior = 0, maxPen = 0,
+           sumMs = 0;
+    int n = 0;
+    for (const FoldResult& f : r.folds) {
+      for (const ProfileScore& s : f.scores) {
+        if (!s.synthesised) continue;
+        md << "| " << f.take << " | " << f.origin << ">" << f.target << " | "
+           << profileKindName(s.kind) << " | " << fmt(s.achievedRmseMps) << " | "
+           << fmt(s.velocityErrorRmseMps) << " | " << fmt(s.skatingMeanCm, 2) << " / "
+           << fmt(s.skatingMaxCm, 2) << " (" << fmt(s.skatingBeforeIkMeanCm, 1) << ") | "
+           << fmt(s.seamJumpRadPs, 1) << " / " << fmt(s.interiorJumpRadPs, 1) << " | "
+           << fmt(s.penetrationMaxCm, 2) << " | " << fmt(s.milliseconds, 1) << " |\n";
+        sumSkate += s.skatingMeanCm;
+        maxSkate = std::max(maxSkate, s.skatingMaxCm);
+        sumBefore += s.skatingBeforeIkMeanCm;
+        sumSeam += s.seamJumpRadPs;
+        sumInterior += s.interiorJumpRadPs;
+        maxPen = std::max(maxPen, s.penetrationMaxCm);
+        sumMs += s.milliseconds;
+        ++n;
+      }
+    }
+    if (n > 0) {
+      md << "\nOver " << n << " synthesised motions: skating " << fmt(sumSkate / n, 2)
+         << " cm per contact on average (largest " << fmt(maxSkate, 2) << " cm), "
+         << fmt(sumBefore / n, 1) << " cm before the foot lock; seam jumps " << fmt(sumSeam / n, 1)
+         << " rad/s against " << fmt(sumInterior / n, 1)
+         << " rad/s inside the clips on average; deepest penetration " << fmt(maxPen, 2) << " cm; "
+         << fmt(sumMs / n, 1) << " ms per synthesis including the first loads of "
+         << "clip sources.\n\n"
+            "Skating is measured on the contact intervals of the source clips' own contact "
+            "detector, carried through the blend. By the same measure the raw captures slide "
+            "several centimetres per contact (heel strike and toe-off frames at the ends of "
+            "the detector's intervals), which is why the unlocked values are not near zero "
+            "even for real motion. Penetration is relative to the detector's floor, the planted "
+            "height of the lowest foot joint, so a few millimetres below it are normal.\n";
+    }
+    std::set<std::string> failures;
+    for (const FoldResult& f : r.folds) {
+      for (const ProfileScore& s : f.scores) {
+        if (!s.error.empty())
+          failures.insert(f.take + " (" + f.origin + ">" + f.target + ", " +
+                          profileKindName(s.kind) + "): " + s.error);
+      }
+    }
+    if (!failures.empty()) {
+      md << "\n### Synthesis failures\n\n";
+      for (const auto& line : failures) md << "- " << line << "\n";
+    }
+  }
+  if (!dataset.failures.empty()) {
+    md << "\n## Takes that did not load\n\n";
+    for (const auto& f : dataset.failures) md << "- " << f.text() << "\n";
+  }
+  return md.str();
+}
+
+nlohmann::ordered_json toJson(const EvaluationResult& r) {
+  nlohmann::ordered_json j;
+  j["schema"] = "stepgraph.evaluation/1";
+  j["folds"] = nlohmann::ordered_json::array();
+  auto num = [](double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+  };
+  for (const FoldResult& f : r.folds) {
+    nlohmann::ordered_json fold;
+    fold["take"] = f.take;
+    fold["origin"] = f.origin;
+    fold["target"] = f.target;
+    fold["graph_available"] = f.graphAvailable;
+    fold["derived_graph"] = f.derivedGraph;
+    fold["clamped"] = f.clamped;
+    fold["aligned_steps"] = f.alignedSteps;
+    fold["real_mps"] = f.realMps;
+    fold["note"] = f.note;
+    fold["scores"] = nlohmann::ordered_json::array();
+    for (const ProfileScore& s : f.scores) {
+      nlohmann::ordered_json score;
+      score["profile"] = profileKindName(s.kind);
+      score["planned"] = s.planned;
+      score["wanted_mps"] = nlohmann::ordered_json::array();
+      for (double v : s.wantedMps) score["wanted_mps"].push_back(num(v));
+      score["rmse_mps"] = num(s.rmseMps);
+      score["synthetic_steps"] = s.syntheticSteps;
+      score["synthesised"] = s.synthesised;
+      score["achieved_rmse_mps"] = num(s.achievedRmseMps);
+      score["skating_mean_cm"] = num(s.skatingMeanCm);
+      score["skating_max_cm"] = num(s.skatingMaxCm);
+      score["seam_jump_radps"] = num(s.seamJumpRadPs);
+      score["interior_jump_radps"] = num(s.interiorJumpRadPs);
+      score["penetration_max_cm"] = num(s.penetrationMaxCm);
+      score["error"] = s.error;
+      fold["scores"].push_back(score);
+    }
+    j["folds"].push_back(fold);
+  }
+  return j;
+}
+
+int runEvaluate(const EvaluateArgs& args) {
+  const auto start = std::chrono::steady_clock::now();
+  io::DatasetLoad dataset;
+  try {
+    dataset = io::loadDataset(args.dataset);
+  } catch (const std::exception& e) {
+    std::cerr << "stepgraph evaluate: " << e.what() << "\n";
+    return 1;
+  }
+  for (const auto& f : dataset.failures) std::cerr << "warning: " << f.text() << "\n";
+  EvaluationOptions options;
+  options.synthesiseMotion = !args.noMotion;
+  const bool tty = ::isatty(2);
+  options.progress = [tty](int done, int total) {
+    if (tty)
+      std::cerr << "\revaluating: " << done << "/" << total << " held-out takes" << std::flush;
+  };
+  io::DatasetClipProvider clips(dataset.takes, options.analysis);
+  EvaluationResult result;
+  try {
+    result = evaluateLeaveOneOut(dataset.takes, clips, options);
+  } catch (const std::exception& e) {
+    std::cerr << "\nstepgraph evaluate: " << e.what() << "\n";
+    return 1;
+  }
+  if (tty) std::cerr << "\n";
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  int evaluated = 0;
+  for (const FoldResult& f : result.folds) {
+    if (!f.scores.empty() && f.scores[0].planned) ++evaluated;
+  }
+  try {
+    io::writeFileAtomic(args.out, markdown(result, options, args, dataset, seconds));
+    if (!args.json.empty()) io::writeFileAtomic(args.json, toJson(result).dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::cerr << "stepgraph evaluate: " << e.what() << "\n";
+    return 1;
+  }
+  std::cout << "evaluated " << evaluated << " of " << result.folds.size()
+            << " held-out transitions in " << fmt(seconds, 1) << " s; wrote " << args.out
+            << (args.json.empty() ? "" : " and " + args.json) << "\n";
+  for (size_t k = 0; k < options.profiles.size(); ++k) {
+    const PooledScore p = poolScores(result.folds, k);
+    std::cout << "  " << profileKindName(options.profiles[k]) << ": RMSE " << fmt(p.rmseMps)
+              << " m/s over " << p.steps << " steps, best on " << p.wins << "/" << p.folds
+              << " folds\n";
+  }
+  return evaluated > 0 ? 0 : 1;
+}
+
+}  // namespace
+
 void addEvaluateCommand(CLI::App& app, int& exitCode) {
-  auto* cmd = app.add_subcommand("evaluate", "(evaluate: not built yet)");
-  cmd->callback([&exitCode] {
-    std::cerr << "stepgraph evaluate: not available in this build\n";
-    exitCode = 2;
+  auto args = std::make_shared<EvaluateArgs>();
+  auto* cmd = app.add_subcommand(
+      "evaluate",
+      "Leave-one-out evaluation of the synthesis against the real transition takes of a "
+      "dataset (Markdown report)");
+  cmd->add_option("dataset", args->dataset, "Manifest (.tsv) or folder of takes")
+      ->required()
+      ->check(CLI::ExistingPath);
+  cmd->add_option("--out", args->out, "Markdown report to write (e.g. docs/evaluation.md)")
+      ->required();
+  cmd->add_option("--json", args->json, "Also write the per-fold numbers as JSON");
+  cmd->add_flag("--no-motion", args->noMotion,
+                "Compare velocity profiles only (skip motion synthesis and its metrics)");
+  cmd->callback([args, &exitCode] {
+    args->command = "./build/cli/stepgraph evaluate " + args->dataset + " --out " + args->out +
+                    (args->json.empty() ? "" : " --json " + args->json) +
+                    (args->noMotion ? " --no-motion" : "");
+    exitCode = runEvaluate(*args);
   });
 }
 

@@ -62,7 +62,7 @@ struct SkeletonArgs : CommonArgs {
   std::vector<std::string> files;
   int frame = 0;
   std::string frames;
-  bool noContacts = false, noTrail = false, noGrid = false, fixedCamera = false;
+  bool noContacts = false, noTrail = false, noGrid = false, fixedCamera = false, noAlign = false;
   double azimuthDeg = 30.0;
   double laneM = 1.2;
 };
@@ -216,6 +216,7 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
   options.followRoot = !args.fixedCamera;
   options.azimuthDeg = args.azimuthDeg;
   options.laneSpacingM = args.laneM;
+  options.alignStarts = !args.noAlign;
   view.setOptions(options);
   for (const std::string& file : args.files) {
     Motion motion;
@@ -318,6 +319,8 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   skelCmd->add_flag("--fixed-camera", skel->fixedCamera, "Frame the whole path, do not follow");
   skelCmd->add_option("--azimuth", skel->azimuthDeg, "Camera azimuth from the side view (deg)");
   skelCmd->add_option("--lane", skel->laneM, "Spacing of side-by-side motions (m, default 1.2)");
+  skelCmd->add_flag("--no-align", skel->noAlign,
+                    "Keep each motion where it was captured (default: start them together)");
   addCommon(skelCmd, *skel, "Output .png (with --frame) or folder/ (with --frames)", "1280x720");
   skelCmd->callback([skel, skelCmd, &exitCode] {
     exitCode = guarded("skeleton", [&] { runSkeleton(*skel, skelCmd); });

@@ -49,9 +49,11 @@ void parallelFor(int count, int threads, Fn&& fn) {
   for (auto& th : pool) th.join();
 }
 
-// Steps 1-2 and the phases of one take (or its mirrored copy).
-TakeAnalysis analyzeTake(const TakeInput& in, int index, bool mirrored,
-                         const AnalysisOptions& options) {
+// Steps 1-2 and the phases of one take or copy, on its prepared motion (Motion const& or a
+// function producing it, so that a failure to prepare is the take's failure too).
+template <typename PrepareFn>
+TakeAnalysis analyzePrepared(const TakeInput& in, int index, bool mirrored,
+                             const AnalysisOptions& options, PrepareFn&& prepare) {
   TakeAnalysis t;
   t.sourceId = in.source.id;
   t.take = mirrored ? in.source.id + "#mirror" : in.source.id;
@@ -68,7 +70,7 @@ TakeAnalysis analyzeTake(const TakeInput& in, int index, bool mirrored,
       for (const auto& kv : it->second) setStepConfigValue(config, kv.first, kv.second);
       t.overrides = it->second;
     }
-    const Motion motion = prepareMotion(in.motion, mirrored, options);
+    const Motion& motion = prepare();
     t.frameTimeS = motion.frameTimeS();
     t.frameCount = motion.frameCount();
     t.steps = detectSteps(motion, config);
@@ -100,6 +102,37 @@ TakeAnalysis analyzeTake(const TakeInput& in, int index, bool mirrored,
 }
 
 }  // namespace
+
+TakeAnalysis analyzeTake(const TakeInput& in, int index, bool mirrored,
+                         const AnalysisOptions& options) {
+  Motion prepared;
+  return analyzePrepared(in, index, mirrored, options, [&]() -> const Motion& {
+    prepared = prepareMotion(in.motion, mirrored, options);
+    return prepared;
+  });
+}
+
+std::vector<TakeAnalysis> analyzeTakeCopies(const TakeInput& in, int index,
+                                            const AnalysisOptions& options) {
+  // Resample once; the mirrored copy mirrors the resampled motion (= prepareMotion(.., true)).
+  std::vector<TakeAnalysis> out;
+  Motion prepared;
+  bool ready = false;
+  out.push_back(analyzePrepared(in, index, false, options, [&]() -> const Motion& {
+    prepared = prepareMotion(in.motion, false, options);
+    ready = true;
+    return prepared;
+  }));
+  if (options.mirror) {
+    Motion mirrored;
+    out.push_back(analyzePrepared(in, index, true, options, [&]() -> const Motion& {
+      mirrored = ready ? mirror(prepared, options.mirrorLateralAxis)
+                       : prepareMotion(in.motion, true, options);
+      return mirrored;
+    }));
+  }
+  return out;
+}
 
 std::string TakeAnalysis::phaseOf(int step) const {
   for (const PhaseSpan& p : phases) {
@@ -215,10 +248,15 @@ std::map<std::string, std::string> analysisParameters(const AnalysisOptions& opt
   return p;
 }
 
-AnalysisResult analyze(const std::vector<TakeInput>& takes, const AnalysisOptions& options,
-                       const AnalysisProgress& progress) {
+void validateAnalysisOptions(const AnalysisOptions& options) {
   if (options.resample && !(options.targetFrameTimeS > 0.0)) {
     throw std::invalid_argument("analysis: target frame time must be > 0 s");
+  }
+  if (!(options.bounds.lowerPercentile >= 0.0 && options.bounds.lowerPercentile <= 100.0 &&
+        options.bounds.upperPercentile >= options.bounds.lowerPercentile &&
+        options.bounds.upperPercentile <= 100.0)) {
+    throw std::invalid_argument(
+        "analysis: bounds percentiles must satisfy 0 <= lower <= upper <= 100");
   }
   validateStepConfig(options.steps);
   for (const auto& take : options.takeOverrides) {
@@ -231,23 +269,46 @@ AnalysisResult analyze(const std::vector<TakeInput>& takes, const AnalysisOption
       }
     }
   }
+}
 
-  AnalysisResult result;
-  const int copies = options.mirror ? 2 : 1;
-  const int jobs = static_cast<int>(takes.size()) * copies;
-  result.takes.resize(static_cast<size_t>(jobs));
+AnalysisResult analyze(const std::vector<TakeInput>& takes, const AnalysisOptions& options,
+                       const AnalysisProgress& progress) {
+  validateAnalysisOptions(options);
+  const int count = static_cast<int>(takes.size());
+  // Longest takes first, so the last task to finish is a short one.
+  std::vector<int> order(takes.size());
+  for (int i = 0; i < count; ++i) order[static_cast<size_t>(i)] = i;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return takes[static_cast<size_t>(a)].motion.frameCount() >
+           takes[static_cast<size_t>(b)].motion.frameCount();
+  });
+  std::vector<std::vector<TakeAnalysis>> analysed(takes.size());
   std::mutex progressMutex;
   int done = 0;
-  parallelFor(jobs, options.threads, [&](int j) {
-    const int index = j / copies;
-    const bool mirrored = j % copies == 1;
-    result.takes[static_cast<size_t>(j)] =
-        analyzeTake(takes[static_cast<size_t>(index)], index, mirrored, options);
+  parallelFor(count, options.threads, [&](int k) {
+    const int i = order[static_cast<size_t>(k)];
+    analysed[static_cast<size_t>(i)] = analyzeTakeCopies(takes[static_cast<size_t>(i)], i, options);
     if (progress) {
       std::lock_guard<std::mutex> lock(progressMutex);
-      progress(++done, jobs);
+      progress(++done, count);
     }
   });
+  std::vector<TakeAnalysis> all;
+  all.reserve(takes.size() * (options.mirror ? 2 : 1));
+  for (auto& copies : analysed) {
+    for (TakeAnalysis& t : copies) all.push_back(std::move(t));
+  }
+  std::vector<TakeSource> sources;
+  sources.reserve(takes.size());
+  for (const TakeInput& in : takes) sources.push_back(in.source);
+  return assembleAnalysis(std::move(all), sources, options);
+}
+
+AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
+                                const std::vector<TakeSource>& sources,
+                                const AnalysisOptions& options) {
+  AnalysisResult result;
+  result.takes = std::move(takes);
 
   // Steps 3-5: group the take transitions by (origin, target) and align each group.
   struct Member {
@@ -371,7 +432,7 @@ AnalysisResult analyze(const std::vector<TakeInput>& takes, const AnalysisOption
   table.provenance.softwareVersion = STEPGRAPH_VERSION;
   table.provenance.createdUtc = options.createdUtc.empty() ? utcNow() : options.createdUtc;
   table.provenance.parameters = analysisParameters(options);
-  for (const TakeInput& in : takes) table.provenance.takes.push_back(in.source);
+  table.provenance.takes = sources;
 
   for (const TakeAnalysis& t : result.takes) {
     if (t.failed) result.warnings.push_back(t.take + ": not analysed: " + t.error);

@@ -1,7 +1,9 @@
 #include "stepgraph/analytics/MetricsSynthesis.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <string>
 #include <limits>
 
 #include "stepgraph/analytics/BlendStep.h"
@@ -19,6 +21,18 @@ Eigen::Vector3d angularVelocity(const Eigen::Quaterniond& a, const Eigen::Quater
   if (d.w() < 0.0) d.coeffs() = -d.coeffs();  // the short way round
   const Eigen::AngleAxisd aa(d.normalized());
   return aa.axis() * (aa.angle() / dt);
+}
+
+// Hands, fingers and thumbs are left out of the seam comparison: their captured rotations are
+// noisy (CMU thumbs spin by 100+ rad/s^2 inside a clip) and would decide both maxima.
+bool isBodyJoint(const Joint& joint) {
+  if (joint.isEndSite) return false;
+  std::string n = joint.name;
+  for (char& c : n) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* part : {"thumb", "finger", "index", "hand"}) {
+    if (n.find(part) != std::string::npos) return false;
+  }
+  return true;
 }
 
 double percentile(std::vector<double> values, double p) {

@@ -59,6 +59,23 @@ bool endsWithOtherFootStrike(const ClipSource& source, const StepClip& clip) {
   return false;
 }
 
+// A forward step: the pelvis travels within 35 degrees of where it faces at the strike. Blending
+// a forward step with a sideways or backward one (cmu_bvh/09/09_12 walks every way) would cancel
+// part of the displacement, and a turning step bends the path. All our skeletons face their
+// root's local forward axis (travel angles of straight walks and runs lie within +-15 degrees).
+// Steps that barely move (standing) pass.
+bool travelsForward(const ClipSource& source, const StepClip& clip) {
+  const GroundAxes axes(source.motion.upAxis());
+  const std::vector<int> pelvis = pelvisChain(source.motion);
+  Eigen::Vector3d p0, p1;
+  Eigen::Quaterniond q0, q1;
+  chainPose(source.motion, clip.startFrame, pelvis, p0, q0);
+  chainPose(source.motion, clip.endFrame, pelvis, p1, q1);
+  const Eigen::Vector3d d = yawRotation(-headingRad(q0, axes), axes) * (p1 - p0);
+  if (std::hypot(d[axes.forward], d[axes.lateral]) < 0.05) return true;
+  return std::abs(std::atan2(d[axes.lateral], d[axes.forward])) <= 35.0 * M_PI / 180.0;
+}
+
 std::vector<std::pair<int, double>> weightedClips(const PlannedStep& step) {
   std::vector<std::pair<int, double>> out;
   if (step.clips.primary >= 0) out.emplace_back(step.clips.primary, step.clips.weight);
@@ -99,7 +116,8 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
   planOptions.clipSelection.maxTimeScale = options.maxTimeScale;
   planOptions.clipSelection.accept = options.accept;
   planOptions.clipSelection.prefer = [&clips](const StepClip& clip) {
-    return endsWithOtherFootStrike(clips.source(clip.take, clip.mirrored), clip);
+    const ClipSource& source = clips.source(clip.take, clip.mirrored);
+    return endsWithOtherFootStrike(source, clip) && travelsForward(source, clip);
   };
   planOptions.firstFoot = options.firstFoot;
   SynthesisPlan plan = planSynthesis(table, request, planOptions);

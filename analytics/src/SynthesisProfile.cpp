@@ -76,6 +76,12 @@ VelocityProfile computeVelocityProfile(const std::vector<double>& meanMps, doubl
         profile.lambda = std::abs(v1Mps - vnMps) / denominator;
       }
       for (size_t s = 0; s < n; ++s) profile.speedsMps[s] = profile.lambda * meanMps[s];
+      if (profile.lambda > 2.0 || profile.lambda < 0.5) {
+        profile.warnings.push_back(
+            format("literal profile: lambda = %.3f scales every step of the graph (|v1 - vn| = "
+                   "%.3f m/s against |v1_mean - vn_mean| = %.3f m/s)",
+                   profile.lambda, std::abs(v1Mps - vnMps), denominator));
+      }
       break;
     }
     case ProfileKind::Endpoint: {

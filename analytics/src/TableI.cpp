@@ -17,8 +17,8 @@ struct ActionInfo {
 // The capture rank orders actions the way a capture session naturally records transitions:
 // from rest or a slower gait into a faster one, and towards an event (stairs, a jump, a stop).
 constexpr ActionInfo kActions[] = {
-    {"stand", 0.0, 0},     {"walk", 1.3, 1},        {"jog", 2.7, 2},   {"run", 3.8, 3},
-    {"stairs_up", 0.5, 4}, {"stairs_down", 0.5, 5}, {"jump", -1.0, 6}, {"stop", 0.0, 7},
+    {"stand", 0.0, 0}, {"walk", 1.3, 1},      {"jog", 2.7, 2},         {"run", 3.8, 3},
+    {"jump", -1.0, 6}, {"stairs_up", 0.5, 4}, {"stairs_down", 0.5, 5}, {"stop", 0.0, 7},
 };
 constexpr ActionInfo kExtraActions[] = {{"hop", -1.0, 6}};
 

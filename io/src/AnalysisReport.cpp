@@ -225,8 +225,9 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
   if (param("resample") == "true")
     md << " (to " << fixed(1.0 / table.analysisFrameTimeS, 1) << " fps)";
   md << "; inverse graphs: " << param("inverse_mode") << "\n";
-  if (context.loadSeconds > 0.0 || context.analysisSeconds > 0.0) {
-    md << "- time: load " << fixed(context.loadSeconds, 3) << " s, analysis "
+  if (context.loadSeconds > 0.0) md << "- load time: " << fixed(context.loadSeconds, 3) << " s\n";
+  if (context.analysisSeconds > 0.0) {
+    md << "- analysis time" << (context.loadSeconds > 0.0 ? "" : " (load included)") << ": "
        << fixed(context.analysisSeconds, 3) << " s\n";
   }
 

@@ -5,8 +5,10 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -302,12 +304,21 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
   return m;
 }
 
-DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& options) {
+namespace {
+
+struct Job {
+  TakeSource source;
+  fs::path path;
+  bool autoSkip = true;
+  int line = 0;
+};
+
+// Reads the manifest (or lists the folder): the takes to load, plus the row errors in `out`.
+std::vector<Job> planDataset(const fs::path& manifestOrFolder, DatasetLoad& out) {
   std::error_code ec;
   if (!fs::exists(manifestOrFolder, ec)) {
     throw ParseError(manifestOrFolder.string(), 0, "no such file or folder");
   }
-  DatasetLoad out;
   fs::path manifestPath;
   if (fs::is_directory(manifestOrFolder, ec)) {
     out.root = manifestOrFolder;
@@ -320,12 +331,6 @@ DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& 
   if (out.root.empty()) out.root = ".";
   out.root = fs::absolute(out.root).lexically_normal();
 
-  struct Job {
-    TakeSource source;
-    fs::path path;
-    bool autoSkip = true;
-    int line = 0;
-  };
   std::vector<Job> jobs;
   if (!manifestPath.empty()) {
     out.manifest = manifestPath;
@@ -370,32 +375,114 @@ DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& 
       jobs.push_back(std::move(j));
     }
   }
+  return jobs;
+}
 
+// Large files first, so the last task to finish is a short one (longest-processing-time
+// scheduling: two cores stay busy to the end).
+std::vector<int> largestFirst(const std::vector<Job>& jobs) {
+  std::vector<std::pair<std::uintmax_t, int>> sized;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(jobs[i].path, ec);
+    sized.emplace_back(ec ? 0 : size, static_cast<int>(i));
+  }
+  std::stable_sort(sized.begin(), sized.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<int> order;
+  for (const auto& s : sized) order.push_back(s.second);
+  return order;
+}
+
+LoadFailure failureOf(const Job& j, const std::exception& e, const fs::path& manifest) {
+  LoadFailure f;
+  if (const auto* pe = dynamic_cast<const ParseError*>(&e)) {
+    f = LoadFailure{pe->file(), pe->message(), pe->line()};
+  } else {
+    f = LoadFailure{j.path.string(), e.what(), 0};
+  }
+  if (j.line > 0 && !manifest.empty()) {
+    f.message += " (manifest " + manifest.string() + " line " + std::to_string(j.line) + ")";
+  }
+  return f;
+}
+
+}  // namespace
+
+DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& options) {
+  DatasetLoad out;
+  const std::vector<Job> jobs = planDataset(manifestOrFolder, out);
+  const std::vector<int> order = largestFirst(jobs);
   std::vector<std::optional<TakeInput>> loaded(jobs.size());
   std::vector<std::optional<LoadFailure>> failed(jobs.size());
-  parallelFor(static_cast<int>(jobs.size()), options.threads, [&](int i) {
-    const Job& j = jobs[static_cast<size_t>(i)];
+  std::mutex progressMutex;
+  int done = 0;
+  const int total = static_cast<int>(jobs.size());
+  parallelFor(total, options.threads, [&](int k) {
+    const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
+    const Job& j = jobs[i];
     try {
       TakeInput in = loadOne(j.source, j.path, j.autoSkip);
       in.manifestLine = j.line;
-      loaded[static_cast<size_t>(i)] = std::move(in);
-    } catch (const ParseError& e) {
-      failed[static_cast<size_t>(i)] = LoadFailure{e.file(), e.message(), e.line()};
+      loaded[i] = std::move(in);
     } catch (const std::exception& e) {
-      failed[static_cast<size_t>(i)] = LoadFailure{j.path.string(), e.what(), 0};
+      failed[i] = failureOf(j, e, out.manifest);
+    }
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progressMutex);
+      options.progress(++done, total);
     }
   });
   for (size_t i = 0; i < jobs.size(); ++i) {
     if (loaded[i]) out.takes.push_back(std::move(*loaded[i]));
-    if (failed[i]) {
-      LoadFailure f = std::move(*failed[i]);
-      if (jobs[i].line > 0 && !out.manifest.empty()) {
-        f.message +=
-            " (manifest " + out.manifest.string() + " line " + std::to_string(jobs[i].line) + ")";
-      }
-      out.failures.push_back(std::move(f));
-    }
+    if (failed[i]) out.failures.push_back(std::move(*failed[i]));
   }
+  return out;
+}
+
+DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisOptions& analysis,
+                               const DatasetOptions& options) {
+  validateAnalysisOptions(analysis);
+  DatasetAnalysis out;
+  const std::vector<Job> jobs = planDataset(manifestOrFolder, out.load);
+  const std::vector<int> order = largestFirst(jobs);
+  std::vector<std::vector<TakeAnalysis>> analysed(jobs.size());
+  std::vector<std::optional<TakeSource>> sources(jobs.size());
+  std::vector<std::optional<LoadFailure>> failed(jobs.size());
+  std::mutex progressMutex;
+  int done = 0;
+  const int total = static_cast<int>(jobs.size());
+  // One task per take: load it, analyse it and its mirrored copy, and drop the motion (memory
+  // stays flat however many takes there are; loading and detection share the cores).
+  parallelFor(total, options.threads > 0 ? options.threads : analysis.threads, [&](int k) {
+    const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
+    const Job& j = jobs[i];
+    try {
+      TakeInput in = loadOne(j.source, j.path, j.autoSkip);
+      in.manifestLine = j.line;
+      analysed[i] = analyzeTakeCopies(in, 0, analysis);
+      sources[i] = std::move(in.source);
+    } catch (const std::exception& e) {
+      failed[i] = failureOf(j, e, out.load.manifest);
+    }
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progressMutex);
+      options.progress(++done, total);
+    }
+  });
+  std::vector<TakeAnalysis> takes;
+  std::vector<TakeSource> loaded;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (failed[i]) out.load.failures.push_back(std::move(*failed[i]));
+    if (!sources[i]) continue;
+    for (TakeAnalysis& t : analysed[i]) {
+      t.sourceIndex = static_cast<int>(loaded.size());
+      takes.push_back(std::move(t));
+    }
+    loaded.push_back(std::move(*sources[i]));
+  }
+  out.loadedTakes = static_cast<int>(loaded.size());
+  out.result = assembleAnalysis(std::move(takes), loaded, analysis);
   return out;
 }
 

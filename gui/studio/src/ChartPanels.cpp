@@ -75,9 +75,7 @@ StepBarsPanel::StepBarsPanel(QWidget* parent)
   colourBox_->setChecked(true);
   bar->addWidget(colourBox_);
   bar->addStretch(1);
-  auto* hint = new QLabel(tr("click a step to seek the 3D view"), toolbar());
-  hint->setEnabled(false);
-  bar->addWidget(hint);
+  host()->setStatusTip(tr("Click a step to seek the 3D view to it; drag to pan, wheel to zoom"));
   connect(panelsBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int index) {
     setPanels(static_cast<views::StepPanels>(panelsBox_->itemData(index).toInt()));
   });

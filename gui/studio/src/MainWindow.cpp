@@ -130,7 +130,7 @@ void MainWindow::buildDocks() {
   synthDock_ = makeDock(tr("Synthesis"), "synthesisDock", synthPanel_, this);
   addDockWidget(Qt::RightDockWidgetArea, synthDock_);
 
-  resizeDocks({sessionDock_, synthDock_}, {300, 320}, Qt::Horizontal);
+  resizeDocks({sessionDock_, synthDock_}, {380, 330}, Qt::Horizontal);
   resizeDocks({barsDock_}, {380}, Qt::Vertical);
 
   connect(browser_, &SessionBrowser::transitionSelected, this,
@@ -573,11 +573,12 @@ void MainWindow::onSynthesisFinished(std::shared_ptr<const SynthesisOutcome> out
     band_->setOverlay(outcome->overlay);
   }
   showSynthesisInPlayback();
-  status_->setText(tr("Synthesised %1 > %2: %3 steps, %4 frames in %5 ms")
+  // The time goes to the tooltip: screenshots must not depend on it.
+  status_->setText(tr("Synthesised %1 > %2: %3 steps, %4 frames")
                        .arg(o, t)
                        .arg(outcome->result->steps.size())
-                       .arg(outcome->result->motion.frameCount())
-                       .arg(outcome->elapsedMs, 0, 'f', 0));
+                       .arg(outcome->result->motion.frameCount()));
+  status_->setToolTip(tr("computed in %1 ms").arg(outcome->elapsedMs, 0, 'f', 0));
   updateActions();
   emit synthesisChanged();
 }

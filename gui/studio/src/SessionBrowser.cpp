@@ -74,9 +74,12 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   tree_->setObjectName("sessionTree");
   tree_->setColumnCount(2);
   tree_->setHeaderLabels({tr("Session"), tr("Status")});
-  tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
-  tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  // Names first: the status column is a summary (its tooltip has the details).
   tree_->header()->setStretchLastSection(false);
+  tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  tree_->header()->setSectionResizeMode(1, QHeaderView::Interactive);
+  tree_->header()->resizeSection(1, 130);
+  tree_->setTextElideMode(Qt::ElideMiddle);
   tree_->setUniformRowHeights(true);
   tree_->setSelectionMode(QAbstractItemView::SingleSelection);
   layout->addWidget(title_);

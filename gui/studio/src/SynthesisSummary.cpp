@@ -68,7 +68,6 @@ QString synthesisSummaryHtml(const SynthesisOutcome& outcome) {
   if (!warnings.isEmpty())
     html += QStringLiteral("<p style='color:#8a5a00'>") + warnings.join(QStringLiteral("<br>")) +
             QStringLiteral("</p>");
-  html += QObject::tr("<p style='color:gray'>computed in %1 ms</p>").arg(num(outcome.elapsedMs, 0));
   return html;
 }
 

@@ -356,8 +356,27 @@ void SkeletonView::rebuild() {
     }
   }
   for (size_t i = 0; i < characters_.size(); ++i) {
-    characters_[i].shift = characters_[i].style.offsetM -
-                           options_.laneSpacingM * static_cast<double>(i) * sideDirection_;
+    Character& c = characters_[i];
+    c.shift = c.style.offsetM - options_.laneSpacingM * static_cast<double>(i) * sideDirection_;
+    if (options_.alignStarts && i > 0) {
+      const Character& first = characters_.front();
+      const auto raw = [](const Character& ch) {
+        return ch.positions[static_cast<size_t>(ch.rootJoint)];  // frame 0, unshifted
+      };
+      Eigen::Vector3d delta = raw(first) - raw(c);
+      delta.y() = (first.floorM - first.style.offsetM.y()) - (c.floorM - c.style.offsetM.y());
+      c.shift += delta;
+    }
+  }
+  // The floor under everyone, with the shifts applied (floorM was measured unshifted).
+  if (!characters_.empty()) {
+    groundM_ = std::numeric_limits<double>::max();
+    for (const Character& c : characters_) {
+      const double floor = c.floorM - c.style.offsetM.y() + c.shift.y();
+      groundM_ = std::min(
+          groundM_,
+          c.contacts ? std::min(floor, c.contacts->floorHeightM + c.shift.y() - 0.03) : floor);
+    }
   }
   if (options_.showGrid) buildGround();
 

@@ -98,13 +98,29 @@ struct AnalysisResult {
   std::vector<std::string> warnings;
 };
 
-/// Called after each prepared take (done, total); from worker threads, serialised.
+/// Called after each take and its copy (done, total); from worker threads, serialised.
 using AnalysisProgress = std::function<void(int done, int total)>;
 
 /// The whole pipeline. Throws std::invalid_argument for inconsistent options only; bad takes
 /// are reported per take.
 AnalysisResult analyze(const std::vector<TakeInput>& takes, const AnalysisOptions& options,
                        const AnalysisProgress& progress = {});
+
+/// The two stages of analyze(), for callers that stream takes (io::analyzeDataset loads and
+/// analyses each take in one task and keeps no motion):
+/// steps 1-2 and the phases of one take or its mirrored copy ...
+TakeAnalysis analyzeTake(const TakeInput& take, int sourceIndex, bool mirrored,
+                         const AnalysisOptions& options);
+/// The take and, when options.mirror, its mirrored copy (resampled once for both).
+std::vector<TakeAnalysis> analyzeTakeCopies(const TakeInput& take, int sourceIndex,
+                                            const AnalysisOptions& options);
+/// ... then steps 3-7 over all of them. `takes[i].sourceIndex` indexes `sources`; a take's
+/// mirrored copy follows it. Takes with failed set are reported and skipped.
+AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
+                                const std::vector<TakeSource>& sources,
+                                const AnalysisOptions& options);
+/// Throws std::invalid_argument for inconsistent options (analyze() calls it first).
+void validateAnalysisOptions(const AnalysisOptions& options);
 
 /// The motion the analysis measured for a take (and so the one StepClip frames index):
 /// resampled when options.resample, then mirrored when `mirrored`. `loaded` is

@@ -4,7 +4,9 @@
 //   skating     per contact, how far the planted foot's pivot (ankle while the heel is down,
 //               toe after heel-off; IkFootLock.h) travels on the ground, in cm;
 //   seams       the largest frame-to-frame jump in joint angular velocity at the seams against
-//               the largest (and 95th percentile) jump inside the clips, in rad/s; the same for
+//               the largest (and 95th percentile) jump inside the clips, in rad/s (body joints:
+//               hands, fingers and thumbs are left out, their capture noise would decide both
+//               maxima); the same for
 //               the root's linear velocity (m/s) and its largest frame-to-frame displacement;
 //   penetration how far the lowest foot joint (ankle or toe) goes below the support level (the
 //               planted height of the lowest foot joint, as the contact detector defines the

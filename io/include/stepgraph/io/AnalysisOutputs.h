@@ -36,8 +36,9 @@ struct ReportContext {
   std::string input;                  ///< manifest or folder as given
   std::vector<LoadFailure> failures;  ///< malformed rows and takes that failed to load
   int ignoredRows = 0;
-  double loadSeconds = 0.0, analysisSeconds = 0.0;
-  std::string configPath;  ///< empty: built-in defaults
+  double loadSeconds = 0.0;      ///< 0: not measured separately
+  double analysisSeconds = 0.0;  ///< load included when loadSeconds is 0
+  std::string configPath;        ///< empty: built-in defaults
 };
 
 /// The analyst's report (Markdown): summary, load failures, Table I as used, per take the

@@ -16,11 +16,13 @@
 // file:line and skipped; one bad row or take never loses the rest.
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/AnalysisInput.h"
 #include "stepgraph/io/ParseError.h"
 
@@ -63,6 +65,8 @@ std::vector<std::string> parseActions(std::string_view cell);
 
 struct DatasetOptions {
   int threads = 0;  ///< parallel loads; 0 = hardware concurrency
+  /// Called after each take (done, total), serialised, from the loading threads.
+  std::function<void(int done, int total)> progress;
 };
 
 struct DatasetLoad {
@@ -79,6 +83,18 @@ struct DatasetLoad {
 /// (missing path, unusable manifest header).
 DatasetLoad loadDataset(const std::filesystem::path& manifestOrFolder,
                         const DatasetOptions& options = {});
+
+/// Loading and analysis fused: each take is loaded and analysed (with its mirrored copy) in
+/// one task, and its motion dropped, so memory does not grow with the motions. Same result as
+/// analyze(loadDataset(...).takes, ...); load.takes stays empty. Throws like loadDataset, and
+/// std::invalid_argument for inconsistent options.
+struct DatasetAnalysis {
+  DatasetLoad load;     ///< root, manifest, failures, ignored rows (no takes)
+  int loadedTakes = 0;  ///< takes loaded (= result.table.provenance.takes.size())
+  AnalysisResult result;
+};
+DatasetAnalysis analyzeDataset(const std::filesystem::path& manifestOrFolder,
+                               const AnalysisOptions& analysis, const DatasetOptions& options = {});
 
 /// Loads one take as loadDataset does (overrides, skipped frames, frame range) from its
 /// source; a relative source.path is resolved against `baseDir`. The result equals the

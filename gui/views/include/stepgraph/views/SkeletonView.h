@@ -47,6 +47,10 @@ struct SkeletonViewOptions {
   /// Character i walks in a lane i * laneSpacingM to the far side of the first character's
   /// path (perpendicular to its travel), on top of its own CharacterStyle::offsetM. 0: off.
   double laneSpacingM = 0.0;
+  /// Move every character so that its root starts where the first character's does
+  /// (horizontally) and its floor matches the first character's: motions captured or
+  /// synthesised at different places then play side by side (before lanes and offsets).
+  bool alignStarts = false;
 };
 
 class SkeletonView : public View {

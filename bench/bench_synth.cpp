@@ -1,0 +1,139 @@
+// Synthesis speed: one transition synthesis (plan, per-step clip blending, stitching, foot-lock
+// IK, quality metrics) from a lookup table read from disk, with its clip sources loaded (a GUI
+// preview keeps them cached while a velocity slider is dragged). Target: a synthesis of up to
+// 12 steps under 5 ms median.
+//
+//   build-dir/bench/bench_synth [--benchmark_repetitions=5]
+// Data: the table is analysed from $STEPGRAPH_MOCAP_DIR (default: the configure-time
+// ../shared/mocap), or from the bundled resources/samples when the shared takes are absent,
+// written as lookup.json to a temporary folder and read back (io::readLookupTable + ClipLoader).
+
+#include <benchmark/benchmark.h>
+
+#include <unistd.h>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/analytics/Synthesis.h"
+#include "stepgraph/io/ClipLoader.h"
+#include "stepgraph/io/Dataset.h"
+#include "stepgraph/io/LookupTableJson.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace stepgraph;
+
+fs::path dataRoot(const char* envName, const char* fallback) {
+  const char* env = std::getenv(envName);
+  return (env && *env) ? env : fallback;
+}
+
+struct Loaded {
+  std::string source;
+  fs::path tablePath;
+  LookupTable table;
+  std::unique_ptr<io::ClipLoader> clips;
+};
+
+Loaded& loaded() {
+  static Loaded l = [] {
+    Loaded out;
+    fs::path manifest =
+        dataRoot("STEPGRAPH_MOCAP_DIR", STEPGRAPH_DEFAULT_MOCAP_DIR) / "MANIFEST.tsv";
+    if (!fs::exists(manifest)) {
+      manifest = dataRoot("STEPGRAPH_SOURCE_DIR", STEPGRAPH_DEFAULT_SOURCE_DIR) / "resources" /
+                 "samples" / "MANIFEST.tsv";
+    }
+    out.source = manifest.string();
+    const io::DatasetLoad dataset = io::loadDataset(manifest);
+    const AnalysisResult analysis = analyze(dataset.takes, AnalysisOptions{});
+    out.tablePath = fs::temp_directory_path() /
+                    ("stepgraph-bench-synth-" + std::to_string(::getpid())) / "lookup.json";
+    io::writeLookupTable(analysis.table, out.tablePath);
+    out.table = io::readLookupTable(out.tablePath);
+    // A 12-step variant of walk>run: the measured graph resampled onto 12 aligned steps, so the
+    // upper end of the target (12 steps) is timed on real clips.
+    if (const TransitionGraph* g = out.table.findGraph("walk", "run")) {
+      TransitionGraph long12 = *g;
+      long12.origin = "walk";
+      long12.target = "run12";
+      long12.takes.clear();
+      long12.points.clear();
+      const auto& pts = g->points;
+      for (int s = 0; s < 12; ++s) {
+        const double x = (pts.size() - 1) * s / 11.0;
+        const size_t i = std::min(static_cast<size_t>(x), pts.size() - 2);
+        GraphPoint p = pts[i];
+        p.alignedStep = s - 9;
+        p.meanMps = pts[i].meanMps + (x - i) * (pts[i + 1].meanMps - pts[i].meanMps);
+        long12.points.push_back(p);
+      }
+      out.table.graphs[{"walk", "run12"}] = long12;
+      out.table.bounds["run12"] = out.table.bounds["run"];
+      for (StepClip c : std::vector<StepClip>(out.table.clips)) {
+        if (c.action == "run") {
+          c.action = "run12";
+          out.table.clips.push_back(c);
+        }
+      }
+    }
+    out.clips = std::make_unique<io::ClipLoader>(out.tablePath, out.table);
+    out.clips->preloadAll();
+    return out;
+  }();
+  return l;
+}
+
+void runSynthesis(benchmark::State& state, const std::string& origin, const std::string& target,
+                  double from, double to, ProfileKind profile) {
+  Loaded& l = loaded();
+  if (!l.table.findGraph(origin, target)) {
+    state.SkipWithError(
+        ("no " + origin + ">" + target + " graph in the table from " + l.source).c_str());
+    return;
+  }
+  SynthesisRequest request;
+  request.origin = origin;
+  request.target = target;
+  request.vFromMps = from;
+  request.vToMps = to;
+  request.profile = profile;
+  request.clamp = true;
+  size_t steps = 0;
+  int frames = 0;
+  for (auto _ : state) {
+    const SynthesisResult result = synthesize(l.table, request, *l.clips);
+    steps = result.steps.size();
+    frames = result.motion.frameCount();
+    benchmark::DoNotOptimize(result.motion.frameCount());
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["frames"] = frames;
+  state.SetLabel(origin + ">" + target);
+}
+
+void BM_SynthWalkRun(benchmark::State& state) {
+  runSynthesis(state, "walk", "run", 1.3, 3.8, ProfileKind::Endpoint);
+}
+void BM_SynthWalkRun12Steps(benchmark::State& state) {
+  runSynthesis(state, "walk", "run12", 1.3, 3.8, ProfileKind::Endpoint);
+}
+void BM_SynthStandWalk(benchmark::State& state) {
+  runSynthesis(state, "stand", "walk", 0.3, 1.2, ProfileKind::Endpoint);
+}
+void BM_SynthStairs(benchmark::State& state) {
+  runSynthesis(state, "stairs_up", "stairs_down", 0.3, 0.4, ProfileKind::Endpoint);
+}
+
+BENCHMARK(BM_SynthWalkRun)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SynthWalkRun12Steps)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SynthStandWalk)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SynthStairs)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

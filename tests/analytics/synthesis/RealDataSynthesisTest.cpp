@@ -1,0 +1,159 @@
+// Synthesis from a table built from the real takes in ../shared/mocap (skipped with a message
+// where they are absent): a walk-to-run must have continuous seams, planted feet and no NaN;
+// the table written to disk must load its clips back from the take files, and a table whose
+// takes have moved must say so.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "TestData.h"
+#include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/Synthesis.h"
+#include "stepgraph/io/ClipLoader.h"
+#include "stepgraph/io/Dataset.h"
+#include "stepgraph/io/LookupTableJson.h"
+
+namespace stepgraph {
+namespace {
+
+// One analysis of the whole corpus for all tests of this file.
+struct Corpus {
+  io::DatasetLoad dataset;
+  AnalysisOptions options;
+  AnalysisResult analysis;
+};
+
+const Corpus& corpus() {
+  static const std::unique_ptr<Corpus> c = [] {
+    auto out = std::make_unique<Corpus>();
+    out->dataset = io::loadDataset(test::mocapDir() / "MANIFEST.tsv");
+    out->analysis = analyze(out->dataset.takes, out->options);
+    return out;
+  }();
+  return *c;
+}
+
+SynthesisRequest walkToRun(double from, double to) {
+  SynthesisRequest r;
+  r.origin = "walk";
+  r.target = "run";
+  r.vFromMps = from;
+  r.vToMps = to;
+  return r;
+}
+
+void expectContinuousAndPlanted(const SynthesisResult& r) {
+  ASSERT_TRUE(r.metrics.finite);
+  const Motion& m = r.motion;
+  for (int f = 0; f < m.frameCount(); ++f) {
+    for (int j = 0; j < m.jointCount(); ++j) {
+      ASSERT_TRUE(m.localTranslationM(f, j).allFinite() &&
+                  m.localRotation(f, j).coeffs().allFinite())
+          << "NaN at frame " << f << " joint " << j;
+    }
+  }
+  // Root: at 60 fps and under 5 m/s a frame moves the root by less than 8.4 cm; a seam that
+  // is not aligned jumps by decimetres.
+  double fastest = 0.0;
+  for (const auto& s : r.steps) fastest = std::max(fastest, s.plan.wantedMps);
+  EXPECT_LT(r.metrics.maxRootStepM, 1.3 * fastest * m.frameTimeS() + 0.01);
+  for (int seam : r.seamFrames) {
+    const double jump =
+        (computePose(m, seam).positionsM[0] - computePose(m, seam - 1).positionsM[0]).norm();
+    EXPECT_LT(jump, 1.3 * fastest * m.frameTimeS() + 0.01) << "root jump at seam " << seam;
+  }
+  ASSERT_FALSE(r.metrics.contacts.empty());
+  for (const ContactSlide& c : r.metrics.contacts) {
+    EXPECT_LT(c.slideCm, 2.0) << footName(c.foot) << " contact " << c.firstFrame << ".."
+                              << c.lastFrame;
+  }
+  for (const auto& s : r.steps) {
+    EXPECT_NEAR(s.achievedMps, s.plan.wantedMps, 0.1 * s.plan.wantedMps + 0.02)
+        << "step " << s.plan.step;
+  }
+}
+
+TEST(SynthesisRealData, WalkToRunFromTheRealTable) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const Corpus& c = corpus();
+  const LookupTable& table = c.analysis.table;
+  ASSERT_NE(table.findGraph("walk", "run"), nullptr) << describeTablePairs(table);
+  io::DatasetClipProvider provider(c.dataset.takes, c.options);
+  for (ProfileKind kind : {ProfileKind::Endpoint, ProfileKind::Literal, ProfileKind::Linear}) {
+    SynthesisRequest r = walkToRun(1.3, 3.8);
+    r.profile = kind;
+    const SynthesisResult result = synthesize(table, r, provider);
+    SCOPED_TRACE(profileKindName(kind));
+    EXPECT_GE(result.steps.size(), 2u);
+    expectContinuousAndPlanted(result);
+    // The lock is doing real work: the raw stitched clips slide.
+    EXPECT_GT(result.maxSlideBeforeIkCm, result.metrics.maxSlideCm);
+    if (kind != ProfileKind::Literal) {
+      EXPECT_DOUBLE_EQ(result.steps.front().plan.wantedMps, 1.3);
+      EXPECT_DOUBLE_EQ(result.steps.back().plan.wantedMps, 3.8);
+    }
+  }
+}
+
+TEST(SynthesisRealData, EveryMeasuredTransitionSynthesises) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const Corpus& c = corpus();
+  io::DatasetClipProvider provider(c.dataset.takes, c.options);
+  int done = 0;
+  for (const auto& [pair, graph] : c.analysis.table.graphs) {
+    if (graph.derived || graph.points.size() < 2) continue;
+    SynthesisRequest r;
+    r.origin = pair.first;
+    r.target = pair.second;
+    r.vFromMps = graph.points.front().meanMps;
+    r.vToMps = graph.points.back().meanMps;
+    r.clamp = true;
+    SCOPED_TRACE(pair.first + ">" + pair.second);
+    const SynthesisResult result = synthesize(c.analysis.table, r, provider);
+    EXPECT_TRUE(result.metrics.finite);
+    EXPECT_EQ(result.seamFrames.size() + 1, result.steps.size());
+    ++done;
+  }
+  EXPECT_GE(done, 5);
+}
+
+TEST(SynthesisRealData, TableOnDiskLoadsClipsAndReportsMovedTakes) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const Corpus& c = corpus();
+  const auto dir = test::tempDir();
+  const auto tablePath = dir / "out" / "lookup.json";
+  io::writeLookupTable(c.analysis.table, tablePath);
+  const LookupTable table = io::readLookupTable(tablePath);
+  io::ClipLoader loader(tablePath, table);
+  const SynthesisResult fromDisk = synthesize(table, walkToRun(1.3, 3.8), loader);
+  io::DatasetClipProvider memory(c.dataset.takes, c.options);
+  const SynthesisResult fromMemory = synthesize(c.analysis.table, walkToRun(1.3, 3.8), memory);
+  ASSERT_EQ(fromDisk.motion.frameCount(), fromMemory.motion.frameCount());
+  EXPECT_EQ(fromDisk.referenceTake, fromMemory.referenceTake);
+  const auto a = computeAllPositions(fromDisk.motion);
+  const auto b = computeAllPositions(fromMemory.motion);
+  double worst = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, (a[i] - b[i]).norm());
+  EXPECT_LT(worst, 1e-9) << "the loader must reproduce the analysed motion exactly";
+
+  // The same table one folder deeper: its relative take paths now point nowhere.
+  const auto moved = dir / "elsewhere" / "deeper" / "lookup.json";
+  std::filesystem::create_directories(moved.parent_path());
+  std::filesystem::copy_file(tablePath, moved);
+  const LookupTable movedTable = io::readLookupTable(moved);
+  io::ClipLoader broken(moved, movedTable);
+  try {
+    synthesize(movedTable, walkToRun(1.3, 3.8), broken);
+    FAIL() << "expected a moved-take error";
+  } catch (const SynthesisError& e) {
+    EXPECT_EQ(e.kind(), SynthesisError::Kind::ClipSource);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("has moved"), std::string::npos) << what;
+    EXPECT_NE(what.find(moved.string()), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace stepgraph

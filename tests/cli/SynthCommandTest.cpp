@@ -1,0 +1,169 @@
+// `stepgraph synth` exit codes and outputs, on a table analysed from the bundled CMU samples
+// (resources/samples holds the 127_04 walk-to-run): 0 success (BVH and report written, the BVH
+// loads back with `stepgraph inspect`), 1 validation errors (out-of-range velocity, unknown
+// pair, bad table), 2 usage errors.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "TestData.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The CLI: STEPGRAPH_CLI_PATH (compile definition) or $STEPGRAPH_CLI, else the build tree's
+// cli/stepgraph next to this test's folder (<build>/tests/cli/<test> -> <build>/cli/stepgraph).
+fs::path cliPath() {
+#ifdef STEPGRAPH_CLI_PATH
+  return STEPGRAPH_CLI_PATH;
+#else
+  if (const char* env = std::getenv("STEPGRAPH_CLI"); env && *env) return env;
+  std::array<char, 4096> buf{};
+  const ssize_t n = ::readlink("/proc/self/exe", buf.data(), buf.size() - 1);
+  if (n <= 0) return {};
+  return fs::path(std::string(buf.data(), static_cast<size_t>(n))).parent_path() / ".." / ".." /
+         "cli" / "stepgraph";
+#endif
+}
+
+struct CliRun {
+  int exitCode = -1;
+  std::string output;  // stdout and stderr
+};
+
+CliRun run(const std::string& args) {
+  const std::string command = "\"" + cliPath().string() + "\" " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  size_t got;
+  while ((got = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), got);
+  const int status = ::pclose(pipe);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class SynthCommand : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    if (!fs::exists(cliPath())) return;
+    dir_ = new fs::path(fs::temp_directory_path() /
+                        ("stepgraph-synthcli-" + std::to_string(::getpid())));
+    fs::remove_all(*dir_);
+    const CliRun analysed =
+        run("analyze \"" + (stepgraph::test::sourceDir() / "resources" / "samples").string() +
+            "\" --out \"" + (*dir_ / "table").string() + "\"");
+    tableOk_ = analysed.exitCode == 0;
+    if (!tableOk_) std::fprintf(stderr, "analyze failed:\n%s\n", analysed.output.c_str());
+  }
+  static void TearDownTestSuite() {
+    if (dir_) fs::remove_all(*dir_);
+    delete dir_;
+    dir_ = nullptr;
+  }
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(cliPath()))
+        << "stepgraph CLI not found at " << cliPath() << " (set STEPGRAPH_CLI)";
+    ASSERT_TRUE(tableOk_) << "could not analyse the bundled samples";
+  }
+  static std::string table() {
+    return "--table \"" + (*dir_ / "table" / "lookup.json").string() + "\"";
+  }
+  static fs::path out(const std::string& name) { return *dir_ / name; }
+
+  static fs::path* dir_;
+  static bool tableOk_;
+};
+
+fs::path* SynthCommand::dir_ = nullptr;
+bool SynthCommand::tableOk_ = false;
+
+TEST_F(SynthCommand, SuccessWritesABvhThatInspectLoads) {
+  const fs::path bvh = out("walk_run.bvh");
+  const fs::path report = out("walk_run.json");
+  const CliRun r = run("synth " + table() + " --from walk --to run --v-from 1.2 --v-to 3.8 --out \"" +
+                    bvh.string() + "\" --report \"" + report.string() + "\"");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_TRUE(fs::exists(bvh));
+  ASSERT_TRUE(fs::exists(report));
+  std::ifstream in(report);
+  const auto json = nlohmann::json::parse(in);
+  EXPECT_EQ(json["schema"], "stepgraph.synthesis/1");
+  EXPECT_DOUBLE_EQ(json["steps"].front()["wanted_mps"].get<double>(), 1.2);
+  EXPECT_DOUBLE_EQ(json["steps"].back()["wanted_mps"].get<double>(), 3.8);
+  const CliRun inspect = run("inspect \"" + bvh.string() + "\"");
+  EXPECT_EQ(inspect.exitCode, 0) << inspect.output;
+  EXPECT_NE(inspect.output.find(std::to_string(json["frames"].get<int>())), std::string::npos)
+      << inspect.output;
+}
+
+TEST_F(SynthCommand, ProfilesAreSelectable) {
+  for (const char* profile : {"endpoint", "literal", "linear"}) {
+    const CliRun r =
+        run("synth " + table() + " --from walk --to run --v-from 1.2 --v-to 3.8 --out \"" +
+            out(std::string(profile) + ".bvh").string() + "\" --profile " + profile + " -q");
+    EXPECT_EQ(r.exitCode, 0) << profile << ": " << r.output;
+  }
+}
+
+TEST_F(SynthCommand, OutOfRangeIsAValidationError) {
+  const CliRun r = run("synth " + table() + " --from walk --to run --v-from 6.0 --v-to 3.8 --out \"" +
+                    out("x.bvh").string() + "\"");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("outside the 'walk' range ["), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out("x.bvh")));
+}
+
+TEST_F(SynthCommand, ClampTurnsTheErrorIntoAWarning) {
+  const CliRun r = run("synth " + table() + " --from walk --to run --v-from 6.0 --v-to 3.8 --out \"" +
+                    out("clamped.bvh").string() + "\" --clamp");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: --v-from 6.000 m/s is outside"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("clamped to"), std::string::npos) << r.output;
+}
+
+TEST_F(SynthCommand, UnknownPairListsThePairs) {
+  const CliRun r = run("synth " + table() + " --from walk --to jump --v-from 1.2 --v-to 2.0 --out \"" +
+                    out("y.bvh").string() + "\"");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("walk>run"), std::string::npos) << r.output;
+}
+
+TEST_F(SynthCommand, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(run("synth " + table() + " --from walk --to run --v-from 1.2 --out z.bvh").exitCode, 2);
+  EXPECT_EQ(run("synth " + table() +
+                " --from walk --to run --v-from 1.2 --v-to 3.8 --out z.bvh "
+                "--profile ramp")
+                .exitCode,
+            2);
+  EXPECT_EQ(run("synth --table /nonexistent/lookup.json --from walk --to run --v-from 1 --v-to 3 "
+                "--out z.bvh")
+                .exitCode,
+            2);
+  EXPECT_EQ(run("synth " + table() + " --from walk --to run --v-from fast --v-to 3.8 --out z.bvh")
+                .exitCode,
+            2);
+}
+
+TEST_F(SynthCommand, CorruptTableIsADataError) {
+  const fs::path bad = out("bad.json");
+  std::ofstream(bad) << "{\"schema\": \"stepgraph.lookup/1\", \"graphs\": [";
+  const CliRun r = run("synth --table \"" + bad.string() +
+                    "\" --from walk --to run --v-from 1.2 "
+                    "--v-to 3.8 --out \"" +
+                    out("w.bvh").string() + "\"");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find(bad.string()), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,607 @@
+// QTest suite of stepgraph-studio: drives the real MainWindow (the same object the executable
+// shows) on the bundled CMU samples under an X display (xvfb-run in CI).
+#include <QApplication>
+#include <QCheckBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
+#include <QVTKOpenGLNativeWidget.h>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "AnalysisDialog.h"
+#include "ChartPanels.h"
+#include "MainWindow.h"
+#include "PlaybackPanel.h"
+#include "SessionBrowser.h"
+#include "StudioArgs.h"
+#include "SynthesisRunner.h"
+#include "SynthesisPanel.h"
+#include "Timeline.h"
+#include "VelocityControl.h"
+#include "VtkHost.h"
+#include "stepgraph/io/LookupTableJson.h"
+#include "stepgraph/io/MotionIO.h"
+#include "stepgraph/views/Display.h"
+
+using namespace stepgraph;
+using namespace stepgraph::studio;
+
+namespace {
+
+constexpr int kLoadTimeoutMs = 180000;
+
+QString samplesDir() {
+  const char* env = std::getenv("STEPGRAPH_SOURCE_DIR");
+  return QDir(env && *env ? env : STEPGRAPH_SOURCE_DIR).filePath("resources/samples");
+}
+QString samplesManifest() { return QDir(samplesDir()).filePath("MANIFEST.tsv"); }
+
+/// A main window, shown, with the bundled samples loaded and analysed.
+std::unique_ptr<MainWindow> loadedWindow(const QStringList& inputs = {samplesManifest()}) {
+  auto window = std::make_unique<MainWindow>(false);
+  window->resize(1280, 800);
+  window->show();
+  // Window-wide shortcuts (Space, arrows) need the window to be the active one.
+  window->activateWindow();
+  if (!QTest::qWaitForWindowActive(window.get())) return nullptr;
+  window->openInputs(inputs);
+  if (!window->waitForIdle(kLoadTimeoutMs)) return nullptr;
+  return window;
+}
+
+QTreeWidgetItem* findItem(QTreeWidget* tree, const QString& text, int kind) {
+  for (QTreeWidgetItemIterator it(tree); *it; ++it) {
+    if ((*it)->text(0) == text && (*it)->data(0, SessionBrowser::KindRole).toInt() == kind)
+      return *it;
+  }
+  return nullptr;
+}
+
+const QString kWalkRun = QStringLiteral("walk \u2192 run");
+const QString kTake = QStringLiteral("cmu_asfamc/127/127_04.amc");
+
+bool copyFile(const QString& from, const QString& to) {
+  QFile::remove(to);
+  return QFile::copy(from, to);
+}
+
+}  // namespace
+
+class StudioTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void parsesArguments();
+  void loadsSamplesAndBuildsTree();
+  void selectingTransitionUpdatesChartsAndTree();
+  void selectingTakePlaysTenFrames();
+  void clickingStepSeeksPlayback();
+  void synthesisShowsOverlayAndPlays();
+  void sliderDragUpdatesPreviewLive();
+  void exportsChartsTableFrameBvhAndReport();
+  void badFileIsListedOthersLoad();
+  void missingManifestEntryIsListed();
+  void analysisParametersRerun();
+  void cancelKeepsWindowResponsive();
+  void settingsPersistLayoutAndRecentSessions();
+  void noDisplayExitsWithCode2();
+  void screenshotOptionWritesPng();
+};
+
+void StudioTest::parsesArguments() {
+  ParsedArgs p = parseStudioArgs({"stepgraph-studio", "a.tsv", "--select", "walk>run", "--frame",
+                                  "12", "--synthesize", "walk>run:1.2:3.8:linear", "--size",
+                                  "1280x800", "--screenshot", "x.png"});
+  QVERIFY(!p.exit);
+  QCOMPARE(p.args.inputs, QStringList{"a.tsv"});
+  QCOMPARE(p.args.select, QString("walk>run"));
+  QCOMPARE(*p.args.frame, 12);
+  QVERIFY(p.args.synth.has_value());
+  QCOMPARE(p.args.synth->origin, QString("walk"));
+  QCOMPARE(*p.args.synth->vToMps, 3.8);
+  QCOMPARE(p.args.synth->profile, QString("linear"));
+  QCOMPARE(p.args.windowSize, QSize(1280, 800));
+  QVERIFY(p.args.noSettings);  // screenshots never touch saved settings
+
+  for (const QStringList& bad :
+       {QStringList{"s", "--select", "walk"}, QStringList{"s", "--frame", "-3"},
+        QStringList{"s", "--size", "12x12"}, QStringList{"s", "--synthesize", "walk>run:fast"},
+        QStringList{"s", "--bars", "sideways"}, QStringList{"s", "--screenshot", "x.png"},
+        QStringList{"s", "--no-such-option"}}) {
+    const ParsedArgs e = parseStudioArgs(bad);
+    QVERIFY2(e.exit && e.exitCode == 2, qPrintable(bad.join(' ')));
+    QVERIFY(!e.message.isEmpty());
+  }
+  const ParsedArgs help = parseStudioArgs({"s", "--help"});
+  QVERIFY(help.exit);
+  QCOMPARE(help.exitCode, 0);
+  QVERIFY(help.message.contains("--screenshot"));
+}
+
+void StudioTest::loadsSamplesAndBuildsTree() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  const auto session = window->session();
+  QVERIFY(session);
+  QCOMPARE(static_cast<int>(session->takes.size()), 14);
+  QVERIFY(session->failures.empty());
+  QVERIFY(session->analysisError.isEmpty());
+  QVERIFY(session->table().findGraph("walk", "run"));
+
+  QTreeWidget* tree = window->browser()->tree();
+  for (const char* participant : {"cmu127", "cmu16", "cmu09", "cmu02"})
+    QVERIFY2(findItem(tree, participant, SessionBrowser::ParticipantItem), participant);
+  QTreeWidgetItem* walkRun = findItem(tree, kWalkRun, SessionBrowser::TransitionItem);
+  QVERIFY(walkRun);
+  QCOMPARE(walkRun->parent()->text(0), QString("cmu127"));
+  // Both the take and its mirrored copy, each with a status.
+  QCOMPARE(walkRun->childCount(), 2);
+  for (int i = 0; i < walkRun->childCount(); ++i) {
+    QVERIFY(!walkRun->child(i)->text(1).isEmpty());
+    QVERIFY(walkRun->child(i)->data(0, SessionBrowser::TakeRole).toString().startsWith(kTake));
+  }
+  // Derived transitions are listed too.
+  QVERIFY(findItem(tree, "Derived transitions", SessionBrowser::GroupItem));
+  QVERIFY(window->browser()->failureItems().isEmpty());
+  // A transition is selected on load so the charts are never empty.
+  QVERIFY(window->stepBars()->hasGraph());
+  QVERIFY(window->velocityBand()->hasGraph());
+}
+
+void StudioTest::selectingTransitionUpdatesChartsAndTree() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QTreeWidget* tree = window->browser()->tree();
+  QTreeWidgetItem* item = findItem(tree, kWalkRun, SessionBrowser::TransitionItem);
+  QVERIFY(item);
+  QSignalSpy spy(window.get(), &MainWindow::selectionChanged);
+  tree->setCurrentItem(item);  // as a click does
+  QVERIFY(spy.count() >= 1);
+  QCOMPARE(window->selectedOrigin(), QString("walk"));
+  QCOMPARE(window->selectedTarget(), QString("run"));
+  const TransitionGraph& bars = window->stepBars()->view().graph();
+  const TransitionGraph& band = window->velocityBand()->view().graph();
+  QCOMPARE(QString::fromStdString(bars.origin), QString("walk"));
+  QCOMPARE(QString::fromStdString(bars.target), QString("run"));
+  QCOMPARE(QString::fromStdString(band.origin), QString("walk"));
+  QCOMPARE(QString::fromStdString(band.target), QString("run"));
+  QCOMPARE(bars.takes.size(), window->session()->table().findGraph("walk", "run")->takes.size());
+  QVERIFY(window->velocityBand()->view().plotCount() > 0);
+  QCOMPARE(tree->currentItem(), item);
+
+  // Selecting another transition through the window moves the tree's selection.
+  QVERIFY(window->selectTransition("run", "stop"));
+  QCOMPARE(tree->currentItem()->data(0, SessionBrowser::OriginRole).toString(), QString("run"));
+  QCOMPARE(QString::fromStdString(window->stepBars()->view().graph().target), QString("stop"));
+  QVERIFY(!window->selectTransition("fly", "swim"));
+}
+
+void StudioTest::selectingTakePlaysTenFrames() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QTreeWidget* tree = window->browser()->tree();
+  QTreeWidgetItem* walkRun = findItem(tree, kWalkRun, SessionBrowser::TransitionItem);
+  QVERIFY(walkRun);
+  QTreeWidgetItem* takeItem = nullptr;
+  for (int i = 0; i < walkRun->childCount(); ++i) {
+    if (walkRun->child(i)->data(0, SessionBrowser::TakeRole).toString() == kTake)
+      takeItem = walkRun->child(i);
+  }
+  QVERIFY(takeItem);
+  tree->setCurrentItem(takeItem);
+  QCOMPARE(window->selectedTake(), kTake);
+  // Both charts highlight the take's row / profile.
+  QVERIFY(window->stepBars()->view().highlightedTake() >= 0);
+  QVERIFY(window->velocityBand()->view().highlightedTake() >= 0);
+
+  PlaybackPanel* playback = window->playback();
+  QVERIFY(playback->hasCharacters());
+  Timeline* timeline = playback->timeline();
+  const auto prepared = window->session()->prepared(kTake.toStdString());
+  QCOMPARE(timeline->frameCount(), prepared->frameCount());
+  QCOMPARE(timeline->frame(), 0);
+  const Eigen::Vector3d rootAt0 = playback->view().jointPositionM(0, 0);
+
+  // Space plays (a window-wide shortcut), Space again pauses.
+  tree->setFocus();
+  QTest::keyClick(window.get(), Qt::Key_Space);
+  QVERIFY(timeline->isPlaying());
+  QTRY_VERIFY_WITH_TIMEOUT(timeline->frame() >= 10, 20000);
+  QTest::keyClick(window.get(), Qt::Key_Space);
+  QVERIFY(!timeline->isPlaying());
+  const int reached = timeline->frame();
+  QVERIFY(reached >= 10);
+  // The 3D view shows exactly the timeline's frame, and the skeleton moved.
+  QCOMPARE(playback->view().frame(), reached);
+  QVERIFY((playback->view().jointPositionM(0, 0) - rootAt0).norm() > 1e-4);
+
+  // Frame step, first and last.
+  QTest::keyClick(window.get(), Qt::Key_Right);
+  QCOMPARE(timeline->frame(), reached + 1);
+  QTest::keyClick(window.get(), Qt::Key_Left);
+  QTest::keyClick(window.get(), Qt::Key_Left);
+  QCOMPARE(timeline->frame(), reached - 1);
+  QTest::keyClick(window.get(), Qt::Key_End);
+  QCOMPARE(timeline->frame(), prepared->frameCount() - 1);
+  QTest::keyClick(window.get(), Qt::Key_Home);
+  QCOMPARE(timeline->frame(), 0);
+
+  // Speed is limited to 0.25x - 2x; the read-out names the step under the frame.
+  timeline->setSpeed(8.0);
+  QCOMPARE(timeline->speed(), 2.0);
+  timeline->setSpeed(0.1);
+  QCOMPARE(timeline->speed(), 0.25);
+  const TakeAnalysis* analysis = window->session()->analysis(kTake.toStdString());
+  QVERIFY(analysis && analysis->steps.steps.size() > 2);
+  const Step& step = analysis->steps.steps[2];
+  timeline->setFrame(step.startFrame);
+  QCOMPARE(playback->currentStep(), 2);
+  QVERIFY(playback->findChild<QLabel*>("frameReadout")->text().contains("step 2"));
+  // Contacts are shown for the take (flags from the analysis, one per frame).
+  QVERIFY(playback->characters().front().contacts.has_value());
+}
+
+void StudioTest::clickingStepSeeksPlayback() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QVERIFY(window->selectTransition("walk", "run"));
+  QVERIFY(window->selectTake(kTake, "walk", "run"));
+  window->stepBars()->setPanels(views::StepPanels::Before);
+  VtkHost* host = window->stepBars()->host();
+  host->refresh();
+  QApplication::processEvents();
+  const views::StepBarsView& view = window->stepBars()->view();
+  const int row = view.highlightedTake();
+  QVERIFY(row >= 0);
+  const TakeAlignment& alignment = view.graph().takes[static_cast<size_t>(row)];
+  QVERIFY(alignment.steps.size() >= 2);
+  const int slot = 1;
+  const auto centre = view.stepCentreInScene(views::StepPanel::Before, row, slot);
+  QVERIFY(centre.has_value());
+  const double ratio = host->devicePixelRatioF();
+  const QPoint pos(static_cast<int>(centre->first / ratio),
+                   host->height() - 1 - static_cast<int>(centre->second / ratio));
+  QSignalSpy spy(window->stepBars(), &StepBarsPanel::stepClicked);
+  QTest::mouseClick(host, Qt::LeftButton, Qt::NoModifier, pos);
+  QCOMPARE(spy.count(), 1);
+  const int stepIndex = alignment.steps[slot].stepIndex;
+  QCOMPARE(spy.front().at(1).toInt(), stepIndex);
+  const TakeAnalysis* analysis = window->session()->analysis(alignment.take);
+  QVERIFY(analysis);
+  QCOMPARE(window->playback()->timeline()->frame(),
+           analysis->steps.steps[static_cast<size_t>(stepIndex)].startFrame);
+  QCOMPARE(window->playback()->currentStep(), stepIndex);
+}
+
+void StudioTest::synthesisShowsOverlayAndPlays() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  SynthesisPanel* panel = window->synthesisPanel();
+  QVERIFY(panel->setTransition("walk", "run"));
+  // Bounds come from the table: the spin boxes are limited to them.
+  const VelocityBounds& walk = window->session()->table().bounds.at("walk");
+  QVERIFY(std::abs(panel->fromControl()->spinBox()->minimum() - walk.minMps) < 0.006);
+  QVERIFY(std::abs(panel->fromControl()->spinBox()->maximum() - walk.maxMps) < 0.006);
+  panel->fromControl()->setValueMps(walk.maxMps + 5.0);  // clamped to the bound
+  QVERIFY(panel->fromControl()->valueMps() <= walk.maxMps + 0.005);
+  panel->setVelocities(1.2, 3.6);
+  QVERIFY(window->selectTransition("walk", "run"));
+  const int plotsBefore = window->velocityBand()->view().plotCount();
+  QVERIFY(!window->velocityBand()->view().overlay().has_value());
+
+  QTest::mouseClick(panel->findChild<QPushButton*>("synthesizeButton"), Qt::LeftButton);
+  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  const auto outcome = window->synthesis();
+  QVERIFY2(outcome && outcome->result, outcome ? qPrintable(outcome->error) : "no outcome");
+  QCOMPARE(outcome->request.vFromMps, 1.2);
+  QCOMPARE(outcome->request.vToMps, 3.6);
+  // The overlay is on the band chart (the selected transition follows the synthesis).
+  QCOMPARE(window->selectedOrigin(), QString("walk"));
+  const auto& overlay = window->velocityBand()->view().overlay();
+  QVERIFY(overlay.has_value());
+  QCOMPARE(static_cast<size_t>(overlay->achieved.speedMps.size()), outcome->result->steps.size());
+  QVERIFY(window->velocityBand()->view().plotCount() > plotsBefore);
+  // The 3D view plays the synthesised motion.
+  PlaybackPanel* playback = window->playback();
+  QCOMPARE(playback->characters().size(), size_t{1});
+  QCOMPARE(playback->characters().front().motion->frameCount(), outcome->result->motion.frameCount());
+  QCOMPARE(playback->timeline()->frameCount(), outcome->result->motion.frameCount());
+  // Beside the nearest real take: a second character.
+  panel->setBesideNearest(true);
+  QCOMPARE(playback->characters().size(), size_t{2});
+  QVERIFY(playback->characters()[1].label.contains("nearest"));
+  QVERIFY(panel->findChild<QPushButton*>("exportBvhButton")->isEnabled());
+
+  // A request the table cannot serve comes back as an error naming what it holds.
+  SynthesisRequest unknown;
+  unknown.origin = "fly";
+  unknown.target = "swim";
+  unknown.vFromMps = 1.0;
+  unknown.vToMps = 2.0;
+  const auto failed = runSynthesis(window->session(), unknown);
+  QVERIFY(!failed->result);
+  QVERIFY2(failed->error.contains("walk>run"), qPrintable(failed->error));
+}
+
+void StudioTest::sliderDragUpdatesPreviewLive() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  SynthesisPanel* panel = window->synthesisPanel();
+  QVERIFY(panel->setTransition("walk", "run"));
+  panel->setVelocities(1.2, 3.4);
+  window->synthesize();
+  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(window->synthesis() && window->synthesis()->result);
+  QSignalSpy spy(window.get(), &MainWindow::synthesisChanged);
+  QSlider* slider = panel->toControl()->slider();
+  // A drag: the slider is down while its value moves.
+  slider->setSliderDown(true);
+  slider->setValue(slider->maximum());
+  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(spy.count() >= 1);
+  QVERIFY(!window->synthesis()->final);  // a live preview
+  // The request is the control's value (two decimals), clamped into the action's bounds.
+  QVERIFY(std::abs(window->synthesis()->request.vToMps - panel->toControl()->maxMps()) < 0.006);
+  slider->setSliderDown(false);
+  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(window->synthesis()->final);
+  const auto& overlay = window->velocityBand()->view().overlay();
+  QVERIFY(overlay.has_value());
+  QVERIFY(std::abs(overlay->requested.speedMps.back() - panel->toControl()->maxMps()) < 0.05);
+}
+
+void StudioTest::exportsChartsTableFrameBvhAndReport() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  QVERIFY(window->selectTake(kTake, "walk", "run"));
+  window->synthesisPanel()->setVelocities(1.2, 3.6);
+  window->synthesize();
+  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(window->synthesis() && window->synthesis()->result);
+
+  const QString svg = dir.filePath("bands.svg");
+  window->exportChart(MainWindow::Chart::VelocityBand, svg);
+  QFile svgFile(svg);
+  QVERIFY(svgFile.open(QIODevice::ReadOnly));
+  const QByteArray svgText = svgFile.readAll();
+  QVERIFY(svgText.contains("<svg"));
+  QVERIFY2(svgText.contains("aligned step"), "the axis title is text in the SVG");
+  const QString pdf = dir.filePath("bars.pdf");
+  window->exportChart(MainWindow::Chart::StepBars, pdf);
+  QFile pdfFile(pdf);
+  QVERIFY(pdfFile.open(QIODevice::ReadOnly));
+  QVERIFY(pdfFile.read(5) == "%PDF-");
+  const QString png = dir.filePath("bars.png");
+  window->exportChart(MainWindow::Chart::StepBars, png);
+  QImage barsImage(png);
+  QVERIFY(!barsImage.isNull());
+  // The on-screen chart survives the export (it is re-attached to its widget).
+  QCOMPARE(window->stepBars()->view().window(), window->stepBars()->host()->renderWindow());
+
+  const QString bvh = dir.filePath("synth.bvh");
+  window->exportSynthesisBvh(bvh);
+  const Motion reread = io::readBvh(bvh.toStdString());
+  QCOMPARE(reread.frameCount(), window->synthesis()->result->motion.frameCount());
+  QCOMPARE(reread.jointCount(), window->synthesis()->result->motion.jointCount());
+
+  const QString report = dir.filePath("synth.json");
+  window->exportSynthesisReport(report);
+  QFile reportFile(report);
+  QVERIFY(reportFile.open(QIODevice::ReadOnly));
+  const QJsonObject json = QJsonDocument::fromJson(reportFile.readAll()).object();
+  QCOMPARE(json.value("schema").toString(), QString("stepgraph.synthesis/1"));
+  QCOMPARE(json.value("origin").toString(), QString("walk"));
+  QVERIFY(json.value("motion_path").toString().isEmpty() ||
+          json.value("motion_path").toString().endsWith("synth.bvh"));
+
+  const QString table = dir.filePath("lookup.json");
+  window->exportLookupTable(table);
+  const LookupTable back = io::readLookupTable(table.toStdString());
+  QCOMPARE(back.graphs.size(), window->session()->table().graphs.size());
+
+  const QString frame = dir.filePath("frame.png");
+  window->playback()->timeline()->setFrame(20);
+  window->exportFrame(frame);
+  const QImage frameImage(frame);
+  QVERIFY(!frameImage.isNull());
+  QCOMPARE(frameImage.size(), window->playback()->host()->size() *
+                                  window->playback()->host()->devicePixelRatioF());
+}
+
+void StudioTest::badFileIsListedOthersLoad() {
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  QVERIFY(copyFile(QDir(samplesDir()).filePath("cmu_bvh/02/02_01.bvh"), dir.filePath("02_01.bvh")));
+  QVERIFY(copyFile(QDir(samplesDir()).filePath("cmu_bvh/09/09_01.bvh"), dir.filePath("09_01.bvh")));
+  {
+    std::ofstream bad(dir.filePath("broken.bvh").toStdString());
+    bad << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n";
+  }
+  auto window = loadedWindow({dir.path()});
+  QVERIFY(window);
+  const auto session = window->session();
+  QVERIFY(session);
+  QCOMPARE(static_cast<int>(session->takes.size()), 2);
+  QCOMPARE(static_cast<int>(session->failures.size()), 1);
+  const QList<QTreeWidgetItem*> failures = window->browser()->failureItems();
+  QCOMPARE(failures.size(), 1);
+  QVERIFY(failures.front()->text(0).contains("broken.bvh"));
+  // The error names the file and the line.
+  QVERIFY2(failures.front()->text(1).contains("broken.bvh:4"), qPrintable(failures.front()->text(1)));
+  // The good takes are analysed and in the tree.
+  QVERIFY(window->browser()->findTake("02_01.bvh"));
+  QVERIFY(window->browser()->findTake("09_01.bvh"));
+  QVERIFY(window->selectTake("02_01.bvh"));
+  QVERIFY(window->playback()->hasCharacters());
+
+  // Files opened one by one: the same.
+  window->openInputs({dir.filePath("broken.bvh"), dir.filePath("02_01.bvh")});
+  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  QCOMPARE(static_cast<int>(window->session()->takes.size()), 1);
+  QCOMPARE(window->browser()->failureItems().size(), 1);
+}
+
+void StudioTest::missingManifestEntryIsListed() {
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  QDir(dir.path()).mkpath("127");
+  for (const char* f : {"127.asf", "127_04.amc"})
+    QVERIFY(copyFile(QDir(samplesDir()).filePath(QString("cmu_asfamc/127/") + f),
+                     dir.filePath(QString("127/") + f)));
+  {
+    std::ofstream manifest(dir.filePath("MANIFEST.tsv").toStdString());
+    manifest << "file\tsubject\tactions\n"
+             << "127/127_04.amc\tcmu127\tstand>walk>run\n"
+             << "127/127_99.amc\tcmu127\twalk>run\n"
+             << "127/127_04.amc\tcmu127\tfly>\n";
+  }
+  auto window = loadedWindow({dir.filePath("MANIFEST.tsv")});
+  QVERIFY(window);
+  QCOMPARE(static_cast<int>(window->session()->takes.size()), 1);
+  QCOMPARE(static_cast<int>(window->session()->failures.size()), 2);
+  QCOMPARE(window->browser()->failureItems().size(), 2);
+  QVERIFY(window->session()->table().findGraph("walk", "run"));
+}
+
+void StudioTest::analysisParametersRerun() {
+  const AnalysisOptions defaults;
+  AnalysisOptions edited;
+  QString error;
+  QVERIFY(!AnalysisDialog::applyValues(defaults, {{"contact.on_speed_mps", "fast"}}, true, true, 60.0,
+                                       edited, error));
+  QVERIFY2(error.contains("contact.on_speed_mps"), qPrintable(error));
+  QVERIFY(AnalysisDialog::applyValues(defaults, {{"contact.on_speed_mps", "0.5"}}, false, true, 60.0,
+                                      edited, error));
+  QCOMPARE(edited.steps.contact.onSpeedMps, 0.5);
+  QVERIFY(!edited.mirror);
+
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QVERIFY(window->selectTake(kTake, "walk", "run"));
+  const size_t takesBefore = window->session()->result.takes.size();
+  window->reanalyse(edited);
+  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(!window->session()->options.mirror);
+  QCOMPARE(window->session()->result.takes.size(), takesBefore / 2);  // no mirrored copies
+  QCOMPARE(window->session()->options.steps.contact.onSpeedMps, 0.5);
+  // The selection survives a re-run.
+  QCOMPARE(window->selectedTake(), kTake);
+  QCOMPARE(window->selectedOrigin(), QString("walk"));
+
+  // The dialog itself edits the same options.
+  AnalysisDialog dialog(window->analysisOptions());
+  QVERIFY(!dialog.findChild<QCheckBox*>("mirror")->isChecked());
+  QVERIFY(dialog.findChild<QLineEdit*>("contact.on_speed_mps"));
+}
+
+void StudioTest::cancelKeepsWindowResponsive() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  const auto before = window->session();
+  QSignalSpy changed(window.get(), &MainWindow::sessionChanged);
+  window->reanalyse(window->analysisOptions());
+  QVERIFY(window->busy());
+  QPushButton* cancel = window->findChild<QPushButton*>("cancelButton");
+  QVERIFY(cancel && cancel->isVisible());
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  QVERIFY(!window->busy());  // at once, without waiting for the worker
+  QTest::qWait(3000);        // the abandoned worker finishes: its result is dropped
+  QCOMPARE(changed.count(), 0);
+  QCOMPARE(window->session(), before);
+}
+
+void StudioTest::settingsPersistLayoutAndRecentSessions() {
+  {
+    MainWindow window(true);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.openInputs({samplesManifest()});
+    QVERIFY(window.waitForIdle(kLoadTimeoutMs));
+    window.playback()->timeline()->setSpeed(0.5);
+    window.dock("band")->hide();
+    window.close();
+  }
+  MainWindow again(true);
+  again.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&again));
+  QCOMPARE(again.playback()->timeline()->speed(), 0.5);
+  QVERIFY(!again.dock("band")->isVisible());
+  StudioSettings settings(true);
+  QVERIFY(!settings.recentSessions().isEmpty());
+  QCOMPARE(settings.recentSessions().front(),
+           QStringList{QFileInfo(samplesManifest()).absoluteFilePath()});
+}
+
+void StudioTest::noDisplayExitsWithCode2() {
+  QProcess process;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.remove("DISPLAY");
+  env.remove("WAYLAND_DISPLAY");
+  process.setProcessEnvironment(env);
+  process.start(STEPGRAPH_STUDIO_PATH, {samplesManifest()});
+  QVERIFY(process.waitForFinished(60000));
+  QCOMPARE(process.exitStatus(), QProcess::NormalExit);
+  QCOMPARE(process.exitCode(), 2);
+  const QString err = QString::fromLocal8Bit(process.readAllStandardError());
+  QVERIFY2(err.contains("no X display") && err.contains("xvfb-run"), qPrintable(err));
+}
+
+void StudioTest::screenshotOptionWritesPng() {
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  const QString out = dir.filePath("shot.png");
+  QProcess process;
+  process.start(STEPGRAPH_STUDIO_PATH, {samplesManifest(), "--select", "walk>run", "--size",
+                                        "1024x700", "--screenshot", out});
+  QVERIFY(process.waitForFinished(kLoadTimeoutMs));
+  QCOMPARE(process.exitCode(), 0);
+  const QImage image(out);
+  QCOMPARE(image.size(), QSize(1024, 700));
+  // A selection that does not exist fails with a message, and writes nothing.
+  const QString bad = dir.filePath("bad.png");
+  process.start(STEPGRAPH_STUDIO_PATH,
+                {samplesManifest(), "--select", "fly>swim", "--screenshot", bad});
+  QVERIFY(process.waitForFinished(kLoadTimeoutMs));
+  QCOMPARE(process.exitCode(), 1);
+  QVERIFY(QString::fromLocal8Bit(process.readAllStandardError()).contains("fly>swim"));
+  QVERIFY(!QFile::exists(bad));
+}
+
+int main(int argc, char** argv) {
+  std::string why;
+  if (!views::displayAvailable(&why)) {
+    std::cerr << "stepgraph_studio_tests: skipped: " << why << "\n";
+    return 77;  // CTest SKIP_RETURN_CODE
+  }
+  // Saved settings go to a private folder (settingsPersistLayoutAndRecentSessions).
+  QTemporaryDir config;
+  qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("stepgraph");
+  QApplication::setApplicationName("stepgraph-studio-tests");
+  StudioTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "StudioTest.moc"

@@ -1,0 +1,327 @@
+// The paper's pipeline on the 79 real takes of ../shared/mocap (skipped where absent):
+// 127_04 walk-to-run keys on its velocity maximum, 127_05 run-to-stop on a minimum, every
+// transition take contributes, and the outputs are complete and consistent.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "TestData.h"
+#include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/io/AnalysisOutputs.h"
+#include "stepgraph/io/Dataset.h"
+#include "stepgraph/io/LookupTableJson.h"
+
+namespace stepgraph::io {
+namespace {
+
+struct Corpus {
+  DatasetLoad data;
+  AnalysisResult result;
+};
+
+// Loaded and analysed once for the whole suite (about a second).
+const Corpus& corpus() {
+  static const std::unique_ptr<Corpus> c = [] {
+    auto out = std::make_unique<Corpus>();
+    out->data = loadDataset(test::mocapDir() / "MANIFEST.tsv");
+    const AnalysisOptions options;
+    out->result = analyze(out->data.takes, options);
+    return out;
+  }();
+  return *c;
+}
+
+const TakeAlignment* alignmentOf(const TransitionGraph& g, const std::string& take) {
+  for (const TakeAlignment& a : g.takes) {
+    if (a.take == take) return &a;
+  }
+  return nullptr;
+}
+
+std::string readText(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(AnalysisRealData, WalkToRun127_04KeysOnTheVelocityMaximum) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const TransitionGraph* g = corpus().result.table.findGraph("walk", "run");
+  ASSERT_NE(g, nullptr);
+  EXPECT_FALSE(g->derived);
+  EXPECT_EQ(g->extreme, KeyExtreme::Max);
+  for (const std::string take : {"cmu_asfamc/127/127_04.amc", "cmu_asfamc/127/127_04.amc#mirror"}) {
+    const TakeAlignment* a = alignmentOf(*g, take);
+    ASSERT_NE(a, nullptr) << take;
+    ASSERT_GE(a->steps.size(), 2u) << take;
+    double maxSpeed = 0.0;
+    for (const AlignedStep& s : a->steps) maxSpeed = std::max(maxSpeed, s.speedMps);
+    EXPECT_DOUBLE_EQ(a->keySpeedMps, maxSpeed) << take;
+    // The key is a running step, reached from slower (walking) steps before it.
+    EXPECT_GT(a->keySpeedMps, 3.0) << take;
+    EXPECT_LT(a->steps.front().speedMps, 2.0) << take;
+    EXPECT_LT(a->steps.front().alignedIndex, 0) << take;
+    for (const AlignedStep& s : a->steps) {
+      EXPECT_EQ(s.alignedIndex, s.stepIndex - a->keyStepIndex);
+      if (s.stepIndex == a->keyStepIndex) {
+        EXPECT_TRUE(s.kept);
+      }
+    }
+  }
+}
+
+TEST(AnalysisRealData, RunToStop127_05KeysOnAMinimum) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const TransitionGraph* g = corpus().result.table.findGraph("run", "stop");
+  ASSERT_NE(g, nullptr);
+  EXPECT_FALSE(g->derived);
+  EXPECT_EQ(g->extreme, KeyExtreme::Min);
+  const TakeAlignment* a = alignmentOf(*g, "cmu_asfamc/127/127_05.amc");
+  ASSERT_NE(a, nullptr);
+  ASSERT_GE(a->steps.size(), 3u);
+  double minSpeed = 1e9;
+  for (const AlignedStep& s : a->steps) minSpeed = std::min(minSpeed, s.speedMps);
+  EXPECT_DOUBLE_EQ(a->keySpeedMps, minSpeed);
+  EXPECT_LT(a->keySpeedMps, 1.0);                 // nearly stopped
+  EXPECT_GT(a->steps.front().speedMps, 3.0);      // from a run
+  EXPECT_GT(a->keyStepIndex, a->windowFirstStep);  // the stop comes after running steps
+  // In the graph the key step is the slowest mean, and the run is faster before it.
+  const GraphPoint* key = nullptr;
+  for (const GraphPoint& p : g->points) {
+    if (p.alignedStep == 0) key = &p;
+  }
+  ASSERT_NE(key, nullptr);
+  EXPECT_GT(g->points.front().meanMps, key->meanMps + 1.0);
+}
+
+TEST(AnalysisRealData, WholeManifestEveryTransitionTakeContributes) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const Corpus& c = corpus();
+  for (const LoadFailure& f : c.data.failures) ADD_FAILURE() << f.text();
+  ASSERT_EQ(c.data.takes.size(), 79u);
+  ASSERT_EQ(c.result.takes.size(), 158u);  // with mirrored copies
+  std::set<std::pair<std::string, std::string>> pairs;
+  int transitionTakes = 0;
+  for (const TakeAnalysis& t : c.result.takes) {
+    EXPECT_FALSE(t.failed) << t.take << ": " << t.error;
+    if (t.labels.size() < 2) continue;
+    transitionTakes += !t.mirrored;
+    ASSERT_EQ(t.transitions.size(), t.labels.size() - 1) << t.take;
+    for (const TransitionWindow& w : t.transitions) {
+      pairs.insert({w.origin, w.target});
+      EXPECT_FALSE(w.empty()) << t.take << " " << w.origin << ">" << w.target;
+      EXPECT_GE(w.keyStepIndex, w.firstStep) << t.take;
+      const TransitionGraph* g = c.result.table.findGraph(w.origin, w.target);
+      ASSERT_NE(g, nullptr) << w.origin << ">" << w.target;
+      EXPECT_FALSE(g->derived);
+      EXPECT_NE(alignmentOf(*g, t.take), nullptr)
+          << t.take << " does not contribute to " << w.origin << ">" << w.target;
+    }
+  }
+  EXPECT_EQ(transitionTakes, 25);
+  // Measured: every consecutive pair in the manifest (10); derived: the inverses without
+  // captures (walk>stand, run>walk, run>stand, stop>walk, stop>jump, stairs_down>stairs_up).
+  int measured = 0, derived = 0;
+  for (const auto& kv : c.result.table.graphs) {
+    if (kv.second.derived) {
+      ++derived;
+      EXPECT_EQ(pairs.count(kv.first), 0u);
+      EXPECT_NE(c.result.table.findGraph(kv.second.target, kv.second.origin), nullptr);
+    } else {
+      ++measured;
+      EXPECT_EQ(pairs.count(kv.first), 1u);
+    }
+  }
+  EXPECT_EQ(measured, static_cast<int>(pairs.size()));
+  EXPECT_EQ(measured, 10);
+  EXPECT_EQ(derived, 6);
+  EXPECT_NE(c.result.table.findGraph("run", "walk"), nullptr);
+  EXPECT_TRUE(c.result.table.findGraph("run", "walk")->derived);
+  EXPECT_GE(c.result.transitionsAnalysed, 2 * 38);  // 38 transitions in 25 takes, twice
+}
+
+TEST(AnalysisRealData, GraphPointsSummariseTheKeptSteps) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  for (const auto& kv : corpus().result.table.graphs) {
+    const TransitionGraph& g = kv.second;
+    ASSERT_FALSE(g.points.empty()) << kv.first.first << ">" << kv.first.second;
+    for (const GraphPoint& p : g.points) {
+      EXPECT_LE(p.minMps, p.meanMps + 1e-12);
+      EXPECT_LE(p.meanMps, p.maxMps + 1e-12);
+      EXPECT_GE(p.alignedStep, -g.stepsBefore);
+      EXPECT_LE(p.alignedStep, g.stepsAfter);
+      if (g.derived) continue;
+      int count = 0;
+      double sum = 0.0;
+      for (const TakeAlignment& a : g.takes) {
+        for (const AlignedStep& s : a.steps) {
+          if (s.kept && s.alignedIndex == p.alignedStep) {
+            ++count;
+            sum += s.speedMps;
+          }
+        }
+      }
+      EXPECT_EQ(p.count, count);
+      EXPECT_NEAR(p.meanMps, sum / count, 1e-12);
+    }
+  }
+}
+
+TEST(AnalysisRealData, BoundsOrderTheGaits) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const auto& b = corpus().result.table.bounds;
+  ASSERT_TRUE(b.count("walk") && b.count("run") && b.count("jog"));
+  EXPECT_GT(b.at("walk").stepCount, 50);
+  EXPECT_GT(b.at("walk").minMps, 0.4);
+  EXPECT_LT(b.at("walk").maxMps, 2.5);
+  EXPECT_GE(b.at("run").minMps, 2.5);
+  EXPECT_LT(b.at("walk").maxMps, b.at("run").minMps);
+  EXPECT_LT(b.at("jog").minMps, b.at("run").minMps);
+  for (const auto& kv : b) EXPECT_LE(kv.second.minMps, kv.second.maxMps) << kv.first;
+}
+
+TEST(AnalysisRealData, ClipIndexCoversKeptStepsAndSteadyTakes) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const Corpus& c = corpus();
+  std::map<std::string, int> frames;
+  for (const TakeAnalysis& t : c.result.takes) frames[t.take] = t.frameCount;
+  int steadyWalk = 0, steadyRun = 0, inTransitions = 0;
+  for (const StepClip& clip : c.result.table.clips) {
+    const std::string take = clip.mirrored ? clip.take + "#mirror" : clip.take;
+    ASSERT_TRUE(frames.count(take)) << take;
+    EXPECT_GE(clip.startFrame, 0);
+    EXPECT_LT(clip.startFrame, clip.endFrame);
+    EXPECT_LT(clip.endFrame, frames[take]) << take;
+    EXPECT_DOUBLE_EQ(clip.frameTimeS, 1.0 / 60.0);
+    if (clip.origin.empty()) {
+      steadyWalk += clip.action == "walk";
+      steadyRun += clip.action == "run";
+    } else {
+      ++inTransitions;
+    }
+  }
+  EXPECT_GT(steadyWalk, 100);
+  EXPECT_GT(steadyRun, 30);
+  int kept = 0;
+  for (const auto& kv : c.result.table.graphs) {
+    for (const TakeAlignment& a : kv.second.takes) {
+      for (const AlignedStep& s : a.steps) kept += s.kept;
+    }
+  }
+  EXPECT_EQ(inTransitions, kept);
+}
+
+TEST(AnalysisRealData, PreparedMotionIsReproducibleFromTheSource) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const Corpus& c = corpus();
+  const AnalysisOptions options;
+  for (const TakeAnalysis& t : c.result.takes) {
+    if (t.sourceId != "cmu_bvh/07/07_12.bvh" && t.sourceId != "cmu_asfamc/127/127_04.amc") continue;
+    const TakeSource& src = c.result.table.provenance.takes[static_cast<size_t>(t.sourceIndex)];
+    const Motion prepared = prepareMotion(loadTakeMotion(src), t.mirrored, options);
+    ASSERT_EQ(prepared.frameCount(), t.frameCount) << t.take;
+    const TakeSteps again = detectSteps(prepared, options.steps);
+    ASSERT_EQ(again.steps.size(), t.steps.steps.size()) << t.take;
+    for (size_t i = 0; i < again.steps.size(); ++i) {
+      EXPECT_EQ(again.steps[i].startFrame, t.steps.steps[i].startFrame);
+      EXPECT_DOUBLE_EQ(again.steps[i].speedMps, t.steps.steps[i].speedMps);
+    }
+  }
+}
+
+TEST(AnalysisRealData, OutputsAreCompleteAndTheTableRoundTrips) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const Corpus& c = corpus();
+  const auto dir = test::tempDir();
+  ReportContext ctx;
+  ctx.input = (test::mocapDir() / "MANIFEST.tsv").string();
+  writeAnalysisOutputs(dir, c.result, ctx);
+  for (const char* f : {"lookup.json", "steps.csv", "graphs.csv", "report.md"}) {
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir / f)) << f;
+  }
+  // No temporary files left behind by the atomic writes.
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 4);
+
+  const LookupTable back = readLookupTable(dir / "lookup.json");
+  EXPECT_EQ(back.graphs.size(), c.result.table.graphs.size());
+  EXPECT_EQ(back.clips.size(), c.result.table.clips.size());
+  EXPECT_EQ(back.provenance.takes.size(), 79u);
+  // Take paths are stored relative to the table and resolve back to the files.
+  for (const TakeSource& t : back.provenance.takes) {
+    EXPECT_FALSE(std::filesystem::path(t.path).is_absolute()) << t.path;
+    EXPECT_TRUE(std::filesystem::exists(resolveTakePath(dir / "lookup.json", t))) << t.path;
+  }
+  // Re-serialising the read table reproduces the file (apart from nothing: paths already
+  // relative).
+  EXPECT_EQ(lookupTableToJson(back), readText(dir / "lookup.json"));
+
+  const std::string steps = readText(dir / "steps.csv");
+  EXPECT_EQ(steps.substr(0, steps.find('\n')), kStepsCsvHeader);
+  size_t stepRows = 0;
+  for (const TakeAnalysis& t : c.result.takes) stepRows += t.steps.steps.size();
+  const size_t lines = static_cast<size_t>(std::count(steps.begin(), steps.end(), '\n'));
+  EXPECT_GE(lines - 1, stepRows);  // shared middle steps have one row per transition
+  EXPECT_NE(steps.find("cmu_asfamc/127/127_04.amc#mirror,cmu127,walk,run,"), std::string::npos);
+  EXPECT_NE(steps.find("cmu_bvh/02/02_01.bvh,cmu02,,,0,,1,"), std::string::npos);
+
+  const std::string graphs = readText(dir / "graphs.csv");
+  EXPECT_EQ(graphs.substr(0, graphs.find('\n')), kGraphsCsvHeader);
+  EXPECT_NE(graphs.find("\nrun,walk,"), std::string::npos);
+  EXPECT_NE(graphs.find(",1\n"), std::string::npos);  // derived rows are flagged
+
+  const std::string report = readText(dir / "report.md");
+  for (const char* section : {"## Summary", "## Takes to check", "## Velocity bounds",
+                              "## Transition graphs", "### walk > run", "### run > walk (derived)",
+                              "## Table I as used", "### cmu_asfamc/127/127_04.amc",
+                              "label/classification disagreements", "cadence", "contacts:"}) {
+    EXPECT_NE(report.find(section), std::string::npos) << section;
+  }
+  // The T-pose of the CMU BVH takes is reported with the automatic skip.
+  EXPECT_NE(report.find("anomaly (file frame 0)"), std::string::npos);
+  EXPECT_NE(report.find("skipped 1 leading frame"), std::string::npos);
+}
+
+TEST(AnalysisRealData, NoMirrorNoResample) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  AnalysisOptions options;
+  options.mirror = false;
+  options.resample = false;
+  std::vector<TakeInput> some;
+  for (const TakeInput& t : corpus().data.takes) {
+    if (t.source.id.find("/127/") != std::string::npos) some.push_back(t);
+  }
+  const AnalysisResult r = analyze(some, options);
+  ASSERT_EQ(r.takes.size(), some.size());
+  for (const TakeAnalysis& t : r.takes) {
+    EXPECT_FALSE(t.mirrored);
+    EXPECT_NEAR(t.frameTimeS, 1.0 / 120.0, 1e-6);
+  }
+  EXPECT_NEAR(r.table.analysisFrameTimeS, 1.0 / 120.0, 1e-6);
+  EXPECT_NE(r.table.findGraph("walk", "run"), nullptr);
+  EXPECT_EQ(r.table.provenance.parameters.at("mirror"), "false");
+}
+
+TEST(AnalysisRealData, FolderWithoutManifestUsesTheStepClasses) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const DatasetLoad d = loadDataset(test::mocapDir() / "cmu_asfamc" / "127");
+  ASSERT_EQ(d.takes.size(), 16u);
+  const AnalysisOptions options;
+  const AnalysisResult r = analyze(d.takes, options);
+  int multi = 0;
+  for (const TakeAnalysis& t : r.takes) {
+    EXPECT_TRUE(t.labelsFromClassification);
+    multi += t.labels.size() >= 2;
+  }
+  EXPECT_GT(multi, 0);
+  EXPECT_GT(r.transitionsAnalysed, 0);
+}
+
+}  // namespace
+}  // namespace stepgraph::io
