@@ -209,11 +209,11 @@ AnalysisOptions analysisConfigFromJson(std::string_view text, const std::string&
       }
     } else if (section == "takes") {
       for (const auto& take : objectOf(value, file, section).items()) {
-        const std::string base = "takes." + take.key();
+        const std::string takePath = "takes." + take.key();
         StepConfig probe = options.steps;
         auto& list = options.takeOverrides[take.key()];
-        for (const auto& kv : objectOf(take.value(), file, base).items()) {
-          const std::string path = base + "." + kv.key();
+        for (const auto& kv : objectOf(take.value(), file, takePath).items()) {
+          const std::string path = takePath + "." + kv.key();
           const std::string v = valueText(kv.value(), file, path);
           setStepKey(probe, kv.key(), v, file, path);  // validates key and value now
           list.emplace_back(kv.key(), v);

@@ -7,7 +7,9 @@
 namespace stepgraph {
 namespace {
 
-PhaseSpan span(const char* action, int first, int last) { return PhaseSpan{action, first, last}; }
+PhaseSpan span(const char* action, int first, int last) {
+  return PhaseSpan{action, first, last};
+}
 
 TEST(TransitionWindows, TwoPhasesCoverTheWholeTake) {
   const auto w = transitionWindows({span("walk", 0, 4), span("run", 5, 9)});

@@ -21,7 +21,8 @@ TEST(AnalysisConfig, OverridesWhatItNamesAndKeepsTheRest) {
     "table_i": {"walk>run": "min*", "jump>run": {"extreme": "max", "derived": false},
                 "run>hop": "min"},
     "takes": {"cmu_asfamc/14/14_21.amc": {"contact.on_height_m": 0.08}}
-  })", "c.json");
+  })",
+                                                   "c.json");
   EXPECT_DOUBLE_EQ(o.steps.contact.onHeightM, 0.07);
   EXPECT_DOUBLE_EQ(o.steps.contact.offHeightM, 0.12);
   EXPECT_EQ(o.steps.contact.joints, ContactJoints::AnkleAndToe);
@@ -71,12 +72,14 @@ void expectError(const std::string& text, const std::string& needle, int line = 
 TEST(AnalysisConfig, ErrorsNameTheKeyAndWhatWasExpected) {
   expectError(R"({"contact": {"on_sped_mps": 0.5}})", "contact.on_sped_mps");
   expectError(R"({"contact": {"on_speed_mps": "fast"}})", "contact.on_speed_mps");
-  expectError(R"({"contact": {"on_height_m": 0.2, "off_height_m": 0.1}})", "inconsistent thresholds");
+  expectError(R"({"contact": {"on_height_m": 0.2, "off_height_m": 0.1}})",
+              "inconsistent thresholds");
   expectError(R"({"contacts": {}})", "contacts: unknown section");
   expectError(R"({"analysis": {"mirror": "yes"}})", "analysis.mirror: expected true or false");
   expectError(R"({"analysis": {"inverse_mode": "flip"}})", "analysis.inverse_mode");
   expectError(R"({"analysis": {"bounds_upper_percentile": 120}})", "expected a percentile");
-  expectError(R"({"table_i": {"walk-run": "max"}})", "table_i.walk-run: expected a key \"origin>target\"");
+  expectError(R"({"table_i": {"walk-run": "max"}})",
+              "table_i.walk-run: expected a key \"origin>target\"");
   expectError(R"({"table_i": {"walk>run": "biggest"}})", "expected \"max\" or \"min\"");
   expectError(R"({"takes": {"a.bvh": {"contact.nope": 1}}})", "takes.a.bvh.contact.nope");
   expectError(R"({"schema": "stepgraph.config/9"})", "schema: expected \"stepgraph.config/1\"");

@@ -87,8 +87,8 @@ TEST(AnalysisRealData, RunToStop127_05KeysOnAMinimum) {
   double minSpeed = 1e9;
   for (const AlignedStep& s : a->steps) minSpeed = std::min(minSpeed, s.speedMps);
   EXPECT_DOUBLE_EQ(a->keySpeedMps, minSpeed);
-  EXPECT_LT(a->keySpeedMps, 1.0);                 // nearly stopped
-  EXPECT_GT(a->steps.front().speedMps, 3.0);      // from a run
+  EXPECT_LT(a->keySpeedMps, 1.0);                  // nearly stopped
+  EXPECT_GT(a->steps.front().speedMps, 3.0);       // from a run
   EXPECT_GT(a->keyStepIndex, a->windowFirstStep);  // the stop comes after running steps
   // In the graph the key step is the slowest mean, and the run is faster before it.
   const GraphPoint* key = nullptr;

@@ -53,13 +53,16 @@ fs::path samplesManifest() {
   return {};
 }
 
-std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
+std::string firstLine(const std::string& text) {
+  return text.substr(0, text.find('\n'));
+}
 
 TEST(AnalyzeCli, SamplesGiveTheFourOutputs) {
   const fs::path manifest = samplesManifest();
   if (manifest.empty()) GTEST_SKIP() << "neither resources/samples nor ../shared/mocap present";
   const fs::path dir = test::tempDir();
-  const CliRun r = stepgraph("analyze '" + manifest.string() + "' --out '" + (dir / "out").string() + "'", dir);
+  const CliRun r =
+      stepgraph("analyze '" + manifest.string() + "' --out '" + (dir / "out").string() + "'", dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.err.find('\r'), std::string::npos) << "progress bar drawn on a non-terminal";
   EXPECT_NE(r.out.find("measured graphs"), std::string::npos) << r.out;
@@ -87,8 +90,8 @@ TEST(AnalyzeCli, JsonSummaryAndNoMirror) {
   if (manifest.empty()) GTEST_SKIP() << "neither resources/samples nor ../shared/mocap present";
   const fs::path dir = test::tempDir();
   const CliRun r = stepgraph("analyze '" + manifest.string() + "' --out '" + dir.string() +
-                              "/o' --json --no-mirror --no-resample",
-                          dir);
+                                 "/o' --json --no-mirror --no-resample",
+                             dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_GT(j.at("transitions_analysed").get<int>(), 0);
@@ -112,9 +115,9 @@ TEST(AnalyzeCli, BadTakeIsReportedAndSkipped) {
     std::ofstream b(dir / "broken.bvh");
     b << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n";
   }
-  const CliRun r = stepgraph("analyze '" + (dir / "MANIFEST.tsv").string() + "' --out '" +
-                              (dir / "out").string() + "'",
-                          dir);
+  const CliRun r = stepgraph(
+      "analyze '" + (dir / "MANIFEST.tsv").string() + "' --out '" + (dir / "out").string() + "'",
+      dir);
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("broken.bvh:4:"), std::string::npos) << r.err;  // the reader's line
   EXPECT_NE(r.err.find("MANIFEST.tsv:4: "), std::string::npos) << r.err;
@@ -131,15 +134,16 @@ TEST(AnalyzeCli, ExitCodes) {
     std::ofstream m(dir / "single.tsv");
     m << "file\tactions\n" << (test::mocapDir() / "cmu_bvh/02/02_01.bvh").string() << "\twalk\n";
     m.close();
-    const CliRun r = stepgraph("analyze '" + (dir / "single.tsv").string() + "' --out '" +
-                                (dir / "o1").string() + "'",
-                            dir);
+    const CliRun r = stepgraph(
+        "analyze '" + (dir / "single.tsv").string() + "' --out '" + (dir / "o1").string() + "'",
+        dir);
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_NE(r.err.find("no transition was analysed"), std::string::npos) << r.err;
     EXPECT_TRUE(fs::exists(dir / "o1" / "steps.csv"));  // the outputs are still written
   }
   // Missing input: 1, with the path named.
-  CliRun r = stepgraph("analyze '" + (dir / "nope.tsv").string() + "' --out '" + dir.string() + "/o2'", dir);
+  CliRun r = stepgraph(
+      "analyze '" + (dir / "nope.tsv").string() + "' --out '" + dir.string() + "/o2'", dir);
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("nope.tsv"), std::string::npos) << r.err;
   // Usage errors: 2.
