@@ -39,12 +39,14 @@ struct JointLayout {
   uint8_t rotationAxis[3] = {0, 0, 0};
   uint8_t positionAxis[3] = {0, 0, 0};
   int rotationValue[3] = {0, 0, 0};
+  int rotationSlot[3] = {0, 0, 0};  // index into FrameConverter's sin/cos arrays
   int positionValue[3] = {0, 0, 0};
 };
 
 struct Header {
   Skeleton skeleton;  // in file units
   std::vector<JointLayout> layouts;
+  std::vector<int> rotationValues;  // frame-line index of every rotation channel, in order
   int channelCount = 0;
   int framesDeclared = 0;
   int framesLine = 0;
@@ -209,6 +211,8 @@ Header BvhParser::parseHeader() {
       const int axis = static_cast<int>(joint.channels[c]) % 3;
       if (isRotation(joint.channels[c])) {
         layout.rotationAxis[layout.rotationCount] = static_cast<uint8_t>(axis);
+        layout.rotationSlot[layout.rotationCount] = static_cast<int>(header.rotationValues.size());
+        header.rotationValues.push_back(value);
         layout.rotationValue[layout.rotationCount++] = value;
       } else {
         layout.positionAxis[layout.positionCount] = static_cast<uint8_t>(axis);
@@ -370,57 +374,77 @@ void makeNamesUnique(Skeleton& skeleton, std::vector<std::string>& warnings) {
   }
 }
 
-// Quaternion of one frame's rotation channels for a joint, in channel order (BVH: the listed
-// order is the matrix product order, R = R1 * R2 * R3). Zero angles are common (CMU files
-// carry many unused DOFs) and skip their sin/cos.
-inline Eigen::Quaterniond channelRotation(const JointLayout& layout, const double* values) {
-  double w = 1.0, x = 0.0, y = 0.0, z = 0.0;
-  for (int r = 0; r < layout.rotationCount; ++r) {
-    const double angle = values[layout.rotationValue[r]];
-    if (angle == 0.0) continue;
-    const double half = 0.5 * kDegToRad * angle;
-    double s = 0.0, c = 1.0;
-    detail::sinCos(half, s, c);
-    // (w, v) * (c, s e_axis)
-    double nw, nx, ny, nz;
-    switch (layout.rotationAxis[r]) {
-      case 0:
-        nw = w * c - x * s;
-        nx = x * c + w * s;
-        ny = y * c + z * s;
-        nz = z * c - y * s;
-        break;
-      case 1:
-        nw = w * c - y * s;
-        nx = x * c - z * s;
-        ny = y * c + w * s;
-        nz = z * c + x * s;
-        break;
-      default:
-        nw = w * c - z * s;
-        nx = x * c + y * s;
-        ny = y * c - x * s;
-        nz = z * c + w * s;
-        break;
-    }
-    w = nw;
-    x = nx;
-    y = ny;
-    z = nz;
+// (w, x, y, z) * (c, s e_axis): the product with one BVH channel's axis quaternion.
+inline void multiplyAxis(double& w, double& x, double& y, double& z, int axis, double s, double c) {
+  double nw, nx, ny, nz;
+  switch (axis) {
+    case 0:
+      nw = w * c - x * s;
+      nx = x * c + w * s;
+      ny = y * c + z * s;
+      nz = z * c - y * s;
+      break;
+    case 1:
+      nw = w * c - y * s;
+      nx = x * c - z * s;
+      ny = y * c + w * s;
+      nz = z * c + x * s;
+      break;
+    default:
+      nw = w * c - z * s;
+      nx = x * c + y * s;
+      ny = y * c - x * s;
+      nz = z * c + w * s;
+      break;
   }
-  return Eigen::Quaterniond(w, x, y, z);
+  w = nw;
+  x = nx;
+  y = ny;
+  z = nz;
 }
 
-inline void convertFrame(const std::vector<JointLayout>& layouts, const double* values,
-                         double scaleM, Eigen::Vector3d* translations,
-                         Eigen::Quaterniond* rotations) {
-  for (const JointLayout& layout : layouts) {
-    if (layout.rotationCount > 0) rotations[layout.joint] = channelRotation(layout, values);
-    for (int p = 0; p < layout.positionCount; ++p) {
-      translations[layout.joint][layout.positionAxis[p]] = values[layout.positionValue[p]] * scaleM;
+// Turns one frame line's values into local rotations and translations. The sin/cos of all
+// rotation channels are computed first in one batch (vectorised), then combined per joint in
+// channel order (BVH: the listed order is the matrix product order, R = R1 * R2 * R3).
+class FrameConverter {
+ public:
+  explicit FrameConverter(const Header& header)
+      : layouts_(header.layouts),
+        rotationValues_(header.rotationValues),
+        degrees_(header.rotationValues.size()),
+        sin_(header.rotationValues.size()),
+        cos_(header.rotationValues.size()) {}
+
+  void convert(const double* values, double scaleM, Eigen::Vector3d* translations,
+               Eigen::Quaterniond* rotations) {
+    const int m = static_cast<int>(rotationValues_.size());
+    for (int i = 0; i < m; ++i) {
+      degrees_[static_cast<size_t>(i)] = values[rotationValues_[static_cast<size_t>(i)]];
+    }
+    detail::sinCosHalfDegrees(degrees_.data(), m, sin_.data(), cos_.data());
+    for (const JointLayout& layout : layouts_) {
+      if (layout.rotationCount > 0) {
+        const auto first = static_cast<size_t>(layout.rotationSlot[0]);
+        double q[4] = {cos_[first], 0.0, 0.0, 0.0};
+        q[1 + layout.rotationAxis[0]] = sin_[first];
+        for (int r = 1; r < layout.rotationCount; ++r) {
+          const auto slot = static_cast<size_t>(layout.rotationSlot[r]);
+          multiplyAxis(q[0], q[1], q[2], q[3], layout.rotationAxis[r], sin_[slot], cos_[slot]);
+        }
+        rotations[layout.joint] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+      }
+      for (int p = 0; p < layout.positionCount; ++p) {
+        translations[layout.joint][layout.positionAxis[p]] =
+            values[layout.positionValue[p]] * scaleM;
+      }
     }
   }
-}
+
+ private:
+  const std::vector<JointLayout>& layouts_;
+  const std::vector<int>& rotationValues_;
+  std::vector<double> degrees_, sin_, cos_;
+};
 
 }  // namespace
 
@@ -451,6 +475,7 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
       static_cast<size_t>(declared) <= remaining / (2 * static_cast<size_t>(n)) + 1;
 
   std::vector<double> values(static_cast<size_t>(n));
+  FrameConverter converter(header);
   Motion motion;
   double scaleM = 1.0;
   const int jointCount = header.skeleton.jointCount();
@@ -514,8 +539,8 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
       // Units from the skeleton height in file units: the rest pose and the first frame's
       // pose (some rigs, e.g. Bandai Namco's, have a rest pose that is not standing).
       Motion probe(header.skeleton, frameTimeS, 1);
-      convertFrame(header.layouts, values.data(), 1.0, &probe.localTranslationM(0, 0),
-                   &probe.localRotation(0, 0));
+      converter.convert(values.data(), 1.0, &probe.localTranslationM(0, 0),
+                        &probe.localRotation(0, 0));
       const double heightUnits =
           std::max(restHeightUnits(header.skeleton), detail::poseHeight(probe, 0));
       const detail::UnitChoice unit = detail::chooseUnit(heightUnits, options);
@@ -529,8 +554,8 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
       if (!unit.warning.empty()) warnings.push_back(unit.warning);
     }
     if (plausible) {
-      convertFrame(header.layouts, values.data(), scaleM, &motion.localTranslationM(frame, 0),
-                   &motion.localRotation(frame, 0));
+      converter.convert(values.data(), scaleM, &motion.localTranslationM(frame, 0),
+                        &motion.localRotation(frame, 0));
     }
     ++frame;
     lastDataLine = line;

@@ -5,40 +5,16 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 
 #include "TextScan.h"
 
 namespace stepgraph::io::detail {
 
-namespace swar {
-inline uint64_t load8(const char* p) {
-  uint64_t v;
-  std::memcpy(&v, p, 8);
-  return v;
-}
-// Number of leading ASCII digits among 8 bytes read little-endian (0..8). Borrows and carries
-// can only corrupt bytes after the first non-digit, which are not counted.
-inline int leadingDigits(uint64_t v) {
-  const uint64_t x = v - 0x3030303030303030ULL;
-  const uint64_t nonDigit = (x | (x + 0x7676767676767676ULL)) & 0x8080808080808080ULL;
-  return nonDigit ? __builtin_ctzll(nonDigit) >> 3 : 8;
-}
-// Value of the first n (1..8) digits (fast_float's eight-digit reduction after shifting the
-// digits to the top bytes, the bottom bytes acting as leading zeros).
-inline uint64_t digitsValue(uint64_t v, int n) {
-  uint64_t x = (v - 0x3030303030303030ULL) << (8 * (8 - n));
-  x = (x * 2561) >> 8;
-  x = ((x & 0x00FF00FF00FF00FFULL) * 6553601) >> 16;
-  return ((x & 0x0000FFFF0000FFFFULL) * 42949672960001ULL) >> 32;
-}
-}  // namespace swar
-
 /// Decimal numbers without exponent and with at most 15 significant digits ("-0.3071",
 /// "17.6356", "0") are converted exactly like strtod (a 15-digit mantissa and 10^k, k <= 15,
 /// are exact doubles, so one correctly rounded division gives the correctly rounded result);
 /// anything else (exponents, long mantissas, nan/inf, a leading '+') goes to scanDouble.
-inline const char* scanDecimalScalar(const char* p, const char* end, double& out) {
+inline const char* scanDecimal(const char* p, const char* end, double& out) {
   static constexpr double kPow10[16] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                         1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
   const char* q = p;
@@ -64,36 +40,6 @@ inline const char* scanDecimalScalar(const char* p, const char* end, double& out
   if (digits == 0 || digits > 15 || (q < end && (*q == 'e' || *q == 'E'))) {
     return scanDouble(p, end, out);
   }
-  double value = static_cast<double>(mantissa);
-  if (fraction > 0) value /= kPow10[fraction];
-  out = negative ? -value : value;
-  return q;
-}
-
-/// scanDecimal with the digits read 8 at a time (SWAR) while at least 24 bytes remain, so
-/// that every 8-byte load stays inside the text; same results as scanDecimalScalar.
-inline const char* scanDecimal(const char* p, const char* end, double& out) {
-  static constexpr double kPow10[8] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7};
-  static constexpr uint64_t kPow10Int[8] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
-  if (end - p < 24) return scanDecimalScalar(p, end, out);
-  const char* q = p;
-  const bool negative = *q == '-';
-  q += negative ? 1 : 0;
-  const uint64_t whole = swar::load8(q);
-  const int n = swar::leadingDigits(whole);
-  if (n == 8) return scanDecimalScalar(p, end, out);
-  uint64_t mantissa = n > 0 ? swar::digitsValue(whole, n) : 0;
-  q += n;
-  int fraction = 0;
-  if (*q == '.') {
-    ++q;
-    const uint64_t part = swar::load8(q);
-    fraction = swar::leadingDigits(part);
-    if (fraction == 8) return scanDecimalScalar(p, end, out);
-    if (fraction > 0) mantissa = mantissa * kPow10Int[fraction] + swar::digitsValue(part, fraction);
-    q += fraction;
-  }
-  if (n + fraction == 0 || *q == 'e' || *q == 'E') return scanDecimalScalar(p, end, out);
   double value = static_cast<double>(mantissa);
   if (fraction > 0) value /= kPow10[fraction];
   out = negative ? -value : value;
@@ -150,6 +96,50 @@ inline void sinCos(double x, double& s, double& c) {
       s = -cr;
       c = sr;
       break;
+  }
+}
+
+/// sin and cos of half of each angle in degrees: S[i] = sin(deg[i] / 2), C[i] = cos(deg[i] / 2)
+/// in radians, i.e. the scalar and vector parts of the axis quaternions of BVH channels.
+/// Branch-free so that the compiler vectorises it (measured about 1.5x faster than calling
+/// sinCos per angle); the rare huge angles are redone with the library afterwards.
+inline void sinCosHalfDegrees(const double* deg, int count, double* S, double* C) {
+  constexpr double kHalfDegToRad = 0.5 * 0.017453292519943295;
+  constexpr double kLimitDeg = 1e5;
+  for (int i = 0; i < count; ++i) {
+    const double x = std::abs(deg[i]) < kLimitDeg ? deg[i] * kHalfDegToRad : 0.0;
+    const double t = x * 0.63661977236758134308;
+    const int ki = static_cast<int>(t + (t >= 0.0 ? 0.5 : -0.5));
+    const double k = ki;
+    const double r = (x - k * 1.57079632673412561417e+00) - k * 6.07710050650619224932e-11;
+    const double z = r * r;
+    const double sr =
+        r +
+        r * z *
+            (-1.66666666666666307295e-1 +
+             z * (8.33333333332211858878e-3 +
+                  z * (-1.98412698295895385996e-4 +
+                       z * (2.75573136213857245213e-6 +
+                            z * (-2.50507477628578072866e-8 + z * 1.58962301576546568060e-10)))));
+    const double cr =
+        1.0 - 0.5 * z +
+        z * z *
+            (4.16666666666665929218e-2 +
+             z * (-1.38888888888730564116e-3 +
+                  z * (2.48015872888517045348e-5 +
+                       z * (-2.75573141792967388112e-7 +
+                            z * (2.08757008419747316778e-9 + z * -1.13585365213876817300e-11)))));
+    const bool swap = (ki & 1) != 0;
+    const double s0 = swap ? cr : sr;
+    const double c0 = swap ? sr : cr;
+    S[i] = (ki & 2) != 0 ? -s0 : s0;
+    C[i] = ((ki + 1) & 2) != 0 ? -c0 : c0;
+  }
+  for (int i = 0; i < count; ++i) {
+    if (!(std::abs(deg[i]) < kLimitDeg)) {
+      S[i] = std::sin(deg[i] * kHalfDegToRad);
+      C[i] = std::cos(deg[i] * kHalfDegToRad);
+    }
   }
 }
 

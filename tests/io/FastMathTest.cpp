@@ -3,10 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "FastMath.h"
 
@@ -79,6 +81,23 @@ TEST(FastMath, SinCosMatchesTheLibrary) {
     sinCos(x, s, c);
     EXPECT_NEAR(s, std::sin(x), 1e-15) << x;
     EXPECT_NEAR(c, std::cos(x), 1e-15) << x;
+  }
+}
+
+TEST(FastMath, BatchedHalfAngleSinCosMatchesTheLibrary) {
+  std::vector<double> degrees;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> angle(-720.0, 720.0);
+  for (int i = 0; i < 100000; ++i) degrees.push_back(i % 10 == 0 ? 0.0 : angle(rng));
+  for (double d : {90.0, 180.0, -180.0, 360.0, 1e5, -2e6, 1e300}) degrees.push_back(d);
+  std::vector<double> s(degrees.size()), c(degrees.size());
+  sinCosHalfDegrees(degrees.data(), static_cast<int>(degrees.size()), s.data(), c.data());
+  for (size_t i = 0; i < degrees.size(); ++i) {
+    const double half = degrees[i] * M_PI / 360.0;
+    // The argument itself carries a rounding error of about one ulp of |half|.
+    const double tolerance = 1e-15 * std::max(1.0, std::abs(half));
+    ASSERT_NEAR(s[i], std::sin(half), tolerance) << degrees[i];
+    ASSERT_NEAR(c[i], std::cos(half), tolerance) << degrees[i];
   }
 }
 
