@@ -1,11 +1,15 @@
 #include "PlaybackPanel.h"
 
+#include <vtkCamera.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
 #include <QCheckBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QStackedWidget>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <functional>
 
 #include "Timeline.h"
 #include "VtkHost.h"
@@ -61,12 +65,32 @@ PlaybackPanel::~PlaybackPanel() {
 
 void PlaybackPanel::applyOptions() {
   views::SkeletonViewOptions options = view_->options();
+  // Switching the camera mode frames the scene afresh; other options keep a free camera.
+  if (options.followRoot != follow_->isChecked()) freeCameraReady_ = false;
   options.followRoot = follow_->isChecked();
   options.showContacts = contacts_->isChecked();
   options.showTrail = trail_->isChecked();
   options.showLabels = labels_->isChecked();
-  view_->setOptions(options);
+  keepingFreeCamera([&] {
+    view_->setOptions(options);
+    if (hasCharacters()) view_->update();
+  });
   if (hasCharacters()) host_->refresh();
+}
+
+void PlaybackPanel::keepingFreeCamera(const std::function<void()>& change) {
+  if (follow_->isChecked() || !freeCameraReady_) {
+    change();
+    freeCameraReady_ = !follow_->isChecked() && hasCharacters();
+    return;
+  }
+  // Free camera: the view frames the whole path once; after that the camera is the user's
+  // (orbit, pan, zoom with the mouse), so it survives frame changes and option toggles.
+  vtkNew<vtkCamera> saved;
+  saved->DeepCopy(view_->renderer()->GetActiveCamera());
+  change();
+  view_->renderer()->GetActiveCamera()->DeepCopy(saved);
+  view_->renderer()->ResetCameraClippingRange();
 }
 
 void PlaybackPanel::setFollowRoot(bool follow) {
@@ -110,6 +134,7 @@ void PlaybackPanel::setCharacters(std::vector<PlaybackCharacter> characters, boo
   }
   stack_->setCurrentIndex(1);
   lastStep_ = -2;
+  freeCameraReady_ = false;
   const bool playing = timeline_->isPlaying();
   timeline_->pause();
   timeline_->setFrame(0);
@@ -140,7 +165,7 @@ void PlaybackPanel::seekToStep(int stepIndex) {
 
 void PlaybackPanel::showFrame(int frame) {
   if (characters_.empty()) return;
-  view_->setFrame(frame);
+  keepingFreeCamera([&] { view_->setFrame(frame); });
   host_->refresh();
   const int step = currentStep();
   if (step != lastStep_) {

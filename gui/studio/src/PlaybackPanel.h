@@ -5,6 +5,7 @@
 
 #include <QWidget>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -64,6 +65,8 @@ class PlaybackPanel : public QWidget {
  private:
   void showFrame(int frame);
   void applyOptions();
+  /// Runs a change of the view; with a free camera the user's camera survives it.
+  void keepingFreeCamera(const std::function<void()>& change);
 
   std::unique_ptr<views::SkeletonView> view_;
   std::vector<PlaybackCharacter> characters_;
@@ -75,6 +78,7 @@ class PlaybackPanel : public QWidget {
   QCheckBox* trail_ = nullptr;
   QCheckBox* labels_ = nullptr;
   int lastStep_ = -2;
+  bool freeCameraReady_ = false;  ///< free camera: the user's camera is kept across frames
 };
 
 }  // namespace stepgraph::studio

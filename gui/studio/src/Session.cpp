@@ -184,9 +184,8 @@ SessionTree Session::tree() const {
     ParticipantRow row = participants[who];
     for (auto& [key, transition] : transitions[who]) {
       if (const TransitionGraph* g = result.table.findGraph(key.first, key.second)) {
-        transition.note = std::to_string(g->stepsBefore) + "+1+" +
-                          std::to_string(g->stepsAfter) + " steps, key " +
-                          keyExtremeName(g->extreme);
+        transition.note = std::to_string(g->stepsBefore) + "+1+" + std::to_string(g->stepsAfter) +
+                          " steps, key " + keyExtremeName(g->extreme);
       } else {
         transition.note = "not measured";
       }

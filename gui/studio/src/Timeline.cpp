@@ -46,7 +46,8 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
   slider_->setRange(0, 0);
   // Arrow keys belong to the window-wide frame-step shortcuts.
   slider_->setFocusPolicy(Qt::NoFocus);
-  layout->addWidget(slider_, 1);
+  slider_->setMinimumWidth(100);
+  layout->addWidget(slider_, 3);
   connect(slider_, &QSlider::valueChanged, this, [this](int value) {
     if (value != frame_) {
       pause();
@@ -70,9 +71,12 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
 
   readout_ = new QLabel(this);
   readout_->setObjectName("frameReadout");
-  readout_->setMinimumWidth(readout_->fontMetrics().horizontalAdvance(
-      QStringLiteral("frame 0000 / 0000   00.000 s   step 00 (right)")));
-  layout->addWidget(readout_);
+  // Room for the frame and time; the step text may be cut on a narrow window (the tooltip
+  // has it whole).
+  readout_->setMinimumWidth(
+      readout_->fontMetrics().horizontalAdvance(QStringLiteral("frame 0000 / 0000   00.000 s")));
+  readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  layout->addWidget(readout_, 2);
 
   timer_.setInterval(15);
   connect(&timer_, &QTimer::timeout, this, &Timeline::tick);
@@ -213,6 +217,7 @@ void Timeline::updateReadout() {
                      .arg(frame_ * frameTimeS_, 0, 'f', 3);
   if (!stepText_.isEmpty()) text += QStringLiteral("   ") + stepText_;
   readout_->setText(text);
+  readout_->setToolTip(text);
 }
 
 }  // namespace stepgraph::studio

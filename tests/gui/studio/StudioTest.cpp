@@ -1,15 +1,18 @@
 // QTest suite of stepgraph-studio: drives the real MainWindow (the same object the executable
 // shows) on the bundled CMU samples under an X display (xvfb-run in CI).
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 #include <QApplication>
 #include <QCheckBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QLabel>
-#include <QLineEdit>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
+#include <QLineEdit>
 #include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -20,7 +23,6 @@
 #include <QTest>
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
-#include <QVTKOpenGLNativeWidget.h>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -32,8 +34,8 @@
 #include "PlaybackPanel.h"
 #include "SessionBrowser.h"
 #include "StudioArgs.h"
-#include "SynthesisRunner.h"
 #include "SynthesisPanel.h"
+#include "SynthesisRunner.h"
 #include "Timeline.h"
 #include "VelocityControl.h"
 #include "VtkHost.h"
@@ -52,7 +54,9 @@ QString samplesDir() {
   const char* env = std::getenv("STEPGRAPH_SOURCE_DIR");
   return QDir(env && *env ? env : STEPGRAPH_SOURCE_DIR).filePath("resources/samples");
 }
-QString samplesManifest() { return QDir(samplesDir()).filePath("MANIFEST.tsv"); }
+QString samplesManifest() {
+  return QDir(samplesDir()).filePath("MANIFEST.tsv");
+}
 
 /// A main window, shown, with the bundled samples loaded and analysed.
 std::unique_ptr<MainWindow> loadedWindow(const QStringList& inputs = {samplesManifest()}) {
@@ -94,6 +98,7 @@ class StudioTest : public QObject {
   void selectingTransitionUpdatesChartsAndTree();
   void selectingTakePlaysTenFrames();
   void clickingStepSeeksPlayback();
+  void cameraFollowsOrStaysFree();
   void synthesisShowsOverlayAndPlays();
   void sliderDragUpdatesPreviewLive();
   void exportsChartsTableFrameBvhAndReport();
@@ -291,6 +296,45 @@ void StudioTest::clickingStepSeeksPlayback() {
   QCOMPARE(window->playback()->currentStep(), stepIndex);
 }
 
+void StudioTest::cameraFollowsOrStaysFree() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QVERIFY(window->selectTake(kTake, "walk", "run"));
+  PlaybackPanel* playback = window->playback();
+  Timeline* timeline = playback->timeline();
+  vtkCamera* camera = playback->view().renderer()->GetActiveCamera();
+  auto focal = [camera] {
+    double p[3];
+    camera->GetFocalPoint(p);
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  auto position = [camera] {
+    double p[3];
+    camera->GetPosition(p);
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  // Following: the focal point moves with the root between a standing and a running frame.
+  playback->setFollowRoot(true);
+  timeline->setFrame(0);
+  const Eigen::Vector3d focalStart = focal();
+  timeline->setFrame(timeline->frameCount() - 1);
+  QVERIFY((focal() - focalStart).norm() > 1.0);
+
+  // Free: the view frames the whole path once, then the user's camera stays put.
+  playback->setFollowRoot(false);
+  timeline->setFrame(10);
+  camera->Azimuth(35.0);
+  camera->Zoom(1.4);
+  const Eigen::Vector3d userPosition = position();
+  const Eigen::Vector3d userFocal = focal();
+  timeline->setFrame(120);
+  QVERIFY((position() - userPosition).norm() < 1e-9);
+  QVERIFY((focal() - userFocal).norm() < 1e-9);
+  playback->findChild<QCheckBox*>("showTrail")->setChecked(false);  // an option toggle too
+  QVERIFY((position() - userPosition).norm() < 1e-9);
+  QCOMPARE(playback->view().frame(), 120);
+}
+
 void StudioTest::synthesisShowsOverlayAndPlays() {
   auto window = loadedWindow();
   QVERIFY(window);
@@ -322,7 +366,8 @@ void StudioTest::synthesisShowsOverlayAndPlays() {
   // The 3D view plays the synthesised motion.
   PlaybackPanel* playback = window->playback();
   QCOMPARE(playback->characters().size(), size_t{1});
-  QCOMPARE(playback->characters().front().motion->frameCount(), outcome->result->motion.frameCount());
+  QCOMPARE(playback->characters().front().motion->frameCount(),
+           outcome->result->motion.frameCount());
   QCOMPARE(playback->timeline()->frameCount(), outcome->result->motion.frameCount());
   // Beside the nearest real take: a second character.
   panel->setBesideNearest(true);
@@ -424,8 +469,8 @@ void StudioTest::exportsChartsTableFrameBvhAndReport() {
   window->exportFrame(frame);
   const QImage frameImage(frame);
   QVERIFY(!frameImage.isNull());
-  QCOMPARE(frameImage.size(), window->playback()->host()->size() *
-                                  window->playback()->host()->devicePixelRatioF());
+  QCOMPARE(frameImage.size(),
+           window->playback()->host()->size() * window->playback()->host()->devicePixelRatioF());
 }
 
 void StudioTest::badFileIsListedOthersLoad() {
@@ -447,7 +492,8 @@ void StudioTest::badFileIsListedOthersLoad() {
   QCOMPARE(failures.size(), 1);
   QVERIFY(failures.front()->text(0).contains("broken.bvh"));
   // The error names the file and the line.
-  QVERIFY2(failures.front()->text(1).contains("broken.bvh:4"), qPrintable(failures.front()->text(1)));
+  QVERIFY2(failures.front()->text(1).contains("broken.bvh:4"),
+           qPrintable(failures.front()->text(1)));
   // The good takes are analysed and in the tree.
   QVERIFY(window->browser()->findTake("02_01.bvh"));
   QVERIFY(window->browser()->findTake("09_01.bvh"));
@@ -487,11 +533,11 @@ void StudioTest::analysisParametersRerun() {
   const AnalysisOptions defaults;
   AnalysisOptions edited;
   QString error;
-  QVERIFY(!AnalysisDialog::applyValues(defaults, {{"contact.on_speed_mps", "fast"}}, true, true, 60.0,
-                                       edited, error));
+  QVERIFY(!AnalysisDialog::applyValues(defaults, {{"contact.on_speed_mps", "fast"}}, true, true,
+                                       60.0, edited, error));
   QVERIFY2(error.contains("contact.on_speed_mps"), qPrintable(error));
-  QVERIFY(AnalysisDialog::applyValues(defaults, {{"contact.on_speed_mps", "0.5"}}, false, true, 60.0,
-                                      edited, error));
+  QVERIFY(AnalysisDialog::applyValues(defaults, {{"contact.on_speed_mps", "0.5"}}, false, true,
+                                      60.0, edited, error));
   QCOMPARE(edited.steps.contact.onSpeedMps, 0.5);
   QVERIFY(!edited.mirror);
 
