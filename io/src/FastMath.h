@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "TextScan.h"
 
@@ -101,16 +102,21 @@ inline void sinCos(double x, double& s, double& c) {
 
 /// sin and cos of half of each angle in degrees: S[i] = sin(deg[i] / 2), C[i] = cos(deg[i] / 2)
 /// in radians, i.e. the scalar and vector parts of the axis quaternions of BVH channels.
-/// Branch-free so that the compiler vectorises it (measured about 1.5x faster than calling
-/// sinCos per angle); the rare huge angles are redone with the library afterwards.
+/// Branch-free (quadrant selection by bit masks, rounding by the 1.5 * 2^52 shift) so that no
+/// data-dependent branch mispredicts and the compiler may vectorise; the rare huge angles are
+/// redone with the library afterwards.
 inline void sinCosHalfDegrees(const double* deg, int count, double* S, double* C) {
   constexpr double kHalfDegToRad = 0.5 * 0.017453292519943295;
-  constexpr double kLimitDeg = 1e5;
+  constexpr double kLimitRad = 1e5;
+  constexpr double kShift = 0x1.8p52;  // adding it rounds to an integer kept in the low bits
   for (int i = 0; i < count; ++i) {
-    const double x = std::abs(deg[i]) < kLimitDeg ? deg[i] * kHalfDegToRad : 0.0;
-    const double t = x * 0.63661977236758134308;
-    const int ki = static_cast<int>(t + (t >= 0.0 ? 0.5 : -0.5));
-    const double k = ki;
+    const double x0 = deg[i] * kHalfDegToRad;
+    const double x1 = x0 < kLimitRad ? x0 : kLimitRad;  // minsd/maxsd, no branch
+    const double x = x1 > -kLimitRad ? x1 : -kLimitRad;
+    const double shifted = x * 0.63661977236758134308 + kShift;
+    uint64_t quadrant;
+    std::memcpy(&quadrant, &shifted, sizeof quadrant);
+    const double k = shifted - kShift;
     const double r = (x - k * 1.57079632673412561417e+00) - k * 6.07710050650619224932e-11;
     const double z = r * r;
     const double sr =
@@ -129,14 +135,20 @@ inline void sinCosHalfDegrees(const double* deg, int count, double* S, double* C
                   z * (2.48015872888517045348e-5 +
                        z * (-2.75573141792967388112e-7 +
                             z * (2.08757008419747316778e-9 + z * -1.13585365213876817300e-11)))));
-    const bool swap = (ki & 1) != 0;
-    const double s0 = swap ? cr : sr;
-    const double c0 = swap ? sr : cr;
-    S[i] = (ki & 2) != 0 ? -s0 : s0;
-    C[i] = ((ki + 1) & 2) != 0 ? -c0 : c0;
+    uint64_t sinBits, cosBits;
+    std::memcpy(&sinBits, &sr, sizeof sinBits);
+    std::memcpy(&cosBits, &cr, sizeof cosBits);
+    // Quadrant k mod 4: 0 (s, c), 1 (c, -s), 2 (-s, -c), 3 (-c, s).
+    const uint64_t swap = 0 - (quadrant & 1);
+    uint64_t outSin = (sinBits & ~swap) | (cosBits & swap);
+    uint64_t outCos = (cosBits & ~swap) | (sinBits & swap);
+    outSin ^= (quadrant & 2) << 62;
+    outCos ^= ((quadrant + 1) & 2) << 62;
+    std::memcpy(&S[i], &outSin, sizeof outSin);
+    std::memcpy(&C[i], &outCos, sizeof outCos);
   }
   for (int i = 0; i < count; ++i) {
-    if (!(std::abs(deg[i]) < kLimitDeg)) {
+    if (!(std::abs(deg[i] * kHalfDegToRad) < kLimitRad)) {
       S[i] = std::sin(deg[i] * kHalfDegToRad);
       C[i] = std::cos(deg[i] * kHalfDegToRad);
     }
