@@ -6,6 +6,13 @@
 //   build-dir/bench/bench_bvh_parse [--benchmark_repetitions=5]
 // Data: $STEPGRAPH_MOCAP_DIR (default: the configure-time ../shared/mocap); falls back to the
 // bundled resources/samples/cmu_bvh when the shared takes are absent.
+//
+// Note on parse + FK: each iteration allocates and frees two large buffers per file (the
+// motion and the positions); glibc's adaptive mmap/trim thresholds then return the memory to
+// the kernel every time and the next iteration pays page faults for it (about half of that
+// benchmark's time). A long-running process that keeps its memory does not; to measure that
+// steady state run with
+//   GLIBC_TUNABLES=glibc.malloc.mmap_threshold=1073741824:glibc.malloc.trim_threshold=4294967296
 
 #include <benchmark/benchmark.h>
 
