@@ -170,11 +170,10 @@ void addAnalyzeCommand(CLI::App& app, int& exitCode) {
   auto args = std::make_shared<AnalyzeArgs>();
   auto* cmd = app.add_subcommand(
       "analyze", "Measure the transition graphs of a dataset (manifest TSV or folder)");
-  cmd->add_option("input", args->input, "MANIFEST.tsv, or a folder (with or without a manifest)")
-      ->required();
+  // input and --out are required unless --print-config (checked in the callback).
+  cmd->add_option("input", args->input, "MANIFEST.tsv, or a folder (with or without a manifest)");
   cmd->add_option("--out,-o", args->out,
-                  "Output folder (lookup.json, steps.csv, graphs.csv, report.md)")
-      ->required();
+                  "Output folder (lookup.json, steps.csv, graphs.csv, report.md)");
   cmd->add_option("--config,-c", args->config, "Analysis config (JSON, docs/config.md)");
   cmd->add_flag("--no-mirror", args->noMirror, "Do not add mirrored copies of the takes");
   cmd->add_flag("--no-resample", args->noResample, "Analyse at each take's own frame rate");

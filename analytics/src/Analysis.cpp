@@ -61,6 +61,7 @@ TakeAnalysis analyzePrepared(const TakeInput& in, int index, bool mirrored,
   t.mirrored = mirrored;
   t.participant = in.source.participant;
   t.anomalies = in.motion.source().anomalies;
+  t.firstFileFrame = in.motion.source().fileFrameOffset;
   t.notes = in.notes;
   t.warnings = in.motion.source().warnings;
   try {

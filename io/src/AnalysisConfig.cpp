@@ -245,8 +245,9 @@ std::string analysisConfigToJson(const AnalysisOptions& options) {
   ordered_json doc;
   doc["schema"] = kConfigSchema;
   doc["description"] =
-      "stepgraph analysis config: every value shown is the built-in default. Delete what you do "
-      "not change. Reference: docs/config.md.";
+      "stepgraph analysis config with every key at its built-in default (`stepgraph analyze "
+      "--print-config` prints the current defaults). Keep only what you change. Reference: "
+      "docs/config.md.";
   ordered_json sections[4] = {ordered_json::object(), ordered_json::object(),
                               ordered_json::object(), ordered_json::object()};
   for (const auto& kv : stepConfigValues(options.steps)) {

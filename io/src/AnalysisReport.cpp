@@ -62,9 +62,12 @@ std::vector<std::string> concerns(const TakeAnalysis& t) {
     out.push_back(std::to_string(major) + " step" + (major == 1 ? "" : "s") +
                   " strongly disagree with the labels");
   }
-  if (!t.anomalies.empty()) {
-    out.push_back(std::to_string(t.anomalies.size()) + " load anomal" +
-                  (t.anomalies.size() == 1 ? "y" : "ies"));
+  // Anomalies in frames that were skipped on load are handled; the others are not.
+  int open = 0;
+  for (const Anomaly& a : t.anomalies) open += !t.anomalySkipped(a);
+  if (open > 0) {
+    out.push_back(std::to_string(open) + " load anomal" + (open == 1 ? "y" : "ies") +
+                  " inside the analysed frames");
   }
   if (!t.failed && t.steps.steps.empty()) out.push_back("no steps detected");
   if (!t.failed && t.steps.steps.size() >= 4 && alternationRatio(t.steps.steps) < 0.75) {
@@ -117,8 +120,10 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
      << "; labels: " << (t.labels.empty() ? "(none)" : joinLabels(t.labels))
      << (t.labelsFromClassification ? " (from the step classes: no manifest actions)" : "") << "\n";
   for (const std::string& n : t.notes) md << "- load: " << cell(n) << "\n";
-  for (const Anomaly& a : t.anomalies)
-    md << "- anomaly (file frame " << a.frame << "): " << cell(a.message) << "\n";
+  for (const Anomaly& a : t.anomalies) {
+    md << "- anomaly (file frame " << a.frame << (t.anomalySkipped(a) ? ", skipped" : "")
+       << "): " << cell(a.message) << "\n";
+  }
   if (t.failed) {
     md << "- **not analysed**: " << cell(t.error) << "\n\n";
     return;

@@ -284,7 +284,12 @@ TEST(AnalysisRealData, OutputsAreCompleteAndTheTableRoundTrips) {
     EXPECT_NE(report.find(section), std::string::npos) << section;
   }
   // The T-pose of the CMU BVH takes is reported with the automatic skip.
-  EXPECT_NE(report.find("anomaly (file frame 0)"), std::string::npos);
+  EXPECT_NE(report.find("anomaly (file frame 0, skipped)"), std::string::npos);
+  // ... and handled anomalies do not put a take on the list to check.
+  const std::string check =
+      report.substr(report.find("## Takes to check"),
+                    report.find("## Velocity bounds") - report.find("## Takes to check"));
+  EXPECT_EQ(check.find("cmu_bvh/02/02_01.bvh"), std::string::npos) << check;
   EXPECT_NE(report.find("skipped 1 leading frame"), std::string::npos);
 }
 

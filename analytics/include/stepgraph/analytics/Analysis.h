@@ -82,7 +82,14 @@ struct TakeAnalysis {
   std::vector<PhaseSpan> phases;
   std::vector<PhaseDisagreement> disagreements;
   std::vector<TransitionWindow> transitions;
-  std::vector<Anomaly> anomalies;     ///< from loading (file frames)
+  std::vector<Anomaly> anomalies;  ///< from loading (file frames)
+  int firstFileFrame = 0;          ///< file frame of the loaded motion's frame 0 (skipped frames)
+  /// Whether an anomaly lies in the frames dropped before analysis (skipped or cropped).
+  bool anomalySkipped(const Anomaly& a) const {
+    // A T-pose frame is gone once dropped; a teleport into frame f once frame f-1 is.
+    return a.kind == Anomaly::Kind::TPoseFrame ? a.frame < firstFileFrame
+                                               : a.frame <= firstFileFrame;
+  }
   std::vector<std::string> notes;     ///< from loading (skipped frames, ...)
   std::vector<std::string> warnings;  ///< loading, detection and phase warnings
   std::vector<std::pair<std::string, std::string>> overrides;  ///< step config applied
