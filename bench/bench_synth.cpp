@@ -50,7 +50,8 @@ Loaded& loaded() {
     }
     out.source = manifest.string();
     const io::DatasetLoad dataset = io::loadDataset(manifest);
-    const AnalysisResult analysis = analyze(dataset.takes, AnalysisOptions{});
+    const AnalysisOptions options;
+    const AnalysisResult analysis = analyze(dataset.takes, options);
     out.tablePath = fs::temp_directory_path() /
                     ("stepgraph-bench-synth-" + std::to_string(::getpid())) / "lookup.json";
     io::writeLookupTable(analysis.table, out.tablePath);

@@ -135,6 +135,60 @@ std::string markdown(const EvaluationResult& r, const EvaluationOptions& options
     md << " " << note << " |\n";
   }
 
+  // Reading the numbers: facts about the folds that decide how far the RMSEs can be read.
+  {
+    int single = 0, clampedFolds = 0, noGraph = 0, derived = 0;
+    std::set<std::string> missing;
+    for (const FoldResult& f : r.folds) {
+      if (!f.graphAvailable) {
+        ++noGraph;
+        missing.insert(f.origin + ">" + f.target);
+        continue;
+      }
+      if (f.realSteps == 1) ++single;
+      if (f.clamped) ++clampedFolds;
+      if (f.derivedGraph) ++derived;
+    }
+    double worstLiteral = 0.0;
+    std::string worstLiteralFold;
+    for (size_t k = 0; k < profiles.size(); ++k) {
+      if (profiles[k] != ProfileKind::Literal) continue;
+      for (const FoldResult& f : r.folds) {
+        if (k < f.scores.size() && f.scores[k].planned && f.scores[k].rmseMps > worstLiteral) {
+          worstLiteral = f.scores[k].rmseMps;
+          worstLiteralFold = f.take + " (" + f.origin + ">" + f.target + ")";
+        }
+      }
+    }
+    md << "## Reading the numbers\n\n";
+    md << "- " << noGraph << " fold(s) cannot be evaluated: the held-out take was the only capture "
+       << "of its transition, so the table without it has no graph";
+    if (!missing.empty()) {
+      md << " (";
+      bool first = true;
+      for (const auto& m : missing) {
+        md << (first ? "" : ", ") << m;
+        first = false;
+      }
+      md << ")";
+    }
+    md << ". This includes the method's showcase walk>run whenever a single take records it.\n";
+    md << "- " << single << " fold(s) keep a single step (the transition's trimmed window is "
+       << "the key step alone): the comparison is then one step whose velocity is both v1 and "
+       << "vn, and the result is decided by the clamping to the remaining takes' bounds, not "
+       << "by the profile's shape.\n";
+    md << "- " << clampedFolds << " fold(s) had to clamp v1 or vn into the bounds of the "
+       << "remaining takes (the held-out take's own velocities lie outside the other takes' "
+       << "5th-95th percentile range for the action).\n";
+    if (derived) md << "- " << derived << " fold(s) used a derived (inverted) graph.\n";
+    if (!worstLiteralFold.empty()) {
+      md << "- literal's largest RMSE, " << fmt(worstLiteral) << " m/s on " << worstLiteralFold
+         << ", is equation (1) itself: |v1_mean - vn_mean| is nearly zero on that graph, so "
+            "lambda explodes (docs/method.md, Synthesis).\n";
+    }
+    md << "\n";
+  }
+
   // Where the ramp wins.
   md << "\n## Where the graph loses to the ramp\n\n";
   size_t endpointIndex = profiles.size(), linearIndex = profiles.size();
@@ -179,9 +233,11 @@ std::string markdown(const EvaluationResult& r, const EvaluationOptions& options
           "| take | transition | profile | achieved vs real (m/s) | achieved vs wanted (m/s) | "
           "skating mean / max cm (before IK) | seam / interior jump (rad/s) | penetration (cm) | "
           "ms |\n|---|---|---|---:|---:|---|---|---:|---:|\n";
-    double sumSkate = 0, maxSkate = 0, sumBefore = 0, sumSeam = 0, sumInterior = 0, maxPen = 0,
-           sumMs = 0;
-    int n = 0;
+    struct Sum {
+      double skate = 0, maxSkate = 0, before = 0, seam = 0, interior = 0, maxPen = 0, ms = 0;
+      int n = 0;
+    };
+    std::map<ProfileKind, Sum> sums;
     for (const FoldResult& f : r.folds) {
       for (const ProfileScore& s : f.scores) {
         if (!s.synthesised) continue;
@@ -191,31 +247,42 @@ std::string markdown(const EvaluationResult& r, const EvaluationOptions& options
            << fmt(s.skatingMaxCm, 2) << " (" << fmt(s.skatingBeforeIkMeanCm, 1) << ") | "
            << fmt(s.seamJumpRadPs, 1) << " / " << fmt(s.interiorJumpRadPs, 1) << " | "
            << fmt(s.penetrationMaxCm, 2) << " | " << fmt(s.milliseconds, 1) << " |\n";
-        sumSkate += s.skatingMeanCm;
-        maxSkate = std::max(maxSkate, s.skatingMaxCm);
-        sumBefore += s.skatingBeforeIkMeanCm;
-        sumSeam += s.seamJumpRadPs;
-        sumInterior += s.interiorJumpRadPs;
-        maxPen = std::max(maxPen, s.penetrationMaxCm);
-        sumMs += s.milliseconds;
-        ++n;
+        Sum& sum = sums[s.kind];
+        sum.skate += s.skatingMeanCm;
+        sum.maxSkate = std::max(sum.maxSkate, s.skatingMaxCm);
+        sum.before += s.skatingBeforeIkMeanCm;
+        sum.seam += s.seamJumpRadPs;
+        sum.interior += s.interiorJumpRadPs;
+        sum.maxPen = std::max(sum.maxPen, s.penetrationMaxCm);
+        sum.ms += s.milliseconds;
+        ++sum.n;
       }
     }
-    if (n > 0) {
-      md << "\nOver " << n << " synthesised motions: skating " << fmt(sumSkate / n, 2)
-         << " cm per contact on average (largest " << fmt(maxSkate, 2) << " cm), "
-         << fmt(sumBefore / n, 1) << " cm before the foot lock; seam jumps " << fmt(sumSeam / n, 1)
-         << " rad/s against " << fmt(sumInterior / n, 1)
-         << " rad/s inside the clips on average; deepest penetration " << fmt(maxPen, 2) << " cm; "
-         << fmt(sumMs / n, 1) << " ms per synthesis including the first loads of "
-         << "clip sources.\n\n"
-            "Skating is measured on the contact intervals of the source clips' own contact "
-            "detector, carried through the blend. By the same measure the raw captures slide "
-            "several centimetres per contact (heel strike and toe-off frames at the ends of "
-            "the detector's intervals), which is why the unlocked values are not near zero "
-            "even for real motion. Penetration is relative to the detector's floor, the planted "
-            "height of the lowest foot joint, so a few millimetres below it are normal.\n";
+    md << "\n### Summary per profile\n\n| profile | motions | skating mean (cm/contact) | "
+          "largest contact slide (cm) | mean before the foot lock (cm) | seam jump (rad/s, "
+          "mean) | interior jump (rad/s, mean) | deepest penetration (cm) | ms per synthesis "
+          "(mean) |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (ProfileKind k : profiles) {
+      const auto it = sums.find(k);
+      if (it == sums.end() || it->second.n == 0) continue;
+      const Sum& sum = it->second;
+      const double n = sum.n;
+      md << "| " << profileKindName(k) << " | " << sum.n << " | " << fmt(sum.skate / n, 2) << " | "
+         << fmt(sum.maxSkate, 2) << " | " << fmt(sum.before / n, 1) << " | " << fmt(sum.seam / n, 1)
+         << " | " << fmt(sum.interior / n, 1) << " | " << fmt(sum.maxPen, 2) << " | "
+         << fmt(sum.ms / n, 1) << " |\n";
     }
+    md << "\nTimes include the first loads of clip sources (resampling, mirroring, contact "
+          "detection), which later syntheses find cached; bench/bench_synth times a synthesis "
+          "from a loaded table.\n\n"
+          "Skating is measured on the contact intervals of the source clips' own contact "
+          "detector, carried through the blend. By the same measure the raw captures slide "
+          "several centimetres per contact (heel strike and toe-off frames at the ends of the "
+          "detector's intervals), which is why the unlocked values are not near zero even for "
+          "real motion. Where the lock leaves a slide, the leg could not reach the locked "
+          "position (the synthesis warns and counts those frames). Penetration is relative to "
+          "the detector's floor, the planted height of the lowest foot joint, so a few "
+          "millimetres below it are normal.\n";
     std::set<std::string> failures;
     for (const FoldResult& f : r.folds) {
       for (const ProfileScore& s : f.scores) {

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "stepgraph/analytics/Resample.h"
-
 namespace stepgraph {
 
 namespace {
@@ -121,7 +119,7 @@ StepSegment blendStep(const std::vector<BlendInput>& inputs, const Skeleton& ske
       const Motion& src = in.source->motion;
       const double srcDt = src.frameTimeS();
       const double srcFrame = in.clip->startFrame + u * (in.clip->endFrame - in.clip->startFrame);
-      sampleFrame(src, srcFrame * srcDt, scratch[c], 0);
+      sampleMotion(src, srcFrame * srcDt, scratch[c], 0);
       Motion& s = scratch[c];
       if (pelvis.size() > 1) {
         // The trajectory sits on a child of a static root (Bandai: joint_Root > Hips, both
@@ -161,7 +159,7 @@ StepSegment blendStep(const std::vector<BlendInput>& inputs, const Skeleton& ske
       for (int j = 0; j < joints; ++j) {
         Eigen::Quaterniond& q = segment.motion.localRotation(f, j);
         const Eigen::Quaterniond& qs = s.localRotation(0, j);
-        q = c == 0 ? qs : q.slerp(t, qs);
+        q = c == 0 ? qs : interpolateRotation(q, qs, t);
         if (j == 0 || positional[static_cast<size_t>(j)]) {
           Eigen::Vector3d& p = segment.motion.localTranslationM(f, j);
           p = c == 0 ? s.localTranslationM(0, j)

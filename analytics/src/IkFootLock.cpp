@@ -10,6 +10,35 @@ namespace stepgraph {
 
 namespace {
 
+// FK along the path from the root to the leg's ankle only: all the IK reads (the hip's parent,
+// hip, knee, ankle). Fills those entries of `pose`, sized for the whole skeleton.
+void legPose(const Motion& motion, int frame, const std::vector<int>& path, Pose& pose) {
+  const size_t n = static_cast<size_t>(motion.jointCount());
+  if (pose.positionsM.size() != n) {
+    pose.positionsM.assign(n, Eigen::Vector3d::Zero());
+    pose.orientations.assign(n, Eigen::Quaterniond::Identity());
+  }
+  for (size_t i = 0; i < path.size(); ++i) {
+    const int j = path[i];
+    const auto uj = static_cast<size_t>(j);
+    if (i == 0) {
+      pose.positionsM[uj] = motion.localTranslationM(frame, j);
+      pose.orientations[uj] = motion.localRotation(frame, j);
+    } else {
+      const auto up = static_cast<size_t>(path[i - 1]);
+      pose.positionsM[uj] =
+          pose.positionsM[up] + pose.orientations[up] * motion.localTranslationM(frame, j);
+      pose.orientations[uj] = pose.orientations[up] * motion.localRotation(frame, j);
+    }
+  }
+}
+
+std::vector<int> pathToRoot(const Skeleton& skeleton, int joint) {
+  std::vector<int> path;
+  for (int j = joint; j >= 0; j = skeleton.joint(j).parent) path.insert(path.begin(), j);
+  return path;
+}
+
 double smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);
   return x * x * (3.0 - 2.0 * x);
@@ -61,6 +90,13 @@ FootLockReport lockFeet(Motion& motion, const LegChains& legs,
                         const std::vector<unsigned char>& leftContact,
                         const std::vector<unsigned char>& rightContact,
                         const FootLockOptions& options) {
+  return lockFeet(motion, computeAllPositions(motion), legs, leftContact, rightContact, options);
+}
+
+FootLockReport lockFeet(Motion& motion, const std::vector<Eigen::Vector3d>& positions,
+                        const LegChains& legs, const std::vector<unsigned char>& leftContact,
+                        const std::vector<unsigned char>& rightContact,
+                        const FootLockOptions& options) {
   FootLockReport report;
   const int frames = motion.frameCount();
   const int joints = motion.jointCount();
@@ -70,7 +106,6 @@ FootLockReport lockFeet(Motion& motion, const LegChains& legs,
       std::max(1, static_cast<int>(std::lround(options.releaseS / motion.frameTimeS())));
   // Positions before any change: the two legs are independent (IK touches hip, knee and ankle
   // of one leg), so one FK pass serves both.
-  const std::vector<Eigen::Vector3d> positions = computeAllPositions(motion);
   auto position = [&](int frame, int joint) -> const Eigen::Vector3d& {
     return positions[static_cast<size_t>(frame) * static_cast<size_t>(joints) +
                      static_cast<size_t>(joint)];
@@ -128,9 +163,10 @@ FootLockReport lockFeet(Motion& motion, const LegChains& legs,
 
     Pose pose;
     Eigen::Vector3d bendAxis = Eigen::Vector3d::UnitX();
+    const std::vector<int> path = pathToRoot(motion.skeleton(), leg.ankle);
     for (int f = 0; f < frames; ++f) {
       if (!active[static_cast<size_t>(f)]) continue;
-      computePose(motion, f, pose);
+      legPose(motion, f, path, pose);
       const Eigen::Vector3d target =
           pose.positionsM[static_cast<size_t>(leg.ankle)] + correction[static_cast<size_t>(f)];
       const IkResult r = solveTwoBoneIk(motion, f, pose, leg, target, bendAxis);

@@ -69,8 +69,9 @@ double restHeightUnits(const Skeleton& skeleton, int upAxis) {
   for (int j = 0; j < n; ++j) {
     const Joint& joint = skeleton.joint(j);
     rest[static_cast<size_t>(j)] =
-        joint.parent < 0 ? Eigen::Vector3d::Zero()
-                         : Eigen::Vector3d(rest[static_cast<size_t>(joint.parent)] + joint.restOffsetM);
+        joint.parent < 0
+            ? Eigen::Vector3d::Zero()
+            : Eigen::Vector3d(rest[static_cast<size_t>(joint.parent)] + joint.restOffsetM);
     lo = std::min(lo, rest[static_cast<size_t>(j)][upAxis]);
     hi = std::max(hi, rest[static_cast<size_t>(j)][upAxis]);
   }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <string>
 #include <limits>
+#include <string>
 
 #include "stepgraph/analytics/BlendStep.h"
 #include "stepgraph/analytics/Kinematics.h"
@@ -14,13 +14,17 @@ namespace stepgraph {
 
 namespace {
 
-// Angular velocity (rad/s) of a local rotation between two frames, as a rotation vector.
+// Angular velocity (rad/s) of a local rotation between two frames, as a rotation vector:
+// 2 atan2(|v|, w) v / |v| / dt for d = a^-1 b = (w, v), taken the short way round. Cheaper than
+// an AngleAxis (one atan2, no acos), and exact for small angles.
 Eigen::Vector3d angularVelocity(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b,
                                 double dt) {
   Eigen::Quaterniond d = a.conjugate() * b;
-  if (d.w() < 0.0) d.coeffs() = -d.coeffs();  // the short way round
-  const Eigen::AngleAxisd aa(d.normalized());
-  return aa.axis() * (aa.angle() / dt);
+  if (d.w() < 0.0) d.coeffs() = -d.coeffs();
+  const Eigen::Vector3d v = d.vec();
+  const double s = v.norm();
+  if (s < 1e-12) return 2.0 * v / dt;
+  return v * (2.0 * std::atan2(s, d.w()) / (s * dt));
 }
 
 // Hands, fingers and thumbs are left out of the seam comparison: their captured rotations are
@@ -47,10 +51,17 @@ double percentile(std::vector<double> values, double p) {
 std::vector<ContactSlide> measureContactSlides(const Motion& motion, const LegChains& legs,
                                                const std::vector<unsigned char>& leftContact,
                                                const std::vector<unsigned char>& rightContact) {
+  return measureContactSlides(motion, computeAllPositions(motion), legs, leftContact, rightContact);
+}
+
+std::vector<ContactSlide> measureContactSlides(const Motion& motion,
+                                               const std::vector<Eigen::Vector3d>& positions,
+                                               const LegChains& legs,
+                                               const std::vector<unsigned char>& leftContact,
+                                               const std::vector<unsigned char>& rightContact) {
   std::vector<ContactSlide> slides;
   const int joints = motion.jointCount();
   const int up = static_cast<int>(motion.upAxis());
-  const std::vector<Eigen::Vector3d> positions = computeAllPositions(motion);
   auto at = [&](int f, int j) -> const Eigen::Vector3d& {
     return positions[static_cast<size_t>(f) * static_cast<size_t>(joints) + static_cast<size_t>(j)];
   };
@@ -126,17 +137,28 @@ QualityMetrics computeQualityMetrics(const MetricsInput& input) {
   std::vector<double> interiorJumps;
   std::vector<bool> animated(static_cast<size_t>(joints));
   for (int j = 0; j < joints; ++j)
-    animated[static_cast<size_t>(j)] = !motion.skeleton().joint(j).isEndSite;
+    animated[static_cast<size_t>(j)] = isBodyJoint(motion.skeleton().joint(j));
+  // Angular velocity of every body joint over every frame interval, computed once.
+  std::vector<int> body;
+  for (int j = 0; j < joints; ++j) {
+    if (animated[static_cast<size_t>(j)]) body.push_back(j);
+  }
+  const size_t nb = body.size();
+  std::vector<Eigen::Vector3d> omega(static_cast<size_t>(frames - 1) * nb);
+  for (int f = 0; f + 1 < frames; ++f) {
+    for (size_t b = 0; b < nb; ++b) {
+      omega[static_cast<size_t>(f) * nb + b] = angularVelocity(
+          motion.localRotation(f, body[b]), motion.localRotation(f + 1, body[b]), dt);
+    }
+  }
   for (int f = 1; f + 1 < frames; ++f) {
     double jump = 0.0;
-    for (int j = 0; j < joints; ++j) {
-      if (!animated[static_cast<size_t>(j)]) continue;
-      const Eigen::Vector3d w0 =
-          angularVelocity(motion.localRotation(f - 1, j), motion.localRotation(f, j), dt);
-      const Eigen::Vector3d w1 =
-          angularVelocity(motion.localRotation(f, j), motion.localRotation(f + 1, j), dt);
-      jump = std::max(jump, (w1 - w0).norm());
+    for (size_t b = 0; b < nb; ++b) {
+      jump = std::max(jump, (omega[static_cast<size_t>(f) * nb + b] -
+                             omega[static_cast<size_t>(f - 1) * nb + b])
+                                .squaredNorm());
     }
+    jump = std::sqrt(jump);
     const Eigen::Vector3d v0 =
         (rootPositions[static_cast<size_t>(f)] - rootPositions[static_cast<size_t>(f - 1)]) / dt;
     const Eigen::Vector3d v1 =
@@ -159,7 +181,9 @@ QualityMetrics computeQualityMetrics(const MetricsInput& input) {
   }
 
   if (input.legs) {
-    m.contacts = measureContactSlides(motion, *input.legs, input.leftContact, input.rightContact);
+    const std::vector<Eigen::Vector3d> positions = computeAllPositions(motion);
+    m.contacts =
+        measureContactSlides(motion, positions, *input.legs, input.leftContact, input.rightContact);
     double sum = 0.0;
     for (const ContactSlide& c : m.contacts) {
       sum += c.slideCm;
@@ -168,7 +192,6 @@ QualityMetrics computeQualityMetrics(const MetricsInput& input) {
     if (!m.contacts.empty()) m.meanSlideCm = sum / static_cast<double>(m.contacts.size());
 
     // Penetration: the lowest foot point of either foot against the support level.
-    const std::vector<Eigen::Vector3d> positions = computeAllPositions(motion);
     int below = 0;
     for (int f = 0; f < frames; ++f) {
       const double ground = input.supportLevelM.empty()

@@ -14,17 +14,24 @@ bool replaceFirst(std::string& s, std::string_view from, std::string_view to) {
   return true;
 }
 
-bool isSeparator(char c) { return c == '_' || c == '.' || c == '-' || c == ' ' || c == ':'; }
+bool isSeparator(char c) {
+  return c == '_' || c == '.' || c == '-' || c == ' ' || c == ':';
+}
 
 // Swaps a lone side letter (L/R/l/r) at the start or end when a separator sets it apart.
 bool swapSideLetter(std::string& s) {
   auto flip = [](char c) -> char {
     switch (c) {
-      case 'L': return 'R';
-      case 'R': return 'L';
-      case 'l': return 'r';
-      case 'r': return 'l';
-      default: return 0;
+      case 'L':
+        return 'R';
+      case 'R':
+        return 'L';
+      case 'l':
+        return 'r';
+      case 'r':
+        return 'l';
+      default:
+        return 0;
     }
   };
   const size_t n = s.size();
@@ -56,11 +63,20 @@ std::string mirrorName(std::string_view name, const Skeleton& skeleton) {
   if (s.size() >= 2) {
     std::string t = s;
     switch (t[0]) {
-      case 'L': t[0] = 'R'; break;
-      case 'R': t[0] = 'L'; break;
-      case 'l': t[0] = 'r'; break;
-      case 'r': t[0] = 'l'; break;
-      default: return s;
+      case 'L':
+        t[0] = 'R';
+        break;
+      case 'R':
+        t[0] = 'L';
+        break;
+      case 'l':
+        t[0] = 'r';
+        break;
+      case 'r':
+        t[0] = 'l';
+        break;
+      default:
+        return s;
     }
     if (skeleton.find(t) >= 0) return t;
   }

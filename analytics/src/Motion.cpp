@@ -36,9 +36,10 @@ void Motion::cropFrames(int first, int last) {
   const size_t j = static_cast<size_t>(skeleton_.jointCount());
   const auto begin = static_cast<std::ptrdiff_t>(static_cast<size_t>(first) * j);
   const auto end = static_cast<std::ptrdiff_t>(static_cast<size_t>(last + 1) * j);
-  translations_ = std::vector<Eigen::Vector3d>(translations_.begin() + begin,
-                                               translations_.begin() + end);
-  rotations_ = std::vector<Eigen::Quaterniond>(rotations_.begin() + begin, rotations_.begin() + end);
+  translations_ =
+      std::vector<Eigen::Vector3d>(translations_.begin() + begin, translations_.begin() + end);
+  rotations_ =
+      std::vector<Eigen::Quaterniond>(rotations_.begin() + begin, rotations_.begin() + end);
   frameCount_ = last - first + 1;
 }
 

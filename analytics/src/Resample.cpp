@@ -13,8 +13,8 @@ void sampleFrame(const Motion& motion, double timeS, Motion& out, int outFrame) 
   const int f1 = std::min(f0 + 1, last);
   const double alpha = position - f0;
   for (int j = 0; j < motion.jointCount(); ++j) {
-    out.localTranslationM(outFrame, j) = (1.0 - alpha) * motion.localTranslationM(f0, j) +
-                                         alpha * motion.localTranslationM(f1, j);
+    out.localTranslationM(outFrame, j) =
+        (1.0 - alpha) * motion.localTranslationM(f0, j) + alpha * motion.localTranslationM(f1, j);
     // Eigen's slerp takes the short way round (it flips the sign of a negative dot product).
     out.localRotation(outFrame, j) =
         motion.localRotation(f0, j).slerp(alpha, motion.localRotation(f1, j));

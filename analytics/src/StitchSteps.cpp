@@ -90,6 +90,7 @@ StitchedMotion stitchSteps(const std::vector<StepSegment>& segments, const std::
   out.leftContact.assign(static_cast<size_t>(total), 0);
   out.rightContact.assign(static_cast<size_t>(total), 0);
   out.supportLevelM.assign(static_cast<size_t>(total), 0.0);
+  out.groundLevelM.assign(static_cast<size_t>(total), 0.0);
   Motion incoming(first.skeleton(), dt, 1);
 
   size_t k = 0;
@@ -105,6 +106,10 @@ StitchedMotion stitchSteps(const std::vector<StepSegment>& segments, const std::
     };
     copyContacts(seg, local);
     out.supportLevelM[static_cast<size_t>(f)] = level[k];
+    // The level after step k (for the last step: where its final strike lands).
+    const double after = k + 1 < n ? level[k + 1] : level[k] + seg.riseM;
+    out.groundLevelM[static_cast<size_t>(f)] =
+        std::min({level[k], after, level[k > 0 ? k - 1 : 0]});
 
     // Inside a seam window: blend the step that ends here (continued past its end) with the
     // step that starts here (started early). Both are real motion from their source takes.
@@ -131,14 +136,16 @@ StitchedMotion stitchSteps(const std::vector<StepSegment>& segments, const std::
     if (static_cast<int>(k) == prevStep) {
       placeFrame(c, localC, place[static_cast<size_t>(nextStep)], incoming, 0);
       for (int j = 0; j < m.jointCount(); ++j) {
-        m.localRotation(f, j) = m.localRotation(f, j).slerp(b, incoming.localRotation(0, j));
+        m.localRotation(f, j) =
+            interpolateRotation(m.localRotation(f, j), incoming.localRotation(0, j), b);
         m.localTranslationM(f, j) =
             (1.0 - b) * m.localTranslationM(f, j) + b * incoming.localTranslationM(0, j);
       }
     } else {
       placeFrame(a, localA, place[static_cast<size_t>(prevStep)], incoming, 0);
       for (int j = 0; j < m.jointCount(); ++j) {
-        m.localRotation(f, j) = incoming.localRotation(0, j).slerp(b, m.localRotation(f, j));
+        m.localRotation(f, j) =
+            interpolateRotation(incoming.localRotation(0, j), m.localRotation(f, j), b);
         m.localTranslationM(f, j) =
             (1.0 - b) * incoming.localTranslationM(0, j) + b * m.localTranslationM(f, j);
       }

@@ -115,9 +115,19 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
   PlanOptions planOptions;
   planOptions.clipSelection.maxTimeScale = options.maxTimeScale;
   planOptions.clipSelection.accept = options.accept;
-  planOptions.clipSelection.prefer = [&clips](const StepClip& clip) {
-    const ClipSource& source = clips.source(clip.take, clip.mirrored);
-    return endsWithOtherFootStrike(source, clip) && travelsForward(source, clip);
+  // Per-clip caches (by index into table.clips; the planner hands out references into it), so
+  // repeated planning does not re-derive what it already knows.
+  auto clipIndex = [&table](const StepClip& clip) {
+    return static_cast<size_t>(&clip - table.clips.data());
+  };
+  std::vector<signed char> preferred(table.clips.size(), -1);
+  planOptions.clipSelection.prefer = [&](const StepClip& clip) {
+    signed char& cached = preferred[clipIndex(clip)];
+    if (cached < 0) {
+      const ClipSource& source = clips.source(clip.take, clip.mirrored);
+      cached = endsWithOtherFootStrike(source, clip) && travelsForward(source, clip) ? 1 : 0;
+    }
+    return cached == 1;
   };
   planOptions.firstFoot = options.firstFoot;
   SynthesisPlan plan = planSynthesis(table, request, planOptions);
@@ -129,8 +139,12 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
     return TakeKey{c.take, c.mirrored};
   };
   std::vector<std::pair<TakeKey, double>> used;  // planned clips' takes with their weights
-  for (const PlannedStep& step : plan.steps) {
-    for (const auto& [clip, w] : weightedClips(step)) used.emplace_back(keyOf(clip), w);
+  {
+    std::map<TakeKey, double> byTake;
+    for (const PlannedStep& step : plan.steps) {
+      for (const auto& [clip, w] : weightedClips(step)) byTake[keyOf(clip)] += w;
+    }
+    used.assign(byTake.begin(), byTake.end());
   }
   TakeKey reference = used.front().first;
   double best = -1.0;
@@ -166,11 +180,13 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
   if (!allCompatible) {
     std::set<std::string> excluded;
     const ClipFilter userAccept = options.accept;
+    std::vector<signed char> fits(table.clips.size(), -1);
     planOptions.clipSelection.accept = [&, userAccept](const StepClip& clip) {
       if (userAccept && !userAccept(clip)) return false;
-      if (compatible(reference, {clip.take, clip.mirrored})) return true;
-      excluded.insert(takeLabel({clip.take, clip.mirrored}));
-      return false;
+      signed char& cached = fits[clipIndex(clip)];
+      if (cached < 0) cached = compatible(reference, {clip.take, clip.mirrored}) ? 1 : 0;
+      if (cached == 0) excluded.insert(takeLabel({clip.take, clip.mirrored}));
+      return cached == 1;
     };
     plan = planSynthesis(table, request, planOptions);
     result.excludedLayouts.assign(excluded.begin(), excluded.end());
@@ -275,8 +291,10 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
 
   const std::optional<LegChains> legs = findLegChains(skeleton);
   if (legs) {
-    result.slidesBeforeIk =
-        measureContactSlides(result.motion, *legs, result.leftContact, result.rightContact);
+    // One FK pass serves the before-lock skating and the lock itself.
+    const std::vector<Eigen::Vector3d> positions = computeAllPositions(result.motion);
+    result.slidesBeforeIk = measureContactSlides(result.motion, positions, *legs,
+                                                 result.leftContact, result.rightContact);
     for (const ContactSlide& c : result.slidesBeforeIk) {
       result.meanSlideBeforeIkCm += c.slideCm;
       result.maxSlideBeforeIkCm = std::max(result.maxSlideBeforeIkCm, c.slideCm);
@@ -285,8 +303,8 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
       result.meanSlideBeforeIkCm /= static_cast<double>(result.slidesBeforeIk.size());
     }
     if (options.lockFeet) {
-      result.footLock =
-          lockFeet(result.motion, *legs, result.leftContact, result.rightContact, options.footLock);
+      result.footLock = lockFeet(result.motion, positions, *legs, result.leftContact,
+                                 result.rightContact, options.footLock);
       result.footLocked = true;
       if (result.footLock.unreachedFrames > 0) {
         result.warnings.push_back(std::to_string(result.footLock.unreachedFrames) +
@@ -309,7 +327,7 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
   for (const auto& step : result.steps) metrics.wantedMps.push_back(step.plan.wantedMps);
   metrics.seamFrames = result.seamFrames;
   metrics.seamHalfWindows = result.seamHalfWindows;
-  metrics.supportLevelM = result.supportLevelM;
+  metrics.supportLevelM = stitched.groundLevelM;
   result.metrics = computeQualityMetrics(metrics);
   for (size_t s = 0; s < result.steps.size() && s < result.metrics.stepAchievedMps.size(); ++s) {
     result.steps[s].achievedMps = result.metrics.stepAchievedMps[s];

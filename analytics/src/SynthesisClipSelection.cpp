@@ -18,16 +18,14 @@ bool usableClip(const StepClip& clip) {
 namespace {
 
 std::optional<ClipChoice> selectAccepted(const std::vector<StepClip>& clips,
-                                         const std::string& action, Foot foot, double wantedMps,
+                                         const std::vector<int>& pool, double wantedMps,
                                          const ClipSelectionOptions& options,
                                          const ClipFilter& accept) {
   // Candidates below and above the wanted velocity, nearest first. The filter (which may load
   // a take to check it) is only asked about candidates in that order, until one passes.
   std::vector<int> below, above;
-  for (size_t c = 0; c < clips.size(); ++c) {
-    const StepClip& clip = clips[c];
-    if (clip.action != action || clip.foot != foot || !usableClip(clip)) continue;
-    (clip.speedMps <= wantedMps ? below : above).push_back(static_cast<int>(c));
+  for (int c : pool) {
+    (clips[static_cast<size_t>(c)].speedMps <= wantedMps ? below : above).push_back(c);
   }
   auto speed = [&clips](int c) { return clips[static_cast<size_t>(c)].speedMps; };
   // Stable sorts: ties keep table order, so a selection is reproducible.
@@ -66,16 +64,29 @@ std::optional<ClipChoice> selectAccepted(const std::vector<StepClip>& clips,
 
 }  // namespace
 
-std::optional<ClipChoice> selectClips(const std::vector<StepClip>& clips, const std::string& action,
-                                      Foot foot, double wantedMps,
-                                      const ClipSelectionOptions& options) {
+std::optional<ClipChoice> selectClipsFromPool(const std::vector<StepClip>& clips,
+                                              const std::vector<int>& pool, double wantedMps,
+                                              const ClipSelectionOptions& options) {
   if (options.prefer) {
     const ClipFilter both = [&options](const StepClip& clip) {
       return (!options.accept || options.accept(clip)) && options.prefer(clip);
     };
-    if (auto choice = selectAccepted(clips, action, foot, wantedMps, options, both)) return choice;
+    if (auto choice = selectAccepted(clips, pool, wantedMps, options, both)) return choice;
   }
-  return selectAccepted(clips, action, foot, wantedMps, options, options.accept);
+  return selectAccepted(clips, pool, wantedMps, options, options.accept);
+}
+
+std::optional<ClipChoice> selectClips(const std::vector<StepClip>& clips, const std::string& action,
+                                      Foot foot, double wantedMps,
+                                      const ClipSelectionOptions& options) {
+  std::vector<int> pool;
+  for (size_t c = 0; c < clips.size(); ++c) {
+    const StepClip& clip = clips[c];
+    if (clip.action == action && clip.foot == foot && usableClip(clip)) {
+      pool.push_back(static_cast<int>(c));
+    }
+  }
+  return selectClipsFromPool(clips, pool, wantedMps, options);
 }
 
 }  // namespace stepgraph

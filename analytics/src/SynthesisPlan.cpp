@@ -32,13 +32,28 @@ std::string majorityAction(const LookupTable& table, const std::string& origin,
   return best;
 }
 
-bool hasClips(const LookupTable& table, const std::string& action, Foot foot,
-              const ClipFilter& accept) {
-  for (const StepClip& clip : table.clips) {
-    if (clip.action == action && clip.foot == foot && usableClip(clip) &&
-        (!accept || accept(clip))) {
-      return true;
-    }
+// Usable clips per (action, foot), indexed once per plan.
+using ClipPools = std::map<std::pair<std::string, Foot>, std::vector<int>>;
+
+ClipPools clipPools(const LookupTable& table) {
+  ClipPools pools;
+  for (size_t c = 0; c < table.clips.size(); ++c) {
+    const StepClip& clip = table.clips[c];
+    if (usableClip(clip)) pools[{clip.action, clip.foot}].push_back(static_cast<int>(c));
+  }
+  return pools;
+}
+
+const std::vector<int>& poolOf(const ClipPools& pools, const std::string& action, Foot foot) {
+  static const std::vector<int> kEmpty;
+  const auto it = pools.find({action, foot});
+  return it == pools.end() ? kEmpty : it->second;
+}
+
+bool hasClips(const LookupTable& table, const ClipPools& pools, const std::string& action,
+              Foot foot, const ClipFilter& accept) {
+  for (int c : poolOf(pools, action, foot)) {
+    if (!accept || accept(table.clips[static_cast<size_t>(c)])) return true;
   }
   return false;
 }
@@ -111,6 +126,7 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
   }
 
   const ClipFilter& accept = options.clipSelection.accept;
+  const ClipPools pools = clipPools(table);
   // First foot: the foot of the clip nearest the first velocity, so the first step is the best
   // available one; feet alternate from there (gait).
   Foot foot = Foot::Left;
@@ -137,12 +153,12 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
   for (PlannedStep& step : plan.steps) {
     step.foot = foot;
     std::string action = step.action;
-    if (!hasClips(table, action, foot, accept)) {
+    if (!hasClips(table, pools, action, foot, accept)) {
       // Fall back to the neighbouring phase of the transition before giving up.
       const std::string alternative = step.alignedStep < 0 ? graph.origin : graph.target;
       const std::string second = alternative == graph.origin ? graph.target : graph.origin;
       for (const std::string& a : {alternative, second}) {
-        if (a != action && hasClips(table, a, foot, accept)) {
+        if (a != action && hasClips(table, pools, a, foot, accept)) {
           plan.warnings.push_back("step " + std::to_string(step.step) + ": no " + action +
                                   " clips of the " + footName(foot) + " foot; using " + a +
                                   " clips");
@@ -151,8 +167,8 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
         }
       }
     }
-    const auto choice =
-        selectClips(table.clips, action, foot, step.wantedMps, options.clipSelection);
+    const auto choice = selectClipsFromPool(table.clips, poolOf(pools, action, foot),
+                                            step.wantedMps, options.clipSelection);
     if (!choice) {
       throw SynthesisError(SynthesisError::Kind::NoClips,
                            "step " + std::to_string(step.step) + " (aligned " +

@@ -11,11 +11,8 @@ UnitGuess guessUnit(double heightInFileUnits) {
     const char* name;
     double scaleM;
   };
-  static constexpr std::array<Candidate, 5> kCandidates = {{{"m", 1.0},
-                                                            {"cmu", kCmuUnitM},
-                                                            {"inch", 0.0254},
-                                                            {"cm", 0.01},
-                                                            {"mm", 0.001}}};
+  static constexpr std::array<Candidate, 5> kCandidates = {
+      {{"m", 1.0}, {"cmu", kCmuUnitM}, {"inch", 0.0254}, {"cm", 0.01}, {"mm", 0.001}}};
   constexpr double kTypicalHeightM = 1.7;
   UnitGuess best;
   double bestDistance = std::numeric_limits<double>::max();

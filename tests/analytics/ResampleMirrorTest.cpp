@@ -96,7 +96,7 @@ TEST(Anomalies, FindsTPoseAndTeleport) {
     m.localRotation(f, 1) = axisRotation(0, 0.6 + 0.001 * f);
   }
   m.localRotation(0, 1) = Eigen::Quaterniond::Identity();  // synthetic rest pose
-  m.localTranslationM(30, 0) = Eigen::Vector3d::Zero();     // teleport to the origin
+  m.localTranslationM(30, 0) = Eigen::Vector3d::Zero();    // teleport to the origin
   const auto anomalies = detectAnomalies(m);
   ASSERT_GE(anomalies.size(), 3u);
   EXPECT_EQ(anomalies[0].kind, Anomaly::Kind::TPoseFrame);

@@ -15,9 +15,15 @@ Eigen::Matrix3d elementary(int axis, double a) {
   const double c = std::cos(a), s = std::sin(a);
   Eigen::Matrix3d m;
   switch (axis) {
-    case 0: m << 1, 0, 0, 0, c, -s, 0, s, c; break;
-    case 1: m << c, 0, s, 0, 1, 0, -s, 0, c; break;
-    default: m << c, -s, 0, s, c, 0, 0, 0, 1; break;
+    case 0:
+      m << 1, 0, 0, 0, c, -s, 0, s, c;
+      break;
+    case 1:
+      m << c, 0, s, 0, 1, 0, -s, 0, c;
+      break;
+    default:
+      m << c, -s, 0, s, c, 0, 0, 0, 1;
+      break;
   }
   return m;
 }

@@ -91,8 +91,9 @@ bool SynthCommand::tableOk_ = false;
 TEST_F(SynthCommand, SuccessWritesABvhThatInspectLoads) {
   const fs::path bvh = out("walk_run.bvh");
   const fs::path report = out("walk_run.json");
-  const CliRun r = run("synth " + table() + " --from walk --to run --v-from 1.2 --v-to 3.8 --out \"" +
-                    bvh.string() + "\" --report \"" + report.string() + "\"");
+  const CliRun r =
+      run("synth " + table() + " --from walk --to run --v-from 1.2 --v-to 3.8 --out \"" +
+          bvh.string() + "\" --report \"" + report.string() + "\"");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   ASSERT_TRUE(fs::exists(bvh));
   ASSERT_TRUE(fs::exists(report));
@@ -117,24 +118,27 @@ TEST_F(SynthCommand, ProfilesAreSelectable) {
 }
 
 TEST_F(SynthCommand, OutOfRangeIsAValidationError) {
-  const CliRun r = run("synth " + table() + " --from walk --to run --v-from 6.0 --v-to 3.8 --out \"" +
-                    out("x.bvh").string() + "\"");
+  const CliRun r =
+      run("synth " + table() + " --from walk --to run --v-from 6.0 --v-to 3.8 --out \"" +
+          out("x.bvh").string() + "\"");
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("outside the 'walk' range ["), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out("x.bvh")));
 }
 
 TEST_F(SynthCommand, ClampTurnsTheErrorIntoAWarning) {
-  const CliRun r = run("synth " + table() + " --from walk --to run --v-from 6.0 --v-to 3.8 --out \"" +
-                    out("clamped.bvh").string() + "\" --clamp");
+  const CliRun r =
+      run("synth " + table() + " --from walk --to run --v-from 6.0 --v-to 3.8 --out \"" +
+          out("clamped.bvh").string() + "\" --clamp");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("warning: --v-from 6.000 m/s is outside"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("clamped to"), std::string::npos) << r.output;
 }
 
 TEST_F(SynthCommand, UnknownPairListsThePairs) {
-  const CliRun r = run("synth " + table() + " --from walk --to jump --v-from 1.2 --v-to 2.0 --out \"" +
-                    out("y.bvh").string() + "\"");
+  const CliRun r =
+      run("synth " + table() + " --from walk --to jump --v-from 1.2 --v-to 2.0 --out \"" +
+          out("y.bvh").string() + "\"");
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("walk>run"), std::string::npos) << r.output;
 }
@@ -159,9 +163,9 @@ TEST_F(SynthCommand, CorruptTableIsADataError) {
   const fs::path bad = out("bad.json");
   std::ofstream(bad) << "{\"schema\": \"stepgraph.lookup/1\", \"graphs\": [";
   const CliRun r = run("synth --table \"" + bad.string() +
-                    "\" --from walk --to run --v-from 1.2 "
-                    "--v-to 3.8 --out \"" +
-                    out("w.bvh").string() + "\"");
+                       "\" --from walk --to run --v-from 1.2 "
+                       "--v-to 3.8 --out \"" +
+                       out("w.bvh").string() + "\"");
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find(bad.string()), std::string::npos) << r.output;
 }

@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace stepgraph::test {
 
@@ -47,7 +47,8 @@ std::vector<ManifestTake> manifestTakes() {
     std::string col;
     while (std::getline(ss, col, '\t')) cols.push_back(col);
     if (cols.size() < 9 || cols[6] == "skeleton" || cols[6] == "doc") continue;
-    takes.push_back({cols[0], cols[5], cols[6], std::atof(cols[7].c_str()), std::atoi(cols[8].c_str())});
+    takes.push_back(
+        {cols[0], cols[5], cols[6], std::atof(cols[7].c_str()), std::atoi(cols[8].c_str())});
   }
   return takes;
 }

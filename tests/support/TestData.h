@@ -29,9 +29,9 @@ std::vector<ManifestTake> manifestTakes();
 }  // namespace stepgraph::test
 
 /// Skips the current test, with a message, when the shared takes are absent.
-#define STEPGRAPH_REQUIRE_MOCAP()                                                        \
-  do {                                                                                   \
-    if (::stepgraph::test::mocapDir().empty())                                           \
-      GTEST_SKIP() << "shared real takes not found (../shared/mocap or "                 \
-                      "STEPGRAPH_MOCAP_DIR): skipping a test on real captures";          \
+#define STEPGRAPH_REQUIRE_MOCAP()                                               \
+  do {                                                                          \
+    if (::stepgraph::test::mocapDir().empty())                                  \
+      GTEST_SKIP() << "shared real takes not found (../shared/mocap or "        \
+                      "STEPGRAPH_MOCAP_DIR): skipping a test on real captures"; \
   } while (0)

@@ -75,7 +75,6 @@ StepBarsPanel::StepBarsPanel(QWidget* parent)
   colourBox_->setChecked(true);
   bar->addWidget(colourBox_);
   bar->addStretch(1);
-  host()->setStatusTip(tr("Click a step to seek the 3D view to it; drag to pan, wheel to zoom"));
   connect(panelsBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int index) {
     setPanels(static_cast<views::StepPanels>(panelsBox_->itemData(index).toInt()));
   });
@@ -114,6 +113,7 @@ void StepBarsPanel::setPanels(views::StepPanels panels) {
   views::StepBarsOptions options = view_->options();
   options.panels = panels;
   view_->setOptions(options);
+  fitLegend();
   const int index = panelsBox_->findData(static_cast<int>(panels));
   if (index >= 0 && index != panelsBox_->currentIndex()) panelsBox_->setCurrentIndex(index);
   refresh();
@@ -133,7 +133,39 @@ std::optional<views::StepPick> StepBarsPanel::pickAt(const QPoint& widgetPos) co
   return view_->pickAtScene(x, y);
 }
 
+void StepBarsPanel::exportFigure(const std::filesystem::path& path,
+                                 const views::ExportOptions& options) {
+  const views::StepBarsOptions shown = view_->options();
+  views::StepBarsOptions full = shown;
+  full.showLegend = true;
+  view_->setOptions(full);
+  try {
+    ChartPanel::exportFigure(path, options);
+  } catch (...) {
+    view_->setOptions(shown);
+    throw;
+  }
+  view_->setOptions(shown);
+  refresh();
+}
+
+void StepBarsPanel::fitLegend() {
+  // The view draws its legend swatches and its velocity scale on one row, and they collide in
+  // a figure narrower than about 1000 px (both panels) or 620 px (one). On a narrow dock the
+  // swatches give way: the colour scale is what reads the velocities.
+  const int needPx = view_->options().panels == views::StepPanels::Both ? 1000 : 620;
+  const bool fits = host()->width() >= needPx;
+  if (view_->options().showLegend == fits) return;
+  views::StepBarsOptions options = view_->options();
+  options.showLegend = fits;
+  view_->setOptions(options);
+}
+
 bool StepBarsPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == host() && event->type() == QEvent::Resize) {
+    fitLegend();
+    return ChartPanel::eventFilter(watched, event);
+  }
   if (watched == host() && hasGraph()) {
     switch (event->type()) {
       case QEvent::MouseButtonPress: {

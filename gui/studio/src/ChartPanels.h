@@ -32,7 +32,7 @@ class ChartPanel : public QWidget {
   views::ChartView& chart() const { return *chart_; }
   bool hasGraph() const { return hasGraph_; }
   /// PNG, SVG or PDF by extension, through views::exportFigure (same as `stepgraph render`).
-  void exportFigure(const std::filesystem::path& path, const views::ExportOptions& options);
+  virtual void exportFigure(const std::filesystem::path& path, const views::ExportOptions& options);
   /// The size `stepgraph render` would use for the current graph.
   virtual views::ImageSize defaultExportSize() const { return {}; }
 
@@ -61,6 +61,9 @@ class StepBarsPanel : public ChartPanel {
   views::StepPanels panels() const { return view_->options().panels; }
   views::StepBarsView& view() const { return *view_; }
   views::ImageSize defaultExportSize() const override;
+  /// Exports with the full legend, as `stepgraph render bars` draws it, whatever the dock's size.
+  void exportFigure(const std::filesystem::path& path,
+                    const views::ExportOptions& options) override;
 
  signals:
   /// A step was clicked: the take (TakeAlignment::take) and the step's index in that take.
@@ -71,6 +74,7 @@ class StepBarsPanel : public ChartPanel {
 
  private:
   std::optional<views::StepPick> pickAt(const QPoint& widgetPos) const;
+  void fitLegend();
 
   views::StepBarsView* view_ = nullptr;  ///< owned by ChartPanel
   QComboBox* panelsBox_ = nullptr;

@@ -16,6 +16,8 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStatusBar>
 #include <QTimer>
 #include <QUrl>
@@ -119,7 +121,8 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, sessionDock_);
 
   bars_ = new StepBarsPanel(this);
-  barsDock_ = makeDock(tr("Step bars"), "barsDock", bars_, this);
+  barsDock_ = makeDock(tr("Step bars (click a step to seek the 3D view)"), "barsDock", bars_, this);
+  barsDock_->toggleViewAction()->setText(tr("Step bars"));
   addDockWidget(Qt::BottomDockWidgetArea, barsDock_);
 
   band_ = new VelocityBandPanel(this);
@@ -127,11 +130,24 @@ void MainWindow::buildDocks() {
   splitDockWidget(barsDock_, bandDock_, Qt::Horizontal);
 
   synthPanel_ = new SynthesisPanel(this);
-  synthDock_ = makeDock(tr("Synthesis"), "synthesisDock", synthPanel_, this);
+  // Scrolls rather than squeezes its controls on a short window.
+  auto* synthScroll = new QScrollArea(this);
+  synthScroll->setWidget(synthPanel_);
+  synthScroll->setWidgetResizable(true);
+  synthScroll->setFrameShape(QFrame::NoFrame);
+  synthScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  synthScroll->setMinimumWidth(synthPanel_->minimumSizeHint().width() +
+                               synthScroll->verticalScrollBar()->sizeHint().width());
+  synthDock_ = makeDock(tr("Synthesis"), "synthesisDock", synthScroll, this);
   addDockWidget(Qt::RightDockWidgetArea, synthDock_);
 
-  resizeDocks({sessionDock_, synthDock_}, {380, 330}, Qt::Horizontal);
-  resizeDocks({barsDock_}, {380}, Qt::Vertical);
+  // The charts span the whole width (they need it more than the side panels need height),
+  // the step bars (two panels) wider than the band.
+  setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+  resizeDocks({sessionDock_, synthDock_}, {360, 330}, Qt::Horizontal);
+  resizeDocks({barsDock_, bandDock_}, {3000, 2000}, Qt::Horizontal);
+  resizeDocks({barsDock_}, {330}, Qt::Vertical);
 
   connect(browser_, &SessionBrowser::transitionSelected, this,
           [this](const QString& o, const QString& t) { selectTransition(o, t); });

@@ -40,6 +40,10 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   trail_ = addBox(tr("Root trail"), "showTrail", true);
   labels_ = addBox(tr("Labels"), "showLabels", true);
   barLayout->addStretch(1);
+  stepLabel_ = new QLabel(bar);
+  stepLabel_->setObjectName("stepReadout");
+  stepLabel_->setToolTip(tr("The step of the first character at the current frame"));
+  barLayout->addWidget(stepLabel_);
   layout->addWidget(bar);
 
   stack_ = new QStackedWidget(this);
@@ -107,6 +111,8 @@ void PlaybackPanel::clear() {
   view_->clearCharacters();
   timeline_->setClip(0, 1.0 / 60.0);
   stack_->setCurrentIndex(0);
+  stepLabel_->clear();
+  lastStep_ = -2;
 }
 
 void PlaybackPanel::setCharacters(std::vector<PlaybackCharacter> characters, bool keepFrame) {
@@ -170,18 +176,18 @@ void PlaybackPanel::showFrame(int frame) {
   const int step = currentStep();
   if (step != lastStep_) {
     lastStep_ = step;
-    QString text;
+    QString text = tr("between steps");
     if (step >= 0) {
       const PlaybackCharacter& first = characters_.front();
       const Step& s = first.steps[static_cast<size_t>(step)];
-      text = tr("step %1 (%2").arg(step).arg(QString::fromLatin1(footName(s.foot)));
+      text = tr("step %1: %2 foot").arg(step).arg(QString::fromLatin1(footName(s.foot)));
       if (static_cast<size_t>(step) < first.stepActions.size() &&
           !first.stepActions[static_cast<size_t>(step)].empty())
         text += QStringLiteral(", ") +
                 QString::fromStdString(first.stepActions[static_cast<size_t>(step)]);
-      text += tr(", %1 m/s)").arg(s.speedMps, 0, 'f', 2);
+      text += tr(", %1 m/s").arg(s.speedMps, 0, 'f', 2);
     }
-    timeline_->setStepText(text);
+    stepLabel_->setText(text);
     emit stepChanged(step);
   }
   emit frameChanged(frame);

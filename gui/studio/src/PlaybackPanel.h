@@ -77,6 +77,7 @@ class PlaybackPanel : public QWidget {
   QCheckBox* contacts_ = nullptr;
   QCheckBox* trail_ = nullptr;
   QCheckBox* labels_ = nullptr;
+  QLabel* stepLabel_ = nullptr;
   int lastStep_ = -2;
   bool freeCameraReady_ = false;  ///< free camera: the user's camera is kept across frames
 };

@@ -19,7 +19,11 @@ TakeRow takeRow(const TakeAnalysis& t, const TransitionWindow* window,
                 const TransitionGraph* graph) {
   TakeRow row;
   row.take = t.take;
-  row.label = t.sourceId + (t.mirrored ? " (mirrored)" : "");
+  // The participant groups the takes already: the file name says which take it is (the full
+  // id is in the tooltip).
+  const size_t slash = t.sourceId.find_last_of('/');
+  row.label = (slash == std::string::npos ? t.sourceId : t.sourceId.substr(slash + 1)) +
+              (t.mirrored ? " (mirrored)" : "");
   row.stepCount = static_cast<int>(t.steps.steps.size());
   if (!t.labels.empty()) {
     std::string labels;
@@ -185,7 +189,13 @@ SessionTree Session::tree() const {
     for (auto& [key, transition] : transitions[who]) {
       if (const TransitionGraph* g = result.table.findGraph(key.first, key.second)) {
         transition.note = std::to_string(g->stepsBefore) + "+1+" + std::to_string(g->stepsAfter) +
-                          " steps, key " + keyExtremeName(g->extreme);
+                          ", key " + keyExtremeName(g->extreme);
+        transition.tooltip = "kept window: " + std::to_string(g->stepsBefore) +
+                             " steps before the key step, the key, " +
+                             std::to_string(g->stepsAfter) + " after; the key step is the " +
+                             "velocity " + (g->extreme == KeyExtreme::Max ? "maximum" : "minimum") +
+                             " (Table I); " + std::to_string(g->takes.size()) +
+                             " takes in the graph";
       } else {
         transition.note = "not measured";
       }
@@ -199,7 +209,8 @@ SessionTree Session::tree() const {
     row.origin = key.first;
     row.target = key.second;
     row.derived = true;
-    row.note = "derived from " + graph.derivedFrom;
+    row.note = "from " + graph.derivedFrom;
+    row.tooltip = "derived by inverting the measured " + graph.derivedFrom + " graph";
     tree.derived.push_back(std::move(row));
   }
   for (const io::LoadFailure& f : failures) tree.failures.push_back({f.file, f.text()});

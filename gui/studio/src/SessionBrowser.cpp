@@ -78,8 +78,7 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   tree_->header()->setStretchLastSection(false);
   tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
   tree_->header()->setSectionResizeMode(1, QHeaderView::Interactive);
-  tree_->header()->resizeSection(1, 130);
-  tree_->setTextElideMode(Qt::ElideMiddle);
+  tree_->header()->resizeSection(1, 140);
   tree_->setUniformRowHeights(true);
   tree_->setSelectionMode(QAbstractItemView::SingleSelection);
   layout->addWidget(title_);
@@ -127,6 +126,8 @@ QTreeWidgetItem* SessionBrowser::addTransition(QTreeWidgetItem* parent, const Tr
   auto* item = new QTreeWidgetItem(parent);
   item->setText(0, transitionText(row.origin, row.target));
   item->setText(1, QString::fromStdString(row.note));
+  item->setToolTip(0, QString::fromStdString(row.tooltip));
+  item->setToolTip(1, QString::fromStdString(row.tooltip));
   item->setData(0, KindRole, TransitionItem);
   item->setData(0, OriginRole, QString::fromStdString(row.origin));
   item->setData(0, TargetRole, QString::fromStdString(row.target));

@@ -23,7 +23,8 @@ struct TakeRow {
 struct TransitionRow {
   std::string origin, target;
   bool derived = false;
-  std::string note;  ///< "derived from run>walk", "3 takes, key at max"
+  std::string note;     ///< "2+1+0, key max", "from run>walk"
+  std::string tooltip;  ///< what the note means
   std::vector<TakeRow> takes;
 };
 

@@ -54,15 +54,15 @@ SynthesisPanel::SynthesisPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(live_);
   layout->addWidget(beside_);
 
-  auto* buttons = new QHBoxLayout();
   run_ = new QPushButton(tr("Synthesize"), this);
   run_->setObjectName("synthesizeButton");
   run_->setDefault(true);
+  layout->addWidget(run_);
+  auto* buttons = new QHBoxLayout();
   exportBvh_ = new QPushButton(tr("Export BVH..."), this);
   exportBvh_->setObjectName("exportBvhButton");
   exportReport_ = new QPushButton(tr("Export report..."), this);
   exportReport_->setObjectName("exportReportButton");
-  buttons->addWidget(run_);
   buttons->addWidget(exportBvh_);
   buttons->addWidget(exportReport_);
   layout->addLayout(buttons);
@@ -200,7 +200,7 @@ void SynthesisPanel::updateBounds() {
           .arg(graph->points.size())
           .arg(QString::fromLatin1(graph->extreme == KeyExtreme::Max ? "maximum" : "minimum"));
   if (graph->derived)
-    note += tr("; derived from %1").arg(QString::fromStdString(graph->derivedFrom));
+    note += tr(", derived from %1").arg(QString::fromStdString(graph->derivedFrom));
   pairNote_->setText(note);
 }
 

@@ -71,12 +71,10 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
 
   readout_ = new QLabel(this);
   readout_->setObjectName("frameReadout");
-  // Room for the frame and time; the step text may be cut on a narrow window (the tooltip
-  // has it whole).
   readout_->setMinimumWidth(
       readout_->fontMetrics().horizontalAdvance(QStringLiteral("frame 0000 / 0000   00.000 s")));
-  readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-  layout->addWidget(readout_, 2);
+
+  layout->addWidget(readout_);
 
   timer_.setInterval(15);
   connect(&timer_, &QTimer::timeout, this, &Timeline::tick);
@@ -98,11 +96,6 @@ void Timeline::setClip(int frameCount, double frameTimeS) {
 
 bool Timeline::loops() const {
   return loopBox_->isChecked();
-}
-
-void Timeline::setStepText(const QString& text) {
-  stepText_ = text;
-  updateReadout();
 }
 
 void Timeline::setFrame(int frame) {
@@ -215,9 +208,7 @@ void Timeline::updateReadout() {
                      .arg(frame_)
                      .arg(frameCount_ - 1)
                      .arg(frame_ * frameTimeS_, 0, 'f', 3);
-  if (!stepText_.isEmpty()) text += QStringLiteral("   ") + stepText_;
   readout_->setText(text);
-  readout_->setToolTip(text);
 }
 
 }  // namespace stepgraph::studio

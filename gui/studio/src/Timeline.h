@@ -1,6 +1,6 @@
 #pragma once
 // Playback clock and its controls: play/pause, frame step, first/last, speed, loop, and a
-// read-out of the current frame, time and step. Knows nothing of what is played: it emits
+// read-out of the current frame and time. Knows nothing of what is played: it emits
 // frameChanged and the owner renders that frame.
 
 #include <QElapsedTimer>
@@ -28,9 +28,6 @@ class Timeline : public QWidget {
   bool isPlaying() const { return playing_; }
   double speed() const { return speed_; }
   bool loops() const;
-
-  /// The step shown in the read-out ("step 3 (left)"); empty when outside every step.
-  void setStepText(const QString& text);
 
  public slots:
   void setFrame(int frame);
@@ -68,7 +65,6 @@ class Timeline : public QWidget {
   QComboBox* speedBox_ = nullptr;
   QCheckBox* loopBox_ = nullptr;
   QLabel* readout_ = nullptr;
-  QString stepText_;
 };
 
 }  // namespace stepgraph::studio

@@ -7,12 +7,14 @@
 #include <QSlider>
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace stepgraph::studio {
 
 VelocityControl::VelocityControl(const QString& title, QWidget* parent) : QWidget(parent) {
   auto* layout = new QGridLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
+  layout->setVerticalSpacing(2);
   auto* label = new QLabel(title, this);
   spin_ = new QDoubleSpinBox(this);
   spin_->setDecimals(2);
@@ -21,14 +23,22 @@ VelocityControl::VelocityControl(const QString& title, QWidget* parent) : QWidge
   spin_->setKeyboardTracking(false);
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setRange(0, kSliderSteps);
+  // The bounds sit at the ends of the slider, where they limit it.
+  minLabel_ = new QLabel(this);
+  minLabel_->setObjectName("minBound");
+  maxLabel_ = new QLabel(this);
+  maxLabel_->setObjectName("maxBound");
   boundsLabel_ = new QLabel(this);
   boundsLabel_->setObjectName("boundsLabel");
-  boundsLabel_->setEnabled(false);  // greyed: informative, not an input
+  for (QLabel* l : {minLabel_, maxLabel_, boundsLabel_}) l->setEnabled(false);  // greyed: info
   label->setBuddy(spin_);
   layout->addWidget(label, 0, 0);
-  layout->addWidget(spin_, 0, 1);
-  layout->addWidget(slider_, 1, 0, 1, 2);
-  layout->addWidget(boundsLabel_, 2, 0, 1, 2);
+  layout->addWidget(boundsLabel_, 0, 1, Qt::AlignRight);
+  layout->addWidget(spin_, 0, 2, 1, 2);
+  layout->addWidget(minLabel_, 1, 0, Qt::AlignLeft);
+  layout->addWidget(slider_, 1, 1, 1, 2);
+  layout->addWidget(maxLabel_, 1, 3, Qt::AlignRight);
+  layout->setColumnStretch(1, 1);
 
   connect(spin_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double v) {
     {
@@ -62,15 +72,24 @@ void VelocityControl::setBounds(double minMps, double maxMps, int supportingStep
     spin_->setValue(std::clamp(old, minMps_, maxMps_));
     slider_->setValue(toSlider(spin_->value()));
   }
-  boundsLabel_->setText(tr("bounds %1 - %2 m/s (%3 steps)")
-                            .arg(minMps_, 0, 'f', 2)
-                            .arg(maxMps_, 0, 'f', 2)
-                            .arg(supportingSteps));
+  minLabel_->setText(QString::number(minMps_, 'f', 2));
+  maxLabel_->setText(QString::number(maxMps_, 'f', 2));
+  boundsLabel_->setText(tr("%n step(s)", nullptr, supportingSteps));
+  const QString tip = tr("The action's velocity bounds in the lookup table: %1 - %2 m/s, from "
+                         "%3 classified steps")
+                          .arg(minMps_, 0, 'f', 2)
+                          .arg(maxMps_, 0, 'f', 2)
+                          .arg(supportingSteps);
+  for (QWidget* w :
+       std::initializer_list<QWidget*>{slider_, spin_, minLabel_, maxLabel_, boundsLabel_})
+    w->setToolTip(tip);
   setEnabled(true);
 }
 
 void VelocityControl::clearBounds() {
-  boundsLabel_->setText(tr("no bounds: choose an action"));
+  minLabel_->clear();
+  maxLabel_->clear();
+  boundsLabel_->setText(tr("no bounds"));
   setEnabled(false);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // A velocity input: a spin box and a slider kept in sync, limited to an action's bounds, with
-// the bounds shown. The slider emits while dragged, so previews can update live.
+// the bounds shown at the ends of the slider. The slider emits while dragged, so previews can
+// update live.
 
 #include <QWidget>
 
@@ -37,7 +38,9 @@ class VelocityControl : public QWidget {
   double minMps_ = 0.0, maxMps_ = 1.0;
   QDoubleSpinBox* spin_ = nullptr;
   QSlider* slider_ = nullptr;
-  QLabel* boundsLabel_ = nullptr;
+  QLabel* boundsLabel_ = nullptr;  ///< how many steps support the bounds
+  QLabel* minLabel_ = nullptr;
+  QLabel* maxLabel_ = nullptr;
 };
 
 }  // namespace stepgraph::studio

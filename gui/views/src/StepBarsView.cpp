@@ -392,9 +392,8 @@ void StepBarsView::decorate(vtkContext2D* painter, float widthPx, float heightPx
   const TextStyle panelTitle{t.axisTitleFontPt, t.text, true, HAlign::Left, VAlign::Bottom};
   for (const Panel* p : {&before_, &after_}) {
     if (!shown(p->which) || !p->laidOut) continue;
-    const std::string label = p->which == StepPanel::Before
-                                  ? "Before alignment"
-                                  : "After alignment (key steps in one column)";
+    const std::string label =
+        p->which == StepPanel::Before ? "Before alignment" : "After alignment on the key step";
     detail::drawText(painter, t, panelTitle, p->plotRect[0],
                      p->plotRect[1] + p->plotRect[3] + t.px(8.0), label);
   }

@@ -281,7 +281,7 @@ void VelocityBandView::layout(vtkContext2D* painter, float widthPx, float height
                            std::max(10.0f, heightPx - top - pad * 0.5f)));
 }
 
-void VelocityBandView::decorate(vtkContext2D* painter, float, float heightPx) {
+void VelocityBandView::decorate(vtkContext2D* painter, float widthPx, float heightPx) {
   const Theme& t = theme();
   const float pad = t.px(14.0);
   const TextStyle title{t.titleFontPt, t.text, true, HAlign::Left, VAlign::Top};
@@ -293,7 +293,13 @@ void VelocityBandView::decorate(vtkContext2D* painter, float, float heightPx) {
   const float y = heightPx - pad;
   detail::drawText(painter, t, title, pad, y, text);
   const float subY = y - detail::measureText(painter, t, title, "Mg").GetY() - t.px(6.0);
-  detail::drawText(painter, t, sub, pad, subY, subtitle());
+  // On a narrow view the synthesis description goes (the legend names the synthesis too),
+  // rather than the window being cut mid-word at the edge.
+  std::string subText = subtitle();
+  if (overlay_ && detail::measureText(painter, t, sub, subText).GetX() > widthPx - 2.0f * pad) {
+    subText = subText.substr(0, subText.find("; synthesis: "));
+  }
+  detail::drawText(painter, t, sub, pad, subY, subText);
 }
 
 }  // namespace stepgraph::views

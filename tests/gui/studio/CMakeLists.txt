@@ -27,6 +27,9 @@ foreach(fn ${STUDIO_TEST_FUNCTIONS})
     LABELS "gui;studio"
     SKIP_RETURN_CODE 77
     TIMEOUT 240
+    # All studio windows share one X server without a window manager: a window shown by a
+    # parallel test takes the keyboard focus, and window shortcuts (Space plays) then miss.
+    RESOURCE_LOCK studio_x_focus
     ENVIRONMENT "STEPGRAPH_SOURCE_DIR=${CMAKE_SOURCE_DIR};QT_QPA_PLATFORM=xcb")
 endforeach()
 
@@ -44,9 +47,3 @@ stepgraph_add_render_test(NAME studio-synthesis
           --screenshot @OUTPUT@
   THRESHOLD 2
   LABELS studio)
-
-# The window-size screenshot path is being reworked: the captured window does not yet come out
-# at the requested --size, so these three checks are disabled (reported as "Not Run") until it
-# does. See the closing note of issue 6.
-set_tests_properties(studio.screenshotOptionWritesPng render.studio-main render.studio-synthesis
-                     PROPERTIES DISABLED TRUE)

@@ -226,6 +226,8 @@ void StudioTest::selectingTakePlaysTenFrames() {
   const Eigen::Vector3d rootAt0 = playback->view().jointPositionM(0, 0);
 
   // Space plays (a window-wide shortcut), Space again pauses.
+  window->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(window.get()));
   tree->setFocus();
   QTest::keyClick(window.get(), Qt::Key_Space);
   QVERIFY(timeline->isPlaying());
@@ -259,7 +261,7 @@ void StudioTest::selectingTakePlaysTenFrames() {
   const Step& step = analysis->steps.steps[2];
   timeline->setFrame(step.startFrame);
   QCOMPARE(playback->currentStep(), 2);
-  QVERIFY(playback->findChild<QLabel*>("frameReadout")->text().contains("step 2"));
+  QVERIFY(playback->findChild<QLabel*>("stepReadout")->text().startsWith("step 2:"));
   // Contacts are shown for the take (flags from the analysis, one per frame).
   QVERIFY(playback->characters().front().contacts.has_value());
 }

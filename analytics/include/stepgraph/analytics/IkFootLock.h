@@ -44,5 +44,10 @@ FootLockReport lockFeet(Motion& motion, const LegChains& legs,
                         const std::vector<unsigned char>& leftContact,
                         const std::vector<unsigned char>& rightContact,
                         const FootLockOptions& options = {});
+/// Same, with the motion's FK positions before locking already computed.
+FootLockReport lockFeet(Motion& motion, const std::vector<Eigen::Vector3d>& positions,
+                        const LegChains& legs, const std::vector<unsigned char>& leftContact,
+                        const std::vector<unsigned char>& rightContact,
+                        const FootLockOptions& options = {});
 
 }  // namespace stepgraph

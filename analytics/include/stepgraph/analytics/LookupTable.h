@@ -20,27 +20,27 @@ struct VelocityBounds {
 
 /// Where a take's motion lives and how it was loaded, so synthesis can load its step clips.
 struct TakeSource {
-  std::string id;           ///< manifest file value (without "#mirror")
-  std::string path;         ///< relative to the table's folder, or absolute
+  std::string id;    ///< manifest file value (without "#mirror")
+  std::string path;  ///< relative to the table's folder, or absolute
   std::string participant;
   std::vector<std::string> actions;  ///< phases from the manifest, in order
-  double frameTimeS = 0.0;  ///< file frame time used on load (0 = file's own)
+  double frameTimeS = 0.0;           ///< file frame time used on load (0 = file's own)
   int skipFrames = 0;
   double unitScaleM = 0.0;  ///< 0 = detected
   int firstFrame = -1;      ///< -1 = whole take
   int lastFrame = -1;
-  std::string repetition;   ///< manifest repetition column (free text), may be empty
+  std::string repetition;  ///< manifest repetition column (free text), may be empty
 };
 
 /// One real step clip that synthesis may blend.
 struct StepClip {
-  std::string take;         ///< TakeSource::id
+  std::string take;  ///< TakeSource::id
   bool mirrored = false;
-  std::string action;       ///< the phase/classification the step belongs to
+  std::string action;          ///< the phase/classification the step belongs to
   std::string origin, target;  ///< transition it belongs to (empty outside any)
-  int alignedStep = 0;      ///< valid when origin/target are set
+  int alignedStep = 0;         ///< valid when origin/target are set
   Foot foot = Foot::Left;
-  int startFrame = 0;       ///< analysis frames (at LookupTable::analysisFrameTimeS)
+  int startFrame = 0;  ///< analysis frames (at LookupTable::analysisFrameTimeS)
   int endFrame = 0;
   double speedMps = 0.0;
   double durationS = 0.0;

@@ -55,13 +55,19 @@ struct MetricsInput {
   std::vector<double> wantedMps;     ///< per step
   std::vector<int> seamFrames;
   std::vector<int> seamHalfWindows;
-  std::vector<double> supportLevelM;  ///< per frame; empty = 0
+  std::vector<double> supportLevelM;  ///< per frame ground for penetration; empty = 0
 };
 
 QualityMetrics computeQualityMetrics(const MetricsInput& input);
 
 /// Skating only (used for the before/after-IK comparison).
 std::vector<ContactSlide> measureContactSlides(const Motion& motion, const LegChains& legs,
+                                               const std::vector<unsigned char>& leftContact,
+                                               const std::vector<unsigned char>& rightContact);
+/// Same, with the motion's FK positions already computed (computeAllPositions).
+std::vector<ContactSlide> measureContactSlides(const Motion& motion,
+                                               const std::vector<Eigen::Vector3d>& positions,
+                                               const LegChains& legs,
                                                const std::vector<unsigned char>& leftContact,
                                                const std::vector<unsigned char>& rightContact);
 

@@ -24,12 +24,12 @@ struct Anomaly {
 
 /// Where a motion came from and how it was interpreted.
 struct MotionSource {
-  std::string path;                ///< file as given by the user
-  std::string format;              ///< "bvh", "asf/amc", "synthetic", ...
-  double unitScaleM = 1.0;         ///< metres per file unit
-  std::string unitsGuess;          ///< "cmu", "cm", "m", "inch", "mm" or "override"
-  int fileFrameOffset = 0;         ///< frames skipped at the start (file index of frame 0)
-  int fileFrameCount = 0;          ///< frames in the file, before skipping
+  std::string path;         ///< file as given by the user
+  std::string format;       ///< "bvh", "asf/amc", "synthetic", ...
+  double unitScaleM = 1.0;  ///< metres per file unit
+  std::string unitsGuess;   ///< "cmu", "cm", "m", "inch", "mm" or "override"
+  int fileFrameOffset = 0;  ///< frames skipped at the start (file index of frame 0)
+  int fileFrameCount = 0;   ///< frames in the file, before skipping
   std::vector<std::string> warnings;
   std::vector<Anomaly> anomalies;
 };
@@ -49,11 +49,15 @@ class Motion {
   int jointCount() const { return skeleton_.jointCount(); }
   double durationS() const { return frameCount_ > 0 ? (frameCount_ - 1) * frameTimeS_ : 0.0; }
 
-  Eigen::Vector3d& localTranslationM(int frame, int joint) { return translations_[index(frame, joint)]; }
+  Eigen::Vector3d& localTranslationM(int frame, int joint) {
+    return translations_[index(frame, joint)];
+  }
   const Eigen::Vector3d& localTranslationM(int frame, int joint) const {
     return translations_[index(frame, joint)];
   }
-  Eigen::Quaterniond& localRotation(int frame, int joint) { return rotations_[index(frame, joint)]; }
+  Eigen::Quaterniond& localRotation(int frame, int joint) {
+    return rotations_[index(frame, joint)];
+  }
   const Eigen::Quaterniond& localRotation(int frame, int joint) const {
     return rotations_[index(frame, joint)];
   }

@@ -11,17 +11,26 @@
 namespace stepgraph {
 
 /// One animated degree of freedom, as BVH names them.
-enum class Channel : unsigned char { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
+enum class Channel : unsigned char {
+  Xposition,
+  Yposition,
+  Zposition,
+  Xrotation,
+  Yrotation,
+  Zrotation
+};
 
 std::string_view channelName(Channel channel);
 std::optional<Channel> channelFromName(std::string_view name);
-inline bool isRotation(Channel c) { return c >= Channel::Xrotation; }
+inline bool isRotation(Channel c) {
+  return c >= Channel::Xrotation;
+}
 
 struct Joint {
   std::string name;
-  int parent = -1;                                    ///< index of the parent joint, -1 for the root
+  int parent = -1;  ///< index of the parent joint, -1 for the root
   Eigen::Vector3d restOffsetM = Eigen::Vector3d::Zero();  ///< offset from the parent, parent frame
-  std::vector<Channel> channels;                      ///< as in the source file; empty for end sites
+  std::vector<Channel> channels;  ///< as in the source file; empty for end sites
   bool isEndSite = false;
 };
 

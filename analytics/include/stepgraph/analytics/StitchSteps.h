@@ -29,8 +29,12 @@ struct StitchedMotion {
   std::vector<int> stepStartFrames;  ///< per step, plus the final frame (size steps + 1)
   std::vector<int> seamFrames;       ///< contact frames where steps meet (size steps - 1)
   std::vector<unsigned char> leftContact, rightContact;
-  std::vector<double> supportLevelM;  ///< per frame: the ground level the feet stand on
-  std::vector<int> seamHalfWindows;   ///< per seam, the half window actually used (frames)
+  std::vector<double> supportLevelM;  ///< per frame: the support level of the step's strike
+  /// Per frame: the lowest ground a foot may stand on, the minimum of the support levels of the
+  /// previous, this and the next step (on stairs the trailing foot is still on the tread
+  /// below, and descending the swing foot reaches down to the next one).
+  std::vector<double> groundLevelM;
+  std::vector<int> seamHalfWindows;  ///< per seam, the half window actually used (frames)
 };
 
 /// `segments` must share the skeleton; each needs pre/post >= the half window (the window

@@ -46,6 +46,11 @@ std::optional<ClipChoice> selectClips(const std::vector<StepClip>& clips, const 
                                       Foot foot, double wantedMps,
                                       const ClipSelectionOptions& options = {});
 
+/// Same, over a pre-filtered pool: indices of usable clips of the wanted action and foot.
+std::optional<ClipChoice> selectClipsFromPool(const std::vector<StepClip>& clips,
+                                              const std::vector<int>& pool, double wantedMps,
+                                              const ClipSelectionOptions& options = {});
+
 /// True when the clip can be cut: a positive frame range and finite velocity.
 bool usableClip(const StepClip& clip);
 

@@ -11,7 +11,9 @@
 namespace stepgraph {
 
 enum class KeyExtreme : unsigned char { Max, Min };
-inline const char* keyExtremeName(KeyExtreme e) { return e == KeyExtreme::Max ? "max" : "min"; }
+inline const char* keyExtremeName(KeyExtreme e) {
+  return e == KeyExtreme::Max ? "max" : "min";
+}
 
 /// One step of one take, as the alignment sees it (drawn in the paper's Fig. 2).
 struct AlignedStep {
@@ -21,16 +23,16 @@ struct AlignedStep {
   double speedMps = 0.0;
   double durationS = 0.0;
   double startS = 0.0;
-  int startFrame = 0;    ///< analysis frames of the take's prepared motion
+  int startFrame = 0;  ///< analysis frames of the take's prepared motion
   int endFrame = 0;
   Foot foot = Foot::Left;
 };
 
 /// How one take of a transition aligns.
 struct TakeAlignment {
-  std::string take;         ///< manifest file value, "#mirror" appended for a mirrored copy
+  std::string take;  ///< manifest file value, "#mirror" appended for a mirrored copy
   std::string participant;
-  int keyStepIndex = 0;     ///< index in the take of the key step
+  int keyStepIndex = 0;  ///< index in the take of the key step
   bool mirrored = false;
   double keySpeedMps = 0.0;
   int windowFirstStep = 0;  ///< the transition's window in the take (step indices, inclusive)
@@ -49,14 +51,14 @@ struct GraphPoint {
 struct TransitionGraph {
   std::string origin, target;
   KeyExtreme extreme = KeyExtreme::Max;
-  bool derived = false;       ///< built by inverting a measured graph (Table I's asterisks)
-  std::string derivedFrom;    ///< "origin>target" of the measured graph, when derived
-  int stepsBefore = 0;        ///< kept steps before the key (mean over takes, rounded)
-  int stepsAfter = 0;         ///< kept steps after the key
+  bool derived = false;          ///< built by inverting a measured graph (Table I's asterisks)
+  std::string derivedFrom;       ///< "origin>target" of the measured graph, when derived
+  int stepsBefore = 0;           ///< kept steps before the key (mean over takes, rounded)
+  int stepsAfter = 0;            ///< kept steps after the key
   double meanStepsBefore = 0.0;  ///< the unrounded means behind stepsBefore/stepsAfter
   double meanStepsAfter = 0.0;
-  std::vector<GraphPoint> points;      ///< ordered by alignedStep, -stepsBefore..stepsAfter
-  std::vector<TakeAlignment> takes;    ///< empty for derived graphs
+  std::vector<GraphPoint> points;    ///< ordered by alignedStep, -stepsBefore..stepsAfter
+  std::vector<TakeAlignment> takes;  ///< empty for derived graphs
 };
 
 }  // namespace stepgraph
