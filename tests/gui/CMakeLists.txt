@@ -24,6 +24,7 @@ stepgraph_add_render_test(NAME skeleton_frame_60 SCENE skeleton_frame_60 SIZE 80
 stepgraph_add_render_test(NAME skeleton_frame_220 SCENE skeleton_frame_220 SIZE 800x500)
 stepgraph_add_render_test(NAME skeleton_frame_380 SCENE skeleton_frame_380 SIZE 800x500)
 stepgraph_add_render_test(NAME skeleton_pair SCENE skeleton_pair SIZE 800x500)
+stepgraph_add_render_test(NAME skeleton_aligned_pair SCENE skeleton_aligned_pair SIZE 800x500)
 # The CLI end to end: the same figure through `stepgraph render skeleton`.
 stepgraph_add_render_test(NAME cli_skeleton_frame_220
   COMMAND $<TARGET_FILE:stepgraph> render skeleton

@@ -68,6 +68,26 @@ void renderSkeleton(int frame, bool pair, const fs::path& out,
   views::exportFigure(view, out, options);
 }
 
+// Two takes captured in different places (127_04 and 16_15), started side by side: the second
+// is moved to the first one's start and walks one lane over.
+void renderAlignedPair(int frame, const fs::path& out, const views::ExportOptions& options) {
+  const test::LoadedTake first = test::loadWalkRunTake();
+  const test::LoadedTake second = test::loadSteadyWalkTake();
+  views::SkeletonView view;
+  views::SkeletonViewOptions o;
+  o.alignStarts = true;
+  o.laneSpacingM = 1.0;
+  view.setOptions(o);
+  views::CharacterStyle a;
+  a.label = "127_04 (stand > walk > run)";
+  view.setContacts(view.addCharacter(first.motion, a), first.steps.contacts);
+  views::CharacterStyle b;
+  b.label = "16_15 (walk), start aligned";
+  view.setContacts(view.addCharacter(second.motion, b), second.steps.contacts);
+  view.setFrame(frame);
+  views::exportFigure(view, out, options);
+}
+
 using SceneFn = std::function<void(const fs::path&, const views::ExportOptions&)>;
 
 const std::map<std::string, SceneFn>& scenes() {
@@ -83,6 +103,7 @@ const std::map<std::string, SceneFn>& scenes() {
       {"skeleton_frame_220", [](auto& out, auto& o) { renderSkeleton(220, false, out, o); }},
       {"skeleton_frame_380", [](auto& out, auto& o) { renderSkeleton(380, false, out, o); }},
       {"skeleton_pair", [](auto& out, auto& o) { renderSkeleton(300, true, out, o); }},
+      {"skeleton_aligned_pair", [](auto& out, auto& o) { renderAlignedPair(200, out, o); }},
   };
   return table;
 }

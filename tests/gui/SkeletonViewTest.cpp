@@ -41,6 +41,53 @@ TEST(SkeletonView, ShowsTheMotionsPosesWithTheOffset) {
   EXPECT_EQ(view.frame(), 0);
 }
 
+// Two takes captured metres apart: aligned, the second starts where the first does (one lane
+// over when lanes are on) and keeps its own path relative to that start.
+TEST(SkeletonView, AlignStartsMovesLaterCharactersToTheFirstStart) {
+  const test::LoadedTake other = test::loadSteadyWalkTake();
+  const Eigen::Vector3d firstStart = computePose(take().motion, 0).positionsM[0];
+  const Eigen::Vector3d otherStart = computePose(other.motion, 0).positionsM[0];
+  const auto horizontal = [](const Eigen::Vector3d& v) { return Eigen::Vector2d(v.x(), v.z()); };
+  ASSERT_GT((horizontal(firstStart) - horizontal(otherStart)).norm(), 0.5)
+      << "the two takes must start apart for this test to mean anything";
+
+  SkeletonView view;
+  view.addCharacter(take().motion);
+  view.addCharacter(other.motion);
+  view.setFrame(0);
+  EXPECT_LT((view.jointPositionM(1, 0) - otherStart).norm(), 1e-9) << "unaligned: as captured";
+
+  SkeletonViewOptions options;
+  options.alignStarts = true;
+  view.setOptions(options);
+  view.setFrame(0);
+  EXPECT_LT((horizontal(view.jointPositionM(1, 0)) - horizontal(view.jointPositionM(0, 0))).norm(),
+            1e-9);
+  // Later frames keep the take's own path, turned about the vertical onto the first one's
+  // heading: the distance travelled is the same, and both set off the same way.
+  view.setFrame(400);
+  const Eigen::Vector3d travelled =
+      computePose(other.motion, view.characterFrame(1, 400)).positionsM[0] - otherStart;
+  const Eigen::Vector3d shown = view.jointPositionM(1, 0);
+  const Eigen::Vector3d firstShown = view.jointPositionM(0, 0);
+  view.setFrame(0);
+  const Eigen::Vector2d otherPath = horizontal(shown - view.jointPositionM(1, 0));
+  EXPECT_NEAR(otherPath.norm(), horizontal(travelled).norm(), 1e-9);
+  EXPECT_NEAR(shown.y() - view.jointPositionM(1, 0).y(), travelled.y(), 1e-9);
+  const Eigen::Vector2d firstPath = horizontal(firstShown - view.jointPositionM(0, 0));
+  ASSERT_GT(firstPath.norm(), 0.5);
+  ASSERT_GT(otherPath.norm(), 0.5);
+  EXPECT_GT(firstPath.normalized().dot(otherPath.normalized()), 0.9)
+      << "after alignment both walk the same way";
+
+  options.laneSpacingM = 1.0;
+  view.setOptions(options);
+  view.setFrame(0);
+  EXPECT_NEAR(
+      (horizontal(view.jointPositionM(1, 0)) - horizontal(view.jointPositionM(0, 0))).norm(), 1.0,
+      1e-9);
+}
+
 TEST(SkeletonView, ContactsFollowTheFlags) {
   SkeletonView view;
   const int c = view.addCharacter(take().motion);

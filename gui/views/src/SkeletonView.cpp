@@ -141,6 +141,10 @@ struct SkeletonView::Character {
   std::vector<int> bones;                           ///< child joints of drawn bones
   std::vector<Eigen::Vector3d> positions;           ///< scene space, frame-major, without shift
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();  ///< style offset + lane, set by rebuild()
+  /// Turn about the vertical through `pivot` (the start root), set by rebuild(): identity
+  /// unless alignStarts turns this character onto the first one's heading.
+  Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
   double floorM = 0.0;
   std::optional<FootContacts> contacts;
   std::vector<unsigned char> contactJoint;  ///< per joint: 1 left foot, 2 right foot
@@ -149,10 +153,23 @@ struct SkeletonView::Character {
   vtkSmartPointer<vtkActor> jointActor, boneActor, contactActor, trailActor, pastActor;
   vtkSmartPointer<vtkTextActor> labelActor;
 
-  Eigen::Vector3d at(int frame, int joint) const {
+  const Eigen::Vector3d& raw(int frame, int joint) const {
     return positions[static_cast<size_t>(frame) * static_cast<size_t>(joints) +
-                     static_cast<size_t>(joint)] +
-           shift;
+                     static_cast<size_t>(joint)];
+  }
+  Eigen::Vector3d at(int frame, int joint) const {
+    return turn * (raw(frame, joint) - pivot) + pivot + shift;
+  }
+  /// The horizontal direction the root first travels: towards where it first gets 0.5 m from
+  /// its start (a take that starts standing still gets its heading from its first steps).
+  std::optional<Eigen::Vector3d> initialHeading() const {
+    const Eigen::Vector3d start = raw(0, rootJoint);
+    for (int f = 1; f < frames; ++f) {
+      Eigen::Vector3d d = raw(f, rootJoint) - start;
+      d.y() = 0.0;
+      if (d.norm() > 0.5) return d.normalized();
+    }
+    return std::nullopt;
   }
 };
 
@@ -358,12 +375,18 @@ void SkeletonView::rebuild() {
   for (size_t i = 0; i < characters_.size(); ++i) {
     Character& c = characters_[i];
     c.shift = c.style.offsetM - options_.laneSpacingM * static_cast<double>(i) * sideDirection_;
+    c.turn.setIdentity();
+    c.pivot = c.raw(0, c.rootJoint);
     if (options_.alignStarts && i > 0) {
       const Character& first = characters_.front();
-      const auto raw = [](const Character& ch) {
-        return ch.positions[static_cast<size_t>(ch.rootJoint)];  // frame 0, unshifted
-      };
-      Eigen::Vector3d delta = raw(first) - raw(c);
+      // Same heading: turn about the vertical so that both set off in one direction.
+      const std::optional<Eigen::Vector3d> want = first.initialHeading();
+      const std::optional<Eigen::Vector3d> have = c.initialHeading();
+      if (want && have) {
+        const double angle = std::atan2(have->cross(*want).y(), have->dot(*want));
+        c.turn = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      }
+      Eigen::Vector3d delta = first.raw(0, first.rootJoint) - c.raw(0, c.rootJoint);
       delta.y() = (first.floorM - first.style.offsetM.y()) - (c.floorM - c.style.offsetM.y());
       c.shift += delta;
     }

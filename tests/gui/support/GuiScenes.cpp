@@ -106,21 +106,35 @@ views::SynthesisOverlay sampleOverlay(const TransitionGraph& graph) {
   return views::synthesisOverlayFromJson(sampleSynthesisReportJson(graph), "sample_report.json");
 }
 
-fs::path bundledWalkRunTake() {
-  const fs::path bundled = sourceDir() / "resources/samples/cmu_asfamc/127/127_04.amc";
+namespace {
+
+fs::path bundledTake(const std::string& relative) {
+  const fs::path bundled = sourceDir() / "resources/samples" / relative;
   if (fs::exists(bundled)) return bundled;
   const fs::path shared = mocapDir();
-  if (!shared.empty() && fs::exists(shared / "cmu_asfamc/127/127_04.amc")) {
-    return shared / "cmu_asfamc/127/127_04.amc";
-  }
-  throw std::runtime_error("127_04.amc not found in resources/samples/ or ../shared/mocap");
+  if (!shared.empty() && fs::exists(shared / relative)) return shared / relative;
+  throw std::runtime_error(relative + " not found in resources/samples/ or ../shared/mocap");
+}
+
+LoadedTake loadTake(const fs::path& path) {
+  LoadedTake take;
+  take.motion = io::loadMotion(path);
+  take.steps = detectSteps(take.motion, StepConfig{});
+  return take;
+}
+
+}  // namespace
+
+fs::path bundledWalkRunTake() {
+  return bundledTake("cmu_asfamc/127/127_04.amc");
 }
 
 LoadedTake loadWalkRunTake() {
-  LoadedTake take;
-  take.motion = io::loadMotion(bundledWalkRunTake());
-  take.steps = detectSteps(take.motion, StepConfig{});
-  return take;
+  return loadTake(bundledWalkRunTake());
+}
+
+LoadedTake loadSteadyWalkTake() {
+  return loadTake(bundledTake("cmu_asfamc/16/16_15.amc"));
 }
 
 }  // namespace stepgraph::test

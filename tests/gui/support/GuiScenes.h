@@ -29,5 +29,7 @@ struct LoadedTake {
   TakeSteps steps;
 };
 LoadedTake loadWalkRunTake();
+/// resources/samples/cmu_asfamc/16/16_15.amc, a steady walk captured elsewhere in the room.
+LoadedTake loadSteadyWalkTake();
 
 }  // namespace stepgraph::test

@@ -48,8 +48,10 @@ struct SkeletonViewOptions {
   /// path (perpendicular to its travel), on top of its own CharacterStyle::offsetM. 0: off.
   double laneSpacingM = 0.0;
   /// Move every character so that its root starts where the first character's does
-  /// (horizontally) and its floor matches the first character's: motions captured or
-  /// synthesised at different places then play side by side (before lanes and offsets).
+  /// (horizontally), sets off in the same direction (turned about the vertical through its
+  /// start, the heading taken from where the root first gets 0.5 m from its start) and its
+  /// floor matches the first character's: motions captured or synthesised at different places
+  /// and headings then play side by side (before lanes and offsets).
   bool alignStarts = false;
 };
 
