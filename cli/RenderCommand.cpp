@@ -98,16 +98,11 @@ void checkDisplay() {
 
 /// The table file: the argument itself, or DIR/lookup.json for an `analyze` output folder.
 fs::path tablePath(const std::string& argument) {
-  fs::path path = argument;
-  if (fs::is_directory(path)) {
-    path /= "lookup.json";
-    if (!fs::exists(path)) {
-      throw DataError(argument +
-                      ": folder has no lookup.json (expected the output folder of "
-                      "`stepgraph analyze` or a lookup table file)");
-    }
+  try {
+    return io::lookupTableFile(argument);
+  } catch (const std::runtime_error& e) {
+    throw DataError(e.what());
   }
-  return path;
 }
 
 TransitionGraph findGraph(const ChartArgs& args) {

@@ -63,9 +63,11 @@ void printSummary(const SynthesisResult& r, std::ostream& out) {
   out << line;
 }
 
-int runSynth(const SynthArgs& args) {
+int runSynth(const SynthArgs& input) {
+  SynthArgs args = input;
   LookupTable table;
   try {
+    args.table = io::lookupTableFile(args.table).string();
     table = io::readLookupTable(args.table);
   } catch (const std::exception& e) {
     std::cerr << "stepgraph synth: " << e.what() << "\n";
@@ -111,9 +113,10 @@ void addSynthCommand(CLI::App& app, int& exitCode) {
   auto args = std::make_shared<SynthArgs>();
   auto* cmd = app.add_subcommand(
       "synth", "Synthesise a transition from a lookup table and export it as BVH");
-  cmd->add_option("--table", args->table, "Lookup table (DIR/lookup.json from `stepgraph analyze`)")
+  cmd->add_option("--table", args->table,
+                  "Lookup table: DIR/lookup.json, or the output folder DIR of `stepgraph analyze`")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingPath);
   cmd->add_option("--from", args->origin, "Origin action (e.g. walk)")->required();
   cmd->add_option("--to", args->target, "Target action (e.g. run)")->required();
   cmd->add_option("--v-from", args->vFromMps, "Origin velocity, m/s (within the action's bounds)")

@@ -477,6 +477,17 @@ void writeLookupTable(const LookupTable& table, const fs::path& path) {
   writeFileAtomic(path, lookupTableToJson(out));
 }
 
+fs::path lookupTableFile(const fs::path& path) {
+  if (!fs::is_directory(path)) return path;
+  fs::path file = path / "lookup.json";
+  if (!fs::exists(file)) {
+    throw std::runtime_error(path.string() +
+                             ": folder has no lookup.json (expected the output folder of "
+                             "`stepgraph analyze` or a lookup table file)");
+  }
+  return file;
+}
+
 LookupTable readLookupTable(const fs::path& path) {
   return lookupTableFromJson(readFileText(path), path.string());
 }

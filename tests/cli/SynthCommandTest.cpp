@@ -108,6 +108,30 @@ TEST_F(SynthCommand, SuccessWritesABvhThatInspectLoads) {
       << inspect.output;
 }
 
+// The analyze output folder stands for its lookup.json, as in `stepgraph render`.
+TEST_F(SynthCommand, TableMayBeTheAnalyzeFolder) {
+  const auto frames = [](const fs::path& report) {
+    std::ifstream in(report);
+    return nlohmann::json::parse(in)["frames"].get<int>();
+  };
+  const std::string request = " --from walk --to run --v-from 1.2 --v-to 3.8 -q --out \"";
+  const CliRun byFile = run("synth " + table() + request + out("file.bvh").string() +
+                            "\" --report \"" + out("file.json").string() + "\"");
+  ASSERT_EQ(byFile.exitCode, 0) << byFile.output;
+  const CliRun byFolder =
+      run("synth --table \"" + (*dir_ / "table").string() + "\"" + request +
+          out("folder.bvh").string() + "\" --report \"" + out("folder.json").string() + "\"");
+  ASSERT_EQ(byFolder.exitCode, 0) << byFolder.output;
+  EXPECT_EQ(frames(out("folder.json")), frames(out("file.json")));
+
+  const fs::path empty = out("empty_folder");
+  fs::create_directories(empty);
+  const CliRun missing =
+      run("synth --table \"" + empty.string() + "\"" + request + out("x.bvh").string() + "\"");
+  EXPECT_EQ(missing.exitCode, 1) << missing.output;
+  EXPECT_NE(missing.output.find("has no lookup.json"), std::string::npos) << missing.output;
+}
+
 TEST_F(SynthCommand, ProfilesAreSelectable) {
   for (const char* profile : {"endpoint", "literal", "linear"}) {
     const CliRun r =

@@ -25,5 +25,9 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
 void writeLookupTable(const LookupTable& table, const std::filesystem::path& path);
 /// Reads and validates; take paths are left as stored (see resolveTakePath in Dataset.h).
 LookupTable readLookupTable(const std::filesystem::path& path);
+/// The table file a user means: `path` itself, or path/lookup.json when it is a folder (the
+/// output folder of `stepgraph analyze`). Throws std::runtime_error naming the folder when it
+/// holds no lookup.json.
+std::filesystem::path lookupTableFile(const std::filesystem::path& path);
 
 }  // namespace stepgraph::io
