@@ -1,4 +1,5 @@
 #include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/analytics/ParallelFor.h"
 
 #include <algorithm>
 #include <atomic>
@@ -33,20 +34,6 @@ std::string utcNow() {
 
 const char* axisName(Axis a) {
   return a == Axis::X ? "x" : a == Axis::Y ? "y" : "z";
-}
-
-template <typename Fn>
-void parallelFor(int count, int threads, Fn&& fn) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, std::max(count, 1));
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int i = next++; i < count; i = next++) fn(i);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
 }
 
 // Steps 1-2 and the phases of one take or copy, on its prepared motion (Motion const& or a

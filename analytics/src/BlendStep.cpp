@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "stepgraph/analytics/Resample.h"
+
 namespace stepgraph {
 
 namespace {
@@ -119,7 +121,7 @@ StepSegment blendStep(const std::vector<BlendInput>& inputs, const Skeleton& ske
       const Motion& src = in.source->motion;
       const double srcDt = src.frameTimeS();
       const double srcFrame = in.clip->startFrame + u * (in.clip->endFrame - in.clip->startFrame);
-      sampleMotion(src, srcFrame * srcDt, scratch[c], 0);
+      sampleFrame(src, srcFrame * srcDt, scratch[c], 0, RotationBlend::Fast);
       Motion& s = scratch[c];
       if (pelvis.size() > 1) {
         // The trajectory sits on a child of a static root (Bandai: joint_Root > Hips, both

@@ -6,18 +6,26 @@
 
 namespace stepgraph {
 
-void sampleFrame(const Motion& motion, double timeS, Motion& out, int outFrame) {
+void sampleFrame(const Motion& motion, double timeS, Motion& out, int outFrame,
+                 RotationBlend blend) {
   const int last = motion.frameCount() - 1;
-  const double position = std::clamp(timeS / motion.frameTimeS(), 0.0, static_cast<double>(last));
+  const double position =
+      std::clamp(timeS / motion.frameTimeS(), 0.0, static_cast<double>(std::max(last, 0)));
   const int f0 = std::min(static_cast<int>(std::floor(position)), last);
   const int f1 = std::min(f0 + 1, last);
   const double alpha = position - f0;
   for (int j = 0; j < motion.jointCount(); ++j) {
     out.localTranslationM(outFrame, j) =
         (1.0 - alpha) * motion.localTranslationM(f0, j) + alpha * motion.localTranslationM(f1, j);
-    // Eigen's slerp takes the short way round (it flips the sign of a negative dot product).
-    out.localRotation(outFrame, j) =
-        motion.localRotation(f0, j).slerp(alpha, motion.localRotation(f1, j));
+    const Eigen::Quaterniond& q0 = motion.localRotation(f0, j);
+    const Eigen::Quaterniond& q1 = motion.localRotation(f1, j);
+    // Both take the short way round (Eigen's slerp flips the sign of a negative dot product).
+    if (alpha == 0.0) {
+      out.localRotation(outFrame, j) = q0;
+    } else {
+      out.localRotation(outFrame, j) =
+          blend == RotationBlend::Slerp ? q0.slerp(alpha, q1) : interpolateRotation(q0, q1, alpha);
+    }
   }
 }
 

@@ -5,6 +5,24 @@
 
 namespace stepgraph {
 
+Eigen::Quaterniond interpolateRotation(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b,
+                                       double t) {
+  double d = a.dot(b);
+  const double sign = d < 0.0 ? -1.0 : 1.0;
+  d *= sign;
+  // cos(half angle) > 0.9995 <=> the rotations differ by less than 3.6 degrees.
+  if (d > 0.9995) {
+    Eigen::Quaterniond q(a.coeffs() * (1.0 - t) + b.coeffs() * (sign * t));
+    q.normalize();
+    return q;
+  }
+  const double theta = std::acos(std::min(d, 1.0));
+  const double s = 1.0 / std::sin(theta);
+  const double wa = std::sin((1.0 - t) * theta) * s;
+  const double wb = std::sin(t * theta) * s * sign;
+  return Eigen::Quaterniond(a.coeffs() * wa + b.coeffs() * wb);
+}
+
 Eigen::Quaterniond axisRotation(int axis, double angleRad) {
   const double half = 0.5 * angleRad;
   const double s = std::sin(half);

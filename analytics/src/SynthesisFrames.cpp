@@ -56,41 +56,6 @@ void chainPose(const Motion& motion, int frame, const std::vector<int>& chain,
   }
 }
 
-Eigen::Quaterniond interpolateRotation(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b,
-                                       double t) {
-  double d = a.dot(b);
-  const double sign = d < 0.0 ? -1.0 : 1.0;
-  d *= sign;
-  // cos(half angle) > 0.9995 <=> the rotations differ by less than 3.6 degrees.
-  if (d > 0.9995) {
-    Eigen::Quaterniond q(a.coeffs() * (1.0 - t) + b.coeffs() * (sign * t));
-    q.normalize();
-    return q;
-  }
-  const double theta = std::acos(std::min(d, 1.0));
-  const double s = 1.0 / std::sin(theta);
-  const double wa = std::sin((1.0 - t) * theta) * s;
-  const double wb = std::sin(t * theta) * s * sign;
-  return Eigen::Quaterniond(a.coeffs() * wa + b.coeffs() * wb);
-}
-
-void sampleMotion(const Motion& motion, double timeS, Motion& out, int outFrame) {
-  const int last = motion.frameCount() - 1;
-  const double position =
-      std::clamp(timeS / motion.frameTimeS(), 0.0, static_cast<double>(std::max(last, 0)));
-  const int f0 = std::min(static_cast<int>(std::floor(position)), last);
-  const int f1 = std::min(f0 + 1, last);
-  const double alpha = position - f0;
-  for (int j = 0; j < motion.jointCount(); ++j) {
-    out.localTranslationM(outFrame, j) =
-        (1.0 - alpha) * motion.localTranslationM(f0, j) + alpha * motion.localTranslationM(f1, j);
-    out.localRotation(outFrame, j) =
-        alpha == 0.0
-            ? motion.localRotation(f0, j)
-            : interpolateRotation(motion.localRotation(f0, j), motion.localRotation(f1, j), alpha);
-  }
-}
-
 std::string skeletonSignature(const Skeleton& skeleton) {
   std::string s;
   for (const Joint& joint : skeleton.joints()) {

@@ -1,4 +1,5 @@
 #include "stepgraph/io/Dataset.h"
+#include "stepgraph/analytics/ParallelFor.h"
 
 #include <algorithm>
 #include <atomic>
@@ -128,20 +129,6 @@ TakeInput loadOne(TakeSource source, const fs::path& absolutePath, bool autoSkip
   in.source = std::move(source);
   in.motion = std::move(motion);
   return in;
-}
-
-template <typename Fn>
-void parallelFor(int count, int threads, Fn&& fn) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, std::max(count, 1));
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int i = next++; i < count; i = next++) fn(i);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
 }
 
 }  // namespace

@@ -61,5 +61,35 @@ TEST(Rotation, ParseAxisOrder) {
   EXPECT_FALSE(parseAxisOrder("XY", order));
 }
 
+// The synthesis' fast interpolation: the same as slerp within its stated 2e-6 rad, exact at
+// the ends, the short way round, and a true slerp above its 3.6 degree switch.
+TEST(InterpolateRotation, MatchesSlerpWithinTheStatedBound) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worstSmallRad = 0.0, worstLargeRad = 0.0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Eigen::Quaterniond a =
+        Eigen::Quaterniond(unit(rng), unit(rng), unit(rng), unit(rng)).normalized();
+    const Eigen::Vector3d axis = Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+    // Half the trials below the switch (up to 3.5 degrees), half above (5 to 170).
+    const double angleRad =
+        (trial % 2 == 0 ? 3.5 * std::abs(unit(rng)) : 5.0 + 165.0 * std::abs(unit(rng))) *
+        kDegToRad;
+    Eigen::Quaterniond b = a * Eigen::Quaterniond(Eigen::AngleAxisd(angleRad, axis));
+    if (trial % 3 == 0) b.coeffs() = -b.coeffs();  // same rotation, other hemisphere
+    for (double t : {0.0, 0.1, 0.21, 0.5, 0.79, 1.0}) {
+      const Eigen::Quaterniond fast = interpolateRotation(a, b, t);
+      EXPECT_NEAR(fast.norm(), 1.0, 1e-12);
+      const double errorRad = fast.angularDistance(a.slerp(t, b));
+      (trial % 2 == 0 ? worstSmallRad : worstLargeRad) =
+          std::max(trial % 2 == 0 ? worstSmallRad : worstLargeRad, errorRad);
+    }
+    EXPECT_LT(interpolateRotation(a, b, 0.0).angularDistance(a), 1e-7);
+    EXPECT_LT(interpolateRotation(a, b, 1.0).angularDistance(b), 1e-7);
+  }
+  EXPECT_LT(worstSmallRad, 2e-6);
+  EXPECT_LT(worstLargeRad, 1e-7);
+}
+
 }  // namespace
 }  // namespace stepgraph

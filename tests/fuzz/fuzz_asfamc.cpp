@@ -5,10 +5,9 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <string_view>
 
+#include "FuzzRoundTrip.h"
 #include "stepgraph/io/MotionIO.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -26,19 +25,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const stepgraph::io::ParseError&) {
     return 0;
   }
-  const std::string written = stepgraph::io::bvhToString(motion);
-  try {
-    stepgraph::io::LoadOptions same;
-    same.unitScaleM = motion.source().unitScaleM;
-    const stepgraph::Motion back = stepgraph::io::readBvhText(written, "fuzz-written.bvh", same);
-    if (back.frameCount() != motion.frameCount() || back.jointCount() != motion.jointCount()) {
-      std::fprintf(stderr, "round trip changed the motion: %d/%d frames, %d/%d joints\n",
-                   back.frameCount(), motion.frameCount(), back.jointCount(), motion.jointCount());
-      std::abort();
-    }
-  } catch (const stepgraph::io::ParseError& e) {
-    std::fprintf(stderr, "the writer's output does not re-read: %s\n", e.what());
-    std::abort();
-  }
+  stepgraph::fuzz::checkBvhRoundTrip(motion);
   return 0;
 }

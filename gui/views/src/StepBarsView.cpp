@@ -89,14 +89,9 @@ void StepBarsView::setHighlightedTake(int takeIndex) {
 }
 
 bool StepBarsView::setHighlightedTake(const std::string& take) {
-  for (size_t i = 0; i < graph_.takes.size(); ++i) {
-    if (graph_.takes[i].take == take) {
-      setHighlightedTake(static_cast<int>(i));
-      return true;
-    }
-  }
-  setHighlightedTake(-1);
-  return false;
+  const int index = findTake(graph_, take);
+  setHighlightedTake(index);
+  return index >= 0;
 }
 
 bool StepBarsView::shown(StepPanel which) const {

@@ -105,14 +105,9 @@ void VelocityBandView::setHighlightedTake(int takeIndex) {
 }
 
 bool VelocityBandView::setHighlightedTake(const std::string& take) {
-  for (size_t i = 0; i < graph_.takes.size(); ++i) {
-    if (graph_.takes[i].take == take) {
-      setHighlightedTake(static_cast<int>(i));
-      return true;
-    }
-  }
-  setHighlightedTake(-1);
-  return false;
+  const int index = findTake(graph_, take);
+  setHighlightedTake(index);
+  return index >= 0;
 }
 
 int VelocityBandView::plotCount() const {

@@ -22,6 +22,13 @@ Eigen::Vector3d quaternionToEuler(const Eigen::Quaterniond& q, const AxisOrder& 
 /// Rotation about one principal axis (0, 1, 2) by angleRad.
 Eigen::Quaterniond axisRotation(int axis, double angleRad);
 
+/// Slerp from a (t = 0) to b (t = 1), the short way round. Below 3.6 degrees between the two
+/// rotations it normalises the linear blend instead (nlerp): the difference from a true slerp
+/// is then under 2e-6 rad (0.0001 degrees), and it saves the acos and two sines that dominate
+/// synthesis time (adjacent 60 fps frames almost always fall below it).
+Eigen::Quaterniond interpolateRotation(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b,
+                                       double t);
+
 constexpr double kDegToRad = 0.017453292519943295;
 constexpr double kRadToDeg = 57.29577951308232;
 

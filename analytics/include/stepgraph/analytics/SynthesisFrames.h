@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "stepgraph/analytics/Motion.h"
+#include "stepgraph/analytics/Rotation.h"
 
 namespace stepgraph {
 
@@ -30,18 +31,6 @@ std::vector<int> pelvisChain(const Motion& motion);
 /// World position and orientation of the chain's last joint (FK along the chain only).
 void chainPose(const Motion& motion, int frame, const std::vector<int>& chain,
                Eigen::Vector3d& positionM, Eigen::Quaterniond& orientation);
-
-/// Slerp from a (t = 0) to b (t = 1), the short way round. Below 3.6 degrees between the two
-/// rotations it normalises the linear blend instead (nlerp): the difference from a true slerp
-/// is then under 2e-6 rad (0.0001 degrees), and it saves the acos and two sines that dominate
-/// synthesis time (adjacent 60 fps frames almost always fall below it).
-Eigen::Quaterniond interpolateRotation(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b,
-                                       double t);
-
-/// The pose of `motion` at `timeS` (clamped to its duration) into frame `outFrame` of `out`
-/// (same joint layout): translations linearly, rotations with interpolateRotation. The
-/// synthesis' counterpart of Resample.h's sampleFrame.
-void sampleMotion(const Motion& motion, double timeS, Motion& out, int outFrame);
 
 /// "name/name/...": the joint layout by name.
 std::string skeletonSignature(const Skeleton& skeleton);

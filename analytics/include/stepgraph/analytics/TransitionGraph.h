@@ -61,4 +61,12 @@ struct TransitionGraph {
   std::vector<TakeAlignment> takes;  ///< empty for derived graphs
 };
 
+/// Index of `take` (a TakeAlignment::take value) in graph.takes, or -1.
+inline int findTake(const TransitionGraph& graph, const std::string& take) {
+  for (size_t i = 0; i < graph.takes.size(); ++i) {
+    if (graph.takes[i].take == take) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 }  // namespace stepgraph
