@@ -1,8 +1,11 @@
 # Helpers that register one kind of test each (after F3D's per-kind CMake helpers).
 #
-# stepgraph_add_gtest(NAME SOURCES... LIBS...) builds a GoogleTest program and registers its
-# tests with CTest. Every test gets STEPGRAPH_MOCAP_DIR (the shared real takes) and
-# STEPGRAPH_SOURCE_DIR in its environment.
+# stepgraph_add_gtest(NAME SOURCES... LIBS... LABELS...) builds a GoogleTest program and
+# registers each of its tests with CTest under the labels. Where the shared real takes and the
+# source tree are is compiled into stepgraph_test_support (STEPGRAPH_MOCAP_DIR and
+# STEPGRAPH_SOURCE_DIR in the environment override it), so no ENVIRONMENT property is set: a
+# list-valued ENVIRONMENT inside gtest_discover_tests' PROPERTIES splits on ';' and swallows
+# the properties after it (the LABELS were lost that way).
 function(stepgraph_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -10,7 +13,5 @@ function(stepgraph_add_gtest name)
                                         GTest::gtest_main stepgraph_warnings)
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES
-      ENVIRONMENT "STEPGRAPH_MOCAP_DIR=${STEPGRAPH_MOCAP_DIR};STEPGRAPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
-      LABELS "${ARG_LABELS}")
+    PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()

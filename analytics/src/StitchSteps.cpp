@@ -106,10 +106,11 @@ StitchedMotion stitchSteps(const std::vector<StepSegment>& segments, const std::
     };
     copyContacts(seg, local);
     out.supportLevelM[static_cast<size_t>(f)] = level[k];
-    // The level after step k (for the last step: where its final strike lands).
+    // The level after step k (for the last step: where its final strike lands) and before it
+    // (for the first step: where its trailing foot stands, one stair back on regular stairs).
     const double after = k + 1 < n ? level[k + 1] : level[k] + seg.riseM;
-    out.groundLevelM[static_cast<size_t>(f)] =
-        std::min({level[k], after, level[k > 0 ? k - 1 : 0]});
+    const double before = k > 0 ? level[k - 1] : level[k] - seg.riseM;
+    out.groundLevelM[static_cast<size_t>(f)] = std::min({level[k], after, before});
 
     // Inside a seam window: blend the step that ends here (continued past its end) with the
     // step that starts here (started early). Both are real motion from their source takes.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -76,6 +77,20 @@ bool travelsForward(const ClipSource& source, const StepClip& clip) {
   return std::abs(std::atan2(d[axes.lateral], d[axes.forward])) <= 35.0 * M_PI / 180.0;
 }
 
+// A stair step that climbs (or descends) a stair: its support rises (falls) by at least 8 cm
+// from its strike to the next. The last step onto a landing also belongs to stairs_up, but its
+// next strike lands on the same level while the pelvis still rises onto it: chaining it with
+// another step leaves the pelvis 0.2 m too high or drops it at the seam (the body and the
+// support no longer agree), so synthesis prefers real flight steps on stairs. Other actions
+// pass.
+bool climbsWithItsAction(const ClipSource& source, const StepClip& clip) {
+  constexpr double kMinRiseM = 0.08;
+  const double riseM = source.supportAt(clip.endFrame) - source.supportAt(clip.startFrame);
+  if (clip.action == "stairs_up") return riseM >= kMinRiseM;
+  if (clip.action == "stairs_down") return riseM <= -kMinRiseM;
+  return true;
+}
+
 std::vector<std::pair<int, double>> weightedClips(const PlannedStep& step) {
   std::vector<std::pair<int, double>> out;
   if (step.clips.primary >= 0) out.emplace_back(step.clips.primary, step.clips.weight);
@@ -125,7 +140,10 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
     signed char& cached = preferred[clipIndex(clip)];
     if (cached < 0) {
       const ClipSource& source = clips.source(clip.take, clip.mirrored);
-      cached = endsWithOtherFootStrike(source, clip) && travelsForward(source, clip) ? 1 : 0;
+      cached = endsWithOtherFootStrike(source, clip) && travelsForward(source, clip) &&
+                       climbsWithItsAction(source, clip)
+                   ? 1
+                   : 0;
     }
     return cached == 1;
   };

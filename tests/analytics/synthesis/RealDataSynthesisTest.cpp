@@ -119,6 +119,39 @@ TEST(SynthesisRealData, EveryMeasuredTransitionSynthesises) {
   EXPECT_GE(done, 5);
 }
 
+// Up the CMU stairs (subject 14) and down again: every up step climbs a stair with the pelvis
+// (the landing step, whose next strike stays on the same level, once made each chained up
+// step drop its 0.2 m climb back at the seam), and the feet stay on the stairs' treads.
+TEST(SynthesisRealData, StairsClimbWithThePelvisAndKeepFeetOnTheTreads) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const Corpus& c = corpus();
+  ASSERT_NE(c.analysis.table.findGraph("stairs_up", "stairs_down"), nullptr)
+      << describeTablePairs(c.analysis.table);
+  io::DatasetClipProvider provider(c.dataset.takes, c.options);
+  SynthesisRequest r;
+  r.origin = "stairs_up";
+  r.target = "stairs_down";
+  r.vFromMps = 0.34;
+  r.vToMps = 0.37;
+  r.clamp = true;
+  const SynthesisResult result = synthesize(c.analysis.table, r, provider);
+  ASSERT_TRUE(result.metrics.finite);
+  const int up = static_cast<int>(result.motion.upAxis());
+  const auto pelvisHeight = [&](int frame) {
+    return computePose(result.motion, frame).positionsM[0][up];
+  };
+  int upSteps = 0;
+  for (const SynthesizedStep& s : result.steps) {
+    if (s.plan.action != "stairs_up") continue;
+    ++upSteps;
+    EXPECT_GT(pelvisHeight(s.endFrame) - pelvisHeight(s.startFrame), 0.12)
+        << "up step " << s.plan.step << " (frames " << s.startFrame << ".." << s.endFrame << ")";
+  }
+  EXPECT_GE(upSteps, 2);
+  EXPECT_LT(result.metrics.penetrationMaxCm, 3.0);
+  EXPECT_LT(result.metrics.maxSlideCm, 2.0);
+}
+
 TEST(SynthesisRealData, TableOnDiskLoadsClipsAndReportsMovedTakes) {
   STEPGRAPH_REQUIRE_MOCAP();
   const Corpus& c = corpus();
