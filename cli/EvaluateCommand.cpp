@@ -3,6 +3,7 @@
 //   stepgraph evaluate ../shared/mocap/MANIFEST.tsv --out docs/evaluation.md [--json F]
 // Exit codes: 0 when at least one take was evaluated, 1 when none could be, 2 usage error.
 #include <unistd.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -42,6 +43,38 @@ std::string utcNow() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", std::gmtime(&t));
   return buf;
+}
+
+// Which pooled scores are the lowest: equal to 0.5 mm/s (the printed precision) count as tied,
+// so a tie is shown as one rather than won by the first column.
+std::vector<bool> lowest(const std::vector<PooledScore>& pooled) {
+  double min = INFINITY;
+  for (const PooledScore& p : pooled) {
+    if (p.folds > 0 && std::isfinite(p.rmseMps)) min = std::min(min, p.rmseMps);
+  }
+  std::vector<bool> out;
+  for (const PooledScore& p : pooled) {
+    out.push_back(p.folds > 0 && std::isfinite(p.rmseMps) && p.rmseMps <= min + 5e-4);
+  }
+  return out;
+}
+
+/// The hand-written part of an existing report: everything from the marker line on. The
+/// command regenerates what is above it and keeps this, so interpretation survives a rerun
+/// (it says which run it was written from; the reader compares).
+constexpr const char* kHandWrittenMarker =
+    "<!-- Hand-written from here on: `stepgraph evaluate` keeps this part when it rewrites the "
+    "report. -->";
+
+std::string handWrittenPart(const std::string& path) {
+  std::string text;
+  try {
+    text = io::readFileText(path);
+  } catch (const std::exception&) {
+    return {};
+  }
+  const size_t at = text.find(kHandWrittenMarker);
+  return at == std::string::npos ? std::string() : text.substr(at);
 }
 
 std::string markdown(const EvaluationResult& r, const EvaluationOptions& options,
@@ -91,16 +124,15 @@ std::string markdown(const EvaluationResult& r, const EvaluationOptions& options
       md << " |\n";
       return;
     }
-    size_t best = 0;
-    for (size_t k = 1; k < pooled.size(); ++k) {
-      if (pooled[k].rmseMps < pooled[best].rmseMps) best = k;
-    }
     md << "| " << label << " | " << pooled[0].folds << " | " << pooled[0].steps << " |";
+    const std::vector<bool> best = lowest(pooled);
+    std::string bestNames;
     for (size_t k = 0; k < pooled.size(); ++k) {
-      md << " " << (k == best ? "**" : "") << fmt(pooled[k].rmseMps) << (k == best ? "**" : "")
-         << " |";
+      md << " " << (best[k] ? "**" : "") << fmt(pooled[k].rmseMps) << (best[k] ? "**" : "") << " |";
+      if (best[k])
+        bestNames += (bestNames.empty() ? "" : " = ") + std::string(profileKindName(profiles[k]));
     }
-    md << " " << profileKindName(profiles[best]) << " |\n";
+    md << " " << bestNames << " |\n";
   };
   for (const auto& [o, t] : pairs) row(o + ">" + t, o, t);
   row("**all**", "", "");
@@ -110,6 +142,39 @@ std::string markdown(const EvaluationResult& r, const EvaluationOptions& options
     md << " " << profileKindName(profiles[k]) << " " << p.wins << "/" << p.folds << ";";
   }
   md << "\n\n";
+
+  // The shape alone, without the evaluation's clamping and step-count choice.
+  md << "## The profile's shape alone (m/s, pooled over steps)\n\n"
+        "The same folds, with each profile computed directly on the held-out take's own kept "
+        "aligned steps (those the graph without it covers), from the take's own, unclamped, "
+        "first and last velocity there: no action bounds and no nearest-neighbour step count "
+        "stand between the profile and the take. Only folds with at least 3 such steps count "
+        "(with one or two, endpoint and linear both meet every step by construction). This is "
+        "the fairest test of what the mean graph's shape predicts about an unseen take.\n\n";
+  md << "| transition | folds | steps |";
+  for (ProfileKind k : profiles) md << " " << profileKindName(k) << " |";
+  md << " best |\n|---|---:|---:|";
+  for (size_t k = 0; k < profiles.size(); ++k) md << "---:|";
+  md << "---|\n";
+  auto shapeRow = [&](const std::string& label, const std::string& o, const std::string& t) {
+    std::vector<PooledScore> pooled;
+    for (size_t k = 0; k < profiles.size(); ++k) {
+      pooled.push_back(poolShapeScores(r.folds, k, o, t));
+    }
+    if (pooled.empty() || pooled[0].folds == 0) return;
+    md << "| " << label << " | " << pooled[0].folds << " | " << pooled[0].steps << " |";
+    const std::vector<bool> best = lowest(pooled);
+    std::string bestNames;
+    for (size_t k = 0; k < pooled.size(); ++k) {
+      md << " " << (best[k] ? "**" : "") << fmt(pooled[k].rmseMps) << (best[k] ? "**" : "") << " |";
+      if (best[k])
+        bestNames += (bestNames.empty() ? "" : " = ") + std::string(profileKindName(profiles[k]));
+    }
+    md << " " << bestNames << " |\n";
+  };
+  for (const auto& [o, t] : pairs) shapeRow(o + ">" + t, o, t);
+  shapeRow("**all**", "", "");
+  md << "\n";
 
   // Per fold.
   md << "## Per take\n\n| take | transition | real steps | synth steps | v_from -> v_to (m/s) |";
@@ -172,11 +237,16 @@ std::string markdown(const EvaluationResult& r, const EvaluationOptions& options
       }
       md << ")";
     }
-    md << ". This includes the method's showcase walk>run whenever a single take records it.\n";
-    md << "- " << single << " fold(s) keep a single step (the transition's trimmed window is "
-       << "the key step alone): the comparison is then one step whose velocity is both v1 and "
-       << "vn, and the result is decided by the clamping to the remaining takes' bounds, not "
-       << "by the profile's shape.\n";
+    md << ".";
+    if (missing.count("walk>run")) {
+      md << " The method's showcase walk>run is among them: one take records it.";
+    }
+    md << "\n";
+    md << "- " << single << " fold(s) keep a single real step (the transition's trimmed window "
+       << "is the key step alone): one step is compared, whose velocity is both the take's v1 "
+       << "and vn, so these folds say little about a profile's shape; where the synthesis "
+       << "also plans a single step, endpoint and linear ask for the same velocity and differ "
+       << "from the take only by the clamping.\n";
     md << "- " << clampedFolds << " fold(s) had to clamp v1 or vn into the bounds of the "
        << "remaining takes (the held-out take's own velocities lie outside the other takes' "
        << "5th-95th percentile range for the action).\n";
@@ -233,11 +303,28 @@ std::string markdown(const EvaluationResult& r, const EvaluationOptions& options
           "| take | transition | profile | achieved vs real (m/s) | achieved vs wanted (m/s) | "
           "skating mean / max cm (before IK) | seam / interior jump (rad/s) | penetration (cm) | "
           "ms |\n|---|---|---|---:|---:|---|---|---:|---:|\n";
+    // Sums per (transition, profile) and per profile; seam jumps only over motions that have
+    // a seam (one-step motions have none, and averaging in their 0 would flatter the seams).
     struct Sum {
       double skate = 0, maxSkate = 0, before = 0, seam = 0, interior = 0, maxPen = 0, ms = 0;
-      int n = 0;
+      int n = 0, withSeams = 0, roughSeams = 0;
+      void add(const ProfileScore& s) {
+        skate += s.skatingMeanCm;
+        maxSkate = std::max(maxSkate, s.skatingMaxCm);
+        before += s.skatingBeforeIkMeanCm;
+        maxPen = std::max(maxPen, s.penetrationMaxCm);
+        ms += s.milliseconds;
+        ++n;
+        if (s.syntheticSteps >= 2) {
+          seam += s.seamJumpRadPs;
+          interior += s.interiorJumpRadPs;
+          ++withSeams;
+          if (s.seamJumpRadPs > s.interiorJumpRadPs) ++roughSeams;
+        }
+      }
     };
     std::map<ProfileKind, Sum> sums;
+    std::map<std::pair<std::string, ProfileKind>, Sum> byTransition;
     for (const FoldResult& f : r.folds) {
       for (const ProfileScore& s : f.scores) {
         if (!s.synthesised) continue;
@@ -245,32 +332,36 @@ std::string markdown(const EvaluationResult& r, const EvaluationOptions& options
            << profileKindName(s.kind) << " | " << fmt(s.achievedRmseMps) << " | "
            << fmt(s.velocityErrorRmseMps) << " | " << fmt(s.skatingMeanCm, 2) << " / "
            << fmt(s.skatingMaxCm, 2) << " (" << fmt(s.skatingBeforeIkMeanCm, 1) << ") | "
-           << fmt(s.seamJumpRadPs, 1) << " / " << fmt(s.interiorJumpRadPs, 1) << " | "
-           << fmt(s.penetrationMaxCm, 2) << " | " << fmt(s.milliseconds, 1) << " |\n";
-        Sum& sum = sums[s.kind];
-        sum.skate += s.skatingMeanCm;
-        sum.maxSkate = std::max(sum.maxSkate, s.skatingMaxCm);
-        sum.before += s.skatingBeforeIkMeanCm;
-        sum.seam += s.seamJumpRadPs;
-        sum.interior += s.interiorJumpRadPs;
-        sum.maxPen = std::max(sum.maxPen, s.penetrationMaxCm);
-        sum.ms += s.milliseconds;
-        ++sum.n;
+           << (s.syntheticSteps >= 2 ? fmt(s.seamJumpRadPs, 1) : std::string("no seam")) << " / "
+           << fmt(s.interiorJumpRadPs, 1) << " | " << fmt(s.penetrationMaxCm, 2) << " | "
+           << fmt(s.milliseconds, 1) << " |\n";
+        sums[s.kind].add(s);
+        byTransition[{f.origin + ">" + f.target, s.kind}].add(s);
       }
     }
-    md << "\n### Summary per profile\n\n| profile | motions | skating mean (cm/contact) | "
-          "largest contact slide (cm) | mean before the foot lock (cm) | seam jump (rad/s, "
-          "mean) | interior jump (rad/s, mean) | deepest penetration (cm) | ms per synthesis "
-          "(mean) |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    md << "\n### Summary per transition and profile\n\n"
+          "Seam and interior jumps are means over the motions with at least one seam; *rough "
+          "seams* counts those whose largest seam jump exceeds the largest jump inside their "
+          "clips.\n\n| transition | profile | motions | with seams | skating mean (cm/contact) | "
+          "largest contact slide (cm) | mean before the foot lock (cm) | seam jump (rad/s) | "
+          "interior jump (rad/s) | rough seams | deepest penetration (cm) | ms per synthesis "
+          "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    auto summaryRow = [&](const std::string& label, ProfileKind k, const Sum& sum) {
+      const double n = sum.n;
+      const double seams = sum.withSeams;
+      md << "| " << label << " | " << profileKindName(k) << " | " << sum.n << " | " << sum.withSeams
+         << " | " << fmt(sum.skate / n, 2) << " | " << fmt(sum.maxSkate, 2) << " | "
+         << fmt(sum.before / n, 1) << " | "
+         << (sum.withSeams ? fmt(sum.seam / seams, 1) : std::string("n/a")) << " | "
+         << (sum.withSeams ? fmt(sum.interior / seams, 1) : std::string("n/a")) << " | "
+         << sum.roughSeams << " | " << fmt(sum.maxPen, 2) << " | " << fmt(sum.ms / n, 1) << " |\n";
+    };
+    for (const auto& [pair, sum] : byTransition) {
+      if (sum.n > 0) summaryRow(pair.first, pair.second, sum);
+    }
     for (ProfileKind k : profiles) {
       const auto it = sums.find(k);
-      if (it == sums.end() || it->second.n == 0) continue;
-      const Sum& sum = it->second;
-      const double n = sum.n;
-      md << "| " << profileKindName(k) << " | " << sum.n << " | " << fmt(sum.skate / n, 2) << " | "
-         << fmt(sum.maxSkate, 2) << " | " << fmt(sum.before / n, 1) << " | " << fmt(sum.seam / n, 1)
-         << " | " << fmt(sum.interior / n, 1) << " | " << fmt(sum.maxPen, 2) << " | "
-         << fmt(sum.ms / n, 1) << " |\n";
+      if (it != sums.end() && it->second.n > 0) summaryRow("**all**", k, it->second);
     }
     md << "\nTimes include the first loads of clip sources (resampling, mirroring, contact "
           "detection), which later syntheses find cached; bench/bench_synth times a synthesis "
@@ -318,6 +409,9 @@ nlohmann::ordered_json toJson(const EvaluationResult& r) {
     fold["graph_available"] = f.graphAvailable;
     fold["derived_graph"] = f.derivedGraph;
     fold["clamped"] = f.clamped;
+    fold["real_steps"] = f.realSteps;
+    fold["v_from_mps"] = num(f.vFromMps);
+    fold["v_to_mps"] = num(f.vToMps);
     fold["aligned_steps"] = f.alignedSteps;
     fold["real_mps"] = f.realMps;
     fold["note"] = f.note;
@@ -329,9 +423,16 @@ nlohmann::ordered_json toJson(const EvaluationResult& r) {
       score["wanted_mps"] = nlohmann::ordered_json::array();
       for (double v : s.wantedMps) score["wanted_mps"].push_back(num(v));
       score["rmse_mps"] = num(s.rmseMps);
+      score["first_step_error_mps"] = num(s.firstErrorMps);
+      score["last_step_error_mps"] = num(s.lastErrorMps);
+      score["shape_rmse_mps"] = num(s.shapeRmseMps);
+      score["shape_steps"] = s.shapeSteps;
       score["synthetic_steps"] = s.syntheticSteps;
       score["synthesised"] = s.synthesised;
       score["achieved_rmse_mps"] = num(s.achievedRmseMps);
+      score["achieved_vs_wanted_rmse_mps"] = num(s.velocityErrorRmseMps);
+      score["skating_before_ik_mean_cm"] = num(s.skatingBeforeIkMeanCm);
+      score["milliseconds"] = num(s.milliseconds);
       score["skating_mean_cm"] = num(s.skatingMeanCm);
       score["skating_max_cm"] = num(s.skatingMaxCm);
       score["seam_jump_radps"] = num(s.seamJumpRadPs);
@@ -378,7 +479,10 @@ int runEvaluate(const EvaluateArgs& args) {
     if (!f.scores.empty() && f.scores[0].planned) ++evaluated;
   }
   try {
-    io::writeFileAtomic(args.out, markdown(result, options, args, dataset, seconds));
+    const std::string kept = handWrittenPart(args.out);
+    io::writeFileAtomic(args.out,
+                        markdown(result, options, args, dataset, seconds) + "\n" +
+                            (kept.empty() ? std::string(kHandWrittenMarker) + "\n" : kept));
     if (!args.json.empty()) io::writeFileAtomic(args.json, toJson(result).dump(2) + "\n");
   } catch (const std::exception& e) {
     std::cerr << "stepgraph evaluate: " << e.what() << "\n";

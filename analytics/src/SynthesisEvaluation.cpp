@@ -21,9 +21,33 @@ double rmse(const std::vector<double>& a, const std::vector<double>& b) {
   return std::sqrt(sum / static_cast<double>(a.size()));
 }
 
+// The profile on the take's own steps (see ProfileScore::shapeRmseMps).
+void scoreShape(const TransitionGraph& graph, const FoldResult& fold, ProfileKind kind,
+                ProfileScore& score) {
+  std::vector<double> means, real;
+  for (size_t i = 0; i < fold.alignedSteps.size(); ++i) {
+    for (const GraphPoint& p : graph.points) {
+      if (p.alignedStep != fold.alignedSteps[i]) continue;
+      means.push_back(p.meanMps);
+      real.push_back(fold.realMps[i]);
+    }
+  }
+  score.shapeSteps = static_cast<int>(real.size());
+  if (real.size() < 3) return;
+  try {
+    const VelocityProfile profile = computeVelocityProfile(means, real.front(), real.back(), kind);
+    score.shapeRmseMps = rmse(profile.speedsMps, real);
+  } catch (const std::exception&) {
+    score.shapeRmseMps = NAN;
+  }
+}
+
 void scoreProfile(const LookupTable& table, const FoldResult& fold, ProfileKind kind,
                   ClipProvider& clips, const EvaluationOptions& options, ProfileScore& score) {
   score.kind = kind;
+  if (const TransitionGraph* graph = table.findGraph(fold.origin, fold.target)) {
+    scoreShape(*graph, fold, kind, score);
+  }
   SynthesisRequest request;
   request.origin = fold.origin;
   request.target = fold.target;
@@ -199,6 +223,31 @@ PooledScore poolScores(const std::vector<FoldResult>& folds, size_t profileIndex
     for (size_t k = 0; k < fold.scores.size(); ++k) {
       if (k != profileIndex && fold.scores[k].planned &&
           fold.scores[k].rmseMps < s.rmseMps - 1e-12) {
+        best = false;
+      }
+    }
+    if (best) ++pooled.wins;
+  }
+  if (pooled.steps > 0) pooled.rmseMps = std::sqrt(sum / pooled.steps);
+  return pooled;
+}
+
+PooledScore poolShapeScores(const std::vector<FoldResult>& folds, size_t profileIndex,
+                            const std::string& origin, const std::string& target) {
+  PooledScore pooled;
+  double sum = 0.0;
+  for (const FoldResult& fold : folds) {
+    if (!origin.empty() && (fold.origin != origin || fold.target != target)) continue;
+    if (profileIndex >= fold.scores.size()) continue;
+    const ProfileScore& s = fold.scores[profileIndex];
+    if (!std::isfinite(s.shapeRmseMps)) continue;
+    sum += s.shapeRmseMps * s.shapeRmseMps * s.shapeSteps;
+    pooled.steps += s.shapeSteps;
+    ++pooled.folds;
+    bool best = true;
+    for (size_t k = 0; k < fold.scores.size(); ++k) {
+      if (k != profileIndex && std::isfinite(fold.scores[k].shapeRmseMps) &&
+          fold.scores[k].shapeRmseMps < s.shapeRmseMps - 1e-12) {
         best = false;
       }
     }

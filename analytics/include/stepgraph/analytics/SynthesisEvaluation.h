@@ -5,6 +5,7 @@
 // velocities, and compare the per-step velocity profile with the take's (RMSE, m/s), for each
 // profile (endpoint, literal, linear), together with the motion's quality metrics.
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -21,6 +22,13 @@ struct ProfileScore {
   double rmseMps = 0.0;           ///< profile vs the real take over the compared steps
   double firstErrorMps = 0.0, lastErrorMps = 0.0;  ///< at the first and last compared step
   int syntheticSteps = 0;  ///< steps the synthesis chose (nearest neighbour)
+  /// The profile's shape alone: computed on the take's own kept aligned steps that the graph
+  /// without it covers, from the take's own, unclamped, first and last velocity there. No
+  /// bounds and no nearest-neighbour step count come between the profile and the take, so
+  /// this isolates what the mean graph's shape predicts (NAN when fewer than 3 steps are
+  /// covered: with one or two, endpoint and linear both meet every step by construction).
+  double shapeRmseMps = NAN;
+  int shapeSteps = 0;
   // Motion (when synthesised):
   bool synthesised = false;
   double achievedRmseMps = 0.0;       ///< achieved (motion) vs the real take, compared steps
@@ -74,6 +82,9 @@ struct PooledScore {
   int steps = 0, folds = 0;
   int wins = 0;  ///< folds where this profile's RMSE is the lowest of all profiles
 };
+/// `shape`: pool ProfileScore::shapeRmseMps (over the folds that have it) instead.
+PooledScore poolShapeScores(const std::vector<FoldResult>& folds, size_t profileIndex,
+                            const std::string& origin = {}, const std::string& target = {});
 PooledScore poolScores(const std::vector<FoldResult>& folds, size_t profileIndex,
                        const std::string& origin = {}, const std::string& target = {});
 
