@@ -253,8 +253,9 @@ std::string markdown(const EvaluationResult& r, const EvaluationOptions& options
     if (derived) md << "- " << derived << " fold(s) used a derived (inverted) graph.\n";
     if (!worstLiteralFold.empty()) {
       md << "- literal's largest RMSE, " << fmt(worstLiteral) << " m/s on " << worstLiteralFold
-         << ", is equation (1) itself: |v1_mean - vn_mean| is nearly zero on that graph, so "
-            "lambda explodes (docs/method.md, Synthesis).\n";
+         << ", comes from equation (1) itself: it scales the whole graph by lambda = |v1 - vn| "
+            "/ |v1_mean - vn_mean|, which is large where the graph's ends lie close together, "
+            "and it cannot meet both requested velocities (docs/method.md, Synthesis).\n";
     }
     md << "\n";
   }

@@ -8,8 +8,16 @@
 namespace stepgraph {
 
 int findKeyStep(const std::vector<Step>& steps, KeyExtreme extreme) {
+  // A step from rest (the take's first, out of standing) is gait initiation, not part of the
+  // locomotion transition Table I characterises: as the slowest step of any take that starts
+  // standing it would become every minimum-key transition's key (the stair takes' climb would
+  // align on the first step instead of the turn at the top). It is the key only when the
+  // window holds nothing else.
+  bool others = false;
+  for (const Step& s : steps) others = others || !s.fromRest;
   int best = -1;
   for (size_t i = 0; i < steps.size(); ++i) {
+    if (others && steps[i].fromRest) continue;
     const double v = steps[i].speedMps;
     if (best < 0) {
       best = static_cast<int>(i);

@@ -54,6 +54,8 @@ const std::vector<NumberParam>& numberParams() {
        [](StepConfig& c) -> double& { return c.classes.stairMinRootRiseM; }},
       {"min_strike_separation_s", [](StepConfig& c) -> double& { return c.minStrikeSeparationS; }},
       {"min_flight_s", [](StepConfig& c) -> double& { return c.minFlightS; }},
+      {"min_stand_before_first_step_s",
+       [](StepConfig& c) -> double& { return c.minStandBeforeFirstStepS; }},
   };
   return params;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "StepSignals.h"
@@ -65,6 +66,43 @@ std::vector<Strike> findStrikes(const FootContacts& contacts, int separationFram
   return merged;
 }
 
+// The start of a step from rest before the first strike (StepConfig::minStandBeforeFirstStepS):
+// the frame the striking foot lifted off, with the other foot as the stance foot, when both had
+// been planted and the root nearly still (on average) for long enough before it. Nothing for a take
+// that starts in motion or with a jump (the stance foot must carry most of the step).
+std::optional<Strike> restStart(const FootContacts& contacts, const Strike& first,
+                                const std::vector<double>& rootSpeedMps, double minStandS,
+                                double dt) {
+  if (!(minStandS > 0.0) || first.bilateral) return std::nullopt;
+  const Foot swing = first.foot;
+  const Foot stance = swing == Foot::Left ? Foot::Right : Foot::Left;
+  const ContactInterval* lifted = nullptr;
+  for (const ContactInterval& c : contacts.intervals(swing)) {
+    if (c.last < first.frame) lifted = &c;
+  }
+  if (lifted == nullptr) return std::nullopt;
+  const int liftOff = lifted->last + 1;
+  const int standFrames = static_cast<int>(std::lround(minStandS / dt));
+  const int standStart = liftOff - standFrames;
+  if (standStart < 0 || lifted->first > standStart) return std::nullopt;
+  const ContactInterval* support = nullptr;
+  for (const ContactInterval& c : contacts.intervals(stance)) {
+    if (c.first <= standStart && c.last >= liftOff) support = &c;
+  }
+  if (support == nullptr) return std::nullopt;
+  const auto& stanceFlags = stance == Foot::Left ? contacts.left : contacts.right;
+  int planted = 0;
+  for (int f = liftOff; f < first.frame; ++f) planted += stanceFlags[static_cast<size_t>(f)] != 0;
+  if (planted < 0.8 * (first.frame - liftOff)) return std::nullopt;
+  // Nearly still on average: the weight shift onto the stance foot just before the lift-off
+  // already moves the root (up to about 0.3 m/s in the CMU stand > walk takes).
+  constexpr double kStillMeanMps = 0.25;
+  double sum = 0.0;
+  for (int f = standStart; f < liftOff; ++f) sum += rootSpeedMps[static_cast<size_t>(f)];
+  if (sum / standFrames > kStillMeanMps) return std::nullopt;
+  return Strike{liftOff, stance, support->levelM, support->levelM, false};
+}
+
 }  // namespace
 
 void validateStepConfig(const StepConfig& config) {
@@ -75,6 +113,9 @@ void validateStepConfig(const StepConfig& config) {
   }
   if (!(config.minFlightS > 0.0))
     throw std::invalid_argument("step config: min_flight_s must be > 0");
+  if (!(config.minStandBeforeFirstStepS >= 0.0)) {
+    throw std::invalid_argument("step config: min_stand_before_first_step_s must be >= 0");
+  }
 }
 
 TakeSteps detectSteps(const Motion& motion, const StepConfig& config) {
@@ -120,7 +161,22 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
   };
 
   const int separation = static_cast<int>(std::lround(config.minStrikeSeparationS / dt));
-  const std::vector<Strike> strikes = findStrikes(out.contacts, separation);
+  std::vector<Strike> strikes = findStrikes(out.contacts, separation);
+  bool startsFromRest = false;
+  if (!strikes.empty()) {
+    const Strike& first = strikes.front();
+    const auto rest =
+        restStart(out.contacts, first, rootSpeed, config.minStandBeforeFirstStepS, dt);
+    // A step goes somewhere: a foot lifted and put down where it was (balancing, shuffling)
+    // is not a step from rest.
+    constexpr double kMinStepFromRestM = 0.15;
+    if (rest &&
+        (footPoint(first.foot, first.frame) - footPoint(first.foot, rest->frame - 1)).norm() >=
+            kMinStepFromRestM) {
+      strikes.insert(strikes.begin(), *rest);
+      startsFromRest = true;
+    }
+  }
   const int minFlightFrames =
       std::max(1, static_cast<int>(std::ceil(config.minFlightS / dt - 1e-9)));
   const auto& left = out.contacts.left;
@@ -134,6 +190,7 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
     s.foot = a.foot;
     s.endFoot = b.foot;
     s.bilateralStrike = a.bilateral;
+    s.fromRest = startsFromRest && i == 0;
     s.startFrame = a.frame;
     s.endFrame = b.frame;
     s.startS = a.frame * dt;

@@ -23,14 +23,20 @@ TEST(ParallelFor, RunsEveryIndexExactlyOnce) {
 }
 
 TEST(ParallelFor, RethrowsTheFirstErrorAfterJoining) {
-  std::atomic<int> started{0};
-  EXPECT_THROW(parallelFor(10000, 3,
-                           [&](int i) {
-                             ++started;
-                             if (i == 17) throw std::runtime_error("take 17 is bad");
-                           }),
-               std::runtime_error);
-  EXPECT_LT(started.load(), 10000) << "work stops being handed out after a failure";
+  for (int threads : {1, 3}) {
+    std::atomic<int> started{0};
+    EXPECT_THROW(parallelFor(10000, threads,
+                             [&](int i) {
+                               ++started;
+                               if (i == 17) throw std::runtime_error("take 17 is bad");
+                             }),
+                 std::runtime_error)
+        << threads << " threads";
+    // One thread hands out indices in order, so it stops right after the failure. (With more,
+    // the others may finish every index before the failing one is noticed: only the rethrow
+    // is certain.)
+    if (threads == 1) EXPECT_EQ(started.load(), 18);
+  }
 }
 
 }  // namespace

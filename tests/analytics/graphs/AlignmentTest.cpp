@@ -44,6 +44,17 @@ TEST(FindKeyStep, TiesGoToTheEarliestStep) {
   EXPECT_EQ(findKeyStep(t.windowSteps, KeyExtreme::Min), 0);
 }
 
+// The step from rest is gait initiation: never the key while the window has other steps (a
+// stair climb from standing would otherwise align on its first, slowest step).
+TEST(FindKeyStep, StepFromRestIsNotTheKeyUnlessAlone) {
+  auto t = makeTake("stairs", {0.07, 0.33, 0.35, 0.21, 0.40});
+  t.windowSteps.front().fromRest = true;
+  EXPECT_EQ(findKeyStep(t.windowSteps, KeyExtreme::Min), 3);
+  EXPECT_EQ(findKeyStep(t.windowSteps, KeyExtreme::Max), 4);
+  t.windowSteps.resize(1);
+  EXPECT_EQ(findKeyStep(t.windowSteps, KeyExtreme::Min), 0);
+}
+
 TEST(FindKeyStep, EmptyWindowHasNoKey) {
   EXPECT_EQ(findKeyStep({}, KeyExtreme::Max), -1);
   EXPECT_THROW(alignTake(TransitionTake{}, KeyExtreme::Max), std::invalid_argument);

@@ -32,6 +32,13 @@ struct StepConfig {
   /// A step has a flight phase when neither foot is in contact for at least this long: one
   /// frame at 30 fps, two at 60 fps, so a single-frame gap at a strike is not a flight.
   double minFlightS = 0.03;
+  /// A take that starts standing gets a first step from rest: from the frame the first
+  /// swinging foot lifts off to its strike. Standing means both feet planted and the root
+  /// (horizontally) under 0.25 m/s on average for at least this long before the lift-off; 0
+  /// turns it off.
+  /// Without it a stand > walk take's first measured step is already a walking one (strike to
+  /// strike), and its graph never starts from rest.
+  double minStandBeforeFirstStepS = 0.5;
 };
 
 /// A stretch of frames with neither foot in contact (at least StepConfig::minFlightS long),

@@ -29,7 +29,7 @@ ActionClass actionClassFromName(const std::string& name);  ///< Unknown when not
 struct Step {
   int index = 0;           ///< 0-based within the take, before alignment
   Foot foot = Foot::Left;  ///< the foot that strikes at the start of the step
-  int startFrame = 0;      ///< strike frame, analysis frames (after resampling)
+  int startFrame = 0;      ///< strike frame (lift-off for a step from rest), analysis frames
   int endFrame = 0;        ///< next strike frame (exclusive end of the step)
   double startS = 0.0;     ///< seconds from the analysed motion's frame 0
   double endS = 0.0;
@@ -43,7 +43,10 @@ struct Step {
   ActionClass actionClass = ActionClass::Unknown;
 
   // Added by the step detector (StepDetection.h); the fields above are the paper's measures.
-  Foot endFoot = Foot::Right;    ///< the foot that strikes at endFrame (== foot for a hop)
+  Foot endFoot = Foot::Right;  ///< the foot that strikes at endFrame (== foot for a hop)
+  /// The take's first step, from standing: it starts when the swinging foot lifts off, not at
+  /// a strike; `foot` is the stance foot, planted since before the take's step began.
+  bool fromRest = false;
   bool bilateralStrike = false;  ///< both feet struck together at startFrame (two-footed landing)
   double flightS = 0.0;          ///< total time inside the step with neither foot in contact
   double rootApexRiseM = 0.0;    ///< highest root height inside the step minus that at the strike
