@@ -306,6 +306,40 @@ TEST(ConstructedGait, FootHeldStillInTheAirIsNotAContact) {
   EXPECT_NE(t.warnings.back().find("no steps"), std::string::npos);
 }
 
+// Standing for a second, then walking off: the first step starts when the left foot lifts
+// (frame 60), with the right as its stance foot, and ends at the left strike; then strike to
+// strike. The same take starting in motion (no standing) gets no step from rest.
+TEST(ConstructedGait, WalkingOffFromStandingStartsWithAStepFromRest) {
+  test::GaitSpec spec;
+  spec.frameTimeS = 1.0 / 60.0;
+  spec.frames = 200;
+  // Still until the lift-off at frame 60, then 0.9 m/s along +Z.
+  spec.rootM = [](double t) { return Eigen::Vector3d(0.0, 0.95, 0.9 * std::max(0.0, t - 1.0)); };
+  spec.left.push_back({-10, 59, {0.1, 0.08, 0.0}});
+  spec.left.push_back({90, 140, {0.1, 0.08, 0.55}});
+  spec.right.push_back({-10, 100, {-0.1, 0.08, 0.0}});
+  spec.right.push_back({130, 300, {-0.1, 0.08, 1.0}});
+  const Motion motion = test::buildGait(spec);
+  const TakeSteps t = detectSteps(motion);
+  SCOPED_TRACE(describe(t));
+  ASSERT_GE(t.steps.size(), 2u);
+  const Step& first = t.steps.front();
+  EXPECT_TRUE(first.fromRest);
+  EXPECT_NEAR(first.startFrame, 60, 3) << "the left foot's lift-off";
+  EXPECT_NEAR(first.endFrame, 90, 3) << "the left strike";
+  EXPECT_EQ(first.foot, Foot::Right) << "the stance foot";
+  EXPECT_EQ(first.endFoot, Foot::Left);
+  EXPECT_FALSE(t.steps[1].fromRest);
+  EXPECT_NEAR(t.steps[1].startFrame, 90, 3);
+
+  StepConfig off;
+  off.minStandBeforeFirstStepS = 0.0;
+  const TakeSteps without = detectSteps(motion, off);
+  ASSERT_FALSE(without.steps.empty());
+  EXPECT_FALSE(without.steps.front().fromRest);
+  EXPECT_EQ(without.steps.size() + 1, t.steps.size());
+}
+
 TEST(ConstructedGait, StandingStillHasContactsButNoSteps) {
   test::GaitSpec spec;
   spec.frames = 180;

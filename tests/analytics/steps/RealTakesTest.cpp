@@ -132,6 +132,32 @@ TEST(RealTakes, RunningAndJoggingCadenceAndAlternation) {
   }
 }
 
+// The CMU takes that start standing (16_31, 16_32: stand > walk) begin with a step from rest,
+// slower than their walk; those that start in motion (16_15, a steady walk) do not.
+TEST(RealTakes, TakesThatStartStandingBeginWithAStepFromRest) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  std::vector<test::ManifestTake> takes;
+  for (const auto& t : test::manifestTakes()) {
+    if (t.file == "cmu_asfamc/16/16_31.amc" || t.file == "cmu_asfamc/16/16_32.amc" ||
+        t.file == "cmu_asfamc/16/16_15.amc") {
+      takes.push_back(t);
+    }
+  }
+  ASSERT_EQ(takes.size(), 3u);
+  for (const Analysed& a : analyse(takes)) {
+    SCOPED_TRACE(takeSummary(a.file, a.steps));
+    ASSERT_GE(a.steps.steps.size(), 3u);
+    const Step& first = a.steps.steps.front();
+    if (a.file == "cmu_asfamc/16/16_15.amc") {
+      EXPECT_FALSE(first.fromRest);
+      continue;
+    }
+    EXPECT_TRUE(first.fromRest);
+    EXPECT_LT(first.speedMps, 0.7);
+    EXPECT_GT(a.steps.steps[2].speedMps, first.speedMps + 0.4) << "it walks off faster";
+  }
+}
+
 TEST(RealTakes, JumpTakesShowAFlightPhase) {
   STEPGRAPH_REQUIRE_MOCAP();
   std::vector<test::ManifestTake> takes;
