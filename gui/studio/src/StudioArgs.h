@@ -12,8 +12,10 @@ namespace stepgraph::studio {
 /// A synthesis request from the command line: "walk>run:1.2:3.8[:profile]".
 struct SynthRequest {
   QString origin, target;
-  std::optional<double> vFromMps, vToMps;  ///< default: the middle of each action's bounds
-  QString profile;                         ///< empty: the panel's default
+  /// Default: the graph's first (last) mean step velocity, clamped into the origin's (target's)
+  /// bounds (SynthesisPanel::defaultVelocityMps).
+  std::optional<double> vFromMps, vToMps;
+  QString profile;  ///< empty: the panel's default
 };
 
 struct StudioArgs {

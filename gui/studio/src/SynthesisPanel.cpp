@@ -96,6 +96,8 @@ SynthesisPanel::SynthesisPanel(QWidget* parent) : QWidget(parent) {
 void SynthesisPanel::setTable(const LookupTable* table) {
   const QString oldOrigin = origin(), oldTarget = target();
   table_ = table;
+  // A new table (a re-run analysis) has new graphs: the velocities start from them again.
+  defaultsOrigin_.clear(), defaultsTarget_.clear();
   hasResult_ = false;
   exportBvh_->setEnabled(false);
   exportReport_->setEnabled(false);
@@ -170,10 +172,16 @@ void SynthesisPanel::updateBounds() {
     from_->clearBounds();
     to_->clearBounds();
     pairNote_->clear();
+    defaultsOrigin_.clear(), defaultsTarget_.clear();
     return;
   }
-  auto bounds = [this, graph](const std::string& action, VelocityControl* control,
-                              bool originSide) {
+  // A newly chosen pair starts from what its own graph measured; the same pair chosen again
+  // (the window follows a finished synthesis) keeps the user's velocities. Several pairs share
+  // an origin's bounds, so unchanged bounds are no sign of an unchanged pair.
+  const bool newPair = origin() != defaultsOrigin_ || target() != defaultsTarget_;
+  defaultsOrigin_ = origin(), defaultsTarget_ = target();
+  auto bounds = [this, graph, newPair](const std::string& action, VelocityControl* control,
+                                       bool originSide) {
     const auto it = table_->bounds.find(action);
     double lo = 0.0, hi = 0.0;
     int count = 0;
@@ -184,13 +192,10 @@ void SynthesisPanel::updateBounds() {
       const GraphPoint& p = originSide ? graph->points.front() : graph->points.back();
       lo = p.minMps, hi = p.maxMps, count = p.count;
     }
-    const bool fresh = !control->isEnabled() || control->minMps() != lo || control->maxMps() != hi;
     control->setBounds(lo, hi, count);
-    if (fresh && !graph->points.empty()) {
-      // Start from what the graph measured at that end of the transition.
-      const GraphPoint& p = originSide ? graph->points.front() : graph->points.back();
+    if (newPair && !graph->points.empty()) {
       const QSignalBlocker block(control);
-      control->setValueMps(std::clamp(p.meanMps, control->minMps(), control->maxMps()));
+      control->setValueMps(defaultVelocityMps(*table_, *graph, originSide));
     }
   };
   bounds(graph->origin, from_, true);
@@ -202,6 +207,16 @@ void SynthesisPanel::updateBounds() {
   if (graph->derived)
     note += tr(", derived from %1").arg(QString::fromStdString(graph->derivedFrom));
   pairNote_->setText(note);
+}
+
+double SynthesisPanel::defaultVelocityMps(const LookupTable& table, const TransitionGraph& graph,
+                                          bool originSide) {
+  if (graph.points.empty()) return 0.0;
+  const GraphPoint& p = originSide ? graph.points.front() : graph.points.back();
+  const auto it = table.bounds.find(originSide ? graph.origin : graph.target);
+  if (it == table.bounds.end()) return std::clamp(p.meanMps, p.minMps, p.maxMps);
+  return std::clamp(p.meanMps, std::min(it->second.minMps, it->second.maxMps),
+                    std::max(it->second.minMps, it->second.maxMps));
 }
 
 void SynthesisPanel::setVelocities(std::optional<double> vFromMps, std::optional<double> vToMps) {

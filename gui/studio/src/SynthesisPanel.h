@@ -29,11 +29,19 @@ class SynthesisPanel : public QWidget {
   void setTable(const LookupTable* table);
   /// Chooses the pair (false when the table has no such graph).
   bool setTransition(const QString& origin, const QString& target);
+  /// Sets either velocity (nullopt keeps it). Choosing a new pair resets both to
+  /// defaultVelocityMps of its graph.
   void setVelocities(std::optional<double> vFromMps, std::optional<double> vToMps);
   bool setProfile(const QString& name);
   void setBesideNearest(bool on);
   bool besideNearest() const;
   bool liveUpdate() const;
+
+  /// The velocity a newly chosen pair starts from: the graph's first (origin side) or last
+  /// (target side) mean step velocity, what the captures measured at that end of the
+  /// transition, clamped into that action's bounds.
+  static double defaultVelocityMps(const LookupTable& table, const TransitionGraph& graph,
+                                   bool originSide);
 
   /// The request as currently entered (nullopt without a valid pair).
   std::optional<SynthesisRequest> request() const;
@@ -77,6 +85,7 @@ class SynthesisPanel : public QWidget {
   QPushButton* exportReport_ = nullptr;
   QTextBrowser* summary_ = nullptr;
   bool hasResult_ = false;
+  QString defaultsOrigin_, defaultsTarget_;  ///< the pair the velocities were last reset for
 };
 
 }  // namespace stepgraph::studio

@@ -100,6 +100,7 @@ class StudioTest : public QObject {
   void clickingStepSeeksPlayback();
   void cameraFollowsOrStaysFree();
   void synthesisShowsOverlayAndPlays();
+  void synthesisStartsFromSelectedGraph();
   void sliderDragUpdatesPreviewLive();
   void exportsChartsTableFrameBvhAndReport();
   void badFileIsListedOthersLoad();
@@ -386,6 +387,54 @@ void StudioTest::synthesisShowsOverlayAndPlays() {
   const auto failed = runSynthesis(window->session(), unknown);
   QVERIFY(!failed->result);
   QVERIFY2(failed->error.contains("walk>run"), qPrintable(failed->error));
+}
+
+void StudioTest::synthesisStartsFromSelectedGraph() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  const LookupTable& table = window->session()->table();
+  const TransitionGraph* runStop = table.findGraph("run", "stop");
+  const TransitionGraph* runStand = table.findGraph("run", "stand");
+  QVERIFY(runStop && runStand);
+  // The two run pairs start at different velocities (4.26 and 3.26 m/s in the samples): the
+  // origin velocity must follow the pair, not the first pair chosen with that origin.
+  // The graph's mean at that end, clamped into the action's bounds.
+  auto expected = [&table](const TransitionGraph& g, bool originSide) {
+    const GraphPoint& p = originSide ? g.points.front() : g.points.back();
+    const auto it = table.bounds.find(originSide ? g.origin : g.target);
+    return it == table.bounds.end() ? p.meanMps
+                                    : std::clamp(p.meanMps, it->second.minMps, it->second.maxMps);
+  };
+  const double runStopFrom = expected(*runStop, true);
+  const double runStopTo = expected(*runStop, false);
+  const double runStandFrom = expected(*runStand, true);
+  QVERIFY(std::abs(runStopFrom - runStandFrom) > 0.5);
+  QCOMPARE(SynthesisPanel::defaultVelocityMps(table, *runStop, true), runStopFrom);
+
+  SynthesisPanel* panel = window->synthesisPanel();
+  QVERIFY(window->selectTransition("run", "stand"));
+  QVERIFY(std::abs(panel->fromControl()->valueMps() - runStandFrom) < 0.006);
+  QVERIFY(window->selectTransition("run", "stop"));
+  QVERIFY(std::abs(panel->fromControl()->valueMps() - runStopFrom) < 0.006);
+  QVERIFY(std::abs(panel->toControl()->valueMps() - runStopTo) < 0.006);
+  // The same pair chosen again keeps what the user entered.
+  panel->setVelocities(4.0, std::nullopt);
+  QVERIFY(panel->setTransition("run", "stop"));
+  QVERIFY(std::abs(panel->fromControl()->valueMps() - 4.0) < 0.006);
+
+  // --synthesize without velocities, on a fresh window (run > stand is not the first graph).
+  auto fresh = std::make_unique<MainWindow>(false);
+  StudioArgs args;
+  args.inputs = QStringList{samplesManifest()};
+  SynthRequest request;
+  request.origin = "run";
+  request.target = "stop";
+  args.synth = request;
+  QString error;
+  QVERIFY2(fresh->applyArgsAndWait(args, error), qPrintable(error));
+  QVERIFY(fresh->synthesis() && fresh->synthesis()->result);
+  QVERIFY(std::abs(fresh->synthesis()->request.vFromMps - runStopFrom) < 0.006);
+  QVERIFY(std::abs(fresh->synthesis()->request.vToMps - runStopTo) < 0.006);
 }
 
 void StudioTest::sliderDragUpdatesPreviewLive() {
