@@ -247,11 +247,8 @@ void MainWindow::buildActions() {
   addPlay(tr("First Frame"), QKeySequence(Qt::Key_Home), [timeline] { timeline->goFirst(); });
   addPlay(tr("Last Frame"), QKeySequence(Qt::Key_End), [timeline] { timeline->goLast(); });
   play->addSeparator();
-  addPlay(tr("Slower"), QKeySequence(Qt::Key_BracketLeft), [timeline] {
-    timeline->setSpeed(timeline->speed() <= 0.5 ? 0.25 : timeline->speed() - 0.25);
-  });
-  addPlay(tr("Faster"), QKeySequence(Qt::Key_BracketRight),
-          [timeline] { timeline->setSpeed(std::min(2.0, timeline->speed() + 0.25)); });
+  addPlay(tr("Slower"), QKeySequence(Qt::Key_BracketLeft), [timeline] { timeline->slower(); });
+  addPlay(tr("Faster"), QKeySequence(Qt::Key_BracketRight), [timeline] { timeline->faster(); });
   QAction* follow = play->addAction(tr("Camera Follows Root"));
   follow->setCheckable(true);
   follow->setChecked(playback_->followRoot());

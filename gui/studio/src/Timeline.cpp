@@ -10,12 +10,24 @@
 #include <QToolButton>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace stepgraph::studio {
 
 namespace {
+// The speeds the box lists. Every way of changing the speed (box, [ and ] keys, saved
+// setting, setSpeed) lands on one of them, so the box always shows the speed played.
 constexpr double kSpeeds[] = {0.25, 0.5, 0.75, 1.0, 1.5, 2.0};
+constexpr int kSpeedCount = static_cast<int>(std::size(kSpeeds));
+
+int nearestSpeedIndex(double speed) {
+  int best = 0;
+  for (int i = 1; i < kSpeedCount; ++i) {
+    if (std::abs(kSpeeds[i] - speed) < std::abs(kSpeeds[best] - speed)) best = i;
+  }
+  return best;
 }
+}  // namespace
 
 Timeline::Timeline(QWidget* parent) : QWidget(parent) {
   auto* layout = new QHBoxLayout(this);
@@ -156,16 +168,23 @@ void Timeline::goLast() {
 }
 
 void Timeline::setSpeed(double speed) {
-  speed = std::clamp(speed, 0.25, 2.0);
+  const int index = nearestSpeedIndex(speed);
   if (playing_) {  // re-anchor the clock so the motion does not jump
     clockOriginS_ += clock_.restart() * 1e-3 * speed_;
   }
-  speed_ = speed;
-  const int index = speedBox_->findData(speed);
-  if (index >= 0 && index != speedBox_->currentIndex()) {
+  speed_ = kSpeeds[index];
+  if (index != speedBox_->currentIndex()) {
     const QSignalBlocker block(speedBox_);
     speedBox_->setCurrentIndex(index);
   }
+}
+
+void Timeline::faster() {
+  setSpeed(kSpeeds[std::min(nearestSpeedIndex(speed_) + 1, kSpeedCount - 1)]);
+}
+
+void Timeline::slower() {
+  setSpeed(kSpeeds[std::max(nearestSpeedIndex(speed_) - 1, 0)]);
 }
 
 void Timeline::setLoop(bool loop) {

@@ -38,7 +38,11 @@ class Timeline : public QWidget {
   void stepBackward();
   void goFirst();
   void goLast();
+  /// Plays at the listed speed nearest `speed` (0.25x to 2x), which the speed box shows.
   void setSpeed(double speed);
+  /// The next listed speed up (down); stays at the fastest (slowest).
+  void faster();
+  void slower();
   void setLoop(bool loop);
 
  signals:

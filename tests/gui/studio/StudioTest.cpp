@@ -5,6 +5,7 @@
 #include <vtkRenderer.h>
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -98,6 +99,7 @@ class StudioTest : public QObject {
   void selectingTransitionUpdatesChartsAndTree();
   void selectingTakePlaysTenFrames();
   void clickingStepSeeksPlayback();
+  void speedKeysMatchSpeedBox();
   void cameraFollowsOrStaysFree();
   void synthesisShowsOverlayAndPlays();
   void synthesisStartsFromSelectedGraph();
@@ -265,6 +267,44 @@ void StudioTest::selectingTakePlaysTenFrames() {
   QVERIFY(playback->findChild<QLabel*>("stepReadout")->text().startsWith("step 2:"));
   // Contacts are shown for the take (flags from the analysis, one per frame).
   QVERIFY(playback->characters().front().contacts.has_value());
+}
+
+void StudioTest::speedKeysMatchSpeedBox() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QVERIFY(window->selectTake(kTake, "walk", "run"));
+  Timeline* timeline = window->playback()->timeline();
+  auto* box = timeline->findChild<QComboBox*>("speedBox");
+  QVERIFY(box);
+  auto boxShowsSpeed = [&] {
+    return box->currentData().toDouble() == timeline->speed() &&
+           box->currentText() == QString::number(timeline->speed()) + "x";
+  };
+  window->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(window.get()));
+  QCOMPARE(timeline->speed(), 1.0);
+  // ] and [ walk through the listed speeds, and the box follows every step.
+  QList<double> up;
+  for (int i = 0; i < 4; ++i) {
+    QTest::keyClick(window.get(), Qt::Key_BracketRight);
+    QVERIFY2(boxShowsSpeed(), qPrintable(QString::number(timeline->speed())));
+    up << timeline->speed();
+  }
+  QCOMPARE(up, (QList<double>{1.5, 2.0, 2.0, 2.0}));
+  QList<double> down;
+  for (int i = 0; i < 7; ++i) {
+    QTest::keyClick(window.get(), Qt::Key_BracketLeft);
+    QVERIFY2(boxShowsSpeed(), qPrintable(QString::number(timeline->speed())));
+    down << timeline->speed();
+  }
+  QCOMPARE(down, (QList<double>{1.5, 1.0, 0.75, 0.5, 0.25, 0.25, 0.25}));
+  // A speed the box does not list (an old saved setting) plays as the nearest listed one.
+  timeline->setSpeed(1.4);
+  QCOMPARE(timeline->speed(), 1.5);
+  QVERIFY(boxShowsSpeed());
+  // Choosing in the box sets the speed.
+  box->setCurrentIndex(box->findData(0.75));
+  QCOMPARE(timeline->speed(), 0.75);
 }
 
 void StudioTest::clickingStepSeeksPlayback() {
