@@ -250,9 +250,14 @@ void MainWindow::buildActions() {
   addPlay(tr("Slower"), QKeySequence(Qt::Key_BracketLeft), [timeline] { timeline->slower(); });
   addPlay(tr("Faster"), QKeySequence(Qt::Key_BracketRight), [timeline] { timeline->faster(); });
   QAction* follow = play->addAction(tr("Camera Follows Root"));
+  follow->setObjectName("followRootAction");
   follow->setCheckable(true);
   follow->setChecked(playback_->followRoot());
+  // One setting, two controls: the menu and the panel's check box (and --follow, the saved
+  // setting, which set the box) follow each other. setChecked does not re-emit an unchanged
+  // state, so the pair does not loop.
   connect(follow, &QAction::toggled, playback_, &PlaybackPanel::setFollowRoot);
+  connect(playback_, &PlaybackPanel::followRootChanged, follow, &QAction::setChecked);
 
   QMenu* synth = menuBar()->addMenu(tr("&Synthesis"));
   QAction* run = synth->addAction(tr("&Synthesize"), this, &MainWindow::synthesize);

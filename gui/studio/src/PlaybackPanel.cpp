@@ -36,6 +36,7 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   };
   follow_ = addBox(tr("Camera follows root"), "followRoot", true);
   follow_->setToolTip(tr("Off: a fixed camera you can orbit with the mouse"));
+  connect(follow_, &QCheckBox::toggled, this, &PlaybackPanel::followRootChanged);
   contacts_ = addBox(tr("Contacts"), "showContacts", true);
   trail_ = addBox(tr("Root trail"), "showTrail", true);
   labels_ = addBox(tr("Labels"), "showLabels", true);

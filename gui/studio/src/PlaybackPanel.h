@@ -60,6 +60,8 @@ class PlaybackPanel : public QWidget {
 
  signals:
   void frameChanged(int frame);
+  /// The camera mode changed, whoever changed it (the check box, setFollowRoot).
+  void followRootChanged(bool follow);
   void stepChanged(int stepIndex);
 
  private:

@@ -16,7 +16,8 @@ vtk_module_autoinit(TARGETS stepgraph_studio_tests MODULES ${VTK_LIBRARIES})
 # One CTest entry per test function, so failures are named and tests run in parallel.
 set(STUDIO_TEST_FUNCTIONS
   parsesArguments loadsSamplesAndBuildsTree selectingTransitionUpdatesChartsAndTree
-  selectingTakePlaysTenFrames clickingStepSeeksPlayback speedKeysMatchSpeedBox cameraFollowsOrStaysFree
+  selectingTakePlaysTenFrames clickingStepSeeksPlayback speedKeysMatchSpeedBox
+  cameraFollowsOrStaysFree followMenuActionTracksCheckBox
   synthesisShowsOverlayAndPlays synthesisStartsFromSelectedGraph
   sliderDragUpdatesPreviewLive exportsChartsTableFrameBvhAndReport badFileIsListedOthersLoad
   missingManifestEntryIsListed analysisParametersRerun cancelKeepsWindowResponsive

@@ -3,6 +3,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
+#include <QAction>
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
@@ -101,6 +102,7 @@ class StudioTest : public QObject {
   void clickingStepSeeksPlayback();
   void speedKeysMatchSpeedBox();
   void cameraFollowsOrStaysFree();
+  void followMenuActionTracksCheckBox();
   void synthesisShowsOverlayAndPlays();
   void synthesisStartsFromSelectedGraph();
   void sliderDragUpdatesPreviewLive();
@@ -376,6 +378,51 @@ void StudioTest::cameraFollowsOrStaysFree() {
   playback->findChild<QCheckBox*>("showTrail")->setChecked(false);  // an option toggle too
   QVERIFY((position() - userPosition).norm() < 1e-9);
   QCOMPARE(playback->view().frame(), 120);
+}
+
+void StudioTest::followMenuActionTracksCheckBox() {
+  auto findControls = [](MainWindow& window) {
+    return std::make_pair(window.findChild<QAction*>("followRootAction"),
+                          window.playback()->findChild<QCheckBox*>("followRoot"));
+  };
+  {
+    auto window = loadedWindow();
+    QVERIFY(window);
+    const auto [action, box] = findControls(*window);
+    QVERIFY(action && box);
+    QVERIFY(action->isChecked() && box->isChecked());
+    box->setChecked(false);  // as a click on the check box does
+    QVERIFY(!action->isChecked());
+    QVERIFY(!window->playback()->followRoot());
+    action->trigger();  // the menu
+    QVERIFY(box->isChecked());
+    QVERIFY(window->playback()->followRoot());
+    window->playback()->setFollowRoot(false);
+    QVERIFY(!action->isChecked());
+  }
+  {
+    // --follow off
+    MainWindow window(false);
+    StudioArgs args;
+    args.inputs = QStringList{samplesManifest()};
+    args.follow = "off";
+    QString error;
+    QVERIFY2(window.applyArgsAndWait(args, error), qPrintable(error));
+    const auto [action, box] = findControls(window);
+    QVERIFY(!box->isChecked());
+    QVERIFY(!action->isChecked());
+  }
+  {
+    // The saved setting.
+    StudioSettings settings(true);
+    const QVariant before = settings.value("playback/follow", true);
+    settings.setValue("playback/follow", false);
+    MainWindow window(true);
+    const auto [action, box] = findControls(window);
+    QVERIFY(!box->isChecked());
+    QVERIFY(!action->isChecked());
+    settings.setValue("playback/follow", before);
+  }
 }
 
 void StudioTest::synthesisShowsOverlayAndPlays() {
