@@ -26,6 +26,7 @@
 
 #include "AnalysisDialog.h"
 #include "ChartPanels.h"
+#include "NearestTake.h"
 #include "PlaybackPanel.h"
 #include "SessionBrowser.h"
 #include "SessionJob.h"
@@ -645,27 +646,18 @@ void MainWindow::showSynthesisInPlayback() {
   }
   std::vector<PlaybackCharacter> characters{synth};
 
-  if (synthPanel_->besideNearest() && !result.window.nearestTake.empty()) {
-    std::string name = result.window.nearestTake;
-    if (!session_->analysis(name)) name = Session::takeName(name, false);
-    const TakeAnalysis* analysis = session_->analysis(name);
-    std::shared_ptr<const Motion> real = session_->prepared(name);
-    if (analysis && real && real->frameCount() > 0 && motion->frameCount() > 0) {
+  if (synthPanel_->besideNearest() && motion->frameCount() > 0) {
+    if (std::optional<NearestTakeClip> clip = nearestTakeClip(*session_, result)) {
+      // Only the steps the synthesis follows, so both play the same transition in sync; the
+      // playback panel starts it where the synthesis starts, on its heading, one lane aside.
       PlaybackCharacter beside;
-      // Start beside the synthesis, one metre to its left, so both can be compared stride by
-      // stride.
-      Eigen::Vector3d start = motion->rootTranslationM(0);
-      Eigen::Vector3d dir = motion->rootTranslationM(motion->frameCount() - 1) - start;
-      dir.y() = 0.0;
-      if (dir.norm() < 1e-6) dir = Eigen::Vector3d::UnitZ();
-      dir.normalize();
-      const Eigen::Vector3d lateral = Eigen::Vector3d::UnitY().cross(dir);
-      Eigen::Vector3d offset = start - real->rootTranslationM(0) + 1.0 * lateral;
-      offset.y() = 0.0;
-      beside.motion = real;
-      beside.label = tr("nearest real take: %1").arg(stdToQ(name));
-      if (!analysis->failed) beside.contacts = analysis->steps.contacts;
-      beside.offsetM = offset;
+      beside.motion = clip->motion;
+      beside.label = clip->cropped ? tr("nearest real take: %1 (frames %2-%3)")
+                                         .arg(stdToQ(clip->take))
+                                         .arg(clip->firstFrame)
+                                         .arg(clip->lastFrame)
+                                   : tr("nearest real take: %1").arg(stdToQ(clip->take));
+      beside.contacts = std::move(clip->contacts);
       characters.push_back(std::move(beside));
     }
   }

@@ -76,6 +76,11 @@ void PlaybackPanel::applyOptions() {
   options.showContacts = contacts_->isChecked();
   options.showTrail = trail_->isChecked();
   options.showLabels = labels_->isChecked();
+  // Further characters are comparisons (the nearest real take beside a synthesis): each starts
+  // where the first does, sets off on its heading, and walks one lane to the side, wherever
+  // and whichever way it was captured.
+  options.alignStarts = true;
+  options.laneSpacingM = kLaneSpacingM;
   keepingFreeCamera([&] {
     view_->setOptions(options);
     if (hasCharacters()) view_->update();

@@ -1,7 +1,9 @@
 #pragma once
 // The 3D view: skeleton playback (views::SkeletonView in a QVTKOpenGLNativeWidget) with its
 // timeline. The first character drives the timeline and the step read-out; further characters
-// (a synthesis beside its nearest real take) play in sync by time.
+// (the nearest real take beside a synthesis) play in sync by time, moved to start where the
+// first one starts, on its heading, each in its own lane beside it (SkeletonViewOptions::
+// alignStarts, laneSpacingM).
 
 #include <QWidget>
 #include <filesystem>
@@ -30,12 +32,16 @@ struct PlaybackCharacter {
   std::vector<Step> steps;               ///< for the read-out (first character only)
   std::vector<std::string> stepActions;  ///< per step: the phase it belongs to (may be empty)
   QString label;
-  Eigen::Vector3d offsetM = Eigen::Vector3d::Zero();  ///< drawn shifted (scene, Y up)
+  /// Drawn shifted (scene, Y up), after the start alignment and the lane.
+  Eigen::Vector3d offsetM = Eigen::Vector3d::Zero();
 };
 
 class PlaybackPanel : public QWidget {
   Q_OBJECT
  public:
+  /// Side offset between characters: a body width and a stride's swing apart.
+  static constexpr double kLaneSpacingM = 1.0;
+
   explicit PlaybackPanel(QWidget* parent = nullptr);
   ~PlaybackPanel() override;
 

@@ -105,6 +105,7 @@ class StudioTest : public QObject {
   void followMenuActionTracksCheckBox();
   void synthesisShowsOverlayAndPlays();
   void synthesisStartsFromSelectedGraph();
+  void nearestTakePlaysItsWindowAligned();
   void sliderDragUpdatesPreviewLive();
   void exportsChartsTableFrameBvhAndReport();
   void badFileIsListedOthersLoad();
@@ -522,6 +523,66 @@ void StudioTest::synthesisStartsFromSelectedGraph() {
   QVERIFY(fresh->synthesis() && fresh->synthesis()->result);
   QVERIFY(std::abs(fresh->synthesis()->request.vFromMps - runStopFrom) < 0.006);
   QVERIFY(std::abs(fresh->synthesis()->request.vToMps - runStopTo) < 0.006);
+}
+
+void StudioTest::nearestTakePlaysItsWindowAligned() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  SynthesisPanel* panel = window->synthesisPanel();
+  QVERIFY(panel->setTransition("walk", "run"));
+  panel->setVelocities(1.2, 3.6);
+  panel->setBesideNearest(true);
+  window->synthesize();
+  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(window->synthesis() && window->synthesis()->result);
+  const SynthesisResult& result = *window->synthesis()->result;
+  PlaybackPanel* playback = window->playback();
+  QCOMPARE(playback->characters().size(), size_t{2});
+
+  // The real take plays only the steps of the synthesis' window: from the strike of its first
+  // step there to the end of its last one.
+  const TransitionGraph* graph = window->session()->table().findGraph("walk", "run");
+  QVERIFY(graph);
+  const TakeAlignment* alignment = nullptr;
+  for (const TakeAlignment& a : graph->takes) {
+    if (a.take == result.window.nearestTake) alignment = &a;
+  }
+  QVERIFY2(alignment, result.window.nearestTake.c_str());
+  int first = -1, last = -1;
+  for (const AlignedStep& step : alignment->steps) {
+    if (!step.kept || step.alignedIndex < result.window.firstAligned ||
+        step.alignedIndex > result.window.lastAligned)
+      continue;
+    if (first < 0) first = step.startFrame;
+    last = step.endFrame;
+  }
+  QVERIFY(first > 0);  // 127_04 and its kin stand or walk first: the crop matters
+  const auto prepared = window->session()->prepared(alignment->take);
+  last = std::min(last, prepared->frameCount() - 1);
+  const PlaybackCharacter& real = playback->characters()[1];
+  QCOMPARE(real.motion->frameCount(), last - first + 1);
+  QVERIFY((real.motion->rootTranslationM(0) - prepared->rootTranslationM(first)).norm() < 1e-9);
+  QVERIFY(real.contacts.has_value());
+  QCOMPARE(static_cast<int>(real.contacts->left.size()), real.motion->frameCount());
+
+  // Both start at one place (a lane apart) and set off the same way.
+  QVERIFY(playback->view().options().alignStarts);
+  auto horizontal = [](Eigen::Vector3d v) {
+    v.y() = 0.0;
+    return v;
+  };
+  playback->timeline()->setFrame(0);
+  const Eigen::Vector3d synthStart = horizontal(playback->view().jointPositionM(0, 0));
+  const Eigen::Vector3d realStart = horizontal(playback->view().jointPositionM(1, 0));
+  QVERIFY2(std::abs((realStart - synthStart).norm() - PlaybackPanel::kLaneSpacingM) < 0.1,
+           qPrintable(QString::number((realStart - synthStart).norm())));
+  playback->timeline()->setFrame(45);
+  const Eigen::Vector3d synthTravel =
+      horizontal(playback->view().jointPositionM(0, 0)) - synthStart;
+  const Eigen::Vector3d realTravel = horizontal(playback->view().jointPositionM(1, 0)) - realStart;
+  QVERIFY(synthTravel.norm() > 0.3 && realTravel.norm() > 0.3);
+  const double cosAngle = synthTravel.normalized().dot(realTravel.normalized());
+  QVERIFY2(cosAngle > std::cos(25.0 * M_PI / 180.0), qPrintable(QString::number(cosAngle)));
 }
 
 void StudioTest::sliderDragUpdatesPreviewLive() {
