@@ -1,8 +1,9 @@
 // stepgraph inspect FILE... [--json] [--frame N]... [--unit-scale M] [--frame-time S]
 //                  [--skip-frames N] [--skeleton F.asf]
 // What a motion file holds and how stepgraph reads it: format, frames and timing, the unit guess,
-// the skeleton, root speed, load warnings (synthetic T-pose, teleports) and, on request, world
-// joint positions at given file frames. Every file is reported even when others fail.
+// the skeleton, root speed, load warnings (synthetic T-pose, teleports; those in frames skipped
+// with --skip-frames as handled) and, on request, world joint positions at given file frames.
+// Every file is reported even when others fail.
 // Exit codes: 0 when every file loaded (and every requested frame exists), 1 when any file
 // failed, 2 for usage errors.
 
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "Commands.h"
+#include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/io/MotionIO.h"
 
@@ -184,10 +186,13 @@ FileReport inspectFile(const std::string& file, const InspectArgs& args) {
                            {"max", speed.maxMps},
                            {"joint", motion.skeleton().joint(speed.joint).name}};
   out["warnings"] = source.warnings;
+  out["notes"] = source.notes;
   Json anomalies = Json::array();
   for (const Anomaly& a : source.anomalies) {
-    anomalies.push_back(
-        {{"kind", anomalyKind(a.kind)}, {"frame", a.frame}, {"message", a.message}});
+    anomalies.push_back({{"kind", anomalyKind(a.kind)},
+                         {"frame", a.frame},
+                         {"message", a.message},
+                         {"skipped", anomalyDropped(a, source.fileFrameOffset)}});
   }
   out["anomalies"] = std::move(anomalies);
 
@@ -266,6 +271,10 @@ void printHuman(const Json& r, std::ostream& out) {
     if (!r["warnings"].empty()) {
       out << "  warnings\n";
       for (const auto& w : r["warnings"]) out << "    - " << w.get<std::string>() << "\n";
+    }
+    if (!r["notes"].empty()) {
+      out << "  handled\n";
+      for (const auto& n : r["notes"]) out << "    - " << n.get<std::string>() << "\n";
     }
     out << "  joints\n";
     // Indented by depth (joints are stored parents first).

@@ -78,4 +78,11 @@ int suggestedSkipFrames(const std::vector<Anomaly>& anomalies) {
   return skip;
 }
 
+std::string anomalySummary(const Anomaly& anomaly) {
+  if (anomaly.kind == Anomaly::Kind::TPoseFrame)
+    return "synthetic T-pose at frame " + std::to_string(anomaly.frame);
+  return "root teleport from frame " + std::to_string(anomaly.frame - 1) + " to " +
+         std::to_string(anomaly.frame);
+}
+
 }  // namespace stepgraph

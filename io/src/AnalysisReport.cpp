@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
@@ -121,8 +122,10 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
      << (t.labelsFromClassification ? " (from the step classes: no manifest actions)" : "") << "\n";
   for (const std::string& n : t.notes) md << "- load: " << cell(n) << "\n";
   for (const Anomaly& a : t.anomalies) {
-    md << "- anomaly (file frame " << a.frame << (t.anomalySkipped(a) ? ", skipped" : "")
-       << "): " << cell(a.message) << "\n";
+    // A skipped one is handled: what it was, not the advice to skip it.
+    const bool skipped = t.anomalySkipped(a);
+    md << "- anomaly (file frame " << a.frame << (skipped ? ", skipped" : "")
+       << "): " << cell(skipped ? anomalySummary(a) : a.message) << "\n";
   }
   if (t.failed) {
     md << "- **not analysed**: " << cell(t.error) << "\n\n";

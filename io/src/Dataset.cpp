@@ -10,9 +10,9 @@
 #include <cstdlib>
 #include <map>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
+#include "LoadCommon.h"
 #include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/MotionIO.h"
@@ -94,15 +94,7 @@ TakeInput loadOne(TakeSource source, const fs::path& absolutePath, bool autoSkip
                          "every frame is an anomaly (suggested skip " + std::to_string(skip) +
                              " of " + std::to_string(motion.frameCount()) + " frames)");
       }
-      motion.dropLeadingFrames(skip);
-      std::ostringstream note;
-      note << "skipped " << skip << " leading frame" << (skip == 1 ? "" : "s")
-           << " (no skip_frames given; anomalies:";
-      for (const Anomaly& a : motion.source().anomalies) {
-        if (a.frame < skip + 1) note << " [" << a.message << "]";
-      }
-      note << ")";
-      in.notes.push_back(note.str());
+      skipLeadingFrames(motion, skip, "automatically (no skip_frames given)");
     }
     source.skipFrames = skip;
   }
@@ -125,7 +117,12 @@ TakeInput loadOne(TakeSource source, const fs::path& absolutePath, bool autoSkip
     }
     motion.cropFrames(first - offset, last - offset);
     motion.source().fileFrameOffset = first;
+    detail::noteDroppedFrames(motion.source(), offset,
+                              "by first_frame " + std::to_string(source.firstFrame));
   }
+  // What loading did to the file (skipped frames, and why) comes before what the manifest
+  // row's range did.
+  in.notes.insert(in.notes.begin(), motion.source().notes.begin(), motion.source().notes.end());
   in.source = std::move(source);
   in.motion = std::move(motion);
   return in;

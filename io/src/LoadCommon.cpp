@@ -94,18 +94,51 @@ void checkMotionSize(const std::string& file, int line, long long frames, long l
   }
 }
 
+std::vector<std::string> anomalyWarnings(const MotionSource& source) {
+  std::vector<std::string> out;
+  for (const Anomaly& a : source.anomalies) {
+    if (!anomalyDropped(a, source.fileFrameOffset)) out.push_back(a.message);
+  }
+  const int suggested = suggestedSkipFrames(source.anomalies);
+  if (suggested > source.fileFrameOffset) {
+    out.push_back("the first " + std::to_string(suggested) +
+                  (suggested == 1 ? " frame looks" : " frames look") +
+                  " anomalous: consider --skip-frames " + std::to_string(suggested));
+  }
+  return out;
+}
+
+void noteDroppedFrames(MotionSource& source, int previousFirstFileFrame, const std::string& how) {
+  const int first = source.fileFrameOffset;
+  if (first <= previousFirstFileFrame) return;
+  // The warnings written for the old first frame go; those for the new one come.
+  MotionSource before = source;
+  before.fileFrameOffset = previousFirstFileFrame;
+  for (const std::string& w : anomalyWarnings(before)) {
+    const auto it = std::find(source.warnings.begin(), source.warnings.end(), w);
+    if (it != source.warnings.end()) source.warnings.erase(it);
+  }
+  for (std::string& w : anomalyWarnings(source)) source.warnings.push_back(std::move(w));
+
+  std::string handled;
+  for (const Anomaly& a : source.anomalies) {
+    if (anomalyDropped(a, first) && !anomalyDropped(a, previousFirstFileFrame))
+      handled += (handled.empty() ? "" : "; ") + anomalySummary(a);
+  }
+  if (handled.empty()) return;  // nothing was wrong with those frames: no news
+  const std::string frames = first - previousFirstFileFrame == 1
+                                 ? "file frame " + std::to_string(previousFirstFileFrame)
+                                 : "file frames " + std::to_string(previousFirstFileFrame) + "-" +
+                                       std::to_string(first - 1);
+  source.notes.push_back(frames + " skipped" + (how.empty() ? "" : " " + how) + ": " + handled);
+}
+
 void finishLoad(Motion& motion, const LoadOptions& options, const std::string& file) {
   MotionSource& source = motion.source();
   source.fileFrameCount = motion.frameCount();
   source.fileFrameOffset = 0;
   source.anomalies = detectAnomalies(motion);
-  for (const Anomaly& anomaly : source.anomalies) source.warnings.push_back(anomaly.message);
-  const int suggested = suggestedSkipFrames(source.anomalies);
-  if (suggested > options.skipFrames) {
-    source.warnings.push_back("the first " + std::to_string(suggested) +
-                              (suggested == 1 ? " frame looks" : " frames look") +
-                              " anomalous: consider --skip-frames " + std::to_string(suggested));
-  }
+  for (std::string& w : anomalyWarnings(source)) source.warnings.push_back(std::move(w));
   if (options.skipFrames < 0) {
     throw ParseError(
         file, 0,
@@ -118,8 +151,18 @@ void finishLoad(Motion& motion, const LoadOptions& options, const std::string& f
                            std::to_string(motion.frameCount()) +
                            "-frame file (expected fewer skipped frames than frames)");
     }
-    motion.dropLeadingFrames(options.skipFrames);
+    skipLeadingFrames(motion, options.skipFrames);
   }
 }
 
 }  // namespace stepgraph::io::detail
+
+namespace stepgraph::io {
+
+void skipLeadingFrames(Motion& motion, int count, const std::string& how) {
+  const int before = motion.source().fileFrameOffset;
+  motion.dropLeadingFrames(count);
+  detail::noteDroppedFrames(motion.source(), before, how);
+}
+
+}  // namespace stepgraph::io

@@ -2,6 +2,7 @@
 // Internal: what every motion reader does after parsing (units, anomalies, skipping).
 
 #include <string>
+#include <vector>
 
 #include "stepgraph/analytics/Motion.h"
 #include "stepgraph/io/MotionIO.h"
@@ -29,9 +30,18 @@ double poseHeight(const Motion& motion, int frame);
 void checkMotionSize(const std::string& file, int line, long long frames, long long joints,
                      size_t inputBytes);
 
-/// Detects anomalies on the full motion, records them (and a --skip-frames suggestion) in
-/// source(), then drops options.skipFrames leading frames. Throws ParseError(file, 0, ...) when
-/// asked to skip every frame.
+/// The warnings the anomalies of `source` call for at its first file frame: the message of
+/// each one still in the loaded frames, and a --skip-frames suggestion while leading ones are.
+std::vector<std::string> anomalyWarnings(const MotionSource& source);
+
+/// After frames before source.fileFrameOffset were dropped (they started at
+/// `previousFirstFileFrame`): the warnings of anomalies now gone leave, and a note names the
+/// skipped frames and what was wrong with them, `how` qualifying it ("automatically (...)").
+void noteDroppedFrames(MotionSource& source, int previousFirstFileFrame, const std::string& how);
+
+/// Detects anomalies on the full motion, records them as warnings (and a --skip-frames
+/// suggestion) in source(), then drops options.skipFrames leading frames (skipLeadingFrames).
+/// Throws ParseError(file, 0, ...) when asked to skip every frame.
 void finishLoad(Motion& motion, const LoadOptions& options, const std::string& file);
 
 }  // namespace stepgraph::io::detail

@@ -105,6 +105,38 @@ TEST(RealData, CmuBvhTakesReportTheirSyntheticTPose) {
   EXPECT_EQ(skipped.source().fileFrameCount, 149);
   EXPECT_EQ(skipped.source().anomalies.front().frame, 0);  // file frame numbers
   EXPECT_TRUE(skipped.rootTranslationM(0).isApprox(m.rootTranslationM(1), 1e-15));
+  // Skipped, the T-pose is handled: a note, no warning (nor advice to skip it).
+  for (const auto& w : skipped.source().warnings) {
+    EXPECT_EQ(w.find("T-pose"), std::string::npos) << w;
+    EXPECT_EQ(w.find("--skip-frames"), std::string::npos) << w;
+  }
+  EXPECT_EQ(skipped.source().notes,
+            std::vector<std::string>{"file frame 0 skipped: synthetic T-pose at frame 0"});
+  EXPECT_TRUE(m.source().notes.empty());  // nothing skipped: nothing handled
+
+  // Skipping too little leaves what is still there, and still advises.
+  const Motion badOnce = loadMotion(stepgraph::test::mocapDir() / "cmu_bvh/07/07_12.bvh", skip);
+  bool advised = false;
+  for (const auto& w : badOnce.source().warnings)
+    advised = advised || w.find("consider --skip-frames 2") != std::string::npos;
+  EXPECT_TRUE(advised);
+}
+
+TEST(RealData, SkipLeadingFramesAfterLoadingReportsTheAnomalyAsHandled) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  Motion m = loadMotion(stepgraph::test::mocapDir() / "cmu_bvh/09/09_01.bvh");
+  const size_t readerWarnings = m.source().warnings.size() - 2;  // T-pose and the advice
+  skipLeadingFrames(m, 1, "automatically");
+  EXPECT_EQ(m.frameCount(), 148);
+  EXPECT_EQ(m.source().fileFrameOffset, 1);
+  EXPECT_EQ(m.source().warnings.size(), readerWarnings);
+  EXPECT_EQ(
+      m.source().notes,
+      std::vector<std::string>{"file frame 0 skipped automatically: synthetic T-pose at frame 0"});
+  // Frames without anomalies leave no note.
+  skipLeadingFrames(m, 3);
+  EXPECT_EQ(m.source().notes.size(), 1u);
+  EXPECT_EQ(m.source().fileFrameOffset, 4);
 }
 
 TEST(RealData, AmcAndBvhOfTake0901AgreeAfterTheTPoseFrame) {

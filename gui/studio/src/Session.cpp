@@ -61,7 +61,10 @@ TakeRow takeRow(const TakeAnalysis& t, const TransitionWindow* window,
   }
   for (const PhaseDisagreement& d : t.disagreements) row.details.push_back(d.message);
   for (const std::string& w : t.warnings) row.details.push_back("warning: " + w);
-  for (const Anomaly& a : t.anomalies) row.details.push_back("anomaly: " + a.message);
+  // Anomalies in skipped frames were handled: the notes above say so.
+  for (const Anomaly& a : t.anomalies) {
+    if (!t.anomalySkipped(a)) row.details.push_back("anomaly: " + a.message);
+  }
   if (row.status == TakeStatus::Dropped) return row;
 
   int major = 0;

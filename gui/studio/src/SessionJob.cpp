@@ -50,11 +50,10 @@ TakeInput loadSingleFile(const fs::path& path) {
   in.motion = io::loadMotion(path);
   const int skip = suggestedSkipFrames(in.motion.source().anomalies);
   if (skip > 0 && skip < in.motion.frameCount()) {
-    in.motion.dropLeadingFrames(skip);
+    io::skipLeadingFrames(in.motion, skip, "automatically");
     in.source.skipFrames = skip;
-    in.notes.push_back("skipped " + std::to_string(skip) + " leading frame" +
-                       (skip == 1 ? "" : "s") + " (anomalies on load)");
   }
+  in.notes = in.motion.source().notes;
   return in;
 }
 

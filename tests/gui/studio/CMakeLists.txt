@@ -20,6 +20,7 @@ set(STUDIO_TEST_FUNCTIONS
   cameraFollowsOrStaysFree followMenuActionTracksCheckBox
   synthesisShowsOverlayAndPlays synthesisStartsFromSelectedGraph nearestTakePlaysItsWindowAligned
   sliderDragUpdatesPreviewLive exportsChartsTableFrameBvhAndReport badFileIsListedOthersLoad
+  skippedTPoseIsHandledNotAWarning
   missingManifestEntryIsListed analysisParametersRerun cancelKeepsWindowResponsive
   settingsPersistLayoutAndRecentSessions noDisplayExitsWithCode2 screenshotOptionWritesPng)
 foreach(fn ${STUDIO_TEST_FUNCTIONS})

@@ -109,6 +109,7 @@ class StudioTest : public QObject {
   void sliderDragUpdatesPreviewLive();
   void exportsChartsTableFrameBvhAndReport();
   void badFileIsListedOthersLoad();
+  void skippedTPoseIsHandledNotAWarning();
   void missingManifestEntryIsListed();
   void analysisParametersRerun();
   void cancelKeepsWindowResponsive();
@@ -704,6 +705,29 @@ void StudioTest::badFileIsListedOthersLoad() {
   QVERIFY(window->waitForIdle(kLoadTimeoutMs));
   QCOMPARE(static_cast<int>(window->session()->takes.size()), 1);
   QCOMPARE(window->browser()->failureItems().size(), 1);
+}
+
+void StudioTest::skippedTPoseIsHandledNotAWarning() {
+  // cmu_bvh/02/02_01.bvh starts with a synthetic T-pose, skipped on load (no skip_frames in the
+  // manifest; always for a file opened on its own): handled, so no warning advises the skip.
+  const QString bvh = QDir(samplesDir()).filePath("cmu_bvh/02/02_01.bvh");
+  for (const QStringList& inputs : {QStringList{samplesManifest()}, QStringList{bvh}}) {
+    auto window = loadedWindow(inputs);
+    QVERIFY(window);
+    const QString take = inputs.front() == bvh ? "02_01.bvh" : "cmu_bvh/02/02_01.bvh";
+    QTreeWidgetItem* item = window->browser()->findTake(take);
+    QVERIFY2(item, qPrintable(take));
+    QVERIFY2(!item->text(1).contains("warning"), qPrintable(item->text(1)));
+    QVERIFY2(item->text(1).startsWith("loaded"), qPrintable(item->text(1)));
+    const QString tip = item->toolTip(1);
+    QVERIFY2(tip.contains("file frame 0 skipped automatically") && tip.contains("T-pose"),
+             qPrintable(tip));
+    QVERIFY2(!tip.contains("--skip-frames"), qPrintable(tip));
+    const TakeAnalysis* analysis = window->session()->analysis(take.toStdString());
+    QVERIFY(analysis);
+    QVERIFY(analysis->warnings.empty());
+    QCOMPARE(analysis->firstFileFrame, 1);
+  }
 }
 
 void StudioTest::missingManifestEntryIsListed() {

@@ -290,7 +290,19 @@ TEST(AnalysisRealData, OutputsAreCompleteAndTheTableRoundTrips) {
       report.substr(report.find("## Takes to check"),
                     report.find("## Velocity bounds") - report.find("## Takes to check"));
   EXPECT_EQ(check.find("cmu_bvh/02/02_01.bvh"), std::string::npos) << check;
-  EXPECT_NE(report.find("skipped 1 leading frame"), std::string::npos);
+  // The take's own section says the skip was done, and advises it nowhere.
+  const size_t take = report.find("### cmu_bvh/02/02_01.bvh");
+  ASSERT_NE(take, std::string::npos);
+  const std::string section = report.substr(take, report.find("\n### ", take + 1) - take);
+  EXPECT_NE(section.find("- load: file frame 0 skipped automatically (no skip_frames given): "
+                         "synthetic T-pose at frame 0"),
+            std::string::npos)
+      << section;
+  EXPECT_NE(section.find("- anomaly (file frame 0, skipped): synthetic T-pose at frame 0"),
+            std::string::npos)
+      << section;
+  EXPECT_EQ(section.find("--skip-frames"), std::string::npos) << section;
+  EXPECT_EQ(section.find("- warning:"), std::string::npos) << section;
 }
 
 TEST(AnalysisRealData, NoMirrorNoResample) {

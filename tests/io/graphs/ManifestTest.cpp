@@ -171,6 +171,9 @@ TEST(Dataset, SharedManifestLoadsAsIs) {
       // Every CMU BVH take starts with a synthetic T-pose: skipped without skip_frames.
       EXPECT_GE(t.source.skipFrames, 1) << t.source.id;
       EXPECT_FALSE(t.notes.empty()) << t.source.id;
+      // Skipped is handled: no warning still advises the skip.
+      for (const std::string& w : t.motion.source().warnings)
+        EXPECT_EQ(w.find("--skip-frames"), std::string::npos) << t.source.id << ": " << w;
       ++autoSkipped;
     }
     if (t.source.id == "cmu_bvh/07/07_12.bvh") {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "stepgraph/analytics/AnalysisInput.h"
+#include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/analytics/Graph.h"
 #include "stepgraph/analytics/GraphBounds.h"
 #include "stepgraph/analytics/LookupTable.h"
@@ -85,11 +86,7 @@ struct TakeAnalysis {
   std::vector<Anomaly> anomalies;  ///< from loading (file frames)
   int firstFileFrame = 0;          ///< file frame of the loaded motion's frame 0 (skipped frames)
   /// Whether an anomaly lies in the frames dropped before analysis (skipped or cropped).
-  bool anomalySkipped(const Anomaly& a) const {
-    // A T-pose frame is gone once dropped; a teleport into frame f once frame f-1 is.
-    return a.kind == Anomaly::Kind::TPoseFrame ? a.frame < firstFileFrame
-                                               : a.frame <= firstFileFrame;
-  }
+  bool anomalySkipped(const Anomaly& a) const { return anomalyDropped(a, firstFileFrame); }
   std::vector<std::string> notes;     ///< from loading (skipped frames, ...)
   std::vector<std::string> warnings;  ///< loading, detection and phase warnings
   std::vector<std::pair<std::string, std::string>> overrides;  ///< step config applied

@@ -13,8 +13,9 @@
 
 namespace stepgraph {
 
-/// Something suspicious found on load (synthetic T-pose, root teleport). Reported, never dropped
-/// silently: the user skips frames explicitly.
+/// Something suspicious found on load (synthetic T-pose, root teleport). Never dropped
+/// silently: while in the loaded frames it is a warning; once its frames are skipped (by
+/// --skip-frames, or by loadDataset without skip_frames) a note names it as handled.
 struct Anomaly {
   enum class Kind { TPoseFrame, RootTeleport };
   Kind kind;
@@ -24,14 +25,16 @@ struct Anomaly {
 
 /// Where a motion came from and how it was interpreted.
 struct MotionSource {
-  std::string path;         ///< file as given by the user
-  std::string format;       ///< "bvh", "asf/amc", "synthetic", ...
-  double unitScaleM = 1.0;  ///< metres per file unit
-  std::string unitsGuess;   ///< "cmu", "cm", "m", "inch", "mm" or "override"
-  int fileFrameOffset = 0;  ///< frames skipped at the start (file index of frame 0)
-  int fileFrameCount = 0;   ///< frames in the file, before skipping
-  std::vector<std::string> warnings;
-  std::vector<Anomaly> anomalies;
+  std::string path;                   ///< file as given by the user
+  std::string format;                 ///< "bvh", "asf/amc", "synthetic", ...
+  double unitScaleM = 1.0;            ///< metres per file unit
+  std::string unitsGuess;             ///< "cmu", "cm", "m", "inch", "mm" or "override"
+  int fileFrameOffset = 0;            ///< frames skipped at the start (file index of frame 0)
+  int fileFrameCount = 0;             ///< frames in the file, before skipping
+  std::vector<std::string> warnings;  ///< what still needs a look (anomalies in kept frames, ...)
+  /// What loading did about the file ("file frame 0 skipped: synthetic T-pose at frame 0").
+  std::vector<std::string> notes;
+  std::vector<Anomaly> anomalies;  ///< every anomaly of the file, skipped frames included
 };
 
 enum class Axis : unsigned char { X = 0, Y = 1, Z = 2 };

@@ -6,8 +6,9 @@
 //
 // source() of a loaded motion records: path, format ("bvh" / "asf/amc" / "asf"), unitScaleM
 // (metres per file unit), unitsGuess ("cmu", "cm", "m", "inch", "mm" or "override"),
-// fileFrameCount, fileFrameOffset (= skipFrames), warnings and anomalies (detected on the full
-// motion before skipping; frame numbers are file frames).
+// fileFrameCount, fileFrameOffset (= skipFrames), anomalies (detected on the full motion
+// before skipping; frame numbers are file frames), warnings (the anomalies still in the loaded
+// frames among them) and notes (the anomalies whose frames were skipped: handled).
 
 #include <filesystem>
 #include <string>
@@ -48,6 +49,13 @@ Motion readAsfAmcText(std::string_view asfText, std::string_view amcText,
 Motion readAsf(const std::filesystem::path& asf, const LoadOptions& options = {});
 Motion readAsfText(std::string_view asfText, const std::string& displayName,
                    const LoadOptions& options = {});
+
+/// Drops the first `count` frames of a loaded motion, as LoadOptions::skipFrames does on load,
+/// and reports the anomalies in them as handled: their warnings, and the advice to skip them,
+/// leave source().warnings, and source().notes gains "file frame 0 skipped: synthetic T-pose
+/// at frame 0" (`how`, e.g. "automatically (no skip_frames given)", after "skipped").
+/// count <= 0 drops nothing; throws std::invalid_argument when count >= frameCount().
+void skipLeadingFrames(Motion& motion, int count, const std::string& how = {});
 
 /// The skeleton of an AMC file: the only .asf in its folder, or, when there are several, the
 /// one whose stem prefixes the AMC's name (longest wins: "127.asf" for "127_04.amc").
