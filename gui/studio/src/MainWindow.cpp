@@ -917,6 +917,19 @@ bool MainWindow::applyArgsAndWait(const StudioArgs& args, QString& error) {
     error = lastError_.isEmpty() ? tr("the session did not load") : lastError_;
     return false;
   }
+  // A session without takes still "loads" (the browser lists what failed), but a picture of
+  // it shows nothing asked for: fail, naming what went wrong.
+  if (session_->takes.empty()) {
+    QStringList failed;
+    for (const io::LoadFailure& f : session_->failures) failed << stdToQ(f.text());
+    error = tr("nothing loaded from %1").arg(args.inputs.join(QStringLiteral(", ")));
+    if (!failed.isEmpty()) error += QStringLiteral(": ") + failed.join(QStringLiteral("; "));
+    return false;
+  }
+  if (!session_->analysisError.isEmpty()) {
+    error = tr("the analysis failed: %1").arg(session_->analysisError);
+    return false;
+  }
   if (!applySelections(args, error)) return false;
   if (!waitForIdle(timeoutMs)) {
     error = tr("timed out after %1 s synthesising").arg(args.timeoutS);

@@ -85,8 +85,9 @@ class MainWindow : public QMainWindow {
   /// Applies --select, --take, --frame, --bars, --follow, --synthesize and --show after the
   /// session of `args.inputs` has loaded (starts loading it).
   void applyStartupArgs(const StudioArgs& args);
-  /// The same, synchronously: waits for loading and synthesis. False (with `error`) when the
-  /// session failed or a selection does not exist.
+  /// The same, synchronously: waits for loading and synthesis. False (with `error` naming what
+  /// failed) when no take loaded, the analysis failed, a selection does not exist or the
+  /// synthesis failed.
   bool applyArgsAndWait(const StudioArgs& args, QString& error);
 
   /// The whole window as shown, VTK views included.

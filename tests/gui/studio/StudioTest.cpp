@@ -854,6 +854,15 @@ void StudioTest::screenshotOptionWritesPng() {
   QCOMPARE(process.exitCode(), 1);
   QVERIFY(QString::fromLocal8Bit(process.readAllStandardError()).contains("fly>swim"));
   QVERIFY(!QFile::exists(bad));
+  // Nothing loaded (a wrong path): fails, naming the path, and writes nothing.
+  const QString missing = dir.filePath("no/such/MANIFEST.tsv");
+  const QString empty = dir.filePath("empty.png");
+  process.start(STEPGRAPH_STUDIO_PATH, {missing, "--screenshot", empty});
+  QVERIFY(process.waitForFinished(kLoadTimeoutMs));
+  QCOMPARE(process.exitCode(), 1);
+  const QString err = QString::fromLocal8Bit(process.readAllStandardError());
+  QVERIFY2(err.contains("nothing loaded") && err.contains(missing), qPrintable(err));
+  QVERIFY(!QFile::exists(empty));
 }
 
 int main(int argc, char** argv) {
