@@ -67,11 +67,11 @@ struct SkeletonArgs : CommonArgs {
   double laneM = 1.2;
 };
 
-void addCommon(CLI::App* cmd, CommonArgs& args, const char* outHelp, const char* defaultSize) {
+void addCommon(CLI::App* cmd, CommonArgs& args, const char* outHelp,
+               const std::string& defaultSize) {
   cmd->add_option("--out,-o", args.out, outHelp)->required();
-  cmd->add_option(
-      "--size", args.size,
-      std::string("Figure size WxH in pixels at scale 1 (default ") + defaultSize + ")");
+  cmd->add_option("--size", args.size,
+                  "Figure size WxH in pixels at scale 1 (default " + defaultSize + ")");
   cmd->add_option("--scale", args.scale,
                   "Multiplies pixels, fonts and lines (print resolution), PNG only")
       ->check(CLI::Range(0.1, 16.0));
@@ -178,7 +178,8 @@ void runBands(const ChartArgs& args) {
     throw DataError("--highlight '" + args.highlight + "': no such take in " + args.from + " > " +
                     args.to);
   }
-  views::exportFigure(view, args.out, exportOptions(args, {1100, 620}));
+  const auto preferred = views::VelocityBandView::preferredSize();
+  views::exportFigure(view, args.out, exportOptions(args, {preferred.first, preferred.second}));
   std::cout << "wrote " << args.out << "\n";
 }
 
@@ -297,7 +298,9 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   bandsCmd->add_flag("--no-std", bands->noStd, "Hide the +-1 std band");
   bandsCmd->add_flag("--no-takes", bands->noTakes, "Hide the per-take lines");
   bandsCmd->add_flag("--no-minmax", bands->noMinMax, "Hide the min/max band");
-  addCommon(bandsCmd, *bands, "Output .png, .svg or .pdf", "1100x620");
+  addCommon(bandsCmd, *bands, "Output .png, .svg or .pdf",
+            std::to_string(views::VelocityBandView::kPreferredWidthPx) + "x" +
+                std::to_string(views::VelocityBandView::kPreferredHeightPx));
   bandsCmd->callback(
       [bands, &exitCode] { exitCode = guarded("bands", [&] { runBands(*bands); }); });
 

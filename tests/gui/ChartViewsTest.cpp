@@ -7,13 +7,16 @@
 #include <vtkXMLUtilities.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "GuiScenes.h"
 #include "GuiTestSupport.h"
+#include "ImageCompare.h"
 #include "TestData.h"
+#include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/views/Export.h"
 #include "stepgraph/views/StepBarsView.h"
 #include "stepgraph/views/VelocityBandView.h"
@@ -186,6 +189,40 @@ TEST(VelocityBandView, LayersFollowTheOptions) {
   view.setOptions(options);
   view.update();
   EXPECT_EQ(view.plotCount(), 1 + 1 + 2 + 1);  // min/max, mean, requested + achieved, take
+}
+
+TEST(VelocityBandView, CliBandsDefaultToThePreferredSize) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  // `stepgraph render bands` without --size: the size the views layer names (the studio's
+  // export reads the same constant).
+  const fs::path dir = test::tempDir();
+  LookupTable table;
+  table.provenance.softwareVersion = "test";
+  table.provenance.createdUtc = "2024-01-01T00:00:00Z";
+  const TransitionGraph graph = test::sampleWalkRunGraph();
+  table.graphs[{graph.origin, graph.target}] = graph;
+  for (const TakeAlignment& a : graph.takes) {
+    TakeSource source;
+    source.id = a.take;
+    source.path = a.take + ".bvh";
+    source.actions = {graph.origin, graph.target};
+    table.provenance.takes.push_back(source);
+  }
+  io::writeLookupTable(table, dir / "lookup.json");
+  const fs::path out = dir / "bands.png";
+  const std::string command = std::string("'") + STEPGRAPH_CLI_PATH + "' render bands --table '" +
+                              dir.string() + "' --from walk --to run --out '" + out.string() +
+                              "' > /dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const auto image = test::readPng(out);
+  ASSERT_NE(image, nullptr);
+  int dims[3];
+  image->GetDimensions(dims);
+  const auto [w, h] = VelocityBandView::preferredSize();
+  EXPECT_EQ(dims[0], w);
+  EXPECT_EQ(dims[1], h);
+  EXPECT_EQ(w, 1100);
+  EXPECT_EQ(h, 620);
 }
 
 TEST(VelocityBandView, TakeProfileUsesKeptStepsOnly) {

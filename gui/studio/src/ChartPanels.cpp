@@ -239,6 +239,11 @@ VelocityBandPanel::VelocityBandPanel(QWidget* parent)
 
 VelocityBandPanel::~VelocityBandPanel() = default;
 
+views::ImageSize VelocityBandPanel::defaultExportSize() const {
+  const auto [w, h] = views::VelocityBandView::preferredSize();
+  return {w, h};
+}
+
 void VelocityBandPanel::applyOptions() {
   views::VelocityBandOptions options = view_->options();
   options.showMinMax = minMax_->isChecked();

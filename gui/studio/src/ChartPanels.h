@@ -93,6 +93,7 @@ class VelocityBandPanel : public ChartPanel {
   void setHighlightedTake(const std::string& take);
   void setOverlay(std::optional<views::SynthesisOverlay> overlay);
   views::VelocityBandView& view() const { return *view_; }
+  views::ImageSize defaultExportSize() const override;
 
  private:
   void applyOptions();

@@ -631,6 +631,10 @@ void StudioTest::exportsChartsTableFrameBvhAndReport() {
   const QByteArray svgText = svgFile.readAll();
   QVERIFY(svgText.contains("<svg"));
   QVERIFY2(svgText.contains("aligned step"), "the axis title is text in the SVG");
+  // The size `stepgraph render bands` uses.
+  const QString bandPng = dir.filePath("bands.png");
+  window->exportChart(MainWindow::Chart::VelocityBand, bandPng);
+  QCOMPARE(QImage(bandPng).size(), QSize(1100, 620));
   const QString pdf = dir.filePath("bars.pdf");
   window->exportChart(MainWindow::Chart::StepBars, pdf);
   QFile pdfFile(pdf);

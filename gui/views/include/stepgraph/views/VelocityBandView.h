@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <vtkSmartPointer.h>
@@ -49,6 +50,11 @@ class VelocityBandView : public ChartView {
   int plotCount() const;
   /// Profile of one take: (aligned step, speed) of its kept steps, in order.
   static SpeedProfile takeProfile(const TakeAlignment& take);
+  /// The figure size (pixels at scale 1) `stepgraph render bands` and the studio's export use
+  /// unless told otherwise: wide enough for the legend beside a ten-step band.
+  static constexpr int kPreferredWidthPx = 1100;
+  static constexpr int kPreferredHeightPx = 620;
+  static std::pair<int, int> preferredSize() { return {kPreferredWidthPx, kPreferredHeightPx}; }
 
  protected:
   void rebuild() override;
