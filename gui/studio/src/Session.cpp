@@ -216,7 +216,11 @@ SessionTree Session::tree() const {
     row.tooltip = "derived by inverting the measured " + graph.derivedFrom + " graph";
     tree.derived.push_back(std::move(row));
   }
-  for (const io::LoadFailure& f : failures) tree.failures.push_back({f.file, f.text()});
+  for (const io::LoadFailure& f : failures) {
+    const std::string summary =
+        f.line > 0 ? "line " + std::to_string(f.line) + ": " + f.message : f.message;
+    tree.failures.push_back({f.file, summary, f.text()});
+  }
   return tree;
 }
 

@@ -181,7 +181,7 @@ void SessionBrowser::setTree(const SessionTree& tree, const QString& title) {
     for (const FailureRow& failure : tree.failures) {
       auto* child = new QTreeWidgetItem(item);
       child->setText(0, QString::fromStdString(failure.file));
-      child->setText(1, QString::fromStdString(failure.message));
+      child->setText(1, QString::fromStdString(failure.summary));
       child->setIcon(1, statusIcon(TakeStatus::Failed));
       child->setData(0, KindRole, FailureItem);
       child->setToolTip(0, QString::fromStdString(failure.message));

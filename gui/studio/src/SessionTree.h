@@ -36,7 +36,10 @@ struct ParticipantRow {
 
 struct FailureRow {
   std::string file;
-  std::string message;  ///< the full "file:line: message"
+  /// The status column: the error itself, "line 4: ... (expected ...)" (the file is in the
+  /// first column already, and a long path would push the error out of sight).
+  std::string summary;
+  std::string message;  ///< the full "file:line: message" (tooltip)
 };
 
 struct SessionTree {

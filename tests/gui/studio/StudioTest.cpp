@@ -695,9 +695,15 @@ void StudioTest::badFileIsListedOthersLoad() {
   const QList<QTreeWidgetItem*> failures = window->browser()->failureItems();
   QCOMPARE(failures.size(), 1);
   QVERIFY(failures.front()->text(0).contains("broken.bvh"));
-  // The error names the file and the line.
-  QVERIFY2(failures.front()->text(1).contains("broken.bvh:4"),
-           qPrintable(failures.front()->text(1)));
+  // The status column starts with the error (the file is in the first column); the tooltip
+  // has the whole "file:line: message".
+  const QString status = failures.front()->text(1);
+  QVERIFY2(status.startsWith("line 4: "), qPrintable(status));
+  QVERIFY2(!status.contains(dir.path()), qPrintable(status));
+  QVERIFY2(status.contains("expected"), qPrintable(status));
+  QVERIFY2(failures.front()->toolTip(1).contains("broken.bvh:4: "),
+           qPrintable(failures.front()->toolTip(1)));
+  QVERIFY(failures.front()->toolTip(1).endsWith(status.mid(QString("line 4: ").size())));
   // The good takes are analysed and in the tree.
   QVERIFY(window->browser()->findTake("02_01.bvh"));
   QVERIFY(window->browser()->findTake("09_01.bvh"));
