@@ -31,25 +31,38 @@ QString synthesisSummaryHtml(const SynthesisOutcome& outcome) {
   if (!r.window.nearestTake.empty())
     html += QObject::tr("; step count from the nearest take <i>%1</i> (target side %2 m/s)")
                 .arg(q(r.window.nearestTake), num(r.window.nearestTargetMps));
-  html += QStringLiteral("</p>");
+  html += QStringLiteral("</p><p>%1</p>").arg(QObject::tr("Velocities in m/s."));
 
+  // The panel is narrow (the text gets about 270 px of it): per step one short row that never
+  // wraps (the step is named by its aligned index, as on the band's axis), and its clips on a
+  // line of their own below it, by file name (the folder is in the report), wrapping only
+  // between clips.
+  const QString cell = QStringLiteral("<td style='white-space:nowrap'>%1</td>");
+  const QString head = QStringLiteral("<th style='white-space:nowrap'>%1</th>");
   html += QStringLiteral(
-      "<table cellspacing='0' cellpadding='2' border='1' style='border-collapse:collapse'>"
-      "<tr><th>step</th><th>aligned</th><th>action</th><th>foot</th><th>wanted</th>"
-      "<th>achieved</th><th>clips</th></tr>");
-  for (size_t i = 0; i < r.steps.size(); ++i) {
-    const SynthesizedStep& s = r.steps[i];
+      "<table cellspacing='0' cellpadding='1' border='1' "
+      "style='border-collapse:collapse'><tr>");
+  for (const QString& h : {QObject::tr("step"), QObject::tr("action"), QObject::tr("foot"),
+                           QObject::tr("wanted"), QObject::tr("achieved")})
+    html += head.arg(h);
+  html += QStringLiteral("</tr>");
+  for (const SynthesizedStep& s : r.steps) {
+    html += QStringLiteral("<tr>");
+    for (const QString& v :
+         {QString::number(s.plan.alignedStep), q(s.plan.action),
+          QString::fromLatin1(footName(s.plan.foot)), num(s.plan.wantedMps), num(s.achievedMps)})
+      html += cell.arg(v);
+    html += QStringLiteral("</tr>");
     QStringList clips;
-    for (const SynthesizedClip& c : s.clips)
-      clips << QStringLiteral("%1%2 %3").arg(
-          q(c.take), c.mirrored ? QStringLiteral("#m") : QString(), num(c.weight));
-    html += QStringLiteral(
-                "<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td>"
-                "<td>%7</td></tr>")
-                .arg(i)
-                .arg(s.plan.alignedStep)
-                .arg(q(s.plan.action), QString::fromLatin1(footName(s.plan.foot)),
-                     num(s.plan.wantedMps), num(s.achievedMps), clips.join(QStringLiteral(", ")));
+    for (const SynthesizedClip& c : s.clips) {
+      const size_t slash = c.take.find_last_of('/');
+      const std::string name = slash == std::string::npos ? c.take : c.take.substr(slash + 1);
+      clips << QStringLiteral("<span style='white-space:nowrap'>%1%2 %3</span>")
+                   .arg(q(name), c.mirrored ? QObject::tr(" mirrored") : QString(), num(c.weight));
+    }
+    if (!clips.isEmpty())
+      html += QStringLiteral("<tr><td colspan='5' style='padding-left:12px'>%1 %2</td></tr>")
+                  .arg(QObject::tr("clips:"), clips.join(QStringLiteral(", ")));
   }
   html += QStringLiteral("</table>");
 

@@ -3,6 +3,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
+#include <QAbstractTextDocumentLayout>
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -17,12 +18,17 @@
 #include <QLineEdit>
 #include <QProcess>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTextBlock>
+#include <QTextBrowser>
+#include <QTextDocument>
+#include <QTextLayout>
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
 #include <cstdlib>
@@ -106,6 +112,7 @@ class StudioTest : public QObject {
   void synthesisShowsOverlayAndPlays();
   void synthesisStartsFromSelectedGraph();
   void nearestTakePlaysItsWindowAligned();
+  void synthesisSummaryFitsThePanel();
   void sliderDragUpdatesPreviewLive();
   void exportsChartsTableFrameBvhAndReport();
   void badFileIsListedOthersLoad();
@@ -584,6 +591,43 @@ void StudioTest::nearestTakePlaysItsWindowAligned() {
   QVERIFY(synthTravel.norm() > 0.3 && realTravel.norm() > 0.3);
   const double cosAngle = synthTravel.normalized().dot(realTravel.normalized());
   QVERIFY2(cosAngle > std::cos(25.0 * M_PI / 180.0), qPrintable(QString::number(cosAngle)));
+}
+
+void StudioTest::synthesisSummaryFitsThePanel() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  SynthesisPanel* panel = window->synthesisPanel();
+  QVERIFY(panel->setTransition("run", "stop"));
+  panel->setVelocities(4.2, 0.6);
+  window->synthesize();
+  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(window->synthesis() && window->synthesis()->result);
+  auto* summary = panel->findChild<QTextBrowser*>("synthesisSummary");
+  QVERIFY(summary && summary->isVisible());
+  QApplication::processEvents();
+  QTextDocument* doc = summary->document();
+  doc->documentLayout()->documentSize();  // lays the whole document out
+  // At the panel's default width nothing scrolls sideways...
+  QCOMPARE(summary->horizontalScrollBar()->maximum(), 0);
+  // ... and no word is broken: every wrapped line starts after a space (or a slash of a path),
+  // not in the middle of a heading or a clip's name.
+  int tableRows = 0;
+  for (QTextBlock block = doc->begin(); block.isValid(); block = block.next()) {
+    const QTextLayout* layout = block.layout();
+    if (!layout) continue;
+    if (block.text() == "achieved") ++tableRows;
+    for (int i = 1; i < layout->lineCount(); ++i) {
+      const int at = layout->lineAt(i).textStart();
+      const QChar before = block.text().at(at - 1);
+      QVERIFY2(
+          before.isSpace() || before == '/' || before == '-',
+          qPrintable(QString("'%1' breaks after '%2'").arg(block.text(), block.text().left(at))));
+    }
+  }
+  QCOMPARE(tableRows, 1);  // the table is there (its header cell "achieved")
+  // The clips are named by file (only the nearest take keeps its folder, in the text above).
+  QVERIFY(doc->toPlainText().contains("127_"));
+  QVERIFY(doc->toPlainText().count("cmu_asfamc/") <= 1);
 }
 
 void StudioTest::sliderDragUpdatesPreviewLive() {
