@@ -3,6 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkOutputWindow.h>
+#include <vtkPlot.h>
+#include <vtkStringOutputWindow.h>
+#include <vtkTable.h>
+#include <vtkVariant.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLUtilities.h>
 
@@ -223,6 +229,83 @@ TEST(VelocityBandView, CliBandsDefaultToThePreferredSize) {
   EXPECT_EQ(dims[1], h);
   EXPECT_EQ(w, 1100);
   EXPECT_EQ(h, 620);
+}
+
+/// A graph of a single aligned step, as jump > run is in the shared takes.
+TransitionGraph oneStepGraph() {
+  TransitionGraph graph;
+  graph.origin = "jump";
+  graph.target = "run";
+  graph.extreme = KeyExtreme::Min;
+  const double speeds[] = {1.99, 2.15, 2.39};
+  GraphPoint point;
+  point.alignedStep = 0;
+  point.minMps = 1.99, point.maxMps = 2.39, point.meanMps = 2.18, point.stdMps = 0.16;
+  point.count = 3;
+  graph.points = {point};
+  for (int i = 0; i < 3; ++i) {
+    TakeAlignment take;
+    take.take = "jump_run_" + std::to_string(i);
+    AlignedStep step;
+    step.speedMps = speeds[i];
+    take.steps = {step};
+    graph.takes.push_back(take);
+  }
+  return graph;
+}
+
+/// Pixels that differ between two renders of the same size.
+int differingPixels(vtkImageData* a, vtkImageData* b) {
+  int dims[3];
+  a->GetDimensions(dims);
+  int count = 0;
+  for (int y = 0; y < dims[1]; ++y) {
+    for (int x = 0; x < dims[0]; ++x) {
+      const auto* pa = static_cast<unsigned char*>(a->GetScalarPointer(x, y, 0));
+      const auto* pb = static_cast<unsigned char*>(b->GetScalarPointer(x, y, 0));
+      count += pa[0] != pb[0] || pa[1] != pb[1] || pa[2] != pb[2];
+    }
+  }
+  return count;
+}
+
+TEST(VelocityBandView, OneStepGraphDrawsItsBandWithoutDegenerateLines) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  vtkNew<vtkStringOutputWindow> log;
+  vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
+  vtkOutputWindow::SetInstance(log);
+  VelocityBandView view;
+  view.setGraph(oneStepGraph());
+  VelocityBandOptions options;
+  options.showLegend = false;
+  view.setOptions(options);
+  ExportOptions size;
+  size.size = {600, 400};
+  size.multiSamples = 0;
+  const auto withBand = renderImage(view, size);
+  options.showMinMax = false;
+  options.showStd = false;
+  view.setOptions(options);
+  const auto withoutBand = renderImage(view, size);
+  vtkOutputWindow::SetInstance(previous);
+  // The min/max and std bands of the one step are visible: a bar +-0.3 steps wide.
+  EXPECT_GT(differingPixels(withBand, withoutBand), 2000);
+  // No plot asked VTK to paint a line of one point (it says so on stderr).
+  const std::string messages = log->GetOutput();
+  EXPECT_EQ(messages.find("<2 points"), std::string::npos) << messages;
+  options.showMinMax = true;
+  view.setOptions(options);
+  view.update();
+  auto* area = vtkPlot::SafeDownCast(view.chart()->GetPlot(0));
+  ASSERT_NE(area, nullptr);
+  vtkTable* band = area->GetInput();
+  ASSERT_GE(band->GetNumberOfRows(), 2);
+  EXPECT_DOUBLE_EQ(band->GetValue(0, 0).ToDouble(), -0.3);
+  EXPECT_DOUBLE_EQ(band->GetValue(band->GetNumberOfRows() - 1, 0).ToDouble(), 0.3);
+  for (vtkIdType i = 1; i < view.chart()->GetNumberOfPlots(); ++i) {
+    EXPECT_FALSE(view.chart()->GetPlot(i)->IsA("vtkPlotLine"))
+        << "plot " << i << " (" << view.chart()->GetPlot(i)->GetLabel() << ") is a line";
+  }
 }
 
 TEST(VelocityBandView, TakeProfileUsesKeptStepsOnly) {

@@ -48,24 +48,38 @@ vtkSmartPointer<vtkTable> profileTable(const SpeedProfile& profile) {
   return table;
 }
 
-vtkPlotLine* addLine(vtkChartXY* chart, vtkTable* table, const std::string& label,
-                     const Rgb& colour, float widthPx, int lineType, bool legend) {
-  auto* line = vtkPlotLine::SafeDownCast(chart->AddPlot(vtkChart::LINE));
-  line->SetInputData(table, 0, 1);
-  line->SetLabel(label);
-  detail::setPenColour(line->GetPen(), colour);
-  line->GetPen()->SetWidth(widthPx);
-  line->GetPen()->SetLineType(lineType);
-  line->SetMarkerStyle(vtkPlotPoints::NONE);
-  line->SetLegendVisibility(legend);
-  line->SetTooltipLabelFormat("%l: aligned step %x, %y m/s");
-  return line;
+/// A profile as a line, or, with a single point, as a marker: a line needs two points (VTK
+/// refuses to paint one with fewer and says so on stderr).
+vtkPlotPoints* addLine(vtkChartXY* chart, vtkTable* table, const std::string& label,
+                       const Rgb& colour, float widthPx, int lineType, bool legend,
+                       const Theme& theme) {
+  const bool single = table->GetNumberOfRows() < 2;
+  auto* plot =
+      vtkPlotPoints::SafeDownCast(chart->AddPlot(single ? vtkChart::POINTS : vtkChart::LINE));
+  plot->SetInputData(table, 0, 1);
+  plot->SetLabel(label);
+  detail::setPenColour(plot->GetPen(), colour);
+  plot->GetPen()->SetWidth(widthPx);
+  plot->GetPen()->SetLineType(lineType);
+  if (single) {
+    plot->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+    plot->SetMarkerSize(std::max(theme.px(theme.markerSizePx * 0.6), 2.0f * widthPx));
+  } else {
+    plot->SetMarkerStyle(vtkPlotPoints::NONE);
+  }
+  plot->SetLegendVisibility(legend);
+  plot->SetTooltipLabelFormat("%l: aligned step %x, %y m/s");
+  return plot;
 }
 
-void addMarkers(vtkPlotLine* line, const Theme& theme, double sizeFactor = 1.0) {
+void addMarkers(vtkPlotPoints* line, const Theme& theme, double sizeFactor = 1.0) {
   line->SetMarkerStyle(vtkPlotPoints::CIRCLE);
   line->SetMarkerSize(theme.px(theme.markerSizePx * sizeFactor));
 }
+
+/// Half the width of the band drawn around a graph of one aligned step (a jump's single step):
+/// an area needs an extent along x, and a bar this wide reads as "this step's range".
+constexpr double kSinglePointHalfWidthSteps = 0.3;
 
 }  // namespace
 
@@ -140,20 +154,35 @@ void VelocityBandView::rebuild() {
   };
 
   // Band table: x, min, max, mean, mean - std, mean + std.
-  auto band = makeTable({"aligned step", "min", "max", "mean", "mean - std", "mean + std"});
-  band->SetNumberOfRows(static_cast<vtkIdType>(graph_.points.size()));
-  for (size_t i = 0; i < graph_.points.size(); ++i) {
-    const GraphPoint& p = graph_.points[i];
-    const auto row = static_cast<vtkIdType>(i);
-    band->SetValue(row, 0, p.alignedStep);
-    band->SetValue(row, 1, p.minMps);
-    band->SetValue(row, 2, p.maxMps);
-    band->SetValue(row, 3, p.meanMps);
+  const std::vector<std::string> columns{"aligned step", "min",        "max",
+                                         "mean",         "mean - std", "mean + std"};
+  auto band = makeTable(columns);
+  auto mean = makeTable(columns);  // the band's points: the band itself is wider for one step
+  const auto addRow = [](vtkTable* table, double x, const GraphPoint& p) {
+    const vtkIdType row = table->InsertNextBlankRow();
+    table->SetValue(row, 0, x);
+    table->SetValue(row, 1, p.minMps);
+    table->SetValue(row, 2, p.maxMps);
+    table->SetValue(row, 3, p.meanMps);
     // The std band is clipped to the min/max band: with few takes mean +/- std can reach past
     // the observed extremes, and a band outside the data would claim speeds never measured.
-    band->SetValue(row, 4, std::clamp(p.meanMps - p.stdMps, p.minMps, p.maxMps));
-    band->SetValue(row, 5, std::clamp(p.meanMps + p.stdMps, p.minMps, p.maxMps));
+    table->SetValue(row, 4, std::clamp(p.meanMps - p.stdMps, p.minMps, p.maxMps));
+    table->SetValue(row, 5, std::clamp(p.meanMps + p.stdMps, p.minMps, p.maxMps));
+  };
+  for (const GraphPoint& p : graph_.points) {
+    addRow(mean, p.alignedStep, p);
     extend(p.alignedStep, std::max(p.maxMps, p.meanMps));
+  }
+  if (graph_.points.size() == 1) {
+    // One aligned step (a jump > run graph): an area over a single x has no width, so the
+    // band becomes a bar of +-kSinglePointHalfWidthSteps around it. Three rows, not two:
+    // vtkPlotArea (VTK 9.1) paints a strip only when it has more than four vertices.
+    const GraphPoint& p = graph_.points.front();
+    addRow(band, p.alignedStep - kSinglePointHalfWidthSteps, p);
+    addRow(band, p.alignedStep, p);
+    addRow(band, p.alignedStep + kSinglePointHalfWidthSteps, p);
+  } else {
+    band = mean;
   }
   const bool haveBand = band->GetNumberOfRows() > 0;
   if (haveBand && options_.showMinMax) {
@@ -181,7 +210,7 @@ void VelocityBandView::rebuild() {
       for (size_t k = 0; k < profile.alignedStep.size(); ++k)
         extend(profile.alignedStep[k], profile.speedMps[k]);
       addLine(chart_, profileTable(profile), "takes (" + std::to_string(graph_.takes.size()) + ")",
-              t.takeLine, t.px(t.takeLineWidthPx), vtkPen::SOLID_LINE, first);
+              t.takeLine, t.px(t.takeLineWidthPx), vtkPen::SOLID_LINE, first, t);
       first = false;
     }
   }
@@ -189,19 +218,19 @@ void VelocityBandView::rebuild() {
     const SpeedProfile& p = overlay_->linear;
     for (size_t k = 0; k < p.alignedStep.size(); ++k) extend(p.alignedStep[k], p.speedMps[k]);
     addLine(chart_, profileTable(p), p.label, t.baseline, t.px(t.overlayLineWidthPx),
-            vtkPen::DASH_LINE, true);
+            vtkPen::DASH_LINE, true, t);
   }
   if (overlay_ && options_.showRequested && !overlay_->requested.empty()) {
     const SpeedProfile& p = overlay_->requested;
     for (size_t k = 0; k < p.alignedStep.size(); ++k) extend(p.alignedStep[k], p.speedMps[k]);
     addLine(chart_, profileTable(p), p.label, t.requested, t.px(t.overlayLineWidthPx),
-            vtkPen::DOT_LINE, true);
+            vtkPen::DOT_LINE, true, t);
   }
   if (haveBand && options_.showMean) {
-    auto* mean =
-        addLine(chart_, band, "mean", t.mean, t.px(t.meanLineWidthPx), vtkPen::SOLID_LINE, true);
-    mean->SetInputData(band, "aligned step", "mean");
-    addMarkers(mean, t);
+    auto* line =
+        addLine(chart_, mean, "mean", t.mean, t.px(t.meanLineWidthPx), vtkPen::SOLID_LINE, true, t);
+    line->SetInputData(mean, "aligned step", "mean");
+    addMarkers(line, t);
   }
   if (highlighted_ >= 0) {
     const TakeAlignment& take = graph_.takes[static_cast<size_t>(highlighted_)];
@@ -210,7 +239,7 @@ void VelocityBandView::rebuild() {
       for (size_t k = 0; k < profile.alignedStep.size(); ++k)
         extend(profile.alignedStep[k], profile.speedMps[k]);
       auto* line = addLine(chart_, profileTable(profile), "take " + take.take, t.highlight,
-                           t.px(t.highlightLineWidthPx), vtkPen::SOLID_LINE, true);
+                           t.px(t.highlightLineWidthPx), vtkPen::SOLID_LINE, true, t);
       addMarkers(line, t, 0.8);
     }
   }
@@ -218,7 +247,7 @@ void VelocityBandView::rebuild() {
     const SpeedProfile& p = overlay_->achieved;
     for (size_t k = 0; k < p.alignedStep.size(); ++k) extend(p.alignedStep[k], p.speedMps[k]);
     auto* line = addLine(chart_, profileTable(p), p.label, t.synthesis, t.px(t.overlayLineWidthPx),
-                         vtkPen::SOLID_LINE, true);
+                         vtkPen::SOLID_LINE, true, t);
     line->SetMarkerStyle(vtkPlotPoints::DIAMOND);
     line->SetMarkerSize(t.px(t.markerSizePx * 1.2));
   }
@@ -229,7 +258,9 @@ void VelocityBandView::rebuild() {
   vtkAxis* left = chart_->GetAxis(vtkAxis::LEFT);
   detail::styleAxis(bottom, t, "aligned step (key step = 0)");
   detail::styleAxis(left, t, "root velocity (m/s)");
-  detail::setTicks(bottom, lo - 0.35, hi + 0.35, detail::integerTicks(lo, hi, 16));
+  // One step gets room on both sides, so that its bar reads as a bar, not as the whole plot.
+  const double xPadSteps = graph_.points.size() == 1 && lo == hi ? 1.0 : 0.35;
+  detail::setTicks(bottom, lo - xPadSteps, hi + xPadSteps, detail::integerTicks(lo, hi, 16));
   // Velocity from zero (a standing start is part of the story), rounded up to 0.5 m/s.
   const double top = std::max(0.5, std::ceil(yHi * 1.08 * 2.0) / 2.0);
   // Ticks every 0.25, 0.5 or 1 m/s: about 5 to 10 labels whatever the size or scale.
