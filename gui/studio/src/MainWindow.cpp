@@ -26,6 +26,7 @@
 
 #include "AnalysisDialog.h"
 #include "ChartPanels.h"
+#include "NearestTake.h"
 #include "PlaybackPanel.h"
 #include "SessionBrowser.h"
 #include "SessionJob.h"
@@ -247,15 +248,17 @@ void MainWindow::buildActions() {
   addPlay(tr("First Frame"), QKeySequence(Qt::Key_Home), [timeline] { timeline->goFirst(); });
   addPlay(tr("Last Frame"), QKeySequence(Qt::Key_End), [timeline] { timeline->goLast(); });
   play->addSeparator();
-  addPlay(tr("Slower"), QKeySequence(Qt::Key_BracketLeft), [timeline] {
-    timeline->setSpeed(timeline->speed() <= 0.5 ? 0.25 : timeline->speed() - 0.25);
-  });
-  addPlay(tr("Faster"), QKeySequence(Qt::Key_BracketRight),
-          [timeline] { timeline->setSpeed(std::min(2.0, timeline->speed() + 0.25)); });
+  addPlay(tr("Slower"), QKeySequence(Qt::Key_BracketLeft), [timeline] { timeline->slower(); });
+  addPlay(tr("Faster"), QKeySequence(Qt::Key_BracketRight), [timeline] { timeline->faster(); });
   QAction* follow = play->addAction(tr("Camera Follows Root"));
+  follow->setObjectName("followRootAction");
   follow->setCheckable(true);
   follow->setChecked(playback_->followRoot());
+  // One setting, two controls: the menu and the panel's check box (and --follow, the saved
+  // setting, which set the box) follow each other. setChecked does not re-emit an unchanged
+  // state, so the pair does not loop.
   connect(follow, &QAction::toggled, playback_, &PlaybackPanel::setFollowRoot);
+  connect(playback_, &PlaybackPanel::followRootChanged, follow, &QAction::setChecked);
 
   QMenu* synth = menuBar()->addMenu(tr("&Synthesis"));
   QAction* run = synth->addAction(tr("&Synthesize"), this, &MainWindow::synthesize);
@@ -643,27 +646,18 @@ void MainWindow::showSynthesisInPlayback() {
   }
   std::vector<PlaybackCharacter> characters{synth};
 
-  if (synthPanel_->besideNearest() && !result.window.nearestTake.empty()) {
-    std::string name = result.window.nearestTake;
-    if (!session_->analysis(name)) name = Session::takeName(name, false);
-    const TakeAnalysis* analysis = session_->analysis(name);
-    std::shared_ptr<const Motion> real = session_->prepared(name);
-    if (analysis && real && real->frameCount() > 0 && motion->frameCount() > 0) {
+  if (synthPanel_->besideNearest() && motion->frameCount() > 0) {
+    if (std::optional<NearestTakeClip> clip = nearestTakeClip(*session_, result)) {
+      // Only the steps the synthesis follows, so both play the same transition in sync; the
+      // playback panel starts it where the synthesis starts, on its heading, one lane aside.
       PlaybackCharacter beside;
-      // Start beside the synthesis, one metre to its left, so both can be compared stride by
-      // stride.
-      Eigen::Vector3d start = motion->rootTranslationM(0);
-      Eigen::Vector3d dir = motion->rootTranslationM(motion->frameCount() - 1) - start;
-      dir.y() = 0.0;
-      if (dir.norm() < 1e-6) dir = Eigen::Vector3d::UnitZ();
-      dir.normalize();
-      const Eigen::Vector3d lateral = Eigen::Vector3d::UnitY().cross(dir);
-      Eigen::Vector3d offset = start - real->rootTranslationM(0) + 1.0 * lateral;
-      offset.y() = 0.0;
-      beside.motion = real;
-      beside.label = tr("nearest real take: %1").arg(stdToQ(name));
-      if (!analysis->failed) beside.contacts = analysis->steps.contacts;
-      beside.offsetM = offset;
+      beside.motion = clip->motion;
+      beside.label = clip->cropped ? tr("nearest real take: %1 (frames %2-%3)")
+                                         .arg(stdToQ(clip->take))
+                                         .arg(clip->firstFrame)
+                                         .arg(clip->lastFrame)
+                                   : tr("nearest real take: %1").arg(stdToQ(clip->take));
+      beside.contacts = std::move(clip->contacts);
       characters.push_back(std::move(beside));
     }
   }
@@ -921,6 +915,19 @@ bool MainWindow::applyArgsAndWait(const StudioArgs& args, QString& error) {
   }
   if (!session_) {
     error = lastError_.isEmpty() ? tr("the session did not load") : lastError_;
+    return false;
+  }
+  // A session without takes still "loads" (the browser lists what failed), but a picture of
+  // it shows nothing asked for: fail, naming what went wrong.
+  if (session_->takes.empty()) {
+    QStringList failed;
+    for (const io::LoadFailure& f : session_->failures) failed << stdToQ(f.text());
+    error = tr("nothing loaded from %1").arg(args.inputs.join(QStringLiteral(", ")));
+    if (!failed.isEmpty()) error += QStringLiteral(": ") + failed.join(QStringLiteral("; "));
+    return false;
+  }
+  if (!session_->analysisError.isEmpty()) {
+    error = tr("the analysis failed: %1").arg(session_->analysisError);
     return false;
   }
   if (!applySelections(args, error)) return false;

@@ -36,6 +36,7 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   };
   follow_ = addBox(tr("Camera follows root"), "followRoot", true);
   follow_->setToolTip(tr("Off: a fixed camera you can orbit with the mouse"));
+  connect(follow_, &QCheckBox::toggled, this, &PlaybackPanel::followRootChanged);
   contacts_ = addBox(tr("Contacts"), "showContacts", true);
   trail_ = addBox(tr("Root trail"), "showTrail", true);
   labels_ = addBox(tr("Labels"), "showLabels", true);
@@ -75,6 +76,11 @@ void PlaybackPanel::applyOptions() {
   options.showContacts = contacts_->isChecked();
   options.showTrail = trail_->isChecked();
   options.showLabels = labels_->isChecked();
+  // Further characters are comparisons (the nearest real take beside a synthesis): each starts
+  // where the first does, sets off on its heading, and walks one lane to the side, wherever
+  // and whichever way it was captured.
+  options.alignStarts = true;
+  options.laneSpacingM = kLaneSpacingM;
   keepingFreeCamera([&] {
     view_->setOptions(options);
     if (hasCharacters()) view_->update();

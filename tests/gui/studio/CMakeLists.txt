@@ -16,9 +16,12 @@ vtk_module_autoinit(TARGETS stepgraph_studio_tests MODULES ${VTK_LIBRARIES})
 # One CTest entry per test function, so failures are named and tests run in parallel.
 set(STUDIO_TEST_FUNCTIONS
   parsesArguments loadsSamplesAndBuildsTree selectingTransitionUpdatesChartsAndTree
-  selectingTakePlaysTenFrames clickingStepSeeksPlayback cameraFollowsOrStaysFree
-  synthesisShowsOverlayAndPlays
+  selectingTakePlaysTenFrames clickingStepSeeksPlayback speedKeysMatchSpeedBox
+  cameraFollowsOrStaysFree followMenuActionTracksCheckBox
+  synthesisShowsOverlayAndPlays synthesisStartsFromSelectedGraph nearestTakePlaysItsWindowAligned
+  synthesisSummaryFitsThePanel
   sliderDragUpdatesPreviewLive exportsChartsTableFrameBvhAndReport badFileIsListedOthersLoad
+  skippedTPoseIsHandledNotAWarning
   missingManifestEntryIsListed analysisParametersRerun cancelKeepsWindowResponsive
   settingsPersistLayoutAndRecentSessions noDisplayExitsWithCode2 screenshotOptionWritesPng)
 foreach(fn ${STUDIO_TEST_FUNCTIONS})

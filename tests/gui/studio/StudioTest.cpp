@@ -3,8 +3,11 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
+#include <QAbstractTextDocumentLayout>
+#include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -15,12 +18,17 @@
 #include <QLineEdit>
 #include <QProcess>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTextBlock>
+#include <QTextBrowser>
+#include <QTextDocument>
+#include <QTextLayout>
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
 #include <cstdlib>
@@ -98,11 +106,17 @@ class StudioTest : public QObject {
   void selectingTransitionUpdatesChartsAndTree();
   void selectingTakePlaysTenFrames();
   void clickingStepSeeksPlayback();
+  void speedKeysMatchSpeedBox();
   void cameraFollowsOrStaysFree();
+  void followMenuActionTracksCheckBox();
   void synthesisShowsOverlayAndPlays();
+  void synthesisStartsFromSelectedGraph();
+  void nearestTakePlaysItsWindowAligned();
+  void synthesisSummaryFitsThePanel();
   void sliderDragUpdatesPreviewLive();
   void exportsChartsTableFrameBvhAndReport();
   void badFileIsListedOthersLoad();
+  void skippedTPoseIsHandledNotAWarning();
   void missingManifestEntryIsListed();
   void analysisParametersRerun();
   void cancelKeepsWindowResponsive();
@@ -266,6 +280,44 @@ void StudioTest::selectingTakePlaysTenFrames() {
   QVERIFY(playback->characters().front().contacts.has_value());
 }
 
+void StudioTest::speedKeysMatchSpeedBox() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QVERIFY(window->selectTake(kTake, "walk", "run"));
+  Timeline* timeline = window->playback()->timeline();
+  auto* box = timeline->findChild<QComboBox*>("speedBox");
+  QVERIFY(box);
+  auto boxShowsSpeed = [&] {
+    return box->currentData().toDouble() == timeline->speed() &&
+           box->currentText() == QString::number(timeline->speed()) + "x";
+  };
+  window->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(window.get()));
+  QCOMPARE(timeline->speed(), 1.0);
+  // ] and [ walk through the listed speeds, and the box follows every step.
+  QList<double> up;
+  for (int i = 0; i < 4; ++i) {
+    QTest::keyClick(window.get(), Qt::Key_BracketRight);
+    QVERIFY2(boxShowsSpeed(), qPrintable(QString::number(timeline->speed())));
+    up << timeline->speed();
+  }
+  QCOMPARE(up, (QList<double>{1.5, 2.0, 2.0, 2.0}));
+  QList<double> down;
+  for (int i = 0; i < 7; ++i) {
+    QTest::keyClick(window.get(), Qt::Key_BracketLeft);
+    QVERIFY2(boxShowsSpeed(), qPrintable(QString::number(timeline->speed())));
+    down << timeline->speed();
+  }
+  QCOMPARE(down, (QList<double>{1.5, 1.0, 0.75, 0.5, 0.25, 0.25, 0.25}));
+  // A speed the box does not list (an old saved setting) plays as the nearest listed one.
+  timeline->setSpeed(1.4);
+  QCOMPARE(timeline->speed(), 1.5);
+  QVERIFY(boxShowsSpeed());
+  // Choosing in the box sets the speed.
+  box->setCurrentIndex(box->findData(0.75));
+  QCOMPARE(timeline->speed(), 0.75);
+}
+
 void StudioTest::clickingStepSeeksPlayback() {
   auto window = loadedWindow();
   QVERIFY(window);
@@ -337,6 +389,51 @@ void StudioTest::cameraFollowsOrStaysFree() {
   QCOMPARE(playback->view().frame(), 120);
 }
 
+void StudioTest::followMenuActionTracksCheckBox() {
+  auto findControls = [](MainWindow& window) {
+    return std::make_pair(window.findChild<QAction*>("followRootAction"),
+                          window.playback()->findChild<QCheckBox*>("followRoot"));
+  };
+  {
+    auto window = loadedWindow();
+    QVERIFY(window);
+    const auto [action, box] = findControls(*window);
+    QVERIFY(action && box);
+    QVERIFY(action->isChecked() && box->isChecked());
+    box->setChecked(false);  // as a click on the check box does
+    QVERIFY(!action->isChecked());
+    QVERIFY(!window->playback()->followRoot());
+    action->trigger();  // the menu
+    QVERIFY(box->isChecked());
+    QVERIFY(window->playback()->followRoot());
+    window->playback()->setFollowRoot(false);
+    QVERIFY(!action->isChecked());
+  }
+  {
+    // --follow off
+    MainWindow window(false);
+    StudioArgs args;
+    args.inputs = QStringList{samplesManifest()};
+    args.follow = "off";
+    QString error;
+    QVERIFY2(window.applyArgsAndWait(args, error), qPrintable(error));
+    const auto [action, box] = findControls(window);
+    QVERIFY(!box->isChecked());
+    QVERIFY(!action->isChecked());
+  }
+  {
+    // The saved setting.
+    StudioSettings settings(true);
+    const QVariant before = settings.value("playback/follow", true);
+    settings.setValue("playback/follow", false);
+    MainWindow window(true);
+    const auto [action, box] = findControls(window);
+    QVERIFY(!box->isChecked());
+    QVERIFY(!action->isChecked());
+    settings.setValue("playback/follow", before);
+  }
+}
+
 void StudioTest::synthesisShowsOverlayAndPlays() {
   auto window = loadedWindow();
   QVERIFY(window);
@@ -388,6 +485,151 @@ void StudioTest::synthesisShowsOverlayAndPlays() {
   QVERIFY2(failed->error.contains("walk>run"), qPrintable(failed->error));
 }
 
+void StudioTest::synthesisStartsFromSelectedGraph() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  const LookupTable& table = window->session()->table();
+  const TransitionGraph* runStop = table.findGraph("run", "stop");
+  const TransitionGraph* runStand = table.findGraph("run", "stand");
+  QVERIFY(runStop && runStand);
+  // The two run pairs start at different velocities (4.26 and 3.26 m/s in the samples): the
+  // origin velocity must follow the pair, not the first pair chosen with that origin.
+  // The graph's mean at that end, clamped into the action's bounds.
+  auto expected = [&table](const TransitionGraph& g, bool originSide) {
+    const GraphPoint& p = originSide ? g.points.front() : g.points.back();
+    const auto it = table.bounds.find(originSide ? g.origin : g.target);
+    return it == table.bounds.end() ? p.meanMps
+                                    : std::clamp(p.meanMps, it->second.minMps, it->second.maxMps);
+  };
+  const double runStopFrom = expected(*runStop, true);
+  const double runStopTo = expected(*runStop, false);
+  const double runStandFrom = expected(*runStand, true);
+  QVERIFY(std::abs(runStopFrom - runStandFrom) > 0.5);
+  QCOMPARE(SynthesisPanel::defaultVelocityMps(table, *runStop, true), runStopFrom);
+
+  SynthesisPanel* panel = window->synthesisPanel();
+  QVERIFY(window->selectTransition("run", "stand"));
+  QVERIFY(std::abs(panel->fromControl()->valueMps() - runStandFrom) < 0.006);
+  QVERIFY(window->selectTransition("run", "stop"));
+  QVERIFY(std::abs(panel->fromControl()->valueMps() - runStopFrom) < 0.006);
+  QVERIFY(std::abs(panel->toControl()->valueMps() - runStopTo) < 0.006);
+  // The same pair chosen again keeps what the user entered.
+  panel->setVelocities(4.0, std::nullopt);
+  QVERIFY(panel->setTransition("run", "stop"));
+  QVERIFY(std::abs(panel->fromControl()->valueMps() - 4.0) < 0.006);
+
+  // --synthesize without velocities, on a fresh window (run > stand is not the first graph).
+  auto fresh = std::make_unique<MainWindow>(false);
+  StudioArgs args;
+  args.inputs = QStringList{samplesManifest()};
+  SynthRequest request;
+  request.origin = "run";
+  request.target = "stop";
+  args.synth = request;
+  QString error;
+  QVERIFY2(fresh->applyArgsAndWait(args, error), qPrintable(error));
+  QVERIFY(fresh->synthesis() && fresh->synthesis()->result);
+  QVERIFY(std::abs(fresh->synthesis()->request.vFromMps - runStopFrom) < 0.006);
+  QVERIFY(std::abs(fresh->synthesis()->request.vToMps - runStopTo) < 0.006);
+}
+
+void StudioTest::nearestTakePlaysItsWindowAligned() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  SynthesisPanel* panel = window->synthesisPanel();
+  QVERIFY(panel->setTransition("walk", "run"));
+  panel->setVelocities(1.2, 3.6);
+  panel->setBesideNearest(true);
+  window->synthesize();
+  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(window->synthesis() && window->synthesis()->result);
+  const SynthesisResult& result = *window->synthesis()->result;
+  PlaybackPanel* playback = window->playback();
+  QCOMPARE(playback->characters().size(), size_t{2});
+
+  // The real take plays only the steps of the synthesis' window: from the strike of its first
+  // step there to the end of its last one.
+  const TransitionGraph* graph = window->session()->table().findGraph("walk", "run");
+  QVERIFY(graph);
+  const TakeAlignment* alignment = nullptr;
+  for (const TakeAlignment& a : graph->takes) {
+    if (a.take == result.window.nearestTake) alignment = &a;
+  }
+  QVERIFY2(alignment, result.window.nearestTake.c_str());
+  int first = -1, last = -1;
+  for (const AlignedStep& step : alignment->steps) {
+    if (!step.kept || step.alignedIndex < result.window.firstAligned ||
+        step.alignedIndex > result.window.lastAligned)
+      continue;
+    if (first < 0) first = step.startFrame;
+    last = step.endFrame;
+  }
+  QVERIFY(first > 0);  // 127_04 and its kin stand or walk first: the crop matters
+  const auto prepared = window->session()->prepared(alignment->take);
+  last = std::min(last, prepared->frameCount() - 1);
+  const PlaybackCharacter& real = playback->characters()[1];
+  QCOMPARE(real.motion->frameCount(), last - first + 1);
+  QVERIFY((real.motion->rootTranslationM(0) - prepared->rootTranslationM(first)).norm() < 1e-9);
+  QVERIFY(real.contacts.has_value());
+  QCOMPARE(static_cast<int>(real.contacts->left.size()), real.motion->frameCount());
+
+  // Both start at one place (a lane apart) and set off the same way.
+  QVERIFY(playback->view().options().alignStarts);
+  auto horizontal = [](Eigen::Vector3d v) {
+    v.y() = 0.0;
+    return v;
+  };
+  playback->timeline()->setFrame(0);
+  const Eigen::Vector3d synthStart = horizontal(playback->view().jointPositionM(0, 0));
+  const Eigen::Vector3d realStart = horizontal(playback->view().jointPositionM(1, 0));
+  QVERIFY2(std::abs((realStart - synthStart).norm() - PlaybackPanel::kLaneSpacingM) < 0.1,
+           qPrintable(QString::number((realStart - synthStart).norm())));
+  playback->timeline()->setFrame(45);
+  const Eigen::Vector3d synthTravel =
+      horizontal(playback->view().jointPositionM(0, 0)) - synthStart;
+  const Eigen::Vector3d realTravel = horizontal(playback->view().jointPositionM(1, 0)) - realStart;
+  QVERIFY(synthTravel.norm() > 0.3 && realTravel.norm() > 0.3);
+  const double cosAngle = synthTravel.normalized().dot(realTravel.normalized());
+  QVERIFY2(cosAngle > std::cos(25.0 * M_PI / 180.0), qPrintable(QString::number(cosAngle)));
+}
+
+void StudioTest::synthesisSummaryFitsThePanel() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  SynthesisPanel* panel = window->synthesisPanel();
+  QVERIFY(panel->setTransition("run", "stop"));
+  panel->setVelocities(4.2, 0.6);
+  window->synthesize();
+  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(window->synthesis() && window->synthesis()->result);
+  auto* summary = panel->findChild<QTextBrowser*>("synthesisSummary");
+  QVERIFY(summary && summary->isVisible());
+  QApplication::processEvents();
+  QTextDocument* doc = summary->document();
+  doc->documentLayout()->documentSize();  // lays the whole document out
+  // At the panel's default width nothing scrolls sideways...
+  QCOMPARE(summary->horizontalScrollBar()->maximum(), 0);
+  // ... and no word is broken: every wrapped line starts after a space (or a slash of a path),
+  // not in the middle of a heading or a clip's name.
+  int tableRows = 0;
+  for (QTextBlock block = doc->begin(); block.isValid(); block = block.next()) {
+    const QTextLayout* layout = block.layout();
+    if (!layout) continue;
+    if (block.text() == "achieved") ++tableRows;
+    for (int i = 1; i < layout->lineCount(); ++i) {
+      const int at = layout->lineAt(i).textStart();
+      const QChar before = block.text().at(at - 1);
+      QVERIFY2(
+          before.isSpace() || before == '/' || before == '-',
+          qPrintable(QString("'%1' breaks after '%2'").arg(block.text(), block.text().left(at))));
+    }
+  }
+  QCOMPARE(tableRows, 1);  // the table is there (its header cell "achieved")
+  // The clips are named by file (only the nearest take keeps its folder, in the text above).
+  QVERIFY(doc->toPlainText().contains("127_"));
+  QVERIFY(doc->toPlainText().count("cmu_asfamc/") <= 1);
+}
+
 void StudioTest::sliderDragUpdatesPreviewLive() {
   auto window = loadedWindow();
   QVERIFY(window);
@@ -433,6 +675,10 @@ void StudioTest::exportsChartsTableFrameBvhAndReport() {
   const QByteArray svgText = svgFile.readAll();
   QVERIFY(svgText.contains("<svg"));
   QVERIFY2(svgText.contains("aligned step"), "the axis title is text in the SVG");
+  // The size `stepgraph render bands` uses.
+  const QString bandPng = dir.filePath("bands.png");
+  window->exportChart(MainWindow::Chart::VelocityBand, bandPng);
+  QCOMPARE(QImage(bandPng).size(), QSize(1100, 620));
   const QString pdf = dir.filePath("bars.pdf");
   window->exportChart(MainWindow::Chart::StepBars, pdf);
   QFile pdfFile(pdf);
@@ -493,9 +739,15 @@ void StudioTest::badFileIsListedOthersLoad() {
   const QList<QTreeWidgetItem*> failures = window->browser()->failureItems();
   QCOMPARE(failures.size(), 1);
   QVERIFY(failures.front()->text(0).contains("broken.bvh"));
-  // The error names the file and the line.
-  QVERIFY2(failures.front()->text(1).contains("broken.bvh:4"),
-           qPrintable(failures.front()->text(1)));
+  // The status column starts with the error (the file is in the first column); the tooltip
+  // has the whole "file:line: message".
+  const QString status = failures.front()->text(1);
+  QVERIFY2(status.startsWith("line 4: "), qPrintable(status));
+  QVERIFY2(!status.contains(dir.path()), qPrintable(status));
+  QVERIFY2(status.contains("expected"), qPrintable(status));
+  QVERIFY2(failures.front()->toolTip(1).contains("broken.bvh:4: "),
+           qPrintable(failures.front()->toolTip(1)));
+  QVERIFY(failures.front()->toolTip(1).endsWith(status.mid(QString("line 4: ").size())));
   // The good takes are analysed and in the tree.
   QVERIFY(window->browser()->findTake("02_01.bvh"));
   QVERIFY(window->browser()->findTake("09_01.bvh"));
@@ -507,6 +759,29 @@ void StudioTest::badFileIsListedOthersLoad() {
   QVERIFY(window->waitForIdle(kLoadTimeoutMs));
   QCOMPARE(static_cast<int>(window->session()->takes.size()), 1);
   QCOMPARE(window->browser()->failureItems().size(), 1);
+}
+
+void StudioTest::skippedTPoseIsHandledNotAWarning() {
+  // cmu_bvh/02/02_01.bvh starts with a synthetic T-pose, skipped on load (no skip_frames in the
+  // manifest; always for a file opened on its own): handled, so no warning advises the skip.
+  const QString bvh = QDir(samplesDir()).filePath("cmu_bvh/02/02_01.bvh");
+  for (const QStringList& inputs : {QStringList{samplesManifest()}, QStringList{bvh}}) {
+    auto window = loadedWindow(inputs);
+    QVERIFY(window);
+    const QString take = inputs.front() == bvh ? "02_01.bvh" : "cmu_bvh/02/02_01.bvh";
+    QTreeWidgetItem* item = window->browser()->findTake(take);
+    QVERIFY2(item, qPrintable(take));
+    QVERIFY2(!item->text(1).contains("warning"), qPrintable(item->text(1)));
+    QVERIFY2(item->text(1).startsWith("loaded"), qPrintable(item->text(1)));
+    const QString tip = item->toolTip(1);
+    QVERIFY2(tip.contains("file frame 0 skipped automatically") && tip.contains("T-pose"),
+             qPrintable(tip));
+    QVERIFY2(!tip.contains("--skip-frames"), qPrintable(tip));
+    const TakeAnalysis* analysis = window->session()->analysis(take.toStdString());
+    QVERIFY(analysis);
+    QVERIFY(analysis->warnings.empty());
+    QCOMPARE(analysis->firstFileFrame, 1);
+  }
 }
 
 void StudioTest::missingManifestEntryIsListed() {
@@ -633,6 +908,15 @@ void StudioTest::screenshotOptionWritesPng() {
   QCOMPARE(process.exitCode(), 1);
   QVERIFY(QString::fromLocal8Bit(process.readAllStandardError()).contains("fly>swim"));
   QVERIFY(!QFile::exists(bad));
+  // Nothing loaded (a wrong path): fails, naming the path, and writes nothing.
+  const QString missing = dir.filePath("no/such/MANIFEST.tsv");
+  const QString empty = dir.filePath("empty.png");
+  process.start(STEPGRAPH_STUDIO_PATH, {missing, "--screenshot", empty});
+  QVERIFY(process.waitForFinished(kLoadTimeoutMs));
+  QCOMPARE(process.exitCode(), 1);
+  const QString err = QString::fromLocal8Bit(process.readAllStandardError());
+  QVERIFY2(err.contains("nothing loaded") && err.contains(missing), qPrintable(err));
+  QVERIFY(!QFile::exists(empty));
 }
 
 int main(int argc, char** argv) {
