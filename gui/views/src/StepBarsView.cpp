@@ -5,6 +5,7 @@
 #include <vtkChartXY.h>
 #include <vtkContext2D.h>
 #include <vtkPen.h>
+#include <vtkTextProperty.h>
 
 #include <algorithm>
 #include <cmath>
@@ -285,9 +286,19 @@ void StepBarsView::layoutPanels(vtkContext2D* painter, float widthPx, float heig
     widthBefore = static_cast<float>(plotWidth * share);
     widthAfter = plotWidth - widthBefore;
   }
+  // Many takes in a short view: shrink the take names until a row holds one (down to 60 %),
+  // rather than let neighbouring names overprint each other.
+  const int rows = static_cast<int>(graph_.takes.size());
+  double namePt = t.tickLabelFontPt;
+  if (rows > 0) {
+    const float rowPitch = plotHeight / static_cast<float>(rows);
+    const float needed = tickHeight * 1.1f;
+    if (rowPitch < needed) namePt = std::max(0.6 * namePt, namePt * rowPitch / needed);
+  }
   float x = left;
   for (Panel* p : {&before_, &after_}) {
     if (!shown(p->which)) continue;
+    p->chart->GetAxis(vtkAxis::LEFT)->GetLabelProperties()->SetFontSize(t.fontPx(namePt));
     const float w = p->which == StepPanel::Before ? widthBefore : widthAfter;
     p->plotRect[0] = x;
     p->plotRect[1] = bottom;
