@@ -35,6 +35,8 @@
 #include "Timeline.h"
 #include "VtkHost.h"
 #include "stepgraph/analytics/Contacts.h"
+#include "stepgraph/io/AnalysisConfig.h"
+#include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
@@ -199,6 +201,7 @@ void MainWindow::buildActions() {
   QAction* params =
       file->addAction(tr("Analysis &Parameters..."), this, &MainWindow::parametersDialog);
   params->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Comma));
+  file->addAction(tr("&Load Analysis Config..."), this, &MainWindow::loadConfigDialog);
   rerunAction_ = file->addAction(tr("Re-run &Analysis"), this, [this] { reanalyse(options_); });
   rerunAction_->setShortcut(QKeySequence::Refresh);
   sessionActions_ << rerunAction_;
@@ -219,7 +222,10 @@ void MainWindow::buildActions() {
       exportMenu->addAction(tr("Synthesised Motion (BVH)..."), this, &MainWindow::exportBvhDialog);
   QAction* exportReport = exportMenu->addAction(tr("Synthesis Report (JSON)..."), this,
                                                 &MainWindow::exportReportDialog);
-  sessionActions_ << exportBars << exportBand << exportFrameAction;
+  QAction* exportOutputs = exportMenu->addAction(
+      tr("Analysis Outputs (lookup.json, steps.csv, graphs.csv, report.md)..."), this,
+      &MainWindow::exportOutputsDialog);
+  sessionActions_ << exportBars << exportBand << exportFrameAction << exportOutputs;
   synthesisActions_ << exportBvh << exportReport;
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
@@ -382,6 +388,21 @@ void MainWindow::reanalyse(const AnalysisOptions& options) {
   progress_->show();
   cancel_->show();
   job_->startReanalysis(session_, options_);
+}
+
+bool MainWindow::loadAnalysisConfig(const QString& path, QString& error) {
+  AnalysisOptions loaded;
+  try {
+    loaded = io::readAnalysisConfig(path.toStdString(), options_);
+    // Checked here, not by the re-run: a rejected file must leave the current analysis as is.
+    validateAnalysisOptions(loaded);
+  } catch (const std::exception& e) {
+    error = QString::fromStdString(e.what());
+    return false;
+  }
+  reanalyse(loaded);
+  configPath_ = QFileInfo(path).absoluteFilePath();
+  return true;
 }
 
 void MainWindow::cancelJob() {
@@ -702,6 +723,19 @@ void MainWindow::exportSynthesisReport(const QString& path) {
   io::writeSynthesisReport(*synthesis_->result, path.toStdString(), context);
 }
 
+void MainWindow::exportAnalysisOutputs(const QString& dir) {
+  if (!session_) throw std::runtime_error("no session loaded");
+  // `stepgraph analyze` writes nothing when the analysis itself fails.
+  if (!session_->analysisError.isEmpty())
+    throw std::runtime_error("the analysis failed: " + session_->analysisError.toStdString());
+  io::ReportContext context;
+  context.input = session_->inputs.join(QStringLiteral(", ")).toStdString();
+  context.failures = session_->failures;
+  context.ignoredRows = session_->ignoredRows;
+  context.configPath = configPath_.toStdString();
+  io::writeAnalysisOutputs(dir.toStdString(), session_->result, context);
+}
+
 QString MainWindow::askSavePath(const QString& title, const QString& key, const QString& suggested,
                                 const QString& filters) {
   const QString dir = settings_.value("dirs/" + key, QDir::homePath()).toString();
@@ -787,6 +821,19 @@ void MainWindow::exportReportDialog() {
   }
 }
 
+void MainWindow::exportOutputsDialog() {
+  const QString start = settings_.value("dirs/outputs", QDir::homePath()).toString();
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Export analysis outputs"), start);
+  if (dir.isEmpty()) return;
+  settings_.setValue("dirs/outputs", dir);
+  try {
+    exportAnalysisOutputs(dir);
+    status_->setText(tr("Wrote %1/{lookup.json,steps.csv,graphs.csv,report.md}").arg(dir));
+  } catch (const std::exception& e) {
+    reportError(tr("Export failed"), QString::fromStdString(e.what()));
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Opening
 
@@ -813,7 +860,18 @@ void MainWindow::parametersDialog() {
   AnalysisDialog dialog(options_, this);
   if (dialog.exec() != QDialog::Accepted) return;
   options_ = dialog.options();
+  configPath_.clear();  // the options are no longer the file's
   if (session_) reanalyse(options_);
+}
+
+void MainWindow::loadConfigDialog() {
+  const QString dir = settings_.value("dirs/config", QDir::homePath()).toString();
+  const QString path = QFileDialog::getOpenFileName(this, tr("Load analysis config"), dir,
+                                                    tr("Analysis config (*.json);;All files (*)"));
+  if (path.isEmpty()) return;
+  settings_.setValue("dirs/config", QFileInfo(path).absolutePath());
+  QString error;
+  if (!loadAnalysisConfig(path, error)) reportError(tr("Cannot load the config"), error);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
@@ -885,6 +943,12 @@ bool MainWindow::applySelections(const StudioArgs& args, QString& error) {
 
 void MainWindow::applyStartupArgs(const StudioArgs& args) {
   if (args.windowSize.isValid()) resize(args.windowSize);
+  QString configError;
+  if (!args.configPath.isEmpty() && !loadAnalysisConfig(args.configPath, configError)) {
+    // The session still opens, with the saved parameters; the box waits for the window.
+    QTimer::singleShot(
+        0, this, [this, configError] { reportError(tr("Cannot load the config"), configError); });
+  }
   if (args.inputs.isEmpty()) return;
   openInputs(args.inputs);
   // Selections apply once this session has loaded (a one-shot connection).
@@ -907,6 +971,10 @@ void MainWindow::applyStartupArgs(const StudioArgs& args) {
 
 bool MainWindow::applyArgsAndWait(const StudioArgs& args, QString& error) {
   if (args.windowSize.isValid()) resize(args.windowSize);
+  if (!args.configPath.isEmpty() && !loadAnalysisConfig(args.configPath, error)) {
+    error = tr("--config: %1").arg(error);
+    return false;
+  }
   openInputs(args.inputs);
   const int timeoutMs = args.timeoutS * 1000;
   if (!waitForIdle(timeoutMs)) {

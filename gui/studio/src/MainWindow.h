@@ -42,6 +42,12 @@ class MainWindow : public QMainWindow {
   void openInputs(const QStringList& inputs);
   /// Re-runs the analysis of the loaded takes with new options.
   void reanalyse(const AnalysisOptions& options);
+  /// Reads an analysis config file (the io reader `stepgraph analyze --config` uses) on top of
+  /// the current options and re-runs like Apply and re-run. False, with the io error
+  /// ("file:line: ... (expected ...)") in `error` and nothing changed, when the file is bad.
+  bool loadAnalysisConfig(const QString& path, QString& error);
+  /// The config file last loaded; empty when the options did not come from one.
+  QString analysisConfigPath() const { return configPath_; }
   void cancelJob();
   bool busy() const;
   /// Processes events until loading, analysis and synthesis are idle (tests, --screenshot).
@@ -73,6 +79,8 @@ class MainWindow : public QMainWindow {
   void exportFrame(const QString& path);
   void exportSynthesisBvh(const QString& path);
   void exportSynthesisReport(const QString& path);
+  /// What `stepgraph analyze --out DIR` writes: lookup.json, steps.csv, graphs.csv, report.md.
+  void exportAnalysisOutputs(const QString& dir);
 
   // Parts (tests and --screenshot drive them) --------------------------------------------
   SessionBrowser* browser() const { return browser_; }
@@ -127,11 +135,13 @@ class MainWindow : public QMainWindow {
   void openDialog();
   void openFolderDialog();
   void parametersDialog();
+  void loadConfigDialog();
   void exportChartDialog(Chart chart);
   void exportTableDialog();
   void exportFrameDialog();
   void exportBvhDialog();
   void exportReportDialog();
+  void exportOutputsDialog();
   QString askSavePath(const QString& title, const QString& key, const QString& suggested,
                       const QString& filters);
   void reportError(const QString& what, const QString& message);
@@ -142,6 +152,7 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const SynthesisOutcome> synthesis_;
   QString origin_, target_, take_;
   QString lastError_;
+  QString configPath_;   ///< the config file the options came from (named in report.md)
   QString lastBvhPath_;  ///< the synthesis BVH last exported (named in the report)
   bool showingSynthesis_ = false;
   QByteArray defaultState_;

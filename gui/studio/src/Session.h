@@ -25,6 +25,7 @@ class Session {
   QStringList inputs;            ///< what was opened
   std::vector<TakeInput> takes;  ///< as loaded
   std::vector<io::LoadFailure> failures;
+  int ignoredRows = 0;  ///< manifest skeleton and doc rows (report.md counts them)
   std::vector<std::filesystem::path> roots;  ///< dataset folders, in input order
   AnalysisOptions options;
   AnalysisResult result;

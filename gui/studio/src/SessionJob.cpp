@@ -97,6 +97,7 @@ std::shared_ptr<Session> loadAndAnalyse(const QStringList& inputs, const Analysi
       session->roots.push_back(load.root);
       for (TakeInput& t : load.takes) session->takes.push_back(std::move(t));
       for (io::LoadFailure& f : load.failures) session->failures.push_back(std::move(f));
+      session->ignoredRows += load.ignoredRows;
     } catch (const io::ParseError& e) {
       session->failures.push_back({e.file(), e.message(), e.line()});
     } catch (const std::exception& e) {
@@ -126,6 +127,7 @@ std::shared_ptr<Session> reanalyse(const Session& loaded, const AnalysisOptions&
   session->inputs = loaded.inputs;
   session->takes = loaded.takes;
   session->failures = loaded.failures;
+  session->ignoredRows = loaded.ignoredRows;
   session->roots = loaded.roots;
   session->options = options;
   analyseInto(*session, progress);

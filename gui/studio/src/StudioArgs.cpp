@@ -60,6 +60,7 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
   const QCommandLineOption screenshot(
       "screenshot", "Load, wait for the analysis, grab the main window to FILE.png and exit.",
       "FILE.png");
+  const QCommandLineOption config("config", "Analysis config (JSON, docs/config.md).", "FILE");
   const QCommandLineOption size("size", "Window size, e.g. 1280x800.", "WxH");
   const QCommandLineOption select("select", "Select a transition.", "ORIGIN>TARGET");
   const QCommandLineOption take("take", "Select a take (manifest file value).", "NAME");
@@ -77,8 +78,8 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
   const QCommandLineOption noSettings("no-settings",
                                       "Neither read nor write saved layout and settings.");
   const QCommandLineOption timeout("timeout", "Give up a --screenshot after S seconds.", "S");
-  parser.addOptions({help, version, screenshot, size, select, take, frame, bars, follow, synth,
-                     beside, raise, noSettings, timeout});
+  parser.addOptions({help, version, config, screenshot, size, select, take, frame, bars, follow,
+                     synth, beside, raise, noSettings, timeout});
 
   auto fail = [&](const QString& message) {
     parsed.exit = true;
@@ -94,8 +95,8 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
         QStringLiteral("Usage: stepgraph-studio [options] [MANIFEST|FOLDER|FILES...]\n") +
         parser.applicationDescription() + QStringLiteral("\n\nOptions:\n");
     for (const QCommandLineOption& option :
-         {help, version, screenshot, size, select, take, frame, bars, follow, synth, beside, raise,
-          noSettings, timeout}) {
+         {help, version, config, screenshot, size, select, take, frame, bars, follow, synth, beside,
+          raise, noSettings, timeout}) {
       QStringList names;
       for (const QString& name : option.names())
         names << (name.size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) + name;
@@ -120,6 +121,7 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
 
   StudioArgs& args = parsed.args;
   args.inputs = parser.positionalArguments();
+  args.configPath = parser.value(config);
   args.screenshotPath = parser.value(screenshot);
   if (parser.isSet(size)) {
     const QStringList wh = parser.value(size).split(QLatin1Char('x'));

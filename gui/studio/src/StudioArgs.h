@@ -20,6 +20,7 @@ struct SynthRequest {
 
 struct StudioArgs {
   QStringList inputs;        ///< manifest, folder or motion files
+  QString configPath;        ///< analysis config (JSON) applied before loading
   QString screenshotPath;    ///< non-empty: render, grab the window, write it, exit
   QSize windowSize;          ///< invalid: the saved or default size
   QString select;            ///< "origin>target"
