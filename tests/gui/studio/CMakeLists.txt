@@ -9,8 +9,10 @@ set_target_properties(stepgraph_studio_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(stepgraph_studio_tests PRIVATE stepgraph_studio Qt5::Test stepgraph_warnings)
 target_compile_definitions(stepgraph_studio_tests PRIVATE
   STEPGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  STEPGRAPH_STUDIO_PATH="$<TARGET_FILE:stepgraph-studio>")
-add_dependencies(stepgraph_studio_tests stepgraph-studio)
+  STEPGRAPH_STUDIO_PATH="$<TARGET_FILE:stepgraph-studio>"
+  STEPGRAPH_CLI_PATH="$<TARGET_FILE:stepgraph>")
+# The studio's analysis export is compared with the CLI's.
+add_dependencies(stepgraph_studio_tests stepgraph-studio stepgraph)
 vtk_module_autoinit(TARGETS stepgraph_studio_tests MODULES ${VTK_LIBRARIES})
 
 # One CTest entry per test function, so failures are named and tests run in parallel.
@@ -22,7 +24,8 @@ set(STUDIO_TEST_FUNCTIONS
   synthesisSummaryFitsThePanel
   sliderDragUpdatesPreviewLive exportsChartsTableFrameBvhAndReport badFileIsListedOthersLoad
   skippedTPoseIsHandledNotAWarning
-  missingManifestEntryIsListed analysisParametersRerun cancelKeepsWindowResponsive
+  missingManifestEntryIsListed analysisParametersRerun loadingConfigRerunsOrReportsLine
+  exportsAnalysisOutputsLikeTheCli cancelKeepsWindowResponsive
   settingsPersistLayoutAndRecentSessions noDisplayExitsWithCode2 screenshotOptionWritesPng)
 foreach(fn ${STUDIO_TEST_FUNCTIONS})
   add_test(NAME studio.${fn} COMMAND stepgraph_studio_tests ${fn})

@@ -12,6 +12,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -119,6 +120,8 @@ class StudioTest : public QObject {
   void skippedTPoseIsHandledNotAWarning();
   void missingManifestEntryIsListed();
   void analysisParametersRerun();
+  void loadingConfigRerunsOrReportsLine();
+  void exportsAnalysisOutputsLikeTheCli();
   void cancelKeepsWindowResponsive();
   void settingsPersistLayoutAndRecentSessions();
   void noDisplayExitsWithCode2();
@@ -835,6 +838,98 @@ void StudioTest::analysisParametersRerun() {
   AnalysisDialog dialog(window->analysisOptions());
   QVERIFY(!dialog.findChild<QCheckBox*>("mirror")->isChecked());
   QVERIFY(dialog.findChild<QLineEdit*>("contact.on_speed_mps"));
+}
+
+void StudioTest::loadingConfigRerunsOrReportsLine() {
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  auto writeText = [](const QString& path, const QByteArray& text) {
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(text) == text.size();
+  };
+  const QString good = dir.filePath("no_mirror.json");
+  QVERIFY(writeText(good,
+                    "{\n  \"schema\": \"stepgraph.config/1\",\n"
+                    "  \"analysis\": { \"mirror\": false },\n"
+                    "  \"contact\": { \"on_speed_mps\": 0.5 }\n}\n"));
+  // A syntax error on line 3.
+  const QString bad = dir.filePath("broken.json");
+  QVERIFY(writeText(bad, "{\n  \"contact\": {\n    \"on_speed_mps\": ,\n  }\n}\n"));
+  QCOMPARE(parseStudioArgs({"s", "--config", good}).args.configPath, good);
+
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QVERIFY(window->selectTake(kTake, "walk", "run"));
+  const size_t takesBefore = window->session()->result.takes.size();
+  QString error;
+  QVERIFY2(window->loadAnalysisConfig(good, error), qPrintable(error));
+  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  QCOMPARE(window->session()->result.takes.size(), takesBefore / 2);  // no mirrored copies
+  QCOMPARE(window->session()->options.steps.contact.onSpeedMps, 0.5);
+  QCOMPARE(window->selectedTake(), kTake);
+  QCOMPARE(window->analysisConfigPath(), QFileInfo(good).absoluteFilePath());
+  // The parameters dialog shows the loaded values.
+  {
+    AnalysisDialog dialog(window->analysisOptions());
+    QVERIFY(!dialog.findChild<QCheckBox*>("mirror")->isChecked());
+    QCOMPARE(dialog.findChild<QLineEdit*>("contact.on_speed_mps")->text().toDouble(), 0.5);
+  }
+
+  // A malformed file: the io error names the file and line, and nothing changes.
+  const std::shared_ptr<const Session> before = window->session();
+  QVERIFY(!window->loadAnalysisConfig(bad, error));
+  QVERIFY2(error.contains("broken.json:3"), qPrintable(error));
+  QVERIFY(!window->busy());
+  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  QCOMPARE(window->session(), before);
+  QCOMPARE(window->analysisOptions().steps.contact.onSpeedMps, 0.5);
+  QVERIFY(!window->analysisOptions().mirror);
+  QCOMPARE(window->analysisConfigPath(), QFileInfo(good).absoluteFilePath());
+
+  // --config with --screenshot: the same error on stderr, exit code 1, no picture.
+  const QString shot = dir.filePath("shot.png");
+  QProcess process;
+  process.start(STEPGRAPH_STUDIO_PATH, {samplesManifest(), "--config", bad, "--screenshot", shot});
+  QVERIFY(process.waitForFinished(kLoadTimeoutMs));
+  QCOMPARE(process.exitCode(), 1);
+  const QString err = QString::fromLocal8Bit(process.readAllStandardError());
+  QVERIFY2(err.contains("--config") && err.contains("broken.json:3"), qPrintable(err));
+  QVERIFY(!QFile::exists(shot));
+}
+
+void StudioTest::exportsAnalysisOutputsLikeTheCli() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  const QDir studioOut(dir.filePath("studio"));
+  QVERIFY(QDir().mkpath(studioOut.path()));
+  window->exportAnalysisOutputs(studioOut.path());
+
+  const LookupTable table = io::readLookupTable(studioOut.filePath("lookup.json").toStdString());
+  QCOMPARE(table.graphs.size(), window->session()->table().graphs.size());
+  QVERIFY(table.findGraph("walk", "run"));
+  auto readAll = [](const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+  };
+  const QByteArray steps = readAll(studioOut.filePath("steps.csv"));
+  QCOMPARE(steps.left(steps.indexOf('\n')),
+           QByteArray("take,participant,origin,target,step,aligned_step,kept,foot,start_frame,"
+                      "end_frame,start_s,end_s,speed_mps,class"));
+  QVERIFY(readAll(studioOut.filePath("graphs.csv")).startsWith("origin,target,aligned_step"));
+  QVERIFY(readAll(studioOut.filePath("report.md")).startsWith("# stepgraph analysis report"));
+  // No temporary file is left beside the outputs (atomic writes rename theirs).
+  QCOMPARE(studioOut.entryList(QDir::Files).size(), 4);
+
+  // The CSVs are byte for byte what `stepgraph analyze --out` writes for the same takes.
+  const QString cliOut = dir.filePath("cli");
+  QProcess cli;
+  cli.start(STEPGRAPH_CLI_PATH, {"analyze", samplesManifest(), "--out", cliOut});
+  QVERIFY(cli.waitForFinished(kLoadTimeoutMs));
+  QCOMPARE(cli.exitCode(), 0);
+  QCOMPARE(steps, readAll(QDir(cliOut).filePath("steps.csv")));
+  QCOMPARE(readAll(studioOut.filePath("graphs.csv")), readAll(QDir(cliOut).filePath("graphs.csv")));
 }
 
 void StudioTest::cancelKeepsWindowResponsive() {
