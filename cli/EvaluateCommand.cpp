@@ -115,15 +115,8 @@ std::string markdown(const EvaluationResult& r, const EvaluationOptions& options
   md << " best |\n|---|---:|---:|";
   for (size_t k = 0; k < profiles.size(); ++k) md << "---:|";
   md << "---|\n";
-  auto row = [&](const std::string& label, const std::string& o, const std::string& t) {
-    std::vector<PooledScore> pooled;
-    for (size_t k = 0; k < profiles.size(); ++k) pooled.push_back(poolScores(r.folds, k, o, t));
-    if (pooled.empty() || pooled[0].folds == 0) {
-      md << "| " << label << " | 0 | 0 |";
-      for (size_t k = 0; k < profiles.size(); ++k) md << " n/a |";
-      md << " |\n";
-      return;
-    }
+  // One table row of pooled scores: the lowest in bold, ties named together.
+  auto pooledRow = [&](const std::string& label, const std::vector<PooledScore>& pooled) {
     md << "| " << label << " | " << pooled[0].folds << " | " << pooled[0].steps << " |";
     const std::vector<bool> best = lowest(pooled);
     std::string bestNames;
@@ -133,6 +126,17 @@ std::string markdown(const EvaluationResult& r, const EvaluationOptions& options
         bestNames += (bestNames.empty() ? "" : " = ") + std::string(profileKindName(profiles[k]));
     }
     md << " " << bestNames << " |\n";
+  };
+  auto row = [&](const std::string& label, const std::string& o, const std::string& t) {
+    std::vector<PooledScore> pooled;
+    for (size_t k = 0; k < profiles.size(); ++k) pooled.push_back(poolScores(r.folds, k, o, t));
+    if (pooled.empty() || pooled[0].folds == 0) {
+      md << "| " << label << " | 0 | 0 |";
+      for (size_t k = 0; k < profiles.size(); ++k) md << " n/a |";
+      md << " |\n";
+      return;
+    }
+    pooledRow(label, pooled);
   };
   for (const auto& [o, t] : pairs) row(o + ">" + t, o, t);
   row("**all**", "", "");
@@ -162,15 +166,7 @@ std::string markdown(const EvaluationResult& r, const EvaluationOptions& options
       pooled.push_back(poolShapeScores(r.folds, k, o, t));
     }
     if (pooled.empty() || pooled[0].folds == 0) return;
-    md << "| " << label << " | " << pooled[0].folds << " | " << pooled[0].steps << " |";
-    const std::vector<bool> best = lowest(pooled);
-    std::string bestNames;
-    for (size_t k = 0; k < pooled.size(); ++k) {
-      md << " " << (best[k] ? "**" : "") << fmt(pooled[k].rmseMps) << (best[k] ? "**" : "") << " |";
-      if (best[k])
-        bestNames += (bestNames.empty() ? "" : " = ") + std::string(profileKindName(profiles[k]));
-    }
-    md << " " << bestNames << " |\n";
+    pooledRow(label, pooled);
   };
   for (const auto& [o, t] : pairs) shapeRow(o + ">" + t, o, t);
   shapeRow("**all**", "", "");
