@@ -47,6 +47,27 @@ inline const char* scanDecimal(const char* p, const char* end, double& out) {
   return q;
 }
 
+/// The minimax polynomials of sin(r) and cos(r) on [-pi/4, pi/4] (Cephes), with z = r * r:
+/// shared by the scalar and the batched sin/cos below.
+inline double sinKernel(double r, double z) {
+  return r +
+         r * z *
+             (-1.66666666666666307295e-1 +
+              z * (8.33333333332211858878e-3 +
+                   z * (-1.98412698295895385996e-4 +
+                        z * (2.75573136213857245213e-6 +
+                             z * (-2.50507477628578072866e-8 + z * 1.58962301576546568060e-10)))));
+}
+inline double cosKernel(double z) {
+  return 1.0 - 0.5 * z +
+         z * z *
+             (4.16666666666665929218e-2 +
+              z * (-1.38888888888730564116e-3 +
+                   z * (2.48015872888517045348e-5 +
+                        z * (-2.75573141792967388112e-7 +
+                             z * (2.08757008419747316778e-9 + z * -1.13585365213876817300e-11)))));
+}
+
 /// sin and cos of x (radians), within about one ulp of std::sin/std::cos for |x| < 1e5
 /// (Cody-Waite reduction to [-pi/4, pi/4], Cephes minimax polynomials); larger arguments use
 /// the library.
@@ -65,21 +86,8 @@ inline void sinCos(double x, double& s, double& c) {
   const double k = static_cast<double>(ki);
   const double r = (x - k * kPiOver2Hi) - k * kPiOver2Lo;
   const double z = r * r;
-  const double sr =
-      r + r * z *
-              (-1.66666666666666307295e-1 +
-               z * (8.33333333332211858878e-3 +
-                    z * (-1.98412698295895385996e-4 +
-                         z * (2.75573136213857245213e-6 +
-                              z * (-2.50507477628578072866e-8 + z * 1.58962301576546568060e-10)))));
-  const double cr =
-      1.0 - 0.5 * z +
-      z * z *
-          (4.16666666666665929218e-2 +
-           z * (-1.38888888888730564116e-3 +
-                z * (2.48015872888517045348e-5 +
-                     z * (-2.75573141792967388112e-7 +
-                          z * (2.08757008419747316778e-9 + z * -1.13585365213876817300e-11)))));
+  const double sr = sinKernel(r, z);
+  const double cr = cosKernel(z);
   switch (ki & 3) {
     case 0:
       s = sr;
@@ -119,22 +127,8 @@ inline void sinCosHalfDegrees(const double* deg, int count, double* S, double* C
     const double k = shifted - kShift;
     const double r = (x - k * 1.57079632673412561417e+00) - k * 6.07710050650619224932e-11;
     const double z = r * r;
-    const double sr =
-        r +
-        r * z *
-            (-1.66666666666666307295e-1 +
-             z * (8.33333333332211858878e-3 +
-                  z * (-1.98412698295895385996e-4 +
-                       z * (2.75573136213857245213e-6 +
-                            z * (-2.50507477628578072866e-8 + z * 1.58962301576546568060e-10)))));
-    const double cr =
-        1.0 - 0.5 * z +
-        z * z *
-            (4.16666666666665929218e-2 +
-             z * (-1.38888888888730564116e-3 +
-                  z * (2.48015872888517045348e-5 +
-                       z * (-2.75573141792967388112e-7 +
-                            z * (2.08757008419747316778e-9 + z * -1.13585365213876817300e-11)))));
+    const double sr = sinKernel(r, z);
+    const double cr = cosKernel(z);
     uint64_t sinBits, cosBits;
     std::memcpy(&sinBits, &sr, sizeof sinBits);
     std::memcpy(&cosBits, &cr, sizeof cosBits);

@@ -14,13 +14,8 @@ namespace {
 class SynthesisBounds : public ::testing::Test {
  protected:
   void SetUp() override { table = test::constructedWalkRunTable(provider); }
-  SynthesisRequest request(double from, double to) {
-    SynthesisRequest r;
-    r.origin = "walk";
-    r.target = "run";
-    r.vFromMps = from;
-    r.vToMps = to;
-    return r;
+  static SynthesisRequest request(double from, double to) {
+    return test::walkToRunRequest(from, to);
   }
   MemoryClipProvider provider;
   LookupTable table;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "SynthFixtures.h"
 #include "TestData.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/Kinematics.h"
@@ -33,15 +34,6 @@ const Corpus& corpus() {
     return out;
   }();
   return *c;
-}
-
-SynthesisRequest walkToRun(double from, double to) {
-  SynthesisRequest r;
-  r.origin = "walk";
-  r.target = "run";
-  r.vFromMps = from;
-  r.vToMps = to;
-  return r;
 }
 
 void expectContinuousAndPlanted(const SynthesisResult& r) {
@@ -82,7 +74,7 @@ TEST(SynthesisRealData, WalkToRunFromTheRealTable) {
   ASSERT_NE(table.findGraph("walk", "run"), nullptr) << describeTablePairs(table);
   io::DatasetClipProvider provider(c.dataset.takes, c.options);
   for (ProfileKind kind : {ProfileKind::Endpoint, ProfileKind::Literal, ProfileKind::Linear}) {
-    SynthesisRequest r = walkToRun(1.3, 3.8);
+    SynthesisRequest r = test::walkToRunRequest(1.3, 3.8);
     r.profile = kind;
     const SynthesisResult result = synthesize(table, r, provider);
     SCOPED_TRACE(profileKindName(kind));
@@ -160,9 +152,10 @@ TEST(SynthesisRealData, TableOnDiskLoadsClipsAndReportsMovedTakes) {
   io::writeLookupTable(c.analysis.table, tablePath);
   const LookupTable table = io::readLookupTable(tablePath);
   io::ClipLoader loader(tablePath, table);
-  const SynthesisResult fromDisk = synthesize(table, walkToRun(1.3, 3.8), loader);
+  const SynthesisResult fromDisk = synthesize(table, test::walkToRunRequest(1.3, 3.8), loader);
   io::DatasetClipProvider memory(c.dataset.takes, c.options);
-  const SynthesisResult fromMemory = synthesize(c.analysis.table, walkToRun(1.3, 3.8), memory);
+  const SynthesisResult fromMemory =
+      synthesize(c.analysis.table, test::walkToRunRequest(1.3, 3.8), memory);
   ASSERT_EQ(fromDisk.motion.frameCount(), fromMemory.motion.frameCount());
   EXPECT_EQ(fromDisk.referenceTake, fromMemory.referenceTake);
   const auto a = computeAllPositions(fromDisk.motion);
@@ -178,7 +171,7 @@ TEST(SynthesisRealData, TableOnDiskLoadsClipsAndReportsMovedTakes) {
   const LookupTable movedTable = io::readLookupTable(moved);
   io::ClipLoader broken(moved, movedTable);
   try {
-    synthesize(movedTable, walkToRun(1.3, 3.8), broken);
+    synthesize(movedTable, test::walkToRunRequest(1.3, 3.8), broken);
     FAIL() << "expected a moved-take error";
   } catch (const SynthesisError& e) {
     EXPECT_EQ(e.kind(), SynthesisError::Kind::ClipSource);

@@ -10,6 +10,7 @@
 #include "stepgraph/analytics/LookupTable.h"
 #include "stepgraph/analytics/Motion.h"
 #include "stepgraph/analytics/SynthesisClipProvider.h"
+#include "stepgraph/analytics/SynthesisRequest.h"
 
 namespace stepgraph::test {
 
@@ -49,5 +50,15 @@ std::vector<StepClip> gaitClips(const ConstructedTake& take, const std::string& 
 LookupTable constructedWalkRunTable(MemoryClipProvider& provider,
                                     const std::vector<double>& walkSpeeds = {1.0, 1.3, 1.6, 1.9},
                                     const std::vector<double>& runSpeeds = {2.4, 3.0, 3.6, 4.2});
+
+/// A walk > run request from `fromMps` to `toMps` (the other fields at their defaults).
+inline SynthesisRequest walkToRunRequest(double fromMps, double toMps) {
+  SynthesisRequest r;
+  r.origin = "walk";
+  r.target = "run";
+  r.vFromMps = fromMps;
+  r.vToMps = toMps;
+  return r;
+}
 
 }  // namespace stepgraph::test
