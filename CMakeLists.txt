@@ -15,7 +15,7 @@ option(STEPGRAPH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STEPGRAPH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(STEPGRAPH_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(STEPGRAPH_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
-set(STEPGRAPH_MOCAP_DIR "${CMAKE_SOURCE_DIR}/../shared/mocap" CACHE PATH
+set(STEPGRAPH_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/mocap" CACHE PATH
     "Folder of the shared real takes (MANIFEST.tsv); tests skip where it is absent")
 
 # Warnings on for our own targets only (VTK and Qt headers are system includes).

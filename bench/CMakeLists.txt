@@ -1,5 +1,5 @@
 # Google Benchmark programs: one executable per bench/*.cpp (speed targets live here, never in
-# timed unit tests). Each gets STEPGRAPH_MOCAP_DIR (the shared real takes) and
+# timed unit tests). Each gets STEPGRAPH_DATA (the shared real takes) and
 # STEPGRAPH_SOURCE_DIR as compile-time defaults; the environment variables of the same names
 # override them at run time.
 file(GLOB STEPGRAPH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -9,7 +9,7 @@ foreach(source ${STEPGRAPH_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE benchmark::benchmark stepgraph_io stepgraph_analytics
                                         stepgraph_warnings)
   target_compile_definitions(${name} PRIVATE
-    STEPGRAPH_DEFAULT_MOCAP_DIR="${STEPGRAPH_MOCAP_DIR}"
+    STEPGRAPH_DEFAULT_MOCAP_DIR="${STEPGRAPH_DATA_DIR}"
     STEPGRAPH_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()
 

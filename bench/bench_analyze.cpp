@@ -11,7 +11,7 @@
 //   BM_LoadThenAnalyze/N       io::loadDataset then analyze(): all motions held in memory
 //   BM_LoadOnly/N              io::loadDataset alone
 //   BM_AnalyzeOnly             analyze() on takes already in memory
-// Data: $STEPGRAPH_MOCAP_DIR (default: the configure-time ../shared/mocap); the benchmarks
+// Data: $STEPGRAPH_DATA (default: the configure-time ../shared/mocap); the benchmarks
 // report an error when it is absent.
 
 #include <benchmark/benchmark.h>
@@ -32,7 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path mocapDir() {
-  const char* env = std::getenv("STEPGRAPH_MOCAP_DIR");
+  const char* env = std::getenv("STEPGRAPH_DATA");
   const fs::path dir = (env && *env) ? fs::path(env) : fs::path(STEPGRAPH_DEFAULT_MOCAP_DIR);
   return fs::exists(dir / "MANIFEST.tsv") ? fs::absolute(dir).lexically_normal() : fs::path();
 }
@@ -72,7 +72,7 @@ fs::path replicatedManifest(int copies) {
 
 bool haveData(benchmark::State& state) {
   if (mocapDir().empty()) {
-    state.SkipWithError("../shared/mocap not found (set STEPGRAPH_MOCAP_DIR)");
+    state.SkipWithError("../shared/mocap not found (set STEPGRAPH_DATA)");
     return false;
   }
   return true;

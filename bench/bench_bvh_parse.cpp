@@ -4,8 +4,7 @@
 // text per second. Target: >= 300 MB/s parsing on one core.
 //
 //   build-dir/bench/bench_bvh_parse [--benchmark_repetitions=5]
-// Data: $STEPGRAPH_MOCAP_DIR (default: the configure-time ../shared/mocap); falls back to the
-// bundled resources/samples/cmu_bvh when the shared takes are absent.
+// Data: $STEPGRAPH_DATA (default: the configure-time ../shared/mocap).
 //
 // Note on parse + FK: each iteration allocates and frees two large buffers per file (the
 // motion and the positions); glibc's adaptive mmap/trim thresholds then return the memory to
@@ -61,13 +60,8 @@ Corpus loadCorpus(const std::filesystem::path& folder, const std::string& extens
 
 const Corpus& bvhCorpus() {
   static const Corpus corpus = [] {
-    Corpus c = loadCorpus(dataRoot("STEPGRAPH_MOCAP_DIR", STEPGRAPH_DEFAULT_MOCAP_DIR) / "cmu_bvh",
+    Corpus c = loadCorpus(dataRoot("STEPGRAPH_DATA", STEPGRAPH_DEFAULT_MOCAP_DIR) / "cmu_bvh",
                           ".bvh");
-    if (c.texts.empty()) {
-      c = loadCorpus(dataRoot("STEPGRAPH_SOURCE_DIR", STEPGRAPH_DEFAULT_SOURCE_DIR) /
-                         "resources/samples/cmu_bvh",
-                     ".bvh");
-    }
     return c;
   }();
   return corpus;
@@ -81,7 +75,7 @@ void describe(benchmark::State& state, const Corpus& corpus) {
 void BM_ParseBvh(benchmark::State& state) {
   const Corpus& corpus = bvhCorpus();
   if (corpus.texts.empty()) {
-    state.SkipWithError("no BVH files found (set STEPGRAPH_MOCAP_DIR)");
+    state.SkipWithError("no BVH files found (set STEPGRAPH_DATA)");
     return;
   }
   int64_t frames = 0;
@@ -102,7 +96,7 @@ BENCHMARK(BM_ParseBvh)->Unit(benchmark::kMillisecond);
 void BM_ParseBvhAndForwardKinematics(benchmark::State& state) {
   const Corpus& corpus = bvhCorpus();
   if (corpus.texts.empty()) {
-    state.SkipWithError("no BVH files found (set STEPGRAPH_MOCAP_DIR)");
+    state.SkipWithError("no BVH files found (set STEPGRAPH_DATA)");
     return;
   }
   int64_t frames = 0;
@@ -125,7 +119,7 @@ BENCHMARK(BM_ParseBvhAndForwardKinematics)->Unit(benchmark::kMillisecond);
 void BM_ForwardKinematicsOnly(benchmark::State& state) {
   const Corpus& corpus = bvhCorpus();
   if (corpus.texts.empty()) {
-    state.SkipWithError("no BVH files found (set STEPGRAPH_MOCAP_DIR)");
+    state.SkipWithError("no BVH files found (set STEPGRAPH_DATA)");
     return;
   }
   std::vector<stepgraph::Motion> motions;
@@ -150,9 +144,9 @@ BENCHMARK(BM_ForwardKinematicsOnly)->Unit(benchmark::kMillisecond);
 // The ASF/AMC reader on the CMU AMC takes (for reference; no target).
 void BM_ParseAsfAmc(benchmark::State& state) {
   static const Corpus amc = loadCorpus(
-      dataRoot("STEPGRAPH_MOCAP_DIR", STEPGRAPH_DEFAULT_MOCAP_DIR) / "cmu_asfamc", ".amc");
+      dataRoot("STEPGRAPH_DATA", STEPGRAPH_DEFAULT_MOCAP_DIR) / "cmu_asfamc", ".amc");
   if (amc.texts.empty()) {
-    state.SkipWithError("no AMC files found (set STEPGRAPH_MOCAP_DIR)");
+    state.SkipWithError("no AMC files found (set STEPGRAPH_DATA)");
     return;
   }
   std::vector<std::string> skeletons;

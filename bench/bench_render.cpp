@@ -1,5 +1,5 @@
 // Rendering speed of the VTK views, offscreen (run under xvfb-run; Mesa llvmpipe here):
-//   - skeleton playback of the bundled CMU take 127_04 at 1280x720 with 1 and 10 characters,
+//   - skeleton playback of the shared CMU take 127_04 (../shared/mocap) at 1280x720 with 1 and 10 characters,
 //     each frame a new setFrame() + Render() + glFinish (target: >= 60 fps for one character);
 //   - a velocity band chart re-render after a data change (target: < 100 ms).
 // Times are wall-clock (llvmpipe renders on its own threads).
@@ -21,9 +21,9 @@ namespace {
 using namespace stepgraph;
 namespace fs = std::filesystem;
 
-fs::path sourceDir() {
-  const char* env = std::getenv("STEPGRAPH_SOURCE_DIR");
-  return (env && *env) ? fs::path(env) : fs::path(STEPGRAPH_DEFAULT_SOURCE_DIR);
+fs::path dataDir() {
+  const char* env = std::getenv("STEPGRAPH_DATA");
+  return (env && *env) ? fs::path(env) : fs::path(STEPGRAPH_DEFAULT_MOCAP_DIR);
 }
 
 struct Take {
@@ -34,7 +34,7 @@ struct Take {
 const Take& walkRunTake() {
   static const Take take = [] {
     Take t;
-    t.motion = io::loadMotion(sourceDir() / "resources/samples/cmu_asfamc/127/127_04.amc");
+    t.motion = io::loadMotion(dataDir() / "cmu_asfamc/127/127_04.amc");
     t.contacts = detectSteps(t.motion, StepConfig{}).contacts;
     return t;
   }();

@@ -4,9 +4,8 @@
 // 12 steps under 5 ms median.
 //
 //   build-dir/bench/bench_synth [--benchmark_repetitions=5]
-// Data: the table is analysed from $STEPGRAPH_MOCAP_DIR (default: the configure-time
-// ../shared/mocap), or from the bundled resources/samples when the shared takes are absent,
-// written as lookup.json to a temporary folder and read back (io::readLookupTable + ClipLoader).
+// Data: the table is analysed from $STEPGRAPH_DATA (default: the configure-time
+// ../shared/mocap), written as lookup.json to a temporary folder and read back (io::readLookupTable + ClipLoader).
 
 #include <benchmark/benchmark.h>
 
@@ -43,11 +42,7 @@ Loaded& loaded() {
   static Loaded l = [] {
     Loaded out;
     fs::path manifest =
-        dataRoot("STEPGRAPH_MOCAP_DIR", STEPGRAPH_DEFAULT_MOCAP_DIR) / "MANIFEST.tsv";
-    if (!fs::exists(manifest)) {
-      manifest = dataRoot("STEPGRAPH_SOURCE_DIR", STEPGRAPH_DEFAULT_SOURCE_DIR) / "resources" /
-                 "samples" / "MANIFEST.tsv";
-    }
+        dataRoot("STEPGRAPH_DATA", STEPGRAPH_DEFAULT_MOCAP_DIR) / "MANIFEST.tsv";
     out.source = manifest.string();
     const io::DatasetLoad dataset = io::loadDataset(manifest);
     const AnalysisOptions options;

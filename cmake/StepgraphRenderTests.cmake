@@ -5,6 +5,8 @@
 #       COMMAND <program> <args>...      # any command; @OUTPUT@ stands for the candidate PNG
 #       [SIZE WxH]                       # default 900x520 (scenes only)
 #       [THRESHOLD <t>]                  # image error allowed (ImageCompare.h), default 1
+#       [NEEDS_DATA]                     # reads ../shared/mocap: skipped where it is absent,
+#                                        # failed there when STEPGRAPH_REQUIRE_DATA=1 (CI)
 #       [LABELS <label>...])             # added to "gui;render"
 #
 # Each test renders offscreen to <build>/Testing/Temporary/<name>.png and compares it with
@@ -20,7 +22,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
   set(STEPGRAPH_RENDER_TESTS_SCRIPT ${CMAKE_CURRENT_LIST_FILE})
 
   function(stepgraph_add_render_test)
-    cmake_parse_arguments(ARG "" "NAME;SCENE;SIZE;THRESHOLD" "COMMAND;LABELS" ${ARGN})
+    cmake_parse_arguments(ARG "NEEDS_DATA" "NAME;SCENE;SIZE;THRESHOLD" "COMMAND;LABELS" ${ARGN})
     if(NOT ARG_NAME)
       message(FATAL_ERROR "stepgraph_add_render_test: NAME is required")
     endif()
@@ -42,21 +44,36 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     else()
       # Lists cannot cross -D intact; join the command with a separator no argument contains.
       string(REPLACE ";" "<|>" joined "${ARG_COMMAND}")
+      set(data_check "")
+      if(ARG_NEEDS_DATA)
+        set(data_check "-DDATA_MANIFEST=${STEPGRAPH_DATA_DIR}/MANIFEST.tsv")
+      endif()
       add_test(NAME render.${ARG_NAME}
                COMMAND ${CMAKE_COMMAND} "-DRENDER_COMMAND=${joined}" -DCANDIDATE=${candidate}
+                       ${data_check}
                        -DBASELINE=${baseline} -DTHRESHOLD=${ARG_THRESHOLD}
                        -DCHECK=$<TARGET_FILE:stepgraph_render_check>
                        -P ${STEPGRAPH_RENDER_TESTS_SCRIPT})
     endif()
     set_tests_properties(render.${ARG_NAME} PROPERTIES
       LABELS "gui;render;${ARG_LABELS}"
-      ENVIRONMENT "STEPGRAPH_MOCAP_DIR=${STEPGRAPH_MOCAP_DIR};STEPGRAPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+      SKIP_RETURN_CODE 77
+      SKIP_REGULAR_EXPRESSION "STEPGRAPH_SKIP: "
+      ENVIRONMENT "STEPGRAPH_DATA=${STEPGRAPH_DATA_DIR};STEPGRAPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
       TIMEOUT 120)
   endfunction()
   return()
 endif()
 
 # Script mode: run the command under test, then compare what it wrote.
+if(DATA_MANIFEST AND NOT EXISTS "${DATA_MANIFEST}")
+  set(why "the shared real takes are missing: no ${DATA_MANIFEST} (set STEPGRAPH_DATA=DIR to the folder of ../shared/mocap and reconfigure)")
+  if("$ENV{STEPGRAPH_REQUIRE_DATA}" AND NOT "$ENV{STEPGRAPH_REQUIRE_DATA}" STREQUAL "0")
+    message(FATAL_ERROR "${why}; STEPGRAPH_REQUIRE_DATA is set, so this is a failure")
+  endif()
+  message("STEPGRAPH_SKIP: ${why}")
+  return()
+endif()
 string(REPLACE "<|>" ";" command "${RENDER_COMMAND}")
 string(REPLACE "@OUTPUT@" "${CANDIDATE}" command "${command}")
 file(REMOVE "${CANDIDATE}")

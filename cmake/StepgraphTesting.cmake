@@ -2,7 +2,7 @@
 #
 # stepgraph_add_gtest(NAME SOURCES... LIBS... LABELS...) builds a GoogleTest program and
 # registers each of its tests with CTest under the labels. Where the shared real takes and the
-# source tree are is compiled into stepgraph_test_support (STEPGRAPH_MOCAP_DIR and
+# source tree are is compiled into stepgraph_test_support (STEPGRAPH_DATA and
 # STEPGRAPH_SOURCE_DIR in the environment override it), so no ENVIRONMENT property is set: a
 # list-valued ENVIRONMENT inside gtest_discover_tests' PROPERTIES splits on ';' and swallows
 # the properties after it (the LABELS were lost that way).

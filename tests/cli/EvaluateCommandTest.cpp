@@ -1,4 +1,4 @@
-// `stepgraph evaluate` end to end on the bundled CMU samples (subject 127 holds several run>stop
+// `stepgraph evaluate` end to end on the shared real takes (subject 127 holds several run>stop
 // takes, so leave-one-out has folds to evaluate): the JSON's RMSEs are what its own wanted and
 // real velocities give, a transition captured once is reported as not evaluable, and a rerun
 // keeps the hand-written part of the report.
@@ -31,7 +31,8 @@ TEST(EvaluateCommand, ReportsLeaveOneOutFoldsAndKeepsTheHandWrittenPart) {
   fs::create_directories(dir);
   const fs::path report = dir / "evaluation.md";
   const fs::path json = dir / "evaluation.json";
-  const std::string manifest = (test::sourceDir() / "resources/samples/MANIFEST.tsv").string();
+  STEPGRAPH_REQUIRE_MOCAP();
+  const std::string manifest = (test::mocapDir() / "MANIFEST.tsv").string();
   const test::CliResult r = test::runCli(
       {"evaluate", manifest, "--out", report.string(), "--json", json.string(), "--no-motion"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;

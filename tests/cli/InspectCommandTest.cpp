@@ -1,4 +1,4 @@
-// `stepgraph inspect` end to end: the real binary on the bundled samples and constructed files.
+// `stepgraph inspect` end to end: the real binary on shared real takes and constructed files.
 
 #include <gtest/gtest.h>
 
@@ -19,7 +19,7 @@ using nlohmann::json;
 using test::runCli;
 
 std::string sample(const std::string& relative) {
-  return (test::sourceDir() / "resources/samples" / relative).string();
+  return (test::mocapDir() / relative).string();
 }
 
 // The n-th frame line of a BVH file, split into numbers (read independently of the reader).
@@ -38,6 +38,7 @@ std::vector<double> bvhFrameValues(const std::string& path, int frame) {
 }
 
 TEST(InspectCommand, JsonReportOfABvhSample) {
+  STEPGRAPH_REQUIRE_MOCAP();
   const std::string file = sample("cmu_bvh/09/09_01.bvh");
   const auto r = runCli({"inspect", "--json", "--frame", "0", "--frame", "12", file});
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -87,6 +88,7 @@ TEST(InspectCommand, JsonReportOfABvhSample) {
 }
 
 TEST(InspectCommand, SkipFramesKeepsFileFrameNumbers) {
+  STEPGRAPH_REQUIRE_MOCAP();
   const std::string file = sample("cmu_bvh/09/09_01.bvh");
   const auto full = runCli({"inspect", "--json", "--frame", "5", file});
   const auto skipped = runCli({"inspect", "--json", "--skip-frames", "1", "--frame", "5", file});
@@ -104,6 +106,7 @@ TEST(InspectCommand, SkipFramesKeepsFileFrameNumbers) {
 }
 
 TEST(InspectCommand, AmcFindsItsSkeletonAndOptionsOverride) {
+  STEPGRAPH_REQUIRE_MOCAP();
   const std::string amc = sample("cmu_asfamc/09/09_01.amc");
   const auto r = runCli({"inspect", "--json", "--frame-time", "0.01", "--unit-scale", "0.05", amc});
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -127,6 +130,7 @@ TEST(InspectCommand, AmcFindsItsSkeletonAndOptionsOverride) {
 }
 
 TEST(InspectCommand, AFailingFileIsReportedAndTheOthersStillAre) {
+  STEPGRAPH_REQUIRE_MOCAP();
   const auto dir = test::tempDir();
   io::writeFileAtomic(dir / "bad.bvh", "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n");
   const std::string good = sample("cmu_asfamc/09/09_01.amc");
@@ -150,6 +154,7 @@ TEST(InspectCommand, AFailingFileIsReportedAndTheOthersStillAre) {
 }
 
 TEST(InspectCommand, HumanReadableByDefault) {
+  STEPGRAPH_REQUIRE_MOCAP();
   const auto r = runCli({"inspect", "--frame", "3", sample("cmu_bvh/09/09_01.bvh")});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   for (const char* text :
@@ -162,6 +167,7 @@ TEST(InspectCommand, HumanReadableByDefault) {
 }
 
 TEST(InspectCommand, FrameOutOfRangeFailsThatFile) {
+  STEPGRAPH_REQUIRE_MOCAP();
   const auto r = runCli({"inspect", "--json", "--frame", "149", sample("cmu_bvh/09/09_01.bvh")});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("frame 149 does not exist: expected a file frame 0..148"), std::string::npos)
@@ -172,6 +178,7 @@ TEST(InspectCommand, FrameOutOfRangeFailsThatFile) {
 }
 
 TEST(InspectCommand, UsageErrorsExitWithTwo) {
+  STEPGRAPH_REQUIRE_MOCAP();
   EXPECT_EQ(runCli({"inspect"}).exitCode, 2);
   EXPECT_EQ(runCli({"inspect", "--frame", "-1", sample("cmu_bvh/09/09_01.bvh")}).exitCode, 2);
   EXPECT_EQ(runCli({"inspect", "--frame", "x", sample("cmu_bvh/09/09_01.bvh")}).exitCode, 2);

@@ -1,5 +1,5 @@
-// `stepgraph synth` exit codes and outputs, on a table analysed from the bundled CMU samples
-// (resources/samples holds the 127_04 walk-to-run): 0 success (BVH and report written, the BVH
+// `stepgraph synth` exit codes and outputs, on a table analysed from the shared real takes
+// (../shared/mocap holds the 127_04 walk-to-run): 0 success (BVH and report written, the BVH
 // loads back with `stepgraph inspect`), 1 validation errors (out-of-range velocity, unknown
 // pair, bad table), 2 usage errors.
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <memory>
 #include <string>
 
 #include "TestData.h"
@@ -56,36 +57,36 @@ CliRun run(const std::string& args) {
 class SynthCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    if (!fs::exists(cliPath())) return;
-    dir_ = new fs::path(fs::temp_directory_path() /
-                        ("stepgraph-synthcli-" + std::to_string(::getpid())));
+    if (!fs::exists(cliPath()) || stepgraph::test::mocapDir().empty()) return;
+    dir_ = std::make_unique<fs::path>(fs::temp_directory_path() /
+                                      ("stepgraph-synthcli-" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
     const CliRun analysed =
-        run("analyze \"" + (stepgraph::test::sourceDir() / "resources" / "samples").string() +
+        run("analyze \"" + (stepgraph::test::mocapDir() / "MANIFEST.tsv").string() +
             "\" --out \"" + (*dir_ / "table").string() + "\"");
     tableOk_ = analysed.exitCode == 0;
     if (!tableOk_) std::fprintf(stderr, "analyze failed:\n%s\n", analysed.output.c_str());
   }
   static void TearDownTestSuite() {
     if (dir_) fs::remove_all(*dir_);
-    delete dir_;
-    dir_ = nullptr;
+    dir_.reset();
   }
   void SetUp() override {
+    STEPGRAPH_REQUIRE_MOCAP();
     ASSERT_TRUE(fs::exists(cliPath()))
         << "stepgraph CLI not found at " << cliPath() << " (set STEPGRAPH_CLI)";
-    ASSERT_TRUE(tableOk_) << "could not analyse the bundled samples";
+    ASSERT_TRUE(tableOk_) << "could not analyse ../shared/mocap";
   }
   static std::string table() {
     return "--table \"" + (*dir_ / "table" / "lookup.json").string() + "\"";
   }
   static fs::path out(const std::string& name) { return *dir_ / name; }
 
-  static fs::path* dir_;
+  static std::unique_ptr<fs::path> dir_;
   static bool tableOk_;
 };
 
-fs::path* SynthCommand::dir_ = nullptr;
+std::unique_ptr<fs::path> SynthCommand::dir_;
 bool SynthCommand::tableOk_ = false;
 
 TEST_F(SynthCommand, SuccessWritesABvhThatInspectLoads) {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang-14 (address + undefined-behaviour sanitizers) in a
-# separate build folder, seeds a corpus from tests/data and resources/samples, and runs each
+# separate build folder, seeds a corpus from tests/data and the shared real takes
+# (../shared/mocap, or STEPGRAPH_DATA), and runs each
 # fuzzer for N seconds. Fails on any crash, sanitizer report, leak, timeout or out-of-memory.
 #
 #   tests/fuzz/run-fuzzers.sh [SECONDS]        (default 30; or FUZZ_SECONDS)
@@ -13,6 +14,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 work="${FUZZ_WORK_DIR:-$build/fuzz-work}"
 jobs="${FUZZ_JOBS:-2}"
+data="${STEPGRAPH_DATA:-$root/../shared/mocap}"
+seed_dirs=("$root/tests/data")
+[ -d "$data" ] && seed_dirs+=("$data")
 
 for tool in clang-14 clang++-14 cmake; do
   command -v "$tool" >/dev/null || { echo "run-fuzzers: $tool not found" >&2; exit 2; }
@@ -40,7 +44,7 @@ while IFS= read -r -d '' f; do
     /^[ \t]*Frame Time:/ { seen_time = 1 }
     { print }' "$f" >"$work/seeds-bvh/cut-$n.bvh"
   head -c 3000 "$f" >"$work/seeds-bvh/head-$n.bvh"
-done < <(find "$root/tests/data" "$root/resources/samples" -name '*.bvh' -print0)
+done < <(find "${seed_dirs[@]}" -name '*.bvh' -print0)
 marker='%%AMC%%'
 while IFS= read -r -d '' amc; do
   dir="$(dirname "$amc")"
@@ -51,7 +55,7 @@ while IFS= read -r -d '' amc; do
   { cat "$asf"; echo "$marker"; awk '/^[0-9]+[ \t\r]*$/ { frames++ } frames > 2 { exit } { print }' "$amc"; } \
     >"$work/seeds-asfamc/take-$n.txt"
   cp "$asf" "$work/seeds-asfamc/skeleton-$n.asf"
-done < <(find "$root/tests/data" "$root/resources/samples" -name '*.amc' -print0)
+done < <(find "${seed_dirs[@]}" -name '*.amc' -print0)
 
 status=0
 run() {

@@ -27,8 +27,9 @@ stepgraph_add_render_test(NAME skeleton_pair SCENE skeleton_pair SIZE 800x500)
 stepgraph_add_render_test(NAME skeleton_aligned_pair SCENE skeleton_aligned_pair SIZE 800x500)
 # The CLI end to end: the same figure through `stepgraph render skeleton`.
 stepgraph_add_render_test(NAME cli_skeleton_frame_220
+  NEEDS_DATA
   COMMAND $<TARGET_FILE:stepgraph> render skeleton
-          ${CMAKE_SOURCE_DIR}/resources/samples/cmu_asfamc/127/127_04.amc
+          ${STEPGRAPH_DATA_DIR}/cmu_asfamc/127/127_04.amc
           --frame 220 --size 800x500 --out @OUTPUT@)
 
 # View tests: parsing and themes (no display), charts, skeleton, export, no-display behaviour.

@@ -90,7 +90,8 @@ TEST(NoDisplay, CliExitsWithCode2AndSaysWhy) {
             (dir / "bars.png").string() + "'",
         std::string("render bands --table '") + (dir / "lookup.json").string() +
             "' --from walk --to run --out '" + (dir / "bands.svg").string() + "'",
-        std::string("render skeleton '") + test::bundledWalkRunTake().string() +
+        std::string("render skeleton '") +
+            (test::sourceDir() / "tests/data/bvh/mixed_orders.bvh").string() +
             "' --frame 10 --out '" + (dir / "skeleton.png").string() + "'"}) {
     const CliRun run = runWithoutDisplay(form);
     EXPECT_EQ(run.exitCode, 2) << form << "\n" << run.output;

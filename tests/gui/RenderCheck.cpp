@@ -17,6 +17,7 @@
 
 #include "GuiScenes.h"
 #include "ImageCompare.h"
+#include "TestData.h"
 #include "stepgraph/views/Display.h"
 #include "stepgraph/views/Export.h"
 #include "stepgraph/views/SkeletonView.h"
@@ -163,6 +164,9 @@ int main(int argc, char** argv) {
   } catch (const views::DisplayUnavailableError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const test::MissingDataError& e) {
+    std::cerr << e.what() << "\n";
+    return test::dataRequired() ? 1 : 77;  // 77: CTest SKIP_RETURN_CODE
   } catch (const std::exception& e) {
     std::cerr << "FAIL: " << e.what() << "\n";
     return 1;

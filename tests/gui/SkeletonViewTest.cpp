@@ -1,4 +1,4 @@
-// The skeleton view on the bundled CMU take 127_04: frame-exact playback, contacts, timeline
+// The skeleton view on the shared CMU take 127_04 (../shared/mocap): frame-exact playback, contacts, timeline
 // mapping between frame rates, frame sequences.
 #include <gtest/gtest.h>
 
@@ -24,6 +24,7 @@ const test::LoadedTake& take() {
 }
 
 TEST(SkeletonView, ShowsTheMotionsPosesWithTheOffset) {
+  STEPGRAPH_REQUIRE_MOCAP();
   SkeletonView view;
   CharacterStyle style;
   style.offsetM = Eigen::Vector3d(0.5, 0.0, -2.0);
@@ -44,6 +45,7 @@ TEST(SkeletonView, ShowsTheMotionsPosesWithTheOffset) {
 // Two takes captured metres apart: aligned, the second starts where the first does (one lane
 // over when lanes are on) and keeps its own path relative to that start.
 TEST(SkeletonView, AlignStartsMovesLaterCharactersToTheFirstStart) {
+  STEPGRAPH_REQUIRE_MOCAP();
   const test::LoadedTake other = test::loadSteadyWalkTake();
   const Eigen::Vector3d firstStart = computePose(take().motion, 0).positionsM[0];
   const Eigen::Vector3d otherStart = computePose(other.motion, 0).positionsM[0];
@@ -89,6 +91,7 @@ TEST(SkeletonView, AlignStartsMovesLaterCharactersToTheFirstStart) {
 }
 
 TEST(SkeletonView, ContactsFollowTheFlags) {
+  STEPGRAPH_REQUIRE_MOCAP();
   SkeletonView view;
   const int c = view.addCharacter(take().motion);
   view.setContacts(c, take().steps.contacts);
@@ -110,6 +113,7 @@ TEST(SkeletonView, ContactsFollowTheFlags) {
 }
 
 TEST(SkeletonView, TimelineMapsFrameRates) {
+  STEPGRAPH_REQUIRE_MOCAP();
   SkeletonView view;
   view.addCharacter(take().motion);  // 120 Hz
   const Motion at60 = resample(take().motion, 1.0 / 60.0);
@@ -123,6 +127,7 @@ TEST(SkeletonView, TimelineMapsFrameRates) {
 }
 
 TEST(SkeletonView, FrameIsExactWhateverCameBefore) {
+  STEPGRAPH_REQUIRE_MOCAP();
   STEPGRAPH_REQUIRE_DISPLAY();
   SkeletonView view;
   const int c = view.addCharacter(take().motion);
@@ -144,6 +149,7 @@ TEST(SkeletonView, FrameIsExactWhateverCameBefore) {
 }
 
 TEST(SkeletonView, FrameSequenceWritesTheRange) {
+  STEPGRAPH_REQUIRE_MOCAP();
   STEPGRAPH_REQUIRE_DISPLAY();
   const fs::path dir = test::tempDir() / "frames";
   SkeletonView view;
@@ -176,6 +182,7 @@ TEST(SkeletonView, FrameSequenceWritesTheRange) {
 }
 
 TEST(SkeletonView, ChartFormatsAreRefused) {
+  STEPGRAPH_REQUIRE_MOCAP();
   SkeletonView view;
   view.addCharacter(take().motion);
   EXPECT_THROW(exportFigure(view, test::tempDir() / "x.svg", ExportOptions{}),

@@ -27,7 +27,7 @@ double roundTripErrorM(const Motion& motion, Motion* reread = nullptr) {
 }
 
 std::filesystem::path sample(const std::string& relative) {
-  return stepgraph::test::sourceDir() / "resources/samples" / relative;
+  return stepgraph::test::mocapDir() / relative;
 }
 
 TEST(BvhWriter, RoundTripOfBvhInput) {
@@ -44,12 +44,14 @@ TEST(BvhWriter, RoundTripOfBvhInput) {
   EXPECT_TRUE(back.skeleton().joint(back.skeleton().find("Head_End")).isEndSite);
 }
 
-TEST(BvhWriter, RoundTripOfBundledCmuBvh) {
+TEST(BvhWriter, RoundTripOfSharedCmuBvh) {
+  STEPGRAPH_REQUIRE_MOCAP();
   const Motion m = readBvh(sample("cmu_bvh/09/09_01.bvh"));
   EXPECT_LT(roundTripErrorM(m), 1e-6);
 }
 
 TEST(BvhWriter, RoundTripOfAsfAmcInput) {
+  STEPGRAPH_REQUIRE_MOCAP();
   for (const char* take : {"cmu_asfamc/09/09_01.amc", "cmu_asfamc/127/127_04.amc"}) {
     SCOPED_TRACE(take);
     const Motion m = loadMotion(sample(take));

@@ -174,21 +174,5 @@ TEST(RealData, AmcAndBvhOfTake0901AgreeAfterTheTPoseFrame) {
   }
 }
 
-TEST(RealData, BundledSamplesLoad) {
-  const auto samples = stepgraph::test::sourceDir() / "resources/samples";
-  ASSERT_TRUE(std::filesystem::exists(samples)) << samples;
-  int loaded = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(samples)) {
-    const auto ext = entry.path().extension();
-    if (ext != ".bvh" && ext != ".amc") continue;
-    SCOPED_TRACE(entry.path().string());
-    const Motion m = loadMotion(entry.path());
-    EXPECT_GT(m.frameCount(), 100);
-    EXPECT_EQ(m.source().unitsGuess, "cmu");
-    ++loaded;
-  }
-  EXPECT_GE(loaded, 2);
-}
-
 }  // namespace
 }  // namespace stepgraph::io

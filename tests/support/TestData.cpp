@@ -10,10 +10,24 @@
 namespace stepgraph::test {
 
 std::filesystem::path mocapDir() {
-  const char* env = std::getenv("STEPGRAPH_MOCAP_DIR");
+  const char* env = std::getenv("STEPGRAPH_DATA");
   std::filesystem::path dir = (env && *env) ? env : STEPGRAPH_DEFAULT_MOCAP_DIR;
   if (!std::filesystem::exists(dir / "MANIFEST.tsv")) return {};
   return dir;
+}
+
+bool dataRequired() {
+  const char* env = std::getenv("STEPGRAPH_REQUIRE_DATA");
+  return env && *env && std::string(env) != "0";
+}
+
+std::string missingDataMessage() {
+  const char* env = std::getenv("STEPGRAPH_DATA");
+  const std::string where = (env && *env) ? env : STEPGRAPH_DEFAULT_MOCAP_DIR;
+  return "shared real takes not found: no MANIFEST.tsv in " + where +
+         " (set STEPGRAPH_DATA=DIR to the folder of ../shared/mocap)" +
+         (dataRequired() ? "; STEPGRAPH_REQUIRE_DATA is set, so this is a failure"
+                         : ": skipping a test on real captures");
 }
 
 std::filesystem::path sourceDir() {

@@ -1,6 +1,6 @@
 #pragma once
-// Where tests find data: the shared real takes (../shared/mocap, never copied into the repo for
-// Bandai files) and the repository's own resources.
+// Where tests find data: the shared real takes (../shared/mocap, never copied into the
+// repository) and the repository's own files (tests/data, resources/config).
 
 #include <filesystem>
 #include <string>
@@ -8,7 +8,7 @@
 
 namespace stepgraph::test {
 
-/// Folder of the shared real takes, from STEPGRAPH_MOCAP_DIR or the configure-time default.
+/// Folder of the shared real takes, from STEPGRAPH_DATA or the configure-time default.
 /// Empty when absent.
 std::filesystem::path mocapDir();
 /// The repository root (resources/, tests/data/ below it).
@@ -26,12 +26,22 @@ struct ManifestTake {
 };
 std::vector<ManifestTake> manifestTakes();
 
+/// Whether a missing shared corpus is an error rather than a reason to skip: set by CI
+/// (.ci/run exports STEPGRAPH_REQUIRE_DATA=1), where ../shared/mocap is always present, so a
+/// real-data test can never pass there by skipping.
+bool dataRequired();
+
+/// The message a real-data test gives when the shared takes are absent.
+std::string missingDataMessage();
+
 }  // namespace stepgraph::test
 
-/// Skips the current test, with a message, when the shared takes are absent.
-#define STEPGRAPH_REQUIRE_MOCAP()                                               \
-  do {                                                                          \
-    if (::stepgraph::test::mocapDir().empty())                                  \
-      GTEST_SKIP() << "shared real takes not found (../shared/mocap or "        \
-                      "STEPGRAPH_MOCAP_DIR): skipping a test on real captures"; \
+/// Skips the current test, with a message, when the shared takes are absent; fails it instead
+/// where the data is required (dataRequired()).
+#define STEPGRAPH_REQUIRE_MOCAP()                                                               \
+  do {                                                                                          \
+    if (::stepgraph::test::mocapDir().empty()) {                                                \
+      if (::stepgraph::test::dataRequired()) FAIL() << ::stepgraph::test::missingDataMessage(); \
+      GTEST_SKIP() << ::stepgraph::test::missingDataMessage();                                  \
+    }                                                                                           \
   } while (0)

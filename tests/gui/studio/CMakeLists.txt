@@ -1,5 +1,5 @@
-# stepgraph-studio tests (label "gui;studio"): QTest drives the real MainWindow on the bundled
-# CMU samples, and a screenshot regression compares the main window with its baseline through
+# stepgraph-studio tests (label "gui;studio"): QTest drives the real MainWindow on the shared
+# real takes (../shared/mocap), and a screenshot regression compares the main window with its baseline through
 # the render-test helper (cmake/StepgraphRenderTests.cmake). Both need an X display:
 #   xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir <build> -L studio
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
@@ -9,6 +9,7 @@ set_target_properties(stepgraph_studio_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(stepgraph_studio_tests PRIVATE stepgraph_studio Qt5::Test stepgraph_warnings)
 target_compile_definitions(stepgraph_studio_tests PRIVATE
   STEPGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  STEPGRAPH_DATA_DIR="${STEPGRAPH_DATA_DIR}"
   STEPGRAPH_STUDIO_PATH="$<TARGET_FILE:stepgraph-studio>"
   STEPGRAPH_CLI_PATH="$<TARGET_FILE:stepgraph>")
 # The studio's analysis export is compared with the CLI's.
@@ -41,14 +42,16 @@ endforeach()
 
 # The main window at a fixed size: walk > run selected, take 127_04 at frame 120.
 stepgraph_add_render_test(NAME studio-main
-  COMMAND $<TARGET_FILE:stepgraph-studio> ${CMAKE_SOURCE_DIR}/resources/samples/MANIFEST.tsv
+  NEEDS_DATA
+  COMMAND $<TARGET_FILE:stepgraph-studio> ${STEPGRAPH_DATA_DIR}/MANIFEST.tsv
           --select walk>run --take cmu_asfamc/127/127_04.amc --frame 120 --size 1280x800
           --screenshot @OUTPUT@
   THRESHOLD 2
   LABELS studio)
 # With a synthesis preview beside the nearest real take and its band overlay.
 stepgraph_add_render_test(NAME studio-synthesis
-  COMMAND $<TARGET_FILE:stepgraph-studio> ${CMAKE_SOURCE_DIR}/resources/samples/MANIFEST.tsv
+  NEEDS_DATA
+  COMMAND $<TARGET_FILE:stepgraph-studio> ${STEPGRAPH_DATA_DIR}/MANIFEST.tsv
           --synthesize walk>run:1.2:3.6:endpoint --beside-nearest --frame 40 --size 1280x800
           --screenshot @OUTPUT@
   THRESHOLD 2

@@ -1,5 +1,5 @@
 // QTest suite of stepgraph-studio: drives the real MainWindow (the same object the executable
-// shows) on the bundled CMU samples under an X display (xvfb-run in CI).
+// shows) on the shared real takes (../shared/mocap) under an X display (xvfb-run in CI).
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
@@ -59,15 +59,17 @@ namespace {
 
 constexpr int kLoadTimeoutMs = 180000;
 
+// The shared real takes (../shared/mocap, or STEPGRAPH_DATA): the studio is tested on the
+// corpus its users analyse, never on copies of it.
 QString samplesDir() {
-  const char* env = std::getenv("STEPGRAPH_SOURCE_DIR");
-  return QDir(env && *env ? env : STEPGRAPH_SOURCE_DIR).filePath("resources/samples");
+  const char* env = std::getenv("STEPGRAPH_DATA");
+  return QDir(env && *env ? env : STEPGRAPH_DATA_DIR).absolutePath();
 }
 QString samplesManifest() {
   return QDir(samplesDir()).filePath("MANIFEST.tsv");
 }
 
-/// A main window, shown, with the bundled samples loaded and analysed.
+/// A main window, shown, with the shared real takes loaded and analysed.
 std::unique_ptr<MainWindow> loadedWindow(const QStringList& inputs = {samplesManifest()}) {
   auto window = std::make_unique<MainWindow>(false);
   window->resize(1280, 800);
@@ -163,13 +165,15 @@ void StudioTest::loadsSamplesAndBuildsTree() {
   QVERIFY(window);
   const auto session = window->session();
   QVERIFY(session);
-  QCOMPARE(static_cast<int>(session->takes.size()), 14);
+  // Every take of the shared manifest (its skeleton and doc rows are not takes).
+  QCOMPARE(static_cast<int>(session->takes.size()), 88);
   QVERIFY(session->failures.empty());
   QVERIFY(session->analysisError.isEmpty());
   QVERIFY(session->table().findGraph("walk", "run"));
 
   QTreeWidget* tree = window->browser()->tree();
-  for (const char* participant : {"cmu127", "cmu16", "cmu09", "cmu02"})
+  for (const char* participant :
+       {"cmu127", "cmu16", "cmu09", "cmu02", "accad-male1", "accad-female1"})
     QVERIFY2(findItem(tree, participant, SessionBrowser::ParticipantItem), participant);
   QTreeWidgetItem* walkRun = findItem(tree, kWalkRun, SessionBrowser::TransitionItem);
   QVERIFY(walkRun);
@@ -1019,6 +1023,16 @@ int main(int argc, char** argv) {
   if (!views::displayAvailable(&why)) {
     std::cerr << "stepgraph_studio_tests: skipped: " << why << "\n";
     return 77;  // CTest SKIP_RETURN_CODE
+  }
+  if (!QFileInfo::exists(samplesManifest())) {
+    const char* required = std::getenv("STEPGRAPH_REQUIRE_DATA");
+    const bool fail = required && *required && std::string(required) != "0";
+    std::cerr << "stepgraph_studio_tests: the shared real takes are missing: no "
+              << samplesManifest().toStdString()
+              << " (set STEPGRAPH_DATA=DIR to the folder of ../shared/mocap)"
+              << (fail ? "; STEPGRAPH_REQUIRE_DATA is set, so this is a failure\n"
+                       : ": skipped\n");
+    return fail ? 1 : 77;
   }
   // Saved settings go to a private folder (settingsPersistLayoutAndRecentSessions).
   QTemporaryDir config;

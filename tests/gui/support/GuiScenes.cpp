@@ -108,12 +108,10 @@ views::SynthesisOverlay sampleOverlay(const TransitionGraph& graph) {
 
 namespace {
 
-fs::path bundledTake(const std::string& relative) {
-  const fs::path bundled = sourceDir() / "resources/samples" / relative;
-  if (fs::exists(bundled)) return bundled;
+fs::path sharedTake(const std::string& relative) {
   const fs::path shared = mocapDir();
-  if (!shared.empty() && fs::exists(shared / relative)) return shared / relative;
-  throw std::runtime_error(relative + " not found in resources/samples/ or ../shared/mocap");
+  if (shared.empty()) throw MissingDataError(missingDataMessage());
+  return shared / relative;
 }
 
 LoadedTake loadTake(const fs::path& path) {
@@ -125,16 +123,16 @@ LoadedTake loadTake(const fs::path& path) {
 
 }  // namespace
 
-fs::path bundledWalkRunTake() {
-  return bundledTake("cmu_asfamc/127/127_04.amc");
+fs::path sharedWalkRunTake() {
+  return sharedTake("cmu_asfamc/127/127_04.amc");
 }
 
 LoadedTake loadWalkRunTake() {
-  return loadTake(bundledWalkRunTake());
+  return loadTake(sharedWalkRunTake());
 }
 
 LoadedTake loadSteadyWalkTake() {
-  return loadTake(bundledTake("cmu_asfamc/16/16_15.amc"));
+  return loadTake(sharedTake("cmu_asfamc/16/16_15.amc"));
 }
 
 }  // namespace stepgraph::test

@@ -1,9 +1,10 @@
 #pragma once
 // Deterministic data for the view tests and the render baselines: a constructed walk > run
 // transition (steps made by hand, aligned by the real analytics code), a synthesis report
-// for it, and the bundled CMU take 127_04 (stand > walk > run) with detected contacts.
+// for it, and the shared CMU take 127_04 (../shared/mocap) (stand > walk > run) with detected contacts.
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,14 +23,20 @@ TransitionGraph sampleWalkRunGraph();
 std::string sampleSynthesisReportJson(const TransitionGraph& graph);
 views::SynthesisOverlay sampleOverlay(const TransitionGraph& graph);
 
-/// resources/samples/cmu_asfamc/127/127_04.amc (falls back to ../shared/mocap).
-std::filesystem::path bundledWalkRunTake();
+/// Thrown by the loaders below when the shared real takes are absent (RenderCheck turns it into
+/// a skip, or a failure where STEPGRAPH_REQUIRE_DATA is set).
+struct MissingDataError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// ../shared/mocap/cmu_asfamc/127/127_04.amc (stand > walk > run).
+std::filesystem::path sharedWalkRunTake();
 struct LoadedTake {
   Motion motion;
   TakeSteps steps;
 };
 LoadedTake loadWalkRunTake();
-/// resources/samples/cmu_asfamc/16/16_15.amc, a steady walk captured elsewhere in the room.
+/// ../shared/mocap/cmu_asfamc/16/16_15.amc, a steady walk captured elsewhere in the room.
 LoadedTake loadSteadyWalkTake();
 
 }  // namespace stepgraph::test

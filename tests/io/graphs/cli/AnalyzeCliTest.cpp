@@ -1,5 +1,5 @@
-// `stepgraph analyze` end to end: the bundled samples (resources/samples, or ../shared/mocap
-// when the samples are absent), the four outputs and their headers, exit codes, bad takes.
+// `stepgraph analyze` end to end: the shared real takes (../shared/mocap), the four outputs and
+// their headers, exit codes, bad takes.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -46,20 +46,17 @@ CliRun stepgraph(const std::string& args, const fs::path& scratch) {
   return r;
 }
 
-fs::path samplesManifest() {
-  const fs::path bundled = test::sourceDir() / "resources" / "samples" / "MANIFEST.tsv";
-  if (fs::exists(bundled)) return bundled;
-  if (!test::mocapDir().empty()) return test::mocapDir() / "MANIFEST.tsv";
-  return {};
+fs::path sharedManifest() {
+  return test::mocapDir() / "MANIFEST.tsv";
 }
 
 std::string firstLine(const std::string& text) {
   return text.substr(0, text.find('\n'));
 }
 
-TEST(AnalyzeCli, SamplesGiveTheFourOutputs) {
-  const fs::path manifest = samplesManifest();
-  if (manifest.empty()) GTEST_SKIP() << "neither resources/samples nor ../shared/mocap present";
+TEST(AnalyzeCli, SharedTakesGiveTheFourOutputs) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const fs::path manifest = sharedManifest();
   const fs::path dir = test::tempDir();
   const CliRun r =
       stepgraph("analyze '" + manifest.string() + "' --out '" + (dir / "out").string() + "'", dir);
@@ -86,8 +83,8 @@ TEST(AnalyzeCli, SamplesGiveTheFourOutputs) {
 }
 
 TEST(AnalyzeCli, JsonSummaryAndNoMirror) {
-  const fs::path manifest = samplesManifest();
-  if (manifest.empty()) GTEST_SKIP() << "neither resources/samples nor ../shared/mocap present";
+  STEPGRAPH_REQUIRE_MOCAP();
+  const fs::path manifest = sharedManifest();
   const fs::path dir = test::tempDir();
   const CliRun r = stepgraph("analyze '" + manifest.string() + "' --out '" + dir.string() +
                                  "/o' --json --no-mirror --no-resample",
