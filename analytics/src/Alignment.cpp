@@ -1,6 +1,7 @@
 #include "stepgraph/analytics/Alignment.h"
 
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "stepgraph/analytics/Graph.h"
@@ -8,16 +9,12 @@
 namespace stepgraph {
 
 int findKeyStep(const std::vector<Step>& steps, KeyExtreme extreme) {
-  // A step from rest (the take's first, out of standing) is gait initiation, not part of the
-  // locomotion transition Table I characterises: as the slowest step of any take that starts
-  // standing it would become every minimum-key transition's key (the stair takes' climb would
-  // align on the first step instead of the turn at the top). It is the key only when the
-  // window holds nothing else.
-  bool others = false;
-  for (const Step& s : steps) others = others || !s.fromRest;
+  // Rest steps take part like any other: the step out of standing is the key of a start
+  // (stand > walk keys on the min), the step into it the key of a stop. Rest steps that are
+  // not part of a transition (a stair climb starting from standing) are outside its phases,
+  // and so outside its window (Phases.h).
   int best = -1;
   for (size_t i = 0; i < steps.size(); ++i) {
-    if (others && steps[i].fromRest) continue;
     const double v = steps[i].speedMps;
     if (best < 0) {
       best = static_cast<int>(i);
@@ -36,6 +33,7 @@ TakeAlignment alignTake(const TransitionTake& take, KeyExtreme extreme) {
   if (key < 0) throw std::invalid_argument("alignTake: take " + take.take + " has no step");
   TakeAlignment out;
   out.take = take.take;
+  out.capture = take.capture.empty() ? take.take : take.capture;
   out.participant = take.participant;
   out.mirrored = take.mirrored;
   const Step& keyStep = take.windowSteps[static_cast<size_t>(key)];
@@ -55,6 +53,8 @@ TakeAlignment alignTake(const TransitionTake& take, KeyExtreme extreme) {
     a.startFrame = s.startFrame;
     a.endFrame = s.endFrame;
     a.foot = s.foot;
+    a.fromRest = s.fromRest;
+    a.toRest = s.toRest;
     out.steps.push_back(a);
   }
   return out;
@@ -67,20 +67,30 @@ int roundHalfAwayFromZero(double value) {
 TrimWindow meanTrimWindow(const std::vector<TakeAlignment>& takes) {
   TrimWindow w;
   if (takes.empty()) return w;
-  double before = 0.0, after = 0.0;
+  // Per capture: the mean of its takes' counts (a mirrored copy usually aligns like its
+  // original; when it does not, the capture still weighs once).
+  struct Counts {
+    double before = 0.0, after = 0.0;
+    int takes = 0;
+  };
+  std::map<std::string, Counts> captures;
   for (const TakeAlignment& t : takes) {
     // Counted in aligned indices, so a window with a gap in step indices still counts the
     // steps it actually has on each side.
-    int b = 0, a = 0;
+    Counts& c = captures[t.capture.empty() ? t.take : t.capture];
     for (const AlignedStep& s : t.steps) {
-      if (s.alignedIndex < 0) ++b;
-      if (s.alignedIndex > 0) ++a;
+      if (s.alignedIndex < 0) c.before += 1.0;
+      if (s.alignedIndex > 0) c.after += 1.0;
     }
-    before += b;
-    after += a;
+    ++c.takes;
   }
-  w.meanBefore = before / static_cast<double>(takes.size());
-  w.meanAfter = after / static_cast<double>(takes.size());
+  double before = 0.0, after = 0.0;
+  for (const auto& kv : captures) {
+    before += kv.second.before / kv.second.takes;
+    after += kv.second.after / kv.second.takes;
+  }
+  w.meanBefore = before / static_cast<double>(captures.size());
+  w.meanAfter = after / static_cast<double>(captures.size());
   w.stepsBefore = roundHalfAwayFromZero(w.meanBefore);
   w.stepsAfter = roundHalfAwayFromZero(w.meanAfter);
   return w;

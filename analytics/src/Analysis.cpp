@@ -5,8 +5,10 @@
 #include <atomic>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -75,11 +77,31 @@ TakeAnalysis analyzePrepared(const TakeInput& in, int index, bool mirrored,
       t.disagreements = std::move(seg.disagreements);
       for (const std::string& w : seg.warnings) t.warnings.push_back(w);
     }
-    t.transitions = transitionWindows(t.phases);
-    for (const TransitionWindow& w : t.transitions) {
+    // A rest phase (stand, stop) must hold rest: a step from or to it. Without one, the take
+    // never stood still where its labels say it did, and its transitions into and out of that
+    // phase are not measured (the report lists the take).
+    std::vector<PhaseSpan> measured = t.phases;
+    for (size_t p = 0; p < measured.size(); ++p) {
+      PhaseSpan& phase = measured[p];
+      if (!isRestAction(phase.action) || phase.empty()) continue;
+      bool rest = false;
+      for (int i = phase.firstStep; i <= phase.lastStep; ++i)
+        rest = rest || t.steps.steps[static_cast<size_t>(i)].isRest();
+      if (rest) continue;
+      t.restlessPhases.push_back(static_cast<int>(p));
+      phase.lastStep = phase.firstStep - 1;
+    }
+    t.transitions = transitionWindows(measured, t.steps.steps);
+    for (TransitionWindow& w : t.transitions) {
+      for (int p : t.restlessPhases) {
+        if (p == w.phase || p == w.phase + 1) {
+          w.notMeasured = "the take's '" + t.phases[static_cast<size_t>(p)].action +
+                          "' phase holds no rest (no step from or to standing still)";
+        }
+      }
       if (w.empty()) {
         t.warnings.push_back("transition " + w.origin + ">" + w.target +
-                             " has no steps in this take: not measured");
+                             " is not measured in this take: " + w.notMeasured);
       }
     }
   } catch (const std::exception& e) {
@@ -129,37 +151,53 @@ std::string TakeAnalysis::phaseOf(int step) const {
   return {};
 }
 
-std::vector<TransitionWindow> transitionWindows(const std::vector<PhaseSpan>& phases) {
+std::vector<TransitionWindow> transitionWindows(const std::vector<PhaseSpan>& phases,
+                                                const std::vector<Step>& steps) {
   std::vector<TransitionWindow> out;
   const int k = static_cast<int>(phases.size());
-  // Lower and upper halves of a middle phase; an odd middle step belongs to both.
-  auto lower = [](const PhaseSpan& p) {
+  // A middle rest phase with a rest in it: [first, last step to rest] | [first step from rest
+  // after it, last]. Without one, nullopt (split in half).
+  auto restSplit = [&steps](const PhaseSpan& p) -> std::optional<std::pair<int, int>> {
+    if (!isRestAction(p.action) || steps.empty()) return std::nullopt;
+    for (int i = p.firstStep; i <= p.lastStep; ++i) {
+      if (!steps[static_cast<size_t>(i)].toRest) continue;
+      for (int j = i + 1; j <= p.lastStep; ++j) {
+        if (steps[static_cast<size_t>(j)].fromRest) return std::make_pair(i, j);
+      }
+    }
+    return std::nullopt;
+  };
+  // Lower and upper parts of a middle phase; an odd middle step belongs to both halves.
+  auto lower = [&](const PhaseSpan& p) {
+    if (const auto split = restSplit(p)) return std::make_pair(p.firstStep, split->first);
     const int n = p.stepCount();
     return std::make_pair(p.firstStep, p.firstStep + (n + 1) / 2 - 1);
   };
-  auto upper = [](const PhaseSpan& p) {
+  auto upper = [&](const PhaseSpan& p) {
+    if (const auto split = restSplit(p)) return std::make_pair(split->second, p.lastStep);
     const int n = p.stepCount();
     return std::make_pair(p.firstStep + n / 2, p.lastStep);
   };
   for (int i = 0; i + 1 < k; ++i) {
     const PhaseSpan& o = phases[static_cast<size_t>(i)];
     const PhaseSpan& g = phases[static_cast<size_t>(i + 1)];
-    const auto originPart = o.empty()
-                                ? std::make_pair(0, -1)
-                                : (i == 0 ? std::make_pair(o.firstStep, o.lastStep) : upper(o));
-    const auto targetPart =
-        g.empty() ? std::make_pair(0, -1)
-                  : (i + 1 == k - 1 ? std::make_pair(g.firstStep, g.lastStep) : lower(g));
-    const bool haveOrigin = originPart.first <= originPart.second;
-    const bool haveTarget = targetPart.first <= targetPart.second;
     TransitionWindow w;
     w.origin = o.action;
     w.target = g.action;
     w.phase = i;
-    if (haveOrigin || haveTarget) {
-      w.firstStep = haveOrigin ? originPart.first : targetPart.first;
-      w.lastStep = haveTarget ? targetPart.second : originPart.second;
+    if (o.empty() || g.empty()) {
+      const std::string missing = o.empty() && g.empty()
+                                      ? "'" + o.action + "' and '" + g.action + "' phases have"
+                                  : o.empty() ? "'" + o.action + "' phase has"
+                                              : "'" + g.action + "' phase has";
+      w.notMeasured = "the take's " + missing + " no step";
+      out.push_back(std::move(w));
+      continue;
     }
+    const auto originPart = i == 0 ? std::make_pair(o.firstStep, o.lastStep) : upper(o);
+    const auto targetPart = i + 1 == k - 1 ? std::make_pair(g.firstStep, g.lastStep) : lower(g);
+    w.firstStep = originPart.first;
+    w.lastStep = targetPart.second;
     out.push_back(std::move(w));
   }
   return out;
@@ -234,6 +272,38 @@ std::map<std::string, std::string> analysisParameters(const AnalysisOptions& opt
       p["take_override." + take.first + "." + kv.first] = kv.second;
   }
   return p;
+}
+
+std::optional<GraphCheck> checkGraphKey(const TransitionGraph& graph) {
+  const GraphPoint* key = nullptr;
+  for (const GraphPoint& p : graph.points) {
+    if (p.alignedStep == 0) key = &p;
+  }
+  GraphCheck check;
+  check.origin = graph.origin;
+  check.target = graph.target;
+  if (key == nullptr) {
+    check.message = "the graph has no key step (aligned step 0)";
+    return check;
+  }
+  const bool max = graph.extreme == KeyExtreme::Max;
+  const GraphPoint* worst = nullptr;
+  for (const GraphPoint& p : graph.points) {
+    const double beyond = max ? p.meanMps - key->meanMps : key->meanMps - p.meanMps;
+    if (beyond > 1e-9 &&
+        (!worst || beyond > (max ? worst->meanMps - key->meanMps : key->meanMps - worst->meanMps)))
+      worst = &p;
+  }
+  if (!worst) return std::nullopt;
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "keyed on its %s, but aligned step %+d has a %s mean (%.2f m/s, %d capture%s) "
+                "than the key step (%.2f m/s, %d capture%s)",
+                max ? "max" : "min", worst->alignedStep, max ? "higher" : "lower", worst->meanMps,
+                worst->count, worst->count == 1 ? "" : "s", key->meanMps, key->count,
+                key->count == 1 ? "" : "s");
+  check.message = buf;
+  return check;
 }
 
 void validateAnalysisOptions(const AnalysisOptions& options) {
@@ -321,6 +391,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
       const TransitionWindow& w = t.transitions[m.transition];
       TransitionTake in;
       in.take = t.take;
+      in.capture = t.sourceId;
       in.participant = t.participant;
       in.mirrored = t.mirrored;
       in.windowSteps.assign(t.steps.steps.begin() + w.firstStep,
@@ -347,10 +418,14 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
     table.graphs.emplace(group.first, std::move(g));
   }
   addInverseGraphs(table.graphs, options.tableI, options.inverseMode);
+  for (const auto& kv : table.graphs) {
+    if (auto check = checkGraphKey(kv.second)) result.graphChecks.push_back(std::move(*check));
+  }
 
   // Per-action velocity bounds: each step once (original takes only: a mirrored copy has the
   // same speeds). Class names from the step classes; other labels (stop, hop) from the steps of
-  // the phases they label.
+  // the phases they label. A rest action's range starts at 0 m/s: standing still is its very
+  // definition, although a measured step to or from rest always averages some motion.
   std::map<std::string, std::vector<double>> speeds;
   for (const TakeAnalysis& t : result.takes) {
     if (t.failed || t.mirrored) continue;
@@ -365,8 +440,11 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
       }
     }
   }
-  for (const auto& kv : speeds)
-    table.bounds[kv.first] = boundsFromSpeeds(kv.second, options.bounds);
+  for (const auto& kv : speeds) {
+    VelocityBounds b = boundsFromSpeeds(kv.second, options.bounds);
+    if (isRestAction(kv.first)) b.minMps = 0.0;
+    table.bounds[kv.first] = b;
+  }
 
   // The step-clip index: kept steps of every transition, and every step of single-action
   // takes (steady walks and runs for the synthesis).
@@ -376,9 +454,13 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
       StepClip c;
       c.take = t.sourceId;
       c.mirrored = t.mirrored;
-      c.action = t.phaseOf(s.index);
+      // Indexed by the step's own class: its phase label only when the step is of that
+      // action (a walking step inside a "run" phase is a walk clip, never a run clip).
       c.stepClass = actionClassName(s.actionClass);
-      if (c.action.empty()) c.action = c.stepClass;
+      const std::string phase = t.phaseOf(s.index);
+      c.action = !phase.empty() && labelMember(phase, s.actionClass) ? phase : c.stepClass;
+      c.fromRest = s.fromRest;
+      c.toRest = s.toRest;
       c.foot = s.foot;
       c.startFrame = s.startFrame;
       c.endFrame = s.endFrame;

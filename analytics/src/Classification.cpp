@@ -31,8 +31,11 @@ ActionClass classifyStep(const Step& step, const ClassificationConfig& c) {
   }
   if (step.flight) {
     const bool hop = step.endFoot == step.foot;
+    // Two-footed from landing to landing (bunny hops); the step out of a two-footed landing
+    // into an ordinary strike is the first stride of the run-out, not a jump.
+    const bool twoFooted = step.bilateralStrike && step.bilateralEnd;
     if (step.flightS >= c.jumpMinFlightS || step.rootApexRiseM >= c.jumpMinApexRiseM || hop ||
-        step.bilateralStrike) {
+        twoFooted) {
       return ActionClass::Jump;
     }
   }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "StepSignals.h"
@@ -98,6 +99,15 @@ double levelOf(const Run& run, const std::vector<double>& heightM) {
 
 }  // namespace
 
+bool FootContacts::touching(int frame) const {
+  const auto f = static_cast<size_t>(frame);
+  if ((f < left.size() && left[f]) || (f < right.size() && right[f])) return true;
+  for (const ContactInterval& b : brushes) {
+    if (frame >= b.first && frame <= b.last) return true;
+  }
+  return false;
+}
+
 const char* contactJointsName(ContactJoints joints) {
   switch (joints) {
     case ContactJoints::AnkleOrToe:
@@ -139,6 +149,8 @@ void validateContactConfig(const ContactConfig& c) {
   require(c.slideMaxUpSpeedMps >= 0.0, "slide_max_up_speed_mps must be >= 0");
   require(c.newLevelMinContactS >= 0.0, "new_level_min_contact_s must be >= 0");
   require(c.weightTransferS >= 0.0, "weight_transfer_s must be >= 0");
+  require(c.stillSpeedMps > 0.0, "still_speed_mps must be > 0");
+  require(c.minSlideContactS >= 0.0, "min_slide_contact_s must be >= 0");
 }
 
 FootContacts detectContacts(const Motion& motion, const ContactConfig& config,
@@ -178,6 +190,7 @@ FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vecto
                                     joints.rightToe};
   const int halfSpan = std::max(1, static_cast<int>(std::lround(0.5 * config.speedSpanS / dt)));
   std::array<JointSignal, 4> signal;
+  std::array<std::vector<Eigen::Vector3d>, 4> velocity;
   std::array<double, 4> plantedM{};
   for (size_t s = 0; s < slots.size(); ++s) {
     std::vector<Eigen::Vector3d> track(static_cast<size_t>(frames));
@@ -188,8 +201,10 @@ FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vecto
                     static_cast<size_t>(slots[s])];
       height[static_cast<size_t>(f)] = track[static_cast<size_t>(f)][up];
     }
-    const std::vector<double> speed =
-        detail::speedSeries(track, dt, halfSpan, [](const Eigen::Vector3d& d) { return d; });
+    velocity[s] = detail::velocitySeries(track, dt, halfSpan);
+    std::vector<double> speed(static_cast<size_t>(frames));
+    for (int f = 0; f < frames; ++f)
+      speed[static_cast<size_t>(f)] = velocity[s][static_cast<size_t>(f)].norm();
     const std::vector<unsigned char> slow = detail::hysteresis(
         frames, [&](int f) { return speed[static_cast<size_t>(f)] < config.onSpeedMps; },
         [&](int f) { return speed[static_cast<size_t>(f)] <= config.offSpeedMps; });
@@ -309,10 +324,30 @@ FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vecto
   if (window > 1 && window % 2 == 0) ++window;
   const int minGap = static_cast<int>(std::lround(config.minGapS / dt));
   const int minContact = static_cast<int>(std::lround(config.minContactS / dt));
+  const int minSlideFrames = detail::framesFor(config.minSlideContactS, dt, 0);
   for (int side = 0; side < 2; ++side) {
     std::vector<unsigned char>& target = *flags[static_cast<size_t>(side)];
     target = detail::medianFilter(target, window);
     detail::cleanRuns(target, minGap, minContact);
+    // Stillness: a contact must hold the foot still somewhere (its stillest point slower than
+    // stillSpeedMps on some frame). A foot that only slides counts when it slides long enough
+    // to be braking under load (minSlideContactS); a brief slide is a brush of the swing foot,
+    // not a footfall (CMU 127_05's quick stop: 0.05 s slides at 0.6-1 m/s).
+    const auto& ankleV = velocity[static_cast<size_t>(2 * side)];
+    const auto& toeV = velocity[static_cast<size_t>(2 * side + 1)];
+    for (const Run& r : detail::runsOf(target)) {
+      // A contact cut by the take's end had no time to come to rest: it keeps its strike.
+      if (r.last == frames - 1) continue;
+      double stillest = std::numeric_limits<double>::infinity();
+      for (int f = r.first; f <= r.last; ++f) {
+        const auto uf = static_cast<size_t>(f);
+        stillest = std::min(stillest, detail::stillestPointSpeedMps(ankleV[uf], toeV[uf]));
+      }
+      if (stillest > config.stillSpeedMps && r.length() < minSlideFrames) {
+        std::fill(target.begin() + r.first, target.begin() + r.last + 1, 0);
+        out.brushes.push_back({r.first, r.last, 0.0});
+      }
+    }
   }
 
   // Intervals with their levels, and the per-frame local support level: the level of the most

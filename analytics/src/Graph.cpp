@@ -3,31 +3,45 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace stepgraph {
 
 std::vector<GraphPoint> computeGraphPoints(const std::vector<TakeAlignment>& takes, int stepsBefore,
                                            int stepsAfter) {
   std::vector<GraphPoint> points;
+  struct Capture {
+    double speedSum = 0.0, durationSum = 0.0;
+    int clips = 0;
+  };
   for (int i = -stepsBefore; i <= stepsAfter; ++i) {
     GraphPoint p;
     p.alignedStep = i;
-    double sum = 0.0, durationSum = 0.0;
     p.minMps = std::numeric_limits<double>::infinity();
     p.maxMps = -std::numeric_limits<double>::infinity();
-    std::vector<double> values;
+    // Clips per capture (a take and its mirrored copy), in first-seen order.
+    std::map<std::string, Capture> captures;
     for (const TakeAlignment& t : takes) {
       for (const AlignedStep& s : t.steps) {
         if (!s.kept || s.alignedIndex != i) continue;
-        values.push_back(s.speedMps);
-        sum += s.speedMps;
-        durationSum += s.durationS;
+        Capture& c = captures[t.capture.empty() ? t.take : t.capture];
+        c.speedSum += s.speedMps;
+        c.durationSum += s.durationS;
+        ++c.clips;
+        ++p.takes;
         p.minMps = std::min(p.minMps, s.speedMps);
         p.maxMps = std::max(p.maxMps, s.speedMps);
       }
     }
-    if (values.empty()) continue;
-    p.count = static_cast<int>(values.size());
+    if (captures.empty()) continue;
+    p.count = static_cast<int>(captures.size());
+    std::vector<double> values;
+    double sum = 0.0, durationSum = 0.0;
+    for (const auto& kv : captures) {
+      values.push_back(kv.second.speedSum / kv.second.clips);
+      sum += values.back();
+      durationSum += kv.second.durationSum / kv.second.clips;
+    }
     p.meanMps = sum / p.count;
     p.meanDurationS = durationSum / p.count;
     double ss = 0.0;

@@ -37,13 +37,21 @@ double typicalSpeedMps(ActionClass expected) {
   }
 }
 
-// A stand phase may be empty (a take can start walking on its first strike); every other
-// phase, stop included, should hold a step.
-bool mayBeEmpty(const std::string& label) {
-  return lower(label) == "stand";
+bool isRestLabel(const std::string& label) {
+  const std::string l = lower(label);
+  return l == "stand" || l == "stop";
 }
 
 }  // namespace
+
+bool labelMember(const std::string& label, ActionClass observed) {
+  const ActionClass expected = labelExpectedClass(label);
+  if (expected == ActionClass::Unknown) return true;  // nothing to disagree with
+  if (observed == expected) return true;
+  // The corpus itself labels takes "run/jog": a jog step belongs to a run phase and back.
+  const auto runLike = [](ActionClass c) { return c == ActionClass::Run || c == ActionClass::Jog; };
+  return runLike(expected) && runLike(observed);
+}
 
 ActionClass labelExpectedClass(const std::string& label) {
   const std::string l = lower(label);
@@ -154,54 +162,85 @@ PhaseSegmentation segmentPhasesDetailed(const std::vector<Step>& steps,
     }
   }
 
-  std::vector<int> minSteps(static_cast<size_t>(k), 0);
-  int required = 0;
+  // Rest steps at the take's ends belong to no phase unless a rest label claims them: a stair
+  // climb that starts from standing starts its stairs_up phase at the first climbing strike.
+  int lo = 0, hi = n;
+  if (!isRestLabel(labels.front())) {
+    while (lo < hi && steps[static_cast<size_t>(lo)].fromRest) ++lo;
+  }
+  if (!isRestLabel(labels.back())) {
+    while (hi > lo && steps[static_cast<size_t>(hi - 1)].toRest) --hi;
+  }
+  // members[p][i]: steps before i (from lo) that belong to phase p's action.
+  std::vector<std::vector<int>> members(static_cast<size_t>(k),
+                                        std::vector<int>(static_cast<size_t>(n) + 1, 0));
   for (int p = 0; p < k; ++p) {
-    if (!mayBeEmpty(labels[static_cast<size_t>(p)])) {
-      minSteps[static_cast<size_t>(p)] = 1;
-      ++required;
+    for (int s = 0; s < n; ++s) {
+      members[static_cast<size_t>(p)][static_cast<size_t>(s) + 1] =
+          members[static_cast<size_t>(p)][static_cast<size_t>(s)] +
+          (labelMember(labels[static_cast<size_t>(p)], steps[static_cast<size_t>(s)].actionClass)
+               ? 1
+               : 0);
     }
   }
-  if (required > n) {
-    std::ostringstream msg;
-    msg << n << " step" << (n == 1 ? "" : "s") << " for " << required
-        << " phases that need one each: some phases are left empty";
-    out.warnings.push_back(msg.str());
-    std::fill(minSteps.begin(), minSteps.end(), 0);
-  }
 
-  // dp[p][i]: best cost of phases 0..p covering steps [0, i); from[p][i]: where phase p starts.
+  // dp[p][i]: best cost of phases 0..p covering steps [lo, i); from[p][i]: where phase p
+  // starts. A phase is either empty or holds at least one step of its own action: a phase the
+  // take does not contain stays empty instead of swallowing the neighbours' steps (a stop > run
+  // take that ends before running again has no run phase).
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  std::vector<std::vector<double>> dp(static_cast<size_t>(k),
-                                      std::vector<double>(static_cast<size_t>(n) + 1, kInf));
-  std::vector<std::vector<int>> from(static_cast<size_t>(k),
-                                     std::vector<int>(static_cast<size_t>(n) + 1, 0));
   auto span = [&](int p, int j, int i) {
     return prefix[static_cast<size_t>(p)][static_cast<size_t>(i)] -
            prefix[static_cast<size_t>(p)][static_cast<size_t>(j)];
   };
-  for (int i = minSteps[0]; i <= n; ++i) dp[0][static_cast<size_t>(i)] = span(0, 0, i);
-  for (int p = 1; p < k; ++p) {
-    const auto up = static_cast<size_t>(p);
-    for (int i = 0; i <= n; ++i) {
-      for (int j = 0; j + minSteps[up] <= i; ++j) {
-        const double before = dp[up - 1][static_cast<size_t>(j)];
-        if (before == kInf) continue;
-        const double total = before + span(p, j, i);
-        // Strictly better only: among equal costs the earliest boundary wins (deterministic).
-        if (total < dp[up][static_cast<size_t>(i)] - 1e-12) {
-          dp[up][static_cast<size_t>(i)] = total;
-          from[up][static_cast<size_t>(i)] = j;
+  auto solve = [&](bool requireMembers, std::vector<std::vector<int>>& from) {
+    std::vector<std::vector<double>> dp(static_cast<size_t>(k),
+                                        std::vector<double>(static_cast<size_t>(n) + 1, kInf));
+    from.assign(static_cast<size_t>(k), std::vector<int>(static_cast<size_t>(n) + 1, lo));
+    auto allowed = [&](int p, int j, int i) {
+      if (!requireMembers || j == i) return true;
+      const auto& m = members[static_cast<size_t>(p)];
+      return m[static_cast<size_t>(i)] - m[static_cast<size_t>(j)] > 0;
+    };
+    for (int i = lo; i <= hi; ++i) {
+      if (allowed(0, lo, i)) dp[0][static_cast<size_t>(i)] = span(0, lo, i);
+    }
+    for (int p = 1; p < k; ++p) {
+      const auto up = static_cast<size_t>(p);
+      for (int i = lo; i <= hi; ++i) {
+        for (int j = lo; j <= i; ++j) {
+          const double before = dp[up - 1][static_cast<size_t>(j)];
+          if (before == kInf || !allowed(p, j, i)) continue;
+          const double total = before + span(p, j, i);
+          // Strictly better only: among equal costs the earliest boundary wins (deterministic).
+          if (total < dp[up][static_cast<size_t>(i)] - 1e-12) {
+            dp[up][static_cast<size_t>(i)] = total;
+            from[up][static_cast<size_t>(i)] = j;
+          }
         }
       }
     }
+    return dp[static_cast<size_t>(k) - 1][static_cast<size_t>(hi)] < kInf;
+  };
+  std::vector<std::vector<int>> from;
+  if (!solve(true, from)) {
+    out.warnings.push_back(
+        "no step belongs to any labelled action: the phases are placed by cost alone");
+    solve(false, from);
   }
 
   out.phases.resize(static_cast<size_t>(k));
-  int end = n;
+  int end = hi;
+  const auto warnEmpty = [&out](const PhaseSpan& phase) {
+    if (phase.empty()) {
+      out.warnings.push_back("the '" + phase.action +
+                             "' phase holds no step of its action: left empty");
+    }
+  };
   for (int p = k - 1; p >= 0; --p) {
-    const int start = p == 0 ? 0 : from[static_cast<size_t>(p)][static_cast<size_t>(end)];
+    const int start = p == 0 ? lo : from[static_cast<size_t>(p)][static_cast<size_t>(end)];
     out.phases[static_cast<size_t>(p)] = {labels[static_cast<size_t>(p)], start, end - 1};
+    warnEmpty(out.phases[static_cast<size_t>(p)]);
     end = start;
   }
 

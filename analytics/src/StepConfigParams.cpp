@@ -36,6 +36,9 @@ const std::vector<NumberParam>& numberParams() {
        [](StepConfig& c) -> double& { return c.contact.newLevelMinContactS; }},
       {"contact.weight_transfer_s",
        [](StepConfig& c) -> double& { return c.contact.weightTransferS; }},
+      {"contact.still_speed_mps", [](StepConfig& c) -> double& { return c.contact.stillSpeedMps; }},
+      {"contact.min_slide_contact_s",
+       [](StepConfig& c) -> double& { return c.contact.minSlideContactS; }},
       {"classes.stand_max_speed_mps",
        [](StepConfig& c) -> double& { return c.classes.standMaxSpeedMps; }},
       {"classes.walk_max_speed_mps",
@@ -54,8 +57,10 @@ const std::vector<NumberParam>& numberParams() {
        [](StepConfig& c) -> double& { return c.classes.stairMinRootRiseM; }},
       {"min_strike_separation_s", [](StepConfig& c) -> double& { return c.minStrikeSeparationS; }},
       {"min_flight_s", [](StepConfig& c) -> double& { return c.minFlightS; }},
-      {"min_stand_before_first_step_s",
-       [](StepConfig& c) -> double& { return c.minStandBeforeFirstStepS; }},
+      {"rest.foot_speed_mps", [](StepConfig& c) -> double& { return c.rest.footSpeedMps; }},
+      {"rest.window_s", [](StepConfig& c) -> double& { return c.rest.windowS; }},
+      {"rest.max_travel_m", [](StepConfig& c) -> double& { return c.rest.maxTravelM; }},
+      {"rest.min_s", [](StepConfig& c) -> double& { return c.rest.minS; }},
   };
   return params;
 }

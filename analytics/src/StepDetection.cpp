@@ -20,6 +20,7 @@ struct Strike {
   double levelM = 0.0;      ///< support level of the striking foot's contact
   double fromLevelM = 0.0;  ///< level the body steps from (see Step::supportRiseM)
   bool bilateral = false;
+  int contactLast = 0;  ///< last frame of the striking foot's contact
 };
 
 // The level of `foot`'s most recent contact that began before `frame`; false when none.
@@ -49,7 +50,7 @@ std::vector<Strike> findStrikes(const FootContacts& contacts, int separationFram
       const Foot other = foot == Foot::Left ? Foot::Right : Foot::Left;
       double from = c.levelM;
       if (!levelBefore(contacts, other, c.first, from)) levelBefore(contacts, foot, c.first, from);
-      all.push_back({c.first, foot, c.levelM, from, false});
+      all.push_back({c.first, foot, c.levelM, from, false, c.last});
     }
   }
   std::sort(all.begin(), all.end(), [](const Strike& a, const Strike& b) {
@@ -58,7 +59,17 @@ std::vector<Strike> findStrikes(const FootContacts& contacts, int separationFram
   std::vector<Strike> merged;
   for (const Strike& s : all) {
     if (!merged.empty() && s.frame - merged.back().frame < separationFrames) {
-      if (s.foot != merged.back().foot) merged.back().bilateral = true;
+      Strike& m = merged.back();
+      if (s.foot != m.foot) {
+        m.bilateral = true;
+        // A two-footed landing's step belongs to the foot that stays down: the other lifts
+        // first and makes the next strike, so the feet keep alternating.
+        if (s.contactLast > m.contactLast) {
+          m.foot = s.foot;
+          m.levelM = s.levelM;
+          m.contactLast = s.contactLast;
+        }
+      }
       continue;
     }
     merged.push_back(s);
@@ -66,41 +77,48 @@ std::vector<Strike> findStrikes(const FootContacts& contacts, int separationFram
   return merged;
 }
 
-// The start of a step from rest before the first strike (StepConfig::minStandBeforeFirstStepS):
-// the frame the striking foot lifted off, with the other foot as the stance foot, when both had
-// been planted and the root nearly still (on average) for long enough before it. Nothing for a take
-// that starts in motion or with a jump (the stance foot must carry most of the step).
-std::optional<Strike> restStart(const FootContacts& contacts, const Strike& first,
-                                const std::vector<double>& rootSpeedMps, double minStandS,
-                                double dt) {
-  if (!(minStandS > 0.0) || first.bilateral) return std::nullopt;
-  const Foot swing = first.foot;
-  const Foot stance = swing == Foot::Left ? Foot::Right : Foot::Left;
-  const ContactInterval* lifted = nullptr;
-  for (const ContactInterval& c : contacts.intervals(swing)) {
-    if (c.last < first.frame) lifted = &c;
+// Rest frames (RestConfig): both feet planted, both feet's stillest point slower than
+// footSpeedMps, and the root's horizontal displacement across a centred window within
+// maxTravelM; runs of at least minS.
+std::vector<RestInterval> findRests(const FootContacts& contacts,
+                                    const std::vector<Eigen::Vector3d>& positions, int jointCount,
+                                    const std::vector<Eigen::Vector3d>& rootHorizontal,
+                                    const RestConfig& config, int halfSpan, double dt) {
+  const int frames = static_cast<int>(rootHorizontal.size());
+  auto track = [&](int joint) {
+    std::vector<Eigen::Vector3d> t(static_cast<size_t>(frames));
+    for (int f = 0; f < frames; ++f) {
+      t[static_cast<size_t>(f)] =
+          positions[static_cast<size_t>(f) * static_cast<size_t>(jointCount) +
+                    static_cast<size_t>(joint)];
+    }
+    return detail::velocitySeries(t, dt, halfSpan);
+  };
+  const auto la = track(contacts.leftAnkle), lt = track(contacts.leftToe);
+  const auto ra = track(contacts.rightAnkle), rt = track(contacts.rightToe);
+  const int half = std::max(1, static_cast<int>(std::lround(0.5 * config.windowS / dt)));
+  std::vector<unsigned char> rest(static_cast<size_t>(frames), 0);
+  for (int f = 0; f < frames; ++f) {
+    const auto uf = static_cast<size_t>(f);
+    if (!contacts.left[uf] || !contacts.right[uf]) continue;
+    if (detail::stillestPointSpeedMps(la[uf], lt[uf]) >= config.footSpeedMps ||
+        detail::stillestPointSpeedMps(ra[uf], rt[uf]) >= config.footSpeedMps) {
+      continue;
+    }
+    const int a = std::max(0, f - half);
+    const int b = std::min(frames - 1, f + half);
+    if ((rootHorizontal[static_cast<size_t>(b)] - rootHorizontal[static_cast<size_t>(a)]).norm() >
+        config.maxTravelM) {
+      continue;
+    }
+    rest[uf] = 1;
   }
-  if (lifted == nullptr) return std::nullopt;
-  const int liftOff = lifted->last + 1;
-  const int standFrames = static_cast<int>(std::lround(minStandS / dt));
-  const int standStart = liftOff - standFrames;
-  if (standStart < 0 || lifted->first > standStart) return std::nullopt;
-  const ContactInterval* support = nullptr;
-  for (const ContactInterval& c : contacts.intervals(stance)) {
-    if (c.first <= standStart && c.last >= liftOff) support = &c;
+  std::vector<RestInterval> out;
+  const int minFrames = detail::framesFor(config.minS, dt);
+  for (const detail::Run& r : detail::runsOf(rest)) {
+    if (r.length() >= minFrames) out.push_back({r.first, r.last});
   }
-  if (support == nullptr) return std::nullopt;
-  const auto& stanceFlags = stance == Foot::Left ? contacts.left : contacts.right;
-  int planted = 0;
-  for (int f = liftOff; f < first.frame; ++f) planted += stanceFlags[static_cast<size_t>(f)] != 0;
-  if (planted < 0.8 * (first.frame - liftOff)) return std::nullopt;
-  // Nearly still on average: the weight shift onto the stance foot just before the lift-off
-  // already moves the root (up to about 0.3 m/s in the CMU stand > walk takes).
-  constexpr double kStillMeanMps = 0.25;
-  double sum = 0.0;
-  for (int f = standStart; f < liftOff; ++f) sum += rootSpeedMps[static_cast<size_t>(f)];
-  if (sum / standFrames > kStillMeanMps) return std::nullopt;
-  return Strike{liftOff, stance, support->levelM, support->levelM, false};
+  return out;
 }
 
 }  // namespace
@@ -113,9 +131,13 @@ void validateStepConfig(const StepConfig& config) {
   }
   if (!(config.minFlightS > 0.0))
     throw std::invalid_argument("step config: min_flight_s must be > 0");
-  if (!(config.minStandBeforeFirstStepS >= 0.0)) {
-    throw std::invalid_argument("step config: min_stand_before_first_step_s must be >= 0");
-  }
+  if (!(config.rest.footSpeedMps > 0.0))
+    throw std::invalid_argument("step config: rest.foot_speed_mps must be > 0");
+  if (!(config.rest.windowS > 0.0))
+    throw std::invalid_argument("step config: rest.window_s must be > 0");
+  if (!(config.rest.maxTravelM >= 0.0))
+    throw std::invalid_argument("step config: rest.max_travel_m must be >= 0");
+  if (!(config.rest.minS > 0.0)) throw std::invalid_argument("step config: rest.min_s must be > 0");
 }
 
 TakeSteps detectSteps(const Motion& motion, const StepConfig& config) {
@@ -161,36 +183,118 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
   };
 
   const int separation = static_cast<int>(std::lround(config.minStrikeSeparationS / dt));
-  std::vector<Strike> strikes = findStrikes(out.contacts, separation);
-  bool startsFromRest = false;
-  if (!strikes.empty()) {
-    const Strike& first = strikes.front();
-    const auto rest =
-        restStart(out.contacts, first, rootSpeed, config.minStandBeforeFirstStepS, dt);
-    // A step goes somewhere: a foot lifted and put down where it was (balancing, shuffling)
-    // is not a step from rest.
-    constexpr double kMinStepFromRestM = 0.15;
-    if (rest &&
-        (footPoint(first.foot, first.frame) - footPoint(first.foot, rest->frame - 1)).norm() >=
-            kMinStepFromRestM) {
-      strikes.insert(strikes.begin(), *rest);
-      startsFromRest = true;
+  const std::vector<Strike> strikes = findStrikes(out.contacts, separation);
+  std::vector<Eigen::Vector3d> rootHorizontal(root.size());
+  for (size_t f = 0; f < root.size(); ++f) rootHorizontal[f] = horizontal(root[f], up);
+  out.rests =
+      findRests(out.contacts, positions, jointCount, rootHorizontal, config.rest, halfSpan, dt);
+
+  // The step boundaries: strikes, plus the rest boundaries. A rest before the first strike
+  // gives a step from rest (from its last frame), one after the last strike a step to rest (to
+  // its first frame), and one between two strikes splits that step in two.
+  struct Boundary {
+    Strike strike;
+    bool isStrike = true;  ///< false: a rest boundary (onset of motion or arrival at rest)
+  };
+  std::vector<std::pair<Boundary, Boundary>> spans;
+  const int minStepFrames = std::max(1, separation);
+  auto restBetween = [&](int after, int before) -> const RestInterval* {
+    for (const RestInterval& r : out.rests) {
+      if (r.first > after && r.last < before) return &r;
     }
-  }
+    return nullptr;
+  };
+  auto lastRestBetween = [&](int after, int before) -> const RestInterval* {
+    const RestInterval* found = nullptr;
+    for (const RestInterval& r : out.rests) {
+      if (r.first > after && r.last < before) found = &r;
+    }
+    return found;
+  };
+  const auto otherOf = [](Foot f) { return f == Foot::Left ? Foot::Right : Foot::Left; };
+  auto onsetBoundary = [&](const RestInterval& r, const Strike& next) {
+    // The stance foot carries the step; the body leaves rest at the rest's last frame (kept at
+    // least one shortest step before the strike).
+    Strike s;
+    s.frame = std::max(r.first, std::min(r.last, next.frame - minStepFrames));
+    s.foot = otherOf(next.foot);
+    s.levelM = next.fromLevelM;
+    s.fromLevelM = next.fromLevelM;
+    return Boundary{s, false};
+  };
+  auto arrivalBoundary = [&](const RestInterval& r, const Strike& last) {
+    Strike s;
+    s.frame = std::min(r.last, std::max(r.first, last.frame + minStepFrames));
+    s.foot = otherOf(last.foot);
+    s.levelM = last.levelM;
+    s.fromLevelM = last.levelM;
+    return Boundary{s, false};
+  };
   const int minFlightFrames =
       std::max(1, static_cast<int>(std::ceil(config.minFlightS / dt - 1e-9)));
-  const auto& left = out.contacts.left;
-  const auto& right = out.contacts.right;
-
+  // A step from rest goes somewhere (a foot lifted and put down where it was, balancing or
+  // shuffling, is not gait initiation) and stays on the ground (leaving rest into a flight is a
+  // standing jump: the step runs from landing to landing, as jumps do).
+  constexpr double kMinStepFromRestM = 0.15;
+  auto startsFromRest = [&](const Boundary& onset, const Strike& next) {
+    if ((footPoint(next.foot, next.frame) - footPoint(next.foot, onset.strike.frame)).norm() <
+        kMinStepFromRestM) {
+      return false;
+    }
+    int airborne = 0;
+    for (int f = onset.strike.frame; f < next.frame; ++f) airborne += !out.contacts.touching(f);
+    return airborne < minFlightFrames;
+  };
+  // Whether the body was moving when the current strike happened (a step ended at it, or the
+  // take started in motion): only then is the stretch after it a step *to* rest.
+  bool moving = true;
+  if (!strikes.empty()) {
+    const Strike& first = strikes.front();
+    if (const RestInterval* r = lastRestBetween(-1, first.frame)) {
+      const Boundary onset = onsetBoundary(*r, first);
+      moving = startsFromRest(onset, first);
+      if (moving) spans.push_back({onset, Boundary{first, true}});
+    }
+  }
   for (size_t i = 0; i + 1 < strikes.size(); ++i) {
     const Strike& a = strikes[i];
     const Strike& b = strikes[i + 1];
+    const RestInterval* arrival = restBetween(a.frame, b.frame);
+    if (arrival && b.frame - a.frame >= 2 * minStepFrames) {
+      const Boundary onset = onsetBoundary(*lastRestBetween(a.frame, b.frame), b);
+      if (startsFromRest(onset, b)) {
+        if (moving) spans.push_back({Boundary{a, true}, arrivalBoundary(*arrival, a)});
+        spans.push_back({onset, Boundary{b, true}});
+        moving = true;
+        continue;
+      }
+    }
+    spans.push_back({Boundary{a, true}, Boundary{b, true}});
+    moving = true;
+  }
+  if (!strikes.empty() && moving) {
+    const Strike& last = strikes.back();
+    if (const RestInterval* r = restBetween(last.frame, frames)) {
+      // Only after locomotion: a lone strike (a foot put down in place) is no step to rest.
+      if (!spans.empty()) spans.push_back({Boundary{last, true}, arrivalBoundary(*r, last)});
+    }
+  }
+
+  const auto& left = out.contacts.left;
+  const auto& right = out.contacts.right;
+
+  for (size_t i = 0; i < spans.size(); ++i) {
+    const Strike& a = spans[i].first.strike;
+    const Strike& b = spans[i].second.strike;
+    if (b.frame <= a.frame) continue;
     Step s;
     s.index = static_cast<int>(out.steps.size());
     s.foot = a.foot;
     s.endFoot = b.foot;
-    s.bilateralStrike = a.bilateral;
-    s.fromRest = startsFromRest && i == 0;
+    s.bilateralStrike = a.bilateral && spans[i].first.isStrike;
+    s.bilateralEnd = b.bilateral && spans[i].second.isStrike;
+    s.fromRest = !spans[i].first.isStrike;
+    s.toRest = !spans[i].second.isStrike;
     s.startFrame = a.frame;
     s.endFrame = b.frame;
     s.startS = a.frame * dt;
@@ -205,7 +309,7 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
     for (int f = a.frame; f < b.frame; ++f) {
       const auto uf = static_cast<size_t>(f);
       pathM += horizontal(root[uf + 1] - root[uf], up).norm();
-      if (!left[uf] && !right[uf]) ++flightFrames;
+      if (!out.contacts.touching(f)) ++flightFrames;
       if (left[uf] && right[uf]) ++doubleFrames;
       apexM = std::max(apexM, root[uf + 1][up]);
     }
@@ -219,10 +323,13 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
     s.doubleSupportRatio = static_cast<double>(doubleFrames) / stepFrames;
     s.strikeLevelM = a.levelM;
     s.supportRiseM = a.levelM - a.fromLevelM;
-    const int windowStart = i > 0 ? strikes[i - 1].frame : std::max(0, a.frame - stepFrames);
+    const int windowStart =
+        i > 0 ? spans[i - 1].first.strike.frame : std::max(0, a.frame - stepFrames);
     s.stairRootRiseM =
         root[static_cast<size_t>(b.frame)][up] - root[static_cast<size_t>(windowStart)][up];
-    s.actionClass = classifyStep(s, config.classes);
+    // A step out of rest or into it is part of standing still, whatever its speed (a run from
+    // standing leaves rest at 1 m/s on average): phases and clips treat it as stand.
+    s.actionClass = s.isRest() ? ActionClass::Stand : classifyStep(s, config.classes);
     out.steps.push_back(s);
   }
 
@@ -231,6 +338,7 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
   {
     int firstContact = frames;
     int lastContact = -1;
+    const FootContacts& c = out.contacts;
     for (int f = 0; f < frames; ++f) {
       if (left[static_cast<size_t>(f)] || right[static_cast<size_t>(f)]) {
         firstContact = std::min(firstContact, f);
@@ -238,15 +346,12 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
       }
     }
     for (int f = firstContact; f <= lastContact;) {
-      if (left[static_cast<size_t>(f)] || right[static_cast<size_t>(f)]) {
+      if (c.touching(f)) {
         ++f;
         continue;
       }
       int g = f;
-      while (g + 1 <= lastContact && !left[static_cast<size_t>(g + 1)] &&
-             !right[static_cast<size_t>(g + 1)]) {
-        ++g;
-      }
+      while (g + 1 <= lastContact && !c.touching(g + 1)) ++g;
       if (g - f + 1 >= minFlightFrames) out.flights.push_back({f, g, (g - f + 1) * dt});
       f = g + 1;
     }

@@ -43,6 +43,36 @@ std::vector<double> speedSeries(const std::vector<Eigen::Vector3d>& points, doub
   return speed;
 }
 
+// Central-difference velocity of a joint track at every frame (one-sided at the ends).
+inline std::vector<Eigen::Vector3d> velocitySeries(const std::vector<Eigen::Vector3d>& points,
+                                                   double frameTimeS, int halfSpan) {
+  const int n = static_cast<int>(points.size());
+  std::vector<Eigen::Vector3d> v(points.size(), Eigen::Vector3d::Zero());
+  for (int f = 0; f < n; ++f) {
+    const int a = std::max(0, f - halfSpan);
+    const int b = std::min(n - 1, f + halfSpan);
+    if (b > a) {
+      v[static_cast<size_t>(f)] =
+          (points[static_cast<size_t>(b)] - points[static_cast<size_t>(a)]) /
+          ((b - a) * frameTimeS);
+    }
+  }
+  return v;
+}
+
+// Speed of the stillest point of the foot: the foot is rigid, so the velocity of a point a
+// fraction s along the ankle -> toe line is (1 - s) v_ankle + s v_toe. A planted foot always has
+// such a point nearly at rest (the heel, the ball or the toes, as it rolls), a sliding foot has
+// none. s runs a quarter beyond the toe joint, which sits at the ball of the foot in most rigs.
+inline double stillestPointSpeedMps(const Eigen::Vector3d& ankleMps,
+                                    const Eigen::Vector3d& toeMps) {
+  constexpr double kMaxFraction = 1.25;
+  const Eigen::Vector3d b = toeMps - ankleMps;
+  const double bb = b.squaredNorm();
+  const double s = bb > 1e-18 ? std::clamp(-ankleMps.dot(b) / bb, 0.0, kMaxFraction) : 0.0;
+  return (ankleMps + s * b).norm();
+}
+
 /// Two-threshold state machine: enters when `enter(f)` holds, stays while `stay(f)` holds.
 /// Hysteresis keeps a noisy signal hovering at one threshold from toggling every frame.
 template <typename Enter, typename Stay>

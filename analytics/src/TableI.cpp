@@ -6,74 +6,103 @@ namespace stepgraph {
 
 namespace {
 
-struct ActionInfo {
-  const char* name;
-  double nominalSpeedMps;  ///< negative: jump-like, no nominal speed
-  int captureRank;         ///< measured direction: lower rank -> higher rank
+// The paper's Table I as printed (../shared/paper, section III.A): row = origin, column =
+// target, '*' = not measured, derived from the inverse transition.
+struct PaperCell {
+  const char* origin;
+  const char* target;
+  const char* cell;
+};
+constexpr PaperCell kPaper[] = {
+    {"walk", "jog", "max"},     {"walk", "run", "max"},     {"walk", "stairs", "min"},
+    {"walk", "jump", "max"},    {"jog", "walk", "min*"},    {"jog", "run", "max"},
+    {"jog", "stairs", "min"},   {"jog", "jump", "max"},     {"run", "walk", "min*"},
+    {"run", "jog", "min*"},     {"run", "stairs", "min"},   {"run", "jump", "min"},
+    {"stairs", "walk", "min*"}, {"stairs", "jog", "max*"},  {"stairs", "run", "max*"},
+    {"stairs", "jump", "max"},  {"jump", "walk", "min*"},   {"jump", "jog", "min*"},
+    {"jump", "run", "max*"},    {"jump", "stairs", "min*"},
 };
 
-// Nominal speeds are typical horizontal root speeds of the gaits (README of the shared takes:
-// walks 1.0-1.7 m/s, runs 2.6-4.5 m/s); stairs are slow horizontally and equal to each other.
-// The capture rank orders actions the way a capture session naturally records transitions:
-// from rest or a slower gait into a faster one, and towards an event (stairs, a jump, a stop).
-constexpr ActionInfo kActions[] = {
-    {"stand", 0.0, 0}, {"walk", 1.3, 1},      {"jog", 2.7, 2},         {"run", 3.8, 3},
-    {"jump", -1.0, 6}, {"stairs_up", 0.5, 4}, {"stairs_down", 0.5, 5}, {"stop", 0.0, 7},
-};
-constexpr ActionInfo kExtraActions[] = {{"hop", -1.0, 6}};
+// The paper's name for an action: stairs_up and stairs_down are both "stair stepping", and a
+// hop is a (one-legged) jump. Empty for labels the paper does not know (stand, stop, ...).
+std::string paperAction(const std::string& action) {
+  if (action == "walk" || action == "jog" || action == "run" || action == "jump") return action;
+  if (action == "hop") return "jump";
+  if (action == "stairs_up" || action == "stairs_down") return "stairs";
+  return {};
+}
 
-const ActionInfo* findAction(const std::string& name) {
-  for (const auto& a : kActions) {
-    if (name == a.name) return &a;
-  }
-  for (const auto& a : kExtraActions) {
-    if (name == a.name) return &a;
-  }
-  return nullptr;
+bool knownAction(const std::string& action) {
+  return !paperAction(action).empty() || isRestAction(action);
 }
 
 }  // namespace
 
 const std::vector<std::string>& TableI::actions() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const auto& a : kActions) out.emplace_back(a.name);
-    return out;
-  }();
+  static const std::vector<std::string> names = {"stand", "walk",      "jog",         "run",
+                                                 "jump",  "stairs_up", "stairs_down", "stop"};
   return names;
 }
 
-bool isJumpLike(const std::string& action) {
-  const ActionInfo* a = findAction(action);
-  return a && a->nominalSpeedMps < 0.0;
+bool isRestAction(const std::string& action) {
+  return action == "stand" || action == "stop";
 }
 
-std::optional<double> nominalActionSpeedMps(const std::string& action) {
-  const ActionInfo* a = findAction(action);
-  if (!a || a->nominalSpeedMps < 0.0) return std::nullopt;
-  return a->nominalSpeedMps;
+bool isJumpLike(const std::string& action) {
+  return action == "jump" || action == "hop";
+}
+
+std::optional<TableIEntry> TableI::paperEntry(const std::string& origin,
+                                              const std::string& target) {
+  const std::string o = paperAction(origin);
+  const std::string t = paperAction(target);
+  if (o.empty() || t.empty() || o == t) return std::nullopt;
+  for (const PaperCell& c : kPaper) {
+    if (o != c.origin || t != c.target) continue;
+    TableIEntry e;
+    e.origin = origin;
+    e.target = target;
+    const std::string cell = c.cell;
+    e.extreme = cell.rfind("max", 0) == 0 ? KeyExtreme::Max : KeyExtreme::Min;
+    e.derived = cell.back() == '*';
+    return e;
+  }
+  return std::nullopt;
+}
+
+bool TableI::isPaperCell(const std::string& origin, const std::string& target) {
+  return paperEntry(origin, target).has_value();
 }
 
 std::optional<TableIEntry> TableI::ruleEntry(const std::string& origin, const std::string& target) {
-  const ActionInfo* o = findAction(origin);
-  const ActionInfo* t = findAction(target);
-  if (!o || !t || origin == target) return std::nullopt;
+  if (origin == target || !knownAction(origin) || !knownAction(target)) return std::nullopt;
+  if (isPaperCell(origin, target)) return std::nullopt;
   TableIEntry e;
   e.origin = origin;
   e.target = target;
-  if (o->nominalSpeedMps < 0.0 || t->nominalSpeedMps < 0.0) {
-    // Take-off and landing both brake the horizontal root speed on the contact next to the
-    // flight: the minimum is the one well-defined event of a jump transition.
+  if (isRestAction(origin) || isRestAction(target)) {
+    // From or to rest: the rest step (the step out of standing, or the step into it) is the
+    // slowest of the transition and the one event every take of it shares. Starts (from stand)
+    // and stops (to stop) are measured; the opposite directions are derived.
     e.extreme = KeyExtreme::Min;
-  } else if (t->nominalSpeedMps > o->nominalSpeedMps) {
-    e.extreme = KeyExtreme::Max;  // accelerating: the step where the faster gait peaks
-  } else {
-    // Decelerating, or equal speeds (stairs up to down turns at the top; stand/stop): the
-    // transition passes through its slowest step.
-    e.extreme = KeyExtreme::Min;
+    e.derived = target == "stand" || origin == "stop";
+    return e;
   }
-  e.derived = o->captureRank > t->captureRank;
-  return e;
+  const std::string o = paperAction(origin);
+  const std::string t = paperAction(target);
+  if (o == "stairs" && t == "stairs") {
+    // Up then down turns at the top, down then up at the bottom: the turn is the slowest step.
+    e.extreme = KeyExtreme::Min;
+    e.derived = origin == "stairs_down";
+    return e;
+  }
+  if (o == "jump" && t == "jump") {
+    // jump <-> hop: both airborne; the landing between them brakes.
+    e.extreme = KeyExtreme::Min;
+    e.derived = origin == "hop";
+    return e;
+  }
+  return std::nullopt;
 }
 
 TableI TableI::paperDefault() {
@@ -81,7 +110,11 @@ TableI TableI::paperDefault() {
   for (const auto& o : actions()) {
     for (const auto& t : actions()) {
       if (o == t) continue;
-      table.set(*ruleEntry(o, t));
+      if (auto paper = paperEntry(o, t)) {
+        table.set(*paper);
+      } else if (auto rule = ruleEntry(o, t)) {
+        table.set(*rule);
+      }
     }
   }
   return table;
@@ -101,6 +134,7 @@ TableIEntry TableI::resolve(const std::string& origin, const std::string& target
     return *e;
   }
   if (fromTable) *fromTable = false;
+  if (auto e = paperEntry(origin, target)) return *e;
   if (auto e = ruleEntry(origin, target)) return *e;
   TableIEntry e;
   e.origin = origin;

@@ -1,7 +1,9 @@
 #include "stepgraph/io/AnalysisConfig.h"
 
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <vector>
 
 #include "stepgraph/io/AtomicFile.h"
 
@@ -17,8 +19,11 @@ struct StepSection {
   const char* section;
   const char* prefix;
 };
-constexpr StepSection kStepSections[] = {
-    {"contact", "contact."}, {"classes", "classes."}, {"feet", "feet."}, {"steps", ""}};
+constexpr StepSection kStepSections[] = {{"contact", "contact."},
+                                         {"classes", "classes."},
+                                         {"rest", "rest."},
+                                         {"feet", "feet."},
+                                         {"steps", ""}};
 
 [[noreturn]] void fail(const std::string& file, const std::string& path, const std::string& what) {
   throw ParseError(file, 0, path + ": " + what);
@@ -248,13 +253,14 @@ std::string analysisConfigToJson(const AnalysisOptions& options) {
       "stepgraph analysis config with every key at its built-in default (`stepgraph analyze "
       "--print-config` prints the current defaults). Keep only what you change. Reference: "
       "docs/config.md.";
-  ordered_json sections[4] = {ordered_json::object(), ordered_json::object(),
-                              ordered_json::object(), ordered_json::object()};
+  // Sections in kStepSections order; the last ("steps") takes the keys without a prefix.
+  constexpr size_t kSections = std::size(kStepSections);
+  std::vector<ordered_json> sections(kSections, ordered_json::object());
   for (const auto& kv : stepConfigValues(options.steps)) {
     const std::string& key = kv.first;
-    size_t which = 3;
+    size_t which = kSections - 1;
     std::string name = key;
-    for (size_t i = 0; i < 3; ++i) {
+    for (size_t i = 0; i + 1 < kSections; ++i) {
       const std::string prefix = kStepSections[i].prefix;
       if (key.rfind(prefix, 0) == 0) {
         which = i;
@@ -271,7 +277,7 @@ std::string analysisConfigToJson(const AnalysisOptions& options) {
     }
     sections[which][name] = v;
   }
-  for (size_t i = 0; i < 4; ++i) doc[kStepSections[i].section] = sections[i];
+  for (size_t i = 0; i < kSections; ++i) doc[kStepSections[i].section] = sections[i];
   doc["phases"] = {{"speed_tie_break", options.phases.speedTieBreak},
                    {"speed_tie_break_scale_mps", options.phases.speedTieBreakScaleMps},
                    {"major_cost", options.phases.majorCost}};

@@ -62,6 +62,10 @@ std::string stepsCsv(const AnalysisResult& result) {
       number(out, s.speedMps);
       out += ',';
       out += actionClassName(s.actionClass);
+      out += ',';
+      field(out, t.sourceId);
+      out += t.mirrored ? ",1," : ",0,";
+      out += s.fromRest ? "from" : s.toRest ? "to" : "";
       out += '\n';
     };
     for (const Step& s : t.steps.steps) {
@@ -96,6 +100,7 @@ std::string graphsCsv(const LookupTable& table) {
       number(out, p.stdMps);
       out += ',' + std::to_string(p.count) + ',';
       out += g.derived ? '1' : '0';
+      out += ',' + std::to_string(p.takes);
       out += '\n';
     }
   }

@@ -26,6 +26,11 @@ json takeSourceToJson(const TakeSource& t) {
           {"repetition", t.repetition}};
 }
 
+// "from" (a step out of rest), "to" (into rest) or "".
+const char* restName(bool fromRest, bool toRest) {
+  return fromRest ? "from" : toRest ? "to" : "";
+}
+
 json graphToJson(const TransitionGraph& g) {
   json points = json::array();
   for (const GraphPoint& p : g.points) {
@@ -35,6 +40,7 @@ json graphToJson(const TransitionGraph& g) {
                       {"max_mps", p.maxMps},
                       {"std_mps", p.stdMps},
                       {"count", p.count},
+                      {"takes", p.takes},
                       {"mean_duration_s", p.meanDurationS}});
   }
   json takes = json::array();
@@ -49,9 +55,11 @@ json graphToJson(const TransitionGraph& g) {
                        {"start_s", s.startS},
                        {"start_frame", s.startFrame},
                        {"end_frame", s.endFrame},
-                       {"foot", footName(s.foot)}});
+                       {"foot", footName(s.foot)},
+                       {"rest", restName(s.fromRest, s.toRest)}});
     }
     takes.push_back({{"take", t.take},
+                     {"capture", t.capture},
                      {"participant", t.participant},
                      {"mirrored", t.mirrored},
                      {"key_step_index", t.keyStepIndex},
@@ -140,6 +148,15 @@ class Reader {
     fail(join(path, key), "expected \"left\" or \"right\", found \"" + s + "\"");
   }
 
+  void rest(const json& obj, const std::string& path, bool& fromRest, bool& toRest) const {
+    const std::string s = string(obj, path, "rest");
+    fromRest = s == "from";
+    toRest = s == "to";
+    if (!fromRest && !toRest && !s.empty()) {
+      fail(join(path, "rest"), "expected \"from\", \"to\" or \"\", found \"" + s + "\"");
+    }
+  }
+
   static std::string join(const std::string& path, const char* key) {
     return path.empty() ? std::string(key) : path + "." + key;
   }
@@ -222,6 +239,7 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
     pt.maxMps = r.number(pj, pp, "max_mps", 0.0);
     pt.stdMps = r.number(pj, pp, "std_mps", 0.0);
     pt.count = r.integer(pj, pp, "count", 1);
+    pt.takes = r.integer(pj, pp, "takes", pt.count);
     pt.meanDurationS = r.number(pj, pp, "mean_duration_s", 0.0);
     const double tol = 1e-9 * std::max(1.0, pt.maxMps);
     if (pt.minMps > pt.meanMps + tol || pt.meanMps > pt.maxMps + tol) {
@@ -243,6 +261,7 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
     if (!tj.is_object()) r.fail(tp, "expected an object, found " + Reader::typeName(tj));
     TakeAlignment t;
     t.take = r.string(tj, tp, "take", true);
+    t.capture = r.string(tj, tp, "capture", true);
     t.participant = r.string(tj, tp, "participant");
     t.mirrored = r.boolean(tj, tp, "mirrored");
     t.keyStepIndex = r.integer(tj, tp, "key_step_index", 0);
@@ -278,6 +297,7 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
         r.fail(Reader::join(sp, "end_frame"), "expected end_frame > start_frame");
       }
       s.foot = r.foot(sj, sp, "foot");
+      r.rest(sj, sp, s.fromRest, s.toRest);
       t.steps.push_back(s);
     }
     g.takes.push_back(std::move(t));
@@ -310,7 +330,8 @@ std::string lookupTableToJson(const LookupTable& table) {
                      {"end_frame", c.endFrame},
                      {"frame_time_s", c.frameTimeS},
                      {"speed_mps", c.speedMps},
-                     {"duration_s", c.durationS}});
+                     {"duration_s", c.durationS},
+                     {"rest", restName(c.fromRest, c.toRest)}});
   }
   json takes = json::array();
   for (const TakeSource& t : table.provenance.takes) takes.push_back(takeSourceToJson(t));
@@ -458,6 +479,7 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
     if (!(clip.frameTimeS > 0.0)) r.fail(p + ".frame_time_s", "expected a frame time > 0");
     clip.speedMps = r.number(c, p, "speed_mps", 0.0);
     clip.durationS = r.number(c, p, "duration_s", 0.0);
+    r.rest(c, p, clip.fromRest, clip.toRest);
     t.clips.push_back(std::move(clip));
   }
   return t;

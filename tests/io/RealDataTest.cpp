@@ -46,7 +46,7 @@ TEST(RealData, EveryManifestTakeLoadsWithTheManifestFrameCountAndRigidBones) {
     const double heightM = restHeightM(m);
     EXPECT_GT(heightM, 0.9);
     EXPECT_LT(heightM, 2.2);
-    if (take.file.rfind("bandai", 0) == 0) {
+    if (take.file.rfind("bandai", 0) == 0 || take.file.rfind("accad", 0) == 0) {
       EXPECT_EQ(m.source().unitsGuess, "cm");
     } else {
       EXPECT_EQ(m.source().unitsGuess, "cmu");

@@ -46,13 +46,16 @@ TEST(FindKeyStep, TiesGoToTheEarliestStep) {
 
 // The step from rest is gait initiation: never the key while the window has other steps (a
 // stair climb from standing would otherwise align on its first, slowest step).
-TEST(FindKeyStep, StepFromRestIsNotTheKeyUnlessAlone) {
-  auto t = makeTake("stairs", {0.07, 0.33, 0.35, 0.21, 0.40});
+// A step from rest is the key of a start (stand > walk keys on its min), like any other step:
+// rest steps that are not part of a transition never reach its window (Phases.h).
+TEST(FindKeyStep, StepFromRestIsTheKeyOfAStart) {
+  auto t = makeTake("stand_walk", {0.35, 0.95, 1.15, 1.20, 1.18});
   t.windowSteps.front().fromRest = true;
-  EXPECT_EQ(findKeyStep(t.windowSteps, KeyExtreme::Min), 3);
-  EXPECT_EQ(findKeyStep(t.windowSteps, KeyExtreme::Max), 4);
-  t.windowSteps.resize(1);
   EXPECT_EQ(findKeyStep(t.windowSteps, KeyExtreme::Min), 0);
+  EXPECT_EQ(findKeyStep(t.windowSteps, KeyExtreme::Max), 3);
+  const TakeAlignment a = alignTake(t, KeyExtreme::Min);
+  EXPECT_TRUE(a.steps.front().fromRest);
+  EXPECT_EQ(a.steps.front().alignedIndex, 0);
 }
 
 TEST(FindKeyStep, EmptyWindowHasNoKey) {

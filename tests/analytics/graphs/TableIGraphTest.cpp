@@ -19,27 +19,88 @@ TEST(TableI, DefaultCoversEveryOrderedPairOfTheEightActions) {
       if (o == g) continue;
       const auto cell = t.lookup(o, g);
       ASSERT_TRUE(cell) << o << ">" << g;
-      // Exactly one direction of each pair is asterisked.
-      EXPECT_NE(cell->derived, t.lookup(g, o)->derived) << o << ">" << g;
+      // In the extensions exactly one direction of each pair is asterisked (the paper leaves
+      // both stair-stepping jump cells unasterisked in one direction only, too).
+      if (!TableI::isPaperCell(o, g)) {
+        EXPECT_NE(cell->derived, t.lookup(g, o)->derived) << o << ">" << g;
+      }
     }
   }
 }
 
-TEST(TableI, DefaultRuleAcceleratingMaxDeceleratingAndJumpsMin) {
+// The paper's Table I, verbatim (../shared/paper/README.md: rows are the origin, columns the
+// target, * = not measured, derived by inversion), with stair stepping as both stairs_up and
+// stairs_down.
+TEST(TableI, DefaultHoldsThePapersTwentyCellsVerbatim) {
+  const std::vector<std::string> cols = {"walk", "jog", "run", "stairs", "jump"};
+  const std::vector<std::vector<std::string>> rows = {
+      {"-", "max", "max", "min", "max"},      // walk
+      {"min*", "-", "max", "min", "max"},     // jog
+      {"min*", "min*", "-", "min", "min"},    // run
+      {"min*", "max*", "max*", "-", "max"},   // stair stepping
+      {"min*", "min*", "max*", "min*", "-"},  // jump
+  };
+  const auto expand = [](const std::string& a) {
+    return a == "stairs" ? std::vector<std::string>{"stairs_up", "stairs_down"}
+                         : std::vector<std::string>{a};
+  };
   const TableI t = TableI::paperDefault();
-  EXPECT_EQ(t.lookup("walk", "run")->extreme, KeyExtreme::Max);
-  EXPECT_EQ(t.lookup("stand", "walk")->extreme, KeyExtreme::Max);
-  EXPECT_EQ(t.lookup("stop", "run")->extreme, KeyExtreme::Max);
-  EXPECT_EQ(t.lookup("run", "walk")->extreme, KeyExtreme::Min);
-  EXPECT_EQ(t.lookup("run", "stop")->extreme, KeyExtreme::Min);
-  EXPECT_EQ(t.lookup("walk", "stop")->extreme, KeyExtreme::Min);
-  EXPECT_EQ(t.lookup("run", "jump")->extreme, KeyExtreme::Min);
-  EXPECT_EQ(t.lookup("jump", "run")->extreme, KeyExtreme::Min);
-  EXPECT_EQ(t.lookup("stairs_up", "stairs_down")->extreme, KeyExtreme::Min);
-  EXPECT_FALSE(t.lookup("walk", "run")->derived);
-  EXPECT_TRUE(t.lookup("run", "walk")->derived);
+  int cells = 0;
+  for (size_t r = 0; r < cols.size(); ++r) {
+    for (size_t c = 0; c < cols.size(); ++c) {
+      if (r == c) continue;
+      ++cells;
+      const std::string& want = rows[r][c];
+      for (const std::string& o : expand(cols[r])) {
+        for (const std::string& g : expand(cols[c])) {
+          SCOPED_TRACE(o + ">" + g);
+          EXPECT_TRUE(TableI::isPaperCell(o, g));
+          const auto cell = t.lookup(o, g);
+          ASSERT_TRUE(cell);
+          EXPECT_EQ(std::string(keyExtremeName(cell->extreme)) + (cell->derived ? "*" : ""), want);
+          const auto paper = TableI::paperEntry(o, g);
+          ASSERT_TRUE(paper);
+          EXPECT_EQ(paper->extreme, cell->extreme);
+          EXPECT_EQ(paper->derived, cell->derived);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cells, 20);
+  // The five cells the project's old rule got wrong.
+  EXPECT_EQ(t.lookup("walk", "jump")->extreme, KeyExtreme::Max);
+  EXPECT_EQ(t.lookup("jog", "jump")->extreme, KeyExtreme::Max);
+  EXPECT_EQ(t.lookup("stairs_up", "jump")->extreme, KeyExtreme::Max);
+  EXPECT_EQ(t.lookup("jump", "run")->extreme, KeyExtreme::Max);
+  EXPECT_TRUE(t.lookup("jump", "run")->derived);
+  EXPECT_EQ(t.lookup("stairs_down", "walk")->extreme, KeyExtreme::Min);
+  // hop reads as jump.
+  EXPECT_EQ(TableI::paperEntry("walk", "hop")->extreme, KeyExtreme::Max);
+}
+
+// The extensions: rest on either side keys on the min (the rest step), measured from stand and
+// towards stop; stairs_up <-> stairs_down keys on the min (the turn).
+TEST(TableI, ExtensionsKeyRestAndTheStairTurnOnTheMin) {
+  const TableI t = TableI::paperDefault();
+  for (const auto& a : TableI::actions()) {
+    for (const char* rest : {"stand", "stop"}) {
+      if (a == rest) continue;
+      for (const auto& cell : {t.lookup(rest, a), t.lookup(a, rest)}) {
+        ASSERT_TRUE(cell);
+        EXPECT_FALSE(TableI::isPaperCell(cell->origin, cell->target));
+        EXPECT_EQ(cell->extreme, KeyExtreme::Min) << cell->origin << ">" << cell->target;
+      }
+    }
+  }
+  EXPECT_FALSE(t.lookup("stand", "walk")->derived);
+  EXPECT_TRUE(t.lookup("walk", "stand")->derived);
   EXPECT_FALSE(t.lookup("run", "stop")->derived);
   EXPECT_TRUE(t.lookup("stop", "run")->derived);
+  EXPECT_EQ(t.lookup("stairs_up", "stairs_down")->extreme, KeyExtreme::Min);
+  EXPECT_FALSE(t.lookup("stairs_up", "stairs_down")->derived);
+  EXPECT_TRUE(t.lookup("stairs_down", "stairs_up")->derived);
+  EXPECT_TRUE(isRestAction("stop"));
+  EXPECT_FALSE(isRestAction("walk"));
 }
 
 TEST(TableI, OverridesAndUnknownLabels) {
@@ -48,10 +109,11 @@ TEST(TableI, OverridesAndUnknownLabels) {
   EXPECT_EQ(t.lookup("walk", "run")->extreme, KeyExtreme::Min);
   EXPECT_TRUE(t.lookup("walk", "run")->derived);
   bool fromTable = true;
-  // hop is not in the table but the rule knows it (jump-like).
+  // hop is not in the table but the paper's cells read it as jump (run>jump: min).
   const TableIEntry hop = t.resolve("run", "hop", &fromTable);
   EXPECT_FALSE(fromTable);
   EXPECT_EQ(hop.extreme, KeyExtreme::Min);
+  EXPECT_EQ(t.resolve("hop", "run", &fromTable).extreme, KeyExtreme::Max);
   // An unknown label falls back to Max.
   EXPECT_EQ(t.resolve("walk", "moonwalk", &fromTable).extreme, KeyExtreme::Max);
   EXPECT_FALSE(fromTable);

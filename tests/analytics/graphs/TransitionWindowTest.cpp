@@ -58,18 +58,42 @@ TEST(TransitionWindows, OddMiddleStepBelongsToBothNeighbours) {
   EXPECT_EQ(v[2].lastStep, 12);
 }
 
-TEST(TransitionWindows, EmptyPhases) {
-  // stand has no steps (the take starts walking on its first strike).
+TEST(TransitionWindows, APhaseWithoutStepsIsNotMeasured) {
+  // stand has no steps (the take starts walking on its first strike): stand>walk is not
+  // measured (its graph would start walking, not from rest), walk>run is, over both phases.
   const auto w = transitionWindows({span("stand", 0, -1), span("walk", 0, 5), span("run", 6, 9)});
   ASSERT_EQ(w.size(), 2u);
-  EXPECT_EQ(w[0].firstStep, 0);  // stand>walk: the first half of walk
-  EXPECT_EQ(w[0].lastStep, 2);
-  EXPECT_EQ(w[1].firstStep, 3);
+  EXPECT_TRUE(w[0].empty());
+  EXPECT_NE(w[0].notMeasured.find("'stand' phase has no step"), std::string::npos)
+      << w[0].notMeasured;
+  EXPECT_EQ(w[1].firstStep, 3);  // the upper half of walk
   EXPECT_EQ(w[1].lastStep, 9);
+  EXPECT_TRUE(w[1].notMeasured.empty());
   // Both phases empty: an empty window, reported and not measured.
   const auto e = transitionWindows({span("stand", 0, -1), span("stop", 0, -1)});
   ASSERT_EQ(e.size(), 1u);
   EXPECT_TRUE(e[0].empty());
+  EXPECT_NE(e[0].notMeasured.find("'stand' and 'stop' phases"), std::string::npos);
+}
+
+TEST(TransitionWindows, AMiddleStopSplitsAtItsRest) {
+  // run 0-2, stop 3-6 (a slow step, the step to rest, the step from rest, a slow step),
+  // run 7-8: run>stop ends with the step to rest, stop>run starts with the step from rest.
+  std::vector<Step> steps(9);
+  for (size_t i = 0; i < steps.size(); ++i) steps[i].index = static_cast<int>(i);
+  steps[4].toRest = true;
+  steps[5].fromRest = true;
+  const auto w =
+      transitionWindows({span("run", 0, 2), span("stop", 3, 6), span("run", 7, 8)}, steps);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0].firstStep, 0);
+  EXPECT_EQ(w[0].lastStep, 4);
+  EXPECT_EQ(w[1].firstStep, 5);
+  EXPECT_EQ(w[1].lastStep, 8);
+  // Without a rest in it the stop is split in half, its middle step shared.
+  const auto halves = transitionWindows({span("run", 0, 2), span("stop", 3, 5), span("run", 6, 8)});
+  EXPECT_EQ(halves[0].lastStep, 4);
+  EXPECT_EQ(halves[1].firstStep, 4);
 }
 
 std::vector<Step> classed(const std::vector<ActionClass>& classes) {

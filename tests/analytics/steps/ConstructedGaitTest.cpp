@@ -28,12 +28,29 @@ std::string describe(const TakeSteps& t) {
   return out.str();
 }
 
-// Steps must be exactly the consecutive pairs of known strikes, within one frame.
+// The steps between strikes: every step but a leading step from rest and a trailing step to
+// rest (a constructed gait that starts or ends standing has them; RestTest checks them).
+std::vector<Step> strikeSteps(const TakeSteps& t) {
+  std::vector<Step> out;
+  for (const Step& s : t.steps) {
+    if (!s.isRest()) out.push_back(s);
+  }
+  return out;
+}
+
+// Steps between strikes must be exactly the consecutive pairs of known strikes, within one
+// frame; rest steps may only lead or trail them.
 void expectStepsMatchStrikes(const TakeSteps& t, const std::vector<KnownStrike>& strikes) {
-  ASSERT_EQ(t.steps.size(), strikes.size() - 1) << describe(t);
-  for (size_t i = 0; i + 1 < strikes.size(); ++i) {
+  const std::vector<Step> steps = strikeSteps(t);
+  ASSERT_EQ(steps.size(), strikes.size() - 1) << describe(t);
+  for (size_t i = 0; i < t.steps.size(); ++i) {
     const Step& s = t.steps[i];
     EXPECT_EQ(s.index, static_cast<int>(i));
+    if (s.fromRest) EXPECT_EQ(i, 0u) << "a step from rest inside the gait\n" << describe(t);
+    if (s.toRest) EXPECT_EQ(i + 1, t.steps.size()) << "a step to rest inside\n" << describe(t);
+  }
+  for (size_t i = 0; i + 1 < strikes.size(); ++i) {
+    const Step& s = steps[i];
     EXPECT_EQ(s.foot, strikes[i].foot) << "step " << i << "\n" << describe(t);
     EXPECT_EQ(s.endFoot, strikes[i + 1].foot) << "step " << i;
     EXPECT_LE(std::abs(s.startFrame - strikes[i].frame), 1) << "step " << i << "\n" << describe(t);
@@ -173,9 +190,15 @@ TEST(ConstructedGait, TwoFootedJumpsAreBilateralStrikesWithLongFlight) {
   const Gait gait = makeJumps(p);
   const TakeSteps t = detectSteps(gait.motion);
   SCOPED_TRACE(describe(t));
-  ASSERT_EQ(t.steps.size(), gait.strikes.size() - 1);
-  for (size_t i = 0; i < t.steps.size(); ++i) {
-    const Step& s = t.steps[i];
+  // Standing still after the last landing: a step to rest closes the take. Leaving rest into a
+  // flight is a standing jump, not a step from rest: each jump runs from landing to landing.
+  ASSERT_FALSE(t.steps.empty());
+  EXPECT_TRUE(t.steps.back().toRest);
+  for (const Step& s : t.steps) EXPECT_FALSE(s.fromRest);
+  const std::vector<Step> jumps = strikeSteps(t);
+  ASSERT_EQ(jumps.size(), gait.strikes.size() - 1);
+  for (size_t i = 0; i < jumps.size(); ++i) {
+    const Step& s = jumps[i];
     EXPECT_LE(std::abs(s.startFrame - gait.strikes[i].frame), 1);
     EXPECT_LE(std::abs(s.endFrame - gait.strikes[i + 1].frame), 1);
     EXPECT_TRUE(s.bilateralStrike);
@@ -238,11 +261,16 @@ TEST(ConstructedGait, StairsUpRaiseTheSupportLevelStepByStep) {
   const TakeSteps t = detectSteps(gait.motion);
   SCOPED_TRACE(describe(t));
   expectStepsMatchStrikes(t, gait.strikes);
+  // Standing at the foot of the stairs first: a step from rest, classified stand.
+  ASSERT_FALSE(t.steps.empty());
+  EXPECT_TRUE(t.steps.front().fromRest);
+  EXPECT_EQ(t.steps.front().actionClass, ActionClass::Stand);
   // Each step starts by placing a foot one stair above the other foot: one riser per step.
   // (The closing strike, the trailing foot joining on the top stair, ends the last step.)
-  ASSERT_EQ(t.steps.size(), static_cast<size_t>(p.stairs));
+  const std::vector<Step> climb = strikeSteps(t);
+  ASSERT_EQ(climb.size(), static_cast<size_t>(p.stairs));
   for (int i = 0; i < p.stairs; ++i) {
-    const Step& s = t.steps[static_cast<size_t>(i)];
+    const Step& s = climb[static_cast<size_t>(i)];
     EXPECT_NEAR(s.supportRiseM, p.riseM, 0.01) << i;
     EXPECT_NEAR(s.rootRiseM, p.riseM, 0.005) << i;
     EXPECT_NEAR(s.strikeLevelM, p.riseM * (i + 1), 0.01) << i;
@@ -267,9 +295,10 @@ TEST(ConstructedGait, StairsDownLowerTheSupportLevel) {
   const TakeSteps t = detectSteps(gait.motion);
   SCOPED_TRACE(describe(t));
   expectStepsMatchStrikes(t, gait.strikes);
-  ASSERT_EQ(t.steps.size(), static_cast<size_t>(p.stairs));
+  const std::vector<Step> descent = strikeSteps(t);
+  ASSERT_EQ(descent.size(), static_cast<size_t>(p.stairs));
   for (int i = 0; i < p.stairs; ++i) {
-    const Step& s = t.steps[static_cast<size_t>(i)];
+    const Step& s = descent[static_cast<size_t>(i)];
     EXPECT_NEAR(s.supportRiseM, -p.riseM, 0.01) << i;
     EXPECT_NEAR(s.rootRiseM, -p.riseM, 0.005) << i;
     EXPECT_EQ(s.actionClass, ActionClass::StairsDown) << i;
@@ -306,9 +335,10 @@ TEST(ConstructedGait, FootHeldStillInTheAirIsNotAContact) {
   EXPECT_NE(t.warnings.back().find("no steps"), std::string::npos);
 }
 
-// Standing for a second, then walking off: the first step starts when the left foot lifts
-// (frame 60), with the right as its stance foot, and ends at the left strike; then strike to
-// strike. The same take starting in motion (no standing) gets no step from rest.
+// Standing for a second, then walking off: the first step starts at the onset of motion (the
+// root leaves rest just before the left foot lifts at frame 60), with the right as its stance
+// foot, and ends at the left strike; then strike to strike. Without rest (no stretch can be
+// long enough) there is no step from rest.
 TEST(ConstructedGait, WalkingOffFromStandingStartsWithAStepFromRest) {
   test::GaitSpec spec;
   spec.frameTimeS = 1.0 / 60.0;
@@ -325,7 +355,10 @@ TEST(ConstructedGait, WalkingOffFromStandingStartsWithAStepFromRest) {
   ASSERT_GE(t.steps.size(), 2u);
   const Step& first = t.steps.front();
   EXPECT_TRUE(first.fromRest);
-  EXPECT_NEAR(first.startFrame, 60, 3) << "the left foot's lift-off";
+  // The root starts at frame 60 (0.9 m/s): it has travelled 5 cm across the 0.25 s rest window
+  // from about frame 55 on.
+  EXPECT_GE(first.startFrame, 50) << "the onset of motion";
+  EXPECT_LE(first.startFrame, 60) << "no later than the left foot's lift-off";
   EXPECT_NEAR(first.endFrame, 90, 3) << "the left strike";
   EXPECT_EQ(first.foot, Foot::Right) << "the stance foot";
   EXPECT_EQ(first.endFoot, Foot::Left);
@@ -333,7 +366,7 @@ TEST(ConstructedGait, WalkingOffFromStandingStartsWithAStepFromRest) {
   EXPECT_NEAR(t.steps[1].startFrame, 90, 3);
 
   StepConfig off;
-  off.minStandBeforeFirstStepS = 0.0;
+  off.rest.minS = 10.0;  // no rest can last that long in a 3.3 s take
   const TakeSteps without = detectSteps(motion, off);
   ASSERT_FALSE(without.steps.empty());
   EXPECT_FALSE(without.steps.front().fromRest);

@@ -62,21 +62,45 @@ TEST(Phases, CleanWalkToRunSplitsAtTheClassChange) {
   EXPECT_EQ(segmentPhases(steps, {"walk", "run"}).size(), 2u);
 }
 
-TEST(Phases, StandPhaseMayBeEmptyButWalkGetsAStep) {
+TEST(Phases, APhaseTheTakeDoesNotContainStaysEmpty) {
   // Walking from the first strike: the stand phase has no step of its own.
   const auto steps = stepsOf({{A::Walk, 1.0}, {A::Walk, 1.2}, {A::Run, 3.6}, {A::Run, 3.9}});
   const PhaseSegmentation seg = segmentPhasesDetailed(steps, {"stand", "walk", "run"});
   expectSpans(seg.phases, {{"stand", 0, -1}, {"walk", 0, 1}, {"run", 2, 3}});
   EXPECT_TRUE(seg.phases[0].empty());
   EXPECT_TRUE(seg.disagreements.empty());
-  // All run: the walk phase still gets one step, reported as a major disagreement.
+  // All run: the take holds no walk step, so the walk phase stays empty instead of taking a run
+  // step (which would then be measured, and indexed, as walking), and a warning says so.
   const auto runs = stepsOf({{A::Run, 3.5}, {A::Run, 3.6}, {A::Run, 3.7}});
   const PhaseSegmentation forced = segmentPhasesDetailed(runs, {"walk", "run"});
-  expectSpans(forced.phases, {{"walk", 0, 0}, {"run", 1, 2}});
-  ASSERT_EQ(forced.disagreements.size(), 1u);
-  EXPECT_TRUE(forced.disagreements[0].major);
-  EXPECT_NE(forced.disagreements[0].message.find("'walk' phase"), std::string::npos)
-      << forced.disagreements[0].message;
+  expectSpans(forced.phases, {{"walk", 0, -1}, {"run", 0, 2}});
+  EXPECT_TRUE(forced.disagreements.empty());
+  ASSERT_EQ(forced.warnings.size(), 1u);
+  EXPECT_NE(forced.warnings[0].find("'walk' phase holds no step"), std::string::npos)
+      << forced.warnings[0];
+  // A stop > run take that ends before running again (CMU 127_19): no second run phase.
+  const auto stop = stepsOf({{A::Run, 3.8}, {A::Jog, 2.0}, {A::Walk, 0.7}, {A::Stand, 0.2}});
+  expectSpans(segmentPhases(stop, {"run", "stop", "run"}),
+              {{"run", 0, 1}, {"stop", 2, 3}, {"run", 4, 3}});
+}
+
+TEST(Phases, RestStepsAtTheEndsBelongToRestLabelsOnly) {
+  auto steps = stepsOf({{A::Stand, 0.1},
+                        {A::StairsUp, 0.3},
+                        {A::StairsUp, 0.3},
+                        {A::StairsDown, 0.3},
+                        {A::Stand, 0.2}});
+  steps.front().fromRest = true;
+  steps.back().toRest = true;
+  // A climb that starts and ends standing: its stair phases start and end at the strikes.
+  expectSpans(segmentPhases(steps, {"stairs_up", "stairs_down"}),
+              {{"stairs_up", 1, 2}, {"stairs_down", 3, 3}});
+  // With rest labels the rest steps are theirs.
+  auto walk = stepsOf({{A::Stand, 0.4}, {A::Walk, 1.0}, {A::Walk, 1.2}, {A::Stand, 0.3}});
+  walk.front().fromRest = true;
+  walk.back().toRest = true;
+  expectSpans(segmentPhases(walk, {"stand", "walk", "stop"}),
+              {{"stand", 0, 0}, {"walk", 1, 2}, {"stop", 3, 3}});
 }
 
 TEST(Phases, RunStopRunPutsTheSlowStepsInTheStop) {
@@ -132,7 +156,7 @@ TEST(Phases, StairsUpThenDown) {
 }
 
 TEST(Phases, EdgeCases) {
-  // No steps: every phase empty, a warning when phases need steps.
+  // No steps: every phase empty, and a warning for each.
   const PhaseSegmentation none = segmentPhasesDetailed({}, {"walk", "run"});
   ASSERT_EQ(none.phases.size(), 2u);
   EXPECT_TRUE(none.phases[0].empty());
@@ -148,7 +172,8 @@ TEST(Phases, EdgeCases) {
   EXPECT_TRUE(odd.disagreements.empty());
   ASSERT_EQ(odd.warnings.size(), 1u);
   EXPECT_NE(odd.warnings[0].find("'dance'"), std::string::npos);
-  // Fewer steps than phases that need one.
+  // Fewer steps than phases: the run step goes to the jog phase (jog and run are one action),
+  // the walk phase stays empty with a warning.
   const auto one = stepsOf({{A::Run, 3.5}});
   const PhaseSegmentation few = segmentPhasesDetailed(one, {"walk", "jog", "run"});
   ASSERT_EQ(few.phases.size(), 3u);

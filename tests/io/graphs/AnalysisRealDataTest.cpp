@@ -1,10 +1,13 @@
-// The paper's pipeline on the 79 real takes of ../shared/mocap (skipped where absent):
-// 127_04 walk-to-run keys on its velocity maximum, 127_05 run-to-stop on a minimum, every
-// transition take contributes, and the outputs are complete and consistent.
+// The paper's pipeline on the real takes of ../shared/mocap (skipped where absent): 127_04
+// walk-to-run keys on its velocity maximum, 127_05 run-to-stop on a minimum, starts rise from
+// rest and stops fall to it, every transition take contributes or says why not, statistics
+// count captures, and the outputs are complete and consistent.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -99,22 +102,30 @@ TEST(AnalysisRealData, RunToStop127_05KeysOnAMinimum) {
   EXPECT_GT(g->points.front().meanMps, key->meanMps + 1.0);
 }
 
-TEST(AnalysisRealData, WholeManifestEveryTransitionTakeContributes) {
+TEST(AnalysisRealData, WholeManifestEveryTransitionTakeContributesOrSaysWhy) {
   STEPGRAPH_REQUIRE_MOCAP();
   const Corpus& c = corpus();
   for (const LoadFailure& f : c.data.failures) ADD_FAILURE() << f.text();
-  ASSERT_EQ(c.data.takes.size(), 79u);
-  ASSERT_EQ(c.result.takes.size(), 158u);  // with mirrored copies
+  const size_t takes = test::manifestTakes().size();
+  ASSERT_GE(takes, 88u);
+  ASSERT_EQ(c.data.takes.size(), takes);
+  ASSERT_EQ(c.result.takes.size(), 2 * takes);  // with mirrored copies
   std::set<std::pair<std::string, std::string>> pairs;
-  int transitionTakes = 0;
+  int contributing = 0, notMeasured = 0;
   for (const TakeAnalysis& t : c.result.takes) {
     EXPECT_FALSE(t.failed) << t.take << ": " << t.error;
     if (t.labels.size() < 2) continue;
-    transitionTakes += !t.mirrored;
     ASSERT_EQ(t.transitions.size(), t.labels.size() - 1) << t.take;
     for (const TransitionWindow& w : t.transitions) {
+      if (w.empty()) {
+        // Not measured, and the take says which phase it lacks.
+        EXPECT_FALSE(w.notMeasured.empty()) << t.take << " " << w.origin << ">" << w.target;
+        ++notMeasured;
+        continue;
+      }
+      EXPECT_TRUE(w.notMeasured.empty()) << t.take;
       pairs.insert({w.origin, w.target});
-      EXPECT_FALSE(w.empty()) << t.take << " " << w.origin << ">" << w.target;
+      ++contributing;
       EXPECT_GE(w.keyStepIndex, w.firstStep) << t.take;
       const TransitionGraph* g = c.result.table.findGraph(w.origin, w.target);
       ASSERT_NE(g, nullptr) << w.origin << ">" << w.target;
@@ -123,9 +134,10 @@ TEST(AnalysisRealData, WholeManifestEveryTransitionTakeContributes) {
           << t.take << " does not contribute to " << w.origin << ">" << w.target;
     }
   }
-  EXPECT_EQ(transitionTakes, 25);
-  // Measured: every consecutive pair in the manifest (10); derived: the inverses without
-  // captures (walk>stand, run>walk, run>stand, stop>walk, stop>jump, stairs_down>stairs_up).
+  EXPECT_EQ(c.result.transitionsAnalysed, contributing);
+  // Most transition takes measure every transition they are labelled with.
+  EXPECT_GT(contributing, 2 * notMeasured);
+  // Derived: the inverses of measured pairs without captures, and nothing else.
   int measured = 0, derived = 0;
   for (const auto& kv : c.result.table.graphs) {
     if (kv.second.derived) {
@@ -138,14 +150,30 @@ TEST(AnalysisRealData, WholeManifestEveryTransitionTakeContributes) {
     }
   }
   EXPECT_EQ(measured, static_cast<int>(pairs.size()));
-  EXPECT_EQ(measured, 10);
-  EXPECT_EQ(derived, 6);
-  EXPECT_NE(c.result.table.findGraph("run", "walk"), nullptr);
-  EXPECT_TRUE(c.result.table.findGraph("run", "walk")->derived);
-  EXPECT_GE(c.result.transitionsAnalysed, 2 * 38);  // 38 transitions in 25 takes, twice
+  EXPECT_GE(measured, 10);
+  EXPECT_GE(derived, 4);
+  // run > walk is captured (ACCAD C04): measured, not derived.
+  ASSERT_NE(c.result.table.findGraph("run", "walk"), nullptr);
+  EXPECT_FALSE(c.result.table.findGraph("run", "walk")->derived);
 }
 
-TEST(AnalysisRealData, GraphPointsSummariseTheKeptSteps) {
+// A rest phase must hold rest: CMU 127_20 slows to 0.2 m/s between its runs without ever
+// standing still, so its stop is not measured, and the take says so.
+TEST(AnalysisRealData, ARestPhaseWithoutRestIsNotMeasured) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  for (const TakeAnalysis& t : corpus().result.takes) {
+    if (t.sourceId != "cmu_asfamc/127/127_20.amc") continue;
+    ASSERT_EQ(t.transitions.size(), 2u);
+    for (const TransitionWindow& w : t.transitions) {
+      EXPECT_TRUE(w.empty()) << w.origin << ">" << w.target;
+      EXPECT_NE(w.notMeasured.find("'stop' phase"), std::string::npos) << w.notMeasured;
+    }
+    return;
+  }
+  FAIL() << "127_20 not analysed";
+}
+
+TEST(AnalysisRealData, GraphPointsCountCapturesAndBandEveryClip) {
   STEPGRAPH_REQUIRE_MOCAP();
   for (const auto& kv : corpus().result.table.graphs) {
     const TransitionGraph& g = kv.second;
@@ -155,21 +183,154 @@ TEST(AnalysisRealData, GraphPointsSummariseTheKeptSteps) {
       EXPECT_LE(p.meanMps, p.maxMps + 1e-12);
       EXPECT_GE(p.alignedStep, -g.stepsBefore);
       EXPECT_LE(p.alignedStep, g.stepsAfter);
+      EXPECT_GE(p.takes, p.count);
       if (g.derived) continue;
-      int count = 0;
-      double sum = 0.0;
+      // Independently: per capture the mean of its clips, then the mean and sample std of
+      // those; min and max over every clip.
+      std::map<std::string, std::vector<double>> byCapture;
+      double lo = 1e9, hi = -1e9;
+      int clips = 0;
       for (const TakeAlignment& a : g.takes) {
+        const std::string capture = a.take.substr(0, a.take.find('#'));
+        EXPECT_EQ(a.capture, capture);
         for (const AlignedStep& s : a.steps) {
-          if (s.kept && s.alignedIndex == p.alignedStep) {
-            ++count;
-            sum += s.speedMps;
-          }
+          if (!s.kept || s.alignedIndex != p.alignedStep) continue;
+          byCapture[capture].push_back(s.speedMps);
+          lo = std::min(lo, s.speedMps);
+          hi = std::max(hi, s.speedMps);
+          ++clips;
         }
       }
-      EXPECT_EQ(p.count, count);
-      EXPECT_NEAR(p.meanMps, sum / count, 1e-12);
+      std::vector<double> means;
+      for (const auto& [capture, speeds] : byCapture) {
+        double sum = 0.0;
+        for (double v : speeds) sum += v;
+        means.push_back(sum / static_cast<double>(speeds.size()));
+      }
+      double mean = 0.0;
+      for (double m : means) mean += m;
+      mean /= static_cast<double>(means.size());
+      double ss = 0.0;
+      for (double m : means) ss += (m - mean) * (m - mean);
+      const double stdMps =
+          means.size() > 1 ? std::sqrt(ss / static_cast<double>(means.size() - 1)) : 0.0;
+      EXPECT_EQ(p.count, static_cast<int>(means.size()));
+      EXPECT_EQ(p.takes, clips);
+      EXPECT_NEAR(p.meanMps, mean, 1e-12);
+      EXPECT_NEAR(p.stdMps, stdMps, 1e-12);
+      EXPECT_DOUBLE_EQ(p.minMps, lo);
+      EXPECT_DOUBLE_EQ(p.maxMps, hi);
     }
   }
+}
+
+// What a biomechanist checks first: starts rise from rest, stops fall to it.
+TEST(AnalysisRealData, StartsRiseFromRestAndStopsFallToIt) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const LookupTable& table = corpus().result.table;
+  const TransitionGraph* standWalk = table.findGraph("stand", "walk");
+  ASSERT_NE(standWalk, nullptr);
+  EXPECT_EQ(standWalk->extreme, KeyExtreme::Min);
+  const GraphPoint& first = standWalk->points.front();
+  EXPECT_EQ(first.alignedStep, 0);  // the step from rest is the key and comes first
+  EXPECT_LT(first.meanMps, 0.6);
+  EXPECT_LE(first.minMps, 0.5);
+  EXPECT_GE(first.count, 5);  // CMU 16_31, 16_32, 127_04, Bandai, ACCAD
+  for (size_t i = 1; i < standWalk->points.size(); ++i)
+    EXPECT_GT(standWalk->points[i].meanMps, first.meanMps + 0.4) << i;
+
+  const TransitionGraph* standRun = table.findGraph("stand", "run");
+  ASSERT_NE(standRun, nullptr);
+  // Rises from the step out of rest to running, and holds running (within the step-to-step
+  // wobble of a steady run, a tenth of its speed).
+  double peak = 0.0;
+  for (const GraphPoint& p : standRun->points) peak = std::max(peak, p.meanMps);
+  EXPECT_LT(standRun->points.front().meanMps, 1.2);
+  EXPECT_GT(peak, standRun->points.front().meanMps + 2.0);
+  EXPECT_GE(standRun->points.back().meanMps, 0.9 * peak);
+
+  for (const char* origin : {"walk", "run"}) {
+    const TransitionGraph* stop = table.findGraph(origin, "stop");
+    ASSERT_NE(stop, nullptr) << origin;
+    EXPECT_FALSE(stop->derived);
+    EXPECT_EQ(stop->points.back().alignedStep, 0) << origin;
+    EXPECT_LT(stop->points.back().meanMps, 0.6) << origin;
+    EXPECT_GT(stop->points.front().meanMps, stop->points.back().meanMps + 0.5) << origin;
+  }
+  // A request of 0 m/s is inside the rest actions' bounds.
+  for (const char* rest : {"stand", "stop"}) {
+    ASSERT_TRUE(table.bounds.count(rest)) << rest;
+    EXPECT_EQ(table.bounds.at(rest).minMps, 0.0) << rest;
+  }
+}
+
+// Table I on the captured pairs: jump > run keys on its max (the paper's cell), run > walk on
+// its min; derived graphs are re-keyed on their own cell.
+TEST(AnalysisRealData, GraphsKeyOnTheirTableICell) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const LookupTable& table = corpus().result.table;
+  const TableI cells = TableI::paperDefault();
+  ASSERT_NE(table.findGraph("jump", "run"), nullptr);
+  EXPECT_EQ(table.findGraph("jump", "run")->extreme, KeyExtreme::Max);
+  EXPECT_EQ(table.findGraph("run", "walk")->extreme, KeyExtreme::Min);
+  int derived = 0;
+  for (const auto& [pair, g] : table.graphs) {
+    EXPECT_EQ(g.extreme, cells.resolve(pair.first, pair.second).extreme)
+        << pair.first << ">" << pair.second;
+    derived += g.derived;
+  }
+  EXPECT_GE(derived, 4);
+  // Each derived graph is its measured opposite played backwards (aligned step i becomes -i),
+  // then moved so that step 0 is the derived cell's extreme.
+  for (const auto& [pair, g] : table.graphs) {
+    if (!g.derived) continue;
+    const TransitionGraph* m = table.findGraph(pair.second, pair.first);
+    ASSERT_NE(m, nullptr);
+    ASSERT_EQ(g.points.size(), m->points.size());
+    const int shift = g.points.front().alignedStep + m->points.back().alignedStep;
+    for (size_t i = 0; i < g.points.size(); ++i) {
+      const GraphPoint& back = m->points[m->points.size() - 1 - i];
+      EXPECT_EQ(g.points[i].alignedStep, -back.alignedStep + shift);
+      EXPECT_DOUBLE_EQ(g.points[i].meanMps, back.meanMps);
+    }
+    EXPECT_FALSE(checkGraphKey(g).has_value()) << pair.first << ">" << pair.second;
+  }
+  // The sanity rule: each graph's key mean is its extreme, or the analysis lists the graph.
+  std::set<std::pair<std::string, std::string>> listed;
+  for (const GraphCheck& check : corpus().result.graphChecks) {
+    listed.insert({check.origin, check.target});
+    EXPECT_FALSE(check.message.empty());
+  }
+  for (const auto& [pair, g] : table.graphs) {
+    EXPECT_EQ(checkGraphKey(g).has_value(), listed.count(pair) == 1)
+        << pair.first << ">" << pair.second;
+  }
+}
+
+// Every step of every take lasts at least 0.15 s (no human steps faster), and a stop > run
+// graph holds running after its key: walking steps never pass for running.
+TEST(AnalysisRealData, PlausibleStepsAndHonestPhases) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const Corpus& c = corpus();
+  for (const TakeAnalysis& t : c.result.takes) {
+    for (const Step& s : t.steps.steps) {
+      EXPECT_GE(s.durationS, 0.15 - 1e-9) << t.take << " step " << s.index;
+    }
+  }
+  for (const StepClip& clip : c.result.table.clips) {
+    if (clip.action == "run") {
+      EXPECT_TRUE(clip.stepClass == "run" || clip.stepClass == "jog")
+          << clip.take << " frames " << clip.startFrame << ": a " << clip.stepClass
+          << " step indexed as a run clip";
+    }
+    if (clip.action == "walk") EXPECT_EQ(clip.stepClass, "walk") << clip.take;
+  }
+  const TransitionGraph* stopRun = c.result.table.findGraph("stop", "run");
+  ASSERT_NE(stopRun, nullptr);
+  for (const GraphPoint& p : stopRun->points) {
+    if (p.alignedStep > 0) EXPECT_GT(p.meanMps, 2.2) << p.alignedStep;
+  }
+  EXPECT_GT(stopRun->points.back().meanMps, stopRun->points.front().meanMps + 1.5);
 }
 
 TEST(AnalysisRealData, BoundsOrderTheGaits) {
@@ -252,7 +413,7 @@ TEST(AnalysisRealData, OutputsAreCompleteAndTheTableRoundTrips) {
   const LookupTable back = readLookupTable(dir / "lookup.json");
   EXPECT_EQ(back.graphs.size(), c.result.table.graphs.size());
   EXPECT_EQ(back.clips.size(), c.result.table.clips.size());
-  EXPECT_EQ(back.provenance.takes.size(), 79u);
+  EXPECT_EQ(back.provenance.takes.size(), test::manifestTakes().size());
   // Take paths are stored relative to the table and resolve back to the files.
   for (const TakeSource& t : back.provenance.takes) {
     EXPECT_FALSE(std::filesystem::path(t.path).is_absolute()) << t.path;
@@ -274,13 +435,20 @@ TEST(AnalysisRealData, OutputsAreCompleteAndTheTableRoundTrips) {
   const std::string graphs = readText(dir / "graphs.csv");
   EXPECT_EQ(graphs.substr(0, graphs.find('\n')), kGraphsCsvHeader);
   EXPECT_NE(graphs.find("\nrun,walk,"), std::string::npos);
-  EXPECT_NE(graphs.find(",1\n"), std::string::npos);  // derived rows are flagged
+  EXPECT_NE(graphs.find("\nwalk,stand,0,"), std::string::npos);
+  for (size_t at = graphs.find("\nwalk,stand,"); at != std::string::npos;
+       at = graphs.find("\nwalk,stand,", at + 1)) {
+    // derived rows are flagged (derived, then the takes column)
+    const std::string row = graphs.substr(at + 1, graphs.find('\n', at + 1) - at - 1);
+    EXPECT_NE(row.find(",1,"), std::string::npos) << row;
+  }
 
   const std::string report = readText(dir / "report.md");
-  for (const char* section : {"## Summary", "## Takes to check", "## Velocity bounds",
-                              "## Transition graphs", "### walk > run", "### run > walk (derived)",
-                              "## Table I as used", "### cmu_asfamc/127/127_04.amc",
-                              "label/classification disagreements", "cadence", "contacts:"}) {
+  for (const char* section :
+       {"## Summary", "## Takes to check", "## Velocity bounds", "## Transition graphs",
+        "### walk > run", "### run > walk", "### walk > stand (derived)", "## Table I as used",
+        "### cmu_asfamc/127/127_04.amc", "label/classification disagreements", "cadence",
+        "contacts:"}) {
     EXPECT_NE(report.find(section), std::string::npos) << section;
   }
   // The T-pose of the CMU BVH takes is reported with the automatic skip.

@@ -160,8 +160,9 @@ TEST(Dataset, SharedManifestLoadsAsIs) {
   STEPGRAPH_REQUIRE_MOCAP();
   const DatasetLoad d = loadDataset(test::mocapDir() / "MANIFEST.tsv");
   for (const LoadFailure& f : d.failures) ADD_FAILURE() << f.text();
-  EXPECT_EQ(d.takes.size(), 79u);
-  EXPECT_EQ(d.ignoredRows, 14);  // 5 skeleton rows, 9 doc rows
+  EXPECT_EQ(d.takes.size(), test::manifestTakes().size());
+  EXPECT_GE(d.takes.size(), 88u);
+  EXPECT_EQ(d.ignoredRows, 16);  // 5 skeleton rows, 11 doc rows (licences, READMEs, provenance)
   int autoSkipped = 0;
   for (const TakeInput& t : d.takes) {
     EXPECT_FALSE(t.source.actions.empty()) << t.source.id;

@@ -19,7 +19,8 @@ namespace stepgraph {
 /// One take's share of a transition: the steps of the take inside the transition's window, in
 /// time order. Step::index is the step's index in the take.
 struct TransitionTake {
-  std::string take;  ///< manifest file value, "#mirror" appended for a mirrored copy
+  std::string take;     ///< manifest file value, "#mirror" appended for a mirrored copy
+  std::string capture;  ///< manifest file value (shared with the mirrored copy); empty = take
   std::string participant;
   bool mirrored = false;
   std::vector<Step> windowSteps;
@@ -44,7 +45,8 @@ struct TrimWindow {
 /// Rounds half away from zero (the rule used for the mean window), exposed for tests/docs.
 int roundHalfAwayFromZero(double value);
 
-/// Mean before/after counts across alignments (each alignment counts once), rounded.
+/// Mean before/after counts across captures (a take and its mirrored copy averaged first, so
+/// each capture counts once), rounded.
 TrimWindow meanTrimWindow(const std::vector<TakeAlignment>& takes);
 
 /// Marks steps outside [-stepsBefore, stepsAfter] as dropped.

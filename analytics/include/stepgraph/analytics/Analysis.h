@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,7 +34,10 @@ struct AnalysisOptions {
   double targetFrameTimeS = 1.0 / 60.0;
   Axis mirrorLateralAxis = Axis::X;  ///< CMU and Bandai actors face +-Z: mirror across X
   TableI tableI = TableI::paperDefault();
-  InverseMode inverseMode = InverseMode::Reverse;
+  /// Reverse and re-key on the Table I extreme of the derived pair (the measured graph played
+  /// backwards keeps the measured extreme at step 0, which contradicts Table I for every
+  /// derived cell; docs/method.md, "Inverse transitions").
+  InverseMode inverseMode = InverseMode::ReverseAndRekey;
   BoundsOptions bounds;
   PhaseConfig phases;
   /// Per-take step-config overrides: take id (manifest file value) -> (key, value) pairs as
@@ -53,6 +57,9 @@ struct TransitionWindow {
   int keyStepIndex = -1;          ///< filled by the alignment (-1: not aligned)
   std::vector<int> alignedIndex;  ///< per window step (filled by the alignment)
   std::vector<unsigned char> kept;
+  /// Why the take does not measure this transition (its window is then empty): the phase it
+  /// lacks, or a rest phase without rest. Empty when the window has steps.
+  std::string notMeasured;
   bool empty() const { return firstStep > lastStep; }
 };
 
@@ -60,8 +67,12 @@ struct TransitionWindow {
 /// transitions; transition i covers the end of phase i and the start of phase i+1: the
 /// first and last phases whole, a middle phase split in half (its middle step, for an odd
 /// count, goes to both neighbours, so a one-step jump or stop belongs to both transitions).
-/// Steps in no phase between two phases belong to the transition between them.
-std::vector<TransitionWindow> transitionWindows(const std::vector<PhaseSpan>& phases);
+/// A middle rest phase (stop) that holds a rest is split at the rest instead (`steps` given):
+/// its step to rest ends the transition into it, its step from rest starts the one out of it.
+/// A transition is measured only when both its phases have steps; otherwise its window is
+/// empty and notMeasured says which phase is missing.
+std::vector<TransitionWindow> transitionWindows(const std::vector<PhaseSpan>& phases,
+                                                const std::vector<Step>& steps = {});
 
 /// Labels for a take without any: the per-step classes, run-length collapsed, with one-step
 /// runs between two runs of the same class (classification noise) merged into them.
@@ -81,6 +92,9 @@ struct TakeAnalysis {
   std::string error;
   TakeSteps steps;
   std::vector<PhaseSpan> phases;
+  /// Rest phases (stand, stop) that hold steps but no rest (indices into phases): their
+  /// transitions are not measured.
+  std::vector<int> restlessPhases;
   std::vector<PhaseDisagreement> disagreements;
   std::vector<TransitionWindow> transitions;
   std::vector<Anomaly> anomalies;  ///< from loading (file frames)
@@ -95,10 +109,22 @@ struct TakeAnalysis {
   std::string phaseOf(int step) const;
 };
 
+/// A graph whose key step is not the extreme of its means in the direction Table I gives:
+/// another aligned step's mean is higher (max) or lower (min) than the key's.
+struct GraphCheck {
+  std::string origin, target;
+  std::string message;  ///< which step beats the key, by how much, on how many captures
+};
+
+/// The sanity rule, on one graph: nullopt when the mean at aligned step 0 is the extreme of
+/// the graph's means in the graph's direction (within 1e-9 m/s).
+std::optional<GraphCheck> checkGraphKey(const TransitionGraph& graph);
+
 struct AnalysisResult {
   std::vector<TakeAnalysis> takes;  ///< per input take: the take, then its mirrored copy
   LookupTable table;
-  int transitionsAnalysed = 0;  ///< take transitions that contributed to a measured graph
+  int transitionsAnalysed = 0;          ///< take transitions that contributed to a measured graph
+  std::vector<GraphCheck> graphChecks;  ///< graphs that fail the sanity rule (checkGraphKey)
   std::vector<std::string> warnings;
 };
 

@@ -9,8 +9,8 @@
 //      carrying a foot.
 //   2. jump: a flight phase that is too long for running (flightS >= jumpMinFlightS), or one
 //      that lifts the root well above its height at the strike (rootApexRiseM >=
-//      jumpMinApexRiseM), or a flight ended by a hop (the same foot strikes again) or started
-//      from a two-footed landing.
+//      jumpMinApexRiseM), or a flight ended by a hop (the same foot strikes again), or one
+//      between two two-footed landings (bunny hops).
 //   3. stand: no flight and a mean root speed under standMaxSpeedMps (weight shifts, the last
 //      shuffles of a stop).
 //   4. jog / run: a flight phase, or no double support at a speed of at least

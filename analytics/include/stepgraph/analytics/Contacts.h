@@ -26,6 +26,11 @@
 //      cannot.
 //   4. The per-frame flags then pass a median filter (medianWindowS), gaps shorter than
 //      minGapS are closed and contacts shorter than minContactS are dropped.
+//   5. Stillness: speed and height alone do not make a contact. The foot is rigid, so some point
+//      of it (heel, ball or toes as it rolls) is nearly at rest while it is planted; a contact
+//      whose stillest point on the ankle-toe line never drops below stillSpeedMps is a slide,
+//      kept only when it lasts minSlideContactS (a foot braking under load), else dropped (a
+//      swing foot brushing the floor).
 // Positions are world, metres; the up axis is Motion::upAxis().
 
 #include <Eigen/Core>
@@ -125,6 +130,15 @@ struct ContactConfig {
   double newLevelMinContactS = 0.15;
   /// ... and the other foot must be moving (not still) this long meanwhile: weight transfer.
   double weightTransferS = 0.08;
+  /// Stillness tolerance: the stillest point of a planted foot moves by marker noise and roll,
+  /// 0.0-0.25 m/s in every stance of the corpus (0.35 m/s in the fastest CMU runs' 60 fps
+  /// stances, whose contacts last 0.07 s). A slide that never gets below 0.3 m/s is not a
+  /// planted foot.
+  double stillSpeedMps = 0.3;
+  /// A slide is a contact only when it lasts this long: a foot braking under load slides for
+  /// 0.15-0.2 s (CMU 127_19's stop: 0.18 s at 0.5-1.2 m/s, the body decelerating by 1 m/s), a
+  /// swing foot brushing the floor for a frame or three.
+  double minSlideContactS = 0.1;
   ContactJoints joints = ContactJoints::AnkleOrToe;
 };
 
@@ -141,7 +155,13 @@ struct FootContacts {
   std::vector<double> supportHeightM;      ///< per frame local support level, world up (stairs)
   int leftAnkle = -1, leftToe = -1, rightAnkle = -1, rightToe = -1;  ///< joint indices used
   std::vector<ContactInterval> leftIntervals, rightIntervals;        ///< the contacts, in order
+  /// Slides dropped by the stillness rule: the foot brushed the floor without planting. They
+  /// make no strike, but the body was not in flight there either.
+  std::vector<ContactInterval> brushes;
   std::vector<std::string> warnings;
+
+  /// Whether either foot touched the floor at `frame` (a contact or a brush).
+  bool touching(int frame) const;
 
   const std::vector<unsigned char>& flags(Foot foot) const {
     return foot == Foot::Left ? left : right;

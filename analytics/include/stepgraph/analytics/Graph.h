@@ -11,9 +11,10 @@
 
 namespace stepgraph {
 
-/// Per aligned step in [-stepsBefore, stepsAfter]: mean, min, max, standard deviation (sample,
-/// n - 1; 0 for a single value) and count of the kept steps' speeds across takes, plus their
-/// mean duration. Aligned steps no take reaches are omitted.
+/// Per aligned step in [-stepsBefore, stepsAfter], over the kept steps: per capture (a take and
+/// its mirrored copy averaged into one value) the mean, the standard deviation (sample, n - 1;
+/// 0 for a single capture), the count and the mean duration; over every clip the min and max
+/// (the band) and the number of takes. Aligned steps no take reaches are omitted.
 std::vector<GraphPoint> computeGraphPoints(const std::vector<TakeAlignment>& takes, int stepsBefore,
                                            int stepsAfter);
 

@@ -36,7 +36,9 @@ struct TakeSource {
 struct StepClip {
   std::string take;  ///< TakeSource::id
   bool mirrored = false;
-  std::string action;          ///< the phase/classification the step belongs to
+  /// The action the clip stands for: its phase label when the step is of that action
+  /// (labelMember), else the step's own class.
+  std::string action;
   std::string origin, target;  ///< transition it belongs to (empty outside any)
   int alignedStep = 0;         ///< valid when origin/target are set
   Foot foot = Foot::Left;
@@ -46,6 +48,8 @@ struct StepClip {
   double durationS = 0.0;
   std::string stepClass;    ///< the step's own classification (actionClassName)
   double frameTimeS = 0.0;  ///< frame time of startFrame/endFrame (the prepared motion's)
+  bool fromRest = false;    ///< starts standing still (Step::fromRest)
+  bool toRest = false;      ///< ends standing still (Step::toRest)
 };
 
 struct Provenance {
@@ -56,7 +60,7 @@ struct Provenance {
 };
 
 struct LookupTable {
-  static constexpr int kSchemaVersion = 1;
+  static constexpr int kSchemaVersion = 2;
   double analysisFrameTimeS = 1.0 / 60.0;
   std::map<std::pair<std::string, std::string>, TransitionGraph> graphs;  ///< (origin, target)
   std::map<std::string, VelocityBounds> bounds;                           ///< per action

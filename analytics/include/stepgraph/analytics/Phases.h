@@ -15,9 +15,14 @@
 //    towards the phase whose typical speed is nearest its own, so an ambiguous boundary lands
 //    where the speed crosses between the phases.
 //  - Dynamic programming finds the segmentation of minimum total cost; among segmentations
-//    of equal cost, each later phase starts as early as it can (deterministic). Every phase
-//    other than stand (stop included) gets at least one step when there are enough steps; a
-//    stand phase may be empty, as a take can start walking on its first strike.
+//    of equal cost, each later phase starts as early as it can (deterministic).
+//  - A phase is either empty or holds at least one step of its own action (labelMember): a
+//    phase the take does not contain stays empty instead of swallowing its neighbours' steps
+//    (a run > stop > run take that ends before running again has no second run phase; a stand
+//    > walk take that never stood still has no stand phase).
+//  - Rest steps (Step::fromRest, toRest) at the take's ends belong to no phase unless the first
+//    (last) label is a rest label (stand, stop): a stair climb that starts from standing
+//    starts its stairs_up phase at its first climbing strike.
 //  - Disagreements: each step whose class is not its phase's expected class, with the cost.
 //    "major" when the cost is at least majorCost (a far miss such as run in a walk phase).
 
@@ -69,6 +74,9 @@ struct PhaseSegmentation {
 ActionClass labelExpectedClass(const std::string& label);
 /// Cost of a step of class `observed` in a phase labelled `label` (0 = agrees, 1 = far off).
 double labelClassCost(const std::string& label, ActionClass observed);
+/// Whether a step of class `observed` is a step of the label's action: its expected class, or
+/// jog for run and run for jog; every class for a label without an expected class.
+bool labelMember(const std::string& label, ActionClass observed);
 /// Splits "stand>walk>run" into its labels (trimmed; empty parts dropped).
 std::vector<std::string> splitPhaseLabels(std::string_view actions);
 

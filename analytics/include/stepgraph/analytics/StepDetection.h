@@ -1,8 +1,16 @@
 #pragma once
 // Steps from foot contacts: a step runs from one foot strike (the first frame of a contact) to
 // the next strike, normally of the other foot. Hops (the same foot strikes twice) are steps
-// too, and strikes of both feet within minStrikeSeparationS are one two-footed strike (a jump
-// landing). A contact already running at frame 0 is not a strike: the take cut into it.
+// too, and strikes closer than minStrikeSeparationS are one strike (of both feet: a two-footed
+// landing), so no step is shorter than that. A contact already running at frame 0 is not a
+// strike: the take cut into it.
+//
+// Rest (RestConfig): both feet planted and still, and the root not travelling. A take that
+// starts at rest gets a step *from* rest, from the last frame of rest (the onset of motion,
+// before the swing foot lifts: the body leans forward first) to the first strike; one that
+// ends at rest gets a step *to* rest, from the last strike to the first frame of rest; a rest
+// between two strikes (a stop in run > stop > run) splits that step into a step to rest and a
+// step from rest. Rest steps are classified stand.
 //
 // Per step (struct Step): the paper's velocity is the mean horizontal root speed over the step
 // (path length of the root in the ground plane / duration). The "root" is the first joint of
@@ -22,23 +30,43 @@
 
 namespace stepgraph {
 
+/// Rest detection. Rest is read from the feet and from the root's travel, not from a root
+/// speed threshold: a standing body sways, and before the first step it already leans forward
+/// at up to 1 m/s with both feet planted (CMU 127_03), which is gait initiation, not rest.
+struct RestConfig {
+  /// Both feet's stillest point slower than this (a quiet stance moves its feet by marker
+  /// noise, 0.00-0.05 m/s in the corpus; a heel peeling off before the lift-off, 0.3 m/s).
+  double footSpeedMps = 0.25;
+  /// The root's horizontal displacement across a centred window of windowS, at most
+  /// maxTravelM: 5 cm in 0.25 s (a mean under 0.2 m/s). Sway goes back and forth and stays
+  /// inside it; a body still decelerating into a stop, or leaning into a start, leaves it.
+  double windowS = 0.25;
+  double maxTravelM = 0.05;
+  /// The shortest rest. Double support in walking lasts 0.1-0.2 s and the root travels 15 cm
+  /// or more meanwhile, so it never qualifies; a person standing still for 0.15 s does (the
+  /// takes that end in a stop often end 0.2 s after it: CMU 16_08, 127_05).
+  double minS = 0.15;
+};
+
 struct StepConfig {
   ContactConfig contact;
+  RestConfig rest;
   ClassificationConfig classes;
   FootJointNames feet;  ///< empty names = find by name (Contacts.h)
-  /// Strikes of the two feet closer than this are one two-footed strike. Even a sprint's
-  /// steps last over 0.2 s, while the feet of a two-footed landing touch down within ~0.05 s.
-  double minStrikeSeparationS = 0.1;
+  /// Strikes closer than this are one strike: of the two feet, a two-footed landing (or the
+  /// two-footed plant of a quick stop); of one foot, a contact that flickered. The shortest
+  /// human step lasts about 0.2 s (sprinting at 4.5-5 steps/s); 0.15 s leaves a margin and is
+  /// then the shortest step the detector can produce.
+  double minStrikeSeparationS = 0.15;
   /// A step has a flight phase when neither foot is in contact for at least this long: one
   /// frame at 30 fps, two at 60 fps, so a single-frame gap at a strike is not a flight.
   double minFlightS = 0.03;
-  /// A take that starts standing gets a first step from rest: from the frame the first
-  /// swinging foot lifts off to its strike. Standing means both feet planted and the root
-  /// (horizontally) under 0.25 m/s on average for at least this long before the lift-off; 0
-  /// turns it off.
-  /// Without it a stand > walk take's first measured step is already a walking one (strike to
-  /// strike), and its graph never starts from rest.
-  double minStandBeforeFirstStepS = 0.5;
+};
+
+/// A stretch of rest: frames [first, last] inclusive.
+struct RestInterval {
+  int first = 0;
+  int last = 0;
 };
 
 /// A stretch of frames with neither foot in contact (at least StepConfig::minFlightS long),
@@ -56,6 +84,7 @@ struct TakeSteps {
   /// duration (1 / mean step duration). 0 when there are none.
   double cadenceStepsPerS = 0.0;
   std::vector<FlightPhase> flights;  ///< every flight phase of the take, in order
+  std::vector<RestInterval> rests;   ///< every rest of the take, in order
   int rootJoint = 0;                 ///< joint whose horizontal motion gives the step velocity
   std::vector<std::string> warnings;
 };

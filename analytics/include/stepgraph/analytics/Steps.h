@@ -29,9 +29,9 @@ ActionClass actionClassFromName(const std::string& name);  ///< Unknown when not
 struct Step {
   int index = 0;           ///< 0-based within the take, before alignment
   Foot foot = Foot::Left;  ///< the foot that strikes at the start of the step
-  int startFrame = 0;      ///< strike frame (lift-off for a step from rest), analysis frames
-  int endFrame = 0;        ///< next strike frame (exclusive end of the step)
-  double startS = 0.0;     ///< seconds from the analysed motion's frame 0
+  int startFrame = 0;  ///< strike frame (the onset of motion for a step from rest), analysis frames
+  int endFrame = 0;    ///< next strike frame (the arrival at rest for a step to rest); exclusive
+  double startS = 0.0;  ///< seconds from the analysed motion's frame 0
   double endS = 0.0;
   double durationS = 0.0;
   double lengthM = 0.0;             ///< horizontal distance between the two strike positions
@@ -44,10 +44,15 @@ struct Step {
 
   // Added by the step detector (StepDetection.h); the fields above are the paper's measures.
   Foot endFoot = Foot::Right;  ///< the foot that strikes at endFrame (== foot for a hop)
-  /// The take's first step, from standing: it starts when the swinging foot lifts off, not at
-  /// a strike; `foot` is the stance foot, planted since before the take's step began.
+  /// A step out of rest: it starts at the onset of motion (the last frame of rest, both feet
+  /// still planted), not at a strike; `foot` is the stance foot, the one that does not lift.
   bool fromRest = false;
+  /// A step into rest: from the last strike to the first frame of rest (no strike ends it;
+  /// `endFoot` is the other foot).
+  bool toRest = false;
+  bool isRest() const { return fromRest || toRest; }
   bool bilateralStrike = false;  ///< both feet struck together at startFrame (two-footed landing)
+  bool bilateralEnd = false;     ///< ... and at endFrame
   double flightS = 0.0;          ///< total time inside the step with neither foot in contact
   double rootApexRiseM = 0.0;    ///< highest root height inside the step minus that at the strike
   double strikeLevelM = 0.0;     ///< support level of the strike contact above the take's floor

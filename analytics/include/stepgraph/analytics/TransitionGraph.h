@@ -26,11 +26,16 @@ struct AlignedStep {
   int startFrame = 0;  ///< analysis frames of the take's prepared motion
   int endFrame = 0;
   Foot foot = Foot::Left;
+  bool fromRest = false;  ///< Step::fromRest
+  bool toRest = false;    ///< Step::toRest
 };
 
 /// How one take of a transition aligns.
 struct TakeAlignment {
   std::string take;  ///< manifest file value, "#mirror" appended for a mirrored copy
+  /// The capture: the manifest file value, shared by a take and its mirrored copy. Statistics
+  /// count captures: a mirror adds clips, not evidence.
+  std::string capture;
   std::string participant;
   int keyStepIndex = 0;  ///< index in the take of the key step
   bool mirrored = false;
@@ -40,11 +45,14 @@ struct TakeAlignment {
   std::vector<AlignedStep> steps;  ///< the steps inside the transition's window, in time order
 };
 
-/// Statistics of one aligned step across takes (the paper's Fig. 3).
+/// Statistics of one aligned step across takes (the paper's Fig. 3). Mean, spread and count
+/// are per capture (a take and its mirrored copy are one capture, averaged first); the band
+/// (min, max) spans every clip, mirrors included.
 struct GraphPoint {
   int alignedStep = 0;
   double meanMps = 0.0, minMps = 0.0, maxMps = 0.0, stdMps = 0.0;
-  int count = 0;
+  int count = 0;  ///< captures that reach this step
+  int takes = 0;  ///< takes (clips) that reach it, mirrored copies included
   double meanDurationS = 0.0;
 };
 

@@ -17,16 +17,19 @@ namespace stepgraph::io {
 
 inline constexpr const char* kStepsCsvHeader =
     "take,participant,origin,target,step,aligned_step,kept,foot,start_frame,end_frame,start_s,"
-    "end_s,speed_mps,class";
+    "end_s,speed_mps,class,capture,mirrored,rest";
+/// count = captures (a take and its mirrored copy are one), takes = clips, mirrors included.
 inline constexpr const char* kGraphsCsvHeader =
-    "origin,target,aligned_step,mean_mps,min_mps,max_mps,std_mps,count,derived";
+    "origin,target,aligned_step,mean_mps,min_mps,max_mps,std_mps,count,derived,takes";
 
 /// One row per step of every analysed take (mirrored copies included, "#mirror" appended to
 /// the take). A step inside a transition's window gets that transition's origin, target and
 /// aligned index, and kept = 1 inside the trimmed window, 0 when dropped; a step shared by two
 /// transitions (the middle step of a middle phase) has one row per transition. Steps outside
 /// any transition have empty origin/target/aligned_step and kept = 1 when they are in the
-/// step-clip index (single-action takes), 0 otherwise.
+/// step-clip index (single-action takes), 0 otherwise. `capture` is the manifest file value
+/// (shared by a take and its mirrored copy), `mirrored` 0 or 1, `rest` "from" (a step out of
+/// rest), "to" (into rest) or empty.
 std::string stepsCsv(const AnalysisResult& result);
 /// One row per point of every graph (measured and derived).
 std::string graphsCsv(const LookupTable& table);

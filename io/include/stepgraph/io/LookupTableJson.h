@@ -1,5 +1,5 @@
 #pragma once
-// The lookup table as one JSON document, schema "stepgraph.lookup/1": every graph with its take
+// The lookup table as one JSON document, schema "stepgraph.lookup/2": every graph with its take
 // alignments, the per-action velocity bounds, the step-clip index and the provenance.
 // Reading validates the whole document (types, ranges, consistency) and rejects a corrupted
 // table with a ParseError naming the file, the line (syntax errors) or the JSON path
@@ -14,7 +14,7 @@
 
 namespace stepgraph::io {
 
-inline constexpr const char* kLookupSchema = "stepgraph.lookup/1";
+inline constexpr const char* kLookupSchema = "stepgraph.lookup/2";
 
 /// Serialises the table (doubles round-trip exactly).
 std::string lookupTableToJson(const LookupTable& table);

@@ -68,9 +68,9 @@ TEST(AnalyzeCli, SharedTakesGiveTheFourOutputs) {
   }
   EXPECT_EQ(firstLine(readText(dir / "out" / "steps.csv")),
             "take,participant,origin,target,step,aligned_step,kept,foot,start_frame,end_frame,"
-            "start_s,end_s,speed_mps,class");
+            "start_s,end_s,speed_mps,class,capture,mirrored,rest");
   EXPECT_EQ(firstLine(readText(dir / "out" / "graphs.csv")),
-            "origin,target,aligned_step,mean_mps,min_mps,max_mps,std_mps,count,derived");
+            "origin,target,aligned_step,mean_mps,min_mps,max_mps,std_mps,count,derived,takes");
   const LookupTable table = readLookupTable(dir / "out" / "lookup.json");
   EXPECT_FALSE(table.graphs.empty());
   EXPECT_NE(table.findGraph("walk", "run"), nullptr);  // 127_04 is in the samples
