@@ -36,7 +36,13 @@ void printSummary(const SynthesisResult& r, std::ostream& out) {
                 r.motion.frameCount(), r.motion.durationS(), r.referenceTake.c_str(),
                 r.referenceMirrored ? " (mirrored)" : "");
   out << line;
-  out << "  step aligned action    foot   wanted achieved linear  clips\n";
+  if (r.leadHoldFrames > 0 || r.tailHoldFrames > 0) {
+    std::snprintf(line, sizeof line,
+                  "  standing still: %.2f s before the first step, %.2f s after the last\n",
+                  r.leadHoldFrames * r.frameTimeS, r.tailHoldFrames * r.frameTimeS);
+    out << line;
+  }
+  out << "  step aligned action    rest foot   wanted achieved linear  clips\n";
   for (const SynthesizedStep& s : r.steps) {
     std::string clips;
     for (const SynthesizedClip& c : s.clips) {
@@ -46,9 +52,9 @@ void printSummary(const SynthesisResult& r, std::ostream& out) {
                     c.weight);
       clips += buf;
     }
-    std::snprintf(line, sizeof line, "  %4d %7d %-9s %-5s %7.3f %8.3f %6.3f  ", s.plan.step,
-                  s.plan.alignedStep, s.plan.action.c_str(), footName(s.plan.foot),
-                  s.plan.wantedMps, s.achievedMps, s.plan.linearMps);
+    std::snprintf(line, sizeof line, "  %4d %7d %-9s %-4s %-5s %7.3f %8.3f %6.3f  ", s.plan.step,
+                  s.plan.alignedStep, s.plan.action.c_str(), restKindName(s.plan.rest),
+                  footName(s.plan.foot), s.plan.wantedMps, s.achievedMps, s.plan.linearMps);
     out << line << clips << "\n";
   }
   const QualityMetrics& m = r.metrics;

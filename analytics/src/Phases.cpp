@@ -165,11 +165,14 @@ PhaseSegmentation segmentPhasesDetailed(const std::vector<Step>& steps,
   // Rest steps at the take's ends belong to no phase unless a rest label claims them: a stair
   // climb that starts from standing starts its stairs_up phase at the first climbing strike.
   int lo = 0, hi = n;
+  const auto standing = [&steps](int i) {
+    return steps[static_cast<size_t>(i)].actionClass == ActionClass::Stand;
+  };
   if (!isRestLabel(labels.front())) {
-    while (lo < hi && steps[static_cast<size_t>(lo)].fromRest) ++lo;
+    while (lo < hi && steps[static_cast<size_t>(lo)].fromRest && standing(lo)) ++lo;
   }
   if (!isRestLabel(labels.back())) {
-    while (hi > lo && steps[static_cast<size_t>(hi - 1)].toRest) --hi;
+    while (hi > lo && steps[static_cast<size_t>(hi - 1)].toRest && standing(hi - 1)) --hi;
   }
   // members[p][i]: steps before i (from lo) that belong to phase p's action.
   std::vector<std::vector<int>> members(static_cast<size_t>(k),

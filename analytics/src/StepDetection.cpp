@@ -232,18 +232,14 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
   };
   const int minFlightFrames =
       std::max(1, static_cast<int>(std::ceil(config.minFlightS / dt - 1e-9)));
-  // A step from rest goes somewhere (a foot lifted and put down where it was, balancing or
-  // shuffling, is not gait initiation) and stays on the ground (leaving rest into a flight is a
-  // standing jump: the step runs from landing to landing, as jumps do).
+  // A step from rest goes somewhere: a foot lifted and put down where it was (balancing,
+  // shuffling) is not gait initiation. A two-footed landing ends a standing jump, which leaves
+  // rest too (and is classified by its flight, not as standing).
   constexpr double kMinStepFromRestM = 0.15;
   auto startsFromRest = [&](const Boundary& onset, const Strike& next) {
-    if ((footPoint(next.foot, next.frame) - footPoint(next.foot, onset.strike.frame)).norm() <
-        kMinStepFromRestM) {
-      return false;
-    }
-    int airborne = 0;
-    for (int f = onset.strike.frame; f < next.frame; ++f) airborne += !out.contacts.touching(f);
-    return airborne < minFlightFrames;
+    return next.bilateral ||
+           (footPoint(next.foot, next.frame) - footPoint(next.foot, onset.strike.frame)).norm() >=
+               kMinStepFromRestM;
   };
   // Whether the body was moving when the current strike happened (a step ended at it, or the
   // take started in motion): only then is the stretch after it a step *to* rest.
@@ -328,8 +324,12 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
     s.stairRootRiseM =
         root[static_cast<size_t>(b.frame)][up] - root[static_cast<size_t>(windowStart)][up];
     // A step out of rest or into it is part of standing still, whatever its speed (a run from
-    // standing leaves rest at 1 m/s on average): phases and clips treat it as stand.
-    s.actionClass = s.isRest() ? ActionClass::Stand : classifyStep(s, config.classes);
+    // standing leaves rest at 1 m/s on average): phases and clips treat it as stand. A standing
+    // jump or hop (its flight long or high enough for a jump) is a jump.
+    s.actionClass = classifyStep(s, config.classes);
+    if (s.toRest || (s.fromRest && s.actionClass != ActionClass::Jump)) {
+      s.actionClass = ActionClass::Stand;
+    }
     out.steps.push_back(s);
   }
 

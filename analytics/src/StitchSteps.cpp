@@ -158,4 +158,33 @@ StitchedMotion stitchSteps(const std::vector<StepSegment>& segments, const std::
   return out;
 }
 
+void holdAtEnds(StitchedMotion& stitched, int leadFrames, int tailFrames) {
+  leadFrames = std::max(0, leadFrames);
+  tailFrames = std::max(0, tailFrames);
+  const Motion& in = stitched.motion;
+  if ((leadFrames == 0 && tailFrames == 0) || in.frameCount() == 0) return;
+  Motion out(in.skeleton(), in.frameTimeS(), 0);
+  out.setUpAxis(in.upAxis());
+  out.source() = in.source();
+  for (int f = 0; f < leadFrames; ++f) out.appendFrameFrom(in, 0);
+  for (int f = 0; f < in.frameCount(); ++f) out.appendFrameFrom(in, f);
+  for (int f = 0; f < tailFrames; ++f) out.appendFrameFrom(in, in.frameCount() - 1);
+  out.source().fileFrameCount = out.frameCount();
+  stitched.motion = std::move(out);
+  auto pad = [leadFrames, tailFrames](auto& track, auto lead, auto tail) {
+    if (track.empty()) return;
+    track.insert(track.begin(), static_cast<size_t>(leadFrames), lead);
+    track.insert(track.end(), static_cast<size_t>(tailFrames), tail);
+  };
+  // Standing: both feet planted.
+  pad(stitched.leftContact, static_cast<unsigned char>(1), static_cast<unsigned char>(1));
+  pad(stitched.rightContact, static_cast<unsigned char>(1), static_cast<unsigned char>(1));
+  if (!stitched.supportLevelM.empty())
+    pad(stitched.supportLevelM, stitched.supportLevelM.front(), stitched.supportLevelM.back());
+  if (!stitched.groundLevelM.empty())
+    pad(stitched.groundLevelM, stitched.groundLevelM.front(), stitched.groundLevelM.back());
+  for (int& f : stitched.stepStartFrames) f += leadFrames;
+  for (int& f : stitched.seamFrames) f += leadFrames;
+}
+
 }  // namespace stepgraph

@@ -291,6 +291,13 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
   }
 
   StitchedMotion stitched = stitchSteps(segments, pelvis, options.stitch);
+  // From rest or to rest: stand still before the first step or after the last.
+  const int holdFrames = static_cast<int>(std::lround(options.restHoldS / dt));
+  result.leadHoldFrames =
+      !plan.steps.empty() && plan.steps.front().rest == RestKind::From ? holdFrames : 0;
+  result.tailHoldFrames =
+      !plan.steps.empty() && plan.steps.back().rest == RestKind::To ? holdFrames : 0;
+  holdAtEnds(stitched, result.leadHoldFrames, result.tailHoldFrames);
   result.motion = std::move(stitched.motion);
   result.motion.source().path.clear();
   result.motion.source().unitScaleM = referenceMotion.source().unitScaleM;

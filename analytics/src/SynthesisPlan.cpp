@@ -1,8 +1,12 @@
 #include "stepgraph/analytics/SynthesisPlan.h"
 
+#include "stepgraph/analytics/TableI.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <tuple>
 
 namespace stepgraph {
 
@@ -32,42 +36,131 @@ std::string majorityAction(const LookupTable& table, const std::string& origin,
   return best;
 }
 
-// Usable clips per (action, foot), indexed once per plan.
-using ClipPools = std::map<std::pair<std::string, Foot>, std::vector<int>>;
+RestKind majorityRest(const LookupTable& table, const std::string& origin,
+                      const std::string& target, int alignedStep, bool reversed) {
+  int votes[3] = {0, 0, 0};
+  for (const StepClip& clip : table.clips) {
+    if (clip.origin == origin && clip.target == target && clip.alignedStep == alignedStep)
+      ++votes[static_cast<int>(restKindOf(clip))];
+  }
+  if (votes[1] == 0 && votes[2] == 0) return RestKind::None;
+  RestKind kind = votes[1] >= votes[2] ? RestKind::From : RestKind::To;
+  if (votes[0] > votes[static_cast<int>(kind)]) return RestKind::None;
+  // Played backwards, leaving rest is coming to rest.
+  if (reversed) kind = kind == RestKind::From ? RestKind::To : RestKind::From;
+  return kind;
+}
+
+// Usable clips per (action, foot, rest kind), indexed once per plan.
+using PoolKey = std::tuple<std::string, Foot, RestKind>;
+using ClipPools = std::map<PoolKey, std::vector<int>>;
 
 ClipPools clipPools(const LookupTable& table) {
   ClipPools pools;
   for (size_t c = 0; c < table.clips.size(); ++c) {
     const StepClip& clip = table.clips[c];
-    if (usableClip(clip)) pools[{clip.action, clip.foot}].push_back(static_cast<int>(c));
+    if (usableClip(clip))
+      pools[{clip.action, clip.foot, restKindOf(clip)}].push_back(static_cast<int>(c));
   }
   return pools;
 }
 
-const std::vector<int>& poolOf(const ClipPools& pools, const std::string& action, Foot foot) {
+const std::vector<int>& poolOf(const ClipPools& pools, const std::string& action, Foot foot,
+                               RestKind rest) {
   static const std::vector<int> kEmpty;
-  const auto it = pools.find({action, foot});
+  const auto it = pools.find({action, foot, rest});
   return it == pools.end() ? kEmpty : it->second;
 }
 
 bool hasClips(const LookupTable& table, const ClipPools& pools, const std::string& action,
-              Foot foot, const ClipFilter& accept) {
-  for (int c : poolOf(pools, action, foot)) {
+              Foot foot, RestKind rest, const ClipFilter& accept) {
+  for (int c : poolOf(pools, action, foot, rest)) {
     if (!accept || accept(table.clips[static_cast<size_t>(c)])) return true;
   }
   return false;
 }
 
+// The clips a rest step may take: rest is rest, whether the label says stand or stop, so the
+// pool spans both; best the transition's own rest steps, next those of a transition between
+// rest and the same gait (a derived run > stand comes to rest like the captured run > stop),
+// last any. Leaving rest into a walk is not leaving it at the top of a stair or before a jump.
+std::vector<int> restClipPool(const LookupTable& table, const TransitionGraph& graph, Foot foot,
+                              RestKind rest, const ClipFilter& accept) {
+  std::string origin = graph.origin, target = graph.target;
+  if (graph.derived) {
+    const size_t at = graph.derivedFrom.find('>');
+    if (at != std::string::npos) {
+      origin = graph.derivedFrom.substr(0, at);
+      target = graph.derivedFrom.substr(at + 1);
+    }
+  }
+  const std::string gait = isRestAction(graph.origin) ? graph.target : graph.origin;
+  std::vector<int> own, sameGait, any;
+  for (size_t c = 0; c < table.clips.size(); ++c) {
+    const StepClip& clip = table.clips[c];
+    if (clip.foot != foot || restKindOf(clip) != rest || !usableClip(clip) ||
+        !isRestAction(clip.action) || (accept && !accept(clip)))
+      continue;
+    const int i = static_cast<int>(c);
+    if (clip.origin == origin && clip.target == target) {
+      own.push_back(i);
+    } else if ((clip.origin == gait && isRestAction(clip.target)) ||
+               (clip.target == gait && isRestAction(clip.origin))) {
+      sameGait.push_back(i);
+    } else {
+      any.push_back(i);
+    }
+  }
+  return !own.empty() ? own : !sameGait.empty() ? sameGait : any;
+}
+
 }  // namespace
+
+const char* restKindName(RestKind kind) {
+  return kind == RestKind::From ? "from" : kind == RestKind::To ? "to" : "";
+}
+
+RestKind restKindOf(const StepClip& clip) {
+  return clip.fromRest ? RestKind::From : clip.toRest ? RestKind::To : RestKind::None;
+}
+
+namespace {
+
+// The measured graph's step a derived graph's step comes from. A derived graph's aligned steps
+// are the measured graph's negated, then shifted by the re-keying: the points, which keep their
+// order reversed, say which.
+struct MeasuredStep {
+  std::string origin, target;
+  int alignedStep = 0;
+};
+std::optional<MeasuredStep> measuredStepOf(const LookupTable& table, const TransitionGraph& graph,
+                                           int alignedStep) {
+  const size_t at = graph.derivedFrom.find('>');
+  if (!graph.derived || at == std::string::npos) return std::nullopt;
+  MeasuredStep out{graph.derivedFrom.substr(0, at), graph.derivedFrom.substr(at + 1), 0};
+  const TransitionGraph* measured = table.findGraph(out.origin, out.target);
+  if (!measured || measured->points.size() != graph.points.size()) return std::nullopt;
+  for (size_t i = 0; i < graph.points.size(); ++i) {
+    if (graph.points[i].alignedStep != alignedStep) continue;
+    out.alignedStep = measured->points[measured->points.size() - 1 - i].alignedStep;
+    return out;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+RestKind stepRest(const LookupTable& table, const TransitionGraph& graph, int alignedStep) {
+  if (!graph.derived) return majorityRest(table, graph.origin, graph.target, alignedStep, false);
+  const auto m = measuredStepOf(table, graph, alignedStep);
+  return m ? majorityRest(table, m->origin, m->target, m->alignedStep, true) : RestKind::None;
+}
 
 std::string stepAction(const LookupTable& table, const TransitionGraph& graph, int alignedStep) {
   std::string action = majorityAction(table, graph.origin, graph.target, alignedStep);
-  if (action.empty() && graph.derived) {
-    const size_t at = graph.derivedFrom.find('>');
-    if (at != std::string::npos) {
-      action = majorityAction(table, graph.derivedFrom.substr(0, at),
-                              graph.derivedFrom.substr(at + 1), -alignedStep);
-    }
+  if (action.empty()) {
+    if (const auto m = measuredStepOf(table, graph, alignedStep))
+      action = majorityAction(table, m->origin, m->target, m->alignedStep);
   }
   if (!action.empty()) return action;
   return alignedStep < 0 ? graph.origin : graph.target;
@@ -100,11 +193,19 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
         SynthesisError::Kind::UnknownPair,
         "the graph " + graph.origin + ">" + graph.target + " has no steps inside its window");
   }
+  // From or to rest: the rest actions' velocities are those of the rest around the
+  // transition, not of its first or last step (ProfileAnchors).
+  ProfileAnchors anchors;
+  anchors.restBefore =
+      isRestAction(graph.origin) && stepRest(table, graph, aligned.front()) == RestKind::From;
+  anchors.restAfter =
+      isRestAction(graph.target) && stepRest(table, graph, aligned.back()) == RestKind::To;
+  plan.anchors = anchors;
   plan.profile = computeVelocityProfile(means, plan.request.vFromMps, plan.request.vToMps,
-                                        plan.request.profile);
+                                        plan.request.profile, anchors);
   for (const auto& w : plan.profile.warnings) plan.warnings.push_back(w);
-  const VelocityProfile linear = computeVelocityProfile(means, plan.request.vFromMps,
-                                                        plan.request.vToMps, ProfileKind::Linear);
+  const VelocityProfile linear = computeVelocityProfile(
+      means, plan.request.vFromMps, plan.request.vToMps, ProfileKind::Linear, anchors);
 
   plan.steps.resize(means.size());
   for (size_t s = 0; s < means.size(); ++s) {
@@ -112,6 +213,7 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
     step.step = static_cast<int>(s);
     step.alignedStep = aligned[s];
     step.action = stepAction(table, graph, aligned[s]);
+    step.rest = stepRest(table, graph, aligned[s]);
     step.graphMeanMps = means[s];
     step.wantedMps = plan.profile.speedsMps[s];
     step.linearMps = linear.speedsMps[s];
@@ -136,7 +238,9 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
     // Nearest first, so the filter (which may load takes) is asked as little as possible.
     std::vector<const StepClip*> candidates;
     for (const StepClip& clip : table.clips) {
-      if (clip.action == plan.steps[0].action && usableClip(clip)) candidates.push_back(&clip);
+      if (clip.action == plan.steps[0].action && restKindOf(clip) == plan.steps[0].rest &&
+          usableClip(clip))
+        candidates.push_back(&clip);
     }
     const double v0 = plan.steps[0].wantedMps;
     std::stable_sort(candidates.begin(), candidates.end(),
@@ -153,12 +257,20 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
   for (PlannedStep& step : plan.steps) {
     step.foot = foot;
     std::string action = step.action;
-    if (!hasClips(table, pools, action, foot, accept)) {
+    RestKind rest = step.rest;
+    if (rest != RestKind::None && !hasClips(table, pools, action, foot, rest, accept)) {
+      plan.warnings.push_back("step " + std::to_string(step.step) + ": no " + action +
+                              " clip of the " + footName(foot) + " foot " +
+                              (rest == RestKind::From ? "leaving" : "coming to") +
+                              " rest; using other " + action + " clips");
+      rest = RestKind::None;
+    }
+    if (!hasClips(table, pools, action, foot, rest, accept)) {
       // Fall back to the neighbouring phase of the transition before giving up.
       const std::string alternative = step.alignedStep < 0 ? graph.origin : graph.target;
       const std::string second = alternative == graph.origin ? graph.target : graph.origin;
       for (const std::string& a : {alternative, second}) {
-        if (a != action && hasClips(table, pools, a, foot, accept)) {
+        if (a != action && hasClips(table, pools, a, foot, rest, accept)) {
           plan.warnings.push_back("step " + std::to_string(step.step) + ": no " + action +
                                   " clips of the " + footName(foot) + " foot; using " + a +
                                   " clips");
@@ -167,8 +279,12 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
         }
       }
     }
-    const auto choice = selectClipsFromPool(table.clips, poolOf(pools, action, foot),
-                                            step.wantedMps, options.clipSelection);
+    const std::vector<int> restPool = rest == RestKind::None
+                                          ? std::vector<int>{}
+                                          : restClipPool(table, graph, foot, rest, accept);
+    const auto choice = selectClipsFromPool(
+        table.clips, restPool.empty() ? poolOf(pools, action, foot, rest) : restPool,
+        step.wantedMps, options.clipSelection);
     if (!choice) {
       throw SynthesisError(SynthesisError::Kind::NoClips,
                            "step " + std::to_string(step.step) + " (aligned " +
@@ -177,6 +293,7 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
                                (accept ? " on a compatible skeleton" : ""));
     }
     step.action = action;
+    step.rest = rest;
     step.clips = *choice;
     foot = otherFoot(foot);
   }

@@ -134,4 +134,19 @@ VelocityProfile computeVelocityProfile(const std::vector<double>& meanMps, doubl
   return profile;
 }
 
+VelocityProfile computeVelocityProfile(const std::vector<double>& meanMps, double v1Mps,
+                                       double vnMps, ProfileKind kind, ProfileAnchors anchors) {
+  if (!anchors.restBefore && !anchors.restAfter)
+    return computeVelocityProfile(meanMps, v1Mps, vnMps, kind);
+  if (meanMps.empty()) throw std::invalid_argument("velocity profile: the graph has no steps");
+  std::vector<double> extended;
+  if (anchors.restBefore) extended.push_back(0.0);
+  extended.insert(extended.end(), meanMps.begin(), meanMps.end());
+  if (anchors.restAfter) extended.push_back(0.0);
+  VelocityProfile profile = computeVelocityProfile(extended, v1Mps, vnMps, kind);
+  if (anchors.restBefore) profile.speedsMps.erase(profile.speedsMps.begin());
+  if (anchors.restAfter) profile.speedsMps.pop_back();
+  return profile;
+}
+
 }  // namespace stepgraph

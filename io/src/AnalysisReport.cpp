@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -29,11 +30,16 @@ std::string cell(std::string s) {
   return s;
 }
 
+// Over the steps between strikes: a rest step's foot is the stance foot (from rest) or has no
+// strike at its end (to rest), so it says nothing about alternation.
 double alternationRatio(const std::vector<Step>& steps) {
-  if (steps.size() < 2) return 1.0;
-  int alternating = 0;
-  for (size_t i = 1; i < steps.size(); ++i) alternating += steps[i].foot != steps[i - 1].foot;
-  return static_cast<double>(alternating) / static_cast<double>(steps.size() - 1);
+  int pairs = 0, alternating = 0;
+  for (size_t i = 1; i < steps.size(); ++i) {
+    if (steps[i].isRest() || steps[i - 1].isRest()) continue;
+    ++pairs;
+    alternating += steps[i].foot != steps[i - 1].foot;
+  }
+  return pairs == 0 ? 1.0 : static_cast<double>(alternating) / static_cast<double>(pairs);
 }
 
 std::string classHistogram(const std::vector<Step>& steps) {
@@ -76,9 +82,16 @@ std::vector<std::string> concerns(const TakeAnalysis& t) {
                   "% of steps");
   }
   for (const TransitionWindow& w : t.transitions) {
-    if (w.empty()) out.push_back("transition " + w.origin + ">" + w.target + " has no steps");
+    if (w.empty()) {
+      out.push_back("transition " + w.origin + ">" + w.target + " not measured (" + w.notMeasured +
+                    ")");
+    }
   }
   return out;
+}
+
+std::string restName(const Step& s) {
+  return s.fromRest ? "from rest" : s.toRest ? "to rest" : "";
 }
 
 void graphSection(std::ostringstream& md, const TransitionGraph& g) {
@@ -88,17 +101,22 @@ void graphSection(std::ostringstream& md, const TransitionGraph& g) {
     md << "; derived by reversing the measured " << g.derivedFrom << " graph (no captures of "
        << g.origin << ">" << g.target << ")";
   } else {
-    md << "; " << g.takes.size() << " take alignment" << (g.takes.size() == 1 ? "" : "s")
-       << "; mean steps before/after the key " << fixed(g.meanStepsBefore) << " / "
-       << fixed(g.meanStepsAfter) << " -> kept window " << -g.stepsBefore << ".." << g.stepsAfter;
+    std::set<std::string> captures;
+    for (const TakeAlignment& a : g.takes) captures.insert(a.capture);
+    md << "; " << captures.size() << " capture" << (captures.size() == 1 ? "" : "s") << " ("
+       << g.takes.size() << " take" << (g.takes.size() == 1 ? "" : "s")
+       << " with mirrored copies); mean steps before/after the key " << fixed(g.meanStepsBefore)
+       << " / " << fixed(g.meanStepsAfter) << " -> kept window " << -g.stepsBefore << ".."
+       << g.stepsAfter;
   }
   md << ".\n\n";
-  md << "| aligned step | mean m/s | min m/s | max m/s | std m/s | count | mean duration s |\n"
-        "|---:|---:|---:|---:|---:|---:|---:|\n";
+  md << "| aligned step | mean m/s | min m/s | max m/s | std m/s | captures | takes | mean "
+        "duration s |\n"
+        "|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const GraphPoint& p : g.points) {
     md << "| " << p.alignedStep << " | " << fixed(p.meanMps) << " | " << fixed(p.minMps) << " | "
-       << fixed(p.maxMps) << " | " << fixed(p.stdMps) << " | " << p.count << " | "
-       << fixed(p.meanDurationS, 3) << " |\n";
+       << fixed(p.maxMps) << " | " << fixed(p.stdMps) << " | " << p.count << " | " << p.takes
+       << " | " << fixed(p.meanDurationS, 3) << " |\n";
   }
   md << "\n";
   if (!g.takes.empty()) {
@@ -164,10 +182,17 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
     }
     md << "\n";
   }
+  if (!t.steps.rests.empty()) {
+    md << "- rest:";
+    for (const RestInterval& r : t.steps.rests) {
+      md << " " << fixed(r.first * t.frameTimeS) << "-" << fixed(r.last * t.frameTimeS) << " s;";
+    }
+    md << "\n";
+  }
   for (const TransitionWindow& w : t.transitions) {
     md << "- transition " << w.origin << ">" << w.target << ": ";
     if (w.empty()) {
-      md << "no steps\n";
+      md << "not measured: " << cell(w.notMeasured) << "\n";
       continue;
     }
     md << "window steps " << w.firstStep << "-" << w.lastStep;
@@ -200,14 +225,15 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
   }
   if (!steps.empty()) {
     md << "\n<details><summary>" << steps.size() << " steps</summary>\n\n"
-       << "| step | foot | frames | s | m/s | length m | rise m | flight | class | phase |\n"
-          "|---:|---|---|---|---:|---:|---:|---|---|---|\n";
+       << "| step | foot | frames | s | m/s | length m | rise m | flight | rest | class | phase "
+          "|\n"
+          "|---:|---|---|---|---:|---:|---:|---|---|---|---|\n";
     for (const Step& s : steps) {
       md << "| " << s.index << " | " << footName(s.foot) << " | " << s.startFrame << "-"
          << s.endFrame << " | " << fixed(s.startS) << "-" << fixed(s.endS) << " | "
          << fixed(s.speedMps) << " | " << fixed(s.lengthM) << " | " << fixed(s.rootRiseM) << " | "
-         << (s.flight ? "yes" : "") << " | " << actionClassName(s.actionClass) << " | "
-         << t.phaseOf(s.index) << " |\n";
+         << (s.flight ? "yes" : "") << " | " << restName(s) << " | "
+         << actionClassName(s.actionClass) << " | " << t.phaseOf(s.index) << " |\n";
     }
     md << "\n</details>\n";
   }
@@ -276,11 +302,21 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
   }
   if (flagged == 0) md << "Nothing stands out.\n";
   md << "\n";
+  // The sanity rule: a graph keyed on its max (min) has its highest (lowest) mean at the key.
+  md << "### Graphs to check\n\n";
+  if (result.graphChecks.empty()) {
+    md << "Every graph's key step holds the extreme of its means that Table I gives.\n";
+  }
+  for (const GraphCheck& g : result.graphChecks) {
+    md << "- **" << cell(g.origin) << " > " << cell(g.target) << "**: " << cell(g.message) << "\n";
+  }
+  md << "\n";
 
   md << "## Velocity bounds\n\nPer action, from the steps classified as it (labels that are no "
         "class, such as stop, from the steps of their phases); percentiles "
      << param("bounds.lower_percentile") << " and " << param("bounds.upper_percentile")
-     << " of the step speeds.\n\n| action | vmin m/s | vmax m/s | steps |\n|---|---:|---:|---:|\n";
+     << " of the step speeds. The rest actions (stand, stop) start at 0 m/s: rest is standing "
+        "still.\n\n| action | vmin m/s | vmax m/s | steps |\n|---|---:|---:|---:|\n";
   for (const auto& kv : table.bounds) {
     md << "| " << cell(kv.first) << " | " << fixed(kv.second.minMps) << " | "
        << fixed(kv.second.maxMps) << " | " << kv.second.stepCount << " |\n";
@@ -294,8 +330,10 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
     if (kv.second.derived) graphSection(md, kv.second);
   }
 
-  md << "## Table I as used\n\nKey step at the velocity max or min per (origin, target); * = "
-        "the cell is derived by inversion in the table (measured captures still win).\n\n"
+  md << "## Table I as used\n\nKey step at the velocity max or min per (origin, target), rows "
+        "the origin; * = the cell is derived by inversion in the table (measured captures still "
+        "win); *ext* = an extension of the paper's Table I (rest and the stair turn, "
+        "docs/method.md).\n\n"
         "| origin \\ target |";
   std::vector<std::string> actions = TableI::actions();
   for (const auto& a : actions) md << " " << a << " |";
@@ -306,7 +344,9 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
     md << "| **" << o << "** |";
     for (const auto& g : actions) {
       const auto it = table.provenance.parameters.find("table_i." + o + ">" + g);
-      md << " " << (it == table.provenance.parameters.end() ? "" : it->second) << " |";
+      const bool extension = o != g && !TableI::isPaperCell(o, g);
+      md << " " << (it == table.provenance.parameters.end() ? "" : it->second)
+         << (extension && it != table.provenance.parameters.end() ? " *ext*" : "") << " |";
     }
     md << "\n";
   }

@@ -70,6 +70,8 @@ std::string synthesisReportToJson(const SynthesisResult& r, const SynthesisRepor
       r.requested.vFromMps != r.request.vFromMps || r.requested.vToMps != r.request.vToMps;
   j["offset_fallback"] = r.profile.offsetFallback;
   j["frames"] = r.motion.frameCount();
+  j["lead_hold_frames"] = r.leadHoldFrames;
+  j["tail_hold_frames"] = r.tailHoldFrames;
   j["duration_s"] = number(r.motion.durationS());
   j["table"] = context.tablePath;
   j["motion_file"] = context.motionPath;
@@ -86,6 +88,7 @@ std::string synthesisReportToJson(const SynthesisResult& r, const SynthesisRepor
     step["step"] = s.plan.step;
     step["aligned_step"] = s.plan.alignedStep;
     step["action"] = s.plan.action;
+    step["rest"] = restKindName(s.plan.rest);
     step["foot"] = footName(s.plan.foot);
     step["wanted_mps"] = number(s.plan.wantedMps);
     step["achieved_mps"] = number(s.achievedMps);

@@ -190,23 +190,28 @@ TEST(ConstructedGait, TwoFootedJumpsAreBilateralStrikesWithLongFlight) {
   const Gait gait = makeJumps(p);
   const TakeSteps t = detectSteps(gait.motion);
   SCOPED_TRACE(describe(t));
-  // Standing still after the last landing: a step to rest closes the take. Leaving rest into a
-  // flight is a standing jump, not a step from rest: each jump runs from landing to landing.
-  ASSERT_FALSE(t.steps.empty());
-  EXPECT_TRUE(t.steps.back().toRest);
-  for (const Step& s : t.steps) EXPECT_FALSE(s.fromRest);
-  const std::vector<Step> jumps = strikeSteps(t);
-  ASSERT_EQ(jumps.size(), gait.strikes.size() - 1);
+  // The feet stand still between jumps (0.5 s on the ground): each jump leaves rest, and each
+  // landing settles to rest. So the steps alternate: a standing jump from rest to its two-footed
+  // landing (classified by its flight: jump), then a step to rest.
+  std::vector<Step> jumps;
+  for (const Step& s : t.steps) {
+    if (s.actionClass == ActionClass::Jump) {
+      jumps.push_back(s);
+      EXPECT_TRUE(s.fromRest) << s.index;
+    } else {
+      EXPECT_TRUE(s.toRest) << s.index;
+      EXPECT_EQ(s.actionClass, ActionClass::Stand) << s.index;
+    }
+  }
+  ASSERT_EQ(jumps.size(), gait.strikes.size());
   for (size_t i = 0; i < jumps.size(); ++i) {
     const Step& s = jumps[i];
-    EXPECT_LE(std::abs(s.startFrame - gait.strikes[i].frame), 1);
-    EXPECT_LE(std::abs(s.endFrame - gait.strikes[i + 1].frame), 1);
-    EXPECT_TRUE(s.bilateralStrike);
+    if (i > 0) EXPECT_GT(s.startFrame, gait.strikes[i - 1].frame);
+    EXPECT_LE(std::abs(s.endFrame - gait.strikes[i].frame), 1);
+    EXPECT_TRUE(s.bilateralEnd);
     EXPECT_TRUE(s.flight);
     EXPECT_NEAR(s.flightS, p.flightS, 3.0 / p.fps);
     EXPECT_NEAR(s.rootApexRiseM, p.heightM, 0.01);
-    EXPECT_GT(s.doubleSupportRatio, 0.4);  // both feet down for the whole ground phase
-    EXPECT_EQ(s.actionClass, ActionClass::Jump);
   }
   // The feet hang still for a moment at each apex: never a contact (nor a new support level).
   const double cycle = p.groundS + p.flightS;
@@ -228,7 +233,9 @@ TEST(ConstructedGait, InPlaceJumpsAreJumpsToo) {
   const Gait gait = makeJumps(p);
   const TakeSteps t = detectSteps(gait.motion);
   SCOPED_TRACE(describe(t));
-  ASSERT_EQ(t.steps.size(), 2u);
+  // One jump per landing: the first leaves standing (a standing jump, from rest).
+  ASSERT_EQ(t.steps.size(), 3u);
+  EXPECT_TRUE(t.steps.front().fromRest);
   for (const Step& s : t.steps) {
     EXPECT_EQ(s.actionClass, ActionClass::Jump);
     EXPECT_LT(s.speedMps, 0.05);
@@ -241,7 +248,12 @@ TEST(ConstructedGait, HopsOnOneFootAreSameFootSteps) {
   const TakeSteps t = detectSteps(gait.motion);
   SCOPED_TRACE(describe(t));
   expectStepsMatchStrikes(t, gait.strikes);
-  for (const Step& s : t.steps) {
+  // The first hop leaves standing on both feet: a standing hop, from rest (its stance foot is
+  // not one foot), classified by its flight.
+  ASSERT_FALSE(t.steps.empty());
+  EXPECT_TRUE(t.steps.front().fromRest);
+  EXPECT_EQ(t.steps.front().actionClass, ActionClass::Jump);
+  for (const Step& s : strikeSteps(t)) {
     EXPECT_EQ(s.foot, Foot::Left);
     EXPECT_EQ(s.endFoot, Foot::Left);
     EXPECT_TRUE(s.flight);

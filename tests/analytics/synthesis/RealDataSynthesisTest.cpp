@@ -111,6 +111,74 @@ TEST(SynthesisRealData, EveryMeasuredTransitionSynthesises) {
   EXPECT_GE(done, 5);
 }
 
+// Standing still at one end of the motion: both feet planted and the pelvis (horizontally)
+// slower than 0.1 m/s over the first (atStart) or last 0.2 s.
+void expectStanding(const SynthesisResult& r, bool atStart) {
+  const Motion& m = r.motion;
+  const int frames = static_cast<int>(std::lround(0.2 / m.frameTimeS()));
+  ASSERT_GT(m.frameCount(), frames + 2);
+  const int first = atStart ? 0 : m.frameCount() - 1 - frames;
+  const int last = first + frames;
+  for (int f = first; f <= last; ++f) {
+    EXPECT_EQ(r.leftContact[static_cast<size_t>(f)], 1) << "left foot at frame " << f;
+    EXPECT_EQ(r.rightContact[static_cast<size_t>(f)], 1) << "right foot at frame " << f;
+  }
+  const std::vector<int> pelvis = pelvisChain(m);
+  for (int f = first; f < last; ++f) {
+    Eigen::Vector3d d = computePose(m, f + 1).positionsM[static_cast<size_t>(pelvis.back())] -
+                        computePose(m, f).positionsM[static_cast<size_t>(pelvis.back())];
+    d[static_cast<int>(m.upAxis())] = 0.0;
+    EXPECT_LT(d.norm() / m.frameTimeS(), 0.1) << "pelvis speed at frame " << f;
+  }
+}
+
+// To rest and from rest, at the velocities of rest: walk > stop down to 0.1 m/s ends standing
+// (the stop's range starts at 0 m/s), stand > walk from 0 m/s starts standing, and the step out
+// of (into) rest keeps a real speed instead of being pinned to the rest's.
+TEST(SynthesisRealData, StopsEndAndStartsBeginStanding) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const Corpus& c = corpus();
+  io::DatasetClipProvider provider(c.dataset.takes, c.options);
+  struct Case {
+    const char* origin;
+    const char* target;
+    double from, to;
+    bool startStanding, endStanding;
+  };
+  for (const Case& k :
+       {Case{"walk", "stop", 1.2, 0.1, false, true}, Case{"stand", "walk", 0.0, 1.3, true, false},
+        Case{"run", "stop", 4.0, 0.0, false, true}, Case{"stand", "run", 0.0, 3.8, true, false}}) {
+    SCOPED_TRACE(std::string(k.origin) + ">" + k.target);
+    SynthesisRequest r;
+    r.origin = k.origin;
+    r.target = k.target;
+    r.vFromMps = k.from;
+    r.vToMps = k.to;
+    const SynthesisResult result = synthesize(c.analysis.table, r, provider);
+    ASSERT_GE(result.steps.size(), 2u);
+    EXPECT_TRUE(result.metrics.finite);
+    if (k.startStanding) {
+      EXPECT_EQ(result.steps.front().plan.rest, RestKind::From);
+      EXPECT_GT(result.leadHoldFrames, 0);
+      EXPECT_GT(result.steps.front().plan.wantedMps, 0.2);
+      expectStanding(result, true);
+    }
+    if (k.endStanding) {
+      EXPECT_EQ(result.steps.back().plan.rest, RestKind::To);
+      EXPECT_GT(result.tailHoldFrames, 0);
+      EXPECT_GT(result.steps.back().plan.wantedMps, 0.1);
+      expectStanding(result, false);
+    }
+    // The rest step's clips are rest steps themselves.
+    for (const SynthesizedStep& s : result.steps) {
+      for (const SynthesizedClip& clip : s.clips) {
+        const StepClip& source = c.analysis.table.clips[static_cast<size_t>(clip.clipIndex)];
+        EXPECT_EQ(restKindOf(source), s.plan.rest) << "step " << s.plan.step;
+      }
+    }
+  }
+}
+
 // Up the CMU stairs (subject 14) and down again: every up step climbs a stair with the pelvis
 // (the landing step, whose next strike stays on the same level, once made each chained up
 // step drop its 0.2 m climb back at the seam), and the feet stay on the stairs' treads.

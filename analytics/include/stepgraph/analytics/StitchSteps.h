@@ -42,4 +42,10 @@ struct StitchedMotion {
 StitchedMotion stitchSteps(const std::vector<StepSegment>& segments, const std::vector<int>& pelvis,
                            const StitchOptions& options = {});
 
+/// Standing still before the first frame and after the last: the first (last) pose held for
+/// `leadFrames` (`tailFrames`) frames with both feet planted; every per-frame track and frame
+/// index follows. A synthesis from or to rest starts or ends this way, because its first clip
+/// leaves rest at its first frame and its last one reaches rest at its last.
+void holdAtEnds(StitchedMotion& stitched, int leadFrames, int tailFrames);
+
 }  // namespace stepgraph

@@ -34,6 +34,9 @@ struct SynthesisOptions {
   /// The take whose skeleton the output uses ("take" or "take#mirror"); empty = the take that
   /// the largest share of the planned blend weight is compatible with.
   std::string referenceTake;
+  /// A synthesis whose first step leaves rest stands still this long before it, one whose last
+  /// step reaches rest after it (the first or last pose held, both feet planted).
+  double restHoldS = 0.3;
 };
 
 struct SynthesizedClip {
@@ -73,6 +76,8 @@ struct SynthesisResult {
   FootLockReport footLock;
   std::string referenceTake;  ///< the take whose skeleton the output uses
   bool referenceMirrored = false;
+  int leadHoldFrames = 0;  ///< frames standing still before the first step (SynthesisOptions)
+  int tailHoldFrames = 0;  ///< ... after the last step
   std::vector<std::string> excludedLayouts;  ///< takes skipped for an incompatible skeleton
   std::vector<std::string> warnings;
   double frameTimeS = 1.0 / 60.0;

@@ -16,10 +16,17 @@
 
 namespace stepgraph {
 
+/// Whether a planned step leaves rest, comes to rest, or neither: it then takes clips of the
+/// same kind only, so a synthesis from stand starts standing and one to stop ends standing.
+enum class RestKind : unsigned char { None, From, To };
+const char* restKindName(RestKind kind);  ///< "", "from", "to"
+RestKind restKindOf(const StepClip& clip);
+
 struct PlannedStep {
-  int step = 0;         ///< 0-based in the synthesised motion
-  int alignedStep = 0;  ///< index in the graph (key step = 0)
-  std::string action;   ///< the phase the step belongs to (clip pool)
+  int step = 0;                    ///< 0-based in the synthesised motion
+  int alignedStep = 0;             ///< index in the graph (key step = 0)
+  std::string action;              ///< the phase the step belongs to (clip pool)
+  RestKind rest = RestKind::None;  ///< a step out of rest, into rest, or neither
   Foot foot = Foot::Left;
   double graphMeanMps = 0.0;  ///< v_mean(s)
   double wantedMps = 0.0;     ///< the profile's velocity
@@ -31,6 +38,7 @@ struct SynthesisPlan {
   SynthesisRequest request;  ///< validated (velocities clamped when --clamp applied)
   const TransitionGraph* graph = nullptr;
   StepWindow window;
+  ProfileAnchors anchors;  ///< where the requested velocities apply (rest before / after)
   VelocityProfile profile;
   std::vector<PlannedStep> steps;
   std::vector<std::string> warnings;
@@ -46,6 +54,9 @@ struct PlanOptions {
 /// transition at this aligned step (of the measured graph, read backwards, for a derived one);
 /// without clips, the origin before the key step and the target from it on.
 std::string stepAction(const LookupTable& table, const TransitionGraph& graph, int alignedStep);
+/// The rest kind of a graph step: the majority of the same clips (for a derived graph read
+/// backwards, a step from rest becomes one to rest and back); None without clips.
+RestKind stepRest(const LookupTable& table, const TransitionGraph& graph, int alignedStep);
 
 /// Throws SynthesisError (validation, or NoClips naming the action and foot).
 SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& request,

@@ -42,4 +42,20 @@ constexpr double kProfileDenominatorEpsMps = 0.05;
 VelocityProfile computeVelocityProfile(const std::vector<double>& meanMps, double v1Mps,
                                        double vnMps, ProfileKind kind);
 
+/// Where the requested velocities apply. Ordinarily at the first and last step (the paper:
+/// "the velocity of the character at step s1 ... when it reaches step sn"). From rest (a
+/// transition out of stand whose first step leaves rest) the origin velocity is the speed of
+/// the rest itself, before the first step: the profile runs from a point of 0 m/s mean placed
+/// before the step out of rest, so that step keeps its measured share of the acceleration
+/// instead of being pinned to the rest's speed (0 m/s would be a step that goes nowhere).
+/// Likewise into rest, after the last step.
+struct ProfileAnchors {
+  bool restBefore = false;
+  bool restAfter = false;
+};
+/// The profile with rest anchors: computed on the means with a 0 m/s point prepended
+/// (appended) for each rest anchor, which is then dropped from the result.
+VelocityProfile computeVelocityProfile(const std::vector<double>& meanMps, double v1Mps,
+                                       double vnMps, ProfileKind kind, ProfileAnchors anchors);
+
 }  // namespace stepgraph
