@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <cmath>
 #include <sstream>
 
@@ -383,6 +386,74 @@ TEST(ConstructedGait, WalkingOffFromStandingStartsWithAStepFromRest) {
   ASSERT_FALSE(without.steps.empty());
   EXPECT_FALSE(without.steps.front().fromRest);
   EXPECT_EQ(without.steps.size() + 1, t.steps.size());
+}
+
+// Standing, two steps, and standing again: the walk comes to rest while the trailing (right)
+// foot's strike closes it. The take ends at rest, so the last step runs from that strike to
+// the first frame of rest and is slower than the steps before it; it is classified stand.
+TEST(ConstructedGait, WalkingIntoAStopEndsWithAStepToRest) {
+  test::GaitSpec spec;
+  spec.frameTimeS = 1.0 / 60.0;
+  spec.frames = 220;
+  // Leaves rest at 1.0 s, peaks at 0.87 m/s, and is still again from 2.4 s (frame 144) on.
+  spec.rootM = [](double t) {
+    const double u = std::clamp((t - 1.0) / 1.4, 0.0, 1.0);
+    return Eigen::Vector3d(0.0, 0.95, 0.775 * 0.5 * (1.0 - std::cos(M_PI * u)));
+  };
+  spec.left.push_back({-10, 59, {0.1, 0.08, 0.0}});
+  spec.left.push_back({90, 300, {0.1, 0.08, 0.55}});
+  spec.right.push_back({-10, 100, {-0.1, 0.08, 0.0}});
+  spec.right.push_back({130, 300, {-0.1, 0.08, 1.0}});
+  const Motion motion = test::buildGait(spec);
+  const TakeSteps t = detectSteps(motion);
+  SCOPED_TRACE(describe(t));
+  ASSERT_EQ(t.steps.size(), 3u);
+  EXPECT_TRUE(t.steps[0].fromRest);
+  EXPECT_FALSE(t.steps[1].isRest());
+  const Step& last = t.steps[2];
+  EXPECT_TRUE(last.toRest);
+  EXPECT_NEAR(last.startFrame, 130, 2) << "the closing strike";
+  // Rest: the root still, within 5 cm over 0.25 s, from about frame 144 - 0.125 s on.
+  EXPECT_GE(last.endFrame, 125 + 9);
+  EXPECT_LE(last.endFrame, 146);
+  EXPECT_LT(last.speedMps, t.steps[1].speedMps);
+  EXPECT_EQ(last.actionClass, ActionClass::Stand);
+  ASSERT_EQ(t.rests.size(), 2u);
+  EXPECT_EQ(t.rests.front().first, 0);
+  EXPECT_EQ(t.rests.back().last, spec.frames - 1);
+  // Every step, rest steps too, lasts at least the shortest human step.
+  for (const Step& step : t.steps) EXPECT_GE(step.durationS, 0.15 - 1e-9);
+}
+
+// Strikes of the two feet 0.12 s apart (a quick stop's two-footed plant) are one two-footed
+// strike: no step is shorter than 0.15 s, the shortest human step.
+TEST(ConstructedGait, StrikesCloserThanTheShortestStepMerge) {
+  test::GaitSpec spec;
+  spec.frameTimeS = 1.0 / 60.0;
+  spec.frames = 200;
+  spec.rootM = [](double t) { return Eigen::Vector3d(0.0, 0.95, 0.9 * t); };
+  spec.left.push_back({-10, 20, {0.1, 0.08, 0.0}});
+  spec.right.push_back({-10, 5, {-0.1, 0.08, 0.0}});
+  spec.right.push_back({35, 55, {-0.1, 0.08, 0.6}});
+  spec.left.push_back({80, 300, {0.1, 0.08, 1.2}});
+  spec.right.push_back({82, 300, {-0.1, 0.08, 1.25}});  // detected 7 frames (0.117 s) later
+  const Motion motion = test::buildGait(spec);
+  const TakeSteps t = detectSteps(motion);
+  SCOPED_TRACE(describe(t));
+  ASSERT_FALSE(t.steps.empty());
+  ASSERT_FALSE(t.contacts.rightIntervals.empty());
+  const int rightStrike = t.contacts.rightIntervals.back().first;
+  const int leftStrike = t.contacts.leftIntervals.back().first;
+  ASSERT_GT(rightStrike - leftStrike, 6) << "the construction: strikes 0.1-0.15 s apart";
+  ASSERT_LT(rightStrike - leftStrike, 9);
+  bool merged = false;
+  for (const Step& s : t.steps) {
+    EXPECT_GE(s.durationS, 0.15 - 1e-9);
+    EXPECT_NE(s.startFrame, rightStrike);
+    EXPECT_NE(s.endFrame, rightStrike);
+    merged = merged || (s.endFrame == leftStrike && s.bilateralEnd);
+  }
+  EXPECT_TRUE(merged) << "the two strikes are one two-footed strike";
 }
 
 TEST(ConstructedGait, StandingStillHasContactsButNoSteps) {

@@ -158,6 +158,104 @@ TEST(RealTakes, TakesThatStartStandingBeginWithAStepFromRest) {
   }
 }
 
+// Rest is read from the feet and the root's travel, not a root-speed threshold: CMU 127_03 leans
+// forward at up to 1.4 m/s with both feet planted before its first lift-off (1.6 s), which a
+// speed rule takes for motion already. Its step from rest starts at the onset of the lean,
+// before the lift-off, with both feet still down.
+TEST(RealTakes, AStartLeaningForwardStillLeavesRestAtItsOnset) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const TakeSteps t = detectSteps(loadPreparedTake("cmu_asfamc/127/127_03.amc"));
+  SCOPED_TRACE(takeSummary("127_03", t));
+  ASSERT_GE(t.steps.size(), 2u);
+  const Step& first = t.steps.front();
+  EXPECT_TRUE(first.fromRest);
+  EXPECT_EQ(first.actionClass, ActionClass::Stand);
+  const auto at = static_cast<size_t>(first.startFrame);
+  EXPECT_TRUE(t.contacts.left[at] && t.contacts.right[at]) << "both feet planted at the onset";
+  EXPECT_LT(first.startS, 1.3) << "before the lean (the lift-off is at about 1.6 s)";
+  EXPECT_GT(first.startS, 0.6);
+  EXPECT_LT(first.speedMps, 1.5);
+  EXPECT_GT(t.steps[1].speedMps, first.speedMps + 1.5) << "then it runs";
+}
+
+// Stops end at rest and a stop between two runs splits at it: the takes that come to rest get a
+// step to rest (from the last strike to the first frame of rest), and CMU 127_17 a step to rest,
+// a rest, and a step from rest, in that order.
+TEST(RealTakes, StopsComeToRestAndRestartFromIt) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  for (const char* file :
+       {"cmu_asfamc/16/16_33.amc", "cmu_asfamc/16/16_34.amc", "cmu_asfamc/16/16_57.amc",
+        "accad_CC-BY-3.0/Female1/Female1_C02_RunToStand.bvh",
+        "accad_CC-BY-3.0/Male1/Male1_C02_RunToStand.bvh"}) {
+    const TakeSteps t = detectSteps(loadPreparedTake(file));
+    SCOPED_TRACE(takeSummary(file, t));
+    ASSERT_GE(t.steps.size(), 3u);
+    const Step& last = t.steps.back();
+    EXPECT_TRUE(last.toRest);
+    EXPECT_LT(last.speedMps, 0.6);
+    EXPECT_LT(last.speedMps, t.steps[t.steps.size() - 2].speedMps);
+    ASSERT_FALSE(t.rests.empty());
+    // It ends where the rest begins (kept at least one shortest step after its strike).
+    EXPECT_GE(last.endFrame, t.rests.back().first);
+    EXPECT_LE(last.endFrame, std::max(t.rests.back().first, last.startFrame + 9));
+  }
+  const TakeSteps t = detectSteps(loadPreparedTake("cmu_asfamc/127/127_17.amc"));
+  SCOPED_TRACE(takeSummary("127_17", t));
+  int toRest = -1, fromRest = -1;
+  for (const Step& s : t.steps) {
+    if (s.toRest) toRest = s.index;
+    if (s.fromRest) fromRest = s.index;
+  }
+  ASSERT_GE(toRest, 0);
+  ASSERT_EQ(fromRest, toRest + 1);
+  const Step& a = t.steps[static_cast<size_t>(toRest)];
+  const Step& b = t.steps[static_cast<size_t>(fromRest)];
+  EXPECT_LT(a.endFrame, b.startFrame) << "the rest lies between them";
+  EXPECT_GT(t.steps.back().speedMps, 2.5) << "it runs again";
+}
+
+// Contacts need a still foot: CMU 127_05's quick stop brushes the floor with sliding feet
+// (0.05 s at 0.6-1 m/s) between two real footfalls 0.42 s apart; those brushes are no strikes,
+// and they are not flight either. 127_19's braking contact slides for 0.18 s under load and is
+// kept.
+TEST(RealTakes, BrushingFeetAreNoStrikesButBrakingSlidesAre) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const TakeSteps quick = detectSteps(loadPreparedTake("cmu_asfamc/127/127_05.amc"));
+  SCOPED_TRACE(takeSummary("127_05", quick));
+  EXPECT_GE(quick.contacts.brushes.size(), 2u);
+  for (const Step& s : quick.steps) {
+    EXPECT_GE(s.durationS, 0.15 - 1e-9) << s.index;
+    EXPECT_LE(s.flightS, 0.28) << s.index << ": a brush is not a flight";
+  }
+  EXPECT_GE(quick.cadenceStepsPerS, 1.5);
+  EXPECT_LE(quick.cadenceStepsPerS, 3.6);
+  const TakeSteps braking = detectSteps(loadPreparedTake("cmu_asfamc/127/127_19.amc"));
+  SCOPED_TRACE(takeSummary("127_19", braking));
+  bool slide = false;
+  for (const ContactInterval& c : braking.contacts.rightIntervals) slide = slide || c.first == 47;
+  EXPECT_TRUE(slide) << "the braking slide at 0.78 s is a contact";
+  EXPECT_GE(test::alternationRatio(braking.steps), 0.9);
+}
+
+// The acceptance: at least 90% of the steady walk and run takes step at a human cadence
+// (walk 1.1-2.4, run 2.2-3.6 steps/s) with alternating feet.
+TEST(RealTakes, SteadyTakesStepAtAHumanCadence) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  int good = 0, total = 0;
+  for (const test::ManifestTake& take : test::takesWithActions({"walk", "run", "jog"})) {
+    const TakeSteps t = detectSteps(loadPreparedTake(take.file));
+    const bool walking = take.actions == "walk";
+    const double lo = walking ? 1.1 : 2.2, hi = walking ? 2.4 : 3.6;
+    const bool ok = t.cadenceStepsPerS >= lo && t.cadenceStepsPerS <= hi &&
+                    test::alternationRatio(t.steps) >= 0.9;
+    if (!ok) std::cout << "outside the human range: " << takeSummary(take.file, t) << "\n";
+    good += ok;
+    ++total;
+  }
+  ASSERT_GE(total, 40);
+  EXPECT_GE(good, 0.9 * total) << good << " of " << total;
+}
+
 TEST(RealTakes, JumpTakesShowAFlightPhase) {
   STEPGRAPH_REQUIRE_MOCAP();
   std::vector<test::ManifestTake> takes;
