@@ -21,6 +21,9 @@ struct Strike {
   double fromLevelM = 0.0;  ///< level the body steps from (see Step::supportRiseM)
   bool bilateral = false;
   int contactLast = 0;  ///< last frame of the striking foot's contact
+  /// The foot that struck first: it ends the step before. `foot` carries the step after (in a
+  /// two-footed strike, the foot that stays down longer).
+  Foot arriving = Foot::Left;
 };
 
 // The level of `foot`'s most recent contact that began before `frame`; false when none.
@@ -50,7 +53,7 @@ std::vector<Strike> findStrikes(const FootContacts& contacts, int separationFram
       const Foot other = foot == Foot::Left ? Foot::Right : Foot::Left;
       double from = c.levelM;
       if (!levelBefore(contacts, other, c.first, from)) levelBefore(contacts, foot, c.first, from);
-      all.push_back({c.first, foot, c.levelM, from, false, c.last});
+      all.push_back({c.first, foot, c.levelM, from, false, c.last, foot});
     }
   }
   std::sort(all.begin(), all.end(), [](const Strike& a, const Strike& b) {
@@ -62,8 +65,9 @@ std::vector<Strike> findStrikes(const FootContacts& contacts, int separationFram
       Strike& m = merged.back();
       if (s.foot != m.foot) {
         m.bilateral = true;
-        // A two-footed landing's step belongs to the foot that stays down: the other lifts
-        // first and makes the next strike, so the feet keep alternating.
+        // A two-footed landing's next step belongs to the foot that stays down: the other lifts
+        // first and makes the next strike, so the feet keep alternating. The step before ends
+        // with the foot that landed first (m.arriving, kept).
         if (s.contactLast > m.contactLast) {
           m.foot = s.foot;
           m.levelM = s.levelM;
@@ -217,7 +221,8 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
     // least one shortest step before the strike).
     Strike s;
     s.frame = std::max(r.first, std::min(r.last, next.frame - minStepFrames));
-    s.foot = otherOf(next.foot);
+    s.foot = otherOf(next.arriving);
+    s.arriving = s.foot;
     s.levelM = next.fromLevelM;
     s.fromLevelM = next.fromLevelM;
     return Boundary{s, false};
@@ -226,6 +231,7 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
     Strike s;
     s.frame = std::min(r.last, std::max(r.first, last.frame + minStepFrames));
     s.foot = otherOf(last.foot);
+    s.arriving = s.foot;
     s.levelM = last.levelM;
     s.fromLevelM = last.levelM;
     return Boundary{s, false};
@@ -237,8 +243,9 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
   // rest too (and is classified by its flight, not as standing).
   constexpr double kMinStepFromRestM = 0.15;
   auto startsFromRest = [&](const Boundary& onset, const Strike& next) {
+    const Foot swing = next.arriving;
     return next.bilateral ||
-           (footPoint(next.foot, next.frame) - footPoint(next.foot, onset.strike.frame)).norm() >=
+           (footPoint(swing, next.frame) - footPoint(swing, onset.strike.frame)).norm() >=
                kMinStepFromRestM;
   };
   // Whether the body was moving when the current strike happened (a step ended at it, or the
@@ -286,7 +293,7 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
     Step s;
     s.index = static_cast<int>(out.steps.size());
     s.foot = a.foot;
-    s.endFoot = b.foot;
+    s.endFoot = spans[i].second.isStrike ? b.arriving : b.foot;
     s.bilateralStrike = a.bilateral && spans[i].first.isStrike;
     s.bilateralEnd = b.bilateral && spans[i].second.isStrike;
     s.fromRest = !spans[i].first.isStrike;
@@ -296,7 +303,7 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
     s.startS = a.frame * dt;
     s.endS = b.frame * dt;
     s.durationS = s.endS - s.startS;
-    s.lengthM = (footPoint(b.foot, b.frame) - footPoint(a.foot, a.frame)).norm();
+    s.lengthM = (footPoint(s.endFoot, b.frame) - footPoint(a.foot, a.frame)).norm();
 
     double pathM = 0.0;
     int flightFrames = 0;

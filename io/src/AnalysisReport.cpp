@@ -30,16 +30,16 @@ std::string cell(std::string s) {
   return s;
 }
 
-// Over the steps between strikes: a rest step's foot is the stance foot (from rest) or has no
-// strike at its end (to rest), so it says nothing about alternation.
+// The fraction of steps whose end strike is by the other foot, over the steps between strikes:
+// a rest step's foot is the stance foot (from rest) or has no strike at its end (to rest).
 double alternationRatio(const std::vector<Step>& steps) {
-  int pairs = 0, alternating = 0;
-  for (size_t i = 1; i < steps.size(); ++i) {
-    if (steps[i].isRest() || steps[i - 1].isRest()) continue;
-    ++pairs;
-    alternating += steps[i].foot != steps[i - 1].foot;
+  int counted = 0, alternating = 0;
+  for (const Step& s : steps) {
+    if (s.isRest()) continue;
+    ++counted;
+    alternating += s.endFoot != s.foot;
   }
-  return pairs == 0 ? 1.0 : static_cast<double>(alternating) / static_cast<double>(pairs);
+  return counted == 0 ? 1.0 : static_cast<double>(alternating) / static_cast<double>(counted);
 }
 
 std::string classHistogram(const std::vector<Step>& steps) {

@@ -48,6 +48,7 @@
 #include "Timeline.h"
 #include "VelocityControl.h"
 #include "VtkHost.h"
+#include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/views/Display.h"
@@ -497,10 +498,10 @@ void StudioTest::synthesisStartsFromSelectedGraph() {
   QVERIFY(window);
   const LookupTable& table = window->session()->table();
   const TransitionGraph* runStop = table.findGraph("run", "stop");
-  const TransitionGraph* runStand = table.findGraph("run", "stand");
-  QVERIFY(runStop && runStand);
-  // The two run pairs start at different velocities (4.26 and 3.26 m/s in the samples): the
-  // origin velocity must follow the pair, not the first pair chosen with that origin.
+  const TransitionGraph* runJump = table.findGraph("run", "jump");
+  QVERIFY(runStop && runJump);
+  // The two run pairs start at different velocities (3.85 and 2.41 m/s on the shared takes):
+  // the origin velocity must follow the pair, not the first pair chosen with that origin.
   // The graph's mean at that end, clamped into the action's bounds.
   auto expected = [&table](const TransitionGraph& g, bool originSide) {
     const GraphPoint& p = originSide ? g.points.front() : g.points.back();
@@ -510,13 +511,13 @@ void StudioTest::synthesisStartsFromSelectedGraph() {
   };
   const double runStopFrom = expected(*runStop, true);
   const double runStopTo = expected(*runStop, false);
-  const double runStandFrom = expected(*runStand, true);
-  QVERIFY(std::abs(runStopFrom - runStandFrom) > 0.5);
+  const double runJumpFrom = expected(*runJump, true);
+  QVERIFY(std::abs(runStopFrom - runJumpFrom) > 0.5);
   QCOMPARE(SynthesisPanel::defaultVelocityMps(table, *runStop, true), runStopFrom);
 
   SynthesisPanel* panel = window->synthesisPanel();
-  QVERIFY(window->selectTransition("run", "stand"));
-  QVERIFY(std::abs(panel->fromControl()->valueMps() - runStandFrom) < 0.006);
+  QVERIFY(window->selectTransition("run", "jump"));
+  QVERIFY(std::abs(panel->fromControl()->valueMps() - runJumpFrom) < 0.006);
   QVERIFY(window->selectTransition("run", "stop"));
   QVERIFY(std::abs(panel->fromControl()->valueMps() - runStopFrom) < 0.006);
   QVERIFY(std::abs(panel->toControl()->valueMps() - runStopTo) < 0.006);
@@ -525,7 +526,7 @@ void StudioTest::synthesisStartsFromSelectedGraph() {
   QVERIFY(panel->setTransition("run", "stop"));
   QVERIFY(std::abs(panel->fromControl()->valueMps() - 4.0) < 0.006);
 
-  // --synthesize without velocities, on a fresh window (run > stand is not the first graph).
+  // --synthesize without velocities, on a fresh window (run > jump is not the first graph).
   auto fresh = std::make_unique<MainWindow>(false);
   StudioArgs args;
   args.inputs = QStringList{samplesManifest()};
@@ -918,9 +919,7 @@ void StudioTest::exportsAnalysisOutputsLikeTheCli() {
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
   };
   const QByteArray steps = readAll(studioOut.filePath("steps.csv"));
-  QCOMPARE(steps.left(steps.indexOf('\n')),
-           QByteArray("take,participant,origin,target,step,aligned_step,kept,foot,start_frame,"
-                      "end_frame,start_s,end_s,speed_mps,class"));
+  QCOMPARE(steps.left(steps.indexOf('\n')), QByteArray(io::kStepsCsvHeader));
   QVERIFY(readAll(studioOut.filePath("graphs.csv")).startsWith("origin,target,aligned_step"));
   QVERIFY(readAll(studioOut.filePath("report.md")).startsWith("# stepgraph analysis report"));
   // No temporary file is left beside the outputs (atomic writes rename theirs).
@@ -1030,8 +1029,7 @@ int main(int argc, char** argv) {
     std::cerr << "stepgraph_studio_tests: the shared real takes are missing: no "
               << samplesManifest().toStdString()
               << " (set STEPGRAPH_DATA=DIR to the folder of ../shared/mocap)"
-              << (fail ? "; STEPGRAPH_REQUIRE_DATA is set, so this is a failure\n"
-                       : ": skipped\n");
+              << (fail ? "; STEPGRAPH_REQUIRE_DATA is set, so this is a failure\n" : ": skipped\n");
     return fail ? 1 : 77;
   }
   // Saved settings go to a private folder (settingsPersistLayoutAndRecentSessions).
