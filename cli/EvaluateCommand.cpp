@@ -1,8 +1,11 @@
-// stepgraph evaluate: leave-one-out evaluation of the synthesis against the real transition
-// takes of a dataset (issue 4), written as a Markdown report (docs/evaluation.md):
+// stepgraph evaluate: leave-one-out evaluation of the synthesis' velocity profiles against the
+// real transition takes of a dataset, written as a Markdown report (docs/evaluation.md) and,
+// optionally, JSON (schema stepgraph.evaluation/2, documented in the report):
 //   stepgraph evaluate ../shared/mocap/MANIFEST.tsv --out docs/evaluation.md [--json F]
-// Exit codes: 0 when at least one take was evaluated, 1 when none could be, 2 usage error.
+//                      [--no-motion]
+// Exit codes: 0 when at least one fold was counted, 1 when none could be, 2 usage error.
 #include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,10 +13,12 @@
 #include <ctime>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "Commands.h"
 #include "stepgraph/analytics/SynthesisEvaluation.h"
@@ -25,6 +30,8 @@ namespace stepgraph::cli {
 
 namespace {
 
+constexpr const char* kSchema = "stepgraph.evaluation/2";
+
 struct EvaluateArgs {
   std::string dataset, out, json;
   bool noMotion = false;
@@ -32,10 +39,15 @@ struct EvaluateArgs {
 };
 
 std::string fmt(double v, int decimals = 3) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   if (!std::isfinite(v)) return "n/a";
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
+}
+
+std::string percent(double fraction) {
+  return fmt(100.0 * fraction, 0) + " %";
 }
 
 std::string utcNow() {
@@ -45,18 +57,75 @@ std::string utcNow() {
   return buf;
 }
 
-// Which pooled scores are the lowest: equal to 0.5 mm/s (the printed precision) count as tied,
-// so a tie is shown as one rather than won by the first column.
-std::vector<bool> lowest(const std::vector<PooledScore>& pooled) {
-  double min = INFINITY;
-  for (const PooledScore& p : pooled) {
-    if (p.folds > 0 && std::isfinite(p.rmseMps)) min = std::min(min, p.rmseMps);
+std::string transitionName(const std::string& origin, const std::string& target) {
+  return origin + ">" + target;
+}
+
+/// Transitions that have at least one fold, in name order.
+std::vector<std::pair<std::string, std::string>> foldTransitions(const EvaluationResult& r) {
+  std::set<std::pair<std::string, std::string>> pairs;
+  for (const FoldResult& f : r.folds) pairs.insert({f.origin, f.target});
+  return {pairs.begin(), pairs.end()};
+}
+
+FoldSelection only(const std::string& origin, const std::string& target) {
+  FoldSelection s;
+  s.origin = origin;
+  s.target = target;
+  return s;
+}
+
+/// "-3..+2" for a run of aligned steps.
+std::string alignedRange(int first, int last) {
+  auto signedText = [](int v) { return (v > 0 ? "+" : "") + std::to_string(v); };
+  return first == last ? signedText(first) : signedText(first) + ".." + signedText(last);
+}
+
+std::string ratioText(const RatioInterval& r) {
+  return fmt(r.ratio) + " [" + fmt(r.low) + ", " + fmt(r.high) + "]";
+}
+
+/// The ratios the report and the JSON give: the graph against both ramps, the paper's formula
+/// against the step ramp, and the two ramps against each other.
+constexpr std::pair<Predictor, Predictor> kRatios[] = {{Predictor::Endpoint, Predictor::Linear},
+                                                       {Predictor::Endpoint, Predictor::LinearTime},
+                                                       {Predictor::Literal, Predictor::Linear},
+                                                       {Predictor::LinearTime, Predictor::Linear}};
+
+/// Which side of a ratio predicts better, if the interval says so.
+std::string reading(const RatioInterval& r) {
+  if (!std::isfinite(r.ratio)) return "not measurable";
+  if (r.high < 1.0) return std::string(predictorName(r.numerator)) + " predicts better";
+  if (r.low > 1.0) return std::string(predictorName(r.denominator)) + " predicts better";
+  return "no clear difference (the interval holds 1)";
+}
+
+/// The plain reading of a ratio and its interval.
+std::string verdict(const RatioInterval& r) {
+  if (!std::isfinite(r.ratio)) return "not measurable";
+  if (r.high < 1.0) return "the graph is better";
+  if (r.low > 1.0) return "the graph is worse";
+  return "no clear difference (the interval holds 1)";
+}
+
+/// One sentence: does the graph beat this baseline, and by how much.
+std::string verdictSentence(const RatioInterval& r) {
+  const std::string base = predictorName(r.denominator);
+  const std::string interval = "ratio " + fmt(r.ratio) + ", " + percent(r.level) + " interval [" +
+                               fmt(r.low) + ", " + fmt(r.high) + "]";
+  if (!std::isfinite(r.ratio)) return "Against **" + base + "**: nothing to compare.";
+  const double change = std::abs(1.0 - r.ratio);
+  const std::string direction = r.ratio <= 1.0 ? "lower" : "higher";
+  if (r.high < 1.0) {
+    return "Against **" + base + "**: the graph **wins**. Its interior RMSE is " + percent(change) +
+           " lower (" + interval + ").";
   }
-  std::vector<bool> out;
-  for (const PooledScore& p : pooled) {
-    out.push_back(p.folds > 0 && std::isfinite(p.rmseMps) && p.rmseMps <= min + 5e-4);
+  if (r.low > 1.0) {
+    return "Against **" + base + "**: the graph **loses**. Its interior RMSE is " +
+           percent(change) + " higher (" + interval + ").";
   }
-  return out;
+  return "Against **" + base + "**: **no clear winner**. The graph's interior RMSE is " +
+         percent(change) + " " + direction + ", but the interval holds 1 (" + interval + ").";
 }
 
 /// The hand-written part of an existing report: everything from the marker line on. The
@@ -77,371 +146,650 @@ std::string handWrittenPart(const std::string& path) {
   return at == std::string::npos ? std::string() : text.substr(at);
 }
 
-std::string markdown(const EvaluationResult& r, const EvaluationOptions& options,
-                     const EvaluateArgs& args, const io::DatasetLoad& dataset, double seconds) {
+// ---- Markdown sections --------------------------------------------------------------------
+
+struct Report {
+  const EvaluationResult& r;
+  const EvaluationOptions& options;
   std::ostringstream md;
-  const auto& profiles = options.profiles;
-  md << "# Evaluation: synthesised transitions against real ones (leave-one-out)\n\n";
-  md << "Reproduce (from the repository root, after building):\n\n```\n"
-     << args.command << "\n```\n\n";
-  md << "Generated " << utcNow() << " by stepgraph " << STEPGRAPH_VERSION << " in "
-     << fmt(seconds, 1) << " s: " << dataset.takes.size() << " takes loaded ("
-     << dataset.failures.size() << " failed), " << r.analysedTakes
-     << " analysed with their mirrored copies, " << r.folds.size()
-     << " held-out (take, transition) folds.\n\n";
-  md << "## What is measured\n\n"
-        "For every real take that contributes to a measured transition graph, the whole analysis "
-        "is re-run without that take and its mirrored copy (so its graph, bounds and step clips "
-        "are gone), and the same transition is synthesised with the take's own first and last "
-        "kept-step velocities. The synthesised per-step velocity profile is compared with the "
-        "take's real per-step velocities on the aligned steps both have (the key step is 0), as "
-        "an RMSE in m/s. The step count is the synthesis' own choice (nearest neighbour), so it "
-        "can differ from the real take's; only common aligned steps are compared. Velocities "
-        "outside the remaining takes' bounds are clamped (marked *clamped*).\n\n"
-        "- **endpoint**: v(s) = v1 + lambda' (v_mean(s) - v_mean(1)), meets both endpoints.\n"
-        "- **literal**: the paper's equation (1), v(s) = lambda v_mean(s), "
-        "lambda = |v1 - vn| / |v1_mean - vn_mean|.\n"
-        "- **linear**: the straight ramp from v1 to vn (the baseline the paper rejects).\n\n"
-        "Because endpoint and linear both meet the first and last velocity exactly, their "
-        "difference lies entirely in the interior steps; a transition of two or three kept steps "
-        "leaves them little or nothing to differ on.\n\n";
 
-  // Per transition.
-  std::set<std::pair<std::string, std::string>> pairs;
-  for (const FoldResult& f : r.folds) pairs.insert({f.origin, f.target});
-  md << "## Per-step velocity RMSE per transition (m/s, pooled over steps)\n\n";
-  md << "| transition | folds | steps |";
-  for (ProfileKind k : profiles) md << " " << profileKindName(k) << " |";
-  md << " best |\n|---|---:|---:|";
-  for (size_t k = 0; k < profiles.size(); ++k) md << "---:|";
-  md << "---|\n";
-  // One table row of pooled scores: the lowest in bold, ties named together.
-  auto pooledRow = [&](const std::string& label, const std::vector<PooledScore>& pooled) {
-    md << "| " << label << " | " << pooled[0].folds << " | " << pooled[0].steps << " |";
-    const std::vector<bool> best = lowest(pooled);
-    std::string bestNames;
-    for (size_t k = 0; k < pooled.size(); ++k) {
-      md << " " << (best[k] ? "**" : "") << fmt(pooled[k].rmseMps) << (best[k] ? "**" : "") << " |";
-      if (best[k])
-        bestNames += (bestNames.empty() ? "" : " = ") + std::string(profileKindName(profiles[k]));
-    }
-    md << " " << bestNames << " |\n";
-  };
-  auto row = [&](const std::string& label, const std::string& o, const std::string& t) {
-    std::vector<PooledScore> pooled;
-    for (size_t k = 0; k < profiles.size(); ++k) pooled.push_back(poolScores(r.folds, k, o, t));
-    if (pooled.empty() || pooled[0].folds == 0) {
-      md << "| " << label << " | 0 | 0 |";
-      for (size_t k = 0; k < profiles.size(); ++k) md << " n/a |";
-      md << " |\n";
-      return;
-    }
-    pooledRow(label, pooled);
-  };
-  for (const auto& [o, t] : pairs) row(o + ">" + t, o, t);
-  row("**all**", "", "");
-  md << "\nFolds won (lowest RMSE, ties count for each):";
-  for (size_t k = 0; k < profiles.size(); ++k) {
-    const PooledScore p = poolScores(r.folds, k);
-    md << " " << profileKindName(profiles[k]) << " " << p.wins << "/" << p.folds << ";";
+  RatioInterval ratio(Predictor a, Predictor b, const FoldSelection& s = {}) const {
+    return bootstrapRmseRatio(r.folds, a, b, options.bootstrap, s);
   }
-  md << "\n\n";
+  int counted() const {
+    return static_cast<int>(std::count_if(r.folds.begin(), r.folds.end(),
+                                          [](const FoldResult& f) { return f.counted(); }));
+  }
+};
 
-  // The shape alone, without the evaluation's clamping and step-count choice.
-  md << "## The profile's shape alone (m/s, pooled over steps)\n\n"
-        "The same folds, with each profile computed directly on the held-out take's own kept "
-        "aligned steps (those the graph without it covers), from the take's own, unclamped, "
-        "first and last velocity there: no action bounds and no nearest-neighbour step count "
-        "stand between the profile and the take. Only folds with at least 3 such steps count "
-        "(with one or two, endpoint and linear both meet every step by construction). This is "
-        "the fairest test of what the mean graph's shape predicts about an unseen take.\n\n";
-  md << "| transition | folds | steps |";
-  for (ProfileKind k : profiles) md << " " << profileKindName(k) << " |";
-  md << " best |\n|---|---:|---:|";
-  for (size_t k = 0; k < profiles.size(); ++k) md << "---:|";
-  md << "---|\n";
-  auto shapeRow = [&](const std::string& label, const std::string& o, const std::string& t) {
-    std::vector<PooledScore> pooled;
-    for (size_t k = 0; k < profiles.size(); ++k) {
-      pooled.push_back(poolShapeScores(r.folds, k, o, t));
-    }
-    if (pooled.empty() || pooled[0].folds == 0) return;
-    pooledRow(label, pooled);
-  };
-  for (const auto& [o, t] : pairs) shapeRow(o + ">" + t, o, t);
-  shapeRow("**all**", "", "");
-  md << "\n";
-
-  // Per fold.
-  md << "## Per take\n\n| take | transition | real steps | synth steps | v_from -> v_to (m/s) |";
-  for (ProfileKind k : profiles) md << " " << profileKindName(k) << " |";
-  md << " note |\n|---|---|---:|---:|---|";
-  for (size_t k = 0; k < profiles.size(); ++k) md << "---:|";
-  md << "---|\n";
-  for (const FoldResult& f : r.folds) {
-    const int synthSteps = f.scores.empty() ? 0 : f.scores[0].syntheticSteps;
-    md << "| " << f.take << " | " << f.origin << ">" << f.target << " | " << f.realSteps << " | "
-       << (f.scores.empty() ? "-" : std::to_string(synthSteps)) << " | " << fmt(f.vFromMps, 2)
-       << " -> " << fmt(f.vToMps, 2) << " |";
-    for (size_t k = 0; k < profiles.size(); ++k) {
-      md << " " << (k < f.scores.size() && f.scores[k].planned ? fmt(f.scores[k].rmseMps) : "-")
-         << " |";
-    }
-    std::string note = f.note;
-    if (f.derivedGraph) note += (note.empty() ? "" : "; ") + std::string("derived graph");
-    if (f.clamped) note += (note.empty() ? "" : "; ") + std::string("clamped");
-    if (!f.scores.empty() && !f.scores[0].error.empty()) {
-      note += (note.empty() ? "" : "; ") + f.scores[0].error;
-    }
-    md << " " << note << " |\n";
-  }
-
-  // Reading the numbers: facts about the folds that decide how far the RMSEs can be read.
-  {
-    int single = 0, clampedFolds = 0, noGraph = 0, derived = 0;
-    std::set<std::string> missing;
-    for (const FoldResult& f : r.folds) {
-      if (!f.graphAvailable) {
-        ++noGraph;
-        missing.insert(f.origin + ">" + f.target);
-        continue;
-      }
-      if (f.realSteps == 1) ++single;
-      if (f.clamped) ++clampedFolds;
-      if (f.derivedGraph) ++derived;
-    }
-    double worstLiteral = 0.0;
-    std::string worstLiteralFold;
-    for (size_t k = 0; k < profiles.size(); ++k) {
-      if (profiles[k] != ProfileKind::Literal) continue;
-      for (const FoldResult& f : r.folds) {
-        if (k < f.scores.size() && f.scores[k].planned && f.scores[k].rmseMps > worstLiteral) {
-          worstLiteral = f.scores[k].rmseMps;
-          worstLiteralFold = f.take + " (" + f.origin + ">" + f.target + ")";
-        }
-      }
-    }
-    md << "## Reading the numbers\n\n";
-    md << "- " << noGraph << " fold(s) cannot be evaluated: the held-out take was the only capture "
-       << "of its transition, so the table without it has no graph";
-    if (!missing.empty()) {
-      md << " (";
-      bool first = true;
-      for (const auto& m : missing) {
-        md << (first ? "" : ", ") << m;
-        first = false;
-      }
-      md << ")";
-    }
-    md << ".";
-    if (missing.count("walk>run")) {
-      md << " The method's showcase walk>run is among them: one take records it.";
-    }
-    md << "\n";
-    md << "- " << single << " fold(s) keep a single real step (the transition's trimmed window "
-       << "is the key step alone): one step is compared, whose velocity is both the take's v1 "
-       << "and vn, so these folds say little about a profile's shape; where the synthesis "
-       << "also plans a single step, endpoint and linear ask for the same velocity and differ "
-       << "from the take only by the clamping.\n";
-    md << "- " << clampedFolds << " fold(s) had to clamp v1 or vn into the bounds of the "
-       << "remaining takes (the held-out take's own velocities lie outside the other takes' "
-       << "5th-95th percentile range for the action).\n";
-    if (derived) md << "- " << derived << " fold(s) used a derived (inverted) graph.\n";
-    if (!worstLiteralFold.empty()) {
-      md << "- literal's largest RMSE, " << fmt(worstLiteral) << " m/s on " << worstLiteralFold
-         << ", comes from equation (1) itself: it scales the whole graph by lambda = |v1 - vn| "
-            "/ |v1_mean - vn_mean|, which is large where the graph's ends lie close together, "
-            "and it cannot meet both requested velocities (docs/method.md, Synthesis).\n";
-    }
-    md << "\n";
-  }
-
-  // Where the ramp wins.
-  md << "\n## Where the graph loses to the ramp\n\n";
-  size_t endpointIndex = profiles.size(), linearIndex = profiles.size();
-  for (size_t k = 0; k < profiles.size(); ++k) {
-    if (profiles[k] == ProfileKind::Endpoint) endpointIndex = k;
-    if (profiles[k] == ProfileKind::Linear) linearIndex = k;
-  }
-  int losses = 0, compared = 0, ties = 0;
-  std::ostringstream lossRows;
-  if (endpointIndex < profiles.size() && linearIndex < profiles.size()) {
-    for (const FoldResult& f : r.folds) {
-      if (f.scores.size() <= std::max(endpointIndex, linearIndex)) continue;
-      const ProfileScore& e = f.scores[endpointIndex];
-      const ProfileScore& l = f.scores[linearIndex];
-      if (!e.planned || !l.planned || !std::isfinite(e.rmseMps) || !std::isfinite(l.rmseMps))
-        continue;
-      ++compared;
-      if (std::abs(e.rmseMps - l.rmseMps) < 1e-9) {
-        ++ties;
-      } else if (l.rmseMps < e.rmseMps) {
-        ++losses;
-        lossRows << "- " << f.take << " (" << f.origin << ">" << f.target << "): endpoint "
-                 << fmt(e.rmseMps) << " vs linear " << fmt(l.rmseMps) << " m/s over " << f.realSteps
-                 << " real / " << e.syntheticSteps << " synthesised steps\n";
-      }
-    }
-  }
-  md << "The endpoint profile is worse than the ramp on " << losses << " of " << compared
-     << " folds (" << ties
-     << " ties, where the transition has no interior step both "
-        "profiles could differ on):\n\n"
-     << (losses ? lossRows.str() : std::string("- none\n")) << "\n";
-
-  // Motion quality.
-  if (options.synthesiseMotion) {
-    md << "## Motion quality of the synthesised transitions\n\n"
-          "Per fold and profile: achieved velocity (measured on the final motion) against the "
-          "real take, and against the profile's wanted velocity; foot skating per contact after "
-          "the IK foot lock (and before it, in brackets); the largest joint angular-velocity "
-          "jump at a seam against the largest inside the clips; the deepest ground penetration "
-          "of an ankle or toe joint; synthesis time.\n\n"
-          "| take | transition | profile | achieved vs real (m/s) | achieved vs wanted (m/s) | "
-          "skating mean / max cm (before IK) | seam / interior jump (rad/s) | penetration (cm) | "
-          "ms |\n|---|---|---|---:|---:|---|---|---:|---:|\n";
-    // Sums per (transition, profile) and per profile; seam jumps only over motions that have
-    // a seam (one-step motions have none, and averaging in their 0 would flatter the seams).
-    struct Sum {
-      double skate = 0, maxSkate = 0, before = 0, seam = 0, interior = 0, maxPen = 0, ms = 0;
-      int n = 0, withSeams = 0, roughSeams = 0;
-      void add(const ProfileScore& s) {
-        skate += s.skatingMeanCm;
-        maxSkate = std::max(maxSkate, s.skatingMaxCm);
-        before += s.skatingBeforeIkMeanCm;
-        maxPen = std::max(maxPen, s.penetrationMaxCm);
-        ms += s.milliseconds;
-        ++n;
-        if (s.syntheticSteps >= 2) {
-          seam += s.seamJumpRadPs;
-          interior += s.interiorJumpRadPs;
-          ++withSeams;
-          if (s.seamJumpRadPs > s.interiorJumpRadPs) ++roughSeams;
-        }
-      }
-    };
-    std::map<ProfileKind, Sum> sums;
-    std::map<std::pair<std::string, ProfileKind>, Sum> byTransition;
-    for (const FoldResult& f : r.folds) {
-      for (const ProfileScore& s : f.scores) {
-        if (!s.synthesised) continue;
-        md << "| " << f.take << " | " << f.origin << ">" << f.target << " | "
-           << profileKindName(s.kind) << " | " << fmt(s.achievedRmseMps) << " | "
-           << fmt(s.velocityErrorRmseMps) << " | " << fmt(s.skatingMeanCm, 2) << " / "
-           << fmt(s.skatingMaxCm, 2) << " (" << fmt(s.skatingBeforeIkMeanCm, 1) << ") | "
-           << (s.syntheticSteps >= 2 ? fmt(s.seamJumpRadPs, 1) : std::string("no seam")) << " / "
-           << fmt(s.interiorJumpRadPs, 1) << " | " << fmt(s.penetrationMaxCm, 2) << " | "
-           << fmt(s.milliseconds, 1) << " |\n";
-        sums[s.kind].add(s);
-        byTransition[{f.origin + ">" + f.target, s.kind}].add(s);
-      }
-    }
-    md << "\n### Summary per transition and profile\n\n"
-          "Seam and interior jumps are means over the motions with at least one seam; *rough "
-          "seams* counts those whose largest seam jump exceeds the largest jump inside their "
-          "clips.\n\n| transition | profile | motions | with seams | skating mean (cm/contact) | "
-          "largest contact slide (cm) | mean before the foot lock (cm) | seam jump (rad/s) | "
-          "interior jump (rad/s) | rough seams | deepest penetration (cm) | ms per synthesis "
-          "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    auto summaryRow = [&](const std::string& label, ProfileKind k, const Sum& sum) {
-      const double n = sum.n;
-      const double seams = sum.withSeams;
-      md << "| " << label << " | " << profileKindName(k) << " | " << sum.n << " | " << sum.withSeams
-         << " | " << fmt(sum.skate / n, 2) << " | " << fmt(sum.maxSkate, 2) << " | "
-         << fmt(sum.before / n, 1) << " | "
-         << (sum.withSeams ? fmt(sum.seam / seams, 1) : std::string("n/a")) << " | "
-         << (sum.withSeams ? fmt(sum.interior / seams, 1) : std::string("n/a")) << " | "
-         << sum.roughSeams << " | " << fmt(sum.maxPen, 2) << " | " << fmt(sum.ms / n, 1) << " |\n";
-    };
-    for (const auto& [pair, sum] : byTransition) {
-      if (sum.n > 0) summaryRow(pair.first, pair.second, sum);
-    }
-    for (ProfileKind k : profiles) {
-      const auto it = sums.find(k);
-      if (it != sums.end() && it->second.n > 0) summaryRow("**all**", k, it->second);
-    }
-    md << "\nTimes include the first loads of clip sources (resampling, mirroring, contact "
-          "detection), which later syntheses find cached; bench/bench_synth times a synthesis "
-          "from a loaded table.\n\n"
-          "Skating is measured on the contact intervals of the source clips' own contact "
-          "detector, carried through the blend. By the same measure the raw captures slide "
-          "several centimetres per contact (heel strike and toe-off frames at the ends of the "
-          "detector's intervals), which is why the unlocked values are not near zero even for "
-          "real motion. Where the lock leaves a slide, the leg could not reach the locked "
-          "position (the synthesis warns and counts those frames). Penetration is relative to "
-          "the detector's floor, the planted height of the lowest foot joint, so a few "
-          "millimetres below it are normal.\n";
-    std::set<std::string> failures;
-    for (const FoldResult& f : r.folds) {
-      for (const ProfileScore& s : f.scores) {
-        if (!s.error.empty())
-          failures.insert(f.take + " (" + f.origin + ">" + f.target + ", " +
-                          profileKindName(s.kind) + "): " + s.error);
-      }
-    }
-    if (!failures.empty()) {
-      md << "\n### Synthesis failures\n\n";
-      for (const auto& line : failures) md << "- " << line << "\n";
-    }
-  }
-  if (!dataset.failures.empty()) {
-    md << "\n## Takes that did not load\n\n";
-    for (const auto& f : dataset.failures) md << "- " << f.text() << "\n";
-  }
-  return md.str();
+void writeHeader(Report& rep, const EvaluateArgs& args, const io::DatasetLoad& dataset,
+                 double seconds) {
+  const EvaluationResult& r = rep.r;
+  rep.md << "# Evaluation: does the graph predict a real transition better than a ramp?\n\n"
+         << "Leave-one-out over the real captures. Reproduce (from the repository root, after "
+            "building):\n\n```\n"
+         << args.command << "\n```\n\n"
+         << "Generated " << utcNow() << " by stepgraph " << STEPGRAPH_VERSION << " in "
+         << fmt(seconds, 1) << " s: " << dataset.takes.size() << " takes loaded ("
+         << dataset.failures.size() << " failed), " << r.analysedTakes
+         << " analysed with their mirrored copies; " << r.heldOutCaptures
+         << " captures held out one at a time, giving " << r.folds.size()
+         << " folds (capture x transition), of which " << rep.counted()
+         << " are counted (a graph remains without the capture, and the take has at least one "
+            "interior step on it).\n\n";
 }
 
-nlohmann::ordered_json toJson(const EvaluationResult& r) {
-  nlohmann::ordered_json j;
-  j["schema"] = "stepgraph.evaluation/1";
-  j["folds"] = nlohmann::ordered_json::array();
-  auto num = [](double v) {
-    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-  };
-  for (const FoldResult& f : r.folds) {
-    nlohmann::ordered_json fold;
-    fold["take"] = f.take;
-    fold["origin"] = f.origin;
-    fold["target"] = f.target;
-    fold["graph_available"] = f.graphAvailable;
-    fold["derived_graph"] = f.derivedGraph;
-    fold["clamped"] = f.clamped;
-    fold["real_steps"] = f.realSteps;
-    fold["v_from_mps"] = num(f.vFromMps);
-    fold["v_to_mps"] = num(f.vToMps);
-    fold["aligned_steps"] = f.alignedSteps;
-    fold["real_mps"] = f.realMps;
-    fold["note"] = f.note;
-    fold["scores"] = nlohmann::ordered_json::array();
-    for (const ProfileScore& s : f.scores) {
-      nlohmann::ordered_json score;
-      score["profile"] = profileKindName(s.kind);
-      score["planned"] = s.planned;
-      score["wanted_mps"] = nlohmann::ordered_json::array();
-      for (double v : s.wantedMps) score["wanted_mps"].push_back(num(v));
-      score["rmse_mps"] = num(s.rmseMps);
-      score["first_step_error_mps"] = num(s.firstErrorMps);
-      score["last_step_error_mps"] = num(s.lastErrorMps);
-      score["shape_rmse_mps"] = num(s.shapeRmseMps);
-      score["shape_steps"] = s.shapeSteps;
-      score["synthetic_steps"] = s.syntheticSteps;
-      score["synthesised"] = s.synthesised;
-      score["achieved_rmse_mps"] = num(s.achievedRmseMps);
-      score["achieved_vs_wanted_rmse_mps"] = num(s.velocityErrorRmseMps);
-      score["skating_before_ik_mean_cm"] = num(s.skatingBeforeIkMeanCm);
-      score["milliseconds"] = num(s.milliseconds);
-      score["skating_mean_cm"] = num(s.skatingMeanCm);
-      score["skating_max_cm"] = num(s.skatingMaxCm);
-      score["seam_jump_radps"] = num(s.seamJumpRadPs);
-      score["interior_jump_radps"] = num(s.interiorJumpRadPs);
-      score["penetration_max_cm"] = num(s.penetrationMaxCm);
-      score["error"] = s.error;
-      fold["scores"].push_back(score);
+void writeHeadline(Report& rep) {
+  const EvaluationResult& r = rep.r;
+  std::ostringstream& md = rep.md;
+  md << "## Headline\n\n";
+  const RatioInterval vsLinear = rep.ratio(Predictor::Endpoint, Predictor::Linear);
+  const RatioInterval vsTime = rep.ratio(Predictor::Endpoint, Predictor::LinearTime);
+  md << "Does the measured graph (the `endpoint` profile) predict a held-out take's interior "
+        "step velocities better than a straight ramp between the same two end velocities?\n\n"
+     << "- " << verdictSentence(vsLinear) << "\n"
+     << "- " << verdictSentence(vsTime) << "\n\n";
+  md << "Intervals: " << percent(vsLinear.level) << " percentile bootstrap over the "
+     << vsLinear.captures << " counted captures (" << vsLinear.resamples
+     << " resamples drawn with replacement, std::mt19937_64 seed " << vsLinear.seed
+     << "; each drawn capture brings all its folds).\n\n";
+  md << "| predictor | interior RMSE (m/s) | interior steps | folds | captures |\n"
+        "|---|---:|---:|---:|---:|\n";
+  for (Predictor p : kPredictors) {
+    const PooledScore s = poolInterior(r.folds, p);
+    md << "| " << predictorName(p) << " | " << fmt(s.rmseMps) << " | " << s.steps << " | "
+       << s.folds << " | " << s.captures << " |\n";
+  }
+  md << "\n| ratio of interior RMSEs | ratio [" << percent(vsLinear.level)
+     << " interval] | reading |\n|---|---|---|\n";
+  for (const auto& [a, b] : kRatios) {
+    const RatioInterval ri = rep.ratio(a, b);
+    md << "| " << predictorName(a) << " / " << predictorName(b) << " | " << ratioText(ri) << " | "
+       << reading(ri) << " |\n";
+  }
+  md << "\n";
+}
+
+void writeMethod(Report& rep) {
+  rep.md << "## How it is measured\n\n"
+            "- **Folds.** For every capture (a take and its mirrored copy: one performance) that "
+            "has a transition window, the analysis is re-assembled without it: graphs, their "
+            "trim windows, the per-action velocity bounds and the step clips all come from the "
+            "other captures. Steps are detected once per take; a take's steps do not depend on "
+            "other takes, so this equals re-running the analysis without the capture (a test "
+            "checks it on these takes). One fold per (capture, transition of it).\n"
+            "- **Compared steps.** The held-out take's transition window is aligned on its own key "
+            "step (the Table I extreme) and trimmed to the *fold* graph's window; the kept steps "
+            "the fold graph has a point on are compared with the graph at the **same aligned "
+            "index** (key step = 0).\n"
+            "- **Request.** v1 and vn are the take's velocities at its first and last compared "
+            "step, each clamped into the velocity bounds of the action *its own step* is "
+            "classified as (the bounds rebuilt without the capture), as the synthesis' guard "
+            "would; a class without bounds is left unclamped.\n"
+            "- **Score.** Every predictor meets or nearly meets the two end steps, so they are "
+            "left out: the RMSE is over the **interior steps** only, pooled over folds (the root "
+            "of the summed squared errors over the summed steps). A fold counts when it has at "
+            "least one interior step (three or more compared steps).\n"
+            "- **Predictors**, each from the same v1, vn and the fold graph's points on the "
+            "compared steps:\n"
+            "  - `endpoint`: v(s) = v1 + lambda' (m(s) - m(1)), lambda' = (vn - v1) / (m(n) - "
+            "m(1)): the graph's shape through both ends (the synthesis' default; an offset form "
+            "where the graph's ends are within 0.05 m/s).\n"
+            "  - `literal`: the paper's equation (1), v(s) = lambda m(s), lambda = |v1 - vn| / "
+            "|m(1) - m(n)|.\n"
+            "  - `linear`: the straight ramp from v1 to vn over the step index (the baseline the "
+            "paper rejects).\n"
+            "  - `linear_time`: the straight ramp over elapsed time: each step gets the ramp's "
+            "value at its midpoint, the steps lasting the fold graph's mean step durations.\n"
+            "- **Ratio.** RMSE(graph) / RMSE(ramp) over the same interior steps: below 1 the "
+            "graph predicts better. Its interval resamples captures, not folds or steps, since "
+            "the folds of one capture (and its mirror) are not independent evidence.\n\n";
+}
+
+void writePerTransition(Report& rep) {
+  const EvaluationResult& r = rep.r;
+  std::ostringstream& md = rep.md;
+  md << "## Per transition (interior RMSE, m/s)\n\n"
+        "Intervals from few captures are wide and, with two or three, little more than the "
+        "range of their folds.\n\n"
+        "| transition | counted folds | captures | interior steps |";
+  for (Predictor p : kPredictors) md << " " << predictorName(p) << " |";
+  md << " endpoint / linear | endpoint / linear_time | lowest |\n|---|---:|---:|---:|";
+  for (size_t k = 0; k < std::size(kPredictors); ++k) md << "---:|";
+  md << "---|---|---|\n";
+  auto row = [&](const std::string& label, const FoldSelection& s) {
+    std::vector<PooledScore> pooled;
+    for (Predictor p : kPredictors) pooled.push_back(poolInterior(r.folds, p, s));
+    if (pooled[0].folds == 0) return;
+    double best = INFINITY;
+    for (const PooledScore& p : pooled) best = std::min(best, p.rmseMps);
+    md << "| " << label << " | " << pooled[0].folds << " | " << pooled[0].captures << " | "
+       << pooled[0].steps << " |";
+    std::string bestNames;
+    for (size_t k = 0; k < pooled.size(); ++k) {
+      // Equal as printed counts as tied (named together): a table must not bold one of two
+      // equal numbers.
+      const bool isBest = fmt(pooled[k].rmseMps) == fmt(best);
+      md << " " << (isBest ? "**" : "") << fmt(pooled[k].rmseMps) << (isBest ? "**" : "") << " |";
+      if (isBest)
+        bestNames += (bestNames.empty() ? "" : " = ") + std::string(predictorName(kPredictors[k]));
     }
-    j["folds"].push_back(fold);
+    md << " " << ratioText(rep.ratio(Predictor::Endpoint, Predictor::Linear, s)) << " | "
+       << ratioText(rep.ratio(Predictor::Endpoint, Predictor::LinearTime, s)) << " | " << bestNames
+       << " |\n";
+  };
+  for (const auto& [o, t] : foldTransitions(r)) row(transitionName(o, t), only(o, t));
+  row("**all**", {});
+  md << "\n";
+}
+
+void writeFoldWins(Report& rep) {
+  std::ostringstream& md = rep.md;
+  md << "## Fold by fold\n\n"
+        "Counted folds where the graph's interior RMSE is lower, higher, or within 0.5 mm/s "
+        "of the baseline's:\n\n"
+        "| baseline | graph lower | graph higher | tied |\n|---|---:|---:|---:|\n";
+  for (Predictor b : {Predictor::Linear, Predictor::LinearTime, Predictor::Literal}) {
+    const FoldComparison c = compareFolds(rep.r.folds, Predictor::Endpoint, b);
+    md << "| " << predictorName(b) << " | " << c.better << " | " << c.worse << " | " << c.tied
+       << " |\n";
+  }
+  md << "\n";
+}
+
+// Bends of the counted folds of one transition, from the unclamped endpoints (shape alone):
+// the take's own (real minus its ramp) and the graph's (endpoint minus ramp).
+struct Bends {
+  double take2 = 0.0, graph2 = 0.0, cross = 0.0;
+  int steps = 0;
+  int partial = 0;  ///< steps whose graph mean rests on only some of the graph's captures
+  double takeRms() const { return steps ? std::sqrt(take2 / steps) : NAN; }
+  double graphRms() const { return steps ? std::sqrt(graph2 / steps) : NAN; }
+  double cosine() const {
+    return take2 > 0 && graph2 > 0 ? cross / std::sqrt(take2 * graph2) : NAN;
+  }
+};
+
+Bends foldBends(const std::vector<FoldResult>& folds, const FoldSelection& s) {
+  Bends b;
+  for (const FoldResult& f : folds) {
+    if (!f.counted() || !s.accepts(f)) continue;
+    const PredictorScore* e = f.score(Predictor::Endpoint);
+    const PredictorScore* l = f.score(Predictor::Linear);
+    if (e == nullptr || l == nullptr) continue;
+    for (size_t i = 1; i + 1 < f.realMps.size(); ++i) {
+      const double take = f.realMps[i] - l->predictedUnclampedMps[i];
+      const double graph = e->predictedUnclampedMps[i] - l->predictedUnclampedMps[i];
+      b.take2 += take * take;
+      b.graph2 += graph * graph;
+      b.cross += take * graph;
+      ++b.steps;
+      if (i < f.graphCaptureCounts.size() &&
+          f.graphCaptureCounts[i] < static_cast<int>(f.graphCaptures.size()))
+        ++b.partial;
+    }
+  }
+  return b;
+}
+
+void writeWhy(Report& rep) {
+  const EvaluationResult& r = rep.r;
+  std::ostringstream& md = rep.md;
+  md << "## Why: the shape the graph adds, against the shape a take has\n\n"
+        "Over the counted folds' interior steps, from the take's own unclamped end velocities "
+        "(shape alone): the **take's bend** is how far the real take departs from its straight "
+        "ramp (the ramp's whole error), the **graph's bend** how far the endpoint profile "
+        "departs from that ramp (what the graph changes), and the **cosine** between the two "
+        "says whether the graph bends the way the take does (1: same direction, 0: unrelated, "
+        "-1: opposite). The graph beats the ramp on these steps exactly when the cosine "
+        "exceeds half the ratio graph bend / take bend. *Partial means*: interior steps where "
+        "the fold graph's mean averages only some of its captures (the others' windows do not "
+        "reach the step), so neighbouring means may average different captures.\n\n"
+        "| transition | interior steps | partial means | take's bend RMS (m/s) | graph's bend RMS "
+        "(m/s) | cosine | needed to win | endpoint / linear, unclamped |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  auto row = [&](const std::string& label, const FoldSelection& s) {
+    const Bends b = foldBends(r.folds, s);
+    if (b.steps == 0) return;
+    FoldSelection u = s;
+    u.unclamped = true;
+    const PooledScore e = poolInterior(r.folds, Predictor::Endpoint, u);
+    const PooledScore l = poolInterior(r.folds, Predictor::Linear, u);
+    md << "| " << label << " | " << b.steps << " | " << b.partial << " | " << fmt(b.takeRms())
+       << " | " << fmt(b.graphRms()) << " | " << fmt(b.cosine(), 2) << " | "
+       << fmt(b.takeRms() > 0 ? 0.5 * b.graphRms() / b.takeRms() : NAN, 2) << " | "
+       << fmt(l.rmseMps > 0 ? e.rmseMps / l.rmseMps : NAN) << " |\n";
+  };
+  for (const auto& [o, t] : foldTransitions(r)) row(transitionName(o, t), only(o, t));
+  row("**all**", {});
+  md << "\nThe whole data's measured graphs: how far each mean curve bends away from the chord "
+        "between its end steps, against the standard deviation across captures at the same "
+        "interior steps (a curve that bends less than captures scatter carries little shape "
+        "a single take can be predicted by), and the range of its mean step durations (what "
+        "separates `linear_time` from `linear`).\n\n"
+        "| graph | captures | aligned steps | bend RMS (m/s) | spread RMS (m/s) | duration range "
+        "(s) |\n|---|---:|---:|---:|---:|---:|\n";
+  for (const TransitionShape& s : r.shapes) {
+    md << "| " << transitionName(s.origin, s.target) << " | " << s.captures << " | " << s.points
+       << " | " << fmt(s.bendRmsMps) << " | " << fmt(s.spreadRmsMps) << " | "
+       << fmt(s.meanDurationRangeS) << " |\n";
+  }
+  md << "\n";
+}
+
+void writeRobustness(Report& rep) {
+  std::ostringstream& md = rep.md;
+  md << "## Robustness\n\n"
+        "The headline ratios again, with the request left unclamped (the take's own end "
+        "velocities), and with folds on a derived (inverted) graph left out.\n\n"
+        "| folds | counted | endpoint / linear | endpoint / linear_time |\n|---|---:|---|---|\n";
+  FoldSelection unclamped;
+  unclamped.unclamped = true;
+  FoldSelection measured;
+  measured.measuredOnly = true;
+  const std::vector<std::pair<std::string, FoldSelection>> rows = {
+      {"as the headline", FoldSelection{}},
+      {"request unclamped", unclamped},
+      {"measured graphs only", measured}};
+  for (const auto& [label, s] : rows) {
+    const RatioInterval a = rep.ratio(Predictor::Endpoint, Predictor::Linear, s);
+    const RatioInterval b = rep.ratio(Predictor::Endpoint, Predictor::LinearTime, s);
+    md << "| " << label << " | " << a.folds << " | " << ratioText(a) << " | " << ratioText(b)
+       << " |\n";
+  }
+  md << "\n";
+}
+
+std::string foldNote(const FoldResult& f) {
+  std::vector<std::string> parts;
+  if (!f.note.empty()) parts.push_back(f.note);
+  if (f.graphAvailable && !f.alignedSteps.empty() && f.interiorSteps() == 0) {
+    parts.push_back("no interior step");
+  }
+  if (f.derivedGraph) parts.push_back("derived graph");
+  auto clampNote = [&](const char* which, const ClampedVelocity& c, double real) {
+    if (c.clamped) {
+      parts.push_back(std::string(which) + " clamped into " + c.action + " [" + fmt(c.minMps, 2) +
+                      ", " + fmt(c.maxMps, 2) + "] from " + fmt(real, 2));
+    } else if (c.unchecked && !c.action.empty()) {
+      parts.push_back(std::string(which) + ": no bounds for " + c.action);
+    }
+  };
+  if (f.graphAvailable && !f.alignedSteps.empty()) {
+    clampNote("v1", f.from, f.vFromMps);
+    clampNote("vn", f.to, f.vToMps);
+  }
+  if (f.trimmedSteps > 0) parts.push_back(std::to_string(f.trimmedSteps) + " trimmed");
+  if (f.uncoveredSteps > 0) parts.push_back(std::to_string(f.uncoveredSteps) + " off the graph");
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : "; ") + p;
+  return out;
+}
+
+void writePerFold(Report& rep) {
+  std::ostringstream& md = rep.md;
+  md << "## Per fold\n\n"
+        "*Fold graph*: captures left in the graph without the held-out one, and its trim "
+        "window (steps before / after the key). *Compared*: the take's aligned steps on it. "
+        "RMSEs are over the interior steps. *NN*: the aligned window the synthesis' nearest "
+        "neighbour would choose for this target velocity (= when it matches the compared "
+        "steps).\n\n"
+        "| take | transition | fold graph | compared | interior | request v1 -> vn (m/s) |";
+  for (Predictor p : kPredictors) md << " " << predictorName(p) << " |";
+  md << " NN | note |\n|---|---|---|---|---:|---|";
+  for (size_t k = 0; k < std::size(kPredictors); ++k) md << "---:|";
+  md << "---|---|\n";
+  for (const FoldResult& f : rep.r.folds) {
+    md << "| " << f.take << " | " << transitionName(f.origin, f.target) << " | ";
+    if (f.graphAvailable) {
+      md << f.graphCaptures.size() << ", -" << f.graphStepsBefore << "/+" << f.graphStepsAfter;
+    } else {
+      md << "-";
+    }
+    md << " | "
+       << (f.alignedSteps.empty() ? std::string("-")
+                                  : alignedRange(f.alignedSteps.front(), f.alignedSteps.back()))
+       << " | " << f.interiorSteps() << " | "
+       << (f.alignedSteps.empty() ? std::string("-")
+                                  : fmt(f.from.speedMps, 2) + " -> " + fmt(f.to.speedMps, 2))
+       << " |";
+    for (Predictor p : kPredictors) {
+      const PredictorScore* s = f.score(p);
+      md << " " << (s != nullptr && f.counted() ? fmt(s->interiorRmseMps) : std::string("-"))
+         << " |";
+    }
+    std::string nn = "-";
+    if (f.graphAvailable && !f.alignedSteps.empty()) {
+      const bool same = f.nearestFirstAligned == f.alignedSteps.front() &&
+                        f.nearestLastAligned == f.alignedSteps.back();
+      nn = same ? "=" : alignedRange(f.nearestFirstAligned, f.nearestLastAligned);
+    }
+    md << " " << nn << " | " << foldNote(f) << " |\n";
+  }
+  md << "\n";
+}
+
+void writeNotCounted(Report& rep) {
+  const EvaluationResult& r = rep.r;
+  std::ostringstream& md = rep.md;
+  std::map<std::string, std::vector<std::string>> noGraph, noInterior;
+  int clampedFolds = 0, clampedCounted = 0, nnSame = 0, nnFolds = 0;
+  for (const FoldResult& f : r.folds) {
+    const std::string pair = transitionName(f.origin, f.target);
+    if (!f.graphAvailable) {
+      noGraph[pair].push_back(f.take);
+    } else if (f.interiorSteps() == 0) {
+      noInterior[pair].push_back(f.take);
+    }
+    if (f.graphAvailable && !f.alignedSteps.empty()) {
+      if (f.clamped()) ++clampedFolds;
+      if (f.clamped() && f.counted()) ++clampedCounted;
+      ++nnFolds;
+      if (f.nearestFirstAligned == f.alignedSteps.front() &&
+          f.nearestLastAligned == f.alignedSteps.back())
+        ++nnSame;
+    }
+  }
+  auto list = [&](const std::map<std::string, std::vector<std::string>>& m) {
+    int n = 0;
+    std::string text;
+    for (const auto& [pair, takes] : m) {
+      n += static_cast<int>(takes.size());
+      text += (text.empty() ? "" : "; ") + pair + " x" + std::to_string(takes.size());
+    }
+    return std::to_string(n) + (text.empty() ? "" : " (" + text + ")");
+  };
+  md << "## Folds not counted, and other facts\n\n"
+     << "- No graph without the capture (it was the only one of its transition): " << list(noGraph)
+     << ".\n"
+     << "- Fewer than three compared steps, so no interior step: " << list(noInterior)
+     << ". Every predictor gives the same velocity on such a fold, so it cannot tell them "
+        "apart.\n"
+     << "- Clamped request (an end velocity outside its own step class's bounds without the "
+        "capture): "
+     << clampedFolds << " folds, " << clampedCounted << " of them counted.\n"
+     << "- The synthesis' nearest-neighbour step window equals the compared steps on " << nnSame
+     << " of " << nnFolds
+     << " folds. The profiles above are computed on the compared steps, so the step count "
+        "does not enter the comparison; motion synthesis (below) uses its own.\n\n";
+}
+
+void writeMotion(Report& rep) {
+  const EvaluationResult& r = rep.r;
+  std::ostringstream& md = rep.md;
+  md << "## Motion quality of the synthesised transitions\n\n"
+        "Each fold's request, synthesised from the table without the capture with the endpoint, "
+        "literal and linear profiles and the synthesis' own step count. Per transition and "
+        "profile: achieved velocity against the real take on the aligned steps both have; "
+        "foot skating per contact after the IK foot lock and before it; the largest joint "
+        "angular-velocity jump at a seam against the largest inside the clips (means over "
+        "motions with a seam; *rough seams* counts those whose seam jump exceeds their "
+        "interior jump); the deepest ground penetration; time per synthesis. Per-fold values "
+        "are in the JSON.\n\n"
+        "| transition | profile | motions | with seams | achieved vs real (m/s) | skating mean "
+        "(cm/contact) | largest slide (cm) | before the foot lock (cm) | seam jump (rad/s) | "
+        "interior jump (rad/s) | rough seams | deepest penetration (cm) | ms |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  struct Sum {
+    double achieved2 = 0, skate = 0, maxSkate = 0, before = 0, seam = 0, interior = 0, maxPen = 0,
+           ms = 0;
+    int n = 0, achievedN = 0, withSeams = 0, roughSeams = 0;
+    void add(const MotionScore& s) {
+      if (std::isfinite(s.achievedRmseMps)) {
+        achieved2 += s.achievedRmseMps * s.achievedRmseMps;
+        ++achievedN;
+      }
+      skate += s.skatingMeanCm;
+      maxSkate = std::max(maxSkate, s.skatingMaxCm);
+      before += s.skatingBeforeIkMeanCm;
+      maxPen = std::max(maxPen, s.penetrationMaxCm);
+      ms += s.milliseconds;
+      ++n;
+      // One-step motions have no seam: averaging in their 0 would flatter the seams.
+      if (s.syntheticSteps >= 2) {
+        seam += s.seamJumpRadPs;
+        interior += s.interiorJumpRadPs;
+        ++withSeams;
+        if (s.seamJumpRadPs > s.interiorJumpRadPs) ++roughSeams;
+      }
+    }
+  };
+  std::map<std::pair<std::string, ProfileKind>, Sum> byTransition;
+  std::map<ProfileKind, Sum> all;
+  std::set<std::string> failures;
+  int labelClamped = 0;
+  for (const FoldResult& f : r.folds) {
+    for (const MotionScore& s : f.motion) {
+      if (!s.error.empty()) {
+        failures.insert(f.take + " (" + transitionName(f.origin, f.target) + ", " +
+                        profileKindName(s.kind) + "): " + s.error);
+      }
+      if (!s.synthesised) continue;
+      if (s.labelClamped && s.kind == ProfileKind::Endpoint) ++labelClamped;
+      byTransition[{transitionName(f.origin, f.target), s.kind}].add(s);
+      all[s.kind].add(s);
+    }
+  }
+  auto row = [&](const std::string& label, ProfileKind k, const Sum& s) {
+    const double n = s.n, seams = s.withSeams;
+    md << "| " << label << " | " << profileKindName(k) << " | " << s.n << " | " << s.withSeams
+       << " | " << fmt(s.achievedN ? std::sqrt(s.achieved2 / s.achievedN) : NAN) << " | "
+       << fmt(s.skate / n, 2) << " | " << fmt(s.maxSkate, 2) << " | " << fmt(s.before / n, 1)
+       << " | " << (s.withSeams ? fmt(s.seam / seams, 1) : std::string("n/a")) << " | "
+       << (s.withSeams ? fmt(s.interior / seams, 1) : std::string("n/a")) << " | " << s.roughSeams
+       << " | " << fmt(s.maxPen, 2) << " | " << fmt(s.ms / n, 1) << " |\n";
+  };
+  for (const auto& [key, sum] : byTransition) row(key.first, key.second, sum);
+  for (const auto& [kind, sum] : all) row("**all**", kind, sum);
+  md << "\n*Achieved vs real* is the root mean square of the per-motion RMSEs. " << labelClamped
+     << " endpoint motions had their request clamped again by the synthesis' own validation, "
+        "which checks the origin and target labels' bounds rather than each step's class. "
+        "Skating is measured on the contact intervals of the source clips' own contact "
+        "detector, carried through the blend; raw captures slide several centimetres per "
+        "contact by the same measure (heel strike and toe-off frames at the ends of the "
+        "intervals). Penetration is relative to the detector's floor, so a few millimetres "
+        "are normal. Times include the first loads of clip sources, which later syntheses "
+        "find cached.\n";
+  if (!failures.empty()) {
+    md << "\n### Synthesis failures\n\n";
+    for (const auto& line : failures) md << "- " << line << "\n";
+  }
+  md << "\n";
+}
+
+void writeJsonFields(Report& rep) {
+  rep.md << "## JSON output (`--json`, schema `" << kSchema
+         << "`)\n\n"
+            "- `schema`; `design`: `score` (`interior_rmse`), `clamp` (`step_class`), "
+            "`bootstrap` {`unit`: `capture`, `resamples`, `seed`, `level`}; `predictors`: names "
+            "in column order.\n"
+            "- `headline`: per predictor {`rmse_mps`, `steps`, `folds`, `captures`} pooled over "
+            "the counted folds' interior steps; `ratios`: [{`numerator`, `denominator`, `ratio`, "
+            "`low`, `high`, `captures`, `folds`, `steps`}] for endpoint/linear, "
+            "endpoint/linear_time, literal/linear and linear_time/linear; `per_transition`: the "
+            "same per transition {`origin`, `target`, `headline`, `ratios`}.\n"
+            "- `folds[]`: `take` (the held-out capture), `participant`, `origin`, `target`, "
+            "`window` (index of the take's transition), `counted`, `graph_available`, "
+            "`derived_graph`, `graph_captures` (captures in the fold graph, never the held-out "
+            "one), `graph_clips`, `graph_steps_before` / `graph_steps_after` (its trim window), "
+            "`window_steps`, `key_step_index`, `trimmed_steps`, `uncovered_steps`, "
+            "`aligned_steps` (the compared steps), `real_mps`, `step_classes`, `graph_mean_mps`, "
+            "`graph_mean_duration_s`, `graph_captures_per_step` (all per compared step), "
+            "`interior_steps`, `v_from_mps` / "
+            "`v_to_mps` (real), `request_from` / `request_to` {`mps`, `class`, `clamped`, "
+            "`unchecked`, `min_mps`, `max_mps`}, `nearest_neighbour` {`first_aligned`, "
+            "`last_aligned`, `take`}, `predictors[]` {`name`, `predicted_mps`, "
+            "`predicted_unclamped_mps` (per compared step), `interior_rmse_mps`, "
+            "`interior_unclamped_rmse_mps`, `rmse_mps` (all compared steps)}, `motion[]` "
+            "{`profile`, `synthesised`, `error`, `synthetic_steps`, `label_clamped`, "
+            "`achieved_rmse_mps`, `achieved_vs_wanted_rmse_mps`, `skating_mean_cm`, "
+            "`skating_max_cm`, `skating_before_ik_mean_cm`, `seam_jump_radps`, "
+            "`interior_jump_radps`, `penetration_max_cm`, `milliseconds`}, `note`.\n"
+            "- Numbers that do not exist (an RMSE without interior steps) are `null`.\n\n";
+}
+
+std::string markdown(const EvaluationResult& r, const EvaluationOptions& options,
+                     const EvaluateArgs& args, const io::DatasetLoad& dataset, double seconds) {
+  Report rep{r, options, {}};
+  writeHeader(rep, args, dataset, seconds);
+  writeHeadline(rep);
+  writeMethod(rep);
+  writePerTransition(rep);
+  writeFoldWins(rep);
+  writeWhy(rep);
+  writeRobustness(rep);
+  writePerFold(rep);
+  writeNotCounted(rep);
+  if (options.synthesiseMotion) writeMotion(rep);
+  writeJsonFields(rep);
+  if (!dataset.failures.empty()) {
+    rep.md << "## Takes that did not load\n\n";
+    for (const auto& f : dataset.failures) rep.md << "- " << f.text() << "\n";
+    rep.md << "\n";
+  }
+  return rep.md.str();
+}
+
+// ---- JSON ---------------------------------------------------------------------------------
+
+using Json = nlohmann::ordered_json;
+
+Json num(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+Json numbers(const std::vector<double>& values) {
+  Json out = Json::array();
+  for (double v : values) out.push_back(num(v));
+  return out;
+}
+
+Json clampedJson(const ClampedVelocity& c) {
+  Json j;
+  j["mps"] = num(c.speedMps);
+  j["class"] = c.action;
+  j["clamped"] = c.clamped;
+  j["unchecked"] = c.unchecked;
+  j["min_mps"] = num(c.minMps);
+  j["max_mps"] = num(c.maxMps);
+  return j;
+}
+
+Json summaryJson(const EvaluationResult& r, const EvaluationOptions& options,
+                 const FoldSelection& s) {
+  Json j;
+  j["headline"] = Json::object();
+  for (Predictor p : kPredictors) {
+    const PooledScore pooled = poolInterior(r.folds, p, s);
+    j["headline"][predictorName(p)] = {{"rmse_mps", num(pooled.rmseMps)},
+                                       {"steps", pooled.steps},
+                                       {"folds", pooled.folds},
+                                       {"captures", pooled.captures}};
+  }
+  j["ratios"] = Json::array();
+  for (const auto& [a, b] : kRatios) {
+    const RatioInterval ri = bootstrapRmseRatio(r.folds, a, b, options.bootstrap, s);
+    j["ratios"].push_back({{"numerator", predictorName(a)},
+                           {"denominator", predictorName(b)},
+                           {"ratio", num(ri.ratio)},
+                           {"low", num(ri.low)},
+                           {"high", num(ri.high)},
+                           {"captures", ri.captures},
+                           {"folds", ri.folds},
+                           {"steps", ri.steps}});
   }
   return j;
 }
+
+Json foldJson(const FoldResult& f) {
+  Json j;
+  j["take"] = f.take;
+  j["participant"] = f.participant;
+  j["origin"] = f.origin;
+  j["target"] = f.target;
+  j["window"] = f.window;
+  j["counted"] = f.counted();
+  j["graph_available"] = f.graphAvailable;
+  j["derived_graph"] = f.derivedGraph;
+  j["graph_captures"] = f.graphCaptures;
+  j["graph_clips"] = f.graphClips;
+  j["graph_steps_before"] = f.graphStepsBefore;
+  j["graph_steps_after"] = f.graphStepsAfter;
+  j["window_steps"] = f.windowSteps;
+  j["key_step_index"] = f.keyStepIndex;
+  j["trimmed_steps"] = f.trimmedSteps;
+  j["uncovered_steps"] = f.uncoveredSteps;
+  j["aligned_steps"] = f.alignedSteps;
+  j["real_mps"] = numbers(f.realMps);
+  j["step_classes"] = f.stepClasses;
+  j["graph_mean_mps"] = numbers(f.graphMeanMps);
+  j["graph_mean_duration_s"] = numbers(f.graphMeanDurationS);
+  j["graph_captures_per_step"] = f.graphCaptureCounts;
+  j["interior_steps"] = f.interiorSteps();
+  j["v_from_mps"] = num(f.vFromMps);
+  j["v_to_mps"] = num(f.vToMps);
+  j["request_from"] = clampedJson(f.from);
+  j["request_to"] = clampedJson(f.to);
+  j["nearest_neighbour"] = {{"first_aligned", f.nearestFirstAligned},
+                            {"last_aligned", f.nearestLastAligned},
+                            {"take", f.nearestTake}};
+  j["predictors"] = Json::array();
+  for (const PredictorScore& s : f.predictors) {
+    j["predictors"].push_back({{"name", predictorName(s.predictor)},
+                               {"predicted_mps", numbers(s.predictedMps)},
+                               {"predicted_unclamped_mps", numbers(s.predictedUnclampedMps)},
+                               {"interior_rmse_mps", num(s.interiorRmseMps)},
+                               {"interior_unclamped_rmse_mps", num(s.interiorUnclampedRmseMps)},
+                               {"rmse_mps", num(s.rmseMps)}});
+  }
+  j["motion"] = Json::array();
+  for (const MotionScore& s : f.motion) {
+    j["motion"].push_back({{"profile", profileKindName(s.kind)},
+                           {"synthesised", s.synthesised},
+                           {"error", s.error},
+                           {"synthetic_steps", s.syntheticSteps},
+                           {"label_clamped", s.labelClamped},
+                           {"achieved_rmse_mps", num(s.achievedRmseMps)},
+                           {"achieved_vs_wanted_rmse_mps", num(s.velocityErrorRmseMps)},
+                           {"skating_mean_cm", num(s.skatingMeanCm)},
+                           {"skating_max_cm", num(s.skatingMaxCm)},
+                           {"skating_before_ik_mean_cm", num(s.skatingBeforeIkMeanCm)},
+                           {"seam_jump_radps", num(s.seamJumpRadPs)},
+                           {"interior_jump_radps", num(s.interiorJumpRadPs)},
+                           {"penetration_max_cm", num(s.penetrationMaxCm)},
+                           {"milliseconds", num(s.milliseconds)}});
+  }
+  j["note"] = f.note;
+  return j;
+}
+
+Json toJson(const EvaluationResult& r, const EvaluationOptions& options) {
+  Json j;
+  j["schema"] = kSchema;
+  j["design"] = {{"score", "interior_rmse"},
+                 {"clamp", "step_class"},
+                 {"bootstrap",
+                  {{"unit", "capture"},
+                   {"resamples", options.bootstrap.resamples},
+                   {"seed", options.bootstrap.seed},
+                   {"level", options.bootstrap.level}}}};
+  j["predictors"] = Json::array();
+  for (Predictor p : kPredictors) j["predictors"].push_back(predictorName(p));
+  const Json all = summaryJson(r, options, {});
+  j["headline"] = all["headline"];
+  j["ratios"] = all["ratios"];
+  j["per_transition"] = Json::array();
+  for (const auto& [o, t] : foldTransitions(r)) {
+    Json pt = summaryJson(r, options, only(o, t));
+    j["per_transition"].push_back(
+        {{"origin", o}, {"target", t}, {"headline", pt["headline"]}, {"ratios", pt["ratios"]}});
+  }
+  j["folds"] = Json::array();
+  for (const FoldResult& f : r.folds) j["folds"].push_back(foldJson(f));
+  return j;
+}
+
+// ---- The command --------------------------------------------------------------------------
 
 int runEvaluate(const EvaluateArgs& args) {
   const auto start = std::chrono::steady_clock::now();
@@ -453,12 +801,15 @@ int runEvaluate(const EvaluateArgs& args) {
     return 1;
   }
   for (const auto& f : dataset.failures) std::cerr << "warning: " << f.text() << "\n";
+  if (dataset.takes.empty()) {
+    std::cerr << "stepgraph evaluate: " << args.dataset << " holds no take that loaded\n";
+    return 1;
+  }
   EvaluationOptions options;
   options.synthesiseMotion = !args.noMotion;
   const bool tty = ::isatty(2);
   options.progress = [tty](int done, int total) {
-    if (tty)
-      std::cerr << "\revaluating: " << done << "/" << total << " held-out takes" << std::flush;
+    if (tty) std::cerr << "\revaluating: " << done << "/" << total << " captures" << std::flush;
   };
   io::DatasetClipProvider clips(dataset.takes, options.analysis);
   EvaluationResult result;
@@ -471,30 +822,35 @@ int runEvaluate(const EvaluateArgs& args) {
   if (tty) std::cerr << "\n";
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  int evaluated = 0;
-  for (const FoldResult& f : result.folds) {
-    if (!f.scores.empty() && f.scores[0].planned) ++evaluated;
-  }
   try {
     const std::string kept = handWrittenPart(args.out);
     io::writeFileAtomic(args.out,
-                        markdown(result, options, args, dataset, seconds) + "\n" +
+                        markdown(result, options, args, dataset, seconds) +
                             (kept.empty() ? std::string(kHandWrittenMarker) + "\n" : kept));
-    if (!args.json.empty()) io::writeFileAtomic(args.json, toJson(result).dump(2) + "\n");
+    if (!args.json.empty()) {
+      io::writeFileAtomic(args.json, toJson(result, options).dump(2) + "\n");
+    }
   } catch (const std::exception& e) {
     std::cerr << "stepgraph evaluate: " << e.what() << "\n";
     return 1;
   }
-  std::cout << "evaluated " << evaluated << " of " << result.folds.size()
-            << " held-out transitions in " << fmt(seconds, 1) << " s; wrote " << args.out
-            << (args.json.empty() ? "" : " and " + args.json) << "\n";
-  for (size_t k = 0; k < options.profiles.size(); ++k) {
-    const PooledScore p = poolScores(result.folds, k);
-    std::cout << "  " << profileKindName(options.profiles[k]) << ": RMSE " << fmt(p.rmseMps)
-              << " m/s over " << p.steps << " steps, best on " << p.wins << "/" << p.folds
-              << " folds\n";
+  const int counted = static_cast<int>(std::count_if(
+      result.folds.begin(), result.folds.end(), [](const FoldResult& f) { return f.counted(); }));
+  std::cout << "counted " << counted << " of " << result.folds.size() << " folds ("
+            << result.heldOutCaptures << " captures) in " << fmt(seconds, 1) << " s; wrote "
+            << args.out << (args.json.empty() ? "" : " and " + args.json) << "\n";
+  for (Predictor p : kPredictors) {
+    const PooledScore s = poolInterior(result.folds, p);
+    std::cout << "  " << predictorName(p) << ": interior RMSE " << fmt(s.rmseMps) << " m/s over "
+              << s.steps << " steps\n";
   }
-  return evaluated > 0 ? 0 : 1;
+  for (Predictor b : {Predictor::Linear, Predictor::LinearTime}) {
+    const RatioInterval ri =
+        bootstrapRmseRatio(result.folds, Predictor::Endpoint, b, options.bootstrap);
+    std::cout << "  endpoint / " << predictorName(b) << ": " << ratioText(ri) << " (" << verdict(ri)
+              << ")\n";
+  }
+  return counted > 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -503,14 +859,15 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   auto args = std::make_shared<EvaluateArgs>();
   auto* cmd = app.add_subcommand(
       "evaluate",
-      "Leave-one-out evaluation of the synthesis against the real transition takes of a "
-      "dataset (Markdown report)");
+      "Leave-one-out evaluation: does the transition graph predict a held-out real take's "
+      "per-step velocities better than a straight ramp? (Markdown report)");
   cmd->add_option("dataset", args->dataset, "Manifest (.tsv) or folder of takes")
       ->required()
       ->check(CLI::ExistingPath);
   cmd->add_option("--out", args->out, "Markdown report to write (e.g. docs/evaluation.md)")
       ->required();
-  cmd->add_option("--json", args->json, "Also write the per-fold numbers as JSON");
+  cmd->add_option("--json", args->json,
+                  std::string("Also write every fold's numbers as JSON (schema ") + kSchema + ")");
   cmd->add_flag("--no-motion", args->noMotion,
                 "Compare velocity profiles only (skip motion synthesis and its metrics)");
   cmd->callback([args, &exitCode] {

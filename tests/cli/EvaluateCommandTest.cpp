@@ -1,15 +1,22 @@
-// `stepgraph evaluate` end to end on the shared real takes (subject 127 holds several run>stop
-// takes, so leave-one-out has folds to evaluate): the JSON's RMSEs are what its own wanted and
-// real velocities give, a transition captured once is reported as not evaluable, and a rerun
-// keeps the hand-written part of the report.
+// `stepgraph evaluate` end to end on the shared real takes: every fold's numbers in the JSON
+// follow the design (the held-out capture is never in its fold graph, compared steps are a
+// contiguous run of aligned indices inside the fold graph's window, only interior steps are
+// scored, end velocities are clamped into their own step class's bounds), the headline and its
+// ratio are what the folds give, the bootstrap is reproducible, the report's verdict says what
+// the interval says, --no-motion skips the motion, and a rerun keeps the hand-written part.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "CliRunner.h"
 #include "TestData.h"
@@ -18,6 +25,7 @@ namespace stepgraph {
 namespace {
 
 namespace fs = std::filesystem;
+using nlohmann::json;
 
 std::string readText(const fs::path& path) {
   std::ifstream in(path);
@@ -26,62 +34,195 @@ std::string readText(const fs::path& path) {
   return ss.str();
 }
 
-TEST(EvaluateCommand, ReportsLeaveOneOutFoldsAndKeepsTheHandWrittenPart) {
+json readJson(const fs::path& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+const json& predictor(const json& fold, const std::string& name) {
+  for (const json& p : fold["predictors"]) {
+    if (p["name"] == name) return p;
+  }
+  static const json kNull;
+  ADD_FAILURE() << "no predictor " << name << " in " << fold["take"];
+  return kNull;
+}
+
+const json& ratio(const json& doc, const std::string& numerator, const std::string& denominator) {
+  for (const json& r : doc["ratios"]) {
+    if (r["numerator"] == numerator && r["denominator"] == denominator) return r;
+  }
+  static const json kNull;
+  ADD_FAILURE() << "no ratio " << numerator << "/" << denominator;
+  return kNull;
+}
+
+std::string three(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+// Checks one fold against the design; adds its interior squared errors per predictor.
+void checkFold(const json& fold, std::map<std::string, double>& sums, int& steps) {
+  const std::string take = fold["take"];
+  SCOPED_TRACE(take + " " + fold["origin"].get<std::string>() + ">" +
+               fold["target"].get<std::string>());
+  for (const json& capture : fold["graph_captures"]) EXPECT_NE(capture, take);
+  if (!fold["graph_available"].get<bool>()) {
+    EXPECT_FALSE(fold["counted"].get<bool>());
+    return;
+  }
+  const auto aligned = fold["aligned_steps"].get<std::vector<int>>();
+  const auto real = fold["real_mps"].get<std::vector<double>>();
+  ASSERT_EQ(aligned.size(), real.size());
+  ASSERT_FALSE(aligned.empty());
+  for (size_t i = 1; i < aligned.size(); ++i) EXPECT_EQ(aligned[i], aligned[i - 1] + 1);
+  EXPECT_GE(aligned.front(), -fold["graph_steps_before"].get<int>());
+  EXPECT_LE(aligned.back(), fold["graph_steps_after"].get<int>());
+  const int interior = fold["interior_steps"];
+  EXPECT_EQ(interior, std::max(0, static_cast<int>(aligned.size()) - 2));
+  EXPECT_EQ(fold["counted"].get<bool>(), interior > 0);
+  // The request: each end velocity clamped into the bounds of its own step's class.
+  for (const auto& [key, real0, cls] :
+       {std::tuple{"request_from", real.front(), fold["step_classes"].front()},
+        std::tuple{"request_to", real.back(), fold["step_classes"].back()}}) {
+    const json& r = fold[key];
+    EXPECT_EQ(r["class"], cls);
+    if (r["unchecked"].get<bool>()) {
+      EXPECT_DOUBLE_EQ(r["mps"].get<double>(), real0);
+      continue;
+    }
+    const double clamped =
+        std::clamp(real0, r["min_mps"].get<double>(), r["max_mps"].get<double>());
+    EXPECT_DOUBLE_EQ(r["mps"].get<double>(), clamped) << key;
+    EXPECT_EQ(r["clamped"].get<bool>(), clamped != real0) << key;
+  }
+  for (const char* name : {"endpoint", "linear", "linear_time"}) {
+    const auto p = predictor(fold, name)["predicted_mps"].get<std::vector<double>>();
+    ASSERT_EQ(p.size(), aligned.size());
+    EXPECT_NEAR(p.front(), fold["request_from"]["mps"].get<double>(), 1e-9) << name;
+    if (p.size() > 1) {
+      EXPECT_NEAR(p.back(), fold["request_to"]["mps"].get<double>(), 1e-9) << name;
+    }
+  }
+  if (interior == 0) return;
+  steps += interior;
+  for (const char* name : {"endpoint", "literal", "linear", "linear_time"}) {
+    const json& p = predictor(fold, name);
+    const auto predicted = p["predicted_mps"].get<std::vector<double>>();
+    double sum = 0.0;
+    for (size_t i = 1; i + 1 < real.size(); ++i) {
+      sum += (predicted[i] - real[i]) * (predicted[i] - real[i]);
+    }
+    EXPECT_NEAR(p["interior_rmse_mps"].get<double>(), std::sqrt(sum / interior), 1e-9) << name;
+    sums[name] += sum;
+  }
+}
+
+TEST(EvaluateCommand, FoldsFollowTheDesignAndTheReportSaysWhatTheNumbersSay) {
   const fs::path dir = test::tempDir() / "evaluate";
   fs::create_directories(dir);
   const fs::path report = dir / "evaluation.md";
-  const fs::path json = dir / "evaluation.json";
+  const fs::path json1 = dir / "evaluation.json";
+  const fs::path json2 = dir / "again.json";
   STEPGRAPH_REQUIRE_MOCAP();
   const std::string manifest = (test::mocapDir() / "MANIFEST.tsv").string();
   const test::CliResult r = test::runCli(
-      {"evaluate", manifest, "--out", report.string(), "--json", json.string(), "--no-motion"});
+      {"evaluate", manifest, "--out", report.string(), "--json", json1.string(), "--no-motion"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("endpoint / linear:"), std::string::npos) << r.out;
 
-  std::ifstream in(json);
-  const auto doc = nlohmann::json::parse(in);
-  ASSERT_EQ(doc["schema"], "stepgraph.evaluation/1");
-  int evaluated = 0, notEvaluable = 0;
-  for (const auto& fold : doc["folds"]) {
-    if (!fold["graph_available"].get<bool>()) {
-      ++notEvaluable;
-      EXPECT_NE(fold["note"].get<std::string>().find("only capture"), std::string::npos);
-      continue;
-    }
-    const auto& real = fold["real_mps"];
-    for (const auto& score : fold["scores"]) {
-      if (!score["planned"].get<bool>()) continue;
-      ++evaluated;
-      // The RMSE is over the steps both sides have.
-      double sum = 0.0;
-      int n = 0;
-      for (size_t i = 0; i < real.size(); ++i) {
-        if (score["wanted_mps"][i].is_null()) continue;
-        const double d = score["wanted_mps"][i].get<double>() - real[i].get<double>();
-        sum += d * d;
-        ++n;
-      }
-      ASSERT_GT(n, 0);
-      EXPECT_NEAR(score["rmse_mps"].get<double>(), std::sqrt(sum / n), 1e-9)
-          << fold["take"] << " " << score["profile"];
-    }
+  const json doc = readJson(json1);
+  ASSERT_EQ(doc["schema"], "stepgraph.evaluation/2");
+  EXPECT_EQ(doc["design"]["bootstrap"]["unit"], "capture");
+  EXPECT_EQ(doc["design"]["bootstrap"]["resamples"], 10000);
+
+  std::map<std::string, double> sums;
+  int steps = 0, counted = 0, onlyCapture = 0, runStop = 0;
+  for (const json& fold : doc["folds"]) {
+    checkFold(fold, sums, steps);
+    EXPECT_TRUE(fold["motion"].empty()) << "--no-motion synthesises nothing";
+    if (fold["counted"].get<bool>()) ++counted;
+    if (fold["counted"].get<bool>() && fold["origin"] == "run" && fold["target"] == "stop")
+      ++runStop;
+    if (!fold["graph_available"].get<bool>() &&
+        fold["note"].get<std::string>().find("only one") != std::string::npos)
+      ++onlyCapture;
   }
-  EXPECT_GT(evaluated, 0);
-  EXPECT_GT(notEvaluable, 0) << "walk>run is captured once (127_04) in the samples";
+  EXPECT_GE(counted, 15);
+  EXPECT_GE(runStop, 5) << "run>stop is captured by subjects 16, 127 and both ACCAD performers";
+  EXPECT_GE(onlyCapture, 1) << "stand>run has one capture (ACCAD Male1)";
 
-  // The hand-written part below the marker survives a rerun; the generated part is replaced.
+  // The headline is the folds' interior errors pooled, and its ratio is the two RMSEs'.
+  ASSERT_GT(steps, 0);
+  for (const char* name : {"endpoint", "literal", "linear", "linear_time"}) {
+    const json& h = doc["headline"][name];
+    EXPECT_EQ(h["steps"], steps) << name;
+    EXPECT_EQ(h["folds"], counted) << name;
+    EXPECT_NEAR(h["rmse_mps"].get<double>(), std::sqrt(sums[name] / steps), 1e-9) << name;
+  }
+  for (const char* baseline : {"linear", "linear_time"}) {
+    const json& q = ratio(doc, "endpoint", baseline);
+    const double point = q["ratio"];
+    EXPECT_NEAR(point, std::sqrt(sums["endpoint"] / sums[baseline]), 1e-9) << baseline;
+    EXPECT_LE(q["low"].get<double>(), point) << baseline;
+    EXPECT_GE(q["high"].get<double>(), point) << baseline;
+    EXPECT_LT(q["low"].get<double>(), q["high"].get<double>()) << baseline;
+    // The report's verdict sentence states what the interval says, with the same numbers.
+    const std::string text = readText(report);
+    const std::string lead = std::string("- Against **") + baseline + "**: ";
+    const size_t at = text.find(lead);
+    ASSERT_NE(at, std::string::npos) << baseline;
+    const std::string line = text.substr(at, text.find('\n', at) - at);
+    const std::string expected = q["high"].get<double>() < 1.0  ? "the graph **wins**"
+                                 : q["low"].get<double>() > 1.0 ? "the graph **loses**"
+                                                                : "**no clear winner**";
+    EXPECT_NE(line.find(expected), std::string::npos) << line;
+    EXPECT_NE(line.find("ratio " + three(point)), std::string::npos) << line;
+  }
+
+  // A rerun, with motion: the same numbers (fixed seed), the motion measured, the hand-written
+  // part below the marker kept and the generated part above it replaced.
   std::string text = readText(report);
+  EXPECT_EQ(text.find("## Motion quality"), std::string::npos);
   const std::string marker = "<!-- Hand-written from here on:";
   const size_t at = text.find(marker);
   ASSERT_NE(at, std::string::npos);
   std::ofstream(report) << "stale generated text\n" << text.substr(at) << "\nAn analyst's note.\n";
   const test::CliResult again =
-      test::runCli({"evaluate", manifest, "--out", report.string(), "--no-motion"});
+      test::runCli({"evaluate", manifest, "--out", report.string(), "--json", json2.string()});
   ASSERT_EQ(again.exitCode, 0) << again.err;
+  const json doc2 = readJson(json2);
+  EXPECT_EQ(doc2["ratios"], doc["ratios"]) << "the bootstrap is seeded";
+  EXPECT_EQ(doc2["headline"], doc["headline"]);
+  int synthesised = 0;
+  for (const json& fold : doc2["folds"]) {
+    for (const json& m : fold["motion"]) synthesised += m["synthesised"].get<bool>() ? 1 : 0;
+  }
+  EXPECT_GT(synthesised, 2 * counted) << "three profiles per fold with a graph";
   text = readText(report);
   EXPECT_EQ(text.find("stale generated text"), std::string::npos);
   EXPECT_NE(text.find("# Evaluation:"), std::string::npos);
+  EXPECT_NE(text.find("## Motion quality"), std::string::npos);
   EXPECT_NE(text.find("An analyst's note."), std::string::npos);
   EXPECT_EQ(text.find(marker), text.rfind(marker)) << "one marker, not one per run";
+  fs::remove_all(dir);
+}
+
+TEST(EvaluateCommand, AMissingDatasetIsAUsageErrorAndAnUnwritableReportAnError) {
+  const fs::path dir = test::tempDir() / "evaluate-errors";
+  fs::create_directories(dir);
+  const test::CliResult missing =
+      test::runCli({"evaluate", (dir / "absent.tsv").string(), "--out", (dir / "r.md").string()});
+  EXPECT_EQ(missing.exitCode, 2) << missing.err;
+  STEPGRAPH_REQUIRE_MOCAP();
+  const std::string manifest = (test::mocapDir() / "MANIFEST.tsv").string();
+  std::ofstream(dir / "a-file") << "not a folder\n";
+  const test::CliResult unwritable = test::runCli(
+      {"evaluate", manifest, "--out", (dir / "a-file" / "r.md").string(), "--no-motion"});
+  EXPECT_EQ(unwritable.exitCode, 1);
+  EXPECT_NE(unwritable.err.find("stepgraph evaluate:"), std::string::npos) << unwritable.err;
   fs::remove_all(dir);
 }
 

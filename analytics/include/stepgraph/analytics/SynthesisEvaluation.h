@@ -1,12 +1,25 @@
 #pragma once
-// Leave-one-out evaluation of the synthesis against real transitions (issue 4): for every real
-// take that contributes to a measured transition graph, build the table without it (and its
-// mirrored copy), synthesise the same transition with the take's own first and last step
-// velocities, and compare the per-step velocity profile with the take's (RMSE, m/s), for each
-// profile (endpoint, literal, linear), together with the motion's quality metrics.
+// Leave-one-out evaluation of the synthesis' velocity profiles against real transitions: does
+// the measured graph predict an unseen transition better than a straight ramp?
+// (docs/evaluation.md). One fold per (capture, transition window of it):
+//  1. The analysis is re-assembled without the capture (the take and its mirrored copy):
+//     graphs, their trim windows, the velocity bounds and the step clips come from the other
+//     captures only.
+//  2. The held-out take's window is aligned on its own key step (the fold graph's extreme) and
+//     trimmed to the fold graph's window; its kept steps that the graph covers are the
+//     compared steps, matched to the graph by aligned index (key step = 0), never by position.
+//  3. Every predictor gives a velocity for each compared step from the take's first and last
+//     compared velocities, each clamped into the bounds of the action its own step is
+//     classified as (the synthesis' guard, applied to the right action).
+//  4. Errors count on the interior steps only, those neither endpoint fixes; a fold counts
+//     when it has at least one.
+// The summaries pool squared errors over interior steps and bootstrap the ratio of two
+// predictors' RMSEs over captures (a mirror is not independent evidence), with a fixed seed.
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,77 +28,211 @@
 
 namespace stepgraph {
 
-struct ProfileScore {
+/// What predicts a held-out take's per-step velocities.
+enum class Predictor : unsigned char {
+  Endpoint,    ///< the graph's shape through both endpoints (the synthesis' default profile)
+  Literal,     ///< the paper's equation (1) as written
+  Linear,      ///< the straight ramp over step index (the baseline the paper rejects)
+  LinearTime,  ///< the straight ramp over elapsed time, from the graph's mean step durations
+};
+constexpr Predictor kPredictors[] = {Predictor::Endpoint, Predictor::Literal, Predictor::Linear,
+                                     Predictor::LinearTime};
+/// "endpoint", "literal", "linear", "linear_time".
+const char* predictorName(Predictor predictor);
+/// The synthesis profile behind a predictor (nullopt for LinearTime, which only the
+/// evaluation computes).
+std::optional<ProfileKind> predictorProfile(Predictor predictor);
+
+/// The ramp linear in elapsed time: step s gets the ramp's value at its midpoint, the steps
+/// lasting `durationsS` (velocity is a step's mean speed, and the mean of a linear function
+/// over an interval is its value at the midpoint). Meets v1 and vn at the first and last step;
+/// with equal durations it is the step ramp. Throws std::invalid_argument on an empty input or
+/// a non-finite or negative duration.
+std::vector<double> timeLinearProfile(const std::vector<double>& durationsS, double v1Mps,
+                                      double vnMps);
+
+/// A velocity as the synthesis would be asked for it: clamped into the bounds of its step's
+/// own class.
+struct ClampedVelocity {
+  double speedMps = 0.0;              ///< after clamping
+  std::string action;                 ///< the step's class (the bounds used)
+  bool clamped = false;               ///< it lay outside them
+  bool unchecked = false;             ///< the table has no bounds for the class (left as it is)
+  double minMps = NAN, maxMps = NAN;  ///< the bounds (NAN when unchecked)
+};
+ClampedVelocity clampToStepClass(const LookupTable& table, const std::string& stepClass,
+                                 double speedMps);
+
+/// A predictor's prediction on one fold.
+struct PredictorScore {
+  Predictor predictor = Predictor::Endpoint;
+  std::vector<double> predictedMps;           ///< per compared step, from the clamped request
+  std::vector<double> predictedUnclampedMps;  ///< from the take's own, unclamped, endpoints
+  double interiorRmseMps = NAN;               ///< over the interior steps (NAN when none)
+  double interiorUnclampedRmseMps = NAN;
+  double rmseMps = NAN;  ///< over every compared step, endpoints included (for reference)
+};
+
+/// Motion synthesised for a fold (its quality; the profile comparison does not need it).
+struct MotionScore {
   ProfileKind kind = ProfileKind::Endpoint;
-  bool planned = false;           ///< a profile could be computed (else `error` says why)
-  std::vector<double> wantedMps;  ///< per compared step (same order as FoldResult::alignedSteps)
-  double rmseMps = 0.0;           ///< profile vs the real take over the compared steps
-  double firstErrorMps = 0.0, lastErrorMps = 0.0;  ///< at the first and last compared step
-  int syntheticSteps = 0;  ///< steps the synthesis chose (nearest neighbour)
-  /// The profile's shape alone: computed on the take's own kept aligned steps that the graph
-  /// without it covers, from the take's own, unclamped, first and last velocity there. No
-  /// bounds and no nearest-neighbour step count come between the profile and the take, so
-  /// this isolates what the mean graph's shape predicts (NAN when fewer than 3 steps are
-  /// covered: with one or two, endpoint and linear both meet every step by construction).
-  double shapeRmseMps = NAN;
-  int shapeSteps = 0;
-  // Motion (when synthesised):
   bool synthesised = false;
-  double achievedRmseMps = 0.0;       ///< achieved (motion) vs the real take, compared steps
-  double velocityErrorRmseMps = 0.0;  ///< achieved vs wanted, all steps
-  double skatingMeanCm = 0.0, skatingMaxCm = 0.0;
-  double skatingBeforeIkMeanCm = 0.0;
+  std::string error;
+  int syntheticSteps = 0;  ///< the synthesis' own (nearest-neighbour) step count
+  /// synthesize() validates its request against the origin and target labels' bounds and
+  /// clamped the (already class-clamped) velocities again.
+  bool labelClamped = false;
+  double achievedRmseMps = NAN;       ///< achieved vs real, on the aligned steps both have
+  double velocityErrorRmseMps = NAN;  ///< achieved vs wanted, all steps
+  double skatingMeanCm = 0.0, skatingMaxCm = 0.0, skatingBeforeIkMeanCm = 0.0;
   double seamJumpRadPs = 0.0, interiorJumpRadPs = 0.0;
   double penetrationMaxCm = 0.0;
-  double milliseconds = 0.0;  ///< synthesis wall time
-  std::string error;
+  double milliseconds = 0.0;
   std::vector<std::string> warnings;
 };
 
 struct FoldResult {
-  std::string take, participant, origin, target;
-  bool graphAvailable = false;    ///< the table without the take still has the pair
-  bool derivedGraph = false;      ///< ... but only as a derived (inverted) graph
-  int takesInGraph = 0;           ///< recorded takes (with mirrors) left in the graph
-  std::vector<int> alignedSteps;  ///< compared aligned steps (in the real take and the synthesis)
-  std::vector<double> realMps;    ///< the real take's velocity on those steps
-  int realSteps = 0;              ///< kept steps of the real take
-  double vFromMps = 0.0, vToMps = 0.0;  ///< the real take's first and last kept step velocity
-  bool clamped = false;                 ///< they lay outside the table's bounds without the take
-  std::vector<ProfileScore> scores;     ///< one per profile, in EvaluationOptions::profiles order
+  std::string take;  ///< the held-out capture (TakeSource::id; its mirrored copy is out too)
+  std::string participant, origin, target;
+  int window = 0;  ///< index into the take's transitions
+
+  // The fold's graph, built without the capture.
+  bool graphAvailable = false;
+  bool derivedGraph = false;               ///< only an inverted graph remains for the pair
+  std::vector<std::string> graphCaptures;  ///< captures the graph aligns (of the measured one)
+  int graphClips = 0;                      ///< their takes, mirrored copies included
+  int graphStepsBefore = 0, graphStepsAfter = 0;  ///< its trim window
+
+  // The held-out take on that graph.
+  int windowSteps = 0;            ///< steps in the take's transition window
+  int keyStepIndex = -1;          ///< its key step (index in the take)
+  int trimmedSteps = 0;           ///< window steps outside the fold graph's trim window
+  int uncoveredSteps = 0;         ///< kept steps at an aligned index the fold graph has no point on
+  std::vector<int> alignedSteps;  ///< the compared steps, contiguous, in time order
+  std::vector<double> realMps;    ///< the take's velocity on them
+  std::vector<std::string> stepClasses;
+  std::vector<double> graphMeanMps, graphMeanDurationS;  ///< the fold graph on them
+  /// Captures behind the fold graph's mean on each compared step: fewer than graphCaptures
+  /// where some captures' windows do not reach the step, so neighbouring means average
+  /// different captures.
+  std::vector<int> graphCaptureCounts;
+
+  double vFromMps = NAN, vToMps = NAN;  ///< the take's first and last compared velocity
+  ClampedVelocity from, to;             ///< ... as requested (clamped into their own class)
+  bool clamped() const { return from.clamped || to.clamped; }
+  int interiorSteps() const {
+    return alignedSteps.size() > 2 ? static_cast<int>(alignedSteps.size()) - 2 : 0;
+  }
+  /// Whether the fold counts in the headline: a graph, and at least one interior step.
+  bool counted() const { return graphAvailable && interiorSteps() > 0; }
+
+  std::vector<PredictorScore> predictors;  ///< in kPredictors order (empty without a graph)
+
+  /// The synthesis' nearest-neighbour step window for the requested target velocity.
+  int nearestFirstAligned = 0, nearestLastAligned = -1;
+  std::string nearestTake;
+
+  std::vector<MotionScore> motion;  ///< endpoint, literal, linear (when synthesised)
   std::string note;
+
+  const PredictorScore* score(Predictor p) const;
+};
+
+/// Per measured transition of the whole data: how far the mean curve bends away from the
+/// straight line between its end steps, against how far single captures scatter around it.
+struct TransitionShape {
+  std::string origin, target;
+  int captures = 0;
+  int points = 0;                   ///< aligned steps of the graph
+  double bendRmsMps = NAN;          ///< interior steps: mean minus the chord of the means
+  double spreadRmsMps = NAN;        ///< interior steps: standard deviation across captures
+  double meanDurationRangeS = NAN;  ///< longest minus shortest mean step duration
+};
+
+struct BootstrapOptions {
+  int resamples = 10000;
+  std::uint64_t seed = 20240611;  ///< std::mt19937_64 seed: the report is reproducible
+  double level = 0.95;            ///< central percentile interval
 };
 
 struct EvaluationOptions {
   AnalysisOptions analysis;
-  std::vector<ProfileKind> profiles{ProfileKind::Endpoint, ProfileKind::Literal,
-                                    ProfileKind::Linear};
   bool synthesiseMotion = true;
   SynthesisOptions synthesis;
-  /// Called after each held-out take (done, total).
+  BootstrapOptions bootstrap;
+  /// Called after each held-out capture (done, total).
   std::function<void(int, int)> progress;
 };
 
 struct EvaluationResult {
   std::vector<FoldResult> folds;
-  int analysedTakes = 0;
+  std::vector<TransitionShape> shapes;  ///< of the whole data's measured graphs
+  int analysedTakes = 0;                ///< takes and mirrored copies analysed
+  int heldOutCaptures = 0;
   std::vector<std::string> warnings;
 };
 
-/// `clips` must serve every take of `takes` (e.g. io::DatasetClipProvider over the same takes).
+/// Loads nothing: analyses `takes` once, then evaluates every fold (below). `clips` must serve
+/// every take when options.synthesiseMotion (e.g. io::DatasetClipProvider over the same takes).
 EvaluationResult evaluateLeaveOneOut(const std::vector<TakeInput>& takes, ClipProvider& clips,
                                      const EvaluationOptions& options = {});
 
-/// Pooled RMSE over the folds' compared steps (all folds, or those of one transition).
-struct PooledScore {
-  double rmseMps = 0.0;
-  int steps = 0, folds = 0;
-  int wins = 0;  ///< folds where this profile's RMSE is the lowest of all profiles
+/// The same on takes already analysed: `analysed` as AnalysisResult::takes (a take, then its
+/// mirrored copy; sourceIndex into `sources`). `clips` may be null when motion is not
+/// synthesised. Throws std::invalid_argument on a sourceIndex outside `sources`.
+EvaluationResult evaluateLeaveOneOut(const std::vector<TakeAnalysis>& analysed,
+                                     const std::vector<TakeSource>& sources, ClipProvider* clips,
+                                     const EvaluationOptions& options);
+
+/// The analysis without one capture: assembleAnalysis() over the other takes' analyses (their
+/// sources re-indexed). Per-take step detection does not look at other takes, so this equals
+/// analyze() on the other TakeInputs (EvaluationTest checks it on the real takes) without
+/// detecting their steps again.
+AnalysisResult analysisWithout(const std::vector<TakeAnalysis>& analysed,
+                               const std::vector<TakeSource>& sources, const std::string& capture,
+                               const AnalysisOptions& options);
+
+/// Which folds a summary pools.
+struct FoldSelection {
+  std::string origin, target;  ///< both empty: every transition
+  bool unclamped = false;      ///< score the predictions from the unclamped endpoints
+  bool measuredOnly = false;   ///< leave out folds whose graph is only derived
+  bool accepts(const FoldResult& fold) const;
 };
-/// `shape`: pool ProfileScore::shapeRmseMps (over the folds that have it) instead.
-PooledScore poolShapeScores(const std::vector<FoldResult>& folds, size_t profileIndex,
-                            const std::string& origin = {}, const std::string& target = {});
-PooledScore poolScores(const std::vector<FoldResult>& folds, size_t profileIndex,
-                       const std::string& origin = {}, const std::string& target = {});
+
+/// Squared errors pooled over the interior steps of the counted folds.
+struct PooledScore {
+  double rmseMps = NAN;
+  double sumSquaredMps2 = 0.0;
+  int steps = 0, folds = 0, captures = 0;
+};
+PooledScore poolInterior(const std::vector<FoldResult>& folds, Predictor predictor,
+                         const FoldSelection& selection = {});
+
+/// Per counted fold, a's interior RMSE against b's: lower, higher, or within `toleranceMps`.
+struct FoldComparison {
+  int better = 0, worse = 0, tied = 0;
+};
+FoldComparison compareFolds(const std::vector<FoldResult>& folds, Predictor a, Predictor b,
+                            const FoldSelection& selection = {}, double toleranceMps = 5e-4);
+
+/// RMSE(numerator) / RMSE(denominator) over the counted folds' interior steps, with a
+/// percentile bootstrap interval: captures drawn with replacement (all folds of a drawn capture
+/// come along), the ratio recomputed from the pooled squared errors. Where both RMSEs are
+/// below 1e-9 m/s the predictors are equal and the ratio is 1.
+struct RatioInterval {
+  Predictor numerator = Predictor::Endpoint, denominator = Predictor::Linear;
+  double ratio = NAN, low = NAN, high = NAN;
+  int captures = 0, folds = 0, steps = 0;
+  int resamples = 0;
+  std::uint64_t seed = 0;
+  double level = 0.95;
+};
+RatioInterval bootstrapRmseRatio(const std::vector<FoldResult>& folds, Predictor numerator,
+                                 Predictor denominator, const BootstrapOptions& options = {},
+                                 const FoldSelection& selection = {});
+
+/// Bend and spread of every measured graph of a table (TransitionShape).
+std::vector<TransitionShape> transitionShapes(const LookupTable& table);
 
 }  // namespace stepgraph
