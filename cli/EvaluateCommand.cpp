@@ -250,8 +250,9 @@ void writePerTransition(Report& rep) {
   const EvaluationResult& r = rep.r;
   std::ostringstream& md = rep.md;
   md << "## Per transition (interior RMSE, m/s)\n\n"
-        "Intervals from few captures are wide and, with two or three, little more than the "
-        "range of their folds.\n\n"
+        "Intervals rest on few captures: with two or three, a percentile bootstrap can only "
+        "span the range of their folds' ratios, so a narrow interval there is no sign of "
+        "precision.\n\n"
         "| transition | counted folds | captures | interior steps |";
   for (Predictor p : kPredictors) md << " " << predictorName(p) << " |";
   md << " endpoint / linear | endpoint / linear_time | lowest |\n|---|---:|---:|---:|";
@@ -503,8 +504,8 @@ void writeNotCounted(Report& rep) {
      << "- No graph without the capture (it was the only one of its transition): " << list(noGraph)
      << ".\n"
      << "- Fewer than three compared steps, so no interior step: " << list(noInterior)
-     << ". Every predictor gives the same velocity on such a fold, so it cannot tell them "
-        "apart.\n"
+     << ". There the endpoint profile and both ramps ask for the same two velocities, the "
+        "request's, so such a fold cannot tell the graph from a ramp.\n"
      << "- Clamped request (an end velocity outside its own step class's bounds without the "
         "capture): "
      << clampedFolds << " folds, " << clampedCounted << " of them counted.\n"
