@@ -151,6 +151,8 @@ std::string handWrittenPart(const std::string& path) {
 struct Report {
   const EvaluationResult& r;
   const EvaluationOptions& options;
+  /// The same folds with the rest steps given as end steps (EvaluationOptions::restAnchors off).
+  const EvaluationResult* withoutRestAnchors = nullptr;
   std::ostringstream md;
 
   RatioInterval ratio(Predictor a, Predictor b, const FoldSelection& s = {}) const {
@@ -398,6 +400,17 @@ void writeRobustness(Report& rep) {
     md << "| " << label << " | " << a.folds << " | " << ratioText(a) << " | " << ratioText(b)
        << " |\n";
   }
+  if (rep.withoutRestAnchors) {
+    // The rest steps as given end steps: what the comparison says without the rest extension's
+    // request (0 m/s at the rest) and on the gait-to-gait steps alone.
+    const auto& folds = rep.withoutRestAnchors->folds;
+    const RatioInterval a =
+        bootstrapRmseRatio(folds, Predictor::Endpoint, Predictor::Linear, rep.options.bootstrap);
+    const RatioInterval b = bootstrapRmseRatio(folds, Predictor::Endpoint, Predictor::LinearTime,
+                                               rep.options.bootstrap);
+    md << "| rest steps given as end steps (no rest anchor) | " << a.folds << " | " << ratioText(a)
+       << " | " << ratioText(b) << " |\n";
+  }
   md << "\n";
 }
 
@@ -630,8 +643,9 @@ void writeJsonFields(Report& rep) {
 }
 
 std::string markdown(const EvaluationResult& r, const EvaluationOptions& options,
-                     const EvaluateArgs& args, const io::DatasetLoad& dataset, double seconds) {
-  Report rep{r, options, {}};
+                     const EvaluateArgs& args, const io::DatasetLoad& dataset, double seconds,
+                     const EvaluationResult* withoutRestAnchors) {
+  Report rep{r, options, withoutRestAnchors, {}};
   writeHeader(rep, args, dataset, seconds);
   writeHeadline(rep);
   writeMethod(rep);
@@ -727,6 +741,8 @@ Json foldJson(const FoldResult& f) {
   j["graph_mean_duration_s"] = numbers(f.graphMeanDurationS);
   j["graph_captures_per_step"] = f.graphCaptureCounts;
   j["interior_steps"] = f.interiorSteps();
+  j["rest_before"] = f.anchors.restBefore;
+  j["rest_after"] = f.anchors.restAfter;
   j["v_from_mps"] = num(f.vFromMps);
   j["v_to_mps"] = num(f.vToMps);
   j["request_from"] = clampedJson(f.from);
@@ -813,9 +829,14 @@ int runEvaluate(const EvaluateArgs& args) {
     if (tty) std::cerr << "\revaluating: " << done << "/" << total << " captures" << std::flush;
   };
   io::DatasetClipProvider clips(dataset.takes, options.analysis);
-  EvaluationResult result;
+  EvaluationResult result, withoutRestAnchors;
   try {
     result = evaluateLeaveOneOut(dataset.takes, clips, options);
+    EvaluationOptions plain = options;
+    plain.restAnchors = false;
+    plain.synthesiseMotion = false;
+    plain.progress = nullptr;
+    withoutRestAnchors = evaluateLeaveOneOut(dataset.takes, clips, plain);
   } catch (const std::exception& e) {
     std::cerr << "\nstepgraph evaluate: " << e.what() << "\n";
     return 1;
@@ -826,7 +847,7 @@ int runEvaluate(const EvaluateArgs& args) {
   try {
     const std::string kept = handWrittenPart(args.out);
     io::writeFileAtomic(args.out,
-                        markdown(result, options, args, dataset, seconds) +
+                        markdown(result, options, args, dataset, seconds, &withoutRestAnchors) +
                             (kept.empty() ? std::string(kHandWrittenMarker) + "\n" : kept));
     if (!args.json.empty()) {
       io::writeFileAtomic(args.json, toJson(result, options).dump(2) + "\n");

@@ -10,6 +10,7 @@
 #include "stepgraph/analytics/Alignment.h"
 #include "stepgraph/analytics/GraphBounds.h"
 #include "stepgraph/analytics/SynthesisStepCount.h"
+#include "stepgraph/analytics/TableI.h"
 
 namespace stepgraph {
 
@@ -22,10 +23,15 @@ double rmseOf(double sumSquared, int n) {
   return n > 0 ? std::sqrt(sumSquared / n) : NAN;
 }
 
-// Squared error summed over the interior steps (neither the first nor the last).
-double interiorSumSquared(const std::vector<double>& predicted, const std::vector<double>& real) {
+// Squared error summed over the fold's interior steps (FoldResult::interiorSteps).
+double interiorSumSquared(const FoldResult& fold, const std::vector<double>& predicted) {
+  const std::vector<double>& real = fold.realMps;
+  const int first = fold.firstInterior();
+  const int count = fold.interiorSteps();
   double sum = 0.0;
-  for (size_t i = 1; i + 1 < real.size() && i + 1 < predicted.size(); ++i) {
+  for (int k = 0; k < count; ++k) {
+    const auto i = static_cast<size_t>(first + k);
+    if (i >= real.size() || i >= predicted.size()) break;
     sum += (predicted[i] - real[i]) * (predicted[i] - real[i]);
   }
   return sum;
@@ -42,9 +48,18 @@ double allRmse(const std::vector<double>& predicted, const std::vector<double>& 
 std::vector<double> predict(Predictor predictor, const FoldResult& fold, double v1Mps,
                             double vnMps) {
   if (predictor == Predictor::LinearTime) {
-    return timeLinearProfile(fold.graphMeanDurationS, v1Mps, vnMps);
+    // A rest anchor is a point in time too: the instant the step out of rest begins (or the
+    // one into it ends), a virtual step of no duration.
+    std::vector<double> durations = fold.graphMeanDurationS;
+    if (fold.anchors.restBefore) durations.insert(durations.begin(), 0.0);
+    if (fold.anchors.restAfter) durations.push_back(0.0);
+    std::vector<double> out = timeLinearProfile(durations, v1Mps, vnMps);
+    if (fold.anchors.restBefore) out.erase(out.begin());
+    if (fold.anchors.restAfter) out.pop_back();
+    return out;
   }
-  return computeVelocityProfile(fold.graphMeanMps, v1Mps, vnMps, *predictorProfile(predictor))
+  return computeVelocityProfile(fold.graphMeanMps, v1Mps, vnMps, *predictorProfile(predictor),
+                                fold.anchors)
       .speedsMps;
 }
 
@@ -91,6 +106,8 @@ void alignHeldOut(const TakeAnalysis& take, const TransitionWindow& window,
     fold.alignedSteps.push_back(s.alignedIndex);
     fold.realMps.push_back(s.speedMps);
     fold.stepClasses.emplace_back(actionClassName(input.windowSteps[i].actionClass));
+    if (fold.alignedSteps.size() == 1) fold.firstFromRest = input.windowSteps[i].fromRest;
+    fold.lastToRest = input.windowSteps[i].toRest;
     fold.graphMeanMps.push_back(point->meanMps);
     fold.graphMeanDurationS.push_back(point->meanDurationS);
     fold.graphCaptureCounts.push_back(point->count);
@@ -105,10 +122,9 @@ void scorePredictors(FoldResult& fold) {
     score.predictedUnclampedMps = predict(p, fold, fold.vFromMps, fold.vToMps);
     const int interior = fold.interiorSteps();
     if (interior > 0) {
-      score.interiorRmseMps =
-          rmseOf(interiorSumSquared(score.predictedMps, fold.realMps), interior);
+      score.interiorRmseMps = rmseOf(interiorSumSquared(fold, score.predictedMps), interior);
       score.interiorUnclampedRmseMps =
-          rmseOf(interiorSumSquared(score.predictedUnclampedMps, fold.realMps), interior);
+          rmseOf(interiorSumSquared(fold, score.predictedUnclampedMps), interior);
     }
     score.rmseMps = allRmse(score.predictedMps, fold.realMps);
     fold.predictors.push_back(std::move(score));
@@ -196,10 +212,18 @@ FoldResult evaluateFold(const TakeAnalysis& take, size_t windowIndex, const Anal
     fold.note = "no step of the take lies in the fold graph's window";
     return fold;
   }
-  fold.vFromMps = fold.realMps.front();
-  fold.vToMps = fold.realMps.back();
-  fold.from = clampToStepClass(loo.table, fold.stepClasses.front(), fold.vFromMps);
-  fold.to = clampToStepClass(loo.table, fold.stepClasses.back(), fold.vToMps);
+  // From (to) rest, the requested velocity is the rest's: the held-out capture stands still
+  // before its step from rest (after its step to rest), so 0 m/s, in the rest action's bounds.
+  fold.anchors.restBefore = options.restAnchors && isRestAction(fold.origin) && fold.firstFromRest;
+  fold.anchors.restAfter = options.restAnchors && isRestAction(fold.target) && fold.lastToRest;
+  fold.vFromMps = fold.anchors.restBefore ? 0.0 : fold.realMps.front();
+  fold.vToMps = fold.anchors.restAfter ? 0.0 : fold.realMps.back();
+  fold.from = fold.anchors.restBefore
+                  ? clampToStepClass(loo.table, fold.origin, 0.0)
+                  : clampToStepClass(loo.table, fold.stepClasses.front(), fold.vFromMps);
+  fold.to = fold.anchors.restAfter
+                ? clampToStepClass(loo.table, fold.target, 0.0)
+                : clampToStepClass(loo.table, fold.stepClasses.back(), fold.vToMps);
   try {
     scorePredictors(fold);
   } catch (const std::exception& e) {
@@ -222,7 +246,7 @@ FoldResult evaluateFold(const TakeAnalysis& take, size_t windowIndex, const Anal
 double foldSumSquared(const FoldResult& fold, Predictor predictor, bool unclamped) {
   const PredictorScore* s = fold.score(predictor);
   if (s == nullptr) return NAN;
-  return interiorSumSquared(unclamped ? s->predictedUnclampedMps : s->predictedMps, fold.realMps);
+  return interiorSumSquared(fold, unclamped ? s->predictedUnclampedMps : s->predictedMps);
 }
 
 double ratioOf(double numeratorSum, double denominatorSum, int steps) {

@@ -80,15 +80,26 @@ void checkFold(const json& fold, std::map<std::string, double>& sums, int& steps
   for (size_t i = 1; i < aligned.size(); ++i) EXPECT_EQ(aligned[i], aligned[i - 1] + 1);
   EXPECT_GE(aligned.front(), -fold["graph_steps_before"].get<int>());
   EXPECT_LE(aligned.back(), fold["graph_steps_after"].get<int>());
+  // From (to) rest the first (last) step is predicted too, from the rest's 0 m/s before it.
+  const bool restBefore = fold["rest_before"].get<bool>();
+  const bool restAfter = fold["rest_after"].get<bool>();
+  if (restBefore) EXPECT_TRUE(fold["origin"] == "stand" || fold["origin"] == "stop");
+  if (restAfter) EXPECT_TRUE(fold["target"] == "stand" || fold["target"] == "stop");
+  const int first = restBefore ? 0 : 1;
+  const int last = static_cast<int>(aligned.size()) - (restAfter ? 1 : 2);
   const int interior = fold["interior_steps"];
-  EXPECT_EQ(interior, std::max(0, static_cast<int>(aligned.size()) - 2));
+  EXPECT_EQ(interior, std::max(0, last - first + 1));
   EXPECT_EQ(fold["counted"].get<bool>(), interior > 0);
-  // The request: each end velocity clamped into the bounds of its own step's class.
-  for (const auto& [key, real0, cls] :
-       {std::tuple{"request_from", real.front(), fold["step_classes"].front()},
-        std::tuple{"request_to", real.back(), fold["step_classes"].back()}}) {
+  // The request: each end velocity clamped into the bounds of its own step's class, or the
+  // rest's 0 m/s in the rest action's bounds.
+  for (const auto& [key, real0, cls, rest] :
+       {std::tuple{"request_from", restBefore ? 0.0 : real.front(),
+                   restBefore ? fold["origin"] : fold["step_classes"].front(), restBefore},
+        std::tuple{"request_to", restAfter ? 0.0 : real.back(),
+                   restAfter ? fold["target"] : fold["step_classes"].back(), restAfter}}) {
     const json& r = fold[key];
     EXPECT_EQ(r["class"], cls);
+    if (rest) EXPECT_DOUBLE_EQ(r["mps"].get<double>(), 0.0) << key;
     if (r["unchecked"].get<bool>()) {
       EXPECT_DOUBLE_EQ(r["mps"].get<double>(), real0);
       continue;
@@ -101,8 +112,12 @@ void checkFold(const json& fold, std::map<std::string, double>& sums, int& steps
   for (const char* name : {"endpoint", "linear", "linear_time"}) {
     const auto p = predictor(fold, name)["predicted_mps"].get<std::vector<double>>();
     ASSERT_EQ(p.size(), aligned.size());
-    EXPECT_NEAR(p.front(), fold["request_from"]["mps"].get<double>(), 1e-9) << name;
-    if (p.size() > 1) {
+    if (!restBefore) {
+      EXPECT_NEAR(p.front(), fold["request_from"]["mps"].get<double>(), 1e-9) << name;
+    } else {
+      EXPECT_GT(p.front(), 0.05) << name << ": the step out of rest moves";
+    }
+    if (p.size() > 1 && !restAfter) {
       EXPECT_NEAR(p.back(), fold["request_to"]["mps"].get<double>(), 1e-9) << name;
     }
   }
@@ -112,8 +127,9 @@ void checkFold(const json& fold, std::map<std::string, double>& sums, int& steps
     const json& p = predictor(fold, name);
     const auto predicted = p["predicted_mps"].get<std::vector<double>>();
     double sum = 0.0;
-    for (size_t i = 1; i + 1 < real.size(); ++i) {
-      sum += (predicted[i] - real[i]) * (predicted[i] - real[i]);
+    for (int i = first; i <= last; ++i) {
+      const auto k = static_cast<size_t>(i);
+      sum += (predicted[k] - real[k]) * (predicted[k] - real[k]);
     }
     EXPECT_NEAR(p["interior_rmse_mps"].get<double>(), std::sqrt(sum / interior), 1e-9) << name;
     sums[name] += sum;
@@ -146,13 +162,19 @@ TEST(EvaluateCommand, FoldsFollowTheDesignAndTheReportSaysWhatTheNumbersSay) {
     if (fold["counted"].get<bool>()) ++counted;
     if (fold["counted"].get<bool>() && fold["origin"] == "run" && fold["target"] == "stop")
       ++runStop;
-    if (!fold["graph_available"].get<bool>() &&
-        fold["note"].get<std::string>().find("only one") != std::string::npos)
+    // A fold without a graph says why (a transition captured once cannot be left out).
+    if (!fold["graph_available"].get<bool>()) {
       ++onlyCapture;
+      EXPECT_FALSE(fold["note"].get<std::string>().empty());
+    }
+    // run>jump is captured once (49_04): without it the fold's graph is the inverse of
+    // jump>run, which the fold must say.
+    if (fold["origin"] == "run" && fold["target"] == "jump") {
+      EXPECT_TRUE(fold["derived_graph"].get<bool>()) << fold.dump();
+    }
   }
   EXPECT_GE(counted, 15);
   EXPECT_GE(runStop, 5) << "run>stop is captured by subjects 16, 127 and both ACCAD performers";
-  EXPECT_GE(onlyCapture, 1) << "stand>run has one capture (ACCAD Male1)";
 
   // The headline is the folds' interior errors pooled, and its ratio is the two RMSEs'.
   ASSERT_GT(steps, 0);

@@ -13,6 +13,7 @@
 
 #include "TestData.h"
 #include "stepgraph/analytics/SynthesisEvaluation.h"
+#include "stepgraph/analytics/TableI.h"
 #include "stepgraph/io/Dataset.h"
 
 namespace stepgraph {
@@ -598,10 +599,23 @@ TEST(EvaluationRealData, FoldsNeverSeeTheirCapture) {
     }
     EXPECT_GE(f.alignedSteps.front(), -f.graphStepsBefore) << f.take;
     EXPECT_LE(f.alignedSteps.back(), f.graphStepsAfter) << f.take;
-    // Endpoint and both ramps are pinned to the request at the two end steps.
+    // Endpoint and both ramps are pinned to the request at the two end steps, except at a
+    // rest anchor: there the request is the rest's 0 m/s before the first step (after the
+    // last), which the profile predicts.
+    EXPECT_EQ(f.anchors.restBefore, isRestAction(f.origin) && f.firstFromRest) << f.take;
     for (Predictor p : {Predictor::Endpoint, Predictor::Linear, Predictor::LinearTime}) {
-      EXPECT_NEAR(f.score(p)->predictedMps.front(), f.from.speedMps, 1e-9) << f.take;
-      EXPECT_NEAR(f.score(p)->predictedMps.back(), f.to.speedMps, 1e-9) << f.take;
+      if (f.anchors.restBefore) {
+        EXPECT_EQ(f.from.speedMps, 0.0);
+        EXPECT_GT(f.score(p)->predictedMps.front(), 0.05) << f.take;
+      } else {
+        EXPECT_NEAR(f.score(p)->predictedMps.front(), f.from.speedMps, 1e-9) << f.take;
+      }
+      if (f.anchors.restAfter) {
+        EXPECT_EQ(f.to.speedMps, 0.0);
+        EXPECT_GT(f.score(p)->predictedMps.back(), 0.05) << f.take;
+      } else {
+        EXPECT_NEAR(f.score(p)->predictedMps.back(), f.to.speedMps, 1e-9) << f.take;
+      }
     }
   }
   EXPECT_GE(counted, 15) << "the corpus has run>stop, stand>walk, stairs, run>walk, walk>run";

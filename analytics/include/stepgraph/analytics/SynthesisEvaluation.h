@@ -111,17 +111,29 @@ struct FoldResult {
   std::vector<int> alignedSteps;  ///< the compared steps, contiguous, in time order
   std::vector<double> realMps;    ///< the take's velocity on them
   std::vector<std::string> stepClasses;
+  bool firstFromRest = false, lastToRest = false;        ///< the first (last) compared step's rest
   std::vector<double> graphMeanMps, graphMeanDurationS;  ///< the fold graph on them
   /// Captures behind the fold graph's mean on each compared step: fewer than graphCaptures
   /// where some captures' windows do not reach the step, so neighbouring means average
   /// different captures.
   std::vector<int> graphCaptureCounts;
 
-  double vFromMps = NAN, vToMps = NAN;  ///< the take's first and last compared velocity
+  /// From rest (to rest): the transition leaves stand on its first compared step (reaches
+  /// stop on its last), a step from (to) rest. As in the synthesis (ProfileAnchors), the
+  /// origin (target) velocity is then the rest's, 0 m/s, at a point before (after) that step,
+  /// and the step itself is predicted, not given.
+  ProfileAnchors anchors;
+  double vFromMps = NAN, vToMps = NAN;  ///< the requested velocities: the take's first and last
+                                        ///< compared step's, or 0 m/s at a rest anchor
   ClampedVelocity from, to;             ///< ... as requested (clamped into their own class)
   bool clamped() const { return from.clamped || to.clamped; }
+  /// The compared steps that neither requested velocity fixes: all but the first (unless
+  /// anchored at rest before it) and the last (unless anchored after it).
+  int firstInterior() const { return anchors.restBefore ? 0 : 1; }
   int interiorSteps() const {
-    return alignedSteps.size() > 2 ? static_cast<int>(alignedSteps.size()) - 2 : 0;
+    const int n = static_cast<int>(alignedSteps.size());
+    const int lastInterior = anchors.restAfter ? n - 1 : n - 2;
+    return std::max(0, lastInterior - firstInterior() + 1);
   }
   /// Whether the fold counts in the headline: a graph, and at least one interior step.
   bool counted() const { return graphAvailable && interiorSteps() > 0; }
@@ -157,6 +169,10 @@ struct BootstrapOptions {
 
 struct EvaluationOptions {
   AnalysisOptions analysis;
+  /// From (to) rest, request the rest's 0 m/s before (after) the rest step and predict the
+  /// step, as the synthesis does (FoldResult::anchors); false: the rest step is an end step,
+  /// given like any other (the comparison without the rest extension).
+  bool restAnchors = true;
   bool synthesiseMotion = true;
   SynthesisOptions synthesis;
   BootstrapOptions bootstrap;
