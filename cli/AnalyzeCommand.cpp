@@ -15,6 +15,7 @@
 
 #include "Commands.h"
 #include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/Dataset.h"
@@ -31,6 +32,7 @@ struct AnalyzeArgs {
   bool noResample = false;
   bool json = false;
   bool printConfig = false;
+  bool listOptions = false;
   int threads = -1;
 };
 
@@ -73,6 +75,10 @@ int runAnalyze(const AnalyzeArgs& args) {
   if (args.threads >= 0) options.threads = args.threads;
   if (args.printConfig) {
     std::cout << io::analysisConfigToJson(options);
+    return 0;
+  }
+  if (args.listOptions) {
+    std::cout << analysisOptionsMarkdown();
     return 0;
   }
 
@@ -182,8 +188,11 @@ void addAnalyzeCommand(CLI::App& app, int& exitCode) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--print-config", args->printConfig,
                 "Print the effective config (defaults, --config, flags) as JSON and exit");
+  cmd->add_flag("--list-options", args->listOptions,
+                "Print every analysis option (key, type, default, unit, range, meaning) as a "
+                "Markdown table and exit (docs/config.md)");
   cmd->callback([args, &exitCode] {
-    if (!args->printConfig) {
+    if (!args->printConfig && !args->listOptions) {
       if (args->input.empty()) throw CLI::RequiredError("input (MANIFEST_OR_FOLDER)");
       if (args->out.empty()) throw CLI::RequiredError("--out");
     }

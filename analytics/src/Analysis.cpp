@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -13,17 +12,12 @@
 #include <thread>
 
 #include "stepgraph/analytics/Alignment.h"
+#include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/analytics/Resample.h"
 
 namespace stepgraph {
 
 namespace {
-
-std::string numberText(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::string utcNow() {
   const std::time_t now = std::time(nullptr);
@@ -32,10 +26,6 @@ std::string utcNow() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
-}
-
-const char* axisName(Axis a) {
-  return a == Axis::X ? "x" : a == Axis::Y ? "y" : "z";
 }
 
 // Steps 1-2 and the phases of one take or copy, on its prepared motion (Motion const& or a
@@ -248,30 +238,6 @@ Motion prepareMotion(const Motion& loaded, bool mirrored, const AnalysisOptions&
   if (needResample)
     return mirror(resample(loaded, options.targetFrameTimeS), options.mirrorLateralAxis);
   return mirror(loaded, options.mirrorLateralAxis);
-}
-
-std::map<std::string, std::string> analysisParameters(const AnalysisOptions& options) {
-  std::map<std::string, std::string> p;
-  p["mirror"] = options.mirror ? "true" : "false";
-  p["mirror_lateral_axis"] = axisName(options.mirrorLateralAxis);
-  p["resample"] = options.resample ? "true" : "false";
-  p["target_frame_time_s"] = numberText(options.targetFrameTimeS);
-  p["inverse_mode"] = inverseModeName(options.inverseMode);
-  p["bounds.lower_percentile"] = numberText(options.bounds.lowerPercentile);
-  p["bounds.upper_percentile"] = numberText(options.bounds.upperPercentile);
-  p["phases.speed_tie_break"] = numberText(options.phases.speedTieBreak);
-  p["phases.speed_tie_break_scale_mps"] = numberText(options.phases.speedTieBreakScaleMps);
-  p["phases.major_cost"] = numberText(options.phases.majorCost);
-  for (const auto& kv : stepConfigValues(options.steps)) p["steps." + kv.first] = kv.second;
-  for (const TableIEntry& e : options.tableI.entries()) {
-    p["table_i." + e.origin + ">" + e.target] =
-        std::string(keyExtremeName(e.extreme)) + (e.derived ? "*" : "");
-  }
-  for (const auto& take : options.takeOverrides) {
-    for (const auto& kv : take.second)
-      p["take_override." + take.first + "." + kv.first] = kv.second;
-  }
-  return p;
 }
 
 std::optional<GraphCheck> checkGraphKey(const TransitionGraph& graph) {
@@ -501,7 +467,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
   }
   table.provenance.softwareVersion = STEPGRAPH_VERSION;
   table.provenance.createdUtc = options.createdUtc.empty() ? utcNow() : options.createdUtc;
-  table.provenance.parameters = analysisParameters(options);
+  table.provenance.parameters = optionsToParameters(options);
   table.provenance.takes = sources;
 
   for (const TakeAnalysis& t : result.takes) {

@@ -1,10 +1,12 @@
 #include "stepgraph/io/AnalysisConfig.h"
 
+#include <algorithm>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <vector>
 
+#include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AtomicFile.h"
 
 namespace stepgraph::io {
@@ -12,18 +14,6 @@ namespace stepgraph::io {
 using nlohmann::ordered_json;
 
 namespace {
-
-// Config sections that map onto StepConfig keys: "contact" -> "contact.<key>", ... and
-// "steps" -> "<key>" for the detector's own top-level values.
-struct StepSection {
-  const char* section;
-  const char* prefix;
-};
-constexpr StepSection kStepSections[] = {{"contact", "contact."},
-                                         {"classes", "classes."},
-                                         {"rest", "rest."},
-                                         {"feet", "feet."},
-                                         {"steps", ""}};
 
 [[noreturn]] void fail(const std::string& file, const std::string& path, const std::string& what) {
   throw ParseError(file, 0, path + ": " + what);
@@ -34,11 +24,6 @@ std::string valueText(const ordered_json& v, const std::string& file, const std:
   if (v.is_number()) return v.dump();
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
   fail(file, path, std::string("expected a number or a string, found ") + v.type_name());
-}
-
-double numberOf(const ordered_json& v, const std::string& file, const std::string& path) {
-  if (!v.is_number()) fail(file, path, std::string("expected a number, found ") + v.type_name());
-  return v.get<double>();
 }
 
 bool boolOf(const ordered_json& v, const std::string& file, const std::string& path) {
@@ -60,6 +45,52 @@ void setStepKey(StepConfig& config, const std::string& key, const std::string& v
   } catch (const std::invalid_argument& e) {
     fail(file, path, e.what());
   }
+}
+
+// One option from its JSON value: the value's JSON type must be the option's (a number for a
+// number, true/false for a boolean, a string for a name or a choice), then the table parses and
+// range-checks it.
+void setOption(AnalysisOptions& options, const OptionSpec& spec, const ordered_json& v,
+               const std::string& file) {
+  const std::string& path = spec.key;
+  std::string text;
+  switch (spec.type) {
+    case OptionType::Number:
+    case OptionType::Integer:
+      if (!v.is_number())
+        fail(file, path, std::string("expected a number, found ") + v.type_name());
+      if (spec.type == OptionType::Integer && !v.is_number_integer())
+        fail(file, path, "expected a whole number " + spec.rangeText());
+      text = v.dump();
+      break;
+    case OptionType::Boolean:
+      text = boolOf(v, file, path) ? "true" : "false";
+      break;
+    case OptionType::Choice:
+    case OptionType::Text:
+      if (!v.is_string())
+        fail(file, path, std::string("expected a string, found ") + v.type_name());
+      text = v.get<std::string>();
+      break;
+  }
+  try {
+    setAnalysisOption(options, spec.key, text);
+  } catch (const std::invalid_argument& e) {
+    // The table's message starts with the key, which the path already names.
+    std::string what = e.what();
+    if (what.rfind(spec.key + ": ", 0) == 0) what = what.substr(spec.key.size() + 2);
+    fail(file, path, what);
+  }
+}
+
+// The option sections of the config: every key prefix of the option table, in its order.
+std::vector<std::string> optionSections() {
+  std::vector<std::string> out;
+  for (const OptionSpec& s : analysisOptionSpecs()) {
+    const std::string section = s.key.substr(0, s.key.find('.'));
+    if (std::find(out.begin(), out.end(), section) == out.end()) out.push_back(section);
+  }
+  return out;
 }
 
 TableIEntry tableCell(const std::string& pair, const ordered_json& v, const std::string& file,
@@ -137,78 +168,25 @@ AnalysisOptions analysisConfigFromJson(std::string_view text, const std::string&
       continue;
     }
     if (section == "description" || section == "comment") continue;  // free text
-    bool stepSection = false;
-    for (const StepSection& s : kStepSections) {
-      if (section != s.section) continue;
-      stepSection = true;
-      for (const auto& kv : objectOf(value, file, section).items()) {
-        const std::string path = section + "." + kv.key();
-        setStepKey(options.steps, s.prefix + kv.key(), valueText(kv.value(), file, path), file,
-                   path);
+    const std::vector<std::string> sections = optionSections();
+    if (std::find(sections.begin(), sections.end(), section) != sections.end()) {
+      std::string known;
+      for (const OptionSpec& spec : analysisOptionSpecs()) {
+        if (spec.key.rfind(section + ".", 0) == 0)
+          known += (known.empty() ? "" : ", ") + spec.key.substr(section.size() + 1);
       }
-    }
-    if (stepSection) continue;
-    if (section == "phases") {
       for (const auto& kv : objectOf(value, file, section).items()) {
-        const std::string path = "phases." + kv.key();
-        if (kv.key() == "speed_tie_break") {
-          options.phases.speedTieBreak = numberOf(kv.value(), file, path);
-        } else if (kv.key() == "speed_tie_break_scale_mps") {
-          options.phases.speedTieBreakScaleMps = numberOf(kv.value(), file, path);
-        } else if (kv.key() == "major_cost") {
-          options.phases.majorCost = numberOf(kv.value(), file, path);
-        } else {
-          fail(file, path,
-               "unknown key (expected speed_tie_break, speed_tie_break_scale_mps, major_cost)");
-        }
+        const OptionSpec* spec = findAnalysisOption(section + "." + kv.key());
+        if (!spec) fail(file, section + "." + kv.key(), "unknown key (expected " + known + ")");
+        setOption(options, *spec, kv.value(), file);
       }
-    } else if (section == "analysis") {
-      for (const auto& kv : objectOf(value, file, section).items()) {
-        const std::string path = "analysis." + kv.key();
-        const std::string& k = kv.key();
-        if (k == "mirror") {
-          options.mirror = boolOf(kv.value(), file, path);
-        } else if (k == "resample") {
-          options.resample = boolOf(kv.value(), file, path);
-        } else if (k == "target_frame_time_s") {
-          const double ft = numberOf(kv.value(), file, path);
-          if (!(ft > 0.0 && ft < 1.0)) fail(file, path, "expected seconds per frame in (0, 1)");
-          options.targetFrameTimeS = ft;
-        } else if (k == "mirror_lateral_axis") {
-          const std::string a = valueText(kv.value(), file, path);
-          if (a == "x") {
-            options.mirrorLateralAxis = Axis::X;
-          } else if (a == "y") {
-            options.mirrorLateralAxis = Axis::Y;
-          } else if (a == "z") {
-            options.mirrorLateralAxis = Axis::Z;
-          } else {
-            fail(file, path, "expected \"x\", \"y\" or \"z\"");
-          }
-        } else if (k == "inverse_mode") {
-          if (!inverseModeFromName(valueText(kv.value(), file, path), options.inverseMode)) {
-            fail(file, path, "expected \"reverse\" or \"reverse_rekey\"");
-          }
-        } else if (k == "bounds_lower_percentile" || k == "bounds_upper_percentile") {
-          const double p = numberOf(kv.value(), file, path);
-          if (p < 0.0 || p > 100.0) fail(file, path, "expected a percentile in 0..100");
-          (k == "bounds_lower_percentile" ? options.bounds.lowerPercentile
-                                          : options.bounds.upperPercentile) = p;
-        } else if (k == "threads") {
-          if (!kv.value().is_number_integer() || kv.value().get<long long>() < 0) {
-            fail(file, path, "expected a whole number >= 0 (0 = all cores)");
-          }
-          options.threads = kv.value().get<int>();
-        } else {
-          fail(file, path,
-               "unknown key (expected mirror, resample, target_frame_time_s, mirror_lateral_axis, "
-               "inverse_mode, bounds_lower_percentile, bounds_upper_percentile, threads)");
-        }
-      }
-      if (options.bounds.lowerPercentile > options.bounds.upperPercentile) {
+      if (section == "analysis" &&
+          options.bounds.lowerPercentile > options.bounds.upperPercentile) {
         fail(file, "analysis", "bounds_lower_percentile exceeds bounds_upper_percentile");
       }
-    } else if (section == "table_i") {
+      continue;
+    }
+    if (section == "table_i") {
       for (const auto& kv : objectOf(value, file, section).items()) {
         options.tableI.set(tableCell(kv.key(), kv.value(), file, "table_i." + kv.key()));
       }
@@ -225,9 +203,9 @@ AnalysisOptions analysisConfigFromJson(std::string_view text, const std::string&
         }
       }
     } else {
-      fail(file, section,
-           "unknown section (expected schema, contact, classes, steps, feet, phases, analysis, "
-           "table_i, takes)");
+      std::string known = "schema, description";
+      for (const std::string& name : sections) known += ", " + name;
+      fail(file, section, "unknown section (expected " + known + ", table_i, takes)");
     }
   }
   try {
@@ -253,45 +231,30 @@ std::string analysisConfigToJson(const AnalysisOptions& options) {
       "stepgraph analysis config with every key at its built-in default (`stepgraph analyze "
       "--print-config` prints the current defaults). Keep only what you change. Reference: "
       "docs/config.md.";
-  // Sections in kStepSections order; the last ("steps") takes the keys without a prefix.
-  constexpr size_t kSections = std::size(kStepSections);
-  std::vector<ordered_json> sections(kSections, ordered_json::object());
-  for (const auto& kv : stepConfigValues(options.steps)) {
-    const std::string& key = kv.first;
-    size_t which = kSections - 1;
-    std::string name = key;
-    for (size_t i = 0; i + 1 < kSections; ++i) {
-      const std::string prefix = kStepSections[i].prefix;
-      if (key.rfind(prefix, 0) == 0) {
-        which = i;
-        name = key.substr(prefix.size());
-      }
+  // Every option of the table, section by section, numbers as numbers.
+  for (const OptionSpec& spec : analysisOptionSpecs()) {
+    const size_t dot = spec.key.find('.');
+    const std::string section = spec.key.substr(0, dot);
+    const std::string name = spec.key.substr(dot + 1);
+    const std::string text = analysisOptionValue(options, spec);
+    ordered_json v;
+    switch (spec.type) {
+      case OptionType::Number:
+        v = std::stod(text);
+        break;
+      case OptionType::Integer:
+        v = std::stoll(text);
+        break;
+      case OptionType::Boolean:
+        v = text == "true";
+        break;
+      case OptionType::Choice:
+      case OptionType::Text:
+        v = text;
+        break;
     }
-    // Numbers as numbers, names as strings.
-    ordered_json v = kv.second;
-    try {
-      size_t used = 0;
-      const double d = std::stod(kv.second, &used);
-      if (used == kv.second.size()) v = d;
-    } catch (const std::exception&) {
-    }
-    sections[which][name] = v;
+    doc[section][name] = v;
   }
-  for (size_t i = 0; i < kSections; ++i) doc[kStepSections[i].section] = sections[i];
-  doc["phases"] = {{"speed_tie_break", options.phases.speedTieBreak},
-                   {"speed_tie_break_scale_mps", options.phases.speedTieBreakScaleMps},
-                   {"major_cost", options.phases.majorCost}};
-  const char* axis = options.mirrorLateralAxis == Axis::X   ? "x"
-                     : options.mirrorLateralAxis == Axis::Y ? "y"
-                                                            : "z";
-  doc["analysis"] = {{"mirror", options.mirror},
-                     {"resample", options.resample},
-                     {"target_frame_time_s", options.targetFrameTimeS},
-                     {"mirror_lateral_axis", axis},
-                     {"inverse_mode", inverseModeName(options.inverseMode)},
-                     {"bounds_lower_percentile", options.bounds.lowerPercentile},
-                     {"bounds_upper_percentile", options.bounds.upperPercentile},
-                     {"threads", options.threads}};
   ordered_json table = ordered_json::object();
   for (const TableIEntry& e : options.tableI.entries()) {
     table[e.origin + ">" + e.target] =

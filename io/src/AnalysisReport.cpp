@@ -255,10 +255,10 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
     const auto it = table.provenance.parameters.find(key);
     return it == table.provenance.parameters.end() ? std::string("?") : it->second;
   };
-  md << "- mirror: " << param("mirror") << "; resample: " << param("resample");
-  if (param("resample") == "true")
+  md << "- mirror: " << param("analysis.mirror") << "; resample: " << param("analysis.resample");
+  if (param("analysis.resample") == "true")
     md << " (to " << fixed(1.0 / table.analysisFrameTimeS, 1) << " fps)";
-  md << "; inverse graphs: " << param("inverse_mode") << "\n";
+  md << "; inverse graphs: " << param("analysis.inverse_mode") << "\n";
   if (context.loadSeconds > 0.0) md << "- load time: " << fixed(context.loadSeconds, 3) << " s\n";
   if (context.analysisSeconds > 0.0) {
     md << "- analysis time" << (context.loadSeconds > 0.0 ? "" : " (load included)") << ": "
@@ -314,7 +314,8 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
 
   md << "## Velocity bounds\n\nPer action, from the steps classified as it (labels that are no "
         "class, such as stop, from the steps of their phases); percentiles "
-     << param("bounds.lower_percentile") << " and " << param("bounds.upper_percentile")
+     << param("analysis.bounds_lower_percentile") << " and "
+     << param("analysis.bounds_upper_percentile")
      << " of the step speeds. The rest actions (stand, stop) start at 0 m/s: rest is standing "
         "still.\n\n| action | vmin m/s | vmax m/s | steps |\n|---|---:|---:|---:|\n";
   for (const auto& kv : table.bounds) {

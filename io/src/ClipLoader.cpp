@@ -3,6 +3,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/analytics/StepDetection.h"
 #include "stepgraph/analytics/SynthesisRequest.h"
 #include "stepgraph/io/Dataset.h"
@@ -13,23 +14,6 @@ namespace stepgraph::io {
 namespace fs = std::filesystem;
 
 namespace {
-
-bool parseBool(const std::string& key, const std::string& value) {
-  if (value == "true") return true;
-  if (value == "false") return false;
-  throw std::invalid_argument("table parameter " + key + " = '" + value +
-                              "': expected true or false");
-}
-
-double parseNumber(const std::string& key, const std::string& value) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(value, &used);
-    if (used == value.size()) return v;
-  } catch (const std::exception&) {
-  }
-  throw std::invalid_argument("table parameter " + key + " = '" + value + "': expected a number");
-}
 
 StepConfig takeConfig(const AnalysisOptions& options, const std::string& take) {
   StepConfig config = options.steps;
@@ -47,41 +31,9 @@ std::string label(const std::string& take, bool mirrored) {
 }  // namespace
 
 AnalysisOptions analysisOptionsFromProvenance(const Provenance& provenance) {
-  AnalysisOptions options;
-  std::set<std::string> ids;
-  for (const TakeSource& t : provenance.takes) ids.insert(t.id);
-  for (const auto& [key, value] : provenance.parameters) {
-    if (key == "mirror") {
-      options.mirror = parseBool(key, value);
-    } else if (key == "resample") {
-      options.resample = parseBool(key, value);
-    } else if (key == "target_frame_time_s") {
-      options.targetFrameTimeS = parseNumber(key, value);
-    } else if (key == "mirror_lateral_axis") {
-      if (value == "x" || value == "X")
-        options.mirrorLateralAxis = Axis::X;
-      else if (value == "y" || value == "Y")
-        options.mirrorLateralAxis = Axis::Y;
-      else if (value == "z" || value == "Z")
-        options.mirrorLateralAxis = Axis::Z;
-      else
-        throw std::invalid_argument("table parameter " + key + " = '" + value +
-                                    "': expected x, y or z");
-    } else if (key.rfind("steps.", 0) == 0) {
-      setStepConfigValue(options.steps, key.substr(6), value);
-    } else if (key.rfind("take_override.", 0) == 0) {
-      // "take_override.<take id>.<key>": take ids contain dots, so match the known ids.
-      const std::string rest = key.substr(14);
-      for (const std::string& id : ids) {
-        if (rest.size() > id.size() + 1 && rest.compare(0, id.size(), id) == 0 &&
-            rest[id.size()] == '.') {
-          options.takeOverrides[id].emplace_back(rest.substr(id.size() + 1), value);
-          break;
-        }
-      }
-    }
-  }
-  return options;
+  std::vector<std::string> ids;
+  for (const TakeSource& t : provenance.takes) ids.push_back(t.id);
+  return optionsFromParameters(provenance.parameters, ids);
 }
 
 ClipSource makeClipSource(Motion prepared, const StepConfig& config) {

@@ -12,7 +12,7 @@
 #include <QVBoxLayout>
 #include <stdexcept>
 
-#include "stepgraph/analytics/StepDetection.h"
+#include "stepgraph/analytics/AnalysisOptionTable.h"
 
 namespace stepgraph::studio {
 
@@ -26,9 +26,18 @@ QString groupOf(const QString& key) {
 QString groupTitle(const QString& group) {
   if (group == QLatin1String("contact")) return QObject::tr("Foot contacts");
   if (group == QLatin1String("classes")) return QObject::tr("Step classification");
+  if (group == QLatin1String("rest")) return QObject::tr("Rest");
   if (group == QLatin1String("feet")) return QObject::tr("Foot joints (empty: find by name)");
-  if (group.isEmpty()) return QObject::tr("Steps");
+  if (group == QLatin1String("steps")) return QObject::tr("Steps");
+  if (group == QLatin1String("phases")) return QObject::tr("Phases");
+  if (group == QLatin1String("analysis")) return QObject::tr("Method");
   return group;
+}
+
+// Options the Preparation group edits with its own widgets.
+bool preparationKey(const std::string& key) {
+  return key == "analysis.mirror" || key == "analysis.resample" ||
+         key == "analysis.target_frame_time_s";
 }
 
 }  // namespace
@@ -56,14 +65,16 @@ AnalysisDialog::AnalysisDialog(const AnalysisOptions& options, QWidget* parent)
   generalForm->addRow(tr("Analysis frame rate"), targetFps_);
   layout->addWidget(general);
 
-  // One group per key prefix, in the core's own order.
+  // One group per section of the option table, in its order; the unit in the label, the
+  // documentation and the valid range in the tooltip.
   auto* scroll = new QScrollArea(this);
   scroll->setWidgetResizable(true);
   auto* inner = new QWidget(scroll);
   auto* innerLayout = new QVBoxLayout(inner);
   QMap<QString, QFormLayout*> forms;
-  for (const std::string& keyText : stepConfigKeys()) {
-    const QString key = QString::fromStdString(keyText);
+  for (const OptionSpec& spec : analysisOptionSpecs()) {
+    if (preparationKey(spec.key)) continue;
+    const QString key = QString::fromStdString(spec.key);
     const QString group = groupOf(key);
     if (!forms.contains(group)) {
       auto* box = new QGroupBox(groupTitle(group), inner);
@@ -72,7 +83,10 @@ AnalysisDialog::AnalysisDialog(const AnalysisOptions& options, QWidget* parent)
     }
     auto* edit = new QLineEdit(inner);
     edit->setObjectName(key);
-    const QString label = group.isEmpty() ? key : key.mid(group.size() + 1);
+    QString label = key.mid(group.size() + 1);
+    if (!spec.unit.empty()) label += QStringLiteral(" (%1)").arg(QString::fromStdString(spec.unit));
+    const std::string range = spec.rangeText();
+    edit->setToolTip(QString::fromStdString(spec.doc + (range.empty() ? "" : "; " + range)));
     forms[group]->addRow(label, edit);
     edits_[key] = edit;
   }
@@ -104,7 +118,7 @@ void AnalysisDialog::fill(const AnalysisOptions& options) {
   resample_->setChecked(options.resample);
   targetFps_->setValue(options.targetFrameTimeS > 0.0 ? 1.0 / options.targetFrameTimeS : 60.0);
   targetFps_->setEnabled(options.resample);
-  for (const auto& [key, value] : stepConfigValues(options.steps)) {
+  for (const auto& [key, value] : analysisOptionValues(options)) {
     if (QLineEdit* edit = edits_.value(QString::fromStdString(key)))
       edit->setText(QString::fromStdString(value));
   }
@@ -130,14 +144,14 @@ bool AnalysisDialog::applyValues(const AnalysisOptions& base, const QMap<QString
   edited.targetFrameTimeS = 1.0 / targetFps;
   for (auto it = values.cbegin(); it != values.cend(); ++it) {
     try {
-      setStepConfigValue(edited.steps, it.key().toStdString(), it.value().trimmed().toStdString());
+      setAnalysisOption(edited, it.key().toStdString(), it.value().trimmed().toStdString());
     } catch (const std::exception& e) {
       error = QString::fromStdString(e.what());
       return false;
     }
   }
   try {
-    validateStepConfig(edited.steps);
+    validateAnalysisOptions(edited);
   } catch (const std::exception& e) {
     error = QString::fromStdString(e.what());
     return false;

@@ -1,8 +1,8 @@
 #pragma once
-// The analysis parameters: every step-detection key the analytics core exposes
-// (stepConfigKeys: contact thresholds, classification thresholds, foot joint names), plus
-// mirroring and resampling. The form is generated from the core's own key list, so a new
-// parameter appears here without a change to the studio.
+// The analysis parameters: every option of the core's option table (AnalysisOptionTable.h:
+// contact, classification and rest thresholds, foot joint names, phases, the method), with
+// mirroring and resampling up front. The form is generated from the table, so a new option
+// appears here without a change to the studio, validated as everywhere else.
 
 #include <QDialog>
 #include <QMap>

@@ -89,22 +89,17 @@ MainWindow::MainWindow(bool useSettings, QWidget* parent)
   buildStatusBar();
   buildActions();
 
-  // Restore the user's analysis parameters (as the core's own key/value pairs).
+  // Restore the user's analysis options: the whole config (every option of the core's table,
+  // Table I and per-take overrides), as `stepgraph analyze --print-config` would write it.
   if (settings_.enabled()) {
-    const QVariantMap values = settings_.value("analysis/steps").toMap();
-    for (auto it = values.cbegin(); it != values.cend(); ++it) {
+    const QString saved = settings_.value("analysis/config").toString();
+    if (!saved.isEmpty()) {
       try {
-        setStepConfigValue(options_.steps, it.key().toStdString(),
-                           it.value().toString().toStdString());
+        options_ = io::analysisConfigFromJson(saved.toStdString(), "saved settings");
       } catch (const std::exception&) {
-        // A key from another version: ignore it, the default stands.
+        // Saved by another version and no longer valid: the defaults stand.
       }
     }
-    options_.mirror = settings_.value("analysis/mirror", options_.mirror).toBool();
-    options_.resample = settings_.value("analysis/resample", options_.resample).toBool();
-    const double fps =
-        settings_.value("analysis/targetFps", 1.0 / options_.targetFrameTimeS).toDouble();
-    if (fps > 0.0) options_.targetFrameTimeS = 1.0 / fps;
   }
 
   resize(1440, 900);
@@ -456,13 +451,7 @@ void MainWindow::onSessionLoaded(std::shared_ptr<Session> loaded) {
   band_->setOverlay(std::nullopt);
   options_ = session_->options;
   if (settings_.enabled()) {
-    QVariantMap values;
-    for (const auto& [key, value] : stepConfigValues(options_.steps))
-      values[stdToQ(key)] = stdToQ(value);
-    settings_.setValue("analysis/steps", values);
-    settings_.setValue("analysis/mirror", options_.mirror);
-    settings_.setValue("analysis/resample", options_.resample);
-    settings_.setValue("analysis/targetFps", 1.0 / options_.targetFrameTimeS);
+    settings_.setValue("analysis/config", stdToQ(io::analysisConfigToJson(options_)));
   }
 
   browser_->setTree(session_->tree(), session_->title());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/analytics/AnalysisOptionTable.h"
 
 namespace stepgraph {
 namespace {
@@ -124,13 +125,16 @@ TEST(AnalysisParameters, RecordTableIAndOptions) {
   o.mirror = false;
   o.tableI.set({"walk", "run", KeyExtreme::Min, true});
   o.takeOverrides["a.bvh"] = {{"contact.on_height_m", "0.08"}};
-  const auto p = analysisParameters(o);
-  EXPECT_EQ(p.at("mirror"), "false");
-  EXPECT_EQ(p.at("resample"), "true");
+  const auto p = optionsToParameters(o);
+  EXPECT_EQ(p.at("analysis.mirror"), "false");
+  EXPECT_EQ(p.at("analysis.resample"), "true");
   EXPECT_EQ(p.at("table_i.walk>run"), "min*");
   EXPECT_EQ(p.at("table_i.run>stop"), "min");
   EXPECT_EQ(p.at("take_override.a.bvh.contact.on_height_m"), "0.08");
-  EXPECT_TRUE(p.count("steps.contact.on_speed_mps"));
+  EXPECT_EQ(p.at("contact.on_speed_mps"), "0.6");  // shortest round-trip text
+  // And back: every option, Table I cell and override survives.
+  const AnalysisOptions back = optionsFromParameters(p, {"a.bvh"});
+  EXPECT_EQ(optionsToParameters(back), p);
 }
 
 TEST(Analyze, RejectsBadOverridesUpFront) {

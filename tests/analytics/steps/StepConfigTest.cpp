@@ -55,7 +55,9 @@ TEST(StepConfigParams, BadKeysAndValuesAreNamed) {
     setStepConfigValue(config, "contact.on_speed_mps", "fast");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("expects a number"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("contact.on_speed_mps: expected a number, got 'fast'"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(setStepConfigValue(config, "contact.joints", "heel"), std::invalid_argument);
   EXPECT_DOUBLE_EQ(config.contact.onSpeedMps, StepConfig{}.contact.onSpeedMps);

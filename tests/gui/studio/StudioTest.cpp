@@ -48,6 +48,7 @@
 #include "Timeline.h"
 #include "VelocityControl.h"
 #include "VtkHost.h"
+#include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
@@ -960,11 +961,28 @@ void StudioTest::settingsPersistLayoutAndRecentSessions() {
     QVERIFY(window.waitForIdle(kLoadTimeoutMs));
     window.playback()->timeline()->setSpeed(0.5);
     window.dock("band")->hide();
+    // Every kind of analysis setting survives a restart: a scalar option, a choice, a Table I
+    // cell and a per-take override, all saved as the one config JSON.
+    AnalysisOptions edited = window.analysisOptions();
+    setAnalysisOption(edited, "rest.min_s", "0.2");
+    setAnalysisOption(edited, "analysis.inverse_mode", "reverse");
+    edited.tableI.set({"walk", "run", KeyExtreme::Min, false});
+    edited.takeOverrides[kTake.toStdString()] = {{"contact.on_height_m", "0.07"}};
+    window.reanalyse(edited);
+    QVERIFY(window.waitForIdle(kLoadTimeoutMs));
     window.close();
   }
   MainWindow again(true);
   again.show();
   QVERIFY(QTest::qWaitForWindowExposed(&again));
+  {
+    AnalysisOptions expected;
+    setAnalysisOption(expected, "rest.min_s", "0.2");
+    setAnalysisOption(expected, "analysis.inverse_mode", "reverse");
+    expected.tableI.set({"walk", "run", KeyExtreme::Min, false});
+    expected.takeOverrides[kTake.toStdString()] = {{"contact.on_height_m", "0.07"}};
+    QCOMPARE(optionsToParameters(again.analysisOptions()), optionsToParameters(expected));
+  }
   QCOMPARE(again.playback()->timeline()->speed(), 0.5);
   QVERIFY(!again.dock("band")->isVisible());
   StudioSettings settings(true);

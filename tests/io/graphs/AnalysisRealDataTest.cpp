@@ -490,7 +490,7 @@ TEST(AnalysisRealData, NoMirrorNoResample) {
   }
   EXPECT_NEAR(r.table.analysisFrameTimeS, 1.0 / 120.0, 1e-6);
   EXPECT_NE(r.table.findGraph("walk", "run"), nullptr);
-  EXPECT_EQ(r.table.provenance.parameters.at("mirror"), "false");
+  EXPECT_EQ(r.table.provenance.parameters.at("analysis.mirror"), "false");
 }
 
 TEST(AnalysisRealData, FolderWithoutManifestUsesTheStepClasses) {

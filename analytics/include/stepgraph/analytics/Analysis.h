@@ -157,7 +157,6 @@ void validateAnalysisOptions(const AnalysisOptions& options);
 /// TakeInput::motion (io::loadTakeMotion reproduces it from a TakeSource).
 Motion prepareMotion(const Motion& loaded, bool mirrored, const AnalysisOptions& options);
 
-/// The provenance parameters of the options, as text (also stored in the table).
-std::map<std::string, std::string> analysisParameters(const AnalysisOptions& options);
+// The provenance parameters of the options: optionsToParameters (AnalysisOptionTable.h).
 
 }  // namespace stepgraph

@@ -96,8 +96,8 @@ TEST(AnalyzeCli, JsonSummaryAndNoMirror) {
   EXPECT_EQ(j.at("outputs").size(), 4u);
   EXPECT_EQ(readText(dir / "o" / "steps.csv").find("#mirror"), std::string::npos);
   const LookupTable table = readLookupTable(dir / "o" / "lookup.json");
-  EXPECT_EQ(table.provenance.parameters.at("mirror"), "false");
-  EXPECT_EQ(table.provenance.parameters.at("resample"), "false");
+  EXPECT_EQ(table.provenance.parameters.at("analysis.mirror"), "false");
+  EXPECT_EQ(table.provenance.parameters.at("analysis.resample"), "false");
 }
 
 TEST(AnalyzeCli, BadTakeIsReportedAndSkipped) {
