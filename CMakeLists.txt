@@ -43,9 +43,11 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
 
-# Layers, with one-way dependencies: analytics <- io <- views <- studio; cli uses all.
+# Layers, with one-way dependencies: analytics <- io <- pipeline <- cli, studio;
+# analytics <- views <- studio and the render front end (docs/architecture.md).
 add_subdirectory(analytics)
 add_subdirectory(io)
+add_subdirectory(pipeline)
 if(STEPGRAPH_BUILD_GUI)
   add_subdirectory(gui)
 endif()

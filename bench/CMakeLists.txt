@@ -6,7 +6,7 @@ file(GLOB STEPGRAPH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 foreach(source ${STEPGRAPH_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE benchmark::benchmark stepgraph_io stepgraph_analytics
+  target_link_libraries(${name} PRIVATE benchmark::benchmark stepgraph_pipeline stepgraph_io stepgraph_analytics
                                         stepgraph_warnings)
   target_compile_definitions(${name} PRIVATE
     STEPGRAPH_DEFAULT_MOCAP_DIR="${STEPGRAPH_DATA_DIR}"

@@ -6,10 +6,11 @@
 //
 //   build-dir/bench/bench_analyze [--benchmark_filter=Manifest/1$] [--benchmark_repetitions=5]
 // Variants:
-//   BM_AnalyzeManifest/N       io::analyzeDataset (what `stepgraph analyze` runs): each take is
+//   BM_AnalyzeManifest/N       pipeline::analyzeDataset (what `stepgraph analyze` runs): each take
+//   is
 //                              loaded and analysed in one task, motions dropped as they go
-//   BM_LoadThenAnalyze/N       io::loadDataset then analyze(): all motions held in memory
-//   BM_LoadOnly/N              io::loadDataset alone
+//   BM_LoadThenAnalyze/N       pipeline::loadDataset then analyze(): all motions held in memory
+//   BM_LoadOnly/N              pipeline::loadDataset alone
 //   BM_AnalyzeOnly             analyze() on takes already in memory
 // Data: $STEPGRAPH_DATA (default: the configure-time ../shared/mocap); the benchmarks
 // report an error when it is absent.
@@ -25,7 +26,7 @@
 
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/io/AtomicFile.h"
-#include "stepgraph/io/Dataset.h"
+#include "stepgraph/pipeline/Dataset.h"
 
 namespace {
 
@@ -84,7 +85,8 @@ void BM_AnalyzeManifest(benchmark::State& state) {
   const stepgraph::AnalysisOptions options;  // mirror + resample to 60 fps
   int takes = 0, transitions = 0, graphs = 0;
   for (auto _ : state) {
-    const stepgraph::io::DatasetAnalysis run = stepgraph::io::analyzeDataset(manifest, options);
+    const stepgraph::pipeline::DatasetAnalysis run =
+        stepgraph::pipeline::analyzeDataset(manifest, options);
     takes = run.loadedTakes;
     transitions = run.result.transitionsAnalysed;
     graphs = static_cast<int>(run.result.table.graphs.size());
@@ -109,7 +111,7 @@ void BM_LoadThenAnalyze(benchmark::State& state) {
   const fs::path manifest = replicatedManifest(static_cast<int>(state.range(0)));
   const stepgraph::AnalysisOptions options;
   for (auto _ : state) {
-    const stepgraph::io::DatasetLoad data = stepgraph::io::loadDataset(manifest);
+    const stepgraph::pipeline::DatasetLoad data = stepgraph::pipeline::loadDataset(manifest);
     const stepgraph::AnalysisResult result = stepgraph::analyze(data.takes, options);
     benchmark::DoNotOptimize(result.table.graphs.size());
   }
@@ -125,7 +127,7 @@ void BM_LoadOnly(benchmark::State& state) {
   if (!haveData(state)) return;
   const fs::path manifest = replicatedManifest(static_cast<int>(state.range(0)));
   for (auto _ : state) {
-    const stepgraph::io::DatasetLoad data = stepgraph::io::loadDataset(manifest);
+    const stepgraph::pipeline::DatasetLoad data = stepgraph::pipeline::loadDataset(manifest);
     benchmark::DoNotOptimize(data.takes.size());
   }
 }
@@ -137,7 +139,8 @@ BENCHMARK(BM_LoadOnly)
 
 void BM_AnalyzeOnly(benchmark::State& state) {
   if (!haveData(state)) return;
-  const stepgraph::io::DatasetLoad data = stepgraph::io::loadDataset(replicatedManifest(1));
+  const stepgraph::pipeline::DatasetLoad data =
+      stepgraph::pipeline::loadDataset(replicatedManifest(1));
   stepgraph::AnalysisOptions options;
   options.mirror = state.range(0) != 0;
   for (auto _ : state) {

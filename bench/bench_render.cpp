@@ -1,5 +1,6 @@
 // Rendering speed of the VTK views, offscreen (run under xvfb-run; Mesa llvmpipe here):
-//   - skeleton playback of the shared CMU take 127_04 (../shared/mocap) at 1280x720 with 1 and 10 characters,
+//   - skeleton playback of the shared CMU take 127_04 (../shared/mocap) at 1280x720 with 1 and 10
+//   characters,
 //     each frame a new setFrame() + Render() + glFinish (target: >= 60 fps for one character);
 //   - a velocity band chart re-render after a data change (target: < 100 ms).
 // Times are wall-clock (llvmpipe renders on its own threads).
@@ -96,7 +97,7 @@ TransitionGraph benchGraph() {
   std::vector<TransitionTake> takes;
   for (int t = 0; t < 20; ++t) {
     TransitionTake take;
-    take.take = "take_" + std::to_string(t);
+    take.take = {"take_" + std::to_string(t)};
     for (int i = 0; i < 9 + t % 4; ++i) {
       Step s;
       s.index = i;

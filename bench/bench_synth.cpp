@@ -5,7 +5,8 @@
 //
 //   build-dir/bench/bench_synth [--benchmark_repetitions=5]
 // Data: the table is analysed from $STEPGRAPH_DATA (default: the configure-time
-// ../shared/mocap), written as lookup.json to a temporary folder and read back (io::readLookupTable + ClipLoader).
+// ../shared/mocap), written as lookup.json to a temporary folder and read back (io::readLookupTable
+// + ClipLoader).
 
 #include <benchmark/benchmark.h>
 
@@ -17,9 +18,9 @@
 
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/Synthesis.h"
-#include "stepgraph/io/ClipLoader.h"
-#include "stepgraph/io/Dataset.h"
 #include "stepgraph/io/LookupTableJson.h"
+#include "stepgraph/pipeline/ClipLoader.h"
+#include "stepgraph/pipeline/Dataset.h"
 
 namespace {
 
@@ -35,16 +36,15 @@ struct Loaded {
   std::string source;
   fs::path tablePath;
   LookupTable table;
-  std::unique_ptr<io::ClipLoader> clips;
+  std::unique_ptr<pipeline::ClipLoader> clips;
 };
 
 Loaded& loaded() {
   static Loaded l = [] {
     Loaded out;
-    fs::path manifest =
-        dataRoot("STEPGRAPH_DATA", STEPGRAPH_DEFAULT_MOCAP_DIR) / "MANIFEST.tsv";
+    fs::path manifest = dataRoot("STEPGRAPH_DATA", STEPGRAPH_DEFAULT_MOCAP_DIR) / "MANIFEST.tsv";
     out.source = manifest.string();
-    const io::DatasetLoad dataset = io::loadDataset(manifest);
+    const pipeline::DatasetLoad dataset = pipeline::loadDataset(manifest);
     const AnalysisOptions options;
     const AnalysisResult analysis = analyze(dataset.takes, options);
     out.tablePath = fs::temp_directory_path() /
@@ -77,7 +77,7 @@ Loaded& loaded() {
         }
       }
     }
-    out.clips = std::make_unique<io::ClipLoader>(out.tablePath, out.table);
+    out.clips = std::make_unique<pipeline::ClipLoader>(out.tablePath, out.table);
     out.clips->preloadAll();
     return out;
   }();

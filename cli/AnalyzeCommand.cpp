@@ -18,7 +18,7 @@
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnalysisOutputs.h"
-#include "stepgraph/io/Dataset.h"
+#include "stepgraph/pipeline/Dataset.h"
 
 namespace stepgraph::cli {
 
@@ -84,13 +84,13 @@ int runAnalyze(const AnalyzeArgs& args) {
 
   ProgressBar bar;
   const auto t0 = std::chrono::steady_clock::now();
-  io::DatasetAnalysis run;
+  pipeline::DatasetAnalysis run;
   try {
     // Each take is loaded and analysed in one task (both cores busy, no motion kept).
-    io::DatasetOptions load;
+    pipeline::DatasetOptions load;
     load.threads = options.threads;
     load.progress = [&bar](int done, int total) { bar.update("analysing", done, total); };
-    run = io::analyzeDataset(args.input, options, load);
+    run = pipeline::analyzeDataset(args.input, options, load);
   } catch (const io::ParseError& e) {
     bar.finish();
     std::cerr << "stepgraph analyze: " << e.what() << "\n";
@@ -102,7 +102,7 @@ int runAnalyze(const AnalyzeArgs& args) {
   }
   const double totalS = secondsSince(t0);
   bar.finish();
-  const io::DatasetLoad& data = run.load;
+  const pipeline::DatasetLoad& data = run.load;
   const AnalysisResult& result = run.result;
   for (const io::LoadFailure& f : data.failures) {
     std::cerr << "stepgraph analyze: skipped: " << f.text() << "\n";

@@ -1,7 +1,7 @@
 # The command-line front end `stepgraph`: one file per subcommand.
 file(GLOB STEPGRAPH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(stepgraph ${STEPGRAPH_CLI_SOURCES})
-target_link_libraries(stepgraph PRIVATE stepgraph_io stepgraph_analytics stepgraph_warnings
+target_link_libraries(stepgraph PRIVATE stepgraph_pipeline stepgraph_io stepgraph_analytics stepgraph_warnings
                                         CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(STEPGRAPH_BUILD_GUI)
   target_link_libraries(stepgraph PRIVATE stepgraph_views)

@@ -23,8 +23,8 @@
 #include "Commands.h"
 #include "stepgraph/analytics/SynthesisEvaluation.h"
 #include "stepgraph/io/AtomicFile.h"
-#include "stepgraph/io/ClipLoader.h"
-#include "stepgraph/io/Dataset.h"
+#include "stepgraph/pipeline/ClipLoader.h"
+#include "stepgraph/pipeline/Dataset.h"
 
 namespace stepgraph::cli {
 
@@ -164,7 +164,7 @@ struct Report {
   }
 };
 
-void writeHeader(Report& rep, const EvaluateArgs& args, const io::DatasetLoad& dataset,
+void writeHeader(Report& rep, const EvaluateArgs& args, const pipeline::DatasetLoad& dataset,
                  double seconds) {
   const EvaluationResult& r = rep.r;
   rep.md << "# Evaluation: does the graph predict a real transition better than a ramp?\n\n"
@@ -643,7 +643,7 @@ void writeJsonFields(Report& rep) {
 }
 
 std::string markdown(const EvaluationResult& r, const EvaluationOptions& options,
-                     const EvaluateArgs& args, const io::DatasetLoad& dataset, double seconds,
+                     const EvaluateArgs& args, const pipeline::DatasetLoad& dataset, double seconds,
                      const EvaluationResult* withoutRestAnchors) {
   Report rep{r, options, withoutRestAnchors, {}};
   writeHeader(rep, args, dataset, seconds);
@@ -749,7 +749,7 @@ Json foldJson(const FoldResult& f) {
   j["request_to"] = clampedJson(f.to);
   j["nearest_neighbour"] = {{"first_aligned", f.nearestFirstAligned},
                             {"last_aligned", f.nearestLastAligned},
-                            {"take", f.nearestTake}};
+                            {"take", f.nearestTake ? f.nearestTake->name() : std::string()}};
   j["predictors"] = Json::array();
   for (const PredictorScore& s : f.predictors) {
     j["predictors"].push_back({{"name", predictorName(s.predictor)},
@@ -810,9 +810,9 @@ Json toJson(const EvaluationResult& r, const EvaluationOptions& options) {
 
 int runEvaluate(const EvaluateArgs& args) {
   const auto start = std::chrono::steady_clock::now();
-  io::DatasetLoad dataset;
+  pipeline::DatasetLoad dataset;
   try {
-    dataset = io::loadDataset(args.dataset);
+    dataset = pipeline::loadDataset(args.dataset);
   } catch (const std::exception& e) {
     std::cerr << "stepgraph evaluate: " << e.what() << "\n";
     return 1;
@@ -828,7 +828,7 @@ int runEvaluate(const EvaluateArgs& args) {
   options.progress = [tty](int done, int total) {
     if (tty) std::cerr << "\revaluating: " << done << "/" << total << " captures" << std::flush;
   };
-  io::DatasetClipProvider clips(dataset.takes, options.analysis);
+  pipeline::DatasetClipProvider clips(dataset.takes, options.analysis);
   EvaluationResult result, withoutRestAnchors;
   try {
     result = evaluateLeaveOneOut(dataset.takes, clips, options);

@@ -10,10 +10,10 @@
 
 #include "Commands.h"
 #include "stepgraph/analytics/Synthesis.h"
-#include "stepgraph/io/ClipLoader.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/SynthesisReport.h"
+#include "stepgraph/pipeline/ClipLoader.h"
 
 namespace stepgraph::cli {
 
@@ -33,8 +33,8 @@ void printSummary(const SynthesisResult& r, std::ostream& out) {
                 "%d frames (%.2f s) on the skeleton of %s%s\n",
                 r.origin.c_str(), r.target.c_str(), profileKindName(r.request.profile),
                 r.request.vFromMps, r.request.vToMps, r.profile.lambda, r.steps.size(),
-                r.motion.frameCount(), r.motion.durationS(), r.referenceTake.c_str(),
-                r.referenceMirrored ? " (mirrored)" : "");
+                r.motion.frameCount(), r.motion.durationS(), r.referenceTake.id.c_str(),
+                r.referenceTake.mirrored ? " (mirrored)" : "");
   out << line;
   if (r.leadHoldFrames > 0 || r.tailHoldFrames > 0) {
     std::snprintf(line, sizeof line,
@@ -47,9 +47,8 @@ void printSummary(const SynthesisResult& r, std::ostream& out) {
     std::string clips;
     for (const SynthesizedClip& c : s.clips) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "%s%s%s[%d-%d] w=%.2f", clips.empty() ? "" : " + ",
-                    c.take.c_str(), c.mirrored ? "#mirror" : "", c.startFrame, c.endFrame,
-                    c.weight);
+      std::snprintf(buf, sizeof buf, "%s%s[%d-%d] w=%.2f", clips.empty() ? "" : " + ",
+                    c.take.name().c_str(), c.startFrame, c.endFrame, c.weight);
       clips += buf;
     }
     std::snprintf(line, sizeof line, "  %4d %7d %-9s %-4s %-5s %7.3f %8.3f %6.3f  ", s.plan.step,
@@ -89,9 +88,9 @@ int runSynth(const SynthArgs& input) {
   SynthesisOptions options;
   options.stitch.blendWindowS = args.blendWindowS;
   options.lockFeet = !args.noFootLock;
-  options.referenceTake = args.skeleton;
+  if (!args.skeleton.empty()) options.referenceTake = TakeRef::fromName(args.skeleton);
   try {
-    io::ClipLoader clips(args.table, table);
+    pipeline::ClipLoader clips(args.table, table);
     const SynthesisResult result = synthesize(table, request, clips, options);
     for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
     io::writeBvh(result.motion, args.out);
@@ -141,8 +140,9 @@ void addSynthCommand(CLI::App& app, int& exitCode) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option(
       "--skeleton", args->skeleton,
-      "Take whose skeleton the output uses (a table take id, '#mirror' for its mirrored "
-      "copy); default: the one most of the blend weight fits");
+      "Take whose skeleton the output uses (a table take id, '" +
+          std::string(TakeRef::mirrorSuffix()) +
+          "' appended for its mirrored copy); default: the one most of the blend weight fits");
   cmd->add_flag("--no-foot-lock", args->noFootLock, "Do not lock planted feet with leg IK");
   cmd->add_flag("--quiet,-q", args->quiet, "Print warnings and errors only");
   cmd->callback([args, &exitCode] { exitCode = runSynth(*args); });

@@ -8,6 +8,7 @@ target_compile_definitions(stepgraph_test_support PRIVATE
 
 add_subdirectory(analytics)
 add_subdirectory(io)
+add_subdirectory(pipeline)
 add_subdirectory(cli)
 if(STEPGRAPH_BUILD_GUI)
   add_subdirectory(gui)

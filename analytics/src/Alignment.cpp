@@ -30,12 +30,10 @@ int findKeyStep(const std::vector<Step>& steps, KeyExtreme extreme) {
 
 TakeAlignment alignTake(const TransitionTake& take, KeyExtreme extreme) {
   const int key = findKeyStep(take.windowSteps, extreme);
-  if (key < 0) throw std::invalid_argument("alignTake: take " + take.take + " has no step");
+  if (key < 0) throw std::invalid_argument("alignTake: take " + take.take.name() + " has no step");
   TakeAlignment out;
   out.take = take.take;
-  out.capture = take.capture.empty() ? take.take : take.capture;
   out.participant = take.participant;
-  out.mirrored = take.mirrored;
   const Step& keyStep = take.windowSteps[static_cast<size_t>(key)];
   out.keyStepIndex = keyStep.index;
   out.keySpeedMps = keyStep.speedMps;
@@ -77,7 +75,7 @@ TrimWindow meanTrimWindow(const std::vector<TakeAlignment>& takes) {
   for (const TakeAlignment& t : takes) {
     // Counted in aligned indices, so a window with a gap in step indices still counts the
     // steps it actually has on each side.
-    Counts& c = captures[t.capture.empty() ? t.take : t.capture];
+    Counts& c = captures[t.take.id];
     for (const AlignedStep& s : t.steps) {
       if (s.alignedIndex < 0) c.before += 1.0;
       if (s.alignedIndex > 0) c.after += 1.0;

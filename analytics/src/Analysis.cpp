@@ -34,10 +34,8 @@ template <typename PrepareFn>
 TakeAnalysis analyzePrepared(const TakeInput& in, int index, bool mirrored,
                              const AnalysisOptions& options, PrepareFn&& prepare) {
   TakeAnalysis t;
-  t.sourceId = in.source.id;
-  t.take = mirrored ? in.source.id + "#mirror" : in.source.id;
+  t.take = {in.source.id, mirrored};
   t.sourceIndex = index;
-  t.mirrored = mirrored;
   t.participant = in.source.participant;
   t.anomalies = in.motion.source().anomalies;
   t.firstFileFrame = in.motion.source().fileFrameOffset;
@@ -357,9 +355,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
       const TransitionWindow& w = t.transitions[m.transition];
       TransitionTake in;
       in.take = t.take;
-      in.capture = t.sourceId;
       in.participant = t.participant;
-      in.mirrored = t.mirrored;
       in.windowSteps.assign(t.steps.steps.begin() + w.firstStep,
                             t.steps.steps.begin() + w.lastStep + 1);
       inputs.push_back(std::move(in));
@@ -394,7 +390,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
   // definition, although a measured step to or from rest always averages some motion.
   std::map<std::string, std::vector<double>> speeds;
   for (const TakeAnalysis& t : result.takes) {
-    if (t.failed || t.mirrored) continue;
+    if (t.failed || t.take.mirrored) continue;
     for (const Step& s : t.steps.steps) {
       if (s.actionClass != ActionClass::Unknown)
         speeds[actionClassName(s.actionClass)].push_back(s.speedMps);
@@ -418,8 +414,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
     if (t.failed) continue;
     auto clipOf = [&](const Step& s) {
       StepClip c;
-      c.take = t.sourceId;
-      c.mirrored = t.mirrored;
+      c.take = t.take;
       // Indexed by the step's own class: its phase label only when the step is of that
       // action (a walking step inside a "run" phase is a walk clip, never a run clip).
       c.stepClass = actionClassName(s.actionClass);
@@ -471,7 +466,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
   table.provenance.takes = sources;
 
   for (const TakeAnalysis& t : result.takes) {
-    if (t.failed) result.warnings.push_back(t.take + ": not analysed: " + t.error);
+    if (t.failed) result.warnings.push_back(t.take.name() + ": not analysed: " + t.error);
   }
   return result;
 }

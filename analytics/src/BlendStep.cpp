@@ -64,7 +64,7 @@ StepSegment blendStep(const std::vector<BlendInput>& inputs, const Skeleton& ske
   for (const BlendInput& in : inputs) {
     if (!in.source || !in.clip) throw std::invalid_argument("blendStep: missing clip or source");
     if (in.source->motion.jointCount() != joints) {
-      throw std::invalid_argument("blendStep: clip '" + in.clip->take +
+      throw std::invalid_argument("blendStep: clip '" + in.clip->take.id +
                                   "' has a different joint layout from the output skeleton");
     }
     const int last = in.source->motion.frameCount() - 1;
@@ -72,8 +72,8 @@ StepSegment blendStep(const std::vector<BlendInput>& inputs, const Skeleton& ske
         in.clip->endFrame <= in.clip->startFrame) {
       throw std::invalid_argument("blendStep: clip frames " + std::to_string(in.clip->startFrame) +
                                   ".." + std::to_string(in.clip->endFrame) + " of '" +
-                                  in.clip->take + "' lie outside its " + std::to_string(last + 1) +
-                                  "-frame prepared motion");
+                                  in.clip->take.id + "' lie outside its " +
+                                  std::to_string(last + 1) + "-frame prepared motion");
     }
     weightSum += in.weight;
   }

@@ -24,7 +24,7 @@ std::vector<GraphPoint> computeGraphPoints(const std::vector<TakeAlignment>& tak
     for (const TakeAlignment& t : takes) {
       for (const AlignedStep& s : t.steps) {
         if (!s.kept || s.alignedIndex != i) continue;
-        Capture& c = captures[t.capture.empty() ? t.take : t.capture];
+        Capture& c = captures[t.take.id];
         c.speedSum += s.speedMps;
         c.durationSum += s.durationS;
         ++c.clips;

@@ -13,10 +13,10 @@ namespace stepgraph {
 
 namespace {
 
-using TakeKey = std::pair<std::string, bool>;
+using TakeKey = TakeRef;
 
 std::string takeLabel(const TakeKey& key) {
-  return key.first + (key.second ? "#mirror" : "");
+  return key.name();
 }
 
 double legLengthM(const Motion& motion) {
@@ -35,8 +35,8 @@ class Compatibility {
     const auto key = std::make_pair(reference, other);
     auto it = cache_.find(key);
     if (it == cache_.end()) {
-      const Skeleton& a = provider_.source(reference.first, reference.second).motion.skeleton();
-      const Skeleton& b = provider_.source(other.first, other.second).motion.skeleton();
+      const Skeleton& a = provider_.source(reference).motion.skeleton();
+      const Skeleton& b = provider_.source(other).motion.skeleton();
       it = cache_.emplace(key, skeletonsCompatible(a, b)).first;
     }
     return it->second;
@@ -138,7 +138,7 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
   planOptions.clipSelection.prefer = [&](const StepClip& clip) {
     signed char& cached = preferred[clipIndex(clip)];
     if (cached < 0) {
-      const ClipSource& source = clips.source(clip.take, clip.mirrored);
+      const ClipSource& source = clips.source(clip.take);
       cached = endsWithOtherFootStrike(source, clip) && travelsForward(source, clip) &&
                        climbsWithItsAction(source, clip)
                    ? 1
@@ -153,7 +153,7 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
   // be applied to. Clips that cannot be (another layout or convention) are planned out.
   auto keyOf = [&table](int clip) {
     const StepClip& c = table.clips[static_cast<size_t>(clip)];
-    return TakeKey{c.take, c.mirrored};
+    return c.take;
   };
   std::vector<std::pair<TakeKey, double>> used;  // planned clips' takes with their weights
   {
@@ -167,13 +167,9 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
   double best = -1.0;
   bool allCompatible = true;
   std::vector<TakeKey> candidates;
-  if (!options.referenceTake.empty()) {
-    const std::string suffix = "#mirror";
-    const std::string& r = options.referenceTake;
-    const bool mirrored =
-        r.size() > suffix.size() && r.compare(r.size() - suffix.size(), suffix.size(), suffix) == 0;
-    candidates.push_back({mirrored ? r.substr(0, r.size() - suffix.size()) : r, mirrored});
-    clips.source(candidates.back().first, candidates.back().second);  // fails clearly if absent
+  if (options.referenceTake) {
+    candidates.push_back(*options.referenceTake);
+    clips.source(candidates.back());  // fails clearly if absent
   } else {
     for (const auto& u : used) candidates.push_back(u.first);
   }
@@ -201,8 +197,8 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
     planOptions.clipSelection.accept = [&, userAccept](const StepClip& clip) {
       if (userAccept && !userAccept(clip)) return false;
       signed char& cached = fits[clipIndex(clip)];
-      if (cached < 0) cached = compatible(reference, {clip.take, clip.mirrored}) ? 1 : 0;
-      if (cached == 0) excluded.insert(takeLabel({clip.take, clip.mirrored}));
+      if (cached < 0) cached = compatible(reference, clip.take) ? 1 : 0;
+      if (cached == 0) excluded.insert(takeLabel(clip.take));
       return cached == 1;
     };
     plan = planSynthesis(table, request, planOptions);
@@ -218,7 +214,7 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
                             " were not blended (" + list + ")");
   }
 
-  const ClipSource& referenceSource = clips.source(reference.first, reference.second);
+  const ClipSource& referenceSource = clips.source(reference);
   const Motion& referenceMotion = referenceSource.motion;
   const Skeleton skeleton = exportSkeleton(referenceMotion.skeleton());
   const std::vector<int> pelvis = pelvisChain(referenceMotion);
@@ -235,8 +231,7 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
   result.window = plan.window;
   result.profile = plan.profile;
   result.warnings = plan.warnings;
-  result.referenceTake = reference.first;
-  result.referenceMirrored = reference.second;
+  result.referenceTake = reference;
   result.frameTimeS = dt;
 
   std::map<TakeKey, double> retarget;
@@ -248,8 +243,8 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
     std::vector<BlendInput> inputs;
     for (const auto& [clip, w] : weightedClips(step)) {
       const StepClip& c = table.clips[static_cast<size_t>(clip)];
-      const TakeKey key{c.take, c.mirrored};
-      const ClipSource& source = clips.source(c.take, c.mirrored);
+      const TakeKey& key = c.take;
+      const ClipSource& source = clips.source(c.take);
       if (std::abs(source.motion.frameTimeS() - dt) > 1e-6) {
         throw SynthesisError(SynthesisError::Kind::ClipSource,
                              "take '" + takeLabel(key) + "' is prepared at " +
@@ -263,7 +258,7 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
         it = retarget.emplace(key, leg > 1e-6 ? referenceLegM / leg : 1.0).first;
       }
       inputs.push_back({&source, &c, w, it->second});
-      out.clips.push_back({clip, c.take, c.mirrored, c.startFrame, c.endFrame, c.speedMps, w});
+      out.clips.push_back({clip, c.take, c.startFrame, c.endFrame, c.speedMps, w});
     }
     BlendOptions blend;
     blend.frameTimeS = dt;

@@ -4,16 +4,16 @@
 
 namespace stepgraph {
 
-void MemoryClipProvider::add(const std::string& take, bool mirrored, ClipSource source) {
-  sources_[{take, mirrored}] = std::move(source);
+void MemoryClipProvider::add(const TakeRef& take, ClipSource source) {
+  sources_[take] = std::move(source);
 }
 
-const ClipSource& MemoryClipProvider::source(const std::string& take, bool mirrored) {
-  const auto it = sources_.find({take, mirrored});
+const ClipSource& MemoryClipProvider::source(const TakeRef& take) {
+  const auto it = sources_.find(take);
   if (it == sources_.end()) {
-    throw SynthesisError(SynthesisError::Kind::ClipSource, "no motion for take '" + take + "'" +
-                                                               (mirrored ? " (mirrored)" : "") +
-                                                               " in the clip provider");
+    throw SynthesisError(SynthesisError::Kind::ClipSource,
+                         "no motion for take '" + take.id + "'" +
+                             (take.mirrored ? " (mirrored)" : "") + " in the clip provider");
   }
   return it->second;
 }

@@ -85,7 +85,6 @@ void alignHeldOut(const TakeAnalysis& take, const TransitionWindow& window,
                   const TransitionGraph& graph, FoldResult& fold) {
   TransitionTake input;
   input.take = take.take;
-  input.capture = take.sourceId;
   input.participant = take.participant;
   input.windowSteps.assign(take.steps.steps.begin() + window.firstStep,
                            take.steps.steps.begin() + window.lastStep + 1);
@@ -185,7 +184,7 @@ FoldResult evaluateFold(const TakeAnalysis& take, size_t windowIndex, const Anal
                         ClipProvider* clips, const EvaluationOptions& options) {
   const TransitionWindow& window = take.transitions[windowIndex];
   FoldResult fold;
-  fold.take = take.sourceId;
+  fold.take = take.take.id;
   fold.participant = take.participant;
   fold.origin = window.origin;
   fold.target = window.target;
@@ -203,7 +202,7 @@ FoldResult evaluateFold(const TakeAnalysis& take, size_t windowIndex, const Anal
   fold.graphStepsAfter = graph->stepsAfter;
   if (const TransitionGraph* measured = measuredSource(loo.table, *graph)) {
     std::set<std::string> captures;
-    for (const TakeAlignment& a : measured->takes) captures.insert(a.capture);
+    for (const TakeAlignment& a : measured->takes) captures.insert(a.take.id);
     fold.graphCaptures.assign(captures.begin(), captures.end());
     fold.graphClips = static_cast<int>(measured->takes.size());
   }
@@ -353,11 +352,11 @@ AnalysisResult analysisWithout(const std::vector<TakeAnalysis>& analysed,
   std::map<int, int> reindex;  // sourceIndex in `sources` -> in restSources
   for (const TakeAnalysis& t : analysed) {
     if (t.sourceIndex < 0 || static_cast<size_t>(t.sourceIndex) >= sources.size()) {
-      throw std::invalid_argument("evaluation: take " + t.take + " has source index " +
+      throw std::invalid_argument("evaluation: take " + t.take.name() + " has source index " +
                                   std::to_string(t.sourceIndex) + ", but there are " +
                                   std::to_string(sources.size()) + " sources");
     }
-    if (t.sourceId == capture) continue;
+    if (t.take.id == capture) continue;
     const auto [it, added] = reindex.emplace(t.sourceIndex, static_cast<int>(restSources.size()));
     if (added) restSources.push_back(sources[static_cast<size_t>(t.sourceIndex)]);
     rest.push_back(t);
@@ -388,7 +387,7 @@ EvaluationResult evaluateLeaveOneOut(const std::vector<TakeAnalysis>& analysed,
   // The held-out captures, in input order: every analysed original with a measured window.
   std::vector<const TakeAnalysis*> heldOut;
   for (const TakeAnalysis& t : analysed) {
-    if (t.failed || t.mirrored) continue;
+    if (t.failed || t.take.mirrored) continue;
     const bool measures = std::any_of(t.transitions.begin(), t.transitions.end(),
                                       [](const TransitionWindow& w) { return !w.empty(); });
     if (measures) heldOut.push_back(&t);
@@ -399,7 +398,7 @@ EvaluationResult evaluateLeaveOneOut(const std::vector<TakeAnalysis>& analysed,
     std::optional<AnalysisResult> loo;
     std::string error;
     try {
-      loo = analysisWithout(analysed, sources, take->sourceId, options.analysis);
+      loo = analysisWithout(analysed, sources, take->take.id, options.analysis);
     } catch (const std::exception& e) {
       error = e.what();
     }
@@ -407,7 +406,7 @@ EvaluationResult evaluateLeaveOneOut(const std::vector<TakeAnalysis>& analysed,
       if (take->transitions[w].empty()) continue;
       if (!loo) {
         FoldResult fold;
-        fold.take = take->sourceId;
+        fold.take = take->take.id;
         fold.participant = take->participant;
         fold.origin = take->transitions[w].origin;
         fold.target = take->transitions[w].target;
@@ -534,7 +533,7 @@ std::vector<TransitionShape> transitionShapes(const LookupTable& table) {
     shape.origin = pair.first;
     shape.target = pair.second;
     std::set<std::string> captures;
-    for (const TakeAlignment& a : graph.takes) captures.insert(a.capture);
+    for (const TakeAlignment& a : graph.takes) captures.insert(a.take.id);
     shape.captures = static_cast<int>(captures.size());
     const std::vector<GraphPoint>& p = graph.points;
     shape.points = static_cast<int>(p.size());

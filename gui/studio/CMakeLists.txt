@@ -8,7 +8,7 @@ add_library(stepgraph_studio STATIC ${STEPGRAPH_STUDIO_SOURCES})
 set_target_properties(stepgraph_studio PROPERTIES AUTOMOC ON)
 target_include_directories(stepgraph_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(stepgraph_studio
-  PUBLIC Qt5::Widgets Qt5::Concurrent stepgraph_views stepgraph_io stepgraph_analytics
+  PUBLIC Qt5::Widgets Qt5::Concurrent stepgraph_views stepgraph_pipeline stepgraph_io stepgraph_analytics
   PRIVATE stepgraph_warnings)
 vtk_module_autoinit(TARGETS stepgraph_studio MODULES ${VTK_LIBRARIES})
 

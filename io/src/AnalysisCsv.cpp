@@ -37,7 +37,7 @@ std::string stepsCsv(const AnalysisResult& result) {
     if (t.failed) continue;
     const bool single = t.labels.size() == 1;
     auto row = [&](const Step& s, const TransitionWindow* w, size_t k) {
-      field(out, t.take);
+      field(out, t.take.name());
       out += ',';
       field(out, t.participant);
       out += ',';
@@ -63,8 +63,8 @@ std::string stepsCsv(const AnalysisResult& result) {
       out += ',';
       out += actionClassName(s.actionClass);
       out += ',';
-      field(out, t.sourceId);
-      out += t.mirrored ? ",1," : ",0,";
+      field(out, t.take.id);
+      out += t.take.mirrored ? ",1," : ",0,";
       out += s.fromRest ? "from" : s.toRest ? "to" : "";
       out += '\n';
     };

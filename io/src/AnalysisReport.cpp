@@ -102,7 +102,7 @@ void graphSection(std::ostringstream& md, const TransitionGraph& g) {
        << g.origin << ">" << g.target << ")";
   } else {
     std::set<std::string> captures;
-    for (const TakeAlignment& a : g.takes) captures.insert(a.capture);
+    for (const TakeAlignment& a : g.takes) captures.insert(a.take.id);
     md << "; " << captures.size() << " capture" << (captures.size() == 1 ? "" : "s") << " ("
        << g.takes.size() << " take" << (g.takes.size() == 1 ? "" : "s")
        << " with mirrored copies); mean steps before/after the key " << fixed(g.meanStepsBefore)
@@ -125,7 +125,7 @@ void graphSection(std::ostringstream& md, const TransitionGraph& g) {
     for (const TakeAlignment& a : g.takes) {
       int kept = 0;
       for (const AlignedStep& s : a.steps) kept += s.kept;
-      md << "| " << cell(a.take) << " | " << a.keyStepIndex << " | " << fixed(a.keySpeedMps)
+      md << "| " << cell(a.take.name()) << " | " << a.keyStepIndex << " | " << fixed(a.keySpeedMps)
          << " | " << a.windowFirstStep << ".." << a.windowLastStep << " | " << kept << " | "
          << a.steps.size() - static_cast<size_t>(kept) << " |\n";
     }
@@ -134,7 +134,7 @@ void graphSection(std::ostringstream& md, const TransitionGraph& g) {
 }
 
 void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalysis* mirror) {
-  md << "### " << cell(t.take) << "\n\n";
+  md << "### " << cell(t.take.name()) << "\n\n";
   md << "- participant: " << (t.participant.empty() ? "(none)" : cell(t.participant))
      << "; labels: " << (t.labels.empty() ? "(none)" : joinLabels(t.labels))
      << (t.labelsFromClassification ? " (from the step classes: no manifest actions)" : "") << "\n";
@@ -267,7 +267,7 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
 
   int originals = 0, failed = 0, measured = 0, derived = 0;
   for (const TakeAnalysis& t : result.takes) {
-    if (t.mirrored) continue;
+    if (t.take.mirrored) continue;
     ++originals;
     failed += t.failed;
   }
@@ -292,11 +292,11 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
   md << "## Takes to check\n\n";
   int flagged = 0;
   for (const TakeAnalysis& t : result.takes) {
-    if (t.mirrored) continue;
+    if (t.take.mirrored) continue;
     const auto c = concerns(t);
     if (c.empty()) continue;
     ++flagged;
-    md << "- **" << cell(t.take) << "**: ";
+    md << "- **" << cell(t.take.name()) << "**: ";
     for (size_t i = 0; i < c.size(); ++i) md << (i ? "; " : "") << cell(c[i]);
     md << "\n";
   }
@@ -354,9 +354,9 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
   md << "\n## Takes\n\n";
   for (size_t i = 0; i < result.takes.size(); ++i) {
     const TakeAnalysis& t = result.takes[i];
-    if (t.mirrored) continue;
+    if (t.take.mirrored) continue;
     const TakeAnalysis* mirror = nullptr;
-    if (i + 1 < result.takes.size() && result.takes[i + 1].mirrored &&
+    if (i + 1 < result.takes.size() && result.takes[i + 1].take.mirrored &&
         result.takes[i + 1].sourceIndex == t.sourceIndex) {
       mirror = &result.takes[i + 1];
     }

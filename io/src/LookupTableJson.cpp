@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "stepgraph/io/AtomicFile.h"
@@ -18,11 +19,13 @@ json takeSourceToJson(const TakeSource& t) {
           {"path", t.path},
           {"participant", t.participant},
           {"actions", t.actions},
-          {"frame_time_s", t.frameTimeS},
-          {"skip_frames", t.skipFrames},
-          {"unit_scale_m", t.unitScaleM},
-          {"first_frame", t.firstFrame},
-          {"last_frame", t.lastFrame},
+          // The file format keeps its sentinels for "absent": 0 (frame time, unit scale) and
+          // -1 (frame range).
+          {"frame_time_s", t.frameTimeS.value_or(0.0)},
+          {"skip_frames", t.skipFrames.value_or(0)},
+          {"unit_scale_m", t.unitScaleM.value_or(0.0)},
+          {"first_frame", t.firstFrame.value_or(-1)},
+          {"last_frame", t.lastFrame.value_or(-1)},
           {"repetition", t.repetition}};
 }
 
@@ -58,10 +61,10 @@ json graphToJson(const TransitionGraph& g) {
                        {"foot", footName(s.foot)},
                        {"rest", restName(s.fromRest, s.toRest)}});
     }
-    takes.push_back({{"take", t.take},
-                     {"capture", t.capture},
+    takes.push_back({{"take", t.take.name()},
+                     {"capture", t.take.id},
                      {"participant", t.participant},
-                     {"mirrored", t.mirrored},
+                     {"mirrored", t.take.mirrored},
                      {"key_step_index", t.keyStepIndex},
                      {"key_speed_mps", t.keySpeedMps},
                      {"window_first_step", t.windowFirstStep},
@@ -185,11 +188,13 @@ TakeSource readTakeSource(const Reader& r, const json& j, const std::string& p) 
     }
     t.actions.push_back(actions[i].get<std::string>());
   }
-  t.frameTimeS = r.number(j, p, "frame_time_s", 0.0);
+  auto positive = [](double v) { return v > 0.0 ? std::optional<double>(v) : std::nullopt; };
+  auto frame = [](int v) { return v >= 0 ? std::optional<int>(v) : std::nullopt; };
+  t.frameTimeS = positive(r.number(j, p, "frame_time_s", 0.0));
   t.skipFrames = r.integer(j, p, "skip_frames", 0);
-  t.unitScaleM = r.number(j, p, "unit_scale_m", 0.0);
-  t.firstFrame = r.integer(j, p, "first_frame", -1);
-  t.lastFrame = r.integer(j, p, "last_frame", -1);
+  t.unitScaleM = positive(r.number(j, p, "unit_scale_m", 0.0));
+  t.firstFrame = frame(r.integer(j, p, "first_frame", -1));
+  t.lastFrame = frame(r.integer(j, p, "last_frame", -1));
   t.repetition = r.string(j, p, "repetition");
   return t;
 }
@@ -260,10 +265,17 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
     const json& tj = takes[i];
     if (!tj.is_object()) r.fail(tp, "expected an object, found " + Reader::typeName(tj));
     TakeAlignment t;
-    t.take = r.string(tj, tp, "take", true);
-    t.capture = r.string(tj, tp, "capture", true);
+    // "take" names the copy ("<id>#mirror"); "capture" (the id) and "mirrored" are written
+    // for other readers and must agree with it.
+    t.take = TakeRef::fromName(r.string(tj, tp, "take", true));
+    if (r.string(tj, tp, "capture", true) != t.take.id) {
+      r.fail(tp + ".capture", "expected \"" + t.take.id + "\", the take's id");
+    }
     t.participant = r.string(tj, tp, "participant");
-    t.mirrored = r.boolean(tj, tp, "mirrored");
+    if (r.boolean(tj, tp, "mirrored") != t.take.mirrored) {
+      r.fail(tp + ".mirrored", std::string("expected ") + (t.take.mirrored ? "true" : "false") +
+                                   " for take \"" + t.take.name() + "\"");
+    }
     t.keyStepIndex = r.integer(tj, tp, "key_step_index", 0);
     t.keySpeedMps = r.number(tj, tp, "key_speed_mps", 0.0);
     t.windowFirstStep = r.integer(tj, tp, "window_first_step", 0);
@@ -318,8 +330,8 @@ std::string lookupTableToJson(const LookupTable& table) {
   }
   json clips = json::array();
   for (const StepClip& c : table.clips) {
-    clips.push_back({{"take", c.take},
-                     {"mirrored", c.mirrored},
+    clips.push_back({{"take", c.take.id},
+                     {"mirrored", c.take.mirrored},
                      {"action", c.action},
                      {"class", c.stepClass},
                      {"origin", c.origin},
@@ -423,12 +435,8 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
     const std::string p = Reader::index("", "graphs", i);
     TransitionGraph g = readGraph(r, graphs[i], p);
     for (const TakeAlignment& a : g.takes) {
-      const std::string base =
-          a.mirrored && a.take.size() > 7 && a.take.compare(a.take.size() - 7, 7, "#mirror") == 0
-              ? a.take.substr(0, a.take.size() - 7)
-              : a.take;
-      if (!takeIds.count(base)) {
-        r.fail(p, "take \"" + a.take + "\" is not among provenance.takes");
+      if (!takeIds.count(a.take.id)) {
+        r.fail(p, "take \"" + a.take.name() + "\" is not among provenance.takes");
       }
     }
     auto key = std::make_pair(g.origin, g.target);
@@ -457,11 +465,11 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
     const json& c = clips[i];
     if (!c.is_object()) r.fail(p, std::string("expected an object, found ") + Reader::typeName(c));
     StepClip clip;
-    clip.take = r.string(c, p, "take", true);
-    if (!takeIds.count(clip.take)) {
-      r.fail(p + ".take", "\"" + clip.take + "\" is not among provenance.takes");
+    clip.take.id = r.string(c, p, "take", true);
+    if (!takeIds.count(clip.take.id)) {
+      r.fail(p + ".take", "\"" + clip.take.id + "\" is not among provenance.takes");
     }
-    clip.mirrored = r.boolean(c, p, "mirrored");
+    clip.take.mirrored = r.boolean(c, p, "mirrored");
     clip.action = r.string(c, p, "action", true);
     clip.stepClass = r.string(c, p, "class");
     clip.origin = r.string(c, p, "origin");

@@ -75,13 +75,14 @@ std::string synthesisReportToJson(const SynthesisResult& r, const SynthesisRepor
   j["duration_s"] = number(r.motion.durationS());
   j["table"] = context.tablePath;
   j["motion_file"] = context.motionPath;
-  j["reference_take"] = r.referenceTake;
-  j["reference_mirrored"] = r.referenceMirrored;
-  j["step_window"] = {{"first_aligned_step", r.window.firstAligned},
-                      {"last_aligned_step", r.window.lastAligned},
-                      {"nearest_take", r.window.nearestTake},
-                      {"nearest_target_mps", number(r.window.nearestTargetMps)},
-                      {"from_takes", r.window.fromTakes}};
+  j["reference_take"] = r.referenceTake.id;
+  j["reference_mirrored"] = r.referenceTake.mirrored;
+  j["step_window"] = {
+      {"first_aligned_step", r.window.firstAligned},
+      {"last_aligned_step", r.window.lastAligned},
+      {"nearest_take", r.window.nearestTake ? r.window.nearestTake->name() : std::string()},
+      {"nearest_target_mps", number(r.window.nearestTargetMps)},
+      {"from_takes", r.window.fromTakes}};
   j["steps"] = Json::array();
   for (const SynthesizedStep& s : r.steps) {
     Json step;
@@ -96,8 +97,8 @@ std::string synthesisReportToJson(const SynthesisResult& r, const SynthesisRepor
     step["graph_mean_mps"] = number(s.plan.graphMeanMps);
     step["clips"] = Json::array();
     for (const SynthesizedClip& c : s.clips) {
-      step["clips"].push_back({{"take", c.take},
-                               {"mirrored", c.mirrored},
+      step["clips"].push_back({{"take", c.take.id},
+                               {"mirrored", c.take.mirrored},
                                {"start_frame", c.startFrame},
                                {"end_frame", c.endFrame},
                                {"weight", number(c.weight)},

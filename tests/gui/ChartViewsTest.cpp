@@ -83,7 +83,7 @@ TEST(StepBarsView, PickInChartCoordinatesFindsEveryStep) {
         const auto pick = view.pick(panel, x + 0.3, y - 0.3);  // off-centre, still inside
         ASSERT_TRUE(pick) << take.take << " step " << step.stepIndex;
         EXPECT_EQ(pick->takeIndex, static_cast<int>(ti));
-        EXPECT_EQ(pick->take, take.take);
+        EXPECT_EQ(pick->take, take.take.name());
         EXPECT_EQ(pick->stepSlot, static_cast<int>(si));
         EXPECT_EQ(pick->stepIndex, step.stepIndex);
         EXPECT_EQ(pick->alignedIndex, step.alignedIndex);
@@ -117,7 +117,7 @@ TEST(StepBarsView, HighlightByName) {
   StepBarsView view;
   const TransitionGraph graph = test::sampleWalkRunGraph();
   view.setGraph(graph);
-  EXPECT_TRUE(view.setHighlightedTake(graph.takes[5].take));
+  EXPECT_TRUE(view.setHighlightedTake(graph.takes[5].take.name()));
   EXPECT_EQ(view.highlightedTake(), 5);
   EXPECT_FALSE(view.setHighlightedTake("no such take"));
   EXPECT_EQ(view.highlightedTake(), -1);
@@ -209,8 +209,8 @@ TEST(VelocityBandView, CliBandsDefaultToThePreferredSize) {
   table.graphs[{graph.origin, graph.target}] = graph;
   for (const TakeAlignment& a : graph.takes) {
     TakeSource source;
-    source.id = a.take;
-    source.path = a.take + ".bvh";
+    source.id = a.take.id;
+    source.path = a.take.id + ".bvh";
     source.actions = {graph.origin, graph.target};
     table.provenance.takes.push_back(source);
   }
@@ -245,7 +245,7 @@ TransitionGraph oneStepGraph() {
   graph.points = {point};
   for (int i = 0; i < 3; ++i) {
     TakeAlignment take;
-    take.take = "jump_run_" + std::to_string(i);
+    take.take = {"jump_run_" + std::to_string(i)};
     AlignedStep step;
     step.speedMps = speeds[i];
     take.steps = {step};
@@ -358,7 +358,7 @@ TEST(ChartExport, SvgKeepsAxisTitlesAndTakeNamesAsText) {
   bars.setGraph(graph);
   exportFigure(bars, dir / "bars.svg", options);
   const auto barTexts = svgTexts(dir / "bars.svg");
-  for (const TakeAlignment& take : graph.takes) EXPECT_TRUE(contains(barTexts, take.take));
+  for (const TakeAlignment& take : graph.takes) EXPECT_TRUE(contains(barTexts, take.take.name()));
   EXPECT_TRUE(contains(barTexts, "step index in the take"));
   EXPECT_TRUE(contains(barTexts, "Before alignment"));
 }

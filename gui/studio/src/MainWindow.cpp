@@ -502,10 +502,11 @@ bool MainWindow::selectTransition(const QString& origin, const QString& target) 
   target_ = target;
   bars_->setGraph(graph);
   band_->setGraph(graph);
-  const bool takeInGraph = !take_.isEmpty() && std::any_of(graph->takes.begin(), graph->takes.end(),
-                                                           [this](const auto& a) {
-                                                             return a.take == take_.toStdString();
-                                                           });
+  const bool takeInGraph =
+      !take_.isEmpty() &&
+      std::any_of(graph->takes.begin(), graph->takes.end(), [this](const auto& a) {
+        return a.take == TakeRef::fromName(take_.toStdString());
+      });
   bars_->setHighlightedTake(takeInGraph ? take_.toStdString() : std::string());
   band_->setHighlightedTake(takeInGraph ? take_.toStdString() : std::string());
   if (synthesis_ && synthesis_->overlay && stdToQ(synthesis_->request.origin) == origin &&
@@ -521,10 +522,10 @@ bool MainWindow::selectTransition(const QString& origin, const QString& target) 
 }
 
 bool MainWindow::selectTake(const QString& take, const QString& origin, const QString& target) {
-  if (!session_ || !session_->analysis(take.toStdString())) return false;
+  if (!session_ || !session_->analysis(TakeRef::fromName(take.toStdString()))) return false;
   take_ = take;
   QString o = origin, t = target;
-  const auto transitions = session_->transitionsOf(take.toStdString());
+  const auto transitions = session_->transitionsOf(TakeRef::fromName(take.toStdString()));
   auto contains = [&](const QString& a, const QString& b) {
     return std::any_of(transitions.begin(), transitions.end(), [&](const auto& p) {
       return stdToQ(p.first) == a && stdToQ(p.second) == b;
@@ -553,8 +554,8 @@ bool MainWindow::selectTake(const QString& take, const QString& origin, const QS
 }
 
 void MainWindow::showTakeInPlayback(const QString& take) {
-  const TakeAnalysis* analysis = session_->analysis(take.toStdString());
-  std::shared_ptr<const Motion> motion = session_->prepared(take.toStdString());
+  const TakeAnalysis* analysis = session_->analysis(TakeRef::fromName(take.toStdString()));
+  std::shared_ptr<const Motion> motion = session_->prepared(TakeRef::fromName(take.toStdString()));
   if (!analysis || !motion) return;
   PlaybackCharacter character;
   character.motion = motion;
@@ -663,10 +664,10 @@ void MainWindow::showSynthesisInPlayback() {
       PlaybackCharacter beside;
       beside.motion = clip->motion;
       beside.label = clip->cropped ? tr("nearest real take: %1 (frames %2-%3)")
-                                         .arg(stdToQ(clip->take))
+                                         .arg(stdToQ(clip->take.name()))
                                          .arg(clip->firstFrame)
                                          .arg(clip->lastFrame)
-                                   : tr("nearest real take: %1").arg(stdToQ(clip->take));
+                                   : tr("nearest real take: %1").arg(stdToQ(clip->take.name()));
       beside.contacts = std::move(clip->contacts);
       characters.push_back(std::move(beside));
     }

@@ -43,7 +43,7 @@ const TakeAlignment* findAlignment(const LookupTable& table, const SynthesisResu
     sign = -1;
   }
   for (const TakeAlignment& a : graph->takes) {
-    if (a.take == result.window.nearestTake) return &a;
+    if (result.window.nearestTake && a.take == *result.window.nearestTake) return &a;
   }
   return nullptr;
 }
@@ -65,10 +65,9 @@ FootContacts cropContacts(const FootContacts& contacts, int first, int last) {
 
 std::optional<NearestTakeClip> nearestTakeClip(const Session& session,
                                                const SynthesisResult& result) {
-  if (result.window.nearestTake.empty()) return std::nullopt;
+  if (!result.window.nearestTake) return std::nullopt;
   NearestTakeClip clip;
-  clip.take = result.window.nearestTake;
-  if (!session.analysis(clip.take)) clip.take = Session::takeName(clip.take, false);
+  clip.take = *result.window.nearestTake;
   const TakeAnalysis* analysis = session.analysis(clip.take);
   std::shared_ptr<const Motion> real = session.prepared(clip.take);
   if (!analysis || !real || real->frameCount() == 0) return std::nullopt;

@@ -18,7 +18,7 @@ namespace stepgraph::studio {
 class Session;
 
 struct NearestTakeClip {
-  std::string take;                      ///< analysis name ("#mirror" appended for a mirrored copy)
+  TakeRef take;
   std::shared_ptr<const Motion> motion;  ///< the prepared motion, cropped to the window
   std::optional<FootContacts> contacts;  ///< cropped the same way
   int firstFrame = 0;                    ///< analysis frames of the prepared motion, inclusive

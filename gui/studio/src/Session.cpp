@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "stepgraph/io/ClipLoader.h"
+#include "stepgraph/pipeline/ClipLoader.h"
 
 namespace stepgraph::studio {
 
@@ -21,9 +21,9 @@ TakeRow takeRow(const TakeAnalysis& t, const TransitionWindow* window,
   row.take = t.take;
   // The participant groups the takes already: the file name says which take it is (the full
   // id is in the tooltip).
-  const size_t slash = t.sourceId.find_last_of('/');
-  row.label = (slash == std::string::npos ? t.sourceId : t.sourceId.substr(slash + 1)) +
-              (t.mirrored ? " (mirrored)" : "");
+  const size_t slash = t.take.id.find_last_of('/');
+  row.label = (slash == std::string::npos ? t.take.id : t.take.id.substr(slash + 1)) +
+              (t.take.mirrored ? " (mirrored)" : "");
   row.stepCount = static_cast<int>(t.steps.steps.size());
   if (!t.labels.empty()) {
     std::string labels;
@@ -87,18 +87,6 @@ TakeRow takeRow(const TakeAnalysis& t, const TransitionWindow* window,
 
 }  // namespace
 
-std::pair<std::string, bool> Session::splitTakeName(const std::string& takeName) {
-  static const std::string suffix = "#mirror";
-  if (takeName.size() > suffix.size() &&
-      takeName.compare(takeName.size() - suffix.size(), suffix.size(), suffix) == 0)
-    return {takeName.substr(0, takeName.size() - suffix.size()), true};
-  return {takeName, false};
-}
-
-std::string Session::takeName(const std::string& id, bool mirrored) {
-  return mirrored ? id + "#mirror" : id;
-}
-
 QString Session::title() const {
   QString what;
   if (inputs.size() == 1) {
@@ -122,32 +110,30 @@ const TakeInput* Session::input(const std::string& id) const {
   return nullptr;
 }
 
-const TakeAnalysis* Session::analysis(const std::string& name) const {
+const TakeAnalysis* Session::analysis(const TakeRef& take) const {
   for (const TakeAnalysis& t : result.takes) {
-    if (t.take == name) return &t;
+    if (t.take == take) return &t;
   }
   return nullptr;
 }
 
-std::shared_ptr<const Motion> Session::prepared(const std::string& name) const {
+std::shared_ptr<const Motion> Session::prepared(const TakeRef& take) const {
   {
     const std::lock_guard<std::mutex> lock(cacheMutex_);
-    if (const auto it = prepared_.find(name); it != prepared_.end()) return it->second;
+    if (const auto it = prepared_.find(take); it != prepared_.end()) return it->second;
   }
-  const auto [id, mirrored] = splitTakeName(name);
-  const TakeInput* in = input(id);
+  const TakeInput* in = input(take.id);
   if (!in || in->motion.frameCount() == 0) return nullptr;
-  auto motion = std::make_shared<const Motion>(prepareMotion(in->motion, mirrored, options));
+  auto motion = std::make_shared<const Motion>(prepareMotion(in->motion, take.mirrored, options));
   const std::lock_guard<std::mutex> lock(cacheMutex_);
-  return prepared_.emplace(name, std::move(motion)).first->second;
+  return prepared_.emplace(take, std::move(motion)).first->second;
 }
 
-std::vector<std::pair<std::string, std::string>> Session::transitionsOf(
-    const std::string& name) const {
+std::vector<std::pair<std::string, std::string>> Session::transitionsOf(const TakeRef& take) const {
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& [pair, graph] : result.table.graphs) {
     for (const TakeAlignment& a : graph.takes) {
-      if (a.take == name) {
+      if (a.take == take) {
         out.push_back(pair);
         break;
       }
@@ -160,7 +146,7 @@ ClipProvider& Session::clipProvider() const {
   const std::lock_guard<std::mutex> lock(cacheMutex_);
   // The same in-memory provider the command line's evaluation uses: prepared motions and
   // contacts exactly as the analysis made them.
-  if (!clips_) clips_ = std::make_unique<io::DatasetClipProvider>(takes, options);
+  if (!clips_) clips_ = std::make_unique<pipeline::DatasetClipProvider>(takes, options);
   return *clips_;
 }
 

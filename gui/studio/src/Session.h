@@ -16,7 +16,7 @@
 #include "SessionTree.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/SynthesisClipProvider.h"
-#include "stepgraph/io/Dataset.h"
+#include "stepgraph/pipeline/Dataset.h"
 
 namespace stepgraph::studio {
 
@@ -35,16 +35,16 @@ class Session {
   QString title() const;
   const LookupTable& table() const { return result.table; }
 
-  /// The loaded take by TakeSource::id (without "#mirror").
+  /// The loaded take by TakeSource::id.
   const TakeInput* input(const std::string& id) const;
-  /// The analysis of a take by its analysis name (id, "#mirror" appended when mirrored).
-  const TakeAnalysis* analysis(const std::string& takeName) const;
+  /// The analysis of a take or mirrored copy.
+  const TakeAnalysis* analysis(const TakeRef& take) const;
   /// The prepared (resampled, mirrored) motion the take's step frames index. Thread-safe and
   /// cached; nullptr for an unknown take.
-  std::shared_ptr<const Motion> prepared(const std::string& takeName) const;
+  std::shared_ptr<const Motion> prepared(const TakeRef& take) const;
 
   /// Graphs in which a take appears, in table order.
-  std::vector<std::pair<std::string, std::string>> transitionsOf(const std::string& takeName) const;
+  std::vector<std::pair<std::string, std::string>> transitionsOf(const TakeRef& take) const;
 
   /// The browser's tree (participants, transitions, takes with status, failures).
   SessionTree tree() const;
@@ -53,13 +53,9 @@ class Session {
   /// Not thread-safe: one synthesis at a time (SynthesisRunner guarantees it).
   ClipProvider& clipProvider() const;
 
-  /// Splits "16_31.amc#mirror" into ("16_31.amc", true).
-  static std::pair<std::string, bool> splitTakeName(const std::string& takeName);
-  static std::string takeName(const std::string& id, bool mirrored);
-
  private:
   mutable std::mutex cacheMutex_;
-  mutable std::map<std::string, std::shared_ptr<const Motion>> prepared_;
+  mutable std::map<TakeRef, std::shared_ptr<const Motion>> prepared_;
   mutable std::unique_ptr<ClipProvider> clips_;
 };
 

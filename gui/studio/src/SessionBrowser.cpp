@@ -106,13 +106,13 @@ QTreeWidgetItem* SessionBrowser::addTake(QTreeWidgetItem* parent, const TakeRow&
   item->setText(1, QString::fromStdString(row.summary));
   item->setIcon(1, statusIcon(row.status));
   item->setData(0, KindRole, TakeItem);
-  item->setData(0, TakeRole, QString::fromStdString(row.take));
+  item->setData(0, TakeRole, QString::fromStdString(row.take.name()));
   if (transition) {
     item->setData(0, OriginRole, QString::fromStdString(transition->origin));
     item->setData(0, TargetRole, QString::fromStdString(transition->target));
   }
   QString tip = QStringLiteral("<b>%1</b><br>%2 steps, %3")
-                    .arg(QString::fromStdString(row.take).toHtmlEscaped())
+                    .arg(QString::fromStdString(row.take.name()).toHtmlEscaped())
                     .arg(row.stepCount)
                     .arg(QString::fromLatin1(takeStatusName(row.status)));
   if (!row.details.empty()) tip += QStringLiteral("<br>") + joinDetails(row.details);

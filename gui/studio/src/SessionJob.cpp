@@ -6,8 +6,8 @@
 #include <QtConcurrent>
 #include <exception>
 
-#include "stepgraph/analytics/Anomalies.h"
-#include "stepgraph/io/MotionIO.h"
+#include "stepgraph/io/ParseError.h"
+#include "stepgraph/io/TakeLoad.h"
 
 namespace stepgraph::studio {
 
@@ -40,21 +40,14 @@ bool isMotionFile(const QString& path) {
 
 /// A single motion file opened on its own: no manifest, so no labels (the analysis labels it
 /// from its step classes) and the participant is its folder, as loadDataset does for folders.
-/// Leading anomaly frames (a synthetic T-pose) are skipped as loadDataset does without a
-/// skip_frames column.
+/// No skip given: leading anomaly frames (a synthetic T-pose) are skipped as for a manifest
+/// row without skip_frames.
 TakeInput loadSingleFile(const fs::path& path) {
-  TakeInput in;
-  in.source.id = path.filename().string();
-  in.source.path = fs::absolute(path).lexically_normal().string();
-  in.source.participant = path.parent_path().filename().string();
-  in.motion = io::loadMotion(path);
-  const int skip = suggestedSkipFrames(in.motion.source().anomalies);
-  if (skip > 0 && skip < in.motion.frameCount()) {
-    io::skipLeadingFrames(in.motion, skip, "automatically");
-    in.source.skipFrames = skip;
-  }
-  in.notes = in.motion.source().notes;
-  return in;
+  TakeSource source;
+  source.id = path.filename().string();
+  source.path = fs::absolute(path).lexically_normal().string();
+  source.participant = path.parent_path().filename().string();
+  return io::loadTake(std::move(source));
 }
 
 void analyseInto(Session& session, JobProgress& progress) {
@@ -93,7 +86,7 @@ std::shared_ptr<Session> loadAndAnalyse(const QStringList& inputs, const Analysi
     checkpoint(progress);
     const fs::path path = input.toStdString();
     try {
-      io::DatasetLoad load = io::loadDataset(path);
+      pipeline::DatasetLoad load = pipeline::loadDataset(path);
       session->roots.push_back(load.root);
       for (TakeInput& t : load.takes) session->takes.push_back(std::move(t));
       for (io::LoadFailure& f : load.failures) session->failures.push_back(std::move(f));

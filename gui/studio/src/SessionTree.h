@@ -6,13 +6,15 @@
 #include <string>
 #include <vector>
 
+#include "stepgraph/analytics/TakeRef.h"
+
 namespace stepgraph::studio {
 
 enum class TakeStatus { Loaded, Warnings, Disagreements, Dropped, Failed };
 const char* takeStatusName(TakeStatus status);
 
 struct TakeRow {
-  std::string take;   ///< analysis name: manifest id, "#mirror" appended for a mirrored copy
+  TakeRef take;
   std::string label;  ///< shown text
   TakeStatus status = TakeStatus::Loaded;
   std::string summary;               ///< one line for the status column

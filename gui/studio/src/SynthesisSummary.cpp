@@ -28,9 +28,9 @@ QString synthesisSummaryHtml(const SynthesisOutcome& outcome) {
               .arg(r.motion.frameCount())
               .arg(num(1.0 / r.frameTimeS, 0))
               .arg(num(r.motion.durationS()));
-  if (!r.window.nearestTake.empty())
+  if (r.window.nearestTake)
     html += QObject::tr("; step count from the nearest take <i>%1</i> (target side %2 m/s)")
-                .arg(q(r.window.nearestTake), num(r.window.nearestTargetMps));
+                .arg(q(r.window.nearestTake->name()), num(r.window.nearestTargetMps));
   html += QStringLiteral("</p><p>%1</p>").arg(QObject::tr("Velocities in m/s."));
 
   // The panel is narrow (the text gets about 270 px of it): per step one short row that never
@@ -55,10 +55,11 @@ QString synthesisSummaryHtml(const SynthesisOutcome& outcome) {
     html += QStringLiteral("</tr>");
     QStringList clips;
     for (const SynthesizedClip& c : s.clips) {
-      const size_t slash = c.take.find_last_of('/');
-      const std::string name = slash == std::string::npos ? c.take : c.take.substr(slash + 1);
+      const size_t slash = c.take.id.find_last_of('/');
+      const std::string name = slash == std::string::npos ? c.take.id : c.take.id.substr(slash + 1);
       clips << QStringLiteral("<span style='white-space:nowrap'>%1%2 %3</span>")
-                   .arg(q(name), c.mirrored ? QObject::tr(" mirrored") : QString(), num(c.weight));
+                   .arg(q(name), c.take.mirrored ? QObject::tr(" mirrored") : QString(),
+                        num(c.weight));
     }
     if (!clips.isEmpty())
       html += QStringLiteral("<tr><td colspan='5' style='padding-left:12px'>%1 %2</td></tr>")

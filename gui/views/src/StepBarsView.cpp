@@ -41,8 +41,8 @@ std::string formatSpeed(double v) {
 std::string stepTooltip(const TakeAlignment& take, const AlignedStep& step) {
   char buffer[256];
   std::snprintf(buffer, sizeof buffer, "%s, step %d (aligned %+d)%s: %.2f m/s, %.2f s",
-                take.take.c_str(), step.stepIndex, step.alignedIndex, step.kept ? "" : " dropped",
-                step.speedMps, step.durationS);
+                take.take.name().c_str(), step.stepIndex, step.alignedIndex,
+                step.kept ? "" : " dropped", step.speedMps, step.durationS);
   return buffer;
 }
 
@@ -90,7 +90,7 @@ void StepBarsView::setHighlightedTake(int takeIndex) {
 }
 
 bool StepBarsView::setHighlightedTake(const std::string& take) {
-  const int index = findTake(graph_, take);
+  const int index = findTake(graph_, TakeRef::fromName(take));
   setHighlightedTake(index);
   return index >= 0;
 }
@@ -238,7 +238,7 @@ void StepBarsView::buildPanel(Panel& p) {
   std::vector<std::string> names;
   for (int ti = 0; ti < rows; ++ti) {
     rowTicks.push_back(rowY(ti));
-    names.push_back(graph_.takes[static_cast<size_t>(ti)].take);
+    names.push_back(graph_.takes[static_cast<size_t>(ti)].take.name());
   }
   detail::setTicks(left, yMin, yMax, rowTicks, names);
   // Take names only on the leftmost panel: rows line up, so one set of labels serves both.
@@ -266,7 +266,8 @@ void StepBarsView::layoutPanels(vtkContext2D* painter, float widthPx, float heig
   top += detail::measureText(painter, t, panelTitle, "Mg").GetY() + pad * 0.5f;
   float labelWidth = 0.0f;
   for (const TakeAlignment& take : graph_.takes) {
-    labelWidth = std::max(labelWidth, detail::measureText(painter, t, tick, take.take).GetX());
+    labelWidth =
+        std::max(labelWidth, detail::measureText(painter, t, tick, take.take.name()).GetX());
   }
   const float left = pad + labelWidth + t.px(5.0) + t.px(6.0) + t.px(6.0);
   const float tickHeight = detail::measureText(painter, t, tick, "0").GetY();
@@ -364,7 +365,7 @@ void StepBarsView::decorate(vtkContext2D* painter, float widthPx, float heightPx
     }
     if (highlighted_ >= 0) {
       swatch(t.highlight.mix(t.background, 0.8), t.highlight.mix(t.background, 0.5), t.px(1.0),
-             "selected: " + graph_.takes[static_cast<size_t>(highlighted_)].take);
+             "selected: " + graph_.takes[static_cast<size_t>(highlighted_)].take.name());
     }
   }
   if (options_.showSpeedScale && options_.colourBySpeed) {
@@ -420,7 +421,7 @@ std::optional<StepPick> StepBarsView::pick(StepPanel which, double x, double y) 
     StepPick pick;
     pick.panel = which;
     pick.takeIndex = row;
-    pick.take = take.take;
+    pick.take = take.take.name();
     pick.stepIndex = step.stepIndex;
     pick.alignedIndex = step.alignedIndex;
     pick.stepSlot = static_cast<int>(si);

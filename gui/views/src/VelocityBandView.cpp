@@ -119,7 +119,7 @@ void VelocityBandView::setHighlightedTake(int takeIndex) {
 }
 
 bool VelocityBandView::setHighlightedTake(const std::string& take) {
-  const int index = findTake(graph_, take);
+  const int index = findTake(graph_, TakeRef::fromName(take));
   setHighlightedTake(index);
   return index >= 0;
 }
@@ -130,7 +130,7 @@ int VelocityBandView::plotCount() const {
 
 SpeedProfile VelocityBandView::takeProfile(const TakeAlignment& take) {
   SpeedProfile profile;
-  profile.label = take.take;
+  profile.label = take.take.name();
   for (const AlignedStep& step : take.steps) {
     if (!step.kept) continue;
     profile.alignedStep.push_back(step.alignedIndex);
@@ -238,7 +238,7 @@ void VelocityBandView::rebuild() {
     if (!profile.empty()) {
       for (size_t k = 0; k < profile.alignedStep.size(); ++k)
         extend(profile.alignedStep[k], profile.speedMps[k]);
-      auto* line = addLine(chart_, profileTable(profile), "take " + take.take, t.highlight,
+      auto* line = addLine(chart_, profileTable(profile), "take " + take.take.name(), t.highlight,
                            t.px(t.highlightLineWidthPx), vtkPen::SOLID_LINE, true, t);
       addMarkers(line, t, 0.8);
     }

@@ -16,7 +16,7 @@ namespace {
 TransitionTake makeTake(const std::string& name, const std::vector<double>& speeds,
                         int firstIndex = 0, double durationS = 0.5) {
   TransitionTake t;
-  t.take = name;
+  t.take = TakeRef::fromName(name);
   t.participant = "p";
   for (size_t i = 0; i < speeds.size(); ++i) {
     Step s;
@@ -194,17 +194,17 @@ TEST(AlignTransition, TiesAcrossTakesKeyOnTheEarliestExtreme) {
   EXPECT_EQ(g.stepsAfter, 3);
 }
 
-TEST(GraphPoints, MirroredCopiesDoubleTheCount) {
+TEST(GraphPoints, AMirroredCopyAddsATakeNotACapture) {
   TransitionTake a = makeTake("x", {1.0, 3.0, 2.0});
   TransitionTake b = a;
-  b.take = "x#mirror";
-  b.mirrored = true;
+  b.take = {"x", true};  // the same capture (take.id), mirrored
   const TransitionGraph g = alignTransition("walk", "run", KeyExtreme::Max, {a, b});
   for (const GraphPoint& p : g.points) {
-    EXPECT_EQ(p.count, 2);
+    EXPECT_EQ(p.count, 1);  // captures
+    EXPECT_EQ(p.takes, 2);  // clips
     EXPECT_DOUBLE_EQ(p.stdMps, 0.0);
   }
-  EXPECT_TRUE(g.takes[1].mirrored);
+  EXPECT_TRUE(g.takes[1].take.mirrored);
 }
 
 }  // namespace

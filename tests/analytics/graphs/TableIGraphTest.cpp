@@ -127,7 +127,7 @@ TEST(TableI, OverridesAndUnknownLabels) {
 
 TransitionGraph measuredWalkRun() {
   TransitionTake t;
-  t.take = "a";
+  t.take = {"a"};
   const double speeds[] = {1.2, 1.5, 2.6, 4.2, 3.9};
   for (int i = 0; i < 5; ++i) {
     Step s;

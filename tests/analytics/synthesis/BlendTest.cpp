@@ -14,7 +14,7 @@ namespace {
 
 StepClip clip(const std::string& take, const std::string& action, Foot foot, double v) {
   StepClip c;
-  c.take = take;
+  c.take = {take};
   c.action = action;
   c.foot = foot;
   c.startFrame = 10;
@@ -62,7 +62,7 @@ TEST(SynthesisBlend, OutsideTheClipsUsesTheNearestTimeScaled) {
   EXPECT_NEAR(choice->timeScale, 1.5, 1e-12);  // capped: the rest comes from root scaling
   EXPECT_FALSE(selectClips(clips, "walk", Foot::Right, 1.0).has_value());
   ClipSelectionOptions onlyA;
-  onlyA.accept = [](const StepClip& c) { return c.take == "a"; };
+  onlyA.accept = [](const StepClip& c) { return c.take.id == "a"; };
   EXPECT_EQ(selectClips(clips, "walk", Foot::Left, 1.1, onlyA)->primary, 0);
 }
 

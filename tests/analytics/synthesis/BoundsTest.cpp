@@ -95,12 +95,12 @@ TEST_F(SynthesisBounds, StepCountIsThatOfTheNearestRecordedTake) {
   const TransitionGraph& graph = *table.findGraph("walk", "run");
   // recorded_a ends at 3.55 m/s over aligned -2..2; recorded_b at 3.0 m/s over -2..1.
   StepWindow w = chooseStepWindow(table, graph, 3.6);
-  EXPECT_EQ(w.nearestTake, "recorded_a");
+  EXPECT_EQ(w.nearestTake, TakeRef{"recorded_a"});
   EXPECT_EQ(w.firstAligned, -2);
   EXPECT_EQ(w.lastAligned, 2);
   EXPECT_EQ(w.count(), 5);
   w = chooseStepWindow(table, graph, 2.9);
-  EXPECT_EQ(w.nearestTake, "recorded_b");
+  EXPECT_EQ(w.nearestTake, TakeRef{"recorded_b"});
   EXPECT_EQ(w.count(), 4);
   EXPECT_EQ(w.lastAligned, 1);
   EXPECT_NEAR(w.nearestTargetMps, 3.0, 1e-12);
@@ -120,7 +120,7 @@ TEST_F(SynthesisBounds, DerivedGraphReadsTheMeasuredTakesBackwards) {
   }
   // The measured takes' first kept steps (1.35 and 1.0 m/s) are the inverse's target side.
   StepWindow w = chooseStepWindow(table, derived, 1.05);
-  EXPECT_EQ(w.nearestTake, "recorded_b");
+  EXPECT_EQ(w.nearestTake, TakeRef{"recorded_b"});
   EXPECT_EQ(w.firstAligned, -1);  // -(1) .. -(-2)
   EXPECT_EQ(w.lastAligned, 2);
 }

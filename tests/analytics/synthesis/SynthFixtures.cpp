@@ -146,7 +146,7 @@ std::vector<StepClip> gaitClips(const ConstructedTake& take, const std::string& 
   std::vector<StepClip> clips;
   for (size_t s = 1; s + 2 < take.strikeFrames.size(); ++s) {
     StepClip clip;
-    clip.take = takeId;
+    clip.take = {takeId};
     clip.action = action;
     clip.foot = s % 2 == 0 ? Foot::Left : Foot::Right;
     clip.startFrame = take.strikeFrames[s];
@@ -170,7 +170,7 @@ LookupTable constructedWalkRunTable(MemoryClipProvider& provider,
       char id[64];
       std::snprintf(id, sizeof id, "%s_%.2f", action.c_str(), v);
       for (StepClip& clip : gaitClips(take, id, action, spec)) table.clips.push_back(clip);
-      provider.add(id, false, std::move(take.source));
+      provider.add({id}, std::move(take.source));
       TakeSource source;
       source.id = id;
       source.path = std::string(id) + ".bvh";
@@ -198,10 +198,10 @@ LookupTable constructedWalkRunTable(MemoryClipProvider& provider,
     graph.points.push_back(p);
   }
   TakeAlignment a;  // five kept steps, ends at 3.6 m/s
-  a.take = "recorded_a";
+  a.take = {"recorded_a"};
   for (int s = -2; s <= 2; ++s) a.steps.push_back({s + 2, s, true, means[s + 2] + 0.05, 0.4, 0.0});
   TakeAlignment b;  // four kept steps (-2..1), ends at 3.0 m/s
-  b.take = "recorded_b";
+  b.take = {"recorded_b"};
   for (int s = -2; s <= 1; ++s) b.steps.push_back({s + 2, s, true, means[s + 2] - 0.3, 0.4, 0.0});
   b.steps.push_back({5, 2, false, 3.9, 0.3, 0.0});  // dropped: outside the window
   graph.takes = {a, b};

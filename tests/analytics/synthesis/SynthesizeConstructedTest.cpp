@@ -96,7 +96,7 @@ TEST(SynthesizeConstructed, SeamsAlignHeadingAcrossTakesFacingElsewhere) {
     spec.headingRad = 0.5 * M_PI;
     char id[32];
     std::snprintf(id, sizeof id, "run_%.2f", v);
-    provider.add(id, false, test::makeGait(spec).source);
+    provider.add({id}, test::makeGait(spec).source);
   }
   const SynthesisResult result = synthesize(table, walkToRun(1.3, 3.6), provider);
   expectSmoothAndPlanted(result);

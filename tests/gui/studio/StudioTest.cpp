@@ -243,7 +243,7 @@ void StudioTest::selectingTakePlaysTenFrames() {
   PlaybackPanel* playback = window->playback();
   QVERIFY(playback->hasCharacters());
   Timeline* timeline = playback->timeline();
-  const auto prepared = window->session()->prepared(kTake.toStdString());
+  const auto prepared = window->session()->prepared({kTake.toStdString()});
   QCOMPARE(timeline->frameCount(), prepared->frameCount());
   QCOMPARE(timeline->frame(), 0);
   const Eigen::Vector3d rootAt0 = playback->view().jointPositionM(0, 0);
@@ -279,7 +279,7 @@ void StudioTest::selectingTakePlaysTenFrames() {
   QCOMPARE(timeline->speed(), 2.0);
   timeline->setSpeed(0.1);
   QCOMPARE(timeline->speed(), 0.25);
-  const TakeAnalysis* analysis = window->session()->analysis(kTake.toStdString());
+  const TakeAnalysis* analysis = window->session()->analysis({kTake.toStdString()});
   QVERIFY(analysis && analysis->steps.steps.size() > 2);
   const Step& step = analysis->steps.steps[2];
   timeline->setFrame(step.startFrame);
@@ -562,9 +562,10 @@ void StudioTest::nearestTakePlaysItsWindowAligned() {
   QVERIFY(graph);
   const TakeAlignment* alignment = nullptr;
   for (const TakeAlignment& a : graph->takes) {
-    if (a.take == result.window.nearestTake) alignment = &a;
+    if (result.window.nearestTake && a.take == *result.window.nearestTake) alignment = &a;
   }
-  QVERIFY2(alignment, result.window.nearestTake.c_str());
+  QVERIFY2(alignment,
+           result.window.nearestTake ? result.window.nearestTake->name().c_str() : "none");
   int first = -1, last = -1;
   for (const AlignedStep& step : alignment->steps) {
     if (!step.kept || step.alignedIndex < result.window.firstAligned ||
@@ -786,7 +787,8 @@ void StudioTest::skippedTPoseIsHandledNotAWarning() {
     QVERIFY2(tip.contains("file frame 0 skipped automatically") && tip.contains("T-pose"),
              qPrintable(tip));
     QVERIFY2(!tip.contains("--skip-frames"), qPrintable(tip));
-    const TakeAnalysis* analysis = window->session()->analysis(take.toStdString());
+    const TakeAnalysis* analysis =
+        window->session()->analysis(TakeRef::fromName(take.toStdString()));
     QVERIFY(analysis);
     QVERIFY(analysis->warnings.empty());
     QCOMPARE(analysis->firstFileFrame, 1);

@@ -38,7 +38,7 @@ TransitionGraph sampleWalkRunGraph() {
     TransitionTake take;
     char name[32];
     std::snprintf(name, sizeof name, "S%02d_walk_run_%d", 1 + t / 2, 1 + t % 2);
-    take.take = name;
+    take.take = {name};
     take.participant = "S" + std::to_string(1 + t / 2);
     double timeS = 0.0;
     const double walkMps = 1.25 + 0.15 * rng.symmetric();

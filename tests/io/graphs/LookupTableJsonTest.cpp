@@ -9,8 +9,8 @@
 #include "stepgraph/analytics/Alignment.h"
 #include "stepgraph/analytics/Graph.h"
 #include "stepgraph/io/AtomicFile.h"
-#include "stepgraph/io/Dataset.h"
 #include "stepgraph/io/LookupTableJson.h"
+#include "stepgraph/io/TakeLoad.h"
 
 namespace stepgraph::io {
 namespace {
@@ -19,7 +19,7 @@ LookupTable sampleTable() {
   LookupTable t;
   t.analysisFrameTimeS = 1.0 / 60.0;
   TransitionTake a;
-  a.take = "cmu/127_04.amc";
+  a.take = {"cmu/127_04.amc"};
   a.participant = "cmu127";
   const double speeds[] = {1.1, 1.3, 2.2, 4.4, 4.1, 3.9};
   for (int i = 0; i < 6; ++i) {
@@ -34,16 +34,14 @@ LookupTable sampleTable() {
     a.windowSteps.push_back(s);
   }
   TransitionTake b = a;
-  b.take += "#mirror";
-  b.mirrored = true;
+  b.take.mirrored = true;
   b.windowSteps.pop_back();
   t.graphs[{"walk", "run"}] = alignTransition("walk", "run", KeyExtreme::Max, {a, b});
   addInverseGraphs(t.graphs, TableI::paperDefault(), InverseMode::Reverse);
   t.bounds["walk"] = {0.9, 1.8, 120};
   t.bounds["run"] = {2.9, 4.6, 80};
   StepClip c;
-  c.take = "cmu/127_04.amc";
-  c.mirrored = true;
+  c.take = {"cmu/127_04.amc", true};
   c.action = "run";
   c.stepClass = "run";
   c.origin = "walk";
@@ -58,7 +56,7 @@ LookupTable sampleTable() {
   t.clips.push_back(c);
   c.origin = c.target = "";
   c.alignedStep = 0;
-  c.mirrored = false;
+  c.take.mirrored = false;
   c.action = "walk";
   t.clips.push_back(c);
   t.provenance.softwareVersion = "0.1.0";
@@ -98,7 +96,7 @@ TEST(LookupTableJson, RoundTripIsExact) {
     EXPECT_EQ(g->points[i].count, orig.points[i].count);
   }
   ASSERT_EQ(g->takes.size(), 2u);
-  EXPECT_TRUE(g->takes[1].mirrored);
+  EXPECT_TRUE(g->takes[1].take.mirrored);
   EXPECT_EQ(g->takes[0].steps[3].alignedIndex, 0);
   EXPECT_EQ(g->takes[0].steps[5].foot, Foot::Right);
   const TransitionGraph* d = back.findGraph("run", "walk");
@@ -109,7 +107,7 @@ TEST(LookupTableJson, RoundTripIsExact) {
   ASSERT_EQ(back.clips.size(), 2u);
   EXPECT_EQ(back.clips[0].origin, "walk");
   EXPECT_EQ(back.clips[0].foot, Foot::Right);
-  EXPECT_TRUE(back.clips[0].mirrored);
+  EXPECT_TRUE(back.clips[0].take.mirrored);
   EXPECT_EQ(back.clips[1].origin, "");
   EXPECT_EQ(back.provenance.takes[0].actions.size(), 3u);
   EXPECT_EQ(back.provenance.takes[0].repetition, "2");

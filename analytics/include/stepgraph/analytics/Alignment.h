@@ -19,10 +19,10 @@ namespace stepgraph {
 /// One take's share of a transition: the steps of the take inside the transition's window, in
 /// time order. Step::index is the step's index in the take.
 struct TransitionTake {
-  std::string take;     ///< manifest file value, "#mirror" appended for a mirrored copy
-  std::string capture;  ///< manifest file value (shared with the mirrored copy); empty = take
+  /// The take or its mirrored copy. The capture (one performance, counted once by the
+  /// statistics) is take.id, shared by both copies.
+  TakeRef take;
   std::string participant;
-  bool mirrored = false;
   std::vector<Step> windowSteps;
 };
 

@@ -79,10 +79,8 @@ std::vector<TransitionWindow> transitionWindows(const std::vector<PhaseSpan>& ph
 std::vector<std::string> labelsFromClassification(const std::vector<Step>& steps);
 
 struct TakeAnalysis {
-  std::string take;      ///< TakeSource::id, "#mirror" appended for the mirrored copy
-  std::string sourceId;  ///< TakeSource::id
-  int sourceIndex = 0;   ///< index into the analysed takes (and provenance.takes)
-  bool mirrored = false;
+  TakeRef take;         ///< the take (TakeSource::id), or its mirrored copy
+  int sourceIndex = 0;  ///< index into the analysed takes (and provenance.takes)
   std::string participant;
   std::vector<std::string> labels;        ///< the phases analysed
   bool labelsFromClassification = false;  ///< no manifest actions: labels from the classes

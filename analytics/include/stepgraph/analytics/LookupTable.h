@@ -3,11 +3,13 @@
 // JSON by io (LookupTableJson); this header knows no file format.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "stepgraph/analytics/Steps.h"
+#include "stepgraph/analytics/TakeRef.h"
 #include "stepgraph/analytics/TransitionGraph.h"
 
 namespace stepgraph {
@@ -18,24 +20,26 @@ struct VelocityBounds {
   int stepCount = 0;  ///< how many classified steps support the bounds
 };
 
-/// Where a take's motion lives and how it was loaded, so synthesis can load its step clips.
+/// Where a take's motion lives and how it is loaded (io::loadTake): a manifest row's load
+/// options, and after loading what loading decided (the skipped frames).
 struct TakeSource {
-  std::string id;    ///< manifest file value (without "#mirror")
+  std::string id;    ///< TakeRef::id: manifest file value (or file@rep... for a repeat)
   std::string path;  ///< relative to the table's folder, or absolute
   std::string participant;
   std::vector<std::string> actions;  ///< phases from the manifest, in order
-  double frameTimeS = 0.0;           ///< file frame time used on load (0 = file's own)
-  int skipFrames = 0;
-  double unitScaleM = 0.0;  ///< 0 = detected
-  int firstFrame = -1;      ///< -1 = whole take
-  int lastFrame = -1;
+  std::optional<double> frameTimeS;  ///< overrides the file's frame time
+  /// Leading file frames dropped. Absent before loading: loading then skips leading anomaly
+  /// frames (synthetic T-pose, root teleports) and records how many here.
+  std::optional<int> skipFrames;
+  std::optional<double> unitScaleM;  ///< metres per file unit; absent = detected
+  std::optional<int> firstFrame;     ///< file frame range kept (inclusive); absent = the ends
+  std::optional<int> lastFrame;
   std::string repetition;  ///< manifest repetition column (free text), may be empty
 };
 
 /// One real step clip that synthesis may blend.
 struct StepClip {
-  std::string take;  ///< TakeSource::id
-  bool mirrored = false;
+  TakeRef take;
   /// The action the clip stands for: its phase label when the step is of that action
   /// (labelMember), else the step's own class.
   std::string action;

@@ -31,9 +31,9 @@ struct SynthesisOptions {
   double maxTimeScale = 1.5;  ///< see ClipSelectionOptions
   std::optional<Foot> firstFoot;
   ClipFilter accept;  ///< extra clip filter (e.g. leave-one-out); empty = all clips
-  /// The take whose skeleton the output uses ("take" or "take#mirror"); empty = the take that
-  /// the largest share of the planned blend weight is compatible with.
-  std::string referenceTake;
+  /// The take whose skeleton the output uses; absent = the take that the largest share of the
+  /// planned blend weight is compatible with.
+  std::optional<TakeRef> referenceTake;
   /// A synthesis whose first step leaves rest stands still this long before it, one whose last
   /// step reaches rest after it (the first or last pose held, both feet planted).
   double restHoldS = 0.3;
@@ -41,8 +41,7 @@ struct SynthesisOptions {
 
 struct SynthesizedClip {
   int clipIndex = -1;  ///< into LookupTable::clips
-  std::string take;
-  bool mirrored = false;
+  TakeRef take;
   int startFrame = 0, endFrame = 0;  ///< prepared-take frames
   double speedMps = 0.0;
   double weight = 1.0;
@@ -74,8 +73,7 @@ struct SynthesisResult {
   double meanSlideBeforeIkCm = 0.0, maxSlideBeforeIkCm = 0.0;
   bool footLocked = false;
   FootLockReport footLock;
-  std::string referenceTake;  ///< the take whose skeleton the output uses
-  bool referenceMirrored = false;
+  TakeRef referenceTake;   ///< the take whose skeleton the output uses
   int leadHoldFrames = 0;  ///< frames standing still before the first step (SynthesisOptions)
   int tailHoldFrames = 0;  ///< ... after the last step
   std::vector<std::string> excludedLayouts;  ///< takes skipped for an incompatible skeleton

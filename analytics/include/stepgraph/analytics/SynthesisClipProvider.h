@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stepgraph/analytics/Motion.h"
+#include "stepgraph/analytics/TakeRef.h"
 
 namespace stepgraph {
 
@@ -31,21 +32,21 @@ struct ClipSource {
 class ClipProvider {
  public:
   virtual ~ClipProvider() = default;
-  /// The prepared take `take` (TakeSource::id), mirrored or not. The reference stays valid for
-  /// the provider's lifetime. Throws SynthesisError (Kind::ClipSource) with a clear message when
-  /// the take cannot be found or loaded.
-  virtual const ClipSource& source(const std::string& take, bool mirrored) = 0;
+  /// The prepared take or mirrored copy. The reference stays valid for the provider's
+  /// lifetime. Throws SynthesisError (Kind::ClipSource) with a clear message when the take
+  /// cannot be found or loaded.
+  virtual const ClipSource& source(const TakeRef& take) = 0;
 };
 
 /// In-memory provider: constructed takes for tests and for callers that already hold motions.
 class MemoryClipProvider : public ClipProvider {
  public:
-  void add(const std::string& take, bool mirrored, ClipSource source);
-  const ClipSource& source(const std::string& take, bool mirrored) override;
+  void add(const TakeRef& take, ClipSource source);
+  const ClipSource& source(const TakeRef& take) override;
   size_t size() const { return sources_.size(); }
 
  private:
-  std::map<std::pair<std::string, bool>, ClipSource> sources_;
+  std::map<TakeRef, ClipSource> sources_;
 };
 
 }  // namespace stepgraph

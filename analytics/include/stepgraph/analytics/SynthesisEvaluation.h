@@ -142,7 +142,7 @@ struct FoldResult {
 
   /// The synthesis' nearest-neighbour step window for the requested target velocity.
   int nearestFirstAligned = 0, nearestLastAligned = -1;
-  std::string nearestTake;
+  std::optional<TakeRef> nearestTake;
 
   std::vector<MotionScore> motion;  ///< endpoint, literal, linear (when synthesised)
   std::string note;

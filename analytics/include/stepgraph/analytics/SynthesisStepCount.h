@@ -4,6 +4,7 @@
 // nearest the requested target velocity decides; its kept steps give both the count and the
 // aligned-step window [first, last] of the graph to follow.
 
+#include <optional>
 #include <string>
 
 #include "stepgraph/analytics/LookupTable.h"
@@ -11,11 +12,11 @@
 namespace stepgraph {
 
 struct StepWindow {
-  int firstAligned = 0;           ///< aligned index of the first synthesised step (key step = 0)
-  int lastAligned = 0;            ///< inclusive
-  std::string nearestTake;        ///< empty when no take decided (whole graph used)
-  double nearestTargetMps = 0.0;  ///< that take's target-side velocity
-  bool fromTakes = false;         ///< false: the graph had no usable takes (whole window)
+  int firstAligned = 0;  ///< aligned index of the first synthesised step (key step = 0)
+  int lastAligned = 0;   ///< inclusive
+  std::optional<TakeRef> nearestTake;  ///< absent when no take decided (whole graph used)
+  double nearestTargetMps = 0.0;       ///< that take's target-side velocity
+  bool fromTakes = false;              ///< false: the graph had no usable takes (whole window)
   int count() const { return lastAligned - firstAligned + 1; }
 };
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "stepgraph/analytics/Steps.h"
+#include "stepgraph/analytics/TakeRef.h"
 
 namespace stepgraph {
 
@@ -32,13 +33,11 @@ struct AlignedStep {
 
 /// How one take of a transition aligns.
 struct TakeAlignment {
-  std::string take;  ///< manifest file value, "#mirror" appended for a mirrored copy
-  /// The capture: the manifest file value, shared by a take and its mirrored copy. Statistics
-  /// count captures: a mirror adds clips, not evidence.
-  std::string capture;
+  /// The take or its mirrored copy. take.id is the capture, shared by both copies:
+  /// statistics count captures (a mirror adds clips, not evidence).
+  TakeRef take;
   std::string participant;
   int keyStepIndex = 0;  ///< index in the take of the key step
-  bool mirrored = false;
   double keySpeedMps = 0.0;
   int windowFirstStep = 0;  ///< the transition's window in the take (step indices, inclusive)
   int windowLastStep = 0;
@@ -69,8 +68,8 @@ struct TransitionGraph {
   std::vector<TakeAlignment> takes;  ///< empty for derived graphs
 };
 
-/// Index of `take` (a TakeAlignment::take value) in graph.takes, or -1.
-inline int findTake(const TransitionGraph& graph, const std::string& take) {
+/// Index of `take` in graph.takes, or -1.
+inline int findTake(const TransitionGraph& graph, const TakeRef& take) {
   for (size_t i = 0; i < graph.takes.size(); ++i) {
     if (graph.takes[i].take == take) return static_cast<int>(i);
   }

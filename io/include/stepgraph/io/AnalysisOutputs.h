@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "stepgraph/analytics/Analysis.h"
-#include "stepgraph/io/Dataset.h"
+#include "stepgraph/io/Manifest.h"
 
 namespace stepgraph::io {
 

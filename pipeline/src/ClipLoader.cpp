@@ -1,4 +1,4 @@
-#include "stepgraph/io/ClipLoader.h"
+#include "stepgraph/pipeline/ClipLoader.h"
 
 #include <set>
 #include <stdexcept>
@@ -6,10 +6,10 @@
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/analytics/StepDetection.h"
 #include "stepgraph/analytics/SynthesisRequest.h"
-#include "stepgraph/io/Dataset.h"
+#include "stepgraph/io/TakeLoad.h"
 #include "stepgraph/io/ParseError.h"
 
-namespace stepgraph::io {
+namespace stepgraph::pipeline {
 
 namespace fs = std::filesystem;
 
@@ -53,17 +53,19 @@ ClipLoader::ClipLoader(fs::path tablePath, const LookupTable& table)
 ClipLoader::ClipLoader(fs::path tablePath, const LookupTable& table, AnalysisOptions options)
     : tablePath_(std::move(tablePath)), options_(std::move(options)) {
   for (const TakeSource& t : table.provenance.takes) takes_[t.id] = t;
-  std::set<std::pair<std::string, bool>> used;
-  for (const StepClip& clip : table.clips) used.insert({clip.take, clip.mirrored});
+  std::set<TakeRef> used;
+  for (const StepClip& clip : table.clips) used.insert(clip.take);
   used_.assign(used.begin(), used.end());
 }
 
 void ClipLoader::preloadAll() {
-  for (const auto& [take, mirrored] : used_) source(take, mirrored);
+  for (const TakeRef& take : used_) source(take);
 }
 
-const ClipSource& ClipLoader::source(const std::string& take, bool mirrored) {
-  const auto key = std::make_pair(take, mirrored);
+const ClipSource& ClipLoader::source(const TakeRef& ref) {
+  const std::string& take = ref.id;
+  const bool mirrored = ref.mirrored;
+  const TakeRef& key = ref;
   if (const auto it = sources_.find(key); it != sources_.end()) return *it->second;
 
   const auto t = takes_.find(take);
@@ -74,7 +76,7 @@ const ClipSource& ClipLoader::source(const std::string& take, bool mirrored) {
   }
   auto& loaded = loaded_[take];
   if (!loaded) {
-    const fs::path path = resolveTakePath(tablePath_, t->second);
+    const fs::path path = io::resolveTakePath(tablePath_, t->second);
     if (!fs::exists(path)) {
       throw SynthesisError(
           SynthesisError::Kind::ClipSource,
@@ -86,7 +88,7 @@ const ClipSource& ClipLoader::source(const std::string& take, bool mirrored) {
     try {
       TakeSource located = t->second;
       located.path = path.string();
-      loaded = std::make_unique<Motion>(loadTakeMotion(located));
+      loaded = std::make_unique<Motion>(io::loadTake(located).motion);
     } catch (const std::exception& e) {
       throw SynthesisError(
           SynthesisError::Kind::ClipSource,
@@ -111,8 +113,10 @@ DatasetClipProvider::DatasetClipProvider(const std::vector<TakeInput>& takes,
   for (const TakeInput& t : takes) takes_[t.source.id] = &t;
 }
 
-const ClipSource& DatasetClipProvider::source(const std::string& take, bool mirrored) {
-  const auto key = std::make_pair(take, mirrored);
+const ClipSource& DatasetClipProvider::source(const TakeRef& ref) {
+  const std::string& take = ref.id;
+  const bool mirrored = ref.mirrored;
+  const TakeRef& key = ref;
   if (const auto it = sources_.find(key); it != sources_.end()) return *it->second;
   const auto t = takes_.find(take);
   if (t == takes_.end()) {
@@ -129,4 +133,4 @@ const ClipSource& DatasetClipProvider::source(const std::string& take, bool mirr
   }
 }
 
-}  // namespace stepgraph::io
+}  // namespace stepgraph::pipeline

@@ -16,7 +16,7 @@
 #include "stepgraph/analytics/LookupTable.h"
 #include "stepgraph/analytics/SynthesisClipProvider.h"
 
-namespace stepgraph::io {
+namespace stepgraph::pipeline {
 
 /// The analysis options a table was made with, from its provenance parameters (mirroring axis,
 /// resampling, frame time, step-detector values, per-take overrides). Parameters it does not
@@ -34,7 +34,7 @@ class ClipLoader : public ClipProvider {
   ClipLoader(std::filesystem::path tablePath, const LookupTable& table);
   ClipLoader(std::filesystem::path tablePath, const LookupTable& table, AnalysisOptions options);
 
-  const ClipSource& source(const std::string& take, bool mirrored) override;
+  const ClipSource& source(const TakeRef& take) override;
   /// Loads every take the table's clips use (e.g. before timing or a GUI session).
   void preloadAll();
   size_t cachedCount() const { return sources_.size(); }
@@ -43,9 +43,9 @@ class ClipLoader : public ClipProvider {
   std::filesystem::path tablePath_;
   AnalysisOptions options_;
   std::map<std::string, TakeSource> takes_;
-  std::vector<std::pair<std::string, bool>> used_;
+  std::vector<TakeRef> used_;
   std::map<std::string, std::unique_ptr<Motion>> loaded_;
-  std::map<std::pair<std::string, bool>, std::unique_ptr<ClipSource>> sources_;
+  std::map<TakeRef, std::unique_ptr<ClipSource>> sources_;
 };
 
 /// Clip sources from takes already in memory (a loaded dataset), e.g. for the leave-one-out
@@ -53,12 +53,12 @@ class ClipLoader : public ClipProvider {
 class DatasetClipProvider : public ClipProvider {
  public:
   DatasetClipProvider(const std::vector<TakeInput>& takes, AnalysisOptions options);
-  const ClipSource& source(const std::string& take, bool mirrored) override;
+  const ClipSource& source(const TakeRef& take) override;
 
  private:
   std::map<std::string, const TakeInput*> takes_;
   AnalysisOptions options_;
-  std::map<std::pair<std::string, bool>, std::unique_ptr<ClipSource>> sources_;
+  std::map<TakeRef, std::unique_ptr<ClipSource>> sources_;
 };
 
-}  // namespace stepgraph::io
+}  // namespace stepgraph::pipeline

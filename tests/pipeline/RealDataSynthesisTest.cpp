@@ -7,21 +7,29 @@
 #include <cmath>
 #include <memory>
 
-#include "SynthFixtures.h"
 #include "TestData.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/analytics/Synthesis.h"
-#include "stepgraph/io/ClipLoader.h"
-#include "stepgraph/io/Dataset.h"
+#include "stepgraph/pipeline/ClipLoader.h"
+#include "stepgraph/pipeline/Dataset.h"
 #include "stepgraph/io/LookupTableJson.h"
 
 namespace stepgraph {
 namespace {
 
+SynthesisRequest walkToRunRequest(double fromMps, double toMps) {
+  SynthesisRequest r;
+  r.origin = "walk";
+  r.target = "run";
+  r.vFromMps = fromMps;
+  r.vToMps = toMps;
+  return r;
+}
+
 // One analysis of the whole corpus for all tests of this file.
 struct Corpus {
-  io::DatasetLoad dataset;
+  pipeline::DatasetLoad dataset;
   AnalysisOptions options;
   AnalysisResult analysis;
 };
@@ -29,7 +37,7 @@ struct Corpus {
 const Corpus& corpus() {
   static const std::unique_ptr<Corpus> c = [] {
     auto out = std::make_unique<Corpus>();
-    out->dataset = io::loadDataset(test::mocapDir() / "MANIFEST.tsv");
+    out->dataset = pipeline::loadDataset(test::mocapDir() / "MANIFEST.tsv");
     out->analysis = analyze(out->dataset.takes, out->options);
     return out;
   }();
@@ -72,9 +80,9 @@ TEST(SynthesisRealData, WalkToRunFromTheRealTable) {
   const Corpus& c = corpus();
   const LookupTable& table = c.analysis.table;
   ASSERT_NE(table.findGraph("walk", "run"), nullptr) << describeTablePairs(table);
-  io::DatasetClipProvider provider(c.dataset.takes, c.options);
+  pipeline::DatasetClipProvider provider(c.dataset.takes, c.options);
   for (ProfileKind kind : {ProfileKind::Endpoint, ProfileKind::Literal, ProfileKind::Linear}) {
-    SynthesisRequest r = test::walkToRunRequest(1.3, 3.8);
+    SynthesisRequest r = walkToRunRequest(1.3, 3.8);
     r.profile = kind;
     const SynthesisResult result = synthesize(table, r, provider);
     SCOPED_TRACE(profileKindName(kind));
@@ -92,7 +100,7 @@ TEST(SynthesisRealData, WalkToRunFromTheRealTable) {
 TEST(SynthesisRealData, EveryMeasuredTransitionSynthesises) {
   STEPGRAPH_REQUIRE_MOCAP();
   const Corpus& c = corpus();
-  io::DatasetClipProvider provider(c.dataset.takes, c.options);
+  pipeline::DatasetClipProvider provider(c.dataset.takes, c.options);
   int done = 0;
   for (const auto& [pair, graph] : c.analysis.table.graphs) {
     if (graph.derived || graph.points.size() < 2) continue;
@@ -138,7 +146,7 @@ void expectStanding(const SynthesisResult& r, bool atStart) {
 TEST(SynthesisRealData, StopsEndAndStartsBeginStanding) {
   STEPGRAPH_REQUIRE_MOCAP();
   const Corpus& c = corpus();
-  io::DatasetClipProvider provider(c.dataset.takes, c.options);
+  pipeline::DatasetClipProvider provider(c.dataset.takes, c.options);
   struct Case {
     const char* origin;
     const char* target;
@@ -187,7 +195,7 @@ TEST(SynthesisRealData, StairsClimbWithThePelvisAndKeepFeetOnTheTreads) {
   const Corpus& c = corpus();
   ASSERT_NE(c.analysis.table.findGraph("stairs_up", "stairs_down"), nullptr)
       << describeTablePairs(c.analysis.table);
-  io::DatasetClipProvider provider(c.dataset.takes, c.options);
+  pipeline::DatasetClipProvider provider(c.dataset.takes, c.options);
   SynthesisRequest r;
   r.origin = "stairs_up";
   r.target = "stairs_down";
@@ -219,11 +227,11 @@ TEST(SynthesisRealData, TableOnDiskLoadsClipsAndReportsMovedTakes) {
   const auto tablePath = dir / "out" / "lookup.json";
   io::writeLookupTable(c.analysis.table, tablePath);
   const LookupTable table = io::readLookupTable(tablePath);
-  io::ClipLoader loader(tablePath, table);
-  const SynthesisResult fromDisk = synthesize(table, test::walkToRunRequest(1.3, 3.8), loader);
-  io::DatasetClipProvider memory(c.dataset.takes, c.options);
+  pipeline::ClipLoader loader(tablePath, table);
+  const SynthesisResult fromDisk = synthesize(table, walkToRunRequest(1.3, 3.8), loader);
+  pipeline::DatasetClipProvider memory(c.dataset.takes, c.options);
   const SynthesisResult fromMemory =
-      synthesize(c.analysis.table, test::walkToRunRequest(1.3, 3.8), memory);
+      synthesize(c.analysis.table, walkToRunRequest(1.3, 3.8), memory);
   ASSERT_EQ(fromDisk.motion.frameCount(), fromMemory.motion.frameCount());
   EXPECT_EQ(fromDisk.referenceTake, fromMemory.referenceTake);
   const auto a = computeAllPositions(fromDisk.motion);
@@ -237,9 +245,9 @@ TEST(SynthesisRealData, TableOnDiskLoadsClipsAndReportsMovedTakes) {
   std::filesystem::create_directories(moved.parent_path());
   std::filesystem::copy_file(tablePath, moved);
   const LookupTable movedTable = io::readLookupTable(moved);
-  io::ClipLoader broken(moved, movedTable);
+  pipeline::ClipLoader broken(moved, movedTable);
   try {
-    synthesize(movedTable, test::walkToRunRequest(1.3, 3.8), broken);
+    synthesize(movedTable, walkToRunRequest(1.3, 3.8), broken);
     FAIL() << "expected a moved-take error";
   } catch (const SynthesisError& e) {
     EXPECT_EQ(e.kind(), SynthesisError::Kind::ClipSource);

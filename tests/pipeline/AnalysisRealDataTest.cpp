@@ -15,11 +15,14 @@
 #include "TestData.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/io/AnalysisOutputs.h"
-#include "stepgraph/io/Dataset.h"
 #include "stepgraph/io/LookupTableJson.h"
+#include "stepgraph/io/TakeLoad.h"
+#include "stepgraph/pipeline/Dataset.h"
 
-namespace stepgraph::io {
+namespace stepgraph::pipeline {
 namespace {
+
+using io::LoadFailure;
 
 struct Corpus {
   DatasetLoad data;
@@ -38,7 +41,7 @@ const Corpus& corpus() {
   return *c;
 }
 
-const TakeAlignment* alignmentOf(const TransitionGraph& g, const std::string& take) {
+const TakeAlignment* alignmentOf(const TransitionGraph& g, const TakeRef& take) {
   for (const TakeAlignment& a : g.takes) {
     if (a.take == take) return &a;
   }
@@ -59,7 +62,7 @@ TEST(AnalysisRealData, WalkToRun127_04KeysOnTheVelocityMaximum) {
   EXPECT_FALSE(g->derived);
   EXPECT_EQ(g->extreme, KeyExtreme::Max);
   for (const std::string take : {"cmu_asfamc/127/127_04.amc", "cmu_asfamc/127/127_04.amc#mirror"}) {
-    const TakeAlignment* a = alignmentOf(*g, take);
+    const TakeAlignment* a = alignmentOf(*g, TakeRef::fromName(take));
     ASSERT_NE(a, nullptr) << take;
     ASSERT_GE(a->steps.size(), 2u) << take;
     double maxSpeed = 0.0;
@@ -84,7 +87,7 @@ TEST(AnalysisRealData, RunToStop127_05KeysOnAMinimum) {
   ASSERT_NE(g, nullptr);
   EXPECT_FALSE(g->derived);
   EXPECT_EQ(g->extreme, KeyExtreme::Min);
-  const TakeAlignment* a = alignmentOf(*g, "cmu_asfamc/127/127_05.amc");
+  const TakeAlignment* a = alignmentOf(*g, {"cmu_asfamc/127/127_05.amc"});
   ASSERT_NE(a, nullptr);
   ASSERT_GE(a->steps.size(), 3u);
   double minSpeed = 1e9;
@@ -162,7 +165,7 @@ TEST(AnalysisRealData, WholeManifestEveryTransitionTakeContributesOrSaysWhy) {
 TEST(AnalysisRealData, ARestPhaseWithoutRestIsNotMeasured) {
   STEPGRAPH_REQUIRE_MOCAP();
   for (const TakeAnalysis& t : corpus().result.takes) {
-    if (t.sourceId != "cmu_asfamc/127/127_20.amc") continue;
+    if (t.take.id != "cmu_asfamc/127/127_20.amc") continue;
     ASSERT_EQ(t.transitions.size(), 2u);
     for (const TransitionWindow& w : t.transitions) {
       EXPECT_TRUE(w.empty()) << w.origin << ">" << w.target;
@@ -191,11 +194,9 @@ TEST(AnalysisRealData, GraphPointsCountCapturesAndBandEveryClip) {
       double lo = 1e9, hi = -1e9;
       int clips = 0;
       for (const TakeAlignment& a : g.takes) {
-        const std::string capture = a.take.substr(0, a.take.find('#'));
-        EXPECT_EQ(a.capture, capture);
         for (const AlignedStep& s : a.steps) {
           if (!s.kept || s.alignedIndex != p.alignedStep) continue;
-          byCapture[capture].push_back(s.speedMps);
+          byCapture[a.take.id].push_back(s.speedMps);
           lo = std::min(lo, s.speedMps);
           hi = std::max(hi, s.speedMps);
           ++clips;
@@ -349,11 +350,11 @@ TEST(AnalysisRealData, BoundsOrderTheGaits) {
 TEST(AnalysisRealData, ClipIndexCoversKeptStepsAndSteadyTakes) {
   STEPGRAPH_REQUIRE_MOCAP();
   const Corpus& c = corpus();
-  std::map<std::string, int> frames;
+  std::map<TakeRef, int> frames;
   for (const TakeAnalysis& t : c.result.takes) frames[t.take] = t.frameCount;
   int steadyWalk = 0, steadyRun = 0, inTransitions = 0;
   for (const StepClip& clip : c.result.table.clips) {
-    const std::string take = clip.mirrored ? clip.take + "#mirror" : clip.take;
+    const TakeRef& take = clip.take;
     ASSERT_TRUE(frames.count(take)) << take;
     EXPECT_GE(clip.startFrame, 0);
     EXPECT_LT(clip.startFrame, clip.endFrame);
@@ -382,9 +383,9 @@ TEST(AnalysisRealData, PreparedMotionIsReproducibleFromTheSource) {
   const Corpus& c = corpus();
   const AnalysisOptions options;
   for (const TakeAnalysis& t : c.result.takes) {
-    if (t.sourceId != "cmu_bvh/07/07_12.bvh" && t.sourceId != "cmu_asfamc/127/127_04.amc") continue;
+    if (t.take.id != "cmu_bvh/07/07_12.bvh" && t.take.id != "cmu_asfamc/127/127_04.amc") continue;
     const TakeSource& src = c.result.table.provenance.takes[static_cast<size_t>(t.sourceIndex)];
-    const Motion prepared = prepareMotion(loadTakeMotion(src), t.mirrored, options);
+    const Motion prepared = prepareMotion(io::loadTake(src).motion, t.take.mirrored, options);
     ASSERT_EQ(prepared.frameCount(), t.frameCount) << t.take;
     const TakeSteps again = detectSteps(prepared, options.steps);
     ASSERT_EQ(again.steps.size(), t.steps.steps.size()) << t.take;
@@ -399,9 +400,9 @@ TEST(AnalysisRealData, OutputsAreCompleteAndTheTableRoundTrips) {
   STEPGRAPH_REQUIRE_MOCAP();
   const Corpus& c = corpus();
   const auto dir = test::tempDir();
-  ReportContext ctx;
+  io::ReportContext ctx;
   ctx.input = (test::mocapDir() / "MANIFEST.tsv").string();
-  writeAnalysisOutputs(dir, c.result, ctx);
+  io::writeAnalysisOutputs(dir, c.result, ctx);
   for (const char* f : {"lookup.json", "steps.csv", "graphs.csv", "report.md"}) {
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / f)) << f;
   }
@@ -410,21 +411,21 @@ TEST(AnalysisRealData, OutputsAreCompleteAndTheTableRoundTrips) {
   for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
   EXPECT_EQ(files, 4);
 
-  const LookupTable back = readLookupTable(dir / "lookup.json");
+  const LookupTable back = io::readLookupTable(dir / "lookup.json");
   EXPECT_EQ(back.graphs.size(), c.result.table.graphs.size());
   EXPECT_EQ(back.clips.size(), c.result.table.clips.size());
   EXPECT_EQ(back.provenance.takes.size(), test::manifestTakes().size());
   // Take paths are stored relative to the table and resolve back to the files.
   for (const TakeSource& t : back.provenance.takes) {
     EXPECT_FALSE(std::filesystem::path(t.path).is_absolute()) << t.path;
-    EXPECT_TRUE(std::filesystem::exists(resolveTakePath(dir / "lookup.json", t))) << t.path;
+    EXPECT_TRUE(std::filesystem::exists(io::resolveTakePath(dir / "lookup.json", t))) << t.path;
   }
   // Re-serialising the read table reproduces the file (apart from nothing: paths already
   // relative).
-  EXPECT_EQ(lookupTableToJson(back), readText(dir / "lookup.json"));
+  EXPECT_EQ(io::lookupTableToJson(back), readText(dir / "lookup.json"));
 
   const std::string steps = readText(dir / "steps.csv");
-  EXPECT_EQ(steps.substr(0, steps.find('\n')), kStepsCsvHeader);
+  EXPECT_EQ(steps.substr(0, steps.find('\n')), io::kStepsCsvHeader);
   size_t stepRows = 0;
   for (const TakeAnalysis& t : c.result.takes) stepRows += t.steps.steps.size();
   const size_t lines = static_cast<size_t>(std::count(steps.begin(), steps.end(), '\n'));
@@ -433,7 +434,7 @@ TEST(AnalysisRealData, OutputsAreCompleteAndTheTableRoundTrips) {
   EXPECT_NE(steps.find("cmu_bvh/02/02_01.bvh,cmu02,,,0,,1,"), std::string::npos);
 
   const std::string graphs = readText(dir / "graphs.csv");
-  EXPECT_EQ(graphs.substr(0, graphs.find('\n')), kGraphsCsvHeader);
+  EXPECT_EQ(graphs.substr(0, graphs.find('\n')), io::kGraphsCsvHeader);
   EXPECT_NE(graphs.find("\nrun,walk,"), std::string::npos);
   EXPECT_NE(graphs.find("\nwalk,stand,0,"), std::string::npos);
   for (size_t at = graphs.find("\nwalk,stand,"); at != std::string::npos;
@@ -485,7 +486,7 @@ TEST(AnalysisRealData, NoMirrorNoResample) {
   const AnalysisResult r = analyze(some, options);
   ASSERT_EQ(r.takes.size(), some.size());
   for (const TakeAnalysis& t : r.takes) {
-    EXPECT_FALSE(t.mirrored);
+    EXPECT_FALSE(t.take.mirrored);
     EXPECT_NEAR(t.frameTimeS, 1.0 / 120.0, 1e-6);
   }
   EXPECT_NEAR(r.table.analysisFrameTimeS, 1.0 / 120.0, 1e-6);
@@ -509,4 +510,4 @@ TEST(AnalysisRealData, FolderWithoutManifestUsesTheStepClasses) {
 }
 
 }  // namespace
-}  // namespace stepgraph::io
+}  // namespace stepgraph::pipeline

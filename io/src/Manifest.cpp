@@ -1,0 +1,243 @@
+// The manifest reader: a TSV of takes with a header (columns in Manifest.h).
+#include "stepgraph/io/Manifest.h"
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <stdexcept>
+
+#include "stepgraph/io/ParseError.h"
+
+namespace stepgraph::io {
+
+namespace fs = std::filesystem;
+
+std::string LoadFailure::text() const {
+  return line > 0 ? file + ":" + std::to_string(line) + ": " + message : file + ": " + message;
+}
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<std::string> splitTabs(std::string_view line) {
+  std::vector<std::string> cells;
+  size_t start = 0;
+  while (true) {
+    const size_t tab = line.find('\t', start);
+    cells.emplace_back(trim(line.substr(start, tab == std::string_view::npos ? tab : tab - start)));
+    if (tab == std::string_view::npos) break;
+    start = tab + 1;
+  }
+  return cells;
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// Strict numeric cells: the whole cell must be the number.
+double parseDoubleCell(const std::string& cell, const std::string& column) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (end == cell.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+    throw std::invalid_argument("column " + column + ": '" + cell + "' is not a number");
+  }
+  return v;
+}
+
+int parseIntCell(const std::string& cell, const std::string& column) {
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(cell.c_str(), &end, 10);
+  if (end == cell.c_str() || *end != '\0' || errno == ERANGE || v < 0 || v > 100000000) {
+    throw std::invalid_argument("column " + column + ": '" + cell + "' is not a whole number >= 0");
+  }
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+std::vector<std::string> parseActions(std::string_view cell) {
+  const std::string_view text = trim(cell);
+  if (text.empty()) {
+    throw std::invalid_argument("empty actions (expected phases joined by '>', e.g. walk>run)");
+  }
+  std::vector<std::string> phases;
+  size_t start = 0;
+  while (true) {
+    const size_t gt = text.find('>', start);
+    const std::string phase =
+        lower(trim(text.substr(start, gt == std::string_view::npos ? gt : gt - start)));
+    if (phase.empty()) {
+      throw std::invalid_argument("actions '" + std::string(text) +
+                                  "' has an empty phase (expected phases joined by '>')");
+    }
+    for (char c : phase) {
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) {
+        throw std::invalid_argument("actions '" + std::string(text) + "': phase '" + phase +
+                                    "' may hold only letters, digits, '_' and '-'");
+      }
+    }
+    if (!phases.empty() && phases.back() == phase) {
+      throw std::invalid_argument("actions '" + std::string(text) + "' repeats phase '" + phase +
+                                  "' (a transition needs two different actions)");
+    }
+    phases.push_back(phase);
+    if (gt == std::string_view::npos) break;
+    start = gt + 1;
+  }
+  return phases;
+}
+
+Manifest parseManifest(std::string_view text, const std::string& displayName) {
+  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  Manifest m;
+  std::map<std::string, int> columns;
+  int lineNo = 0;
+  bool haveHeader = false;
+  int headerCount = 0;
+  std::map<std::string, int> seenIds;
+  size_t pos = 0;
+  while (pos <= text.size()) {
+    size_t nl = text.find('\n', pos);
+    if (nl == std::string_view::npos) nl = text.size();
+    std::string_view line = text.substr(pos, nl - pos);
+    pos = nl + 1;
+    ++lineNo;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (trim(line).empty() || trim(line).front() == '#') {
+      if (nl == text.size()) break;
+      continue;
+    }
+    const std::vector<std::string> cells = splitTabs(line);
+    if (!haveHeader) {
+      haveHeader = true;
+      headerCount = static_cast<int>(cells.size());
+      for (int i = 0; i < headerCount; ++i) {
+        const std::string name = lower(cells[static_cast<size_t>(i)]);
+        if (name.empty()) continue;
+        if (!columns.emplace(name, i).second) {
+          throw ParseError(displayName, lineNo,
+                           "column '" + name + "' appears twice in the header");
+        }
+      }
+      for (const char* required : {"file", "actions"}) {
+        if (!columns.count(required)) {
+          throw ParseError(displayName, lineNo,
+                           std::string("header has no '") + required +
+                               "' column (expected a tab-separated header with at least "
+                               "file and actions)");
+        }
+      }
+      if (nl == text.size()) break;
+      continue;
+    }
+    auto cell = [&](const char* name) -> std::string {
+      const auto it = columns.find(name);
+      if (it == columns.end() || it->second >= static_cast<int>(cells.size())) return {};
+      return cells[static_cast<size_t>(it->second)];
+    };
+    try {
+      if (static_cast<int>(cells.size()) > headerCount) {
+        throw std::invalid_argument("row has " + std::to_string(cells.size()) +
+                                    " tab-separated cells, the header has " +
+                                    std::to_string(headerCount));
+      }
+      ManifestRow row;
+      row.line = lineNo;
+      row.file = cell("file");
+      const std::string actions = lower(cell("actions"));
+      if (actions == "skeleton" || actions == "doc") {
+        ++m.ignoredRows;
+        if (nl == text.size()) break;
+        continue;
+      }
+      if (row.file.empty()) throw std::invalid_argument("empty file cell (expected a path)");
+      row.actions = parseActions(actions);
+      row.participant = cell("participant");
+      if (row.participant.empty()) row.participant = cell("subject");
+      if (const std::string v = cell("frame_time_s"); !v.empty()) {
+        const double ft = parseDoubleCell(v, "frame_time_s");
+        if (!(ft > 0.0 && ft < 10.0)) {
+          throw std::invalid_argument("column frame_time_s: " + v +
+                                      " is not a frame time (expected seconds > 0, e.g. "
+                                      "0.0083333 for 120 fps)");
+        }
+        row.frameTimeS = ft;
+      }
+      if (const std::string v = cell("skip_frames"); !v.empty())
+        row.skipFrames = parseIntCell(v, "skip_frames");
+      if (const std::string v = cell("unit_scale_m"); !v.empty()) {
+        const double s = parseDoubleCell(v, "unit_scale_m");
+        if (!(s > 0.0)) {
+          throw std::invalid_argument("column unit_scale_m: " + v +
+                                      " (expected metres per file unit > 0, e.g. 0.01 for cm)");
+        }
+        row.unitScaleM = s;
+      }
+      if (const std::string v = cell("first_frame"); !v.empty())
+        row.firstFrame = parseIntCell(v, "first_frame");
+      if (const std::string v = cell("last_frame"); !v.empty())
+        row.lastFrame = parseIntCell(v, "last_frame");
+      if (row.firstFrame && row.lastFrame && *row.firstFrame > *row.lastFrame) {
+        throw std::invalid_argument("first_frame " + std::to_string(*row.firstFrame) +
+                                    " is after last_frame " + std::to_string(*row.lastFrame));
+      }
+      row.repetition = cell("repetition");
+      row.id = row.file;
+      if (const auto it = seenIds.find(row.id); it != seenIds.end()) {
+        // The same file again: fine for another repetition or another frame range, which
+        // then name the take; an identical row is a mistake.
+        if (!row.repetition.empty()) {
+          row.id += "@rep" + row.repetition;
+        } else if (row.firstFrame || row.lastFrame) {
+          row.id += "@" + (row.firstFrame ? std::to_string(*row.firstFrame) : std::string()) + "-" +
+                    (row.lastFrame ? std::to_string(*row.lastFrame) : std::string());
+        }
+        if (seenIds.count(row.id)) {
+          throw std::invalid_argument("duplicate take " + row.file + " (first listed on line " +
+                                      std::to_string(it->second) +
+                                      "; give a repetition or a different frame range)");
+        }
+      }
+      seenIds.emplace(row.id, lineNo);
+      m.rows.push_back(std::move(row));
+    } catch (const std::invalid_argument& e) {
+      m.errors.push_back({displayName, e.what(), lineNo});
+    }
+    if (nl == text.size()) break;
+  }
+  if (!haveHeader) {
+    throw ParseError(displayName, 0,
+                     "empty manifest (expected a tab-separated header with "
+                     "file and actions, then one row per take)");
+  }
+  return m;
+}
+
+TakeSource ManifestRow::takeSource(const fs::path& root) const {
+  TakeSource source;
+  source.id = id;
+  source.path = (root / file).lexically_normal().string();
+  source.participant = participant;
+  source.actions = actions;
+  source.frameTimeS = frameTimeS;
+  source.skipFrames = skipFrames;
+  source.unitScaleM = unitScaleM;
+  source.firstFrame = firstFrame;
+  source.lastFrame = lastFrame;
+  source.repetition = repetition;
+  return source;
+}
+
+}  // namespace stepgraph::io

@@ -1,0 +1,48 @@
+#pragma once
+// Datasets: a manifest of takes (io/Manifest.h) or a folder of motion files, loaded (and
+// analysed) on all cores. One bad row or take never loses the rest: failures are collected.
+
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/analytics/AnalysisInput.h"
+#include "stepgraph/io/Manifest.h"
+
+namespace stepgraph::pipeline {
+
+struct DatasetOptions {
+  int threads = 0;  ///< parallel loads; 0 = hardware concurrency
+  /// Called after each take (done, total), serialised, from the loading threads.
+  std::function<void(int done, int total)> progress;
+};
+
+struct DatasetLoad {
+  std::vector<TakeInput> takes;           ///< in manifest (or sorted path) order
+  std::vector<io::LoadFailure> failures;  ///< malformed rows and takes that failed to load
+  std::filesystem::path root;             ///< the folder `file` values are relative to
+  std::filesystem::path manifest;         ///< empty when a folder without a manifest was loaded
+  int ignoredRows = 0;
+};
+
+/// Loads a manifest (a .tsv file, or a folder holding MANIFEST.tsv) or, for a folder without
+/// one, every .bvh and .amc below it (actions then come from per-step classification; the
+/// participant is the file's folder). Each take through io::loadTake. Throws io::ParseError
+/// only when nothing can be read at all (missing path, unusable manifest header).
+DatasetLoad loadDataset(const std::filesystem::path& manifestOrFolder,
+                        const DatasetOptions& options = {});
+
+/// Loading and analysis fused: each take is loaded and analysed (with its mirrored copy) in
+/// one task, and its motion dropped, so memory does not grow with the motions. Same result as
+/// analyze(loadDataset(...).takes, ...); load.takes stays empty. Throws like loadDataset, and
+/// std::invalid_argument for inconsistent options.
+struct DatasetAnalysis {
+  DatasetLoad load;     ///< root, manifest, failures, ignored rows (no takes)
+  int loadedTakes = 0;  ///< takes loaded (= result.table.provenance.takes.size())
+  AnalysisResult result;
+};
+DatasetAnalysis analyzeDataset(const std::filesystem::path& manifestOrFolder,
+                               const AnalysisOptions& analysis, const DatasetOptions& options = {});
+
+}  // namespace stepgraph::pipeline

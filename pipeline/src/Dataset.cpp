@@ -1,0 +1,203 @@
+// Dataset loading and analysis: the manifest (or folder) planned into takes, loaded and
+// analysed on all cores, largest takes first.
+#include "stepgraph/pipeline/Dataset.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+
+#include "stepgraph/analytics/ParallelFor.h"
+#include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/ParseError.h"
+#include "stepgraph/io/TakeLoad.h"
+
+namespace stepgraph::pipeline {
+
+namespace fs = std::filesystem;
+using io::LoadFailure;
+using io::Manifest;
+using io::ManifestRow;
+using io::ParseError;
+
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+bool isMotionFile(const fs::path& p) {
+  const std::string ext = lower(p.extension().string());
+  return ext == ".bvh" || ext == ".amc";
+}
+
+}  // namespace
+
+namespace {
+
+// One take to load: its source (path absolute) and its manifest line (0 in folder mode).
+struct Job {
+  TakeSource source;
+  int line = 0;
+};
+
+// Reads the manifest (or lists the folder): the takes to load, plus the row errors in `out`.
+std::vector<Job> planDataset(const fs::path& manifestOrFolder, DatasetLoad& out) {
+  std::error_code ec;
+  if (!fs::exists(manifestOrFolder, ec)) {
+    throw ParseError(manifestOrFolder.string(), 0, "no such file or folder");
+  }
+  fs::path manifestPath;
+  if (fs::is_directory(manifestOrFolder, ec)) {
+    out.root = manifestOrFolder;
+    if (fs::exists(manifestOrFolder / "MANIFEST.tsv"))
+      manifestPath = manifestOrFolder / "MANIFEST.tsv";
+  } else {
+    manifestPath = manifestOrFolder;
+    out.root = manifestOrFolder.parent_path();
+  }
+  if (out.root.empty()) out.root = ".";
+  out.root = fs::absolute(out.root).lexically_normal();
+
+  std::vector<Job> jobs;
+  if (!manifestPath.empty()) {
+    out.manifest = manifestPath;
+    const std::string display = manifestPath.string();
+    const Manifest m = io::parseManifest(io::readFileText(manifestPath), display);
+    out.failures = m.errors;
+    out.ignoredRows = m.ignoredRows;
+    for (const ManifestRow& row : m.rows) jobs.push_back({row.takeSource(out.root), row.line});
+  } else {
+    std::vector<fs::path> files;
+    for (auto it = fs::recursive_directory_iterator(
+             out.root, fs::directory_options::follow_directory_symlink, ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      if (it->is_regular_file(ec) && isMotionFile(it->path())) files.push_back(it->path());
+    }
+    if (ec) throw ParseError(out.root.string(), 0, "cannot list folder: " + ec.message());
+    std::sort(files.begin(), files.end());
+    for (const fs::path& f : files) {
+      const fs::path path = f.lexically_normal();
+      Job j;
+      j.source.id = path.lexically_relative(out.root).generic_string();
+      j.source.path = path.string();
+      // The folder a file sits in usually names the participant (cmu_asfamc/16/16_01.amc).
+      j.source.participant = path.parent_path().filename().string();
+      jobs.push_back(std::move(j));
+    }
+  }
+  return jobs;
+}
+
+// Large files first, so the last task to finish is a short one (longest-processing-time
+// scheduling: two cores stay busy to the end).
+std::vector<int> largestFirst(const std::vector<Job>& jobs) {
+  std::vector<std::pair<std::uintmax_t, int>> sized;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(jobs[i].source.path, ec);
+    sized.emplace_back(ec ? 0 : size, static_cast<int>(i));
+  }
+  std::stable_sort(sized.begin(), sized.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<int> order;
+  for (const auto& s : sized) order.push_back(s.second);
+  return order;
+}
+
+LoadFailure failureOf(const Job& j, const std::exception& e, const fs::path& manifest) {
+  LoadFailure f;
+  if (const auto* pe = dynamic_cast<const ParseError*>(&e)) {
+    f = LoadFailure{pe->file(), pe->message(), pe->line()};
+  } else {
+    f = LoadFailure{j.source.path, e.what(), 0};
+  }
+  if (j.line > 0 && !manifest.empty()) {
+    f.message += " (manifest " + manifest.string() + " line " + std::to_string(j.line) + ")";
+  }
+  return f;
+}
+
+}  // namespace
+
+DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& options) {
+  DatasetLoad out;
+  const std::vector<Job> jobs = planDataset(manifestOrFolder, out);
+  const std::vector<int> order = largestFirst(jobs);
+  std::vector<std::optional<TakeInput>> loaded(jobs.size());
+  std::vector<std::optional<LoadFailure>> failed(jobs.size());
+  std::mutex progressMutex;
+  int done = 0;
+  const int total = static_cast<int>(jobs.size());
+  parallelFor(total, options.threads, [&](int k) {
+    const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
+    const Job& j = jobs[i];
+    try {
+      TakeInput in = io::loadTake(j.source);
+      in.manifestLine = j.line;
+      loaded[i] = std::move(in);
+    } catch (const std::exception& e) {
+      failed[i] = failureOf(j, e, out.manifest);
+    }
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progressMutex);
+      options.progress(++done, total);
+    }
+  });
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (loaded[i]) out.takes.push_back(std::move(*loaded[i]));
+    if (failed[i]) out.failures.push_back(std::move(*failed[i]));
+  }
+  return out;
+}
+
+DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisOptions& analysis,
+                               const DatasetOptions& options) {
+  validateAnalysisOptions(analysis);
+  DatasetAnalysis out;
+  const std::vector<Job> jobs = planDataset(manifestOrFolder, out.load);
+  const std::vector<int> order = largestFirst(jobs);
+  std::vector<std::vector<TakeAnalysis>> analysed(jobs.size());
+  std::vector<std::optional<TakeSource>> sources(jobs.size());
+  std::vector<std::optional<LoadFailure>> failed(jobs.size());
+  std::mutex progressMutex;
+  int done = 0;
+  const int total = static_cast<int>(jobs.size());
+  // One task per take: load it, analyse it and its mirrored copy, and drop the motion (memory
+  // stays flat however many takes there are; loading and detection share the cores).
+  parallelFor(total, options.threads > 0 ? options.threads : analysis.threads, [&](int k) {
+    const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
+    const Job& j = jobs[i];
+    try {
+      TakeInput in = io::loadTake(j.source);
+      in.manifestLine = j.line;
+      analysed[i] = analyzeTakeCopies(in, 0, analysis);
+      sources[i] = std::move(in.source);
+    } catch (const std::exception& e) {
+      failed[i] = failureOf(j, e, out.load.manifest);
+    }
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progressMutex);
+      options.progress(++done, total);
+    }
+  });
+  std::vector<TakeAnalysis> takes;
+  std::vector<TakeSource> loaded;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (failed[i]) out.load.failures.push_back(std::move(*failed[i]));
+    if (!sources[i]) continue;
+    for (TakeAnalysis& t : analysed[i]) {
+      t.sourceIndex = static_cast<int>(loaded.size());
+      takes.push_back(std::move(t));
+    }
+    loaded.push_back(std::move(*sources[i]));
+  }
+  out.loadedTakes = static_cast<int>(loaded.size());
+  out.result = assembleAnalysis(std::move(takes), loaded, analysis);
+  return out;
+}
+
+}  // namespace stepgraph::pipeline

@@ -1,0 +1,112 @@
+// Datasets: a manifest or a folder loaded on all cores, bad takes collected while the rest
+// loads, the shared manifest as it is, frame ranges in file frames.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "TestData.h"
+#include "stepgraph/io/ParseError.h"
+#include "stepgraph/io/TakeLoad.h"
+#include "stepgraph/pipeline/Dataset.h"
+
+namespace stepgraph::pipeline {
+namespace {
+
+using io::LoadFailure;
+using io::ParseError;
+
+TEST(Dataset, MissingPathThrowsAndBadTakesAreCollected) {
+  const auto dir = test::tempDir();
+  EXPECT_THROW(loadDataset(dir / "absent.tsv"), ParseError);
+  {
+    std::ofstream m(dir / "MANIFEST.tsv");
+    m << "file\tactions\n"
+         "missing.bvh\twalk\n"
+         "broken.bvh\twalk>run\n"
+         "x.bvh\t\n";
+    std::ofstream b(dir / "broken.bvh");
+    b << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n";
+  }
+  const DatasetLoad d = loadDataset(dir);  // a folder holding MANIFEST.tsv
+  EXPECT_TRUE(d.takes.empty());
+  ASSERT_EQ(d.failures.size(), 3u);
+  // Row errors first (parse time), then load failures in manifest order.
+  EXPECT_EQ(d.failures[0].line, 4);
+  EXPECT_NE(d.failures[1].file.find("missing.bvh"), std::string::npos) << d.failures[1].text();
+  EXPECT_NE(d.failures[2].file.find("broken.bvh"), std::string::npos) << d.failures[2].text();
+  EXPECT_NE(d.failures[2].message.find("line 3"), std::string::npos) << d.failures[2].text();
+}
+
+TEST(Dataset, SharedManifestLoadsAsIs) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const DatasetLoad d = loadDataset(test::mocapDir() / "MANIFEST.tsv");
+  for (const LoadFailure& f : d.failures) ADD_FAILURE() << f.text();
+  EXPECT_EQ(d.takes.size(), test::manifestTakes().size());
+  EXPECT_GE(d.takes.size(), 88u);
+  EXPECT_EQ(d.ignoredRows, 16);  // 5 skeleton rows, 11 doc rows (licences, READMEs, provenance)
+  int autoSkipped = 0;
+  for (const TakeInput& t : d.takes) {
+    EXPECT_FALSE(t.source.actions.empty()) << t.source.id;
+    EXPECT_FALSE(t.source.participant.empty()) << t.source.id;
+    EXPECT_GT(t.motion.frameCount(), 50) << t.source.id;
+    if (t.source.id.rfind("cmu_bvh/", 0) == 0) {
+      // Every CMU BVH take starts with a synthetic T-pose: skipped without skip_frames.
+      EXPECT_GE(t.source.skipFrames, 1) << t.source.id;
+      EXPECT_FALSE(t.notes.empty()) << t.source.id;
+      // Skipped is handled: no warning still advises the skip.
+      for (const std::string& w : t.motion.source().warnings)
+        EXPECT_EQ(w.find("--skip-frames"), std::string::npos) << t.source.id << ": " << w;
+      ++autoSkipped;
+    }
+    if (t.source.id == "cmu_bvh/07/07_12.bvh") {
+      EXPECT_EQ(t.source.skipFrames, 2);  // T-pose plus the root-at-origin frame
+      EXPECT_EQ(t.motion.source().fileFrameOffset, 2);
+    }
+    if (t.source.id == "cmu_asfamc/127/127_04.amc") {
+      EXPECT_EQ(t.source.actions, (std::vector<std::string>{"stand", "walk", "run"}));
+      EXPECT_EQ(t.source.participant, "cmu127");
+      EXPECT_EQ(t.source.skipFrames, 0);
+    }
+  }
+  EXPECT_EQ(autoSkipped, 21);
+  // Reloading from the recorded source reproduces the motion the analysis saw.
+  for (const TakeInput& t : d.takes) {
+    if (t.source.id != "cmu_bvh/07/07_12.bvh") continue;
+    const Motion again = io::loadTake(t.source).motion;
+    ASSERT_EQ(again.frameCount(), t.motion.frameCount());
+    EXPECT_EQ(again.rootTranslationM(0), t.motion.rootTranslationM(0));
+  }
+}
+
+TEST(Dataset, FrameRangeCropsInFileFrames) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const auto dir = test::tempDir();
+  {
+    std::ofstream m(dir / "M.tsv");
+    m << "file\tactions\tfirst_frame\tlast_frame\n"
+      << (test::mocapDir() / "cmu_bvh/07/07_12.bvh").string() << "\twalk\t0\t99\n";
+  }
+  const DatasetLoad d = loadDataset(dir / "M.tsv");
+  ASSERT_EQ(d.takes.size(), 1u) << (d.failures.empty() ? "" : d.failures[0].text());
+  const TakeInput& t = d.takes[0];
+  EXPECT_EQ(t.source.skipFrames, 2);
+  EXPECT_EQ(t.motion.frameCount(), 98);  // file frames 2..99
+  EXPECT_EQ(t.motion.source().fileFrameOffset, 2);
+  EXPECT_EQ(t.notes.size(), 2u);  // the automatic skip, and first_frame inside it
+}
+
+TEST(Dataset, FolderWithoutManifestLoadsEveryMotionFile) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const DatasetLoad d = loadDataset(test::mocapDir() / "cmu_asfamc" / "16");
+  EXPECT_TRUE(d.manifest.empty());
+  EXPECT_TRUE(d.failures.empty());
+  EXPECT_EQ(d.takes.size(), 22u);  // the .amc files of subject 16, not its .asf
+  for (const TakeInput& t : d.takes) {
+    EXPECT_TRUE(t.source.actions.empty()) << t.source.id;  // from classification later
+    EXPECT_EQ(t.source.id.find('/'), std::string::npos) << t.source.id;
+    EXPECT_EQ(t.source.participant, "16");
+  }
+}
+
+}  // namespace
+}  // namespace stepgraph::pipeline
