@@ -41,6 +41,11 @@ TakeAnalysis analyzePrepared(const TakeInput& in, int index, bool mirrored,
   t.firstFileFrame = in.motion.source().fileFrameOffset;
   t.notes = in.notes;
   t.warnings = in.motion.source().warnings;
+  const TakeAnnotation* note = options.annotations.find(in.source.id);
+  if (note && note->excludeReason) {
+    t.excluded = true;
+    t.excludeReason = *note->excludeReason;
+  }
   try {
     StepConfig config = options.steps;
     if (const auto it = options.takeOverrides.find(in.source.id);
@@ -51,10 +56,24 @@ TakeAnalysis analyzePrepared(const TakeInput& in, int index, bool mirrored,
     const Motion& motion = prepare();
     t.frameTimeS = motion.frameTimeS();
     t.frameCount = motion.frameCount();
-    t.steps = detectSteps(motion, config);
+    t.sourceFrames = sourceFramesOf(in.motion, motion);
+    if (note && !note->contacts.empty()) {
+      EditedSteps edited =
+          detectStepsWithEdits(motion, config, note->contacts, t.sourceFrames, mirrored);
+      t.steps = std::move(edited.steps);
+      t.contactEdits = std::move(edited.edits.applied);
+      t.annotationErrors = std::move(edited.edits.errors);
+      t.stepsWithoutEdits = edited.edits.detectedStepCount;
+    } else {
+      t.steps = detectSteps(motion, config);
+    }
     for (const std::string& w : t.steps.warnings) t.warnings.push_back(w);
     for (const std::string& w : t.steps.contacts.warnings) t.warnings.push_back(w);
     t.labels = in.source.actions;
+    if (note && note->labels) {
+      t.labels = *note->labels;
+      t.labelsFromAnnotations = true;
+    }
     if (t.labels.empty()) {
       t.labels = labelsFromClassification(t.steps.steps);
       t.labelsFromClassification = true;
@@ -340,7 +359,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
   std::map<std::pair<std::string, std::string>, std::vector<Member>> groups;
   for (size_t ti = 0; ti < result.takes.size(); ++ti) {
     const TakeAnalysis& t = result.takes[ti];
-    if (t.failed) continue;
+    if (t.failed || t.excluded) continue;
     for (size_t wi = 0; wi < t.transitions.size(); ++wi) {
       if (!t.transitions[wi].empty()) {
         groups[{t.transitions[wi].origin, t.transitions[wi].target}].push_back({ti, wi});
@@ -390,7 +409,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
   // definition, although a measured step to or from rest always averages some motion.
   std::map<std::string, std::vector<double>> speeds;
   for (const TakeAnalysis& t : result.takes) {
-    if (t.failed || t.take.mirrored) continue;
+    if (t.failed || t.excluded || t.take.mirrored) continue;
     for (const Step& s : t.steps.steps) {
       if (s.actionClass != ActionClass::Unknown)
         speeds[actionClassName(s.actionClass)].push_back(s.speedMps);
@@ -411,7 +430,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
   // The step-clip index: kept steps of every transition, and every step of single-action
   // takes (steady walks and runs for the synthesis).
   for (const TakeAnalysis& t : result.takes) {
-    if (t.failed) continue;
+    if (t.failed || t.excluded) continue;
     auto clipOf = [&](const Step& s) {
       StepClip c;
       c.take = t.take;
@@ -454,7 +473,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
     double ft = 0.0;
     bool same = true;
     for (const TakeAnalysis& t : result.takes) {
-      if (t.failed) continue;
+      if (t.failed || t.excluded) continue;
       if (ft == 0.0) ft = t.frameTimeS;
       same &= std::abs(t.frameTimeS - ft) <= 1e-9;
     }
@@ -467,6 +486,15 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
 
   for (const TakeAnalysis& t : result.takes) {
     if (t.failed) result.warnings.push_back(t.take.name() + ": not analysed: " + t.error);
+  }
+  result.annotations = options.annotations;
+  for (const TakeAnalysis& t : result.takes) {
+    for (const AnnotationError& e : t.annotationErrors) {
+      const bool known = std::any_of(
+          result.annotationErrors.begin(), result.annotationErrors.end(),
+          [&](const AnnotationError& k) { return t.take.mirrored && k.where == e.where; });
+      if (!known) result.annotationErrors.push_back(e);
+    }
   }
   return result;
 }

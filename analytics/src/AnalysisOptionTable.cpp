@@ -492,6 +492,24 @@ std::map<std::string, std::string> optionsToParameters(const AnalysisOptions& op
     for (const auto& kv : take.second)
       p["take_override." + take.first + "." + kv.first] = kv.second;
   }
+  // Only with an annotations file, so that tables made without one do not change. The file
+  // name (not its folder: tables move) and its hash identify it; the edits themselves let the
+  // synthesis cut its clip contacts as the analysis did.
+  const Annotations& a = options.annotations;
+  if (a.active()) {
+    const size_t slash = a.source.find_last_of("/\\");
+    p["annotations.file"] = slash == std::string::npos ? a.source : a.source.substr(slash + 1);
+    p["annotations.sha256"] = a.sha256;
+    for (const auto& [id, take] : a.takes) {
+      if (take.excludeReason) p["annotations.exclude." + id] = *take.excludeReason;
+      if (!take.contacts.empty()) p["annotations.contacts." + id] = contactEditsText(take.contacts);
+      if (take.labels) {
+        std::string labels;
+        for (const std::string& l : *take.labels) labels += (labels.empty() ? "" : ">") + l;
+        p["annotations.labels." + id] = labels;
+      }
+    }
+  }
   return p;
 }
 
@@ -500,6 +518,7 @@ AnalysisOptions optionsFromParameters(const std::map<std::string, std::string>& 
   AnalysisOptions options;
   const std::string tablePrefix = "table_i.";
   const std::string takePrefix = "take_override.";
+  const std::string contactsPrefix = "annotations.contacts.";
   bool tableCells = false;
   for (const auto& [key, value] : parameters) {
     if (const Entry* e = findEntry(key)) {
@@ -526,6 +545,20 @@ AnalysisOptions optionsFromParameters(const std::map<std::string, std::string>& 
       cell.origin = pair.substr(0, gt);
       cell.target = pair.substr(gt + 1);
       options.tableI.set(cell);
+    } else if (key == "annotations.file") {
+      options.annotations.source = value;
+    } else if (key == "annotations.sha256") {
+      options.annotations.sha256 = value;
+    } else if (key.rfind(contactsPrefix, 0) == 0) {
+      // Only the contact edits matter to a table's reader (clip contacts); exclusions and
+      // labels are already in its graphs and clips.
+      const std::string id = key.substr(contactsPrefix.size());
+      try {
+        options.annotations.takes[id].contacts = contactEditsFromText(value);
+      } catch (const std::invalid_argument& ex) {
+        throw std::invalid_argument("table parameter " + key + ": " + ex.what());
+      }
+      if (options.annotations.source.empty()) options.annotations.source = "(provenance)";
     } else if (key.rfind(takePrefix, 0) == 0) {
       // "take_override.<take id>.<key>": take ids contain dots, so match the known ids.
       const std::string rest = key.substr(takePrefix.size());

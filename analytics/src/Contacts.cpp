@@ -99,6 +99,36 @@ double levelOf(const Run& run, const std::vector<double>& heightM) {
 
 }  // namespace
 
+double contactLevelM(const FootContacts& contacts, Foot foot, int first, int last) {
+  const std::vector<double>& height = contacts.heightM(foot);
+  first = std::max(first, 0);
+  last = std::min(last, static_cast<int>(height.size()) - 1);
+  if (first > last) return 0.0;
+  return levelOf({first, last}, height);
+}
+
+void updateSupportHeights(FootContacts& contacts) {
+  struct Start {
+    int frame;
+    double levelM;
+  };
+  std::vector<Start> starts;
+  for (const Foot f : {Foot::Left, Foot::Right}) {
+    for (const ContactInterval& c : contacts.intervals(f)) starts.push_back({c.first, c.levelM});
+  }
+  // std::sort as detection always did: ties (both feet striking on one frame) keep the order
+  // they have always had, so outputs do not move.
+  std::sort(starts.begin(), starts.end(),
+            [](const Start& a, const Start& b) { return a.frame < b.frame; });
+  double level = starts.empty() ? 0.0 : starts.front().levelM;
+  size_t next = 0;
+  for (size_t f = 0; f < contacts.supportHeightM.size(); ++f) {
+    while (next < starts.size() && starts[next].frame <= static_cast<int>(f))
+      level = starts[next++].levelM;
+    contacts.supportHeightM[f] = contacts.floorHeightM + level;
+  }
+}
+
 bool FootContacts::touching(int frame) const {
   const auto f = static_cast<size_t>(frame);
   if ((f < left.size() && left[f]) || (f < right.size() && right[f])) return true;
@@ -350,31 +380,18 @@ FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vecto
     }
   }
 
-  // Intervals with their levels, and the per-frame local support level: the level of the most
-  // recent contact to begin (before the first contact: the first contact's level).
+  // Intervals with their levels, then the per-frame local support level.
   std::array<std::vector<ContactInterval>*, 2> intervals = {&out.leftIntervals,
                                                             &out.rightIntervals};
-  struct Start {
-    int frame;
-    double levelM;
-  };
-  std::vector<Start> starts;
   for (int side = 0; side < 2; ++side) {
     const FootSignal& fs = foot[static_cast<size_t>(side)];
     for (const Run& r : detail::runsOf(*flags[static_cast<size_t>(side)])) {
-      const double level = levelOf(r, fs.heightM);
-      intervals[static_cast<size_t>(side)]->push_back({r.first, r.last, level});
-      starts.push_back({r.first, level});
+      intervals[static_cast<size_t>(side)]->push_back({r.first, r.last, levelOf(r, fs.heightM)});
     }
   }
-  std::sort(starts.begin(), starts.end(),
-            [](const Start& a, const Start& b) { return a.frame < b.frame; });
-  double level = starts.empty() ? 0.0 : starts.front().levelM;
-  size_t next = 0;
-  for (int f = 0; f < frames; ++f) {
-    while (next < starts.size() && starts[next].frame <= f) level = starts[next++].levelM;
-    out.supportHeightM[static_cast<size_t>(f)] = out.floorHeightM + level;
-  }
+  out.leftHeightM = foot[0].heightM;
+  out.rightHeightM = foot[1].heightM;
+  updateSupportHeights(out);
 
   if (out.leftIntervals.empty() || out.rightIntervals.empty()) {
     std::ostringstream msg;

@@ -153,6 +153,15 @@ TakeSteps detectSteps(const Motion& motion, const StepConfig& config) {
 TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& positions,
                       const StepConfig& config) {
   validateStepConfig(config);
+  if (!(motion.frameTimeS() > 0.0))
+    throw std::invalid_argument("detectSteps: frame time must be > 0");
+  const FootJoints joints = findFootJoints(motion.skeleton(), config.feet);
+  return stepsFromContacts(motion, positions,
+                           detectContacts(motion, positions, joints, config.contact), config);
+}
+
+TakeSteps stepsFromContacts(const Motion& motion, const std::vector<Eigen::Vector3d>& positions,
+                            FootContacts contacts, const StepConfig& config) {
   const double dt = motion.frameTimeS();
   if (!(dt > 0.0)) throw std::invalid_argument("detectSteps: frame time must be > 0");
   const int frames = motion.frameCount();
@@ -160,11 +169,14 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
   const int up = static_cast<int>(motion.upAxis());
 
   TakeSteps out;
-  const FootJoints joints = findFootJoints(motion.skeleton(), config.feet);
-  out.contacts = detectContacts(motion, positions, joints, config.contact);
+  out.contacts = std::move(contacts);
   out.warnings = out.contacts.warnings;
   out.rootJoint = locomotionRootJoint(motion, positions);
   if (frames < 2) return out;
+  struct {
+    int leftAnkle, leftToe, rightAnkle, rightToe;
+  } const joints = {out.contacts.leftAnkle, out.contacts.leftToe, out.contacts.rightAnkle,
+                    out.contacts.rightToe};
 
   std::vector<Eigen::Vector3d> root(static_cast<size_t>(frames));
   for (int f = 0; f < frames; ++f) {

@@ -16,7 +16,9 @@
 #include <vector>
 
 #include "stepgraph/analytics/AnalysisInput.h"
+#include "stepgraph/analytics/Annotations.h"
 #include "stepgraph/analytics/Anomalies.h"
+#include "stepgraph/analytics/ContactEdits.h"
 #include "stepgraph/analytics/Graph.h"
 #include "stepgraph/analytics/GraphBounds.h"
 #include "stepgraph/analytics/LookupTable.h"
@@ -46,6 +48,10 @@ struct AnalysisOptions {
   int threads = 0;  ///< 0 = hardware concurrency
   /// Recorded in the provenance (empty: the current UTC time).
   std::string createdUtc;
+  /// An analyst's corrections (docs/annotations.md): excluded takes, contact edits between
+  /// detection and steps, label overrides. Data rather than an option, but like takeOverrides it
+  /// changes how takes are analysed, and the provenance records it (its SHA-256 and the edits).
+  Annotations annotations;
 };
 
 /// One transition of a take: phases i and i+1, over the take's steps [firstStep, lastStep].
@@ -84,7 +90,17 @@ struct TakeAnalysis {
   std::string participant;
   std::vector<std::string> labels;        ///< the phases analysed
   bool labelsFromClassification = false;  ///< no manifest actions: labels from the classes
-  double frameTimeS = 0.0;                ///< of the prepared motion
+  bool labelsFromAnnotations = false;     ///< the annotations override the manifest's actions
+  /// Excluded by the annotations: analysed (so that it can be shown and checked) but left out
+  /// of every graph, bound and clip. The reason is the analyst's.
+  bool excluded = false;
+  std::string excludeReason;
+  /// The contact edits applied to this copy, and those that failed (they are not applied).
+  std::vector<AppliedContactEdit> contactEdits;
+  std::vector<AnnotationError> annotationErrors;
+  int stepsWithoutEdits = -1;  ///< with contact edits: the steps detection alone found
+  SourceFrames sourceFrames;   ///< file frames <-> the analysis frames of `steps`
+  double frameTimeS = 0.0;     ///< of the prepared motion
   int frameCount = 0;
   bool failed = false;  ///< the take could not be analysed (error says why); skipped
   std::string error;
@@ -124,6 +140,12 @@ struct AnalysisResult {
   int transitionsAnalysed = 0;          ///< take transitions that contributed to a measured graph
   std::vector<GraphCheck> graphChecks;  ///< graphs that fail the sanity rule (checkGraphKey)
   std::vector<std::string> warnings;
+  Annotations annotations;  ///< as applied (options.annotations)
+  /// Every annotation that could not be applied (an edit matching nothing, frames outside the
+  /// take), once per edit (a mirrored copy repeats only errors its original did not have).
+  /// Callers add the dataset-level ones (unknown takes). Outputs must not be written while any
+  /// remain: they would not be what the annotations say.
+  std::vector<AnnotationError> annotationErrors;
 };
 
 /// Called after each take and its copy (done, total); from worker threads, serialised.

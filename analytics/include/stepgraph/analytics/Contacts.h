@@ -158,6 +158,10 @@ struct FootContacts {
   /// Slides dropped by the stillness rule: the foot brushed the floor without planting. They
   /// make no strike, but the body was not in flight there either.
   std::vector<ContactInterval> brushes;
+  /// Per frame, the height above its floor of the joint(s) that plant the foot (the signal
+  /// contact levels are the median of): kept so that an edited contact gets its level the way
+  /// a detected one does (ContactEdits.h).
+  std::vector<double> leftHeightM, rightHeightM;
   std::vector<std::string> warnings;
 
   /// Whether either foot touched the floor at `frame` (a contact or a brush).
@@ -169,7 +173,20 @@ struct FootContacts {
   const std::vector<ContactInterval>& intervals(Foot foot) const {
     return foot == Foot::Left ? leftIntervals : rightIntervals;
   }
+  std::vector<ContactInterval>& intervals(Foot foot) {
+    return foot == Foot::Left ? leftIntervals : rightIntervals;
+  }
+  const std::vector<double>& heightM(Foot foot) const {
+    return foot == Foot::Left ? leftHeightM : rightHeightM;
+  }
 };
+
+/// The level of a contact of `foot` over frames [first, last]: the median height of its
+/// planted joint(s) above the floor, as detection measures it.
+double contactLevelM(const FootContacts& contacts, Foot foot, int first, int last);
+/// Recomputes supportHeightM from the intervals: per frame, the level of the most recent contact
+/// to begin (before the first contact, the first contact's level), above floorHeightM.
+void updateSupportHeights(FootContacts& contacts);
 
 /// The joint that carries the body's trajectory: joint 0, or, when joint 0 never moves (a static
 /// container such as Bandai's joint_Root), its most moving descendant along the first moving

@@ -98,6 +98,10 @@ TakeSteps detectSteps(const Motion& motion, const StepConfig& config = {});
 /// Same, with positions already computed (computeAllPositions(motion)).
 TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& positions,
                       const StepConfig& config);
+/// The second half of detectSteps: steps, rests, flights and cadence from contacts already
+/// detected on this motion (and possibly edited: ContactEdits.h).
+TakeSteps stepsFromContacts(const Motion& motion, const std::vector<Eigen::Vector3d>& positions,
+                            FootContacts contacts, const StepConfig& config);
 
 // Named parameters for config files, per-take overrides and provenance. Keys are
 // "contact.on_speed_mps", "classes.run_min_speed_mps", "min_flight_s", "feet.left_ankle",

@@ -64,6 +64,9 @@ struct Step {
   /// startFrame for the first step): the body's rise onto, or drop from, a stair, which going
   /// down starts before the strike.
   double stairRootRiseM = 0.0;
+  /// An analyst's contact edit changed this step's boundaries (ContactEdits.h): detection
+  /// alone did not produce a step from startFrame to endFrame.
+  bool edited = false;
 };
 
 }  // namespace stepgraph
