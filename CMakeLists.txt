@@ -30,6 +30,8 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# libcrypto for SHA-256 only (io/Sha256.h: the annotations file's hash in the provenance).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 if(STEPGRAPH_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Test)

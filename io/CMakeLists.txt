@@ -3,4 +3,4 @@ file(GLOB STEPGRAPH_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 add_library(stepgraph_io ${STEPGRAPH_IO_SOURCES})
 target_include_directories(stepgraph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stepgraph_io PUBLIC stepgraph_analytics nlohmann_json::nlohmann_json
-                                   PRIVATE stepgraph_warnings)
+                                   PRIVATE stepgraph_warnings OpenSSL::Crypto)

@@ -34,7 +34,7 @@ std::string stepsCsv(const AnalysisResult& result) {
   std::string out = kStepsCsvHeader;
   out += '\n';
   for (const TakeAnalysis& t : result.takes) {
-    if (t.failed) continue;
+    if (t.failed || t.excluded) continue;
     const bool single = t.labels.size() == 1;
     auto row = [&](const Step& s, const TransitionWindow* w, size_t k) {
       field(out, t.take.name());
@@ -66,7 +66,7 @@ std::string stepsCsv(const AnalysisResult& result) {
       field(out, t.take.id);
       out += t.take.mirrored ? ",1," : ",0,";
       out += s.fromRest ? "from" : s.toRest ? "to" : "";
-      out += '\n';
+      out += s.edited ? ",1\n" : ",0\n";
     };
     for (const Step& s : t.steps.steps) {
       bool inAny = false;

@@ -94,6 +94,133 @@ std::string restName(const Step& s) {
   return s.fromRest ? "from rest" : s.toRest ? "to rest" : "";
 }
 
+// A step as the annotations section names it: index, file frames, speed and class.
+std::string stepText(const Step& s, const SourceFrames& frames) {
+  return std::to_string(s.index) + " (file frames " + std::to_string(frames.toFile(s.startFrame)) +
+         "-" + std::to_string(frames.toFile(s.endFrame)) + ", " + fixed(s.speedMps) + " m/s " +
+         actionClassName(s.actionClass) + ")";
+}
+
+std::string stepList(const std::vector<Step>& steps, const SourceFrames& frames) {
+  std::string out;
+  for (const Step& s : steps) out += (out.empty() ? "" : "; ") + stepText(s, frames);
+  return out.empty() ? "none" : out;
+}
+
+std::string editText(const ContactEdit& e) {
+  return e.kind == ContactEdit::Kind::Set
+             ? "set on " + std::to_string(e.onFrame) + " off " + std::to_string(e.offFrame)
+             : "remove at " + std::to_string(e.atFrame);
+}
+
+// "contacts[1]" of takes["x"].contacts[1]: the take has its own column.
+std::string editLabel(const ContactEdit& e) {
+  const size_t at = e.where.rfind("].contacts[");
+  return at == std::string::npos ? e.where : e.where.substr(at + 2);
+}
+
+std::string contactText(const ContactInterval& c, const SourceFrames& frames) {
+  int first = 0, last = 0;
+  frames.toFileRange(c.first, c.last, first, last);
+  return std::to_string(first) + "-" + std::to_string(last);
+}
+
+// "Annotations applied": what a reviewer audits. Every edit with its take, foot, frames and the
+// steps it changed; the excluded takes with their reasons; the label overrides and notes.
+void annotationsSection(std::ostringstream& md, const AnalysisResult& result) {
+  const Annotations& a = result.annotations;
+  int excluded = 0, edits = 0, editedTakes = 0, labels = 0;
+  for (const auto& kv : a.takes) {
+    excluded += kv.second.excludeReason.has_value();
+    edits += static_cast<int>(kv.second.contacts.size());
+    editedTakes += !kv.second.contacts.empty();
+    labels += kv.second.labels.has_value();
+  }
+  md << "## Annotations applied\n\nFrom `" << cell(a.source) << "` (SHA-256 `" << a.sha256
+     << "`): " << excluded << " take" << (excluded == 1 ? "" : "s") << " excluded, " << edits
+     << " contact edit" << (edits == 1 ? "" : "s") << " on " << editedTakes << " take"
+     << (editedTakes == 1 ? "" : "s") << ", " << labels << " label override"
+     << (labels == 1 ? "" : "s") << ". Frames are the source file's own (0-based), "
+     << "analysis frames in brackets; each edit applies to the take and, on the other foot, to "
+        "its mirrored copy.\n\n";
+  if (a.takes.empty()) md << "The file annotates no take.\n\n";
+  if (excluded > 0) {
+    md << "### Excluded takes\n\nLeft out of every graph, velocity bound and step clip (still "
+          "analysed, below).\n\n| take | reason |\n|---|---|\n";
+    for (const auto& kv : a.takes) {
+      if (kv.second.excludeReason)
+        md << "| " << cell(kv.first) << " | " << cell(*kv.second.excludeReason) << " |\n";
+    }
+    md << "\n";
+  }
+  if (edits > 0) {
+    md << "### Contact edits\n\n| take | edit | foot | contact set (file frames) | detected "
+          "contacts replaced or removed (file frames) | steps before | steps after |\n"
+          "|---|---|---|---|---|---|---|\n";
+    for (const TakeAnalysis& t : result.takes) {
+      if (t.take.mirrored) continue;
+      for (const AppliedContactEdit& e : t.contactEdits) {
+        // Analysis frames in brackets: what steps.csv and the studio count.
+        std::string replaced;
+        for (const ContactInterval& c : e.replaced) {
+          replaced += (replaced.empty() ? "" : ", ") + contactText(c, t.sourceFrames) + " [" +
+                      std::to_string(c.first) + "-" + std::to_string(c.last) + "]";
+        }
+        std::vector<Step> after;
+        for (int i : e.stepsAfter) after.push_back(t.steps.steps[static_cast<size_t>(i)]);
+        md << "| " << cell(t.take.name()) << " | `" << cell(editLabel(e.edit)) << "` "
+           << editText(e.edit) << " | " << footName(e.edit.foot) << " | ";
+        if (e.edit.kind == ContactEdit::Kind::Set) {
+          md << e.edit.onFrame << "-" << e.edit.offFrame << " [" << e.firstFrame << "-"
+             << e.lastFrame << "]";
+        } else {
+          md << "none";
+        }
+        md << " | " << (replaced.empty() ? "none" : replaced) << " | "
+           << cell(stepList(e.stepsBefore, t.sourceFrames)) << " | "
+           << cell(stepList(after, t.sourceFrames)) << " |\n";
+      }
+    }
+    md << "\n";
+    for (size_t i = 0; i < result.takes.size(); ++i) {
+      const TakeAnalysis& t = result.takes[i];
+      if (t.take.mirrored || t.stepsWithoutEdits < 0) continue;
+      md << "- " << cell(t.take.name()) << ": " << t.stepsWithoutEdits << " steps detected, "
+         << t.steps.steps.size() << " with the edits";
+      if (i + 1 < result.takes.size() && result.takes[i + 1].take.mirrored &&
+          result.takes[i + 1].sourceIndex == t.sourceIndex) {
+        const TakeAnalysis& m = result.takes[i + 1];
+        md << " (mirrored copy: " << m.stepsWithoutEdits << " -> " << m.steps.steps.size() << ")";
+      }
+      md << "\n";
+    }
+    md << "\n";
+  }
+  if (labels > 0) {
+    md << "### Label overrides\n\n| take | manifest actions | annotated labels |\n|---|---|---|\n";
+    for (const TakeAnalysis& t : result.takes) {
+      if (t.take.mirrored || !t.labelsFromAnnotations) continue;
+      const auto source =
+          std::find_if(result.table.provenance.takes.begin(), result.table.provenance.takes.end(),
+                       [&](const TakeSource& s) { return s.id == t.take.id; });
+      md << "| " << cell(t.take.name()) << " | "
+         << (source == result.table.provenance.takes.end() || source->actions.empty()
+                 ? "(none)"
+                 : joinLabels(source->actions))
+         << " | " << joinLabels(t.labels) << " |\n";
+    }
+    md << "\n";
+  }
+  bool notes = false;
+  for (const auto& kv : a.takes) {
+    if (kv.second.note.empty()) continue;
+    if (!notes) md << "### Notes\n\n| take | note |\n|---|---|\n";
+    notes = true;
+    md << "| " << cell(kv.first) << " | " << cell(kv.second.note) << " |\n";
+  }
+  if (notes) md << "\n";
+}
+
 void graphSection(std::ostringstream& md, const TransitionGraph& g) {
   md << "### " << g.origin << " > " << g.target << (g.derived ? " (derived)" : "") << "\n\n";
   md << "Key step at the velocity **" << keyExtremeName(g.extreme) << "**";
@@ -137,7 +264,18 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
   md << "### " << cell(t.take.name()) << "\n\n";
   md << "- participant: " << (t.participant.empty() ? "(none)" : cell(t.participant))
      << "; labels: " << (t.labels.empty() ? "(none)" : joinLabels(t.labels))
-     << (t.labelsFromClassification ? " (from the step classes: no manifest actions)" : "") << "\n";
+     << (t.labelsFromClassification ? " (from the step classes: no manifest actions)" : "")
+     << (t.labelsFromAnnotations ? " (from the annotations)" : "") << "\n";
+  if (t.excluded) {
+    md << "- **excluded** by the annotations: " << cell(t.excludeReason)
+       << " (in no graph, bound or clip)\n";
+  }
+  if (!t.contactEdits.empty()) {
+    int edited = 0;
+    for (const Step& s : t.steps.steps) edited += s.edited;
+    md << "- contact edits: " << t.contactEdits.size() << " (" << edited << " step"
+       << (edited == 1 ? "" : "s") << " edited; see \"Annotations applied\")\n";
+  }
   for (const std::string& n : t.notes) md << "- load: " << cell(n) << "\n";
   for (const Anomaly& a : t.anomalies) {
     // A skipped one is handled: what it was, not the advice to skip it.
@@ -229,10 +367,10 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
           "|\n"
           "|---:|---|---|---|---:|---:|---:|---|---|---|---|\n";
     for (const Step& s : steps) {
-      md << "| " << s.index << " | " << footName(s.foot) << " | " << s.startFrame << "-"
-         << s.endFrame << " | " << fixed(s.startS) << "-" << fixed(s.endS) << " | "
-         << fixed(s.speedMps) << " | " << fixed(s.lengthM) << " | " << fixed(s.rootRiseM) << " | "
-         << (s.flight ? "yes" : "") << " | " << restName(s) << " | "
+      md << "| " << s.index << (s.edited ? " (edited)" : "") << " | " << footName(s.foot) << " | "
+         << s.startFrame << "-" << s.endFrame << " | " << fixed(s.startS) << "-" << fixed(s.endS)
+         << " | " << fixed(s.speedMps) << " | " << fixed(s.lengthM) << " | " << fixed(s.rootRiseM)
+         << " | " << (s.flight ? "yes" : "") << " | " << restName(s) << " | "
          << actionClassName(s.actionClass) << " | " << t.phaseOf(s.index) << " |\n";
     }
     md << "\n</details>\n";
@@ -281,7 +419,13 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
   md << "| take transitions measured (copies included) | " << result.transitionsAnalysed << " |\n";
   md << "| graphs measured | " << measured << " |\n";
   md << "| graphs derived by inversion | " << derived << " |\n";
-  md << "| step clips indexed | " << table.clips.size() << " |\n\n";
+  md << "| step clips indexed | " << table.clips.size() << " |\n";
+  if (result.annotations.active()) {
+    int excluded = 0;
+    for (const TakeAnalysis& t : result.takes) excluded += t.excluded && !t.take.mirrored;
+    md << "| takes excluded by the annotations | " << excluded << " |\n";
+  }
+  md << "\n";
 
   if (!context.failures.empty()) {
     md << "## Load failures\n\nThese takes were skipped; everything else was analysed.\n\n";
@@ -289,10 +433,13 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
     md << "\n";
   }
 
+  if (result.annotations.active()) annotationsSection(md, result);
+
   md << "## Takes to check\n\n";
   int flagged = 0;
   for (const TakeAnalysis& t : result.takes) {
-    if (t.take.mirrored) continue;
+    // An excluded take has been checked: the annotations say why it is out.
+    if (t.take.mirrored || t.excluded) continue;
     const auto c = concerns(t);
     if (c.empty()) continue;
     ++flagged;

@@ -2,7 +2,7 @@
 // The outputs of `stepgraph analyze`: steps.csv, graphs.csv, report.md (and lookup.json, see
 // LookupTableJson.h). Column sets are fixed (docs/method.md, "Outputs"):
 //   steps.csv   take,participant,origin,target,step,aligned_step,kept,foot,start_frame,
-//               end_frame,start_s,end_s,speed_mps,class
+//               end_frame,start_s,end_s,speed_mps,class,capture,mirrored,rest,edited
 //   graphs.csv  origin,target,aligned_step,mean_mps,min_mps,max_mps,std_mps,count,derived
 // Every file is written atomically.
 
@@ -17,7 +17,7 @@ namespace stepgraph::io {
 
 inline constexpr const char* kStepsCsvHeader =
     "take,participant,origin,target,step,aligned_step,kept,foot,start_frame,end_frame,start_s,"
-    "end_s,speed_mps,class,capture,mirrored,rest";
+    "end_s,speed_mps,class,capture,mirrored,rest,edited";
 /// count = captures (a take and its mirrored copy are one), takes = clips, mirrors included.
 inline constexpr const char* kGraphsCsvHeader =
     "origin,target,aligned_step,mean_mps,min_mps,max_mps,std_mps,count,derived,takes";
@@ -29,7 +29,8 @@ inline constexpr const char* kGraphsCsvHeader =
 /// any transition have empty origin/target/aligned_step and kept = 1 when they are in the
 /// step-clip index (single-action takes), 0 otherwise. `capture` is the manifest file value
 /// (shared by a take and its mirrored copy), `mirrored` 0 or 1, `rest` "from" (a step out of
-/// rest), "to" (into rest) or empty.
+/// rest), "to" (into rest) or empty, `edited` 1 when an annotation's contact edit changed the
+/// step's boundaries (Step::edited), else 0. Takes excluded by the annotations have no rows.
 std::string stepsCsv(const AnalysisResult& result);
 /// One row per point of every graph (measured and derived).
 std::string graphsCsv(const LookupTable& table);

@@ -68,7 +68,7 @@ TEST(AnalyzeCli, SharedTakesGiveTheFourOutputs) {
   }
   EXPECT_EQ(firstLine(readText(dir / "out" / "steps.csv")),
             "take,participant,origin,target,step,aligned_step,kept,foot,start_frame,end_frame,"
-            "start_s,end_s,speed_mps,class,capture,mirrored,rest");
+            "start_s,end_s,speed_mps,class,capture,mirrored,rest,edited");
   EXPECT_EQ(firstLine(readText(dir / "out" / "graphs.csv")),
             "origin,target,aligned_step,mean_mps,min_mps,max_mps,std_mps,count,derived,takes");
   const LookupTable table = readLookupTable(dir / "out" / "lookup.json");

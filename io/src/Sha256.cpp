@@ -1,0 +1,27 @@
+// SHA-256 through OpenSSL's libcrypto (present wherever Debian's libssl-dev is: no hash of our
+// own to get wrong).
+#include "stepgraph/io/Sha256.h"
+
+#include <openssl/evp.h>
+
+#include <stdexcept>
+
+namespace stepgraph::io {
+
+std::string sha256Hex(std::string_view bytes) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  if (EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr) != 1) {
+    throw std::runtime_error("SHA-256: OpenSSL's EVP_Digest failed");
+  }
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string hex;
+  hex.reserve(2 * length);
+  for (unsigned int i = 0; i < length; ++i) {
+    hex += kHex[digest[i] >> 4];
+    hex += kHex[digest[i] & 0xf];
+  }
+  return hex;
+}
+
+}  // namespace stepgraph::io
