@@ -6,8 +6,8 @@
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/analytics/StepDetection.h"
 #include "stepgraph/analytics/SynthesisRequest.h"
-#include "stepgraph/io/TakeLoad.h"
 #include "stepgraph/io/ParseError.h"
+#include "stepgraph/io/TakeLoad.h"
 
 namespace stepgraph::pipeline {
 
@@ -24,6 +24,13 @@ StepConfig takeConfig(const AnalysisOptions& options, const std::string& take) {
   return config;
 }
 
+const std::vector<ContactEdit>& contactEditsOf(const AnalysisOptions& options,
+                                               const std::string& take) {
+  static const std::vector<ContactEdit> none;
+  const TakeAnnotation* note = options.annotations.find(take);
+  return note ? note->contacts : none;
+}
+
 std::string label(const std::string& take, bool mirrored) {
   return "'" + take + "'" + (mirrored ? " (mirrored)" : "");
 }
@@ -36,9 +43,14 @@ AnalysisOptions analysisOptionsFromProvenance(const Provenance& provenance) {
   return optionsFromParameters(provenance.parameters, ids);
 }
 
-ClipSource makeClipSource(Motion prepared, const StepConfig& config) {
+ClipSource makeClipSource(const Motion& loaded, Motion prepared, const StepConfig& config,
+                          const std::vector<ContactEdit>& edits, bool mirrored) {
   ClipSource source;
-  const TakeSteps steps = detectSteps(prepared, config);
+  // Edits that fail here failed in the analysis too, which then wrote nothing: applying the
+  // rest is all that can be done.
+  const TakeSteps steps =
+      detectStepsWithEdits(prepared, config, edits, sourceFramesOf(loaded, prepared), mirrored)
+          .steps;
   source.leftContact = steps.contacts.left;
   source.rightContact = steps.contacts.right;
   source.supportHeightM = steps.contacts.supportHeightM;
@@ -97,7 +109,8 @@ const ClipSource& ClipLoader::source(const TakeRef& ref) {
   }
   try {
     auto source = std::make_unique<ClipSource>(
-        makeClipSource(prepareMotion(*loaded, mirrored, options_), takeConfig(options_, take)));
+        makeClipSource(*loaded, prepareMotion(*loaded, mirrored, options_),
+                       takeConfig(options_, take), contactEditsOf(options_, take), mirrored));
     return *sources_.emplace(key, std::move(source)).first->second;
   } catch (const SynthesisError&) {
     throw;
@@ -124,8 +137,10 @@ const ClipSource& DatasetClipProvider::source(const TakeRef& ref) {
                          "take '" + take + "' is not in the loaded dataset");
   }
   try {
-    auto source = std::make_unique<ClipSource>(makeClipSource(
-        prepareMotion(t->second->motion, mirrored, options_), takeConfig(options_, take)));
+    const Motion& loaded = t->second->motion;
+    auto source = std::make_unique<ClipSource>(
+        makeClipSource(loaded, prepareMotion(loaded, mirrored, options_),
+                       takeConfig(options_, take), contactEditsOf(options_, take), mirrored));
     return *sources_.emplace(key, std::move(source)).first->second;
   } catch (const std::exception& e) {
     throw SynthesisError(SynthesisError::Kind::ClipSource,

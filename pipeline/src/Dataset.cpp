@@ -45,7 +45,7 @@ struct Job {
 };
 
 // Reads the manifest (or lists the folder): the takes to load, plus the row errors in `out`.
-std::vector<Job> planDataset(const fs::path& manifestOrFolder, DatasetLoad& out) {
+std::vector<Job> planJobs(const fs::path& manifestOrFolder, DatasetLoad& out) {
   std::error_code ec;
   if (!fs::exists(manifestOrFolder, ec)) {
     throw ParseError(manifestOrFolder.string(), 0, "no such file or folder");
@@ -123,9 +123,18 @@ LoadFailure failureOf(const Job& j, const std::exception& e, const fs::path& man
 
 }  // namespace
 
+DatasetPlan planDataset(const fs::path& manifestOrFolder) {
+  DatasetPlan plan;
+  for (Job& j : planJobs(manifestOrFolder, plan.load)) {
+    plan.takes.push_back(std::move(j.source));
+    plan.lines.push_back(j.line);
+  }
+  return plan;
+}
+
 DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& options) {
   DatasetLoad out;
-  const std::vector<Job> jobs = planDataset(manifestOrFolder, out);
+  const std::vector<Job> jobs = planJobs(manifestOrFolder, out);
   const std::vector<int> order = largestFirst(jobs);
   std::vector<std::optional<TakeInput>> loaded(jobs.size());
   std::vector<std::optional<LoadFailure>> failed(jobs.size());
@@ -158,7 +167,7 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
                                const DatasetOptions& options) {
   validateAnalysisOptions(analysis);
   DatasetAnalysis out;
-  const std::vector<Job> jobs = planDataset(manifestOrFolder, out.load);
+  const std::vector<Job> jobs = planJobs(manifestOrFolder, out.load);
   const std::vector<int> order = largestFirst(jobs);
   std::vector<std::vector<TakeAnalysis>> analysed(jobs.size());
   std::vector<std::optional<TakeSource>> sources(jobs.size());
@@ -197,6 +206,18 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
   }
   out.loadedTakes = static_cast<int>(loaded.size());
   out.result = assembleAnalysis(std::move(takes), loaded, analysis);
+  if (analysis.annotations.active()) {
+    // Against every take of the dataset, loaded or not: a take that failed to load is
+    // reported as such, not as unknown.
+    std::vector<std::string> ids;
+    for (const Job& j : jobs) ids.push_back(j.source.id);
+    const fs::path dataset = out.load.manifest.empty() ? out.load.root : out.load.manifest;
+    std::vector<AnnotationError> errors =
+        unknownAnnotatedTakes(analysis.annotations, ids, dataset.string());
+    errors.insert(errors.end(), out.result.annotationErrors.begin(),
+                  out.result.annotationErrors.end());
+    out.result.annotationErrors = std::move(errors);
+  }
   return out;
 }
 

@@ -23,8 +23,11 @@ namespace stepgraph::pipeline {
 /// know are ignored; a malformed value throws std::invalid_argument naming the parameter.
 AnalysisOptions analysisOptionsFromProvenance(const Provenance& provenance);
 
-/// A prepared take with the detector's contacts (shared by the providers below).
-ClipSource makeClipSource(Motion prepared, const StepConfig& config);
+/// A prepared take with the detector's contacts (shared by the providers below), with the
+/// take's contact edits applied as the analysis applied them (`loaded`: the motion as loaded,
+/// whose frames the edits count), so that the clips' contacts are the ones that cut them.
+ClipSource makeClipSource(const Motion& loaded, Motion prepared, const StepConfig& config,
+                          const std::vector<ContactEdit>& edits, bool mirrored);
 
 /// Loads clip sources for a table read from `tablePath`: TakeSource::path is relative to the
 /// table's folder or absolute. A take whose file is gone gives SynthesisError(ClipSource) naming

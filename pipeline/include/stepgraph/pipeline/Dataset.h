@@ -33,10 +33,21 @@ struct DatasetLoad {
 DatasetLoad loadDataset(const std::filesystem::path& manifestOrFolder,
                         const DatasetOptions& options = {});
 
+/// What loadDataset would load, without loading anything: each take's source (path resolved)
+/// and manifest line (0 in folder mode), and in `load` the root, manifest, malformed rows and
+/// ignored rows (no takes). Throws like loadDataset.
+struct DatasetPlan {
+  DatasetLoad load;
+  std::vector<TakeSource> takes;
+  std::vector<int> lines;
+};
+DatasetPlan planDataset(const std::filesystem::path& manifestOrFolder);
+
 /// Loading and analysis fused: each take is loaded and analysed (with its mirrored copy) in
 /// one task, and its motion dropped, so memory does not grow with the motions. Same result as
 /// analyze(loadDataset(...).takes, ...); load.takes stays empty. Throws like loadDataset, and
-/// std::invalid_argument for inconsistent options.
+/// std::invalid_argument for inconsistent options. With analysis.annotations, annotated takes
+/// the dataset does not have are added to result.annotationErrors (before the edits' own).
 struct DatasetAnalysis {
   DatasetLoad load;     ///< root, manifest, failures, ignored rows (no takes)
   int loadedTakes = 0;  ///< takes loaded (= result.table.provenance.takes.size())
