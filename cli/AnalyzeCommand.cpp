@@ -1,13 +1,17 @@
 // stepgraph analyze MANIFEST_OR_FOLDER --out DIR [--config C] [--no-mirror] [--no-resample]
-//                   [--json] [--threads N]   (or: stepgraph analyze --print-config [--config C])
+//                   [--annotations A | --no-annotations] [--json] [--threads N]
+//                   (or: stepgraph analyze --print-config [--config C])
 // The paper's measurement pipeline on a dataset: writes DIR/lookup.json, steps.csv, graphs.csv
-// and report.md. A bad take is reported and skipped. Exit codes: 0 when at least one
-// transition was analysed, 1 otherwise (or when nothing could be read or written), 2 for
-// usage errors (bad options, an unreadable or invalid config file).
+// and report.md. A bad take is reported and skipped. The annotations (docs/annotations.md) are
+// --annotations A, else annotations.json beside the manifest when there is one. Exit codes: 0
+// when at least one transition was analysed, 1 otherwise (or when nothing could be read or
+// written, or an annotation is wrong: then nothing is written), 2 for usage errors (bad
+// options, an unreadable or invalid config file).
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -18,7 +22,9 @@
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnalysisOutputs.h"
+#include "stepgraph/io/AnnotationsFile.h"
 #include "stepgraph/pipeline/Dataset.h"
+#include "stepgraph/pipeline/DatasetAnnotations.h"
 
 namespace stepgraph::cli {
 
@@ -28,6 +34,8 @@ struct AnalyzeArgs {
   std::string input;
   std::string out;
   std::string config;
+  std::string annotations;
+  bool noAnnotations = false;
   bool noMirror = false;
   bool noResample = false;
   bool json = false;
@@ -56,8 +64,39 @@ class ProgressBar {
   bool enabled_;
 };
 
+// Outputs that ignore part of the annotations would pass for corrected ones: none are written.
+int reportAnnotationErrors(const Annotations& annotations,
+                           const std::vector<AnnotationError>& errors) {
+  for (const AnnotationError& e : errors)
+    std::cerr << "stepgraph analyze: " << annotationErrorText(annotations, e) << "\n";
+  std::cerr << "stepgraph analyze: " << errors.size() << " annotation error"
+            << (errors.size() == 1 ? "" : "s")
+            << ": nothing written (fix the file, check it with `stepgraph annotate check`, or "
+               "run with --no-annotations)\n";
+  return 1;
+}
+
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+nlohmann::ordered_json annotationsSummary(const AnalysisResult& result) {
+  int excluded = 0, edits = 0, editedSteps = 0, labels = 0;
+  for (const TakeAnalysis& t : result.takes) {
+    if (t.take.mirrored) continue;
+    excluded += t.excluded;
+    edits += static_cast<int>(t.contactEdits.size());
+    labels += t.labelsFromAnnotations;
+    for (const Step& s : t.steps.steps) editedSteps += s.edited;
+  }
+  nlohmann::ordered_json j;
+  j["file"] = result.annotations.source;
+  j["sha256"] = result.annotations.sha256;
+  j["excluded_takes"] = excluded;
+  j["contact_edits"] = edits;
+  j["edited_steps"] = editedSteps;
+  j["label_overrides"] = labels;
+  return j;
 }
 
 int runAnalyze(const AnalyzeArgs& args) {
@@ -80,6 +119,24 @@ int runAnalyze(const AnalyzeArgs& args) {
   if (args.listOptions) {
     std::cout << analysisOptionsMarkdown();
     return 0;
+  }
+
+  // The annotations: given, or beside the manifest. A wrong one stops here, before any work.
+  std::string annotationsPath = args.annotations;
+  if (annotationsPath.empty() && !args.noAnnotations) {
+    const std::filesystem::path beside = pipeline::annotationsBeside(args.input);
+    std::error_code ec;
+    if (std::filesystem::exists(beside, ec)) annotationsPath = beside.string();
+  }
+  if (!annotationsPath.empty()) {
+    try {
+      io::AnnotationsRead read = io::readAnnotations(annotationsPath);
+      if (!read.ok()) return reportAnnotationErrors(read.annotations, read.errors);
+      options.annotations = std::move(read.annotations);
+    } catch (const io::ParseError& e) {
+      std::cerr << "stepgraph analyze: annotations: " << e.what() << "\n";
+      return 1;
+    }
   }
 
   ProgressBar bar;
@@ -110,6 +167,8 @@ int runAnalyze(const AnalyzeArgs& args) {
   for (const std::string& w : result.warnings) {
     std::cerr << "stepgraph analyze: skipped: " << w << "\n";
   }
+  if (!result.annotationErrors.empty())
+    return reportAnnotationErrors(result.annotations, result.annotationErrors);
 
   io::ReportContext context;
   context.input = args.input;
@@ -152,6 +211,7 @@ int runAnalyze(const AnalyzeArgs& args) {
       j["bounds"][kv.first] = {kv.second.minMps, kv.second.maxMps};
     }
     j["clips"] = result.table.clips.size();
+    if (result.annotations.active()) j["annotations"] = annotationsSummary(result);
     j["seconds"] = totalS;
     j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "report.md"};
     std::cout << j.dump(2) << "\n";
@@ -161,6 +221,18 @@ int runAnalyze(const AnalyzeArgs& args) {
               << " transitions, " << measured << " measured graphs, " << derived
               << " derived; wrote " << args.out
               << "/{lookup.json,steps.csv,graphs.csv,report.md}\n";
+    if (result.annotations.active()) {
+      const nlohmann::ordered_json a = annotationsSummary(result);
+      auto count = [&a](const char* key, const char* what) {
+        const int n = a[key].get<int>();
+        return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+      };
+      std::cout << "annotations " << result.annotations.source << ": "
+                << count("excluded_takes", "take") << " excluded, "
+                << count("contact_edits", "contact edit") << " (" << count("edited_steps", "step")
+                << " edited), " << count("label_overrides", "label override") << " (report.md, "
+                << "\"Annotations applied\")\n";
+    }
   }
   if (result.transitionsAnalysed == 0) {
     std::cerr << "stepgraph analyze: no transition was analysed (takes need at least two phases, "
@@ -181,6 +253,12 @@ void addAnalyzeCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--out,-o", args->out,
                   "Output folder (lookup.json, steps.csv, graphs.csv, report.md)");
   cmd->add_option("--config,-c", args->config, "Analysis config (JSON, docs/config.md)");
+  auto* annotations = cmd->add_option(
+      "--annotations", args->annotations,
+      "Annotations file (docs/annotations.md; default: annotations.json beside the manifest)");
+  cmd->add_flag("--no-annotations", args->noAnnotations,
+                "Ignore annotations.json beside the manifest")
+      ->excludes(annotations);
   cmd->add_flag("--no-mirror", args->noMirror, "Do not add mirrored copies of the takes");
   cmd->add_flag("--no-resample", args->noResample, "Analyse at each take's own frame rate");
   cmd->add_flag("--json", args->json, "Print a JSON summary on stdout");

@@ -11,5 +11,6 @@ void addAnalyzeCommand(CLI::App& app, int& exitCode);
 void addSynthCommand(CLI::App& app, int& exitCode);
 void addRenderCommand(CLI::App& app, int& exitCode);
 void addEvaluateCommand(CLI::App& app, int& exitCode);
+void addAnnotateCommand(CLI::App& app, int& exitCode);
 
 }  // namespace stepgraph::cli

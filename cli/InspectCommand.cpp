@@ -1,8 +1,10 @@
 // stepgraph inspect FILE... [--json] [--frame N]... [--unit-scale M] [--frame-time S]
-//                  [--skip-frames N] [--skeleton F.asf]
+//                  [--skip-frames N] [--skeleton F.asf] [--contacts [--config C] [--no-resample]]
 // What a motion file holds and how stepgraph reads it: format, frames and timing, the unit guess,
 // the skeleton, root speed, load warnings (synthetic T-pose, teleports; those in frames skipped
-// with --skip-frames as handled) and, on request, world joint positions at given file frames.
+// with --skip-frames as handled) and, on request, world joint positions at given file frames
+// and the foot contacts and steps the analysis detects, in file frames (--contacts: what an
+// annotation's frames count, docs/annotations.md).
 // Every file is reported even when others fail.
 // Exit codes: 0 when every file loaded (and every requested frame exists), 1 when any file
 // failed, 2 for usage errors.
@@ -10,18 +12,26 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "Commands.h"
+#include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/io/AnalysisConfig.h"
+#include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/Manifest.h"
 #include "stepgraph/io/MotionIO.h"
+#include "stepgraph/io/TakeLoad.h"
 
 namespace stepgraph::cli {
 
@@ -36,7 +46,13 @@ struct InspectArgs {
   double unitScaleM = 0.0;
   double frameTimeS = 0.0;
   int skipFrames = 0;
+  bool skipFramesGiven = false;
   std::string skeleton;
+  bool contacts = false;
+  std::string config;
+  std::string manifest;
+  bool noResample = false;
+  AnalysisOptions analysis;  ///< --config and --no-resample, for --contacts
 };
 
 const char* axisName(Axis axis) {
@@ -136,6 +152,89 @@ struct FileReport {
   std::vector<std::string> errors;
 };
 
+// A config's per-take override applies to the file whose path ends with the take's id
+// (../shared/mocap/cmu_asfamc/14/14_21.amc is take cmu_asfamc/14/14_21.amc).
+StepConfig stepConfigFor(const std::string& file, const AnalysisOptions& options) {
+  StepConfig config = options.steps;
+  const std::string path = std::filesystem::path(file).lexically_normal().generic_string();
+  for (const auto& [id, overrides] : options.takeOverrides) {
+    const bool match = path == id || (path.size() > id.size() &&
+                                      path.compare(path.size() - id.size(), id.size(), id) == 0 &&
+                                      path[path.size() - id.size() - 1] == '/');
+    if (!match) continue;
+    for (const auto& [key, value] : overrides) setStepConfigValue(config, key, value);
+  }
+  return config;
+}
+
+// The contacts and steps as `stepgraph analyze` detects them (loaded as a manifest row without
+// skip_frames would be, prepared, detected), in file frames.
+// The file's row of --manifest: its load options (frame time, skipped frames, unit, frame
+// range) and its take id, so that the contacts are exactly the analysis'.
+std::optional<TakeSource> manifestSource(const std::string& file, const std::string& manifest) {
+  namespace fs = std::filesystem;
+  const io::Manifest m = io::parseManifest(io::readFileText(manifest), manifest);
+  const fs::path root = fs::absolute(fs::path(manifest).parent_path());
+  std::error_code ec;
+  const fs::path wanted = fs::weakly_canonical(fs::absolute(file), ec);
+  for (const io::ManifestRow& row : m.rows) {
+    if (fs::weakly_canonical(root / row.file, ec) == wanted) return row.takeSource(root);
+  }
+  return std::nullopt;
+}
+
+Json contactsOf(const std::string& file, const InspectArgs& args) {
+  TakeSource source;
+  source.id = file;
+  source.path = file;
+  if (!args.manifest.empty()) {
+    const std::optional<TakeSource> row = manifestSource(file, args.manifest);
+    if (!row) throw std::runtime_error("not a take of " + args.manifest + " (no row names it)");
+    source = *row;
+  }
+  if (args.frameTimeS > 0.0) source.frameTimeS = args.frameTimeS;
+  if (args.unitScaleM > 0.0) source.unitScaleM = args.unitScaleM;
+  if (args.skipFramesGiven) source.skipFrames = args.skipFrames;
+  const TakeInput in = io::loadTake(source);
+  const Motion prepared = prepareMotion(in.motion, false, args.analysis);
+  const SourceFrames frames = sourceFramesOf(in.motion, prepared);
+  const TakeSteps steps =
+      detectSteps(prepared, args.manifest.empty() ? stepConfigFor(file, args.analysis)
+                                                  : stepConfigFor(source.id, args.analysis));
+  Json out;
+  if (!args.manifest.empty()) out["take"] = source.id;
+  out["analysis_fps"] = 1.0 / prepared.frameTimeS();
+  out["first_file_frame"] = frames.firstFileFrame;
+  out["last_file_frame"] = frames.lastFileFrame();
+  for (const Foot foot : {Foot::Left, Foot::Right}) {
+    Json list = Json::array();
+    for (const ContactInterval& c : steps.contacts.intervals(foot)) {
+      int first = 0, last = 0;
+      frames.toFileRange(c.first, c.last, first, last);
+      list.push_back({{"on_frame", first},
+                      {"off_frame", last},
+                      {"start_s", c.first * prepared.frameTimeS()},
+                      {"end_s", c.last * prepared.frameTimeS()}});
+    }
+    out[footName(foot)] = std::move(list);
+  }
+  Json list = Json::array();
+  for (const Step& s : steps.steps) {
+    list.push_back({{"index", s.index},
+                    {"foot", footName(s.foot)},
+                    {"start_frame", frames.toFile(s.startFrame)},
+                    {"end_frame", frames.toFile(s.endFrame)},
+                    {"speed_mps", s.speedMps},
+                    {"class", actionClassName(s.actionClass)},
+                    {"rest", s.fromRest ? "from"
+                             : s.toRest ? "to"
+                                        : ""}});
+  }
+  out["steps"] = std::move(list);
+  out["warnings"] = steps.warnings;
+  return out;
+}
+
 FileReport inspectFile(const std::string& file, const InspectArgs& args) {
   FileReport report;
   Json& out = report.json;
@@ -219,6 +318,13 @@ FileReport inspectFile(const std::string& file, const InspectArgs& args) {
     framePositions[std::to_string(fileFrame)] = std::move(pose);
   }
   out["positions"] = std::move(framePositions);
+  if (args.contacts) {
+    try {
+      out["contacts"] = contactsOf(file, args);
+    } catch (const std::exception& e) {
+      report.errors.push_back(file + ": contacts: " + e.what());
+    }
+  }
   if (!report.errors.empty()) {
     report.ok = false;
     out["ok"] = false;
@@ -240,6 +346,35 @@ std::string general(double value) {
   s.precision(6);
   s << value;
   return s.str();
+}
+
+void printContacts(const Json& c, std::ostream& out) {
+  out << "  contacts    as `stepgraph analyze` detects them (at " +
+             fixed(c["analysis_fps"].get<double>(), 1) + " fps), in file frames "
+      << c["first_file_frame"].get<int>() << ".." << c["last_file_frame"].get<int>()
+      << " (on-off, inclusive: an annotation's on_frame/off_frame)"
+      << (c.contains("take") ? "; take " + c["take"].get<std::string>() : std::string()) << "\n";
+  for (const char* foot : {"left", "right"}) {
+    out << "    " << foot << (foot[0] == 'l' ? "      " : "     ");
+    std::string line;
+    for (const auto& i : c[foot]) {
+      line += (line.empty() ? "" : ", ") + std::to_string(i["on_frame"].get<int>()) + "-" +
+              std::to_string(i["off_frame"].get<int>());
+    }
+    out << (line.empty() ? "none" : line) << "\n";
+  }
+  out << "  steps       " << c["steps"].size() << " (file frames, strike to strike)\n";
+  for (const auto& s : c["steps"]) {
+    const std::string rest = s["rest"].get<std::string>();
+    char line[160];
+    std::snprintf(line, sizeof line, "    %-3d %-5s %6d-%-6d %5.2f m/s  %s%s\n",
+                  s["index"].get<int>(), s["foot"].get<std::string>().c_str(),
+                  s["start_frame"].get<int>(), s["end_frame"].get<int>(),
+                  s["speed_mps"].get<double>(), s["class"].get<std::string>().c_str(),
+                  rest.empty() ? "" : ("  (" + rest + " rest)").c_str());
+    out << line;
+  }
+  for (const auto& w : c["warnings"]) out << "    warning: " << w.get<std::string>() << "\n";
 }
 
 void printHuman(const Json& r, std::ostream& out) {
@@ -303,6 +438,7 @@ void printHuman(const Json& r, std::ostream& out) {
       }
     }
   }
+  if (r.contains("contacts")) printContacts(r["contacts"], out);
   if (r.contains("error")) out << "  error       " << r["error"].get<std::string>() << "\n";
 }
 
@@ -346,13 +482,37 @@ void addInspectCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--frame-time", args->frameTimeS,
                   "Seconds per frame, overriding the file's (AMC default: 1/120 s)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--skip-frames", args->skipFrames,
-                  "Drop this many leading file frames (e.g. the CMU BVH T-pose frame 0)")
-      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+  auto* skip = cmd->add_option("--skip-frames", args->skipFrames,
+                               "Drop this many leading file frames (e.g. the CMU BVH T-pose "
+                               "frame 0; with --contacts, default: as the analysis skips them)")
+                   ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+  cmd->add_flag("--contacts", args->contacts,
+                "The foot contacts and steps `stepgraph analyze` detects, in file frames (for "
+                "annotations, docs/annotations.md)");
+  cmd->add_option("--config,-c", args->config,
+                  "With --contacts: detect with this analysis config (docs/config.md)");
+  cmd->add_option("--manifest", args->manifest,
+                  "With --contacts: load the file as this manifest's row does (frame time, "
+                  "skipped frames, frame range, per-take overrides)");
+  cmd->add_flag("--no-resample", args->noResample,
+                "With --contacts: detect at the file's own frame rate, as `analyze --no-resample`");
   cmd->add_option("--skeleton", args->skeleton,
                   "The .asf skeleton of .amc files (default: the "
                   ".asf in the same folder)");
-  cmd->callback([args, &exitCode] { exitCode = runInspect(*args); });
+  cmd->callback([args, skip, &exitCode] {
+    args->skipFramesGiven = skip->count() > 0;
+    if (!args->config.empty()) {
+      try {
+        io::readAnalysisConfigInto(args->config, args->analysis);
+      } catch (const io::ParseError& e) {
+        std::cerr << "stepgraph inspect: config: " << e.what() << "\n";
+        exitCode = 2;
+        return;
+      }
+    }
+    if (args->noResample) args->analysis.resample = false;
+    exitCode = runInspect(*args);
+  });
 }
 
 }  // namespace stepgraph::cli

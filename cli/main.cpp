@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   stepgraph::cli::addSynthCommand(app, exitCode);
   stepgraph::cli::addRenderCommand(app, exitCode);
   stepgraph::cli::addEvaluateCommand(app, exitCode);
+  stepgraph::cli::addAnnotateCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
