@@ -1,0 +1,54 @@
+// docs/annotations.md's worked example is real: its annotations, applied to the shared takes,
+// produce exactly the "Annotations applied" section the page shows.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "TestData.h"
+#include "stepgraph/io/AnalysisOutputs.h"
+#include "stepgraph/io/AnnotationsFile.h"
+#include "stepgraph/pipeline/Dataset.h"
+
+namespace stepgraph::pipeline {
+namespace {
+
+// The fenced block after `marker` in the page, as a file holding it would read (lines joined,
+// with the final newline).
+std::string blockAfter(const std::string& page, const std::string& marker) {
+  const size_t at = page.find(marker);
+  if (at == std::string::npos) return {};
+  const size_t open = page.find("```", at);
+  const size_t start = page.find('\n', open) + 1;
+  const size_t close = page.find("\n```", start);
+  return page.substr(start, close - start) + "\n";
+}
+
+TEST(AnnotationsDoc, TheExampleProducesTheReportSectionShown) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  std::ifstream in(test::sourceDir() / "docs" / "annotations.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string page = ss.str();
+  const std::string file = blockAfter(page, "<!-- example annotations");
+  const std::string shown = blockAfter(page, "<!-- example report -->");
+  ASSERT_FALSE(file.empty());
+  ASSERT_FALSE(shown.empty());
+  const io::AnnotationsRead read = io::annotationsFromJson(file, "annotations.json");
+  ASSERT_TRUE(read.ok()) << read.errors.front().where << ": " << read.errors.front().message;
+  AnalysisOptions options;
+  options.annotations = read.annotations;
+  const DatasetAnalysis run = analyzeDataset(test::mocapDir() / "MANIFEST.tsv", options);
+  ASSERT_TRUE(run.result.annotationErrors.empty());
+  const std::string report = io::reportMarkdown(run.result, {});
+  const size_t begin = report.find("## Annotations applied");
+  const size_t end = report.find("## Takes to check");
+  ASSERT_NE(begin, std::string::npos);
+  // The page's block ends at the last table row; the report continues with a blank line.
+  EXPECT_EQ(report.substr(begin, end - begin - 1), shown)
+      << "docs/annotations.md's example report is out of date; the report now reads:\n"
+      << report.substr(begin, end - begin);
+}
+
+}  // namespace
+}  // namespace stepgraph::pipeline
