@@ -26,21 +26,12 @@
 
 #include "AnalysisDialog.h"
 #include "ChartPanels.h"
-#include "NearestTake.h"
 #include "PlaybackPanel.h"
 #include "SessionBrowser.h"
-#include "SessionJob.h"
 #include "SynthesisPanel.h"
 #include "SynthesisSummary.h"
 #include "Timeline.h"
 #include "VtkHost.h"
-#include "stepgraph/analytics/Contacts.h"
-#include "stepgraph/io/AnalysisConfig.h"
-#include "stepgraph/io/AnalysisOutputs.h"
-#include "stepgraph/io/AtomicFile.h"
-#include "stepgraph/io/LookupTableJson.h"
-#include "stepgraph/io/MotionIO.h"
-#include "stepgraph/io/SynthesisReport.h"
 
 namespace stepgraph::studio {
 
@@ -71,36 +62,13 @@ MainWindow::MainWindow(bool useSettings, QWidget* parent)
   setAcceptDrops(true);
   setDockNestingEnabled(true);
 
-  job_ = new SessionJob(this);
-  synthRunner_ = new SynthesisRunner(this);
-  connect(job_, &SessionJob::finished, this, &MainWindow::onSessionLoaded);
-  connect(job_, &SessionJob::failed, this, &MainWindow::onJobFailed);
-  connect(job_, &SessionJob::progressChanged, this, &MainWindow::onJobProgress);
-  connect(job_, &SessionJob::cancelled, this, [this] {
-    onJobEnded();
-    status_->setText(tr("Cancelled."));
-  });
-  connect(synthRunner_, &SynthesisRunner::finished, this, &MainWindow::onSynthesisFinished);
-  connect(synthRunner_, &SynthesisRunner::started, this, [this] { synthPanel_->setBusy(true); });
-
+  controller_ = new StudioController(settings_, this);
   playback_ = new PlaybackPanel(this);
   setCentralWidget(playback_);
   buildDocks();
   buildStatusBar();
   buildActions();
-
-  // Restore the user's analysis options: the whole config (every option of the core's table,
-  // Table I and per-take overrides), as `stepgraph analyze --print-config` would write it.
-  if (settings_.enabled()) {
-    const QString saved = settings_.value("analysis/config").toString();
-    if (!saved.isEmpty()) {
-      try {
-        options_ = io::analysisConfigFromJson(saved.toStdString(), "saved settings");
-      } catch (const std::exception&) {
-        // Saved by another version and no longer valid: the defaults stand.
-      }
-    }
-  }
+  connectController();
 
   resize(1440, 900);
   defaultState_ = saveState(kLayoutVersion);
@@ -147,16 +115,17 @@ void MainWindow::buildDocks() {
   resizeDocks({barsDock_, bandDock_}, {3000, 2000}, Qt::Horizontal);
   resizeDocks({barsDock_}, {330}, Qt::Vertical);
 
-  connect(browser_, &SessionBrowser::transitionSelected, this,
-          [this](const QString& o, const QString& t) { selectTransition(o, t); });
-  connect(
-      browser_, &SessionBrowser::takeSelected, this,
-      [this](const QString& take, const QString& o, const QString& t) { selectTake(take, o, t); });
-  connect(bars_, &StepBarsPanel::stepClicked, this, &MainWindow::seekToStep);
-  connect(synthPanel_, &SynthesisPanel::synthesizeRequested, this,
-          [this](const SynthesisRequest& request, bool final) {
-            if (session_) synthRunner_->request(session_, request, final);
+  connect(browser_, &SessionBrowser::transitionSelected, controller_,
+          &StudioController::selectTransition);
+  connect(browser_, &SessionBrowser::takeSelected, this,
+          [this](const QString& take, const QString& o, const QString& t) {
+            controller_->selectTake(TakeRef::fromName(take.toStdString()), o, t);
           });
+  connect(bars_, &StepBarsPanel::stepClicked, this, [this](const QString& take, int step) {
+    seekToStep(TakeRef::fromName(take.toStdString()), step);
+  });
+  connect(synthPanel_, &SynthesisPanel::synthesizeRequested, controller_,
+          &StudioController::requestSynthesis);
   connect(synthPanel_, &SynthesisPanel::besideNearestChanged, this, [this] {
     if (showingSynthesis_) showSynthesisInPlayback();
   });
@@ -176,7 +145,7 @@ void MainWindow::buildStatusBar() {
   cancel_ = new QPushButton(tr("Cancel"), this);
   cancel_->setObjectName("cancelButton");
   cancel_->hide();
-  connect(cancel_, &QPushButton::clicked, this, &MainWindow::cancelJob);
+  connect(cancel_, &QPushButton::clicked, controller_, &StudioController::cancelJob);
   statusBar()->addWidget(status_, 1);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
@@ -197,9 +166,11 @@ void MainWindow::buildActions() {
       file->addAction(tr("Analysis &Parameters..."), this, &MainWindow::parametersDialog);
   params->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Comma));
   file->addAction(tr("&Load Analysis Config..."), this, &MainWindow::loadConfigDialog);
-  rerunAction_ = file->addAction(tr("Re-run &Analysis"), this, [this] { reanalyse(options_); });
-  rerunAction_->setShortcut(QKeySequence::Refresh);
-  sessionActions_ << rerunAction_;
+  QAction* rerun = file->addAction(tr("Re-run &Analysis"), this, [this] {
+    controller_->reanalyse(controller_->analysisOptions());
+  });
+  rerun->setShortcut(QKeySequence::Refresh);
+  sessionActions_ << rerun;
   file->addSeparator();
   QAction* save =
       file->addAction(tr("&Save Lookup Table..."), this, &MainWindow::exportTableDialog);
@@ -281,11 +252,34 @@ void MainWindow::buildActions() {
   });
 }
 
+void MainWindow::connectController() {
+  connect(controller_, &StudioController::jobStarted, this, &MainWindow::onJobStarted);
+  connect(controller_, &StudioController::jobProgress, this, &MainWindow::onJobProgress);
+  connect(controller_, &StudioController::jobFailed, this, [this](const QString& message) {
+    onJobEnded();
+    status_->setText(tr("Loading failed: %1").arg(message));
+  });
+  connect(controller_, &StudioController::jobCancelled, this, [this] {
+    onJobEnded();
+    status_->setText(tr("Cancelled."));
+  });
+  connect(controller_, &StudioController::sessionChanged, this, &MainWindow::showSession);
+  connect(controller_, &StudioController::selectionChanged, this, &MainWindow::showSelection);
+  connect(controller_, &StudioController::synthesisChanged, this, &MainWindow::showSynthesis);
+  connect(controller_, &StudioController::synthesisStarted, this,
+          [this] { synthPanel_->setBusy(true); });
+  connect(controller_, &StudioController::synthesisEnded, this,
+          [this] { synthPanel_->setBusy(controller_->synthesisRunning()); });
+  connect(controller_, &StudioController::synthesisFailed, this,
+          [this](const QString& message, bool final) {
+            synthPanel_->showError(message);
+            if (final) status_->setText(tr("Synthesis failed: %1").arg(message));
+          });
+}
+
 void MainWindow::updateActions() {
-  const bool haveSession = session_ && !session_->takes.empty();
-  for (QAction* a : sessionActions_) a->setEnabled(haveSession);
-  const bool haveSynthesis = synthesis_ && synthesis_->result;
-  for (QAction* a : synthesisActions_) a->setEnabled(haveSynthesis);
+  for (QAction* a : sessionActions_) a->setEnabled(controller_->haveTakes());
+  for (QAction* a : synthesisActions_) a->setEnabled(controller_->haveSynthesis());
 }
 
 void MainWindow::updateRecentMenu() {
@@ -295,7 +289,8 @@ void MainWindow::updateRecentMenu() {
     QString text = inputs.size() == 1
                        ? inputs.front()
                        : tr("%1 and %2 more").arg(inputs.front()).arg(inputs.size() - 1);
-    QAction* action = recentMenu_->addAction(text, this, [this, inputs] { openInputs(inputs); });
+    QAction* action =
+        recentMenu_->addAction(text, this, [this, inputs] { controller_->openInputs(inputs); });
     action->setToolTip(inputs.join(QLatin1Char('\n')));
   }
   if (sessions.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
@@ -350,74 +345,20 @@ QDockWidget* MainWindow::dock(const QString& name) const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  job_->cancel();
+  controller_->cancelJob();
   saveLayout();
   event->accept();
 }
 
 // ---------------------------------------------------------------------------------------------
-// Session
+// Jobs and the session
 
-void MainWindow::openInputs(const QStringList& inputs) {
-  if (inputs.isEmpty()) return;
-  QStringList absolute;
-  for (const QString& input : inputs) absolute << QFileInfo(input).absoluteFilePath();
-  settings_.addRecentSession(absolute);
+void MainWindow::onJobStarted(const QString& what) {
   updateRecentMenu();
-  lastError_.clear();
-  status_->setText(
-      tr("Loading %1...")
-          .arg(absolute.size() == 1 ? absolute.front() : tr("%1 inputs").arg(absolute.size())));
+  status_->setText(what);
   progress_->setRange(0, 0);
   progress_->show();
   cancel_->show();
-  job_->startLoad(absolute, options_);
-}
-
-void MainWindow::reanalyse(const AnalysisOptions& options) {
-  options_ = options;
-  if (!session_) return;
-  lastError_.clear();
-  status_->setText(tr("Re-running the analysis..."));
-  progress_->setRange(0, 0);
-  progress_->show();
-  cancel_->show();
-  job_->startReanalysis(session_, options_);
-}
-
-bool MainWindow::loadAnalysisConfig(const QString& path, QString& error) {
-  AnalysisOptions loaded;
-  try {
-    loaded = io::readAnalysisConfig(path.toStdString(), options_);
-    // Checked here, not by the re-run: a rejected file must leave the current analysis as is.
-    validateAnalysisOptions(loaded);
-  } catch (const std::exception& e) {
-    error = QString::fromStdString(e.what());
-    return false;
-  }
-  reanalyse(loaded);
-  configPath_ = QFileInfo(path).absoluteFilePath();
-  return true;
-}
-
-void MainWindow::cancelJob() {
-  job_->cancel();
-}
-
-bool MainWindow::busy() const {
-  return job_->running() || synthRunner_->busy();
-}
-
-bool MainWindow::waitForIdle(int timeoutMs) {
-  QElapsedTimer clock;
-  clock.start();
-  while (busy() && clock.elapsed() < timeoutMs) {
-    if (job_->running()) job_->waitForFinished(static_cast<int>(timeoutMs - clock.elapsed()));
-    if (synthRunner_->busy())
-      synthRunner_->waitForIdle(static_cast<int>(timeoutMs - clock.elapsed()));
-  }
-  QApplication::processEvents();
-  return !busy();
 }
 
 void MainWindow::onJobProgress(const QString& stage, int done, int total) {
@@ -436,145 +377,81 @@ void MainWindow::onJobEnded() {
   cancel_->hide();
 }
 
-void MainWindow::onJobFailed(const QString& message) {
+void MainWindow::showSession() {
   onJobEnded();
-  lastError_ = message;
-  status_->setText(tr("Loading failed: %1").arg(message));
-}
-
-void MainWindow::onSessionLoaded(std::shared_ptr<Session> loaded) {
-  onJobEnded();
-  const bool sameInputs = session_ && session_->inputs == loaded->inputs;
-  session_ = std::move(loaded);
-  synthesis_.reset();
+  const std::shared_ptr<const Session> session = controller_->session();
   showingSynthesis_ = false;
+  shownTake_.reset();
   band_->setOverlay(std::nullopt);
-  options_ = session_->options;
-  if (settings_.enabled()) {
-    settings_.setValue("analysis/config", stdToQ(io::analysisConfigToJson(options_)));
-  }
-
-  browser_->setTree(session_->tree(), session_->title());
-  synthPanel_->setTable(&session_->table());
-  setWindowTitle(tr("%1 - stepgraph studio").arg(session_->title()));
-  if (!session_->analysisError.isEmpty()) {
-    lastError_ = session_->analysisError;
-    status_->setText(tr("Analysis failed: %1").arg(session_->analysisError));
+  browser_->setTree(session->tree(), session->title());
+  synthPanel_->setTable(&session->table());
+  setWindowTitle(tr("%1 - stepgraph studio").arg(session->title()));
+  if (!session->analysisError.isEmpty()) {
+    status_->setText(tr("Analysis failed: %1").arg(session->analysisError));
   } else {
     status_->setText(
         tr("%1 takes loaded, %2 failed, %3 transition graphs (%4 measured)")
-            .arg(session_->takes.size())
-            .arg(session_->failures.size())
-            .arg(session_->table().graphs.size())
-            .arg(std::count_if(session_->table().graphs.begin(), session_->table().graphs.end(),
+            .arg(session->takes.size())
+            .arg(session->failures.size())
+            .arg(session->table().graphs.size())
+            .arg(std::count_if(session->table().graphs.begin(), session->table().graphs.end(),
                                [](const auto& g) { return !g.second.derived; })));
   }
-
-  // Keep the selection across a re-run; otherwise start on the first measured transition.
-  const QString take = sameInputs ? take_ : QString();
-  const QString origin = sameInputs ? origin_ : QString();
-  const QString target = sameInputs ? target_ : QString();
-  origin_.clear(), target_.clear(), take_.clear();
   playback_->clear();
   bars_->setGraph(nullptr);
   band_->setGraph(nullptr);
-  bool selected = false;
-  if (!take.isEmpty()) selected = selectTake(take, origin, target);
-  if (!selected && !origin.isEmpty()) selected = selectTransition(origin, target);
-  if (!selected) {
-    for (const auto& [pair, graph] : session_->table().graphs) {
-      if (!graph.derived && selectTransition(stdToQ(pair.first), stdToQ(pair.second))) break;
-    }
-  }
   updateActions();
-  emit sessionChanged();
 }
 
 // ---------------------------------------------------------------------------------------------
 // Selection
 
-bool MainWindow::selectTransition(const QString& origin, const QString& target) {
-  if (!session_) return false;
-  const TransitionGraph* graph =
-      session_->table().findGraph(origin.toStdString(), target.toStdString());
-  if (!graph) return false;
-  origin_ = origin;
-  target_ = target;
-  bars_->setGraph(graph);
-  band_->setGraph(graph);
-  const bool takeInGraph =
-      !take_.isEmpty() &&
-      std::any_of(graph->takes.begin(), graph->takes.end(), [this](const auto& a) {
-        return a.take == TakeRef::fromName(take_.toStdString());
-      });
-  bars_->setHighlightedTake(takeInGraph ? take_.toStdString() : std::string());
-  band_->setHighlightedTake(takeInGraph ? take_.toStdString() : std::string());
-  if (synthesis_ && synthesis_->overlay && stdToQ(synthesis_->request.origin) == origin &&
-      stdToQ(synthesis_->request.target) == target)
-    band_->setOverlay(synthesis_->overlay);
-  else
-    band_->setOverlay(std::nullopt);
-  if (!takeInGraph || !browser_->selectTake(take_, origin, target))
-    browser_->selectTransition(origin, target);
-  synthPanel_->setTransition(origin, target);
-  emit selectionChanged();
-  return true;
+void MainWindow::showSelection() {
+  const QString origin = controller_->selectedOrigin(), target = controller_->selectedTarget();
+  const std::optional<TakeRef> take = controller_->selectedTake();
+  if (const TransitionGraph* graph = controller_->selectedGraph()) {
+    bars_->setGraph(graph);
+    band_->setGraph(graph);
+    const std::shared_ptr<const SynthesisOutcome> synthesis = controller_->synthesis();
+    if (synthesis && synthesis->overlay && stdToQ(synthesis->request.origin) == origin &&
+        stdToQ(synthesis->request.target) == target)
+      band_->setOverlay(synthesis->overlay);
+    else
+      band_->setOverlay(std::nullopt);
+    synthPanel_->setTransition(origin, target);
+  }
+  const std::optional<TakeRef> highlighted = controller_->highlightedTake();
+  bars_->setHighlightedTake(highlighted ? highlighted->name() : std::string());
+  band_->setHighlightedTake(highlighted ? highlighted->name() : std::string());
+  const bool takeInTree = take && browser_->selectTake(stdToQ(take->name()), origin, target);
+  if (!takeInTree && !origin.isEmpty()) browser_->selectTransition(origin, target);
+  // A newly selected take plays in the 3D view (a click on a step of the shown take seeks).
+  if (take && (take != shownTake_ || showingSynthesis_)) showTakeInPlayback(*take);
+  updateActions();
 }
 
-bool MainWindow::selectTake(const QString& take, const QString& origin, const QString& target) {
-  if (!session_ || !session_->analysis(TakeRef::fromName(take.toStdString()))) return false;
-  take_ = take;
-  QString o = origin, t = target;
-  const auto transitions = session_->transitionsOf(TakeRef::fromName(take.toStdString()));
-  auto contains = [&](const QString& a, const QString& b) {
-    return std::any_of(transitions.begin(), transitions.end(), [&](const auto& p) {
-      return stdToQ(p.first) == a && stdToQ(p.second) == b;
-    });
-  };
-  if (o.isEmpty() || !contains(o, t)) {
-    if (contains(origin_, target_)) {
-      o = origin_, t = target_;
-    } else if (!transitions.empty()) {
-      o = stdToQ(transitions.front().first), t = stdToQ(transitions.front().second);
-    } else {
-      o.clear(), t.clear();
-    }
-  }
-  if (!o.isEmpty()) {
-    selectTransition(o, t);
-  } else {
-    // A take in no transition: the charts keep the current transition, without highlight.
-    bars_->setHighlightedTake({});
-    band_->setHighlightedTake({});
-  }
-  browser_->selectTake(take, o, t);
-  showTakeInPlayback(take);
-  emit selectionChanged();
-  return true;
-}
-
-void MainWindow::showTakeInPlayback(const QString& take) {
-  const TakeAnalysis* analysis = session_->analysis(TakeRef::fromName(take.toStdString()));
-  std::shared_ptr<const Motion> motion = session_->prepared(TakeRef::fromName(take.toStdString()));
-  if (!analysis || !motion) return;
+void MainWindow::showTakeInPlayback(const TakeRef& take) {
+  std::optional<PlaybackContent> content = controller_->takePlayback(take);
+  if (!content) return;
   PlaybackCharacter character;
-  character.motion = motion;
-  character.label = take + (analysis->participant.empty()
-                                ? QString()
-                                : QStringLiteral("  (%1)").arg(stdToQ(analysis->participant)));
-  if (!analysis->failed) {
-    character.contacts = analysis->steps.contacts;
-    character.steps = analysis->steps.steps;
-    for (const Step& s : character.steps)
-      character.stepActions.push_back(analysis->phaseOf(s.index));
-  }
+  character.motion = std::move(content->motion);
+  character.contacts = std::move(content->contacts);
+  character.steps = std::move(content->steps);
+  character.stepActions = std::move(content->stepActions);
+  character.label = content->label;
   showingSynthesis_ = false;
+  shownTake_ = take;
   playback_->setCharacters({character});
 }
 
-void MainWindow::seekToStep(const QString& take, int stepIndex) {
-  if (!session_) return;
-  if (take != take_ || showingSynthesis_) selectTake(take, origin_, target_);
+void MainWindow::seekToStep(const TakeRef& take, int stepIndex) {
+  if (!controller_->session()) return;
+  if (take != shownTake_ || showingSynthesis_) {
+    if (!controller_->selectTake(take, controller_->selectedOrigin(),
+                                 controller_->selectedTarget()))
+      return;
+    showTakeInPlayback(take);
+  }
   playback_->seekToStep(stepIndex);
 }
 
@@ -585,23 +462,12 @@ void MainWindow::synthesize() {
   synthPanel_->synthesize();
 }
 
-void MainWindow::onSynthesisFinished(std::shared_ptr<const SynthesisOutcome> outcome) {
-  synthPanel_->setBusy(synthRunner_->busy());
-  if (!session_ || outcome->session != session_) return;  // from a replaced session
-  if (!outcome->result) {
-    synthPanel_->showError(outcome->error);
-    if (outcome->final) status_->setText(tr("Synthesis failed: %1").arg(outcome->error));
-    return;
-  }
-  synthesis_ = outcome;
-  lastBvhPath_.clear();
+void MainWindow::showSynthesis() {
+  const std::shared_ptr<const SynthesisOutcome> outcome = controller_->synthesis();
   synthPanel_->showResult(synthesisSummaryHtml(*outcome));
   const QString o = stdToQ(outcome->request.origin), t = stdToQ(outcome->request.target);
-  if (o != origin_ || t != target_) {
-    selectTransition(o, t);  // shows the overlay
-  } else {
+  if (o == controller_->selectedOrigin() && t == controller_->selectedTarget())
     band_->setOverlay(outcome->overlay);
-  }
   showSynthesisInPlayback();
   // The time goes to the tooltip: screenshots must not depend on it.
   status_->setText(tr("Synthesised %1 > %2: %3 steps, %4 frames")
@@ -610,55 +476,20 @@ void MainWindow::onSynthesisFinished(std::shared_ptr<const SynthesisOutcome> out
                        .arg(outcome->result->motion.frameCount()));
   status_->setToolTip(tr("computed in %1 ms").arg(outcome->elapsedMs, 0, 'f', 0));
   updateActions();
-  emit synthesisChanged();
 }
 
 void MainWindow::showSynthesisInPlayback() {
-  if (!synthesis_ || !synthesis_->result) return;
-  const SynthesisResult& result = *synthesis_->result;
-  auto motion = std::make_shared<const Motion>(result.motion);
+  std::optional<PlaybackContent> content = controller_->synthesisPlayback();
+  if (!content) return;
   PlaybackCharacter synth;
-  synth.motion = motion;
-  synth.label = tr("synthesis %1 %2 m/s > %3 %4 m/s (%5)")
-                    .arg(stdToQ(result.request.origin))
-                    .arg(result.request.vFromMps, 0, 'f', 2)
-                    .arg(stdToQ(result.request.target))
-                    .arg(result.request.vToMps, 0, 'f', 2)
-                    .arg(QString::fromLatin1(profileKindName(result.request.profile)));
-  if (result.leftContact.size() == static_cast<size_t>(motion->frameCount())) {
-    try {
-      const FootJoints feet = findFootJoints(motion->skeleton(), options_.steps.feet);
-      FootContacts contacts;
-      contacts.left = result.leftContact;
-      contacts.right = result.rightContact;
-      contacts.leftAnkle = feet.leftAnkle, contacts.leftToe = feet.leftToe;
-      contacts.rightAnkle = feet.rightAnkle, contacts.rightToe = feet.rightToe;
-      if (result.supportLevelM.size() == result.leftContact.size()) {
-        contacts.supportHeightM = result.supportLevelM;
-        contacts.floorHeightM =
-            *std::min_element(result.supportLevelM.begin(), result.supportLevelM.end());
-      }
-      synth.contacts = std::move(contacts);
-    } catch (const std::exception&) {
-      // No recognisable feet: play without contact highlights.
-    }
-  }
-  // The read-out follows the synthesised steps.
-  for (size_t i = 0; i < result.steps.size(); ++i) {
-    const SynthesizedStep& s = result.steps[i];
-    Step step;
-    step.index = static_cast<int>(i);
-    step.foot = s.plan.foot;
-    step.startFrame = s.startFrame;
-    step.endFrame = s.endFrame;
-    step.speedMps = s.achievedMps;
-    synth.steps.push_back(step);
-    synth.stepActions.push_back(s.plan.action);
-  }
+  synth.motion = std::move(content->motion);
+  synth.contacts = std::move(content->contacts);
+  synth.steps = std::move(content->steps);
+  synth.stepActions = std::move(content->stepActions);
+  synth.label = content->label;
   std::vector<PlaybackCharacter> characters{synth};
-
-  if (synthPanel_->besideNearest() && motion->frameCount() > 0) {
-    if (std::optional<NearestTakeClip> clip = nearestTakeClip(*session_, result)) {
+  if (synthPanel_->besideNearest() && characters.front().motion->frameCount() > 0) {
+    if (std::optional<NearestTakeClip> clip = controller_->nearestTake()) {
       // Only the steps the synthesis follows, so both play the same transition in sync; the
       // playback panel starts it where the synthesis starts, on its heading, one lane aside.
       PlaybackCharacter beside;
@@ -690,40 +521,9 @@ void MainWindow::exportChart(Chart chart, const QString& path) {
   panel->exportFigure(path.toStdString(), options);
 }
 
-void MainWindow::exportLookupTable(const QString& path) {
-  if (!session_) throw std::runtime_error("no session loaded");
-  io::writeLookupTable(session_->table(), path.toStdString());
-}
-
 void MainWindow::exportFrame(const QString& path) {
   if (!playback_->hasCharacters()) throw std::runtime_error("nothing shown in the 3D view");
   playback_->exportFramePng(path.toStdString());
-}
-
-void MainWindow::exportSynthesisBvh(const QString& path) {
-  if (!synthesis_ || !synthesis_->result) throw std::runtime_error("no synthesis to export");
-  io::writeBvh(synthesis_->result->motion, path.toStdString());
-  lastBvhPath_ = path;
-}
-
-void MainWindow::exportSynthesisReport(const QString& path) {
-  if (!synthesis_ || !synthesis_->result) throw std::runtime_error("no synthesis to export");
-  io::SynthesisReportContext context;
-  context.motionPath = lastBvhPath_.toStdString();
-  io::writeSynthesisReport(*synthesis_->result, path.toStdString(), context);
-}
-
-void MainWindow::exportAnalysisOutputs(const QString& dir) {
-  if (!session_) throw std::runtime_error("no session loaded");
-  // `stepgraph analyze` writes nothing when the analysis itself fails.
-  if (!session_->analysisError.isEmpty())
-    throw std::runtime_error("the analysis failed: " + session_->analysisError.toStdString());
-  io::ReportContext context;
-  context.input = session_->inputs.join(QStringLiteral(", ")).toStdString();
-  context.failures = session_->failures;
-  context.ignoredRows = session_->ignoredRows;
-  context.configPath = configPath_.toStdString();
-  io::writeAnalysisOutputs(dir.toStdString(), session_->result, context);
 }
 
 QString MainWindow::askSavePath(const QString& title, const QString& key, const QString& suggested,
@@ -740,30 +540,32 @@ void MainWindow::reportError(const QString& what, const QString& message) {
   QMessageBox::warning(this, what, message);
 }
 
+template <typename Fn>
+void MainWindow::runExport(const QString& failure, const QString& path, Fn&& write) {
+  try {
+    write();
+    status_->setText(tr("Wrote %1").arg(path));
+  } catch (const std::exception& e) {
+    reportError(failure, QString::fromStdString(e.what()));
+  }
+}
+
 void MainWindow::exportChartDialog(Chart chart) {
   const QString base = chart == Chart::StepBars ? "bars" : "bands";
-  const QString name = QStringLiteral("%1_%2_%3.svg").arg(base, origin_, target_);
+  const QString name = QStringLiteral("%1_%2_%3.svg")
+                           .arg(base, controller_->selectedOrigin(), controller_->selectedTarget());
   const QString path =
       askSavePath(tr("Export chart"), "export", name, tr("SVG (*.svg);;PDF (*.pdf);;PNG (*.png)"));
   if (path.isEmpty()) return;
-  try {
-    exportChart(chart, path);
-    status_->setText(tr("Wrote %1").arg(path));
-  } catch (const std::exception& e) {
-    reportError(tr("Export failed"), QString::fromStdString(e.what()));
-  }
+  runExport(tr("Export failed"), path, [&] { exportChart(chart, path); });
 }
 
 void MainWindow::exportTableDialog() {
   const QString path =
       askSavePath(tr("Save lookup table"), "table", "lookup.json", tr("Lookup table (*.json)"));
   if (path.isEmpty()) return;
-  try {
-    exportLookupTable(path);
-    status_->setText(tr("Wrote %1").arg(path));
-  } catch (const std::exception& e) {
-    reportError(tr("Saving the lookup table failed"), QString::fromStdString(e.what()));
-  }
+  runExport(tr("Saving the lookup table failed"), path,
+            [&] { controller_->exportLookupTable(path); });
 }
 
 void MainWindow::exportFrameDialog() {
@@ -771,44 +573,29 @@ void MainWindow::exportFrameDialog() {
       QStringLiteral("frame_%1.png").arg(playback_->timeline()->frame(), 6, 10, QLatin1Char('0'));
   const QString path = askSavePath(tr("Export 3D frame"), "export", name, tr("PNG (*.png)"));
   if (path.isEmpty()) return;
-  try {
-    exportFrame(path);
-    status_->setText(tr("Wrote %1").arg(path));
-  } catch (const std::exception& e) {
-    reportError(tr("Export failed"), QString::fromStdString(e.what()));
-  }
+  runExport(tr("Export failed"), path, [&] { exportFrame(path); });
 }
 
 void MainWindow::exportBvhDialog() {
-  if (!synthesis_ || !synthesis_->result) return;
+  if (!controller_->haveSynthesis()) return;
+  const SynthesisRequest& request = controller_->synthesis()->request;
   const QString name =
-      QStringLiteral("synth_%1_%2.bvh")
-          .arg(stdToQ(synthesis_->request.origin), stdToQ(synthesis_->request.target));
+      QStringLiteral("synth_%1_%2.bvh").arg(stdToQ(request.origin), stdToQ(request.target));
   const QString path =
       askSavePath(tr("Export synthesised motion"), "synthesis", name, tr("BVH (*.bvh)"));
   if (path.isEmpty()) return;
-  try {
-    exportSynthesisBvh(path);
-    status_->setText(tr("Wrote %1").arg(path));
-  } catch (const std::exception& e) {
-    reportError(tr("Export failed"), QString::fromStdString(e.what()));
-  }
+  runExport(tr("Export failed"), path, [&] { controller_->exportSynthesisBvh(path); });
 }
 
 void MainWindow::exportReportDialog() {
-  if (!synthesis_ || !synthesis_->result) return;
+  if (!controller_->haveSynthesis()) return;
+  const SynthesisRequest& request = controller_->synthesis()->request;
   const QString name =
-      QStringLiteral("synth_%1_%2.json")
-          .arg(stdToQ(synthesis_->request.origin), stdToQ(synthesis_->request.target));
+      QStringLiteral("synth_%1_%2.json").arg(stdToQ(request.origin), stdToQ(request.target));
   const QString path =
       askSavePath(tr("Export synthesis report"), "synthesis", name, tr("Report (*.json)"));
   if (path.isEmpty()) return;
-  try {
-    exportSynthesisReport(path);
-    status_->setText(tr("Wrote %1").arg(path));
-  } catch (const std::exception& e) {
-    reportError(tr("Export failed"), QString::fromStdString(e.what()));
-  }
+  runExport(tr("Export failed"), path, [&] { controller_->exportSynthesisReport(path); });
 }
 
 void MainWindow::exportOutputsDialog() {
@@ -816,12 +603,9 @@ void MainWindow::exportOutputsDialog() {
   const QString dir = QFileDialog::getExistingDirectory(this, tr("Export analysis outputs"), start);
   if (dir.isEmpty()) return;
   settings_.setValue("dirs/outputs", dir);
-  try {
-    exportAnalysisOutputs(dir);
-    status_->setText(tr("Wrote %1/{lookup.json,steps.csv,graphs.csv,report.md}").arg(dir));
-  } catch (const std::exception& e) {
-    reportError(tr("Export failed"), QString::fromStdString(e.what()));
-  }
+  runExport(tr("Export failed"),
+            dir + QStringLiteral("/{lookup.json,steps.csv,graphs.csv,report.md}"),
+            [&] { controller_->exportAnalysisOutputs(dir); });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -835,7 +619,7 @@ void MainWindow::openDialog() {
          "All files (*)"));
   if (paths.isEmpty()) return;
   settings_.setValue("dirs/open", QFileInfo(paths.front()).absolutePath());
-  openInputs(paths);
+  controller_->openInputs(paths);
 }
 
 void MainWindow::openFolderDialog() {
@@ -843,15 +627,13 @@ void MainWindow::openFolderDialog() {
   const QString folder = QFileDialog::getExistingDirectory(this, tr("Open folder"), dir);
   if (folder.isEmpty()) return;
   settings_.setValue("dirs/open", folder);
-  openInputs({folder});
+  controller_->openInputs({folder});
 }
 
 void MainWindow::parametersDialog() {
-  AnalysisDialog dialog(options_, this);
+  AnalysisDialog dialog(controller_->analysisOptions(), this);
   if (dialog.exec() != QDialog::Accepted) return;
-  options_ = dialog.options();
-  configPath_.clear();  // the options are no longer the file's
-  if (session_) reanalyse(options_);
+  controller_->setEditedOptions(dialog.options());
 }
 
 void MainWindow::loadConfigDialog() {
@@ -861,7 +643,8 @@ void MainWindow::loadConfigDialog() {
   if (path.isEmpty()) return;
   settings_.setValue("dirs/config", QFileInfo(path).absolutePath());
   QString error;
-  if (!loadAnalysisConfig(path, error)) reportError(tr("Cannot load the config"), error);
+  if (!controller_->loadAnalysisConfig(path, error))
+    reportError(tr("Cannot load the config"), error);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
@@ -882,7 +665,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
   }
   if (paths.isEmpty()) return;
   event->acceptProposedAction();
-  openInputs(paths);
+  controller_->openInputs(paths);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -897,12 +680,13 @@ bool MainWindow::applySelections(const StudioArgs& args, QString& error) {
   QString origin, target;
   if (!args.select.isEmpty()) {
     parseTransition(args.select, origin, target);
-    if (!selectTransition(origin, target)) {
+    if (!controller_->selectTransition(origin, target)) {
       error = tr("--select %1: the session has no such transition").arg(args.select);
       return false;
     }
   }
-  if (!args.take.isEmpty() && !selectTake(args.take, origin, target)) {
+  if (!args.take.isEmpty() &&
+      !controller_->selectTake(TakeRef::fromName(args.take.toStdString()), origin, target)) {
     error = tr("--take %1: the session has no such take").arg(args.take);
     return false;
   }
@@ -934,67 +718,72 @@ bool MainWindow::applySelections(const StudioArgs& args, QString& error) {
 void MainWindow::applyStartupArgs(const StudioArgs& args) {
   if (args.windowSize.isValid()) resize(args.windowSize);
   QString configError;
-  if (!args.configPath.isEmpty() && !loadAnalysisConfig(args.configPath, configError)) {
+  if (!args.configPath.isEmpty() &&
+      !controller_->loadAnalysisConfig(args.configPath, configError)) {
     // The session still opens, with the saved parameters; the box waits for the window.
     QTimer::singleShot(
         0, this, [this, configError] { reportError(tr("Cannot load the config"), configError); });
   }
   if (args.inputs.isEmpty()) return;
-  openInputs(args.inputs);
+  controller_->openInputs(args.inputs);
   // Selections apply once this session has loaded (a one-shot connection).
   auto connection = std::make_shared<QMetaObject::Connection>();
-  *connection = connect(this, &MainWindow::sessionChanged, this, [this, args, connection] {
-    disconnect(*connection);
-    QString error;
-    if (!applySelections(args, error)) {
-      status_->setText(error);
-      return;
-    }
-    if (args.frame) {
-      if (args.synth) {
-        synthRunner_->waitForIdle(args.timeoutS * 1000);
-      }
-      playback_->timeline()->setFrame(*args.frame);
-    }
-  });
+  *connection =
+      connect(controller_, &StudioController::sessionChanged, this, [this, args, connection] {
+        disconnect(*connection);
+        QString error;
+        if (!applySelections(args, error)) {
+          status_->setText(error);
+          return;
+        }
+        if (args.frame) {
+          if (args.synth) {
+            controller_->waitForIdle(args.timeoutS * 1000);
+          }
+          playback_->timeline()->setFrame(*args.frame);
+        }
+      });
 }
 
 bool MainWindow::applyArgsAndWait(const StudioArgs& args, QString& error) {
   if (args.windowSize.isValid()) resize(args.windowSize);
-  if (!args.configPath.isEmpty() && !loadAnalysisConfig(args.configPath, error)) {
+  if (!args.configPath.isEmpty() && !controller_->loadAnalysisConfig(args.configPath, error)) {
     error = tr("--config: %1").arg(error);
     return false;
   }
-  openInputs(args.inputs);
+  controller_->openInputs(args.inputs);
   const int timeoutMs = args.timeoutS * 1000;
-  if (!waitForIdle(timeoutMs)) {
+  if (!controller_->waitForIdle(timeoutMs)) {
     error = tr("timed out after %1 s loading the session").arg(args.timeoutS);
     return false;
   }
-  if (!session_) {
-    error = lastError_.isEmpty() ? tr("the session did not load") : lastError_;
+  const std::shared_ptr<const Session> session = controller_->session();
+  if (!session) {
+    error = controller_->lastError().isEmpty() ? tr("the session did not load")
+                                               : controller_->lastError();
     return false;
   }
   // A session without takes still "loads" (the browser lists what failed), but a picture of
   // it shows nothing asked for: fail, naming what went wrong.
-  if (session_->takes.empty()) {
+  if (session->takes.empty()) {
     QStringList failed;
-    for (const io::LoadFailure& f : session_->failures) failed << stdToQ(f.text());
+    for (const io::LoadFailure& f : session->failures) failed << stdToQ(f.text());
     error = tr("nothing loaded from %1").arg(args.inputs.join(QStringLiteral(", ")));
     if (!failed.isEmpty()) error += QStringLiteral(": ") + failed.join(QStringLiteral("; "));
     return false;
   }
-  if (!session_->analysisError.isEmpty()) {
-    error = tr("the analysis failed: %1").arg(session_->analysisError);
+  if (!session->analysisError.isEmpty()) {
+    error = tr("the analysis failed: %1").arg(session->analysisError);
     return false;
   }
   if (!applySelections(args, error)) return false;
-  if (!waitForIdle(timeoutMs)) {
+  if (!controller_->waitForIdle(timeoutMs)) {
     error = tr("timed out after %1 s synthesising").arg(args.timeoutS);
     return false;
   }
-  if (args.synth && !(synthesis_ && synthesis_->result)) {
-    error = tr("synthesis failed: %1").arg(synthesis_ ? synthesis_->error : lastError_);
+  if (args.synth && !controller_->haveSynthesis()) {
+    const std::shared_ptr<const SynthesisOutcome> outcome = controller_->synthesis();
+    error = tr("synthesis failed: %1").arg(outcome ? outcome->error : controller_->lastError());
     return false;
   }
   if (args.frame) playback_->timeline()->setFrame(*args.frame);

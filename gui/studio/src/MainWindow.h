@@ -1,18 +1,16 @@
 #pragma once
 // The studio's main window: session browser, 3D playback, step bars, velocity band and
-// synthesis, linked by one selection (a transition, a take, a step). Docks and settings persist
-// through QSettings. Every heavy operation (loading, analysis, synthesis) runs off the UI
-// thread; the window only shows results.
+// synthesis panels, laid out in docks and connected to one StudioController, which owns the
+// session, the jobs, the selection and the synthesis. The window shows what the controller
+// holds and turns user input into controller calls; docks and layout persist through
+// QSettings.
 
 #include <QMainWindow>
-#include <QPointer>
 #include <memory>
-#include <optional>
 
-#include "Session.h"
 #include "StudioArgs.h"
+#include "StudioController.h"
 #include "StudioSettings.h"
-#include "SynthesisRunner.h"
 
 class QAction;
 class QDockWidget;
@@ -25,7 +23,6 @@ namespace stepgraph::studio {
 
 class PlaybackPanel;
 class SessionBrowser;
-class SessionJob;
 class StepBarsPanel;
 class SynthesisPanel;
 class VelocityBandPanel;
@@ -36,51 +33,18 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(bool useSettings = true, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Session ------------------------------------------------------------------------------
-  /// Starts loading (and analysing) a manifest, a folder, or motion files, replacing the
-  /// session when done. Returns at once.
-  void openInputs(const QStringList& inputs);
-  /// Re-runs the analysis of the loaded takes with new options.
-  void reanalyse(const AnalysisOptions& options);
-  /// Reads an analysis config file (the io reader `stepgraph analyze --config` uses) on top of
-  /// the current options and re-runs like Apply and re-run. False, with the io error
-  /// ("file:line: ... (expected ...)") in `error` and nothing changed, when the file is bad.
-  bool loadAnalysisConfig(const QString& path, QString& error);
-  /// The config file last loaded; empty when the options did not come from one.
-  QString analysisConfigPath() const { return configPath_; }
-  void cancelJob();
-  bool busy() const;
-  /// Processes events until loading, analysis and synthesis are idle (tests, --screenshot).
-  bool waitForIdle(int timeoutMs);
-  std::shared_ptr<const Session> session() const { return session_; }
-  const AnalysisOptions& analysisOptions() const { return options_; }
-  /// The last error of a load or analysis that produced no session (shown in the status bar).
-  QString lastError() const { return lastError_; }
+  /// The state the window shows (session, selection, synthesis, jobs).
+  StudioController* controller() const { return controller_; }
 
-  // Selection ----------------------------------------------------------------------------
-  bool selectTransition(const QString& origin, const QString& target);
-  /// Selects a take; shows its transition (the given one, else its first) in the charts.
-  bool selectTake(const QString& take, const QString& origin = {}, const QString& target = {});
-  QString selectedOrigin() const { return origin_; }
-  QString selectedTarget() const { return target_; }
-  QString selectedTake() const { return take_; }
-  /// Seeks the 3D view to a step of a take (selecting the take first when needed).
-  void seekToStep(const QString& take, int stepIndex);
-
-  // Synthesis ----------------------------------------------------------------------------
+  /// Seeks the 3D view to a step of a take (selecting and showing the take first when needed).
+  void seekToStep(const TakeRef& take, int stepIndex);
   /// Runs the synthesis panel's current request (returns at once).
   void synthesize();
-  std::shared_ptr<const SynthesisOutcome> synthesis() const { return synthesis_; }
 
-  // Export (no dialogs: the menu actions ask for the path and call these) ----------------
+  // Exports that need a view (the controller has the others) -----------------------------
   enum class Chart { StepBars, VelocityBand };
   void exportChart(Chart chart, const QString& path);
-  void exportLookupTable(const QString& path);
   void exportFrame(const QString& path);
-  void exportSynthesisBvh(const QString& path);
-  void exportSynthesisReport(const QString& path);
-  /// What `stepgraph analyze --out DIR` writes: lookup.json, steps.csv, graphs.csv, report.md.
-  void exportAnalysisOutputs(const QString& dir);
 
   // Parts (tests and --screenshot drive them) --------------------------------------------
   SessionBrowser* browser() const { return browser_; }
@@ -89,6 +53,8 @@ class MainWindow : public QMainWindow {
   VelocityBandPanel* velocityBand() const { return band_; }
   SynthesisPanel* synthesisPanel() const { return synthPanel_; }
   QDockWidget* dock(const QString& name) const;
+  /// Whether the 3D view shows the synthesis (rather than a take).
+  bool showingSynthesis() const { return showingSynthesis_; }
 
   /// Applies --select, --take, --frame, --bars, --follow, --synthesize and --show after the
   /// session of `args.inputs` has loaded (starts loading it).
@@ -101,11 +67,6 @@ class MainWindow : public QMainWindow {
   /// The whole window as shown, VTK views included.
   QImage grabWindow();
 
- signals:
-  void sessionChanged();
-  void selectionChanged();
-  void synthesisChanged();
-
  protected:
   void closeEvent(QCloseEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
@@ -115,20 +76,22 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   void buildActions();
   void buildStatusBar();
+  void connectController();
   void restoreLayout();
   void saveLayout();
   void resetLayout();
   void updateRecentMenu();
   void updateActions();
 
-  void onSessionLoaded(std::shared_ptr<Session> session);
-  void onJobFailed(const QString& message);
+  // What the controller's signals change.
+  void showSession();
+  void showSelection();
+  void showSynthesis();
+  void showTakeInPlayback(const TakeRef& take);
+  void showSynthesisInPlayback();
+  void onJobStarted(const QString& what);
   void onJobProgress(const QString& stage, int done, int total);
   void onJobEnded();
-  void onSynthesisFinished(std::shared_ptr<const SynthesisOutcome> outcome);
-  void showTakeInPlayback(const QString& take);
-  void showSynthesisInPlayback();
-  void showCharts();
   bool applySelections(const StudioArgs& args, QString& error);
 
   // Menu handlers (dialogs).
@@ -145,20 +108,16 @@ class MainWindow : public QMainWindow {
   QString askSavePath(const QString& title, const QString& key, const QString& suggested,
                       const QString& filters);
   void reportError(const QString& what, const QString& message);
+  /// Runs an export, reporting "Wrote PATH" or the error.
+  template <typename Fn>
+  void runExport(const QString& failure, const QString& path, Fn&& write);
 
   StudioSettings settings_;
-  AnalysisOptions options_;
-  std::shared_ptr<const Session> session_;
-  std::shared_ptr<const SynthesisOutcome> synthesis_;
-  QString origin_, target_, take_;
-  QString lastError_;
-  QString configPath_;   ///< the config file the options came from (named in report.md)
-  QString lastBvhPath_;  ///< the synthesis BVH last exported (named in the report)
+  StudioController* controller_ = nullptr;
+  std::optional<TakeRef> shownTake_;  ///< the take in the 3D view (when not the synthesis)
   bool showingSynthesis_ = false;
   QByteArray defaultState_;
 
-  SessionJob* job_ = nullptr;
-  SynthesisRunner* synthRunner_ = nullptr;
   SessionBrowser* browser_ = nullptr;
   PlaybackPanel* playback_ = nullptr;
   StepBarsPanel* bars_ = nullptr;
@@ -175,7 +134,6 @@ class MainWindow : public QMainWindow {
   QMenu* viewMenu_ = nullptr;
   QList<QAction*> sessionActions_;    ///< need a session
   QList<QAction*> synthesisActions_;  ///< need a synthesis
-  QAction* rerunAction_ = nullptr;
 };
 
 }  // namespace stepgraph::studio

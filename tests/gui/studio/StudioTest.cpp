@@ -79,8 +79,8 @@ std::unique_ptr<MainWindow> loadedWindow(const QStringList& inputs = {samplesMan
   // Window-wide shortcuts (Space, arrows) need the window to be the active one.
   window->activateWindow();
   if (!QTest::qWaitForWindowActive(window.get())) return nullptr;
-  window->openInputs(inputs);
-  if (!window->waitForIdle(kLoadTimeoutMs)) return nullptr;
+  window->controller()->openInputs(inputs);
+  if (!window->controller()->waitForIdle(kLoadTimeoutMs)) return nullptr;
   return window;
 }
 
@@ -94,6 +94,14 @@ QTreeWidgetItem* findItem(QTreeWidget* tree, const QString& text, int kind) {
 
 const QString kWalkRun = QStringLiteral("walk \u2192 run");
 const QString kTake = QStringLiteral("cmu_asfamc/127/127_04.amc");
+
+TakeRef ref(const QString& name) {
+  return TakeRef::fromName(name.toStdString());
+}
+
+QString takeName(const std::optional<TakeRef>& take) {
+  return take ? QString::fromStdString(take->name()) : QString();
+}
 
 bool copyFile(const QString& from, const QString& to) {
   QFile::remove(to);
@@ -165,7 +173,7 @@ void StudioTest::parsesArguments() {
 void StudioTest::loadsSamplesAndBuildsTree() {
   auto window = loadedWindow();
   QVERIFY(window);
-  const auto session = window->session();
+  const auto session = window->controller()->session();
   QVERIFY(session);
   // Every take of the shared manifest (its skeleton and doc rows are not takes).
   QCOMPARE(static_cast<int>(session->takes.size()), 88);
@@ -200,26 +208,27 @@ void StudioTest::selectingTransitionUpdatesChartsAndTree() {
   QTreeWidget* tree = window->browser()->tree();
   QTreeWidgetItem* item = findItem(tree, kWalkRun, SessionBrowser::TransitionItem);
   QVERIFY(item);
-  QSignalSpy spy(window.get(), &MainWindow::selectionChanged);
+  QSignalSpy spy(window->controller(), &StudioController::selectionChanged);
   tree->setCurrentItem(item);  // as a click does
   QVERIFY(spy.count() >= 1);
-  QCOMPARE(window->selectedOrigin(), QString("walk"));
-  QCOMPARE(window->selectedTarget(), QString("run"));
+  QCOMPARE(window->controller()->selectedOrigin(), QString("walk"));
+  QCOMPARE(window->controller()->selectedTarget(), QString("run"));
   const TransitionGraph& bars = window->stepBars()->view().graph();
   const TransitionGraph& band = window->velocityBand()->view().graph();
   QCOMPARE(QString::fromStdString(bars.origin), QString("walk"));
   QCOMPARE(QString::fromStdString(bars.target), QString("run"));
   QCOMPARE(QString::fromStdString(band.origin), QString("walk"));
   QCOMPARE(QString::fromStdString(band.target), QString("run"));
-  QCOMPARE(bars.takes.size(), window->session()->table().findGraph("walk", "run")->takes.size());
+  QCOMPARE(bars.takes.size(),
+           window->controller()->session()->table().findGraph("walk", "run")->takes.size());
   QVERIFY(window->velocityBand()->view().plotCount() > 0);
   QCOMPARE(tree->currentItem(), item);
 
   // Selecting another transition through the window moves the tree's selection.
-  QVERIFY(window->selectTransition("run", "stop"));
+  QVERIFY(window->controller()->selectTransition("run", "stop"));
   QCOMPARE(tree->currentItem()->data(0, SessionBrowser::OriginRole).toString(), QString("run"));
   QCOMPARE(QString::fromStdString(window->stepBars()->view().graph().target), QString("stop"));
-  QVERIFY(!window->selectTransition("fly", "swim"));
+  QVERIFY(!window->controller()->selectTransition("fly", "swim"));
 }
 
 void StudioTest::selectingTakePlaysTenFrames() {
@@ -235,7 +244,7 @@ void StudioTest::selectingTakePlaysTenFrames() {
   }
   QVERIFY(takeItem);
   tree->setCurrentItem(takeItem);
-  QCOMPARE(window->selectedTake(), kTake);
+  QCOMPARE(takeName(window->controller()->selectedTake()), kTake);
   // Both charts highlight the take's row / profile.
   QVERIFY(window->stepBars()->view().highlightedTake() >= 0);
   QVERIFY(window->velocityBand()->view().highlightedTake() >= 0);
@@ -243,7 +252,7 @@ void StudioTest::selectingTakePlaysTenFrames() {
   PlaybackPanel* playback = window->playback();
   QVERIFY(playback->hasCharacters());
   Timeline* timeline = playback->timeline();
-  const auto prepared = window->session()->prepared({kTake.toStdString()});
+  const auto prepared = window->controller()->session()->prepared({kTake.toStdString()});
   QCOMPARE(timeline->frameCount(), prepared->frameCount());
   QCOMPARE(timeline->frame(), 0);
   const Eigen::Vector3d rootAt0 = playback->view().jointPositionM(0, 0);
@@ -279,7 +288,7 @@ void StudioTest::selectingTakePlaysTenFrames() {
   QCOMPARE(timeline->speed(), 2.0);
   timeline->setSpeed(0.1);
   QCOMPARE(timeline->speed(), 0.25);
-  const TakeAnalysis* analysis = window->session()->analysis({kTake.toStdString()});
+  const TakeAnalysis* analysis = window->controller()->session()->analysis({kTake.toStdString()});
   QVERIFY(analysis && analysis->steps.steps.size() > 2);
   const Step& step = analysis->steps.steps[2];
   timeline->setFrame(step.startFrame);
@@ -292,7 +301,7 @@ void StudioTest::selectingTakePlaysTenFrames() {
 void StudioTest::speedKeysMatchSpeedBox() {
   auto window = loadedWindow();
   QVERIFY(window);
-  QVERIFY(window->selectTake(kTake, "walk", "run"));
+  QVERIFY(window->controller()->selectTake(ref(kTake), "walk", "run"));
   Timeline* timeline = window->playback()->timeline();
   auto* box = timeline->findChild<QComboBox*>("speedBox");
   QVERIFY(box);
@@ -330,8 +339,8 @@ void StudioTest::speedKeysMatchSpeedBox() {
 void StudioTest::clickingStepSeeksPlayback() {
   auto window = loadedWindow();
   QVERIFY(window);
-  QVERIFY(window->selectTransition("walk", "run"));
-  QVERIFY(window->selectTake(kTake, "walk", "run"));
+  QVERIFY(window->controller()->selectTransition("walk", "run"));
+  QVERIFY(window->controller()->selectTake(ref(kTake), "walk", "run"));
   window->stepBars()->setPanels(views::StepPanels::Before);
   VtkHost* host = window->stepBars()->host();
   host->refresh();
@@ -352,7 +361,7 @@ void StudioTest::clickingStepSeeksPlayback() {
   QCOMPARE(spy.count(), 1);
   const int stepIndex = alignment.steps[slot].stepIndex;
   QCOMPARE(spy.front().at(1).toInt(), stepIndex);
-  const TakeAnalysis* analysis = window->session()->analysis(alignment.take);
+  const TakeAnalysis* analysis = window->controller()->session()->analysis(alignment.take);
   QVERIFY(analysis);
   QCOMPARE(window->playback()->timeline()->frame(),
            analysis->steps.steps[static_cast<size_t>(stepIndex)].startFrame);
@@ -362,7 +371,7 @@ void StudioTest::clickingStepSeeksPlayback() {
 void StudioTest::cameraFollowsOrStaysFree() {
   auto window = loadedWindow();
   QVERIFY(window);
-  QVERIFY(window->selectTake(kTake, "walk", "run"));
+  QVERIFY(window->controller()->selectTake(ref(kTake), "walk", "run"));
   PlaybackPanel* playback = window->playback();
   Timeline* timeline = playback->timeline();
   vtkCamera* camera = playback->view().renderer()->GetActiveCamera();
@@ -449,24 +458,24 @@ void StudioTest::synthesisShowsOverlayAndPlays() {
   SynthesisPanel* panel = window->synthesisPanel();
   QVERIFY(panel->setTransition("walk", "run"));
   // Bounds come from the table: the spin boxes are limited to them.
-  const VelocityBounds& walk = window->session()->table().bounds.at("walk");
+  const VelocityBounds& walk = window->controller()->session()->table().bounds.at("walk");
   QVERIFY(std::abs(panel->fromControl()->spinBox()->minimum() - walk.minMps) < 0.006);
   QVERIFY(std::abs(panel->fromControl()->spinBox()->maximum() - walk.maxMps) < 0.006);
   panel->fromControl()->setValueMps(walk.maxMps + 5.0);  // clamped to the bound
   QVERIFY(panel->fromControl()->valueMps() <= walk.maxMps + 0.005);
   panel->setVelocities(1.2, 3.6);
-  QVERIFY(window->selectTransition("walk", "run"));
+  QVERIFY(window->controller()->selectTransition("walk", "run"));
   const int plotsBefore = window->velocityBand()->view().plotCount();
   QVERIFY(!window->velocityBand()->view().overlay().has_value());
 
   QTest::mouseClick(panel->findChild<QPushButton*>("synthesizeButton"), Qt::LeftButton);
-  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
-  const auto outcome = window->synthesis();
+  QVERIFY(window->controller()->waitForIdle(kLoadTimeoutMs));
+  const auto outcome = window->controller()->synthesis();
   QVERIFY2(outcome && outcome->result, outcome ? qPrintable(outcome->error) : "no outcome");
   QCOMPARE(outcome->request.vFromMps, 1.2);
   QCOMPARE(outcome->request.vToMps, 3.6);
   // The overlay is on the band chart (the selected transition follows the synthesis).
-  QCOMPARE(window->selectedOrigin(), QString("walk"));
+  QCOMPARE(window->controller()->selectedOrigin(), QString("walk"));
   const auto& overlay = window->velocityBand()->view().overlay();
   QVERIFY(overlay.has_value());
   QCOMPARE(static_cast<size_t>(overlay->achieved.speedMps.size()), outcome->result->steps.size());
@@ -489,7 +498,7 @@ void StudioTest::synthesisShowsOverlayAndPlays() {
   unknown.target = "swim";
   unknown.vFromMps = 1.0;
   unknown.vToMps = 2.0;
-  const auto failed = runSynthesis(window->session(), unknown);
+  const auto failed = runSynthesis(window->controller()->session(), unknown);
   QVERIFY(!failed->result);
   QVERIFY2(failed->error.contains("walk>run"), qPrintable(failed->error));
 }
@@ -497,7 +506,7 @@ void StudioTest::synthesisShowsOverlayAndPlays() {
 void StudioTest::synthesisStartsFromSelectedGraph() {
   auto window = loadedWindow();
   QVERIFY(window);
-  const LookupTable& table = window->session()->table();
+  const LookupTable& table = window->controller()->session()->table();
   const TransitionGraph* runStop = table.findGraph("run", "stop");
   const TransitionGraph* runJump = table.findGraph("run", "jump");
   QVERIFY(runStop && runJump);
@@ -517,9 +526,9 @@ void StudioTest::synthesisStartsFromSelectedGraph() {
   QCOMPARE(SynthesisPanel::defaultVelocityMps(table, *runStop, true), runStopFrom);
 
   SynthesisPanel* panel = window->synthesisPanel();
-  QVERIFY(window->selectTransition("run", "jump"));
+  QVERIFY(window->controller()->selectTransition("run", "jump"));
   QVERIFY(std::abs(panel->fromControl()->valueMps() - runJumpFrom) < 0.006);
-  QVERIFY(window->selectTransition("run", "stop"));
+  QVERIFY(window->controller()->selectTransition("run", "stop"));
   QVERIFY(std::abs(panel->fromControl()->valueMps() - runStopFrom) < 0.006);
   QVERIFY(std::abs(panel->toControl()->valueMps() - runStopTo) < 0.006);
   // The same pair chosen again keeps what the user entered.
@@ -537,9 +546,9 @@ void StudioTest::synthesisStartsFromSelectedGraph() {
   args.synth = request;
   QString error;
   QVERIFY2(fresh->applyArgsAndWait(args, error), qPrintable(error));
-  QVERIFY(fresh->synthesis() && fresh->synthesis()->result);
-  QVERIFY(std::abs(fresh->synthesis()->request.vFromMps - runStopFrom) < 0.006);
-  QVERIFY(std::abs(fresh->synthesis()->request.vToMps - runStopTo) < 0.006);
+  QVERIFY(fresh->controller()->synthesis() && fresh->controller()->synthesis()->result);
+  QVERIFY(std::abs(fresh->controller()->synthesis()->request.vFromMps - runStopFrom) < 0.006);
+  QVERIFY(std::abs(fresh->controller()->synthesis()->request.vToMps - runStopTo) < 0.006);
 }
 
 void StudioTest::nearestTakePlaysItsWindowAligned() {
@@ -550,15 +559,15 @@ void StudioTest::nearestTakePlaysItsWindowAligned() {
   panel->setVelocities(1.2, 3.6);
   panel->setBesideNearest(true);
   window->synthesize();
-  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
-  QVERIFY(window->synthesis() && window->synthesis()->result);
-  const SynthesisResult& result = *window->synthesis()->result;
+  QVERIFY(window->controller()->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(window->controller()->synthesis() && window->controller()->synthesis()->result);
+  const SynthesisResult& result = *window->controller()->synthesis()->result;
   PlaybackPanel* playback = window->playback();
   QCOMPARE(playback->characters().size(), size_t{2});
 
   // The real take plays only the steps of the synthesis' window: from the strike of its first
   // step there to the end of its last one.
-  const TransitionGraph* graph = window->session()->table().findGraph("walk", "run");
+  const TransitionGraph* graph = window->controller()->session()->table().findGraph("walk", "run");
   QVERIFY(graph);
   const TakeAlignment* alignment = nullptr;
   for (const TakeAlignment& a : graph->takes) {
@@ -575,7 +584,7 @@ void StudioTest::nearestTakePlaysItsWindowAligned() {
     last = step.endFrame;
   }
   QVERIFY(first > 0);  // 127_04 and its kin stand or walk first: the crop matters
-  const auto prepared = window->session()->prepared(alignment->take);
+  const auto prepared = window->controller()->session()->prepared(alignment->take);
   last = std::min(last, prepared->frameCount() - 1);
   const PlaybackCharacter& real = playback->characters()[1];
   QCOMPARE(real.motion->frameCount(), last - first + 1);
@@ -610,8 +619,8 @@ void StudioTest::synthesisSummaryFitsThePanel() {
   QVERIFY(panel->setTransition("run", "stop"));
   panel->setVelocities(4.2, 0.6);
   window->synthesize();
-  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
-  QVERIFY(window->synthesis() && window->synthesis()->result);
+  QVERIFY(window->controller()->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(window->controller()->synthesis() && window->controller()->synthesis()->result);
   auto* summary = panel->findChild<QTextBrowser*>("synthesisSummary");
   QVERIFY(summary && summary->isVisible());
   QApplication::processEvents();
@@ -647,21 +656,22 @@ void StudioTest::sliderDragUpdatesPreviewLive() {
   QVERIFY(panel->setTransition("walk", "run"));
   panel->setVelocities(1.2, 3.4);
   window->synthesize();
-  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
-  QVERIFY(window->synthesis() && window->synthesis()->result);
-  QSignalSpy spy(window.get(), &MainWindow::synthesisChanged);
+  QVERIFY(window->controller()->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(window->controller()->synthesis() && window->controller()->synthesis()->result);
+  QSignalSpy spy(window->controller(), &StudioController::synthesisChanged);
   QSlider* slider = panel->toControl()->slider();
   // A drag: the slider is down while its value moves.
   slider->setSliderDown(true);
   slider->setValue(slider->maximum());
-  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(window->controller()->waitForIdle(kLoadTimeoutMs));
   QVERIFY(spy.count() >= 1);
-  QVERIFY(!window->synthesis()->final);  // a live preview
+  QVERIFY(!window->controller()->synthesis()->final);  // a live preview
   // The request is the control's value (two decimals), clamped into the action's bounds.
-  QVERIFY(std::abs(window->synthesis()->request.vToMps - panel->toControl()->maxMps()) < 0.006);
+  QVERIFY(std::abs(window->controller()->synthesis()->request.vToMps -
+                   panel->toControl()->maxMps()) < 0.006);
   slider->setSliderDown(false);
-  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
-  QVERIFY(window->synthesis()->final);
+  QVERIFY(window->controller()->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(window->controller()->synthesis()->final);
   const auto& overlay = window->velocityBand()->view().overlay();
   QVERIFY(overlay.has_value());
   QVERIFY(std::abs(overlay->requested.speedMps.back() - panel->toControl()->maxMps()) < 0.05);
@@ -672,11 +682,11 @@ void StudioTest::exportsChartsTableFrameBvhAndReport() {
   QVERIFY(window);
   QTemporaryDir dir;
   QVERIFY(dir.isValid());
-  QVERIFY(window->selectTake(kTake, "walk", "run"));
+  QVERIFY(window->controller()->selectTake(ref(kTake), "walk", "run"));
   window->synthesisPanel()->setVelocities(1.2, 3.6);
   window->synthesize();
-  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
-  QVERIFY(window->synthesis() && window->synthesis()->result);
+  QVERIFY(window->controller()->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(window->controller()->synthesis() && window->controller()->synthesis()->result);
 
   const QString svg = dir.filePath("bands.svg");
   window->exportChart(MainWindow::Chart::VelocityBand, svg);
@@ -702,13 +712,13 @@ void StudioTest::exportsChartsTableFrameBvhAndReport() {
   QCOMPARE(window->stepBars()->view().window(), window->stepBars()->host()->renderWindow());
 
   const QString bvh = dir.filePath("synth.bvh");
-  window->exportSynthesisBvh(bvh);
+  window->controller()->exportSynthesisBvh(bvh);
   const Motion reread = io::readBvh(bvh.toStdString());
-  QCOMPARE(reread.frameCount(), window->synthesis()->result->motion.frameCount());
-  QCOMPARE(reread.jointCount(), window->synthesis()->result->motion.jointCount());
+  QCOMPARE(reread.frameCount(), window->controller()->synthesis()->result->motion.frameCount());
+  QCOMPARE(reread.jointCount(), window->controller()->synthesis()->result->motion.jointCount());
 
   const QString report = dir.filePath("synth.json");
-  window->exportSynthesisReport(report);
+  window->controller()->exportSynthesisReport(report);
   QFile reportFile(report);
   QVERIFY(reportFile.open(QIODevice::ReadOnly));
   const QJsonObject json = QJsonDocument::fromJson(reportFile.readAll()).object();
@@ -718,9 +728,9 @@ void StudioTest::exportsChartsTableFrameBvhAndReport() {
           json.value("motion_path").toString().endsWith("synth.bvh"));
 
   const QString table = dir.filePath("lookup.json");
-  window->exportLookupTable(table);
+  window->controller()->exportLookupTable(table);
   const LookupTable back = io::readLookupTable(table.toStdString());
-  QCOMPARE(back.graphs.size(), window->session()->table().graphs.size());
+  QCOMPARE(back.graphs.size(), window->controller()->session()->table().graphs.size());
 
   const QString frame = dir.filePath("frame.png");
   window->playback()->timeline()->setFrame(20);
@@ -742,7 +752,7 @@ void StudioTest::badFileIsListedOthersLoad() {
   }
   auto window = loadedWindow({dir.path()});
   QVERIFY(window);
-  const auto session = window->session();
+  const auto session = window->controller()->session();
   QVERIFY(session);
   QCOMPARE(static_cast<int>(session->takes.size()), 2);
   QCOMPARE(static_cast<int>(session->failures.size()), 1);
@@ -761,13 +771,13 @@ void StudioTest::badFileIsListedOthersLoad() {
   // The good takes are analysed and in the tree.
   QVERIFY(window->browser()->findTake("02_01.bvh"));
   QVERIFY(window->browser()->findTake("09_01.bvh"));
-  QVERIFY(window->selectTake("02_01.bvh"));
+  QVERIFY(window->controller()->selectTake(ref("02_01.bvh")));
   QVERIFY(window->playback()->hasCharacters());
 
   // Files opened one by one: the same.
-  window->openInputs({dir.filePath("broken.bvh"), dir.filePath("02_01.bvh")});
-  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
-  QCOMPARE(static_cast<int>(window->session()->takes.size()), 1);
+  window->controller()->openInputs({dir.filePath("broken.bvh"), dir.filePath("02_01.bvh")});
+  QVERIFY(window->controller()->waitForIdle(kLoadTimeoutMs));
+  QCOMPARE(static_cast<int>(window->controller()->session()->takes.size()), 1);
   QCOMPARE(window->browser()->failureItems().size(), 1);
 }
 
@@ -788,7 +798,7 @@ void StudioTest::skippedTPoseIsHandledNotAWarning() {
              qPrintable(tip));
     QVERIFY2(!tip.contains("--skip-frames"), qPrintable(tip));
     const TakeAnalysis* analysis =
-        window->session()->analysis(TakeRef::fromName(take.toStdString()));
+        window->controller()->session()->analysis(TakeRef::fromName(take.toStdString()));
     QVERIFY(analysis);
     QVERIFY(analysis->warnings.empty());
     QCOMPARE(analysis->firstFileFrame, 1);
@@ -811,10 +821,10 @@ void StudioTest::missingManifestEntryIsListed() {
   }
   auto window = loadedWindow({dir.filePath("MANIFEST.tsv")});
   QVERIFY(window);
-  QCOMPARE(static_cast<int>(window->session()->takes.size()), 1);
-  QCOMPARE(static_cast<int>(window->session()->failures.size()), 2);
+  QCOMPARE(static_cast<int>(window->controller()->session()->takes.size()), 1);
+  QCOMPARE(static_cast<int>(window->controller()->session()->failures.size()), 2);
   QCOMPARE(window->browser()->failureItems().size(), 2);
-  QVERIFY(window->session()->table().findGraph("walk", "run"));
+  QVERIFY(window->controller()->session()->table().findGraph("walk", "run"));
 }
 
 void StudioTest::analysisParametersRerun() {
@@ -831,19 +841,20 @@ void StudioTest::analysisParametersRerun() {
 
   auto window = loadedWindow();
   QVERIFY(window);
-  QVERIFY(window->selectTake(kTake, "walk", "run"));
-  const size_t takesBefore = window->session()->result.takes.size();
-  window->reanalyse(edited);
-  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
-  QVERIFY(!window->session()->options.mirror);
-  QCOMPARE(window->session()->result.takes.size(), takesBefore / 2);  // no mirrored copies
-  QCOMPARE(window->session()->options.steps.contact.onSpeedMps, 0.5);
+  QVERIFY(window->controller()->selectTake(ref(kTake), "walk", "run"));
+  const size_t takesBefore = window->controller()->session()->result.takes.size();
+  window->controller()->reanalyse(edited);
+  QVERIFY(window->controller()->waitForIdle(kLoadTimeoutMs));
+  QVERIFY(!window->controller()->session()->options.mirror);
+  QCOMPARE(window->controller()->session()->result.takes.size(),
+           takesBefore / 2);  // no mirrored copies
+  QCOMPARE(window->controller()->session()->options.steps.contact.onSpeedMps, 0.5);
   // The selection survives a re-run.
-  QCOMPARE(window->selectedTake(), kTake);
-  QCOMPARE(window->selectedOrigin(), QString("walk"));
+  QCOMPARE(takeName(window->controller()->selectedTake()), kTake);
+  QCOMPARE(window->controller()->selectedOrigin(), QString("walk"));
 
   // The dialog itself edits the same options.
-  AnalysisDialog dialog(window->analysisOptions());
+  AnalysisDialog dialog(window->controller()->analysisOptions());
   QVERIFY(!dialog.findChild<QCheckBox*>("mirror")->isChecked());
   QVERIFY(dialog.findChild<QLineEdit*>("contact.on_speed_mps"));
 }
@@ -867,32 +878,33 @@ void StudioTest::loadingConfigRerunsOrReportsLine() {
 
   auto window = loadedWindow();
   QVERIFY(window);
-  QVERIFY(window->selectTake(kTake, "walk", "run"));
-  const size_t takesBefore = window->session()->result.takes.size();
+  QVERIFY(window->controller()->selectTake(ref(kTake), "walk", "run"));
+  const size_t takesBefore = window->controller()->session()->result.takes.size();
   QString error;
-  QVERIFY2(window->loadAnalysisConfig(good, error), qPrintable(error));
-  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
-  QCOMPARE(window->session()->result.takes.size(), takesBefore / 2);  // no mirrored copies
-  QCOMPARE(window->session()->options.steps.contact.onSpeedMps, 0.5);
-  QCOMPARE(window->selectedTake(), kTake);
-  QCOMPARE(window->analysisConfigPath(), QFileInfo(good).absoluteFilePath());
+  QVERIFY2(window->controller()->loadAnalysisConfig(good, error), qPrintable(error));
+  QVERIFY(window->controller()->waitForIdle(kLoadTimeoutMs));
+  QCOMPARE(window->controller()->session()->result.takes.size(),
+           takesBefore / 2);  // no mirrored copies
+  QCOMPARE(window->controller()->session()->options.steps.contact.onSpeedMps, 0.5);
+  QCOMPARE(takeName(window->controller()->selectedTake()), kTake);
+  QCOMPARE(window->controller()->analysisConfigPath(), QFileInfo(good).absoluteFilePath());
   // The parameters dialog shows the loaded values.
   {
-    AnalysisDialog dialog(window->analysisOptions());
+    AnalysisDialog dialog(window->controller()->analysisOptions());
     QVERIFY(!dialog.findChild<QCheckBox*>("mirror")->isChecked());
     QCOMPARE(dialog.findChild<QLineEdit*>("contact.on_speed_mps")->text().toDouble(), 0.5);
   }
 
   // A malformed file: the io error names the file and line, and nothing changes.
-  const std::shared_ptr<const Session> before = window->session();
-  QVERIFY(!window->loadAnalysisConfig(bad, error));
+  const std::shared_ptr<const Session> before = window->controller()->session();
+  QVERIFY(!window->controller()->loadAnalysisConfig(bad, error));
   QVERIFY2(error.contains("broken.json:3"), qPrintable(error));
-  QVERIFY(!window->busy());
-  QVERIFY(window->waitForIdle(kLoadTimeoutMs));
-  QCOMPARE(window->session(), before);
-  QCOMPARE(window->analysisOptions().steps.contact.onSpeedMps, 0.5);
-  QVERIFY(!window->analysisOptions().mirror);
-  QCOMPARE(window->analysisConfigPath(), QFileInfo(good).absoluteFilePath());
+  QVERIFY(!window->controller()->busy());
+  QVERIFY(window->controller()->waitForIdle(kLoadTimeoutMs));
+  QCOMPARE(window->controller()->session(), before);
+  QCOMPARE(window->controller()->analysisOptions().steps.contact.onSpeedMps, 0.5);
+  QVERIFY(!window->controller()->analysisOptions().mirror);
+  QCOMPARE(window->controller()->analysisConfigPath(), QFileInfo(good).absoluteFilePath());
 
   // --config with --screenshot: the same error on stderr, exit code 1, no picture.
   const QString shot = dir.filePath("shot.png");
@@ -912,10 +924,10 @@ void StudioTest::exportsAnalysisOutputsLikeTheCli() {
   QVERIFY(dir.isValid());
   const QDir studioOut(dir.filePath("studio"));
   QVERIFY(QDir().mkpath(studioOut.path()));
-  window->exportAnalysisOutputs(studioOut.path());
+  window->controller()->exportAnalysisOutputs(studioOut.path());
 
   const LookupTable table = io::readLookupTable(studioOut.filePath("lookup.json").toStdString());
-  QCOMPARE(table.graphs.size(), window->session()->table().graphs.size());
+  QCOMPARE(table.graphs.size(), window->controller()->session()->table().graphs.size());
   QVERIFY(table.findGraph("walk", "run"));
   auto readAll = [](const QString& path) {
     QFile f(path);
@@ -941,17 +953,17 @@ void StudioTest::exportsAnalysisOutputsLikeTheCli() {
 void StudioTest::cancelKeepsWindowResponsive() {
   auto window = loadedWindow();
   QVERIFY(window);
-  const auto before = window->session();
-  QSignalSpy changed(window.get(), &MainWindow::sessionChanged);
-  window->reanalyse(window->analysisOptions());
-  QVERIFY(window->busy());
+  const auto before = window->controller()->session();
+  QSignalSpy changed(window->controller(), &StudioController::sessionChanged);
+  window->controller()->reanalyse(window->controller()->analysisOptions());
+  QVERIFY(window->controller()->busy());
   QPushButton* cancel = window->findChild<QPushButton*>("cancelButton");
   QVERIFY(cancel && cancel->isVisible());
   QTest::mouseClick(cancel, Qt::LeftButton);
-  QVERIFY(!window->busy());  // at once, without waiting for the worker
-  QTest::qWait(3000);        // the abandoned worker finishes: its result is dropped
+  QVERIFY(!window->controller()->busy());  // at once, without waiting for the worker
+  QTest::qWait(3000);                      // the abandoned worker finishes: its result is dropped
   QCOMPARE(changed.count(), 0);
-  QCOMPARE(window->session(), before);
+  QCOMPARE(window->controller()->session(), before);
 }
 
 void StudioTest::settingsPersistLayoutAndRecentSessions() {
@@ -959,19 +971,19 @@ void StudioTest::settingsPersistLayoutAndRecentSessions() {
     MainWindow window(true);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    window.openInputs({samplesManifest()});
-    QVERIFY(window.waitForIdle(kLoadTimeoutMs));
+    window.controller()->openInputs({samplesManifest()});
+    QVERIFY(window.controller()->waitForIdle(kLoadTimeoutMs));
     window.playback()->timeline()->setSpeed(0.5);
     window.dock("band")->hide();
     // Every kind of analysis setting survives a restart: a scalar option, a choice, a Table I
     // cell and a per-take override, all saved as the one config JSON.
-    AnalysisOptions edited = window.analysisOptions();
+    AnalysisOptions edited = window.controller()->analysisOptions();
     setAnalysisOption(edited, "rest.min_s", "0.2");
     setAnalysisOption(edited, "analysis.inverse_mode", "reverse");
     edited.tableI.set({"walk", "run", KeyExtreme::Min, false});
     edited.takeOverrides[kTake.toStdString()] = {{"contact.on_height_m", "0.07"}};
-    window.reanalyse(edited);
-    QVERIFY(window.waitForIdle(kLoadTimeoutMs));
+    window.controller()->reanalyse(edited);
+    QVERIFY(window.controller()->waitForIdle(kLoadTimeoutMs));
     window.close();
   }
   MainWindow again(true);
@@ -983,7 +995,8 @@ void StudioTest::settingsPersistLayoutAndRecentSessions() {
     setAnalysisOption(expected, "analysis.inverse_mode", "reverse");
     expected.tableI.set({"walk", "run", KeyExtreme::Min, false});
     expected.takeOverrides[kTake.toStdString()] = {{"contact.on_height_m", "0.07"}};
-    QCOMPARE(optionsToParameters(again.analysisOptions()), optionsToParameters(expected));
+    QCOMPARE(optionsToParameters(again.controller()->analysisOptions()),
+             optionsToParameters(expected));
   }
   QCOMPARE(again.playback()->timeline()->speed(), 0.5);
   QVERIFY(!again.dock("band")->isVisible());

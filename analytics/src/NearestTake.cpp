@@ -1,11 +1,9 @@
-#include "NearestTake.h"
+#include "stepgraph/analytics/NearestTake.h"
 
 #include <algorithm>
 #include <climits>
 
-#include "Session.h"
-
-namespace stepgraph::studio {
+namespace stepgraph {
 
 namespace {
 
@@ -63,20 +61,21 @@ FootContacts cropContacts(const FootContacts& contacts, int first, int last) {
   return out;
 }
 
-std::optional<NearestTakeClip> nearestTakeClip(const Session& session,
-                                               const SynthesisResult& result) {
-  if (!result.window.nearestTake) return std::nullopt;
+std::optional<NearestTakeClip> nearestTakeClip(const LookupTable& table,
+                                               const SynthesisResult& result,
+                                               const TakeAnalysis* analysis,
+                                               std::shared_ptr<const Motion> real) {
+  if (!result.window.nearestTake || !analysis || analysis->take != *result.window.nearestTake)
+    return std::nullopt;
+  if (!real || real->frameCount() == 0) return std::nullopt;
   NearestTakeClip clip;
-  clip.take = *result.window.nearestTake;
-  const TakeAnalysis* analysis = session.analysis(clip.take);
-  std::shared_ptr<const Motion> real = session.prepared(clip.take);
-  if (!analysis || !real || real->frameCount() == 0) return std::nullopt;
+  clip.take = analysis->take;
   clip.motion = real;
   clip.lastFrame = real->frameCount() - 1;
   if (!analysis->failed) clip.contacts = analysis->steps.contacts;
 
   int sign = 1;
-  const TakeAlignment* alignment = findAlignment(session.table(), result, sign);
+  const TakeAlignment* alignment = findAlignment(table, result, sign);
   if (!alignment) return clip;
   int first = INT_MAX, last = INT_MIN;
   for (const AlignedStep& step : alignment->steps) {
@@ -106,4 +105,4 @@ std::optional<NearestTakeClip> nearestTakeClip(const Session& session,
   return clip;
 }
 
-}  // namespace stepgraph::studio
+}  // namespace stepgraph

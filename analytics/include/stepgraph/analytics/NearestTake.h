@@ -7,15 +7,15 @@
 
 #include <memory>
 #include <optional>
-#include <string>
 
+#include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/Contacts.h"
+#include "stepgraph/analytics/LookupTable.h"
 #include "stepgraph/analytics/Motion.h"
 #include "stepgraph/analytics/Synthesis.h"
+#include "stepgraph/analytics/TakeRef.h"
 
-namespace stepgraph::studio {
-
-class Session;
+namespace stepgraph {
 
 struct NearestTakeClip {
   TakeRef take;
@@ -26,12 +26,16 @@ struct NearestTakeClip {
   bool cropped = false;  ///< false: the take's alignment was not found, the whole take
 };
 
-/// nullopt when the synthesis names no nearest take or the session does not have it.
-std::optional<NearestTakeClip> nearestTakeClip(const Session& session,
-                                               const SynthesisResult& result);
+/// The clip of the synthesis' nearest take (result.window.nearestTake), given that take's
+/// analysis and prepared motion (the motion its step frames index). nullopt when the
+/// synthesis names no nearest take, or `analysis` is not that take, or there is no motion.
+std::optional<NearestTakeClip> nearestTakeClip(const LookupTable& table,
+                                               const SynthesisResult& result,
+                                               const TakeAnalysis* analysis,
+                                               std::shared_ptr<const Motion> prepared);
 
 /// Contact flags (and support levels, intervals) of frames [first, last] only, renumbered
 /// from 0.
 FootContacts cropContacts(const FootContacts& contacts, int first, int last);
 
-}  // namespace stepgraph::studio
+}  // namespace stepgraph

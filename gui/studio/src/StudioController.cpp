@@ -1,0 +1,308 @@
+#include "StudioController.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <algorithm>
+#include <stdexcept>
+
+#include "SessionJob.h"
+#include "stepgraph/analytics/SynthesisSteps.h"
+#include "stepgraph/io/AnalysisConfig.h"
+#include "stepgraph/io/AnalysisOutputs.h"
+#include "stepgraph/io/LookupTableJson.h"
+#include "stepgraph/io/MotionIO.h"
+#include "stepgraph/io/SynthesisReport.h"
+
+namespace stepgraph::studio {
+
+namespace {
+
+QString stdToQ(const std::string& s) {
+  return QString::fromStdString(s);
+}
+
+}  // namespace
+
+StudioController::StudioController(StudioSettings& settings, QObject* parent)
+    : QObject(parent), settings_(settings) {
+  job_ = new SessionJob(this);
+  synthRunner_ = new SynthesisRunner(this);
+  connect(job_, &SessionJob::finished, this, &StudioController::onSessionLoaded);
+  connect(job_, &SessionJob::failed, this, [this](const QString& message) {
+    lastError_ = message;
+    emit jobFailed(message);
+  });
+  connect(job_, &SessionJob::progressChanged, this, &StudioController::jobProgress);
+  connect(job_, &SessionJob::cancelled, this, &StudioController::jobCancelled);
+  connect(synthRunner_, &SynthesisRunner::finished, this, &StudioController::onSynthesisFinished);
+  connect(synthRunner_, &SynthesisRunner::started, this, &StudioController::synthesisStarted);
+
+  // The user's analysis options: the whole config (every option of the core's table, Table I
+  // and per-take overrides), as `stepgraph analyze --print-config` would write it.
+  if (settings_.enabled()) {
+    const QString saved = settings_.value("analysis/config").toString();
+    if (!saved.isEmpty()) {
+      try {
+        options_ = io::analysisConfigFromJson(saved.toStdString(), "saved settings");
+      } catch (const std::exception&) {
+        // Saved by another version and no longer valid: the defaults stand.
+      }
+    }
+  }
+}
+
+StudioController::~StudioController() {
+  job_->cancel();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Session
+
+void StudioController::startJob(const QString& what) {
+  lastError_.clear();
+  emit jobStarted(what);
+}
+
+void StudioController::openInputs(const QStringList& inputs) {
+  if (inputs.isEmpty()) return;
+  QStringList absolute;
+  for (const QString& input : inputs) absolute << QFileInfo(input).absoluteFilePath();
+  settings_.addRecentSession(absolute);
+  startJob(
+      tr("Loading %1...")
+          .arg(absolute.size() == 1 ? absolute.front() : tr("%1 inputs").arg(absolute.size())));
+  job_->startLoad(absolute, options_);
+}
+
+void StudioController::reanalyse(const AnalysisOptions& options) {
+  options_ = options;
+  if (!session_) return;
+  startJob(tr("Re-running the analysis..."));
+  job_->startReanalysis(session_, options_);
+}
+
+void StudioController::setEditedOptions(const AnalysisOptions& options) {
+  configPath_.clear();  // the options are no longer the file's
+  reanalyse(options);
+}
+
+bool StudioController::loadAnalysisConfig(const QString& path, QString& error) {
+  AnalysisOptions loaded;
+  try {
+    loaded = io::readAnalysisConfig(path.toStdString(), options_);
+    // Checked here, not by the re-run: a rejected file must leave the current analysis as is.
+    validateAnalysisOptions(loaded);
+  } catch (const std::exception& e) {
+    error = QString::fromStdString(e.what());
+    return false;
+  }
+  reanalyse(loaded);
+  configPath_ = QFileInfo(path).absoluteFilePath();
+  return true;
+}
+
+void StudioController::cancelJob() {
+  job_->cancel();
+}
+
+bool StudioController::jobRunning() const {
+  return job_->running();
+}
+
+bool StudioController::busy() const {
+  return job_->running() || synthRunner_->busy();
+}
+
+bool StudioController::waitForIdle(int timeoutMs) {
+  QElapsedTimer clock;
+  clock.start();
+  while (busy() && clock.elapsed() < timeoutMs) {
+    if (job_->running()) job_->waitForFinished(static_cast<int>(timeoutMs - clock.elapsed()));
+    if (synthRunner_->busy())
+      synthRunner_->waitForIdle(static_cast<int>(timeoutMs - clock.elapsed()));
+  }
+  QApplication::processEvents();
+  return !busy();
+}
+
+void StudioController::onSessionLoaded(std::shared_ptr<Session> loaded) {
+  const bool sameInputs = session_ && session_->inputs == loaded->inputs;
+  session_ = std::move(loaded);
+  synthesis_.reset();
+  options_ = session_->options;
+  if (settings_.enabled()) {
+    settings_.setValue("analysis/config", stdToQ(io::analysisConfigToJson(options_)));
+  }
+  if (!session_->analysisError.isEmpty()) lastError_ = session_->analysisError;
+
+  // Keep the selection across a re-run; otherwise start on the first measured transition.
+  const std::optional<TakeRef> take = sameInputs ? take_ : std::nullopt;
+  const QString origin = sameInputs ? origin_ : QString();
+  const QString target = sameInputs ? target_ : QString();
+  origin_.clear(), target_.clear(), take_.reset();
+  emit sessionChanged();
+
+  bool selected = false;
+  if (take) selected = selectTake(*take, origin, target);
+  if (!selected && !origin.isEmpty()) selected = selectTransition(origin, target);
+  if (!selected) {
+    for (const auto& [pair, graph] : session_->table().graphs) {
+      if (!graph.derived && selectTransition(stdToQ(pair.first), stdToQ(pair.second))) break;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Selection
+
+bool StudioController::selectTransition(const QString& origin, const QString& target) {
+  if (!session_ || !session_->table().findGraph(origin.toStdString(), target.toStdString()))
+    return false;
+  origin_ = origin;
+  target_ = target;
+  emit selectionChanged();
+  return true;
+}
+
+bool StudioController::selectTake(const TakeRef& take, const QString& origin,
+                                  const QString& target) {
+  if (!session_ || !session_->analysis(take)) return false;
+  take_ = take;
+  const auto transitions = session_->transitionsOf(take);
+  auto contains = [&](const QString& a, const QString& b) {
+    return std::any_of(transitions.begin(), transitions.end(), [&](const auto& p) {
+      return stdToQ(p.first) == a && stdToQ(p.second) == b;
+    });
+  };
+  // The given transition, else the current one, else the take's first. A take in no
+  // transition leaves the current transition selected (the charts then highlight nothing).
+  if (!origin.isEmpty() && contains(origin, target)) {
+    origin_ = origin, target_ = target;
+  } else if (!contains(origin_, target_) && !transitions.empty()) {
+    origin_ = stdToQ(transitions.front().first), target_ = stdToQ(transitions.front().second);
+  }
+  emit selectionChanged();
+  return true;
+}
+
+const TransitionGraph* StudioController::selectedGraph() const {
+  if (!session_ || origin_.isEmpty()) return nullptr;
+  return session_->table().findGraph(origin_.toStdString(), target_.toStdString());
+}
+
+std::optional<TakeRef> StudioController::highlightedTake() const {
+  const TransitionGraph* graph = selectedGraph();
+  if (!graph || !take_ || findTake(*graph, *take_) < 0) return std::nullopt;
+  return take_;
+}
+
+std::vector<std::pair<std::string, std::string>> StudioController::transitionsOfSelectedTake()
+    const {
+  if (!session_ || !take_) return {};
+  return session_->transitionsOf(*take_);
+}
+
+std::optional<PlaybackContent> StudioController::takePlayback(const TakeRef& take) const {
+  if (!session_) return std::nullopt;
+  const TakeAnalysis* analysis = session_->analysis(take);
+  std::shared_ptr<const Motion> motion = session_->prepared(take);
+  if (!analysis || !motion) return std::nullopt;
+  PlaybackContent content;
+  content.motion = std::move(motion);
+  content.label =
+      stdToQ(take.name()) + (analysis->participant.empty()
+                                 ? QString()
+                                 : QStringLiteral("  (%1)").arg(stdToQ(analysis->participant)));
+  if (!analysis->failed) {
+    content.contacts = analysis->steps.contacts;
+    content.steps = analysis->steps.steps;
+    for (const Step& s : content.steps) content.stepActions.push_back(analysis->phaseOf(s.index));
+  }
+  return content;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Synthesis
+
+void StudioController::requestSynthesis(const SynthesisRequest& request, bool final) {
+  if (session_) synthRunner_->request(session_, request, final);
+}
+
+bool StudioController::synthesisRunning() const {
+  return synthRunner_->busy();
+}
+
+void StudioController::onSynthesisFinished(std::shared_ptr<const SynthesisOutcome> outcome) {
+  emit synthesisEnded();
+  if (!session_ || outcome->session != session_) return;  // from a replaced session
+  if (!outcome->result) {
+    emit synthesisFailed(outcome->error, outcome->final);
+    return;
+  }
+  synthesis_ = outcome;
+  lastBvhPath_.clear();
+  const QString o = stdToQ(outcome->request.origin), t = stdToQ(outcome->request.target);
+  if (o != origin_ || t != target_) selectTransition(o, t);
+  emit synthesisChanged();
+}
+
+std::optional<PlaybackContent> StudioController::synthesisPlayback() const {
+  if (!haveSynthesis()) return std::nullopt;
+  const SynthesisResult& result = *synthesis_->result;
+  PlaybackContent content;
+  content.motion = std::make_shared<const Motion>(result.motion);
+  content.label = tr("synthesis %1 %2 m/s > %3 %4 m/s (%5)")
+                      .arg(stdToQ(result.request.origin))
+                      .arg(result.request.vFromMps, 0, 'f', 2)
+                      .arg(stdToQ(result.request.target))
+                      .arg(result.request.vToMps, 0, 'f', 2)
+                      .arg(QString::fromLatin1(profileKindName(result.request.profile)));
+  content.contacts = synthesisContacts(result, options_.steps.feet);
+  content.steps = synthesisSteps(result);
+  content.stepActions = synthesisStepActions(result);
+  return content;
+}
+
+std::optional<NearestTakeClip> StudioController::nearestTake() const {
+  if (!haveSynthesis() || !synthesis_->result->window.nearestTake) return std::nullopt;
+  const TakeRef& take = *synthesis_->result->window.nearestTake;
+  return nearestTakeClip(session_->table(), *synthesis_->result, session_->analysis(take),
+                         session_->prepared(take));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Exports
+
+void StudioController::exportLookupTable(const QString& path) const {
+  if (!session_) throw std::runtime_error("no session loaded");
+  io::writeLookupTable(session_->table(), path.toStdString());
+}
+
+void StudioController::exportSynthesisBvh(const QString& path) {
+  if (!haveSynthesis()) throw std::runtime_error("no synthesis to export");
+  io::writeBvh(synthesis_->result->motion, path.toStdString());
+  lastBvhPath_ = path;
+}
+
+void StudioController::exportSynthesisReport(const QString& path) const {
+  if (!haveSynthesis()) throw std::runtime_error("no synthesis to export");
+  io::SynthesisReportContext context;
+  context.motionPath = lastBvhPath_.toStdString();
+  io::writeSynthesisReport(*synthesis_->result, path.toStdString(), context);
+}
+
+void StudioController::exportAnalysisOutputs(const QString& dir) const {
+  if (!session_) throw std::runtime_error("no session loaded");
+  // `stepgraph analyze` writes nothing when the analysis itself fails.
+  if (!session_->analysisError.isEmpty())
+    throw std::runtime_error("the analysis failed: " + session_->analysisError.toStdString());
+  io::ReportContext context;
+  context.input = session_->inputs.join(QStringLiteral(", ")).toStdString();
+  context.failures = session_->failures;
+  context.ignoredRows = session_->ignoredRows;
+  context.configPath = configPath_.toStdString();
+  io::writeAnalysisOutputs(dir.toStdString(), session_->result, context);
+}
+
+}  // namespace stepgraph::studio
