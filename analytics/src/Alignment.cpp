@@ -53,6 +53,7 @@ TakeAlignment alignTake(const TransitionTake& take, KeyExtreme extreme) {
     a.foot = s.foot;
     a.fromRest = s.fromRest;
     a.toRest = s.toRest;
+    a.edited = s.edited;
     out.steps.push_back(a);
   }
   return out;

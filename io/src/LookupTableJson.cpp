@@ -60,6 +60,8 @@ json graphToJson(const TransitionGraph& g) {
                        {"end_frame", s.endFrame},
                        {"foot", footName(s.foot)},
                        {"rest", restName(s.fromRest, s.toRest)}});
+      // Only when set: tables made without annotations do not change.
+      if (s.edited) steps.back()["edited"] = true;
     }
     takes.push_back({{"take", t.take.name()},
                      {"capture", t.take.id},
@@ -310,6 +312,7 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
       }
       s.foot = r.foot(sj, sp, "foot");
       r.rest(sj, sp, s.fromRest, s.toRest);
+      if (sj.contains("edited")) s.edited = r.boolean(sj, sp, "edited");
       t.steps.push_back(s);
     }
     g.takes.push_back(std::move(t));

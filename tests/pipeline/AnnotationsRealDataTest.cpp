@@ -12,6 +12,7 @@
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/AnnotationsFile.h"
+#include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/TakeLoad.h"
 #include "stepgraph/pipeline/ClipLoader.h"
 #include "stepgraph/pipeline/Dataset.h"
@@ -275,6 +276,44 @@ TEST(AnnotationsRealData, TheTableRecordsTheEditsAndTheSynthesisCutsItsClipConta
     EXPECT_EQ(source.leftContact[static_cast<size_t>(f)], 0) << f;
   ClipLoader plain(manifest().parent_path() / "lookup.json", baseline().result.table);
   EXPECT_EQ(plain.source({kWalk, false}).leftContact[static_cast<size_t>(c.analysis.first + 1)], 1);
+}
+
+TEST(AnnotationsRealData, EditedStepsReachTheGraphsAndTheLookupTable) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  // A contact of 127_04 (in walk>run) moved by a few frames: its steps around the moved strike
+  // are edited in the graph's alignment too, and lookup.json keeps the mark.
+  const TakeAnalysis& before = take(baseline().result, {kExcluded, false});
+  const auto& right = before.steps.contacts.rightIntervals;
+  const ContactInterval c = right[right.size() / 2];
+  const int on = before.sourceFrames.toFile(c.first + 3), off = before.sourceFrames.toFile(c.last);
+  const AnalysisResult after =
+      run(annotations(std::string(R"({")") + kExcluded +
+                      R"(": {"contacts": [{"foot": "right", "on_frame": )" + std::to_string(on) +
+                      R"(, "off_frame": )" + std::to_string(off) + "}]}}"))
+          .result;
+  ASSERT_TRUE(after.annotationErrors.empty());
+  const TransitionGraph* g = after.table.findGraph("walk", "run");
+  ASSERT_NE(g, nullptr);
+  int edited = 0;
+  for (const TakeAlignment& a : g->takes) {
+    for (const AlignedStep& s : a.steps) {
+      if (s.edited) {
+        ++edited;
+        EXPECT_EQ(a.take.id, kExcluded);
+      }
+    }
+  }
+  EXPECT_GT(edited, 0);
+  const fs::path dir = test::tempDir();
+  io::writeLookupTable(after.table, dir / "lookup.json");
+  const LookupTable back = io::readLookupTable(dir / "lookup.json");
+  int backEdited = 0;
+  for (const TakeAlignment& a : back.findGraph("walk", "run")->takes) {
+    for (const AlignedStep& s : a.steps) backEdited += s.edited;
+  }
+  EXPECT_EQ(backEdited, edited);
+  // Without annotations no step carries the key at all.
+  EXPECT_EQ(io::lookupTableToJson(baseline().result.table).find("\"edited\""), std::string::npos);
 }
 
 TEST(AnnotationsRealData, TheSameAnnotationsGiveTheSameOutputs) {

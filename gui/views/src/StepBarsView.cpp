@@ -27,6 +27,10 @@ namespace {
 
 constexpr double kHalfWidth = 0.42;   // of a step rectangle, in steps
 constexpr double kHalfHeight = 0.36;  // of a step rectangle, in rows
+// The mark of an edited step: a tab a quarter of the step wide and half its height, so that
+// the speed colour still shows around it.
+constexpr float kEditedMarkWidth = 0.22f;
+constexpr float kEditedMarkHeight = 0.34f;
 
 int encodePick(int take, int slot) {
   return take * 65536 + slot;
@@ -40,9 +44,10 @@ std::string formatSpeed(double v) {
 
 std::string stepTooltip(const TakeAlignment& take, const AlignedStep& step) {
   char buffer[256];
-  std::snprintf(buffer, sizeof buffer, "%s, step %d (aligned %+d)%s: %.2f m/s, %.2f s",
+  std::snprintf(buffer, sizeof buffer, "%s, step %d (aligned %+d)%s%s: %.2f m/s, %.2f s",
                 take.take.name().c_str(), step.stepIndex, step.alignedIndex,
-                step.kept ? "" : " dropped", step.speedMps, step.durationS);
+                step.kept ? "" : " dropped", step.edited ? ", edited (annotations)" : "",
+                step.speedMps, step.durationS);
   return buffer;
 }
 
@@ -93,6 +98,15 @@ bool StepBarsView::setHighlightedTake(const std::string& take) {
   const int index = findTake(graph_, TakeRef::fromName(take));
   setHighlightedTake(index);
   return index >= 0;
+}
+
+bool StepBarsView::anyEdited() const {
+  for (const TakeAlignment& take : graph_.takes) {
+    for (const AlignedStep& step : take.steps) {
+      if (step.edited) return true;
+    }
+  }
+  return false;
 }
 
 bool StepBarsView::shown(StepPanel which) const {
@@ -197,6 +211,7 @@ void StepBarsView::buildPanel(Panel& p) {
   const double speedSpan = std::max(1e-9, speedMaxMps_ - speedMinMps_);
   const Rgb neutral = t.mean.mix(t.background, 0.35);
   std::vector<PlotRect> keys;
+  std::vector<PlotRect> marks;  // edited steps: a dark tab in the top-left corner, over all
   for (int ti = 0; ti < rows; ++ti) {
     const TakeAlignment& take = graph_.takes[static_cast<size_t>(ti)];
     const double y = rowY(ti);
@@ -217,6 +232,15 @@ void StepBarsView::buildPanel(Panel& p) {
       r.outlineWidthPx = t.px(t.stepOutlineWidthPx);
       r.pickId = encodePick(ti, static_cast<int>(si));
       r.tooltip = stepTooltip(take, step);
+      if (step.edited) {
+        PlotRect mark;
+        mark.x0 = r.x0;
+        mark.x1 = r.x0 + kEditedMarkWidth;
+        mark.y0 = r.y1 - kEditedMarkHeight;
+        mark.y1 = r.y1;
+        mark.fill = t.text;
+        marks.push_back(mark);
+      }
       if (isKeyStep(take, step)) {
         r.outline = t.highlight;
         r.outlineWidthPx = t.px(t.keyStepOutlineWidthPx);
@@ -227,6 +251,7 @@ void StepBarsView::buildPanel(Panel& p) {
     }
   }
   rects.insert(rects.end(), keys.begin(), keys.end());
+  rects.insert(rects.end(), marks.begin(), marks.end());
   p.plot->setRects(std::move(rects));
 
   vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
@@ -362,6 +387,17 @@ void StepBarsView::decorate(vtkContext2D* painter, float widthPx, float heightPx
       swatch(t.window, t.window.mix(t.axis, 0.2), t.px(1.0),
              "kept window (" + std::to_string(graph_.stepsBefore) + " before, " +
                  std::to_string(graph_.stepsAfter) + " after)");
+    }
+    if (anyEdited()) {
+      // The swatch shows the mark as it sits on a step: a dark tab in its top-left corner.
+      const float markX = x;
+      swatch(keptFill, t.stepOutline.mix(t.axis, 0.2), t.px(t.stepOutlineWidthPx),
+             "edited step (annotations)");
+      painter->GetBrush()->SetColor(detail::toColor(t.text));
+      painter->GetPen()->SetLineType(vtkPen::NO_PEN);
+      painter->DrawRect(markX, rowCentre + swatchH / 2 - swatchH * 0.45f, swatchW * 0.3f,
+                        swatchH * 0.45f);
+      painter->GetPen()->SetLineType(vtkPen::SOLID_LINE);
     }
     if (highlighted_ >= 0) {
       swatch(t.highlight.mix(t.background, 0.8), t.highlight.mix(t.background, 0.5), t.px(1.0),

@@ -29,6 +29,7 @@ struct AlignedStep {
   Foot foot = Foot::Left;
   bool fromRest = false;  ///< Step::fromRest
   bool toRest = false;    ///< Step::toRest
+  bool edited = false;    ///< Step::edited: a contact edit of the annotations changed it
 };
 
 /// How one take of a transition aligns.

@@ -3,7 +3,8 @@
 // Before alignment the steps sit at their raw index in the take; after alignment at their
 // index relative to the key step, so every take's key step falls in one column. Steps outside
 // the trimmed window (dropped) are drawn faded, the key step is outlined in the highlight
-// colour, and the fill encodes the step's root velocity (with a colour scale).
+// colour, the fill encodes the step's root velocity (with a colour scale), and a step an
+// annotation's contact edit changed carries a dark tab in its top-left corner.
 
 #include <optional>
 #include <string>
@@ -83,6 +84,8 @@ class StepBarsView : public ChartView {
   vtkChartXY* chart(StepPanel panel) const;
   /// Row coordinate of a take (data y of its row centre).
   double rowY(int takeIndex) const;
+  /// Whether any step was changed by an annotation's contact edit (marked, with a legend entry).
+  bool anyEdited() const;
   /// A size (pixels at scale 1) that gives every row room for its label.
   static std::pair<int, int> preferredSize(int takeCount, StepPanels panels);
 
