@@ -69,6 +69,7 @@ MainWindow::MainWindow(bool useSettings, QWidget* parent)
   buildStatusBar();
   buildActions();
   connectController();
+  connectAnnotations();
 
   resize(1440, 900);
   defaultState_ = saveState(kLayoutVersion);
@@ -176,6 +177,7 @@ void MainWindow::buildActions() {
       file->addAction(tr("&Save Lookup Table..."), this, &MainWindow::exportTableDialog);
   save->setShortcut(QKeySequence::Save);
   sessionActions_ << save;
+  buildAnnotationFileActions(file);
   QMenu* exportMenu = file->addMenu(tr("&Export"));
   QAction* exportBars = exportMenu->addAction(tr("Step Bars Chart (PNG, SVG, PDF)..."), this,
                                               [this] { exportChartDialog(Chart::StepBars); });
@@ -197,6 +199,7 @@ void MainWindow::buildActions() {
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
 
+  buildEditMenu();
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* d : {sessionDock_, barsDock_, bandDock_, synthDock_})
     viewMenu_->addAction(d->toggleViewAction());
@@ -280,6 +283,7 @@ void MainWindow::connectController() {
 void MainWindow::updateActions() {
   for (QAction* a : sessionActions_) a->setEnabled(controller_->haveTakes());
   for (QAction* a : synthesisActions_) a->setEnabled(controller_->haveSynthesis());
+  updateAnnotationActions();
 }
 
 void MainWindow::updateRecentMenu() {
@@ -289,8 +293,7 @@ void MainWindow::updateRecentMenu() {
     QString text = inputs.size() == 1
                        ? inputs.front()
                        : tr("%1 and %2 more").arg(inputs.front()).arg(inputs.size() - 1);
-    QAction* action =
-        recentMenu_->addAction(text, this, [this, inputs] { controller_->openInputs(inputs); });
+    QAction* action = recentMenu_->addAction(text, this, [this, inputs] { openInputs(inputs); });
     action->setToolTip(inputs.join(QLatin1Char('\n')));
   }
   if (sessions.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
@@ -345,6 +348,10 @@ QDockWidget* MainWindow::dock(const QString& name) const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!confirmUnsavedAnnotations()) {
+    event->ignore();
+    return;
+  }
   controller_->cancelJob();
   saveLayout();
   event->accept();
@@ -380,12 +387,16 @@ void MainWindow::onJobEnded() {
 void MainWindow::showSession() {
   onJobEnded();
   const std::shared_ptr<const Session> session = controller_->session();
+  restoreFrame_.reset();
+  if (controller_->sessionRerun() && shownTake_ && !showingSynthesis_)
+    restoreFrame_ = std::make_pair(*shownTake_, playback_->timeline()->frame());
   showingSynthesis_ = false;
   shownTake_.reset();
   band_->setOverlay(std::nullopt);
   browser_->setTree(session->tree(), session->title());
   synthPanel_->setTable(&session->table());
-  setWindowTitle(tr("%1 - stepgraph studio").arg(session->title()));
+  // [*]: the title marks unsaved annotation edits (setWindowModified).
+  setWindowTitle(tr("%1[*] - stepgraph studio").arg(session->title()));
   if (!session->analysisError.isEmpty()) {
     status_->setText(tr("Analysis failed: %1").arg(session->analysisError));
   } else {
@@ -439,9 +450,14 @@ void MainWindow::showTakeInPlayback(const TakeRef& take) {
   character.steps = std::move(content->steps);
   character.stepActions = std::move(content->stepActions);
   character.label = content->label;
+  character.track = std::move(content->track);
   showingSynthesis_ = false;
   shownTake_ = take;
   playback_->setCharacters({character});
+  if (restoreFrame_ && restoreFrame_->first == take)
+    playback_->timeline()->setFrame(restoreFrame_->second);
+  restoreFrame_.reset();
+  updateAnnotationActions();
 }
 
 void MainWindow::seekToStep(const TakeRef& take, int stepIndex) {
@@ -507,6 +523,7 @@ void MainWindow::showSynthesisInPlayback() {
   const bool wasShowing = showingSynthesis_;
   showingSynthesis_ = true;
   playback_->setCharacters(std::move(characters), wasShowing);
+  updateAnnotationActions();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -619,7 +636,7 @@ void MainWindow::openDialog() {
          "All files (*)"));
   if (paths.isEmpty()) return;
   settings_.setValue("dirs/open", QFileInfo(paths.front()).absolutePath());
-  controller_->openInputs(paths);
+  openInputs(paths);
 }
 
 void MainWindow::openFolderDialog() {
@@ -627,7 +644,7 @@ void MainWindow::openFolderDialog() {
   const QString folder = QFileDialog::getExistingDirectory(this, tr("Open folder"), dir);
   if (folder.isEmpty()) return;
   settings_.setValue("dirs/open", folder);
-  controller_->openInputs({folder});
+  openInputs({folder});
 }
 
 void MainWindow::parametersDialog() {
@@ -665,7 +682,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
   }
   if (paths.isEmpty()) return;
   event->acceptProposedAction();
-  controller_->openInputs(paths);
+  openInputs(paths);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -725,6 +742,7 @@ void MainWindow::applyStartupArgs(const StudioArgs& args) {
         0, this, [this, configError] { reportError(tr("Cannot load the config"), configError); });
   }
   if (args.inputs.isEmpty()) return;
+  controller_->setAnnotationsSource(args.annotationsPath, args.noAnnotations);
   controller_->openInputs(args.inputs);
   // Selections apply once this session has loaded (a one-shot connection).
   auto connection = std::make_shared<QMetaObject::Connection>();
@@ -751,6 +769,7 @@ bool MainWindow::applyArgsAndWait(const StudioArgs& args, QString& error) {
     error = tr("--config: %1").arg(error);
     return false;
   }
+  controller_->setAnnotationsSource(args.annotationsPath, args.noAnnotations);
   controller_->openInputs(args.inputs);
   const int timeoutMs = args.timeoutS * 1000;
   if (!controller_->waitForIdle(timeoutMs)) {
@@ -774,6 +793,11 @@ bool MainWindow::applyArgsAndWait(const StudioArgs& args, QString& error) {
   }
   if (!session->analysisError.isEmpty()) {
     error = tr("the analysis failed: %1").arg(session->analysisError);
+    return false;
+  }
+  // As `stepgraph analyze`: a picture of annotations not all applied would pass for a correct one.
+  if (const QStringList problems = controller_->annotationProblems(); !problems.isEmpty()) {
+    error = tr("annotations: %1").arg(problems.join(QStringLiteral("; ")));
     return false;
   }
   if (!applySelections(args, error)) return false;

@@ -67,6 +67,15 @@ class MainWindow : public QMainWindow {
   /// The whole window as shown, VTK views included.
   QImage grabWindow();
 
+  // Annotations (MainWindowAnnotations.cpp) ------------------------------------------------
+  /// With unsaved annotation edits, asks whether to save them (Save, Discard, Cancel); false
+  /// when the user cancels (or saving failed). True at once without unsaved edits.
+  bool confirmUnsavedAnnotations();
+  /// File > Save Annotations: to the session's file (asking for one when it has none).
+  bool saveAnnotations(bool askPath);
+  /// Edit > Exclude Take...: asks the reason, then excludes the take from the analysis.
+  void excludeTakeDialog(const TakeRef& take);
+
  protected:
   void closeEvent(QCloseEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
@@ -75,6 +84,15 @@ class MainWindow : public QMainWindow {
  private:
   void buildDocks();
   void buildActions();
+  void buildAnnotationFileActions(QMenu* file);
+  void buildEditMenu();
+  void connectAnnotations();
+  void updateAnnotationActions();
+  void showAnnotationStatus();
+  void addContactFromSelection();
+  void removeSelectedContact();
+  /// Opens inputs after confirmUnsavedAnnotations().
+  void openInputs(const QStringList& inputs);
   void buildStatusBar();
   void connectController();
   void restoreLayout();
@@ -134,6 +152,16 @@ class MainWindow : public QMainWindow {
   QMenu* viewMenu_ = nullptr;
   QList<QAction*> sessionActions_;    ///< need a session
   QList<QAction*> synthesisActions_;  ///< need a synthesis
+  QAction* addContact_ = nullptr;
+  QAction* removeContact_ = nullptr;
+  QAction* excludeTake_ = nullptr;
+  QAction* includeTake_ = nullptr;
+  QAction* saveAnnotations_ = nullptr;
+  QAction* saveAnnotationsAs_ = nullptr;
+  QAction* reloadAnnotations_ = nullptr;
+  QLabel* annotationStatus_ = nullptr;
+  /// A re-run of the session (an edit) keeps the take shown at its frame.
+  std::optional<std::pair<TakeRef, int>> restoreFrame_;
 };
 
 }  // namespace stepgraph::studio

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <functional>
 
+#include "ContactTrack.h"
 #include "Timeline.h"
 #include "VtkHost.h"
 #include "stepgraph/views/Export.h"
@@ -57,9 +58,16 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   stack_->addWidget(host_);
   layout->addWidget(stack_, 1);
 
+  // Always there (empty for a synthesis), so that the 3D view keeps its size.
+  track_ = new ContactTrack(this);
+  layout->addWidget(track_);
   timeline_ = new Timeline(this);
   layout->addWidget(timeline_);
   connect(timeline_, &Timeline::frameChanged, this, &PlaybackPanel::showFrame);
+  connect(track_, &ContactTrack::frameClicked, this, [this](int frame) {
+    timeline_->pause();
+    timeline_->setFrame(frame);
+  });
   applyOptions();
 }
 
@@ -116,6 +124,7 @@ void PlaybackPanel::clear() {
   characters_.clear();
   view_->clearCharacters();
   timeline_->setClip(0, 1.0 / 60.0);
+  track_->setContent(std::nullopt);
   stack_->setCurrentIndex(0);
   stepLabel_->clear();
   lastStep_ = -2;
@@ -152,6 +161,7 @@ void PlaybackPanel::setCharacters(std::vector<PlaybackCharacter> characters, boo
   timeline_->setFrame(0);
   timeline_->setClip(view_->frameCount(), view_->frameTimeS());
   timeline_->setFrame(std::min(frame, view_->frameCount() - 1));
+  track_->setContent(characters_.front().track);
   showFrame(timeline_->frame());
   if (playing && keepFrame) timeline_->play();
 }
@@ -179,6 +189,7 @@ void PlaybackPanel::showFrame(int frame) {
   if (characters_.empty()) return;
   keepingFreeCamera([&] { view_->setFrame(frame); });
   host_->refresh();
+  track_->setFrame(frame);
   const int step = currentStep();
   if (step != lastStep_) {
     lastStep_ = step;

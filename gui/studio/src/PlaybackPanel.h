@@ -1,9 +1,9 @@
 #pragma once
 // The 3D view: skeleton playback (views::SkeletonView in a QVTKOpenGLNativeWidget) with its
-// timeline. The first character drives the timeline and the step read-out; further characters
-// (the nearest real take beside a synthesis) play in sync by time, moved to start where the
-// first one starts, on its heading, each in its own lane beside it (SkeletonViewOptions::
-// alignStarts, laneSpacingM).
+// timeline and, for a take, the contact track where its contacts are checked and edited. The first
+// character drives the timeline and the step read-out; further characters (the nearest real take
+// beside a synthesis) play in sync by time, moved to start where the first one starts, on its
+// heading, each in its own lane beside it (SkeletonViewOptions:: alignStarts, laneSpacingM).
 
 #include <QWidget>
 #include <filesystem>
@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "ContactTrackContent.h"
 #include "stepgraph/analytics/Contacts.h"
 #include "stepgraph/analytics/Motion.h"
 #include "stepgraph/analytics/Steps.h"
@@ -23,6 +24,7 @@ class QStackedWidget;
 
 namespace stepgraph::studio {
 
+class ContactTrack;
 class Timeline;
 class VtkHost;
 
@@ -32,6 +34,9 @@ struct PlaybackCharacter {
   std::vector<Step> steps;               ///< for the read-out (first character only)
   std::vector<std::string> stepActions;  ///< per step: the phase it belongs to (may be empty)
   QString label;
+  /// The contact track under the view (first character only): a take's contacts, editable;
+  /// nullopt for a synthesis.
+  std::optional<ContactTrackContent> track;
   /// Drawn shifted (scene, Y up), after the start alignment and the lane.
   Eigen::Vector3d offsetM = Eigen::Vector3d::Zero();
 };
@@ -52,6 +57,7 @@ class PlaybackPanel : public QWidget {
   const std::vector<PlaybackCharacter>& characters() const { return characters_; }
 
   Timeline* timeline() const { return timeline_; }
+  ContactTrack* contactTrack() const { return track_; }
   views::SkeletonView& view() const { return *view_; }
   VtkHost* host() const { return host_; }
 
@@ -81,6 +87,7 @@ class PlaybackPanel : public QWidget {
   QStackedWidget* stack_ = nullptr;
   VtkHost* host_ = nullptr;
   Timeline* timeline_ = nullptr;
+  ContactTrack* track_ = nullptr;
   QCheckBox* follow_ = nullptr;
   QCheckBox* contacts_ = nullptr;
   QCheckBox* trail_ = nullptr;

@@ -33,6 +33,21 @@ TakeRow takeRow(const TakeAnalysis& t, const TransitionWindow* window,
   }
   for (const std::string& note : t.notes) row.details.push_back(note);
 
+  for (const Step& s : t.steps.steps) row.editedSteps += s.edited ? 1 : 0;
+  if (!t.contactEdits.empty()) {
+    row.details.push_back(countText(t.contactEdits.size(), "contact edit", "contact edits") +
+                          " from the annotations (" +
+                          countText(static_cast<size_t>(row.editedSteps), "step", "steps") +
+                          " edited)");
+  }
+  if (t.labelsFromAnnotations) row.details.push_back("labels from the annotations");
+  if (t.excluded) {
+    row.status = TakeStatus::Excluded;
+    row.summary = "excluded: " + t.excludeReason;
+    row.details.push_back("excluded by the annotations: " + t.excludeReason +
+                          " (in no graph, bound or clip)");
+    return row;
+  }
   if (t.failed) {
     row.status = TakeStatus::Dropped;
     row.summary = "dropped: not analysed";
@@ -82,6 +97,7 @@ TakeRow takeRow(const TakeAnalysis& t, const TransitionWindow* window,
     row.status = TakeStatus::Loaded;
     row.summary = "loaded, " + countText(t.steps.steps.size(), "step", "steps");
   }
+  if (row.editedSteps > 0) row.summary += ", edited";
   return row;
 }
 

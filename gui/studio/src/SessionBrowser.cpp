@@ -4,6 +4,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QStyle>
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
@@ -24,6 +25,8 @@ const char* takeStatusName(TakeStatus status) {
       return "dropped";
     case TakeStatus::Failed:
       return "failed";
+    case TakeStatus::Excluded:
+      return "excluded";
   }
   return "?";
 }
@@ -43,6 +46,8 @@ QIcon statusIcon(TakeStatus status) {
       return style->standardIcon(QStyle::SP_DialogCancelButton);
     case TakeStatus::Failed:
       return style->standardIcon(QStyle::SP_MessageBoxCritical);
+    case TakeStatus::Excluded:
+      return style->standardIcon(QStyle::SP_DialogDiscardButton);
   }
   return {};
 }
@@ -85,6 +90,20 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   layout->addWidget(filter_);
   layout->addWidget(tree_, 1);
   connect(tree_, &QTreeWidget::itemSelectionChanged, this, &SessionBrowser::onSelectionChanged);
+  // Takes are excluded (and included again) from their context menu.
+  tree_->setContextMenuPolicy(Qt::CustomContextMenu);
+  connect(tree_, &QTreeWidget::customContextMenuRequested, this, [this](const QPoint& pos) {
+    QTreeWidgetItem* item = tree_->itemAt(pos);
+    if (!item || item->data(0, KindRole).toInt() != TakeItem) return;
+    const QString take = item->data(0, TakeRole).toString();
+    QMenu menu(this);
+    if (item->data(0, ExcludedRole).toBool()) {
+      menu.addAction(tr("Include Take Again"), this, [this, take] { emit includeRequested(take); });
+    } else {
+      menu.addAction(tr("Exclude Take..."), this, [this, take] { emit excludeRequested(take); });
+    }
+    menu.exec(tree_->viewport()->mapToGlobal(pos));
+  });
   connect(filter_, &QLineEdit::textChanged, this, &SessionBrowser::applyFilter);
   clear();
 }
@@ -107,6 +126,7 @@ QTreeWidgetItem* SessionBrowser::addTake(QTreeWidgetItem* parent, const TakeRow&
   item->setIcon(1, statusIcon(row.status));
   item->setData(0, KindRole, TakeItem);
   item->setData(0, TakeRole, QString::fromStdString(row.take.name()));
+  item->setData(0, ExcludedRole, row.status == TakeStatus::Excluded);
   if (transition) {
     item->setData(0, OriginRole, QString::fromStdString(transition->origin));
     item->setData(0, TargetRole, QString::fromStdString(transition->target));
@@ -118,7 +138,13 @@ QTreeWidgetItem* SessionBrowser::addTake(QTreeWidgetItem* parent, const TakeRow&
   if (!row.details.empty()) tip += QStringLiteral("<br>") + joinDetails(row.details);
   item->setToolTip(0, tip);
   item->setToolTip(1, tip);
-  if (row.status == TakeStatus::Dropped) item->setForeground(0, QBrush(Qt::gray));
+  if (row.status == TakeStatus::Dropped || row.status == TakeStatus::Excluded)
+    item->setForeground(0, QBrush(Qt::gray));
+  if (row.status == TakeStatus::Excluded) {
+    QFont font = item->font(0);
+    font.setStrikeOut(true);
+    item->setFont(0, font);
+  }
   return item;
 }
 

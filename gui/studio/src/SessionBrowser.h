@@ -1,7 +1,8 @@
 #pragma once
 // The session browser: a tree of participant > transition > take with each take's status
-// (loaded, warnings, classification disagreements, dropped) and, at the end, every file that
-// failed to load with its error.
+// (loaded, warnings, classification disagreements, dropped, excluded by the annotations) and, at
+// the end, every file that failed to load with its error. A take's context menu excludes it
+// from the analysis (with a reason) or includes it again.
 
 #include <QWidget>
 
@@ -18,7 +19,7 @@ class SessionBrowser : public QWidget {
   Q_OBJECT
  public:
   enum Kind { ParticipantItem = 1, TransitionItem, TakeItem, FailureItem, GroupItem };
-  enum Role { KindRole = Qt::UserRole + 1, OriginRole, TargetRole, TakeRole };
+  enum Role { KindRole = Qt::UserRole + 1, OriginRole, TargetRole, TakeRole, ExcludedRole };
 
   explicit SessionBrowser(QWidget* parent = nullptr);
 
@@ -39,6 +40,9 @@ class SessionBrowser : public QWidget {
   void transitionSelected(const QString& origin, const QString& target);
   /// origin/target are empty for a take outside every transition.
   void takeSelected(const QString& take, const QString& origin, const QString& target);
+  /// A take's context menu: exclude it (the window asks the reason), include it again.
+  void excludeRequested(const QString& take);
+  void includeRequested(const QString& take);
 
  private:
   void onSelectionChanged();

@@ -4,6 +4,7 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QtConcurrent>
+#include <algorithm>
 #include <exception>
 
 #include "stepgraph/io/ParseError.h"
@@ -127,6 +128,52 @@ std::shared_ptr<Session> reanalyse(const Session& loaded, const AnalysisOptions&
   return session;
 }
 
+std::shared_ptr<Session> reanalyseTakes(const Session& loaded, const AnalysisOptions& options,
+                                        const std::vector<std::string>& takeIds,
+                                        JobProgress& progress) {
+  // Without a usable analysis to build on, the whole analysis.
+  if (!loaded.analysisError.isEmpty() || loaded.result.takes.empty())
+    return reanalyse(loaded, options, progress);
+  auto session = std::make_shared<Session>();
+  session->inputs = loaded.inputs;
+  session->takes = loaded.takes;
+  session->failures = loaded.failures;
+  session->ignoredRows = loaded.ignoredRows;
+  session->roots = loaded.roots;
+  session->options = options;
+  progress.setStage(QObject::tr("Re-analysing %1 edited take(s)").arg(takeIds.size()),
+                    static_cast<int>(takeIds.size()));
+  std::vector<TakeAnalysis> takes = loaded.result.takes;
+  for (const std::string& id : takeIds) {
+    checkpoint(progress);
+    for (size_t i = 0; i < session->takes.size(); ++i) {
+      if (session->takes[i].source.id != id) continue;
+      std::vector<TakeAnalysis> copies =
+          analyzeTakeCopies(session->takes[i], static_cast<int>(i), options);
+      // The take and its mirrored copy sit together, in source order.
+      const auto first = std::find_if(takes.begin(), takes.end(), [&](const TakeAnalysis& t) {
+        return t.sourceIndex == static_cast<int>(i);
+      });
+      const auto last = std::find_if(first, takes.end(), [&](const TakeAnalysis& t) {
+        return t.sourceIndex != static_cast<int>(i);
+      });
+      const auto at = takes.erase(first, last);
+      takes.insert(at, copies.begin(), copies.end());
+    }
+    progress.advance();
+  }
+  std::vector<TakeSource> sources;
+  sources.reserve(session->takes.size());
+  for (const TakeInput& in : session->takes) sources.push_back(in.source);
+  try {
+    session->result = assembleAnalysis(std::move(takes), sources, options);
+  } catch (const std::exception& e) {
+    session->analysisError = QString::fromStdString(e.what());
+  }
+  checkpoint(progress);
+  return session;
+}
+
 // ---------------------------------------------------------------------------------------------
 
 SessionJob::SessionJob(QObject* parent) : QObject(parent), pollTimer_(new QTimer(this)) {
@@ -149,6 +196,14 @@ void SessionJob::startLoad(const QStringList& inputs, const AnalysisOptions& opt
 void SessionJob::startReanalysis(std::shared_ptr<const Session> loaded,
                                  const AnalysisOptions& options) {
   start([loaded, options](JobProgress& progress) { return reanalyse(*loaded, options, progress); });
+}
+
+void SessionJob::startTakeReanalysis(std::shared_ptr<const Session> loaded,
+                                     const AnalysisOptions& options,
+                                     std::vector<std::string> takeIds) {
+  start([loaded, options, takeIds](JobProgress& progress) {
+    return reanalyseTakes(*loaded, options, takeIds, progress);
+  });
 }
 
 void SessionJob::start(std::function<std::shared_ptr<Session>(JobProgress&)> work) {

@@ -13,6 +13,8 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <string>
+#include <vector>
 
 #include "Session.h"
 
@@ -53,6 +55,12 @@ std::shared_ptr<Session> loadAndAnalyse(const QStringList& inputs, const Analysi
 /// Re-runs only the analysis on already loaded takes (new parameters).
 std::shared_ptr<Session> reanalyse(const Session& loaded, const AnalysisOptions& options,
                                    JobProgress& progress);
+/// Re-runs the analysis of the takes `takeIds` only (their annotations changed; `options`
+/// differs from the session's in its annotations alone) and assembles the graphs anew: the
+/// same result as reanalyse(), in a fraction of the time (one take is detected again, not 88).
+std::shared_ptr<Session> reanalyseTakes(const Session& loaded, const AnalysisOptions& options,
+                                        const std::vector<std::string>& takeIds,
+                                        JobProgress& progress);
 
 class SessionJob : public QObject {
   Q_OBJECT
@@ -63,6 +71,8 @@ class SessionJob : public QObject {
   bool running() const { return static_cast<bool>(progress_); }
   void startLoad(const QStringList& inputs, const AnalysisOptions& options);
   void startReanalysis(std::shared_ptr<const Session> loaded, const AnalysisOptions& options);
+  void startTakeReanalysis(std::shared_ptr<const Session> loaded, const AnalysisOptions& options,
+                           std::vector<std::string> takeIds);
   /// Cancels the running job; emits cancelled() at once.
   void cancel();
   /// Blocks (with the event loop running) until the job finishes; for tests and --screenshot.

@@ -10,7 +10,8 @@
 
 namespace stepgraph::studio {
 
-enum class TakeStatus { Loaded, Warnings, Disagreements, Dropped, Failed };
+/// Excluded: the annotations leave the take out of every graph (the reason is its summary).
+enum class TakeStatus { Loaded, Warnings, Disagreements, Dropped, Failed, Excluded };
 const char* takeStatusName(TakeStatus status);
 
 struct TakeRow {
@@ -20,6 +21,7 @@ struct TakeRow {
   std::string summary;               ///< one line for the status column
   std::vector<std::string> details;  ///< warnings, disagreements, why dropped (tooltip)
   int stepCount = 0;
+  int editedSteps = 0;  ///< steps an annotation's contact edit changed
 };
 
 struct TransitionRow {

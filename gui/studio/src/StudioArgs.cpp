@@ -61,6 +61,12 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
       "screenshot", "Load, wait for the analysis, grab the main window to FILE.png and exit.",
       "FILE.png");
   const QCommandLineOption config("config", "Analysis config (JSON, docs/config.md).", "FILE");
+  const QCommandLineOption annotations(
+      "annotations",
+      "Annotations file (docs/annotations.md) instead of annotations.json beside the manifest.",
+      "FILE");
+  const QCommandLineOption noAnnotations("no-annotations",
+                                         "Ignore annotations.json beside the manifest.");
   const QCommandLineOption size("size", "Window size, e.g. 1280x800.", "WxH");
   const QCommandLineOption select("select", "Select a transition.", "ORIGIN>TARGET");
   const QCommandLineOption take("take", "Select a take (manifest file value).", "NAME");
@@ -78,8 +84,8 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
   const QCommandLineOption noSettings("no-settings",
                                       "Neither read nor write saved layout and settings.");
   const QCommandLineOption timeout("timeout", "Give up a --screenshot after S seconds.", "S");
-  parser.addOptions({help, version, config, screenshot, size, select, take, frame, bars, follow,
-                     synth, beside, raise, noSettings, timeout});
+  parser.addOptions({help, version, config, annotations, noAnnotations, screenshot, size, select,
+                     take, frame, bars, follow, synth, beside, raise, noSettings, timeout});
 
   auto fail = [&](const QString& message) {
     parsed.exit = true;
@@ -95,8 +101,8 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
         QStringLiteral("Usage: stepgraph-studio [options] [MANIFEST|FOLDER|FILES...]\n") +
         parser.applicationDescription() + QStringLiteral("\n\nOptions:\n");
     for (const QCommandLineOption& option :
-         {help, version, config, screenshot, size, select, take, frame, bars, follow, synth, beside,
-          raise, noSettings, timeout}) {
+         {help, version, config, annotations, noAnnotations, screenshot, size, select, take, frame,
+          bars, follow, synth, beside, raise, noSettings, timeout}) {
       QStringList names;
       for (const QString& name : option.names())
         names << (name.size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) + name;
@@ -122,6 +128,10 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
   StudioArgs& args = parsed.args;
   args.inputs = parser.positionalArguments();
   args.configPath = parser.value(config);
+  args.annotationsPath = parser.value(annotations);
+  args.noAnnotations = parser.isSet(noAnnotations);
+  if (!args.annotationsPath.isEmpty() && args.noAnnotations)
+    return fail(QStringLiteral("--annotations and --no-annotations exclude each other"));
   args.screenshotPath = parser.value(screenshot);
   if (parser.isSet(size)) {
     const QStringList wh = parser.value(size).split(QLatin1Char('x'));

@@ -19,15 +19,17 @@ struct SynthRequest {
 };
 
 struct StudioArgs {
-  QStringList inputs;        ///< manifest, folder or motion files
-  QString configPath;        ///< analysis config (JSON) applied before loading
-  QString screenshotPath;    ///< non-empty: render, grab the window, write it, exit
-  QSize windowSize;          ///< invalid: the saved or default size
-  QString select;            ///< "origin>target"
-  QString take;              ///< take id (manifest value, "#mirror" for a mirrored copy)
-  std::optional<int> frame;  ///< 3D view frame
-  QString barsMode;          ///< before | after | both
-  QString follow;            ///< on | off
+  QStringList inputs;          ///< manifest, folder or motion files
+  QString configPath;          ///< analysis config (JSON) applied before loading
+  QString annotationsPath;     ///< annotations file instead of the one beside the manifest
+  bool noAnnotations = false;  ///< no annotations, not even the file beside the manifest
+  QString screenshotPath;      ///< non-empty: render, grab the window, write it, exit
+  QSize windowSize;            ///< invalid: the saved or default size
+  QString select;              ///< "origin>target"
+  QString take;                ///< take id (manifest value, "#mirror" for a mirrored copy)
+  std::optional<int> frame;    ///< 3D view frame
+  QString barsMode;            ///< before | after | both
+  QString follow;              ///< on | off
   std::optional<SynthRequest> synth;
   bool besideNearest = false;  ///< show the nearest real take beside the synthesis
   QString raiseDock;           ///< dock to bring to the front: session|bars|band|synthesis

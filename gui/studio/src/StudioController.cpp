@@ -3,9 +3,11 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QSignalBlocker>
 #include <algorithm>
 #include <stdexcept>
 
+#include "AnnotationEditing.h"
 #include "SessionJob.h"
 #include "stepgraph/analytics/SynthesisSteps.h"
 #include "stepgraph/io/AnalysisConfig.h"
@@ -13,6 +15,7 @@
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/SynthesisReport.h"
+#include "stepgraph/pipeline/DatasetAnnotations.h"
 
 namespace stepgraph::studio {
 
@@ -37,6 +40,8 @@ StudioController::StudioController(StudioSettings& settings, QObject* parent)
   connect(job_, &SessionJob::cancelled, this, &StudioController::jobCancelled);
   connect(synthRunner_, &SynthesisRunner::finished, this, &StudioController::onSynthesisFinished);
   connect(synthRunner_, &SynthesisRunner::started, this, &StudioController::synthesisStarted);
+  annotations_ = new AnnotationsModel(this);
+  connect(annotations_, &AnnotationsModel::changed, this, &StudioController::onAnnotationsChanged);
 
   // The user's analysis options: the whole config (every option of the core's table, Table I
   // and per-take overrides), as `stepgraph analyze --print-config` would write it.
@@ -69,6 +74,7 @@ void StudioController::openInputs(const QStringList& inputs) {
   QStringList absolute;
   for (const QString& input : inputs) absolute << QFileInfo(input).absoluteFilePath();
   settings_.addRecentSession(absolute);
+  loadAnnotationsFor(absolute);
   startJob(
       tr("Loading %1...")
           .arg(absolute.size() == 1 ? absolute.front() : tr("%1 inputs").arg(absolute.size())));
@@ -77,6 +83,9 @@ void StudioController::openInputs(const QStringList& inputs) {
 
 void StudioController::reanalyse(const AnalysisOptions& options) {
   options_ = options;
+  // The annotations are the session's, whatever the options came from (a dialog, a file).
+  options_.annotations = annotations_->annotations();
+  pendingTakes_.clear();
   if (!session_) return;
   startJob(tr("Re-running the analysis..."));
   job_->startReanalysis(session_, options_);
@@ -128,6 +137,8 @@ bool StudioController::waitForIdle(int timeoutMs) {
 
 void StudioController::onSessionLoaded(std::shared_ptr<Session> loaded) {
   const bool sameInputs = session_ && session_->inputs == loaded->inputs;
+  sessionRerun_ = sameInputs;
+  pendingTakes_.clear();
   session_ = std::move(loaded);
   synthesis_.reset();
   options_ = session_->options;
@@ -135,6 +146,7 @@ void StudioController::onSessionLoaded(std::shared_ptr<Session> loaded) {
     settings_.setValue("analysis/config", stdToQ(io::analysisConfigToJson(options_)));
   }
   if (!session_->analysisError.isEmpty()) lastError_ = session_->analysisError;
+  emit annotationProblemsChanged();
 
   // Keep the selection across a re-run; otherwise start on the first measured transition.
   const std::optional<TakeRef> take = sameInputs ? take_ : std::nullopt;
@@ -215,6 +227,7 @@ std::optional<PlaybackContent> StudioController::takePlayback(const TakeRef& tak
                                  ? QString()
                                  : QStringLiteral("  (%1)").arg(stdToQ(analysis->participant)));
   if (!analysis->failed) {
+    content.track = contactTrackContent(*analysis);
     content.contacts = analysis->steps.contacts;
     content.steps = analysis->steps.steps;
     for (const Step& s : content.steps) content.stepActions.push_back(analysis->phaseOf(s.index));
@@ -294,15 +307,185 @@ void StudioController::exportSynthesisReport(const QString& path) const {
 
 void StudioController::exportAnalysisOutputs(const QString& dir) const {
   if (!session_) throw std::runtime_error("no session loaded");
-  // `stepgraph analyze` writes nothing when the analysis itself fails.
+  // `stepgraph analyze` writes nothing when the analysis itself fails, or when annotations
+  // could not all be applied (the outputs would pass for corrected ones).
   if (!session_->analysisError.isEmpty())
     throw std::runtime_error("the analysis failed: " + session_->analysisError.toStdString());
+  const QStringList problems = annotationProblems();
+  if (!problems.isEmpty()) {
+    throw std::runtime_error(QStringLiteral("%1 annotation problem(s), nothing written: %2")
+                                 .arg(problems.size())
+                                 .arg(problems.join(QStringLiteral("; ")))
+                                 .toStdString());
+  }
   io::ReportContext context;
   context.input = session_->inputs.join(QStringLiteral(", ")).toStdString();
   context.failures = session_->failures;
   context.ignoredRows = session_->ignoredRows;
   context.configPath = configPath_.toStdString();
   io::writeAnalysisOutputs(dir.toStdString(), session_->result, context);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Annotations
+
+void StudioController::setAnnotationsSource(const QString& path, bool none) {
+  annotationsOverride_ = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
+  noAnnotations_ = none;
+}
+
+void StudioController::loadAnnotationsFor(const QStringList& inputs) {
+  // As `stepgraph analyze`: annotations.json beside a manifest (or in a folder) opened alone.
+  QString path = annotationsOverride_;
+  if (path.isEmpty() && inputs.size() == 1) {
+    const QString suffix = QFileInfo(inputs.front()).suffix().toLower();
+    if (suffix != QLatin1String("bvh") && suffix != QLatin1String("amc"))
+      path = stdToQ(pipeline::annotationsBeside(inputs.front().toStdString()).string());
+  }
+  if (noAnnotations_) path.clear();
+  annotationFileProblems_.clear();
+  {
+    // A new session's analysis starts with them: no re-run of the old one.
+    const QSignalBlocker block(annotations_);
+    QStringList errors;
+    if (path.isEmpty() || !QFileInfo::exists(path) || !annotations_->load(path, errors)) {
+      for (const QString& e : errors)
+        annotationFileProblems_ << tr("%1 (the file is not applied)").arg(e);
+      annotations_->reset({}, noAnnotations_ ? QString() : path);
+    }
+  }
+  options_.annotations = annotations_->annotations();
+  emit annotationProblemsChanged();
+}
+
+void StudioController::onAnnotationsChanged(const QStringList& takeIds, bool all) {
+  options_.annotations = annotations_->annotations();
+  emit annotationProblemsChanged();
+  if (!session_) return;
+  if (all) {
+    reanalyse(options_);
+    return;
+  }
+  // Only the takes whose annotation changed are detected again (while an earlier update runs,
+  // its takes are redone too: the job it replaces started from the same session).
+  for (const QString& id : takeIds) {
+    if (!pendingTakes_.contains(id)) pendingTakes_ << id;
+  }
+  std::vector<std::string> ids;
+  for (const QString& id : pendingTakes_) ids.push_back(id.toStdString());
+  startJob(tr("Re-running the analysis of %1...").arg(pendingTakes_.join(QStringLiteral(", "))));
+  job_->startTakeReanalysis(session_, options_, std::move(ids));
+}
+
+QStringList StudioController::annotationProblems() const {
+  QStringList out = annotationFileProblems_;
+  if (!session_) return out;
+  const Annotations& applied = session_->options.annotations;
+  std::vector<std::string> ids;
+  for (const TakeInput& t : session_->takes) ids.push_back(t.source.id);
+  for (const AnnotationError& e : unknownAnnotatedTakes(applied, ids, "the session"))
+    out << stdToQ(annotationErrorText(applied, e));
+  for (const AnnotationError& e : session_->result.annotationErrors)
+    out << stdToQ(annotationErrorText(applied, e));
+  return out;
+}
+
+const TakeAnalysis* StudioController::editableAnalysis(const TakeRef& take) const {
+  if (!session_ || job_->running()) return nullptr;
+  const TakeAnalysis* analysis = session_->analysis(take);
+  return analysis && !analysis->failed ? analysis : nullptr;
+}
+
+bool StudioController::editTake(const std::string& id, std::optional<TakeAnnotation> annotation,
+                                const QString& text) {
+  annotations_->setTake(id, std::move(annotation), text);
+  return true;
+}
+
+namespace {
+
+TakeAnnotation current(const AnnotationsModel& model, const std::string& id) {
+  const TakeAnnotation* a = model.take(id);
+  return a ? *a : TakeAnnotation{};
+}
+
+QString footText(const TakeAnalysis& t, Foot foot) {
+  return QString::fromLatin1(footName(annotatedFoot(t, foot)));
+}
+
+}  // namespace
+
+bool StudioController::addContact(const TakeRef& take, Foot foot, int first, int last) {
+  const TakeAnalysis* t = editableAnalysis(take);
+  if (!t || first < 0 || last >= t->frameCount) return false;
+  return editTake(take.id, withContactAdded(current(*annotations_, take.id), *t, foot, first, last),
+                  tr("Add %1 contact").arg(footText(*t, foot)));
+}
+
+bool StudioController::resizeContact(const TakeRef& take, Foot foot, const ContactInterval& before,
+                                     int first, int last) {
+  const TakeAnalysis* t = editableAnalysis(take);
+  if (!t || first < 0 || last >= t->frameCount) return false;
+  return editTake(
+      take.id, withContactResized(current(*annotations_, take.id), *t, foot, before, first, last),
+      tr("Move %1 contact").arg(footText(*t, foot)));
+}
+
+bool StudioController::removeContact(const TakeRef& take, Foot foot,
+                                     const ContactInterval& contact) {
+  const TakeAnalysis* t = editableAnalysis(take);
+  if (!t) return false;
+  return editTake(take.id, withContactRemoved(current(*annotations_, take.id), *t, foot, contact),
+                  tr("Remove %1 contact").arg(footText(*t, foot)));
+}
+
+bool StudioController::excludeTake(const std::string& id, const QString& reason) {
+  if (!session_ || !session_->input(id) || reason.trimmed().isEmpty() || job_->running())
+    return false;
+  TakeAnnotation a = current(*annotations_, id);
+  a.excludeReason = reason.trimmed().toStdString();
+  return editTake(id, a, tr("Exclude %1").arg(stdToQ(id)));
+}
+
+bool StudioController::includeTake(const std::string& id) {
+  if (!session_ || job_->running()) return false;
+  TakeAnnotation a = current(*annotations_, id);
+  if (!a.excludeReason) return false;
+  a.excludeReason.reset();
+  return editTake(id, a, tr("Include %1").arg(stdToQ(id)));
+}
+
+bool StudioController::saveAnnotations(const QString& path, QString& error) {
+  const QString target = path.isEmpty() ? annotations_->path() : path;
+  if (target.isEmpty()) {
+    error = tr("no file to save the annotations to");
+    return false;
+  }
+  const Annotations before = annotations_->annotations();
+  if (!annotations_->save(target, error)) return false;
+  options_.annotations = annotations_->annotations();
+  annotationFileProblems_.clear();
+  emit annotationProblemsChanged();
+  // The analysis recorded them under their old name (the provenance, the report): assemble it
+  // again under the file's (no take changes, so nothing is detected again).
+  if (session_ && (before.source != options_.annotations.source ||
+                   before.sha256 != options_.annotations.sha256)) {
+    startJob(tr("Recording the saved annotations..."));
+    job_->startTakeReanalysis(session_, options_, {});
+  }
+  return true;
+}
+
+bool StudioController::reloadAnnotations(QStringList& errors) {
+  const QString path = annotations_->path();
+  if (path.isEmpty() || !QFileInfo::exists(path)) {
+    errors << tr("no annotations file to reload");
+    return false;
+  }
+  if (!annotations_->load(path, errors)) return false;  // changed(): the whole analysis again
+  annotationFileProblems_.clear();
+  emit annotationProblemsChanged();
+  return true;
 }
 
 }  // namespace stepgraph::studio

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "AnnotationsModel.h"
+#include "ContactTrackContent.h"
 #include "Session.h"
 #include "StudioSettings.h"
 #include "SynthesisRunner.h"
@@ -31,6 +33,7 @@ struct PlaybackContent {
   std::vector<Step> steps;
   std::vector<std::string> stepActions;  ///< per step: the phase it belongs to (may be empty)
   QString label;
+  std::optional<ContactTrackContent> track;  ///< a take's contacts for the contact track
 };
 
 class StudioController : public QObject {
@@ -64,6 +67,35 @@ class StudioController : public QObject {
   const AnalysisOptions& analysisOptions() const { return options_; }
   /// The last error of a load or analysis that produced no session.
   QString lastError() const { return lastError_; }
+  /// Whether the session last shown is a re-run of the same inputs (edits, new parameters):
+  /// the views keep what they showed.
+  bool sessionRerun() const { return sessionRerun_; }
+
+  // Annotations (docs/annotations.md) -----------------------------------------------------
+  /// The session's annotations and their undo stack. openInputs reads annotations.json beside
+  /// a manifest (or folder) opened alone; every change re-runs the analysis of the takes it
+  /// touches in the background.
+  AnnotationsModel* annotations() const { return annotations_; }
+  /// For the next openInputs: read `path` instead of the file beside the manifest, or (`none`)
+  /// no annotations at all (`--annotations FILE`, `--no-annotations`).
+  void setAnnotationsSource(const QString& path, bool none);
+  /// Everything wrong with the annotations as "file: json.path: message": the file's own
+  /// problems (then it was not applied), takes the session does not have, edits that match
+  /// nothing. Exports refuse while there are any.
+  QStringList annotationProblems() const;
+  /// Edits of a take as shown (a take or its mirrored copy; analysis frames of that copy).
+  /// False when the take is not analysed or an analysis is running (the contacts shown may be
+  /// about to change).
+  bool addContact(const TakeRef& take, Foot foot, int first, int last);
+  bool resizeContact(const TakeRef& take, Foot foot, const ContactInterval& before, int first,
+                     int last);
+  bool removeContact(const TakeRef& take, Foot foot, const ContactInterval& contact);
+  bool excludeTake(const std::string& id, const QString& reason);
+  bool includeTake(const std::string& id);
+  /// Saves the annotations (empty `path`: where they came from); false with `error`.
+  bool saveAnnotations(const QString& path, QString& error);
+  /// Reads the annotations file again, dropping unsaved edits; false with the problems.
+  bool reloadAnnotations(QStringList& errors);
 
   // Selection ----------------------------------------------------------------------------
   bool selectTransition(const QString& origin, const QString& target);
@@ -114,11 +146,19 @@ class StudioController : public QObject {
   void jobProgress(const QString& stage, int done, int total);
   void jobFailed(const QString& message);
   void jobCancelled();
+  /// annotationProblems() changed.
+  void annotationProblemsChanged();
 
  private:
   void startJob(const QString& what);
   void onSessionLoaded(std::shared_ptr<Session> session);
   void onSynthesisFinished(std::shared_ptr<const SynthesisOutcome> outcome);
+  void loadAnnotationsFor(const QStringList& inputs);
+  void onAnnotationsChanged(const QStringList& takeIds, bool all);
+  bool editTake(const std::string& id, std::optional<TakeAnnotation> annotation,
+                const QString& text);
+  /// The analysis of a take that edits may change (nullptr while a job runs or when absent).
+  const TakeAnalysis* editableAnalysis(const TakeRef& take) const;
 
   StudioSettings& settings_;
   AnalysisOptions options_;
@@ -131,6 +171,13 @@ class StudioController : public QObject {
   QString lastBvhPath_;  ///< the synthesis BVH last exported (named in the report)
   SessionJob* job_ = nullptr;
   SynthesisRunner* synthRunner_ = nullptr;
+  bool sessionRerun_ = false;
+
+  AnnotationsModel* annotations_ = nullptr;
+  QString annotationsOverride_;  ///< --annotations FILE
+  bool noAnnotations_ = false;   ///< --no-annotations
+  QStringList annotationFileProblems_;
+  QStringList pendingTakes_;  ///< takes whose annotation changed since the session was analysed
 };
 
 }  // namespace stepgraph::studio

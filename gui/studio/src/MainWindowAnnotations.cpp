@@ -1,0 +1,235 @@
+// The main window's part of the annotations (docs/annotations.md): the File and Edit menu
+// entries, the contact track's edits, excluding takes from the session tree, the unsaved-edits
+// prompt and the status line. The editing state and its undo stack are the controller's
+// (AnnotationsModel); this file only turns user input into controller calls.
+#include <QAction>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QStatusBar>
+#include <QUndoStack>
+
+#include "ContactTrack.h"
+#include "MainWindow.h"
+#include "PlaybackPanel.h"
+#include "SessionBrowser.h"
+
+namespace stepgraph::studio {
+
+void MainWindow::buildAnnotationFileActions(QMenu* file) {
+  saveAnnotations_ =
+      file->addAction(tr("Save &Annotations"), this, [this] { saveAnnotations(false); });
+  saveAnnotations_->setObjectName("saveAnnotationsAction");
+  saveAnnotations_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  saveAnnotations_->setStatusTip(
+      tr("Write the annotations (contact edits, excluded takes) to "
+         "annotations.json beside the manifest"));
+  saveAnnotationsAs_ =
+      file->addAction(tr("Save Annotations As..."), this, [this] { saveAnnotations(true); });
+  saveAnnotationsAs_->setObjectName("saveAnnotationsAsAction");
+  reloadAnnotations_ = file->addAction(tr("Reload Annotations"), this, [this] {
+    if (controller_->annotations()->modified() &&
+        QMessageBox::question(this, tr("Reload annotations"),
+                              tr("Discard the unsaved annotation edits and read %1 again?")
+                                  .arg(controller_->annotations()->path())) != QMessageBox::Yes)
+      return;
+    QStringList errors;
+    if (!controller_->reloadAnnotations(errors))
+      reportError(tr("Cannot reload the annotations"), errors.join(QLatin1Char('\n')));
+  });
+  reloadAnnotations_->setObjectName("reloadAnnotationsAction");
+}
+
+void MainWindow::buildEditMenu() {
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QUndoStack* stack = controller_->annotations()->undoStack();
+  QAction* undo = stack->createUndoAction(this, tr("&Undo"));
+  undo->setObjectName("undoAction");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = stack->createRedoAction(this, tr("&Redo"));
+  redo->setObjectName("redoAction");
+  redo->setShortcuts(
+      {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  for (QAction* a : {undo, redo}) a->setShortcutContext(Qt::WindowShortcut);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  // Plain keys like the playback's; a text field with focus keeps them.
+  addContact_ = edit->addAction(tr("&Add Contact"), this, &MainWindow::addContactFromSelection);
+  addContact_->setObjectName("addContactAction");
+  addContact_->setShortcut(QKeySequence(Qt::Key_A));
+  addContact_->setStatusTip(
+      tr("A contact on the frames selected in the contact track (drag across empty frames)"));
+  removeContact_ = edit->addAction(tr("&Remove Contact"), this, &MainWindow::removeSelectedContact);
+  removeContact_->setObjectName("removeContactAction");
+  removeContact_->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
+  removeContact_->setStatusTip(tr("Remove the contact selected in the contact track"));
+  for (QAction* a : {addContact_, removeContact_}) a->setShortcutContext(Qt::WindowShortcut);
+  edit->addSeparator();
+  excludeTake_ = edit->addAction(tr("&Exclude Take..."), this, [this] {
+    if (const std::optional<TakeRef> take = controller_->selectedTake()) excludeTakeDialog(*take);
+  });
+  excludeTake_->setObjectName("excludeTakeAction");
+  includeTake_ = edit->addAction(tr("&Include Take Again"), this, [this] {
+    if (const std::optional<TakeRef> take = controller_->selectedTake())
+      controller_->includeTake(take->id);
+  });
+  includeTake_->setObjectName("includeTakeAction");
+}
+
+void MainWindow::connectAnnotations() {
+  AnnotationsModel* model = controller_->annotations();
+  ContactTrack* track = playback_->contactTrack();
+  connect(track, &ContactTrack::contactResized, this,
+          [this](Foot foot, ContactInterval before, int first, int last) {
+            if (shownTake_ && !showingSynthesis_)
+              controller_->resizeContact(*shownTake_, foot, before, first, last);
+          });
+  connect(track, &ContactTrack::selectionChanged, this, &MainWindow::updateAnnotationActions);
+  connect(browser_, &SessionBrowser::excludeRequested, this, [this](const QString& take) {
+    excludeTakeDialog(TakeRef::fromName(take.toStdString()));
+  });
+  connect(browser_, &SessionBrowser::includeRequested, this, [this](const QString& take) {
+    controller_->includeTake(TakeRef::fromName(take.toStdString()).id);
+  });
+  connect(model, &AnnotationsModel::modifiedChanged, this, &MainWindow::showAnnotationStatus);
+  connect(model, &AnnotationsModel::changed, this, &MainWindow::showAnnotationStatus);
+  connect(controller_, &StudioController::annotationProblemsChanged, this,
+          &MainWindow::showAnnotationStatus);
+  // Edits wait while the analysis re-runs (the contacts shown are about to change).
+  connect(controller_, &StudioController::jobStarted, this, &MainWindow::updateAnnotationActions);
+  connect(controller_, &StudioController::jobFailed, this, &MainWindow::updateAnnotationActions);
+  connect(controller_, &StudioController::jobCancelled, this, &MainWindow::updateAnnotationActions);
+  annotationStatus_ = new QLabel(this);
+  annotationStatus_->setObjectName("annotationStatus");
+  statusBar()->addPermanentWidget(annotationStatus_);
+  showAnnotationStatus();
+}
+
+void MainWindow::updateAnnotationActions() {
+  if (!addContact_) return;  // during construction
+  const bool idle = !controller_->jobRunning();
+  const bool take = controller_->haveTakes() && shownTake_ && !showingSynthesis_;
+  ContactTrack* track = playback_->contactTrack();
+  track->setEditable(take && idle);
+  addContact_->setEnabled(take && idle && track->selectedRange().has_value());
+  removeContact_->setEnabled(take && idle && track->selectedContact().has_value());
+  const std::optional<TakeRef> selected = controller_->selectedTake();
+  const TakeAnnotation* note = selected ? controller_->annotations()->take(selected->id) : nullptr;
+  const bool excluded = note && note->excludeReason;
+  excludeTake_->setEnabled(selected && idle && !excluded);
+  includeTake_->setEnabled(selected && idle && excluded);
+  const bool session = controller_->haveTakes();
+  saveAnnotations_->setEnabled(session);
+  saveAnnotationsAs_->setEnabled(session);
+  reloadAnnotations_->setEnabled(session && !controller_->annotations()->path().isEmpty() &&
+                                 QFileInfo::exists(controller_->annotations()->path()));
+}
+
+void MainWindow::showAnnotationStatus() {
+  if (!annotationStatus_) return;
+  const AnnotationsModel* model = controller_->annotations();
+  const Annotations& a = model->annotations();
+  int excluded = 0, edits = 0;
+  for (const auto& kv : a.takes) {
+    excluded += kv.second.excludeReason ? 1 : 0;
+    edits += static_cast<int>(kv.second.contacts.size());
+  }
+  const QStringList problems = controller_->annotationProblems();
+  QString text;
+  if (a.active()) {
+    text = tr("annotations: %1 contact edit(s), %2 excluded").arg(edits).arg(excluded);
+    if (model->modified()) text += tr(" (unsaved)");
+  }
+  if (!problems.isEmpty())
+    text += tr("%1%2 annotation problem(s)")
+                .arg(text.isEmpty() ? QString() : QStringLiteral("; "))
+                .arg(problems.size());
+  annotationStatus_->setText(text);
+  annotationStatus_->setStyleSheet(problems.isEmpty() ? QString()
+                                                      : QStringLiteral("color: #b00020;"));
+  QString tip = model->path().isEmpty() ? tr("No annotations file")
+                                        : tr("Annotations file: %1").arg(model->path());
+  if (!problems.isEmpty()) tip += QStringLiteral("\n") + problems.join(QLatin1Char('\n'));
+  annotationStatus_->setToolTip(tip);
+  setWindowModified(model->modified());
+  updateAnnotationActions();
+}
+
+void MainWindow::addContactFromSelection() {
+  const std::optional<ContactTrack::Range> range = playback_->contactTrack()->selectedRange();
+  if (!range || !shownTake_ || showingSynthesis_) return;
+  controller_->addContact(*shownTake_, range->foot, range->first, range->last);
+}
+
+void MainWindow::removeSelectedContact() {
+  const std::optional<ContactTrack::Selected> selected =
+      playback_->contactTrack()->selectedContact();
+  if (!selected || !shownTake_ || showingSynthesis_) return;
+  controller_->removeContact(*shownTake_, selected->foot, selected->contact);
+}
+
+void MainWindow::excludeTakeDialog(const TakeRef& take) {
+  bool ok = false;
+  const QString reason =
+      QInputDialog::getText(this, tr("Exclude take"),
+                            tr("Why is %1 left out of every graph? (the report lists the reason)")
+                                .arg(QString::fromStdString(take.id)),
+                            QLineEdit::Normal, QString(), &ok);
+  if (!ok) return;
+  if (reason.trimmed().isEmpty()) {
+    reportError(tr("Take not excluded"), tr("An exclusion needs a reason."));
+    return;
+  }
+  controller_->excludeTake(take.id, reason);
+}
+
+bool MainWindow::saveAnnotations(bool askPath) {
+  QString path = controller_->annotations()->path();
+  if (askPath || path.isEmpty()) {
+    const QString suggested = path.isEmpty() ? QStringLiteral("annotations.json") : path;
+    path = QFileDialog::getSaveFileName(this, tr("Save annotations"), suggested,
+                                        tr("Annotations (*.json)"));
+    if (path.isEmpty()) return false;
+  }
+  QString error;
+  if (!controller_->saveAnnotations(path, error)) {
+    reportError(tr("Saving the annotations failed"), error);
+    return false;
+  }
+  status_->setText(tr("Wrote %1").arg(path));
+  return true;
+}
+
+bool MainWindow::confirmUnsavedAnnotations() {
+  if (!controller_->annotations()->modified()) return true;
+  QMessageBox box(QMessageBox::Warning, tr("Unsaved annotations"),
+                  tr("The annotations have edits that are not saved."),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setObjectName("unsavedAnnotationsBox");
+  box.setInformativeText(tr("Save them to %1?")
+                             .arg(controller_->annotations()->path().isEmpty()
+                                      ? tr("a file")
+                                      : controller_->annotations()->path()));
+  box.setDefaultButton(QMessageBox::Save);
+  switch (box.exec()) {
+    case QMessageBox::Save:
+      return saveAnnotations(false);
+    case QMessageBox::Discard:
+      return true;
+    default:
+      return false;
+  }
+}
+
+void MainWindow::openInputs(const QStringList& inputs) {
+  if (!confirmUnsavedAnnotations()) return;
+  controller_->openInputs(inputs);
+}
+
+}  // namespace stepgraph::studio
