@@ -40,6 +40,28 @@ foreach(fn ${STUDIO_TEST_FUNCTIONS})
     ENVIRONMENT "STEPGRAPH_SOURCE_DIR=${CMAKE_SOURCE_DIR};QT_QPA_PLATFORM=xcb")
 endforeach()
 
+# Annotation editing in the studio (drag, add, remove, exclude, undo, save, reload): its own
+# program, so that StudioTest.cpp stays the main window's.
+add_executable(stepgraph_annotations_studio_tests AnnotationsStudioTest.cpp)
+set_target_properties(stepgraph_annotations_studio_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(stepgraph_annotations_studio_tests PRIVATE stepgraph_studio Qt5::Test
+                      stepgraph_warnings)
+target_compile_definitions(stepgraph_annotations_studio_tests PRIVATE
+  STEPGRAPH_DATA_DIR="${STEPGRAPH_DATA_DIR}")
+vtk_module_autoinit(TARGETS stepgraph_annotations_studio_tests MODULES ${VTK_LIBRARIES})
+foreach(fn parsesAnnotationOptions dragMovesAContactEnd addSetsAContactOnTheSelectedRange
+           removeDeletesTheSelectedContact excludeLeavesATakeOutOfEveryGraph
+           undoAndRedoRestoreTheAnalysis saveWritesTheFileAndQuitAsksFirst
+           reloadAppliesTheSavedFile)
+  add_test(NAME studio.annotations.${fn} COMMAND stepgraph_annotations_studio_tests ${fn})
+  set_tests_properties(studio.annotations.${fn} PROPERTIES
+    LABELS "gui;studio"
+    SKIP_RETURN_CODE 77
+    TIMEOUT 240
+    RESOURCE_LOCK studio_x_focus
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endforeach()
+
 # The main window at a fixed size: walk > run selected, take 127_04 at frame 120.
 stepgraph_add_render_test(NAME studio-main
   NEEDS_DATA
