@@ -5,8 +5,9 @@
 //
 //   build-dir/bench/bench_synth [--benchmark_repetitions=5]
 // Data: the table is analysed from $STEPGRAPH_DATA (default: the configure-time
-// ../shared/mocap), written as lookup.json to a temporary folder and read back (io::readLookupTable
-// + ClipLoader).
+// ../shared/mocap), written with its clip database (lookup.json + clips.bin) to a temporary
+// folder and read back (io::readLookupTable + pipeline::openClipDatabase), every clip take
+// decoded before timing.
 
 #include <benchmark/benchmark.h>
 
@@ -19,7 +20,7 @@
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/Synthesis.h"
 #include "stepgraph/io/LookupTableJson.h"
-#include "stepgraph/pipeline/ClipLoader.h"
+#include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
 
 namespace {
@@ -36,7 +37,7 @@ struct Loaded {
   std::string source;
   fs::path tablePath;
   LookupTable table;
-  std::unique_ptr<pipeline::ClipLoader> clips;
+  std::unique_ptr<ClipProvider> clips;
 };
 
 Loaded& loaded() {
@@ -44,13 +45,17 @@ Loaded& loaded() {
     Loaded out;
     fs::path manifest = dataRoot("STEPGRAPH_DATA", STEPGRAPH_DEFAULT_MOCAP_DIR) / "MANIFEST.tsv";
     out.source = manifest.string();
-    const pipeline::DatasetLoad dataset = pipeline::loadDataset(manifest);
-    const AnalysisOptions options;
-    const AnalysisResult analysis = analyze(dataset.takes, options);
-    out.tablePath = fs::temp_directory_path() /
-                    ("stepgraph-bench-synth-" + std::to_string(::getpid())) / "lookup.json";
-    io::writeLookupTable(analysis.table, out.tablePath);
+    const pipeline::DatasetAnalysis run = [&] {
+      pipeline::DatasetAnalysis r = pipeline::analyzeDataset(manifest, AnalysisOptions{});
+      return r;
+    }();
+    const fs::path dir =
+        fs::temp_directory_path() / ("stepgraph-bench-synth-" + std::to_string(::getpid()));
+    AnalysisResult analysis = run.result;
+    pipeline::writeAnalysisOutputs(dir, analysis, run.clips, {});
+    out.tablePath = dir / "lookup.json";
     out.table = io::readLookupTable(out.tablePath);
+    out.clips = pipeline::openClipDatabase(out.tablePath, out.table);
     // A 12-step variant of walk>run: the measured graph resampled onto 12 aligned steps, so the
     // upper end of the target (12 steps) is timed on real clips.
     if (const TransitionGraph* g = out.table.findGraph("walk", "run")) {
@@ -77,8 +82,7 @@ Loaded& loaded() {
         }
       }
     }
-    out.clips = std::make_unique<pipeline::ClipLoader>(out.tablePath, out.table);
-    out.clips->preloadAll();
+    for (const StepClip& c : out.table.clips) out.clips->source(c.take);
     return out;
   }();
   return l;

@@ -18,6 +18,7 @@
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnalysisOutputs.h"
+#include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
 
 namespace stepgraph::cli {
@@ -103,7 +104,7 @@ int runAnalyze(const AnalyzeArgs& args) {
   const double totalS = secondsSince(t0);
   bar.finish();
   const pipeline::DatasetLoad& data = run.load;
-  const AnalysisResult& result = run.result;
+  AnalysisResult& result = run.result;
   for (const io::LoadFailure& f : data.failures) {
     std::cerr << "stepgraph analyze: skipped: " << f.text() << "\n";
   }
@@ -118,7 +119,7 @@ int runAnalyze(const AnalyzeArgs& args) {
   context.analysisSeconds = totalS;
   context.configPath = args.config;
   try {
-    io::writeAnalysisOutputs(args.out, result, context);
+    pipeline::writeAnalysisOutputs(args.out, result, run.clips, context);
   } catch (const std::exception& e) {
     std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what() << "\n";
     return 1;
@@ -153,14 +154,14 @@ int runAnalyze(const AnalyzeArgs& args) {
     }
     j["clips"] = result.table.clips.size();
     j["seconds"] = totalS;
-    j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "report.md"};
+    j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "report.md", "clips.bin"};
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "analysed " << analysed << " takes (" << failed << " failed, "
               << data.failures.size() << " not loaded): " << result.transitionsAnalysed
               << " transitions, " << measured << " measured graphs, " << derived
               << " derived; wrote " << args.out
-              << "/{lookup.json,steps.csv,graphs.csv,report.md}\n";
+              << "/{lookup.json,steps.csv,graphs.csv,report.md,clips.bin}\n";
   }
   if (result.transitionsAnalysed == 0) {
     std::cerr << "stepgraph analyze: no transition was analysed (takes need at least two phases, "

@@ -23,7 +23,7 @@
 #include "Commands.h"
 #include "stepgraph/analytics/SynthesisEvaluation.h"
 #include "stepgraph/io/AtomicFile.h"
-#include "stepgraph/pipeline/ClipLoader.h"
+#include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
 
 namespace stepgraph::cli {
@@ -828,15 +828,21 @@ int runEvaluate(const EvaluateArgs& args) {
   options.progress = [tty](int done, int total) {
     if (tty) std::cerr << "\revaluating: " << done << "/" << total << " captures" << std::flush;
   };
-  pipeline::DatasetClipProvider clips(dataset.takes, options.analysis);
   EvaluationResult result, withoutRestAnchors;
   try {
-    result = evaluateLeaveOneOut(dataset.takes, clips, options);
+    // One analysis of every take; the folds re-assemble it without their capture, and their
+    // syntheses read clips baked from the takes in memory (the analysis' own motions).
+    const AnalysisResult full = analyze(dataset.takes, options.analysis);
+    std::vector<TakeSource> sources;
+    for (const TakeInput& t : dataset.takes) sources.push_back(t.source);
+    const std::unique_ptr<ClipProvider> clips =
+        pipeline::memoryClipProvider(dataset.takes, full, options.analysis);
+    result = evaluateLeaveOneOut(full.takes, sources, clips.get(), options);
     EvaluationOptions plain = options;
     plain.restAnchors = false;
     plain.synthesiseMotion = false;
     plain.progress = nullptr;
-    withoutRestAnchors = evaluateLeaveOneOut(dataset.takes, clips, plain);
+    withoutRestAnchors = evaluateLeaveOneOut(full.takes, sources, nullptr, plain);
   } catch (const std::exception& e) {
     std::cerr << "\nstepgraph evaluate: " << e.what() << "\n";
     return 1;

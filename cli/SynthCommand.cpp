@@ -13,7 +13,7 @@
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/SynthesisReport.h"
-#include "stepgraph/pipeline/ClipLoader.h"
+#include "stepgraph/pipeline/ClipDatabase.h"
 
 namespace stepgraph::cli {
 
@@ -90,8 +90,9 @@ int runSynth(const SynthArgs& input) {
   options.lockFeet = !args.noFootLock;
   if (!args.skeleton.empty()) options.referenceTake = TakeRef::fromName(args.skeleton);
   try {
-    pipeline::ClipLoader clips(args.table, table);
-    const SynthesisResult result = synthesize(table, request, clips, options);
+    // The clips baked beside the table: no capture is read or analysed again.
+    const std::unique_ptr<ClipProvider> clips = pipeline::openClipDatabase(args.table, table);
+    const SynthesisResult result = synthesize(table, request, *clips, options);
     for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
     io::writeBvh(result.motion, args.out);
     if (!args.report.empty()) {

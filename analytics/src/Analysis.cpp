@@ -111,7 +111,7 @@ TakeAnalysis analyzeTake(const TakeInput& in, int index, bool mirrored,
 }
 
 std::vector<TakeAnalysis> analyzeTakeCopies(const TakeInput& in, int index,
-                                            const AnalysisOptions& options) {
+                                            const AnalysisOptions& options, Motion* preparedOut) {
   // Resample once; the mirrored copy mirrors the resampled motion (= prepareMotion(.., true)).
   std::vector<TakeAnalysis> out;
   Motion prepared;
@@ -129,6 +129,7 @@ std::vector<TakeAnalysis> analyzeTakeCopies(const TakeInput& in, int index,
       return mirrored;
     }));
   }
+  if (preparedOut && ready) *preparedOut = std::move(prepared);
   return out;
 }
 

@@ -35,8 +35,8 @@ class Compatibility {
     const auto key = std::make_pair(reference, other);
     auto it = cache_.find(key);
     if (it == cache_.end()) {
-      const Skeleton& a = provider_.source(reference).motion.skeleton();
-      const Skeleton& b = provider_.source(other).motion.skeleton();
+      const Skeleton& a = provider_.skeleton(reference);
+      const Skeleton& b = provider_.skeleton(other);
       it = cache_.emplace(key, skeletonsCompatible(a, b)).first;
     }
     return it->second;
@@ -90,6 +90,15 @@ bool climbsWithItsAction(const ClipSource& source, const StepClip& clip) {
   return true;
 }
 
+}  // namespace
+
+bool preferredBlendClip(const ClipSource& source, const StepClip& clip) {
+  return endsWithOtherFootStrike(source, clip) && travelsForward(source, clip) &&
+         climbsWithItsAction(source, clip);
+}
+
+namespace {
+
 std::vector<std::pair<int, double>> weightedClips(const PlannedStep& step) {
   std::vector<std::pair<int, double>> out;
   if (step.clips.primary >= 0) out.emplace_back(step.clips.primary, step.clips.weight);
@@ -138,11 +147,9 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
   planOptions.clipSelection.prefer = [&](const StepClip& clip) {
     signed char& cached = preferred[clipIndex(clip)];
     if (cached < 0) {
-      const ClipSource& source = clips.source(clip.take);
-      cached = endsWithOtherFootStrike(source, clip) && travelsForward(source, clip) &&
-                       climbsWithItsAction(source, clip)
-                   ? 1
-                   : 0;
+      // A clip database knows every clip's answer without decoding its take.
+      const std::optional<bool> stored = clips.storedPreference(clip);
+      cached = (stored ? *stored : preferredBlendClip(clips.source(clip.take), clip)) ? 1 : 0;
     }
     return cached == 1;
   };

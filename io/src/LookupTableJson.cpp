@@ -349,16 +349,21 @@ std::string lookupTableToJson(const LookupTable& table) {
   for (const TakeSource& t : table.provenance.takes) takes.push_back(takeSourceToJson(t));
   json parameters = json::object();
   for (const auto& kv : table.provenance.parameters) parameters[kv.first] = kv.second;
-  const json doc = {{"schema", kLookupSchema},
-                    {"analysis_frame_time_s", table.analysisFrameTimeS},
-                    {"provenance",
-                     {{"software_version", table.provenance.softwareVersion},
-                      {"created_utc", table.provenance.createdUtc},
-                      {"parameters", std::move(parameters)},
-                      {"takes", std::move(takes)}}},
-                    {"bounds", std::move(bounds)},
-                    {"graphs", std::move(graphs)},
-                    {"clips", std::move(clips)}};
+  json doc = {{"schema", kLookupSchema},
+              {"analysis_frame_time_s", table.analysisFrameTimeS},
+              {"provenance",
+               {{"software_version", table.provenance.softwareVersion},
+                {"created_utc", table.provenance.createdUtc},
+                {"parameters", std::move(parameters)},
+                {"takes", std::move(takes)}}},
+              {"bounds", std::move(bounds)},
+              {"graphs", std::move(graphs)},
+              {"clips", std::move(clips)}};
+  if (table.clipDatabase) {
+    doc["clip_database"] = {{"file", table.clipDatabase->file},
+                            {"bytes", table.clipDatabase->bytes},
+                            {"digest", table.clipDatabase->digest}};
+  }
   return doc.dump(1) + "\n";
 }
 
@@ -415,6 +420,25 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
     TakeSource src = readTakeSource(r, takes[i], p);
     if (!takeIds.insert(src.id).second) r.fail(p + ".id", "duplicate take \"" + src.id + "\"");
     t.provenance.takes.push_back(std::move(src));
+  }
+
+  if (doc.contains("clip_database")) {
+    const json& db = r.object(doc, "", "clip_database");
+    ClipDatabaseRef ref;
+    ref.file = r.string(db, "clip_database", "file", true);
+    // A file beside the table, never a path: a table must not point readers elsewhere.
+    if (ref.file.find('/') != std::string::npos || ref.file == "." || ref.file == "..")
+      r.fail("clip_database.file",
+             "expected a file name in the table's folder, found \"" + ref.file + "\"");
+    const json& bytes = r.member(db, "clip_database", "bytes");
+    if (!bytes.is_number_unsigned())
+      r.fail("clip_database.bytes", "expected a byte count, found " + Reader::typeName(bytes));
+    ref.bytes = bytes.get<std::uint64_t>();
+    ref.digest = r.string(db, "clip_database", "digest", true);
+    if (ref.digest.size() != 16 ||
+        ref.digest.find_first_not_of("0123456789abcdef") != std::string::npos)
+      r.fail("clip_database.digest", "expected 16 hex digits, found \"" + ref.digest + "\"");
+    t.clipDatabase = std::move(ref);
   }
 
   const json& bounds = r.object(doc, "", "bounds");

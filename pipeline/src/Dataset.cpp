@@ -12,6 +12,7 @@
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/ParseError.h"
 #include "stepgraph/io/TakeLoad.h"
+#include "stepgraph/pipeline/ClipDatabase.h"
 
 namespace stepgraph::pipeline {
 
@@ -162,19 +163,29 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
   const std::vector<int> order = largestFirst(jobs);
   std::vector<std::vector<TakeAnalysis>> analysed(jobs.size());
   std::vector<std::optional<TakeSource>> sources(jobs.size());
+  std::vector<std::optional<BakedTake>> baked(jobs.size());
   std::vector<std::optional<LoadFailure>> failed(jobs.size());
   std::mutex progressMutex;
   int done = 0;
   const int total = static_cast<int>(jobs.size());
-  // One task per take: load it, analyse it and its mirrored copy, and drop the motion (memory
-  // stays flat however many takes there are; loading and detection share the cores).
+  // One task per take: load it, analyse it and its mirrored copy, and drop the loaded motion
+  // (loading and detection share the cores). Only the prepared motion stays, baked with the
+  // copies' contacts for the clip database, and only until the clips are known.
   parallelFor(total, options.threads > 0 ? options.threads : analysis.threads, [&](int k) {
     const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
     const Job& j = jobs[i];
     try {
       TakeInput in = io::loadTake(j.source);
       in.manifestLine = j.line;
-      analysed[i] = analyzeTakeCopies(in, 0, analysis);
+      Motion prepared;
+      analysed[i] = analyzeTakeCopies(in, 0, analysis, options.bakeClips ? &prepared : nullptr);
+      if (options.bakeClips) {
+        std::vector<const TakeAnalysis*> copies;
+        for (const TakeAnalysis& t : analysed[i]) {
+          if (!t.failed) copies.push_back(&t);
+        }
+        if (!copies.empty()) baked[i] = bakeTake(std::move(prepared), copies);
+      }
       sources[i] = std::move(in.source);
     } catch (const std::exception& e) {
       failed[i] = failureOf(j, e, out.load.manifest);
@@ -197,6 +208,16 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
   }
   out.loadedTakes = static_cast<int>(loaded.size());
   out.result = assembleAnalysis(std::move(takes), loaded, analysis);
+  // The database holds the takes the clips index, nothing more.
+  out.clips.lateralAxis = analysis.mirrorLateralAxis;
+  const std::vector<std::string> used = clipTakeIds(out.result.table);
+  for (std::optional<BakedTake>& take : baked) {
+    if (take && std::binary_search(used.begin(), used.end(), take->id))
+      out.clips.takes.push_back(std::move(*take));
+  }
+  std::sort(out.clips.takes.begin(), out.clips.takes.end(),
+            [](const BakedTake& a, const BakedTake& b) { return a.id < b.id; });
+  if (options.bakeClips) bakePreferences(out.clips, out.result.table);
   return out;
 }
 

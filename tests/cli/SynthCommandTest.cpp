@@ -11,8 +11,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include <iterator>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "TestData.h"
@@ -62,8 +63,8 @@ class SynthCommand : public ::testing::Test {
                                       ("stepgraph-synthcli-" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
     const CliRun analysed =
-        run("analyze \"" + (stepgraph::test::mocapDir() / "MANIFEST.tsv").string() +
-            "\" --out \"" + (*dir_ / "table").string() + "\"");
+        run("analyze \"" + (stepgraph::test::mocapDir() / "MANIFEST.tsv").string() + "\" --out \"" +
+            (*dir_ / "table").string() + "\"");
     tableOk_ = analysed.exitCode == 0;
     if (!tableOk_) std::fprintf(stderr, "analyze failed:\n%s\n", analysed.output.c_str());
   }
@@ -193,6 +194,58 @@ TEST_F(SynthCommand, CorruptTableIsADataError) {
                        out("w.bvh").string() + "\"");
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find(bad.string()), std::string::npos) << r.output;
+}
+
+// Synthesis reads the clip database beside the table, never the captures: a copy of some real
+// takes is analysed, the copy is moved away, and synth still writes the same motion. Without
+// its clips.bin, or with a stale one, the table is refused with how to rebuild it.
+TEST_F(SynthCommand, ReadsTheClipDatabaseNotTheTakes) {
+  const fs::path data = out("data");
+  fs::create_directories(data);
+  const fs::path mocap = stepgraph::test::mocapDir();
+  std::ofstream manifest(data / "MANIFEST.tsv");
+  manifest << "file\tactions\tparticipant\n";
+  for (const char* take : {"127_04.amc", "127_03.amc", "127_07.amc"}) {
+    fs::copy_file(mocap / "cmu_asfamc" / "127" / take, data / take);
+    manifest << take << "\t" << (std::string(take) == "127_04.amc" ? "stand>walk>run" : "walk")
+             << "\tcmu127\n";
+  }
+  fs::copy_file(mocap / "cmu_asfamc" / "127" / "127.asf", data / "127.asf");
+  manifest.close();
+  const fs::path analysed = out("analysed");
+  const CliRun a = run("analyze \"" + (data / "MANIFEST.tsv").string() + "\" --out \"" +
+                       analysed.string() + "\"");
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  ASSERT_TRUE(fs::exists(analysed / "clips.bin"));
+  const std::string request = " --from walk --to run --v-from 1.3 --v-to 3.8 --clamp -q";
+  const CliRun before = run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
+                            out("before.bvh").string() + "\"");
+  ASSERT_EQ(before.exitCode, 0) << before.output;
+
+  fs::rename(data, out("data-moved-away"));
+  const CliRun after = run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
+                           out("after.bvh").string() + "\"");
+  ASSERT_EQ(after.exitCode, 0) << after.output;
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(bytes(out("after.bvh")), bytes(out("before.bvh")));
+
+  fs::rename(analysed / "clips.bin", analysed / "clips.bin.old");
+  const CliRun missing = run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
+                             out("missing.bvh").string() + "\"");
+  EXPECT_EQ(missing.exitCode, 1) << missing.output;
+  EXPECT_NE(missing.output.find("clips.bin is missing"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("stepgraph analyze"), std::string::npos) << missing.output;
+  EXPECT_FALSE(fs::exists(out("missing.bvh")));
+
+  // Another analysis' database in its place is stale.
+  fs::copy_file(*dir_ / "table" / "clips.bin", analysed / "clips.bin");
+  const CliRun stale = run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
+                           out("stale.bvh").string() + "\"");
+  EXPECT_EQ(stale.exitCode, 1) << stale.output;
+  EXPECT_NE(stale.output.find("stale"), std::string::npos) << stale.output;
 }
 
 }  // namespace

@@ -5,15 +5,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <memory>
 
 #include "TestData.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/analytics/Synthesis.h"
-#include "stepgraph/pipeline/ClipLoader.h"
-#include "stepgraph/pipeline/Dataset.h"
+#include "stepgraph/io/ClipDatabaseFile.h"
 #include "stepgraph/io/LookupTableJson.h"
+#include "stepgraph/pipeline/ClipDatabase.h"
+#include "stepgraph/pipeline/Dataset.h"
 
 namespace stepgraph {
 namespace {
@@ -80,11 +83,11 @@ TEST(SynthesisRealData, WalkToRunFromTheRealTable) {
   const Corpus& c = corpus();
   const LookupTable& table = c.analysis.table;
   ASSERT_NE(table.findGraph("walk", "run"), nullptr) << describeTablePairs(table);
-  pipeline::DatasetClipProvider provider(c.dataset.takes, c.options);
+  const auto provider = pipeline::memoryClipProvider(c.dataset.takes, c.analysis, c.options);
   for (ProfileKind kind : {ProfileKind::Endpoint, ProfileKind::Literal, ProfileKind::Linear}) {
     SynthesisRequest r = walkToRunRequest(1.3, 3.8);
     r.profile = kind;
-    const SynthesisResult result = synthesize(table, r, provider);
+    const SynthesisResult result = synthesize(table, r, *provider);
     SCOPED_TRACE(profileKindName(kind));
     EXPECT_GE(result.steps.size(), 2u);
     expectContinuousAndPlanted(result);
@@ -100,7 +103,7 @@ TEST(SynthesisRealData, WalkToRunFromTheRealTable) {
 TEST(SynthesisRealData, EveryMeasuredTransitionSynthesises) {
   STEPGRAPH_REQUIRE_MOCAP();
   const Corpus& c = corpus();
-  pipeline::DatasetClipProvider provider(c.dataset.takes, c.options);
+  const auto provider = pipeline::memoryClipProvider(c.dataset.takes, c.analysis, c.options);
   int done = 0;
   for (const auto& [pair, graph] : c.analysis.table.graphs) {
     if (graph.derived || graph.points.size() < 2) continue;
@@ -111,7 +114,7 @@ TEST(SynthesisRealData, EveryMeasuredTransitionSynthesises) {
     r.vToMps = graph.points.back().meanMps;
     r.clamp = true;
     SCOPED_TRACE(pair.first + ">" + pair.second);
-    const SynthesisResult result = synthesize(c.analysis.table, r, provider);
+    const SynthesisResult result = synthesize(c.analysis.table, r, *provider);
     EXPECT_TRUE(result.metrics.finite);
     EXPECT_EQ(result.seamFrames.size() + 1, result.steps.size());
     ++done;
@@ -146,7 +149,7 @@ void expectStanding(const SynthesisResult& r, bool atStart) {
 TEST(SynthesisRealData, StopsEndAndStartsBeginStanding) {
   STEPGRAPH_REQUIRE_MOCAP();
   const Corpus& c = corpus();
-  pipeline::DatasetClipProvider provider(c.dataset.takes, c.options);
+  const auto provider = pipeline::memoryClipProvider(c.dataset.takes, c.analysis, c.options);
   struct Case {
     const char* origin;
     const char* target;
@@ -162,7 +165,7 @@ TEST(SynthesisRealData, StopsEndAndStartsBeginStanding) {
     r.target = k.target;
     r.vFromMps = k.from;
     r.vToMps = k.to;
-    const SynthesisResult result = synthesize(c.analysis.table, r, provider);
+    const SynthesisResult result = synthesize(c.analysis.table, r, *provider);
     ASSERT_GE(result.steps.size(), 2u);
     EXPECT_TRUE(result.metrics.finite);
     if (k.startStanding) {
@@ -195,14 +198,14 @@ TEST(SynthesisRealData, StairsClimbWithThePelvisAndKeepFeetOnTheTreads) {
   const Corpus& c = corpus();
   ASSERT_NE(c.analysis.table.findGraph("stairs_up", "stairs_down"), nullptr)
       << describeTablePairs(c.analysis.table);
-  pipeline::DatasetClipProvider provider(c.dataset.takes, c.options);
+  const auto provider = pipeline::memoryClipProvider(c.dataset.takes, c.analysis, c.options);
   SynthesisRequest r;
   r.origin = "stairs_up";
   r.target = "stairs_down";
   r.vFromMps = 0.34;
   r.vToMps = 0.37;
   r.clamp = true;
-  const SynthesisResult result = synthesize(c.analysis.table, r, provider);
+  const SynthesisResult result = synthesize(c.analysis.table, r, *provider);
   ASSERT_TRUE(result.metrics.finite);
   const int up = static_cast<int>(result.motion.upAxis());
   const auto pelvisHeight = [&](int frame) {
@@ -220,40 +223,126 @@ TEST(SynthesisRealData, StairsClimbWithThePelvisAndKeepFeetOnTheTreads) {
   EXPECT_LT(result.metrics.maxSlideCm, 2.0);
 }
 
-TEST(SynthesisRealData, TableOnDiskLoadsClipsAndReportsMovedTakes) {
+// Expects the synthesis from `table` and `clips` to fail with a clip-source error naming
+// every needle.
+void expectClipError(const LookupTable& table, const std::filesystem::path& tablePath,
+                     const std::vector<std::string>& needles) {
+  try {
+    const auto clips = pipeline::openClipDatabase(tablePath, table);
+    synthesize(table, walkToRunRequest(1.3, 3.8), *clips);
+    FAIL() << "expected a clip database error";
+  } catch (const SynthesisError& e) {
+    EXPECT_EQ(e.kind(), SynthesisError::Kind::ClipSource);
+    for (const std::string& needle : needles)
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST(SynthesisRealData, TheTableOnDiskReadsItsClipDatabaseExactly) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const Corpus& c = corpus();
+  const auto dir = test::tempDir() / "out";
+  AnalysisResult result = c.analysis;
+  const BakedClips baked = pipeline::bakeClips(c.dataset.takes, result, c.options);
+  pipeline::writeAnalysisOutputs(dir, result, baked, {});
+  ASSERT_TRUE(result.table.clipDatabase);
+  const auto tablePath = dir / "lookup.json";
+  const LookupTable table = io::readLookupTable(tablePath);
+  ASSERT_TRUE(table.clipDatabase);
+  EXPECT_EQ(table.clipDatabase->file, "clips.bin");
+  EXPECT_EQ(table.clipDatabase->bytes, std::filesystem::file_size(dir / "clips.bin"));
+
+  // Only the takes the clips index are baked, and the file holds exactly those.
+  const io::ClipDatabaseFile file = io::ClipDatabaseFile::open(dir / "clips.bin");
+  EXPECT_EQ(file.takeIds(), clipTakeIds(table));
+  EXPECT_LE(file.takeIds().size(), c.dataset.takes.size());
+
+  // From the file, synthesis is bit-identical to synthesis from the analysis in memory.
+  const auto fromFile = pipeline::openClipDatabase(tablePath, table);
+  const auto inMemory = pipeline::memoryClipProvider(c.dataset.takes, c.analysis, c.options);
+  const SynthesisResult a = synthesize(table, walkToRunRequest(1.3, 3.8), *fromFile);
+  const SynthesisResult b = synthesize(c.analysis.table, walkToRunRequest(1.3, 3.8), *inMemory);
+  ASSERT_EQ(a.motion.frameCount(), b.motion.frameCount());
+  EXPECT_EQ(a.referenceTake, b.referenceTake);
+  for (int f = 0; f < a.motion.frameCount(); ++f) {
+    for (int j = 0; j < a.motion.jointCount(); ++j) {
+      ASSERT_EQ(a.motion.localRotation(f, j).coeffs(), b.motion.localRotation(f, j).coeffs());
+      ASSERT_EQ(a.motion.localTranslationM(f, j), b.motion.localTranslationM(f, j));
+    }
+  }
+  EXPECT_EQ(a.leftContact, b.leftContact);
+
+  // Every copy of every baked take decodes to what the analysis prepared and detected.
+  for (const BakedTake& take : baked.takes) {
+    const BakedTake back = file.read(take.id);
+    ASSERT_EQ(back.prepared.frameCount(), take.prepared.frameCount()) << take.id;
+    EXPECT_EQ(back.prepared.skeleton().jointCount(), take.prepared.skeleton().jointCount());
+    EXPECT_EQ(back.original.left, take.original.left) << take.id;
+    EXPECT_EQ(back.original.supportHeightM, take.original.supportHeightM) << take.id;
+    ASSERT_EQ(back.mirrored.has_value(), take.mirrored.has_value()) << take.id;
+    if (back.mirrored) EXPECT_EQ(back.mirrored->right, take.mirrored->right) << take.id;
+    const int last = take.prepared.frameCount() - 1;
+    EXPECT_EQ(back.prepared.rootTranslationM(last), take.prepared.rootTranslationM(last));
+  }
+}
+
+TEST(SynthesisRealData, AMissingStaleOrDamagedClipDatabaseSaysHowToRebuildIt) {
   STEPGRAPH_REQUIRE_MOCAP();
   const Corpus& c = corpus();
   const auto dir = test::tempDir();
-  const auto tablePath = dir / "out" / "lookup.json";
-  io::writeLookupTable(c.analysis.table, tablePath);
+  AnalysisResult result = c.analysis;
+  pipeline::writeAnalysisOutputs(dir / "a", result,
+                                 pipeline::bakeClips(c.dataset.takes, result, c.options), {});
+  const auto tablePath = dir / "a" / "lookup.json";
   const LookupTable table = io::readLookupTable(tablePath);
-  pipeline::ClipLoader loader(tablePath, table);
-  const SynthesisResult fromDisk = synthesize(table, walkToRunRequest(1.3, 3.8), loader);
-  pipeline::DatasetClipProvider memory(c.dataset.takes, c.options);
-  const SynthesisResult fromMemory =
-      synthesize(c.analysis.table, walkToRunRequest(1.3, 3.8), memory);
-  ASSERT_EQ(fromDisk.motion.frameCount(), fromMemory.motion.frameCount());
-  EXPECT_EQ(fromDisk.referenceTake, fromMemory.referenceTake);
-  const auto a = computeAllPositions(fromDisk.motion);
-  const auto b = computeAllPositions(fromMemory.motion);
-  double worst = 0.0;
-  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, (a[i] - b[i]).norm());
-  EXPECT_LT(worst, 1e-9) << "the loader must reproduce the analysed motion exactly";
 
-  // The same table one folder deeper: its relative take paths now point nowhere.
-  const auto moved = dir / "elsewhere" / "deeper" / "lookup.json";
-  std::filesystem::create_directories(moved.parent_path());
-  std::filesystem::copy_file(tablePath, moved);
-  const LookupTable movedTable = io::readLookupTable(moved);
-  pipeline::ClipLoader broken(moved, movedTable);
+  // The table copied elsewhere without its clips.bin.
+  std::filesystem::create_directories(dir / "copy");
+  std::filesystem::copy_file(tablePath, dir / "copy" / "lookup.json");
+  expectClipError(table, dir / "copy" / "lookup.json",
+                  {(dir / "copy" / "clips.bin").string(), "missing", "stepgraph analyze"});
+
+  // A table that names no database (written by an older version, or in memory).
+  LookupTable bare = table;
+  bare.clipDatabase.reset();
+  expectClipError(bare, tablePath, {"names no clip database", "stepgraph analyze"});
+
+  // A clips.bin from another analysis (without mirroring: other clips, another file).
+  AnalysisOptions noMirror = c.options;
+  noMirror.mirror = false;
+  AnalysisResult other = analyze(c.dataset.takes, noMirror);
+  pipeline::writeAnalysisOutputs(dir / "b", other,
+                                 pipeline::bakeClips(c.dataset.takes, other, noMirror), {});
+  std::filesystem::copy_file(dir / "b" / "clips.bin", dir / "copy" / "clips.bin");
+  expectClipError(table, dir / "copy" / "lookup.json", {"stale", "stepgraph analyze"});
+  // ... and the table edited to name it: its clips are not the database's.
+  LookupTable renamed = table;
+  renamed.clipDatabase = other.table.clipDatabase;
+  expectClipError(renamed, dir / "copy" / "lookup.json", {"holds other clips", "stale"});
+
+  // A damaged block is found when the take is read, and named.
+  std::filesystem::copy_file(tablePath.parent_path() / "clips.bin", dir / "damaged.bin");
+  {
+    const io::ClipDatabaseFile file = io::ClipDatabaseFile::open(dir / "damaged.bin");
+    (void)file;
+  }
+  std::string bytes;
+  {
+    std::ifstream in(dir / "damaged.bin", std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x5a);
+  {
+    std::ofstream out(dir / "damaged.bin", std::ios::binary | std::ios::trunc);
+    out << bytes;
+  }
   try {
-    synthesize(movedTable, walkToRunRequest(1.3, 3.8), broken);
-    FAIL() << "expected a moved-take error";
-  } catch (const SynthesisError& e) {
-    EXPECT_EQ(e.kind(), SynthesisError::Kind::ClipSource);
-    const std::string what = e.what();
-    EXPECT_NE(what.find("has moved"), std::string::npos) << what;
-    EXPECT_NE(what.find(moved.string()), std::string::npos) << what;
+    const io::ClipDatabaseFile file = io::ClipDatabaseFile::open(dir / "damaged.bin");
+    for (const std::string& id : file.takeIds()) file.read(id);
+    FAIL() << "a flipped byte went unnoticed";
+  } catch (const io::ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("damaged.bin"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("stepgraph analyze"), std::string::npos) << e.what();
   }
 }
 

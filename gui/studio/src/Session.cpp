@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "stepgraph/pipeline/ClipLoader.h"
+#include "stepgraph/pipeline/ClipDatabase.h"
 
 namespace stepgraph::studio {
 
@@ -144,9 +144,9 @@ std::vector<std::pair<std::string, std::string>> Session::transitionsOf(const Ta
 
 ClipProvider& Session::clipProvider() const {
   const std::lock_guard<std::mutex> lock(cacheMutex_);
-  // The same in-memory provider the command line's evaluation uses: prepared motions and
-  // contacts exactly as the analysis made them.
-  if (!clips_) clips_ = std::make_unique<pipeline::DatasetClipProvider>(takes, options);
+  // The clip database baked from the takes in memory, as `stepgraph evaluate` reads it:
+  // prepared motions and contacts exactly as the analysis made them.
+  if (!clips_) clips_ = pipeline::memoryClipProvider(takes, result, options);
   return *clips_;
 }
 

@@ -49,7 +49,8 @@ class Session {
   /// The browser's tree (participants, transitions, takes with status, failures).
   SessionTree tree() const;
 
-  /// Synthesis reads step clips from this session's loaded takes (no reloading from disk).
+  /// Synthesis reads step clips baked from this session's loaded takes (no reloading from
+  /// disk, no re-analysis).
   /// Not thread-safe: one synthesis at a time (SynthesisRunner guarantees it).
   ClipProvider& clipProvider() const;
 

@@ -13,6 +13,7 @@
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/SynthesisReport.h"
+#include "stepgraph/pipeline/ClipDatabase.h"
 
 namespace stepgraph::studio {
 
@@ -302,7 +303,11 @@ void StudioController::exportAnalysisOutputs(const QString& dir) const {
   context.failures = session_->failures;
   context.ignoredRows = session_->ignoredRows;
   context.configPath = configPath_.toStdString();
-  io::writeAnalysisOutputs(dir.toStdString(), session_->result, context);
+  // What `stepgraph analyze` writes, the clip database included (baked from the takes here).
+  AnalysisResult result = session_->result;
+  pipeline::writeAnalysisOutputs(dir.toStdString(), result,
+                                 pipeline::bakeClips(session_->takes, result, session_->options),
+                                 context);
 }
 
 }  // namespace stepgraph::studio

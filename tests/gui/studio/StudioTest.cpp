@@ -938,7 +938,8 @@ void StudioTest::exportsAnalysisOutputsLikeTheCli() {
   QVERIFY(readAll(studioOut.filePath("graphs.csv")).startsWith("origin,target,aligned_step"));
   QVERIFY(readAll(studioOut.filePath("report.md")).startsWith("# stepgraph analysis report"));
   // No temporary file is left beside the outputs (atomic writes rename theirs).
-  QCOMPARE(studioOut.entryList(QDir::Files).size(), 4);
+  QCOMPARE(studioOut.entryList(QDir::Files),
+           QStringList({"clips.bin", "graphs.csv", "lookup.json", "report.md", "steps.csv"}));
 
   // The CSVs are byte for byte what `stepgraph analyze --out` writes for the same takes.
   const QString cliOut = dir.filePath("cli");
@@ -948,6 +949,8 @@ void StudioTest::exportsAnalysisOutputsLikeTheCli() {
   QCOMPARE(cli.exitCode(), 0);
   QCOMPARE(steps, readAll(QDir(cliOut).filePath("steps.csv")));
   QCOMPARE(readAll(studioOut.filePath("graphs.csv")), readAll(QDir(cliOut).filePath("graphs.csv")));
+  // So is the clip database the studio bakes from its takes in memory.
+  QVERIFY(readAll(studioOut.filePath("clips.bin")) == readAll(QDir(cliOut).filePath("clips.bin")));
 }
 
 void StudioTest::cancelKeepsWindowResponsive() {

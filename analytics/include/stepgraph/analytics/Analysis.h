@@ -139,9 +139,11 @@ AnalysisResult analyze(const std::vector<TakeInput>& takes, const AnalysisOption
 /// steps 1-2 and the phases of one take or its mirrored copy ...
 TakeAnalysis analyzeTake(const TakeInput& take, int sourceIndex, bool mirrored,
                          const AnalysisOptions& options);
-/// The take and, when options.mirror, its mirrored copy (resampled once for both).
+/// The take and, when options.mirror, its mirrored copy (resampled once for both). `prepared`,
+/// when given, receives the take's prepared (unmirrored) motion, e.g. for the clip database.
 std::vector<TakeAnalysis> analyzeTakeCopies(const TakeInput& take, int sourceIndex,
-                                            const AnalysisOptions& options);
+                                            const AnalysisOptions& options,
+                                            Motion* prepared = nullptr);
 /// ... then steps 3-7 over all of them. `takes[i].sourceIndex` indexes `sources`; a take's
 /// mirrored copy follows it. Takes with failed set are reported and skipped.
 AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,

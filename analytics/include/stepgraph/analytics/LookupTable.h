@@ -2,6 +2,7 @@
 // The lookup table: everything the synthesis needs, produced by the analysis. Serialised as
 // JSON by io (LookupTableJson); this header knows no file format.
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -63,6 +64,14 @@ struct Provenance {
   std::vector<TakeSource> takes;
 };
 
+/// The clip database baked beside the table (ClipDatabase.h): its file name, relative to the
+/// table's folder, and what identifies its contents.
+struct ClipDatabaseRef {
+  std::string file;         ///< "clips.bin"
+  std::uint64_t bytes = 0;  ///< the file's size
+  std::string digest;       ///< the database's own digest, 16 hex digits
+};
+
 struct LookupTable {
   static constexpr int kSchemaVersion = 2;
   double analysisFrameTimeS = 1.0 / 60.0;
@@ -70,6 +79,8 @@ struct LookupTable {
   std::map<std::string, VelocityBounds> bounds;                           ///< per action
   std::vector<StepClip> clips;
   Provenance provenance;
+  /// Absent in a table written without its clips (older versions, in-memory analyses).
+  std::optional<ClipDatabaseRef> clipDatabase;
 
   const TransitionGraph* findGraph(const std::string& origin, const std::string& target) const {
     const auto it = graphs.find({origin, target});

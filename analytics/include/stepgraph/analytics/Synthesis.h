@@ -82,6 +82,11 @@ struct SynthesisResult {
 };
 
 /// Throws SynthesisError (validation, clips, sources).
+/// Whether synthesis prefers a clip for blending: a gait step (the other foot strikes at its
+/// end, so the feet keep alternating across the seam), travelling forward (within 35 degrees of
+/// where the pelvis faces) and, for a stair action, climbing (descending) a stair.
+bool preferredBlendClip(const ClipSource& source, const StepClip& clip);
+
 SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& request,
                            ClipProvider& clips, const SynthesisOptions& options = {});
 

@@ -1,13 +1,16 @@
 #pragma once
 // Where synthesis gets the motion behind a StepClip: the prepared (resampled, mirrored) take the
-// clip's frame range indexes, with its foot contacts. io implements it on top of the motion
-// readers (io/ClipLoader.h); tests hand in constructed takes (MemoryClipProvider).
+// clip's frame range indexes, with its foot contacts. The clip database serves it
+// (ClipDatabase.h: from clips.bin or from takes in memory); tests hand in constructed takes
+// (MemoryClipProvider).
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "stepgraph/analytics/LookupTable.h"
 #include "stepgraph/analytics/Motion.h"
 #include "stepgraph/analytics/TakeRef.h"
 
@@ -36,6 +39,15 @@ class ClipProvider {
   /// lifetime. Throws SynthesisError (Kind::ClipSource) with a clear message when the take
   /// cannot be found or loaded.
   virtual const ClipSource& source(const TakeRef& take) = 0;
+  /// preferredBlendClip(source(clip.take), clip) when the provider knows it without reading
+  /// the take (a clip database stores it for every clip of its table); nullopt otherwise.
+  virtual std::optional<bool> storedPreference(const StepClip& clip) const {
+    (void)clip;
+    return std::nullopt;
+  }
+  /// The skeleton of a take's copy (= source(take).motion.skeleton()); a clip database answers
+  /// without decoding the take's frames. The reference stays valid for the provider's lifetime.
+  virtual const Skeleton& skeleton(const TakeRef& take) { return source(take).motion.skeleton(); }
 };
 
 /// In-memory provider: constructed takes for tests and for callers that already hold motions.

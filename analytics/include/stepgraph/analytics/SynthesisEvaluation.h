@@ -189,7 +189,8 @@ struct EvaluationResult {
 };
 
 /// Loads nothing: analyses `takes` once, then evaluates every fold (below). `clips` must serve
-/// every take when options.synthesiseMotion (e.g. io::DatasetClipProvider over the same takes).
+/// every take when options.synthesiseMotion (e.g. pipeline::memoryClipProvider over the same
+/// takes).
 EvaluationResult evaluateLeaveOneOut(const std::vector<TakeInput>& takes, ClipProvider& clips,
                                      const EvaluationOptions& options = {});
 

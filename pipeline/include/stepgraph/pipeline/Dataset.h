@@ -8,6 +8,7 @@
 
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/AnalysisInput.h"
+#include "stepgraph/analytics/ClipDatabase.h"
 #include "stepgraph/io/Manifest.h"
 
 namespace stepgraph::pipeline {
@@ -16,6 +17,9 @@ struct DatasetOptions {
   int threads = 0;  ///< parallel loads; 0 = hardware concurrency
   /// Called after each take (done, total), serialised, from the loading threads.
   std::function<void(int done, int total)> progress;
+  /// analyzeDataset: bake the clip database of the takes the clips index (their prepared
+  /// motions are kept until the end of the analysis for it).
+  bool bakeClips = true;
 };
 
 struct DatasetLoad {
@@ -41,6 +45,7 @@ struct DatasetAnalysis {
   DatasetLoad load;     ///< root, manifest, failures, ignored rows (no takes)
   int loadedTakes = 0;  ///< takes loaded (= result.table.provenance.takes.size())
   AnalysisResult result;
+  BakedClips clips;  ///< the clip database of result.table (empty without bakeClips)
 };
 DatasetAnalysis analyzeDataset(const std::filesystem::path& manifestOrFolder,
                                const AnalysisOptions& analysis, const DatasetOptions& options = {});

@@ -93,7 +93,9 @@ TEST(AnalyzeCli, JsonSummaryAndNoMirror) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_GT(j.at("transitions_analysed").get<int>(), 0);
   EXPECT_FALSE(j.at("graphs").empty());
-  EXPECT_EQ(j.at("outputs").size(), 4u);
+  EXPECT_EQ(j.at("outputs").size(), 5u);
+  for (const auto& name : j.at("outputs"))
+    EXPECT_TRUE(fs::exists(dir / "o" / name.get<std::string>()));
   EXPECT_EQ(readText(dir / "o" / "steps.csv").find("#mirror"), std::string::npos);
   const LookupTable table = readLookupTable(dir / "o" / "lookup.json");
   EXPECT_EQ(table.provenance.parameters.at("analysis.mirror"), "false");

@@ -1,0 +1,74 @@
+#pragma once
+// clips.bin: the clip database (analytics/ClipDatabase.h) as one binary file beside
+// lookup.json, written once by `stepgraph analyze` and memory-mapped by everything that
+// synthesises. Layout (little-endian, every array 8-byte aligned, docs/architecture.md):
+//
+//   header   magic "SGCLIPDB", format version, byte-order tag, file size, take count,
+//            mirror axis, the table digest (clipTableDigest), index offset/size/checksum
+//   blocks   one per take: motion metadata, per-joint "constant" flags, rotations
+//            and translations (a joint whose channel never changes is stored once), then
+//            the contacts of the take and of its mirrored copy; float64 throughout, so a
+//            synthesis from the file is bit-identical to one from the analysis in memory
+//   index    per take: id, block offset, size, FNV-1a checksum and skeleton (a synthesis
+//            checks the skeletons of all the takes it considers); then per clip of the
+//            table its preference (preferredBlendClip), so that a synthesis decodes only the
+//            takes it blends
+//
+// Opening checks the header and the index (cheap); a take's block is checked against its
+// checksum when it is read, so a synthesis reads and verifies only the takes it blends.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "stepgraph/analytics/ClipDatabase.h"
+#include "stepgraph/analytics/LookupTable.h"
+
+namespace stepgraph::io {
+
+inline constexpr std::uint32_t kClipDatabaseVersion = 1;
+inline constexpr const char* kClipDatabaseFileName = "clips.bin";
+
+/// Writes `clips` atomically to `path`; returns what the table records of it. `tableDigest` is
+/// clipTableDigest() of the table the clips belong to.
+ClipDatabaseRef writeClipDatabase(const std::filesystem::path& path, const BakedClips& clips,
+                                  std::uint64_t tableDigest);
+
+/// A mapped clips.bin. Every malformed byte gives a ParseError naming the file and what was
+/// expected; nothing is trusted before it is checked.
+class ClipDatabaseFile {
+ public:
+  /// Maps and checks the header and the index. Throws ParseError.
+  static ClipDatabaseFile open(const std::filesystem::path& path);
+  ClipDatabaseFile(ClipDatabaseFile&&) noexcept;
+  ClipDatabaseFile& operator=(ClipDatabaseFile&&) noexcept;
+  ~ClipDatabaseFile();
+
+  const std::filesystem::path& path() const;
+  std::uint64_t fileBytes() const;
+  /// The database's own digest (header and index): what lookup.json records.
+  std::string digest() const;
+  std::uint64_t tableDigest() const;
+  Axis lateralAxis() const;
+  /// The takes held, sorted.
+  std::vector<std::string> takeIds() const;
+  bool contains(const std::string& id) const;
+  /// A take's skeleton (from the index: no block is decoded). Throws ParseError.
+  const Skeleton& skeleton(const std::string& id) const;
+  /// The table's clip preferences, as baked.
+  std::vector<ClipPreference> preferences() const;
+  /// Decodes one take, checking its block's checksum first. Throws ParseError.
+  BakedTake read(const std::string& id) const;
+
+ private:
+  struct Impl;
+  explicit ClipDatabaseFile(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+/// 16 lower-case hex digits.
+std::string hex64(std::uint64_t value);
+
+}  // namespace stepgraph::io

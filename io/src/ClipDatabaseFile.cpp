@@ -1,0 +1,609 @@
+#include "stepgraph/io/ClipDatabaseFile.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <map>
+
+#include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/ParseError.h"
+
+namespace stepgraph::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kMagic[8] = {'S', 'G', 'C', 'L', 'I', 'P', 'D', 'B'};
+constexpr std::uint32_t kByteOrderTag = 0x01020304u;
+constexpr std::size_t kHeaderBytes = 80;
+// Bounds on what a block may declare, checked before anything is allocated: far above any
+// real capture (a 10-minute take at 60 fps has 36,000 frames), far below what would exhaust
+// memory.
+constexpr std::uint32_t kMaxFrames = 10'000'000;
+constexpr std::uint32_t kMaxJoints = 100'000;
+constexpr std::uint32_t kMaxStringBytes = 1u << 20;
+constexpr std::uint32_t kMaxListItems = 1'000'000;
+
+// --- writing ----------------------------------------------------------------------------------
+
+class ByteWriter {
+ public:
+  void u8(std::uint8_t v) { bytes_.push_back(static_cast<char>(v)); }
+  void u32(std::uint32_t v) { raw(&v, sizeof v); }
+  void i32(std::int32_t v) { raw(&v, sizeof v); }
+  void u64(std::uint64_t v) { raw(&v, sizeof v); }
+  void f64(double v) { raw(&v, sizeof v); }
+  void str(const std::string& s) {
+    u32(static_cast<std::uint32_t>(s.size()));
+    bytes_.append(s);
+  }
+  void strings(const std::vector<std::string>& list) {
+    u32(static_cast<std::uint32_t>(list.size()));
+    for (const std::string& s : list) str(s);
+  }
+  void raw(const void* data, std::size_t n) { bytes_.append(static_cast<const char*>(data), n); }
+  void align8() {
+    while (bytes_.size() % 8 != 0) bytes_.push_back('\0');
+  }
+  std::size_t size() const { return bytes_.size(); }
+  std::string& bytes() { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+void writeContacts(ByteWriter& w, const CopyContacts& c) {
+  w.u32(static_cast<std::uint32_t>(c.left.size()));
+  w.raw(c.left.data(), c.left.size());
+  w.u32(static_cast<std::uint32_t>(c.right.size()));
+  w.raw(c.right.data(), c.right.size());
+  w.align8();
+  w.u32(static_cast<std::uint32_t>(c.supportHeightM.size()));
+  w.u32(0);  // keeps the doubles aligned
+  w.raw(c.supportHeightM.data(), c.supportHeightM.size() * sizeof(double));
+  w.f64(c.floorHeightM);
+}
+
+// Whether every frame of a joint's channel equals frame 0 (then it is stored once).
+template <typename Get>
+bool constantOverFrames(int frames, Get get) {
+  for (int f = 1; f < frames; ++f) {
+    if (std::memcmp(get(f).data(), get(0).data(), sizeof(double) * get(0).size()) != 0)
+      return false;
+  }
+  return true;
+}
+
+void writeSkeleton(ByteWriter& w, const Skeleton& skeleton) {
+  w.u32(static_cast<std::uint32_t>(skeleton.jointCount()));
+  for (const Joint& j : skeleton.joints()) {
+    w.str(j.name);
+    w.i32(j.parent);
+    w.raw(j.restOffsetM.data(), 3 * sizeof(double));
+    w.u8(j.isEndSite ? 1 : 0);
+    w.u32(static_cast<std::uint32_t>(j.channels.size()));
+    for (Channel c : j.channels) w.u8(static_cast<std::uint8_t>(c));
+  }
+}
+
+// A take's block: everything but its skeleton, which the index holds (a synthesis checks the
+// skeletons of every take it considers, and decodes only the takes it blends).
+void writeTake(ByteWriter& w, const BakedTake& take) {
+  const Motion& m = take.prepared;
+  const int frames = m.frameCount(), joints = m.jointCount();
+  w.str(take.id);
+  w.f64(m.frameTimeS());
+  w.u32(static_cast<std::uint32_t>(frames));
+  w.u32(static_cast<std::uint32_t>(joints));
+  w.u8(static_cast<std::uint8_t>(m.upAxis()));
+  const MotionSource& src = m.source();
+  w.str(src.path);
+  w.str(src.format);
+  w.f64(src.unitScaleM);
+  w.str(src.unitsGuess);
+  w.i32(src.fileFrameOffset);
+  w.i32(src.fileFrameCount);
+  w.strings(src.warnings);
+  w.strings(src.notes);
+  w.u32(static_cast<std::uint32_t>(src.anomalies.size()));
+  for (const Anomaly& a : src.anomalies) {
+    w.u8(static_cast<std::uint8_t>(a.kind));
+    w.i32(a.frame);
+    w.str(a.message);
+  }
+  // Per joint: is its rotation (translation) the same in every frame? Most joints never
+  // translate, and end sites never rotate: storing those once halves the file.
+  std::vector<std::uint8_t> rotationConstant(static_cast<size_t>(joints));
+  std::vector<std::uint8_t> translationConstant(static_cast<size_t>(joints));
+  for (int j = 0; j < joints; ++j) {
+    rotationConstant[static_cast<size_t>(j)] =
+        constantOverFrames(frames, [&](int f) { return m.localRotation(f, j).coeffs(); });
+    translationConstant[static_cast<size_t>(j)] =
+        constantOverFrames(frames, [&](int f) { return m.localTranslationM(f, j); });
+  }
+  w.raw(rotationConstant.data(), rotationConstant.size());
+  w.raw(translationConstant.data(), translationConstant.size());
+  w.align8();
+  for (int j = 0; j < joints; ++j) {
+    const int stored = rotationConstant[static_cast<size_t>(j)] ? std::min(frames, 1) : frames;
+    for (int f = 0; f < stored; ++f)
+      w.raw(m.localRotation(f, j).coeffs().data(), 4 * sizeof(double));
+  }
+  for (int j = 0; j < joints; ++j) {
+    const int stored = translationConstant[static_cast<size_t>(j)] ? std::min(frames, 1) : frames;
+    for (int f = 0; f < stored; ++f) w.raw(m.localTranslationM(f, j).data(), 3 * sizeof(double));
+  }
+  w.u8(take.mirrored ? 2 : 1);
+  w.align8();
+  writeContacts(w, take.original);
+  if (take.mirrored) writeContacts(w, *take.mirrored);
+}
+
+// --- reading ----------------------------------------------------------------------------------
+
+// Bounds-checked reads from a byte range; every failure names the file, the byte and what
+// was expected.
+class ByteReader {
+ public:
+  ByteReader(const unsigned char* begin, std::size_t size, std::uint64_t base, std::string file,
+             std::string what)
+      : begin_(begin), size_(size), base_(base), file_(std::move(file)), what_(std::move(what)) {}
+
+  [[noreturn]] void fail(const std::string& expected) const {
+    throw ParseError(file_, 0,
+                     what_ + ", byte " + std::to_string(base_ + pos_) + ": expected " + expected +
+                         " (the clip database is damaged: re-run `stepgraph analyze` to "
+                         "rebuild it)");
+  }
+  const unsigned char* take(std::size_t n, const char* expected) {
+    if (n > size_ - pos_) fail(std::string(expected) + ", found the end of the block");
+    const unsigned char* p = begin_ + pos_;
+    pos_ += n;
+    return p;
+  }
+  template <typename T>
+  T value(const char* expected) {
+    T v;
+    std::memcpy(&v, take(sizeof v, expected), sizeof v);
+    return v;
+  }
+  std::uint8_t u8(const char* e) { return value<std::uint8_t>(e); }
+  std::uint32_t u32(const char* e) { return value<std::uint32_t>(e); }
+  std::int32_t i32(const char* e) { return value<std::int32_t>(e); }
+  std::uint64_t u64(const char* e) { return value<std::uint64_t>(e); }
+  double f64(const char* e) { return value<double>(e); }
+  double finite(const char* e) {
+    const double v = f64(e);
+    if (!std::isfinite(v)) fail(std::string(e) + " (a finite number)");
+    return v;
+  }
+  std::uint32_t count(std::uint32_t max, const char* e) {
+    const std::uint32_t n = u32(e);
+    if (n > max) fail(std::string(e) + " of at most " + std::to_string(max));
+    return n;
+  }
+  std::string str(const char* e) {
+    const std::uint32_t n = count(kMaxStringBytes, e);
+    const unsigned char* p = take(n, e);
+    return std::string(reinterpret_cast<const char*>(p), n);
+  }
+  std::vector<std::string> strings(const char* e) {
+    std::vector<std::string> out(count(kMaxListItems, e));
+    for (std::string& s : out) s = str(e);
+    return out;
+  }
+  void align8() {
+    const std::size_t padded = (pos_ + 7) / 8 * 8;
+    take(padded - pos_, "padding");
+  }
+  std::size_t position() const { return pos_; }
+  std::size_t size() const { return size_; }
+
+ private:
+  const unsigned char* begin_;
+  std::size_t size_;
+  std::uint64_t base_;
+  std::size_t pos_ = 0;
+  std::string file_, what_;
+};
+
+CopyContacts readContacts(ByteReader& r, int frames) {
+  CopyContacts c;
+  const std::uint32_t left = r.count(kMaxFrames, "left contact frame count");
+  if (static_cast<int>(left) != frames) r.fail("one left contact flag per frame");
+  const unsigned char* l = r.take(left, "left contact flags");
+  c.left.assign(l, l + left);
+  const std::uint32_t right = r.count(kMaxFrames, "right contact frame count");
+  if (static_cast<int>(right) != frames) r.fail("one right contact flag per frame");
+  const unsigned char* rr = r.take(right, "right contact flags");
+  c.right.assign(rr, rr + right);
+  r.align8();
+  const std::uint32_t support = r.count(kMaxFrames, "support level count");
+  if (support != 0 && static_cast<int>(support) != frames)
+    r.fail("no support level or one per frame");
+  r.u32("padding");
+  c.supportHeightM.resize(support);
+  std::memcpy(c.supportHeightM.data(), r.take(support * sizeof(double), "support levels"),
+              support * sizeof(double));
+  c.floorHeightM = r.finite("floor height");
+  return c;
+}
+
+Skeleton readSkeleton(ByteReader& r) {
+  const std::uint32_t joints = r.count(kMaxJoints, "joint count");
+  if (joints == 0) r.fail("at least one joint");
+  Skeleton skeleton;
+  for (std::uint32_t j = 0; j < joints; ++j) {
+    Joint joint;
+    joint.name = r.str("joint name");
+    joint.parent = r.i32("joint parent");
+    if (joint.parent < -1 || joint.parent >= static_cast<std::int32_t>(j) ||
+        (j == 0) != (joint.parent == -1))
+      r.fail("a parent listed before its joint (the root first, with parent -1)");
+    for (int k = 0; k < 3; ++k) joint.restOffsetM[k] = r.finite("joint offset");
+    joint.isEndSite = r.u8("end-site flag") != 0;
+    const std::uint32_t channels = r.count(6, "channel count");
+    for (std::uint32_t c = 0; c < channels; ++c) {
+      const std::uint8_t ch = r.u8("channel");
+      if (ch > static_cast<std::uint8_t>(Channel::Zrotation)) r.fail("a channel 0..5");
+      joint.channels.push_back(static_cast<Channel>(ch));
+    }
+    skeleton.addJoint(std::move(joint));
+  }
+  return skeleton;
+}
+
+BakedTake readTake(ByteReader& r, Skeleton skeleton) {
+  BakedTake take;
+  take.id = r.str("take id");
+  const double frameTimeS = r.finite("frame time");
+  if (!(frameTimeS > 0.0)) r.fail("a frame time > 0");
+  const std::uint32_t frames = r.count(kMaxFrames, "frame count");
+  const std::uint32_t joints = r.count(kMaxJoints, "joint count");
+  if (joints == 0) r.fail("at least one joint");
+  const std::uint8_t up = r.u8("up axis");
+  if (up > 2) r.fail("an up axis 0, 1 or 2");
+  MotionSource src;
+  src.path = r.str("source path");
+  src.format = r.str("source format");
+  src.unitScaleM = r.finite("unit scale");
+  src.unitsGuess = r.str("units guess");
+  src.fileFrameOffset = r.i32("file frame offset");
+  src.fileFrameCount = r.i32("file frame count");
+  src.warnings = r.strings("warnings");
+  src.notes = r.strings("notes");
+  const std::uint32_t anomalies = r.count(kMaxListItems, "anomaly count");
+  for (std::uint32_t i = 0; i < anomalies; ++i) {
+    Anomaly a{Anomaly::Kind::TPoseFrame, 0, {}};
+    const std::uint8_t kind = r.u8("anomaly kind");
+    if (kind > static_cast<std::uint8_t>(Anomaly::Kind::RootTeleport)) r.fail("an anomaly kind");
+    a.kind = static_cast<Anomaly::Kind>(kind);
+    a.frame = r.i32("anomaly frame");
+    a.message = r.str("anomaly message");
+    src.anomalies.push_back(std::move(a));
+  }
+  if (static_cast<int>(joints) != skeleton.jointCount())
+    r.fail(std::to_string(skeleton.jointCount()) + " joints, as the take's skeleton in the index");
+  const unsigned char* rotationConstant = r.take(joints, "rotation flags");
+  const unsigned char* translationConstant = r.take(joints, "translation flags");
+  r.align8();
+  // Check the block holds every stored frame before allocating the motion.
+  std::uint64_t rotationValues = 0, translationValues = 0;
+  for (std::uint32_t j = 0; j < joints; ++j) {
+    rotationValues += rotationConstant[j] ? std::min<std::uint32_t>(frames, 1) : frames;
+    translationValues += translationConstant[j] ? std::min<std::uint32_t>(frames, 1) : frames;
+  }
+  const std::uint64_t needed = (rotationValues * 4 + translationValues * 3) * sizeof(double);
+  if (needed > r.size() - r.position()) r.fail("the stored frames, found a shorter block");
+
+  Motion m(std::move(skeleton), frameTimeS, static_cast<int>(frames));
+  m.setUpAxis(static_cast<Axis>(up));
+  m.source() = std::move(src);
+  const int f = static_cast<int>(frames);
+  // Each joint's values are contiguous in the block (joint-major), the motion keeps them
+  // frame-major: one bounds check per joint, then a copy per frame.
+  auto values = [&](std::size_t count, const char* what) {
+    const auto* p = reinterpret_cast<const unsigned char*>(r.take(count * sizeof(double), what));
+    for (std::size_t i = 0; i < count; ++i) {
+      double v;
+      std::memcpy(&v, p + i * sizeof(double), sizeof v);
+      if (!std::isfinite(v)) r.fail(std::string("finite ") + what + "s");
+    }
+    return p;
+  };
+  for (std::uint32_t j = 0; j < joints && f > 0; ++j) {
+    const int joint = static_cast<int>(j);
+    const std::size_t stored = rotationConstant[j] ? 1 : frames;
+    const unsigned char* p = values(stored * 4, "rotation");
+    for (int k = 0; k < f; ++k) {
+      std::memcpy(m.localRotation(k, joint).coeffs().data(),
+                  p + (rotationConstant[j] ? 0 : k) * 4 * sizeof(double), 4 * sizeof(double));
+    }
+  }
+  for (std::uint32_t j = 0; j < joints && f > 0; ++j) {
+    const int joint = static_cast<int>(j);
+    const std::size_t stored = translationConstant[j] ? 1 : frames;
+    const unsigned char* p = values(stored * 3, "translation");
+    for (int k = 0; k < f; ++k) {
+      std::memcpy(m.localTranslationM(k, joint).data(),
+                  p + (translationConstant[j] ? 0 : k) * 3 * sizeof(double), 3 * sizeof(double));
+    }
+  }
+  take.prepared = std::move(m);
+  const std::uint8_t copies = r.u8("copy count");
+  if (copies != 1 && copies != 2) r.fail("1 or 2 copies");
+  r.align8();
+  take.original = readContacts(r, f);
+  if (copies == 2) take.mirrored = readContacts(r, f);
+  if (r.position() != r.size()) r.fail("the end of the block");
+  return take;
+}
+
+struct IndexEntry {
+  std::uint64_t offset = 0, size = 0, checksum = 0;
+  Skeleton skeleton;
+};
+
+}  // namespace
+
+std::string hex64(std::uint64_t value) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(value));
+  return buf;
+}
+
+ClipDatabaseRef writeClipDatabase(const fs::path& path, const BakedClips& clips,
+                                  std::uint64_t tableDigest) {
+  const Axis lateralAxis = clips.lateralAxis;
+  std::vector<const BakedTake*> sorted;
+  for (const BakedTake& t : clips.takes) sorted.push_back(&t);
+  std::sort(sorted.begin(), sorted.end(),
+            [](const BakedTake* a, const BakedTake* b) { return a->id < b->id; });
+  ByteWriter file;
+  file.raw(std::string(kHeaderBytes, '\0').data(), kHeaderBytes);  // filled in at the end
+  std::vector<std::pair<std::string, IndexEntry>> index;
+  for (const BakedTake* take : sorted) {
+    ByteWriter block;
+    writeTake(block, *take);
+    IndexEntry e;
+    e.offset = file.size();
+    e.size = block.size();
+    e.checksum = fnv1a64(block.bytes().data(), block.size());
+    e.skeleton = take->prepared.skeleton();
+    file.raw(block.bytes().data(), block.size());
+    file.align8();
+    index.emplace_back(take->id, e);
+  }
+  ByteWriter indexBytes;
+  indexBytes.u32(static_cast<std::uint32_t>(index.size()));
+  std::map<std::string, std::uint32_t> position;
+  for (const auto& [id, e] : index) {
+    position.emplace(id, static_cast<std::uint32_t>(position.size()));
+    indexBytes.str(id);
+    indexBytes.u64(e.offset);
+    indexBytes.u64(e.size);
+    indexBytes.u64(e.checksum);
+    writeSkeleton(indexBytes, e.skeleton);
+  }
+  std::uint32_t preferences = 0;
+  for (const ClipPreference& p : clips.preferences)
+    preferences += position.count(p.take.id) ? 1 : 0;
+  indexBytes.u32(preferences);
+  for (const ClipPreference& p : clips.preferences) {
+    const auto at = position.find(p.take.id);
+    if (at == position.end()) continue;
+    indexBytes.u32(at->second);
+    indexBytes.u8(p.take.mirrored ? 1 : 0);
+    indexBytes.i32(p.startFrame);
+    indexBytes.i32(p.endFrame);
+    indexBytes.str(p.action);
+    indexBytes.u8(p.preferred ? 1 : 0);
+  }
+  const std::uint64_t indexOffset = file.size();
+  file.raw(indexBytes.bytes().data(), indexBytes.size());
+
+  ByteWriter header;
+  header.raw(kMagic, sizeof kMagic);
+  header.u32(kClipDatabaseVersion);
+  header.u32(kByteOrderTag);
+  header.u64(file.size());
+  header.u32(static_cast<std::uint32_t>(index.size()));
+  header.u32(static_cast<std::uint32_t>(lateralAxis));
+  header.u64(tableDigest);
+  header.u64(indexOffset);
+  header.u64(indexBytes.size());
+  header.u64(fnv1a64(indexBytes.bytes().data(), indexBytes.size()));
+  // The database digest covers the header so far (and so the index checksum, which covers
+  // every block's checksum).
+  header.u64(fnv1a64(header.bytes().data(), header.size()));
+  header.align8();
+  std::memcpy(file.bytes().data(), header.bytes().data(), header.size());
+  writeFileAtomic(path, file.bytes());
+
+  ClipDatabaseRef ref;
+  ref.file = path.filename().string();
+  ref.bytes = file.size();
+  std::uint64_t digest = 0;
+  std::memcpy(&digest, header.bytes().data() + header.size() - 8, sizeof digest);
+  ref.digest = hex64(digest);
+  return ref;
+}
+
+// --- the mapped file ----------------------------------------------------------------------------
+
+struct ClipDatabaseFile::Impl {
+  fs::path path;
+  const unsigned char* data = nullptr;
+  std::size_t bytes = 0;
+  std::uint64_t digest = 0, tableDigest = 0;
+  Axis lateralAxis = Axis::X;
+  std::map<std::string, IndexEntry> index;
+  std::vector<ClipPreference> preferences;
+
+  ~Impl() {
+    if (data) munmap(const_cast<unsigned char*>(data), bytes);
+  }
+  [[noreturn]] void fail(const std::string& message) const {
+    throw ParseError(path.string(), 0, message);
+  }
+};
+
+ClipDatabaseFile::ClipDatabaseFile(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ClipDatabaseFile::ClipDatabaseFile(ClipDatabaseFile&&) noexcept = default;
+ClipDatabaseFile& ClipDatabaseFile::operator=(ClipDatabaseFile&&) noexcept = default;
+ClipDatabaseFile::~ClipDatabaseFile() = default;
+
+ClipDatabaseFile ClipDatabaseFile::open(const fs::path& path) {
+  auto impl = std::make_unique<Impl>();
+  impl->path = path;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) impl->fail(std::string("cannot open the clip database: ") + std::strerror(errno));
+  struct stat st {};
+  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    impl->fail("expected a regular file (the clip database)");
+  }
+  if (st.st_size < static_cast<off_t>(kHeaderBytes)) {
+    ::close(fd);
+    impl->fail("expected a clip database of at least " + std::to_string(kHeaderBytes) +
+               " bytes, found " + std::to_string(st.st_size));
+  }
+  void* mapped = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (mapped == MAP_FAILED)
+    impl->fail(std::string("cannot map the clip database: ") + std::strerror(errno));
+  impl->data = static_cast<const unsigned char*>(mapped);
+  impl->bytes = static_cast<std::size_t>(st.st_size);
+
+  ByteReader h(impl->data, kHeaderBytes, 0, path.string(), "header");
+  if (std::memcmp(h.take(8, "magic"), kMagic, 8) != 0)
+    impl->fail("not a stepgraph clip database (expected the magic \"SGCLIPDB\")");
+  const std::uint32_t version = h.u32("version");
+  if (version != kClipDatabaseVersion) {
+    impl->fail("clip database format " + std::to_string(version) + ", expected " +
+               std::to_string(kClipDatabaseVersion) + ": re-run `stepgraph analyze` to rebuild it");
+  }
+  if (h.u32("byte-order tag") != kByteOrderTag)
+    impl->fail("written with another byte order: re-run `stepgraph analyze` on this machine");
+  const std::uint64_t fileSize = h.u64("file size");
+  if (fileSize != impl->bytes) {
+    impl->fail("the header says " + std::to_string(fileSize) + " bytes, the file has " +
+               std::to_string(impl->bytes) + " (truncated or appended to)");
+  }
+  const std::uint32_t takes = h.u32("take count");
+  const std::uint32_t axis = h.u32("mirror axis");
+  if (axis > 2) h.fail("a mirror axis 0, 1 or 2");
+  impl->lateralAxis = static_cast<Axis>(axis);
+  impl->tableDigest = h.u64("table digest");
+  const std::uint64_t indexOffset = h.u64("index offset");
+  const std::uint64_t indexSize = h.u64("index size");
+  const std::uint64_t indexChecksum = h.u64("index checksum");
+  const std::size_t digested = h.position();
+  impl->digest = h.u64("digest");
+  if (fnv1a64(impl->data, digested) != impl->digest) h.fail("a header matching its digest");
+  if (indexOffset < kHeaderBytes || indexOffset > impl->bytes ||
+      indexSize != impl->bytes - indexOffset)
+    h.fail("an index between the blocks and the end of the file");
+  if (fnv1a64(impl->data + indexOffset, indexSize) != indexChecksum)
+    h.fail("an index matching its checksum");
+
+  ByteReader r(impl->data + indexOffset, indexSize, indexOffset, path.string(), "index");
+  if (r.u32("index entry count") != takes) r.fail("as many index entries as takes");
+  std::vector<std::string> order;  // take positions, as the preferences name them
+  for (std::uint32_t i = 0; i < takes; ++i) {
+    const std::string id = r.str("take id");
+    IndexEntry e;
+    e.offset = r.u64("block offset");
+    e.size = r.u64("block size");
+    e.checksum = r.u64("block checksum");
+    e.skeleton = readSkeleton(r);
+    if (e.offset < kHeaderBytes || e.offset % 8 != 0 || e.offset > indexOffset ||
+        e.size > indexOffset - e.offset)
+      r.fail("a block inside the file, before the index");
+    if (!impl->index.emplace(id, e).second) r.fail("each take once (\"" + id + "\" twice)");
+    order.push_back(id);
+  }
+  const std::uint32_t preferences = r.count(kMaxListItems, "clip preference count");
+  impl->preferences.reserve(preferences);
+  for (std::uint32_t i = 0; i < preferences; ++i) {
+    ClipPreference p;
+    const std::uint32_t take = r.u32("take position");
+    if (take >= order.size()) r.fail("a take position below " + std::to_string(order.size()));
+    p.take.id = order[take];
+    p.take.mirrored = r.u8("mirrored flag") != 0;
+    p.startFrame = r.i32("clip start frame");
+    p.endFrame = r.i32("clip end frame");
+    p.action = r.str("clip action");
+    p.preferred = r.u8("preference") != 0;
+    impl->preferences.push_back(std::move(p));
+  }
+  if (r.position() != r.size()) r.fail("the end of the index");
+  return ClipDatabaseFile(std::move(impl));
+}
+
+const fs::path& ClipDatabaseFile::path() const {
+  return impl_->path;
+}
+
+std::uint64_t ClipDatabaseFile::fileBytes() const {
+  return impl_->bytes;
+}
+
+std::string ClipDatabaseFile::digest() const {
+  return hex64(impl_->digest);
+}
+
+std::uint64_t ClipDatabaseFile::tableDigest() const {
+  return impl_->tableDigest;
+}
+
+Axis ClipDatabaseFile::lateralAxis() const {
+  return impl_->lateralAxis;
+}
+
+std::vector<std::string> ClipDatabaseFile::takeIds() const {
+  std::vector<std::string> ids;
+  for (const auto& kv : impl_->index) ids.push_back(kv.first);
+  return ids;
+}
+
+bool ClipDatabaseFile::contains(const std::string& id) const {
+  return impl_->index.count(id) > 0;
+}
+
+const Skeleton& ClipDatabaseFile::skeleton(const std::string& id) const {
+  const auto it = impl_->index.find(id);
+  if (it == impl_->index.end()) impl_->fail("holds no take '" + id + "'");
+  return it->second.skeleton;
+}
+
+std::vector<ClipPreference> ClipDatabaseFile::preferences() const {
+  return impl_->preferences;
+}
+
+BakedTake ClipDatabaseFile::read(const std::string& id) const {
+  const auto it = impl_->index.find(id);
+  if (it == impl_->index.end()) impl_->fail("holds no take '" + id + "'");
+  const IndexEntry& e = it->second;
+  const unsigned char* block = impl_->data + e.offset;
+  if (fnv1a64(block, e.size) != e.checksum) {
+    impl_->fail("take '" + id +
+                "': its block does not match its checksum (damaged: re-run "
+                "`stepgraph analyze` to rebuild the clip database)");
+  }
+  ByteReader r(block, e.size, e.offset, impl_->path.string(), "take '" + id + "'");
+  BakedTake take = readTake(r, e.skeleton);
+  if (take.id != id) r.fail("the block of take '" + id + "', found '" + take.id + "'");
+  return take;
+}
+
+}  // namespace stepgraph::io

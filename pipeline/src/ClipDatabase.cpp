@@ -1,0 +1,157 @@
+#include "stepgraph/pipeline/ClipDatabase.h"
+
+#include <map>
+#include <set>
+
+#include "stepgraph/analytics/SynthesisRequest.h"
+#include "stepgraph/io/ClipDatabaseFile.h"
+#include "stepgraph/io/LookupTableJson.h"
+#include "stepgraph/io/ParseError.h"
+
+namespace stepgraph::pipeline {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+CopyContacts contactsOf(const TakeAnalysis& copy) {
+  const FootContacts& c = copy.steps.contacts;
+  return {c.left, c.right, c.supportHeightM, c.floorHeightM};
+}
+
+SynthesisError clipError(const std::string& message) {
+  return SynthesisError(SynthesisError::Kind::ClipSource, message);
+}
+
+const char* kRebuild = "re-run `stepgraph analyze` on the table's manifest to rebuild it";
+
+}  // namespace
+
+BakedTake bakeTake(Motion prepared, const std::vector<const TakeAnalysis*>& copies) {
+  BakedTake take;
+  take.prepared = std::move(prepared);
+  for (const TakeAnalysis* copy : copies) {
+    take.id = copy->take.id;
+    if (copy->take.mirrored) {
+      take.mirrored = contactsOf(*copy);
+    } else {
+      take.original = contactsOf(*copy);
+    }
+  }
+  return take;
+}
+
+namespace {
+
+// The analysed copies of each take, by id.
+std::map<std::string, std::vector<const TakeAnalysis*>> copiesById(const AnalysisResult& result) {
+  std::map<std::string, std::vector<const TakeAnalysis*>> out;
+  for (const TakeAnalysis& t : result.takes) {
+    if (!t.failed) out[t.take.id].push_back(&t);
+  }
+  return out;
+}
+
+BakedTake bakeFromMemory(const std::string& id, const std::vector<TakeInput>& takes,
+                         const std::map<std::string, std::vector<const TakeAnalysis*>>& copies,
+                         const AnalysisOptions& options) {
+  const TakeInput* input = nullptr;
+  for (const TakeInput& t : takes) {
+    if (t.source.id == id) input = &t;
+  }
+  const auto analysed = copies.find(id);
+  if (!input || analysed == copies.end())
+    throw clipError("take '" + id + "' is not among the analysed takes in memory");
+  return bakeTake(prepareMotion(input->motion, false, options), analysed->second);
+}
+
+}  // namespace
+
+BakedClips bakeClips(const std::vector<TakeInput>& takes, const AnalysisResult& result,
+                     const AnalysisOptions& options) {
+  const auto copies = copiesById(result);
+  BakedClips out;
+  out.lateralAxis = options.mirrorLateralAxis;
+  for (const std::string& id : clipTakeIds(result.table))
+    out.takes.push_back(bakeFromMemory(id, takes, copies, options));
+  bakePreferences(out, result.table);
+  return out;
+}
+
+std::unique_ptr<ClipProvider> memoryClipProvider(const std::vector<TakeInput>& takes,
+                                                 const AnalysisResult& result,
+                                                 const AnalysisOptions& options) {
+  return std::make_unique<BakedClipProvider>(
+      options.mirrorLateralAxis,
+      [&takes, copies = copiesById(result), options](const std::string& id) {
+        return bakeFromMemory(id, takes, copies, options);
+      });
+}
+
+std::unique_ptr<ClipProvider> openClipDatabase(const fs::path& tablePath,
+                                               const LookupTable& table) {
+  const std::string where = " (table " + tablePath.string() + ")";
+  if (!table.clipDatabase) {
+    throw clipError(
+        "the table names no clip database: it was written without its clips (by an "
+        "older stepgraph, or by hand)" +
+        where + "; " + kRebuild);
+  }
+  const fs::path path = tablePath.parent_path() / table.clipDatabase->file;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    throw clipError("the clip database " + path.string() + " is missing" + where +
+                    ": a table is read with the clips.bin written beside it; copy both, or " +
+                    kRebuild);
+  }
+  auto file = std::make_shared<io::ClipDatabaseFile>([&] {
+    try {
+      return io::ClipDatabaseFile::open(path);
+    } catch (const io::ParseError& e) {
+      throw clipError(e.what());
+    }
+  }());
+  if (file->digest() != table.clipDatabase->digest ||
+      file->fileBytes() != table.clipDatabase->bytes)
+    throw clipError("the clip database " + path.string() +
+                    " is not the one this table was "
+                    "written with (digest " +
+                    file->digest() + ", the table records " + table.clipDatabase->digest + ")" +
+                    where + ": it is stale; " + kRebuild);
+  if (file->tableDigest() != clipTableDigest(table))
+    throw clipError("the clip database " + path.string() +
+                    " holds other clips than this "
+                    "table indexes" +
+                    where + ": it is stale; " + kRebuild);
+  for (const std::string& id : clipTakeIds(table)) {
+    if (!file->contains(id))
+      throw clipError("the clip database " + path.string() + " holds no take '" + id + "'" + where +
+                      "; " + kRebuild);
+  }
+  return std::make_unique<BakedClipProvider>(
+      file->lateralAxis(),
+      [file](const std::string& id) {
+        try {
+          return file->read(id);
+        } catch (const io::ParseError& e) {
+          throw clipError(e.what());
+        }
+      },
+      file->preferences(),
+      [file](const std::string& id) {
+        try {
+          return file->skeleton(id);
+        } catch (const io::ParseError& e) {
+          throw clipError(e.what());
+        }
+      });
+}
+
+void writeAnalysisOutputs(const fs::path& dir, AnalysisResult& result, const BakedClips& clips,
+                          const io::ReportContext& context) {
+  result.table.clipDatabase =
+      io::writeClipDatabase(dir / io::kClipDatabaseFileName, clips, clipTableDigest(result.table));
+  io::writeAnalysisOutputs(dir, result, context);
+}
+
+}  // namespace stepgraph::pipeline
