@@ -22,6 +22,7 @@
 
 #include "Commands.h"
 #include "stepgraph/analytics/SynthesisEvaluation.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
@@ -41,9 +42,7 @@ struct EvaluateArgs {
 std::string fmt(double v, int decimals = 3) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   if (!std::isfinite(v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  return fixedText(v, decimals);
 }
 
 std::string percent(double fraction) {

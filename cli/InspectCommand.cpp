@@ -21,6 +21,7 @@
 #include "Commands.h"
 #include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/MotionIO.h"
 
 namespace stepgraph::cli {
@@ -229,19 +230,6 @@ FileReport inspectFile(const std::string& file, const InspectArgs& args) {
   return report;
 }
 
-std::string fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
-
-std::string general(double value) {
-  std::ostringstream s;
-  s.precision(6);
-  s << value;
-  return s.str();
-}
-
 void printHuman(const Json& r, std::ostream& out) {
   out << r["file"].get<std::string>() << "\n";
   if (r.contains("format")) {
@@ -250,12 +238,13 @@ void printHuman(const Json& r, std::ostream& out) {
     const double dt = r["frame_time_s"].get<double>();
     out << "  format      " << r["format"].get<std::string>() << "\n";
     out << "  frames      " << frames << " (file frames " << first << ".." << first + frames - 1
-        << " of " << r["file_frames"].get<int>() << "), " << general(dt) << " s per frame ("
-        << fixed(1.0 / dt, 1) << " fps), " << fixed(r["duration_s"].get<double>(), 3) << " s\n";
+        << " of " << r["file_frames"].get<int>() << "), " << generalText(dt) << " s per frame ("
+        << fixedText(1.0 / dt, 1) << " fps), " << fixedText(r["duration_s"].get<double>(), 3)
+        << " s\n";
     out << "  units       " << r["units_guess"].get<std::string>() << ": "
-        << general(r["unit_scale_m"].get<double>()) << " m per file unit; up "
-        << r["up_axis"].get<std::string>() << "; height " << fixed(r["height_m"].get<double>(), 3)
-        << " m\n";
+        << generalText(r["unit_scale_m"].get<double>()) << " m per file unit; up "
+        << r["up_axis"].get<std::string>() << "; height "
+        << fixedText(r["height_m"].get<double>(), 3) << " m\n";
     int animated = 0, sites = 0, channels = 0;
     for (const auto& j : r["joints"]) {
       sites += j["end_site"].get<bool>() ? 1 : 0;
@@ -265,8 +254,8 @@ void printHuman(const Json& r, std::ostream& out) {
     out << "  skeleton    " << r["joints"].size() << " joints (" << animated << " animated, "
         << sites << " end sites), " << channels << " channels\n";
     const auto& speed = r["root_speed_mps"];
-    out << "  root speed  mean " << fixed(speed["mean"].get<double>(), 3) << " m/s, max "
-        << fixed(speed["max"].get<double>(), 3) << " m/s (horizontal, joint "
+    out << "  root speed  mean " << fixedText(speed["mean"].get<double>(), 3) << " m/s, max "
+        << fixedText(speed["max"].get<double>(), 3) << " m/s (horizontal, joint "
         << speed["joint"].get<std::string>() << ")\n";
     if (!r["warnings"].empty()) {
       out << "  warnings\n";
@@ -298,8 +287,8 @@ void printHuman(const Json& r, std::ostream& out) {
     for (const auto& [frame, joints] : r["positions"].items()) {
       out << "  positions at file frame " << frame << " (m)\n";
       for (const auto& [name, p] : joints.items()) {
-        out << "    " << name << "  " << fixed(p[0].get<double>(), 6) << " "
-            << fixed(p[1].get<double>(), 6) << " " << fixed(p[2].get<double>(), 6) << "\n";
+        out << "    " << name << "  " << fixedText(p[0].get<double>(), 6) << " "
+            << fixedText(p[1].get<double>(), 6) << " " << fixedText(p[2].get<double>(), 6) << "\n";
       }
     }
   }

@@ -2,6 +2,7 @@
 // parsing, range checks, formatting, provenance and documentation all come from it.
 
 #include "stepgraph/analytics/AnalysisOptionTable.h"
+#include "stepgraph/analytics/Text.h"
 
 #include <charconv>
 #include <cmath>
@@ -26,12 +27,6 @@ struct Entry {
   StepGet getStep;  ///< step-detector options only
   StepSet setStep;
 };
-
-std::string numberText(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 [[noreturn]] void expected(const OptionSpec& spec, const std::string& what,
                            std::string_view value) {
@@ -115,7 +110,7 @@ Entry stepNumber(const std::string& key, const char* unit, Range range, const ch
   spec.maxOpen = range.maxOpen;
   const OptionSpec checked = spec;
   return fromStep(
-      std::move(spec), [field](const StepConfig& c) { return numberText(field(c)); },
+      std::move(spec), [field](const StepConfig& c) { return shortestText(field(c)); },
       [field, checked](StepConfig& c, std::string_view v) { field(c) = parseNumber(checked, v); });
 }
 
@@ -136,7 +131,7 @@ Entry number(const std::string& key, const char* unit, Range range, const char* 
   e.spec.minOpen = range.minOpen;
   e.spec.maxOpen = range.maxOpen;
   const OptionSpec checked = e.spec;
-  e.get = [field](const AnalysisOptions& o) { return numberText(field(o)); };
+  e.get = [field](const AnalysisOptions& o) { return shortestText(field(o)); };
   e.set = [field, checked](AnalysisOptions& o, std::string_view v) {
     field(o) = parseNumber(checked, v);
   };
@@ -437,11 +432,11 @@ std::string OptionSpec::rangeText() const {
   if (type != OptionType::Number && type != OptionType::Integer) return {};
   const bool lo = min > -1e299, hi = max < 1e299;
   if (lo && hi) {
-    return (minOpen ? "in (" : "in [") + numberText(min) + ", " + numberText(max) +
+    return (minOpen ? "in (" : "in [") + shortestText(min) + ", " + shortestText(max) +
            (maxOpen ? ")" : "]");
   }
-  if (lo) return std::string(minOpen ? "> " : ">= ") + numberText(min);
-  if (hi) return std::string(maxOpen ? "< " : "<= ") + numberText(max);
+  if (lo) return std::string(minOpen ? "> " : ">= ") + shortestText(min);
+  if (hi) return std::string(maxOpen ? "< " : "<= ") + shortestText(max);
   return {};
 }
 

@@ -1,4 +1,5 @@
 #include "stepgraph/analytics/IkLeg.h"
+#include "stepgraph/analytics/Text.h"
 
 #include <algorithm>
 #include <cctype>
@@ -9,20 +10,9 @@ namespace stepgraph {
 
 namespace {
 
-std::string lower(const std::string& s) {
-  std::string out = s;
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 // -1 unknown, 0 left, 1 right.
 int sideOf(const std::string& name) {
-  const std::string n = lower(name);
+  const std::string n = toLower(name);
   if (n.find("left") != std::string::npos) return 0;
   if (n.find("right") != std::string::npos) return 1;
   for (const char* sep : {"_", ".", " ", "-"}) {
@@ -38,7 +28,7 @@ int sideOf(const std::string& name) {
 }
 
 bool isFootName(const std::string& name) {
-  const std::string n = lower(name);
+  const std::string n = toLower(name);
   return (n.find("foot") != std::string::npos || n.find("ankle") != std::string::npos) &&
          n.find("toe") == std::string::npos && n.find("end") == std::string::npos;
 }

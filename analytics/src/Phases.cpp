@@ -1,6 +1,7 @@
 // Phase segmentation by dynamic programming over step boundaries (rules in Phases.h).
 
 #include "stepgraph/analytics/Phases.h"
+#include "stepgraph/analytics/Text.h"
 
 #include <algorithm>
 #include <cctype>
@@ -13,12 +14,6 @@
 namespace stepgraph {
 
 namespace {
-
-std::string lower(const std::string& s) {
-  std::string out = s;
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 // Typical speed of a label's phase (m/s), for the tie-break; negative = none (jumps and
 // stairs are told apart by their contact pattern and height, not by speed).
@@ -38,7 +33,7 @@ double typicalSpeedMps(ActionClass expected) {
 }
 
 bool isRestLabel(const std::string& label) {
-  const std::string l = lower(label);
+  const std::string l = toLower(label);
   return l == "stand" || l == "stop";
 }
 
@@ -54,14 +49,14 @@ bool labelMember(const std::string& label, ActionClass observed) {
 }
 
 ActionClass labelExpectedClass(const std::string& label) {
-  const std::string l = lower(label);
+  const std::string l = toLower(label);
   if (l == "stop") return ActionClass::Stand;
   if (l == "hop") return ActionClass::Jump;
   return actionClassFromName(l);
 }
 
 double labelClassCost(const std::string& label, ActionClass observed) {
-  const std::string l = lower(label);
+  const std::string l = toLower(label);
   const ActionClass expected = labelExpectedClass(label);
   if (expected == ActionClass::Unknown || observed == ActionClass::Unknown) return 0.5;
   if (observed == expected) return 0.0;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "stepgraph/analytics/Anomalies.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
@@ -14,12 +15,6 @@
 namespace stepgraph::io {
 
 namespace {
-
-std::string fixed(double v, int decimals = 2) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 // Markdown table cells must not break the table.
 std::string cell(std::string s) {
@@ -78,8 +73,8 @@ std::vector<std::string> concerns(const TakeAnalysis& t) {
   }
   if (!t.failed && t.steps.steps.empty()) out.push_back("no steps detected");
   if (!t.failed && t.steps.steps.size() >= 4 && alternationRatio(t.steps.steps) < 0.75) {
-    out.push_back("feet alternate on only " + fixed(100.0 * alternationRatio(t.steps.steps), 0) +
-                  "% of steps");
+    out.push_back("feet alternate on only " +
+                  fixedText(100.0 * alternationRatio(t.steps.steps), 0) + "% of steps");
   }
   for (const TransitionWindow& w : t.transitions) {
     if (w.empty()) {
@@ -105,18 +100,19 @@ void graphSection(std::ostringstream& md, const TransitionGraph& g) {
     for (const TakeAlignment& a : g.takes) captures.insert(a.take.id);
     md << "; " << captures.size() << " capture" << (captures.size() == 1 ? "" : "s") << " ("
        << g.takes.size() << " take" << (g.takes.size() == 1 ? "" : "s")
-       << " with mirrored copies); mean steps before/after the key " << fixed(g.meanStepsBefore)
-       << " / " << fixed(g.meanStepsAfter) << " -> kept window " << -g.stepsBefore << ".."
-       << g.stepsAfter;
+       << " with mirrored copies); mean steps before/after the key "
+       << fixedText(g.meanStepsBefore, 2) << " / " << fixedText(g.meanStepsAfter, 2)
+       << " -> kept window " << -g.stepsBefore << ".." << g.stepsAfter;
   }
   md << ".\n\n";
   md << "| aligned step | mean m/s | min m/s | max m/s | std m/s | captures | takes | mean "
         "duration s |\n"
         "|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const GraphPoint& p : g.points) {
-    md << "| " << p.alignedStep << " | " << fixed(p.meanMps) << " | " << fixed(p.minMps) << " | "
-       << fixed(p.maxMps) << " | " << fixed(p.stdMps) << " | " << p.count << " | " << p.takes
-       << " | " << fixed(p.meanDurationS, 3) << " |\n";
+    md << "| " << p.alignedStep << " | " << fixedText(p.meanMps, 2) << " | "
+       << fixedText(p.minMps, 2) << " | " << fixedText(p.maxMps, 2) << " | "
+       << fixedText(p.stdMps, 2) << " | " << p.count << " | " << p.takes << " | "
+       << fixedText(p.meanDurationS, 3) << " |\n";
   }
   md << "\n";
   if (!g.takes.empty()) {
@@ -125,9 +121,9 @@ void graphSection(std::ostringstream& md, const TransitionGraph& g) {
     for (const TakeAlignment& a : g.takes) {
       int kept = 0;
       for (const AlignedStep& s : a.steps) kept += s.kept;
-      md << "| " << cell(a.take.name()) << " | " << a.keyStepIndex << " | " << fixed(a.keySpeedMps)
-         << " | " << a.windowFirstStep << ".." << a.windowLastStep << " | " << kept << " | "
-         << a.steps.size() - static_cast<size_t>(kept) << " |\n";
+      md << "| " << cell(a.take.name()) << " | " << a.keyStepIndex << " | "
+         << fixedText(a.keySpeedMps, 2) << " | " << a.windowFirstStep << ".." << a.windowLastStep
+         << " | " << kept << " | " << a.steps.size() - static_cast<size_t>(kept) << " |\n";
     }
     md << "\n";
   }
@@ -149,8 +145,8 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
     md << "- **not analysed**: " << cell(t.error) << "\n\n";
     return;
   }
-  md << "- analysed " << t.frameCount << " frames at " << fixed(1.0 / t.frameTimeS, 1) << " fps ("
-     << fixed(t.frameCount * t.frameTimeS, 2) << " s)";
+  md << "- analysed " << t.frameCount << " frames at " << fixedText(1.0 / t.frameTimeS, 1)
+     << " fps (" << fixedText(t.frameCount * t.frameTimeS, 2) << " s)";
   for (const auto& o : t.overrides) md << "; override " << o.first << " = " << o.second;
   md << "\n";
   const FootContacts& c = t.steps.contacts;
@@ -158,15 +154,15 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
     if (f.empty()) return 0.0;
     return static_cast<double>(std::count(f.begin(), f.end(), 1)) / static_cast<double>(f.size());
   };
-  md << "- contacts: left " << c.leftIntervals.size() << " (" << fixed(100.0 * fraction(c.left), 0)
-     << "% of frames), right " << c.rightIntervals.size() << " ("
-     << fixed(100.0 * fraction(c.right), 0) << "%); floor at " << fixed(c.floorHeightM, 3)
-     << " m\n";
+  md << "- contacts: left " << c.leftIntervals.size() << " ("
+     << fixedText(100.0 * fraction(c.left), 0) << "% of frames), right " << c.rightIntervals.size()
+     << " (" << fixedText(100.0 * fraction(c.right), 0) << "%); floor at "
+     << fixedText(c.floorHeightM, 3) << " m\n";
   const auto& steps = t.steps.steps;
   int flights = 0;
   for (const Step& s : steps) flights += s.flight;
-  md << "- steps: " << steps.size() << "; cadence " << fixed(t.steps.cadenceStepsPerS)
-     << " steps/s; feet alternate on " << fixed(100.0 * alternationRatio(steps), 0)
+  md << "- steps: " << steps.size() << "; cadence " << fixedText(t.steps.cadenceStepsPerS, 2)
+     << " steps/s; feet alternate on " << fixedText(100.0 * alternationRatio(steps), 0)
      << "% of steps; " << flights << " with a flight phase\n";
   md << "- classification: " << classHistogram(steps) << "\n";
   if (!t.phases.empty()) {
@@ -185,7 +181,8 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
   if (!t.steps.rests.empty()) {
     md << "- rest:";
     for (const RestInterval& r : t.steps.rests) {
-      md << " " << fixed(r.first * t.frameTimeS) << "-" << fixed(r.last * t.frameTimeS) << " s;";
+      md << " " << fixedText(r.first * t.frameTimeS, 2) << "-"
+         << fixedText(r.last * t.frameTimeS, 2) << " s;";
     }
     md << "\n";
   }
@@ -198,7 +195,7 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
     md << "window steps " << w.firstStep << "-" << w.lastStep;
     if (w.keyStepIndex >= 0) {
       md << ", key step " << w.keyStepIndex << " ("
-         << fixed(steps[static_cast<size_t>(w.keyStepIndex)].speedMps) << " m/s)";
+         << fixedText(steps[static_cast<size_t>(w.keyStepIndex)].speedMps, 2) << " m/s)";
     }
     md << "\n";
   }
@@ -230,10 +227,10 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
           "|---:|---|---|---|---:|---:|---:|---|---|---|---|\n";
     for (const Step& s : steps) {
       md << "| " << s.index << " | " << footName(s.foot) << " | " << s.startFrame << "-"
-         << s.endFrame << " | " << fixed(s.startS) << "-" << fixed(s.endS) << " | "
-         << fixed(s.speedMps) << " | " << fixed(s.lengthM) << " | " << fixed(s.rootRiseM) << " | "
-         << (s.flight ? "yes" : "") << " | " << restName(s) << " | "
-         << actionClassName(s.actionClass) << " | " << t.phaseOf(s.index) << " |\n";
+         << s.endFrame << " | " << fixedText(s.startS, 2) << "-" << fixedText(s.endS, 2) << " | "
+         << fixedText(s.speedMps, 2) << " | " << fixedText(s.lengthM, 2) << " | "
+         << fixedText(s.rootRiseM, 2) << " | " << (s.flight ? "yes" : "") << " | " << restName(s)
+         << " | " << actionClassName(s.actionClass) << " | " << t.phaseOf(s.index) << " |\n";
     }
     md << "\n</details>\n";
   }
@@ -257,12 +254,13 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
   };
   md << "- mirror: " << param("analysis.mirror") << "; resample: " << param("analysis.resample");
   if (param("analysis.resample") == "true")
-    md << " (to " << fixed(1.0 / table.analysisFrameTimeS, 1) << " fps)";
+    md << " (to " << fixedText(1.0 / table.analysisFrameTimeS, 1) << " fps)";
   md << "; inverse graphs: " << param("analysis.inverse_mode") << "\n";
-  if (context.loadSeconds > 0.0) md << "- load time: " << fixed(context.loadSeconds, 3) << " s\n";
+  if (context.loadSeconds > 0.0)
+    md << "- load time: " << fixedText(context.loadSeconds, 3) << " s\n";
   if (context.analysisSeconds > 0.0) {
     md << "- analysis time" << (context.loadSeconds > 0.0 ? "" : " (load included)") << ": "
-       << fixed(context.analysisSeconds, 3) << " s\n";
+       << fixedText(context.analysisSeconds, 3) << " s\n";
   }
 
   int originals = 0, failed = 0, measured = 0, derived = 0;
@@ -319,8 +317,8 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
      << " of the step speeds. The rest actions (stand, stop) start at 0 m/s: rest is standing "
         "still.\n\n| action | vmin m/s | vmax m/s | steps |\n|---|---:|---:|---:|\n";
   for (const auto& kv : table.bounds) {
-    md << "| " << cell(kv.first) << " | " << fixed(kv.second.minMps) << " | "
-       << fixed(kv.second.maxMps) << " | " << kv.second.stepCount << " |\n";
+    md << "| " << cell(kv.first) << " | " << fixedText(kv.second.minMps, 2) << " | "
+       << fixedText(kv.second.maxMps, 2) << " | " << kv.second.stepCount << " |\n";
   }
   md << "\n## Transition graphs\n\n";
   if (table.graphs.empty()) md << "No transition was measured.\n\n";

@@ -28,6 +28,7 @@
 #include "TextScan.h"
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/analytics/Rotation.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/analytics/Units.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/MotionIO.h"
@@ -42,7 +43,7 @@ using detail::isEol;
 enum class Dof : unsigned char { rx, ry, rz, tx, ty, tz, l };
 
 std::optional<Dof> dofFromName(std::string_view name) {
-  const std::string n = detail::lowercase(name);
+  const std::string n = toLower(name);
   if (n == "rx") return Dof::rx;
   if (n == "ry") return Dof::ry;
   if (n == "rz") return Dof::rz;
@@ -212,7 +213,7 @@ void AsfParser::parseUnits() {
   std::vector<std::string_view> t;
   while (!nextIsKeyword()) {
     nextContentLine(line, t);
-    const std::string key = detail::lowercase(t[0]);
+    const std::string key = toLower(t[0]);
     if (t.size() < 2) fail(lines_.number(), "expected a value after '" + std::string(t[0]) + "'");
     if (key == "length") {
       asf_.lengthUnit = number(t[1], "a length unit after 'length'");
@@ -220,7 +221,7 @@ void AsfParser::parseUnits() {
         fail(lines_.number(), "expected a positive length unit, found '" + std::string(t[1]) + "'");
       }
     } else if (key == "angle") {
-      const std::string unit = detail::lowercase(t[1]);
+      const std::string unit = toLower(t[1]);
       if (unit == "deg" || unit == "degree" || unit == "degrees") {
         asf_.degrees = true;
       } else if (unit == "rad" || unit == "radian" || unit == "radians") {
@@ -238,7 +239,7 @@ void AsfParser::parseRoot() {
   std::vector<std::string_view> t;
   while (!nextIsKeyword()) {
     nextContentLine(line, t);
-    const std::string key = detail::lowercase(t[0]);
+    const std::string key = toLower(t[0]);
     if (key == "order") {
       asf_.rootOrder.clear();
       unsigned seen = 0;
@@ -273,7 +274,7 @@ void AsfParser::parseBones() {
   std::vector<std::string_view> t;
   while (!nextIsKeyword()) {
     nextContentLine(line, t);
-    if (detail::lowercase(t[0]) != "begin") {
+    if (toLower(t[0]) != "begin") {
       fail(lines_.number(),
            "expected 'begin' to start a bone in :bonedata, found '" + std::string(t[0]) + "'");
     }
@@ -285,7 +286,7 @@ void AsfParser::parseBones() {
         fail(lines_.number(), "bone starting at line " + std::to_string(bone.line) +
                                   " has no 'end': expected 'end'");
       }
-      const std::string key = detail::lowercase(t[0]);
+      const std::string key = toLower(t[0]);
       if (key == "end") {
         ended = true;
       } else if (key == "name") {
@@ -335,7 +336,7 @@ void AsfParser::parseBones() {
     } else if (bone.length > 0.0) {
       fail(bone.line, "bone '" + bone.name + "' has a zero direction: expected a non-zero vector");
     }
-    if (detail::lowercase(bone.name) == "root") {
+    if (toLower(bone.name) == "root") {
       fail(bone.line, "bone named 'root': the name is reserved for the :root section");
     }
     for (const AsfBone& other : asf_.bones) {
@@ -351,7 +352,7 @@ void AsfParser::parseBones() {
 void AsfParser::parseHierarchy() {
   std::string_view line;
   std::vector<std::string_view> t;
-  if (nextIsKeyword() || !nextContentLine(line, t) || detail::lowercase(t[0]) != "begin") {
+  if (nextIsKeyword() || !nextContentLine(line, t) || toLower(t[0]) != "begin") {
     fail(lines_.number(), "expected 'begin' after :hierarchy");
   }
   std::unordered_map<std::string_view, int> index;
@@ -361,7 +362,7 @@ void AsfParser::parseHierarchy() {
     if (nextIsKeyword() || !nextContentLine(line, t)) {
       fail(lines_.number(), "unexpected end of :hierarchy: expected 'end'");
     }
-    if (detail::lowercase(t[0]) == "end") break;
+    if (toLower(t[0]) == "end") break;
     int parent = -1;
     if (t[0] != "root") {
       const auto it = index.find(t[0]);
@@ -401,7 +402,7 @@ Asf AsfParser::parse() {
   bool sawBones = false, sawHierarchy = false, sawContent = false;
   while (nextContentLine(line, t)) {
     sawContent = true;
-    const std::string key = detail::lowercase(t[0]);
+    const std::string key = toLower(t[0]);
     if (key[0] != ':') {
       fail(lines_.number(),
            "expected a ':' keyword (:units, :root, :bonedata, :hierarchy), found '" +

@@ -7,18 +7,12 @@
 
 #include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/analytics/Units.h"
 
 namespace stepgraph::io::detail {
 
-namespace {
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
-}  // namespace
+namespace {}  // namespace
 
 UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double preferredScaleM,
                       const std::string& preferredName) {
@@ -28,8 +22,8 @@ UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double pre
     choice.name = "override";
     const double heightM = heightUnits * options.unitScaleM;
     if (heightUnits > 0.0 && (heightM < 0.5 || heightM > 3.0)) {
-      choice.warning = "unit override " + formatNumber(options.unitScaleM) +
-                       " m per unit makes the skeleton " + formatNumber(heightM) +
+      choice.warning = "unit override " + generalText(options.unitScaleM) +
+                       " m per unit makes the skeleton " + generalText(heightM) +
                        " m tall (expected a human height, 0.5-3 m)";
     }
     return choice;
@@ -52,12 +46,12 @@ UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double pre
         "skeleton has no height along the up axis; assuming metres (override with "
         "--unit-scale)";
   } else if (guess.heightM < 0.5 || guess.heightM > 3.0) {
-    choice.warning = "skeleton height " + formatNumber(heightUnits) +
+    choice.warning = "skeleton height " + generalText(heightUnits) +
                      " file units fits no known unit well; guessed " + guess.name + " (" +
-                     formatNumber(guess.heightM) + " m tall); override with --unit-scale";
+                     generalText(guess.heightM) + " m tall); override with --unit-scale";
   }
   if (preferredScaleM > 0.0) {
-    const std::string note = "the file's declared unit (" + formatNumber(preferredScaleM) +
+    const std::string note = "the file's declared unit (" + generalText(preferredScaleM) +
                              " m) gives an implausible height; using the height guess " +
                              guess.name;
     choice.warning = choice.warning.empty() ? note : note + "; " + choice.warning;
@@ -87,8 +81,8 @@ void checkMotionSize(const std::string& file, int line, long long frames, long l
   if (needed > allowed) {
     throw ParseError(file, line,
                      std::to_string(frames) + " frames of " + std::to_string(joints) +
-                         " joints would need " + formatNumber(needed / (1024.0 * 1024.0)) +
-                         " MiB for " + formatNumber(static_cast<double>(inputBytes) / 1024.0) +
+                         " joints would need " + generalText(needed / (1024.0 * 1024.0)) +
+                         " MiB for " + generalText(static_cast<double>(inputBytes) / 1024.0) +
                          " KiB of text: expected a motion whose size fits its file (are most "
                          "joints without channels?)");
   }

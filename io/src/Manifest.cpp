@@ -8,6 +8,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/ParseError.h"
 
 namespace stepgraph::io {
@@ -20,28 +21,17 @@ std::string LoadFailure::text() const {
 
 namespace {
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-
 std::vector<std::string> splitTabs(std::string_view line) {
   std::vector<std::string> cells;
   size_t start = 0;
   while (true) {
     const size_t tab = line.find('\t', start);
-    cells.emplace_back(trim(line.substr(start, tab == std::string_view::npos ? tab : tab - start)));
+    cells.emplace_back(
+        trimmed(line.substr(start, tab == std::string_view::npos ? tab : tab - start)));
     if (tab == std::string_view::npos) break;
     start = tab + 1;
   }
   return cells;
-}
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
 }
 
 // Strict numeric cells: the whole cell must be the number.
@@ -68,7 +58,7 @@ int parseIntCell(const std::string& cell, const std::string& column) {
 }  // namespace
 
 std::vector<std::string> parseActions(std::string_view cell) {
-  const std::string_view text = trim(cell);
+  const std::string_view text = trimmed(cell);
   if (text.empty()) {
     throw std::invalid_argument("empty actions (expected phases joined by '>', e.g. walk>run)");
   }
@@ -77,7 +67,7 @@ std::vector<std::string> parseActions(std::string_view cell) {
   while (true) {
     const size_t gt = text.find('>', start);
     const std::string phase =
-        lower(trim(text.substr(start, gt == std::string_view::npos ? gt : gt - start)));
+        toLower(trimmed(text.substr(start, gt == std::string_view::npos ? gt : gt - start)));
     if (phase.empty()) {
       throw std::invalid_argument("actions '" + std::string(text) +
                                   "' has an empty phase (expected phases joined by '>')");
@@ -115,7 +105,7 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
     pos = nl + 1;
     ++lineNo;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (trim(line).empty() || trim(line).front() == '#') {
+    if (trimmed(line).empty() || trimmed(line).front() == '#') {
       if (nl == text.size()) break;
       continue;
     }
@@ -124,7 +114,7 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
       haveHeader = true;
       headerCount = static_cast<int>(cells.size());
       for (int i = 0; i < headerCount; ++i) {
-        const std::string name = lower(cells[static_cast<size_t>(i)]);
+        const std::string name = toLower(cells[static_cast<size_t>(i)]);
         if (name.empty()) continue;
         if (!columns.emplace(name, i).second) {
           throw ParseError(displayName, lineNo,
@@ -156,7 +146,7 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
       ManifestRow row;
       row.line = lineNo;
       row.file = cell("file");
-      const std::string actions = lower(cell("actions"));
+      const std::string actions = toLower(cell("actions"));
       if (actions == "skeleton" || actions == "doc") {
         ++m.ignoredRows;
         if (nl == text.size()) break;

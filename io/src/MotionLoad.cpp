@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "TextScan.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/MotionIO.h"
 
 namespace stepgraph::io {
@@ -16,7 +17,7 @@ std::filesystem::path findAsfForAmc(const std::filesystem::path& amc) {
   for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end;
        it.increment(ec)) {
     const auto& path = it->path();
-    if (detail::lowercase(path.extension().string()) == ".asf" && it->is_regular_file(ec)) {
+    if (toLower(path.extension().string()) == ".asf" && it->is_regular_file(ec)) {
       candidates.push_back(path);
     }
   }
@@ -55,7 +56,7 @@ std::filesystem::path findAsfForAmc(const std::filesystem::path& amc) {
 }
 
 Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options) {
-  const std::string extension = detail::lowercase(path.extension().string());
+  const std::string extension = toLower(path.extension().string());
   if (extension == ".bvh") return readBvh(path, options);
   if (extension == ".amc") {
     const std::filesystem::path asf =

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "stepgraph/analytics/ParallelFor.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/ParseError.h"
 #include "stepgraph/io/TakeLoad.h"
@@ -24,14 +25,8 @@ using io::ParseError;
 
 namespace {
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 bool isMotionFile(const fs::path& p) {
-  const std::string ext = lower(p.extension().string());
+  const std::string ext = toLower(p.extension().string());
   return ext == ".bvh" || ext == ".amc";
 }
 
