@@ -58,10 +58,9 @@ void ChartPanel::exportFigure(const std::filesystem::path& path,
 // ---------------------------------------------------------------------------------------------
 
 StepBarsPanel::StepBarsPanel(QWidget* parent)
-    : ChartPanel(std::make_unique<views::StepBarsView>(),
-                 tr("Select a transition or a take in the session browser to see its steps."),
-                 parent) {
-  view_ = static_cast<views::StepBarsView*>(&chart());
+    : TransitionChartPanel(
+          std::make_unique<views::StepBarsView>(),
+          tr("Select a transition or a take in the session browser to see its steps."), parent) {
   auto* bar = static_cast<QHBoxLayout*>(toolbar()->layout());
   bar->addWidget(new QLabel(tr("Panels:"), toolbar()));
   panelsBox_ = new QComboBox(toolbar());
@@ -90,24 +89,6 @@ StepBarsPanel::StepBarsPanel(QWidget* parent)
 }
 
 StepBarsPanel::~StepBarsPanel() = default;
-
-void StepBarsPanel::setGraph(const TransitionGraph* graph) {
-  if (graph == nullptr) {
-    showChart(false);
-    return;
-  }
-  view_->setGraph(*graph);
-  showChart(true);
-  refresh();
-}
-
-void StepBarsPanel::setHighlightedTake(const std::string& take) {
-  if (take.empty())
-    view_->setHighlightedTake(-1);
-  else
-    view_->setHighlightedTake(take);
-  refresh();
-}
 
 void StepBarsPanel::setPanels(views::StepPanels panels) {
   views::StepBarsOptions options = view_->options();
@@ -164,7 +145,7 @@ void StepBarsPanel::fitLegend() {
 bool StepBarsPanel::eventFilter(QObject* watched, QEvent* event) {
   if (watched == host() && event->type() == QEvent::Resize) {
     fitLegend();
-    return ChartPanel::eventFilter(watched, event);
+    return TransitionChartPanel::eventFilter(watched, event);
   }
   if (watched == host() && hasGraph()) {
     switch (event->type()) {
@@ -210,15 +191,14 @@ bool StepBarsPanel::eventFilter(QObject* watched, QEvent* event) {
         break;
     }
   }
-  return ChartPanel::eventFilter(watched, event);
+  return TransitionChartPanel::eventFilter(watched, event);
 }
 
 // ---------------------------------------------------------------------------------------------
 
 VelocityBandPanel::VelocityBandPanel(QWidget* parent)
-    : ChartPanel(std::make_unique<views::VelocityBandView>(),
-                 tr("Select a transition to see its velocity band."), parent) {
-  view_ = static_cast<views::VelocityBandView*>(&chart());
+    : TransitionChartPanel(std::make_unique<views::VelocityBandView>(),
+                           tr("Select a transition to see its velocity band."), parent) {
   auto* bar = static_cast<QHBoxLayout*>(toolbar()->layout());
   auto addBox = [this, bar](const QString& text, const char* name) {
     auto* box = new QCheckBox(text, toolbar());
@@ -253,24 +233,6 @@ void VelocityBandPanel::applyOptions() {
   options.showRequested = synthesis_->isChecked();
   options.showLinear = linear_->isChecked();
   view_->setOptions(options);
-  refresh();
-}
-
-void VelocityBandPanel::setGraph(const TransitionGraph* graph) {
-  if (graph == nullptr) {
-    showChart(false);
-    return;
-  }
-  view_->setGraph(*graph);
-  showChart(true);
-  refresh();
-}
-
-void VelocityBandPanel::setHighlightedTake(const std::string& take) {
-  if (take.empty())
-    view_->setHighlightedTake(-1);
-  else
-    view_->setHighlightedTake(take);
   refresh();
 }
 

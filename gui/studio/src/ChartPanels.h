@@ -49,17 +49,46 @@ class ChartPanel : public QWidget {
   bool hasGraph_ = false;
 };
 
-class StepBarsPanel : public ChartPanel {
+/// A ChartPanel over one view of the selected transition (the step bars or the velocity band):
+/// what both do with the selection, written once.
+template <typename View>
+class TransitionChartPanel : public ChartPanel {
+ public:
+  View& view() const { return *view_; }
+  /// nullptr: nothing selected (the placeholder shows).
+  void setGraph(const TransitionGraph* graph) {
+    if (graph == nullptr) {
+      showChart(false);
+      return;
+    }
+    view_->setGraph(*graph);
+    showChart(true);
+    refresh();
+  }
+  /// By TakeAlignment::take name; empty: none.
+  void setHighlightedTake(const std::string& take) {
+    if (take.empty())
+      view_->setHighlightedTake(-1);
+    else
+      view_->setHighlightedTake(take);
+    refresh();
+  }
+
+ protected:
+  TransitionChartPanel(std::unique_ptr<View> view, const QString& placeholder, QWidget* parent)
+      : ChartPanel(std::move(view), placeholder, parent), view_(static_cast<View*>(&chart())) {}
+
+  View* view_;  ///< owned by ChartPanel
+};
+
+class StepBarsPanel : public TransitionChartPanel<views::StepBarsView> {
   Q_OBJECT
  public:
   explicit StepBarsPanel(QWidget* parent = nullptr);
   ~StepBarsPanel() override;
 
-  void setGraph(const TransitionGraph* graph);       ///< nullptr: nothing selected
-  void setHighlightedTake(const std::string& take);  ///< empty: none
   void setPanels(views::StepPanels panels);
   views::StepPanels panels() const { return view_->options().panels; }
-  views::StepBarsView& view() const { return *view_; }
   views::ImageSize defaultExportSize() const override;
   /// Exports with the full legend, as `stepgraph render bars` draws it, whatever the dock's size.
   void exportFigure(const std::filesystem::path& path,
@@ -76,29 +105,24 @@ class StepBarsPanel : public ChartPanel {
   std::optional<views::StepPick> pickAt(const QPoint& widgetPos) const;
   void fitLegend();
 
-  views::StepBarsView* view_ = nullptr;  ///< owned by ChartPanel
   QComboBox* panelsBox_ = nullptr;
   QCheckBox* colourBox_ = nullptr;
   QPoint pressPos_;
   bool pressed_ = false;
 };
 
-class VelocityBandPanel : public ChartPanel {
+class VelocityBandPanel : public TransitionChartPanel<views::VelocityBandView> {
   Q_OBJECT
  public:
   explicit VelocityBandPanel(QWidget* parent = nullptr);
   ~VelocityBandPanel() override;
 
-  void setGraph(const TransitionGraph* graph);
-  void setHighlightedTake(const std::string& take);
   void setOverlay(std::optional<views::SynthesisOverlay> overlay);
-  views::VelocityBandView& view() const { return *view_; }
   views::ImageSize defaultExportSize() const override;
 
  private:
   void applyOptions();
 
-  views::VelocityBandView* view_ = nullptr;  ///< owned by ChartPanel
   QCheckBox* minMax_ = nullptr;
   QCheckBox* std_ = nullptr;
   QCheckBox* takes_ = nullptr;
