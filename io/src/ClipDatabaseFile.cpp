@@ -448,9 +448,11 @@ struct ClipDatabaseFile::Impl {
   Axis lateralAxis = Axis::X;
   std::map<std::string, IndexEntry> index;
   std::vector<ClipPreference> preferences;
+  bool mapped = false;
+  std::string owned;  ///< the bytes of a database read from memory (fromBytes)
 
   ~Impl() {
-    if (data) munmap(const_cast<unsigned char*>(data), bytes);
+    if (mapped && data) munmap(const_cast<unsigned char*>(data), bytes);
   }
   [[noreturn]] void fail(const std::string& message) const {
     throw ParseError(path.string(), 0, message);

@@ -42,6 +42,8 @@ class ClipDatabaseFile {
  public:
   /// Maps and checks the header and the index. Throws ParseError.
   static ClipDatabaseFile open(const std::filesystem::path& path);
+  /// The same checks on a database held in memory; `name` names it in errors (fuzzing, tests).
+  static ClipDatabaseFile fromBytes(std::string bytes, const std::filesystem::path& name);
   ClipDatabaseFile(ClipDatabaseFile&&) noexcept;
   ClipDatabaseFile& operator=(ClipDatabaseFile&&) noexcept;
   ~ClipDatabaseFile();
@@ -65,6 +67,8 @@ class ClipDatabaseFile {
  private:
   struct Impl;
   explicit ClipDatabaseFile(std::unique_ptr<Impl> impl);
+  /// Checks the header and the index of mapped (or owned) bytes.
+  static ClipDatabaseFile checked(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 
