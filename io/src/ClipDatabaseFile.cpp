@@ -22,6 +22,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Fuzz builds skip the checksums (OSS-Fuzz's convention): random bytes never match a
+// checksum, and the decoder behind it must survive any bytes too.
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+constexpr bool kVerifyChecksums = false;
+#else
+constexpr bool kVerifyChecksums = true;
+#endif
+
 constexpr char kMagic[8] = {'S', 'G', 'C', 'L', 'I', 'P', 'D', 'B'};
 constexpr std::uint32_t kByteOrderTag = 0x01020304u;
 constexpr std::size_t kHeaderBytes = 80;
@@ -511,11 +519,12 @@ ClipDatabaseFile ClipDatabaseFile::open(const fs::path& path) {
   const std::uint64_t indexChecksum = h.u64("index checksum");
   const std::size_t digested = h.position();
   impl->digest = h.u64("digest");
-  if (fnv1a64(impl->data, digested) != impl->digest) h.fail("a header matching its digest");
+  if (kVerifyChecksums && fnv1a64(impl->data, digested) != impl->digest)
+    h.fail("a header matching its digest");
   if (indexOffset < kHeaderBytes || indexOffset > impl->bytes ||
       indexSize != impl->bytes - indexOffset)
     h.fail("an index between the blocks and the end of the file");
-  if (fnv1a64(impl->data + indexOffset, indexSize) != indexChecksum)
+  if (kVerifyChecksums && fnv1a64(impl->data + indexOffset, indexSize) != indexChecksum)
     h.fail("an index matching its checksum");
 
   ByteReader r(impl->data + indexOffset, indexSize, indexOffset, path.string(), "index");
@@ -597,7 +606,7 @@ BakedTake ClipDatabaseFile::read(const std::string& id) const {
   if (it == impl_->index.end()) impl_->fail("holds no take '" + id + "'");
   const IndexEntry& e = it->second;
   const unsigned char* block = impl_->data + e.offset;
-  if (fnv1a64(block, e.size) != e.checksum) {
+  if (kVerifyChecksums && fnv1a64(block, e.size) != e.checksum) {
     impl_->fail("take '" + id +
                 "': its block does not match its checksum (damaged: re-run "
                 "`stepgraph analyze` to rebuild the clip database)");

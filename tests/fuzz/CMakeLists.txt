@@ -11,6 +11,8 @@ set(STEPGRAPH_FUZZ_SANITIZERS address,undefined)
 foreach(lib stepgraph_analytics stepgraph_io)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,${STEPGRAPH_FUZZ_SANITIZERS}
                                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # Checksums are skipped so that the fuzzer reaches the decoders behind them.
+  target_compile_definitions(${lib} PRIVATE FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
 endforeach()
 
 file(GLOB STEPGRAPH_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
