@@ -23,6 +23,7 @@
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/AnnotationsFile.h"
+#include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
 #include "stepgraph/pipeline/DatasetAnnotations.h"
 
@@ -160,7 +161,7 @@ int runAnalyze(const AnalyzeArgs& args) {
   const double totalS = secondsSince(t0);
   bar.finish();
   const pipeline::DatasetLoad& data = run.load;
-  const AnalysisResult& result = run.result;
+  AnalysisResult& result = run.result;
   for (const io::LoadFailure& f : data.failures) {
     std::cerr << "stepgraph analyze: skipped: " << f.text() << "\n";
   }
@@ -177,7 +178,7 @@ int runAnalyze(const AnalyzeArgs& args) {
   context.analysisSeconds = totalS;
   context.configPath = args.config;
   try {
-    io::writeAnalysisOutputs(args.out, result, context);
+    pipeline::writeAnalysisOutputs(args.out, result, run.clips, context);
   } catch (const std::exception& e) {
     std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what() << "\n";
     return 1;
@@ -213,14 +214,14 @@ int runAnalyze(const AnalyzeArgs& args) {
     j["clips"] = result.table.clips.size();
     if (result.annotations.active()) j["annotations"] = annotationsSummary(result);
     j["seconds"] = totalS;
-    j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "report.md"};
+    j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "report.md", "clips.bin"};
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "analysed " << analysed << " takes (" << failed << " failed, "
               << data.failures.size() << " not loaded): " << result.transitionsAnalysed
               << " transitions, " << measured << " measured graphs, " << derived
               << " derived; wrote " << args.out
-              << "/{lookup.json,steps.csv,graphs.csv,report.md}\n";
+              << "/{lookup.json,steps.csv,graphs.csv,report.md,clips.bin}\n";
     if (result.annotations.active()) {
       const nlohmann::ordered_json a = annotationsSummary(result);
       auto count = [&a](const char* key, const char* what) {

@@ -14,7 +14,6 @@
 #include "stepgraph/io/AnnotationsFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/TakeLoad.h"
-#include "stepgraph/pipeline/ClipLoader.h"
 #include "stepgraph/pipeline/Dataset.h"
 #include "stepgraph/pipeline/DatasetAnnotations.h"
 
@@ -252,7 +251,7 @@ TEST(AnnotationsRealData, UnknownTakesAndEditsThatMatchNothingAreErrorsWithTheir
   EXPECT_EQ(check.datasetTakes, 88);
 }
 
-TEST(AnnotationsRealData, TheTableRecordsTheEditsAndTheSynthesisCutsItsClipContactsWithThem) {
+TEST(AnnotationsRealData, TheTableRecordsTheEditsAndTheClipDatabaseHoldsTheEditedContacts) {
   STEPGRAPH_REQUIRE_MOCAP();
   const Contact c = middleLeftContact();
   const Annotations a = annotations(std::string(R"({")") + kWalk +
@@ -267,15 +266,27 @@ TEST(AnnotationsRealData, TheTableRecordsTheEditsAndTheSynthesisCutsItsClipConta
   // Without annotations the parameters hold none of this.
   for (const auto& kv : baseline().result.table.provenance.parameters)
     EXPECT_NE(kv.first.rfind("annotations.", 0), 0u) << kv.first;
-  // A table's reader gets the edits back and its clip source has the edited contacts.
-  const AnalysisOptions back = analysisOptionsFromProvenance(d.result.table.provenance);
+  // The table's options come back with the edits (a reader of the table knows them), and the
+  // clip database the synthesis reads holds the contacts as edited: the removed one is gone.
+  std::vector<std::string> ids;
+  for (const TakeSource& t : d.result.table.provenance.takes) ids.push_back(t.id);
+  const AnalysisOptions back = optionsFromParameters(d.result.table.provenance.parameters, ids);
   ASSERT_NE(back.annotations.find(kWalk), nullptr);
-  ClipLoader loader(manifest().parent_path() / "lookup.json", d.result.table, back);
-  const ClipSource& source = loader.source({kWalk, false});
+  EXPECT_EQ(back.annotations.find(kWalk)->contacts.size(), 1u);
+  auto baked = [](const DatasetAnalysis& run) -> const BakedTake* {
+    for (const BakedTake& t : run.clips.takes) {
+      if (t.id == kWalk) return &t;
+    }
+    return nullptr;
+  };
+  ASSERT_NE(baked(d), nullptr) << "16_15 is a steady walk: all its steps are clips";
+  ASSERT_NE(baked(baseline()), nullptr);
   for (int f = c.analysis.first; f <= c.analysis.last; ++f)
-    EXPECT_EQ(source.leftContact[static_cast<size_t>(f)], 0) << f;
-  ClipLoader plain(manifest().parent_path() / "lookup.json", baseline().result.table);
-  EXPECT_EQ(plain.source({kWalk, false}).leftContact[static_cast<size_t>(c.analysis.first + 1)], 1);
+    EXPECT_EQ(baked(d)->original.left[static_cast<size_t>(f)], 0) << f;
+  EXPECT_EQ(baked(baseline())->original.left[static_cast<size_t>(c.analysis.first + 1)], 1);
+  // ... and the mirrored copy's right foot likewise.
+  ASSERT_TRUE(baked(d)->mirrored.has_value());
+  EXPECT_EQ(baked(d)->mirrored->right[static_cast<size_t>(c.analysis.first + 1)], 0);
 }
 
 TEST(AnnotationsRealData, EditedStepsReachTheGraphsAndTheLookupTable) {
