@@ -487,13 +487,31 @@ ClipDatabaseFile ClipDatabaseFile::open(const fs::path& path) {
     impl->fail("expected a clip database of at least " + std::to_string(kHeaderBytes) +
                " bytes, found " + std::to_string(st.st_size));
   }
-  void* mapped = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+  void* mapping = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
   ::close(fd);
-  if (mapped == MAP_FAILED)
+  if (mapping == MAP_FAILED)
     impl->fail(std::string("cannot map the clip database: ") + std::strerror(errno));
-  impl->data = static_cast<const unsigned char*>(mapped);
+  impl->data = static_cast<const unsigned char*>(mapping);
   impl->bytes = static_cast<std::size_t>(st.st_size);
+  impl->mapped = true;
+  return checked(std::move(impl));
+}
 
+ClipDatabaseFile ClipDatabaseFile::fromBytes(std::string bytes, const fs::path& name) {
+  auto impl = std::make_unique<Impl>();
+  impl->path = name;
+  impl->owned = std::move(bytes);
+  impl->data = reinterpret_cast<const unsigned char*>(impl->owned.data());
+  impl->bytes = impl->owned.size();
+  if (impl->bytes < kHeaderBytes) {
+    impl->fail("expected a clip database of at least " + std::to_string(kHeaderBytes) +
+               " bytes, found " + std::to_string(impl->bytes));
+  }
+  return checked(std::move(impl));
+}
+
+ClipDatabaseFile ClipDatabaseFile::checked(std::unique_ptr<Impl> impl) {
+  const fs::path& path = impl->path;
   ByteReader h(impl->data, kHeaderBytes, 0, path.string(), "header");
   if (std::memcmp(h.take(8, "magic"), kMagic, 8) != 0)
     impl->fail("not a stepgraph clip database (expected the magic \"SGCLIPDB\")");

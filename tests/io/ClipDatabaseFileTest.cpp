@@ -216,5 +216,21 @@ TEST(ClipDatabaseFile, DamageIsAClearErrorNamingTheFile) {
   expectRejected(dir, "regular file");
 }
 
+TEST(ClipDatabaseFile, FromMemoryChecksTheSameAsFromAFile) {
+  const fs::path good = test::tempDir() / "clips.bin";
+  writeClipDatabase(good, sampleClips(), 7);
+  const ClipDatabaseFile mapped = ClipDatabaseFile::open(good);
+  const ClipDatabaseFile memory = ClipDatabaseFile::fromBytes(readBytes(good), "in memory");
+  EXPECT_EQ(memory.digest(), mapped.digest());
+  EXPECT_EQ(memory.takeIds(), mapped.takeIds());
+  expectSameMotion(memory.read("a/walk.bvh").prepared, mapped.read("a/walk.bvh").prepared);
+  try {
+    ClipDatabaseFile::fromBytes(readBytes(good).substr(0, 50), "in memory");
+    ADD_FAILURE() << "accepted 50 bytes";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.file(), "in memory");
+  }
+}
+
 }  // namespace
 }  // namespace stepgraph::io
