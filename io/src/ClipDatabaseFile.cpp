@@ -58,7 +58,10 @@ class ByteWriter {
     u32(static_cast<std::uint32_t>(list.size()));
     for (const std::string& s : list) str(s);
   }
-  void raw(const void* data, std::size_t n) { bytes_.append(static_cast<const char*>(data), n); }
+  void raw(const void* data, std::size_t n) {
+    // An empty vector's data() may be null; append(nullptr, 0) is still undefined.
+    if (n > 0) bytes_.append(static_cast<const char*>(data), n);
+  }
   void align8() {
     while (bytes_.size() % 8 != 0) bytes_.push_back('\0');
   }
@@ -239,9 +242,9 @@ CopyContacts readContacts(ByteReader& r, int frames) {
   if (support != 0 && static_cast<int>(support) != frames)
     r.fail("no support level or one per frame");
   r.u32("padding");
+  const unsigned char* levels = r.take(support * sizeof(double), "support levels");
   c.supportHeightM.resize(support);
-  std::memcpy(c.supportHeightM.data(), r.take(support * sizeof(double), "support levels"),
-              support * sizeof(double));
+  if (support > 0) std::memcpy(c.supportHeightM.data(), levels, support * sizeof(double));
   c.floorHeightM = r.finite("floor height");
   return c;
 }
