@@ -44,7 +44,8 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
 
 # Layers, with one-way dependencies: analytics <- io <- pipeline <- cli, studio;
-# analytics <- views <- studio and the render front end (docs/architecture.md).
+# analytics <- views <- studio and the renderer (gui/render), which the core CLI runs for
+# `stepgraph render`: the CLI links no VTK (docs/architecture.md).
 add_subdirectory(analytics)
 add_subdirectory(io)
 add_subdirectory(pipeline)

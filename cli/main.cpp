@@ -1,25 +1,23 @@
 // stepgraph: command-line front end. Subcommands live in their own files (Commands.h).
-#include <iostream>
+#include <string_view>
 
 #include "Commands.h"
+#include "FrontEnd.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"stepgraph: step-based analysis and synthesis of locomotion transitions"};
+  // `render` belongs to another executable (RenderLauncher.cpp): hand it every argument before
+  // CLI11 sees any, --help included, so the renderer parses exactly what it was given.
+  if (argc >= 2 && std::string_view(argv[1]) == "render") {
+    return stepgraph::cli::runRenderer(argv[0], {argv + 2, argv + argc});
+  }
+  CLI::App app{stepgraph::cli::kStepgraphDescription};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("stepgraph ") + STEPGRAPH_VERSION);
   int exitCode = 0;
   stepgraph::cli::addInspectCommand(app, exitCode);
   stepgraph::cli::addAnalyzeCommand(app, exitCode);
   stepgraph::cli::addSynthCommand(app, exitCode);
-  stepgraph::cli::addRenderCommand(app, exitCode);
+  stepgraph::cli::addRenderLauncher(app, exitCode);
   stepgraph::cli::addEvaluateCommand(app, exitCode);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // CLI11 returns 0 for --help/--version and non-zero for usage errors; we map all usage
-    // errors to 2 so scripts can tell them from data errors (1).
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
-  return exitCode;
+  return stepgraph::cli::parseAndRun(app, argc, argv, exitCode);
 }

@@ -6,5 +6,10 @@ if(CLI_TESTS AND TARGET stepgraph)
                       LIBS stepgraph_io stepgraph_analytics nlohmann_json::nlohmann_json
                       LABELS cli)
   add_dependencies(cli_tests stepgraph)
+  # `stepgraph render` runs the renderer where the build has one (RenderLauncherTest).
+  if(TARGET stepgraph-render)
+    add_dependencies(cli_tests stepgraph-render)
+    target_compile_definitions(cli_tests PRIVATE STEPGRAPH_HAVE_RENDERER=1)
+  endif()
   target_compile_definitions(cli_tests PRIVATE STEPGRAPH_CLI_PATH="$<TARGET_FILE:stepgraph>")
 endif()

@@ -1,6 +1,6 @@
 #pragma once
 // Runs the real `stepgraph` executable (STEPGRAPH_CLI_PATH, or the environment variable of the
-// same name) and captures its exit code, stdout and stderr.
+// same name), or any other program, and captures its exit code, stdout and stderr.
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -32,16 +32,16 @@ inline std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
-/// Runs `stepgraph args...` with the given working folder (empty: the current one).
-inline CliResult runCli(const std::vector<std::string>& args,
-                        const std::filesystem::path& workDir = {}) {
+/// Runs `program args...` with the given working folder (empty: the current one).
+inline CliResult runProgram(const std::string& program, const std::vector<std::string>& args,
+                            const std::filesystem::path& workDir = {}) {
   static int counter = 0;
   const auto errPath =
       std::filesystem::temp_directory_path() /
       ("stepgraph-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".err");
   std::string command;
   if (!workDir.empty()) command += "cd " + shellQuote(workDir.string()) + " && ";
-  command += shellQuote(cliPath());
+  command += shellQuote(program);
   for (const auto& a : args) command += " " + shellQuote(a);
   command += " 2>" + shellQuote(errPath.string());
   CliResult result;
@@ -59,6 +59,12 @@ inline CliResult runCli(const std::vector<std::string>& args,
   std::error_code ec;
   std::filesystem::remove(errPath, ec);
   return result;
+}
+
+/// Runs `stepgraph args...` with the given working folder (empty: the current one).
+inline CliResult runCli(const std::vector<std::string>& args,
+                        const std::filesystem::path& workDir = {}) {
+  return runProgram(cliPath(), args, workDir);
 }
 
 }  // namespace stepgraph::test

@@ -25,7 +25,8 @@ stepgraph_add_render_test(NAME skeleton_frame_220 SCENE skeleton_frame_220 SIZE 
 stepgraph_add_render_test(NAME skeleton_frame_380 SCENE skeleton_frame_380 SIZE 800x500)
 stepgraph_add_render_test(NAME skeleton_pair SCENE skeleton_pair SIZE 800x500)
 stepgraph_add_render_test(NAME skeleton_aligned_pair SCENE skeleton_aligned_pair SIZE 800x500)
-# The CLI end to end: the same figure through `stepgraph render skeleton`.
+# The CLI end to end: the same figure through `stepgraph render skeleton`, which runs
+# stepgraph-render.
 stepgraph_add_render_test(NAME cli_skeleton_frame_220
   NEEDS_DATA
   COMMAND $<TARGET_FILE:stepgraph> render skeleton
@@ -42,7 +43,7 @@ target_link_libraries(gui_tests PRIVATE stepgraph_gui_test_support VTK::IOXMLPar
                       stepgraph_test_support GTest::gtest GTest::gtest_main stepgraph_warnings)
 gtest_discover_tests(gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 120)
 target_compile_definitions(gui_tests PRIVATE STEPGRAPH_CLI_PATH="$<TARGET_FILE:stepgraph>")
-add_dependencies(gui_tests stepgraph)
+add_dependencies(gui_tests stepgraph stepgraph-render)
 vtk_module_autoinit(TARGETS gui_tests MODULES ${VTK_LIBRARIES})
 # The studio's tests (helper "studio"); guarded so this file also works before they land.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)

@@ -1,4 +1,5 @@
 // stepgraph render: figures from the command line, through the same VTK views the studio uses.
+// Built into stepgraph-render (see main.cpp), which `stepgraph render` runs.
 //
 //   stepgraph render bars --table DIR/lookup.json|DIR --from A --to B --out F.png|svg|pdf
 //                         [--size WxH] [--scale S] [--panels before|after|both] [--highlight T]
@@ -16,9 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "Commands.h"
-
-#ifdef STEPGRAPH_HAVE_VIEWS
+#include "FrontEnd.h"
+#include "RenderCommand.h"
 #include "stepgraph/analytics/StepDetection.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
@@ -29,11 +29,8 @@
 #include "stepgraph/views/StepBarsView.h"
 #include "stepgraph/views/SynthesisOverlay.h"
 #include "stepgraph/views/VelocityBandView.h"
-#endif
 
 namespace stepgraph::cli {
-
-#ifdef STEPGRAPH_HAVE_VIEWS
 
 namespace {
 
@@ -281,18 +278,21 @@ void addChartOptions(CLI::App* cmd, ChartArgs& args) {
 }  // namespace
 
 void addRenderCommand(CLI::App& app, int& exitCode) {
-  auto* render = app.add_subcommand("render", "Render figures (PNG, SVG, PDF) and skeleton frames");
+  auto* render = app.add_subcommand("render", kRenderDescription);
   render->require_subcommand(1);
+  addRenderForms(*render, exitCode);
+}
 
+void addRenderForms(CLI::App& render, int& exitCode) {
   auto bars = std::make_shared<ChartArgs>();
-  auto* barsCmd = render->add_subcommand("bars", "Steps per take before/after alignment (Fig. 2)");
+  auto* barsCmd = render.add_subcommand("bars", "Steps per take before/after alignment (Fig. 2)");
   addChartOptions(barsCmd, *bars);
   barsCmd->add_option("--panels", bars->panels, "before, after or both (default both)");
   addCommon(barsCmd, *bars, "Output .png, .svg or .pdf", "from the number of takes");
   barsCmd->callback([bars, &exitCode] { exitCode = guarded("bars", [&] { runBars(*bars); }); });
 
   auto bands = std::make_shared<ChartArgs>();
-  auto* bandsCmd = render->add_subcommand("bands", "Velocity graph with min/max band (Fig. 3)");
+  auto* bandsCmd = render.add_subcommand("bands", "Velocity graph with min/max band (Fig. 3)");
   addChartOptions(bandsCmd, *bands);
   bandsCmd->add_option("--overlay", bands->overlay, "Synthesis report JSON to draw over the graph");
   bandsCmd->add_flag("--no-std", bands->noStd, "Hide the +-1 std band");
@@ -305,7 +305,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
       [bands, &exitCode] { exitCode = guarded("bands", [&] { runBands(*bands); }); });
 
   auto skel = std::make_shared<SkeletonArgs>();
-  auto* skelCmd = render->add_subcommand("skeleton", "3D skeleton frames with contacts");
+  auto* skelCmd = render.add_subcommand("skeleton", "3D skeleton frames with contacts");
   skelCmd->add_option("files", skel->files, "Motion files (BVH, AMC); several play side by side")
       ->required()
       ->check(CLI::ExistingFile);
@@ -324,19 +324,5 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     exitCode = guarded("skeleton", [&] { runSkeleton(*skel, skelCmd); });
   });
 }
-
-#else
-
-void addRenderCommand(CLI::App& app, int& exitCode) {
-  auto* cmd = app.add_subcommand("render", "(render: this build has no VTK views)");
-  cmd->allow_extras();
-  cmd->callback([&exitCode] {
-    std::cerr << "stepgraph render: this build has no VTK views (configure with "
-                 "-DSTEPGRAPH_BUILD_GUI=ON)\n";
-    exitCode = 2;
-  });
-}
-
-#endif
 
 }  // namespace stepgraph::cli

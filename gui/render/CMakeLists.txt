@@ -1,0 +1,10 @@
+# stepgraph-render: `stepgraph render` (bars, bands, skeleton) through the VTK views. A separate
+# executable so that the core CLI links no VTK; `stepgraph render` execs it.
+add_executable(stepgraph-render main.cpp RenderCommand.cpp)
+# Beside `stepgraph`, where `stepgraph render` looks for it (cli/RenderLauncher.cpp).
+set_target_properties(stepgraph-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/cli)
+# FrontEnd.h: the descriptions and exit codes it shares with `stepgraph`.
+target_include_directories(stepgraph-render PRIVATE ${CMAKE_SOURCE_DIR}/cli)
+target_link_libraries(stepgraph-render PRIVATE stepgraph_views stepgraph_io stepgraph_analytics
+                                               CLI11::CLI11 stepgraph_warnings)
+vtk_module_autoinit(TARGETS stepgraph-render MODULES ${VTK_LIBRARIES})
