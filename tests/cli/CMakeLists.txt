@@ -2,9 +2,9 @@
 # the real binary (its path: STEPGRAPH_CLI_PATH; helpers in CliRunner.h).
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(CLI_TESTS AND TARGET stepgraph)
-  stepgraph_add_gtest(cli_tests SOURCES ${CLI_TESTS}
-                      LIBS stepgraph_io stepgraph_analytics nlohmann_json::nlohmann_json
-                      LABELS cli)
+  stepgraph_add_test(NAME cli_tests KIND gtest SOURCES ${CLI_TESTS}
+                     LIBS stepgraph_io stepgraph_analytics nlohmann_json::nlohmann_json
+                     LABELS cli)
   add_dependencies(cli_tests stepgraph)
   # `stepgraph render` runs the renderer where the build has one (RenderLauncherTest).
   if(TARGET stepgraph-render)

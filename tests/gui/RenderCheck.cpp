@@ -1,6 +1,6 @@
 // stepgraph_render_check: renders one built-in scene offscreen and compares it with its
-// baseline (the driver behind cmake/StepgraphRenderTests.cmake), or compares an image that
-// another command wrote.
+// baseline (the driver of KIND render tests, cmake/StepgraphTesting.cmake), or compares an
+// image that another command wrote.
 //
 //   stepgraph_render_check --scene NAME --out CANDIDATE.png [--size WxH] [--scale S]
 //                          [--baseline BASELINE.png --threshold T]
