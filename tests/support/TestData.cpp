@@ -5,7 +5,10 @@
 #include <unistd.h>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+
+#include "stepgraph/io/Manifest.h"
 
 namespace stepgraph::test {
 
@@ -48,21 +51,72 @@ std::filesystem::path tempDir() {
   return dir;
 }
 
-std::vector<ManifestTake> manifestTakes() {
-  std::vector<ManifestTake> takes;
-  const auto dir = mocapDir();
-  if (dir.empty()) return takes;
-  std::ifstream in(dir / "MANIFEST.tsv");
+namespace {
+
+std::vector<std::string> splitTabs(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, '\t')) cells.push_back(cell);
+  return cells;
+}
+
+/// The lines of `text`, without their line ends: line n of the file is lines[n - 1].
+std::vector<std::string> splitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::stringstream ss(text);
   std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> cols;
-    std::stringstream ss(line);
-    std::string col;
-    while (std::getline(ss, col, '\t')) cols.push_back(col);
-    if (cols.size() < 9 || cols[6] == "skeleton" || cols[6] == "doc") continue;
-    takes.push_back(
-        {cols[0], cols[5], cols[6], std::atof(cols[7].c_str()), std::atoi(cols[8].c_str())});
+  while (std::getline(ss, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+/// The column of `name` in the header (the first line that is neither blank nor a comment,
+/// as io::parseManifest reads it); -1 when there is none.
+int headerColumn(const std::vector<std::string>& lines, const std::string& name) {
+  for (const std::string& line : lines) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const std::vector<std::string> header = splitTabs(line);
+    for (size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return static_cast<int>(i);
+    }
+    return -1;
+  }
+  return -1;
+}
+
+}  // namespace
+
+std::vector<ManifestTake> manifestTakes() {
+  const auto dir = mocapDir();
+  if (dir.empty()) return {};
+  const std::filesystem::path path = dir / "MANIFEST.tsv";
+  std::ifstream in(path, std::ios::binary);
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  // The product's parser decides what a take is; only the frame count, which the corpus
+  // records for checking and the analysis never reads, comes from the row's own line.
+  const io::Manifest manifest = io::parseManifest(text, path.string());
+  const std::vector<std::string> lines = splitLines(text);
+  const int framesColumn = headerColumn(lines, "frames");
+  std::vector<ManifestTake> takes;
+  for (const io::ManifestRow& row : manifest.rows) {
+    ManifestTake take;
+    take.file = row.file;
+    take.subject = row.participant;
+    for (const std::string& action : row.actions) {
+      take.actions += (take.actions.empty() ? "" : ">") + action;
+    }
+    take.frameTimeS = row.frameTimeS.value_or(0.0);
+    if (framesColumn >= 0 && row.line >= 1 && row.line <= static_cast<int>(lines.size())) {
+      const std::vector<std::string> cells = splitTabs(lines[static_cast<size_t>(row.line - 1)]);
+      if (framesColumn < static_cast<int>(cells.size())) {
+        take.frames = std::atoi(cells[static_cast<size_t>(framesColumn)].c_str());
+      }
+    }
+    takes.push_back(std::move(take));
   }
   return takes;
 }

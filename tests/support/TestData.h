@@ -16,7 +16,8 @@ std::filesystem::path sourceDir();
 /// A fresh, empty temporary folder unique to the calling test.
 std::filesystem::path tempDir();
 
-/// One row of ../shared/mocap/MANIFEST.tsv that is a take (not `skeleton` or `doc`).
+/// One row of ../shared/mocap/MANIFEST.tsv that is a take (not `skeleton` or `doc`), as the
+/// product reads it (io::parseManifest), with the corpus' `frames` column beside it.
 struct ManifestTake {
   std::string file;
   std::string subject;
