@@ -30,6 +30,7 @@
 #include <QTextBrowser>
 #include <QTextDocument>
 #include <QTextLayout>
+#include <QThreadPool>
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
 #include <cstdlib>
@@ -964,7 +965,10 @@ void StudioTest::cancelKeepsWindowResponsive() {
   QVERIFY(cancel && cancel->isVisible());
   QTest::mouseClick(cancel, Qt::LeftButton);
   QVERIFY(!window->controller()->busy());  // at once, without waiting for the worker
-  QTest::qWait(3000);                      // the abandoned worker finishes: its result is dropped
+  // The abandoned worker stops at its next checkpoint and leaves the thread pool; delivering
+  // its queued finished() must then drop the result.
+  QTRY_COMPARE_WITH_TIMEOUT(QThreadPool::globalInstance()->activeThreadCount(), 0, kLoadTimeoutMs);
+  QCoreApplication::processEvents();
   QCOMPARE(changed.count(), 0);
   QCOMPARE(window->controller()->session(), before);
 }
