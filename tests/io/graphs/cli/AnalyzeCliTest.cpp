@@ -139,6 +139,8 @@ TEST(AnalyzeCli, ExitCodes) {
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_NE(r.err.find("no transition was analysed"), std::string::npos) << r.err;
     EXPECT_TRUE(fs::exists(dir / "o1" / "steps.csv"));  // the outputs are still written
+  } else if (test::dataRequired()) {
+    ADD_FAILURE() << test::missingDataMessage();  // CI must not test less
   }
   // Missing input: 1, with the path named.
   CliRun r = stepgraph(
