@@ -35,7 +35,9 @@ TEST(ParallelFor, RethrowsTheFirstErrorAfterJoining) {
     // One thread hands out indices in order, so it stops right after the failure. (With more,
     // the others may finish every index before the failing one is noticed: only the rethrow
     // is certain.)
-    if (threads == 1) EXPECT_EQ(started.load(), 18);
+    if (threads == 1) {
+      EXPECT_EQ(started.load(), 18);
+    }
   }
 }
 

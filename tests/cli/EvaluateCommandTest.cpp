@@ -83,8 +83,12 @@ void checkFold(const json& fold, std::map<std::string, double>& sums, int& steps
   // From (to) rest the first (last) step is predicted too, from the rest's 0 m/s before it.
   const bool restBefore = fold["rest_before"].get<bool>();
   const bool restAfter = fold["rest_after"].get<bool>();
-  if (restBefore) EXPECT_TRUE(fold["origin"] == "stand" || fold["origin"] == "stop");
-  if (restAfter) EXPECT_TRUE(fold["target"] == "stand" || fold["target"] == "stop");
+  if (restBefore) {
+    EXPECT_TRUE(fold["origin"] == "stand" || fold["origin"] == "stop");
+  }
+  if (restAfter) {
+    EXPECT_TRUE(fold["target"] == "stand" || fold["target"] == "stop");
+  }
   const int first = restBefore ? 0 : 1;
   const int last = static_cast<int>(aligned.size()) - (restAfter ? 1 : 2);
   const int interior = fold["interior_steps"];
@@ -99,7 +103,9 @@ void checkFold(const json& fold, std::map<std::string, double>& sums, int& steps
                    restAfter ? fold["target"] : fold["step_classes"].back(), restAfter}}) {
     const json& r = fold[key];
     EXPECT_EQ(r["class"], cls);
-    if (rest) EXPECT_DOUBLE_EQ(r["mps"].get<double>(), 0.0) << key;
+    if (rest) {
+      EXPECT_DOUBLE_EQ(r["mps"].get<double>(), 0.0) << key;
+    }
     if (r["unchecked"].get<bool>()) {
       EXPECT_DOUBLE_EQ(r["mps"].get<double>(), real0);
       continue;

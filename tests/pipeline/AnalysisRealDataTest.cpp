@@ -324,12 +324,16 @@ TEST(AnalysisRealData, PlausibleStepsAndHonestPhases) {
           << clip.take << " frames " << clip.startFrame << ": a " << clip.stepClass
           << " step indexed as a run clip";
     }
-    if (clip.action == "walk") EXPECT_EQ(clip.stepClass, "walk") << clip.take;
+    if (clip.action == "walk") {
+      EXPECT_EQ(clip.stepClass, "walk") << clip.take;
+    }
   }
   const TransitionGraph* stopRun = c.result.table.findGraph("stop", "run");
   ASSERT_NE(stopRun, nullptr);
   for (const GraphPoint& p : stopRun->points) {
-    if (p.alignedStep > 0) EXPECT_GT(p.meanMps, 2.2) << p.alignedStep;
+    if (p.alignedStep > 0) {
+      EXPECT_GT(p.meanMps, 2.2) << p.alignedStep;
+    }
   }
   EXPECT_GT(stopRun->points.back().meanMps, stopRun->points.front().meanMps + 1.5);
 }

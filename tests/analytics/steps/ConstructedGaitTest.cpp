@@ -49,8 +49,12 @@ void expectStepsMatchStrikes(const TakeSteps& t, const std::vector<KnownStrike>&
   for (size_t i = 0; i < t.steps.size(); ++i) {
     const Step& s = t.steps[i];
     EXPECT_EQ(s.index, static_cast<int>(i));
-    if (s.fromRest) EXPECT_EQ(i, 0u) << "a step from rest inside the gait\n" << describe(t);
-    if (s.toRest) EXPECT_EQ(i + 1, t.steps.size()) << "a step to rest inside\n" << describe(t);
+    if (s.fromRest) {
+      EXPECT_EQ(i, 0u) << "a step from rest inside the gait\n" << describe(t);
+    }
+    if (s.toRest) {
+      EXPECT_EQ(i + 1, t.steps.size()) << "a step to rest inside\n" << describe(t);
+    }
   }
   for (size_t i = 0; i + 1 < strikes.size(); ++i) {
     const Step& s = steps[i];
@@ -209,7 +213,9 @@ TEST(ConstructedGait, TwoFootedJumpsAreBilateralStrikesWithLongFlight) {
   ASSERT_EQ(jumps.size(), gait.strikes.size());
   for (size_t i = 0; i < jumps.size(); ++i) {
     const Step& s = jumps[i];
-    if (i > 0) EXPECT_GT(s.startFrame, gait.strikes[i - 1].frame);
+    if (i > 0) {
+      EXPECT_GT(s.startFrame, gait.strikes[i - 1].frame);
+    }
     EXPECT_LE(std::abs(s.endFrame - gait.strikes[i].frame), 1);
     EXPECT_TRUE(s.bilateralEnd);
     EXPECT_TRUE(s.flight);
