@@ -15,6 +15,7 @@ option(STEPGRAPH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STEPGRAPH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(STEPGRAPH_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(STEPGRAPH_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(STEPGRAPH_WERROR "Turn our own targets' warnings into errors (CI's build)" OFF)
 set(STEPGRAPH_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/mocap" CACHE PATH
     "Folder of the shared real takes (MANIFEST.tsv); tests skip where it is absent")
 
@@ -22,8 +23,13 @@ set(STEPGRAPH_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/mocap" CACHE PATH
 add_library(stepgraph_warnings INTERFACE)
 target_compile_options(stepgraph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                     -Wno-unknown-pragmas)
+if(STEPGRAPH_WERROR)
+  target_compile_options(stepgraph_warnings INTERFACE -Werror)
+endif()
 if(STEPGRAPH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # No recovery: an undefined-behaviour report fails the program (and its test), as ASan's do.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
