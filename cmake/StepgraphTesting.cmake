@@ -72,6 +72,10 @@ macro(_stepgraph_add_test_program)
   endif()
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} stepgraph_test_support stepgraph_warnings)
+  foreach(label IN LISTS ARG_LABELS)
+    set_property(GLOBAL APPEND PROPERTY STEPGRAPH_TEST_LABELS ${label})
+    set_property(GLOBAL APPEND PROPERTY STEPGRAPH_TEST_PROGRAMS_${label} ${ARG_NAME})
+  endforeach()
 endmacro()
 
 # Properties shared by the entries of every kind but LABELS (a list: callers quote it).
@@ -204,3 +208,17 @@ macro(_stepgraph_register_render_test)
     SKIP_REGULAR_EXPRESSION "STEPGRAPH_SKIP: "
     ENVIRONMENT "STEPGRAPH_DATA=${STEPGRAPH_DATA_DIR};STEPGRAPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endmacro()
+
+# One build target per label, tests-<label>, that builds the test programs of that label and
+# what they link, and nothing else: `cmake --build B --target tests-io tests-analytics` builds
+# the io and analytics suites without the CLI or the GUI (./dev sanitize). Call it once, after
+# every test is added.
+function(stepgraph_add_test_program_targets)
+  get_property(labels GLOBAL PROPERTY STEPGRAPH_TEST_LABELS)
+  list(REMOVE_DUPLICATES labels)
+  foreach(label IN LISTS labels)
+    get_property(programs GLOBAL PROPERTY STEPGRAPH_TEST_PROGRAMS_${label})
+    add_custom_target(tests-${label})
+    add_dependencies(tests-${label} ${programs})
+  endforeach()
+endfunction()

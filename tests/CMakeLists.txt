@@ -15,3 +15,6 @@ add_subdirectory(cli)
 if(STEPGRAPH_BUILD_GUI)
   add_subdirectory(gui)
 endif()
+# tests-<label>: build one label's test programs alone (./dev sanitize builds tests-io and
+# tests-analytics).
+stepgraph_add_test_program_targets()
