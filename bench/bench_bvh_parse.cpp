@@ -60,8 +60,8 @@ Corpus loadCorpus(const std::filesystem::path& folder, const std::string& extens
 
 const Corpus& bvhCorpus() {
   static const Corpus corpus = [] {
-    Corpus c = loadCorpus(dataRoot("STEPGRAPH_DATA", STEPGRAPH_DEFAULT_MOCAP_DIR) / "cmu_bvh",
-                          ".bvh");
+    Corpus c =
+        loadCorpus(dataRoot("STEPGRAPH_DATA", STEPGRAPH_DEFAULT_MOCAP_DIR) / "cmu_bvh", ".bvh");
     return c;
   }();
   return corpus;
@@ -143,8 +143,8 @@ BENCHMARK(BM_ForwardKinematicsOnly)->Unit(benchmark::kMillisecond);
 
 // The ASF/AMC reader on the CMU AMC takes (for reference; no target).
 void BM_ParseAsfAmc(benchmark::State& state) {
-  static const Corpus amc = loadCorpus(
-      dataRoot("STEPGRAPH_DATA", STEPGRAPH_DEFAULT_MOCAP_DIR) / "cmu_asfamc", ".amc");
+  static const Corpus amc =
+      loadCorpus(dataRoot("STEPGRAPH_DATA", STEPGRAPH_DEFAULT_MOCAP_DIR) / "cmu_asfamc", ".amc");
   if (amc.texts.empty()) {
     state.SkipWithError("no AMC files found (set STEPGRAPH_DATA)");
     return;

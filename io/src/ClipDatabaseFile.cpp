@@ -490,7 +490,8 @@ ClipDatabaseFile ClipDatabaseFile::open(const fs::path& path) {
     impl->fail("expected a clip database of at least " + std::to_string(kHeaderBytes) +
                " bytes, found " + std::to_string(st.st_size));
   }
-  void* mapping = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+  void* mapping =
+      mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
   ::close(fd);
   if (mapping == MAP_FAILED)
     impl->fail(std::string("cannot map the clip database: ") + std::strerror(errno));

@@ -1,7 +1,8 @@
 #pragma once
 // Deterministic data for the view tests and the render baselines: a constructed walk > run
 // transition (steps made by hand, aligned by the real analytics code), a synthesis report
-// for it, and the shared CMU take 127_04 (../shared/mocap) (stand > walk > run) with detected contacts.
+// for it, and the shared CMU take 127_04 (../shared/mocap) (stand > walk > run) with detected
+// contacts.
 
 #include <filesystem>
 #include <stdexcept>
