@@ -1,14 +1,18 @@
 // stepgraph render: figures from the command line, through the same VTK views the studio uses.
 //
 //   stepgraph render bars --table DIR/lookup.json|DIR --from A --to B --out F.png|svg|pdf
-//                         [--size WxH] [--scale S] [--panels before|after|both] [--highlight T]
+//                         [SIZE] [--panels before|after|both] [--highlight T]
+//                         [--mirrors show|hide|merge] [--color-range LO:HI]
 //   stepgraph render bands --table ... --from A --to B [--overlay synth_report.json] --out F
-//                         [--size WxH] [--scale S] [--highlight T] [--no-std] [--no-takes]
+//                         [SIZE] [--highlight T] [--no-std] [--no-takes] [--mirrors ...]
 //   stepgraph render skeleton FILE... [--frame N | --frames A:B:STEP] --out F.png|DIR/
-//                         [--size WxH] [--scale S] [--no-contacts] [--no-trail] [--fixed-camera]
+//                         [SIZE] [--no-contacts] [--no-trail] [--fixed-camera]
+// SIZE: --figure column|page|slide (charts default to page), --width-in W [--height-in H],
+//       --dpi D, --scale S (PNG density x S), or --size WxH (pixels at 96 dpi).
 //
-// Exit codes: 0 written, 1 a data error (unreadable table, unknown transition, bad motion),
-// 2 a usage error or no X display (the message suggests xvfb-run).
+// Exit codes: 0 written, 1 a data error (unreadable table, unknown transition, bad motion, an
+// overlay of another transition, a derived graph's bars), 2 a usage error (an output format
+// the form does not write, conflicting sizes) or no X display (the message suggests xvfb-run).
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -50,11 +54,14 @@ struct DataError : std::runtime_error {
 struct CommonArgs {
   std::string out;
   std::string size;
+  std::string figure;
   double scale = 1.0;
+  double widthIn = 0.0, heightIn = 0.0, dpi = 0.0;
 };
 
 struct ChartArgs : CommonArgs {
-  std::string table, from, to, highlight, overlay, panels = "both";
+  std::string table, from, to, highlight, overlay, panels = "both", mirrors = "merge";
+  std::string colorRange;
   bool noStd = false, noTakes = false, noMinMax = false;
 };
 
@@ -70,23 +77,109 @@ struct SkeletonArgs : CommonArgs {
 void addCommon(CLI::App* cmd, CommonArgs& args, const char* outHelp,
                const std::string& defaultSize) {
   cmd->add_option("--out,-o", args.out, outHelp)->required();
-  cmd->add_option("--size", args.size,
-                  "Figure size WxH in pixels at scale 1 (default " + defaultSize + ")");
-  cmd->add_option("--scale", args.scale,
-                  "Multiplies pixels, fonts and lines (print resolution), PNG only")
+  cmd->add_option("--figure", args.figure,
+                  "Print preset: column (3.5 in, 300 dpi), page (7 in, 300 dpi) or slide "
+                  "(13.33 in, 150 dpi, larger type); default " +
+                      defaultSize);
+  cmd->add_option("--width-in", args.widthIn, "Figure width in inches (type stays in points)")
+      ->check(CLI::Range(1.0, 40.0));
+  cmd->add_option("--height-in", args.heightIn,
+                  "Figure height in inches (default: fits the figure)")
+      ->check(CLI::Range(1.0, 40.0));
+  cmd->add_option("--dpi", args.dpi, "PNG pixels per inch (default 300 for column/page)")
+      ->check(CLI::Range(36.0, 2400.0));
+  cmd->add_option("--size", args.size, "Size WxH in pixels at 96 dpi (instead of inches)");
+  cmd->add_option("--scale", args.scale, "Multiplies the PNG's pixel density (PNG only)")
       ->check(CLI::Range(0.1, 16.0));
 }
 
-views::ExportOptions exportOptions(const CommonArgs& args, views::ImageSize fallback) {
-  views::ExportOptions options;
-  options.size = fallback;
+/// The export options the size flags ask for; `fallback` when none is given.
+views::ExportOptions exportOptions(const CommonArgs& args, const views::ExportOptions& fallback,
+                                   bool vectorOutput) {
+  const bool inches = !args.figure.empty() || args.widthIn > 0.0 || args.heightIn > 0.0;
+  if (!args.size.empty() && inches) {
+    throw UsageError(
+        "--size (pixels) and --figure/--width-in/--height-in (inches) both set "
+        "the size: give one");
+  }
+  if (vectorOutput && args.scale != 1.0) {
+    throw UsageError(
+        "--scale sets the pixel density of a PNG; an SVG or PDF has none (it is "
+        "drawn at the figure's size in inches: use --figure or --width-in)");
+  }
+  if (vectorOutput && args.dpi > 0.0) {
+    throw UsageError("--dpi sets the pixel density of a PNG; an SVG or PDF has none");
+  }
+  views::ExportOptions options = fallback;
+  if (!args.figure.empty()) {
+    const auto preset = views::findFigurePreset(args.figure);
+    if (!preset) {
+      std::string names;
+      for (const auto& p : views::figurePresets()) names += (names.empty() ? "" : ", ") + p.name;
+      throw UsageError("--figure '" + args.figure + "': expected one of " + names);
+    }
+    options = views::presetOptions(*preset);
+    // 3D views (a fallback with a height) take the preset's 16:9 height; charts fit theirs.
+    if (fallback.heightIn > 0.0) options.heightIn = preset->heightIn;
+  }
   if (!args.size.empty()) {
     const auto size = views::parseImageSize(args.size);
     if (!size) throw UsageError("--size '" + args.size + "': expected WxH, e.g. 1280x720");
+    options = views::ExportOptions{};
     options.size = *size;
   }
+  if (args.widthIn > 0.0) {
+    if (options.widthIn <= 0.0) options.dpi = options.dpi > 0.0 ? options.dpi : 300.0;
+    options.widthIn = args.widthIn;
+    if (fallback.heightIn > 0.0 && args.heightIn <= 0.0) options.heightIn = args.widthIn * 9 / 16;
+  }
+  if (args.heightIn > 0.0) {
+    if (options.widthIn <= 0.0) {
+      throw UsageError("--height-in needs a width: --width-in or --figure");
+    }
+    options.heightIn = args.heightIn;
+  }
+  if (args.dpi > 0.0) options.dpi = args.dpi;
   options.scale = args.scale;
   return options;
+}
+
+/// Charts default to the page preset: 7 in wide, 300 dpi, type at print sizes.
+views::ExportOptions chartDefault() {
+  return views::presetOptions(*views::findFigurePreset("page"));
+}
+
+views::MirrorMode mirrorMode(const std::string& text) {
+  if (text == "merge") return views::MirrorMode::Merge;
+  if (text == "show") return views::MirrorMode::Show;
+  if (text == "hide") return views::MirrorMode::Hide;
+  throw UsageError("--mirrors '" + text + "': expected show, hide or merge");
+}
+
+std::optional<views::SpeedRange> speedRange(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  const auto colon = text.find(':');
+  views::SpeedRange range;
+  try {
+    if (colon == std::string::npos) throw std::invalid_argument("no colon");
+    size_t used = 0;
+    range.minMps = std::stod(text.substr(0, colon), &used);
+    if (used != colon) throw std::invalid_argument("trailing");
+    const std::string hi = text.substr(colon + 1);
+    range.maxMps = std::stod(hi, &used);
+    if (used != hi.size()) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw UsageError("--color-range '" + text + "': expected LO:HI in m/s, e.g. 0:5");
+  }
+  if (!(range.maxMps > range.minMps) || range.minMps < 0.0) {
+    throw UsageError("--color-range '" + text + "': expected 0 <= LO < HI");
+  }
+  return range;
+}
+
+bool isVector(const std::string& out) {
+  const auto format = views::exportFormatFor(out);
+  return format != views::ExportFormat::Png;
 }
 
 void checkDisplay() {
@@ -133,8 +226,11 @@ void checkFormat(const std::string& out) {
 
 void runBars(const ChartArgs& args) {
   checkFormat(args.out);
+  const views::ExportOptions exportOpts = exportOptions(args, chartDefault(), isVector(args.out));
   checkDisplay();
   views::StepBarsOptions options;
+  options.mirrors = mirrorMode(args.mirrors);
+  options.speedRange = speedRange(args.colorRange);
   if (args.panels == "before") {
     options.panels = views::StepPanels::Before;
   } else if (args.panels == "after") {
@@ -143,6 +239,20 @@ void runBars(const ChartArgs& args) {
     throw UsageError("--panels '" + args.panels + "': expected before, after or both");
   }
   const TransitionGraph graph = findGraph(args);
+  if (graph.derived || graph.takes.empty()) {
+    // A derived graph is the inverse of a measured one: it has no steps of its own to draw,
+    // and a figure of a note is not a figure.
+    std::string source = graph.derivedFrom;
+    const auto gt = source.find('>');
+    const std::string hint = gt == std::string::npos
+                                 ? std::string()
+                                 : "; its source's steps: render bars --from " +
+                                       source.substr(0, gt) + " --to " + source.substr(gt + 1);
+    throw DataError(args.from + " > " + args.to +
+                    (graph.derived ? " is derived by inverting " + source +
+                                         " (Table I): it has no captured takes to draw" + hint
+                                   : " has no aligned takes to draw"));
+  }
   views::StepBarsView view;
   view.setGraph(graph);
   view.setOptions(options);
@@ -150,36 +260,44 @@ void runBars(const ChartArgs& args) {
     throw DataError("--highlight '" + args.highlight + "': no such take in " + args.from + " > " +
                     args.to);
   }
-  const auto preferred =
-      views::StepBarsView::preferredSize(static_cast<int>(graph.takes.size()), options.panels);
-  views::exportFigure(view, args.out, exportOptions(args, {preferred.first, preferred.second}));
+  views::exportFigure(view, args.out, exportOpts);
   std::cout << "wrote " << args.out << "\n";
 }
 
 void runBands(const ChartArgs& args) {
   checkFormat(args.out);
+  const views::ExportOptions exportOpts = exportOptions(args, chartDefault(), isVector(args.out));
   checkDisplay();
   const TransitionGraph graph = findGraph(args);
   views::VelocityBandView view;
   view.setGraph(graph);
   views::VelocityBandOptions options;
+  options.mirrors = mirrorMode(args.mirrors);
+  options.speedRange = speedRange(args.colorRange);
   options.showStd = !args.noStd;
   options.showTakes = !args.noTakes;
   options.showMinMax = !args.noMinMax;
   view.setOptions(options);
   if (!args.overlay.empty()) {
+    views::SynthesisOverlay overlay;
     try {
-      view.setOverlay(views::readSynthesisOverlay(args.overlay));
+      overlay = views::readSynthesisOverlay(args.overlay);
     } catch (const views::OverlayError& e) {
       throw DataError(e.what());
     }
+    if (!views::overlayMatches(overlay, graph.origin, graph.target)) {
+      throw DataError("--overlay " + args.overlay + ": a " + overlay.origin + " > " +
+                      overlay.target + " synthesis, but the chart is " + graph.origin + " > " +
+                      graph.target + " (draw it with --from " + overlay.origin + " --to " +
+                      overlay.target + ")");
+    }
+    view.setOverlay(overlay);
   }
   if (!args.highlight.empty() && !view.setHighlightedTake(args.highlight)) {
     throw DataError("--highlight '" + args.highlight + "': no such take in " + args.from + " > " +
                     args.to);
   }
-  const auto preferred = views::VelocityBandView::preferredSize();
-  views::exportFigure(view, args.out, exportOptions(args, {preferred.first, preferred.second}));
+  views::exportFigure(view, args.out, exportOpts);
   std::cout << "wrote " << args.out << "\n";
 }
 
@@ -194,10 +312,20 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
     throw UsageError("--out is a folder: give --frames A:B:STEP, or a .png file for --frame");
   }
   if (!sequence) {
-    if (views::exportFormatFor(args.out) != views::ExportFormat::Png) {
-      throw UsageError(args.out + ": skeleton frames are written as PNG");
+    bool png = false;
+    try {
+      png = views::exportFormatFor(args.out) == views::ExportFormat::Png;
+    } catch (const std::invalid_argument&) {
+    }
+    if (!png) {
+      throw UsageError(args.out + ": skeleton frames are written as PNG only (supported: .png)");
     }
   }
+  views::ExportOptions skeletonDefault;
+  skeletonDefault.size = {1280, 720};
+  skeletonDefault.heightIn = 1.0;  // marks "3D: presets give a 16:9 height"
+  views::ExportOptions exportOpts = exportOptions(args, skeletonDefault, false);
+  if (exportOpts.widthIn <= 0.0) exportOpts.heightIn = 0.0;
   std::optional<views::FrameRange> range;
   if (sequence) {
     range = views::parseFrameRange(args.frames);
@@ -233,7 +361,6 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
       }
     }
   }
-  const views::ExportOptions exportOpts = exportOptions(args, {1280, 720});
   if (!sequence) {
     if (cmd->count("--frame") && (args.frame < 0 || args.frame >= view.frameCount())) {
       throw DataError("--frame " + std::to_string(args.frame) + ": the timeline has frames 0.." +
@@ -288,7 +415,11 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   auto* barsCmd = render->add_subcommand("bars", "Steps per take before/after alignment (Fig. 2)");
   addChartOptions(barsCmd, *bars);
   barsCmd->add_option("--panels", bars->panels, "before, after or both (default both)");
-  addCommon(barsCmd, *bars, "Output .png, .svg or .pdf", "from the number of takes");
+  barsCmd->add_option("--mirrors", bars->mirrors,
+                      "Mirrored copies: merge (one row per capture, default), show or hide");
+  barsCmd->add_option("--color-range", bars->colorRange,
+                      "Velocity colour scale LO:HI in m/s (default the fixed 0:5)");
+  addCommon(barsCmd, *bars, "Output .png, .svg or .pdf", "page; height from the rows");
   barsCmd->callback([bars, &exitCode] { exitCode = guarded("bars", [&] { runBars(*bars); }); });
 
   auto bands = std::make_shared<ChartArgs>();
@@ -298,9 +429,11 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   bandsCmd->add_flag("--no-std", bands->noStd, "Hide the +-1 std band");
   bandsCmd->add_flag("--no-takes", bands->noTakes, "Hide the per-take lines");
   bandsCmd->add_flag("--no-minmax", bands->noMinMax, "Hide the min/max band");
-  addCommon(bandsCmd, *bands, "Output .png, .svg or .pdf",
-            std::to_string(views::VelocityBandView::kPreferredWidthPx) + "x" +
-                std::to_string(views::VelocityBandView::kPreferredHeightPx));
+  bandsCmd->add_option("--mirrors", bands->mirrors,
+                       "Mirrored copies: merge (one line per capture, default), show or hide");
+  bandsCmd->add_option("--color-range", bands->colorRange,
+                       "Velocity axis LO:HI in m/s (default the fixed 0:5)");
+  addCommon(bandsCmd, *bands, "Output .png, .svg or .pdf", "page");
   bandsCmd->callback(
       [bands, &exitCode] { exitCode = guarded("bands", [&] { runBands(*bands); }); });
 
@@ -319,7 +452,8 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   skelCmd->add_option("--lane", skel->laneM, "Spacing of side-by-side motions (m, default 1.2)");
   skelCmd->add_flag("--no-align", skel->noAlign,
                     "Keep each motion where it was captured (default: start them together)");
-  addCommon(skelCmd, *skel, "Output .png (with --frame) or folder/ (with --frames)", "1280x720");
+  addCommon(skelCmd, *skel, "Output .png (with --frame) or folder/ (with --frames)",
+            "1280x720 px; presets are 16:9");
   skelCmd->callback([skel, skelCmd, &exitCode] {
     exitCode = guarded("skeleton", [&] { runSkeleton(*skel, skelCmd); });
   });

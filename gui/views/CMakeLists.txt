@@ -1,7 +1,11 @@
 find_package(X11 REQUIRED)
+# cairo draws the chart figures (PNG, PDF with embedded fonts); Debian's VTK links it already,
+# libcairo2-dev brings its headers.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 file(GLOB STEPGRAPH_VIEWS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(stepgraph_views ${STEPGRAPH_VIEWS_SOURCES})
 target_include_directories(stepgraph_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stepgraph_views PUBLIC stepgraph_analytics stepgraph_io ${VTK_LIBRARIES}
-                      X11::X11 PRIVATE stepgraph_warnings)
+                      X11::X11 PRIVATE PkgConfig::CAIRO stepgraph_warnings)
 vtk_module_autoinit(TARGETS stepgraph_views MODULES ${VTK_LIBRARIES})

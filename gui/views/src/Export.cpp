@@ -1,8 +1,6 @@
 #include "stepgraph/views/Export.h"
 
-#include <vtkGL2PSExporter.h>
 #include <vtkNew.h>
-#include <vtkPDFExporter.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkUnsignedCharArray.h>
@@ -15,7 +13,10 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "Canvas.h"
+#include "FigureWriters.h"
 #include "stepgraph/views/AtomicOutput.h"
+#include "stepgraph/views/ChartView.h"
 #include "stepgraph/views/Display.h"
 #include "stepgraph/views/SkeletonView.h"
 
@@ -38,16 +39,80 @@ void checkOptions(const ExportOptions& options) {
     throw std::invalid_argument("export scale " + std::to_string(options.scale) +
                                 ": expected a factor in (0, 16]");
   }
-  if (options.size.widthPx < 16 || options.size.heightPx < 16) {
+  if (options.widthIn < 0.0 || options.widthIn > 60.0 || options.heightIn < 0.0 ||
+      options.heightIn > 60.0) {
+    throw std::invalid_argument("figure size " + std::to_string(options.widthIn) + " x " +
+                                std::to_string(options.heightIn) +
+                                " in: expected 0 < width, height <= 60 in");
+  }
+  if (options.dpi < 0.0 || options.dpi > 2400.0) {
+    throw std::invalid_argument("dpi " + std::to_string(options.dpi) +
+                                ": expected a density in (0, 2400]");
+  }
+  if (!(options.fontScale > 0.0) || options.fontScale > 8.0) {
+    throw std::invalid_argument("font scale " + std::to_string(options.fontScale) +
+                                ": expected a factor in (0, 8]");
+  }
+  if (options.widthIn <= 0.0 && (options.size.widthPx < 16 || options.size.heightPx < 16)) {
     throw std::invalid_argument("export size " + std::to_string(options.size.widthPx) + "x" +
                                 std::to_string(options.size.heightPx) +
                                 ": expected at least 16x16");
   }
 }
 
-ImageSize scaledSize(const ExportOptions& options) {
-  return {static_cast<int>(std::lround(options.size.widthPx * options.scale)),
-          static_cast<int>(std::lround(options.size.heightPx * options.scale))};
+void checkPixels(const PhysicalSize& size) {
+  if (size.widthPx() < 16 || size.heightPx() < 16 || size.widthPx() > 16384 ||
+      size.heightPx() > 16384) {
+    throw std::invalid_argument("figure of " + std::to_string(size.widthPx()) + "x" +
+                                std::to_string(size.heightPx()) +
+                                " pixels: expected 16..16384 each (change the size, dpi or scale)");
+  }
+}
+
+/// Sets a view's theme for the export (type scale) and restores it afterwards.
+class ThemeOverride {
+ public:
+  ThemeOverride(View& view, double fontScale) : view_(view), saved_(view.theme()) {
+    if (fontScale != 1.0) view_.setTheme(saved_.scaled(fontScale));
+  }
+  ~ThemeOverride() {
+    if (view_.theme().scale != saved_.scale) view_.setTheme(saved_);
+  }
+  ThemeOverride(const ThemeOverride&) = delete;
+  ThemeOverride& operator=(const ThemeOverride&) = delete;
+
+ private:
+  View& view_;
+  Theme saved_;
+};
+
+ChartView& asChart(View& view) {
+  auto* chart = dynamic_cast<ChartView*>(&view);
+  if (chart == nullptr) throw std::logic_error("not a chart view");
+  return *chart;
+}
+
+/// The chart's display list at its physical size (layout recorded at the raster density).
+figure::Canvas composeChart(View& view, const ExportOptions& options, PhysicalSize& size) {
+  ChartView& chart = asChart(view);
+  ThemeOverride theme(view, options.fontScale);
+  size = physicalSize(view, options);
+  checkPixels(size);
+  view.update();
+  return chart.compose(size.widthIn * 72.0, size.heightIn * 72.0, size.dpi / 72.0);
+}
+
+vtkSmartPointer<vtkImageData> toImage(const figure::Raster& raster) {
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(raster.widthPx, raster.heightPx, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* out = static_cast<unsigned char*>(image->GetScalarPointer());
+  const size_t row = static_cast<size_t>(raster.widthPx) * 3;
+  for (int y = 0; y < raster.heightPx; ++y) {  // VTK images start at the bottom row
+    std::copy_n(raster.rgb.data() + static_cast<size_t>(y) * row, row,
+                out + static_cast<size_t>(raster.heightPx - 1 - y) * row);
+  }
+  return image;
 }
 
 /// Attaches a view to its own offscreen window with a scaled theme, and puts everything back
@@ -101,6 +166,55 @@ class OffscreenSession {
 
 }  // namespace
 
+int PhysicalSize::widthPx() const {
+  return static_cast<int>(std::lround(widthIn * dpi));
+}
+int PhysicalSize::heightPx() const {
+  return static_cast<int>(std::lround(heightIn * dpi));
+}
+
+PhysicalSize physicalSize(const View& view, const ExportOptions& options) {
+  PhysicalSize size;
+  size.dpi = (options.dpi > 0.0 ? options.dpi : 96.0) * options.scale;
+  if (options.widthIn > 0.0) {
+    size.widthIn = options.widthIn;
+    if (options.heightIn > 0.0) {
+      size.heightIn = options.heightIn;
+    } else if (const auto* chart = dynamic_cast<const ChartView*>(&view)) {
+      size.heightIn = chart->preferredHeightIn(options.widthIn, options.fontScale);
+    } else {
+      size.heightIn = options.widthIn * 9.0 / 16.0;
+    }
+  } else {
+    size.widthIn = options.size.widthPx / 96.0;
+    size.heightIn = options.size.heightPx / 96.0;
+  }
+  return size;
+}
+
+const std::vector<FigurePreset>& figurePresets() {
+  static const std::vector<FigurePreset> presets = {
+      {"column", 3.5, 300.0, 1.0, 3.5 * 9.0 / 16.0},
+      {"page", 7.0, 300.0, 1.0, 7.0 * 9.0 / 16.0},
+      {"slide", 13.333, 150.0, 1.75, 7.5},
+  };
+  return presets;
+}
+
+std::optional<FigurePreset> findFigurePreset(std::string_view name) {
+  for (const FigurePreset& p : figurePresets())
+    if (p.name == name) return p;
+  return std::nullopt;
+}
+
+ExportOptions presetOptions(const FigurePreset& preset) {
+  ExportOptions options;
+  options.widthIn = preset.widthIn;
+  options.dpi = preset.dpi;
+  options.fontScale = preset.fontScale;
+  return options;
+}
+
 std::optional<ImageSize> parseImageSize(std::string_view text) {
   const auto x = text.find_first_of("xX");
   if (x == std::string_view::npos) return std::nullopt;
@@ -117,14 +231,23 @@ ExportFormat exportFormatFor(const fs::path& path) {
   if (ext == ".png") return ExportFormat::Png;
   if (ext == ".svg") return ExportFormat::Svg;
   if (ext == ".pdf") return ExportFormat::Pdf;
-  throw std::invalid_argument(path.string() + ": unknown output format '" + ext +
-                              "' (expected .png, .svg or .pdf)");
+  throw std::invalid_argument(path.string() + ": unsupported output format '" + ext +
+                              "' (supported: .png, .svg, .pdf)");
 }
 
 vtkSmartPointer<vtkImageData> renderImage(View& view, const ExportOptions& options) {
   requireDisplay("render an image");
   checkOptions(options);
-  OffscreenSession session(view, scaledSize(options), options.scale, options.multiSamples);
+  if (view.isChart()) {
+    PhysicalSize size;
+    const figure::Canvas canvas = composeChart(view, options, size);
+    return toImage(figure::rasterise(canvas, size.dpi / 72.0));
+  }
+  const PhysicalSize size = physicalSize(view, options);
+  checkPixels(size);
+  // 3D views: labels are sized in pixels at 96 dpi, so a denser image scales them with it.
+  OffscreenSession session(view, {size.widthPx(), size.heightPx()},
+                           size.dpi / 96.0 * options.fontScale, options.multiSamples);
   return session.capture();
 }
 
@@ -142,6 +265,14 @@ void writePng(vtkImageData* image, const fs::path& path) {
 }
 
 void exportPng(View& view, const fs::path& path, const ExportOptions& options) {
+  if (view.isChart()) {
+    requireDisplay("render an image");
+    checkOptions(options);
+    PhysicalSize size;
+    const figure::Canvas canvas = composeChart(view, options, size);
+    writeBytesAtomic(path, figure::encodePng(figure::rasterise(canvas, size.dpi / 72.0), size.dpi));
+    return;
+  }
   const auto image = renderImage(view, options);
   writePng(image, path);
 }
@@ -149,41 +280,26 @@ void exportPng(View& view, const fs::path& path, const ExportOptions& options) {
 void exportVector(View& view, const fs::path& path, const ExportOptions& options) {
   const ExportFormat format = exportFormatFor(path);
   if (format == ExportFormat::Png) {
-    throw std::invalid_argument(path.string() + ": not a vector format (use .svg or .pdf)");
+    throw std::invalid_argument(path.string() + ": not a vector format (supported: .svg, .pdf)");
   }
   if (!view.isChart()) {
     throw std::invalid_argument(path.string() +
-                                ": 3D views export PNG only (vector output is for charts)");
+                                ": 3D views are written as PNG only (supported: .png)");
   }
   requireDisplay("export a vector figure");
   checkOptions(options);
-  // Vector output: layout size = page size; no theme scaling (vectors scale themselves).
-  OffscreenSession session(view, options.size, 1.0, 0);
-  session.render();
-  AtomicOutput out(path);
-  if (format == ExportFormat::Svg) {
-    vtkNew<vtkGL2PSExporter> exporter;
-    exporter->SetRenderWindow(session.window());
-    exporter->SetFileFormatToSVG();
-    exporter->SetSortToOff();  // 2D: painter's order is the right order
-    exporter->CompressOff();
-    exporter->DrawBackgroundOn();
-    exporter->TextAsPathOff();  // <text> elements: searchable, editable, crisp
-    exporter->SilentOn();
-    exporter->SetTitle(path.filename().string().c_str());
-    // GL2PS appends the extension to the prefix itself.
-    fs::path prefix = out.temporary();
-    prefix.replace_extension();
-    exporter->SetFilePrefix(prefix.string().c_str());
-    exporter->Write();
-  } else {
-    vtkNew<vtkPDFExporter> exporter;
-    exporter->SetRenderWindow(session.window());
-    exporter->SetFileName(out.temporary().string().c_str());
-    exporter->SetTitle(path.filename().string().c_str());
-    exporter->Write();
+  if (options.scale != 1.0) {
+    throw std::invalid_argument(path.string() +
+                                ": a scale sets the pixel density of a PNG; an SVG or PDF has "
+                                "none (set its size in inches instead)");
   }
-  out.commit();
+  PhysicalSize size;
+  ExportOptions vector = options;
+  vector.dpi = 72.0;  // layout only: vectors have no pixels
+  const figure::Canvas canvas = composeChart(view, vector, size);
+  const std::string title = path.filename().string();
+  writeBytesAtomic(path, format == ExportFormat::Svg ? figure::writeSvg(canvas, title)
+                                                     : figure::writePdf(canvas, title));
 }
 
 void exportFigure(View& view, const fs::path& path, const ExportOptions& options) {
@@ -243,7 +359,10 @@ std::vector<fs::path> exportFrameSequence(SkeletonView& view, const fs::path& fo
   std::vector<fs::path> written;
   written.reserve(static_cast<size_t>(total));
   const int previousFrame = view.frame();
-  OffscreenSession session(view, scaledSize(options), options.scale, options.multiSamples);
+  const PhysicalSize size = physicalSize(view, options);
+  checkPixels(size);
+  OffscreenSession session(view, {size.widthPx(), size.heightPx()},
+                           size.dpi / 96.0 * options.fontScale, options.multiSamples);
   for (int frame = range.first; frame <= last; frame += range.step) {
     view.setFrame(frame);
     char name[32];

@@ -1,32 +1,29 @@
 #pragma once
-// The root item of a chart figure. On every paint it asks its owner to lay out the panels for
-// the current scene size (so figures reflow when a window resizes or an export renders at
-// another size), paints the owner's decorations (titles, colour scales, legends drawn by
-// hand) and then its children, the vtkChartXY panels.
+// The root item of a chart view's scene: on every paint it composes the figure for the scene's
+// size at screen density, rasterises it and draws the image (re-composed only when the size or
+// the view changed).
 
-#include <vtkAbstractContextItem.h>
+#include <vtkContextItem.h>
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
 
-#include <functional>
-
-class vtkContext2D;
+namespace stepgraph::views {
+class ChartView;
+}
 
 namespace stepgraph::views::detail {
 
-class FigureItem : public vtkAbstractContextItem {
+class FigureItem : public vtkContextItem {
  public:
   static FigureItem* New();
-  vtkTypeMacro(FigureItem, vtkAbstractContextItem)
+  vtkTypeMacro(FigureItem, vtkContextItem)
 
-      using PaintFn = std::function<void(vtkContext2D* painter, float widthPx, float heightPx)>;
-  /// Called before the children paint: set chart rectangles here.
-  PaintFn layout;
-  /// Called after the children paint: figure title, colour scales, manual legends.
-  PaintFn decorate;
-
+      void setOwner(ChartView* owner) {
+    owner_ = owner;
+  }
+  /// Forget the cached image (the figure changed).
+  void invalidate() { cachedWidth_ = cachedHeight_ = -1; }
   bool Paint(vtkContext2D* painter) override;
-  /// Scene size of the last paint (0 before the first one).
-  float lastWidthPx() const { return width_; }
-  float lastHeightPx() const { return height_; }
 
  protected:
   FigureItem() = default;
@@ -35,7 +32,9 @@ class FigureItem : public vtkAbstractContextItem {
  private:
   FigureItem(const FigureItem&) = delete;
   void operator=(const FigureItem&) = delete;
-  float width_ = 0.0f, height_ = 0.0f;
+  ChartView* owner_ = nullptr;
+  vtkSmartPointer<vtkImageData> image_;
+  int cachedWidth_ = -1, cachedHeight_ = -1;
 };
 
 }  // namespace stepgraph::views::detail

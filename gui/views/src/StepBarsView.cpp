@@ -1,53 +1,75 @@
 #include "stepgraph/views/StepBarsView.h"
 
-#include <vtkAxis.h>
-#include <vtkBrush.h>
-#include <vtkChartXY.h>
-#include <vtkContext2D.h>
-#include <vtkPen.h>
-#include <vtkTextProperty.h>
-
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
+#include <map>
 
-#include "ChartStyle.h"
-#include "FigureItem.h"
-#include "RectPlot.h"
+#include "Canvas.h"
+#include "FigureLayout.h"
 
 namespace stepgraph::views {
 
-using detail::HAlign;
-using detail::PlotRect;
-using detail::TextStyle;
-using detail::VAlign;
+using figure::Canvas;
+using figure::HAlign;
+using figure::Stroke;
+using figure::TextStyle;
+using figure::VAlign;
 
 namespace {
 
-constexpr double kHalfWidth = 0.42;   // of a step rectangle, in steps
+constexpr double kHalfWidth = 0.42;   // of a step rectangle, in step columns
 constexpr double kHalfHeight = 0.36;  // of a step rectangle, in rows
-
-int encodePick(int take, int slot) {
-  return take * 65536 + slot;
-}
-
-std::string formatSpeed(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.2f", v);
-  return buffer;
-}
-
-std::string stepTooltip(const TakeAlignment& take, const AlignedStep& step) {
-  char buffer[256];
-  std::snprintf(buffer, sizeof buffer, "%s, step %d (aligned %+d)%s: %.2f m/s, %.2f s",
-                take.take.c_str(), step.stepIndex, step.alignedIndex, step.kept ? "" : " dropped",
-                step.speedMps, step.durationS);
-  return buffer;
-}
+/// A row is this many tick-label heights tall in a figure of preferred height.
+constexpr double kRowPitchLines = 1.45;
 
 bool isKeyStep(const TakeAlignment& take, const AlignedStep& step) {
   return step.stepIndex == take.keyStepIndex;
+}
+
+double luminance(const Rgb& c) {
+  return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
+}
+
+double lineHeight(double sizePt) {
+  return figure::measureText("Mg", sizePt).heightPt();
+}
+
+std::string captureOf(const TakeAlignment& take) {
+  if (!take.capture.empty()) return take.capture;
+  const std::string suffix = "#mirror";
+  if (take.take.size() > suffix.size() &&
+      take.take.compare(take.take.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    return take.take.substr(0, take.take.size() - suffix.size());
+  }
+  return take.take;
+}
+
+/// A take's row label: its file name (the manifest path's folders repeat on every row).
+std::string displayName(const std::string& take) {
+  const auto slash = take.find_last_of('/');
+  return slash == std::string::npos ? take : take.substr(slash + 1);
+}
+
+/// The first of `candidates` that fits `maxWidthPt`, shortened with an ellipsis if none does.
+std::string firstFitting(const std::vector<std::string>& candidates, double maxWidthPt,
+                         double sizePt, bool bold) {
+  for (const std::string& c : candidates)
+    if (figure::measureText(c, sizePt, bold).widthPt <= maxWidthPt) return c;
+  return figure::ellipsize(candidates.back(), maxWidthPt, sizePt, bold);
+}
+
+/// Keeps the head and the tail of a long name (take names differ at their ends).
+std::string shortenMiddle(const std::string& text, double maxWidthPt, double sizePt) {
+  if (figure::measureText(text, sizePt).widthPt <= maxWidthPt) return text;
+  const std::string dots = "\xe2\x80\xa6";
+  for (size_t keep = text.size(); keep-- > 2;) {
+    const size_t head = keep / 2, tail = keep - head;
+    const std::string s = text.substr(0, head) + dots + text.substr(text.size() - tail);
+    if (figure::measureText(s, sizePt).widthPt <= maxWidthPt) return s;
+  }
+  return dots;
 }
 
 }  // namespace
@@ -55,31 +77,21 @@ bool isKeyStep(const TakeAlignment& take, const AlignedStep& step) {
 StepBarsView::StepBarsView() {
   before_.which = StepPanel::Before;
   after_.which = StepPanel::After;
-  for (Panel* p : {&before_, &after_}) {
-    p->chart = vtkSmartPointer<vtkChartXY>::New();
-    p->plot = vtkSmartPointer<detail::RectPlot>::New();
-    p->chart->AddPlot(p->plot);
-    p->chart->SetLayoutStrategy(vtkChart::AXES_TO_RECT);
-  }
-  figure()->layout = [this](vtkContext2D* painter, float w, float h) {
-    layoutPanels(painter, w, h);
-  };
-  figure()->decorate = [this](vtkContext2D* painter, float w, float h) { decorate(painter, w, h); };
 }
 
-StepBarsView::~StepBarsView() {
-  figure()->layout = nullptr;
-  figure()->decorate = nullptr;
-}
+StepBarsView::~StepBarsView() = default;
 
 void StepBarsView::setGraph(const TransitionGraph& graph) {
   graph_ = graph;
   if (highlighted_ >= static_cast<int>(graph_.takes.size())) highlighted_ = -1;
+  rowsValid_ = false;
+  before_.laidOut = after_.laidOut = false;
   markDirty();
 }
 
 void StepBarsView::setOptions(const StepBarsOptions& options) {
   options_ = options;
+  rowsValid_ = false;
   markDirty();
 }
 
@@ -95,25 +107,76 @@ bool StepBarsView::setHighlightedTake(const std::string& take) {
   return index >= 0;
 }
 
+void StepBarsView::buildRows() const {
+  if (rowsValid_) return;
+  rows_.clear();
+  std::map<std::string, size_t> rowOfCapture;
+  for (size_t i = 0; i < graph_.takes.size(); ++i) {
+    const TakeAlignment& take = graph_.takes[i];
+    const int index = static_cast<int>(i);
+    if (options_.mirrors == MirrorMode::Show) {
+      rows_.push_back({index, {index}, displayName(take.take)});
+      continue;
+    }
+    const std::string capture = captureOf(take);
+    const auto found = rowOfCapture.find(capture);
+    if (found == rowOfCapture.end()) {
+      rowOfCapture[capture] = rows_.size();
+      rows_.push_back({index, {index}, displayName(take.mirrored ? take.take : capture)});
+      continue;
+    }
+    Row& row = rows_[found->second];
+    row.members.push_back(index);
+    // The captured (unmirrored) clip is the one a row draws.
+    if (graph_.takes[static_cast<size_t>(row.take)].mirrored && !take.mirrored) {
+      row.take = index;
+      row.label = displayName(capture);
+    }
+  }
+  if (options_.mirrors == MirrorMode::Hide) {
+    // A capture's mirror goes; a mirror whose capture is absent stays (it is all there is).
+    for (Row& row : rows_) row.members = {row.take};
+  }
+  rowsValid_ = true;
+}
+
+const std::vector<StepBarsView::Row>& StepBarsView::rows() const {
+  buildRows();
+  return rows_;
+}
+
+int StepBarsView::rowOfTake(int takeIndex) const {
+  const auto& r = rows();
+  for (size_t i = 0; i < r.size(); ++i) {
+    if (std::find(r[i].members.begin(), r[i].members.end(), takeIndex) != r[i].members.end())
+      return static_cast<int>(i);
+  }
+  return -1;
+}
+
 bool StepBarsView::shown(StepPanel which) const {
   if (graph_.takes.empty()) return false;
   return options_.panels == StepPanels::Both ||
          (options_.panels == StepPanels::Before) == (which == StepPanel::Before);
 }
 
-StepBarsView::Panel& StepBarsView::panel(StepPanel which) {
-  return which == StepPanel::Before ? before_ : after_;
-}
-const StepBarsView::Panel& StepBarsView::panel(StepPanel which) const {
-  return which == StepPanel::Before ? before_ : after_;
-}
-
-vtkChartXY* StepBarsView::chart(StepPanel which) const {
-  return shown(which) ? panel(which).chart.Get() : nullptr;
-}
-
 double StepBarsView::rowY(int takeIndex) const {
-  return static_cast<double>(graph_.takes.size()) - 1.0 - takeIndex;
+  const int row = rowOfTake(takeIndex);
+  if (row < 0) return -1.0;
+  return static_cast<double>(rows().size()) - 1.0 - row;
+}
+
+SpeedRange StepBarsView::speedRange() const {
+  if (options_.speedRange) return *options_.speedRange;
+  SpeedRange range;
+  for (const TakeAlignment& take : graph_.takes) {
+    for (const AlignedStep& step : take.steps) {
+      // A step faster than the fixed scale widens it to the next whole m/s, rather than
+      // clamp it onto the scale's end and misreport it.
+      if (step.speedMps > range.maxMps) range.maxMps = std::ceil(step.speedMps);
+    }
+  }
+  return range;
 }
 
 std::pair<int, int> StepBarsView::preferredSize(int takeCount, StepPanels panels) {
@@ -122,295 +185,336 @@ std::pair<int, int> StepBarsView::preferredSize(int takeCount, StepPanels panels
   return {width, height};
 }
 
-void StepBarsView::rebuild() {
-  applyBackground();
-  speedMinMps_ = std::numeric_limits<double>::max();
-  speedMaxMps_ = std::numeric_limits<double>::lowest();
-  for (const TakeAlignment& take : graph_.takes) {
-    for (const AlignedStep& step : take.steps) {
-      speedMinMps_ = std::min(speedMinMps_, step.speedMps);
-      speedMaxMps_ = std::max(speedMaxMps_, step.speedMps);
-    }
-  }
-  if (speedMinMps_ > speedMaxMps_) speedMinMps_ = 0.0, speedMaxMps_ = 1.0;
-  // Round the scale outward to 0.5 m/s so the colour bar has readable end labels.
-  speedMinMps_ = std::floor(speedMinMps_ * 2.0) / 2.0;
-  speedMaxMps_ = std::max(speedMinMps_ + 0.5, std::ceil(speedMaxMps_ * 2.0) / 2.0);
-
-  figure()->ClearItems();
-  for (Panel* p : {&before_, &after_}) {
-    p->laidOut = false;
-    if (!shown(p->which)) continue;
-    buildPanel(*p);
-    figure()->AddItem(p->chart);
-  }
+double StepBarsView::preferredHeightIn(double widthIn, double fontScale) const {
+  // Measure the header and axes with the type the figure will be drawn with.
+  Theme t = theme();
+  t.scale *= fontScale;
+  const double widthPt = widthIn * 72.0;
+  const Theme::ChartSizes s = t.chartSizes();
+  const double header = headerHeightPt(nullptr, widthPt, t);
+  const double footer = s.tickLengthPt + s.tickGapPt * 2.2 + lineHeight(s.tickPt) +
+                        lineHeight(s.axisTitlePt) + s.padPt;
+  const int rowCount = std::max<int>(1, static_cast<int>(rows().size()));
+  const double rowsPt = rowCount * kRowPitchLines * lineHeight(s.tickPt);
+  return std::max(2.0, (header + rowsPt + footer) / 72.0);
 }
 
-void StepBarsView::buildPanel(Panel& p) {
-  const Theme& t = theme();
-  const bool aligned = p.which == StepPanel::After;
-  vtkChartXY* chart = p.chart;
-  detail::styleChart(chart, t);
+double StepBarsView::headerHeightPt(Canvas* canvas, double widthPt, const Theme& t) const {
+  const Theme::ChartSizes s = t.chartSizes();
+  const double pad = s.padPt;
+  const double inner = widthPt - 2 * pad;
+  double y = pad;
+  const int rowCount = static_cast<int>(rows().size());
+  std::string title = options_.title;
+  if (title.empty()) {
+    title = graph_.origin + " > " + graph_.target + ": steps per " +
+            (options_.mirrors == MirrorMode::Show ? "clip" : "capture");
+  }
+  const auto titleLines = figure::wrapText(title, inner, s.titlePt, true, 2);
+  const TextStyle titleStyle{s.titlePt, true, t.text, HAlign::Left, VAlign::Top};
+  if (canvas) {
+    figure::drawLines(*canvas, titleLines, pad, y, titleStyle, "title");
+  }
+  y += titleLines.size() * lineHeight(s.titlePt) * 1.05;
+  if (graph_.takes.empty()) return y;
 
-  int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::lowest();
-  for (const TakeAlignment& take : graph_.takes) {
-    for (const AlignedStep& step : take.steps) {
-      const int x = aligned ? step.alignedIndex : step.stepIndex;
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
+  // Who the rows are: captures, and what happened to their mirrored copies.
+  int captures = 0, mirrors = 0;
+  {
+    std::map<std::string, int> seen;
+    for (const TakeAlignment& take : graph_.takes) {
+      seen[captureOf(take)] += 1;
+      mirrors += take.mirrored ? 1 : 0;
     }
+    captures = static_cast<int>(seen.size());
   }
-  if (lo > hi) lo = hi = 0;
-  if (aligned) {  // keep the whole kept window visible even if no take reaches its edge
-    lo = std::min(lo, -graph_.stepsBefore);
-    hi = std::max(hi, graph_.stepsAfter);
+  std::string sub = std::to_string(captures) + (captures == 1 ? " capture" : " captures");
+  if (mirrors > 0) {
+    sub += options_.mirrors == MirrorMode::Merge ? " (mirrored copies folded in)"
+           : options_.mirrors == MirrorMode::Hide
+               ? " (mirrored copies hidden)"
+               : ", " + std::to_string(rowCount) + " rows with the mirrored copies";
   }
-  p.xMin = lo - 0.6;
-  p.xMax = hi + 0.6;
-  const int rows = static_cast<int>(graph_.takes.size());
-  const double yMin = -0.6, yMax = rows - 0.4;
+  sub += std::string("; key step: ") + (graph_.extreme == KeyExtreme::Max ? "maximum" : "minimum") +
+         " root velocity";
+  const auto subLines = figure::wrapText(sub, inner, s.subtitlePt, false, 2);
+  const TextStyle subStyle{s.subtitlePt, false, t.text.mix(t.background, 0.25), HAlign::Left,
+                           VAlign::Top};
+  y += 0.15 * s.subtitlePt;
+  if (canvas) figure::drawLines(*canvas, subLines, pad, y, subStyle, "subtitle");
+  y += subLines.size() * lineHeight(s.subtitlePt) * 1.05 + 0.5 * pad;
 
-  std::vector<PlotRect> rects;
-  if (aligned && options_.showWindow) {
-    PlotRect window;
-    window.x0 = static_cast<float>(-graph_.stepsBefore - 0.5);
-    window.x1 = static_cast<float>(graph_.stepsAfter + 0.5);
-    window.y0 = static_cast<float>(yMin);
-    window.y1 = static_cast<float>(yMax);
-    window.fill = t.window;
-    rects.push_back(window);
-    PlotRect keyColumn = window;
-    keyColumn.x0 = -0.5f;
-    keyColumn.x1 = 0.5f;
-    keyColumn.fill = t.window.mix(t.highlight, 0.12);
-    rects.push_back(keyColumn);
-  }
-  if (highlighted_ >= 0) {
-    PlotRect row;
-    row.x0 = static_cast<float>(p.xMin);
-    row.x1 = static_cast<float>(p.xMax);
-    row.y0 = static_cast<float>(rowY(highlighted_) - 0.5);
-    row.y1 = static_cast<float>(rowY(highlighted_) + 0.5);
-    row.fill = t.highlight.mix(t.background, 0.8);
-    rects.push_back(row);
-  }
-  const double speedSpan = std::max(1e-9, speedMaxMps_ - speedMinMps_);
-  const Rgb neutral = t.mean.mix(t.background, 0.35);
-  std::vector<PlotRect> keys;
-  for (int ti = 0; ti < rows; ++ti) {
-    const TakeAlignment& take = graph_.takes[static_cast<size_t>(ti)];
-    const double y = rowY(ti);
-    for (size_t si = 0; si < take.steps.size(); ++si) {
-      const AlignedStep& step = take.steps[si];
-      const double x = aligned ? step.alignedIndex : step.stepIndex;
-      PlotRect r;
-      r.x0 = static_cast<float>(x - kHalfWidth);
-      r.x1 = static_cast<float>(x + kHalfWidth);
-      r.y0 = static_cast<float>(y - kHalfHeight);
-      r.y1 = static_cast<float>(y + kHalfHeight);
-      Rgb fill = options_.colourBySpeed
-                     ? Theme::velocityColour((step.speedMps - speedMinMps_) / speedSpan)
-                     : neutral;
-      if (!step.kept) fill = fill.mix(t.background, t.droppedFade);
-      r.fill = fill;
-      r.outline = step.kept ? t.stepOutline : t.axis.mix(t.background, 0.55);
-      r.outlineWidthPx = t.px(t.stepOutlineWidthPx);
-      r.pickId = encodePick(ti, static_cast<int>(si));
-      r.tooltip = stepTooltip(take, step);
-      if (isKeyStep(take, step)) {
-        r.outline = t.highlight;
-        r.outlineWidthPx = t.px(t.keyStepOutlineWidthPx);
-        keys.push_back(r);  // painted last so neighbours never cover the outline
-      } else {
-        rects.push_back(r);
+  // Legend: only what the panels draw.
+  std::vector<figure::LegendItem> items;
+  const SpeedRange range = speedRange();
+  const Rgb sample =
+      options_.colourBySpeed ? Theme::velocityColour(0.62) : t.mean.mix(t.background, 0.35);
+  const Theme::ChartSizes sz = s;
+  if (options_.showLegend) {
+    items.push_back(
+        {"key step", 0, [t, sz, sample](Canvas& c, double x, double yy, double w, double h) {
+           c.rect(x, yy, w, h, sample);
+           c.hatch(x, yy, w, h, sz.hatchSpacingPt, {Rgb{0, 0, 0}, sz.hatchLinePt});
+           const double b = sz.keyBorderPt;
+           c.rect(x + b / 2, yy + b / 2, w - b, h - b, std::nullopt, Stroke{Rgb{0, 0, 0}, b});
+         }});
+    items.push_back(
+        {"kept step", 0, [t, sz, sample](Canvas& c, double x, double yy, double w, double h) {
+           c.rect(x, yy, w, h, sample, Stroke{t.axis.mix(t.background, 0.5), sz.stepOutlinePt});
+         }});
+    bool anyDropped = false, anyRest = false;
+    for (const Row& row : rows()) {
+      for (const AlignedStep& st : graph_.takes[static_cast<size_t>(row.take)].steps) {
+        anyDropped |= !st.kept;
+        anyRest |= (st.fromRest || st.toRest) &&
+                   !isKeyStep(graph_.takes[static_cast<size_t>(row.take)], st);
       }
     }
-  }
-  rects.insert(rects.end(), keys.begin(), keys.end());
-  p.plot->setRects(std::move(rects));
-
-  vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
-  vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
-  detail::styleAxis(bottom, t, aligned ? "aligned step (key step = 0)" : "step index in the take");
-  detail::styleAxis(left, t, "");
-  detail::setTicks(bottom, p.xMin, p.xMax, detail::integerTicks(lo, hi, 16));
-  std::vector<double> rowTicks;
-  std::vector<std::string> names;
-  for (int ti = 0; ti < rows; ++ti) {
-    rowTicks.push_back(rowY(ti));
-    names.push_back(graph_.takes[static_cast<size_t>(ti)].take);
-  }
-  detail::setTicks(left, yMin, yMax, rowTicks, names);
-  // Take names only on the leftmost panel: rows line up, so one set of labels serves both.
-  const bool leftmost = p.which == StepPanel::Before || !shown(StepPanel::Before);
-  left->SetLabelsVisible(leftmost);
-  left->SetTicksVisible(leftmost);
-  bottom->SetGridVisible(false);
-  left->SetGridVisible(false);
-  for (int a : {vtkAxis::TOP, vtkAxis::RIGHT}) chart->GetAxis(a)->SetVisible(false);
-}
-
-void StepBarsView::layoutPanels(vtkContext2D* painter, float widthPx, float heightPx) {
-  const Theme& t = theme();
-  const float pad = t.px(14.0);
-  const TextStyle title{t.titleFontPt, t.text, true};
-  const TextStyle panelTitle{t.axisTitleFontPt, t.text, true};
-  const TextStyle tick{t.tickLabelFontPt, t.text};
-  const TextStyle axisTitle{t.axisTitleFontPt, t.text};
-  const TextStyle legend{t.legendFontPt, t.text};
-
-  float top = pad + detail::measureText(painter, t, title, "Mg").GetY() + pad * 0.6f;
-  if (options_.showLegend || (options_.showSpeedScale && options_.colourBySpeed)) {
-    top += detail::measureText(painter, t, legend, "Mg").GetY() * 2.4f + pad * 0.4f;
-  }
-  top += detail::measureText(painter, t, panelTitle, "Mg").GetY() + pad * 0.5f;
-  float labelWidth = 0.0f;
-  for (const TakeAlignment& take : graph_.takes) {
-    labelWidth = std::max(labelWidth, detail::measureText(painter, t, tick, take.take).GetX());
-  }
-  const float left = pad + labelWidth + t.px(5.0) + t.px(6.0) + t.px(6.0);
-  const float tickHeight = detail::measureText(painter, t, tick, "0").GetY();
-  const float bottom = pad + tickHeight + t.px(11.0) +
-                       detail::measureText(painter, t, axisTitle, "Mg").GetY() + t.px(10.0);
-  const float right = pad * 1.4f;
-  const float gap = t.px(28.0);
-
-  const bool both = shown(StepPanel::Before) && shown(StepPanel::After);
-  const float plotHeight = std::max(10.0f, heightPx - top - bottom);
-  const float plotWidth = std::max(10.0f, widthPx - left - right - (both ? gap : 0.0f));
-  // Both panels get the same width per step column, so rectangles look the same in each.
-  double spanBefore = before_.xMax - before_.xMin, spanAfter = after_.xMax - after_.xMin;
-  float widthBefore = plotWidth, widthAfter = plotWidth;
-  if (both) {
-    const double share = std::clamp(spanBefore / (spanBefore + spanAfter), 0.3, 0.7);
-    widthBefore = static_cast<float>(plotWidth * share);
-    widthAfter = plotWidth - widthBefore;
-  }
-  // Many takes in a short view: shrink the take names until a row holds one (down to 60 %),
-  // rather than let neighbouring names overprint each other.
-  const int rows = static_cast<int>(graph_.takes.size());
-  double namePt = t.tickLabelFontPt;
-  if (rows > 0) {
-    const float rowPitch = plotHeight / static_cast<float>(rows);
-    const float needed = tickHeight * 1.1f;
-    if (rowPitch < needed) namePt = std::max(0.6 * namePt, namePt * rowPitch / needed);
-  }
-  float x = left;
-  for (Panel* p : {&before_, &after_}) {
-    if (!shown(p->which)) continue;
-    p->chart->GetAxis(vtkAxis::LEFT)->GetLabelProperties()->SetFontSize(t.fontPx(namePt));
-    const float w = p->which == StepPanel::Before ? widthBefore : widthAfter;
-    p->plotRect[0] = x;
-    p->plotRect[1] = bottom;
-    p->plotRect[2] = w;
-    p->plotRect[3] = plotHeight;
-    p->chart->SetSize(vtkRectf(x, bottom, w, plotHeight));
-    p->laidOut = true;
-    x += w + gap;
-  }
-}
-
-void StepBarsView::decorate(vtkContext2D* painter, float widthPx, float heightPx) {
-  const Theme& t = theme();
-  const float pad = t.px(14.0);
-  const TextStyle title{t.titleFontPt, t.text, true, HAlign::Left, VAlign::Top};
-  std::string text = options_.title;
-  if (text.empty()) {
-    text = graph_.origin + " > " + graph_.target + ": steps per take";
-    if (!graph_.takes.empty()) text += " (" + std::to_string(graph_.takes.size()) + " takes)";
-  }
-  const float titleY = heightPx - pad;
-  detail::drawText(painter, t, title, pad, titleY, text);
-  float rowY = titleY - detail::measureText(painter, t, title, "Mg").GetY() - pad * 0.6f;
-
-  if (graph_.takes.empty()) {
-    std::string note = "No takes to draw: ";
-    note += graph_.derived ? "this graph is derived from " + graph_.derivedFrom +
-                                 " (Table I), it has no captured takes."
-                           : "the transition has no aligned takes.";
-    const TextStyle body{t.axisTitleFontPt, t.text, false, HAlign::Centre, VAlign::Centre};
-    detail::drawText(painter, t, body, widthPx / 2, heightPx / 2, note);
-    return;
-  }
-
-  // Legend swatches (left) and the velocity colour scale (right), on one row below the title.
-  const TextStyle legend{t.legendFontPt, t.text, false, HAlign::Left, VAlign::Centre};
-  const float textH = detail::measureText(painter, t, legend, "Mg").GetY();
-  const float swatchW = t.px(22.0), swatchH = textH * 1.0f;
-  const float rowCentre = rowY - textH * 1.2f;
-  painter->GetPen()->SetLineType(vtkPen::SOLID_LINE);
-  if (options_.showLegend) {
-    float x = pad;
-    const auto swatch = [&](const Rgb& fill, const Rgb& outline, float outlineW,
-                            const std::string& label) {
-      painter->GetBrush()->SetColor(detail::toColor(fill));
-      detail::setPenColour(painter->GetPen(), outline);
-      painter->GetPen()->SetWidth(outlineW);
-      painter->DrawRect(x, rowCentre - swatchH / 2, swatchW, swatchH);
-      x += swatchW + t.px(6.0);
-      detail::drawText(painter, t, legend, x, rowCentre, label);
-      x += detail::measureText(painter, t, legend, label).GetX() + t.px(18.0);
-    };
-    const Rgb keptFill =
-        options_.colourBySpeed ? Theme::velocityColour(0.55) : t.mean.mix(t.background, 0.35);
-    swatch(keptFill, t.highlight, t.px(t.keyStepOutlineWidthPx), "key step");
-    swatch(keptFill, t.stepOutline.mix(t.axis, 0.2), t.px(t.stepOutlineWidthPx), "kept step");
-    swatch(keptFill.mix(t.background, t.droppedFade), t.axis.mix(t.background, 0.55),
-           t.px(t.stepOutlineWidthPx), "dropped step");
+    if (anyDropped) {
+      const Rgb faded = sample.mix(t.background, t.droppedFade);
+      items.push_back(
+          {"dropped step", 0, [t, sz, faded](Canvas& c, double x, double yy, double w, double h) {
+             c.rect(x, yy, w, h, faded, Stroke{t.axis.mix(t.background, 0.55), sz.stepOutlinePt});
+           }});
+    }
+    if (anyRest && options_.showRestSteps) {
+      const Rgb light = sample.mix(t.background, 0.5);
+      items.push_back({"step from/to standing", 0,
+                       [t, sz, light](Canvas& c, double x, double yy, double w, double h) {
+                         c.rect(x, yy, w, h, light);
+                         const double b = sz.stepOutlinePt * 2;
+                         c.rect(x + b / 2, yy + b / 2, w - b, h - b, std::nullopt,
+                                Stroke{t.axis, b, figure::Dash::Dashed});
+                       }});
+    }
     if (options_.showWindow && shown(StepPanel::After)) {
-      swatch(t.window, t.window.mix(t.axis, 0.2), t.px(1.0),
-             "kept window (" + std::to_string(graph_.stepsBefore) + " before, " +
-                 std::to_string(graph_.stepsAfter) + " after)");
+      items.push_back(
+          {"kept window (" + std::to_string(graph_.stepsBefore) + " before, " +
+               std::to_string(graph_.stepsAfter) + " after)",
+           0, [t, sz](Canvas& c, double x, double yy, double w, double h) {
+             c.rect(x, yy, w, h, t.window, Stroke{t.window.mix(t.axis, 0.3), sz.stepOutlinePt});
+           }});
     }
     if (highlighted_ >= 0) {
-      swatch(t.highlight.mix(t.background, 0.8), t.highlight.mix(t.background, 0.5), t.px(1.0),
-             "selected: " + graph_.takes[static_cast<size_t>(highlighted_)].take);
+      items.push_back({"selected: " + graph_.takes[static_cast<size_t>(highlighted_)].take, 0,
+                       [t, sz](Canvas& c, double x, double yy, double w, double h) {
+                         c.rect(x, yy, w, h, t.highlight.mix(t.background, 0.8),
+                                Stroke{t.highlight, sz.stepOutlinePt});
+                       }});
     }
   }
   if (options_.showSpeedScale && options_.colourBySpeed) {
-    const TextStyle scaleLabel{t.tickLabelFontPt, t.text, false, HAlign::Centre, VAlign::Top};
-    const TextStyle scaleTitle{t.legendFontPt, t.text, false, HAlign::Right, VAlign::Centre};
-    const float barW = t.px(170.0), barH = swatchH * 0.8f;
-    const float x1 = widthPx - pad * 1.4f - t.px(8.0), x0 = x1 - barW;
-    const float y0 = rowCentre - barH / 2;
-    const int pieces = 48;
-    painter->GetPen()->SetLineType(vtkPen::NO_PEN);
-    for (int i = 0; i < pieces; ++i) {
-      painter->GetBrush()->SetColor(detail::toColor(Theme::velocityColour((i + 0.5) / pieces)));
-      // Overlap by a pixel so no seams show in rasterised output.
-      painter->DrawRect(x0 + barW * i / pieces, y0, barW / pieces + 0.6f, barH);
-    }
-    painter->GetPen()->SetLineType(vtkPen::SOLID_LINE);
-    detail::setPenColour(painter->GetPen(), t.axis);
-    painter->GetPen()->SetWidth(t.px(1.0));
-    painter->GetBrush()->SetOpacity(0);
-    painter->DrawRect(x0, y0, barW, barH);
-    const double mid = 0.5 * (speedMinMps_ + speedMaxMps_);
-    int i = 0;
-    for (double v : {speedMinMps_, mid, speedMaxMps_}) {
-      const float x = x0 + barW * static_cast<float>(i++) / 2.0f;
-      painter->DrawLine(x, y0, x, y0 - t.px(3.0));
-      detail::drawText(painter, t, scaleLabel, x, y0 - t.px(4.0), formatSpeed(v));
-    }
-    detail::drawText(painter, t, scaleTitle, x0 - t.px(8.0), rowCentre, "step velocity (m/s)");
+    items.push_back(figure::colourBarItem(range.minMps, range.maxMps, t));
+  }
+  const double legendH = figure::layoutLegend(canvas, items, pad, y, inner, t);
+  if (legendH > 0) y += legendH + 0.8 * pad;
+  // Panel titles.
+  y += lineHeight(s.axisTitlePt) + 0.4 * pad;
+  return y;
+}
+
+void StepBarsView::draw(Canvas& canvas) {
+  const Theme& t = theme();
+  const Theme::ChartSizes s = t.chartSizes();
+  const double W = canvas.widthPt(), H = canvas.heightPt();
+  const double pad = s.padPt;
+  before_.laidOut = after_.laidOut = false;
+  const double top = headerHeightPt(&canvas, W, t);
+  const auto& rowList = rows();
+  if (graph_.takes.empty()) {
+    std::string note = "No takes to draw: ";
+    note += graph_.derived ? "this graph is derived from " + graph_.derivedFrom +
+                                 " (Table I), it has no captured takes; draw " +
+                                 graph_.derivedFrom + " for its steps."
+                           : "the transition has no aligned takes.";
+    const auto lines = figure::wrapText(note, W - 2 * pad, s.notePt, false, 4);
+    const double h = lines.size() * lineHeight(s.notePt) * 1.05;
+    figure::drawLines(canvas, lines, pad, std::max(top, (H - h) / 2),
+                      {s.notePt, false, t.text, HAlign::Left, VAlign::Top}, "note");
+    return;
   }
 
-  const TextStyle panelTitle{t.axisTitleFontPt, t.text, true, HAlign::Left, VAlign::Bottom};
-  for (const Panel* p : {&before_, &after_}) {
-    if (!shown(p->which) || !p->laidOut) continue;
-    const std::string label =
-        p->which == StepPanel::Before ? "Before alignment" : "After alignment on the key step";
-    detail::drawText(painter, t, panelTitle, p->plotRect[0],
-                     p->plotRect[1] + p->plotRect[3] + t.px(8.0), label);
+  // Columns of each panel.
+  for (Panel* p : {&before_, &after_}) {
+    const bool aligned = p->which == StepPanel::After;
+    int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::lowest();
+    for (const Row& row : rowList) {
+      for (const AlignedStep& step : graph_.takes[static_cast<size_t>(row.take)].steps) {
+        const int x = aligned ? step.alignedIndex : step.stepIndex;
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    }
+    if (lo > hi) lo = hi = 0;
+    if (aligned) {  // keep the whole kept window visible even if no take reaches its edge
+      lo = std::min(lo, -graph_.stepsBefore);
+      hi = std::max(hi, graph_.stepsAfter);
+    }
+    p->lo = lo;
+    p->hi = hi;
+    p->xMin = lo - 0.6;
+    p->xMax = hi + 0.6;
+    p->yMin = -0.6;
+    p->yMax = static_cast<double>(rowList.size()) - 0.4;
   }
+
+  // Take names: as large as the rows allow, never below the minimum; when even that does not
+  // fit, only every n-th row is named.
+  const double bottomAxisH =
+      s.tickLengthPt + s.tickGapPt * 2.2 + lineHeight(s.tickPt) + lineHeight(s.axisTitlePt);
+  const double plotTop = top, plotBottom = H - pad - bottomAxisH;
+  const double plotH = std::max(10.0, plotBottom - plotTop);
+  const int rowCount = static_cast<int>(rowList.size());
+  const double pitch = plotH / (rowCount + 0.2);  // the y range is rows + 0.2 rows tall
+  const double perPt = lineHeight(1.0) * 1.08;
+  double labelPt = std::min(s.tickPt, pitch / perPt);
+  int labelEvery = 1;
+  if (labelPt < s.minTextPt) {
+    labelPt = s.minTextPt;
+    labelEvery = static_cast<int>(std::ceil(labelPt * perPt / pitch));
+  }
+  double labelW = 0.0;
+  const double maxLabelW = 0.3 * W;
+  std::vector<std::string> labels;
+  for (const Row& row : rowList) {
+    labels.push_back(shortenMiddle(row.label, maxLabelW, labelPt));
+    labelW = std::max(labelW, figure::measureText(labels.back(), labelPt).widthPt);
+  }
+  const double left = pad + labelW + s.tickLengthPt + s.tickGapPt;
+  const double right = pad;
+  const bool both = shown(StepPanel::Before) && shown(StepPanel::After);
+  const double gap = both ? 1.6 * s.axisTitlePt : 0.0;
+  const double plotW = std::max(20.0, W - left - right - gap);
+  double wBefore = plotW, wAfter = plotW;
+  if (both) {
+    const double spanB = before_.xMax - before_.xMin, spanA = after_.xMax - after_.xMin;
+    const double share = std::clamp(spanB / (spanB + spanA), 0.3, 0.7);
+    wBefore = plotW * share;
+    wAfter = plotW - wBefore;
+  }
+  double x = left;
+  const TextStyle panelTitle{s.axisTitlePt, true, t.text, HAlign::Left, VAlign::Bottom};
+  for (Panel* p : {&before_, &after_}) {
+    if (!shown(p->which)) continue;
+    p->xPt = x;
+    p->yPt = plotTop;
+    p->wPt = p->which == StepPanel::Before ? wBefore : wAfter;
+    p->hPt = plotH;
+    p->laidOut = true;
+    const std::string label =
+        p->which == StepPanel::Before
+            ? firstFitting({"Before alignment", "Before"}, p->wPt, s.axisTitlePt, true)
+            : firstFitting({"After alignment on the key step", "After alignment", "After"}, p->wPt,
+                           s.axisTitlePt, true);
+    canvas.text(label, p->xPt, plotTop - 0.4 * pad, panelTitle, "panel-title");
+    // Rows line up across panels: only the leftmost one names them.
+    const bool leftmost = p->which == StepPanel::Before || !shown(StepPanel::Before);
+    drawPanel(canvas, *p, labelPt, leftmost ? labelEvery : 0);
+    if (leftmost) {
+      for (int r = 0; r < rowCount; r += labelEvery) {
+        const double yPt =
+            p->yPt + p->hPt - ((rowCount - 1.0 - r) - p->yMin) / (p->yMax - p->yMin) * p->hPt;
+        const Stroke spine{t.axis, s.axisLinePt};
+        canvas.line({p->xPt - s.tickLengthPt, yPt}, {p->xPt, yPt}, spine);
+        canvas.text(labels[static_cast<size_t>(r)], p->xPt - s.tickLengthPt - s.tickGapPt, yPt,
+                    {labelPt, false, t.text, HAlign::Right, VAlign::Middle}, "tick");
+      }
+    }
+    x += p->wPt + gap;
+  }
+}
+
+void StepBarsView::drawPanel(Canvas& canvas, Panel& p, double /*rowLabelPt*/, int /*labelEvery*/) {
+  const Theme& t = theme();
+  const Theme::ChartSizes s = t.chartSizes();
+  const bool aligned = p.which == StepPanel::After;
+  figure::Frame f{p.xPt, p.yPt, p.wPt, p.hPt, p.xMin, p.xMax, p.yMin, p.yMax};
+  const auto& rowList = rows();
+  const int rowCount = static_cast<int>(rowList.size());
+  const auto rectOf = [&](double x0, double y0, double x1, double y1) {
+    const double l = f.px(x0), r = f.px(x1), top = f.py(y1), bottom = f.py(y0);
+    return std::array<double, 4>{l, top, r - l, bottom - top};
+  };
+  canvas.pushClip(f.x, f.y, f.w, f.h);
+  if (aligned && options_.showWindow) {
+    auto w = rectOf(-graph_.stepsBefore - 0.5, p.yMin, graph_.stepsAfter + 0.5, p.yMax);
+    canvas.rect(w[0], w[1], w[2], w[3], t.window);
+    auto k = rectOf(-0.5, p.yMin, 0.5, p.yMax);
+    canvas.rect(k[0], k[1], k[2], k[3], t.window.mix(t.highlight, 0.12));
+  }
+  const int highlightRow = highlighted_ >= 0 ? rowOfTake(highlighted_) : -1;
+  if (highlightRow >= 0) {
+    const double y = rowCount - 1.0 - highlightRow;
+    auto r = rectOf(p.xMin, y - 0.5, p.xMax, y + 0.5);
+    canvas.rect(r[0], r[1], r[2], r[3], t.highlight.mix(t.background, 0.8));
+  }
+  const SpeedRange range = speedRange();
+  const Rgb neutral = t.mean.mix(t.background, 0.35);
+  for (int ri = 0; ri < rowCount; ++ri) {
+    const TakeAlignment& take =
+        graph_.takes[static_cast<size_t>(rowList[static_cast<size_t>(ri)].take)];
+    const double y = rowCount - 1.0 - ri;
+    // Key steps last, so neighbours never cover their border.
+    for (int pass = 0; pass < 2; ++pass) {
+      for (const AlignedStep& step : take.steps) {
+        const bool key = isKeyStep(take, step);
+        if (key != (pass == 1)) continue;
+        const double x = aligned ? step.alignedIndex : step.stepIndex;
+        const auto r = rectOf(x - kHalfWidth, y - kHalfHeight, x + kHalfWidth, y + kHalfHeight);
+        Rgb fill = options_.colourBySpeed
+                       ? figure::speedColour(step.speedMps, range.minMps, range.maxMps)
+                       : neutral;
+        const bool rest = options_.showRestSteps && (step.fromRest || step.toRest) && !key;
+        if (!step.kept) fill = fill.mix(t.background, t.droppedFade);
+        if (rest) fill = fill.mix(t.background, 0.5);
+        if (key) {
+          canvas.rect(r[0], r[1], r[2], r[3], fill);
+          // Hatch in the colour that contrasts with the fill, then a dark border inside the
+          // step's rectangle (centred strokes would spill onto the neighbours).
+          const Rgb ink = luminance(fill) < 0.35 ? Rgb{1, 1, 1} : Rgb{0, 0, 0};
+          canvas.hatch(r[0], r[1], r[2], r[3], s.hatchSpacingPt, {ink, s.hatchLinePt});
+          const double b = std::min(s.keyBorderPt, 0.25 * std::min(r[2], r[3]));
+          canvas.rect(r[0] + b / 2, r[1] + b / 2, r[2] - b, r[3] - b, std::nullopt,
+                      Stroke{Rgb{0, 0, 0}, b});
+          canvas.element("key-step", take.take, r[0], r[1], r[2], r[3]);
+        } else {
+          const Stroke outline{step.kept ? t.stepOutline : t.axis.mix(t.background, 0.55),
+                               s.stepOutlinePt};
+          canvas.rect(r[0], r[1], r[2], r[3], fill, outline);
+          if (rest) {
+            const double b = s.stepOutlinePt * 2;
+            canvas.rect(r[0] + b / 2, r[1] + b / 2, r[2] - b, r[3] - b, std::nullopt,
+                        Stroke{t.axis, b, figure::Dash::Dashed});
+          }
+          canvas.element(step.kept ? "step" : "dropped-step", take.take, r[0], r[1], r[2], r[3]);
+        }
+      }
+    }
+  }
+  canvas.popClip();
+  figure::Axis left;
+  left.min = p.yMin;
+  left.max = p.yMax;
+  left.showLabels = false;  // the take names are drawn by the caller
+  const std::string title =
+      aligned
+          ? firstFitting({"aligned step (key step = 0)", "aligned step (key = 0)", "aligned step"},
+                         f.w, s.axisTitlePt, false)
+          : firstFitting({"step index in the take", "step index", "step"}, f.w, s.axisTitlePt,
+                         false);
+  figure::Axis bottom = figure::integerAxis(p.lo, p.hi, 0.6, 1, title);
+  figure::thinTicks(bottom, f.w, false, s);
+  figure::drawAxes(canvas, f, left, bottom, t);
 }
 
 std::optional<StepPick> StepBarsView::pick(StepPanel which, double x, double y) const {
   if (!shown(which)) return std::nullopt;
-  const int rows = static_cast<int>(graph_.takes.size());
-  const int row = static_cast<int>(std::lround(rows - 1.0 - y));
-  if (row < 0 || row >= rows || std::abs(y - rowY(row)) > 0.5) return std::nullopt;
-  const TakeAlignment& take = graph_.takes[static_cast<size_t>(row)];
+  const auto& rowList = rows();
+  const int rowCount = static_cast<int>(rowList.size());
+  const int row = static_cast<int>(std::lround(rowCount - 1.0 - y));
+  if (row < 0 || row >= rowCount || std::abs(y - (rowCount - 1.0 - row)) > 0.5) return std::nullopt;
+  const int takeIndex = rowList[static_cast<size_t>(row)].take;
+  const TakeAlignment& take = graph_.takes[static_cast<size_t>(takeIndex)];
   const int column = static_cast<int>(std::lround(x));
   if (std::abs(x - column) > 0.5) return std::nullopt;
   for (size_t si = 0; si < take.steps.size(); ++si) {
@@ -419,7 +523,7 @@ std::optional<StepPick> StepBarsView::pick(StepPanel which, double x, double y) 
     if (sx != column) continue;
     StepPick pick;
     pick.panel = which;
-    pick.takeIndex = row;
+    pick.takeIndex = takeIndex;
     pick.take = take.take;
     pick.stepIndex = step.stepIndex;
     pick.alignedIndex = step.alignedIndex;
@@ -436,24 +540,13 @@ std::optional<StepPick> StepBarsView::pick(StepPanel which, double x, double y) 
 
 std::optional<std::pair<double, double>> StepBarsView::sceneToChart(StepPanel which, float xPx,
                                                                     float yPx) const {
-  if (!shown(which) || !panel(which).laidOut) return std::nullopt;
-  // The axes know where they were drawn and what range they show, which stays right when the
-  // studio pans or zooms a chart.
-  vtkChartXY* chart = panel(which).chart;
-  vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
-  vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
-  const float* bx0 = bottom->GetPoint1();
-  const float* bx1 = bottom->GetPoint2();
-  const float* ly0 = left->GetPoint1();
-  const float* ly1 = left->GetPoint2();
-  const float spanX = bx1[0] - bx0[0], spanY = ly1[1] - ly0[1];
-  if (spanX <= 0.0f || spanY <= 0.0f) return std::nullopt;
-  if (xPx < bx0[0] || xPx > bx1[0] || yPx < ly0[1] || yPx > ly1[1]) return std::nullopt;
-  const double x =
-      bottom->GetMinimum() + (xPx - bx0[0]) / spanX * (bottom->GetMaximum() - bottom->GetMinimum());
-  const double y =
-      left->GetMinimum() + (yPx - ly0[1]) / spanY * (left->GetMaximum() - left->GetMinimum());
-  return std::make_pair(x, y);
+  const Panel& p = panel(which);
+  if (!shown(which) || !p.laidOut) return std::nullopt;
+  double xPt = 0, yPt = 0;
+  if (!sceneToPoints(xPx, yPx, xPt, yPt)) return std::nullopt;
+  if (xPt < p.xPt || xPt > p.xPt + p.wPt || yPt < p.yPt || yPt > p.yPt + p.hPt) return std::nullopt;
+  const figure::Frame f{p.xPt, p.yPt, p.wPt, p.hPt, p.xMin, p.xMax, p.yMin, p.yMax};
+  return std::make_pair(f.dataX(xPt), f.dataY(yPt));
 }
 
 std::optional<StepPick> StepBarsView::pickAtScene(float xPx, float yPx) const {
@@ -467,24 +560,20 @@ std::optional<StepPick> StepBarsView::pickAtScene(float xPx, float yPx) const {
 std::optional<std::pair<float, float>> StepBarsView::stepCentreInScene(StepPanel which,
                                                                        int takeIndex,
                                                                        int stepSlot) const {
-  if (!shown(which) || !panel(which).laidOut) return std::nullopt;
+  const Panel& p = panel(which);
+  if (!shown(which) || !p.laidOut) return std::nullopt;
   if (takeIndex < 0 || takeIndex >= static_cast<int>(graph_.takes.size())) return std::nullopt;
+  const int row = rowOfTake(takeIndex);
+  if (row < 0) return std::nullopt;
   const TakeAlignment& take = graph_.takes[static_cast<size_t>(takeIndex)];
   if (stepSlot < 0 || stepSlot >= static_cast<int>(take.steps.size())) return std::nullopt;
   const AlignedStep& step = take.steps[static_cast<size_t>(stepSlot)];
-  vtkChartXY* chart = panel(which).chart;
-  vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
-  vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
+  const figure::Frame f{p.xPt, p.yPt, p.wPt, p.hPt, p.xMin, p.xMax, p.yMin, p.yMax};
   const double x = which == StepPanel::Before ? step.stepIndex : step.alignedIndex;
-  const double y = rowY(takeIndex);
-  const float px = static_cast<float>(bottom->GetPoint1()[0] +
-                                      (x - bottom->GetMinimum()) /
-                                          (bottom->GetMaximum() - bottom->GetMinimum()) *
-                                          (bottom->GetPoint2()[0] - bottom->GetPoint1()[0]));
-  const float py = static_cast<float>(
-      left->GetPoint1()[1] + (y - left->GetMinimum()) / (left->GetMaximum() - left->GetMinimum()) *
-                                 (left->GetPoint2()[1] - left->GetPoint1()[1]));
-  return std::make_pair(px, py);
+  const double y = static_cast<double>(rows().size()) - 1.0 - row;
+  float xPx = 0, yPx = 0;
+  if (!pointsToScene(f.px(x), f.py(y), xPx, yPx)) return std::nullopt;
+  return std::make_pair(xPx, yPx);
 }
 
 }  // namespace stepgraph::views

@@ -81,6 +81,12 @@ SynthesisOverlay synthesisOverlayFromJson(std::string_view text, const std::stri
   return overlay;
 }
 
+bool overlayMatches(const SynthesisOverlay& overlay, const std::string& origin,
+                    const std::string& target) {
+  if (overlay.origin.empty() && overlay.target.empty()) return true;
+  return overlay.origin == origin && overlay.target == target;
+}
+
 SynthesisOverlay readSynthesisOverlay(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path.string(), "cannot open the synthesis report");

@@ -45,6 +45,19 @@ Theme Theme::scaled(double factor) const {
   return t;
 }
 
+Theme::ChartSizes Theme::ChartSizes::scaled(double factor) const {
+  ChartSizes s = *this;
+  for (double* v :
+       {&s.titlePt,         &s.subtitlePt, &s.axisTitlePt,   &s.tickPt,          &s.legendPt,
+        &s.notePt,          &s.minTextPt,  &s.axisLinePt,    &s.gridLinePt,      &s.tickLengthPt,
+        &s.tickGapPt,       &s.meanLinePt, &s.overlayLinePt, &s.requestedLinePt, &s.takeLinePt,
+        &s.highlightLinePt, &s.markerPt,   &s.stepOutlinePt, &s.keyBorderPt,     &s.hatchLinePt,
+        &s.hatchSpacingPt,  &s.padPt}) {
+    *v *= factor;
+  }
+  return s;
+}
+
 Rgb Theme::seriesColour(int index) const {
   // Okabe-Ito without vermillion/orange (reserved for contacts and highlights).
   static const std::array<const char*, 6> kHues = {"#0072b2", "#009e73", "#cc79a7",

@@ -1,100 +1,59 @@
 #include "stepgraph/views/VelocityBandView.h"
 
-#include <vtkAxis.h>
-#include <vtkBrush.h>
-#include <vtkChartLegend.h>
-#include <vtkChartXY.h>
-#include <vtkContext2D.h>
-#include <vtkDoubleArray.h>
-#include <vtkPen.h>
-#include <vtkPlotArea.h>
-#include <vtkPlotLine.h>
-#include <vtkPlotPoints.h>
-#include <vtkTable.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
+#include <map>
 
-#include "ChartStyle.h"
-#include "FigureItem.h"
+#include "Canvas.h"
+#include "FigureLayout.h"
 
 namespace stepgraph::views {
 
-using detail::HAlign;
-using detail::TextStyle;
-using detail::VAlign;
+using figure::Canvas;
+using figure::Dash;
+using figure::HAlign;
+using figure::Marker;
+using figure::Point;
+using figure::Stroke;
+using figure::TextStyle;
+using figure::VAlign;
 
 namespace {
-
-vtkSmartPointer<vtkTable> makeTable(const std::vector<std::string>& names) {
-  auto table = vtkSmartPointer<vtkTable>::New();
-  for (const std::string& name : names) {
-    vtkNew<vtkDoubleArray> column;
-    column->SetName(name.c_str());
-    table->AddColumn(column);
-  }
-  return table;
-}
-
-vtkSmartPointer<vtkTable> profileTable(const SpeedProfile& profile) {
-  auto table = makeTable({"aligned step", "speed"});
-  table->SetNumberOfRows(static_cast<vtkIdType>(profile.alignedStep.size()));
-  for (size_t i = 0; i < profile.alignedStep.size(); ++i) {
-    table->SetValue(static_cast<vtkIdType>(i), 0, profile.alignedStep[i]);
-    table->SetValue(static_cast<vtkIdType>(i), 1, profile.speedMps[i]);
-  }
-  return table;
-}
-
-/// A profile as a line, or, with a single point, as a marker: a line needs two points (VTK
-/// refuses to paint one with fewer and says so on stderr).
-vtkPlotPoints* addLine(vtkChartXY* chart, vtkTable* table, const std::string& label,
-                       const Rgb& colour, float widthPx, int lineType, bool legend,
-                       const Theme& theme) {
-  const bool single = table->GetNumberOfRows() < 2;
-  auto* plot =
-      vtkPlotPoints::SafeDownCast(chart->AddPlot(single ? vtkChart::POINTS : vtkChart::LINE));
-  plot->SetInputData(table, 0, 1);
-  plot->SetLabel(label);
-  detail::setPenColour(plot->GetPen(), colour);
-  plot->GetPen()->SetWidth(widthPx);
-  plot->GetPen()->SetLineType(lineType);
-  if (single) {
-    plot->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-    plot->SetMarkerSize(std::max(theme.px(theme.markerSizePx * 0.6), 2.0f * widthPx));
-  } else {
-    plot->SetMarkerStyle(vtkPlotPoints::NONE);
-  }
-  plot->SetLegendVisibility(legend);
-  plot->SetTooltipLabelFormat("%l: aligned step %x, %y m/s");
-  return plot;
-}
-
-void addMarkers(vtkPlotPoints* line, const Theme& theme, double sizeFactor = 1.0) {
-  line->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-  line->SetMarkerSize(theme.px(theme.markerSizePx * sizeFactor));
-}
 
 /// Half the width of the band drawn around a graph of one aligned step (a jump's single step):
 /// an area needs an extent along x, and a bar this wide reads as "this step's range".
 constexpr double kSinglePointHalfWidthSteps = 0.3;
 
+double lineHeight(double sizePt) {
+  return figure::measureText("Mg", sizePt).heightPt();
+}
+
+std::string captureOf(const TakeAlignment& take) {
+  if (!take.capture.empty()) return take.capture;
+  const std::string suffix = "#mirror";
+  if (take.take.size() > suffix.size() &&
+      take.take.compare(take.take.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    return take.take.substr(0, take.take.size() - suffix.size());
+  }
+  return take.take;
+}
+
 }  // namespace
 
-VelocityBandView::VelocityBandView() {
-  chart_ = vtkSmartPointer<vtkChartXY>::New();
-  chart_->SetLayoutStrategy(vtkChart::FILL_RECT);
-  figure()->AddItem(chart_);
-  figure()->layout = [this](vtkContext2D* painter, float w, float h) { layout(painter, w, h); };
-  figure()->decorate = [this](vtkContext2D* painter, float w, float h) { decorate(painter, w, h); };
-}
+struct VelocityBandView::Layer {
+  enum Kind { MinMax, Std, Line } kind = Line;
+  std::string label;  ///< legend label (empty: not in the legend)
+  std::vector<SpeedProfile> profiles;
+  Rgb colour;
+  double widthPt = 1.0;
+  Dash dash = Dash::Solid;
+  std::optional<Marker> marker;
+  double markerPt = 0.0;
+};
 
-VelocityBandView::~VelocityBandView() {
-  figure()->layout = nullptr;
-  figure()->decorate = nullptr;
-}
+VelocityBandView::VelocityBandView() = default;
+VelocityBandView::~VelocityBandView() = default;
 
 void VelocityBandView::setGraph(const TransitionGraph& graph) {
   graph_ = graph;
@@ -124,10 +83,6 @@ bool VelocityBandView::setHighlightedTake(const std::string& take) {
   return index >= 0;
 }
 
-int VelocityBandView::plotCount() const {
-  return static_cast<int>(chart_->GetNumberOfPlots());
-}
-
 SpeedProfile VelocityBandView::takeProfile(const TakeAlignment& take) {
   SpeedProfile profile;
   profile.label = take.take;
@@ -139,146 +94,194 @@ SpeedProfile VelocityBandView::takeProfile(const TakeAlignment& take) {
   return profile;
 }
 
-void VelocityBandView::rebuild() {
+bool VelocityBandView::overlayDrawn() const {
+  return overlay_ && overlayMatches(*overlay_, graph_.origin, graph_.target);
+}
+
+std::vector<SpeedProfile> VelocityBandView::captureProfiles() const {
+  std::vector<SpeedProfile> out;
+  if (options_.mirrors == MirrorMode::Show) {
+    for (size_t i = 0; i < graph_.takes.size(); ++i) {
+      if (static_cast<int>(i) != highlighted_) out.push_back(takeProfile(graph_.takes[i]));
+    }
+    return out;
+  }
+  // One line per capture: merged, the mean of the capture's clips at each aligned step (a
+  // mirror adds a clip, not a measurement); hidden, the captured clip alone.
+  std::map<std::string, std::vector<size_t>> byCapture;
+  std::vector<std::string> order;
+  for (size_t i = 0; i < graph_.takes.size(); ++i) {
+    const std::string c = captureOf(graph_.takes[i]);
+    if (byCapture.find(c) == byCapture.end()) order.push_back(c);
+    byCapture[c].push_back(i);
+  }
+  const std::string highlightCapture =
+      highlighted_ >= 0 ? captureOf(graph_.takes[static_cast<size_t>(highlighted_)]) : "";
+  for (const std::string& c : order) {
+    if (c == highlightCapture) continue;
+    std::vector<size_t> members = byCapture[c];
+    if (options_.mirrors == MirrorMode::Hide) {
+      std::vector<size_t> captured;
+      for (size_t m : members)
+        if (!graph_.takes[m].mirrored) captured.push_back(m);
+      if (!captured.empty()) members = captured;
+      members.resize(1);
+    }
+    std::map<double, std::pair<double, int>> sum;
+    for (size_t m : members) {
+      const SpeedProfile p = takeProfile(graph_.takes[m]);
+      for (size_t k = 0; k < p.alignedStep.size(); ++k) {
+        auto& s = sum[p.alignedStep[k]];
+        s.first += p.speedMps[k];
+        s.second += 1;
+      }
+    }
+    SpeedProfile profile;
+    profile.label = c;
+    for (const auto& [x, s] : sum) {
+      profile.alignedStep.push_back(x);
+      profile.speedMps.push_back(s.first / s.second);
+    }
+    if (!profile.empty()) out.push_back(profile);
+  }
+  return out;
+}
+
+std::vector<VelocityBandView::Layer> VelocityBandView::layers() const {
   const Theme& t = theme();
-  applyBackground();
-  chart_->ClearPlots();
-  detail::styleChart(chart_, t);
-
-  double xLo = std::numeric_limits<double>::max(), xHi = std::numeric_limits<double>::lowest();
-  double yHi = 0.0;
-  const auto extend = [&](double x, double y) {
-    xLo = std::min(xLo, x);
-    xHi = std::max(xHi, x);
-    if (std::isfinite(y)) yHi = std::max(yHi, y);
-  };
-
-  // Band table: x, min, max, mean, mean - std, mean + std.
-  const std::vector<std::string> columns{"aligned step", "min",        "max",
-                                         "mean",         "mean - std", "mean + std"};
-  auto band = makeTable(columns);
-  auto mean = makeTable(columns);  // the band's points: the band itself is wider for one step
-  const auto addRow = [](vtkTable* table, double x, const GraphPoint& p) {
-    const vtkIdType row = table->InsertNextBlankRow();
-    table->SetValue(row, 0, x);
-    table->SetValue(row, 1, p.minMps);
-    table->SetValue(row, 2, p.maxMps);
-    table->SetValue(row, 3, p.meanMps);
-    // The std band is clipped to the min/max band: with few takes mean +/- std can reach past
-    // the observed extremes, and a band outside the data would claim speeds never measured.
-    table->SetValue(row, 4, std::clamp(p.meanMps - p.stdMps, p.minMps, p.maxMps));
-    table->SetValue(row, 5, std::clamp(p.meanMps + p.stdMps, p.minMps, p.maxMps));
-  };
+  const Theme::ChartSizes s = t.chartSizes();
+  std::vector<Layer> out;
+  bool bandHasArea = false, stdHasArea = false;
   for (const GraphPoint& p : graph_.points) {
-    addRow(mean, p.alignedStep, p);
-    extend(p.alignedStep, std::max(p.maxMps, p.meanMps));
+    bandHasArea |= p.maxMps > p.minMps + 1e-9;
+    stdHasArea |= p.stdMps > 1e-9;
   }
-  if (graph_.points.size() == 1) {
-    // One aligned step (a jump > run graph): an area over a single x has no width, so the
-    // band becomes a bar of +-kSinglePointHalfWidthSteps around it. Three rows, not two:
-    // vtkPlotArea (VTK 9.1) paints a strip only when it has more than four vertices.
-    const GraphPoint& p = graph_.points.front();
-    addRow(band, p.alignedStep - kSinglePointHalfWidthSteps, p);
-    addRow(band, p.alignedStep, p);
-    addRow(band, p.alignedStep + kSinglePointHalfWidthSteps, p);
-  } else {
-    band = mean;
+  const bool single = graph_.points.size() == 1;
+  if (!graph_.points.empty() && options_.showMinMax && (bandHasArea || single)) {
+    Layer l;
+    l.kind = Layer::MinMax;
+    l.label = "min/max over clips";
+    l.colour = t.band;
+    out.push_back(l);
   }
-  const bool haveBand = band->GetNumberOfRows() > 0;
-  if (haveBand && options_.showMinMax) {
-    auto* area = vtkPlotArea::SafeDownCast(chart_->AddPlot(vtkChart::AREA));
-    area->SetInputData(band, "aligned step", "min");
-    area->SetInputArray(2, "max");
-    area->SetColor(t.band.r, t.band.g, t.band.b);
-    area->GetBrush()->SetOpacityF(t.bandOpacity);
-    area->SetLabel("min/max over takes");
-  }
-  if (haveBand && options_.showStd) {
-    auto* area = vtkPlotArea::SafeDownCast(chart_->AddPlot(vtkChart::AREA));
-    area->SetInputData(band, "aligned step", "mean - std");
-    area->SetInputArray(2, "mean + std");
-    area->SetColor(t.stdBand.r, t.stdBand.g, t.stdBand.b);
-    area->GetBrush()->SetOpacityF(t.bandOpacity);
-    area->SetLabel("mean +/- 1 std (within min/max)");
+  if (!graph_.points.empty() && options_.showStd && stdHasArea) {
+    Layer l;
+    l.kind = Layer::Std;
+    l.label = "mean \xc2\xb1 1 std";
+    l.colour = t.stdBand;
+    out.push_back(l);
   }
   if (options_.showTakes) {
-    bool first = true;
-    for (size_t i = 0; i < graph_.takes.size(); ++i) {
-      if (static_cast<int>(i) == highlighted_) continue;
-      const SpeedProfile profile = takeProfile(graph_.takes[i]);
-      if (profile.empty()) continue;
-      for (size_t k = 0; k < profile.alignedStep.size(); ++k)
-        extend(profile.alignedStep[k], profile.speedMps[k]);
-      addLine(chart_, profileTable(profile), "takes (" + std::to_string(graph_.takes.size()) + ")",
-              t.takeLine, t.px(t.takeLineWidthPx), vtkPen::SOLID_LINE, first, t);
-      first = false;
+    Layer l;
+    l.profiles = captureProfiles();
+    if (!l.profiles.empty()) {
+      const bool clips = options_.mirrors == MirrorMode::Show;
+      const size_t n = l.profiles.size() + (highlighted_ >= 0 ? 1 : 0);
+      l.label = std::to_string(n) + (clips ? " clips" : n == 1 ? " capture" : " captures");
+      l.colour = t.takeLine;
+      l.widthPt = s.takeLinePt;
+      out.push_back(l);
     }
   }
-  if (overlay_ && options_.showLinear && !overlay_->linear.empty()) {
-    const SpeedProfile& p = overlay_->linear;
-    for (size_t k = 0; k < p.alignedStep.size(); ++k) extend(p.alignedStep[k], p.speedMps[k]);
-    addLine(chart_, profileTable(p), p.label, t.baseline, t.px(t.overlayLineWidthPx),
-            vtkPen::DASH_LINE, true, t);
+  const bool overlay = overlayDrawn();
+  if (overlay && options_.showLinear && !overlay_->linear.empty()) {
+    Layer l;
+    l.profiles = {overlay_->linear};
+    l.label = overlay_->linear.label;
+    l.colour = t.baseline;
+    l.widthPt = s.overlayLinePt;
+    l.dash = Dash::Dashed;
+    out.push_back(l);
   }
-  if (overlay_ && options_.showRequested && !overlay_->requested.empty()) {
-    const SpeedProfile& p = overlay_->requested;
-    for (size_t k = 0; k < p.alignedStep.size(); ++k) extend(p.alignedStep[k], p.speedMps[k]);
-    addLine(chart_, profileTable(p), p.label, t.requested, t.px(t.overlayLineWidthPx),
-            vtkPen::DOT_LINE, true, t);
-  }
-  if (haveBand && options_.showMean) {
-    auto* line =
-        addLine(chart_, mean, "mean", t.mean, t.px(t.meanLineWidthPx), vtkPen::SOLID_LINE, true, t);
-    line->SetInputData(mean, "aligned step", "mean");
-    addMarkers(line, t);
+  if (!graph_.points.empty() && options_.showMean) {
+    Layer l;
+    SpeedProfile mean;
+    for (const GraphPoint& p : graph_.points) {
+      mean.alignedStep.push_back(p.alignedStep);
+      mean.speedMps.push_back(p.meanMps);
+    }
+    l.profiles = {mean};
+    l.label = "mean";
+    l.colour = t.mean;
+    l.widthPt = s.meanLinePt;
+    l.marker = Marker::Circle;
+    l.markerPt = s.markerPt;
+    out.push_back(l);
   }
   if (highlighted_ >= 0) {
     const TakeAlignment& take = graph_.takes[static_cast<size_t>(highlighted_)];
-    const SpeedProfile profile = takeProfile(take);
-    if (!profile.empty()) {
-      for (size_t k = 0; k < profile.alignedStep.size(); ++k)
-        extend(profile.alignedStep[k], profile.speedMps[k]);
-      auto* line = addLine(chart_, profileTable(profile), "take " + take.take, t.highlight,
-                           t.px(t.highlightLineWidthPx), vtkPen::SOLID_LINE, true, t);
-      addMarkers(line, t, 0.8);
+    Layer l;
+    l.profiles = {takeProfile(take)};
+    if (!l.profiles.front().empty()) {
+      l.label = "take " + take.take;
+      l.colour = t.highlight;
+      l.widthPt = s.highlightLinePt;
+      l.marker = Marker::Circle;
+      l.markerPt = s.markerPt * 0.8;
+      out.push_back(l);
     }
   }
-  if (overlay_ && options_.showSynthesis && !overlay_->achieved.empty()) {
-    const SpeedProfile& p = overlay_->achieved;
-    for (size_t k = 0; k < p.alignedStep.size(); ++k) extend(p.alignedStep[k], p.speedMps[k]);
-    auto* line = addLine(chart_, profileTable(p), p.label, t.synthesis, t.px(t.overlayLineWidthPx),
-                         vtkPen::SOLID_LINE, true, t);
-    line->SetMarkerStyle(vtkPlotPoints::DIAMOND);
-    line->SetMarkerSize(t.px(t.markerSizePx * 1.2));
+  if (overlay && options_.showSynthesis && !overlay_->achieved.empty()) {
+    Layer l;
+    l.profiles = {overlay_->achieved};
+    l.label = overlay_->achieved.label;
+    l.colour = t.synthesis;
+    l.widthPt = s.overlayLinePt;
+    l.marker = Marker::Diamond;
+    l.markerPt = s.markerPt * 1.15;
+    out.push_back(l);
   }
+  // What the synthesis asked for lies on or near the achieved line: drawn last, as dots
+  // with gaps, so both stay visible.
+  if (overlay && options_.showRequested && !overlay_->requested.empty()) {
+    Layer l;
+    l.profiles = {overlay_->requested};
+    l.label = overlay_->requested.label;
+    l.colour = t.requested;
+    l.widthPt = s.requestedLinePt;
+    l.dash = Dash::Dotted;
+    l.marker = Marker::Square;
+    l.markerPt = s.markerPt * 0.55;
+    out.push_back(l);
+  }
+  return out;
+}
 
-  if (xLo > xHi) xLo = -1, xHi = 1;
-  const int lo = static_cast<int>(std::floor(xLo)), hi = static_cast<int>(std::ceil(xHi));
-  vtkAxis* bottom = chart_->GetAxis(vtkAxis::BOTTOM);
-  vtkAxis* left = chart_->GetAxis(vtkAxis::LEFT);
-  detail::styleAxis(bottom, t, "aligned step (key step = 0)");
-  detail::styleAxis(left, t, "root velocity (m/s)");
-  // One step gets room on both sides, so that its bar reads as a bar, not as the whole plot.
-  const double xPadSteps = graph_.points.size() == 1 && lo == hi ? 1.0 : 0.35;
-  detail::setTicks(bottom, lo - xPadSteps, hi + xPadSteps, detail::integerTicks(lo, hi, 16));
-  // Velocity from zero (a standing start is part of the story), rounded up to 0.5 m/s.
-  const double top = std::max(0.5, std::ceil(yHi * 1.08 * 2.0) / 2.0);
-  // Ticks every 0.25, 0.5 or 1 m/s: about 5 to 10 labels whatever the size or scale.
-  const double tickStep = top <= 2.5 ? 0.25 : top <= 5.0 ? 0.5 : 1.0;
-  std::vector<double> yTicks;
-  for (double v = 0.0; v <= top + 1e-9; v += tickStep) yTicks.push_back(v);
-  detail::setTicks(left, 0.0, top, yTicks);
-  left->SetPrecision(tickStep < 0.5 ? 2 : 1);
-  bottom->SetGridVisible(true);
-  left->SetGridVisible(true);
-  for (int a : {vtkAxis::TOP, vtkAxis::RIGHT}) chart_->GetAxis(a)->SetVisible(false);
+int VelocityBandView::plotCount() const {
+  int count = 0;
+  for (const Layer& l : layers()) {
+    count += l.kind == Layer::Line ? static_cast<int>(l.profiles.size()) : 1;
+  }
+  return count;
+}
 
-  chart_->SetShowLegend(options_.showLegend && chart_->GetNumberOfPlots() > 0);
-  vtkChartLegend* legend = chart_->GetLegend();
-  detail::styleLegend(legend, t);
-  legend->SetInline(false);
-  legend->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  legend->SetVerticalAlignment(vtkChartLegend::TOP);
+std::vector<std::string> VelocityBandView::legendLabels() const {
+  std::vector<std::string> labels;
+  if (!options_.showLegend) return labels;
+  for (const Layer& l : layers())
+    if (!l.label.empty()) labels.push_back(l.label);
+  return labels;
+}
+
+SpeedRange VelocityBandView::speedRange() const {
+  if (options_.speedRange) return *options_.speedRange;
+  SpeedRange range;
+  double top = 0.0;
+  for (const GraphPoint& p : graph_.points) top = std::max({top, p.maxMps, p.meanMps});
+  for (const TakeAlignment& take : graph_.takes)
+    for (const AlignedStep& s : take.steps) top = std::max(top, s.speedMps);
+  if (overlay_)
+    for (const SpeedProfile* p : {&overlay_->achieved, &overlay_->requested, &overlay_->linear})
+      for (double v : p->speedMps) top = std::max(top, v);
+  if (top > range.maxMps) range.maxMps = std::ceil(top);
+  return range;
+}
+
+double VelocityBandView::preferredHeightIn(double widthIn, double fontScale) const {
+  // Wide figures get relatively less height (a page-wide figure of column proportions would
+  // fill the page); the type scale adds room for its larger header.
+  const double h = 1.25 + 0.42 * widthIn;
+  return std::clamp(h, 2.4, 7.5) * (fontScale > 1.0 ? 1.0 + 0.15 * (fontScale - 1.0) : 1.0);
 }
 
 std::string VelocityBandView::subtitle() const {
@@ -286,46 +289,146 @@ std::string VelocityBandView::subtitle() const {
   if (graph_.derived) {
     text = "derived by inverting " + graph_.derivedFrom + " (no captured takes)";
   } else {
-    text = std::to_string(graph_.takes.size()) + " takes";
+    std::map<std::string, int> captures;
+    int mirrors = 0;
+    for (const TakeAlignment& take : graph_.takes) {
+      captures[captureOf(take)] += 1;
+      mirrors += take.mirrored ? 1 : 0;
+    }
+    text = std::to_string(captures.size()) + (captures.size() == 1 ? " capture" : " captures");
+    if (mirrors > 0) {
+      text += options_.mirrors == MirrorMode::Merge ? " (mirrored copies folded in)"
+              : options_.mirrors == MirrorMode::Hide
+                  ? " (mirrored copies hidden)"
+                  : " (" + std::to_string(graph_.takes.size()) + " clips with mirrors)";
+    }
   }
   text += ", aligned on the step of ";
   text += graph_.extreme == KeyExtreme::Max ? "maximum" : "minimum";
   text += " root velocity; window " + std::to_string(-graph_.stepsBefore) + ".." +
           std::to_string(graph_.stepsAfter);
-  if (overlay_ && !overlay_->description.empty()) text += "; synthesis: " + overlay_->description;
+  if (overlay_ && !overlayDrawn()) {
+    text += "; overlay " + overlay_->origin + " > " + overlay_->target +
+            " not drawn: this chart is " + graph_.origin + " > " + graph_.target;
+  } else if (overlay_ && !overlay_->description.empty()) {
+    text += "; synthesis: " + overlay_->description;
+  }
   return text;
 }
 
-void VelocityBandView::layout(vtkContext2D* painter, float widthPx, float heightPx) {
+void VelocityBandView::draw(Canvas& canvas) {
   const Theme& t = theme();
-  const float pad = t.px(14.0);
-  const TextStyle title{t.titleFontPt, t.text, true};
-  const TextStyle sub{t.annotationFontPt, t.text.mix(t.background, 0.3)};
-  const float top = pad + detail::measureText(painter, t, title, "Mg").GetY() + t.px(6.0) +
-                    detail::measureText(painter, t, sub, "Mg").GetY() + pad * 0.5f;
-  chart_->SetSize(vtkRectf(pad * 0.5f, pad * 0.5f, std::max(10.0f, widthPx - pad),
-                           std::max(10.0f, heightPx - top - pad * 0.5f)));
-}
+  const Theme::ChartSizes s = t.chartSizes();
+  const double W = canvas.widthPt(), H = canvas.heightPt(), pad = s.padPt;
+  const double inner = W - 2 * pad;
+  double y = pad;
+  std::string title = options_.title;
+  if (title.empty())
+    title = graph_.origin + " > " + graph_.target + ": root velocity per aligned step";
+  const auto titleLines = figure::wrapText(title, inner, s.titlePt, true, 2);
+  y += figure::drawLines(canvas, titleLines, pad, y,
+                         {s.titlePt, true, t.text, HAlign::Left, VAlign::Top}, "title");
+  y += 0.15 * s.subtitlePt;
+  const auto subLines = figure::wrapText(subtitle(), inner, s.subtitlePt, false, 3);
+  y += figure::drawLines(
+      canvas, subLines, pad, y,
+      {s.subtitlePt, false, t.text.mix(t.background, 0.25), HAlign::Left, VAlign::Top}, "subtitle");
+  y += 0.5 * pad;
 
-void VelocityBandView::decorate(vtkContext2D* painter, float widthPx, float heightPx) {
-  const Theme& t = theme();
-  const float pad = t.px(14.0);
-  const TextStyle title{t.titleFontPt, t.text, true, HAlign::Left, VAlign::Top};
-  const TextStyle sub{t.annotationFontPt, t.text.mix(t.background, 0.3), false, HAlign::Left,
-                      VAlign::Top};
-  std::string text = options_.title;
-  if (text.empty())
-    text = graph_.origin + " > " + graph_.target + ": root velocity per aligned step";
-  const float y = heightPx - pad;
-  detail::drawText(painter, t, title, pad, y, text);
-  const float subY = y - detail::measureText(painter, t, title, "Mg").GetY() - t.px(6.0);
-  // On a narrow view the synthesis description goes (the legend names the synthesis too),
-  // rather than the window being cut mid-word at the edge.
-  std::string subText = subtitle();
-  if (overlay_ && detail::measureText(painter, t, sub, subText).GetX() > widthPx - 2.0f * pad) {
-    subText = subText.substr(0, subText.find("; synthesis: "));
+  const std::vector<Layer> drawn = layers();
+  if (options_.showLegend) {
+    std::vector<figure::LegendItem> items;
+    for (const Layer& l : drawn) {
+      if (l.label.empty()) continue;
+      figure::LegendItem item;
+      item.label = l.label;
+      if (l.kind != Layer::Line) {
+        item.symbol = [c = l.colour](Canvas& cv, double x, double yy, double w, double h) {
+          cv.rect(x, yy, w, h, c);
+        };
+      } else {
+        item.symbol = [l](Canvas& cv, double x, double yy, double w, double h) {
+          cv.line({x, yy + h / 2}, {x + w, yy + h / 2}, Stroke{l.colour, l.widthPt, l.dash});
+          if (l.marker) cv.marker({x + w / 2, yy + h / 2}, *l.marker, l.markerPt, l.colour);
+        };
+      }
+      items.push_back(item);
+    }
+    const double h = figure::layoutLegend(&canvas, items, pad, y, inner, t);
+    if (h > 0) y += h + 0.8 * pad;
   }
-  detail::drawText(painter, t, sub, pad, subY, subText);
+
+  // Axes.
+  double xLo = std::numeric_limits<double>::max(), xHi = std::numeric_limits<double>::lowest();
+  for (const GraphPoint& p : graph_.points)
+    xLo = std::min(xLo, double(p.alignedStep)), xHi = std::max(xHi, double(p.alignedStep));
+  for (const Layer& l : drawn)
+    for (const SpeedProfile& p : l.profiles)
+      for (double x : p.alignedStep) xLo = std::min(xLo, x), xHi = std::max(xHi, x);
+  if (xLo > xHi) xLo = -1, xHi = 1;
+  const int lo = static_cast<int>(std::floor(xLo)), hi = static_cast<int>(std::ceil(xHi));
+  const double xPad = graph_.points.size() == 1 && lo == hi ? 1.0 : 0.35;
+  const SpeedRange range = speedRange();
+  figure::Axis bottom = figure::integerAxis(lo, hi, xPad, 1, "aligned step (key step = 0)");
+  bottom.grid = true;
+  const auto ticks = figure::speedTicks(range.minMps, range.maxMps);
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
+  figure::Axis left = figure::numericAxis(range.minMps, range.maxMps, step, step < 1.0 ? 1 : 0,
+                                          "root velocity (m/s)");
+  left.grid = true;
+  const double plotBottom = H - pad - figure::bottomAxisHeight(bottom, s);
+  const double plotH = std::max(10.0, plotBottom - y);
+  figure::thinTicks(left, plotH, true, s);
+  const double plotX = pad + figure::leftAxisWidth(left, s);
+  const double plotW = std::max(10.0, W - pad - plotX);
+  figure::thinTicks(bottom, plotW, false, s);
+  const figure::Frame f{plotX, y, plotW, plotH, bottom.min, bottom.max, left.min, left.max};
+  figure::drawGrid(canvas, f, left, bottom, t);
+
+  canvas.pushClip(f.x, f.y, f.w, f.h);
+  for (const Layer& l : drawn) {
+    if (l.kind != Layer::Line) {
+      // The band's outline: upper edge left to right, lower edge back (one step: a bar).
+      std::vector<Point> upper, lower;
+      const auto add = [&](double x, const GraphPoint& p) {
+        double a = p.minMps, b = p.maxMps;
+        if (l.kind == Layer::Std) {
+          // Clipped to min/max: with few captures mean +/- std can leave the observed range.
+          a = std::clamp(p.meanMps - p.stdMps, p.minMps, p.maxMps);
+          b = std::clamp(p.meanMps + p.stdMps, p.minMps, p.maxMps);
+        }
+        upper.push_back({f.px(x), f.py(b)});
+        lower.push_back({f.px(x), f.py(a)});
+      };
+      if (graph_.points.size() == 1) {
+        const GraphPoint& p = graph_.points.front();
+        add(p.alignedStep - kSinglePointHalfWidthSteps, p);
+        add(p.alignedStep + kSinglePointHalfWidthSteps, p);
+      } else {
+        for (const GraphPoint& p : graph_.points) add(p.alignedStep, p);
+      }
+      std::vector<Point> outline = upper;
+      outline.insert(outline.end(), lower.rbegin(), lower.rend());
+      canvas.polygon(outline, l.colour);
+      canvas.element(l.kind == Layer::Std ? "std-band" : "minmax-band", l.label, f.x, f.y, f.w,
+                     f.h);
+      continue;
+    }
+    for (const SpeedProfile& p : l.profiles) {
+      std::vector<Point> pts;
+      for (size_t k = 0; k < p.alignedStep.size(); ++k)
+        pts.push_back({f.px(p.alignedStep[k]), f.py(p.speedMps[k])});
+      canvas.polyline(pts, Stroke{l.colour, l.widthPt, l.dash});
+      // A one-point profile has no line: it shows as its marker.
+      const bool markers = l.marker || pts.size() == 1;
+      if (!markers) continue;
+      const Marker m = l.marker.value_or(Marker::Circle);
+      const double size = l.marker ? l.markerPt : s.markerPt * 0.7;
+      for (const Point& q : pts) canvas.marker(q, m, size, l.colour);
+    }
+  }
+  canvas.popClip();
+  figure::drawAxes(canvas, f, left, bottom, t);
 }
 
 }  // namespace stepgraph::views

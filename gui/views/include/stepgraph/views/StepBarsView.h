@@ -1,43 +1,47 @@
 #pragma once
-// The paper's Fig. 2 for one transition: one row per take, one rectangle per step in time order.
-// Before alignment the steps sit at their raw index in the take; after alignment at their
-// index relative to the key step, so every take's key step falls in one column. Steps outside
-// the trimmed window (dropped) are drawn faded, the key step is outlined in the highlight
-// colour, and the fill encodes the step's root velocity (with a colour scale).
+// The paper's Fig. 2 for one transition: one row per capture (or per clip, see MirrorMode),
+// one rectangle per step in time order. Before alignment the steps sit at their raw index in
+// the take; after alignment at their index relative to the key step, so every key step falls
+// in one column. Steps outside the trimmed window (dropped) are faded, the key step is filled
+// with a hatch and a dark border (the paper fills it; a pattern survives colour-blindness and
+// greyscale), and the fill encodes the step's root velocity on a fixed scale.
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
-
-#include <vtkSmartPointer.h>
 
 #include "stepgraph/analytics/TransitionGraph.h"
 #include "stepgraph/views/ChartView.h"
 
-#include <vtkChartXY.h>
-
 namespace stepgraph::views {
-
-namespace detail {
-class RectPlot;
-}
 
 enum class StepPanel { Before, After };
 enum class StepPanels { Before, After, Both };
 
+/// A velocity scale [minMps, maxMps].
+struct SpeedRange {
+  double minMps = Theme::kSpeedScaleMinMps;
+  double maxMps = Theme::kSpeedScaleMaxMps;
+};
+
 struct StepBarsOptions {
   StepPanels panels = StepPanels::Both;
+  MirrorMode mirrors = MirrorMode::Merge;
   bool colourBySpeed = true;   ///< false: one neutral fill for kept steps
   bool showSpeedScale = true;  ///< the colour scale (only with colourBySpeed)
   bool showWindow = true;      ///< shade the kept window behind the aligned panel
-  bool showLegend = true;      ///< key / kept / dropped swatches
-  std::string title;           ///< empty: "<origin> > <target>: steps per take"
+  bool showLegend = true;      ///< key / kept / dropped swatches (only those drawn)
+  bool showRestSteps = true;   ///< steps from or into standing drawn lighter, dashed
+  /// Empty: the fixed scale (Theme::kSpeedScale*), widened only to hold a faster step.
+  std::optional<SpeedRange> speedRange;
+  std::string title;  ///< empty: "<origin> > <target>: steps per capture"
 };
 
 /// What lies under a point of a panel.
 struct StepPick {
   StepPanel panel = StepPanel::Before;
-  int takeIndex = -1;  ///< index into TransitionGraph::takes (= row from the top)
+  int takeIndex = -1;  ///< index into TransitionGraph::takes (the row's drawn take)
   std::string take;
   int stepIndex = 0;     ///< AlignedStep::stepIndex (index in the take)
   int alignedIndex = 0;  ///< AlignedStep::alignedIndex (key = 0)
@@ -65,8 +69,19 @@ class StepBarsView : public ChartView {
   bool setHighlightedTake(const std::string& take);
   int highlightedTake() const { return highlighted_; }
 
-  /// The step under (x, y) in a panel's chart (data) coordinates: x = step index (Before) or
-  /// aligned index (After), y = row coordinate (take i's row is centred on y = takes - 1 - i).
+  /// The rows drawn, top to bottom: the take each row draws (index into graph().takes) and the
+  /// takes folded into it (itself and, merged, its mirrored copy).
+  struct Row {
+    int take = -1;
+    std::vector<int> members;
+    std::string label;
+  };
+  const std::vector<Row>& rows() const;
+  /// The row that shows a take (merged: its capture's row), or -1 (a hidden mirror).
+  int rowOfTake(int takeIndex) const;
+
+  /// The step under (x, y) in a panel's data coordinates: x = step index (Before) or aligned
+  /// index (After), y = row coordinate (row r is centred on y = rows - 1 - r).
   std::optional<StepPick> pick(StepPanel panel, double x, double y) const;
   /// The step under a scene position in pixels (origin bottom-left, as vtkContextMouseEvent
   /// gives it), using the layout of the last render. Empty outside every step.
@@ -74,43 +89,42 @@ class StepBarsView : public ChartView {
   /// Maps a scene position to a panel's data coordinates (last render's layout).
   std::optional<std::pair<double, double>> sceneToChart(StepPanel panel, float xPx,
                                                         float yPx) const;
-  /// Scene position (pixels) of the centre of a step (last render's layout): tests use it to
-  /// check pickAtScene.
+  /// Scene position (pixels) of the centre of a step of a take, in its row (last render).
   std::optional<std::pair<float, float>> stepCentreInScene(StepPanel panel, int takeIndex,
                                                            int stepSlot) const;
 
-  /// The panel's chart (nullptr when the panel is not shown).
-  vtkChartXY* chart(StepPanel panel) const;
-  /// Row coordinate of a take (data y of its row centre).
+  /// Data y of the row centre that shows a take (-1 for a take with no row).
   double rowY(int takeIndex) const;
-  /// A size (pixels at scale 1) that gives every row room for its label.
+  /// The velocity scale in use (the option, or the fixed one widened to the data).
+  SpeedRange speedRange() const;
+  /// A size (pixels at 96 dpi) that gives every row room for its label (the studio's export).
   static std::pair<int, int> preferredSize(int takeCount, StepPanels panels);
+  double preferredHeightIn(double widthIn, double fontScale) const override;
 
  protected:
-  void rebuild() override;
+  void draw(figure::Canvas& canvas) override;
 
  private:
-  struct Panel;
-  void buildPanel(Panel& panel);
-  void layoutPanels(vtkContext2D* painter, float widthPx, float heightPx);
-  void decorate(vtkContext2D* painter, float widthPx, float heightPx);
+  struct Panel {
+    StepPanel which = StepPanel::Before;
+    int lo = 0, hi = 0;  ///< step columns
+    double xPt = 0, yPt = 0, wPt = 0, hPt = 0;
+    double xMin = 0, xMax = 1, yMin = 0, yMax = 1;
+    bool laidOut = false;
+  };
   bool shown(StepPanel panel) const;
-  Panel& panel(StepPanel which);
-  const Panel& panel(StepPanel which) const;
+  const Panel& panel(StepPanel which) const {
+    return which == StepPanel::Before ? before_ : after_;
+  }
+  void buildRows() const;
+  double headerHeightPt(figure::Canvas* canvas, double widthPt, const Theme& theme) const;
+  void drawPanel(figure::Canvas& canvas, Panel& panel, double rowLabelPt, int labelEvery);
 
   TransitionGraph graph_;
   StepBarsOptions options_;
   int highlighted_ = -1;
-  double speedMinMps_ = 0.0, speedMaxMps_ = 1.0;
-
-  struct Panel {
-    StepPanel which = StepPanel::Before;
-    vtkSmartPointer<vtkChartXY> chart;
-    vtkSmartPointer<detail::RectPlot> plot;
-    double xMin = 0, xMax = 1;
-    float plotRect[4] = {0, 0, 0, 0};  ///< x, y, w, h of the plot area in the last layout
-    bool laidOut = false;
-  };
+  mutable std::vector<Row> rows_;
+  mutable bool rowsValid_ = false;
   Panel before_, after_;
 };
 

@@ -26,6 +26,10 @@ struct SynthesisOverlay {
   std::string description;  ///< one line: "walk 1.30 m/s > run 3.80 m/s, lambda 1.12"
 };
 
+/// True when the overlay is of the graph's transition (or does not name one).
+bool overlayMatches(const SynthesisOverlay& overlay, const std::string& origin,
+                    const std::string& target);
+
 /// Thrown for a report that cannot be read; what() is "file: message" (or "file:line: ...").
 class OverlayError : public std::runtime_error {
  public:

@@ -57,12 +57,30 @@ struct Theme {
   Rgb takeLine = Rgb::fromHex("#8c8c8c");   ///< thin per-take lines
   Rgb highlight = Rgb::fromHex("#d55e00");  ///< highlighted take, key steps (vermillion)
   Rgb synthesis = Rgb::fromHex("#009e73");  ///< synthesised profile (bluish green)
-  Rgb requested = Rgb::fromHex("#00664a");  ///< requested profile: synthesis hue, darker, dotted
+  Rgb requested = Rgb::fromHex("#000000");  ///< requested profile: black dots, drawn on top
   Rgb baseline = Rgb::fromHex("#cc79a7");   ///< linear baseline (reddish purple)
   Rgb window = Rgb::fromHex("#fff4d6");     ///< kept window behind the aligned panel
   Rgb stepOutline = Rgb::fromHex("#ffffff");
   double bandOpacity = 1.0;   ///< bands are drawn opaque (stacked) so print matches screen
   double droppedFade = 0.78;  ///< dropped steps are mixed this far toward the background
+
+  /// Chart figures, in points at the figure's final (printed) size: about the sizes journals
+  /// ask for and matplotlib's defaults give (8 pt ticks, 9 pt labels). `scale` multiplies
+  /// them (the slide preset uses larger type); the figure's dpi does not (it only adds pixels).
+  struct ChartSizes {
+    double titlePt = 10.0, subtitlePt = 8.0, axisTitlePt = 9.0, tickPt = 8.0, legendPt = 8.0;
+    double notePt = 9.0;
+    double minTextPt = 7.0;  ///< nothing is drawn smaller (take names shrink down to it)
+    double axisLinePt = 0.6, gridLinePt = 0.35, tickLengthPt = 3.0, tickGapPt = 2.5;
+    double meanLinePt = 1.5, overlayLinePt = 1.3, requestedLinePt = 1.6, takeLinePt = 0.5;
+    double highlightLinePt = 1.4, markerPt = 3.6;
+    double stepOutlinePt = 0.4, keyBorderPt = 1.0, hatchLinePt = 0.6, hatchSpacingPt = 2.0;
+    double padPt = 5.0;  ///< space around the figure and between its blocks
+    ChartSizes scaled(double factor) const;
+  };
+  ChartSizes chart;
+  /// chart.scaled(scale): the sizes a figure draws with.
+  ChartSizes chartSizes() const { return chart.scaled(scale); }
 
   // 3D scenes.
   Rgb sceneBackgroundTop = Rgb::fromHex("#f4f6f9");
@@ -85,6 +103,11 @@ struct Theme {
   /// Colour of the i-th character / series: distinct hues, none equal to `contact` or
   /// `highlight` so that highlighted things stay unambiguous.
   Rgb seriesColour(int index) const;
+  /// The fixed velocity scale of every chart (step colours, band axes), so that figures can be
+  /// compared side by side; a figure extends it only for a speed beyond it.
+  static constexpr double kSpeedScaleMinMps = 0.0;
+  static constexpr double kSpeedScaleMaxMps = 5.0;
+
   /// Sequential colour map for step velocity (viridis: perceptually uniform, monotone in
   /// lightness, so it also reads in greyscale). t is clamped to [0, 1].
   static Rgb velocityColour(double t);

@@ -1,20 +1,18 @@
 #pragma once
 // The paper's Fig. 3 for one transition: mean root velocity per aligned step as a line, the
-// min/max band (vtkPlotArea), optionally the +-1 std band, thin per-take lines, one highlighted
-// take, and overlays of a synthesised profile and of the linear baseline.
+// min/max band, optionally the +-1 std band, thin lines per capture, one highlighted take,
+// and overlays of a synthesised profile, of what the synthesis requested and of the linear
+// baseline. The velocity axis is the fixed scale of every chart (0-5 m/s) so figures compare.
 
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include <vtkSmartPointer.h>
-
 #include "stepgraph/analytics/TransitionGraph.h"
 #include "stepgraph/views/ChartView.h"
+#include "stepgraph/views/StepBarsView.h"
 #include "stepgraph/views/SynthesisOverlay.h"
-
-#include <vtkChartXY.h>
 
 namespace stepgraph::views {
 
@@ -22,11 +20,14 @@ struct VelocityBandOptions {
   bool showMinMax = true;
   bool showStd = true;
   bool showMean = true;
-  bool showTakes = true;      ///< thin line per take (kept steps)
+  bool showTakes = true;      ///< thin line per capture (per clip with MirrorMode::Show)
   bool showSynthesis = true;  ///< overlay: achieved profile
   bool showRequested = true;  ///< overlay: requested (scaled mean) profile
   bool showLinear = true;     ///< overlay: linear baseline
   bool showLegend = true;
+  MirrorMode mirrors = MirrorMode::Merge;
+  /// Empty: the fixed scale, widened only to hold a faster point.
+  std::optional<SpeedRange> speedRange;
   std::string title;  ///< empty: "<origin> > <target>: root velocity per aligned step"
 };
 
@@ -37,6 +38,8 @@ class VelocityBandView : public ChartView {
 
   void setGraph(const TransitionGraph& graph);
   const TransitionGraph& graph() const { return graph_; }
+  /// An overlay of another transition than the graph's is kept but not drawn (the figure
+  /// says so); overlayMatches() tells callers that want to refuse it.
   void setOverlay(std::optional<SynthesisOverlay> overlay);
   const std::optional<SynthesisOverlay>& overlay() const { return overlay_; }
   void setOptions(const VelocityBandOptions& options);
@@ -45,30 +48,34 @@ class VelocityBandView : public ChartView {
   bool setHighlightedTake(const std::string& take);
   int highlightedTake() const { return highlighted_; }
 
-  vtkChartXY* chart() const { return chart_; }
-  /// Number of plots currently in the chart (tests check what is drawn).
+  /// Number of data layers drawn (bands, lines, marker series): tests check what is drawn.
   int plotCount() const;
+  /// Labels of the legend entries, in order: exactly the layers drawn.
+  std::vector<std::string> legendLabels() const;
   /// Profile of one take: (aligned step, speed) of its kept steps, in order.
   static SpeedProfile takeProfile(const TakeAlignment& take);
-  /// The figure size (pixels at scale 1) `stepgraph render bands` and the studio's export use
-  /// unless told otherwise: wide enough for the legend beside a ten-step band.
+  /// The velocity axis in use.
+  SpeedRange speedRange() const;
+  /// The studio's default export size (pixels at 96 dpi).
   static constexpr int kPreferredWidthPx = 1100;
   static constexpr int kPreferredHeightPx = 620;
   static std::pair<int, int> preferredSize() { return {kPreferredWidthPx, kPreferredHeightPx}; }
+  double preferredHeightIn(double widthIn, double fontScale) const override;
 
  protected:
-  void rebuild() override;
+  void draw(figure::Canvas& canvas) override;
 
  private:
-  void layout(vtkContext2D* painter, float widthPx, float heightPx);
-  void decorate(vtkContext2D* painter, float widthPx, float heightPx);
+  struct Layer;
+  std::vector<Layer> layers() const;
+  std::vector<SpeedProfile> captureProfiles() const;
+  bool overlayDrawn() const;
   std::string subtitle() const;
 
   TransitionGraph graph_;
   std::optional<SynthesisOverlay> overlay_;
   VelocityBandOptions options_;
   int highlighted_ = -1;
-  vtkSmartPointer<vtkChartXY> chart_;
 };
 
 }  // namespace stepgraph::views
