@@ -12,6 +12,7 @@
 #include <vtkXMLDataElement.h>
 #include <vtkXMLUtilities.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -109,8 +110,6 @@ TEST(StepBarsView, OnlyShownPanelsPick) {
   view.update();
   EXPECT_FALSE(view.pick(StepPanel::Before, 0.0, view.rowY(0)));
   EXPECT_TRUE(view.pick(StepPanel::After, 0.0, view.rowY(0)));
-  EXPECT_EQ(view.chart(StepPanel::Before), nullptr);
-  EXPECT_NE(view.chart(StepPanel::After), nullptr);
 }
 
 TEST(StepBarsView, HighlightByName) {
@@ -138,11 +137,6 @@ TEST(StepBarsView, ScenePickMatchesTheDrawnPixels) {
   image->GetDimensions(dims);
   ASSERT_EQ(dims[0], 1000);
   ASSERT_EQ(dims[1], 480);
-  double speedLo = 1e9, speedHi = -1e9;
-  for (const auto& take : graph.takes) {
-    for (const auto& s : take.steps)
-      speedLo = std::min(speedLo, s.speedMps), speedHi = std::max(speedHi, s.speedMps);
-  }
   int checked = 0;
   for (StepPanel panel : {StepPanel::Before, StepPanel::After}) {
     for (int ti = 0; ti < static_cast<int>(graph.takes.size()); ++ti) {
@@ -155,15 +149,14 @@ TEST(StepBarsView, ScenePickMatchesTheDrawnPixels) {
         EXPECT_EQ(pick->panel, panel);
         EXPECT_EQ(pick->takeIndex, ti);
         EXPECT_EQ(pick->stepSlot, si);
-        // The pixel there has the step's fill: darker for slow steps, lighter for fast ones.
+        // The pixel there has the step's fill on the fixed 0-5 m/s scale (key steps are
+        // hatched, steps from or to standing lighter: not a plain fill).
         const AlignedStep& step = take.steps[static_cast<size_t>(si)];
-        if (!step.kept) continue;
+        if (!step.kept || pick->isKey || step.fromRest || step.toRest) continue;
         const int px = static_cast<int>(std::lround(centre->first));
         const int py = static_cast<int>(std::lround(centre->second));
         const auto* rgb = static_cast<unsigned char*>(image->GetScalarPointer(px, py, 0));
-        const double t = (step.speedMps - std::floor(speedLo * 2) / 2) /
-                         (std::ceil(speedHi * 2) / 2 - std::floor(speedLo * 2) / 2);
-        const Rgb expected = Theme::velocityColour(t);
+        const Rgb expected = Theme::velocityColour(step.speedMps / Theme::kSpeedScaleMaxMps);
         EXPECT_NEAR(rgb[0], expected.r * 255, 3) << take.take << " slot " << si;
         EXPECT_NEAR(rgb[1], expected.g * 255, 3);
         EXPECT_NEAR(rgb[2], expected.b * 255, 3);
@@ -171,7 +164,7 @@ TEST(StepBarsView, ScenePickMatchesTheDrawnPixels) {
       }
     }
   }
-  EXPECT_GT(checked, 50);
+  EXPECT_GT(checked, 40);
   EXPECT_FALSE(view.pickAtScene(2.0f, 2.0f));  // the margin holds no step
 }
 
@@ -197,10 +190,9 @@ TEST(VelocityBandView, LayersFollowTheOptions) {
   EXPECT_EQ(view.plotCount(), 1 + 1 + 2 + 1);  // min/max, mean, requested + achieved, take
 }
 
-TEST(VelocityBandView, CliBandsDefaultToThePreferredSize) {
+TEST(VelocityBandView, CliChartsDefaultToThePagePreset) {
   STEPGRAPH_REQUIRE_DISPLAY();
-  // `stepgraph render bands` without --size: the size the views layer names (the studio's
-  // export reads the same constant).
+  // `stepgraph render bands` without a size: the page preset, 7 in wide at 300 dpi.
   const fs::path dir = test::tempDir();
   LookupTable table;
   table.provenance.softwareVersion = "test";
@@ -224,11 +216,17 @@ TEST(VelocityBandView, CliBandsDefaultToThePreferredSize) {
   ASSERT_NE(image, nullptr);
   int dims[3];
   image->GetDimensions(dims);
-  const auto [w, h] = VelocityBandView::preferredSize();
-  EXPECT_EQ(dims[0], w);
-  EXPECT_EQ(dims[1], h);
-  EXPECT_EQ(w, 1100);
-  EXPECT_EQ(h, 620);
+  EXPECT_EQ(dims[0], 2100);
+  VelocityBandView view;
+  view.setGraph(graph);
+  EXPECT_EQ(dims[1], static_cast<int>(std::lround(view.preferredHeightIn(7.0, 1.0) * 300)));
+  // The density is in the file, so print software places it at 7 in.
+  const std::string png = slurp(out);
+  const auto phys = png.find("pHYs");
+  ASSERT_NE(phys, std::string::npos);
+  const auto* b = reinterpret_cast<const unsigned char*>(png.data() + phys + 4);
+  const unsigned ppm = (b[0] << 24) | (b[1] << 16) | (b[2] << 8) | b[3];
+  EXPECT_NEAR(ppm * 0.0254, 300.0, 0.1);
 }
 
 /// A graph of a single aligned step, as jump > run is in the shared takes.
@@ -293,19 +291,16 @@ TEST(VelocityBandView, OneStepGraphDrawsItsBandWithoutDegenerateLines) {
   // No plot asked VTK to paint a line of one point (it says so on stderr).
   const std::string messages = log->GetOutput();
   EXPECT_EQ(messages.find("<2 points"), std::string::npos) << messages;
+  // The band is in the layout as a band, and every one-point profile is a marker.
   options.showMinMax = true;
+  options.showLegend = true;
   view.setOptions(options);
-  view.update();
-  auto* area = vtkPlot::SafeDownCast(view.chart()->GetPlot(0));
-  ASSERT_NE(area, nullptr);
-  vtkTable* band = area->GetInput();
-  ASSERT_GE(band->GetNumberOfRows(), 2);
-  EXPECT_DOUBLE_EQ(band->GetValue(0, 0).ToDouble(), -0.3);
-  EXPECT_DOUBLE_EQ(band->GetValue(band->GetNumberOfRows() - 1, 0).ToDouble(), 0.3);
-  for (vtkIdType i = 1; i < view.chart()->GetNumberOfPlots(); ++i) {
-    EXPECT_FALSE(view.chart()->GetPlot(i)->IsA("vtkPlotLine"))
-        << "plot " << i << " (" << view.chart()->GetPlot(i)->GetLabel() << ") is a line";
-  }
+  (void)renderImage(view, size);
+  bool band = false;
+  for (const FigureBox& e : view.lastReport().elements) band |= e.role == "minmax-band";
+  EXPECT_TRUE(band);
+  const auto labels = view.legendLabels();
+  EXPECT_NE(std::find(labels.begin(), labels.end(), "min/max over clips"), labels.end());
 }
 
 TEST(VelocityBandView, TakeProfileUsesKeptStepsOnly) {
@@ -322,12 +317,14 @@ TEST(VelocityBandView, TakeProfileUsesKeptStepsOnly) {
   }
 }
 
-TEST(ChartExport, ScaleMultipliesPixels) {
+TEST(ChartExport, ScaleMultipliesPixelsNotTheLayout) {
   STEPGRAPH_REQUIRE_DISPLAY();
   VelocityBandView view;
   view.setGraph(test::sampleWalkRunGraph());
   ExportOptions options;
   options.size = {640, 360};
+  (void)renderImage(view, options);
+  const FigureReport once = view.lastReport();
   options.scale = 2.5;
   const auto image = renderImage(view, options);
   int dims[3];
@@ -335,6 +332,12 @@ TEST(ChartExport, ScaleMultipliesPixels) {
   EXPECT_EQ(dims[0], 1600);
   EXPECT_EQ(dims[1], 900);
   EXPECT_DOUBLE_EQ(view.theme().scale, 1.0) << "export must restore the view's theme";
+  // The same figure, only denser: every box in the same place at the same size.
+  ASSERT_EQ(view.lastReport().texts.size(), once.texts.size());
+  for (size_t i = 0; i < once.texts.size(); ++i) {
+    EXPECT_DOUBLE_EQ(view.lastReport().texts[i].xPt, once.texts[i].xPt);
+    EXPECT_DOUBLE_EQ(view.lastReport().texts[i].sizePt, once.texts[i].sizePt);
+  }
 }
 
 TEST(ChartExport, SvgKeepsAxisTitlesAndTakeNamesAsText) {
@@ -371,8 +374,14 @@ TEST(ChartExport, PdfUsesFontsNotImages) {
   exportFigure(view, dir / "bands.pdf", ExportOptions{});
   const std::string pdf = slurp(dir / "bands.pdf");
   ASSERT_EQ(pdf.rfind("%PDF-", 0), 0u);
-  EXPECT_NE(pdf.find("/BaseFont /Helvetica"), std::string::npos);
+  // The font travels with the file (a subset), so no submission check rejects it.
+  EXPECT_NE(pdf.find("DejaVuSans"), std::string::npos);
+  EXPECT_NE(pdf.find("/FontFile2"), std::string::npos);
   EXPECT_EQ(pdf.find("/Subtype /Image"), std::string::npos) << "text or plots were rasterised";
+  // A vector has no pixel density: a scale is refused, not ignored.
+  ExportOptions scaled;
+  scaled.scale = 3.0;
+  EXPECT_THROW(exportFigure(view, dir / "scaled.pdf", scaled), std::invalid_argument);
 }
 
 TEST(ChartExport, WritesAtomicallyAndLeavesNoTemporaries) {

@@ -1,5 +1,5 @@
-// The skeleton view on the shared CMU take 127_04 (../shared/mocap): frame-exact playback, contacts, timeline
-// mapping between frame rates, frame sequences.
+// The skeleton view on the shared CMU take 127_04 (../shared/mocap): frame-exact playback,
+// contacts, timeline mapping between frame rates, frame sequences.
 #include <gtest/gtest.h>
 
 #include <cmath>

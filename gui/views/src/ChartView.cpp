@@ -44,6 +44,11 @@ figure::Canvas ChartView::compose(double widthPt, double heightPt, double pxPerP
   return canvas;
 }
 
+const FigureReport& ChartView::layOut(double widthPt, double heightPt, double pxPerPt) {
+  (void)compose(widthPt, heightPt, pxPerPt);
+  return lastReport_;
+}
+
 bool ChartView::sceneToPoints(float xPx, float yPx, double& xPt, double& yPt) const {
   if (lastPxPerPt_ <= 0.0) return false;
   xPt = xPx / lastPxPerPt_;

@@ -42,6 +42,8 @@ class ChartView : public View {
   /// Lays out and draws the figure at its final size (points). Records the layout for
   /// picking at `pxPerPt` (the density it will be shown at) and as lastReport().
   figure::Canvas compose(double widthPt, double heightPt, double pxPerPt);
+  /// compose() without keeping the drawing: the layout's boxes at that size.
+  const FigureReport& layOut(double widthPt, double heightPt, double pxPerPt);
   /// The boxes of the last compose(): every text and the main elements, in points.
   const FigureReport& lastReport() const { return lastReport_; }
   /// A height (inches) that suits the figure at `widthIn`, with the theme's type `fontScale`.

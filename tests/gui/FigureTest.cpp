@@ -1,0 +1,582 @@
+// Figures for print: the layout engine's boxes at every preset, width and scale (nothing
+// overlaps, nothing leaves the page, no text under 7 pt), PNG = PDF = SVG once rasterised
+// (pdftoppm, rsvg-convert, SSIM), fonts embedded in the PDF (pdffonts), the key step telling
+// from its neighbours under deuteranopia and protanopia, mirrors merged, legends of what is
+// drawn, and the CLI refusing wrong figures.
+#include <gtest/gtest.h>
+
+#include <vtkImageData.h>
+
+#include <sys/wait.h>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <sstream>
+
+#include "GuiScenes.h"
+#include "GuiTestSupport.h"
+#include "ImageCompare.h"
+#include "TestData.h"
+#include "stepgraph/io/LookupTableJson.h"
+#include "stepgraph/io/MotionIO.h"
+#include "stepgraph/views/Export.h"
+#include "stepgraph/views/SkeletonView.h"
+#include "stepgraph/views/StepBarsView.h"
+#include "stepgraph/views/VelocityBandView.h"
+
+namespace stepgraph::views {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exitCode = -1;
+  std::string output;
+};
+
+CliRun run(const std::string& command) {
+  CliRun r;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 512> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) r.output += buffer.data();
+  const int status = ::pclose(pipe);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+bool haveTool(const char* tool) {
+  return run(std::string("command -v ") + tool + " > /dev/null").exitCode == 0;
+}
+
+/// The sample walk > run graph with a mirrored copy of every take (as `analyze` makes them)
+/// and long, path-like take names.
+TransitionGraph mirroredGraph() {
+  TransitionGraph graph = test::sampleWalkRunGraph();
+  std::vector<TakeAlignment> takes;
+  for (TakeAlignment take : graph.takes) {
+    take.take = "cmu_asfamc/127/" + take.take + ".amc";
+    take.capture = take.take;
+    takes.push_back(take);
+    TakeAlignment mirror = take;
+    mirror.take += "#mirror";
+    mirror.mirrored = true;
+    takes.push_back(mirror);
+  }
+  graph.takes = takes;
+  return graph;
+}
+
+TransitionGraph derivedGraph() {
+  TransitionGraph derived = test::sampleWalkRunGraph();
+  std::swap(derived.origin, derived.target);
+  derived.takes.clear();
+  derived.derived = true;
+  derived.derivedFrom = "walk>run";
+  return derived;
+}
+
+/// Every kind of chart figure, as a fresh view.
+struct Kind {
+  std::string name;
+  std::function<std::unique_ptr<ChartView>()> make;
+};
+
+std::vector<Kind> kinds() {
+  return {
+      {"bars-both",
+       [] {
+         auto v = std::make_unique<StepBarsView>();
+         v->setGraph(mirroredGraph());
+         v->setHighlightedTake(2);
+         return std::unique_ptr<ChartView>(std::move(v));
+       }},
+      {"bars-after",
+       [] {
+         auto v = std::make_unique<StepBarsView>();
+         v->setGraph(mirroredGraph());
+         StepBarsOptions o;
+         o.panels = StepPanels::After;
+         o.mirrors = MirrorMode::Show;
+         v->setOptions(o);
+         return std::unique_ptr<ChartView>(std::move(v));
+       }},
+      {"bars-before",
+       [] {
+         auto v = std::make_unique<StepBarsView>();
+         v->setGraph(test::sampleWalkRunGraph());
+         StepBarsOptions o;
+         o.panels = StepPanels::Before;
+         v->setOptions(o);
+         return std::unique_ptr<ChartView>(std::move(v));
+       }},
+      {"bands",
+       [] {
+         auto v = std::make_unique<VelocityBandView>();
+         v->setGraph(mirroredGraph());
+         return std::unique_ptr<ChartView>(std::move(v));
+       }},
+      {"bands-overlay",
+       [] {
+         auto v = std::make_unique<VelocityBandView>();
+         const TransitionGraph g = test::sampleWalkRunGraph();
+         v->setGraph(g);
+         v->setOverlay(test::sampleOverlay(g));
+         v->setHighlightedTake(1);
+         return std::unique_ptr<ChartView>(std::move(v));
+       }},
+      {"bands-derived",
+       [] {
+         auto v = std::make_unique<VelocityBandView>();
+         v->setGraph(derivedGraph());
+         return std::unique_ptr<ChartView>(std::move(v));
+       }},
+  };
+}
+
+/// Layout failures of one report, one line each.
+std::string layoutProblems(const FigureReport& r, double minTextPt) {
+  std::ostringstream out;
+  for (size_t i = 0; i < r.texts.size(); ++i) {
+    const FigureBox& a = r.texts[i];
+    if (!a.inside(r.widthPt, r.heightPt))
+      out << "off the canvas: " << a.role << " '" << a.text << "' at " << a.xPt << "," << a.yPt
+          << " " << a.widthPt << "x" << a.heightPt << "\n";
+    if (a.sizePt < minTextPt - 1e-9)
+      out << "below " << minTextPt << " pt: " << a.role << " '" << a.text << "' " << a.sizePt
+          << " pt\n";
+    for (size_t j = i + 1; j < r.texts.size(); ++j) {
+      if (a.overlaps(r.texts[j], 0.05))
+        out << "overlap: " << a.role << " '" << a.text << "' and " << r.texts[j].role << " '"
+            << r.texts[j].text << "'\n";
+    }
+    for (const FigureBox& e : r.elements) {
+      if ((e.role == "plot" || e.role == "colour-bar" || e.role == "legend-symbol") &&
+          a.overlaps(e, 0.3))
+        out << "text on a " << e.role << ": " << a.role << " '" << a.text << "'\n";
+    }
+  }
+  return out.str();
+}
+
+TEST(FigureLayout, NoTextOverlapsOrLeavesThePageAtAnyPresetWidthOrScale) {
+  // The presets, and widths from 3 to 14 in between them; each at scale 1, 2 and 3 (the
+  // layout is in points at the final size, so the density must change nothing).
+  struct Width {
+    double widthIn, fontScale;
+  };
+  std::vector<Width> widths;
+  for (const FigurePreset& p : figurePresets()) widths.push_back({p.widthIn, p.fontScale});
+  for (double w : {3.0, 4.5, 5.5, 10.0, 14.0}) widths.push_back({w, 1.0});
+  widths.push_back({14.0, 1.75});
+  int checked = 0;
+  for (const Kind& kind : kinds()) {
+    for (const Width& w : widths) {
+      for (double scale : {1.0, 2.0, 3.0}) {
+        auto view = kind.make();
+        Theme t = view->theme();
+        t.scale = w.fontScale;
+        view->setTheme(t);
+        view->update();
+        const double heightIn = view->preferredHeightIn(w.widthIn, 1.0);
+        (void)view->layOut(w.widthIn * 72, heightIn * 72, 300.0 * scale / 72.0);
+        const FigureReport& report = view->lastReport();
+        EXPECT_GT(report.texts.size(), 5u);
+        EXPECT_EQ(layoutProblems(report, 7.0), "")
+            << kind.name << " at " << w.widthIn << " in (type x" << w.fontScale << "), scale "
+            << scale;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 6 * 9 * 3);
+}
+
+TEST(FigureLayout, ThePngExportAtEveryScaleHasTheComposedLayout) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  const fs::path dir = test::tempDir();
+  for (const Kind& kind : kinds()) {
+    for (const FigurePreset& preset : figurePresets()) {
+      for (double scale : {1.0, 2.0, 3.0}) {
+        if (preset.name == "page" && scale > 2.0) continue;  // 6300 px: slow, adds nothing
+        if (preset.name == "slide" && scale > 1.0) continue;
+        auto view = kind.make();
+        ExportOptions options = presetOptions(preset);
+        options.scale = scale;
+        const fs::path out = dir / (kind.name + "_" + preset.name + ".png");
+        exportFigure(*view, out, options);
+        const auto image = test::readPng(out);
+        int dims[3];
+        image->GetDimensions(dims);
+        EXPECT_EQ(dims[0], static_cast<int>(std::lround(preset.widthIn * preset.dpi * scale)));
+        EXPECT_EQ(layoutProblems(view->lastReport(), 7.0), "")
+            << kind.name << " " << preset.name << " scale " << scale;
+        EXPECT_NEAR(view->lastReport().widthPt, preset.widthIn * 72, 1e-6);
+      }
+    }
+  }
+}
+
+/// Luminance in [0, 1] of an RGB(A) image, rows from the bottom (VTK's order).
+std::vector<double> luminance(vtkImageData* image, int& w, int& h) {
+  int dims[3];
+  image->GetDimensions(dims);
+  w = dims[0];
+  h = dims[1];
+  const int comps = image->GetNumberOfScalarComponents();
+  std::vector<double> out(static_cast<size_t>(w) * h);
+  const auto* p = static_cast<const unsigned char*>(image->GetScalarPointer());
+  for (size_t i = 0; i < out.size(); ++i) {
+    const unsigned char* q = p + i * comps;
+    double r = q[0], g = q[1], b = q[2];
+    if (comps == 4) {  // composite on white (rsvg leaves the page transparent)
+      const double a = q[3] / 255.0;
+      r = r * a + 255 * (1 - a), g = g * a + 255 * (1 - a), b = b * a + 255 * (1 - a);
+    }
+    out[i] = (0.299 * r + 0.587 * g + 0.114 * b) / 255.0;
+  }
+  return out;
+}
+
+/// Mean SSIM over 8x8 windows (stride 4) of two images of the same size (rasterisers round a
+/// fractional page size up or down: a pixel of difference is compared over the common part).
+double ssim(vtkImageData* a, vtkImageData* b) {
+  int wa = 0, ha = 0, wb = 0, hb = 0;
+  const auto la = luminance(a, wa, ha), lb = luminance(b, wb, hb);
+  if (std::abs(wa - wb) > 1 || std::abs(ha - hb) > 1) return -1.0;
+  // Rows are stored from the bottom: align the tops (the page's origin).
+  const int w = std::min(wa, wb), h = std::min(ha, hb);
+  const auto at = [](const std::vector<double>& l, int width, int height, int x, int yFromTop) {
+    return l[static_cast<size_t>(height - 1 - yFromTop) * width + x];
+  };
+  const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
+  double sum = 0.0;
+  int windows = 0;
+  for (int y = 0; y + 8 <= h; y += 4) {
+    for (int x = 0; x + 8 <= w; x += 4) {
+      double ma = 0, mb = 0;
+      for (int j = 0; j < 8; ++j)
+        for (int i = 0; i < 8; ++i) {
+          ma += at(la, wa, ha, x + i, y + j), mb += at(lb, wb, hb, x + i, y + j);
+        }
+      ma /= 64, mb /= 64;
+      double va = 0, vb = 0, cov = 0;
+      for (int j = 0; j < 8; ++j)
+        for (int i = 0; i < 8; ++i) {
+          const double pa = at(la, wa, ha, x + i, y + j) - ma;
+          const double pb = at(lb, wb, hb, x + i, y + j) - mb;
+          va += pa * pa, vb += pb * pb, cov += pa * pb;
+        }
+      va /= 63, vb /= 63, cov /= 63;
+      sum += ((2 * ma * mb + c1) * (2 * cov + c2)) / ((ma * ma + mb * mb + c1) * (va + vb + c2));
+      ++windows;
+    }
+  }
+  return windows > 0 ? sum / windows : -1.0;
+}
+
+TEST(FigureFidelity, PdfAndSvgRasteriseToThePngAtEveryPreset) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  for (const char* tool : {"pdftoppm", "pdffonts", "rsvg-convert"}) {
+    ASSERT_TRUE(haveTool(tool)) << tool << " is missing: ./dev setup installs poppler-utils "
+                                << "and librsvg2-bin";
+  }
+  const fs::path dir = test::tempDir();
+  int compared = 0;
+  for (const Kind& kind : kinds()) {
+    if (kind.name == "bars-before" || kind.name == "bands-derived") continue;
+    for (const FigurePreset& preset : figurePresets()) {
+      // The vector files rasterised at the preset's density, the PNG's.
+      const ExportOptions options = presetOptions(preset);
+      const std::string stem = (dir / (kind.name + "_" + preset.name)).string();
+      auto view = kind.make();
+      exportFigure(*view, stem + ".png", options);
+      ExportOptions vector = options;
+      exportFigure(*view, stem + ".pdf", vector);
+      exportFigure(*view, stem + ".svg", vector);
+      const std::string dpi = std::to_string(static_cast<int>(options.dpi));
+      ASSERT_EQ(
+          run("pdftoppm -r " + dpi + " -png -singlefile '" + stem + ".pdf' '" + stem + "_pdf'")
+              .exitCode,
+          0);
+      ASSERT_EQ(run("rsvg-convert -d " + dpi + " -p " + dpi + " '" + stem + ".svg' -o '" + stem +
+                    "_svg.png'")
+                    .exitCode,
+                0);
+      const auto png = test::readPng(stem + ".png");
+      for (const char* raster : {"_pdf.png", "_svg.png"}) {
+        const auto other = test::readPng(stem + raster);
+        const double s = ssim(png, other);
+        EXPECT_GE(s, 0.90) << kind.name << " " << preset.name << raster << ": SSIM " << s;
+        ++compared;
+      }
+      // Every font of the PDF is embedded: pdffonts' "emb" column says yes on every row.
+      const CliRun fonts = run("pdffonts '" + stem + ".pdf'");
+      ASSERT_EQ(fonts.exitCode, 0);
+      std::istringstream lines(fonts.output);
+      std::string line;
+      int rows = 0;
+      for (int n = 0; std::getline(lines, line); ++n) {
+        if (n < 2 || line.empty()) continue;  // header lines
+        ++rows;
+        EXPECT_NE(line.find(" yes "), std::string::npos) << "not embedded: " << line;
+      }
+      EXPECT_GE(rows, 1) << fonts.output;
+    }
+  }
+  EXPECT_EQ(compared, 4 * 3 * 2);
+}
+
+/// Machado, Oliveira and Fernandes (2009), severity 1, on linear RGB.
+Rgb simulate(const Rgb& c, const std::array<double, 9>& m) {
+  const auto lin = [](double v) {
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+  };
+  const double r = lin(c.r), g = lin(c.g), b = lin(c.b);
+  return {std::clamp(m[0] * r + m[1] * g + m[2] * b, 0.0, 1.0),
+          std::clamp(m[3] * r + m[4] * g + m[5] * b, 0.0, 1.0),
+          std::clamp(m[6] * r + m[7] * g + m[8] * b, 0.0, 1.0)};
+}
+constexpr std::array<double, 9> kDeuteranopia = {0.367322, 0.860646,  -0.227968, 0.280085, 0.672501,
+                                                 0.047413, -0.011820, 0.042940,  0.968881};
+constexpr std::array<double, 9> kProtanopia = {0.152286, 1.052583,  -0.204868, 0.114503, 0.786281,
+                                               0.099216, -0.003882, -0.048116, 1.051998};
+
+/// Standard deviation of the simulated luminance inside a box (inset by a fifth): a hatch
+/// makes texture no colour vision loses.
+double texture(vtkImageData* image, const FigureBox& box, double pxPerPt,
+               const std::array<double, 9>& m) {
+  int dims[3];
+  image->GetDimensions(dims);
+  const double insetX = box.widthPt * 0.2, insetY = box.heightPt * 0.2;
+  const int x0 = static_cast<int>((box.xPt + insetX) * pxPerPt);
+  const int x1 = static_cast<int>((box.xPt + box.widthPt - insetX) * pxPerPt);
+  const int y0 = static_cast<int>((box.yPt + insetY) * pxPerPt);
+  const int y1 = static_cast<int>((box.yPt + box.heightPt - insetY) * pxPerPt);
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const auto* p =
+          static_cast<const unsigned char*>(image->GetScalarPointer(x, dims[1] - 1 - y, 0));
+      const Rgb s = simulate({p[0] / 255.0, p[1] / 255.0, p[2] / 255.0}, m);
+      const double l = 0.2126 * s.r + 0.7152 * s.g + 0.0722 * s.b;
+      sum += l, sum2 += l * l, ++n;
+    }
+  }
+  if (n == 0) return 0.0;
+  const double mean = sum / n;
+  return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
+TEST(FigureColourVision, KeyStepStaysDistinctUnderDeuteranopiaAndProtanopia) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  StepBarsView view;
+  view.setGraph(test::sampleWalkRunGraph());
+  ExportOptions options = presetOptions(*findFigurePreset("column"));
+  const auto image = renderImage(view, options);
+  const double pxPerPt = options.dpi / 72.0;
+  int keys = 0;
+  for (const FigureBox& key : view.lastReport().elements) {
+    if (key.role != "key-step") continue;
+    // Its neighbours: the plain kept steps of the same row in the same panel.
+    for (const FigureBox& other : view.lastReport().elements) {
+      if (other.role != "step" || std::abs(other.yPt - key.yPt) > 0.01 ||
+          std::abs(other.xPt - key.xPt) > 2.5 * key.widthPt)
+        continue;
+      for (const auto* m : {&kDeuteranopia, &kProtanopia}) {
+        const double k = texture(image, key, pxPerPt, *m);
+        const double n = texture(image, other, pxPerPt, *m);
+        EXPECT_GT(k, 0.08) << "key step of " << key.text << " has no visible pattern";
+        EXPECT_LT(n, 0.03) << "a plain step of " << other.text << " is not plain";
+        EXPECT_GT(k - n, 0.06);
+      }
+      ++keys;
+    }
+  }
+  EXPECT_GT(keys, 8);
+}
+
+TEST(FigureMirrors, MergeShowsOneRowPerCaptureShowEveryClipHideTheCaptured) {
+  const TransitionGraph graph = mirroredGraph();
+  const size_t captures = graph.takes.size() / 2;
+  StepBarsView bars;
+  bars.setGraph(graph);
+  EXPECT_EQ(bars.options().mirrors, MirrorMode::Merge) << "merge is the default";
+  ASSERT_EQ(bars.rows().size(), captures);
+  for (const auto& row : bars.rows()) {
+    EXPECT_EQ(row.members.size(), 2u);
+    EXPECT_FALSE(graph.takes[static_cast<size_t>(row.take)].mirrored) << "a row draws the capture";
+    EXPECT_EQ(row.label.find('/'), std::string::npos) << "labels are file names";
+  }
+  // Both clips of a capture map to its row; picking returns the drawn take.
+  EXPECT_EQ(bars.rowOfTake(0), bars.rowOfTake(1));
+  StepBarsOptions o;
+  o.mirrors = MirrorMode::Show;
+  bars.setOptions(o);
+  EXPECT_EQ(bars.rows().size(), graph.takes.size());
+  o.mirrors = MirrorMode::Hide;
+  bars.setOptions(o);
+  EXPECT_EQ(bars.rows().size(), captures);
+  EXPECT_EQ(bars.rowOfTake(1), -1) << "a hidden mirror has no row";
+
+  VelocityBandView bands;
+  bands.setGraph(graph);
+  const auto labels = bands.legendLabels();
+  EXPECT_NE(std::find(labels.begin(), labels.end(), std::to_string(captures) + " captures"),
+            labels.end());
+  VelocityBandOptions bo;
+  bo.mirrors = MirrorMode::Show;
+  bands.setOptions(bo);
+  const auto shown = bands.legendLabels();
+  EXPECT_NE(std::find(shown.begin(), shown.end(), std::to_string(graph.takes.size()) + " clips"),
+            shown.end());
+}
+
+TEST(FigureLegend, ListsOnlyWhatIsDrawn) {
+  VelocityBandView derived;
+  derived.setGraph(derivedGraph());
+  for (const std::string& l : derived.legendLabels()) {
+    EXPECT_EQ(l.find("capture"), std::string::npos) << "no capture lines are drawn: " << l;
+  }
+  TransitionGraph flat = test::sampleWalkRunGraph();
+  for (GraphPoint& p : flat.points) p.stdMps = 0, p.minMps = p.maxMps = p.meanMps;
+  VelocityBandView bands;
+  bands.setGraph(flat);
+  for (const std::string& l : bands.legendLabels()) {
+    EXPECT_EQ(l.find("std"), std::string::npos) << l;
+    EXPECT_EQ(l.find("min/max"), std::string::npos) << l;
+  }
+  // A synthesis of another transition is not drawn, and the legend does not list it.
+  VelocityBandView other;
+  other.setGraph(test::sampleWalkRunGraph());
+  SynthesisOverlay overlay = test::sampleOverlay(test::sampleWalkRunGraph());
+  overlay.origin = "run";
+  overlay.target = "stop";
+  other.setOverlay(overlay);
+  for (const std::string& l : other.legendLabels()) EXPECT_EQ(l.find("synthes"), std::string::npos);
+}
+
+TEST(FigureLegend, RequestedProfileIsDrawnAboveTheSynthesis) {
+  VelocityBandView view;
+  const TransitionGraph g = test::sampleWalkRunGraph();
+  view.setGraph(g);
+  view.setOverlay(test::sampleOverlay(g));
+  const auto labels = view.legendLabels();
+  const auto achieved = std::find(labels.begin(), labels.end(), "synthesised");
+  const auto requested = std::find(labels.begin(), labels.end(), "requested (scaled mean)");
+  ASSERT_NE(achieved, labels.end());
+  ASSERT_NE(requested, labels.end());
+  EXPECT_GT(requested - labels.begin(), achieved - labels.begin()) << "drawn in legend order";
+}
+
+TEST(FigureSkeleton, FramesArePngAtEachPresetsDpi) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  const Motion motion = io::loadMotion(test::sourceDir() / "tests/data/bvh/mixed_orders.bvh");
+  for (const FigurePreset& preset : figurePresets()) {
+    SkeletonView view;
+    view.addCharacter(motion);
+    ExportOptions options = presetOptions(preset);
+    options.heightIn = preset.heightIn;
+    options.multiSamples = 0;
+    const auto image = renderImage(view, options);
+    int dims[3];
+    image->GetDimensions(dims);
+    EXPECT_EQ(dims[0], static_cast<int>(std::lround(preset.widthIn * preset.dpi))) << preset.name;
+    EXPECT_EQ(dims[1], static_cast<int>(std::lround(preset.heightIn * preset.dpi))) << preset.name;
+    EXPECT_THROW(exportFigure(view, test::tempDir() / "frame.svg", options), std::invalid_argument);
+  }
+}
+
+class FigureCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::tempDir();
+    LookupTable table;
+    table.provenance.softwareVersion = "test";
+    table.provenance.createdUtc = "2024-01-01T00:00:00Z";
+    const TransitionGraph graph = test::sampleWalkRunGraph();
+    table.graphs[{graph.origin, graph.target}] = graph;
+    for (const TakeAlignment& a : graph.takes) {
+      TakeSource source;
+      source.id = a.take;
+      source.path = a.take + ".bvh";
+      source.actions = {graph.origin, graph.target};
+      table.provenance.takes.push_back(source);
+    }
+    const TransitionGraph derived = derivedGraph();
+    table.graphs[{derived.origin, derived.target}] = derived;
+    io::writeLookupTable(table, dir_ / "lookup.json");
+    std::ofstream(dir_ / "walk_run.json") << test::sampleSynthesisReportJson(graph);
+  }
+  CliRun render(const std::string& args) const {
+    return run(std::string("'") + STEPGRAPH_CLI_PATH + "' render " + args);
+  }
+  std::string table() const { return "--table '" + dir_.string() + "'"; }
+  std::string out(const std::string& name) const {
+    return "--out '" + (dir_ / name).string() + "'";
+  }
+  fs::path dir_;
+};
+
+TEST_F(FigureCli, RefusesWrongFigures) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  // An overlay of walk > run on run > walk axes: exit 1, nothing written.
+  CliRun r = render("bands " + table() + " --from run --to walk --overlay '" +
+                    (dir_ / "walk_run.json").string() + "' " + out("wrong.png"));
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("walk > run synthesis"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "wrong.png"));
+  // The bars of a derived graph: no takes, so no figure, and the source named.
+  r = render("bars " + table() + " --from run --to walk " + out("derived.png"));
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("--from walk --to run"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "derived.png"));
+  // Formats the writer does not produce: usage errors that list the supported ones.
+  r = render("bars " + table() + " --from walk --to run " + out("bars.jpg"));
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("supported: .png, .svg, .pdf"), std::string::npos) << r.output;
+  r = render("skeleton '" + (test::sourceDir() / "tests/data/bvh/mixed_orders.bvh").string() +
+             "' " + out("frame.svg"));
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("supported: .png"), std::string::npos) << r.output;
+  // A scale on a vector is refused, not ignored; so are two sizes at once.
+  r = render("bands " + table() + " --from walk --to run --scale 3 " + out("bands.pdf"));
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  r = render("bands " + table() + " --from walk --to run --size 800x450 --figure column " +
+             out("bands.png"));
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  r = render("bands " + table() + " --from walk --to run --figure poster " + out("bands.png"));
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("column, page, slide"), std::string::npos) << r.output;
+  r = render("bars " + table() + " --from walk --to run --mirrors twice " + out("bars.png"));
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+}
+
+TEST_F(FigureCli, PresetsSetThePhysicalSize) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  CliRun r = render("bands " + table() + " --from walk --to run --figure column " + out("c.png"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  int dims[3];
+  test::readPng(dir_ / "c.png")->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 1050);
+  r = render("bands " + table() + " --from walk --to run --figure column " + out("c.svg"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream svg(dir_ / "c.svg");
+  std::stringstream text;
+  text << svg.rdbuf();
+  EXPECT_NE(text.str().find("width=\"3.5in\""), std::string::npos);
+  r = render("bars " + table() + " --from walk --to run --width-in 5 --dpi 200 --color-range 0:6 " +
+             out("w.png"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  test::readPng(dir_ / "w.png")->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 1000);
+}
+
+}  // namespace
+}  // namespace stepgraph::views
