@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
@@ -669,9 +670,20 @@ void SkeletonView::updateFrame() {
   if (!characters_.empty()) {
     char caption[160];
     const Character& first = characters_.front();
+    const bool contacts = first.contacts && options_.showContacts;
     std::snprintf(caption, sizeof caption, "frame %d / %d    t = %.3f s%s", frame_,
                   std::max(0, frameCount() - 1), frame_ * frameTimeS(),
-                  first.contacts && options_.showContacts ? "    contacts shown in orange" : "");
+                  contacts ? "    contacts shown in orange" : "");
+    // A narrow frame with print-sized type (a column-wide figure) gets the short caption
+    // rather than one that runs off the picture (about 0.56 em per character).
+    vtkRenderWindow* window = renderer()->GetRenderWindow();
+    const int widthPx = window != nullptr ? window->GetSize()[0] : 0;
+    const double fontPx = theme().fontPx(theme().annotationFontPt);
+    if (widthPx > 0 && 0.56 * fontPx * std::strlen(caption) > 0.95 * widthPx) {
+      std::snprintf(caption, sizeof caption, "frame %d/%d  %.2f s%s", frame_,
+                    std::max(0, frameCount() - 1), frame_ * frameTimeS(),
+                    contacts ? "  contact: orange" : "");
+    }
     caption_->SetInput(caption);
     caption_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
     caption_->SetPosition(0.015, 0.02);

@@ -378,6 +378,11 @@ void VelocityBandView::draw(Canvas& canvas) {
   left.grid = true;
   const double plotBottom = H - pad - figure::bottomAxisHeight(bottom, s);
   const double plotH = std::max(10.0, plotBottom - y);
+  // A short plot takes a shorter axis title rather than a cut one.
+  for (const char* title : {"root velocity (m/s)", "velocity (m/s)", "m/s"}) {
+    left.title = title;
+    if (figure::measureText(title, s.axisTitlePt).widthPt <= plotH) break;
+  }
   figure::thinTicks(left, plotH, true, s);
   const double plotX = pad + figure::leftAxisWidth(left, s);
   const double plotW = std::max(10.0, W - pad - plotX);
