@@ -15,9 +15,11 @@
 
 #include "Commands.h"
 #include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnalysisOutputs.h"
-#include "stepgraph/io/Dataset.h"
+#include "stepgraph/pipeline/ClipDatabase.h"
+#include "stepgraph/pipeline/Dataset.h"
 
 namespace stepgraph::cli {
 
@@ -31,6 +33,7 @@ struct AnalyzeArgs {
   bool noResample = false;
   bool json = false;
   bool printConfig = false;
+  bool listOptions = false;
   int threads = -1;
 };
 
@@ -75,16 +78,20 @@ int runAnalyze(const AnalyzeArgs& args) {
     std::cout << io::analysisConfigToJson(options);
     return 0;
   }
+  if (args.listOptions) {
+    std::cout << analysisOptionsMarkdown();
+    return 0;
+  }
 
   ProgressBar bar;
   const auto t0 = std::chrono::steady_clock::now();
-  io::DatasetAnalysis run;
+  pipeline::DatasetAnalysis run;
   try {
     // Each take is loaded and analysed in one task (both cores busy, no motion kept).
-    io::DatasetOptions load;
+    pipeline::DatasetOptions load;
     load.threads = options.threads;
     load.progress = [&bar](int done, int total) { bar.update("analysing", done, total); };
-    run = io::analyzeDataset(args.input, options, load);
+    run = pipeline::analyzeDataset(args.input, options, load);
   } catch (const io::ParseError& e) {
     bar.finish();
     std::cerr << "stepgraph analyze: " << e.what() << "\n";
@@ -96,8 +103,8 @@ int runAnalyze(const AnalyzeArgs& args) {
   }
   const double totalS = secondsSince(t0);
   bar.finish();
-  const io::DatasetLoad& data = run.load;
-  const AnalysisResult& result = run.result;
+  const pipeline::DatasetLoad& data = run.load;
+  AnalysisResult& result = run.result;
   for (const io::LoadFailure& f : data.failures) {
     std::cerr << "stepgraph analyze: skipped: " << f.text() << "\n";
   }
@@ -112,7 +119,7 @@ int runAnalyze(const AnalyzeArgs& args) {
   context.analysisSeconds = totalS;
   context.configPath = args.config;
   try {
-    io::writeAnalysisOutputs(args.out, result, context);
+    pipeline::writeAnalysisOutputs(args.out, result, run.clips, context);
   } catch (const std::exception& e) {
     std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what() << "\n";
     return 1;
@@ -147,14 +154,14 @@ int runAnalyze(const AnalyzeArgs& args) {
     }
     j["clips"] = result.table.clips.size();
     j["seconds"] = totalS;
-    j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "report.md"};
+    j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "report.md", "clips.bin"};
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "analysed " << analysed << " takes (" << failed << " failed, "
               << data.failures.size() << " not loaded): " << result.transitionsAnalysed
               << " transitions, " << measured << " measured graphs, " << derived
               << " derived; wrote " << args.out
-              << "/{lookup.json,steps.csv,graphs.csv,report.md}\n";
+              << "/{lookup.json,steps.csv,graphs.csv,report.md,clips.bin}\n";
   }
   if (result.transitionsAnalysed == 0) {
     std::cerr << "stepgraph analyze: no transition was analysed (takes need at least two phases, "
@@ -182,8 +189,11 @@ void addAnalyzeCommand(CLI::App& app, int& exitCode) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--print-config", args->printConfig,
                 "Print the effective config (defaults, --config, flags) as JSON and exit");
+  cmd->add_flag("--list-options", args->listOptions,
+                "Print every analysis option (key, type, default, unit, range, meaning) as a "
+                "Markdown table and exit (docs/config.md)");
   cmd->callback([args, &exitCode] {
-    if (!args->printConfig) {
+    if (!args->printConfig && !args->listOptions) {
       if (args->input.empty()) throw CLI::RequiredError("input (MANIFEST_OR_FOLDER)");
       if (args->out.empty()) throw CLI::RequiredError("--out");
     }

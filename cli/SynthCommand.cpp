@@ -10,10 +10,10 @@
 
 #include "Commands.h"
 #include "stepgraph/analytics/Synthesis.h"
-#include "stepgraph/io/ClipLoader.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/SynthesisReport.h"
+#include "stepgraph/pipeline/ClipDatabase.h"
 
 namespace stepgraph::cli {
 
@@ -33,22 +33,27 @@ void printSummary(const SynthesisResult& r, std::ostream& out) {
                 "%d frames (%.2f s) on the skeleton of %s%s\n",
                 r.origin.c_str(), r.target.c_str(), profileKindName(r.request.profile),
                 r.request.vFromMps, r.request.vToMps, r.profile.lambda, r.steps.size(),
-                r.motion.frameCount(), r.motion.durationS(), r.referenceTake.c_str(),
-                r.referenceMirrored ? " (mirrored)" : "");
+                r.motion.frameCount(), r.motion.durationS(), r.referenceTake.id.c_str(),
+                r.referenceTake.mirrored ? " (mirrored)" : "");
   out << line;
-  out << "  step aligned action    foot   wanted achieved linear  clips\n";
+  if (r.leadHoldFrames > 0 || r.tailHoldFrames > 0) {
+    std::snprintf(line, sizeof line,
+                  "  standing still: %.2f s before the first step, %.2f s after the last\n",
+                  r.leadHoldFrames * r.frameTimeS, r.tailHoldFrames * r.frameTimeS);
+    out << line;
+  }
+  out << "  step aligned action    rest foot   wanted achieved linear  clips\n";
   for (const SynthesizedStep& s : r.steps) {
     std::string clips;
     for (const SynthesizedClip& c : s.clips) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "%s%s%s[%d-%d] w=%.2f", clips.empty() ? "" : " + ",
-                    c.take.c_str(), c.mirrored ? "#mirror" : "", c.startFrame, c.endFrame,
-                    c.weight);
+      std::snprintf(buf, sizeof buf, "%s%s[%d-%d] w=%.2f", clips.empty() ? "" : " + ",
+                    c.take.name().c_str(), c.startFrame, c.endFrame, c.weight);
       clips += buf;
     }
-    std::snprintf(line, sizeof line, "  %4d %7d %-9s %-5s %7.3f %8.3f %6.3f  ", s.plan.step,
-                  s.plan.alignedStep, s.plan.action.c_str(), footName(s.plan.foot),
-                  s.plan.wantedMps, s.achievedMps, s.plan.linearMps);
+    std::snprintf(line, sizeof line, "  %4d %7d %-9s %-4s %-5s %7.3f %8.3f %6.3f  ", s.plan.step,
+                  s.plan.alignedStep, s.plan.action.c_str(), restKindName(s.plan.rest),
+                  footName(s.plan.foot), s.plan.wantedMps, s.achievedMps, s.plan.linearMps);
     out << line << clips << "\n";
   }
   const QualityMetrics& m = r.metrics;
@@ -83,10 +88,11 @@ int runSynth(const SynthArgs& input) {
   SynthesisOptions options;
   options.stitch.blendWindowS = args.blendWindowS;
   options.lockFeet = !args.noFootLock;
-  options.referenceTake = args.skeleton;
+  if (!args.skeleton.empty()) options.referenceTake = TakeRef::fromName(args.skeleton);
   try {
-    io::ClipLoader clips(args.table, table);
-    const SynthesisResult result = synthesize(table, request, clips, options);
+    // The clips baked beside the table: no capture is read or analysed again.
+    const std::unique_ptr<ClipProvider> clips = pipeline::openClipDatabase(args.table, table);
+    const SynthesisResult result = synthesize(table, request, *clips, options);
     for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
     io::writeBvh(result.motion, args.out);
     if (!args.report.empty()) {
@@ -135,8 +141,9 @@ void addSynthCommand(CLI::App& app, int& exitCode) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option(
       "--skeleton", args->skeleton,
-      "Take whose skeleton the output uses (a table take id, '#mirror' for its mirrored "
-      "copy); default: the one most of the blend weight fits");
+      "Take whose skeleton the output uses (a table take id, '" +
+          std::string(TakeRef::mirrorSuffix()) +
+          "' appended for its mirrored copy); default: the one most of the blend weight fits");
   cmd->add_flag("--no-foot-lock", args->noFootLock, "Do not lock planted feet with leg IK");
   cmd->add_flag("--quiet,-q", args->quiet, "Print warnings and errors only");
   cmd->callback([args, &exitCode] { exitCode = runSynth(*args); });

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -13,17 +12,12 @@
 #include <thread>
 
 #include "stepgraph/analytics/Alignment.h"
+#include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/analytics/Resample.h"
 
 namespace stepgraph {
 
 namespace {
-
-std::string numberText(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::string utcNow() {
   const std::time_t now = std::time(nullptr);
@@ -34,20 +28,14 @@ std::string utcNow() {
   return buf;
 }
 
-const char* axisName(Axis a) {
-  return a == Axis::X ? "x" : a == Axis::Y ? "y" : "z";
-}
-
 // Steps 1-2 and the phases of one take or copy, on its prepared motion (Motion const& or a
 // function producing it, so that a failure to prepare is the take's failure too).
 template <typename PrepareFn>
 TakeAnalysis analyzePrepared(const TakeInput& in, int index, bool mirrored,
                              const AnalysisOptions& options, PrepareFn&& prepare) {
   TakeAnalysis t;
-  t.sourceId = in.source.id;
-  t.take = mirrored ? in.source.id + "#mirror" : in.source.id;
+  t.take = {in.source.id, mirrored};
   t.sourceIndex = index;
-  t.mirrored = mirrored;
   t.participant = in.source.participant;
   t.anomalies = in.motion.source().anomalies;
   t.firstFileFrame = in.motion.source().fileFrameOffset;
@@ -123,7 +111,7 @@ TakeAnalysis analyzeTake(const TakeInput& in, int index, bool mirrored,
 }
 
 std::vector<TakeAnalysis> analyzeTakeCopies(const TakeInput& in, int index,
-                                            const AnalysisOptions& options) {
+                                            const AnalysisOptions& options, Motion* preparedOut) {
   // Resample once; the mirrored copy mirrors the resampled motion (= prepareMotion(.., true)).
   std::vector<TakeAnalysis> out;
   Motion prepared;
@@ -141,6 +129,7 @@ std::vector<TakeAnalysis> analyzeTakeCopies(const TakeInput& in, int index,
       return mirrored;
     }));
   }
+  if (preparedOut && ready) *preparedOut = std::move(prepared);
   return out;
 }
 
@@ -248,30 +237,6 @@ Motion prepareMotion(const Motion& loaded, bool mirrored, const AnalysisOptions&
   if (needResample)
     return mirror(resample(loaded, options.targetFrameTimeS), options.mirrorLateralAxis);
   return mirror(loaded, options.mirrorLateralAxis);
-}
-
-std::map<std::string, std::string> analysisParameters(const AnalysisOptions& options) {
-  std::map<std::string, std::string> p;
-  p["mirror"] = options.mirror ? "true" : "false";
-  p["mirror_lateral_axis"] = axisName(options.mirrorLateralAxis);
-  p["resample"] = options.resample ? "true" : "false";
-  p["target_frame_time_s"] = numberText(options.targetFrameTimeS);
-  p["inverse_mode"] = inverseModeName(options.inverseMode);
-  p["bounds.lower_percentile"] = numberText(options.bounds.lowerPercentile);
-  p["bounds.upper_percentile"] = numberText(options.bounds.upperPercentile);
-  p["phases.speed_tie_break"] = numberText(options.phases.speedTieBreak);
-  p["phases.speed_tie_break_scale_mps"] = numberText(options.phases.speedTieBreakScaleMps);
-  p["phases.major_cost"] = numberText(options.phases.majorCost);
-  for (const auto& kv : stepConfigValues(options.steps)) p["steps." + kv.first] = kv.second;
-  for (const TableIEntry& e : options.tableI.entries()) {
-    p["table_i." + e.origin + ">" + e.target] =
-        std::string(keyExtremeName(e.extreme)) + (e.derived ? "*" : "");
-  }
-  for (const auto& take : options.takeOverrides) {
-    for (const auto& kv : take.second)
-      p["take_override." + take.first + "." + kv.first] = kv.second;
-  }
-  return p;
 }
 
 std::optional<GraphCheck> checkGraphKey(const TransitionGraph& graph) {
@@ -391,9 +356,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
       const TransitionWindow& w = t.transitions[m.transition];
       TransitionTake in;
       in.take = t.take;
-      in.capture = t.sourceId;
       in.participant = t.participant;
-      in.mirrored = t.mirrored;
       in.windowSteps.assign(t.steps.steps.begin() + w.firstStep,
                             t.steps.steps.begin() + w.lastStep + 1);
       inputs.push_back(std::move(in));
@@ -428,7 +391,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
   // definition, although a measured step to or from rest always averages some motion.
   std::map<std::string, std::vector<double>> speeds;
   for (const TakeAnalysis& t : result.takes) {
-    if (t.failed || t.mirrored) continue;
+    if (t.failed || t.take.mirrored) continue;
     for (const Step& s : t.steps.steps) {
       if (s.actionClass != ActionClass::Unknown)
         speeds[actionClassName(s.actionClass)].push_back(s.speedMps);
@@ -452,8 +415,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
     if (t.failed) continue;
     auto clipOf = [&](const Step& s) {
       StepClip c;
-      c.take = t.sourceId;
-      c.mirrored = t.mirrored;
+      c.take = t.take;
       // Indexed by the step's own class: its phase label only when the step is of that
       // action (a walking step inside a "run" phase is a walk clip, never a run clip).
       c.stepClass = actionClassName(s.actionClass);
@@ -501,11 +463,11 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
   }
   table.provenance.softwareVersion = STEPGRAPH_VERSION;
   table.provenance.createdUtc = options.createdUtc.empty() ? utcNow() : options.createdUtc;
-  table.provenance.parameters = analysisParameters(options);
+  table.provenance.parameters = optionsToParameters(options);
   table.provenance.takes = sources;
 
   for (const TakeAnalysis& t : result.takes) {
-    if (t.failed) result.warnings.push_back(t.take + ": not analysed: " + t.error);
+    if (t.failed) result.warnings.push_back(t.take.name() + ": not analysed: " + t.error);
   }
   return result;
 }

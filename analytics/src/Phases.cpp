@@ -1,6 +1,7 @@
 // Phase segmentation by dynamic programming over step boundaries (rules in Phases.h).
 
 #include "stepgraph/analytics/Phases.h"
+#include "stepgraph/analytics/Text.h"
 
 #include <algorithm>
 #include <cctype>
@@ -13,12 +14,6 @@
 namespace stepgraph {
 
 namespace {
-
-std::string lower(const std::string& s) {
-  std::string out = s;
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 // Typical speed of a label's phase (m/s), for the tie-break; negative = none (jumps and
 // stairs are told apart by their contact pattern and height, not by speed).
@@ -38,7 +33,7 @@ double typicalSpeedMps(ActionClass expected) {
 }
 
 bool isRestLabel(const std::string& label) {
-  const std::string l = lower(label);
+  const std::string l = toLower(label);
   return l == "stand" || l == "stop";
 }
 
@@ -54,14 +49,14 @@ bool labelMember(const std::string& label, ActionClass observed) {
 }
 
 ActionClass labelExpectedClass(const std::string& label) {
-  const std::string l = lower(label);
+  const std::string l = toLower(label);
   if (l == "stop") return ActionClass::Stand;
   if (l == "hop") return ActionClass::Jump;
   return actionClassFromName(l);
 }
 
 double labelClassCost(const std::string& label, ActionClass observed) {
-  const std::string l = lower(label);
+  const std::string l = toLower(label);
   const ActionClass expected = labelExpectedClass(label);
   if (expected == ActionClass::Unknown || observed == ActionClass::Unknown) return 0.5;
   if (observed == expected) return 0.0;
@@ -165,11 +160,14 @@ PhaseSegmentation segmentPhasesDetailed(const std::vector<Step>& steps,
   // Rest steps at the take's ends belong to no phase unless a rest label claims them: a stair
   // climb that starts from standing starts its stairs_up phase at the first climbing strike.
   int lo = 0, hi = n;
+  const auto standing = [&steps](int i) {
+    return steps[static_cast<size_t>(i)].actionClass == ActionClass::Stand;
+  };
   if (!isRestLabel(labels.front())) {
-    while (lo < hi && steps[static_cast<size_t>(lo)].fromRest) ++lo;
+    while (lo < hi && steps[static_cast<size_t>(lo)].fromRest && standing(lo)) ++lo;
   }
   if (!isRestLabel(labels.back())) {
-    while (hi > lo && steps[static_cast<size_t>(hi - 1)].toRest) --hi;
+    while (hi > lo && steps[static_cast<size_t>(hi - 1)].toRest && standing(hi - 1)) --hi;
   }
   // members[p][i]: steps before i (from lo) that belong to phase p's action.
   std::vector<std::vector<int>> members(static_cast<size_t>(k),

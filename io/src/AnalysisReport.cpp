@@ -2,10 +2,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 
 #include "stepgraph/analytics/Anomalies.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
@@ -13,12 +15,6 @@
 namespace stepgraph::io {
 
 namespace {
-
-std::string fixed(double v, int decimals = 2) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 // Markdown table cells must not break the table.
 std::string cell(std::string s) {
@@ -29,11 +25,16 @@ std::string cell(std::string s) {
   return s;
 }
 
+// The fraction of steps whose end strike is by the other foot, over the steps between strikes:
+// a rest step's foot is the stance foot (from rest) or has no strike at its end (to rest).
 double alternationRatio(const std::vector<Step>& steps) {
-  if (steps.size() < 2) return 1.0;
-  int alternating = 0;
-  for (size_t i = 1; i < steps.size(); ++i) alternating += steps[i].foot != steps[i - 1].foot;
-  return static_cast<double>(alternating) / static_cast<double>(steps.size() - 1);
+  int counted = 0, alternating = 0;
+  for (const Step& s : steps) {
+    if (s.isRest()) continue;
+    ++counted;
+    alternating += s.endFoot != s.foot;
+  }
+  return counted == 0 ? 1.0 : static_cast<double>(alternating) / static_cast<double>(counted);
 }
 
 std::string classHistogram(const std::vector<Step>& steps) {
@@ -72,13 +73,20 @@ std::vector<std::string> concerns(const TakeAnalysis& t) {
   }
   if (!t.failed && t.steps.steps.empty()) out.push_back("no steps detected");
   if (!t.failed && t.steps.steps.size() >= 4 && alternationRatio(t.steps.steps) < 0.75) {
-    out.push_back("feet alternate on only " + fixed(100.0 * alternationRatio(t.steps.steps), 0) +
-                  "% of steps");
+    out.push_back("feet alternate on only " +
+                  fixedText(100.0 * alternationRatio(t.steps.steps), 0) + "% of steps");
   }
   for (const TransitionWindow& w : t.transitions) {
-    if (w.empty()) out.push_back("transition " + w.origin + ">" + w.target + " has no steps");
+    if (w.empty()) {
+      out.push_back("transition " + w.origin + ">" + w.target + " not measured (" + w.notMeasured +
+                    ")");
+    }
   }
   return out;
+}
+
+std::string restName(const Step& s) {
+  return s.fromRest ? "from rest" : s.toRest ? "to rest" : "";
 }
 
 void graphSection(std::ostringstream& md, const TransitionGraph& g) {
@@ -88,17 +96,23 @@ void graphSection(std::ostringstream& md, const TransitionGraph& g) {
     md << "; derived by reversing the measured " << g.derivedFrom << " graph (no captures of "
        << g.origin << ">" << g.target << ")";
   } else {
-    md << "; " << g.takes.size() << " take alignment" << (g.takes.size() == 1 ? "" : "s")
-       << "; mean steps before/after the key " << fixed(g.meanStepsBefore) << " / "
-       << fixed(g.meanStepsAfter) << " -> kept window " << -g.stepsBefore << ".." << g.stepsAfter;
+    std::set<std::string> captures;
+    for (const TakeAlignment& a : g.takes) captures.insert(a.take.id);
+    md << "; " << captures.size() << " capture" << (captures.size() == 1 ? "" : "s") << " ("
+       << g.takes.size() << " take" << (g.takes.size() == 1 ? "" : "s")
+       << " with mirrored copies); mean steps before/after the key "
+       << fixedText(g.meanStepsBefore, 2) << " / " << fixedText(g.meanStepsAfter, 2)
+       << " -> kept window " << -g.stepsBefore << ".." << g.stepsAfter;
   }
   md << ".\n\n";
-  md << "| aligned step | mean m/s | min m/s | max m/s | std m/s | count | mean duration s |\n"
-        "|---:|---:|---:|---:|---:|---:|---:|\n";
+  md << "| aligned step | mean m/s | min m/s | max m/s | std m/s | captures | takes | mean "
+        "duration s |\n"
+        "|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const GraphPoint& p : g.points) {
-    md << "| " << p.alignedStep << " | " << fixed(p.meanMps) << " | " << fixed(p.minMps) << " | "
-       << fixed(p.maxMps) << " | " << fixed(p.stdMps) << " | " << p.count << " | "
-       << fixed(p.meanDurationS, 3) << " |\n";
+    md << "| " << p.alignedStep << " | " << fixedText(p.meanMps, 2) << " | "
+       << fixedText(p.minMps, 2) << " | " << fixedText(p.maxMps, 2) << " | "
+       << fixedText(p.stdMps, 2) << " | " << p.count << " | " << p.takes << " | "
+       << fixedText(p.meanDurationS, 3) << " |\n";
   }
   md << "\n";
   if (!g.takes.empty()) {
@@ -107,16 +121,16 @@ void graphSection(std::ostringstream& md, const TransitionGraph& g) {
     for (const TakeAlignment& a : g.takes) {
       int kept = 0;
       for (const AlignedStep& s : a.steps) kept += s.kept;
-      md << "| " << cell(a.take) << " | " << a.keyStepIndex << " | " << fixed(a.keySpeedMps)
-         << " | " << a.windowFirstStep << ".." << a.windowLastStep << " | " << kept << " | "
-         << a.steps.size() - static_cast<size_t>(kept) << " |\n";
+      md << "| " << cell(a.take.name()) << " | " << a.keyStepIndex << " | "
+         << fixedText(a.keySpeedMps, 2) << " | " << a.windowFirstStep << ".." << a.windowLastStep
+         << " | " << kept << " | " << a.steps.size() - static_cast<size_t>(kept) << " |\n";
     }
     md << "\n";
   }
 }
 
 void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalysis* mirror) {
-  md << "### " << cell(t.take) << "\n\n";
+  md << "### " << cell(t.take.name()) << "\n\n";
   md << "- participant: " << (t.participant.empty() ? "(none)" : cell(t.participant))
      << "; labels: " << (t.labels.empty() ? "(none)" : joinLabels(t.labels))
      << (t.labelsFromClassification ? " (from the step classes: no manifest actions)" : "") << "\n";
@@ -131,8 +145,8 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
     md << "- **not analysed**: " << cell(t.error) << "\n\n";
     return;
   }
-  md << "- analysed " << t.frameCount << " frames at " << fixed(1.0 / t.frameTimeS, 1) << " fps ("
-     << fixed(t.frameCount * t.frameTimeS, 2) << " s)";
+  md << "- analysed " << t.frameCount << " frames at " << fixedText(1.0 / t.frameTimeS, 1)
+     << " fps (" << fixedText(t.frameCount * t.frameTimeS, 2) << " s)";
   for (const auto& o : t.overrides) md << "; override " << o.first << " = " << o.second;
   md << "\n";
   const FootContacts& c = t.steps.contacts;
@@ -140,15 +154,15 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
     if (f.empty()) return 0.0;
     return static_cast<double>(std::count(f.begin(), f.end(), 1)) / static_cast<double>(f.size());
   };
-  md << "- contacts: left " << c.leftIntervals.size() << " (" << fixed(100.0 * fraction(c.left), 0)
-     << "% of frames), right " << c.rightIntervals.size() << " ("
-     << fixed(100.0 * fraction(c.right), 0) << "%); floor at " << fixed(c.floorHeightM, 3)
-     << " m\n";
+  md << "- contacts: left " << c.leftIntervals.size() << " ("
+     << fixedText(100.0 * fraction(c.left), 0) << "% of frames), right " << c.rightIntervals.size()
+     << " (" << fixedText(100.0 * fraction(c.right), 0) << "%); floor at "
+     << fixedText(c.floorHeightM, 3) << " m\n";
   const auto& steps = t.steps.steps;
   int flights = 0;
   for (const Step& s : steps) flights += s.flight;
-  md << "- steps: " << steps.size() << "; cadence " << fixed(t.steps.cadenceStepsPerS)
-     << " steps/s; feet alternate on " << fixed(100.0 * alternationRatio(steps), 0)
+  md << "- steps: " << steps.size() << "; cadence " << fixedText(t.steps.cadenceStepsPerS, 2)
+     << " steps/s; feet alternate on " << fixedText(100.0 * alternationRatio(steps), 0)
      << "% of steps; " << flights << " with a flight phase\n";
   md << "- classification: " << classHistogram(steps) << "\n";
   if (!t.phases.empty()) {
@@ -164,16 +178,24 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
     }
     md << "\n";
   }
+  if (!t.steps.rests.empty()) {
+    md << "- rest:";
+    for (const RestInterval& r : t.steps.rests) {
+      md << " " << fixedText(r.first * t.frameTimeS, 2) << "-"
+         << fixedText(r.last * t.frameTimeS, 2) << " s;";
+    }
+    md << "\n";
+  }
   for (const TransitionWindow& w : t.transitions) {
     md << "- transition " << w.origin << ">" << w.target << ": ";
     if (w.empty()) {
-      md << "no steps\n";
+      md << "not measured: " << cell(w.notMeasured) << "\n";
       continue;
     }
     md << "window steps " << w.firstStep << "-" << w.lastStep;
     if (w.keyStepIndex >= 0) {
       md << ", key step " << w.keyStepIndex << " ("
-         << fixed(steps[static_cast<size_t>(w.keyStepIndex)].speedMps) << " m/s)";
+         << fixedText(steps[static_cast<size_t>(w.keyStepIndex)].speedMps, 2) << " m/s)";
     }
     md << "\n";
   }
@@ -200,14 +222,15 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
   }
   if (!steps.empty()) {
     md << "\n<details><summary>" << steps.size() << " steps</summary>\n\n"
-       << "| step | foot | frames | s | m/s | length m | rise m | flight | class | phase |\n"
-          "|---:|---|---|---|---:|---:|---:|---|---|---|\n";
+       << "| step | foot | frames | s | m/s | length m | rise m | flight | rest | class | phase "
+          "|\n"
+          "|---:|---|---|---|---:|---:|---:|---|---|---|---|\n";
     for (const Step& s : steps) {
       md << "| " << s.index << " | " << footName(s.foot) << " | " << s.startFrame << "-"
-         << s.endFrame << " | " << fixed(s.startS) << "-" << fixed(s.endS) << " | "
-         << fixed(s.speedMps) << " | " << fixed(s.lengthM) << " | " << fixed(s.rootRiseM) << " | "
-         << (s.flight ? "yes" : "") << " | " << actionClassName(s.actionClass) << " | "
-         << t.phaseOf(s.index) << " |\n";
+         << s.endFrame << " | " << fixedText(s.startS, 2) << "-" << fixedText(s.endS, 2) << " | "
+         << fixedText(s.speedMps, 2) << " | " << fixedText(s.lengthM, 2) << " | "
+         << fixedText(s.rootRiseM, 2) << " | " << (s.flight ? "yes" : "") << " | " << restName(s)
+         << " | " << actionClassName(s.actionClass) << " | " << t.phaseOf(s.index) << " |\n";
     }
     md << "\n</details>\n";
   }
@@ -229,19 +252,20 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
     const auto it = table.provenance.parameters.find(key);
     return it == table.provenance.parameters.end() ? std::string("?") : it->second;
   };
-  md << "- mirror: " << param("mirror") << "; resample: " << param("resample");
-  if (param("resample") == "true")
-    md << " (to " << fixed(1.0 / table.analysisFrameTimeS, 1) << " fps)";
-  md << "; inverse graphs: " << param("inverse_mode") << "\n";
-  if (context.loadSeconds > 0.0) md << "- load time: " << fixed(context.loadSeconds, 3) << " s\n";
+  md << "- mirror: " << param("analysis.mirror") << "; resample: " << param("analysis.resample");
+  if (param("analysis.resample") == "true")
+    md << " (to " << fixedText(1.0 / table.analysisFrameTimeS, 1) << " fps)";
+  md << "; inverse graphs: " << param("analysis.inverse_mode") << "\n";
+  if (context.loadSeconds > 0.0)
+    md << "- load time: " << fixedText(context.loadSeconds, 3) << " s\n";
   if (context.analysisSeconds > 0.0) {
     md << "- analysis time" << (context.loadSeconds > 0.0 ? "" : " (load included)") << ": "
-       << fixed(context.analysisSeconds, 3) << " s\n";
+       << fixedText(context.analysisSeconds, 3) << " s\n";
   }
 
   int originals = 0, failed = 0, measured = 0, derived = 0;
   for (const TakeAnalysis& t : result.takes) {
-    if (t.mirrored) continue;
+    if (t.take.mirrored) continue;
     ++originals;
     failed += t.failed;
   }
@@ -266,24 +290,35 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
   md << "## Takes to check\n\n";
   int flagged = 0;
   for (const TakeAnalysis& t : result.takes) {
-    if (t.mirrored) continue;
+    if (t.take.mirrored) continue;
     const auto c = concerns(t);
     if (c.empty()) continue;
     ++flagged;
-    md << "- **" << cell(t.take) << "**: ";
+    md << "- **" << cell(t.take.name()) << "**: ";
     for (size_t i = 0; i < c.size(); ++i) md << (i ? "; " : "") << cell(c[i]);
     md << "\n";
   }
   if (flagged == 0) md << "Nothing stands out.\n";
   md << "\n";
+  // The sanity rule: a graph keyed on its max (min) has its highest (lowest) mean at the key.
+  md << "### Graphs to check\n\n";
+  if (result.graphChecks.empty()) {
+    md << "Every graph's key step holds the extreme of its means that Table I gives.\n";
+  }
+  for (const GraphCheck& g : result.graphChecks) {
+    md << "- **" << cell(g.origin) << " > " << cell(g.target) << "**: " << cell(g.message) << "\n";
+  }
+  md << "\n";
 
   md << "## Velocity bounds\n\nPer action, from the steps classified as it (labels that are no "
         "class, such as stop, from the steps of their phases); percentiles "
-     << param("bounds.lower_percentile") << " and " << param("bounds.upper_percentile")
-     << " of the step speeds.\n\n| action | vmin m/s | vmax m/s | steps |\n|---|---:|---:|---:|\n";
+     << param("analysis.bounds_lower_percentile") << " and "
+     << param("analysis.bounds_upper_percentile")
+     << " of the step speeds. The rest actions (stand, stop) start at 0 m/s: rest is standing "
+        "still.\n\n| action | vmin m/s | vmax m/s | steps |\n|---|---:|---:|---:|\n";
   for (const auto& kv : table.bounds) {
-    md << "| " << cell(kv.first) << " | " << fixed(kv.second.minMps) << " | "
-       << fixed(kv.second.maxMps) << " | " << kv.second.stepCount << " |\n";
+    md << "| " << cell(kv.first) << " | " << fixedText(kv.second.minMps, 2) << " | "
+       << fixedText(kv.second.maxMps, 2) << " | " << kv.second.stepCount << " |\n";
   }
   md << "\n## Transition graphs\n\n";
   if (table.graphs.empty()) md << "No transition was measured.\n\n";
@@ -294,8 +329,10 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
     if (kv.second.derived) graphSection(md, kv.second);
   }
 
-  md << "## Table I as used\n\nKey step at the velocity max or min per (origin, target); * = "
-        "the cell is derived by inversion in the table (measured captures still win).\n\n"
+  md << "## Table I as used\n\nKey step at the velocity max or min per (origin, target), rows "
+        "the origin; * = the cell is derived by inversion in the table (measured captures still "
+        "win); *ext* = an extension of the paper's Table I (rest and the stair turn, "
+        "docs/method.md).\n\n"
         "| origin \\ target |";
   std::vector<std::string> actions = TableI::actions();
   for (const auto& a : actions) md << " " << a << " |";
@@ -306,16 +343,18 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
     md << "| **" << o << "** |";
     for (const auto& g : actions) {
       const auto it = table.provenance.parameters.find("table_i." + o + ">" + g);
-      md << " " << (it == table.provenance.parameters.end() ? "" : it->second) << " |";
+      const bool extension = o != g && !TableI::isPaperCell(o, g);
+      md << " " << (it == table.provenance.parameters.end() ? "" : it->second)
+         << (extension && it != table.provenance.parameters.end() ? " *ext*" : "") << " |";
     }
     md << "\n";
   }
   md << "\n## Takes\n\n";
   for (size_t i = 0; i < result.takes.size(); ++i) {
     const TakeAnalysis& t = result.takes[i];
-    if (t.mirrored) continue;
+    if (t.take.mirrored) continue;
     const TakeAnalysis* mirror = nullptr;
-    if (i + 1 < result.takes.size() && result.takes[i + 1].mirrored &&
+    if (i + 1 < result.takes.size() && result.takes[i + 1].take.mirrored &&
         result.takes[i + 1].sourceIndex == t.sourceIndex) {
       mirror = &result.takes[i + 1];
     }

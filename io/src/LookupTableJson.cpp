@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "stepgraph/io/AtomicFile.h"
@@ -18,11 +19,13 @@ json takeSourceToJson(const TakeSource& t) {
           {"path", t.path},
           {"participant", t.participant},
           {"actions", t.actions},
-          {"frame_time_s", t.frameTimeS},
-          {"skip_frames", t.skipFrames},
-          {"unit_scale_m", t.unitScaleM},
-          {"first_frame", t.firstFrame},
-          {"last_frame", t.lastFrame},
+          // The file format keeps its sentinels for "absent": 0 (frame time, unit scale) and
+          // -1 (frame range).
+          {"frame_time_s", t.frameTimeS.value_or(0.0)},
+          {"skip_frames", t.skipFrames.value_or(0)},
+          {"unit_scale_m", t.unitScaleM.value_or(0.0)},
+          {"first_frame", t.firstFrame.value_or(-1)},
+          {"last_frame", t.lastFrame.value_or(-1)},
           {"repetition", t.repetition}};
 }
 
@@ -58,10 +61,10 @@ json graphToJson(const TransitionGraph& g) {
                        {"foot", footName(s.foot)},
                        {"rest", restName(s.fromRest, s.toRest)}});
     }
-    takes.push_back({{"take", t.take},
-                     {"capture", t.capture},
+    takes.push_back({{"take", t.take.name()},
+                     {"capture", t.take.id},
                      {"participant", t.participant},
-                     {"mirrored", t.mirrored},
+                     {"mirrored", t.take.mirrored},
                      {"key_step_index", t.keyStepIndex},
                      {"key_speed_mps", t.keySpeedMps},
                      {"window_first_step", t.windowFirstStep},
@@ -185,11 +188,13 @@ TakeSource readTakeSource(const Reader& r, const json& j, const std::string& p) 
     }
     t.actions.push_back(actions[i].get<std::string>());
   }
-  t.frameTimeS = r.number(j, p, "frame_time_s", 0.0);
+  auto positive = [](double v) { return v > 0.0 ? std::optional<double>(v) : std::nullopt; };
+  auto frame = [](int v) { return v >= 0 ? std::optional<int>(v) : std::nullopt; };
+  t.frameTimeS = positive(r.number(j, p, "frame_time_s", 0.0));
   t.skipFrames = r.integer(j, p, "skip_frames", 0);
-  t.unitScaleM = r.number(j, p, "unit_scale_m", 0.0);
-  t.firstFrame = r.integer(j, p, "first_frame", -1);
-  t.lastFrame = r.integer(j, p, "last_frame", -1);
+  t.unitScaleM = positive(r.number(j, p, "unit_scale_m", 0.0));
+  t.firstFrame = frame(r.integer(j, p, "first_frame", -1));
+  t.lastFrame = frame(r.integer(j, p, "last_frame", -1));
   t.repetition = r.string(j, p, "repetition");
   return t;
 }
@@ -260,10 +265,17 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
     const json& tj = takes[i];
     if (!tj.is_object()) r.fail(tp, "expected an object, found " + Reader::typeName(tj));
     TakeAlignment t;
-    t.take = r.string(tj, tp, "take", true);
-    t.capture = r.string(tj, tp, "capture", true);
+    // "take" names the copy ("<id>#mirror"); "capture" (the id) and "mirrored" are written
+    // for other readers and must agree with it.
+    t.take = TakeRef::fromName(r.string(tj, tp, "take", true));
+    if (r.string(tj, tp, "capture", true) != t.take.id) {
+      r.fail(tp + ".capture", "expected \"" + t.take.id + "\", the take's id");
+    }
     t.participant = r.string(tj, tp, "participant");
-    t.mirrored = r.boolean(tj, tp, "mirrored");
+    if (r.boolean(tj, tp, "mirrored") != t.take.mirrored) {
+      r.fail(tp + ".mirrored", std::string("expected ") + (t.take.mirrored ? "true" : "false") +
+                                   " for take \"" + t.take.name() + "\"");
+    }
     t.keyStepIndex = r.integer(tj, tp, "key_step_index", 0);
     t.keySpeedMps = r.number(tj, tp, "key_speed_mps", 0.0);
     t.windowFirstStep = r.integer(tj, tp, "window_first_step", 0);
@@ -318,8 +330,8 @@ std::string lookupTableToJson(const LookupTable& table) {
   }
   json clips = json::array();
   for (const StepClip& c : table.clips) {
-    clips.push_back({{"take", c.take},
-                     {"mirrored", c.mirrored},
+    clips.push_back({{"take", c.take.id},
+                     {"mirrored", c.take.mirrored},
                      {"action", c.action},
                      {"class", c.stepClass},
                      {"origin", c.origin},
@@ -337,16 +349,21 @@ std::string lookupTableToJson(const LookupTable& table) {
   for (const TakeSource& t : table.provenance.takes) takes.push_back(takeSourceToJson(t));
   json parameters = json::object();
   for (const auto& kv : table.provenance.parameters) parameters[kv.first] = kv.second;
-  const json doc = {{"schema", kLookupSchema},
-                    {"analysis_frame_time_s", table.analysisFrameTimeS},
-                    {"provenance",
-                     {{"software_version", table.provenance.softwareVersion},
-                      {"created_utc", table.provenance.createdUtc},
-                      {"parameters", std::move(parameters)},
-                      {"takes", std::move(takes)}}},
-                    {"bounds", std::move(bounds)},
-                    {"graphs", std::move(graphs)},
-                    {"clips", std::move(clips)}};
+  json doc = {{"schema", kLookupSchema},
+              {"analysis_frame_time_s", table.analysisFrameTimeS},
+              {"provenance",
+               {{"software_version", table.provenance.softwareVersion},
+                {"created_utc", table.provenance.createdUtc},
+                {"parameters", std::move(parameters)},
+                {"takes", std::move(takes)}}},
+              {"bounds", std::move(bounds)},
+              {"graphs", std::move(graphs)},
+              {"clips", std::move(clips)}};
+  if (table.clipDatabase) {
+    doc["clip_database"] = {{"file", table.clipDatabase->file},
+                            {"bytes", table.clipDatabase->bytes},
+                            {"digest", table.clipDatabase->digest}};
+  }
   return doc.dump(1) + "\n";
 }
 
@@ -405,6 +422,25 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
     t.provenance.takes.push_back(std::move(src));
   }
 
+  if (doc.contains("clip_database")) {
+    const json& db = r.object(doc, "", "clip_database");
+    ClipDatabaseRef ref;
+    ref.file = r.string(db, "clip_database", "file", true);
+    // A file beside the table, never a path: a table must not point readers elsewhere.
+    if (ref.file.find('/') != std::string::npos || ref.file == "." || ref.file == "..")
+      r.fail("clip_database.file",
+             "expected a file name in the table's folder, found \"" + ref.file + "\"");
+    const json& bytes = r.member(db, "clip_database", "bytes");
+    if (!bytes.is_number_unsigned())
+      r.fail("clip_database.bytes", "expected a byte count, found " + Reader::typeName(bytes));
+    ref.bytes = bytes.get<std::uint64_t>();
+    ref.digest = r.string(db, "clip_database", "digest", true);
+    if (ref.digest.size() != 16 ||
+        ref.digest.find_first_not_of("0123456789abcdef") != std::string::npos)
+      r.fail("clip_database.digest", "expected 16 hex digits, found \"" + ref.digest + "\"");
+    t.clipDatabase = std::move(ref);
+  }
+
   const json& bounds = r.object(doc, "", "bounds");
   for (const auto& kv : bounds.items()) {
     const std::string p = "bounds." + kv.key();
@@ -423,12 +459,8 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
     const std::string p = Reader::index("", "graphs", i);
     TransitionGraph g = readGraph(r, graphs[i], p);
     for (const TakeAlignment& a : g.takes) {
-      const std::string base =
-          a.mirrored && a.take.size() > 7 && a.take.compare(a.take.size() - 7, 7, "#mirror") == 0
-              ? a.take.substr(0, a.take.size() - 7)
-              : a.take;
-      if (!takeIds.count(base)) {
-        r.fail(p, "take \"" + a.take + "\" is not among provenance.takes");
+      if (!takeIds.count(a.take.id)) {
+        r.fail(p, "take \"" + a.take.name() + "\" is not among provenance.takes");
       }
     }
     auto key = std::make_pair(g.origin, g.target);
@@ -457,11 +489,11 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
     const json& c = clips[i];
     if (!c.is_object()) r.fail(p, std::string("expected an object, found ") + Reader::typeName(c));
     StepClip clip;
-    clip.take = r.string(c, p, "take", true);
-    if (!takeIds.count(clip.take)) {
-      r.fail(p + ".take", "\"" + clip.take + "\" is not among provenance.takes");
+    clip.take.id = r.string(c, p, "take", true);
+    if (!takeIds.count(clip.take.id)) {
+      r.fail(p + ".take", "\"" + clip.take.id + "\" is not among provenance.takes");
     }
-    clip.mirrored = r.boolean(c, p, "mirrored");
+    clip.take.mirrored = r.boolean(c, p, "mirrored");
     clip.action = r.string(c, p, "action", true);
     clip.stepClass = r.string(c, p, "class");
     clip.origin = r.string(c, p, "origin");

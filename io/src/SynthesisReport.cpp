@@ -70,22 +70,26 @@ std::string synthesisReportToJson(const SynthesisResult& r, const SynthesisRepor
       r.requested.vFromMps != r.request.vFromMps || r.requested.vToMps != r.request.vToMps;
   j["offset_fallback"] = r.profile.offsetFallback;
   j["frames"] = r.motion.frameCount();
+  j["lead_hold_frames"] = r.leadHoldFrames;
+  j["tail_hold_frames"] = r.tailHoldFrames;
   j["duration_s"] = number(r.motion.durationS());
   j["table"] = context.tablePath;
   j["motion_file"] = context.motionPath;
-  j["reference_take"] = r.referenceTake;
-  j["reference_mirrored"] = r.referenceMirrored;
-  j["step_window"] = {{"first_aligned_step", r.window.firstAligned},
-                      {"last_aligned_step", r.window.lastAligned},
-                      {"nearest_take", r.window.nearestTake},
-                      {"nearest_target_mps", number(r.window.nearestTargetMps)},
-                      {"from_takes", r.window.fromTakes}};
+  j["reference_take"] = r.referenceTake.id;
+  j["reference_mirrored"] = r.referenceTake.mirrored;
+  j["step_window"] = {
+      {"first_aligned_step", r.window.firstAligned},
+      {"last_aligned_step", r.window.lastAligned},
+      {"nearest_take", r.window.nearestTake ? r.window.nearestTake->name() : std::string()},
+      {"nearest_target_mps", number(r.window.nearestTargetMps)},
+      {"from_takes", r.window.fromTakes}};
   j["steps"] = Json::array();
   for (const SynthesizedStep& s : r.steps) {
     Json step;
     step["step"] = s.plan.step;
     step["aligned_step"] = s.plan.alignedStep;
     step["action"] = s.plan.action;
+    step["rest"] = restKindName(s.plan.rest);
     step["foot"] = footName(s.plan.foot);
     step["wanted_mps"] = number(s.plan.wantedMps);
     step["achieved_mps"] = number(s.achievedMps);
@@ -93,8 +97,8 @@ std::string synthesisReportToJson(const SynthesisResult& r, const SynthesisRepor
     step["graph_mean_mps"] = number(s.plan.graphMeanMps);
     step["clips"] = Json::array();
     for (const SynthesizedClip& c : s.clips) {
-      step["clips"].push_back({{"take", c.take},
-                               {"mirrored", c.mirrored},
+      step["clips"].push_back({{"take", c.take.id},
+                               {"mirrored", c.take.mirrored},
                                {"start_frame", c.startFrame},
                                {"end_frame", c.endFrame},
                                {"weight", number(c.weight)},

@@ -60,12 +60,10 @@ TransitionGraph mirroredGraph() {
   TransitionGraph graph = test::sampleWalkRunGraph();
   std::vector<TakeAlignment> takes;
   for (TakeAlignment take : graph.takes) {
-    take.take = "cmu_asfamc/127/" + take.take + ".amc";
-    take.capture = take.take;
+    take.take = {"cmu_asfamc/127/" + take.take.id + ".amc"};
     takes.push_back(take);
     TakeAlignment mirror = take;
-    mirror.take += "#mirror";
-    mirror.mirrored = true;
+    mirror.take.mirrored = true;
     takes.push_back(mirror);
   }
   graph.takes = takes;
@@ -411,7 +409,7 @@ TEST(FigureMirrors, MergeShowsOneRowPerCaptureShowEveryClipHideTheCaptured) {
   ASSERT_EQ(bars.rows().size(), captures);
   for (const auto& row : bars.rows()) {
     EXPECT_EQ(row.members.size(), 2u);
-    EXPECT_FALSE(graph.takes[static_cast<size_t>(row.take)].mirrored) << "a row draws the capture";
+    EXPECT_FALSE(graph.takes[static_cast<size_t>(row.take)].take.mirrored) << "a row draws the capture";
     EXPECT_EQ(row.label.find('/'), std::string::npos) << "labels are file names";
   }
   // Both clips of a capture map to its row; picking returns the drawn take.
@@ -504,8 +502,8 @@ class FigureCli : public ::testing::Test {
     table.graphs[{graph.origin, graph.target}] = graph;
     for (const TakeAlignment& a : graph.takes) {
       TakeSource source;
-      source.id = a.take;
-      source.path = a.take + ".bvh";
+      source.id = a.take.id;
+      source.path = a.take.id + ".bvh";
       source.actions = {graph.origin, graph.target};
       table.provenance.takes.push_back(source);
     }

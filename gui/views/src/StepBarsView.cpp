@@ -36,16 +36,6 @@ double lineHeight(double sizePt) {
   return figure::measureText("Mg", sizePt).heightPt();
 }
 
-std::string captureOf(const TakeAlignment& take) {
-  if (!take.capture.empty()) return take.capture;
-  const std::string suffix = "#mirror";
-  if (take.take.size() > suffix.size() &&
-      take.take.compare(take.take.size() - suffix.size(), suffix.size(), suffix) == 0) {
-    return take.take.substr(0, take.take.size() - suffix.size());
-  }
-  return take.take;
-}
-
 /// A take's row label: its file name (the manifest path's folders repeat on every row).
 std::string displayName(const std::string& take) {
   const auto slash = take.find_last_of('/');
@@ -102,7 +92,7 @@ void StepBarsView::setHighlightedTake(int takeIndex) {
 }
 
 bool StepBarsView::setHighlightedTake(const std::string& take) {
-  const int index = findTake(graph_, take);
+  const int index = findTake(graph_, TakeRef::fromName(take));
   setHighlightedTake(index);
   return index >= 0;
 }
@@ -115,20 +105,20 @@ void StepBarsView::buildRows() const {
     const TakeAlignment& take = graph_.takes[i];
     const int index = static_cast<int>(i);
     if (options_.mirrors == MirrorMode::Show) {
-      rows_.push_back({index, {index}, displayName(take.take)});
+      rows_.push_back({index, {index}, displayName(take.take.name())});
       continue;
     }
-    const std::string capture = captureOf(take);
+    const std::string capture = take.take.id;
     const auto found = rowOfCapture.find(capture);
     if (found == rowOfCapture.end()) {
       rowOfCapture[capture] = rows_.size();
-      rows_.push_back({index, {index}, displayName(take.mirrored ? take.take : capture)});
+      rows_.push_back({index, {index}, displayName(take.take.mirrored ? take.take.name() : capture)});
       continue;
     }
     Row& row = rows_[found->second];
     row.members.push_back(index);
     // The captured (unmirrored) clip is the one a row draws.
-    if (graph_.takes[static_cast<size_t>(row.take)].mirrored && !take.mirrored) {
+    if (graph_.takes[static_cast<size_t>(row.take)].take.mirrored && !take.take.mirrored) {
       row.take = index;
       row.label = displayName(capture);
     }
@@ -223,8 +213,8 @@ double StepBarsView::headerHeightPt(Canvas* canvas, double widthPt, const Theme&
   {
     std::map<std::string, int> seen;
     for (const TakeAlignment& take : graph_.takes) {
-      seen[captureOf(take)] += 1;
-      mirrors += take.mirrored ? 1 : 0;
+      seen[take.take.id] += 1;
+      mirrors += take.take.mirrored ? 1 : 0;
     }
     captures = static_cast<int>(seen.size());
   }
@@ -296,7 +286,7 @@ double StepBarsView::headerHeightPt(Canvas* canvas, double widthPt, const Theme&
            }});
     }
     if (highlighted_ >= 0) {
-      items.push_back({"selected: " + graph_.takes[static_cast<size_t>(highlighted_)].take, 0,
+      items.push_back({"selected: " + graph_.takes[static_cast<size_t>(highlighted_)].take.name(), 0,
                        [t, sz](Canvas& c, double x, double yy, double w, double h) {
                          c.rect(x, yy, w, h, t.highlight.mix(t.background, 0.8),
                                 Stroke{t.highlight, sz.stepOutlinePt});
@@ -476,7 +466,7 @@ void StepBarsView::drawPanel(Canvas& canvas, Panel& p, double /*rowLabelPt*/, in
           const double b = std::min(s.keyBorderPt, 0.25 * std::min(r[2], r[3]));
           canvas.rect(r[0] + b / 2, r[1] + b / 2, r[2] - b, r[3] - b, std::nullopt,
                       Stroke{Rgb{0, 0, 0}, b});
-          canvas.element("key-step", take.take, r[0], r[1], r[2], r[3]);
+          canvas.element("key-step", take.take.name(), r[0], r[1], r[2], r[3]);
         } else {
           const Stroke outline{step.kept ? t.stepOutline : t.axis.mix(t.background, 0.55),
                                s.stepOutlinePt};
@@ -486,7 +476,7 @@ void StepBarsView::drawPanel(Canvas& canvas, Panel& p, double /*rowLabelPt*/, in
             canvas.rect(r[0] + b / 2, r[1] + b / 2, r[2] - b, r[3] - b, std::nullopt,
                         Stroke{t.axis, b, figure::Dash::Dashed});
           }
-          canvas.element(step.kept ? "step" : "dropped-step", take.take, r[0], r[1], r[2], r[3]);
+          canvas.element(step.kept ? "step" : "dropped-step", take.take.name(), r[0], r[1], r[2], r[3]);
         }
       }
     }
@@ -524,7 +514,7 @@ std::optional<StepPick> StepBarsView::pick(StepPanel which, double x, double y) 
     StepPick pick;
     pick.panel = which;
     pick.takeIndex = takeIndex;
-    pick.take = take.take;
+    pick.take = take.take.name();
     pick.stepIndex = step.stepIndex;
     pick.alignedIndex = step.alignedIndex;
     pick.stepSlot = static_cast<int>(si);

@@ -29,16 +29,6 @@ double lineHeight(double sizePt) {
   return figure::measureText("Mg", sizePt).heightPt();
 }
 
-std::string captureOf(const TakeAlignment& take) {
-  if (!take.capture.empty()) return take.capture;
-  const std::string suffix = "#mirror";
-  if (take.take.size() > suffix.size() &&
-      take.take.compare(take.take.size() - suffix.size(), suffix.size(), suffix) == 0) {
-    return take.take.substr(0, take.take.size() - suffix.size());
-  }
-  return take.take;
-}
-
 }  // namespace
 
 struct VelocityBandView::Layer {
@@ -78,14 +68,14 @@ void VelocityBandView::setHighlightedTake(int takeIndex) {
 }
 
 bool VelocityBandView::setHighlightedTake(const std::string& take) {
-  const int index = findTake(graph_, take);
+  const int index = findTake(graph_, TakeRef::fromName(take));
   setHighlightedTake(index);
   return index >= 0;
 }
 
 SpeedProfile VelocityBandView::takeProfile(const TakeAlignment& take) {
   SpeedProfile profile;
-  profile.label = take.take;
+  profile.label = take.take.name();
   for (const AlignedStep& step : take.steps) {
     if (!step.kept) continue;
     profile.alignedStep.push_back(step.alignedIndex);
@@ -111,19 +101,19 @@ std::vector<SpeedProfile> VelocityBandView::captureProfiles() const {
   std::map<std::string, std::vector<size_t>> byCapture;
   std::vector<std::string> order;
   for (size_t i = 0; i < graph_.takes.size(); ++i) {
-    const std::string c = captureOf(graph_.takes[i]);
+    const std::string c = graph_.takes[i].take.id;
     if (byCapture.find(c) == byCapture.end()) order.push_back(c);
     byCapture[c].push_back(i);
   }
   const std::string highlightCapture =
-      highlighted_ >= 0 ? captureOf(graph_.takes[static_cast<size_t>(highlighted_)]) : "";
+      highlighted_ >= 0 ? graph_.takes[static_cast<size_t>(highlighted_)].take.id : "";
   for (const std::string& c : order) {
     if (c == highlightCapture) continue;
     std::vector<size_t> members = byCapture[c];
     if (options_.mirrors == MirrorMode::Hide) {
       std::vector<size_t> captured;
       for (size_t m : members)
-        if (!graph_.takes[m].mirrored) captured.push_back(m);
+        if (!graph_.takes[m].take.mirrored) captured.push_back(m);
       if (!captured.empty()) members = captured;
       members.resize(1);
     }
@@ -213,7 +203,7 @@ std::vector<VelocityBandView::Layer> VelocityBandView::layers() const {
     Layer l;
     l.profiles = {takeProfile(take)};
     if (!l.profiles.front().empty()) {
-      l.label = "take " + take.take;
+      l.label = "take " + take.take.name();
       l.colour = t.highlight;
       l.widthPt = s.highlightLinePt;
       l.marker = Marker::Circle;
@@ -292,8 +282,8 @@ std::string VelocityBandView::subtitle() const {
     std::map<std::string, int> captures;
     int mirrors = 0;
     for (const TakeAlignment& take : graph_.takes) {
-      captures[captureOf(take)] += 1;
-      mirrors += take.mirrored ? 1 : 0;
+      captures[take.take.id] += 1;
+      mirrors += take.take.mirrored ? 1 : 0;
     }
     text = std::to_string(captures.size()) + (captures.size() == 1 ? " capture" : " captures");
     if (mirrors > 0) {

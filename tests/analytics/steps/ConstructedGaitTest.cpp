@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <cmath>
 #include <sstream>
 
@@ -190,23 +193,28 @@ TEST(ConstructedGait, TwoFootedJumpsAreBilateralStrikesWithLongFlight) {
   const Gait gait = makeJumps(p);
   const TakeSteps t = detectSteps(gait.motion);
   SCOPED_TRACE(describe(t));
-  // Standing still after the last landing: a step to rest closes the take. Leaving rest into a
-  // flight is a standing jump, not a step from rest: each jump runs from landing to landing.
-  ASSERT_FALSE(t.steps.empty());
-  EXPECT_TRUE(t.steps.back().toRest);
-  for (const Step& s : t.steps) EXPECT_FALSE(s.fromRest);
-  const std::vector<Step> jumps = strikeSteps(t);
-  ASSERT_EQ(jumps.size(), gait.strikes.size() - 1);
+  // The feet stand still between jumps (0.5 s on the ground): each jump leaves rest, and each
+  // landing settles to rest. So the steps alternate: a standing jump from rest to its two-footed
+  // landing (classified by its flight: jump), then a step to rest.
+  std::vector<Step> jumps;
+  for (const Step& s : t.steps) {
+    if (s.actionClass == ActionClass::Jump) {
+      jumps.push_back(s);
+      EXPECT_TRUE(s.fromRest) << s.index;
+    } else {
+      EXPECT_TRUE(s.toRest) << s.index;
+      EXPECT_EQ(s.actionClass, ActionClass::Stand) << s.index;
+    }
+  }
+  ASSERT_EQ(jumps.size(), gait.strikes.size());
   for (size_t i = 0; i < jumps.size(); ++i) {
     const Step& s = jumps[i];
-    EXPECT_LE(std::abs(s.startFrame - gait.strikes[i].frame), 1);
-    EXPECT_LE(std::abs(s.endFrame - gait.strikes[i + 1].frame), 1);
-    EXPECT_TRUE(s.bilateralStrike);
+    if (i > 0) EXPECT_GT(s.startFrame, gait.strikes[i - 1].frame);
+    EXPECT_LE(std::abs(s.endFrame - gait.strikes[i].frame), 1);
+    EXPECT_TRUE(s.bilateralEnd);
     EXPECT_TRUE(s.flight);
     EXPECT_NEAR(s.flightS, p.flightS, 3.0 / p.fps);
     EXPECT_NEAR(s.rootApexRiseM, p.heightM, 0.01);
-    EXPECT_GT(s.doubleSupportRatio, 0.4);  // both feet down for the whole ground phase
-    EXPECT_EQ(s.actionClass, ActionClass::Jump);
   }
   // The feet hang still for a moment at each apex: never a contact (nor a new support level).
   const double cycle = p.groundS + p.flightS;
@@ -228,7 +236,9 @@ TEST(ConstructedGait, InPlaceJumpsAreJumpsToo) {
   const Gait gait = makeJumps(p);
   const TakeSteps t = detectSteps(gait.motion);
   SCOPED_TRACE(describe(t));
-  ASSERT_EQ(t.steps.size(), 2u);
+  // One jump per landing: the first leaves standing (a standing jump, from rest).
+  ASSERT_EQ(t.steps.size(), 3u);
+  EXPECT_TRUE(t.steps.front().fromRest);
   for (const Step& s : t.steps) {
     EXPECT_EQ(s.actionClass, ActionClass::Jump);
     EXPECT_LT(s.speedMps, 0.05);
@@ -241,7 +251,12 @@ TEST(ConstructedGait, HopsOnOneFootAreSameFootSteps) {
   const TakeSteps t = detectSteps(gait.motion);
   SCOPED_TRACE(describe(t));
   expectStepsMatchStrikes(t, gait.strikes);
-  for (const Step& s : t.steps) {
+  // The first hop leaves standing on both feet: a standing hop, from rest (its stance foot is
+  // not one foot), classified by its flight.
+  ASSERT_FALSE(t.steps.empty());
+  EXPECT_TRUE(t.steps.front().fromRest);
+  EXPECT_EQ(t.steps.front().actionClass, ActionClass::Jump);
+  for (const Step& s : strikeSteps(t)) {
     EXPECT_EQ(s.foot, Foot::Left);
     EXPECT_EQ(s.endFoot, Foot::Left);
     EXPECT_TRUE(s.flight);
@@ -371,6 +386,74 @@ TEST(ConstructedGait, WalkingOffFromStandingStartsWithAStepFromRest) {
   ASSERT_FALSE(without.steps.empty());
   EXPECT_FALSE(without.steps.front().fromRest);
   EXPECT_EQ(without.steps.size() + 1, t.steps.size());
+}
+
+// Standing, two steps, and standing again: the walk comes to rest while the trailing (right)
+// foot's strike closes it. The take ends at rest, so the last step runs from that strike to
+// the first frame of rest and is slower than the steps before it; it is classified stand.
+TEST(ConstructedGait, WalkingIntoAStopEndsWithAStepToRest) {
+  test::GaitSpec spec;
+  spec.frameTimeS = 1.0 / 60.0;
+  spec.frames = 220;
+  // Leaves rest at 1.0 s, peaks at 0.87 m/s, and is still again from 2.4 s (frame 144) on.
+  spec.rootM = [](double t) {
+    const double u = std::clamp((t - 1.0) / 1.4, 0.0, 1.0);
+    return Eigen::Vector3d(0.0, 0.95, 0.775 * 0.5 * (1.0 - std::cos(M_PI * u)));
+  };
+  spec.left.push_back({-10, 59, {0.1, 0.08, 0.0}});
+  spec.left.push_back({90, 300, {0.1, 0.08, 0.55}});
+  spec.right.push_back({-10, 100, {-0.1, 0.08, 0.0}});
+  spec.right.push_back({130, 300, {-0.1, 0.08, 1.0}});
+  const Motion motion = test::buildGait(spec);
+  const TakeSteps t = detectSteps(motion);
+  SCOPED_TRACE(describe(t));
+  ASSERT_EQ(t.steps.size(), 3u);
+  EXPECT_TRUE(t.steps[0].fromRest);
+  EXPECT_FALSE(t.steps[1].isRest());
+  const Step& last = t.steps[2];
+  EXPECT_TRUE(last.toRest);
+  EXPECT_NEAR(last.startFrame, 130, 2) << "the closing strike";
+  // Rest: the root still, within 5 cm over 0.25 s, from about frame 144 - 0.125 s on.
+  EXPECT_GE(last.endFrame, 125 + 9);
+  EXPECT_LE(last.endFrame, 146);
+  EXPECT_LT(last.speedMps, t.steps[1].speedMps);
+  EXPECT_EQ(last.actionClass, ActionClass::Stand);
+  ASSERT_EQ(t.rests.size(), 2u);
+  EXPECT_EQ(t.rests.front().first, 0);
+  EXPECT_EQ(t.rests.back().last, spec.frames - 1);
+  // Every step, rest steps too, lasts at least the shortest human step.
+  for (const Step& step : t.steps) EXPECT_GE(step.durationS, 0.15 - 1e-9);
+}
+
+// Strikes of the two feet 0.12 s apart (a quick stop's two-footed plant) are one two-footed
+// strike: no step is shorter than 0.15 s, the shortest human step.
+TEST(ConstructedGait, StrikesCloserThanTheShortestStepMerge) {
+  test::GaitSpec spec;
+  spec.frameTimeS = 1.0 / 60.0;
+  spec.frames = 200;
+  spec.rootM = [](double t) { return Eigen::Vector3d(0.0, 0.95, 0.9 * t); };
+  spec.left.push_back({-10, 20, {0.1, 0.08, 0.0}});
+  spec.right.push_back({-10, 5, {-0.1, 0.08, 0.0}});
+  spec.right.push_back({35, 55, {-0.1, 0.08, 0.6}});
+  spec.left.push_back({80, 300, {0.1, 0.08, 1.2}});
+  spec.right.push_back({82, 300, {-0.1, 0.08, 1.25}});  // detected 7 frames (0.117 s) later
+  const Motion motion = test::buildGait(spec);
+  const TakeSteps t = detectSteps(motion);
+  SCOPED_TRACE(describe(t));
+  ASSERT_FALSE(t.steps.empty());
+  ASSERT_FALSE(t.contacts.rightIntervals.empty());
+  const int rightStrike = t.contacts.rightIntervals.back().first;
+  const int leftStrike = t.contacts.leftIntervals.back().first;
+  ASSERT_GT(rightStrike - leftStrike, 6) << "the construction: strikes 0.1-0.15 s apart";
+  ASSERT_LT(rightStrike - leftStrike, 9);
+  bool merged = false;
+  for (const Step& s : t.steps) {
+    EXPECT_GE(s.durationS, 0.15 - 1e-9);
+    EXPECT_NE(s.startFrame, rightStrike);
+    EXPECT_NE(s.endFrame, rightStrike);
+    merged = merged || (s.endFrame == leftStrike && s.bilateralEnd);
+  }
+  EXPECT_TRUE(merged) << "the two strikes are one two-footed strike";
 }
 
 TEST(ConstructedGait, StandingStillHasContactsButNoSteps) {

@@ -79,10 +79,8 @@ std::vector<TransitionWindow> transitionWindows(const std::vector<PhaseSpan>& ph
 std::vector<std::string> labelsFromClassification(const std::vector<Step>& steps);
 
 struct TakeAnalysis {
-  std::string take;      ///< TakeSource::id, "#mirror" appended for the mirrored copy
-  std::string sourceId;  ///< TakeSource::id
-  int sourceIndex = 0;   ///< index into the analysed takes (and provenance.takes)
-  bool mirrored = false;
+  TakeRef take;         ///< the take (TakeSource::id), or its mirrored copy
+  int sourceIndex = 0;  ///< index into the analysed takes (and provenance.takes)
   std::string participant;
   std::vector<std::string> labels;        ///< the phases analysed
   bool labelsFromClassification = false;  ///< no manifest actions: labels from the classes
@@ -141,9 +139,11 @@ AnalysisResult analyze(const std::vector<TakeInput>& takes, const AnalysisOption
 /// steps 1-2 and the phases of one take or its mirrored copy ...
 TakeAnalysis analyzeTake(const TakeInput& take, int sourceIndex, bool mirrored,
                          const AnalysisOptions& options);
-/// The take and, when options.mirror, its mirrored copy (resampled once for both).
+/// The take and, when options.mirror, its mirrored copy (resampled once for both). `prepared`,
+/// when given, receives the take's prepared (unmirrored) motion, e.g. for the clip database.
 std::vector<TakeAnalysis> analyzeTakeCopies(const TakeInput& take, int sourceIndex,
-                                            const AnalysisOptions& options);
+                                            const AnalysisOptions& options,
+                                            Motion* prepared = nullptr);
 /// ... then steps 3-7 over all of them. `takes[i].sourceIndex` indexes `sources`; a take's
 /// mirrored copy follows it. Takes with failed set are reported and skipped.
 AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
@@ -157,7 +157,6 @@ void validateAnalysisOptions(const AnalysisOptions& options);
 /// TakeInput::motion (io::loadTakeMotion reproduces it from a TakeSource).
 Motion prepareMotion(const Motion& loaded, bool mirrored, const AnalysisOptions& options);
 
-/// The provenance parameters of the options, as text (also stored in the table).
-std::map<std::string, std::string> analysisParameters(const AnalysisOptions& options);
+// The provenance parameters of the options: optionsToParameters (AnalysisOptionTable.h).
 
 }  // namespace stepgraph

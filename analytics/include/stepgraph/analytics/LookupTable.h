@@ -2,12 +2,15 @@
 // The lookup table: everything the synthesis needs, produced by the analysis. Serialised as
 // JSON by io (LookupTableJson); this header knows no file format.
 
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "stepgraph/analytics/Steps.h"
+#include "stepgraph/analytics/TakeRef.h"
 #include "stepgraph/analytics/TransitionGraph.h"
 
 namespace stepgraph {
@@ -18,24 +21,26 @@ struct VelocityBounds {
   int stepCount = 0;  ///< how many classified steps support the bounds
 };
 
-/// Where a take's motion lives and how it was loaded, so synthesis can load its step clips.
+/// Where a take's motion lives and how it is loaded (io::loadTake): a manifest row's load
+/// options, and after loading what loading decided (the skipped frames).
 struct TakeSource {
-  std::string id;    ///< manifest file value (without "#mirror")
+  std::string id;    ///< TakeRef::id: manifest file value (or file@rep... for a repeat)
   std::string path;  ///< relative to the table's folder, or absolute
   std::string participant;
   std::vector<std::string> actions;  ///< phases from the manifest, in order
-  double frameTimeS = 0.0;           ///< file frame time used on load (0 = file's own)
-  int skipFrames = 0;
-  double unitScaleM = 0.0;  ///< 0 = detected
-  int firstFrame = -1;      ///< -1 = whole take
-  int lastFrame = -1;
+  std::optional<double> frameTimeS;  ///< overrides the file's frame time
+  /// Leading file frames dropped. Absent before loading: loading then skips leading anomaly
+  /// frames (synthetic T-pose, root teleports) and records how many here.
+  std::optional<int> skipFrames;
+  std::optional<double> unitScaleM;  ///< metres per file unit; absent = detected
+  std::optional<int> firstFrame;     ///< file frame range kept (inclusive); absent = the ends
+  std::optional<int> lastFrame;
   std::string repetition;  ///< manifest repetition column (free text), may be empty
 };
 
 /// One real step clip that synthesis may blend.
 struct StepClip {
-  std::string take;  ///< TakeSource::id
-  bool mirrored = false;
+  TakeRef take;
   /// The action the clip stands for: its phase label when the step is of that action
   /// (labelMember), else the step's own class.
   std::string action;
@@ -59,6 +64,14 @@ struct Provenance {
   std::vector<TakeSource> takes;
 };
 
+/// The clip database baked beside the table (ClipDatabase.h): its file name, relative to the
+/// table's folder, and what identifies its contents.
+struct ClipDatabaseRef {
+  std::string file;         ///< "clips.bin"
+  std::uint64_t bytes = 0;  ///< the file's size
+  std::string digest;       ///< the database's own digest, 16 hex digits
+};
+
 struct LookupTable {
   static constexpr int kSchemaVersion = 2;
   double analysisFrameTimeS = 1.0 / 60.0;
@@ -66,6 +79,8 @@ struct LookupTable {
   std::map<std::string, VelocityBounds> bounds;                           ///< per action
   std::vector<StepClip> clips;
   Provenance provenance;
+  /// Absent in a table written without its clips (older versions, in-memory analyses).
+  std::optional<ClipDatabaseRef> clipDatabase;
 
   const TransitionGraph* findGraph(const std::string& origin, const std::string& target) const {
     const auto it = graphs.find({origin, target});

@@ -1,14 +1,18 @@
 #pragma once
 // Where synthesis gets the motion behind a StepClip: the prepared (resampled, mirrored) take the
-// clip's frame range indexes, with its foot contacts. io implements it on top of the motion
-// readers (io/ClipLoader.h); tests hand in constructed takes (MemoryClipProvider).
+// clip's frame range indexes, with its foot contacts. The clip database serves it
+// (ClipDatabase.h: from clips.bin or from takes in memory); tests hand in constructed takes
+// (MemoryClipProvider).
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "stepgraph/analytics/LookupTable.h"
 #include "stepgraph/analytics/Motion.h"
+#include "stepgraph/analytics/TakeRef.h"
 
 namespace stepgraph {
 
@@ -31,21 +35,30 @@ struct ClipSource {
 class ClipProvider {
  public:
   virtual ~ClipProvider() = default;
-  /// The prepared take `take` (TakeSource::id), mirrored or not. The reference stays valid for
-  /// the provider's lifetime. Throws SynthesisError (Kind::ClipSource) with a clear message when
-  /// the take cannot be found or loaded.
-  virtual const ClipSource& source(const std::string& take, bool mirrored) = 0;
+  /// The prepared take or mirrored copy. The reference stays valid for the provider's
+  /// lifetime. Throws SynthesisError (Kind::ClipSource) with a clear message when the take
+  /// cannot be found or loaded.
+  virtual const ClipSource& source(const TakeRef& take) = 0;
+  /// preferredBlendClip(source(clip.take), clip) when the provider knows it without reading
+  /// the take (a clip database stores it for every clip of its table); nullopt otherwise.
+  virtual std::optional<bool> storedPreference(const StepClip& clip) const {
+    (void)clip;
+    return std::nullopt;
+  }
+  /// The skeleton of a take's copy (= source(take).motion.skeleton()); a clip database answers
+  /// without decoding the take's frames. The reference stays valid for the provider's lifetime.
+  virtual const Skeleton& skeleton(const TakeRef& take) { return source(take).motion.skeleton(); }
 };
 
 /// In-memory provider: constructed takes for tests and for callers that already hold motions.
 class MemoryClipProvider : public ClipProvider {
  public:
-  void add(const std::string& take, bool mirrored, ClipSource source);
-  const ClipSource& source(const std::string& take, bool mirrored) override;
+  void add(const TakeRef& take, ClipSource source);
+  const ClipSource& source(const TakeRef& take) override;
   size_t size() const { return sources_.size(); }
 
  private:
-  std::map<std::pair<std::string, bool>, ClipSource> sources_;
+  std::map<TakeRef, ClipSource> sources_;
 };
 
 }  // namespace stepgraph
