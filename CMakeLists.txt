@@ -24,7 +24,10 @@ add_library(stepgraph_warnings INTERFACE)
 target_compile_options(stepgraph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                     -Wno-unknown-pragmas)
 if(STEPGRAPH_WERROR)
-  target_compile_options(stepgraph_warnings INTERFACE -Werror)
+  # GCC 12's -Wmaybe-uninitialized reports std::string members of braced temporaries at -O2
+  # (GCC bug 105562 and kin): still shown, never fatal.
+  target_compile_options(stepgraph_warnings INTERFACE -Werror
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-error=maybe-uninitialized>)
 endif()
 if(STEPGRAPH_SANITIZE)
   # No recovery: an undefined-behaviour report fails the program (and its test), as ASan's do.

@@ -74,8 +74,21 @@ BakedClips sampleClips() {
   clips.lateralAxis = Axis::X;
   clips.takes.push_back(constructedTake("a/walk.bvh", 40, true));
   clips.takes.push_back(constructedTake("b/run.bvh", 25, false));
-  clips.preferences.push_back({{"a/walk.bvh", true}, 3, 20, "walk", true});
-  clips.preferences.push_back({{"b/run.bvh", false}, 5, 15, "run", false});
+  // Named rather than braced temporaries: GCC 12 -O2 reports the latter's strings as
+  // maybe-uninitialized (a false positive that -Werror turns into a build failure).
+  ClipPreference walk;
+  walk.take = TakeRef{"a/walk.bvh", true};
+  walk.startFrame = 3;
+  walk.endFrame = 20;
+  walk.action = "walk";
+  walk.preferred = true;
+  ClipPreference run;
+  run.take = TakeRef{"b/run.bvh", false};
+  run.startFrame = 5;
+  run.endFrame = 15;
+  run.action = "run";
+  clips.preferences.push_back(walk);
+  clips.preferences.push_back(run);
   return clips;
 }
 
@@ -132,7 +145,9 @@ TEST(ClipDatabaseFile, RoundTripIsBitExact) {
     EXPECT_EQ(got.original.supportHeightM, want.original.supportHeightM);
     EXPECT_EQ(got.original.floorHeightM, want.original.floorHeightM);
     ASSERT_EQ(got.mirrored.has_value(), want.mirrored.has_value());
-    if (got.mirrored) EXPECT_EQ(got.mirrored->left, want.mirrored->left);
+    if (got.mirrored) {
+      EXPECT_EQ(got.mirrored->left, want.mirrored->left);
+    }
     EXPECT_EQ(file.skeleton(want.id).jointCount(), 3);
   }
   const std::vector<ClipPreference> prefs = file.preferences();
