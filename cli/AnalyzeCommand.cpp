@@ -14,6 +14,7 @@
 #include <string>
 
 #include "Commands.h"
+#include "Progress.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AnalysisConfig.h"
@@ -35,26 +36,6 @@ struct AnalyzeArgs {
   bool printConfig = false;
   bool listOptions = false;
   int threads = -1;
-};
-
-// A one-line progress bar on stderr, only when stderr is a terminal (logs stay clean).
-class ProgressBar {
- public:
-  ProgressBar() : enabled_(::isatty(STDERR_FILENO) == 1) {}
-  void update(const char* stage, int done, int total) {
-    if (!enabled_ || total <= 0) return;
-    constexpr int kWidth = 30;
-    const int filled = done * kWidth / total;
-    std::fprintf(stderr, "\r%-8s [%.*s%*s] %d/%d", stage, filled, "##############################",
-                 kWidth - filled, "", done, total);
-    std::fflush(stderr);
-  }
-  void finish() {
-    if (enabled_) std::fprintf(stderr, "\r\033[K");
-  }
-
- private:
-  bool enabled_;
 };
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -83,14 +64,14 @@ int runAnalyze(const AnalyzeArgs& args) {
     return 0;
   }
 
-  ProgressBar bar;
+  TerminalProgress bar("analysing");
   const auto t0 = std::chrono::steady_clock::now();
   pipeline::DatasetAnalysis run;
   try {
     // Each take is loaded and analysed in one task (both cores busy, no motion kept).
     pipeline::DatasetOptions load;
     load.threads = options.threads;
-    load.progress = [&bar](int done, int total) { bar.update("analysing", done, total); };
+    load.progress = [&bar](int done, int total) { bar.update(done, total); };
     run = pipeline::analyzeDataset(args.input, options, load);
   } catch (const io::ParseError& e) {
     bar.finish();
@@ -127,13 +108,22 @@ int runAnalyze(const AnalyzeArgs& args) {
 
   int measured = 0, derived = 0, analysed = 0, failed = 0;
   for (const auto& kv : result.table.graphs) (kv.second.derived ? derived : measured)++;
-  for (const TakeAnalysis& t : result.takes) (t.failed ? failed : analysed)++;
+  // A take and its mirrored copy are one capture: the report and the studio count captures,
+  // and so does the summary line (the JSON keeps both counts).
+  int capturesAnalysed = 0, capturesFailed = 0;
+  for (const TakeAnalysis& t : result.takes) {
+    (t.failed ? failed : analysed)++;
+    if (!t.take.mirrored) (t.failed ? capturesFailed : capturesAnalysed)++;
+  }
+  const int copiesAnalysed = analysed - capturesAnalysed;
   if (args.json) {
     nlohmann::ordered_json j;
     j["input"] = args.input;
     j["out"] = args.out;
     j["takes_loaded"] = run.loadedTakes;
-    j["takes_analysed"] = analysed;  // copies included
+    j["takes_analysed"] = analysed;             // copies included
+    j["captures_analysed"] = capturesAnalysed;  // copies not counted
+    j["captures_failed"] = capturesFailed;
     j["load_failures"] = nlohmann::json::array();
     for (const io::LoadFailure& f : data.failures) j["load_failures"].push_back(f.text());
     j["analysis_failures"] = result.warnings;
@@ -157,10 +147,12 @@ int runAnalyze(const AnalyzeArgs& args) {
     j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "report.md", "clips.bin"};
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "analysed " << analysed << " takes (" << failed << " failed, "
-              << data.failures.size() << " not loaded): " << result.transitionsAnalysed
-              << " transitions, " << measured << " measured graphs, " << derived
-              << " derived; wrote " << args.out
+    std::cout << "analysed " << capturesAnalysed << " takes";
+    if (copiesAnalysed > 0) std::cout << " and their " << copiesAnalysed << " mirrored copies";
+    std::cout << " (" << capturesFailed << " failed, " << data.failures.size()
+              << " not loaded): " << result.transitionsAnalysed
+              << " take transitions measured (copies included), " << measured
+              << " measured graphs, " << derived << " derived; wrote " << args.out
               << "/{lookup.json,steps.csv,graphs.csv,report.md,clips.bin}\n";
   }
   if (result.transitionsAnalysed == 0) {
@@ -177,6 +169,7 @@ void addAnalyzeCommand(CLI::App& app, int& exitCode) {
   auto args = std::make_shared<AnalyzeArgs>();
   auto* cmd = app.add_subcommand(
       "analyze", "Measure the transition graphs of a dataset (manifest TSV or folder)");
+  cmd->alias("analyse");
   // input and --out are required unless --print-config (checked in the callback).
   cmd->add_option("input", args->input, "MANIFEST.tsv, or a folder (with or without a manifest)");
   cmd->add_option("--out,-o", args->out,

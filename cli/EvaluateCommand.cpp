@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "Commands.h"
+#include "Progress.h"
 #include "stepgraph/analytics/SynthesisEvaluation.h"
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
@@ -823,10 +824,8 @@ int runEvaluate(const EvaluateArgs& args) {
   }
   EvaluationOptions options;
   options.synthesiseMotion = !args.noMotion;
-  const bool tty = ::isatty(2);
-  options.progress = [tty](int done, int total) {
-    if (tty) std::cerr << "\revaluating: " << done << "/" << total << " captures" << std::flush;
-  };
+  TerminalProgress progress("evaluating captures");
+  options.progress = [&progress](int done, int total) { progress.update(done, total); };
   EvaluationResult result, withoutRestAnchors;
   try {
     // One analysis of every take; the folds re-assemble it without their capture, and their
@@ -843,10 +842,11 @@ int runEvaluate(const EvaluateArgs& args) {
     plain.progress = nullptr;
     withoutRestAnchors = evaluateLeaveOneOut(full.takes, sources, nullptr, plain);
   } catch (const std::exception& e) {
-    std::cerr << "\nstepgraph evaluate: " << e.what() << "\n";
+    progress.finish();
+    std::cerr << "stepgraph evaluate: " << e.what() << "\n";
     return 1;
   }
-  if (tty) std::cerr << "\n";
+  progress.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   try {

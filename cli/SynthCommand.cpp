@@ -10,6 +10,7 @@
 
 #include "Commands.h"
 #include "stepgraph/analytics/Synthesis.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/SynthesisReport.h"
@@ -119,6 +120,8 @@ void addSynthCommand(CLI::App& app, int& exitCode) {
   auto args = std::make_shared<SynthArgs>();
   auto* cmd = app.add_subcommand(
       "synth", "Synthesise a transition from a lookup table and export it as BVH");
+  cmd->alias("synthesize");
+  cmd->alias("synthesise");
   cmd->add_option("--table", args->table,
                   "Lookup table: DIR/lookup.json, or the output folder DIR of `stepgraph analyze`")
       ->required()
@@ -129,7 +132,16 @@ void addSynthCommand(CLI::App& app, int& exitCode) {
       ->required();
   cmd->add_option("--v-to", args->vToMps, "Target velocity, m/s (within the action's bounds)")
       ->required();
-  cmd->add_option("--out", args->out, "Output BVH file (written atomically)")->required();
+  cmd->add_option("--out", args->out, "Output BVH file (written atomically)")
+      ->required()
+      ->check(CLI::Validator(
+          [](std::string& path) -> std::string {
+            // BVH is the one format synth writes: a .fbx name over BVH bytes misleads every
+            // tool that opens it.
+            if (endsWith(toLower(path), ".bvh")) return {};
+            return "'" + path + "': synth writes BVH only (supported: .bvh)";
+          },
+          "FILE.bvh"));
   cmd->add_option("--report", args->report, "Also write the synthesis report (JSON)");
   cmd->add_option("--profile", args->profile,
                   "Velocity profile: endpoint (default: meets both velocities), literal (the "

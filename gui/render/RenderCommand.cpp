@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "FrontEnd.h"
+#include "Progress.h"
 #include "RenderCommand.h"
 #include "stepgraph/analytics/StepDetection.h"
 #include "stepgraph/io/LookupTableJson.h"
@@ -221,6 +222,21 @@ void checkFormat(const std::string& out) {
   }
 }
 
+/// "--highlight X: no such take", with the names that would do (the first dozen: a graph of
+/// forty takes still fits a terminal).
+std::string unknownTakeMessage(const ChartArgs& args, const TransitionGraph& graph) {
+  std::string message = "--highlight '" + args.highlight + "': no such take in " + args.from +
+                        " > " + args.to + "; its takes:";
+  constexpr size_t kListed = 12;
+  for (size_t i = 0; i < graph.takes.size() && i < kListed; ++i) {
+    message += (i == 0 ? " " : ", ") + graph.takes[i].take.name();
+  }
+  if (graph.takes.size() > kListed) {
+    message += " and " + std::to_string(graph.takes.size() - kListed) + " more";
+  }
+  return message;
+}
+
 void runBars(const ChartArgs& args) {
   checkFormat(args.out);
   const views::ExportOptions exportOpts = exportOptions(args, chartDefault(), isVector(args.out));
@@ -254,8 +270,7 @@ void runBars(const ChartArgs& args) {
   view.setGraph(graph);
   view.setOptions(options);
   if (!args.highlight.empty() && !view.setHighlightedTake(args.highlight)) {
-    throw DataError("--highlight '" + args.highlight + "': no such take in " + args.from + " > " +
-                    args.to);
+    throw DataError(unknownTakeMessage(args, graph));
   }
   views::exportFigure(view, args.out, exportOpts);
   std::cout << "wrote " << args.out << "\n";
@@ -291,8 +306,7 @@ void runBands(const ChartArgs& args) {
     view.setOverlay(overlay);
   }
   if (!args.highlight.empty() && !view.setHighlightedTake(args.highlight)) {
-    throw DataError("--highlight '" + args.highlight + "': no such take in " + args.from + " > " +
-                    args.to);
+    throw DataError(unknownTakeMessage(args, graph));
   }
   views::exportFigure(view, args.out, exportOpts);
   std::cout << "wrote " << args.out << "\n";
@@ -372,7 +386,13 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
     throw DataError("--frames starts at " + std::to_string(range->first) +
                     " but the timeline has frames 0.." + std::to_string(view.frameCount() - 1));
   }
-  const auto files = views::exportFrameSequence(view, args.out, *range, exportOpts);
+  TerminalProgress progress("rendering frames");
+  const auto files =
+      views::exportFrameSequence(view, args.out, *range, exportOpts, [&](int done, int total) {
+        progress.update(done, total);
+        return true;
+      });
+  progress.finish();
   std::cout << "wrote " << files.size() << " frames to " << args.out << "\n";
 }
 
@@ -442,8 +462,11 @@ void addRenderForms(CLI::App& render, int& exitCode) {
   skelCmd->add_option("files", skel->files, "Motion files (BVH, AMC); several play side by side")
       ->required()
       ->check(CLI::ExistingFile);
-  skelCmd->add_option("--frame", skel->frame, "Timeline frame to render (default 0)");
-  skelCmd->add_option("--frames", skel->frames, "A:B:STEP, a PNG sequence into the --out folder");
+  skelCmd->add_option("--frame", skel->frame,
+                      "Timeline frame to render (default 0), counted at the first file's own "
+                      "frame rate (a 120 Hz take has 120 per second; the studio counts at 60 fps)");
+  skelCmd->add_option("--frames", skel->frames,
+                      "A:B:STEP, a PNG sequence into the --out folder (frames as for --frame)");
   skelCmd->add_flag("--no-contacts", skel->noContacts, "Do not detect and show foot contacts");
   skelCmd->add_flag("--no-trail", skel->noTrail, "Hide the root trail");
   skelCmd->add_flag("--no-grid", skel->noGrid, "Hide the ground grid");

@@ -577,5 +577,41 @@ TEST_F(FigureCli, PresetsSetThePhysicalSize) {
   EXPECT_EQ(dims[0], 1000);
 }
 
+TEST_F(FigureCli, UnknownHighlightListsTheTakes) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  const TransitionGraph graph = test::sampleWalkRunGraph();
+  ASSERT_FALSE(graph.takes.empty());
+  const CliRun r =
+      render("bands " + table() + " --from walk --to run --highlight nobody " + out("h.png"));
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("--highlight 'nobody'"), std::string::npos) << r.output;
+  for (const TakeAlignment& a : graph.takes) {
+    EXPECT_NE(r.output.find(a.take.name()), std::string::npos) << a.take.name() << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "h.png"));
+}
+
+// A long frame sequence shows a progress bar where a person watches (a terminal: `script`
+// gives the command one) and none in a pipe, where it would be noise in a log.
+TEST_F(FigureCli, FrameSequenceShowsProgressOnATerminalOnly) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  if (!haveTool("script")) GTEST_FAIL() << "script (util-linux) is needed to give a terminal";
+  const std::string take = (test::sourceDir() / "tests/data/bvh/mixed_orders.bvh").string();
+  const std::string command = std::string("'") + STEPGRAPH_CLI_PATH + "' render skeleton '" + take +
+                              "' --frames 0:2:1 --size 320x240 --out '" + (dir_ / "tty").string() +
+                              "/'";
+  const CliRun onTerminal = run("script -qec \"" + command + "\" /dev/null");
+  ASSERT_EQ(onTerminal.exitCode, 0) << onTerminal.output;
+  EXPECT_NE(onTerminal.output.find("rendering frames ["), std::string::npos) << onTerminal.output;
+  EXPECT_NE(onTerminal.output.find("3/3"), std::string::npos) << onTerminal.output;
+  EXPECT_NE(onTerminal.output.find("wrote 3 frames"), std::string::npos) << onTerminal.output;
+  const CliRun inPipe =
+      run(std::string("'") + STEPGRAPH_CLI_PATH + "' render skeleton '" + take +
+          "' --frames 0:2:1 --size 320x240 --out '" + (dir_ / "pipe").string() + "/'");
+  ASSERT_EQ(inPipe.exitCode, 0) << inPipe.output;
+  EXPECT_EQ(inPipe.output.find('\r'), std::string::npos) << inPipe.output;
+  EXPECT_EQ(inPipe.output.find("rendering frames"), std::string::npos) << inPipe.output;
+}
+
 }  // namespace
 }  // namespace stepgraph::views

@@ -64,7 +64,11 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
   const QCommandLineOption size("size", "Window size, e.g. 1280x800.", "WxH");
   const QCommandLineOption select("select", "Select a transition.", "ORIGIN>TARGET");
   const QCommandLineOption take("take", "Select a take (manifest file value).", "NAME");
-  const QCommandLineOption frame("frame", "Show this frame of the selected take.", "N");
+  const QCommandLineOption frame(
+      "frame",
+      "Show frame N of the selected take, counted on the studio's timeline: the analysed motion "
+      "at 60 fps (render skeleton --frame counts at the file's own rate).",
+      "N");
   const QCommandLineOption bars("bars", "Step bars panel: before, after or both.", "MODE");
   const QCommandLineOption follow("follow", "Camera follows the root: on or off.", "on|off");
   const QCommandLineOption synth("synthesize", "Run a synthesis, e.g. walk>run:1.2:3.8:endpoint.",
@@ -123,6 +127,10 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
   args.inputs = parser.positionalArguments();
   args.configPath = parser.value(config);
   args.screenshotPath = parser.value(screenshot);
+  if (parser.isSet(screenshot) &&
+      !args.screenshotPath.endsWith(QStringLiteral(".png"), Qt::CaseInsensitive))
+    return fail(QStringLiteral("--screenshot '%1': the studio writes PNG only (supported: .png)")
+                    .arg(args.screenshotPath));
   if (parser.isSet(size)) {
     const QStringList wh = parser.value(size).split(QLatin1Char('x'));
     bool okW = false, okH = false;
