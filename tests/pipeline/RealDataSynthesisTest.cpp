@@ -280,7 +280,9 @@ TEST(SynthesisRealData, TheTableOnDiskReadsItsClipDatabaseExactly) {
     EXPECT_EQ(back.original.left, take.original.left) << take.id;
     EXPECT_EQ(back.original.supportHeightM, take.original.supportHeightM) << take.id;
     ASSERT_EQ(back.mirrored.has_value(), take.mirrored.has_value()) << take.id;
-    if (back.mirrored) EXPECT_EQ(back.mirrored->right, take.mirrored->right) << take.id;
+    if (back.mirrored) {
+      EXPECT_EQ(back.mirrored->right, take.mirrored->right) << take.id;
+    }
     const int last = take.prepared.frameCount() - 1;
     EXPECT_EQ(back.prepared.rootTranslationM(last), take.prepared.rootTranslationM(last));
   }

@@ -173,14 +173,15 @@ bool StepBarsPanel::eventFilter(QObject* watched, QEvent* event) {
         if (mouse->buttons() != Qt::NoButton) break;
         if (const auto pick = pickAt(mouse->pos())) {
           const QString text =
-              tr("%1\nstep %2 (aligned %3%4)\n%5 m/s, %6 s%7")
+              tr("%1\nstep %2 (aligned %3%4)\n%5 m/s, %6 s%7%8")
                   .arg(QString::fromStdString(pick->take))
                   .arg(pick->stepIndex)
                   .arg(pick->alignedIndex > 0 ? "+" : "")
                   .arg(pick->alignedIndex)
                   .arg(pick->speedMps, 0, 'f', 2)
                   .arg(pick->durationS, 0, 'f', 3)
-                  .arg(pick->isKey ? tr("\nkey step") : (pick->kept ? QString() : tr("\ndropped")));
+                  .arg(pick->isKey ? tr("\nkey step") : (pick->kept ? QString() : tr("\ndropped")))
+                  .arg(pick->edited ? tr("\nedited (annotations)") : QString());
           QToolTip::showText(mouse->globalPos(), text, host());
         } else {
           QToolTip::hideText();
