@@ -11,6 +11,10 @@ target_link_libraries(stepgraph_studio
   PUBLIC Qt5::Widgets Qt5::Concurrent stepgraph_views stepgraph_pipeline stepgraph_io stepgraph_analytics
   PRIVATE stepgraph_warnings)
 vtk_module_autoinit(TARGETS stepgraph_studio MODULES ${VTK_LIBRARIES})
+# Help > User Guide opens docs/user-guide.md of this source tree (or one installed beside the
+# executable in ../share/doc/stepgraph).
+target_compile_definitions(stepgraph_studio PRIVATE
+  STEPGRAPH_SOURCE_DOCS_DIR="${CMAKE_SOURCE_DIR}/docs")
 
 add_executable(stepgraph-studio main.cpp)
 target_link_libraries(stepgraph-studio PRIVATE stepgraph_studio stepgraph_warnings)

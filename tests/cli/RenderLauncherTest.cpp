@@ -86,9 +86,7 @@ TEST(RenderLauncher, FindsTheRendererBesideItself) {
 #ifdef STEPGRAPH_HAVE_RENDERER
   // The renderer parsed the command line as `stepgraph render`, under stepgraph's own name.
   EXPECT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("Usage: " + test::cliPath() + " render [OPTIONS] SUBCOMMAND"),
-            std::string::npos)
-      << r.out;
+  EXPECT_NE(r.out.find("Usage: stepgraph render [OPTIONS] SUBCOMMAND"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("skeleton"), std::string::npos) << r.out;
 #else
   EXPECT_EQ(r.exitCode, 2);

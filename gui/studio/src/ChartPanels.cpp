@@ -106,12 +106,33 @@ views::ImageSize StepBarsPanel::defaultExportSize() const {
   return {w, h};
 }
 
+namespace {
+
+/// Context scenes use pixels with the origin at the bottom left.
+std::pair<float, float> scenePosition(const QWidget* host, const QPoint& widgetPos) {
+  const double ratio = host->devicePixelRatioF();
+  return {static_cast<float>(widgetPos.x() * ratio),
+          static_cast<float>((host->height() - 1 - widgetPos.y()) * ratio)};
+}
+
+}  // namespace
+
 std::optional<views::StepPick> StepBarsPanel::pickAt(const QPoint& widgetPos) const {
-  // Context scenes use pixels with the origin at the bottom left.
-  const double ratio = host()->devicePixelRatioF();
-  const float x = static_cast<float>(widgetPos.x() * ratio);
-  const float y = static_cast<float>((host()->height() - 1 - widgetPos.y()) * ratio);
+  const auto [x, y] = scenePosition(host(), widgetPos);
   return view_->pickAtScene(x, y);
+}
+
+QString StepBarsPanel::rowToolTipAt(const QPoint& widgetPos) const {
+  const auto [x, y] = scenePosition(host(), widgetPos);
+  const std::optional<int> take = view_->takeAtScene(x, y);
+  if (!take) return {};
+  const TakeAlignment& a = view_->graph().takes[static_cast<size_t>(*take)];
+  const int row = view_->rowOfTake(*take);
+  const auto& rows = view_->rows();
+  const bool withMirror = row >= 0 && rows[static_cast<size_t>(row)].members.size() > 1;
+  return tr("%1\nparticipant %2%3")
+      .arg(QString::fromStdString(a.take.name()), QString::fromStdString(a.participant),
+           withMirror ? tr("\nits mirrored copy folded in") : QString());
 }
 
 void StepBarsPanel::exportFigure(const std::filesystem::path& path,
@@ -182,6 +203,9 @@ bool StepBarsPanel::eventFilter(QObject* watched, QEvent* event) {
                   .arg(pick->durationS, 0, 'f', 3)
                   .arg(pick->isKey ? tr("\nkey step") : (pick->kept ? QString() : tr("\ndropped")));
           QToolTip::showText(mouse->globalPos(), text, host());
+        } else if (const QString row = rowToolTipAt(mouse->pos()); !row.isEmpty()) {
+          // Over a row label (or between a row's steps): the take's full path.
+          QToolTip::showText(mouse->globalPos(), row, host());
         } else {
           QToolTip::hideText();
         }
@@ -212,7 +236,10 @@ VelocityBandPanel::VelocityBandPanel(QWidget* parent)
   std_ = addBox(tr("\u00b11 std"), "showStd");
   takes_ = addBox(tr("Takes"), "showTakes");
   synthesis_ = addBox(tr("Synthesis"), "showSynthesis");
-  linear_ = addBox(tr("Linear baseline"), "showLinear");
+  linear_ = addBox(tr("Linear"), "showLinear");
+  linear_->setToolTip(
+      tr("The linear baseline: a straight velocity ramp between the synthesis' "
+         "two velocities"));
   bar->addStretch(1);
   showChart(false);
 }

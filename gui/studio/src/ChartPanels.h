@@ -65,6 +65,15 @@ class TransitionChartPanel : public ChartPanel {
     showChart(true);
     refresh();
   }
+  /// Mirrored copies folded into their captures' rows and lines, shown apart, or hidden
+  /// (the --mirrors of `stepgraph render`).
+  void setMirrorMode(views::MirrorMode mode) {
+    auto options = view_->options();
+    options.mirrors = mode;
+    view_->setOptions(options);
+    refresh();
+  }
+  views::MirrorMode mirrorMode() const { return view_->options().mirrors; }
   /// By TakeAlignment::take name; empty: none.
   void setHighlightedTake(const std::string& take) {
     if (take.empty())
@@ -103,6 +112,8 @@ class StepBarsPanel : public TransitionChartPanel<views::StepBarsView> {
 
  private:
   std::optional<views::StepPick> pickAt(const QPoint& widgetPos) const;
+  /// The tooltip of the row under a point: the take's path and participant ("" off the rows).
+  QString rowToolTipAt(const QPoint& widgetPos) const;
   void fitLegend();
 
   QComboBox* panelsBox_ = nullptr;

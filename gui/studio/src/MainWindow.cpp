@@ -1,8 +1,12 @@
 #include "MainWindow.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QCoreApplication>
+#include <QDebug>
+#include <QDesktopServices>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -23,6 +27,7 @@
 #include <QUrl>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "AnalysisDialog.h"
 #include "ChartPanels.h"
@@ -37,7 +42,10 @@ namespace stepgraph::studio {
 
 namespace {
 
-constexpr int kLayoutVersion = 1;
+constexpr int kLayoutVersion = 2;  // 2: the chart docks hold scroll areas
+constexpr int kSessionMinWidthPx = 230;
+constexpr QSize kBarsMinSizePx{460, 250};
+constexpr QSize kBandMinSizePx{380, 250};
 
 QDockWidget* makeDock(const QString& title, const QString& name, QWidget* content,
                       QMainWindow* window) {
@@ -47,6 +55,19 @@ QDockWidget* makeDock(const QString& title, const QString& name, QWidget* conten
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
                     QDockWidget::DockWidgetClosable);
   return dock;
+}
+
+/// `content` in a scroll area that scrolls once the dock is smaller than `minimum`: below the
+/// size at which a chart's labels or the session tree still read, the panel scrolls rather
+/// than squeezing them into an unreadable strip.
+QScrollArea* scrolling(QWidget* content, QSize minimum, QWidget* parent) {
+  auto* area = new QScrollArea(parent);
+  // Never below what the content's own controls need (a toolbar row).
+  content->setMinimumSize(minimum.expandedTo(content->minimumSizeHint()));
+  area->setWidget(content);
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  return area;
 }
 
 QString stdToQ(const std::string& s) {
@@ -82,17 +103,23 @@ MainWindow::~MainWindow() = default;
 // Construction
 
 void MainWindow::buildDocks() {
+  // Minimum sizes (px at 96 dpi): the session tree shows a transition's name and status; the
+  // charts keep 9 px labels and their panel titles whole (tests/gui/studio: the layout test
+  // at 1024x700, 1280x800 and 1920x1080).
   browser_ = new SessionBrowser(this);
+  browser_->setMinimumWidth(kSessionMinWidthPx);
   sessionDock_ = makeDock(tr("Session"), "sessionDock", browser_, this);
   addDockWidget(Qt::LeftDockWidgetArea, sessionDock_);
 
   bars_ = new StepBarsPanel(this);
-  barsDock_ = makeDock(tr("Step bars (click a step to seek the 3D view)"), "barsDock", bars_, this);
+  barsDock_ = makeDock(tr("Step bars (click a step to seek the 3D view)"), "barsDock",
+                       scrolling(bars_, kBarsMinSizePx, this), this);
   barsDock_->toggleViewAction()->setText(tr("Step bars"));
   addDockWidget(Qt::BottomDockWidgetArea, barsDock_);
 
   band_ = new VelocityBandPanel(this);
-  bandDock_ = makeDock(tr("Velocity band"), "bandDock", band_, this);
+  bandDock_ =
+      makeDock(tr("Velocity band"), "bandDock", scrolling(band_, kBandMinSizePx, this), this);
   splitDockWidget(barsDock_, bandDock_, Qt::Horizontal);
 
   synthPanel_ = new SynthesisPanel(this);
@@ -201,6 +228,23 @@ void MainWindow::buildActions() {
   for (QDockWidget* d : {sessionDock_, barsDock_, bandDock_, synthDock_})
     viewMenu_->addAction(d->toggleViewAction());
   viewMenu_->addSeparator();
+  // One choice for both charts, as --mirrors is one flag for both figures of the CLI.
+  QMenu* mirrors = viewMenu_->addMenu(tr("&Mirrored Copies"));
+  mirrors->setObjectName("mirrorsMenu");
+  auto* mirrorGroup = new QActionGroup(this);
+  for (const auto& [text, mode] :
+       {std::pair{tr("&Folded into Their Captures"), views::MirrorMode::Merge},
+        std::pair{tr("&Shown Apart"), views::MirrorMode::Show},
+        std::pair{tr("&Hidden"), views::MirrorMode::Hide}}) {
+    QAction* action = mirrors->addAction(text);
+    action->setCheckable(true);
+    action->setChecked(mode == bars_->mirrorMode());
+    action->setData(static_cast<int>(mode));
+    mirrorGroup->addAction(action);
+    connect(action, &QAction::triggered, this, [this, m = mode] { setMirrorMode(m); });
+  }
+  mirrorActions_ = mirrorGroup;
+  viewMenu_->addSeparator();
   viewMenu_->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
 
   QMenu* play = menuBar()->addMenu(tr("&Playback"));
@@ -240,16 +284,86 @@ void MainWindow::buildActions() {
   synth->addAction(exportReport);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
+  QAction* guide = help->addAction(tr("&User Guide"), this, [this] {
+    const QString path = userGuidePath();
+    if (path.isEmpty() || !QDesktopServices::openUrl(QUrl::fromLocalFile(path))) {
+      QMessageBox::information(
+          this, tr("User guide"),
+          path.isEmpty() ? tr("The user guide (docs/user-guide.md) is not installed beside this "
+                              "program or in its source tree (%1).")
+                               .arg(QStringLiteral(STEPGRAPH_SOURCE_DOCS_DIR))
+                         : tr("No program opens %1 here; read it in a text editor.").arg(path));
+    }
+  });
+  guide->setShortcut(QKeySequence::HelpContents);
+  help->addAction(tr("&Keyboard Shortcuts"), this, [this] {
+    QMessageBox box(this);
+    box.setObjectName("shortcutsBox");
+    box.setWindowTitle(tr("Keyboard shortcuts"));
+    box.setTextFormat(Qt::RichText);
+    box.setText(shortcutsHtml());
+    box.exec();
+  });
+  help->addSeparator();
   help->addAction(tr("&About"), this, [this] {
     QMessageBox::about(
         this, tr("About stepgraph studio"),
         tr("<b>stepgraph studio %1</b><p>Step-based analysis and synthesis of locomotion "
            "transitions, after Mousas, Newbury and Anagnostopoulos, <i>Measuring the Steps: "
            "Generating Action Transitions Between Locomotion Behaviours</i>.</p>"
-           "<p>Sample data: CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu), "
-           "created with funding from NSF EIA-0196217.</p>")
+           "<p>Data shown in the documentation: the CMU Graphics Lab Motion Capture Database "
+           "(mocap.cs.cmu.edu), created with funding from NSF EIA-0196217; the Advanced "
+           "Computing Center for the Arts and Design (ACCAD) motion capture collection, The "
+           "Ohio State University (CC BY 3.0); the Bandai Namco Research Motion Dataset (CC "
+           "BY-NC 4.0).</p>")
             .arg(QStringLiteral(STEPGRAPH_VERSION)));
   });
+}
+
+QString MainWindow::userGuidePath() {
+  const QString besideProgram = QCoreApplication::applicationDirPath() +
+                                QStringLiteral("/../share/doc/stepgraph/user-guide.md");
+  for (const QString& candidate :
+       {besideProgram, QStringLiteral(STEPGRAPH_SOURCE_DOCS_DIR "/user-guide.md")}) {
+    if (QFileInfo(candidate).isFile()) return QFileInfo(candidate).canonicalFilePath();
+  }
+  return {};
+}
+
+QString MainWindow::shortcutsHtml() const {
+  // Read from the menus themselves, so the list is never out of date.
+  QString rows;
+  std::function<void(const QMenu*, const QString&)> walk = [&](const QMenu* menu,
+                                                               const QString& path) {
+    for (const QAction* action : menu->actions()) {
+      const QString name = path + action->text().remove(QLatin1Char('&'));
+      if (action->menu() != nullptr) {
+        walk(action->menu(), name + QStringLiteral(" > "));
+      } else if (!action->shortcut().isEmpty()) {
+        rows += QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>")
+                    .arg(action->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(),
+                         name.toHtmlEscaped());
+      }
+    }
+  };
+  for (const QAction* top : menuBar()->actions()) {
+    if (top->menu() != nullptr) walk(top->menu(), top->text().remove(QLatin1Char('&')) + " > ");
+  }
+  return tr("<table cellspacing='6'>%1</table><p>In the 3D view: drag to orbit (with the camera "
+            "not following the root), scroll to zoom. In the step bars: click a step to seek the "
+            "3D view to it; hover a row for its take's path.</p>")
+      .arg(rows);
+}
+
+void MainWindow::setMirrorMode(views::MirrorMode mode) {
+  bars_->setMirrorMode(mode);
+  band_->setMirrorMode(mode);
+  for (QAction* action : mirrorActions_->actions())
+    action->setChecked(action->data().toInt() == static_cast<int>(mode));
+}
+
+views::MirrorMode MainWindow::mirrorMode() const {
+  return bars_->mirrorMode();
 }
 
 void MainWindow::connectController() {
@@ -677,6 +791,10 @@ bool MainWindow::applySelections(const StudioArgs& args, QString& error) {
                      : args.barsMode == "after" ? views::StepPanels::After
                                                 : views::StepPanels::Both);
   if (!args.follow.isEmpty()) playback_->setFollowRoot(args.follow == "on");
+  if (!args.mirrors.isEmpty())
+    setMirrorMode(args.mirrors == "show"   ? views::MirrorMode::Show
+                  : args.mirrors == "hide" ? views::MirrorMode::Hide
+                                           : views::MirrorMode::Merge);
   QString origin, target;
   if (!args.select.isEmpty()) {
     parseTransition(args.select, origin, target);
@@ -717,6 +835,12 @@ bool MainWindow::applySelections(const StudioArgs& args, QString& error) {
 
 void MainWindow::applyStartupArgs(const StudioArgs& args) {
   if (args.windowSize.isValid()) resize(args.windowSize);
+  // A way of drawing, not a selection: it holds from the start, for every session.
+  if (!args.mirrors.isEmpty())
+    setMirrorMode(args.mirrors == "show"   ? views::MirrorMode::Show
+                  : args.mirrors == "hide" ? views::MirrorMode::Hide
+                                           : views::MirrorMode::Merge);
+
   QString configError;
   if (!args.configPath.isEmpty() &&
       !controller_->loadAnalysisConfig(args.configPath, configError)) {

@@ -11,8 +11,10 @@
 #include "StudioArgs.h"
 #include "StudioController.h"
 #include "StudioSettings.h"
+#include "stepgraph/views/ChartView.h"
 
 class QAction;
+class QActionGroup;
 class QDockWidget;
 class QLabel;
 class QMenu;
@@ -40,6 +42,9 @@ class MainWindow : public QMainWindow {
   void seekToStep(const TakeRef& take, int stepIndex);
   /// Runs the synthesis panel's current request (returns at once).
   void synthesize();
+  /// How both charts draw mirrored copies (View > Mirrored Copies, --mirrors).
+  void setMirrorMode(views::MirrorMode mode);
+  views::MirrorMode mirrorMode() const;
 
   // Exports that need a view (the controller has the others) -----------------------------
   enum class Chart { StepBars, VelocityBand };
@@ -63,6 +68,11 @@ class MainWindow : public QMainWindow {
   /// failed) when no take loaded, the analysis failed, a selection does not exist or the
   /// synthesis failed.
   bool applyArgsAndWait(const StudioArgs& args, QString& error);
+
+  /// docs/user-guide.md installed beside the program or in the source tree ("" if neither).
+  static QString userGuidePath();
+  /// Help > Keyboard Shortcuts: every menu action with a shortcut, read from the menus.
+  QString shortcutsHtml() const;
 
   /// The whole window as shown, VTK views included.
   QImage grabWindow();
@@ -132,6 +142,7 @@ class MainWindow : public QMainWindow {
   QLabel* status_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
+  QActionGroup* mirrorActions_ = nullptr;
   QList<QAction*> sessionActions_;    ///< need a session
   QList<QAction*> synthesisActions_;  ///< need a synthesis
 };

@@ -6,6 +6,7 @@
 #include <QCheckBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPainter>
 #include <QStackedWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -16,6 +17,25 @@
 #include "stepgraph/views/Export.h"
 
 namespace stepgraph::studio {
+
+namespace {
+
+/// A one-line label that gives up width before the controls beside it do: it draws as much of
+/// its text as fits, with an ellipsis, and keeps the whole text in its tooltip.
+class ElidedLabel : public QLabel {
+ public:
+  using QLabel::QLabel;
+  QSize minimumSizeHint() const override { return {0, QLabel::minimumSizeHint().height()}; }
+
+ protected:
+  void paintEvent(QPaintEvent*) override {
+    QPainter painter(this);
+    const QString shown = fontMetrics().elidedText(text(), Qt::ElideRight, contentsRect().width());
+    painter.drawText(contentsRect(), Qt::AlignVCenter | Qt::AlignRight, shown);
+  }
+};
+
+}  // namespace
 
 PlaybackPanel::PlaybackPanel(QWidget* parent)
     : QWidget(parent), view_(std::make_unique<views::SkeletonView>()) {
@@ -34,14 +54,16 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
     connect(box, &QCheckBox::toggled, this, &PlaybackPanel::applyOptions);
     return box;
   };
-  follow_ = addBox(tr("Camera follows root"), "followRoot", true);
-  follow_->setToolTip(tr("Off: a fixed camera you can orbit with the mouse"));
+  follow_ = addBox(tr("Follow root"), "followRoot", true);
+  follow_->setToolTip(
+      tr("The camera follows the root. Off: a fixed camera you can orbit with "
+         "the mouse"));
   connect(follow_, &QCheckBox::toggled, this, &PlaybackPanel::followRootChanged);
   contacts_ = addBox(tr("Contacts"), "showContacts", true);
   trail_ = addBox(tr("Root trail"), "showTrail", true);
   labels_ = addBox(tr("Labels"), "showLabels", true);
   barLayout->addStretch(1);
-  stepLabel_ = new QLabel(bar);
+  stepLabel_ = new ElidedLabel(bar);
   stepLabel_->setObjectName("stepReadout");
   stepLabel_->setToolTip(tr("The step of the first character at the current frame"));
   barLayout->addWidget(stepLabel_);
@@ -194,6 +216,7 @@ void PlaybackPanel::showFrame(int frame) {
       text += tr(", %1 m/s").arg(s.speedMps, 0, 'f', 2);
     }
     stepLabel_->setText(text);
+    stepLabel_->setToolTip(text + tr("\n(the step of the first character at this frame)"));
     emit stepChanged(step);
   }
   emit frameChanged(frame);

@@ -1,5 +1,7 @@
 #include "SessionBrowser.h"
 
+#include <algorithm>
+
 #include <QApplication>
 #include <QHeaderView>
 #include <QLabel>
@@ -73,6 +75,7 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   tree_ = new QTreeWidget(this);
   tree_->setObjectName("sessionTree");
   tree_->setColumnCount(2);
+  tree_->setIndentation(14);  // three levels deep in a 230 px dock
   tree_->setHeaderLabels({tr("Session"), tr("Status")});
   // Names first: the status column is a summary (its tooltip has the details).
   tree_->header()->setStretchLastSection(false);
@@ -138,6 +141,25 @@ QTreeWidgetItem* SessionBrowser::addTransition(QTreeWidgetItem* parent, const Tr
   return item;
 }
 
+void SessionBrowser::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  fitColumns();
+}
+
+void SessionBrowser::fitColumns() {
+  // The status column as wide as its longest text, but never more than two fifths of the tree: the
+  // names keep the rest (a cut status has its tooltip; a cut name hides which take it is).
+  constexpr int kStatusMinPx = 80;
+  const int half = std::max(kStatusMinPx, tree_->viewport()->width() * 2 / 5);
+  int widest = 0;
+  const int iconPx = tree_->style()->pixelMetric(QStyle::PM_SmallIconSize);
+  for (QTreeWidgetItemIterator it(tree_); *it; ++it) {
+    const int textPx = tree_->fontMetrics().horizontalAdvance((*it)->text(1));
+    widest = std::max(widest, textPx + ((*it)->icon(1).isNull() ? 0 : iconPx + 4));
+  }
+  tree_->header()->resizeSection(1, std::clamp(widest + 12, kStatusMinPx, half));
+}
+
 void SessionBrowser::setTree(const SessionTree& tree, const QString& title) {
   quiet_ = true;
   tree_->clear();
@@ -192,6 +214,7 @@ void SessionBrowser::setTree(const SessionTree& tree, const QString& title) {
   quiet_ = false;
   title_->setText(title);
   applyFilter(filter_->text());
+  fitColumns();
 }
 
 QTreeWidgetItem* SessionBrowser::findTransition(const QString& origin,

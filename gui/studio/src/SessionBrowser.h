@@ -40,7 +40,11 @@ class SessionBrowser : public QWidget {
   /// origin/target are empty for a take outside every transition.
   void takeSelected(const QString& take, const QString& origin, const QString& target);
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
+  void fitColumns();
   void onSelectionChanged();
   void applyFilter(const QString& text);
   QTreeWidgetItem* addTake(QTreeWidgetItem* parent, const TakeRow& row, const TransitionRow* t);

@@ -71,6 +71,11 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
       "N");
   const QCommandLineOption bars("bars", "Step bars panel: before, after or both.", "MODE");
   const QCommandLineOption follow("follow", "Camera follows the root: on or off.", "on|off");
+  const QCommandLineOption mirrors(
+      "mirrors",
+      "Mirrored copies in both charts: merge (folded into their captures, the default), show "
+      "or hide.",
+      "merge|show|hide");
   const QCommandLineOption synth("synthesize", "Run a synthesis, e.g. walk>run:1.2:3.8:endpoint.",
                                  "ORIGIN>TARGET[:V_FROM:V_TO[:PROFILE]]");
   const QCommandLineOption beside("beside-nearest",
@@ -83,7 +88,7 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
                                       "Neither read nor write saved layout and settings.");
   const QCommandLineOption timeout("timeout", "Give up a --screenshot after S seconds.", "S");
   parser.addOptions({help, version, config, screenshot, size, select, take, frame, bars, follow,
-                     synth, beside, raise, noSettings, timeout});
+                     mirrors, synth, beside, raise, noSettings, timeout});
 
   auto fail = [&](const QString& message) {
     parsed.exit = true;
@@ -99,8 +104,8 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
         QStringLiteral("Usage: stepgraph-studio [options] [MANIFEST|FOLDER|FILES...]\n") +
         parser.applicationDescription() + QStringLiteral("\n\nOptions:\n");
     for (const QCommandLineOption& option :
-         {help, version, config, screenshot, size, select, take, frame, bars, follow, synth, beside,
-          raise, noSettings, timeout}) {
+         {help, version, config, screenshot, size, select, take, frame, bars, follow, mirrors,
+          synth, beside, raise, noSettings, timeout}) {
       QStringList names;
       for (const QString& name : option.names())
         names << (name.size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) + name;
@@ -161,6 +166,10 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
       args.barsMode != "both")
     return fail(
         QStringLiteral("--bars expects before, after or both, got '%1'").arg(args.barsMode));
+  args.mirrors = parser.value(mirrors);
+  if (!args.mirrors.isEmpty() && !QStringList{"merge", "show", "hide"}.contains(args.mirrors))
+    return fail(
+        QStringLiteral("--mirrors expects merge, show or hide, got '%1'").arg(args.mirrors));
   args.follow = parser.value(follow);
   if (!args.follow.isEmpty() && args.follow != "on" && args.follow != "off")
     return fail(QStringLiteral("--follow expects on or off, got '%1'").arg(args.follow));

@@ -28,6 +28,7 @@ struct StudioArgs {
   std::optional<int> frame;  ///< 3D view frame
   QString barsMode;          ///< before | after | both
   QString follow;            ///< on | off
+  QString mirrors;           ///< merge | show | hide (empty: as the charts are)
   std::optional<SynthRequest> synth;
   bool besideNearest = false;  ///< show the nearest real take beside the synthesis
   QString raiseDock;           ///< dock to bring to the front: session|bars|band|synthesis

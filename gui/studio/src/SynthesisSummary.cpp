@@ -1,6 +1,7 @@
 #include "SynthesisSummary.h"
 
 #include <QObject>
+#include <QRegularExpression>
 
 namespace stepgraph::studio {
 
@@ -35,13 +36,14 @@ QString synthesisSummaryHtml(const SynthesisOutcome& outcome) {
 
   // The panel is narrow (the text gets about 270 px of it): per step one short row that never
   // wraps (the step is named by its aligned index, as on the band's axis), and its clips on a
-  // line of their own below it, by file name (the folder is in the report), wrapping only
-  // between clips.
-  const QString cell = QStringLiteral("<td style='white-space:nowrap'>%1</td>");
-  const QString head = QStringLiteral("<th style='white-space:nowrap'>%1</th>");
-  html += QStringLiteral(
-      "<table cellspacing='0' cellpadding='1' border='1' "
-      "style='border-collapse:collapse'><tr>");
+  // line of their own below it, by file name (the folder is in the report), wrapping between
+  // words.
+  // Padding on the sides only: the table has to fit the panel's width with a pixel to spare.
+  const QString cell =
+      QStringLiteral("<td style='white-space:nowrap; padding-left:2px; padding-right:2px'>%1</td>");
+  const QString head =
+      QStringLiteral("<th style='white-space:nowrap; padding-left:2px; padding-right:2px'>%1</th>");
+  html += QStringLiteral("<table width='100%' cellspacing='0' cellpadding='0' border='1'><tr>");
   for (const QString& h : {QObject::tr("step"), QObject::tr("action"), QObject::tr("foot"),
                            QObject::tr("wanted"), QObject::tr("achieved")})
     html += head.arg(h);
@@ -57,9 +59,10 @@ QString synthesisSummaryHtml(const SynthesisOutcome& outcome) {
     for (const SynthesizedClip& c : s.clips) {
       const size_t slash = c.take.id.find_last_of('/');
       const std::string name = slash == std::string::npos ? c.take.id : c.take.id.substr(slash + 1);
-      clips << QStringLiteral("<span style='white-space:nowrap'>%1%2 %3</span>")
-                   .arg(q(name), c.take.mirrored ? QObject::tr(" mirrored") : QString(),
-                        num(c.weight));
+      // May wrap between a clip's name and its weight: an ACCAD or Bandai name alone takes
+      // most of the panel's width.
+      clips << QStringLiteral("%1%2 %3").arg(
+          q(name), c.take.mirrored ? QObject::tr(" mirrored") : QString(), num(c.weight));
     }
     if (!clips.isEmpty())
       html += QStringLiteral("<tr><td colspan='5' style='padding-left:12px'>%1 %2</td></tr>")
@@ -76,9 +79,17 @@ QString synthesisSummaryHtml(const SynthesisOutcome& outcome) {
                    num(m.maxSlideCm), num(r.meanSlideBeforeIkCm), num(r.maxSlideBeforeIkCm),
                    num(m.seamAngularJumpRadPs, 1), num(m.interiorAngularJumpRadPs, 1),
                    num(m.penetrationMaxCm));
+  // Warnings name takes by path; the panel is narrow, so by file name (the report keeps the
+  // paths): "cmu_asfamc/127/127_04.amc#mirror" -> "127_04.amc#mirror".
+  static const QRegularExpression folders(QStringLiteral("[^\\s,()/]+/(?=[^\\s,()]*[^\\s,()/])"));
+  const auto shortPaths = [](const std::string& w) {
+    QString text = QString::fromStdString(w);
+    text.remove(folders);
+    return text.toHtmlEscaped();
+  };
   QStringList warnings;
-  for (const std::string& w : r.warnings) warnings << q(w);
-  for (const std::string& w : r.profile.warnings) warnings << q(w);
+  for (const std::string& w : r.warnings) warnings << shortPaths(w);
+  for (const std::string& w : r.profile.warnings) warnings << shortPaths(w);
   if (!warnings.isEmpty())
     html += QStringLiteral("<p style='color:#8a5a00'>") + warnings.join(QStringLiteral("<br>")) +
             QStringLiteral("</p>");

@@ -32,6 +32,7 @@ int nearestSpeedIndex(double speed) {
 Timeline::Timeline(QWidget* parent) : QWidget(parent) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(4, 2, 4, 2);
+  layout->setSpacing(2);  // tool buttons side by side; the row must fit a 1024 px window
 
   auto makeButton = [this, layout](QStyle::StandardPixmap icon, const QString& tip) {
     auto* button = new QToolButton(this);
@@ -58,7 +59,7 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
   slider_->setRange(0, 0);
   // Arrow keys belong to the window-wide frame-step shortcuts.
   slider_->setFocusPolicy(Qt::NoFocus);
-  slider_->setMinimumWidth(100);
+  slider_->setMinimumWidth(40);
   layout->addWidget(slider_, 3);
   connect(slider_, &QSlider::valueChanged, this, [this](int value) {
     if (value != frame_) {
@@ -83,8 +84,9 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
 
   readout_ = new QLabel(this);
   readout_->setObjectName("frameReadout");
+  // Compact, so that the timeline fits a 1024 px window beside the two docks.
   readout_->setMinimumWidth(
-      readout_->fontMetrics().horizontalAdvance(QStringLiteral("frame 0000 / 0000   00.000 s")));
+      readout_->fontMetrics().horizontalAdvance(QStringLiteral("0000 / 0000 \u00b7 00.000 s")));
 
   layout->addWidget(readout_);
 
@@ -223,11 +225,17 @@ void Timeline::updateReadout() {
     readout_->setText(tr("no take selected"));
     return;
   }
-  QString text = tr("frame %1 / %2   %3 s")
-                     .arg(frame_)
-                     .arg(frameCount_ - 1)
-                     .arg(frame_ * frameTimeS_, 0, 'f', 3);
-  readout_->setText(text);
+  readout_->setText(tr("%1 / %2 \u00b7 %3 s")
+                        .arg(frame_)
+                        .arg(frameCount_ - 1)
+                        .arg(frame_ * frameTimeS_, 0, 'f', 3));
+  // The studio plays the analysed motion: frames count at its rate (60 fps by default), not at
+  // the file's (which `stepgraph render skeleton --frame` counts at).
+  readout_->setToolTip(tr("frame %1 of 0-%2 at %3 fps (the analysed motion), %4 s")
+                           .arg(frame_)
+                           .arg(frameCount_ - 1)
+                           .arg(1.0 / frameTimeS_, 0, 'f', 0)
+                           .arg(frame_ * frameTimeS_, 0, 'f', 3));
 }
 
 }  // namespace stepgraph::studio

@@ -11,7 +11,60 @@
 
 namespace stepgraph::views::figure {
 
-TextExtent measureText(const std::string& text, double sizePt, bool bold) {
+namespace {
+
+/// The length of the well-formed UTF-8 sequence at text[i], or 0 (RFC 3629: no overlong forms,
+/// surrogates or code points past U+10FFFF).
+size_t utf8SequenceLength(const std::string& text, size_t i) {
+  const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b0 = byte(i);
+  if (b0 < 0x80) return 1;
+  size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xbf;
+  if (b0 >= 0xc2 && b0 <= 0xdf) {
+    n = 2;
+  } else if (b0 >= 0xe0 && b0 <= 0xef) {
+    n = 3;
+    if (b0 == 0xe0) lo = 0xa0;
+    if (b0 == 0xed) hi = 0x9f;
+  } else if (b0 >= 0xf0 && b0 <= 0xf4) {
+    n = 4;
+    if (b0 == 0xf0) lo = 0x90;
+    if (b0 == 0xf4) hi = 0x8f;
+  } else {
+    return 0;
+  }
+  if (i + n > text.size()) return 0;
+  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (size_t k = 2; k < n; ++k) {
+    if ((byte(i + k) & 0xc0) != 0x80) return 0;
+  }
+  return n;
+}
+
+}  // namespace
+
+std::string drawableText(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size();) {
+    const size_t n = utf8SequenceLength(text, i);
+    if (n == 0) {
+      out += "\xef\xbf\xbd";  // U+FFFD REPLACEMENT CHARACTER
+      ++i;
+    } else {
+      out.append(text, i, n);
+      i += n;
+    }
+  }
+  return out;
+}
+
+TextExtent measureText(const std::string& rawText, double sizePt, bool bold) {
+  // cairo takes UTF-8 only: one invalid byte (a Latin-1 file name, a name cut in the middle of
+  // a character) puts the context in an error state in which every later measurement is 0,
+  // and every figure after it is laid out on top of itself.
+  const std::string text = drawableText(rawText);
   // One scratch context for every measurement; cairo contexts are not thread-safe, and the
   // views are used from one thread at a time, but the CLI and tests may overlap: serialise.
   static std::mutex mutex;
@@ -72,8 +125,9 @@ void Canvas::hatch(double x, double y, double w, double h, double spacingPt, con
   }
 }
 
-FigureBox Canvas::text(const std::string& text, double x, double y, const TextStyle& style,
+FigureBox Canvas::text(const std::string& rawText, double x, double y, const TextStyle& style,
                        const std::string& role) {
+  const std::string text = drawableText(rawText);
   const TextExtent e = measureText(text, style.sizePt, style.bold);
   const double left = style.h == HAlign::Left     ? x
                       : style.h == HAlign::Centre ? x - e.widthPt / 2
@@ -89,8 +143,9 @@ FigureBox Canvas::text(const std::string& text, double x, double y, const TextSt
   return box;
 }
 
-FigureBox Canvas::verticalText(const std::string& text, double x, double y, const TextStyle& style,
-                               const std::string& role) {
+FigureBox Canvas::verticalText(const std::string& rawText, double x, double y,
+                               const TextStyle& style, const std::string& role) {
+  const std::string text = drawableText(rawText);
   const TextExtent e = measureText(text, style.sizePt, style.bold);
   // Laid out horizontally centred on (x, y), then turned about (x, y).
   TextShape shape{

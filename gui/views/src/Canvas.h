@@ -78,6 +78,9 @@ struct TextExtent {
 /// embeds it, the SVG names it).
 constexpr const char* kFontFamily = "DejaVu Sans";
 
+/// `text` with every byte that is not well-formed UTF-8 replaced by U+FFFD: what the figure
+/// draws and measures (cairo, SVG and PDF all need UTF-8).
+std::string drawableText(const std::string& text);
 /// Measures with the same font engine (cairo + FreeType, unhinted metrics) that draws the
 /// PNG and the PDF, so measured layout and drawn text agree at every size.
 TextExtent measureText(const std::string& text, double sizePt, bool bold = false);

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
 
 #include "Canvas.h"
 #include "FigureLayout.h"
+#include "stepgraph/analytics/Text.h"
 
 namespace stepgraph::views {
 
@@ -36,10 +38,66 @@ double lineHeight(double sizePt) {
   return figure::measureText("Mg", sizePt).heightPt();
 }
 
-/// A take's row label: its file name (the manifest path's folders repeat on every row).
-std::string displayName(const std::string& take) {
-  const auto slash = take.find_last_of('/');
-  return slash == std::string::npos ? take : take.substr(slash + 1);
+/// The participant as a row names it: the manifest's subject up to any note in brackets
+/// ("bandai-actor(unspecified)" -> "bandai-actor"); empty when the manifest has none.
+std::string participantTag(const std::string& participant) {
+  const std::string head = participant.substr(0, participant.find('('));
+  const std::string tag(trimmed(head));
+  return tag == "-" ? std::string() : tag;
+}
+
+/// A take's row label: the participant and the take's name, short enough to read at a glance
+/// ("cmu16 · 16_08", "accad-female1 · C02_RunToStand"). The folders and the extension repeat on
+/// every row, and a name that repeats the participant ("Female1_...") says it once; the full
+/// path is in the studio's tooltip.
+/// "cmu16" before "cmu127": digit runs compare as numbers, the rest as text.
+bool naturalLess(const std::string& a, const std::string& b) {
+  size_t i = 0, j = 0;
+  const auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  while (i < a.size() && j < b.size()) {
+    if (digit(a[i]) && digit(b[j])) {
+      size_t ie = i, je = j;
+      while (ie < a.size() && digit(a[ie])) ++ie;
+      while (je < b.size() && digit(b[je])) ++je;
+      const std::string na = a.substr(i, ie - i), nb = b.substr(j, je - j);
+      const auto trim = [](const std::string& n) {
+        return n.substr(std::min(n.find_first_not_of('0'), n.size()));
+      };
+      const std::string ta = trim(na), tb = trim(nb);
+      if (ta.size() != tb.size()) return ta.size() < tb.size();
+      if (ta != tb) return ta < tb;
+      i = ie;
+      j = je;
+      continue;
+    }
+    if (a[i] != b[j]) return a[i] < b[j];
+    ++i;
+    ++j;
+  }
+  return a.size() - i < b.size() - j;
+}
+
+std::string rowLabel(const TakeAlignment& take, bool asMirror) {
+  const std::string& id = take.take.id;
+  std::string stem = id.substr(id.find_last_of('/') + 1);
+  if (const auto dot = stem.find_last_of('.'); dot != std::string::npos && dot > 0) {
+    stem = stem.substr(0, dot);
+  }
+  const std::string tag = participantTag(take.participant);
+  // "accad-female1" and "Female1_C02_RunToStand": drop the repeated "Female1_".
+  const std::string lowerStem = toLower(stem);
+  const std::string lowerTag = toLower(tag);
+  for (size_t from = 0; from < lowerTag.size(); ++from) {
+    const std::string tail = lowerTag.substr(from);
+    if (tail.size() >= 3 && startsWith(lowerStem, tail + "_") &&
+        (from == 0 || !std::isalnum(static_cast<unsigned char>(lowerTag[from - 1])))) {
+      stem = stem.substr(tail.size() + 1);
+      break;
+    }
+  }
+  std::string label = tag.empty() ? stem : tag + " \xc2\xb7 " + stem;
+  if (asMirror) label += " (mirror)";
+  return label;
 }
 
 /// The first of `candidates` that fits `maxWidthPt`, shortened with an ellipsis if none does.
@@ -54,9 +112,15 @@ std::string firstFitting(const std::vector<std::string>& candidates, double maxW
 std::string shortenMiddle(const std::string& text, double maxWidthPt, double sizePt) {
   if (figure::measureText(text, sizePt).widthPt <= maxWidthPt) return text;
   const std::string dots = "\xe2\x80\xa6";
+  // Cut at character boundaries: half a UTF-8 sequence is not text.
+  const auto continuation = [&](size_t i) {
+    return i < text.size() && (static_cast<unsigned char>(text[i]) & 0xc0) == 0x80;
+  };
   for (size_t keep = text.size(); keep-- > 2;) {
-    const size_t head = keep / 2, tail = keep - head;
-    const std::string s = text.substr(0, head) + dots + text.substr(text.size() - tail);
+    size_t head = keep / 2, tailStart = text.size() - (keep - head);
+    while (head > 0 && continuation(head)) --head;
+    while (continuation(tailStart)) ++tailStart;
+    const std::string s = text.substr(0, head) + dots + text.substr(tailStart);
     if (figure::measureText(s, sizePt).widthPt <= maxWidthPt) return s;
   }
   return dots;
@@ -105,15 +169,14 @@ void StepBarsView::buildRows() const {
     const TakeAlignment& take = graph_.takes[i];
     const int index = static_cast<int>(i);
     if (options_.mirrors == MirrorMode::Show) {
-      rows_.push_back({index, {index}, displayName(take.take.name())});
+      rows_.push_back({index, {index}, rowLabel(take, take.take.mirrored)});
       continue;
     }
     const std::string capture = take.take.id;
     const auto found = rowOfCapture.find(capture);
     if (found == rowOfCapture.end()) {
       rowOfCapture[capture] = rows_.size();
-      rows_.push_back(
-          {index, {index}, displayName(take.take.mirrored ? take.take.name() : capture)});
+      rows_.push_back({index, {index}, rowLabel(take, take.take.mirrored)});
       continue;
     }
     Row& row = rows_[found->second];
@@ -121,14 +184,37 @@ void StepBarsView::buildRows() const {
     // The captured (unmirrored) clip is the one a row draws.
     if (graph_.takes[static_cast<size_t>(row.take)].take.mirrored && !take.take.mirrored) {
       row.take = index;
-      row.label = displayName(capture);
+      row.label = rowLabel(take, false);
     }
   }
   if (options_.mirrors == MirrorMode::Hide) {
     // A capture's mirror goes; a mirror whose capture is absent stays (it is all there is).
     for (Row& row : rows_) row.members = {row.take};
   }
+  // Rows group by participant (a separator line between groups), then read in name order.
+  const auto participantOf = [this](const Row& row) {
+    return participantTag(graph_.takes[static_cast<size_t>(row.take)].participant);
+  };
+  std::stable_sort(rows_.begin(), rows_.end(), [&](const Row& a, const Row& b) {
+    const std::string pa = participantOf(a), pb = participantOf(b);
+    return pa != pb ? naturalLess(pa, pb) : naturalLess(a.label, b.label);
+  });
   rowsValid_ = true;
+}
+
+std::optional<int> StepBarsView::takeAtScene(float xPx, float yPx) const {
+  // The leftmost panel's rows, from its label column to the right edge of the figure.
+  const Panel& p = shown(StepPanel::Before) ? before_ : after_;
+  if (!p.laidOut) return std::nullopt;
+  double xPt = 0, yPt = 0;
+  if (!sceneToPoints(xPx, yPx, xPt, yPt)) return std::nullopt;
+  if (yPt < p.yPt || yPt > p.yPt + p.hPt) return std::nullopt;
+  const figure::Frame f{p.xPt, p.yPt, p.wPt, p.hPt, p.xMin, p.xMax, p.yMin, p.yMax};
+  const auto& rowList = rows();
+  const int rowCount = static_cast<int>(rowList.size());
+  const int row = static_cast<int>(std::lround(rowCount - 1.0 - f.dataY(yPt)));
+  if (row < 0 || row >= rowCount) return std::nullopt;
+  return rowList[static_cast<size_t>(row)].take;
 }
 
 const std::vector<StepBarsView::Row>& StepBarsView::rows() const {
@@ -438,6 +524,17 @@ void StepBarsView::drawPanel(Canvas& canvas, Panel& p, double /*rowLabelPt*/, in
     const double y = rowCount - 1.0 - highlightRow;
     auto r = rectOf(p.xMin, y - 0.5, p.xMax, y + 0.5);
     canvas.rect(r[0], r[1], r[2], r[3], t.highlight.mix(t.background, 0.8));
+  }
+  // A faint line between participants' groups of rows.
+  for (int ri = 1; ri < rowCount; ++ri) {
+    const auto participantOfRow = [&](int r) {
+      return participantTag(
+          graph_.takes[static_cast<size_t>(rowList[static_cast<size_t>(r)].take)].participant);
+    };
+    if (participantOfRow(ri) == participantOfRow(ri - 1)) continue;
+    const double yPt = f.py(rowCount - 1.0 - ri + 0.5);
+    canvas.line({f.x, yPt}, {f.x + f.w, yPt},
+                Stroke{t.axis.mix(t.background, 0.55), s.stepOutlinePt, figure::Dash::Dashed});
   }
   const SpeedRange range = speedRange();
   const Rgb neutral = t.mean.mix(t.background, 0.35);

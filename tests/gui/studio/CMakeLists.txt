@@ -11,6 +11,7 @@ stepgraph_add_test(NAME stepgraph_studio_tests KIND qtest TEST_PREFIX studio.
                    LABELS gui studio TIMEOUT 240)
 target_compile_definitions(stepgraph_studio_tests PRIVATE
   STEPGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  STEPGRAPH_BINARY_DIR="${CMAKE_BINARY_DIR}"
   STEPGRAPH_DATA_DIR="${STEPGRAPH_DATA_DIR}"
   STEPGRAPH_STUDIO_PATH="$<TARGET_FILE:stepgraph-studio>"
   STEPGRAPH_CLI_PATH="$<TARGET_FILE:stepgraph>")

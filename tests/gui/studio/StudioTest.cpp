@@ -17,6 +17,8 @@
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
+#include <QMenuBar>
 #include <QProcess>
 #include <QPushButton>
 #include <QScrollBar>
@@ -139,6 +141,10 @@ class StudioTest : public QObject {
   void settingsPersistLayoutAndRecentSessions();
   void noDisplayExitsWithCode2();
   void screenshotOptionWritesPng();
+  void layoutHoldsOnRealDataAtThreeSizes();
+  void mirrorsMenuAndOptionDriveBothCharts();
+  void helpMenuListsShortcutsAndFindsTheGuide();
+  void stepBarRowsAreShortAndGroupedByParticipant();
 };
 
 void StudioTest::parsesArguments() {
@@ -160,6 +166,7 @@ void StudioTest::parsesArguments() {
        {QStringList{"s", "--select", "walk"}, QStringList{"s", "--frame", "-3"},
         QStringList{"s", "--size", "12x12"}, QStringList{"s", "--synthesize", "walk>run:fast"},
         QStringList{"s", "--bars", "sideways"}, QStringList{"s", "--screenshot", "x.png"},
+        QStringList{"s", "--screenshot", "x.jpg", "a.tsv"}, QStringList{"s", "--mirrors", "twice"},
         QStringList{"s", "--no-such-option"}}) {
     const ParsedArgs e = parseStudioArgs(bad);
     QVERIFY2(e.exit && e.exitCode == 2, qPrintable(bad.join(' ')));
@@ -645,9 +652,11 @@ void StudioTest::synthesisSummaryFitsThePanel() {
     }
   }
   QCOMPARE(tableRows, 1);  // the table is there (its header cell "achieved")
-  // The clips are named by file (only the nearest take keeps its folder, in the text above).
+  // The clips and the warnings' takes are named by file (only the nearest take keeps its
+  // folder, in the text above).
   QVERIFY(doc->toPlainText().contains("127_"));
   QVERIFY(doc->toPlainText().count("cmu_asfamc/") <= 1);
+  QVERIFY(!doc->toPlainText().contains("accad_CC-BY-3.0/"));
 }
 
 void StudioTest::sliderDragUpdatesPreviewLive() {
@@ -1055,6 +1064,178 @@ void StudioTest::screenshotOptionWritesPng() {
   const QString err = QString::fromLocal8Bit(process.readAllStandardError());
   QVERIFY2(err.contains("nothing loaded") && err.contains(missing), qPrintable(err));
   QVERIFY(!QFile::exists(empty));
+}
+
+namespace {
+
+/// What is wrong with a chart as the studio shows it: a text off its canvas, two texts on
+/// each other, a text under 9 px on screen, or a title cut with an ellipsis.
+QString chartLayoutProblems(const char* chart, const views::FigureReport& r) {
+  QStringList problems;
+  constexpr double kMinTextPx = 9.0;
+  for (size_t i = 0; i < r.texts.size(); ++i) {
+    const views::FigureBox& a = r.texts[i];
+    const QString what =
+        QStringLiteral("%1 %2 '%3'")
+            .arg(chart, QString::fromStdString(a.role), QString::fromStdString(a.text));
+    if (!a.inside(r.widthPt, r.heightPt)) problems << what + " leaves the chart";
+    if (a.sizePt * views::ChartView::kScreenPxPerPt < kMinTextPx - 1e-6)
+      problems << what +
+                      QStringLiteral(" is %1 px").arg(a.sizePt * views::ChartView::kScreenPxPerPt);
+    if ((a.role == "title" || a.role == "panel-title" || a.role == "axis-title") &&
+        a.text.find("\xe2\x80\xa6") != std::string::npos)
+      problems << what + " is cut";
+    for (size_t j = i + 1; j < r.texts.size(); ++j) {
+      if (a.overlaps(r.texts[j], 0.05))
+        problems << what + " overlaps '" + QString::fromStdString(r.texts[j].text) + "'";
+    }
+  }
+  return problems.join('\n');
+}
+
+}  // namespace
+
+void StudioTest::layoutHoldsOnRealDataAtThreeSizes() {
+  // The whole shared manifest, with the transitions of the most takes and the longest names
+  // (run > stop: 8 captures; stand > walk: ACCAD and Bandai names, 15 steps).
+  auto window = loadedWindow();
+  QVERIFY(window);
+  const QDir out(QStringLiteral(STEPGRAPH_BINARY_DIR "/Testing/Temporary"));
+  QDir().mkpath(out.path());
+  for (const QSize size : {QSize(1024, 700), QSize(1280, 800), QSize(1920, 1080)}) {
+    window->resize(size);
+    for (const auto& [origin, target] : {std::pair{"run", "stop"}, std::pair{"stand", "walk"}}) {
+      window->controller()->selectTransition(origin, target);
+      QApplication::processEvents();
+      const QImage shot = window->grabWindow();
+      const QString name = QStringLiteral("studio-layout-%1x%2-%3-%4.png")
+                               .arg(size.width())
+                               .arg(size.height())
+                               .arg(origin, target);
+      QVERIFY(shot.save(out.filePath(name)));
+      const QString at = QStringLiteral(" at %1x%2, %3>%4: ")
+                             .arg(size.width())
+                             .arg(size.height())
+                             .arg(origin, target);
+      // The window is the size asked for: the panels' minimums fit even 1024 px.
+      QCOMPARE(window->size(), size);
+      // Both charts laid out at their on-screen size, every text readable and whole.
+      for (auto [chart, view] :
+           {std::pair<const char*, const views::ChartView*>{"bars", &window->stepBars()->view()},
+            std::pair<const char*, const views::ChartView*>{"band",
+                                                            &window->velocityBand()->view()}}) {
+        const views::FigureReport& report = view->lastReport();
+        QVERIFY2(report.widthPt > 0 && !report.texts.empty(), qPrintable(chart + at + "not drawn"));
+        const QString problems = chartLayoutProblems(chart, report);
+        QVERIFY2(problems.isEmpty(), qPrintable(at + problems));
+      }
+      // The charts are not squeezed into a strip, and the session tree names its transitions.
+      QVERIFY2(window->stepBars()->height() >= 250, qPrintable(at + "bars squeezed"));
+      QVERIFY2(window->velocityBand()->height() >= 250, qPrintable(at + "band squeezed"));
+      QTreeWidget* tree = window->browser()->tree();
+      QVERIFY2(tree->columnWidth(0) >= 120, qPrintable(at + QString::number(tree->columnWidth(0))));
+      QTreeWidgetItem* item = findItem(tree, QString("%1 \u2192 %2").arg(origin, target),
+                                       SessionBrowser::TransitionItem);
+      QVERIFY(item);
+      const int nameWidth =
+          tree->fontMetrics().horizontalAdvance(item->text(0)) + tree->indentation() * 2;
+      QVERIFY2(nameWidth <= tree->columnWidth(0), qPrintable(at + "transition name cut"));
+    }
+  }
+  // Below the minimum the panels scroll: their contents keep their minimum size.
+  window->resize(800, 560);
+  QApplication::processEvents();
+  QVERIFY(window->stepBars()->width() >= 460);
+  QVERIFY(window->stepBars()->height() >= 250);
+}
+
+void StudioTest::mirrorsMenuAndOptionDriveBothCharts() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  window->controller()->selectTransition("walk", "run");
+  QApplication::processEvents();
+  const views::StepBarsView& bars = window->stepBars()->view();
+  const size_t captures = bars.rows().size();
+  QVERIFY(captures > 0);
+  QCOMPARE(window->mirrorMode(), views::MirrorMode::Merge);  // the default: folded in
+  QMenu* menu = window->findChild<QMenu*>("mirrorsMenu");
+  QVERIFY(menu);
+  QAction* shown = nullptr;
+  for (QAction* a : menu->actions())
+    if (a->data().toInt() == static_cast<int>(views::MirrorMode::Show)) shown = a;
+  QVERIFY(shown);
+  shown->trigger();
+  QCOMPARE(window->mirrorMode(), views::MirrorMode::Show);
+  QCOMPARE(window->velocityBand()->view().options().mirrors, views::MirrorMode::Show);
+  QCOMPARE(bars.rows().size(), 2 * captures);  // every walk>run take has its mirror
+  bool mirrorLabel = false;
+  for (const auto& row : bars.rows())
+    mirrorLabel |= row.label.find("(mirror)") != std::string::npos;
+  QVERIFY(mirrorLabel);
+
+  StudioArgs args;
+  args.mirrors = "hide";
+  window->applyStartupArgs(args);
+  QCOMPARE(window->mirrorMode(), views::MirrorMode::Hide);
+  QVERIFY(shown->isChecked() == false);
+  QCOMPARE(bars.rows().size(), captures);
+  for (const auto& row : bars.rows()) QCOMPARE(row.members.size(), size_t{1});
+}
+
+void StudioTest::helpMenuListsShortcutsAndFindsTheGuide() {
+  auto window = std::make_unique<MainWindow>(false);
+  const QString guide = MainWindow::userGuidePath();
+  QVERIFY2(!guide.isEmpty() && QFileInfo(guide).fileName() == "user-guide.md", qPrintable(guide));
+  const QString html = window->shortcutsHtml();
+  // Every menu action with a shortcut is listed, under its menu.
+  int withShortcut = 0;
+  for (QAction* top : window->menuBar()->actions()) {
+    if (!top->menu()) continue;
+    for (QAction* a : top->menu()->actions()) {
+      if (a->shortcut().isEmpty()) continue;
+      ++withShortcut;
+      QVERIFY2(html.contains(a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped()),
+               qPrintable(a->text()));
+    }
+  }
+  QVERIFY(withShortcut >= 10);
+  QVERIFY(html.contains("Playback &gt; Play / Pause"));
+  QVERIFY(html.contains("Space"));
+  QStringList helpItems;
+  for (QAction* top : window->menuBar()->actions())
+    if (top->text() == "&Help")
+      for (QAction* a : top->menu()->actions()) helpItems << a->text();
+  QVERIFY(helpItems.contains("&User Guide"));
+  QVERIFY(helpItems.contains("&Keyboard Shortcuts"));
+  QVERIFY(helpItems.contains("&About"));
+}
+
+void StudioTest::stepBarRowsAreShortAndGroupedByParticipant() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  window->controller()->selectTransition("stand", "walk");
+  QApplication::processEvents();
+  const views::StepBarsView& bars = window->stepBars()->view();
+  const TransitionGraph& graph = bars.graph();
+  QString previousParticipant;
+  QStringList seen;
+  for (const auto& row : bars.rows()) {
+    const TakeAlignment& take = graph.takes[static_cast<size_t>(row.take)];
+    const QString label = QString::fromStdString(row.label);
+    // Participant and take name, no folders, no extension.
+    QVERIFY2(!label.contains('/') && !label.endsWith(".bvh") && !label.endsWith(".amc"),
+             qPrintable(label));
+    const QString participant =
+        QString::fromStdString(take.participant).section('(', 0, 0).trimmed();
+    QVERIFY2(label.startsWith(participant + QString::fromUtf8(" \xc2\xb7 ")), qPrintable(label));
+    // Grouped: a participant's rows are contiguous.
+    if (participant != previousParticipant) {
+      QVERIFY2(!seen.contains(participant), qPrintable(participant + " split"));
+      seen << participant;
+      previousParticipant = participant;
+    }
+  }
+  QVERIFY(seen.size() >= 3);  // ACCAD, Bandai and CMU participants
 }
 
 int main(int argc, char** argv) {

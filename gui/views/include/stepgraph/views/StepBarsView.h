@@ -69,14 +69,18 @@ class StepBarsView : public ChartView {
   bool setHighlightedTake(const std::string& take);
   int highlightedTake() const { return highlighted_; }
 
-  /// The rows drawn, top to bottom: the take each row draws (index into graph().takes) and the
-  /// takes folded into it (itself and, merged, its mirrored copy).
+  /// The rows drawn, top to bottom, grouped by participant and in name order within a group:
+  /// the take each row draws (index into graph().takes), the takes folded into it (itself and,
+  /// merged, its mirrored copy) and its label (participant and take name).
   struct Row {
     int take = -1;
     std::vector<int> members;
     std::string label;
   };
   const std::vector<Row>& rows() const;
+  /// The take (index into graph().takes) whose row is at a scene position, label column
+  /// included (last render's layout): what a row label's tooltip names.
+  std::optional<int> takeAtScene(float xPx, float yPx) const;
   /// The row that shows a take (merged: its capture's row), or -1 (a hidden mirror).
   int rowOfTake(int takeIndex) const;
 
