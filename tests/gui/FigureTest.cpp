@@ -195,6 +195,35 @@ TEST(FigureLayout, NoTextOverlapsOrLeavesThePageAtAnyPresetWidthOrScale) {
   EXPECT_EQ(checked, 6 * 9 * 3);
 }
 
+// Names are not always UTF-8 (a Latin-1 file name) and a long one is shortened, maybe in the
+// middle of a character. Either once put cairo's measuring context into an error state in which
+// every later text measured 0 pt wide, so this chart and every chart after it stacked its text.
+TEST(FigureLayout, NamesThatAreNotUtf8DoNotBreakTheLayout) {
+  TransitionGraph graph = test::sampleWalkRunGraph();
+  ASSERT_GE(graph.takes.size(), 2u);
+  graph.takes[0].take.id = "latin1/caf\xe9_walk_run.bvh";  // é in Latin-1: not UTF-8
+  graph.takes[0].participant = "r\xe9mi";
+  graph.takes[1].take.id =
+      "utf8/\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9"
+      "\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9_walk.bvh";
+  StepBarsView bars;
+  bars.setGraph(graph);
+  const FigureReport& report = bars.layOut(7.0 * 72, 5.0 * 72, 300.0 / 72.0);  // every row named
+  EXPECT_EQ(layoutProblems(report, 7.0), "");
+  bool replacementShown = false;
+  for (const FigureBox& t : report.texts) {
+    EXPECT_GT(t.widthPt, 0.0) << t.role << " '" << t.text << "'";
+    replacementShown |= t.text.find("\xef\xbf\xbd") != std::string::npos;  // U+FFFD
+  }
+  EXPECT_TRUE(replacementShown);
+  // And the next figure, measured after those names, still lays out.
+  VelocityBandView band;
+  band.setGraph(test::sampleWalkRunGraph());
+  const FigureReport& next = band.layOut(3.5 * 72, 2.6 * 72, 300.0 / 72.0);
+  EXPECT_EQ(layoutProblems(next, 7.0), "");
+  for (const FigureBox& t : next.texts) EXPECT_GT(t.widthPt, 0.0) << t.text;
+}
+
 TEST(FigureLayout, ThePngExportAtEveryScaleHasTheComposedLayout) {
   STEPGRAPH_REQUIRE_DISPLAY();
   const fs::path dir = test::tempDir();
