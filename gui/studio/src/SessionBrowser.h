@@ -44,7 +44,11 @@ class SessionBrowser : public QWidget {
   void excludeRequested(const QString& take);
   void includeRequested(const QString& take);
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
+  void fitColumns();
   void onSelectionChanged();
   void applyFilter(const QString& text);
   QTreeWidgetItem* addTake(QTreeWidgetItem* parent, const TakeRow& row, const TransitionRow* t);

@@ -197,6 +197,14 @@ void AnnotationsStudioTest::dragMovesAContactEnd() {
   }
   QVERIFY2(marked, "the edited steps of 127_04 reach the step bars");
   QVERIFY(w->stepBars()->view().anyEdited());
+  // ... and draws them: the panel's figure, composed again, has the edited-step tabs on 127_04.
+  const auto markedInFigure = [&w] {
+    const auto& elements = w->stepBars()->view().lastReport().elements;
+    return std::any_of(elements.begin(), elements.end(), [](const views::FigureBox& e) {
+      return e.role == "edited-step" && e.text == kRun.name();
+    });
+  };
+  QTRY_VERIFY_WITH_TIMEOUT(markedInFigure(), 10000);
   // The take stays in the 3D view, at the frame it showed; its track shows the edit.
   QCOMPARE(w->controller()->selectedTake().value(), kRun);
   QVERIFY(track->content()->editedRight.size() == 1);
