@@ -6,6 +6,7 @@
 #include <set>
 #include <vector>
 
+#include "JsonDocument.h"
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AtomicFile.h"
 
@@ -156,6 +157,8 @@ AnalysisOptions analysisConfigFromJson(std::string_view text, const std::string&
     int line = 1;
     for (size_t i = 0; i < at; ++i) line += text[i] == '\n';
     throw ParseError(file, line, std::string("not valid JSON (") + e.what() + ")");
+  } catch (const ordered_json::exception& e) {
+    detail::throwJsonValueError(text, file, e.what());
   }
   if (!doc.is_object()) throw ParseError(file, 0, "expected a JSON object at the top level");
   for (const auto& top : doc.items()) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "JsonDocument.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/Manifest.h"
 #include "stepgraph/io/Sha256.h"
@@ -209,6 +210,8 @@ AnnotationsRead annotationsFromJson(std::string_view text, const std::string& di
     int line = 1;
     for (size_t i = 0; i < at; ++i) line += text[i] == '\n';
     throw ParseError(displayName, line, std::string("not valid JSON (") + e.what() + ")");
+  } catch (const ordered_json::exception& e) {
+    detail::throwJsonValueError(text, displayName, e.what());
   }
   Reader r(out);
   if (!doc.is_object()) {

@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 
+#include "JsonDocument.h"
 #include "stepgraph/io/AtomicFile.h"
 
 namespace stepgraph::io {
@@ -383,6 +384,8 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
     const size_t colon = what.find("parse error");
     if (colon != std::string::npos) what = what.substr(colon);
     throw ParseError(displayName, line, "not valid JSON (" + what + ")");
+  } catch (const json::exception& e) {
+    detail::throwJsonValueError(text, displayName, e.what());
   }
   const Reader r(displayName);
   if (!doc.is_object())

@@ -226,6 +226,23 @@ TEST_F(AnnotateCli, WrongAnnotationsExitOneWithTheJsonPathAndWriteNothing) {
   EXPECT_NE(c.err.find(R"(takes["cmu_asfamc/16/16_99.amc"]: unknown take)"), std::string::npos)
       << c.err;
   EXPECT_NE(c.err.find("matches nothing"), std::string::npos) << c.err;
+  // JSON the parser rejects with another exception than a syntax error (a number no double
+  // holds): exit 1 naming the file and line, for analyze and check alike, never a crash.
+  const fs::path huge = writeAnnotations(dir_,
+                                         std::string(R"({")") + kWalk +
+                                             R"(": {"contacts": [{"foot": "left", "on_frame": )" +
+                                             "1e99999, \"off_frame\": 3}]}}",
+                                         "huge.json");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"analyze", manifest(), "--annotations", huge.string(), "--out",
+                                 (dir_ / "out").string()},
+        std::vector<std::string>{"annotate", "check", huge.string(), manifest()}}) {
+    const CliResult h = runCli(args);
+    EXPECT_EQ(h.exitCode, 1) << args[0] << ": " << h.err;
+    EXPECT_NE(h.err.find(huge.string() + ":"), std::string::npos) << h.err;
+    EXPECT_NE(h.err.find("expected a number a double can hold"), std::string::npos) << h.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "lookup.json"));
 }
 
 TEST_F(AnnotateCli, EveryContactInspectPrintsIsOneTheAnalysisFinds) {

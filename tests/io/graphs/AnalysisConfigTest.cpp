@@ -89,6 +89,9 @@ TEST(AnalysisConfig, ErrorsNameTheKeyAndWhatWasExpected) {
   expectError(R"({"schema": "stepgraph.config/9"})", "schema: expected \"stepgraph.config/1\"");
   expectError("{\n  \"contact\": {\n    \"on_speed_mps\": 0.5,,\n  }\n}", "not valid JSON", 3);
   expectError("[]", "expected a JSON object");
+  // A number no double holds: nlohmann's out_of_range, a ParseError here too (never a crash).
+  expectError("{\n  \"contact\": {\"on_speed_mps\": 1e99999}\n}",
+              "expected a number a double can hold", 2);
 }
 
 TEST(AnalysisConfig, BundledDefaultFileParses) {

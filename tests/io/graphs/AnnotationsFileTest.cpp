@@ -138,6 +138,26 @@ TEST(AnnotationsFile, NotJsonIsAParseErrorWithTheLine) {
   }
 }
 
+TEST(AnnotationsFile, ANumberNoDoubleHoldsIsAParseErrorWithItsLine) {
+  // nlohmann throws out_of_range (not parse_error) for it: once uncaught, it ended
+  // `stepgraph analyze` with std::terminate (found by fuzz_annotations).
+  for (const char* number : {"1e99999", "-4444E4444"}) {
+    try {
+      parse(std::string("{\n  \"schema\": \"stepgraph.annotations/1\",\n  \"takes\": {\"x.amc\": "
+                        "{\"contacts\": [\n    {\"foot\": \"left\", \"on_frame\": ") +
+            number + ", \"off_frame\": 3}]}}\n}");
+      ADD_FAILURE() << "accepted " << number;
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.file(), "a.json");
+      EXPECT_EQ(e.line(), 4) << e.what();
+      EXPECT_NE(e.message().find("not valid JSON"), std::string::npos) << e.what();
+      EXPECT_NE(e.message().find(std::string(number).substr(1)), std::string::npos) << e.what();
+      EXPECT_NE(e.message().find("expected a number a double can hold"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(AnnotationsFile, ContactEditsAreCheckedFieldByField) {
   struct Case {
     const char* contact;

@@ -206,6 +206,22 @@ TEST(LookupTableJson, SyntaxErrorsNameTheLine) {
   EXPECT_THROW(lookupTableFromJson(full.substr(0, full.size() / 2), "half.json"), ParseError);
   EXPECT_THROW(lookupTableFromJson("", "empty.json"), ParseError);
   EXPECT_THROW(lookupTableFromJson("[1, 2]", "array.json"), ParseError);
+  // A number no double holds (nlohmann's out_of_range, not a parse_error): a ParseError with
+  // its line, not a crash.
+  std::string huge = lookupTableToJson(sampleTable());
+  const size_t bounds = huge.find("\"bounds\"");
+  int hugeLine = 1;
+  for (size_t i = 0; i < bounds; ++i) hugeLine += huge[i] == '\n';
+  huge.insert(bounds, "\"too_big\": 1e99999, ");
+  try {
+    lookupTableFromJson(huge, "huge.json");
+    ADD_FAILURE() << "accepted 1e99999";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.file(), "huge.json");
+    EXPECT_EQ(e.line(), hugeLine) << e.what();
+    EXPECT_NE(e.message().find("expected a number a double can hold"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(LookupTableJson, ReadingAMissingFileIsAParseError) {
