@@ -1,4 +1,4 @@
-# libFuzzer targets for the motion readers (configure with clang-14 and
+# libFuzzer targets for the readers of untrusted files (configure with clang-14 and
 # -DSTEPGRAPH_BUILD_FUZZ=ON; tests/fuzz/run-fuzzers.sh does it all in a separate build dir).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "STEPGRAPH_BUILD_FUZZ needs clang (libFuzzer), e.g. "

@@ -27,13 +27,13 @@ command -v ninja >/dev/null && generator=(-G Ninja)
 cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DSTEPGRAPH_BUILD_FUZZ=ON \
   -DSTEPGRAPH_BUILD_GUI=OFF -DSTEPGRAPH_BUILD_TESTS=OFF -DSTEPGRAPH_BUILD_BENCH=OFF >/dev/null
-cmake --build "$build" -j "$jobs" --target fuzz_bvh fuzz_asfamc
+cmake --build "$build" -j "$jobs" --target fuzz_bvh fuzz_asfamc fuzz_annotations
 
 # Seeds: small files whole; real takes cut to their header and a few frames (libFuzzer works
 # best on inputs of a few KiB) with the Frames: count fixed up, plus the cut-off originals.
 rm -rf "$work/seeds-bvh" "$work/seeds-asfamc"
 mkdir -p "$work/seeds-bvh" "$work/seeds-asfamc" "$work/corpus-bvh" "$work/corpus-asfamc" \
-  "$work/artifacts"
+  "$work/artifacts" "$work/corpus-annotations"
 n=0
 while IFS= read -r -d '' f; do
   n=$((n + 1))
@@ -72,6 +72,7 @@ run() {
 }
 run fuzz_bvh "$work/seeds-bvh" "$work/corpus-bvh"
 run fuzz_asfamc "$work/seeds-asfamc" "$work/corpus-asfamc"
+run fuzz_annotations "$root/tests/data/annotations" "$work/corpus-annotations"
 if [ "$status" -eq 0 ]; then
   echo "run-fuzzers: no crash, leak, timeout or out-of-memory in ${seconds}s per fuzzer"
 fi
