@@ -1,6 +1,6 @@
 # The one way tests are registered (after F3D's per-kind CMake helpers):
 #
-#   stepgraph_add_test(NAME <name> KIND gtest|qtest|render
+#   stepgraph_add_test(NAME <name> KIND gtest|qtest|render|command
 #       [LABELS <label>...]          # CTest labels, for `ctest -L`
 #       [TIMEOUT <seconds>]          # per CTest entry (defaults: gtest none, qtest 240, render 120)
 #       [OPENS_WINDOW]               # maps windows on the X display: takes the window lock
@@ -13,7 +13,9 @@
 #       SCENE <scene> [SIZE WxH]     # a built-in scene of stepgraph_render_check (SIZE: 900x520)
 #       | COMMAND <program> <args>...  # any command; @OUTPUT@ stands for the candidate PNG
 #       [THRESHOLD <t>]              # image error allowed (ImageCompare.h), default 1
-#       [NEEDS_DATA])                # reads ../shared/mocap (see "Real data" below)
+#       [NEEDS_DATA]                 # reads ../shared/mocap (see "Real data" below)
+#       # command only (the entry is <name>):
+#       COMMAND <program> <args>...) # a script or program whose exit code is the verdict
 #
 # gtest: every test of the program is its own CTest entry (gtest_discover_tests, after the
 #   build). Its properties are set by a CTest include file that runs after discovery, so
@@ -29,6 +31,10 @@
 #   STEPGRAPH_ACCEPT_BASELINES=1 in the environment the candidate becomes the baseline. A failed
 #   comparison writes <name>.diff.png next to the candidate. COMMAND tests run through
 #   cmake/RunRenderTest.cmake. Labels "gui;render" are always added.
+# command: one CTest entry running COMMAND (generator expressions allowed), e.g. the hostile
+#   corpus (tests/hostile/run-hostile.sh). It passes on exit 0 and fails otherwise: no exit
+#   code or output makes it a skip. STEPGRAPH_DATA and STEPGRAPH_SOURCE_DIR are set as for
+#   render tests.
 #
 # The window lock: the X server of a test run (Xvfb, no window manager) gives the keyboard
 # focus to the window mapped last, so a window shown by a parallel test steals key events and
@@ -60,8 +66,11 @@ function(stepgraph_add_test)
     _stepgraph_register_qtest()
   elseif(ARG_KIND STREQUAL "render")
     _stepgraph_register_render_test()
+  elseif(ARG_KIND STREQUAL "command")
+    _stepgraph_register_command_test()
   else()
-    message(FATAL_ERROR "stepgraph_add_test(${ARG_NAME}): KIND must be gtest, qtest or render")
+    message(FATAL_ERROR
+            "stepgraph_add_test(${ARG_NAME}): KIND must be gtest, qtest, render or command")
   endif()
 endfunction()
 
@@ -206,6 +215,16 @@ macro(_stepgraph_register_render_test)
   set_tests_properties(render.${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" ${properties}
     SKIP_RETURN_CODE 77
     SKIP_REGULAR_EXPRESSION "STEPGRAPH_SKIP: "
+    ENVIRONMENT "STEPGRAPH_DATA=${STEPGRAPH_DATA_DIR};STEPGRAPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endmacro()
+
+macro(_stepgraph_register_command_test)
+  if(NOT ARG_COMMAND OR ARG_SOURCES OR ARG_SCENE)
+    message(FATAL_ERROR "stepgraph_add_test(${ARG_NAME} KIND command): give COMMAND only")
+  endif()
+  add_test(NAME ${ARG_NAME} COMMAND ${ARG_COMMAND})
+  _stepgraph_common_properties(properties)
+  set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" ${properties}
     ENVIRONMENT "STEPGRAPH_DATA=${STEPGRAPH_DATA_DIR};STEPGRAPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endmacro()
 

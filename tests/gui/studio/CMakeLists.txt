@@ -39,12 +39,11 @@ stepgraph_add_test(NAME studio-synthesis KIND render
 # Every studio screenshot in the docs is what its documented command draws today (the command
 # is read from the doc itself). Regenerate them with the same script and --update.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME docs.studio-screenshots-match-their-commands
+stepgraph_add_test(NAME docs.studio-screenshots-match-their-commands KIND command
+  OPENS_WINDOW NEEDS_DATA LABELS gui studio docs TIMEOUT 600
   COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/tests/docs/check-doc-screenshots.py
           --docs ${CMAKE_SOURCE_DIR}/docs/user-guide.md
           --studio $<TARGET_FILE:stepgraph-studio>
           --compare $<TARGET_FILE:stepgraph_render_check>
           --data ${STEPGRAPH_DATA_DIR} --source ${CMAKE_SOURCE_DIR}
           --scratch ${CMAKE_BINARY_DIR}/Testing/Temporary/docs-screenshots --threshold 2)
-set_tests_properties(docs.studio-screenshots-match-their-commands PROPERTIES
-  LABELS "gui;studio;docs" RESOURCE_LOCK ${STEPGRAPH_WINDOW_LOCK} TIMEOUT 600)
