@@ -2,6 +2,7 @@
 // produce exactly the "Annotations applied" section the page shows.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -48,6 +49,22 @@ TEST(AnnotationsDoc, TheExampleProducesTheReportSectionShown) {
   EXPECT_EQ(report.substr(begin, end - begin - 1), shown)
       << "docs/annotations.md's example report is out of date; the report now reads:\n"
       << report.substr(begin, end - begin);
+}
+
+TEST(AnnotationsDoc, TheShippedExampleFileIsThePagesExample) {
+  // docs/examples/annotations.json is what the user guide's studio screenshot loads (its
+  // documented command is re-run by docs.studio-screenshots-match-their-commands): the page's
+  // example, byte for byte, so the SHA-256 the page shows is the file's.
+  const auto read = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string page = read(test::sourceDir() / "docs" / "annotations.md");
+  const std::string example = blockAfter(page, "<!-- example annotations");
+  ASSERT_FALSE(example.empty());
+  EXPECT_EQ(read(test::sourceDir() / "docs" / "examples" / "annotations.json"), example);
 }
 
 }  // namespace
