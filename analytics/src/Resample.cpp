@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "stepgraph/analytics/Limits.h"
 
 namespace stepgraph {
 
@@ -33,7 +36,18 @@ Motion resample(const Motion& motion, double targetFrameTimeS) {
   if (!(targetFrameTimeS > 0.0)) throw std::invalid_argument("resample: frame time must be > 0");
   if (motion.frameCount() == 0) return motion;
   // Keep the whole duration: the last output frame lands on or just before the last input.
-  const int frames = static_cast<int>(std::floor(motion.durationS() / targetFrameTimeS + 1e-9)) + 1;
+  // Counted in double and checked against the limits before anything is allocated: a short
+  // file with a huge frame time (or a tiny target) would otherwise ask for gigabytes.
+  const double wanted = std::floor(motion.durationS() / targetFrameTimeS + 1e-9) + 1.0;
+  const std::string_view exceeded = exceededMotionLimit(wanted, motion.jointCount());
+  if (!exceeded.empty()) {
+    throw LimitError(std::string(exceeded), "resampling " + std::to_string(motion.frameCount()) +
+                                                " frames (" + std::to_string(motion.durationS()) +
+                                                " s) to " + std::to_string(targetFrameTimeS) +
+                                                " s per frame would make " +
+                                                motionSizeText(wanted, motion.jointCount()));
+  }
+  const int frames = static_cast<int>(wanted);
   Motion out(motion.skeleton(), targetFrameTimeS, frames);
   for (int f = 0; f < frames; ++f) sampleFrame(motion, f * targetFrameTimeS, out, f);
   out.source() = motion.source();
