@@ -365,12 +365,24 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
   return md.str();
 }
 
+std::vector<OutputFile> analysisOutputFiles(const std::filesystem::path& dir,
+                                            const AnalysisResult& result,
+                                            const ReportContext& context) {
+  std::vector<OutputFile> files;
+  files.push_back(
+      OutputFile::bytes("lookup.json", lookupTableToJson(result.table, dir / "lookup.json")));
+  files.push_back(OutputFile::bytes("steps.csv", stepsCsv(result)));
+  files.push_back(OutputFile::bytes("graphs.csv", graphsCsv(result.table)));
+  files.push_back(OutputFile::bytes("report.md", reportMarkdown(result, context)));
+  return files;
+}
+
 void writeAnalysisOutputs(const std::filesystem::path& dir, const AnalysisResult& result,
-                          const ReportContext& context) {
-  writeLookupTable(result.table, dir / "lookup.json");
-  writeFileAtomic(dir / "steps.csv", stepsCsv(result));
-  writeFileAtomic(dir / "graphs.csv", graphsCsv(result.table));
-  writeFileAtomic(dir / "report.md", reportMarkdown(result, context));
+                          const ReportContext& context, const std::vector<OutputFile>& extra,
+                          const std::vector<std::filesystem::path>& inputs) {
+  std::vector<OutputFile> files = analysisOutputFiles(dir, result, context);
+  files.insert(files.end(), extra.begin(), extra.end());
+  writeFileSet(dir, files, inputs);
 }
 
 }  // namespace stepgraph::io

@@ -493,10 +493,10 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
   return t;
 }
 
-void writeLookupTable(const LookupTable& table, const fs::path& path) {
+std::string lookupTableToJson(const LookupTable& table, const fs::path& tablePath) {
   // Take paths relative to the table's folder, so a results folder moved together with its
   // data still resolves (resolveTakePath).
-  const fs::path dir = fs::absolute(path).parent_path().lexically_normal();
+  const fs::path dir = fs::absolute(tablePath).parent_path().lexically_normal();
   LookupTable out = table;
   for (TakeSource& t : out.provenance.takes) {
     const fs::path p(t.path);
@@ -504,7 +504,11 @@ void writeLookupTable(const LookupTable& table, const fs::path& path) {
     const fs::path rel = p.lexically_normal().lexically_relative(dir);
     if (!rel.empty()) t.path = rel.generic_string();
   }
-  writeFileAtomic(path, lookupTableToJson(out));
+  return lookupTableToJson(out);
+}
+
+void writeLookupTable(const LookupTable& table, const fs::path& path) {
+  writeFileAtomic(path, lookupTableToJson(table, path));
 }
 
 fs::path lookupTableFile(const fs::path& path) {
@@ -519,7 +523,10 @@ fs::path lookupTableFile(const fs::path& path) {
 }
 
 LookupTable readLookupTable(const fs::path& path) {
-  return lookupTableFromJson(readFileText(path), path.string());
+  const std::string text = readFileText(path);
+  // In an `analyze` output folder, the table must be the one its set was written with.
+  checkOutputSetMember(path, text);
+  return lookupTableFromJson(text, path.string());
 }
 
 }  // namespace stepgraph::io

@@ -4,13 +4,14 @@
 //   steps.csv   take,participant,origin,target,step,aligned_step,kept,foot,start_frame,
 //               end_frame,start_s,end_s,speed_mps,class
 //   graphs.csv  origin,target,aligned_step,mean_mps,min_mps,max_mps,std_mps,count,derived
-// Every file is written atomically.
+// The files are written as one set (writeFileSet in AtomicFile.h).
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/Manifest.h"
 
 namespace stepgraph::io {
@@ -49,8 +50,19 @@ struct ReportContext {
 /// disagreements, and per transition its graph in a small table.
 std::string reportMarkdown(const AnalysisResult& result, const ReportContext& context);
 
-/// Writes DIR/lookup.json, DIR/steps.csv, DIR/graphs.csv and DIR/report.md (each atomically).
+/// The output set of `stepgraph analyze` for folder `dir`: lookup.json (take paths relative
+/// to `dir`), steps.csv, graphs.csv and report.md, in that order.
+std::vector<OutputFile> analysisOutputFiles(const std::filesystem::path& dir,
+                                            const AnalysisResult& result,
+                                            const ReportContext& context);
+
+/// Writes analysisOutputFiles() and the `extra` files (e.g. the binary clip database) into
+/// `dir` as one unit (writeFileSet: all staged before any is renamed, a manifest
+/// DIR/outputs.json last): a failure leaves the previous set complete and unchanged. No file of
+/// the set may replace one of `inputs` (the manifest, the config, the takes). Throws
+/// OutputError naming the file that failed or the input it would have replaced.
 void writeAnalysisOutputs(const std::filesystem::path& dir, const AnalysisResult& result,
-                          const ReportContext& context);
+                          const ReportContext& context, const std::vector<OutputFile>& extra = {},
+                          const std::vector<std::filesystem::path>& inputs = {});
 
 }  // namespace stepgraph::io

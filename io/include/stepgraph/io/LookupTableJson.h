@@ -21,9 +21,13 @@ std::string lookupTableToJson(const LookupTable& table);
 /// Parses and validates; `displayName` names the source in errors.
 LookupTable lookupTableFromJson(std::string_view text, const std::string& displayName);
 
+/// The text writeLookupTable writes to `tablePath`: take paths rewritten relative to its folder
+/// when possible.
+std::string lookupTableToJson(const LookupTable& table, const std::filesystem::path& tablePath);
 /// Writes atomically. Take paths are rewritten relative to the table's folder when possible.
 void writeLookupTable(const LookupTable& table, const std::filesystem::path& path);
-/// Reads and validates; take paths are left as stored (see resolveTakePath in Dataset.h).
+/// Reads and validates; take paths are left as stored (see resolveTakePath in Dataset.h). In an
+/// `analyze` output folder the table must match the set's manifest (checkOutputSetMember).
 LookupTable readLookupTable(const std::filesystem::path& path);
 /// The table file a user means: `path` itself, or path/lookup.json when it is a folder (the
 /// output folder of `stepgraph analyze`). Throws std::runtime_error naming the folder when it
