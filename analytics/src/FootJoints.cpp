@@ -65,12 +65,21 @@ int findByPatterns(const Skeleton& skeleton, const std::array<std::string_view, 
   return -1;
 }
 
+// The first kMaxListed joint names (a message must stay readable for a 10,000-joint skeleton;
+// real ones have about 30).
 std::string jointList(const Skeleton& skeleton) {
+  constexpr int kMaxListed = 60;
   std::string out;
+  int listed = 0, more = 0;
   for (const Joint& j : skeleton.joints()) {
     if (j.isEndSite) continue;
-    out += (out.empty() ? "" : ", ") + j.name;
+    if (listed++ < kMaxListed) {
+      out += (out.empty() ? "" : ", ") + j.name;
+    } else {
+      ++more;
+    }
   }
+  if (more > 0) out += ", ... (" + std::to_string(more) + " more)";
   return out;
 }
 

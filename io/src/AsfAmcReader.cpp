@@ -27,6 +27,7 @@
 #include "LoadCommon.h"
 #include "TextScan.h"
 #include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/Rotation.h"
 #include "stepgraph/analytics/Units.h"
 #include "stepgraph/io/AtomicFile.h"
@@ -154,6 +155,7 @@ class AsfParser {
   LineReader lines_;
   const std::string& file_;
   Asf asf_;
+  std::unordered_map<std::string, int> boneLines_;  // bone name -> its 'begin' line
 };
 
 double AsfParser::number(std::string_view token, const std::string& what) const {
@@ -166,6 +168,10 @@ double AsfParser::number(std::string_view token, const std::string& what) const 
   if (!std::isfinite(value)) {
     fail(lines_.number(), "expected " + what + ", found '" + std::string(token) +
                               "' (NaN and infinity are not allowed)");
+  }
+  if (std::abs(value) > limits().valueMagnitude) {
+    fail(lines_.number(), "expected " + what + ", found '" + std::string(token) +
+                              "', beyond any plausible skeleton " + limitHint("value_magnitude"));
   }
   return value;
 }
@@ -338,12 +344,14 @@ void AsfParser::parseBones() {
     if (detail::lowercase(bone.name) == "root") {
       fail(bone.line, "bone named 'root': the name is reserved for the :root section");
     }
-    for (const AsfBone& other : asf_.bones) {
-      if (other.name == bone.name) {
-        fail(bone.line, "bone '" + bone.name + "' defined twice (first at line " +
-                            std::to_string(other.line) + ")");
-      }
+    // A hash map keeps this linear: a hostile file may hold thousands of bones.
+    if (const auto it = boneLines_.find(bone.name); it != boneLines_.end()) {
+      fail(bone.line, "bone '" + bone.name + "' defined twice (first at line " +
+                          std::to_string(it->second) + ")");
     }
+    // Every bone is a joint, and a leaf bone one more (its end site), besides the root.
+    detail::checkSkeletonSize(file_, bone.line, static_cast<long long>(asf_.bones.size()) + 2, 0);
+    boneLines_.emplace(bone.name, bone.line);
     asf_.bones.push_back(std::move(bone));
   }
 }
@@ -475,7 +483,7 @@ std::vector<Channel> channelsOf(const std::vector<Dof>& dofs) {
   return channels;
 }
 
-AsfModel buildModel(const Asf& asf) {
+AsfModel buildModel(const Asf& asf, const std::string& file) {
   AsfModel model;
   model.angleToRad = asf.degrees ? kDegToRad : 1.0;
   Joint root;
@@ -494,15 +502,18 @@ AsfModel buildModel(const Asf& asf) {
   struct Item {
     int bone;
     int parentJoint;
+    long long depth;  // the root is 0
   };
   std::vector<Item> stack;
   for (auto it = asf.rootChildren.rbegin(); it != asf.rootChildren.rend(); ++it)
-    stack.push_back({*it, 0});
+    stack.push_back({*it, 0, 1});
   std::vector<int> jointOfBone(asf.bones.size(), -1);
   while (!stack.empty()) {
     const Item item = stack.back();
     stack.pop_back();
     const AsfBone& bone = asf.bones[static_cast<size_t>(item.bone)];
+    // End sites sit one level below their bone.
+    detail::checkSkeletonSize(file, bone.line, model.skeleton.jointCount() + 2, item.depth + 1);
     Joint joint;
     joint.name = bone.name;
     joint.parent = item.parentJoint;
@@ -534,7 +545,7 @@ AsfModel buildModel(const Asf& asf) {
       model.skeleton.addJoint(site);
     }
     for (auto it = bone.children.rbegin(); it != bone.children.rend(); ++it)
-      stack.push_back({*it, j});
+      stack.push_back({*it, j, item.depth + 1});
   }
   for (size_t b = 0; b < asf.bones.size(); ++b) {
     if (jointOfBone[b] >= 0) continue;
@@ -611,6 +622,7 @@ struct AmcData {
 AmcData parseAmc(std::string_view text, const std::string& file, const AsfModel& model,
                  const Asf& asf, double& angleToRad, size_t inputBytes) {
   AmcData data;
+  const double maxMagnitude = limits().valueMagnitude;
   const int n = model.valueCount;
   const char* p = text.data();
   const char* const end = p + text.size();
@@ -756,10 +768,12 @@ AmcData parseAmc(std::string_view text, const std::string& file, const AsfModel&
         fail(line, "expected a number for value " + std::to_string(count + 1) + " of bone '" +
                        std::string(name) + "', found " + detail::tokenAt(s, eol));
       }
-      if (!std::isfinite(value)) {
+      // One comparison rejects NaN, infinity and values beyond any plausible motion.
+      if (!(std::abs(value) <= maxMagnitude)) {
         fail(line, "expected a finite number for value " + std::to_string(count + 1) +
                        " of bone '" + std::string(name) + "', found " + detail::tokenAt(s, eol) +
-                       " (NaN and infinity are not allowed)");
+                       (std::isfinite(value) ? " " + limitHint("value_magnitude")
+                                             : std::string(" (NaN and infinity are not allowed)")));
       }
       v[count++] = value;
       s = after;
@@ -822,8 +836,18 @@ Motion readAsfAmcText(std::string_view asfText, std::string_view amcText,
                       const std::string& displayName, const LoadOptions& options,
                       const std::string& asfName) {
   const std::string skeletonName = asfName.empty() ? defaultAsfName(displayName) : asfName;
-  const Asf asf = AsfParser(asfText, skeletonName).parse();
-  const AsfModel model = buildModel(asf);
+  detail::checkLoadOptions(options, displayName);
+  detail::checkLineLengths(amcText, displayName);
+  Asf asf;
+  AsfModel model;
+  try {
+    detail::checkLineLengths(asfText, skeletonName);
+    asf = AsfParser(asfText, skeletonName).parse();
+    model = buildModel(asf, skeletonName);
+  } catch (const ParseError& e) {
+    // The skeleton's file and line, and the motion it was read for (the file the user gave).
+    throw ParseError(e.file(), e.line(), e.message() + " (the skeleton of " + displayName + ")");
+  }
   double angleToRad = model.angleToRad;
   AmcData data =
       parseAmc(amcText, displayName, model, asf, angleToRad, asfText.size() + amcText.size());
@@ -846,8 +870,10 @@ Motion readAsfAmcText(std::string_view asfText, std::string_view amcText,
 
 Motion readAsfText(std::string_view asfText, const std::string& displayName,
                    const LoadOptions& options) {
+  detail::checkLoadOptions(options, displayName);
+  detail::checkLineLengths(asfText, displayName);
   const Asf asf = AsfParser(asfText, displayName).parse();
-  const AsfModel model = buildModel(asf);
+  const AsfModel model = buildModel(asf, displayName);
   std::vector<std::string> warnings = model.warnings;
   std::vector<double> rest(static_cast<size_t>(std::max(1, model.valueCount)), 0.0);
   // The root's translation dofs at zero would move it to the origin; keep :root position.

@@ -16,6 +16,7 @@
 #include "LoadCommon.h"
 #include "TextScan.h"
 #include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/Rotation.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/MotionIO.h"
@@ -68,6 +69,7 @@ class BvhParser {
 
  private:
   double readNumber(const char* what);
+  double readValue(const char* what);
   void parseJointBody(int jointIndex, int openLine);
   std::string jointName(std::string_view keyword, bool& braceOnLine);
 
@@ -89,6 +91,19 @@ double BvhParser::readNumber(const char* what) {
                           " (NaN and infinity are not allowed)");
   }
   tok_.reset(after, tok_.line());
+  return value;
+}
+
+// A number of the model (an OFFSET value): also within limits().valueMagnitude, beyond which
+// positions and speeds computed from it stop being finite.
+double BvhParser::readValue(const char* what) {
+  const int line = tok_.line();
+  const char* p = tok_.position();
+  const double value = readNumber(what);
+  if (std::abs(value) > limits().valueMagnitude) {
+    fail(line, std::string("expected ") + what + ", found " + tokenAt(p, tok_.end()) +
+                   ", beyond any plausible motion " + limitHint("value_magnitude"));
+  }
   return value;
 }
 
@@ -164,6 +179,12 @@ Header BvhParser::parseHeader() {
   } else {
     fail(tok_.line(),
          "expected 'Frames: <count>' after MOTION, found '" + std::string(token) + "'");
+  }
+  if (frames > static_cast<double>(limits().frames)) {
+    const std::string count = frames < 1e15 ? std::to_string(static_cast<long long>(frames))
+                                            : detail::formatNumber(frames);
+    fail(header.framesLine,
+         "'Frames: " + count + "' declares too many frames " + limitHint("frames"));
   }
   if (frames < 0 || frames != std::floor(frames) || frames > std::numeric_limits<int>::max() / 2) {
     fail(header.framesLine, "expected a whole, non-negative frame count after 'Frames:'");
@@ -256,7 +277,7 @@ void BvhParser::parseJointBody(int rootIndex, int rootOpenLine) {
       for (int axis = 0; axis < 3; ++axis) {
         static const char* const kWhat[3] = {"the OFFSET's x value", "the OFFSET's y value",
                                              "the OFFSET's z value"};
-        joint.restOffsetM[axis] = readNumber(kWhat[axis]);
+        joint.restOffsetM[axis] = readValue(kWhat[axis]);
       }
       top.hasOffset = true;
     } else if (token == "CHANNELS") {
@@ -300,6 +321,8 @@ void BvhParser::parseJointBody(int rootIndex, int rootOpenLine) {
                    (open.empty() ? std::string("end of file") : "'" + std::string(open) + "'"));
         }
       }
+      detail::checkSkeletonSize(file_, line, static_cast<long long>(joints_.size()) + 1,
+                                static_cast<long long>(stack.size()) + 1);
       joints_.push_back(std::move(child));
       stack.push_back({static_cast<int>(joints_.size()) - 1, line, false, false, 0});
     } else if (token == "End") {
@@ -329,6 +352,8 @@ void BvhParser::parseJointBody(int rootIndex, int rootOpenLine) {
       const std::string& parentName = joints_[static_cast<size_t>(parent)].name;
       ++top.endSites;
       site.name = parentName + "_End" + (top.endSites > 1 ? std::to_string(top.endSites) : "");
+      detail::checkSkeletonSize(file_, line, static_cast<long long>(joints_.size()) + 1,
+                                static_cast<long long>(stack.size()) + 1);
       joints_.push_back(std::move(site));
       stack.push_back({static_cast<int>(joints_.size()) - 1, line, false, false, 0});
     } else if (token == "}") {
@@ -450,6 +475,8 @@ class FrameConverter {
 
 Motion readBvhText(std::string_view text, const std::string& displayName,
                    const LoadOptions& options) {
+  detail::checkLoadOptions(options, displayName);
+  detail::checkLineLengths(text, displayName);
   BvhParser parser(text, displayName);
   Header header = parser.parseHeader();
   std::vector<std::string> warnings;
@@ -457,11 +484,16 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
 
   double frameTimeS = header.frameTimeS;
   if (options.frameTimeS > 0.0) {
-    frameTimeS = options.frameTimeS;
+    frameTimeS = options.frameTimeS;  // checked by checkLoadOptions
   } else if (!(header.frameTimeS > 0.0)) {
     parser.fail(header.frameTimeLine, "Frame Time must be a positive number of seconds, found " +
                                           std::to_string(header.frameTimeS) +
                                           " (override with --frame-time)");
+  } else {
+    // A frame time beyond the limits makes resampling ask for millions of frames (50000 s per
+    // frame: 1.2 GB from a 300-byte file), or is a typo.
+    detail::checkFrameTime(displayName, header.frameTimeLine, header.frameTimeS,
+                           "'Frame Time: " + detail::formatNumber(header.frameTimeS) + "'");
   }
 
   const int n = header.channelCount;
@@ -480,6 +512,7 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
   double scaleM = 1.0;
   const int jointCount = header.skeleton.jointCount();
 
+  const double maxMagnitude = limits().valueMagnitude;
   const char* p = header.data;
   int line = header.dataLine;
   int frame = 0;
@@ -514,10 +547,14 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
                               std::to_string(n) + " in frame line " + std::to_string(frame) +
                               ", found " + tokenAt(q, end));
       }
-      if (!std::isfinite(v[c])) {
+      // One comparison rejects NaN, infinity and values beyond any plausible motion.
+      if (!(std::abs(v[c]) <= maxMagnitude)) {
         parser.fail(line, "expected a finite number for value " + std::to_string(c + 1) + " of " +
                               std::to_string(n) + " in frame line " + std::to_string(frame) +
-                              ", found " + tokenAt(q, end) + " (NaN and infinity are not allowed)");
+                              ", found " + tokenAt(q, end) +
+                              (std::isfinite(v[c]) ? " " + limitHint("value_magnitude")
+                                                   : std::string(" (NaN and infinity are not "
+                                                                 "allowed)")));
       }
       q = after;
       while (q < end && isBlank(*q)) ++q;

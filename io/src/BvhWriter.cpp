@@ -23,6 +23,11 @@ class NumberWriter {
     // Values within rounding noise of zero are written as 0 (quaternionToEuler returns e.g.
     // 1e-15 for an unused DOF); -0 also becomes 0.
     if (std::abs(value) < 1e-12) value = 0.0;
+    writeExact(value);
+  }
+  /// Without the snap to zero: the frame time is never noise (1e-300 s written as 0 would
+  /// not read back).
+  void writeExact(double value) {
     char buffer[64];
     const auto result = std::to_chars(buffer, buffer + sizeof buffer, value,
                                       std::chars_format::general, precision_);
@@ -135,7 +140,12 @@ std::string bvhToString(const Motion& motion, const BvhWriteOptions& options) {
   };
   std::vector<Item> stack{{0, false}};
   int depth = 0;
-  auto indent = [&](int levels) { out.append(static_cast<size_t>(levels), '\t'); };
+  // Indentation is for people and stops growing at kMaxIndentLevels tabs: the reader ignores
+  // it, and a chain of 100,000 nested joints would otherwise need 5e9 tabs (2.5 GB of text).
+  constexpr int kMaxIndentLevels = 32;
+  auto indent = [&](int levels) {
+    out.append(static_cast<size_t>(std::min(levels, kMaxIndentLevels)), '\t');
+  };
   out += "HIERARCHY\n";
   while (!stack.empty()) {
     const Item item = stack.back();
@@ -185,7 +195,7 @@ std::string bvhToString(const Motion& motion, const BvhWriteOptions& options) {
   }
 
   out += "MOTION\nFrames: " + std::to_string(motion.frameCount()) + "\nFrame Time: ";
-  number.write(motion.frameTimeS());
+  number.writeExact(motion.frameTimeS());
   out += '\n';
   for (int f = 0; f < motion.frameCount(); ++f) {
     bool first = true;

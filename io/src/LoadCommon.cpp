@@ -2,23 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
 #include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/Units.h"
 
 namespace stepgraph::io::detail {
 
-namespace {
 std::string formatNumber(double value) {
   std::ostringstream out;
   out.precision(6);
   out << value;
   return out.str();
 }
-}  // namespace
 
 UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double preferredScaleM,
                       const std::string& preferredName) {
@@ -80,6 +81,14 @@ double poseHeight(const Motion& motion, int frame) {
 
 void checkMotionSize(const std::string& file, int line, long long frames, long long joints,
                      size_t inputBytes) {
+  const std::string_view exceeded =
+      exceededMotionLimit(static_cast<double>(frames), static_cast<double>(joints));
+  if (!exceeded.empty()) {
+    throw ParseError(file, line,
+                     "a motion of " +
+                         motionSizeText(static_cast<double>(frames), static_cast<double>(joints)) +
+                         " is too large " + limitHint(exceeded));
+  }
   constexpr double kBytesPerElement = sizeof(Eigen::Vector3d) + sizeof(Eigen::Quaterniond);
   const double needed =
       static_cast<double>(frames) * static_cast<double>(joints) * kBytesPerElement;
@@ -91,6 +100,81 @@ void checkMotionSize(const std::string& file, int line, long long frames, long l
                          " MiB for " + formatNumber(static_cast<double>(inputBytes) / 1024.0) +
                          " KiB of text: expected a motion whose size fits its file (are most "
                          "joints without channels?)");
+  }
+}
+
+void checkLineLengths(std::string_view text, const std::string& file) {
+  const std::uint64_t cap = limits().lineBytes;
+  if (text.size() <= cap) return;
+  const char* const begin = text.data();
+  const char* const end = begin + text.size();
+  const char* p = begin;
+  while (p < end) {
+    const void* hit = std::memchr(p, '\n', static_cast<size_t>(end - p));
+    const char* eol = hit ? static_cast<const char*>(hit) : end;
+    if (static_cast<std::uint64_t>(eol - p) > cap) {
+      // Bare '\r' also ends lines (old Mac files): only a segment without one is too long.
+      const char* start = p;
+      for (const char* q = p; q <= eol; ++q) {
+        if (q == eol || *q == '\r') {
+          if (static_cast<std::uint64_t>(q - start) > cap) {
+            int line = 1;
+            for (const char* k = begin; k < start; ++k) {
+              if (*k == '\n' || (*k == '\r' && (k + 1 == end || k[1] != '\n'))) ++line;
+            }
+            throw ParseError(
+                file, line,
+                "line of " + std::to_string(q - start) + " bytes " + limitHint("line_bytes"));
+          }
+          start = q + 1;
+        }
+      }
+    }
+    p = eol + 1;
+  }
+}
+
+void checkSkeletonSize(const std::string& file, int line, long long joints, long long depth) {
+  if (joints > limits().joints) {
+    throw ParseError(file, line,
+                     "skeleton of more than " + std::to_string(limits().joints) + " joints " +
+                         limitHint("joints"));
+  }
+  if (depth > limits().depth) {
+    throw ParseError(
+        file, line, "joint nested " + std::to_string(depth) + " levels deep " + limitHint("depth"));
+  }
+}
+
+void checkLoadOptions(const LoadOptions& options, const std::string& file) {
+  if (!(options.unitScaleM >= 0.0 && options.unitScaleM <= kMaxUnitScaleM)) {
+    throw ParseError(
+        file, 0,
+        "unit scale override " + formatNumber(options.unitScaleM) +
+            ": expected metres per file unit, a number > 0 and <= " + formatNumber(kMaxUnitScaleM));
+  }
+  if (!(std::isfinite(options.frameTimeS) && options.frameTimeS >= 0.0)) {
+    throw ParseError(file, 0,
+                     "frame time override " + formatNumber(options.frameTimeS) +
+                         ": expected seconds per frame, a finite number > 0");
+  }
+  if (options.frameTimeS > 0.0) {
+    checkFrameTime(file, 0, options.frameTimeS,
+                   "frame time override " + formatNumber(options.frameTimeS) + " s");
+  }
+}
+
+void checkFrameTime(const std::string& file, int line, double frameTimeS, const std::string& what) {
+  const Limits& l = limits();
+  if (!(frameTimeS >= l.minFrameTimeS)) {  // NaN included
+    throw ParseError(file, line,
+                     what + ": expected a frame time of at least " + formatNumber(l.minFrameTimeS) +
+                         " s " + limitHint("min_frame_time_s"));
+  }
+  if (frameTimeS > l.maxFrameTimeS) {
+    throw ParseError(file, line,
+                     what + ": expected a frame time of at most " + formatNumber(l.maxFrameTimeS) +
+                         " s " + limitHint("max_frame_time_s"));
   }
 }
 

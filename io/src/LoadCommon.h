@@ -2,6 +2,7 @@
 // Internal: what every motion reader does after parsing (units, anomalies, skipping).
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "stepgraph/analytics/Motion.h"
@@ -21,14 +22,33 @@ struct UnitChoice {
 UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double preferredScaleM = 0.0,
                       const std::string& preferredName = {});
 
+/// A number for messages: 6 significant digits ("50000", "1e-07").
+std::string formatNumber(double value);
+
 /// Up-axis extent of one frame's pose (in whatever units the motion is in).
 double poseHeight(const Motion& motion, int frame);
 
-/// Guards memory against hostile input: a motion of `frames` x `joints` may take at most
-/// 64 bytes of model per byte of input text (real files need well under 20) plus 64 MiB.
-/// Throws ParseError(file, line, ...) otherwise.
+/// Guards memory against hostile input: a motion of `frames` x `joints` must fit limits()
+/// (frames, joints, motion_bytes) and may take at most 64 bytes of model per byte of input
+/// text (real files need well under 20) plus 64 MiB. Throws ParseError(file, line, ...)
+/// otherwise, before anything is allocated.
 void checkMotionSize(const std::string& file, int line, long long frames, long long joints,
                      size_t inputBytes);
+
+/// Refuses a line longer than limits().lineBytes (line ends as in TextScan.h: \n, \r\n, \r),
+/// naming its number. Costs one memchr pass (real files are far below the limit).
+void checkLineLengths(std::string_view text, const std::string& file);
+
+/// Refuses a skeleton of more than limits().joints joints or deeper than limits().depth.
+void checkSkeletonSize(const std::string& file, int line, long long joints, long long depth);
+
+/// Refuses overrides no motion can have: a unit scale or a frame time that is not a finite
+/// number >= 0 (0 means "not overridden"; a frame time override must also fit the limits).
+void checkLoadOptions(const LoadOptions& options, const std::string& file);
+
+/// Refuses a frame time outside limits() [min_frame_time_s, max_frame_time_s]; `what` says
+/// where it came from ("'Frame Time: 50000'", "--frame-time 1e-7").
+void checkFrameTime(const std::string& file, int line, double frameTimeS, const std::string& what);
 
 /// The warnings the anomalies of `source` call for at its first file frame: the message of
 /// each one still in the loaded frames, and a --skip-frames suggestion while leading ones are.

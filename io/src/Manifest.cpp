@@ -8,7 +8,10 @@
 #include <map>
 #include <stdexcept>
 
+#include "LoadCommon.h"
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/ParseError.h"
+#include "stepgraph/io/SafeText.h"
 
 namespace stepgraph::io {
 
@@ -50,7 +53,7 @@ double parseDoubleCell(const std::string& cell, const std::string& column) {
   char* end = nullptr;
   const double v = std::strtod(cell.c_str(), &end);
   if (end == cell.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
-    throw std::invalid_argument("column " + column + ": '" + cell + "' is not a number");
+    throw std::invalid_argument("column " + column + ": " + quoteToken(cell) + " is not a number");
   }
   return v;
 }
@@ -60,7 +63,8 @@ int parseIntCell(const std::string& cell, const std::string& column) {
   char* end = nullptr;
   const long v = std::strtol(cell.c_str(), &end, 10);
   if (end == cell.c_str() || *end != '\0' || errno == ERANGE || v < 0 || v > 100000000) {
-    throw std::invalid_argument("column " + column + ": '" + cell + "' is not a whole number >= 0");
+    throw std::invalid_argument("column " + column + ": " + quoteToken(cell) +
+                                " is not a whole number >= 0");
   }
   return static_cast<int>(v);
 }
@@ -100,6 +104,7 @@ std::vector<std::string> parseActions(std::string_view cell) {
 }
 
 Manifest parseManifest(std::string_view text, const std::string& displayName) {
+  detail::checkLineLengths(text, displayName);
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   Manifest m;
   std::map<std::string, int> columns;
@@ -153,6 +158,16 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
                                     " tab-separated cells, the header has " +
                                     std::to_string(headerCount));
       }
+      // Text cells end up in lookup.json (JSON holds UTF-8 only) and name files the table must
+      // find again, so they are taken as written or not at all.
+      for (const char* column : {"file", "participant", "subject", "repetition"}) {
+        if (!isValidUtf8(cell(column))) {
+          throw std::invalid_argument("column " + std::string(column) + ": " +
+                                      quoteToken(cell(column)) +
+                                      " is not valid UTF-8 (expected UTF-8 text; re-save the "
+                                      "manifest as UTF-8, or rename the file)");
+        }
+      }
       ManifestRow row;
       row.line = lineNo;
       row.file = cell("file");
@@ -168,10 +183,12 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
       if (row.participant.empty()) row.participant = cell("subject");
       if (const std::string v = cell("frame_time_s"); !v.empty()) {
         const double ft = parseDoubleCell(v, "frame_time_s");
-        if (!(ft > 0.0 && ft < 10.0)) {
-          throw std::invalid_argument("column frame_time_s: " + v +
-                                      " is not a frame time (expected seconds > 0, e.g. "
-                                      "0.0083333 for 120 fps)");
+        if (!(ft >= limits().minFrameTimeS && ft <= limits().maxFrameTimeS)) {
+          throw std::invalid_argument(
+              "column frame_time_s: " + v +
+              " is not a frame time (expected seconds, e.g. 0.0083333 "
+              "for 120 fps) " +
+              limitHint(ft > 0.0 ? "max_frame_time_s" : "min_frame_time_s"));
         }
         row.frameTimeS = ft;
       }
@@ -179,8 +196,8 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
         row.skipFrames = parseIntCell(v, "skip_frames");
       if (const std::string v = cell("unit_scale_m"); !v.empty()) {
         const double s = parseDoubleCell(v, "unit_scale_m");
-        if (!(s > 0.0)) {
-          throw std::invalid_argument("column unit_scale_m: " + v +
+        if (!(s > 0.0 && s <= kMaxUnitScaleM)) {
+          throw std::invalid_argument("column unit_scale_m: " + quoteToken(v) +
                                       " (expected metres per file unit > 0, e.g. 0.01 for cm)");
         }
         row.unitScaleM = s;
@@ -213,7 +230,7 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
       seenIds.emplace(row.id, lineNo);
       m.rows.push_back(std::move(row));
     } catch (const std::invalid_argument& e) {
-      m.errors.push_back({displayName, e.what(), lineNo});
+      m.errors.push_back({displayName, printable(e.what()), lineNo});
     }
     if (nl == text.size()) break;
   }

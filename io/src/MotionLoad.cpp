@@ -54,6 +54,19 @@ std::filesystem::path findAsfForAmc(const std::filesystem::path& amc) {
   return best;
 }
 
+std::vector<std::filesystem::path> motionFiles(const std::filesystem::path& path,
+                                               const LoadOptions& options) {
+  std::vector<std::filesystem::path> files{path};
+  if (detail::lowercase(path.extension().string()) == ".amc") {
+    try {
+      files.push_back(options.skeletonPath.empty() ? findAsfForAmc(path) : options.skeletonPath);
+    } catch (const ParseError&) {
+      // No skeleton to find: nothing more to protect.
+    }
+  }
+  return files;
+}
+
 Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options) {
   const std::string extension = detail::lowercase(path.extension().string());
   if (extension == ".bvh") return readBvh(path, options);

@@ -9,6 +9,7 @@
 #include "IoTestUtil.h"
 #include "TestData.h"
 #include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/Rotation.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/MotionIO.h"
@@ -243,6 +244,12 @@ TEST(BvhReaderErrors, FramesCountSmallerThanDataLines) {
 
 TEST(BvhReaderErrors, HugeFramesCountIsReportedNotAllocated) {
   const std::string text = edit(smallBvh(), "Frames: 2", "Frames: 1000000000");
+  // Beyond the frames limit (Limits.h), at the Frames: line.
+  expectParseError([&] { readBvhText(text, "f.bvh"); }, "f.bvh", 17, "--limit frames=");
+  // Within a raised limit, still nothing is allocated for frames the text cannot hold.
+  Limits raised;
+  raised.frames = 2'000'000'000;
+  const ScopedLimits scoped(raised);
   expectParseError([&] { readBvhText(text, "f.bvh"); }, "f.bvh", 20,
                    "the file ends after 2 frame lines, expected 1000000000");
 }

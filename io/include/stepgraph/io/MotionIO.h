@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "stepgraph/analytics/Motion.h"
 #include "stepgraph/io/ParseError.h"
@@ -25,6 +26,10 @@ struct LoadOptions {
   int skipFrames = 0;                  ///< leading file frames to drop (after anomaly detection)
   std::filesystem::path skeletonPath;  ///< AMC only: the .asf (default: the .asf in the folder)
 };
+
+/// Largest unit scale override: a kilometre per file unit. Beyond it (with file values up to
+/// limits().valueMagnitude) positions and speeds would stop being finite.
+constexpr double kMaxUnitScaleM = 1000.0;
 
 /// AMC frame time when neither the file nor the options give one (CMU captures at 120 Hz).
 constexpr double kDefaultAmcFrameTimeS = 1.0 / 120.0;
@@ -56,6 +61,11 @@ Motion readAsfText(std::string_view asfText, const std::string& displayName,
 /// at frame 0" (`how`, e.g. "automatically (no skip_frames given)", after "skipped").
 /// count <= 0 drops nothing; throws std::invalid_argument when count >= frameCount().
 void skipLeadingFrames(Motion& motion, int count, const std::string& how = {});
+
+/// The files loadMotion(path, options) reads: the file itself, and for an .amc its .asf
+/// skeleton when one can be found. For commands that must not overwrite their inputs.
+std::vector<std::filesystem::path> motionFiles(const std::filesystem::path& path,
+                                               const LoadOptions& options = {});
 
 /// The skeleton of an AMC file: the only .asf in its folder, or, when there are several, the
 /// one whose stem prefixes the AMC's name (longest wins: "127.asf" for "127_04.amc").

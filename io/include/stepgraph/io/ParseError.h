@@ -11,6 +11,8 @@ namespace stepgraph::io {
 class ParseError : public std::runtime_error {
  public:
   /// `line` is 1-based; 0 means "no particular line" (missing file, empty input, ...).
+  /// The message is made printable (SafeText.h): bytes quoted from a hostile file cannot make
+  /// it unreadable, huge or invalid UTF-8.
   ParseError(std::string file, int line, std::string message);
 
   const std::string& file() const { return file_; }
@@ -19,6 +21,7 @@ class ParseError : public std::runtime_error {
   const std::string& message() const { return message_; }
 
  private:
+  ParseError(std::string file, int line, std::string message, int /*sanitised*/);
   std::string file_;
   int line_ = 0;
   std::string message_;
