@@ -6,6 +6,7 @@
 #include <set>
 #include <vector>
 
+#include "JsonRead.h"
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AtomicFile.h"
 
@@ -148,15 +149,7 @@ AnalysisOptions analysisConfigFromJson(std::string_view text, const std::string&
                                        const AnalysisOptions& base) {
   AnalysisOptions options = base;
   const std::string& file = displayName;
-  ordered_json doc;
-  try {
-    doc = ordered_json::parse(text.begin(), text.end(), nullptr, true, /*ignore_comments=*/true);
-  } catch (const ordered_json::parse_error& e) {
-    const size_t at = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    int line = 1;
-    for (size_t i = 0; i < at; ++i) line += text[i] == '\n';
-    throw ParseError(file, line, std::string("not valid JSON (") + e.what() + ")");
-  }
+  const ordered_json doc = detail::parseJsonStrict<ordered_json>(text, file, /*comments=*/true);
   if (!doc.is_object()) throw ParseError(file, 0, "expected a JSON object at the top level");
   for (const auto& top : doc.items()) {
     const std::string& section = top.key();
@@ -167,7 +160,12 @@ AnalysisOptions analysisConfigFromJson(std::string_view text, const std::string&
       }
       continue;
     }
-    if (section == "description" || section == "comment") continue;  // free text
+    if (section == "description" || section == "comment") {  // free text
+      if (!value.is_string()) {
+        fail(file, section, std::string("expected a string, found ") + value.type_name());
+      }
+      continue;
+    }
     const std::vector<std::string> sections = optionSections();
     if (std::find(sections.begin(), sections.end(), section) != sections.end()) {
       std::string known;
@@ -268,7 +266,7 @@ std::string analysisConfigToJson(const AnalysisOptions& options) {
     takes[t.first] = o;
   }
   doc["takes"] = takes;
-  return doc.dump(2) + "\n";
+  return doc.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace stepgraph::io

@@ -5,6 +5,8 @@
 #include <optional>
 #include <set>
 
+#include "JsonRead.h"
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/AtomicFile.h"
 
 namespace stepgraph::io {
@@ -144,6 +146,28 @@ class Reader {
     }
     return static_cast<int>(i);
   }
+  /// A frame number or a step index: within limits().frames, so that no code reading the table
+  /// (synthesis, the charts) computes with absurd values (end_frame 2147483647 + 2 overflows).
+  int frameValue(const json& obj, const std::string& path, const char* key, int min = 0) const {
+    const int v = integer(obj, path, key, min);
+    if (std::abs(static_cast<long long>(v)) > limits().frames) {
+      fail(join(path, key), "expected at most " + std::to_string(limits().frames) +
+                                " in size, found " + std::to_string(v) + " " + limitHint("frames"));
+    }
+    return v;
+  }
+  /// A frame time within limits() (synthesis resamples clips at it).
+  void frameTime(const std::string& path, double seconds) const {
+    const Limits& l = limits();
+    if (seconds < l.minFrameTimeS) {
+      fail(path, "expected a frame time of at least " + fmt(l.minFrameTimeS) + " s, found " +
+                     fmt(seconds) + " " + limitHint("min_frame_time_s"));
+    }
+    if (seconds > l.maxFrameTimeS) {
+      fail(path, "expected a frame time of at most " + fmt(l.maxFrameTimeS) + " s, found " +
+                     fmt(seconds) + " " + limitHint("max_frame_time_s"));
+    }
+  }
   Foot foot(const json& obj, const std::string& path, const char* key) const {
     const std::string s = string(obj, path, key);
     if (s == "left") return Foot::Left;
@@ -191,10 +215,10 @@ TakeSource readTakeSource(const Reader& r, const json& j, const std::string& p) 
   auto positive = [](double v) { return v > 0.0 ? std::optional<double>(v) : std::nullopt; };
   auto frame = [](int v) { return v >= 0 ? std::optional<int>(v) : std::nullopt; };
   t.frameTimeS = positive(r.number(j, p, "frame_time_s", 0.0));
-  t.skipFrames = r.integer(j, p, "skip_frames", 0);
+  t.skipFrames = r.frameValue(j, p, "skip_frames", 0);
   t.unitScaleM = positive(r.number(j, p, "unit_scale_m", 0.0));
-  t.firstFrame = frame(r.integer(j, p, "first_frame", -1));
-  t.lastFrame = frame(r.integer(j, p, "last_frame", -1));
+  t.firstFrame = frame(r.frameValue(j, p, "first_frame", -1));
+  t.lastFrame = frame(r.frameValue(j, p, "last_frame", -1));
   t.repetition = r.string(j, p, "repetition");
   return t;
 }
@@ -218,8 +242,8 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
   if (g.derived && g.derivedFrom.empty()) {
     r.fail(Reader::join(p, "derived_from"), "a derived graph must name its measured graph");
   }
-  g.stepsBefore = r.integer(j, p, "steps_before", 0);
-  g.stepsAfter = r.integer(j, p, "steps_after", 0);
+  g.stepsBefore = r.frameValue(j, p, "steps_before", 0);
+  g.stepsAfter = r.frameValue(j, p, "steps_after", 0);
   g.meanStepsBefore = r.number(j, p, "mean_steps_before", 0.0);
   g.meanStepsAfter = r.number(j, p, "mean_steps_after", 0.0);
   const json& points = r.array(j, p, "points");
@@ -229,7 +253,7 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
     const json& pj = points[i];
     if (!pj.is_object()) r.fail(pp, "expected an object, found " + Reader::typeName(pj));
     GraphPoint pt;
-    pt.alignedStep = r.integer(pj, pp, "aligned_step");
+    pt.alignedStep = r.frameValue(pj, pp, "aligned_step", -2147483647);
     if (pt.alignedStep < -g.stepsBefore || pt.alignedStep > g.stepsAfter) {
       r.fail(Reader::join(pp, "aligned_step"), "expected a step in -steps_before..steps_after (" +
                                                    std::to_string(-g.stepsBefore) + ".." +
@@ -276,10 +300,10 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
       r.fail(tp + ".mirrored", std::string("expected ") + (t.take.mirrored ? "true" : "false") +
                                    " for take \"" + t.take.name() + "\"");
     }
-    t.keyStepIndex = r.integer(tj, tp, "key_step_index", 0);
+    t.keyStepIndex = r.frameValue(tj, tp, "key_step_index", 0);
     t.keySpeedMps = r.number(tj, tp, "key_speed_mps", 0.0);
-    t.windowFirstStep = r.integer(tj, tp, "window_first_step", 0);
-    t.windowLastStep = r.integer(tj, tp, "window_last_step", 0);
+    t.windowFirstStep = r.frameValue(tj, tp, "window_first_step", 0);
+    t.windowLastStep = r.frameValue(tj, tp, "window_last_step", 0);
     if (t.keyStepIndex < t.windowFirstStep || t.keyStepIndex > t.windowLastStep) {
       r.fail(Reader::join(tp, "key_step_index"), "expected a step inside the window " +
                                                      std::to_string(t.windowFirstStep) + ".." +
@@ -292,8 +316,8 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
       const json& sj = steps[k];
       if (!sj.is_object()) r.fail(sp, "expected an object, found " + Reader::typeName(sj));
       AlignedStep s;
-      s.stepIndex = r.integer(sj, sp, "step_index", 0);
-      s.alignedIndex = r.integer(sj, sp, "aligned_index");
+      s.stepIndex = r.frameValue(sj, sp, "step_index", 0);
+      s.alignedIndex = r.frameValue(sj, sp, "aligned_index", -2147483647);
       if (s.alignedIndex != s.stepIndex - t.keyStepIndex) {
         r.fail(Reader::join(sp, "aligned_index"), "expected step_index - key_step_index = " +
                                                       std::to_string(s.stepIndex - t.keyStepIndex) +
@@ -303,8 +327,8 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
       s.speedMps = r.number(sj, sp, "speed_mps", 0.0);
       s.durationS = r.number(sj, sp, "duration_s", 0.0);
       s.startS = r.number(sj, sp, "start_s", 0.0);
-      s.startFrame = r.integer(sj, sp, "start_frame", 0);
-      s.endFrame = r.integer(sj, sp, "end_frame", 0);
+      s.startFrame = r.frameValue(sj, sp, "start_frame", 0);
+      s.endFrame = r.frameValue(sj, sp, "end_frame", 0);
       if (s.endFrame <= s.startFrame) {
         r.fail(Reader::join(sp, "end_frame"), "expected end_frame > start_frame");
       }
@@ -359,23 +383,11 @@ std::string lookupTableToJson(const LookupTable& table) {
                     {"bounds", std::move(bounds)},
                     {"graphs", std::move(graphs)},
                     {"clips", std::move(clips)}};
-  return doc.dump(1) + "\n";
+  return doc.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 LookupTable lookupTableFromJson(std::string_view text, const std::string& displayName) {
-  json doc;
-  try {
-    doc = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    // Byte offset -> line, so editors can jump to the spot.
-    const size_t at = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    int line = 1;
-    for (size_t i = 0; i < at; ++i) line += text[i] == '\n';
-    std::string what = e.what();
-    const size_t colon = what.find("parse error");
-    if (colon != std::string::npos) what = what.substr(colon);
-    throw ParseError(displayName, line, "not valid JSON (" + what + ")");
-  }
+  const json doc = detail::parseJsonStrict<json>(text, displayName, /*comments=*/false);
   const Reader r(displayName);
   if (!doc.is_object())
     r.fail("(document)", "expected a JSON object, found " + Reader::typeName(doc));
@@ -396,6 +408,7 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
   }
   LookupTable t;
   t.analysisFrameTimeS = r.number(doc, "", "analysis_frame_time_s", 0.0);
+  if (t.analysisFrameTimeS > 0.0) r.frameTime("analysis_frame_time_s", t.analysisFrameTimeS);
 
   const json& prov = r.object(doc, "", "provenance");
   t.provenance.softwareVersion = r.string(prov, "provenance", "software_version", true);
@@ -477,14 +490,15 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
     if (clip.origin.empty() != clip.target.empty()) {
       r.fail(p, "origin and target must both be set or both be empty");
     }
-    clip.alignedStep = r.integer(c, p, "aligned_step");
+    clip.alignedStep = r.frameValue(c, p, "aligned_step", -2147483647);
     clip.foot = r.foot(c, p, "foot");
-    clip.startFrame = r.integer(c, p, "start_frame", 0);
-    clip.endFrame = r.integer(c, p, "end_frame", 0);
+    clip.startFrame = r.frameValue(c, p, "start_frame", 0);
+    clip.endFrame = r.frameValue(c, p, "end_frame", 0);
     if (clip.endFrame <= clip.startFrame)
       r.fail(p + ".end_frame", "expected end_frame > start_frame");
     clip.frameTimeS = r.number(c, p, "frame_time_s", 0.0);
     if (!(clip.frameTimeS > 0.0)) r.fail(p + ".frame_time_s", "expected a frame time > 0");
+    r.frameTime(p + ".frame_time_s", clip.frameTimeS);
     clip.speedMps = r.number(c, p, "speed_mps", 0.0);
     clip.durationS = r.number(c, p, "duration_s", 0.0);
     r.rest(c, p, clip.fromRest, clip.toRest);

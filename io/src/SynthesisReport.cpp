@@ -118,7 +118,7 @@ std::string synthesisReportToJson(const SynthesisResult& r, const SynthesisRepor
   j["metrics"] = metricsJson(r);
   j["excluded_takes"] = r.excludedLayouts;
   j["warnings"] = r.warnings;
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 void writeSynthesisReport(const SynthesisResult& result, const std::filesystem::path& path,
