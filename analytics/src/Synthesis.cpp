@@ -53,7 +53,9 @@ bool endsWithOtherFootStrike(const ClipSource& source, const StepClip& clip) {
   const auto& other = clip.foot == Foot::Left ? source.rightContact : source.leftContact;
   const int n = static_cast<int>(other.size());
   if (n == 0) return true;  // no contacts to check against
-  for (int f = std::max(1, clip.endFrame - 2); f <= std::min(n - 1, clip.endFrame + 2); ++f) {
+  // 64-bit: a table's end_frame may be as large as an int holds (endFrame + 2 overflowed).
+  const long long last = std::min<long long>(n - 1, static_cast<long long>(clip.endFrame) + 2);
+  for (long long f = std::max(1LL, static_cast<long long>(clip.endFrame) - 2); f <= last; ++f) {
     if (other[static_cast<size_t>(f)] && !other[static_cast<size_t>(f - 1)]) return true;
   }
   return false;
@@ -139,6 +141,17 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
     signed char& cached = preferred[clipIndex(clip)];
     if (cached < 0) {
       const ClipSource& source = clips.source(clip.take);
+      // A table that does not match its takes (edited, or hostile) must not index past them.
+      if (clip.startFrame < 0 || clip.endFrame <= clip.startFrame ||
+          clip.endFrame >= source.motion.frameCount()) {
+        throw SynthesisError(SynthesisError::Kind::ClipSource,
+                             "clip of take '" + clip.take.name() + "' spans frames " +
+                                 std::to_string(clip.startFrame) + ".." +
+                                 std::to_string(clip.endFrame) + ", outside its " +
+                                 std::to_string(source.motion.frameCount()) +
+                                 "-frame prepared motion: the table does not match its takes "
+                                 "(re-run stepgraph analyze)");
+      }
       cached = endsWithOtherFootStrike(source, clip) && travelsForward(source, clip) &&
                        climbsWithItsAction(source, clip)
                    ? 1

@@ -31,24 +31,42 @@ std::string joinActions(const std::set<std::string>& actions) {
   return out.empty() ? "(none)" : out;
 }
 
-// Checks one velocity against its action's bounds; clamps when allowed.
-void checkBounds(const LookupTable& table, const std::string& action, const char* option,
-                 bool clamp, double& speedMps, std::vector<std::string>& warnings) {
-  const auto it = table.bounds.find(action);
-  if (it == table.bounds.end()) {
-    warnings.push_back(std::string(option) + ": the table has no velocity bounds for '" + action +
-                       "'; " + mps(speedMps) + " m/s is not checked");
-    return;
+// The speeds a graph measured (every point's min..max): the bounds of an action the table has
+// no bounds for, so that no request is ever unbounded (--v-to 1e9 would stretch clips into
+// absurd motion).
+VelocityBounds graphRange(const TransitionGraph& graph) {
+  VelocityBounds b;
+  b.minMps = graph.points.front().minMps;
+  b.maxMps = graph.points.front().maxMps;
+  for (const GraphPoint& p : graph.points) {
+    b.minMps = std::min(b.minMps, p.minMps);
+    b.maxMps = std::max(b.maxMps, p.maxMps);
+    b.stepCount += p.count;
   }
-  const VelocityBounds& b = it->second;
+  return b;
+}
+
+// Checks one velocity against its action's bounds (or, where the table has none, the graph's
+// measured range); clamps when allowed.
+void checkBounds(const LookupTable& table, const TransitionGraph& graph, const std::string& action,
+                 const char* option, bool clamp, double& speedMps,
+                 std::vector<std::string>& warnings) {
+  const auto it = table.bounds.find(action);
+  const bool own = it != table.bounds.end();
+  const VelocityBounds b = own ? it->second : graphRange(graph);
   const std::string range = "[" + mps(b.minMps) + ", " + mps(b.maxMps) + "] m/s";
   if (speedMps >= b.minMps - 1e-9 && speedMps <= b.maxMps + 1e-9) return;
+  const std::string where = own ? "the '" + action + "' range " + range + " measured on " +
+                                      std::to_string(b.stepCount) + " steps"
+                                : "the range " + range + " the " + graph.origin + ">" +
+                                      graph.target +
+                                      " graph measured (the table has no bounds "
+                                      "for '" +
+                                      action + "')";
   if (!clamp) {
     throw SynthesisError(SynthesisError::Kind::OutOfRange,
-                         std::string(option) + " " + mps(speedMps) + " m/s is outside the '" +
-                             action + "' range " + range + " measured on " +
-                             std::to_string(b.stepCount) +
-                             " steps (choose a velocity inside it, or pass --clamp)");
+                         std::string(option) + " " + mps(speedMps) + " m/s is outside " + where +
+                             " (choose a velocity inside it, or pass --clamp)");
   }
   const double clamped = std::clamp(speedMps, b.minMps, b.maxMps);
   warnings.push_back(std::string(option) + " " + mps(speedMps) + " m/s is outside the '" + action +
@@ -104,8 +122,10 @@ ValidatedRequest validateRequest(const LookupTable& table, const SynthesisReques
                          "the graph " + request.origin + ">" + request.target +
                              " has no steps; it holds " + describeTablePairs(table));
   }
-  checkBounds(table, request.origin, "--v-from", request.clamp, out.request.vFromMps, out.warnings);
-  checkBounds(table, request.target, "--v-to", request.clamp, out.request.vToMps, out.warnings);
+  checkBounds(table, *out.graph, request.origin, "--v-from", request.clamp, out.request.vFromMps,
+              out.warnings);
+  checkBounds(table, *out.graph, request.target, "--v-to", request.clamp, out.request.vToMps,
+              out.warnings);
   return out;
 }
 

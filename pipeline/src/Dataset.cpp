@@ -2,15 +2,23 @@
 // analysed on all cores, largest takes first.
 #include "stepgraph/pipeline/Dataset.h"
 
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <mutex>
 #include <optional>
+#include <set>
+#include <stdexcept>
 
 #include "stepgraph/analytics/ParallelFor.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/ParseError.h"
+#include "stepgraph/io/SafeText.h"
 #include "stepgraph/io/TakeLoad.h"
 
 namespace stepgraph::pipeline {
@@ -37,6 +45,67 @@ bool isMotionFile(const fs::path& p) {
 }  // namespace
 
 namespace {
+
+// Every .bvh and .amc below `root`, each file once, in a fixed order: folders are walked in
+// sorted order, a folder reached again through a symbolic link (a cycle such as a/up -> ..,
+// or a second link to the same folder) is not entered again, and a file reached under two
+// names is listed under the first. Names that are not UTF-8 go to `failures`: lookup.json
+// (JSON) could not name them.
+std::vector<fs::path> listMotionFiles(const fs::path& root, std::vector<LoadFailure>& failures) {
+  using Identity = std::pair<std::uint64_t, std::uint64_t>;  // (device, inode), links followed
+  auto identity = [](const fs::path& p) -> std::optional<Identity> {
+    struct stat info {};
+    if (::stat(p.c_str(), &info) != 0) return std::nullopt;
+    return Identity{static_cast<std::uint64_t>(info.st_dev),
+                    static_cast<std::uint64_t>(info.st_ino)};
+  };
+  // Marks p seen; false when it was already (or cannot be examined: a dangling link).
+  auto firstVisit = [&](std::set<Identity>& seen, const fs::path& p) {
+    const std::optional<Identity> id = identity(p);
+    return id && seen.insert(*id).second;
+  };
+  std::set<Identity> seenFolders, seenFiles;
+  std::vector<fs::path> files;
+  std::vector<fs::path> pending{root};
+  std::error_code ec;
+  if (!firstVisit(seenFolders, root)) {
+    throw ParseError(root.string(), 0, std::string("cannot list folder: ") + std::strerror(errno));
+  }
+  while (!pending.empty()) {
+    const fs::path folder = pending.back();
+    pending.pop_back();
+    std::vector<fs::path> entries;
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+      entries.push_back(it->path());
+    }
+    if (ec) throw ParseError(folder.string(), 0, "cannot list folder: " + ec.message());
+    std::sort(entries.begin(), entries.end());
+    std::vector<fs::path> subfolders;
+    for (const fs::path& entry : entries) {
+      std::error_code entryError;
+      const fs::file_status st = fs::status(entry, entryError);  // follows links
+      if (entryError) continue;                                  // a dangling link
+      if (fs::is_directory(st)) {
+        if (firstVisit(seenFolders, entry)) subfolders.push_back(entry);
+      } else if (fs::is_regular_file(st) && isMotionFile(entry)) {
+        if (!firstVisit(seenFiles, entry)) continue;
+        const std::string relative = entry.lexically_relative(root).generic_string();
+        if (!io::isValidUtf8(relative)) {
+          failures.push_back({entry.string(),
+                              "file name is not valid UTF-8: lookup.json (JSON) cannot name it; "
+                              "rename the file (e.g. convmv -f latin1 -t utf8)",
+                              0});
+          continue;
+        }
+        files.push_back(entry);
+      }
+    }
+    // Depth first in sorted order: the first name of a file reached twice is the smaller one.
+    for (auto it = subfolders.rbegin(); it != subfolders.rend(); ++it) pending.push_back(*it);
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
 
 // One take to load: its source (path absolute) and its manifest line (0 in folder mode).
 struct Job {
@@ -71,15 +140,7 @@ std::vector<Job> planDataset(const fs::path& manifestOrFolder, DatasetLoad& out)
     out.ignoredRows = m.ignoredRows;
     for (const ManifestRow& row : m.rows) jobs.push_back({row.takeSource(out.root), row.line});
   } else {
-    std::vector<fs::path> files;
-    for (auto it = fs::recursive_directory_iterator(
-             out.root, fs::directory_options::follow_directory_symlink, ec);
-         !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-      if (it->is_regular_file(ec) && isMotionFile(it->path())) files.push_back(it->path());
-    }
-    if (ec) throw ParseError(out.root.string(), 0, "cannot list folder: " + ec.message());
-    std::sort(files.begin(), files.end());
-    for (const fs::path& f : files) {
+    for (const fs::path& f : listMotionFiles(out.root, out.failures)) {
       const fs::path path = f.lexically_normal();
       Job j;
       j.source.id = path.lexically_relative(out.root).generic_string();
@@ -113,7 +174,7 @@ LoadFailure failureOf(const Job& j, const std::exception& e, const fs::path& man
   if (const auto* pe = dynamic_cast<const ParseError*>(&e)) {
     f = LoadFailure{pe->file(), pe->message(), pe->line()};
   } else {
-    f = LoadFailure{j.source.path, e.what(), 0};
+    f = LoadFailure{j.source.path, io::printable(e.what()), 0};
   }
   if (j.line > 0 && !manifest.empty()) {
     f.message += " (manifest " + manifest.string() + " line " + std::to_string(j.line) + ")";
@@ -159,6 +220,20 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
   validateAnalysisOptions(analysis);
   DatasetAnalysis out;
   const std::vector<Job> jobs = planDataset(manifestOrFolder, out.load);
+  // A per-take override for a take the dataset does not have is a typo (docs/config.md): it
+  // would silently leave the detector's defaults on the take that was meant.
+  for (const auto& take : analysis.takeOverrides) {
+    const bool known = std::any_of(jobs.begin(), jobs.end(),
+                                   [&](const Job& j) { return j.source.id == take.first; });
+    if (!known) {
+      std::string ids;
+      for (size_t i = 0; i < jobs.size() && i < 3; ++i) ids += (i ? ", " : "") + jobs[i].source.id;
+      throw std::invalid_argument(
+          "takes." + take.first + ": no take with this id in " + manifestOrFolder.string() +
+          " (expected an id as the manifest's file column gives it, e.g. " +
+          (ids.empty() ? std::string("none: the dataset is empty") : ids) + ")");
+    }
+  }
   const std::vector<int> order = largestFirst(jobs);
   std::vector<std::vector<TakeAnalysis>> analysed(jobs.size());
   std::vector<std::optional<TakeSource>> sources(jobs.size());
