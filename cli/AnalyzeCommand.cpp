@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,8 @@
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnalysisOutputs.h"
+#include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/MotionIO.h"
 #include "stepgraph/pipeline/Dataset.h"
 
 namespace stepgraph::cli {
@@ -63,6 +66,7 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 int runAnalyze(const AnalyzeArgs& args) {
   AnalysisOptions options;
   if (!args.config.empty()) {
+    setCurrentFile(args.config);
     try {
       io::readAnalysisConfigInto(args.config, options);
     } catch (const io::ParseError& e) {
@@ -82,6 +86,7 @@ int runAnalyze(const AnalyzeArgs& args) {
     return 0;
   }
 
+  setCurrentFile(args.input);
   ProgressBar bar;
   const auto t0 = std::chrono::steady_clock::now();
   pipeline::DatasetAnalysis run;
@@ -96,8 +101,10 @@ int runAnalyze(const AnalyzeArgs& args) {
     std::cerr << "stepgraph analyze: " << e.what() << "\n";
     return 1;
   } catch (const std::invalid_argument& e) {
+    // Inconsistent options: they come from the config file when one is given.
     bar.finish();
-    std::cerr << "stepgraph analyze: " << e.what() << "\n";
+    std::cerr << "stepgraph analyze: "
+              << (args.config.empty() ? "" : "config " + args.config + ": ") << e.what() << "\n";
     return 2;
   }
   const double totalS = secondsSince(t0);
@@ -117,8 +124,17 @@ int runAnalyze(const AnalyzeArgs& args) {
   context.ignoredRows = data.ignoredRows;
   context.analysisSeconds = totalS;
   context.configPath = args.config;
+  setCurrentFile(args.out);
   try {
-    io::writeAnalysisOutputs(args.out, result, context);
+    // No output of the set may replace an input (a take named report.md, --out on the data).
+    std::vector<std::filesystem::path> inputs{args.input};
+    if (!args.config.empty()) inputs.emplace_back(args.config);
+    if (!data.manifest.empty()) inputs.push_back(data.manifest);
+    for (const TakeSource& t : result.table.provenance.takes) {
+      for (auto& f : io::motionFiles(t.path)) inputs.push_back(std::move(f));
+    }
+    for (const io::LoadFailure& f : data.failures) inputs.emplace_back(f.file);
+    io::writeAnalysisOutputs(args.out, result, context, {}, inputs);
   } catch (const std::exception& e) {
     std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what() << "\n";
     return 1;
@@ -154,7 +170,7 @@ int runAnalyze(const AnalyzeArgs& args) {
     j["clips"] = result.table.clips.size();
     j["seconds"] = totalS;
     j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "report.md"};
-    std::cout << j.dump(2) << "\n";
+    std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
   } else {
     std::cout << "analysed " << analysed << " takes (" << failed << " failed, "
               << data.failures.size() << " not loaded): " << result.transitionsAnalysed

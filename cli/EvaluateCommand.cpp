@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -23,6 +24,7 @@
 #include "Commands.h"
 #include "stepgraph/analytics/SynthesisEvaluation.h"
 #include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/MotionIO.h"
 #include "stepgraph/pipeline/ClipLoader.h"
 #include "stepgraph/pipeline/Dataset.h"
 
@@ -811,8 +813,16 @@ Json toJson(const EvaluationResult& r, const EvaluationOptions& options) {
 int runEvaluate(const EvaluateArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   pipeline::DatasetLoad dataset;
+  setCurrentFile(args.dataset);
   try {
     dataset = pipeline::loadDataset(args.dataset);
+    // Neither report may replace the manifest, a take, or the other report.
+    std::vector<std::filesystem::path> inputs{args.dataset, dataset.manifest};
+    for (const TakeInput& t : dataset.takes) {
+      for (auto& f : io::motionFiles(t.motion.source().path)) inputs.push_back(std::move(f));
+    }
+    for (const io::LoadFailure& f : dataset.failures) inputs.emplace_back(f.file);
+    io::refuseOverwritingInputs({{"--out", args.out}, {"--json", args.json}}, inputs);
   } catch (const std::exception& e) {
     std::cerr << "stepgraph evaluate: " << e.what() << "\n";
     return 1;
@@ -850,7 +860,9 @@ int runEvaluate(const EvaluateArgs& args) {
                         markdown(result, options, args, dataset, seconds, &withoutRestAnchors) +
                             (kept.empty() ? std::string(kHandWrittenMarker) + "\n" : kept));
     if (!args.json.empty()) {
-      io::writeFileAtomic(args.json, toJson(result, options).dump(2) + "\n");
+      io::writeFileAtomic(
+          args.json,
+          toJson(result, options).dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
     }
   } catch (const std::exception& e) {
     std::cerr << "stepgraph evaluate: " << e.what() << "\n";
@@ -871,6 +883,11 @@ int runEvaluate(const EvaluateArgs& args) {
         bootstrapRmseRatio(result.folds, Predictor::Endpoint, b, options.bootstrap);
     std::cout << "  endpoint / " << predictorName(b) << ": " << ratioText(ri) << " (" << verdict(ri)
               << ")\n";
+  }
+  if (counted == 0) {
+    std::cerr << "stepgraph evaluate: no fold of " << args.dataset
+              << " could be counted (a fold needs a transition take whose graph remains "
+                 "without it, with at least one interior step)\n";
   }
   return counted > 0 ? 0 : 1;
 }

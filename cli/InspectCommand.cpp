@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "Commands.h"
@@ -136,6 +137,9 @@ struct FileReport {
   std::vector<std::string> errors;
 };
 
+void describeFile(const std::string& file, const InspectArgs& args, const io::LoadOptions& options,
+                  FileReport& report);
+
 FileReport inspectFile(const std::string& file, const InspectArgs& args) {
   FileReport report;
   Json& out = report.json;
@@ -145,16 +149,25 @@ FileReport inspectFile(const std::string& file, const InspectArgs& args) {
   options.frameTimeS = args.frameTimeS;
   options.skipFrames = args.skipFrames;
   options.skeletonPath = args.skeleton;
-  Motion motion;
   try {
-    motion = io::loadMotion(file, options);
+    describeFile(file, args, options, report);
   } catch (const std::exception& e) {
+    // One bad file never loses the rest of the batch, whatever failed (loading, or computing
+    // on a motion the loader accepted).
+    report = FileReport{};
+    report.json["file"] = file;
     report.ok = false;
     report.errors.push_back(e.what());
-    out["ok"] = false;
-    out["error"] = e.what();
-    return report;
+    report.json["ok"] = false;
+    report.json["error"] = e.what();
   }
+  return report;
+}
+
+void describeFile(const std::string& file, const InspectArgs& args, const io::LoadOptions& options,
+                  FileReport& report) {
+  Json& out = report.json;
+  const Motion motion = io::loadMotion(file, options);
   const MotionSource& source = motion.source();
   const auto positions = computeAllPositions(motion);
   const Speed speed = rootSpeed(motion, positions);
@@ -226,7 +239,6 @@ FileReport inspectFile(const std::string& file, const InspectArgs& args) {
     for (const auto& e : report.errors) all += (all.empty() ? "" : "; ") + e;
     out["error"] = all;
   }
-  return report;
 }
 
 std::string fixed(double value, int decimals) {
@@ -277,20 +289,22 @@ void printHuman(const Json& r, std::ostream& out) {
       for (const auto& n : r["notes"]) out << "    - " << n.get<std::string>() << "\n";
     }
     out << "  joints\n";
-    // Indented by depth (joints are stored parents first).
-    std::vector<int> depth;
-    std::vector<std::string> names;
+    // Indented by depth (joints are stored parents first, names are unique). The indent stops
+    // growing at kMaxIndentLevels, and deeper joints say their depth instead, so the output
+    // stays linear in the number of joints (100,000 nested joints once printed 10 GB).
+    constexpr int kMaxIndentLevels = 32;
+    std::unordered_map<std::string, int> depthOf;
     for (const auto& j : r["joints"]) {
       int d = 0;
       if (!j["parent"].is_null()) {
-        const std::string parent = j["parent"].get<std::string>();
-        for (size_t k = 0; k < names.size(); ++k) {
-          if (names[k] == parent) d = depth[k] + 1;
-        }
+        const auto it = depthOf.find(j["parent"].get<std::string>());
+        if (it != depthOf.end()) d = it->second + 1;
       }
-      depth.push_back(d);
-      names.push_back(j["name"].get<std::string>());
-      out << "    " << std::string(static_cast<size_t>(2 * d), ' ') << names.back();
+      const std::string& name = j["name"].get_ref<const std::string&>();
+      depthOf.emplace(name, d);
+      out << "    " << std::string(static_cast<size_t>(2 * std::min(d, kMaxIndentLevels)), ' ');
+      if (d > kMaxIndentLevels) out << "[depth " << d << "] ";
+      out << name;
       if (j["end_site"].get<bool>()) out << " (end site)";
       for (const auto& c : j["channels"]) out << " " << c.get<std::string>();
       out << "\n";
@@ -310,6 +324,7 @@ int runInspect(const InspectArgs& args) {
   Json all = Json::array();
   bool allOk = true;
   for (size_t i = 0; i < args.files.size(); ++i) {
+    setCurrentFile(args.files[i]);
     const FileReport report = inspectFile(args.files[i], args);
     for (const auto& e : report.errors) std::cerr << "stepgraph inspect: " << e << "\n";
     allOk = allOk && report.ok;
@@ -320,7 +335,9 @@ int runInspect(const InspectArgs& args) {
       printHuman(report.json, std::cout);
     }
   }
-  if (args.json) std::cout << all.dump(2) << "\n";
+  // Names and messages come from the files: invalid UTF-8 becomes U+FFFD rather than an
+  // exception (JSON holds UTF-8 only).
+  if (args.json) std::cout << all.dump(2, ' ', false, Json::error_handler_t::replace) << "\n";
   std::cout.flush();
   return allOk ? 0 : 1;
 }
@@ -342,10 +359,10 @@ void addInspectCommand(CLI::App& app, int& exitCode) {
       ->allow_extra_args(false);
   cmd->add_option("--unit-scale", args->unitScaleM,
                   "Metres per file unit, overriding the unit guessed from skeleton height")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteNumber(0.0, io::kMaxUnitScaleM, /*minOpen=*/true));
   cmd->add_option("--frame-time", args->frameTimeS,
                   "Seconds per frame, overriding the file's (AMC default: 1/120 s)")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteNumber(0.0, 1e300, /*minOpen=*/true));
   cmd->add_option("--skip-frames", args->skipFrames,
                   "Drop this many leading file frames (e.g. the CMU BVH T-pose frame 0)")
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 
 #ifdef STEPGRAPH_HAVE_VIEWS
 #include "stepgraph/analytics/StepDetection.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ParseError.h"
@@ -105,7 +107,17 @@ fs::path tablePath(const std::string& argument) {
   }
 }
 
+/// Refuses an --out that would replace one of the inputs.
+void refuseInputs(const std::string& out, const std::vector<fs::path>& inputs) {
+  try {
+    io::refuseOverwritingInputs({{"--out", out}}, inputs);
+  } catch (const io::OutputError& e) {
+    throw DataError(e.what());
+  }
+}
+
 TransitionGraph findGraph(const ChartArgs& args) {
+  setCurrentFile(args.table);
   const fs::path path = tablePath(args.table);
   LookupTable table;
   try {
@@ -113,6 +125,7 @@ TransitionGraph findGraph(const ChartArgs& args) {
   } catch (const io::ParseError& e) {
     throw DataError(e.what());
   }
+  refuseInputs(args.out, {path, args.overlay});
   const TransitionGraph* graph = table.findGraph(args.from, args.to);
   if (graph == nullptr) {
     std::string known;
@@ -133,7 +146,6 @@ void checkFormat(const std::string& out) {
 
 void runBars(const ChartArgs& args) {
   checkFormat(args.out);
-  checkDisplay();
   views::StepBarsOptions options;
   if (args.panels == "before") {
     options.panels = views::StepPanels::Before;
@@ -142,7 +154,9 @@ void runBars(const ChartArgs& args) {
   } else if (args.panels != "both") {
     throw UsageError("--panels '" + args.panels + "': expected before, after or both");
   }
+  // The inputs first: a bad table is reported (naming it) even where there is no display.
   const TransitionGraph graph = findGraph(args);
+  checkDisplay();
   views::StepBarsView view;
   view.setGraph(graph);
   view.setOptions(options);
@@ -158,8 +172,21 @@ void runBars(const ChartArgs& args) {
 
 void runBands(const ChartArgs& args) {
   checkFormat(args.out);
-  checkDisplay();
+  // The inputs first: a bad table or overlay is reported (naming it) even without a display.
   const TransitionGraph graph = findGraph(args);
+  std::optional<views::SynthesisOverlay> overlay;
+  if (!args.overlay.empty()) {
+    setCurrentFile(args.overlay);
+    try {
+      overlay = views::readSynthesisOverlay(args.overlay);
+    } catch (const views::OverlayError& e) {
+      throw DataError(e.what());
+    } catch (const std::exception& e) {
+      // nlohmann's type and range errors (a number where a string belongs, 1e400).
+      throw DataError(args.overlay + ": not a synthesis report (" + e.what() + ")");
+    }
+  }
+  checkDisplay();
   views::VelocityBandView view;
   view.setGraph(graph);
   views::VelocityBandOptions options;
@@ -167,13 +194,7 @@ void runBands(const ChartArgs& args) {
   options.showTakes = !args.noTakes;
   options.showMinMax = !args.noMinMax;
   view.setOptions(options);
-  if (!args.overlay.empty()) {
-    try {
-      view.setOverlay(views::readSynthesisOverlay(args.overlay));
-    } catch (const views::OverlayError& e) {
-      throw DataError(e.what());
-    }
-  }
+  if (overlay) view.setOverlay(*overlay);
   if (!args.highlight.empty() && !view.setHighlightedTake(args.highlight)) {
     throw DataError("--highlight '" + args.highlight + "': no such take in " + args.from + " > " +
                     args.to);
@@ -203,6 +224,21 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
     range = views::parseFrameRange(args.frames);
     if (!range) throw UsageError("--frames '" + args.frames + "': expected A:B:STEP, A:B or A");
   }
+  // The inputs first: a bad motion is reported (naming it) even where there is no display.
+  std::vector<Motion> motions;
+  std::vector<fs::path> inputs;
+  for (const std::string& file : args.files) {
+    setCurrentFile(file);
+    try {
+      motions.push_back(io::loadMotion(file));
+    } catch (const io::ParseError& e) {
+      throw DataError(e.what());
+    } catch (const std::exception& e) {
+      throw DataError(file + ": " + e.what());
+    }
+    for (auto& f : io::motionFiles(file)) inputs.push_back(std::move(f));
+  }
+  if (!sequence) refuseInputs(args.out, inputs);
   checkDisplay();
   views::SkeletonView view;
   views::SkeletonViewOptions options;
@@ -214,13 +250,9 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
   options.laneSpacingM = args.laneM;
   options.alignStarts = !args.noAlign;
   view.setOptions(options);
-  for (const std::string& file : args.files) {
-    Motion motion;
-    try {
-      motion = io::loadMotion(file);
-    } catch (const io::ParseError& e) {
-      throw DataError(e.what());
-    }
+  for (size_t i = 0; i < args.files.size(); ++i) {
+    const std::string& file = args.files[i];
+    const Motion& motion = motions[i];
     views::CharacterStyle style;
     style.label = fs::path(file).filename().string();
     const int c = view.addCharacter(motion, style);

@@ -5,14 +5,17 @@
 // Exit codes: 0 success, 1 validation or data error (out-of-range velocity, unknown pair,
 // unreadable table, moved source take), 2 usage error.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
 #include "Commands.h"
 #include "stepgraph/analytics/Synthesis.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/SynthesisReport.h"
+#include "stepgraph/io/TakeLoad.h"
 #include "stepgraph/pipeline/ClipLoader.h"
 
 namespace stepgraph::cli {
@@ -71,9 +74,16 @@ void printSummary(const SynthesisResult& r, std::ostream& out) {
 int runSynth(const SynthArgs& input) {
   SynthArgs args = input;
   LookupTable table;
+  setCurrentFile(args.table);
   try {
     args.table = io::lookupTableFile(args.table).string();
     table = io::readLookupTable(args.table);
+    // Neither output may replace the table, a take it names, or the other output.
+    std::vector<std::filesystem::path> inputs{args.table};
+    for (const TakeSource& t : table.provenance.takes) {
+      for (auto& f : io::motionFiles(io::resolveTakePath(args.table, t))) inputs.push_back(f);
+    }
+    io::refuseOverwritingInputs({{"--out", args.out}, {"--report", args.report}}, inputs);
   } catch (const std::exception& e) {
     std::cerr << "stepgraph synth: " << e.what() << "\n";
     return 1;
@@ -103,11 +113,9 @@ int runSynth(const SynthArgs& input) {
                 << "\n";
     }
     return 0;
-  } catch (const SynthesisError& e) {
-    std::cerr << "stepgraph synth: " << e.what() << "\n";
-    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "stepgraph synth: " << e.what() << "\n";
+    // The table is the input the request was made of: named first (its takes name themselves).
+    std::cerr << "stepgraph synth: " << args.table << ": " << e.what() << "\n";
     return 1;
   }
 }
@@ -137,7 +145,7 @@ void addSynthCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--clamp", args->clamp,
                 "Clamp out-of-range velocities into the action's bounds (with a warning)");
   cmd->add_option("--blend-window", args->blendWindowS, "Seam blend window, seconds (default 0.1)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finiteNumber(0.0, 1.0));
   cmd->add_option(
       "--skeleton", args->skeleton,
       "Take whose skeleton the output uses (a table take id, '" +
