@@ -74,15 +74,20 @@ void setTicks(vtkAxis* axis, double minimum, double maximum, const std::vector<d
 std::vector<double> integerTicks(int lo, int hi, int maxTicks) {
   std::vector<double> ticks;
   if (hi < lo) return ticks;
-  const int span = hi - lo + 1;
-  int stride = 1;
-  for (int s : {1, 2, 5, 10, 20, 50, 100}) {
-    stride = s;
-    if (span / s + 1 <= std::max(2, maxTicks)) break;
+  // 64-bit, and the 1-2-5 strides go on past 100, so any int range gives at most maxTicks
+  // ticks (the span of INT_MIN..INT_MAX overflowed int, and a stride capped at 100 asked for
+  // millions of ticks).
+  const long long span = static_cast<long long>(hi) - lo + 1;
+  long long stride = 1;
+  for (long long decade = 1; span / stride + 1 > std::max(2, maxTicks); decade *= 10) {
+    for (long long s : {decade, 2 * decade, 5 * decade}) {
+      stride = s;
+      if (span / stride + 1 <= std::max(2, maxTicks)) break;
+    }
   }
   // Anchor on multiples of the stride so 0 (the key step) is always a tick when in range.
-  const int first = static_cast<int>(std::ceil(double(lo) / stride)) * stride;
-  for (int t = first; t <= hi; t += stride) ticks.push_back(t);
+  const long long first = static_cast<long long>(std::ceil(double(lo) / stride)) * stride;
+  for (long long t = first; t <= hi; t += stride) ticks.push_back(static_cast<double>(t));
   return ticks;
 }
 

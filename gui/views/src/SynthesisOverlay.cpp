@@ -2,9 +2,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
+
+#include "stepgraph/analytics/Limits.h"
+#include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/ParseError.h"
 
 namespace stepgraph::views {
 
@@ -55,7 +58,9 @@ SynthesisOverlay synthesisOverlayFromJson(std::string_view text, const std::stri
   for (const auto& step : *steps) {
     if (!step.is_object()) fail(displayName, "steps[" + std::to_string(index) + "]: not an object");
     const auto aligned = step.find("aligned_step");
-    if (aligned == step.end() || !aligned->is_number_integer()) {
+    // Bounded like the lookup table's steps, so the chart never spans absurd step ranges.
+    if (aligned == step.end() || !aligned->is_number_integer() ||
+        std::abs(aligned->get<long long>()) > limits().frames) {
       fail(displayName, "steps[" + std::to_string(index) + "]: missing integer \"aligned_step\"");
     }
     const double x = aligned->get<int>();
@@ -82,11 +87,13 @@ SynthesisOverlay synthesisOverlayFromJson(std::string_view text, const std::stri
 }
 
 SynthesisOverlay readSynthesisOverlay(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path.string(), "cannot open the synthesis report");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return synthesisOverlayFromJson(text.str(), path.string());
+  std::string text;
+  try {
+    text = io::readFileText(path);  // regular files within the size limit only
+  } catch (const io::ParseError& e) {
+    throw OverlayError(e.what());
+  }
+  return synthesisOverlayFromJson(text, path.string());
 }
 
 }  // namespace stepgraph::views

@@ -10,6 +10,11 @@ View::View() = default;
 
 View::~View() {
   detach();
+  // Exporting a PDF leaves a reference cycle between the renderer and its context actor
+  // (vtkPDFExporter renders the actor through its own device), so a view dropped after a PDF
+  // export kept its whole scene alive: 150 KB to 1 MB per export in a loop test. Removing the
+  // props breaks the cycle; the renderer and actors are then freed with the view.
+  renderer_->RemoveAllViewProps();
 }
 
 void View::setTheme(const Theme& theme) {
