@@ -8,3 +8,9 @@ if(CLI_TESTS AND TARGET stepgraph)
   add_dependencies(cli_tests stepgraph)
   target_compile_definitions(cli_tests PRIVATE STEPGRAPH_CLI_PATH="$<TARGET_FILE:stepgraph>")
 endif()
+# Every command on every file of the hostile-input corpus (docs/reliability.md).
+if(TARGET stepgraph)
+  add_test(NAME hostile.corpus COMMAND ${CMAKE_SOURCE_DIR}/tests/hostile/run-hostile.sh
+                                       $<TARGET_FILE:stepgraph>)
+  set_tests_properties(hostile.corpus PROPERTIES LABELS "cli;hostile" TIMEOUT 1200)
+endif()

@@ -1,0 +1,211 @@
+#!/usr/bin/env bash
+# Runs every stepgraph command on every file of the hostile-input corpus (make-corpus.sh) and
+# checks what each run promises (docs/reliability.md):
+#   * the exit code is 1 or 2 (0 only where EXPECT.tsv says the input is acceptable), never a
+#     signal, an abort or a sanitizer report;
+#   * a failing run names the file on stderr, in at most 64 KiB of messages, and without the
+#     last-resort "internal error" (that would be an exception the command did not expect);
+#   * JSON on stdout (--json) parses and is valid UTF-8;
+#   * each run stays under the memory bound (ulimit -v, and the peak RSS where /usr/bin/time
+#     can measure it) and the time bound.
+#
+#   tests/hostile/run-hostile.sh STEPGRAPH [--asan] [--work DIR] [--keep]
+# --asan: the binary has ASan+UBSan: no ulimit -v (ASan reserves terabytes of address space),
+#         sanitizer reports fail the run (halt_on_error=1), and the time bound is 4x.
+# Environment: HOSTILE_MEMORY_MB (default 512), HOSTILE_SECONDS (default 10), STEPGRAPH_DATA.
+# Exit 0 when every check passes; the failures are listed otherwise.
+set -uo pipefail
+
+cli="${1:?usage: run-hostile.sh STEPGRAPH [--asan] [--work DIR] [--keep]}"
+cli="$(realpath "$cli")"
+shift
+asan=0
+keep=0
+work=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --asan) asan=1 ;;
+    --keep) keep=1 ;;
+    --work) work="$2"; shift ;;
+    *) echo "run-hostile: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+[ -n "$work" ] || work="$(mktemp -d "${TMPDIR:-/tmp}/stepgraph-hostile.XXXXXX")"
+memory_mb="${HOSTILE_MEMORY_MB:-512}"
+seconds="${HOSTILE_SECONDS:-10}"
+[ "$asan" -eq 1 ] && seconds=$((seconds * 4))
+export ASAN_OPTIONS="halt_on_error=1:exitcode=99:detect_leaks=1:allocator_may_return_null=0"
+export UBSAN_OPTIONS="halt_on_error=1:exitcode=98:print_stacktrace=1"
+export LSAN_OPTIONS="exitcode=97"
+unset DISPLAY  # render checks its inputs before it needs a display
+
+"$here/make-corpus.sh" "$work/corpus" >/dev/null || { echo "run-hostile: make-corpus failed" >&2; exit 1; }
+cd "$work/corpus"
+mkdir -p out rows
+timer=""
+[ -x /usr/bin/time ] && timer=/usr/bin/time
+have_python=0
+command -v python3 >/dev/null && have_python=1
+have_render=1
+"$cli" render bars --help >/dev/null 2>&1 || have_render=0
+
+# Expectations: "FILE<TAB>COMMAND<TAB>ok|any" (ok: must exit 0; any: 0, 1 or 2). Everything
+# else must exit 1 or 2.
+declare -A expect
+while IFS=$'\t' read -r file command what; do
+  case "$file" in ''|'#'*) continue ;; esac
+  expect["$file|$command"]="$what"
+done <"$root/tests/data/hostile/EXPECT.tsv"
+
+failures=0
+runs=0
+max_rss_kb=0
+max_rss_run=""
+max_seconds=0
+max_seconds_run=""
+fail() {
+  failures=$((failures + 1))
+  echo "FAIL $1" >&2
+}
+
+# run NAME FILE COMMAND ARGS...: one run of the CLI with its checks. NAME keys EXPECT.tsv, FILE
+# must be named by a failing run.
+run() {
+  local name="$1" file="$2" command="$3"
+  shift 3
+  runs=$((runs + 1))
+  local out="out/stdout" err="out/stderr" stats="out/time"
+  rm -f "$stats"
+  local start end
+  start=$(date +%s%N)
+  (
+    [ "$asan" -eq 1 ] || ulimit -v $((memory_mb * 1024))
+    if [ -n "$timer" ]; then
+      exec timeout -s KILL "$seconds" "$timer" -f '%M' -o "$stats" "$cli" "$@"
+    else
+      exec timeout -s KILL "$seconds" "$cli" "$@"
+    fi
+  ) </dev/null >"$out" 2>"$err"
+  local code=$?
+  end=$(date +%s%N)
+  local elapsed_ms=$(((end - start) / 1000000))
+  local label="$command $file (stepgraph $*)"
+  if [ "$elapsed_ms" -gt "$max_seconds" ]; then
+    max_seconds=$elapsed_ms
+    max_seconds_run="$label"
+  fi
+  if [ -s "$stats" ]; then
+    local rss
+    rss=$(tail -n 1 "$stats")
+    if [[ "$rss" =~ ^[0-9]+$ ]]; then
+      if [ "$rss" -gt "$max_rss_kb" ]; then
+        max_rss_kb=$rss
+        max_rss_run="$label"
+      fi
+      [ "$asan" -eq 1 ] || [ "$rss" -le $((memory_mb * 1024)) ] ||
+        fail "$label: peak RSS $((rss / 1024)) MiB > $memory_mb MiB"
+    fi
+  fi
+  local what="${expect["$name|$command"]:-fail}"
+  if [ "$code" -eq 137 ] || [ "$code" -eq 124 ]; then
+    fail "$label: killed after ${seconds}s (hang or runaway)"
+    return
+  fi
+  if [ "$code" -ge 97 ] || grep -q -e 'Sanitizer' -e 'runtime error:' "$err"; then
+    fail "$label: exit $code, sanitizer report: $(grep -m1 -e Sanitizer -e 'runtime error' "$err")"
+    return
+  fi
+  case "$what" in
+    ok) [ "$code" -eq 0 ] || fail "$label: exit $code, expected 0: $(head -c 300 "$err")" ;;
+    any) [ "$code" -le 2 ] || fail "$label: exit $code, expected 0, 1 or 2" ;;
+    fail) [ "$code" -eq 1 ] || [ "$code" -eq 2 ] ||
+      fail "$label: exit $code, expected 1 or 2: $(head -c 300 "$err")" ;;
+  esac
+  if [ "$code" -ne 0 ] && [ "$what" = fail ]; then
+    # The file's name as given, or as messages print it (bytes that are not UTF-8 as \xNN).
+    local base shown
+    base="$(basename "$file")"
+    shown="$base"
+    if [ "$have_python" -eq 1 ]; then
+      shown="$(python3 -c 'import sys
+print(sys.argv[1].encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace"))' "$base")"
+    fi
+    grep -qF -e "$base" -e "$shown" "$err" ||
+      fail "$label: exit $code without naming $file: $(head -c 300 "$err")"
+  fi
+  if grep -q 'internal error' "$err"; then
+    fail "$label: the last-resort handler caught: $(grep -m1 'internal error' "$err" | head -c 300)"
+  fi
+  local err_bytes
+  err_bytes=$(wc -c <"$err")
+  [ "$err_bytes" -le 65536 ] || fail "$label: $err_bytes bytes of messages (expected at most 64 KiB)"
+  if [ "$have_python" -eq 1 ] && [[ "$command" == *-json ]] && [ -s "$out" ]; then
+    python3 -c 'import json,sys; json.loads(open(sys.argv[1],"rb").read().decode("utf-8"))' \
+      "$out" 2>/dev/null || fail "$label: stdout is not valid UTF-8 JSON"
+  fi
+}
+
+# The files: every regular file, FIFO and link of the corpus (EXPECT.tsv and README excluded).
+mapfile -t files < <(find bvh asfamc manifests configs tables overlays generated cycle \
+  \( -type f -o -type p -o -type l \) ! -name '*.md' | LC_ALL=C sort)
+# A one-row manifest per file (the file as a take), and a base dataset for the config runs.
+n=0
+for f in "${files[@]}"; do
+  n=$((n + 1))
+  printf 'file\tactions\n../%s\twalk>run\n' "$f" >"rows/$n.tsv"
+done
+printf 'file\tactions\n../bvh/latin1-joint-names.bvh\twalk>run\n' >rows/base.tsv
+
+n=0
+for f in "${files[@]}"; do
+  n=$((n + 1))
+  row="rows/$n.tsv"
+  run "$f" "$f" inspect inspect "$f"
+  run "$f" "$f" inspect-json inspect --json "$f"
+  run "$f" "$f" analyze analyze "$f" --out out/a
+  run "$f" "$f" analyze-json analyze --json "$row" --out out/b
+  run "$f" "$f" analyze-config analyze rows/base.tsv --config "$f" --out out/c
+  case "$f" in configs/*) run "$f" "$f" print-config analyze --print-config --config "$f" ;; esac
+  run "$f" "$f" synth synth --table "$f" --from walk --to run --v-from 1.2 --v-to 3 \
+    --out out/s.bvh --report out/s.json
+  run "$f" "$f" evaluate evaluate "$row" --out out/e.md --json out/e.json
+  if [ "$have_render" -eq 1 ]; then
+    run "$f" "$f" render-bars render bars --table "$f" --from walk --to run --out out/r.png
+    run "$f" "$f" render-bands render bands --table tables/valid.json --from walk --to run \
+      --overlay "$f" --out out/r.svg
+    run "$f" "$f" render-skeleton render skeleton "$f" --out out/k.png
+  fi
+done
+
+# Outputs that would destroy an input: refused, and the input left intact.
+cp tables/valid.json out/table.json
+before="$(cksum <out/table.json)"
+run out/table.json out/table.json out-is-table synth --table out/table.json --from walk --to run \
+  --v-from 1.2 --v-to 3 --out out/table.json
+run out/table.json out/s.bvh report-is-out synth --table out/table.json --from walk --to run \
+  --v-from 1.2 --v-to 3 --out out/s.bvh --report out/s.bvh
+cp rows/base.tsv out/manifest.tsv
+run out/manifest.tsv out/manifest.tsv evaluate-out-is-manifest evaluate out/manifest.tsv \
+  --out out/manifest.tsv
+[ "$(cksum <out/table.json)" = "$before" ] || fail "synth --out TABLE changed the table"
+cmp -s out/manifest.tsv rows/base.tsv || fail "evaluate --out MANIFEST changed the manifest"
+# A folder with a symlink cycle: its one take is listed once.
+run cycle cycle cycle-once analyze --json cycle --out out/cycle
+if [ "$have_python" -eq 1 ]; then
+  python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["takes_loaded"] == 1 else 1)' \
+    out/stdout 2>/dev/null || fail "cycle: expected the take once (takes_loaded 1): $(head -c 200 out/stdout)"
+fi
+# With the joints and depth limits raised, 100,000 nested joints print linearly (not 10 GB).
+run generated/deep-100k-joints.bvh generated/deep-100k-joints.bvh inspect-raised \
+  inspect --limit joints=200000 --limit depth=200000 generated/deep-100k-joints.bvh
+printed=$(wc -c <out/stdout)
+[ "$printed" -le 50000000 ] || fail "inspect of 100,000 nested joints printed $printed bytes"
+
+echo "run-hostile: $runs runs on ${#files[@]} files, $failures failures"
+echo "run-hostile: slowest run $((max_seconds / 1000)).$(printf '%03d' $((max_seconds % 1000))) s: $max_seconds_run"
+[ -n "$timer" ] && echo "run-hostile: largest peak RSS $((max_rss_kb / 1024)) MiB: $max_rss_run"
+if [ "$keep" -eq 0 ] && [ "$failures" -eq 0 ]; then rm -rf "$work"; fi
+[ "$failures" -eq 0 ]
