@@ -22,10 +22,12 @@
 #include <vector>
 
 #include "Commands.h"
+#include "Progress.h"
 #include "stepgraph/analytics/SynthesisEvaluation.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/MotionIO.h"
-#include "stepgraph/pipeline/ClipLoader.h"
+#include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
 
 namespace stepgraph::cli {
@@ -43,9 +45,7 @@ struct EvaluateArgs {
 std::string fmt(double v, int decimals = 3) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   if (!std::isfinite(v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  return fixedText(v, decimals);
 }
 
 std::string percent(double fraction) {
@@ -834,24 +834,29 @@ int runEvaluate(const EvaluateArgs& args) {
   }
   EvaluationOptions options;
   options.synthesiseMotion = !args.noMotion;
-  const bool tty = ::isatty(2);
-  options.progress = [tty](int done, int total) {
-    if (tty) std::cerr << "\revaluating: " << done << "/" << total << " captures" << std::flush;
-  };
-  pipeline::DatasetClipProvider clips(dataset.takes, options.analysis);
+  TerminalProgress progress("evaluating captures");
+  options.progress = [&progress](int done, int total) { progress.update(done, total); };
   EvaluationResult result, withoutRestAnchors;
   try {
-    result = evaluateLeaveOneOut(dataset.takes, clips, options);
+    // One analysis of every take; the folds re-assemble it without their capture, and their
+    // syntheses read clips baked from the takes in memory (the analysis' own motions).
+    const AnalysisResult full = analyze(dataset.takes, options.analysis);
+    std::vector<TakeSource> sources;
+    for (const TakeInput& t : dataset.takes) sources.push_back(t.source);
+    const std::unique_ptr<ClipProvider> clips =
+        pipeline::memoryClipProvider(dataset.takes, full, options.analysis);
+    result = evaluateLeaveOneOut(full.takes, sources, clips.get(), options);
     EvaluationOptions plain = options;
     plain.restAnchors = false;
     plain.synthesiseMotion = false;
     plain.progress = nullptr;
-    withoutRestAnchors = evaluateLeaveOneOut(dataset.takes, clips, plain);
+    withoutRestAnchors = evaluateLeaveOneOut(full.takes, sources, nullptr, plain);
   } catch (const std::exception& e) {
-    std::cerr << "\nstepgraph evaluate: " << e.what() << "\n";
+    progress.finish();
+    std::cerr << "stepgraph evaluate: " << e.what() << "\n";
     return 1;
   }
-  if (tty) std::cerr << "\n";
+  progress.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   try {

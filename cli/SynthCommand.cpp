@@ -11,12 +11,13 @@
 
 #include "Commands.h"
 #include "stepgraph/analytics/Synthesis.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/SynthesisReport.h"
 #include "stepgraph/io/TakeLoad.h"
-#include "stepgraph/pipeline/ClipLoader.h"
+#include "stepgraph/pipeline/ClipDatabase.h"
 
 namespace stepgraph::cli {
 
@@ -78,8 +79,11 @@ int runSynth(const SynthArgs& input) {
   try {
     args.table = io::lookupTableFile(args.table).string();
     table = io::readLookupTable(args.table);
-    // Neither output may replace the table, a take it names, or the other output.
+    // Neither output may replace the table, its clip database, a take it names, or the other
+    // output.
     std::vector<std::filesystem::path> inputs{args.table};
+    if (table.clipDatabase)
+      inputs.push_back(std::filesystem::path(args.table).parent_path() / table.clipDatabase->file);
     for (const TakeSource& t : table.provenance.takes) {
       for (auto& f : io::motionFiles(io::resolveTakePath(args.table, t))) inputs.push_back(f);
     }
@@ -100,8 +104,9 @@ int runSynth(const SynthArgs& input) {
   options.lockFeet = !args.noFootLock;
   if (!args.skeleton.empty()) options.referenceTake = TakeRef::fromName(args.skeleton);
   try {
-    pipeline::ClipLoader clips(args.table, table);
-    const SynthesisResult result = synthesize(table, request, clips, options);
+    // The clips baked beside the table: no capture is read or analysed again.
+    const std::unique_ptr<ClipProvider> clips = pipeline::openClipDatabase(args.table, table);
+    const SynthesisResult result = synthesize(table, request, *clips, options);
     for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
     io::writeBvh(result.motion, args.out);
     if (!args.report.empty()) {
@@ -126,17 +131,31 @@ void addSynthCommand(CLI::App& app, int& exitCode) {
   auto args = std::make_shared<SynthArgs>();
   auto* cmd = app.add_subcommand(
       "synth", "Synthesise a transition from a lookup table and export it as BVH");
+  cmd->alias("synthesize");
+  cmd->alias("synthesise");
   cmd->add_option("--table", args->table,
                   "Lookup table: DIR/lookup.json, or the output folder DIR of `stepgraph analyze`")
       ->required()
       ->check(CLI::ExistingPath);
   cmd->add_option("--from", args->origin, "Origin action (e.g. walk)")->required();
   cmd->add_option("--to", args->target, "Target action (e.g. run)")->required();
+  // Finite: NaN passes every bounds comparison (the action's bounds check the range).
   cmd->add_option("--v-from", args->vFromMps, "Origin velocity, m/s (within the action's bounds)")
-      ->required();
+      ->required()
+      ->check(finiteNumber(-1e12, 1e12));
   cmd->add_option("--v-to", args->vToMps, "Target velocity, m/s (within the action's bounds)")
-      ->required();
-  cmd->add_option("--out", args->out, "Output BVH file (written atomically)")->required();
+      ->required()
+      ->check(finiteNumber(-1e12, 1e12));
+  cmd->add_option("--out", args->out, "Output BVH file (written atomically)")
+      ->required()
+      ->check(CLI::Validator(
+          [](std::string& path) -> std::string {
+            // BVH is the one format synth writes: a .fbx name over BVH bytes misleads every
+            // tool that opens it.
+            if (endsWith(toLower(path), ".bvh")) return {};
+            return "'" + path + "': synth writes BVH only (supported: .bvh)";
+          },
+          "FILE.bvh"));
   cmd->add_option("--report", args->report, "Also write the synthesis report (JSON)");
   cmd->add_option("--profile", args->profile,
                   "Velocity profile: endpoint (default: meets both velocities), literal (the "

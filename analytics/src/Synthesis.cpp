@@ -35,8 +35,8 @@ class Compatibility {
     const auto key = std::make_pair(reference, other);
     auto it = cache_.find(key);
     if (it == cache_.end()) {
-      const Skeleton& a = provider_.source(reference).motion.skeleton();
-      const Skeleton& b = provider_.source(other).motion.skeleton();
+      const Skeleton& a = provider_.skeleton(reference);
+      const Skeleton& b = provider_.skeleton(other);
       it = cache_.emplace(key, skeletonsCompatible(a, b)).first;
     }
     return it->second;
@@ -92,6 +92,30 @@ bool climbsWithItsAction(const ClipSource& source, const StepClip& clip) {
   return true;
 }
 
+}  // namespace
+
+bool preferredBlendClip(const ClipSource& source, const StepClip& clip) {
+  return endsWithOtherFootStrike(source, clip) && travelsForward(source, clip) &&
+         climbsWithItsAction(source, clip);
+}
+
+namespace {
+
+// A table that does not match its takes (edited, or hostile) must not index past them: every
+// clip is checked against its prepared take before its frames are read.
+void checkClipWithinSource(const ClipSource& source, const StepClip& clip) {
+  if (clip.startFrame < 0 || clip.endFrame <= clip.startFrame ||
+      clip.endFrame >= source.motion.frameCount()) {
+    throw SynthesisError(SynthesisError::Kind::ClipSource,
+                         "clip of take '" + clip.take.name() + "' spans frames " +
+                             std::to_string(clip.startFrame) + ".." +
+                             std::to_string(clip.endFrame) + ", outside its " +
+                             std::to_string(source.motion.frameCount()) +
+                             "-frame prepared motion: the table does not match its takes "
+                             "(re-run stepgraph analyze)");
+  }
+}
+
 std::vector<std::pair<int, double>> weightedClips(const PlannedStep& step) {
   std::vector<std::pair<int, double>> out;
   if (step.clips.primary >= 0) out.emplace_back(step.clips.primary, step.clips.weight);
@@ -140,22 +164,15 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
   planOptions.clipSelection.prefer = [&](const StepClip& clip) {
     signed char& cached = preferred[clipIndex(clip)];
     if (cached < 0) {
-      const ClipSource& source = clips.source(clip.take);
-      // A table that does not match its takes (edited, or hostile) must not index past them.
-      if (clip.startFrame < 0 || clip.endFrame <= clip.startFrame ||
-          clip.endFrame >= source.motion.frameCount()) {
-        throw SynthesisError(SynthesisError::Kind::ClipSource,
-                             "clip of take '" + clip.take.name() + "' spans frames " +
-                                 std::to_string(clip.startFrame) + ".." +
-                                 std::to_string(clip.endFrame) + ", outside its " +
-                                 std::to_string(source.motion.frameCount()) +
-                                 "-frame prepared motion: the table does not match its takes "
-                                 "(re-run stepgraph analyze)");
+      // A clip database knows every clip's answer without decoding its take.
+      const std::optional<bool> stored = clips.storedPreference(clip);
+      if (stored) {
+        cached = *stored ? 1 : 0;
+      } else {
+        const ClipSource& source = clips.source(clip.take);
+        checkClipWithinSource(source, clip);
+        cached = preferredBlendClip(source, clip) ? 1 : 0;
       }
-      cached = endsWithOtherFootStrike(source, clip) && travelsForward(source, clip) &&
-                       climbsWithItsAction(source, clip)
-                   ? 1
-                   : 0;
     }
     return cached == 1;
   };
@@ -258,6 +275,7 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
       const StepClip& c = table.clips[static_cast<size_t>(clip)];
       const TakeKey& key = c.take;
       const ClipSource& source = clips.source(c.take);
+      checkClipWithinSource(source, c);
       if (std::abs(source.motion.frameTimeS() - dt) > 1e-6) {
         throw SynthesisError(SynthesisError::Kind::ClipSource,
                              "take '" + takeLabel(key) + "' is prepared at " +

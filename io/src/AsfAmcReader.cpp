@@ -29,6 +29,7 @@
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/Rotation.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/analytics/Units.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/MotionIO.h"
@@ -43,7 +44,7 @@ using detail::isEol;
 enum class Dof : unsigned char { rx, ry, rz, tx, ty, tz, l };
 
 std::optional<Dof> dofFromName(std::string_view name) {
-  const std::string n = detail::lowercase(name);
+  const std::string n = toLower(name);
   if (n == "rx") return Dof::rx;
   if (n == "ry") return Dof::ry;
   if (n == "rz") return Dof::rz;
@@ -218,7 +219,7 @@ void AsfParser::parseUnits() {
   std::vector<std::string_view> t;
   while (!nextIsKeyword()) {
     nextContentLine(line, t);
-    const std::string key = detail::lowercase(t[0]);
+    const std::string key = toLower(t[0]);
     if (t.size() < 2) fail(lines_.number(), "expected a value after '" + std::string(t[0]) + "'");
     if (key == "length") {
       asf_.lengthUnit = number(t[1], "a length unit after 'length'");
@@ -226,7 +227,7 @@ void AsfParser::parseUnits() {
         fail(lines_.number(), "expected a positive length unit, found '" + std::string(t[1]) + "'");
       }
     } else if (key == "angle") {
-      const std::string unit = detail::lowercase(t[1]);
+      const std::string unit = toLower(t[1]);
       if (unit == "deg" || unit == "degree" || unit == "degrees") {
         asf_.degrees = true;
       } else if (unit == "rad" || unit == "radian" || unit == "radians") {
@@ -244,7 +245,7 @@ void AsfParser::parseRoot() {
   std::vector<std::string_view> t;
   while (!nextIsKeyword()) {
     nextContentLine(line, t);
-    const std::string key = detail::lowercase(t[0]);
+    const std::string key = toLower(t[0]);
     if (key == "order") {
       asf_.rootOrder.clear();
       unsigned seen = 0;
@@ -279,7 +280,7 @@ void AsfParser::parseBones() {
   std::vector<std::string_view> t;
   while (!nextIsKeyword()) {
     nextContentLine(line, t);
-    if (detail::lowercase(t[0]) != "begin") {
+    if (toLower(t[0]) != "begin") {
       fail(lines_.number(),
            "expected 'begin' to start a bone in :bonedata, found '" + std::string(t[0]) + "'");
     }
@@ -291,7 +292,7 @@ void AsfParser::parseBones() {
         fail(lines_.number(), "bone starting at line " + std::to_string(bone.line) +
                                   " has no 'end': expected 'end'");
       }
-      const std::string key = detail::lowercase(t[0]);
+      const std::string key = toLower(t[0]);
       if (key == "end") {
         ended = true;
       } else if (key == "name") {
@@ -341,7 +342,7 @@ void AsfParser::parseBones() {
     } else if (bone.length > 0.0) {
       fail(bone.line, "bone '" + bone.name + "' has a zero direction: expected a non-zero vector");
     }
-    if (detail::lowercase(bone.name) == "root") {
+    if (toLower(bone.name) == "root") {
       fail(bone.line, "bone named 'root': the name is reserved for the :root section");
     }
     // A hash map keeps this linear: a hostile file may hold thousands of bones.
@@ -359,7 +360,7 @@ void AsfParser::parseBones() {
 void AsfParser::parseHierarchy() {
   std::string_view line;
   std::vector<std::string_view> t;
-  if (nextIsKeyword() || !nextContentLine(line, t) || detail::lowercase(t[0]) != "begin") {
+  if (nextIsKeyword() || !nextContentLine(line, t) || toLower(t[0]) != "begin") {
     fail(lines_.number(), "expected 'begin' after :hierarchy");
   }
   std::unordered_map<std::string_view, int> index;
@@ -369,7 +370,7 @@ void AsfParser::parseHierarchy() {
     if (nextIsKeyword() || !nextContentLine(line, t)) {
       fail(lines_.number(), "unexpected end of :hierarchy: expected 'end'");
     }
-    if (detail::lowercase(t[0]) == "end") break;
+    if (toLower(t[0]) == "end") break;
     int parent = -1;
     if (t[0] != "root") {
       const auto it = index.find(t[0]);
@@ -409,7 +410,7 @@ Asf AsfParser::parse() {
   bool sawBones = false, sawHierarchy = false, sawContent = false;
   while (nextContentLine(line, t)) {
     sawContent = true;
-    const std::string key = detail::lowercase(t[0]);
+    const std::string key = toLower(t[0]);
     if (key[0] != ':') {
       fail(lines_.number(),
            "expected a ':' keyword (:units, :root, :bonedata, :hierarchy), found '" +

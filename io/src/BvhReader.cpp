@@ -18,6 +18,7 @@
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/Rotation.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/MotionIO.h"
 
@@ -181,8 +182,8 @@ Header BvhParser::parseHeader() {
          "expected 'Frames: <count>' after MOTION, found '" + std::string(token) + "'");
   }
   if (frames > static_cast<double>(limits().frames)) {
-    const std::string count = frames < 1e15 ? std::to_string(static_cast<long long>(frames))
-                                            : detail::formatNumber(frames);
+    const std::string count =
+        frames < 1e15 ? std::to_string(static_cast<long long>(frames)) : generalText(frames);
     fail(header.framesLine,
          "'Frames: " + count + "' declares too many frames " + limitHint("frames"));
   }
@@ -493,7 +494,7 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
     // A frame time beyond the limits makes resampling ask for millions of frames (50000 s per
     // frame: 1.2 GB from a 300-byte file), or is a typo.
     detail::checkFrameTime(displayName, header.frameTimeLine, header.frameTimeS,
-                           "'Frame Time: " + detail::formatNumber(header.frameTimeS) + "'");
+                           "'Frame Time: " + generalText(header.frameTimeS) + "'");
   }
 
   const int n = header.channelCount;

@@ -10,16 +10,10 @@
 #include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/analytics/Limits.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/analytics/Units.h"
 
 namespace stepgraph::io::detail {
-
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
 
 UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double preferredScaleM,
                       const std::string& preferredName) {
@@ -29,8 +23,8 @@ UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double pre
     choice.name = "override";
     const double heightM = heightUnits * options.unitScaleM;
     if (heightUnits > 0.0 && (heightM < 0.5 || heightM > 3.0)) {
-      choice.warning = "unit override " + formatNumber(options.unitScaleM) +
-                       " m per unit makes the skeleton " + formatNumber(heightM) +
+      choice.warning = "unit override " + generalText(options.unitScaleM) +
+                       " m per unit makes the skeleton " + generalText(heightM) +
                        " m tall (expected a human height, 0.5-3 m)";
     }
     return choice;
@@ -53,12 +47,12 @@ UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double pre
         "skeleton has no height along the up axis; assuming metres (override with "
         "--unit-scale)";
   } else if (guess.heightM < 0.5 || guess.heightM > 3.0) {
-    choice.warning = "skeleton height " + formatNumber(heightUnits) +
+    choice.warning = "skeleton height " + generalText(heightUnits) +
                      " file units fits no known unit well; guessed " + guess.name + " (" +
-                     formatNumber(guess.heightM) + " m tall); override with --unit-scale";
+                     generalText(guess.heightM) + " m tall); override with --unit-scale";
   }
   if (preferredScaleM > 0.0) {
-    const std::string note = "the file's declared unit (" + formatNumber(preferredScaleM) +
+    const std::string note = "the file's declared unit (" + generalText(preferredScaleM) +
                              " m) gives an implausible height; using the height guess " +
                              guess.name;
     choice.warning = choice.warning.empty() ? note : note + "; " + choice.warning;
@@ -96,8 +90,8 @@ void checkMotionSize(const std::string& file, int line, long long frames, long l
   if (needed > allowed) {
     throw ParseError(file, line,
                      std::to_string(frames) + " frames of " + std::to_string(joints) +
-                         " joints would need " + formatNumber(needed / (1024.0 * 1024.0)) +
-                         " MiB for " + formatNumber(static_cast<double>(inputBytes) / 1024.0) +
+                         " joints would need " + generalText(needed / (1024.0 * 1024.0)) +
+                         " MiB for " + generalText(static_cast<double>(inputBytes) / 1024.0) +
                          " KiB of text: expected a motion whose size fits its file (are most "
                          "joints without channels?)");
   }
@@ -150,17 +144,17 @@ void checkLoadOptions(const LoadOptions& options, const std::string& file) {
   if (!(options.unitScaleM >= 0.0 && options.unitScaleM <= kMaxUnitScaleM)) {
     throw ParseError(
         file, 0,
-        "unit scale override " + formatNumber(options.unitScaleM) +
-            ": expected metres per file unit, a number > 0 and <= " + formatNumber(kMaxUnitScaleM));
+        "unit scale override " + generalText(options.unitScaleM) +
+            ": expected metres per file unit, a number > 0 and <= " + generalText(kMaxUnitScaleM));
   }
   if (!(std::isfinite(options.frameTimeS) && options.frameTimeS >= 0.0)) {
     throw ParseError(file, 0,
-                     "frame time override " + formatNumber(options.frameTimeS) +
+                     "frame time override " + generalText(options.frameTimeS) +
                          ": expected seconds per frame, a finite number > 0");
   }
   if (options.frameTimeS > 0.0) {
     checkFrameTime(file, 0, options.frameTimeS,
-                   "frame time override " + formatNumber(options.frameTimeS) + " s");
+                   "frame time override " + generalText(options.frameTimeS) + " s");
   }
 }
 
@@ -168,12 +162,12 @@ void checkFrameTime(const std::string& file, int line, double frameTimeS, const 
   const Limits& l = limits();
   if (!(frameTimeS >= l.minFrameTimeS)) {  // NaN included
     throw ParseError(file, line,
-                     what + ": expected a frame time of at least " + formatNumber(l.minFrameTimeS) +
+                     what + ": expected a frame time of at least " + generalText(l.minFrameTimeS) +
                          " s " + limitHint("min_frame_time_s"));
   }
   if (frameTimeS > l.maxFrameTimeS) {
     throw ParseError(file, line,
-                     what + ": expected a frame time of at most " + formatNumber(l.maxFrameTimeS) +
+                     what + ": expected a frame time of at most " + generalText(l.maxFrameTimeS) +
                          " s " + limitHint("max_frame_time_s"));
   }
 }

@@ -22,9 +22,6 @@ struct UnitChoice {
 UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double preferredScaleM = 0.0,
                       const std::string& preferredName = {});
 
-/// A number for messages: 6 significant digits ("50000", "1e-07").
-std::string formatNumber(double value);
-
 /// Up-axis extent of one frame's pose (in whatever units the motion is in).
 double poseHeight(const Motion& motion, int frame);
 

@@ -2,15 +2,20 @@
 # the real binary (its path: STEPGRAPH_CLI_PATH; helpers in CliRunner.h).
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(CLI_TESTS AND TARGET stepgraph)
-  stepgraph_add_gtest(cli_tests SOURCES ${CLI_TESTS}
-                      LIBS stepgraph_io stepgraph_analytics nlohmann_json::nlohmann_json
-                      LABELS cli)
+  stepgraph_add_test(NAME cli_tests KIND gtest SOURCES ${CLI_TESTS}
+                     LIBS stepgraph_io stepgraph_analytics nlohmann_json::nlohmann_json
+                     LABELS cli)
   add_dependencies(cli_tests stepgraph)
+  # `stepgraph render` runs the renderer where the build has one (RenderLauncherTest).
+  if(TARGET stepgraph-render)
+    add_dependencies(cli_tests stepgraph-render)
+    target_compile_definitions(cli_tests PRIVATE STEPGRAPH_HAVE_RENDERER=1)
+  endif()
   target_compile_definitions(cli_tests PRIVATE STEPGRAPH_CLI_PATH="$<TARGET_FILE:stepgraph>")
 endif()
 # Every command on every file of the hostile-input corpus (docs/reliability.md).
 if(TARGET stepgraph)
-  add_test(NAME hostile.corpus COMMAND ${CMAKE_SOURCE_DIR}/tests/hostile/run-hostile.sh
-                                       $<TARGET_FILE:stepgraph>)
-  set_tests_properties(hostile.corpus PROPERTIES LABELS "cli;hostile" TIMEOUT 1200)
+  stepgraph_add_test(NAME hostile.corpus KIND command LABELS cli hostile TIMEOUT 1200
+                     COMMAND ${CMAKE_SOURCE_DIR}/tests/hostile/run-hostile.sh
+                             $<TARGET_FILE:stepgraph>)
 endif()

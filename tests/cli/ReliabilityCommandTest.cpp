@@ -99,7 +99,12 @@ TEST(Reliability, OutputsThatWouldReplaceAnInputAreRefused) {
     args.insert(args.end(), extra.begin(), extra.end());
     return runCli(args);
   };
+  // --out over the table: not a .bvh, a usage error before anything is read.
   auto r = with({"--out", table.string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("synth writes BVH only"), std::string::npos) << r.err;
+  // --report over the table: a JSON name, refused as the input it is.
+  r = with({"--out", (dir / "x.bvh").string(), "--report", table.string()});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("is the input"), std::string::npos) << r.err;
   r = with({"--out", (dir / "x.bvh").string(), "--report", (dir / "x.bvh").string()});
@@ -165,7 +170,9 @@ TEST(Reliability, AFullDiskDuringAnalyzeLeavesThePreviousSetUnchanged) {
   for (const auto& e : fs::directory_iterator(out)) {
     before[e.path().filename().string()] = io::readFileText(e.path());
   }
-  ASSERT_EQ(before.size(), 5u) << "lookup.json, steps.csv, graphs.csv, report.md, outputs.json";
+  ASSERT_EQ(before.size(), 6u)
+      << "lookup.json, steps.csv, graphs.csv, report.md, clips.bin, outputs.json";
+  ASSERT_EQ(before.count("clips.bin"), 1u);
   // The second run may write 64 KiB per file (lookup.json needs 550 KiB): write() fails with
   // EFBIG, as it would with ENOSPC on a full disk. SIGXFSZ ignored, so the process sees the
   // error instead of being killed. --no-mirror changes every output, so a mix would show.
@@ -196,6 +203,15 @@ TEST(Reliability, AFullDiskDuringAnalyzeLeavesThePreviousSetUnchanged) {
       runCli({"synth", "--table", out.string(), "--from", "walk", "--to", "run", "--v-from", "1.3",
               "--v-to", "3.8", "--out", (dir / "walk_run.bvh").string(), "-q"});
   EXPECT_EQ(synth.exitCode, 0) << synth.err;
+  // The clip database is one of synth's inputs too: its report may not replace it.
+  const auto overDatabase =
+      runCli({"synth", "--table", out.string(), "--from", "walk", "--to", "run", "--v-from", "1.3",
+              "--v-to", "3.8", "--out", (dir / "again.bvh").string(), "--report",
+              (out / "clips.bin").string()});
+  EXPECT_EQ(overDatabase.exitCode, 1) << overDatabase.err;
+  EXPECT_NE(overDatabase.err.find("is the input"), std::string::npos) << overDatabase.err;
+  EXPECT_TRUE(io::readFileText(out / "clips.bin") == before["clips.bin"]);
+  EXPECT_FALSE(fs::exists(dir / "again.bvh"));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "TestData.h"
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/ParseError.h"
 #include "stepgraph/io/TakeLoad.h"
 #include "stepgraph/pipeline/Dataset.h"
@@ -105,6 +106,56 @@ TEST(Dataset, FolderWithoutManifestLoadsEveryMotionFile) {
     EXPECT_TRUE(t.source.actions.empty()) << t.source.id;  // from classification later
     EXPECT_EQ(t.source.id.find('/'), std::string::npos) << t.source.id;
     EXPECT_EQ(t.source.participant, "16");
+  }
+}
+
+TEST(Dataset, TheLimitsApplyToEveryTakeLoadedOrAnalysed) {
+  // The one way a take is read (io::loadTake) and both dataset paths enforce the limits of
+  // Limits.h: a 3-frame take under a 2-frame limit, and a frame-time override below the
+  // shortest frame time, are load failures naming the file, the limit and the flag.
+  const auto dir = test::tempDir();
+  const auto take = test::sourceDir() / "tests/data/bvh/mixed_orders.bvh";
+  Limits small;
+  small.frames = 2;
+  {
+    const ScopedLimits scoped(small);
+    TakeSource source;
+    source.id = "mixed_orders.bvh";
+    source.path = take.string();
+    try {
+      (void)io::loadTake(source);
+      FAIL() << "expected the frames limit";
+    } catch (const ParseError& e) {
+      EXPECT_NE(std::string(e.what()).find(take.string()), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("--limit frames=N"), std::string::npos) << e.what();
+    }
+    {
+      std::ofstream m(dir / "MANIFEST.tsv");
+      m << "file\tactions\n" << take.string() << "\twalk>run\n";
+    }
+    const AnalysisOptions options;
+    for (const std::vector<LoadFailure>& failures :
+         {loadDataset(dir / "MANIFEST.tsv").failures,
+          analyzeDataset(dir / "MANIFEST.tsv", options).load.failures}) {
+      ASSERT_EQ(failures.size(), 1u);
+      EXPECT_NE(failures[0].text().find("mixed_orders.bvh"), std::string::npos)
+          << failures[0].text();
+      EXPECT_NE(failures[0].text().find("limit frames = 2"), std::string::npos)
+          << failures[0].text();
+    }
+  }
+  // Within the default limits the same take loads, so the limit was the only reason.
+  EXPECT_TRUE(loadDataset(dir / "MANIFEST.tsv").failures.empty());
+  TakeSource tooFast;
+  tooFast.id = "mixed_orders.bvh";
+  tooFast.path = take.string();
+  tooFast.frameTimeS = 1e-7;
+  try {
+    (void)io::loadTake(tooFast);
+    FAIL() << "expected the frame-time limit";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("--limit min_frame_time_s=N"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -93,7 +93,9 @@ TEST(AnalyzeCli, JsonSummaryAndNoMirror) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_GT(j.at("transitions_analysed").get<int>(), 0);
   EXPECT_FALSE(j.at("graphs").empty());
-  EXPECT_EQ(j.at("outputs").size(), 4u);
+  EXPECT_EQ(j.at("outputs").size(), 5u);
+  for (const auto& name : j.at("outputs"))
+    EXPECT_TRUE(fs::exists(dir / "o" / name.get<std::string>()));
   EXPECT_EQ(readText(dir / "o" / "steps.csv").find("#mirror"), std::string::npos);
   const LookupTable table = readLookupTable(dir / "o" / "lookup.json");
   EXPECT_EQ(table.provenance.parameters.at("analysis.mirror"), "false");
@@ -137,6 +139,8 @@ TEST(AnalyzeCli, ExitCodes) {
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_NE(r.err.find("no transition was analysed"), std::string::npos) << r.err;
     EXPECT_TRUE(fs::exists(dir / "o1" / "steps.csv"));  // the outputs are still written
+  } else if (test::dataRequired()) {
+    ADD_FAILURE() << test::missingDataMessage();  // CI must not test less
   }
   // Missing input: 1, with the path named.
   CliRun r = stepgraph(
