@@ -5,18 +5,20 @@
 # or STEPGRAPH_DATA), and runs each fuzzer for SECONDS, one after the other. Fails on any crash,
 # sanitizer report, leak, timeout or out-of-memory.
 #
-#   tests/fuzz/run-fuzzers.sh [SECONDS] [FUZZER...]     (default 30 s; all five fuzzers)
-#     fuzzers: fuzz_bvh fuzz_asfamc fuzz_manifest fuzz_config fuzz_lookup
+#   tests/fuzz/run-fuzzers.sh [SECONDS] [FUZZER...]     (default 30 s; all six fuzzers)
+#     fuzzers: fuzz_bvh fuzz_asfamc fuzz_manifest fuzz_config fuzz_lookup fuzz_clipdb
 # Environment: FUZZ_SECONDS (instead of the argument), FUZZ_BUILD_DIR (default build-fuzz),
 # FUZZ_WORK_DIR (corpus and crash artifacts, default $FUZZ_BUILD_DIR/fuzz-work; the corpora
-# grow from run to run), FUZZ_JOBS (build parallelism, default 2).
+# grow from run to run), FUZZ_JOBS (build parallelism, default 2), STEPGRAPH_CLI (a stepgraph
+# that analyses the lookup-table and clip-database seeds, default build/cli/stepgraph).
 # Prints, per fuzzer, libFuzzer's final stats and the corpus size (files, bytes).
 set -euo pipefail
 
 seconds="${1:-${FUZZ_SECONDS:-30}}"
 [ $# -gt 0 ] && shift
 fuzzers=("$@")
-[ ${#fuzzers[@]} -gt 0 ] || fuzzers=(fuzz_bvh fuzz_asfamc fuzz_manifest fuzz_config fuzz_lookup)
+[ ${#fuzzers[@]} -gt 0 ] ||
+  fuzzers=(fuzz_bvh fuzz_asfamc fuzz_manifest fuzz_config fuzz_lookup fuzz_clipdb)
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 work="${FUZZ_WORK_DIR:-$build/fuzz-work}"
@@ -41,7 +43,7 @@ cmake --build "$build" -j "$jobs" --target "${fuzzers[@]}"
 # whole; real takes cut to their header and a few frames (libFuzzer works best on inputs of a
 # few KiB) with the Frames: count fixed up, plus the cut-off originals. Only regular files are
 # taken (a FIFO in a seed folder would block libFuzzer).
-for kind in bvh asfamc manifest config lookup; do
+for kind in bvh asfamc manifest config lookup clipdb; do
   rm -rf "$work/seeds-$kind"
   mkdir -p "$work/seeds-$kind" "$work/corpus-$kind"
 done
@@ -83,8 +85,9 @@ for f in "$hostile/tables/"*.json; do
   n=$((n + 1))
   [ -f "$f" ] && cp "$f" "$work/seeds-lookup/table-$n.json"
 done
-# A real table when a stepgraph build is at hand: the analysis of one shared walk>run take
-# (a few tens of KiB, where the whole shared manifest gives 550 KiB, beyond -max_len).
+# A real table and clip databases when a stepgraph build is at hand: the analysis of one
+# shared walk>run take (a 16 KiB table, a 270 KiB clips.bin, where the whole shared manifest
+# gives 550 KiB and 22 MB), and of its first 150 frames alone (a 74 KiB clips.bin).
 cli="${STEPGRAPH_CLI:-$root/build/cli/stepgraph}"
 if [ -x "$cli" ] && [ -f "$data/MANIFEST.tsv" ]; then
   mkdir -p "$work/real-table"
@@ -93,7 +96,27 @@ if [ -x "$cli" ] && [ -f "$data/MANIFEST.tsv" ]; then
     "$data/MANIFEST.tsv" >"$work/real-table/MANIFEST.tsv"
   if "$cli" analyze "$work/real-table/MANIFEST.tsv" --out "$work/real-table/out" >/dev/null 2>&1; then
     cp "$work/real-table/out/lookup.json" "$work/seeds-lookup/real.json"
+    cp "$work/real-table/out/clips.bin" "$work/seeds-clipdb/take.bin"
   fi
+  # The first AMC walk of the manifest (columns found by name).
+  first="$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+    $col["file"] ~ /\.amc$/ && $col["actions"] == "walk" { print $col["file"]; exit }' \
+    "$data/MANIFEST.tsv")"
+  if [ -n "$first" ]; then
+    printf 'file\tactions\tfirst_frame\tlast_frame\n%s/%s\twalk\t1\t150\n' "$data" "$first" \
+      >"$work/real-table/SHORT.tsv"
+    # Exit 1 (a single action has no transition), but the set is written.
+    "$cli" analyze "$work/real-table/SHORT.tsv" --out "$work/real-table/short" >/dev/null 2>&1 || true
+    if [ -f "$work/real-table/short/clips.bin" ]; then
+      cp "$work/real-table/short/clips.bin" "$work/seeds-clipdb/short.bin"
+    fi
+  fi
+fi
+if [ ${#fuzzers[@]} -gt 0 ] && printf '%s\n' "${fuzzers[@]}" | grep -qx fuzz_clipdb &&
+  [ -z "$(ls -A "$work/seeds-clipdb")" ]; then
+  echo "run-fuzzers: fuzz_clipdb needs a clips.bin seed: build stepgraph (build/cli/stepgraph," \
+    "or STEPGRAPH_CLI) and give the shared takes (STEPGRAPH_DATA)" >&2
+  exit 2
 fi
 
 status=0
@@ -120,6 +143,7 @@ for name in "${fuzzers[@]}"; do
     fuzz_manifest) run fuzz_manifest manifest 16384 manifest.dict ;;
     fuzz_config) run fuzz_config config 16384 json.dict ;;
     fuzz_lookup) run fuzz_lookup lookup 65536 json.dict ;;
+    fuzz_clipdb) run fuzz_clipdb clipdb 300000 "" ;;
     *) echo "run-fuzzers: unknown fuzzer $name" >&2; exit 2 ;;
   esac
 done

@@ -10,6 +10,8 @@
 #     can measure it) and the time bound.
 #
 #   tests/hostile/run-hostile.sh STEPGRAPH [--asan] [--work DIR] [--keep]
+# With the shared takes (STEPGRAPH_DATA, default ../shared/mocap) it also damages a real clip
+# database in every way synth could meet it.
 # --asan: the binary has ASan+UBSan: no ulimit -v (ASan reserves terabytes of address space),
 #         sanitizer reports fail the run (halt_on_error=1), and the time bound is 4x.
 # Environment: HOSTILE_MEMORY_MB (default 512), HOSTILE_SECONDS (default 10), STEPGRAPH_DATA.
@@ -44,7 +46,7 @@ unset DISPLAY  # render checks its inputs before it needs a display
 
 "$here/make-corpus.sh" "$work/corpus" >/dev/null || { echo "run-hostile: make-corpus failed" >&2; exit 1; }
 cd "$work/corpus"
-mkdir -p out rows
+mkdir -p out rows db
 timer=""
 [ -x /usr/bin/time ] && timer=/usr/bin/time
 have_python=0
@@ -126,15 +128,19 @@ run() {
   esac
   if [ "$code" -ne 0 ] && [ "$what" = fail ]; then
     # The file's name as given, or as messages print it (bytes that are not UTF-8 as \xNN).
+    # (python3 only where the plain name is not found: one start-up per run would double the
+    # corpus' time.)
     local base shown
     base="$(basename "$file")"
-    shown="$base"
-    if [ "$have_python" -eq 1 ]; then
-      shown="$(python3 -c 'import sys
+    if ! grep -qF -e "$base" "$err"; then
+      shown="$base"
+      if [ "$have_python" -eq 1 ]; then
+        shown="$(python3 -c 'import sys
 print(sys.argv[1].encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace"))' "$base")"
+      fi
+      grep -qF -e "$shown" "$err" ||
+        fail "$label: exit $code without naming $file: $(head -c 300 "$err")"
     fi
-    grep -qF -e "$base" -e "$shown" "$err" ||
-      fail "$label: exit $code without naming $file: $(head -c 300 "$err")"
   fi
   if grep -q 'internal error' "$err"; then
     fail "$label: the last-resort handler caught: $(grep -m1 'internal error' "$err" | head -c 300)"
@@ -203,6 +209,46 @@ run generated/deep-100k-joints.bvh generated/deep-100k-joints.bvh inspect-raised
   inspect --limit joints=200000 --limit depth=200000 generated/deep-100k-joints.bvh
 printed=$(wc -c <out/stdout)
 [ "$printed" -le 50000000 ] || fail "inspect of 100,000 nested joints printed $printed bytes"
+
+# The clip database synth reads beside its table (clips.bin): a real set analysed from one
+# shared walk>run take, then copies of it with the database missing, cut short, with a byte
+# flipped in its header or in a take's block, replaced by random bytes, a FIFO or /dev/zero,
+# or left beside an edited table (stale). Each synth names clips.bin and exits 1.
+data="${STEPGRAPH_DATA:-$root/../shared/mocap}"
+if [ -f "$data/MANIFEST.tsv" ]; then
+  awk -F'\t' -v data="$data" 'NR == 1 { print; next }
+    $0 ~ /walk>run/ && !done { $1 = data "/" $1; print; done = 1 }' OFS='\t' \
+    "$data/MANIFEST.tsv" >rows/real.tsv
+  if "$cli" analyze rows/real.tsv --out db/good >/dev/null 2>&1 && [ -f db/good/clips.bin ]; then
+    size=$(wc -c <db/good/clips.bin)
+    variant() {
+      rm -rf "db/$1"
+      mkdir -p "db/$1"
+      cp db/good/lookup.json "db/$1/lookup.json"
+    }
+    flip() { printf '\377' | dd of="$1" bs=1 seek="$2" conv=notrunc status=none; }
+    variant missing
+    variant truncated && head -c $((size / 2)) db/good/clips.bin >db/truncated/clips.bin
+    variant header-flipped && cp db/good/clips.bin db/header-flipped/ && flip db/header-flipped/clips.bin 40
+    variant block-flipped && cp db/good/clips.bin db/block-flipped/ && flip db/block-flipped/clips.bin $((size / 2))
+    variant garbage && head -c "$size" /dev/urandom >db/garbage/clips.bin
+    variant fifo && mkfifo db/fifo/clips.bin
+    variant dev-zero && ln -s /dev/zero db/dev-zero/clips.bin
+    variant stale && cp db/good/clips.bin db/stale/ &&
+      sed -i -e '0,/"end_frame": \([0-9]*\)/s//"end_frame": 99\1/' db/stale/lookup.json
+    for v in missing truncated header-flipped block-flipped garbage fifo dev-zero stale; do
+      run "db/$v/clips.bin" "db/$v/clips.bin" synth-clip-database synth --table "db/$v" \
+        --from walk --to run --v-from 1.3 --v-to 3.6 --clamp --out out/db.bvh
+    done
+    # The intact set synthesises (the variants fail for their database, not for the request).
+    run db/good/clips.bin db/good/clips.bin synth-clip-database-intact synth --table db/good \
+      --from walk --to run --v-from 1.3 --v-to 3.6 --clamp --out out/db.bvh
+  else
+    fail "analyze of one shared take (rows/real.tsv) failed: no clip database to damage"
+  fi
+elif [ "${STEPGRAPH_REQUIRE_DATA:-0}" = 1 ]; then
+  fail "no shared takes at $data (STEPGRAPH_REQUIRE_DATA=1): the clip database runs need them"
+fi
 
 echo "run-hostile: $runs runs on ${#files[@]} files, $failures failures"
 echo "run-hostile: slowest run $((max_seconds / 1000)).$(printf '%03d' $((max_seconds % 1000))) s: $max_seconds_run"
