@@ -1,12 +1,12 @@
 // stepgraph analyze MANIFEST_OR_FOLDER --out DIR [--config C] [--no-mirror] [--no-resample]
 //                   [--annotations A | --no-annotations] [--json] [--threads N]
 //                   (or: stepgraph analyze --print-config [--config C])
-// The paper's measurement pipeline on a dataset: writes DIR/lookup.json, steps.csv, graphs.csv
-// and report.md. A bad take is reported and skipped. The annotations (docs/annotations.md) are
-// --annotations A, else annotations.json beside the manifest when there is one. Exit codes: 0
-// when at least one transition was analysed, 1 otherwise (or when nothing could be read or
-// written, or an annotation is wrong: then nothing is written), 2 for usage errors (bad
-// options, an unreadable or invalid config file).
+// The paper's measurement pipeline on a dataset: writes DIR/lookup.json, steps.csv, graphs.csv,
+// report.md and clips.bin as one set (outputs.json last). A bad take is reported and skipped.
+// The annotations (docs/annotations.md) are --annotations A, else annotations.json beside the
+// manifest when there is one. Exit codes: 0 when at least one transition was analysed, 1
+// otherwise (or when nothing could be read or written, or an annotation is wrong: then nothing
+// is written), 2 for usage errors (bad options, an unreadable or invalid config file).
 #include <unistd.h>
 
 #include <chrono>
@@ -24,6 +24,8 @@
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/AnnotationsFile.h"
+#include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/MotionIO.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
 #include "stepgraph/pipeline/DatasetAnnotations.h"
@@ -84,6 +86,7 @@ nlohmann::ordered_json annotationsSummary(const AnalysisResult& result) {
 int runAnalyze(const AnalyzeArgs& args) {
   AnalysisOptions options;
   if (!args.config.empty()) {
+    setCurrentFile(args.config);
     try {
       io::readAnalysisConfigInto(args.config, options);
     } catch (const io::ParseError& e) {
@@ -121,6 +124,7 @@ int runAnalyze(const AnalyzeArgs& args) {
     }
   }
 
+  setCurrentFile(args.input);
   TerminalProgress bar("analysing");
   const auto t0 = std::chrono::steady_clock::now();
   pipeline::DatasetAnalysis run;
@@ -135,8 +139,10 @@ int runAnalyze(const AnalyzeArgs& args) {
     std::cerr << "stepgraph analyze: " << e.what() << "\n";
     return 1;
   } catch (const std::invalid_argument& e) {
+    // Inconsistent options: they come from the config file when one is given.
     bar.finish();
-    std::cerr << "stepgraph analyze: " << e.what() << "\n";
+    std::cerr << "stepgraph analyze: "
+              << (args.config.empty() ? "" : "config " + args.config + ": ") << e.what() << "\n";
     return 2;
   }
   const double totalS = secondsSince(t0);
@@ -158,8 +164,17 @@ int runAnalyze(const AnalyzeArgs& args) {
   context.ignoredRows = data.ignoredRows;
   context.analysisSeconds = totalS;
   context.configPath = args.config;
+  setCurrentFile(args.out);
   try {
-    pipeline::writeAnalysisOutputs(args.out, result, run.clips, context);
+    // No output of the set may replace an input (a take named report.md, --out on the data).
+    std::vector<std::filesystem::path> inputs{args.input};
+    if (!args.config.empty()) inputs.emplace_back(args.config);
+    if (!data.manifest.empty()) inputs.push_back(data.manifest);
+    for (const TakeSource& t : result.table.provenance.takes) {
+      for (auto& f : io::motionFiles(t.path)) inputs.push_back(std::move(f));
+    }
+    for (const io::LoadFailure& f : data.failures) inputs.emplace_back(f.file);
+    pipeline::writeAnalysisOutputs(args.out, result, run.clips, context, inputs);
   } catch (const std::exception& e) {
     std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what() << "\n";
     return 1;
@@ -205,7 +220,7 @@ int runAnalyze(const AnalyzeArgs& args) {
     if (result.annotations.active()) j["annotations"] = annotationsSummary(result);
     j["seconds"] = totalS;
     j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "report.md", "clips.bin"};
-    std::cout << j.dump(2) << "\n";
+    std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
   } else {
     std::cout << "analysed " << capturesAnalysed << " takes";
     if (copiesAnalysed > 0) std::cout << " and their " << copiesAnalysed << " mirrored copies";

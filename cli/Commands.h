@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "FrontEnd.h"  // setCurrentFile, finiteNumber
+
 namespace stepgraph::cli {
 
 void addInspectCommand(CLI::App& app, int& exitCode);

@@ -1,17 +1,114 @@
 #pragma once
 // What `stepgraph` and the renderer it runs for `stepgraph render` (stepgraph-render,
 // gui/render/) share, so that a render command line reads the same whichever executable parses
-// it: the descriptions --help prints and the exit code of a command line CLI11 rejects.
+// it: the descriptions --help prints, the exit code of a command line CLI11 rejects, the input
+// limits (--limit, --list-limits) and the last-resort handler that turns any exception that
+// escapes a command into exit 1 with the file being processed, never an abort.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "stepgraph/analytics/Limits.h"
+#include "stepgraph/io/SafeText.h"
+
 namespace stepgraph::cli {
+
+namespace detail {
+inline std::string& currentFileStorage() {
+  static std::string file;
+  return file;
+}
+}  // namespace detail
+
+/// The input (or output) a command is working on, named by the last-resort handler if an
+/// exception escapes the command's own error handling. Set it from the main thread.
+inline void setCurrentFile(std::string file) {
+  detail::currentFileStorage() = std::move(file);
+}
+
+/// Last resort: whatever escaped the commands' own handlers (a bug, an allocation failure) is
+/// reported with the file being processed; the caller exits 1 (a data error), never aborts.
+inline void reportLastResort(const char* what) {
+  const std::string& file = detail::currentFileStorage();
+  std::cerr << "stepgraph: internal error" << (file.empty() ? "" : " while processing ")
+            << io::printable(file) << ": " << io::printable(what ? what : "unknown exception")
+            << "\n";
+}
+
+/// std::terminate's replacement: exceptions that escape a worker thread end here (std::thread
+/// calls std::terminate), reported like the others, exit 1.
+[[noreturn]] inline void terminateHandler() {
+  std::string text = "unknown exception";
+  if (const std::exception_ptr e = std::current_exception()) {
+    try {
+      std::rethrow_exception(e);
+    } catch (const std::exception& ex) {
+      text = ex.what();
+    } catch (...) {
+    }
+  }
+  reportLastResort(text.c_str());
+  std::cerr.flush();
+  std::_Exit(1);
+}
+
+/// Numeric option checks that, unlike CLI::PositiveNumber and CLI::Range, refuse NaN and
+/// infinity (every comparison with NaN is false, so those validators let it through).
+/// `minOpen`: the minimum itself is refused (a positive number: finiteNumber(0, max, true)).
+inline CLI::Validator finiteNumber(double min, double max, bool minOpen = false) {
+  const std::string range =
+      std::string(minOpen ? "(" : "[") + std::to_string(min) + ", " + std::to_string(max) + "]";
+  return CLI::Validator(
+      [min, max, minOpen, range](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
+          return "expected a finite number, got '" + text + "'";
+        }
+        if (v < min || v > max || (minOpen && v == min)) {
+          return "expected a number in " + range + ", got " + text;
+        }
+        return {};
+      },
+      "FINITE in " + range);
+}
+
+/// --limit KEY=VALUE (repeatable) and --list-limits on `app`, which they also follow to its
+/// subcommands (stepgraph analyze ... --limit frames=2000000). A limit is in force as soon as
+/// its option is parsed, before any subcommand runs (docs/reliability.md).
+inline void addLimitOptions(CLI::App& app) {
+  app.fallthrough();
+  auto limits = std::make_shared<Limits>();
+  app.add_option_function<std::vector<std::string>>(
+         "--limit",
+         [limits](const std::vector<std::string>& assignments) {
+           for (const std::string& a : assignments) {
+             try {
+               setLimitAssignment(*limits, a);
+             } catch (const std::invalid_argument& e) {
+               throw CLI::ValidationError("--limit", e.what());
+             }
+           }
+           setLimits(*limits);
+         },
+         "Raise (or lower) an input limit for this run, KEY=VALUE, repeatable; "
+         "--list-limits shows them (docs/reliability.md)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);  // one KEY=VALUE per --limit: the next word is a file
+  app.add_flag("--list-limits",
+               "Print the input limits (key, default, what each bounds) as Markdown and exit");
+}
 
 inline constexpr const char* kStepgraphDescription =
     "stepgraph: step-based analysis and synthesis of locomotion transitions";
@@ -44,6 +141,10 @@ inline std::string unknownSubcommandMessage(CLI::App& app, int argc, char** argv
   for (int i = 1; i < argc; ++i) {
     const std::string_view word = argv[i];
     if (word == "--") break;
+    if (word == "--limit") {  // its KEY=VALUE is no command
+      ++i;
+      continue;
+    }
     if (!word.empty() && word[0] == '-') continue;  // --help, --version: flags of this level
     const std::vector<CLI::App*> subs = current->get_subcommands([](CLI::App*) { return true; });
     if (subs.empty()) break;  // a leaf command: the rest are its own arguments
@@ -80,9 +181,19 @@ inline std::string unknownSubcommandMessage(CLI::App& app, int argc, char** argv
 }
 
 /// Parses the command line, which runs the chosen subcommand's callback, and returns the exit
-/// code: the callback's `exitCode`, 0 after --help or --version, 2 for a usage error.
+/// code: the callback's `exitCode`, 0 after --help, --version or --list-limits, 2 for a usage
+/// error, 1 when an exception escaped the command (reportLastResort). Call addLimitOptions
+/// first.
 inline int parseAndRun(CLI::App& app, int argc, char** argv, const int& exitCode) {
+  std::set_terminate(terminateHandler);
   if (argc > 0) app.name(std::filesystem::path(argv[0]).filename().string());
+  for (int i = 1; i < argc; ++i) {
+    if (std::string_view(argv[i]) == "--") break;
+    if (std::string_view(argv[i]) == "--list-limits") {
+      std::cout << limitsMarkdown();
+      return 0;
+    }
+  }
   if (const std::string unknown = unknownSubcommandMessage(app, argc, argv); !unknown.empty()) {
     std::cerr << unknown << "\n";
     return 2;
@@ -94,6 +205,15 @@ inline int parseAndRun(CLI::App& app, int argc, char** argv, const int& exitCode
     // errors to 2 so scripts can tell them from data errors (1).
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const std::bad_alloc&) {
+    reportLastResort("out of memory (std::bad_alloc)");
+    return 1;
+  } catch (const std::exception& e) {
+    reportLastResort(e.what());
+    return 1;
+  } catch (...) {
+    reportLastResort(nullptr);
+    return 1;
   }
   return exitCode;
 }

@@ -5,15 +5,18 @@
 // Exit codes: 0 success, 1 validation or data error (out-of-range velocity, unknown pair,
 // unreadable table, moved source take), 2 usage error.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
 #include "Commands.h"
 #include "stepgraph/analytics/Synthesis.h"
 #include "stepgraph/analytics/Text.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/SynthesisReport.h"
+#include "stepgraph/io/TakeLoad.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
 
 namespace stepgraph::cli {
@@ -72,9 +75,19 @@ void printSummary(const SynthesisResult& r, std::ostream& out) {
 int runSynth(const SynthArgs& input) {
   SynthArgs args = input;
   LookupTable table;
+  setCurrentFile(args.table);
   try {
     args.table = io::lookupTableFile(args.table).string();
     table = io::readLookupTable(args.table);
+    // Neither output may replace the table, its clip database, a take it names, or the other
+    // output.
+    std::vector<std::filesystem::path> inputs{args.table};
+    if (table.clipDatabase)
+      inputs.push_back(std::filesystem::path(args.table).parent_path() / table.clipDatabase->file);
+    for (const TakeSource& t : table.provenance.takes) {
+      for (auto& f : io::motionFiles(io::resolveTakePath(args.table, t))) inputs.push_back(f);
+    }
+    io::refuseOverwritingInputs({{"--out", args.out}, {"--report", args.report}}, inputs);
   } catch (const std::exception& e) {
     std::cerr << "stepgraph synth: " << e.what() << "\n";
     return 1;
@@ -105,11 +118,9 @@ int runSynth(const SynthArgs& input) {
                 << "\n";
     }
     return 0;
-  } catch (const SynthesisError& e) {
-    std::cerr << "stepgraph synth: " << e.what() << "\n";
-    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "stepgraph synth: " << e.what() << "\n";
+    // The table is the input the request was made of: named first (its takes name themselves).
+    std::cerr << "stepgraph synth: " << args.table << ": " << e.what() << "\n";
     return 1;
   }
 }
@@ -128,10 +139,13 @@ void addSynthCommand(CLI::App& app, int& exitCode) {
       ->check(CLI::ExistingPath);
   cmd->add_option("--from", args->origin, "Origin action (e.g. walk)")->required();
   cmd->add_option("--to", args->target, "Target action (e.g. run)")->required();
+  // Finite: NaN passes every bounds comparison (the action's bounds check the range).
   cmd->add_option("--v-from", args->vFromMps, "Origin velocity, m/s (within the action's bounds)")
-      ->required();
+      ->required()
+      ->check(finiteNumber(-1e12, 1e12));
   cmd->add_option("--v-to", args->vToMps, "Target velocity, m/s (within the action's bounds)")
-      ->required();
+      ->required()
+      ->check(finiteNumber(-1e12, 1e12));
   cmd->add_option("--out", args->out, "Output BVH file (written atomically)")
       ->required()
       ->check(CLI::Validator(
@@ -150,7 +164,7 @@ void addSynthCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--clamp", args->clamp,
                 "Clamp out-of-range velocities into the action's bounds (with a warning)");
   cmd->add_option("--blend-window", args->blendWindowS, "Seam blend window, seconds (default 0.1)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finiteNumber(0.0, 1.0));
   cmd->add_option(
       "--skeleton", args->skeleton,
       "Take whose skeleton the output uses (a table take id, '" +

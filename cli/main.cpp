@@ -1,4 +1,5 @@
-// stepgraph: command-line front end. Subcommands live in their own files (Commands.h).
+// stepgraph: command-line front end. Subcommands live in their own files (Commands.h); what
+// the front end shares with stepgraph-render (limits, the last-resort handler) is FrontEnd.h.
 #include <string_view>
 
 #include "Commands.h"
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   CLI::App app{stepgraph::cli::kStepgraphDescription};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("stepgraph ") + STEPGRAPH_VERSION);
+  stepgraph::cli::addLimitOptions(app);
   int exitCode = 0;
   stepgraph::cli::addInspectCommand(app, exitCode);
   stepgraph::cli::addAnalyzeCommand(app, exitCode);

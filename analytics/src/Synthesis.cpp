@@ -53,7 +53,9 @@ bool endsWithOtherFootStrike(const ClipSource& source, const StepClip& clip) {
   const auto& other = clip.foot == Foot::Left ? source.rightContact : source.leftContact;
   const int n = static_cast<int>(other.size());
   if (n == 0) return true;  // no contacts to check against
-  for (int f = std::max(1, clip.endFrame - 2); f <= std::min(n - 1, clip.endFrame + 2); ++f) {
+  // 64-bit: a table's end_frame may be as large as an int holds (endFrame + 2 overflowed).
+  const long long last = std::min<long long>(n - 1, static_cast<long long>(clip.endFrame) + 2);
+  for (long long f = std::max(1LL, static_cast<long long>(clip.endFrame) - 2); f <= last; ++f) {
     if (other[static_cast<size_t>(f)] && !other[static_cast<size_t>(f - 1)]) return true;
   }
   return false;
@@ -98,6 +100,21 @@ bool preferredBlendClip(const ClipSource& source, const StepClip& clip) {
 }
 
 namespace {
+
+// A table that does not match its takes (edited, or hostile) must not index past them: every
+// clip is checked against its prepared take before its frames are read.
+void checkClipWithinSource(const ClipSource& source, const StepClip& clip) {
+  if (clip.startFrame < 0 || clip.endFrame <= clip.startFrame ||
+      clip.endFrame >= source.motion.frameCount()) {
+    throw SynthesisError(SynthesisError::Kind::ClipSource,
+                         "clip of take '" + clip.take.name() + "' spans frames " +
+                             std::to_string(clip.startFrame) + ".." +
+                             std::to_string(clip.endFrame) + ", outside its " +
+                             std::to_string(source.motion.frameCount()) +
+                             "-frame prepared motion: the table does not match its takes "
+                             "(re-run stepgraph analyze)");
+  }
+}
 
 std::vector<std::pair<int, double>> weightedClips(const PlannedStep& step) {
   std::vector<std::pair<int, double>> out;
@@ -149,7 +166,13 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
     if (cached < 0) {
       // A clip database knows every clip's answer without decoding its take.
       const std::optional<bool> stored = clips.storedPreference(clip);
-      cached = (stored ? *stored : preferredBlendClip(clips.source(clip.take), clip)) ? 1 : 0;
+      if (stored) {
+        cached = *stored ? 1 : 0;
+      } else {
+        const ClipSource& source = clips.source(clip.take);
+        checkClipWithinSource(source, clip);
+        cached = preferredBlendClip(source, clip) ? 1 : 0;
+      }
     }
     return cached == 1;
   };
@@ -252,6 +275,7 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
       const StepClip& c = table.clips[static_cast<size_t>(clip)];
       const TakeKey& key = c.take;
       const ClipSource& source = clips.source(c.take);
+      checkClipWithinSource(source, c);
       if (std::abs(source.motion.frameTimeS() - dt) > 1e-6) {
         throw SynthesisError(SynthesisError::Kind::ClipSource,
                              "take '" + takeLabel(key) + "' is prepared at " +

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@
 #include "Progress.h"
 #include "RenderCommand.h"
 #include "stepgraph/analytics/StepDetection.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ParseError.h"
@@ -80,15 +82,15 @@ void addCommon(CLI::App* cmd, CommonArgs& args, const char* outHelp,
                   "(13.33 in, 150 dpi, larger type); default " +
                       defaultSize);
   cmd->add_option("--width-in", args.widthIn, "Figure width in inches (type stays in points)")
-      ->check(CLI::Range(1.0, 40.0));
+      ->check(finiteNumber(1.0, 40.0));
   cmd->add_option("--height-in", args.heightIn,
                   "Figure height in inches (default: fits the figure)")
-      ->check(CLI::Range(1.0, 40.0));
+      ->check(finiteNumber(1.0, 40.0));
   cmd->add_option("--dpi", args.dpi, "PNG pixels per inch (default 300 for column/page)")
-      ->check(CLI::Range(36.0, 2400.0));
+      ->check(finiteNumber(36.0, 2400.0));
   cmd->add_option("--size", args.size, "Size WxH in pixels at 96 dpi (instead of inches)");
   cmd->add_option("--scale", args.scale, "Multiplies the PNG's pixel density (PNG only)")
-      ->check(CLI::Range(0.1, 16.0));
+      ->check(finiteNumber(0.1, 16.0));
 }
 
 /// The export options the size flags ask for; `fallback` when none is given.
@@ -196,7 +198,17 @@ fs::path tablePath(const std::string& argument) {
   }
 }
 
+/// Refuses an --out that would replace one of the inputs.
+void refuseInputs(const std::string& out, const std::vector<fs::path>& inputs) {
+  try {
+    io::refuseOverwritingInputs({{"--out", out}}, inputs);
+  } catch (const io::OutputError& e) {
+    throw DataError(e.what());
+  }
+}
+
 TransitionGraph findGraph(const ChartArgs& args) {
+  setCurrentFile(args.table);
   const fs::path path = tablePath(args.table);
   LookupTable table;
   try {
@@ -204,6 +216,7 @@ TransitionGraph findGraph(const ChartArgs& args) {
   } catch (const io::ParseError& e) {
     throw DataError(e.what());
   }
+  refuseInputs(args.out, {path, args.overlay});
   const TransitionGraph* graph = table.findGraph(args.from, args.to);
   if (graph == nullptr) {
     std::string known;
@@ -240,7 +253,6 @@ std::string unknownTakeMessage(const ChartArgs& args, const TransitionGraph& gra
 void runBars(const ChartArgs& args) {
   checkFormat(args.out);
   const views::ExportOptions exportOpts = exportOptions(args, chartDefault(), isVector(args.out));
-  checkDisplay();
   views::StepBarsOptions options;
   options.mirrors = mirrorMode(args.mirrors);
   options.speedRange = speedRange(args.colorRange);
@@ -251,6 +263,7 @@ void runBars(const ChartArgs& args) {
   } else if (args.panels != "both") {
     throw UsageError("--panels '" + args.panels + "': expected before, after or both");
   }
+  // The inputs first: a bad table is reported (naming it) even where there is no display.
   const TransitionGraph graph = findGraph(args);
   if (graph.derived || graph.takes.empty()) {
     // A derived graph is the inverse of a measured one: it has no steps of its own to draw,
@@ -266,6 +279,7 @@ void runBars(const ChartArgs& args) {
                                          " (Table I): it has no captured takes to draw" + hint
                                    : " has no aligned takes to draw"));
   }
+  checkDisplay();
   views::StepBarsView view;
   view.setGraph(graph);
   view.setOptions(options);
@@ -279,8 +293,27 @@ void runBars(const ChartArgs& args) {
 void runBands(const ChartArgs& args) {
   checkFormat(args.out);
   const views::ExportOptions exportOpts = exportOptions(args, chartDefault(), isVector(args.out));
-  checkDisplay();
+  // The inputs first: a bad table or overlay is reported (naming it) even without a display.
   const TransitionGraph graph = findGraph(args);
+  std::optional<views::SynthesisOverlay> overlay;
+  if (!args.overlay.empty()) {
+    setCurrentFile(args.overlay);
+    try {
+      overlay = views::readSynthesisOverlay(args.overlay);
+    } catch (const views::OverlayError& e) {
+      throw DataError(e.what());
+    } catch (const std::exception& e) {
+      // nlohmann's type and range errors (a number where a string belongs, 1e400).
+      throw DataError(args.overlay + ": not a synthesis report (" + e.what() + ")");
+    }
+    if (!views::overlayMatches(*overlay, graph.origin, graph.target)) {
+      throw DataError("--overlay " + args.overlay + ": a " + overlay->origin + " > " +
+                      overlay->target + " synthesis, but the chart is " + graph.origin + " > " +
+                      graph.target + " (draw it with --from " + overlay->origin + " --to " +
+                      overlay->target + ")");
+    }
+  }
+  checkDisplay();
   views::VelocityBandView view;
   view.setGraph(graph);
   views::VelocityBandOptions options;
@@ -290,21 +323,7 @@ void runBands(const ChartArgs& args) {
   options.showTakes = !args.noTakes;
   options.showMinMax = !args.noMinMax;
   view.setOptions(options);
-  if (!args.overlay.empty()) {
-    views::SynthesisOverlay overlay;
-    try {
-      overlay = views::readSynthesisOverlay(args.overlay);
-    } catch (const views::OverlayError& e) {
-      throw DataError(e.what());
-    }
-    if (!views::overlayMatches(overlay, graph.origin, graph.target)) {
-      throw DataError("--overlay " + args.overlay + ": a " + overlay.origin + " > " +
-                      overlay.target + " synthesis, but the chart is " + graph.origin + " > " +
-                      graph.target + " (draw it with --from " + overlay.origin + " --to " +
-                      overlay.target + ")");
-    }
-    view.setOverlay(overlay);
-  }
+  if (overlay) view.setOverlay(*overlay);
   if (!args.highlight.empty() && !view.setHighlightedTake(args.highlight)) {
     throw DataError(unknownTakeMessage(args, graph));
   }
@@ -342,6 +361,21 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
     range = views::parseFrameRange(args.frames);
     if (!range) throw UsageError("--frames '" + args.frames + "': expected A:B:STEP, A:B or A");
   }
+  // The inputs first: a bad motion is reported (naming it) even where there is no display.
+  std::vector<Motion> motions;
+  std::vector<fs::path> inputs;
+  for (const std::string& file : args.files) {
+    setCurrentFile(file);
+    try {
+      motions.push_back(io::loadMotion(file));
+    } catch (const io::ParseError& e) {
+      throw DataError(e.what());
+    } catch (const std::exception& e) {
+      throw DataError(file + ": " + e.what());
+    }
+    for (auto& f : io::motionFiles(file)) inputs.push_back(std::move(f));
+  }
+  if (!sequence) refuseInputs(args.out, inputs);
   checkDisplay();
   views::SkeletonView view;
   views::SkeletonViewOptions options;
@@ -353,13 +387,9 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
   options.laneSpacingM = args.laneM;
   options.alignStarts = !args.noAlign;
   view.setOptions(options);
-  for (const std::string& file : args.files) {
-    Motion motion;
-    try {
-      motion = io::loadMotion(file);
-    } catch (const io::ParseError& e) {
-      throw DataError(e.what());
-    }
+  for (size_t i = 0; i < args.files.size(); ++i) {
+    const std::string& file = args.files[i];
+    const Motion& motion = motions[i];
     views::CharacterStyle style;
     style.label = fs::path(file).filename().string();
     const int c = view.addCharacter(motion, style);
@@ -471,8 +501,10 @@ void addRenderForms(CLI::App& render, int& exitCode) {
   skelCmd->add_flag("--no-trail", skel->noTrail, "Hide the root trail");
   skelCmd->add_flag("--no-grid", skel->noGrid, "Hide the ground grid");
   skelCmd->add_flag("--fixed-camera", skel->fixedCamera, "Frame the whole path, do not follow");
-  skelCmd->add_option("--azimuth", skel->azimuthDeg, "Camera azimuth from the side view (deg)");
-  skelCmd->add_option("--lane", skel->laneM, "Spacing of side-by-side motions (m, default 1.2)");
+  skelCmd->add_option("--azimuth", skel->azimuthDeg, "Camera azimuth from the side view (deg)")
+      ->check(finiteNumber(-360.0, 360.0));
+  skelCmd->add_option("--lane", skel->laneM, "Spacing of side-by-side motions (m, default 1.2)")
+      ->check(finiteNumber(0.0, 100.0));
   skelCmd->add_flag("--no-align", skel->noAlign,
                     "Keep each motion where it was captured (default: start them together)");
   addCommon(skelCmd, *skel, "Output .png (with --frame) or folder/ (with --frames)",

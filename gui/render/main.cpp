@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   CLI::App app{asStepgraphRender ? stepgraph::cli::kStepgraphDescription
                                  : stepgraph::cli::kRenderDescription};
   app.require_subcommand(1);
+  stepgraph::cli::addLimitOptions(app);
   if (asStepgraphRender) {
     app.set_version_flag("--version", std::string("stepgraph ") + STEPGRAPH_VERSION);
     stepgraph::cli::addRenderCommand(app, exitCode);

@@ -372,8 +372,8 @@ std::string hex64(std::uint64_t value) {
   return buf;
 }
 
-ClipDatabaseRef writeClipDatabase(const fs::path& path, const BakedClips& clips,
-                                  std::uint64_t tableDigest) {
+EncodedClipDatabase encodeClipDatabase(const BakedClips& clips, std::uint64_t tableDigest,
+                                       const std::string& fileName) {
   const Axis lateralAxis = clips.lateralAxis;
   std::vector<const BakedTake*> sorted;
   for (const BakedTake& t : clips.takes) sorted.push_back(&t);
@@ -438,15 +438,23 @@ ClipDatabaseRef writeClipDatabase(const fs::path& path, const BakedClips& clips,
   header.u64(fnv1a64(header.bytes().data(), header.size()));
   header.align8();
   std::memcpy(file.bytes().data(), header.bytes().data(), header.size());
-  writeFileAtomic(path, file.bytes());
 
-  ClipDatabaseRef ref;
-  ref.file = path.filename().string();
-  ref.bytes = file.size();
+  EncodedClipDatabase out;
+  out.ref.file = fileName;
+  out.ref.bytes = file.size();
   std::uint64_t digest = 0;
   std::memcpy(&digest, header.bytes().data() + header.size() - 8, sizeof digest);
-  ref.digest = hex64(digest);
-  return ref;
+  out.ref.digest = hex64(digest);
+  out.bytes = std::move(file.bytes());
+  return out;
+}
+
+ClipDatabaseRef writeClipDatabase(const fs::path& path, const BakedClips& clips,
+                                  std::uint64_t tableDigest) {
+  const EncodedClipDatabase encoded =
+      encodeClipDatabase(clips, tableDigest, path.filename().string());
+  writeFileAtomic(path, encoded.bytes);
+  return encoded.ref;
 }
 
 // --- the mapped file ----------------------------------------------------------------------------

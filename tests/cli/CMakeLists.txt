@@ -13,3 +13,9 @@ if(CLI_TESTS AND TARGET stepgraph)
   endif()
   target_compile_definitions(cli_tests PRIVATE STEPGRAPH_CLI_PATH="$<TARGET_FILE:stepgraph>")
 endif()
+# Every command on every file of the hostile-input corpus (docs/reliability.md).
+if(TARGET stepgraph)
+  stepgraph_add_test(NAME hostile.corpus KIND command LABELS cli hostile TIMEOUT 1200
+                     COMMAND ${CMAKE_SOURCE_DIR}/tests/hostile/run-hostile.sh
+                             $<TARGET_FILE:stepgraph>)
+endif()

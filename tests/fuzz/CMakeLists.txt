@@ -8,7 +8,7 @@ endif()
 # The libraries under test get coverage instrumentation and the sanitizers; the fuzz
 # executables also link libFuzzer's driver.
 set(STEPGRAPH_FUZZ_SANITIZERS address,undefined)
-foreach(lib stepgraph_analytics stepgraph_io)
+foreach(lib stepgraph_analytics stepgraph_files stepgraph_io)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,${STEPGRAPH_FUZZ_SANITIZERS}
                                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   # Checksums are skipped so that the fuzzer reaches the decoders behind them.

@@ -194,19 +194,8 @@ TEST(VelocityBandView, CliChartsDefaultToThePagePreset) {
   STEPGRAPH_REQUIRE_DISPLAY();
   // `stepgraph render bands` without a size: the page preset, 7 in wide at 300 dpi.
   const fs::path dir = test::tempDir();
-  LookupTable table;
-  table.provenance.softwareVersion = "test";
-  table.provenance.createdUtc = "2024-01-01T00:00:00Z";
   const TransitionGraph graph = test::sampleWalkRunGraph();
-  table.graphs[{graph.origin, graph.target}] = graph;
-  for (const TakeAlignment& a : graph.takes) {
-    TakeSource source;
-    source.id = a.take.id;
-    source.path = a.take.id + ".bvh";
-    source.actions = {graph.origin, graph.target};
-    table.provenance.takes.push_back(source);
-  }
-  io::writeLookupTable(table, dir / "lookup.json");
+  io::writeLookupTable(test::sampleTable({graph}), dir / "lookup.json");
   const fs::path out = dir / "bands.png";
   const std::string command = std::string("'") + STEPGRAPH_CLI_PATH + "' render bands --table '" +
                               dir.string() + "' --from walk --to run --out '" + out.string() +

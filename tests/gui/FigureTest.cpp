@@ -224,6 +224,34 @@ TEST(FigureLayout, NamesThatAreNotUtf8DoNotBreakTheLayout) {
   for (const FigureBox& t : next.texts) EXPECT_GT(t.widthPt, 0.0) << t.text;
 }
 
+TEST(FigureLayout, AlignedStepsAsFarApartAsTheFramesLimitGiveAFewTicks) {
+  // A hostile table may hold aligned steps up to the frames limit (1,000,000) either side of
+  // the key step: a tick at every step asked for gigabytes (and overflowed int at INT_MAX).
+  TransitionGraph graph = test::sampleWalkRunGraph();
+  GraphPoint far = graph.points.front();
+  far.alignedStep = -1'000'000;
+  graph.points.insert(graph.points.begin(), far);
+  far.alignedStep = 1'000'000;
+  graph.points.push_back(far);
+  VelocityBandView view;
+  view.setGraph(graph);
+  view.update();
+  (void)view.layOut(7.0 * 72, 4.0 * 72, 300.0 / 72.0);
+  std::vector<long long> steps;
+  for (const FigureBox& box : view.lastReport().texts) {
+    if (box.role != "tick") continue;
+    char* end = nullptr;
+    const long long value = std::strtoll(box.text.c_str(), &end, 10);
+    if (end != box.text.c_str() && *end == '\0' && std::abs(value) >= 10) steps.push_back(value);
+  }
+  ASSERT_FALSE(steps.empty()) << "the bottom axis has ticks beyond the speed scale's";
+  EXPECT_LE(steps.size(), 40u);
+  // 1-2-5 strides anchored on 0: every tick is a multiple of the stride between them.
+  const long long stride = steps.size() > 1 ? std::llabs(steps[1] - steps[0]) : 1;
+  for (long long v : steps) EXPECT_EQ(v % stride, 0) << v << " with stride " << stride;
+  EXPECT_EQ(layoutProblems(view.lastReport(), 7.0), "");
+}
+
 TEST(FigureLayout, ThePngExportAtEveryScaleHasTheComposedLayout) {
   STEPGRAPH_REQUIRE_DISPLAY();
   const fs::path dir = test::tempDir();
@@ -525,21 +553,8 @@ class FigureCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = test::tempDir();
-    LookupTable table;
-    table.provenance.softwareVersion = "test";
-    table.provenance.createdUtc = "2024-01-01T00:00:00Z";
     const TransitionGraph graph = test::sampleWalkRunGraph();
-    table.graphs[{graph.origin, graph.target}] = graph;
-    for (const TakeAlignment& a : graph.takes) {
-      TakeSource source;
-      source.id = a.take.id;
-      source.path = a.take.id + ".bvh";
-      source.actions = {graph.origin, graph.target};
-      table.provenance.takes.push_back(source);
-    }
-    const TransitionGraph derived = derivedGraph();
-    table.graphs[{derived.origin, derived.target}] = derived;
-    io::writeLookupTable(table, dir_ / "lookup.json");
+    io::writeLookupTable(test::sampleTable({graph, derivedGraph()}), dir_ / "lookup.json");
     std::ofstream(dir_ / "walk_run.json") << test::sampleSynthesisReportJson(graph);
   }
   CliRun render(const std::string& args) const {

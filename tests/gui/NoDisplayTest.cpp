@@ -80,11 +80,9 @@ TEST(NoDisplay, EntryPointsThrowWithTheRecipe) {
 
 TEST(NoDisplay, CliExitsWithCode2AndSaysWhy) {
   const fs::path dir = test::tempDir();
-  // A real table, so nothing but the display can be the reason for the refusal.
-  LookupTable table;
-  const TransitionGraph graph = test::sampleWalkRunGraph();
-  table.graphs[{graph.origin, graph.target}] = graph;
-  io::writeLookupTable(table, dir / "lookup.json");
+  // A valid table (render reads its inputs before it needs a display), so nothing but the
+  // display can be the reason for the refusal.
+  io::writeLookupTable(test::sampleTable({test::sampleWalkRunGraph()}), dir / "lookup.json");
   for (const std::string& form :
        {std::string("render bars --table '") + dir.string() + "' --from walk --to run --out '" +
             (dir / "bars.png").string() + "'",

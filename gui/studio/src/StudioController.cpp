@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QSignalBlocker>
 #include <algorithm>
+#include <filesystem>
 #include <stdexcept>
 
 #include "AnnotationEditing.h"
@@ -324,11 +325,19 @@ void StudioController::exportAnalysisOutputs(const QString& dir) const {
   context.failures = session_->failures;
   context.ignoredRows = session_->ignoredRows;
   context.configPath = configPath_.toStdString();
-  // What `stepgraph analyze` writes, the clip database included (baked from the takes here).
+  // No file of the set may replace what the session was read from (as `stepgraph analyze`).
+  std::vector<std::filesystem::path> inputs;
+  for (const QString& input : session_->inputs) inputs.emplace_back(input.toStdString());
+  if (!configPath_.isEmpty()) inputs.emplace_back(configPath_.toStdString());
+  for (const TakeInput& take : session_->takes) {
+    for (auto& f : io::motionFiles(take.source.path)) inputs.push_back(std::move(f));
+  }
+  // What `stepgraph analyze` writes, as one set, the clip database included (baked from the
+  // takes here).
   AnalysisResult result = session_->result;
   pipeline::writeAnalysisOutputs(dir.toStdString(), result,
                                  pipeline::bakeClips(session_->takes, result, session_->options),
-                                 context);
+                                 context, inputs);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -15,7 +15,7 @@
 
 #include "Canvas.h"
 #include "FigureWriters.h"
-#include "stepgraph/views/AtomicOutput.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/views/ChartView.h"
 #include "stepgraph/views/Display.h"
 #include "stepgraph/views/SkeletonView.h"
@@ -260,8 +260,8 @@ void writePng(vtkImageData* image, const fs::path& path) {
   if (bytes == nullptr || bytes->GetNumberOfTuples() == 0) {
     throw std::runtime_error(path.string() + ": PNG encoding failed");
   }
-  writeBytesAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-                                          static_cast<size_t>(bytes->GetNumberOfTuples())));
+  io::writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                             static_cast<size_t>(bytes->GetNumberOfTuples())));
 }
 
 void exportPng(View& view, const fs::path& path, const ExportOptions& options) {
@@ -270,7 +270,8 @@ void exportPng(View& view, const fs::path& path, const ExportOptions& options) {
     checkOptions(options);
     PhysicalSize size;
     const figure::Canvas canvas = composeChart(view, options, size);
-    writeBytesAtomic(path, figure::encodePng(figure::rasterise(canvas, size.dpi / 72.0), size.dpi));
+    io::writeFileAtomic(path,
+                        figure::encodePng(figure::rasterise(canvas, size.dpi / 72.0), size.dpi));
     return;
   }
   const auto image = renderImage(view, options);
@@ -298,8 +299,8 @@ void exportVector(View& view, const fs::path& path, const ExportOptions& options
   vector.dpi = 72.0;  // layout only: vectors have no pixels
   const figure::Canvas canvas = composeChart(view, vector, size);
   const std::string title = path.filename().string();
-  writeBytesAtomic(path, format == ExportFormat::Svg ? figure::writeSvg(canvas, title)
-                                                     : figure::writePdf(canvas, title));
+  io::writeFileAtomic(path, format == ExportFormat::Svg ? figure::writeSvg(canvas, title)
+                                                        : figure::writePdf(canvas, title));
 }
 
 void exportFigure(View& view, const fs::path& path, const ExportOptions& options) {

@@ -86,9 +86,22 @@ Axis integerAxis(int lo, int hi, double pad, int stride, const std::string& titl
   axis.min = lo - pad;
   axis.max = hi + pad;
   axis.title = title;
-  const int first = static_cast<int>(std::ceil(double(lo) / stride)) * stride;
-  for (int t = first; t <= hi; t += stride) {
-    axis.ticks.push_back(t);
+  if (hi < lo) return axis;
+  // 64-bit, and the stride grows along 1-2-5 past `stride` until at most kMaxIntegerTicks
+  // remain: a hostile table's aligned steps span millions (INT_MIN..INT_MAX overflowed int,
+  // and a tick at every step asked for gigabytes).
+  const long long span = static_cast<long long>(hi) - lo;
+  long long step = std::max(1, stride);
+  for (long long decade = 1; span / step + 1 > kMaxIntegerTicks; decade *= 10) {
+    for (long long m : {1LL, 2LL, 5LL}) {
+      step = std::max<long long>(stride, m * decade);
+      if (span / step + 1 <= kMaxIntegerTicks) break;
+    }
+  }
+  // Multiples of the step, so 0 (the key step) stays a tick when in range.
+  const long long first = static_cast<long long>(std::ceil(double(lo) / double(step))) * step;
+  for (long long t = first; t <= hi; t += step) {
+    axis.ticks.push_back(static_cast<double>(t));
     axis.labels.push_back(std::to_string(t));
   }
   return axis;
@@ -193,7 +206,11 @@ void drawAxes(Canvas& canvas, const Frame& f, const Axis& left, const Axis& bott
     const double x = f.px(bottom.ticks[i]);
     canvas.line({x, f.y + f.h}, {x, f.y + f.h + s.tickLengthPt}, spine);
     if (!bottom.showLabels) continue;
-    canvas.text(bottom.labels[i], x, f.y + f.h + s.tickLengthPt + s.tickGapPt,
+    // Centred on its tick, but kept on the canvas: a wide label at either end (a hostile
+    // table's aligned step 1000000) would leave the page.
+    const double half = width(bottom.labels[i], bottomPt, false) / 2;
+    const double at = std::max(half, std::min(x, canvas.widthPt() - half));
+    canvas.text(bottom.labels[i], at, f.y + f.h + s.tickLengthPt + s.tickGapPt,
                 {bottomPt, false, theme.text, HAlign::Centre, VAlign::Top}, "tick");
   }
   if (!bottom.title.empty()) {

@@ -39,7 +39,10 @@ struct Axis {
   double labelPt = 0.0;  ///< 0: the tick size
 };
 
-/// Integer ticks lo..hi, every stride (a multiple of stride, so 0 stays a tick).
+/// Most ticks integerAxis gives, for any int range.
+inline constexpr long long kMaxIntegerTicks = 200;
+/// Integer ticks lo..hi, every stride (a multiple of stride, so 0 stays a tick); over a range
+/// too long for kMaxIntegerTicks, every 2, 5, 10, 20, ... x stride instead.
 Axis integerAxis(int lo, int hi, double pad, int stride, const std::string& title);
 /// Ticks from `min` to `max` every `step`, labelled with `decimals` decimals.
 Axis numericAxis(double min, double max, double step, int decimals, const std::string& title);

@@ -146,6 +146,23 @@ TEST(SynthesizeConstructed, MissingSourceIsAClearError) {
   }
 }
 
+TEST(SynthesizeConstructed, AClipBeyondItsTakeIsAClearErrorNotARead) {
+  // A table that does not match its takes (edited, or hostile): its clips end a million frames
+  // past the takes' last frame. Synthesis must refuse before it reads a frame of them.
+  MemoryClipProvider provider;
+  LookupTable table = test::constructedWalkRunTable(provider);
+  for (StepClip& clip : table.clips) clip.endFrame += 1'000'000;
+  try {
+    synthesize(table, walkToRun(1.3, 3.6), provider);
+    FAIL() << "expected a clip-source error";
+  } catch (const SynthesisError& e) {
+    EXPECT_EQ(e.kind(), SynthesisError::Kind::ClipSource);
+    EXPECT_NE(std::string(e.what()).find("outside its"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("re-run stepgraph analyze"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(SynthesizeConstructed, ExportSkeletonMakesEveryJointFullyAnimated) {
   Skeleton s = test::bipedSkeleton();
   s.joint(2).channels = {Channel::Xrotation};  // a one-axis knee (CMU ASF style)

@@ -947,9 +947,11 @@ void StudioTest::exportsAnalysisOutputsLikeTheCli() {
   QCOMPARE(steps.left(steps.indexOf('\n')), QByteArray(io::kStepsCsvHeader));
   QVERIFY(readAll(studioOut.filePath("graphs.csv")).startsWith("origin,target,aligned_step"));
   QVERIFY(readAll(studioOut.filePath("report.md")).startsWith("# stepgraph analysis report"));
-  // No temporary file is left beside the outputs (atomic writes rename theirs).
+  // No temporary file is left beside the outputs (atomic writes rename theirs), and the set's
+  // manifest is written as the CLI writes it.
   QCOMPARE(studioOut.entryList(QDir::Files),
-           QStringList({"clips.bin", "graphs.csv", "lookup.json", "report.md", "steps.csv"}));
+           QStringList({"clips.bin", "graphs.csv", "lookup.json", "outputs.json", "report.md",
+                        "steps.csv"}));
 
   // The CSVs are byte for byte what `stepgraph analyze --out` writes for the same takes.
   const QString cliOut = dir.filePath("cli");

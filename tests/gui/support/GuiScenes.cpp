@@ -1,5 +1,6 @@
 #include "GuiScenes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -26,6 +27,26 @@ struct Lcg {
 };
 
 }  // namespace
+
+LookupTable sampleTable(const std::vector<TransitionGraph>& graphs) {
+  LookupTable table;
+  table.provenance.softwareVersion = "test";
+  table.provenance.createdUtc = "2024-01-01T00:00:00Z";
+  for (const TransitionGraph& graph : graphs) {
+    table.graphs[{graph.origin, graph.target}] = graph;
+    for (const TakeAlignment& a : graph.takes) {
+      const bool known = std::any_of(table.provenance.takes.begin(), table.provenance.takes.end(),
+                                     [&a](const TakeSource& t) { return t.id == a.take.id; });
+      if (known) continue;
+      TakeSource source;
+      source.id = a.take.id;
+      source.path = a.take.id + ".bvh";
+      source.actions = {graph.origin, graph.target};
+      table.provenance.takes.push_back(source);
+    }
+  }
+  return table;
+}
 
 TransitionGraph sampleWalkRunGraph() {
   // Per take: walk steps before the run begins, then an accelerating run that peaks and

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "stepgraph/analytics/LookupTable.h"
 #include "stepgraph/analytics/Motion.h"
 #include "stepgraph/analytics/StepDetection.h"
 #include "stepgraph/analytics/TransitionGraph.h"
@@ -20,6 +21,9 @@ namespace stepgraph::test {
 /// and after the key step, aligned on the step of maximum velocity and trimmed by
 /// alignTransition, so some steps are dropped.
 TransitionGraph sampleWalkRunGraph();
+/// A lookup table holding `graphs` whose provenance names every take they align, so that it
+/// reads back as a valid table (io::readLookupTable checks both).
+LookupTable sampleTable(const std::vector<TransitionGraph>& graphs);
 /// A synthesis report (stepgraph.synthesis/1 JSON text) for sampleWalkRunGraph().
 std::string sampleSynthesisReportJson(const TransitionGraph& graph);
 views::SynthesisOverlay sampleOverlay(const TransitionGraph& graph);

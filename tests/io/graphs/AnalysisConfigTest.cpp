@@ -91,7 +91,7 @@ TEST(AnalysisConfig, ErrorsNameTheKeyAndWhatWasExpected) {
   expectError("[]", "expected a JSON object");
   // A number no double holds: nlohmann's out_of_range, a ParseError here too (never a crash).
   expectError("{\n  \"contact\": {\"on_speed_mps\": 1e99999}\n}",
-              "expected a number a double can hold", 2);
+              "expected numbers within +-1.8e308", 2);
 }
 
 TEST(AnalysisConfig, BundledDefaultFileParses) {

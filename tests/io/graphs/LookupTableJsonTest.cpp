@@ -219,7 +219,7 @@ TEST(LookupTableJson, SyntaxErrorsNameTheLine) {
   } catch (const ParseError& e) {
     EXPECT_EQ(e.file(), "huge.json");
     EXPECT_EQ(e.line(), hugeLine) << e.what();
-    EXPECT_NE(e.message().find("expected a number a double can hold"), std::string::npos)
+    EXPECT_NE(e.message().find("expected numbers within +-1.8e308"), std::string::npos)
         << e.what();
   }
 }

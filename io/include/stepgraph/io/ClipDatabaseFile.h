@@ -31,8 +31,19 @@ namespace stepgraph::io {
 inline constexpr std::uint32_t kClipDatabaseVersion = 1;
 inline constexpr const char* kClipDatabaseFileName = "clips.bin";
 
-/// Writes `clips` atomically to `path`; returns what the table records of it. `tableDigest` is
-/// clipTableDigest() of the table the clips belong to.
+/// A clip database in memory and what the table records of it.
+struct EncodedClipDatabase {
+  std::string bytes;
+  ClipDatabaseRef ref;
+};
+/// The bytes of the clip database of `clips`, to be written as `fileName` beside its table
+/// (as one file of analyze's output set, writeFileSet). `tableDigest` is clipTableDigest() of
+/// the table the clips belong to.
+EncodedClipDatabase encodeClipDatabase(const BakedClips& clips, std::uint64_t tableDigest,
+                                       const std::string& fileName = kClipDatabaseFileName);
+
+/// Writes `clips` atomically to `path` on its own (encodeClipDatabase, writeFileAtomic);
+/// returns what the table records of it.
 ClipDatabaseRef writeClipDatabase(const std::filesystem::path& path, const BakedClips& clips,
                                   std::uint64_t tableDigest);
 

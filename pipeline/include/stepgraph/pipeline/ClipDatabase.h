@@ -40,10 +40,13 @@ std::unique_ptr<ClipProvider> memoryClipProvider(const std::vector<TakeInput>& t
 std::unique_ptr<ClipProvider> openClipDatabase(const std::filesystem::path& tablePath,
                                                const LookupTable& table);
 
-/// What `stepgraph analyze --out DIR` writes: DIR/clips.bin (the baked `clips`), then
-/// DIR/lookup.json naming it (result.table.clipDatabase is set), steps.csv, graphs.csv and
-/// report.md.
+/// What `stepgraph analyze --out DIR` writes, as one set (io::writeFileSet: every file staged
+/// before any is renamed, DIR/outputs.json last): lookup.json naming the clip database
+/// (result.table.clipDatabase is set), steps.csv, graphs.csv, report.md and clips.bin (the
+/// baked `clips`). A failure leaves the previous set complete and unchanged. No file of the set
+/// may replace one of `inputs` (the manifest, the config, the takes). Throws io::OutputError.
 void writeAnalysisOutputs(const std::filesystem::path& dir, AnalysisResult& result,
-                          const BakedClips& clips, const io::ReportContext& context);
+                          const BakedClips& clips, const io::ReportContext& context,
+                          const std::vector<std::filesystem::path>& inputs = {});
 
 }  // namespace stepgraph::pipeline
