@@ -219,8 +219,7 @@ TEST(LookupTableJson, SyntaxErrorsNameTheLine) {
   } catch (const ParseError& e) {
     EXPECT_EQ(e.file(), "huge.json");
     EXPECT_EQ(e.line(), hugeLine) << e.what();
-    EXPECT_NE(e.message().find("expected numbers within +-1.8e308"), std::string::npos)
-        << e.what();
+    EXPECT_NE(e.message().find("expected numbers within +-1.8e308"), std::string::npos) << e.what();
   }
 }
 
