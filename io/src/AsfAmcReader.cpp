@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -286,6 +287,10 @@ void AsfParser::parseBones() {
     }
     AsfBone bone;
     bone.line = lines_.number();
+    // A key the bone gives twice: the second would override (name, direction, length, axis)
+    // or extend (dof: `dof rx` then `dof rz rx` gave the channels rx rz rx, which no BVH
+    // reader accepts) the first. Either way the file is not what it says: an error.
+    std::map<std::string, int> keyLines;
     bool ended = false;
     while (!ended) {
       if (nextIsKeyword() || !nextContentLine(line, t)) {
@@ -293,6 +298,14 @@ void AsfParser::parseBones() {
                                   " has no 'end': expected 'end'");
       }
       const std::string key = toLower(t[0]);
+      if (key == "name" || key == "direction" || key == "length" || key == "axis" || key == "dof") {
+        const auto [at, first] = keyLines.emplace(key, lines_.number());
+        if (!first) {
+          fail(lines_.number(), "'" + key + "' given again in the bone starting at line " +
+                                    std::to_string(bone.line) + " (first at line " +
+                                    std::to_string(at->second) + "): expected it once per bone");
+        }
+      }
       if (key == "end") {
         ended = true;
       } else if (key == "name") {

@@ -191,6 +191,22 @@ TEST(HostileAsfAmc, LimitsAndValues) {
                    "max_frame_time_s");
 }
 
+TEST(HostileAsfAmc, ABoneGivesEachKeyOnce) {
+  // Found by fuzz_asfamc: a bone whose `dof` line came twice (`dof rx`, then `dof rz rx`) got
+  // the channels rx rz rx, and the BVH written from it did not re-read. Any key that would
+  // override or extend an earlier one of the same bone is an error with both lines.
+  const std::string asf = fixture("tiny.asf");
+  const size_t dofLine = asf.find("    dof rz rx\n");
+  ASSERT_NE(dofLine, std::string::npos);
+  for (const char* again : {"    dof rx\n", "     name other\n", "     length 3\n"}) {
+    std::string twice = asf;
+    twice.insert(dofLine + std::string("    dof rz rx\n").size(), again);
+    expectParseError([&] { readAsfText(twice, "t.asf"); }, "t.asf", 43,
+                     "expected it once per bone");
+  }
+  EXPECT_NO_THROW(readAsfText(asf, "t.asf"));
+}
+
 TEST(HostileAsfAmc, ManyBonesAreLimited) {
   std::string asf = ":root\n  order TX TY TZ RX RY RZ\n:bonedata\n";
   for (int b = 0; b < 40; ++b) {
