@@ -17,18 +17,17 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "AnnotationsOption.h"
 #include "Commands.h"
 #include "Progress.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnalysisOutputs.h"
-#include "stepgraph/io/AnnotationsFile.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
-#include "stepgraph/pipeline/DatasetAnnotations.h"
 
 namespace stepgraph::cli {
 
@@ -38,8 +37,7 @@ struct AnalyzeArgs {
   std::string input;
   std::string out;
   std::string config;
-  std::string annotations;
-  bool noAnnotations = false;
+  AnnotationsChoice annotations;
   bool noMirror = false;
   bool noResample = false;
   bool json = false;
@@ -48,39 +46,8 @@ struct AnalyzeArgs {
   int threads = -1;
 };
 
-// Outputs that ignore part of the annotations would pass for corrected ones: none are written.
-int reportAnnotationErrors(const Annotations& annotations,
-                           const std::vector<AnnotationError>& errors) {
-  for (const AnnotationError& e : errors)
-    std::cerr << "stepgraph analyze: " << annotationErrorText(annotations, e) << "\n";
-  std::cerr << "stepgraph analyze: " << errors.size() << " annotation error"
-            << (errors.size() == 1 ? "" : "s")
-            << ": nothing written (fix the file, check it with `stepgraph annotate check`, or "
-               "run with --no-annotations)\n";
-  return 1;
-}
-
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-nlohmann::ordered_json annotationsSummary(const AnalysisResult& result) {
-  int excluded = 0, edits = 0, editedSteps = 0, labels = 0;
-  for (const TakeAnalysis& t : result.takes) {
-    if (t.take.mirrored) continue;
-    excluded += t.excluded;
-    edits += static_cast<int>(t.contactEdits.size());
-    labels += t.labelsFromAnnotations;
-    for (const Step& s : t.steps.steps) editedSteps += s.edited;
-  }
-  nlohmann::ordered_json j;
-  j["file"] = result.annotations.source;
-  j["sha256"] = result.annotations.sha256;
-  j["excluded_takes"] = excluded;
-  j["contact_edits"] = edits;
-  j["edited_steps"] = editedSteps;
-  j["label_overrides"] = labels;
-  return j;
 }
 
 int runAnalyze(const AnalyzeArgs& args) {
@@ -107,21 +74,10 @@ int runAnalyze(const AnalyzeArgs& args) {
   }
 
   // The annotations: given, or beside the manifest. A wrong one stops here, before any work.
-  std::string annotationsPath = args.annotations;
-  if (annotationsPath.empty() && !args.noAnnotations) {
-    const std::filesystem::path beside = pipeline::annotationsBeside(args.input);
-    std::error_code ec;
-    if (std::filesystem::exists(beside, ec)) annotationsPath = beside.string();
-  }
-  if (!annotationsPath.empty()) {
-    try {
-      io::AnnotationsRead read = io::readAnnotations(annotationsPath);
-      if (!read.ok()) return reportAnnotationErrors(read.annotations, read.errors);
-      options.annotations = std::move(read.annotations);
-    } catch (const io::ParseError& e) {
-      std::cerr << "stepgraph analyze: annotations: " << e.what() << "\n";
-      return 1;
-    }
+  const std::filesystem::path annotationsFile = chosenAnnotationsFile(args.annotations, args.input);
+  if (!annotationsFile.empty()) {
+    if (const int code = readAnnotationsFile("analyze", annotationsFile, options.annotations))
+      return code;
   }
 
   setCurrentFile(args.input);
@@ -156,7 +112,7 @@ int runAnalyze(const AnalyzeArgs& args) {
     std::cerr << "stepgraph analyze: skipped: " << w << "\n";
   }
   if (!result.annotationErrors.empty())
-    return reportAnnotationErrors(result.annotations, result.annotationErrors);
+    return reportAnnotationErrors("analyze", result.annotations, result.annotationErrors);
 
   io::ReportContext context;
   context.input = args.input;
@@ -169,6 +125,7 @@ int runAnalyze(const AnalyzeArgs& args) {
     // No output of the set may replace an input (a take named report.md, --out on the data).
     std::vector<std::filesystem::path> inputs{args.input};
     if (!args.config.empty()) inputs.emplace_back(args.config);
+    if (!annotationsFile.empty()) inputs.push_back(annotationsFile);
     if (!data.manifest.empty()) inputs.push_back(data.manifest);
     for (const TakeSource& t : result.table.provenance.takes) {
       for (auto& f : io::motionFiles(t.path)) inputs.push_back(std::move(f));
@@ -230,15 +187,7 @@ int runAnalyze(const AnalyzeArgs& args) {
               << " measured graphs, " << derived << " derived; wrote " << args.out
               << "/{lookup.json,steps.csv,graphs.csv,report.md,clips.bin}\n";
     if (result.annotations.active()) {
-      const nlohmann::ordered_json a = annotationsSummary(result);
-      auto count = [&a](const char* key, const char* what) {
-        const int n = a[key].get<int>();
-        return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-      };
-      std::cout << "annotations " << result.annotations.source << ": "
-                << count("excluded_takes", "take") << " excluded, "
-                << count("contact_edits", "contact edit") << " (" << count("edited_steps", "step")
-                << " edited), " << count("label_overrides", "label override") << " (report.md, "
+      std::cout << "annotations " << annotationsSummaryLine(result) << " (report.md, "
                 << "\"Annotations applied\")\n";
     }
   }
@@ -262,12 +211,7 @@ void addAnalyzeCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--out,-o", args->out,
                   "Output folder (lookup.json, steps.csv, graphs.csv, report.md)");
   cmd->add_option("--config,-c", args->config, "Analysis config (JSON, docs/config.md)");
-  auto* annotations = cmd->add_option(
-      "--annotations", args->annotations,
-      "Annotations file (docs/annotations.md; default: annotations.json beside the manifest)");
-  cmd->add_flag("--no-annotations", args->noAnnotations,
-                "Ignore annotations.json beside the manifest")
-      ->excludes(annotations);
+  addAnnotationsOptions(cmd, args->annotations);
   cmd->add_flag("--no-mirror", args->noMirror, "Do not add mirrored copies of the takes");
   cmd->add_flag("--no-resample", args->noResample, "Analyse at each take's own frame rate");
   cmd->add_flag("--json", args->json, "Print a JSON summary on stdout");

@@ -2,7 +2,9 @@
 // real transition takes of a dataset, written as a Markdown report (docs/evaluation.md) and,
 // optionally, JSON (schema stepgraph.evaluation/2, documented in the report):
 //   stepgraph evaluate ../shared/mocap/MANIFEST.tsv --out docs/evaluation.md [--json F]
-//                      [--no-motion]
+//                      [--no-motion] [--annotations A | --no-annotations]
+// The annotations (docs/annotations.md) are read as `analyze` reads them: excluded takes are
+// neither held out nor in any fold's graph, and contact edits change the steps compared.
 // Exit codes: 0 when at least one fold was counted, 1 when none could be, 2 usage error.
 #include <unistd.h>
 
@@ -21,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "AnnotationsOption.h"
 #include "Commands.h"
 #include "Progress.h"
 #include "stepgraph/analytics/SynthesisEvaluation.h"
@@ -29,6 +32,7 @@
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
+#include "stepgraph/pipeline/DatasetAnnotations.h"
 
 namespace stepgraph::cli {
 
@@ -39,6 +43,7 @@ constexpr const char* kSchema = "stepgraph.evaluation/2";
 struct EvaluateArgs {
   std::string dataset, out, json;
   bool noMotion = false;
+  AnnotationsChoice annotations;
   std::string command;  // as typed, for the report
 };
 
@@ -155,6 +160,8 @@ struct Report {
   const EvaluationOptions& options;
   /// The same folds with the rest steps given as end steps (EvaluationOptions::restAnchors off).
   const EvaluationResult* withoutRestAnchors = nullptr;
+  /// annotationsSummaryLine of the analysis, empty without annotations.
+  std::string annotations;
   std::ostringstream md;
 
   RatioInterval ratio(Predictor a, Predictor b, const FoldSelection& s = {}) const {
@@ -181,6 +188,12 @@ void writeHeader(Report& rep, const EvaluateArgs& args, const pipeline::DatasetL
          << " folds (capture x transition), of which " << rep.counted()
          << " are counted (a graph remains without the capture, and the take has at least one "
             "interior step on it).\n\n";
+  if (!rep.annotations.empty()) {
+    rep.md << "Annotations applied (docs/annotations.md): " << rep.annotations << ". "
+           << r.excludedCaptures << " excluded "
+           << (r.excludedCaptures == 1 ? "capture is" : "captures are")
+           << " neither held out nor in any fold's graph, bounds or clips.\n\n";
+  }
 }
 
 void writeHeadline(Report& rep) {
@@ -616,7 +629,10 @@ void writeMotion(Report& rep) {
 void writeJsonFields(Report& rep) {
   rep.md << "## JSON output (`--json`, schema `" << kSchema
          << "`)\n\n"
-            "- `schema`; `design`: `score` (`interior_rmse`), `clamp` (`step_class`), "
+            "- `schema`; `annotations`: null, or what the annotations did {`file`, `sha256`, "
+            "`excluded_takes`, `contact_edits`, `edited_steps`, `label_overrides`, "
+            "`excluded_captures` (left out of the folds)}; `design`: `score` (`interior_rmse`), "
+            "`clamp` (`step_class`), "
             "`bootstrap` {`unit`: `capture`, `resamples`, `seed`, `level`}; `predictors`: names "
             "in column order.\n"
             "- `headline`: per predictor {`rmse_mps`, `steps`, `folds`, `captures`} pooled over "
@@ -646,8 +662,8 @@ void writeJsonFields(Report& rep) {
 
 std::string markdown(const EvaluationResult& r, const EvaluationOptions& options,
                      const EvaluateArgs& args, const pipeline::DatasetLoad& dataset, double seconds,
-                     const EvaluationResult* withoutRestAnchors) {
-  Report rep{r, options, withoutRestAnchors, {}};
+                     const EvaluationResult* withoutRestAnchors, const std::string& annotations) {
+  Report rep{r, options, withoutRestAnchors, annotations, {}};
   writeHeader(rep, args, dataset, seconds);
   writeHeadline(rep);
   writeMethod(rep);
@@ -782,9 +798,16 @@ Json foldJson(const FoldResult& f) {
   return j;
 }
 
-Json toJson(const EvaluationResult& r, const EvaluationOptions& options) {
+Json toJson(const EvaluationResult& r, const EvaluationOptions& options,
+            const AnalysisResult& analysis) {
   Json j;
   j["schema"] = kSchema;
+  if (analysis.annotations.active()) {
+    j["annotations"] = annotationsSummary(analysis);
+    j["annotations"]["excluded_captures"] = r.excludedCaptures;
+  } else {
+    j["annotations"] = nullptr;
+  }
   j["design"] = {{"score", "interior_rmse"},
                  {"clamp", "step_class"},
                  {"bootstrap",
@@ -812,12 +835,31 @@ Json toJson(const EvaluationResult& r, const EvaluationOptions& options) {
 
 int runEvaluate(const EvaluateArgs& args) {
   const auto start = std::chrono::steady_clock::now();
+  EvaluationOptions options;
+  const std::filesystem::path annotationsFile =
+      chosenAnnotationsFile(args.annotations, args.dataset);
+  if (!annotationsFile.empty()) {
+    if (const int code =
+            readAnnotationsFile("evaluate", annotationsFile, options.analysis.annotations))
+      return code;
+    // Takes the dataset does not list stop it before any work, as they stop `analyze`.
+    try {
+      const std::vector<AnnotationError> unknown =
+          pipeline::unknownAnnotatedTakes(args.dataset, options.analysis.annotations);
+      if (!unknown.empty())
+        return reportAnnotationErrors("evaluate", options.analysis.annotations, unknown);
+    } catch (const std::exception& e) {
+      std::cerr << "stepgraph evaluate: " << e.what() << "\n";
+      return 1;
+    }
+  }
   pipeline::DatasetLoad dataset;
   setCurrentFile(args.dataset);
   try {
     dataset = pipeline::loadDataset(args.dataset);
-    // Neither report may replace the manifest, a take, or the other report.
+    // Neither report may replace the manifest, a take, the annotations or the other report.
     std::vector<std::filesystem::path> inputs{args.dataset, dataset.manifest};
+    if (!annotationsFile.empty()) inputs.push_back(annotationsFile);
     for (const TakeInput& t : dataset.takes) {
       for (auto& f : io::motionFiles(t.motion.source().path)) inputs.push_back(std::move(f));
     }
@@ -832,15 +874,19 @@ int runEvaluate(const EvaluateArgs& args) {
     std::cerr << "stepgraph evaluate: " << args.dataset << " holds no take that loaded\n";
     return 1;
   }
-  EvaluationOptions options;
   options.synthesiseMotion = !args.noMotion;
   TerminalProgress progress("evaluating captures");
   options.progress = [&progress](int done, int total) { progress.update(done, total); };
   EvaluationResult result, withoutRestAnchors;
+  AnalysisResult full;
   try {
     // One analysis of every take; the folds re-assemble it without their capture, and their
     // syntheses read clips baked from the takes in memory (the analysis' own motions).
-    const AnalysisResult full = analyze(dataset.takes, options.analysis);
+    full = analyze(dataset.takes, options.analysis);
+    if (!full.annotationErrors.empty()) {
+      progress.finish();
+      return reportAnnotationErrors("evaluate", full.annotations, full.annotationErrors);
+    }
     std::vector<TakeSource> sources;
     for (const TakeInput& t : dataset.takes) sources.push_back(t.source);
     const std::unique_ptr<ClipProvider> clips =
@@ -862,12 +908,13 @@ int runEvaluate(const EvaluateArgs& args) {
   try {
     const std::string kept = handWrittenPart(args.out);
     io::writeFileAtomic(args.out,
-                        markdown(result, options, args, dataset, seconds, &withoutRestAnchors) +
+                        markdown(result, options, args, dataset, seconds, &withoutRestAnchors,
+                                 full.annotations.active() ? annotationsSummaryLine(full) : "") +
                             (kept.empty() ? std::string(kHandWrittenMarker) + "\n" : kept));
     if (!args.json.empty()) {
       io::writeFileAtomic(
           args.json,
-          toJson(result, options).dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+          toJson(result, options, full).dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
     }
   } catch (const std::exception& e) {
     std::cerr << "stepgraph evaluate: " << e.what() << "\n";
@@ -914,10 +961,14 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
                   std::string("Also write every fold's numbers as JSON (schema ") + kSchema + ")");
   cmd->add_flag("--no-motion", args->noMotion,
                 "Compare velocity profiles only (skip motion synthesis and its metrics)");
+  addAnnotationsOptions(cmd, args->annotations);
   cmd->callback([args, &exitCode] {
-    args->command = "./build/cli/stepgraph evaluate " + args->dataset + " --out " + args->out +
-                    (args->json.empty() ? "" : " --json " + args->json) +
-                    (args->noMotion ? " --no-motion" : "");
+    args->command =
+        "./build/cli/stepgraph evaluate " + args->dataset + " --out " + args->out +
+        (args->json.empty() ? "" : " --json " + args->json) +
+        (args->noMotion ? " --no-motion" : "") +
+        (args->annotations.path.empty() ? "" : " --annotations " + args->annotations.path) +
+        (args->annotations.none ? " --no-annotations" : "");
     exitCode = runEvaluate(*args);
   });
 }

@@ -388,6 +388,12 @@ EvaluationResult evaluateLeaveOneOut(const std::vector<TakeAnalysis>& analysed,
   std::vector<const TakeAnalysis*> heldOut;
   for (const TakeAnalysis& t : analysed) {
     if (t.failed || t.take.mirrored) continue;
+    // An excluded capture is not evidence (docs/annotations.md): assembleAnalysis leaves it out
+    // of every graph, so holding it out would score a take the analyst rejected.
+    if (t.excluded) {
+      ++result.excludedCaptures;
+      continue;
+    }
     const bool measures = std::any_of(t.transitions.begin(), t.transitions.end(),
                                       [](const TransitionWindow& w) { return !w.empty(); });
     if (measures) heldOut.push_back(&t);

@@ -18,14 +18,32 @@ fs::path annotationsBeside(const fs::path& manifestOrFolder) {
   return (folder.empty() ? fs::path(".") : folder) / io::kAnnotationsFileName;
 }
 
+namespace {
+
+std::string datasetName(const DatasetPlan& plan) {
+  return (plan.load.manifest.empty() ? plan.load.root : plan.load.manifest).string();
+}
+
+std::vector<AnnotationError> unknownTakesOf(const DatasetPlan& plan,
+                                            const Annotations& annotations) {
+  std::vector<std::string> ids;
+  for (const TakeSource& t : plan.takes) ids.push_back(t.id);
+  return stepgraph::unknownAnnotatedTakes(annotations, ids, datasetName(plan));
+}
+
+}  // namespace
+
+std::vector<AnnotationError> unknownAnnotatedTakes(const fs::path& manifestOrFolder,
+                                                   const Annotations& annotations) {
+  return unknownTakesOf(planDataset(manifestOrFolder), annotations);
+}
+
 AnnotationCheck checkAnnotations(const fs::path& manifestOrFolder, const AnalysisOptions& options) {
   AnnotationCheck out;
   const DatasetPlan plan = planDataset(manifestOrFolder);
-  out.dataset = (plan.load.manifest.empty() ? plan.load.root : plan.load.manifest).string();
+  out.dataset = datasetName(plan);
   out.datasetTakes = static_cast<int>(plan.takes.size());
-  std::vector<std::string> ids;
-  for (const TakeSource& t : plan.takes) ids.push_back(t.id);
-  out.errors = unknownAnnotatedTakes(options.annotations, ids, out.dataset);
+  out.errors = unknownTakesOf(plan, options.annotations);
   for (size_t i = 0; i < plan.takes.size(); ++i) {
     const TakeAnnotation* note = options.annotations.find(plan.takes[i].id);
     if (!note || note->contacts.empty()) continue;

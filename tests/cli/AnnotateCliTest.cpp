@@ -245,6 +245,22 @@ TEST_F(AnnotateCli, WrongAnnotationsExitOneWithTheJsonPathAndWriteNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "out" / "lookup.json"));
 }
 
+TEST_F(AnnotateCli, TheAnnotationsAreAnInputNoOutputReplaces) {
+  // An annotations file that happens to carry an output's name in the output folder: analyze
+  // refuses before anything is written, and the analyst's corrections are intact.
+  STEPGRAPH_REQUIRE_MOCAP();
+  fs::create_directories(dir_ / "out");
+  const fs::path a = writeAnnotations(
+      dir_ / "out", std::string(R"({")") + kExcluded + R"(": {"exclude": "x"}})", "report.md");
+  const std::string before = readText(a);
+  const CliResult r = runCli(
+      {"analyze", manifest(), "--annotations", a.string(), "--out", (dir_ / "out").string()});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("is the input"), std::string::npos) << r.err;
+  EXPECT_EQ(readText(a), before);
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "lookup.json"));
+}
+
 TEST_F(AnnotateCli, EveryContactInspectPrintsIsOneTheAnalysisFinds) {
   STEPGRAPH_REQUIRE_MOCAP();
   // remove_at each contact's first frame (left) and last frame (right), as printed by inspect:

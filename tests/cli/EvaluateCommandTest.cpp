@@ -238,6 +238,79 @@ TEST(EvaluateCommand, FoldsFollowTheDesignAndTheReportSaysWhatTheNumbersSay) {
   fs::remove_all(dir);
 }
 
+TEST(EvaluateCommand, ReadsTheAnnotationsAsAnalyzeDoes) {
+  // 127_04 is a walk>run capture the annotations exclude (docs/annotations.md): without them it
+  // is held out and in other folds' graphs; with them it is in neither, the report and the
+  // JSON say so, and a wrong annotation writes nothing.
+  constexpr const char* kExcluded = "cmu_asfamc/127/127_04.amc";
+  const fs::path dir = test::tempDir() / "evaluate-annotations";
+  fs::create_directories(dir);
+  STEPGRAPH_REQUIRE_MOCAP();
+  const std::string manifest = (test::mocapDir() / "MANIFEST.tsv").string();
+  auto mentions = [&](const json& doc) {
+    int heldOut = 0, inGraphs = 0;
+    for (const json& fold : doc["folds"]) {
+      heldOut += fold["take"] == kExcluded;
+      for (const json& c : fold["graph_captures"]) inGraphs += c == kExcluded;
+    }
+    return std::pair{heldOut, inGraphs};
+  };
+  const test::CliResult plain =
+      test::runCli({"evaluate", manifest, "--out", (dir / "plain.md").string(), "--json",
+                    (dir / "plain.json").string(), "--no-motion", "--no-annotations"});
+  ASSERT_EQ(plain.exitCode, 0) << plain.err;
+  const json before = readJson(dir / "plain.json");
+  EXPECT_TRUE(before["annotations"].is_null());
+  const auto [heldOutBefore, inGraphsBefore] = mentions(before);
+  ASSERT_GT(heldOutBefore, 0) << "the test needs a take that is held out";
+  ASSERT_GT(inGraphsBefore, 0) << "... and that is in other folds' graphs";
+
+  const fs::path annotations = dir / "annotations.json";
+  std::ofstream(annotations) << R"({"schema": "stepgraph.annotations/1", "takes": {")" << kExcluded
+                             << R"(": {"exclude": "walk phase of one step"}}})";
+  const fs::path report = dir / "annotated.md";
+  const test::CliResult annotated = test::runCli(
+      {"evaluate", manifest, "--out", report.string(), "--json", (dir / "annotated.json").string(),
+       "--no-motion", "--annotations", annotations.string()});
+  ASSERT_EQ(annotated.exitCode, 0) << annotated.err;
+  const json after = readJson(dir / "annotated.json");
+  EXPECT_EQ(mentions(after), (std::pair{0, 0}));
+  ASSERT_TRUE(after["annotations"].is_object()) << after["annotations"];
+  EXPECT_EQ(after["annotations"]["excluded_takes"], 1);
+  EXPECT_EQ(after["annotations"]["excluded_captures"], 1);
+  EXPECT_EQ(after["annotations"]["sha256"].get<std::string>().size(), 64u);
+  EXPECT_LT(after["folds"].size(), before["folds"].size());
+  const std::string text = readText(report);
+  EXPECT_NE(text.find("Annotations applied (docs/annotations.md): " + annotations.string() +
+                      ": 1 take excluded"),
+            std::string::npos)
+      << text.substr(0, 2000);
+  EXPECT_NE(text.find("--annotations " + annotations.string()), std::string::npos)
+      << "the reproduce command names the annotations";
+
+  // An edit of a take the dataset does not hold: exit 1, named, and no report written.
+  std::ofstream(annotations) << R"({"schema": "stepgraph.annotations/1", "takes": )"
+                             << R"({"no/such/take.bvh": {"exclude": "typo"}}})";
+  const fs::path wrongReport = dir / "wrong.md";
+  const test::CliResult wrong =
+      test::runCli({"evaluate", manifest, "--out", wrongReport.string(), "--no-motion",
+                    "--annotations", annotations.string()});
+  EXPECT_EQ(wrong.exitCode, 1) << wrong.err;
+  EXPECT_NE(wrong.err.find("no/such/take.bvh"), std::string::npos) << wrong.err;
+  EXPECT_NE(wrong.err.find("nothing written"), std::string::npos) << wrong.err;
+  EXPECT_FALSE(fs::exists(wrongReport));
+  // The annotations are an input: no report may replace them.
+  std::ofstream(annotations, std::ios::trunc)
+      << R"({"schema": "stepgraph.annotations/1", "takes": {}})";
+  const test::CliResult overAnnotations =
+      test::runCli({"evaluate", manifest, "--out", annotations.string(), "--no-motion",
+                    "--annotations", annotations.string()});
+  EXPECT_EQ(overAnnotations.exitCode, 1) << overAnnotations.err;
+  EXPECT_NE(overAnnotations.err.find("is the input"), std::string::npos) << overAnnotations.err;
+  EXPECT_EQ(readText(annotations), R"({"schema": "stepgraph.annotations/1", "takes": {}})");
+  fs::remove_all(dir);
+}
+
 TEST(EvaluateCommand, AMissingDatasetIsAUsageErrorAndAnUnwritableReportAnError) {
   const fs::path dir = test::tempDir() / "evaluate-errors";
   fs::create_directories(dir);

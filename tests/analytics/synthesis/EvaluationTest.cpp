@@ -277,6 +277,37 @@ TEST(Evaluation, TheHeldOutCaptureIsAbsentFromItsFoldsGraphWindowAndBounds) {
   EXPECT_DOUBLE_EQ(all.table.bounds.at("walk").minMps, 0.7);
 }
 
+TEST(Evaluation, AnExcludedCaptureIsNeitherHeldOutNorInAnyFoldsGraph) {
+  // The annotations exclude C (docs/annotations.md): it stays analysed, as the analysis keeps
+  // it, but is no evidence. A and B are each held out against the other alone, and C's slow
+  // first step does not widen the walk bounds A's fold clamps into.
+  Corpus c = heldOutCorpus();
+  for (TakeAnalysis& t : c.analysed) {
+    if (t.take.id == "C") {
+      t.excluded = true;
+      t.excludeReason = "a marker swap";
+    }
+  }
+  const EvaluationResult r = evaluate(c);
+  EXPECT_EQ(r.excludedCaptures, 1);
+  EXPECT_EQ(r.heldOutCaptures, 2);
+  EXPECT_EQ(r.analysedTakes, 6) << "analysed, with its mirror, but not scored";
+  ASSERT_EQ(r.folds.size(), 2u);
+  for (const FoldResult& f : r.folds) {
+    EXPECT_NE(f.take, "C");
+    ASSERT_TRUE(f.graphAvailable) << f.take << ": " << f.note;
+    EXPECT_EQ(f.graphCaptures.size(), 1u) << f.take;
+    EXPECT_NE(f.graphCaptures.front(), "C") << f.take;
+    EXPECT_NE(f.graphCaptures.front(), f.take);
+  }
+  EXPECT_EQ(foldOf(r, "A").graphCaptures, (std::vector<std::string>{"B"}));
+  EXPECT_DOUBLE_EQ(foldOf(r, "A").from.minMps, 1.4) << "walk bounds from B alone, not C's 0.7";
+  // Without the exclusion the same corpus holds C out too (the test would prove nothing else).
+  const EvaluationResult all = evaluate(heldOutCorpus());
+  EXPECT_EQ(all.excludedCaptures, 0);
+  EXPECT_EQ(all.heldOutCaptures, 3);
+}
+
 TEST(Evaluation, StepsAreComparedByAlignedIndexNotByPosition) {
   // A and B span aligned steps -2..+1; the held-out C only -1..+1. Its first step must meet
   // the graph's step -1, not the graph's first step (-2, whose mean is far off).

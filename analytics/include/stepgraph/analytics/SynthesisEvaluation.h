@@ -184,6 +184,9 @@ struct EvaluationResult {
   std::vector<FoldResult> folds;
   std::vector<TransitionShape> shapes;  ///< of the whole data's measured graphs
   int analysedTakes = 0;                ///< takes and mirrored copies analysed
+  /// Captures the annotations exclude (TakeAnalysis::excluded): never held out, and in no
+  /// fold's graph, bounds or clips, as in the analysis.
+  int excludedCaptures = 0;
   int heldOutCaptures = 0;
   std::vector<std::string> warnings;
 };

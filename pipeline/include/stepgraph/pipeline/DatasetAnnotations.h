@@ -15,6 +15,12 @@ namespace stepgraph::pipeline {
 /// manifest's folder (or in the folder given). It may not exist.
 std::filesystem::path annotationsBeside(const std::filesystem::path& manifestOrFolder);
 
+/// The annotated takes the dataset does not list, loaded or not (a take that fails to load is
+/// reported as such, not as unknown), as analyzeDataset reports them: for callers that load and
+/// analyse apart (`stepgraph evaluate`). Reads only the manifest; throws like planDataset.
+std::vector<AnnotationError> unknownAnnotatedTakes(const std::filesystem::path& manifestOrFolder,
+                                                   const Annotations& annotations);
+
 struct AnnotationCheck {
   std::string dataset;   ///< the manifest (or folder) checked against
   int datasetTakes = 0;  ///< takes the dataset lists

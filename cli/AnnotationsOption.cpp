@@ -1,0 +1,83 @@
+#include "AnnotationsOption.h"
+
+#include <iostream>
+#include <system_error>
+
+#include "stepgraph/io/AnnotationsFile.h"
+#include "stepgraph/io/ParseError.h"
+#include "stepgraph/pipeline/DatasetAnnotations.h"
+
+namespace stepgraph::cli {
+
+void addAnnotationsOptions(CLI::App* cmd, AnnotationsChoice& choice) {
+  auto* file = cmd->add_option(
+      "--annotations", choice.path,
+      "Annotations file (docs/annotations.md; default: annotations.json beside the manifest)");
+  cmd->add_flag("--no-annotations", choice.none, "Ignore annotations.json beside the manifest")
+      ->excludes(file);
+}
+
+std::filesystem::path chosenAnnotationsFile(const AnnotationsChoice& choice,
+                                            const std::filesystem::path& dataset) {
+  if (!choice.path.empty()) return choice.path;
+  if (choice.none) return {};
+  const std::filesystem::path beside = pipeline::annotationsBeside(dataset);
+  std::error_code ec;
+  return std::filesystem::exists(beside, ec) ? beside : std::filesystem::path();
+}
+
+int readAnnotationsFile(const char* command, const std::filesystem::path& file, Annotations& out) {
+  try {
+    io::AnnotationsRead read = io::readAnnotations(file);
+    if (!read.ok()) return reportAnnotationErrors(command, read.annotations, read.errors);
+    out = std::move(read.annotations);
+    return 0;
+  } catch (const io::ParseError& e) {
+    std::cerr << "stepgraph " << command << ": annotations: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int reportAnnotationErrors(const char* command, const Annotations& annotations,
+                           const std::vector<AnnotationError>& errors) {
+  for (const AnnotationError& e : errors)
+    std::cerr << "stepgraph " << command << ": " << annotationErrorText(annotations, e) << "\n";
+  std::cerr << "stepgraph " << command << ": " << errors.size() << " annotation error"
+            << (errors.size() == 1 ? "" : "s")
+            << ": nothing written (fix the file, check it with `stepgraph annotate check`, or "
+               "run with --no-annotations)\n";
+  return 1;
+}
+
+nlohmann::ordered_json annotationsSummary(const AnalysisResult& result) {
+  int excluded = 0, edits = 0, editedSteps = 0, labels = 0;
+  for (const TakeAnalysis& t : result.takes) {
+    if (t.take.mirrored) continue;
+    excluded += t.excluded;
+    edits += static_cast<int>(t.contactEdits.size());
+    labels += t.labelsFromAnnotations;
+    for (const Step& s : t.steps.steps) editedSteps += s.edited;
+  }
+  nlohmann::ordered_json j;
+  j["file"] = result.annotations.source;
+  j["sha256"] = result.annotations.sha256;
+  j["excluded_takes"] = excluded;
+  j["contact_edits"] = edits;
+  j["edited_steps"] = editedSteps;
+  j["label_overrides"] = labels;
+  return j;
+}
+
+std::string annotationsSummaryLine(const AnalysisResult& result) {
+  const nlohmann::ordered_json a = annotationsSummary(result);
+  auto count = [](int n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  return result.annotations.source + ": " +
+         count(a["excluded_takes"], "take excluded", "takes excluded") + ", " +
+         count(a["contact_edits"], "contact edit", "contact edits") + " (" +
+         count(a["edited_steps"], "step edited", "steps edited") + "), " +
+         count(a["label_overrides"], "label override", "label overrides");
+}
+
+}  // namespace stepgraph::cli
