@@ -1,0 +1,8 @@
+# The developer tools: ./dev fetch-samples (tools/fetch-samples.py) against local file://
+# mirrors, ending with `stepgraph analyze` of the manifest it writes.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+if(TARGET stepgraph)
+  stepgraph_add_test(NAME tools.fetch-samples KIND command LABELS tools TIMEOUT 300
+                     COMMAND ${CMAKE_SOURCE_DIR}/tests/tools/fetch-samples-test.sh
+                             $<TARGET_FILE:stepgraph>)
+endif()
