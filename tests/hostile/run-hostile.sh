@@ -13,7 +13,9 @@
 # With the shared takes (STEPGRAPH_DATA, default ../shared/mocap) it also damages a real clip
 # database in every way synth could meet it.
 # --asan: the binary has ASan+UBSan: no ulimit -v (ASan reserves terabytes of address space),
-#         sanitizer reports fail the run (halt_on_error=1), and the time bound is 4x.
+#         so the memory bound is the peak RSS alone (ASan's shadow memory included: the largest
+#         run took 389 MiB of the 512 on 2026-12-24); sanitizer reports fail the run
+#         (halt_on_error=1). The time bound is the same (the slowest run took 0.9 s).
 # Environment: HOSTILE_MEMORY_MB (default 512), HOSTILE_SECONDS (default 10), STEPGRAPH_DATA.
 # Exit 0 when every check passes; the failures are listed otherwise.
 set -uo pipefail
@@ -38,7 +40,6 @@ root="$(cd "$here/../.." && pwd)"
 [ -n "$work" ] || work="$(mktemp -d "${TMPDIR:-/tmp}/stepgraph-hostile.XXXXXX")"
 memory_mb="${HOSTILE_MEMORY_MB:-512}"
 seconds="${HOSTILE_SECONDS:-10}"
-[ "$asan" -eq 1 ] && seconds=$((seconds * 4))
 export ASAN_OPTIONS="halt_on_error=1:exitcode=99:detect_leaks=1:allocator_may_return_null=0"
 export UBSAN_OPTIONS="halt_on_error=1:exitcode=98:print_stacktrace=1"
 export LSAN_OPTIONS="exitcode=97"
@@ -49,6 +50,11 @@ cd "$work/corpus"
 mkdir -p out rows db
 timer=""
 [ -x /usr/bin/time ] && timer=/usr/bin/time
+if [ "$asan" -eq 1 ] && [ -z "$timer" ]; then
+  # Without ulimit -v the peak RSS is the only memory bound: no run may go unmeasured.
+  echo "run-hostile: --asan needs /usr/bin/time (Debian package time) to bound memory" >&2
+  exit 2
+fi
 have_python=0
 command -v python3 >/dev/null && have_python=1
 have_render=1
@@ -107,7 +113,7 @@ run() {
         max_rss_kb=$rss
         max_rss_run="$label"
       fi
-      [ "$asan" -eq 1 ] || [ "$rss" -le $((memory_mb * 1024)) ] ||
+      [ "$rss" -le $((memory_mb * 1024)) ] ||
         fail "$label: peak RSS $((rss / 1024)) MiB > $memory_mb MiB"
     fi
   fi
