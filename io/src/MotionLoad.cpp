@@ -68,6 +68,11 @@ std::vector<std::filesystem::path> motionFiles(const std::filesystem::path& path
   return files;
 }
 
+bool isTakeFile(const std::filesystem::path& path) {
+  const std::string extension = toLower(path.extension().string());
+  return extension == ".bvh" || extension == ".amc";
+}
+
 Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options) {
   const std::string extension = toLower(path.extension().string());
   if (extension == ".bvh") return readBvh(path, options);

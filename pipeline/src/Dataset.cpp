@@ -8,7 +8,6 @@
 #include <cstring>
 
 #include <algorithm>
-#include <cctype>
 #include <cstdint>
 #include <mutex>
 #include <optional>
@@ -16,8 +15,8 @@
 #include <stdexcept>
 
 #include "stepgraph/analytics/ParallelFor.h"
-#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ParseError.h"
 #include "stepgraph/io/SafeText.h"
 #include "stepgraph/io/TakeLoad.h"
@@ -30,15 +29,6 @@ using io::LoadFailure;
 using io::Manifest;
 using io::ManifestRow;
 using io::ParseError;
-
-namespace {
-
-bool isMotionFile(const fs::path& p) {
-  const std::string ext = toLower(p.extension().string());
-  return ext == ".bvh" || ext == ".amc";
-}
-
-}  // namespace
 
 namespace {
 
@@ -83,7 +73,7 @@ std::vector<fs::path> listMotionFiles(const fs::path& root, std::vector<LoadFail
       if (entryError) continue;                                  // a dangling link
       if (fs::is_directory(st)) {
         if (firstVisit(seenFolders, entry)) subfolders.push_back(entry);
-      } else if (fs::is_regular_file(st) && isMotionFile(entry)) {
+      } else if (fs::is_regular_file(st) && io::isTakeFile(entry)) {
         if (!firstVisit(seenFiles, entry)) continue;
         const std::string relative = entry.lexically_relative(root).generic_string();
         if (!io::isValidUtf8(relative)) {

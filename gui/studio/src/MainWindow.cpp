@@ -507,12 +507,12 @@ void MainWindow::showSession() {
   showingSynthesis_ = false;
   shownTake_.reset();
   band_->setOverlay(std::nullopt);
-  browser_->setTree(session->tree(), session->title());
+  browser_->setTree(sessionTree(*session), sessionTitle(*session));
   synthPanel_->setTable(&session->table());
   // [*]: the title marks unsaved annotation edits (setWindowModified).
-  setWindowTitle(tr("%1[*] - stepgraph studio").arg(session->title()));
-  if (!session->analysisError.isEmpty()) {
-    status_->setText(tr("Analysis failed: %1").arg(session->analysisError));
+  setWindowTitle(tr("%1[*] - stepgraph studio").arg(sessionTitle(*session)));
+  if (!session->analysisError.empty()) {
+    status_->setText(tr("Analysis failed: %1").arg(stdToQ(session->analysisError)));
   } else {
     status_->setText(
         tr("%1 takes loaded, %2 failed, %3 transition graphs (%4 measured)")
@@ -915,8 +915,8 @@ bool MainWindow::applyArgsAndWait(const StudioArgs& args, QString& error) {
     if (!failed.isEmpty()) error += QStringLiteral(": ") + failed.join(QStringLiteral("; "));
     return false;
   }
-  if (!session->analysisError.isEmpty()) {
-    error = tr("the analysis failed: %1").arg(session->analysisError);
+  if (!session->analysisError.empty()) {
+    error = tr("the analysis failed: %1").arg(stdToQ(session->analysisError));
     return false;
   }
   // As `stepgraph analyze`: a picture of annotations not all applied would pass for a correct one.

@@ -1,11 +1,8 @@
 #include "Session.h"
 
 #include <QFileInfo>
-#include <algorithm>
+#include <QObject>
 #include <map>
-#include <set>
-
-#include "stepgraph/pipeline/ClipDatabase.h"
 
 namespace stepgraph::studio {
 
@@ -103,70 +100,25 @@ TakeRow takeRow(const TakeAnalysis& t, const TransitionWindow* window,
 
 }  // namespace
 
-QString Session::title() const {
+QString sessionTitle(const Session& session) {
   QString what;
-  if (inputs.size() == 1) {
-    what = QFileInfo(inputs.front()).fileName();
-    if (what.isEmpty()) what = inputs.front();
+  if (session.inputs.size() == 1) {
+    what = QFileInfo(QString::fromStdString(session.inputs.front().string())).fileName();
+    if (what.isEmpty()) what = QString::fromStdString(session.inputs.front().string());
   } else {
-    what = QObject::tr("%1 inputs").arg(inputs.size());
+    what = QObject::tr("%1 inputs").arg(session.inputs.size());
   }
   QString text = QObject::tr("%1: %2 takes, %3 transitions")
                      .arg(what)
-                     .arg(takes.size())
-                     .arg(result.table.graphs.size());
-  if (!failures.empty()) text += QObject::tr(", %1 failed to load").arg(failures.size());
+                     .arg(session.takes.size())
+                     .arg(session.table().graphs.size());
+  if (!session.failures.empty())
+    text += QObject::tr(", %1 failed to load").arg(session.failures.size());
   return text;
 }
 
-const TakeInput* Session::input(const std::string& id) const {
-  for (const TakeInput& t : takes) {
-    if (t.source.id == id) return &t;
-  }
-  return nullptr;
-}
-
-const TakeAnalysis* Session::analysis(const TakeRef& take) const {
-  for (const TakeAnalysis& t : result.takes) {
-    if (t.take == take) return &t;
-  }
-  return nullptr;
-}
-
-std::shared_ptr<const Motion> Session::prepared(const TakeRef& take) const {
-  {
-    const std::lock_guard<std::mutex> lock(cacheMutex_);
-    if (const auto it = prepared_.find(take); it != prepared_.end()) return it->second;
-  }
-  const TakeInput* in = input(take.id);
-  if (!in || in->motion.frameCount() == 0) return nullptr;
-  auto motion = std::make_shared<const Motion>(prepareMotion(in->motion, take.mirrored, options));
-  const std::lock_guard<std::mutex> lock(cacheMutex_);
-  return prepared_.emplace(take, std::move(motion)).first->second;
-}
-
-std::vector<std::pair<std::string, std::string>> Session::transitionsOf(const TakeRef& take) const {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& [pair, graph] : result.table.graphs) {
-    for (const TakeAlignment& a : graph.takes) {
-      if (a.take == take) {
-        out.push_back(pair);
-        break;
-      }
-    }
-  }
-  return out;
-}
-
-ClipProvider& Session::clipProvider() const {
-  const std::lock_guard<std::mutex> lock(cacheMutex_);
-  // The clip database baked from the takes in memory, as `stepgraph evaluate` reads it:
-  // prepared motions and contacts exactly as the analysis made them.
-  if (!clips_) clips_ = pipeline::memoryClipProvider(takes, result, options);
-  return *clips_;
-}
-
-SessionTree Session::tree() const {
+SessionTree sessionTree(const Session& session) {
+  const AnalysisResult& result = session.result;
   SessionTree tree;
   std::vector<std::string> order;  // participants in take order
   std::map<std::string, ParticipantRow> participants;
@@ -218,7 +170,7 @@ SessionTree Session::tree() const {
     row.tooltip = "derived by inverting the measured " + graph.derivedFrom + " graph";
     tree.derived.push_back(std::move(row));
   }
-  for (const io::LoadFailure& f : failures) {
+  for (const io::LoadFailure& f : session.failures) {
     const std::string summary =
         f.line > 0 ? "line " + std::to_string(f.line) + ": " + f.message : f.message;
     tree.failures.push_back({f.file, summary, f.text()});

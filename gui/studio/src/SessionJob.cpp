@@ -2,17 +2,11 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
-#include <QFileInfo>
 #include <QtConcurrent>
-#include <algorithm>
 #include <exception>
-
-#include "stepgraph/io/ParseError.h"
-#include "stepgraph/io/TakeLoad.h"
+#include <filesystem>
 
 namespace stepgraph::studio {
-
-namespace fs = std::filesystem;
 
 void JobProgress::setStage(const QString& text, int total) {
   {
@@ -28,151 +22,35 @@ QString JobProgress::stage() const {
   return stage_;
 }
 
+pipeline::SessionProgress sessionProgress(JobProgress& progress) {
+  pipeline::SessionProgress out;
+  out.stage = [&progress](pipeline::SessionStage stage, int count, int total) {
+    switch (stage) {
+      case pipeline::SessionStage::Loading:
+        progress.setStage(QObject::tr("Loading"), total);
+        break;
+      case pipeline::SessionStage::Analysing:
+        progress.setStage(QObject::tr("Analysing %1 takes").arg(count), total);
+        break;
+      case pipeline::SessionStage::ReanalysingTakes:
+        progress.setStage(QObject::tr("Re-analysing %1 edited take(s)").arg(count), total);
+        break;
+    }
+  };
+  out.advance = [&progress] { progress.advance(); };
+  out.cancelled = [&progress] { return progress.cancelled(); };
+  return out;
+}
+
 namespace {
 
-void checkpoint(const JobProgress& progress) {
-  if (progress.cancelled()) throw JobCancelled{};
-}
-
-bool isMotionFile(const QString& path) {
-  const QString suffix = QFileInfo(path).suffix().toLower();
-  return suffix == QLatin1String("bvh") || suffix == QLatin1String("amc");
-}
-
-/// A single motion file opened on its own: no manifest, so no labels (the analysis labels it
-/// from its step classes) and the participant is its folder, as loadDataset does for folders.
-/// No skip given: leading anomaly frames (a synthetic T-pose) are skipped as for a manifest
-/// row without skip_frames.
-TakeInput loadSingleFile(const fs::path& path) {
-  TakeSource source;
-  source.id = path.filename().string();
-  source.path = fs::absolute(path).lexically_normal().string();
-  source.participant = path.parent_path().filename().string();
-  return io::loadTake(std::move(source));
-}
-
-void analyseInto(Session& session, JobProgress& progress) {
-  checkpoint(progress);
-  progress.setStage(QObject::tr("Analysing %1 takes").arg(session.takes.size()),
-                    static_cast<int>(session.takes.size()) * (session.options.mirror ? 2 : 1));
-  if (session.takes.empty()) {
-    session.analysisError = QObject::tr("No take could be loaded.");
-    return;
-  }
-  try {
-    session.result = analyze(session.takes, session.options, [&progress](int done, int total) {
-      (void)total;
-      progress.advance(1);
-      (void)done;
-    });
-  } catch (const std::exception& e) {
-    session.analysisError = QString::fromStdString(e.what());
-  }
-  checkpoint(progress);
+std::vector<std::filesystem::path> paths(const QStringList& inputs) {
+  std::vector<std::filesystem::path> out;
+  for (const QString& input : inputs) out.emplace_back(input.toStdString());
+  return out;
 }
 
 }  // namespace
-
-std::shared_ptr<Session> loadAndAnalyse(const QStringList& inputs, const AnalysisOptions& options,
-                                        JobProgress& progress) {
-  auto session = std::make_shared<Session>();
-  session->inputs = inputs;
-  session->options = options;
-  QStringList files;
-  QStringList datasets;
-  for (const QString& input : inputs) (isMotionFile(input) ? files : datasets) << input;
-
-  progress.setStage(QObject::tr("Loading"), static_cast<int>(datasets.size() + files.size()));
-  for (const QString& input : datasets) {
-    checkpoint(progress);
-    const fs::path path = input.toStdString();
-    try {
-      pipeline::DatasetLoad load = pipeline::loadDataset(path);
-      session->roots.push_back(load.root);
-      for (TakeInput& t : load.takes) session->takes.push_back(std::move(t));
-      for (io::LoadFailure& f : load.failures) session->failures.push_back(std::move(f));
-      session->ignoredRows += load.ignoredRows;
-    } catch (const io::ParseError& e) {
-      session->failures.push_back({e.file(), e.message(), e.line()});
-    } catch (const std::exception& e) {
-      session->failures.push_back({path.string(), e.what(), 0});
-    }
-    progress.advance();
-  }
-  for (const QString& input : files) {
-    checkpoint(progress);
-    const fs::path path = input.toStdString();
-    try {
-      session->takes.push_back(loadSingleFile(path));
-    } catch (const io::ParseError& e) {
-      session->failures.push_back({e.file(), e.message(), e.line()});
-    } catch (const std::exception& e) {
-      session->failures.push_back({path.string(), e.what(), 0});
-    }
-    progress.advance();
-  }
-  analyseInto(*session, progress);
-  return session;
-}
-
-std::shared_ptr<Session> reanalyse(const Session& loaded, const AnalysisOptions& options,
-                                   JobProgress& progress) {
-  auto session = std::make_shared<Session>();
-  session->inputs = loaded.inputs;
-  session->takes = loaded.takes;
-  session->failures = loaded.failures;
-  session->ignoredRows = loaded.ignoredRows;
-  session->roots = loaded.roots;
-  session->options = options;
-  analyseInto(*session, progress);
-  return session;
-}
-
-std::shared_ptr<Session> reanalyseTakes(const Session& loaded, const AnalysisOptions& options,
-                                        const std::vector<std::string>& takeIds,
-                                        JobProgress& progress) {
-  // Without a usable analysis to build on, the whole analysis.
-  if (!loaded.analysisError.isEmpty() || loaded.result.takes.empty())
-    return reanalyse(loaded, options, progress);
-  auto session = std::make_shared<Session>();
-  session->inputs = loaded.inputs;
-  session->takes = loaded.takes;
-  session->failures = loaded.failures;
-  session->ignoredRows = loaded.ignoredRows;
-  session->roots = loaded.roots;
-  session->options = options;
-  progress.setStage(QObject::tr("Re-analysing %1 edited take(s)").arg(takeIds.size()),
-                    static_cast<int>(takeIds.size()));
-  std::vector<TakeAnalysis> takes = loaded.result.takes;
-  for (const std::string& id : takeIds) {
-    checkpoint(progress);
-    for (size_t i = 0; i < session->takes.size(); ++i) {
-      if (session->takes[i].source.id != id) continue;
-      std::vector<TakeAnalysis> copies =
-          analyzeTakeCopies(session->takes[i], static_cast<int>(i), options);
-      // The take and its mirrored copy sit together, in source order.
-      const auto first = std::find_if(takes.begin(), takes.end(), [&](const TakeAnalysis& t) {
-        return t.sourceIndex == static_cast<int>(i);
-      });
-      const auto last = std::find_if(first, takes.end(), [&](const TakeAnalysis& t) {
-        return t.sourceIndex != static_cast<int>(i);
-      });
-      const auto at = takes.erase(first, last);
-      takes.insert(at, copies.begin(), copies.end());
-    }
-    progress.advance();
-  }
-  std::vector<TakeSource> sources;
-  sources.reserve(session->takes.size());
-  for (const TakeInput& in : session->takes) sources.push_back(in.source);
-  try {
-    session->result = assembleAnalysis(std::move(takes), sources, options);
-  } catch (const std::exception& e) {
-    session->analysisError = QString::fromStdString(e.what());
-  }
-  checkpoint(progress);
-  return session;
-}
 
 // ---------------------------------------------------------------------------------------------
 
@@ -188,21 +66,23 @@ SessionJob::~SessionJob() {
 }
 
 void SessionJob::startLoad(const QStringList& inputs, const AnalysisOptions& options) {
-  start([inputs, options](JobProgress& progress) {
-    return loadAndAnalyse(inputs, options, progress);
+  start([inputs = paths(inputs), options](JobProgress& progress) {
+    return pipeline::openSession(inputs, options, sessionProgress(progress));
   });
 }
 
 void SessionJob::startReanalysis(std::shared_ptr<const Session> loaded,
                                  const AnalysisOptions& options) {
-  start([loaded, options](JobProgress& progress) { return reanalyse(*loaded, options, progress); });
+  start([loaded, options](JobProgress& progress) {
+    return pipeline::reanalyseSession(*loaded, options, sessionProgress(progress));
+  });
 }
 
 void SessionJob::startTakeReanalysis(std::shared_ptr<const Session> loaded,
                                      const AnalysisOptions& options,
                                      std::vector<std::string> takeIds) {
   start([loaded, options, takeIds](JobProgress& progress) {
-    return reanalyseTakes(*loaded, options, takeIds, progress);
+    return pipeline::reanalyseSessionTakes(*loaded, options, takeIds, sessionProgress(progress));
   });
 }
 
@@ -227,7 +107,7 @@ void SessionJob::start(std::function<std::shared_ptr<Session>(JobProgress&)> wor
     JobResult result;
     try {
       result.session = work(*progress);
-    } catch (const JobCancelled&) {
+    } catch (const pipeline::SessionCancelled&) {
       result.cancelled = true;
     } catch (const std::exception& e) {
       result.error = QString::fromStdString(e.what());

@@ -1,5 +1,6 @@
 #pragma once
-// Loading and analysing a session off the UI thread. A job runs on Qt's global thread pool;
+// Loading and analysing a session off the UI thread: the pipeline's session functions
+// (pipeline/Session.h) run on Qt's global thread pool;
 // the window polls its progress and can cancel it. Cancelling returns control at once: the
 // worker stops at its next checkpoint (between files, between stages) and its result is
 // discarded, so the window never waits for it.
@@ -38,9 +39,6 @@ class JobProgress {
   QString stage_;
 };
 
-/// Thrown inside the worker at a checkpoint after cancel().
-struct JobCancelled {};
-
 /// What a worker hands back: a session, or the reason there is none.
 struct JobResult {
   std::shared_ptr<Session> session;
@@ -48,19 +46,9 @@ struct JobResult {
   bool cancelled = false;
 };
 
-/// Runs: load every input (a manifest, a folder or motion files), then analyse. Pure function
-/// of its inputs, so it is also what the tests call directly.
-std::shared_ptr<Session> loadAndAnalyse(const QStringList& inputs, const AnalysisOptions& options,
-                                        JobProgress& progress);
-/// Re-runs only the analysis on already loaded takes (new parameters).
-std::shared_ptr<Session> reanalyse(const Session& loaded, const AnalysisOptions& options,
-                                   JobProgress& progress);
-/// Re-runs the analysis of the takes `takeIds` only (their annotations changed; `options`
-/// differs from the session's in its annotations alone) and assembles the graphs anew: the
-/// same result as reanalyse(), in a fraction of the time (one take is detected again, not 88).
-std::shared_ptr<Session> reanalyseTakes(const Session& loaded, const AnalysisOptions& options,
-                                        const std::vector<std::string>& takeIds,
-                                        JobProgress& progress);
+/// The pipeline's progress reports (pipeline/Session.h) onto `progress`, worded for the window;
+/// its cancel() stops the work at the next checkpoint.
+pipeline::SessionProgress sessionProgress(JobProgress& progress);
 
 class SessionJob : public QObject {
   Q_OBJECT

@@ -147,7 +147,7 @@ void StudioController::onSessionLoaded(std::shared_ptr<Session> loaded) {
   if (settings_.enabled()) {
     settings_.setValue("analysis/config", stdToQ(io::analysisConfigToJson(options_)));
   }
-  if (!session_->analysisError.isEmpty()) lastError_ = session_->analysisError;
+  if (!session_->analysisError.empty()) lastError_ = stdToQ(session_->analysisError);
   emit annotationProblemsChanged();
 
   // Keep the selection across a re-run; otherwise start on the first measured transition.
@@ -311,8 +311,8 @@ void StudioController::exportAnalysisOutputs(const QString& dir) const {
   if (!session_) throw std::runtime_error("no session loaded");
   // `stepgraph analyze` writes nothing when the analysis itself fails, or when annotations
   // could not all be applied (the outputs would pass for corrected ones).
-  if (!session_->analysisError.isEmpty())
-    throw std::runtime_error("the analysis failed: " + session_->analysisError.toStdString());
+  if (!session_->analysisError.empty())
+    throw std::runtime_error("the analysis failed: " + session_->analysisError);
   const QStringList problems = annotationProblems();
   if (!problems.isEmpty()) {
     throw std::runtime_error(QStringLiteral("%1 annotation problem(s), nothing written: %2")
@@ -321,13 +321,14 @@ void StudioController::exportAnalysisOutputs(const QString& dir) const {
                                  .toStdString());
   }
   io::ReportContext context;
-  context.input = session_->inputs.join(QStringLiteral(", ")).toStdString();
+  for (const std::filesystem::path& input : session_->inputs)
+    context.input += (context.input.empty() ? "" : ", ") + input.string();
   context.failures = session_->failures;
   context.ignoredRows = session_->ignoredRows;
   context.configPath = configPath_.toStdString();
   // No file of the set may replace what the session was read from (as `stepgraph analyze`).
   std::vector<std::filesystem::path> inputs;
-  for (const QString& input : session_->inputs) inputs.emplace_back(input.toStdString());
+  for (const std::filesystem::path& input : session_->inputs) inputs.push_back(input);
   if (!configPath_.isEmpty()) inputs.emplace_back(configPath_.toStdString());
   for (const TakeInput& take : session_->takes) {
     for (auto& f : io::motionFiles(take.source.path)) inputs.push_back(std::move(f));
@@ -351,11 +352,8 @@ void StudioController::setAnnotationsSource(const QString& path, bool none) {
 void StudioController::loadAnnotationsFor(const QStringList& inputs) {
   // As `stepgraph analyze`: annotations.json beside a manifest (or in a folder) opened alone.
   QString path = annotationsOverride_;
-  if (path.isEmpty() && inputs.size() == 1) {
-    const QString suffix = QFileInfo(inputs.front()).suffix().toLower();
-    if (suffix != QLatin1String("bvh") && suffix != QLatin1String("amc"))
-      path = stdToQ(pipeline::annotationsBeside(inputs.front().toStdString()).string());
-  }
+  if (path.isEmpty() && inputs.size() == 1 && !io::isTakeFile(inputs.front().toStdString()))
+    path = stdToQ(pipeline::annotationsBeside(inputs.front().toStdString()).string());
   if (noAnnotations_) path.clear();
   annotationFileProblems_.clear();
   {

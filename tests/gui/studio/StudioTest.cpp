@@ -196,7 +196,7 @@ void StudioTest::loadsSamplesAndBuildsTree() {
   QVERIFY(manifest.rows.size() >= 97);  // the corpus as of 2026-12 (CMU 104 and 143 added)
   QCOMPARE(session->takes.size(), manifest.rows.size());
   QVERIFY(session->failures.empty());
-  QVERIFY(session->analysisError.isEmpty());
+  QVERIFY(session->analysisError.empty());
   QVERIFY(session->table().findGraph("walk", "run"));
 
   QTreeWidget* tree = window->browser()->tree();

@@ -34,6 +34,11 @@ constexpr double kMaxUnitScaleM = 1000.0;
 /// AMC frame time when neither the file nor the options give one (CMU captures at 120 Hz).
 constexpr double kDefaultAmcFrameTimeS = 1.0 / 120.0;
 
+/// Whether `path` names a take a dataset folder or a session opens as a motion (.bvh, .amc, in
+/// any case), rather than a manifest or a folder. The one answer to "is this a motion file?":
+/// folder listing, the studio's inputs and its annotations lookup all ask here.
+bool isTakeFile(const std::filesystem::path& path);
+
 /// Loads by extension: .bvh; .amc (skeleton from options.skeletonPath or findAsfForAmc);
 /// .asf alone gives the skeleton as a one-frame rest-pose motion.
 Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options = {});
