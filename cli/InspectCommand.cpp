@@ -31,9 +31,9 @@
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AtomicFile.h"
-#include "stepgraph/io/Manifest.h"
 #include "stepgraph/io/MotionIO.h"
-#include "stepgraph/io/TakeLoad.h"
+#include "stepgraph/pipeline/Dataset.h"
+#include "stepgraph/pipeline/TakeContacts.h"
 
 namespace stepgraph::cli {
 
@@ -154,55 +154,25 @@ struct FileReport {
   std::vector<std::string> errors;
 };
 
-// A config's per-take override applies to the file whose path ends with the take's id
-// (../shared/mocap/cmu_asfamc/14/14_21.amc is take cmu_asfamc/14/14_21.amc).
-StepConfig stepConfigFor(const std::string& file, const AnalysisOptions& options) {
-  StepConfig config = options.steps;
-  const std::string path = std::filesystem::path(file).lexically_normal().generic_string();
-  for (const auto& [id, overrides] : options.takeOverrides) {
-    const bool match = path == id || (path.size() > id.size() &&
-                                      path.compare(path.size() - id.size(), id.size(), id) == 0 &&
-                                      path[path.size() - id.size() - 1] == '/');
-    if (!match) continue;
-    for (const auto& [key, value] : overrides) setStepConfigValue(config, key, value);
-  }
-  return config;
-}
-
-// The contacts and steps as `stepgraph analyze` detects them (loaded as a manifest row without
-// skip_frames would be, prepared, detected), in file frames.
-// The file's row of --manifest: its load options (frame time, skipped frames, unit, frame
-// range) and its take id, so that the contacts are exactly the analysis'.
-std::optional<TakeSource> manifestSource(const std::string& file, const std::string& manifest) {
-  namespace fs = std::filesystem;
-  const io::Manifest m = io::parseManifest(io::readFileText(manifest), manifest);
-  const fs::path root = fs::absolute(fs::path(manifest).parent_path());
-  std::error_code ec;
-  const fs::path wanted = fs::weakly_canonical(fs::absolute(file), ec);
-  for (const io::ManifestRow& row : m.rows) {
-    if (fs::weakly_canonical(root / row.file, ec) == wanted) return row.takeSource(root);
-  }
-  return std::nullopt;
-}
-
+// The contacts and steps as `stepgraph analyze` detects them and the studio shows them
+// (pipeline/TakeContacts.h), in file frames. With --manifest, the file's row gives its load
+// options (frame time, skipped frames, unit, frame range) and its take id, so that the contacts
+// are exactly the analysis'.
 Json contactsOf(const std::string& file, const InspectArgs& args) {
-  TakeSource source;
-  source.id = file;
-  source.path = file;
+  TakeSource source = pipeline::fileTakeSource(file, args.analysis);
   if (!args.manifest.empty()) {
-    const std::optional<TakeSource> row = manifestSource(file, args.manifest);
+    const std::optional<TakeSource> row = pipeline::findDatasetTake(args.manifest, file);
     if (!row) throw std::runtime_error("not a take of " + args.manifest + " (no row names it)");
     source = *row;
   }
   if (args.frameTimeS > 0.0) source.frameTimeS = args.frameTimeS;
   if (args.unitScaleM > 0.0) source.unitScaleM = args.unitScaleM;
   if (args.skipFramesGiven) source.skipFrames = args.skipFrames;
-  const TakeInput in = io::loadTake(source);
-  const Motion prepared = prepareMotion(in.motion, false, args.analysis);
-  const SourceFrames frames = sourceFramesOf(in.motion, prepared);
-  const TakeSteps steps =
-      detectSteps(prepared, args.manifest.empty() ? stepConfigFor(file, args.analysis)
-                                                  : stepConfigFor(source.id, args.analysis));
+  const pipeline::TakeContacts take = pipeline::takeContacts(source, args.analysis);
+  if (take.analysis.failed) throw std::runtime_error(take.analysis.error);
+  const Motion& prepared = take.prepared;
+  const SourceFrames& frames = take.analysis.sourceFrames;
+  const TakeSteps& steps = take.analysis.steps;
   Json out;
   if (!args.manifest.empty()) out["take"] = source.id;
   out["analysis_fps"] = 1.0 / prepared.frameTimeS();

@@ -25,11 +25,11 @@
 #include "FrontEnd.h"
 #include "Progress.h"
 #include "RenderCommand.h"
-#include "stepgraph/analytics/StepDetection.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ParseError.h"
+#include "stepgraph/pipeline/TakeContacts.h"
 #include "stepgraph/views/Display.h"
 #include "stepgraph/views/Export.h"
 #include "stepgraph/views/SkeletonView.h"
@@ -70,6 +70,7 @@ struct SkeletonArgs : CommonArgs {
   int frame = 0;
   std::string frames;
   bool noContacts = false, noTrail = false, noGrid = false, fixedCamera = false, noAlign = false;
+  AnalysisOptions analysis;  ///< how the takes are prepared and their contacts found
   double azimuthDeg = 30.0;
   double laneM = 1.2;
 };
@@ -362,12 +363,15 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
     if (!range) throw UsageError("--frames '" + args.frames + "': expected A:B:STEP, A:B or A");
   }
   // The inputs first: a bad motion is reported (naming it) even where there is no display.
-  std::vector<Motion> motions;
+  // Each take as the studio plays it (pipeline/TakeContacts.h): loaded, prepared at the
+  // analysis frame rate, its contacts found as the analysis finds them.
+  std::vector<pipeline::TakeContacts> takes;
   std::vector<fs::path> inputs;
   for (const std::string& file : args.files) {
     setCurrentFile(file);
     try {
-      motions.push_back(io::loadMotion(file));
+      takes.push_back(
+          pipeline::takeContacts(pipeline::fileTakeSource(file, args.analysis), args.analysis));
     } catch (const io::ParseError& e) {
       throw DataError(e.what());
     } catch (const std::exception& e) {
@@ -389,16 +393,17 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
   view.setOptions(options);
   for (size_t i = 0; i < args.files.size(); ++i) {
     const std::string& file = args.files[i];
-    const Motion& motion = motions[i];
+    const pipeline::TakeContacts& take = takes[i];
     views::CharacterStyle style;
     style.label = fs::path(file).filename().string();
-    const int c = view.addCharacter(motion, style);
+    const int c = view.addCharacter(take.prepared, style);
     if (options.showContacts) {
-      try {
-        view.setContacts(c, detectSteps(motion, StepConfig{}).contacts);
-      } catch (const std::exception& e) {
+      if (take.analysis.failed) {
         // Contacts are an overlay: a skeleton without recognisable feet still plays.
-        std::cerr << "stepgraph render: " << file << ": no contacts shown (" << e.what() << ")\n";
+        std::cerr << "stepgraph render: " << file << ": no contacts shown (" << take.analysis.error
+                  << ")\n";
+      } else {
+        view.setContacts(c, take.analysis.steps.contacts);
       }
     }
   }
@@ -493,8 +498,8 @@ void addRenderForms(CLI::App& render, int& exitCode) {
       ->required()
       ->check(CLI::ExistingFile);
   skelCmd->add_option("--frame", skel->frame,
-                      "Timeline frame to render (default 0), counted at the first file's own "
-                      "frame rate (a 120 Hz take has 120 per second; the studio counts at 60 fps)");
+                      "Timeline frame to render (default 0), counted as the studio's timeline "
+                      "counts: analysis frames, 60 per second (leading T-pose frames skipped)");
   skelCmd->add_option("--frames", skel->frames,
                       "A:B:STEP, a PNG sequence into the --out folder (frames as for --frame)");
   skelCmd->add_flag("--no-contacts", skel->noContacts, "Do not detect and show foot contacts");

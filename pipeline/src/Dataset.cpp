@@ -179,6 +179,16 @@ DatasetPlan planDataset(const fs::path& manifestOrFolder) {
   return plan;
 }
 
+std::optional<TakeSource> findDatasetTake(const fs::path& manifestOrFolder, const fs::path& file) {
+  DatasetPlan plan = planDataset(manifestOrFolder);
+  std::error_code ec;
+  const fs::path wanted = fs::weakly_canonical(fs::absolute(file), ec);
+  for (TakeSource& take : plan.takes) {
+    if (fs::weakly_canonical(take.path, ec) == wanted) return std::move(take);
+  }
+  return std::nullopt;
+}
+
 DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& options) {
   DatasetLoad out;
   const std::vector<Job> jobs = planJobs(manifestOrFolder, out);

@@ -3,7 +3,7 @@
 #   xvfb-run -a -s "-screen 0 1280x1024x24" ctest -L gui
 add_library(stepgraph_gui_test_support STATIC support/ImageCompare.cpp support/GuiScenes.cpp)
 target_include_directories(stepgraph_gui_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(stepgraph_gui_test_support PUBLIC stepgraph_views stepgraph_io
+target_link_libraries(stepgraph_gui_test_support PUBLIC stepgraph_views stepgraph_pipeline stepgraph_io
                       stepgraph_analytics stepgraph_test_support PRIVATE stepgraph_warnings)
 
 add_executable(stepgraph_render_check RenderCheck.cpp)
@@ -23,13 +23,14 @@ stepgraph_add_test(NAME skeleton_frame_220 KIND render SCENE skeleton_frame_220 
 stepgraph_add_test(NAME skeleton_frame_380 KIND render SCENE skeleton_frame_380 SIZE 800x500)
 stepgraph_add_test(NAME skeleton_pair KIND render SCENE skeleton_pair SIZE 800x500)
 stepgraph_add_test(NAME skeleton_aligned_pair KIND render SCENE skeleton_aligned_pair SIZE 800x500)
-# The CLI end to end: the same figure through `stepgraph render skeleton`, which runs
-# stepgraph-render.
-stepgraph_add_test(NAME cli_skeleton_frame_220 KIND render
+# The CLI end to end: the moment of skeleton_frame_220 (1.833 s) through `stepgraph render
+# skeleton`, which runs stepgraph-render and counts frames as the studio does (analysis frames,
+# 60 per second: frame 110), on the take prepared and detected as the analysis does.
+stepgraph_add_test(NAME cli_skeleton_frame_110 KIND render
   NEEDS_DATA
   COMMAND $<TARGET_FILE:stepgraph> render skeleton
           ${STEPGRAPH_DATA_DIR}/cmu_asfamc/127/127_04.amc
-          --frame 220 --size 800x500 --out @OUTPUT@)
+          --frame 110 --size 800x500 --out @OUTPUT@)
 
 # View tests: parsing and themes (no display), charts, skeleton, export, no-display behaviour.
 # Some run `stepgraph render`, hence stepgraph-render.

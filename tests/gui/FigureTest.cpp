@@ -24,6 +24,7 @@
 #include "TestData.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
+#include "stepgraph/pipeline/TakeContacts.h"
 #include "stepgraph/views/Export.h"
 #include "stepgraph/views/SkeletonView.h"
 #include "stepgraph/views/StepBarsView.h"
@@ -655,6 +656,25 @@ TEST_F(FigureCli, FrameSequenceShowsProgressOnATerminalOnly) {
   ASSERT_EQ(inPipe.exitCode, 0) << inPipe.output;
   EXPECT_EQ(inPipe.output.find('\r'), std::string::npos) << inPipe.output;
   EXPECT_EQ(inPipe.output.find("rendering frames"), std::string::npos) << inPipe.output;
+}
+
+// `render skeleton --frame` counts as the studio's timeline does: analysis frames of the take
+// prepared as the analysis prepares it (60 per second; 127_04 is a 120 Hz capture).
+TEST_F(FigureCli, SkeletonFramesCountAsTheStudioCounts) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  STEPGRAPH_REQUIRE_MOCAP();
+  const fs::path file = test::mocapDir() / "cmu_asfamc/127/127_04.amc";
+  const int frames =
+      pipeline::takeContacts(pipeline::fileTakeSource(file, {}), {}).prepared.frameCount();
+  ASSERT_LT(frames, io::loadMotion(file).frameCount());
+  const std::string take = "skeleton '" + file.string() + "' --size 320x240 ";
+  CliRun r = render(take + "--frame " + std::to_string(frames - 1) + " " + out("last.png"));
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  r = render(take + "--frame " + std::to_string(frames) + " " + out("past.png"));
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("the timeline has frames 0.." + std::to_string(frames - 1)),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace

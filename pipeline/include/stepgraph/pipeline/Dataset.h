@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "stepgraph/analytics/Analysis.h"
@@ -46,6 +47,12 @@ struct DatasetPlan {
   std::vector<int> lines;
 };
 DatasetPlan planDataset(const std::filesystem::path& manifestOrFolder);
+
+/// The take of the dataset whose file is `file` (the same file, however the paths spell it),
+/// as planDataset plans it: its id and load options. nullopt when no row names the file.
+/// Throws like planDataset.
+std::optional<TakeSource> findDatasetTake(const std::filesystem::path& manifestOrFolder,
+                                          const std::filesystem::path& file);
 
 /// Loading and analysis fused: each take is loaded and analysed (with its mirrored copy) in
 /// one task, and its motion dropped, so memory does not grow with the motions. Same result as
