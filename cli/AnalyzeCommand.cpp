@@ -25,9 +25,8 @@
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/AtomicFile.h"
-#include "stepgraph/io/MotionIO.h"
-#include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
+#include "stepgraph/pipeline/OutputSet.h"
 
 namespace stepgraph::cli {
 
@@ -123,14 +122,9 @@ int runAnalyze(const AnalyzeArgs& args) {
   setCurrentFile(args.out);
   try {
     // No output of the set may replace an input (a take named report.md, --out on the data).
-    std::vector<std::filesystem::path> inputs{args.input};
-    if (!args.config.empty()) inputs.emplace_back(args.config);
-    if (!annotationsFile.empty()) inputs.push_back(annotationsFile);
-    if (!data.manifest.empty()) inputs.push_back(data.manifest);
-    for (const TakeSource& t : result.table.provenance.takes) {
-      for (auto& f : io::motionFiles(t.path)) inputs.push_back(std::move(f));
-    }
-    for (const io::LoadFailure& f : data.failures) inputs.emplace_back(f.file);
+    pipeline::ProtectedInputs inputs;
+    inputs.file(args.input).file(args.config).file(annotationsFile);
+    inputs.dataset(data, result.table.provenance.takes);
     pipeline::writeAnalysisOutputs(args.out, result, run.clips, context, inputs);
   } catch (const std::exception& e) {
     std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what() << "\n";

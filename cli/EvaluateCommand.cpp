@@ -29,10 +29,10 @@
 #include "stepgraph/analytics/SynthesisEvaluation.h"
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
-#include "stepgraph/io/MotionIO.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
 #include "stepgraph/pipeline/DatasetAnnotations.h"
+#include "stepgraph/pipeline/OutputSet.h"
 
 namespace stepgraph::cli {
 
@@ -858,13 +858,13 @@ int runEvaluate(const EvaluateArgs& args) {
   try {
     dataset = pipeline::loadDataset(args.dataset);
     // Neither report may replace the manifest, a take, the annotations or the other report.
-    std::vector<std::filesystem::path> inputs{args.dataset, dataset.manifest};
-    if (!annotationsFile.empty()) inputs.push_back(annotationsFile);
-    for (const TakeInput& t : dataset.takes) {
-      for (auto& f : io::motionFiles(t.motion.source().path)) inputs.push_back(std::move(f));
-    }
-    for (const io::LoadFailure& f : dataset.failures) inputs.emplace_back(f.file);
-    io::refuseOverwritingInputs({{"--out", args.out}, {"--json", args.json}}, inputs);
+    std::vector<TakeSource> sources;
+    for (const TakeInput& t : dataset.takes) sources.push_back(t.source);
+    pipeline::ProtectedInputs()
+        .file(args.dataset)
+        .file(annotationsFile)
+        .dataset(dataset, sources)
+        .refuse({{"--out", args.out}, {"--json", args.json}});
   } catch (const std::exception& e) {
     std::cerr << "stepgraph evaluate: " << e.what() << "\n";
     return 1;

@@ -16,8 +16,8 @@
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/SynthesisReport.h"
-#include "stepgraph/io/TakeLoad.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
+#include "stepgraph/pipeline/OutputSet.h"
 
 namespace stepgraph::cli {
 
@@ -81,13 +81,9 @@ int runSynth(const SynthArgs& input) {
     table = io::readLookupTable(args.table);
     // Neither output may replace the table, its clip database, a take it names, or the other
     // output.
-    std::vector<std::filesystem::path> inputs{args.table};
-    if (table.clipDatabase)
-      inputs.push_back(std::filesystem::path(args.table).parent_path() / table.clipDatabase->file);
-    for (const TakeSource& t : table.provenance.takes) {
-      for (auto& f : io::motionFiles(io::resolveTakePath(args.table, t))) inputs.push_back(f);
-    }
-    io::refuseOverwritingInputs({{"--out", args.out}, {"--report", args.report}}, inputs);
+    pipeline::ProtectedInputs()
+        .table(args.table, table)
+        .refuse({{"--out", args.out}, {"--report", args.report}});
   } catch (const std::exception& e) {
     std::cerr << "stepgraph synth: " << e.what() << "\n";
     return 1;

@@ -27,8 +27,8 @@
 #include "RenderCommand.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
-#include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ParseError.h"
+#include "stepgraph/pipeline/OutputSet.h"
 #include "stepgraph/pipeline/TakeContacts.h"
 #include "stepgraph/views/Display.h"
 #include "stepgraph/views/Export.h"
@@ -200,9 +200,9 @@ fs::path tablePath(const std::string& argument) {
 }
 
 /// Refuses an --out that would replace one of the inputs.
-void refuseInputs(const std::string& out, const std::vector<fs::path>& inputs) {
+void refuseInputs(const std::string& out, const pipeline::ProtectedInputs& inputs) {
   try {
-    io::refuseOverwritingInputs({{"--out", out}}, inputs);
+    inputs.refuse({{"--out", out}});
   } catch (const io::OutputError& e) {
     throw DataError(e.what());
   }
@@ -217,7 +217,7 @@ TransitionGraph findGraph(const ChartArgs& args) {
   } catch (const io::ParseError& e) {
     throw DataError(e.what());
   }
-  refuseInputs(args.out, {path, args.overlay});
+  refuseInputs(args.out, pipeline::ProtectedInputs().table(path, table).file(args.overlay));
   const TransitionGraph* graph = table.findGraph(args.from, args.to);
   if (graph == nullptr) {
     std::string known;
@@ -366,18 +366,18 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
   // Each take as the studio plays it (pipeline/TakeContacts.h): loaded, prepared at the
   // analysis frame rate, its contacts found as the analysis finds them.
   std::vector<pipeline::TakeContacts> takes;
-  std::vector<fs::path> inputs;
+  pipeline::ProtectedInputs inputs;
   for (const std::string& file : args.files) {
     setCurrentFile(file);
+    const TakeSource source = pipeline::fileTakeSource(file, args.analysis);
     try {
-      takes.push_back(
-          pipeline::takeContacts(pipeline::fileTakeSource(file, args.analysis), args.analysis));
+      takes.push_back(pipeline::takeContacts(source, args.analysis));
     } catch (const io::ParseError& e) {
       throw DataError(e.what());
     } catch (const std::exception& e) {
       throw DataError(file + ": " + e.what());
     }
-    for (auto& f : io::motionFiles(file)) inputs.push_back(std::move(f));
+    inputs.take(source);
   }
   if (!sequence) refuseInputs(args.out, inputs);
   checkDisplay();

@@ -529,12 +529,4 @@ std::vector<OutputFile> analysisOutputFiles(const std::filesystem::path& dir,
   return files;
 }
 
-void writeAnalysisOutputs(const std::filesystem::path& dir, const AnalysisResult& result,
-                          const ReportContext& context, const std::vector<OutputFile>& extra,
-                          const std::vector<std::filesystem::path>& inputs) {
-  std::vector<OutputFile> files = analysisOutputFiles(dir, result, context);
-  files.insert(files.end(), extra.begin(), extra.end());
-  writeFileSet(dir, files, inputs);
-}
-
 }  // namespace stepgraph::io

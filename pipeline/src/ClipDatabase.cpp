@@ -147,16 +147,4 @@ std::unique_ptr<ClipProvider> openClipDatabase(const fs::path& tablePath,
       });
 }
 
-void writeAnalysisOutputs(const fs::path& dir, AnalysisResult& result, const BakedClips& clips,
-                          const io::ReportContext& context, const std::vector<fs::path>& inputs) {
-  // clips.bin is one file of the set: staged with the others, renamed with them, listed in
-  // outputs.json, so a failure leaves the previous table and its database together.
-  io::EncodedClipDatabase database =
-      io::encodeClipDatabase(clips, clipTableDigest(result.table), io::kClipDatabaseFileName);
-  result.table.clipDatabase = database.ref;
-  io::writeAnalysisOutputs(
-      dir, result, context,
-      {io::OutputFile::bytes(io::kClipDatabaseFileName, std::move(database.bytes))}, inputs);
-}
-
 }  // namespace stepgraph::pipeline

@@ -15,6 +15,7 @@
 #include "TestData.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/io/AnalysisOutputs.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/TakeLoad.h"
 #include "stepgraph/pipeline/Dataset.h"
@@ -406,7 +407,7 @@ TEST(AnalysisRealData, OutputsAreCompleteAndTheTableRoundTrips) {
   const auto dir = test::tempDir();
   io::ReportContext ctx;
   ctx.input = (test::mocapDir() / "MANIFEST.tsv").string();
-  io::writeAnalysisOutputs(dir, c.result, ctx);
+  io::writeFileSet(dir, io::analysisOutputFiles(dir, c.result, ctx));
   for (const char* f :
        {"lookup.json", "steps.csv", "graphs.csv", "gait.csv", "report.md", "outputs.json"}) {
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / f)) << f;

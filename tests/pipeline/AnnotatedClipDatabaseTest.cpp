@@ -21,6 +21,7 @@
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
+#include "stepgraph/pipeline/OutputSet.h"
 
 namespace stepgraph::pipeline {
 namespace {

@@ -647,6 +647,7 @@ void MainWindow::exportChart(Chart chart, const QString& path) {
   ChartPanel* panel =
       chart == Chart::StepBars ? static_cast<ChartPanel*>(bars_) : static_cast<ChartPanel*>(band_);
   if (!panel->hasGraph()) throw std::runtime_error("no transition selected: nothing to export");
+  controller_->refuseOverwritingInputs(path);
   views::ExportOptions options;
   options.size = panel->defaultExportSize();
   panel->exportFigure(path.toStdString(), options);
@@ -654,6 +655,7 @@ void MainWindow::exportChart(Chart chart, const QString& path) {
 
 void MainWindow::exportFrame(const QString& path) {
   if (!playback_->hasCharacters()) throw std::runtime_error("nothing shown in the 3D view");
+  controller_->refuseOverwritingInputs(path);
   playback_->exportFramePng(path.toStdString());
 }
 

@@ -18,6 +18,7 @@
 #include "stepgraph/io/SynthesisReport.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/DatasetAnnotations.h"
+#include "stepgraph/pipeline/OutputSet.h"
 
 namespace stepgraph::studio {
 
@@ -289,19 +290,33 @@ std::optional<NearestTakeClip> StudioController::nearestTake() const {
 // ---------------------------------------------------------------------------------------------
 // Exports
 
+pipeline::ProtectedInputs StudioController::protectedInputs() const {
+  pipeline::ProtectedInputs inputs;
+  if (session_) inputs.session(*session_);
+  inputs.file(configPath_.toStdString()).file(annotations_->path().toStdString());
+  return inputs;
+}
+
+void StudioController::refuseOverwritingInputs(const QString& path) const {
+  protectedInputs().refuse({{"the export", path.toStdString()}});
+}
+
 void StudioController::exportLookupTable(const QString& path) const {
   if (!session_) throw std::runtime_error("no session loaded");
+  refuseOverwritingInputs(path);
   io::writeLookupTable(session_->table(), path.toStdString());
 }
 
 void StudioController::exportSynthesisBvh(const QString& path) {
   if (!haveSynthesis()) throw std::runtime_error("no synthesis to export");
+  refuseOverwritingInputs(path);
   io::writeBvh(synthesis_->result->motion, path.toStdString());
   lastBvhPath_ = path;
 }
 
 void StudioController::exportSynthesisReport(const QString& path) const {
   if (!haveSynthesis()) throw std::runtime_error("no synthesis to export");
+  refuseOverwritingInputs(path);
   io::SynthesisReportContext context;
   context.motionPath = lastBvhPath_.toStdString();
   io::writeSynthesisReport(*synthesis_->result, path.toStdString(), context);
@@ -326,19 +341,13 @@ void StudioController::exportAnalysisOutputs(const QString& dir) const {
   context.failures = session_->failures;
   context.ignoredRows = session_->ignoredRows;
   context.configPath = configPath_.toStdString();
-  // No file of the set may replace what the session was read from (as `stepgraph analyze`).
-  std::vector<std::filesystem::path> inputs;
-  for (const std::filesystem::path& input : session_->inputs) inputs.push_back(input);
-  if (!configPath_.isEmpty()) inputs.emplace_back(configPath_.toStdString());
-  for (const TakeInput& take : session_->takes) {
-    for (auto& f : io::motionFiles(take.source.path)) inputs.push_back(std::move(f));
-  }
   // What `stepgraph analyze` writes, as one set, the clip database included (baked from the
-  // takes here).
+  // takes here); no file of it may replace what the session was read from, the annotations
+  // file included.
   AnalysisResult result = session_->result;
   pipeline::writeAnalysisOutputs(dir.toStdString(), result,
                                  pipeline::bakeClips(session_->takes, result, session_->options),
-                                 context, inputs);
+                                 context, protectedInputs());
 }
 
 // ---------------------------------------------------------------------------------------------

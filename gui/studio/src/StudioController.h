@@ -21,6 +21,7 @@
 #include "stepgraph/analytics/Contacts.h"
 #include "stepgraph/analytics/NearestTake.h"
 #include "stepgraph/analytics/TakeRef.h"
+#include "stepgraph/pipeline/OutputSet.h"
 
 namespace stepgraph::studio {
 
@@ -126,6 +127,11 @@ class StudioController : public QObject {
   std::optional<NearestTakeClip> nearestTake() const;
 
   // Exports that need no view --------------------------------------------------------------
+  /// What the session was read from (the opened inputs, manifests, takes, the config and the
+  /// annotations file): what no export may replace.
+  pipeline::ProtectedInputs protectedInputs() const;
+  /// Throws io::OutputError when `path` is one of protectedInputs(); every export calls it.
+  void refuseOverwritingInputs(const QString& path) const;
   void exportLookupTable(const QString& path) const;
   void exportSynthesisBvh(const QString& path);
   void exportSynthesisReport(const QString& path) const;

@@ -37,6 +37,7 @@
 #include "StudioArgs.h"
 #include "Timeline.h"
 #include "stepgraph/io/AnnotationsFile.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/views/Display.h"
 
 using namespace stepgraph;
@@ -135,6 +136,7 @@ class AnnotationsStudioTest : public QObject {
   void undoAndRedoRestoreTheAnalysis();
   void saveWritesTheFileAndQuitAsksFirst();
   void reloadAppliesTheSavedFile();
+  void exportsNeverReplaceTheAnnotationsFile();
 
  private:
   QTemporaryDir dir_;
@@ -454,6 +456,39 @@ void AnnotationsStudioTest::reloadAppliesTheSavedFile() {
                                  R"(takes["cmu_asfamc/16/16_15.amc"].contacts[0].remove_at_frame)"),
       qPrintable(problems.join("\n")));
   QCOMPARE(analysis(*broken, kWalk)->steps.steps.size(), steps);
+}
+
+// Every export refuses to replace what the session read, the annotations file among them (the
+// studio's own list used to leave it out): an annotations file named report.md survives an
+// export of the analysis outputs into its folder, and a table or a chart saved over it.
+void AnnotationsStudioTest::exportsNeverReplaceTheAnnotationsFile() {
+  QDir(dir_.path()).mkpath("outputs");
+  const QString path = QDir(dir_.path()).filePath("outputs/report.md");
+  const QByteArray content = "{\"schema\": \"stepgraph.annotations/1\", \"takes\": {}}\n";
+  {
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(content);
+  }
+  auto w = window(path);
+  QVERIFY(w);
+  QCOMPARE(w->controller()->annotations()->path(), path);
+  auto refused = [&](const std::function<void()>& exportIt) {
+    try {
+      exportIt();
+    } catch (const io::OutputError& e) {
+      return QString::fromStdString(e.what()).contains(path);
+    }
+    return false;
+  };
+  QVERIFY(refused([&] { w->controller()->exportAnalysisOutputs(QFileInfo(path).absolutePath()); }));
+  QVERIFY(refused([&] { w->controller()->exportLookupTable(path); }));
+  QVERIFY(w->controller()->selectTransition("walk", "run"));
+  QVERIFY(refused([&] { w->exportChart(MainWindow::Chart::StepBars, path); }));
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::ReadOnly));
+  QCOMPARE(f.readAll(), content);
+  QVERIFY(!QFileInfo::exists(QDir(dir_.path()).filePath("outputs/lookup.json")));
 }
 
 int main(int argc, char** argv) {

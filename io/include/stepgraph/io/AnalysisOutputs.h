@@ -53,18 +53,10 @@ struct ReportContext {
 std::string reportMarkdown(const AnalysisResult& result, const ReportContext& context);
 
 /// The output set of `stepgraph analyze` for folder `dir`: lookup.json (take paths relative
-/// to `dir`), steps.csv, graphs.csv, gait.csv and report.md, in that order.
+/// to `dir`), steps.csv, graphs.csv, gait.csv and report.md, in that order. The set is written
+/// with its clip database by pipeline::writeAnalysisOutputs (pipeline/OutputSet.h).
 std::vector<OutputFile> analysisOutputFiles(const std::filesystem::path& dir,
                                             const AnalysisResult& result,
                                             const ReportContext& context);
-
-/// Writes analysisOutputFiles() and the `extra` files (e.g. the binary clip database) into
-/// `dir` as one unit (writeFileSet: all staged before any is renamed, a manifest
-/// DIR/outputs.json last): a failure leaves the previous set complete and unchanged. No file of
-/// the set may replace one of `inputs` (the manifest, the config, the takes). Throws
-/// OutputError naming the file that failed or the input it would have replaced.
-void writeAnalysisOutputs(const std::filesystem::path& dir, const AnalysisResult& result,
-                          const ReportContext& context, const std::vector<OutputFile>& extra = {},
-                          const std::vector<std::filesystem::path>& inputs = {});
 
 }  // namespace stepgraph::io

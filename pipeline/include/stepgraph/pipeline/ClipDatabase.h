@@ -14,7 +14,6 @@
 #include "stepgraph/analytics/AnalysisInput.h"
 #include "stepgraph/analytics/ClipDatabase.h"
 #include "stepgraph/analytics/SynthesisClipProvider.h"
-#include "stepgraph/io/AnalysisOutputs.h"
 
 namespace stepgraph::pipeline {
 
@@ -39,14 +38,5 @@ std::unique_ptr<ClipProvider> memoryClipProvider(const std::vector<TakeInput>& t
 /// (Kind::ClipSource) saying what is wrong and how to rebuild it.
 std::unique_ptr<ClipProvider> openClipDatabase(const std::filesystem::path& tablePath,
                                                const LookupTable& table);
-
-/// What `stepgraph analyze --out DIR` writes, as one set (io::writeFileSet: every file staged
-/// before any is renamed, DIR/outputs.json last): lookup.json naming the clip database
-/// (result.table.clipDatabase is set), steps.csv, graphs.csv, report.md and clips.bin (the
-/// baked `clips`). A failure leaves the previous set complete and unchanged. No file of the set
-/// may replace one of `inputs` (the manifest, the config, the takes). Throws io::OutputError.
-void writeAnalysisOutputs(const std::filesystem::path& dir, AnalysisResult& result,
-                          const BakedClips& clips, const io::ReportContext& context,
-                          const std::vector<std::filesystem::path>& inputs = {});
 
 }  // namespace stepgraph::pipeline
