@@ -24,6 +24,7 @@
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnalysisOutputs.h"
+#include "stepgraph/io/AnnotationsSummary.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/pipeline/Dataset.h"
 #include "stepgraph/pipeline/OutputSet.h"
@@ -168,7 +169,7 @@ int runAnalyze(const AnalyzeArgs& args) {
       j["bounds"][kv.first] = {kv.second.minMps, kv.second.maxMps};
     }
     j["clips"] = result.table.clips.size();
-    if (result.annotations.active()) j["annotations"] = annotationsSummary(result);
+    if (result.annotations.active()) j["annotations"] = io::annotationsSummaryJson(result);
     j["seconds"] = totalS;
     j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "gait.csv", "report.md", "clips.bin"};
     std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
@@ -181,7 +182,7 @@ int runAnalyze(const AnalyzeArgs& args) {
               << " measured graphs, " << derived << " derived; wrote " << args.out
               << "/{lookup.json,steps.csv,graphs.csv,gait.csv,report.md,clips.bin}\n";
     if (result.annotations.active()) {
-      std::cout << "annotations " << annotationsSummaryLine(result) << " (report.md, "
+      std::cout << "annotations " << io::annotationsSummaryLine(result) << " (report.md, "
                 << "\"Annotations applied\")\n";
     }
   }

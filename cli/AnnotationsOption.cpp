@@ -49,49 +49,4 @@ int reportAnnotationErrors(const char* command, const Annotations& annotations,
   return 1;
 }
 
-namespace {
-
-/// What the annotations did, counted on the originals (a mirrored copy repeats its take).
-struct AnnotationsEffect {
-  int excludedTakes = 0, contactEdits = 0, editedSteps = 0, labelOverrides = 0;
-};
-
-AnnotationsEffect effectOf(const AnalysisResult& result) {
-  AnnotationsEffect e;
-  for (const TakeAnalysis& t : result.takes) {
-    if (t.take.mirrored) continue;
-    e.excludedTakes += t.excluded;
-    e.contactEdits += static_cast<int>(t.contactEdits.size());
-    e.labelOverrides += t.labelsFromAnnotations;
-    for (const Step& s : t.steps.steps) e.editedSteps += s.edited;
-  }
-  return e;
-}
-
-}  // namespace
-
-nlohmann::ordered_json annotationsSummary(const AnalysisResult& result) {
-  const AnnotationsEffect e = effectOf(result);
-  nlohmann::ordered_json j;
-  j["file"] = result.annotations.source;
-  j["sha256"] = result.annotations.sha256;
-  j["excluded_takes"] = e.excludedTakes;
-  j["contact_edits"] = e.contactEdits;
-  j["edited_steps"] = e.editedSteps;
-  j["label_overrides"] = e.labelOverrides;
-  return j;
-}
-
-std::string annotationsSummaryLine(const AnalysisResult& result) {
-  const AnnotationsEffect e = effectOf(result);
-  auto count = [](int n, const char* one, const char* many) {
-    return std::to_string(n) + " " + (n == 1 ? one : many);
-  };
-  return result.annotations.source + ": " +
-         count(e.excludedTakes, "take excluded", "takes excluded") + ", " +
-         count(e.contactEdits, "contact edit", "contact edits") + " (" +
-         count(e.editedSteps, "step edited", "steps edited") + "), " +
-         count(e.labelOverrides, "label override", "label overrides");
-}
-
 }  // namespace stepgraph::cli

@@ -5,7 +5,6 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -36,14 +35,5 @@ int readAnnotationsFile(const char* command, const std::filesystem::path& file, 
 /// for corrected ones, so the caller writes nothing.
 int reportAnnotationErrors(const char* command, const Annotations& annotations,
                            const std::vector<AnnotationError>& errors);
-
-/// What the annotations did to an analysis (originals only, not their mirrored copies): the
-/// file and its SHA-256, excluded takes, contact edits, edited steps and label overrides, as
-/// `analyze --json` and `evaluate --json` print it under "annotations".
-nlohmann::ordered_json annotationsSummary(const AnalysisResult& result);
-
-/// The same in one line: "FILE: 1 take excluded, 2 contact edits (3 steps edited), 0 label
-/// overrides".
-std::string annotationsSummaryLine(const AnalysisResult& result);
 
 }  // namespace stepgraph::cli

@@ -365,15 +365,6 @@ AnalysisResult analysisWithout(const std::vector<TakeAnalysis>& analysed,
   return assembleAnalysis(std::move(rest), restSources, options);
 }
 
-EvaluationResult evaluateLeaveOneOut(const std::vector<TakeInput>& takes, ClipProvider& clips,
-                                     const EvaluationOptions& options) {
-  AnalysisResult full = analyze(takes, options.analysis);
-  std::vector<TakeSource> sources;
-  sources.reserve(takes.size());
-  for (const TakeInput& t : takes) sources.push_back(t.source);
-  return evaluateLeaveOneOut(full.takes, sources, &clips, options);
-}
-
 EvaluationResult evaluateLeaveOneOut(const std::vector<TakeAnalysis>& analysed,
                                      const std::vector<TakeSource>& sources, ClipProvider* clips,
                                      const EvaluationOptions& options) {

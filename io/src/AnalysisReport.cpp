@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "stepgraph/analytics/AnnotationsEffect.h"
 #include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/analytics/GaitAnalysis.h"
 #include "stepgraph/analytics/Text.h"
@@ -128,13 +129,9 @@ std::string contactText(const ContactInterval& c, const SourceFrames& frames) {
 // steps it changed; the excluded takes with their reasons; the label overrides and notes.
 void annotationsSection(std::ostringstream& md, const AnalysisResult& result) {
   const Annotations& a = result.annotations;
-  int excluded = 0, edits = 0, editedTakes = 0, labels = 0;
-  for (const auto& kv : a.takes) {
-    excluded += kv.second.excludeReason.has_value();
-    edits += static_cast<int>(kv.second.contacts.size());
-    editedTakes += !kv.second.contacts.empty();
-    labels += kv.second.labels.has_value();
-  }
+  const AnnotationsEffect effect = annotationsEffect(result);
+  const int excluded = effect.excludedTakes, edits = effect.contactEdits,
+            editedTakes = effect.editedTakes, labels = effect.labelOverrides;
   md << "## Annotations applied\n\nFrom `" << cell(a.source) << "` (SHA-256 `" << a.sha256
      << "`): " << excluded << " take" << (excluded == 1 ? "" : "s") << " excluded, " << edits
      << " contact edit" << (edits == 1 ? "" : "s") << " on " << editedTakes << " take"

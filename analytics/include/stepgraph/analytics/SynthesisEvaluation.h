@@ -191,15 +191,11 @@ struct EvaluationResult {
   std::vector<std::string> warnings;
 };
 
-/// Loads nothing: analyses `takes` once, then evaluates every fold (below). `clips` must serve
-/// every take when options.synthesiseMotion (e.g. pipeline::memoryClipProvider over the same
-/// takes).
-EvaluationResult evaluateLeaveOneOut(const std::vector<TakeInput>& takes, ClipProvider& clips,
-                                     const EvaluationOptions& options = {});
-
-/// The same on takes already analysed: `analysed` as AnalysisResult::takes (a take, then its
-/// mirrored copy; sourceIndex into `sources`). `clips` may be null when motion is not
-/// synthesised. Throws std::invalid_argument on a sourceIndex outside `sources`.
+/// Every fold (above) on takes analysed once: `analysed` as AnalysisResult::takes (a take, then
+/// its mirrored copy; sourceIndex into `sources`). `clips` must serve every take when
+/// options.synthesiseMotion (pipeline::memoryClipProvider over the same takes:
+/// pipeline/Evaluation.h runs it so) and may be null otherwise. Throws std::invalid_argument on
+/// a sourceIndex outside `sources`.
 EvaluationResult evaluateLeaveOneOut(const std::vector<TakeAnalysis>& analysed,
                                      const std::vector<TakeSource>& sources, ClipProvider* clips,
                                      const EvaluationOptions& options);
