@@ -379,7 +379,8 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
 
 }  // namespace
 
-std::string reportMarkdown(const AnalysisResult& result, const ReportContext& context) {
+std::string reportMarkdown(const AnalysisResult& result, const GaitOverview& gait,
+                           const ReportContext& context) {
   const LookupTable& table = result.table;
   std::ostringstream md;
   md << "# stepgraph analysis report\n\n";
@@ -469,7 +470,7 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
     md << "| " << cell(kv.first) << " | " << fixedText(kv.second.minMps, 2) << " | "
        << fixedText(kv.second.maxMps, 2) << " | " << kv.second.stepCount << " |\n";
   }
-  md << "\n" << gaitReportSection(gaitOverview(result));
+  md << "\n" << gaitReportSection(gait);
   md << "## Transition graphs\n\n";
   if (table.graphs.empty()) md << "No transition was measured.\n\n";
   for (const auto& kv : table.graphs) {
@@ -514,15 +515,15 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
 }
 
 std::vector<OutputFile> analysisOutputFiles(const std::filesystem::path& dir,
-                                            const AnalysisResult& result,
+                                            const AnalysisResult& result, const GaitOverview& gait,
                                             const ReportContext& context) {
   std::vector<OutputFile> files;
   files.push_back(
       OutputFile::bytes("lookup.json", lookupTableToJson(result.table, dir / "lookup.json")));
   files.push_back(OutputFile::bytes("steps.csv", stepsCsv(result)));
   files.push_back(OutputFile::bytes("graphs.csv", graphsCsv(result.table)));
-  files.push_back(OutputFile::bytes("gait.csv", gaitCsv(gaitOverview(result))));
-  files.push_back(OutputFile::bytes("report.md", reportMarkdown(result, context)));
+  files.push_back(OutputFile::bytes("gait.csv", gaitCsv(gait)));
+  files.push_back(OutputFile::bytes("report.md", reportMarkdown(result, gait, context)));
   return files;
 }
 

@@ -1,5 +1,6 @@
 #include "stepgraph/pipeline/OutputSet.h"
 
+#include "stepgraph/analytics/GaitAnalysis.h"
 #include "stepgraph/io/ClipDatabaseFile.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/TakeLoad.h"
@@ -58,7 +59,9 @@ void writeAnalysisOutputs(const fs::path& dir, AnalysisResult& result, const Bak
   io::EncodedClipDatabase database =
       io::encodeClipDatabase(clips, clipTableDigest(result.table), io::kClipDatabaseFileName);
   result.table.clipDatabase = database.ref;
-  std::vector<io::OutputFile> files = io::analysisOutputFiles(dir, result, context);
+  // The gait overview is measured once, for gait.csv and report.md's Gait section.
+  std::vector<io::OutputFile> files =
+      io::analysisOutputFiles(dir, result, gaitOverview(result), context);
   files.push_back(io::OutputFile::bytes(io::kClipDatabaseFileName, std::move(database.bytes)));
   io::writeFileSet(dir, files, inputs.paths());
 }

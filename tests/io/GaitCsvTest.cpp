@@ -144,12 +144,13 @@ TEST(GaitCsv, RoundTripsEveryStepTakeAndParticipantRow) {
 
 TEST(GaitCsv, IsPartOfTheAnalysisOutputSet) {
   const AnalysisResult result = constructedResult();
-  const std::vector<OutputFile> files = analysisOutputFiles("out", result, {});
+  const std::vector<OutputFile> files =
+      analysisOutputFiles("out", result, gaitOverview(result), {});
   std::vector<std::string> names;
   for (const OutputFile& f : files) names.push_back(f.name);
   EXPECT_EQ(names, (std::vector<std::string>{"lookup.json", "steps.csv", "graphs.csv", "gait.csv",
                                              "report.md"}));
-  const std::string report = reportMarkdown(result, {});
+  const std::string report = reportMarkdown(result, gaitOverview(result), {});
   const size_t gait = report.find("## Gait\n");
   ASSERT_NE(gait, std::string::npos);
   const std::string section = report.substr(gait, report.find("\n## ", gait + 1) - gait);

@@ -407,7 +407,7 @@ TEST(AnalysisRealData, OutputsAreCompleteAndTheTableRoundTrips) {
   const auto dir = test::tempDir();
   io::ReportContext ctx;
   ctx.input = (test::mocapDir() / "MANIFEST.tsv").string();
-  io::writeFileSet(dir, io::analysisOutputFiles(dir, c.result, ctx));
+  io::writeFileSet(dir, io::analysisOutputFiles(dir, c.result, gaitOverview(c.result), ctx));
   for (const char* f :
        {"lookup.json", "steps.csv", "graphs.csv", "gait.csv", "report.md", "outputs.json"}) {
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / f)) << f;

@@ -41,7 +41,7 @@ TEST(AnnotationsDoc, TheExampleProducesTheReportSectionShown) {
   options.annotations = read.annotations;
   const DatasetAnalysis run = analyzeDataset(test::mocapDir() / "MANIFEST.tsv", options);
   ASSERT_TRUE(run.result.annotationErrors.empty());
-  const std::string report = io::reportMarkdown(run.result, {});
+  const std::string report = io::reportMarkdown(run.result, gaitOverview(run.result), {});
   const size_t begin = report.find("## Annotations applied");
   const size_t end = report.find("## Takes to check");
   ASSERT_NE(begin, std::string::npos);

@@ -107,7 +107,7 @@ TEST(AnnotationsRealData, AnExcludedTakeLeavesEveryGraphBoundAndClip) {
   EXPECT_EQ(t.steps.steps.size(), excluded.steps.steps.size());
   // steps.csv has no rows of it; the report lists it with its reason.
   EXPECT_EQ(io::stepsCsv(after).find(kExcluded), std::string::npos);
-  const std::string report = io::reportMarkdown(after, {});
+  const std::string report = io::reportMarkdown(after, gaitOverview(after), {});
   const size_t section = report.find("## Annotations applied");
   ASSERT_NE(section, std::string::npos);
   EXPECT_NE(report.find(std::string("| ") + kExcluded + " | testing |", section),
@@ -337,7 +337,8 @@ TEST(AnnotationsRealData, TheSameAnnotationsGiveTheSameOutputs) {
   const AnalysisResult one = run(a).result, two = run(a).result;
   EXPECT_EQ(io::stepsCsv(one), io::stepsCsv(two));
   EXPECT_EQ(io::graphsCsv(one.table), io::graphsCsv(two.table));
-  EXPECT_EQ(io::reportMarkdown(one, {}), io::reportMarkdown(two, {}));
+  EXPECT_EQ(io::reportMarkdown(one, gaitOverview(one), {}),
+            io::reportMarkdown(two, gaitOverview(two), {}));
 }
 
 }  // namespace

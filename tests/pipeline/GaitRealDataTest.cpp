@@ -213,7 +213,8 @@ TEST(GaitRealData, TheMirroredCopyIsTheSameGaitWithTheSidesSwapped) {
 TEST(GaitRealData, GaitCsvAsWrittenHoldsTheParticipantTable) {
   STEPGRAPH_REQUIRE_MOCAP();
   const std::filesystem::path dir = test::tempDir();
-  io::writeFileSet(dir, io::analysisOutputFiles(dir, corpus().result, {}));
+  io::writeFileSet(
+      dir, io::analysisOutputFiles(dir, corpus().result, gaitOverview(corpus().result), {}));
   const std::vector<io::GaitCsvRow> rows =
       io::readGaitCsv(io::readFileText(dir / "gait.csv"), "gait.csv");
   const GaitOverview overview = gaitOverview(corpus().result);

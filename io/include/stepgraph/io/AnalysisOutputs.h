@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/analytics/GaitAnalysis.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/Manifest.h"
 
@@ -50,13 +51,16 @@ struct ReportContext {
 /// parameters per participant and the takes outside the gait norms, per take the contacts,
 /// steps, classification, cadence, warnings, anomalies and label/classification
 /// disagreements, and per transition its graph in a small table.
-std::string reportMarkdown(const AnalysisResult& result, const ReportContext& context);
+/// `gait` is the analysis' gait overview (gaitOverview(result), measured once by the pipeline:
+/// pipeline/OutputSet.h).
+std::string reportMarkdown(const AnalysisResult& result, const GaitOverview& gait,
+                           const ReportContext& context);
 
 /// The output set of `stepgraph analyze` for folder `dir`: lookup.json (take paths relative
 /// to `dir`), steps.csv, graphs.csv, gait.csv and report.md, in that order. The set is written
 /// with its clip database by pipeline::writeAnalysisOutputs (pipeline/OutputSet.h).
 std::vector<OutputFile> analysisOutputFiles(const std::filesystem::path& dir,
-                                            const AnalysisResult& result,
+                                            const AnalysisResult& result, const GaitOverview& gait,
                                             const ReportContext& context);
 
 }  // namespace stepgraph::io
