@@ -131,15 +131,6 @@ TakeAnalysis analyzePrepared(const TakeInput& in, int index, bool mirrored,
 
 }  // namespace
 
-TakeAnalysis analyzeTake(const TakeInput& in, int index, bool mirrored,
-                         const AnalysisOptions& options) {
-  Motion prepared;
-  return analyzePrepared(in, index, mirrored, options, [&]() -> const Motion& {
-    prepared = prepareMotion(in.motion, mirrored, options);
-    return prepared;
-  });
-}
-
 std::vector<TakeAnalysis> analyzeTakeCopies(const TakeInput& in, int index,
                                             const AnalysisOptions& options, Motion* preparedOut) {
   // Resample once; the mirrored copy mirrors the resampled motion (= prepareMotion(.., true)).

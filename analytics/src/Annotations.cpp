@@ -1,4 +1,5 @@
 #include "stepgraph/analytics/Annotations.h"
+#include "stepgraph/analytics/TakeRef.h"
 
 #include <set>
 #include <sstream>
@@ -70,7 +71,7 @@ std::vector<AnnotationError> unknownAnnotatedTakes(const Annotations& annotation
                           " has no take with that file value (take keys are the manifest's "
                           "`file` values, e.g. cmu_asfamc/16/16_15.amc)";
     // The commonest slip: the mirrored copy's name, which the analysis makes itself.
-    if (id.size() > 7 && id.compare(id.size() - 7, 7, "#mirror") == 0)
+    if (TakeRef::fromName(id).mirrored)
       message += "; annotate the original take: its mirrored copy follows it";
     out.push_back({take.where.empty() ? "takes[\"" + id + "\"]" : take.where, message});
   }

@@ -48,10 +48,6 @@ bool isRestAction(const std::string& action) {
   return action == "stand" || action == "stop";
 }
 
-bool isJumpLike(const std::string& action) {
-  return action == "jump" || action == "hop";
-}
-
 std::optional<TableIEntry> TableI::paperEntry(const std::string& origin,
                                               const std::string& target) {
   const std::string o = paperAction(origin);

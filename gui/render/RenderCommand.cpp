@@ -151,9 +151,7 @@ views::ExportOptions chartDefault() {
 }
 
 views::MirrorMode mirrorMode(const std::string& text) {
-  if (text == "merge") return views::MirrorMode::Merge;
-  if (text == "show") return views::MirrorMode::Show;
-  if (text == "hide") return views::MirrorMode::Hide;
+  if (const std::optional<views::MirrorMode> mode = views::mirrorModeFromName(text)) return *mode;
   throw UsageError("--mirrors '" + text + "': expected show, hide or merge");
 }
 
@@ -284,7 +282,7 @@ void runBars(const ChartArgs& args) {
   views::StepBarsView view;
   view.setGraph(graph);
   view.setOptions(options);
-  if (!args.highlight.empty() && !view.setHighlightedTake(args.highlight)) {
+  if (!args.highlight.empty() && !view.setHighlightedTake(TakeRef::fromName(args.highlight))) {
     throw DataError(unknownTakeMessage(args, graph));
   }
   views::exportFigure(view, args.out, exportOpts);
@@ -325,7 +323,7 @@ void runBands(const ChartArgs& args) {
   options.showMinMax = !args.noMinMax;
   view.setOptions(options);
   if (overlay) view.setOverlay(*overlay);
-  if (!args.highlight.empty() && !view.setHighlightedTake(args.highlight)) {
+  if (!args.highlight.empty() && !view.setHighlightedTake(TakeRef::fromName(args.highlight))) {
     throw DataError(unknownTakeMessage(args, graph));
   }
   views::exportFigure(view, args.out, exportOpts);

@@ -84,7 +84,7 @@ TEST(StepBarsView, PickInChartCoordinatesFindsEveryStep) {
         const auto pick = view.pick(panel, x + 0.3, y - 0.3);  // off-centre, still inside
         ASSERT_TRUE(pick) << take.take << " step " << step.stepIndex;
         EXPECT_EQ(pick->takeIndex, static_cast<int>(ti));
-        EXPECT_EQ(pick->take, take.take.name());
+        EXPECT_EQ(pick->take, take.take);
         EXPECT_EQ(pick->stepSlot, static_cast<int>(si));
         EXPECT_EQ(pick->stepIndex, step.stepIndex);
         EXPECT_EQ(pick->alignedIndex, step.alignedIndex);
@@ -112,13 +112,15 @@ TEST(StepBarsView, OnlyShownPanelsPick) {
   EXPECT_TRUE(view.pick(StepPanel::After, 0.0, view.rowY(0)));
 }
 
-TEST(StepBarsView, HighlightByName) {
+TEST(StepBarsView, HighlightByTake) {
   StepBarsView view;
   const TransitionGraph graph = test::sampleWalkRunGraph();
   view.setGraph(graph);
-  EXPECT_TRUE(view.setHighlightedTake(graph.takes[5].take.name()));
+  EXPECT_TRUE(view.setHighlightedTake(graph.takes[5].take));
   EXPECT_EQ(view.highlightedTake(), 5);
-  EXPECT_FALSE(view.setHighlightedTake("no such take"));
+  EXPECT_EQ(view.highlightedTakeRef(), graph.takes[5].take);
+  EXPECT_FALSE(view.setHighlightedTake(TakeRef{"no such take", false}));
+  EXPECT_FALSE(view.highlightedTakeRef());
   EXPECT_EQ(view.highlightedTake(), -1);
   view.setHighlightedTake(99);  // ignored
   EXPECT_EQ(view.highlightedTake(), -1);

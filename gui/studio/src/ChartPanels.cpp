@@ -183,8 +183,7 @@ bool StepBarsPanel::eventFilter(QObject* watched, QEvent* event) {
         // A click, not the end of a pan: the chart pans on drag.
         if (pressed_ && mouse->button() == Qt::LeftButton &&
             (mouse->pos() - pressPos_).manhattanLength() <= 4) {
-          if (const auto pick = pickAt(mouse->pos()))
-            emit stepClicked(QString::fromStdString(pick->take), pick->stepIndex);
+          if (const auto pick = pickAt(mouse->pos())) emit stepClicked(pick->take, pick->stepIndex);
         }
         pressed_ = false;
         break;
@@ -195,7 +194,7 @@ bool StepBarsPanel::eventFilter(QObject* watched, QEvent* event) {
         if (const auto pick = pickAt(mouse->pos())) {
           const QString text =
               tr("%1\nstep %2 (aligned %3%4)\n%5 m/s, %6 s%7%8")
-                  .arg(QString::fromStdString(pick->take))
+                  .arg(QString::fromStdString(pick->take.name()))
                   .arg(pick->stepIndex)
                   .arg(pick->alignedIndex > 0 ? "+" : "")
                   .arg(pick->alignedIndex)

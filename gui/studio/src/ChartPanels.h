@@ -74,12 +74,12 @@ class TransitionChartPanel : public ChartPanel {
     refresh();
   }
   views::MirrorMode mirrorMode() const { return view_->options().mirrors; }
-  /// By TakeAlignment::take name; empty: none.
-  void setHighlightedTake(const std::string& take) {
-    if (take.empty())
-      view_->setHighlightedTake(-1);
+  /// A take of the graph (TakeAlignment::take); none: no highlight.
+  void setHighlightedTake(const std::optional<TakeRef>& take) {
+    if (take)
+      view_->setHighlightedTake(*take);
     else
-      view_->setHighlightedTake(take);
+      view_->setHighlightedTake(-1);
     refresh();
   }
 
@@ -105,7 +105,7 @@ class StepBarsPanel : public TransitionChartPanel<views::StepBarsView> {
 
  signals:
   /// A step was clicked: the take (TakeAlignment::take) and the step's index in that take.
-  void stepClicked(const QString& take, int stepIndex);
+  void stepClicked(const stepgraph::TakeRef& take, int stepIndex);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;

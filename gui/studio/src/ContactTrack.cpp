@@ -73,13 +73,6 @@ void ContactTrack::setFrame(int frame) {
   update();
 }
 
-void ContactTrack::clearSelection() {
-  range_.reset();
-  selected_.reset();
-  emit selectionChanged();
-  update();
-}
-
 QRect ContactTrack::plotRect() const {
   return QRect(kGutterPx, kMarginPx, std::max(1, width() - kGutterPx - kMarginPx),
                2 * kRowPx + kGapPx);

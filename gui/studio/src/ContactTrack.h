@@ -42,7 +42,6 @@ class ContactTrack : public QWidget {
 
   std::optional<Range> selectedRange() const { return range_; }
   std::optional<Selected> selectedContact() const { return selected_; }
-  void clearSelection();
 
   // Geometry (the tests drive the mouse with it).
   int xForFrame(int frame) const;  ///< the centre of the frame's column

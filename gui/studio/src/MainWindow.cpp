@@ -146,12 +146,10 @@ void MainWindow::buildDocks() {
   connect(browser_, &SessionBrowser::transitionSelected, controller_,
           &StudioController::selectTransition);
   connect(browser_, &SessionBrowser::takeSelected, this,
-          [this](const QString& take, const QString& o, const QString& t) {
-            controller_->selectTake(TakeRef::fromName(take.toStdString()), o, t);
+          [this](const TakeRef& take, const QString& o, const QString& t) {
+            controller_->selectTake(take, o, t);
           });
-  connect(bars_, &StepBarsPanel::stepClicked, this, [this](const QString& take, int step) {
-    seekToStep(TakeRef::fromName(take.toStdString()), step);
-  });
+  connect(bars_, &StepBarsPanel::stepClicked, this, &MainWindow::seekToStep);
   connect(synthPanel_, &SynthesisPanel::synthesizeRequested, controller_,
           &StudioController::requestSynthesis);
   connect(synthPanel_, &SynthesisPanel::besideNearestChanged, this, [this] {
@@ -546,9 +544,9 @@ void MainWindow::showSelection() {
     synthPanel_->setTransition(origin, target);
   }
   const std::optional<TakeRef> highlighted = controller_->highlightedTake();
-  bars_->setHighlightedTake(highlighted ? highlighted->name() : std::string());
-  band_->setHighlightedTake(highlighted ? highlighted->name() : std::string());
-  const bool takeInTree = take && browser_->selectTake(stdToQ(take->name()), origin, target);
+  bars_->setHighlightedTake(highlighted);
+  band_->setHighlightedTake(highlighted);
+  const bool takeInTree = take && browser_->selectTake(*take, origin, target);
   if (!takeInTree && !origin.isEmpty()) browser_->selectTransition(origin, target);
   // A newly selected take plays in the 3D view (a click on a step of the shown take seeks).
   if (take && (take != shownTake_ || showingSynthesis_)) showTakeInPlayback(*take);
@@ -810,10 +808,7 @@ bool MainWindow::applySelections(const StudioArgs& args, QString& error) {
                      : args.barsMode == "after" ? views::StepPanels::After
                                                 : views::StepPanels::Both);
   if (!args.follow.isEmpty()) playback_->setFollowRoot(args.follow == "on");
-  if (!args.mirrors.isEmpty())
-    setMirrorMode(args.mirrors == "show"   ? views::MirrorMode::Show
-                  : args.mirrors == "hide" ? views::MirrorMode::Hide
-                                           : views::MirrorMode::Merge);
+  if (args.mirrors) setMirrorMode(*args.mirrors);
   QString origin, target;
   if (!args.select.isEmpty()) {
     parseTransition(args.select, origin, target);
@@ -822,9 +817,8 @@ bool MainWindow::applySelections(const StudioArgs& args, QString& error) {
       return false;
     }
   }
-  if (!args.take.isEmpty() &&
-      !controller_->selectTake(TakeRef::fromName(args.take.toStdString()), origin, target)) {
-    error = tr("--take %1: the session has no such take").arg(args.take);
+  if (args.take && !controller_->selectTake(*args.take, origin, target)) {
+    error = tr("--take %1: the session has no such take").arg(stdToQ(args.take->name()));
     return false;
   }
   if (args.synth) {
@@ -855,10 +849,7 @@ bool MainWindow::applySelections(const StudioArgs& args, QString& error) {
 void MainWindow::applyStartupArgs(const StudioArgs& args) {
   if (args.windowSize.isValid()) resize(args.windowSize);
   // A way of drawing, not a selection: it holds from the start, for every session.
-  if (!args.mirrors.isEmpty())
-    setMirrorMode(args.mirrors == "show"   ? views::MirrorMode::Show
-                  : args.mirrors == "hide" ? views::MirrorMode::Hide
-                                           : views::MirrorMode::Merge);
+  if (args.mirrors) setMirrorMode(*args.mirrors);
 
   QString configError;
   if (!args.configPath.isEmpty() &&

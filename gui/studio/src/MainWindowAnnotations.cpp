@@ -91,12 +91,10 @@ void MainWindow::connectAnnotations() {
               controller_->resizeContact(*shownTake_, foot, before, first, last);
           });
   connect(track, &ContactTrack::selectionChanged, this, &MainWindow::updateAnnotationActions);
-  connect(browser_, &SessionBrowser::excludeRequested, this, [this](const QString& take) {
-    excludeTakeDialog(TakeRef::fromName(take.toStdString()));
-  });
-  connect(browser_, &SessionBrowser::includeRequested, this, [this](const QString& take) {
-    controller_->includeTake(TakeRef::fromName(take.toStdString()).id);
-  });
+  connect(browser_, &SessionBrowser::excludeRequested, this,
+          [this](const TakeRef& take) { excludeTakeDialog(take); });
+  connect(browser_, &SessionBrowser::includeRequested, this,
+          [this](const TakeRef& take) { controller_->includeTake(take.id); });
   connect(model, &AnnotationsModel::modifiedChanged, this, &MainWindow::showAnnotationStatus);
   connect(model, &AnnotationsModel::changed, this, &MainWindow::showAnnotationStatus);
   connect(controller_, &StudioController::annotationProblemsChanged, this,

@@ -228,7 +228,6 @@ void PlaybackPanel::showFrame(int frame) {
     }
     stepLabel_->setText(text);
     stepLabel_->setToolTip(text + tr("\n(the step of the first character at this frame)"));
-    emit stepChanged(step);
   }
   emit frameChanged(frame);
 }

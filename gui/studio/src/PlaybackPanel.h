@@ -74,7 +74,6 @@ class PlaybackPanel : public QWidget {
   void frameChanged(int frame);
   /// The camera mode changed, whoever changed it (the check box, setFollowRoot).
   void followRootChanged(bool follow);
-  void stepChanged(int stepIndex);
 
  private:
   void showFrame(int frame);

@@ -97,13 +97,14 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   tree_->setContextMenuPolicy(Qt::CustomContextMenu);
   connect(tree_, &QTreeWidget::customContextMenuRequested, this, [this](const QPoint& pos) {
     QTreeWidgetItem* item = tree_->itemAt(pos);
-    if (!item || item->data(0, KindRole).toInt() != TakeItem) return;
-    const QString take = item->data(0, TakeRole).toString();
+    const std::optional<TakeRef> take = takeOf(item);
+    if (!take) return;
     QMenu menu(this);
     if (item->data(0, ExcludedRole).toBool()) {
-      menu.addAction(tr("Include Take Again"), this, [this, take] { emit includeRequested(take); });
+      menu.addAction(tr("Include Take Again"), this,
+                     [this, take] { emit includeRequested(*take); });
     } else {
-      menu.addAction(tr("Exclude Take..."), this, [this, take] { emit excludeRequested(take); });
+      menu.addAction(tr("Exclude Take..."), this, [this, take] { emit excludeRequested(*take); });
     }
     menu.exec(tree_->viewport()->mapToGlobal(pos));
   });
@@ -129,6 +130,7 @@ QTreeWidgetItem* SessionBrowser::addTake(QTreeWidgetItem* parent, const TakeRow&
   item->setIcon(1, statusIcon(row.status));
   item->setData(0, KindRole, TakeItem);
   item->setData(0, TakeRole, QString::fromStdString(row.take.name()));
+  item->setData(0, TakeRefRole, QVariant::fromValue(row.take));
   item->setData(0, ExcludedRole, row.status == TakeStatus::Excluded);
   if (transition) {
     item->setData(0, OriginRole, QString::fromStdString(transition->origin));
@@ -255,13 +257,17 @@ QTreeWidgetItem* SessionBrowser::findTransition(const QString& origin,
   return nullptr;
 }
 
-QTreeWidgetItem* SessionBrowser::findTake(const QString& take, const QString& origin,
+std::optional<TakeRef> SessionBrowser::takeOf(const QTreeWidgetItem* item) {
+  if (!item || item->data(0, KindRole).toInt() != TakeItem) return std::nullopt;
+  return item->data(0, TakeRefRole).value<TakeRef>();
+}
+
+QTreeWidgetItem* SessionBrowser::findTake(const TakeRef& take, const QString& origin,
                                           const QString& target) const {
   QTreeWidgetItem* any = nullptr;
   for (QTreeWidgetItemIterator it(tree_); *it; ++it) {
     QTreeWidgetItem* item = *it;
-    if (item->data(0, KindRole).toInt() != TakeItem || item->data(0, TakeRole).toString() != take)
-      continue;
+    if (takeOf(item) != take) continue;
     if (origin.isEmpty() || (item->data(0, OriginRole).toString() == origin &&
                              item->data(0, TargetRole).toString() == target))
       return item;
@@ -288,7 +294,7 @@ bool SessionBrowser::selectTransition(const QString& origin, const QString& targ
   return true;
 }
 
-bool SessionBrowser::selectTake(const QString& take, const QString& origin, const QString& target) {
+bool SessionBrowser::selectTake(const TakeRef& take, const QString& origin, const QString& target) {
   QTreeWidgetItem* item = findTake(take, origin, target);
   if (!item) return false;
   quiet_ = true;
@@ -310,7 +316,7 @@ void SessionBrowser::onSelectionChanged() {
       emit transitionSelected(origin, target);
       break;
     case TakeItem:
-      emit takeSelected(item->data(0, TakeRole).toString(), origin, target);
+      emit takeSelected(*takeOf(item), origin, target);
       break;
     default:
       break;

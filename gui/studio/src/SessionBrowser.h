@@ -4,9 +4,15 @@
 // the end, every file that failed to load with its error. A take's context menu excludes it
 // from the analysis (with a reason) or includes it again.
 
+#include <QMetaType>
 #include <QWidget>
+#include <optional>
 
 #include "SessionTree.h"
+#include "stepgraph/analytics/TakeRef.h"
+
+// Takes travel as TakeRef in the studio's signals and item data, never as their spelling.
+Q_DECLARE_METATYPE(stepgraph::TakeRef)
 
 class QLabel;
 class QLineEdit;
@@ -19,7 +25,15 @@ class SessionBrowser : public QWidget {
   Q_OBJECT
  public:
   enum Kind { ParticipantItem = 1, TransitionItem, TakeItem, FailureItem, GroupItem };
-  enum Role { KindRole = Qt::UserRole + 1, OriginRole, TargetRole, TakeRole, ExcludedRole };
+  /// TakeRole: the take's name as outputs spell it (text); TakeRefRole: the TakeRef itself.
+  enum Role {
+    KindRole = Qt::UserRole + 1,
+    OriginRole,
+    TargetRole,
+    TakeRole,
+    ExcludedRole,
+    TakeRefRole
+  };
 
   explicit SessionBrowser(QWidget* parent = nullptr);
 
@@ -29,20 +43,22 @@ class SessionBrowser : public QWidget {
 
   /// Selects (and scrolls to) a node without emitting the selection signals.
   bool selectTransition(const QString& origin, const QString& target);
-  bool selectTake(const QString& take, const QString& origin, const QString& target);
+  bool selectTake(const TakeRef& take, const QString& origin, const QString& target);
   /// The item of a take (under the given transition, or the first one anywhere).
-  QTreeWidgetItem* findTake(const QString& take, const QString& origin = {},
+  QTreeWidgetItem* findTake(const TakeRef& take, const QString& origin = {},
                             const QString& target = {}) const;
+  /// The take an item shows (nullopt for other items).
+  static std::optional<TakeRef> takeOf(const QTreeWidgetItem* item);
   QTreeWidgetItem* findTransition(const QString& origin, const QString& target) const;
   QList<QTreeWidgetItem*> failureItems() const;
 
  signals:
   void transitionSelected(const QString& origin, const QString& target);
   /// origin/target are empty for a take outside every transition.
-  void takeSelected(const QString& take, const QString& origin, const QString& target);
+  void takeSelected(const stepgraph::TakeRef& take, const QString& origin, const QString& target);
   /// A take's context menu: exclude it (the window asks the reason), include it again.
-  void excludeRequested(const QString& take);
-  void includeRequested(const QString& take);
+  void excludeRequested(const stepgraph::TakeRef& take);
+  void includeRequested(const stepgraph::TakeRef& take);
 
  protected:
   void resizeEvent(QResizeEvent* event) override;

@@ -163,7 +163,8 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
     if (!parseTransition(args.select, o, t))
       return fail(QStringLiteral("--select expects ORIGIN>TARGET, got '%1'").arg(args.select));
   }
-  args.take = parser.value(take);
+  // Read back from its spelling once, here; the studio passes the TakeRef from now on.
+  if (parser.isSet(take)) args.take = TakeRef::fromName(parser.value(take).toStdString());
   if (parser.isSet(frame)) {
     bool ok = false;
     const int n = parser.value(frame).toInt(&ok);
@@ -177,10 +178,12 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
       args.barsMode != "both")
     return fail(
         QStringLiteral("--bars expects before, after or both, got '%1'").arg(args.barsMode));
-  args.mirrors = parser.value(mirrors);
-  if (!args.mirrors.isEmpty() && !QStringList{"merge", "show", "hide"}.contains(args.mirrors))
-    return fail(
-        QStringLiteral("--mirrors expects merge, show or hide, got '%1'").arg(args.mirrors));
+  if (parser.isSet(mirrors)) {
+    args.mirrors = views::mirrorModeFromName(parser.value(mirrors).toStdString());
+    if (!args.mirrors)
+      return fail(QStringLiteral("--mirrors expects merge, show or hide, got '%1'")
+                      .arg(parser.value(mirrors)));
+  }
   args.follow = parser.value(follow);
   if (!args.follow.isEmpty() && args.follow != "on" && args.follow != "off")
     return fail(QStringLiteral("--follow expects on or off, got '%1'").arg(args.follow));

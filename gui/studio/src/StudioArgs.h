@@ -7,6 +7,9 @@
 #include <QStringList>
 #include <optional>
 
+#include "stepgraph/analytics/TakeRef.h"
+#include "stepgraph/views/TransitionChartView.h"
+
 namespace stepgraph::studio {
 
 /// A synthesis request from the command line: "walk>run:1.2:3.8[:profile]".
@@ -19,18 +22,18 @@ struct SynthRequest {
 };
 
 struct StudioArgs {
-  QStringList inputs;          ///< manifest, folder or motion files
-  QString configPath;          ///< analysis config (JSON) applied before loading
-  QString annotationsPath;     ///< annotations file instead of the one beside the manifest
-  bool noAnnotations = false;  ///< no annotations, not even the file beside the manifest
-  QString screenshotPath;      ///< non-empty: render, grab the window, write it, exit
-  QSize windowSize;            ///< invalid: the saved or default size
-  QString select;              ///< "origin>target"
-  QString take;                ///< take id (manifest value, "#mirror" for a mirrored copy)
-  std::optional<int> frame;    ///< 3D view frame
-  QString barsMode;            ///< before | after | both
-  QString follow;              ///< on | off
-  QString mirrors;             ///< merge | show | hide (empty: as the charts are)
+  QStringList inputs;           ///< manifest, folder or motion files
+  QString configPath;           ///< analysis config (JSON) applied before loading
+  QString annotationsPath;      ///< annotations file instead of the one beside the manifest
+  bool noAnnotations = false;   ///< no annotations, not even the file beside the manifest
+  QString screenshotPath;       ///< non-empty: render, grab the window, write it, exit
+  QSize windowSize;             ///< invalid: the saved or default size
+  QString select;               ///< "origin>target"
+  std::optional<TakeRef> take;  ///< --take NAME (manifest value, "#mirror" for a mirrored copy)
+  std::optional<int> frame;     ///< 3D view frame
+  QString barsMode;             ///< before | after | both
+  QString follow;               ///< on | off
+  std::optional<views::MirrorMode> mirrors;  ///< --mirrors merge|show|hide (none: as they are)
   std::optional<SynthRequest> synth;
   bool besideNearest = false;  ///< show the nearest real take beside the synthesis
   QString raiseDock;           ///< dock to bring to the front: session|bars|band|synthesis

@@ -212,12 +212,6 @@ std::optional<TakeRef> StudioController::highlightedTake() const {
   return take_;
 }
 
-std::vector<std::pair<std::string, std::string>> StudioController::transitionsOfSelectedTake()
-    const {
-  if (!session_ || !take_) return {};
-  return session_->transitionsOf(*take_);
-}
-
 std::optional<PlaybackContent> StudioController::takePlayback(const TakeRef& take) const {
   if (!session_) return std::nullopt;
   const TakeAnalysis* analysis = session_->analysis(take);

@@ -110,8 +110,6 @@ class StudioController : public QObject {
   const TransitionGraph* selectedGraph() const;
   /// The selected take when it is in the selected graph (what the charts highlight).
   std::optional<TakeRef> highlightedTake() const;
-  /// The transitions the selected take appears in.
-  std::vector<std::pair<std::string, std::string>> transitionsOfSelectedTake() const;
   /// What the 3D view plays for a take: its prepared motion, contacts, steps and phases.
   std::optional<PlaybackContent> takePlayback(const TakeRef& take) const;
 

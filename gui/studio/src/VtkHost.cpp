@@ -40,9 +40,4 @@ void VtkHost::showEvent(QShowEvent* event) {
   view_.update();
 }
 
-QImage VtkHost::grabView() {
-  refresh();
-  return grabFramebuffer();
-}
-
 }  // namespace stepgraph::studio

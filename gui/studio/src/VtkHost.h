@@ -26,8 +26,6 @@ class VtkHost : public QVTKOpenGLNativeWidget {
   /// Rebuilds the view if its data changed and renders now (when the widget is visible; a
   /// hidden widget renders when shown).
   void refresh();
-  /// The last rendered frame of the widget (what the user sees), for --screenshot and export.
-  QImage grabView();
 
  protected:
   void showEvent(QShowEvent* event) override;

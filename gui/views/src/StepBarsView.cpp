@@ -147,30 +147,15 @@ StepBarsView::StepBarsView() {
 
 StepBarsView::~StepBarsView() = default;
 
-void StepBarsView::setGraph(const TransitionGraph& graph) {
-  graph_ = graph;
-  if (highlighted_ >= static_cast<int>(graph_.takes.size())) highlighted_ = -1;
+void StepBarsView::graphChanged() {
   rowsValid_ = false;
   before_.laidOut = after_.laidOut = false;
-  markDirty();
 }
 
 void StepBarsView::setOptions(const StepBarsOptions& options) {
   options_ = options;
   rowsValid_ = false;
   markDirty();
-}
-
-void StepBarsView::setHighlightedTake(int takeIndex) {
-  if (takeIndex < -1 || takeIndex >= static_cast<int>(graph_.takes.size())) return;
-  highlighted_ = takeIndex;
-  markDirty();
-}
-
-bool StepBarsView::setHighlightedTake(const std::string& take) {
-  const int index = findTake(graph_, TakeRef::fromName(take));
-  setHighlightedTake(index);
-  return index >= 0;
 }
 
 void StepBarsView::buildRows() const {
@@ -647,7 +632,7 @@ std::optional<StepPick> StepBarsView::pick(StepPanel which, double x, double y) 
     StepPick pick;
     pick.panel = which;
     pick.takeIndex = takeIndex;
-    pick.take = take.take.name();
+    pick.take = take.take;
     pick.stepIndex = step.stepIndex;
     pick.alignedIndex = step.alignedIndex;
     pick.stepSlot = static_cast<int>(si);

@@ -41,12 +41,6 @@ struct VelocityBandView::Layer {
 VelocityBandView::VelocityBandView() = default;
 VelocityBandView::~VelocityBandView() = default;
 
-void VelocityBandView::setGraph(const TransitionGraph& graph) {
-  graph_ = graph;
-  if (highlighted_ >= static_cast<int>(graph_.takes.size())) highlighted_ = -1;
-  markDirty();
-}
-
 void VelocityBandView::setOverlay(std::optional<SynthesisOverlay> overlay) {
   overlay_ = std::move(overlay);
   markDirty();
@@ -55,18 +49,6 @@ void VelocityBandView::setOverlay(std::optional<SynthesisOverlay> overlay) {
 void VelocityBandView::setOptions(const VelocityBandOptions& options) {
   options_ = options;
   markDirty();
-}
-
-void VelocityBandView::setHighlightedTake(int takeIndex) {
-  if (takeIndex < -1 || takeIndex >= static_cast<int>(graph_.takes.size())) return;
-  highlighted_ = takeIndex;
-  markDirty();
-}
-
-bool VelocityBandView::setHighlightedTake(const std::string& take) {
-  const int index = findTake(graph_, TakeRef::fromName(take));
-  setHighlightedTake(index);
-  return index >= 0;
 }
 
 SpeedProfile VelocityBandView::takeProfile(const TakeAlignment& take) {

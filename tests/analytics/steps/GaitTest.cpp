@@ -558,7 +558,7 @@ TEST(GaitDetected, AnomaliesInTheAnalysedFramesMakeTheirStepsPartial) {
   in.motion.source().anomalies.push_back({Anomaly::Kind::RootTeleport, 120, "teleport"});
   AnalysisOptions options;
   options.mirror = false;
-  const TakeAnalysis t = analyzeTake(in, 0, false, options);
+  const TakeAnalysis t = analyzeTakeCopies(in, 0, options).front();
   ASSERT_FALSE(t.failed) << t.error;
   int gapped = 0;
   for (const GaitStep& s : t.gait.steps) {

@@ -315,7 +315,7 @@ void AnnotationsStudioTest::excludeLeavesATakeOutOfEveryGraph() {
     input->setTextValue("walk phase of one step");
     input->accept();
   });
-  emit w->browser()->excludeRequested(QString::fromStdString(kRun.name()));
+  emit w->browser()->excludeRequested(kRun);
   QVERIFY(idle(*w));
   const TakeAnnotation* note = w->controller()->annotations()->take(kRun.id);
   QVERIFY(note && note->excludeReason);
@@ -330,13 +330,12 @@ void AnnotationsStudioTest::excludeLeavesATakeOutOfEveryGraph() {
   QVERIFY(w->controller()->selectTransition("walk", "run"));
   QCOMPARE(w->stepBars()->view().graph().takes.size(), takesBefore - 2);
   // The tree says so, with the reason.
-  QTreeWidgetItem* item =
-      w->browser()->findTake(QString::fromStdString(kRun.name()), "stand", "walk");
+  QTreeWidgetItem* item = w->browser()->findTake(kRun, "stand", "walk");
   QVERIFY(item);
   QVERIFY(item->text(1).contains("excluded: walk phase of one step"));
   QVERIFY(item->data(0, SessionBrowser::ExcludedRole).toBool());
   // Included again: back in the graph.
-  emit w->browser()->includeRequested(QString::fromStdString(kRun.name()));
+  emit w->browser()->includeRequested(kRun);
   QVERIFY(idle(*w));
   QVERIFY(!w->controller()->annotations()->take(kRun.id));
   QVERIFY(w->controller()->selectTransition("walk", "run"));

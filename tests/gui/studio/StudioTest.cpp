@@ -162,6 +162,13 @@ void StudioTest::parsesArguments() {
   QCOMPARE(p.args.synth->profile, QString("linear"));
   QCOMPARE(p.args.windowSize, QSize(1280, 800));
   QVERIFY(p.args.noSettings);  // screenshots never touch saved settings
+  // A take and a way of drawing arrive typed: the spelling is read back once, here.
+  const ParsedArgs typed =
+      parseStudioArgs({"s", "a.tsv", "--take", "cmu/16/16_15.amc#mirror", "--mirrors", "show"});
+  QVERIFY(!typed.exit);
+  QVERIFY(typed.args.take == (TakeRef{"cmu/16/16_15.amc", true}));
+  QVERIFY(typed.args.mirrors == views::MirrorMode::Show);
+  QVERIFY(!p.args.take && !p.args.mirrors);
 
   for (const QStringList& bad :
        {QStringList{"s", "--select", "walk"}, QStringList{"s", "--frame", "-3"},
@@ -789,8 +796,8 @@ void StudioTest::badFileIsListedOthersLoad() {
            qPrintable(failures.front()->toolTip(1)));
   QVERIFY(failures.front()->toolTip(1).endsWith(status.mid(QString("line 4: ").size())));
   // The good takes are analysed and in the tree.
-  QVERIFY(window->browser()->findTake("02_01.bvh"));
-  QVERIFY(window->browser()->findTake("09_01.bvh"));
+  QVERIFY(window->browser()->findTake(ref("02_01.bvh")));
+  QVERIFY(window->browser()->findTake(ref("09_01.bvh")));
   QVERIFY(window->controller()->selectTake(ref("02_01.bvh")));
   QVERIFY(window->playback()->hasCharacters());
 
@@ -809,7 +816,7 @@ void StudioTest::skippedTPoseIsHandledNotAWarning() {
     auto window = loadedWindow(inputs);
     QVERIFY(window);
     const QString take = inputs.front() == bvh ? "02_01.bvh" : "cmu_bvh/02/02_01.bvh";
-    QTreeWidgetItem* item = window->browser()->findTake(take);
+    QTreeWidgetItem* item = window->browser()->findTake(ref(take));
     QVERIFY2(item, qPrintable(take));
     QVERIFY2(!item->text(1).contains("warning"), qPrintable(item->text(1)));
     QVERIFY2(item->text(1).startsWith("loaded"), qPrintable(item->text(1)));
@@ -818,7 +825,7 @@ void StudioTest::skippedTPoseIsHandledNotAWarning() {
              qPrintable(tip));
     QVERIFY2(!tip.contains("--skip-frames"), qPrintable(tip));
     const TakeAnalysis* analysis =
-        window->controller()->session()->analysis(TakeRef::fromName(take.toStdString()));
+        window->controller()->session()->analysis(ref(take));
     QVERIFY(analysis);
     QVERIFY(analysis->warnings.empty());
     QCOMPARE(analysis->firstFileFrame, 1);
@@ -1187,7 +1194,7 @@ void StudioTest::mirrorsMenuAndOptionDriveBothCharts() {
   QVERIFY(mirrorLabel);
 
   StudioArgs args;
-  args.mirrors = "hide";
+  args.mirrors = views::MirrorMode::Hide;
   window->applyStartupArgs(args);
   QCOMPARE(window->mirrorMode(), views::MirrorMode::Hide);
   QVERIFY(shown->isChecked() == false);

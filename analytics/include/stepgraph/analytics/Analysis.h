@@ -159,13 +159,11 @@ using AnalysisProgress = std::function<void(int done, int total)>;
 AnalysisResult analyze(const std::vector<TakeInput>& takes, const AnalysisOptions& options,
                        const AnalysisProgress& progress = {});
 
-/// The two stages of analyze(), for callers that stream takes (io::analyzeDataset loads and
-/// analyses each take in one task and keeps no motion):
-/// steps 1-2 and the phases of one take or its mirrored copy ...
-TakeAnalysis analyzeTake(const TakeInput& take, int sourceIndex, bool mirrored,
-                         const AnalysisOptions& options);
-/// The take and, when options.mirror, its mirrored copy (resampled once for both). `prepared`,
-/// when given, receives the take's prepared (unmirrored) motion, e.g. for the clip database.
+/// The two stages of analyze(), for callers that stream takes (pipeline::analyzeDataset loads
+/// and analyses each take in one task and keeps no motion; the studio's sessions re-analyse one
+/// take): steps 1-2 and the phases of the take and, when options.mirror, its mirrored copy
+/// (resampled once for both). `prepared`, when given, receives the take's prepared
+/// (unmirrored) motion, e.g. for the clip database.
 std::vector<TakeAnalysis> analyzeTakeCopies(const TakeInput& take, int sourceIndex,
                                             const AnalysisOptions& options,
                                             Motion* prepared = nullptr);

@@ -71,6 +71,5 @@ bool keyExtremeFromName(const std::string& name, KeyExtreme& out);
 
 /// Whether the label is a rest action: stand (before moving) or stop (after).
 bool isRestAction(const std::string& action);
-bool isJumpLike(const std::string& action);
 
 }  // namespace stepgraph

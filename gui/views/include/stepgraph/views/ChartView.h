@@ -22,13 +22,6 @@ namespace figure {
 class Canvas;
 }
 
-/// Whether mirrored copies of captures get rows and lines of their own.
-enum class MirrorMode {
-  Show,   ///< every clip: a capture and its mirror are two rows / lines
-  Hide,   ///< mirrored copies left out
-  Merge,  ///< one row / line per capture, its mirror folded in (the default)
-};
-
 class ChartView : public View {
  public:
   /// Screen density the figure is laid out for when painted in a scene: 96 px per inch.

@@ -13,18 +13,12 @@
 #include <vector>
 
 #include "stepgraph/analytics/TransitionGraph.h"
-#include "stepgraph/views/ChartView.h"
+#include "stepgraph/views/TransitionChartView.h"
 
 namespace stepgraph::views {
 
 enum class StepPanel { Before, After };
 enum class StepPanels { Before, After, Both };
-
-/// A velocity scale [minMps, maxMps].
-struct SpeedRange {
-  double minMps = Theme::kSpeedScaleMinMps;
-  double maxMps = Theme::kSpeedScaleMaxMps;
-};
 
 struct StepBarsOptions {
   StepPanels panels = StepPanels::Both;
@@ -43,7 +37,7 @@ struct StepBarsOptions {
 struct StepPick {
   StepPanel panel = StepPanel::Before;
   int takeIndex = -1;  ///< index into TransitionGraph::takes (the row's drawn take)
-  std::string take;
+  TakeRef take;
   int stepIndex = 0;     ///< AlignedStep::stepIndex (index in the take)
   int alignedIndex = 0;  ///< AlignedStep::alignedIndex (key = 0)
   int stepSlot = 0;      ///< index into TakeAlignment::steps
@@ -55,21 +49,15 @@ struct StepPick {
   double durationS = 0.0;
 };
 
-class StepBarsView : public ChartView {
+class StepBarsView : public TransitionChartView {
  public:
   StepBarsView();
   ~StepBarsView() override;
 
-  /// Copies the graph. A derived graph (no takes) draws an explanatory note instead of rows.
-  void setGraph(const TransitionGraph& graph);
-  const TransitionGraph& graph() const { return graph_; }
+  // setGraph (TransitionChartView): a derived graph (no takes) draws an explanatory note
+  // instead of rows; the highlighted take's row is marked in both panels.
   void setOptions(const StepBarsOptions& options);
   const StepBarsOptions& options() const { return options_; }
-  /// Highlights one take's row in both panels (-1: none). Out-of-range indices are ignored.
-  void setHighlightedTake(int takeIndex);
-  /// By TakeAlignment::take; returns false (and clears) when no take has that name.
-  bool setHighlightedTake(const std::string& take);
-  int highlightedTake() const { return highlighted_; }
 
   /// The rows drawn, top to bottom, grouped by participant and in name order within a group:
   /// the take each row draws (index into graph().takes), the takes folded into it (itself and,
@@ -112,6 +100,7 @@ class StepBarsView : public ChartView {
 
  protected:
   void draw(figure::Canvas& canvas) override;
+  void graphChanged() override;
 
  private:
   struct Panel {
@@ -129,9 +118,7 @@ class StepBarsView : public ChartView {
   double headerHeightPt(figure::Canvas* canvas, double widthPt, const Theme& theme) const;
   void drawPanel(figure::Canvas& canvas, Panel& panel, double rowLabelPt, int labelEvery);
 
-  TransitionGraph graph_;
   StepBarsOptions options_;
-  int highlighted_ = -1;
   mutable std::vector<Row> rows_;
   mutable bool rowsValid_ = false;
   Panel before_, after_;

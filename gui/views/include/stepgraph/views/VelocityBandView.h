@@ -10,9 +10,8 @@
 #include <vector>
 
 #include "stepgraph/analytics/TransitionGraph.h"
-#include "stepgraph/views/ChartView.h"
-#include "stepgraph/views/StepBarsView.h"
 #include "stepgraph/views/SynthesisOverlay.h"
+#include "stepgraph/views/TransitionChartView.h"
 
 namespace stepgraph::views {
 
@@ -31,22 +30,17 @@ struct VelocityBandOptions {
   std::string title;  ///< empty: "<origin> > <target>: root velocity per aligned step"
 };
 
-class VelocityBandView : public ChartView {
+class VelocityBandView : public TransitionChartView {
  public:
   VelocityBandView();
   ~VelocityBandView() override;
 
-  void setGraph(const TransitionGraph& graph);
-  const TransitionGraph& graph() const { return graph_; }
   /// An overlay of another transition than the graph's is kept but not drawn (the figure
   /// says so); overlayMatches() tells callers that want to refuse it.
   void setOverlay(std::optional<SynthesisOverlay> overlay);
   const std::optional<SynthesisOverlay>& overlay() const { return overlay_; }
   void setOptions(const VelocityBandOptions& options);
   const VelocityBandOptions& options() const { return options_; }
-  void setHighlightedTake(int takeIndex);  ///< -1: none; out of range ignored
-  bool setHighlightedTake(const std::string& take);
-  int highlightedTake() const { return highlighted_; }
 
   /// Number of data layers drawn (bands, lines, marker series): tests check what is drawn.
   int plotCount() const;
@@ -72,10 +66,8 @@ class VelocityBandView : public ChartView {
   bool overlayDrawn() const;
   std::string subtitle() const;
 
-  TransitionGraph graph_;
   std::optional<SynthesisOverlay> overlay_;
   VelocityBandOptions options_;
-  int highlighted_ = -1;
 };
 
 }  // namespace stepgraph::views
