@@ -824,8 +824,7 @@ void StudioTest::skippedTPoseIsHandledNotAWarning() {
     QVERIFY2(tip.contains("file frame 0 skipped automatically") && tip.contains("T-pose"),
              qPrintable(tip));
     QVERIFY2(!tip.contains("--skip-frames"), qPrintable(tip));
-    const TakeAnalysis* analysis =
-        window->controller()->session()->analysis(ref(take));
+    const TakeAnalysis* analysis = window->controller()->session()->analysis(ref(take));
     QVERIFY(analysis);
     QVERIFY(analysis->warnings.empty());
     QCOMPARE(analysis->firstFileFrame, 1);
