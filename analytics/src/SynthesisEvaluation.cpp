@@ -45,8 +45,37 @@ double allRmse(const std::vector<double>& predicted, const std::vector<double>& 
   return rmseOf(sum, static_cast<int>(real.size()));
 }
 
+// The compared steps' aligned positions with the rest anchors as virtual points one step
+// before (after) them.
+std::vector<double> anchoredPositions(const FoldResult& fold) {
+  std::vector<double> x;
+  if (fold.anchors.restBefore) x.push_back(fold.alignedSteps.front() - 1.0);
+  for (int a : fold.alignedSteps) x.push_back(a);
+  if (fold.anchors.restAfter) x.push_back(fold.alignedSteps.back() + 1.0);
+  return x;
+}
+
 std::vector<double> predict(Predictor predictor, const FoldResult& fold, double v1Mps,
                             double vnMps) {
+  if (predictor == Predictor::RampHold) {
+    if (!std::isfinite(fold.trainingOnsetAligned)) {
+      // No training take with a change to time: the hold has no start, only the ramp remains.
+      return computeVelocityProfile(fold.graphMeanMps, v1Mps, vnMps, ProfileKind::Linear,
+                                    fold.anchors)
+          .speedsMps;
+    }
+    std::vector<double> out = rampHoldProfile(anchoredPositions(fold), fold.trainingOnsetAligned,
+                                              fold.trainingDurationSteps, v1Mps, vnMps);
+    if (fold.anchors.restBefore) out.erase(out.begin());
+    if (fold.anchors.restAfter) out.pop_back();
+    return out;
+  }
+  if (predictor == Predictor::NearestTake) {
+    const std::vector<double>& shape =
+        fold.nearestTrainingMps.empty() ? fold.graphMeanMps : fold.nearestTrainingMps;
+    return computeVelocityProfile(shape, v1Mps, vnMps, ProfileKind::Endpoint, fold.anchors)
+        .speedsMps;
+  }
   if (predictor == Predictor::LinearTime) {
     // A rest anchor is a point in time too: the instant the step out of rest begins (or the
     // one into it ends), a virtual step of no duration.
@@ -110,6 +139,109 @@ void alignHeldOut(const TakeAnalysis& take, const TransitionWindow& window,
     fold.graphMeanMps.push_back(point->meanMps);
     fold.graphMeanDurationS.push_back(point->meanDurationS);
     fold.graphCaptureCounts.push_back(point->count);
+  }
+}
+
+// A training take's speeds on the fold graph's aligned steps (its kept steps), re-indexed for a
+// derived graph, which reads its measured graph backwards (and shifted where it was re-keyed).
+struct TrainingTake {
+  TakeRef take;
+  std::vector<int> aligned;
+  std::vector<double> speedsMps;
+  bool firstFromRest = false, lastToRest = false;
+  double at(int alignedStep) const {  // the nearest kept step's speed (held beyond the ends)
+    size_t best = 0;
+    for (size_t i = 1; i < aligned.size(); ++i) {
+      if (std::abs(aligned[i] - alignedStep) < std::abs(aligned[best] - alignedStep)) best = i;
+    }
+    return speedsMps[best];
+  }
+};
+
+std::vector<TrainingTake> trainingTakes(const LookupTable& table, const TransitionGraph& graph) {
+  const TransitionGraph* measured = measuredSource(table, graph);
+  std::vector<TrainingTake> out;
+  if (measured == nullptr || measured->points.empty() || graph.points.empty()) return out;
+  // Derived: aligned = -measured aligned - shift, the shift that maps the reversed measured
+  // window onto the derived one (0 unless re-keyed).
+  const int shift =
+      graph.derived ? -measured->points.back().alignedStep - graph.points.front().alignedStep : 0;
+  for (const TakeAlignment& a : measured->takes) {
+    TrainingTake t;
+    t.take = a.take;
+    std::vector<const AlignedStep*> kept;
+    for (const AlignedStep& s : a.steps) {
+      if (s.kept) kept.push_back(&s);
+    }
+    if (kept.empty()) continue;
+    if (graph.derived) std::reverse(kept.begin(), kept.end());
+    for (const AlignedStep* s : kept) {
+      t.aligned.push_back(graph.derived ? -s->alignedIndex - shift : s->alignedIndex);
+      t.speedsMps.push_back(s->speedMps);
+    }
+    // Reversed, a step from rest becomes one into rest.
+    t.firstFromRest = graph.derived ? kept.front()->toRest : kept.front()->fromRest;
+    t.lastToRest = graph.derived ? kept.back()->fromRest : kept.back()->toRest;
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+// The RampHold and NearestTake baselines' statistics, from the fold graph's training takes.
+void trainBaselines(const LookupTable& table, const TransitionGraph& graph, FoldResult& fold,
+                    const EvaluationOptions& options) {
+  const std::vector<TrainingTake> takes = trainingTakes(table, graph);
+  // Timing per capture (a take and its mirror averaged first), then over captures.
+  std::map<std::string, std::pair<double, double>> sums;  // capture -> (onset, end) summed
+  std::map<std::string, int> counts;
+  for (const TrainingTake& t : takes) {
+    std::vector<double> x(t.aligned.begin(), t.aligned.end());
+    std::vector<double> v = t.speedsMps;
+    // As the held-out take is requested: a rest anchor is a 0 m/s point beside the rest step.
+    if (options.restAnchors && isRestAction(graph.origin) && t.firstFromRest) {
+      x.insert(x.begin(), x.front() - 1.0);
+      v.insert(v.begin(), 0.0);
+    }
+    if (options.restAnchors && isRestAction(graph.target) && t.lastToRest) {
+      x.push_back(x.back() + 1.0);
+      v.push_back(0.0);
+    }
+    const std::optional<TransitionTiming> timing = transitionTiming(x, v);
+    if (!timing) continue;
+    auto& sum = sums[t.take.id];
+    sum.first += timing->onsetAligned;
+    sum.second += timing->endAligned;
+    ++counts[t.take.id];
+  }
+  double onset = 0.0, end = 0.0;
+  for (const auto& [capture, sum] : sums) {
+    onset += sum.first / counts[capture];
+    end += sum.second / counts[capture];
+  }
+  fold.trainingTimedCaptures = static_cast<int>(sums.size());
+  if (!sums.empty()) {
+    onset /= static_cast<double>(sums.size());
+    end /= static_cast<double>(sums.size());
+    // The 10-90 % span is 0.8 of the whole ramp: extend it by a tenth of the ramp each side.
+    const double span = std::max(0.0, end - onset) / 0.8;
+    fold.trainingOnsetAligned = onset - 0.1 * span;
+    fold.trainingDurationSteps = span;
+  }
+  // The nearest training take: end velocities closest to the request (a rest end is 0 m/s for
+  // every take, so it does not choose). Originals only: a mirror has the same speeds.
+  double bestDistance = INFINITY;
+  for (const TrainingTake& t : takes) {
+    if (t.take.mirrored) continue;
+    double d = 0.0;
+    if (!fold.anchors.restBefore)
+      d += std::abs(t.at(fold.alignedSteps.front()) - fold.from.speedMps);
+    if (!fold.anchors.restAfter) d += std::abs(t.at(fold.alignedSteps.back()) - fold.to.speedMps);
+    if (d < bestDistance) {
+      bestDistance = d;
+      fold.nearestTrainingTake = t.take;
+      fold.nearestTrainingMps.clear();
+      for (int a : fold.alignedSteps) fold.nearestTrainingMps.push_back(t.at(a));
+    }
   }
 }
 
@@ -224,6 +356,7 @@ FoldResult evaluateFold(const TakeAnalysis& take, size_t windowIndex, const Anal
                 ? clampToStepClass(loo.table, fold.target, 0.0)
                 : clampToStepClass(loo.table, fold.stepClasses.back(), fold.vToMps);
   try {
+    trainBaselines(loo.table, *graph, fold, options);
     scorePredictors(fold);
   } catch (const std::exception& e) {
     fold.predictors.clear();
@@ -268,8 +401,16 @@ const char* predictorName(Predictor predictor) {
       return "linear";
     case Predictor::LinearTime:
       return "linear_time";
+    case Predictor::RampHold:
+      return "ramp_hold";
+    case Predictor::NearestTake:
+      return "nearest_take";
   }
   return "endpoint";
+}
+
+const char* foldUnitName(FoldUnit unit) {
+  return unit == FoldUnit::Capture ? "capture" : "participant";
 }
 
 std::optional<ProfileKind> predictorProfile(Predictor predictor) {
@@ -281,9 +422,59 @@ std::optional<ProfileKind> predictorProfile(Predictor predictor) {
     case Predictor::Linear:
       return ProfileKind::Linear;
     case Predictor::LinearTime:
+    case Predictor::RampHold:
+    case Predictor::NearestTake:
       return std::nullopt;
   }
   return std::nullopt;
+}
+
+std::vector<double> rampHoldProfile(const std::vector<double>& alignedX, double onsetAligned,
+                                    double durationSteps, double v1Mps, double vnMps) {
+  if (alignedX.empty()) throw std::invalid_argument("ramp-then-hold: no steps");
+  if (!std::isfinite(onsetAligned) || !std::isfinite(durationSteps) || !std::isfinite(v1Mps) ||
+      !std::isfinite(vnMps)) {
+    throw std::invalid_argument("ramp-then-hold: onset, duration and velocities must be finite");
+  }
+  auto f = [&](double x) {
+    if (durationSteps <= 1e-9) return x >= onsetAligned ? 1.0 : 0.0;
+    return std::clamp((x - onsetAligned) / durationSteps, 0.0, 1.0);
+  };
+  const size_t n = alignedX.size();
+  const double f0 = f(alignedX.front()), fn = f(alignedX.back());
+  std::vector<double> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    // Outside the positions the ramp changes nothing: the straight ramp over them instead.
+    const double w = std::abs(fn - f0) > 1e-9 ? (f(alignedX[i]) - f0) / (fn - f0)
+                     : n > 1                  ? static_cast<double>(i) / static_cast<double>(n - 1)
+                                              : 0.0;
+    out[i] = v1Mps + w * (vnMps - v1Mps);
+  }
+  if (n > 1) out.back() = vnMps;
+  return out;
+}
+
+std::optional<TransitionTiming> transitionTiming(const std::vector<double>& alignedX,
+                                                 const std::vector<double>& speedsMps) {
+  if (alignedX.size() != speedsMps.size() || alignedX.size() < 2) return std::nullopt;
+  const double change = speedsMps.back() - speedsMps.front();
+  if (std::abs(change) < 0.05) return std::nullopt;
+  auto crossing = [&](double fraction) {
+    const double level = speedsMps.front() + fraction * change;
+    for (size_t i = 1; i < speedsMps.size(); ++i) {
+      const double a = (speedsMps[i - 1] - level) * (change > 0 ? 1 : -1);
+      const double b = (speedsMps[i] - level) * (change > 0 ? 1 : -1);
+      if (a < 0.0 && b >= 0.0) {
+        const double t = a == b ? 1.0 : -a / (b - a);
+        return alignedX[i - 1] + t * (alignedX[i] - alignedX[i - 1]);
+      }
+    }
+    return alignedX.back();
+  };
+  TransitionTiming out;
+  out.onsetAligned = crossing(0.1);
+  out.endAligned = crossing(0.9);
+  return out;
 }
 
 std::vector<double> timeLinearProfile(const std::vector<double>& durationsS, double v1Mps,
@@ -341,12 +532,26 @@ const PredictorScore* FoldResult::score(Predictor p) const {
 bool FoldSelection::accepts(const FoldResult& fold) const {
   if (!origin.empty() && fold.origin != origin) return false;
   if (!target.empty() && fold.target != target) return false;
+  if (!participant.empty() && fold.participant != participant) return false;
+  const bool rested = isRestAction(fold.origin) || isRestAction(fold.target);
+  if (rest == RestFilter::BetweenGaits && rested) return false;
+  if (rest == RestFilter::RestOnly && !rested) return false;
   return !(measuredOnly && fold.derivedGraph);
 }
 
 AnalysisResult analysisWithout(const std::vector<TakeAnalysis>& analysed,
                                const std::vector<TakeSource>& sources, const std::string& capture,
                                const AnalysisOptions& options) {
+  return analysisWithout(
+      analysed, sources,
+      capture.empty() ? std::vector<std::string>{} : std::vector<std::string>{capture}, options);
+}
+
+AnalysisResult analysisWithout(const std::vector<TakeAnalysis>& analysed,
+                               const std::vector<TakeSource>& sources,
+                               const std::vector<std::string>& captures,
+                               const AnalysisOptions& options) {
+  const std::set<std::string> out(captures.begin(), captures.end());
   std::vector<TakeAnalysis> rest;
   std::vector<TakeSource> restSources;
   std::map<int, int> reindex;  // sourceIndex in `sources` -> in restSources
@@ -356,7 +561,7 @@ AnalysisResult analysisWithout(const std::vector<TakeAnalysis>& analysed,
                                   std::to_string(t.sourceIndex) + ", but there are " +
                                   std::to_string(sources.size()) + " sources");
     }
-    if (t.take.id == capture) continue;
+    if (out.count(t.take.id) != 0) continue;
     const auto [it, added] = reindex.emplace(t.sourceIndex, static_cast<int>(restSources.size()));
     if (added) restSources.push_back(sources[static_cast<size_t>(t.sourceIndex)]);
     rest.push_back(t);
@@ -365,65 +570,137 @@ AnalysisResult analysisWithout(const std::vector<TakeAnalysis>& analysed,
   return assembleAnalysis(std::move(rest), restSources, options);
 }
 
-EvaluationResult evaluateLeaveOneOut(const std::vector<TakeAnalysis>& analysed,
-                                     const std::vector<TakeSource>& sources, ClipProvider* clips,
-                                     const EvaluationOptions& options) {
-  EvaluationResult result;
-  result.analysedTakes = static_cast<int>(analysed.size());
-  {
-    // The whole data once more, for the descriptive shapes (and to validate the indices).
-    const AnalysisResult full = analysisWithout(analysed, sources, std::string(), options.analysis);
-    result.shapes = transitionShapes(full.table);
-  }
-  // The held-out captures, in input order: every analysed original with a measured window.
-  std::vector<const TakeAnalysis*> heldOut;
-  for (const TakeAnalysis& t : analysed) {
-    if (t.failed || t.take.mirrored) continue;
-    // An excluded capture is not evidence (docs/annotations.md): assembleAnalysis leaves it out
-    // of every graph, so holding it out would score a take the analyst rejected.
-    if (t.excluded) {
-      ++result.excludedCaptures;
-      continue;
-    }
-    const bool measures = std::any_of(t.transitions.begin(), t.transitions.end(),
-                                      [](const TransitionWindow& w) { return !w.empty(); });
-    if (measures) heldOut.push_back(&t);
-  }
-  result.heldOutCaptures = static_cast<int>(heldOut.size());
+namespace {
+
+// One fold of the design: the captures it holds out together, and the name of the group.
+struct HeldOutGroup {
+  std::string name;
+  std::vector<const TakeAnalysis*> takes;  ///< the scored captures (originals with a window)
+  std::vector<std::string> captures;       ///< every capture left out of the training analysis
+};
+
+// A participant's name for grouping: a take without one is its own participant.
+std::string participantOf(const TakeAnalysis& t) {
+  return t.participant.empty() ? t.take.id : t.participant;
+}
+
+bool measures(const TakeAnalysis& t) {
+  return std::any_of(t.transitions.begin(), t.transitions.end(),
+                     [](const TransitionWindow& w) { return !w.empty(); });
+}
+
+EvaluationResult evaluateGroups(const std::vector<TakeAnalysis>& analysed,
+                                const std::vector<TakeSource>& sources,
+                                const std::vector<HeldOutGroup>& groups, bool unitIsCapture,
+                                ClipProvider* clips, const EvaluationOptions& options,
+                                EvaluationResult result) {
+  result.heldOutGroups = static_cast<int>(groups.size());
   int done = 0;
-  for (const TakeAnalysis* take : heldOut) {
+  for (const HeldOutGroup& group : groups) {
     std::optional<AnalysisResult> loo;
     std::string error;
     try {
-      loo = analysisWithout(analysed, sources, take->take.id, options.analysis);
+      loo = analysisWithout(analysed, sources, group.captures, options.analysis);
     } catch (const std::exception& e) {
       error = e.what();
     }
-    for (size_t w = 0; w < take->transitions.size(); ++w) {
-      if (take->transitions[w].empty()) continue;
-      if (!loo) {
+    for (const TakeAnalysis* take : group.takes) {
+      for (size_t w = 0; w < take->transitions.size(); ++w) {
+        if (take->transitions[w].empty()) continue;
         FoldResult fold;
-        fold.take = take->take.id;
-        fold.participant = take->participant;
-        fold.origin = take->transitions[w].origin;
-        fold.target = take->transitions[w].target;
-        fold.window = static_cast<int>(w);
-        fold.note = "the analysis without this capture failed: " + error;
+        if (!loo) {
+          fold.take = take->take.id;
+          fold.participant = take->participant;
+          fold.origin = take->transitions[w].origin;
+          fold.target = take->transitions[w].target;
+          fold.window = static_cast<int>(w);
+          fold.note = "the analysis without this capture failed: " + error;
+        } else {
+          fold = evaluateFold(*take, w, *loo, clips, options);
+        }
+        fold.heldOut = group.name;
+        fold.unit = unitIsCapture ? take->take.id : participantOf(*take);
         result.folds.push_back(std::move(fold));
-        continue;
       }
-      result.folds.push_back(evaluateFold(*take, w, *loo, clips, options));
     }
     ++done;
-    if (options.progress) options.progress(done, static_cast<int>(heldOut.size()));
+    if (options.progress) options.progress(done, static_cast<int>(groups.size()));
   }
   return result;
+}
+
+// What every design shares: the whole data's shapes, the excluded captures counted.
+EvaluationResult startResult(const std::vector<TakeAnalysis>& analysed,
+                             const std::vector<TakeSource>& sources,
+                             const EvaluationOptions& options) {
+  EvaluationResult result;
+  result.analysedTakes = static_cast<int>(analysed.size());
+  result.foldUnit = options.foldUnit;
+  // The whole data once more, for the descriptive shapes (and to validate the indices).
+  const AnalysisResult full = analysisWithout(analysed, sources, std::string(), options.analysis);
+  result.shapes = transitionShapes(full.table);
+  for (const TakeAnalysis& t : analysed) {
+    if (!t.failed && !t.take.mirrored && t.excluded) ++result.excludedCaptures;
+  }
+  return result;
+}
+
+// An analysed original that can be held out: not failed, not excluded by the annotations (an
+// excluded capture is no evidence, docs/annotations.md), with a measured window.
+bool heldOutCandidate(const TakeAnalysis& t) {
+  return !t.failed && !t.take.mirrored && !t.excluded && measures(t);
+}
+
+}  // namespace
+
+EvaluationResult evaluateLeaveOneOut(const std::vector<TakeAnalysis>& analysed,
+                                     const std::vector<TakeSource>& sources, ClipProvider* clips,
+                                     const EvaluationOptions& options) {
+  EvaluationResult result = startResult(analysed, sources, options);
+  // The groups, in input order of their first capture. A participant's group leaves out every
+  // capture of the participant, those without a transition too (they give bounds and clips).
+  std::vector<HeldOutGroup> groups;
+  std::map<std::string, size_t> groupOf;
+  const bool byCapture = options.foldUnit == FoldUnit::Capture;
+  for (const TakeAnalysis& t : analysed) {
+    if (!heldOutCandidate(t)) continue;
+    ++result.heldOutCaptures;
+    const std::string name = byCapture ? t.take.id : participantOf(t);
+    const auto [it, added] = groupOf.emplace(name, groups.size());
+    if (added) groups.push_back(HeldOutGroup{name, {}, {}});
+    groups[it->second].takes.push_back(&t);
+  }
+  for (HeldOutGroup& g : groups) {
+    std::set<std::string> captures;
+    for (const TakeAnalysis& t : analysed) {
+      const bool inGroup = byCapture ? t.take.id == g.name : participantOf(t) == g.name;
+      if (inGroup) captures.insert(t.take.id);
+    }
+    g.captures.assign(captures.begin(), captures.end());
+  }
+  return evaluateGroups(analysed, sources, groups, byCapture, clips, options, std::move(result));
+}
+
+EvaluationResult evaluateTestSet(const std::vector<TakeAnalysis>& analysed,
+                                 const std::vector<TakeSource>& sources,
+                                 const std::vector<std::string>& testCaptures, ClipProvider* clips,
+                                 const EvaluationOptions& options) {
+  EvaluationResult result = startResult(analysed, sources, options);
+  result.testSet = true;
+  const std::set<std::string> test(testCaptures.begin(), testCaptures.end());
+  HeldOutGroup group{"test set", {}, testCaptures};
+  for (const TakeAnalysis& t : analysed) {
+    if (test.count(t.take.id) == 0 || !heldOutCandidate(t)) continue;
+    ++result.heldOutCaptures;
+    group.takes.push_back(&t);
+  }
+  return evaluateGroups(analysed, sources, {group}, false, clips, options, std::move(result));
 }
 
 PooledScore poolInterior(const std::vector<FoldResult>& folds, Predictor predictor,
                          const FoldSelection& selection) {
   PooledScore pooled;
-  std::set<std::string> captures;
+  std::set<std::string> captures, units;
   for (const FoldResult& fold : folds) {
     if (!fold.counted() || !selection.accepts(fold)) continue;
     const double sum = foldSumSquared(fold, predictor, selection.unclamped);
@@ -432,8 +709,10 @@ PooledScore poolInterior(const std::vector<FoldResult>& folds, Predictor predict
     pooled.steps += fold.interiorSteps();
     ++pooled.folds;
     captures.insert(fold.take);
+    units.insert(fold.unit.empty() ? fold.take : fold.unit);
   }
   pooled.captures = static_cast<int>(captures.size());
+  pooled.units = static_cast<int>(units.size());
   pooled.rmseMps = rmseOf(pooled.sumSquaredMps2, pooled.steps);
   return pooled;
 }
@@ -459,6 +738,19 @@ FoldComparison compareFolds(const std::vector<FoldResult>& folds, Predictor a, P
   return out;
 }
 
+Predictor strongestBaseline(const std::vector<FoldResult>& folds, const FoldSelection& selection) {
+  Predictor best = kBaselines[0];
+  double bestRmse = INFINITY;
+  for (Predictor p : kBaselines) {
+    const double rmse = poolInterior(folds, p, selection).rmseMps;
+    if (std::isfinite(rmse) && rmse < bestRmse) {
+      bestRmse = rmse;
+      best = p;
+    }
+  }
+  return best;
+}
+
 RatioInterval bootstrapRmseRatio(const std::vector<FoldResult>& folds, Predictor numerator,
                                  Predictor denominator, const BootstrapOptions& options,
                                  const FoldSelection& selection) {
@@ -471,18 +763,20 @@ RatioInterval bootstrapRmseRatio(const std::vector<FoldResult>& folds, Predictor
   out.denominator = denominator;
   out.seed = options.seed;
   out.level = options.level;
-  // The resampling unit: a capture, with all of its counted folds.
+  // The resampling unit (a participant, or a capture), with all of its counted folds.
   struct Unit {
     double numeratorSum = 0.0, denominatorSum = 0.0;
     int steps = 0;
   };
   std::map<std::string, Unit> byCapture;
+  std::set<std::string> captures;
   for (const FoldResult& fold : folds) {
     if (!fold.counted() || !selection.accepts(fold)) continue;
     const double a = foldSumSquared(fold, numerator, selection.unclamped);
     const double b = foldSumSquared(fold, denominator, selection.unclamped);
     if (!std::isfinite(a) || !std::isfinite(b)) continue;
-    Unit& u = byCapture[fold.take];
+    captures.insert(fold.take);
+    Unit& u = byCapture[fold.unit.empty() ? fold.take : fold.unit];
     u.numeratorSum += a;
     u.denominatorSum += b;
     u.steps += fold.interiorSteps();
@@ -490,7 +784,8 @@ RatioInterval bootstrapRmseRatio(const std::vector<FoldResult>& folds, Predictor
   }
   std::vector<Unit> units;
   for (const auto& kv : byCapture) units.push_back(kv.second);
-  out.captures = static_cast<int>(units.size());
+  out.captures = static_cast<int>(captures.size());
+  out.units = static_cast<int>(units.size());
   if (units.empty()) return out;
   Unit total;
   for (const Unit& u : units) {

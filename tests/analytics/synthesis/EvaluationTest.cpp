@@ -94,6 +94,16 @@ struct Corpus {
     analysed.push_back(m);
   }
 
+  // Gives the capture `id` (and its mirror) to `participant`.
+  void setParticipant(const std::string& id, const std::string& participant) {
+    for (TakeSource& s : sources) {
+      if (s.id == id) s.participant = participant;
+    }
+    for (TakeAnalysis& t : analysed) {
+      if (t.take.id == id) t.participant = participant;
+    }
+  }
+
   // Single-action takes that set wide velocity bounds, so the transitions are not clamped.
   void addBoundTakes() {
     add("steady_walk", {"walk"}, {0.5, 0.9, 1.3, 1.7, 1.95});
@@ -509,6 +519,167 @@ TEST(Evaluation, BadInputIsAClearErrorNotACrash) {
   EXPECT_FALSE(r.folds[0].graphAvailable);
   EXPECT_FALSE(r.folds[0].counted());
   EXPECT_NE(r.folds[0].note.find("only one"), std::string::npos);
+}
+
+// ---- The design: participants, baselines, test sets ----------------------------------------
+
+Corpus sCurves() {
+  Corpus c;
+  c.addBoundTakes();
+  const double a[] = {1.0, 1.1, 1.2, 1.3, 1.15, 1.05};
+  const double b[] = {2.0, 2.4, 2.2, 2.6, 2.3, 2.1};
+  for (int k = 0; k < 6; ++k) {
+    std::vector<double> v;
+    for (int s = 0; s < 7; ++s) v.push_back(a[k] + b[k] * logistic(1.6 * (s - 3)));
+    c.add("s" + std::to_string(k), {"walk", "run"}, v, 3);
+  }
+  return c;
+}
+
+TEST(EvaluationDesign, AParticipantFoldLeavesEveryCaptureOfTheParticipantOut) {
+  Corpus c = sCurves();
+  c.setParticipant("s0", "P");
+  c.setParticipant("s1", "P");
+  c.setParticipant("s2", "Q");
+  const EvaluationResult r = evaluate(c);  // participant folds are the default
+  EXPECT_EQ(r.foldUnit, FoldUnit::Participant);
+  EXPECT_EQ(r.heldOutCaptures, 6);
+  EXPECT_EQ(r.heldOutGroups, 5);  // P, Q, s3, s4, s5
+  for (const char* id : {"s0", "s1"}) {
+    const FoldResult& f = foldOf(r, id);
+    ASSERT_TRUE(f.counted()) << f.note;
+    EXPECT_EQ(f.heldOut, "P");
+    EXPECT_EQ(f.unit, "P");
+    // Neither capture of P trains the other's fold.
+    EXPECT_EQ(f.graphCaptures, (std::vector<std::string>{"s2", "s3", "s4", "s5"})) << id;
+    EXPECT_EQ(f.graphClips, 8);
+    ASSERT_TRUE(f.nearestTrainingTake.has_value());
+    EXPECT_NE(f.nearestTrainingTake->id, "s0");
+    EXPECT_NE(f.nearestTrainingTake->id, "s1");
+  }
+  // The bootstrap draws participants: P's two captures come as one.
+  const RatioInterval ri = bootstrapRmseRatio(r.folds, Predictor::Endpoint, Predictor::Linear);
+  EXPECT_EQ(ri.captures, 6);
+  EXPECT_EQ(ri.units, 5);
+  EXPECT_EQ(poolInterior(r.folds, Predictor::Endpoint).units, 5);
+  FoldSelection onlyP;
+  onlyP.participant = "P";
+  EXPECT_EQ(poolInterior(r.folds, Predictor::Endpoint, onlyP).folds, 2);
+
+  // Leave one capture out: s1 is back in s0's graph, and captures are the units.
+  EvaluationOptions byCapture = profileOnly();
+  byCapture.foldUnit = FoldUnit::Capture;
+  const EvaluationResult rc = evaluate(c, byCapture);
+  EXPECT_EQ(rc.heldOutGroups, 6);
+  const FoldResult& f0 = foldOf(rc, "s0");
+  EXPECT_EQ(f0.graphCaptures, (std::vector<std::string>{"s1", "s2", "s3", "s4", "s5"}));
+  EXPECT_EQ(f0.unit, "s0");
+  EXPECT_EQ(bootstrapRmseRatio(rc.folds, Predictor::Endpoint, Predictor::Linear).units, 6);
+}
+
+TEST(EvaluationDesign, RampThenHoldAndTimingHaveKnownValues) {
+  // Hold 1, ramp over positions 1..3, hold 3.
+  const std::vector<double> x = {0, 1, 2, 3, 4};
+  const std::vector<double> v = rampHoldProfile(x, 1.0, 2.0, 1.0, 3.0);
+  const std::vector<double> expected = {1.0, 1.0, 2.0, 3.0, 3.0};
+  ASSERT_EQ(v.size(), expected.size());
+  for (size_t i = 0; i < v.size(); ++i) EXPECT_NEAR(v[i], expected[i], 1e-12) << i;
+  // A ramp beyond the positions changes nothing there: the straight ramp over them.
+  const std::vector<double> outside = rampHoldProfile(x, 10.0, 2.0, 1.0, 3.0);
+  for (size_t i = 0; i < outside.size(); ++i) EXPECT_NEAR(outside[i], 1.0 + 0.5 * i, 1e-12);
+  // Rescaled through both ends when the ramp starts before the first position.
+  const std::vector<double> early = rampHoldProfile({0, 1, 2}, -1.0, 2.0, 0.0, 1.0);
+  EXPECT_NEAR(early[0], 0.0, 1e-12);
+  EXPECT_NEAR(early[1], 1.0, 1e-12);
+  EXPECT_NEAR(early[2], 1.0, 1e-12);
+  EXPECT_THROW(rampHoldProfile({}, 0, 1, 0, 1), std::invalid_argument);
+  EXPECT_THROW(rampHoldProfile(x, NAN, 1, 0, 1), std::invalid_argument);
+
+  const std::optional<TransitionTiming> t = transitionTiming(x, {1, 1, 2, 3, 3});
+  ASSERT_TRUE(t.has_value());
+  EXPECT_NEAR(t->onsetAligned, 1.2, 1e-12);  // 10 % of the change, 1.2 m/s
+  EXPECT_NEAR(t->endAligned, 2.8, 1e-12);    // 90 %, 2.8 m/s
+  EXPECT_NEAR(transitionTiming(x, {3, 3, 2, 1, 1})->onsetAligned, 1.2, 1e-12);  // falling
+  EXPECT_FALSE(transitionTiming(x, {1, 1.01, 1, 1.02, 1.03}).has_value());      // nothing to time
+}
+
+TEST(EvaluationDesign, TheBaselinesComeFromTheTrainingTakesWithAKnownScore) {
+  // Training takes A and B change speed at different moments; C is held out. The ramp-then-hold
+  // starts where A and B start on average, whatever C does, and the nearest take is A, whose
+  // end velocities are C's.
+  Corpus c;
+  c.addBoundTakes();
+  c.add("A", {"walk", "run"}, {1.0, 1.0, 1.0, 1.5, 3.0, 3.0}, 3);
+  c.add("B", {"walk", "run"}, {1.0, 1.0, 1.0, 1.0, 3.0, 3.4}, 3);
+  c.add("C", {"walk", "run"}, {1.0, 1.0, 1.0, 2.0, 3.0, 3.0}, 3);
+  const EvaluationResult r = evaluate(c);
+  const FoldResult& f = foldOf(r, "C");
+  ASSERT_TRUE(f.counted()) << f.note;
+  EXPECT_EQ(f.graphCaptures, (std::vector<std::string>{"A", "B"}));
+  ASSERT_EQ(f.alignedSteps, (std::vector<int>{-4, -3, -2, -1, 0, 1})) << "key: the first 3 m/s";
+  EXPECT_EQ(f.trainingTimedCaptures, 2);
+  // A over -4..1 (1, 1, 1, 1.5, 3, 3): 10 % (1.2 m/s) at -2 + 0.4, 90 % (2.8) at -1 + 13/15.
+  // B keys on its 3.4 m/s, over -5..0 (1, 1, 1, 1, 3, 3.4): 10 % (1.24) at -2 + 0.12, 90 %
+  // (3.16) at -1 + 0.4.
+  const double onset10 = 0.5 * ((-2 + 0.4) + (-2 + 0.12));
+  const double end90 = 0.5 * ((-1 + 13.0 / 15.0) + (-1 + 0.4));
+  const double span = (end90 - onset10) / 0.8;
+  EXPECT_NEAR(f.trainingOnsetAligned, onset10 - 0.1 * span, 1e-9);
+  EXPECT_NEAR(f.trainingDurationSteps, span, 1e-9);
+  const PredictorScore* hold = f.score(Predictor::RampHold);
+  ASSERT_NE(hold, nullptr);
+  const std::vector<double> expected =
+      rampHoldProfile({-4, -3, -2, -1, 0, 1}, onset10 - 0.1 * span, span, 1.0, 3.0);
+  ASSERT_EQ(hold->predictedMps.size(), expected.size());
+  double sum = 0.0;
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_NEAR(hold->predictedMps[i], expected[i], 1e-12) << i;
+    if (i >= 1 && i <= 4) sum += (expected[i] - f.realMps[i]) * (expected[i] - f.realMps[i]);
+  }
+  EXPECT_NEAR(hold->interiorRmseMps, std::sqrt(sum / 4.0), 1e-12);
+  // Nearest take: A (ends 1 -> 3 like C's; B ends at 3.4), rescaled through C's ends.
+  ASSERT_TRUE(f.nearestTrainingTake.has_value());
+  EXPECT_EQ(f.nearestTrainingTake->id, "A");
+  EXPECT_EQ(f.nearestTrainingMps, (std::vector<double>{1.0, 1.0, 1.0, 1.5, 3.0, 3.0}));
+  // Interior errors against C (1, 1, 2, 3 on -3..0): 0, 0, 0.5, 0.
+  EXPECT_NEAR(f.score(Predictor::NearestTake)->interiorRmseMps, std::sqrt(0.25 / 4.0), 1e-12);
+  // The strongest baseline is the lower of the two here (the ramps miss the held 1 m/s steps).
+  const double nearest = f.score(Predictor::NearestTake)->interiorRmseMps;
+  EXPECT_LT(f.score(Predictor::Linear)->interiorRmseMps, 1.0);
+  EXPECT_EQ(strongestBaseline({f}),
+            hold->interiorRmseMps < nearest ? Predictor::RampHold : Predictor::NearestTake);
+}
+
+TEST(EvaluationDesign, ATestSetIsScoredAgainstOneAnalysisOfTheOthers) {
+  Corpus c = sCurves();
+  c.setParticipant("s4", "T");
+  c.setParticipant("s5", "T");
+  const EvaluationResult r =
+      evaluateTestSet(c.analysed, c.sources, {"s4", "s5"}, nullptr, profileOnly());
+  EXPECT_TRUE(r.testSet);
+  EXPECT_EQ(r.heldOutGroups, 1);
+  ASSERT_EQ(r.folds.size(), 2u);
+  for (const FoldResult& f : r.folds) {
+    EXPECT_TRUE(f.take == "s4" || f.take == "s5") << f.take;
+    EXPECT_EQ(f.heldOut, "test set");
+    EXPECT_EQ(f.graphCaptures, (std::vector<std::string>{"s0", "s1", "s2", "s3"}));
+  }
+  EXPECT_EQ(bootstrapRmseRatio(r.folds, Predictor::Endpoint, Predictor::Linear).units, 1);
+}
+
+TEST(EvaluationDesign, RestFiltersSplitTheTransitions) {
+  FoldResult gait, rest;
+  gait.origin = "walk";
+  gait.target = "run";
+  rest.origin = "run";
+  rest.target = "stop";
+  FoldSelection between, rested;
+  between.rest = RestFilter::BetweenGaits;
+  rested.rest = RestFilter::RestOnly;
+  EXPECT_TRUE(between.accepts(gait));
+  EXPECT_FALSE(between.accepts(rest));
+  EXPECT_TRUE(rested.accepts(rest));
+  EXPECT_FALSE(rested.accepts(gait));
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
 #pragma once
-// Leave-one-out evaluation of the synthesis' velocity profiles against real transitions: does
-// the measured graph predict an unseen transition better than a straight ramp?
-// (docs/evaluation.md). One fold per (capture, transition window of it):
-//  1. The analysis is re-assembled without the capture (the take and its mirrored copy):
-//     graphs, their trim windows, the velocity bounds and the step clips come from the other
-//     captures only.
+// Held-out evaluation of the synthesis' velocity profiles against real transitions: does the
+// measured graph predict an unseen transition better than the baselines a reviewer would ask
+// for? (docs/evaluation.md). The held-out group is a participant (the default: every capture
+// of one performer leaves together), a single capture, or a whole test set (--train/--test).
+// One fold per (held-out capture, transition window of it):
+//  1. The analysis is re-assembled without the group (every take of it and its mirrored
+//     copies): graphs, their trim windows, the velocity bounds, the step clips and the
+//     baselines' training statistics come from the other captures only.
 //  2. The held-out take's window is aligned on its own key step (the fold graph's extreme) and
 //     trimmed to the fold graph's window; its kept steps that the graph covers are the
 //     compared steps, matched to the graph by aligned index (key step = 0), never by position.
@@ -14,7 +16,8 @@
 //  4. Errors count on the interior steps only, those neither endpoint fixes; a fold counts
 //     when it has at least one.
 // The summaries pool squared errors over interior steps and bootstrap the ratio of two
-// predictors' RMSEs over captures (a mirror is not independent evidence), with a fixed seed.
+// predictors' RMSEs over the resampling unit (participants by default: neither a mirror nor a
+// second take of the same performer is independent evidence), with a fixed seed.
 
 #include <cmath>
 #include <cstdint>
@@ -34,10 +37,21 @@ enum class Predictor : unsigned char {
   Literal,     ///< the paper's equation (1) as written
   Linear,      ///< the straight ramp over step index (the baseline the paper rejects)
   LinearTime,  ///< the straight ramp over elapsed time, from the graph's mean step durations
+  /// Hold v1, ramp to vn, hold: the ramp's start and length are the training takes' mean
+  /// transition onset and duration (their 10 % and 90 % crossings, in aligned steps), never
+  /// read from the graph being tested.
+  RampHold,
+  /// The nearest training take's own speeds (the one whose end velocities are closest to the
+  /// request), rescaled affinely through v1 and vn: the best single real take as a profile.
+  NearestTake,
 };
-constexpr Predictor kPredictors[] = {Predictor::Endpoint, Predictor::Literal, Predictor::Linear,
-                                     Predictor::LinearTime};
-/// "endpoint", "literal", "linear", "linear_time".
+constexpr Predictor kPredictors[] = {Predictor::Endpoint, Predictor::Literal,
+                                     Predictor::Linear,   Predictor::LinearTime,
+                                     Predictor::RampHold, Predictor::NearestTake};
+/// The baselines the graph is compared with (built from the training folds only).
+constexpr Predictor kBaselines[] = {Predictor::Linear, Predictor::LinearTime, Predictor::RampHold,
+                                    Predictor::NearestTake};
+/// "endpoint", "literal", "linear", "linear_time", "ramp_hold", "nearest_take".
 const char* predictorName(Predictor predictor);
 /// The synthesis profile behind a predictor (nullopt for LinearTime, which only the
 /// evaluation computes).
@@ -50,6 +64,24 @@ std::optional<ProfileKind> predictorProfile(Predictor predictor);
 /// a non-finite or negative duration.
 std::vector<double> timeLinearProfile(const std::vector<double>& durationsS, double v1Mps,
                                       double vnMps);
+
+/// The ramp-then-hold profile at aligned positions `alignedX` (ascending; rest anchors
+/// included as virtual points): 0 up to `onsetAligned`, 1 from `onsetAligned + durationSteps`,
+/// linear between, rescaled so that the first position gets v1 and the last vn. Where the ramp
+/// lies wholly outside the positions it falls back to the straight ramp over them. Throws
+/// std::invalid_argument on an empty input or non-finite numbers.
+std::vector<double> rampHoldProfile(const std::vector<double>& alignedX, double onsetAligned,
+                                    double durationSteps, double v1Mps, double vnMps);
+
+/// Where a real transition happens along its aligned steps: the positions at which its speed
+/// first crosses 10 % and 90 % of its change from the first point to the last (linearly
+/// interpolated). nullopt when the change is below 0.05 m/s (nothing to time).
+struct TransitionTiming {
+  double onsetAligned = NAN;  ///< the 10 % crossing
+  double endAligned = NAN;    ///< the 90 % crossing
+};
+std::optional<TransitionTiming> transitionTiming(const std::vector<double>& alignedX,
+                                                 const std::vector<double>& speedsMps);
 
 /// A velocity as the synthesis would be asked for it: clamped into the bounds of its step's
 /// own class.
@@ -94,6 +126,12 @@ struct MotionScore {
 struct FoldResult {
   std::string take;  ///< the held-out capture (TakeSource::id; its mirrored copy is out too)
   std::string participant, origin, target;
+  /// The held-out group this fold belongs to (a participant, a capture, or "test set"): every
+  /// capture of it is out of the fold's graph, bounds, clips and baselines.
+  std::string heldOut;
+  /// The bootstrap's resampling unit: the participant (participant folds, test sets) or the
+  /// capture (capture folds).
+  std::string unit;
   int window = 0;  ///< index into the take's transitions
 
   // The fold's graph, built without the capture.
@@ -140,6 +178,14 @@ struct FoldResult {
 
   std::vector<PredictorScore> predictors;  ///< in kPredictors order (empty without a graph)
 
+  // The training statistics behind the RampHold and NearestTake baselines (fold graph's
+  // measured takes, the held-out group never among them).
+  double trainingOnsetAligned = NAN;   ///< mean 10 % crossing of the training captures
+  double trainingDurationSteps = NAN;  ///< mean 0-100 % ramp length (10-90 % span x 1.25)
+  int trainingTimedCaptures = 0;       ///< training captures with a change to time
+  std::optional<TakeRef> nearestTrainingTake;
+  std::vector<double> nearestTrainingMps;  ///< its speeds on the compared steps
+
   /// The synthesis' nearest-neighbour step window for the requested target velocity.
   int nearestFirstAligned = 0, nearestLastAligned = -1;
   std::optional<TakeRef> nearestTake;
@@ -167,8 +213,17 @@ struct BootstrapOptions {
   double level = 0.95;            ///< central percentile interval
 };
 
+/// What a fold holds out.
+enum class FoldUnit : unsigned char {
+  Participant,  ///< every capture of one participant (the default)
+  Capture,      ///< one capture (a take and its mirrored copy)
+};
+/// "participant", "capture".
+const char* foldUnitName(FoldUnit unit);
+
 struct EvaluationOptions {
   AnalysisOptions analysis;
+  FoldUnit foldUnit = FoldUnit::Participant;
   /// From (to) rest, request the rest's 0 m/s before (after) the rest step and predict the
   /// step, as the synthesis does (FoldResult::anchors); false: the rest step is an end step,
   /// given like any other (the comparison without the rest extension).
@@ -188,6 +243,9 @@ struct EvaluationResult {
   /// fold's graph, bounds or clips, as in the analysis.
   int excludedCaptures = 0;
   int heldOutCaptures = 0;
+  int heldOutGroups = 0;  ///< folds of the design: participants, captures, or 1 (a test set)
+  FoldUnit foldUnit = FoldUnit::Participant;
+  bool testSet = false;  ///< scored on a separate test set (evaluateTestSet)
   std::vector<std::string> warnings;
 };
 
@@ -200,6 +258,14 @@ EvaluationResult evaluateLeaveOneOut(const std::vector<TakeAnalysis>& analysed,
                                      const std::vector<TakeSource>& sources, ClipProvider* clips,
                                      const EvaluationOptions& options);
 
+/// Fit on one set, score on another: `analysed` holds both; the captures named in
+/// `testCaptures` are scored, against one analysis assembled from all the others (no refitting
+/// per fold). Resampled over the test set's participants.
+EvaluationResult evaluateTestSet(const std::vector<TakeAnalysis>& analysed,
+                                 const std::vector<TakeSource>& sources,
+                                 const std::vector<std::string>& testCaptures, ClipProvider* clips,
+                                 const EvaluationOptions& options);
+
 /// The analysis without one capture: assembleAnalysis() over the other takes' analyses (their
 /// sources re-indexed). Per-take step detection does not look at other takes, so this equals
 /// analyze() on the other TakeInputs (EvaluationTest checks it on the real takes) without
@@ -207,12 +273,26 @@ EvaluationResult evaluateLeaveOneOut(const std::vector<TakeAnalysis>& analysed,
 AnalysisResult analysisWithout(const std::vector<TakeAnalysis>& analysed,
                                const std::vector<TakeSource>& sources, const std::string& capture,
                                const AnalysisOptions& options);
+/// The same without several captures at once (a participant's, a test set's).
+AnalysisResult analysisWithout(const std::vector<TakeAnalysis>& analysed,
+                               const std::vector<TakeSource>& sources,
+                               const std::vector<std::string>& captures,
+                               const AnalysisOptions& options);
+
+/// Which transitions a summary pools, by rest.
+enum class RestFilter : unsigned char {
+  Any,
+  BetweenGaits,  ///< neither end is a rest action (the headline)
+  RestOnly,      ///< from or to stand/stop
+};
 
 /// Which folds a summary pools.
 struct FoldSelection {
   std::string origin, target;  ///< both empty: every transition
-  bool unclamped = false;      ///< score the predictions from the unclamped endpoints
-  bool measuredOnly = false;   ///< leave out folds whose graph is only derived
+  std::string participant;     ///< empty: every participant
+  RestFilter rest = RestFilter::Any;
+  bool unclamped = false;     ///< score the predictions from the unclamped endpoints
+  bool measuredOnly = false;  ///< leave out folds whose graph is only derived
   bool accepts(const FoldResult& fold) const;
 };
 
@@ -221,6 +301,7 @@ struct PooledScore {
   double rmseMps = NAN;
   double sumSquaredMps2 = 0.0;
   int steps = 0, folds = 0, captures = 0;
+  int units = 0;  ///< resampling units (participants, or captures for capture folds)
 };
 PooledScore poolInterior(const std::vector<FoldResult>& folds, Predictor predictor,
                          const FoldSelection& selection = {});
@@ -232,14 +313,21 @@ struct FoldComparison {
 FoldComparison compareFolds(const std::vector<FoldResult>& folds, Predictor a, Predictor b,
                             const FoldSelection& selection = {}, double toleranceMps = 5e-4);
 
+/// The baseline with the lowest pooled interior RMSE on the selection (kBaselines order on
+/// ties): the one the headline compares the graph with.
+Predictor strongestBaseline(const std::vector<FoldResult>& folds,
+                            const FoldSelection& selection = {});
+
 /// RMSE(numerator) / RMSE(denominator) over the counted folds' interior steps, with a
-/// percentile bootstrap interval: captures drawn with replacement (all folds of a drawn capture
-/// come along), the ratio recomputed from the pooled squared errors. Where both RMSEs are
+/// percentile bootstrap interval: resampling units (FoldResult::unit: participants, or captures
+/// for capture folds) drawn with replacement (all folds of a drawn unit come along), the ratio
+/// recomputed from the pooled squared errors. Where both RMSEs are
 /// below 1e-9 m/s the predictors are equal and the ratio is 1.
 struct RatioInterval {
   Predictor numerator = Predictor::Endpoint, denominator = Predictor::Linear;
   double ratio = NAN, low = NAN, high = NAN;
   int captures = 0, folds = 0, steps = 0;
+  int units = 0;  ///< resampling units drawn from
   int resamples = 0;
   std::uint64_t seed = 0;
   double level = 0.95;
