@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "stepgraph/analytics/EvaluationSummary.h"
+#include "stepgraph/analytics/TableI.h"
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AnnotationsSummary.h"
 #include "stepgraph/io/AtomicFile.h"
@@ -62,19 +63,54 @@ std::string ratioText(const RatioInterval& r) {
   return fmt(r.ratio) + " [" + fmt(r.low) + ", " + fmt(r.high) + "]";
 }
 
-/// The ratios the report and the JSON give: the graph against both ramps, the paper's formula
-/// against the step ramp, and the two ramps against each other.
-constexpr std::pair<Predictor, Predictor> kRatios[] = {{Predictor::Endpoint, Predictor::Linear},
-                                                       {Predictor::Endpoint, Predictor::LinearTime},
-                                                       {Predictor::Literal, Predictor::Linear},
-                                                       {Predictor::LinearTime, Predictor::Linear}};
+/// The ratios the report and the JSON give: the graph against every baseline, the paper's
+/// formula against the step ramp, and the two ramps against each other.
+constexpr std::pair<Predictor, Predictor> kRatios[] = {
+    {Predictor::Endpoint, Predictor::Linear},   {Predictor::Endpoint, Predictor::LinearTime},
+    {Predictor::Endpoint, Predictor::RampHold}, {Predictor::Endpoint, Predictor::NearestTake},
+    {Predictor::Literal, Predictor::Linear},    {Predictor::LinearTime, Predictor::Linear}};
 
-/// Which side of a ratio predicts better, if the interval says so.
-std::string reading(const RatioInterval& r) {
-  if (!std::isfinite(r.ratio)) return "not measurable";
-  if (r.high < 1.0) return std::string(predictorName(r.numerator)) + " predicts better";
-  if (r.low > 1.0) return std::string(predictorName(r.denominator)) + " predicts better";
-  return "no clear difference (the interval holds 1)";
+FoldSelection restFilter(RestFilter rest) {
+  FoldSelection s;
+  s.rest = rest;
+  return s;
+}
+
+/// The slices of the folds every headline figure is given for: the transitions between gaits
+/// (the headline), the rest transitions with their rest anchors and with the rest steps as end
+/// steps, and all transitions both ways. `anchored`: the folds with rest anchors; `plain`: the
+/// same folds with the rest steps as end steps (may be null).
+struct Slice {
+  std::string label;
+  const std::vector<FoldResult>* folds;
+  FoldSelection selection;
+};
+std::vector<Slice> slices(const EvaluationResult& anchored, const EvaluationResult* plain) {
+  std::vector<Slice> out;
+  out.push_back(
+      {"between gaits (the headline)", &anchored.folds, restFilter(RestFilter::BetweenGaits)});
+  out.push_back(
+      {"from or to rest, rest anchors", &anchored.folds, restFilter(RestFilter::RestOnly)});
+  if (plain != nullptr) {
+    out.push_back({"from or to rest, rest steps as end steps", &plain->folds,
+                   restFilter(RestFilter::RestOnly)});
+  }
+  out.push_back({"all, rest anchors", &anchored.folds, FoldSelection{}});
+  if (plain != nullptr) out.push_back({"all, rest steps as end steps", &plain->folds, {}});
+  return out;
+}
+
+/// "participants" or "captures": what the bootstrap draws.
+std::string unitsName(const EvaluationResult& r) {
+  return r.foldUnit == FoldUnit::Capture && !r.testSet ? "captures" : "participants";
+}
+
+/// " +" when the interval lies below 1, " -" above, "" when it holds 1.
+std::string mark(const RatioInterval& r) {
+  if (!std::isfinite(r.ratio)) return "";
+  if (r.high < 1.0) return " +";
+  if (r.low > 1.0) return " -";
+  return "";
 }
 
 /// The plain reading of a ratio and its interval.
@@ -83,26 +119,6 @@ std::string verdict(const RatioInterval& r) {
   if (r.high < 1.0) return "the graph is better";
   if (r.low > 1.0) return "the graph is worse";
   return "no clear difference (the interval holds 1)";
-}
-
-/// One sentence: does the graph beat this baseline, and by how much.
-std::string verdictSentence(const RatioInterval& r) {
-  const std::string base = predictorName(r.denominator);
-  const std::string interval = "ratio " + fmt(r.ratio) + ", " + percent(r.level) + " interval [" +
-                               fmt(r.low) + ", " + fmt(r.high) + "]";
-  if (!std::isfinite(r.ratio)) return "Against **" + base + "**: nothing to compare.";
-  const double change = std::abs(1.0 - r.ratio);
-  const std::string direction = r.ratio <= 1.0 ? "lower" : "higher";
-  if (r.high < 1.0) {
-    return "Against **" + base + "**: the graph **wins**. Its interior RMSE is " + percent(change) +
-           " lower (" + interval + ").";
-  }
-  if (r.low > 1.0) {
-    return "Against **" + base + "**: the graph **loses**. Its interior RMSE is " +
-           percent(change) + " higher (" + interval + ").";
-  }
-  return "Against **" + base + "**: **no clear winner**. The graph's interior RMSE is " +
-         percent(change) + " " + direction + ", but the interval holds 1 (" + interval + ").";
 }
 
 /// The hand-written part of an existing report: everything from the marker line on. The
@@ -147,18 +163,38 @@ struct Report {
 void writeHeader(Report& rep) {
   const EvaluationResult& r = rep.r;
   const EvaluationReportContext& context = rep.context;
-  rep.md << "# Evaluation: does the graph predict a real transition better than a ramp?\n\n"
-         << "Leave-one-out over the real captures. Reproduce (from the repository root, after "
-            "building):\n\n```\n"
-         << context.command << "\n```\n\n"
-         << "Generated " << utcNow() << " by stepgraph " << STEPGRAPH_VERSION << " in "
-         << fmt(context.seconds, 1) << " s: " << context.loadedTakes << " takes loaded ("
-         << context.failures.size() << " failed), " << r.analysedTakes
-         << " analysed with their mirrored copies; " << r.heldOutCaptures
-         << " captures held out one at a time, giving " << r.folds.size()
-         << " folds (capture x transition), of which " << rep.counted()
-         << " are counted (a graph remains without the capture, and the take has at least one "
-            "interior step on it).\n\n";
+  rep.md << "# Evaluation: does the graph predict a real transition better than a baseline?\n\n";
+  if (r.testSet) {
+    rep.md << "Fitted on one dataset, scored on another (no refitting). Reproduce (from the "
+              "repository root, after building):\n\n```\n";
+  } else {
+    rep.md << "Leave one " << foldUnitName(r.foldUnit)
+           << " out over the real captures. Reproduce (from the repository root, after "
+              "building):\n\n```\n";
+  }
+  rep.md << context.command << "\n```\n\n";
+  if (context.reproducible) {
+    rep.md << "Generated by stepgraph " << STEPGRAPH_VERSION;
+  } else {
+    rep.md << "Generated " << utcNow() << " by stepgraph " << STEPGRAPH_VERSION << " in "
+           << fmt(context.seconds, 1) << " s";
+  }
+  rep.md << ": " << context.loadedTakes << " takes loaded (" << context.failures.size()
+         << " failed), " << r.analysedTakes << " analysed with their mirrored copies; ";
+  if (r.testSet) {
+    rep.md << r.heldOutCaptures << " test captures scored against one analysis of the training "
+           << "takes";
+  } else {
+    rep.md << r.heldOutCaptures << " captures with a transition held out in " << r.heldOutGroups
+           << " folds (one per " << foldUnitName(r.foldUnit) << ")";
+  }
+  rep.md << ", giving " << r.folds.size() << " scored transitions (capture x transition), of which "
+         << rep.counted()
+         << " are counted (a graph remains without the held-out group, and the take has at "
+            "least one interior step on it).\n\n"
+            "The step detector's thresholds were tuned on these same takes "
+            "(docs/step-detection.md): the held-out folds keep each capture out of its graph, "
+            "bounds and baselines, not out of the detector's design.\n\n";
   if (!rep.annotations.empty()) {
     rep.md << "Annotations applied (docs/annotations.md): " << rep.annotations << ". "
            << r.excludedCaptures << " excluded "
@@ -167,108 +203,274 @@ void writeHeader(Report& rep) {
   }
 }
 
+/// What the graph buys over a baseline, in words.
+std::string buys(const RatioInterval& r, const std::string& base) {
+  if (!std::isfinite(r.ratio)) return "nothing to compare";
+  const std::string interval = "ratio " + fmt(r.ratio) + ", " + percent(r.level) + " interval [" +
+                               fmt(r.low) + ", " + fmt(r.high) + "]";
+  const double change = std::abs(1.0 - r.ratio);
+  if (r.high < 1.0) {
+    return "the graph's error is " + percent(change) + " lower than " + base +
+           "'s, and the interval says so (" + interval + ")";
+  }
+  if (r.low > 1.0) {
+    return "the graph's error is " + percent(change) + " higher than " + base + "'s (" + interval +
+           "): it buys nothing over it";
+  }
+  return "the graph's error is " + percent(change) + " " + (r.ratio <= 1.0 ? "lower" : "higher") +
+         " than " + base + "'s, but the interval holds 1 (" + interval +
+         "): no measurable gain over it";
+}
+
 void writeHeadline(Report& rep) {
   const EvaluationResult& r = rep.r;
   std::ostringstream& md = rep.md;
-  md << "## Headline\n\n";
-  const RatioInterval vsLinear = rep.ratio(Predictor::Endpoint, Predictor::Linear);
-  const RatioInterval vsTime = rep.ratio(Predictor::Endpoint, Predictor::LinearTime);
-  md << "Does the measured graph (the `endpoint` profile) predict a held-out take's interior "
-        "step velocities better than a straight ramp between the same two end velocities?\n\n"
-     << "- " << verdictSentence(vsLinear) << "\n"
-     << "- " << verdictSentence(vsTime) << "\n\n";
-  md << "Intervals: " << percent(vsLinear.level) << " percentile bootstrap over the "
-     << vsLinear.captures << " counted captures (" << vsLinear.resamples
-     << " resamples drawn with replacement, std::mt19937_64 seed " << vsLinear.seed
-     << "; each drawn capture brings all its folds).\n\n";
-  md << "| predictor | interior RMSE (m/s) | interior steps | folds | captures |\n"
-        "|---|---:|---:|---:|---:|\n";
-  for (Predictor p : kPredictors) {
-    const PooledScore s = poolInterior(r.folds, p);
-    md << "| " << predictorName(p) << " | " << fmt(s.rmseMps) << " | " << s.steps << " | "
-       << s.folds << " | " << s.captures << " |\n";
+  md << "## Headline\n\n"
+        "Does the measured graph (the `endpoint` profile) predict a held-out take's interior "
+        "step velocities better than the strongest baseline built from the same training "
+        "takes? The headline is over the transitions between gaits (neither end at rest), "
+        "where no rest anchor helps; the transitions from stand or to stop get their own "
+        "lines, with their rest anchors and with the rest steps given as end steps.\n\n";
+  for (const Slice& slice : slices(r, rep.withoutRestAnchors)) {
+    const Predictor base = strongestBaseline(*slice.folds, slice.selection);
+    const RatioInterval ri = bootstrapRmseRatio(*slice.folds, Predictor::Endpoint, base,
+                                                rep.options.bootstrap, slice.selection);
+    if (ri.folds == 0) {
+      md << "- **" << slice.label << "**: no counted fold.\n";
+      continue;
+    }
+    md << "- **" << slice.label << "** (" << ri.folds << " folds, " << ri.units << " "
+       << unitsName(r) << ", " << ri.steps << " interior steps): the strongest baseline is `"
+       << predictorName(base) << "`; " << buys(ri, "`" + std::string(predictorName(base)) + "`")
+       << ".\n";
   }
-  md << "\n| ratio of interior RMSEs | ratio [" << percent(vsLinear.level)
-     << " interval] | reading |\n|---|---|---|\n";
-  for (const auto& [a, b] : kRatios) {
-    const RatioInterval ri = rep.ratio(a, b);
-    md << "| " << predictorName(a) << " / " << predictorName(b) << " | " << ratioText(ri) << " | "
-       << reading(ri) << " |\n";
-  }
+  md << "\nIntervals: " << percent(rep.options.bootstrap.level) << " percentile bootstrap over "
+     << unitsName(r) << " (" << rep.options.bootstrap.resamples
+     << " resamples drawn with replacement, std::mt19937_64 seed " << rep.options.bootstrap.seed
+     << "; each drawn " << (unitsName(r) == "captures" ? "capture" : "participant")
+     << " brings all its folds). The strongest baseline is chosen on the same folds, after the "
+        "fact: the comparison is the graph's hardest.\n\n";
+  md << "| predictor |";
+  const std::vector<Slice> all = slices(r, rep.withoutRestAnchors);
+  for (const Slice& slice : all) md << " " << slice.label << " |";
+  md << "\n|---|";
+  for (size_t k = 0; k < all.size(); ++k) md << "---:|";
   md << "\n";
+  for (Predictor p : kPredictors) {
+    md << "| " << predictorName(p) << " |";
+    for (const Slice& slice : all)
+      md << " " << fmt(poolInterior(*slice.folds, p, slice.selection).rmseMps) << " |";
+    md << "\n";
+  }
+  md << "| *interior steps* |";
+  for (const Slice& slice : all)
+    md << " " << poolInterior(*slice.folds, Predictor::Endpoint, slice.selection).steps << " |";
+  md << "\n| *folds* |";
+  for (const Slice& slice : all)
+    md << " " << poolInterior(*slice.folds, Predictor::Endpoint, slice.selection).folds << " |";
+  md << "\n| *" << unitsName(r) << "* |";
+  for (const Slice& slice : all)
+    md << " " << poolInterior(*slice.folds, Predictor::Endpoint, slice.selection).units << " |";
+  md << "\n\nInterior RMSE (m/s) pooled over the counted folds.\n\n"
+     << "| ratio of interior RMSEs |";
+  for (const Slice& slice : all) md << " " << slice.label << " |";
+  md << "\n|---|";
+  for (size_t k = 0; k < all.size(); ++k) md << "---|";
+  md << "\n";
+  for (const auto& [a, b] : kRatios) {
+    md << "| " << predictorName(a) << " / " << predictorName(b) << " |";
+    for (const Slice& slice : all) {
+      const RatioInterval ri =
+          bootstrapRmseRatio(*slice.folds, a, b, rep.options.bootstrap, slice.selection);
+      md << " " << (ri.folds == 0 ? std::string("-") : ratioText(ri) + mark(ri)) << " |";
+    }
+    md << "\n";
+  }
+  md << "\nRatio [" << percent(rep.options.bootstrap.level)
+     << " interval]; below 1 the first predicts better. + : the interval lies below 1; - : "
+        "above 1; no mark: it holds 1.\n\n";
 }
 
 void writeMethod(Report& rep) {
   rep.md << "## How it is measured\n\n"
-            "- **Folds.** For every capture (a take and its mirrored copy: one performance) that "
-            "has a transition window, the analysis is re-assembled without it: graphs, their "
-            "trim windows, the per-action velocity bounds and the step clips all come from the "
-            "other captures. Steps are detected once per take; a take's steps do not depend on "
-            "other takes, so this equals re-running the analysis without the capture (a test "
-            "checks it on these takes). One fold per (capture, transition of it).\n"
-            "- **Compared steps.** The held-out take's transition window is aligned on its own key "
-            "step (the Table I extreme) and trimmed to the *fold* graph's window; the kept steps "
-            "the fold graph has a point on are compared with the graph at the **same aligned "
-            "index** (key step = 0).\n"
+            "- **Folds.** ";
+  if (rep.r.testSet) {
+    rep.md << "One analysis of the training takes (`--train`): graphs, their trim windows, the "
+              "per-action velocity bounds, the step clips and the baselines' statistics. Every "
+              "test take (`--test`) is scored against it; nothing is refitted, and a capture in "
+              "both sets is refused. ";
+  } else if (rep.r.foldUnit == FoldUnit::Participant) {
+    rep.md << "For every participant with a transition take, the analysis is re-assembled "
+              "without all of that participant's captures (a take and its mirrored copy are "
+              "one capture): graphs, their trim windows, the per-action velocity bounds, the "
+              "step clips and the baselines' statistics all come from the other participants. "
+              "`--folds capture` holds out one capture at a time instead (the same "
+              "performer's other takes then stay in the training set). ";
+  } else {
+    rep.md << "For every capture (a take and its mirrored copy) with a transition window, the "
+              "analysis is re-assembled without it (`--folds capture`): graphs, trim windows, "
+              "bounds, step clips and the baselines' statistics come from the other captures, "
+              "the same performer's other takes included. ";
+  }
+  rep.md << "Steps are detected once per take; a take's steps do not depend on other takes, so "
+            "this equals re-running the analysis without the group (a test checks it on these "
+            "takes). One scored transition per (held-out capture, transition of it).\n"
+            "- **Compared steps.** The held-out take's transition window is aligned on its own "
+            "key step (the Table I extreme) and trimmed to the *fold* graph's window; the kept "
+            "steps the fold graph has a point on are compared with the graph at the **same "
+            "aligned index** (key step = 0).\n"
             "- **Request.** v1 and vn are the take's velocities at its first and last compared "
             "step, each clamped into the velocity bounds of the action *its own step* is "
-            "classified as (the bounds rebuilt without the capture), as the synthesis' guard "
-            "would; a class without bounds is left unclamped.\n"
-            "- **Score.** Every predictor meets or nearly meets the two end steps, so they are "
-            "left out: the RMSE is over the **interior steps** only, pooled over folds (the root "
-            "of the summed squared errors over the summed steps). A fold counts when it has at "
-            "least one interior step (three or more compared steps).\n"
-            "- **Predictors**, each from the same v1, vn and the fold graph's points on the "
-            "compared steps:\n"
-            "  - `endpoint`: v(s) = v1 + lambda' (m(s) - m(1)), lambda' = (vn - v1) / (m(n) - "
-            "m(1)): the graph's shape through both ends (the synthesis' default; an offset form "
-            "where the graph's ends are within 0.05 m/s).\n"
-            "  - `literal`: the paper's equation (1), v(s) = lambda m(s), lambda = |v1 - vn| / "
-            "|m(1) - m(n)|.\n"
+            "classified as (the bounds rebuilt without the group); a class without bounds is "
+            "left unclamped. **Rest anchors**: from stand (to stop) the request is the rest's "
+            "0 m/s before the step out of rest (after the step into it), which is then "
+            "predicted; *rest steps as end steps* gives that step's own velocity instead, as "
+            "for any other end step.\n"
+            "- **Score.** The RMSE over the **interior steps** only (those neither end velocity "
+            "fixes), pooled over folds (the root of the summed squared errors over the summed "
+            "steps). A transition counts when it has at least one interior step.\n"
+            "- **The graph**: `endpoint`, v(s) = v1 + lambda' (m(s) - m(1)), lambda' = (vn - "
+            "v1) / (m(n) - m(1)): the fold graph's mean m through both ends (the synthesis' "
+            "default; an offset form where the graph's ends are within 0.05 m/s). `literal` is "
+            "the paper's equation (1), v(s) = lambda m(s), lambda = |v1 - vn| / |m(1) - m(n)|, "
+            "for reference.\n"
+            "- **Baselines**, each from the same v1 and vn and the training takes only:\n"
             "  - `linear`: the straight ramp from v1 to vn over the step index (the baseline the "
             "paper rejects).\n"
             "  - `linear_time`: the straight ramp over elapsed time: each step gets the ramp's "
             "value at its midpoint, the steps lasting the fold graph's mean step durations.\n"
-            "- **Ratio.** RMSE(graph) / RMSE(ramp) over the same interior steps: below 1 the "
-            "graph predicts better. Its interval resamples captures, not folds or steps, since "
-            "the folds of one capture (and its mirror) are not independent evidence.\n\n";
+            "  - `ramp_hold`: hold v1, ramp, hold vn. Every training take of the transition "
+            "(its kept steps, with a 0 m/s point beside a rest step under rest anchors) is "
+            "timed by where its speed first crosses 10 % and 90 % of its change, in aligned "
+            "steps; the means over the training captures, stretched by 1/0.8 to the whole "
+            "ramp, give its start and length. Nothing is read from the graph being tested or "
+            "from the held-out take beyond v1 and vn.\n"
+            "  - `nearest_take`: the training take (an original, not a mirror) whose own "
+            "speeds at the first and last compared aligned steps are closest to v1 and vn (a "
+            "rest anchor's end does not choose), rescaled affinely through v1 and vn like the "
+            "graph: the best single real take as a profile. Where it has no step at an aligned "
+            "index its nearest step's speed is held.\n"
+            "- **Ratio.** RMSE(graph) / RMSE(baseline) over the same interior steps: below 1 "
+            "the graph predicts better. Its interval resamples "
+         << unitsName(rep.r)
+         << ", not folds or steps, since the takes of one performer (and a take's mirror) are "
+            "not independent evidence.\n\n";
 }
 
 void writePerTransition(Report& rep) {
   const EvaluationResult& r = rep.r;
   std::ostringstream& md = rep.md;
   md << "## Per transition (interior RMSE, m/s)\n\n"
-        "Intervals rest on few captures: with two or three, a percentile bootstrap can only "
-        "span the range of their folds' ratios, so a narrow interval there is no sign of "
-        "precision.\n\n"
-        "| transition | counted folds | captures | interior steps |";
+        "Intervals rest on few "
+     << unitsName(r)
+     << ": with two or three, a percentile bootstrap can only span the range of their folds' "
+        "ratios, so a narrow interval there is no sign of precision. A transition from stand or "
+        "to stop has a second row with the rest steps as end steps.\n\n"
+        "| transition | counted | "
+     << unitsName(r) << " | interior steps |";
   for (Predictor p : kPredictors) md << " " << predictorName(p) << " |";
-  md << " endpoint / linear | endpoint / linear_time | lowest |\n|---|---:|---:|---:|";
+  md << " strongest baseline | endpoint / strongest |\n|---|---:|---:|---:|";
   for (size_t k = 0; k < std::size(kPredictors); ++k) md << "---:|";
-  md << "---|---|---|\n";
-  auto row = [&](const std::string& label, const FoldSelection& s) {
+  md << "---|---|\n";
+  auto row = [&](const std::string& label, const std::vector<FoldResult>& folds,
+                 const FoldSelection& s) {
     std::vector<PooledScore> pooled;
-    for (Predictor p : kPredictors) pooled.push_back(poolInterior(r.folds, p, s));
+    for (Predictor p : kPredictors) pooled.push_back(poolInterior(folds, p, s));
     if (pooled[0].folds == 0) return;
     double best = INFINITY;
     for (const PooledScore& p : pooled) best = std::min(best, p.rmseMps);
-    md << "| " << label << " | " << pooled[0].folds << " | " << pooled[0].captures << " | "
+    md << "| " << label << " | " << pooled[0].folds << " | " << pooled[0].units << " | "
        << pooled[0].steps << " |";
-    std::string bestNames;
     for (size_t k = 0; k < pooled.size(); ++k) {
-      // Equal as printed counts as tied (named together): a table must not bold one of two
-      // equal numbers.
+      // Equal as printed counts as tied: a table must not bold one of two equal numbers.
       const bool isBest = fmt(pooled[k].rmseMps) == fmt(best);
       md << " " << (isBest ? "**" : "") << fmt(pooled[k].rmseMps) << (isBest ? "**" : "") << " |";
-      if (isBest)
-        bestNames += (bestNames.empty() ? "" : " = ") + std::string(predictorName(kPredictors[k]));
     }
-    md << " " << ratioText(rep.ratio(Predictor::Endpoint, Predictor::Linear, s)) << " | "
-       << ratioText(rep.ratio(Predictor::Endpoint, Predictor::LinearTime, s)) << " | " << bestNames
-       << " |\n";
+    const Predictor base = strongestBaseline(folds, s);
+    const RatioInterval ri =
+        bootstrapRmseRatio(folds, Predictor::Endpoint, base, rep.options.bootstrap, s);
+    md << " " << predictorName(base) << " | " << ratioText(ri) << mark(ri) << " |\n";
   };
-  for (const auto& [o, t] : foldTransitions(r)) row(transitionName(o, t), only(o, t));
-  row("**all**", {});
+  for (const auto& [o, t] : foldTransitions(r)) {
+    row(transitionName(o, t), r.folds, only(o, t));
+    if (rep.withoutRestAnchors != nullptr && (isRestAction(o) || isRestAction(t))) {
+      row(transitionName(o, t) + ", rest steps as end steps", rep.withoutRestAnchors->folds,
+          only(o, t));
+    }
+  }
+  for (const Slice& slice : slices(r, rep.withoutRestAnchors)) {
+    row("**" + slice.label + "**", *slice.folds, slice.selection);
+  }
+  md << "\n";
+}
+
+void writePerParticipant(Report& rep) {
+  const EvaluationResult& r = rep.r;
+  std::ostringstream& md = rep.md;
+  std::map<std::string, std::set<std::string>> transitions, captures;
+  for (const FoldResult& f : r.folds) {
+    if (!f.counted()) continue;
+    transitions[f.participant].insert(transitionName(f.origin, f.target));
+    captures[f.participant].insert(f.take);
+  }
+  if (transitions.empty()) return;
+  const Predictor gaitBase = strongestBaseline(r.folds, restFilter(RestFilter::BetweenGaits));
+  const Predictor allBase = strongestBaseline(r.folds);
+  md << "## Per participant\n\n"
+        "Each participant's counted transitions, scored when that participant was held out. "
+        "*Between gaits* against the headline's strongest baseline (`"
+     << predictorName(gaitBase)
+     << "`), *all* (rest anchors) against the strongest of all "
+        "transitions (`"
+     << predictorName(allBase)
+     << "`). One participant's ratio is a single draw: no interval.\n\n"
+        "| participant | captures | transitions | between gaits: steps | endpoint | `"
+     << predictorName(gaitBase) << "` | ratio | all: steps | endpoint | `" << predictorName(allBase)
+     << "` | ratio |\n|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& [participant, names] : transitions) {
+    FoldSelection gait = restFilter(RestFilter::BetweenGaits);
+    gait.participant = participant;
+    FoldSelection any;
+    any.participant = participant;
+    const PooledScore ge = poolInterior(r.folds, Predictor::Endpoint, gait);
+    const PooledScore gb = poolInterior(r.folds, gaitBase, gait);
+    const PooledScore ae = poolInterior(r.folds, Predictor::Endpoint, any);
+    const PooledScore ab = poolInterior(r.folds, allBase, any);
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    auto cells = [&](const PooledScore& e, const PooledScore& b) {
+      if (e.steps == 0) return std::string("0 | - | - | -");
+      return std::to_string(e.steps) + " | " + fmt(e.rmseMps) + " | " + fmt(b.rmseMps) + " | " +
+             fmt(b.rmseMps > 1e-9 ? e.rmseMps / b.rmseMps : NAN);
+    };
+    md << "| " << participant << " | " << captures[participant].size() << " | " << list << " | "
+       << cells(ge, gb) << " | " << cells(ae, ab) << " |\n";
+  }
+  md << "\n";
+}
+
+void writeCoverage(Report& rep) {
+  const EvaluationResult& r = rep.r;
+  std::ostringstream& md = rep.md;
+  // Participants and captures per transition over every fold (counted or not): what a held-out
+  // participant's fold can be trained on is the others.
+  std::map<std::string, std::set<std::string>> participants, captures, countedParticipants;
+  for (const FoldResult& f : r.folds) {
+    const std::string name = transitionName(f.origin, f.target);
+    participants[name].insert(f.participant);
+    captures[name].insert(f.take);
+    if (f.counted()) countedParticipants[name].insert(f.participant);
+  }
+  md << "## What the corpus can show\n\n"
+        "Participants and captures with a take of each transition. A transition performed by "
+        "one participant has no graph when that participant is held out: it cannot be "
+        "evaluated on people, only described.\n\n"
+        "| transition | participants | captures | participants counted |\n"
+        "|---|---:|---:|---:|\n";
+  for (const auto& [name, who] : participants) {
+    md << "| " << name << " | " << who.size() << " | " << captures[name].size() << " | "
+       << countedParticipants[name].size() << " |\n";
+  }
   md << "\n";
 }
 
@@ -278,7 +480,8 @@ void writeFoldWins(Report& rep) {
         "Counted folds where the graph's interior RMSE is lower, higher, or within 0.5 mm/s "
         "of the baseline's:\n\n"
         "| baseline | graph lower | graph higher | tied |\n|---|---:|---:|---:|\n";
-  for (Predictor b : {Predictor::Linear, Predictor::LinearTime, Predictor::Literal}) {
+  for (Predictor b : {Predictor::Linear, Predictor::LinearTime, Predictor::RampHold,
+                      Predictor::NearestTake, Predictor::Literal}) {
     const FoldComparison c = compareFolds(rep.r.folds, Predictor::Endpoint, b);
     md << "| " << predictorName(b) << " | " << c.better << " | " << c.worse << " | " << c.tied
        << " |\n";
@@ -334,33 +537,27 @@ void writeWhy(Report& rep) {
 void writeRobustness(Report& rep) {
   std::ostringstream& md = rep.md;
   md << "## Robustness\n\n"
-        "The headline ratios again, with the request left unclamped (the take's own end "
-        "velocities), and with folds on a derived (inverted) graph left out.\n\n"
-        "| folds | counted | endpoint / linear | endpoint / linear_time |\n|---|---:|---|---|\n";
-  FoldSelection unclamped;
-  unclamped.unclamped = true;
-  FoldSelection measured;
-  measured.measuredOnly = true;
-  const std::vector<std::pair<std::string, FoldSelection>> rows = {
-      {"as the headline", FoldSelection{}},
-      {"request unclamped", unclamped},
-      {"measured graphs only", measured}};
-  for (const auto& [label, s] : rows) {
-    const RatioInterval a = rep.ratio(Predictor::Endpoint, Predictor::Linear, s);
-    const RatioInterval b = rep.ratio(Predictor::Endpoint, Predictor::LinearTime, s);
-    md << "| " << label << " | " << a.folds << " | " << ratioText(a) << " | " << ratioText(b)
-       << " |\n";
-  }
-  if (rep.withoutRestAnchors) {
-    // The rest steps as given end steps: what the comparison says without the rest extension's
-    // request (0 m/s at the rest) and on the gait-to-gait steps alone.
-    const auto& folds = rep.withoutRestAnchors->folds;
-    const RatioInterval a =
-        bootstrapRmseRatio(folds, Predictor::Endpoint, Predictor::Linear, rep.options.bootstrap);
-    const RatioInterval b = bootstrapRmseRatio(folds, Predictor::Endpoint, Predictor::LinearTime,
-                                               rep.options.bootstrap);
-    md << "| rest steps given as end steps (no rest anchor) | " << a.folds << " | " << ratioText(a)
-       << " | " << ratioText(b) << " |\n";
+        "The graph against the two ramps and the strongest baseline again, with the request "
+        "left unclamped (the take's own end velocities), and with folds on a derived "
+        "(inverted) graph left out; between gaits and over all transitions (rest anchors).\n\n"
+        "| folds | counted | endpoint / linear | endpoint / linear_time | endpoint / ramp_hold | "
+        "endpoint / nearest_take |\n|---|---:|---|---|---|---|\n";
+  for (RestFilter rest : {RestFilter::BetweenGaits, RestFilter::Any}) {
+    const std::string where = rest == RestFilter::Any ? "all" : "between gaits";
+    FoldSelection base = restFilter(rest);
+    FoldSelection unclamped = base;
+    unclamped.unclamped = true;
+    FoldSelection measured = base;
+    measured.measuredOnly = true;
+    const std::vector<std::pair<std::string, FoldSelection>> rows = {
+        {where + ", as the headline", base},
+        {where + ", request unclamped", unclamped},
+        {where + ", measured graphs only", measured}};
+    for (const auto& [label, s] : rows) {
+      md << "| " << label << " | " << poolInterior(rep.r.folds, Predictor::Endpoint, s).folds;
+      for (Predictor b : kBaselines) md << " | " << ratioText(rep.ratio(Predictor::Endpoint, b, s));
+      md << " |\n";
+    }
   }
   md << "\n";
 }
@@ -394,18 +591,22 @@ std::string foldNote(const FoldResult& f) {
 void writePerFold(Report& rep) {
   std::ostringstream& md = rep.md;
   md << "## Per fold\n\n"
-        "*Fold graph*: captures left in the graph without the held-out one, and its trim "
+        "*Fold graph*: captures left in the graph without the held-out group, and its trim "
         "window (steps before / after the key). *Compared*: the take's aligned steps on it. "
         "RMSEs are over the interior steps. *NN*: the aligned window the synthesis' nearest "
         "neighbour would choose for this target velocity (= when it matches the compared "
         "steps).\n\n"
-        "| take | transition | fold graph | compared | interior | request v1 -> vn (m/s) |";
+        "*Hold*: the ramp-then-hold's start and length in aligned steps (from the training "
+        "takes). *Nearest*: the training take the `nearest_take` baseline rescales.\n\n"
+        "| take | participant | transition | fold graph | compared | interior | request v1 -> vn "
+        "(m/s) |";
   for (Predictor p : kPredictors) md << " " << predictorName(p) << " |";
-  md << " NN | note |\n|---|---|---|---|---:|---|";
+  md << " hold | nearest | NN | note |\n|---|---|---|---|---|---:|---|";
   for (size_t k = 0; k < std::size(kPredictors); ++k) md << "---:|";
-  md << "---|---|\n";
+  md << "---|---|---|---|\n";
   for (const FoldResult& f : rep.r.folds) {
-    md << "| " << f.take << " | " << transitionName(f.origin, f.target) << " | ";
+    md << "| " << f.take << " | " << f.participant << " | " << transitionName(f.origin, f.target)
+       << " | ";
     if (f.graphAvailable) {
       md << f.graphCaptures.size() << ", -" << f.graphStepsBefore << "/+" << f.graphStepsAfter;
     } else {
@@ -429,7 +630,13 @@ void writePerFold(Report& rep) {
                         f.nearestLastAligned == f.alignedSteps.back();
       nn = same ? "=" : alignedRange(f.nearestFirstAligned, f.nearestLastAligned);
     }
-    md << " " << nn << " | " << foldNote(f) << " |\n";
+    const std::string hold =
+        std::isfinite(f.trainingOnsetAligned)
+            ? fmt(f.trainingOnsetAligned, 2) + " + " + fmt(f.trainingDurationSteps, 2)
+            : std::string("-");
+    md << " " << hold << " | "
+       << (f.nearestTrainingTake ? f.nearestTrainingTake->name() : std::string("-")) << " | " << nn
+       << " | " << foldNote(f) << " |\n";
   }
   md << "\n";
 }
@@ -465,7 +672,8 @@ void writeMotion(Report& rep) {
   const EvaluationResult& r = rep.r;
   std::ostringstream& md = rep.md;
   md << "## Motion quality of the synthesised transitions\n\n"
-        "Each fold's request, synthesised from the table without the capture with the endpoint, "
+        "Each fold's request, synthesised from the table without the held-out group with the "
+        "endpoint, "
         "literal and linear profiles and the synthesis' own step count. Per transition and "
         "profile: achieved velocity against the real take on the aligned steps both have; "
         "foot skating per contact after the IK foot lock and before it; the largest joint "
@@ -475,8 +683,10 @@ void writeMotion(Report& rep) {
         "are in the JSON.\n\n"
         "| transition | profile | motions | with seams | achieved vs real (m/s) | skating mean "
         "(cm/contact) | largest slide (cm) | before the foot lock (cm) | seam jump (rad/s) | "
-        "interior jump (rad/s) | rough seams | deepest penetration (cm) | ms |\n"
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "interior jump (rad/s) | rough seams | deepest penetration (cm) |"
+     << (rep.context.reproducible ? "" : " ms |")
+     << "\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+     << (rep.context.reproducible ? "" : "---:|") << "\n";
   const MotionSummaries summary = summariseMotion(r.folds);
   // Sorted and once each, as a reader scans them.
   std::set<std::string> failures;
@@ -492,8 +702,9 @@ void writeMotion(Report& rep) {
        << fmt(s.beforeIkCm / n, 1) << " | "
        << (s.withSeams ? fmt(s.seamRadPs / seams, 1) : std::string("n/a")) << " | "
        << (s.withSeams ? fmt(s.interiorRadPs / seams, 1) : std::string("n/a")) << " | "
-       << s.roughSeams << " | " << fmt(s.maxPenetrationCm, 2) << " | " << fmt(s.milliseconds / n, 1)
-       << " |\n";
+       << s.roughSeams << " | " << fmt(s.maxPenetrationCm, 2) << " |";
+    if (!rep.context.reproducible) md << " " << fmt(s.milliseconds / n, 1) << " |";
+    md << "\n";
   };
   for (const auto& [key, sum] : summary.byTransition) row(key.first, key.second, sum);
   for (const auto& [kind, sum] : summary.all) row("**all**", kind, sum);
@@ -505,8 +716,11 @@ void writeMotion(Report& rep) {
         "detector, carried through the blend; raw captures slide several centimetres per "
         "contact by the same measure (heel strike and toe-off frames at the ends of the "
         "intervals). Penetration is relative to the detector's floor, so a few millimetres "
-        "are normal. Times include the first loads of clip sources, which later syntheses "
-        "find cached.\n";
+        "are normal."
+     << (rep.context.reproducible ? ""
+                                  : " Times include the first loads of clip sources, which later "
+                                    "syntheses find cached.")
+     << "\n";
   if (!failures.empty()) {
     md << "\n### Synthesis failures\n\n";
     for (const auto& line : failures) md << "- " << line << "\n";
@@ -519,16 +733,20 @@ void writeJsonFields(Report& rep) {
          << "`)\n\n"
             "- `schema`; `annotations`: null, or what the annotations did {`file`, `sha256`, "
             "`excluded_takes`, `contact_edits`, `edited_steps`, `label_overrides`, "
-            "`excluded_captures` (left out of the folds)}; `design`: `score` (`interior_rmse`), "
-            "`clamp` (`step_class`), "
-            "`bootstrap` {`unit`: `capture`, `resamples`, `seed`, `level`}; `predictors`: names "
-            "in column order.\n"
-            "- `headline`: per predictor {`rmse_mps`, `steps`, `folds`, `captures`} pooled over "
-            "the counted folds' interior steps; `ratios`: [{`numerator`, `denominator`, `ratio`, "
-            "`low`, `high`, `captures`, `folds`, `steps`}] for endpoint/linear, "
-            "endpoint/linear_time, literal/linear and linear_time/linear; `per_transition`: the "
-            "same per transition {`origin`, `target`, `headline`, `ratios`}.\n"
-            "- `folds[]`: `take` (the held-out capture), `participant`, `origin`, `target`, "
+            "`excluded_captures` (left out of the folds)}; `design`: `folds` (`participant`, "
+            "`capture` or `test_set`), `score` (`interior_rmse`), `clamp` (`step_class`), "
+            "`bootstrap` {`unit`: `participant` or `capture`, `resamples`, `seed`, `level`}; "
+            "`predictors`: names in column order.\n"
+            "- `headline`: per predictor {`rmse_mps`, `steps`, `folds`, `captures`, `units`} "
+            "pooled over all counted folds' interior steps (rest anchors); `ratios`: "
+            "[{`numerator`, `denominator`, `ratio`, `low`, `high`, `captures`, `units`, `folds`, "
+            "`steps`}] for endpoint against each baseline, literal/linear and "
+            "linear_time/linear; `strongest_baseline`; `between_gaits` and `rest_transitions`: "
+            "{`headline`, `ratios`, `strongest_baseline`} over those transitions; "
+            "`per_transition`: the same per transition {`origin`, `target`, `headline`, "
+            "`ratios`}.\n"
+            "- `folds[]`: `take` (the held-out capture), `participant`, `held_out` (its fold's "
+            "group), `unit` (its bootstrap unit), `origin`, `target`, "
             "`window` (index of the take's transition), `counted`, `graph_available`, "
             "`derived_graph`, `graph_captures` (captures in the fold graph, never the held-out "
             "one), `graph_clips`, `graph_steps_before` / `graph_steps_after` (its trim window), "
@@ -538,7 +756,9 @@ void writeJsonFields(Report& rep) {
             "`interior_steps`, `v_from_mps` / "
             "`v_to_mps` (real), `request_from` / `request_to` {`mps`, `class`, `clamped`, "
             "`unchecked`, `min_mps`, `max_mps`}, `nearest_neighbour` {`first_aligned`, "
-            "`last_aligned`, `take`}, `predictors[]` {`name`, `predicted_mps`, "
+            "`last_aligned`, `take`}, `training` {`ramp_start_aligned`, `ramp_length_steps`, "
+            "`timed_captures`, `nearest_take`, `nearest_take_mps`} (the baselines' training "
+            "statistics), `predictors[]` {`name`, `predicted_mps`, "
             "`predicted_unclamped_mps` (per compared step), `interior_rmse_mps`, "
             "`interior_unclamped_rmse_mps`, `rmse_mps` (all compared steps)}, `motion[]` "
             "{`profile`, `synthesised`, `error`, `synthetic_steps`, `label_clamped`, "
@@ -582,7 +802,8 @@ Json summaryJson(const EvaluationResult& r, const EvaluationOptions& options,
     j["headline"][predictorName(p)] = {{"rmse_mps", num(pooled.rmseMps)},
                                        {"steps", pooled.steps},
                                        {"folds", pooled.folds},
-                                       {"captures", pooled.captures}};
+                                       {"captures", pooled.captures},
+                                       {"units", pooled.units}};
   }
   j["ratios"] = Json::array();
   for (const auto& [a, b] : kRatios) {
@@ -593,9 +814,11 @@ Json summaryJson(const EvaluationResult& r, const EvaluationOptions& options,
                            {"low", num(ri.low)},
                            {"high", num(ri.high)},
                            {"captures", ri.captures},
+                           {"units", ri.units},
                            {"folds", ri.folds},
                            {"steps", ri.steps}});
   }
+  j["strongest_baseline"] = predictorName(strongestBaseline(r.folds, s));
   return j;
 }
 
@@ -603,6 +826,8 @@ Json foldJson(const FoldResult& f) {
   Json j;
   j["take"] = f.take;
   j["participant"] = f.participant;
+  j["held_out"] = f.heldOut;
+  j["unit"] = f.unit;
   j["origin"] = f.origin;
   j["target"] = f.target;
   j["window"] = f.window;
@@ -633,6 +858,12 @@ Json foldJson(const FoldResult& f) {
   j["nearest_neighbour"] = {{"first_aligned", f.nearestFirstAligned},
                             {"last_aligned", f.nearestLastAligned},
                             {"take", f.nearestTake ? f.nearestTake->name() : std::string()}};
+  j["training"] = {
+      {"ramp_start_aligned", num(f.trainingOnsetAligned)},
+      {"ramp_length_steps", num(f.trainingDurationSteps)},
+      {"timed_captures", f.trainingTimedCaptures},
+      {"nearest_take", f.nearestTrainingTake ? f.nearestTrainingTake->name() : std::string()},
+      {"nearest_take_mps", numbers(f.nearestTrainingMps)}};
   j["predictors"] = Json::array();
   for (const PredictorScore& s : f.predictors) {
     j["predictors"].push_back({{"name", predictorName(s.predictor)},
@@ -673,18 +904,23 @@ Json toJson(const EvaluationResult& r, const EvaluationOptions& options,
   } else {
     j["annotations"] = nullptr;
   }
-  j["design"] = {{"score", "interior_rmse"},
-                 {"clamp", "step_class"},
-                 {"bootstrap",
-                  {{"unit", "capture"},
-                   {"resamples", options.bootstrap.resamples},
-                   {"seed", options.bootstrap.seed},
-                   {"level", options.bootstrap.level}}}};
+  j["design"] = {
+      {"folds", r.testSet ? std::string("test_set") : foldUnitName(r.foldUnit)},
+      {"score", "interior_rmse"},
+      {"clamp", "step_class"},
+      {"bootstrap",
+       {{"unit", r.foldUnit == FoldUnit::Capture && !r.testSet ? "capture" : "participant"},
+        {"resamples", options.bootstrap.resamples},
+        {"seed", options.bootstrap.seed},
+        {"level", options.bootstrap.level}}}};
   j["predictors"] = Json::array();
   for (Predictor p : kPredictors) j["predictors"].push_back(predictorName(p));
   const Json all = summaryJson(r, options, {});
   j["headline"] = all["headline"];
   j["ratios"] = all["ratios"];
+  j["strongest_baseline"] = all["strongest_baseline"];
+  j["between_gaits"] = summaryJson(r, options, restFilter(RestFilter::BetweenGaits));
+  j["rest_transitions"] = summaryJson(r, options, restFilter(RestFilter::RestOnly));
   j["per_transition"] = Json::array();
   for (const auto& [o, t] : foldTransitions(r)) {
     Json pt = summaryJson(r, options, only(o, t));
@@ -712,6 +948,8 @@ std::string evaluationMarkdown(const EvaluationResult& r, const EvaluationOption
   writeHeadline(rep);
   writeMethod(rep);
   writePerTransition(rep);
+  writePerParticipant(rep);
+  writeCoverage(rep);
   writeFoldWins(rep);
   writeWhy(rep);
   writeRobustness(rep);
@@ -743,19 +981,30 @@ std::string evaluationSummary(const EvaluationResult& result, const EvaluationOp
   std::ostringstream out;
   const int counted = static_cast<int>(std::count_if(
       result.folds.begin(), result.folds.end(), [](const FoldResult& f) { return f.counted(); }));
-  out << "counted " << counted << " of " << result.folds.size() << " folds ("
-      << result.heldOutCaptures << " captures) in " << fmt(seconds, 1) << " s; wrote " << wrote
-      << "\n";
-  for (Predictor p : kPredictors) {
-    const PooledScore s = poolInterior(result.folds, p);
-    out << "  " << predictorName(p) << ": interior RMSE " << fmt(s.rmseMps) << " m/s over "
-        << s.steps << " steps\n";
-  }
-  for (Predictor b : {Predictor::Linear, Predictor::LinearTime}) {
+  out << "counted " << counted << " of " << result.folds.size() << " scored transitions ("
+      << result.heldOutCaptures << " captures, "
+      << (result.testSet ? std::string("one test set")
+                         : std::to_string(result.heldOutGroups) + " " +
+                               foldUnitName(result.foldUnit) + " folds")
+      << ") in " << fmt(seconds, 1) << " s; wrote " << wrote << "\n";
+  for (RestFilter rest : {RestFilter::BetweenGaits, RestFilter::RestOnly, RestFilter::Any}) {
+    const FoldSelection s = restFilter(rest);
+    const char* label = rest == RestFilter::BetweenGaits ? "between gaits (headline)"
+                        : rest == RestFilter::RestOnly   ? "from or to rest"
+                                                         : "all";
+    const Predictor base = strongestBaseline(result.folds, s);
     const RatioInterval ri =
-        bootstrapRmseRatio(result.folds, Predictor::Endpoint, b, options.bootstrap);
-    out << "  endpoint / " << predictorName(b) << ": " << ratioText(ri) << " (" << verdict(ri)
-        << ")\n";
+        bootstrapRmseRatio(result.folds, Predictor::Endpoint, base, options.bootstrap, s);
+    if (ri.folds == 0) {
+      out << "  " << label << ": no counted fold\n";
+      continue;
+    }
+    out << "  " << label << ": endpoint "
+        << fmt(poolInterior(result.folds, Predictor::Endpoint, s).rmseMps)
+        << " m/s, strongest baseline " << predictorName(base) << " "
+        << fmt(poolInterior(result.folds, base, s).rmseMps) << " m/s over " << ri.steps
+        << " interior steps; endpoint / " << predictorName(base) << ": " << ratioText(ri) << " ("
+        << verdict(ri) << ")\n";
   }
   return out.str();
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The evaluation's report (docs/evaluation.md is one): Markdown with its hand-written part kept
-// across reruns, the JSON of every fold (schema stepgraph.evaluation/2, documented in the
+// across reruns, the JSON of every fold (schema stepgraph.evaluation/3, documented in the
 // report itself) and the summary `stepgraph evaluate` prints. Formats only: the folds and their
 // statistics come from analytics (SynthesisEvaluation.h, EvaluationSummary.h), the run from
 // pipeline/Evaluation.h.
@@ -13,12 +13,15 @@
 
 namespace stepgraph::io {
 
-inline constexpr const char* kEvaluationSchema = "stepgraph.evaluation/2";
+inline constexpr const char* kEvaluationSchema = "stepgraph.evaluation/3";
 
 /// What the report says about the run that the folds do not know.
 struct EvaluationReportContext {
   std::string command;  ///< the command line that reproduces it
   double seconds = 0.0;
+  /// Leave out the date and the run times (the header's and the motion table's), so that a
+  /// rerun on the same data writes the same file (docs/evaluation.md is checked so).
+  bool reproducible = false;
   int loadedTakes = 0;
   std::vector<LoadFailure> failures;  ///< takes that did not load
 };

@@ -15,7 +15,15 @@
 namespace stepgraph::pipeline {
 
 struct EvaluationRun {
-  DatasetLoad dataset;  ///< the takes as loaded (kept: the folds' clips are baked from them)
+  /// The takes as loaded (kept: the folds' clips are baked from them). With a test set, the
+  /// training takes followed by the test takes (the load's root and manifest: the training's).
+  DatasetLoad dataset;
+  /// With a test set (--train/--test): the test takes' ids (renamed "test/<id>" where a
+  /// training take has the same id but another file), scored against one analysis of the
+  /// training takes. Empty: held-out folds within the one dataset.
+  std::vector<std::string> testCaptures;
+  std::filesystem::path testManifest;         ///< the test set's manifest or folder
+  std::vector<io::LoadFailure> testFailures;  ///< takes of the test set that did not load
   /// Annotations that cannot be applied: annotated takes the dataset does not list (then
   /// nothing was loaded), or the analysis' own (edits that match nothing; then no fold ran).
   /// The results would pass for corrected ones: report them, write nothing.
@@ -23,7 +31,7 @@ struct EvaluationRun {
   AnalysisResult analysis;  ///< of every take, once
   EvaluationResult result;  ///< the folds
   /// The same folds with the rest steps given as end steps (EvaluationOptions::restAnchors
-  /// off, no motion): the comparison without the rest extension, for the report's robustness.
+  /// off, no motion): the comparison without the rest anchors, reported beside every figure.
   EvaluationResult withoutRestAnchors;
   bool evaluated = false;  ///< the folds ran
   int countedFolds() const;
@@ -38,6 +46,14 @@ EvaluationRun loadEvaluation(const std::filesystem::path& dataset,
 /// anchors. Stops after the analysis when it has annotation errors. Throws
 /// std::invalid_argument for inconsistent options.
 void runEvaluation(EvaluationRun& run, const EvaluationOptions& options);
+
+/// Stage 1 for a training and a test set: both loaded, the test takes marked. Throws
+/// std::invalid_argument naming the files when a capture is in both (the same file, however
+/// the manifests spell it): a take cannot be fitted and scored at once. Stage 2 then fits on
+/// the training takes once and scores every test take (no refitting).
+EvaluationRun loadTrainTestEvaluation(const std::filesystem::path& train,
+                                      const std::filesystem::path& test,
+                                      const EvaluationOptions& options);
 
 /// Both stages (stage 2 only when stage 1 found no annotation error and loaded a take).
 EvaluationRun evaluateDataset(const std::filesystem::path& dataset,
