@@ -63,12 +63,41 @@ std::string three(double v) {
   return buf;
 }
 
-// Checks one fold against the design; adds its interior squared errors per predictor.
-void checkFold(const json& fold, std::map<std::string, double>& sums, int& steps) {
+constexpr const char* kAllPredictors[] = {"endpoint",    "literal",   "linear",
+                                          "linear_time", "ramp_hold", "nearest_take"};
+
+// Every held-out capture's participant, from the folds.
+std::map<std::string, std::string> participants(const json& doc) {
+  std::map<std::string, std::string> out;
+  for (const json& fold : doc["folds"]) out[fold["take"]] = fold["participant"];
+  return out;
+}
+
+// Checks one fold against the design; adds its interior squared errors per predictor. A
+// participant fold has no capture of the held-out participant in its graph.
+void checkFold(const json& fold, const std::map<std::string, std::string>& participantOf,
+               std::map<std::string, double>& sums, int& steps) {
   const std::string take = fold["take"];
   SCOPED_TRACE(take + " " + fold["origin"].get<std::string>() + ">" +
                fold["target"].get<std::string>());
-  for (const json& capture : fold["graph_captures"]) EXPECT_NE(capture, take);
+  EXPECT_EQ(fold["held_out"], fold["participant"]);
+  EXPECT_EQ(fold["unit"], fold["participant"]);
+  for (const json& capture : fold["graph_captures"]) {
+    EXPECT_NE(capture, take);
+    const auto it = participantOf.find(capture.get<std::string>());
+    if (it != participantOf.end()) {
+      EXPECT_NE(it->second, fold["participant"]) << capture;
+    }
+  }
+  const std::string nearest = fold["training"]["nearest_take"];
+  if (!nearest.empty()) {
+    const std::string id = nearest.substr(0, nearest.find('#'));
+    EXPECT_NE(id, take);
+    const auto it = participantOf.find(id);
+    if (it != participantOf.end()) {
+      EXPECT_NE(it->second, fold["participant"]) << nearest;
+    }
+  }
   if (!fold["graph_available"].get<bool>()) {
     EXPECT_FALSE(fold["counted"].get<bool>());
     return;
@@ -115,13 +144,13 @@ void checkFold(const json& fold, std::map<std::string, double>& sums, int& steps
     EXPECT_DOUBLE_EQ(r["mps"].get<double>(), clamped) << key;
     EXPECT_EQ(r["clamped"].get<bool>(), clamped != real0) << key;
   }
-  for (const char* name : {"endpoint", "linear", "linear_time"}) {
+  for (const char* name : {"endpoint", "linear", "linear_time", "ramp_hold", "nearest_take"}) {
     const auto p = predictor(fold, name)["predicted_mps"].get<std::vector<double>>();
     ASSERT_EQ(p.size(), aligned.size());
     if (!restBefore) {
       EXPECT_NEAR(p.front(), fold["request_from"]["mps"].get<double>(), 1e-9) << name;
     } else {
-      EXPECT_GT(p.front(), 0.05) << name << ": the step out of rest moves";
+      EXPECT_GE(p.front(), 0.0) << name << ": the step out of rest";
     }
     if (p.size() > 1 && !restAfter) {
       EXPECT_NEAR(p.back(), fold["request_to"]["mps"].get<double>(), 1e-9) << name;
@@ -129,7 +158,7 @@ void checkFold(const json& fold, std::map<std::string, double>& sums, int& steps
   }
   if (interior == 0) return;
   steps += interior;
-  for (const char* name : {"endpoint", "literal", "linear", "linear_time"}) {
+  for (const char* name : kAllPredictors) {
     const json& p = predictor(fold, name);
     const auto predicted = p["predicted_mps"].get<std::vector<double>>();
     double sum = 0.0;
@@ -153,17 +182,19 @@ TEST(EvaluateCommand, FoldsFollowTheDesignAndTheReportSaysWhatTheNumbersSay) {
   const test::CliResult r = test::runCli(
       {"evaluate", manifest, "--out", report.string(), "--json", json1.string(), "--no-motion"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("endpoint / linear:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("between gaits (headline): endpoint"), std::string::npos) << r.out;
 
   const json doc = readJson(json1);
-  ASSERT_EQ(doc["schema"], "stepgraph.evaluation/2");
-  EXPECT_EQ(doc["design"]["bootstrap"]["unit"], "capture");
+  ASSERT_EQ(doc["schema"], "stepgraph.evaluation/3");
+  EXPECT_EQ(doc["design"]["folds"], "participant");
+  EXPECT_EQ(doc["design"]["bootstrap"]["unit"], "participant");
   EXPECT_EQ(doc["design"]["bootstrap"]["resamples"], 10000);
 
   std::map<std::string, double> sums;
   int steps = 0, counted = 0, onlyCapture = 0, runStop = 0;
+  const std::map<std::string, std::string> participantOf = participants(doc);
   for (const json& fold : doc["folds"]) {
-    checkFold(fold, sums, steps);
+    checkFold(fold, participantOf, sums, steps);
     EXPECT_TRUE(fold["motion"].empty()) << "--no-motion synthesises nothing";
     if (fold["counted"].get<bool>()) ++counted;
     if (fold["counted"].get<bool>() && fold["origin"] == "run" && fold["target"] == "stop")
@@ -173,41 +204,60 @@ TEST(EvaluateCommand, FoldsFollowTheDesignAndTheReportSaysWhatTheNumbersSay) {
       ++onlyCapture;
       EXPECT_FALSE(fold["note"].get<std::string>().empty());
     }
-    // run>jump is captured once (49_04): without it the fold's graph is the inverse of
-    // jump>run, which the fold must say.
+    // run>jump is performed by one participant (CMU 49): without them the fold's graph is the
+    // inverse of jump>run, which the fold must say.
     if (fold["origin"] == "run" && fold["target"] == "jump") {
       EXPECT_TRUE(fold["derived_graph"].get<bool>()) << fold.dump();
     }
   }
   EXPECT_GE(counted, 15);
-  EXPECT_GE(runStop, 5) << "run>stop is captured by subjects 16, 127 and both ACCAD performers";
+  EXPECT_GE(runStop, 5) << "run>stop is performed by CMU 16, 104, 127 and both ACCAD performers";
 
   // The headline is the folds' interior errors pooled, and its ratio is the two RMSEs'.
   ASSERT_GT(steps, 0);
-  for (const char* name : {"endpoint", "literal", "linear", "linear_time"}) {
+  for (const char* name : kAllPredictors) {
     const json& h = doc["headline"][name];
     EXPECT_EQ(h["steps"], steps) << name;
     EXPECT_EQ(h["folds"], counted) << name;
     EXPECT_NEAR(h["rmse_mps"].get<double>(), std::sqrt(sums[name] / steps), 1e-9) << name;
   }
-  for (const char* baseline : {"linear", "linear_time"}) {
+  double strongest = INFINITY;
+  for (const char* baseline : {"linear", "linear_time", "ramp_hold", "nearest_take"}) {
     const json& q = ratio(doc, "endpoint", baseline);
     const double point = q["ratio"];
     EXPECT_NEAR(point, std::sqrt(sums["endpoint"] / sums[baseline]), 1e-9) << baseline;
     EXPECT_LE(q["low"].get<double>(), point) << baseline;
     EXPECT_GE(q["high"].get<double>(), point) << baseline;
     EXPECT_LT(q["low"].get<double>(), q["high"].get<double>()) << baseline;
-    // The report's verdict sentence states what the interval says, with the same numbers.
+    strongest = std::min(strongest, sums[baseline]);
+  }
+  // The strongest baseline is the one with the lowest error.
+  EXPECT_DOUBLE_EQ(sums[doc["strongest_baseline"].get<std::string>()], strongest);
+  // The headline (between gaits) sentence states what its interval says, with its numbers.
+  {
+    const json& gaits = doc["between_gaits"];
+    const std::string base = gaits["strongest_baseline"];
+    const json& q = ratio(gaits, "endpoint", base);
     const std::string text = readText(report);
-    const std::string lead = std::string("- Against **") + baseline + "**: ";
+    const std::string lead = "- **between gaits (the headline)** (";
     const size_t at = text.find(lead);
-    ASSERT_NE(at, std::string::npos) << baseline;
+    ASSERT_NE(at, std::string::npos);
     const std::string line = text.substr(at, text.find('\n', at) - at);
-    const std::string expected = q["high"].get<double>() < 1.0  ? "the graph **wins**"
-                                 : q["low"].get<double>() > 1.0 ? "the graph **loses**"
-                                                                : "**no clear winner**";
+    EXPECT_NE(line.find("the strongest baseline is `" + base + "`"), std::string::npos) << line;
+    const std::string expected = q["high"].get<double>() < 1.0  ? "the interval says so"
+                                 : q["low"].get<double>() > 1.0 ? "it buys nothing over it"
+                                                                : "no measurable gain";
     EXPECT_NE(line.find(expected), std::string::npos) << line;
-    EXPECT_NE(line.find("ratio " + three(point)), std::string::npos) << line;
+    EXPECT_NE(line.find("ratio " + three(q["ratio"].get<double>())), std::string::npos) << line;
+    // Between gaits: the counted folds with no rest action at either end.
+    int gaitSteps = 0;
+    for (const json& fold : doc["folds"]) {
+      const auto rest = [](const json& a) { return a == "stand" || a == "stop"; };
+      if (fold["counted"].get<bool>() && !rest(fold["origin"]) && !rest(fold["target"]))
+        gaitSteps += fold["interior_steps"].get<int>();
+    }
+    EXPECT_GT(gaitSteps, 0);
+    EXPECT_EQ(gaits["headline"]["endpoint"]["steps"], gaitSteps);
   }
 
   // A rerun, with motion: the same numbers (fixed seed), the motion measured, the hand-written
@@ -309,6 +359,132 @@ TEST(EvaluateCommand, ReadsTheAnnotationsAsAnalyzeDoes) {
   EXPECT_NE(overAnnotations.err.find("is the input"), std::string::npos) << overAnnotations.err;
   EXPECT_EQ(readText(annotations), R"({"schema": "stepgraph.annotations/1", "takes": {}})");
   fs::remove_all(dir);
+}
+
+TEST(EvaluateCommand, CaptureFoldsKeepTheParticipantsOtherTakesInTraining) {
+  const fs::path dir = test::tempDir() / "evaluate-capture";
+  fs::create_directories(dir);
+  STEPGRAPH_REQUIRE_MOCAP();
+  const std::string manifest = (test::mocapDir() / "MANIFEST.tsv").string();
+  const test::CliResult r =
+      test::runCli({"evaluate", manifest, "--folds", "capture", "--out", (dir / "r.md").string(),
+                    "--json", (dir / "r.json").string(), "--no-motion"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const json doc = readJson(dir / "r.json");
+  EXPECT_EQ(doc["design"]["folds"], "capture");
+  EXPECT_EQ(doc["design"]["bootstrap"]["unit"], "capture");
+  const std::map<std::string, std::string> participantOf = participants(doc);
+  int sameParticipant = 0;
+  for (const json& fold : doc["folds"]) {
+    EXPECT_EQ(fold["held_out"], fold["take"]);
+    for (const json& c : fold["graph_captures"]) {
+      EXPECT_NE(c, fold["take"]);
+      const auto it = participantOf.find(c.get<std::string>());
+      sameParticipant += it != participantOf.end() && it->second == fold["participant"];
+    }
+  }
+  EXPECT_GT(sameParticipant, 0) << "a capture fold trains on the performer's other takes";
+  fs::remove_all(dir);
+}
+
+// The shared manifest's rows with absolute file paths, split by `test` (header kept in both).
+std::pair<std::string, std::string> splitManifest(bool (*test)(const std::string& row)) {
+  std::ifstream in(test::mocapDir() / "MANIFEST.tsv");
+  std::string line, header, train, held;
+  std::getline(in, header);
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::string row = (test::mocapDir() / "").string() + line;
+    (test(line) ? held : train) += row + "\n";
+  }
+  return {header + "\n" + train, header + "\n" + held};
+}
+
+TEST(EvaluateCommand, TrainAndTestFitOnOneAndScoreTheOtherAndRefuseCapturesInBoth) {
+  const fs::path dir = test::tempDir() / "evaluate-train-test";
+  fs::create_directories(dir);
+  STEPGRAPH_REQUIRE_MOCAP();
+  // ACCAD's two performers are the test set.
+  const auto [train, held] =
+      splitManifest([](const std::string& row) { return row.rfind("accad", 0) == 0; });
+  std::ofstream(dir / "train.tsv") << train;
+  std::ofstream(dir / "test.tsv") << held;
+  const test::CliResult r = test::runCli(
+      {"evaluate", "--train", (dir / "train.tsv").string(), "--test", (dir / "test.tsv").string(),
+       "--out", (dir / "r.md").string(), "--json", (dir / "r.json").string(), "--no-motion"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const json doc = readJson(dir / "r.json");
+  EXPECT_EQ(doc["design"]["folds"], "test_set");
+  ASSERT_FALSE(doc["folds"].empty());
+  int counted = 0;
+  for (const json& fold : doc["folds"]) {
+    // Ids are the manifests' file values, here absolute paths.
+    EXPECT_NE(fold["take"].get<std::string>().find("/accad_"), std::string::npos) << fold["take"];
+    EXPECT_EQ(fold["held_out"], "test set");
+    for (const json& c : fold["graph_captures"]) {
+      EXPECT_EQ(c.get<std::string>().find("/accad_"), std::string::npos)
+          << "trained on a test take: " << c;
+    }
+    counted += fold["counted"].get<bool>();
+  }
+  EXPECT_GT(counted, 3);
+  EXPECT_NE(readText(dir / "r.md").find("--train " + (dir / "train.tsv").string() + " --test "),
+            std::string::npos)
+      << "the reproduce command";
+
+  // One training row in the test set too: refused, both files named, nothing written.
+  const size_t amc = train.find(".amc\t");
+  const size_t rowStart = train.rfind('\n', amc) + 1;
+  const std::string trainRow = train.substr(rowStart, train.find('\n', amc) + 1 - rowStart);
+  std::ofstream(dir / "overlap.tsv") << held << trainRow;
+  const test::CliResult both = test::runCli({"evaluate", "--train", (dir / "train.tsv").string(),
+                                             "--test", (dir / "overlap.tsv").string(), "--out",
+                                             (dir / "o.md").string(), "--no-motion"});
+  EXPECT_EQ(both.exitCode, 1) << both.err;
+  EXPECT_NE(both.err.find("in both the training and the test set"), std::string::npos) << both.err;
+  EXPECT_NE(both.err.find("overlap.tsv"), std::string::npos) << both.err;
+  EXPECT_FALSE(fs::exists(dir / "o.md"));
+  // A dataset and --train at once, or --train alone: a usage error.
+  EXPECT_EQ(test::runCli({"evaluate", "--train", (dir / "train.tsv").string(), "--out",
+                          (dir / "u.md").string()})
+                .exitCode,
+            2);
+  fs::remove_all(dir);
+}
+
+// docs/evaluation.md is what the command it states writes on ../shared/mocap: run from a copy
+// of the repository's layout (docs/ beside a ../shared/mocap that is the test data), with the
+// committed report as the previous one (its hand-written part is kept), and compare the bytes.
+TEST(EvaluationDoc, TheCommittedReportIsWhatItsCommandWrites) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const fs::path committed = test::sourceDir() / "docs" / "evaluation.md";
+  const std::string doc = readText(committed);
+  const std::string command =
+      "./build/cli/stepgraph evaluate ../shared/mocap/MANIFEST.tsv --out docs/evaluation.md "
+      "--reproducible";
+  ASSERT_NE(doc.find("```\n" + command + "\n```"), std::string::npos)
+      << "the report states its command";
+  const fs::path root = test::tempDir() / "evaluation-doc";
+  fs::remove_all(root);
+  fs::create_directories(root / "repo" / "docs");
+  fs::create_directories(root / "shared");
+  fs::create_directory_symlink(fs::absolute(test::mocapDir()), root / "shared" / "mocap");
+  fs::copy_file(committed, root / "repo" / "docs" / "evaluation.md");
+  const test::CliResult r = test::runProgram(
+      test::cliPath(),
+      {"evaluate", "../shared/mocap/MANIFEST.tsv", "--out", "docs/evaluation.md", "--reproducible"},
+      root / "repo");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string written = readText(root / "repo" / "docs" / "evaluation.md");
+  if (written != doc) {
+    size_t at = 0;
+    while (at < written.size() && at < doc.size() && written[at] == doc[at]) ++at;
+    const size_t from = doc.rfind('\n', at) == std::string::npos ? 0 : doc.rfind('\n', at) + 1;
+    ADD_FAILURE() << "docs/evaluation.md differs from what its command writes, from:\n"
+                  << doc.substr(from, 400) << "\n--- written:\n"
+                  << written.substr(from, 400) << "\nRegenerate it: " << command;
+  }
+  fs::remove_all(root);
 }
 
 TEST(EvaluateCommand, AMissingDatasetIsAUsageErrorAndAnUnwritableReportAnError) {
