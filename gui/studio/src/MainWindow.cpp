@@ -4,33 +4,23 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
-#include <QCoreApplication>
-#include <QDebug>
-#include <QDesktopServices>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QElapsedTimer>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
-#include <QMenu>
-#include <QMenuBar>
-#include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QStatusBar>
-#include <QTimer>
 #include <QUrl>
 #include <algorithm>
-#include <cmath>
-#include <functional>
 
-#include "AnalysisDialog.h"
+#include "AnnotationActions.h"
 #include "ChartPanels.h"
+#include "ExportActions.h"
 #include "PlaybackPanel.h"
 #include "SessionBrowser.h"
 #include "SynthesisPanel.h"
@@ -88,9 +78,18 @@ MainWindow::MainWindow(bool useSettings, QWidget* parent)
   setCentralWidget(playback_);
   buildDocks();
   buildStatusBar();
+  const WindowStatus status(this, status_);
+  exports_ = new ExportActions(controller_, settings_, bars_, band_, playback_, status, this);
+  annotations_ = new AnnotationActions(
+      this, controller_, playback_, browser_,
+      [this]() -> std::optional<TakeRef> { return showingSynthesis_ ? std::nullopt : shownTake_; },
+      status);
   buildActions();
   connectController();
-  connectAnnotations();
+  connect(synthPanel_, &SynthesisPanel::exportBvhRequested, exports_,
+          &ExportActions::exportBvhDialog);
+  connect(synthPanel_, &SynthesisPanel::exportReportRequested, exports_,
+          &ExportActions::exportReportDialog);
 
   resize(1440, 900);
   defaultState_ = saveState(kLayoutVersion);
@@ -155,9 +154,6 @@ void MainWindow::buildDocks() {
   connect(synthPanel_, &SynthesisPanel::besideNearestChanged, this, [this] {
     if (showingSynthesis_) showSynthesisInPlayback();
   });
-  connect(synthPanel_, &SynthesisPanel::exportBvhRequested, this, &MainWindow::exportBvhDialog);
-  connect(synthPanel_, &SynthesisPanel::exportReportRequested, this,
-          &MainWindow::exportReportDialog);
 }
 
 void MainWindow::buildStatusBar() {
@@ -176,184 +172,6 @@ void MainWindow::buildStatusBar() {
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
   status_->setText(tr("Open a manifest, a folder or motion files to start."));
-}
-
-void MainWindow::buildActions() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* open = file->addAction(tr("&Open..."), this, &MainWindow::openDialog);
-  open->setShortcut(QKeySequence::Open);
-  open->setStatusTip(tr("Open a manifest (.tsv) or motion files (.bvh, .amc)"));
-  QAction* openFolder = file->addAction(tr("Open &Folder..."), this, &MainWindow::openFolderDialog);
-  openFolder->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
-  recentMenu_ = file->addMenu(tr("Open &Recent"));
-  updateRecentMenu();
-  file->addSeparator();
-  QAction* params =
-      file->addAction(tr("Analysis &Parameters..."), this, &MainWindow::parametersDialog);
-  params->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Comma));
-  file->addAction(tr("&Load Analysis Config..."), this, &MainWindow::loadConfigDialog);
-  QAction* rerun = file->addAction(tr("Re-run &Analysis"), this, [this] {
-    controller_->reanalyse(controller_->analysisOptions());
-  });
-  rerun->setShortcut(QKeySequence::Refresh);
-  sessionActions_ << rerun;
-  file->addSeparator();
-  QAction* save =
-      file->addAction(tr("&Save Lookup Table..."), this, &MainWindow::exportTableDialog);
-  save->setShortcut(QKeySequence::Save);
-  sessionActions_ << save;
-  buildAnnotationFileActions(file);
-  QMenu* exportMenu = file->addMenu(tr("&Export"));
-  QAction* exportBars = exportMenu->addAction(tr("Step Bars Chart (PNG, SVG, PDF)..."), this,
-                                              [this] { exportChartDialog(Chart::StepBars); });
-  QAction* exportBand = exportMenu->addAction(tr("Velocity Band Chart (PNG, SVG, PDF)..."), this,
-                                              [this] { exportChartDialog(Chart::VelocityBand); });
-  QAction* exportFrameAction =
-      exportMenu->addAction(tr("Current 3D Frame (PNG)..."), this, &MainWindow::exportFrameDialog);
-  exportMenu->addSeparator();
-  QAction* exportBvh =
-      exportMenu->addAction(tr("Synthesised Motion (BVH)..."), this, &MainWindow::exportBvhDialog);
-  QAction* exportReport = exportMenu->addAction(tr("Synthesis Report (JSON)..."), this,
-                                                &MainWindow::exportReportDialog);
-  QAction* exportOutputs = exportMenu->addAction(
-      tr("Analysis Outputs (lookup.json, steps.csv, graphs.csv, gait.csv, report.md)..."), this,
-      &MainWindow::exportOutputsDialog);
-  sessionActions_ << exportBars << exportBand << exportFrameAction << exportOutputs;
-  synthesisActions_ << exportBvh << exportReport;
-  file->addSeparator();
-  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-  quit->setShortcut(QKeySequence::Quit);
-
-  buildEditMenu();
-  viewMenu_ = menuBar()->addMenu(tr("&View"));
-  for (QDockWidget* d : {sessionDock_, barsDock_, bandDock_, synthDock_})
-    viewMenu_->addAction(d->toggleViewAction());
-  viewMenu_->addSeparator();
-  // One choice for both charts, as --mirrors is one flag for both figures of the CLI.
-  QMenu* mirrors = viewMenu_->addMenu(tr("&Mirrored Copies"));
-  mirrors->setObjectName("mirrorsMenu");
-  auto* mirrorGroup = new QActionGroup(this);
-  for (const auto& [text, mode] :
-       {std::pair{tr("&Folded into Their Captures"), views::MirrorMode::Merge},
-        std::pair{tr("&Shown Apart"), views::MirrorMode::Show},
-        std::pair{tr("&Hidden"), views::MirrorMode::Hide}}) {
-    QAction* action = mirrors->addAction(text);
-    action->setCheckable(true);
-    action->setChecked(mode == bars_->mirrorMode());
-    action->setData(static_cast<int>(mode));
-    mirrorGroup->addAction(action);
-    connect(action, &QAction::triggered, this, [this, m = mode] { setMirrorMode(m); });
-  }
-  mirrorActions_ = mirrorGroup;
-  viewMenu_->addSeparator();
-  viewMenu_->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
-
-  QMenu* play = menuBar()->addMenu(tr("&Playback"));
-  Timeline* timeline = playback_->timeline();
-  // Window-wide shortcuts: the keys work whichever panel has focus (text fields keep their
-  // own editing keys through Qt's shortcut override).
-  auto addPlay = [this, play](const QString& text, const QKeySequence& key, auto slot) {
-    QAction* action = play->addAction(text, this, slot);
-    action->setShortcut(key);
-    action->setShortcutContext(Qt::WindowShortcut);
-    return action;
-  };
-  addPlay(tr("Play / Pause"), QKeySequence(Qt::Key_Space), [timeline] { timeline->togglePlay(); });
-  addPlay(tr("Previous Frame"), QKeySequence(Qt::Key_Left),
-          [timeline] { timeline->stepBackward(); });
-  addPlay(tr("Next Frame"), QKeySequence(Qt::Key_Right), [timeline] { timeline->stepForward(); });
-  addPlay(tr("First Frame"), QKeySequence(Qt::Key_Home), [timeline] { timeline->goFirst(); });
-  addPlay(tr("Last Frame"), QKeySequence(Qt::Key_End), [timeline] { timeline->goLast(); });
-  play->addSeparator();
-  addPlay(tr("Slower"), QKeySequence(Qt::Key_BracketLeft), [timeline] { timeline->slower(); });
-  addPlay(tr("Faster"), QKeySequence(Qt::Key_BracketRight), [timeline] { timeline->faster(); });
-  QAction* follow = play->addAction(tr("Camera Follows Root"));
-  follow->setObjectName("followRootAction");
-  follow->setCheckable(true);
-  follow->setChecked(playback_->followRoot());
-  // One setting, two controls: the menu and the panel's check box (and --follow, the saved
-  // setting, which set the box) follow each other. setChecked does not re-emit an unchanged
-  // state, so the pair does not loop.
-  connect(follow, &QAction::toggled, playback_, &PlaybackPanel::setFollowRoot);
-  connect(playback_, &PlaybackPanel::followRootChanged, follow, &QAction::setChecked);
-
-  QMenu* synth = menuBar()->addMenu(tr("&Synthesis"));
-  QAction* run = synth->addAction(tr("&Synthesize"), this, &MainWindow::synthesize);
-  run->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));
-  sessionActions_ << run;
-  synth->addAction(exportBvh);
-  synth->addAction(exportReport);
-
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  QAction* guide = help->addAction(tr("&User Guide"), this, [this] {
-    const QString path = userGuidePath();
-    if (path.isEmpty() || !QDesktopServices::openUrl(QUrl::fromLocalFile(path))) {
-      QMessageBox::information(
-          this, tr("User guide"),
-          path.isEmpty() ? tr("The user guide (docs/user-guide.md) is not installed beside this "
-                              "program or in its source tree (%1).")
-                               .arg(QStringLiteral(STEPGRAPH_SOURCE_DOCS_DIR))
-                         : tr("No program opens %1 here; read it in a text editor.").arg(path));
-    }
-  });
-  guide->setShortcut(QKeySequence::HelpContents);
-  help->addAction(tr("&Keyboard Shortcuts"), this, [this] {
-    QMessageBox box(this);
-    box.setObjectName("shortcutsBox");
-    box.setWindowTitle(tr("Keyboard shortcuts"));
-    box.setTextFormat(Qt::RichText);
-    box.setText(shortcutsHtml());
-    box.exec();
-  });
-  help->addSeparator();
-  help->addAction(tr("&About"), this, [this] {
-    QMessageBox::about(
-        this, tr("About stepgraph studio"),
-        tr("<b>stepgraph studio %1</b><p>Step-based analysis and synthesis of locomotion "
-           "transitions, after Mousas, Newbury and Anagnostopoulos, <i>Measuring the Steps: "
-           "Generating Action Transitions Between Locomotion Behaviours</i>.</p>"
-           "<p>Data shown in the documentation: the CMU Graphics Lab Motion Capture Database "
-           "(mocap.cs.cmu.edu), created with funding from NSF EIA-0196217; the Advanced "
-           "Computing Center for the Arts and Design (ACCAD) motion capture collection, The "
-           "Ohio State University (CC BY 3.0); the Bandai Namco Research Motion Dataset (CC "
-           "BY-NC 4.0).</p>")
-            .arg(QStringLiteral(STEPGRAPH_VERSION)));
-  });
-}
-
-QString MainWindow::userGuidePath() {
-  const QString besideProgram = QCoreApplication::applicationDirPath() +
-                                QStringLiteral("/../share/doc/stepgraph/user-guide.md");
-  for (const QString& candidate :
-       {besideProgram, QStringLiteral(STEPGRAPH_SOURCE_DOCS_DIR "/user-guide.md")}) {
-    if (QFileInfo(candidate).isFile()) return QFileInfo(candidate).canonicalFilePath();
-  }
-  return {};
-}
-
-QString MainWindow::shortcutsHtml() const {
-  // Read from the menus themselves, so the list is never out of date.
-  QString rows;
-  std::function<void(const QMenu*, const QString&)> walk = [&](const QMenu* menu,
-                                                               const QString& path) {
-    for (const QAction* action : menu->actions()) {
-      const QString name = path + action->text().remove(QLatin1Char('&'));
-      if (action->menu() != nullptr) {
-        walk(action->menu(), name + QStringLiteral(" > "));
-      } else if (!action->shortcut().isEmpty()) {
-        rows += QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>")
-                    .arg(action->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(),
-                         name.toHtmlEscaped());
-      }
-    }
-  };
-  for (const QAction* top : menuBar()->actions()) {
-    if (top->menu() != nullptr) walk(top->menu(), top->text().remove(QLatin1Char('&')) + " > ");
-  }
-  return tr("<table cellspacing='6'>%1</table><p>In the 3D view: drag to orbit (with the camera "
-            "not following the root), scroll to zoom. In the step bars: click a step to seek the "
-            "3D view to it; hover a row for its take's path.</p>")
-      .arg(rows);
 }
 
 void MainWindow::setMirrorMode(views::MirrorMode mode) {
@@ -394,26 +212,9 @@ void MainWindow::connectController() {
 
 void MainWindow::updateActions() {
   for (QAction* a : sessionActions_) a->setEnabled(controller_->haveTakes());
-  for (QAction* a : synthesisActions_) a->setEnabled(controller_->haveSynthesis());
-  updateAnnotationActions();
-}
-
-void MainWindow::updateRecentMenu() {
-  recentMenu_->clear();
-  const QList<QStringList> sessions = settings_.recentSessions();
-  for (const QStringList& inputs : sessions) {
-    QString text = inputs.size() == 1
-                       ? inputs.front()
-                       : tr("%1 and %2 more").arg(inputs.front()).arg(inputs.size() - 1);
-    QAction* action = recentMenu_->addAction(text, this, [this, inputs] { openInputs(inputs); });
-    action->setToolTip(inputs.join(QLatin1Char('\n')));
-  }
-  if (sessions.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
-  recentMenu_->addSeparator();
-  recentMenu_->addAction(tr("Clear Recent Sessions"), this, [this] {
-    settings_.clearRecentSessions();
-    updateRecentMenu();
-  });
+  for (QAction* a : exports_->sessionActions()) a->setEnabled(controller_->haveTakes());
+  for (QAction* a : exports_->synthesisActions()) a->setEnabled(controller_->haveSynthesis());
+  annotations_->update();
 }
 
 void MainWindow::restoreLayout() {
@@ -460,7 +261,7 @@ QDockWidget* MainWindow::dock(const QString& name) const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (!confirmUnsavedAnnotations()) {
+  if (!annotations_->confirmUnsaved()) {
     event->ignore();
     return;
   }
@@ -569,7 +370,7 @@ void MainWindow::showTakeInPlayback(const TakeRef& take) {
   if (restoreFrame_ && restoreFrame_->first == take)
     playback_->timeline()->setFrame(restoreFrame_->second);
   restoreFrame_.reset();
-  updateAnnotationActions();
+  annotations_->update();
 }
 
 void MainWindow::seekToStep(const TakeRef& take, int stepIndex) {
@@ -635,148 +436,30 @@ void MainWindow::showSynthesisInPlayback() {
   const bool wasShowing = showingSynthesis_;
   showingSynthesis_ = true;
   playback_->setCharacters(std::move(characters), wasShowing);
-  updateAnnotationActions();
+  annotations_->update();
 }
 
 // ---------------------------------------------------------------------------------------------
-// Export
+// Export (ExportActions) and annotations (AnnotationActions)
 
 void MainWindow::exportChart(Chart chart, const QString& path) {
-  ChartPanel* panel =
-      chart == Chart::StepBars ? static_cast<ChartPanel*>(bars_) : static_cast<ChartPanel*>(band_);
-  if (!panel->hasGraph()) throw std::runtime_error("no transition selected: nothing to export");
-  controller_->refuseOverwritingInputs(path);
-  views::ExportOptions options;
-  options.size = panel->defaultExportSize();
-  panel->exportFigure(path.toStdString(), options);
+  exports_->exportChart(chart, path);
 }
 
 void MainWindow::exportFrame(const QString& path) {
-  if (!playback_->hasCharacters()) throw std::runtime_error("nothing shown in the 3D view");
-  controller_->refuseOverwritingInputs(path);
-  playback_->exportFramePng(path.toStdString());
+  exports_->exportFrame(path);
 }
 
-QString MainWindow::askSavePath(const QString& title, const QString& key, const QString& suggested,
-                                const QString& filters) {
-  const QString dir = settings_.value("dirs/" + key, QDir::homePath()).toString();
-  const QString path =
-      QFileDialog::getSaveFileName(this, title, QDir(dir).filePath(suggested), filters);
-  if (!path.isEmpty()) settings_.setValue("dirs/" + key, QFileInfo(path).absolutePath());
-  return path;
+bool MainWindow::confirmUnsavedAnnotations() {
+  return annotations_->confirmUnsaved();
 }
 
 void MainWindow::reportError(const QString& what, const QString& message) {
-  status_->setText(what + QStringLiteral(": ") + message);
-  QMessageBox::warning(this, what, message);
-}
-
-template <typename Fn>
-void MainWindow::runExport(const QString& failure, const QString& path, Fn&& write) {
-  try {
-    write();
-    status_->setText(tr("Wrote %1").arg(path));
-  } catch (const std::exception& e) {
-    reportError(failure, QString::fromStdString(e.what()));
-  }
-}
-
-void MainWindow::exportChartDialog(Chart chart) {
-  const QString base = chart == Chart::StepBars ? "bars" : "bands";
-  const QString name = QStringLiteral("%1_%2_%3.svg")
-                           .arg(base, controller_->selectedOrigin(), controller_->selectedTarget());
-  const QString path =
-      askSavePath(tr("Export chart"), "export", name, tr("SVG (*.svg);;PDF (*.pdf);;PNG (*.png)"));
-  if (path.isEmpty()) return;
-  runExport(tr("Export failed"), path, [&] { exportChart(chart, path); });
-}
-
-void MainWindow::exportTableDialog() {
-  const QString path =
-      askSavePath(tr("Save lookup table"), "table", "lookup.json", tr("Lookup table (*.json)"));
-  if (path.isEmpty()) return;
-  runExport(tr("Saving the lookup table failed"), path,
-            [&] { controller_->exportLookupTable(path); });
-}
-
-void MainWindow::exportFrameDialog() {
-  const QString name =
-      QStringLiteral("frame_%1.png").arg(playback_->timeline()->frame(), 6, 10, QLatin1Char('0'));
-  const QString path = askSavePath(tr("Export 3D frame"), "export", name, tr("PNG (*.png)"));
-  if (path.isEmpty()) return;
-  runExport(tr("Export failed"), path, [&] { exportFrame(path); });
-}
-
-void MainWindow::exportBvhDialog() {
-  if (!controller_->haveSynthesis()) return;
-  const SynthesisRequest& request = controller_->synthesis()->request;
-  const QString name =
-      QStringLiteral("synth_%1_%2.bvh").arg(stdToQ(request.origin), stdToQ(request.target));
-  const QString path =
-      askSavePath(tr("Export synthesised motion"), "synthesis", name, tr("BVH (*.bvh)"));
-  if (path.isEmpty()) return;
-  runExport(tr("Export failed"), path, [&] { controller_->exportSynthesisBvh(path); });
-}
-
-void MainWindow::exportReportDialog() {
-  if (!controller_->haveSynthesis()) return;
-  const SynthesisRequest& request = controller_->synthesis()->request;
-  const QString name =
-      QStringLiteral("synth_%1_%2.json").arg(stdToQ(request.origin), stdToQ(request.target));
-  const QString path =
-      askSavePath(tr("Export synthesis report"), "synthesis", name, tr("Report (*.json)"));
-  if (path.isEmpty()) return;
-  runExport(tr("Export failed"), path, [&] { controller_->exportSynthesisReport(path); });
-}
-
-void MainWindow::exportOutputsDialog() {
-  const QString start = settings_.value("dirs/outputs", QDir::homePath()).toString();
-  const QString dir = QFileDialog::getExistingDirectory(this, tr("Export analysis outputs"), start);
-  if (dir.isEmpty()) return;
-  settings_.setValue("dirs/outputs", dir);
-  runExport(tr("Export failed"),
-            dir + QStringLiteral("/{lookup.json,steps.csv,graphs.csv,report.md}"),
-            [&] { controller_->exportAnalysisOutputs(dir); });
+  WindowStatus(this, status_).error(what, message);
 }
 
 // ---------------------------------------------------------------------------------------------
 // Opening
-
-void MainWindow::openDialog() {
-  const QString dir = settings_.value("dirs/open", QDir::homePath()).toString();
-  const QStringList paths = QFileDialog::getOpenFileNames(
-      this, tr("Open session"), dir,
-      tr("Sessions and motions (*.tsv *.bvh *.amc);;Manifests (*.tsv);;Motions (*.bvh *.amc);;"
-         "All files (*)"));
-  if (paths.isEmpty()) return;
-  settings_.setValue("dirs/open", QFileInfo(paths.front()).absolutePath());
-  openInputs(paths);
-}
-
-void MainWindow::openFolderDialog() {
-  const QString dir = settings_.value("dirs/open", QDir::homePath()).toString();
-  const QString folder = QFileDialog::getExistingDirectory(this, tr("Open folder"), dir);
-  if (folder.isEmpty()) return;
-  settings_.setValue("dirs/open", folder);
-  openInputs({folder});
-}
-
-void MainWindow::parametersDialog() {
-  AnalysisDialog dialog(controller_->analysisOptions(), this);
-  if (dialog.exec() != QDialog::Accepted) return;
-  controller_->setEditedOptions(dialog.options());
-}
-
-void MainWindow::loadConfigDialog() {
-  const QString dir = settings_.value("dirs/config", QDir::homePath()).toString();
-  const QString path = QFileDialog::getOpenFileName(this, tr("Load analysis config"), dir,
-                                                    tr("Analysis config (*.json);;All files (*)"));
-  if (path.isEmpty()) return;
-  settings_.setValue("dirs/config", QFileInfo(path).absolutePath());
-  QString error;
-  if (!controller_->loadAnalysisConfig(path, error))
-    reportError(tr("Cannot load the config"), error);
-}
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
   if (event->mimeData()->hasUrls()) {
@@ -789,6 +472,11 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
   }
 }
 
+void MainWindow::openInputs(const QStringList& inputs) {
+  if (!annotations_->confirmUnsaved()) return;
+  controller_->openInputs(inputs);
+}
+
 void MainWindow::dropEvent(QDropEvent* event) {
   QStringList paths;
   for (const QUrl& url : event->mimeData()->urls()) {
@@ -797,138 +485,6 @@ void MainWindow::dropEvent(QDropEvent* event) {
   if (paths.isEmpty()) return;
   event->acceptProposedAction();
   openInputs(paths);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Command line
-
-bool MainWindow::applySelections(const StudioArgs& args, QString& error) {
-  if (!args.barsMode.isEmpty())
-    bars_->setPanels(args.barsMode == "before"  ? views::StepPanels::Before
-                     : args.barsMode == "after" ? views::StepPanels::After
-                                                : views::StepPanels::Both);
-  if (!args.follow.isEmpty()) playback_->setFollowRoot(args.follow == "on");
-  if (args.mirrors) setMirrorMode(*args.mirrors);
-  QString origin, target;
-  if (!args.select.isEmpty()) {
-    parseTransition(args.select, origin, target);
-    if (!controller_->selectTransition(origin, target)) {
-      error = tr("--select %1: the session has no such transition").arg(args.select);
-      return false;
-    }
-  }
-  if (args.take && !controller_->selectTake(*args.take, origin, target)) {
-    error = tr("--take %1: the session has no such take").arg(stdToQ(args.take->name()));
-    return false;
-  }
-  if (args.synth) {
-    const SynthRequest& s = *args.synth;
-    if (!synthPanel_->setTransition(s.origin, s.target)) {
-      error = tr("--synthesize: the lookup table has no %1>%2 graph").arg(s.origin, s.target);
-      return false;
-    }
-    synthPanel_->setVelocities(s.vFromMps, s.vToMps);
-    if (!s.profile.isEmpty() && !synthPanel_->setProfile(s.profile)) {
-      error = tr("--synthesize: unknown profile '%1' (endpoint, literal, linear)").arg(s.profile);
-      return false;
-    }
-    synthPanel_->setBesideNearest(args.besideNearest);
-    synthesize();
-  } else if (args.besideNearest) {
-    synthPanel_->setBesideNearest(true);
-  }
-  if (!args.raiseDock.isEmpty()) {
-    if (QDockWidget* d = dock(args.raiseDock)) {
-      d->show();
-      d->raise();
-    }
-  }
-  return true;
-}
-
-void MainWindow::applyStartupArgs(const StudioArgs& args) {
-  if (args.windowSize.isValid()) resize(args.windowSize);
-  // A way of drawing, not a selection: it holds from the start, for every session.
-  if (args.mirrors) setMirrorMode(*args.mirrors);
-
-  QString configError;
-  if (!args.configPath.isEmpty() &&
-      !controller_->loadAnalysisConfig(args.configPath, configError)) {
-    // The session still opens, with the saved parameters; the box waits for the window.
-    QTimer::singleShot(
-        0, this, [this, configError] { reportError(tr("Cannot load the config"), configError); });
-  }
-  if (args.inputs.isEmpty()) return;
-  controller_->setAnnotationsSource(args.annotationsPath, args.noAnnotations);
-  controller_->openInputs(args.inputs);
-  // Selections apply once this session has loaded (a one-shot connection).
-  auto connection = std::make_shared<QMetaObject::Connection>();
-  *connection =
-      connect(controller_, &StudioController::sessionChanged, this, [this, args, connection] {
-        disconnect(*connection);
-        QString error;
-        if (!applySelections(args, error)) {
-          status_->setText(error);
-          return;
-        }
-        if (args.frame) {
-          if (args.synth) {
-            controller_->waitForIdle(args.timeoutS * 1000);
-          }
-          playback_->timeline()->setFrame(*args.frame);
-        }
-      });
-}
-
-bool MainWindow::applyArgsAndWait(const StudioArgs& args, QString& error) {
-  if (args.windowSize.isValid()) resize(args.windowSize);
-  if (!args.configPath.isEmpty() && !controller_->loadAnalysisConfig(args.configPath, error)) {
-    error = tr("--config: %1").arg(error);
-    return false;
-  }
-  controller_->setAnnotationsSource(args.annotationsPath, args.noAnnotations);
-  controller_->openInputs(args.inputs);
-  const int timeoutMs = args.timeoutS * 1000;
-  if (!controller_->waitForIdle(timeoutMs)) {
-    error = tr("timed out after %1 s loading the session").arg(args.timeoutS);
-    return false;
-  }
-  const std::shared_ptr<const Session> session = controller_->session();
-  if (!session) {
-    error = controller_->lastError().isEmpty() ? tr("the session did not load")
-                                               : controller_->lastError();
-    return false;
-  }
-  // A session without takes still "loads" (the browser lists what failed), but a picture of
-  // it shows nothing asked for: fail, naming what went wrong.
-  if (session->takes.empty()) {
-    QStringList failed;
-    for (const io::LoadFailure& f : session->failures) failed << stdToQ(f.text());
-    error = tr("nothing loaded from %1").arg(args.inputs.join(QStringLiteral(", ")));
-    if (!failed.isEmpty()) error += QStringLiteral(": ") + failed.join(QStringLiteral("; "));
-    return false;
-  }
-  if (!session->analysisError.empty()) {
-    error = tr("the analysis failed: %1").arg(stdToQ(session->analysisError));
-    return false;
-  }
-  // As `stepgraph analyze`: a picture of annotations not all applied would pass for a correct one.
-  if (const QStringList problems = controller_->annotationProblems(); !problems.isEmpty()) {
-    error = tr("annotations: %1").arg(problems.join(QStringLiteral("; ")));
-    return false;
-  }
-  if (!applySelections(args, error)) return false;
-  if (!controller_->waitForIdle(timeoutMs)) {
-    error = tr("timed out after %1 s synthesising").arg(args.timeoutS);
-    return false;
-  }
-  if (args.synth && !controller_->haveSynthesis()) {
-    const std::shared_ptr<const SynthesisOutcome> outcome = controller_->synthesis();
-    error = tr("synthesis failed: %1").arg(outcome ? outcome->error : controller_->lastError());
-    return false;
-  }
-  if (args.frame) playback_->timeline()->setFrame(*args.frame);
-  return true;
 }
 
 QImage MainWindow::grabWindow() {

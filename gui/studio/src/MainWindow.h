@@ -8,6 +8,7 @@
 #include <QMainWindow>
 #include <memory>
 
+#include "ExportActions.h"
 #include "StudioArgs.h"
 #include "StudioController.h"
 #include "StudioSettings.h"
@@ -23,6 +24,7 @@ class QPushButton;
 
 namespace stepgraph::studio {
 
+class AnnotationActions;
 class PlaybackPanel;
 class SessionBrowser;
 class StepBarsPanel;
@@ -46,8 +48,8 @@ class MainWindow : public QMainWindow {
   void setMirrorMode(views::MirrorMode mode);
   views::MirrorMode mirrorMode() const;
 
-  // Exports that need a view (the controller has the others) -----------------------------
-  enum class Chart { StepBars, VelocityBand };
+  // Exports that need a view (ExportActions; the controller has the others) --------------
+  using Chart = ExportActions::Chart;
   void exportChart(Chart chart, const QString& path);
   void exportFrame(const QString& path);
 
@@ -77,14 +79,10 @@ class MainWindow : public QMainWindow {
   /// The whole window as shown, VTK views included.
   QImage grabWindow();
 
-  // Annotations (MainWindowAnnotations.cpp) ------------------------------------------------
+  // Annotations (AnnotationActions) ------------------------------------------------------
   /// With unsaved annotation edits, asks whether to save them (Save, Discard, Cancel); false
   /// when the user cancels (or saving failed). True at once without unsaved edits.
   bool confirmUnsavedAnnotations();
-  /// File > Save Annotations: to the session's file (asking for one when it has none).
-  bool saveAnnotations(bool askPath);
-  /// Edit > Exclude Take...: asks the reason, then excludes the take from the analysis.
-  void excludeTakeDialog(const TakeRef& take);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -93,14 +91,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildDocks();
+  /// The menus (MainWindowMenus.cpp).
   void buildActions();
-  void buildAnnotationFileActions(QMenu* file);
-  void buildEditMenu();
-  void connectAnnotations();
-  void updateAnnotationActions();
-  void showAnnotationStatus();
-  void addContactFromSelection();
-  void removeSelectedContact();
   /// Opens inputs after confirmUnsavedAnnotations().
   void openInputs(const QStringList& inputs);
   void buildStatusBar();
@@ -122,23 +114,12 @@ class MainWindow : public QMainWindow {
   void onJobEnded();
   bool applySelections(const StudioArgs& args, QString& error);
 
-  // Menu handlers (dialogs).
+  // Menu handlers (dialogs, MainWindowMenus.cpp).
   void openDialog();
   void openFolderDialog();
   void parametersDialog();
   void loadConfigDialog();
-  void exportChartDialog(Chart chart);
-  void exportTableDialog();
-  void exportFrameDialog();
-  void exportBvhDialog();
-  void exportReportDialog();
-  void exportOutputsDialog();
-  QString askSavePath(const QString& title, const QString& key, const QString& suggested,
-                      const QString& filters);
   void reportError(const QString& what, const QString& message);
-  /// Runs an export, reporting "Wrote PATH" or the error.
-  template <typename Fn>
-  void runExport(const QString& failure, const QString& path, Fn&& write);
 
   StudioSettings settings_;
   StudioController* controller_ = nullptr;
@@ -161,16 +142,9 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QActionGroup* mirrorActions_ = nullptr;
-  QList<QAction*> sessionActions_;    ///< need a session
-  QList<QAction*> synthesisActions_;  ///< need a synthesis
-  QAction* addContact_ = nullptr;
-  QAction* removeContact_ = nullptr;
-  QAction* excludeTake_ = nullptr;
-  QAction* includeTake_ = nullptr;
-  QAction* saveAnnotations_ = nullptr;
-  QAction* saveAnnotationsAs_ = nullptr;
-  QAction* reloadAnnotations_ = nullptr;
-  QLabel* annotationStatus_ = nullptr;
+  QList<QAction*> sessionActions_;  ///< need a session (besides the exports')
+  ExportActions* exports_ = nullptr;
+  AnnotationActions* annotations_ = nullptr;
   /// A re-run of the session (an edit) keeps the take shown at its frame.
   std::optional<std::pair<TakeRef, int>> restoreFrame_;
 };

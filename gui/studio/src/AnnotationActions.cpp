@@ -1,12 +1,12 @@
-// The main window's part of the annotations (docs/annotations.md): the File and Edit menu
-// entries, the contact track's edits, excluding takes from the session tree, the unsaved-edits
-// prompt and the status line. The editing state and its undo stack are the controller's
-// (AnnotationsModel); this file only turns user input into controller calls.
+// The annotations' actions of the window (AnnotationActions.h).
+#include "AnnotationActions.h"
+
 #include <QAction>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QLabel>
+#include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -15,38 +15,72 @@
 #include <QUndoStack>
 
 #include "ContactTrack.h"
-#include "MainWindow.h"
 #include "PlaybackPanel.h"
 #include "SessionBrowser.h"
+#include "StudioController.h"
 
 namespace stepgraph::studio {
 
-void MainWindow::buildAnnotationFileActions(QMenu* file) {
-  saveAnnotations_ =
-      file->addAction(tr("Save &Annotations"), this, [this] { saveAnnotations(false); });
-  saveAnnotations_->setObjectName("saveAnnotationsAction");
-  saveAnnotations_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
-  saveAnnotations_->setStatusTip(
+AnnotationActions::AnnotationActions(QMainWindow* window, StudioController* controller,
+                                     PlaybackPanel* playback, SessionBrowser* browser,
+                                     std::function<std::optional<TakeRef>()> shownTake,
+                                     WindowStatus status)
+    : QObject(window),
+      window_(window),
+      controller_(controller),
+      playback_(playback),
+      shownTake_(std::move(shownTake)),
+      status_(status) {
+  AnnotationsModel* model = controller_->annotations();
+  ContactTrack* track = playback_->contactTrack();
+  connect(track, &ContactTrack::contactResized, this,
+          [this](Foot foot, ContactInterval before, int first, int last) {
+            if (const std::optional<TakeRef> take = shownTake_())
+              controller_->resizeContact(*take, foot, before, first, last);
+          });
+  connect(track, &ContactTrack::selectionChanged, this, &AnnotationActions::update);
+  connect(browser, &SessionBrowser::excludeRequested, this,
+          [this](const TakeRef& take) { excludeTakeDialog(take); });
+  connect(browser, &SessionBrowser::includeRequested, this,
+          [this](const TakeRef& take) { controller_->includeTake(take.id); });
+  connect(model, &AnnotationsModel::modifiedChanged, this, &AnnotationActions::showStatus);
+  connect(model, &AnnotationsModel::changed, this, &AnnotationActions::showStatus);
+  connect(controller_, &StudioController::annotationProblemsChanged, this,
+          &AnnotationActions::showStatus);
+  // Edits wait while the analysis re-runs (the contacts shown are about to change).
+  connect(controller_, &StudioController::jobStarted, this, &AnnotationActions::update);
+  connect(controller_, &StudioController::jobFailed, this, &AnnotationActions::update);
+  connect(controller_, &StudioController::jobCancelled, this, &AnnotationActions::update);
+  statusLabel_ = new QLabel(window);
+  statusLabel_->setObjectName("annotationStatus");
+  window->statusBar()->addPermanentWidget(statusLabel_);
+  showStatus();
+}
+
+void AnnotationActions::addFileActions(QMenu* file) {
+  save_ = file->addAction(tr("Save &Annotations"), this, [this] { save(false); });
+  save_->setObjectName("saveAnnotationsAction");
+  save_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  save_->setStatusTip(
       tr("Write the annotations (contact edits, excluded takes) to "
          "annotations.json beside the manifest"));
-  saveAnnotationsAs_ =
-      file->addAction(tr("Save Annotations As..."), this, [this] { saveAnnotations(true); });
-  saveAnnotationsAs_->setObjectName("saveAnnotationsAsAction");
-  reloadAnnotations_ = file->addAction(tr("Reload Annotations"), this, [this] {
+  saveAs_ = file->addAction(tr("Save Annotations As..."), this, [this] { save(true); });
+  saveAs_->setObjectName("saveAnnotationsAsAction");
+  reload_ = file->addAction(tr("Reload Annotations"), this, [this] {
     if (controller_->annotations()->modified() &&
-        QMessageBox::question(this, tr("Reload annotations"),
+        QMessageBox::question(window_, tr("Reload annotations"),
                               tr("Discard the unsaved annotation edits and read %1 again?")
                                   .arg(controller_->annotations()->path())) != QMessageBox::Yes)
       return;
     QStringList errors;
     if (!controller_->reloadAnnotations(errors))
-      reportError(tr("Cannot reload the annotations"), errors.join(QLatin1Char('\n')));
+      status_.error(tr("Cannot reload the annotations"), errors.join(QLatin1Char('\n')));
   });
-  reloadAnnotations_->setObjectName("reloadAnnotationsAction");
+  reload_->setObjectName("reloadAnnotationsAction");
 }
 
-void MainWindow::buildEditMenu() {
-  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+void AnnotationActions::addEditMenu() {
+  QMenu* edit = window_->menuBar()->addMenu(tr("&Edit"));
   QUndoStack* stack = controller_->annotations()->undoStack();
   QAction* undo = stack->createUndoAction(this, tr("&Undo"));
   undo->setObjectName("undoAction");
@@ -60,12 +94,14 @@ void MainWindow::buildEditMenu() {
   edit->addAction(redo);
   edit->addSeparator();
   // Plain keys like the playback's; a text field with focus keeps them.
-  addContact_ = edit->addAction(tr("&Add Contact"), this, &MainWindow::addContactFromSelection);
+  addContact_ =
+      edit->addAction(tr("&Add Contact"), this, &AnnotationActions::addContactFromSelection);
   addContact_->setObjectName("addContactAction");
   addContact_->setShortcut(QKeySequence(Qt::Key_A));
   addContact_->setStatusTip(
       tr("A contact on the frames selected in the contact track (drag across empty frames)"));
-  removeContact_ = edit->addAction(tr("&Remove Contact"), this, &MainWindow::removeSelectedContact);
+  removeContact_ =
+      edit->addAction(tr("&Remove Contact"), this, &AnnotationActions::removeSelectedContact);
   removeContact_->setObjectName("removeContactAction");
   removeContact_->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
   removeContact_->setStatusTip(tr("Remove the contact selected in the contact track"));
@@ -82,37 +118,10 @@ void MainWindow::buildEditMenu() {
   includeTake_->setObjectName("includeTakeAction");
 }
 
-void MainWindow::connectAnnotations() {
-  AnnotationsModel* model = controller_->annotations();
-  ContactTrack* track = playback_->contactTrack();
-  connect(track, &ContactTrack::contactResized, this,
-          [this](Foot foot, ContactInterval before, int first, int last) {
-            if (shownTake_ && !showingSynthesis_)
-              controller_->resizeContact(*shownTake_, foot, before, first, last);
-          });
-  connect(track, &ContactTrack::selectionChanged, this, &MainWindow::updateAnnotationActions);
-  connect(browser_, &SessionBrowser::excludeRequested, this,
-          [this](const TakeRef& take) { excludeTakeDialog(take); });
-  connect(browser_, &SessionBrowser::includeRequested, this,
-          [this](const TakeRef& take) { controller_->includeTake(take.id); });
-  connect(model, &AnnotationsModel::modifiedChanged, this, &MainWindow::showAnnotationStatus);
-  connect(model, &AnnotationsModel::changed, this, &MainWindow::showAnnotationStatus);
-  connect(controller_, &StudioController::annotationProblemsChanged, this,
-          &MainWindow::showAnnotationStatus);
-  // Edits wait while the analysis re-runs (the contacts shown are about to change).
-  connect(controller_, &StudioController::jobStarted, this, &MainWindow::updateAnnotationActions);
-  connect(controller_, &StudioController::jobFailed, this, &MainWindow::updateAnnotationActions);
-  connect(controller_, &StudioController::jobCancelled, this, &MainWindow::updateAnnotationActions);
-  annotationStatus_ = new QLabel(this);
-  annotationStatus_->setObjectName("annotationStatus");
-  statusBar()->addPermanentWidget(annotationStatus_);
-  showAnnotationStatus();
-}
-
-void MainWindow::updateAnnotationActions() {
+void AnnotationActions::update() {
   if (!addContact_) return;  // during construction
   const bool idle = !controller_->jobRunning();
-  const bool take = controller_->haveTakes() && shownTake_ && !showingSynthesis_;
+  const bool take = controller_->haveTakes() && shownTake_();
   ContactTrack* track = playback_->contactTrack();
   track->setEditable(take && idle);
   addContact_->setEnabled(take && idle && track->selectedRange().has_value());
@@ -123,14 +132,14 @@ void MainWindow::updateAnnotationActions() {
   excludeTake_->setEnabled(selected && idle && !excluded);
   includeTake_->setEnabled(selected && idle && excluded);
   const bool session = controller_->haveTakes();
-  saveAnnotations_->setEnabled(session);
-  saveAnnotationsAs_->setEnabled(session);
-  reloadAnnotations_->setEnabled(session && !controller_->annotations()->path().isEmpty() &&
-                                 QFileInfo::exists(controller_->annotations()->path()));
+  save_->setEnabled(session);
+  saveAs_->setEnabled(session);
+  reload_->setEnabled(session && !controller_->annotations()->path().isEmpty() &&
+                      QFileInfo::exists(controller_->annotations()->path()));
 }
 
-void MainWindow::showAnnotationStatus() {
-  if (!annotationStatus_) return;
+void AnnotationActions::showStatus() {
+  if (!statusLabel_) return;
   const AnnotationsModel* model = controller_->annotations();
   const Annotations& a = model->annotations();
   int excluded = 0, edits = 0;
@@ -148,67 +157,68 @@ void MainWindow::showAnnotationStatus() {
     text += tr("%1%2 annotation problem(s)")
                 .arg(text.isEmpty() ? QString() : QStringLiteral("; "))
                 .arg(problems.size());
-  annotationStatus_->setText(text);
-  annotationStatus_->setStyleSheet(problems.isEmpty() ? QString()
-                                                      : QStringLiteral("color: #b00020;"));
+  statusLabel_->setText(text);
+  statusLabel_->setStyleSheet(problems.isEmpty() ? QString() : QStringLiteral("color: #b00020;"));
   QString tip = model->path().isEmpty() ? tr("No annotations file")
                                         : tr("Annotations file: %1").arg(model->path());
   if (!problems.isEmpty()) tip += QStringLiteral("\n") + problems.join(QLatin1Char('\n'));
-  annotationStatus_->setToolTip(tip);
-  setWindowModified(model->modified());
-  updateAnnotationActions();
+  statusLabel_->setToolTip(tip);
+  window_->setWindowModified(model->modified());
+  update();
 }
 
-void MainWindow::addContactFromSelection() {
+void AnnotationActions::addContactFromSelection() {
   const std::optional<ContactTrack::Range> range = playback_->contactTrack()->selectedRange();
-  if (!range || !shownTake_ || showingSynthesis_) return;
-  controller_->addContact(*shownTake_, range->foot, range->first, range->last);
+  const std::optional<TakeRef> take = shownTake_();
+  if (!range || !take) return;
+  controller_->addContact(*take, range->foot, range->first, range->last);
 }
 
-void MainWindow::removeSelectedContact() {
+void AnnotationActions::removeSelectedContact() {
   const std::optional<ContactTrack::Selected> selected =
       playback_->contactTrack()->selectedContact();
-  if (!selected || !shownTake_ || showingSynthesis_) return;
-  controller_->removeContact(*shownTake_, selected->foot, selected->contact);
+  const std::optional<TakeRef> take = shownTake_();
+  if (!selected || !take) return;
+  controller_->removeContact(*take, selected->foot, selected->contact);
 }
 
-void MainWindow::excludeTakeDialog(const TakeRef& take) {
+void AnnotationActions::excludeTakeDialog(const TakeRef& take) {
   bool ok = false;
   const QString reason =
-      QInputDialog::getText(this, tr("Exclude take"),
+      QInputDialog::getText(window_, tr("Exclude take"),
                             tr("Why is %1 left out of every graph? (the report lists the reason)")
                                 .arg(QString::fromStdString(take.id)),
                             QLineEdit::Normal, QString(), &ok);
   if (!ok) return;
   if (reason.trimmed().isEmpty()) {
-    reportError(tr("Take not excluded"), tr("An exclusion needs a reason."));
+    status_.error(tr("Take not excluded"), tr("An exclusion needs a reason."));
     return;
   }
   controller_->excludeTake(take.id, reason);
 }
 
-bool MainWindow::saveAnnotations(bool askPath) {
+bool AnnotationActions::save(bool askPath) {
   QString path = controller_->annotations()->path();
   if (askPath || path.isEmpty()) {
     const QString suggested = path.isEmpty() ? QStringLiteral("annotations.json") : path;
-    path = QFileDialog::getSaveFileName(this, tr("Save annotations"), suggested,
+    path = QFileDialog::getSaveFileName(window_, tr("Save annotations"), suggested,
                                         tr("Annotations (*.json)"));
     if (path.isEmpty()) return false;
   }
   QString error;
   if (!controller_->saveAnnotations(path, error)) {
-    reportError(tr("Saving the annotations failed"), error);
+    status_.error(tr("Saving the annotations failed"), error);
     return false;
   }
-  status_->setText(tr("Wrote %1").arg(path));
+  status_.show(tr("Wrote %1").arg(path));
   return true;
 }
 
-bool MainWindow::confirmUnsavedAnnotations() {
+bool AnnotationActions::confirmUnsaved() {
   if (!controller_->annotations()->modified()) return true;
   QMessageBox box(QMessageBox::Warning, tr("Unsaved annotations"),
                   tr("The annotations have edits that are not saved."),
-                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, window_);
   box.setObjectName("unsavedAnnotationsBox");
   box.setInformativeText(tr("Save them to %1?")
                              .arg(controller_->annotations()->path().isEmpty()
@@ -217,17 +227,12 @@ bool MainWindow::confirmUnsavedAnnotations() {
   box.setDefaultButton(QMessageBox::Save);
   switch (box.exec()) {
     case QMessageBox::Save:
-      return saveAnnotations(false);
+      return save(false);
     case QMessageBox::Discard:
       return true;
     default:
       return false;
   }
-}
-
-void MainWindow::openInputs(const QStringList& inputs) {
-  if (!confirmUnsavedAnnotations()) return;
-  controller_->openInputs(inputs);
 }
 
 }  // namespace stepgraph::studio

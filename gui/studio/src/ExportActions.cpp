@@ -1,0 +1,156 @@
+#include "ExportActions.h"
+
+#include <QAction>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <stdexcept>
+
+#include "ChartPanels.h"
+#include "PlaybackPanel.h"
+#include "StudioController.h"
+#include "StudioSettings.h"
+#include "Timeline.h"
+
+namespace stepgraph::studio {
+
+ExportActions::ExportActions(StudioController* controller, StudioSettings& settings,
+                             StepBarsPanel* bars, VelocityBandPanel* band, PlaybackPanel* playback,
+                             WindowStatus status, QObject* parent)
+    : QObject(parent),
+      controller_(controller),
+      settings_(settings),
+      bars_(bars),
+      band_(band),
+      playback_(playback),
+      status_(status) {
+  saveTable_ = new QAction(tr("&Save Lookup Table..."), this);
+  saveTable_->setShortcut(QKeySequence::Save);
+  connect(saveTable_, &QAction::triggered, this, &ExportActions::exportTableDialog);
+  exportBars_ = new QAction(tr("Step Bars Chart (PNG, SVG, PDF)..."), this);
+  connect(exportBars_, &QAction::triggered, this, [this] { exportChartDialog(Chart::StepBars); });
+  exportBand_ = new QAction(tr("Velocity Band Chart (PNG, SVG, PDF)..."), this);
+  connect(exportBand_, &QAction::triggered, this,
+          [this] { exportChartDialog(Chart::VelocityBand); });
+  exportFrame_ = new QAction(tr("Current 3D Frame (PNG)..."), this);
+  connect(exportFrame_, &QAction::triggered, this, &ExportActions::exportFrameDialog);
+  exportBvh_ = new QAction(tr("Synthesised Motion (BVH)..."), this);
+  connect(exportBvh_, &QAction::triggered, this, &ExportActions::exportBvhDialog);
+  exportReport_ = new QAction(tr("Synthesis Report (JSON)..."), this);
+  connect(exportReport_, &QAction::triggered, this, &ExportActions::exportReportDialog);
+  exportOutputs_ = new QAction(
+      tr("Analysis Outputs (lookup.json, steps.csv, graphs.csv, gait.csv, report.md)..."), this);
+  connect(exportOutputs_, &QAction::triggered, this, &ExportActions::exportOutputsDialog);
+}
+
+void ExportActions::fillExportMenu(QMenu* menu) const {
+  menu->addAction(exportBars_);
+  menu->addAction(exportBand_);
+  menu->addAction(exportFrame_);
+  menu->addSeparator();
+  menu->addAction(exportBvh_);
+  menu->addAction(exportReport_);
+  menu->addAction(exportOutputs_);
+}
+
+QList<QAction*> ExportActions::sessionActions() const {
+  return {saveTable_, exportBars_, exportBand_, exportFrame_, exportOutputs_};
+}
+
+void ExportActions::exportChart(Chart chart, const QString& path) const {
+  ChartPanel* panel =
+      chart == Chart::StepBars ? static_cast<ChartPanel*>(bars_) : static_cast<ChartPanel*>(band_);
+  if (!panel->hasGraph()) throw std::runtime_error("no transition selected: nothing to export");
+  controller_->refuseOverwritingInputs(path);
+  views::ExportOptions options;
+  options.size = panel->defaultExportSize();
+  panel->exportFigure(path.toStdString(), options);
+}
+
+void ExportActions::exportFrame(const QString& path) const {
+  if (!playback_->hasCharacters()) throw std::runtime_error("nothing shown in the 3D view");
+  controller_->refuseOverwritingInputs(path);
+  playback_->exportFramePng(path.toStdString());
+}
+
+QString ExportActions::askSavePath(const QString& title, const QString& key,
+                                   const QString& suggested, const QString& filters) {
+  const QString dir = settings_.value("dirs/" + key, QDir::homePath()).toString();
+  const QString path =
+      QFileDialog::getSaveFileName(status_.window(), title, QDir(dir).filePath(suggested), filters);
+  if (!path.isEmpty()) settings_.setValue("dirs/" + key, QFileInfo(path).absolutePath());
+  return path;
+}
+
+template <typename Fn>
+void ExportActions::run(const QString& failure, const QString& path, Fn&& write) {
+  try {
+    write();
+    status_.show(tr("Wrote %1").arg(path));
+  } catch (const std::exception& e) {
+    status_.error(failure, QString::fromStdString(e.what()));
+  }
+}
+
+void ExportActions::exportChartDialog(Chart chart) {
+  const QString base = chart == Chart::StepBars ? "bars" : "bands";
+  const QString name = QStringLiteral("%1_%2_%3.svg")
+                           .arg(base, controller_->selectedOrigin(), controller_->selectedTarget());
+  const QString path =
+      askSavePath(tr("Export chart"), "export", name, tr("SVG (*.svg);;PDF (*.pdf);;PNG (*.png)"));
+  if (path.isEmpty()) return;
+  run(tr("Export failed"), path, [&] { exportChart(chart, path); });
+}
+
+void ExportActions::exportTableDialog() {
+  const QString path =
+      askSavePath(tr("Save lookup table"), "table", "lookup.json", tr("Lookup table (*.json)"));
+  if (path.isEmpty()) return;
+  run(tr("Saving the lookup table failed"), path, [&] { controller_->exportLookupTable(path); });
+}
+
+void ExportActions::exportFrameDialog() {
+  const QString name =
+      QStringLiteral("frame_%1.png").arg(playback_->timeline()->frame(), 6, 10, QLatin1Char('0'));
+  const QString path = askSavePath(tr("Export 3D frame"), "export", name, tr("PNG (*.png)"));
+  if (path.isEmpty()) return;
+  run(tr("Export failed"), path, [&] { exportFrame(path); });
+}
+
+void ExportActions::exportBvhDialog() {
+  if (!controller_->haveSynthesis()) return;
+  const SynthesisRequest& request = controller_->synthesis()->request;
+  const QString name =
+      QStringLiteral("synth_%1_%2.bvh")
+          .arg(QString::fromStdString(request.origin), QString::fromStdString(request.target));
+  const QString path =
+      askSavePath(tr("Export synthesised motion"), "synthesis", name, tr("BVH (*.bvh)"));
+  if (path.isEmpty()) return;
+  run(tr("Export failed"), path, [&] { controller_->exportSynthesisBvh(path); });
+}
+
+void ExportActions::exportReportDialog() {
+  if (!controller_->haveSynthesis()) return;
+  const SynthesisRequest& request = controller_->synthesis()->request;
+  const QString name =
+      QStringLiteral("synth_%1_%2.json")
+          .arg(QString::fromStdString(request.origin), QString::fromStdString(request.target));
+  const QString path =
+      askSavePath(tr("Export synthesis report"), "synthesis", name, tr("Report (*.json)"));
+  if (path.isEmpty()) return;
+  run(tr("Export failed"), path, [&] { controller_->exportSynthesisReport(path); });
+}
+
+void ExportActions::exportOutputsDialog() {
+  const QString start = settings_.value("dirs/outputs", QDir::homePath()).toString();
+  const QString dir =
+      QFileDialog::getExistingDirectory(status_.window(), tr("Export analysis outputs"), start);
+  if (dir.isEmpty()) return;
+  settings_.setValue("dirs/outputs", dir);
+  run(tr("Export failed"),
+      dir + QStringLiteral("/{lookup.json,steps.csv,graphs.csv,gait.csv,report.md,clips.bin}"),
+      [&] { controller_->exportAnalysisOutputs(dir); });
+}
+
+}  // namespace stepgraph::studio
