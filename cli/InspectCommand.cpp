@@ -4,7 +4,8 @@
 // the skeleton, root speed, load warnings (synthetic T-pose, teleports; those in frames skipped
 // with --skip-frames as handled) and, on request, world joint positions at given file frames
 // and the foot contacts and steps the analysis detects, in file frames (--contacts: what an
-// annotation's frames count, docs/annotations.md).
+// annotation's frames count, docs/annotations.md). A C3D file (lab markers) gets its own
+// report (InspectC3d.h).
 // Every file is reported even when others fail.
 // Exit codes: 0 when every file loaded (and every requested frame exists), 1 when any file
 // failed, 2 for usage errors.
@@ -25,12 +26,14 @@
 #include <vector>
 
 #include "Commands.h"
+#include "InspectC3d.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/C3d.h"
 #include "stepgraph/io/Manifest.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/TakeLoad.h"
@@ -266,6 +269,18 @@ FileReport inspectFile(const std::string& file, const InspectArgs& args) {
 void describeFile(const std::string& file, const InspectArgs& args, const io::LoadOptions& options,
                   FileReport& report) {
   Json& out = report.json;
+  if (io::isC3dPath(file)) {
+    // A lab capture: markers, not a skeleton (InspectC3d.h).
+    describeC3d(file, {args.unitScaleM, args.frames, args.contacts}, out, report.errors);
+    if (!report.errors.empty()) {
+      report.ok = false;
+      out["ok"] = false;
+      std::string all;
+      for (const auto& e : report.errors) all += (all.empty() ? "" : "; ") + e;
+      out["error"] = all;
+    }
+    return;
+  }
   const Motion motion = io::loadMotion(file, options);
   const MotionSource& source = motion.source();
   const auto positions = computeAllPositions(motion);
@@ -378,7 +393,9 @@ void printContacts(const Json& c, std::ostream& out) {
 
 void printHuman(const Json& r, std::ostream& out) {
   out << r["file"].get<std::string>() << "\n";
-  if (r.contains("format")) {
+  if (r.contains("format") && r["format"] == "c3d") {
+    printC3dHuman(r, out);
+  } else if (r.contains("format")) {
     const int frames = r["frames"].get<int>();
     const int first = r["first_file_frame"].get<int>();
     const double dt = r["frame_time_s"].get<double>();
@@ -471,9 +488,10 @@ int runInspect(const InspectArgs& args) {
 void addInspectCommand(CLI::App& app, int& exitCode) {
   auto args = std::make_shared<InspectArgs>();
   auto* cmd = app.add_subcommand(
-      "inspect", "Show what motion files hold (BVH, ASF/AMC) and how stepgraph reads them");
+      "inspect", "Show what motion files hold (BVH, ASF/AMC, C3D) and how stepgraph reads them");
   cmd->add_option("files", args->files,
-                  "Motion files: .bvh, .amc (skeleton: the .asf next to it), .asf")
+                  "Motion files: .bvh, .amc (skeleton: the .asf next to it), .asf, .c3d (lab "
+                  "markers; --frame takes its own frame numbers)")
       ->required();
   cmd->add_flag("--json", args->json, "One JSON object per file, in a JSON array on stdout");
   cmd->add_option(

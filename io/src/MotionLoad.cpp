@@ -77,6 +77,14 @@ Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options)
     return readAsfAmc(asf, path, options);
   }
   if (extension == ".asf") return readAsf(path, options);
+  if (extension == ".c3d") {
+    // A lab capture: marker trajectories, no skeleton. Marker takes do not join the analysis
+    // yet; say so rather than calling the file unknown.
+    throw ParseError(path.string(), 0,
+                     "a C3D file holds marker trajectories, not a skeleton: expected a skeleton "
+                     "motion (.bvh, .amc with its .asf, or .asf) here, as marker takes are not "
+                     "analysed yet (`stepgraph inspect` shows what the file holds)");
+  }
   throw ParseError(path.string(), 0,
                    "unknown motion file type '" + path.extension().string() +
                        "': expected .bvh, .amc (with its .asf) or .asf");

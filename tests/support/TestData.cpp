@@ -33,6 +33,31 @@ std::string missingDataMessage() {
                          : ": skipping a test on real captures");
 }
 
+namespace {
+std::filesystem::path c3dCandidate() {
+  const char* env = std::getenv("STEPGRAPH_C3D_DATA");
+  if (env && *env) return env;
+  const char* data = std::getenv("STEPGRAPH_DATA");
+  const std::filesystem::path mocap = (data && *data) ? data : STEPGRAPH_DEFAULT_MOCAP_DIR;
+  std::filesystem::path folder = std::filesystem::absolute(mocap).lexically_normal();
+  if (folder.filename().empty()) folder = folder.parent_path();  // "mocap/"
+  return folder.parent_path() / "c3d";
+}
+}  // namespace
+
+std::filesystem::path c3dDir() {
+  std::filesystem::path dir = c3dCandidate();
+  if (!std::filesystem::exists(dir / "MANIFEST.tsv")) return {};
+  return dir;
+}
+
+std::string missingC3dMessage() {
+  return "shared C3D files not found: no MANIFEST.tsv in " + c3dCandidate().string() +
+         " (set STEPGRAPH_C3D_DATA=DIR to the folder of ../shared/c3d)" +
+         (dataRequired() ? "; STEPGRAPH_REQUIRE_DATA is set, so this is a failure"
+                         : ": skipping a test on real C3D files");
+}
+
 std::filesystem::path sourceDir() {
   const char* env = std::getenv("STEPGRAPH_SOURCE_DIR");
   return (env && *env) ? env : STEPGRAPH_DEFAULT_SOURCE_DIR;

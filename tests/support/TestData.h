@@ -11,6 +11,13 @@ namespace stepgraph::test {
 /// Folder of the shared real takes, from STEPGRAPH_DATA or the configure-time default.
 /// Empty when absent.
 std::filesystem::path mocapDir();
+/// Folder of the shared C3D lab captures (../shared/c3d, never copied into the repository):
+/// STEPGRAPH_C3D_DATA, else the c3d folder beside the shared takes (STEPGRAPH_DATA or the
+/// configure-time default). Empty when absent (no MANIFEST.tsv there).
+std::filesystem::path c3dDir();
+/// The message a C3D real-data test gives when ../shared/c3d is absent.
+std::string missingC3dMessage();
+
 /// The repository root (resources/, tests/data/ below it).
 std::filesystem::path sourceDir();
 /// A fresh, empty temporary folder unique to the calling test.
@@ -45,4 +52,14 @@ std::string missingDataMessage();
       if (::stepgraph::test::dataRequired()) FAIL() << ::stepgraph::test::missingDataMessage(); \
       GTEST_SKIP() << ::stepgraph::test::missingDataMessage();                                  \
     }                                                                                           \
+  } while (0)
+
+/// Skips the current test, with a message, when the shared C3D files are absent; fails it
+/// instead where the data is required (dataRequired(), as CI sets it).
+#define STEPGRAPH_REQUIRE_C3D()                                                                \
+  do {                                                                                         \
+    if (::stepgraph::test::c3dDir().empty()) {                                                 \
+      if (::stepgraph::test::dataRequired()) FAIL() << ::stepgraph::test::missingC3dMessage(); \
+      GTEST_SKIP() << ::stepgraph::test::missingC3dMessage();                                  \
+    }                                                                                          \
   } while (0)

@@ -35,7 +35,8 @@ constexpr double kMaxUnitScaleM = 1000.0;
 constexpr double kDefaultAmcFrameTimeS = 1.0 / 120.0;
 
 /// Loads by extension: .bvh; .amc (skeleton from options.skeletonPath or findAsfForAmc);
-/// .asf alone gives the skeleton as a one-frame rest-pose motion.
+/// .asf alone gives the skeleton as a one-frame rest-pose motion. A .c3d (marker trajectories,
+/// no skeleton: io/C3d.h reads it) is refused with a message saying so.
 Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options = {});
 
 Motion readBvh(const std::filesystem::path& path, const LoadOptions& options = {});
