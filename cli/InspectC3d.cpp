@@ -9,6 +9,7 @@
 #include "stepgraph/analytics/MarkerTake.h"
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/C3d.h"
+#include "stepgraph/io/SafeText.h"
 
 namespace stepgraph::cli {
 
@@ -163,8 +164,9 @@ void printC3dHuman(const Json& r, std::ostream& out) {
     char line[512];
     const std::string unit = p["unit"].get<std::string>();
     std::snprintf(line, sizeof line, "    %-28s %-8s %-6s %d/%d valid\n",
-                  p["label"].get<std::string>().c_str(), p["kind"].get<std::string>().c_str(),
-                  unit.empty() ? "-" : unit.c_str(), p["valid_frames"].get<int>(), frames);
+                  io::printable(p["label"].get<std::string>()).c_str(),
+                  p["kind"].get<std::string>().c_str(), unit.empty() ? "-" : unit.c_str(),
+                  p["valid_frames"].get<int>(), frames);
     out << line;
   }
   out << "  events      " << r["events"].size() << " (frame = round(time x rate) + 1)\n";
@@ -172,7 +174,7 @@ void printC3dHuman(const Json& r, std::ostream& out) {
     char line[512];
     const std::string side = e["side"].get<std::string>();
     std::snprintf(line, sizeof line, "    %-16s %-8s %-6s %-11s %8.3f s  frame %d%s\n",
-                  e["label"].get<std::string>().c_str(),
+                  io::printable(e["label"].get<std::string>()).c_str(),
                   e["from_header"].get<bool>() ? "header" : "EVENT",
                   side.empty() ? "-" : side.c_str(), e["kind"].get<std::string>().c_str(),
                   e["time_s"].get<double>(), e["file_frame"].get<int>(),
@@ -189,8 +191,9 @@ void printC3dHuman(const Json& r, std::ostream& out) {
   out << "\n";
   for (const auto& c : analog["list"]) {
     char line[512];
-    std::snprintf(line, sizeof line, "    %-24s %-6s", c["label"].get<std::string>().c_str(),
-                  c["unit"].get<std::string>().c_str());
+    std::snprintf(line, sizeof line, "    %-24s %-6s",
+                  io::printable(c["label"].get<std::string>()).c_str(),
+                  io::printable(c["unit"].get<std::string>()).c_str());
     out << line;
     if (!c["min"].is_null())
       out << " " << generalText(c["min"].get<double>()) << " .. "
@@ -208,7 +211,7 @@ void printC3dHuman(const Json& r, std::ostream& out) {
   for (const auto& [frame, pose] : r["positions"].items()) {
     out << "  positions at C3D frame " << frame << " (metres for markers, file axes)\n";
     for (const auto& [name, p] : pose.items()) {
-      out << "    " << name << "  ";
+      out << "    " << io::printable(name) << "  ";
       if (p.is_null()) {
         out << "(invalid)\n";
       } else {

@@ -331,18 +331,20 @@ C3dFile readC3dBytes(std::string_view data, const std::string& file,
   if (points == 0) {
     const long long channels = static_cast<long long>(params.number("ANALOG", "USED", 0, true));
     const double analogRate = params.number("ANALOG", "RATE", 0.0);
+    std::string holds;
+    if (analogValues > 0) {
+      holds = ", only analog data: " + std::to_string(channels) + " channels";
+      if (analogRate > 0.0) holds += " at " + number(analogRate) + " Hz";
+    }
     throw ParseError(
         file, 0,
-        "holds no 3D points (POINT:USED 0" +
-            std::string(analogValues > 0 ? ", only analog data: " + std::to_string(channels) +
-                                               " channels at " + number(analogRate) + " Hz"
-                                         : "") +
-            "): a marker take needs marker trajectories");
+        "holds no 3D points (POINT:USED 0" + holds + "): a marker take needs marker trajectories");
   }
   if (points > limits().joints) {
     b.fail(usedParam ? usedParam->dataOffset : kPointsAt,
-           std::to_string(points) + " points per frame are too many for one take " +
-               limitHint("joints") + " (a marker take's points count as joints)");
+           std::to_string(points) +
+               " points per frame, more than a take may hold (its points count as joints) " +
+               limitHint("joints"));
   }
   const size_t frameBytes =
       (static_cast<size_t>(points) * 4 + static_cast<size_t>(analogValues)) * wordBytes;
@@ -395,7 +397,10 @@ C3dFile readC3dBytes(std::string_view data, const std::string& file,
                                                       : kRateAt) +
           ": a point rate of " + number(pointRate) + " Hz");
   if (count.firstFrame > INT32_MAX - frames) {
-    b.fail(kFirstFrameAt, "first frame " + std::to_string(count.firstFrame) + " too large");
+    b.fail(kFirstFrameAt, "the first frame is " + std::to_string(count.firstFrame) +
+                              " (TRIAL:ACTUAL_START_FIELD or the header): expected a frame number "
+                              "that leaves room for the take's " +
+                              std::to_string(frames) + " frames below 2^31");
   }
 
   // --- Points: labels, kinds, units, subjects -----------------------------------------------

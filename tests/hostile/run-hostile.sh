@@ -161,7 +161,7 @@ print(sys.argv[1].encode("utf-8", "surrogateescape").decode("utf-8", "backslashr
 }
 
 # The files: every regular file, FIFO and link of the corpus (EXPECT.tsv and README excluded).
-mapfile -t files < <(find bvh asfamc manifests configs tables overlays generated cycle \
+mapfile -t files < <(find bvh asfamc c3d manifests configs tables overlays generated cycle \
   \( -type f -o -type p -o -type l \) ! -name '*.md' | LC_ALL=C sort)
 # A one-row manifest per file (the file as a take), and a base dataset for the config runs.
 n=0

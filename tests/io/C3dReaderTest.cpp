@@ -503,7 +503,8 @@ TEST(C3dReader, LimitsAreCheckedBeforeAllocating) {
   l.joints = 2;
   {
     ScopedLimits scoped(l);
-    EXPECT_NE(errorOf(bytes).find("3 points per frame are too many"), std::string::npos);
+    EXPECT_NE(errorOf(bytes).find("3 points per frame, more than a take may hold"),
+              std::string::npos);
   }
   l = Limits{};
   l.motionBytes = 100;
