@@ -239,10 +239,14 @@ std::vector<Entry> buildEntries() {
       "contact.min_slide_contact_s", "s", kNonNegative,
       "a slide this long is a braking contact, a shorter one a brush",
       [](auto& c) -> auto& { return c.contact.minSlideContactS; }));
+  t.push_back(stepNumber(
+      "contact.heel_back_fraction", "", Range{0.0, 2.0},
+      "the heel point lies this fraction of the ankle-toe distance behind the ankle",
+      [](auto& c) -> auto& { return c.contact.heelBackFraction; }));
   {
     OptionSpec spec = makeSpec("contact.joints", "contact.joints", OptionType::Choice, "",
                                "which joints must be still for the foot to be planted");
-    spec.choices = {"ankle_or_toe", "ankle_and_toe", "ankle", "toe"};
+    spec.choices = {"heel_ankle_or_toe", "ankle_or_toe", "ankle_and_toe", "ankle", "toe"};
     const OptionSpec checked = spec;
     t.push_back(fromStep(
         std::move(spec),

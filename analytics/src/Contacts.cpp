@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "StepSignals.h"
@@ -49,6 +50,7 @@ FootSignal combine(const JointSignal& ankle, const JointSignal& toe, ContactJoin
     const double ha = ankle.heightM[f];
     const double ht = toe.heightM[f];
     switch (mode) {
+      case ContactJoints::HeelAnkleOrToe:  // the heel moves strikes earlier afterwards
       case ContactJoints::AnkleOrToe:
         foot.still[f] = (a || t) ? 1 : 0;
         // The planted joint is the still one; when both are (foot flat), the lower one.
@@ -69,6 +71,104 @@ FootSignal combine(const JointSignal& ankle, const JointSignal& toe, ContactJoin
     }
   }
   return foot;
+}
+
+// A joint's track and what detection reads from it.
+struct JointData {
+  std::vector<Eigen::Vector3d> track;
+  std::vector<Eigen::Vector3d> velocity;
+  double plantedM = 0.0;  ///< its height on the floor
+  JointSignal signal;
+};
+
+// Still and height signals of one joint (Contacts.h, item 1).
+JointData jointData(std::vector<Eigen::Vector3d> track, double dt, int halfSpan, int up,
+                    const ContactConfig& config) {
+  JointData j;
+  j.track = std::move(track);
+  const int frames = static_cast<int>(j.track.size());
+  std::vector<double> height(static_cast<size_t>(frames));
+  for (int f = 0; f < frames; ++f)
+    height[static_cast<size_t>(f)] = j.track[static_cast<size_t>(f)][up];
+  j.velocity = detail::velocitySeries(j.track, dt, halfSpan);
+  std::vector<double> speed(static_cast<size_t>(frames)), upSpeed(static_cast<size_t>(frames));
+  for (int f = 0; f < frames; ++f) {
+    speed[static_cast<size_t>(f)] = j.velocity[static_cast<size_t>(f)].norm();
+    upSpeed[static_cast<size_t>(f)] = std::abs(j.velocity[static_cast<size_t>(f)][up]);
+  }
+  const std::vector<unsigned char> slow = detail::hysteresis(
+      frames, [&](int f) { return speed[static_cast<size_t>(f)] < config.onSpeedMps; },
+      [&](int f) { return speed[static_cast<size_t>(f)] <= config.offSpeedMps; });
+  // The joint's planted height: a low quantile of its heights while slow. Swing frames would
+  // only dilute the floor's share (a stair take visits the floor briefly).
+  std::vector<double> slowHeights;
+  for (int f = 0; f < frames; ++f) {
+    if (slow[static_cast<size_t>(f)]) slowHeights.push_back(height[static_cast<size_t>(f)]);
+  }
+  constexpr size_t kMinSlowFrames = 10;
+  j.plantedM = detail::quantile(slowHeights.size() >= kMinSlowFrames ? slowHeights : height,
+                                config.floorQuantile);
+  // Still = slow, or right at the floor and moving along it: rolling or sliding (heel
+  // rocker, braking). A foot still coming down is not on the floor yet.
+  j.signal.still = slow;
+  for (int f = 0; f < frames; ++f) {
+    const auto uf = static_cast<size_t>(f);
+    if (speed[uf] < config.slideSpeedMps && upSpeed[uf] < config.slideMaxUpSpeedMps &&
+        height[uf] - j.plantedM < config.slideHeightM) {
+      j.signal.still[uf] = 1;
+    }
+  }
+  j.signal.heightM.resize(static_cast<size_t>(frames));
+  for (int f = 0; f < frames; ++f)
+    j.signal.heightM[static_cast<size_t>(f)] = height[static_cast<size_t>(f)] - j.plantedM;
+  return j;
+}
+
+// The heel point of one foot (ContactConfig::heelBackFraction): fixed in the foot, whose
+// orientation the ankle-to-toe line and the up axis give (the foot's own up is perpendicular
+// to that line in the plane it spans with the up axis). Its place in the foot is measured where
+// the foot stands flat (ankle and toe both slower than stillSpeedMps): at the planted toe's
+// level, `heelBackFraction` of the ankle-to-toe distance behind the ankle along the floor.
+// Empty when the foot gives no such place (no toe joint, or never standing flat).
+std::vector<Eigen::Vector3d> heelTrack(const JointData& ankle, const JointData& toe, int up,
+                                       const ContactConfig& config) {
+  const size_t frames = ankle.track.size();
+  const Eigen::Vector3d upAxis = Eigen::Vector3d::Unit(up);
+  struct Frame {
+    Eigen::Vector3d along, foot;  ///< unit ankle -> toe, and the foot's up
+    bool ok = false;
+  };
+  std::vector<Frame> axes(frames);
+  for (size_t f = 0; f < frames; ++f) {
+    const Eigen::Vector3d d = toe.track[f] - ankle.track[f];
+    if (d.norm() < 1e-3) continue;  // no toe joint: the toe is the ankle
+    const Eigen::Vector3d along = d.normalized();
+    const Eigen::Vector3d lateral = along.cross(upAxis);
+    if (lateral.norm() < 1e-6) continue;  // the foot points straight up or down
+    axes[f] = {along, lateral.normalized().cross(along), true};
+  }
+  const double dropM = std::max(0.0, ankle.plantedM - toe.plantedM);
+  std::vector<double> alongM, footM;
+  for (size_t f = 0; f < frames; ++f) {
+    if (!axes[f].ok || ankle.velocity[f].norm() >= config.stillSpeedMps ||
+        toe.velocity[f].norm() >= config.stillSpeedMps)
+      continue;
+    const Eigen::Vector3d d = toe.track[f] - ankle.track[f];
+    const Eigen::Vector3d floorward = d - d.dot(upAxis) * upAxis;
+    const Eigen::Vector3d offset = -dropM * upAxis - config.heelBackFraction * floorward;
+    alongM.push_back(offset.dot(axes[f].along));
+    footM.push_back(offset.dot(axes[f].foot));
+  }
+  constexpr size_t kMinFlatFrames = 3;
+  if (alongM.size() < kMinFlatFrames) return {};
+  const double a = detail::median(alongM);
+  const double b = detail::median(footM);
+  std::vector<Eigen::Vector3d> heel(frames);
+  for (size_t f = 0; f < frames; ++f) {
+    heel[f] = axes[f].ok ? Eigen::Vector3d(ankle.track[f] + a * axes[f].along + b * axes[f].foot)
+                         : Eigen::Vector3d(ankle.track[f] - dropM * upAxis);
+  }
+  return heel;
 }
 
 // Splits a run of stillness where the foot's height drifts by more than `bandM` (a foot
@@ -95,6 +195,51 @@ std::vector<Run> splitByLevel(const Run& run, const std::vector<double>& heightM
 double levelOf(const Run& run, const std::vector<double>& heightM) {
   std::vector<double> values(heightM.begin() + run.first, heightM.begin() + run.last + 1);
   return detail::median(std::move(values));
+}
+
+// A contact starts when the heel lands, before the ankle and the toe are still: while the foot
+// rotates over the heel (the heel rocker) the ankle joint above it moves at 0.6-0.8 m/s for
+// 20-60 ms. Each contact's first frame moves back over the frames just before it where the heel
+// point was planted: slower along the floor than onSpeedMps, not moving vertically faster than
+// offSpeedMps (a landing heel still sinks at 0.3-0.6 m/s as the heel pad and the shoe compress;
+// a foot dropping from a jump or lowered onto a stair moves faster), and within slideHeightM of
+// the contact's level, until it moves faster than offSpeedMps. At most kMaxHeelLeadS, and never
+// closer than `minGapFrames` to the foot's previous contact. Levels, support and slides were
+// decided without the heel, so a stair or a jump's landing keeps its contacts; only the strikes
+// move.
+void extendToHeelStrike(std::vector<unsigned char>& flags, const JointData& heel,
+                        const std::vector<double>& footHeightM, int up, double dt, int minGapFrames,
+                        const ContactConfig& config) {
+  constexpr double kMaxHeelLeadS = 0.15;  // heel strike to foot-flat takes about 0.1 s
+  const int maxLead = detail::framesFor(kMaxHeelLeadS, dt);
+  int previousLast = -1 - minGapFrames;
+  for (const Run& r : detail::runsOf(flags)) {
+    if (r.first > 0) {
+      const double level = levelOf(r, footHeightM);
+      const int limit = std::max({0, previousLast + 1 + minGapFrames, r.first - maxLead});
+      // The heel is planted from the frame it gets slower than onSpeedMps until it exceeds
+      // offSpeedMps (the same hysteresis as the joints: its bounce at impact, up to 0.7 m/s for
+      // a frame, does not lift it); the contact starts where the heel's planted stretch that
+      // reaches it begins.
+      int first = r.first;
+      bool planted = false;
+      for (int g = limit; g < r.first; ++g) {
+        const Eigen::Vector3d& v = heel.velocity[static_cast<size_t>(g)];
+        const double vertical = std::abs(v[up]);
+        const double along = std::sqrt(std::max(0.0, v.squaredNorm() - vertical * vertical));
+        const bool low = heel.signal.heightM[static_cast<size_t>(g)] - level < config.slideHeightM;
+        planted = planted ? (along <= config.offSpeedMps && vertical <= config.offSpeedMps && low)
+                          : (along < config.onSpeedMps && vertical < config.offSpeedMps && low);
+        if (!planted) {
+          first = r.first;
+        } else if (first == r.first) {
+          first = g;
+        }
+      }
+      std::fill(flags.begin() + first, flags.begin() + r.first, 1);
+    }
+    previousLast = r.last;
+  }
 }
 
 }  // namespace
@@ -140,6 +285,8 @@ bool FootContacts::touching(int frame) const {
 
 const char* contactJointsName(ContactJoints joints) {
   switch (joints) {
+    case ContactJoints::HeelAnkleOrToe:
+      return "heel_ankle_or_toe";
     case ContactJoints::AnkleOrToe:
       return "ankle_or_toe";
     case ContactJoints::AnkleAndToe:
@@ -149,16 +296,18 @@ const char* contactJointsName(ContactJoints joints) {
     case ContactJoints::ToeOnly:
       return "toe";
   }
-  return "ankle_or_toe";
+  return "heel_ankle_or_toe";
 }
 
 ContactJoints contactJointsFromName(const std::string& name) {
-  for (const ContactJoints j : {ContactJoints::AnkleOrToe, ContactJoints::AnkleAndToe,
-                                ContactJoints::AnkleOnly, ContactJoints::ToeOnly}) {
+  for (const ContactJoints j :
+       {ContactJoints::HeelAnkleOrToe, ContactJoints::AnkleOrToe, ContactJoints::AnkleAndToe,
+        ContactJoints::AnkleOnly, ContactJoints::ToeOnly}) {
     if (name == contactJointsName(j)) return j;
   }
-  throw std::invalid_argument("unknown contact joints '" + name +
-                              "' (expected ankle_or_toe, ankle_and_toe, ankle or toe)");
+  throw std::invalid_argument(
+      "unknown contact joints '" + name +
+      "' (expected heel_ankle_or_toe, ankle_or_toe, ankle_and_toe, ankle or toe)");
 }
 
 void validateContactConfig(const ContactConfig& c) {
@@ -181,6 +330,8 @@ void validateContactConfig(const ContactConfig& c) {
   require(c.weightTransferS >= 0.0, "weight_transfer_s must be >= 0");
   require(c.stillSpeedMps > 0.0, "still_speed_mps must be > 0");
   require(c.minSlideContactS >= 0.0, "min_slide_contact_s must be >= 0");
+  require(c.heelBackFraction >= 0.0 && c.heelBackFraction <= 2.0,
+          "heel_back_fraction must be in [0, 2]");
 }
 
 FootContacts detectContacts(const Motion& motion, const ContactConfig& config,
@@ -215,59 +366,37 @@ FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vecto
     return out;
   }
 
-  // Joint signals: ankle and toe of each foot.
+  // Joint signals: ankle and toe of each foot, and the heel points between them.
   const std::array<int, 4> slots = {joints.leftAnkle, joints.leftToe, joints.rightAnkle,
                                     joints.rightToe};
   const int halfSpan = std::max(1, static_cast<int>(std::lround(0.5 * config.speedSpanS / dt)));
-  std::array<JointSignal, 4> signal;
-  std::array<std::vector<Eigen::Vector3d>, 4> velocity;
-  std::array<double, 4> plantedM{};
+  std::array<JointData, 4> data;
   for (size_t s = 0; s < slots.size(); ++s) {
     std::vector<Eigen::Vector3d> track(static_cast<size_t>(frames));
-    std::vector<double> height(static_cast<size_t>(frames));
     for (int f = 0; f < frames; ++f) {
       track[static_cast<size_t>(f)] =
           positions[static_cast<size_t>(f) * static_cast<size_t>(jointCount) +
                     static_cast<size_t>(slots[s])];
-      height[static_cast<size_t>(f)] = track[static_cast<size_t>(f)][up];
     }
-    velocity[s] = detail::velocitySeries(track, dt, halfSpan);
-    std::vector<double> speed(static_cast<size_t>(frames));
-    for (int f = 0; f < frames; ++f)
-      speed[static_cast<size_t>(f)] = velocity[s][static_cast<size_t>(f)].norm();
-    const std::vector<unsigned char> slow = detail::hysteresis(
-        frames, [&](int f) { return speed[static_cast<size_t>(f)] < config.onSpeedMps; },
-        [&](int f) { return speed[static_cast<size_t>(f)] <= config.offSpeedMps; });
-    // The joint's planted height: a low quantile of its heights while slow. Swing frames
-    // would only dilute the floor's share (a stair take visits the floor briefly).
-    std::vector<double> slowHeights;
-    for (int f = 0; f < frames; ++f) {
-      if (slow[static_cast<size_t>(f)]) slowHeights.push_back(height[static_cast<size_t>(f)]);
-    }
-    constexpr size_t kMinSlowFrames = 10;
-    plantedM[s] = detail::quantile(slowHeights.size() >= kMinSlowFrames ? slowHeights : height,
-                                   config.floorQuantile);
-    // Still = slow, or right at the floor and moving along it: rolling or sliding (heel
-    // rocker, braking). A foot still coming down is not on the floor yet.
-    const std::vector<double> upSpeed = detail::speedSeries(
-        track, dt, halfSpan,
-        [up](const Eigen::Vector3d& d) { return Eigen::Vector3d(0, d[up], 0); });
-    signal[s].still = slow;
-    for (int f = 0; f < frames; ++f) {
-      const auto uf = static_cast<size_t>(f);
-      if (speed[uf] < config.slideSpeedMps && upSpeed[uf] < config.slideMaxUpSpeedMps &&
-          height[uf] - plantedM[s] < config.slideHeightM) {
-        signal[s].still[uf] = 1;
-      }
-    }
-    signal[s].heightM.resize(static_cast<size_t>(frames));
-    for (int f = 0; f < frames; ++f) {
-      signal[s].heightM[static_cast<size_t>(f)] = height[static_cast<size_t>(f)] - plantedM[s];
+    data[s] = jointData(std::move(track), dt, halfSpan, up, config);
+  }
+  std::array<std::optional<JointData>, 2> heel;
+  if (config.joints == ContactJoints::HeelAnkleOrToe) {
+    for (size_t side = 0; side < 2; ++side) {
+      std::vector<Eigen::Vector3d> track =
+          heelTrack(data[2 * side], data[2 * side + 1], up, config);
+      if (!track.empty()) heel[side] = jointData(std::move(track), dt, halfSpan, up, config);
     }
   }
+  std::array<std::vector<Eigen::Vector3d>, 4> velocity;
+  std::array<double, 4> plantedM{};
+  for (size_t s = 0; s < slots.size(); ++s) {
+    velocity[s] = data[s].velocity;
+    plantedM[s] = data[s].plantedM;
+  }
   out.floorHeightM = *std::min_element(plantedM.begin(), plantedM.end());
-  const std::array<FootSignal, 2> foot = {combine(signal[0], signal[1], config.joints),
-                                          combine(signal[2], signal[3], config.joints)};
+  const std::array<FootSignal, 2> foot = {combine(data[0].signal, data[1].signal, config.joints),
+                                          combine(data[2].signal, data[3].signal, config.joints)};
 
   // Candidate contacts: stretches of stillness, split where the level drifts.
   std::vector<Candidate> candidates;
@@ -377,6 +506,11 @@ FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vecto
         std::fill(target.begin() + r.first, target.begin() + r.last + 1, 0);
         out.brushes.push_back({r.first, r.last, 0.0});
       }
+    }
+    if (heel[static_cast<size_t>(side)]) {
+      extendToHeelStrike(target, *heel[static_cast<size_t>(side)],
+                         foot[static_cast<size_t>(side)].heightM, up, dt, std::max(1, minGap),
+                         config);
     }
   }
 

@@ -5,8 +5,9 @@
 # or STEPGRAPH_DATA), and runs each fuzzer for SECONDS, one after the other. Fails on any crash,
 # sanitizer report, leak, timeout or out-of-memory.
 #
-#   tests/fuzz/run-fuzzers.sh [SECONDS] [FUZZER...]     (default 30 s; all six fuzzers)
+#   tests/fuzz/run-fuzzers.sh [SECONDS] [FUZZER...]     (default 30 s; all eight fuzzers)
 #     fuzzers: fuzz_bvh fuzz_asfamc fuzz_manifest fuzz_config fuzz_lookup fuzz_clipdb
+#              fuzz_annotations fuzz_c3d
 # Environment: FUZZ_SECONDS (instead of the argument), FUZZ_BUILD_DIR (default build-fuzz),
 # FUZZ_WORK_DIR (corpus and crash artifacts, default $FUZZ_BUILD_DIR/fuzz-work; the corpora
 # grow from run to run), FUZZ_JOBS (build parallelism, default 2), STEPGRAPH_CLI (a stepgraph
@@ -18,12 +19,14 @@ seconds="${1:-${FUZZ_SECONDS:-30}}"
 [ $# -gt 0 ] && shift
 fuzzers=("$@")
 [ ${#fuzzers[@]} -gt 0 ] ||
-  fuzzers=(fuzz_bvh fuzz_asfamc fuzz_manifest fuzz_config fuzz_lookup fuzz_clipdb fuzz_annotations)
+  fuzzers=(fuzz_bvh fuzz_asfamc fuzz_manifest fuzz_config fuzz_lookup fuzz_clipdb fuzz_annotations
+    fuzz_c3d)
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 work="${FUZZ_WORK_DIR:-$build/fuzz-work}"
 jobs="${FUZZ_JOBS:-2}"
 data="${STEPGRAPH_DATA:-$root/../shared/mocap}"
+c3d_data="${STEPGRAPH_C3D_DATA:-$(dirname "$data")/c3d}"
 hostile="$root/tests/data/hostile"
 seed_dirs=("$root/tests/data")
 [ -d "$data" ] && seed_dirs+=("$data")
@@ -43,7 +46,7 @@ cmake --build "$build" -j "$jobs" --target "${fuzzers[@]}"
 # whole; real takes cut to their header and a few frames (libFuzzer works best on inputs of a
 # few KiB) with the Frames: count fixed up, plus the cut-off originals. Only regular files are
 # taken (a FIFO in a seed folder would block libFuzzer).
-for kind in bvh asfamc manifest config lookup clipdb annotations; do
+for kind in bvh asfamc manifest config lookup clipdb annotations c3d; do
   rm -rf "$work/seeds-$kind"
   mkdir -p "$work/seeds-$kind" "$work/corpus-$kind"
 done
@@ -77,6 +80,24 @@ while IFS= read -r -d '' f; do
   n=$((n + 1))
   head -c 16384 "$f" >"$work/seeds-manifest/manifest-$n.tsv"
 done < <(find "${seed_dirs[@]}" -type f \( -name '*.tsv' \) -print0)
+# C3D: the hostile battery whole, and the shared lab files cut to their header, parameters and
+# the first 8 KiB of data (a few frames; the data start is header word 9, in the byte order of
+# the processor byte of the parameter section).
+for f in "$hostile/c3d/"*.c3d; do
+  [ -f "$f" ] && cp "$f" "$work/seeds-c3d/"
+done
+if [ -d "$c3d_data" ] && command -v python3 >/dev/null; then
+  while IFS= read -r -d '' f; do
+    n=$((n + 1))
+    python3 - "$f" "$work/seeds-c3d/lab-$n.c3d" <<'PY'
+import sys
+d = open(sys.argv[1], 'rb').read()
+big = len(d) > 515 and d[(max(d[0], 1) - 1) * 512 + 3] == 86
+start = (d[16] << 8 | d[17]) if big else (d[17] << 8 | d[16])
+open(sys.argv[2], 'wb').write(d[:max(start - 1, 1) * 512 + 8192])
+PY
+  done < <(find "$c3d_data" -type f -iname '*.c3d' -print0)
+fi
 # Annotations: the constructed files of tests/data/annotations.
 for f in "$root/tests/data/annotations/"*.json; do
   [ -f "$f" ] && cp "$f" "$work/seeds-annotations/"
@@ -149,6 +170,7 @@ for name in "${fuzzers[@]}"; do
     fuzz_lookup) run fuzz_lookup lookup 65536 json.dict ;;
     fuzz_clipdb) run fuzz_clipdb clipdb 300000 "" ;;
     fuzz_annotations) run fuzz_annotations annotations 16384 json.dict ;;
+    fuzz_c3d) run fuzz_c3d c3d 40000 "" ;;
     *) echo "run-fuzzers: unknown fuzzer $name" >&2; exit 2 ;;
   esac
 done

@@ -1,6 +1,7 @@
-// The project's data rule: no file of ../shared/mocap is committed into the repository, and no
-// capture file over 20 KB either (the small constructed files of tests/data stay). Checked on
-// what git tracks, so a copy sitting untracked in a build folder does not count.
+// The project's data rule: no file of ../shared/mocap or ../shared/c3d is committed into the
+// repository, and no capture file over 20 KB either (the small constructed files of tests/data
+// stay). Checked on what git tracks, so a copy sitting untracked in a build folder does not
+// count.
 
 #include <gtest/gtest.h>
 
@@ -64,10 +65,14 @@ TEST(RepositoryData, HoldsNoSharedCaptureFileAndNoLargeCapture) {
   }
 
   STEPGRAPH_REQUIRE_MOCAP();
-  // Byte-identical copies: compare sizes first, then contents.
+  STEPGRAPH_REQUIRE_C3D();
+  // Byte-identical copies of a file of ../shared/mocap or ../shared/c3d: sizes first, then
+  // contents.
   std::multimap<std::uintmax_t, fs::path> shared;
-  for (const auto& entry : fs::recursive_directory_iterator(test::mocapDir())) {
-    if (entry.is_regular_file()) shared.emplace(entry.file_size(), entry.path());
+  for (const fs::path& dir : {test::mocapDir(), test::c3dDir()}) {
+    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+      if (entry.is_regular_file()) shared.emplace(entry.file_size(), entry.path());
+    }
   }
   int checked = 0;
   for (const std::string& f : files) {
@@ -80,7 +85,7 @@ TEST(RepositoryData, HoldsNoSharedCaptureFileAndNoLargeCapture) {
     const std::string mine = readBytes(path);
     for (auto it = range.first; it != range.second; ++it) {
       EXPECT_NE(mine, readBytes(it->second))
-          << f << " is a copy of " << it->second << ": no file of ../shared/mocap is committed";
+          << f << " is a copy of " << it->second << ": no shared capture file is committed";
       ++checked;
     }
   }

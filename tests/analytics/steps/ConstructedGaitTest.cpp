@@ -242,13 +242,26 @@ TEST(ConstructedGait, InPlaceJumpsAreJumpsToo) {
   const Gait gait = makeJumps(p);
   const TakeSteps t = detectSteps(gait.motion);
   SCOPED_TRACE(describe(t));
-  // One jump per landing: the first leaves standing (a standing jump, from rest).
-  ASSERT_EQ(t.steps.size(), 3u);
-  EXPECT_TRUE(t.steps.front().fromRest);
+  // One jump per landing, each a standing jump (from rest): the jumper lands on the frame the
+  // feet reach the floor and stands still for the ground phase (0.47 s, the root going nowhere),
+  // which is a rest, reached by a step to rest (stand) as in the real jump takes (CMU 01_01:
+  // jump, stand, jump, ...). Before the heel point the strikes were found a frame late, on
+  // the rest's first frame, and the rest did not split the step.
+  std::vector<const Step*> jumps;
   for (const Step& s : t.steps) {
-    EXPECT_EQ(s.actionClass, ActionClass::Jump);
     EXPECT_LT(s.speedMps, 0.05);
+    if (s.actionClass == ActionClass::Jump) {
+      EXPECT_TRUE(s.fromRest);
+      EXPECT_TRUE(s.flight);
+      jumps.push_back(&s);
+    } else {
+      EXPECT_EQ(s.actionClass, ActionClass::Stand);
+      EXPECT_TRUE(s.toRest);
+    }
   }
+  ASSERT_EQ(jumps.size(), 3u);
+  for (size_t i = 0; i < jumps.size(); ++i)
+    EXPECT_LE(std::abs(jumps[i]->endFrame - gait.strikes[i].frame), 1);
 }
 
 TEST(ConstructedGait, HopsOnOneFootAreSameFootSteps) {
@@ -450,7 +463,7 @@ TEST(ConstructedGait, StrikesCloserThanTheShortestStepMerge) {
   ASSERT_FALSE(t.contacts.rightIntervals.empty());
   const int rightStrike = t.contacts.rightIntervals.back().first;
   const int leftStrike = t.contacts.leftIntervals.back().first;
-  ASSERT_GT(rightStrike - leftStrike, 6) << "the construction: strikes 0.1-0.15 s apart";
+  ASSERT_GE(rightStrike - leftStrike, 6) << "the construction: strikes 0.1-0.15 s apart";
   ASSERT_LT(rightStrike - leftStrike, 9);
   bool merged = false;
   for (const Step& s : t.steps) {

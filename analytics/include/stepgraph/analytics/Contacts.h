@@ -2,14 +2,17 @@
 // Foot contacts: per foot and frame, is the foot planted? The first stage of the paper's step
 // segmentation ("foot velocity and height").
 //
-// The rule, per foot (ankle and toe joints, found by name):
+// The rule, per foot (ankle and toe joints, found by name, and a heel point fixed in the foot
+// between them):
 //   1. A joint is *still* while its speed (m/s, 3D) is under onSpeedMps, and stays still until
 //      it exceeds offSpeedMps (hysteresis); or while it is within slideHeightM of its planted
 //      height on the floor, slower than slideSpeedMps and hardly moving vertically (rolling
-//      over the heel, braking on a sliding foot). The foot is still when its joints are, combined
-//      by ContactConfig::joints (default: ankle OR toe, because the heel is planted from heel
-//      strike to heel-off and the ball of the foot from foot-flat to toe-off; neither joint
-//      alone covers the whole stance).
+//      over the heel, braking on a sliding foot). The heel is still while its horizontal speed
+//      is (ContactConfig::heelBackFraction). The foot is still when its joints are, combined
+//      by ContactConfig::joints (default: heel OR ankle OR toe, because the heel is planted
+//      from heel strike to heel-off and the ball of the foot from foot-flat to toe-off; no
+//      single joint covers the whole stance, and the ankle joint, above the heel, still rolls
+//      forward over it for a few frames after the strike).
 //   2. Each joint's height is measured from its own planted height on the floor: a robust low
 //      quantile of its heights over the take (floorQuantile). The floor is thus estimated per
 //      take and per joint (ankle and toe sit at different heights above the sole).
@@ -71,13 +74,19 @@ FootJoints findFootJoints(const Skeleton& skeleton, const FootJointNames& names 
 
 /// Which joints must be still (and low) for the foot to count as planted.
 enum class ContactJoints : unsigned char {
-  AnkleOrToe,   ///< heel or ball planted (default): covers heel strike to toe-off
+  /// The heel, the ankle or the ball planted (default): heel strike to toe-off. The heel is a
+  /// point of the rigid foot, behind and below the ankle (ContactConfig::heelBackFraction):
+  /// skeletons have no heel joint, and the ankle still moves at 0.6-0.8 m/s for 20-60 ms after
+  /// the heel has landed, rotating over it (the heel rocker).
+  HeelAnkleOrToe,
+  AnkleOrToe,   ///< the ankle or the ball planted (the detector before the heel point)
   AnkleAndToe,  ///< flat foot only: stricter, shorter contacts
   AnkleOnly,
   ToeOnly
 };
 const char* contactJointsName(ContactJoints joints);
-/// Parses "ankle_or_toe", "ankle_and_toe", "ankle", "toe"; throws std::invalid_argument.
+/// Parses "heel_ankle_or_toe", "ankle_or_toe", "ankle_and_toe", "ankle", "toe"; throws
+/// std::invalid_argument.
 ContactJoints contactJointsFromName(const std::string& name);
 
 /// Contact thresholds. Defaults were tuned on the 79 real takes of ../shared/mocap (CMU at
@@ -139,7 +148,17 @@ struct ContactConfig {
   /// 0.15-0.2 s (CMU 127_19's stop: 0.18 s at 0.5-1.2 m/s, the body decelerating by 1 m/s), a
   /// swing foot brushing the floor for a frame or three.
   double minSlideContactS = 0.1;
-  ContactJoints joints = ContactJoints::AnkleOrToe;
+  /// Where the heel is (ContactJoints::HeelAnkleOrToe): a point fixed in the foot, at the
+  /// level of the planted toe joint (the sole's height in stance) and behind the ankle by this
+  /// fraction of the ankle-to-toe distance along the floor. The back of the heel lies about
+  /// 40 % of the ankle-to-ball distance behind the ankle (the ankle sits about a quarter of
+  /// the foot's length from the heel, the ball about three quarters). The heel is planted while
+  /// its horizontal speed is under onSpeedMps (staying so up to offSpeedMps) and it does not
+  /// move vertically faster than offSpeedMps: a landing heel still sinks at 0.3-0.6 m/s as the
+  /// heel pad and the shoe compress, a foot dropping from a jump or lifted onto a stair moves
+  /// faster. Measured on CMU 07_01 and 07_12 against their heel markers (docs/step-detection.md).
+  double heelBackFraction = 0.4;
+  ContactJoints joints = ContactJoints::HeelAnkleOrToe;
 };
 
 /// A contact of one foot: frames [first, last] inclusive, planted at `levelM` above the floor.
