@@ -184,6 +184,30 @@ TEST(MarkerOracle, StrikesAndContactEndsOnTimeAgainstTheHeelAndToeMarkers) {
   EXPECT_LE(maxAbs(ends), 2);
 }
 
+// The heel's place is an anatomical estimate (ContactConfig::heelBackFraction, 0.4), not a
+// fit to these two takes: anywhere from under the ankle to 0.6 of the ankle-toe distance behind
+// it the strikes meet the same bounds.
+TEST(MarkerOracle, StrikesOnTimeWhereverTheHeelIsPlausiblyPlaced) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  STEPGRAPH_REQUIRE_C3D();
+  for (const double fraction : {0.0, 0.2, 0.4, 0.6}) {
+    StepConfig config;
+    config.contact.heelBackFraction = fraction;
+    std::vector<int> strikes, ends;
+    for (const std::string take : {"07_01", "07_12"}) {
+      const Offsets o = compare(take, 0.5, config);
+      strikes.insert(strikes.end(), o.strikes.begin(), o.strikes.end());
+      ends.insert(ends.end(), o.ends.begin(), o.ends.end());
+    }
+    std::sort(strikes.begin(), strikes.end());
+    std::cout << "  heel_back_fraction " << fraction << ": strikes " << list(strikes) << "\n";
+    ASSERT_EQ(strikes.size(), 9u) << fraction;
+    EXPECT_LE(medianAbs(strikes), 1) << fraction;
+    EXPECT_LE(maxAbs(strikes), 3) << fraction;
+    EXPECT_LE(maxAbs(ends), 2) << fraction;
+  }
+}
+
 // The finding, reproduced with the detector as it was (ankle or toe, no heel point):
 // strikes late by a median of 3 frames (+1 to +8, never early) over the 9 strikes, contact ends
 // on time (median 0, at most 2).
