@@ -3,16 +3,14 @@
 // segmentation ("foot velocity and height").
 //
 // The rule, per foot (ankle and toe joints, found by name, and a heel point fixed in the foot
-// between them):
+// between them, item 6):
 //   1. A joint is *still* while its speed (m/s, 3D) is under onSpeedMps, and stays still until
 //      it exceeds offSpeedMps (hysteresis); or while it is within slideHeightM of its planted
 //      height on the floor, slower than slideSpeedMps and hardly moving vertically (rolling
-//      over the heel, braking on a sliding foot). The heel is still while its horizontal speed
-//      is (ContactConfig::heelBackFraction). The foot is still when its joints are, combined
-//      by ContactConfig::joints (default: heel OR ankle OR toe, because the heel is planted
-//      from heel strike to heel-off and the ball of the foot from foot-flat to toe-off; no
-//      single joint covers the whole stance, and the ankle joint, above the heel, still rolls
-//      forward over it for a few frames after the strike).
+//      over the heel, braking on a sliding foot). The foot is still when its joints are,
+//      combined by ContactConfig::joints (default: ankle OR toe, because the heel is planted
+//      from heel strike to heel-off and the ball of the foot from foot-flat to toe-off; neither
+//      joint alone covers the whole stance).
 //   2. Each joint's height is measured from its own planted height on the floor: a robust low
 //      quantile of its heights over the take (floorQuantile). The floor is thus estimated per
 //      take and per joint (ankle and toe sit at different heights above the sole).
@@ -34,6 +32,12 @@
 //      whose stillest point on the ankle-toe line never drops below stillSpeedMps is a slide,
 //      kept only when it lasts minSlideContactS (a foot braking under load), else dropped (a
 //      swing foot brushing the floor).
+//   6. Heel strike (ContactJoints::HeelAnkleOrToe, the default): each contact starts where the
+//      heel landed. The ankle joint sits above the heel and keeps rolling forward over it at
+//      0.6-0.8 m/s for 20-60 ms after the heel is down, so the contacts of items 1-5 start late;
+//      a point fixed in the foot where the heel is (ContactConfig::heelBackFraction) moves each
+//      start back over the frames where it was already planted. Nothing else moves: levels,
+//      support, slides and contact ends are those of items 1-5.
 // Positions are world, metres; the up axis is Motion::upAxis().
 
 #include <Eigen/Core>
@@ -74,10 +78,10 @@ FootJoints findFootJoints(const Skeleton& skeleton, const FootJointNames& names 
 
 /// Which joints must be still (and low) for the foot to count as planted.
 enum class ContactJoints : unsigned char {
-  /// The heel, the ankle or the ball planted (default): heel strike to toe-off. The heel is a
-  /// point of the rigid foot, behind and below the ankle (ContactConfig::heelBackFraction):
-  /// skeletons have no heel joint, and the ankle still moves at 0.6-0.8 m/s for 20-60 ms after
-  /// the heel has landed, rotating over it (the heel rocker).
+  /// The ankle or the ball planted, each contact starting where the heel landed (default, item
+  /// 6). The heel is a point of the rigid foot, behind and below the ankle
+  /// (ContactConfig::heelBackFraction): skeletons have no heel joint, and the ankle still moves
+  /// at 0.6-0.8 m/s for 20-60 ms after the heel has landed, rotating over it (the heel rocker).
   HeelAnkleOrToe,
   AnkleOrToe,   ///< the ankle or the ball planted (the detector before the heel point)
   AnkleAndToe,  ///< flat foot only: stricter, shorter contacts
@@ -152,11 +156,13 @@ struct ContactConfig {
   /// level of the planted toe joint (the sole's height in stance) and behind the ankle by this
   /// fraction of the ankle-to-toe distance along the floor. The back of the heel lies about
   /// 40 % of the ankle-to-ball distance behind the ankle (the ankle sits about a quarter of
-  /// the foot's length from the heel, the ball about three quarters). The heel is planted while
-  /// its horizontal speed is under onSpeedMps (staying so up to offSpeedMps) and it does not
-  /// move vertically faster than offSpeedMps: a landing heel still sinks at 0.3-0.6 m/s as the
-  /// heel pad and the shoe compress, a foot dropping from a jump or lifted onto a stair moves
-  /// faster. Measured on CMU 07_01 and 07_12 against their heel markers (docs/step-detection.md).
+  /// the foot's length from the heel, the ball about three quarters). The heel is planted from
+  /// when its speed along the floor drops under onSpeedMps until it exceeds offSpeedMps, while
+  /// it stays within slideHeightM of the contact's level and does not move vertically faster
+  /// than offSpeedMps: a landing heel still sinks at 0.3-0.6 m/s as the heel pad and the shoe
+  /// compress, a foot dropping from a jump or lowered onto a stair moves faster. Checked on CMU
+  /// 07_01 and 07_12 against their heel markers, where any value from 0 to 0.6 meets the same
+  /// bounds (docs/step-detection.md).
   double heelBackFraction = 0.4;
   ContactJoints joints = ContactJoints::HeelAnkleOrToe;
 };
