@@ -69,6 +69,15 @@ std::string number(double v) {
   return generalText(v, 7);
 }
 
+// A count read from a parameter of any type (a float where an integer belongs, NaN, 1e30):
+// NaN and negatives are 0, anything beyond `cap` is `cap` (the limits are checked later), and
+// never an undefined conversion.
+long long countOf(double v, long long cap = 1LL << 40) {
+  if (!(v > 0.0)) return 0;
+  if (v >= static_cast<double>(cap)) return cap;
+  return static_cast<long long>(v);
+}
+
 // Metres per unit for a unit name as labs write it; 0 when unknown.
 double unitScaleOf(const std::string& unit) {
   const std::string u = toLower(unit);
@@ -279,9 +288,8 @@ C3dFile readC3dBytes(std::string_view data, const std::string& file,
 
   // --- Layout of a frame -------------------------------------------------------------------
   const c3d::Parameter* usedParam = params.find("POINT", "USED");
-  const long long points = usedParam
-                               ? static_cast<long long>(params.number("POINT", "USED", 0, true))
-                               : static_cast<long long>(h.points);
+  const long long points = usedParam ? countOf(params.number("POINT", "USED", 0, true))
+                                     : static_cast<long long>(h.points);
   if (usedParam && points != h.points) {
     source.warnings.push_back("POINT:USED says " + std::to_string(points) + " points, the header " +
                               std::to_string(h.points) + ": read POINT:USED");
@@ -305,7 +313,7 @@ C3dFile readC3dBytes(std::string_view data, const std::string& file,
   }
   const size_t wordBytes = floats ? 4 : 2;
   const long long dataStartParam =
-      static_cast<long long>(params.number("POINT", "DATA_START", 0, true));
+      countOf(params.number("POINT", "DATA_START", 0, true), INT32_MAX);
   long long dataStart = dataStartParam > 0 ? dataStartParam : h.dataStart;
   if (dataStartParam > 0 && h.dataStart > 0 && dataStartParam != h.dataStart) {
     source.warnings.push_back("POINT:DATA_START (block " + std::to_string(dataStartParam) +
@@ -329,7 +337,7 @@ C3dFile readC3dBytes(std::string_view data, const std::string& file,
   const double pointRate = params.number("POINT", "RATE", h.rate);
 
   if (points == 0) {
-    const long long channels = static_cast<long long>(params.number("ANALOG", "USED", 0, true));
+    const long long channels = countOf(params.number("ANALOG", "USED", 0, true));
     const double analogRate = params.number("ANALOG", "RATE", 0.0);
     std::string holds;
     if (analogValues > 0) {
@@ -340,7 +348,7 @@ C3dFile readC3dBytes(std::string_view data, const std::string& file,
         file, 0,
         "holds no 3D points (POINT:USED 0" + holds + "): a marker take needs marker trajectories");
   }
-  if (points > limits().joints) {
+  if (points > limits().joints || points > INT32_MAX / 16) {
     b.fail(usedParam ? usedParam->dataOffset : kPointsAt,
            std::to_string(points) +
                " points per frame, more than a take may hold (its points count as joints) " +
@@ -386,7 +394,7 @@ C3dFile readC3dBytes(std::string_view data, const std::string& file,
            "the data section holds no complete frame (expected " + std::to_string(frameBytes) +
                " bytes per frame from block " + std::to_string(dataStart) + ")");
   }
-  if (frames > limits().frames) {
+  if (frames > limits().frames || frames > INT32_MAX) {
     b.fail(dataOffset,
            std::to_string(frames) + " frames are too many for one take " + limitHint("frames"));
   }
@@ -607,8 +615,8 @@ C3dFile readC3dBytes(std::string_view data, const std::string& file,
   }
 
   // --- Subjects, manufacturer ------------------------------------------------------------------
-  const long long subjectsUsed = static_cast<long long>(
-      params.number("SUBJECTS", "USED", static_cast<double>(subjectNames.size())));
+  const long long subjectsUsed =
+      countOf(params.number("SUBJECTS", "USED", static_cast<double>(subjectNames.size())));
   for (size_t i = 0; i < subjectNames.size() && static_cast<long long>(i) < subjectsUsed; ++i)
     addUnique(take.subjects, subjectNames[i]);
   for (const PointTrack& p : take.points()) addUnique(take.subjects, p.subject);
@@ -635,7 +643,7 @@ C3dFile readC3dBytes(std::string_view data, const std::string& file,
     const bool pairs = timesParam->dims.size() >= 2 && timesParam->dims[0] == 2;
     const size_t available = pairs ? times.size() / 2 : times.size();
     const double usedValue = params.number("EVENT", "USED", static_cast<double>(available), true);
-    const size_t used = static_cast<size_t>(std::max(0.0, usedValue));
+    const size_t used = static_cast<size_t>(countOf(usedValue));
     if (used > available) {
       source.warnings.push_back("EVENT:USED says " + std::to_string(used) +
                                 " events, EVENT:TIMES holds " + std::to_string(available) +
@@ -690,7 +698,7 @@ C3dFile readC3dBytes(std::string_view data, const std::string& file,
   // --- Analog ------------------------------------------------------------------------------
   if (analogValues > 0) {
     AnalogSummary& analog = take.analog;
-    long long channels = static_cast<long long>(params.number("ANALOG", "USED", 0, true));
+    long long channels = countOf(params.number("ANALOG", "USED", 0, true));
     if (channels == 0 && h.analogPerFrame > 0 && analogValues % h.analogPerFrame == 0)
       channels = analogValues / h.analogPerFrame;
     if (channels <= 0 || analogValues % channels != 0) {

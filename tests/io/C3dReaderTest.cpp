@@ -474,6 +474,30 @@ TEST(C3dReader, ErrorsNameTheFileAndTheByte) {
   EXPECT_EQ(errorOf(nan.bytes()), "");
 }
 
+// Counts stored as floats where integers belong (NaN, 1e30, negative) are refused or bounded,
+// never converted past their type (the fuzzer's UBSan build would abort on that).
+TEST(C3dReader, CountsOfAnyTypeAreBoundedNotCast) {
+  for (const double bad : {std::nan(""), 1e30, -5.0}) {
+    for (const char* name : {"USED", "DATA_START"}) {
+      C3dWriter w = walk();
+      w.floatsParam(w.pointGroup(), name, {bad}, {});  // found before the standard one
+      const int a = w.group("ANALOG");
+      w.floatsParam(a, "USED", {bad}, {});
+      const int e = w.group("EVENT");
+      w.floatsParam(e, "USED", {bad}, {});
+      w.floatsParam(e, "TIMES", {0.0, 0.01}, {2, 1});
+      const int s = w.group("SUBJECTS");
+      w.floatsParam(s, "USED", {bad}, {});
+      try {
+        const io::C3dFile f = io::readC3dBytes(w.bytes(), "counts.c3d");
+        EXPECT_EQ(f.take.pointCount(), 3) << name << " " << bad;
+      } catch (const io::ParseError& err) {
+        EXPECT_NE(std::string(err.what()).find("counts.c3d"), std::string::npos);
+      }
+    }
+  }
+}
+
 TEST(C3dReader, NoPointsIsRefusedWithWhatItHolds) {
   C3dWriter w;
   w.analogValuesPerFrame = 2;
