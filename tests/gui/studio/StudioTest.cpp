@@ -960,8 +960,8 @@ void StudioTest::exportsAnalysisOutputsLikeTheCli() {
   // No temporary file is left beside the outputs (atomic writes rename theirs), and the set's
   // manifest is written as the CLI writes it.
   QCOMPARE(studioOut.entryList(QDir::Files),
-           QStringList({"clips.bin", "graphs.csv", "lookup.json", "outputs.json", "report.md",
-                        "steps.csv"}));
+           QStringList({"clips.bin", "gait.csv", "graphs.csv", "lookup.json", "outputs.json",
+                        "report.md", "steps.csv"}));
 
   // The CSVs are byte for byte what `stepgraph analyze --out` writes for the same takes.
   const QString cliOut = dir.filePath("cli");
@@ -971,6 +971,7 @@ void StudioTest::exportsAnalysisOutputsLikeTheCli() {
   QCOMPARE(cli.exitCode(), 0);
   QCOMPARE(steps, readAll(QDir(cliOut).filePath("steps.csv")));
   QCOMPARE(readAll(studioOut.filePath("graphs.csv")), readAll(QDir(cliOut).filePath("graphs.csv")));
+  QCOMPARE(readAll(studioOut.filePath("gait.csv")), readAll(QDir(cliOut).filePath("gait.csv")));
   // So is the clip database the studio bakes from its takes in memory.
   QVERIFY(readAll(studioOut.filePath("clips.bin")) == readAll(QDir(cliOut).filePath("clips.bin")));
 }
