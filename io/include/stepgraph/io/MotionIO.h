@@ -40,7 +40,8 @@ constexpr double kDefaultAmcFrameTimeS = 1.0 / 120.0;
 bool isTakeFile(const std::filesystem::path& path);
 
 /// Loads by extension: .bvh; .amc (skeleton from options.skeletonPath or findAsfForAmc);
-/// .asf alone gives the skeleton as a one-frame rest-pose motion.
+/// .asf alone gives the skeleton as a one-frame rest-pose motion. A .c3d (marker trajectories,
+/// no skeleton: io/C3d.h reads it) is refused with a message saying so.
 Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options = {});
 
 Motion readBvh(const std::filesystem::path& path, const LoadOptions& options = {});
