@@ -103,6 +103,7 @@ int runEvaluate(const EvaluateArgs& args) {
   context.command = args.command;
   context.seconds = seconds;
   context.reproducible = args.reproducible;
+  context.edgeKeysKept = &run.edgeKeysKept;
   context.loadedTakes = static_cast<int>(run.dataset.takes.size());
   context.failures = run.dataset.failures;
   context.failures.insert(context.failures.end(), run.testFailures.begin(), run.testFailures.end());

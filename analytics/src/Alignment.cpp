@@ -28,6 +28,21 @@ int findKeyStep(const std::vector<Step>& steps, KeyExtreme extreme) {
   return best;
 }
 
+EdgeKey edgeKeyOf(const std::vector<Step>& takeSteps, int keyStep) {
+  EdgeKey out;
+  const int n = static_cast<int>(takeSteps.size());
+  if (keyStep < 0 || keyStep >= n || n < 2) return out;
+  const Step& key = takeSteps[static_cast<size_t>(keyStep)];
+  if (key.fromRest || key.toRest) return out;
+  const bool first = keyStep == 0, last = keyStep == n - 1;
+  if (!first && !last) return out;
+  out.atEdge = true;
+  const Step& neighbour = takeSteps[static_cast<size_t>(last ? keyStep - 1 : keyStep + 1)];
+  out.changeMps = key.speedMps - neighbour.speedMps;
+  out.levelled = std::abs(out.changeMps) <= kEdgeKeyLevelMps;
+  return out;
+}
+
 TakeAlignment alignTake(const TransitionTake& take, KeyExtreme extreme) {
   const int key = findKeyStep(take.windowSteps, extreme);
   if (key < 0) throw std::invalid_argument("alignTake: take " + take.take.name() + " has no step");

@@ -370,25 +370,32 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
     }
   }
   LookupTable& table = result.table;
-  for (const auto& group : groups) {
+  for (auto& group : groups) {
+    const TableIEntry cell = options.tableI.resolve(group.first.first, group.first.second);
     std::vector<TransitionTake> inputs;
+    std::vector<Member> aligned;  // the members the graph aligns, in input order
     for (const Member& m : group.second) {
-      const TakeAnalysis& t = result.takes[m.take];
-      const TransitionWindow& w = t.transitions[m.transition];
+      TakeAnalysis& t = result.takes[m.take];
+      TransitionWindow& w = t.transitions[m.transition];
       TransitionTake in;
       in.take = t.take;
       in.participant = t.participant;
       in.windowSteps.assign(t.steps.steps.begin() + w.firstStep,
                             t.steps.steps.begin() + w.lastStep + 1);
+      // A key the capture volume may have cut (Alignment.h, EdgeKey) is no extreme to align on.
+      const int key = findKeyStep(in.windowSteps, cell.extreme);
+      w.edgeKey = edgeKeyOf(t.steps.steps, w.firstStep + key);
+      w.leftOut = options.checkEdgeKeys && w.edgeKey.suspect();
+      if (w.leftOut) continue;
       inputs.push_back(std::move(in));
+      aligned.push_back(m);
     }
-    const TableIEntry cell = options.tableI.resolve(group.first.first, group.first.second);
+    if (inputs.empty()) continue;  // every take to check: no measured graph
     TransitionGraph g =
         alignTransition(group.first.first, group.first.second, cell.extreme, inputs);
     // Write the alignment back into the takes (both indexings, kept flags) for the outputs.
-    for (size_t i = 0; i < group.second.size(); ++i) {
-      TransitionWindow& w =
-          result.takes[group.second[i].take].transitions[group.second[i].transition];
+    for (size_t i = 0; i < aligned.size(); ++i) {
+      TransitionWindow& w = result.takes[aligned[i].take].transitions[aligned[i].transition];
       const TakeAlignment& a = g.takes[i];
       w.keyStepIndex = a.keyStepIndex;
       w.alignedIndex.clear();
@@ -398,7 +405,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
         w.kept.push_back(s.kept ? 1 : 0);
       }
     }
-    result.transitionsAnalysed += static_cast<int>(group.second.size());
+    result.transitionsAnalysed += static_cast<int>(aligned.size());
     table.graphs.emplace(group.first, std::move(g));
   }
   addInverseGraphs(table.graphs, options.tableI, options.inverseMode);

@@ -382,6 +382,20 @@ std::vector<Entry> buildEntries() {
     };
     t.push_back(std::move(e));
   }
+  {
+    Entry e;
+    e.spec = makeSpec("analysis.edge_keys", "", OptionType::Choice, "",
+                      "a key step at a take's first or last step, speed still changing: left "
+                      "out of its graph to check, or kept");
+    e.spec.choices = {"keep", "check"};
+    const OptionSpec checked = e.spec;
+    e.get = [](const O& o) { return std::string(o.checkEdgeKeys ? "check" : "keep"); };
+    e.set = [checked](O& o, std::string_view v) {
+      if (v != "check" && v != "keep") expected(checked, joinChoices(checked.choices), v);
+      o.checkEdgeKeys = v == "check";
+    };
+    t.push_back(std::move(e));
+  }
   t.push_back(number(
       "analysis.bounds_lower_percentile", "%", Range{0.0, 100.0},
       "velocity bounds: this percentile of an action's step speeds",

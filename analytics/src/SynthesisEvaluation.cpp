@@ -11,6 +11,7 @@
 #include "stepgraph/analytics/GraphBounds.h"
 #include "stepgraph/analytics/SynthesisStepCount.h"
 #include "stepgraph/analytics/TableI.h"
+#include "stepgraph/analytics/Text.h"
 
 namespace stepgraph {
 
@@ -111,7 +112,7 @@ const GraphPoint* pointAt(const TransitionGraph& graph, int alignedStep) {
 // The held-out take's window aligned on its own key step and trimmed to the fold graph's
 // window: the compared steps, with the fold graph's statistics on them.
 void alignHeldOut(const TakeAnalysis& take, const TransitionWindow& window,
-                  const TransitionGraph& graph, FoldResult& fold) {
+                  const TransitionGraph& graph, FoldResult& fold, bool checkEdgeKeys) {
   TransitionTake input;
   input.take = take.take;
   input.participant = take.participant;
@@ -120,6 +121,8 @@ void alignHeldOut(const TakeAnalysis& take, const TransitionWindow& window,
   const TakeAlignment aligned = alignTake(input, graph.extreme);
   fold.windowSteps = static_cast<int>(aligned.steps.size());
   fold.keyStepIndex = aligned.keyStepIndex;
+  fold.edgeKey = edgeKeyOf(take.steps.steps, aligned.keyStepIndex);
+  fold.keyLeftOut = checkEdgeKeys && fold.edgeKey.suspect();
   for (size_t i = 0; i < aligned.steps.size(); ++i) {
     const AlignedStep& s = aligned.steps[i];
     if (s.alignedIndex < -graph.stepsBefore || s.alignedIndex > graph.stepsAfter) {
@@ -338,7 +341,13 @@ FoldResult evaluateFold(const TakeAnalysis& take, size_t windowIndex, const Anal
     fold.graphCaptures.assign(captures.begin(), captures.end());
     fold.graphClips = static_cast<int>(measured->takes.size());
   }
-  alignHeldOut(take, window, *graph, fold);
+  alignHeldOut(take, window, *graph, fold, options.analysis.checkEdgeKeys);
+  if (fold.keyLeftOut) {
+    fold.note = "take to check: its key is the take's " +
+                std::string(fold.keyStepIndex == 0 ? "first" : "last") +
+                " step, the speed still changing by " + fixedText(fold.edgeKey.changeMps, 2) +
+                " m/s there";
+  }
   if (fold.alignedSteps.empty()) {
     fold.note = "no step of the take lies in the fold graph's window";
     return fold;

@@ -474,6 +474,85 @@ void writeCoverage(Report& rep) {
   md << "\n";
 }
 
+void writeTakesToCheck(Report& rep, const AnalysisResult& analysis) {
+  std::ostringstream& md = rep.md;
+  // The whole data's analysis: which takes' keys sit at an edge, and which were left out.
+  std::map<std::string, std::vector<std::string>> leftOut, levelled;  // transition -> lines
+  for (const TakeAnalysis& t : analysis.takes) {
+    if (t.take.mirrored || t.failed) continue;
+    for (const TransitionWindow& w : t.transitions) {
+      if (w.empty() || !w.edgeKey.atEdge) continue;
+      const std::string line = t.take.id + " (key " + (w.edgeKey.changeMps >= 0 ? "+" : "") +
+                               fmt(w.edgeKey.changeMps, 2) + " m/s against the step next to it)";
+      (w.leftOut ? leftOut : levelled)[transitionName(w.origin, w.target)].push_back(line);
+    }
+  }
+  md << "## Takes to check\n\n"
+        "A key step at a take's first or last step may be where the capture volume, not the "
+        "performer, ended the transition. Such a take is aligned on it only if the speed has "
+        "levelled off there (the neighbouring step within "
+     << fmt(kEdgeKeyLevelMps, 1)
+     << " m/s; a step to or from rest is the performer's own end); otherwise it is left out of "
+        "its graph, and its fold is not counted.\n\n";
+  if (leftOut.empty() && levelled.empty()) {
+    md << "No take of this data has its key at an edge.\n\n";
+  }
+  int graphsLost = 0;
+  for (const auto& [name, lines] : leftOut) {
+    const size_t at = name.find('>');
+    const TransitionGraph* g = analysis.table.findGraph(name.substr(0, at), name.substr(at + 1));
+    const bool lost = g == nullptr || g->derived;
+    graphsLost += lost ? 1 : 0;
+    md << "- **" << name << "**, left out"
+       << (lost ? " (every take of it: the graph is now " +
+                      std::string(g == nullptr ? "absent" : "derived from " + g->derivedFrom) + ")"
+                : "")
+       << ":";
+    for (const std::string& l : lines) md << " " << l << ";";
+    md << "\n";
+  }
+  for (const auto& [name, lines] : levelled) {
+    md << "- " << name << ", key at an edge but levelled off, kept:";
+    for (const std::string& l : lines) md << " " << l << ";";
+    md << "\n";
+  }
+  const EvaluationResult* kept = rep.context.edgeKeysKept;
+  if (!leftOut.empty()) {
+    md << "\nThe rule changes " << leftOut.size() << " measured "
+       << (leftOut.size() == 1 ? "graph" : "graphs") << " of the whole data (" << graphsLost
+       << " of them no longer measured)";
+    if (kept != nullptr && kept->folds.size() == rep.r.folds.size()) {
+      int changed = 0, uncounted = 0;
+      for (size_t i = 0; i < kept->folds.size(); ++i) {
+        const FoldResult& a = rep.r.folds[i];
+        const FoldResult& b = kept->folds[i];
+        if (a.counted() != b.counted()) ++uncounted;
+        const PredictorScore* sa = a.score(Predictor::Endpoint);
+        const PredictorScore* sb = b.score(Predictor::Endpoint);
+        const bool same = sa != nullptr && sb != nullptr && a.counted() == b.counted() &&
+                          (std::isnan(sa->interiorRmseMps) ||
+                           std::abs(sa->interiorRmseMps - sb->interiorRmseMps) < 1e-9);
+        changed += same ? 0 : 1;
+      }
+      md << " and " << changed << " of the " << kept->folds.size() << " scored transitions ("
+         << uncounted << " counted only with the edge keys kept). With them kept:";
+      for (RestFilter rest : {RestFilter::BetweenGaits, RestFilter::Any}) {
+        const FoldSelection s = restFilter(rest);
+        const Predictor base = strongestBaseline(kept->folds, s);
+        const RatioInterval ri =
+            bootstrapRmseRatio(kept->folds, Predictor::Endpoint, base, rep.options.bootstrap, s);
+        md << " " << (rest == RestFilter::Any ? "all" : "between gaits") << ", endpoint / "
+           << predictorName(base) << " " << ratioText(ri) << " over " << ri.folds << " folds"
+           << (rest == RestFilter::Any ? "." : ";");
+      }
+    } else {
+      md << ".";
+    }
+    md << "\n";
+  }
+  md << "\n";
+}
+
 void writeFoldWins(Report& rep) {
   std::ostringstream& md = rep.md;
   md << "## Fold by fold\n\n"
@@ -750,7 +829,8 @@ void writeJsonFields(Report& rep) {
             "`window` (index of the take's transition), `counted`, `graph_available`, "
             "`derived_graph`, `graph_captures` (captures in the fold graph, never the held-out "
             "one), `graph_clips`, `graph_steps_before` / `graph_steps_after` (its trim window), "
-            "`window_steps`, `key_step_index`, `trimmed_steps`, `uncovered_steps`, "
+            "`window_steps`, `key_step_index`, `key_at_edge`, `key_edge_change_mps` and "
+            "`key_left_out` (a take to check, not counted), `trimmed_steps`, `uncovered_steps`, "
             "`aligned_steps` (the compared steps), `real_mps`, `step_classes`, `graph_mean_mps`, "
             "`graph_mean_duration_s`, `graph_captures_per_step` (all per compared step), "
             "`interior_steps`, `v_from_mps` / "
@@ -840,6 +920,9 @@ Json foldJson(const FoldResult& f) {
   j["graph_steps_after"] = f.graphStepsAfter;
   j["window_steps"] = f.windowSteps;
   j["key_step_index"] = f.keyStepIndex;
+  j["key_at_edge"] = f.edgeKey.atEdge;
+  j["key_edge_change_mps"] = num(f.edgeKey.atEdge ? f.edgeKey.changeMps : NAN);
+  j["key_left_out"] = f.keyLeftOut;
   j["trimmed_steps"] = f.trimmedSteps;
   j["uncovered_steps"] = f.uncoveredSteps;
   j["aligned_steps"] = f.alignedSteps;
@@ -950,6 +1033,7 @@ std::string evaluationMarkdown(const EvaluationResult& r, const EvaluationOption
   writePerTransition(rep);
   writePerParticipant(rep);
   writeCoverage(rep);
+  writeTakesToCheck(rep, analysis);
   writeFoldWins(rep);
   writeWhy(rep);
   writeRobustness(rep);

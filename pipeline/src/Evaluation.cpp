@@ -104,6 +104,14 @@ void runEvaluation(EvaluationRun& run, const EvaluationOptions& options) {
   plain.synthesiseMotion = false;
   plain.progress = nullptr;
   run.withoutRestAnchors = evaluate(nullptr, plain);
+  if (options.analysis.checkEdgeKeys) {
+    // The folds re-assemble their graphs from the analysed takes, so the rule's effect needs
+    // no second analysis: only the assembly looks at edge keys.
+    EvaluationOptions kept = plain;
+    kept.restAnchors = options.restAnchors;
+    kept.analysis.checkEdgeKeys = false;
+    run.edgeKeysKept = evaluate(nullptr, kept);
+  }
   run.evaluated = true;
 }
 

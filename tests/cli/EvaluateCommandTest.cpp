@@ -122,7 +122,14 @@ void checkFold(const json& fold, const std::map<std::string, std::string>& parti
   const int last = static_cast<int>(aligned.size()) - (restAfter ? 1 : 2);
   const int interior = fold["interior_steps"];
   EXPECT_EQ(interior, std::max(0, last - first + 1));
-  EXPECT_EQ(fold["counted"].get<bool>(), interior > 0);
+  // A take whose key is a suspect edge (the speed still changing at the take's last step) is a
+  // take to check, never counted.
+  const bool leftOut = fold["key_left_out"].get<bool>();
+  if (leftOut) {
+    EXPECT_TRUE(fold["key_at_edge"].get<bool>());
+    EXPECT_GT(std::abs(fold["key_edge_change_mps"].get<double>()), 0.1);
+  }
+  EXPECT_EQ(fold["counted"].get<bool>(), interior > 0 && !leftOut);
   // The request: each end velocity clamped into the bounds of its own step's class, or the
   // rest's 0 m/s in the rest action's bounds.
   for (const auto& [key, real0, cls, rest] :
@@ -156,7 +163,7 @@ void checkFold(const json& fold, const std::map<std::string, std::string>& parti
       EXPECT_NEAR(p.back(), fold["request_to"]["mps"].get<double>(), 1e-9) << name;
     }
   }
-  if (interior == 0) return;
+  if (interior == 0 || leftOut) return;
   steps += interior;
   for (const char* name : kAllPredictors) {
     const json& p = predictor(fold, name);
@@ -206,8 +213,13 @@ TEST(EvaluateCommand, FoldsFollowTheDesignAndTheReportSaysWhatTheNumbersSay) {
     }
     // run>jump is performed by one participant (CMU 49): without them the fold's graph is the
     // inverse of jump>run, which the fold must say.
-    if (fold["origin"] == "run" && fold["target"] == "jump") {
+    if (fold["origin"] == "run" && fold["target"] == "jump" &&
+        fold["graph_available"].get<bool>()) {
       EXPECT_TRUE(fold["derived_graph"].get<bool>()) << fold.dump();
+    }
+    // All three walk>run takes peak on their last step, still accelerating (issue 22).
+    if (fold["origin"] == "walk" && fold["target"] == "run") {
+      EXPECT_TRUE(fold["key_left_out"].get<bool>()) << fold["take"];
     }
   }
   EXPECT_GE(counted, 15);

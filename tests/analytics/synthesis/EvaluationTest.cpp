@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -119,6 +120,8 @@ EvaluationOptions profileOnly() {
   options.analysis.bounds.upperPercentile = 100.0;
   options.analysis.createdUtc = "2000-01-01T00:00:00Z";
   options.bootstrap.resamples = 2000;
+  // Constructed ramps peak at their last step; the edge-key rule has its own test.
+  options.analysis.checkEdgeKeys = false;
   return options;
 }
 
@@ -680,6 +683,61 @@ TEST(EvaluationDesign, RestFiltersSplitTheTransitions) {
   EXPECT_FALSE(between.accepts(rest));
   EXPECT_TRUE(rested.accepts(rest));
   EXPECT_FALSE(rested.accepts(gait));
+}
+
+TEST(EvaluationDesign, AKeyAtTheTakesEdgeWithTheSpeedStillChangingIsATakeToCheck) {
+  // E's fastest step is its last, 0.9 m/s above the one before: the capture volume, not the
+  // runner, ended it. L's last step is its fastest too, but levelled off (0.05 m/s).
+  std::vector<Step> steps(4);
+  const double still[] = {1.0, 2.0, 2.9, 3.8};
+  const double level[] = {1.0, 2.0, 3.0, 3.05};
+  for (size_t i = 0; i < steps.size(); ++i) steps[i].speedMps = still[i];
+  EdgeKey e = edgeKeyOf(steps, 3);
+  EXPECT_TRUE(e.atEdge);
+  EXPECT_FALSE(e.levelled);
+  EXPECT_NEAR(e.changeMps, 0.9, 1e-12);
+  EXPECT_FALSE(edgeKeyOf(steps, 2).atEdge);
+  for (size_t i = 0; i < steps.size(); ++i) steps[i].speedMps = level[i];
+  EXPECT_TRUE(edgeKeyOf(steps, 3).atEdge);
+  EXPECT_TRUE(edgeKeyOf(steps, 3).levelled);
+  steps[3].toRest = true;  // a step into rest is the performer's own end
+  EXPECT_FALSE(edgeKeyOf(steps, 3).atEdge);
+
+  Corpus c;
+  c.addBoundTakes();
+  c.add("A", {"walk", "run"}, {1.0, 1.2, 2.5, 3.5, 3.4}, 2);
+  c.add("B", {"walk", "run"}, {1.1, 1.3, 2.6, 3.6, 3.5}, 2);
+  c.add("E", {"walk", "run"}, {1.0, 1.2, 1.4, 2.6, 3.5}, 3);
+  c.add("L", {"walk", "run"}, {1.0, 1.3, 2.5, 3.45, 3.5}, 2);
+  EvaluationOptions checked = profileOnly();
+  checked.analysis.checkEdgeKeys = true;
+  const AnalysisResult all = analysisWithout(c.analysed, c.sources, "", checked.analysis);
+  const TransitionGraph* g = all.table.findGraph("walk", "run");
+  ASSERT_NE(g, nullptr);
+  std::set<std::string> inGraph;
+  for (const TakeAlignment& a : g->takes) inGraph.insert(a.take.id);
+  EXPECT_EQ(inGraph, (std::set<std::string>{"A", "B", "L"}));
+  for (const TakeAnalysis& t : all.takes) {
+    if (t.take.id == "E") {
+      EXPECT_TRUE(t.transitions[0].leftOut);
+      EXPECT_TRUE(t.transitions[0].edgeKey.suspect());
+    }
+    if (t.take.id == "L") {
+      EXPECT_FALSE(t.transitions[0].leftOut);
+      EXPECT_TRUE(t.transitions[0].edgeKey.atEdge);
+    }
+  }
+  // E's fold is scored but not counted, and says why.
+  const EvaluationResult r = evaluate(c, checked);
+  const FoldResult& fe = foldOf(r, "E");
+  EXPECT_TRUE(fe.keyLeftOut);
+  EXPECT_FALSE(fe.counted());
+  EXPECT_NE(fe.note.find("take to check"), std::string::npos) << fe.note;
+  EXPECT_TRUE(foldOf(r, "L").counted());
+  // Kept (the rule off): E is in the graph and counted.
+  const AnalysisResult kept = analysisWithout(c.analysed, c.sources, "", profileOnly().analysis);
+  EXPECT_EQ(kept.table.findGraph("walk", "run")->takes.size(), 8u);
+  EXPECT_TRUE(foldOf(evaluate(c), "E").counted());
 }
 
 }  // namespace

@@ -30,6 +30,21 @@ struct TransitionTake {
 /// step. -1 when `steps` is empty.
 int findKeyStep(const std::vector<Step>& steps, KeyExtreme extreme);
 
+/// A key step at the take's first or last step may be where the capture volume, not the
+/// performer, ended the transition (a runner still accelerating as they leave the volume). It
+/// is the transition's extreme only if the take's speed has levelled off there: the step next
+/// to it (inside the take) within kEdgeKeyLevelMps. A key that is the step to or from rest is
+/// the performer's own end, whatever its neighbour.
+constexpr double kEdgeKeyLevelMps = 0.1;
+struct EdgeKey {
+  bool atEdge = false;     ///< the key is the take's first or last step (and not a rest step)
+  bool levelled = true;    ///< ... and its neighbour is within kEdgeKeyLevelMps
+  double changeMps = 0.0;  ///< key speed minus its neighbour's (at an edge)
+  bool suspect() const { return atEdge && !levelled; }
+};
+/// `takeSteps`: every step of the take; `keyStep`: the key's index into them.
+EdgeKey edgeKeyOf(const std::vector<Step>& takeSteps, int keyStep);
+
 /// Aligns one take: alignedIndex = stepIndex - key stepIndex; every step kept (no trimming yet).
 /// Throws std::invalid_argument on an empty window.
 TakeAlignment alignTake(const TransitionTake& take, KeyExtreme extreme);

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "stepgraph/analytics/Alignment.h"
 #include "stepgraph/analytics/AnalysisInput.h"
 #include "stepgraph/analytics/Annotations.h"
 #include "stepgraph/analytics/Anomalies.h"
@@ -41,6 +42,11 @@ struct AnalysisOptions {
   /// backwards keeps the measured extreme at step 0, which contradicts Table I for every
   /// derived cell; docs/method.md, "Inverse transitions").
   InverseMode inverseMode = InverseMode::ReverseAndRekey;
+  /// Takes whose key step is at their first or last step with the speed still changing
+  /// (Alignment.h, EdgeKey) are left out of their graph and listed to check; false keeps them
+  /// (the alignment as the paper describes it). Off for `analyze` by default (its tables keep
+  /// every take; the edge keys are flagged in the windows); the evaluation turns it on.
+  bool checkEdgeKeys = false;
   BoundsOptions bounds;
   PhaseConfig phases;
   /// Per-take step-config overrides: take id (manifest file value) -> (key, value) pairs as
@@ -61,7 +67,13 @@ struct TransitionWindow {
   int phase = 0;      ///< index of the origin phase
   int firstStep = 0;  ///< inclusive; empty when firstStep > lastStep
   int lastStep = -1;
-  int keyStepIndex = -1;          ///< filled by the alignment (-1: not aligned)
+  int keyStepIndex = -1;  ///< filled by the alignment (-1: not aligned)
+  /// Where the Table I extreme of the window lies: at the take's first or last step, and
+  /// whether the speed has levelled off there (filled by the alignment).
+  EdgeKey edgeKey;
+  /// Left out of the graph because its key is a suspect edge (AnalysisOptions::checkEdgeKeys):
+  /// a take to check, not evidence.
+  bool leftOut = false;
   std::vector<int> alignedIndex;  ///< per window step (filled by the alignment)
   std::vector<unsigned char> kept;
   /// Why the take does not measure this transition (its window is then empty): the phase it

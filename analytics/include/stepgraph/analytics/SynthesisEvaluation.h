@@ -142,8 +142,13 @@ struct FoldResult {
   int graphStepsBefore = 0, graphStepsAfter = 0;  ///< its trim window
 
   // The held-out take on that graph.
-  int windowSteps = 0;            ///< steps in the take's transition window
-  int keyStepIndex = -1;          ///< its key step (index in the take)
+  int windowSteps = 0;    ///< steps in the take's transition window
+  int keyStepIndex = -1;  ///< its key step (index in the take)
+  /// Its key at the take's first or last step (Alignment.h); with the speed still changing
+  /// there and AnalysisOptions::checkEdgeKeys, the transition is a take to check: aligned on
+  /// no real extreme, it is not counted.
+  EdgeKey edgeKey;
+  bool keyLeftOut = false;
   int trimmedSteps = 0;           ///< window steps outside the fold graph's trim window
   int uncoveredSteps = 0;         ///< kept steps at an aligned index the fold graph has no point on
   std::vector<int> alignedSteps;  ///< the compared steps, contiguous, in time order
@@ -174,7 +179,7 @@ struct FoldResult {
     return std::max(0, lastInterior - firstInterior() + 1);
   }
   /// Whether the fold counts in the headline: a graph, and at least one interior step.
-  bool counted() const { return graphAvailable && interiorSteps() > 0; }
+  bool counted() const { return graphAvailable && !keyLeftOut && interiorSteps() > 0; }
 
   std::vector<PredictorScore> predictors;  ///< in kPredictors order (empty without a graph)
 
@@ -221,8 +226,15 @@ enum class FoldUnit : unsigned char {
 /// "participant", "capture".
 const char* foldUnitName(FoldUnit unit);
 
+/// `options` with the edge keys checked (AnalysisOptions::checkEdgeKeys): the evaluation's
+/// default, since a take aligned on the capture volume's edge is no real transition to score.
+inline AnalysisOptions withEdgeKeysChecked(AnalysisOptions options) {
+  options.checkEdgeKeys = true;
+  return options;
+}
+
 struct EvaluationOptions {
-  AnalysisOptions analysis;
+  AnalysisOptions analysis = withEdgeKeysChecked({});
   FoldUnit foldUnit = FoldUnit::Participant;
   /// From (to) rest, request the rest's 0 m/s before (after) the rest step and predict the
   /// step, as the synthesis does (FoldResult::anchors); false: the rest step is an end step,

@@ -24,6 +24,9 @@ struct EvaluationReportContext {
   bool reproducible = false;
   int loadedTakes = 0;
   std::vector<LoadFailure> failures;  ///< takes that did not load
+  /// The same folds with every edge key kept (pipeline::EvaluationRun::edgeKeysKept), for what
+  /// the edge-key rule changes; null or empty: not reported.
+  const EvaluationResult* edgeKeysKept = nullptr;
 };
 
 /// The whole Markdown report of `result` (its folds evaluated with `options`; the same folds
