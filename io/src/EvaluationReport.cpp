@@ -242,7 +242,12 @@ void writeHeadline(Report& rep) {
     md << "- **" << slice.label << "** (" << ri.folds << " folds, " << ri.units << " "
        << unitsName(r) << ", " << ri.steps << " interior steps): the strongest baseline is `"
        << predictorName(base) << "`; " << buys(ri, "`" + std::string(predictorName(base)) + "`")
-       << ".\n";
+       << "."
+       << (ri.units < 5 ? " With " + std::to_string(ri.units) + " " + unitsName(r) +
+                              " the interval can only span their own values: no sign of "
+                              "precision."
+                        : std::string())
+       << "\n";
   }
   md << "\nIntervals: " << percent(rep.options.bootstrap.level) << " percentile bootstrap over "
      << unitsName(r) << " (" << rep.options.bootstrap.resamples
