@@ -293,16 +293,14 @@ std::optional<GraphCheck> checkGraphKey(const TransitionGraph& graph) {
 }
 
 void validateAnalysisOptions(const AnalysisOptions& options) {
-  if (options.resample && !(options.targetFrameTimeS > 0.0)) {
-    throw std::invalid_argument("analysis: target frame time must be > 0 s");
-  }
-  if (!(options.bounds.lowerPercentile >= 0.0 && options.bounds.lowerPercentile <= 100.0 &&
-        options.bounds.upperPercentile >= options.bounds.lowerPercentile &&
-        options.bounds.upperPercentile <= 100.0)) {
-    throw std::invalid_argument(
-        "analysis: bounds percentiles must satisfy 0 <= lower <= upper <= 100");
-  }
+  // The ranges are the option table's (step-detector ranges within validateStepConfig); what
+  // relates two options is checked here.
   validateStepConfig(options.steps);
+  checkAnalysisOptionRanges(options);
+  if (!(options.bounds.upperPercentile >= options.bounds.lowerPercentile)) {
+    throw std::invalid_argument(
+        "analysis.bounds_upper_percentile must be >= analysis.bounds_lower_percentile");
+  }
   for (const auto& take : options.takeOverrides) {
     StepConfig probe = options.steps;
     for (const auto& kv : take.second) {

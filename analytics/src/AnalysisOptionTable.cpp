@@ -20,18 +20,31 @@ using StepSet = std::function<void(StepConfig&, std::string_view)>;
 using Get = std::function<std::string(const AnalysisOptions&)>;
 using Set = std::function<void(AnalysisOptions&, std::string_view)>;
 
+using Value = std::function<double(const AnalysisOptions&)>;
+using StepValue = std::function<double(const StepConfig&)>;
+
 struct Entry {
   OptionSpec spec;
   Get get;
   Set set;
   StepGet getStep;  ///< step-detector options only
   StepSet setStep;
+  Value value;          ///< numbers and integers: the value, for the range check
+  StepValue stepValue;  ///< ... of step-detector numbers
 };
 
 [[noreturn]] void expected(const OptionSpec& spec, const std::string& what,
                            std::string_view value) {
   throw std::invalid_argument(spec.key + ": expected " + what + ", got '" + std::string(value) +
                               "'");
+}
+
+/// Whether `number` lies in the option's range (NaN and infinities never do).
+bool inRange(const OptionSpec& spec, double number) {
+  if (!std::isfinite(number)) return false;
+  const bool low = spec.minOpen ? number <= spec.min : number < spec.min;
+  const bool high = spec.maxOpen ? number >= spec.max : number > spec.max;
+  return !low && !high;
 }
 
 double parseNumber(const OptionSpec& spec, std::string_view value) {
@@ -42,9 +55,7 @@ double parseNumber(const OptionSpec& spec, std::string_view value) {
   if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(number)) {
     expected(spec, "a number", value);
   }
-  const bool low = spec.minOpen ? number <= spec.min : number < spec.min;
-  const bool high = spec.maxOpen ? number >= spec.max : number > spec.max;
-  if (low || high) expected(spec, "a number " + spec.rangeText(), value);
+  if (!inRange(spec, number)) expected(spec, "a number " + spec.rangeText(), value);
   return number;
 }
 
@@ -109,9 +120,12 @@ Entry stepNumber(const std::string& key, const char* unit, Range range, const ch
   spec.minOpen = range.minOpen;
   spec.maxOpen = range.maxOpen;
   const OptionSpec checked = spec;
-  return fromStep(
+  Entry e = fromStep(
       std::move(spec), [field](const StepConfig& c) { return shortestText(field(c)); },
       [field, checked](StepConfig& c, std::string_view v) { field(c) = parseNumber(checked, v); });
+  e.stepValue = [field](const StepConfig& c) { return field(c); };
+  e.value = [field](const AnalysisOptions& o) { return field(o.steps); };
+  return e;
 }
 
 template <typename Field>
@@ -135,6 +149,7 @@ Entry number(const std::string& key, const char* unit, Range range, const char* 
   e.set = [field, checked](AnalysisOptions& o, std::string_view v) {
     field(o) = parseNumber(checked, v);
   };
+  e.value = [field](const AnalysisOptions& o) { return field(o); };
   return e;
 }
 
@@ -149,6 +164,7 @@ Entry integer(const std::string& key, Range range, const char* doc, Field field)
   e.set = [field, checked](AnalysisOptions& o, std::string_view v) {
     field(o) = parseInteger(checked, v);
   };
+  e.value = [field](const AnalysisOptions& o) { return static_cast<double>(field(o)); };
   return e;
 }
 
@@ -571,6 +587,35 @@ AnalysisOptions optionsFromParameters(const std::map<std::string, std::string>& 
     }
   }
   return options;
+}
+
+namespace {
+
+[[noreturn]] void outOfRange(const OptionSpec& spec, double number) {
+  throw std::invalid_argument(spec.key + " must be " + spec.rangeText() + ", got " +
+                              shortestText(number));
+}
+
+bool inSection(const OptionSpec& spec, std::string_view section) {
+  return spec.key.compare(0, section.size(), section) == 0;
+}
+
+}  // namespace
+
+void checkStepConfigRanges(const StepConfig& config, std::string_view section) {
+  for (const Entry& e : entries()) {
+    if (!e.stepValue || !inSection(e.spec, section)) continue;
+    const double number = e.stepValue(config);
+    if (!inRange(e.spec, number)) outOfRange(e.spec, number);
+  }
+}
+
+void checkAnalysisOptionRanges(const AnalysisOptions& options) {
+  for (const Entry& e : entries()) {
+    if (!e.value) continue;
+    const double number = e.value(options);
+    if (!inRange(e.spec, number)) outOfRange(e.spec, number);
+  }
 }
 
 std::string analysisOptionsMarkdown() {

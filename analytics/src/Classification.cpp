@@ -2,24 +2,22 @@
 
 #include "stepgraph/analytics/Classification.h"
 
+#include "stepgraph/analytics/AnalysisOptionTable.h"
+
 #include <stdexcept>
 #include <string>
 
 namespace stepgraph {
 
 void validateClassificationConfig(const ClassificationConfig& c) {
-  auto require = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("classification config: ") + what);
-  };
-  require(c.standMaxSpeedMps >= 0.0, "stand_max_speed_mps must be >= 0");
-  require(c.jogMinSpeedMps >= c.standMaxSpeedMps,
-          "jog_min_speed_mps must be >= stand_max_speed_mps");
-  require(c.walkMaxSpeedMps >= c.jogMinSpeedMps, "walk_max_speed_mps must be >= jog_min_speed_mps");
-  require(c.runMinSpeedMps > 0.0, "run_min_speed_mps must be > 0");
-  require(c.jumpMinFlightS > 0.0, "jump_min_flight_s must be > 0");
-  require(c.jumpMinApexRiseM > 0.0, "jump_min_apex_rise_m must be > 0");
-  require(c.stairMinRiseM > 0.0, "stair_min_rise_m must be > 0");
-  require(c.stairMinRootRiseM >= 0.0, "stair_min_root_rise_m must be >= 0");
+  // The ranges are the option table's; what relates two options is checked here.
+  StepConfig probe;
+  probe.classes = c;
+  checkStepConfigRanges(probe, "classes.");
+  if (!(c.jogMinSpeedMps >= c.standMaxSpeedMps))
+    throw std::invalid_argument("classes.jog_min_speed_mps must be >= classes.stand_max_speed_mps");
+  if (!(c.walkMaxSpeedMps >= c.jogMinSpeedMps))
+    throw std::invalid_argument("classes.walk_max_speed_mps must be >= classes.jog_min_speed_mps");
 }
 
 ActionClass classifyStep(const Step& step, const ClassificationConfig& c) {

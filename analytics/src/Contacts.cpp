@@ -3,6 +3,8 @@
 
 #include "stepgraph/analytics/Contacts.h"
 
+#include "stepgraph/analytics/AnalysisOptionTable.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -311,28 +313,120 @@ ContactJoints contactJointsFromName(const std::string& name) {
 }
 
 void validateContactConfig(const ContactConfig& c) {
-  auto require = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("contact config: ") + what);
-  };
-  require(c.onSpeedMps > 0.0, "on_speed_mps must be > 0");
-  require(c.offSpeedMps >= c.onSpeedMps, "off_speed_mps must be >= on_speed_mps");
-  require(c.onHeightM > 0.0, "on_height_m must be > 0");
-  require(c.offHeightM >= c.onHeightM, "off_height_m must be >= on_height_m");
-  require(c.speedSpanS > 0.0, "speed_span_s must be > 0");
-  require(c.medianWindowS >= 0.0, "median_window_s must be >= 0");
-  require(c.minContactS >= 0.0, "min_contact_s must be >= 0");
-  require(c.minGapS >= 0.0, "min_gap_s must be >= 0");
-  require(c.floorQuantile >= 0.0 && c.floorQuantile <= 0.5, "floor_quantile must be in [0, 0.5]");
-  require(c.slideSpeedMps >= 0.0, "slide_speed_mps must be >= 0");
-  require(c.slideHeightM >= 0.0, "slide_height_m must be >= 0");
-  require(c.slideMaxUpSpeedMps >= 0.0, "slide_max_up_speed_mps must be >= 0");
-  require(c.newLevelMinContactS >= 0.0, "new_level_min_contact_s must be >= 0");
-  require(c.weightTransferS >= 0.0, "weight_transfer_s must be >= 0");
-  require(c.stillSpeedMps > 0.0, "still_speed_mps must be > 0");
-  require(c.minSlideContactS >= 0.0, "min_slide_contact_s must be >= 0");
-  require(c.heelBackFraction >= 0.0 && c.heelBackFraction <= 2.0,
-          "heel_back_fraction must be in [0, 2]");
+  // The ranges are the option table's; what relates two options is checked here.
+  StepConfig probe;
+  probe.contact = c;
+  checkStepConfigRanges(probe, "contact.");
+  if (!(c.offSpeedMps >= c.onSpeedMps))
+    throw std::invalid_argument("contact.off_speed_mps must be >= contact.on_speed_mps");
+  if (!(c.offHeightM >= c.onHeightM))
+    throw std::invalid_argument("contact.off_height_m must be >= contact.on_height_m");
 }
+
+namespace {
+
+// The named steps of detectContacts, in the order it runs them.
+
+/// Candidate contacts: stretches of stillness, split where the level drifts, in time order.
+std::vector<Candidate> candidateContacts(const std::array<FootSignal, 2>& foot,
+                                         const ContactConfig& config) {
+  std::vector<Candidate> candidates;
+  for (int side = 0; side < 2; ++side) {
+    for (const Run& run : detail::runsOf(foot[static_cast<size_t>(side)].still)) {
+      for (const Run& part :
+           splitByLevel(run, foot[static_cast<size_t>(side)].heightM, config.onHeightM)) {
+        candidates.push_back(
+            {side, part, levelOf(part, foot[static_cast<size_t>(side)].heightM), false});
+      }
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.run.first != b.run.first ? a.run.first < b.run.first : a.foot < b.foot;
+  });
+  return candidates;
+}
+
+/// Free fall, per frame: the root's vertical acceleration near -g. Second differences over
+/// +-0.05 s keep marker noise (about 1 mm) to a few tenths of a m/s^2.
+std::vector<unsigned char> freeFallFrames(const Motion& motion,
+                                          const std::vector<Eigen::Vector3d>& positions) {
+  const int frames = motion.frameCount();
+  const int jointCount = motion.jointCount();
+  const double dt = motion.frameTimeS();
+  const int up = static_cast<int>(motion.upAxis());
+  const int root = locomotionRootJoint(motion, positions);
+  const int accSpan = detail::framesFor(0.05, dt);
+  constexpr double kGravityMps2 = 9.81;
+  std::vector<unsigned char> freeFall(static_cast<size_t>(frames), 0);
+  for (int f = accSpan; f + accSpan < frames; ++f) {
+    auto rootUp = [&](int g) {
+      return positions[static_cast<size_t>(g) * static_cast<size_t>(jointCount) +
+                       static_cast<size_t>(root)][up];
+    };
+    const double spanS = accSpan * dt;
+    const double accMps2 =
+        (rootUp(f + accSpan) - 2.0 * rootUp(f) + rootUp(f - accSpan)) / (spanS * spanS);
+    freeFall[static_cast<size_t>(f)] = accMps2 < -0.5 * kGravityMps2 ? 1 : 0;
+  }
+  return freeFall;
+}
+
+/// Support levels, in time order: a candidate at the floor, or at a level one of the feet
+/// already stands on, is supported; a new level needs evidence of weight (Contacts.h).
+void acceptSupported(std::vector<Candidate>& candidates, const std::array<FootSignal, 2>& foot,
+                     const std::vector<unsigned char>& freeFall, const ContactConfig& config,
+                     double dt) {
+  const int newLevelFrames = detail::framesFor(config.newLevelMinContactS, dt);
+  const int transferFrames = detail::framesFor(config.weightTransferS, dt);
+  std::array<double, 2> footLevel = {0.0, 0.0};
+  std::array<bool, 2> footHasLevel = {false, false};
+  for (Candidate& c : candidates) {
+    const size_t self = static_cast<size_t>(c.foot);
+    const size_t other = 1 - self;
+    const auto near = [&](double level) { return std::abs(c.levelM - level) <= config.onHeightM; };
+    bool supported = near(0.0) || (footHasLevel[self] && near(footLevel[self])) ||
+                     (footHasLevel[other] && near(footLevel[other]));
+    if (!supported && c.run.length() >= newLevelFrames) {
+      // Weight on the candidate: the other foot swings, or stands at the same level, while
+      // the body is not in free fall (a hop's take-off or a jump's apex is no support).
+      int otherMoving = 0;
+      int otherTogether = 0;
+      for (int f = c.run.first; f <= c.run.last; ++f) {
+        const auto uf = static_cast<size_t>(f);
+        if (freeFall[uf]) continue;
+        if (!foot[other].still[uf]) {
+          ++otherMoving;
+        } else if (std::abs(foot[other].heightM[uf] - c.levelM) <= config.onHeightM) {
+          ++otherTogether;
+        }
+      }
+      supported = otherMoving >= transferFrames || otherTogether >= newLevelFrames;
+    }
+    if (!supported) continue;
+    c.accepted = true;
+    footLevel[self] = c.levelM;
+    footHasLevel[self] = true;
+  }
+}
+
+/// Per frame: still, and low above the candidate's (accepted) support level.
+void markContactFrames(const std::vector<Candidate>& candidates,
+                       const std::array<FootSignal, 2>& foot, const ContactConfig& config,
+                       const std::array<std::vector<unsigned char>*, 2>& flags) {
+  for (const Candidate& c : candidates) {
+    if (!c.accepted) continue;
+    const FootSignal& fs = foot[static_cast<size_t>(c.foot)];
+    std::vector<unsigned char>& target = *flags[static_cast<size_t>(c.foot)];
+    bool on = false;
+    for (int f = c.run.first; f <= c.run.last; ++f) {
+      const double above = fs.heightM[static_cast<size_t>(f)] - c.levelM;
+      on = on ? above <= config.offHeightM : above < config.onHeightM;
+      if (on) target[static_cast<size_t>(f)] = 1;
+    }
+  }
+}
+
+}  // namespace
 
 FootContacts detectContacts(const Motion& motion, const ContactConfig& config,
                             const FootJointNames& names) {
@@ -398,85 +492,11 @@ FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vecto
   const std::array<FootSignal, 2> foot = {combine(data[0].signal, data[1].signal, config.joints),
                                           combine(data[2].signal, data[3].signal, config.joints)};
 
-  // Candidate contacts: stretches of stillness, split where the level drifts.
-  std::vector<Candidate> candidates;
-  for (int side = 0; side < 2; ++side) {
-    for (const Run& run : detail::runsOf(foot[static_cast<size_t>(side)].still)) {
-      for (const Run& part :
-           splitByLevel(run, foot[static_cast<size_t>(side)].heightM, config.onHeightM)) {
-        candidates.push_back(
-            {side, part, levelOf(part, foot[static_cast<size_t>(side)].heightM), false});
-      }
-    }
-  }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    return a.run.first != b.run.first ? a.run.first < b.run.first : a.foot < b.foot;
-  });
-
-  // Free fall: the root's vertical acceleration near -g. Second differences over +-0.05 s
-  // keep marker noise (about 1 mm) to a few tenths of a m/s^2.
-  const int root = locomotionRootJoint(motion, positions);
-  const int accSpan = detail::framesFor(0.05, dt);
-  constexpr double kGravityMps2 = 9.81;
-  std::vector<unsigned char> freeFall(static_cast<size_t>(frames), 0);
-  for (int f = accSpan; f + accSpan < frames; ++f) {
-    auto rootUp = [&](int g) {
-      return positions[static_cast<size_t>(g) * static_cast<size_t>(jointCount) +
-                       static_cast<size_t>(root)][up];
-    };
-    const double spanS = accSpan * dt;
-    const double accMps2 =
-        (rootUp(f + accSpan) - 2.0 * rootUp(f) + rootUp(f - accSpan)) / (spanS * spanS);
-    freeFall[static_cast<size_t>(f)] = accMps2 < -0.5 * kGravityMps2 ? 1 : 0;
-  }
-
-  // Support levels, in time order. A candidate at the floor, or at a level one of the feet
-  // already stands on, is supported; a new level needs evidence of weight (Contacts.h).
-  const int newLevelFrames = detail::framesFor(config.newLevelMinContactS, dt);
-  const int transferFrames = detail::framesFor(config.weightTransferS, dt);
-  std::array<double, 2> footLevel = {0.0, 0.0};
-  std::array<bool, 2> footHasLevel = {false, false};
-  for (Candidate& c : candidates) {
-    const size_t self = static_cast<size_t>(c.foot);
-    const size_t other = 1 - self;
-    const auto near = [&](double level) { return std::abs(c.levelM - level) <= config.onHeightM; };
-    bool supported = near(0.0) || (footHasLevel[self] && near(footLevel[self])) ||
-                     (footHasLevel[other] && near(footLevel[other]));
-    if (!supported && c.run.length() >= newLevelFrames) {
-      // Weight on the candidate: the other foot swings, or stands at the same level, while
-      // the body is not in free fall (a hop's take-off or a jump's apex is no support).
-      int otherMoving = 0;
-      int otherTogether = 0;
-      for (int f = c.run.first; f <= c.run.last; ++f) {
-        const auto uf = static_cast<size_t>(f);
-        if (freeFall[uf]) continue;
-        if (!foot[other].still[uf]) {
-          ++otherMoving;
-        } else if (std::abs(foot[other].heightM[uf] - c.levelM) <= config.onHeightM) {
-          ++otherTogether;
-        }
-      }
-      supported = otherMoving >= transferFrames || otherTogether >= newLevelFrames;
-    }
-    if (!supported) continue;
-    c.accepted = true;
-    footLevel[self] = c.levelM;
-    footHasLevel[self] = true;
-  }
-
-  // Per frame: still, and low above the candidate's (accepted) support level.
+  // Candidates, the support they stand on, and the frames each accepted one holds.
+  std::vector<Candidate> candidates = candidateContacts(foot, config);
+  acceptSupported(candidates, foot, freeFallFrames(motion, positions), config, dt);
   std::array<std::vector<unsigned char>*, 2> flags = {&out.left, &out.right};
-  for (const Candidate& c : candidates) {
-    if (!c.accepted) continue;
-    const FootSignal& fs = foot[static_cast<size_t>(c.foot)];
-    std::vector<unsigned char>& target = *flags[static_cast<size_t>(c.foot)];
-    bool on = false;
-    for (int f = c.run.first; f <= c.run.last; ++f) {
-      const double above = fs.heightM[static_cast<size_t>(f)] - c.levelM;
-      on = on ? above <= config.offHeightM : above < config.onHeightM;
-      if (on) target[static_cast<size_t>(f)] = 1;
-    }
-  }
+  markContactFrames(candidates, foot, config, flags);
 
   // Filtering: median, gap closing, minimum contact time.
   int window = detail::framesFor(config.medianWindowS, dt);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "StepSignals.h"
+#include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/analytics/Kinematics.h"
 
 namespace stepgraph {
@@ -130,18 +131,8 @@ std::vector<RestInterval> findRests(const FootContacts& contacts,
 void validateStepConfig(const StepConfig& config) {
   validateContactConfig(config.contact);
   validateClassificationConfig(config.classes);
-  if (!(config.minStrikeSeparationS >= 0.0)) {
-    throw std::invalid_argument("step config: min_strike_separation_s must be >= 0");
-  }
-  if (!(config.minFlightS > 0.0))
-    throw std::invalid_argument("step config: min_flight_s must be > 0");
-  if (!(config.rest.footSpeedMps > 0.0))
-    throw std::invalid_argument("step config: rest.foot_speed_mps must be > 0");
-  if (!(config.rest.windowS > 0.0))
-    throw std::invalid_argument("step config: rest.window_s must be > 0");
-  if (!(config.rest.maxTravelM >= 0.0))
-    throw std::invalid_argument("step config: rest.max_travel_m must be >= 0");
-  if (!(config.rest.minS > 0.0)) throw std::invalid_argument("step config: rest.min_s must be > 0");
+  checkStepConfigRanges(config, "steps.");
+  checkStepConfigRanges(config, "rest.");
 }
 
 TakeSteps detectSteps(const Motion& motion, const StepConfig& config) {
@@ -160,80 +151,64 @@ TakeSteps detectSteps(const Motion& motion, const std::vector<Eigen::Vector3d>& 
                            detectContacts(motion, positions, joints, config.contact), config);
 }
 
-TakeSteps stepsFromContacts(const Motion& motion, const std::vector<Eigen::Vector3d>& positions,
-                            FootContacts contacts, const StepConfig& config) {
-  const double dt = motion.frameTimeS();
-  if (!(dt > 0.0)) throw std::invalid_argument("detectSteps: frame time must be > 0");
-  const int frames = motion.frameCount();
-  const int jointCount = motion.jointCount();
-  const int up = static_cast<int>(motion.upAxis());
+namespace {
 
-  TakeSteps out;
-  out.contacts = std::move(contacts);
-  out.warnings = out.contacts.warnings;
-  out.rootJoint = locomotionRootJoint(motion, positions);
-  if (frames < 2) return out;
-  struct {
-    int leftAnkle, leftToe, rightAnkle, rightToe;
-  } const joints = {out.contacts.leftAnkle, out.contacts.leftToe, out.contacts.rightAnkle,
-                    out.contacts.rightToe};
+/// One end of a step: a strike, or a rest boundary (the onset of motion, the arrival at rest).
+struct Boundary {
+  Strike strike;
+  bool isStrike = true;  ///< false: a rest boundary
+};
+using StepSpan = std::pair<Boundary, Boundary>;
 
-  std::vector<Eigen::Vector3d> root(static_cast<size_t>(frames));
-  for (int f = 0; f < frames; ++f) {
-    root[static_cast<size_t>(f)] =
-        positions[static_cast<size_t>(f) * static_cast<size_t>(jointCount) +
-                  static_cast<size_t>(out.rootJoint)];
-  }
-  const int halfSpan =
-      std::max(1, static_cast<int>(std::lround(0.5 * config.contact.speedSpanS / dt)));
-  const std::vector<double> rootSpeed = detail::speedSeries(
-      root, dt, halfSpan, [up](const Eigen::Vector3d& d) { return horizontal(d, up); });
+/// What the named steps of stepsFromContacts read: the take's root path and its feet.
+struct TakeTrack {
+  const std::vector<Eigen::Vector3d>& positions;
+  int jointCount = 0;
+  int up = 1;
+  int leftAnkle = 0, leftToe = 0, rightAnkle = 0, rightToe = 0;
+  std::vector<Eigen::Vector3d> root;  ///< the locomotion root, per frame
 
-  auto footPoint = [&](Foot foot, int frame) {
-    const int ankle = foot == Foot::Left ? joints.leftAnkle : joints.rightAnkle;
-    const int toe = foot == Foot::Left ? joints.leftToe : joints.rightToe;
+  /// The foot's ground point: the middle of ankle and toe, horizontal.
+  Eigen::Vector3d footPoint(Foot foot, int frame) const {
+    const int ankle = foot == Foot::Left ? leftAnkle : rightAnkle;
+    const int toe = foot == Foot::Left ? leftToe : rightToe;
     const size_t base = static_cast<size_t>(frame) * static_cast<size_t>(jointCount);
     return horizontal(0.5 * (positions[base + static_cast<size_t>(ankle)] +
                              positions[base + static_cast<size_t>(toe)]),
                       up);
-  };
+  }
+};
 
-  const int separation = static_cast<int>(std::lround(config.minStrikeSeparationS / dt));
-  const std::vector<Strike> strikes = findStrikes(out.contacts, separation);
-  std::vector<Eigen::Vector3d> rootHorizontal(root.size());
-  for (size_t f = 0; f < root.size(); ++f) rootHorizontal[f] = horizontal(root[f], up);
-  out.rests =
-      findRests(out.contacts, positions, jointCount, rootHorizontal, config.rest, halfSpan, dt);
+Foot otherFoot(Foot f) {
+  return f == Foot::Left ? Foot::Right : Foot::Left;
+}
 
-  // The step boundaries: strikes, plus the rest boundaries. A rest before the first strike
-  // gives a step from rest (from its last frame), one after the last strike a step to rest (to
-  // its first frame), and one between two strikes splits that step in two.
-  struct Boundary {
-    Strike strike;
-    bool isStrike = true;  ///< false: a rest boundary (onset of motion or arrival at rest)
-  };
-  std::vector<std::pair<Boundary, Boundary>> spans;
-  const int minStepFrames = std::max(1, separation);
+/// The step boundaries: strikes, plus the rest boundaries. A rest before the first strike gives
+/// a step from rest (from its last frame), one after the last strike a step to rest (to its
+/// first frame), and one between two strikes splits that step in two.
+std::vector<StepSpan> stepSpans(const std::vector<Strike>& strikes,
+                                const std::vector<RestInterval>& rests, int frames,
+                                int minStepFrames, const TakeTrack& track) {
+  std::vector<StepSpan> spans;
   auto restBetween = [&](int after, int before) -> const RestInterval* {
-    for (const RestInterval& r : out.rests) {
+    for (const RestInterval& r : rests) {
       if (r.first > after && r.last < before) return &r;
     }
     return nullptr;
   };
   auto lastRestBetween = [&](int after, int before) -> const RestInterval* {
     const RestInterval* found = nullptr;
-    for (const RestInterval& r : out.rests) {
+    for (const RestInterval& r : rests) {
       if (r.first > after && r.last < before) found = &r;
     }
     return found;
   };
-  const auto otherOf = [](Foot f) { return f == Foot::Left ? Foot::Right : Foot::Left; };
   auto onsetBoundary = [&](const RestInterval& r, const Strike& next) {
     // The stance foot carries the step; the body leaves rest at the rest's last frame (kept at
     // least one shortest step before the strike).
     Strike s;
     s.frame = std::max(r.first, std::min(r.last, next.frame - minStepFrames));
-    s.foot = otherOf(next.arriving);
+    s.foot = otherFoot(next.arriving);
     s.arriving = s.foot;
     s.levelM = next.fromLevelM;
     s.fromLevelM = next.fromLevelM;
@@ -242,14 +217,12 @@ TakeSteps stepsFromContacts(const Motion& motion, const std::vector<Eigen::Vecto
   auto arrivalBoundary = [&](const RestInterval& r, const Strike& last) {
     Strike s;
     s.frame = std::min(r.last, std::max(r.first, last.frame + minStepFrames));
-    s.foot = otherOf(last.foot);
+    s.foot = otherFoot(last.foot);
     s.arriving = s.foot;
     s.levelM = last.levelM;
     s.fromLevelM = last.levelM;
     return Boundary{s, false};
   };
-  const int minFlightFrames =
-      std::max(1, static_cast<int>(std::ceil(config.minFlightS / dt - 1e-9)));
   // A step from rest goes somewhere: a foot lifted and put down where it was (balancing,
   // shuffling) is not gait initiation. A two-footed landing ends a standing jump, which leaves
   // rest too (and is classified by its flight, not as standing).
@@ -257,8 +230,8 @@ TakeSteps stepsFromContacts(const Motion& motion, const std::vector<Eigen::Vecto
   auto startsFromRest = [&](const Boundary& onset, const Strike& next) {
     const Foot swing = next.arriving;
     return next.bilateral ||
-           (footPoint(swing, next.frame) - footPoint(swing, onset.strike.frame)).norm() >=
-               kMinStepFromRestM;
+           (track.footPoint(swing, next.frame) - track.footPoint(swing, onset.strike.frame))
+                   .norm() >= kMinStepFromRestM;
   };
   // Whether the body was moving when the current strike happened (a step ended at it, or the
   // take started in motion): only then is the stretch after it a step *to* rest.
@@ -294,96 +267,158 @@ TakeSteps stepsFromContacts(const Motion& motion, const std::vector<Eigen::Vecto
       if (!spans.empty()) spans.push_back({Boundary{last, true}, arrivalBoundary(*r, last)});
     }
   }
+  return spans;
+}
 
-  const auto& left = out.contacts.left;
-  const auto& right = out.contacts.right;
+/// The measures and class of the step `spans[i]` (its end after its start).
+Step measureStep(const std::vector<StepSpan>& spans, size_t i, const TakeTrack& track,
+                 const FootContacts& contacts, const std::vector<double>& rootSpeed, double dt,
+                 int minFlightFrames, const ClassificationConfig& classes) {
+  const std::vector<Eigen::Vector3d>& root = track.root;
+  const int up = track.up;
+  const Strike& a = spans[i].first.strike;
+  const Strike& b = spans[i].second.strike;
+  Step s;
+  s.foot = a.foot;
+  s.endFoot = spans[i].second.isStrike ? b.arriving : b.foot;
+  s.bilateralStrike = a.bilateral && spans[i].first.isStrike;
+  s.bilateralEnd = b.bilateral && spans[i].second.isStrike;
+  s.fromRest = !spans[i].first.isStrike;
+  s.toRest = !spans[i].second.isStrike;
+  s.startFrame = a.frame;
+  s.endFrame = b.frame;
+  s.startS = a.frame * dt;
+  s.endS = b.frame * dt;
+  s.durationS = s.endS - s.startS;
+  s.lengthM = (track.footPoint(s.endFoot, b.frame) - track.footPoint(a.foot, a.frame)).norm();
 
-  for (size_t i = 0; i < spans.size(); ++i) {
-    const Strike& a = spans[i].first.strike;
-    const Strike& b = spans[i].second.strike;
-    if (b.frame <= a.frame) continue;
-    Step s;
-    s.index = static_cast<int>(out.steps.size());
-    s.foot = a.foot;
-    s.endFoot = spans[i].second.isStrike ? b.arriving : b.foot;
-    s.bilateralStrike = a.bilateral && spans[i].first.isStrike;
-    s.bilateralEnd = b.bilateral && spans[i].second.isStrike;
-    s.fromRest = !spans[i].first.isStrike;
-    s.toRest = !spans[i].second.isStrike;
-    s.startFrame = a.frame;
-    s.endFrame = b.frame;
-    s.startS = a.frame * dt;
-    s.endS = b.frame * dt;
-    s.durationS = s.endS - s.startS;
-    s.lengthM = (footPoint(s.endFoot, b.frame) - footPoint(a.foot, a.frame)).norm();
-
-    double pathM = 0.0;
-    int flightFrames = 0;
-    int doubleFrames = 0;
-    double apexM = root[static_cast<size_t>(a.frame)][up];
-    for (int f = a.frame; f < b.frame; ++f) {
-      const auto uf = static_cast<size_t>(f);
-      pathM += horizontal(root[uf + 1] - root[uf], up).norm();
-      if (!out.contacts.touching(f)) ++flightFrames;
-      if (left[uf] && right[uf]) ++doubleFrames;
-      apexM = std::max(apexM, root[uf + 1][up]);
-    }
-    const int stepFrames = b.frame - a.frame;
-    s.speedMps = pathM / s.durationS;
-    s.strikeSpeedMps = rootSpeed[static_cast<size_t>(a.frame)];
-    s.rootRiseM = root[static_cast<size_t>(b.frame)][up] - root[static_cast<size_t>(a.frame)][up];
-    s.rootApexRiseM = apexM - root[static_cast<size_t>(a.frame)][up];
-    s.flightS = flightFrames * dt;
-    s.flight = flightFrames >= minFlightFrames;
-    s.doubleSupportRatio = static_cast<double>(doubleFrames) / stepFrames;
-    s.strikeLevelM = a.levelM;
-    s.supportRiseM = a.levelM - a.fromLevelM;
-    const int windowStart =
-        i > 0 ? spans[i - 1].first.strike.frame : std::max(0, a.frame - stepFrames);
-    s.stairRootRiseM =
-        root[static_cast<size_t>(b.frame)][up] - root[static_cast<size_t>(windowStart)][up];
-    // A step out of rest or into it is part of standing still, whatever its speed (a run from
-    // standing leaves rest at 1 m/s on average): phases and clips treat it as stand. A standing
-    // jump or hop (its flight long or high enough for a jump) is a jump.
-    s.actionClass = classifyStep(s, config.classes);
-    if (s.toRest || (s.fromRest && s.actionClass != ActionClass::Jump)) {
-      s.actionClass = ActionClass::Stand;
-    }
-    out.steps.push_back(s);
+  double pathM = 0.0;
+  int flightFrames = 0;
+  int doubleFrames = 0;
+  double apexM = root[static_cast<size_t>(a.frame)][up];
+  for (int f = a.frame; f < b.frame; ++f) {
+    const auto uf = static_cast<size_t>(f);
+    pathM += horizontal(root[uf + 1] - root[uf], up).norm();
+    if (!contacts.touching(f)) ++flightFrames;
+    if (contacts.left[uf] && contacts.right[uf]) ++doubleFrames;
+    apexM = std::max(apexM, root[uf + 1][up]);
   }
+  const int stepFrames = b.frame - a.frame;
+  s.speedMps = pathM / s.durationS;
+  s.strikeSpeedMps = rootSpeed[static_cast<size_t>(a.frame)];
+  s.rootRiseM = root[static_cast<size_t>(b.frame)][up] - root[static_cast<size_t>(a.frame)][up];
+  s.rootApexRiseM = apexM - root[static_cast<size_t>(a.frame)][up];
+  s.flightS = flightFrames * dt;
+  s.flight = flightFrames >= minFlightFrames;
+  s.doubleSupportRatio = static_cast<double>(doubleFrames) / stepFrames;
+  s.strikeLevelM = a.levelM;
+  s.supportRiseM = a.levelM - a.fromLevelM;
+  const int windowStart =
+      i > 0 ? spans[i - 1].first.strike.frame : std::max(0, a.frame - stepFrames);
+  s.stairRootRiseM =
+      root[static_cast<size_t>(b.frame)][up] - root[static_cast<size_t>(windowStart)][up];
+  // A step out of rest or into it is part of standing still, whatever its speed (a run from
+  // standing leaves rest at 1 m/s on average): phases and clips treat it as stand. A standing
+  // jump or hop (its flight long or high enough for a jump) is a jump.
+  s.actionClass = classifyStep(s, classes);
+  if (s.toRest || (s.fromRest && s.actionClass != ActionClass::Jump)) {
+    s.actionClass = ActionClass::Stand;
+  }
+  return s;
+}
 
-  // Flight phases over the whole take. Frames before the first and after the last contact
-  // do not count: a flight cut by the take's ends has no measurable length.
-  {
-    int firstContact = frames;
-    int lastContact = -1;
-    const FootContacts& c = out.contacts;
-    for (int f = 0; f < frames; ++f) {
-      if (left[static_cast<size_t>(f)] || right[static_cast<size_t>(f)]) {
-        firstContact = std::min(firstContact, f);
-        lastContact = f;
-      }
-    }
-    for (int f = firstContact; f <= lastContact;) {
-      if (c.touching(f)) {
-        ++f;
-        continue;
-      }
-      int g = f;
-      while (g + 1 <= lastContact && !c.touching(g + 1)) ++g;
-      if (g - f + 1 >= minFlightFrames) out.flights.push_back({f, g, (g - f + 1) * dt});
-      f = g + 1;
+/// Flight phases over the whole take. Frames before the first and after the last contact do
+/// not count: a flight cut by the take's ends has no measurable length.
+std::vector<FlightPhase> findFlights(const FootContacts& c, int frames, int minFlightFrames,
+                                     double dt) {
+  std::vector<FlightPhase> flights;
+  int firstContact = frames;
+  int lastContact = -1;
+  for (int f = 0; f < frames; ++f) {
+    if (c.left[static_cast<size_t>(f)] || c.right[static_cast<size_t>(f)]) {
+      firstContact = std::min(firstContact, f);
+      lastContact = f;
     }
   }
+  for (int f = firstContact; f <= lastContact;) {
+    if (c.touching(f)) {
+      ++f;
+      continue;
+    }
+    int g = f;
+    while (g + 1 <= lastContact && !c.touching(g + 1)) ++g;
+    if (g - f + 1 >= minFlightFrames) flights.push_back({f, g, (g - f + 1) * dt});
+    f = g + 1;
+  }
+  return flights;
+}
 
+/// Locomotion steps per second of locomotion (standing steps count in neither).
+double cadenceStepsPerS(const std::vector<Step>& steps) {
   double locomotionS = 0.0;
   int locomotionSteps = 0;
-  for (const Step& s : out.steps) {
+  for (const Step& s : steps) {
     if (s.actionClass == ActionClass::Stand) continue;
     locomotionS += s.durationS;
     ++locomotionSteps;
   }
-  out.cadenceStepsPerS = locomotionS > 0.0 ? locomotionSteps / locomotionS : 0.0;
+  return locomotionS > 0.0 ? locomotionSteps / locomotionS : 0.0;
+}
+
+}  // namespace
+
+TakeSteps stepsFromContacts(const Motion& motion, const std::vector<Eigen::Vector3d>& positions,
+                            FootContacts contacts, const StepConfig& config) {
+  const double dt = motion.frameTimeS();
+  if (!(dt > 0.0)) throw std::invalid_argument("detectSteps: frame time must be > 0");
+  const int frames = motion.frameCount();
+  const int jointCount = motion.jointCount();
+  const int up = static_cast<int>(motion.upAxis());
+
+  TakeSteps out;
+  out.contacts = std::move(contacts);
+  out.warnings = out.contacts.warnings;
+  out.rootJoint = locomotionRootJoint(motion, positions);
+  if (frames < 2) return out;
+  TakeTrack track{positions,
+                  jointCount,
+                  up,
+                  out.contacts.leftAnkle,
+                  out.contacts.leftToe,
+                  out.contacts.rightAnkle,
+                  out.contacts.rightToe,
+                  {}};
+  track.root.resize(static_cast<size_t>(frames));
+  for (int f = 0; f < frames; ++f) {
+    track.root[static_cast<size_t>(f)] =
+        positions[static_cast<size_t>(f) * static_cast<size_t>(jointCount) +
+                  static_cast<size_t>(out.rootJoint)];
+  }
+  const int halfSpan =
+      std::max(1, static_cast<int>(std::lround(0.5 * config.contact.speedSpanS / dt)));
+  const std::vector<double> rootSpeed = detail::speedSeries(
+      track.root, dt, halfSpan, [up](const Eigen::Vector3d& d) { return horizontal(d, up); });
+
+  const int separation = static_cast<int>(std::lround(config.minStrikeSeparationS / dt));
+  const std::vector<Strike> strikes = findStrikes(out.contacts, separation);
+  std::vector<Eigen::Vector3d> rootHorizontal(track.root.size());
+  for (size_t f = 0; f < track.root.size(); ++f) rootHorizontal[f] = horizontal(track.root[f], up);
+  out.rests =
+      findRests(out.contacts, positions, jointCount, rootHorizontal, config.rest, halfSpan, dt);
+
+  const std::vector<StepSpan> spans =
+      stepSpans(strikes, out.rests, frames, std::max(1, separation), track);
+  const int minFlightFrames =
+      std::max(1, static_cast<int>(std::ceil(config.minFlightS / dt - 1e-9)));
+  for (size_t i = 0; i < spans.size(); ++i) {
+    if (spans[i].second.strike.frame <= spans[i].first.strike.frame) continue;
+    Step s =
+        measureStep(spans, i, track, out.contacts, rootSpeed, dt, minFlightFrames, config.classes);
+    s.index = static_cast<int>(out.steps.size());
+    out.steps.push_back(s);
+  }
+  out.flights = findFlights(out.contacts, frames, minFlightFrames, dt);
+  out.cadenceStepsPerS = cadenceStepsPerS(out.steps);
 
   if (out.steps.empty()) {
     std::ostringstream msg;

@@ -2,7 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/analytics/StepDetection.h"
+#include "stepgraph/analytics/Text.h"
 
 namespace stepgraph {
 namespace {
@@ -79,6 +86,84 @@ TEST(StepConfigParams, InconsistentThresholdsAreRejected) {
   config = StepConfig{};
   config.minFlightS = -1.0;
   EXPECT_THROW(validateStepConfig(config), std::invalid_argument);
+}
+
+// The ranges of values set in code are the option table's (the validate*Config functions hold
+// no copy of them): a value outside one is refused naming its key and range, in every section.
+TEST(StepConfigParams, RangesComeFromTheOptionTable) {
+  auto message = [](const StepConfig& config) -> std::string {
+    try {
+      validateStepConfig(config);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  StepConfig config;
+  config.contact.onSpeedMps = 0.0;
+  EXPECT_EQ(message(config), "contact.on_speed_mps must be > 0, got 0");
+  config = StepConfig{};
+  config.contact.floorQuantile = 0.6;
+  EXPECT_EQ(message(config), "contact.floor_quantile must be in [0, 0.5], got 0.6");
+  config = StepConfig{};
+  config.contact.heelBackFraction = std::nan("");
+  EXPECT_NE(message(config).find("contact.heel_back_fraction must be in [0, 2]"), std::string::npos)
+      << message(config);
+  config = StepConfig{};
+  config.classes.stairMinRootRiseM = -0.01;
+  EXPECT_EQ(message(config), "classes.stair_min_root_rise_m must be >= 0, got -0.01");
+  config = StepConfig{};
+  config.rest.windowS = 0.0;
+  EXPECT_EQ(message(config), "rest.window_s must be > 0, got 0");
+  config = StepConfig{};
+  config.minStrikeSeparationS = -1.0;
+  EXPECT_EQ(message(config), "steps.min_strike_separation_s must be >= 0, got -1");
+  // An infinity is no threshold either (the config reader refuses it too).
+  config = StepConfig{};
+  config.contact.minGapS = std::numeric_limits<double>::infinity();
+  EXPECT_NE(message(config).find("contact.min_gap_s"), std::string::npos) << message(config);
+  // What relates two options stays a check of its own.
+  config = StepConfig{};
+  config.classes.walkMaxSpeedMps = config.classes.jogMinSpeedMps - 0.1;
+  EXPECT_EQ(message(config), "classes.walk_max_speed_mps must be >= classes.jog_min_speed_mps");
+  // Every range the table states for a step-detector number is the one the check applies: the
+  // value the table's own parser refuses just outside the bound is refused here too.
+  for (const OptionSpec& spec : analysisOptionSpecs()) {
+    if (spec.stepKey.empty() || spec.type != OptionType::Number || !(spec.min > -1e299)) continue;
+    const double outside = spec.minOpen ? spec.min : spec.min - 0.5;
+    StepConfig probe;
+    EXPECT_THROW(setStepConfigValue(probe, spec.stepKey, shortestText(outside)),
+                 std::invalid_argument)
+        << spec.key;
+  }
+}
+
+TEST(AnalysisOptionsCheck, RangesAndOrderOfTheAnalysisOptions) {
+  AnalysisOptions options;
+  EXPECT_NO_THROW(validateAnalysisOptions(options));
+  options.bounds.upperPercentile = 101.0;
+  EXPECT_THROW(validateAnalysisOptions(options), std::invalid_argument);
+  options = AnalysisOptions{};
+  options.bounds.lowerPercentile = 80.0;
+  options.bounds.upperPercentile = 20.0;
+  try {
+    validateAnalysisOptions(options);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "analysis.bounds_upper_percentile must be >= analysis.bounds_lower_percentile");
+  }
+  options = AnalysisOptions{};
+  options.phases.majorCost = -1.0;
+  EXPECT_THROW(validateAnalysisOptions(options), std::invalid_argument);
+  options = AnalysisOptions{};
+  options.threads = 5000;
+  try {
+    validateAnalysisOptions(options);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "analysis.threads must be in [0, 1024], got 5000");
+  }
 }
 
 TEST(Classification, RulesInOrder) {

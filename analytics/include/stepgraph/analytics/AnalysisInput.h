@@ -1,6 +1,6 @@
 #pragma once
 // The input of the analysis: one loaded take and where it came from. Kept apart from
-// Analysis.h so that dataset loading (io) does not depend on the step detector.
+// Analysis.h so that io, which loads a take (io::loadTake), needs no step detector.
 
 #include <string>
 #include <vector>

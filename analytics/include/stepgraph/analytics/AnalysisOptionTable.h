@@ -55,6 +55,15 @@ std::vector<std::pair<std::string, std::string>> analysisOptionValues(
 /// lower <= upper percentile) is checked by validateAnalysisOptions, not here.
 void setAnalysisOption(AnalysisOptions& options, std::string_view key, std::string_view value);
 
+/// The range checks of the table, on values set in code (the config reader and
+/// setAnalysisOption check them as they parse): throw std::invalid_argument
+/// "<key> must be <range>, got <value>" for the first number outside its range (NaN and
+/// infinities included). `section` ("contact.", "classes.", ...) limits the step-detector check
+/// to one section (validateContactConfig checks a ContactConfig alone). The consistency
+/// between options (off >= on thresholds, ...) is the validate*Config functions' own.
+void checkStepConfigRanges(const StepConfig& config, std::string_view section = {});
+void checkAnalysisOptionRanges(const AnalysisOptions& options);
+
 /// The provenance parameters of the options: every option by its key, every Table I cell
 /// ("table_i.o>t" = "max", "min*") and every per-take override ("take_override.<id>.<key>").
 std::map<std::string, std::string> optionsToParameters(const AnalysisOptions& options);

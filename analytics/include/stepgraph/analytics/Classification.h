@@ -51,7 +51,7 @@ struct ClassificationConfig {
   double stairMinRootRiseM = 0.02;
 };
 
-/// Throws std::invalid_argument naming the first inconsistent field.
+/// Throws std::invalid_argument: a field outside its range or out of order (stand, jog, walk).
 void validateClassificationConfig(const ClassificationConfig& config);
 
 /// The class of one step (rules above). The step's measures must be filled in.

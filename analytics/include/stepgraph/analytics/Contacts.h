@@ -218,8 +218,8 @@ void updateSupportHeights(FootContacts& contacts);
 /// chain (Bandai's Hips). Step velocities and the support checks follow it.
 int locomotionRootJoint(const Motion& motion, const std::vector<Eigen::Vector3d>& positions);
 
-/// Throws std::invalid_argument naming the first inconsistent field (negative times, off
-/// thresholds below on thresholds, ...).
+/// Throws std::invalid_argument naming the first field outside its range (the option table's,
+/// AnalysisOptionTable.h) or an off threshold below its on threshold.
 void validateContactConfig(const ContactConfig& config);
 
 /// Detects contacts on a motion in metres. `positions` are computeAllPositions(motion).

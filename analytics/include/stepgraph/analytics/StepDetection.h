@@ -89,7 +89,7 @@ struct TakeSteps {
   std::vector<std::string> warnings;
 };
 
-/// Throws std::invalid_argument naming the first inconsistent value.
+/// Throws std::invalid_argument: a value outside the option table's range, or inconsistent.
 void validateStepConfig(const StepConfig& config);
 
 /// Contacts, steps, per-step measures and classes of a motion in metres (any up axis;
