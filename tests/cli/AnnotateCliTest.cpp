@@ -10,7 +10,7 @@
 #include <regex>
 #include <sstream>
 
-#include "CliRunner.h"
+#include "CliRun.h"
 #include "TestData.h"
 #include "stepgraph/io/LookupTableJson.h"
 
@@ -22,18 +22,6 @@ using Json = nlohmann::json;
 
 constexpr const char* kExcluded = "cmu_asfamc/127/127_04.amc";
 constexpr const char* kWalk = "cmu_asfamc/16/16_15.amc";
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void writeText(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
 
 std::string manifest() {
   return (mocapDir() / "MANIFEST.tsv").string();

@@ -1,5 +1,5 @@
 # End-to-end tests of the `stepgraph` executable: every *.cpp here joins cli_tests, which runs
-# the real binary (its path: STEPGRAPH_CLI_PATH; helpers in CliRunner.h).
+# the real binary (its path: STEPGRAPH_CLI_PATH; helpers in tests/support/CliRun.h).
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(CLI_TESTS AND TARGET stepgraph)
   stepgraph_add_test(NAME cli_tests KIND gtest SOURCES ${CLI_TESTS}

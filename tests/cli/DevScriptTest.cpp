@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <string>
 
-#include "CliRunner.h"
+#include "CliRun.h"
 #include "TestData.h"
 
 namespace stepgraph {

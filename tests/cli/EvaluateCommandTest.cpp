@@ -18,7 +18,7 @@
 #include <tuple>
 #include <vector>
 
-#include "CliRunner.h"
+#include "CliRun.h"
 #include "TestData.h"
 
 namespace stepgraph {
@@ -26,13 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::readText;
 
 json readJson(const fs::path& path) {
   std::ifstream in(path);

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "CliRunner.h"
+#include "CliRun.h"
 #include "TestData.h"
 
 namespace stepgraph::test {

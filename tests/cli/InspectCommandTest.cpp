@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "CliRunner.h"
+#include "CliRun.h"
 #include "TestData.h"
 #include "stepgraph/analytics/Units.h"
 #include "stepgraph/io/AtomicFile.h"

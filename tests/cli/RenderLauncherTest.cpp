@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "CliRunner.h"
+#include "CliRun.h"
 #include "TestData.h"
 
 namespace stepgraph {

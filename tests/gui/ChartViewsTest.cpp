@@ -32,13 +32,7 @@ namespace stepgraph::views {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::readText;
 
 void collectText(vtkXMLDataElement* element, std::vector<std::string>& out) {
   if (element == nullptr) return;
@@ -212,7 +206,7 @@ TEST(VelocityBandView, CliChartsDefaultToThePagePreset) {
   view.setGraph(graph);
   EXPECT_EQ(dims[1], static_cast<int>(std::lround(view.preferredHeightIn(7.0, 1.0) * 300)));
   // The density is in the file, so print software places it at 7 in.
-  const std::string png = slurp(out);
+  const std::string png = readText(out);
   const auto phys = png.find("pHYs");
   ASSERT_NE(phys, std::string::npos);
   const auto* b = reinterpret_cast<const unsigned char*>(png.data() + phys + 4);
@@ -346,7 +340,7 @@ TEST(ChartExport, SvgKeepsAxisTitlesAndTakeNamesAsText) {
   EXPECT_TRUE(contains(texts, "root velocity (m/s)"));
   EXPECT_TRUE(contains(texts, "walk > run: root velocity per aligned step"));
   EXPECT_TRUE(contains(texts, "synthesised"));  // legend entries too
-  EXPECT_EQ(slurp(dir / "bands.svg").find("<image"), std::string::npos) << "rasterised content";
+  EXPECT_EQ(readText(dir / "bands.svg").find("<image"), std::string::npos) << "rasterised content";
 
   StepBarsView bars;
   bars.setGraph(graph);
@@ -363,7 +357,7 @@ TEST(ChartExport, PdfUsesFontsNotImages) {
   VelocityBandView view;
   view.setGraph(test::sampleWalkRunGraph());
   exportFigure(view, dir / "bands.pdf", ExportOptions{});
-  const std::string pdf = slurp(dir / "bands.pdf");
+  const std::string pdf = readText(dir / "bands.pdf");
   ASSERT_EQ(pdf.rfind("%PDF-", 0), 0u);
   // The font travels with the file (a subset), so no submission check rejects it.
   EXPECT_NE(pdf.find("DejaVuSans"), std::string::npos);
@@ -392,7 +386,7 @@ TEST(ChartExport, WritesAtomicallyAndLeavesNoTemporaries) {
   for (const auto& entry : fs::directory_iterator(dir))
     names.insert(entry.path().filename().string());
   EXPECT_EQ(names, (std::set<std::string>{"figure.png", "figure.svg"}));
-  EXPECT_EQ(slurp(dir / "figure.png").substr(1, 3), "PNG");
+  EXPECT_EQ(readText(dir / "figure.png").substr(1, 3), "PNG");
   // An output folder that cannot exist: a clear error, nothing written.
   { std::ofstream blocker(dir / "file"); }
   EXPECT_THROW(exportFigure(view, dir / "file" / "x.png", options), std::runtime_error);

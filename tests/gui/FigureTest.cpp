@@ -664,8 +664,9 @@ TEST_F(FigureCli, SkeletonFramesCountAsTheStudioCounts) {
   STEPGRAPH_REQUIRE_DISPLAY();
   STEPGRAPH_REQUIRE_MOCAP();
   const fs::path file = test::mocapDir() / "cmu_asfamc/127/127_04.amc";
-  const int frames =
-      pipeline::takeContacts(pipeline::fileTakeSource(file, {}), {}).prepared.frameCount();
+  const AnalysisOptions defaults;
+  const int frames = pipeline::takeContacts(pipeline::fileTakeSource(file, defaults), defaults)
+                         .prepared.frameCount();
   ASSERT_LT(frames, io::loadMotion(file).frameCount());
   const std::string take = "skeleton '" + file.string() + "' --size 320x240 ";
   CliRun r = render(take + "--frame " + std::to_string(frames - 1) + " " + out("last.png"));

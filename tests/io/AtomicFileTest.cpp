@@ -21,13 +21,7 @@ namespace stepgraph::io {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::readText;
 
 unsigned modeOf(const fs::path& p) {
   struct stat st {};
@@ -48,7 +42,7 @@ TEST(AtomicFile, ReplacesAFileAndKeepsItsMode) {
   writeFileAtomic(f, "one");
   ASSERT_EQ(::chmod(f.c_str(), 0640), 0);
   writeFileAtomic(f, "two");
-  EXPECT_EQ(slurp(f), "two");
+  EXPECT_EQ(readText(f), "two");
   EXPECT_EQ(modeOf(f), 0640u) << "the replaced file keeps its permission bits";
   ASSERT_EQ(::chmod(f.c_str(), 0755), 0);
   writeFileAtomic(f, "three");
@@ -64,7 +58,7 @@ TEST(AtomicFile, WritesThroughASymlinkAndKeepsTheLink) {
   fs::create_symlink("real/target.bvh", dir / "link.bvh");
   writeFileAtomic(dir / "link.bvh", "new");
   EXPECT_TRUE(fs::is_symlink(dir / "link.bvh")) << "the link stays a link";
-  EXPECT_EQ(slurp(dir / "real" / "target.bvh"), "new") << "its target is what is replaced";
+  EXPECT_EQ(readText(dir / "real" / "target.bvh"), "new") << "its target is what is replaced";
   EXPECT_EQ(modeOf(dir / "real" / "target.bvh"), 0600u);
   EXPECT_EQ(leftovers(dir / "real"), 0);
 }
@@ -118,12 +112,12 @@ TEST(AtomicFile, ALibraryMayWriteTheTemporaryPathItself) {
   EXPECT_EQ(out.temporaryPath().parent_path(), dir);
   std::ofstream(out.temporaryPath()) << "<svg/>";
   out.commit();
-  EXPECT_EQ(slurp(dir / "figure.svg"), "<svg/>");
+  EXPECT_EQ(readText(dir / "figure.svg"), "<svg/>");
   {
     AtomicFile abandoned(dir / "figure.svg");
     abandoned.write("half");
   }  // no commit: the old file stays, the temporary goes
-  EXPECT_EQ(slurp(dir / "figure.svg"), "<svg/>");
+  EXPECT_EQ(readText(dir / "figure.svg"), "<svg/>");
   EXPECT_EQ(leftovers(dir), 0);
 }
 
@@ -169,9 +163,9 @@ std::vector<OutputFile> set(const std::string& tag) {
 TEST(FileSet, IsWrittenWithAManifestThatReadersCheck) {
   const fs::path dir = test::tempDir();
   writeFileSet(dir, set("first"));
-  EXPECT_EQ(slurp(dir / "steps.csv"), "first steps");
+  EXPECT_EQ(readText(dir / "steps.csv"), "first steps");
   ASSERT_TRUE(fs::exists(dir / kOutputSetManifest));
-  EXPECT_NO_THROW(checkOutputSetMember(dir / "lookup.json", slurp(dir / "lookup.json")));
+  EXPECT_NO_THROW(checkOutputSetMember(dir / "lookup.json", readText(dir / "lookup.json")));
   // A member that is not the one the set was written with (a crash between two renames, or an
   // edit) is reported, naming the file and the manifest.
   try {
@@ -193,7 +187,7 @@ TEST(FileSet, IsWrittenWithAManifestThatReadersCheck) {
 TEST(FileSet, AFailureWhileStagingLeavesThePreviousSetUnchanged) {
   const fs::path dir = test::tempDir();
   writeFileSet(dir, set("first"));
-  const std::string manifest = slurp(dir / kOutputSetManifest);
+  const std::string manifest = readText(dir / kOutputSetManifest);
   std::vector<OutputFile> files = set("second");
   // The last file fails while being written (as a full disk would, after the others were
   // staged): nothing of the second set may appear.
@@ -202,10 +196,10 @@ TEST(FileSet, AFailureWhileStagingLeavesThePreviousSetUnchanged) {
                      throw OutputError("cannot write clips.bin: No space left on device");
                    }});
   EXPECT_THROW(writeFileSet(dir, files), OutputError);
-  EXPECT_EQ(slurp(dir / "lookup.json"), "{\"first\": 1}");
-  EXPECT_EQ(slurp(dir / "steps.csv"), "first steps");
-  EXPECT_EQ(slurp(dir / "report.md"), "# first");
-  EXPECT_EQ(slurp(dir / kOutputSetManifest), manifest);
+  EXPECT_EQ(readText(dir / "lookup.json"), "{\"first\": 1}");
+  EXPECT_EQ(readText(dir / "steps.csv"), "first steps");
+  EXPECT_EQ(readText(dir / "report.md"), "# first");
+  EXPECT_EQ(readText(dir / kOutputSetManifest), manifest);
   EXPECT_FALSE(fs::exists(dir / "clips.bin"));
   EXPECT_EQ(leftovers(dir), 0) << "the staged temporary files are removed";
 }
@@ -231,9 +225,9 @@ TEST(FileSet, AFullDiskLeavesThePreviousSetUnchanged) {
   } catch (const OutputError& e) {
     EXPECT_NE(std::string(e.what()).find("clips.bin"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(slurp(dir / "lookup.json"), "{\"first\": 1}");
-  EXPECT_EQ(slurp(dir / "steps.csv"), "first steps");
-  EXPECT_NO_THROW(checkOutputSetMember(dir / "lookup.json", slurp(dir / "lookup.json")));
+  EXPECT_EQ(readText(dir / "lookup.json"), "{\"first\": 1}");
+  EXPECT_EQ(readText(dir / "steps.csv"), "first steps");
+  EXPECT_NO_THROW(checkOutputSetMember(dir / "lookup.json", readText(dir / "lookup.json")));
   EXPECT_FALSE(fs::exists(dir / "clips.bin"));
   EXPECT_EQ(leftovers(dir), 0);
 }
@@ -243,7 +237,7 @@ TEST(FileSet, RefusesToReplaceAnInput) {
   writeFileAtomic(dir / "takes" / "report.md", "a take someone named report.md");
   fs::create_symlink(dir / "takes", dir / "out");  // --out is the data folder, through a link
   EXPECT_THROW(writeFileSet(dir / "out", set("x"), {dir / "takes" / "report.md"}), OutputError);
-  EXPECT_EQ(slurp(dir / "takes" / "report.md"), "a take someone named report.md");
+  EXPECT_EQ(readText(dir / "takes" / "report.md"), "a take someone named report.md");
   EXPECT_FALSE(fs::exists(dir / "takes" / "lookup.json")) << "refused before anything is written";
 }
 
@@ -270,7 +264,7 @@ TEST(RefuseOverwritingInputs, SameFileByAnyNameAndTwoEqualOutputs) {
       refuseOverwritingInputs({{"--out", dir / "x.bvh"}, {"--report", dir / "x.bvh"}}, inputs),
       OutputError);
   EXPECT_NO_THROW(refuseOverwritingInputs({{"--out", dir / "x.bvh"}, {"--report", {}}}, inputs));
-  EXPECT_EQ(slurp(dir / "lookup.json"), "{}");
+  EXPECT_EQ(readText(dir / "lookup.json"), "{}");
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ namespace stepgraph::pipeline {
 namespace {
 
 using io::LoadFailure;
+using test::readText;
 
 struct Corpus {
   DatasetLoad data;
@@ -47,13 +48,6 @@ const TakeAlignment* alignmentOf(const TransitionGraph& g, const TakeRef& take) 
     if (a.take == take) return &a;
   }
   return nullptr;
-}
-
-std::string readText(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 TEST(AnalysisRealData, WalkToRun127_04KeysOnTheVelocityMaximum) {

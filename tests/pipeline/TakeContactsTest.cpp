@@ -21,14 +21,15 @@ namespace fs = std::filesystem;
 TEST(TakeContacts, AreTheDatasetAnalysisOfTheTake) {
   STEPGRAPH_REQUIRE_MOCAP();
   const fs::path manifest = test::mocapDir() / "MANIFEST.tsv";
+  const AnalysisOptions defaults;
   for (const char* id : {"cmu_asfamc/127/127_04.amc", "cmu_bvh/07/07_12.bvh"}) {
     const std::optional<TakeSource> source = findDatasetTake(manifest, test::mocapDir() / id);
     ASSERT_TRUE(source) << id;
     EXPECT_EQ(source->id, id);
-    const TakeContacts take = takeContacts(*source, {});
+    const TakeContacts take = takeContacts(*source, defaults);
     ASSERT_FALSE(take.analysis.failed) << take.analysis.error;
     // The session (the studio) analyses the same take in its dataset.
-    const auto session = openSession({manifest}, {});
+    const auto session = openSession({manifest}, defaults);
     const TakeAnalysis* analysed = session->analysis({id, false});
     ASSERT_NE(analysed, nullptr);
     EXPECT_EQ(take.analysis.steps.contacts.left, analysed->steps.contacts.left) << id;
@@ -55,7 +56,8 @@ TEST(TakeContacts, AFileFindsItsPerTakeOverrideByPath) {
   EXPECT_EQ(source.id, "127/127_04.amc");
   EXPECT_EQ(source.participant, "127");
   const TakeContacts with = takeContacts(source, options);
-  const TakeContacts without = takeContacts(fileTakeSource(file, {}), {});
+  const AnalysisOptions defaults;
+  const TakeContacts without = takeContacts(fileTakeSource(file, defaults), defaults);
   ASSERT_FALSE(with.analysis.failed || without.analysis.failed);
   EXPECT_EQ(with.analysis.overrides, options.takeOverrides.at("127/127_04.amc"));
   EXPECT_NE(with.analysis.steps.contacts.left, without.analysis.steps.contacts.left)
@@ -73,7 +75,8 @@ TEST(TakeContacts, ATakeWithoutFeetIsFailedButPlayable) {
                                       "  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\n"
                                       "MOTION\nFrames: 3\nFrame Time: 0.0333333\n"
                                       "0 0.9 0\n0.01 0.9 0\n0.02 0.9 0\n";
-  const TakeContacts take = takeContacts(fileTakeSource(dir / "stick.bvh", {}), {});
+  const AnalysisOptions defaults;
+  const TakeContacts take = takeContacts(fileTakeSource(dir / "stick.bvh", defaults), defaults);
   EXPECT_TRUE(take.analysis.failed);
   EXPECT_FALSE(take.analysis.error.empty());
   EXPECT_GT(take.prepared.frameCount(), 3) << "resampled to 60 fps all the same";

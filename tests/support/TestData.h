@@ -1,6 +1,7 @@
 #pragma once
 // Where tests find data: the shared real takes (../shared/mocap, never copied into the
-// repository) and the repository's own files (tests/data, resources/config).
+// repository) and the repository's own files (tests/data, resources/config); and the few file
+// helpers every suite needs (readText, writeText). CliRun.h runs the executables.
 
 #include <filesystem>
 #include <string>
@@ -22,6 +23,11 @@ std::string missingC3dMessage();
 std::filesystem::path sourceDir();
 /// A fresh, empty temporary folder unique to the calling test.
 std::filesystem::path tempDir();
+
+/// A file's bytes ("" when it cannot be read: the assertion on the content then says so).
+std::string readText(const std::filesystem::path& path);
+/// Writes `text` to `path` as it is (no atomic writer: a test's own fixture).
+void writeText(const std::filesystem::path& path, const std::string& text);
 
 /// One row of ../shared/mocap/MANIFEST.tsv that is a take (not `skeleton` or `doc`), as the
 /// product reads it (io::parseManifest), with the corpus' `frames` column beside it.

@@ -19,19 +19,13 @@ namespace stepgraph::io {
 namespace {
 
 namespace fs = std::filesystem;
+using test::readText;
 
 struct CliRun {
   int exitCode = -1;
   std::string out;  // stdout
   std::string err;  // stderr
 };
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Runs the real executable; stdout and stderr go to files (stderr is not a terminal, so no
 // progress bar).

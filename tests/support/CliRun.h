@@ -1,6 +1,7 @@
 #pragma once
-// Runs the real `stepgraph` executable (STEPGRAPH_CLI_PATH, or the environment variable of the
-// same name), or any other program, and captures its exit code, stdout and stderr.
+// Test support (one copy for every suite): runs the real `stepgraph` executable
+// (STEPGRAPH_CLI_PATH, or the environment variable of the same name), or any other program, and
+// captures its exit code, stdout and stderr.
 
 #include <sys/wait.h>
 #include <unistd.h>
