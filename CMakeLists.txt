@@ -54,12 +54,14 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
 
-# Layers, with one-way dependencies: analytics <- io <- pipeline <- cli, studio;
-# analytics <- views <- studio and the renderer (gui/render), which the core CLI runs for
-# `stepgraph render`: the CLI links no VTK (docs/architecture.md).
+# Layers, with one-way dependencies: analytics <- io <- pipeline <- frontend <- cli and the
+# renderer (gui/render); pipeline <- studio; analytics <- views <- studio and the renderer,
+# which the core CLI runs for `stepgraph render`: the CLI links no VTK (docs/architecture.md;
+# tools/check-layers.sh, the test layers.includes, checks the includes follow them).
 add_subdirectory(analytics)
 add_subdirectory(io)
 add_subdirectory(pipeline)
+add_subdirectory(frontend)
 if(STEPGRAPH_BUILD_GUI)
   add_subdirectory(gui)
 endif()

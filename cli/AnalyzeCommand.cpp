@@ -19,9 +19,9 @@
 
 #include "AnnotationsOption.h"
 #include "Commands.h"
-#include "Progress.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/AnalysisOptionTable.h"
+#include "stepgraph/frontend/Progress.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/AnnotationsSummary.h"
@@ -36,10 +36,8 @@ namespace {
 struct AnalyzeArgs {
   std::string input;
   std::string out;
-  std::string config;
+  AnalysisFlags analysis;  ///< --config, --no-mirror, --no-resample
   AnnotationsChoice annotations;
-  bool noMirror = false;
-  bool noResample = false;
   bool json = false;
   bool printConfig = false;
   bool listOptions = false;
@@ -52,17 +50,7 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 
 int runAnalyze(const AnalyzeArgs& args) {
   AnalysisOptions options;
-  if (!args.config.empty()) {
-    setCurrentFile(args.config);
-    try {
-      io::readAnalysisConfigInto(args.config, options);
-    } catch (const io::ParseError& e) {
-      std::cerr << "stepgraph analyze: config: " << e.what() << "\n";
-      return 2;
-    }
-  }
-  if (args.noMirror) options.mirror = false;
-  if (args.noResample) options.resample = false;
+  if (!readAnalysisFlags("analyze", args.analysis, options)) return 2;
   if (args.threads >= 0) options.threads = args.threads;
   if (args.printConfig) {
     std::cout << io::analysisConfigToJson(options);
@@ -98,7 +86,8 @@ int runAnalyze(const AnalyzeArgs& args) {
     // Inconsistent options: they come from the config file when one is given.
     bar.finish();
     std::cerr << "stepgraph analyze: "
-              << (args.config.empty() ? "" : "config " + args.config + ": ") << e.what() << "\n";
+              << (args.analysis.config.empty() ? "" : "config " + args.analysis.config + ": ")
+              << e.what() << "\n";
     return 2;
   }
   const double totalS = secondsSince(t0);
@@ -119,12 +108,12 @@ int runAnalyze(const AnalyzeArgs& args) {
   context.failures = data.failures;
   context.ignoredRows = data.ignoredRows;
   context.analysisSeconds = totalS;
-  context.configPath = args.config;
+  context.configPath = args.analysis.config;
   setCurrentFile(args.out);
   try {
     // No output of the set may replace an input (a take named report.md, --out on the data).
     pipeline::ProtectedInputs inputs;
-    inputs.file(args.input).file(args.config).file(annotationsFile);
+    inputs.file(args.input).file(args.analysis.config).file(annotationsFile);
     inputs.dataset(data, result.table.provenance.takes);
     pipeline::writeAnalysisOutputs(args.out, result, run.clips, context, inputs);
   } catch (const std::exception& e) {
@@ -205,13 +194,11 @@ void addAnalyzeCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("input", args->input, "MANIFEST.tsv, or a folder (with or without a manifest)");
   cmd->add_option("--out,-o", args->out,
                   "Output folder (lookup.json, steps.csv, graphs.csv, gait.csv, report.md)");
-  cmd->add_option("--config,-c", args->config, "Analysis config (JSON, docs/config.md)");
+  addAnalysisFlags(cmd, args->analysis);
   addAnnotationsOptions(cmd, args->annotations);
-  cmd->add_flag("--no-mirror", args->noMirror, "Do not add mirrored copies of the takes");
-  cmd->add_flag("--no-resample", args->noResample, "Analyse at each take's own frame rate");
   cmd->add_flag("--json", args->json, "Print a JSON summary on stdout");
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(wholeNumber(0));
   cmd->add_flag("--print-config", args->printConfig,
                 "Print the effective config (defaults, --config, flags) as JSON and exit");
   cmd->add_flag("--list-options", args->listOptions,

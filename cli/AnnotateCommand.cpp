@@ -23,9 +23,7 @@ namespace {
 struct AnnotateArgs {
   std::string file;
   std::string dataset;
-  std::string config;
-  bool noResample = false;
-  bool noMirror = false;
+  AnalysisFlags analysis;  ///< --config, --no-mirror, --no-resample
   bool json = false;
 };
 
@@ -56,16 +54,7 @@ std::string editText(const AppliedContactEdit& a, const SourceFrames& frames) {
 
 int runCheck(const AnnotateArgs& args) {
   AnalysisOptions options;
-  if (!args.config.empty()) {
-    try {
-      io::readAnalysisConfigInto(args.config, options);
-    } catch (const io::ParseError& e) {
-      std::cerr << "stepgraph annotate: config: " << e.what() << "\n";
-      return 2;
-    }
-  }
-  if (args.noResample) options.resample = false;
-  if (args.noMirror) options.mirror = false;
+  if (!readAnalysisFlags("annotate", args.analysis, options)) return 2;
   io::AnnotationsRead read;
   try {
     read = io::readAnnotations(args.file);
@@ -150,10 +139,8 @@ void addAnnotateCommand(CLI::App& app, int& exitCode) {
       "check", "Validate an annotations file against a dataset, without analysing it");
   check->add_option("file", args->file, "The annotations file (JSON)")->required();
   check->add_option("dataset", args->dataset, "MANIFEST.tsv, or a folder")->required();
-  check->add_option("--config,-c", args->config,
-                    "Analysis config: edits are matched against the contacts it detects");
-  check->add_flag("--no-resample", args->noResample, "As `analyze --no-resample`");
-  check->add_flag("--no-mirror", args->noMirror, "As `analyze --no-mirror`");
+  // Edits are matched against the contacts the analysis with these options detects.
+  addAnalysisFlags(check, args->analysis);
   check->add_flag("--json", args->json, "Print the result as JSON on stdout");
   check->callback([args, &exitCode] { exitCode = runCheck(*args); });
 }

@@ -7,7 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "FrontEnd.h"  // setCurrentFile, finiteNumber
+#include "stepgraph/frontend/AnalysisFlags.h"
+#include "stepgraph/frontend/FrontEnd.h"  // setCurrentFile, finiteNumber
 
 namespace stepgraph::cli {
 

@@ -2,7 +2,8 @@
 // real transition takes of a dataset, written as a Markdown report (docs/evaluation.md) and,
 // optionally, JSON (schema stepgraph.evaluation/2, documented in the report):
 //   stepgraph evaluate ../shared/mocap/MANIFEST.tsv --out docs/evaluation.md [--json F]
-//                      [--no-motion] [--annotations A | --no-annotations]
+//                      [--no-motion] [--config C] [--no-mirror] [--no-resample]
+//                      [--annotations A | --no-annotations]
 // The annotations (docs/annotations.md) are read as `analyze` reads them: excluded takes are
 // neither held out nor in any fold's graph, and contact edits change the steps compared.
 // Exit codes: 0 when at least one fold was counted, 1 when none could be, 2 usage error.
@@ -16,7 +17,7 @@
 
 #include "AnnotationsOption.h"
 #include "Commands.h"
-#include "Progress.h"
+#include "stepgraph/frontend/Progress.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/EvaluationReport.h"
 #include "stepgraph/pipeline/Evaluation.h"
@@ -29,6 +30,7 @@ namespace {
 struct EvaluateArgs {
   std::string dataset, out, json;
   bool noMotion = false;
+  AnalysisFlags analysis;  ///< --config, --no-mirror, --no-resample, as `analyze` reads them
   AnnotationsChoice annotations;
   std::string command;  // as typed, for the report
 };
@@ -36,6 +38,7 @@ struct EvaluateArgs {
 int runEvaluate(const EvaluateArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   EvaluationOptions options;
+  if (!readAnalysisFlags("evaluate", args.analysis, options.analysis)) return 2;
   options.synthesiseMotion = !args.noMotion;
   const std::filesystem::path annotationsFile =
       chosenAnnotationsFile(args.annotations, args.dataset);
@@ -55,6 +58,7 @@ int runEvaluate(const EvaluateArgs& args) {
     for (const TakeInput& t : run.dataset.takes) sources.push_back(t.source);
     pipeline::ProtectedInputs()
         .file(args.dataset)
+        .file(args.analysis.config)
         .file(annotationsFile)
         .dataset(run.dataset, sources)
         .refuse({{"--out", args.out}, {"--json", args.json}});
@@ -127,12 +131,16 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
                       io::kEvaluationSchema + ")");
   cmd->add_flag("--no-motion", args->noMotion,
                 "Compare velocity profiles only (skip motion synthesis and its metrics)");
+  addAnalysisFlags(cmd, args->analysis);
   addAnnotationsOptions(cmd, args->annotations);
   cmd->callback([args, &exitCode] {
     args->command =
         "./build/cli/stepgraph evaluate " + args->dataset + " --out " + args->out +
         (args->json.empty() ? "" : " --json " + args->json) +
         (args->noMotion ? " --no-motion" : "") +
+        (args->analysis.config.empty() ? "" : " --config " + args->analysis.config) +
+        (args->analysis.noMirror ? " --no-mirror" : "") +
+        (args->analysis.noResample ? " --no-resample" : "") +
         (args->annotations.path.empty() ? "" : " --annotations " + args->annotations.path) +
         (args->annotations.none ? " --no-annotations" : "");
     exitCode = runEvaluate(*args);

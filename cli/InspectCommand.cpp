@@ -54,10 +54,9 @@ struct InspectArgs {
   bool skipFramesGiven = false;
   std::string skeleton;
   bool contacts = false;
-  std::string config;
+  AnalysisFlags flags;  ///< --config and --no-resample, for --contacts
   std::string manifest;
-  bool noResample = false;
-  AnalysisOptions analysis;  ///< --config and --no-resample, for --contacts
+  AnalysisOptions analysis;  ///< what the flags give
 };
 
 const char* axisName(Axis axis) {
@@ -467,43 +466,34 @@ void addInspectCommand(CLI::App& app, int& exitCode) {
   cmd->add_option(
          "--frame", args->frames,
          "World joint positions (metres, file axes) at this 0-based file frame; repeatable")
-      ->check(CLI::Range(0, std::numeric_limits<int>::max()))
+      ->check(wholeNumber(0))
       ->allow_extra_args(false);
   cmd->add_option("--unit-scale", args->unitScaleM,
                   "Metres per file unit, overriding the unit guessed from skeleton height")
       ->check(finiteNumber(0.0, io::kMaxUnitScaleM, /*minOpen=*/true));
   cmd->add_option("--frame-time", args->frameTimeS,
                   "Seconds per frame, overriding the file's (AMC default: 1/120 s)")
-      ->check(finiteNumber(0.0, 1e300, /*minOpen=*/true));
+      ->check(finiteNumber(0.0, kUnbounded, /*minOpen=*/true));
   auto* skip = cmd->add_option("--skip-frames", args->skipFrames,
                                "Drop this many leading file frames (e.g. the CMU BVH T-pose "
                                "frame 0; with --contacts, default: as the analysis skips them)")
-                   ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+                   ->check(wholeNumber(0));
   cmd->add_flag("--contacts", args->contacts,
                 "The foot contacts and steps `stepgraph analyze` detects, in file frames (for "
                 "annotations, docs/annotations.md)");
-  cmd->add_option("--config,-c", args->config,
-                  "With --contacts: detect with this analysis config (docs/config.md)");
+  addAnalysisFlags(cmd, args->flags, kConfigFlag | kNoResampleFlag, "; with --contacts");
   cmd->add_option("--manifest", args->manifest,
                   "With --contacts: load the file as this manifest's row does (frame time, "
                   "skipped frames, frame range, per-take overrides)");
-  cmd->add_flag("--no-resample", args->noResample,
-                "With --contacts: detect at the file's own frame rate, as `analyze --no-resample`");
   cmd->add_option("--skeleton", args->skeleton,
                   "The .asf skeleton of .amc files (default: the "
                   ".asf in the same folder)");
   cmd->callback([args, skip, &exitCode] {
     args->skipFramesGiven = skip->count() > 0;
-    if (!args->config.empty()) {
-      try {
-        io::readAnalysisConfigInto(args->config, args->analysis);
-      } catch (const io::ParseError& e) {
-        std::cerr << "stepgraph inspect: config: " << e.what() << "\n";
-        exitCode = 2;
-        return;
-      }
+    if (!readAnalysisFlags("inspect", args->flags, args->analysis)) {
+      exitCode = 2;
+      return;
     }
-    if (args->noResample) args->analysis.resample = false;
     exitCode = runInspect(*args);
   });
 }

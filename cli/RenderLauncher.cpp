@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "Commands.h"
-#include "FrontEnd.h"
+#include "stepgraph/frontend/FrontEnd.h"
 
 namespace stepgraph::cli {
 

@@ -3,7 +3,7 @@
 #include <string_view>
 
 #include "Commands.h"
-#include "FrontEnd.h"
+#include "stepgraph/frontend/FrontEnd.h"
 
 int main(int argc, char** argv) {
   // `render` belongs to another executable (RenderLauncher.cpp): hand it every argument before

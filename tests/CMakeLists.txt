@@ -8,6 +8,13 @@ target_compile_definitions(stepgraph_test_support PRIVATE
   STEPGRAPH_DEFAULT_MOCAP_DIR="${STEPGRAPH_DATA_DIR}"
   STEPGRAPH_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# The layers depend one way (docs/architecture.md): every include checked, and the renderer's
+# include path (no cli/ on it).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+stepgraph_add_test(NAME layers.includes KIND command LABELS docs
+                   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check-layers.py
+                           ${CMAKE_SOURCE_DIR})
+
 add_subdirectory(analytics)
 add_subdirectory(io)
 add_subdirectory(pipeline)

@@ -7,7 +7,7 @@
 //   stepgraph render bands --table ... --from A --to B [--overlay synth_report.json] --out F
 //                         [SIZE] [--highlight T] [--no-std] [--no-takes] [--mirrors ...]
 //   stepgraph render skeleton FILE... [--frame N | --frames A:B:STEP] --out F.png|DIR/
-//                         [SIZE] [--no-contacts] [--no-trail] [--fixed-camera]
+//                         [SIZE] [--no-contacts] [--no-trail] [--fixed-camera] [--config C]
 // SIZE: --figure column|page|slide (charts default to page), --width-in W [--height-in H],
 //       --dpi D, --scale S (PNG density x S), or --size WxH (pixels at 96 dpi).
 //
@@ -22,9 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "FrontEnd.h"
-#include "Progress.h"
 #include "RenderCommand.h"
+#include "stepgraph/frontend/AnalysisFlags.h"
+#include "stepgraph/frontend/FrontEnd.h"
+#include "stepgraph/frontend/Progress.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/ParseError.h"
@@ -70,6 +71,7 @@ struct SkeletonArgs : CommonArgs {
   int frame = 0;
   std::string frames;
   bool noContacts = false, noTrail = false, noGrid = false, fixedCamera = false, noAlign = false;
+  AnalysisFlags flags;       ///< --config
   AnalysisOptions analysis;  ///< how the takes are prepared and their contacts found
   double azimuthDeg = 30.0;
   double laneM = 1.2;
@@ -365,6 +367,7 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
   // analysis frame rate, its contacts found as the analysis finds them.
   std::vector<pipeline::TakeContacts> takes;
   pipeline::ProtectedInputs inputs;
+  inputs.file(args.flags.config);
   for (const std::string& file : args.files) {
     setCurrentFile(file);
     const TakeSource source = pipeline::fileTakeSource(file, args.analysis);
@@ -512,7 +515,13 @@ void addRenderForms(CLI::App& render, int& exitCode) {
                     "Keep each motion where it was captured (default: start them together)");
   addCommon(skelCmd, *skel, "Output .png (with --frame) or folder/ (with --frames)",
             "1280x720 px; presets are 16:9");
+  addAnalysisFlags(skelCmd, skel->flags, kConfigFlag,
+                   "; how the takes are prepared and their contacts found");
   skelCmd->callback([skel, skelCmd, &exitCode] {
+    if (!readAnalysisFlags("render skeleton", skel->flags, skel->analysis)) {
+      exitCode = 2;
+      return;
+    }
     exitCode = guarded("skeleton", [&] { runSkeleton(*skel, skelCmd); });
   });
 }

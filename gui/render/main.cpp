@@ -10,8 +10,8 @@
 #include <string>
 #include <string_view>
 
-#include "FrontEnd.h"
 #include "RenderCommand.h"
+#include "stepgraph/frontend/FrontEnd.h"
 
 int main(int argc, char** argv) {
   const bool asStepgraphRender = argc >= 2 && std::string_view(argv[1]) == "render";

@@ -5,7 +5,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "CliRun.h"
 #include "TestData.h"
@@ -89,6 +92,68 @@ TEST(FrontEnd, AnalyzeCountsCapturesAsTheReportDoes) {
                        " mirrored copies"),
             std::string::npos)
       << r.out << " (report: " << reportCount << ")";
+}
+
+// --help states every numeric range as people write it: "> 0", "in [1, 40]", ">= 0", never the
+// 300 digits std::to_string gives 1e300 nor six decimals of zeros.
+TEST(FrontEnd, HelpStatesRangesAsPeopleReadThem) {
+  std::vector<std::vector<std::string>> commands = {
+      {"analyze"}, {"synth"}, {"evaluate"}, {"inspect"}, {"annotate", "check"}};
+#ifdef STEPGRAPH_HAVE_RENDERER
+  for (const char* form : {"bars", "bands", "skeleton"}) commands.push_back({"render", form});
+#endif
+  const std::regex longNumber("[0-9]{7,}|\\.000000");
+  for (std::vector<std::string> args : commands) {
+    args.push_back("--help");
+    const CliResult r = runCli(args);
+    ASSERT_EQ(r.exitCode, 0) << args.front() << ": " << r.err;
+    std::smatch m;
+    EXPECT_FALSE(std::regex_search(r.out, m, longNumber))
+        << args.front() << " --help prints '" << m.str() << "':\n"
+        << r.out;
+  }
+  const CliResult inspect = runCli({"inspect", "--help"});
+  EXPECT_NE(inspect.out.find("FINITE > 0"), std::string::npos) << inspect.out;  // --frame-time
+  EXPECT_NE(inspect.out.find(">= 0"), std::string::npos) << inspect.out;        // --frame
+  // The checks still refuse what the help says they refuse.
+  const CliResult negative = runCli({"inspect", "x.bvh", "--frame", "-1"});
+  EXPECT_EQ(negative.exitCode, 2);
+  EXPECT_NE(negative.err.find("expected a whole number >= 0"), std::string::npos) << negative.err;
+  const CliResult zero = runCli({"inspect", "x.bvh", "--frame-time", "0"});
+  EXPECT_EQ(zero.exitCode, 2);
+  EXPECT_NE(zero.err.find("expected a number > 0"), std::string::npos) << zero.err;
+}
+
+// Every command that analyses reads --config, the same way (frontend/AnalysisFlags.h): a config
+// with an unknown key is a usage error naming the command, the file and the key, before any
+// take is read.
+TEST(FrontEnd, EveryCommandThatAnalysesTakesConfig) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("stepgraph-config-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path config = dir / "typo.json";
+  std::ofstream(config) << "{\"contact\": {\"on_sped_mps\": 0.3}}\n";
+  std::ofstream(dir / "x.bvh") << "";  // render skeleton checks that its files exist
+  const std::string c = config.string(), data = dir.string();
+  std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
+      {"analyze", {"analyze", data, "--out", (dir / "out").string(), "--config", c}},
+      {"evaluate", {"evaluate", data, "--out", (dir / "e.md").string(), "--config", c}},
+      {"annotate", {"annotate", "check", (dir / "a.json").string(), data, "--config", c}},
+      {"inspect", {"inspect", (dir / "x.bvh").string(), "--contacts", "--config", c}},
+  };
+#ifdef STEPGRAPH_HAVE_RENDERER
+  commands.push_back({"render skeleton",
+                      {"render", "skeleton", (dir / "x.bvh").string(), "--out",
+                       (dir / "x.png").string(), "--config", c}});
+#endif
+  for (const auto& [name, args] : commands) {
+    const CliResult r = runCli(args);
+    EXPECT_EQ(r.exitCode, 2) << name << ": " << r.err;
+    EXPECT_NE(r.err.find("stepgraph " + name + ": config: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("on_sped_mps"), std::string::npos) << name << ": " << r.err;
+    EXPECT_NE(r.err.find("typo.json"), std::string::npos) << name << ": " << r.err;
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 #pragma once
-// What `stepgraph` and the renderer it runs for `stepgraph render` (stepgraph-render,
-// gui/render/) share, so that a render command line reads the same whichever executable parses
-// it: the descriptions --help prints, the exit code of a command line CLI11 rejects, the input
-// limits (--limit, --list-limits) and the last-resort handler that turns any exception that
-// escapes a command into exit 1 with the file being processed, never an abort.
+// The front end (stepgraph_frontend): what `stepgraph` and the renderer it runs for `stepgraph
+// render` (stepgraph-render, gui/render/) share, so that a render command line reads the same
+// whichever executable parses it: the descriptions --help prints, the exit code of a command line
+// CLI11 rejects, the input limits (--limit, --list-limits) and the last-resort handler that turns
+// any exception that escapes a command into exit 1 with the file being processed, never an abort.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -12,6 +12,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <new>
 #include <stdexcept>
@@ -19,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/SafeText.h"
 
@@ -63,12 +65,25 @@ inline void reportLastResort(const char* what) {
   std::_Exit(1);
 }
 
+/// A numeric option's range as --help prints it and as its error says it: "> 0", "in [1, 40]",
+/// "any" (bounds at or beyond +-1e299 are no bounds; numbers in their shortest form, never the
+/// 300 digits of std::to_string(1e300)).
+inline std::string rangeText(double min, double max, bool minOpen = false) {
+  OptionSpec spec;
+  spec.type = OptionType::Number;
+  spec.min = min;
+  spec.max = max;
+  spec.minOpen = minOpen;
+  const std::string text = spec.rangeText();
+  return text.empty() ? "any" : text;
+}
+
 /// Numeric option checks that, unlike CLI::PositiveNumber and CLI::Range, refuse NaN and
 /// infinity (every comparison with NaN is false, so those validators let it through).
-/// `minOpen`: the minimum itself is refused (a positive number: finiteNumber(0, max, true)).
+/// `minOpen`: the minimum itself is refused (a positive number: finiteNumber(0, kUnbounded, true)).
+inline constexpr double kUnbounded = 1e300;
 inline CLI::Validator finiteNumber(double min, double max, bool minOpen = false) {
-  const std::string range =
-      std::string(minOpen ? "(" : "[") + std::to_string(min) + ", " + std::to_string(max) + "]";
+  const std::string range = rangeText(min, max, minOpen);
   return CLI::Validator(
       [min, max, minOpen, range](std::string& text) -> std::string {
         char* end = nullptr;
@@ -77,11 +92,26 @@ inline CLI::Validator finiteNumber(double min, double max, bool minOpen = false)
           return "expected a finite number, got '" + text + "'";
         }
         if (v < min || v > max || (minOpen && v == min)) {
-          return "expected a number in " + range + ", got " + text;
+          return "expected a number " + range + ", got " + text;
         }
         return {};
       },
-      "FINITE in " + range);
+      "FINITE " + range);
+}
+
+/// A whole number of at least `min` (frames, counts), as people read it: "INT >= 0".
+inline CLI::Validator wholeNumber(int min = 0) {
+  return CLI::Validator(
+      [min](std::string& text) -> std::string {
+        char* end = nullptr;
+        const long long v = std::strtoll(text.c_str(), &end, 10);
+        if (text.empty() || end != text.c_str() + text.size() || v < min ||
+            v > std::numeric_limits<int>::max()) {
+          return "expected a whole number >= " + std::to_string(min) + ", got '" + text + "'";
+        }
+        return {};
+      },
+      ">= " + std::to_string(min));
 }
 
 /// --limit KEY=VALUE (repeatable) and --list-limits on `app`, which they also follow to its
