@@ -59,8 +59,13 @@ run_all() {
   cd - >/dev/null
 }
 
-run_all "$base_build" "$work/out-base"
-run_all "$new_build" "$work/out-new"
+# Both run in the same folder, then move aside: clips.bin records each take's absolute path, so
+# two folder names of different lengths would differ in every block.
+rm -rf "$work/out-base" "$work/out-new"
+run_all "$base_build" "$work/out"
+mv "$work/out" "$work/out-base"
+run_all "$new_build" "$work/out"
+mv "$work/out" "$work/out-new"
 
 python3 - "$work/out-base" "$work/out-new" "$ignore" <<'PY'
 import json, os, re, sys
@@ -77,6 +82,16 @@ def drop(obj, path=''):
     return obj
 def normal(path):
     data = open(path, 'rb').read()
+    if path.endswith('outputs.json'):
+        # The set's list hashes each file as written; a file with a creation time or a duration
+        # in it (lookup.json, report.md) is compared itself, normalised, so its hash and size
+        # here say nothing more.
+        doc = json.loads(data)
+        for f in doc.get('files', []):
+            if f.get('name', '').endswith(('.json', '.md')):
+                f.pop('hash', None)
+                f.pop('bytes', None)
+        return json.dumps(drop(doc), sort_keys=True).encode()
     if path.endswith('.json'):
         return json.dumps(drop(json.loads(data)), sort_keys=True).encode()
     if path.endswith('.svg'):
