@@ -3,7 +3,8 @@
 // optionally, JSON (schema stepgraph.evaluation/3, documented in the report):
 //   stepgraph evaluate ../shared/mocap/MANIFEST.tsv --out docs/evaluation.md [--json F]
 //                      [--folds participant|capture] [--reproducible]
-//                      [--no-motion] [--annotations A | --no-annotations]
+//                      [--no-motion] [--config C] [--no-mirror] [--no-resample]
+//                      [--annotations A | --no-annotations]
 //   stepgraph evaluate --train MANIFEST --test MANIFEST --out R.md   (fit on one, score the other)
 // The annotations (docs/annotations.md) are read as `analyze` reads them: excluded takes are
 // neither held out nor in any fold's graph, and contact edits change the steps compared.
@@ -18,7 +19,7 @@
 
 #include "AnnotationsOption.h"
 #include "Commands.h"
-#include "Progress.h"
+#include "stepgraph/frontend/Progress.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/EvaluationReport.h"
 #include "stepgraph/pipeline/Evaluation.h"
@@ -34,6 +35,7 @@ struct EvaluateArgs {
   std::string folds = "participant";  // participant | capture
   bool noMotion = false;
   bool reproducible = false;
+  AnalysisFlags analysis;  ///< --config, --no-mirror, --no-resample, as `analyze` reads them
   AnnotationsChoice annotations;
   std::string command;  // as typed, for the report
 };
@@ -41,6 +43,7 @@ struct EvaluateArgs {
 int runEvaluate(const EvaluateArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   EvaluationOptions options;
+  if (!readAnalysisFlags("evaluate", args.analysis, options.analysis)) return 2;
   options.synthesiseMotion = !args.noMotion;
   options.foldUnit = args.folds == "capture" ? FoldUnit::Capture : FoldUnit::Participant;
   const bool trainTest = !args.train.empty();
@@ -68,6 +71,7 @@ int runEvaluate(const EvaluateArgs& args) {
     pipeline::ProtectedInputs()
         .file(dataset)
         .file(args.test)
+        .file(args.analysis.config)
         .file(annotationsFile)
         .dataset(run.dataset, sources)
         .refuse({{"--out", args.out}, {"--json", args.json}});
@@ -162,6 +166,7 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
                       io::kEvaluationSchema + ")");
   cmd->add_flag("--no-motion", args->noMotion,
                 "Compare velocity profiles only (skip motion synthesis and its metrics)");
+  addAnalysisFlags(cmd, args->analysis);
   addAnnotationsOptions(cmd, args->annotations);
   cmd->callback([args, &exitCode] {
     args->command =
@@ -170,6 +175,9 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
         (args->folds == "participant" ? "" : " --folds " + args->folds) + " --out " + args->out +
         (args->json.empty() ? "" : " --json " + args->json) +
         (args->noMotion ? " --no-motion" : "") + (args->reproducible ? " --reproducible" : "") +
+        (args->analysis.config.empty() ? "" : " --config " + args->analysis.config) +
+        (args->analysis.noMirror ? " --no-mirror" : "") +
+        (args->analysis.noResample ? " --no-resample" : "") +
         (args->annotations.path.empty() ? "" : " --annotations " + args->annotations.path) +
         (args->annotations.none ? " --no-annotations" : "");
     exitCode = runEvaluate(*args);
