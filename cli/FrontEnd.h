@@ -14,12 +14,15 @@
 #include <iostream>
 #include <memory>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "stepgraph/analytics/Limits.h"
+#include "stepgraph/analytics/Text.h"
+#include "stepgraph/analytics/UpAxis.h"
 #include "stepgraph/io/SafeText.h"
 
 namespace stepgraph::cli {
@@ -82,6 +85,30 @@ inline CLI::Validator finiteNumber(double min, double max, bool minOpen = false)
         return {};
       },
       "FINITE in " + range);
+}
+
+/// --up AXIS: x, y, z, -x, -y, -z (any case, an optional +), or auto (detect from the data).
+/// Sets `up` (nullopt for auto).
+inline CLI::Option* addUpOption(CLI::App* cmd, std::optional<UpDirection>& up,
+                                const std::string& what) {
+  return cmd
+      ->add_option_function<std::string>(
+          "--up",
+          [&up](const std::string& text) {
+            if (toLower(text) == "auto") {
+              up.reset();
+              return;
+            }
+            up = parseUpDirection(text);
+          },
+          what)
+      ->type_name("x|y|z|-x|-y|-z|auto")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            if (toLower(text) == "auto" || parseUpDirection(text)) return {};
+            return "expected x, y, z, -x, -y, -z or auto, got '" + text + "'";
+          },
+          "AXIS"));
 }
 
 /// --limit KEY=VALUE (repeatable) and --list-limits on `app`, which they also follow to its

@@ -29,6 +29,7 @@
 #include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/analytics/Text.h"
+#include "stepgraph/analytics/UpAxis.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/Manifest.h"
@@ -47,6 +48,7 @@ struct InspectArgs {
   std::vector<int> frames;
   double unitScaleM = 0.0;
   double frameTimeS = 0.0;
+  std::optional<UpDirection> up;  ///< --up; absent: detected
   int skipFrames = 0;
   bool skipFramesGiven = false;
   std::string skeleton;
@@ -56,17 +58,6 @@ struct InspectArgs {
   bool noResample = false;
   AnalysisOptions analysis;  ///< --config and --no-resample, for --contacts
 };
-
-const char* axisName(Axis axis) {
-  switch (axis) {
-    case Axis::X:
-      return "+X";
-    case Axis::Y:
-      return "+Y";
-    default:
-      return "+Z";
-  }
-}
 
 const char* anomalyKind(Anomaly::Kind kind) {
   return kind == Anomaly::Kind::TPoseFrame ? "tpose" : "root_teleport";
@@ -196,6 +187,7 @@ Json contactsOf(const std::string& file, const InspectArgs& args) {
   }
   if (args.frameTimeS > 0.0) source.frameTimeS = args.frameTimeS;
   if (args.unitScaleM > 0.0) source.unitScaleM = args.unitScaleM;
+  if (args.up) source.up = args.up;
   if (args.skipFramesGiven) source.skipFrames = args.skipFrames;
   const TakeInput in = io::loadTake(source);
   const Motion prepared = prepareMotion(in.motion, false, args.analysis);
@@ -245,6 +237,7 @@ FileReport inspectFile(const std::string& file, const InspectArgs& args) {
   out["file"] = file;
   io::LoadOptions options;
   options.unitScaleM = args.unitScaleM;
+  options.up = args.up;
   options.frameTimeS = args.frameTimeS;
   options.skipFrames = args.skipFrames;
   options.skeletonPath = args.skeleton;
@@ -281,7 +274,9 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
   out["duration_s"] = motion.durationS();
   out["unit_scale_m"] = source.unitScaleM;
   out["units_guess"] = source.unitsGuess;
-  out["up_axis"] = axisName(motion.upAxis());
+  // The file's up axis (the motion itself is turned +Y up), and how it was chosen.
+  out["up_axis"] = upDirectionName(source.fileUp);
+  out["up_choice"] = source.upChoice;
   out["height_m"] = standingHeightM(motion, positions);
   Json joints = Json::array();
   for (const Joint& joint : motion.skeleton().joints()) {
@@ -325,7 +320,9 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
     }
     Json pose = Json::object();
     for (int j = 0; j < n; ++j) {
-      const Eigen::Vector3d& p = positions[static_cast<size_t>(f * n + j)];
+      // In the file's own axes, as its numbers are.
+      const Eigen::Vector3d p =
+          toFileAxes(positions[static_cast<size_t>(f * n + j)], source.fileUp);
       pose[motion.skeleton().joint(j).name] = {p.x(), p.y(), p.z()};
     }
     framePositions[std::to_string(fileFrame)] = std::move(pose);
@@ -389,8 +386,8 @@ void printHuman(const Json& r, std::ostream& out) {
         << " s\n";
     out << "  units       " << r["units_guess"].get<std::string>() << ": "
         << generalText(r["unit_scale_m"].get<double>()) << " m per file unit; up "
-        << r["up_axis"].get<std::string>() << "; height "
-        << fixedText(r["height_m"].get<double>(), 3) << " m\n";
+        << r["up_axis"].get<std::string>() << " (" << r["up_choice"].get<std::string>()
+        << "); height " << fixedText(r["height_m"].get<double>(), 3) << " m\n";
     int animated = 0, sites = 0, channels = 0;
     for (const auto& j : r["joints"]) {
       sites += j["end_site"].get<bool>() ? 1 : 0;
@@ -484,6 +481,9 @@ void addInspectCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--unit-scale", args->unitScaleM,
                   "Metres per file unit, overriding the unit guessed from skeleton height")
       ->check(finiteNumber(0.0, io::kMaxUnitScaleM, /*minOpen=*/true));
+  addUpOption(cmd, args->up,
+              "The files' up axis (default auto: detected from the data, +Y when it does not "
+              "tell)");
   cmd->add_option("--frame-time", args->frameTimeS,
                   "Seconds per frame, overriding the file's (AMC default: 1/120 s)")
       ->check(finiteNumber(0.0, 1e300, /*minOpen=*/true));

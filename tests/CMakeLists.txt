@@ -1,8 +1,8 @@
 # Test support: locating the shared real takes (../shared/mocap) and the source tree, and
 # listing the takes of its manifest through the product's own parser (io::parseManifest).
-add_library(stepgraph_test_support STATIC support/TestData.cpp)
+add_library(stepgraph_test_support STATIC support/TestData.cpp support/WildBvh.cpp)
 target_include_directories(stepgraph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(stepgraph_test_support PUBLIC GTest::gtest
+target_link_libraries(stepgraph_test_support PUBLIC GTest::gtest Eigen3::Eigen
                       PRIVATE stepgraph_io stepgraph_warnings)
 target_compile_definitions(stepgraph_test_support PRIVATE
   STEPGRAPH_DEFAULT_MOCAP_DIR="${STEPGRAPH_DATA_DIR}"

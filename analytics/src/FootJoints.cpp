@@ -49,17 +49,31 @@ std::string expand(std::string_view pattern, bool left) {
   return out;
 }
 
+// The name without a character prefix: what follows the last '_' or blank ("Character1_LeftFoot",
+// MotionBuilder's HumanIK naming, "Bip01 LeftFoot"), normalized; empty when there is none.
+std::string withoutPrefix(std::string_view name) {
+  const size_t cut = name.find_last_of("_ ");
+  if (cut == std::string_view::npos || cut + 1 >= name.size()) return {};
+  return normalize(name.substr(cut + 1));
+}
+
 template <size_t N>
 int findByPatterns(const Skeleton& skeleton, const std::array<std::string_view, N>& patterns,
                    bool left, std::string* tried) {
-  std::vector<std::string> normalized;
+  std::vector<std::string> normalized, unprefixed;
   normalized.reserve(static_cast<size_t>(skeleton.jointCount()));
-  for (const Joint& j : skeleton.joints()) normalized.push_back(normalize(j.name));
-  for (const std::string_view pattern : patterns) {
-    const std::string want = expand(pattern, left);
-    if (tried) *tried += (tried->empty() ? "" : ", ") + want;
-    for (int i = 0; i < skeleton.jointCount(); ++i) {
-      if (normalized[static_cast<size_t>(i)] == want) return i;
+  for (const Joint& j : skeleton.joints()) {
+    normalized.push_back(normalize(j.name));
+    unprefixed.push_back(withoutPrefix(j.name));
+  }
+  // Whole names first; only when none matches, names behind a prefix.
+  for (const auto* names : {&normalized, &unprefixed}) {
+    for (const std::string_view pattern : patterns) {
+      const std::string want = expand(pattern, left);
+      if (tried && names == &normalized) *tried += (tried->empty() ? "" : ", ") + want;
+      for (int i = 0; i < skeleton.jointCount(); ++i) {
+        if ((*names)[static_cast<size_t>(i)] == want) return i;
+      }
     }
   }
   return -1;

@@ -15,8 +15,14 @@ std::string_view channelName(Channel channel) {
 }
 
 std::optional<Channel> channelFromName(std::string_view name) {
+  // Any case: producers write Xposition, XPOSITION and ZPosition alike.
+  auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
   for (size_t i = 0; i < kChannelNames.size(); ++i) {
-    if (kChannelNames[i] == name) return static_cast<Channel>(i);
+    const std::string_view known = kChannelNames[i];
+    if (known.size() != name.size()) continue;
+    bool same = true;
+    for (size_t k = 0; k < known.size() && same; ++k) same = lower(known[k]) == lower(name[k]);
+    if (same) return static_cast<Channel>(i);
   }
   return std::nullopt;
 }

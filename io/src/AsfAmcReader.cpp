@@ -805,36 +805,49 @@ AmcData parseAmc(std::string_view text, const std::string& file, const AsfModel&
   return data;
 }
 
-double skeletonHeightUnits(const AsfModel& model, const std::vector<double>& firstFrame,
-                           double angleToRad) {
-  Motion probe(model.skeleton, kDefaultAmcFrameTimeS, 1);
-  applyFrame(model, firstFrame.data(), angleToRad, 1.0, probe, 0);
-  return std::max(restHeightUnits(model.skeleton), detail::poseHeight(probe, 0));
+// A few of the motion's frames in file units and axes, spread evenly, for choosing the up axis
+// and the unit (chooseAxesAndUnit); frame 0 included (its pose counts for the height). At most
+// about 500,000 joint poses, whatever the skeleton.
+Motion probeMotion(const AsfModel& model, const std::vector<double>& values, int frames,
+                   double angleToRad) {
+  const int joints = std::max(1, model.skeleton.jointCount());
+  const int count = std::max(1, std::min({frames, 240, 500000 / joints}));
+  Motion probe(model.skeleton, kDefaultAmcFrameTimeS, count);
+  for (int k = 0; k < count; ++k) {
+    const int f =
+        count == 1
+            ? 0
+            : static_cast<int>(std::lround(static_cast<double>(k) * (frames - 1) / (count - 1)));
+    applyFrame(model,
+               values.data() + static_cast<size_t>(f) * static_cast<size_t>(model.valueCount),
+               angleToRad, 1.0, probe, k);
+  }
+  return probe;
 }
 
 Motion buildMotion(const Asf& asf, const AsfModel& model, const std::vector<double>& values,
                    int frames, double angleToRad, const LoadOptions& options,
                    std::vector<std::string>& warnings) {
-  const std::vector<double> first(values.begin(), values.begin() + model.valueCount);
-  const double heightUnits = skeletonHeightUnits(model, first, angleToRad);
   // :units length L: lengths are in inches times L (CMU: L = 0.45).
   const double declaredScaleM = asf.lengthUnit > 0.0 ? 0.0254 / asf.lengthUnit : 0.0;
   const bool cmu = asf.lengthUnit > 0.0 && std::abs(asf.lengthUnit - 0.45) < 1e-9;
-  const detail::UnitChoice unit =
-      detail::chooseUnit(heightUnits, options, cmu ? kCmuUnitM : declaredScaleM,
-                         cmu ? "cmu" : (std::abs(asf.lengthUnit - 1.0) < 1e-12 ? "inch" : "asf"));
-  if (!unit.warning.empty()) warnings.push_back(unit.warning);
+  const detail::AxesAndUnit choice = detail::chooseAxesAndUnit(
+      probeMotion(model, values, frames, angleToRad), options, cmu ? kCmuUnitM : declaredScaleM,
+      cmu ? "cmu" : (std::abs(asf.lengthUnit - 1.0) < 1e-12 ? "inch" : "asf"));
   Skeleton scaled = model.skeleton;
-  for (int j = 0; j < scaled.jointCount(); ++j) scaled.joint(j).restOffsetM *= unit.unitScaleM;
+  for (int j = 0; j < scaled.jointCount(); ++j)
+    scaled.joint(j).restOffsetM *= choice.unit.unitScaleM;
   const double frameTimeS = options.frameTimeS > 0.0 ? options.frameTimeS : kDefaultAmcFrameTimeS;
   Motion motion(std::move(scaled), frameTimeS, frames);
   for (int f = 0; f < frames; ++f) {
     applyFrame(model,
                values.data() + static_cast<size_t>(f) * static_cast<size_t>(model.valueCount),
-               angleToRad, unit.unitScaleM, motion, f);
+               angleToRad, choice.unit.unitScaleM, motion, f);
   }
-  motion.source().unitScaleM = unit.unitScaleM;
-  motion.source().unitsGuess = unit.name;
+  // Scaled here, frame by frame, as before: only the turn and the records are left.
+  motion.source().warnings = warnings;
+  detail::applyAxesAndUnit(motion, choice, /*scale=*/false);
+  warnings = motion.source().warnings;
   return motion;
 }
 

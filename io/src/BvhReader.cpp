@@ -135,7 +135,7 @@ Header BvhParser::parseHeader() {
   }
   token = tok_.next();
   if (token.empty()) fail(tok_.line(), "unexpected end of file, expected ROOT <name>");
-  if (token != "ROOT") {
+  if (!detail::equalsIgnoreCase(token, "ROOT")) {
     fail(tok_.line(), "expected ROOT <name>, found '" + std::string(token) + "'");
   }
   const int rootLine = tok_.line();
@@ -156,7 +156,7 @@ Header BvhParser::parseHeader() {
   // After the root's block: MOTION. A second ROOT is a second skeleton, which the model (one
   // skeleton per motion) cannot hold.
   token = tok_.next();
-  if (token == "ROOT") {
+  if (detail::equalsIgnoreCase(token, "ROOT")) {
     fail(tok_.line(), "several ROOTs: a second skeleton starts here (first ROOT at line " +
                           std::to_string(rootLine) +
                           "); expected MOTION, stepgraph reads one skeleton per file");
@@ -171,11 +171,11 @@ Header BvhParser::parseHeader() {
   double frames = 0.0;
   if (token.empty()) fail(tok_.line(), "unexpected end of file, expected 'Frames: <count>'");
   header.framesLine = tok_.line();
-  if (token.size() > 7 && token.substr(0, 7) == "Frames:") {
+  if (token.size() > 7 && detail::equalsIgnoreCase(token.substr(0, 7), "Frames:")) {
     // "Frames:149" without a blank
     tok_.reset(token.data() + 7, tok_.line());
     frames = readNumber("a frame count after 'Frames:'");
-  } else if (token == "Frames:") {
+  } else if (detail::equalsIgnoreCase(token, "Frames:")) {
     frames = readNumber("a frame count after 'Frames:'");
   } else {
     fail(tok_.line(),
@@ -198,7 +198,8 @@ Header BvhParser::parseHeader() {
   if (token.empty()) {
     fail(timeLine, "unexpected end of file, expected 'Frame Time: <seconds>' after 'Frames:'");
   }
-  if (token != "Frame" || tok_.peek().substr(0, 5) != "Time:") {
+  if (!detail::equalsIgnoreCase(token, "Frame") ||
+      !detail::equalsIgnoreCase(tok_.peek().substr(0, 5), "Time:")) {
     fail(timeLine, "missing Frame Time: expected 'Frame Time: <seconds>' after 'Frames:', found '" +
                        std::string(token) + "'");
   }
@@ -273,7 +274,11 @@ void BvhParser::parseJointBody(int rootIndex, int rootOpenLine) {
       fail(line, "unexpected end of file inside " + kind + " (opened at line " +
                      std::to_string(top.openLine) + "): expected '}'");
     }
-    if (token == "OFFSET") {
+    // Keywords in any case: "End site", "OFFSET" and "Offset" all occur in the wild.
+    auto is = [&token](std::string_view keyword) {
+      return detail::equalsIgnoreCase(token, keyword);
+    };
+    if (is("OFFSET")) {
       if (top.hasOffset) fail(line, "second OFFSET in " + kind + ": expected one");
       for (int axis = 0; axis < 3; ++axis) {
         static const char* const kWhat[3] = {"the OFFSET's x value", "the OFFSET's y value",
@@ -281,7 +286,7 @@ void BvhParser::parseJointBody(int rootIndex, int rootOpenLine) {
         joint.restOffsetM[axis] = readValue(kWhat[axis]);
       }
       top.hasOffset = true;
-    } else if (token == "CHANNELS") {
+    } else if (is("CHANNELS")) {
       if (joint.isEndSite) fail(line, "CHANNELS in an End Site: expected only OFFSET");
       if (top.hasChannels) fail(line, "second CHANNELS in " + kind + ": expected one");
       const double count = readNumber("a channel count after CHANNELS");
@@ -308,7 +313,7 @@ void BvhParser::parseJointBody(int rootIndex, int rootOpenLine) {
         joint.channels.push_back(*channel);
       }
       top.hasChannels = true;
-    } else if (token == "JOINT") {
+    } else if (is("JOINT")) {
       if (joint.isEndSite) fail(line, "JOINT inside an End Site: expected only OFFSET");
       bool brace = false;
       Joint child;
@@ -326,7 +331,7 @@ void BvhParser::parseJointBody(int rootIndex, int rootOpenLine) {
                                 static_cast<long long>(stack.size()) + 1);
       joints_.push_back(std::move(child));
       stack.push_back({static_cast<int>(joints_.size()) - 1, line, false, false, 0});
-    } else if (token == "End") {
+    } else if (is("End")) {
       if (joint.isEndSite) fail(line, "End Site inside an End Site: expected only OFFSET");
       std::string_view rest = tok_.restOfLine();
       bool brace = false;
@@ -335,7 +340,7 @@ void BvhParser::parseJointBody(int rootIndex, int rootOpenLine) {
         rest.remove_suffix(1);
         rest = detail::trim(rest);
       }
-      if (rest != "Site") {
+      if (!detail::equalsIgnoreCase(rest, "Site")) {
         fail(line, "expected 'End Site', found 'End " + std::string(rest) + "'");
       }
       if (!brace) {
@@ -363,7 +368,7 @@ void BvhParser::parseJointBody(int rootIndex, int rootOpenLine) {
                        ") has no OFFSET: expected 'OFFSET x y z'");
       }
       stack.pop_back();
-    } else if (token == "ROOT") {
+    } else if (is("ROOT")) {
       fail(line, "several ROOTs: ROOT inside " + kind + "; expected JOINT, End Site or '}'");
     } else {
       fail(line, "expected OFFSET, CHANNELS, JOINT, End Site or '}' in " + kind + ", found '" +
@@ -472,6 +477,42 @@ class FrameConverter {
   std::vector<double> degrees_, sin_, cos_;
 };
 
+// Lines after the declared frames, for the warning: how many, where, and of how many values.
+struct ExtraLines {
+  int count = 0;
+  int firstLine = 0, lastLine = 0;
+  int fewest = std::numeric_limits<int>::max(), most = 0;
+
+  void add(int line, int values) {
+    if (count++ == 0) firstLine = line;
+    lastLine = line;
+    fewest = std::min(fewest, values);
+    most = std::max(most, values);
+  }
+
+  std::string warning(int declared, int framesLine, int channels) const {
+    const std::string lines = count == 1 ? "1 line" : std::to_string(count) + " lines";
+    const std::string where =
+        count == 1 ? "line " + std::to_string(firstLine)
+                   : "lines " + std::to_string(firstLine) + "-" + std::to_string(lastLine);
+    const std::string length =
+        fewest == most ? std::to_string(most) + " values"
+                       : std::to_string(fewest) + " to " + std::to_string(most) + " values";
+    std::string text = "'Frames: " + std::to_string(declared) + "' (line " +
+                       std::to_string(framesLine) + ") declares " + std::to_string(declared) +
+                       " frames, and the MOTION block has " + lines + " more (" + where + ", " +
+                       length + (count == 1 ? "" : " each") + "; a frame has " +
+                       std::to_string(channels) + "): read the " + std::to_string(declared) +
+                       " declared frames, ignored the extra " + (count == 1 ? "line" : "lines");
+    if (fewest == channels && most == channels) {
+      text +=
+          " (if they are frames, correct the count: 'Frames: " + std::to_string(declared + count) +
+          "')";
+    }
+    return text;
+  }
+};
+
 }  // namespace
 
 Motion readBvhText(std::string_view text, const std::string& displayName,
@@ -510,7 +551,6 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
   std::vector<double> values(static_cast<size_t>(n));
   FrameConverter converter(header);
   Motion motion;
-  double scaleM = 1.0;
   const int jointCount = header.skeleton.jointCount();
 
   const double maxMagnitude = limits().valueMagnitude;
@@ -518,6 +558,7 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
   int line = header.dataLine;
   int frame = 0;
   int lastDataLine = header.frameTimeLine;
+  ExtraLines extra;
   while (p < end) {
     const char* q = p;
     while (q < end && isBlank(*q)) ++q;
@@ -528,11 +569,20 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
       continue;
     }
     if (frame >= declared) {
-      parser.fail(line, "more frame lines than 'Frames: " + std::to_string(declared) + "' (line " +
-                            std::to_string(header.framesLine) +
-                            ") declares: expected the end of "
-                            "the file after " +
-                            std::to_string(declared) + " frames");
+      // Lines after the declared frames: one frame too many (an exporter's off-by-one), or
+      // what some tools append (Second Life keyframe rows of 8-11 numbers). The declared frames
+      // are the motion; the rest is counted for the warning, not read.
+      const char* e = q;
+      int tokens = 0;
+      while (e < end && !isEol(*e)) {
+        ++tokens;
+        while (e < end && !isBlank(*e) && !isEol(*e)) ++e;
+        while (e < end && isBlank(*e)) ++e;
+      }
+      extra.add(line, tokens);
+      p = e < end ? detail::skipEol(e, end) : e;
+      ++line;
+      continue;
     }
     double* v = values.data();
     for (int c = 0; c < n; ++c) {
@@ -561,38 +611,25 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
       while (q < end && isBlank(*q)) ++q;
     }
     if (q < end && !isEol(*q)) {
-      int extra = 0;
+      int more = 0;
       while (q < end && !isEol(*q)) {
-        ++extra;
+        ++more;
         while (q < end && !isBlank(*q) && !isEol(*q)) ++q;
         while (q < end && isBlank(*q)) ++q;
       }
       parser.fail(line, "expected " + std::to_string(n) + " values in frame line " +
                             std::to_string(frame) + " (one per channel), found " +
-                            std::to_string(n + extra));
+                            std::to_string(n + more));
     }
 
     if (frame == 0 && plausible) {
       detail::checkMotionSize(displayName, header.framesLine, declared, jointCount, text.size());
-      // Units from the skeleton height in file units: the rest pose and the first frame's
-      // pose (some rigs, e.g. Bandai Namco's, have a rest pose that is not standing).
-      Motion probe(header.skeleton, frameTimeS, 1);
-      converter.convert(values.data(), 1.0, &probe.localTranslationM(0, 0),
-                        &probe.localRotation(0, 0));
-      const double heightUnits =
-          std::max(restHeightUnits(header.skeleton), detail::poseHeight(probe, 0));
-      const detail::UnitChoice unit = detail::chooseUnit(heightUnits, options);
-      scaleM = unit.unitScaleM;
-      Skeleton scaled = header.skeleton;
-      for (int j = 0; j < jointCount; ++j) scaled.joint(j).restOffsetM *= scaleM;
-      motion = Motion(std::move(scaled), frameTimeS, declared);
-      MotionSource& source = motion.source();
-      source.unitScaleM = scaleM;
-      source.unitsGuess = unit.name;
-      if (!unit.warning.empty()) warnings.push_back(unit.warning);
+      // Read in file units and axes: the up axis and the unit are chosen from the whole motion
+      // once it is read (applyAxesAndUnit scales it: the same products as scaling here).
+      motion = Motion(header.skeleton, frameTimeS, declared);
     }
     if (plausible) {
-      converter.convert(values.data(), scaleM, &motion.localTranslationM(frame, 0),
+      converter.convert(values.data(), 1.0, &motion.localTranslationM(frame, 0),
                         &motion.localRotation(frame, 0));
     }
     ++frame;
@@ -610,16 +647,19 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
                                   " ('Frames: " + std::to_string(declared) + "' at line " +
                                   std::to_string(header.framesLine) + "): truncated file?");
   }
+  if (extra.count > 0) warnings.push_back(extra.warning(declared, header.framesLine, n));
 
   MotionSource& source = motion.source();
   source.path = displayName;
   source.format = "bvh";
+  source.warnings = std::move(warnings);
+  detail::applyAxesAndUnit(motion, detail::chooseAxesAndUnit(motion, options));
   if (options.frameTimeS > 0.0 && header.frameTimeS > 0.0 &&
       std::abs(options.frameTimeS - header.frameTimeS) > 1e-9) {
-    warnings.push_back("frame time " + std::to_string(options.frameTimeS) +
-                       " s overrides the file's " + std::to_string(header.frameTimeS) + " s");
+    source.warnings.push_back("frame time " + std::to_string(options.frameTimeS) +
+                              " s overrides the file's " + std::to_string(header.frameTimeS) +
+                              " s");
   }
-  source.warnings.insert(source.warnings.end(), warnings.begin(), warnings.end());
   detail::finishLoad(motion, options, displayName);
   return motion;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stepgraph/analytics/Rotation.h"
+#include "stepgraph/analytics/UpAxis.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/MotionIO.h"
 
@@ -81,6 +82,8 @@ const char* axisRotationName(int axis) {
 }  // namespace
 
 std::string bvhToString(const Motion& motion, const BvhWriteOptions& options) {
+  // Written in the file's own axes: a Z-up file read (and turned +Y up) comes back Z-up.
+  if (motion.source().fileUp != UpDirection{}) return bvhToString(inFileAxes(motion), options);
   const Skeleton& skeleton = motion.skeleton();
   const int jointCount = skeleton.jointCount();
   if (jointCount == 0) throw std::invalid_argument("bvhToString: the motion has no joints");

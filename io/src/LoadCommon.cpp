@@ -12,6 +12,7 @@
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/analytics/Units.h"
+#include "stepgraph/analytics/UpAxis.h"
 
 namespace stepgraph::io::detail {
 
@@ -60,10 +61,10 @@ UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double pre
   return choice;
 }
 
-double poseHeight(const Motion& motion, int frame) {
+double poseHeight(const Motion& motion, int frame, Axis axis) {
   if (frame < 0 || frame >= motion.frameCount() || motion.jointCount() == 0) return 0.0;
   const Pose pose = computePose(motion, frame);
-  const int up = static_cast<int>(motion.upAxis());
+  const int up = static_cast<int>(axis);
   double lo = std::numeric_limits<double>::max();
   double hi = std::numeric_limits<double>::lowest();
   for (const Eigen::Vector3d& p : pose.positionsM) {
@@ -71,6 +72,59 @@ double poseHeight(const Motion& motion, int frame) {
     hi = std::max(hi, p[up]);
   }
   return std::isfinite(hi - lo) ? hi - lo : 0.0;
+}
+
+AxesAndUnit chooseAxesAndUnit(const Motion& fileUnits, const LoadOptions& options,
+                              double preferredScaleM, const std::string& preferredName) {
+  AxesAndUnit out;
+  const UpAxisEstimate detected = detectUpAxis(upAxisTracks(fileUnits));
+  if (options.up) {
+    out.up = *options.up;
+    out.upChoice = "given";
+    if (detected.sure && detected.up != out.up) {
+      out.warnings.push_back("up axis " + upDirectionName(out.up) +
+                             " as given, but the data looks " + upDirectionName(detected.up) +
+                             " up (" + detected.reason + ")");
+    }
+  } else if (detected.sure) {
+    out.up = detected.up;
+    out.upChoice = "detected";
+    if (out.up != UpDirection{}) {
+      out.notes.push_back("the file is " + upDirectionName(out.up) +
+                          " up (detected: " + detected.reason +
+                          "); read turned to +Y up, written back in its own "
+                          "axes");
+    }
+  } else {
+    out.upChoice = "assumed";
+    out.warnings.push_back("cannot tell the up axis from the data (" + detected.reason +
+                           "); assuming +Y: give --up (or the manifest's up column) if it is "
+                           "another");
+  }
+  const Axis axis = out.up.axis;
+  const double heightUnits = std::max(restHeightUnits(fileUnits.skeleton(), static_cast<int>(axis)),
+                                      poseHeight(fileUnits, 0, axis));
+  out.unit = chooseUnit(heightUnits, options, preferredScaleM, preferredName);
+  if (!out.unit.warning.empty()) out.warnings.push_back(out.unit.warning);
+  return out;
+}
+
+void applyAxesAndUnit(Motion& motion, const AxesAndUnit& choice, bool scale) {
+  const double s = choice.unit.unitScaleM;
+  if (scale && s != 1.0) {
+    Skeleton& skeleton = motion.skeleton();
+    for (int j = 0; j < skeleton.jointCount(); ++j) skeleton.joint(j).restOffsetM *= s;
+    for (int f = 0; f < motion.frameCount(); ++f) {
+      for (int j = 0; j < motion.jointCount(); ++j) motion.localTranslationM(f, j) *= s;
+    }
+  }
+  turnToModelAxes(motion, choice.up);
+  MotionSource& source = motion.source();
+  source.unitScaleM = s;
+  source.unitsGuess = choice.unit.name;
+  source.upChoice = choice.upChoice;
+  source.warnings.insert(source.warnings.end(), choice.warnings.begin(), choice.warnings.end());
+  source.notes.insert(source.notes.end(), choice.notes.begin(), choice.notes.end());
 }
 
 void checkMotionSize(const std::string& file, int line, long long frames, long long joints,

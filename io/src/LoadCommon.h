@@ -22,8 +22,29 @@ struct UnitChoice {
 UnitChoice chooseUnit(double heightUnits, const LoadOptions& options, double preferredScaleM = 0.0,
                       const std::string& preferredName = {});
 
-/// Up-axis extent of one frame's pose (in whatever units the motion is in).
-double poseHeight(const Motion& motion, int frame);
+/// Extent of one frame's pose along `axis` (in whatever units the motion is in).
+double poseHeight(const Motion& motion, int frame, Axis axis);
+
+/// How a motion read in its file's units and axes is to be taken: its up axis and its unit.
+struct AxesAndUnit {
+  UpDirection up;                     ///< the file's up axis
+  std::string upChoice;               ///< MotionSource::upChoice
+  std::vector<std::string> warnings;  ///< an up axis the data does not confirm, an odd height
+  std::vector<std::string> notes;     ///< a detected up axis other than +Y
+  UnitChoice unit;
+};
+
+/// The up axis (options.up, else detectUpAxis on the data) and then the unit, from the standing
+/// height along that axis: the taller of the rest pose and the first frame's pose (some rigs'
+/// rest poses do not stand). `fileUnits` is the motion as read, unscaled and unturned.
+AxesAndUnit chooseAxesAndUnit(const Motion& fileUnits, const LoadOptions& options,
+                              double preferredScaleM = 0.0, const std::string& preferredName = {});
+
+/// Applies a choice to a motion read in file units and axes: scales its rest offsets and
+/// translations by the unit (exactly the product of each value read with the scale; `scale`
+/// false: the reader scaled them itself), turns it into the model's axes (turnToModelAxes), and
+/// records the unit, the up axis and the messages in source().
+void applyAxesAndUnit(Motion& motion, const AxesAndUnit& choice, bool scale = true);
 
 /// Guards memory against hostile input: a motion of `frames` x `joints` must fit limits()
 /// (frames, joints, motion_bytes) and may take at most 64 bytes of model per byte of input

@@ -7,7 +7,9 @@
 
 #include "JsonRead.h"
 #include "stepgraph/analytics/Limits.h"
+#include "stepgraph/analytics/UpAxis.h"
 #include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/SafeText.h"
 
 namespace stepgraph::io {
 
@@ -28,7 +30,9 @@ json takeSourceToJson(const TakeSource& t) {
           {"unit_scale_m", t.unitScaleM.value_or(0.0)},
           {"first_frame", t.firstFrame.value_or(-1)},
           {"last_frame", t.lastFrame.value_or(-1)},
-          {"repetition", t.repetition}};
+          {"repetition", t.repetition},
+          // "" when not recorded (tables before the up axis was).
+          {"up", t.up ? upDirectionName(*t.up) : std::string()}};
 }
 
 // "from" (a step out of rest), "to" (into rest) or "".
@@ -222,6 +226,15 @@ TakeSource readTakeSource(const Reader& r, const json& j, const std::string& p) 
   t.firstFrame = frame(r.frameValue(j, p, "first_frame", -1));
   t.lastFrame = frame(r.frameValue(j, p, "last_frame", -1));
   t.repetition = r.string(j, p, "repetition");
+  if (j.contains("up")) {
+    const std::string up = r.string(j, p, "up");
+    if (!up.empty()) {
+      t.up = parseUpDirection(up);
+      if (!t.up)
+        r.fail(Reader::join(p, "up"),
+               "expected \"+X\", \"-Y\", \"+Z\" ... or \"\", found " + quoteToken(up));
+    }
+  }
   return t;
 }
 

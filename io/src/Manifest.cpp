@@ -11,6 +11,7 @@
 #include "LoadCommon.h"
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/Text.h"
+#include "stepgraph/analytics/UpAxis.h"
 #include "stepgraph/io/ParseError.h"
 #include "stepgraph/io/SafeText.h"
 
@@ -201,6 +202,13 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
                                     " is after last_frame " + std::to_string(*row.lastFrame));
       }
       row.repetition = cell("repetition");
+      if (const std::string v = cell("up"); !v.empty() && toLower(v) != "auto") {
+        row.up = parseUpDirection(v);
+        if (!row.up) {
+          throw std::invalid_argument("column up: " + quoteToken(v) +
+                                      " is not an axis (expected x, y, z, -x, -y, -z, or auto)");
+        }
+      }
       row.id = row.file;
       if (const auto it = seenIds.find(row.id); it != seenIds.end()) {
         // The same file again: fine for another repetition or another frame range, which
@@ -244,6 +252,7 @@ TakeSource ManifestRow::takeSource(const fs::path& root) const {
   source.firstFrame = firstFrame;
   source.lastFrame = lastFrame;
   source.repetition = repetition;
+  source.up = up;
   return source;
 }
 

@@ -23,7 +23,9 @@ TakeInput loadTake(TakeSource source, const fs::path& baseDir) {
   opts.frameTimeS = source.frameTimeS.value_or(0.0);
   opts.unitScaleM = source.unitScaleM.value_or(0.0);
   opts.skipFrames = source.skipFrames.value_or(0);
+  opts.up = source.up;
   Motion motion = loadMotion(path, opts);
+  source.up = motion.source().fileUp;  // the one used (detected when absent), for the record
   const std::string name = path.string();
   if (autoSkip) {
     const int skip = suggestedSkipFrames(motion.source().anomalies);

@@ -236,10 +236,17 @@ TEST(BvhReaderErrors, FramesCountLargerThanDataLines) {
                    "the file ends after 2 frame lines, expected 3 ('Frames: 3' at line 17)");
 }
 
-TEST(BvhReaderErrors, FramesCountSmallerThanDataLines) {
+TEST(BvhReader, FramesCountSmallerThanDataLinesReadsTheDeclaredFrames) {
+  // Not an error (other readers accept it): the declared frames, and a warning that counts the
+  // rest (FileShapesTest has the producers' shapes).
   const std::string text = edit(smallBvh(), "Frames: 2", "Frames: 1");
-  expectParseError([&] { readBvhText(text, "f.bvh"); }, "f.bvh", 20,
-                   "more frame lines than 'Frames: 1' (line 17) declares");
+  const Motion m = readBvhText(text, "f.bvh");
+  EXPECT_EQ(m.frameCount(), 1);
+  ASSERT_FALSE(m.source().warnings.empty());
+  EXPECT_NE(m.source().warnings.front().find("'Frames: 1' (line 17) declares 1 frames, and the "
+                                             "MOTION block has 1 line more (line 20, 9 values"),
+            std::string::npos)
+      << m.source().warnings.front();
 }
 
 TEST(BvhReaderErrors, HugeFramesCountIsReportedNotAllocated) {

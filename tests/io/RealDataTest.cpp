@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "IoTestUtil.h"
 #include "TestData.h"
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/analytics/Units.h"
+#include "stepgraph/analytics/UpAxis.h"
 #include "stepgraph/io/MotionIO.h"
 
 namespace stepgraph::io {
@@ -24,6 +26,31 @@ bool isBone(const Skeleton& skeleton, int joint) {
   bool positions = false;
   for (Channel c : j.channels) positions = positions || !isRotation(c);
   return !(positions && skeleton.joint(j.parent).parent < 0);
+}
+
+// Every shared take is +Y up, and the detector says so with a wide margin (the figures go to
+// docs/compatibility.md); turned to Z-up, each is found Z-up.
+TEST(RealData, EveryTakeIsDetectedPlusYUpAndTurnedOnesAreFoundTurned) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  double lowestCos = 1.0, highestRunnerUp = -1.0;
+  for (const auto& take : stepgraph::test::manifestTakes()) {
+    SCOPED_TRACE(take.file);
+    const Motion m = loadMotion(stepgraph::test::mocapDir() / take.file);
+    EXPECT_EQ(m.source().fileUp, UpDirection{});
+    EXPECT_EQ(m.source().upChoice, "detected");
+    const UpAxisEstimate e = detectUpAxis(upAxisTracks(m));
+    EXPECT_TRUE(e.sure) << e.reason;
+    lowestCos = std::min(lowestCos, e.extensionCos);
+    highestRunnerUp = std::max(highestRunnerUp, e.runnerUpCos);
+    Motion turned = m;
+    turned.source().fileUp = UpDirection{Axis::Z, false};
+    const Motion zUp = inFileAxes(turned);
+    const UpAxisEstimate z = detectUpAxis(upAxisTracks(zUp));
+    EXPECT_TRUE(z.sure);
+    EXPECT_EQ(upDirectionName(z.up), "+Z");
+  }
+  std::printf("shared takes: lowest extension cosine %.3f, highest runner-up %.3f\n", lowestCos,
+              highestRunnerUp);
 }
 
 TEST(RealData, EveryManifestTakeLoadsWithTheManifestFrameCountAndRigidBones) {

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "stepgraph/analytics/Motion.h"
 #include "stepgraph/analytics/Steps.h"
 #include "stepgraph/analytics/TakeRef.h"
 #include "stepgraph/analytics/TransitionGraph.h"
@@ -36,6 +37,9 @@ struct TakeSource {
   std::optional<int> firstFrame;     ///< file frame range kept (inclusive); absent = the ends
   std::optional<int> lastFrame;
   std::string repetition;  ///< manifest repetition column (free text), may be empty
+  /// The file's up axis (absent before loading: detected from the data; loading records the
+  /// one it used).
+  std::optional<UpDirection> up;
 };
 
 /// One real step clip that synthesis may blend.

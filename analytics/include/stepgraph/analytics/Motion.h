@@ -2,8 +2,9 @@
 // A motion: a skeleton plus, per frame and joint, a local translation and a local rotation.
 // Storing a translation for every joint (not only the root) keeps files with 6-channel joints
 // (Bandai Namco, some game exports) exact; joints without position channels simply repeat their
-// rest offset. Units: metres and seconds. Axes: those of the source file (all our data is +Y up;
-// see upAxis).
+// rest offset. Units: metres and seconds. Axes: the source file's, turned so that its up axis is
+// +Y (loaders detect or are told the file's up axis, MotionSource::fileUp, and turn it with an
+// exact signed permutation, UpAxis.h; writers turn it back).
 
 #include <Eigen/Geometry>
 #include <string>
@@ -23,6 +24,17 @@ struct Anomaly {
   std::string message;
 };
 
+enum class Axis : unsigned char { X = 0, Y = 1, Z = 2 };
+
+/// A signed axis: which way is up in a file (+Y for most BVH files, +Z for Blender, MakeHuman
+/// and many video-to-BVH tools, -Y for some camera-frame outputs).
+struct UpDirection {
+  Axis axis = Axis::Y;
+  bool negative = false;
+  bool operator==(const UpDirection& o) const { return axis == o.axis && negative == o.negative; }
+  bool operator!=(const UpDirection& o) const { return !(*this == o); }
+};
+
 /// Where a motion came from and how it was interpreted.
 struct MotionSource {
   std::string path;                   ///< file as given by the user
@@ -35,9 +47,13 @@ struct MotionSource {
   /// What loading did about the file ("file frame 0 skipped: synthetic T-pose at frame 0").
   std::vector<std::string> notes;
   std::vector<Anomaly> anomalies;  ///< every anomaly of the file, skipped frames included
+  /// The file's up axis: the model holds the file turned so that it is +Y (toModelAxes), and
+  /// writers turn it back (toFileAxes).
+  UpDirection fileUp;
+  /// How fileUp was chosen: "detected" (from the data, detectUpAxis), "given" (--up, a
+  /// manifest's up column), "assumed" (+Y: the data did not tell), or empty (not a file).
+  std::string upChoice;
 };
-
-enum class Axis : unsigned char { X = 0, Y = 1, Z = 2 };
 
 class Motion {
  public:

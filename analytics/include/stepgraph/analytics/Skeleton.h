@@ -21,6 +21,7 @@ enum class Channel : unsigned char {
 };
 
 std::string_view channelName(Channel channel);
+/// The channel a BVH name stands for, in any case ("Xposition", "XPOSITION", "ZPosition").
 std::optional<Channel> channelFromName(std::string_view name);
 inline bool isRotation(Channel c) {
   return c >= Channel::Xrotation;

@@ -12,6 +12,8 @@
 //   unit_scale_m  optional  metres per file unit (overrides the detected unit)
 //   first_frame, last_frame optional  file frame range to keep (0-based, inclusive)
 //   repetition    optional  free text (take number within a participant's session)
+//   up            optional  the file's up axis: x, y, z, -x, -y, -z (or +x ...); empty or
+//                           "auto": detected from the data (UpAxis.h)
 // Blank lines and lines starting with '#' are ignored. Malformed rows are reported with
 // file:line and skipped; one bad row never loses the rest.
 
@@ -44,6 +46,7 @@ struct ManifestRow {
   std::optional<double> unitScaleM;
   std::optional<int> firstFrame, lastFrame;
   std::string repetition;
+  std::optional<UpDirection> up;
   std::string id;  ///< unique take id: `file`, or file@rep<repetition>/@first-last for repeats
 
   /// The take this row names, its path resolved against the manifest's folder `root`.

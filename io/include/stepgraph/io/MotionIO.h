@@ -1,7 +1,9 @@
 #pragma once
 // Motion files <-> the analytics model: BVH (read and write) and CMU/Acclaim ASF+AMC (read).
 //
-// Loaded motions are in metres and seconds, in the file's own axes (+Y up for all our data).
+// Loaded motions are in metres and seconds, in the file's axes turned so that its up axis is +Y
+// (detected from the data or given: LoadOptions::up; source().fileUp records the file's, and
+// the BVH writer turns the motion back into it).
 // Bad input throws ParseError naming the file, the line and what was expected.
 //
 // source() of a loaded motion records: path, format ("bvh" / "asf/amc" / "asf"), unitScaleM
@@ -11,6 +13,7 @@
 // frames among them) and notes (the anomalies whose frames were skipped: handled).
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +28,9 @@ struct LoadOptions {
   double unitScaleM = 0.0;             ///< > 0 overrides the detected unit (metres per file unit)
   int skipFrames = 0;                  ///< leading file frames to drop (after anomaly detection)
   std::filesystem::path skeletonPath;  ///< AMC only: the .asf (default: the .asf in the folder)
+  /// The file's up axis; absent: detected from the data (detectUpAxis, UpAxis.h), +Y when the
+  /// data does not tell. The motion is turned so that it is +Y (source().fileUp records it).
+  std::optional<UpDirection> up;
 };
 
 /// Largest unit scale override: a kilometre per file unit. Beyond it (with file values up to
@@ -80,7 +86,9 @@ struct BvhWriteOptions {
 /// BVH text of any motion (also one read from ASF/AMC). The root gets 6 channels; other joints
 /// 3 rotation channels in their own order when they had 3 (ZYX otherwise), plus 3 position
 /// channels when they had any or their translation is not the rest offset. End sites become
-/// "End Site" blocks. Re-reading gives the same world positions (to the written precision).
+/// "End Site" blocks, in the axes of the motion's file (source().fileUp: a Z-up file read and
+/// written comes back Z-up). Re-reading gives the same world positions (to the written
+/// precision).
 std::string bvhToString(const Motion& motion, const BvhWriteOptions& options = {});
 /// Writes bvhToString atomically.
 void writeBvh(const Motion& motion, const std::filesystem::path& path,
