@@ -1,5 +1,5 @@
 // stepgraph analyze MANIFEST_OR_FOLDER --out DIR [--config C] [--no-mirror] [--no-resample]
-//                   [--annotations A | --no-annotations] [--json] [--threads N]
+//                   [--annotations A | --no-annotations] [--json] [--threads N] [--up AXIS]
 //                   (or: stepgraph analyze --print-config [--config C])
 // The paper's measurement pipeline on a dataset: writes DIR/lookup.json, steps.csv, graphs.csv,
 // report.md and clips.bin as one set (outputs.json last). A bad take is reported and skipped.
@@ -44,6 +44,7 @@ struct AnalyzeArgs {
   bool printConfig = false;
   bool listOptions = false;
   int threads = -1;
+  std::optional<UpDirection> up;  ///< --up: for takes whose manifest row gives none
 };
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -88,6 +89,7 @@ int runAnalyze(const AnalyzeArgs& args) {
     // Each take is loaded and analysed in one task (both cores busy, no motion kept).
     pipeline::DatasetOptions load;
     load.threads = options.threads;
+    load.up = args.up;
     load.progress = [&bar](int done, int total) { bar.update(done, total); };
     run = pipeline::analyzeDataset(args.input, options, load);
   } catch (const io::ParseError& e) {
@@ -212,6 +214,9 @@ void addAnalyzeCommand(CLI::App& app, int& exitCode) {
                   "Output folder (lookup.json, steps.csv, graphs.csv, report.md)");
   cmd->add_option("--config,-c", args->config, "Analysis config (JSON, docs/config.md)");
   addAnnotationsOptions(cmd, args->annotations);
+  addUpOption(cmd, args->up,
+              "The takes' up axis where the manifest's up column gives none (default auto: "
+              "detected from each take's data, +Y when it does not tell)");
   cmd->add_flag("--no-mirror", args->noMirror, "Do not add mirrored copies of the takes");
   cmd->add_flag("--no-resample", args->noResample, "Analyse at each take's own frame rate");
   cmd->add_flag("--json", args->json, "Print a JSON summary on stdout");

@@ -1,4 +1,4 @@
-// stepgraph inspect FILE... [--json] [--frame N]... [--unit-scale M] [--frame-time S]
+// stepgraph inspect FILE... [--json] [--frame N]... [--unit-scale M] [--frame-time S] [--up AXIS]
 //                  [--skip-frames N] [--skeleton F.asf] [--contacts [--config C] [--no-resample]]
 // What a motion file holds and how stepgraph reads it: format, frames and timing, the unit guess,
 // the skeleton, root speed, load warnings (synthetic T-pose, teleports; those in frames skipped
@@ -7,7 +7,8 @@
 // annotation's frames count, docs/annotations.md).
 // Every file is reported even when others fail.
 // Exit codes: 0 when every file loaded (and every requested frame exists), 1 when any file
-// failed, 2 for usage errors.
+// failed, 2 for usage errors (a --frame a file does not have: that file is reported by the
+// error alone, the others in full).
 
 #include <algorithm>
 #include <cmath>
@@ -90,21 +91,28 @@ struct Speed {
   double meanMps = 0.0;
   double maxMps = 0.0;
   int joint = 0;
+  int firstFrame = 0;  ///< first motion frame measured (leading anomalies left out)
 };
 
 // Horizontal speed (the up axis removed) by central differences over +-50 ms, which keeps
-// marker jitter at 120 Hz from dominating the maximum.
+// marker jitter at 120 Hz from dominating the maximum. Leading anomaly frames still in the
+// motion (a synthetic T-pose, the jump out of it: what --skip-frames would drop) are left out:
+// their jump is no speed of the capture (Perception Neuron's T-pose frame gave "max 11 m/s").
 Speed rootSpeed(const Motion& motion, const std::vector<Eigen::Vector3d>& positions) {
   Speed speed;
   const int frames = motion.frameCount();
   if (frames < 2 || motion.jointCount() == 0) return speed;
   speed.joint = trajectoryJoint(motion, positions);
+  const MotionSource& source = motion.source();
+  const int first =
+      std::clamp(suggestedSkipFrames(source.anomalies) - source.fileFrameOffset, 0, frames - 2);
+  speed.firstFrame = first;
   const int n = motion.jointCount();
   const int up = static_cast<int>(motion.upAxis());
   const int k = std::max(1, static_cast<int>(std::lround(0.05 / motion.frameTimeS())));
   double sum = 0.0;
-  for (int f = 0; f < frames; ++f) {
-    const int a = std::max(0, f - k);
+  for (int f = first; f < frames; ++f) {
+    const int a = std::max(first, f - k);
     const int b = std::min(frames - 1, f + k);
     Eigen::Vector3d d = positions[static_cast<size_t>(b * n + speed.joint)] -
                         positions[static_cast<size_t>(a * n + speed.joint)];
@@ -113,7 +121,7 @@ Speed rootSpeed(const Motion& motion, const std::vector<Eigen::Vector3d>& positi
     sum += v;
     speed.maxMps = std::max(speed.maxMps, v);
   }
-  speed.meanMps = sum / frames;
+  speed.meanMps = sum / (frames - first);
   return speed;
 }
 
@@ -142,6 +150,7 @@ std::vector<std::string> channelNames(const Joint& joint) {
 struct FileReport {
   Json json;
   bool ok = true;
+  bool usageError = false;  ///< a --frame the file does not have: exit 2, no report
   std::vector<std::string> errors;
 };
 
@@ -167,7 +176,9 @@ StepConfig stepConfigFor(const std::string& file, const AnalysisOptions& options
 std::optional<TakeSource> manifestSource(const std::string& file, const std::string& manifest) {
   namespace fs = std::filesystem;
   const io::Manifest m = io::parseManifest(io::readFileText(manifest), manifest);
-  const fs::path root = fs::absolute(fs::path(manifest).parent_path());
+  // The manifest's folder, also when it is given by name alone from inside it ("MANIFEST.tsv":
+  // its parent_path() is empty, which fs::absolute refuses).
+  const fs::path root = fs::absolute(manifest).parent_path();
   std::error_code ec;
   const fs::path wanted = fs::weakly_canonical(fs::absolute(file), ec);
   for (const io::ManifestRow& row : m.rows) {
@@ -256,11 +267,43 @@ FileReport inspectFile(const std::string& file, const InspectArgs& args) {
   return report;
 }
 
+// The --frame values the file does not have: a usage error each (the command line asks for
+// something the file cannot give), named with the frames it does have.
+std::vector<std::string> missingFrames(const std::string& file, const InspectArgs& args,
+                                       const MotionSource& source) {
+  std::vector<std::string> errors;
+  const int last = source.fileFrameCount - 1;
+  for (int fileFrame : args.frames) {
+    if (fileFrame > last) {
+      errors.push_back("--frame " + std::to_string(fileFrame) + ": " + file +
+                       " has file frames 0.." + std::to_string(last) + " (" +
+                       std::to_string(source.fileFrameCount) +
+                       " frames): expected a frame in that range");
+    } else if (fileFrame < source.fileFrameOffset) {
+      errors.push_back("--frame " + std::to_string(fileFrame) + ": " + file + " frames before " +
+                       std::to_string(source.fileFrameOffset) + " are skipped (--skip-frames " +
+                       std::to_string(args.skipFrames) + "): expected a frame from " +
+                       std::to_string(source.fileFrameOffset) + " to " + std::to_string(last));
+    }
+  }
+  return errors;
+}
+
 void describeFile(const std::string& file, const InspectArgs& args, const io::LoadOptions& options,
                   FileReport& report) {
   Json& out = report.json;
   const Motion motion = io::loadMotion(file, options);
   const MotionSource& source = motion.source();
+  if (std::vector<std::string> missing = missingFrames(file, args, source); !missing.empty()) {
+    report.ok = false;
+    report.usageError = true;
+    std::string all;
+    for (const auto& e : missing) all += (all.empty() ? "" : "; ") + e;
+    out["ok"] = false;
+    out["error"] = all;
+    report.errors = std::move(missing);
+    return;
+  }
   const auto positions = computeAllPositions(motion);
   const Speed speed = rootSpeed(motion, positions);
   const int n = motion.jointCount();
@@ -291,7 +334,8 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
   out["joints"] = std::move(joints);
   out["root_speed_mps"] = {{"mean", speed.meanMps},
                            {"max", speed.maxMps},
-                           {"joint", motion.skeleton().joint(speed.joint).name}};
+                           {"joint", motion.skeleton().joint(speed.joint).name},
+                           {"from_file_frame", source.fileFrameOffset + speed.firstFrame}};
   out["warnings"] = source.warnings;
   out["notes"] = source.notes;
   Json anomalies = Json::array();
@@ -306,18 +350,6 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
   Json framePositions = Json::object();
   for (int fileFrame : args.frames) {
     const int f = fileFrame - source.fileFrameOffset;
-    if (fileFrame >= source.fileFrameCount) {
-      report.errors.push_back(file + ": frame " + std::to_string(fileFrame) +
-                              " does not exist: expected a file frame 0.." +
-                              std::to_string(source.fileFrameCount - 1));
-      continue;
-    }
-    if (f < 0) {
-      report.errors.push_back(file + ": frame " + std::to_string(fileFrame) +
-                              " was skipped (--skip-frames " + std::to_string(args.skipFrames) +
-                              "): expected a frame from " + std::to_string(source.fileFrameOffset));
-      continue;
-    }
     Json pose = Json::object();
     for (int j = 0; j < n; ++j) {
       // In the file's own axes, as its numbers are.
@@ -397,9 +429,14 @@ void printHuman(const Json& r, std::ostream& out) {
     out << "  skeleton    " << r["joints"].size() << " joints (" << animated << " animated, "
         << sites << " end sites), " << channels << " channels\n";
     const auto& speed = r["root_speed_mps"];
+    const int from = speed["from_file_frame"].get<int>();
     out << "  root speed  mean " << fixedText(speed["mean"].get<double>(), 3) << " m/s, max "
         << fixedText(speed["max"].get<double>(), 3) << " m/s (horizontal, joint "
-        << speed["joint"].get<std::string>() << ")\n";
+        << speed["joint"].get<std::string>()
+        << (from > first
+                ? "; from file frame " + std::to_string(from) + ", the frames before look anomalous"
+                : std::string())
+        << ")\n";
     if (!r["warnings"].empty()) {
       out << "  warnings\n";
       for (const auto& w : r["warnings"]) out << "    - " << w.get<std::string>() << "\n";
@@ -443,12 +480,12 @@ void printHuman(const Json& r, std::ostream& out) {
 
 int runInspect(const InspectArgs& args) {
   Json all = Json::array();
-  bool allOk = true;
+  bool dataError = false, usageError = false;
   for (size_t i = 0; i < args.files.size(); ++i) {
     setCurrentFile(args.files[i]);
     const FileReport report = inspectFile(args.files[i], args);
     for (const auto& e : report.errors) std::cerr << "stepgraph inspect: " << e << "\n";
-    allOk = allOk && report.ok;
+    (report.usageError ? usageError : dataError) |= !report.ok;
     if (args.json) {
       all.push_back(report.json);
     } else {
@@ -460,7 +497,8 @@ int runInspect(const InspectArgs& args) {
   // exception (JSON holds UTF-8 only).
   if (args.json) std::cout << all.dump(2, ' ', false, Json::error_handler_t::replace) << "\n";
   std::cout.flush();
-  return allOk ? 0 : 1;
+  // A file that failed is a data error (1); a --frame a file does not have, a usage error (2).
+  return dataError ? 1 : usageError ? 2 : 0;
 }
 
 }  // namespace

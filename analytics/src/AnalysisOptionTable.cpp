@@ -348,15 +348,14 @@ std::vector<Entry> buildEntries() {
   {
     Entry e;
     e.spec = makeSpec("analysis.mirror_lateral_axis", "", OptionType::Choice, "",
-                      "the mirror reflects across the plane normal to this axis");
-    e.spec.choices = {"x", "y", "z"};
+                      "the mirror reflects across the plane normal to this horizontal axis "
+                      "(every take is read turned +Y up, so y would turn it upside down)");
+    e.spec.choices = {"x", "z"};
     const OptionSpec checked = e.spec;
     e.get = [](const O& o) { return std::string(axisName(o.mirrorLateralAxis)); };
     e.set = [checked](O& o, std::string_view v) {
       if (v == "x") {
         o.mirrorLateralAxis = Axis::X;
-      } else if (v == "y") {
-        o.mirrorLateralAxis = Axis::Y;
       } else if (v == "z") {
         o.mirrorLateralAxis = Axis::Z;
       } else {

@@ -165,6 +165,12 @@ std::vector<int> largestFirst(const std::vector<Job>& jobs) {
   return order;
 }
 
+// A take's source with what the options give for all takes (its own row wins).
+TakeSource withDefaults(TakeSource source, const DatasetOptions& options) {
+  if (!source.up) source.up = options.up;
+  return source;
+}
+
 LoadFailure failureOf(const Job& j, const std::exception& e, const fs::path& manifest) {
   LoadFailure f;
   if (const auto* pe = dynamic_cast<const ParseError*>(&e)) {
@@ -202,7 +208,7 @@ DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& 
     const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
     const Job& j = jobs[i];
     try {
-      TakeInput in = io::loadTake(j.source);
+      TakeInput in = io::loadTake(withDefaults(j.source, options));
       in.manifestLine = j.line;
       loaded[i] = std::move(in);
     } catch (const std::exception& e) {
@@ -254,7 +260,7 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
     const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
     const Job& j = jobs[i];
     try {
-      TakeInput in = io::loadTake(j.source);
+      TakeInput in = io::loadTake(withDefaults(j.source, options));
       in.manifestLine = j.line;
       Motion prepared;
       analysed[i] = analyzeTakeCopies(in, 0, analysis, options.bakeClips ? &prepared : nullptr);

@@ -91,6 +91,18 @@ class AnnotateCli : public ::testing::Test {
   fs::path dir_;
 };
 
+// Step 2 of the annotation workflow (docs/annotations.md) from inside the manifest's folder: the
+// manifest named by its file name alone ("cannot make absolute path" before).
+TEST_F(AnnotateCli, InspectContactsWithTheManifestByNameFromItsFolder) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  const CliResult r =
+      runCli({"inspect", kWalk, "--contacts", "--manifest", "MANIFEST.tsv", "--json"}, mocapDir());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Json contacts = Json::parse(r.out)[0]["contacts"];
+  EXPECT_EQ(contacts["take"], kWalk);
+  EXPECT_EQ(contacts["steps"], walkContacts()["steps"]);
+}
+
 TEST_F(AnnotateCli, ExcludingATakeDropsItFromEveryGraphAndTheReportListsIt) {
   STEPGRAPH_REQUIRE_MOCAP();
   const fs::path a = writeAnnotations(

@@ -99,10 +99,12 @@ TEST(InspectCommand, SkipFramesKeepsFileFrameNumbers) {
   EXPECT_EQ(b["file_frames"], 149);
   EXPECT_EQ(b["first_file_frame"], 1);
   EXPECT_EQ(a["positions"]["5"], b["positions"]["5"]);
-  // Skipped frames cannot be shown.
+  // Skipped frames cannot be shown: a usage error.
   const auto gone = runCli({"inspect", "--json", "--skip-frames", "1", "--frame", "0", file});
-  EXPECT_EQ(gone.exitCode, 1);
-  EXPECT_NE(gone.err.find("frame 0 was skipped"), std::string::npos) << gone.err;
+  EXPECT_EQ(gone.exitCode, 2);
+  EXPECT_NE(gone.err.find("--frame 0: " + file + " frames before 1 are skipped (--skip-frames 1)"),
+            std::string::npos)
+      << gone.err;
 }
 
 TEST(InspectCommand, AmcFindsItsSkeletonAndOptionsOverride) {
@@ -166,15 +168,28 @@ TEST(InspectCommand, HumanReadableByDefault) {
   EXPECT_THROW(parsed = json::parse(r.out), json::parse_error);
 }
 
-TEST(InspectCommand, FrameOutOfRangeFailsThatFile) {
+TEST(InspectCommand, FrameOutOfRangeIsAUsageErrorWithoutTheReport) {
   STEPGRAPH_REQUIRE_MOCAP();
-  const auto r = runCli({"inspect", "--json", "--frame", "149", sample("cmu_bvh/09/09_01.bvh")});
-  EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.err.find("frame 149 does not exist: expected a file frame 0..148"), std::string::npos)
+  const std::string file = sample("cmu_bvh/09/09_01.bvh");
+  const std::string other = sample("cmu_asfamc/09/09_01.amc");
+  const auto r = runCli({"inspect", "--json", "--frame", "149", file});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--frame 149: " + file +
+                       " has file frames 0..148 (149 frames): expected a frame in that range"),
+            std::string::npos)
       << r.err;
   const json o = json::parse(r.out)[0];
-  EXPECT_EQ(o["frames"], 149);  // the rest of the report is still there
-  EXPECT_FALSE(o["positions"].contains("149"));
+  EXPECT_EQ(o["ok"], false);
+  EXPECT_FALSE(o.contains("frames"));  // not the whole analysis
+  EXPECT_FALSE(o.contains("positions"));
+  // Human-readable: the error alone for that file, the other file in full.
+  const auto human = runCli({"inspect", "--frame", "148", other, file});
+  EXPECT_EQ(human.exitCode, 2);
+  EXPECT_NE(human.out.find("error       --frame 148: " + other + " has file frames 0..147"),
+            std::string::npos)
+      << human.out;
+  EXPECT_NE(human.out.find("positions at file frame 148"), std::string::npos) << human.out;
+  EXPECT_EQ(human.out.find("format      asf/amc"), std::string::npos) << human.out;
 }
 
 TEST(InspectCommand, UsageErrorsExitWithTwo) {

@@ -8,7 +8,9 @@
 #include <string>
 
 #include "TestData.h"
+#include "WildBvh.h"
 #include "stepgraph/analytics/Limits.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/ParseError.h"
 #include "stepgraph/io/TakeLoad.h"
 #include "stepgraph/pipeline/Dataset.h"
@@ -194,6 +196,40 @@ TEST(Dataset, TheLimitsApplyToEveryTakeLoadedOrAnalysed) {
     EXPECT_NE(std::string(e.what()).find("--limit min_frame_time_s=N"), std::string::npos)
         << e.what();
   }
+}
+
+// The up axis of a take: its manifest row's `up` column, else DatasetOptions::up (analyze
+// --up), else detected from its data; what was used is recorded in the take's source.
+TEST(Dataset, TheUpAxisComesFromTheRowTheOptionOrTheData) {
+  const auto dir = test::tempDir();
+  test::BvhShape zUp;
+  zUp.up = "+Z";
+  io::writeFileAtomic(dir / "z.bvh", test::wildBvh(zUp));
+  io::writeFileAtomic(dir / "y.bvh", test::wildBvh(test::BvhShape{}));
+  // Two rows for z.bvh: told apart by a repetition.
+  io::writeFileAtomic(dir / "MANIFEST.tsv",
+                      "file\tactions\tup\trepetition\nz.bvh\twalk\tz\t1\ny.bvh\twalk\t\t1\n"
+                      "z.bvh\twalk\tauto\t2\n");
+  DatasetLoad d = loadDataset(dir / "MANIFEST.tsv");
+  ASSERT_EQ(d.takes.size(), 3u) << (d.failures.empty() ? "" : d.failures.front().text());
+  EXPECT_EQ(d.takes[0].motion.source().upChoice, "given");
+  EXPECT_EQ(d.takes[0].source.up, (UpDirection{Axis::Z, false}));
+  EXPECT_EQ(d.takes[1].motion.source().upChoice, "detected");
+  EXPECT_EQ(d.takes[1].source.up, UpDirection{});
+  EXPECT_EQ(d.takes[2].motion.source().upChoice, "detected");
+  EXPECT_EQ(d.takes[2].source.up, (UpDirection{Axis::Z, false}));
+  // The option is for the rows that give none; a row's own axis wins.
+  DatasetOptions options;
+  options.up = UpDirection{Axis::X, true};
+  d = loadDataset(dir / "MANIFEST.tsv", options);
+  ASSERT_EQ(d.takes.size(), 3u);
+  EXPECT_EQ(d.takes[0].source.up, (UpDirection{Axis::Z, false}));
+  EXPECT_EQ(d.takes[1].source.up, (UpDirection{Axis::X, true}));
+  EXPECT_EQ(d.takes[1].motion.source().upChoice, "given");
+  bool warned = false;
+  for (const std::string& w : d.takes[1].motion.source().warnings)
+    warned = warned || w.find("up axis -X as given, but the data looks +Y up") != std::string::npos;
+  EXPECT_TRUE(warned);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "stepgraph/analytics/Analysis.h"
@@ -20,6 +21,9 @@ struct DatasetOptions {
   /// analyzeDataset: bake the clip database of the takes the clips index (their prepared
   /// motions are kept until the end of the analysis for it).
   bool bakeClips = true;
+  /// The up axis of every take whose manifest row gives none (folder mode: of every take);
+  /// absent: detected from each take's data (UpAxis.h). `analyze --up`.
+  std::optional<UpDirection> up;
 };
 
 struct DatasetLoad {
