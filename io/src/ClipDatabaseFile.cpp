@@ -1,7 +1,6 @@
 #include "stepgraph/io/ClipDatabaseFile.h"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -13,6 +12,7 @@
 #include <limits>
 #include <map>
 
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/ParseError.h"
 
@@ -197,10 +197,21 @@ class ByteReader {
     if (!std::isfinite(v)) fail(std::string(e) + " (a finite number)");
     return v;
   }
-  std::uint32_t count(std::uint32_t max, const char* e) {
+  /// A count of items each taking at least `minBytes` of the block: checked against what is
+  /// left of it before anything is allocated for the items.
+  std::uint32_t count(std::uint32_t max, const char* e, std::size_t minBytes = 0) {
     const std::uint32_t n = u32(e);
     if (n > max) fail(std::string(e) + " of at most " + std::to_string(max));
+    if (minBytes > 0 && static_cast<std::uint64_t>(n) * minBytes > size_ - pos_)
+      fail(std::string(e) + " that the block can hold, found " + std::to_string(n));
     return n;
+  }
+  /// A value the block may hold but this run may not: a limit of limits() (docs/reliability.md),
+  /// refused before allocating, naming the flag that raises it.
+  [[noreturn]] void failLimit(const std::string& what, std::string_view limit) const {
+    throw ParseError(file_, 0,
+                     what_ + ", byte " + std::to_string(base_ + pos_) + ": " + what + " " +
+                         limitHint(limit));
   }
   std::string str(const char* e) {
     const std::uint32_t n = count(kMaxStringBytes, e);
@@ -208,7 +219,7 @@ class ByteReader {
     return std::string(reinterpret_cast<const char*>(p), n);
   }
   std::vector<std::string> strings(const char* e) {
-    std::vector<std::string> out(count(kMaxListItems, e));
+    std::vector<std::string> out(count(kMaxListItems, e, sizeof(std::uint32_t)));
     for (std::string& s : out) s = str(e);
     return out;
   }
@@ -292,7 +303,7 @@ BakedTake readTake(ByteReader& r, Skeleton skeleton) {
   src.fileFrameCount = r.i32("file frame count");
   src.warnings = r.strings("warnings");
   src.notes = r.strings("notes");
-  const std::uint32_t anomalies = r.count(kMaxListItems, "anomaly count");
+  const std::uint32_t anomalies = r.count(kMaxListItems, "anomaly count", 9);
   for (std::uint32_t i = 0; i < anomalies; ++i) {
     Anomaly a{Anomaly::Kind::TPoseFrame, 0, {}};
     const std::uint8_t kind = r.u8("anomaly kind");
@@ -315,6 +326,16 @@ BakedTake readTake(ByteReader& r, Skeleton skeleton) {
   }
   const std::uint64_t needed = (rotationValues * 4 + translationValues * 3) * sizeof(double);
   if (needed > r.size() - r.position()) r.fail("the stored frames, found a shorter block");
+  // A joint stored once stands for all its frames: a small block can declare a motion of any
+  // size (10 million frames of constant joints asked for 17 GB), and the checksums, which
+  // anyone can recompute, do not stop a crafted one. The motion must fit this run's limits, as
+  // a motion read from a BVH file must, before it is allocated.
+  if (frames > static_cast<std::uint64_t>(limits().frames))
+    r.failLimit("a take of " + std::to_string(frames) + " frames is too long", "frames");
+  if (joints > static_cast<std::uint64_t>(limits().joints))
+    r.failLimit("a take of " + std::to_string(joints) + " joints is too large", "joints");
+  if (const std::string_view exceeded = exceededMotionLimit(frames, joints); !exceeded.empty())
+    r.failLimit("a motion of " + motionSizeText(frames, joints) + " is too large", exceeded);
 
   Motion m(std::move(skeleton), frameTimeS, static_cast<int>(frames));
   m.setUpAxis(static_cast<Axis>(up));
@@ -457,24 +478,60 @@ ClipDatabaseRef writeClipDatabase(const fs::path& path, const BakedClips& clips,
   return encoded.ref;
 }
 
-// --- the mapped file ----------------------------------------------------------------------------
+// --- the file ----------------------------------------------------------------------------------
 
+// Read, not mapped: a mapped file rewritten in place (cp over it) while a synthesis reads it
+// kills the reader with SIGBUS, unannounced. The header and the index are read once; a take's
+// block when it is decoded, by pread from the descriptor opened first (a file renamed over the
+// path leaves the one opened readable), with the file's size and modification time checked
+// around every read: a file that changes under the reader is reported as such.
 struct ClipDatabaseFile::Impl {
   fs::path path;
-  const unsigned char* data = nullptr;
-  std::size_t bytes = 0;
+  int fd = -1;
+  struct stat opened {};
+  std::uint64_t bytes = 0;
+  std::string owned;  ///< the whole database, when read from memory (fromBytes)
   std::uint64_t digest = 0, tableDigest = 0;
   Axis lateralAxis = Axis::X;
   std::map<std::string, IndexEntry> index;
   std::vector<ClipPreference> preferences;
-  bool mapped = false;
-  std::string owned;  ///< the bytes of a database read from memory (fromBytes)
 
   ~Impl() {
-    if (mapped && data) munmap(const_cast<unsigned char*>(data), bytes);
+    if (fd >= 0) ::close(fd);
   }
   [[noreturn]] void fail(const std::string& message) const {
     throw ParseError(path.string(), 0, message);
+  }
+  [[noreturn]] void changed() const {
+    fail("changed while it was read (rewritten by another process?): run the command again "
+         "once the clip database is written (`stepgraph analyze` replaces it as a whole)");
+  }
+  void checkUnchanged() const {
+    struct stat now {};
+    if (::fstat(fd, &now) != 0 || now.st_size != opened.st_size ||
+        now.st_mtim.tv_sec != opened.st_mtim.tv_sec ||
+        now.st_mtim.tv_nsec != opened.st_mtim.tv_nsec)
+      changed();
+  }
+  /// Bytes [offset, offset + n) of the database.
+  std::string range(std::uint64_t offset, std::uint64_t n) const {
+    if (offset > bytes || n > bytes - offset) fail("a range beyond the end of the file");
+    if (fd < 0) return owned.substr(static_cast<size_t>(offset), static_cast<size_t>(n));
+    checkUnchanged();
+    std::string out(static_cast<size_t>(n), '\0');
+    size_t got = 0;
+    while (got < out.size()) {
+      const ssize_t k = ::pread(fd, out.data() + got, out.size() - got,
+                                static_cast<off_t>(offset + got));
+      if (k < 0) {
+        if (errno == EINTR) continue;
+        fail(std::string("read error: ") + std::strerror(errno));
+      }
+      if (k == 0) changed();  // shorter than when opened
+      got += static_cast<size_t>(k);
+    }
+    checkUnchanged();
+    return out;
   }
 };
 
@@ -486,26 +543,16 @@ ClipDatabaseFile::~ClipDatabaseFile() = default;
 ClipDatabaseFile ClipDatabaseFile::open(const fs::path& path) {
   auto impl = std::make_unique<Impl>();
   impl->path = path;
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0) impl->fail(std::string("cannot open the clip database: ") + std::strerror(errno));
-  struct stat st {};
-  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
+  impl->fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (impl->fd < 0)
+    impl->fail(std::string("cannot open the clip database: ") + std::strerror(errno));
+  if (::fstat(impl->fd, &impl->opened) != 0 || !S_ISREG(impl->opened.st_mode))
     impl->fail("expected a regular file (the clip database)");
-  }
-  if (st.st_size < static_cast<off_t>(kHeaderBytes)) {
-    ::close(fd);
+  if (impl->opened.st_size < static_cast<off_t>(kHeaderBytes)) {
     impl->fail("expected a clip database of at least " + std::to_string(kHeaderBytes) +
-               " bytes, found " + std::to_string(st.st_size));
+               " bytes, found " + std::to_string(impl->opened.st_size));
   }
-  void* mapping =
-      mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
-  ::close(fd);
-  if (mapping == MAP_FAILED)
-    impl->fail(std::string("cannot map the clip database: ") + std::strerror(errno));
-  impl->data = static_cast<const unsigned char*>(mapping);
-  impl->bytes = static_cast<std::size_t>(st.st_size);
-  impl->mapped = true;
+  impl->bytes = static_cast<std::uint64_t>(impl->opened.st_size);
   return checked(std::move(impl));
 }
 
@@ -513,7 +560,6 @@ ClipDatabaseFile ClipDatabaseFile::fromBytes(std::string bytes, const fs::path& 
   auto impl = std::make_unique<Impl>();
   impl->path = name;
   impl->owned = std::move(bytes);
-  impl->data = reinterpret_cast<const unsigned char*>(impl->owned.data());
   impl->bytes = impl->owned.size();
   if (impl->bytes < kHeaderBytes) {
     impl->fail("expected a clip database of at least " + std::to_string(kHeaderBytes) +
@@ -524,7 +570,9 @@ ClipDatabaseFile ClipDatabaseFile::fromBytes(std::string bytes, const fs::path& 
 
 ClipDatabaseFile ClipDatabaseFile::checked(std::unique_ptr<Impl> impl) {
   const fs::path& path = impl->path;
-  ByteReader h(impl->data, kHeaderBytes, 0, path.string(), "header");
+  const std::string header = impl->range(0, kHeaderBytes);
+  const auto* h0 = reinterpret_cast<const unsigned char*>(header.data());
+  ByteReader h(h0, kHeaderBytes, 0, path.string(), "header");
   if (std::memcmp(h.take(8, "magic"), kMagic, 8) != 0)
     impl->fail("not a stepgraph clip database (expected the magic \"SGCLIPDB\")");
   const std::uint32_t version = h.u32("version");
@@ -549,15 +597,23 @@ ClipDatabaseFile ClipDatabaseFile::checked(std::unique_ptr<Impl> impl) {
   const std::uint64_t indexChecksum = h.u64("index checksum");
   const std::size_t digested = h.position();
   impl->digest = h.u64("digest");
-  if (kVerifyChecksums && fnv1a64(impl->data, digested) != impl->digest)
+  if (kVerifyChecksums && fnv1a64(h0, digested) != impl->digest)
     h.fail("a header matching its digest");
   if (indexOffset < kHeaderBytes || indexOffset > impl->bytes ||
       indexSize != impl->bytes - indexOffset)
     h.fail("an index between the blocks and the end of the file");
-  if (kVerifyChecksums && fnv1a64(impl->data + indexOffset, indexSize) != indexChecksum)
+  // The index is read whole: it must fit what an input may be (a real one is a few KB per take).
+  if (indexSize > limits().fileBytes) {
+    throw ParseError(path.string(), 0,
+                     "an index of " + std::to_string(indexSize) + " bytes is more than an input "
+                     "may be " + limitHint("file_bytes"));
+  }
+  const std::string indexBytes = impl->range(indexOffset, indexSize);
+  const auto* i0 = reinterpret_cast<const unsigned char*>(indexBytes.data());
+  if (kVerifyChecksums && fnv1a64(i0, indexSize) != indexChecksum)
     h.fail("an index matching its checksum");
 
-  ByteReader r(impl->data + indexOffset, indexSize, indexOffset, path.string(), "index");
+  ByteReader r(i0, indexSize, indexOffset, path.string(), "index");
   if (r.u32("index entry count") != takes) r.fail("as many index entries as takes");
   std::vector<std::string> order;  // take positions, as the preferences name them
   for (std::uint32_t i = 0; i < takes; ++i) {
@@ -573,7 +629,8 @@ ClipDatabaseFile ClipDatabaseFile::checked(std::unique_ptr<Impl> impl) {
     if (!impl->index.emplace(id, e).second) r.fail("each take once (\"" + id + "\" twice)");
     order.push_back(id);
   }
-  const std::uint32_t preferences = r.count(kMaxListItems, "clip preference count");
+  // Each preference: take position, mirrored flag, two frames, an action string, a flag.
+  const std::uint32_t preferences = r.count(kMaxListItems, "clip preference count", 18);
   impl->preferences.reserve(preferences);
   for (std::uint32_t i = 0; i < preferences; ++i) {
     ClipPreference p;
@@ -590,7 +647,6 @@ ClipDatabaseFile ClipDatabaseFile::checked(std::unique_ptr<Impl> impl) {
   if (r.position() != r.size()) r.fail("the end of the index");
   return ClipDatabaseFile(std::move(impl));
 }
-
 const fs::path& ClipDatabaseFile::path() const {
   return impl_->path;
 }
@@ -635,7 +691,8 @@ BakedTake ClipDatabaseFile::read(const std::string& id) const {
   const auto it = impl_->index.find(id);
   if (it == impl_->index.end()) impl_->fail("holds no take '" + id + "'");
   const IndexEntry& e = it->second;
-  const unsigned char* block = impl_->data + e.offset;
+  const std::string bytes = impl_->range(e.offset, e.size);
+  const auto* block = reinterpret_cast<const unsigned char*>(bytes.data());
   if (kVerifyChecksums && fnv1a64(block, e.size) != e.checksum) {
     impl_->fail("take '" + id +
                 "': its block does not match its checksum (damaged: re-run "

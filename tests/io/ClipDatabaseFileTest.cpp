@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -14,6 +15,7 @@
 #include "stepgraph/analytics/Mirror.h"
 #include "stepgraph/analytics/SynthesisRequest.h"
 #include "stepgraph/io/ClipDatabaseFile.h"
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/ParseError.h"
 
 namespace stepgraph::io {
@@ -245,6 +247,146 @@ TEST(ClipDatabaseFile, FromMemoryChecksTheSameAsFromAFile) {
   } catch (const ParseError& e) {
     EXPECT_EQ(e.file(), "in memory");
   }
+}
+
+// A crafted database: one take of `frames` frames whose joints are all "constant" (stored once),
+// so its block holds two contact flags per frame and little else, with every checksum
+// recomputed (FNV-1a detects accidents, not tampering). The format is written out here from
+// its description (ClipDatabaseFile.h), starting from a real encoding of a two-frame take.
+std::string craftedDatabase(std::uint32_t frames) {
+  BakedClips clips;
+  BakedTake take = constructedTake("crafted.bvh", 2, false);
+  for (int j = 0; j < take.prepared.jointCount(); ++j) {  // every joint constant
+    take.prepared.localTranslationM(1, j) = take.prepared.localTranslationM(0, j);
+    take.prepared.localRotation(1, j) = take.prepared.localRotation(0, j);
+  }
+  take.original.supportHeightM.clear();
+  clips.takes.push_back(take);
+  const std::string file = encodeClipDatabase(clips, 7).bytes;
+  auto u32At = [&file](size_t at) {
+    std::uint32_t v;
+    std::memcpy(&v, file.data() + at, sizeof v);
+    return v;
+  };
+  auto u64At = [&file](size_t at) {
+    std::uint64_t v;
+    std::memcpy(&v, file.data() + at, sizeof v);
+    return v;
+  };
+  const std::uint64_t indexOffset = u64At(40), indexSize = u64At(48);
+  const std::string index = file.substr(indexOffset, indexSize);
+  const size_t idBytes = u32At(indexOffset + 4);
+  const size_t entry = 4 + 4 + idBytes;  // the take's offset, size, checksum follow the id
+  std::uint64_t blockOffset, blockSize;
+  std::memcpy(&blockOffset, index.data() + entry, 8);
+  std::memcpy(&blockSize, index.data() + entry + 8, 8);
+  std::string block = file.substr(blockOffset, blockSize);
+  // The contacts of a two-frame copy without support levels: 32 bytes at the end, after the
+  // copy count (1) and its padding.
+  size_t copies = block.size() - 32 - 1;
+  while (block[copies] == 0) --copies;
+  block.resize(copies);
+  std::memcpy(block.data() + 4 + idBytes + 8, &frames, 4);  // the frame count
+  auto append = [&block](const void* p, size_t n) { block.append(static_cast<const char*>(p), n); };
+  auto align8 = [&block] { block.resize((block.size() + 7) / 8 * 8, '\0'); };
+  const std::uint8_t one = 1;
+  append(&one, 1);
+  align8();
+  for (int foot = 0; foot < 2; ++foot) {
+    append(&frames, 4);
+    block.append(frames, '\0');
+  }
+  align8();
+  const std::uint32_t zero = 0;
+  append(&zero, 4);
+  append(&zero, 4);
+  const double floor = 0.0;
+  append(&floor, 8);
+  // Reassembled: header, the block, the index with the block's new size and checksum.
+  std::string out = file.substr(0, blockOffset) + block;
+  out.resize((out.size() + 7) / 8 * 8, '\0');
+  std::string newIndex = index;
+  const std::uint64_t size = block.size(), checksum = fnv1a64(block.data(), block.size());
+  std::memcpy(newIndex.data() + entry + 8, &size, 8);
+  std::memcpy(newIndex.data() + entry + 16, &checksum, 8);
+  const std::uint64_t newIndexOffset = out.size();
+  out += newIndex;
+  const std::uint64_t total = out.size(), newIndexSize = newIndex.size();
+  const std::uint64_t indexChecksum = fnv1a64(newIndex.data(), newIndex.size());
+  std::memcpy(out.data() + 16, &total, 8);
+  std::memcpy(out.data() + 40, &newIndexOffset, 8);
+  std::memcpy(out.data() + 48, &newIndexSize, 8);
+  std::memcpy(out.data() + 56, &indexChecksum, 8);
+  const std::uint64_t digest = fnv1a64(out.data(), 64);
+  std::memcpy(out.data() + 64, &digest, 8);
+  return out;
+}
+
+TEST(ClipDatabaseFile, ACraftedTakeIsHeldToTheLimitsBeforeItIsAllocated) {
+  // The crafting is right: a modest take decodes, with every frame the copy of the first.
+  const ClipDatabaseFile small = ClipDatabaseFile::fromBytes(craftedDatabase(1000), "small.bin");
+  const BakedTake read = small.read("crafted.bvh");
+  EXPECT_EQ(read.prepared.frameCount(), 1000);
+  EXPECT_EQ(read.original.left.size(), 1000u);
+  // 1.6 million frames (beyond the frames limit) and 10 million (the format's own bound):
+  // refused, naming the limit and the flag, instead of allocating 2.4 GB and 17 GB (a bad_alloc).
+  for (const std::uint32_t frames : {1'600'000u, 10'000'000u}) {
+    SCOPED_TRACE(frames);
+    const fs::path path = test::tempDir() / "clips.bin";
+    {
+      std::ofstream out(path, std::ios::binary);
+      const std::string bytes = craftedDatabase(frames);
+      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    }
+    const ClipDatabaseFile file = ClipDatabaseFile::open(path);  // header, index: fine
+    try {
+      file.read("crafted.bvh");
+      ADD_FAILURE() << "decoded a crafted take of " << frames << " frames";
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.file(), path.string());
+      EXPECT_NE(e.message().find("a take of " + std::to_string(frames) +
+                                 " frames is too long (limit frames = 1000000 frames; raise it "
+                                 "with --limit frames=N)"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  // With the frames limit raised, the memory limit holds it: 1.6 million frames of 3 joints
+  // are 269 MB of motion, above motion_bytes.
+  Limits raised;
+  raised.frames = 20'000'000;
+  const ScopedLimits scoped(raised);
+  try {
+    ClipDatabaseFile::fromBytes(craftedDatabase(1'600'000), "raised.bin").read("crafted.bvh");
+    ADD_FAILURE() << "decoded beyond motion_bytes";
+  } catch (const ParseError& e) {
+    EXPECT_NE(e.message().find("--limit motion_bytes="), std::string::npos) << e.what();
+  }
+}
+
+// The file is read, not mapped: replaced in place while open (cp over it), it is reported as
+// changed instead of killing the reader with SIGBUS.
+TEST(ClipDatabaseFile, AFileRewrittenUnderTheReaderIsReportedAsChanged) {
+  const fs::path path = test::tempDir() / "clips.bin";
+  writeClipDatabase(path, sampleClips(), 7);
+  const ClipDatabaseFile file = ClipDatabaseFile::open(path);
+  // Rewritten in place, shorter (as `cp` truncates first): the same inode.
+  {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << "SGCLIPDB";
+  }
+  try {
+    file.read("a/walk.bvh");
+    ADD_FAILURE() << "read a block of a truncated file";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.file(), path.string());
+    EXPECT_NE(e.message().find("changed while it was read"), std::string::npos) << e.what();
+  }
+  // Renamed over instead (what analyze does): the file opened first stays readable.
+  writeClipDatabase(path, sampleClips(), 7);
+  const ClipDatabaseFile opened = ClipDatabaseFile::open(path);
+  writeClipDatabase(path, BakedClips{}, 8);
+  EXPECT_EQ(opened.read("a/walk.bvh").prepared.frameCount(), 40);
 }
 
 }  // namespace

@@ -65,7 +65,7 @@ void bakePreferences(BakedClips& clips, const LookupTable& table);
 /// mirrored copy the take has no contacts for.
 ClipSource clipSourceOf(const BakedTake& take, bool mirrored, Axis lateralAxis);
 
-/// A ClipProvider over baked takes, fetched on first use (from a mapped file, or from memory)
+/// A ClipProvider over baked takes, fetched on first use (from the database file, or from memory)
 /// and kept. `fetch` throws for an unknown id or a damaged take.
 class BakedClipProvider : public ClipProvider {
  public:

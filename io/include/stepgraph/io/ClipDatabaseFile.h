@@ -1,6 +1,7 @@
 #pragma once
 // clips.bin: the clip database (analytics/ClipDatabase.h) as one binary file beside
-// lookup.json, written once by `stepgraph analyze` and memory-mapped by everything that
+// lookup.json, written once by `stepgraph analyze` and read (not mapped: a file rewritten under
+// a mapping kills its reader with SIGBUS) by everything that
 // synthesises. Layout (little-endian, every array 8-byte aligned, docs/architecture.md):
 //
 //   header   magic "SGCLIPDB", format version, byte-order tag, file size, take count,
@@ -47,11 +48,13 @@ EncodedClipDatabase encodeClipDatabase(const BakedClips& clips, std::uint64_t ta
 ClipDatabaseRef writeClipDatabase(const std::filesystem::path& path, const BakedClips& clips,
                                   std::uint64_t tableDigest);
 
-/// A mapped clips.bin. Every malformed byte gives a ParseError naming the file and what was
+/// An open clips.bin: header and index read, blocks read when decoded (pread on the descriptor
+/// opened first; a file that changes meanwhile is a ParseError saying so). Every malformed byte
+/// gives a ParseError naming the file and what was
 /// expected; nothing is trusted before it is checked.
 class ClipDatabaseFile {
  public:
-  /// Maps and checks the header and the index. Throws ParseError.
+  /// Opens the file, reads and checks the header and the index. Throws ParseError.
   static ClipDatabaseFile open(const std::filesystem::path& path);
   /// The same checks on a database held in memory; `name` names it in errors (fuzzing, tests).
   static ClipDatabaseFile fromBytes(std::string bytes, const std::filesystem::path& name);
@@ -72,13 +75,14 @@ class ClipDatabaseFile {
   const Skeleton& skeleton(const std::string& id) const;
   /// The table's clip preferences, as baked.
   std::vector<ClipPreference> preferences() const;
-  /// Decodes one take, checking its block's checksum first. Throws ParseError.
+  /// Decodes one take, checking its block's checksum first, and the take against this run's
+  /// limits (frames, joints, motion_bytes) before allocating it. Throws ParseError.
   BakedTake read(const std::string& id) const;
 
  private:
   struct Impl;
   explicit ClipDatabaseFile(std::unique_ptr<Impl> impl);
-  /// Checks the header and the index of mapped (or owned) bytes.
+  /// Reads and checks the header and the index (from the file or the owned bytes).
   static ClipDatabaseFile checked(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

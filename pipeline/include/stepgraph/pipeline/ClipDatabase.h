@@ -1,7 +1,7 @@
 #pragma once
 // The clip database (analytics/ClipDatabase.h) between the analysis and the synthesis: baked
 // from an analysis, written beside its lookup table, and opened for a table. Synthesis only
-// ever reads clips through these providers: `stepgraph synth` from the mapped clips.bin, the
+// ever reads clips through these providers: `stepgraph synth` from the clips.bin it reads, the
 // studio and `stepgraph evaluate` from the takes they hold in memory. None of them re-reads or
 // re-analyses a capture.
 
