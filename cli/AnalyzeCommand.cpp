@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -95,6 +96,17 @@ int runAnalyze(const AnalyzeArgs& args) {
   } catch (const io::ParseError& e) {
     bar.finish();
     std::cerr << "stepgraph analyze: " << e.what() << "\n";
+    return 1;
+  } catch (const LimitError& e) {
+    // The run's memory (memory_bytes): stopped before the allocation, nothing written.
+    bar.finish();
+    std::cerr << "stepgraph analyze: " << e.what() << "; nothing written\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    bar.finish();
+    std::cerr << "stepgraph analyze: out of memory analysing " << args.input
+              << "; nothing written (the run stops sooner, with a message, under a lower "
+                 "--limit memory_bytes=N)\n";
     return 1;
   } catch (const std::invalid_argument& e) {
     // Inconsistent options: they come from the config file when one is given.

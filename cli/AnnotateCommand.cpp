@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "AnnotationsOption.h"
 #include "Commands.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnnotationsFile.h"
@@ -87,8 +88,7 @@ int runCheck(const AnnotateArgs& args) {
     errors.insert(errors.end(), check.errors.begin(), check.errors.end());
   }
   const Annotations& a = options.annotations;
-  for (const AnnotationError& e : errors)
-    std::cerr << "stepgraph annotate: " << annotationErrorText(a, e) << "\n";
+  printAnnotationErrors("annotate", a, errors);
   for (const io::LoadFailure& f : check.failures)
     std::cerr << "stepgraph annotate: cannot check an annotated take: " << f.text() << "\n";
   const bool ok = errors.empty() && check.failures.empty();

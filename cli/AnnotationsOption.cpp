@@ -5,6 +5,7 @@
 
 #include "stepgraph/io/AnnotationsFile.h"
 #include "stepgraph/io/ParseError.h"
+#include "stepgraph/io/SafeText.h"
 #include "stepgraph/pipeline/DatasetAnnotations.h"
 
 namespace stepgraph::cli {
@@ -38,10 +39,24 @@ int readAnnotationsFile(const char* command, const std::filesystem::path& file, 
   }
 }
 
+void printAnnotationErrors(const char* command, const Annotations& annotations,
+                           const std::vector<AnnotationError>& errors) {
+  // The first ones, each made printable: a file of 100,000 unknown takes is told in a page
+  // (every one of them is in `annotate check --json`).
+  constexpr size_t kShown = 50;
+  for (size_t i = 0; i < errors.size() && i < kShown; ++i) {
+    std::cerr << "stepgraph " << command << ": "
+              << io::printable(annotationErrorText(annotations, errors[i])) << "\n";
+  }
+  if (errors.size() > kShown) {
+    std::cerr << "stepgraph " << command << ": ... and " << errors.size() - kShown
+              << " more annotation errors\n";
+  }
+}
+
 int reportAnnotationErrors(const char* command, const Annotations& annotations,
                            const std::vector<AnnotationError>& errors) {
-  for (const AnnotationError& e : errors)
-    std::cerr << "stepgraph " << command << ": " << annotationErrorText(annotations, e) << "\n";
+  printAnnotationErrors(command, annotations, errors);
   std::cerr << "stepgraph " << command << ": " << errors.size() << " annotation error"
             << (errors.size() == 1 ? "" : "s")
             << ": nothing written (fix the file, check it with `stepgraph annotate check`, or "

@@ -31,6 +31,10 @@ std::filesystem::path chosenAnnotationsFile(const AnnotationsChoice& choice,
 /// error with its JSON path (or the file's parse error with its line).
 int readAnnotationsFile(const char* command, const std::filesystem::path& file, Annotations& out);
 
+/// Prints annotation errors on stderr, each made printable, the first 50 (and how many more).
+void printAnnotationErrors(const char* command, const Annotations& annotations,
+                           const std::vector<AnnotationError>& errors);
+
 /// Prints the errors an analysis found in its annotations (edits that match nothing, takes the
 /// dataset does not hold) and returns 1: results that ignore part of the annotations would pass
 /// for corrected ones, so the caller writes nothing.

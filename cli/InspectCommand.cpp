@@ -34,6 +34,7 @@
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/Manifest.h"
+#include "stepgraph/io/Memory.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/TakeLoad.h"
 
@@ -294,6 +295,12 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
   Json& out = report.json;
   const Motion motion = io::loadMotion(file, options);
   const MotionSource& source = motion.source();
+  // Positions of every frame, and for --contacts the analysis' working set: within the run's
+  // memory (a 27 MB file of 10,000 joints within every other limit once took 1 GB).
+  const double jointFrames = static_cast<double>(motion.frameCount()) * motion.jointCount();
+  io::checkMemory(static_cast<std::uint64_t>(
+                      jointFrames * (sizeof(Eigen::Vector3d) + (args.contacts ? 2.0 * 80.0 : 0.0))),
+                  "inspecting " + file);
   if (std::vector<std::string> missing = missingFrames(file, args, source); !missing.empty()) {
     report.ok = false;
     report.usageError = true;

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "stepgraph/analytics/Text.h"
+
 namespace stepgraph {
 
 std::string contactEditsText(const std::vector<ContactEdit>& edits) {
@@ -66,13 +68,13 @@ std::vector<AnnotationError> unknownAnnotatedTakes(const Annotations& annotation
   std::vector<AnnotationError> out;
   for (const auto& [id, take] : annotations.takes) {
     if (known.count(id)) continue;
-    std::string message = "unknown take '" + id + "': " + datasetName +
+    std::string message = "unknown take '" + shortened(id) + "': " + datasetName +
                           " has no take with that file value (take keys are the manifest's "
                           "`file` values, e.g. cmu_asfamc/16/16_15.amc)";
     // The commonest slip: the mirrored copy's name, which the analysis makes itself.
     if (id.size() > 7 && id.compare(id.size() - 7, 7, "#mirror") == 0)
       message += "; annotate the original take: its mirrored copy follows it";
-    out.push_back({take.where.empty() ? "takes[\"" + id + "\"]" : take.where, message});
+    out.push_back({take.where.empty() ? "takes[\"" + shortened(id) + "\"]" : take.where, message});
   }
   return out;
 }

@@ -79,7 +79,7 @@ const std::vector<Entry>& entries() {
         "joints", "joints", "joints of one skeleton, end sites included",
         [](auto& l) -> auto& { return l.joints; }, false));
     t.push_back(countEntry(
-        "depth", "levels", "nesting depth of a skeleton hierarchy",
+        "depth", "levels", "nesting depth of a skeleton hierarchy or a JSON document",
         [](auto& l) -> auto& { return l.depth; }, false));
     t.push_back(countEntry(
         "motion_bytes", "bytes",
@@ -89,6 +89,11 @@ const std::vector<Entry>& entries() {
         "value_magnitude", "",
         "largest absolute value of a number in a motion file (offsets, positions, angles)",
         [](auto& l) -> auto& { return l.valueMagnitude; }));
+    t.push_back(countEntry(
+        "memory_bytes", "bytes",
+        "memory of the whole run (resident), checked at each take and before one is analysed; "
+        "physical memory and ulimit -v bound it too",
+        [](auto& l) -> auto& { return l.memoryBytes; }, true));
     return t;
   }();
   return table;
@@ -213,8 +218,8 @@ std::string motionSizeText(double frames, double joints) {
   return buf;
 }
 
-LimitError::LimitError(std::string key, const std::string& message)
-    : std::runtime_error(message + " " + limitHint(key)), key_(std::move(key)) {}
+LimitError::LimitError(std::string key, const std::string& message, bool hint)
+    : std::runtime_error(hint ? message + " " + limitHint(key) : message), key_(std::move(key)) {}
 
 std::string limitsMarkdown() {
   const Limits defaults;

@@ -2,11 +2,14 @@
 #include "stepgraph/io/AnnotationsFile.h"
 
 #include <algorithm>
+#include <iterator>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "JsonDocument.h"
+#include "JsonRead.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/Manifest.h"
 #include "stepgraph/io/Sha256.h"
@@ -17,9 +20,17 @@ using nlohmann::ordered_json;
 
 namespace {
 
-// JSON paths as a reader types them: keys that are not identifiers in quotes and brackets.
+// JSON paths as a reader types them: keys that are not identifiers in quotes and brackets. A
+// key longer than 200 bytes is cut (a 3 MB key was echoed whole into every message about it).
 std::string takePath(const std::string& id) {
-  return "takes[" + ordered_json(id).dump() + "]";
+  return "takes[" +
+         ordered_json(shortened(id)).dump(-1, ' ', false, ordered_json::error_handler_t::replace) +
+         "]";
+}
+
+// A value from the file, for a message: its JSON, cut at 200 bytes.
+std::string shown(const ordered_json& v) {
+  return shortened(v.dump(-1, ' ', false, ordered_json::error_handler_t::replace));
 }
 
 class Reader {
@@ -38,7 +49,7 @@ class Reader {
       if (std::find(known.begin(), known.end(), kv.key()) != known.end()) continue;
       std::string list;
       for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      error(where.empty() ? kv.key() : where + "." + kv.key(),
+      error(where.empty() ? shortened(kv.key()) : where + "." + shortened(kv.key()),
             "unknown key (expected one of: " + list + ")");
       ok = false;
     }
@@ -50,7 +61,7 @@ class Reader {
         v.get<long long>() > std::numeric_limits<int>::max()) {
       error(where, std::string("expected a file frame: a whole number >= 0 (0-based, as "
                                "`stepgraph inspect` counts them), found ") +
-                       (v.is_number() ? v.dump() : v.type_name()));
+                       (v.is_number() ? shown(v) : v.type_name()));
       return false;
     }
     frame = static_cast<int>(v.get<long long>());
@@ -70,7 +81,14 @@ class Reader {
     return true;
   }
 
-  void contact(const ordered_json& v, const std::string& where, TakeAnnotation& take) {
+  // A take's contact edits by foot and frame, for the contradiction check.
+  struct ContactIndex {
+    std::map<int, size_t> sets[2];      // on_frame -> edit (index into take.contacts)
+    std::map<int, size_t> removals[2];  // remove_at_frame -> edit
+  };
+
+  void contact(const ordered_json& v, const std::string& where, TakeAnnotation& take,
+               ContactIndex& index) {
     if (!v.is_object()) {
       error(where, std::string("expected an object {\"foot\": \"left\", \"on_frame\": N, "
                                "\"off_frame\": M} or {\"foot\": \"right\", \"remove_at_frame\": "
@@ -85,7 +103,7 @@ class Reader {
       error(where, "missing \"foot\" (expected \"left\" or \"right\")");
       ok = false;
     } else if (!v["foot"].is_string() || (v["foot"] != "left" && v["foot"] != "right")) {
-      error(where + ".foot", "expected \"left\" or \"right\", found " + v["foot"].dump());
+      error(where + ".foot", "expected \"left\" or \"right\", found " + shown(v["foot"]));
       ok = false;
     } else {
       e.foot = v["foot"] == "left" ? Foot::Left : Foot::Right;
@@ -123,28 +141,50 @@ class Reader {
     }
     if (!ok) return;
     // Edits of one foot must not contradict each other: two intervals on the same frames, or a
-    // removal inside an interval the file itself sets.
+    // removal inside an interval the file itself sets. Looked up in the foot's intervals and
+    // removals by frame (a take may hold thousands of edits: pairwise checks were quadratic).
     using Kind = ContactEdit::Kind;
-    auto inside = [](int frame, const ContactEdit& set) {
-      return frame >= set.onFrame && frame <= set.offFrame;
+    const int side = e.foot == Foot::Left ? 0 : 1;
+    auto& sets = index.sets[side];
+    auto& removals = index.removals[side];
+    // The set interval that holds `frame`, if any (the intervals kept never overlap).
+    auto setHolding = [&](int frame) -> const ContactEdit* {
+      auto it = sets.upper_bound(frame);
+      if (it == sets.begin()) return nullptr;
+      const ContactEdit& set = take.contacts[(--it)->second];
+      return set.offFrame >= frame ? &set : nullptr;
     };
-    for (const ContactEdit& other : take.contacts) {
-      if (other.foot != e.foot) continue;
-      int clash = -1;
-      if (e.kind == Kind::Set && other.kind == Kind::Set && e.onFrame <= other.offFrame &&
-          other.onFrame <= e.offFrame) {
-        clash = std::max(e.onFrame, other.onFrame);
-      } else if (e.kind == Kind::Set && other.kind == Kind::Remove && inside(other.atFrame, e)) {
-        clash = other.atFrame;
-      } else if (e.kind == Kind::Remove && other.kind == Kind::Set && inside(e.atFrame, other)) {
-        clash = e.atFrame;
+    const ContactEdit* other = nullptr;
+    int clash = -1;
+    if (e.kind == Kind::Set) {
+      auto it = sets.upper_bound(e.offFrame);
+      if (it != sets.begin()) {
+        const ContactEdit& before = take.contacts[std::prev(it)->second];
+        if (before.offFrame >= e.onFrame) {
+          other = &before;
+          clash = std::max(e.onFrame, before.onFrame);
+        }
       }
-      if (clash >= 0) {
-        error(where, "contradicts " + other.where + ": both edit the " + footName(e.foot) +
-                         " foot on file frame " + std::to_string(clash) +
-                         " (expected one edit per contact)");
-        return;
+      if (!other) {
+        const auto removal = removals.lower_bound(e.onFrame);
+        if (removal != removals.end() && removal->first <= e.offFrame) {
+          other = &take.contacts[removal->second];
+          clash = removal->first;
+        }
       }
+    } else if ((other = setHolding(e.atFrame))) {
+      clash = e.atFrame;
+    }
+    if (other) {
+      error(where, "contradicts " + other->where + ": both edit the " + footName(e.foot) +
+                       " foot on file frame " + std::to_string(clash) +
+                       " (expected one edit per contact)");
+      return;
+    }
+    if (e.kind == Kind::Set) {
+      sets.emplace(e.onFrame, take.contacts.size());
+    } else {
+      removals.emplace(e.atFrame, take.contacts.size());
     }
     take.contacts.push_back(e);
   }
@@ -174,8 +214,9 @@ class Reader {
         error(where + ".contacts",
               std::string("expected an array of contact edits, found ") + list.type_name());
       } else {
+        ContactIndex index;
         for (size_t i = 0; i < list.size(); ++i)
-          contact(list[i], where + ".contacts[" + std::to_string(i) + "]", t);
+          contact(list[i], where + ".contacts[" + std::to_string(i) + "]", t, index);
       }
     }
     if (v.contains("labels")) {
@@ -202,17 +243,8 @@ AnnotationsRead annotationsFromJson(std::string_view text, const std::string& di
   AnnotationsRead out;
   out.annotations.source = displayName;
   out.annotations.sha256 = sha256Hex(text);
-  ordered_json doc;
-  try {
-    doc = ordered_json::parse(text.begin(), text.end());
-  } catch (const ordered_json::parse_error& e) {
-    const size_t at = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    int line = 1;
-    for (size_t i = 0; i < at; ++i) line += text[i] == '\n';
-    throw ParseError(displayName, line, std::string("not valid JSON (") + e.what() + ")");
-  } catch (const ordered_json::exception& e) {
-    detail::throwJsonValueError(text, displayName, e.what());
-  }
+  // Strict, as every reader of JSON (a key given twice is an error) and linear in time.
+  const ordered_json doc = detail::parseJsonStrict<ordered_json>(text, displayName, false);
   Reader r(out);
   if (!doc.is_object()) {
     r.error("", std::string("expected a JSON object {\"schema\": \"") + kAnnotationsSchema +
@@ -224,7 +256,7 @@ AnnotationsRead annotationsFromJson(std::string_view text, const std::string& di
     r.error("schema", std::string("missing (expected \"") + kAnnotationsSchema + "\")");
   } else if (doc["schema"] != kAnnotationsSchema) {
     r.error("schema",
-            std::string("expected \"") + kAnnotationsSchema + "\", found " + doc["schema"].dump());
+            std::string("expected \"") + kAnnotationsSchema + "\", found " + shown(doc["schema"]));
   }
   if (!doc.contains("takes")) {
     r.error("takes", "missing (expected an object of takes by their manifest file value)");

@@ -13,6 +13,7 @@
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/analytics/Units.h"
 #include "stepgraph/analytics/UpAxis.h"
+#include "stepgraph/io/Memory.h"
 
 namespace stepgraph::io::detail {
 
@@ -140,6 +141,14 @@ void checkMotionSize(const std::string& file, int line, long long frames, long l
   constexpr double kBytesPerElement = sizeof(Eigen::Vector3d) + sizeof(Eigen::Quaterniond);
   const double needed =
       static_cast<double>(frames) * static_cast<double>(joints) * kBytesPerElement;
+  // The run as a whole must have room for it too (memory_bytes, Memory.h).
+  try {
+    checkMemory(
+        static_cast<std::uint64_t>(needed),
+        "reading " + std::to_string(frames) + " frames of " + std::to_string(joints) + " joints");
+  } catch (const LimitError& e) {
+    throw ParseError(file, line, e.what());
+  }
   const double allowed = 64.0 * static_cast<double>(inputBytes) + 64.0 * 1024 * 1024;
   if (needed > allowed) {
     throw ParseError(file, line,

@@ -20,7 +20,10 @@ namespace stepgraph::io {
 namespace fs = std::filesystem;
 
 std::string LoadFailure::text() const {
-  return line > 0 ? file + ":" + std::to_string(line) + ": " + message : file + ": " + message;
+  // The file as a message names it: a manifest cell of megabytes cut at 200 bytes, invalid
+  // UTF-8 and control bytes visible.
+  const std::string name = printable(file);
+  return line > 0 ? name + ":" + std::to_string(line) + ": " + message : name + ": " + message;
 }
 
 namespace {
@@ -74,17 +77,19 @@ std::vector<std::string> parseActions(std::string_view cell) {
     const std::string phase =
         toLower(trimmed(text.substr(start, gt == std::string_view::npos ? gt : gt - start)));
     if (phase.empty()) {
-      throw std::invalid_argument("actions '" + std::string(text) +
+      throw std::invalid_argument("actions '" + shortened(text) +
                                   "' has an empty phase (expected phases joined by '>')");
     }
     for (char c : phase) {
       if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) {
-        throw std::invalid_argument("actions '" + std::string(text) + "': phase '" + phase +
+        throw std::invalid_argument("actions '" + shortened(text) + "': phase '" +
+                                    shortened(phase) +
                                     "' may hold only letters, digits, '_' and '-'");
       }
     }
     if (!phases.empty() && phases.back() == phase) {
-      throw std::invalid_argument("actions '" + std::string(text) + "' repeats phase '" + phase +
+      throw std::invalid_argument("actions '" + shortened(text) + "' repeats phase '" +
+                                  shortened(phase) +
                                   "' (a transition needs two different actions)");
     }
     phases.push_back(phase);
@@ -220,8 +225,8 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
                     (row.lastFrame ? std::to_string(*row.lastFrame) : std::string());
         }
         if (seenIds.count(row.id)) {
-          throw std::invalid_argument("duplicate take " + row.file + " (first listed on line " +
-                                      std::to_string(it->second) +
+          throw std::invalid_argument("duplicate take " + shortened(row.file) +
+                                      " (first listed on line " + std::to_string(it->second) +
                                       "; give a repetition or a different frame range)");
         }
       }

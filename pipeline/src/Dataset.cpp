@@ -8,16 +8,20 @@
 #include <cstring>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cstdint>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <set>
 #include <stdexcept>
 
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/ParallelFor.h"
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/Memory.h"
 #include "stepgraph/io/ParseError.h"
 #include "stepgraph/io/SafeText.h"
 #include "stepgraph/io/TakeLoad.h"
@@ -165,6 +169,37 @@ std::vector<int> largestFirst(const std::vector<Job>& jobs) {
   return order;
 }
 
+// The run stops at the first take that finds the memory bound passed (memory_bytes): every later
+// one would too, and the results so far would pass for the dataset's.
+class MemoryStop {
+ public:
+  struct Skipped {};  ///< thrown for a take not started once the run stops
+  bool stopped() const { return stopped_.load(); }
+  void record(const LimitError& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!error_) error_ = e;
+    stopped_ = true;
+  }
+  void rethrow() const {
+    if (error_) throw *error_;
+  }
+
+ private:
+  std::atomic<bool> stopped_{false};
+  std::mutex mutex_;
+  std::optional<LimitError> error_;
+};
+
+// What analysing a loaded take adds, about: the prepared motion and its world positions, for
+// the take and its mirrored copy (the loaded motion is already counted).
+std::uint64_t analysisBytes(const Motion& loaded, const AnalysisOptions& options) {
+  double frames = loaded.frameCount();
+  if (options.resample && options.targetFrameTimeS > 0.0)
+    frames = loaded.durationS() / options.targetFrameTimeS + 1.0;
+  constexpr double kPerJointFrame = 2.0 * (kMotionBytesPerJointFrame + sizeof(Eigen::Vector3d));
+  return static_cast<std::uint64_t>(frames * loaded.jointCount() * kPerJointFrame);
+}
+
 // A take's source with what the options give for all takes (its own row wins).
 TakeSource withDefaults(TakeSource source, const DatasetOptions& options) {
   if (!source.up) source.up = options.up;
@@ -175,6 +210,11 @@ LoadFailure failureOf(const Job& j, const std::exception& e, const fs::path& man
   LoadFailure f;
   if (const auto* pe = dynamic_cast<const ParseError*>(&e)) {
     f = LoadFailure{pe->file(), pe->message(), pe->line()};
+  } else if (dynamic_cast<const std::bad_alloc*>(&e)) {
+    f = LoadFailure{j.source.path,
+                    "out of memory while loading or analysing it (the run stops sooner, with a "
+                    "message, under a lower --limit memory_bytes=N)",
+                    0};
   } else {
     f = LoadFailure{j.source.path, io::printable(e.what()), 0};
   }
@@ -204,13 +244,22 @@ DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& 
   std::mutex progressMutex;
   int done = 0;
   const int total = static_cast<int>(jobs.size());
+  MemoryStop memory;
   parallelFor(total, options.threads, [&](int k) {
     const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
     const Job& j = jobs[i];
     try {
-      TakeInput in = io::loadTake(withDefaults(j.source, options));
-      in.manifestLine = j.line;
-      loaded[i] = std::move(in);
+      if (!memory.stopped()) {
+        // The takes stay in memory: each must find room.
+        io::checkMemory(0, "loading take " + shortened(j.source.id) + " (" + std::to_string(k) +
+                               " of " + std::to_string(total) + " loaded)");
+        TakeInput in = io::loadTake(withDefaults(j.source, options));
+        in.manifestLine = j.line;
+        loaded[i] = std::move(in);
+      }
+    } catch (const LimitError& e) {
+      if (e.key() != "memory_bytes") throw;
+      memory.record(e);
     } catch (const std::exception& e) {
       failed[i] = failureOf(j, e, out.manifest);
     }
@@ -219,6 +268,7 @@ DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& 
       options.progress(++done, total);
     }
   });
+  memory.rethrow();
   for (size_t i = 0; i < jobs.size(); ++i) {
     if (loaded[i]) out.takes.push_back(std::move(*loaded[i]));
     if (failed[i]) out.failures.push_back(std::move(*failed[i]));
@@ -239,10 +289,11 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
     if (!known) {
       std::string ids;
       for (size_t i = 0; i < jobs.size() && i < 3; ++i) ids += (i ? ", " : "") + jobs[i].source.id;
-      throw std::invalid_argument(
-          "takes." + take.first + ": no take with this id in " + manifestOrFolder.string() +
-          " (expected an id as the manifest's file column gives it, e.g. " +
-          (ids.empty() ? std::string("none: the dataset is empty") : ids) + ")");
+      throw std::invalid_argument("takes." + shortened(take.first) + ": no take with this id in " +
+                                  manifestOrFolder.string() +
+                                  " (expected an id as the manifest's file column gives it, e.g. " +
+                                  (ids.empty() ? std::string("none: the dataset is empty") : ids) +
+                                  ")");
     }
   }
   const std::vector<int> order = largestFirst(jobs);
@@ -256,12 +307,18 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
   // One task per take: load it, analyse it and its mirrored copy, and drop the loaded motion
   // (loading and detection share the cores). Only the prepared motion stays, baked with the
   // copies' contacts for the clip database, and only until the clips are known.
+  MemoryStop memory;
   parallelFor(total, options.threads > 0 ? options.threads : analysis.threads, [&](int k) {
     const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
     const Job& j = jobs[i];
     try {
+      if (memory.stopped()) throw MemoryStop::Skipped{};
+      const std::string id = shortened(j.source.id);
+      io::checkMemory(0, "loading take " + id + " (" + std::to_string(k) + " of " +
+                             std::to_string(total) + " analysed)");
       TakeInput in = io::loadTake(withDefaults(j.source, options));
       in.manifestLine = j.line;
+      io::checkMemory(analysisBytes(in.motion, analysis), "analysing take " + id);
       Motion prepared;
       analysed[i] = analyzeTakeCopies(in, 0, analysis, options.bakeClips ? &prepared : nullptr);
       if (options.bakeClips) {
@@ -272,6 +329,14 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
         if (!copies.empty()) baked[i] = bakeTake(std::move(prepared), copies);
       }
       sources[i] = std::move(in.source);
+    } catch (const LimitError& e) {
+      if (e.key() != "memory_bytes") {
+        failed[i] = failureOf(j, e, out.load.manifest);
+      } else {
+        memory.record(e);
+      }
+    } catch (const MemoryStop::Skipped&) {
+      // Not loaded: the run stops.
     } catch (const std::exception& e) {
       failed[i] = failureOf(j, e, out.load.manifest);
     }
@@ -280,6 +345,7 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
       options.progress(++done, total);
     }
   });
+  memory.rethrow();
   std::vector<TakeAnalysis> takes;
   std::vector<TakeSource> loaded;
   for (size_t i = 0; i < jobs.size(); ++i) {

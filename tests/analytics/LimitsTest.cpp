@@ -106,7 +106,7 @@ TEST(Limits, TheTableDocumentsEveryLimit) {
   for (const LimitSpec& s : limitSpecs()) {
     EXPECT_NE(md.find("| `" + s.key + "` |"), std::string::npos) << s.key;
   }
-  EXPECT_EQ(limitSpecs().size(), 9u);
+  EXPECT_EQ(limitSpecs().size(), 10u);
 }
 
 }  // namespace

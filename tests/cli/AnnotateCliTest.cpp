@@ -252,7 +252,7 @@ TEST_F(AnnotateCli, WrongAnnotationsExitOneWithTheJsonPathAndWriteNothing) {
     const CliResult h = runCli(args);
     EXPECT_EQ(h.exitCode, 1) << args[0] << ": " << h.err;
     EXPECT_NE(h.err.find(huge.string() + ":"), std::string::npos) << h.err;
-    EXPECT_NE(h.err.find("expected a number a double can hold"), std::string::npos) << h.err;
+    EXPECT_NE(h.err.find("expected numbers within +-1.8e308"), std::string::npos) << h.err;
   }
   EXPECT_FALSE(fs::exists(dir_ / "out" / "lookup.json"));
 }

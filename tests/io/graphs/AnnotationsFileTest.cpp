@@ -152,7 +152,7 @@ TEST(AnnotationsFile, ANumberNoDoubleHoldsIsAParseErrorWithItsLine) {
       EXPECT_EQ(e.line(), 4) << e.what();
       EXPECT_NE(e.message().find("not valid JSON"), std::string::npos) << e.what();
       EXPECT_NE(e.message().find(std::string(number).substr(1)), std::string::npos) << e.what();
-      EXPECT_NE(e.message().find("expected a number a double can hold"), std::string::npos)
+      EXPECT_NE(e.message().find("expected numbers within +-1.8e308"), std::string::npos)
           << e.what();
     }
   }

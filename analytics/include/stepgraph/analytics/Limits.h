@@ -15,6 +15,9 @@
 //                                  as read and after resampling (checked before allocating)
 //   value_magnitude   1e9          |x| of any number in a motion file (offsets, positions,
 //                                  angles): beyond it speeds and positions stop being finite
+//   memory_bytes      8 GiB        memory of the whole run (resident), checked at each take and
+//                                  before a take is analysed (io/Memory.h); the machine's
+//                                  physical memory and ulimit -v bound it too
 //
 // The shared takes use at most 2 MB, 2,752 frames, 38 joints and depth 9, so every default is a
 // factor of 100 or more above real data. A limit is raised for one run with the command-line
@@ -42,6 +45,7 @@ struct Limits {
   std::int64_t depth = 1'000;
   std::uint64_t motionBytes = 256ull << 20;
   double valueMagnitude = 1e9;
+  std::uint64_t memoryBytes = 8ull << 30;
 };
 
 /// Model memory per frame and joint: a local translation and a local rotation.
@@ -84,7 +88,8 @@ std::string motionSizeText(double frames, double joints);
 /// same wording instead. what() ends with limitHint(key).
 class LimitError : public std::runtime_error {
  public:
-  LimitError(std::string key, const std::string& message);
+  /// `hint` false: the message says itself what to do (a bound the limit does not set).
+  LimitError(std::string key, const std::string& message, bool hint = true);
   const std::string& key() const { return key_; }
 
  private:

@@ -37,7 +37,9 @@ struct DatasetLoad {
 /// Loads a manifest (a .tsv file, or a folder holding MANIFEST.tsv) or, for a folder without
 /// one, every .bvh and .amc below it (actions then come from per-step classification; the
 /// participant is the file's folder). Each take through io::loadTake. Throws io::ParseError
-/// only when nothing can be read at all (missing path, unusable manifest header).
+/// only when nothing can be read at all (missing path, unusable manifest header), and
+/// LimitError("memory_bytes") when the takes do not fit the run's memory (io/Memory.h: checked
+/// before each take, so the run stops with that message instead of std::bad_alloc).
 DatasetLoad loadDataset(const std::filesystem::path& manifestOrFolder,
                         const DatasetOptions& options = {});
 
@@ -53,7 +55,8 @@ DatasetPlan planDataset(const std::filesystem::path& manifestOrFolder);
 
 /// Loading and analysis fused: each take is loaded and analysed (with its mirrored copy) in
 /// one task, and its motion dropped, so memory does not grow with the motions. Same result as
-/// analyze(loadDataset(...).takes, ...); load.takes stays empty. Throws like loadDataset, and
+/// analyze(loadDataset(...).takes, ...); load.takes stays empty. Throws like loadDataset (the
+/// memory is checked before each take and before it is analysed), and
 /// std::invalid_argument for inconsistent options. With analysis.annotations, annotated takes
 /// the dataset does not have are added to result.annotationErrors (before the edits' own).
 struct DatasetAnalysis {

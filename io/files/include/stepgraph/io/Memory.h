@@ -1,0 +1,28 @@
+#pragma once
+// The memory a run may use as a whole (limits().memoryBytes, `--limit memory_bytes=N`), checked
+// where the work grows with the input: at each take of a dataset, before a take is analysed and
+// while a JSON document is built. A run that would pass it stops with a LimitError saying so,
+// before the allocation, instead of ending in std::bad_alloc (10,000 tiny takes once reached
+// 6 GB and the last-resort handler).
+//
+// The bound in force is the lowest of memory_bytes, 80 % of the machine's physical memory
+// (resident bytes) and 90 % of ulimit -v (the address space, where one is set: glibc reserves
+// address space well beyond what it touches). Both are read from /proc/self/statm.
+
+#include <cstdint>
+#include <string>
+
+namespace stepgraph::io {
+
+struct MemoryUse {
+  std::uint64_t residentBytes = 0;
+  std::uint64_t virtualBytes = 0;
+};
+/// This process's memory now (zeros where /proc cannot tell).
+MemoryUse memoryUse();
+
+/// Throws LimitError("memory_bytes", ...) when `upcomingBytes` more would pass the bound in
+/// force, naming `what` ("analysing take cmu/01_01.bvh") and what is in use.
+void checkMemory(std::uint64_t upcomingBytes, const std::string& what);
+
+}  // namespace stepgraph::io
