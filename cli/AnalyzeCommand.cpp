@@ -5,8 +5,9 @@
 // report.md and clips.bin as one set (outputs.json last). A bad take is reported and skipped.
 // The annotations (docs/annotations.md) are --annotations A, else annotations.json beside the
 // manifest when there is one. Exit codes: 0 when at least one transition was analysed, 1
-// otherwise (or when nothing could be read or written, or an annotation is wrong: then nothing
-// is written), 2 for usage errors (bad options, an unreadable or invalid config file).
+// otherwise (nothing is written then: the previous set stays), or when nothing could be read or
+// written, or an annotation is wrong (nothing is written either), 2 for usage errors (bad
+// options, an unreadable or invalid config file).
 #include <unistd.h>
 
 #include <chrono>
@@ -127,30 +128,28 @@ int runAnalyze(const AnalyzeArgs& args) {
   }
   if (!result.annotationErrors.empty())
     return reportAnnotationErrors("analyze", result.annotations, result.annotationErrors);
-
-  io::ReportContext context;
-  context.input = args.input;
-  context.failures = data.failures;
-  context.ignoredRows = data.ignoredRows;
-  context.analysisSeconds = totalS;
-  context.configPath = args.config;
-  setCurrentFile(args.out);
-  try {
-    // No output of the set may replace an input (a take named report.md, --out on the data).
-    std::vector<std::filesystem::path> inputs{args.input};
-    if (!args.config.empty()) inputs.emplace_back(args.config);
-    if (!annotationsFile.empty()) inputs.push_back(annotationsFile);
-    if (!data.manifest.empty()) inputs.push_back(data.manifest);
-    for (const TakeSource& t : result.table.provenance.takes) {
-      for (auto& f : io::motionFiles(t.path)) inputs.push_back(std::move(f));
+  // A run that measured nothing (a typo in the manifest, a dataset not mounted) writes nothing:
+  // the previous good set stays for synth, instead of an empty one in its place.
+  const bool written = result.transitionsAnalysed > 0;
+  if (written) {
+    io::ReportContext context;
+    context.input = args.input;
+    context.failures = data.failures;
+    context.ignoredRows = data.ignoredRows;
+    context.analysisSeconds = totalS;
+    context.configPath = args.config;
+    setCurrentFile(args.out);
+    try {
+      // No output of the set may replace an input (a take named report.md, --out on the data).
+      io::ProtectedInputs inputs;
+      pipeline::protectDataset(inputs, data, args.input);
+      inputs.addFile(args.config).addFile(annotationsFile).addTakes(result.table.provenance.takes);
+      pipeline::writeAnalysisOutputs(args.out, result, run.clips, context, inputs.list());
+    } catch (const std::exception& e) {
+      std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what() << "\n";
+      return 1;
     }
-    for (const io::LoadFailure& f : data.failures) inputs.emplace_back(f.file);
-    pipeline::writeAnalysisOutputs(args.out, result, run.clips, context, inputs);
-  } catch (const std::exception& e) {
-    std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what() << "\n";
-    return 1;
   }
-
   int measured = 0, derived = 0, analysed = 0, failed = 0;
   for (const auto& kv : result.table.graphs) (kv.second.derived ? derived : measured)++;
   // A take and its mirrored copy are one capture: the report and the studio count captures,
@@ -190,7 +189,9 @@ int runAnalyze(const AnalyzeArgs& args) {
     j["clips"] = result.table.clips.size();
     if (result.annotations.active()) j["annotations"] = annotationsSummary(result);
     j["seconds"] = totalS;
-    j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "report.md", "clips.bin"};
+    j["outputs"] = written ? nlohmann::ordered_json{"lookup.json", "steps.csv", "graphs.csv",
+                                                    "report.md", "clips.bin"}
+                           : nlohmann::ordered_json::array();
     std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
   } else {
     std::cout << "analysed " << capturesAnalysed << " takes";
@@ -198,16 +199,22 @@ int runAnalyze(const AnalyzeArgs& args) {
     std::cout << " (" << capturesFailed << " failed, " << data.failures.size()
               << " not loaded): " << result.transitionsAnalysed
               << " take transitions measured (copies included), " << measured
-              << " measured graphs, " << derived << " derived; wrote " << args.out
-              << "/{lookup.json,steps.csv,graphs.csv,report.md,clips.bin}\n";
+              << " measured graphs, " << derived << " derived; "
+              << (written ? "wrote " + args.out +
+                                "/{lookup.json,steps.csv,graphs.csv,report.md,"
+                                "clips.bin}"
+                          : std::string("nothing written"))
+              << "\n";
     if (result.annotations.active()) {
       std::cout << "annotations " << annotationsSummaryLine(result) << " (report.md, "
                 << "\"Annotations applied\")\n";
     }
   }
-  if (result.transitionsAnalysed == 0) {
+  if (!written) {
     std::cerr << "stepgraph analyze: no transition was analysed (takes need at least two phases, "
-                 "e.g. actions walk>run)\n";
+                 "e.g. actions walk>run); nothing written"
+              << (std::filesystem::exists(args.out) ? ", " + args.out + " left as it was" : "")
+              << "\n";
     return 1;
   }
   return 0;

@@ -858,13 +858,10 @@ int runEvaluate(const EvaluateArgs& args) {
   try {
     dataset = pipeline::loadDataset(args.dataset);
     // Neither report may replace the manifest, a take, the annotations or the other report.
-    std::vector<std::filesystem::path> inputs{args.dataset, dataset.manifest};
-    if (!annotationsFile.empty()) inputs.push_back(annotationsFile);
-    for (const TakeInput& t : dataset.takes) {
-      for (auto& f : io::motionFiles(t.motion.source().path)) inputs.push_back(std::move(f));
-    }
-    for (const io::LoadFailure& f : dataset.failures) inputs.emplace_back(f.file);
-    io::refuseOverwritingInputs({{"--out", args.out}, {"--json", args.json}}, inputs);
+    io::ProtectedInputs inputs;
+    pipeline::protectDataset(inputs, dataset, args.dataset);
+    inputs.addFile(annotationsFile);
+    io::refuseOverwritingInputs({{"--out", args.out}, {"--json", args.json}}, inputs.list());
   } catch (const std::exception& e) {
     std::cerr << "stepgraph evaluate: " << e.what() << "\n";
     return 1;

@@ -23,6 +23,7 @@
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/analytics/UpAxis.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/SafeText.h"
 
 namespace stepgraph::cli {
@@ -111,8 +112,9 @@ inline CLI::Option* addUpOption(CLI::App* cmd, std::optional<UpDirection>& up,
           "AXIS"));
 }
 
-/// --limit KEY=VALUE (repeatable) and --list-limits on `app`, which they also follow to its
-/// subcommands (stepgraph analyze ... --limit frames=2000000). A limit is in force as soon as
+/// --limit KEY=VALUE (repeatable), --list-limits and the file policy's flags
+/// (--write-through-foreign-links, --allow-outside-manifest) on `app`, which they also follow to
+/// its subcommands (stepgraph analyze ... --limit frames=2000000). Each is in force as soon as
 /// its option is parsed, before any subcommand runs (docs/reliability.md).
 inline void addLimitOptions(CLI::App& app) {
   app.fallthrough();
@@ -135,6 +137,25 @@ inline void addLimitOptions(CLI::App& app) {
       ->allow_extra_args(false);  // one KEY=VALUE per --limit: the next word is a file
   app.add_flag("--list-limits",
                "Print the input limits (key, default, what each bounds) as Markdown and exit");
+  // The run's file policy (io/AtomicFile.h), set as soon as parsed, like the limits.
+  app.add_flag_callback(
+      "--write-through-foreign-links",
+      [] {
+        io::FilePolicy policy = io::filePolicy();
+        policy.writeThroughForeignLinks = true;
+        io::setFilePolicy(policy);
+      },
+      "Write through symbolic links in output paths that another user owns (refused by default: "
+      "docs/reliability.md)");
+  app.add_flag_callback(
+      "--allow-outside-manifest",
+      [] {
+        io::FilePolicy policy = io::filePolicy();
+        policy.readOutsideManifestFolder = true;
+        io::setFilePolicy(policy);
+      },
+      "Read manifest rows that name files outside the manifest's folder (../x.bvh, absolute "
+      "paths; refused by default: docs/reliability.md)");
 }
 
 inline constexpr const char* kStepgraphDescription =

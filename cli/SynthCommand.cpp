@@ -15,6 +15,7 @@
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
+#include "stepgraph/io/ProtectedInputs.h"
 #include "stepgraph/io/SynthesisReport.h"
 #include "stepgraph/io/TakeLoad.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
@@ -75,19 +76,24 @@ void printSummary(const SynthesisResult& r, std::ostream& out) {
 int runSynth(const SynthArgs& input) {
   SynthArgs args = input;
   LookupTable table;
+  std::filesystem::path setFolder;  // the table's own set: its clips.bin is read from there
   setCurrentFile(args.table);
   try {
     args.table = io::lookupTableFile(args.table).string();
-    table = io::readLookupTable(args.table);
-    // Neither output may replace the table, its clip database, a take it names, or the other
-    // output.
-    std::vector<std::filesystem::path> inputs{args.table};
-    if (table.clipDatabase)
-      inputs.push_back(std::filesystem::path(args.table).parent_path() / table.clipDatabase->file);
-    for (const TakeSource& t : table.provenance.takes) {
-      for (auto& f : io::motionFiles(io::resolveTakePath(args.table, t))) inputs.push_back(f);
+    table = io::readLookupTable(args.table, &setFolder);
+    // Neither output may replace the table, its clip database, a take it names (by its path or,
+    // for a table moved away from its data, by the identity recorded), or the other output.
+    io::ProtectedInputs inputs;
+    inputs.addTable(args.table, table, setFolder);
+    io::refuseOverwritingInputs({{"--out", args.out}, {"--report", args.report}}, inputs.list());
+    // BVH only, also behind a link: a link named x.bvh may name any file.
+    std::error_code ec;
+    if (std::filesystem::is_symlink(args.out, ec)) {
+      const std::filesystem::path resolved = std::filesystem::weakly_canonical(args.out, ec);
+      if (!endsWith(toLower(resolved.string()), ".bvh"))
+        throw io::OutputError("--out " + args.out + " is a link to " + resolved.string() +
+                              ", not a .bvh file: synth writes BVH only");
     }
-    io::refuseOverwritingInputs({{"--out", args.out}, {"--report", args.report}}, inputs);
   } catch (const std::exception& e) {
     std::cerr << "stepgraph synth: " << e.what() << "\n";
     return 1;
@@ -105,7 +111,8 @@ int runSynth(const SynthArgs& input) {
   if (!args.skeleton.empty()) options.referenceTake = TakeRef::fromName(args.skeleton);
   try {
     // The clips baked beside the table: no capture is read or analysed again.
-    const std::unique_ptr<ClipProvider> clips = pipeline::openClipDatabase(args.table, table);
+    const std::unique_ptr<ClipProvider> clips =
+        pipeline::openClipDatabase(args.table, table, setFolder);
     const SynthesisResult result = synthesize(table, request, *clips, options);
     for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
     io::writeBvh(result.motion, args.out);

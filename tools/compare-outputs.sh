@@ -100,7 +100,9 @@ for root in (base, new):
             continue
         for f in files:
             names.add(os.path.relpath(os.path.join(d, f), root))
-names = sorted(n for n in names if not n.startswith('mocap/'))
+# An output set's files are compared through its links (analysis/lookup.json ...); the set
+# folders under .stepgraph/ are named by time and process, so differ by name alone.
+names = sorted(n for n in names if not n.startswith('mocap/') and '/.stepgraph/' not in '/' + n)
 bad = 0
 for n in names:
     a, b = os.path.join(base, n), os.path.join(new, n)

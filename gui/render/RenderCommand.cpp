@@ -30,6 +30,7 @@
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ParseError.h"
+#include "stepgraph/io/ProtectedInputs.h"
 #include "stepgraph/views/Display.h"
 #include "stepgraph/views/Export.h"
 #include "stepgraph/views/SkeletonView.h"
@@ -198,10 +199,10 @@ fs::path tablePath(const std::string& argument) {
   }
 }
 
-/// Refuses an --out that would replace one of the inputs.
-void refuseInputs(const std::string& out, const std::vector<fs::path>& inputs) {
+/// Refuses an --out that would replace one of the inputs (io::ProtectedInputs).
+void refuseInputs(const std::string& out, const io::ProtectedInputs& inputs) {
   try {
-    io::refuseOverwritingInputs({{"--out", out}}, inputs);
+    io::refuseOverwritingInputs({{"--out", out}}, inputs.list());
   } catch (const io::OutputError& e) {
     throw DataError(e.what());
   }
@@ -211,12 +212,15 @@ TransitionGraph findGraph(const ChartArgs& args) {
   setCurrentFile(args.table);
   const fs::path path = tablePath(args.table);
   LookupTable table;
+  fs::path setFolder;
   try {
-    table = io::readLookupTable(path);
+    table = io::readLookupTable(path, &setFolder);
   } catch (const io::ParseError& e) {
     throw DataError(e.what());
   }
-  refuseInputs(args.out, {path, args.overlay});
+  io::ProtectedInputs inputs;
+  inputs.addTable(path, table, setFolder).addFile(args.overlay);
+  refuseInputs(args.out, inputs);
   const TransitionGraph* graph = table.findGraph(args.from, args.to);
   if (graph == nullptr) {
     std::string known;
@@ -363,7 +367,7 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
   }
   // The inputs first: a bad motion is reported (naming it) even where there is no display.
   std::vector<Motion> motions;
-  std::vector<fs::path> inputs;
+  io::ProtectedInputs inputs;
   for (const std::string& file : args.files) {
     setCurrentFile(file);
     try {
@@ -373,7 +377,7 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
     } catch (const std::exception& e) {
       throw DataError(file + ": " + e.what());
     }
-    for (auto& f : io::motionFiles(file)) inputs.push_back(std::move(f));
+    inputs.addMotion(file);
   }
   if (!sequence) refuseInputs(args.out, inputs);
   checkDisplay();

@@ -1,6 +1,7 @@
 #include "stepgraph/io/AnalysisConfig.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -238,7 +239,9 @@ std::string analysisConfigToJson(const AnalysisOptions& options) {
     ordered_json v;
     switch (spec.type) {
       case OptionType::Number:
-        v = std::stod(text);
+        // strtod, not stod: a subnormal (1e-308, 4.9e-324) is a number the config may hold,
+        // which stod reports as out of range (an internal error once, under --print-config).
+        v = std::strtod(text.c_str(), nullptr);
         break;
       case OptionType::Integer:
         v = std::stoll(text);

@@ -1,5 +1,6 @@
 // report.md (AnalysisOutputs.h): what an analyst validating captures reads first.
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -11,15 +12,65 @@
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
+#include "stepgraph/io/SafeText.h"
 
 namespace stepgraph::io {
 
 namespace {
 
 // Markdown table cells must not break the table.
-std::string cell(std::string s) {
+// Text from files (take names, participants, joint names in warnings, reasons) as Markdown
+// text: every character Markdown or HTML would act on is escaped, so a name such as
+// "<img src=x onerror=...>.bvh" or "*x*|y" is shown as written, never run or formatted, and a
+// table cell stays one cell; control bytes are made visible and tokens cut at 200 bytes
+// (printable).
+std::string text(std::string_view raw) {
+  const std::string s = printable(raw);
+  std::string out;
+  out.reserve(s.size() + 16);
+  auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; };
+  for (size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    // Inside a word ("16_15.amc") an underscore emphasises nothing: left as written.
+    if (c == '_' && i > 0 && i + 1 < s.size() && word(s[i - 1]) && word(s[i + 1])) {
+      out += c;
+      continue;
+    }
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':  // no tag can start without it ('>' alone is text: run>stop stays as written)
+        out += "&lt;";
+        break;
+      case '\n':
+      case '\r':
+        out += ' ';
+        break;
+      case '\\':
+      case '`':
+      case '*':
+      case '_':
+      case '[':
+      case ']':
+      case '|':
+      case '~':
+        out += '\\';
+        out += c;
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// Text from files inside a code span (`...`), where Markdown and HTML are shown as written:
+// only the span's end (a backtick) and line ends must not occur.
+std::string code(std::string_view raw) {
+  std::string s = printable(raw);
   for (char& c : s) {
-    if (c == '|') c = '/';
+    if (c == '`') c = '\'';
     if (c == '\n' || c == '\r') c = ' ';
   }
   return s;
@@ -131,7 +182,7 @@ void annotationsSection(std::ostringstream& md, const AnalysisResult& result) {
     editedTakes += !kv.second.contacts.empty();
     labels += kv.second.labels.has_value();
   }
-  md << "## Annotations applied\n\nFrom `" << cell(a.source) << "` (SHA-256 `" << a.sha256
+  md << "## Annotations applied\n\nFrom `" << code(a.source) << "` (SHA-256 `" << a.sha256
      << "`): " << excluded << " take" << (excluded == 1 ? "" : "s") << " excluded, " << edits
      << " contact edit" << (edits == 1 ? "" : "s") << " on " << editedTakes << " take"
      << (editedTakes == 1 ? "" : "s") << ", " << labels << " label override"
@@ -144,7 +195,7 @@ void annotationsSection(std::ostringstream& md, const AnalysisResult& result) {
           "analysed, below).\n\n| take | reason |\n|---|---|\n";
     for (const auto& kv : a.takes) {
       if (kv.second.excludeReason)
-        md << "| " << cell(kv.first) << " | " << cell(*kv.second.excludeReason) << " |\n";
+        md << "| " << text(kv.first) << " | " << text(*kv.second.excludeReason) << " |\n";
     }
     md << "\n";
   }
@@ -163,7 +214,7 @@ void annotationsSection(std::ostringstream& md, const AnalysisResult& result) {
         }
         std::vector<Step> after;
         for (int i : e.stepsAfter) after.push_back(t.steps.steps[static_cast<size_t>(i)]);
-        md << "| " << cell(t.take.name()) << " | `" << cell(editLabel(e.edit)) << "` "
+        md << "| " << text(t.take.name()) << " | `" << code(editLabel(e.edit)) << "` "
            << editText(e.edit) << " | " << footName(e.edit.foot) << " | ";
         if (e.edit.kind == ContactEdit::Kind::Set) {
           md << e.edit.onFrame << "-" << e.edit.offFrame << " [" << e.firstFrame << "-"
@@ -172,15 +223,15 @@ void annotationsSection(std::ostringstream& md, const AnalysisResult& result) {
           md << "none";
         }
         md << " | " << (replaced.empty() ? "none" : replaced) << " | "
-           << cell(stepList(e.stepsBefore, t.sourceFrames)) << " | "
-           << cell(stepList(after, t.sourceFrames)) << " |\n";
+           << text(stepList(e.stepsBefore, t.sourceFrames)) << " | "
+           << text(stepList(after, t.sourceFrames)) << " |\n";
       }
     }
     md << "\n";
     for (size_t i = 0; i < result.takes.size(); ++i) {
       const TakeAnalysis& t = result.takes[i];
       if (t.take.mirrored || t.stepsWithoutEdits < 0) continue;
-      md << "- " << cell(t.take.name()) << ": " << t.stepsWithoutEdits << " steps detected, "
+      md << "- " << text(t.take.name()) << ": " << t.stepsWithoutEdits << " steps detected, "
          << t.steps.steps.size() << " with the edits";
       if (i + 1 < result.takes.size() && result.takes[i + 1].take.mirrored &&
           result.takes[i + 1].sourceIndex == t.sourceIndex) {
@@ -198,7 +249,7 @@ void annotationsSection(std::ostringstream& md, const AnalysisResult& result) {
       const auto source =
           std::find_if(result.table.provenance.takes.begin(), result.table.provenance.takes.end(),
                        [&](const TakeSource& s) { return s.id == t.take.id; });
-      md << "| " << cell(t.take.name()) << " | "
+      md << "| " << text(t.take.name()) << " | "
          << (source == result.table.provenance.takes.end() || source->actions.empty()
                  ? "(none)"
                  : joinLabels(source->actions))
@@ -211,7 +262,7 @@ void annotationsSection(std::ostringstream& md, const AnalysisResult& result) {
     if (kv.second.note.empty()) continue;
     if (!notes) md << "### Notes\n\n| take | note |\n|---|---|\n";
     notes = true;
-    md << "| " << cell(kv.first) << " | " << cell(kv.second.note) << " |\n";
+    md << "| " << text(kv.first) << " | " << text(kv.second.note) << " |\n";
   }
   if (notes) md << "\n";
 }
@@ -248,7 +299,7 @@ void graphSection(std::ostringstream& md, const TransitionGraph& g) {
     for (const TakeAlignment& a : g.takes) {
       int kept = 0;
       for (const AlignedStep& s : a.steps) kept += s.kept;
-      md << "| " << cell(a.take.name()) << " | " << a.keyStepIndex << " | "
+      md << "| " << text(a.take.name()) << " | " << a.keyStepIndex << " | "
          << fixedText(a.keySpeedMps, 2) << " | " << a.windowFirstStep << ".." << a.windowLastStep
          << " | " << kept << " | " << a.steps.size() - static_cast<size_t>(kept) << " |\n";
     }
@@ -257,13 +308,13 @@ void graphSection(std::ostringstream& md, const TransitionGraph& g) {
 }
 
 void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalysis* mirror) {
-  md << "### " << cell(t.take.name()) << "\n\n";
-  md << "- participant: " << (t.participant.empty() ? "(none)" : cell(t.participant))
+  md << "### " << text(t.take.name()) << "\n\n";
+  md << "- participant: " << (t.participant.empty() ? "(none)" : text(t.participant))
      << "; labels: " << (t.labels.empty() ? "(none)" : joinLabels(t.labels))
      << (t.labelsFromClassification ? " (from the step classes: no manifest actions)" : "")
      << (t.labelsFromAnnotations ? " (from the annotations)" : "") << "\n";
   if (t.excluded) {
-    md << "- **excluded** by the annotations: " << cell(t.excludeReason)
+    md << "- **excluded** by the annotations: " << text(t.excludeReason)
        << " (in no graph, bound or clip)\n";
   }
   if (!t.contactEdits.empty()) {
@@ -272,15 +323,15 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
     md << "- contact edits: " << t.contactEdits.size() << " (" << edited << " step"
        << (edited == 1 ? "" : "s") << " edited; see \"Annotations applied\")\n";
   }
-  for (const std::string& n : t.notes) md << "- load: " << cell(n) << "\n";
+  for (const std::string& n : t.notes) md << "- load: " << text(n) << "\n";
   for (const Anomaly& a : t.anomalies) {
     // A skipped one is handled: what it was, not the advice to skip it.
     const bool skipped = t.anomalySkipped(a);
     md << "- anomaly (file frame " << a.frame << (skipped ? ", skipped" : "")
-       << "): " << cell(skipped ? anomalySummary(a) : a.message) << "\n";
+       << "): " << text(skipped ? anomalySummary(a) : a.message) << "\n";
   }
   if (t.failed) {
-    md << "- **not analysed**: " << cell(t.error) << "\n\n";
+    md << "- **not analysed**: " << text(t.error) << "\n\n";
     return;
   }
   md << "- analysed " << t.frameCount << " frames at " << fixedText(1.0 / t.frameTimeS, 1)
@@ -327,7 +378,7 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
   for (const TransitionWindow& w : t.transitions) {
     md << "- transition " << w.origin << ">" << w.target << ": ";
     if (w.empty()) {
-      md << "not measured: " << cell(w.notMeasured) << "\n";
+      md << "not measured: " << text(w.notMeasured) << "\n";
       continue;
     }
     md << "window steps " << w.firstStep << "-" << w.lastStep;
@@ -340,14 +391,14 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
   if (!t.disagreements.empty()) {
     md << "- label/classification disagreements: " << t.disagreements.size() << "\n";
     for (const PhaseDisagreement& d : t.disagreements) {
-      md << "  - " << (d.major ? "**major** " : "") << cell(d.message) << "\n";
+      md << "  - " << (d.major ? "**major** " : "") << text(d.message) << "\n";
     }
   }
-  for (const std::string& w : t.warnings) md << "- warning: " << cell(w) << "\n";
+  for (const std::string& w : t.warnings) md << "- warning: " << text(w) << "\n";
   if (mirror) {
     md << "- mirrored copy: ";
     if (mirror->failed) {
-      md << "**not analysed**: " << cell(mirror->error) << "\n";
+      md << "**not analysed**: " << text(mirror->error) << "\n";
     } else {
       int sameClass = 0;
       const size_t n = std::min(mirror->steps.steps.size(), steps.size());
@@ -382,11 +433,12 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
   const LookupTable& table = result.table;
   std::ostringstream md;
   md << "# stepgraph analysis report\n\n";
-  md << "- input: `" << context.input << "`\n";
+  md << "- input: `" << code(context.input) << "`\n";
   md << "- software: stepgraph " << table.provenance.softwareVersion << "; created "
      << table.provenance.createdUtc << "\n";
   md << "- config: "
-     << (context.configPath.empty() ? "built-in defaults" : "`" + context.configPath + "`") << "\n";
+     << (context.configPath.empty() ? "built-in defaults" : "`" + code(context.configPath) + "`")
+     << "\n";
   auto param = [&](const char* key) {
     const auto it = table.provenance.parameters.find(key);
     return it == table.provenance.parameters.end() ? std::string("?") : it->second;
@@ -428,7 +480,7 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
 
   if (!context.failures.empty()) {
     md << "## Load failures\n\nThese takes were skipped; everything else was analysed.\n\n";
-    for (const LoadFailure& f : context.failures) md << "- `" << cell(f.text()) << "`\n";
+    for (const LoadFailure& f : context.failures) md << "- `" << code(f.text()) << "`\n";
     md << "\n";
   }
 
@@ -442,8 +494,8 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
     const auto c = concerns(t);
     if (c.empty()) continue;
     ++flagged;
-    md << "- **" << cell(t.take.name()) << "**: ";
-    for (size_t i = 0; i < c.size(); ++i) md << (i ? "; " : "") << cell(c[i]);
+    md << "- **" << text(t.take.name()) << "**: ";
+    for (size_t i = 0; i < c.size(); ++i) md << (i ? "; " : "") << text(c[i]);
     md << "\n";
   }
   if (flagged == 0) md << "Nothing stands out.\n";
@@ -454,7 +506,7 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
     md << "Every graph's key step holds the extreme of its means that Table I gives.\n";
   }
   for (const GraphCheck& g : result.graphChecks) {
-    md << "- **" << cell(g.origin) << " > " << cell(g.target) << "**: " << cell(g.message) << "\n";
+    md << "- **" << text(g.origin) << " > " << text(g.target) << "**: " << text(g.message) << "\n";
   }
   md << "\n";
 
@@ -465,7 +517,7 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
      << " of the step speeds. The rest actions (stand, stop) start at 0 m/s: rest is standing "
         "still.\n\n| action | vmin m/s | vmax m/s | steps |\n|---|---:|---:|---:|\n";
   for (const auto& kv : table.bounds) {
-    md << "| " << cell(kv.first) << " | " << fixedText(kv.second.minMps, 2) << " | "
+    md << "| " << text(kv.first) << " | " << fixedText(kv.second.minMps, 2) << " | "
        << fixedText(kv.second.maxMps, 2) << " | " << kv.second.stepCount << " |\n";
   }
   md << "\n## Transition graphs\n\n";
@@ -525,7 +577,7 @@ std::vector<OutputFile> analysisOutputFiles(const std::filesystem::path& dir,
 
 void writeAnalysisOutputs(const std::filesystem::path& dir, const AnalysisResult& result,
                           const ReportContext& context, const std::vector<OutputFile>& extra,
-                          const std::vector<std::filesystem::path>& inputs) {
+                          const InputList& inputs) {
   std::vector<OutputFile> files = analysisOutputFiles(dir, result, context);
   files.insert(files.end(), extra.begin(), extra.end());
   writeFileSet(dir, files, inputs);

@@ -209,9 +209,9 @@ class ByteReader {
   /// A value the block may hold but this run may not: a limit of limits() (docs/reliability.md),
   /// refused before allocating, naming the flag that raises it.
   [[noreturn]] void failLimit(const std::string& what, std::string_view limit) const {
-    throw ParseError(file_, 0,
-                     what_ + ", byte " + std::to_string(base_ + pos_) + ": " + what + " " +
-                         limitHint(limit));
+    throw ParseError(
+        file_, 0,
+        what_ + ", byte " + std::to_string(base_ + pos_) + ": " + what + " " + limitHint(limit));
   }
   std::string str(const char* e) {
     const std::uint32_t n = count(kMaxStringBytes, e);
@@ -503,8 +503,9 @@ struct ClipDatabaseFile::Impl {
     throw ParseError(path.string(), 0, message);
   }
   [[noreturn]] void changed() const {
-    fail("changed while it was read (rewritten by another process?): run the command again "
-         "once the clip database is written (`stepgraph analyze` replaces it as a whole)");
+    fail(
+        "changed while it was read (rewritten by another process?): run the command again "
+        "once the clip database is written (`stepgraph analyze` replaces it as a whole)");
   }
   void checkUnchanged() const {
     struct stat now {};
@@ -521,8 +522,8 @@ struct ClipDatabaseFile::Impl {
     std::string out(static_cast<size_t>(n), '\0');
     size_t got = 0;
     while (got < out.size()) {
-      const ssize_t k = ::pread(fd, out.data() + got, out.size() - got,
-                                static_cast<off_t>(offset + got));
+      const ssize_t k =
+          ::pread(fd, out.data() + got, out.size() - got, static_cast<off_t>(offset + got));
       if (k < 0) {
         if (errno == EINTR) continue;
         fail(std::string("read error: ") + std::strerror(errno));
@@ -548,6 +549,7 @@ ClipDatabaseFile ClipDatabaseFile::open(const fs::path& path) {
     impl->fail(std::string("cannot open the clip database: ") + std::strerror(errno));
   if (::fstat(impl->fd, &impl->opened) != 0 || !S_ISREG(impl->opened.st_mode))
     impl->fail("expected a regular file (the clip database)");
+  refuseKernelFile(impl->fd, path);
   if (impl->opened.st_size < static_cast<off_t>(kHeaderBytes)) {
     impl->fail("expected a clip database of at least " + std::to_string(kHeaderBytes) +
                " bytes, found " + std::to_string(impl->opened.st_size));
@@ -605,8 +607,10 @@ ClipDatabaseFile ClipDatabaseFile::checked(std::unique_ptr<Impl> impl) {
   // The index is read whole: it must fit what an input may be (a real one is a few KB per take).
   if (indexSize > limits().fileBytes) {
     throw ParseError(path.string(), 0,
-                     "an index of " + std::to_string(indexSize) + " bytes is more than an input "
-                     "may be " + limitHint("file_bytes"));
+                     "an index of " + std::to_string(indexSize) +
+                         " bytes is more than an input "
+                         "may be " +
+                         limitHint("file_bytes"));
   }
   const std::string indexBytes = impl->range(indexOffset, indexSize);
   const auto* i0 = reinterpret_cast<const unsigned char*>(indexBytes.data());

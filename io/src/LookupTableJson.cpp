@@ -32,7 +32,8 @@ json takeSourceToJson(const TakeSource& t) {
           {"last_frame", t.lastFrame.value_or(-1)},
           {"repetition", t.repetition},
           // "" when not recorded (tables before the up axis was).
-          {"up", t.up ? upDirectionName(*t.up) : std::string()}};
+          {"up", t.up ? upDirectionName(*t.up) : std::string()},
+          {"file_ids", t.fileIds}};
 }
 
 // "from" (a step out of rest), "to" (into rest) or "".
@@ -226,6 +227,14 @@ TakeSource readTakeSource(const Reader& r, const json& j, const std::string& p) 
   t.firstFrame = frame(r.frameValue(j, p, "first_frame", -1));
   t.lastFrame = frame(r.frameValue(j, p, "last_frame", -1));
   t.repetition = r.string(j, p, "repetition");
+  if (j.contains("file_ids")) {  // tables before they were recorded have none
+    const json& ids = r.array(j, p, "file_ids");
+    for (size_t i = 0; i < ids.size(); ++i) {
+      if (!ids[i].is_string() || !FileIdentity::parse(ids[i].get<std::string>()))
+        r.fail(Reader::index(p, "file_ids", i), "expected \"DEVICE:INODE\"");
+      t.fileIds.push_back(ids[i].get<std::string>());
+    }
+  }
   if (j.contains("up")) {
     const std::string up = r.string(j, p, "up");
     if (!up.empty()) {
@@ -576,10 +585,16 @@ fs::path lookupTableFile(const fs::path& path) {
   return file;
 }
 
-LookupTable readLookupTable(const fs::path& path) {
-  const std::string text = readFileText(path);
-  // In an `analyze` output folder, the table must be the one its set was written with.
-  checkOutputSetMember(path, text);
+LookupTable readLookupTable(const fs::path& path, fs::path* setFolder) {
+  // In an `analyze` output folder, DIR/lookup.json is a link through the current set: read the
+  // set it names now, and check the table against that set's own manifest (a set switched
+  // meanwhile cannot mix them).
+  std::error_code ec;
+  fs::path read = fs::canonical(path, ec);
+  if (ec) read = path;  // missing: readFileText names it
+  const std::string text = readFileText(read);
+  checkOutputSetMember(read, text);
+  if (setFolder) *setFolder = read.parent_path();
   return lookupTableFromJson(text, path.string());
 }
 

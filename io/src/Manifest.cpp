@@ -12,6 +12,7 @@
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/analytics/UpAxis.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/ParseError.h"
 #include "stepgraph/io/SafeText.h"
 
@@ -174,6 +175,17 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
         continue;
       }
       if (row.file.empty()) throw std::invalid_argument("empty file cell (expected a path)");
+      // A manifest names files below its own folder: "../x.bvh" or an absolute path could read
+      // any file (another user's, /proc's) into the outputs.
+      if (!filePolicy().readOutsideManifestFolder) {
+        const fs::path named = fs::path(row.file).lexically_normal();
+        if (named.is_absolute() || (!named.empty() && *named.begin() == "..")) {
+          throw std::invalid_argument(
+              "column file: " + quoteToken(row.file, 200) +
+              " is outside the manifest's folder (expected a path below it; "
+              "--allow-outside-manifest reads it anyway)");
+        }
+      }
       row.actions = parseActions(actions);
       row.participant = cell("participant");
       if (row.participant.empty()) row.participant = cell("subject");

@@ -8,6 +8,7 @@
 #include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ParseError.h"
+#include "stepgraph/io/ProtectedInputs.h"
 
 namespace stepgraph::io {
 
@@ -26,6 +27,7 @@ TakeInput loadTake(TakeSource source, const fs::path& baseDir) {
   opts.up = source.up;
   Motion motion = loadMotion(path, opts);
   source.up = motion.source().fileUp;  // the one used (detected when absent), for the record
+  source.fileIds = takeFileIds(path);
   const std::string name = path.string();
   if (autoSkip) {
     const int skip = suggestedSkipFrames(motion.source().anomalies);

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "stepgraph/analytics/SynthesisRequest.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/ClipDatabaseFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/ParseError.h"
@@ -88,8 +89,8 @@ std::unique_ptr<ClipProvider> memoryClipProvider(const std::vector<TakeInput>& t
       });
 }
 
-std::unique_ptr<ClipProvider> openClipDatabase(const fs::path& tablePath,
-                                               const LookupTable& table) {
+std::unique_ptr<ClipProvider> openClipDatabase(const fs::path& tablePath, const LookupTable& table,
+                                               const fs::path& setFolder) {
   const std::string where = " (table " + tablePath.string() + ")";
   if (!table.clipDatabase) {
     throw clipError(
@@ -97,7 +98,10 @@ std::unique_ptr<ClipProvider> openClipDatabase(const fs::path& tablePath,
         "older stepgraph, or by hand)" +
         where + "; " + kRebuild);
   }
-  const fs::path path = tablePath.parent_path() / table.clipDatabase->file;
+  // The clips.bin of the table's own set (in an analyze folder the names are links through the
+  // current set, which may have been switched since the table was read).
+  const fs::path folder = setFolder.empty() ? io::outputSetFolderOf(tablePath) : setFolder;
+  const fs::path path = folder / table.clipDatabase->file;
   std::error_code ec;
   if (!fs::exists(path, ec)) {
     throw clipError("the clip database " + path.string() + " is missing" + where +
@@ -148,7 +152,7 @@ std::unique_ptr<ClipProvider> openClipDatabase(const fs::path& tablePath,
 }
 
 void writeAnalysisOutputs(const fs::path& dir, AnalysisResult& result, const BakedClips& clips,
-                          const io::ReportContext& context, const std::vector<fs::path>& inputs) {
+                          const io::ReportContext& context, const io::InputList& inputs) {
   // clips.bin is one file of the set: staged with the others, renamed with them, listed in
   // outputs.json, so a failure leaves the previous table and its database together.
   io::EncodedClipDatabase database =

@@ -4,6 +4,8 @@
 
 #include <sys/stat.h>
 
+#include <climits>
+
 #include <cerrno>
 #include <cstring>
 
@@ -78,13 +80,41 @@ std::vector<fs::path> listMotionFiles(const fs::path& root, std::vector<LoadFail
     for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
       entries.push_back(it->path());
     }
-    if (ec) throw ParseError(folder.string(), 0, "cannot list folder: " + ec.message());
+    if (ec) {
+      // The dataset's own folder must be listed; a folder inside it that cannot be is one
+      // failure, not a lost dataset.
+      if (folder == root)
+        throw ParseError(folder.string(), 0, "cannot list folder: " + ec.message());
+      failures.push_back({folder.string(), "cannot list folder: " + ec.message(), 0});
+      ec.clear();
+      continue;
+    }
     std::sort(entries.begin(), entries.end());
     std::vector<fs::path> subfolders;
     for (const fs::path& entry : entries) {
       std::error_code entryError;
       const fs::file_status st = fs::status(entry, entryError);  // follows links
-      if (entryError) continue;                                  // a dangling link
+      if (entryError) {
+        // What cannot be examined is listed as a failure when it may hold takes: a motion file
+        // (a dangling link, a path longer than PATH_MAX) or anything whose path is too long (a
+        // folder there could hold takes). Once, such a file was skipped without a word.
+        const bool tooLong = entryError == std::errc::filename_too_long;
+        if (tooLong || isMotionFile(entry)) {
+          failures.push_back(
+              {entry.string(),
+               tooLong
+                   ? "path of " + std::to_string(entry.native().size()) +
+                         " bytes, longer than the system's PATH_MAX (" + std::to_string(PATH_MAX) +
+                         "): it cannot be opened by its path (shorten the folder names, or "
+                         "move it up)"
+                   : "cannot examine it: " + entryError.message() +
+                         (fs::is_symlink(entry, ec)
+                              ? " (a link to " + fs::read_symlink(entry, ec).string() + ")"
+                              : std::string()),
+               0});
+        }
+        continue;
+      }
       if (fs::is_directory(st)) {
         if (firstVisit(seenFolders, entry)) subfolders.push_back(entry);
       } else if (fs::is_regular_file(st) && isMotionFile(entry)) {
@@ -274,6 +304,14 @@ DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& 
     if (failed[i]) out.failures.push_back(std::move(*failed[i]));
   }
   return out;
+}
+
+void protectDataset(io::ProtectedInputs& inputs, const DatasetLoad& dataset,
+                    const fs::path& manifestOrFolder) {
+  inputs.addFile(manifestOrFolder).addFile(dataset.manifest).addFailures(dataset.failures);
+  std::vector<TakeSource> takes;
+  for (const TakeInput& t : dataset.takes) takes.push_back(t.source);
+  inputs.addTakes(takes);
 }
 
 DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisOptions& analysis,

@@ -121,8 +121,8 @@ TEST(Reliability, OutputsThatWouldReplaceAnInputAreRefused) {
   // evaluate --out MANIFEST.tsv.
   const std::string manifest = "file\tactions\n" + fixtureBvh().string() + "\twalk>run\n";
   io::writeFileAtomic(dir / "MANIFEST.tsv", manifest);
-  r = runCli(
-      {"evaluate", (dir / "MANIFEST.tsv").string(), "--out", (dir / "MANIFEST.tsv").string()});
+  r = runCli({"evaluate", "--allow-outside-manifest", (dir / "MANIFEST.tsv").string(), "--out",
+              (dir / "MANIFEST.tsv").string()});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("is the input"), std::string::npos) << r.err;
   EXPECT_EQ(io::readFileText(dir / "MANIFEST.tsv"), manifest);
@@ -134,8 +134,9 @@ TEST(Reliability, AConfigTakeTheDatasetDoesNotHaveIsATypo) {
                       "file\tactions\n" + fixtureBvh().string() + "\twalk>run\n");
   io::writeFileAtomic(dir / "config.json",
                       "{\"takes\": {\"mixed_order.bvh\": {\"min_flight_s\": 0.05}}}");
-  const auto r = runCli({"analyze", (dir / "MANIFEST.tsv").string(), "--config",
-                         (dir / "config.json").string(), "--out", (dir / "out").string()});
+  const auto r =
+      runCli({"analyze", "--allow-outside-manifest", (dir / "MANIFEST.tsv").string(), "--config",
+              (dir / "config.json").string(), "--out", (dir / "out").string()});
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_NE(r.err.find((dir / "config.json").string()), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("takes.mixed_order.bvh: no take with this id"), std::string::npos) << r.err;
@@ -155,8 +156,12 @@ TEST(Reliability, FolderModeFollowsNoSymlinkCycleAndSkipsLatin1Names) {
   EXPECT_EQ(j["takes_loaded"], 1) << r.out;
   ASSERT_EQ(j["load_failures"].size(), 1u) << r.out;
   EXPECT_NE(j["load_failures"][0].get<std::string>().find("not valid UTF-8"), std::string::npos);
-  EXPECT_TRUE(fs::exists(dir / "out" / "lookup.json")) << r.err;
-  EXPECT_TRUE(fs::exists(dir / "out" / "report.md"));
+  // The run went to its end (the Latin-1 name once stopped it); the fixture measures no
+  // transition, so nothing is written, and the summary says so.
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("no transition was analysed"), std::string::npos) << r.err;
+  EXPECT_TRUE(j["outputs"].empty()) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out" / "lookup.json"));
 }
 
 TEST(Reliability, AFullDiskDuringAnalyzeLeavesThePreviousSetUnchanged) {
@@ -166,8 +171,10 @@ TEST(Reliability, AFullDiskDuringAnalyzeLeavesThePreviousSetUnchanged) {
   const std::string manifest = (test::mocapDir() / "MANIFEST.tsv").string();
   auto first = runCli({"analyze", manifest, "--out", out.string()});
   ASSERT_EQ(first.exitCode, 0) << first.err;
+  // The set's files as readers see them (out/NAME, links through the current set).
   std::map<std::string, std::string> before;
   for (const auto& e : fs::directory_iterator(out)) {
+    if (e.path().filename().string()[0] == '.') continue;
     before[e.path().filename().string()] = io::readFileText(e.path());
   }
   ASSERT_EQ(before.size(), 6u)
@@ -191,10 +198,15 @@ TEST(Reliability, AFullDiskDuringAnalyzeLeavesThePreviousSetUnchanged) {
   EXPECT_EQ(WEXITSTATUS(status), 1) << output;
   EXPECT_NE(output.find("cannot write the outputs"), std::string::npos) << output;
   std::map<std::string, std::string> after;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos)
+        << "a temporary file is left behind: " << e.path();
+  }
   for (const auto& e : fs::directory_iterator(out)) {
+    if (e.path().filename().string()[0] == '.') continue;
     after[e.path().filename().string()] = io::readFileText(e.path());
   }
-  EXPECT_EQ(after.size(), before.size()) << "no temporary file is left behind";
+  EXPECT_EQ(after.size(), before.size());
   for (const auto& [name, content] : before) {
     EXPECT_TRUE(after[name] == content) << name << " changed";
   }

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "TestData.h"
+#include "stepgraph/io/AtomicFile.h"
 
 namespace {
 
@@ -232,7 +233,9 @@ TEST_F(SynthCommand, ReadsTheClipDatabaseNotTheTakes) {
   };
   EXPECT_EQ(bytes(out("after.bvh")), bytes(out("before.bvh")));
 
-  fs::rename(analysed / "clips.bin", analysed / "clips.bin.old");
+  // The set's own clips.bin (analysed/clips.bin is a link through the current set).
+  const fs::path set = stepgraph::io::outputSetFolderOf(analysed / "lookup.json");
+  fs::rename(set / "clips.bin", set / "clips.bin.old");
   const CliRun missing = run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
                              out("missing.bvh").string() + "\"");
   EXPECT_EQ(missing.exitCode, 1) << missing.output;
@@ -241,7 +244,7 @@ TEST_F(SynthCommand, ReadsTheClipDatabaseNotTheTakes) {
   EXPECT_FALSE(fs::exists(out("missing.bvh")));
 
   // Another analysis' database in its place is stale.
-  fs::copy_file(*dir_ / "table" / "clips.bin", analysed / "clips.bin");
+  fs::copy_file(*dir_ / "table" / "clips.bin", set / "clips.bin");
   const CliRun stale = run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
                            out("stale.bvh").string() + "\"");
   EXPECT_EQ(stale.exitCode, 1) << stale.output;

@@ -91,29 +91,23 @@ for f in "$hostile/tables/"*.json; do
 done
 # A real table and clip databases when a stepgraph build is at hand: the analysis of one
 # shared walk>run take (a 16 KiB table, a 270 KiB clips.bin, where the whole shared manifest
-# gives 550 KiB and 22 MB), and of its first 150 frames alone (a 74 KiB clips.bin).
+# gives 550 KiB and 22 MB), and of the same take without mirrored copies (a smaller
+# clips.bin). The manifests name the shared takes by absolute path (--allow-outside-manifest).
 cli="${STEPGRAPH_CLI:-$root/build/cli/stepgraph}"
 if [ -x "$cli" ] && [ -f "$data/MANIFEST.tsv" ]; then
   mkdir -p "$work/real-table"
   awk -F'\t' -v data="$data" 'NR == 1 { print; next }
     $0 ~ /walk>run/ && !done { $1 = data "/" $1; print; done = 1 }' OFS='\t' \
     "$data/MANIFEST.tsv" >"$work/real-table/MANIFEST.tsv"
-  if "$cli" analyze "$work/real-table/MANIFEST.tsv" --out "$work/real-table/out" >/dev/null 2>&1; then
+  if "$cli" analyze --allow-outside-manifest "$work/real-table/MANIFEST.tsv" \
+    --out "$work/real-table/out" >/dev/null 2>&1; then
     cp "$work/real-table/out/lookup.json" "$work/seeds-lookup/real.json"
     cp "$work/real-table/out/clips.bin" "$work/seeds-clipdb/take.bin"
   fi
-  # The first AMC walk of the manifest (columns found by name).
-  first="$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
-    $col["file"] ~ /\.amc$/ && $col["actions"] == "walk" { print $col["file"]; exit }' \
-    "$data/MANIFEST.tsv")"
-  if [ -n "$first" ]; then
-    printf 'file\tactions\tfirst_frame\tlast_frame\n%s/%s\twalk\t1\t150\n' "$data" "$first" \
-      >"$work/real-table/SHORT.tsv"
-    # Exit 1 (a single action has no transition), but the set is written.
-    "$cli" analyze "$work/real-table/SHORT.tsv" --out "$work/real-table/short" >/dev/null 2>&1 || true
-    if [ -f "$work/real-table/short/clips.bin" ]; then
-      cp "$work/real-table/short/clips.bin" "$work/seeds-clipdb/short.bin"
-    fi
+  # The same take without mirrored copies: a database of one copy per take.
+  if "$cli" analyze --allow-outside-manifest --no-mirror "$work/real-table/MANIFEST.tsv" \
+    --out "$work/real-table/short" >/dev/null 2>&1; then
+    cp "$work/real-table/short/clips.bin" "$work/seeds-clipdb/short.bin"
   fi
 fi
 if [ ${#fuzzers[@]} -gt 0 ] && printf '%s\n' "${fuzzers[@]}" | grep -qx fuzz_clipdb &&

@@ -3,6 +3,8 @@
 // output sets written as one unit, outputs that would destroy inputs refused, and inputs that
 // are not regular files or too big refused before reading.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <sys/mount.h>
 #include <sys/stat.h>
@@ -36,9 +38,17 @@ unsigned modeOf(const fs::path& p) {
 }
 
 // No temporary file is left behind (hidden names starting with '.').
+// Temporary files anywhere below `dir`, and output-set folders that no link names (a set
+// written halfway).
 int leftovers(const fs::path& dir) {
   int n = 0;
-  for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string()[0] == '.';
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    n += e.path().filename().string().find(".tmp-") != std::string::npos;
+  const fs::path sets = dir / kOutputSetFolder / "sets";
+  if (fs::is_directory(sets)) {
+    const fs::path current = fs::read_symlink(dir / kOutputSetFolder / "current").filename();
+    for (const auto& e : fs::directory_iterator(sets)) n += e.path().filename() != current;
+  }
   return n;
 }
 
@@ -242,7 +252,9 @@ TEST(FileSet, RefusesToReplaceAnInput) {
   const fs::path dir = test::tempDir();
   writeFileAtomic(dir / "takes" / "report.md", "a take someone named report.md");
   fs::create_symlink(dir / "takes", dir / "out");  // --out is the data folder, through a link
-  EXPECT_THROW(writeFileSet(dir / "out", set("x"), {dir / "takes" / "report.md"}), OutputError);
+  EXPECT_THROW(
+      writeFileSet(dir / "out", set("x"), InputList{{dir / "takes" / "report.md"}, {}, {}}),
+      OutputError);
   EXPECT_EQ(slurp(dir / "takes" / "report.md"), "a take someone named report.md");
   EXPECT_FALSE(fs::exists(dir / "takes" / "lookup.json")) << "refused before anything is written";
 }
@@ -271,6 +283,121 @@ TEST(RefuseOverwritingInputs, SameFileByAnyNameAndTwoEqualOutputs) {
       OutputError);
   EXPECT_NO_THROW(refuseOverwritingInputs({{"--out", dir / "x.bvh"}, {"--report", {}}}, inputs));
   EXPECT_EQ(slurp(dir / "lookup.json"), "{}");
+}
+
+// A process id that no process has: a child that has exited and been waited for.
+pid_t deadPid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
+}
+
+TEST(FileSet, SwitchesAtOnceAndKeepsThePreviousSetForItsReaders) {
+  const fs::path dir = test::tempDir();
+  writeFileSet(dir, set("first"));
+  // The names are links through the current set; the set is a folder of its own.
+  EXPECT_TRUE(fs::is_symlink(dir / "lookup.json"));
+  EXPECT_EQ(fs::read_symlink(dir / "lookup.json"), fs::path(".stepgraph/current/lookup.json"));
+  const fs::path first = outputSetFolderOf(dir / "lookup.json");
+  EXPECT_EQ(first.parent_path().filename(), "sets");
+  EXPECT_EQ(slurp(first / "steps.csv"), "first steps");
+  // A reader that resolved the first set keeps reading it whole after the switch.
+  writeFileSet(dir, set("second"));
+  const fs::path second = outputSetFolderOf(dir / "lookup.json");
+  EXPECT_NE(second, first);
+  EXPECT_EQ(slurp(dir / "steps.csv"), "second steps");
+  EXPECT_EQ(slurp(first / "steps.csv"), "first steps");
+  EXPECT_NO_THROW(checkOutputSetMember(first / "lookup.json", slurp(first / "lookup.json")));
+  // The next write removes it (older than the previous set).
+  writeFileSet(dir, set("third"));
+  EXPECT_FALSE(fs::exists(first));
+  EXPECT_TRUE(fs::exists(second));
+  EXPECT_EQ(leftovers(dir), 1);  // the previous set
+}
+
+TEST(FileSet, ReplacesTheFilesOfAnOlderLayoutAndPlantedLinksWithItsLinks) {
+  const fs::path dir = test::tempDir();
+  // Written by an older stepgraph: regular files and outputs.json in the folder itself.
+  writeFileAtomic(dir / "lookup.json", "{\"old\": 1}");
+  writeFileAtomic(dir / kOutputSetManifest, "{\"files\": []}");
+  // And a link someone planted as report.md: replaced, the file it names untouched.
+  writeFileAtomic(dir / "elsewhere" / "secret.conf", "keep me");
+  fs::create_symlink(dir / "elsewhere" / "secret.conf", dir / "report.md");
+  writeFileSet(dir, set("new"));
+  EXPECT_EQ(slurp(dir / "elsewhere" / "secret.conf"), "keep me");
+  EXPECT_EQ(slurp(dir / "report.md"), "# new");
+  EXPECT_EQ(slurp(dir / "lookup.json"), "{\"new\": 1}");
+  for (const char* name : {"lookup.json", "report.md", "steps.csv", kOutputSetManifest})
+    EXPECT_TRUE(fs::is_symlink(dir / name)) << name;
+  EXPECT_NO_THROW(checkOutputSetMember(dir / "lookup.json", slurp(dir / "lookup.json")));
+  // Written on its own, a member replaces its link (not the set's file) and ends the set.
+  const fs::path set = outputSetFolderOf(dir / "lookup.json");
+  writeFileAtomic(dir / "lookup.json", "{\"saved\": 1}");
+  EXPECT_FALSE(fs::is_symlink(dir / "lookup.json"));
+  EXPECT_EQ(slurp(set / "lookup.json"), "{\"new\": 1}");
+  EXPECT_FALSE(fs::exists(dir / kOutputSetManifest));
+}
+
+TEST(FileSet, WhatDeadWritersLeftIsRemovedAndLiveWritersAreLeftAlone) {
+  const fs::path dir = test::tempDir();
+  writeFileSet(dir, set("first"));
+  const std::string dead = std::to_string(deadPid());
+  const std::string live = std::to_string(::getppid());  // a process that runs
+  writeFileAtomic(dir / ("x" + dead), "");
+  fs::rename(dir / ("x" + dead), dir / (".report.tmp-" + dead + "-0.md"));
+  writeFileAtomic(dir / ("y" + live), "");
+  fs::rename(dir / ("y" + live), dir / (".report.tmp-" + live + "-0.md"));
+  const fs::path sets = dir / kOutputSetFolder / "sets";
+  fs::create_directories(sets / ("20260101T000000Z-" + dead + "-0"));
+  fs::create_directories(sets / ("20260101T000000Z-" + live + "-0"));
+  writeFileSet(dir, set("second"));
+  EXPECT_FALSE(fs::exists(dir / (".report.tmp-" + dead + "-0.md")));
+  EXPECT_TRUE(fs::exists(dir / (".report.tmp-" + live + "-0.md")));
+  EXPECT_FALSE(fs::exists(sets / ("20260101T000000Z-" + dead + "-0")));
+  EXPECT_TRUE(fs::exists(sets / ("20260101T000000Z-" + live + "-0")));
+  // A single file's temporaries are cleaned the same way, in its folder.
+  fs::create_directories(dir / "single");
+  writeFileAtomic(dir / "single" / ("z" + dead), "");
+  fs::rename(dir / "single" / ("z" + dead), dir / "single" / (".out.tmp-" + dead + "-3.bvh"));
+  writeFileAtomic(dir / "single" / "out.bvh", "bvh");
+  EXPECT_FALSE(fs::exists(dir / "single" / (".out.tmp-" + dead + "-3.bvh")));
+}
+
+// Root must not write through a link another user planted (the kernel's fs.protected_symlinks
+// does it only in sticky world-writable folders). Needs root to give a link away.
+TEST(AtomicFile, RefusesToWriteThroughALinkAnotherUserOwns) {
+  if (::geteuid() != 0) GTEST_SKIP() << "giving a link to another user needs root";
+  const fs::path dir = test::tempDir();
+  writeFileAtomic(dir / "root-only.conf", "secret");
+  ASSERT_EQ(::chmod((dir / "root-only.conf").c_str(), 0600), 0);
+  fs::create_symlink(dir / "root-only.conf", dir / "result.bvh");
+  ASSERT_EQ(::lchown((dir / "result.bvh").c_str(), 12345, 12345), 0);
+  try {
+    writeFileAtomic(dir / "result.bvh", "HIERARCHY");
+    ADD_FAILURE() << "wrote through a foreign link";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("owned by another user (uid 12345)"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("--write-through-foreign-links"), std::string::npos);
+  }
+  EXPECT_EQ(slurp(dir / "root-only.conf"), "secret");
+  // A foreign link higher up the path (the output folder itself) is refused too.
+  fs::create_directories(dir / "real");
+  fs::create_symlink(dir / "real", dir / "shared");
+  ASSERT_EQ(::lchown((dir / "shared").c_str(), 12345, 12345), 0);
+  EXPECT_THROW(writeFileAtomic(dir / "shared" / "out.bvh", "x"), OutputError);
+  EXPECT_THROW(writeFileSet(dir / "shared", set("x")), OutputError);
+  EXPECT_FALSE(fs::exists(dir / "real" / "lookup.json"));
+  // Allowed when asked; the caller's own links are followed as before.
+  FilePolicy allow;
+  allow.writeThroughForeignLinks = true;
+  setFilePolicy(allow);
+  EXPECT_NO_THROW(writeFileAtomic(dir / "shared" / "out.bvh", "x"));
+  setFilePolicy(FilePolicy{});
+  fs::create_symlink(dir / "real", dir / "mine");
+  EXPECT_NO_THROW(writeFileAtomic(dir / "mine" / "own.bvh", "y"));
 }
 
 }  // namespace

@@ -18,8 +18,10 @@
 namespace stepgraph::pipeline {
 namespace {
 
+using io::FilePolicy;
 using io::LoadFailure;
 using io::ParseError;
+using io::ScopedFilePolicy;
 
 // Whether a BVH file's first frame is the synthetic T-pose of the CMU conversion: the root's
 // rotations and nearly every joint angle exactly zero (the conversion writes a few constant
@@ -118,7 +120,16 @@ TEST(Dataset, SharedManifestLoadsAsIs) {
   }
 }
 
+// Manifests naming the shared takes by absolute path, as a lab's generated manifest may: read
+// with --allow-outside-manifest's policy (refused otherwise, OutsideTheManifestsFolder...).
+FilePolicy outsideAllowed() {
+  FilePolicy policy;
+  policy.readOutsideManifestFolder = true;
+  return policy;
+}
+
 TEST(Dataset, FrameRangeCropsInFileFrames) {
+  const ScopedFilePolicy allowed(outsideAllowed());
   STEPGRAPH_REQUIRE_MOCAP();
   const auto dir = test::tempDir();
   {
@@ -149,6 +160,7 @@ TEST(Dataset, FolderWithoutManifestLoadsEveryMotionFile) {
 }
 
 TEST(Dataset, TheLimitsApplyToEveryTakeLoadedOrAnalysed) {
+  const ScopedFilePolicy allowed(outsideAllowed());
   // The one way a take is read (io::loadTake) and both dataset paths enforce the limits of
   // Limits.h: a 3-frame take under a 2-frame limit, and a frame-time override below the
   // shortest frame time, are load failures naming the file, the limit and the flag.
@@ -230,6 +242,40 @@ TEST(Dataset, TheUpAxisComesFromTheRowTheOptionOrTheData) {
   for (const std::string& w : d.takes[1].motion.source().warnings)
     warned = warned || w.find("up axis -X as given, but the data looks +Y up") != std::string::npos;
   EXPECT_TRUE(warned);
+}
+
+// A manifest names files below its folder: "../x.bvh" and absolute paths are row failures
+// (a manifest from elsewhere read /proc/self/environ and files anywhere into the outputs),
+// unless --allow-outside-manifest. Files of /proc and /sys are refused whatever the policy.
+TEST(Dataset, RowsOutsideTheManifestsFolderAreRefusedUnlessAllowed) {
+  const auto dir = test::tempDir();
+  io::writeFileAtomic(dir / "elsewhere" / "walk.bvh", test::wildBvh(test::BvhShape{}));
+  io::writeFileAtomic(dir / "data" / "inside.bvh", test::wildBvh(test::BvhShape{}));
+  io::writeFileAtomic(dir / "data" / "MANIFEST.tsv",
+                      "file\tactions\ninside.bvh\twalk\n../elsewhere/walk.bvh\twalk\n" +
+                          (dir / "elsewhere" / "walk.bvh").string() + "\twalk\n");
+  DatasetLoad d = loadDataset(dir / "data" / "MANIFEST.tsv");
+  EXPECT_EQ(d.takes.size(), 1u);
+  ASSERT_EQ(d.failures.size(), 2u);
+  EXPECT_NE(d.failures[0].text().find("MANIFEST.tsv:3: column file: '../elsewhere/walk.bvh' is "
+                                      "outside the manifest's folder"),
+            std::string::npos)
+      << d.failures[0].text();
+  EXPECT_NE(d.failures[1].text().find("--allow-outside-manifest"), std::string::npos);
+  {
+    const ScopedFilePolicy allowed(outsideAllowed());
+    d = loadDataset(dir / "data" / "MANIFEST.tsv");
+    EXPECT_EQ(d.takes.size(), 3u);
+    EXPECT_TRUE(d.failures.empty());
+  }
+  // A take linked to /proc: refused as an input, named.
+  std::filesystem::create_symlink("/proc/self/environ", dir / "data" / "env.bvh");
+  io::writeFileAtomic(dir / "data" / "MANIFEST.tsv", "file\tactions\nenv.bvh\twalk\n");
+  d = loadDataset(dir / "data" / "MANIFEST.tsv");
+  ASSERT_EQ(d.failures.size(), 1u);
+  EXPECT_NE(d.failures[0].text().find("env.bvh: is a file of /proc"), std::string::npos)
+      << d.failures[0].text();
+  EXPECT_EQ(d.failures[0].text().find("PATH="), std::string::npos);
 }
 
 }  // namespace

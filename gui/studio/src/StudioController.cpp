@@ -15,6 +15,7 @@
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
+#include "stepgraph/io/ProtectedInputs.h"
 #include "stepgraph/io/SynthesisReport.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/DatasetAnnotations.h"
@@ -325,19 +326,22 @@ void StudioController::exportAnalysisOutputs(const QString& dir) const {
   context.failures = session_->failures;
   context.ignoredRows = session_->ignoredRows;
   context.configPath = configPath_.toStdString();
-  // No file of the set may replace what the session was read from (as `stepgraph analyze`).
-  std::vector<std::filesystem::path> inputs;
-  for (const QString& input : session_->inputs) inputs.emplace_back(input.toStdString());
-  if (!configPath_.isEmpty()) inputs.emplace_back(configPath_.toStdString());
-  for (const TakeInput& take : session_->takes) {
-    for (auto& f : io::motionFiles(take.source.path)) inputs.push_back(std::move(f));
-  }
+  // No file of the set may replace what the session was read from, the list `stepgraph
+  // analyze` builds (io::ProtectedInputs): the inputs, the config, the annotations, the takes,
+  // the files that failed.
+  io::ProtectedInputs inputs;
+  for (const QString& input : session_->inputs) inputs.addFile(input.toStdString());
+  inputs.addFile(configPath_.toStdString()).addFailures(session_->failures);
+  if (annotations_) inputs.addFile(annotations_->path().toStdString());
+  std::vector<TakeSource> takes;
+  for (const TakeInput& take : session_->takes) takes.push_back(take.source);
+  inputs.addTakes(takes);
   // What `stepgraph analyze` writes, as one set, the clip database included (baked from the
   // takes here).
   AnalysisResult result = session_->result;
   pipeline::writeAnalysisOutputs(dir.toStdString(), result,
                                  pipeline::bakeClips(session_->takes, result, session_->options),
-                                 context, inputs);
+                                 context, inputs.list());
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -3,13 +3,17 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/statfs.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -65,6 +69,108 @@ void syncFolder(const fs::path& folder) {
   if (rc != 0 && err == EIO) throw OutputError(systemError("flush the folder", folder, err));
 }
 
+FilePolicy& policy() {
+  static FilePolicy value;
+  return value;
+}
+
+// Refuses to follow a symbolic link, anywhere in an output path, that neither the caller nor
+// root owns: as fs.protected_symlinks does in world-writable sticky folders, here in every
+// folder (root's `analyze --out SHARED` replaced a root-only file through a link another user
+// planted as SHARED/report.md). A link the caller made, or root, is followed as before.
+void refuseForeignLinks(const fs::path& path) {
+  if (policy().writeThroughForeignLinks) return;
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(path, ec);
+  if (ec) return;
+  const uid_t me = ::geteuid();
+  fs::path prefix;
+  for (const fs::path& part : absolute) {
+    prefix /= part;
+    struct stat st {};
+    if (::lstat(prefix.c_str(), &st) != 0) return;  // the rest does not exist yet
+    if (!S_ISLNK(st.st_mode) || st.st_uid == me || st.st_uid == 0) continue;
+    std::error_code ignored;
+    const fs::path points = fs::read_symlink(prefix, ignored);
+    throw OutputError(path.string() + ": " + prefix.string() + " is a symbolic link (to " +
+                      points.string() + ") owned by another user (uid " +
+                      std::to_string(st.st_uid) +
+                      "), not by you or root: refusing to write through it (a link another "
+                      "user planted could make this command replace any file you may write; "
+                      "--write-through-foreign-links allows it)");
+  }
+}
+
+// The links an output set keeps in its folder (DIR/lookup.json -> .stepgraph/current/lookup.json):
+// replaced, never written through, when a file of that name is written on its own.
+bool isSetLink(const fs::path& path) {
+  std::error_code ec;
+  const fs::path points = fs::read_symlink(path, ec);
+  return !ec && points == fs::path(kOutputSetFolder) / "current" / path.filename();
+}
+
+// Whether a process of this machine has that id (EPERM: it exists, another user's).
+bool alive(long pid) {
+  return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
+
+// The writer's process id in a temporary's name: ".NAME.tmp-PID-N.EXT", "current.tmp-PID-N",
+// "SETID-PID-N" (set folders); 0 when the name is none of these.
+long writerOf(const std::string& name, const std::string& marker) {
+  const size_t at = name.rfind(marker);
+  if (at == std::string::npos) return 0;
+  const char* digits = name.c_str() + at + marker.size();
+  char* end = nullptr;
+  const long pid = std::strtol(digits, &end, 10);
+  return end != digits && *end == '-' ? pid : 0;
+}
+
+}  // namespace
+
+void refuseKernelFile(int fd, const fs::path& path) {
+  // What /proc, /sys and their kin hold are the kernel's answers, not files: a take linked to
+  // /proc/self/environ put the environment into stderr and report.md.
+  struct statfs fs {};
+  if (::fstatfs(fd, &fs) != 0) return;
+  static constexpr struct {
+    unsigned long magic;
+    const char* name;
+  } kKernel[] = {{0x9fa0, "/proc"},          {0x62656572, "/sys"},     {0x64626720, "debugfs"},
+                 {0x73636673, "securityfs"}, {0x74726163, "tracefs"},  {0x27e0eb, "cgroup"},
+                 {0x63677270, "cgroup2"},    {0x62656570, "configfs"}, {0xde5e81e4, "efivarfs"},
+                 {0xcafe4a11, "bpf"}};
+  for (const auto& k : kKernel) {
+    if (static_cast<unsigned long>(fs.f_type) == k.magic) {
+      throw ParseError(path.string(), 0,
+                       std::string("is a file of ") + k.name +
+                           " (what the kernel reports, not a file to read): refused as an input");
+    }
+  }
+}
+
+const FilePolicy& filePolicy() {
+  return policy();
+}
+
+void setFilePolicy(const FilePolicy& value) {
+  policy() = value;
+}
+
+void removeStaleTemporaries(const fs::path& folder) {
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() < 2 || name[0] != '.') continue;
+    const long pid = writerOf(name, ".tmp-");
+    if (pid > 0 && !alive(pid)) {
+      std::error_code ignored;
+      fs::remove(it->path(), ignored);  // left by a writer that died (kill -9, a crash)
+    }
+  }
+}
+
+namespace {
+
 // The file a destination replaces: itself, or what its symbolic links resolve to. Records the
 // mode and owner of an existing target.
 struct Target {
@@ -76,10 +182,17 @@ struct Target {
 Target resolveTarget(const fs::path& destination) {
   Target t;
   t.path = destination;
+  refuseForeignLinks(destination);
   struct stat link {};
   if (::lstat(destination.c_str(), &link) != 0) {
     if (errno == ENOENT) return t;  // a new file
     throw OutputError(systemError("examine", destination, errno));
+  }
+  if (S_ISLNK(link.st_mode) && isSetLink(destination)) {
+    // A file of an output set written on its own: it replaces the set's link, not the set's
+    // file (a set is never changed once written; the folder leaves the set, leaveOutputSet).
+    t.exists = false;
+    return t;
   }
   if (S_ISLNK(link.st_mode)) {
     std::error_code ec;
@@ -123,6 +236,7 @@ void leaveOutputSet(const fs::path& file) {
   const fs::path manifestPath = file.parent_path() / kOutputSetManifest;
   std::error_code ec;
   if (file.filename() == kOutputSetManifest || !fs::is_regular_file(manifestPath, ec)) return;
+  // (Through the set's link, DIR/outputs.json is the current set's; the link goes, the set stays.)
   try {
     const nlohmann::json manifest = nlohmann::json::parse(readFileText(manifestPath));
     for (const auto& entry : manifest.at("files")) {
@@ -141,6 +255,7 @@ void leaveOutputSet(const fs::path& file) {
 AtomicFile::AtomicFile(const fs::path& destination) : destination_(destination) {
   if (destination.empty()) throw OutputError("empty output path");
   const fs::path parent = destination.parent_path();
+  refuseForeignLinks(destination);
   if (!parent.empty()) {
     std::error_code ec;
     fs::create_directories(parent, ec);
@@ -158,6 +273,7 @@ AtomicFile::AtomicFile(const fs::path& destination) : destination_(destination) 
   // with the target's extension (exporters pick their format from it).
   static std::atomic<unsigned> counter{0};
   const fs::path folder = target_.parent_path();
+  removeStaleTemporaries(folder.empty() ? fs::path(".") : folder);
   temporary_ = folder / ("." + target_.stem().string() + ".tmp-" + std::to_string(::getpid()) +
                          "-" + std::to_string(counter++) + target_.extension().string());
   fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
@@ -241,41 +357,149 @@ std::string outputHash(std::string_view content) {
   return hex;
 }
 
+namespace {
+
+// A symbolic link created atomically at `path` (a temporary link renamed over it): whatever was
+// there (a regular file of an older layout, a foreign link) is replaced, never written through.
+void placeLink(const fs::path& target, const fs::path& path) {
+  static std::atomic<unsigned> counter{0};
+  const fs::path temporary =
+      path.parent_path() / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) +
+                            "-" + std::to_string(counter++));
+  if (::symlink(target.c_str(), temporary.c_str()) != 0)
+    throw OutputError(systemError("create the link", temporary, errno));
+  if (::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(temporary.c_str());
+    throw OutputError(systemError("place the link", path, err));
+  }
+}
+
+// The set folder a set's `current` link names ("sets/ID"), or empty.
+std::string currentSet(const fs::path& base) {
+  std::error_code ec;
+  const fs::path points = fs::read_symlink(base / "current", ec);
+  return ec ? std::string() : points.filename().string();
+}
+
+// Removes what writers left in DIR/.stepgraph: sets that are neither the current nor `keep`
+// (the previous one, which a reader may still be reading) and whose writer is gone, and stale
+// temporary links.
+void pruneSets(const fs::path& base, const std::string& current, const std::string& keep) {
+  removeStaleTemporaries(base);
+  std::error_code ec;
+  for (fs::directory_iterator it(base / "sets", ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name == current || name == keep) continue;
+    // "20261224T213000Z-PID-N": another live writer's set is left to it.
+    const size_t dash = name.find('-');
+    const long pid =
+        dash == std::string::npos ? 0 : std::strtol(name.c_str() + dash + 1, nullptr, 10);
+    if (pid > 0 && alive(pid) && pid != ::getpid()) continue;
+    std::error_code ignored;
+    fs::remove_all(it->path(), ignored);
+  }
+}
+
+// A set folder being written: removed again unless published.
+struct StagedSet {
+  fs::path path;
+  bool published = false;
+  ~StagedSet() {
+    if (published || path.empty()) return;
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
+}  // namespace
+
 void writeFileSet(const fs::path& dir, const std::vector<OutputFile>& files,
-                  const std::vector<fs::path>& inputs) {
+                  const InputList& inputs) {
   std::set<std::string> names;
   std::vector<NamedPath> outputs;
   for (const OutputFile& f : files) {
     const fs::path name(f.name);
     if (f.name.empty() || name.has_parent_path() || f.name == "." || f.name == ".." ||
-        f.name == kOutputSetManifest || !names.insert(f.name).second) {
+        f.name == kOutputSetManifest || f.name == kOutputSetFolder ||
+        !names.insert(f.name).second) {
       throw OutputError(dir.string() + ": invalid or repeated output name '" + f.name + "'");
     }
     outputs.push_back({"output", dir / f.name});
   }
   outputs.push_back({"output", dir / kOutputSetManifest});
   refuseOverwritingInputs(outputs, inputs);
-  // Stage everything: a failure here (a full disk, a refused destination) removes the
-  // temporary files and leaves every file of the previous set as it was.
-  std::vector<std::unique_ptr<AtomicFile>> staged;
+  refuseForeignLinks(dir / kOutputSetFolder / "current");
+  // A name of the set taken by a folder (or a device) is refused before anything is written.
+  for (const NamedPath& out : outputs) {
+    struct stat st {};
+    if (::lstat(out.path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode)) {
+      throw OutputError(out.path.string() + ": is " + kindOf(st.st_mode) +
+                        ", not a file of an output set: refusing to replace it");
+    }
+  }
+  const fs::path base = dir / kOutputSetFolder;
+  std::error_code ec;
+  fs::create_directories(base / "sets", ec);
+  if (ec)
+    throw OutputError("cannot create folder " + (base / "sets").string() + ": " + ec.message());
+  const std::string previous = currentSet(base);
+  pruneSets(base, previous, "");
+  removeStaleTemporaries(dir);
+
+  // The new set, in a folder of its own (named by time and writer): written, flushed and
+  // checked whole before anything a reader sees changes. A failure here (a full disk, a
+  // refused file) removes it and leaves the previous set as it was.
+  static std::atomic<unsigned> counter{0};
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", std::gmtime(&now));
+  const std::string id =
+      std::string(stamp) + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  StagedSet staged{base / "sets" / id};
+  if (::mkdir(staged.path.c_str(), 0777) != 0)
+    throw OutputError(systemError("create folder", staged.path, errno));
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const OutputFile& f : files) {
-    staged.push_back(std::make_unique<AtomicFile>(dir / f.name));
-    AtomicFile& file = *staged.back();
+    AtomicFile file(staged.path / f.name);
     f.write(file);
     file.finish();
     const std::string content = readFileText(file.temporaryPath());
+    file.commit();
     list.push_back({{"name", f.name}, {"bytes", content.size()}, {"hash", outputHash(content)}});
   }
   const nlohmann::ordered_json manifest = {
       {"schema", kOutputSetSchema}, {"hash", "fnv1a64"}, {"files", std::move(list)}};
-  AtomicFile manifestFile(dir / kOutputSetManifest);
-  manifestFile.write(manifest.dump(1) + "\n");
-  manifestFile.finish();
-  // Then publish: renames need no space, and the manifest goes last, so a crash between two
-  // renames leaves a set that checkOutputSetMember reports as mixed.
-  for (const auto& file : staged) file->commit();
-  manifestFile.commit();
+  {
+    AtomicFile file(staged.path / kOutputSetManifest);
+    file.write(manifest.dump(1) + "\n");
+    file.commit();
+  }
+  syncFolder(staged.path);
+
+  // The switch: one link, renamed over the last (atomic): a reader sees the old set or the new
+  // one, whatever happens from here (kill -9 included).
+  placeLink(fs::path("sets") / id, base / "current");
+  staged.published = true;
+  syncFolder(base);
+  // The names in DIR point through the current set (made once; a regular file left by an older
+  // stepgraph, or a link someone planted, is replaced by the link, not written through).
+  std::vector<std::string> linked(names.begin(), names.end());
+  linked.push_back(kOutputSetManifest);
+  for (const std::string& name : linked) {
+    if (!isSetLink(dir / name))
+      placeLink(fs::path(kOutputSetFolder) / "current" / name, dir / name);
+  }
+  syncFolder(dir);
+  // The previous set stays until the next write (a reader that opened it may still be reading);
+  // older ones go.
+  pruneSets(base, id, previous);
+}
+
+fs::path outputSetFolderOf(const fs::path& file) {
+  std::error_code ec;
+  const fs::path resolved = fs::canonical(file, ec);
+  return ec ? file.parent_path() : resolved.parent_path();
 }
 
 void checkOutputSetMember(const fs::path& file, std::string_view content) {
@@ -307,38 +531,79 @@ void checkOutputSetMember(const fs::path& file, std::string_view content) {
                        "is not the file " + manifestPath.string() + " lists (" +
                            std::to_string(bytes) + " bytes, hash " + hash + "; found " +
                            std::to_string(content.size()) + " bytes, hash " + outputHash(content) +
-                           "): the output set is mixed, left by an interrupted write or edited "
-                           "since; re-run `stepgraph analyze`, or delete " +
-                           manifestPath.string() + " to use the file as it is");
+                           "): edited since its set was written; re-run `stepgraph analyze` "
+                           "for a new set, or, to use the edited file on purpose, save it under "
+                           "another name outside the set (it then is no member, and the set's "
+                           "report does not claim to describe it)");
     }
     return;
   }
 }
 
+std::string FileIdentity::text() const {
+  return std::to_string(device) + ":" + std::to_string(inode);
+}
+
+std::optional<FileIdentity> FileIdentity::parse(std::string_view text) {
+  const size_t colon = text.find(':');
+  if (colon == std::string_view::npos) return std::nullopt;
+  const std::string device(text.substr(0, colon)), inode(text.substr(colon + 1));
+  char* end = nullptr;
+  FileIdentity id;
+  id.device = std::strtoull(device.c_str(), &end, 10);
+  if (device.empty() || *end != '\0') return std::nullopt;
+  id.inode = std::strtoull(inode.c_str(), &end, 10);
+  if (inode.empty() || *end != '\0') return std::nullopt;
+  return id;
+}
+
+std::optional<FileIdentity> FileIdentity::of(const fs::path& path) {
+  struct stat st {};
+  if (path.empty() || ::stat(path.c_str(), &st) != 0) return std::nullopt;
+  return FileIdentity{static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)};
+}
+
 void refuseOverwritingInputs(const std::vector<NamedPath>& outputs,
                              const std::vector<fs::path>& inputs) {
+  InputList list;
+  list.paths = inputs;
+  refuseOverwritingInputs(outputs, list);
+}
+
+void refuseOverwritingInputs(const std::vector<NamedPath>& outputs, const InputList& inputs) {
   // Existing files are compared by device and inode (links and other spellings included); an
   // output that does not exist yet can only clash with another output of the same path.
-  auto identity = [](const fs::path& p) -> std::optional<std::pair<dev_t, ino_t>> {
-    struct stat st {};
-    if (p.empty() || ::stat(p.c_str(), &st) != 0) return std::nullopt;
-    return std::make_pair(st.st_dev, st.st_ino);
-  };
   auto same = [&](const fs::path& a, const fs::path& b) {
-    const auto x = identity(a), y = identity(b);
+    const auto x = FileIdentity::of(a), y = FileIdentity::of(b);
     if (x || y) return x && y && *x == *y;
     std::error_code ec;
     const fs::path p = fs::weakly_canonical(a, ec), q = fs::weakly_canonical(b, ec);
     return !p.empty() && p == q;
   };
+  auto refuse = [](const NamedPath& out, const std::string& what) {
+    throw OutputError(out.option + " " + out.path.string() + " is " + what +
+                      ": refusing to overwrite an input (choose another output path)");
+  };
   for (size_t i = 0; i < outputs.size(); ++i) {
     const NamedPath& out = outputs[i];
     if (out.path.empty()) continue;
-    const auto outId = identity(out.path);
-    for (const fs::path& in : inputs) {
-      if (outId && !in.empty() && identity(in) == outId) {
-        throw OutputError(out.option + " " + out.path.string() + " is the input " + in.string() +
-                          ": refusing to overwrite an input (choose another output path)");
+    if (const auto outId = FileIdentity::of(out.path)) {
+      for (const fs::path& in : inputs.paths) {
+        if (!in.empty() && FileIdentity::of(in) == outId) refuse(out, "the input " + in.string());
+      }
+      for (const FileIdentity& recorded : inputs.identities) {
+        if (recorded == *outId)
+          refuse(out, "a take the table was analysed from (file " + recorded.text() + ")");
+      }
+      // Found wherever it lies now: the output's path, links resolved, ends with a motion file's
+      // path as the dataset names it ("/elsewhere/cmu_bvh/02/02_02.bvh").
+      std::error_code ec;
+      const std::string resolved = "/" + fs::canonical(out.path, ec).generic_string();
+      for (const std::string& motion : inputs.motionPaths) {
+        const std::string tail = "/" + fs::path(motion).lexically_normal().generic_string();
+        if (!ec && tail.size() > 1 && resolved.size() >= tail.size() &&
+            resolved.compare(resolved.size() - tail.size(), tail.size(), tail) == 0)
+          refuse(out, "the motion file " + motion + " of the dataset");
       }
     }
     for (size_t k = 0; k < i; ++k) {
@@ -368,6 +633,7 @@ std::string readFileText(const fs::path& path) {
     throw ParseError(path.string(), 0, std::string("cannot examine: ") + std::strerror(errno));
   }
   if (S_ISDIR(st.st_mode)) throw ParseError(path.string(), 0, "is a folder, expected a file");
+  refuseKernelFile(fd, path);
   if (!S_ISREG(st.st_mode)) {
     throw ParseError(path.string(), 0,
                      "is " + kindOf(st.st_mode) +

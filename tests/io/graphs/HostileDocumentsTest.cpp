@@ -143,12 +143,13 @@ TEST(HostileLookupTable, OverflowDuplicatesAndFrameTimes) {
   EXPECT_NE(ft.message().find("min_frame_time_s"), std::string::npos) << ft.what();
 }
 
-TEST(HostileLookupTable, ATableFromAMixedOutputSetIsRefused) {
+TEST(HostileLookupTable, ATableThatIsNotItsSetsIsRefused) {
   const fs::path dir = test::tempDir();
   const std::string table = validTable().dump(1);
   writeFileSet(dir, {OutputFile::bytes("lookup.json", table)});
   EXPECT_NO_THROW(readLookupTable(dir / "lookup.json"));
-  // Another run's lookup.json beside this set's manifest (a crash between two renames).
+  // Another run's lookup.json in the set's place (sets switch at once now: an edit, or a copy
+  // from elsewhere).
   nlohmann::json other = validTable();
   other["provenance"]["created_utc"] = "2025-01-01T00:00:00Z";
   {
@@ -157,8 +158,12 @@ TEST(HostileLookupTable, ATableFromAMixedOutputSetIsRefused) {
     replace.commit();
   }
   const ParseError e = parseErrorOf([&] { readLookupTable(dir / "lookup.json"); });
-  EXPECT_NE(e.message().find("mixed"), std::string::npos) << e.what();
+  EXPECT_NE(e.message().find("edited since its set was written"), std::string::npos) << e.what();
   EXPECT_NE(e.message().find("stepgraph analyze"), std::string::npos) << e.what();
+  // The advice keeps the set's report true: no "delete outputs.json" (which let synth run
+  // against a stale report.md), but the edited file under another name.
+  EXPECT_EQ(e.message().find("delete"), std::string::npos) << e.what();
+  EXPECT_NE(e.message().find("under another name"), std::string::npos) << e.what();
 }
 
 }  // namespace

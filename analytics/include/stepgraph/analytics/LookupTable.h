@@ -40,6 +40,10 @@ struct TakeSource {
   /// The file's up axis (absent before loading: detected from the data; loading records the
   /// one it used).
   std::optional<UpDirection> up;
+  /// Device and inode ("2049:131075") of the files the take was read from (its motion, an
+  /// AMC's ASF), recorded when it was loaded: a table moved away from its data still knows
+  /// them, so no output may replace them (io::ProtectedInputs).
+  std::vector<std::string> fileIds;
 };
 
 /// One real step clip that synthesis may blend.

@@ -58,12 +58,12 @@ std::vector<OutputFile> analysisOutputFiles(const std::filesystem::path& dir,
                                             const ReportContext& context);
 
 /// Writes analysisOutputFiles() and the `extra` files (e.g. the binary clip database) into
-/// `dir` as one unit (writeFileSet: all staged before any is renamed, a manifest
-/// DIR/outputs.json last): a failure leaves the previous set complete and unchanged. No file of
-/// the set may replace one of `inputs` (the manifest, the config, the takes). Throws
-/// OutputError naming the file that failed or the input it would have replaced.
+/// `dir` as one set (writeFileSet: written whole into a folder of its own, then switched to at
+/// once): a failure leaves the previous set complete and unchanged. No file of the set may
+/// replace one of `inputs` (ProtectedInputs: the manifest, the config, the annotations, the
+/// takes). Throws OutputError naming the file that failed or the input it would have replaced.
 void writeAnalysisOutputs(const std::filesystem::path& dir, const AnalysisResult& result,
                           const ReportContext& context, const std::vector<OutputFile>& extra = {},
-                          const std::vector<std::filesystem::path>& inputs = {});
+                          const InputList& inputs = {});
 
 }  // namespace stepgraph::io

@@ -26,9 +26,13 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
 std::string lookupTableToJson(const LookupTable& table, const std::filesystem::path& tablePath);
 /// Writes atomically. Take paths are rewritten relative to the table's folder when possible.
 void writeLookupTable(const LookupTable& table, const std::filesystem::path& path);
-/// Reads and validates; take paths are left as stored (see resolveTakePath in Dataset.h). In an
-/// `analyze` output folder the table must match the set's manifest (checkOutputSetMember).
-LookupTable readLookupTable(const std::filesystem::path& path);
+/// Reads and validates; take paths are left as stored (relative ones resolve against `path`'s
+/// folder: resolveTakePath). In an `analyze` output folder, DIR/lookup.json names the current
+/// set: the table is read from that set and must match its manifest (checkOutputSetMember);
+/// `setFolder` (optional) receives the folder it was read from, where the rest of the same set
+/// is (its clips.bin: pipeline::openClipDatabase).
+LookupTable readLookupTable(const std::filesystem::path& path,
+                            std::filesystem::path* setFolder = nullptr);
 /// The table file a user means: `path` itself, or path/lookup.json when it is a folder (the
 /// output folder of `stepgraph analyze`). Throws std::runtime_error naming the folder when it
 /// holds no lookup.json.

@@ -37,16 +37,19 @@ std::unique_ptr<ClipProvider> memoryClipProvider(const std::vector<TakeInput>& t
 /// against the table: the file the table names must exist, be the one the table records
 /// (digest) and hold the table's clips (table digest). Anything else throws SynthesisError
 /// (Kind::ClipSource) saying what is wrong and how to rebuild it.
+/// `setFolder`: the folder the table was read from (io::readLookupTable), where its set's
+/// clips.bin is; empty: the set the table's path names now (io::outputSetFolderOf).
 std::unique_ptr<ClipProvider> openClipDatabase(const std::filesystem::path& tablePath,
-                                               const LookupTable& table);
+                                               const LookupTable& table,
+                                               const std::filesystem::path& setFolder = {});
 
-/// What `stepgraph analyze --out DIR` writes, as one set (io::writeFileSet: every file staged
-/// before any is renamed, DIR/outputs.json last): lookup.json naming the clip database
+/// What `stepgraph analyze --out DIR` writes, as one set (io::writeFileSet: written whole into
+/// a folder of its own, then switched to at once): lookup.json naming the clip database
 /// (result.table.clipDatabase is set), steps.csv, graphs.csv, report.md and clips.bin (the
 /// baked `clips`). A failure leaves the previous set complete and unchanged. No file of the set
-/// may replace one of `inputs` (the manifest, the config, the takes). Throws io::OutputError.
+/// may replace one of `inputs` (io::ProtectedInputs). Throws io::OutputError.
 void writeAnalysisOutputs(const std::filesystem::path& dir, AnalysisResult& result,
                           const BakedClips& clips, const io::ReportContext& context,
-                          const std::vector<std::filesystem::path>& inputs = {});
+                          const io::InputList& inputs = {});
 
 }  // namespace stepgraph::pipeline

@@ -11,6 +11,7 @@
 #include "stepgraph/analytics/AnalysisInput.h"
 #include "stepgraph/analytics/ClipDatabase.h"
 #include "stepgraph/io/Manifest.h"
+#include "stepgraph/io/ProtectedInputs.h"
 
 namespace stepgraph::pipeline {
 
@@ -65,6 +66,11 @@ struct DatasetAnalysis {
   AnalysisResult result;
   BakedClips clips;  ///< the clip database of result.table (empty without bakeClips)
 };
+/// Adds what a dataset was read from to the inputs no output may replace: its manifest (or
+/// folder), every take loaded (with an AMC's ASF), every file that failed to load.
+void protectDataset(io::ProtectedInputs& inputs, const DatasetLoad& dataset,
+                    const std::filesystem::path& manifestOrFolder);
+
 DatasetAnalysis analyzeDataset(const std::filesystem::path& manifestOrFolder,
                                const AnalysisOptions& analysis, const DatasetOptions& options = {});
 

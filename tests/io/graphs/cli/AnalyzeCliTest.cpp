@@ -114,9 +114,11 @@ TEST(AnalyzeCli, BadTakeIsReportedAndSkipped) {
     std::ofstream b(dir / "broken.bvh");
     b << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n";
   }
-  const CliRun r = stepgraph(
-      "analyze '" + (dir / "MANIFEST.tsv").string() + "' --out '" + (dir / "out").string() + "'",
-      dir);
+  // The shared take by its absolute path: allowed by the flag.
+  const CliRun r =
+      stepgraph("analyze --allow-outside-manifest '" + (dir / "MANIFEST.tsv").string() +
+                    "' --out '" + (dir / "out").string() + "'",
+                dir);
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("broken.bvh:4:"), std::string::npos) << r.err;  // the reader's line
   EXPECT_NE(r.err.find("MANIFEST.tsv:4: "), std::string::npos) << r.err;
@@ -133,12 +135,14 @@ TEST(AnalyzeCli, ExitCodes) {
     std::ofstream m(dir / "single.tsv");
     m << "file\tactions\n" << (test::mocapDir() / "cmu_bvh/02/02_01.bvh").string() << "\twalk\n";
     m.close();
-    const CliRun r = stepgraph(
-        "analyze '" + (dir / "single.tsv").string() + "' --out '" + (dir / "o1").string() + "'",
-        dir);
+    const CliRun r =
+        stepgraph("analyze --allow-outside-manifest '" + (dir / "single.tsv").string() +
+                      "' --out '" + (dir / "o1").string() + "'",
+                  dir);
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_NE(r.err.find("no transition was analysed"), std::string::npos) << r.err;
-    EXPECT_TRUE(fs::exists(dir / "o1" / "steps.csv"));  // the outputs are still written
+    EXPECT_NE(r.err.find("nothing written"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "o1" / "steps.csv"));  // a failed run writes nothing
   } else if (test::dataRequired()) {
     ADD_FAILURE() << test::missingDataMessage();  // CI must not test less
   }

@@ -8,15 +8,19 @@
 //   * the destination is a regular file or does not exist yet; anything else (a device such as
 //     /dev/null, a FIFO, a socket, a folder) is refused, never replaced;
 //   * a symbolic link is written through: the file it resolves to is replaced and the link
-//     stays; a dangling link (or a loop) is refused;
+//     stays; a dangling link (or a loop) is refused, and so is a link, anywhere in the path,
+//     that neither the caller nor root owns (FilePolicy); an output set's own links
+//     (writeFileSet) are replaced instead;
 //   * a replaced file keeps its permission bits (and its owner and group where the process may
 //     set them); a new file gets 0666 minus the umask;
 //   * the content goes to a hidden temporary file in the target's folder (so the rename stays
 //     on one file system), which is fsynced, renamed over the target, and the folder fsynced.
 // A replaced file that had other hard links stops sharing them (rename gives it a new inode).
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -78,23 +82,96 @@ struct OutputFile {
   static OutputFile bytes(std::string name, std::string content);
 };
 
-/// The set manifest: written last by writeFileSet, listing each file's size and hash.
+/// A file by device and inode: what names it whatever its path ("2049:131075").
+struct FileIdentity {
+  std::uint64_t device = 0, inode = 0;
+  bool operator==(const FileIdentity& o) const { return device == o.device && inode == o.inode; }
+  std::string text() const;
+  static std::optional<FileIdentity> parse(std::string_view text);
+  /// Of an existing file (links followed); nullopt when it does not exist.
+  static std::optional<FileIdentity> of(const std::filesystem::path& path);
+};
+
+/// What a command's outputs may not replace (io::ProtectedInputs builds it, the one way for
+/// every command and the studio).
+struct InputList {
+  std::vector<std::filesystem::path> paths;  ///< read by this run: compared by identity
+  /// Identities recorded when inputs were read before (a table's takes, TakeSource::fileIds):
+  /// they still name a take whose path no longer resolves (a table moved away from its data).
+  std::vector<FileIdentity> identities;
+  /// Motion files by the path a table or manifest names them with ("cmu_bvh/02/02_02.bvh"):
+  /// an existing output whose path ends with one is a motion file of the dataset, wherever it
+  /// lies now.
+  std::vector<std::string> motionPaths;
+};
+
+/// The set manifest, in the set's folder, listing each file's size and hash.
 inline constexpr const char* kOutputSetManifest = "outputs.json";
 inline constexpr const char* kOutputSetSchema = "stepgraph.outputs/1";
+/// Where a folder's output sets live: DIR/.stepgraph/sets/ID/ (each set whole), and
+/// DIR/.stepgraph/current, the link naming the current one.
+inline constexpr const char* kOutputSetFolder = ".stepgraph";
 
-/// Writes `files` into `dir` as one unit: every file is staged (written to its temporary file
-/// and fsynced) before any is renamed into place, so a failure while writing (a full disk)
-/// leaves the previous set complete and unchanged; then the files are renamed, and the set
-/// manifest DIR/outputs.json last. Readers call checkOutputSetMember, which detects a set left
-/// mixed by a crash between two renames. Before anything is written, no file of the set may be
-/// one of `inputs` (refuseOverwritingInputs). Throws OutputError naming the file that failed.
+/// Writes `files` into `dir` as one set that readers see switch at once, whatever happens (a
+/// full disk, kill -9): every file is written and flushed into a new folder of its own
+/// (DIR/.stepgraph/sets/ID, with its manifest outputs.json), then the one link
+/// DIR/.stepgraph/current is renamed to name it, and DIR/NAME are links through it
+/// (DIR/lookup.json -> .stepgraph/current/lookup.json: made once, and replaced, never written
+/// through, where a regular file of an older layout or a link someone planted stands). A
+/// failure before the switch removes the new folder and leaves the previous set as it was. The
+/// previous set is kept until the next write (a reader may still be reading it); older ones,
+/// and what writers that died left (sets, `.NAME.tmp-PID-N` files of processes that no longer
+/// run), are removed. Before anything is written, no file of the set may be one of `inputs`
+/// (refuseOverwritingInputs), and no link in `dir` another user owns is followed
+/// (FilePolicy). Throws OutputError naming the file that failed.
 void writeFileSet(const std::filesystem::path& dir, const std::vector<OutputFile>& files,
-                  const std::vector<std::filesystem::path>& inputs = {});
+                  const InputList& inputs = {});
+
+/// The folder of the output set a file belongs to, with links resolved (DIR/lookup.json ->
+/// DIR/.stepgraph/sets/ID): a reader that reads several files of one set resolves this once
+/// and reads them all from it, so a set switched meanwhile cannot mix them. For a file outside
+/// any set, its own folder.
+std::filesystem::path outputSetFolderOf(const std::filesystem::path& file);
+
+/// Removes the temporary files (".NAME.tmp-PID-N.EXT") in `folder` whose writer no longer runs
+/// (a process killed while writing leaves them). Temporaries of live processes are left alone.
+void removeStaleTemporaries(const std::filesystem::path& folder);
+
+/// What reading and writing may do beyond the defaults, for the whole run (the CLI sets it from
+/// its flags, like the limits; the studio keeps the defaults).
+struct FilePolicy {
+  /// By default a symbolic link owned by neither the caller nor root is refused anywhere in an
+  /// output path (as the kernel's fs.protected_symlinks does in world-writable sticky folders):
+  /// a link another user planted could make a privileged run replace any file.
+  /// `--write-through-foreign-links` sets this.
+  bool writeThroughForeignLinks = false;
+  /// By default a manifest row naming a file outside the manifest's folder ("../x.bvh", an
+  /// absolute path) is a failure of that row: a manifest from elsewhere could otherwise read
+  /// any file. `--allow-outside-manifest` sets this.
+  bool readOutsideManifestFolder = false;
+};
+const FilePolicy& filePolicy();
+/// Process-wide, like the limits: set once at start-up, before anything is read or written.
+void setFilePolicy(const FilePolicy& policy);
+/// Sets a policy for a scope and restores the previous one (tests).
+class ScopedFilePolicy {
+ public:
+  explicit ScopedFilePolicy(const FilePolicy& policy) : saved_(filePolicy()) {
+    setFilePolicy(policy);
+  }
+  ~ScopedFilePolicy() { setFilePolicy(saved_); }
+  ScopedFilePolicy(const ScopedFilePolicy&) = delete;
+  ScopedFilePolicy& operator=(const ScopedFilePolicy&) = delete;
+
+ private:
+  FilePolicy saved_;
+};
 
 /// When `file`'s folder holds an output-set manifest that lists it, checks that `content` (the
-/// file's bytes as read) is the one the set was written with. A folder without a manifest (a
-/// hand-made table, a file written on its own) passes. Throws ParseError naming the file, the
-/// manifest and what to do (re-run the command that wrote the set).
+/// file's bytes as read) is the one the set was written with (pass the file's path in its set,
+/// outputSetFolderOf). A folder without a manifest (a hand-made table, a file written on its
+/// own) passes. Throws ParseError naming the file, the manifest and what to do (re-run the
+/// command that wrote the set).
 void checkOutputSetMember(const std::filesystem::path& file, std::string_view content);
 /// The hash the manifest records: 64-bit FNV-1a over the bytes, as 16 hex digits.
 std::string outputHash(std::string_view content);
@@ -105,14 +182,20 @@ struct NamedPath {
   std::filesystem::path path;
 };
 /// Refuses before anything is written: an output that is (resolves to the same file as) one of
-/// the `inputs`, or two outputs that are the same file. Throws OutputError naming the option,
-/// the path and the input it would destroy.
+/// the inputs or their recorded identities, an existing output that is one of their motion
+/// files, or two outputs that are the same file. Throws OutputError naming the option, the path
+/// and the input it would destroy.
+void refuseOverwritingInputs(const std::vector<NamedPath>& outputs, const InputList& inputs);
 void refuseOverwritingInputs(const std::vector<NamedPath>& outputs,
                              const std::vector<std::filesystem::path>& inputs);
 
 /// Reads a whole file into memory. Only regular files are read (a FIFO would block, a device
-/// such as /dev/zero never ends), and their size must be within limits().fileBytes, checked
-/// before reading. Throws ParseError(path, 0, ...) naming what is wrong.
+/// such as /dev/zero never ends), none of /proc, /sys and the like (refuseKernelFile), and their
+/// size must be within limits().fileBytes, checked before reading. Throws ParseError(path, 0,
+/// ...) naming what is wrong.
 std::string readFileText(const std::filesystem::path& path);
+/// Throws ParseError(path, 0, ...) when the open descriptor `fd` is a file of /proc, /sys or
+/// another of the kernel's file systems (through a link too: the file system is asked).
+void refuseKernelFile(int fd, const std::filesystem::path& path);
 
 }  // namespace stepgraph::io
