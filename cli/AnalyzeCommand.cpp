@@ -101,7 +101,7 @@ int runAnalyze(const AnalyzeArgs& args) {
   } catch (const LimitError& e) {
     // The run's memory (memory_bytes): stopped before the allocation, nothing written.
     bar.finish();
-    std::cerr << "stepgraph analyze: " << e.what() << "; nothing written\n";
+    std::cerr << "stepgraph analyze: " << args.input << ": " << e.what() << "; nothing written\n";
     return 1;
   } catch (const std::bad_alloc&) {
     bar.finish();

@@ -10,6 +10,7 @@
 #include "MainWindow.h"
 #include "Screenshot.h"
 #include "StudioArgs.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/views/Display.h"
 
 int main(int argc, char** argv) {
@@ -34,6 +35,11 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(QStringLiteral(STEPGRAPH_VERSION));
 
   const stepgraph::studio::StudioArgs& args = parsed.args;
+  if (args.allowOutsideManifest) {
+    stepgraph::io::FilePolicy policy = stepgraph::io::filePolicy();
+    policy.readOutsideManifestFolder = true;
+    stepgraph::io::setFilePolicy(policy);
+  }
   stepgraph::studio::MainWindow window(!args.noSettings);
   if (!args.screenshotPath.isEmpty()) return stepgraph::studio::runScreenshot(window, args);
 

@@ -589,9 +589,7 @@ LookupTable readLookupTable(const fs::path& path, fs::path* setFolder) {
   // In an `analyze` output folder, DIR/lookup.json is a link through the current set: read the
   // set it names now, and check the table against that set's own manifest (a set switched
   // meanwhile cannot mix them).
-  std::error_code ec;
-  fs::path read = fs::canonical(path, ec);
-  if (ec) read = path;  // missing: readFileText names it
+  const fs::path read = outputSetFolderOf(path) / path.filename();
   const std::string text = readFileText(read);
   checkOutputSetMember(read, text);
   if (setFolder) *setFolder = read.parent_path();

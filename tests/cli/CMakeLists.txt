@@ -18,4 +18,8 @@ if(TARGET stepgraph)
   stepgraph_add_test(NAME hostile.corpus KIND command LABELS cli hostile TIMEOUT 1200
                      COMMAND ${CMAKE_SOURCE_DIR}/tests/hostile/run-hostile.sh
                              $<TARGET_FILE:stepgraph>)
+  # kill -9 during analyze and synth during rewrites: never a mixed set (docs/reliability.md).
+  stepgraph_add_test(NAME hostile.crash-consistency KIND command LABELS cli hostile TIMEOUT 600
+                     COMMAND ${CMAKE_SOURCE_DIR}/tests/hostile/crash-consistency.sh
+                             $<TARGET_FILE:stepgraph> 30 60)
 endif()

@@ -95,6 +95,58 @@ printf ':FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\n' >"$work/asfamc/deep-c
 awk 'BEGIN { printf "{\"description\": "; for (i = 0; i < 100000; i++) printf "["
   for (i = 0; i < 100000; i++) printf "]"; print "}" }' >"$work/configs/nested-100k.json"
 
+# Issue 25 (files from the wild, faults). JSON of 3 MB in the shapes that were quadratic (1 MB
+# took over a minute; every command reads them, ASan included: tests/io/graphs/LargeJsonTest
+# reads 10 MB): a million empty objects (config, lookup table), 120,000 takes in one object
+# (annotations beside a manifest).
+awk 'BEGIN { printf "{\"description\": ["; for (i = 0; i < 1000000; i++) printf (i ? ",{}" : "{}")
+  print "]}" }' >"$work/configs/empty-objects-3mb.json"
+awk 'BEGIN { printf "{\"schema\": \"stepgraph.lookup/2\", \"graphs\": ["
+  for (i = 0; i < 1000000; i++) printf (i ? ",{}" : "{}"); print "]}" }' \
+  >"$work/tables/empty-objects-3mb.json"
+# The folders of special/ get runs of their own (run-hostile.sh), not every command.
+sp="$work/special"
+mkdir -p "$sp/annotations-3mb" "$sp/annotations-3mb-key"
+printf 'file\tactions\n' >"$sp/annotations-3mb/MANIFEST.tsv"
+awk 'BEGIN { printf "{\"schema\": \"stepgraph.annotations/1\", \"takes\": {"
+  for (i = 0; i < 120000; i++) printf "%s\"take/%d.bvh\": {\"note\": \"n\"}", (i ? "," : ""), i
+  print "}}" }' >"$sp/annotations-3mb/annotations.json"
+# A key of 3 MB and labels of 1 MB: echoed whole before (6.6 MB on stderr and stdout).
+printf 'file\tactions\n' >"$sp/annotations-3mb-key/MANIFEST.tsv"
+{ printf '{"schema": "stepgraph.annotations/1", "takes": {"'; head -c 3000000 /dev/zero | tr '\0' k
+  printf '": {"labels": "walk>'; head -c 1000000 /dev/zero | tr '\0' l; printf '"}}}\n'; } \
+  >"$sp/annotations-3mb-key/annotations.json"
+# A take linked to /proc/self/environ (put the environment into stderr and report.md).
+ln -s /proc/self/environ "$g/env.bvh"
+# Folders of 200-byte names nested beyond PATH_MAX (4096) with a take at the bottom: folder
+# mode skipped it without a word. Made one level at a time (no single path may be that long).
+mkdir -p "$sp/long-path"
+(cd "$sp/long-path" && name="$(printf 'd%.0s' $(seq 200))" &&
+  for _ in $(seq 22); do mkdir "$name" && cd "$name"; done &&
+  cp "$work/bvh/latin1-joint-names.bvh" deep.bvh)
+# 9,990 joints, 470 frames, within every per-file limit: inspect --contacts took 1 GB.
+awk 'BEGIN { n = 9990
+  print "HIERARCHY"; print "ROOT Hips"; print "{"; print "OFFSET 0 0 0"
+  print "CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation"
+  for (s = 0; s < 2; s++) { print "JOINT " (s ? "RightFoot" : "LeftFoot"); print "{"
+    print "OFFSET " (s ? -10 : 10) " -90 0"; print "CHANNELS 1 Xrotation"
+    print "End Site"; print "{"; print "OFFSET 0 -5 10"; print "}"; print "}" }
+  for (i = 1; i <= n; i++) { print "JOINT j" i; print "{"; print "OFFSET 0 1 0"
+    print "CHANNELS 1 Xrotation"; print "}" }
+  print "}"; print "MOTION"; print "Frames: 470"; print "Frame Time: 0.0083333"
+  for (f = 0; f < 470; f++) { printf "%d 90 0 0 0 0", f; for (i = 0; i < n + 2; i++) printf " 1.5"
+    print "" } }' >"$sp/wide-9990-joints-470-frames.bvh"
+# 10,000 rows of one small take: the run's memory grows with the takes (6 GB once, then an
+# internal error); with a memory bound the run stops with a clear message.
+mkdir -p "$sp/many-takes"
+cp "$work/bvh/latin1-joint-names.bvh" "$sp/many-takes/t.bvh"
+{ printf 'file\tactions\trepetition\n'; seq 1 10000 | awk '{ print "t.bvh\twalk>run\t" $1 }'; } \
+  >"$sp/many-takes/MANIFEST.tsv"
+# Frame rows after the declared frames (an assimp model three.js reads; Second Life keyframe
+# rows): read as the declared frames and a warning.
+{ cat "$work/bvh/b02-fewer-frames-than-lines.bvh"; printf '1 2 3 4 5 6 7 8\n1 2 3 4 5 6 7 8 9 10 11\n'; } \
+  >"$g/second-life-keyframe-rows.bvh"
+
 # A real take with a clip far beyond its frames (synthesis indexed past the motion before).
 if [ -f "$data/MANIFEST.tsv" ] && [ -f "$data/cmu_bvh/02/02_02.bvh" ]; then
   sed -e "s#\"../bvh/latin1-joint-names.bvh\"#\"$(realpath "$data/cmu_bvh/02/02_02.bvh")\"#" \

@@ -47,7 +47,7 @@ unset DISPLAY  # render checks its inputs before it needs a display
 
 "$here/make-corpus.sh" "$work/corpus" >/dev/null || { echo "run-hostile: make-corpus failed" >&2; exit 1; }
 cd "$work/corpus"
-mkdir -p out rows db
+mkdir -p out db
 timer=""
 [ -x /usr/bin/time ] && timer=/usr/bin/time
 if [ "$asan" -eq 1 ] && [ -z "$timer" ]; then
@@ -163,23 +163,25 @@ print(sys.argv[1].encode("utf-8", "surrogateescape").decode("utf-8", "backslashr
 # The files: every regular file, FIFO and link of the corpus (EXPECT.tsv and README excluded).
 mapfile -t files < <(find bvh asfamc manifests configs tables overlays generated cycle \
   \( -type f -o -type p -o -type l \) ! -name '*.md' | LC_ALL=C sort)
-# A one-row manifest per file (the file as a take), and a base dataset for the config runs.
+# A one-row manifest per file (the file as a take), and a base dataset for the config runs. In
+# the corpus' own folder: a manifest names files below its folder (rows leaving it are refused,
+# manifests/rows-outside-the-folder.tsv).
 n=0
 for f in "${files[@]}"; do
   n=$((n + 1))
-  printf 'file\tactions\n../%s\twalk>run\n' "$f" >"rows/$n.tsv"
+  printf 'file\tactions\n%s\twalk>run\n' "$f" >"row-$n.tsv"
 done
-printf 'file\tactions\n../bvh/latin1-joint-names.bvh\twalk>run\n' >rows/base.tsv
+printf 'file\tactions\nbvh/latin1-joint-names.bvh\twalk>run\n' >row-base.tsv
 
 n=0
 for f in "${files[@]}"; do
   n=$((n + 1))
-  row="rows/$n.tsv"
+  row="row-$n.tsv"
   run "$f" "$f" inspect inspect "$f"
   run "$f" "$f" inspect-json inspect --json "$f"
   run "$f" "$f" analyze analyze "$f" --out out/a
   run "$f" "$f" analyze-json analyze --json "$row" --out out/b
-  run "$f" "$f" analyze-config analyze rows/base.tsv --config "$f" --out out/c
+  run "$f" "$f" analyze-config analyze row-base.tsv --config "$f" --out out/c
   case "$f" in configs/*) run "$f" "$f" print-config analyze --print-config --config "$f" ;; esac
   run "$f" "$f" synth synth --table "$f" --from walk --to run --v-from 1.2 --v-to 3 \
     --out out/s.bvh --report out/s.json
@@ -199,17 +201,45 @@ run out/table.json out/table.json out-is-table synth --table out/table.json --fr
   --v-from 1.2 --v-to 3 --out out/table.json
 run out/table.json out/s.bvh report-is-out synth --table out/table.json --from walk --to run \
   --v-from 1.2 --v-to 3 --out out/s.bvh --report out/s.bvh
-cp rows/base.tsv out/manifest.tsv
+cp row-base.tsv out/manifest.tsv
 run out/manifest.tsv out/manifest.tsv evaluate-out-is-manifest evaluate out/manifest.tsv \
   --out out/manifest.tsv
 [ "$(cksum <out/table.json)" = "$before" ] || fail "synth --out TABLE changed the table"
-cmp -s out/manifest.tsv rows/base.tsv || fail "evaluate --out MANIFEST changed the manifest"
+cmp -s out/manifest.tsv row-base.tsv || fail "evaluate --out MANIFEST changed the manifest"
 # A folder with a symlink cycle: its one take is listed once.
 run cycle cycle cycle-once analyze --json cycle --out out/cycle
 if [ "$have_python" -eq 1 ]; then
   python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["takes_loaded"] == 1 else 1)' \
     out/stdout 2>/dev/null || fail "cycle: expected the take once (takes_loaded 1): $(head -c 200 out/stdout)"
 fi
+# Issue 25: the special folder's reproducers, each run as its fault needs.
+# JSON of 3 MB (120,000 annotated takes beside a manifest) and a key of 3 MB: read in linear
+# time, told in a bounded message.
+run special/annotations-3mb special/annotations-3mb/MANIFEST.tsv annotations-3mb \
+  analyze special/annotations-3mb/MANIFEST.tsv --out out/an
+run special/annotations-3mb-key special/annotations-3mb-key/MANIFEST.tsv annotations-3mb-key \
+  analyze special/annotations-3mb-key/MANIFEST.tsv --out out/an
+run special/annotations-3mb-key special/annotations-3mb-key/annotations.json annotate-3mb-key \
+  annotate check special/annotations-3mb-key/annotations.json special/annotations-3mb-key/MANIFEST.tsv
+# 10,000 takes: the run's memory bound stops it with a message, before the system does.
+run special/many-takes special/many-takes/MANIFEST.tsv many-takes-bounded \
+  analyze special/many-takes/MANIFEST.tsv --out out/mt --limit memory_bytes=24M
+grep -q 'more than the run may use' out/stderr ||
+  fail "many-takes: expected the memory bound's message: $(head -c 300 out/stderr)"
+# 9,990 joints within every per-file limit: inspect --contacts refused by the run's memory bound
+# (the same bound under --asan, where ulimit -v cannot apply) instead of reaching 1 GB.
+run special/wide-9990-joints-470-frames.bvh special/wide-9990-joints-470-frames.bvh wide-contacts \
+  inspect --contacts --limit memory_bytes=400M special/wide-9990-joints-470-frames.bvh
+# Folder mode: a take whose path is longer than PATH_MAX is listed as a failure, not skipped.
+run special/long-path special/long-path long-path analyze --json special/long-path --out out/lp
+grep -q "longer than the system's PATH_MAX" out/stdout ||
+  fail "long-path: expected the take beyond PATH_MAX among the load failures: $(head -c 300 out/stdout)"
+# A take linked to /proc/self/environ: refused, and the environment never printed.
+export HOSTILE_SECRET=leaked
+run generated/env.bvh generated/env.bvh env-proc inspect generated/env.bvh
+unset HOSTILE_SECRET
+grep -q 'HOSTILE_SECRET' out/stderr out/stdout && fail "env.bvh: the environment was printed"
+
 # With the joints and depth limits raised, 100,000 nested joints print linearly (not 10 GB).
 run generated/deep-100k-joints.bvh generated/deep-100k-joints.bvh inspect-raised \
   inspect --limit joints=200000 --limit depth=200000 generated/deep-100k-joints.bvh
@@ -224,8 +254,9 @@ data="${STEPGRAPH_DATA:-$root/../shared/mocap}"
 if [ -f "$data/MANIFEST.tsv" ]; then
   awk -F'\t' -v data="$data" 'NR == 1 { print; next }
     $0 ~ /walk>run/ && !done { $1 = data "/" $1; print; done = 1 }' OFS='\t' \
-    "$data/MANIFEST.tsv" >rows/real.tsv
-  if "$cli" analyze rows/real.tsv --out db/good >/dev/null 2>&1 && [ -f db/good/clips.bin ]; then
+    "$data/MANIFEST.tsv" >row-real.tsv
+  if "$cli" analyze --allow-outside-manifest row-real.tsv --out db/good >/dev/null 2>&1 &&
+    [ -f db/good/clips.bin ]; then
     size=$(wc -c <db/good/clips.bin)
     variant() {
       rm -rf "db/$1"
@@ -249,6 +280,38 @@ if [ -f "$data/MANIFEST.tsv" ]; then
     # The intact set synthesises (the variants fail for their database, not for the request).
     run db/good/clips.bin db/good/clips.bin synth-clip-database-intact synth --table db/good \
       --from walk --to run --v-from 1.3 --v-to 3.6 --clamp --out out/db.bvh
+    # A take block crafted to declare millions of frames of constant joints, its checksums
+    # recomputed (FNV-1a stops accidents, not this): refused before it is allocated.
+    if [ "$have_python" -eq 1 ]; then
+      for frames in 1600000 10000000; do
+        rm -rf "db/crafted-$frames" && mkdir -p "db/crafted-$frames"
+        if python3 "$here/craft-clipdb.py" db/good "db/crafted-$frames" "$frames"; then
+          run "db/crafted-$frames/clips.bin" "db/crafted-$frames/clips.bin" synth-clip-database \
+            synth --table "db/crafted-$frames" --from walk --to run --v-from 1.3 --v-to 3.6 \
+            --clamp --out out/db.bvh
+          grep -q -e 'frames is too long' -e 'is too large' out/stderr ||
+            fail "crafted clips.bin ($frames frames): expected a limit refusal: $(head -c 300 out/stderr)"
+        else
+          fail "craft-clipdb.py could not craft a $frames-frame block from db/good"
+        fi
+      done
+    fi
+    # Links another user planted where a root run writes (root only: links are given away):
+    # refused (synth --out) or replaced by the set's own links (analyze --out), the file they
+    # name untouched.
+    if [ "$(id -u)" -eq 0 ]; then
+      mkdir -p out/shared
+      printf 'secret' >out/root-only.bvh
+      chmod 600 out/root-only.bvh
+      ln -sf "$PWD/out/root-only.bvh" out/shared/report.md
+      ln -sf "$PWD/out/root-only.bvh" out/shared/result.bvh
+      chown -h 12345:12345 out/shared/report.md out/shared/result.bvh
+      run out/shared/result.bvh out/shared/result.bvh foreign-link synth --table db/good \
+        --from walk --to run --v-from 1.3 --v-to 3.6 --clamp --out out/shared/result.bvh
+      run out/shared row-real.tsv foreign-link-set analyze --allow-outside-manifest row-real.tsv \
+        --out out/shared
+      [ "$(cat out/root-only.bvh)" = secret ] || fail "a planted link was written through"
+    fi
   else
     fail "analyze of one shared take (rows/real.tsv) failed: no clip database to damage"
   fi

@@ -12,10 +12,10 @@
 #include <string>
 
 #include "TestData.h"
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/Mirror.h"
 #include "stepgraph/analytics/SynthesisRequest.h"
 #include "stepgraph/io/ClipDatabaseFile.h"
-#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/ParseError.h"
 
 namespace stepgraph::io {

@@ -93,9 +93,12 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
   const QCommandLineOption noSettings("no-settings",
                                       "Neither read nor write saved layout and settings.");
   const QCommandLineOption timeout("timeout", "Give up a --screenshot after S seconds.", "S");
+  const QCommandLineOption outside("allow-outside-manifest",
+                                   "Read manifest rows that name files outside the manifest's "
+                                   "folder (refused by default, docs/reliability.md).");
   parser.addOptions({help, version, config, annotations, noAnnotations, screenshot, size, select,
-                     take, frame, bars, follow, mirrors, synth, beside, raise, noSettings,
-                     timeout});
+                     take, frame, bars, follow, mirrors, synth, beside, raise, noSettings, timeout,
+                     outside});
 
   auto fail = [&](const QString& message) {
     parsed.exit = true;
@@ -112,7 +115,7 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
         parser.applicationDescription() + QStringLiteral("\n\nOptions:\n");
     for (const QCommandLineOption& option :
          {help, version, config, annotations, noAnnotations, screenshot, size, select, take, frame,
-          bars, follow, mirrors, synth, beside, raise, noSettings, timeout}) {
+          bars, follow, mirrors, synth, beside, raise, noSettings, timeout, outside}) {
       QStringList names;
       for (const QString& name : option.names())
         names << (name.size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) + name;
@@ -140,6 +143,7 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
   args.configPath = parser.value(config);
   args.annotationsPath = parser.value(annotations);
   args.noAnnotations = parser.isSet(noAnnotations);
+  args.allowOutsideManifest = parser.isSet(outside);
   if (!args.annotationsPath.isEmpty() && args.noAnnotations)
     return fail(QStringLiteral("--annotations and --no-annotations exclude each other"));
   args.screenshotPath = parser.value(screenshot);

@@ -35,7 +35,9 @@ struct StudioArgs {
   bool besideNearest = false;  ///< show the nearest real take beside the synthesis
   QString raiseDock;           ///< dock to bring to the front: session|bars|band|synthesis
   bool noSettings = false;     ///< neither read nor write QSettings (screenshots, tests)
-  int timeoutS = 300;          ///< --screenshot gives up after this long
+  /// Read manifest rows outside the manifest's folder (io::FilePolicy), as the CLI's flag.
+  bool allowOutsideManifest = false;
+  int timeoutS = 300;  ///< --screenshot gives up after this long
 };
 
 /// Result of parsing: either args, or a message (help, version or error) and an exit code.

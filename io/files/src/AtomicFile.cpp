@@ -497,6 +497,9 @@ void writeFileSet(const fs::path& dir, const std::vector<OutputFile>& files,
 }
 
 fs::path outputSetFolderOf(const fs::path& file) {
+  // Only a set's own link is resolved: any other file (or link) is read where it is named, and
+  // named so in messages.
+  if (!isSetLink(file)) return file.parent_path();
   std::error_code ec;
   const fs::path resolved = fs::canonical(file, ec);
   return ec ? file.parent_path() : resolved.parent_path();

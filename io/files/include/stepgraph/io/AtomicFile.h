@@ -129,8 +129,8 @@ void writeFileSet(const std::filesystem::path& dir, const std::vector<OutputFile
 
 /// The folder of the output set a file belongs to, with links resolved (DIR/lookup.json ->
 /// DIR/.stepgraph/sets/ID): a reader that reads several files of one set resolves this once
-/// and reads them all from it, so a set switched meanwhile cannot mix them. For a file outside
-/// any set, its own folder.
+/// and reads them all from it, so a set switched meanwhile cannot mix them. For any other file
+/// (a link included), the folder it is named in.
 std::filesystem::path outputSetFolderOf(const std::filesystem::path& file);
 
 /// Removes the temporary files (".NAME.tmp-PID-N.EXT") in `folder` whose writer no longer runs
