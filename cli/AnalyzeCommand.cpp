@@ -190,7 +190,7 @@ int runAnalyze(const AnalyzeArgs& args) {
     if (result.annotations.active()) j["annotations"] = annotationsSummary(result);
     j["seconds"] = totalS;
     j["outputs"] = written ? nlohmann::ordered_json{"lookup.json", "steps.csv", "graphs.csv",
-                                                    "report.md", "clips.bin"}
+                                                    "gait.csv",    "report.md", "clips.bin"}
                            : nlohmann::ordered_json::array();
     std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
   } else {
@@ -201,7 +201,7 @@ int runAnalyze(const AnalyzeArgs& args) {
               << " take transitions measured (copies included), " << measured
               << " measured graphs, " << derived << " derived; "
               << (written ? "wrote " + args.out +
-                                "/{lookup.json,steps.csv,graphs.csv,report.md,"
+                                "/{lookup.json,steps.csv,graphs.csv,gait.csv,report.md,"
                                 "clips.bin}"
                           : std::string("nothing written"))
               << "\n";
@@ -230,7 +230,7 @@ void addAnalyzeCommand(CLI::App& app, int& exitCode) {
   // input and --out are required unless --print-config (checked in the callback).
   cmd->add_option("input", args->input, "MANIFEST.tsv, or a folder (with or without a manifest)");
   cmd->add_option("--out,-o", args->out,
-                  "Output folder (lookup.json, steps.csv, graphs.csv, report.md)");
+                  "Output folder (lookup.json, steps.csv, graphs.csv, gait.csv, report.md)");
   cmd->add_option("--config,-c", args->config, "Analysis config (JSON, docs/config.md)");
   addAnnotationsOptions(cmd, args->annotations);
   addUpOption(cmd, args->up,

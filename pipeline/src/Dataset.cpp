@@ -39,16 +39,19 @@ using io::ParseError;
 
 namespace {
 
+// The files a folder's takes are: skeleton motions, and C3D lab captures, listed so that each
+// is a load failure naming the file (loadMotion: markers are not analysed yet) where a folder
+// of a lab's exports once lost its C3D files without a word.
 bool isMotionFile(const fs::path& p) {
   const std::string ext = toLower(p.extension().string());
-  return ext == ".bvh" || ext == ".amc";
+  return ext == ".bvh" || ext == ".amc" || ext == ".c3d";
 }
 
 }  // namespace
 
 namespace {
 
-// Every .bvh and .amc below `root`, each file once, in a fixed order: folders are walked in
+// Every .bvh, .amc and .c3d below `root`, each file once, in a fixed order: folders are walked in
 // sorted order, a folder reached again through a symbolic link (a cycle such as a/up -> ..,
 // or a second link to the same folder) is not entered again, and a file reached under two
 // names is listed under the first. Names that are not UTF-8 go to `failures`: lookup.json

@@ -1,7 +1,7 @@
 // The faults an attack found (issue 25), end to end on the real binary: a failed analyze keeps
 // the good set, links another user planted, outputs that are takes of a moved table, names that
-// would run as HTML in report.md, /proc behind a take, a path beyond PATH_MAX, megabyte keys,
-// the run's memory bound, subnormal numbers in a config.
+// would run as HTML in report.md, /proc behind a take (BVH or C3D), a path beyond PATH_MAX, C3D
+// files in folder mode, megabyte keys, the run's memory bound, subnormal numbers in a config.
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -133,6 +133,11 @@ TEST(Faults, TakesBehindProcAndPathsBeyondPathMaxAreFailures) {
   const fs::path dir = test::tempDir();
   fs::create_directories(dir / "data");
   fs::create_symlink("/proc/self/environ", dir / "data" / "env.bvh");
+  // (Outside the folder: inside, it would be the same file as env.bvh, listed once.)
+  fs::create_symlink("/proc/self/environ", dir / "env.c3d");
+  // A lab's C3D export beside the takes: a file of the dataset, listed (as a failure: markers
+  // are not analysed yet) and protected like the takes.
+  io::writeFileAtomic(dir / "data" / "lab.c3d", "not read");
   // Folders of 200-byte names, nested beyond PATH_MAX, made one level at a time from the
   // previous one (no single path may be that long), a take at the bottom.
   const std::string part(200, 'd');
@@ -156,7 +161,22 @@ TEST(Faults, TakesBehindProcAndPathsBeyondPathMaxAreFailures) {
   for (const auto& f : j["load_failures"]) failures += f.get<std::string>() + "\n";
   EXPECT_NE(failures.find("env.bvh: is a file of /proc"), std::string::npos) << failures;
   EXPECT_NE(failures.find("longer than the system's PATH_MAX"), std::string::npos) << failures;
+  EXPECT_NE(failures.find("lab.c3d: a C3D file holds marker trajectories"), std::string::npos)
+      << failures;
   EXPECT_EQ(r.err.find("PATH="), std::string::npos) << "the environment leaked";
+  EXPECT_EQ(r.out.find("PATH="), std::string::npos) << "the environment leaked";
+  // inspect reads a C3D file whole: the /proc file behind the link is refused.
+  const auto inspect = runCli({"inspect", (dir / "env.c3d").string()});
+  EXPECT_EQ(inspect.exitCode, 1);
+  EXPECT_NE(inspect.err.find("env.c3d: is a file of /proc"), std::string::npos) << inspect.err;
+  EXPECT_EQ(inspect.err.find("PATH="), std::string::npos) << "the environment leaked";
+  EXPECT_EQ(inspect.out.find("PATH="), std::string::npos) << "the environment leaked";
+  // No report may replace the C3D file.
+  const auto evaluate =
+      runCli({"evaluate", (dir / "data").string(), "--out", (dir / "data" / "lab.c3d").string()});
+  EXPECT_EQ(evaluate.exitCode, 1);
+  EXPECT_NE(evaluate.err.find("lab.c3d"), std::string::npos) << evaluate.err;
+  EXPECT_EQ(io::readFileText(dir / "data" / "lab.c3d"), "not read");
   std::system(("rm -rf " + test::shellQuote(dir.string())).c_str());  // paths beyond PATH_MAX
 }
 

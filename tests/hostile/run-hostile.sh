@@ -161,7 +161,7 @@ print(sys.argv[1].encode("utf-8", "surrogateescape").decode("utf-8", "backslashr
 }
 
 # The files: every regular file, FIFO and link of the corpus (EXPECT.tsv and README excluded).
-mapfile -t files < <(find bvh asfamc manifests configs tables overlays generated cycle \
+mapfile -t files < <(find bvh asfamc c3d manifests configs tables overlays generated cycle \
   \( -type f -o -type p -o -type l \) ! -name '*.md' | LC_ALL=C sort)
 # A one-row manifest per file (the file as a take), and a base dataset for the config runs. In
 # the corpus' own folder: a manifest names files below its folder (rows leaving it are refused,
@@ -236,9 +236,12 @@ grep -q "longer than the system's PATH_MAX" out/stdout ||
   fail "long-path: expected the take beyond PATH_MAX among the load failures: $(head -c 300 out/stdout)"
 # A take linked to /proc/self/environ: refused, and the environment never printed.
 export HOSTILE_SECRET=leaked
-run generated/env.bvh generated/env.bvh env-proc inspect generated/env.bvh
+for env in generated/env.bvh generated/env.c3d; do
+  run "$env" "$env" env-proc inspect "$env"
+  grep -q 'HOSTILE_SECRET' out/stderr out/stdout && fail "$env: the environment was printed"
+  grep -q 'is a file of /proc' out/stderr || fail "$env: expected the /proc refusal: $(head -c 300 out/stderr)"
+done
 unset HOSTILE_SECRET
-grep -q 'HOSTILE_SECRET' out/stderr out/stdout && fail "env.bvh: the environment was printed"
 
 # With the joints and depth limits raised, 100,000 nested joints print linearly (not 10 GB).
 run generated/deep-100k-joints.bvh generated/deep-100k-joints.bvh inspect-raised \

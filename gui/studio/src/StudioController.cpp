@@ -357,7 +357,8 @@ void StudioController::loadAnnotationsFor(const QStringList& inputs) {
   QString path = annotationsOverride_;
   if (path.isEmpty() && inputs.size() == 1) {
     const QString suffix = QFileInfo(inputs.front()).suffix().toLower();
-    if (suffix != QLatin1String("bvh") && suffix != QLatin1String("amc"))
+    if (suffix != QLatin1String("bvh") && suffix != QLatin1String("amc") &&
+        suffix != QLatin1String("c3d"))
       path = stdToQ(pipeline::annotationsBeside(inputs.front().toStdString()).string());
   }
   if (noAnnotations_) path.clear();

@@ -37,7 +37,8 @@ struct DatasetLoad {
 
 /// Loads a manifest (a .tsv file, or a folder holding MANIFEST.tsv) or, for a folder without
 /// one, every .bvh and .amc below it (actions then come from per-step classification; the
-/// participant is the file's folder). Each take through io::loadTake. Throws io::ParseError
+/// participant is the file's folder), and every .c3d as a load failure (markers are not
+/// analysed yet). Each take through io::loadTake. Throws io::ParseError
 /// only when nothing can be read at all (missing path, unusable manifest header), and
 /// LimitError("memory_bytes") when the takes do not fit the run's memory (io/Memory.h: checked
 /// before each take, so the run stops with that message instead of std::bad_alloc).
