@@ -4,12 +4,14 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/AnalysisInput.h"
 #include "stepgraph/analytics/ClipDatabase.h"
 #include "stepgraph/io/Manifest.h"
+#include "stepgraph/io/ProtectedInputs.h"
 
 namespace stepgraph::pipeline {
 
@@ -20,6 +22,9 @@ struct DatasetOptions {
   /// analyzeDataset: bake the clip database of the takes the clips index (their prepared
   /// motions are kept until the end of the analysis for it).
   bool bakeClips = true;
+  /// The up axis of every take whose manifest row gives none (folder mode: of every take);
+  /// absent: detected from each take's data (UpAxis.h). `analyze --up`.
+  std::optional<UpDirection> up;
 };
 
 struct DatasetLoad {
@@ -32,8 +37,11 @@ struct DatasetLoad {
 
 /// Loads a manifest (a .tsv file, or a folder holding MANIFEST.tsv) or, for a folder without
 /// one, every .bvh and .amc below it (actions then come from per-step classification; the
-/// participant is the file's folder). Each take through io::loadTake. Throws io::ParseError
-/// only when nothing can be read at all (missing path, unusable manifest header).
+/// participant is the file's folder), and every .c3d as a load failure (markers are not
+/// analysed yet). Each take through io::loadTake. Throws io::ParseError
+/// only when nothing can be read at all (missing path, unusable manifest header), and
+/// LimitError("memory_bytes") when the takes do not fit the run's memory (io/Memory.h: checked
+/// before each take, so the run stops with that message instead of std::bad_alloc).
 DatasetLoad loadDataset(const std::filesystem::path& manifestOrFolder,
                         const DatasetOptions& options = {});
 
@@ -49,7 +57,8 @@ DatasetPlan planDataset(const std::filesystem::path& manifestOrFolder);
 
 /// Loading and analysis fused: each take is loaded and analysed (with its mirrored copy) in
 /// one task, and its motion dropped, so memory does not grow with the motions. Same result as
-/// analyze(loadDataset(...).takes, ...); load.takes stays empty. Throws like loadDataset, and
+/// analyze(loadDataset(...).takes, ...); load.takes stays empty. Throws like loadDataset (the
+/// memory is checked before each take and before it is analysed), and
 /// std::invalid_argument for inconsistent options. With analysis.annotations, annotated takes
 /// the dataset does not have are added to result.annotationErrors (before the edits' own).
 struct DatasetAnalysis {
@@ -58,6 +67,11 @@ struct DatasetAnalysis {
   AnalysisResult result;
   BakedClips clips;  ///< the clip database of result.table (empty without bakeClips)
 };
+/// Adds what a dataset was read from to the inputs no output may replace: its manifest (or
+/// folder), every take loaded (with an AMC's ASF), every file that failed to load.
+void protectDataset(io::ProtectedInputs& inputs, const DatasetLoad& dataset,
+                    const std::filesystem::path& manifestOrFolder);
+
 DatasetAnalysis analyzeDataset(const std::filesystem::path& manifestOrFolder,
                                const AnalysisOptions& analysis, const DatasetOptions& options = {});
 
