@@ -7,7 +7,9 @@
 
 #include "JsonRead.h"
 #include "stepgraph/analytics/Limits.h"
+#include "stepgraph/analytics/UpAxis.h"
 #include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/SafeText.h"
 
 namespace stepgraph::io {
 
@@ -28,7 +30,10 @@ json takeSourceToJson(const TakeSource& t) {
           {"unit_scale_m", t.unitScaleM.value_or(0.0)},
           {"first_frame", t.firstFrame.value_or(-1)},
           {"last_frame", t.lastFrame.value_or(-1)},
-          {"repetition", t.repetition}};
+          {"repetition", t.repetition},
+          // "" when not recorded (tables before the up axis was).
+          {"up", t.up ? upDirectionName(*t.up) : std::string()},
+          {"file_ids", t.fileIds}};
 }
 
 // "from" (a step out of rest), "to" (into rest) or "".
@@ -222,6 +227,23 @@ TakeSource readTakeSource(const Reader& r, const json& j, const std::string& p) 
   t.firstFrame = frame(r.frameValue(j, p, "first_frame", -1));
   t.lastFrame = frame(r.frameValue(j, p, "last_frame", -1));
   t.repetition = r.string(j, p, "repetition");
+  if (j.contains("file_ids")) {  // tables before they were recorded have none
+    const json& ids = r.array(j, p, "file_ids");
+    for (size_t i = 0; i < ids.size(); ++i) {
+      if (!ids[i].is_string() || !FileIdentity::parse(ids[i].get<std::string>()))
+        r.fail(Reader::index(p, "file_ids", i), "expected \"DEVICE:INODE\"");
+      t.fileIds.push_back(ids[i].get<std::string>());
+    }
+  }
+  if (j.contains("up")) {
+    const std::string up = r.string(j, p, "up");
+    if (!up.empty()) {
+      t.up = parseUpDirection(up);
+      if (!t.up)
+        r.fail(Reader::join(p, "up"),
+               "expected \"+X\", \"-Y\", \"+Z\" ... or \"\", found " + quoteToken(up));
+    }
+  }
   return t;
 }
 
@@ -563,10 +585,14 @@ fs::path lookupTableFile(const fs::path& path) {
   return file;
 }
 
-LookupTable readLookupTable(const fs::path& path) {
-  const std::string text = readFileText(path);
-  // In an `analyze` output folder, the table must be the one its set was written with.
-  checkOutputSetMember(path, text);
+LookupTable readLookupTable(const fs::path& path, fs::path* setFolder) {
+  // In an `analyze` output folder, DIR/lookup.json is a link through the current set: read the
+  // set it names now, and check the table against that set's own manifest (a set switched
+  // meanwhile cannot mix them).
+  const fs::path read = outputSetFolderOf(path) / path.filename();
+  const std::string text = readFileText(read);
+  checkOutputSetMember(read, text);
+  if (setFolder) *setFolder = read.parent_path();
   return lookupTableFromJson(text, path.string());
 }
 

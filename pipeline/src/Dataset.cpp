@@ -4,18 +4,25 @@
 
 #include <sys/stat.h>
 
+#include <climits>
+
 #include <cerrno>
 #include <cstring>
 
 #include <algorithm>
+#include <atomic>
+#include <cctype>
 #include <cstdint>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <set>
 #include <stdexcept>
 
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/ParallelFor.h"
 #include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/Memory.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ParseError.h"
 #include "stepgraph/io/SafeText.h"
@@ -32,7 +39,7 @@ using io::ParseError;
 
 namespace {
 
-// Every .bvh and .amc below `root`, each file once, in a fixed order: folders are walked in
+// Every .bvh, .amc and .c3d below `root`, each file once, in a fixed order: folders are walked in
 // sorted order, a folder reached again through a symbolic link (a cycle such as a/up -> ..,
 // or a second link to the same folder) is not entered again, and a file reached under two
 // names is listed under the first. Names that are not UTF-8 go to `failures`: lookup.json
@@ -64,13 +71,41 @@ std::vector<fs::path> listMotionFiles(const fs::path& root, std::vector<LoadFail
     for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
       entries.push_back(it->path());
     }
-    if (ec) throw ParseError(folder.string(), 0, "cannot list folder: " + ec.message());
+    if (ec) {
+      // The dataset's own folder must be listed; a folder inside it that cannot be is one
+      // failure, not a lost dataset.
+      if (folder == root)
+        throw ParseError(folder.string(), 0, "cannot list folder: " + ec.message());
+      failures.push_back({folder.string(), "cannot list folder: " + ec.message(), 0});
+      ec.clear();
+      continue;
+    }
     std::sort(entries.begin(), entries.end());
     std::vector<fs::path> subfolders;
     for (const fs::path& entry : entries) {
       std::error_code entryError;
       const fs::file_status st = fs::status(entry, entryError);  // follows links
-      if (entryError) continue;                                  // a dangling link
+      if (entryError) {
+        // What cannot be examined is listed as a failure when it may hold takes: a motion file
+        // (a dangling link, a path longer than PATH_MAX) or anything whose path is too long (a
+        // folder there could hold takes). Once, such a file was skipped without a word.
+        const bool tooLong = entryError == std::errc::filename_too_long;
+        if (tooLong || io::isTakeFile(entry)) {
+          failures.push_back(
+              {entry.string(),
+               tooLong
+                   ? "path of " + std::to_string(entry.native().size()) +
+                         " bytes, longer than the system's PATH_MAX (" + std::to_string(PATH_MAX) +
+                         "): it cannot be opened by its path (shorten the folder names, or "
+                         "move it up)"
+                   : "cannot examine it: " + entryError.message() +
+                         (fs::is_symlink(entry, ec)
+                              ? " (a link to " + fs::read_symlink(entry, ec).string() + ")"
+                              : std::string()),
+               0});
+        }
+        continue;
+      }
       if (fs::is_directory(st)) {
         if (firstVisit(seenFolders, entry)) subfolders.push_back(entry);
       } else if (fs::is_regular_file(st) && io::isTakeFile(entry)) {
@@ -155,10 +190,52 @@ std::vector<int> largestFirst(const std::vector<Job>& jobs) {
   return order;
 }
 
+// The run stops at the first take that finds the memory bound passed (memory_bytes): every later
+// one would too, and the results so far would pass for the dataset's.
+class MemoryStop {
+ public:
+  struct Skipped {};  ///< thrown for a take not started once the run stops
+  bool stopped() const { return stopped_.load(); }
+  void record(const LimitError& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!error_) error_ = e;
+    stopped_ = true;
+  }
+  void rethrow() const {
+    if (error_) throw *error_;
+  }
+
+ private:
+  std::atomic<bool> stopped_{false};
+  std::mutex mutex_;
+  std::optional<LimitError> error_;
+};
+
+// What analysing a loaded take adds, about: the prepared motion and its world positions, for
+// the take and its mirrored copy (the loaded motion is already counted).
+std::uint64_t analysisBytes(const Motion& loaded, const AnalysisOptions& options) {
+  double frames = loaded.frameCount();
+  if (options.resample && options.targetFrameTimeS > 0.0)
+    frames = loaded.durationS() / options.targetFrameTimeS + 1.0;
+  constexpr double kPerJointFrame = 2.0 * (kMotionBytesPerJointFrame + sizeof(Eigen::Vector3d));
+  return static_cast<std::uint64_t>(frames * loaded.jointCount() * kPerJointFrame);
+}
+
+// A take's source with what the options give for all takes (its own row wins).
+TakeSource withDefaults(TakeSource source, const DatasetOptions& options) {
+  if (!source.up) source.up = options.up;
+  return source;
+}
+
 LoadFailure failureOf(const Job& j, const std::exception& e, const fs::path& manifest) {
   LoadFailure f;
   if (const auto* pe = dynamic_cast<const ParseError*>(&e)) {
     f = LoadFailure{pe->file(), pe->message(), pe->line()};
+  } else if (dynamic_cast<const std::bad_alloc*>(&e)) {
+    f = LoadFailure{j.source.path,
+                    "out of memory while loading or analysing it (the run stops sooner, with a "
+                    "message, under a lower --limit memory_bytes=N)",
+                    0};
   } else {
     f = LoadFailure{j.source.path, io::printable(e.what()), 0};
   }
@@ -198,13 +275,22 @@ DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& 
   std::mutex progressMutex;
   int done = 0;
   const int total = static_cast<int>(jobs.size());
+  MemoryStop memory;
   parallelFor(total, options.threads, [&](int k) {
     const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
     const Job& j = jobs[i];
     try {
-      TakeInput in = io::loadTake(j.source);
-      in.manifestLine = j.line;
-      loaded[i] = std::move(in);
+      if (!memory.stopped()) {
+        // The takes stay in memory: each must find room.
+        io::checkMemory(0, "loading take " + shortened(j.source.id) + " (" + std::to_string(k) +
+                               " of " + std::to_string(total) + " loaded)");
+        TakeInput in = io::loadTake(withDefaults(j.source, options));
+        in.manifestLine = j.line;
+        loaded[i] = std::move(in);
+      }
+    } catch (const LimitError& e) {
+      if (e.key() != "memory_bytes") throw;
+      memory.record(e);
     } catch (const std::exception& e) {
       failed[i] = failureOf(j, e, out.manifest);
     }
@@ -213,11 +299,20 @@ DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& 
       options.progress(++done, total);
     }
   });
+  memory.rethrow();
   for (size_t i = 0; i < jobs.size(); ++i) {
     if (loaded[i]) out.takes.push_back(std::move(*loaded[i]));
     if (failed[i]) out.failures.push_back(std::move(*failed[i]));
   }
   return out;
+}
+
+void protectDataset(io::ProtectedInputs& inputs, const DatasetLoad& dataset,
+                    const fs::path& manifestOrFolder) {
+  inputs.addFile(manifestOrFolder).addFile(dataset.manifest).addFailures(dataset.failures);
+  std::vector<TakeSource> takes;
+  for (const TakeInput& t : dataset.takes) takes.push_back(t.source);
+  inputs.addTakes(takes);
 }
 
 DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisOptions& analysis,
@@ -233,10 +328,11 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
     if (!known) {
       std::string ids;
       for (size_t i = 0; i < jobs.size() && i < 3; ++i) ids += (i ? ", " : "") + jobs[i].source.id;
-      throw std::invalid_argument(
-          "takes." + take.first + ": no take with this id in " + manifestOrFolder.string() +
-          " (expected an id as the manifest's file column gives it, e.g. " +
-          (ids.empty() ? std::string("none: the dataset is empty") : ids) + ")");
+      throw std::invalid_argument("takes." + shortened(take.first) + ": no take with this id in " +
+                                  manifestOrFolder.string() +
+                                  " (expected an id as the manifest's file column gives it, e.g. " +
+                                  (ids.empty() ? std::string("none: the dataset is empty") : ids) +
+                                  ")");
     }
   }
   const std::vector<int> order = largestFirst(jobs);
@@ -250,12 +346,18 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
   // One task per take: load it, analyse it and its mirrored copy, and drop the loaded motion
   // (loading and detection share the cores). Only the prepared motion stays, baked with the
   // copies' contacts for the clip database, and only until the clips are known.
+  MemoryStop memory;
   parallelFor(total, options.threads > 0 ? options.threads : analysis.threads, [&](int k) {
     const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
     const Job& j = jobs[i];
     try {
-      TakeInput in = io::loadTake(j.source);
+      if (memory.stopped()) throw MemoryStop::Skipped{};
+      const std::string id = shortened(j.source.id);
+      io::checkMemory(0, "loading take " + id + " (" + std::to_string(k) + " of " +
+                             std::to_string(total) + " analysed)");
+      TakeInput in = io::loadTake(withDefaults(j.source, options));
       in.manifestLine = j.line;
+      io::checkMemory(analysisBytes(in.motion, analysis), "analysing take " + id);
       Motion prepared;
       analysed[i] = analyzeTakeCopies(in, 0, analysis, options.bakeClips ? &prepared : nullptr);
       if (options.bakeClips) {
@@ -266,6 +368,14 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
         if (!copies.empty()) baked[i] = bakeTake(std::move(prepared), copies);
       }
       sources[i] = std::move(in.source);
+    } catch (const LimitError& e) {
+      if (e.key() != "memory_bytes") {
+        failed[i] = failureOf(j, e, out.load.manifest);
+      } else {
+        memory.record(e);
+      }
+    } catch (const MemoryStop::Skipped&) {
+      // Not loaded: the run stops.
     } catch (const std::exception& e) {
       failed[i] = failureOf(j, e, out.load.manifest);
     }
@@ -274,6 +384,7 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
       options.progress(++done, total);
     }
   });
+  memory.rethrow();
   std::vector<TakeAnalysis> takes;
   std::vector<TakeSource> loaded;
   for (size_t i = 0; i < jobs.size(); ++i) {

@@ -12,48 +12,42 @@ namespace stepgraph::pipeline {
 namespace fs = std::filesystem;
 
 ProtectedInputs& ProtectedInputs::file(const fs::path& path) {
-  if (!path.empty()) paths_.push_back(path);
+  inputs_.addFile(path);
   return *this;
 }
 
 ProtectedInputs& ProtectedInputs::take(const TakeSource& source) {
-  for (fs::path& f : io::motionFiles(source.path)) paths_.push_back(std::move(f));
+  inputs_.addTakes({source});
   return *this;
 }
 
 ProtectedInputs& ProtectedInputs::dataset(const DatasetLoad& load,
                                           const std::vector<TakeSource>& takes) {
-  file(load.manifest);
-  for (const TakeSource& t : takes) take(t);
-  for (const io::LoadFailure& f : load.failures) file(f.file);
+  inputs_.addFile(load.manifest).addTakes(takes).addFailures(load.failures);
   return *this;
 }
 
-ProtectedInputs& ProtectedInputs::table(const fs::path& tablePath, const LookupTable& table) {
-  file(tablePath);
-  if (table.clipDatabase) file(tablePath.parent_path() / table.clipDatabase->file);
-  for (const TakeSource& t : table.provenance.takes) {
-    TakeSource resolved = t;
-    resolved.path = io::resolveTakePath(tablePath, t).string();
-    take(resolved);
-  }
+ProtectedInputs& ProtectedInputs::table(const fs::path& tablePath, const LookupTable& table,
+                                        const fs::path& setFolder) {
+  inputs_.addTable(tablePath, table, setFolder);
   return *this;
 }
 
 ProtectedInputs& ProtectedInputs::session(const Session& session) {
-  for (const fs::path& input : session.inputs) file(input);
-  for (const fs::path& manifest : session.manifests) file(manifest);
-  for (const TakeInput& t : session.takes) take(t.source);
-  for (const io::LoadFailure& f : session.failures) file(f.file);
+  for (const fs::path& input : session.inputs) inputs_.addFile(input);
+  for (const fs::path& manifest : session.manifests) inputs_.addFile(manifest);
+  std::vector<TakeSource> takes;
+  for (const TakeInput& t : session.takes) takes.push_back(t.source);
+  inputs_.addTakes(takes).addFailures(session.failures);
   return *this;
 }
 
 void ProtectedInputs::refuse(const std::vector<io::NamedPath>& outputs) const {
-  io::refuseOverwritingInputs(outputs, paths_);
+  io::refuseOverwritingInputs(outputs, inputs_.list());
 }
 
 void writeAnalysisOutputs(const fs::path& dir, AnalysisResult& result, const BakedClips& clips,
-                          const io::ReportContext& context, const ProtectedInputs& inputs) {
+                          const io::ReportContext& context, const io::InputList& inputs) {
   // clips.bin is one file of the set: staged with the others, renamed with them, listed in
   // outputs.json, so a failure leaves the previous table and its database together.
   io::EncodedClipDatabase database =
@@ -63,7 +57,7 @@ void writeAnalysisOutputs(const fs::path& dir, AnalysisResult& result, const Bak
   std::vector<io::OutputFile> files =
       io::analysisOutputFiles(dir, result, gaitOverview(result), context);
   files.push_back(io::OutputFile::bytes(io::kClipDatabaseFileName, std::move(database.bytes)));
-  io::writeFileSet(dir, files, inputs.paths());
+  io::writeFileSet(dir, files, inputs);
 }
 
 }  // namespace stepgraph::pipeline

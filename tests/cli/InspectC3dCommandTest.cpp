@@ -108,12 +108,18 @@ TEST(InspectC3dCommand, AnalyzeRefusesACaptureWithoutASkeleton) {
     std::ofstream m(tmp / "MANIFEST.tsv");
     m << "file\tactions\n" << (test::c3dDir() / "cmu/07/07_01.c3d").string() << "\twalk\n";
   }
-  const auto r =
-      runCli({"analyze", (tmp / "MANIFEST.tsv").string(), "--out", (tmp / "out").string()});
+  // The row names a file outside the manifest's folder: refused as any row (docs/reliability.md)
+  // unless allowed, and then refused for what it holds.
+  auto r = runCli({"analyze", (tmp / "MANIFEST.tsv").string(), "--out", (tmp / "out").string()});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("07_01.c3d' is outside the manifest's folder"), std::string::npos) << r.err;
+  r = runCli({"analyze", "--allow-outside-manifest", (tmp / "MANIFEST.tsv").string(), "--out",
+              (tmp / "out").string()});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("07_01.c3d: a C3D file holds marker trajectories, not a skeleton"),
             std::string::npos)
       << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "out")) << "a failed analyze writes nothing";
 }
 
 }  // namespace

@@ -21,9 +21,10 @@ namespace fs = std::filesystem;
 
 bool holds(const ProtectedInputs& inputs, const fs::path& file) {
   std::error_code ec;
-  return std::any_of(inputs.paths().begin(), inputs.paths().end(), [&](const fs::path& p) {
-    return fs::weakly_canonical(p, ec) == fs::weakly_canonical(file, ec);
-  });
+  return std::any_of(inputs.list().paths.begin(), inputs.list().paths.end(),
+                     [&](const fs::path& p) {
+                       return fs::weakly_canonical(p, ec) == fs::weakly_canonical(file, ec);
+                     });
 }
 
 TEST(OutputSet, ADatasetProtectsItsManifestTakesSkeletonsAndFailures) {
@@ -51,7 +52,7 @@ TEST(OutputSet, ADatasetProtectsItsManifestTakesSkeletonsAndFailures) {
   const auto session = openSession({dir / "MANIFEST.tsv"}, {});
   ProtectedInputs fromSession;
   fromSession.session(*session);
-  for (const fs::path& p : inputs.paths()) EXPECT_TRUE(holds(fromSession, p)) << p;
+  for (const fs::path& p : inputs.list().paths) EXPECT_TRUE(holds(fromSession, p)) << p;
 }
 
 TEST(OutputSet, ATableProtectsItsClipDatabaseAndTakes) {

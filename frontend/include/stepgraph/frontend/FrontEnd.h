@@ -15,6 +15,7 @@
 #include <limits>
 #include <memory>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -22,6 +23,9 @@
 
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/analytics/Limits.h"
+#include "stepgraph/analytics/Text.h"
+#include "stepgraph/analytics/UpAxis.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/SafeText.h"
 
 namespace stepgraph::cli {
@@ -114,8 +118,33 @@ inline CLI::Validator wholeNumber(int min = 0) {
       ">= " + std::to_string(min));
 }
 
-/// --limit KEY=VALUE (repeatable) and --list-limits on `app`, which they also follow to its
-/// subcommands (stepgraph analyze ... --limit frames=2000000). A limit is in force as soon as
+/// --up AXIS: x, y, z, -x, -y, -z (any case, an optional +), or auto (detect from the data).
+/// Sets `up` (nullopt for auto).
+inline CLI::Option* addUpOption(CLI::App* cmd, std::optional<UpDirection>& up,
+                                const std::string& what) {
+  return cmd
+      ->add_option_function<std::string>(
+          "--up",
+          [&up](const std::string& text) {
+            if (toLower(text) == "auto") {
+              up.reset();
+              return;
+            }
+            up = parseUpDirection(text);
+          },
+          what)
+      ->type_name("x|y|z|-x|-y|-z|auto")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            if (toLower(text) == "auto" || parseUpDirection(text)) return {};
+            return "expected x, y, z, -x, -y, -z or auto, got '" + text + "'";
+          },
+          "AXIS"));
+}
+
+/// --limit KEY=VALUE (repeatable), --list-limits and the file policy's flags
+/// (--write-through-foreign-links, --allow-outside-manifest) on `app`, which they also follow to
+/// its subcommands (stepgraph analyze ... --limit frames=2000000). Each is in force as soon as
 /// its option is parsed, before any subcommand runs (docs/reliability.md).
 inline void addLimitOptions(CLI::App& app) {
   app.fallthrough();
@@ -138,6 +167,25 @@ inline void addLimitOptions(CLI::App& app) {
       ->allow_extra_args(false);  // one KEY=VALUE per --limit: the next word is a file
   app.add_flag("--list-limits",
                "Print the input limits (key, default, what each bounds) as Markdown and exit");
+  // The run's file policy (io/AtomicFile.h), set as soon as parsed, like the limits.
+  app.add_flag_callback(
+      "--write-through-foreign-links",
+      [] {
+        io::FilePolicy policy = io::filePolicy();
+        policy.writeThroughForeignLinks = true;
+        io::setFilePolicy(policy);
+      },
+      "Write through symbolic links in output paths that another user owns (refused by default: "
+      "docs/reliability.md)");
+  app.add_flag_callback(
+      "--allow-outside-manifest",
+      [] {
+        io::FilePolicy policy = io::filePolicy();
+        policy.readOutsideManifestFolder = true;
+        io::setFilePolicy(policy);
+      },
+      "Read manifest rows that name files outside the manifest's folder (../x.bvh, absolute "
+      "paths; refused by default: docs/reliability.md)");
 }
 
 inline constexpr const char* kStepgraphDescription =

@@ -1,7 +1,7 @@
 #pragma once
 // The clip database (analytics/ClipDatabase.h) between the analysis and the synthesis: baked
 // from an analysis, written beside its lookup table, and opened for a table. Synthesis only
-// ever reads clips through these providers: `stepgraph synth` from the mapped clips.bin, the
+// ever reads clips through these providers: `stepgraph synth` from the clips.bin it reads, the
 // studio and `stepgraph evaluate` from the takes they hold in memory. None of them re-reads or
 // re-analyses a capture.
 
@@ -36,7 +36,10 @@ std::unique_ptr<ClipProvider> memoryClipProvider(const std::vector<TakeInput>& t
 /// against the table: the file the table names must exist, be the one the table records
 /// (digest) and hold the table's clips (table digest). Anything else throws SynthesisError
 /// (Kind::ClipSource) saying what is wrong and how to rebuild it.
+/// `setFolder`: the folder the table was read from (io::readLookupTable), where its set's
+/// clips.bin is; empty: the set the table's path names now (io::outputSetFolderOf).
 std::unique_ptr<ClipProvider> openClipDatabase(const std::filesystem::path& tablePath,
-                                               const LookupTable& table);
+                                               const LookupTable& table,
+                                               const std::filesystem::path& setFolder = {});
 
 }  // namespace stepgraph::pipeline
