@@ -21,6 +21,7 @@
 
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/ParallelFor.h"
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/Memory.h"
 #include "stepgraph/io/MotionIO.h"
