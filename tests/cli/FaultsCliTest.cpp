@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "CliRunner.h"
+#include "CliRun.h"
 #include "TestData.h"
 #include "stepgraph/io/AtomicFile.h"
 

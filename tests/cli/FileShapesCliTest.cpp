@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "CliRunner.h"
+#include "CliRun.h"
 #include "TestData.h"
 #include "WildBvh.h"
 #include "stepgraph/io/AtomicFile.h"

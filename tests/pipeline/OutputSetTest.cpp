@@ -69,9 +69,10 @@ TEST(OutputSet, ATableProtectsItsClipDatabaseAndTakes) {
   std::filesystem::rename(dir / "MANIFEST.tsv", dir / "steps.csv");
   ProtectedInputs renamed;
   renamed.file(dir / "steps.csv");
-  EXPECT_THROW(writeAnalysisOutputs(dir, run.result, run.clips, {}, renamed), io::OutputError);
+  EXPECT_THROW(writeAnalysisOutputs(dir, run.result, run.clips, {}, renamed.list()),
+               io::OutputError);
   EXPECT_FALSE(fs::exists(dir / "lookup.json"));
-  writeAnalysisOutputs(dir / "out", run.result, run.clips, {}, analysed);
+  writeAnalysisOutputs(dir / "out", run.result, run.clips, {}, analysed.list());
   const fs::path table = dir / "out/lookup.json";
   ProtectedInputs inputs;
   inputs.table(table, io::readLookupTable(table));
