@@ -29,6 +29,10 @@ bool holds(const ProtectedInputs& inputs, const fs::path& file) {
 
 TEST(OutputSet, ADatasetProtectsItsManifestTakesSkeletonsAndFailures) {
   STEPGRAPH_REQUIRE_MOCAP();
+  // The temporary manifests name takes of ../shared/mocap, outside their folder.
+  io::FilePolicy outside;
+  outside.readOutsideManifestFolder = true;
+  const io::ScopedFilePolicy policy(outside);
   const fs::path dir = test::tempDir();
   const fs::path take = test::mocapDir() / "cmu_asfamc/127/127_04.amc";
   std::ofstream(dir / "MANIFEST.tsv") << "file\tactions\n"
@@ -57,6 +61,10 @@ TEST(OutputSet, ADatasetProtectsItsManifestTakesSkeletonsAndFailures) {
 
 TEST(OutputSet, ATableProtectsItsClipDatabaseAndTakes) {
   STEPGRAPH_REQUIRE_MOCAP();
+  // The temporary manifests name takes of ../shared/mocap, outside their folder.
+  io::FilePolicy outside;
+  outside.readOutsideManifestFolder = true;
+  const io::ScopedFilePolicy policy(outside);
   const fs::path dir = test::tempDir();
   std::ofstream(dir / "MANIFEST.tsv")
       << "file\tactions\n"
@@ -78,8 +86,10 @@ TEST(OutputSet, ATableProtectsItsClipDatabaseAndTakes) {
   inputs.table(table, io::readLookupTable(table));
   EXPECT_TRUE(holds(inputs, table));
   EXPECT_TRUE(holds(inputs, dir / "out/clips.bin"));
-  EXPECT_TRUE(holds(inputs, test::mocapDir() / "cmu_asfamc/127/127_04.amc"));
-  EXPECT_TRUE(holds(inputs, test::mocapDir() / "cmu_asfamc/127/127.asf"));
+  // The takes it names, by path or by the identity recorded when they were read.
+  for (const fs::path& take : {test::mocapDir() / "cmu_asfamc/127/127_04.amc",
+                               test::mocapDir() / "cmu_asfamc/127/127.asf"})
+    EXPECT_THROW(inputs.refuse({{"--out", take}}), io::OutputError) << take;
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "TestData.h"
 #include "stepgraph/io/AnalysisOutputs.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/pipeline/Session.h"
 
 namespace stepgraph::pipeline {
@@ -33,6 +34,10 @@ fs::path smallManifest(const fs::path& dir) {
 }
 
 TEST(Session, OpensManifestsAndFilesAndKeepsFailuresPerInput) {
+  // The temporary manifests name takes of ../shared/mocap, outside their folder.
+  io::FilePolicy outside;
+  outside.readOutsideManifestFolder = true;
+  const io::ScopedFilePolicy policy(outside);
   STEPGRAPH_REQUIRE_MOCAP();
   const fs::path dir = test::tempDir();
   const fs::path manifest = smallManifest(dir);
@@ -73,6 +78,10 @@ TEST(Session, OpensManifestsAndFilesAndKeepsFailuresPerInput) {
 }
 
 TEST(Session, ReanalysingOneTakeEqualsTheWholeAnalysis) {
+  // The temporary manifests name takes of ../shared/mocap, outside their folder.
+  io::FilePolicy outside;
+  outside.readOutsideManifestFolder = true;
+  const io::ScopedFilePolicy policy(outside);
   STEPGRAPH_REQUIRE_MOCAP();
   const fs::path dir = test::tempDir();
   AnalysisOptions options;
