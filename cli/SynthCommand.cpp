@@ -10,7 +10,9 @@
 #include <string>
 
 #include "Commands.h"
+#include "QualitySummary.h"
 #include "stepgraph/analytics/Synthesis.h"
+#include "stepgraph/analytics/SynthesisSteps.h"
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
@@ -18,6 +20,7 @@
 #include "stepgraph/io/SynthesisReport.h"
 #include "stepgraph/io/TakeLoad.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
+#include "stepgraph/pipeline/WrittenQuality.h"
 
 namespace stepgraph::cli {
 
@@ -109,11 +112,18 @@ int runSynth(const SynthArgs& input) {
     const SynthesisResult result = synthesize(table, request, *clips, options);
     for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
     io::writeBvh(result.motion, args.out);
-    if (!args.report.empty()) {
-      io::writeSynthesisReport(result, args.report, {args.table, args.out});
-    }
+    // The quality as written: the file read back, its contacts re-detected, nothing taken from
+    // the plan (only where its seams and steps are and what was asked).
+    io::SynthesisReportContext context(args.table, args.out);
+    context.expectations = synthesisExpectations(result);
+    QualityOptions qualityOptions;
+    qualityOptions.steps = pipeline::tableStepConfig(table);
+    context.quality = pipeline::measureWrittenFile(args.out, context.expectations, qualityOptions);
+    context.qualitySource = "the BVH as written: " + args.out;
+    if (!args.report.empty()) io::writeSynthesisReport(result, args.report, context);
     if (!args.quiet) {
       printSummary(result, std::cout);
+      printQualitySummary(*context.quality, context.expectations, args.out, std::cout);
       std::cout << "wrote " << args.out << (args.report.empty() ? "" : " and " + args.report)
                 << "\n";
     }

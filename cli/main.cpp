@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   stepgraph::cli::addInspectCommand(app, exitCode);
   stepgraph::cli::addAnalyzeCommand(app, exitCode);
   stepgraph::cli::addSynthCommand(app, exitCode);
+  stepgraph::cli::addMeasureCommand(app, exitCode);
   stepgraph::cli::addRenderLauncher(app, exitCode);
   stepgraph::cli::addEvaluateCommand(app, exitCode);
   stepgraph::cli::addAnnotateCommand(app, exitCode);

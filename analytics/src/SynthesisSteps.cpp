@@ -52,4 +52,24 @@ std::vector<std::string> synthesisStepActions(const SynthesisResult& result) {
   return actions;
 }
 
+QualityExpectations synthesisExpectations(const SynthesisResult& result) {
+  QualityExpectations e;
+  e.seamFrames = result.seamFrames;
+  if (!result.steps.empty()) {
+    if (result.leadHoldFrames > 0) e.seamFrames.push_back(result.steps.front().startFrame);
+    if (result.tailHoldFrames > 0) e.seamFrames.push_back(result.steps.back().endFrame);
+    e.restAtStart = result.steps.front().plan.rest == RestKind::From;
+    e.restAtEnd = result.steps.back().plan.rest == RestKind::To;
+  }
+  std::sort(e.seamFrames.begin(), e.seamFrames.end());
+  for (const SynthesizedStep& s : result.steps)
+    e.steps.push_back({s.startFrame, s.endFrame, s.plan.wantedMps});
+  for (const PlantSpan& s : plantSpans(result.leftContact, Foot::Left)) e.plantedSpans.push_back(s);
+  for (const PlantSpan& s : plantSpans(result.rightContact, Foot::Right))
+    e.plantedSpans.push_back(s);
+  e.vFromMps = result.request.vFromMps;
+  e.vToMps = result.request.vToMps;
+  return e;
+}
+
 }  // namespace stepgraph

@@ -116,6 +116,10 @@ std::string synthesisReportToJson(const SynthesisResult& r, const SynthesisRepor
   j["seams"] = r.seamFrames;
   j["seam_half_windows"] = r.seamHalfWindows;
   j["metrics"] = metricsJson(r);
+  if (context.quality) {
+    j["quality"] = Json::parse(
+        motionQualityToJson(*context.quality, context.expectations, context.qualitySource));
+  }
   j["excluded_takes"] = r.excludedLayouts;
   j["warnings"] = r.warnings;
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";

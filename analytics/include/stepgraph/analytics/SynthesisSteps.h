@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "stepgraph/analytics/Contacts.h"
+#include "stepgraph/analytics/MotionQuality.h"
 #include "stepgraph/analytics/Steps.h"
 #include "stepgraph/analytics/Synthesis.h"
 
@@ -23,5 +24,10 @@ std::optional<FootContacts> synthesisContacts(const SynthesisResult& result,
 std::vector<Step> synthesisSteps(const SynthesisResult& result);
 /// The action of each synthesised step (the plan's), parallel to synthesisSteps().
 std::vector<std::string> synthesisStepActions(const SynthesisResult& result);
+
+/// Where to look in the synthesised motion and what was asked of it, for measuring its quality
+/// (MotionQuality.h): the seams (and the ends of a hold at rest), the steps with their wanted
+/// speeds, the frames the foot lock plants, the request's end velocities.
+QualityExpectations synthesisExpectations(const SynthesisResult& result);
 
 }  // namespace stepgraph
