@@ -4,6 +4,7 @@
 //                   [--clamp]
 // Exit codes: 0 success, 1 validation or data error (out-of-range velocity, unknown pair,
 // unreadable table, moved source take), 2 usage error.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -29,14 +30,15 @@ namespace {
 struct SynthArgs {
   std::string table, origin, target, out, report, profile = "endpoint", skeleton;
   double vFromMps = 0.0, vToMps = 0.0;
-  double blendWindowS = 0.1;
+  double seamHalflifeS = 0.1;
+  std::string timeScale = "0.9:1.1", strideScale = "0.85:1.15";
   bool clamp = false, noFootLock = false, quiet = false;
 };
 
 void printSummary(const SynthesisResult& r, std::ostream& out) {
   char line[1024];
   std::snprintf(line, sizeof line,
-                "%s>%s, profile %s, %.3f -> %.3f m/s, lambda %.4f: %zu steps, "
+                "%s>%s, profile %s, asked %.3f -> %.3f m/s, lambda %.4f: %zu steps, "
                 "%d frames (%.2f s) on the skeleton of %s%s\n",
                 r.origin.c_str(), r.target.c_str(), profileKindName(r.request.profile),
                 r.request.vFromMps, r.request.vToMps, r.profile.lambda, r.steps.size(),
@@ -49,7 +51,7 @@ void printSummary(const SynthesisResult& r, std::ostream& out) {
                   r.leadHoldFrames * r.frameTimeS, r.tailHoldFrames * r.frameTimeS);
     out << line;
   }
-  out << "  step aligned action    rest foot   wanted achieved linear  clips\n";
+  out << "  step aligned action    rest foot   wanted  reach  time stride flight  clips\n";
   for (const SynthesizedStep& s : r.steps) {
     std::string clips;
     for (const SynthesizedClip& c : s.clips) {
@@ -58,20 +60,17 @@ void printSummary(const SynthesisResult& r, std::ostream& out) {
                     c.take.name().c_str(), c.startFrame, c.endFrame, c.weight);
       clips += buf;
     }
-    std::snprintf(line, sizeof line, "  %4d %7d %-9s %-4s %-5s %7.3f %8.3f %6.3f  ", s.plan.step,
-                  s.plan.alignedStep, s.plan.action.c_str(), restKindName(s.plan.rest),
-                  footName(s.plan.foot), s.plan.wantedMps, s.achievedMps, s.plan.linearMps);
+    std::snprintf(line, sizeof line, "  %4d %7d %-9s %-4s %-5s %7.3f %6.3f %5.2f %6.2f %5.2fs  ",
+                  s.plan.step, s.plan.alignedStep, s.plan.action.c_str(), restKindName(s.plan.rest),
+                  footName(s.plan.foot), s.plan.wantedMps, s.reachMps, s.timeScale, s.speedScale,
+                  s.flightS);
     out << line << clips << "\n";
   }
-  const QualityMetrics& m = r.metrics;
   std::snprintf(line, sizeof line,
-                "  velocity error: RMSE %.3f m/s, max %.3f m/s\n"
-                "  foot skating: mean %.2f cm, max %.2f cm per contact (before IK: %.2f / %.2f)\n"
-                "  seams: max angular-velocity jump %.1f rad/s at seams vs %.1f inside the clips\n"
-                "  ground penetration: max %.2f cm, %.1f percent of frames below 1 cm\n",
-                m.velocityRmseMps, m.velocityMaxErrorMps, m.meanSlideCm, m.maxSlideCm,
-                r.meanSlideBeforeIkCm, r.maxSlideBeforeIkCm, m.seamAngularJumpRadPs,
-                m.interiorAngularJumpRadPs, m.penetrationMaxCm, 100.0 * m.penetrationFrameRatio);
+                "  foot lock: %d of %d locked frames unreached; skating before it %.2f / %.2f cm "
+                "(mean / max per contact)\n",
+                r.footLock.unreachedFrames, r.footLock.lockedFrames, r.meanSlideBeforeIkCm,
+                r.maxSlideBeforeIkCm);
   out << line;
 }
 
@@ -103,7 +102,17 @@ int runSynth(const SynthArgs& input) {
   request.profile = profileKindFromName(args.profile).value_or(ProfileKind::Endpoint);
   request.clamp = args.clamp;
   SynthesisOptions options;
-  options.stitch.blendWindowS = args.blendWindowS;
+  options.stitch.halflifeS = args.seamHalflifeS;
+  // Ranges are checked by the option's validator (LO:HI); the bounds by validateSynthesisOptions.
+  std::sscanf(args.timeScale.c_str(), "%lf:%lf", &options.timeScaleMin, &options.timeScaleMax);
+  std::sscanf(args.strideScale.c_str(), "%lf:%lf", &options.strideScaleMin,
+              &options.strideScaleMax);
+  try {
+    validateSynthesisOptions(options);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "stepgraph synth: " << e.what() << "\n";
+    return 2;
+  }
   options.lockFeet = !args.noFootLock;
   if (!args.skeleton.empty()) options.referenceTake = TakeRef::fromName(args.skeleton);
   try {
@@ -168,13 +177,32 @@ void addSynthCommand(CLI::App& app, int& exitCode) {
           "FILE.bvh"));
   cmd->add_option("--report", args->report, "Also write the synthesis report (JSON)");
   cmd->add_option("--profile", args->profile,
-                  "Velocity profile: endpoint (default: meets both velocities), literal (the "
-                  "paper's eq. 1), linear (the ramp baseline)")
+                  "Velocity profile: endpoint (default: the graph's shape moved and scaled through "
+                  "both velocities), literal (the paper's eq. 1), linear (the ramp baseline)")
       ->check(CLI::IsMember({"endpoint", "literal", "linear"}));
   cmd->add_flag("--clamp", args->clamp,
                 "Clamp out-of-range velocities into the action's bounds (with a warning)");
-  cmd->add_option("--blend-window", args->blendWindowS, "Seam blend window, seconds (default 0.1)")
-      ->check(finiteNumber(0.0, 1.0));
+  cmd->add_option("--seam-halflife", args->seamHalflifeS,
+                  "Half-life of the inertialized seam offsets, seconds (default 0.1)")
+      ->check(finiteNumber(1e-3, 1.0));
+  const auto range = CLI::Validator(
+      [](std::string& text) -> std::string {
+        double lo = 0.0, hi = 0.0;
+        char end = 0;
+        if (std::sscanf(text.c_str(), "%lf:%lf%c", &lo, &hi, &end) == 2 && std::isfinite(lo) &&
+            std::isfinite(hi))
+          return {};
+        return "'" + text + "': expected LO:HI (e.g. 0.9:1.1)";
+      },
+      "LO:HI");
+  cmd->add_option("--time-scale", args->timeScale,
+                  "Bounds of the contact phases' playback rate (default 0.9:1.1); flights always "
+                  "keep their real duration")
+      ->check(range);
+  cmd->add_option("--stride-scale", args->strideScale,
+                  "Bounds of the stride length scale (default 0.85:1.15); what clips and these "
+                  "bounds cannot reach is reported")
+      ->check(range);
   cmd->add_option(
       "--skeleton", args->skeleton,
       "Take whose skeleton the output uses (a table take id, '" +

@@ -10,10 +10,14 @@ namespace stepgraph {
 
 namespace {
 
-// Per input: the transform into the step's ground frame, fixed at the clip's strike frame.
+// Per input: the transform into the step's ground frame: the pelvis at the strike is the
+// origin, and the pelvis's mean facing over the step is forward. The mean, not the facing at
+// the strike: the pelvis yaws to and fro by 5-10 degrees within every step, so placing steps by
+// the facing at their strikes turned the path by the difference of two clips' swings at every
+// seam (28 degrees over run>walk).
 struct Normaliser {
   Eigen::Vector3d anchorM;   // pelvis at the strike, with the support level as its height
-  Eigen::Quaterniond unyaw;  // removes the pelvis heading at the strike
+  Eigen::Quaterniond unyaw;  // removes the mean facing over the step
   double riseM = 0.0;
 };
 
@@ -25,10 +29,36 @@ Normaliser makeNormaliser(const ClipSource& source, const StepClip& clip,
   chainPose(source.motion, clip.startFrame, pelvis, p, q);
   n.anchorM = p;
   n.anchorM[axes.up] = source.supportAt(clip.startFrame);
-  n.unyaw = yawRotation(-headingRad(q, axes), axes);
+  const Facing facing(source.motion.skeleton());
+  n.unyaw = yawRotation(-facing.meanOver(source.motion, clip.startFrame, clip.endFrame), axes);
   n.riseM = source.supportAt(clip.endFrame) - source.supportAt(clip.startFrame);
   return n;
 }
+
+bool noContact(const ClipSource& source, int f) {
+  const auto at = [f](const std::vector<unsigned char>& v) {
+    return f >= 0 && f < static_cast<int>(v.size()) && v[static_cast<size_t>(f)];
+  };
+  return !at(source.leftContact) && !at(source.rightContact);
+}
+
+// How an input's take frames follow the step's time: piecewise linear through the knots
+// (output seconds -> take frames), extended past both ends with the outer pieces' rates.
+struct TimeMap {
+  std::vector<double> atS, frame;
+  double operator()(double tS) const {
+    // The piece holding tS; before the first and after the last, the outer non-empty pieces.
+    int piece = -1;
+    for (size_t i = 0; i + 1 < atS.size(); ++i) {
+      if (atS[i + 1] - atS[i] < 1e-9) continue;
+      piece = static_cast<int>(i);
+      if (tS <= atS[i + 1]) break;
+    }
+    if (piece < 0) return frame.front();
+    const size_t i = static_cast<size_t>(piece);
+    return frame[i] + (tS - atS[i]) * (frame[i + 1] - frame[i]) / (atS[i + 1] - atS[i]);
+  }
+};
 
 Eigen::Vector3d pelvisPosition(const Motion& motion, int frame, const std::vector<int>& pelvis) {
   Eigen::Vector3d p;
@@ -38,6 +68,91 @@ Eigen::Vector3d pelvisPosition(const Motion& motion, int frame, const std::vecto
 }
 
 }  // namespace
+
+ClipPhases clipPhases(const ClipSource& source, const StepClip& clip) {
+  ClipPhases p;
+  p.start = clip.startFrame;
+  p.end = clip.endFrame;
+  p.flightStart = p.flightEnd = clip.endFrame;
+  int bestFirst = -1, bestLength = 0;
+  for (int f = clip.startFrame + 1; f < clip.endFrame;) {
+    if (!noContact(source, f)) {
+      ++f;
+      continue;
+    }
+    int g = f;
+    while (g + 1 < clip.endFrame && noContact(source, g + 1)) ++g;
+    if (g - f + 1 > bestLength) {
+      bestLength = g - f + 1;
+      bestFirst = f;
+    }
+    f = g + 1;
+  }
+  // Two frames at least: a single frame without contact at a strike is the detector's slack.
+  if (bestLength >= 2) {
+    p.flightStart = bestFirst;
+    p.flightEnd = bestFirst + bestLength;
+  }
+  return p;
+}
+
+namespace {
+
+// Whether the step aligns its clips on their flights: the clips that fly carry at least half
+// the weight. Then the flying clips decide the phases' durations and the others are warped
+// evenly over the whole step.
+bool alignsFlights(const std::vector<BlendInput>& inputs, const std::vector<ClipPhases>& phases,
+                   double& flyingWeight) {
+  double total = 0.0;
+  flyingWeight = 0.0;
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    total += inputs[i].weight;
+    if (phases[i].flies()) flyingWeight += inputs[i].weight;
+  }
+  return total > 0.0 && flyingWeight >= 0.5 * total;
+}
+
+struct Durations {
+  double contact1S = 0.0, flightS = 0.0, contact2S = 0.0;
+  double totalS() const { return contact1S + flightS + contact2S; }
+};
+
+Durations durationsOf(const std::vector<BlendInput>& inputs, const std::vector<ClipPhases>& phases,
+                      double timeScale) {
+  Durations d;
+  double flyingWeight = 0.0;
+  if (alignsFlights(inputs, phases, flyingWeight)) {
+    for (size_t i = 0; i < inputs.size(); ++i) {
+      if (!phases[i].flies()) continue;
+      const double w = inputs[i].weight / flyingWeight;
+      const double dt = inputs[i].source->motion.frameTimeS();
+      d.contact1S += w * (phases[i].flightStart - phases[i].start) * dt / timeScale;
+      d.flightS += w * (phases[i].flightEnd - phases[i].flightStart) * dt;
+      d.contact2S += w * (phases[i].end - phases[i].flightEnd) * dt / timeScale;
+    }
+  } else {
+    double total = 0.0;
+    for (const BlendInput& in : inputs) total += in.weight;
+    for (size_t i = 0; i < inputs.size(); ++i) {
+      d.contact1S += inputs[i].weight / total * (phases[i].end - phases[i].start) *
+                     inputs[i].source->motion.frameTimeS() / timeScale;
+    }
+  }
+  return d;
+}
+
+std::vector<ClipPhases> phasesOf(const std::vector<BlendInput>& inputs) {
+  std::vector<ClipPhases> out;
+  for (const BlendInput& in : inputs) out.push_back(clipPhases(*in.source, *in.clip));
+  return out;
+}
+
+}  // namespace
+
+StepTiming stepTiming(const std::vector<BlendInput>& inputs, double timeScale) {
+  const Durations d = durationsOf(inputs, phasesOf(inputs), timeScale);
+  return {d.contact1S + d.contact2S, d.flightS};
+}
 
 double horizontalSpeedMps(const Motion& motion, const std::vector<int>& pelvis, int first, int last,
                           const GroundAxes& axes) {
@@ -81,17 +196,36 @@ StepSegment blendStep(const std::vector<BlendInput>& inputs, const Skeleton& ske
 
   const GroundAxes axes(upAxis);
   const double dt = options.frameTimeS;
-  double durationS = 0.0;
-  for (const BlendInput& in : inputs) {
-    durationS += in.weight / weightSum * (in.clip->endFrame - in.clip->startFrame) *
-                 in.source->motion.frameTimeS();
-  }
-  durationS /= options.timeScale;
+  const std::vector<ClipPhases> phases = phasesOf(inputs);
+  double flyingWeight = 0.0;
+  const bool aligned = alignsFlights(inputs, phases, flyingWeight);
+  const Durations durations = durationsOf(inputs, phases, options.timeScale);
 
   StepSegment segment;
   segment.pre = std::max(0, options.pre);
   segment.post = std::max(0, options.post);
-  segment.frames = std::max(2, static_cast<int>(std::lround(durationS / dt)));
+  segment.frames = std::max(2, static_cast<int>(std::lround(durations.totalS() / dt)));
+  segment.flightS = durations.flightS;
+  // Whole frames: the contact phases take up the rounding (under half a frame), so that a flight
+  // keeps its duration exactly.
+  const double contactS = durations.contact1S + durations.contact2S;
+  const double stretch =
+      contactS > 1e-9 ? std::max(0.0, segment.frames * dt - durations.flightS) / contactS : 1.0;
+  std::vector<TimeMap> maps;
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const ClipPhases& p = phases[i];
+    TimeMap map;
+    if (aligned && p.flies()) {
+      const double t1 = durations.contact1S * stretch;
+      const double t2 = t1 + durations.flightS;
+      map.atS = {0.0, t1, t2, segment.frames * dt};
+      map.frame = {p.start, p.flightStart, p.flightEnd, p.end};
+    } else {
+      map.atS = {0.0, segment.frames * dt};
+      map.frame = {p.start, p.end};
+    }
+    maps.push_back(std::move(map));
+  }
   const int total = segment.pre + segment.frames + segment.post + 1;
   segment.motion = Motion(skeleton, dt, total);
   segment.motion.setUpAxis(upAxis);
@@ -114,13 +248,13 @@ StepSegment blendStep(const std::vector<BlendInput>& inputs, const Skeleton& ske
   }
 
   for (int f = 0; f < total; ++f) {
-    const double u = static_cast<double>(f - segment.pre) / segment.frames;
+    const double tS = (f - segment.pre) * dt;
     double left = 0.0, right = 0.0, accumulated = 0.0;
     for (size_t c = 0; c < inputs.size(); ++c) {
       const BlendInput& in = inputs[c];
       const Motion& src = in.source->motion;
       const double srcDt = src.frameTimeS();
-      const double srcFrame = in.clip->startFrame + u * (in.clip->endFrame - in.clip->startFrame);
+      const double srcFrame = maps[c](tS);
       sampleFrame(src, srcFrame * srcDt, scratch[c], 0, RotationBlend::Fast);
       Motion& s = scratch[c];
       if (pelvis.size() > 1) {
@@ -176,7 +310,10 @@ StepSegment blendStep(const std::vector<BlendInput>& inputs, const Skeleton& ske
   const int first = segment.pre, last = segment.pre + segment.frames;
   segment.sourceMps = horizontalSpeedMps(segment.motion, pelvis, first, last, axes);
   if (options.wantedMps >= 0.0 && segment.sourceMps > 1e-6) {
-    segment.speedScale = options.wantedMps / segment.sourceMps;
+    // Stride length, within its bounds: what they cannot close is reported, not stretched.
+    segment.speedScale = std::clamp(options.wantedMps / segment.sourceMps,
+                                    std::min(options.strideScaleMin, options.strideScaleMax),
+                                    std::max(options.strideScaleMin, options.strideScaleMax));
     // Scaling every horizontal pelvis position about the strike position scales every
     // frame-to-frame displacement, hence the path length, by exactly speedScale.
     const Eigen::Vector3d origin = pelvisPosition(segment.motion, first, pelvis);

@@ -41,7 +41,7 @@ BakedClipProvider::BakedClipProvider(Axis lateralAxis, Fetch fetch,
       fetch_(std::move(fetch)),
       fetchSkeleton_(std::move(fetchSkeleton)) {
   for (ClipPreference& p : preferences)
-    preferences_[{p.take, p.startFrame, p.endFrame, std::move(p.action)}] = p.preferred;
+    traits_[{p.take, p.startFrame, p.endFrame, std::move(p.action)}] = p.traits;
 }
 
 const Skeleton& BakedClipProvider::skeleton(const TakeRef& take) {
@@ -54,9 +54,9 @@ const Skeleton& BakedClipProvider::skeleton(const TakeRef& take) {
   return skeletons_.emplace(take, std::move(skeleton)).first->second;
 }
 
-std::optional<bool> BakedClipProvider::storedPreference(const StepClip& clip) const {
-  const auto it = preferences_.find({clip.take, clip.startFrame, clip.endFrame, clip.action});
-  if (it == preferences_.end()) return std::nullopt;
+std::optional<ClipTraits> BakedClipProvider::storedTraits(const StepClip& clip) const {
+  const auto it = traits_.find({clip.take, clip.startFrame, clip.endFrame, clip.action});
+  if (it == traits_.end()) return std::nullopt;
   return it->second;
 }
 
@@ -75,8 +75,13 @@ void bakePreferences(BakedClips& clips, const LookupTable& table) {
                             clipSourceOf(*take->second, clip.take.mirrored, clips.lateralAxis))
                    .first;
     }
+    // A clip the table places outside its take (edited, hostile) gets no traits: synthesis
+    // refuses it with a clear error when it is asked for.
+    if (clip.startFrame < 0 || clip.endFrame <= clip.startFrame ||
+        clip.endFrame >= source->second.motion.frameCount())
+      continue;
     clips.preferences.push_back({clip.take, clip.startFrame, clip.endFrame, clip.action,
-                                 preferredBlendClip(source->second, clip)});
+                                 measureClipTraits(source->second, clip)});
   }
 }
 

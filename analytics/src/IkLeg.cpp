@@ -71,6 +71,12 @@ std::optional<LegChains> findLegChains(const Skeleton& skeleton) {
         break;
       }
     }
+    for (int j = leg.toe; j >= 0 && leg.toeTip < 0;) {
+      const std::vector<int> children = skeleton.children(j);
+      if (children.empty()) break;
+      j = children.front();
+      if (skeleton.joint(j).isEndSite) leg.toeTip = j;
+    }
     collectBelow(skeleton, leg.ankle, leg.footPoints);
     leg.lengthM =
         skeleton.joint(leg.knee).restOffsetM.norm() + skeleton.joint(leg.ankle).restOffsetM.norm();
@@ -79,15 +85,47 @@ std::optional<LegChains> findLegChains(const Skeleton& skeleton) {
   return legs;
 }
 
+const char* ikMissName(IkMiss why) {
+  switch (why) {
+    case IkMiss::None:
+      return "";
+    case IkMiss::BeyondSourceFlexion:
+      return "the knee would straighten beyond the clips' own flexion";
+    case IkMiss::BeyondLegLength:
+      return "beyond the straight leg's reach";
+    case IkMiss::TooClose:
+      return "closer to the hip than the folded leg";
+  }
+  return "";
+}
+
+namespace {
+
+// The rotation taking the orthonormal frame (a, b, a x b) onto (a2, b2, a2 x b2).
+Eigen::Quaterniond frameRotation(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 const Eigen::Vector3d& a2, const Eigen::Vector3d& b2) {
+  Eigen::Matrix3d from, to;
+  from << a, b, a.cross(b);
+  to << a2, b2, a2.cross(b2);
+  return Eigen::Quaterniond(Eigen::Matrix3d(to * from.transpose())).normalized();
+}
+
+Eigen::Vector3d orthogonalTo(const Eigen::Vector3d& v, const Eigen::Vector3d& unit) {
+  return v - v.dot(unit) * unit;
+}
+
+}  // namespace
+
 IkResult solveTwoBoneIk(Motion& motion, int frame, const Pose& pose, const LegChain& leg,
-                        const Eigen::Vector3d& ankleTargetM, Eigen::Vector3d& bendAxisLocal) {
+                        const Eigen::Vector3d& ankleTargetM, Eigen::Vector3d& bendAxisLocal,
+                        const Eigen::Quaterniond& footTurn) {
   const auto at = [](int j) { return static_cast<size_t>(j); };
   const Eigen::Vector3d& hip = pose.positionsM[at(leg.hip)];
   const Eigen::Vector3d& knee = pose.positionsM[at(leg.knee)];
   const Eigen::Vector3d& ankle = pose.positionsM[at(leg.ankle)];
   const Eigen::Quaterniond& hipWorld = pose.orientations[at(leg.hip)];
   const Eigen::Quaterniond& kneeWorld = pose.orientations[at(leg.knee)];
-  const Eigen::Quaterniond& ankleWorld = pose.orientations[at(leg.ankle)];
+  const Eigen::Quaterniond ankleWorld = footTurn * pose.orientations[at(leg.ankle)];
   const int hipParent = motion.skeleton().joint(leg.hip).parent;
   const Eigen::Quaterniond parentWorld =
       hipParent >= 0 ? pose.orientations[at(hipParent)] : Eigen::Quaterniond::Identity();
@@ -96,48 +134,68 @@ IkResult solveTwoBoneIk(Motion& motion, int frame, const Pose& pose, const LegCh
   const Eigen::Vector3d shank = ankle - knee;  // knee -> ankle
   const double l1 = thigh.norm(), l2 = shank.norm();
   IkResult result;
-  if (l1 < 1e-9 || l2 < 1e-9) {
+  const Eigen::Vector3d toTarget = ankleTargetM - hip;
+  const double wanted = toTarget.norm();
+  if (l1 < 1e-9 || l2 < 1e-9 || wanted < 1e-9) {
     result.reached = false;
+    result.why = IkMiss::TooClose;
     result.residualM = (ankle - ankleTargetM).norm();
     return result;
   }
-  const Eigen::Vector3d toTarget = ankleTargetM - hip;
-  const double wanted = toTarget.norm();
-  // Keep a hair away from full extension and full fold: the solution is singular there.
-  const double reachMin = std::abs(l1 - l2) + 1e-6;
-  const double reachMax = (l1 + l2) * (1.0 - 1e-6);
-  const double d = std::clamp(wanted, reachMin, reachMax);
-  result.reached = wanted <= reachMax + 1e-9 && wanted >= reachMin - 1e-9;
-
-  // Knee: interior angle between knee->hip and knee->ankle, from the law of cosines.
-  const Eigen::Vector3d u = -thigh / l1, v = shank / l2;
-  const double current = std::acos(std::clamp(u.dot(v), -1.0, 1.0));
-  const double desired =
-      std::acos(std::clamp((l1 * l1 + l2 * l2 - d * d) / (2.0 * l1 * l2), -1.0, 1.0));
-  Eigen::Vector3d axis = u.cross(v);
-  if (axis.norm() > 1e-3) {
-    axis.normalize();
-    bendAxisLocal = kneeWorld.conjugate() * axis;  // remember the bend plane for straight legs
+  // The bend plane's normal: from the pose where the knee is bent, else the remembered axis.
+  Eigen::Vector3d normal = thigh.cross(shank);
+  if (normal.norm() > 1e-4 * l1 * l2) {
+    normal.normalize();
+    bendAxisLocal = kneeWorld.conjugate() * normal;
   } else {
-    axis = (kneeWorld * bendAxisLocal).normalized();
+    normal = (kneeWorld * bendAxisLocal).normalized();
   }
-  // Rotating the shank about u x v by +delta opens the interior angle.
-  const Eigen::Quaterniond kneeTurn(Eigen::AngleAxisd(desired - current, axis));
-  const Eigen::Vector3d ankleBent = knee + kneeTurn * shank;
-  // Hip: the shortest swing taking the bent leg's ankle onto the target direction.
-  Eigen::Quaterniond hipTurn = Eigen::Quaterniond::Identity();
-  if (toTarget.norm() > 1e-9 && (ankleBent - hip).norm() > 1e-9) {
-    hipTurn = Eigen::Quaterniond::FromTwoVectors(ankleBent - hip, toTarget);
+  const Eigen::Vector3d thighUnit = thigh / l1;
+  normal = orthogonalTo(normal, thighUnit);
+  if (normal.norm() < 1e-9) return result;  // degenerate: leave the leg as it is
+  normal.normalize();
+
+  // Reach: never straighter than the knee is before the IK (nor fully straight, nor folded).
+  const double sourceReach = (ankle - hip).norm();
+  const double reachMax = std::min((l1 + l2) * (1.0 - 1e-6), sourceReach + 1e-9);
+  const double reachMin = std::abs(l1 - l2) + 1e-6;
+  const double d = std::clamp(wanted, reachMin, reachMax);
+  if (wanted > reachMax + 1e-6) {
+    result.reached = false;
+    result.why =
+        wanted > (l1 + l2) * (1.0 - 1e-6) ? IkMiss::BeyondLegLength : IkMiss::BeyondSourceFlexion;
+  } else if (wanted < reachMin - 1e-6) {
+    result.reached = false;
+    result.why = IkMiss::TooClose;
   }
+
+  // The new plane: the old one turned about the hip just enough to contain the target.
+  const Eigen::Vector3d e = toTarget / wanted;
+  Eigen::Vector3d normal2 = orthogonalTo(normal, e);
+  if (normal2.norm() < 1e-9) normal2 = orthogonalTo(thighUnit.cross(e), e);
+  if (normal2.norm() < 1e-9) return result;
+  normal2.normalize();
+  const Eigen::Vector3d pole = e.cross(normal2);  // the side of the line the knee points to
+  const double along = (l1 * l1 - l2 * l2 + d * d) / (2.0 * d);
+  const double out = std::sqrt(std::max(0.0, l1 * l1 - along * along));
+  const Eigen::Vector3d knee2 = hip + along * e + out * pole;
+  const Eigen::Vector3d ankle2 = hip + d * e;
+
+  // Hip: the thigh onto its new direction and the plane's normal onto the new normal (the
+  // thigh's twist about itself kept). Knee: a turn about the new normal only (a hinge).
+  const Eigen::Quaterniond hipTurn =
+      frameRotation(thighUnit, normal, (knee2 - hip).normalized(), normal2);
+  const Eigen::Vector3d shankTurned = (hipTurn * shank).normalized();
+  const Eigen::Vector3d shank2 = (ankle2 - knee2).normalized();
+  const double angle = std::atan2(normal2.dot(shankTurned.cross(shank2)), shankTurned.dot(shank2));
+  const Eigen::Quaterniond kneeTurn(Eigen::AngleAxisd(angle, normal2));
 
   const Eigen::Quaterniond hipWorldNew = hipTurn * hipWorld;
-  const Eigen::Quaterniond kneeWorldNew = hipTurn * kneeTurn * kneeWorld;
+  const Eigen::Quaterniond kneeWorldNew = kneeTurn * hipTurn * kneeWorld;
   motion.localRotation(frame, leg.hip) = (parentWorld.conjugate() * hipWorldNew).normalized();
   motion.localRotation(frame, leg.knee) = (hipWorldNew.conjugate() * kneeWorldNew).normalized();
   motion.localRotation(frame, leg.ankle) = (kneeWorldNew.conjugate() * ankleWorld).normalized();
-
-  const Eigen::Vector3d ankleNew = hip + hipTurn * (ankleBent - hip);
-  result.residualM = (ankleNew - ankleTargetM).norm();
+  result.residualM = (ankle2 - ankleTargetM).norm();
   return result;
 }
 

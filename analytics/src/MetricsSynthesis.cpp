@@ -73,7 +73,7 @@ std::vector<ContactSlide> measureContactSlides(const Motion& motion,
       const std::vector<int> pivots = contactPivots(positions, joints, leg, interval, up);
       double pathM = 0.0;
       for (int f = interval.firstFrame + 1; f <= interval.lastFrame; ++f) {
-        const int p = pivots[static_cast<size_t>(f - interval.firstFrame)] ? leg.toe : leg.ankle;
+        const int p = pivots[static_cast<size_t>(f - interval.firstFrame)];
         Eigen::Vector3d d = at(f, p) - at(f - 1, p);
         d[up] = 0.0;
         pathM += d.norm();

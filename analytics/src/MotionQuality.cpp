@@ -64,9 +64,13 @@ void measureFlights(const TakeSteps& steps, const Positions& p, int root, int up
     f.firstFrame = flight.first;
     f.lastFrame = flight.last;
     f.durationS = (flight.last - flight.first + 1) * dt;
-    if (flight.last - flight.first + 1 >= options.minFlightFitFrames) {
+    if (f.durationS >= options.minFlightFitS - 1e-9) {
+      // The frames at either end may still be the push-off's or already the landing's (the
+      // detector's slack): the parabola is fitted to the flight inside them.
+      const int trim = std::max(0, static_cast<int>(std::lround(options.flightTrimS / dt)));
       std::vector<double> heights;
-      for (int g = flight.first; g <= flight.last; ++g) heights.push_back(p.at(g, root)[up]);
+      for (int g = flight.first + trim; g <= flight.last - trim; ++g)
+        heights.push_back(p.at(g, root)[up]);
       f.gravityMps2 = fitFlightGravityMps2(heights, dt, &f.fitRmsM);
     }
     q.flights.push_back(f);
@@ -238,9 +242,10 @@ void measureKnees(const Positions& p, const LegChains& legs, int frames,
   }
 }
 
-// Per planted frame, how far the pivot is from where it was planted (the pivot hands over from
-// the ankle to the toe at heel-off, as the foot lock's does; the new pivot's plant is where it was
-// the frame before).
+// Per planted frame, how far the foot's pivot is from where it was planted: the pivot as the
+// skating measure defines it (contactPivots: ankle while the heel is down, ball after heel-off,
+// toes last), found on this motion's own heights; a new pivot's plant is where it was the frame
+// before it took over.
 void measureLock(const std::vector<Eigen::Vector3d>& all, const Positions& p, const LegChains& legs,
                  int joints, int up, const std::vector<PlantSpan>& spans,
                  const QualityOptions& options, MotionQuality& q) {
@@ -250,7 +255,7 @@ void measureLock(const std::vector<Eigen::Vector3d>& all, const Positions& p, co
     int pivot = -1;
     Eigen::Vector3d plant = Eigen::Vector3d::Zero();
     for (int f = span.firstFrame; f <= span.lastFrame; ++f) {
-      const int j = pivots[static_cast<size_t>(f - span.firstFrame)] ? leg.toe : leg.ankle;
+      const int j = pivots[static_cast<size_t>(f - span.firstFrame)];
       if (j != pivot) {
         plant = p.at(pivot < 0 ? f : f - 1, j);
         pivot = j;

@@ -8,183 +8,249 @@ namespace stepgraph {
 
 namespace {
 
-// Where a segment's local ground frame sits in the world.
+// Where a piece's local ground frame sits in the world.
 struct Placement {
   Eigen::Quaterniond yaw = Eigen::Quaterniond::Identity();
   Eigen::Vector3d offsetM = Eigen::Vector3d::Zero();  // horizontal position + support level
 };
 
-// Copies segment frame `local` (step-local frame index, may be < 0 or > frames) into `out`
-// frame `f`, placed in the world.
-void placeFrame(const StepSegment& seg, int local, const Placement& place, Motion& out, int f) {
-  const int sf = std::clamp(seg.frame(local), 0, seg.motion.frameCount() - 1);
-  for (int j = 0; j < out.jointCount(); ++j) {
-    out.localRotation(f, j) = seg.motion.localRotation(sf, j);
-    out.localTranslationM(f, j) = seg.motion.localTranslationM(sf, j);
+// A piece of the output: a step (its segment) or a hold (one still pose of a segment).
+struct Piece {
+  const StepSegment* segment = nullptr;
+  int holdFrame = -1;  // >= 0: a hold of this segment frame (local index)
+  int frames = 0;
+  double riseM = 0.0;
+  int segmentFrame(int local) const {
+    const int f = holdFrame >= 0 ? segment->frame(holdFrame) : segment->frame(local);
+    return std::clamp(f, 0, segment->motion.frameCount() - 1);
   }
-  out.localTranslationM(f, 0) = place.yaw * seg.motion.localTranslationM(sf, 0) + place.offsetM;
-  out.localRotation(f, 0) = place.yaw * seg.motion.localRotation(sf, 0);
+  bool leftDown(int local) const {
+    return holdFrame >= 0 || segment->leftContact[static_cast<size_t>(segmentFrame(local))];
+  }
+  bool rightDown(int local) const {
+    return holdFrame >= 0 || segment->rightContact[static_cast<size_t>(segmentFrame(local))];
+  }
+};
+
+// A pose as the offsets see it: per joint its local rotation and translation, the root placed
+// in the world.
+struct PoseAt {
+  std::vector<Eigen::Quaterniond> rotation;
+  std::vector<Eigen::Vector3d> translationM;
+};
+
+void placedPose(const Piece& piece, int local, const Placement& place, PoseAt& out) {
+  const Motion& m = piece.segment->motion;
+  const int sf = piece.segmentFrame(local);
+  const int joints = m.jointCount();
+  out.rotation.resize(static_cast<size_t>(joints));
+  out.translationM.resize(static_cast<size_t>(joints));
+  for (int j = 0; j < joints; ++j) {
+    out.rotation[static_cast<size_t>(j)] = m.localRotation(sf, j);
+    out.translationM[static_cast<size_t>(j)] = m.localTranslationM(sf, j);
+  }
+  out.translationM[0] = place.yaw * m.localTranslationM(sf, 0) + place.offsetM;
+  out.rotation[0] = place.yaw * m.localRotation(sf, 0);
 }
 
-// Kovar's blend weight of the incoming motion: smooth (C1) from 0 to 1 over the window.
-double incomingWeight(double tau) {
-  tau = std::clamp(tau, 0.0, 1.0);
-  return tau * tau * (3.0 - 2.0 * tau);
+// Rotation vector (axis times angle) of q, the short way round, and back.
+Eigen::Vector3d logRotation(Eigen::Quaterniond q) {
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  const double s = q.vec().norm();
+  if (s < 1e-12) return 2.0 * q.vec();
+  return q.vec() * (2.0 * std::atan2(s, q.w()) / s);
 }
+
+Eigen::Quaterniond expRotation(const Eigen::Vector3d& v) {
+  const double angle = v.norm();
+  if (angle < 1e-12)
+    return Eigen::Quaterniond(1.0, 0.5 * v.x(), 0.5 * v.y(), 0.5 * v.z()).normalized();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
+}
+
+// Half the critical damping of a spring whose offset halves in `halflifeS` (4 ln 2 / half-life).
+double dampingOf(double halflifeS) {
+  return 2.0 * 0.69314718055994531 / std::max(halflifeS, 1e-6);
+}
+
+// Offsets carried across seams: per joint a rotation (vector, left-multiplied in the parent's
+// frame) and a translation, each with its velocity.
+struct Offsets {
+  std::vector<Eigen::Vector3d> rotation, rotationVelocity, translationM, translationVelocity;
+  explicit Offsets(int joints)
+      : rotation(static_cast<size_t>(joints), Eigen::Vector3d::Zero()),
+        rotationVelocity(rotation),
+        translationM(rotation),
+        translationVelocity(rotation) {}
+  // decayOffset for every component, with its exponential computed once.
+  void decay(double halflifeS, double dtS) {
+    const double y = dampingOf(halflifeS);
+    const double e = std::exp(-y * dtS);
+    const auto step = [&](std::vector<Eigen::Vector3d>& x, std::vector<Eigen::Vector3d>& v) {
+      for (size_t j = 0; j < x.size(); ++j) {
+        const Eigen::Vector3d j1 = v[j] + x[j] * y;
+        x[j] = e * (x[j] + j1 * dtS);
+        v[j] = e * (v[j] - j1 * (y * dtS));
+      }
+    };
+    step(rotation, rotationVelocity);
+    step(translationM, translationVelocity);
+  }
+  void apply(PoseAt& pose, const std::vector<bool>& moving) const {
+    for (size_t j = 0; j < pose.rotation.size(); ++j) {
+      pose.rotation[j] = (expRotation(rotation[j]) * pose.rotation[j]).normalized();
+      if (moving[j]) pose.translationM[j] += translationM[j];
+    }
+  }
+};
 
 }  // namespace
 
-int seamHalfWindowFrames(double blendWindowS, double frameTimeS) {
-  if (!(blendWindowS > 0.0) || !(frameTimeS > 0.0)) return 0;
-  return std::max(1, static_cast<int>(std::lround(0.5 * blendWindowS / frameTimeS)));
+void decayOffset(double& x, double& v, double halflifeS, double dtS) {
+  const double y = dampingOf(halflifeS);
+  const double j1 = v + x * y;
+  const double e = std::exp(-y * dtS);
+  x = e * (x + j1 * dtS);
+  v = e * (v - j1 * y * dtS);
+}
+
+void validateStitchOptions(const StitchOptions& options) {
+  if (!(options.halflifeS > 0.0) || options.halflifeS > 1.0) {
+    throw std::invalid_argument("seam half-life " + std::to_string(options.halflifeS) +
+                                " s: expected a value in (0, 1] s");
+  }
 }
 
 StitchedMotion stitchSteps(const std::vector<StepSegment>& segments, const std::vector<int>& pelvis,
-                           const StitchOptions& options) {
+                           const StitchOptions& options, int leadHoldFrames, int tailHoldFrames) {
   if (segments.empty()) throw std::invalid_argument("stitchSteps: no steps");
+  validateStitchOptions(options);
   const Motion& first = segments.front().motion;
   const GroundAxes axes(first.upAxis());
   const double dt = first.frameTimeS();
-  const size_t n = segments.size();
+  const int joints = first.jointCount();
+  for (const StepSegment& s : segments) {
+    if (s.motion.jointCount() != joints)
+      throw std::invalid_argument("stitchSteps: steps have different skeletons");
+    if (s.pre < 1 || s.post < 1)
+      throw std::invalid_argument("stitchSteps: every step needs a frame of its take either side");
+  }
+  leadHoldFrames = std::max(0, leadHoldFrames);
+  tailHoldFrames = std::max(0, tailHoldFrames);
+
+  std::vector<Piece> pieces;
+  if (leadHoldFrames > 0) pieces.push_back({&segments.front(), 0, leadHoldFrames, 0.0});
+  for (const StepSegment& s : segments) pieces.push_back({&s, -1, s.frames, s.riseM});
+  if (tailHoldFrames > 0)
+    pieces.push_back({&segments.back(), segments.back().frames, tailHoldFrames, 0.0});
+  const size_t n = pieces.size();
+  const size_t firstStep = leadHoldFrames > 0 ? 1 : 0;
 
   StitchedMotion out;
-  out.stepStartFrames.resize(n + 1);
-  out.stepStartFrames[0] = 0;
-  for (size_t k = 0; k < n; ++k) {
-    if (segments[k].motion.jointCount() != first.jointCount()) {
-      throw std::invalid_argument("stitchSteps: steps have different skeletons");
-    }
-    out.stepStartFrames[k + 1] = out.stepStartFrames[k] + segments[k].frames;
-  }
-  const int total = out.stepStartFrames[n] + 1;
+  out.leadHoldFrames = leadHoldFrames;
+  out.tailHoldFrames = tailHoldFrames;
+  std::vector<int> start(n + 1, 0);
+  for (size_t k = 0; k < n; ++k) start[k + 1] = start[k] + pieces[k].frames;
+  const int total = start[n] + 1;
+  for (size_t k = firstStep; k < firstStep + segments.size(); ++k)
+    out.stepStartFrames.push_back(start[k]);
+  out.stepStartFrames.push_back(start[firstStep + segments.size()]);
+  for (size_t k = firstStep + 1; k < firstStep + segments.size(); ++k)
+    out.seamFrames.push_back(start[k]);
 
-  // Placements: step k+1 starts where step k ends, facing where step k faces at its end.
+  // Placements: piece k+1 starts where piece k ends (its root on the ground plane) and faces
+  // the same way (every step's ground frame has its mean facing forward).
   std::vector<Placement> place(n);
   std::vector<double> level(n, 0.0);
   for (size_t k = 0; k + 1 < n; ++k) {
-    const StepSegment& seg = segments[k];
-    Eigen::Vector3d p;
+    Eigen::Vector3d endRoot, startRoot;
     Eigen::Quaterniond q;
-    chainPose(seg.motion, seg.frame(seg.frames), pelvis, p, q);
-    const Eigen::Vector3d world = place[k].yaw * p + place[k].offsetM;
-    level[k + 1] = level[k] + seg.riseM;
-    place[k + 1].yaw = yawRotation(headingRad(place[k].yaw * q, axes), axes);
-    place[k + 1].offsetM = world;
+    const Piece& a = pieces[k];
+    const Piece& b = pieces[k + 1];
+    chainPose(a.segment->motion, a.segmentFrame(a.frames), pelvis, endRoot, q);
+    chainPose(b.segment->motion, b.segmentFrame(0), pelvis, startRoot, q);
+    level[k + 1] = level[k] + a.riseM;
+    place[k + 1].yaw =
+        place[k].yaw * yawRotation(a.holdFrame >= 0 ? 0.0 : a.segment->turnRad, axes);
+    place[k + 1].offsetM = place[k].yaw * endRoot + place[k].offsetM - place[k + 1].yaw * startRoot;
     place[k + 1].offsetM[axes.up] = level[k + 1];
-  }
-
-  // Half windows per seam, limited by the neighbours' extensions and lengths.
-  const int wanted = seamHalfWindowFrames(options.blendWindowS, dt);
-  out.seamHalfWindows.assign(n > 0 ? n - 1 : 0, 0);
-  for (size_t k = 0; k + 1 < n; ++k) {
-    int h = wanted;
-    h = std::min({h, segments[k].post, segments[k + 1].pre, segments[k].frames / 3,
-                  segments[k + 1].frames / 3});
-    out.seamHalfWindows[k] = std::max(0, h);
-    out.seamFrames.push_back(out.stepStartFrames[k + 1]);
   }
 
   out.motion = Motion(first.skeleton(), dt, total);
   out.motion.setUpAxis(first.upAxis());
   out.motion.source().format = "synthetic";
+  out.plain = out.motion;
   out.leftContact.assign(static_cast<size_t>(total), 0);
   out.rightContact.assign(static_cast<size_t>(total), 0);
   out.supportLevelM.assign(static_cast<size_t>(total), 0.0);
   out.groundLevelM.assign(static_cast<size_t>(total), 0.0);
-  Motion incoming(first.skeleton(), dt, 1);
 
+  // Joints whose translation moves: the root, and any joint with position channels.
+  std::vector<bool> moving(static_cast<size_t>(joints), false);
+  moving[0] = true;
+  for (int j = 1; j < joints; ++j) {
+    for (Channel c : first.skeleton().joint(j).channels)
+      if (!isRotation(c)) moving[static_cast<size_t>(j)] = true;
+  }
+
+  Offsets offsets(joints);
+  PoseAt pose, before, after, next, nextBefore, nextAfter;
   size_t k = 0;
   for (int f = 0; f < total; ++f) {
-    while (k + 1 < n && f >= out.stepStartFrames[k + 1]) ++k;
-    const StepSegment& seg = segments[k];
-    const int local = f - out.stepStartFrames[k];
-    placeFrame(seg, local, place[k], out.motion, f);
-    auto copyContacts = [&](const StepSegment& s, int l) {
-      const size_t sf = static_cast<size_t>(std::clamp(s.frame(l), 0, s.motion.frameCount() - 1));
-      out.leftContact[static_cast<size_t>(f)] = s.leftContact[sf];
-      out.rightContact[static_cast<size_t>(f)] = s.rightContact[sf];
-    };
-    copyContacts(seg, local);
+    if (f > 0) offsets.decay(options.halflifeS, dt);
+    if (k + 1 < n && f >= start[k + 1]) {
+      // A seam: the ending piece continued to this frame (with the offsets still decaying) is
+      // what the output would have been; the difference to the new piece, and of their
+      // velocities (central differences over their own real frames), becomes the offset.
+      const Piece& a = pieces[k];
+      const Piece& b = pieces[k + 1];
+      const int la = f - start[k];
+      placedPose(a, la, place[k], pose);
+      placedPose(a, la - 1, place[k], before);
+      placedPose(a, la + 1, place[k], after);
+      placedPose(b, 0, place[k + 1], next);
+      placedPose(b, -1, place[k + 1], nextBefore);
+      placedPose(b, 1, place[k + 1], nextAfter);
+      for (int j = 0; j < joints; ++j) {
+        const size_t u = static_cast<size_t>(j);
+        const Eigen::Quaterniond old = expRotation(offsets.rotation[u]) * pose.rotation[u];
+        offsets.rotation[u] = logRotation(old * next.rotation[u].conjugate());
+        const Eigen::Vector3d oldVelocity =
+            offsets.rotationVelocity[u] +
+            logRotation(after.rotation[u] * before.rotation[u].conjugate()) / (2.0 * dt);
+        const Eigen::Vector3d newVelocity =
+            logRotation(nextAfter.rotation[u] * nextBefore.rotation[u].conjugate()) / (2.0 * dt);
+        offsets.rotationVelocity[u] = oldVelocity - newVelocity;
+        if (!moving[u]) continue;
+        offsets.translationM[u] += pose.translationM[u] - next.translationM[u];
+        offsets.translationVelocity[u] +=
+            (after.translationM[u] - before.translationM[u]) / (2.0 * dt) -
+            (nextAfter.translationM[u] - nextBefore.translationM[u]) / (2.0 * dt);
+      }
+      ++k;
+    }
+    const Piece& piece = pieces[k];
+    const int local = f - start[k];
+    placedPose(piece, local, place[k], pose);
+    for (int j = 0; j < joints; ++j) {
+      out.plain.localRotation(f, j) = pose.rotation[static_cast<size_t>(j)];
+      out.plain.localTranslationM(f, j) = pose.translationM[static_cast<size_t>(j)];
+    }
+    offsets.apply(pose, moving);
+    for (int j = 0; j < joints; ++j) {
+      out.motion.localRotation(f, j) = pose.rotation[static_cast<size_t>(j)];
+      out.motion.localTranslationM(f, j) = pose.translationM[static_cast<size_t>(j)];
+    }
+    out.leftContact[static_cast<size_t>(f)] = piece.leftDown(local) ? 1 : 0;
+    out.rightContact[static_cast<size_t>(f)] = piece.rightDown(local) ? 1 : 0;
     out.supportLevelM[static_cast<size_t>(f)] = level[k];
-    // The level after step k (for the last step: where its final strike lands) and before it
-    // (for the first step: where its trailing foot stands, one stair back on regular stairs).
-    const double after = k + 1 < n ? level[k + 1] : level[k] + seg.riseM;
-    const double before = k > 0 ? level[k - 1] : level[k] - seg.riseM;
-    out.groundLevelM[static_cast<size_t>(f)] = std::min({level[k], after, before});
-
-    // Inside a seam window: blend the step that ends here (continued past its end) with the
-    // step that starts here (started early). Both are real motion from their source takes.
-    int prevStep = -1, nextStep = -1, seam = -1;
-    if (k + 1 < n && out.stepStartFrames[k + 1] - f <= out.seamHalfWindows[k]) {
-      prevStep = static_cast<int>(k);
-      nextStep = static_cast<int>(k + 1);
-      seam = static_cast<int>(k);
-    } else if (k > 0 && f - out.stepStartFrames[k] < out.seamHalfWindows[k - 1]) {
-      prevStep = static_cast<int>(k - 1);
-      nextStep = static_cast<int>(k);
-      seam = static_cast<int>(k - 1);
-    }
-    if (seam < 0 || out.seamHalfWindows[static_cast<size_t>(seam)] == 0) continue;
-    const int h = out.seamHalfWindows[static_cast<size_t>(seam)];
-    const int seamFrame = out.stepStartFrames[static_cast<size_t>(nextStep)];
-    const double b = incomingWeight(static_cast<double>(f - (seamFrame - h)) / (2.0 * h));
-    const StepSegment& a = segments[static_cast<size_t>(prevStep)];
-    const StepSegment& c = segments[static_cast<size_t>(nextStep)];
-    const int localA = f - out.stepStartFrames[static_cast<size_t>(prevStep)];
-    const int localC = f - seamFrame;
-    // `out` frame f holds the step k pose; put the other one in `incoming` and blend.
-    Motion& m = out.motion;
-    if (static_cast<int>(k) == prevStep) {
-      placeFrame(c, localC, place[static_cast<size_t>(nextStep)], incoming, 0);
-      for (int j = 0; j < m.jointCount(); ++j) {
-        m.localRotation(f, j) =
-            interpolateRotation(m.localRotation(f, j), incoming.localRotation(0, j), b);
-        m.localTranslationM(f, j) =
-            (1.0 - b) * m.localTranslationM(f, j) + b * incoming.localTranslationM(0, j);
-      }
-    } else {
-      placeFrame(a, localA, place[static_cast<size_t>(prevStep)], incoming, 0);
-      for (int j = 0; j < m.jointCount(); ++j) {
-        m.localRotation(f, j) =
-            interpolateRotation(incoming.localRotation(0, j), m.localRotation(f, j), b);
-        m.localTranslationM(f, j) =
-            (1.0 - b) * incoming.localTranslationM(0, j) + b * m.localTranslationM(f, j);
-      }
-    }
-    copyContacts(b < 0.5 ? a : c, b < 0.5 ? localA : localC);
-    out.supportLevelM[static_cast<size_t>(f)] =
-        (1.0 - b) * level[static_cast<size_t>(prevStep)] + b * level[static_cast<size_t>(nextStep)];
+    // The level after this piece (for the last: where its final strike lands) and before it
+    // (for the first: where its trailing foot stands, one stair back on regular stairs).
+    const double afterLevel = k + 1 < n ? level[k + 1] : level[k] + piece.riseM;
+    const double beforeLevel = k > 0 ? level[k - 1] : level[k] - piece.riseM;
+    out.groundLevelM[static_cast<size_t>(f)] = std::min({level[k], afterLevel, beforeLevel});
   }
   return out;
-}
-
-void holdAtEnds(StitchedMotion& stitched, int leadFrames, int tailFrames) {
-  leadFrames = std::max(0, leadFrames);
-  tailFrames = std::max(0, tailFrames);
-  const Motion& in = stitched.motion;
-  if ((leadFrames == 0 && tailFrames == 0) || in.frameCount() == 0) return;
-  Motion out(in.skeleton(), in.frameTimeS(), 0);
-  out.setUpAxis(in.upAxis());
-  out.source() = in.source();
-  for (int f = 0; f < leadFrames; ++f) out.appendFrameFrom(in, 0);
-  for (int f = 0; f < in.frameCount(); ++f) out.appendFrameFrom(in, f);
-  for (int f = 0; f < tailFrames; ++f) out.appendFrameFrom(in, in.frameCount() - 1);
-  out.source().fileFrameCount = out.frameCount();
-  stitched.motion = std::move(out);
-  auto pad = [leadFrames, tailFrames](auto& track, auto lead, auto tail) {
-    if (track.empty()) return;
-    track.insert(track.begin(), static_cast<size_t>(leadFrames), lead);
-    track.insert(track.end(), static_cast<size_t>(tailFrames), tail);
-  };
-  // Standing: both feet planted.
-  pad(stitched.leftContact, static_cast<unsigned char>(1), static_cast<unsigned char>(1));
-  pad(stitched.rightContact, static_cast<unsigned char>(1), static_cast<unsigned char>(1));
-  if (!stitched.supportLevelM.empty())
-    pad(stitched.supportLevelM, stitched.supportLevelM.front(), stitched.supportLevelM.back());
-  if (!stitched.groundLevelM.empty())
-    pad(stitched.groundLevelM, stitched.groundLevelM.front(), stitched.groundLevelM.back());
-  for (int& f : stitched.stepStartFrames) f += leadFrames;
-  for (int& f : stitched.seamFrames) f += leadFrames;
 }
 
 }  // namespace stepgraph

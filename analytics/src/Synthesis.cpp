@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <map>
+#include <optional>
 #include <set>
+#include <stdexcept>
 
 #include "stepgraph/analytics/BlendStep.h"
 #include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/Rotation.h"
 #include "stepgraph/analytics/SynthesisFrames.h"
 
 namespace stepgraph {
@@ -47,75 +52,6 @@ class Compatibility {
   std::map<std::pair<TakeKey, TakeKey>, bool> cache_;
 };
 
-// A gait step: the other foot strikes at the clip's end (within two frames), so the feet keep
-// alternating across the seam. Hops and two-footed landings end on the same foot.
-bool endsWithOtherFootStrike(const ClipSource& source, const StepClip& clip) {
-  const auto& other = clip.foot == Foot::Left ? source.rightContact : source.leftContact;
-  const int n = static_cast<int>(other.size());
-  if (n == 0) return true;  // no contacts to check against
-  // 64-bit: a table's end_frame may be as large as an int holds (endFrame + 2 overflowed).
-  const long long last = std::min<long long>(n - 1, static_cast<long long>(clip.endFrame) + 2);
-  for (long long f = std::max(1LL, static_cast<long long>(clip.endFrame) - 2); f <= last; ++f) {
-    if (other[static_cast<size_t>(f)] && !other[static_cast<size_t>(f - 1)]) return true;
-  }
-  return false;
-}
-
-// A forward step: the pelvis travels within 35 degrees of where it faces at the strike. Blending
-// a forward step with a sideways or backward one (cmu_bvh/09/09_12 walks every way) would cancel
-// part of the displacement, and a turning step bends the path. All our skeletons face their
-// root's local forward axis (travel angles of straight walks and runs lie within +-15 degrees).
-// Steps that barely move (standing) pass.
-bool travelsForward(const ClipSource& source, const StepClip& clip) {
-  const GroundAxes axes(source.motion.upAxis());
-  const std::vector<int> pelvis = pelvisChain(source.motion);
-  Eigen::Vector3d p0, p1;
-  Eigen::Quaterniond q0, q1;
-  chainPose(source.motion, clip.startFrame, pelvis, p0, q0);
-  chainPose(source.motion, clip.endFrame, pelvis, p1, q1);
-  const Eigen::Vector3d d = yawRotation(-headingRad(q0, axes), axes) * (p1 - p0);
-  if (std::hypot(d[axes.forward], d[axes.lateral]) < 0.05) return true;
-  return std::abs(std::atan2(d[axes.lateral], d[axes.forward])) <= 35.0 * M_PI / 180.0;
-}
-
-// A stair step that climbs (or descends) a stair: its support rises (falls) by at least 8 cm
-// from its strike to the next. The last step onto a landing also belongs to stairs_up, but its
-// next strike lands on the same level while the pelvis still rises onto it: chaining it with
-// another step leaves the pelvis 0.2 m too high or drops it at the seam (the body and the
-// support no longer agree), so synthesis prefers real flight steps on stairs. Other actions
-// pass.
-bool climbsWithItsAction(const ClipSource& source, const StepClip& clip) {
-  constexpr double kMinRiseM = 0.08;
-  const double riseM = source.supportAt(clip.endFrame) - source.supportAt(clip.startFrame);
-  if (clip.action == "stairs_up") return riseM >= kMinRiseM;
-  if (clip.action == "stairs_down") return riseM <= -kMinRiseM;
-  return true;
-}
-
-}  // namespace
-
-bool preferredBlendClip(const ClipSource& source, const StepClip& clip) {
-  return endsWithOtherFootStrike(source, clip) && travelsForward(source, clip) &&
-         climbsWithItsAction(source, clip);
-}
-
-namespace {
-
-// A table that does not match its takes (edited, or hostile) must not index past them: every
-// clip is checked against its prepared take before its frames are read.
-void checkClipWithinSource(const ClipSource& source, const StepClip& clip) {
-  if (clip.startFrame < 0 || clip.endFrame <= clip.startFrame ||
-      clip.endFrame >= source.motion.frameCount()) {
-    throw SynthesisError(SynthesisError::Kind::ClipSource,
-                         "clip of take '" + clip.take.name() + "' spans frames " +
-                             std::to_string(clip.startFrame) + ".." +
-                             std::to_string(clip.endFrame) + ", outside its " +
-                             std::to_string(source.motion.frameCount()) +
-                             "-frame prepared motion: the table does not match its takes "
-                             "(re-run stepgraph analyze)");
-  }
-}
-
 std::vector<std::pair<int, double>> weightedClips(const PlannedStep& step) {
   std::vector<std::pair<int, double>> out;
   if (step.clips.primary >= 0) out.emplace_back(step.clips.primary, step.clips.weight);
@@ -149,89 +85,162 @@ Skeleton exportSkeleton(const Skeleton& skeleton) {
   return out;
 }
 
-SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& request,
-                           ClipProvider& clips, const SynthesisOptions& options) {
-  Compatibility compatible(clips);
-  PlanOptions planOptions;
-  planOptions.clipSelection.maxTimeScale = options.maxTimeScale;
-  planOptions.clipSelection.accept = options.accept;
-  // Per-clip caches (by index into table.clips; the planner hands out references into it), so
-  // repeated planning does not re-derive what it already knows.
-  auto clipIndex = [&table](const StepClip& clip) {
-    return static_cast<size_t>(&clip - table.clips.data());
-  };
-  std::vector<signed char> preferred(table.clips.size(), -1);
-  planOptions.clipSelection.prefer = [&](const StepClip& clip) {
-    signed char& cached = preferred[clipIndex(clip)];
-    if (cached < 0) {
-      // A clip database knows every clip's answer without decoding its take.
-      const std::optional<bool> stored = clips.storedPreference(clip);
-      if (stored) {
-        cached = *stored ? 1 : 0;
-      } else {
-        const ClipSource& source = clips.source(clip.take);
-        checkClipWithinSource(source, clip);
-        cached = preferredBlendClip(source, clip) ? 1 : 0;
-      }
+void validateSynthesisOptions(const SynthesisOptions& o) {
+  const auto bounds = [](const char* name, double lo, double hi) {
+    if (!(lo > 0.0) || !(hi <= 4.0) || !(lo <= 1.0) || !(hi >= 1.0)) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "%s bounds %g..%g: expected 0 < min <= 1 <= max <= 4 (1 = unchanged)", name, lo,
+                    hi);
+      throw std::invalid_argument(buf);
     }
-    return cached == 1;
+  };
+  bounds("contact time scale", o.timeScaleMin, o.timeScaleMax);
+  bounds("stride scale", o.strideScaleMin, o.strideScaleMax);
+  if (!(o.restHoldS >= 0.0 && o.restHoldS <= 10.0))
+    throw std::invalid_argument("rest hold " + std::to_string(o.restHoldS) +
+                                " s: expected a value in [0, 10] s");
+  validateStitchOptions(o.stitch);
+  for (double deg : {o.ranking.maxTravelVsFacingDeg, o.ranking.maxTurnDeg}) {
+    if (!(deg >= 0.0 && deg <= 180.0))
+      throw std::invalid_argument("clip ranking angle " + std::to_string(deg) +
+                                  " deg: expected a value in [0, 180]");
+  }
+}
+
+namespace {
+
+// The output's skeleton and what every step is placed with.
+struct OutputFrame {
+  TakeRef reference;
+  Skeleton skeleton;
+  std::vector<int> pelvis;
+  Axis up = Axis::Y;
+  double legM = 1.0;
+  double frameTimeS = 1.0 / 60.0;
+};
+
+// Step 1: the plan. Clips are only blended with clips of a compatible skeleton, so the corpus
+// falls into skeleton families (CMU ASF, CMU BVH, Bandai, ...): every family that can serve the
+// request is planned, every step's clips ranked within it, and the plan whose steps rank best
+// in all is kept (before, the family of the largest blend weight of an unconstrained plan
+// decided, however poorly its clips then fitted). Its output skeleton is that of the take
+// carrying most of the blend weight.
+double planCostMps(const SynthesisPlan& plan) {
+  double cost = 0.0;
+  for (const PlannedStep& step : plan.steps) cost += step.ranking.choiceCostMps;
+  return cost;
+}
+
+SynthesisPlan planOnOneSkeleton(const LookupTable& table, const SynthesisRequest& request,
+                                ClipProvider& clips, const SynthesisOptions& options,
+                                Compatibility& compatible, SynthesisResult& result) {
+  PlanOptions planOptions;
+  planOptions.ranking = options.ranking;
+  planOptions.ranking.timeScaleMin = options.timeScaleMin;
+  planOptions.ranking.timeScaleMax = options.timeScaleMax;
+  planOptions.ranking.strideScaleMin = options.strideScaleMin;
+  planOptions.ranking.strideScaleMax = options.strideScaleMax;
+  planOptions.traits = [&clips](const StepClip& clip) -> const ClipTraits& {
+    return clips.traits(clip);
   };
   planOptions.firstFoot = options.firstFoot;
-  SynthesisPlan plan = planSynthesis(table, request, planOptions);
 
-  // The database skeleton: the take whose skeleton the largest share of the blend weight can
-  // be applied to. Clips that cannot be (another layout or convention) are planned out.
-  auto keyOf = [&table](int clip) {
-    const StepClip& c = table.clips[static_cast<size_t>(clip)];
-    return c.take;
-  };
-  std::vector<std::pair<TakeKey, double>> used;  // planned clips' takes with their weights
-  {
-    std::map<TakeKey, double> byTake;
-    for (const PlannedStep& step : plan.steps) {
-      for (const auto& [clip, w] : weightedClips(step)) byTake[keyOf(clip)] += w;
-    }
-    used.assign(byTake.begin(), byTake.end());
-  }
-  TakeKey reference = used.front().first;
-  double best = -1.0;
-  bool allCompatible = true;
-  std::vector<TakeKey> candidates;
+  // One representative take per family (--skeleton: that take's family only).
+  std::vector<TakeKey> families;
+  std::set<TakeKey> takes;
+  for (const StepClip& clip : table.clips)
+    if (usableClip(clip)) takes.insert(clip.take);
   if (options.referenceTake) {
-    candidates.push_back(*options.referenceTake);
-    clips.source(candidates.back());  // fails clearly if absent
+    clips.source(*options.referenceTake);  // fails clearly if absent
+    families.push_back(*options.referenceTake);
   } else {
-    for (const auto& u : used) candidates.push_back(u.first);
+    std::map<std::string, std::vector<TakeKey>> bySignature;
+    for (const TakeKey& take : takes) {
+      std::vector<TakeKey>& bucket = bySignature[skeletonSignature(clips.skeleton(take))];
+      if (std::none_of(bucket.begin(), bucket.end(),
+                       [&](const TakeKey& r) { return compatible(r, take); }))
+        bucket.push_back(take);
+    }
+    for (const auto& entry : bySignature)
+      families.insert(families.end(), entry.second.begin(), entry.second.end());
   }
-  for (const TakeKey& candidate : candidates) {
-    double weight = 0.0;
-    bool all = true;
-    for (const auto& [other, w] : used) {
-      if (compatible(candidate, other)) {
-        weight += w;
-      } else {
-        all = false;
+
+  std::optional<SynthesisPlan> best;
+  TakeKey bestFamily;
+  double bestCost = std::numeric_limits<double>::infinity();
+  std::optional<SynthesisError> lastError;
+  for (const TakeKey& family : families) {
+    std::vector<signed char> fits(table.clips.size(), -1);
+    planOptions.accept = [&, family](const StepClip& clip) {
+      if (options.accept && !options.accept(clip)) return false;
+      signed char& cached = fits[static_cast<size_t>(&clip - table.clips.data())];
+      if (cached < 0) cached = compatible(family, clip.take) ? 1 : 0;
+      return cached == 1;
+    };
+    try {
+      SynthesisPlan plan = planSynthesis(table, request, planOptions);
+      const double cost = planCostMps(plan);
+      if (cost < bestCost - 1e-9) {
+        bestCost = cost;
+        best = std::move(plan);
+        bestFamily = family;
+      }
+    } catch (const SynthesisError& e) {
+      // Validation errors are the request's, whatever the family: report them at once.
+      if (e.kind() != SynthesisError::Kind::NoClips) throw;
+      lastError = e;
+    }
+  }
+  if (!best) {
+    if (lastError) throw *lastError;
+    throw SynthesisError(SynthesisError::Kind::NoClips, "the table has no usable step clips");
+  }
+  SynthesisPlan plan = std::move(*best);
+  // The output skeleton: the family's take carrying most of the blend weight.
+  std::map<TakeKey, double> byTake;
+  for (const PlannedStep& step : plan.steps) {
+    for (const auto& [clip, w] : weightedClips(step))
+      byTake[table.clips[static_cast<size_t>(clip)].take] += w;
+  }
+  TakeKey reference = options.referenceTake ? *options.referenceTake : bestFamily;
+  if (!options.referenceTake) {
+    double most = -1.0;
+    for (const auto& [take, w] : byTake) {
+      if (w > most + 1e-12) {
+        most = w;
+        reference = take;
       }
     }
-    if (weight > best + 1e-12 || candidates.size() == 1) {
-      best = weight;
-      reference = candidate;
-      allCompatible = all;
-    }
   }
-  SynthesisResult result;
-  if (!allCompatible) {
-    std::set<std::string> excluded;
-    const ClipFilter userAccept = options.accept;
+  // Planned again with every clip's speed as it will be on that skeleton: retargeting scales a
+  // stride by the leg-length ratio (a clip of a shorter subject runs slower on a taller one).
+  {
+    const double referenceLegM = legLengthM(clips.source(reference).motion);
+    std::map<TakeKey, double> factors;
+    planOptions.speedFactor = [&](const StepClip& clip) {
+      auto it = factors.find(clip.take);
+      if (it == factors.end()) {
+        const std::optional<LegChains> legs = findLegChains(clips.skeleton(clip.take));
+        const double leg = legs ? 0.5 * (legs->left.lengthM + legs->right.lengthM) : 0.0;
+        it = factors.emplace(clip.take, leg > 1e-6 ? referenceLegM / leg : 1.0).first;
+      }
+      return it->second;
+    };
     std::vector<signed char> fits(table.clips.size(), -1);
-    planOptions.clipSelection.accept = [&, userAccept](const StepClip& clip) {
-      if (userAccept && !userAccept(clip)) return false;
-      signed char& cached = fits[clipIndex(clip)];
-      if (cached < 0) cached = compatible(reference, clip.take) ? 1 : 0;
-      if (cached == 0) excluded.insert(takeLabel(clip.take));
+    planOptions.accept = [&](const StepClip& clip) {
+      if (options.accept && !options.accept(clip)) return false;
+      signed char& cached = fits[static_cast<size_t>(&clip - table.clips.data())];
+      if (cached < 0) cached = compatible(bestFamily, clip.take) ? 1 : 0;
       return cached == 1;
     };
     plan = planSynthesis(table, request, planOptions);
+  }
+  result.referenceTake = reference;
+  std::set<std::string> excluded;
+  for (const TakeKey& take : takes)
+    if (!compatible(bestFamily, take)) excluded.insert(takeLabel(take));
+  if (!excluded.empty()) {
     result.excludedLayouts.assign(excluded.begin(), excluded.end());
     std::string list;
     for (auto it = excluded.begin();
@@ -243,94 +252,201 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
                             " take(s) whose skeleton does not match " + takeLabel(reference) +
                             " were not blended (" + list + ")");
   }
+  return plan;
+}
 
-  const ClipSource& referenceSource = clips.source(reference);
-  const Motion& referenceMotion = referenceSource.motion;
-  const Skeleton skeleton = exportSkeleton(referenceMotion.skeleton());
-  const std::vector<int> pelvis = pelvisChain(referenceMotion);
-  const Axis up = referenceMotion.upAxis();
-  const double referenceLegM = legLengthM(referenceMotion);
-  const double dt =
-      table.analysisFrameTimeS > 0.0 ? table.analysisFrameTimeS : referenceMotion.frameTimeS();
-  const int halfWindow = seamHalfWindowFrames(options.stitch.blendWindowS, dt);
+OutputFrame outputFrameOf(const LookupTable& table, ClipProvider& clips, const TakeRef& reference) {
+  OutputFrame out;
+  out.reference = reference;
+  const Motion& motion = clips.source(reference).motion;
+  out.skeleton = exportSkeleton(motion.skeleton());
+  out.pelvis = pelvisChain(motion);
+  out.up = motion.upAxis();
+  out.legM = legLengthM(motion);
+  out.frameTimeS = table.analysisFrameTimeS > 0.0 ? table.analysisFrameTimeS : motion.frameTimeS();
+  return out;
+}
 
+// The playback rate of a step's contact phases: half of the speed change the blend still needs
+// (its clips' speeds blended, against the wanted one) comes from cadence, half from stride; where
+// the stride would leave its bounds, cadence takes the rest, itself within its bounds, and on
+// contact only (a flight keeps its duration).
+double contactTimeScale(const std::vector<BlendInput>& inputs, double wantedMps,
+                        const SynthesisOptions& options) {
+  const StepTiming natural = stepTiming(inputs, 1.0);
+  const double durationS = natural.contactS + natural.flightS;
+  if (!(durationS > 0.0) || !(wantedMps > 0.0) || natural.contactS < 0.05 * durationS) return 1.0;
+  double pathM = 0.0, weights = 0.0;
+  for (const BlendInput& in : inputs) {
+    pathM += in.weight * in.clip->speedMps * (in.clip->endFrame - in.clip->startFrame) *
+             in.source->motion.frameTimeS() * in.retargetScale;
+    weights += in.weight;
+  }
+  if (!(pathM > 0.0) || !(weights > 0.0)) return 1.0;
+  const double needed = wantedMps / (pathM / weights / durationS);
+  const double stride =
+      std::clamp(std::sqrt(needed), options.strideScaleMin, options.strideScaleMax);
+  const double cadence = needed / stride;
+  // Duration factor f/ts + (1 - f) = 1 / cadence, f the contact share of the step.
+  const double f = natural.contactS / durationS;
+  const double denominator = 1.0 / cadence - 1.0 + f;
+  const double scale = denominator > 1e-6 ? f / denominator : options.timeScaleMax;
+  return std::clamp(scale, options.timeScaleMin, options.timeScaleMax);
+}
+
+// Step 2: every planned step blended from its clips into its own ground frame.
+std::vector<StepSegment> blendPlannedSteps(const LookupTable& table, const SynthesisPlan& plan,
+                                           ClipProvider& clips, const OutputFrame& out,
+                                           const SynthesisOptions& options,
+                                           SynthesisResult& result) {
+  std::map<TakeKey, double> retarget;
+  std::vector<StepSegment> segments;
+  segments.reserve(plan.steps.size());
+  for (const PlannedStep& step : plan.steps) {
+    SynthesizedStep done;
+    done.plan = step;
+    std::vector<BlendInput> inputs;
+    for (const auto& [clip, w] : weightedClips(step)) {
+      const StepClip& c = table.clips[static_cast<size_t>(clip)];
+      const ClipSource& source = clips.source(c.take);
+      checkClipWithinSource(source, c);
+      if (std::abs(source.motion.frameTimeS() - out.frameTimeS) > 1e-6) {
+        throw SynthesisError(SynthesisError::Kind::ClipSource,
+                             "take '" + takeLabel(c.take) + "' is prepared at " +
+                                 std::to_string(source.motion.frameTimeS()) +
+                                 " s per frame but the table's clips are at " +
+                                 std::to_string(out.frameTimeS) + " s");
+      }
+      auto it = retarget.find(c.take);
+      if (it == retarget.end()) {
+        const double leg = legLengthM(source.motion);
+        it = retarget.emplace(c.take, leg > 1e-6 ? out.legM / leg : 1.0).first;
+      }
+      inputs.push_back({&source, &c, w, it->second});
+      done.clips.push_back({clip, c.take, c.startFrame, c.endFrame, c.speedMps, w});
+    }
+    BlendOptions blend;
+    blend.frameTimeS = out.frameTimeS;
+    blend.timeScale = contactTimeScale(inputs, step.wantedMps, options);
+    blend.wantedMps = step.wantedMps;
+    blend.strideScaleMin = options.strideScaleMin;
+    blend.strideScaleMax = options.strideScaleMax;
+    blend.pre = kSeamExtensionFrames;
+    blend.post = kSeamExtensionFrames;
+    segments.push_back(blendStep(inputs, out.skeleton, out.pelvis, out.up, blend));
+    // A straight request continues straight; only where no straight clip was found (the
+    // transition itself turns, as a turn on a stair landing does) the clip's own turn is kept.
+    if (step.ranking.rulesRelaxed && step.clips.primary >= 0)
+      segments.back().turnRad =
+          clips.traits(table.clips[static_cast<size_t>(step.clips.primary)]).turnDeg * kDegToRad;
+    const StepSegment& seg = segments.back();
+    done.sourceMps = seg.sourceMps;
+    done.speedScale = seg.speedScale;
+    done.timeScale = blend.timeScale;
+    done.flightS = seg.flightS;
+    done.reachMps = seg.achievedMps;
+    if (seg.sourceMps < 1e-6 && step.wantedMps > 1e-3) {
+      done.note = "its clips do not move, so no stride reaches the wanted speed";
+    } else if (std::abs(seg.achievedMps - step.wantedMps) > 0.02 + 0.03 * step.wantedMps) {
+      char buf[320];
+      std::snprintf(buf, sizeof buf,
+                    "reaches %.2f of the wanted %.2f m/s: its clips move at %.2f m/s, and contact "
+                    "time (x%.2f-%.2f) and stride (x%.2f-%.2f) are bounded; the table has no "
+                    "clip nearer",
+                    seg.achievedMps, step.wantedMps, seg.sourceMps, options.timeScaleMin,
+                    options.timeScaleMax, options.strideScaleMin, options.strideScaleMax);
+      done.note = buf;
+    }
+    if (!done.note.empty())
+      result.warnings.push_back("step " + std::to_string(step.step) + ": " + done.note);
+    result.steps.push_back(std::move(done));
+  }
+  return segments;
+}
+
+// Step 4: the planted feet held where they landed, with the IK that keeps the knees' plane and
+// flexion; skating before the lock is kept for comparison.
+void lockPlantedFeet(SynthesisResult& result, const Motion& plain,
+                     const std::vector<double>& groundLevelM, const Skeleton& skeleton,
+                     const SynthesisOptions& options) {
+  const std::optional<LegChains> legs = findLegChains(skeleton);
+  if (!legs) {
+    result.warnings.push_back(
+        "no leg chains found by name: feet are not locked and skating is not measured");
+    return;
+  }
+  // One FK pass serves the before-lock skating and the lock itself.
+  const std::vector<Eigen::Vector3d> positions = computeAllPositions(result.motion);
+  result.slidesBeforeIk = measureContactSlides(result.motion, positions, *legs, result.leftContact,
+                                               result.rightContact);
+  for (const ContactSlide& c : result.slidesBeforeIk) {
+    result.meanSlideBeforeIkCm += c.slideCm;
+    result.maxSlideBeforeIkCm = std::max(result.maxSlideBeforeIkCm, c.slideCm);
+  }
+  if (!result.slidesBeforeIk.empty())
+    result.meanSlideBeforeIkCm /= static_cast<double>(result.slidesBeforeIk.size());
+  if (!options.lockFeet) return;
+  const std::vector<Eigen::Vector3d> plainPositions = computeAllPositions(plain);
+  result.footLock = lockFeet(result.motion, positions, *legs, result.leftContact,
+                             result.rightContact, options.footLock, &plainPositions, &groundLevelM);
+  result.footLocked = true;
+  // The contacts are the frames the feet are held on: where the lock let a leaving foot go,
+  // the foot is not planted, and nothing downstream (report, studio, measures) should say so.
+  if (result.footLock.held[0].size() == result.leftContact.size())
+    result.leftContact = result.footLock.held[0];
+  if (result.footLock.held[1].size() == result.rightContact.size())
+    result.rightContact = result.footLock.held[1];
+  if (result.footLock.unreachedFrames > 0) {
+    std::map<IkMiss, int> byReason;
+    for (const FootLockMiss& m : result.footLock.misses) ++byReason[m.why];
+    std::string why;
+    for (const auto& [reason, count] : byReason)
+      why += (why.empty() ? "" : "; ") + std::to_string(count) + ": " + ikMissName(reason);
+    result.warnings.push_back(std::to_string(result.footLock.unreachedFrames) + " of " +
+                              std::to_string(result.footLock.lockedFrames) +
+                              " locked frame(s) where a planted foot was out of reach (" + why +
+                              ")");
+  }
+}
+
+}  // namespace
+
+SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& request,
+                           ClipProvider& clips, const SynthesisOptions& options) {
+  validateSynthesisOptions(options);
+  Compatibility compatible(clips);
+  SynthesisResult result;
+  const SynthesisPlan plan = planOnOneSkeleton(table, request, clips, options, compatible, result);
+  const OutputFrame out = outputFrameOf(table, clips, result.referenceTake);
   result.requested = request;
   result.request = plan.request;
   result.origin = plan.graph->origin;
   result.target = plan.graph->target;
   result.window = plan.window;
   result.profile = plan.profile;
+  result.restAtStart = plan.anchors.restBefore;
+  result.restAtEnd = plan.anchors.restAfter;
   result.warnings = plan.warnings;
-  result.referenceTake = reference;
-  result.frameTimeS = dt;
+  result.frameTimeS = out.frameTimeS;
+  result.seamHalflifeS = options.stitch.halflifeS;
 
-  std::map<TakeKey, double> retarget;
-  std::vector<StepSegment> segments;
-  segments.reserve(plan.steps.size());
-  for (const PlannedStep& step : plan.steps) {
-    SynthesizedStep out;
-    out.plan = step;
-    std::vector<BlendInput> inputs;
-    for (const auto& [clip, w] : weightedClips(step)) {
-      const StepClip& c = table.clips[static_cast<size_t>(clip)];
-      const TakeKey& key = c.take;
-      const ClipSource& source = clips.source(c.take);
-      checkClipWithinSource(source, c);
-      if (std::abs(source.motion.frameTimeS() - dt) > 1e-6) {
-        throw SynthesisError(SynthesisError::Kind::ClipSource,
-                             "take '" + takeLabel(key) + "' is prepared at " +
-                                 std::to_string(source.motion.frameTimeS()) +
-                                 " s per frame but the table's clips are at " + std::to_string(dt) +
-                                 " s");
-      }
-      auto it = retarget.find(key);
-      if (it == retarget.end()) {
-        const double leg = legLengthM(source.motion);
-        it = retarget.emplace(key, leg > 1e-6 ? referenceLegM / leg : 1.0).first;
-      }
-      inputs.push_back({&source, &c, w, it->second});
-      out.clips.push_back({clip, c.take, c.startFrame, c.endFrame, c.speedMps, w});
-    }
-    BlendOptions blend;
-    blend.frameTimeS = dt;
-    blend.timeScale = step.clips.timeScale;
-    blend.wantedMps = step.wantedMps;
-    blend.pre = halfWindow;
-    blend.post = halfWindow;
-    segments.push_back(blendStep(inputs, skeleton, pelvis, up, blend));
-    out.sourceMps = segments.back().sourceMps;
-    out.speedScale = segments.back().speedScale;
-    out.timeScale = step.clips.timeScale;
-    if (segments.back().sourceMps < 1e-6 && step.wantedMps > 1e-3) {
-      result.warnings.push_back("step " + std::to_string(step.step) +
-                                ": the clips do not move, so the root speed cannot be scaled");
-    }
-    if (out.speedScale > 1.3 || out.speedScale < 0.77) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf,
-                    "step %d: the root speed is scaled by %.2f to reach %.2f m/s (no clips close "
-                    "to it); expect longer strides than the clips'",
-                    step.step, out.speedScale, step.wantedMps);
-      result.warnings.push_back(buf);
-    }
-    result.steps.push_back(std::move(out));
-  }
+  const std::vector<StepSegment> segments =
+      blendPlannedSteps(table, plan, clips, out, options, result);
 
-  StitchedMotion stitched = stitchSteps(segments, pelvis, options.stitch);
-  // From rest or to rest: stand still before the first step or after the last.
-  const int holdFrames = static_cast<int>(std::lround(options.restHoldS / dt));
-  result.leadHoldFrames =
-      !plan.steps.empty() && plan.steps.front().rest == RestKind::From ? holdFrames : 0;
-  result.tailHoldFrames =
-      !plan.steps.empty() && plan.steps.back().rest == RestKind::To ? holdFrames : 0;
-  holdAtEnds(stitched, result.leadHoldFrames, result.tailHoldFrames);
+  // Step 3: the steps joined, seams inertialized; from rest or to rest, standing still before
+  // the first step or after the last.
+  const int holdFrames = static_cast<int>(std::lround(options.restHoldS / out.frameTimeS));
+  result.leadHoldFrames = plan.steps.front().rest == RestKind::From ? holdFrames : 0;
+  result.tailHoldFrames = plan.steps.back().rest == RestKind::To ? holdFrames : 0;
+  StitchedMotion stitched = stitchSteps(segments, out.pelvis, options.stitch, result.leadHoldFrames,
+                                        result.tailHoldFrames);
   result.motion = std::move(stitched.motion);
+  const Motion& referenceMotion = clips.source(out.reference).motion;
   result.motion.source().path.clear();
   result.motion.source().unitScaleM = referenceMotion.source().unitScaleM;
   result.motion.source().unitsGuess = referenceMotion.source().unitsGuess;
   result.motion.source().fileFrameCount = result.motion.frameCount();
   result.seamFrames = stitched.seamFrames;
-  result.seamHalfWindows = stitched.seamHalfWindows;
   result.leftContact = std::move(stitched.leftContact);
   result.rightContact = std::move(stitched.rightContact);
   result.supportLevelM = std::move(stitched.supportLevelM);
@@ -339,44 +455,19 @@ SynthesisResult synthesize(const LookupTable& table, const SynthesisRequest& req
     result.steps[s].endFrame = stitched.stepStartFrames[s + 1];
   }
 
-  const std::optional<LegChains> legs = findLegChains(skeleton);
-  if (legs) {
-    // One FK pass serves the before-lock skating and the lock itself.
-    const std::vector<Eigen::Vector3d> positions = computeAllPositions(result.motion);
-    result.slidesBeforeIk = measureContactSlides(result.motion, positions, *legs,
-                                                 result.leftContact, result.rightContact);
-    for (const ContactSlide& c : result.slidesBeforeIk) {
-      result.meanSlideBeforeIkCm += c.slideCm;
-      result.maxSlideBeforeIkCm = std::max(result.maxSlideBeforeIkCm, c.slideCm);
-    }
-    if (!result.slidesBeforeIk.empty()) {
-      result.meanSlideBeforeIkCm /= static_cast<double>(result.slidesBeforeIk.size());
-    }
-    if (options.lockFeet) {
-      result.footLock = lockFeet(result.motion, positions, *legs, result.leftContact,
-                                 result.rightContact, options.footLock);
-      result.footLocked = true;
-      if (result.footLock.unreachedFrames > 0) {
-        result.warnings.push_back(std::to_string(result.footLock.unreachedFrames) +
-                                  " frame(s) where a locked foot was out of the leg's reach");
-      }
-    }
-  } else {
-    result.warnings.push_back(
-        "no leg chains found by name: feet are not locked and skating is "
-        "not measured");
-  }
+  lockPlantedFeet(result, stitched.plain, stitched.groundLevelM, out.skeleton, options);
 
+  // Step 5: in-memory metrics (the quality users judge is measured on the file as written).
   MetricsInput metrics;
   metrics.motion = &result.motion;
-  metrics.pelvis = pelvis;
-  metrics.legs = legs;
+  metrics.pelvis = out.pelvis;
+  metrics.legs = findLegChains(out.skeleton);
   metrics.leftContact = result.leftContact;
   metrics.rightContact = result.rightContact;
   metrics.stepStartFrames = stitched.stepStartFrames;
   for (const auto& step : result.steps) metrics.wantedMps.push_back(step.plan.wantedMps);
   metrics.seamFrames = result.seamFrames;
-  metrics.seamHalfWindows = result.seamHalfWindows;
+  metrics.seamHalfWindows.assign(result.seamFrames.size(), kSeamExtensionFrames);
   metrics.supportLevelM = stitched.groundLevelM;
   result.metrics = computeQualityMetrics(metrics);
   for (size_t s = 0; s < result.steps.size() && s < result.metrics.stepAchievedMps.size(); ++s) {

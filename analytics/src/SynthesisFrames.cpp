@@ -56,6 +56,55 @@ void chainPose(const Motion& motion, int frame, const std::vector<int>& chain,
   }
 }
 
+namespace {
+
+std::vector<int> pathFromRoot(const Skeleton& skeleton, int joint) {
+  std::vector<int> path;
+  for (int j = joint; j >= 0; j = skeleton.joint(j).parent) path.insert(path.begin(), j);
+  return path;
+}
+
+Eigen::Vector3d positionAlong(const Motion& motion, int frame, const std::vector<int>& path) {
+  Eigen::Vector3d p = motion.localTranslationM(frame, path[0]);
+  Eigen::Quaterniond q = motion.localRotation(frame, path[0]);
+  for (size_t i = 1; i < path.size(); ++i) {
+    p += q * motion.localTranslationM(frame, path[i]);
+    q = q * motion.localRotation(frame, path[i]);
+  }
+  return p;
+}
+
+}  // namespace
+
+Facing::Facing(const Skeleton& skeleton) {
+  if (const auto legs = findLegChains(skeleton)) {
+    leftPath_ = pathFromRoot(skeleton, legs->left.hip);
+    rightPath_ = pathFromRoot(skeleton, legs->right.hip);
+  }
+}
+
+double Facing::at(const Motion& motion, int frame) const {
+  const GroundAxes axes(motion.upAxis());
+  if (leftPath_.empty()) return headingRad(motion.localRotation(frame, 0), axes);
+  const Eigen::Vector3d forward =
+      (positionAlong(motion, frame, leftPath_) - positionAlong(motion, frame, rightPath_))
+          .cross(Eigen::Vector3d::Unit(axes.up));
+  return std::atan2(forward[axes.lateral], forward[axes.forward]);
+}
+
+double Facing::meanOver(const Motion& motion, int first, int last) const {
+  const int n = motion.frameCount();
+  first = std::clamp(first, 0, n - 1);
+  last = std::clamp(last, first, n - 1);
+  double s = 0.0, c = 0.0;
+  for (int f = first; f <= last; ++f) {
+    const double a = at(motion, f);
+    s += std::sin(a);
+    c += std::cos(a);
+  }
+  return std::atan2(s, c);
+}
+
 std::string skeletonSignature(const Skeleton& skeleton) {
   std::string s;
   for (const Joint& joint : skeleton.joints()) {

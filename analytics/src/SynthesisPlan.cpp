@@ -227,8 +227,13 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
     return plan;
   }
 
-  const ClipFilter& accept = options.clipSelection.accept;
+  const ClipFilter& accept = options.accept;
   const ClipPools pools = clipPools(table);
+  const ClipNeighbours neighbours = clipNeighbours(table.clips);
+  static const ClipTraits kDefaultTraits;
+  const TraitsOf traitsOf = [&](int c) -> const ClipTraits& {
+    return options.traits ? options.traits(table.clips[static_cast<size_t>(c)]) : kDefaultTraits;
+  };
   // First foot: the foot of the clip nearest the first velocity, so the first step is the best
   // available one; feet alternate from there (gait).
   Foot foot = Foot::Left;
@@ -254,6 +259,11 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
       }
     }
   }
+  // The measured transition behind the graph, for the ranking's same-transition bonus. A
+  // derived graph plays its captures backwards: their steps are not what its steps are.
+  std::vector<int> previous;
+  std::optional<bool> previousStanceDown;
+  std::optional<std::array<std::array<double, 2>, 2>> previousFeet;
   for (PlannedStep& step : plan.steps) {
     step.foot = foot;
     std::string action = step.action;
@@ -279,13 +289,45 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
         }
       }
     }
-    const std::vector<int> restPool = rest == RestKind::None
-                                          ? std::vector<int>{}
-                                          : restClipPool(table, graph, foot, rest, accept);
-    const auto choice = selectClipsFromPool(
-        table.clips, restPool.empty() ? poolOf(pools, action, foot, rest) : restPool,
-        step.wantedMps, options.clipSelection);
-    if (!choice) {
+    std::vector<int> pool = rest == RestKind::None ? std::vector<int>{}
+                                                   : restClipPool(table, graph, foot, rest, accept);
+    if (pool.empty()) {
+      pool = poolOf(pools, action, foot, rest);
+      // Run and jog are one gait: a run step may be a jog clip near its speed (and back).
+      for (const char* related : {"run", "jog"}) {
+        if (related != action && relatedActions(action, related)) {
+          const std::vector<int>& more = poolOf(pools, related, foot, rest);
+          pool.insert(pool.end(), more.begin(), more.end());
+        }
+      }
+    }
+    RankingStep want;
+    want.action = action;
+    want.foot = foot;
+    want.wantedMps = step.wantedMps;
+    const size_t s = static_cast<size_t>(step.step);
+    const auto& v = plan.profile.speedsMps;
+    if (v.size() >= 2) {
+      want.wantedChangeMps = s == 0              ? v[1] - v[0]
+                             : s + 1 == v.size() ? v[s] - v[s - 1]
+                                                 : 0.5 * (v[s + 1] - v[s - 1]);
+    }
+    if (!graph.derived) {
+      want.transitionOrigin = graph.origin;
+      want.transitionTarget = graph.target;
+      want.measuredAlignedStep = step.alignedStep;
+    }
+    want.previousClips = previous;
+    want.previousStanceDownAtEnd = previousStanceDown;
+    want.previousFeetAtEnd = previousFeet;
+    const std::function<double(int)> factor =
+        options.speedFactor ? std::function<double(int)>([&](int c) {
+          return options.speedFactor(table.clips[static_cast<size_t>(c)]);
+        })
+                            : std::function<double(int)>();
+    const auto ranked =
+        rankClips(table.clips, neighbours, pool, want, traitsOf, accept, options.ranking, factor);
+    if (!ranked) {
       throw SynthesisError(SynthesisError::Kind::NoClips,
                            "step " + std::to_string(step.step) + " (aligned " +
                                std::to_string(step.alignedStep) + "): the table has no usable '" +
@@ -294,7 +336,20 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
     }
     step.action = action;
     step.rest = rest;
-    step.clips = *choice;
+    step.clips = ranked->choice;
+    step.ranking = ranked->ranking;
+    if (step.ranking.rulesRelaxed) {
+      plan.warnings.push_back("step " + std::to_string(step.step) + ": every candidate clip " +
+                              "turns or travels off its facing (" + step.ranking.best.front().rule +
+                              "); using the least bad");
+    }
+    previous = {step.clips.primary, step.clips.secondary};
+    if (options.traits) {
+      const ClipTraits& t = traitsOf(step.clips.primary);
+      previousStanceDown = t.stanceDownAtEnd;
+      previousFeet = std::array<std::array<double, 2>, 2>{
+          {{t.feet[1][0][0], t.feet[1][0][1]}, {t.feet[1][1][0], t.feet[1][1][1]}}};
+    }
     foot = otherFoot(foot);
   }
   return plan;

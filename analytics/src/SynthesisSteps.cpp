@@ -58,8 +58,8 @@ QualityExpectations synthesisExpectations(const SynthesisResult& result) {
   if (!result.steps.empty()) {
     if (result.leadHoldFrames > 0) e.seamFrames.push_back(result.steps.front().startFrame);
     if (result.tailHoldFrames > 0) e.seamFrames.push_back(result.steps.back().endFrame);
-    e.restAtStart = result.steps.front().plan.rest == RestKind::From;
-    e.restAtEnd = result.steps.back().plan.rest == RestKind::To;
+    e.restAtStart = result.restAtStart;
+    e.restAtEnd = result.restAtEnd;
   }
   std::sort(e.seamFrames.begin(), e.seamFrames.end());
   for (const SynthesizedStep& s : result.steps)

@@ -417,7 +417,17 @@ EncodedClipDatabase encodeClipDatabase(const BakedClips& clips, std::uint64_t ta
     indexBytes.i32(p.startFrame);
     indexBytes.i32(p.endFrame);
     indexBytes.str(p.action);
-    indexBytes.u8(p.preferred ? 1 : 0);
+    indexBytes.u8(p.traits.gaitStep ? 1 : 0);
+    indexBytes.u8(p.traits.climbs ? 1 : 0);
+    indexBytes.f64(p.traits.travelVsFacingDeg);
+    indexBytes.f64(p.traits.turnDeg);
+    indexBytes.u8(p.traits.trailingDownAtStart ? 1 : 0);
+    indexBytes.u8(p.traits.stanceDownAtEnd ? 1 : 0);
+    for (const auto& end : p.traits.feet)
+      for (const auto& foot : end)
+        for (double v : foot) indexBytes.f64(v);
+    indexBytes.i32(p.traits.flightFrames);
+    indexBytes.f64(p.traits.flightGravityMps2);
   }
   const std::uint64_t indexOffset = file.size();
   file.raw(indexBytes.bytes().data(), indexBytes.size());
@@ -584,7 +594,30 @@ ClipDatabaseFile ClipDatabaseFile::checked(std::unique_ptr<Impl> impl) {
     p.startFrame = r.i32("clip start frame");
     p.endFrame = r.i32("clip end frame");
     p.action = r.str("clip action");
-    p.preferred = r.u8("preference") != 0;
+    p.traits.gaitStep = r.u8("gait step flag") != 0;
+    p.traits.climbs = r.u8("climb flag") != 0;
+    p.traits.travelVsFacingDeg = r.f64("travel against facing");
+    p.traits.turnDeg = r.f64("turn");
+    p.traits.trailingDownAtStart = r.u8("trailing contact flag") != 0;
+    p.traits.stanceDownAtEnd = r.u8("stance contact flag") != 0;
+    for (auto& end : p.traits.feet) {
+      for (auto& foot : end) {
+        for (double& v : foot) {
+          v = r.f64("foot position");
+          // Over the leg's length: a foot beyond ten legs from the pelvis is not a foot.
+          if (!std::isfinite(v) || std::abs(v) > 10.0) r.fail("a foot within ten leg lengths");
+        }
+      }
+    }
+    p.traits.flightFrames = r.i32("flight frames");
+    p.traits.flightGravityMps2 = r.f64("flight gravity");
+    if (!std::isfinite(p.traits.travelVsFacingDeg) ||
+        std::abs(p.traits.travelVsFacingDeg) > 180.0 || !std::isfinite(p.traits.turnDeg) ||
+        std::abs(p.traits.turnDeg) > 180.0)
+      r.fail("angles within +-180 degrees");
+    if (p.traits.flightFrames < 0 || p.traits.flightFrames > p.endFrame - p.startFrame)
+      r.fail("a flight inside its clip");
+    if (std::isinf(p.traits.flightGravityMps2)) r.fail("a finite flight gravity (or NaN: none)");
     impl->preferences.push_back(std::move(p));
   }
   if (r.position() != r.size()) r.fail("the end of the index");

@@ -16,13 +16,12 @@ Json number(double v) {
   return std::isfinite(v) ? Json(v) : Json(nullptr);
 }
 
+// The synthesis's own account of its motion in memory: what the foot lock did (skating before
+// and after it, the frames it could not reach and why), ground penetration, the lock's spans
+// (contacts). The quality users judge is the "quality" section, measured on the file as written.
 Json metricsJson(const SynthesisResult& r) {
   const QualityMetrics& m = r.metrics;
   Json j;
-  j["velocity_rmse_mps"] = number(m.velocityRmseMps);
-  j["velocity_max_error_mps"] = number(m.velocityMaxErrorMps);
-  j["step_velocity_error_mps"] = Json::array();
-  for (double e : m.stepErrorMps) j["step_velocity_error_mps"].push_back(number(e));
   j["skating_mean_cm"] = number(m.meanSlideCm);
   j["skating_max_cm"] = number(m.maxSlideCm);
   j["skating_before_ik_mean_cm"] = number(r.meanSlideBeforeIkCm);
@@ -34,21 +33,53 @@ Json metricsJson(const SynthesisResult& r) {
                              {"last_frame", c.lastFrame},
                              {"slide_cm", number(c.slideCm)}});
   }
-  j["seam_angular_jump_radps"] = number(m.seamAngularJumpRadPs);
-  j["interior_angular_jump_radps"] = number(m.interiorAngularJumpRadPs);
-  j["interior_angular_jump_p95_radps"] = number(m.interiorAngularJumpP95RadPs);
-  j["seam_to_interior_ratio"] = number(
-      m.interiorAngularJumpRadPs > 0.0 ? m.seamAngularJumpRadPs / m.interiorAngularJumpRadPs : NAN);
-  j["seam_root_jump_mps"] = number(m.seamRootJumpMps);
-  j["interior_root_jump_mps"] = number(m.interiorRootJumpMps);
-  j["max_root_step_m"] = number(m.maxRootStepM);
   j["penetration_max_cm"] = number(m.penetrationMaxCm);
   j["penetration_frame_ratio"] = number(m.penetrationFrameRatio);
   j["finite"] = m.finite;
+  Json misses = Json::array();
+  for (const FootLockMiss& miss : r.footLock.misses) {
+    misses.push_back({{"foot", footName(miss.foot)},
+                      {"frame", miss.frame},
+                      {"residual_cm", number(miss.residualCm)},
+                      {"why", ikMissName(miss.why)}});
+  }
   j["foot_lock"] = {{"applied", r.footLocked},
                     {"contacts", r.footLock.contacts},
+                    {"locked_frames", r.footLock.lockedFrames},
                     {"unreached_frames", r.footLock.unreachedFrames},
-                    {"max_residual_cm", number(r.footLock.maxResidualCm)}};
+                    {"max_residual_cm", number(r.footLock.maxResidualCm)},
+                    {"max_pelvis_drop_cm", number(r.footLock.maxPelvisDropCm)},
+                    {"unreached", std::move(misses)}};
+  return j;
+}
+
+Json rankingJson(const StepRanking& ranking) {
+  Json j;
+  j["candidates"] = ranking.candidates;
+  j["broke_rules"] = ranking.brokeRules;
+  j["rules_relaxed"] = ranking.rulesRelaxed;
+  j["chosen"] = ranking.chosen;
+  j["choice_cost_mps"] = number(ranking.choiceCostMps);
+  j["reach_mps"] = number(ranking.reachMps);
+  j["reaches"] = ranking.reaches;
+  j["best"] = Json::array();
+  for (const RankedClip& c : ranking.best) {
+    j["best"].push_back({{"take", c.take.name()},
+                         {"start_frame", c.startFrame},
+                         {"end_frame", c.endFrame},
+                         {"action", c.action},
+                         {"speed_mps", number(c.speedMps)},
+                         {"clip_index", c.clip},
+                         {"cost_mps", number(c.costMps)},
+                         {"speed", number(c.speedCost)},
+                         {"action", number(c.actionCost)},
+                         {"phase", number(c.phaseCost)},
+                         {"gait", number(c.gaitCost)},
+                         {"flight", number(c.flightCost)},
+                         {"seam", number(c.seamCost)},
+                         {"bonus", number(c.bonus)},
+                         {"rule", c.rule}});
+  }
   return j;
 }
 
@@ -111,10 +142,16 @@ std::string synthesisReportToJson(const SynthesisResult& r, const SynthesisRepor
     step["source_mps"] = number(s.sourceMps);
     step["speed_scale"] = number(s.speedScale);
     step["time_scale"] = number(s.timeScale);
+    step["flight_s"] = number(s.flightS);
+    step["reach_mps"] = number(s.reachMps);
+    step["note"] = s.note;
+    step["ranking"] = rankingJson(s.plan.ranking);
     j["steps"].push_back(std::move(step));
   }
   j["seams"] = r.seamFrames;
-  j["seam_half_windows"] = r.seamHalfWindows;
+  j["seam_halflife_s"] = number(r.seamHalflifeS);
+  j["rest_at_start"] = r.restAtStart;
+  j["rest_at_end"] = r.restAtEnd;
   j["metrics"] = metricsJson(r);
   if (context.quality) {
     j["quality"] = Json::parse(

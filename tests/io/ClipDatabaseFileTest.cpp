@@ -81,12 +81,19 @@ BakedClips sampleClips() {
   walk.startFrame = 3;
   walk.endFrame = 20;
   walk.action = "walk";
-  walk.preferred = true;
+  walk.traits.travelVsFacingDeg = -12.5;
+  walk.traits.turnDeg = 3.25;
+  walk.traits.trailingDownAtStart = true;
+  walk.traits.feet[1][0][1] = 0.125;
+  walk.traits.flightFrames = 0;
   ClipPreference run;
   run.take = TakeRef{"b/run.bvh", false};
   run.startFrame = 5;
   run.endFrame = 15;
   run.action = "run";
+  run.traits.gaitStep = false;
+  run.traits.flightFrames = 4;
+  run.traits.flightGravityMps2 = 9.5;
   clips.preferences.push_back(walk);
   clips.preferences.push_back(run);
   return clips;
@@ -155,8 +162,17 @@ TEST(ClipDatabaseFile, RoundTripIsBitExact) {
   EXPECT_EQ(prefs[0].take, (TakeRef{"a/walk.bvh", true}));
   EXPECT_EQ(prefs[0].startFrame, 3);
   EXPECT_EQ(prefs[0].action, "walk");
-  EXPECT_TRUE(prefs[0].preferred);
-  EXPECT_FALSE(prefs[1].preferred);
+  // Every trait round-trips exactly (the ranking reads them instead of decoding the take).
+  EXPECT_TRUE(prefs[0].traits.preferred());
+  EXPECT_EQ(prefs[0].traits.travelVsFacingDeg, -12.5);
+  EXPECT_EQ(prefs[0].traits.turnDeg, 3.25);
+  EXPECT_TRUE(prefs[0].traits.trailingDownAtStart);
+  EXPECT_FALSE(prefs[0].traits.stanceDownAtEnd);
+  EXPECT_EQ(prefs[0].traits.feet[1][0][1], 0.125);
+  EXPECT_TRUE(std::isnan(prefs[0].traits.flightGravityMps2));
+  EXPECT_FALSE(prefs[1].traits.preferred());
+  EXPECT_EQ(prefs[1].traits.flightFrames, 4);
+  EXPECT_EQ(prefs[1].traits.flightGravityMps2, 9.5);
   EXPECT_THROW(file.read("c/absent.bvh"), ParseError);
 }
 
@@ -214,7 +230,7 @@ TEST(ClipDatabaseFile, DamageIsAClearErrorNamingTheFile) {
   std::string version = bytes;
   version[8] = 9;
   writeBytes(dir / "version.bin", version);
-  expectRejected(dir / "version.bin", "expected 1");
+  expectRejected(dir / "version.bin", "expected " + std::to_string(kClipDatabaseVersion));
   std::string header = bytes;
   header[40] ^= 1;  // inside the table digest
   writeBytes(dir / "header.bin", header);

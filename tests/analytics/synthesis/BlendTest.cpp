@@ -1,6 +1,6 @@
-// Blending on hand-made clips: the corrected weight, the choice of the two enclosing clips or a
-// single time-scaled one, the common contact-to-contact duration, slerped rotations and the
-// root speed scaled to the wanted velocity.
+// Blending on hand-made clips: the corrected weight, the common contact-to-contact duration
+// (flights aligned and kept, contact phases time-scaled), slerped rotations and the root speed
+// scaled towards the wanted velocity within the stride bounds.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 #include "SynthFixtures.h"
 #include "stepgraph/analytics/BlendStep.h"
 #include "stepgraph/analytics/SynthesisClipSelection.h"
+#include "stepgraph/analytics/SynthesisFrames.h"
 
 namespace stepgraph {
 namespace {
@@ -31,39 +32,6 @@ TEST(SynthesisBlend, WeightIsCorrected) {
   const double w = blendWeight(1.3, 1.6, 1.2);
   EXPECT_NEAR(w * 1.6 + (1.0 - w) * 1.2, 1.3, 1e-12);
   EXPECT_DOUBLE_EQ(blendWeight(1.0, 1.4, 1.4), 1.0);
-}
-
-TEST(SynthesisBlend, SelectsTheNearestEnclosingPairOfTheActionAndFoot) {
-  const std::vector<StepClip> clips = {
-      clip("a", "walk", Foot::Left, 1.0), clip("b", "walk", Foot::Left, 1.2),
-      clip("c", "walk", Foot::Left, 1.6), clip("d", "walk", Foot::Right, 1.3),
-      clip("e", "run", Foot::Left, 1.35), clip("f", "walk", Foot::Left, 2.0)};
-  const auto choice = selectClips(clips, "walk", Foot::Left, 1.3);
-  ASSERT_TRUE(choice.has_value());
-  EXPECT_TRUE(choice->enclosed);
-  // 1.2 (b) is nearer than 1.6 (c): b is clip i.
-  EXPECT_EQ(choice->primary, 1);
-  EXPECT_EQ(choice->secondary, 2);
-  EXPECT_NEAR(choice->weight, (1.3 - 1.6) / (1.2 - 1.6), 1e-12);
-  EXPECT_NEAR(choice->weight * 1.2 + (1 - choice->weight) * 1.6, 1.3, 1e-12);
-  EXPECT_DOUBLE_EQ(choice->timeScale, 1.0);
-}
-
-TEST(SynthesisBlend, OutsideTheClipsUsesTheNearestTimeScaled) {
-  const std::vector<StepClip> clips = {clip("a", "walk", Foot::Left, 1.0),
-                                       clip("b", "walk", Foot::Left, 1.2)};
-  auto choice = selectClips(clips, "walk", Foot::Left, 1.5);
-  ASSERT_TRUE(choice.has_value());
-  EXPECT_FALSE(choice->enclosed);
-  EXPECT_TRUE(choice->single());
-  EXPECT_EQ(choice->primary, 1);
-  EXPECT_NEAR(choice->timeScale, 1.25, 1e-12);
-  choice = selectClips(clips, "walk", Foot::Left, 3.0);
-  EXPECT_NEAR(choice->timeScale, 1.5, 1e-12);  // capped: the rest comes from root scaling
-  EXPECT_FALSE(selectClips(clips, "walk", Foot::Right, 1.0).has_value());
-  ClipSelectionOptions onlyA;
-  onlyA.accept = [](const StepClip& c) { return c.take.id == "a"; };
-  EXPECT_EQ(selectClips(clips, "walk", Foot::Left, 1.1, onlyA)->primary, 0);
 }
 
 // Two hand-made clips: a single hinge joint swinging at different amplitudes, root moving at
@@ -90,7 +58,7 @@ ClipSource handMade(double speedMps, int frames, double amplitudeRad) {
     src.motion.localRotation(f, 1) =
         Eigen::Quaterniond(Eigen::AngleAxisd(amplitudeRad * u, Eigen::Vector3d::UnitX()));
   }
-  src.leftContact.assign(static_cast<size_t>(total), 0);
+  src.leftContact.assign(static_cast<size_t>(total), 1);  // planted throughout: no flight
   src.rightContact.assign(static_cast<size_t>(total), 0);
   return src;
 }
@@ -149,6 +117,74 @@ TEST(SynthesisBlend, SingleClipIsTimeScaled) {
   // Playing 1.5x faster already gives 1.5 m/s: no root scaling needed.
   EXPECT_NEAR(seg.sourceMps, 1.5, 1e-9);
   EXPECT_NEAR(seg.speedScale, 1.0, 1e-9);
+}
+
+// A hand-made run step: contact for `contact` frames from the strike, then a flight of `flight`
+// frames in which the root falls as a parabola at g, then the next strike.
+ClipSource handMadeRun(int contact, int flight) {
+  ClipSource src = handMade(3.0, contact + flight, 0.4);
+  const int total = src.motion.frameCount();
+  for (int f = 0; f < total; ++f) {
+    const int local = f - 10;
+    const bool flying = local > contact && local < contact + flight;
+    src.leftContact[static_cast<size_t>(f)] = flying ? 0 : 1;
+    if (flying) {
+      const double t = (local - contact) / 60.0, span = flight / 60.0;
+      src.motion.localTranslationM(f, 0).y() = 0.9 + 0.5 * 9.81 * t * (span - t);
+    }
+  }
+  return src;
+}
+
+TEST(SynthesisBlend, AFlightKeepsItsDurationAndFallAndOnlyContactIsTimeScaled) {
+  const ClipSource a = handMadeRun(12, 10);
+  const ClipSource b = handMadeRun(14, 8);
+  StepClip ca = clip("a", "run", Foot::Left, 3.0);
+  ca.endFrame = 10 + 22;
+  StepClip cb = clip("b", "run", Foot::Left, 3.0);
+  cb.endFrame = 10 + 22;
+  EXPECT_DOUBLE_EQ(clipPhases(a, ca).flightEnd - clipPhases(a, ca).flightStart, 9.0);
+  BlendOptions options;
+  options.timeScale = 1.25;  // faster contact: the flight must not speed up with it
+  options.wantedMps = -1.0;
+  options.pre = options.post = 2;
+  const StepSegment single =
+      blendStep({{&a, &ca, 1.0, 1.0}}, a.motion.skeleton(), {0}, Axis::Y, options);
+  EXPECT_NEAR(single.flightS, 9.0 / 60.0, 1e-12);
+  // Contact 13 frames / 1.25 + flight 9 frames.
+  EXPECT_EQ(single.frames, static_cast<int>(std::lround(13.0 / 1.25 + 9.0)));
+  // The root over the flight still falls at g: the flight plays at its own rate.
+  int flightFrames = 0;
+  std::vector<double> heights;
+  for (int f = single.pre; f <= single.pre + single.frames; ++f) {
+    if (single.leftContact[static_cast<size_t>(f)]) continue;
+    ++flightFrames;
+    heights.push_back(single.motion.localTranslationM(f, 0).y());
+  }
+  EXPECT_NEAR(flightFrames, 9, 1);
+  // (A parabola's second difference is exact: g dt^2 between three frames of the arc.)
+  ASSERT_GE(heights.size(), 5u);
+  const size_t mid = heights.size() / 2;
+  EXPECT_NEAR((2.0 * heights[mid] - heights[mid - 1] - heights[mid + 1]) * 3600.0, 9.81, 0.3);
+  // Two clips whose flights differ: the blend flies for the weighted mean of the two.
+  const StepSegment blend = blendStep({{&a, &ca, 0.75, 1.0}, {&b, &cb, 0.25, 1.0}},
+                                      a.motion.skeleton(), {0}, Axis::Y, options);
+  const double flightB = clipPhases(b, cb).flightEnd - clipPhases(b, cb).flightStart;
+  EXPECT_NEAR(blend.flightS, (0.75 * 9.0 + 0.25 * flightB) / 60.0, 1e-12);
+  const StepTiming timing = stepTiming({{&a, &ca, 1.0, 1.0}}, 1.25);
+  EXPECT_NEAR(timing.flightS, 9.0 / 60.0, 1e-12);
+  EXPECT_NEAR(timing.contactS, 13.0 / 60.0 / 1.25, 1e-12);
+}
+
+TEST(SynthesisBlend, TheStrideScaleStaysWithinItsBounds) {
+  const ClipSource a = handMade(1.0, 30, 0.6);
+  StepClip ca = clip("a", "walk", Foot::Left, 1.0);
+  BlendOptions options;
+  options.wantedMps = 2.0;  // twice the clip's speed: the stride may give 15 %, no more
+  const StepSegment seg =
+      blendStep({{&a, &ca, 1.0, 1.0}}, a.motion.skeleton(), {0}, Axis::Y, options);
+  EXPECT_NEAR(seg.speedScale, 1.15, 1e-12);
+  EXPECT_NEAR(seg.achievedMps, 1.15, 1e-9);
 }
 
 TEST(SynthesisBlend, RejectsClipsOutsideTheirTake) {

@@ -1,4 +1,5 @@
-// Two-bone leg IK and foot locking on the constructed biped.
+// Two-bone leg IK and foot locking on the constructed biped: targets reached, the knee's bend
+// plane kept, the knee never straighter than before, misses that say why.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include "stepgraph/analytics/IkLeg.h"
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/analytics/MetricsSynthesis.h"
+#include "stepgraph/analytics/MotionQuality.h"
 
 namespace stepgraph {
 namespace {
@@ -49,50 +51,101 @@ TEST(SynthesisIk, FindsCmuAsfAndBandaiNames) {
   }
 }
 
+const Eigen::Vector3d& at(const Pose& pose, int joint) {
+  return pose.positionsM[static_cast<size_t>(joint)];
+}
+
+Eigen::Vector3d bendNormal(const Pose& pose, const LegChain& leg) {
+  return (at(pose, leg.knee) - at(pose, leg.hip))
+      .cross(at(pose, leg.ankle) - at(pose, leg.knee))
+      .normalized();
+}
+
 TEST(SynthesisIk, TwoBoneReachesTheTargetAndKeepsTheFootOrientation) {
   test::ConstructedTake take = test::makeGait(test::walkSpec(1.3));
   Motion& m = take.source.motion;
   const LegChain leg = findLegChains(m.skeleton())->left;
   for (int frame : {5, 20, 37}) {
     const Pose before = computePose(m, frame);
-    const Eigen::Vector3d target =
-        before.positionsM[static_cast<size_t>(leg.ankle)] + Eigen::Vector3d(0.03, 0.02, -0.06);
+    // Nearer the hip than the ankle is (the knee bends further) and 2 cm out of the leg's plane.
+    const Eigen::Vector3d target = at(before, leg.hip) +
+                                   0.97 * (at(before, leg.ankle) - at(before, leg.hip)) +
+                                   Eigen::Vector3d(0.02, 0.0, 0.0);
     Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
     const IkResult r = solveTwoBoneIk(m, frame, before, leg, target, axis);
-    EXPECT_TRUE(r.reached);
+    EXPECT_TRUE(r.reached) << ikMissName(r.why);
     const Pose after = computePose(m, frame);
-    EXPECT_LT((after.positionsM[static_cast<size_t>(leg.ankle)] - target).norm(), 1e-9);
+    EXPECT_LT((at(after, leg.ankle) - target).norm(), 1e-9);
     EXPECT_LT(r.residualM, 1e-9);
     // Bone lengths and the hip are untouched; the foot's world orientation is kept.
-    EXPECT_LT((after.positionsM[static_cast<size_t>(leg.hip)] -
-               before.positionsM[static_cast<size_t>(leg.hip)])
-                  .norm(),
-              1e-12);
+    EXPECT_LT((at(after, leg.hip) - at(before, leg.hip)).norm(), 1e-12);
     EXPECT_NEAR(after.orientations[static_cast<size_t>(leg.ankle)].angularDistance(
                     before.orientations[static_cast<size_t>(leg.ankle)]),
                 0.0, 1e-9);
     // Pelvis and the other leg are untouched.
     const LegChain other = findLegChains(m.skeleton())->right;
-    EXPECT_LT((after.positionsM[static_cast<size_t>(other.ankle)] -
-               before.positionsM[static_cast<size_t>(other.ankle)])
-                  .norm(),
-              1e-12);
+    EXPECT_LT((at(after, other.ankle) - at(before, other.ankle)).norm(), 1e-12);
   }
 }
 
-TEST(SynthesisIk, UnreachableTargetStretchesTowardsIt) {
+TEST(SynthesisIk, KeepsTheBendPlaneAndNeverStraightensTheKnee) {
+  test::ConstructedTake take = test::makeGait(test::walkSpec(1.3));
+  const LegChain leg = findLegChains(take.source.motion.skeleton())->left;
+  const int frame = 20;
+  const Pose before = computePose(take.source.motion, frame);
+  const double flexion =
+      kneeFlexionDeg(at(before, leg.hip), at(before, leg.knee), at(before, leg.ankle));
+  ASSERT_GT(flexion, 2.0);
+  // In the leg's own plane, nearer: the knee bends further about the same axis.
+  {
+    Motion m = take.source.motion;
+    const Eigen::Vector3d target =
+        at(before, leg.hip) + 0.95 * (at(before, leg.ankle) - at(before, leg.hip));
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+    ASSERT_TRUE(solveTwoBoneIk(m, frame, before, leg, target, axis).reached);
+    const Pose after = computePose(m, frame);
+    EXPECT_GT(bendNormal(after, leg).dot(bendNormal(before, leg)), 1.0 - 1e-9);
+    EXPECT_GT(kneeFlexionDeg(at(after, leg.hip), at(after, leg.knee), at(after, leg.ankle)),
+              flexion + 1.0);
+  }
+  // Further than the knee's own flexion reaches: a miss that says why, with the knee exactly as
+  // bent as before and the ankle moved towards the target as far as that allows.
+  {
+    Motion m = take.source.motion;
+    const Eigen::Vector3d target = at(before, leg.hip) +
+                                   1.05 * (at(before, leg.ankle) - at(before, leg.hip)) +
+                                   Eigen::Vector3d(0.0, 0.0, 0.03);
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+    const IkResult r = solveTwoBoneIk(m, frame, before, leg, target, axis);
+    EXPECT_FALSE(r.reached);
+    EXPECT_EQ(r.why, IkMiss::BeyondSourceFlexion);
+    EXPECT_GT(r.residualM, 0.01);
+    const Pose after = computePose(m, frame);
+    EXPECT_NEAR(kneeFlexionDeg(at(after, leg.hip), at(after, leg.knee), at(after, leg.ankle)),
+                flexion, 1e-6);
+    EXPECT_GT((at(after, leg.ankle) - at(after, leg.hip))
+                  .normalized()
+                  .dot((target - at(before, leg.hip)).normalized()),
+              1.0 - 1e-9);
+  }
+}
+
+TEST(SynthesisIk, BeyondTheStraightLegIsAMissAndKeepsTheKneeBent) {
   test::ConstructedTake take = test::makeGait(test::walkSpec(1.3));
   Motion& m = take.source.motion;
   const LegChain leg = findLegChains(m.skeleton())->left;
   const Pose before = computePose(m, 10);
-  const Eigen::Vector3d hip = before.positionsM[static_cast<size_t>(leg.hip)];
+  const Eigen::Vector3d hip = at(before, leg.hip);
   const Eigen::Vector3d target = hip + Eigen::Vector3d(0.0, -1.5, 0.2);
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
   const IkResult r = solveTwoBoneIk(m, 10, before, leg, target, axis);
   EXPECT_FALSE(r.reached);
+  EXPECT_EQ(r.why, IkMiss::BeyondLegLength);
   const Pose after = computePose(m, 10);
-  const Eigen::Vector3d ankle = after.positionsM[static_cast<size_t>(leg.ankle)];
-  EXPECT_NEAR((ankle - hip).norm(), 0.9, 1e-4);  // fully stretched
+  const Eigen::Vector3d ankle = at(after, leg.ankle);
+  // As far as the clip's own flexion reaches (not the straight leg), towards the target.
+  EXPECT_NEAR((ankle - hip).norm(), (at(before, leg.ankle) - hip).norm(), 1e-6);
+  EXPECT_LT((ankle - hip).norm(), 0.9 - 1e-3);
   EXPECT_GT((ankle - hip).normalized().dot((target - hip).normalized()), 0.9999);
 }
 
@@ -112,11 +165,27 @@ TEST(SynthesisIk, FootLockRemovesInjectedSliding) {
       EXPECT_GT(c.slideCm, 7.0);
     }
   }
+  const Motion unlocked = m;
   const FootLockReport report = lockFeet(m, legs, left, right);
   EXPECT_EQ(report.unreachedFrames, 0);
-  EXPECT_LT(report.maxResidualCm, 1e-4);
-  for (const ContactSlide& c : measureContactSlides(m, legs, left, right)) {
-    EXPECT_LT(c.slideCm, 0.01) << footName(c.foot) << " contact at " << c.firstFrame;
+  for (const ContactSlide& c : measureContactSlides(m, legs, report.held[0], report.held[1])) {
+    EXPECT_LT(c.slideCm, 0.5) << footName(c.foot) << " contact at " << c.firstFrame;
+  }
+  // The held contacts are the given ones (the constructed feet do not slide in or pitch off).
+  int given = 0, held = 0;
+  for (size_t f = 0; f < left.size(); ++f) {
+    given += left[f] + right[f];
+    held += report.held[0][f] + report.held[1][f];
+  }
+  EXPECT_GT(held, 0.9 * given);
+  // No knee is straighter than before the lock.
+  for (int f = 0; f < m.frameCount(); ++f) {
+    const Pose a = computePose(unlocked, f), b = computePose(m, f);
+    for (const LegChain* leg : {&legs.left, &legs.right}) {
+      EXPECT_GE(kneeFlexionDeg(at(b, leg->hip), at(b, leg->knee), at(b, leg->ankle)),
+                kneeFlexionDeg(at(a, leg->hip), at(a, leg->knee), at(a, leg->ankle)) - 1e-6)
+          << "frame " << f;
+    }
   }
 }
 

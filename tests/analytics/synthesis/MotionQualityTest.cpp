@@ -13,13 +13,13 @@
 namespace stepgraph {
 namespace {
 
-// A run whose flights are long enough to fit (0.14 s) and whose pelvis height over every flight
+// A run whose flights are long enough to fit (0.2 s) and whose pelvis height over every flight
 // (and the frame either side, so the detector's frame of slack at a strike or a toe-off stays on
 // the arc) is a parabola falling at `gravityMps2`.
 test::ConstructedTake ballisticRun(double gravityMps2) {
   test::GaitSpec spec = test::runSpec(3.6);
-  spec.stepS = 0.36;
-  spec.dutyFactor = 0.3;
+  spec.stepS = 0.4;
+  spec.dutyFactor = 0.25;
   spec.steps = 8;
   test::ConstructedTake take = test::makeGait(spec);
   Motion& m = take.source.motion;
@@ -74,7 +74,9 @@ TEST(MotionQuality, ABallisticFlightFallsAtGAndATimeCompressedOneDoesNot) {
       if (!f.gravityMps2 || f.firstFrame == 0 || f.lastFrame == m.frameCount() - 1) continue;
       ++fitted;
       EXPECT_NEAR(*f.gravityMps2, gravity, 0.05 * gravity) << f.firstFrame << ".." << f.lastFrame;
-      EXPECT_NEAR(f.durationS, 0.144, 0.04);
+      // 0.2 s of flight, give or take the detector's frame of slack at either end.
+      EXPECT_GE(f.durationS, 0.18);
+      EXPECT_LE(f.durationS, 0.27);
     }
     EXPECT_GE(fitted, 6);
     const auto checks = checkAcceptance(q, {});

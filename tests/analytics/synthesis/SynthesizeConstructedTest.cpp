@@ -6,8 +6,10 @@
 
 #include "SynthFixtures.h"
 #include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/MotionQuality.h"
 #include "stepgraph/analytics/Synthesis.h"
 #include "stepgraph/analytics/SynthesisFrames.h"
+#include "stepgraph/analytics/SynthesisSteps.h"
 
 namespace stepgraph {
 namespace {
@@ -51,12 +53,16 @@ void expectSmoothAndPlanted(const SynthesisResult& result) {
     EXPECT_LT(c.slideCm, 2.0) << footName(c.foot) << " contact " << c.firstFrame << ".."
                               << c.lastFrame;
   }
-  // Seams fall on contact frames: the foot that starts the next step is down.
+  // Seams fall on strikes: the foot that starts the next step is held from where it settles,
+  // within 0.1 s of the seam (the contacts a synthesis reports are the frames its feet are held).
   for (size_t k = 1; k < result.steps.size(); ++k) {
     const int seam = result.seamFrames[k - 1];
     const auto& flags =
         result.steps[k].plan.foot == Foot::Left ? result.leftContact : result.rightContact;
-    EXPECT_TRUE(flags[static_cast<size_t>(seam)]) << "seam " << seam << " is not a contact";
+    bool planted = false;
+    for (int f = seam; f <= seam + 6 && f < static_cast<int>(flags.size()); ++f)
+      planted = planted || flags[static_cast<size_t>(f)];
+    EXPECT_TRUE(planted) << "no foot planted after seam " << seam;
   }
 }
 
@@ -77,13 +83,15 @@ TEST(SynthesizeConstructed, WalkToRunIsContinuousPlantedAndOnProfile) {
   }
   EXPECT_DOUBLE_EQ(result.steps.front().plan.wantedMps, 1.3);
   EXPECT_DOUBLE_EQ(result.steps.back().plan.wantedMps, 3.6);
-  // Blends were used where the clips enclose the velocity (walks 1.3 exists; 1.5 lies between).
-  EXPECT_EQ(result.steps[1].clips.size(), 2u);
-  // Stitching is near-seamless: the largest angular-velocity jump at a seam stays within a
-  // small factor of the largest inside a clip.
-  EXPECT_LT(result.metrics.seamAngularJumpRadPs, 4.0 * result.metrics.interiorAngularJumpRadPs)
-      << "seam " << result.metrics.seamAngularJumpRadPs << " rad/s vs interior "
-      << result.metrics.interiorAngularJumpRadPs;
+  // Every step reaches its speed: clips enclose every wanted velocity here.
+  for (const SynthesizedStep& step : result.steps) {
+    EXPECT_TRUE(step.plan.ranking.reaches) << "step " << step.plan.step;
+    EXPECT_TRUE(step.note.empty()) << step.note;
+  }
+  // The seams are no rougher than the steps themselves, measured as written (MotionQuality).
+  const MotionQuality q = measureMotionQuality(result.motion, synthesisExpectations(result));
+  EXPECT_LE(q.maxSeamAccelerationRatio, 1.3);
+  EXPECT_LT(q.headingDriftDeg, 2.0);
   EXPECT_LT(result.metrics.penetrationMaxCm, 1.0);
 }
 

@@ -1,11 +1,14 @@
 #pragma once
-// One synthesised step from one or two real step clips. Both clips are time-warped to a common
-// duration contact to contact (normalised time u in [0, 1] from one strike to the next), each is
-// moved into the step's own ground frame (pelvis at the horizontal origin, heading 0, heights
+// One synthesised step from one or two real step clips. The clips are time-warped to a common
+// duration contact to contact, phase by phase: a clip with a flight (neither foot down) is
+// aligned on it, so that the flights of the clips fall together and keep their real duration
+// (the weighted mean of theirs); the bounded time scale applies to the contact phases only, and
+// a clip without a flight is warped evenly. Each clip is moved into the step's own ground frame
+// (pelvis at the horizontal origin at the strike, its mean facing over the step forward, heights
 // over the support under the striking foot), joint rotations are slerped with the weights, and
-// finally the horizontal root motion is scaled so the step's mean horizontal root speed is
-// exactly the wanted velocity. Frames before u = 0 and after u = 1 come from the clips' own
-// takes, so stitching can blend across a seam with real motion on both sides (Kovar 2002).
+// finally the horizontal root motion is scaled (within the stride bounds) towards the wanted
+// velocity. Frames before the strike and after the next one come from the clips' own takes, so
+// the seams carry real velocities.
 
 #include <vector>
 
@@ -33,17 +36,41 @@ struct StepSegment {
   std::vector<unsigned char> leftContact, rightContact;  ///< per segment frame
   double riseM = 0.0;        ///< support level change over the step (stairs)
   double sourceMps = 0.0;    ///< horizontal root speed after blending, before speed scaling
-  double speedScale = 1.0;   ///< factor applied to the horizontal root motion
-  double achievedMps = 0.0;  ///< after scaling (== wanted up to rounding)
+  double speedScale = 1.0;   ///< stride scale applied to the horizontal root motion
+  double achievedMps = 0.0;  ///< after scaling
+  double flightS = 0.0;      ///< the aligned flight's duration (0: the clips do not fly)
+  /// How far the next step is placed turned from this one (radians, + left): 0 for a straight
+  /// request; a clip that turns because the transition does (a turn on a stair landing) keeps it.
+  double turnRad = 0.0;
   int frame(int local) const { return pre + local; }
 };
 
+/// Phases of a clip in its take's frames: contact from the strike to the flight's first frame,
+/// the flight, contact again to the next strike (often empty). A clip without a flight has
+/// flightStart == flightEnd == endFrame.
+struct ClipPhases {
+  double start = 0.0, flightStart = 0.0, flightEnd = 0.0, end = 0.0;
+  bool flies() const { return flightEnd > flightStart; }
+};
+/// The longest stretch inside the clip with neither foot in contact (at least two frames).
+ClipPhases clipPhases(const ClipSource& source, const StepClip& clip);
+
 struct BlendOptions {
   double frameTimeS = 1.0 / 60.0;  ///< output frame time
-  double timeScale = 1.0;          ///< playback rate (> 1: shorter step)
-  double wantedMps = 0.0;          ///< < 0: no speed scaling
-  int pre = 0, post = 0;           ///< extension frames for seam blending
+  /// Playback rate of the contact phases (> 1: shorter). A flight always plays at its own rate.
+  double timeScale = 1.0;
+  double wantedMps = 0.0;  ///< < 0: no speed scaling
+  /// Bounds of the stride scale that moves the step towards wantedMps.
+  double strideScaleMin = 0.85, strideScaleMax = 1.15;
+  int pre = 0, post = 0;  ///< extension frames (real motion) either side, for the seams
 };
+
+/// The step's duration before it is built: per phase the weighted mean of the clips', the
+/// contact phases divided by `timeScale`. `contactS` + `flightS` = the whole step.
+struct StepTiming {
+  double contactS = 0.0, flightS = 0.0;
+};
+StepTiming stepTiming(const std::vector<BlendInput>& inputs, double timeScale);
 
 /// `skeleton`: the output skeleton; every input motion must have the same joint layout
 /// (skeletonSignature). `pelvis`: the chain to the trajectory joint (pelvisChain).

@@ -40,13 +40,13 @@ struct BakedTake {
   std::optional<CopyContacts> mirrored;  ///< of its mirrored copy (absent without mirroring)
 };
 
-/// What synthesis asks of every candidate clip (preferredBlendClip), answered at bake time so
-/// that a synthesis decodes only the takes it blends, not every take it considers.
+/// What synthesis asks of every candidate clip (its ClipTraits), answered at bake time so that
+/// a synthesis decodes only the takes it blends, not every take it considers.
 struct ClipPreference {
   TakeRef take;
   int startFrame = 0, endFrame = 0;
   std::string action;
-  bool preferred = false;
+  ClipTraits traits;
 };
 
 /// A database's contents: its takes, sorted by id, the axis their mirrored copies mirror
@@ -57,7 +57,7 @@ struct BakedClips {
   std::vector<ClipPreference> preferences;  ///< one per clip of the table, in table order
 };
 
-/// Fills clips.preferences for `table`'s clips from the baked takes.
+/// Fills clips.preferences (every clip's traits) for `table`'s clips from the baked takes.
 void bakePreferences(BakedClips& clips, const LookupTable& table);
 
 /// The ClipSource of a copy of a baked take: the mirrored copy mirrors the prepared motion
@@ -75,7 +75,7 @@ class BakedClipProvider : public ClipProvider {
   BakedClipProvider(Axis lateralAxis, Fetch fetch, std::vector<ClipPreference> preferences = {},
                     FetchSkeleton fetchSkeleton = {});
   const ClipSource& source(const TakeRef& take) override;
-  std::optional<bool> storedPreference(const StepClip& clip) const override;
+  std::optional<ClipTraits> storedTraits(const StepClip& clip) const override;
   const Skeleton& skeleton(const TakeRef& take) override;
   /// Copies read so far (the original and the mirrored copy count apart).
   size_t loadedCount() const { return sources_.size(); }
@@ -88,7 +88,7 @@ class BakedClipProvider : public ClipProvider {
   std::map<std::string, std::unique_ptr<BakedTake>> takes_;
   std::map<TakeRef, std::unique_ptr<ClipSource>> sources_;
   using ClipKey = std::tuple<TakeRef, int, int, std::string>;
-  std::map<ClipKey, bool> preferences_;
+  std::map<ClipKey, ClipTraits> traits_;
 };
 
 /// FNV-1a, 64 bits: a fast checksum for the database's blocks (not a cryptographic hash).

@@ -59,8 +59,14 @@ struct QualityOptions {
   double headingWindowS = 1.0;
   /// Travel direction only counts where the root moves at least this fast over the window.
   double travelMinMps = 0.3;
-  int seamFrames = 2;            ///< frames either side of a seam that belong to it
-  int minFlightFitFrames = 5;    ///< shorter flights get no gravity (too few samples)
+  int seamFrames = 2;  ///< frames either side of a seam that belong to it
+  /// Shorter flights get no gravity. The detector's contacts begin and end within a frame or
+  /// two of the real ones, and those frames are a large share of a short flight: real CMU
+  /// flights of up to 9 frames at 60 fps fit anywhere from 0 to 16 m/s^2 by the root's
+  /// parabola, those of 10 frames (0.16 s) or more 8-11 m/s^2 (37 of 37 in cmu_bvh).
+  double minFlightFitS = 0.16;
+  /// Left out of the fit at either end of a flight (one frame at 60 fps).
+  double flightTrimS = 1.0 / 60.0;
   double lockToleranceM = 0.01;  ///< a planted pivot further than this from its plant is a miss
 };
 

@@ -1,10 +1,20 @@
 #pragma once
-// Joining synthesised steps into one motion, motion-graph style (Kovar, Gleicher and Pighin
-// 2002): every seam falls on a foot-contact frame (the strike that ends one step and starts the
-// next); at each seam the next step's root position and heading on the ground plane are aligned
-// with the end of the previous step (and its height with the support level reached, for
-// stairs); over a short window centred on the seam both steps are played and blended with
-// Kovar's smooth weight (positions linearly, rotations by slerp).
+// Joining synthesised steps into one motion. Every seam falls on a foot-contact frame (the
+// strike that ends one step and starts the next); each step is placed where the previous one
+// ends (its root on the ground plane, the support level reached, for stairs) and facing where it
+// faces: every step's own ground frame has its mean facing forward, so a straight request stays
+// straight.
+//
+// Seams are inertialized (Bollo, "Inertialization: High-Performance Animation Transitions in
+// Gears of War", GDC 2016; Holden's write-ups of inertialization and dead blending): at a seam
+// the output switches to the new step at once, and the difference between the ending step,
+// continued with its own real frames, and the new one, in position and in velocity, for every
+// joint's rotation and for the root's (and any moving joint's) translation, is carried into the
+// new step as an offset that decays as a critically damped spring. The output is then as
+// continuous as the steps themselves in pose and in velocity, and the offset vanishes within a
+// few half-lives, instead of the two steps being cross-faded (which doubled the velocity
+// change into the blend window). A hold at rest is a step of its own: a still pose, switched to
+// and from the same way.
 
 #include <vector>
 
@@ -13,39 +23,45 @@
 namespace stepgraph {
 
 struct StitchOptions {
-  /// Seam blend window, seconds, centred on the contact frame. 0.1 s = 6 frames at 60 fps:
-  /// long enough to hide the pose difference between two clips at a strike, short enough to
-  /// stay inside the double support of a walk and well inside a 0.25-0.35 s running step.
-  /// Clamped per seam to a third of the shorter neighbouring step.
-  double blendWindowS = 0.1;
+  /// Half-life of the seam offset's decay, seconds. 0.1 s: a walk's double support and a run's
+  /// stance are about that long, so the offset is mostly gone (to 6 % after four half-lives)
+  /// within the first half of the step it enters, and its acceleration stays below the
+  /// motion's own (a 2 cm offset peaks near 4 m/s^2).
+  double halflifeS = 0.1;
 };
 
-/// Half-window in frames for a given window length and frame time (the extension each segment
-/// needs: BlendOptions::pre / post).
-int seamHalfWindowFrames(double blendWindowS, double frameTimeS);
+/// Frames of real motion each segment needs either side of its strikes for the seams'
+/// velocities (BlendOptions::pre / post).
+constexpr int kSeamExtensionFrames = 2;
+
+/// Throws std::invalid_argument naming an option out of its range.
+void validateStitchOptions(const StitchOptions& options);
 
 struct StitchedMotion {
   Motion motion;
+  /// The same steps placed the same way, without the seams' offsets: where each step's own clips
+  /// put the body (the foot lock plants a landing foot where its step's clip lands it).
+  Motion plain;
   std::vector<int> stepStartFrames;  ///< per step, plus the final frame (size steps + 1)
   std::vector<int> seamFrames;       ///< contact frames where steps meet (size steps - 1)
+  int leadHoldFrames = 0, tailHoldFrames = 0;
   std::vector<unsigned char> leftContact, rightContact;
   std::vector<double> supportLevelM;  ///< per frame: the support level of the step's strike
   /// Per frame: the lowest ground a foot may stand on, the minimum of the support levels of the
   /// previous, this and the next step (on stairs the trailing foot is still on the tread
   /// below, and descending the swing foot reaches down to the next one).
   std::vector<double> groundLevelM;
-  std::vector<int> seamHalfWindows;  ///< per seam, the half window actually used (frames)
 };
 
-/// `segments` must share the skeleton; each needs pre/post >= the half window (the window
-/// shrinks to what they have). `pelvis`: pelvisChain of the output skeleton.
+/// `segments` must share the skeleton and have at least kSeamExtensionFrames either side.
+/// `leadHoldFrames` (`tailHoldFrames`): standing still before the first step (after the last),
+/// the first (last) pose held with both feet planted. `pelvis`: pelvisChain of the skeleton.
 StitchedMotion stitchSteps(const std::vector<StepSegment>& segments, const std::vector<int>& pelvis,
-                           const StitchOptions& options = {});
+                           const StitchOptions& options = {}, int leadHoldFrames = 0,
+                           int tailHoldFrames = 0);
 
-/// Standing still before the first frame and after the last: the first (last) pose held for
-/// `leadFrames` (`tailFrames`) frames with both feet planted; every per-frame track and frame
-/// index follows. A synthesis from or to rest starts or ends this way, because its first clip
-/// leaves rest at its first frame and its last one reaches rest at its last.
-void holdAtEnds(StitchedMotion& stitched, int leadFrames, int tailFrames);
+/// The critically damped decay of an offset over `dtS` (Holden's decay_spring_damper_exact):
+/// x and v are replaced by their values dtS later.
+void decayOffset(double& x, double& v, double halflifeS, double dtS);
 
 }  // namespace stepgraph

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "stepgraph/analytics/IkLeg.h"
 #include "stepgraph/analytics/Motion.h"
 #include "stepgraph/analytics/Rotation.h"
 
@@ -31,6 +32,21 @@ std::vector<int> pelvisChain(const Motion& motion);
 /// World position and orientation of the chain's last joint (FK along the chain only).
 void chainPose(const Motion& motion, int frame, const std::vector<int>& chain,
                Eigen::Vector3d& positionM, Eigen::Quaterniond& orientation);
+
+/// The pelvis's facing on the ground, from the hip line (perpendicular to the right-to-left hip
+/// vector: skeleton conventions do not matter), or, without legs, from joint 0's forward axis.
+class Facing {
+ public:
+  explicit Facing(const Skeleton& skeleton);
+  /// Radians, GroundAxes' yaw.
+  double at(const Motion& motion, int frame) const;
+  /// Circular mean over frames [first, last] (clamped to the motion): the pelvis's yaw swing of
+  /// a step averages out.
+  double meanOver(const Motion& motion, int first, int last) const;
+
+ private:
+  std::vector<int> leftPath_, rightPath_;  ///< joint 0 down to each hip; empty without legs
+};
 
 /// "name/name/...": the joint layout by name.
 std::string skeletonSignature(const Skeleton& skeleton);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stepgraph/analytics/LookupTable.h"
+#include "stepgraph/analytics/SynthesisClipRanking.h"
 #include "stepgraph/analytics/SynthesisClipSelection.h"
 #include "stepgraph/analytics/SynthesisProfile.h"
 #include "stepgraph/analytics/SynthesisRequest.h"
@@ -32,6 +33,7 @@ struct PlannedStep {
   double wantedMps = 0.0;     ///< the profile's velocity
   double linearMps = 0.0;     ///< the ramp's velocity (baseline, for reports)
   ClipChoice clips;           ///< empty (primary -1) when clips were not selected
+  StepRanking ranking;        ///< how the clips were chosen (empty when not selected)
 };
 
 struct SynthesisPlan {
@@ -46,7 +48,13 @@ struct SynthesisPlan {
 
 struct PlanOptions {
   bool selectClips = true;  ///< false: profile only (no clip index needed)
-  ClipSelectionOptions clipSelection;
+  RankingOptions ranking;
+  ClipFilter accept;  ///< hard predicate (skeleton compatibility, leave-one-out); empty = all
+  /// A clip's traits (ClipProvider::traits); empty: every clip has the default traits.
+  std::function<const ClipTraits&(const StepClip&)> traits;
+  /// What retargeting to the output skeleton multiplies a clip's speed by (the leg-length ratio);
+  /// empty: 1.
+  std::function<double(const StepClip&)> speedFactor;
   std::optional<Foot> firstFoot;  ///< default: the foot of the clip nearest the first velocity
 };
 

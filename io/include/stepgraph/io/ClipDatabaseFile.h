@@ -11,8 +11,8 @@
 //            synthesis from the file is bit-identical to one from the analysis in memory
 //   index    per take: id, block offset, size, FNV-1a checksum and skeleton (a synthesis
 //            checks the skeletons of all the takes it considers); then per clip of the
-//            table its preference (preferredBlendClip), so that a synthesis decodes only the
-//            takes it blends
+//            table its traits (ClipTraits: gait step, climb, travel against facing, turn,
+//            flight), so that a synthesis ranks candidates and decodes only the takes it blends
 //
 // Opening checks the header and the index (cheap); a take's block is checked against its
 // checksum when it is read, so a synthesis reads and verifies only the takes it blends.
@@ -28,7 +28,9 @@
 
 namespace stepgraph::io {
 
-inline constexpr std::uint32_t kClipDatabaseVersion = 1;
+/// 2: per clip its traits (gait step, climb, travel against facing, turn, contacts at its ends,
+/// flight frames and gravity) instead of one preference flag.
+inline constexpr std::uint32_t kClipDatabaseVersion = 2;
 inline constexpr const char* kClipDatabaseFileName = "clips.bin";
 
 /// A clip database in memory and what the table records of it.
