@@ -110,6 +110,40 @@ TEST_F(SynthCommand, SuccessWritesABvhThatInspectLoads) {
       << inspect.output;
 }
 
+// The report's quality is the written file's, read back: `stepgraph measure` on the same file
+// and report finds the same, and the summary prints the checks.
+TEST_F(SynthCommand, TheReportsQualityIsMeasuredOnTheWrittenFile) {
+  const fs::path bvh = out("walk_stop.bvh");
+  const fs::path report = out("walk_stop.json");
+  const CliRun r =
+      run("synth " + table() + " --from walk --to stop --v-from 1.2 --v-to 0 --out \"" +
+          bvh.string() + "\" --report \"" + report.string() + "\"");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("quality of " + bvh.string() + " (read back"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("met      end"), std::string::npos) << r.output;
+  std::ifstream in(report);
+  const auto json = nlohmann::json::parse(in);
+  const auto& q = json["quality"];
+  EXPECT_EQ(q["measured_on"], "the BVH as written: " + bvh.string());
+  EXPECT_TRUE(q["end"]["both_feet_down"].get<bool>());
+  EXPECT_LT(q["end"]["max_speed_mps"].get<double>(), 0.1);
+  const CliRun measured =
+      run("measure \"" + bvh.string() + "\" --synthesis-report \"" + report.string() + "\" " +
+          table() + " --json \"" + out("walk_stop.quality.json").string() + "\"");
+  ASSERT_EQ(measured.exitCode, 0) << measured.output;
+  std::ifstream again(out("walk_stop.quality.json"));
+  const auto second = nlohmann::json::parse(again);
+  EXPECT_DOUBLE_EQ(second["heading_drift_deg"].get<double>(), q["heading_drift_deg"].get<double>());
+  EXPECT_DOUBLE_EQ(second["max_seam_acceleration_ratio"].get<double>(),
+                   q["max_seam_acceleration_ratio"].get<double>());
+  EXPECT_EQ(second["foot_lock"]["missed_frames"], q["foot_lock"]["missed_frames"]);
+  // The measurement never replaces its input.
+  const CliRun clobber = run("measure \"" + bvh.string() + "\" --json \"" + bvh.string() + "\"");
+  EXPECT_EQ(clobber.exitCode, 1) << clobber.output;
+  EXPECT_TRUE(fs::exists(bvh));
+}
+
 // The analyze output folder stands for its lookup.json, as in `stepgraph render`.
 TEST_F(SynthCommand, TableMayBeTheAnalyzeFolder) {
   const auto frames = [](const fs::path& report) {
