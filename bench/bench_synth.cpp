@@ -1,7 +1,9 @@
-// Synthesis speed: one transition synthesis (plan, per-step clip blending, stitching, foot-lock
-// IK, quality metrics) from a lookup table read from disk, with its clip sources loaded (a GUI
-// preview keeps them cached while a velocity slider is dragged). Target: a synthesis of up to
-// 12 steps under 5 ms median.
+// Synthesis speed: one transition synthesis (plan with every step's clips ranked in every
+// skeleton family, per-step blending, inertialized stitching, foot-lock IK, in-memory metrics)
+// from a lookup table read from disk, with its clip sources loaded (a GUI preview keeps them
+// cached while a velocity slider is dragged). Target: each of issue 18's standard requests, and
+// a synthesis of up to 12 steps, under 5 ms median. BM_MeasureWritten times what `synth
+// --report` adds: the BVH written to text, read back and measured (MotionQuality).
 //
 //   build-dir/bench/bench_synth [--benchmark_repetitions=5]
 // Data: the table is analysed from $STEPGRAPH_DATA (default: the configure-time
@@ -19,9 +21,12 @@
 
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/Synthesis.h"
+#include "stepgraph/analytics/SynthesisSteps.h"
 #include "stepgraph/io/LookupTableJson.h"
+#include "stepgraph/io/MotionIO.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
+#include "stepgraph/pipeline/WrittenQuality.h"
 
 namespace {
 
@@ -128,6 +133,43 @@ void BM_SynthStandWalk(benchmark::State& state) {
 void BM_SynthStairs(benchmark::State& state) {
   runSynthesis(state, "stairs_up", "stairs_down", 0.3, 0.4, ProfileKind::Endpoint);
 }
+
+// Issue 18's standard requests.
+void BM_StandardRequest(benchmark::State& state, const char* origin, const char* target,
+                        double from, double to) {
+  runSynthesis(state, origin, target, from, to, ProfileKind::Endpoint);
+}
+BENCHMARK_CAPTURE(BM_StandardRequest, walk_run, "walk", "run", 1.3, 3.8)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StandardRequest, run_walk, "run", "walk", 3.8, 1.3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StandardRequest, stand_walk, "stand", "walk", 0.0, 1.3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StandardRequest, walk_stop, "walk", "stop", 1.2, 0.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StandardRequest, stand_run, "stand", "run", 0.0, 3.5)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StandardRequest, run_stop, "run", "stop", 4.0, 0.0)
+    ->Unit(benchmark::kMillisecond);
+
+// What --report adds to a synthesis: write, read back, re-detect, measure.
+void BM_MeasureWritten(benchmark::State& state) {
+  Loaded& l = loaded();
+  SynthesisRequest request;
+  request.origin = "walk";
+  request.target = "run";
+  request.vFromMps = 1.3;
+  request.vToMps = 3.8;
+  const SynthesisResult result = synthesize(l.table, request, *l.clips);
+  const QualityExpectations expect = synthesisExpectations(result);
+  for (auto _ : state) {
+    const MotionQuality q =
+        pipeline::measureWrittenBvh(io::bvhToString(result.motion), "bench", expect);
+    benchmark::DoNotOptimize(q.maxSeamAccelerationRatio);
+  }
+  state.SetLabel("walk>run");
+}
+BENCHMARK(BM_MeasureWritten)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_SynthWalkRun)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SynthWalkRun12Steps)->Unit(benchmark::kMillisecond);

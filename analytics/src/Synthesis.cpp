@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -32,24 +33,30 @@ double legLengthM(const Motion& motion) {
 }
 
 // Memoises which takes can be blended with a reference take (skeletonsCompatible).
+// Takes of one subject share a skeleton exactly, so compatibility is decided once per pair of
+// distinct skeletons (the provider's fingerprints), not per pair of takes.
 class Compatibility {
  public:
   explicit Compatibility(ClipProvider& provider) : provider_(provider) {}
   bool operator()(const TakeKey& reference, const TakeKey& other) {
     if (reference == other) return true;
-    const auto key = std::make_pair(reference, other);
+    const std::uint64_t a = provider_.skeletonFingerprint(reference);
+    const std::uint64_t b = provider_.skeletonFingerprint(other);
+    if (a == b) return true;
+    const auto key = std::make_pair(a, b);
     auto it = cache_.find(key);
     if (it == cache_.end()) {
-      const Skeleton& a = provider_.skeleton(reference);
-      const Skeleton& b = provider_.skeleton(other);
-      it = cache_.emplace(key, skeletonsCompatible(a, b)).first;
+      it = cache_
+               .emplace(key, skeletonsCompatible(provider_.skeleton(reference),
+                                                 provider_.skeleton(other)))
+               .first;
     }
     return it->second;
   }
 
  private:
   ClipProvider& provider_;
-  std::map<std::pair<TakeKey, TakeKey>, bool> cache_;
+  std::map<std::pair<std::uint64_t, std::uint64_t>, bool> cache_;
 };
 
 std::vector<std::pair<int, double>> weightedClips(const PlannedStep& step) {
@@ -141,29 +148,53 @@ SynthesisPlan planOnOneSkeleton(const LookupTable& table, const SynthesisRequest
   planOptions.ranking.timeScaleMax = options.timeScaleMax;
   planOptions.ranking.strideScaleMin = options.strideScaleMin;
   planOptions.ranking.strideScaleMax = options.strideScaleMax;
-  planOptions.traits = [&clips](const StepClip& clip) -> const ClipTraits& {
-    return clips.traits(clip);
+  // Looked up once per clip for all the plans below (the provider keys them by take and frames).
+  std::vector<const ClipTraits*> traitsCache(table.clips.size(), nullptr);
+  planOptions.traits = [&](const StepClip& clip) -> const ClipTraits& {
+    const ClipTraits*& cached = traitsCache[static_cast<size_t>(&clip - table.clips.data())];
+    if (!cached) cached = &clips.traits(clip);
+    return *cached;
   };
   planOptions.firstFoot = options.firstFoot;
+  const PlanIndex index = planIndex(table);
+  planOptions.index = &index;
 
   // One representative take per family (--skeleton: that take's family only).
   std::vector<TakeKey> families;
   std::set<TakeKey> takes;
   for (const StepClip& clip : table.clips)
     if (usableClip(clip)) takes.insert(clip.take);
+  // Every clip's take as a number, so that a family's filter is a lookup, not a comparison of
+  // take names.
+  const std::vector<TakeKey> takeList(takes.begin(), takes.end());
+  std::vector<int> takeOfClip(table.clips.size(), -1);
+  for (size_t c = 0; c < table.clips.size(); ++c) {
+    const auto it = std::lower_bound(takeList.begin(), takeList.end(), table.clips[c].take);
+    if (it != takeList.end() && *it == table.clips[c].take)
+      takeOfClip[c] = static_cast<int>(it - takeList.begin());
+  }
+  const auto familyFilter = [&](const TakeKey& family) {
+    auto fits = std::make_shared<std::vector<unsigned char>>(takeList.size(), 0);
+    for (size_t t = 0; t < takeList.size(); ++t)
+      (*fits)[t] = compatible(family, takeList[t]) ? 1 : 0;
+    return ClipFilter([&, fits](const StepClip& clip) {
+      if (options.accept && !options.accept(clip)) return false;
+      const int t = takeOfClip[static_cast<size_t>(&clip - table.clips.data())];
+      return t >= 0 && (*fits)[static_cast<size_t>(t)] == 1;
+    });
+  };
   if (options.referenceTake) {
     clips.source(*options.referenceTake);  // fails clearly if absent
     families.push_back(*options.referenceTake);
   } else {
-    std::map<std::string, std::vector<TakeKey>> bySignature;
-    for (const TakeKey& take : takes) {
-      std::vector<TakeKey>& bucket = bySignature[skeletonSignature(clips.skeleton(take))];
-      if (std::none_of(bucket.begin(), bucket.end(),
-                       [&](const TakeKey& r) { return compatible(r, take); }))
-        bucket.push_back(take);
+    // One take per distinct skeleton, then one per family of compatible skeletons.
+    std::map<std::uint64_t, TakeKey> distinct;
+    for (const TakeKey& take : takes) distinct.emplace(clips.skeletonFingerprint(take), take);
+    for (const auto& entry : distinct) {
+      if (std::none_of(families.begin(), families.end(),
+                       [&](const TakeKey& r) { return compatible(r, entry.second); }))
+        families.push_back(entry.second);
     }
-    for (const auto& entry : bySignature)
-      families.insert(families.end(), entry.second.begin(), entry.second.end());
   }
 
   std::optional<SynthesisPlan> best;
@@ -171,13 +202,7 @@ SynthesisPlan planOnOneSkeleton(const LookupTable& table, const SynthesisRequest
   double bestCost = std::numeric_limits<double>::infinity();
   std::optional<SynthesisError> lastError;
   for (const TakeKey& family : families) {
-    std::vector<signed char> fits(table.clips.size(), -1);
-    planOptions.accept = [&, family](const StepClip& clip) {
-      if (options.accept && !options.accept(clip)) return false;
-      signed char& cached = fits[static_cast<size_t>(&clip - table.clips.data())];
-      if (cached < 0) cached = compatible(family, clip.take) ? 1 : 0;
-      return cached == 1;
-    };
+    planOptions.accept = familyFilter(family);
     try {
       SynthesisPlan plan = planSynthesis(table, request, planOptions);
       const double cost = planCostMps(plan);
@@ -227,13 +252,7 @@ SynthesisPlan planOnOneSkeleton(const LookupTable& table, const SynthesisRequest
       }
       return it->second;
     };
-    std::vector<signed char> fits(table.clips.size(), -1);
-    planOptions.accept = [&](const StepClip& clip) {
-      if (options.accept && !options.accept(clip)) return false;
-      signed char& cached = fits[static_cast<size_t>(&clip - table.clips.data())];
-      if (cached < 0) cached = compatible(bestFamily, clip.take) ? 1 : 0;
-      return cached == 1;
-    };
+    planOptions.accept = familyFilter(bestFamily);
     plan = planSynthesis(table, request, planOptions);
   }
   result.referenceTake = reference;

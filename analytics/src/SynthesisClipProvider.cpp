@@ -17,6 +17,27 @@ void checkClipWithinSource(const ClipSource& source, const StepClip& clip) {
   }
 }
 
+std::uint64_t ClipProvider::skeletonFingerprint(const TakeRef& take) {
+  if (const auto it = fingerprints_.find(take); it != fingerprints_.end()) return it->second;
+  // FNV-1a over what skeletonsCompatible compares.
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  const auto mix = [&h](const void* data, size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < bytes; ++i) {
+      h ^= p[i];
+      h *= 0x100000001b3ull;
+    }
+  };
+  for (const Joint& joint : skeleton(take).joints()) {
+    mix(joint.name.data(), joint.name.size());
+    mix(&joint.parent, sizeof joint.parent);
+    mix(joint.restOffsetM.data(), 3 * sizeof(double));
+    const unsigned char end = joint.isEndSite ? 1 : 0;
+    mix(&end, 1);
+  }
+  return fingerprints_.emplace(take, h).first->second;
+}
+
 const ClipTraits& ClipProvider::traits(const StepClip& clip) {
   const auto key = std::make_tuple(clip.take, clip.startFrame, clip.endFrame, clip.action);
   if (const auto it = measured_.find(key); it != measured_.end()) return it->second;

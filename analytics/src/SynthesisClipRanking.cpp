@@ -48,17 +48,29 @@ ClipNeighbours clipNeighbours(const std::vector<StepClip>& clips) {
   ClipNeighbours n;
   n.previous.assign(clips.size(), -1);
   n.next.assign(clips.size(), -1);
-  // A take's copy and the frame where a step starts: the clip that ends there precedes it. A
-  // middle step shared by two transitions is indexed twice; the first one found stands for both.
-  std::map<std::tuple<TakeRef, int>, int> byStart;
-  for (size_t c = 0; c < clips.size(); ++c)
-    byStart.emplace(std::make_tuple(clips[c].take, clips[c].startFrame), static_cast<int>(c));
+  // Clips of a take's copy ordered by their start: the clip that ends where another starts
+  // precedes it. A middle step shared by two transitions is indexed twice; the first one
+  // stands for both.
+  std::vector<int> order(clips.size());
+  for (size_t c = 0; c < clips.size(); ++c) order[c] = static_cast<int>(c);
+  const auto key = [&](int c) {
+    const StepClip& k = clips[static_cast<size_t>(c)];
+    return std::tie(k.take.id, k.take.mirrored, k.startFrame);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
   for (size_t c = 0; c < clips.size(); ++c) {
-    const auto it = byStart.find(std::make_tuple(clips[c].take, clips[c].endFrame));
-    if (it == byStart.end()) continue;
-    n.next[c] = it->second;
-    if (n.previous[static_cast<size_t>(it->second)] < 0)
-      n.previous[static_cast<size_t>(it->second)] = static_cast<int>(c);
+    const StepClip& k = clips[c];
+    const auto it = std::lower_bound(order.begin(), order.end(), 0, [&](int o, int) {
+      const StepClip& x = clips[static_cast<size_t>(o)];
+      return std::tie(x.take.id, x.take.mirrored, x.startFrame) <
+             std::tie(k.take.id, k.take.mirrored, k.endFrame);
+    });
+    if (it == order.end()) continue;
+    const StepClip& x = clips[static_cast<size_t>(*it)];
+    if (x.take != k.take || x.startFrame != k.endFrame) continue;
+    n.next[c] = *it;
+    if (n.previous[static_cast<size_t>(*it)] < 0)
+      n.previous[static_cast<size_t>(*it)] = static_cast<int>(c);
   }
   return n;
 }

@@ -116,6 +116,13 @@ std::vector<int> restClipPool(const LookupTable& table, const TransitionGraph& g
 
 }  // namespace
 
+PlanIndex planIndex(const LookupTable& table) {
+  PlanIndex index;
+  index.pools = clipPools(table);
+  index.neighbours = clipNeighbours(table.clips);
+  return index;
+}
+
 const char* restKindName(RestKind kind) {
   return kind == RestKind::From ? "from" : kind == RestKind::To ? "to" : "";
 }
@@ -228,8 +235,11 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
   }
 
   const ClipFilter& accept = options.accept;
-  const ClipPools pools = clipPools(table);
-  const ClipNeighbours neighbours = clipNeighbours(table.clips);
+  std::optional<PlanIndex> built;
+  if (!options.index) built = planIndex(table);
+  const PlanIndex& index = options.index ? *options.index : *built;
+  const ClipPools& pools = index.pools;
+  const ClipNeighbours& neighbours = index.neighbours;
   static const ClipTraits kDefaultTraits;
   const TraitsOf traitsOf = [&](int c) -> const ClipTraits& {
     return options.traits ? options.traits(table.clips[static_cast<size_t>(c)]) : kDefaultTraits;

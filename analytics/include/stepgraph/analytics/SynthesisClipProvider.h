@@ -4,6 +4,7 @@
 // (ClipDatabase.h: from clips.bin or from takes in memory); tests hand in constructed takes
 // (MemoryClipProvider).
 
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <optional>
@@ -98,8 +99,12 @@ class ClipProvider {
   /// The clip's traits: the stored ones, else measured on its take once and remembered. Throws
   /// SynthesisError (ClipSource) for a clip outside its take.
   const ClipTraits& traits(const StepClip& clip);
+  /// A fingerprint of the take copy's skeleton (names, parents, offsets, end sites), remembered:
+  /// takes of one subject share it, so skeletons are compared once per pair of fingerprints.
+  std::uint64_t skeletonFingerprint(const TakeRef& take);
 
  private:
+  std::map<TakeRef, std::uint64_t> fingerprints_;
   std::map<std::tuple<TakeRef, int, int, std::string>, ClipTraits> measured_;
 };
 

@@ -4,8 +4,10 @@
 // The evaluation works on plans alone (profiles vs real takes); synthesize() turns a plan into
 // motion.
 
+#include <map>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "stepgraph/analytics/LookupTable.h"
@@ -46,7 +48,18 @@ struct SynthesisPlan {
   std::vector<std::string> warnings;
 };
 
+/// What planning looks clips up by, built once for a table (planIndex) and shared by the plans
+/// of one synthesis: usable clips per (action, foot, rest kind), and each clip's neighbours in
+/// its take.
+struct PlanIndex {
+  std::map<std::tuple<std::string, Foot, RestKind>, std::vector<int>> pools;
+  ClipNeighbours neighbours;
+};
+PlanIndex planIndex(const LookupTable& table);
+
 struct PlanOptions {
+  /// The table's index (planIndex); absent: built for this plan.
+  const PlanIndex* index = nullptr;
   bool selectClips = true;  ///< false: profile only (no clip index needed)
   RankingOptions ranking;
   ClipFilter accept;  ///< hard predicate (skeleton compatibility, leave-one-out); empty = all
