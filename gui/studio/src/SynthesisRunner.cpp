@@ -5,7 +5,10 @@
 #include <QtConcurrent>
 #include <exception>
 
+#include "stepgraph/analytics/SynthesisSteps.h"
+#include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/SynthesisReport.h"
+#include "stepgraph/pipeline/WrittenQuality.h"
 
 namespace stepgraph::studio {
 
@@ -24,6 +27,20 @@ std::shared_ptr<SynthesisOutcome> runSynthesis(std::shared_ptr<const Session> se
     outcome->overlay = views::synthesisOverlayFromJson(outcome->reportJson, "synthesis preview");
   } catch (const std::exception& e) {
     outcome->error = QString::fromStdString(e.what());
+  }
+  if (outcome->result) {
+    // Measured on the BVH text an export would write, read back: not on the plan (a few ms,
+    // so a live preview shows it too).
+    try {
+      outcome->expectations = synthesisExpectations(*outcome->result);
+      QualityOptions options;
+      options.steps = pipeline::tableStepConfig(session->table());
+      outcome->quality =
+          pipeline::measureWrittenBvh(io::bvhToString(outcome->result->motion), "synthesis preview",
+                                      outcome->expectations, options);
+    } catch (const std::exception& e) {
+      outcome->qualityError = QString::fromStdString(e.what());
+    }
   }
   outcome->elapsedMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
   return outcome;

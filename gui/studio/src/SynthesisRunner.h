@@ -10,6 +10,7 @@
 #include <string>
 
 #include "Session.h"
+#include "stepgraph/analytics/MotionQuality.h"
 #include "stepgraph/analytics/Synthesis.h"
 #include "stepgraph/views/SynthesisOverlay.h"
 
@@ -21,6 +22,12 @@ struct SynthesisOutcome {
   std::optional<SynthesisResult> result;
   std::string reportJson;  ///< the stepgraph.synthesis/1 report of the result
   std::optional<views::SynthesisOverlay> overlay;  ///< parsed back from reportJson
+  /// The motion's quality as written (its BVH text read back, contacts re-detected by the
+  /// table's detector: pipeline/WrittenQuality.h), as `stepgraph synth --report` gives it, and
+  /// what it was measured against; absent when it could not be measured (qualityError says why).
+  std::optional<MotionQuality> quality;
+  QualityExpectations expectations;
+  QString qualityError;
   QString error;
   bool final = true;  ///< false for a live preview while a slider moves
   double elapsedMs = 0.0;

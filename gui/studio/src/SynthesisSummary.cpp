@@ -3,6 +3,8 @@
 #include <QObject>
 #include <QRegularExpression>
 
+#include "stepgraph/analytics/SynthesisAcceptance.h"
+
 namespace stepgraph::studio {
 
 namespace {
@@ -13,6 +15,41 @@ QString num(double v, int decimals = 2) {
   return QString::number(v, 'f', decimals);
 }
 }  // namespace
+
+QString writtenQualityHtml(const SynthesisOutcome& outcome) {
+  if (!outcome.quality) {
+    if (outcome.qualityError.isEmpty()) return QString();
+    return QObject::tr("<p style='color:#8a5a00'>As written: not measured (%1).</p>")
+        .arg(outcome.qualityError.toHtmlEscaped());
+  }
+  const MotionQuality& w = *outcome.quality;
+  const std::optional<double> gMin = w.minFlightGravityMps2(), gMax = w.maxFlightGravityMps2();
+  const QString flights = w.flights.empty() ? QObject::tr("no flight")
+                          : gMin
+                              ? QObject::tr("%1 flights, falling at %2-%3 m/s&sup2;")
+                                    .arg(w.flights.size())
+                                    .arg(num(*gMin, 1), num(*gMax, 1))
+                              : QObject::tr("%1 flights (too short to fit)").arg(w.flights.size());
+  QString html =
+      QObject::tr(
+          "<p><b>As written</b> (BVH read back, contacts re-detected): %1; heading drifts %2&deg;, "
+          "pelvis within %3&deg; of its travel; roughest seam %4&times; the interior; planted "
+          "knees &ge; %5&deg;; foot lock missed %6 of %7 frames; skating mean %8 cm; "
+          "start %9 m/s, end %10 m/s.</p>")
+          .arg(flights, num(w.headingDriftDeg, 1), num(w.maxFacingVsTravelDeg, 1),
+               num(w.maxSeamAccelerationRatio), num(w.minPlantedKneeFlexionDeg(), 1))
+          .arg(w.lock.missedFrames)
+          .arg(w.lock.plantedFrames)
+          .arg(num(w.meanSkatingCm, 1), num(w.start.meanSpeedMps), num(w.end.meanSpeedMps));
+  QStringList unmet;
+  for (const AcceptanceCheck& check : checkAcceptance(w, outcome.expectations))
+    if (!check.met) unmet << q(check.key + ": " + check.measured + " (must: " + check.limit + ")");
+  html += unmet.isEmpty()
+              ? QObject::tr("<p>Meets every acceptance threshold.</p>")
+              : QStringLiteral("<p style='color:#8a5a00'>%1<br>%2</p>")
+                    .arg(QObject::tr("Not accepted:"), unmet.join(QStringLiteral("<br>")));
+  return html;
+}
 
 QString synthesisSummaryHtml(const SynthesisOutcome& outcome) {
   if (!outcome.result) return QString();
@@ -79,6 +116,7 @@ QString synthesisSummaryHtml(const SynthesisOutcome& outcome) {
                    num(m.maxSlideCm), num(r.meanSlideBeforeIkCm), num(r.maxSlideBeforeIkCm),
                    num(m.seamAngularJumpRadPs, 1), num(m.interiorAngularJumpRadPs, 1),
                    num(m.penetrationMaxCm));
+  html += writtenQualityHtml(outcome);
   // Warnings name takes by path; the panel is narrow, so by file name (the report keeps the
   // paths): "cmu_asfamc/127/127_04.amc#mirror" -> "127_04.amc#mirror".
   static const QRegularExpression folders(QStringLiteral("[^\\s,()/]+/(?=[^\\s,()]*[^\\s,()/])"));

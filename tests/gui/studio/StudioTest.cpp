@@ -56,6 +56,7 @@
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/Manifest.h"
 #include "stepgraph/io/MotionIO.h"
+#include "stepgraph/pipeline/WrittenQuality.h"
 #include "stepgraph/views/Display.h"
 
 using namespace stepgraph;
@@ -130,6 +131,7 @@ class StudioTest : public QObject {
   void synthesisStartsFromSelectedGraph();
   void nearestTakePlaysItsWindowAligned();
   void synthesisSummaryFitsThePanel();
+  void synthesisPanelShowsTheQualityAsWritten();
   void sliderDragUpdatesPreviewLive();
   void exportsChartsTableFrameBvhAndReport();
   void badFileIsListedOthersLoad();
@@ -667,6 +669,47 @@ void StudioTest::synthesisSummaryFitsThePanel() {
   QVERIFY(doc->toPlainText().contains("127_"));
   QVERIFY(doc->toPlainText().count("cmu_asfamc/") <= 1);
   QVERIFY(!doc->toPlainText().contains("accad_CC-BY-3.0/"));
+}
+
+void StudioTest::synthesisPanelShowsTheQualityAsWritten() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  SynthesisPanel* panel = window->synthesisPanel();
+  QVERIFY(panel->setTransition("walk", "run"));
+  panel->setVelocities(1.2, 3.4);
+  window->synthesize();
+  QVERIFY(window->controller()->waitForIdle(kLoadTimeoutMs));
+  const auto outcome = window->controller()->synthesis();
+  QVERIFY(outcome && outcome->result);
+  QVERIFY2(outcome->quality.has_value(), qPrintable(outcome->qualityError));
+  // The panel's figures are the written file's: the motion exported as BVH and measured on its
+  // own gives the same numbers (a figure copied from the plan would not).
+  QTemporaryDir dir;
+  const std::string bvh = (dir.path() + "/synthesis.bvh").toStdString();
+  io::writeBvh(outcome->result->motion, bvh);
+  QualityOptions options;
+  options.steps = pipeline::tableStepConfig(window->controller()->session()->table());
+  const MotionQuality written = pipeline::measureWrittenFile(bvh, outcome->expectations, options);
+  QCOMPARE(outcome->quality->lock.plantedFrames, written.lock.plantedFrames);
+  QCOMPARE(outcome->quality->lock.missedFrames, written.lock.missedFrames);
+  QCOMPARE(outcome->quality->flights.size(), written.flights.size());
+  QVERIFY(std::abs(outcome->quality->headingDriftDeg - written.headingDriftDeg) < 1e-9);
+  QVERIFY(std::abs(outcome->quality->maxSeamAccelerationRatio - written.maxSeamAccelerationRatio) <
+          1e-9);
+  const QString text =
+      panel->findChild<QTextBrowser*>("synthesisSummary")->document()->toPlainText();
+  QVERIFY2(text.contains("As written"), qPrintable(text));
+  QVERIFY2(text.contains(QString("heading drifts %1").arg(written.headingDriftDeg, 0, 'f', 1)),
+           qPrintable(text));
+  QVERIFY2(text.contains(QString("foot lock missed %1 of %2 frames")
+                             .arg(written.lock.missedFrames)
+                             .arg(written.lock.plantedFrames)),
+           qPrintable(text));
+  QVERIFY2(
+      text.contains(QString("roughest seam %1").arg(written.maxSeamAccelerationRatio, 0, 'f', 2)),
+      qPrintable(text));
+  // Accepted or not, it says which.
+  QVERIFY(text.contains("Meets every acceptance threshold") || text.contains("Not accepted:"));
 }
 
 void StudioTest::sliderDragUpdatesPreviewLive() {
