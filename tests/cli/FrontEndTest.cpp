@@ -20,7 +20,8 @@ TEST(FrontEnd, UnknownCommandIsNamedWithTheNearestOne) {
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("unknown command 'anlyze'; did you mean 'analyze'?"), std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("commands: inspect, analyze, synth, measure, render, evaluate"), std::string::npos)
+  EXPECT_NE(r.err.find("commands: inspect, analyze, synth, measure, render, evaluate"),
+            std::string::npos)
       << r.err;
   EXPECT_EQ(r.err.find("A subcommand is required"), std::string::npos) << r.err;
 
