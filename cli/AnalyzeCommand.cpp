@@ -1,12 +1,13 @@
 // stepgraph analyze MANIFEST_OR_FOLDER --out DIR [--config C] [--no-mirror] [--no-resample]
-//                   [--annotations A | --no-annotations] [--json] [--threads N]
+//                   [--annotations A | --no-annotations] [--json] [--threads N] [--up AXIS]
 //                   (or: stepgraph analyze --print-config [--config C])
 // The paper's measurement pipeline on a dataset: writes DIR/lookup.json, steps.csv, graphs.csv,
 // report.md and clips.bin as one set (outputs.json last). A bad take is reported and skipped.
 // The annotations (docs/annotations.md) are --annotations A, else annotations.json beside the
 // manifest when there is one. Exit codes: 0 when at least one transition was analysed, 1
-// otherwise (or when nothing could be read or written, or an annotation is wrong: then nothing
-// is written), 2 for usage errors (bad options, an unreadable or invalid config file).
+// otherwise (nothing is written then: the previous set stays), or when nothing could be read or
+// written, or an annotation is wrong (nothing is written either), 2 for usage errors (bad
+// options, an unreadable or invalid config file).
 #include <unistd.h>
 
 #include <chrono>
@@ -14,6 +15,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -44,6 +46,7 @@ struct AnalyzeArgs {
   bool printConfig = false;
   bool listOptions = false;
   int threads = -1;
+  std::optional<UpDirection> up;  ///< --up: for takes whose manifest row gives none
 };
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -88,11 +91,23 @@ int runAnalyze(const AnalyzeArgs& args) {
     // Each take is loaded and analysed in one task (both cores busy, no motion kept).
     pipeline::DatasetOptions load;
     load.threads = options.threads;
+    load.up = args.up;
     load.progress = [&bar](int done, int total) { bar.update(done, total); };
     run = pipeline::analyzeDataset(args.input, options, load);
   } catch (const io::ParseError& e) {
     bar.finish();
     std::cerr << "stepgraph analyze: " << e.what() << "\n";
+    return 1;
+  } catch (const LimitError& e) {
+    // The run's memory (memory_bytes): stopped before the allocation, nothing written.
+    bar.finish();
+    std::cerr << "stepgraph analyze: " << args.input << ": " << e.what() << "; nothing written\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    bar.finish();
+    std::cerr << "stepgraph analyze: out of memory analysing " << args.input
+              << "; nothing written (the run stops sooner, with a message, under a lower "
+                 "--limit memory_bytes=N)\n";
     return 1;
   } catch (const std::invalid_argument& e) {
     // Inconsistent options: they come from the config file when one is given.
@@ -113,30 +128,28 @@ int runAnalyze(const AnalyzeArgs& args) {
   }
   if (!result.annotationErrors.empty())
     return reportAnnotationErrors("analyze", result.annotations, result.annotationErrors);
-
-  io::ReportContext context;
-  context.input = args.input;
-  context.failures = data.failures;
-  context.ignoredRows = data.ignoredRows;
-  context.analysisSeconds = totalS;
-  context.configPath = args.config;
-  setCurrentFile(args.out);
-  try {
-    // No output of the set may replace an input (a take named report.md, --out on the data).
-    std::vector<std::filesystem::path> inputs{args.input};
-    if (!args.config.empty()) inputs.emplace_back(args.config);
-    if (!annotationsFile.empty()) inputs.push_back(annotationsFile);
-    if (!data.manifest.empty()) inputs.push_back(data.manifest);
-    for (const TakeSource& t : result.table.provenance.takes) {
-      for (auto& f : io::motionFiles(t.path)) inputs.push_back(std::move(f));
+  // A run that measured nothing (a typo in the manifest, a dataset not mounted) writes nothing:
+  // the previous good set stays for synth, instead of an empty one in its place.
+  const bool written = result.transitionsAnalysed > 0;
+  if (written) {
+    io::ReportContext context;
+    context.input = args.input;
+    context.failures = data.failures;
+    context.ignoredRows = data.ignoredRows;
+    context.analysisSeconds = totalS;
+    context.configPath = args.config;
+    setCurrentFile(args.out);
+    try {
+      // No output of the set may replace an input (a take named report.md, --out on the data).
+      io::ProtectedInputs inputs;
+      pipeline::protectDataset(inputs, data, args.input);
+      inputs.addFile(args.config).addFile(annotationsFile).addTakes(result.table.provenance.takes);
+      pipeline::writeAnalysisOutputs(args.out, result, run.clips, context, inputs.list());
+    } catch (const std::exception& e) {
+      std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what() << "\n";
+      return 1;
     }
-    for (const io::LoadFailure& f : data.failures) inputs.emplace_back(f.file);
-    pipeline::writeAnalysisOutputs(args.out, result, run.clips, context, inputs);
-  } catch (const std::exception& e) {
-    std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what() << "\n";
-    return 1;
   }
-
   int measured = 0, derived = 0, analysed = 0, failed = 0;
   for (const auto& kv : result.table.graphs) (kv.second.derived ? derived : measured)++;
   // A take and its mirrored copy are one capture: the report and the studio count captures,
@@ -176,7 +189,9 @@ int runAnalyze(const AnalyzeArgs& args) {
     j["clips"] = result.table.clips.size();
     if (result.annotations.active()) j["annotations"] = annotationsSummary(result);
     j["seconds"] = totalS;
-    j["outputs"] = {"lookup.json", "steps.csv", "graphs.csv", "gait.csv", "report.md", "clips.bin"};
+    j["outputs"] = written ? nlohmann::ordered_json{"lookup.json", "steps.csv", "graphs.csv",
+                                                    "gait.csv",    "report.md", "clips.bin"}
+                           : nlohmann::ordered_json::array();
     std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
   } else {
     std::cout << "analysed " << capturesAnalysed << " takes";
@@ -184,16 +199,22 @@ int runAnalyze(const AnalyzeArgs& args) {
     std::cout << " (" << capturesFailed << " failed, " << data.failures.size()
               << " not loaded): " << result.transitionsAnalysed
               << " take transitions measured (copies included), " << measured
-              << " measured graphs, " << derived << " derived; wrote " << args.out
-              << "/{lookup.json,steps.csv,graphs.csv,gait.csv,report.md,clips.bin}\n";
+              << " measured graphs, " << derived << " derived; "
+              << (written ? "wrote " + args.out +
+                                "/{lookup.json,steps.csv,graphs.csv,gait.csv,report.md,"
+                                "clips.bin}"
+                          : std::string("nothing written"))
+              << "\n";
     if (result.annotations.active()) {
       std::cout << "annotations " << annotationsSummaryLine(result) << " (report.md, "
                 << "\"Annotations applied\")\n";
     }
   }
-  if (result.transitionsAnalysed == 0) {
+  if (!written) {
     std::cerr << "stepgraph analyze: no transition was analysed (takes need at least two phases, "
-                 "e.g. actions walk>run)\n";
+                 "e.g. actions walk>run); nothing written"
+              << (std::filesystem::exists(args.out) ? ", " + args.out + " left as it was" : "")
+              << "\n";
     return 1;
   }
   return 0;
@@ -212,6 +233,9 @@ void addAnalyzeCommand(CLI::App& app, int& exitCode) {
                   "Output folder (lookup.json, steps.csv, graphs.csv, gait.csv, report.md)");
   cmd->add_option("--config,-c", args->config, "Analysis config (JSON, docs/config.md)");
   addAnnotationsOptions(cmd, args->annotations);
+  addUpOption(cmd, args->up,
+              "The takes' up axis where the manifest's up column gives none (default auto: "
+              "detected from each take's data, +Y when it does not tell)");
   cmd->add_flag("--no-mirror", args->noMirror, "Do not add mirrored copies of the takes");
   cmd->add_flag("--no-resample", args->noResample, "Analyse at each take's own frame rate");
   cmd->add_flag("--json", args->json, "Print a JSON summary on stdout");

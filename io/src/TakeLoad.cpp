@@ -8,6 +8,7 @@
 #include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ParseError.h"
+#include "stepgraph/io/ProtectedInputs.h"
 
 namespace stepgraph::io {
 
@@ -23,7 +24,10 @@ TakeInput loadTake(TakeSource source, const fs::path& baseDir) {
   opts.frameTimeS = source.frameTimeS.value_or(0.0);
   opts.unitScaleM = source.unitScaleM.value_or(0.0);
   opts.skipFrames = source.skipFrames.value_or(0);
+  opts.up = source.up;
   Motion motion = loadMotion(path, opts);
+  source.up = motion.source().fileUp;  // the one used (detected when absent), for the record
+  source.fileIds = takeFileIds(path);
   const std::string name = path.string();
   if (autoSkip) {
     const int skip = suggestedSkipFrames(motion.source().anomalies);

@@ -34,9 +34,12 @@ void checkpoint(const JobProgress& progress) {
   if (progress.cancelled()) throw JobCancelled{};
 }
 
+// A file opened on its own (not a manifest): a C3D one too, so that it is a load failure saying
+// it holds markers (loadMotion), not a manifest with a bad header.
 bool isMotionFile(const QString& path) {
   const QString suffix = QFileInfo(path).suffix().toLower();
-  return suffix == QLatin1String("bvh") || suffix == QLatin1String("amc");
+  return suffix == QLatin1String("bvh") || suffix == QLatin1String("amc") ||
+         suffix == QLatin1String("c3d");
 }
 
 /// A single motion file opened on its own: no manifest, so no labels (the analysis labels it
