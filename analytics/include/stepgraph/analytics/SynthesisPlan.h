@@ -4,11 +4,14 @@
 // The evaluation works on plans alone (profiles vs real takes); synthesize() turns a plan into
 // motion.
 
+#include <map>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "stepgraph/analytics/LookupTable.h"
+#include "stepgraph/analytics/SynthesisClipRanking.h"
 #include "stepgraph/analytics/SynthesisClipSelection.h"
 #include "stepgraph/analytics/SynthesisProfile.h"
 #include "stepgraph/analytics/SynthesisRequest.h"
@@ -32,6 +35,7 @@ struct PlannedStep {
   double wantedMps = 0.0;     ///< the profile's velocity
   double linearMps = 0.0;     ///< the ramp's velocity (baseline, for reports)
   ClipChoice clips;           ///< empty (primary -1) when clips were not selected
+  StepRanking ranking;        ///< how the clips were chosen (empty when not selected)
 };
 
 struct SynthesisPlan {
@@ -44,9 +48,26 @@ struct SynthesisPlan {
   std::vector<std::string> warnings;
 };
 
+/// What planning looks clips up by, built once for a table (planIndex) and shared by the plans
+/// of one synthesis: usable clips per (action, foot, rest kind), and each clip's neighbours in
+/// its take.
+struct PlanIndex {
+  std::map<std::tuple<std::string, Foot, RestKind>, std::vector<int>> pools;
+  ClipNeighbours neighbours;
+};
+PlanIndex planIndex(const LookupTable& table);
+
 struct PlanOptions {
+  /// The table's index (planIndex); absent: built for this plan.
+  const PlanIndex* index = nullptr;
   bool selectClips = true;  ///< false: profile only (no clip index needed)
-  ClipSelectionOptions clipSelection;
+  RankingOptions ranking;
+  ClipFilter accept;  ///< hard predicate (skeleton compatibility, leave-one-out); empty = all
+  /// A clip's traits (ClipProvider::traits); empty: every clip has the default traits.
+  std::function<const ClipTraits&(const StepClip&)> traits;
+  /// What retargeting to the output skeleton multiplies a clip's speed by (the leg-length ratio);
+  /// empty: 1.
+  std::function<double(const StepClip&)> speedFactor;
   std::optional<Foot> firstFoot;  ///< default: the foot of the clip nearest the first velocity
 };
 
