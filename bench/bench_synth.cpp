@@ -26,6 +26,7 @@
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/Dataset.h"
+#include "stepgraph/pipeline/OutputSet.h"
 #include "stepgraph/pipeline/WrittenQuality.h"
 
 namespace {

@@ -36,10 +36,10 @@
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/C3d.h"
-#include "stepgraph/io/Manifest.h"
 #include "stepgraph/io/Memory.h"
 #include "stepgraph/io/MotionIO.h"
-#include "stepgraph/io/TakeLoad.h"
+#include "stepgraph/pipeline/Dataset.h"
+#include "stepgraph/pipeline/TakeContacts.h"
 
 namespace stepgraph::cli {
 
@@ -58,10 +58,9 @@ struct InspectArgs {
   bool skipFramesGiven = false;
   std::string skeleton;
   bool contacts = false;
-  std::string config;
+  AnalysisFlags flags;  ///< --config and --no-resample, for --contacts
   std::string manifest;
-  bool noResample = false;
-  AnalysisOptions analysis;  ///< --config and --no-resample, for --contacts
+  AnalysisOptions analysis;  ///< what the flags give
 };
 
 const char* anomalyKind(Anomaly::Kind kind) {
@@ -158,45 +157,14 @@ struct FileReport {
   std::vector<std::string> errors;
 };
 
-// A config's per-take override applies to the file whose path ends with the take's id
-// (../shared/mocap/cmu_asfamc/14/14_21.amc is take cmu_asfamc/14/14_21.amc).
-StepConfig stepConfigFor(const std::string& file, const AnalysisOptions& options) {
-  StepConfig config = options.steps;
-  const std::string path = std::filesystem::path(file).lexically_normal().generic_string();
-  for (const auto& [id, overrides] : options.takeOverrides) {
-    const bool match = path == id || (path.size() > id.size() &&
-                                      path.compare(path.size() - id.size(), id.size(), id) == 0 &&
-                                      path[path.size() - id.size() - 1] == '/');
-    if (!match) continue;
-    for (const auto& [key, value] : overrides) setStepConfigValue(config, key, value);
-  }
-  return config;
-}
-
-// The contacts and steps as `stepgraph analyze` detects them (loaded as a manifest row without
-// skip_frames would be, prepared, detected), in file frames.
-// The file's row of --manifest: its load options (frame time, skipped frames, unit, frame
-// range) and its take id, so that the contacts are exactly the analysis'.
-std::optional<TakeSource> manifestSource(const std::string& file, const std::string& manifest) {
-  namespace fs = std::filesystem;
-  const io::Manifest m = io::parseManifest(io::readFileText(manifest), manifest);
-  // The manifest's folder, also when it is given by name alone from inside it ("MANIFEST.tsv":
-  // its parent_path() is empty, which fs::absolute refuses).
-  const fs::path root = fs::absolute(manifest).parent_path();
-  std::error_code ec;
-  const fs::path wanted = fs::weakly_canonical(fs::absolute(file), ec);
-  for (const io::ManifestRow& row : m.rows) {
-    if (fs::weakly_canonical(root / row.file, ec) == wanted) return row.takeSource(root);
-  }
-  return std::nullopt;
-}
-
+// The contacts and steps as `stepgraph analyze` detects them and the studio shows them
+// (pipeline/TakeContacts.h), in file frames. With --manifest, the file's row gives its load
+// options (frame time, skipped frames, unit, frame range) and its take id, so that the contacts
+// are exactly the analysis'.
 Json contactsOf(const std::string& file, const InspectArgs& args) {
-  TakeSource source;
-  source.id = file;
-  source.path = file;
+  TakeSource source = pipeline::fileTakeSource(file, args.analysis);
   if (!args.manifest.empty()) {
-    const std::optional<TakeSource> row = manifestSource(file, args.manifest);
+    const std::optional<TakeSource> row = pipeline::findDatasetTake(args.manifest, file);
     if (!row) throw std::runtime_error("not a take of " + args.manifest + " (no row names it)");
     source = *row;
   }
@@ -204,12 +172,11 @@ Json contactsOf(const std::string& file, const InspectArgs& args) {
   if (args.unitScaleM > 0.0) source.unitScaleM = args.unitScaleM;
   if (args.up) source.up = args.up;
   if (args.skipFramesGiven) source.skipFrames = args.skipFrames;
-  const TakeInput in = io::loadTake(source);
-  const Motion prepared = prepareMotion(in.motion, false, args.analysis);
-  const SourceFrames frames = sourceFramesOf(in.motion, prepared);
-  const TakeSteps steps =
-      detectSteps(prepared, args.manifest.empty() ? stepConfigFor(file, args.analysis)
-                                                  : stepConfigFor(source.id, args.analysis));
+  const pipeline::TakeContacts take = pipeline::takeContacts(source, args.analysis);
+  if (take.analysis.failed) throw std::runtime_error(take.analysis.error);
+  const Motion& prepared = take.prepared;
+  const SourceFrames& frames = take.analysis.sourceFrames;
+  const TakeSteps& steps = take.analysis.steps;
   Json out;
   if (!args.manifest.empty()) out["take"] = source.id;
   out["analysis_fps"] = 1.0 / prepared.frameTimeS();
@@ -539,7 +506,7 @@ void addInspectCommand(CLI::App& app, int& exitCode) {
   cmd->add_option(
          "--frame", args->frames,
          "World joint positions (metres, file axes) at this 0-based file frame; repeatable")
-      ->check(CLI::Range(0, std::numeric_limits<int>::max()))
+      ->check(wholeNumber(0))
       ->allow_extra_args(false);
   cmd->add_option("--unit-scale", args->unitScaleM,
                   "Metres per file unit, overriding the unit guessed from skeleton height")
@@ -549,36 +516,27 @@ void addInspectCommand(CLI::App& app, int& exitCode) {
               "tell)");
   cmd->add_option("--frame-time", args->frameTimeS,
                   "Seconds per frame, overriding the file's (AMC default: 1/120 s)")
-      ->check(finiteNumber(0.0, 1e300, /*minOpen=*/true));
+      ->check(finiteNumber(0.0, kUnbounded, /*minOpen=*/true));
   auto* skip = cmd->add_option("--skip-frames", args->skipFrames,
                                "Drop this many leading file frames (e.g. the CMU BVH T-pose "
                                "frame 0; with --contacts, default: as the analysis skips them)")
-                   ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+                   ->check(wholeNumber(0));
   cmd->add_flag("--contacts", args->contacts,
                 "The foot contacts and steps `stepgraph analyze` detects, in file frames (for "
                 "annotations, docs/annotations.md)");
-  cmd->add_option("--config,-c", args->config,
-                  "With --contacts: detect with this analysis config (docs/config.md)");
+  addAnalysisFlags(cmd, args->flags, kConfigFlag | kNoResampleFlag, "; with --contacts");
   cmd->add_option("--manifest", args->manifest,
                   "With --contacts: load the file as this manifest's row does (frame time, "
                   "skipped frames, frame range, per-take overrides)");
-  cmd->add_flag("--no-resample", args->noResample,
-                "With --contacts: detect at the file's own frame rate, as `analyze --no-resample`");
   cmd->add_option("--skeleton", args->skeleton,
                   "The .asf skeleton of .amc files (default: the "
                   ".asf in the same folder)");
   cmd->callback([args, skip, &exitCode] {
     args->skipFramesGiven = skip->count() > 0;
-    if (!args->config.empty()) {
-      try {
-        io::readAnalysisConfigInto(args->config, args->analysis);
-      } catch (const io::ParseError& e) {
-        std::cerr << "stepgraph inspect: config: " << e.what() << "\n";
-        exitCode = 2;
-        return;
-      }
+    if (!readAnalysisFlags("inspect", args->flags, args->analysis)) {
+      exitCode = 2;
+      return;
     }
-    if (args->noResample) args->analysis.resample = false;
     exitCode = runInspect(*args);
   });
 }

@@ -20,8 +20,8 @@
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ProtectedInputs.h"
 #include "stepgraph/io/SynthesisReport.h"
-#include "stepgraph/io/TakeLoad.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
+#include "stepgraph/pipeline/OutputSet.h"
 #include "stepgraph/pipeline/WrittenQuality.h"
 
 namespace stepgraph::cli {

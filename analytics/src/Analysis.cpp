@@ -131,15 +131,6 @@ TakeAnalysis analyzePrepared(const TakeInput& in, int index, bool mirrored,
 
 }  // namespace
 
-TakeAnalysis analyzeTake(const TakeInput& in, int index, bool mirrored,
-                         const AnalysisOptions& options) {
-  Motion prepared;
-  return analyzePrepared(in, index, mirrored, options, [&]() -> const Motion& {
-    prepared = prepareMotion(in.motion, mirrored, options);
-    return prepared;
-  });
-}
-
 std::vector<TakeAnalysis> analyzeTakeCopies(const TakeInput& in, int index,
                                             const AnalysisOptions& options, Motion* preparedOut) {
   // Resample once; the mirrored copy mirrors the resampled motion (= prepareMotion(.., true)).
@@ -302,16 +293,14 @@ std::optional<GraphCheck> checkGraphKey(const TransitionGraph& graph) {
 }
 
 void validateAnalysisOptions(const AnalysisOptions& options) {
-  if (options.resample && !(options.targetFrameTimeS > 0.0)) {
-    throw std::invalid_argument("analysis: target frame time must be > 0 s");
-  }
-  if (!(options.bounds.lowerPercentile >= 0.0 && options.bounds.lowerPercentile <= 100.0 &&
-        options.bounds.upperPercentile >= options.bounds.lowerPercentile &&
-        options.bounds.upperPercentile <= 100.0)) {
-    throw std::invalid_argument(
-        "analysis: bounds percentiles must satisfy 0 <= lower <= upper <= 100");
-  }
+  // The ranges are the option table's (step-detector ranges within validateStepConfig); what
+  // relates two options is checked here.
   validateStepConfig(options.steps);
+  checkAnalysisOptionRanges(options);
+  if (!(options.bounds.upperPercentile >= options.bounds.lowerPercentile)) {
+    throw std::invalid_argument(
+        "analysis.bounds_upper_percentile must be >= analysis.bounds_lower_percentile");
+  }
   for (const auto& take : options.takeOverrides) {
     StepConfig probe = options.steps;
     for (const auto& kv : take.second) {

@@ -7,7 +7,7 @@
 //   stepgraph render bands --table ... --from A --to B [--overlay synth_report.json] --out F
 //                         [SIZE] [--highlight T] [--no-std] [--no-takes] [--mirrors ...]
 //   stepgraph render skeleton FILE... [--frame N | --frames A:B:STEP] --out F.png|DIR/
-//                         [SIZE] [--no-contacts] [--no-trail] [--fixed-camera]
+//                         [SIZE] [--no-contacts] [--no-trail] [--fixed-camera] [--config C]
 // SIZE: --figure column|page|slide (charts default to page), --width-in W [--height-in H],
 //       --dpi D, --scale S (PNG density x S), or --size WxH (pixels at 96 dpi).
 //
@@ -22,15 +22,15 @@
 #include <string>
 #include <vector>
 
-#include "FrontEnd.h"
-#include "Progress.h"
 #include "RenderCommand.h"
-#include "stepgraph/analytics/StepDetection.h"
+#include "stepgraph/frontend/AnalysisFlags.h"
+#include "stepgraph/frontend/FrontEnd.h"
+#include "stepgraph/frontend/Progress.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
-#include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ParseError.h"
-#include "stepgraph/io/ProtectedInputs.h"
+#include "stepgraph/pipeline/OutputSet.h"
+#include "stepgraph/pipeline/TakeContacts.h"
 #include "stepgraph/views/Display.h"
 #include "stepgraph/views/Export.h"
 #include "stepgraph/views/SkeletonView.h"
@@ -71,6 +71,8 @@ struct SkeletonArgs : CommonArgs {
   int frame = 0;
   std::string frames;
   bool noContacts = false, noTrail = false, noGrid = false, fixedCamera = false, noAlign = false;
+  AnalysisFlags flags;       ///< --config
+  AnalysisOptions analysis;  ///< how the takes are prepared and their contacts found
   double azimuthDeg = 30.0;
   double laneM = 1.2;
 };
@@ -151,9 +153,7 @@ views::ExportOptions chartDefault() {
 }
 
 views::MirrorMode mirrorMode(const std::string& text) {
-  if (text == "merge") return views::MirrorMode::Merge;
-  if (text == "show") return views::MirrorMode::Show;
-  if (text == "hide") return views::MirrorMode::Hide;
+  if (const std::optional<views::MirrorMode> mode = views::mirrorModeFromName(text)) return *mode;
   throw UsageError("--mirrors '" + text + "': expected show, hide or merge");
 }
 
@@ -199,10 +199,10 @@ fs::path tablePath(const std::string& argument) {
   }
 }
 
-/// Refuses an --out that would replace one of the inputs (io::ProtectedInputs).
-void refuseInputs(const std::string& out, const io::ProtectedInputs& inputs) {
+/// Refuses an --out that would replace one of the inputs.
+void refuseInputs(const std::string& out, const pipeline::ProtectedInputs& inputs) {
   try {
-    io::refuseOverwritingInputs({{"--out", out}}, inputs.list());
+    inputs.refuse({{"--out", out}});
   } catch (const io::OutputError& e) {
     throw DataError(e.what());
   }
@@ -218,9 +218,8 @@ TransitionGraph findGraph(const ChartArgs& args) {
   } catch (const io::ParseError& e) {
     throw DataError(e.what());
   }
-  io::ProtectedInputs inputs;
-  inputs.addTable(path, table, setFolder).addFile(args.overlay);
-  refuseInputs(args.out, inputs);
+  refuseInputs(args.out,
+               pipeline::ProtectedInputs().table(path, table, setFolder).file(args.overlay));
   const TransitionGraph* graph = table.findGraph(args.from, args.to);
   if (graph == nullptr) {
     std::string known;
@@ -287,7 +286,7 @@ void runBars(const ChartArgs& args) {
   views::StepBarsView view;
   view.setGraph(graph);
   view.setOptions(options);
-  if (!args.highlight.empty() && !view.setHighlightedTake(args.highlight)) {
+  if (!args.highlight.empty() && !view.setHighlightedTake(TakeRef::fromName(args.highlight))) {
     throw DataError(unknownTakeMessage(args, graph));
   }
   views::exportFigure(view, args.out, exportOpts);
@@ -328,7 +327,7 @@ void runBands(const ChartArgs& args) {
   options.showMinMax = !args.noMinMax;
   view.setOptions(options);
   if (overlay) view.setOverlay(*overlay);
-  if (!args.highlight.empty() && !view.setHighlightedTake(args.highlight)) {
+  if (!args.highlight.empty() && !view.setHighlightedTake(TakeRef::fromName(args.highlight))) {
     throw DataError(unknownTakeMessage(args, graph));
   }
   views::exportFigure(view, args.out, exportOpts);
@@ -366,18 +365,22 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
     if (!range) throw UsageError("--frames '" + args.frames + "': expected A:B:STEP, A:B or A");
   }
   // The inputs first: a bad motion is reported (naming it) even where there is no display.
-  std::vector<Motion> motions;
-  io::ProtectedInputs inputs;
+  // Each take as the studio plays it (pipeline/TakeContacts.h): loaded, prepared at the
+  // analysis frame rate, its contacts found as the analysis finds them.
+  std::vector<pipeline::TakeContacts> takes;
+  pipeline::ProtectedInputs inputs;
+  inputs.file(args.flags.config);
   for (const std::string& file : args.files) {
     setCurrentFile(file);
+    const TakeSource source = pipeline::fileTakeSource(file, args.analysis);
     try {
-      motions.push_back(io::loadMotion(file));
+      takes.push_back(pipeline::takeContacts(source, args.analysis));
     } catch (const io::ParseError& e) {
       throw DataError(e.what());
     } catch (const std::exception& e) {
       throw DataError(file + ": " + e.what());
     }
-    inputs.addMotion(file);
+    inputs.take(source);
   }
   if (!sequence) refuseInputs(args.out, inputs);
   checkDisplay();
@@ -393,16 +396,17 @@ void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
   view.setOptions(options);
   for (size_t i = 0; i < args.files.size(); ++i) {
     const std::string& file = args.files[i];
-    const Motion& motion = motions[i];
+    const pipeline::TakeContacts& take = takes[i];
     views::CharacterStyle style;
     style.label = fs::path(file).filename().string();
-    const int c = view.addCharacter(motion, style);
+    const int c = view.addCharacter(take.prepared, style);
     if (options.showContacts) {
-      try {
-        view.setContacts(c, detectSteps(motion, StepConfig{}).contacts);
-      } catch (const std::exception& e) {
+      if (take.analysis.failed) {
         // Contacts are an overlay: a skeleton without recognisable feet still plays.
-        std::cerr << "stepgraph render: " << file << ": no contacts shown (" << e.what() << ")\n";
+        std::cerr << "stepgraph render: " << file << ": no contacts shown (" << take.analysis.error
+                  << ")\n";
+      } else {
+        view.setContacts(c, take.analysis.steps.contacts);
       }
     }
   }
@@ -497,8 +501,8 @@ void addRenderForms(CLI::App& render, int& exitCode) {
       ->required()
       ->check(CLI::ExistingFile);
   skelCmd->add_option("--frame", skel->frame,
-                      "Timeline frame to render (default 0), counted at the first file's own "
-                      "frame rate (a 120 Hz take has 120 per second; the studio counts at 60 fps)");
+                      "Timeline frame to render (default 0), counted as the studio's timeline "
+                      "counts: analysis frames, 60 per second (leading T-pose frames skipped)");
   skelCmd->add_option("--frames", skel->frames,
                       "A:B:STEP, a PNG sequence into the --out folder (frames as for --frame)");
   skelCmd->add_flag("--no-contacts", skel->noContacts, "Do not detect and show foot contacts");
@@ -513,7 +517,13 @@ void addRenderForms(CLI::App& render, int& exitCode) {
                     "Keep each motion where it was captured (default: start them together)");
   addCommon(skelCmd, *skel, "Output .png (with --frame) or folder/ (with --frames)",
             "1280x720 px; presets are 16:9");
+  addAnalysisFlags(skelCmd, skel->flags, kConfigFlag,
+                   "; how the takes are prepared and their contacts found");
   skelCmd->callback([skel, skelCmd, &exitCode] {
+    if (!readAnalysisFlags("render skeleton", skel->flags, skel->analysis)) {
+      exitCode = 2;
+      return;
+    }
     exitCode = guarded("skeleton", [&] { runSkeleton(*skel, skelCmd); });
   });
 }

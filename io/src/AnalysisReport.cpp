@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "stepgraph/analytics/AnnotationsEffect.h"
 #include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/analytics/GaitAnalysis.h"
 #include "stepgraph/analytics/Text.h"
@@ -179,13 +180,9 @@ std::string contactText(const ContactInterval& c, const SourceFrames& frames) {
 // steps it changed; the excluded takes with their reasons; the label overrides and notes.
 void annotationsSection(std::ostringstream& md, const AnalysisResult& result) {
   const Annotations& a = result.annotations;
-  int excluded = 0, edits = 0, editedTakes = 0, labels = 0;
-  for (const auto& kv : a.takes) {
-    excluded += kv.second.excludeReason.has_value();
-    edits += static_cast<int>(kv.second.contacts.size());
-    editedTakes += !kv.second.contacts.empty();
-    labels += kv.second.labels.has_value();
-  }
+  const AnnotationsEffect effect = annotationsEffect(result);
+  const int excluded = effect.excludedTakes, edits = effect.contactEdits,
+            editedTakes = effect.editedTakes, labels = effect.labelOverrides;
   md << "## Annotations applied\n\nFrom `" << code(a.source) << "` (SHA-256 `" << a.sha256
      << "`): " << excluded << " take" << (excluded == 1 ? "" : "s") << " excluded, " << edits
      << " contact edit" << (edits == 1 ? "" : "s") << " on " << editedTakes << " take"
@@ -433,7 +430,8 @@ void takeSection(std::ostringstream& md, const TakeAnalysis& t, const TakeAnalys
 
 }  // namespace
 
-std::string reportMarkdown(const AnalysisResult& result, const ReportContext& context) {
+std::string reportMarkdown(const AnalysisResult& result, const GaitOverview& gait,
+                           const ReportContext& context) {
   const LookupTable& table = result.table;
   std::ostringstream md;
   md << "# stepgraph analysis report\n\n";
@@ -524,7 +522,7 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
     md << "| " << text(kv.first) << " | " << fixedText(kv.second.minMps, 2) << " | "
        << fixedText(kv.second.maxMps, 2) << " | " << kv.second.stepCount << " |\n";
   }
-  md << "\n" << gaitReportSection(gaitOverview(result));
+  md << "\n" << gaitReportSection(gait);
   md << "## Transition graphs\n\n";
   if (table.graphs.empty()) md << "No transition was measured.\n\n";
   for (const auto& kv : table.graphs) {
@@ -569,24 +567,16 @@ std::string reportMarkdown(const AnalysisResult& result, const ReportContext& co
 }
 
 std::vector<OutputFile> analysisOutputFiles(const std::filesystem::path& dir,
-                                            const AnalysisResult& result,
+                                            const AnalysisResult& result, const GaitOverview& gait,
                                             const ReportContext& context) {
   std::vector<OutputFile> files;
   files.push_back(
       OutputFile::bytes("lookup.json", lookupTableToJson(result.table, dir / "lookup.json")));
   files.push_back(OutputFile::bytes("steps.csv", stepsCsv(result)));
   files.push_back(OutputFile::bytes("graphs.csv", graphsCsv(result.table)));
-  files.push_back(OutputFile::bytes("gait.csv", gaitCsv(gaitOverview(result))));
-  files.push_back(OutputFile::bytes("report.md", reportMarkdown(result, context)));
+  files.push_back(OutputFile::bytes("gait.csv", gaitCsv(gait)));
+  files.push_back(OutputFile::bytes("report.md", reportMarkdown(result, gait, context)));
   return files;
-}
-
-void writeAnalysisOutputs(const std::filesystem::path& dir, const AnalysisResult& result,
-                          const ReportContext& context, const std::vector<OutputFile>& extra,
-                          const InputList& inputs) {
-  std::vector<OutputFile> files = analysisOutputFiles(dir, result, context);
-  files.insert(files.end(), extra.begin(), extra.end());
-  writeFileSet(dir, files, inputs);
 }
 
 }  // namespace stepgraph::io

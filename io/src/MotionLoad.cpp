@@ -68,6 +68,13 @@ std::vector<std::filesystem::path> motionFiles(const std::filesystem::path& path
   return files;
 }
 
+bool isTakeFile(const std::filesystem::path& path) {
+  const std::string extension = toLower(path.extension().string());
+  // C3D too: a lab capture opened or listed among takes is a load failure that says it holds
+  // markers (loadMotion), never a file passed over without a word.
+  return extension == ".bvh" || extension == ".amc" || extension == ".c3d";
+}
+
 Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options) {
   const std::string extension = toLower(path.extension().string());
   if (extension == ".bvh") return readBvh(path, options);

@@ -24,6 +24,7 @@
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/Memory.h"
+#include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ParseError.h"
 #include "stepgraph/io/SafeText.h"
 #include "stepgraph/io/TakeLoad.h"
@@ -36,18 +37,6 @@ using io::LoadFailure;
 using io::Manifest;
 using io::ManifestRow;
 using io::ParseError;
-
-namespace {
-
-// The files a folder's takes are: skeleton motions, and C3D lab captures, listed so that each
-// is a load failure naming the file (loadMotion: markers are not analysed yet) where a folder
-// of a lab's exports once lost its C3D files without a word.
-bool isMotionFile(const fs::path& p) {
-  const std::string ext = toLower(p.extension().string());
-  return ext == ".bvh" || ext == ".amc" || ext == ".c3d";
-}
-
-}  // namespace
 
 namespace {
 
@@ -102,7 +91,7 @@ std::vector<fs::path> listMotionFiles(const fs::path& root, std::vector<LoadFail
         // (a dangling link, a path longer than PATH_MAX) or anything whose path is too long (a
         // folder there could hold takes). Once, such a file was skipped without a word.
         const bool tooLong = entryError == std::errc::filename_too_long;
-        if (tooLong || isMotionFile(entry)) {
+        if (tooLong || io::isTakeFile(entry)) {
           failures.push_back(
               {entry.string(),
                tooLong
@@ -120,7 +109,7 @@ std::vector<fs::path> listMotionFiles(const fs::path& root, std::vector<LoadFail
       }
       if (fs::is_directory(st)) {
         if (firstVisit(seenFolders, entry)) subfolders.push_back(entry);
-      } else if (fs::is_regular_file(st) && isMotionFile(entry)) {
+      } else if (fs::is_regular_file(st) && io::isTakeFile(entry)) {
         if (!firstVisit(seenFiles, entry)) continue;
         const std::string relative = entry.lexically_relative(root).generic_string();
         if (!io::isValidUtf8(relative)) {
@@ -266,6 +255,16 @@ DatasetPlan planDataset(const fs::path& manifestOrFolder) {
     plan.lines.push_back(j.line);
   }
   return plan;
+}
+
+std::optional<TakeSource> findDatasetTake(const fs::path& manifestOrFolder, const fs::path& file) {
+  DatasetPlan plan = planDataset(manifestOrFolder);
+  std::error_code ec;
+  const fs::path wanted = fs::weakly_canonical(fs::absolute(file), ec);
+  for (TakeSource& take : plan.takes) {
+    if (fs::weakly_canonical(take.path, ec) == wanted) return std::move(take);
+  }
+  return std::nullopt;
 }
 
 DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& options) {

@@ -32,13 +32,7 @@ namespace stepgraph::views {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::readText;
 
 void collectText(vtkXMLDataElement* element, std::vector<std::string>& out) {
   if (element == nullptr) return;
@@ -84,7 +78,7 @@ TEST(StepBarsView, PickInChartCoordinatesFindsEveryStep) {
         const auto pick = view.pick(panel, x + 0.3, y - 0.3);  // off-centre, still inside
         ASSERT_TRUE(pick) << take.take << " step " << step.stepIndex;
         EXPECT_EQ(pick->takeIndex, static_cast<int>(ti));
-        EXPECT_EQ(pick->take, take.take.name());
+        EXPECT_EQ(pick->take, take.take);
         EXPECT_EQ(pick->stepSlot, static_cast<int>(si));
         EXPECT_EQ(pick->stepIndex, step.stepIndex);
         EXPECT_EQ(pick->alignedIndex, step.alignedIndex);
@@ -112,13 +106,15 @@ TEST(StepBarsView, OnlyShownPanelsPick) {
   EXPECT_TRUE(view.pick(StepPanel::After, 0.0, view.rowY(0)));
 }
 
-TEST(StepBarsView, HighlightByName) {
+TEST(StepBarsView, HighlightByTake) {
   StepBarsView view;
   const TransitionGraph graph = test::sampleWalkRunGraph();
   view.setGraph(graph);
-  EXPECT_TRUE(view.setHighlightedTake(graph.takes[5].take.name()));
+  EXPECT_TRUE(view.setHighlightedTake(graph.takes[5].take));
   EXPECT_EQ(view.highlightedTake(), 5);
-  EXPECT_FALSE(view.setHighlightedTake("no such take"));
+  EXPECT_EQ(view.highlightedTakeRef(), graph.takes[5].take);
+  EXPECT_FALSE(view.setHighlightedTake(TakeRef{"no such take", false}));
+  EXPECT_FALSE(view.highlightedTakeRef());
   EXPECT_EQ(view.highlightedTake(), -1);
   view.setHighlightedTake(99);  // ignored
   EXPECT_EQ(view.highlightedTake(), -1);
@@ -210,7 +206,7 @@ TEST(VelocityBandView, CliChartsDefaultToThePagePreset) {
   view.setGraph(graph);
   EXPECT_EQ(dims[1], static_cast<int>(std::lround(view.preferredHeightIn(7.0, 1.0) * 300)));
   // The density is in the file, so print software places it at 7 in.
-  const std::string png = slurp(out);
+  const std::string png = readText(out);
   const auto phys = png.find("pHYs");
   ASSERT_NE(phys, std::string::npos);
   const auto* b = reinterpret_cast<const unsigned char*>(png.data() + phys + 4);
@@ -344,7 +340,7 @@ TEST(ChartExport, SvgKeepsAxisTitlesAndTakeNamesAsText) {
   EXPECT_TRUE(contains(texts, "root velocity (m/s)"));
   EXPECT_TRUE(contains(texts, "walk > run: root velocity per aligned step"));
   EXPECT_TRUE(contains(texts, "synthesised"));  // legend entries too
-  EXPECT_EQ(slurp(dir / "bands.svg").find("<image"), std::string::npos) << "rasterised content";
+  EXPECT_EQ(readText(dir / "bands.svg").find("<image"), std::string::npos) << "rasterised content";
 
   StepBarsView bars;
   bars.setGraph(graph);
@@ -361,7 +357,7 @@ TEST(ChartExport, PdfUsesFontsNotImages) {
   VelocityBandView view;
   view.setGraph(test::sampleWalkRunGraph());
   exportFigure(view, dir / "bands.pdf", ExportOptions{});
-  const std::string pdf = slurp(dir / "bands.pdf");
+  const std::string pdf = readText(dir / "bands.pdf");
   ASSERT_EQ(pdf.rfind("%PDF-", 0), 0u);
   // The font travels with the file (a subset), so no submission check rejects it.
   EXPECT_NE(pdf.find("DejaVuSans"), std::string::npos);
@@ -390,7 +386,7 @@ TEST(ChartExport, WritesAtomicallyAndLeavesNoTemporaries) {
   for (const auto& entry : fs::directory_iterator(dir))
     names.insert(entry.path().filename().string());
   EXPECT_EQ(names, (std::set<std::string>{"figure.png", "figure.svg"}));
-  EXPECT_EQ(slurp(dir / "figure.png").substr(1, 3), "PNG");
+  EXPECT_EQ(readText(dir / "figure.png").substr(1, 3), "PNG");
   // An output folder that cannot exist: a clear error, nothing written.
   { std::ofstream blocker(dir / "file"); }
   EXPECT_THROW(exportFigure(view, dir / "file" / "x.png", options), std::runtime_error);

@@ -15,6 +15,7 @@
 #include "TestData.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/io/AnalysisOutputs.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/TakeLoad.h"
 #include "stepgraph/pipeline/Dataset.h"
@@ -23,6 +24,7 @@ namespace stepgraph::pipeline {
 namespace {
 
 using io::LoadFailure;
+using test::readText;
 
 struct Corpus {
   DatasetLoad data;
@@ -46,13 +48,6 @@ const TakeAlignment* alignmentOf(const TransitionGraph& g, const TakeRef& take) 
     if (a.take == take) return &a;
   }
   return nullptr;
-}
-
-std::string readText(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 TEST(AnalysisRealData, WalkToRun127_04KeysOnTheVelocityMaximum) {
@@ -406,7 +401,7 @@ TEST(AnalysisRealData, OutputsAreCompleteAndTheTableRoundTrips) {
   const auto dir = test::tempDir();
   io::ReportContext ctx;
   ctx.input = (test::mocapDir() / "MANIFEST.tsv").string();
-  io::writeAnalysisOutputs(dir, c.result, ctx);
+  io::writeFileSet(dir, io::analysisOutputFiles(dir, c.result, gaitOverview(c.result), ctx));
   for (const char* f :
        {"lookup.json", "steps.csv", "graphs.csv", "gait.csv", "report.md", "outputs.json"}) {
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / f)) << f;

@@ -19,6 +19,7 @@
 #include "stepgraph/io/SynthesisReport.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/DatasetAnnotations.h"
+#include "stepgraph/pipeline/OutputSet.h"
 
 namespace stepgraph::studio {
 
@@ -148,7 +149,7 @@ void StudioController::onSessionLoaded(std::shared_ptr<Session> loaded) {
   if (settings_.enabled()) {
     settings_.setValue("analysis/config", stdToQ(io::analysisConfigToJson(options_)));
   }
-  if (!session_->analysisError.isEmpty()) lastError_ = session_->analysisError;
+  if (!session_->analysisError.empty()) lastError_ = stdToQ(session_->analysisError);
   emit annotationProblemsChanged();
 
   // Keep the selection across a re-run; otherwise start on the first measured transition.
@@ -210,12 +211,6 @@ std::optional<TakeRef> StudioController::highlightedTake() const {
   const TransitionGraph* graph = selectedGraph();
   if (!graph || !take_ || findTake(*graph, *take_) < 0) return std::nullopt;
   return take_;
-}
-
-std::vector<std::pair<std::string, std::string>> StudioController::transitionsOfSelectedTake()
-    const {
-  if (!session_ || !take_) return {};
-  return session_->transitionsOf(*take_);
 }
 
 std::optional<PlaybackContent> StudioController::takePlayback(const TakeRef& take) const {
@@ -290,19 +285,33 @@ std::optional<NearestTakeClip> StudioController::nearestTake() const {
 // ---------------------------------------------------------------------------------------------
 // Exports
 
+pipeline::ProtectedInputs StudioController::protectedInputs() const {
+  pipeline::ProtectedInputs inputs;
+  if (session_) inputs.session(*session_);
+  inputs.file(configPath_.toStdString()).file(annotations_->path().toStdString());
+  return inputs;
+}
+
+void StudioController::refuseOverwritingInputs(const QString& path) const {
+  protectedInputs().refuse({{"the export", path.toStdString()}});
+}
+
 void StudioController::exportLookupTable(const QString& path) const {
   if (!session_) throw std::runtime_error("no session loaded");
+  refuseOverwritingInputs(path);
   io::writeLookupTable(session_->table(), path.toStdString());
 }
 
 void StudioController::exportSynthesisBvh(const QString& path) {
   if (!haveSynthesis()) throw std::runtime_error("no synthesis to export");
+  refuseOverwritingInputs(path);
   io::writeBvh(synthesis_->result->motion, path.toStdString());
   lastBvhPath_ = path;
 }
 
 void StudioController::exportSynthesisReport(const QString& path) const {
   if (!haveSynthesis()) throw std::runtime_error("no synthesis to export");
+  refuseOverwritingInputs(path);
   io::SynthesisReportContext context;
   context.motionPath = lastBvhPath_.toStdString();
   io::writeSynthesisReport(*synthesis_->result, path.toStdString(), context);
@@ -312,8 +321,8 @@ void StudioController::exportAnalysisOutputs(const QString& dir) const {
   if (!session_) throw std::runtime_error("no session loaded");
   // `stepgraph analyze` writes nothing when the analysis itself fails, or when annotations
   // could not all be applied (the outputs would pass for corrected ones).
-  if (!session_->analysisError.isEmpty())
-    throw std::runtime_error("the analysis failed: " + session_->analysisError.toStdString());
+  if (!session_->analysisError.empty())
+    throw std::runtime_error("the analysis failed: " + session_->analysisError);
   const QStringList problems = annotationProblems();
   if (!problems.isEmpty()) {
     throw std::runtime_error(QStringLiteral("%1 annotation problem(s), nothing written: %2")
@@ -322,26 +331,18 @@ void StudioController::exportAnalysisOutputs(const QString& dir) const {
                                  .toStdString());
   }
   io::ReportContext context;
-  context.input = session_->inputs.join(QStringLiteral(", ")).toStdString();
+  for (const std::filesystem::path& input : session_->inputs)
+    context.input += (context.input.empty() ? "" : ", ") + input.string();
   context.failures = session_->failures;
   context.ignoredRows = session_->ignoredRows;
   context.configPath = configPath_.toStdString();
-  // No file of the set may replace what the session was read from, the list `stepgraph
-  // analyze` builds (io::ProtectedInputs): the inputs, the config, the annotations, the takes,
-  // the files that failed.
-  io::ProtectedInputs inputs;
-  for (const QString& input : session_->inputs) inputs.addFile(input.toStdString());
-  inputs.addFile(configPath_.toStdString()).addFailures(session_->failures);
-  if (annotations_) inputs.addFile(annotations_->path().toStdString());
-  std::vector<TakeSource> takes;
-  for (const TakeInput& take : session_->takes) takes.push_back(take.source);
-  inputs.addTakes(takes);
   // What `stepgraph analyze` writes, as one set, the clip database included (baked from the
-  // takes here).
+  // takes here); no file of it may replace what the session was read from, the annotations
+  // file included.
   AnalysisResult result = session_->result;
   pipeline::writeAnalysisOutputs(dir.toStdString(), result,
                                  pipeline::bakeClips(session_->takes, result, session_->options),
-                                 context, inputs.list());
+                                 context, protectedInputs().list());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -355,12 +356,8 @@ void StudioController::setAnnotationsSource(const QString& path, bool none) {
 void StudioController::loadAnnotationsFor(const QStringList& inputs) {
   // As `stepgraph analyze`: annotations.json beside a manifest (or in a folder) opened alone.
   QString path = annotationsOverride_;
-  if (path.isEmpty() && inputs.size() == 1) {
-    const QString suffix = QFileInfo(inputs.front()).suffix().toLower();
-    if (suffix != QLatin1String("bvh") && suffix != QLatin1String("amc") &&
-        suffix != QLatin1String("c3d"))
-      path = stdToQ(pipeline::annotationsBeside(inputs.front().toStdString()).string());
-  }
+  if (path.isEmpty() && inputs.size() == 1 && !io::isTakeFile(inputs.front().toStdString()))
+    path = stdToQ(pipeline::annotationsBeside(inputs.front().toStdString()).string());
   if (noAnnotations_) path.clear();
   annotationFileProblems_.clear();
   {

@@ -14,7 +14,6 @@
 #include "stepgraph/analytics/AnalysisInput.h"
 #include "stepgraph/analytics/ClipDatabase.h"
 #include "stepgraph/analytics/SynthesisClipProvider.h"
-#include "stepgraph/io/AnalysisOutputs.h"
 
 namespace stepgraph::pipeline {
 
@@ -42,14 +41,5 @@ std::unique_ptr<ClipProvider> memoryClipProvider(const std::vector<TakeInput>& t
 std::unique_ptr<ClipProvider> openClipDatabase(const std::filesystem::path& tablePath,
                                                const LookupTable& table,
                                                const std::filesystem::path& setFolder = {});
-
-/// What `stepgraph analyze --out DIR` writes, as one set (io::writeFileSet: written whole into
-/// a folder of its own, then switched to at once): lookup.json naming the clip database
-/// (result.table.clipDatabase is set), steps.csv, graphs.csv, report.md and clips.bin (the
-/// baked `clips`). A failure leaves the previous set complete and unchanged. No file of the set
-/// may replace one of `inputs` (io::ProtectedInputs). Throws io::OutputError.
-void writeAnalysisOutputs(const std::filesystem::path& dir, AnalysisResult& result,
-                          const BakedClips& clips, const io::ReportContext& context,
-                          const io::InputList& inputs = {});
 
 }  // namespace stepgraph::pipeline
