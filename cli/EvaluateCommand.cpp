@@ -66,15 +66,10 @@ int runEvaluate(const EvaluateArgs& args) {
     if (!run.annotationErrors.empty())
       return reportAnnotationErrors("evaluate", options.analysis.annotations, run.annotationErrors);
     // Neither report may replace the manifest, a take, the annotations or the other report.
-    std::vector<TakeSource> sources;
-    for (const TakeInput& t : run.dataset.takes) sources.push_back(t.source);
-    pipeline::ProtectedInputs()
-        .file(dataset)
-        .file(args.test)
-        .file(args.analysis.config)
-        .file(annotationsFile)
-        .dataset(run.dataset, sources)
-        .refuse({{"--out", args.out}, {"--json", args.json}});
+    io::ProtectedInputs inputs;
+    pipeline::protectDataset(inputs, run.dataset, dataset);
+    inputs.addFile(args.test).addFile(args.analysis.config).addFile(annotationsFile);
+    io::refuseOverwritingInputs({{"--out", args.out}, {"--json", args.json}}, inputs.list());
   } catch (const std::exception& e) {
     std::cerr << "stepgraph evaluate: " << e.what() << "\n";
     return 1;

@@ -1,4 +1,4 @@
-// stepgraph inspect FILE... [--json] [--frame N]... [--unit-scale M] [--frame-time S]
+// stepgraph inspect FILE... [--json] [--frame N]... [--unit-scale M] [--frame-time S] [--up AXIS]
 //                  [--skip-frames N] [--skeleton F.asf] [--contacts [--config C] [--no-resample]]
 // What a motion file holds and how stepgraph reads it: format, frames and timing, the unit guess,
 // the skeleton, root speed, load warnings (synthetic T-pose, teleports; those in frames skipped
@@ -8,7 +8,8 @@
 // report (InspectC3d.h).
 // Every file is reported even when others fail.
 // Exit codes: 0 when every file loaded (and every requested frame exists), 1 when any file
-// failed, 2 for usage errors.
+// failed, 2 for usage errors (a --frame a file does not have: that file is reported by the
+// error alone, the others in full).
 
 #include <algorithm>
 #include <cmath>
@@ -31,9 +32,11 @@
 #include "stepgraph/analytics/Anomalies.h"
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/analytics/Text.h"
+#include "stepgraph/analytics/UpAxis.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/C3d.h"
+#include "stepgraph/io/Memory.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/pipeline/Dataset.h"
 #include "stepgraph/pipeline/TakeContacts.h"
@@ -50,6 +53,7 @@ struct InspectArgs {
   std::vector<int> frames;
   double unitScaleM = 0.0;
   double frameTimeS = 0.0;
+  std::optional<UpDirection> up;  ///< --up; absent: detected
   int skipFrames = 0;
   bool skipFramesGiven = false;
   std::string skeleton;
@@ -58,17 +62,6 @@ struct InspectArgs {
   std::string manifest;
   AnalysisOptions analysis;  ///< what the flags give
 };
-
-const char* axisName(Axis axis) {
-  switch (axis) {
-    case Axis::X:
-      return "+X";
-    case Axis::Y:
-      return "+Y";
-    default:
-      return "+Z";
-  }
-}
 
 const char* anomalyKind(Anomaly::Kind kind) {
   return kind == Anomaly::Kind::TPoseFrame ? "tpose" : "root_teleport";
@@ -101,21 +94,28 @@ struct Speed {
   double meanMps = 0.0;
   double maxMps = 0.0;
   int joint = 0;
+  int firstFrame = 0;  ///< first motion frame measured (leading anomalies left out)
 };
 
 // Horizontal speed (the up axis removed) by central differences over +-50 ms, which keeps
-// marker jitter at 120 Hz from dominating the maximum.
+// marker jitter at 120 Hz from dominating the maximum. Leading anomaly frames still in the
+// motion (a synthetic T-pose, the jump out of it: what --skip-frames would drop) are left out:
+// their jump is no speed of the capture (Perception Neuron's T-pose frame gave "max 11 m/s").
 Speed rootSpeed(const Motion& motion, const std::vector<Eigen::Vector3d>& positions) {
   Speed speed;
   const int frames = motion.frameCount();
   if (frames < 2 || motion.jointCount() == 0) return speed;
   speed.joint = trajectoryJoint(motion, positions);
+  const MotionSource& source = motion.source();
+  const int first =
+      std::clamp(suggestedSkipFrames(source.anomalies) - source.fileFrameOffset, 0, frames - 2);
+  speed.firstFrame = first;
   const int n = motion.jointCount();
   const int up = static_cast<int>(motion.upAxis());
   const int k = std::max(1, static_cast<int>(std::lround(0.05 / motion.frameTimeS())));
   double sum = 0.0;
-  for (int f = 0; f < frames; ++f) {
-    const int a = std::max(0, f - k);
+  for (int f = first; f < frames; ++f) {
+    const int a = std::max(first, f - k);
     const int b = std::min(frames - 1, f + k);
     Eigen::Vector3d d = positions[static_cast<size_t>(b * n + speed.joint)] -
                         positions[static_cast<size_t>(a * n + speed.joint)];
@@ -124,7 +124,7 @@ Speed rootSpeed(const Motion& motion, const std::vector<Eigen::Vector3d>& positi
     sum += v;
     speed.maxMps = std::max(speed.maxMps, v);
   }
-  speed.meanMps = sum / frames;
+  speed.meanMps = sum / (frames - first);
   return speed;
 }
 
@@ -153,6 +153,7 @@ std::vector<std::string> channelNames(const Joint& joint) {
 struct FileReport {
   Json json;
   bool ok = true;
+  bool usageError = false;  ///< a --frame the file does not have: exit 2, no report
   std::vector<std::string> errors;
 };
 
@@ -169,6 +170,7 @@ Json contactsOf(const std::string& file, const InspectArgs& args) {
   }
   if (args.frameTimeS > 0.0) source.frameTimeS = args.frameTimeS;
   if (args.unitScaleM > 0.0) source.unitScaleM = args.unitScaleM;
+  if (args.up) source.up = args.up;
   if (args.skipFramesGiven) source.skipFrames = args.skipFrames;
   const pipeline::TakeContacts take = pipeline::takeContacts(source, args.analysis);
   if (take.analysis.failed) throw std::runtime_error(take.analysis.error);
@@ -217,6 +219,7 @@ FileReport inspectFile(const std::string& file, const InspectArgs& args) {
   out["file"] = file;
   io::LoadOptions options;
   options.unitScaleM = args.unitScaleM;
+  options.up = args.up;
   options.frameTimeS = args.frameTimeS;
   options.skipFrames = args.skipFrames;
   options.skeletonPath = args.skeleton;
@@ -233,6 +236,28 @@ FileReport inspectFile(const std::string& file, const InspectArgs& args) {
     report.json["error"] = e.what();
   }
   return report;
+}
+
+// The --frame values the file does not have: a usage error each (the command line asks for
+// something the file cannot give), named with the frames it does have.
+std::vector<std::string> missingFrames(const std::string& file, const InspectArgs& args,
+                                       const MotionSource& source) {
+  std::vector<std::string> errors;
+  const int last = source.fileFrameCount - 1;
+  for (int fileFrame : args.frames) {
+    if (fileFrame > last) {
+      errors.push_back("--frame " + std::to_string(fileFrame) + ": " + file +
+                       " has file frames 0.." + std::to_string(last) + " (" +
+                       std::to_string(source.fileFrameCount) +
+                       " frames): expected a frame in that range");
+    } else if (fileFrame < source.fileFrameOffset) {
+      errors.push_back("--frame " + std::to_string(fileFrame) + ": " + file + " frames before " +
+                       std::to_string(source.fileFrameOffset) + " are skipped (--skip-frames " +
+                       std::to_string(args.skipFrames) + "): expected a frame from " +
+                       std::to_string(source.fileFrameOffset) + " to " + std::to_string(last));
+    }
+  }
+  return errors;
 }
 
 void describeFile(const std::string& file, const InspectArgs& args, const io::LoadOptions& options,
@@ -252,6 +277,22 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
   }
   const Motion motion = io::loadMotion(file, options);
   const MotionSource& source = motion.source();
+  // Positions of every frame, and for --contacts the analysis' working set: within the run's
+  // memory (a 27 MB file of 10,000 joints within every other limit once took 1 GB).
+  const double jointFrames = static_cast<double>(motion.frameCount()) * motion.jointCount();
+  io::checkMemory(static_cast<std::uint64_t>(
+                      jointFrames * (sizeof(Eigen::Vector3d) + (args.contacts ? 2.0 * 80.0 : 0.0))),
+                  "inspecting " + file);
+  if (std::vector<std::string> missing = missingFrames(file, args, source); !missing.empty()) {
+    report.ok = false;
+    report.usageError = true;
+    std::string all;
+    for (const auto& e : missing) all += (all.empty() ? "" : "; ") + e;
+    out["ok"] = false;
+    out["error"] = all;
+    report.errors = std::move(missing);
+    return;
+  }
   const auto positions = computeAllPositions(motion);
   const Speed speed = rootSpeed(motion, positions);
   const int n = motion.jointCount();
@@ -265,7 +306,9 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
   out["duration_s"] = motion.durationS();
   out["unit_scale_m"] = source.unitScaleM;
   out["units_guess"] = source.unitsGuess;
-  out["up_axis"] = axisName(motion.upAxis());
+  // The file's up axis (the motion itself is turned +Y up), and how it was chosen.
+  out["up_axis"] = upDirectionName(source.fileUp);
+  out["up_choice"] = source.upChoice;
   out["height_m"] = standingHeightM(motion, positions);
   Json joints = Json::array();
   for (const Joint& joint : motion.skeleton().joints()) {
@@ -280,7 +323,8 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
   out["joints"] = std::move(joints);
   out["root_speed_mps"] = {{"mean", speed.meanMps},
                            {"max", speed.maxMps},
-                           {"joint", motion.skeleton().joint(speed.joint).name}};
+                           {"joint", motion.skeleton().joint(speed.joint).name},
+                           {"from_file_frame", source.fileFrameOffset + speed.firstFrame}};
   out["warnings"] = source.warnings;
   out["notes"] = source.notes;
   Json anomalies = Json::array();
@@ -295,21 +339,11 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
   Json framePositions = Json::object();
   for (int fileFrame : args.frames) {
     const int f = fileFrame - source.fileFrameOffset;
-    if (fileFrame >= source.fileFrameCount) {
-      report.errors.push_back(file + ": frame " + std::to_string(fileFrame) +
-                              " does not exist: expected a file frame 0.." +
-                              std::to_string(source.fileFrameCount - 1));
-      continue;
-    }
-    if (f < 0) {
-      report.errors.push_back(file + ": frame " + std::to_string(fileFrame) +
-                              " was skipped (--skip-frames " + std::to_string(args.skipFrames) +
-                              "): expected a frame from " + std::to_string(source.fileFrameOffset));
-      continue;
-    }
     Json pose = Json::object();
     for (int j = 0; j < n; ++j) {
-      const Eigen::Vector3d& p = positions[static_cast<size_t>(f * n + j)];
+      // In the file's own axes, as its numbers are.
+      const Eigen::Vector3d p =
+          toFileAxes(positions[static_cast<size_t>(f * n + j)], source.fileUp);
       pose[motion.skeleton().joint(j).name] = {p.x(), p.y(), p.z()};
     }
     framePositions[std::to_string(fileFrame)] = std::move(pose);
@@ -375,8 +409,8 @@ void printHuman(const Json& r, std::ostream& out) {
         << " s\n";
     out << "  units       " << r["units_guess"].get<std::string>() << ": "
         << generalText(r["unit_scale_m"].get<double>()) << " m per file unit; up "
-        << r["up_axis"].get<std::string>() << "; height "
-        << fixedText(r["height_m"].get<double>(), 3) << " m\n";
+        << r["up_axis"].get<std::string>() << " (" << r["up_choice"].get<std::string>()
+        << "); height " << fixedText(r["height_m"].get<double>(), 3) << " m\n";
     int animated = 0, sites = 0, channels = 0;
     for (const auto& j : r["joints"]) {
       sites += j["end_site"].get<bool>() ? 1 : 0;
@@ -386,9 +420,14 @@ void printHuman(const Json& r, std::ostream& out) {
     out << "  skeleton    " << r["joints"].size() << " joints (" << animated << " animated, "
         << sites << " end sites), " << channels << " channels\n";
     const auto& speed = r["root_speed_mps"];
+    const int from = speed["from_file_frame"].get<int>();
     out << "  root speed  mean " << fixedText(speed["mean"].get<double>(), 3) << " m/s, max "
         << fixedText(speed["max"].get<double>(), 3) << " m/s (horizontal, joint "
-        << speed["joint"].get<std::string>() << ")\n";
+        << speed["joint"].get<std::string>()
+        << (from > first
+                ? "; from file frame " + std::to_string(from) + ", the frames before look anomalous"
+                : std::string())
+        << ")\n";
     if (!r["warnings"].empty()) {
       out << "  warnings\n";
       for (const auto& w : r["warnings"]) out << "    - " << w.get<std::string>() << "\n";
@@ -432,12 +471,12 @@ void printHuman(const Json& r, std::ostream& out) {
 
 int runInspect(const InspectArgs& args) {
   Json all = Json::array();
-  bool allOk = true;
+  bool dataError = false, usageError = false;
   for (size_t i = 0; i < args.files.size(); ++i) {
     setCurrentFile(args.files[i]);
     const FileReport report = inspectFile(args.files[i], args);
     for (const auto& e : report.errors) std::cerr << "stepgraph inspect: " << e << "\n";
-    allOk = allOk && report.ok;
+    (report.usageError ? usageError : dataError) |= !report.ok;
     if (args.json) {
       all.push_back(report.json);
     } else {
@@ -449,7 +488,8 @@ int runInspect(const InspectArgs& args) {
   // exception (JSON holds UTF-8 only).
   if (args.json) std::cout << all.dump(2, ' ', false, Json::error_handler_t::replace) << "\n";
   std::cout.flush();
-  return allOk ? 0 : 1;
+  // A file that failed is a data error (1); a --frame a file does not have, a usage error (2).
+  return dataError ? 1 : usageError ? 2 : 0;
 }
 
 }  // namespace
@@ -471,6 +511,9 @@ void addInspectCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--unit-scale", args->unitScaleM,
                   "Metres per file unit, overriding the unit guessed from skeleton height")
       ->check(finiteNumber(0.0, io::kMaxUnitScaleM, /*minOpen=*/true));
+  addUpOption(cmd, args->up,
+              "The files' up axis (default auto: detected from the data, +Y when it does not "
+              "tell)");
   cmd->add_option("--frame-time", args->frameTimeS,
                   "Seconds per frame, overriding the file's (AMC default: 1/120 s)")
       ->check(finiteNumber(0.0, kUnbounded, /*minOpen=*/true));

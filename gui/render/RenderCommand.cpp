@@ -212,12 +212,14 @@ TransitionGraph findGraph(const ChartArgs& args) {
   setCurrentFile(args.table);
   const fs::path path = tablePath(args.table);
   LookupTable table;
+  fs::path setFolder;
   try {
-    table = io::readLookupTable(path);
+    table = io::readLookupTable(path, &setFolder);
   } catch (const io::ParseError& e) {
     throw DataError(e.what());
   }
-  refuseInputs(args.out, pipeline::ProtectedInputs().table(path, table).file(args.overlay));
+  refuseInputs(args.out,
+               pipeline::ProtectedInputs().table(path, table, setFolder).file(args.overlay));
   const TransitionGraph* graph = table.findGraph(args.from, args.to);
   if (graph == nullptr) {
     std::string known;

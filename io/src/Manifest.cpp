@@ -11,6 +11,8 @@
 #include "LoadCommon.h"
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/Text.h"
+#include "stepgraph/analytics/UpAxis.h"
+#include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/ParseError.h"
 #include "stepgraph/io/SafeText.h"
 
@@ -19,7 +21,10 @@ namespace stepgraph::io {
 namespace fs = std::filesystem;
 
 std::string LoadFailure::text() const {
-  return line > 0 ? file + ":" + std::to_string(line) + ": " + message : file + ": " + message;
+  // The file as a message names it: a manifest cell of megabytes cut at 200 bytes, invalid
+  // UTF-8 and control bytes visible.
+  const std::string name = printable(file);
+  return line > 0 ? name + ":" + std::to_string(line) + ": " + message : name + ": " + message;
 }
 
 namespace {
@@ -73,17 +78,19 @@ std::vector<std::string> parseActions(std::string_view cell) {
     const std::string phase =
         toLower(trimmed(text.substr(start, gt == std::string_view::npos ? gt : gt - start)));
     if (phase.empty()) {
-      throw std::invalid_argument("actions '" + std::string(text) +
+      throw std::invalid_argument("actions '" + shortened(text) +
                                   "' has an empty phase (expected phases joined by '>')");
     }
     for (char c : phase) {
       if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) {
-        throw std::invalid_argument("actions '" + std::string(text) + "': phase '" + phase +
+        throw std::invalid_argument("actions '" + shortened(text) + "': phase '" +
+                                    shortened(phase) +
                                     "' may hold only letters, digits, '_' and '-'");
       }
     }
     if (!phases.empty() && phases.back() == phase) {
-      throw std::invalid_argument("actions '" + std::string(text) + "' repeats phase '" + phase +
+      throw std::invalid_argument("actions '" + shortened(text) + "' repeats phase '" +
+                                  shortened(phase) +
                                   "' (a transition needs two different actions)");
     }
     phases.push_back(phase);
@@ -168,6 +175,17 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
         continue;
       }
       if (row.file.empty()) throw std::invalid_argument("empty file cell (expected a path)");
+      // A manifest names files below its own folder: "../x.bvh" or an absolute path could read
+      // any file (another user's, /proc's) into the outputs.
+      if (!filePolicy().readOutsideManifestFolder) {
+        const fs::path named = fs::path(row.file).lexically_normal();
+        if (named.is_absolute() || (!named.empty() && *named.begin() == "..")) {
+          throw std::invalid_argument(
+              "column file: " + quoteToken(row.file, 200) +
+              " is outside the manifest's folder (expected a path below it; "
+              "--allow-outside-manifest reads it anyway)");
+        }
+      }
       row.actions = parseActions(actions);
       row.participant = cell("participant");
       if (row.participant.empty()) row.participant = cell("subject");
@@ -201,6 +219,13 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
                                     " is after last_frame " + std::to_string(*row.lastFrame));
       }
       row.repetition = cell("repetition");
+      if (const std::string v = cell("up"); !v.empty() && toLower(v) != "auto") {
+        row.up = parseUpDirection(v);
+        if (!row.up) {
+          throw std::invalid_argument("column up: " + quoteToken(v) +
+                                      " is not an axis (expected x, y, z, -x, -y, -z, or auto)");
+        }
+      }
       row.id = row.file;
       if (const auto it = seenIds.find(row.id); it != seenIds.end()) {
         // The same file again: fine for another repetition or another frame range, which
@@ -212,8 +237,8 @@ Manifest parseManifest(std::string_view text, const std::string& displayName) {
                     (row.lastFrame ? std::to_string(*row.lastFrame) : std::string());
         }
         if (seenIds.count(row.id)) {
-          throw std::invalid_argument("duplicate take " + row.file + " (first listed on line " +
-                                      std::to_string(it->second) +
+          throw std::invalid_argument("duplicate take " + shortened(row.file) +
+                                      " (first listed on line " + std::to_string(it->second) +
                                       "; give a repetition or a different frame range)");
         }
       }
@@ -244,6 +269,7 @@ TakeSource ManifestRow::takeSource(const fs::path& root) const {
   source.firstFrame = firstFrame;
   source.lastFrame = lastFrame;
   source.repetition = repetition;
+  source.up = up;
   return source;
 }
 

@@ -70,7 +70,9 @@ std::vector<std::filesystem::path> motionFiles(const std::filesystem::path& path
 
 bool isTakeFile(const std::filesystem::path& path) {
   const std::string extension = toLower(path.extension().string());
-  return extension == ".bvh" || extension == ".amc";
+  // C3D too: a lab capture opened or listed among takes is a load failure that says it holds
+  // markers (loadMotion), never a file passed over without a word.
+  return extension == ".bvh" || extension == ".amc" || extension == ".c3d";
 }
 
 Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options) {

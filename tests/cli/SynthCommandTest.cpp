@@ -17,6 +17,7 @@
 #include <string>
 
 #include "TestData.h"
+#include "stepgraph/io/AtomicFile.h"
 
 namespace {
 
@@ -108,6 +109,40 @@ TEST_F(SynthCommand, SuccessWritesABvhThatInspectLoads) {
   EXPECT_EQ(inspect.exitCode, 0) << inspect.output;
   EXPECT_NE(inspect.output.find(std::to_string(json["frames"].get<int>())), std::string::npos)
       << inspect.output;
+}
+
+// The report's quality is the written file's, read back: `stepgraph measure` on the same file
+// and report finds the same, and the summary prints the checks.
+TEST_F(SynthCommand, TheReportsQualityIsMeasuredOnTheWrittenFile) {
+  const fs::path bvh = out("walk_stop.bvh");
+  const fs::path report = out("walk_stop.json");
+  const CliRun r =
+      run("synth " + table() + " --from walk --to stop --v-from 1.2 --v-to 0 --out \"" +
+          bvh.string() + "\" --report \"" + report.string() + "\"");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("quality of " + bvh.string() + " (read back"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("met      end"), std::string::npos) << r.output;
+  std::ifstream in(report);
+  const auto json = nlohmann::json::parse(in);
+  const auto& q = json["quality"];
+  EXPECT_EQ(q["measured_on"], "the BVH as written: " + bvh.string());
+  EXPECT_TRUE(q["end"]["both_feet_down"].get<bool>());
+  EXPECT_LT(q["end"]["max_speed_mps"].get<double>(), 0.1);
+  const CliRun measured =
+      run("measure \"" + bvh.string() + "\" --synthesis-report \"" + report.string() + "\" " +
+          table() + " --json \"" + out("walk_stop.quality.json").string() + "\"");
+  ASSERT_EQ(measured.exitCode, 0) << measured.output;
+  std::ifstream again(out("walk_stop.quality.json"));
+  const auto second = nlohmann::json::parse(again);
+  EXPECT_DOUBLE_EQ(second["heading_drift_deg"].get<double>(), q["heading_drift_deg"].get<double>());
+  EXPECT_DOUBLE_EQ(second["max_seam_acceleration_ratio"].get<double>(),
+                   q["max_seam_acceleration_ratio"].get<double>());
+  EXPECT_EQ(second["foot_lock"]["missed_frames"], q["foot_lock"]["missed_frames"]);
+  // The measurement never replaces its input.
+  const CliRun clobber = run("measure \"" + bvh.string() + "\" --json \"" + bvh.string() + "\"");
+  EXPECT_EQ(clobber.exitCode, 1) << clobber.output;
+  EXPECT_TRUE(fs::exists(bvh));
 }
 
 // The analyze output folder stands for its lookup.json, as in `stepgraph render`.
@@ -232,7 +267,9 @@ TEST_F(SynthCommand, ReadsTheClipDatabaseNotTheTakes) {
   };
   EXPECT_EQ(bytes(out("after.bvh")), bytes(out("before.bvh")));
 
-  fs::rename(analysed / "clips.bin", analysed / "clips.bin.old");
+  // The set's own clips.bin (analysed/clips.bin is a link through the current set).
+  const fs::path set = stepgraph::io::outputSetFolderOf(analysed / "lookup.json");
+  fs::rename(set / "clips.bin", set / "clips.bin.old");
   const CliRun missing = run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
                              out("missing.bvh").string() + "\"");
   EXPECT_EQ(missing.exitCode, 1) << missing.output;
@@ -241,7 +278,7 @@ TEST_F(SynthCommand, ReadsTheClipDatabaseNotTheTakes) {
   EXPECT_FALSE(fs::exists(out("missing.bvh")));
 
   // Another analysis' database in its place is stale.
-  fs::copy_file(*dir_ / "table" / "clips.bin", analysed / "clips.bin");
+  fs::copy_file(*dir_ / "table" / "clips.bin", set / "clips.bin");
   const CliRun stale = run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
                            out("stale.bvh").string() + "\"");
   EXPECT_EQ(stale.exitCode, 1) << stale.output;

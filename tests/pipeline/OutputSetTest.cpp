@@ -21,13 +21,18 @@ namespace fs = std::filesystem;
 
 bool holds(const ProtectedInputs& inputs, const fs::path& file) {
   std::error_code ec;
-  return std::any_of(inputs.paths().begin(), inputs.paths().end(), [&](const fs::path& p) {
-    return fs::weakly_canonical(p, ec) == fs::weakly_canonical(file, ec);
-  });
+  return std::any_of(inputs.list().paths.begin(), inputs.list().paths.end(),
+                     [&](const fs::path& p) {
+                       return fs::weakly_canonical(p, ec) == fs::weakly_canonical(file, ec);
+                     });
 }
 
 TEST(OutputSet, ADatasetProtectsItsManifestTakesSkeletonsAndFailures) {
   STEPGRAPH_REQUIRE_MOCAP();
+  // The temporary manifests name takes of ../shared/mocap, outside their folder.
+  io::FilePolicy outside;
+  outside.readOutsideManifestFolder = true;
+  const io::ScopedFilePolicy policy(outside);
   const fs::path dir = test::tempDir();
   const fs::path take = test::mocapDir() / "cmu_asfamc/127/127_04.amc";
   std::ofstream(dir / "MANIFEST.tsv") << "file\tactions\n"
@@ -51,11 +56,15 @@ TEST(OutputSet, ADatasetProtectsItsManifestTakesSkeletonsAndFailures) {
   const auto session = openSession({dir / "MANIFEST.tsv"}, {});
   ProtectedInputs fromSession;
   fromSession.session(*session);
-  for (const fs::path& p : inputs.paths()) EXPECT_TRUE(holds(fromSession, p)) << p;
+  for (const fs::path& p : inputs.list().paths) EXPECT_TRUE(holds(fromSession, p)) << p;
 }
 
 TEST(OutputSet, ATableProtectsItsClipDatabaseAndTakes) {
   STEPGRAPH_REQUIRE_MOCAP();
+  // The temporary manifests name takes of ../shared/mocap, outside their folder.
+  io::FilePolicy outside;
+  outside.readOutsideManifestFolder = true;
+  const io::ScopedFilePolicy policy(outside);
   const fs::path dir = test::tempDir();
   std::ofstream(dir / "MANIFEST.tsv")
       << "file\tactions\n"
@@ -68,16 +77,19 @@ TEST(OutputSet, ATableProtectsItsClipDatabaseAndTakes) {
   std::filesystem::rename(dir / "MANIFEST.tsv", dir / "steps.csv");
   ProtectedInputs renamed;
   renamed.file(dir / "steps.csv");
-  EXPECT_THROW(writeAnalysisOutputs(dir, run.result, run.clips, {}, renamed), io::OutputError);
+  EXPECT_THROW(writeAnalysisOutputs(dir, run.result, run.clips, {}, renamed.list()),
+               io::OutputError);
   EXPECT_FALSE(fs::exists(dir / "lookup.json"));
-  writeAnalysisOutputs(dir / "out", run.result, run.clips, {}, analysed);
+  writeAnalysisOutputs(dir / "out", run.result, run.clips, {}, analysed.list());
   const fs::path table = dir / "out/lookup.json";
   ProtectedInputs inputs;
   inputs.table(table, io::readLookupTable(table));
   EXPECT_TRUE(holds(inputs, table));
   EXPECT_TRUE(holds(inputs, dir / "out/clips.bin"));
-  EXPECT_TRUE(holds(inputs, test::mocapDir() / "cmu_asfamc/127/127_04.amc"));
-  EXPECT_TRUE(holds(inputs, test::mocapDir() / "cmu_asfamc/127/127.asf"));
+  // The takes it names, by path or by the identity recorded when they were read.
+  for (const fs::path& take : {test::mocapDir() / "cmu_asfamc/127/127_04.amc",
+                               test::mocapDir() / "cmu_asfamc/127/127.asf"})
+    EXPECT_THROW(inputs.refuse({{"--out", take}}), io::OutputError) << take;
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
+#include "stepgraph/io/ProtectedInputs.h"
 #include "stepgraph/io/SynthesisReport.h"
 #include "stepgraph/pipeline/ClipDatabase.h"
 #include "stepgraph/pipeline/DatasetAnnotations.h"
@@ -341,7 +342,7 @@ void StudioController::exportAnalysisOutputs(const QString& dir) const {
   AnalysisResult result = session_->result;
   pipeline::writeAnalysisOutputs(dir.toStdString(), result,
                                  pipeline::bakeClips(session_->takes, result, session_->options),
-                                 context, protectedInputs());
+                                 context, protectedInputs().list());
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "stepgraph/analytics/Motion.h"
 #include "stepgraph/analytics/Steps.h"
 #include "stepgraph/analytics/TakeRef.h"
 #include "stepgraph/analytics/TransitionGraph.h"
@@ -36,6 +37,13 @@ struct TakeSource {
   std::optional<int> firstFrame;     ///< file frame range kept (inclusive); absent = the ends
   std::optional<int> lastFrame;
   std::string repetition;  ///< manifest repetition column (free text), may be empty
+  /// The file's up axis (absent before loading: detected from the data; loading records the
+  /// one it used).
+  std::optional<UpDirection> up;
+  /// Device and inode ("2049:131075") of the files the take was read from (its motion, an
+  /// AMC's ASF), recorded when it was loaded: a table moved away from its data still knows
+  /// them, so no output may replace them (io::ProtectedInputs).
+  std::vector<std::string> fileIds;
 };
 
 /// One real step clip that synthesis may blend.

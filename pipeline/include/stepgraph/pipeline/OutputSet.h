@@ -13,13 +13,16 @@
 #include "stepgraph/analytics/ClipDatabase.h"
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/AtomicFile.h"
+#include "stepgraph/io/ProtectedInputs.h"
 
 namespace stepgraph::pipeline {
 
 struct DatasetLoad;
 class Session;
 
-/// The files a command read, which none of its outputs may replace.
+/// The files a command read, which none of its outputs may replace: the pipeline's builder on
+/// top of the one list, io::ProtectedInputs (paths, the takes' recorded identities, their
+/// paths as the dataset names them), for what the pipeline knows (datasets, sessions).
 class ProtectedInputs {
  public:
   /// A file or folder named on the command line (the dataset argument, --config,
@@ -30,19 +33,20 @@ class ProtectedInputs {
   /// A dataset as loaded or planned: its manifest, `takes` (each take's files) and the files
   /// that failed to load.
   ProtectedInputs& dataset(const DatasetLoad& load, const std::vector<TakeSource>& takes);
-  /// A lookup table read from `tablePath`: the table, the clip database beside it and the
-  /// takes it names (resolved against the table's folder).
-  ProtectedInputs& table(const std::filesystem::path& tablePath, const LookupTable& table);
+  /// A lookup table read from `tablePath`: the table, the clip database of its set (in
+  /// `setFolder`, where it was read from, or beside the table) and the takes it names.
+  ProtectedInputs& table(const std::filesystem::path& tablePath, const LookupTable& table,
+                         const std::filesystem::path& setFolder = {});
   /// A session: what was opened, the manifests it read, its takes and the files that failed.
   ProtectedInputs& session(const Session& session);
 
-  const std::vector<std::filesystem::path>& paths() const { return paths_; }
+  const io::InputList& list() const { return inputs_.list(); }
   /// Throws io::OutputError when one of `outputs` is one of the inputs (the same file, however
   /// spelled) or two outputs are the same file; empty outputs are ignored.
   void refuse(const std::vector<io::NamedPath>& outputs) const;
 
  private:
-  std::vector<std::filesystem::path> paths_;
+  io::ProtectedInputs inputs_;
 };
 
 /// What `stepgraph analyze --out DIR` writes, as one set (io::writeFileSet: every file staged
@@ -52,6 +56,6 @@ class ProtectedInputs {
 /// file of the set may replace one of `inputs`. Throws io::OutputError.
 void writeAnalysisOutputs(const std::filesystem::path& dir, AnalysisResult& result,
                           const BakedClips& clips, const io::ReportContext& context,
-                          const ProtectedInputs& inputs = {});
+                          const io::InputList& inputs = {});
 
 }  // namespace stepgraph::pipeline
