@@ -296,14 +296,14 @@ TEST(FileSet, SwitchesAtOnceAndKeepsThePreviousSetForItsReaders) {
   EXPECT_EQ(fs::read_symlink(dir / "lookup.json"), fs::path(".stepgraph/current/lookup.json"));
   const fs::path first = outputSetFolderOf(dir / "lookup.json");
   EXPECT_EQ(first.parent_path().filename(), "sets");
-  EXPECT_EQ(slurp(first / "steps.csv"), "first steps");
+  EXPECT_EQ(readText(first / "steps.csv"), "first steps");
   // A reader that resolved the first set keeps reading it whole after the switch.
   writeFileSet(dir, set("second"));
   const fs::path second = outputSetFolderOf(dir / "lookup.json");
   EXPECT_NE(second, first);
-  EXPECT_EQ(slurp(dir / "steps.csv"), "second steps");
-  EXPECT_EQ(slurp(first / "steps.csv"), "first steps");
-  EXPECT_NO_THROW(checkOutputSetMember(first / "lookup.json", slurp(first / "lookup.json")));
+  EXPECT_EQ(readText(dir / "steps.csv"), "second steps");
+  EXPECT_EQ(readText(first / "steps.csv"), "first steps");
+  EXPECT_NO_THROW(checkOutputSetMember(first / "lookup.json", readText(first / "lookup.json")));
   // The next write removes it (older than the previous set).
   writeFileSet(dir, set("third"));
   EXPECT_FALSE(fs::exists(first));
@@ -320,17 +320,17 @@ TEST(FileSet, ReplacesTheFilesOfAnOlderLayoutAndPlantedLinksWithItsLinks) {
   writeFileAtomic(dir / "elsewhere" / "secret.conf", "keep me");
   fs::create_symlink(dir / "elsewhere" / "secret.conf", dir / "report.md");
   writeFileSet(dir, set("new"));
-  EXPECT_EQ(slurp(dir / "elsewhere" / "secret.conf"), "keep me");
-  EXPECT_EQ(slurp(dir / "report.md"), "# new");
-  EXPECT_EQ(slurp(dir / "lookup.json"), "{\"new\": 1}");
+  EXPECT_EQ(readText(dir / "elsewhere" / "secret.conf"), "keep me");
+  EXPECT_EQ(readText(dir / "report.md"), "# new");
+  EXPECT_EQ(readText(dir / "lookup.json"), "{\"new\": 1}");
   for (const char* name : {"lookup.json", "report.md", "steps.csv", kOutputSetManifest})
     EXPECT_TRUE(fs::is_symlink(dir / name)) << name;
-  EXPECT_NO_THROW(checkOutputSetMember(dir / "lookup.json", slurp(dir / "lookup.json")));
+  EXPECT_NO_THROW(checkOutputSetMember(dir / "lookup.json", readText(dir / "lookup.json")));
   // Written on its own, a member replaces its link (not the set's file) and ends the set.
   const fs::path set = outputSetFolderOf(dir / "lookup.json");
   writeFileAtomic(dir / "lookup.json", "{\"saved\": 1}");
   EXPECT_FALSE(fs::is_symlink(dir / "lookup.json"));
-  EXPECT_EQ(slurp(set / "lookup.json"), "{\"new\": 1}");
+  EXPECT_EQ(readText(set / "lookup.json"), "{\"new\": 1}");
   EXPECT_FALSE(fs::exists(dir / kOutputSetManifest));
 }
 
@@ -376,7 +376,7 @@ TEST(AtomicFile, RefusesToWriteThroughALinkAnotherUserOwns) {
         << e.what();
     EXPECT_NE(std::string(e.what()).find("--write-through-foreign-links"), std::string::npos);
   }
-  EXPECT_EQ(slurp(dir / "root-only.conf"), "secret");
+  EXPECT_EQ(readText(dir / "root-only.conf"), "secret");
   // A foreign link higher up the path (the output folder itself) is refused too.
   fs::create_directories(dir / "real");
   fs::create_symlink(dir / "real", dir / "shared");
