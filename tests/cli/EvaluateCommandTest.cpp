@@ -417,7 +417,9 @@ TEST(EvaluateCommand, TrainAndTestFitOnOneAndScoreTheOtherAndRefuseCapturesInBot
   std::ofstream(dir / "test.tsv") << held;
   const test::CliResult r = test::runCli(
       {"evaluate", "--train", (dir / "train.tsv").string(), "--test", (dir / "test.tsv").string(),
-       "--out", (dir / "r.md").string(), "--json", (dir / "r.json").string(), "--no-motion"});
+       "--out", (dir / "r.md").string(), "--json", (dir / "r.json").string(), "--no-motion",
+       // The split manifests sit outside the corpus and name its takes by absolute path.
+       "--allow-outside-manifest"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const json doc = readJson(dir / "r.json");
   EXPECT_EQ(doc["design"]["folds"], "test_set");
@@ -443,9 +445,10 @@ TEST(EvaluateCommand, TrainAndTestFitOnOneAndScoreTheOtherAndRefuseCapturesInBot
   const size_t rowStart = train.rfind('\n', amc) + 1;
   const std::string trainRow = train.substr(rowStart, train.find('\n', amc) + 1 - rowStart);
   std::ofstream(dir / "overlap.tsv") << held << trainRow;
-  const test::CliResult both = test::runCli({"evaluate", "--train", (dir / "train.tsv").string(),
-                                             "--test", (dir / "overlap.tsv").string(), "--out",
-                                             (dir / "o.md").string(), "--no-motion"});
+  const test::CliResult both =
+      test::runCli({"evaluate", "--train", (dir / "train.tsv").string(), "--test",
+                    (dir / "overlap.tsv").string(), "--out", (dir / "o.md").string(), "--no-motion",
+                    "--allow-outside-manifest"});
   EXPECT_EQ(both.exitCode, 1) << both.err;
   EXPECT_NE(both.err.find("in both the training and the test set"), std::string::npos) << both.err;
   EXPECT_NE(both.err.find("overlap.tsv"), std::string::npos) << both.err;
