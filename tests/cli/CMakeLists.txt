@@ -13,9 +13,11 @@ if(CLI_TESTS AND TARGET stepgraph)
   endif()
   target_compile_definitions(cli_tests PRIVATE STEPGRAPH_CLI_PATH="$<TARGET_FILE:stepgraph>")
 endif()
-# Every command on every file of the hostile-input corpus (docs/reliability.md).
+# Every command on every file of the hostile-input corpus (docs/reliability.md): about 1,600
+# runs, 5 min alone on 2 cores and 18 min beside three other builds; each run has its own 10 s
+# bound, so the test's timeout only catches the script itself hanging.
 if(TARGET stepgraph)
-  stepgraph_add_test(NAME hostile.corpus KIND command LABELS cli hostile TIMEOUT 1200
+  stepgraph_add_test(NAME hostile.corpus KIND command LABELS cli hostile TIMEOUT 2400
                      COMMAND ${CMAKE_SOURCE_DIR}/tests/hostile/run-hostile.sh
                              $<TARGET_FILE:stepgraph>)
   # kill -9 during analyze and synth during rewrites: never a mixed set (docs/reliability.md).
