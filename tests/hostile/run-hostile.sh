@@ -14,9 +14,9 @@
 # database in every way synth could meet it.
 # --asan: the binary has ASan+UBSan: no ulimit -v (ASan reserves terabytes of address space),
 #         so the memory bound is the peak RSS alone (ASan's shadow memory included: the largest
-#         run took 389 MiB of the 512 on 2026-12-24); sanitizer reports fail the run
+#         run took 644 MiB, of 1024 under ASan, on 2026-12-25); sanitizer reports fail the run
 #         (halt_on_error=1). The time bound is the same (the slowest run took 0.9 s).
-# Environment: HOSTILE_MEMORY_MB (default 512), HOSTILE_SECONDS (default 10), STEPGRAPH_DATA.
+# Environment: HOSTILE_MEMORY_MB (default 512; 1024 with --asan), HOSTILE_SECONDS (default 10), STEPGRAPH_DATA.
 # Exit 0 when every check passes; the failures are listed otherwise.
 set -uo pipefail
 
@@ -38,7 +38,14 @@ done
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 [ -n "$work" ] || work="$(mktemp -d "${TMPDIR:-/tmp}/stepgraph-hostile.XXXXXX")"
-memory_mb="${HOSTILE_MEMORY_MB:-512}"
+# Under ASan the peak RSS includes its shadow memory and freed-memory quarantine, about 2x a
+# release run's (the 3 MB annotations file: 644 MiB under ASan on 2026-12-25, within 512 in
+# Release), so the sanitized run's bound is 1024 MiB unless given.
+if [ "$asan" -eq 1 ]; then
+  memory_mb="${HOSTILE_MEMORY_MB:-1024}"
+else
+  memory_mb="${HOSTILE_MEMORY_MB:-512}"
+fi
 seconds="${HOSTILE_SECONDS:-10}"
 export ASAN_OPTIONS="halt_on_error=1:exitcode=99:detect_leaks=1:allocator_may_return_null=0"
 export UBSAN_OPTIONS="halt_on_error=1:exitcode=98:print_stacktrace=1"
