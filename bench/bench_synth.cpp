@@ -51,10 +51,10 @@ Loaded& loaded() {
     Loaded out;
     fs::path manifest = dataRoot("STEPGRAPH_DATA", STEPGRAPH_DEFAULT_MOCAP_DIR) / "MANIFEST.tsv";
     out.source = manifest.string();
-    const pipeline::DatasetAnalysis run = [&] {
-      pipeline::DatasetAnalysis r = pipeline::analyzeDataset(manifest, AnalysisOptions{});
-      return r;
-    }();
+    // Named, not a braced temporary: GCC 12 took the temporary's std::string members for
+    // maybe-uninitialized (GCC bug 105562).
+    const AnalysisOptions options;
+    const pipeline::DatasetAnalysis run = pipeline::analyzeDataset(manifest, options);
     const fs::path dir =
         fs::temp_directory_path() / ("stepgraph-bench-synth-" + std::to_string(::getpid()));
     AnalysisResult analysis = run.result;

@@ -11,6 +11,7 @@
 #include <iterator>
 #include <string>
 
+#include "ConstructedSkeleton.h"
 #include "TestData.h"
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/Mirror.h"
@@ -27,17 +28,8 @@ namespace fs = std::filesystem;
 // never changes (stored once).
 BakedTake constructedTake(const std::string& id, int frames, bool withMirror) {
   Skeleton s;
-  Joint root;
-  root.name = "Hips";
-  root.channels = {Channel::Xposition, Channel::Yposition, Channel::Zposition,
-                   Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
-  s.addJoint(root);
-  Joint knee;
-  knee.name = "LeftKnee";
-  knee.parent = 0;
-  knee.restOffsetM = {0.1, -0.45, 0.0};
-  knee.channels = {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
-  s.addJoint(knee);
+  s.addJoint(test::travellingRoot());
+  s.addJoint(test::rotatingJoint("LeftKnee", 0, {0.1, -0.45, 0.0}));
   Joint toe;
   toe.name = "LeftToe_End";
   toe.parent = 1;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "ConstructedSkeleton.h"
 #include "SynthFixtures.h"
 #include "stepgraph/analytics/BlendStep.h"
 #include "stepgraph/analytics/SynthesisClipSelection.h"
@@ -37,18 +38,7 @@ TEST(SynthesisBlend, WeightIsCorrected) {
 // Two hand-made clips: a single hinge joint swinging at different amplitudes, root moving at
 // constant speed. Clip A: 30 frames at 1.0 m/s; clip B: 20 frames at 2.0 m/s.
 ClipSource handMade(double speedMps, int frames, double amplitudeRad) {
-  Skeleton s;
-  Joint root;
-  root.name = "Hips";
-  root.channels = {Channel::Xposition, Channel::Yposition, Channel::Zposition,
-                   Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
-  s.addJoint(root);
-  Joint limb;
-  limb.name = "Limb";
-  limb.parent = 0;
-  limb.restOffsetM = {0, -0.5, 0};
-  limb.channels = {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
-  s.addJoint(limb);
+  const Skeleton s = test::hipsAndLimb();
   ClipSource src;
   const int total = frames + 21;  // 10 frames either side of the clip, plus one
   src.motion = Motion(s, 1.0 / 60.0, total);

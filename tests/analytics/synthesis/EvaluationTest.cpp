@@ -144,10 +144,9 @@ double logistic(double x) {
 
 // ---- Known answers ------------------------------------------------------------------------
 
-TEST(Evaluation, TheGraphBeatsBothRampsOnAnSCurve) {
-  // Every take is a + b S(s), S a logistic over 7 steps: an affine image of one S-curve, so the
-  // other takes' mean is one too and the endpoint profile recovers each held-out take exactly,
-  // while a ramp through its ends misses the S on every interior step.
+// Six walk>run takes, each a + b S(s) with S a logistic over 7 steps (the key on step 3): affine
+// images of one S-curve, so the other takes' mean is one too.
+Corpus sCurves() {
   Corpus c;
   c.addBoundTakes();
   const double a[] = {1.0, 1.1, 1.2, 1.3, 1.15, 1.05};
@@ -157,7 +156,13 @@ TEST(Evaluation, TheGraphBeatsBothRampsOnAnSCurve) {
     for (int s = 0; s < 7; ++s) v.push_back(a[k] + b[k] * logistic(1.6 * (s - 3)));
     c.add("s" + std::to_string(k), {"walk", "run"}, v, 3);
   }
-  const EvaluationResult r = evaluate(c);
+  return c;
+}
+
+TEST(Evaluation, TheGraphBeatsBothRampsOnAnSCurve) {
+  // The endpoint profile recovers each held-out S-curve take exactly, while a ramp through its
+  // ends misses the S on every interior step.
+  const EvaluationResult r = evaluate(sCurves());
   ASSERT_EQ(r.folds.size(), 6u);
   for (const FoldResult& f : r.folds) {
     ASSERT_TRUE(f.counted()) << f.take << ": " << f.note;
@@ -525,19 +530,6 @@ TEST(Evaluation, BadInputIsAClearErrorNotACrash) {
 }
 
 // ---- The design: participants, baselines, test sets ----------------------------------------
-
-Corpus sCurves() {
-  Corpus c;
-  c.addBoundTakes();
-  const double a[] = {1.0, 1.1, 1.2, 1.3, 1.15, 1.05};
-  const double b[] = {2.0, 2.4, 2.2, 2.6, 2.3, 2.1};
-  for (int k = 0; k < 6; ++k) {
-    std::vector<double> v;
-    for (int s = 0; s < 7; ++s) v.push_back(a[k] + b[k] * logistic(1.6 * (s - 3)));
-    c.add("s" + std::to_string(k), {"walk", "run"}, v, 3);
-  }
-  return c;
-}
 
 TEST(EvaluationDesign, AParticipantFoldLeavesEveryCaptureOfTheParticipantOut) {
   Corpus c = sCurves();

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "ConstructedSkeleton.h"
 #include "stepgraph/analytics/BlendStep.h"
 #include "stepgraph/analytics/StitchSteps.h"
 
@@ -13,18 +14,7 @@ namespace {
 // A root moving at 1 m/s and a hinge swinging from 0 to `amplitudeRad` over the step's 30 frames,
 // planted throughout; 10 frames of the take either side of the step.
 ClipSource hinge(double amplitudeRad, double heightM) {
-  Skeleton s;
-  Joint root;
-  root.name = "Hips";
-  root.channels = {Channel::Xposition, Channel::Yposition, Channel::Zposition,
-                   Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
-  s.addJoint(root);
-  Joint limb;
-  limb.name = "Limb";
-  limb.parent = 0;
-  limb.restOffsetM = {0, -0.5, 0};
-  limb.channels = {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
-  s.addJoint(limb);
+  const Skeleton s = test::hipsAndLimb();
   ClipSource src;
   src.motion = Motion(s, 1.0 / 60.0, 51);
   for (int f = 0; f < 51; ++f) {
