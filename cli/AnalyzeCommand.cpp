@@ -169,9 +169,14 @@ int runAnalyze(const AnalyzeArgs& args) {
                              {"target", kv.second.target},
                              {"extreme", keyExtremeName(kv.second.extreme)},
                              {"derived", kv.second.derived},
+                             {"derived_from_rest", derivedFromRest(kv.second)},
                              {"takes", kv.second.takes.size()},
                              {"steps_before", kv.second.stepsBefore},
                              {"steps_after", kv.second.stepsAfter}});
+    }
+    j["rest_aliases"] = nlohmann::json::object();
+    for (const auto& [pair, servedBy] : result.table.restAliases) {
+      j["rest_aliases"][pair.first + ">" + pair.second] = servedBy.first + ">" + servedBy.second;
     }
     j["bounds"] = nlohmann::json::object();
     for (const auto& kv : result.table.bounds) {
@@ -190,7 +195,12 @@ int runAnalyze(const AnalyzeArgs& args) {
     std::cout << " (" << capturesFailed << " failed, " << data.failures.size()
               << " not loaded): " << result.transitionsAnalysed
               << " take transitions measured (copies included), " << measured
-              << " measured graphs, " << derived << " derived; "
+              << " measured graphs, " << derived << " derived"
+              << (result.table.restAliases.empty()
+                      ? std::string()
+                      : ", " + std::to_string(result.table.restAliases.size()) +
+                            " served under the other rest label")
+              << "; "
               << (written ? "wrote " + args.out +
                                 "/{lookup.json,steps.csv,graphs.csv,gait.csv,report.md,"
                                 "clips.bin}"

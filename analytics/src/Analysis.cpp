@@ -406,7 +406,8 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
     result.transitionsAnalysed += static_cast<int>(aligned.size());
     table.graphs.emplace(group.first, std::move(g));
   }
-  addInverseGraphs(table.graphs, options.tableI, options.inverseMode);
+  table.restAliases = restEquivalents(table.graphs);
+  addInverseGraphs(table.graphs, options.tableI, options.inverseMode, table.restAliases);
   for (const auto& kv : table.graphs) {
     if (auto check = checkGraphKey(kv.second)) result.graphChecks.push_back(std::move(*check));
   }

@@ -98,8 +98,11 @@ TransitionGraph invertGraph(const TransitionGraph& measured, InverseMode mode,
     for (GraphPoint& p : g.points) p.alignedStep -= shift;
     g.stepsBefore = -g.points.front().alignedStep;
     g.stepsAfter = g.points.back().alignedStep;
-    g.meanStepsBefore += shift;
-    g.meanStepsAfter -= shift;
+    // The unrounded means move with the key, but no further than the window's end: a key moved
+    // onto the window's last step leaves no step after it, although the takes' mean (a half
+    // step under the rounded window) would go below 0 (run>walk re-keyed as walk>run).
+    g.meanStepsBefore = std::max(0.0, g.meanStepsBefore + shift);
+    g.meanStepsAfter = std::max(0.0, g.meanStepsAfter - shift);
     g.extreme = tableExtreme;
   }
   return g;
@@ -107,13 +110,14 @@ TransitionGraph invertGraph(const TransitionGraph& measured, InverseMode mode,
 
 std::vector<std::pair<std::string, std::string>> addInverseGraphs(
     std::map<std::pair<std::string, std::string>, TransitionGraph>& graphs, const TableI& table,
-    InverseMode mode) {
+    InverseMode mode, const RestAliases& aliases) {
   std::vector<std::pair<std::string, std::string>> added;
   std::vector<TransitionGraph> derived;
   for (const auto& kv : graphs) {
     const TransitionGraph& m = kv.second;
     if (m.derived) continue;
-    if (graphs.count({m.target, m.origin})) continue;  // measured data wins
+    if (graphs.count({m.target, m.origin})) continue;   // measured data wins
+    if (aliases.count({m.target, m.origin})) continue;  // ... under the other rest label too
     const TableIEntry cell = table.resolve(m.target, m.origin);
     derived.push_back(invertGraph(m, mode, cell.extreme));
   }

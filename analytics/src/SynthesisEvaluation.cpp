@@ -333,6 +333,9 @@ FoldResult evaluateFold(const TakeAnalysis& take, size_t windowIndex, const Anal
   }
   fold.graphAvailable = true;
   fold.derivedGraph = graph->derived;
+  if (graph->origin != fold.origin || graph->target != fold.target) {
+    fold.servedBy = graph->origin + ">" + graph->target;
+  }
   fold.graphStepsBefore = graph->stepsBefore;
   fold.graphStepsAfter = graph->stepsAfter;
   if (const TransitionGraph* measured = measuredSource(loo.table, *graph)) {

@@ -81,7 +81,11 @@ std::string describeTablePairs(const LookupTable& table) {
   for (const auto& [pair, graph] : table.graphs) {
     if (!out.empty()) out += ", ";
     out += pair.first + ">" + pair.second;
-    if (graph.derived) out += " (derived)";
+    if (graph.derived) out += " (" + derivedNote(graph) + ")";
+  }
+  for (const auto& [pair, measured] : table.restAliases) {
+    if (!out.empty()) out += ", ";
+    out += pair.first + ">" + pair.second + " (as " + measured.first + ">" + measured.second + ")";
   }
   return out.empty() ? "(the table holds no graphs)" : out;
 }

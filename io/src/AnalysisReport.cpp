@@ -136,6 +136,13 @@ std::vector<std::string> concerns(const TakeAnalysis& t) {
     if (w.empty()) {
       out.push_back("transition " + w.origin + ">" + w.target + " not measured (" + w.notMeasured +
                     ")");
+    } else if (w.leftOut) {
+      // analysis.edge_keys = "check" (docs/method.md, "Keys at a take's edge").
+      out.push_back("transition " + w.origin + ">" + w.target +
+                    " left out of its graph: its key is the take's first or last step, the "
+                    "speed still changing (" +
+                    (w.edgeKey.changeMps > 0 ? "+" : "") + fixedText(w.edgeKey.changeMps, 2) +
+                    " m/s against the step next to it)");
     }
   }
   return out;
@@ -269,11 +276,18 @@ void annotationsSection(std::ostringstream& md, const AnalysisResult& result) {
 }
 
 void graphSection(std::ostringstream& md, const TransitionGraph& g) {
-  md << "### " << g.origin << " > " << g.target << (g.derived ? " (derived)" : "") << "\n\n";
+  const std::string rest = derivedFromRest(g);
+  md << "### " << g.origin << " > " << g.target
+     << (g.derived ? rest.empty() ? " (derived)" : " (derived from a " + rest + ")" : "") << "\n\n";
   md << "Key step at the velocity **" << keyExtremeName(g.extreme) << "**";
   if (g.derived) {
     md << "; derived by reversing the measured " << g.derivedFrom << " graph (no captures of "
-       << g.origin << ">" << g.target << ")";
+       << g.origin << ">" << g.target << " under either rest label";
+    if (!rest.empty()) {
+      md << "; a " << rest << " played backwards is only an estimate: stops and starts are no "
+         << "mirror images, docs/method.md";
+    }
+    md << ")";
   } else {
     std::set<std::string> captures;
     for (const TakeAlignment& a : g.takes) captures.insert(a.take.id);
@@ -472,6 +486,8 @@ std::string reportMarkdown(const AnalysisResult& result, const GaitOverview& gai
   md << "| take transitions measured (copies included) | " << result.transitionsAnalysed << " |\n";
   md << "| graphs measured | " << measured << " |\n";
   md << "| graphs derived by inversion | " << derived << " |\n";
+  md << "| pairs served by a measured graph under the other rest label | "
+     << table.restAliases.size() << " |\n";
   md << "| step clips indexed | " << table.clips.size() << " |\n";
   if (result.annotations.active()) {
     int excluded = 0;
@@ -527,6 +543,17 @@ std::string reportMarkdown(const AnalysisResult& result, const GaitOverview& gai
   if (table.graphs.empty()) md << "No transition was measured.\n\n";
   for (const auto& kv : table.graphs) {
     if (!kv.second.derived) graphSection(md, kv.second);
+  }
+  if (!table.restAliases.empty()) {
+    md << "### Rest under the other label\n\nStand and stop both mean standing still: these "
+          "pairs have no captures of their own, and a request for one gets the measured graph "
+          "of the same meaning (not the opposite direction reversed).\n\n"
+          "| pair | served by the measured |\n|---|---|\n";
+    for (const auto& [pair, servedBy] : table.restAliases) {
+      md << "| " << text(pair.first) << " > " << text(pair.second) << " | " << text(servedBy.first)
+         << " > " << text(servedBy.second) << " |\n";
+    }
+    md << "\n";
   }
   for (const auto& kv : table.graphs) {
     if (kv.second.derived) graphSection(md, kv.second);

@@ -63,6 +63,18 @@ std::string ratioText(const RatioInterval& r) {
   return fmt(r.ratio) + " [" + fmt(r.low) + ", " + fmt(r.high) + "]";
 }
 
+/// The graph against the strongest baseline of the same folds: the comparison the headline,
+/// the tables and the summary line all make.
+struct AgainstStrongest {
+  Predictor base;
+  RatioInterval ratio;
+};
+AgainstStrongest againstStrongest(const std::vector<FoldResult>& folds,
+                                  const BootstrapOptions& bootstrap, const FoldSelection& s) {
+  const Predictor base = strongestBaseline(folds, s);
+  return {base, bootstrapRmseRatio(folds, Predictor::Endpoint, base, bootstrap, s)};
+}
+
 /// The ratios the report and the JSON give: the graph against every baseline, the paper's
 /// formula against the step ramp, and the two ramps against each other.
 constexpr std::pair<Predictor, Predictor> kRatios[] = {
@@ -232,9 +244,7 @@ void writeHeadline(Report& rep) {
         "where no rest anchor helps; the transitions from stand or to stop get their own "
         "lines, with their rest anchors and with the rest steps given as end steps.\n\n";
   for (const Slice& slice : slices(r, rep.withoutRestAnchors)) {
-    const Predictor base = strongestBaseline(*slice.folds, slice.selection);
-    const RatioInterval ri = bootstrapRmseRatio(*slice.folds, Predictor::Endpoint, base,
-                                                rep.options.bootstrap, slice.selection);
+    const auto [base, ri] = againstStrongest(*slice.folds, rep.options.bootstrap, slice.selection);
     if (ri.folds == 0) {
       md << "- **" << slice.label << "**: no counted fold.\n";
       continue;
@@ -391,9 +401,7 @@ void writePerTransition(Report& rep) {
       const bool isBest = fmt(pooled[k].rmseMps) == fmt(best);
       md << " " << (isBest ? "**" : "") << fmt(pooled[k].rmseMps) << (isBest ? "**" : "") << " |";
     }
-    const Predictor base = strongestBaseline(folds, s);
-    const RatioInterval ri =
-        bootstrapRmseRatio(folds, Predictor::Endpoint, base, rep.options.bootstrap, s);
+    const auto [base, ri] = againstStrongest(folds, rep.options.bootstrap, s);
     md << " " << predictorName(base) << " | " << ratioText(ri) << mark(ri) << " |\n";
   };
   for (const auto& [o, t] : foldTransitions(r)) {
@@ -542,10 +550,8 @@ void writeTakesToCheck(Report& rep, const AnalysisResult& analysis) {
       md << " and " << changed << " of the " << kept->folds.size() << " scored transitions ("
          << uncounted << " counted only with the edge keys kept). With them kept:";
       for (RestFilter rest : {RestFilter::BetweenGaits, RestFilter::Any}) {
-        const FoldSelection s = restFilter(rest);
-        const Predictor base = strongestBaseline(kept->folds, s);
-        const RatioInterval ri =
-            bootstrapRmseRatio(kept->folds, Predictor::Endpoint, base, rep.options.bootstrap, s);
+        const auto [base, ri] =
+            againstStrongest(kept->folds, rep.options.bootstrap, restFilter(rest));
         md << " " << (rest == RestFilter::Any ? "all" : "between gaits") << ", endpoint / "
            << predictorName(base) << " " << ratioText(ri) << " over " << ri.folds << " folds"
            << (rest == RestFilter::Any ? "." : ";");
@@ -653,6 +659,7 @@ std::string foldNote(const FoldResult& f) {
     parts.push_back("no interior step");
   }
   if (f.derivedGraph) parts.push_back("derived graph");
+  if (!f.servedBy.empty()) parts.push_back("graph of " + f.servedBy + " (the other rest label)");
   auto clampNote = [&](const char* which, const ClampedVelocity& c, double real) {
     if (c.clamped) {
       parts.push_back(std::string(which) + " clamped into " + c.action + " [" + fmt(c.minMps, 2) +
@@ -813,44 +820,47 @@ void writeMotion(Report& rep) {
 }
 
 void writeJsonFields(Report& rep) {
-  rep.md << "## JSON output (`--json`, schema `" << kSchema
-         << "`)\n\n"
-            "- `schema`; `annotations`: null, or what the annotations did {`file`, `sha256`, "
-            "`excluded_takes`, `contact_edits`, `edited_steps`, `label_overrides`, "
-            "`excluded_captures` (left out of the folds)}; `design`: `folds` (`participant`, "
-            "`capture` or `test_set`), `score` (`interior_rmse`), `clamp` (`step_class`), "
-            "`bootstrap` {`unit`: `participant` or `capture`, `resamples`, `seed`, `level`}; "
-            "`predictors`: names in column order.\n"
-            "- `headline`: per predictor {`rmse_mps`, `steps`, `folds`, `captures`, `units`} "
-            "pooled over all counted folds' interior steps (rest anchors); `ratios`: "
-            "[{`numerator`, `denominator`, `ratio`, `low`, `high`, `captures`, `units`, `folds`, "
-            "`steps`}] for endpoint against each baseline, literal/linear and "
-            "linear_time/linear; `strongest_baseline`; `between_gaits` and `rest_transitions`: "
-            "{`headline`, `ratios`, `strongest_baseline`} over those transitions; "
-            "`per_transition`: the same per transition {`origin`, `target`, `headline`, "
-            "`ratios`}.\n"
-            "- `folds[]`: `take` (the held-out capture), `participant`, `held_out` (its fold's "
-            "group), `unit` (its bootstrap unit), `origin`, `target`, "
-            "`window` (index of the take's transition), `counted`, `graph_available`, "
-            "`derived_graph`, `graph_captures` (captures in the fold graph, never the held-out "
-            "one), `graph_clips`, `graph_steps_before` / `graph_steps_after` (its trim window), "
-            "`window_steps`, `key_step_index`, `key_at_edge`, `key_edge_change_mps` and "
-            "`key_left_out` (a take to check, not counted), `trimmed_steps`, `uncovered_steps`, "
-            "`aligned_steps` (the compared steps), `real_mps`, `step_classes`, `graph_mean_mps`, "
-            "`graph_mean_duration_s`, `graph_captures_per_step` (all per compared step), "
-            "`interior_steps`, `v_from_mps` / "
-            "`v_to_mps` (real), `request_from` / `request_to` {`mps`, `class`, `clamped`, "
-            "`unchecked`, `min_mps`, `max_mps`}, `nearest_neighbour` {`first_aligned`, "
-            "`last_aligned`, `take`}, `training` {`ramp_start_aligned`, `ramp_length_steps`, "
-            "`timed_captures`, `nearest_take`, `nearest_take_mps`} (the baselines' training "
-            "statistics), `predictors[]` {`name`, `predicted_mps`, "
-            "`predicted_unclamped_mps` (per compared step), `interior_rmse_mps`, "
-            "`interior_unclamped_rmse_mps`, `rmse_mps` (all compared steps)}, `motion[]` "
-            "{`profile`, `synthesised`, `error`, `synthetic_steps`, `label_clamped`, "
-            "`achieved_rmse_mps`, `achieved_vs_wanted_rmse_mps`, `skating_mean_cm`, "
-            "`skating_max_cm`, `skating_before_ik_mean_cm`, `seam_jump_radps`, "
-            "`interior_jump_radps`, `penetration_max_cm`, `milliseconds`}, `note`.\n"
-            "- Numbers that do not exist (an RMSE without interior steps) are `null`.\n\n";
+  rep.md
+      << "## JSON output (`--json`, schema `" << kSchema
+      << "`)\n\n"
+         "- `schema`; `annotations`: null, or what the annotations did {`file`, `sha256`, "
+         "`excluded_takes`, `contact_edits`, `edited_steps`, `label_overrides`, "
+         "`excluded_captures` (left out of the folds)}; `design`: `folds` (`participant`, "
+         "`capture` or `test_set`), `score` (`interior_rmse`), `clamp` (`step_class`), "
+         "`bootstrap` {`unit`: `participant` or `capture`, `resamples`, `seed`, `level`}; "
+         "`predictors`: names in column order.\n"
+         "- `headline`: per predictor {`rmse_mps`, `steps`, `folds`, `captures`, `units`} "
+         "pooled over all counted folds' interior steps (rest anchors); `ratios`: "
+         "[{`numerator`, `denominator`, `ratio`, `low`, `high`, `captures`, `units`, `folds`, "
+         "`steps`}] for endpoint against each baseline, literal/linear and "
+         "linear_time/linear; `strongest_baseline`; `between_gaits` and `rest_transitions`: "
+         "{`headline`, `ratios`, `strongest_baseline`} over those transitions; "
+         "`per_transition`: the same per transition {`origin`, `target`, `headline`, "
+         "`ratios`}.\n"
+         "- `folds[]`: `take` (the held-out capture), `participant`, `held_out` (its fold's "
+         "group), `unit` (its bootstrap unit), `origin`, `target`, "
+         "`window` (index of the take's transition), `counted`, `graph_available`, "
+         "`derived_graph`, `graph_served_by` (the pair under the other rest label whose measured "
+         "graph served it, or empty), `graph_captures` (captures in the fold graph, never the "
+         "held-out "
+         "one), `graph_clips`, `graph_steps_before` / `graph_steps_after` (its trim window), "
+         "`window_steps`, `key_step_index`, `key_at_edge`, `key_edge_change_mps` and "
+         "`key_left_out` (a take to check, not counted), `trimmed_steps`, `uncovered_steps`, "
+         "`aligned_steps` (the compared steps), `real_mps`, `step_classes`, `graph_mean_mps`, "
+         "`graph_mean_duration_s`, `graph_captures_per_step` (all per compared step), "
+         "`interior_steps`, `v_from_mps` / "
+         "`v_to_mps` (real), `request_from` / `request_to` {`mps`, `class`, `clamped`, "
+         "`unchecked`, `min_mps`, `max_mps`}, `nearest_neighbour` {`first_aligned`, "
+         "`last_aligned`, `take`}, `training` {`ramp_start_aligned`, `ramp_length_steps`, "
+         "`timed_captures`, `nearest_take`, `nearest_take_mps`} (the baselines' training "
+         "statistics), `predictors[]` {`name`, `predicted_mps`, "
+         "`predicted_unclamped_mps` (per compared step), `interior_rmse_mps`, "
+         "`interior_unclamped_rmse_mps`, `rmse_mps` (all compared steps)}, `motion[]` "
+         "{`profile`, `synthesised`, `error`, `synthetic_steps`, `label_clamped`, "
+         "`achieved_rmse_mps`, `achieved_vs_wanted_rmse_mps`, `skating_mean_cm`, "
+         "`skating_max_cm`, `skating_before_ik_mean_cm`, `seam_jump_radps`, "
+         "`interior_jump_radps`, `penetration_max_cm`, `milliseconds`}, `note`.\n"
+         "- Numbers that do not exist (an RMSE without interior steps) are `null`.\n\n";
 }
 
 // ---- JSON ---------------------------------------------------------------------------------
@@ -919,6 +929,7 @@ Json foldJson(const FoldResult& f) {
   j["counted"] = f.counted();
   j["graph_available"] = f.graphAvailable;
   j["derived_graph"] = f.derivedGraph;
+  j["graph_served_by"] = f.servedBy;
   j["graph_captures"] = f.graphCaptures;
   j["graph_clips"] = f.graphClips;
   j["graph_steps_before"] = f.graphStepsBefore;
@@ -1081,9 +1092,7 @@ std::string evaluationSummary(const EvaluationResult& result, const EvaluationOp
     const char* label = rest == RestFilter::BetweenGaits ? "between gaits (headline)"
                         : rest == RestFilter::RestOnly   ? "from or to rest"
                                                          : "all";
-    const Predictor base = strongestBaseline(result.folds, s);
-    const RatioInterval ri =
-        bootstrapRmseRatio(result.folds, Predictor::Endpoint, base, options.bootstrap, s);
+    const auto [base, ri] = againstStrongest(result.folds, options.bootstrap, s);
     if (ri.folds == 0) {
       out << "  " << label << ": no counted fold\n";
       continue;

@@ -85,6 +85,9 @@ json graphToJson(const TransitionGraph& g) {
           {"extreme", keyExtremeName(g.extreme)},
           {"derived", g.derived},
           {"derived_from", g.derivedFrom},
+          // "start" or "stop" for a rest transition reversed from the opposite one, which
+          // is no mirror image of it (docs/method.md): a reader may show it apart.
+          {"derived_from_rest", derivedFromRest(g)},
           {"steps_before", g.stepsBefore},
           {"steps_after", g.stepsAfter},
           {"mean_steps_before", g.meanStepsBefore},
@@ -266,6 +269,15 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
   if (g.derived && g.derivedFrom.empty()) {
     r.fail(Reader::join(p, "derived_from"), "a derived graph must name its measured graph");
   }
+  // Written since the rest aliases (RestEquivalence.h); older tables lack it.
+  if (j.contains("derived_from_rest")) {
+    const std::string rest = r.string(j, p, "derived_from_rest");
+    if (rest != derivedFromRest(g)) {
+      r.fail(Reader::join(p, "derived_from_rest"),
+             "expected \"" + derivedFromRest(g) + "\" for a graph derived from \"" + g.derivedFrom +
+                 "\", found \"" + rest + "\"");
+    }
+  }
   g.stepsBefore = r.frameValue(j, p, "steps_before", 0);
   g.stepsAfter = r.frameValue(j, p, "steps_after", 0);
   g.meanStepsBefore = r.number(j, p, "mean_steps_before", 0.0);
@@ -371,6 +383,12 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
 std::string lookupTableToJson(const LookupTable& table) {
   json graphs = json::array();
   for (const auto& kv : table.graphs) graphs.push_back(graphToJson(kv.second));
+  json aliases = json::array();
+  for (const auto& [pair, measured] : table.restAliases) {
+    aliases.push_back({{"origin", pair.first},
+                       {"target", pair.second},
+                       {"same_as", measured.first + ">" + measured.second}});
+  }
   json bounds = json::object();
   for (const auto& kv : table.bounds) {
     bounds[kv.first] = {{"min_mps", kv.second.minMps},
@@ -407,6 +425,7 @@ std::string lookupTableToJson(const LookupTable& table) {
                 {"takes", std::move(takes)}}},
               {"bounds", std::move(bounds)},
               {"graphs", std::move(graphs)},
+              {"rest_aliases", std::move(aliases)},
               {"clips", std::move(clips)}};
   if (table.clipDatabase) {
     doc["clip_database"] = {{"file", table.clipDatabase->file},
@@ -516,6 +535,38 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
       if (!ok) {
         r.fail("graphs", "derived graph " + g.origin + ">" + g.target + " names \"" +
                              g.derivedFrom + "\", which is not a graph of this table");
+      }
+    }
+  }
+
+  // Tables written before the rest aliases have none: their pairs keep their derived graphs.
+  if (doc.contains("rest_aliases")) {
+    const json& aliases = r.array(doc, "", "rest_aliases");
+    for (size_t i = 0; i < aliases.size(); ++i) {
+      const std::string p = Reader::index("", "rest_aliases", i);
+      const json& a = aliases[i];
+      if (!a.is_object()) {
+        r.fail(p, std::string("expected an object, found ") + Reader::typeName(a));
+      }
+      GraphPair pair{r.string(a, p, "origin", true), r.string(a, p, "target", true)};
+      const std::string sameAs = r.string(a, p, "same_as", true);
+      const auto other = otherRestLabel(pair);
+      if (!other || other->first + ">" + other->second != sameAs) {
+        r.fail(Reader::join(p, "same_as"), "\"" + sameAs + "\" is not " + pair.first + ">" +
+                                               pair.second +
+                                               " with the other rest label (stand <-> stop)");
+      }
+      const auto measured = t.graphs.find(*other);
+      if (measured == t.graphs.end() || measured->second.derived) {
+        r.fail(Reader::join(p, "same_as"),
+               "\"" + sameAs + "\" is not a measured graph of this table");
+      }
+      if (t.graphs.count(pair)) {
+        r.fail(p, pair.first + ">" + pair.second + " has a graph of its own");
+      }
+      if (!t.restAliases.emplace(std::move(pair), *other).second) {
+        r.fail(p, "duplicate rest alias " + a["origin"].get<std::string>() + ">" +
+                      a["target"].get<std::string>());
       }
     }
   }

@@ -436,18 +436,24 @@ TEST(AnalysisRealData, OutputsAreCompleteAndTheTableRoundTrips) {
   const std::string graphs = readText(dir / "graphs.csv");
   EXPECT_EQ(graphs.substr(0, graphs.find('\n')), io::kGraphsCsvHeader);
   EXPECT_NE(graphs.find("\nrun,walk,"), std::string::npos);
-  EXPECT_NE(graphs.find("\nwalk,stand,0,"), std::string::npos);
-  for (size_t at = graphs.find("\nwalk,stand,"); at != std::string::npos;
-       at = graphs.find("\nwalk,stand,", at + 1)) {
+  EXPECT_NE(graphs.find("\nstairs_down,stairs_up,0,"), std::string::npos);
+  for (size_t at = graphs.find("\nstairs_down,stairs_up,"); at != std::string::npos;
+       at = graphs.find("\nstairs_down,stairs_up,", at + 1)) {
     // derived rows are flagged (derived, then the takes column)
     const std::string row = graphs.substr(at + 1, graphs.find('\n', at + 1) - at - 1);
     EXPECT_NE(row.find(",1,"), std::string::npos) << row;
   }
+  // walk>stand is no reversed stand>walk: the captured walk>stop serves it, and no graph of its
+  // own is written (issue 22, item 6).
+  EXPECT_EQ(graphs.find("\nwalk,stand,"), std::string::npos);
+  ASSERT_EQ(back.restAliases.count({"walk", "stand"}), 1u);
+  EXPECT_EQ(back.restAliases.at({"walk", "stand"}), (GraphPair{"walk", "stop"}));
+  EXPECT_EQ(back.findGraph("walk", "stand"), &back.graphs.at({"walk", "stop"}));
 
   const std::string report = readText(dir / "report.md");
   for (const char* section :
        {"## Summary", "## Takes to check", "## Velocity bounds", "## Transition graphs",
-        "### walk > run", "### run > walk", "### walk > stand (derived)", "## Table I as used",
+        "### walk > run", "### run > walk", "| walk > stand | walk > stop |", "## Table I as used",
         "### cmu_asfamc/127/127_04.amc", "label/classification disagreements", "cadence",
         "contacts:"}) {
     EXPECT_NE(report.find(section), std::string::npos) << section;

@@ -4,6 +4,8 @@
 #include <QObject>
 #include <map>
 
+#include "stepgraph/analytics/RestEquivalence.h"
+
 namespace stepgraph::studio {
 
 namespace {
@@ -166,7 +168,8 @@ SessionTree sessionTree(const Session& session) {
     row.origin = key.first;
     row.target = key.second;
     row.derived = true;
-    row.note = "from " + graph.derivedFrom;
+    // "derived from a start (stand>walk)": a reversed start or stop is no measurement of it.
+    row.note = derivedNote(graph);
     row.tooltip = "derived by inverting the measured " + graph.derivedFrom + " graph";
     tree.derived.push_back(std::move(row));
   }

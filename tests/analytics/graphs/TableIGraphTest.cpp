@@ -4,6 +4,8 @@
 #include "stepgraph/analytics/Alignment.h"
 #include "stepgraph/analytics/Graph.h"
 #include "stepgraph/analytics/GraphBounds.h"
+#include "stepgraph/analytics/LookupTable.h"
+#include "stepgraph/analytics/RestEquivalence.h"
 #include "stepgraph/analytics/TableI.h"
 
 namespace stepgraph {
@@ -193,6 +195,75 @@ TEST(InverseGraph, MeasuredDataWinsAndDerivedAreNotDerivedAgain) {
   EXPECT_DOUBLE_EQ(graphs.at({"stop", "run"}).points[0].meanMps, 99.0);
   // Running again adds nothing.
   EXPECT_TRUE(addInverseGraphs(graphs, TableI::paperDefault(), InverseMode::Reverse).empty());
+}
+
+TEST(InverseGraph, RekeyingOntoTheWindowsEdgeLeavesNoNegativeMeanStepCount) {
+  // run>walk keyed on its min, its takes' means 0.5 steps before the key and 1.5 after (the
+  // shared takes' case). Reversed as walk>run and re-keyed on the max, the key moves onto the
+  // last point: nothing after it, and the takes' mean must not go below 0 (a table holding
+  // -0.5 is refused on reading).
+  TransitionGraph m;
+  m.origin = "run";
+  m.target = "walk";
+  m.extreme = KeyExtreme::Min;
+  m.stepsBefore = m.stepsAfter = 1;
+  m.meanStepsBefore = 0.5;
+  m.meanStepsAfter = 1.5;
+  const double means[] = {3.0, 1.0, 1.5};
+  for (int i = -1; i <= 1; ++i) {
+    GraphPoint p;
+    p.alignedStep = i;
+    p.meanMps = means[i + 1];
+    m.points.push_back(p);
+  }
+  const TransitionGraph d = invertGraph(m, InverseMode::ReverseAndRekey, KeyExtreme::Max);
+  EXPECT_EQ(d.extreme, KeyExtreme::Max);
+  EXPECT_EQ(d.stepsBefore, 2);
+  EXPECT_EQ(d.stepsAfter, 0);
+  EXPECT_DOUBLE_EQ(d.points.back().meanMps, 3.0);
+  EXPECT_DOUBLE_EQ(d.meanStepsBefore, 2.5);
+  EXPECT_DOUBLE_EQ(d.meanStepsAfter, 0.0);
+}
+
+// Rest is rest: a pair captured under one rest label serves the other, and is never derived by
+// reversing the opposite direction (issue 22, item 6).
+TEST(RestEquivalence, AMeasuredStopServesTheOtherLabelInsteadOfAReversedStart) {
+  EXPECT_EQ(otherRestLabel({"run", "stand"}), (GraphPair{"run", "stop"}));
+  EXPECT_EQ(otherRestLabel({"stop", "walk"}), (GraphPair{"stand", "walk"}));
+  EXPECT_FALSE(otherRestLabel({"walk", "run"}));
+  EXPECT_FALSE(otherRestLabel({"stand", "stop"}));
+
+  auto measured = [](const std::string& o, const std::string& t) {
+    TransitionGraph g = measuredWalkRun();
+    g.origin = o;
+    g.target = t;
+    return g;
+  };
+  LookupTable table;
+  table.graphs[{"run", "stop"}] = measured("run", "stop");
+  table.graphs[{"stand", "run"}] = measured("stand", "run");
+  table.graphs[{"stand", "walk"}] = measured("stand", "walk");
+  table.graphs[{"stop", "run"}] = measured("stop", "run");  // both labels captured: no alias
+  table.restAliases = restEquivalents(table.graphs);
+  EXPECT_EQ(table.restAliases, (RestAliases{{{"run", "stand"}, {"run", "stop"}},
+                                            {{"stop", "walk"}, {"stand", "walk"}}}));
+  const auto added = addInverseGraphs(table.graphs, TableI::paperDefault(),
+                                      InverseMode::ReverseAndRekey, table.restAliases);
+  // run>stand and stop>walk are served, not derived; walk>stand has no stop measured: derived
+  // from the start, and says so.
+  EXPECT_EQ(added, (std::vector<GraphPair>{{"walk", "stand"}}));
+  EXPECT_EQ(table.findGraph("run", "stand"), &table.graphs.at({"run", "stop"}));
+  EXPECT_EQ(table.findGraph("stop", "walk"), &table.graphs.at({"stand", "walk"}));
+  EXPECT_EQ(table.findGraph("walk", "stop"), nullptr);
+  const TransitionGraph& walkStand = table.graphs.at({"walk", "stand"});
+  EXPECT_EQ(derivedFromRest(walkStand), "start");
+  EXPECT_EQ(derivedNote(walkStand), "derived from a start (stand>walk)");
+  TransitionGraph reversedStop =
+      invertGraph(table.graphs.at({"run", "stop"}), InverseMode::ReverseAndRekey, KeyExtreme::Min);
+  EXPECT_EQ(derivedFromRest(reversedStop), "stop");
+  EXPECT_EQ(derivedFromRest(table.graphs.at({"run", "stop"})), "");
+  reversedStop.derivedFrom = "stairs_up>stairs_down";
+  EXPECT_EQ(derivedNote(reversedStop), "derived from stairs_up>stairs_down");
 }
 
 TEST(Bounds, PercentilesAreRobustToOneOutlier) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "TestData.h"
@@ -126,8 +127,9 @@ TEST(LookupTableJson, WriteMakesTakePathsRelativeToTheTable) {
 }
 
 // Applies `edit` to the JSON of the sample table and expects a rejection mentioning `needle`.
-void expectRejected(const std::function<void(nlohmann::json&)>& edit, const std::string& needle) {
-  nlohmann::json doc = nlohmann::json::parse(lookupTableToJson(sampleTable()));
+void expectRejected(const std::function<void(nlohmann::json&)>& edit, const std::string& needle,
+                    const LookupTable& table = sampleTable()) {
+  nlohmann::json doc = nlohmann::json::parse(lookupTableToJson(table));
   edit(doc);
   try {
     lookupTableFromJson(doc.dump(1), "bad.json");
@@ -185,6 +187,63 @@ TEST(LookupTableJson, RejectsCorruptedTablesWithAClearError) {
         }
       },
       "not a graph of this table");
+}
+
+// A table whose run>stop serves run>stand (RestEquivalence.h), with the reversed start stand>run
+// derived from it marked as a reversed stop.
+LookupTable tableWithARestAlias() {
+  LookupTable t = sampleTable();
+  TransitionGraph stop = t.graphs.at({"walk", "run"});
+  stop.origin = "run";
+  stop.target = "stop";
+  t.graphs[{"run", "stop"}] = stop;
+  t.restAliases = restEquivalents(t.graphs);
+  addInverseGraphs(t.graphs, TableI::paperDefault(), InverseMode::Reverse, t.restAliases);
+  return t;
+}
+
+TEST(LookupTableJson, RestAliasesAndReversedStopsRoundTripAndAreChecked) {
+  using nlohmann::json;
+  const LookupTable t = tableWithARestAlias();
+  ASSERT_EQ(t.restAliases.size(), 1u);
+  const std::string text = lookupTableToJson(t);
+  const LookupTable back = lookupTableFromJson(text, "mem.json");
+  EXPECT_EQ(lookupTableToJson(back), text);
+  EXPECT_EQ(back.restAliases, t.restAliases);
+  EXPECT_EQ(back.findGraph("run", "stand"), &back.graphs.at({"run", "stop"}));
+  EXPECT_EQ(back.graphs.count({"run", "stand"}), 0u);  // not derived from a start
+  ASSERT_TRUE(back.graphs.count({"stop", "run"}));
+  EXPECT_EQ(derivedFromRest(back.graphs.at({"stop", "run"})), "stop");
+
+  const json doc = json::parse(text);
+  EXPECT_EQ(doc["rest_aliases"][0]["same_as"], "run>stop");
+  auto rejected = [&t](const std::function<void(json&)>& corrupt, const std::string& expected) {
+    expectRejected(corrupt, expected, t);
+  };
+  rejected([](json& d) { d["rest_aliases"][0]["same_as"] = "walk>run"; },
+           "rest_aliases[0].same_as: \"walk>run\" is not run>stand with the other rest label");
+  rejected([](json& d) { d["rest_aliases"][0]["target"] = "walk"; }, "is not run>walk");
+  rejected(
+      [](json& d) {
+        d["rest_aliases"][0]["origin"] = "stand";
+        d["rest_aliases"][0]["target"] = "run";
+        d["rest_aliases"][0]["same_as"] = "stop>run";
+      },
+      "\"stop>run\" is not a measured graph of this table");
+  rejected([](json& d) { d["rest_aliases"].push_back(d["rest_aliases"][0]); },
+           "duplicate rest alias run>stand");
+  rejected(
+      [](json& d) {
+        for (auto& g : d["graphs"]) {
+          if (g["derived"] == true) g["derived_from_rest"] = "start";
+        }
+      },
+      "derived_from_rest: expected");
+  // Older tables have neither: read as before.
+  json old = doc;
+  old.erase("rest_aliases");
+  for (auto& g : old["graphs"]) g.erase("derived_from_rest");
+  EXPECT_TRUE(lookupTableFromJson(old.dump(), "old.json").restAliases.empty());
 }
 
 TEST(LookupTableJson, SyntaxErrorsNameTheLine) {

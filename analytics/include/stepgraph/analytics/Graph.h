@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "stepgraph/analytics/RestEquivalence.h"
 #include "stepgraph/analytics/TableI.h"
 #include "stepgraph/analytics/TransitionGraph.h"
 
@@ -36,10 +37,11 @@ TransitionGraph invertGraph(const TransitionGraph& measured, InverseMode mode,
                             KeyExtreme tableExtreme);
 
 /// Adds a derived graph for every pair that has no measured graph but whose opposite pair is
-/// measured. Measured data always wins; derived graphs are never derived again. Returns the
-/// pairs added.
+/// measured. Measured data always wins, including a measured graph of the same meaning
+/// (`aliases`, RestEquivalence.h: run>stand is not derived from stand>run when run>stop was
+/// captured); derived graphs are never derived again. Returns the pairs added.
 std::vector<std::pair<std::string, std::string>> addInverseGraphs(
     std::map<std::pair<std::string, std::string>, TransitionGraph>& graphs, const TableI& table,
-    InverseMode mode);
+    InverseMode mode, const RestAliases& aliases = {});
 
 }  // namespace stepgraph

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "stepgraph/analytics/Motion.h"
+#include "stepgraph/analytics/RestEquivalence.h"
 #include "stepgraph/analytics/Steps.h"
 #include "stepgraph/analytics/TakeRef.h"
 #include "stepgraph/analytics/TransitionGraph.h"
@@ -90,8 +91,19 @@ struct LookupTable {
   /// Absent in a table written without its clips (older versions, in-memory analyses).
   std::optional<ClipDatabaseRef> clipDatabase;
 
+  /// Pairs served by the measured graph of the same meaning (RestEquivalence.h): run>stand by
+  /// run>stop when only run>stop was captured. Never a key of `graphs`.
+  RestAliases restAliases;
+
+  /// The graph of (origin, target): its own, or the measured graph of the same meaning that
+  /// serves it (restAliases; that graph's origin and target are the measured labels, which the
+  /// clips of the synthesis are keyed on).
   const TransitionGraph* findGraph(const std::string& origin, const std::string& target) const {
-    const auto it = graphs.find({origin, target});
+    auto it = graphs.find({origin, target});
+    if (it == graphs.end()) {
+      const auto alias = restAliases.find({origin, target});
+      if (alias != restAliases.end()) it = graphs.find(alias->second);
+    }
     return it == graphs.end() ? nullptr : &it->second;
   }
 };

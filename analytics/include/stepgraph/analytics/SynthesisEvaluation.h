@@ -136,7 +136,10 @@ struct FoldResult {
 
   // The fold's graph, built without the capture.
   bool graphAvailable = false;
-  bool derivedGraph = false;               ///< only an inverted graph remains for the pair
+  bool derivedGraph = false;  ///< only an inverted graph remains for the pair
+  /// "stand>run" when the measured graph of the same meaning under the other rest label served
+  /// the pair (LookupTable::restAliases); empty when the pair's own graph did.
+  std::string servedBy;
   std::vector<std::string> graphCaptures;  ///< captures the graph aligns (of the measured one)
   int graphClips = 0;                      ///< their takes, mirrored copies included
   int graphStepsBefore = 0, graphStepsAfter = 0;  ///< its trim window
@@ -226,15 +229,9 @@ enum class FoldUnit : unsigned char {
 /// "participant", "capture".
 const char* foldUnitName(FoldUnit unit);
 
-/// `options` with the edge keys checked (AnalysisOptions::checkEdgeKeys): the evaluation's
-/// default, since a take aligned on the capture volume's edge is no real transition to score.
-inline AnalysisOptions withEdgeKeysChecked(AnalysisOptions options) {
-  options.checkEdgeKeys = true;
-  return options;
-}
-
 struct EvaluationOptions {
-  AnalysisOptions analysis = withEdgeKeysChecked({});
+  /// The analysis' own defaults, edge keys checked included (AnalysisOptions::checkEdgeKeys).
+  AnalysisOptions analysis;
   FoldUnit foldUnit = FoldUnit::Participant;
   /// From (to) rest, request the rest's 0 m/s before (after) the rest step and predict the
   /// step, as the synthesis does (FoldResult::anchors); false: the rest step is an end step,
