@@ -44,10 +44,9 @@ struct AnalysisOptions {
   InverseMode inverseMode = InverseMode::ReverseAndRekey;
   /// Takes whose key step is at their first or last step with the speed still changing
   /// (Alignment.h, EdgeKey) are left out of their graph and listed to check; false keeps them
-  /// (the alignment as the paper describes it). On by default for `analyze` and `evaluate`
-  /// alike, so that the graphs a table ships are the graphs the evaluation scored: a key the
-  /// capture volume cut is no extreme of the transition (config `analysis.edge_keys`).
-  bool checkEdgeKeys = true;
+  /// (the alignment as the paper describes it). Off for `analyze` by default (its tables keep
+  /// every take; the edge keys are flagged in the windows); the evaluation turns it on.
+  bool checkEdgeKeys = false;
   BoundsOptions bounds;
   PhaseConfig phases;
   /// Per-take step-config overrides: take id (manifest file value) -> (key, value) pairs as
