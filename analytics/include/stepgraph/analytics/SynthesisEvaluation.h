@@ -229,9 +229,15 @@ enum class FoldUnit : unsigned char {
 /// "participant", "capture".
 const char* foldUnitName(FoldUnit unit);
 
+/// `options` with the edge keys checked (AnalysisOptions::checkEdgeKeys): the evaluation's
+/// default, since a take aligned on the capture volume's edge is no real transition to score.
+inline AnalysisOptions withEdgeKeysChecked(AnalysisOptions options) {
+  options.checkEdgeKeys = true;
+  return options;
+}
+
 struct EvaluationOptions {
-  /// The analysis' own defaults, edge keys checked included (AnalysisOptions::checkEdgeKeys).
-  AnalysisOptions analysis;
+  AnalysisOptions analysis = withEdgeKeysChecked({});
   FoldUnit foldUnit = FoldUnit::Participant;
   /// From (to) rest, request the rest's 0 m/s before (after) the rest step and predict the
   /// step, as the synthesis does (FoldResult::anchors); false: the rest step is an end step,
