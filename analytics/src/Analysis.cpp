@@ -383,7 +383,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
       // A key the capture volume may have cut (Alignment.h, EdgeKey) is no extreme to align on.
       const int key = findKeyStep(in.windowSteps, cell.extreme);
       w.edgeKey = edgeKeyOf(t.steps.steps, w.firstStep + key);
-      w.leftOut = options.checkEdgeKeys && w.edgeKey.suspect();
+      w.leftOut = options.edgeKeys == EdgeKeyRule::Check && w.edgeKey.suspect();
       if (w.leftOut) continue;
       inputs.push_back(std::move(in));
       aligned.push_back(m);

@@ -401,13 +401,24 @@ std::vector<Entry> buildEntries() {
     Entry e;
     e.spec = makeSpec("analysis.edge_keys", "", OptionType::Choice, "",
                       "a key step at a take's first or last step, speed still changing: left "
-                      "out of its graph to check, or kept");
-    e.spec.choices = {"keep", "check"};
+                      "out of its graph to check, or kept; auto: kept by analyze, checked by "
+                      "evaluate");
+    e.spec.choices = {"auto", "keep", "check"};
     const OptionSpec checked = e.spec;
-    e.get = [](const O& o) { return std::string(o.checkEdgeKeys ? "check" : "keep"); };
+    e.get = [](const O& o) {
+      return std::string(o.edgeKeys == EdgeKeyRule::Check  ? "check"
+                         : o.edgeKeys == EdgeKeyRule::Keep ? "keep"
+                                                           : "auto");
+    };
     e.set = [checked](O& o, std::string_view v) {
-      if (v != "check" && v != "keep") expected(checked, joinChoices(checked.choices), v);
-      o.checkEdgeKeys = v == "check";
+      if (v == "auto")
+        o.edgeKeys = EdgeKeyRule::ByCommand;
+      else if (v == "keep")
+        o.edgeKeys = EdgeKeyRule::Keep;
+      else if (v == "check")
+        o.edgeKeys = EdgeKeyRule::Check;
+      else
+        expected(checked, joinChoices(checked.choices), v);
     };
     t.push_back(std::move(e));
   }

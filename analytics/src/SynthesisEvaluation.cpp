@@ -344,7 +344,7 @@ FoldResult evaluateFold(const TakeAnalysis& take, size_t windowIndex, const Anal
     fold.graphCaptures.assign(captures.begin(), captures.end());
     fold.graphClips = static_cast<int>(measured->takes.size());
   }
-  alignHeldOut(take, window, *graph, fold, options.analysis.checkEdgeKeys);
+  alignHeldOut(take, window, *graph, fold, options.analysis.edgeKeys == EdgeKeyRule::Check);
   if (fold.keyLeftOut) {
     fold.note = "take to check: its key is the take's " +
                 std::string(fold.keyStepIndex == 0 ? "first" : "last") +
@@ -604,8 +604,9 @@ bool measures(const TakeAnalysis& t) {
 EvaluationResult evaluateGroups(const std::vector<TakeAnalysis>& analysed,
                                 const std::vector<TakeSource>& sources,
                                 const std::vector<HeldOutGroup>& groups, bool unitIsCapture,
-                                ClipProvider* clips, const EvaluationOptions& options,
+                                ClipProvider* clips, const EvaluationOptions& requested,
                                 EvaluationResult result) {
+  const EvaluationOptions options = resolvedForEvaluation(requested);
   result.heldOutGroups = static_cast<int>(groups.size());
   int done = 0;
   for (const HeldOutGroup& group : groups) {

@@ -81,7 +81,9 @@ EvaluationRun loadTrainTestEvaluation(const std::filesystem::path& train,
   return run;
 }
 
-void runEvaluation(EvaluationRun& run, const EvaluationOptions& options) {
+void runEvaluation(EvaluationRun& run, const EvaluationOptions& requested) {
+  // The whole data's analysis and the folds settle the command-dependent defaults alike.
+  const EvaluationOptions options = resolvedForEvaluation(requested);
   // One analysis of every take; the folds re-assemble it without their capture, and their
   // syntheses read clips baked from the takes in memory (the analysis' own motions).
   run.analysis = analyze(run.dataset.takes, options.analysis);
@@ -104,12 +106,12 @@ void runEvaluation(EvaluationRun& run, const EvaluationOptions& options) {
   plain.synthesiseMotion = false;
   plain.progress = nullptr;
   run.withoutRestAnchors = evaluate(nullptr, plain);
-  if (options.analysis.checkEdgeKeys) {
+  if (options.analysis.edgeKeys == EdgeKeyRule::Check) {
     // The folds re-assemble their graphs from the analysed takes, so the rule's effect needs
     // no second analysis: only the assembly looks at edge keys.
     EvaluationOptions kept = plain;
     kept.restAnchors = options.restAnchors;
-    kept.analysis.checkEdgeKeys = false;
+    kept.analysis.edgeKeys = EdgeKeyRule::Keep;
     run.edgeKeysKept = evaluate(nullptr, kept);
   }
   run.evaluated = true;

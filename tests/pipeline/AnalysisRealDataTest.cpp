@@ -149,7 +149,15 @@ TEST(AnalysisRealData, WholeManifestEveryTransitionTakeContributesOrSaysWhy) {
   }
   EXPECT_EQ(measured, static_cast<int>(pairs.size()));
   EXPECT_GE(measured, 10);
-  EXPECT_GE(derived, 4);
+  // A pair whose same-meaning graph was measured (run>stand by run>stop) is served by it, not
+  // derived (RestEquivalence.h); the derived ones are what is left (stairs here).
+  EXPECT_GE(derived, 1);
+  EXPECT_GE(c.result.table.restAliases.size(), 4u);
+  for (const auto& [alias, served] : c.result.table.restAliases) {
+    EXPECT_EQ(c.result.table.graphs.count(alias), 0u) << alias.first << ">" << alias.second;
+    ASSERT_EQ(c.result.table.graphs.count(served), 1u) << served.first << ">" << served.second;
+    EXPECT_FALSE(c.result.table.graphs.at(served).derived);
+  }
   // run > walk is captured (ACCAD C04): measured, not derived.
   ASSERT_NE(c.result.table.findGraph("run", "walk"), nullptr);
   EXPECT_FALSE(c.result.table.findGraph("run", "walk")->derived);
@@ -275,7 +283,7 @@ TEST(AnalysisRealData, GraphsKeyOnTheirTableICell) {
         << pair.first << ">" << pair.second;
     derived += g.derived;
   }
-  EXPECT_GE(derived, 4);
+  EXPECT_GE(derived, 1);  // the rest inverses are served by measured stops and starts
   // Each derived graph is its measured opposite played backwards (aligned step i becomes -i),
   // then moved so that step 0 is the derived cell's extreme.
   for (const auto& [pair, g] : table.graphs) {

@@ -121,7 +121,7 @@ EvaluationOptions profileOnly() {
   options.analysis.createdUtc = "2000-01-01T00:00:00Z";
   options.bootstrap.resamples = 2000;
   // Constructed ramps peak at their last step; the edge-key rule has its own test.
-  options.analysis.checkEdgeKeys = false;
+  options.analysis.edgeKeys = EdgeKeyRule::Keep;
   return options;
 }
 
@@ -702,7 +702,7 @@ TEST(EvaluationDesign, AKeyAtTheTakesEdgeWithTheSpeedStillChangingIsATakeToCheck
   c.add("E", {"walk", "run"}, {1.0, 1.2, 1.4, 2.6, 3.5}, 3);
   c.add("L", {"walk", "run"}, {1.0, 1.3, 2.5, 3.45, 3.5}, 2);
   EvaluationOptions checked = profileOnly();
-  checked.analysis.checkEdgeKeys = true;
+  checked.analysis.edgeKeys = EdgeKeyRule::Check;
   const AnalysisResult all = analysisWithout(c.analysed, c.sources, "", checked.analysis);
   const TransitionGraph* g = all.table.findGraph("walk", "run");
   ASSERT_NE(g, nullptr);

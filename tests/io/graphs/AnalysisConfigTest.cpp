@@ -6,6 +6,7 @@
 
 #include "TestData.h"
 #include "stepgraph/analytics/AnalysisOptionTable.h"
+#include "stepgraph/analytics/SynthesisEvaluation.h"
 #include "stepgraph/io/AnalysisConfig.h"
 
 namespace stepgraph::io {
@@ -50,6 +51,28 @@ TEST(AnalysisConfig, OverridesWhatItNamesAndKeepsTheRest) {
   EXPECT_EQ(o.tableI.lookup("run", "stop")->extreme, KeyExtreme::Min);  // untouched default
   ASSERT_EQ(o.takeOverrides.at("cmu_asfamc/14/14_21.amc").size(), 1u);
   EXPECT_EQ(o.takeOverrides.at("cmu_asfamc/14/14_21.amc")[0].first, "contact.on_height_m");
+}
+
+TEST(AnalysisConfig, SpellingOutTheDefaultsKeepsEachCommandsEdgeKeyRule) {
+  // default.json once said edge_keys "keep", so `evaluate --config default.json` silently
+  // stopped checking edge keys; "auto" leaves each command its own default.
+  const auto path = test::sourceDir() / "resources" / "config" / "default.json";
+  const AnalysisOptions spelled = readAnalysisConfig(path);
+  EXPECT_EQ(spelled.edgeKeys, EdgeKeyRule::ByCommand);
+  EvaluationOptions evaluation;
+  evaluation.analysis = spelled;
+  EXPECT_EQ(resolvedForEvaluation(evaluation).analysis.edgeKeys, EdgeKeyRule::Check);
+  const AnalysisOptions kept = analysisConfigFromJson(
+      R"({"schema": "stepgraph.config/1", "analysis": {"edge_keys": "keep"}})", "edge.json");
+  evaluation.analysis = kept;
+  EXPECT_EQ(resolvedForEvaluation(evaluation).analysis.edgeKeys, EdgeKeyRule::Keep);
+  const AnalysisOptions checked = analysisConfigFromJson(
+      R"({"schema": "stepgraph.config/1", "analysis": {"edge_keys": "check"}})", "edge.json");
+  EXPECT_EQ(checked.edgeKeys, EdgeKeyRule::Check);
+  EXPECT_THROW(
+      analysisConfigFromJson(
+          R"({"schema": "stepgraph.config/1", "analysis": {"edge_keys": "always"}})", "edge.json"),
+      ParseError);
 }
 
 TEST(AnalysisConfig, RoundTripsThroughItsOwnOutput) {

@@ -31,6 +31,9 @@
 
 namespace stepgraph {
 
+/// analysis.edge_keys: "auto", "keep", "check" (AnalysisOptions::edgeKeys).
+enum class EdgeKeyRule : unsigned char { ByCommand, Keep, Check };
+
 struct AnalysisOptions {
   StepConfig steps;
   bool mirror = true;    ///< add a mirrored copy of every take (the paper does)
@@ -43,10 +46,12 @@ struct AnalysisOptions {
   /// derived cell; docs/method.md, "Inverse transitions").
   InverseMode inverseMode = InverseMode::ReverseAndRekey;
   /// Takes whose key step is at their first or last step with the speed still changing
-  /// (Alignment.h, EdgeKey) are left out of their graph and listed to check; false keeps them
-  /// (the alignment as the paper describes it). Off for `analyze` by default (its tables keep
-  /// every take; the edge keys are flagged in the windows); the evaluation turns it on.
-  bool checkEdgeKeys = false;
+  /// (Alignment.h, EdgeKey): left out of their graph and listed to check (Check), or kept (Keep,
+  /// the alignment as the paper describes it). ByCommand, the default, keeps them in `analyze`
+  /// (its tables keep every take; the edge keys are flagged in the windows) and checks them in
+  /// the evaluation (resolvedForEvaluation), so a config that spells the defaults out, as
+  /// resources/config/default.json does, changes neither command.
+  EdgeKeyRule edgeKeys = EdgeKeyRule::ByCommand;
   BoundsOptions bounds;
   PhaseConfig phases;
   /// Per-take step-config overrides: take id (manifest file value) -> (key, value) pairs as
@@ -71,7 +76,7 @@ struct TransitionWindow {
   /// Where the Table I extreme of the window lies: at the take's first or last step, and
   /// whether the speed has levelled off there (filled by the alignment).
   EdgeKey edgeKey;
-  /// Left out of the graph because its key is a suspect edge (AnalysisOptions::checkEdgeKeys):
+  /// Left out of the graph because its key is a suspect edge (AnalysisOptions::edgeKeys Check):
   /// a take to check, not evidence.
   bool leftOut = false;
   std::vector<int> alignedIndex;  ///< per window step (filled by the alignment)

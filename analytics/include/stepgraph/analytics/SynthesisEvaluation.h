@@ -148,7 +148,7 @@ struct FoldResult {
   int windowSteps = 0;    ///< steps in the take's transition window
   int keyStepIndex = -1;  ///< its key step (index in the take)
   /// Its key at the take's first or last step (Alignment.h); with the speed still changing
-  /// there and AnalysisOptions::checkEdgeKeys, the transition is a take to check: aligned on
+  /// there and AnalysisOptions::edgeKeys checked, the transition is a take to check: aligned on
   /// no real extreme, it is not counted.
   EdgeKey edgeKey;
   bool keyLeftOut = false;
@@ -229,15 +229,14 @@ enum class FoldUnit : unsigned char {
 /// "participant", "capture".
 const char* foldUnitName(FoldUnit unit);
 
-/// `options` with the edge keys checked (AnalysisOptions::checkEdgeKeys): the evaluation's
-/// default, since a take aligned on the capture volume's edge is no real transition to score.
+/// `options` with the edge keys checked (AnalysisOptions::edgeKeys).
 inline AnalysisOptions withEdgeKeysChecked(AnalysisOptions options) {
-  options.checkEdgeKeys = true;
+  options.edgeKeys = EdgeKeyRule::Check;
   return options;
 }
 
 struct EvaluationOptions {
-  AnalysisOptions analysis = withEdgeKeysChecked({});
+  AnalysisOptions analysis;  ///< edge keys: ByCommand = checked (resolvedForEvaluation)
   FoldUnit foldUnit = FoldUnit::Participant;
   /// From (to) rest, request the rest's 0 m/s before (after) the rest step and predict the
   /// step, as the synthesis does (FoldResult::anchors); false: the rest step is an end step,
@@ -249,6 +248,15 @@ struct EvaluationOptions {
   /// Called after each held-out capture (done, total).
   std::function<void(int, int)> progress;
 };
+
+/// `options` with the command-dependent defaults settled for an evaluation: edge keys
+/// ByCommand become Check, since a take aligned on the capture volume's edge is no real
+/// transition to score (docs/method.md, "Keys at a take's edge").
+inline EvaluationOptions resolvedForEvaluation(EvaluationOptions options) {
+  if (options.analysis.edgeKeys == EdgeKeyRule::ByCommand)
+    options.analysis.edgeKeys = EdgeKeyRule::Check;
+  return options;
+}
 
 struct EvaluationResult {
   std::vector<FoldResult> folds;

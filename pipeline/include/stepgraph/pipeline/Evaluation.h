@@ -34,7 +34,7 @@ struct EvaluationRun {
   /// off, no motion): the comparison without the rest anchors, reported beside every figure.
   EvaluationResult withoutRestAnchors;
   /// The same folds (rest anchors, no motion) with every edge key kept
-  /// (AnalysisOptions::checkEdgeKeys off): what the edge-key rule changes. Empty when the rule
+  /// (AnalysisOptions::edgeKeys Keep): what the edge-key rule changes. Empty when the rule
   /// is off already.
   EvaluationResult edgeKeysKept;
   bool evaluated = false;  ///< the folds ran
