@@ -51,14 +51,10 @@ Loaded& loaded() {
     Loaded out;
     fs::path manifest = dataRoot("STEPGRAPH_DATA", STEPGRAPH_DEFAULT_MOCAP_DIR) / "MANIFEST.tsv";
     out.source = manifest.string();
-    const pipeline::DatasetAnalysis run = [&] {
-      pipeline::DatasetAnalysis r = pipeline::analyzeDataset(manifest, AnalysisOptions{});
-      return r;
-    }();
+    pipeline::DatasetAnalysis run = pipeline::analyzeDataset(manifest, AnalysisOptions{});
     const fs::path dir =
         fs::temp_directory_path() / ("stepgraph-bench-synth-" + std::to_string(::getpid()));
-    AnalysisResult analysis = run.result;
-    pipeline::writeAnalysisOutputs(dir, analysis, run.clips, {});
+    pipeline::writeAnalysisOutputs(dir, run, {});
     out.tablePath = dir / "lookup.json";
     out.table = io::readLookupTable(out.tablePath);
     out.clips = pipeline::openClipDatabase(out.tablePath, out.table);

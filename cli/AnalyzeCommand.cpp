@@ -135,7 +135,7 @@ int runAnalyze(const AnalyzeArgs& args) {
       inputs.addFile(args.analysis.config)
           .addFile(annotationsFile)
           .addTakes(result.table.provenance.takes);
-      pipeline::writeAnalysisOutputs(args.out, result, run.clips, context, inputs.list());
+      pipeline::writeAnalysisOutputs(args.out, run, context, inputs.list());
     } catch (const std::exception& e) {
       std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what() << "\n";
       return 1;

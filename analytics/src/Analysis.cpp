@@ -346,6 +346,25 @@ AnalysisResult analyze(const std::vector<TakeInput>& takes, const AnalysisOption
   return assembleAnalysis(std::move(all), sources, options);
 }
 
+StepClip stepClipOf(const TakeAnalysis& t, const Step& s) {
+  StepClip c;
+  c.take = t.take;
+  // Indexed by the step's own class: its phase label only when the step is of that action (a
+  // walking step inside a "run" phase is a walk clip, never a run clip).
+  c.stepClass = actionClassName(s.actionClass);
+  const std::string phase = t.phaseOf(s.index);
+  c.action = !phase.empty() && labelMember(phase, s.actionClass) ? phase : c.stepClass;
+  c.fromRest = s.fromRest;
+  c.toRest = s.toRest;
+  c.foot = s.foot;
+  c.startFrame = s.startFrame;
+  c.endFrame = s.endFrame;
+  c.frameTimeS = t.frameTimeS;
+  c.speedMps = s.speedMps;
+  c.durationS = s.durationS;
+  return c;
+}
+
 AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
                                 const std::vector<TakeSource>& sources,
                                 const AnalysisOptions& options) {
@@ -439,24 +458,7 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
   // takes (steady walks and runs for the synthesis).
   for (const TakeAnalysis& t : result.takes) {
     if (t.failed || t.excluded) continue;
-    auto clipOf = [&](const Step& s) {
-      StepClip c;
-      c.take = t.take;
-      // Indexed by the step's own class: its phase label only when the step is of that
-      // action (a walking step inside a "run" phase is a walk clip, never a run clip).
-      c.stepClass = actionClassName(s.actionClass);
-      const std::string phase = t.phaseOf(s.index);
-      c.action = !phase.empty() && labelMember(phase, s.actionClass) ? phase : c.stepClass;
-      c.fromRest = s.fromRest;
-      c.toRest = s.toRest;
-      c.foot = s.foot;
-      c.startFrame = s.startFrame;
-      c.endFrame = s.endFrame;
-      c.frameTimeS = t.frameTimeS;
-      c.speedMps = s.speedMps;
-      c.durationS = s.durationS;
-      return c;
-    };
+    auto clipOf = [&](const Step& s) { return stepClipOf(t, s); };
     if (t.labels.size() == 1) {
       for (const Step& s : t.steps.steps) table.clips.push_back(clipOf(s));
       continue;

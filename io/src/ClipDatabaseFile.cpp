@@ -11,6 +11,8 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <mutex>
+#include <stdexcept>
 
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/AtomicFile.h"
@@ -393,47 +395,50 @@ std::string hex64(std::uint64_t value) {
   return buf;
 }
 
-EncodedClipDatabase encodeClipDatabase(const BakedClips& clips, std::uint64_t tableDigest,
-                                       const std::string& fileName) {
-  const Axis lateralAxis = clips.lateralAxis;
-  std::vector<const BakedTake*> sorted;
-  for (const BakedTake& t : clips.takes) sorted.push_back(&t);
-  std::sort(sorted.begin(), sorted.end(),
-            [](const BakedTake* a, const BakedTake* b) { return a->id < b->id; });
-  ByteWriter file;
-  file.raw(std::string(kHeaderBytes, '\0').data(), kHeaderBytes);  // filled in at the end
-  std::vector<std::pair<std::string, IndexEntry>> index;
-  for (const BakedTake* take : sorted) {
-    ByteWriter block;
-    writeTake(block, *take);
-    IndexEntry e;
-    e.offset = file.size();
-    e.size = block.size();
-    e.checksum = fnv1a64(block.bytes().data(), block.size());
-    e.skeleton = take->prepared.skeleton();
-    file.raw(block.bytes().data(), block.size());
-    file.align8();
-    index.emplace_back(take->id, e);
+namespace {
+
+// Where each block goes and the header and index that describe them: the same bytes whether
+// the blocks come from memory (encodeClipDatabase) or from a spool (ClipDatabaseSpool).
+struct Layout {
+  std::vector<std::uint64_t> offsets;  ///< per block, in the order given
+  std::string header, index;           ///< header padded to kHeaderBytes
+  std::uint64_t indexOffset = 0, fileBytes = 0;
+  std::string digest;
+};
+
+std::uint64_t padded8(std::uint64_t n) {
+  return (n + 7) / 8 * 8;
+}
+
+// `blocks`: sorted by id.
+Layout layOut(const std::vector<std::pair<std::string, const IndexEntry*>>& blocks,
+              const std::vector<ClipPreference>& clipPreferences, Axis lateralAxis,
+              std::uint64_t tableDigest) {
+  Layout out;
+  std::uint64_t at = kHeaderBytes;
+  for (const auto& b : blocks) {
+    out.offsets.push_back(at);
+    at += padded8(b.second->size);
   }
   ByteWriter indexBytes;
-  indexBytes.u32(static_cast<std::uint32_t>(index.size()));
+  indexBytes.u32(static_cast<std::uint32_t>(blocks.size()));
   std::map<std::string, std::uint32_t> position;
-  for (const auto& [id, e] : index) {
-    position.emplace(id, static_cast<std::uint32_t>(position.size()));
-    indexBytes.str(id);
-    indexBytes.u64(e.offset);
+  for (size_t i = 0; i < blocks.size(); ++i) {
+    const IndexEntry& e = *blocks[i].second;
+    position.emplace(blocks[i].first, static_cast<std::uint32_t>(position.size()));
+    indexBytes.str(blocks[i].first);
+    indexBytes.u64(out.offsets[i]);
     indexBytes.u64(e.size);
     indexBytes.u64(e.checksum);
     writeSkeleton(indexBytes, e.skeleton);
   }
   std::uint32_t preferences = 0;
-  for (const ClipPreference& p : clips.preferences)
-    preferences += position.count(p.take.id) ? 1 : 0;
+  for (const ClipPreference& p : clipPreferences) preferences += position.count(p.take.id) ? 1 : 0;
   indexBytes.u32(preferences);
-  for (const ClipPreference& p : clips.preferences) {
-    const auto at = position.find(p.take.id);
-    if (at == position.end()) continue;
-    indexBytes.u32(at->second);
+  for (const ClipPreference& p : clipPreferences) {
+    const auto pos = position.find(p.take.id);
+    if (pos == position.end()) continue;
+    indexBytes.u32(pos->second);
     indexBytes.u8(p.take.mirrored ? 1 : 0);
     indexBytes.i32(p.startFrame);
     indexBytes.i32(p.endFrame);
@@ -444,40 +449,216 @@ EncodedClipDatabase encodeClipDatabase(const BakedClips& clips, std::uint64_t ta
     indexBytes.f64(p.traits.turnDeg);
     indexBytes.u8(p.traits.trailingDownAtStart ? 1 : 0);
     indexBytes.u8(p.traits.stanceDownAtEnd ? 1 : 0);
-    for (const auto& end : p.traits.feet)
-      for (const auto& foot : end)
+    for (const auto& e : p.traits.feet)
+      for (const auto& foot : e)
         for (double v : foot) indexBytes.f64(v);
     indexBytes.i32(p.traits.flightFrames);
     indexBytes.f64(p.traits.flightGravityMps2);
   }
-  const std::uint64_t indexOffset = file.size();
-  file.raw(indexBytes.bytes().data(), indexBytes.size());
+  out.indexOffset = at;
+  out.fileBytes = at + indexBytes.size();
 
   ByteWriter header;
   header.raw(kMagic, sizeof kMagic);
   header.u32(kClipDatabaseVersion);
   header.u32(kByteOrderTag);
-  header.u64(file.size());
-  header.u32(static_cast<std::uint32_t>(index.size()));
+  header.u64(out.fileBytes);
+  header.u32(static_cast<std::uint32_t>(blocks.size()));
   header.u32(static_cast<std::uint32_t>(lateralAxis));
   header.u64(tableDigest);
-  header.u64(indexOffset);
+  header.u64(out.indexOffset);
   header.u64(indexBytes.size());
   header.u64(fnv1a64(indexBytes.bytes().data(), indexBytes.size()));
   // The database digest covers the header so far (and so the index checksum, which covers
   // every block's checksum).
-  header.u64(fnv1a64(header.bytes().data(), header.size()));
-  header.align8();
-  std::memcpy(file.bytes().data(), header.bytes().data(), header.size());
+  const std::uint64_t digest = fnv1a64(header.bytes().data(), header.size());
+  header.u64(digest);
+  out.digest = hex64(digest);
+  out.header = std::move(header.bytes());
+  out.header.resize(kHeaderBytes, '\0');
+  out.index = std::move(indexBytes.bytes());
+  return out;
+}
+
+// A take's block and its index entry (offset filled in by layOut).
+IndexEntry encodeBlock(const BakedTake& take, ByteWriter& block) {
+  writeTake(block, take);
+  IndexEntry e;
+  e.size = block.size();
+  e.checksum = fnv1a64(block.bytes().data(), block.size());
+  e.skeleton = take.prepared.skeleton();
+  return e;
+}
+
+const std::string kPadding(8, '\0');
+
+}  // namespace
+
+EncodedClipDatabase encodeClipDatabase(const BakedClips& clips, std::uint64_t tableDigest,
+                                       const std::string& fileName) {
+  std::vector<const BakedTake*> sorted;
+  for (const BakedTake& t : clips.takes) sorted.push_back(&t);
+  std::sort(sorted.begin(), sorted.end(),
+            [](const BakedTake* a, const BakedTake* b) { return a->id < b->id; });
+  std::vector<ByteWriter> blocks(sorted.size());
+  std::vector<IndexEntry> entries;
+  for (size_t i = 0; i < sorted.size(); ++i) entries.push_back(encodeBlock(*sorted[i], blocks[i]));
+  std::vector<std::pair<std::string, const IndexEntry*>> named;
+  for (size_t i = 0; i < sorted.size(); ++i) named.emplace_back(sorted[i]->id, &entries[i]);
+  const Layout layout = layOut(named, clips.preferences, clips.lateralAxis, tableDigest);
 
   EncodedClipDatabase out;
   out.ref.file = fileName;
-  out.ref.bytes = file.size();
-  std::uint64_t digest = 0;
-  std::memcpy(&digest, header.bytes().data() + header.size() - 8, sizeof digest);
-  out.ref.digest = hex64(digest);
-  out.bytes = std::move(file.bytes());
+  out.ref.bytes = layout.fileBytes;
+  out.ref.digest = layout.digest;
+  out.bytes.reserve(layout.fileBytes);
+  out.bytes += layout.header;
+  for (ByteWriter& b : blocks) {
+    out.bytes += b.bytes();
+    out.bytes.append(padded8(b.size()) - b.size(), '\0');
+  }
+  out.bytes += layout.index;
   return out;
+}
+
+// --- the spool ---------------------------------------------------------------------------------
+
+struct ClipDatabaseSpool::Impl {
+  Axis lateralAxis = Axis::X;
+  int fd = -1;
+  std::mutex mutex;
+  std::uint64_t end = 0;  ///< bytes spooled
+  struct Spooled {
+    std::uint64_t at = 0;  ///< offset in the spool
+    IndexEntry entry;      ///< its size, checksum and skeleton
+  };
+  std::map<std::string, Spooled> takes;
+  ~Impl() {
+    if (fd >= 0) ::close(fd);
+  }
+  [[noreturn]] void fail(const std::string& what, int err) const {
+    throw OutputError("the clip database's spool (an unnamed file in " +
+                      fs::temp_directory_path().string() + "): cannot " + what + ": " +
+                      std::strerror(err));
+  }
+  std::string read(std::uint64_t offset, std::uint64_t n) const {
+    std::string bytes(n, '\0');
+    std::uint64_t done = 0;
+    while (done < n) {
+      const ssize_t got =
+          ::pread(fd, bytes.data() + done, n - done, static_cast<off_t>(offset + done));
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) fail("read it back", got < 0 ? errno : EIO);
+      done += static_cast<std::uint64_t>(got);
+    }
+    return bytes;
+  }
+};
+
+ClipDatabaseSpool::ClipDatabaseSpool(Axis lateralAxis) : impl_(std::make_unique<Impl>()) {
+  impl_->lateralAxis = lateralAxis;
+  const fs::path folder = fs::temp_directory_path();
+  // Unnamed (O_TMPFILE): it goes with the process, whatever ends it. A file system without
+  // O_TMPFILE gets a named file, unlinked at once.
+  impl_->fd = ::open(folder.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+  if (impl_->fd < 0) {
+    std::string name = (folder / ".stepgraph-clips-XXXXXX").string();
+    impl_->fd = ::mkostemp(name.data(), O_CLOEXEC);
+    if (impl_->fd < 0) impl_->fail("create it", errno);
+    ::unlink(name.c_str());
+  }
+}
+
+ClipDatabaseSpool::~ClipDatabaseSpool() = default;
+
+Axis ClipDatabaseSpool::lateralAxis() const {
+  return impl_->lateralAxis;
+}
+
+void ClipDatabaseSpool::add(const BakedTake& take) {
+  ByteWriter block;
+  IndexEntry entry = encodeBlock(take, block);  // outside the lock: the encoding is the work
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (impl_->takes.count(take.id))
+    throw std::invalid_argument("clip database spool: take '" + take.id + "' added twice");
+  const std::uint64_t at = impl_->end;
+  const std::string& bytes = block.bytes();
+  std::uint64_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::pwrite(impl_->fd, bytes.data() + done, bytes.size() - done,
+                               static_cast<off_t>(at + done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) impl_->fail("write it", errno);
+    done += static_cast<std::uint64_t>(n);
+  }
+  impl_->end += bytes.size();
+  impl_->takes.emplace(take.id, Impl::Spooled{at, std::move(entry)});
+}
+
+std::vector<std::string> ClipDatabaseSpool::takeIds() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::vector<std::string> ids;
+  for (const auto& kv : impl_->takes) ids.push_back(kv.first);
+  return ids;
+}
+
+std::uint64_t ClipDatabaseSpool::spooledBytes() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->end;
+}
+
+BakedTake ClipDatabaseSpool::read(const std::string& id) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  const auto it = impl_->takes.find(id);
+  if (it == impl_->takes.end())
+    throw std::invalid_argument("clip database spool: no take '" + id + "'");
+  const std::string bytes = impl_->read(it->second.at, it->second.entry.size);
+  ByteReader r(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), 0, "spool",
+               "take '" + id + "'");
+  return readTake(r, it->second.entry.skeleton);
+}
+
+ClipDatabaseSpool::Database ClipDatabaseSpool::database(
+    const std::vector<std::string>& ids, const std::vector<ClipPreference>& preferences,
+    std::uint64_t tableDigest, const std::string& fileName) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::vector<std::string> sorted = ids;
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  std::vector<std::pair<std::string, const IndexEntry*>> named;
+  Database out;
+  for (const std::string& id : sorted) {
+    const auto it = impl_->takes.find(id);
+    if (it == impl_->takes.end())
+      throw std::invalid_argument("clip database spool: no take '" + id + "'");
+    named.emplace_back(id, &it->second.entry);
+    out.blocks.push_back({it->second.at, it->second.entry.size});
+  }
+  Layout layout = layOut(named, preferences, impl_->lateralAxis, tableDigest);
+  out.ref.file = fileName;
+  out.ref.bytes = layout.fileBytes;
+  out.ref.digest = layout.digest;
+  out.header = std::move(layout.header);
+  out.index = std::move(layout.index);
+  return out;
+}
+
+void ClipDatabaseSpool::write(const Database& database, AtomicFile& file) const {
+  file.write(database.header);
+  constexpr std::uint64_t kChunk = 4u << 20;  // copied in pieces: memory stays flat
+  for (const Database::Block& b : database.blocks) {
+    for (std::uint64_t done = 0; done < b.size; done += kChunk) {
+      const std::uint64_t n = std::min(kChunk, b.size - done);
+      std::string bytes;
+      {
+        std::lock_guard<std::mutex> lock(impl_->mutex);
+        bytes = impl_->read(b.spoolOffset + done, n);
+      }
+      file.write(bytes);
+    }
+    file.write(std::string_view(kPadding.data(), padded8(b.size) - b.size));
+  }
+  file.write(database.index);
 }
 
 ClipDatabaseRef writeClipDatabase(const fs::path& path, const BakedClips& clips,

@@ -2,7 +2,9 @@
 
 #include <map>
 #include <set>
+#include <tuple>
 
+#include "stepgraph/analytics/SynthesisClipProvider.h"
 #include "stepgraph/analytics/SynthesisRequest.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/ClipDatabaseFile.h"
@@ -40,6 +42,44 @@ BakedTake bakeTake(Motion prepared, const std::vector<const TakeAnalysis*>& copi
     }
   }
   return take;
+}
+
+std::vector<ClipPreference> stepPreferences(const BakedTake& take,
+                                            const std::vector<const TakeAnalysis*>& copies,
+                                            Axis lateralAxis) {
+  std::vector<ClipPreference> out;
+  for (const TakeAnalysis* copy : copies) {
+    if (copy->excluded) continue;  // no clip of it is indexed
+    const ClipSource source = clipSourceOf(take, copy->take.mirrored, lateralAxis);
+    for (const Step& s : copy->steps.steps) {
+      const StepClip clip = stepClipOf(*copy, s);
+      if (clip.startFrame < 0 || clip.endFrame <= clip.startFrame ||
+          clip.endFrame >= source.motion.frameCount())
+        continue;
+      out.push_back({clip.take, clip.startFrame, clip.endFrame, clip.action,
+                     measureClipTraits(source, clip)});
+    }
+  }
+  return out;
+}
+
+std::vector<ClipPreference> clipPreferencesFor(const LookupTable& table,
+                                               std::vector<ClipPreference> candidates) {
+  // Traits depend on the take's copy, the frames, the action and the foot (SynthesisClipTraits):
+  // a step's candidate is its clip's preference, whichever transition indexes it.
+  using Key = std::tuple<TakeRef, int, int, std::string>;
+  std::map<Key, ClipPreference> byKey;
+  for (ClipPreference& c : candidates) {
+    Key key{c.take, c.startFrame, c.endFrame, c.action};
+    byKey.emplace(std::move(key), std::move(c));
+  }
+  std::vector<ClipPreference> out;
+  out.reserve(table.clips.size());
+  for (const StepClip& clip : table.clips) {
+    const auto it = byKey.find({clip.take, clip.startFrame, clip.endFrame, clip.action});
+    if (it != byKey.end()) out.push_back(it->second);
+  }
+  return out;
 }
 
 namespace {

@@ -339,14 +339,19 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
   const std::vector<int> order = largestFirst(jobs);
   std::vector<std::vector<TakeAnalysis>> analysed(jobs.size());
   std::vector<std::optional<TakeSource>> sources(jobs.size());
-  std::vector<std::optional<BakedTake>> baked(jobs.size());
+  // The clip database grows as the takes are analysed: each task encodes its take into the
+  // spool and keeps only the traits of its steps, so no motion outlives its task.
+  std::vector<std::vector<ClipPreference>> candidates(jobs.size());
+  if (options.bakeClips)
+    out.clipSpool = std::make_shared<io::ClipDatabaseSpool>(analysis.mirrorLateralAxis);
   std::vector<std::optional<LoadFailure>> failed(jobs.size());
   std::mutex progressMutex;
   int done = 0;
   const int total = static_cast<int>(jobs.size());
-  // One task per take: load it, analyse it and its mirrored copy, and drop the loaded motion
-  // (loading and detection share the cores). Only the prepared motion stays, baked with the
-  // copies' contacts for the clip database, and only until the clips are known.
+  // One task per take: load it, analyse it and its mirrored copy, bake it into the clip
+  // database's spool with the copies' contacts, and drop every motion (loading, detection and
+  // baking share the cores). What stays is per step: the records the graphs need and the
+  // traits of the step clips.
   MemoryStop memory;
   parallelFor(total, options.threads > 0 ? options.threads : analysis.threads, [&](int k) {
     const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
@@ -366,7 +371,11 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
         for (const TakeAnalysis& t : analysed[i]) {
           if (!t.failed) copies.push_back(&t);
         }
-        if (!copies.empty()) baked[i] = bakeTake(std::move(prepared), copies);
+        if (!copies.empty()) {
+          const BakedTake take = bakeTake(std::move(prepared), copies);
+          candidates[i] = stepPreferences(take, copies, analysis.mirrorLateralAxis);
+          out.clipSpool->add(take);
+        }
       }
       sources[i] = std::move(in.source);
     } catch (const LimitError& e) {
@@ -399,16 +408,17 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
   }
   out.loadedTakes = static_cast<int>(loaded.size());
   out.result = assembleAnalysis(std::move(takes), loaded, analysis);
-  // The database holds the takes the clips index, nothing more.
+  // The database holds the takes the clips index, nothing more (writeAnalysisOutputs copies
+  // them from the spool), and one preference per clip of the table.
   out.clips.lateralAxis = analysis.mirrorLateralAxis;
-  const std::vector<std::string> used = clipTakeIds(out.result.table);
-  for (std::optional<BakedTake>& take : baked) {
-    if (take && std::binary_search(used.begin(), used.end(), take->id))
-      out.clips.takes.push_back(std::move(*take));
+  if (options.bakeClips) {
+    std::vector<ClipPreference> all;
+    for (std::vector<ClipPreference>& c : candidates) {
+      all.insert(all.end(), std::make_move_iterator(c.begin()), std::make_move_iterator(c.end()));
+      std::vector<ClipPreference>().swap(c);
+    }
+    out.clips.preferences = clipPreferencesFor(out.result.table, std::move(all));
   }
-  std::sort(out.clips.takes.begin(), out.clips.takes.end(),
-            [](const BakedTake& a, const BakedTake& b) { return a.id < b.id; });
-  if (options.bakeClips) bakePreferences(out.clips, out.result.table);
   if (analysis.annotations.active()) {
     // Against every take of the dataset, loaded or not: a take that failed to load is
     // reported as such, not as unknown.

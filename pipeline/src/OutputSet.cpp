@@ -1,5 +1,8 @@
 #include "stepgraph/pipeline/OutputSet.h"
 
+#include <memory>
+#include <stdexcept>
+
 #include "stepgraph/analytics/GaitAnalysis.h"
 #include "stepgraph/io/ClipDatabaseFile.h"
 #include "stepgraph/io/MotionIO.h"
@@ -48,6 +51,12 @@ void ProtectedInputs::refuse(const std::vector<io::NamedPath>& outputs) const {
 
 void writeAnalysisOutputs(const fs::path& dir, AnalysisResult& result, const BakedClips& clips,
                           const io::ReportContext& context, const io::InputList& inputs) {
+  // A dataset analysis keeps its takes in its spool: written from here, its database would
+  // hold no take.
+  if (clips.takes.empty() && !clips.preferences.empty())
+    throw std::logic_error(
+        "writeAnalysisOutputs: clips without takes (an analyzeDataset result: pass the "
+        "DatasetAnalysis, whose spool holds them)");
   // clips.bin is one file of the set: staged with the others, renamed with them, listed in
   // outputs.json, so a failure leaves the previous table and its database together.
   io::EncodedClipDatabase database =
@@ -57,6 +66,31 @@ void writeAnalysisOutputs(const fs::path& dir, AnalysisResult& result, const Bak
   std::vector<io::OutputFile> files =
       io::analysisOutputFiles(dir, result, gaitOverview(result), context);
   files.push_back(io::OutputFile::bytes(io::kClipDatabaseFileName, std::move(database.bytes)));
+  io::writeFileSet(dir, files, inputs);
+}
+
+}  // namespace stepgraph::pipeline
+
+namespace stepgraph::pipeline {
+
+void writeAnalysisOutputs(const fs::path& dir, DatasetAnalysis& run,
+                          const io::ReportContext& context, const io::InputList& inputs) {
+  if (!run.clipSpool) {
+    writeAnalysisOutputs(dir, run.result, run.clips, context, inputs);
+    return;
+  }
+  AnalysisResult& result = run.result;
+  // Laid out first (the table records the database's digest and size), copied from the spool
+  // when the set is staged: no motion is held in memory for it.
+  auto database = std::make_shared<io::ClipDatabaseSpool::Database>(
+      run.clipSpool->database(clipTakeIds(result.table), run.clips.preferences,
+                              clipTableDigest(result.table), io::kClipDatabaseFileName));
+  result.table.clipDatabase = database->ref;
+  std::vector<io::OutputFile> files =
+      io::analysisOutputFiles(dir, result, gaitOverview(result), context);
+  files.push_back(
+      {io::kClipDatabaseFileName,
+       [spool = run.clipSpool, database](io::AtomicFile& file) { spool->write(*database, file); }});
   io::writeFileSet(dir, files, inputs);
 }
 

@@ -88,7 +88,7 @@ ClipPath inMemory(const Annotations& a) {
 ClipPath fromFile(const Annotations& a, const fs::path& dir) {
   DatasetAnalysis d = analyzeDataset(manifest(), optionsWith(a));
   EXPECT_TRUE(d.result.annotationErrors.empty());
-  writeAnalysisOutputs(dir, d.result, d.clips, {});
+  writeAnalysisOutputs(dir, d, {});
   ClipPath run;
   run.table = io::readLookupTable(dir / "lookup.json");
   run.clips = openClipDatabase(dir / "lookup.json", run.table);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "TestData.h"
@@ -273,14 +274,14 @@ TEST(AnnotationsRealData, TheTableRecordsTheEditsAndTheClipDatabaseHoldsTheEdite
   const AnalysisOptions back = optionsFromParameters(d.result.table.provenance.parameters, ids);
   ASSERT_NE(back.annotations.find(kWalk), nullptr);
   EXPECT_EQ(back.annotations.find(kWalk)->contacts.size(), 1u);
-  auto baked = [](const DatasetAnalysis& run) -> const BakedTake* {
-    for (const BakedTake& t : run.clips.takes) {
-      if (t.id == kWalk) return &t;
-    }
-    return nullptr;
+  // The takes the table's clips index are those the written database holds.
+  auto baked = [](const DatasetAnalysis& run) -> std::optional<BakedTake> {
+    const std::vector<std::string> used = clipTakeIds(run.result.table);
+    if (!run.clipSpool || !std::binary_search(used.begin(), used.end(), kWalk)) return std::nullopt;
+    return run.clipSpool->read(kWalk);
   };
-  ASSERT_NE(baked(d), nullptr) << "16_15 is a steady walk: all its steps are clips";
-  ASSERT_NE(baked(baseline()), nullptr);
+  ASSERT_TRUE(baked(d).has_value()) << "16_15 is a steady walk: all its steps are clips";
+  ASSERT_TRUE(baked(baseline()).has_value());
   for (int f = c.analysis.first; f <= c.analysis.last; ++f)
     EXPECT_EQ(baked(d)->original.left[static_cast<size_t>(f)], 0) << f;
   EXPECT_EQ(baked(baseline())->original.left[static_cast<size_t>(c.analysis.first + 1)], 1);

@@ -77,10 +77,9 @@ TEST(OutputSet, ATableProtectsItsClipDatabaseAndTakes) {
   std::filesystem::rename(dir / "MANIFEST.tsv", dir / "steps.csv");
   ProtectedInputs renamed;
   renamed.file(dir / "steps.csv");
-  EXPECT_THROW(writeAnalysisOutputs(dir, run.result, run.clips, {}, renamed.list()),
-               io::OutputError);
+  EXPECT_THROW(writeAnalysisOutputs(dir, run, {}, renamed.list()), io::OutputError);
   EXPECT_FALSE(fs::exists(dir / "lookup.json"));
-  writeAnalysisOutputs(dir / "out", run.result, run.clips, {}, analysed.list());
+  writeAnalysisOutputs(dir / "out", run, {}, analysed.list());
   const fs::path table = dir / "out/lookup.json";
   ProtectedInputs inputs;
   inputs.table(table, io::readLookupTable(table));

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
+#include <utility>
 
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/ParseError.h"
@@ -221,13 +222,51 @@ Target resolveTarget(const fs::path& destination) {
 
 // 64-bit FNV-1a: simple, dependency-free and plenty to tell two output sets apart (it guards
 // against mix-ups, not against an attacker).
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ull;
+// Continued from `h` (the hash of what came before), so that a file is hashed as it is written.
+// Eight bytes per load: the same hash as byte by byte, without a load per byte.
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h = 0xcbf29ce484222325ull) {
+  constexpr std::uint64_t kPrime = 0x100000001b3ull;
+  const auto* p = reinterpret_cast<const unsigned char*>(bytes.data());
+  size_t n = bytes.size();
+  for (; n >= 8; n -= 8, p += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, p, sizeof word);
+    for (int b = 0; b < 8; ++b) {  // little-endian: the first byte is the lowest
+      h ^= (word >> (8 * b)) & 0xffu;
+      h *= kPrime;
+    }
+  }
+  for (; n > 0; --n, ++p) {
+    h ^= *p;
+    h *= kPrime;
   }
   return h;
+}
+
+std::string hexHash(std::uint64_t hash) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
+// Size and hash of a file a library wrote at an AtomicFile's temporary path, read in blocks
+// (an output, so no input limit applies: it is the tool's own file).
+std::pair<std::uint64_t, std::uint64_t> hashFile(const fs::path& path) {
+  const Descriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  if (file.get() < 0) throw OutputError(systemError("reopen", path, errno));
+  std::string block(1u << 20, '\0');
+  std::uint64_t bytes = 0, h = 0xcbf29ce484222325ull;
+  for (;;) {
+    const ssize_t n = ::read(file.get(), block.data(), block.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw OutputError(systemError("read back", path, errno));
+    }
+    if (n == 0) break;
+    h = fnv1a64(std::string_view(block.data(), static_cast<size_t>(n)), h);
+    bytes += static_cast<std::uint64_t>(n);
+  }
+  return {bytes, h};
 }
 
 // A file of an output set replaced on its own (the studio's "Save table" into an analyze
@@ -290,6 +329,8 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::write(std::string_view bytes) {
   if (fd_ < 0) throw OutputError(temporary_.string() + ": already finished");
+  writtenHash_ = fnv1a64(bytes, writtenHash_);
+  writtenBytes_ += bytes.size();
   const char* data = bytes.data();
   size_t left = bytes.size();
   while (left > 0) {
@@ -352,9 +393,7 @@ OutputFile OutputFile::bytes(std::string name, std::string content) {
 }
 
 std::string outputHash(std::string_view content) {
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(content)));
-  return hex;
+  return hexHash(fnv1a64(content));
 }
 
 namespace {
@@ -464,9 +503,13 @@ void writeFileSet(const fs::path& dir, const std::vector<OutputFile>& files,
     AtomicFile file(staged.path / f.name);
     f.write(file);
     file.finish();
-    const std::string content = readFileText(file.temporaryPath());
+    // Hashed as written; read back (in blocks, never through the input reader) only when a
+    // library filled the temporary file itself.
+    const auto [bytes, hash] = file.writtenThroughWrite()
+                                   ? std::pair(file.writtenBytes(), file.writtenHash())
+                                   : hashFile(file.temporaryPath());
     file.commit();
-    list.push_back({{"name", f.name}, {"bytes", content.size()}, {"hash", outputHash(content)}});
+    list.push_back({{"name", f.name}, {"bytes", bytes}, {"hash", hexHash(hash)}});
   }
   const nlohmann::ordered_json manifest = {
       {"schema", kOutputSetSchema}, {"hash", "fnv1a64"}, {"files", std::move(list)}};

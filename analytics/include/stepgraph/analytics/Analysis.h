@@ -184,6 +184,9 @@ std::vector<TakeAnalysis> analyzeTakeCopies(const TakeInput& take, int sourceInd
 AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
                                 const std::vector<TakeSource>& sources,
                                 const AnalysisOptions& options);
+/// The step clip the index gives a step of a take (before a transition adds its origin,
+/// target and aligned step): what the clip database's preferences are measured on.
+StepClip stepClipOf(const TakeAnalysis& take, const Step& step);
 /// Throws std::invalid_argument for inconsistent options (analyze() calls it first).
 void validateAnalysisOptions(const AnalysisOptions& options);
 

@@ -26,6 +26,7 @@
 
 #include "stepgraph/analytics/ClipDatabase.h"
 #include "stepgraph/analytics/LookupTable.h"
+#include "stepgraph/io/AtomicFile.h"
 
 namespace stepgraph::io {
 
@@ -44,6 +45,49 @@ struct EncodedClipDatabase {
 /// the table the clips belong to.
 EncodedClipDatabase encodeClipDatabase(const BakedClips& clips, std::uint64_t tableDigest,
                                        const std::string& fileName = kClipDatabaseFileName);
+
+/// A clip database built as the analysis goes: each take's block encoded when its task bakes
+/// it (any thread) and spooled to an unnamed temporary file, so that memory holds no motion
+/// past its take's task. database() then lays out the file for the takes the table's clips
+/// index, and write() copies their blocks into clips.bin in pieces: the same bytes as
+/// encodeClipDatabase of the same takes, in bounded memory however many takes there are.
+class ClipDatabaseSpool {
+ public:
+  /// Creates the spool in the temporary folder (TMPDIR). Throws OutputError.
+  explicit ClipDatabaseSpool(Axis lateralAxis);
+  ~ClipDatabaseSpool();
+  ClipDatabaseSpool(const ClipDatabaseSpool&) = delete;
+  ClipDatabaseSpool& operator=(const ClipDatabaseSpool&) = delete;
+
+  Axis lateralAxis() const;
+  /// Encodes and spools one take (thread-safe). Throws OutputError (a full disk) and
+  /// std::invalid_argument for a take added twice.
+  void add(const BakedTake& take);
+  std::vector<std::string> takeIds() const;  ///< sorted
+  std::uint64_t spooledBytes() const;
+  /// Decodes a spooled take (tests, and callers that want one take back).
+  BakedTake read(const std::string& id) const;
+
+  /// The layout of the database of the takes `ids` (each spooled) with the table's clip
+  /// preferences: what the table records of it, and what write() copies.
+  struct Database {
+    ClipDatabaseRef ref;
+    std::string header, index;
+    struct Block {
+      std::uint64_t spoolOffset = 0, size = 0;
+    };
+    std::vector<Block> blocks;
+  };
+  Database database(const std::vector<std::string>& ids,
+                    const std::vector<ClipPreference>& preferences, std::uint64_t tableDigest,
+                    const std::string& fileName = kClipDatabaseFileName) const;
+  /// Writes the database to `file` (hashed as it is written, AtomicFile::write).
+  void write(const Database& database, AtomicFile& file) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// Writes `clips` atomically to `path` on its own (encodeClipDatabase, writeFileAtomic);
 /// returns what the table records of it.

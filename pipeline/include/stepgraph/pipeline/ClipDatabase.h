@@ -21,6 +21,18 @@ namespace stepgraph::pipeline {
 /// analyzeTakeCopies returns them) and its prepared motion.
 BakedTake bakeTake(Motion prepared, const std::vector<const TakeAnalysis*>& copies);
 
+/// The preferences (clip traits) of every step of the baked take's copies, measured as
+/// bakePreferences measures a table's clips, so that the take's motion can go once its task is
+/// done: clipPreferencesFor then picks the table's clips among them. Excluded copies have none.
+std::vector<ClipPreference> stepPreferences(const BakedTake& take,
+                                            const std::vector<const TakeAnalysis*>& copies,
+                                            Axis lateralAxis);
+/// One preference per clip of `table`, in table order, from the candidates stepPreferences
+/// gave (a clip without a candidate gets none, as bakePreferences gives a clip outside its
+/// take none).
+std::vector<ClipPreference> clipPreferencesFor(const LookupTable& table,
+                                               std::vector<ClipPreference> candidates);
+
 /// The takes `result`'s clips index, baked from takes in memory (prepared as the analysis
 /// prepared them, contacts as the analysis found them).
 BakedClips bakeClips(const std::vector<TakeInput>& takes, const AnalysisResult& result,

@@ -4,12 +4,14 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/AnalysisInput.h"
 #include "stepgraph/analytics/ClipDatabase.h"
+#include "stepgraph/io/ClipDatabaseFile.h"
 #include "stepgraph/io/Manifest.h"
 #include "stepgraph/io/ProtectedInputs.h"
 
@@ -19,8 +21,8 @@ struct DatasetOptions {
   int threads = 0;  ///< parallel loads; 0 = hardware concurrency
   /// Called after each take (done, total), serialised, from the loading threads.
   std::function<void(int done, int total)> progress;
-  /// analyzeDataset: bake the clip database of the takes the clips index (their prepared
-  /// motions are kept until the end of the analysis for it).
+  /// analyzeDataset: bake the clip database (each take encoded and spooled to a temporary
+  /// file by its own task, DatasetAnalysis::clipSpool).
   bool bakeClips = true;
   /// The up axis of every take whose manifest row gives none (folder mode: of every take);
   /// absent: detected from each take's data (UpAxis.h). `analyze --up`.
@@ -71,7 +73,12 @@ struct DatasetAnalysis {
   DatasetLoad load;     ///< root, manifest, failures, ignored rows (no takes)
   int loadedTakes = 0;  ///< takes loaded (= result.table.provenance.takes.size())
   AnalysisResult result;
-  BakedClips clips;  ///< the clip database of result.table (empty without bakeClips)
+  /// The clip database of result.table: its preferences (one per table clip) and lateral
+  /// axis; its takes are in clipSpool (encoded as each take's task baked it, every analysed
+  /// take; writeAnalysisOutputs copies those the table's clips index), not in clips.takes.
+  /// Both empty without bakeClips.
+  BakedClips clips;
+  std::shared_ptr<io::ClipDatabaseSpool> clipSpool;
 };
 /// Adds what a dataset was read from to the inputs no output may replace: its manifest (or
 /// folder), every take loaded (with an AMC's ASF), every file that failed to load.

@@ -17,6 +17,7 @@
 
 namespace stepgraph::pipeline {
 
+struct DatasetAnalysis;
 struct DatasetLoad;
 class Session;
 
@@ -57,5 +58,9 @@ class ProtectedInputs {
 void writeAnalysisOutputs(const std::filesystem::path& dir, AnalysisResult& result,
                           const BakedClips& clips, const io::ReportContext& context,
                           const io::InputList& inputs = {});
+/// The same for a dataset analysed by analyzeDataset: clips.bin copied from its spool
+/// (run.clipSpool) in pieces, or from run.clips when it has none.
+void writeAnalysisOutputs(const std::filesystem::path& dir, DatasetAnalysis& run,
+                          const io::ReportContext& context, const io::InputList& inputs = {});
 
 }  // namespace stepgraph::pipeline

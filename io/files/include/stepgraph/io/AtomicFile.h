@@ -51,10 +51,22 @@ class AtomicFile {
   /// The file that will be replaced: the destination with symbolic links resolved.
   const std::filesystem::path& target() const { return target_; }
   /// Hidden, in the target's folder, with the target's extension (".name.tmp-PID-N.ext").
-  const std::filesystem::path& temporaryPath() const { return temporary_; }
+  const std::filesystem::path& temporaryPath() const {
+    pathHandedOut_ = true;
+    return temporary_;
+  }
 
-  /// Appends to the temporary file. Throws OutputError (e.g. "No space left on device").
+  /// Appends to the temporary file, hashing the bytes on the way (writtenHash). Throws
+  /// OutputError (e.g. "No space left on device").
   void write(std::string_view bytes);
+  /// The bytes write() appended so far and their FNV-1a hash (what outputs.json lists): an
+  /// output set hashes its files as they are written, never by reading them back (a file the
+  /// tool writes is no input, and no input limit applies to it).
+  std::uint64_t writtenBytes() const { return writtenBytes_; }
+  std::uint64_t writtenHash() const { return writtenHash_; }
+  /// Whether every byte of the file came through write() (false once temporaryPath() was
+  /// handed out: a library may have written the file itself).
+  bool writtenThroughWrite() const { return !pathHandedOut_; }
   /// Flushes the temporary file to disk with the target's mode, without renaming it yet
   /// (writeFileSet stages every file of a set before renaming any). Throws OutputError.
   void finish();
@@ -69,6 +81,9 @@ class AtomicFile {
   unsigned mode_ = 0;
   unsigned owner_ = 0, group_ = 0;
   bool finished_ = false, committed_ = false;
+  std::uint64_t writtenBytes_ = 0;
+  std::uint64_t writtenHash_ = 0xcbf29ce484222325ull;  // FNV-1a offset basis
+  mutable bool pathHandedOut_ = false;
 };
 
 /// Writes `content` to `path` atomically (AtomicFile). Throws OutputError naming the path and
