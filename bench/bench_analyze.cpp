@@ -106,6 +106,27 @@ BENCHMARK(BM_AnalyzeManifest)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 
+// The whole manifest on 1 and 2 threads (DatasetOptions::threads): the speed-up of the parallel
+// per-take task, in the same run (wall time: what the threads buy).
+void BM_AnalyzeThreads(benchmark::State& state) {
+  if (!haveData(state)) return;
+  const fs::path manifest = replicatedManifest(1);
+  const stepgraph::AnalysisOptions options;
+  stepgraph::pipeline::DatasetOptions load;
+  load.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    const stepgraph::pipeline::DatasetAnalysis run =
+        stepgraph::pipeline::analyzeDataset(manifest, options, load);
+    benchmark::DoNotOptimize(run.result.table.clips.data());
+  }
+}
+BENCHMARK(BM_AnalyzeThreads)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
 void BM_LoadThenAnalyze(benchmark::State& state) {
   if (!haveData(state)) return;
   const fs::path manifest = replicatedManifest(static_cast<int>(state.range(0)));

@@ -67,27 +67,75 @@ const char* anomalyKind(Anomaly::Kind kind) {
   return kind == Anomaly::Kind::TPoseFrame ? "tpose" : "root_teleport";
 }
 
-// The joint that carries the capture's trajectory: the root, unless the root stays put and a
-// child with position channels moves instead (Bandai Namco's joint_Root / Hips).
-int trajectoryJoint(const Motion& motion, const std::vector<Eigen::Vector3d>& positions) {
-  const int n = motion.jointCount();
-  auto travel = [&](int j) {
-    double sum = 0.0;
-    for (int f = 1; f < motion.frameCount(); ++f) {
-      sum += (positions[static_cast<size_t>(f * n + j)] -
-              positions[static_cast<size_t>((f - 1) * n + j)])
-                 .norm();
+// Forward kinematics for what the report shows, not for every joint of every frame (once 21 %
+// of `inspect`): the same products as computeAllPositions (rotation matrices, parent first), so
+// the numbers are the same to the bit.
+class Kinematics {
+ public:
+  explicit Kinematics(const Motion& motion) : motion_(motion) {}
+  /// World positions of every joint at one frame.
+  std::vector<Eigen::Vector3d> frame(int f) const {
+    const int n = motion_.jointCount();
+    std::vector<Eigen::Vector3d> p(static_cast<size_t>(n));
+    std::vector<Eigen::Matrix3d> world(static_cast<size_t>(n));
+    for (int j = 0; j < n; ++j) {
+      const auto uj = static_cast<size_t>(j);
+      const int parent = motion_.skeleton().joint(j).parent;
+      const Eigen::Matrix3d local = motion_.localRotation(f, j).toRotationMatrix();
+      const Eigen::Vector3d& t = motion_.localTranslationM(f, j);
+      if (parent < 0) {
+        p[uj] = t;
+        world[uj] = local;
+      } else {
+        const auto up = static_cast<size_t>(parent);
+        p[uj] = p[up] + world[up] * t;
+        world[uj] = world[up] * local;
+      }
     }
+    return p;
+  }
+  /// World positions of one joint over every frame: its chain to the root only.
+  std::vector<Eigen::Vector3d> track(int joint) const {
+    std::vector<int> chain;
+    for (int j = joint; j >= 0; j = motion_.skeleton().joint(j).parent) chain.push_back(j);
+    std::reverse(chain.begin(), chain.end());
+    std::vector<Eigen::Vector3d> out(static_cast<size_t>(motion_.frameCount()));
+    for (int f = 0; f < motion_.frameCount(); ++f) {
+      Eigen::Vector3d p = motion_.localTranslationM(f, chain[0]);
+      Eigen::Matrix3d world = motion_.localRotation(f, chain[0]).toRotationMatrix();
+      for (size_t k = 1; k < chain.size(); ++k) {
+        p = p + world * motion_.localTranslationM(f, chain[k]);
+        world = world * motion_.localRotation(f, chain[k]).toRotationMatrix();
+      }
+      out[static_cast<size_t>(f)] = p;
+    }
+    return out;
+  }
+
+ private:
+  const Motion& motion_;
+};
+
+// The joint that carries the capture's trajectory, with its track: the root, unless the root
+// stays put and a child with position channels moves instead (Bandai Namco's joint_Root / Hips).
+std::pair<int, std::vector<Eigen::Vector3d>> trajectoryJoint(const Motion& motion,
+                                                             const Kinematics& fk) {
+  auto travel = [&](const std::vector<Eigen::Vector3d>& track) {
+    double sum = 0.0;
+    for (size_t f = 1; f < track.size(); ++f) sum += (track[f] - track[f - 1]).norm();
     return sum;
   };
-  if (travel(0) > 1e-9 || motion.frameCount() < 2) return 0;
+  std::vector<Eigen::Vector3d> root = fk.track(0);
+  if (travel(root) > 1e-9 || motion.frameCount() < 2) return {0, std::move(root)};
   for (int j : motion.skeleton().children(0)) {
     const auto& channels = motion.skeleton().joint(j).channels;
     const bool positionsChannels =
         std::any_of(channels.begin(), channels.end(), [](Channel c) { return !isRotation(c); });
-    if (positionsChannels && travel(j) > 1e-9) return j;
+    if (!positionsChannels) continue;
+    std::vector<Eigen::Vector3d> child = fk.track(j);
+    if (travel(child) > 1e-9) return {j, std::move(child)};
   }
-  return 0;
+  return {0, std::move(root)};
 }
 
 struct Speed {
@@ -101,24 +149,23 @@ struct Speed {
 // marker jitter at 120 Hz from dominating the maximum. Leading anomaly frames still in the
 // motion (a synthetic T-pose, the jump out of it: what --skip-frames would drop) are left out:
 // their jump is no speed of the capture (Perception Neuron's T-pose frame gave "max 11 m/s").
-Speed rootSpeed(const Motion& motion, const std::vector<Eigen::Vector3d>& positions) {
+Speed rootSpeed(const Motion& motion, const Kinematics& fk) {
   Speed speed;
   const int frames = motion.frameCount();
   if (frames < 2 || motion.jointCount() == 0) return speed;
-  speed.joint = trajectoryJoint(motion, positions);
+  const auto [joint, track] = trajectoryJoint(motion, fk);
+  speed.joint = joint;
   const MotionSource& source = motion.source();
   const int first =
       std::clamp(suggestedSkipFrames(source.anomalies) - source.fileFrameOffset, 0, frames - 2);
   speed.firstFrame = first;
-  const int n = motion.jointCount();
   const int up = static_cast<int>(motion.upAxis());
   const int k = std::max(1, static_cast<int>(std::lround(0.05 / motion.frameTimeS())));
   double sum = 0.0;
   for (int f = first; f < frames; ++f) {
     const int a = std::max(first, f - k);
     const int b = std::min(frames - 1, f + k);
-    Eigen::Vector3d d = positions[static_cast<size_t>(b * n + speed.joint)] -
-                        positions[static_cast<size_t>(a * n + speed.joint)];
+    Eigen::Vector3d d = track[static_cast<size_t>(b)] - track[static_cast<size_t>(a)];
     d[up] = 0.0;
     const double v = d.norm() / ((b - a) * motion.frameTimeS());
     sum += v;
@@ -130,9 +177,10 @@ Speed rootSpeed(const Motion& motion, const std::vector<Eigen::Vector3d>& positi
 
 // Standing height: the taller of the rest pose and the first frame (some rigs' rest poses do
 // not stand, e.g. Bandai Namco's).
-double standingHeightM(const Motion& motion, const std::vector<Eigen::Vector3d>& positions) {
+double standingHeightM(const Motion& motion, const Kinematics& fk) {
   double height = restHeightM(motion);
   if (motion.frameCount() > 0) {
+    const std::vector<Eigen::Vector3d> positions = fk.frame(0);
     const int up = static_cast<int>(motion.upAxis());
     double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
     for (int j = 0; j < motion.jointCount(); ++j) {
@@ -293,8 +341,8 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
     report.errors = std::move(missing);
     return;
   }
-  const auto positions = computeAllPositions(motion);
-  const Speed speed = rootSpeed(motion, positions);
+  const Kinematics fk(motion);
+  const Speed speed = rootSpeed(motion, fk);
   const int n = motion.jointCount();
 
   out["ok"] = true;
@@ -309,7 +357,7 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
   // The file's up axis (the motion itself is turned +Y up), and how it was chosen.
   out["up_axis"] = upDirectionName(source.fileUp);
   out["up_choice"] = source.upChoice;
-  out["height_m"] = standingHeightM(motion, positions);
+  out["height_m"] = standingHeightM(motion, fk);
   Json joints = Json::array();
   for (const Joint& joint : motion.skeleton().joints()) {
     Json j;
@@ -339,11 +387,11 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
   Json framePositions = Json::object();
   for (int fileFrame : args.frames) {
     const int f = fileFrame - source.fileFrameOffset;
+    const std::vector<Eigen::Vector3d> positions = fk.frame(f);
     Json pose = Json::object();
     for (int j = 0; j < n; ++j) {
       // In the file's own axes, as its numbers are.
-      const Eigen::Vector3d p =
-          toFileAxes(positions[static_cast<size_t>(f * n + j)], source.fileUp);
+      const Eigen::Vector3d p = toFileAxes(positions[static_cast<size_t>(j)], source.fileUp);
       pose[motion.skeleton().joint(j).name] = {p.x(), p.y(), p.z()};
     }
     framePositions[std::to_string(fileFrame)] = std::move(pose);

@@ -4,8 +4,10 @@
 
 #include "Commands.h"
 #include "stepgraph/frontend/FrontEnd.h"
+#include "stepgraph/io/Memory.h"
 
 int main(int argc, char** argv) {
+  stepgraph::io::keepFreedMemory();
   // `render` belongs to another executable (RenderLauncher.cpp): hand it every argument before
   // CLI11 sees any, --help included, so the renderer parses exactly what it was given.
   if (argc >= 2 && std::string_view(argv[1]) == "render") {

@@ -44,9 +44,24 @@ ProtectedInputs& ProtectedInputs::addTable(const fs::path& tablePath, const Look
     addFile((setFolder.empty() ? tablePath.parent_path() : setFolder) / table.clipDatabase->file);
   }
   // Relative take paths resolve against the table's folder (resolveTakePath).
-  std::vector<TakeSource> takes = table.provenance.takes;
-  for (TakeSource& t : takes) t.path = resolveTakePath(tablePath, t).string();
-  return addTakes(takes);
+  // A take whose files' identities the table recorded is protected by them and by its path:
+  // an AMC's ASF is not looked for again (that lists the take's folder; a table's reader such as
+  // synth reads its set and nothing of the data). Older tables: found as the loader finds it.
+  std::vector<TakeSource> unrecorded;
+  for (const TakeSource& take : table.provenance.takes) {
+    TakeSource t = take;
+    t.path = resolveTakePath(tablePath, t).string();
+    if (t.fileIds.empty()) {
+      unrecorded.push_back(std::move(t));
+      continue;
+    }
+    addFile(t.path);
+    for (const std::string& text : t.fileIds) {
+      if (const auto id = FileIdentity::parse(text)) list_.identities.push_back(*id);
+    }
+    if (!t.id.empty()) list_.motionPaths.push_back(t.id.substr(0, t.id.find('@')));
+  }
+  return addTakes(unrecorded);
 }
 
 ProtectedInputs& ProtectedInputs::addFailures(const std::vector<LoadFailure>& failures) {

@@ -286,3 +286,53 @@ TEST_F(SynthCommand, ReadsTheClipDatabaseNotTheTakes) {
 }
 
 }  // namespace
+
+// synth reads its table's set (lookup.json, outputs.json, clips.bin) and nothing of the data:
+// with the data's folders unreadable it synthesises as before. Once it listed the data folders
+// (to find each AMC's ASF for the outputs' protection) and read them for nothing. Under root,
+// which reads any folder, synth runs as nobody (setpriv) so that the permissions hold.
+TEST(SynthData, RunsWithTheDataFoldersUnreadable) {
+  STEPGRAPH_REQUIRE_MOCAP();
+  ASSERT_TRUE(fs::exists(cliPath())) << cliPath();
+  const fs::path dir =
+      fs::temp_directory_path() / ("stepgraph-synth-nodata-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "data/127");
+  for (const char* f : {"127.asf", "127_04.amc"})
+    fs::copy_file(stepgraph::test::mocapDir() / "cmu_asfamc/127" / f, dir / "data/127" / f);
+  std::ofstream(dir / "data/MANIFEST.tsv") << "file\tactions\n127/127_04.amc\tstand>walk>run\n";
+  const CliRun analysed = run("analyze \"" + (dir / "data/MANIFEST.tsv").string() + "\" --out \"" +
+                              (dir / "table").string() + "\"");
+  ASSERT_EQ(analysed.exitCode, 0) << analysed.output;
+  // Everything the synthesis may touch is open to all; the data is open to nobody.
+  fs::permissions(dir, fs::perms::all);
+  for (const auto& e : fs::recursive_directory_iterator(dir / "table"))
+    if (!e.is_symlink()) fs::permissions(e.path(), fs::perms::all);
+  fs::permissions(dir / "table", fs::perms::all);
+  fs::permissions(dir / "data/127", fs::perms::none);
+  fs::permissions(dir / "data", fs::perms::none);
+  const std::string as =
+      ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
+  const fs::path bvh = dir / "walk_run.bvh";
+  const std::string command =
+      as + "\"" + cliPath().string() + "\" synth --table \"" + (dir / "table").string() +
+      "\" --from walk --to run --v-from 1.2 --v-to 3.5 --clamp --out \"" + bvh.string() + "\" 2>&1";
+  std::string output;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::array<char, 4096> buf{};
+  size_t got;
+  while ((got = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) output.append(buf.data(), got);
+  const int status = ::pclose(pipe);
+  fs::permissions(dir / "data", fs::perms::owner_all);
+  fs::permissions(dir / "data/127", fs::perms::owner_all);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command << "\n" << output;
+  EXPECT_TRUE(fs::exists(bvh)) << output;
+  // The data really was closed to it: the same user cannot list the folder.
+  fs::permissions(dir / "data", fs::perms::none);
+  const int listed =
+      std::system((as + "ls \"" + (dir / "data").string() + "\" >/dev/null 2>&1").c_str());
+  fs::permissions(dir / "data", fs::perms::owner_all);
+  EXPECT_NE(listed, 0) << "the data folder was readable: the test proves nothing";
+  fs::remove_all(dir);
+}

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 
 #include "TestData.h"
@@ -403,6 +404,45 @@ TEST(ClipDatabaseFile, AFileRewrittenUnderTheReaderIsReportedAsChanged) {
   const ClipDatabaseFile opened = ClipDatabaseFile::open(path);
   writeClipDatabase(path, BakedClips{}, 8);
   EXPECT_EQ(opened.read("a/walk.bvh").prepared.frameCount(), 40);
+}
+
+}  // namespace
+}  // namespace stepgraph::io
+
+namespace stepgraph::io {
+namespace {
+
+// The database analyze streams (takes spooled as their tasks bake them, in any order, with
+// takes the table does not index) is byte for byte the one encoded in memory from the takes it
+// indexes, and outputs.json's hash is the hash of those bytes.
+TEST(ClipDatabaseSpool, WritesTheBytesTheInMemoryEncoderWrites) {
+  const BakedClips clips = sampleClips();
+  ClipDatabaseSpool spool(clips.lateralAxis);
+  spool.add(clips.takes[1]);  // tasks finish in any order
+  spool.add(constructedTake("c/unindexed.bvh", 30, true));
+  spool.add(clips.takes[0]);
+  EXPECT_THROW(spool.add(clips.takes[0]), std::invalid_argument);
+  EXPECT_EQ(spool.takeIds(),
+            (std::vector<std::string>{"a/walk.bvh", "b/run.bvh", "c/unindexed.bvh"}));
+  const EncodedClipDatabase encoded = encodeClipDatabase(clips, 0x1234abcdull);
+  const ClipDatabaseSpool::Database database =
+      spool.database({"b/run.bvh", "a/walk.bvh"}, clips.preferences, 0x1234abcdull);
+  EXPECT_EQ(database.ref.bytes, encoded.ref.bytes);
+  EXPECT_EQ(database.ref.digest, encoded.ref.digest);
+  const fs::path path = test::tempDir() / "streamed.bin";
+  {
+    AtomicFile file(path);
+    spool.write(database, file);
+    EXPECT_EQ(file.writtenBytes(), encoded.bytes.size());
+    EXPECT_EQ(hex64(file.writtenHash()), outputHash(encoded.bytes));
+    file.commit();
+  }
+  EXPECT_EQ(readBytes(path), encoded.bytes);
+  // A spooled take decodes to the take as baked.
+  const BakedTake back = spool.read("a/walk.bvh");
+  expectSameMotion(back.prepared, clips.takes[0].prepared);
+  EXPECT_EQ(back.original.left, clips.takes[0].original.left);
+  EXPECT_THROW(spool.database({"d/never.bvh"}, {}, 0), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 // The run's memory against its bound (Memory.h).
 #include "stepgraph/io/Memory.h"
 
+#include <malloc.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include "stepgraph/analytics/Limits.h"
@@ -22,6 +24,12 @@ std::string mib(std::uint64_t bytes) {
 }
 
 }  // namespace
+
+void keepFreedMemory() {
+  if (std::getenv("GLIBC_TUNABLES")) return;  // the user's choice
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+}
 
 MemoryUse memoryUse() {
   MemoryUse use;

@@ -25,4 +25,12 @@ MemoryUse memoryUse();
 /// force, naming `what` ("analysing take cmu/01_01.bvh") and what is in use.
 void checkMemory(std::uint64_t upcomingBytes, const std::string& what);
 
+/// The process's one allocation strategy, set once at start (the CLI's main): memory freed
+/// stays with the process for the next take instead of going back to the kernel. With glibc's
+/// defaults every motion and position buffer over 128 KiB was mapped and unmapped again, and
+/// the next take paid a page fault per 4 KiB (half of `analyze`'s time was the kernel's).
+/// Blocks up to 32 MiB (glibc's ceiling) come from the heap, and the heap is not trimmed; the
+/// peak stays what the largest takes in flight need. GLIBC_TUNABLES set by the user win.
+void keepFreedMemory();
+
 }  // namespace stepgraph::io
