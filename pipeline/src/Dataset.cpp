@@ -377,6 +377,15 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
           out.clipSpool->add(take);
         }
       }
+      // Of a copy's contacts the outputs read the flags and the intervals; the per-frame height
+      // signals (three doubles a frame) served detection and went into the clip database with
+      // the take. Kept for 10,000 takes they would be most of what the run holds.
+      for (TakeAnalysis& t : analysed[i]) {
+        FootContacts& c = t.steps.contacts;
+        std::vector<double>().swap(c.leftHeightM);
+        std::vector<double>().swap(c.rightHeightM);
+        std::vector<double>().swap(c.supportHeightM);
+      }
       sources[i] = std::move(in.source);
     } catch (const LimitError& e) {
       if (e.key() != "memory_bytes") {

@@ -207,9 +207,11 @@ TEST(Faults, TheRunsMemoryIsBoundedWithAClearError) {
   STEPGRAPH_REQUIRE_MOCAP();
   const fs::path dir = test::tempDir();
   const auto r = runCli({"analyze", (test::mocapDir() / "MANIFEST.tsv").string(), "--out",
-                         (dir / "out").string(), "--limit", "memory_bytes=40M"});
+                         (dir / "out").string(), "--limit", "memory_bytes=16M"});
+  // 16 MiB: the process and its largest take (analyze streams the corpus: the whole of it
+  // peaks near 35 MiB, so 40 MiB, the bound here before, no longer stops it).
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.err.find("more than the run may use (limit memory_bytes = 40 MiB; raise it with "
+  EXPECT_NE(r.err.find("more than the run may use (limit memory_bytes = 16 MiB; raise it with "
                        "--limit memory_bytes=N); nothing written"),
             std::string::npos)
       << r.err;

@@ -64,7 +64,9 @@ std::optional<TakeSource> findDatasetTake(const std::filesystem::path& manifestO
                                           const std::filesystem::path& file);
 
 /// Loading and analysis fused: each take is loaded and analysed (with its mirrored copy) in
-/// one task, and its motion dropped, so memory does not grow with the motions. Same result as
+/// one task, baked into the clip database's spool, and its motion dropped, so memory does not
+/// grow with the motions. The takes' contacts keep their flags and intervals, not the per-frame
+/// height signals (FootContacts::leftHeightM, rightHeightM, supportHeightM: empty). Same result as
 /// analyze(loadDataset(...).takes, ...); load.takes stays empty. Throws like loadDataset (the
 /// memory is checked before each take and before it is analysed), and
 /// std::invalid_argument for inconsistent options. With analysis.annotations, annotated takes
