@@ -97,6 +97,13 @@ int runAnalyze(const AnalyzeArgs& args) {
               << "; nothing written (the run stops sooner, with a message, under a lower "
                  "--limit memory_bytes=N)\n";
     return 1;
+  } catch (const io::OutputError& e) {
+    // The clip database's spool (a full disk): the outputs cannot be written; the previous set
+    // stays as it was.
+    bar.finish();
+    std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what()
+              << "; nothing written\n";
+    return 1;
   } catch (const std::invalid_argument& e) {
     // Inconsistent options: they come from the config file when one is given.
     bar.finish();

@@ -353,11 +353,16 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
   // baking share the cores). What stays is per step: the records the graphs need and the
   // traits of the step clips.
   MemoryStop memory;
+  // The spool cannot be written (a full disk, a file-size limit): the run's output fails, not a
+  // take; the run stops and the error goes to the caller, nothing written.
+  std::mutex spoolMutex;
+  std::optional<io::OutputError> spoolError;
+  std::atomic<bool> spoolFailed{false};
   parallelFor(total, options.threads > 0 ? options.threads : analysis.threads, [&](int k) {
     const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
     const Job& j = jobs[i];
     try {
-      if (memory.stopped()) throw MemoryStop::Skipped{};
+      if (memory.stopped() || spoolFailed) throw MemoryStop::Skipped{};
       const std::string id = shortened(j.source.id);
       io::checkMemory(0, "loading take " + id + " (" + std::to_string(k) + " of " +
                              std::to_string(total) + " analysed)");
@@ -374,7 +379,13 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
         if (!copies.empty()) {
           const BakedTake take = bakeTake(std::move(prepared), copies);
           candidates[i] = stepPreferences(take, copies, analysis.mirrorLateralAxis);
-          out.clipSpool->add(take);
+          try {
+            out.clipSpool->add(take);
+          } catch (const io::OutputError& e) {
+            std::lock_guard<std::mutex> lock(spoolMutex);
+            if (!spoolError) spoolError = e;
+            spoolFailed = true;
+          }
         }
       }
       // Of a copy's contacts the outputs read the flags and the intervals; the per-frame height
@@ -404,6 +415,7 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
     }
   });
   memory.rethrow();
+  if (spoolError) throw *spoolError;
   std::vector<TakeAnalysis> takes;
   std::vector<TakeSource> loaded;
   for (size_t i = 0; i < jobs.size(); ++i) {

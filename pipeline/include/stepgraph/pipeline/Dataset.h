@@ -65,12 +65,13 @@ std::optional<TakeSource> findDatasetTake(const std::filesystem::path& manifestO
 
 /// Loading and analysis fused: each take is loaded and analysed (with its mirrored copy) in
 /// one task, baked into the clip database's spool, and its motion dropped, so memory does not
-/// grow with the motions. The takes' contacts keep their flags and intervals, not the per-frame
-/// height signals (FootContacts::leftHeightM, rightHeightM, supportHeightM: empty). Same result as
-/// analyze(loadDataset(...).takes, ...); load.takes stays empty. Throws like loadDataset (the
-/// memory is checked before each take and before it is analysed), and
-/// std::invalid_argument for inconsistent options. With analysis.annotations, annotated takes
-/// the dataset does not have are added to result.annotationErrors (before the edits' own).
+/// grow with the motions; io::OutputError when the spool cannot be written (a full disk: the
+/// run stops, nothing is written). The takes' contacts keep their flags and intervals, not the
+/// per-frame height signals (FootContacts::leftHeightM, rightHeightM, supportHeightM: empty). Same
+/// result as analyze(loadDataset(...).takes, ...); load.takes stays empty. Throws like loadDataset
+/// (the memory is checked before each take and before it is analysed), and std::invalid_argument
+/// for inconsistent options. With analysis.annotations, annotated takes the dataset does not have
+/// are added to result.annotationErrors (before the edits' own).
 struct DatasetAnalysis {
   DatasetLoad load;     ///< root, manifest, failures, ignored rows (no takes)
   int loadedTakes = 0;  ///< takes loaded (= result.table.provenance.takes.size())
