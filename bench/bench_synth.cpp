@@ -51,7 +51,10 @@ Loaded& loaded() {
     Loaded out;
     fs::path manifest = dataRoot("STEPGRAPH_DATA", STEPGRAPH_DEFAULT_MOCAP_DIR) / "MANIFEST.tsv";
     out.source = manifest.string();
-    pipeline::DatasetAnalysis run = pipeline::analyzeDataset(manifest, AnalysisOptions{});
+    // Named, not a braced temporary: GCC 12 took the temporary's std::string members for
+    // maybe-uninitialized (GCC bug 105562).
+    const AnalysisOptions options;
+    pipeline::DatasetAnalysis run = pipeline::analyzeDataset(manifest, options);
     const fs::path dir =
         fs::temp_directory_path() / ("stepgraph-bench-synth-" + std::to_string(::getpid()));
     pipeline::writeAnalysisOutputs(dir, run, {});
