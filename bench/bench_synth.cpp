@@ -54,11 +54,10 @@ Loaded& loaded() {
     // Named, not a braced temporary: GCC 12 took the temporary's std::string members for
     // maybe-uninitialized (GCC bug 105562).
     const AnalysisOptions options;
-    const pipeline::DatasetAnalysis run = pipeline::analyzeDataset(manifest, options);
+    pipeline::DatasetAnalysis run = pipeline::analyzeDataset(manifest, options);
     const fs::path dir =
         fs::temp_directory_path() / ("stepgraph-bench-synth-" + std::to_string(::getpid()));
-    AnalysisResult analysis = run.result;
-    pipeline::writeAnalysisOutputs(dir, analysis, run.clips, {});
+    pipeline::writeAnalysisOutputs(dir, run, {});
     out.tablePath = dir / "lookup.json";
     out.table = io::readLookupTable(out.tablePath);
     out.clips = pipeline::openClipDatabase(out.tablePath, out.table);

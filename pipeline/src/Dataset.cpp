@@ -339,20 +339,30 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
   const std::vector<int> order = largestFirst(jobs);
   std::vector<std::vector<TakeAnalysis>> analysed(jobs.size());
   std::vector<std::optional<TakeSource>> sources(jobs.size());
-  std::vector<std::optional<BakedTake>> baked(jobs.size());
+  // The clip database grows as the takes are analysed: each task encodes its take into the
+  // spool and keeps only the traits of its steps, so no motion outlives its task.
+  std::vector<std::vector<ClipPreference>> candidates(jobs.size());
+  if (options.bakeClips)
+    out.clipSpool = std::make_shared<io::ClipDatabaseSpool>(analysis.mirrorLateralAxis);
   std::vector<std::optional<LoadFailure>> failed(jobs.size());
   std::mutex progressMutex;
   int done = 0;
   const int total = static_cast<int>(jobs.size());
-  // One task per take: load it, analyse it and its mirrored copy, and drop the loaded motion
-  // (loading and detection share the cores). Only the prepared motion stays, baked with the
-  // copies' contacts for the clip database, and only until the clips are known.
+  // One task per take: load it, analyse it and its mirrored copy, bake it into the clip
+  // database's spool with the copies' contacts, and drop every motion (loading, detection and
+  // baking share the cores). What stays is per step: the records the graphs need and the
+  // traits of the step clips.
   MemoryStop memory;
+  // The spool cannot be written (a full disk, a file-size limit): the run's output fails, not a
+  // take; the run stops and the error goes to the caller, nothing written.
+  std::mutex spoolMutex;
+  std::optional<io::OutputError> spoolError;
+  std::atomic<bool> spoolFailed{false};
   parallelFor(total, options.threads > 0 ? options.threads : analysis.threads, [&](int k) {
     const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
     const Job& j = jobs[i];
     try {
-      if (memory.stopped()) throw MemoryStop::Skipped{};
+      if (memory.stopped() || spoolFailed) throw MemoryStop::Skipped{};
       const std::string id = shortened(j.source.id);
       io::checkMemory(0, "loading take " + id + " (" + std::to_string(k) + " of " +
                              std::to_string(total) + " analysed)");
@@ -366,7 +376,26 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
         for (const TakeAnalysis& t : analysed[i]) {
           if (!t.failed) copies.push_back(&t);
         }
-        if (!copies.empty()) baked[i] = bakeTake(std::move(prepared), copies);
+        if (!copies.empty()) {
+          const BakedTake take = bakeTake(std::move(prepared), copies);
+          candidates[i] = stepPreferences(take, copies, analysis.mirrorLateralAxis);
+          try {
+            out.clipSpool->add(take);
+          } catch (const io::OutputError& e) {
+            std::lock_guard<std::mutex> lock(spoolMutex);
+            if (!spoolError) spoolError = e;
+            spoolFailed = true;
+          }
+        }
+      }
+      // Of a copy's contacts the outputs read the flags and the intervals; the per-frame height
+      // signals (three doubles a frame) served detection and went into the clip database with
+      // the take. Kept for 10,000 takes they would be most of what the run holds.
+      for (TakeAnalysis& t : analysed[i]) {
+        FootContacts& c = t.steps.contacts;
+        std::vector<double>().swap(c.leftHeightM);
+        std::vector<double>().swap(c.rightHeightM);
+        std::vector<double>().swap(c.supportHeightM);
       }
       sources[i] = std::move(in.source);
     } catch (const LimitError& e) {
@@ -386,6 +415,7 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
     }
   });
   memory.rethrow();
+  if (spoolError) throw *spoolError;
   std::vector<TakeAnalysis> takes;
   std::vector<TakeSource> loaded;
   for (size_t i = 0; i < jobs.size(); ++i) {
@@ -399,16 +429,17 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
   }
   out.loadedTakes = static_cast<int>(loaded.size());
   out.result = assembleAnalysis(std::move(takes), loaded, analysis);
-  // The database holds the takes the clips index, nothing more.
+  // The database holds the takes the clips index, nothing more (writeAnalysisOutputs copies
+  // them from the spool), and one preference per clip of the table.
   out.clips.lateralAxis = analysis.mirrorLateralAxis;
-  const std::vector<std::string> used = clipTakeIds(out.result.table);
-  for (std::optional<BakedTake>& take : baked) {
-    if (take && std::binary_search(used.begin(), used.end(), take->id))
-      out.clips.takes.push_back(std::move(*take));
+  if (options.bakeClips) {
+    std::vector<ClipPreference> all;
+    for (std::vector<ClipPreference>& c : candidates) {
+      all.insert(all.end(), std::make_move_iterator(c.begin()), std::make_move_iterator(c.end()));
+      std::vector<ClipPreference>().swap(c);
+    }
+    out.clips.preferences = clipPreferencesFor(out.result.table, std::move(all));
   }
-  std::sort(out.clips.takes.begin(), out.clips.takes.end(),
-            [](const BakedTake& a, const BakedTake& b) { return a.id < b.id; });
-  if (options.bakeClips) bakePreferences(out.clips, out.result.table);
   if (analysis.annotations.active()) {
     // Against every take of the dataset, loaded or not: a take that failed to load is
     // reported as such, not as unknown.
