@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <map>
 
+#include "stepgraph/analytics/MarkerMotion.h"
 #include "stepgraph/analytics/MarkerTake.h"
 #include "stepgraph/analytics/Text.h"
+#include "stepgraph/analytics/UpAxis.h"
 #include "stepgraph/io/C3d.h"
 #include "stepgraph/io/SafeText.h"
 
@@ -48,8 +50,7 @@ void describeC3d(const std::string& file, const C3dInspectOptions& options, Json
   out["units"] = {{"file", take.source.unitsText},
                   {"unit_scale_m", take.source.unitScaleM},
                   {"choice", take.source.unitsChoice}};
-  // The vertical axis is found from the data once marker takes join the analysis; until then
-  // the positions are reported as stored.
+  // Positions are reported as stored; the analysis turns them up (marker_set.up_axis).
   out["axes"] = "file axes";
   out["subjects"] = take.subjects;
   out["manufacturer"] = take.source.manufacturer;
@@ -124,10 +125,19 @@ void describeC3d(const std::string& file, const C3dInspectOptions& options, Json
     positions[std::to_string(fileFrame)] = std::move(pose);
   }
   out["positions"] = std::move(positions);
-  if (options.contacts) {
-    errors.push_back(file +
-                     ": contacts: a C3D file holds markers, and the contact detector reads "
-                     "skeleton takes only for now (marker takes join the analysis later)");
+  // How the analysis reads the take (MarkerMotion.h): its marker set, and the up axis found
+  // from the data; or why it cannot.
+  try {
+    const Motion motion = markerMotion(take);
+    const MarkerSource& m = *motion.source().markers;
+    out["marker_set"] = {{"preset", m.preset},
+                         {"roles", m.roles},
+                         {"up_axis", upDirectionName(motion.source().fileUp)},
+                         {"up_choice", motion.source().upChoice},
+                         {"long_gaps", m.gaps.size()},
+                         {"bridged_gaps", m.bridgedGaps}};
+  } catch (const std::exception& e) {
+    out["marker_set"] = {{"error", e.what()}};
   }
 }
 
@@ -147,8 +157,17 @@ void printC3dHuman(const Json& r, std::ostream& out) {
   const std::string fileUnit = units["file"].get<std::string>();
   out << "  units       " << (fileUnit.empty() ? "(none given)" : fileUnit) << ": "
       << generalText(units["unit_scale_m"].get<double>()) << " m per file unit ("
-      << units["choice"].get<std::string>() << "); axes: " << r["axes"].get<std::string>()
-      << " (the vertical is not detected yet)\n";
+      << units["choice"].get<std::string>() << "); axes: " << r["axes"].get<std::string>() << "\n";
+  const auto& set = r["marker_set"];
+  if (set.contains("error")) {
+    out << "  marker set  none fits: " << io::printable(set["error"].get<std::string>()) << "\n";
+  } else {
+    out << "  marker set  " << io::printable(set["preset"].get<std::string>()) << ": "
+        << io::printable(set["roles"].get<std::string>()) << "; up "
+        << set["up_axis"].get<std::string>() << " (" << set["up_choice"].get<std::string>()
+        << "); gaps " << set["bridged_gaps"].get<int>() << " bridged, "
+        << set["long_gaps"].get<int>() << " long\n";
+  }
   if (!r["subjects"].empty()) {
     std::string list;
     for (const auto& s : r["subjects"]) list += (list.empty() ? "" : ", ") + s.get<std::string>();

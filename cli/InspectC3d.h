@@ -13,11 +13,11 @@ namespace stepgraph::cli {
 struct C3dInspectOptions {
   double unitScaleM = 0.0;  ///< --unit-scale: metres per file unit of the markers
   std::vector<int> frames;  ///< --frame: C3D frame numbers (the file's own numbering)
-  bool contacts = false;    ///< --contacts: not available for marker takes yet (an error)
 };
 
 /// Reads `file` and fills the report `out` (its "file" already set). Frames that do not exist
-/// and --contacts add to `errors`; a file that cannot be read throws (ParseError).
+/// add to `errors` (--contacts, --events and --gait are the inspect command's, on the analysed
+/// take); a file that cannot be read throws (ParseError).
 void describeC3d(const std::string& file, const C3dInspectOptions& options,
                  nlohmann::ordered_json& out, std::vector<std::string>& errors);
 /// The human report of describeC3d's JSON.

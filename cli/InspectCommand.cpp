@@ -1,11 +1,13 @@
 // stepgraph inspect FILE... [--json] [--frame N]... [--unit-scale M] [--frame-time S] [--up AXIS]
-//                  [--skip-frames N] [--skeleton F.asf] [--contacts [--config C] [--no-resample]]
+//                  [--skip-frames N] [--skeleton F.asf] [--contacts] [--events] [--gait]
+//                  [--config C] [--no-resample]
 // What a motion file holds and how stepgraph reads it: format, frames and timing, the unit guess,
 // the skeleton, root speed, load warnings (synthetic T-pose, teleports; those in frames skipped
 // with --skip-frames as handled) and, on request, world joint positions at given file frames
 // and the foot contacts and steps the analysis detects, in file frames (--contacts: what an
-// annotation's frames count, docs/annotations.md). A C3D file (lab markers) gets its own
-// report (InspectC3d.h).
+// annotation's frames count, docs/annotations.md), a marker take's lab events against the
+// detector (--events) and the take's gait parameters (--gait). A C3D file (lab markers) gets
+// its own report (InspectC3d.h); the three analysis views work on it as on a skeleton take.
 // Every file is reported even when others fail.
 // Exit codes: 0 when every file loaded (and every requested frame exists), 1 when any file
 // failed, 2 for usage errors (a --frame a file does not have: that file is reported by the
@@ -30,6 +32,8 @@
 #include "InspectC3d.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/Anomalies.h"
+#include "stepgraph/analytics/GaitNorms.h"
+#include "stepgraph/analytics/GaitSummary.h"
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/analytics/UpAxis.h"
@@ -58,6 +62,8 @@ struct InspectArgs {
   bool skipFramesGiven = false;
   std::string skeleton;
   bool contacts = false;
+  bool events = false;  ///< --events: the lab's gait events against the detector's
+  bool gait = false;    ///< --gait: the take's gait parameters
   AnalysisFlags flags;  ///< --config and --no-resample, for --contacts
   std::string manifest;
   AnalysisOptions analysis;  ///< what the flags give
@@ -161,8 +167,9 @@ struct FileReport {
 // (pipeline/TakeContacts.h), in file frames. With --manifest, the file's row gives its load
 // options (frame time, skipped frames, unit, frame range) and its take id, so that the contacts
 // are exactly the analysis'.
-Json contactsOf(const std::string& file, const InspectArgs& args) {
-  TakeSource source = pipeline::fileTakeSource(file, args.analysis);
+pipeline::TakeContacts analysedTake(const std::string& file, const InspectArgs& args,
+                                    TakeSource& source) {
+  source = pipeline::fileTakeSource(file, args.analysis);
   if (!args.manifest.empty()) {
     const std::optional<TakeSource> row = pipeline::findDatasetTake(args.manifest, file);
     if (!row) throw std::runtime_error("not a take of " + args.manifest + " (no row names it)");
@@ -172,8 +179,13 @@ Json contactsOf(const std::string& file, const InspectArgs& args) {
   if (args.unitScaleM > 0.0) source.unitScaleM = args.unitScaleM;
   if (args.up) source.up = args.up;
   if (args.skipFramesGiven) source.skipFrames = args.skipFrames;
-  const pipeline::TakeContacts take = pipeline::takeContacts(source, args.analysis);
+  pipeline::TakeContacts take = pipeline::takeContacts(source, args.analysis);
   if (take.analysis.failed) throw std::runtime_error(take.analysis.error);
+  return take;
+}
+
+Json contactsOf(const pipeline::TakeContacts& take, const TakeSource& source,
+                const InspectArgs& args) {
   const Motion& prepared = take.prepared;
   const SourceFrames& frames = take.analysis.sourceFrames;
   const TakeSteps& steps = take.analysis.steps;
@@ -209,6 +221,127 @@ Json contactsOf(const std::string& file, const InspectArgs& args) {
   out["steps"] = std::move(list);
   out["warnings"] = steps.warnings;
   return out;
+}
+
+Json finiteOr(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+Json eventSummaryJson(const EventOffsetSummary& s) {
+  return {{"events", s.events},
+          {"matched", s.matched},
+          {"median_abs_ms", s.medianAbsMs},
+          {"max_abs_ms", s.maxAbsMs},
+          {"median_ms", s.medianMs},
+          {"median_abs_frames", s.medianAbsFrames},
+          {"max_abs_frames", s.maxAbsFrames}};
+}
+
+// --events: the lab's gait events against the detector's (analytics/LabEvents.h).
+Json eventsOf(const pipeline::TakeContacts& take) {
+  const TakeAnalysis& t = take.analysis;
+  if (!t.markerTake) {
+    throw std::runtime_error(
+        "a skeleton take holds no lab events (--events reads the gait "
+        "events of a marker take, .c3d)");
+  }
+  const EventComparison& c = t.labEvents;
+  Json out;
+  out["analysis_fps"] = 1.0 / take.prepared.frameTimeS();
+  out["file_fps"] = c.fileFrameTimeS > 0.0 ? 1.0 / c.fileFrameTimeS : 0.0;
+  out["match_window_s"] = kEventMatchS;
+  Json list = Json::array();
+  for (const EventOffset& e : c.events) {
+    list.push_back({{"label", e.label},
+                    {"foot", footName(e.foot)},
+                    {"kind", gaitEventKindName(e.kind)},
+                    {"file_frame", e.fileFrame},
+                    {"event_s", e.eventS},
+                    {"in_take", e.inTake},
+                    {"matched", e.matched},
+                    {"detected_s", e.matched ? Json(e.detectedS) : Json(nullptr)},
+                    {"offset_ms", e.matched ? Json(e.offsetMs) : Json(nullptr)},
+                    {"offset_frames", e.matched ? Json(e.offsetFrames) : Json(nullptr)}});
+  }
+  out["events"] = std::move(list);
+  out["strikes"] = eventSummaryJson(c.strikes);
+  out["foot_offs"] = eventSummaryJson(c.offs);
+  out["all"] = eventSummaryJson(c.all);
+  return out;
+}
+
+// --gait: the take's gait parameters (analytics/Gait.h), per step and summarised.
+Json gaitOf(const pipeline::TakeContacts& take) {
+  const TakeGait& g = take.analysis.gait;
+  const SourceFrames& frames = take.analysis.sourceFrames;
+  Json out;
+  out["analysis_fps"] = 1.0 / take.prepared.frameTimeS();
+  out["leg_length_m"] = g.legLengthM;
+  Json steps = Json::array();
+  for (const GaitStep& s : g.steps) {
+    Json j = {{"index", s.index},
+              {"start_frame", frames.toFile(s.startFrame)},
+              {"end_frame", frames.toFile(s.endFrame)},
+              {"foot", footName(s.leadingFoot)},
+              {"partial", gaitPartialText(s.partial)}};
+    for (const GaitMeasureInfo& m : gaitMeasures()) j[m.key] = finiteOr(gaitValue(s, m.measure));
+    steps.push_back(std::move(j));
+  }
+  out["steps"] = std::move(steps);
+  const GaitSummary summary = summarizeGait(g);
+  Json stats = Json::object();
+  for (const GaitMeasureInfo& m : gaitMeasures()) {
+    const GaitStat& st = summary.stat(m.measure);
+    stats[m.key] = {{"count", st.count},
+                    {"mean", finiteOr(st.mean)},
+                    {"sd", finiteOr(st.sd)},
+                    {"cv_pct", finiteOr(st.cvPct)}};
+  }
+  out["complete_steps"] = summary.completeSteps;
+  out["summary"] = std::move(stats);
+  out["symmetry_pct"] = {{"step_length", finiteOr(summary.stepLength.indexPct)},
+                         {"step_time", finiteOr(summary.stepTime.indexPct)},
+                         {"stance", finiteOr(summary.stance.indexPct)}};
+  out["froude"] = finiteOr(summary.froude);
+  // The norms of the take's action (its labels, else the class of most of its steps).
+  std::string action;
+  for (const std::string& l : take.analysis.labels) action += (action.empty() ? "" : ">") + l;
+  out["action"] = action;
+  Json flags = Json::array();
+  if (const std::optional<GaitRegime> regime = gaitRegimeOf(action)) {
+    out["norms"] = gaitRegimeName(*regime);
+    out["context"] = gaitContextText(summary, *regime);
+    for (const GaitFlag& f : checkGaitNorms(summary, *regime)) flags.push_back(gaitFlagText(f));
+  } else {
+    out["norms"] = nullptr;
+  }
+  out["flags"] = std::move(flags);
+  return out;
+}
+
+// --contacts, --events, --gait: one analysis of the take, each view from it.
+void analysisViews(const std::string& file, const InspectArgs& args, Json& out,
+                   std::vector<std::string>& errors) {
+  if (!args.contacts && !args.events && !args.gait) return;
+  TakeSource source;
+  std::optional<pipeline::TakeContacts> take;
+  try {
+    take = analysedTake(file, args, source);
+  } catch (const std::exception& e) {
+    errors.push_back(file + ": analysis: " + e.what());
+    return;
+  }
+  auto view = [&](bool wanted, const char* key, auto&& make) {
+    if (!wanted) return;
+    try {
+      out[key] = make();
+    } catch (const std::exception& e) {
+      errors.push_back(file + ": " + key + ": " + e.what());
+    }
+  };
+  view(args.contacts, "contacts", [&] { return contactsOf(*take, source, args); });
+  view(args.events, "lab_events", [&] { return eventsOf(*take); });
+  view(args.gait, "gait", [&] { return gaitOf(*take); });
 }
 void describeFile(const std::string& file, const InspectArgs& args, const io::LoadOptions& options,
                   FileReport& report);
@@ -265,7 +398,8 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
   Json& out = report.json;
   if (io::isC3dPath(file)) {
     // A lab capture: markers, not a skeleton (InspectC3d.h).
-    describeC3d(file, {args.unitScaleM, args.frames, args.contacts}, out, report.errors);
+    describeC3d(file, {args.unitScaleM, args.frames}, out, report.errors);
+    analysisViews(file, args, out, report.errors);
     if (!report.errors.empty()) {
       report.ok = false;
       out["ok"] = false;
@@ -349,13 +483,7 @@ void describeFile(const std::string& file, const InspectArgs& args, const io::Lo
     framePositions[std::to_string(fileFrame)] = std::move(pose);
   }
   out["positions"] = std::move(framePositions);
-  if (args.contacts) {
-    try {
-      out["contacts"] = contactsOf(file, args);
-    } catch (const std::exception& e) {
-      report.errors.push_back(file + ": contacts: " + e.what());
-    }
-  }
+  analysisViews(file, args, out, report.errors);
   if (!report.errors.empty()) {
     report.ok = false;
     out["ok"] = false;
@@ -392,6 +520,86 @@ void printContacts(const Json& c, std::ostream& out) {
     out << line;
   }
   for (const auto& w : c["warnings"]) out << "    warning: " << w.get<std::string>() << "\n";
+}
+
+std::string summaryLine(const Json& s) {
+  if (s["events"].get<int>() == 0) return "none";
+  if (s["matched"].get<int>() == 0)
+    return "none of " + std::to_string(s["events"].get<int>()) + " matched";
+  const double median = s["median_ms"].get<double>();
+  return "median |offset| " + fixedText(s["median_abs_ms"].get<double>(), 1) + " ms (" +
+         fixedText(s["median_abs_frames"].get<double>(), 1) + " frames), max " +
+         fixedText(s["max_abs_ms"].get<double>(), 1) + " ms (" +
+         fixedText(s["max_abs_frames"].get<double>(), 1) + " frames), median " +
+         (median > 0 ? "+" : "") + fixedText(median, 1) + " ms; " +
+         std::to_string(s["matched"].get<int>()) + " of " + std::to_string(s["events"].get<int>()) +
+         " matched";
+}
+
+void printEvents(const Json& c, std::ostream& out) {
+  out << "  lab events  against the detector (at " << fixedText(c["analysis_fps"].get<double>(), 1)
+      << " fps; file " << fixedText(c["file_fps"].get<double>(), 1)
+      << " Hz): offset = detected - lab, positive = late\n";
+  if (c["events"].empty()) out << "    the file holds no foot strike or foot off events\n";
+  for (const auto& e : c["events"]) {
+    char line[256];
+    std::string offset = e["in_take"].get<bool>() ? "no detected event within 200 ms"
+                                                  : "outside the analysed frames";
+    if (e["matched"].get<bool>()) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "detected %8.3f s  %+7.1f ms  %+5.1f frames",
+                    e["detected_s"].get<double>(), e["offset_ms"].get<double>(),
+                    e["offset_frames"].get<double>());
+      offset = buf;
+    }
+    std::snprintf(line, sizeof line, "    %-5s %-11s %-14s frame %-6d %8.3f s  %s\n",
+                  e["foot"].get<std::string>().c_str(), e["kind"].get<std::string>().c_str(),
+                  io::printable(e["label"].get<std::string>()).substr(0, 14).c_str(),
+                  e["file_frame"].get<int>(), e["event_s"].get<double>(), offset.c_str());
+    out << line;
+  }
+  out << "    strikes     " << summaryLine(c["strikes"]) << "\n";
+  out << "    foot offs   " << summaryLine(c["foot_offs"]) << "\n";
+}
+
+void printGait(const Json& g, std::ostream& out) {
+  auto num = [](const Json& v, int digits) {
+    return v.is_null() ? std::string("-") : fixedText(v.get<double>(), digits);
+  };
+  out << "  gait        " << g["steps"].size() << " steps, " << g["complete_steps"].get<int>()
+      << " complete (at " << fixedText(g["analysis_fps"].get<double>(), 1)
+      << " fps; docs/gait.md)\n";
+  out << "    step  frames         foot   length  width  time   cadence  stance%  dsupp%  speed  "
+         "partial\n";
+  for (const auto& s : g["steps"]) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "    %-4d  %6d-%-6d  %-5s  %6s  %5s  %5s  %7s  %7s  %6s  %5s  %s\n",
+                  s["index"].get<int>(), s["start_frame"].get<int>(), s["end_frame"].get<int>(),
+                  s["foot"].get<std::string>().c_str(), num(s["step_length_m"], 3).c_str(),
+                  num(s["step_width_m"], 3).c_str(), num(s["step_time_s"], 3).c_str(),
+                  num(s["cadence_steps_per_min"], 1).c_str(), num(s["stance_pct"], 1).c_str(),
+                  num(s["double_support_pct"], 1).c_str(), num(s["speed_mps"], 2).c_str(),
+                  s["partial"].get<std::string>().c_str());
+    out << line;
+  }
+  out << "    mean (sd) over the complete steps:\n";
+  for (const auto& [key, st] : g["summary"].items()) {
+    if (st["count"].get<int>() == 0) continue;
+    out << "      " << key << "  " << num(st["mean"], 3) << " (" << num(st["sd"], 3) << "), n "
+        << st["count"].get<int>() << "\n";
+  }
+  out << "    symmetry index %: step length " << num(g["symmetry_pct"]["step_length"], 1)
+      << ", step time " << num(g["symmetry_pct"]["step_time"], 1) << ", stance "
+      << num(g["symmetry_pct"]["stance"], 1) << "\n";
+  if (g["norms"].is_null()) {
+    out << "    norms       none for action '" << g["action"].get<std::string>() << "'\n";
+  } else {
+    out << "    norms       " << g["norms"].get<std::string>() << " ("
+        << g["context"].get<std::string>() << ")" << (g["flags"].empty() ? ": within them" : "")
+        << "\n";
+    for (const auto& f : g["flags"]) out << "      - " << f.get<std::string>() << "\n";
+  }
 }
 
 void printHuman(const Json& r, std::ostream& out) {
@@ -466,6 +674,8 @@ void printHuman(const Json& r, std::ostream& out) {
     }
   }
   if (r.contains("contacts")) printContacts(r["contacts"], out);
+  if (r.contains("lab_events")) printEvents(r["lab_events"], out);
+  if (r.contains("gait")) printGait(r["gait"], out);
   if (r.contains("error")) out << "  error       " << r["error"].get<std::string>() << "\n";
 }
 
@@ -524,7 +734,14 @@ void addInspectCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--contacts", args->contacts,
                 "The foot contacts and steps `stepgraph analyze` detects, in file frames (for "
                 "annotations, docs/annotations.md)");
-  addAnalysisFlags(cmd, args->flags, kConfigFlag | kNoResampleFlag, "; with --contacts");
+  cmd->add_flag("--events", args->events,
+                "A marker take's gait events (Foot Strike / Foot Off) against the detector's "
+                "strikes and contact ends: offset per event in ms and frames, median and max");
+  cmd->add_flag("--gait", args->gait,
+                "The take's gait parameters per step (step length and width, times, cadence, "
+                "stance, double support), their means and the norms' flags (docs/gait.md)");
+  addAnalysisFlags(cmd, args->flags, kConfigFlag | kNoResampleFlag,
+                   "; with --contacts, --events, --gait");
   cmd->add_option("--manifest", args->manifest,
                   "With --contacts: load the file as this manifest's row does (frame time, "
                   "skipped frames, frame range, per-take overrides)");

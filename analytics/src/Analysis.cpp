@@ -15,6 +15,7 @@
 #include "stepgraph/analytics/AnalysisOptionTable.h"
 #include "stepgraph/analytics/GaitSkeleton.h"
 #include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/MarkerMotion.h"
 #include "stepgraph/analytics/Resample.h"
 
 namespace stepgraph {
@@ -71,9 +72,23 @@ TakeAnalysis analyzePrepared(const TakeInput& in, int index, bool mirrored,
     } else {
       t.steps = detectSteps(motion, positions, config);
     }
+    const MarkerSource* markers = in.motion.source().markers.get();
+    t.markerTake = markers != nullptr;
+    if (markers) t.markerSet = markers->preset;
+    if (markers && !mirrored)
+      t.labEvents = compareLabEvents(*markers, t.steps.contacts, t.sourceFrames);
     try {
-      t.gait =
-          skeletonTakeGait(motion, positions, t.steps, anomalyGaps(t.anomalies, t.sourceFrames));
+      std::vector<GaitFrameRange> gaps = anomalyGaps(t.anomalies, t.sourceFrames);
+      if (markers) {
+        // Marker gaps longer than markers.max_gap_s: their contacts are not known.
+        for (const MarkerFrameRange& g : markers->gaps) {
+          gaps.push_back({t.sourceFrames.toAnalysis(g.first), t.sourceFrames.toAnalysis(g.last)});
+        }
+      }
+      GaitInput gaitIn = skeletonGaitInput(motion, positions, t.steps, std::move(gaps));
+      // A marker take's root is the pelvis centre (MarkerMotion.h).
+      if (markers) gaitIn.pelvisM = gaitIn.rootM;
+      t.gait = computeGait(gaitIn);
     } catch (const std::invalid_argument& e) {
       // The gait is a reading of the steps; it never costs the take its analysis.
       t.warnings.push_back(std::string("gait parameters not measured: ") + e.what());
@@ -438,7 +453,8 @@ AnalysisResult assembleAnalysis(std::vector<TakeAnalysis> takes,
   // The step-clip index: kept steps of every transition, and every step of single-action
   // takes (steady walks and runs for the synthesis).
   for (const TakeAnalysis& t : result.takes) {
-    if (t.failed || t.excluded) continue;
+    // A marker take has no skeleton to blend: it measures the graphs, not the synthesis.
+    if (t.failed || t.excluded || t.markerTake) continue;
     auto clipOf = [&](const Step& s) {
       StepClip c;
       c.take = t.take;

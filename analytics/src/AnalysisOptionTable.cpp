@@ -333,6 +333,26 @@ std::vector<Entry> buildEntries() {
   t.push_back(stepText(
       "feet.right_toe", "right toe joint name (empty: found by name)",
       [](auto& c) -> auto& { return c.feet.rightToe; }));
+  // Marker takes' roles (MarkerSets.h).
+  t.push_back(stepText(
+      "markers.pelvis", "marker take: comma-separated pelvis markers (empty: from a preset)",
+      [](auto& c) -> auto& { return c.markers.pelvis; }));
+  t.push_back(stepText(
+      "markers.left_heel", "marker take: left heel marker (empty: from a preset)",
+      [](auto& c) -> auto& { return c.markers.leftHeel; }));
+  t.push_back(stepText(
+      "markers.left_toe", "marker take: left toe marker (empty: from a preset)",
+      [](auto& c) -> auto& { return c.markers.leftToe; }));
+  t.push_back(stepText(
+      "markers.right_heel", "marker take: right heel marker (empty: from a preset)",
+      [](auto& c) -> auto& { return c.markers.rightHeel; }));
+  t.push_back(stepText(
+      "markers.right_toe", "marker take: right toe marker (empty: from a preset)",
+      [](auto& c) -> auto& { return c.markers.rightToe; }));
+  t.push_back(stepNumber(
+      "markers.max_gap_s", "s", kNonNegative,
+      "marker gaps up to this long are bridged; longer ones are reported",
+      [](auto& c) -> auto& { return c.markers.maxGapS; }));
   // Steps.
   t.push_back(stepNumber(
       "steps.min_strike_separation_s", "s", kNonNegative,

@@ -83,9 +83,15 @@ struct JointData {
   JointSignal signal;
 };
 
-// Still and height signals of one joint (Contacts.h, item 1).
+// Still and height signals of one joint (Contacts.h, item 1). `slides`: whether the joint may
+// count as still while it moves along the floor (item 1's slide clause). Not for a heel joint
+// (FootJoints::leftHeel): the clause is for a joint that rolls over the planted heel (the ankle
+// at 0.5-0.8 m/s after heel strike), and the heel itself does not roll; it skims the floor at
+// 1-2 m/s in the last frames of the swing, within a centimetre of its planted height (Plug-in
+// Gait heel markers, ../shared/c3d/omcs), which the clause would take for a planted foot.
+// A braking slide still counts through the foot's other joint.
 JointData jointData(std::vector<Eigen::Vector3d> track, double dt, int halfSpan, int up,
-                    const ContactConfig& config) {
+                    const ContactConfig& config, bool slides = true) {
   JointData j;
   j.track = std::move(track);
   const int frames = static_cast<int>(j.track.size());
@@ -115,7 +121,7 @@ JointData jointData(std::vector<Eigen::Vector3d> track, double dt, int halfSpan,
   j.signal.still = slow;
   for (int f = 0; f < frames; ++f) {
     const auto uf = static_cast<size_t>(f);
-    if (speed[uf] < config.slideSpeedMps && upSpeed[uf] < config.slideMaxUpSpeedMps &&
+    if (slides && speed[uf] < config.slideSpeedMps && upSpeed[uf] < config.slideMaxUpSpeedMps &&
         height[uf] - j.plantedM < config.slideHeightM) {
       j.signal.still[uf] = 1;
     }
@@ -472,13 +478,27 @@ FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vecto
           positions[static_cast<size_t>(f) * static_cast<size_t>(jointCount) +
                     static_cast<size_t>(slots[s])];
     }
-    data[s] = jointData(std::move(track), dt, halfSpan, up, config);
+    const bool heelJoint = (s == 0 && joints.leftHeel >= 0 && joints.leftHeel == slots[s]) ||
+                           (s == 2 && joints.rightHeel >= 0 && joints.rightHeel == slots[s]);
+    data[s] = jointData(std::move(track), dt, halfSpan, up, config, !heelJoint);
   }
   std::array<std::optional<JointData>, 2> heel;
   if (config.joints == ContactJoints::HeelAnkleOrToe) {
+    const std::array<int, 2> heelJoints = {joints.leftHeel, joints.rightHeel};
     for (size_t side = 0; side < 2; ++side) {
-      std::vector<Eigen::Vector3d> track =
-          heelTrack(data[2 * side], data[2 * side + 1], up, config);
+      // A heel joint (a marker take's heel marker) is the heel itself; else a point derived
+      // behind the ankle.
+      std::vector<Eigen::Vector3d> track;
+      if (heelJoints[side] >= 0 && heelJoints[side] < jointCount) {
+        track.resize(static_cast<size_t>(frames));
+        for (int f = 0; f < frames; ++f) {
+          track[static_cast<size_t>(f)] =
+              positions[static_cast<size_t>(f) * static_cast<size_t>(jointCount) +
+                        static_cast<size_t>(heelJoints[side])];
+        }
+      } else {
+        track = heelTrack(data[2 * side], data[2 * side + 1], up, config);
+      }
       if (!track.empty()) heel[side] = jointData(std::move(track), dt, halfSpan, up, config);
     }
   }

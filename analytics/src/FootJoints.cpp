@@ -152,6 +152,16 @@ void resolveSide(const Skeleton& skeleton, bool left, const std::string& ankleNa
   }
 }
 
+// Whether the joint found as the ankle is a heel by its name ("LeftHeel", "l_heel"): the heel
+// itself, which the heel-strike rule then follows (FootJoints::leftHeel).
+bool isHeel(const Skeleton& skeleton, int joint, bool left) {
+  const std::string name = normalize(skeleton.joint(joint).name);
+  for (const std::string_view pattern : {"{W}heel", "{S}heel", "heel{S}", "heel{W}"}) {
+    if (name == expand(pattern, left)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 FootJoints findFootJoints(const Skeleton& skeleton, const FootJointNames& names) {
@@ -160,6 +170,8 @@ FootJoints findFootJoints(const Skeleton& skeleton, const FootJointNames& names)
               joints.warnings);
   resolveSide(skeleton, false, names.rightAnkle, names.rightToe, joints.rightAnkle, joints.rightToe,
               joints.warnings);
+  if (isHeel(skeleton, joints.leftAnkle, true)) joints.leftHeel = joints.leftAnkle;
+  if (isHeel(skeleton, joints.rightAnkle, false)) joints.rightHeel = joints.rightAnkle;
   if (joints.leftAnkle == joints.rightAnkle) {
     throw FootJointError("the left and right ankle resolve to the same joint '" +
                          skeleton.joint(joints.leftAnkle).name + "'");

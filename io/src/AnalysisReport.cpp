@@ -18,6 +18,7 @@
 #include "stepgraph/io/SafeText.h"
 
 #include "GaitReport.h"
+#include "LabEventsReport.h"
 
 namespace stepgraph::io {
 
@@ -473,6 +474,11 @@ std::string reportMarkdown(const AnalysisResult& result, const GaitOverview& gai
   md << "| graphs measured | " << measured << " |\n";
   md << "| graphs derived by inversion | " << derived << " |\n";
   md << "| step clips indexed | " << table.clips.size() << " |\n";
+  int markerTakes = 0;
+  for (const TakeAnalysis& t : result.takes) markerTakes += t.markerTake && !t.take.mirrored;
+  if (markerTakes > 0) {
+    md << "| marker takes (C3D: in the graphs, no synthesis clips) | " << markerTakes << " |\n";
+  }
   if (result.annotations.active()) {
     int excluded = 0;
     for (const TakeAnalysis& t : result.takes) excluded += t.excluded && !t.take.mirrored;
@@ -493,7 +499,23 @@ std::string reportMarkdown(const AnalysisResult& result, const GaitOverview& gai
   for (const TakeAnalysis& t : result.takes) {
     // An excluded take has been checked: the annotations say why it is out.
     if (t.take.mirrored || t.excluded) continue;
-    const auto c = concerns(t);
+    auto c = concerns(t);
+    // Gait measures outside the norms that the take's speed does not explain (Gait section).
+    for (const GaitTakeReport& g : gait.takes) {
+      if (g.take != &t || !g.needsCheck()) continue;
+      for (const GaitFlag& f : g.flags) {
+        if (!f.explainedBySpeed) c.push_back("gait: " + f.message);
+      }
+    }
+    if (t.markerTake) {
+      int unmatched = 0;
+      for (const EventOffset& e : t.labEvents.events) unmatched += e.inTake && !e.matched;
+      if (unmatched > 0) {
+        c.push_back(std::to_string(unmatched) + " lab event" + (unmatched == 1 ? "" : "s") +
+                    " without a detected one within " + fixedText(1000.0 * kEventMatchS, 0) +
+                    " ms (Lab events against detection)");
+      }
+    }
     if (c.empty()) continue;
     ++flagged;
     md << "- **" << text(t.take.name()) << "**: ";
@@ -522,7 +544,7 @@ std::string reportMarkdown(const AnalysisResult& result, const GaitOverview& gai
     md << "| " << text(kv.first) << " | " << fixedText(kv.second.minMps, 2) << " | "
        << fixedText(kv.second.maxMps, 2) << " | " << kv.second.stepCount << " |\n";
   }
-  md << "\n" << gaitReportSection(gait);
+  md << "\n" << gaitReportSection(gait) << labEventsReportSection(result);
   md << "## Transition graphs\n\n";
   if (table.graphs.empty()) md << "No transition was measured.\n\n";
   for (const auto& kv : table.graphs) {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "MarkerTakeLoad.h"
 #include "TextScan.h"
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/MotionIO.h"
@@ -70,8 +71,7 @@ std::vector<std::filesystem::path> motionFiles(const std::filesystem::path& path
 
 bool isTakeFile(const std::filesystem::path& path) {
   const std::string extension = toLower(path.extension().string());
-  // C3D too: a lab capture opened or listed among takes is a load failure that says it holds
-  // markers (loadMotion), never a file passed over without a word.
+  // C3D too: a lab capture is a marker take (loadMotion), or a load failure that says why.
   return extension == ".bvh" || extension == ".amc" || extension == ".c3d";
 }
 
@@ -84,14 +84,7 @@ Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options)
     return readAsfAmc(asf, path, options);
   }
   if (extension == ".asf") return readAsf(path, options);
-  if (extension == ".c3d") {
-    // A lab capture: marker trajectories, no skeleton. Marker takes do not join the analysis
-    // yet; say so rather than calling the file unknown.
-    throw ParseError(path.string(), 0,
-                     "a C3D file holds marker trajectories, not a skeleton: expected a skeleton "
-                     "motion (.bvh, .amc with its .asf, or .asf) here, as marker takes are not "
-                     "analysed yet (`stepgraph inspect` shows what the file holds)");
-  }
+  if (extension == ".c3d") return detail::loadMarkerMotion(path, options);
   throw ParseError(path.string(), 0,
                    "unknown motion file type '" + path.extension().string() +
                        "': expected .bvh, .amc (with its .asf) or .asf");

@@ -6,6 +6,7 @@
 
 #include "LoadCommon.h"
 #include "stepgraph/analytics/Anomalies.h"
+#include "stepgraph/analytics/MarkerMotion.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ParseError.h"
 #include "stepgraph/io/ProtectedInputs.h"
@@ -14,7 +15,7 @@ namespace stepgraph::io {
 
 namespace fs = std::filesystem;
 
-TakeInput loadTake(TakeSource source, const fs::path& baseDir) {
+TakeInput loadTake(TakeSource source, const fs::path& baseDir, const MarkerSetNames& markers) {
   fs::path path = source.path;
   if (path.is_relative() && !baseDir.empty()) path = baseDir / path;
   path = path.lexically_normal();
@@ -25,7 +26,15 @@ TakeInput loadTake(TakeSource source, const fs::path& baseDir) {
   opts.unitScaleM = source.unitScaleM.value_or(0.0);
   opts.skipFrames = source.skipFrames.value_or(0);
   opts.up = source.up;
+  opts.markers = markers;
   Motion motion = loadMotion(path, opts);
+  if (const auto& m = motion.source().markers; m && !m->subject.empty()) {
+    const std::string folder = path.parent_path().filename().string();
+    if (source.participant.empty() || source.participant == folder) {
+      in.notes.push_back("participant '" + m->subject + "' from the file's subject");
+      source.participant = m->subject;
+    }
+  }
   source.up = motion.source().fileUp;  // the one used (detected when absent), for the record
   source.fileIds = takeFileIds(path);
   const std::string name = path.string();

@@ -285,7 +285,7 @@ DatasetLoad loadDataset(const fs::path& manifestOrFolder, const DatasetOptions& 
         // The takes stay in memory: each must find room.
         io::checkMemory(0, "loading take " + shortened(j.source.id) + " (" + std::to_string(k) +
                                " of " + std::to_string(total) + " loaded)");
-        TakeInput in = io::loadTake(withDefaults(j.source, options));
+        TakeInput in = io::loadTake(withDefaults(j.source, options), {}, options.markers);
         in.manifestLine = j.line;
         loaded[i] = std::move(in);
       }
@@ -356,7 +356,7 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
       const std::string id = shortened(j.source.id);
       io::checkMemory(0, "loading take " + id + " (" + std::to_string(k) + " of " +
                              std::to_string(total) + " analysed)");
-      TakeInput in = io::loadTake(withDefaults(j.source, options));
+      TakeInput in = io::loadTake(withDefaults(j.source, options), {}, analysis.steps.markers);
       in.manifestLine = j.line;
       io::checkMemory(analysisBytes(in.motion, analysis), "analysing take " + id);
       Motion prepared;

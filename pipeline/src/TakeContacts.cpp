@@ -31,7 +31,7 @@ TakeSource fileTakeSource(const fs::path& file, const AnalysisOptions& options) 
 
 TakeContacts takeContacts(const TakeSource& source, const AnalysisOptions& options) {
   TakeContacts out;
-  out.input = io::loadTake(source);
+  out.input = io::loadTake(source, {}, options.steps.markers);
   AnalysisOptions single = options;
   single.mirror = false;
   std::vector<TakeAnalysis> copies = analyzeTakeCopies(out.input, 0, single, &out.prepared);

@@ -23,6 +23,7 @@
 #include "stepgraph/analytics/Gait.h"
 #include "stepgraph/analytics/Graph.h"
 #include "stepgraph/analytics/GraphBounds.h"
+#include "stepgraph/analytics/LabEvents.h"
 #include "stepgraph/analytics/LookupTable.h"
 #include "stepgraph/analytics/Mirror.h"
 #include "stepgraph/analytics/Phases.h"
@@ -117,6 +118,13 @@ struct TakeAnalysis {
   int frameCount = 0;
   bool failed = false;  ///< the take could not be analysed (error says why); skipped
   std::string error;
+  /// A marker take (MarkerMotion.h): analysed and in the graphs like any take, but it gives no
+  /// synthesis clips (its skeleton is a pelvis and two feet, nothing to animate).
+  bool markerTake = false;
+  std::string markerSet;  ///< a marker take's marker set (MarkerSource::preset)
+  /// A marker take's lab events against the detected contacts (LabEvents.h; the original copy
+  /// only, empty otherwise).
+  EventComparison labEvents;
   TakeSteps steps;
   /// The spatiotemporal gait parameters of `steps` (Gait.h; empty when the take failed).
   TakeGait gait;

@@ -66,6 +66,10 @@ class FootJointError : public std::runtime_error {
 /// skeleton has no toe (a warning says so).
 struct FootJoints {
   int leftAnkle = -1, leftToe = -1, rightAnkle = -1, rightToe = -1;
+  /// A joint that is the heel itself (a marker take's heel marker, MarkerMotion.h; a rig whose
+  /// ankle joint is named a heel): item 6 follows it instead of a heel point derived behind the
+  /// ankle. -1: derived.
+  int leftHeel = -1, rightHeel = -1;
   std::vector<std::string> warnings;
 };
 

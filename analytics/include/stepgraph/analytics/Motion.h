@@ -7,12 +7,15 @@
 // exact signed permutation, UpAxis.h; writers turn it back).
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "stepgraph/analytics/Skeleton.h"
 
 namespace stepgraph {
+
+struct MarkerSource;  // MarkerMotion.h
 
 /// Something suspicious found on load (synthetic T-pose, root teleport). Never dropped
 /// silently: while in the loaded frames it is a warning; once its frames are skipped (by
@@ -53,6 +56,9 @@ struct MotionSource {
   /// How fileUp was chosen: "detected" (from the data, detectUpAxis), "given" (--up, a
   /// manifest's up column), "assumed" (+Y: the data did not tell), or empty (not a file).
   std::string upChoice;
+  /// A marker take's preset, events and gaps (MarkerMotion.h); null for a skeleton take. A
+  /// marker take's skeleton stands for its root and feet only: it gives no synthesis clips.
+  std::shared_ptr<const MarkerSource> markers;
 };
 
 class Motion {

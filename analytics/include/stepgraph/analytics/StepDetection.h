@@ -25,6 +25,7 @@
 
 #include "stepgraph/analytics/Classification.h"
 #include "stepgraph/analytics/Contacts.h"
+#include "stepgraph/analytics/MarkerSets.h"
 #include "stepgraph/analytics/Motion.h"
 #include "stepgraph/analytics/Steps.h"
 
@@ -53,6 +54,9 @@ struct StepConfig {
   RestConfig rest;
   ClassificationConfig classes;
   FootJointNames feet;  ///< empty names = find by name (Contacts.h)
+  /// The markers of a marker take's root and feet (MarkerSets.h); read when the take is loaded,
+  /// so only the config's global values apply (not a take's overrides).
+  MarkerSetNames markers;
   /// Strikes closer than this are one strike: of the two feet, a two-footed landing (or the
   /// two-footed plant of a quick stop); of one foot, a contact that flickered. The shortest
   /// human step lasts about 0.2 s (sprinting at 4.5-5 steps/s); 0.15 s leaves a margin and is

@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "stepgraph/analytics/MarkerSets.h"
 #include "stepgraph/analytics/Motion.h"
 #include "stepgraph/io/ParseError.h"
 
@@ -31,6 +32,8 @@ struct LoadOptions {
   /// The file's up axis; absent: detected from the data (detectUpAxis, UpAxis.h), +Y when the
   /// data does not tell. The motion is turned so that it is +Y (source().fileUp records it).
   std::optional<UpDirection> up;
+  /// C3D only: the markers of the root and the feet (empty: from the preset the labels choose).
+  MarkerSetNames markers;
 };
 
 /// Largest unit scale override: a kilometre per file unit. Beyond it (with file values up to
@@ -46,8 +49,9 @@ constexpr double kDefaultAmcFrameTimeS = 1.0 / 120.0;
 bool isTakeFile(const std::filesystem::path& path);
 
 /// Loads by extension: .bvh; .amc (skeleton from options.skeletonPath or findAsfForAmc);
-/// .asf alone gives the skeleton as a one-frame rest-pose motion. A .c3d (marker trajectories,
-/// no skeleton: io/C3d.h reads it) is refused with a message saying so.
+/// .asf alone gives the skeleton as a one-frame rest-pose motion; .c3d gives the marker skeleton
+/// of its root and feet markers (MarkerMotion.h; source().markers holds the preset, events and
+/// gaps), or a ParseError listing the labels found when no marker set fits.
 Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options = {});
 
 Motion readBvh(const std::filesystem::path& path, const LoadOptions& options = {});

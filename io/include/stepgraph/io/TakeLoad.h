@@ -6,6 +6,7 @@
 
 #include "stepgraph/analytics/AnalysisInput.h"
 #include "stepgraph/analytics/LookupTable.h"
+#include "stepgraph/analytics/MarkerSets.h"
 
 namespace stepgraph::io {
 
@@ -14,7 +15,13 @@ namespace stepgraph::io {
 /// is recorded in the result's source) and crops its frame range. A relative source.path is
 /// resolved against `baseDir`. The notes say what loading decided. Throws ParseError naming the
 /// file (and std::exception for I/O errors).
-TakeInput loadTake(TakeSource source, const std::filesystem::path& baseDir = {});
+///
+/// A marker take (.c3d) is read through `markers` (MarkerSets.h: empty names = the preset its
+/// labels choose). Its participant is the subject the file names (a subject prefix or the
+/// SUBJECTS group) when the source gives none or only the folder-name fallback of a file listed
+/// without a manifest; a manifest's participant (or subject) column wins.
+TakeInput loadTake(TakeSource source, const std::filesystem::path& baseDir = {},
+                   const MarkerSetNames& markers = {});
 
 /// source.path of a lookup table's take, resolved against the table's folder when relative.
 std::filesystem::path resolveTakePath(const std::filesystem::path& tablePath,

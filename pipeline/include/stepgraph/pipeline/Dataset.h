@@ -10,6 +10,7 @@
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/AnalysisInput.h"
 #include "stepgraph/analytics/ClipDatabase.h"
+#include "stepgraph/analytics/MarkerSets.h"
 #include "stepgraph/io/Manifest.h"
 #include "stepgraph/io/ProtectedInputs.h"
 
@@ -25,6 +26,9 @@ struct DatasetOptions {
   /// The up axis of every take whose manifest row gives none (folder mode: of every take);
   /// absent: detected from each take's data (UpAxis.h). `analyze --up`.
   std::optional<UpDirection> up;
+  /// loadDataset: the markers of marker takes' roots and feet (analyzeDataset reads its
+  /// analysis options' steps.markers instead).
+  MarkerSetNames markers;
 };
 
 struct DatasetLoad {
