@@ -135,8 +135,8 @@ TEST(Faults, TakesBehindProcAndPathsBeyondPathMaxAreFailures) {
   fs::create_symlink("/proc/self/environ", dir / "data" / "env.bvh");
   // (Outside the folder: inside, it would be the same file as env.bvh, listed once.)
   fs::create_symlink("/proc/self/environ", dir / "env.c3d");
-  // A lab's C3D export beside the takes: a file of the dataset, listed (as a failure: markers
-  // are not analysed yet) and protected like the takes.
+  // A lab's C3D export beside the takes: a file of the dataset, listed (a failure here: these
+  // bytes are no C3D) and protected like the takes.
   io::writeFileAtomic(dir / "data" / "lab.c3d", "not read");
   // Folders of 200-byte names, nested beyond PATH_MAX, made one level at a time from the
   // previous one (no single path may be that long), a take at the bottom.
@@ -161,8 +161,7 @@ TEST(Faults, TakesBehindProcAndPathsBeyondPathMaxAreFailures) {
   for (const auto& f : j["load_failures"]) failures += f.get<std::string>() + "\n";
   EXPECT_NE(failures.find("env.bvh: is a file of /proc"), std::string::npos) << failures;
   EXPECT_NE(failures.find("longer than the system's PATH_MAX"), std::string::npos) << failures;
-  EXPECT_NE(failures.find("lab.c3d: a C3D file holds marker trajectories"), std::string::npos)
-      << failures;
+  EXPECT_NE(failures.find("lab.c3d: at byte"), std::string::npos) << failures;
   EXPECT_EQ(r.err.find("PATH="), std::string::npos) << "the environment leaked";
   EXPECT_EQ(r.out.find("PATH="), std::string::npos) << "the environment leaked";
   // inspect reads a C3D file whole: the /proc file behind the link is refused.

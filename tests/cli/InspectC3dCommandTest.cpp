@@ -85,15 +85,26 @@ TEST(InspectC3dCommand, HumanReportAndRefusals) {
   EXPECT_NE(r.out.find("axes: file axes"), std::string::npos);
   EXPECT_NE(r.out.find("events      7"), std::string::npos);
   EXPECT_NE(r.out.find("L_FCC"), std::string::npos);
-  // A frame outside the take, and --contacts (marker takes have no detector yet): errors.
+  EXPECT_NE(r.out.find("marker set  Qualisys: pelvis L_IAS+R_IAS+L_IPS+R_IPS, left heel L_FCC"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("up +Z (detected)"), std::string::npos) << r.out;
+  // A frame outside the take: an error.
   r = runCli({"inspect", "--frame", "704", qualisys});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("frame 704 does not exist: expected a C3D frame number 705..1044"),
             std::string::npos)
       << r.err;
-  r = runCli({"inspect", "--contacts", qualisys});
-  EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.err.find("a C3D file holds markers"), std::string::npos) << r.err;
+  // The analysis' views of the marker take: contacts, the lab's events against them, the gait.
+  r = runCli({"inspect", "--contacts", "--events", "--gait", qualisys});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("lab events  against the detector (at 60.0 fps; file 200.0 Hz)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("strikes     median |offset|"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("4 of 4 matched"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gait        "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("norms       walk"), std::string::npos) << r.out;
   // Force plates only: refused, and the other files of the batch still reported.
   r = runCli({"inspect", (dir / "ezc3d/Kistler.c3d").string(), qualisys});
   EXPECT_EQ(r.exitCode, 1);
@@ -101,25 +112,72 @@ TEST(InspectC3dCommand, HumanReportAndRefusals) {
   EXPECT_NE(r.out.find("file frames 705..1044"), std::string::npos);
 }
 
-TEST(InspectC3dCommand, AnalyzeRefusesACaptureWithoutASkeleton) {
+TEST(InspectC3dCommand, EventsAsJsonPerEventAndSummarised) {
   STEPGRAPH_REQUIRE_C3D();
+  const std::string file = (test::c3dDir() / "omcs/exampleOverground.c3d").string();
+  const auto r = runCli({"inspect", "--json", "--events", "--no-resample", file});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const json e = json::parse(r.out).at(0).at("lab_events");
+  EXPECT_DOUBLE_EQ(e["analysis_fps"].get<double>(), 100.0);
+  ASSERT_EQ(e["events"].size(), 5u);
+  EXPECT_EQ(e["events"][0]["label"], "Foot Strike");
+  EXPECT_EQ(e["events"][0]["foot"], "right");
+  EXPECT_EQ(e["events"][0]["file_frame"], 120);
+  EXPECT_TRUE(e["events"][0]["matched"].get<bool>());
+  // Offsets in ms and in the file's frames (100 Hz): the same number of tenths.
+  const double ms = e["events"][0]["offset_ms"].get<double>();
+  EXPECT_NEAR(e["events"][0]["offset_frames"].get<double>(), ms / 10.0, 1e-9);
+  EXPECT_EQ(e["strikes"]["events"], 3);
+  EXPECT_EQ(e["strikes"]["matched"], 3);
+  EXPECT_LE(e["strikes"]["max_abs_ms"].get<double>(), 40.0);
+  EXPECT_EQ(e["foot_offs"]["matched"], 2);
+  // A skeleton take has no lab events: an error for that view alone.
+  STEPGRAPH_REQUIRE_MOCAP();
+  const auto bvh = runCli(
+      {"inspect", "--events", "--gait", (test::mocapDir() / "cmu_bvh/07/07_01.bvh").string()});
+  EXPECT_EQ(bvh.exitCode, 1);
+  EXPECT_NE(bvh.err.find("lab_events: a skeleton take holds no lab events"), std::string::npos)
+      << bvh.err;
+  EXPECT_NE(bvh.out.find("gait        "), std::string::npos) << bvh.out;
+}
+
+TEST(InspectC3dCommand, AnalyzeMeasuresMarkerTakesWithoutSynthesisClips) {
+  STEPGRAPH_REQUIRE_C3D();
+  STEPGRAPH_REQUIRE_MOCAP();
   const auto tmp = test::tempDir();
   {
     std::ofstream m(tmp / "MANIFEST.tsv");
-    m << "file\tactions\n" << (test::c3dDir() / "cmu/07/07_01.c3d").string() << "\twalk\n";
+    m << "file\tactions\n"
+      << (test::mocapDir() / "cmu_asfamc/16/16_08.amc").string() << "\trun>stop\n"
+      << (test::c3dDir() / "omcs/exampleOverground.c3d").string() << "\twalk\n"
+      << (test::c3dDir() / "cmu/07/07_01.c3d").string() << "\twalk\n";
   }
-  // The row names a file outside the manifest's folder: refused as any row (docs/reliability.md)
-  // unless allowed, and then refused for what it holds.
+  // The rows name files outside the manifest's folder: refused as any row (docs/reliability.md)
+  // unless allowed.
   auto r = runCli({"analyze", (tmp / "MANIFEST.tsv").string(), "--out", (tmp / "out").string()});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("07_01.c3d' is outside the manifest's folder"), std::string::npos) << r.err;
   r = runCli({"analyze", "--allow-outside-manifest", (tmp / "MANIFEST.tsv").string(), "--out",
               (tmp / "out").string()});
-  EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.err.find("07_01.c3d: a C3D file holds marker trajectories, not a skeleton"),
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string report = test::readText(tmp / "out" / "report.md");
+  EXPECT_NE(report.find("| marker takes (C3D: in the graphs, no synthesis clips) | 2 |"),
             std::string::npos)
-      << r.err;
-  EXPECT_FALSE(std::filesystem::exists(tmp / "out")) << "a failed analyze writes nothing";
+      << report;
+  EXPECT_NE(report.find("## Lab events against detection"), std::string::npos);
+  EXPECT_NE(report.find("exampleOverground.c3d | Plug-in Gait | 5 |"), std::string::npos) << report;
+  EXPECT_NE(report.find("07_01.c3d | CMU | 0 |"), std::string::npos) << report;
+  // The participants the files name.
+  const std::string gait = test::readText(tmp / "out" / "gait.csv");
+  EXPECT_NE(gait.find("BObv"), std::string::npos);
+  EXPECT_NE(gait.find("liu"), std::string::npos);
+  // No clip of a marker take in the table.
+  const json lookup = json::parse(test::readText(tmp / "out" / "lookup.json"));
+  ASSERT_FALSE(lookup["clips"].empty());
+  for (const json& c : lookup["clips"]) {
+    const std::string take = c["take"].get<std::string>();
+    EXPECT_EQ(take.find(".c3d"), std::string::npos) << take;
+  }
 }
 
 }  // namespace
