@@ -194,6 +194,9 @@ Json contactsOf(const pipeline::TakeContacts& take, const TakeSource& source,
   out["analysis_fps"] = 1.0 / prepared.frameTimeS();
   out["first_file_frame"] = frames.firstFileFrame;
   out["last_file_frame"] = frames.lastFileFrame();
+  // A marker take counts its stored frames from 0, as annotations do; the C3D numbers them
+  // from its first frame.
+  if (const auto& m = take.input.motion.source().markers) out["c3d_first_frame"] = m->c3dFirstFrame;
   for (const Foot foot : {Foot::Left, Foot::Right}) {
     Json list = Json::array();
     for (const ContactInterval& c : steps.contacts.intervals(foot)) {
@@ -497,8 +500,12 @@ void printContacts(const Json& c, std::ostream& out) {
   out << "  contacts    as `stepgraph analyze` detects them (at " +
              fixedText(c["analysis_fps"].get<double>(), 1) + " fps), in file frames "
       << c["first_file_frame"].get<int>() << ".." << c["last_file_frame"].get<int>()
-      << " (on-off, inclusive: an annotation's on_frame/off_frame)"
-      << (c.contains("take") ? "; take " + c["take"].get<std::string>() : std::string()) << "\n";
+      << " (on-off, inclusive: an annotation's on_frame/off_frame"
+      << (c.contains("c3d_first_frame") ? "; stored frames, C3D frame = stored + " +
+                                              std::to_string(c["c3d_first_frame"].get<int>())
+                                        : std::string())
+      << ")" << (c.contains("take") ? "; take " + c["take"].get<std::string>() : std::string())
+      << "\n";
   for (const char* foot : {"left", "right"}) {
     out << "    " << foot << (foot[0] == 'l' ? "      " : "     ");
     std::string line;

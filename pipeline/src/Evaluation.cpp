@@ -16,6 +16,17 @@ int EvaluationRun::countedFolds() const {
                                         [](const FoldResult& f) { return f.counted(); }));
 }
 
+namespace {
+
+// Marker takes load with the config's markers (MarkerSets.h), as analyze loads them.
+DatasetOptions markerTakeLoading(const EvaluationOptions& options) {
+  DatasetOptions d;
+  d.markers = options.analysis.steps.markers;
+  return d;
+}
+
+}  // namespace
+
 EvaluationRun loadEvaluation(const std::filesystem::path& dataset,
                              const EvaluationOptions& options) {
   EvaluationRun run;
@@ -24,7 +35,7 @@ EvaluationRun loadEvaluation(const std::filesystem::path& dataset,
     run.annotationErrors = unknownAnnotatedTakes(dataset, options.analysis.annotations);
     if (!run.annotationErrors.empty()) return run;
   }
-  run.dataset = loadDataset(dataset);
+  run.dataset = loadDataset(dataset, markerTakeLoading(options));
   return run;
 }
 
@@ -46,7 +57,7 @@ EvaluationRun loadTrainTestEvaluation(const std::filesystem::path& train,
                                       const EvaluationOptions& options) {
   EvaluationRun run = loadEvaluation(train, options);
   if (!run.annotationErrors.empty()) return run;
-  DatasetLoad testLoad = loadDataset(test);
+  DatasetLoad testLoad = loadDataset(test, markerTakeLoading(options));
   run.testManifest = test;
   run.testFailures = testLoad.failures;
   std::map<std::filesystem::path, std::string> trainFiles;  // file -> training id

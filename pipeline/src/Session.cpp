@@ -83,12 +83,12 @@ io::LoadFailure failureOf(const fs::path& input, const std::exception& e) {
 /// its step classes) and the participant is its folder, as loadDataset does for folders. No
 /// skip given: leading anomaly frames (a synthetic T-pose) are skipped as for a manifest row
 /// without skip_frames.
-TakeInput loadSingleFile(const fs::path& path) {
+TakeInput loadSingleFile(const fs::path& path, const MarkerSetNames& markers) {
   TakeSource source;
   source.id = path.filename().string();
   source.path = fs::absolute(path).lexically_normal().string();
   source.participant = path.parent_path().filename().string();
-  return io::loadTake(std::move(source));
+  return io::loadTake(std::move(source), {}, markers);
 }
 
 /// A new session over the takes `loaded` holds, with other options (nothing analysed yet).
@@ -137,7 +137,9 @@ std::shared_ptr<Session> openSession(const std::vector<fs::path>& inputs,
   for (const fs::path& path : datasets) {
     checkpoint(progress);
     try {
-      DatasetLoad load = loadDataset(path);
+      DatasetOptions datasetOptions;
+      datasetOptions.markers = options.steps.markers;
+      DatasetLoad load = loadDataset(path, datasetOptions);
       session->roots.push_back(load.root);
       if (!load.manifest.empty()) session->manifests.push_back(load.manifest);
       for (TakeInput& t : load.takes) session->takes.push_back(std::move(t));
@@ -151,7 +153,7 @@ std::shared_ptr<Session> openSession(const std::vector<fs::path>& inputs,
   for (const fs::path& path : files) {
     checkpoint(progress);
     try {
-      session->takes.push_back(loadSingleFile(path));
+      session->takes.push_back(loadSingleFile(path, options.steps.markers));
     } catch (const std::exception& e) {
       session->failures.push_back(failureOf(path, e));
     }

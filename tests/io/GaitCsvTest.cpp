@@ -161,6 +161,50 @@ TEST(GaitCsv, IsPartOfTheAnalysisOutputSet) {
       << section;
 }
 
+// "Takes to check" lists a take's gait flags that its speed does not explain, and a marker
+// take's lab events without a detected one; the lab events get their own section.
+TEST(GaitCsv, GaitFlagsAndUnmatchedLabEventsAreTakesToCheck) {
+  AnalysisResult result = constructedResult();
+  GaitOverview overview = gaitOverview(result);
+  bool flagged = false;
+  for (GaitTakeReport& t : overview.takes) {
+    for (GaitFlag& f : t.flags) {
+      f.explainedBySpeed = false;  // as if the take walked at a self-selected speed
+      flagged = true;
+    }
+  }
+  ASSERT_TRUE(flagged);
+  auto checks = [](const std::string& report) {
+    const size_t at = report.find("## Takes to check\n");
+    return report.substr(at, report.find("\n## ", at + 1) - at);
+  };
+  std::string section = checks(reportMarkdown(result, overview, {}));
+  const size_t line = section.find("- **p1/walk, \"b\".bvh**: ");
+  ASSERT_NE(line, std::string::npos) << section;
+  EXPECT_NE(section.substr(line, section.find('\n', line) - line).find("gait: step length 0.50 m"),
+            std::string::npos)
+      << section;
+  // Explained by its speed: not a take to check (the Gait section says so).
+  section = checks(reportMarkdown(result, gaitOverview(result), {}));
+  EXPECT_EQ(section.find("gait: "), std::string::npos) << section;
+  // A marker take with a lab event the detector did not find.
+  TakeAnalysis& marker = result.takes.front();
+  marker.markerTake = true;
+  marker.markerSet = "Plug-in Gait";
+  EventOffset missed;
+  missed.label = "Foot Strike";
+  marker.labEvents.events = {missed};
+  marker.labEvents.all.events = marker.labEvents.strikes.events = 1;
+  const std::string report = reportMarkdown(result, gaitOverview(result), {});
+  EXPECT_NE(checks(report).find("1 lab event without a detected one within 200 ms"),
+            std::string::npos)
+      << checks(report);
+  EXPECT_NE(report.find("## Lab events against detection"), std::string::npos);
+  EXPECT_NE(report.find("| Plug-in Gait | 1 | - | - | 1 |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| marker takes (C3D: in the graphs, no synthesis clips) | 1 |"),
+            std::string::npos);
+}
+
 TEST(GaitCsv, MalformedFilesAreRefusedWithTheLine) {
   const std::string good = gaitCsv(gaitOverview(constructedResult()));
   const std::string header = gaitCsvHeader() + "\n";

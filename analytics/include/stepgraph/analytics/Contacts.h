@@ -37,10 +37,7 @@
 //      0.6-0.8 m/s for 20-60 ms after the heel is down, so the contacts of items 1-5 start late;
 //      a point fixed in the foot where the heel is (ContactConfig::heelBackFraction) moves each
 //      start back over the frames where it was already planted. Nothing else moves: levels,
-//      support, slides and contact ends are those of items 1-5. Where the foot has a heel joint
-//      (FootJoints::leftHeel: a marker take's heel marker), that joint is the heel, and item 1's
-//      slide clause does not apply to it (a heel does not roll; it skims the floor at 1-2 m/s
-//      just before it lands).
+//      support, slides and contact ends are those of items 1-5.
 // Positions are world, metres; the up axis is Motion::upAxis().
 
 #include <Eigen/Core>
