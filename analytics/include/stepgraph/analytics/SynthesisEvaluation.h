@@ -136,7 +136,10 @@ struct FoldResult {
 
   // The fold's graph, built without the capture.
   bool graphAvailable = false;
-  bool derivedGraph = false;               ///< only an inverted graph remains for the pair
+  bool derivedGraph = false;  ///< only an inverted graph remains for the pair
+  /// "stand>run" when the measured graph of the same meaning under the other rest label served
+  /// the pair (LookupTable::restAliases); empty when the pair's own graph did.
+  std::string servedBy;
   std::vector<std::string> graphCaptures;  ///< captures the graph aligns (of the measured one)
   int graphClips = 0;                      ///< their takes, mirrored copies included
   int graphStepsBefore = 0, graphStepsAfter = 0;  ///< its trim window
