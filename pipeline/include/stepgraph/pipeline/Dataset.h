@@ -11,6 +11,7 @@
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/AnalysisInput.h"
 #include "stepgraph/analytics/ClipDatabase.h"
+#include "stepgraph/analytics/MarkerSets.h"
 #include "stepgraph/io/ClipDatabaseFile.h"
 #include "stepgraph/io/Manifest.h"
 #include "stepgraph/io/ProtectedInputs.h"
@@ -27,6 +28,9 @@ struct DatasetOptions {
   /// The up axis of every take whose manifest row gives none (folder mode: of every take);
   /// absent: detected from each take's data (UpAxis.h). `analyze --up`.
   std::optional<UpDirection> up;
+  /// loadDataset: the markers of marker takes' roots and feet (analyzeDataset reads its
+  /// analysis options' steps.markers instead).
+  MarkerSetNames markers;
 };
 
 struct DatasetLoad {
