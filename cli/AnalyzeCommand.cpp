@@ -60,7 +60,7 @@ int runAnalyze(const AnalyzeArgs& args) {
     return 0;
   }
   if (args.listOptions) {
-    std::cout << analysisOptionsMarkdown();
+    std::cout << optionsReferenceMarkdown();
     return 0;
   }
 
@@ -228,13 +228,16 @@ void addAnalyzeCommand(CLI::App& app, int& exitCode) {
               "The takes' up axis where the manifest's up column gives none (default auto: "
               "detected from each take's data, +Y when it does not tell)");
   cmd->add_flag("--json", args->json, "Print a JSON summary on stdout");
-  cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
-      ->check(wholeNumber(0));
+  // Not given (-1): the config file's analysis.threads, else the table's default.
+  const OptionSpec& threads = option("analysis.threads");
+  cmd->add_option(threads.flag, args->threads, tableHelp(threads))
+      ->type_name("INT")
+      ->check(tableCheck(threads));
   cmd->add_flag("--print-config", args->printConfig,
                 "Print the effective config (defaults, --config, flags) as JSON and exit");
   cmd->add_flag("--list-options", args->listOptions,
-                "Print every analysis option (key, type, default, unit, range, meaning) as a "
-                "Markdown table and exit (docs/config.md)");
+                "Print every option of the option table (key, type, default, unit, range, "
+                "meaning) as the Markdown of docs/config.md's reference and exit");
   cmd->callback([args, &exitCode] {
     if (!args->printConfig && !args->listOptions) {
       if (args->input.empty()) throw CLI::RequiredError("input (MANIFEST_OR_FOLDER)");

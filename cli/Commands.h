@@ -9,6 +9,7 @@
 
 #include "stepgraph/frontend/AnalysisFlags.h"
 #include "stepgraph/frontend/FrontEnd.h"  // setCurrentFile, finiteNumber
+#include "stepgraph/frontend/TableOptions.h"
 
 namespace stepgraph::cli {
 

@@ -13,6 +13,7 @@
 #include "Commands.h"
 #include "QualitySummary.h"
 #include "stepgraph/analytics/Synthesis.h"
+#include "stepgraph/analytics/SynthesisOptionTable.h"
 #include "stepgraph/analytics/SynthesisSteps.h"
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
@@ -29,11 +30,12 @@ namespace stepgraph::cli {
 namespace {
 
 struct SynthArgs {
-  std::string table, origin, target, out, report, profile = "endpoint", skeleton;
+  std::string table, origin, target, out, report, skeleton;
   double vFromMps = 0.0, vToMps = 0.0;
-  double seamHalflifeS = 0.1;
-  std::string timeScale = "0.9:1.1", strideScale = "0.85:1.15";
-  bool clamp = false, noFootLock = false, quiet = false;
+  /// The option table's synthesis rows (--profile, --clamp, --seam-halflife, --time-scale,
+  /// --stride-scale, --no-foot-lock), at their defaults until a flag sets them.
+  SynthesisSettings settings;
+  bool quiet = false;
 };
 
 void printSummary(const SynthesisResult& r, std::ostream& out) {
@@ -100,26 +102,13 @@ int runSynth(const SynthArgs& input) {
     std::cerr << "stepgraph synth: " << e.what() << "\n";
     return 1;
   }
-  SynthesisRequest request;
+  // The flags' values were checked against the option table as they were parsed.
+  SynthesisRequest request = args.settings.request;
   request.origin = args.origin;
   request.target = args.target;
   request.vFromMps = args.vFromMps;
   request.vToMps = args.vToMps;
-  request.profile = profileKindFromName(args.profile).value_or(ProfileKind::Endpoint);
-  request.clamp = args.clamp;
-  SynthesisOptions options;
-  options.stitch.halflifeS = args.seamHalflifeS;
-  // Ranges are checked by the option's validator (LO:HI); the bounds by validateSynthesisOptions.
-  std::sscanf(args.timeScale.c_str(), "%lf:%lf", &options.timeScaleMin, &options.timeScaleMax);
-  std::sscanf(args.strideScale.c_str(), "%lf:%lf", &options.strideScaleMin,
-              &options.strideScaleMax);
-  try {
-    validateSynthesisOptions(options);
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "stepgraph synth: " << e.what() << "\n";
-    return 2;
-  }
-  options.lockFeet = !args.noFootLock;
+  SynthesisOptions options = args.settings.options;
   if (!args.skeleton.empty()) options.referenceTake = TakeRef::fromName(args.skeleton);
   try {
     // The clips baked beside the table: no capture is read or analysed again.
@@ -183,39 +172,12 @@ void addSynthCommand(CLI::App& app, int& exitCode) {
           },
           "FILE.bvh"));
   cmd->add_option("--report", args->report, "Also write the synthesis report (JSON)");
-  cmd->add_option("--profile", args->profile,
-                  "Velocity profile: endpoint (default: the graph's shape moved and scaled through "
-                  "both velocities), literal (the paper's eq. 1), linear (the ramp baseline)")
-      ->check(CLI::IsMember({"endpoint", "literal", "linear"}));
-  cmd->add_flag("--clamp", args->clamp,
-                "Clamp out-of-range velocities into the action's bounds (with a warning)");
-  cmd->add_option("--seam-halflife", args->seamHalflifeS,
-                  "Half-life of the inertialized seam offsets, seconds (default 0.1)")
-      ->check(finiteNumber(1e-3, 1.0));
-  const auto range = CLI::Validator(
-      [](std::string& text) -> std::string {
-        double lo = 0.0, hi = 0.0;
-        char end = 0;
-        if (std::sscanf(text.c_str(), "%lf:%lf%c", &lo, &hi, &end) == 2 && std::isfinite(lo) &&
-            std::isfinite(hi))
-          return {};
-        return "'" + text + "': expected LO:HI (e.g. 0.9:1.1)";
-      },
-      "LO:HI");
-  cmd->add_option("--time-scale", args->timeScale,
-                  "Bounds of the contact phases' playback rate (default 0.9:1.1); flights always "
-                  "keep their real duration")
-      ->check(range);
-  cmd->add_option("--stride-scale", args->strideScale,
-                  "Bounds of the stride length scale (default 0.85:1.15); what clips and these "
-                  "bounds cannot reach is reported")
-      ->check(range);
+  addSynthesisOptions(cmd, args->settings);
   cmd->add_option(
       "--skeleton", args->skeleton,
       "Take whose skeleton the output uses (a table take id, '" +
           std::string(TakeRef::mirrorSuffix()) +
           "' appended for its mirrored copy); default: the one most of the blend weight fits");
-  cmd->add_flag("--no-foot-lock", args->noFootLock, "Do not lock planted feet with leg IK");
   cmd->add_flag("--quiet,-q", args->quiet, "Print warnings and errors only");
   cmd->callback([args, &exitCode] { exitCode = runSynth(*args); });
 }

@@ -2,7 +2,7 @@
 # stepgraph-render (gui/render/): the command-line helpers and exit codes (FrontEnd.h), the
 # progress bar (Progress.h) and the analysis flags (AnalysisFlags.h). No VTK, no Qt: the core
 # CLI links it, and the renderer reaches the CLI's conventions through it, never through cli/.
-add_library(stepgraph_frontend STATIC src/AnalysisFlags.cpp)
+add_library(stepgraph_frontend STATIC src/AnalysisFlags.cpp src/TableOptions.cpp)
 target_include_directories(stepgraph_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stepgraph_frontend
   PUBLIC stepgraph_io stepgraph_analytics CLI11::CLI11

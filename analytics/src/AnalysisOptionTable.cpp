@@ -1,25 +1,28 @@
-// The one table of analysis options (AnalysisOptionTable.h). Each entry names a field once;
-// parsing, range checks, formatting, provenance and documentation all come from it.
+// The analysis options (AnalysisOptionTable.h): the "analysis" rows of the generated option
+// table (OptionTable.h, resources/options/options.json) bound to their fields. Every row names
+// its field in the JSON; the X-macros of OptionRows.h bind each once, by its C++ type (a double
+// is a number, an int an integer, a bool a boolean, a string a text), and the choices, which map
+// names to enums, have one codec each below. A row without a binding, or a binding of the wrong
+// type, is a bug the table's own check (and AnalysisOptionTableTest) reports at start-up.
 
 #include "stepgraph/analytics/AnalysisOptionTable.h"
-#include "stepgraph/analytics/Text.h"
 
-#include <charconv>
-#include <cmath>
-#include <cstdlib>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+
+#include "OptionRows.h"
+#include "stepgraph/analytics/Text.h"
 
 namespace stepgraph {
 
 namespace {
 
-using StepGet = std::function<std::string(const StepConfig&)>;
-using StepSet = std::function<void(StepConfig&, std::string_view)>;
 using Get = std::function<std::string(const AnalysisOptions&)>;
 using Set = std::function<void(AnalysisOptions&, std::string_view)>;
-
+using StepGet = std::function<std::string(const StepConfig&)>;
+using StepSet = std::function<void(StepConfig&, std::string_view)>;
 using Value = std::function<double(const AnalysisOptions&)>;
 using StepValue = std::function<double(const StepConfig&)>;
 
@@ -33,394 +36,151 @@ struct Entry {
   StepValue stepValue;  ///< ... of step-detector numbers
 };
 
-[[noreturn]] void expected(const OptionSpec& spec, const std::string& what,
-                           std::string_view value) {
-  throw std::invalid_argument(spec.key + ": expected " + what + ", got '" + std::string(value) +
-                              "'");
+[[noreturn]] void wrongBinding(const OptionSpec& spec, const char* what) {
+  throw std::logic_error("option table: " + spec.key + " is a " + optionTypeName(spec.type) +
+                         " but its field is " + what + " (resources/options/options.json)");
 }
 
-/// Whether `number` lies in the option's range (NaN and infinities never do).
-bool inRange(const OptionSpec& spec, double number) {
-  if (!std::isfinite(number)) return false;
-  const bool low = spec.minOpen ? number <= spec.min : number < spec.min;
-  const bool high = spec.maxOpen ? number >= spec.max : number > spec.max;
-  return !low && !high;
-}
-
-double parseNumber(const OptionSpec& spec, std::string_view value) {
-  // std::from_chars for double is not in every libstdc++ we build with; strtod on a copy.
-  const std::string text(value);
-  char* end = nullptr;
-  const double number = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(number)) {
-    expected(spec, "a number", value);
-  }
-  if (!inRange(spec, number)) expected(spec, "a number " + spec.rangeText(), value);
-  return number;
-}
-
-int parseInteger(const OptionSpec& spec, std::string_view value) {
-  const double number = parseNumber(spec, value);
-  if (number != std::floor(number) || std::abs(number) > 1e9)
-    expected(spec, "a whole number " + spec.rangeText(), value);
-  return static_cast<int>(number);
-}
-
-bool parseBoolean(const OptionSpec& spec, std::string_view value) {
-  if (value == "true") return true;
-  if (value == "false") return false;
-  expected(spec, "true or false", value);
-}
-
-// --- builders -----------------------------------------------------------------------------
-
-OptionSpec makeSpec(std::string key, std::string stepKey, OptionType type, std::string unit,
-                    std::string doc) {
-  OptionSpec s;
-  s.key = std::move(key);
-  s.stepKey = std::move(stepKey);
-  s.type = type;
-  s.unit = std::move(unit);
-  s.doc = std::move(doc);
-  return s;
-}
-
-// A step-detector option: its step key is its config key, or for the "steps" section the name
-// without the section ("steps.min_flight_s" -> "min_flight_s").
-std::string stepKeyOf(const std::string& key) {
-  const std::string prefix = "steps.";
-  return key.rfind(prefix, 0) == 0 ? key.substr(prefix.size()) : key;
-}
-
-Entry fromStep(OptionSpec spec, StepGet get, StepSet set) {
-  Entry e;
-  e.spec = std::move(spec);
-  e.getStep = get;
-  e.setStep = set;
-  e.get = [get](const AnalysisOptions& o) { return get(o.steps); };
-  e.set = [set](AnalysisOptions& o, std::string_view v) { set(o.steps, v); };
-  return e;
-}
-
-struct Range {
-  double min = -1e300, max = 1e300;
-  bool minOpen = false, maxOpen = false;
+// How one field reads and writes as text, by its C++ type.
+template <typename T>
+struct FieldCodec;
+template <>
+struct FieldCodec<double> {
+  static constexpr OptionType type = OptionType::Number;
+  static std::string text(double v) { return shortestText(v); }
+  static double parse(const OptionSpec& s, std::string_view v) { return parseOptionNumber(s, v); }
 };
-constexpr Range kPositive{0.0, 1e300, true, false};
-constexpr Range kNonNegative{0.0, 1e300, false, false};
+template <>
+struct FieldCodec<int> {
+  static constexpr OptionType type = OptionType::Integer;
+  static std::string text(int v) { return std::to_string(v); }
+  static int parse(const OptionSpec& s, std::string_view v) { return parseOptionInteger(s, v); }
+};
+template <>
+struct FieldCodec<bool> {
+  static constexpr OptionType type = OptionType::Boolean;
+  static std::string text(bool v) { return v ? "true" : "false"; }
+  static bool parse(const OptionSpec& s, std::string_view v) { return parseOptionBoolean(s, v); }
+};
+template <>
+struct FieldCodec<std::string> {
+  static constexpr OptionType type = OptionType::Text;
+  static std::string text(const std::string& v) { return v; }
+  static std::string parse(const OptionSpec&, std::string_view v) { return std::string(v); }
+};
 
-// `field` is a generic accessor, [](auto& c) -> auto& { return c.x; }, so one lambda serves
-// the const getter and the setter.
+// `field` is a generic accessor, [](auto& c) -> auto& { return c.x; }, so one lambda serves the
+// const getter and the setter. A step-detector row binds into StepConfig (and through
+// AnalysisOptions::steps), an analysis row into AnalysisOptions.
 template <typename Field>
-Entry stepNumber(const std::string& key, const char* unit, Range range, const char* doc,
-                 Field field) {
-  OptionSpec spec = makeSpec(key, stepKeyOf(key), OptionType::Number, unit, doc);
-  spec.min = range.min;
-  spec.max = range.max;
-  spec.minOpen = range.minOpen;
-  spec.maxOpen = range.maxOpen;
-  const OptionSpec checked = spec;
-  Entry e = fromStep(
-      std::move(spec), [field](const StepConfig& c) { return shortestText(field(c)); },
-      [field, checked](StepConfig& c, std::string_view v) { field(c) = parseNumber(checked, v); });
-  e.stepValue = [field](const StepConfig& c) { return field(c); };
-  e.value = [field](const AnalysisOptions& o) { return field(o.steps); };
-  return e;
-}
-
-template <typename Field>
-Entry stepText(const std::string& key, const char* doc, Field field) {
-  return fromStep(
-      makeSpec(key, stepKeyOf(key), OptionType::Text, "", doc),
-      [field](const StepConfig& c) { return std::string(field(c)); },
-      [field](StepConfig& c, std::string_view v) { field(c) = std::string(v); });
-}
-
-template <typename Field>
-Entry number(const std::string& key, const char* unit, Range range, const char* doc, Field field) {
-  Entry e;
-  e.spec = makeSpec(key, "", OptionType::Number, unit, doc);
-  e.spec.min = range.min;
-  e.spec.max = range.max;
-  e.spec.minOpen = range.minOpen;
-  e.spec.maxOpen = range.maxOpen;
-  const OptionSpec checked = e.spec;
-  e.get = [field](const AnalysisOptions& o) { return shortestText(field(o)); };
-  e.set = [field, checked](AnalysisOptions& o, std::string_view v) {
-    field(o) = parseNumber(checked, v);
+void bindStep(Entry& e, Field field) {
+  using T = std::decay_t<decltype(field(std::declval<StepConfig&>()))>;
+  using Codec = FieldCodec<T>;
+  if (e.spec.type != Codec::type) wrongBinding(e.spec, optionTypeName(Codec::type));
+  const OptionSpec spec = e.spec;
+  e.getStep = [field](const StepConfig& c) { return Codec::text(field(c)); };
+  e.setStep = [field, spec](StepConfig& c, std::string_view v) {
+    field(c) = Codec::parse(spec, v);
   };
-  e.value = [field](const AnalysisOptions& o) { return field(o); };
-  return e;
-}
-
-template <typename Field>
-Entry integer(const std::string& key, Range range, const char* doc, Field field) {
-  Entry e;
-  e.spec = makeSpec(key, "", OptionType::Integer, "", doc);
-  e.spec.min = range.min;
-  e.spec.max = range.max;
-  const OptionSpec checked = e.spec;
-  e.get = [field](const AnalysisOptions& o) { return std::to_string(field(o)); };
-  e.set = [field, checked](AnalysisOptions& o, std::string_view v) {
-    field(o) = parseInteger(checked, v);
+  e.get = [field](const AnalysisOptions& o) { return Codec::text(field(o.steps)); };
+  e.set = [field, spec](AnalysisOptions& o, std::string_view v) {
+    field(o.steps) = Codec::parse(spec, v);
   };
-  e.value = [field](const AnalysisOptions& o) { return static_cast<double>(field(o)); };
-  return e;
-}
-
-template <typename Field>
-Entry boolean(const std::string& key, const char* doc, Field field) {
-  Entry e;
-  e.spec = makeSpec(key, "", OptionType::Boolean, "", doc);
-  const OptionSpec checked = e.spec;
-  e.get = [field](const AnalysisOptions& o) { return std::string(field(o) ? "true" : "false"); };
-  e.set = [field, checked](AnalysisOptions& o, std::string_view v) {
-    field(o) = parseBoolean(checked, v);
-  };
-  return e;
-}
-
-// "one of: a, b, c" (a choice may itself contain "or": "ankle_or_toe").
-std::string joinChoices(const std::vector<std::string>& choices, const char* quote = "") {
-  std::string out = "one of: ";
-  for (size_t i = 0; i < choices.size(); ++i) {
-    out += (i == 0 ? "" : ", ") + std::string(quote) + choices[i] + quote;
+  if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+    e.stepValue = [field](const StepConfig& c) { return static_cast<double>(field(c)); };
+    e.value = [field](const AnalysisOptions& o) { return static_cast<double>(field(o.steps)); };
   }
-  return out;
+}
+
+template <typename Field>
+void bindAnalysis(Entry& e, Field field) {
+  using T = std::decay_t<decltype(field(std::declval<AnalysisOptions&>()))>;
+  using Codec = FieldCodec<T>;
+  if (e.spec.type != Codec::type) wrongBinding(e.spec, optionTypeName(Codec::type));
+  const OptionSpec spec = e.spec;
+  e.get = [field](const AnalysisOptions& o) { return Codec::text(field(o)); };
+  e.set = [field, spec](AnalysisOptions& o, std::string_view v) {
+    field(o) = Codec::parse(spec, v);
+  };
+  if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+    e.value = [field](const AnalysisOptions& o) { return static_cast<double>(field(o)); };
+  }
 }
 
 const char* axisName(Axis a) {
   return a == Axis::X ? "x" : a == Axis::Y ? "y" : "z";
 }
 
+// The choices: each maps its names to an enum (the names themselves are the table's).
+void bindChoice(Entry& e) {
+  const OptionSpec spec = e.spec;
+  const std::string& key = spec.key;
+  if (key == "contact.joints") {
+    e.getStep = [](const StepConfig& c) {
+      return std::string(contactJointsName(c.contact.joints));
+    };
+    e.setStep = [spec](StepConfig& c, std::string_view v) {
+      c.contact.joints = contactJointsFromName(parseOptionChoice(spec, v));
+    };
+    const StepGet get = e.getStep;
+    const StepSet set = e.setStep;
+    e.get = [get](const AnalysisOptions& o) { return get(o.steps); };
+    e.set = [set](AnalysisOptions& o, std::string_view v) { set(o.steps, v); };
+  } else if (key == "analysis.mirror_lateral_axis") {
+    e.get = [](const AnalysisOptions& o) { return std::string(axisName(o.mirrorLateralAxis)); };
+    e.set = [spec](AnalysisOptions& o, std::string_view v) {
+      o.mirrorLateralAxis = parseOptionChoice(spec, v) == "x" ? Axis::X : Axis::Z;
+    };
+  } else if (key == "analysis.inverse_mode") {
+    e.get = [](const AnalysisOptions& o) { return std::string(inverseModeName(o.inverseMode)); };
+    e.set = [spec](AnalysisOptions& o, std::string_view v) {
+      inverseModeFromName(parseOptionChoice(spec, v), o.inverseMode);
+    };
+  } else if (key == "analysis.edge_keys") {
+    e.get = [](const AnalysisOptions& o) {
+      return std::string(o.checkEdgeKeys ? "check" : "keep");
+    };
+    e.set = [spec](AnalysisOptions& o, std::string_view v) {
+      o.checkEdgeKeys = parseOptionChoice(spec, v) == "check";
+    };
+  } else {
+    throw std::logic_error("option table: choice " + key +
+                           " has no codec (analytics/src/AnalysisOptionTable.cpp, bindChoice)");
+  }
+}
+
 std::vector<Entry> buildEntries() {
-  using C = StepConfig;
-  using O = AnalysisOptions;
   std::vector<Entry> t;
-  // Foot contacts (Contacts.h documents each threshold with its reasoning).
-  t.push_back(stepNumber(
-      "contact.on_speed_mps", "m/s", kPositive, "a foot joint becomes still below this 3D speed",
-      [](auto& c) -> auto& { return c.contact.onSpeedMps; }));
-  t.push_back(stepNumber(
-      "contact.off_speed_mps", "m/s", kPositive,
-      "... and stays still until it exceeds this (>= on_speed_mps)",
-      [](auto& c) -> auto& { return c.contact.offSpeedMps; }));
-  t.push_back(stepNumber(
-      "contact.on_height_m", "m", kPositive,
-      "a contact starts within this height above its support level",
-      [](auto& c) -> auto& { return c.contact.onHeightM; }));
-  t.push_back(stepNumber(
-      "contact.off_height_m", "m", kPositive, "... and holds within this height (>= on_height_m)",
-      [](auto& c) -> auto& { return c.contact.offHeightM; }));
-  t.push_back(stepNumber(
-      "contact.slide_speed_mps", "m/s", kNonNegative,
-      "a joint at its planted height counts as still up to this speed",
-      [](auto& c) -> auto& { return c.contact.slideSpeedMps; }));
-  t.push_back(stepNumber(
-      "contact.slide_height_m", "m", kNonNegative, "... within this height of its planted height",
-      [](auto& c) -> auto& { return c.contact.slideHeightM; }));
-  t.push_back(stepNumber(
-      "contact.slide_max_up_speed_mps", "m/s", kNonNegative,
-      "... and moving up or down slower than this",
-      [](auto& c) -> auto& { return c.contact.slideMaxUpSpeedMps; }));
-  t.push_back(stepNumber(
-      "contact.speed_span_s", "s", kPositive, "span of the central difference used for speeds",
-      [](auto& c) -> auto& { return c.contact.speedSpanS; }));
-  t.push_back(stepNumber(
-      "contact.median_window_s", "s", kNonNegative, "median filter over the contact flags",
-      [](auto& c) -> auto& { return c.contact.medianWindowS; }));
-  t.push_back(stepNumber(
-      "contact.min_contact_s", "s", kNonNegative, "shortest contact kept",
-      [](auto& c) -> auto& { return c.contact.minContactS; }));
-  t.push_back(stepNumber(
-      "contact.min_gap_s", "s", kNonNegative, "contacts closer than this are one contact",
-      [](auto& c) -> auto& { return c.contact.minGapS; }));
-  t.push_back(stepNumber(
-      "contact.floor_quantile", "", Range{0.0, 0.5},
-      "quantile of a joint's heights taken as its planted height",
-      [](auto& c) -> auto& { return c.contact.floorQuantile; }));
-  t.push_back(stepNumber(
-      "contact.new_level_min_contact_s", "s", kNonNegative,
-      "a contact at a new support level (a stair) lasts at least this",
-      [](auto& c) -> auto& { return c.contact.newLevelMinContactS; }));
-  t.push_back(stepNumber(
-      "contact.weight_transfer_s", "s", kNonNegative,
-      "... while the other foot swings this long (weight transfer)",
-      [](auto& c) -> auto& { return c.contact.weightTransferS; }));
-  t.push_back(stepNumber(
-      "contact.still_speed_mps", "m/s", kPositive,
-      "a contact's stillest foot point gets below this, or it is a slide",
-      [](auto& c) -> auto& { return c.contact.stillSpeedMps; }));
-  t.push_back(stepNumber(
-      "contact.min_slide_contact_s", "s", kNonNegative,
-      "a slide this long is a braking contact, a shorter one a brush",
-      [](auto& c) -> auto& { return c.contact.minSlideContactS; }));
-  t.push_back(stepNumber(
-      "contact.heel_back_fraction", "", Range{0.0, 2.0},
-      "the heel point lies this fraction of the ankle-toe distance behind the ankle",
-      [](auto& c) -> auto& { return c.contact.heelBackFraction; }));
-  {
-    OptionSpec spec = makeSpec("contact.joints", "contact.joints", OptionType::Choice, "",
-                               "which joints must be still for the foot to be planted");
-    spec.choices = {"heel_ankle_or_toe", "ankle_or_toe", "ankle_and_toe", "ankle", "toe"};
-    const OptionSpec checked = spec;
-    t.push_back(fromStep(
-        std::move(spec),
-        [](const C& c) { return std::string(contactJointsName(c.contact.joints)); },
-        [checked](C& c, std::string_view v) {
-          try {
-            c.contact.joints = contactJointsFromName(std::string(v));
-          } catch (const std::invalid_argument&) {
-            expected(checked, joinChoices(checked.choices), v);
-          }
-        }));
-  }
-  // Step classes (Classification.h).
-  t.push_back(stepNumber(
-      "classes.stand_max_speed_mps", "m/s", kNonNegative,
-      "a step without flight slower than this is standing",
-      [](auto& c) -> auto& { return c.classes.standMaxSpeedMps; }));
-  t.push_back(stepNumber(
-      "classes.walk_max_speed_mps", "m/s", kNonNegative,
-      "a step this fast runs even without a detected flight",
-      [](auto& c) -> auto& { return c.classes.walkMaxSpeedMps; }));
-  t.push_back(stepNumber(
-      "classes.jog_min_speed_mps", "m/s", kNonNegative,
-      "a step without double support runs from this speed on",
-      [](auto& c) -> auto& { return c.classes.jogMinSpeedMps; }));
-  t.push_back(stepNumber(
-      "classes.run_min_speed_mps", "m/s", kPositive, "jog/run boundary",
-      [](auto& c) -> auto& { return c.classes.runMinSpeedMps; }));
-  t.push_back(stepNumber(
-      "classes.jump_min_flight_s", "s", kPositive, "a flight this long is a jump",
-      [](auto& c) -> auto& { return c.classes.jumpMinFlightS; }));
-  t.push_back(stepNumber(
-      "classes.jump_min_apex_rise_m", "m", kPositive,
-      "a flight lifting the root this much is a jump",
-      [](auto& c) -> auto& { return c.classes.jumpMinApexRiseM; }));
-  t.push_back(stepNumber(
-      "classes.stair_min_rise_m", "m", kPositive,
-      "a strike this far above (below) the support left is a stair step",
-      [](auto& c) -> auto& { return c.classes.stairMinRiseM; }));
-  t.push_back(stepNumber(
-      "classes.stair_min_root_rise_m", "m", kNonNegative, "... when the root follows by this much",
-      [](auto& c) -> auto& { return c.classes.stairMinRootRiseM; }));
-  // Rest (StepDetection.h).
-  t.push_back(stepNumber(
-      "rest.foot_speed_mps", "m/s", kPositive,
-      "at rest, both feet's stillest point is slower than this",
-      [](auto& c) -> auto& { return c.rest.footSpeedMps; }));
-  t.push_back(stepNumber(
-      "rest.window_s", "s", kPositive, "the root's travel is measured across this centred window",
-      [](auto& c) -> auto& { return c.rest.windowS; }));
-  t.push_back(stepNumber(
-      "rest.max_travel_m", "m", kNonNegative,
-      "at rest, the root travels at most this across the window",
-      [](auto& c) -> auto& { return c.rest.maxTravelM; }));
-  t.push_back(stepNumber(
-      "rest.min_s", "s", kPositive, "the shortest rest",
-      [](auto& c) -> auto& { return c.rest.minS; }));
-  // Foot joints.
-  t.push_back(stepText(
-      "feet.left_ankle", "left ankle joint name (empty: found by name)",
-      [](auto& c) -> auto& { return c.feet.leftAnkle; }));
-  t.push_back(stepText(
-      "feet.left_toe", "left toe joint name (empty: found by name)",
-      [](auto& c) -> auto& { return c.feet.leftToe; }));
-  t.push_back(stepText(
-      "feet.right_ankle", "right ankle joint name (empty: found by name)",
-      [](auto& c) -> auto& { return c.feet.rightAnkle; }));
-  t.push_back(stepText(
-      "feet.right_toe", "right toe joint name (empty: found by name)",
-      [](auto& c) -> auto& { return c.feet.rightToe; }));
-  // Steps.
-  t.push_back(stepNumber(
-      "steps.min_strike_separation_s", "s", kNonNegative,
-      "strikes closer than this are one strike (the shortest step)",
-      [](auto& c) -> auto& { return c.minStrikeSeparationS; }));
-  t.push_back(stepNumber(
-      "steps.min_flight_s", "s", kPositive,
-      "a step has a flight when no foot touches the floor this long",
-      [](auto& c) -> auto& { return c.minFlightS; }));
-  // Phases (Phases.h).
-  t.push_back(number(
-      "phases.speed_tie_break", "", kNonNegative,
-      "largest speed tie-break cost per step (below the smallest class cost)",
-      [](auto& o) -> auto& { return o.phases.speedTieBreak; }));
-  t.push_back(number(
-      "phases.speed_tie_break_scale_mps", "m/s", kPositive,
-      "speed difference at which the tie-break saturates",
-      [](auto& o) -> auto& { return o.phases.speedTieBreakScaleMps; }));
-  t.push_back(number(
-      "phases.major_cost", "", kNonNegative, "disagreements costing at least this are major",
-      [](auto& o) -> auto& { return o.phases.majorCost; }));
-  // The method (docs/method.md).
-  t.push_back(boolean(
-      "analysis.mirror", "add a mirrored copy of every take (the paper does)",
-      [](auto& o) -> auto& { return o.mirror; }));
-  t.push_back(boolean(
-      "analysis.resample", "resample every take to target_frame_time_s first",
-      [](auto& o) -> auto& { return o.resample; }));
-  t.push_back(number(
-      "analysis.target_frame_time_s", "s", Range{1e-3, 1.0, false, true},
-      "analysis frame time (1/60 s: the paper's 60 fps)",
-      [](auto& o) -> auto& { return o.targetFrameTimeS; }));
-  {
+  for (const OptionSpec& spec : optionTable()) {
+    if (spec.group != "analysis") continue;
     Entry e;
-    e.spec = makeSpec("analysis.mirror_lateral_axis", "", OptionType::Choice, "",
-                      "the mirror reflects across the plane normal to this horizontal axis "
-                      "(every take is read turned +Y up, so y would turn it upside down)");
-    e.spec.choices = {"x", "z"};
-    const OptionSpec checked = e.spec;
-    e.get = [](const O& o) { return std::string(axisName(o.mirrorLateralAxis)); };
-    e.set = [checked](O& o, std::string_view v) {
-      if (v == "x") {
-        o.mirrorLateralAxis = Axis::X;
-      } else if (v == "z") {
-        o.mirrorLateralAxis = Axis::Z;
-      } else {
-        expected(checked, joinChoices(checked.choices), v);
-      }
-    };
+    e.spec = spec;
     t.push_back(std::move(e));
   }
-  {
-    Entry e;
-    e.spec = makeSpec("analysis.inverse_mode", "", OptionType::Choice, "",
-                      "derived graphs: reversed and re-keyed on their cell, or reversed only");
-    e.spec.choices = {"reverse_rekey", "reverse"};
-    const OptionSpec checked = e.spec;
-    e.get = [](const O& o) { return std::string(inverseModeName(o.inverseMode)); };
-    e.set = [checked](O& o, std::string_view v) {
-      if (!inverseModeFromName(std::string(v), o.inverseMode))
-        expected(checked, joinChoices(checked.choices), v);
-    };
-    t.push_back(std::move(e));
+  const auto entryOf = [&t](std::string_view key) -> Entry& {
+    for (Entry& e : t) {
+      if (e.spec.key == key) return e;
+    }
+    throw std::logic_error("option table: a field is bound to " + std::string(key) +
+                           ", which is no analysis row");
+  };
+#define STEPGRAPH_BIND_STEP(KEY, FIELD) \
+  bindStep(                             \
+      entryOf(KEY), [](auto& c) -> auto& { return c.FIELD; });
+#define STEPGRAPH_BIND_ANALYSIS(KEY, FIELD) \
+  bindAnalysis(                             \
+      entryOf(KEY), [](auto& o) -> auto& { return o.FIELD; });
+  STEPGRAPH_OPTION_FIELDS_STEP(STEPGRAPH_BIND_STEP)
+  STEPGRAPH_OPTION_FIELDS_ANALYSIS(STEPGRAPH_BIND_ANALYSIS)
+#undef STEPGRAPH_BIND_STEP
+#undef STEPGRAPH_BIND_ANALYSIS
+  for (Entry& e : t) {
+    if (e.spec.type == OptionType::Choice) bindChoice(e);
+    if (!e.get || !e.set) {
+      throw std::logic_error("option table: " + e.spec.key +
+                             " is bound to no field (resources/options/options.json)");
+    }
   }
-  {
-    Entry e;
-    e.spec = makeSpec("analysis.edge_keys", "", OptionType::Choice, "",
-                      "a key step at a take's first or last step, speed still changing: left "
-                      "out of its graph to check, or kept");
-    e.spec.choices = {"keep", "check"};
-    const OptionSpec checked = e.spec;
-    e.get = [](const O& o) { return std::string(o.checkEdgeKeys ? "check" : "keep"); };
-    e.set = [checked](O& o, std::string_view v) {
-      if (v != "check" && v != "keep") expected(checked, joinChoices(checked.choices), v);
-      o.checkEdgeKeys = v == "check";
-    };
-    t.push_back(std::move(e));
-  }
-  t.push_back(number(
-      "analysis.bounds_lower_percentile", "%", Range{0.0, 100.0},
-      "velocity bounds: this percentile of an action's step speeds",
-      [](auto& o) -> auto& { return o.bounds.lowerPercentile; }));
-  t.push_back(number(
-      "analysis.bounds_upper_percentile", "%", Range{0.0, 100.0}, "... and this one",
-      [](auto& o) -> auto& { return o.bounds.upperPercentile; }));
-  t.push_back(integer(
-      "analysis.threads", Range{0.0, 1024.0}, "worker threads (0: all cores)",
-      [](auto& o) -> auto& { return o.threads; }));
   return t;
 }
 
@@ -443,35 +203,6 @@ std::string knownKeys() {
 }
 
 }  // namespace
-
-const char* optionTypeName(OptionType type) {
-  switch (type) {
-    case OptionType::Number:
-      return "number";
-    case OptionType::Integer:
-      return "integer";
-    case OptionType::Boolean:
-      return "boolean";
-    case OptionType::Choice:
-      return "choice";
-    case OptionType::Text:
-      return "text";
-  }
-  return "number";
-}
-
-std::string OptionSpec::rangeText() const {
-  if (type == OptionType::Choice) return joinChoices(choices);
-  if (type != OptionType::Number && type != OptionType::Integer) return {};
-  const bool lo = min > -1e299, hi = max < 1e299;
-  if (lo && hi) {
-    return (minOpen ? "in (" : "in [") + shortestText(min) + ", " + shortestText(max) +
-           (maxOpen ? ")" : "]");
-  }
-  if (lo) return std::string(minOpen ? "> " : ">= ") + shortestText(min);
-  if (hi) return std::string(maxOpen ? "< " : "<= ") + shortestText(max);
-  return {};
-}
 
 const std::vector<OptionSpec>& analysisOptionSpecs() {
   static const std::vector<OptionSpec> specs = [] {
@@ -604,11 +335,6 @@ AnalysisOptions optionsFromParameters(const std::map<std::string, std::string>& 
 
 namespace {
 
-[[noreturn]] void outOfRange(const OptionSpec& spec, double number) {
-  throw std::invalid_argument(spec.key + " must be " + spec.rangeText() + ", got " +
-                              shortestText(number));
-}
-
 bool inSection(const OptionSpec& spec, std::string_view section) {
   return spec.key.compare(0, section.size(), section) == 0;
 }
@@ -619,7 +345,7 @@ void checkStepConfigRanges(const StepConfig& config, std::string_view section) {
   for (const Entry& e : entries()) {
     if (!e.stepValue || !inSection(e.spec, section)) continue;
     const double number = e.stepValue(config);
-    if (!inRange(e.spec, number)) outOfRange(e.spec, number);
+    checkOptionRange(e.spec, number);
   }
 }
 
@@ -627,24 +353,12 @@ void checkAnalysisOptionRanges(const AnalysisOptions& options) {
   for (const Entry& e : entries()) {
     if (!e.value) continue;
     const double number = e.value(options);
-    if (!inRange(e.spec, number)) outOfRange(e.spec, number);
+    checkOptionRange(e.spec, number);
   }
 }
 
 std::string analysisOptionsMarkdown() {
-  const AnalysisOptions defaults;
-  std::ostringstream md;
-  md << "| key | type | default | unit | range | meaning |\n|---|---|---|---|---|---|\n";
-  for (const Entry& e : entries()) {
-    const OptionSpec& s = e.spec;
-    std::string value = e.get(defaults);
-    if (value.empty()) value = "\"\"";
-    std::string range = s.type == OptionType::Choice ? joinChoices(s.choices, "`") : s.rangeText();
-    for (char& c : range) c = c == '|' ? '/' : c;
-    md << "| `" << s.key << "` | " << optionTypeName(s.type) << " | `" << value << "` | " << s.unit
-       << " | " << range << " | " << s.doc << " |\n";
-  }
-  return md.str();
+  return optionsMarkdown("analysis");
 }
 
 // --- the step detector's named parameters (StepDetection.h) ------------------------------

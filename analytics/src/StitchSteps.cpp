@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "stepgraph/analytics/OptionTable.h"
+
 namespace stepgraph {
 
 namespace {
@@ -115,10 +117,8 @@ void decayOffset(double& x, double& v, double halflifeS, double dtS) {
 }
 
 void validateStitchOptions(const StitchOptions& options) {
-  if (!(options.halflifeS > 0.0) || options.halflifeS > 1.0) {
-    throw std::invalid_argument("seam half-life " + std::to_string(options.halflifeS) +
-                                " s: expected a value in (0, 1] s");
-  }
+  // The range is the option table's (synthesis.seam_halflife_s).
+  checkOptionRange(option("synthesis.seam_halflife_s"), options.halflifeS);
 }
 
 StitchedMotion stitchSteps(const std::vector<StepSegment>& segments, const std::vector<int>& pelvis,

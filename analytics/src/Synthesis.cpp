@@ -14,6 +14,7 @@
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/analytics/Rotation.h"
 #include "stepgraph/analytics/SynthesisFrames.h"
+#include "stepgraph/analytics/SynthesisOptionTable.h"
 
 namespace stepgraph {
 
@@ -93,26 +94,10 @@ Skeleton exportSkeleton(const Skeleton& skeleton) {
 }
 
 void validateSynthesisOptions(const SynthesisOptions& o) {
-  const auto bounds = [](const char* name, double lo, double hi) {
-    if (!(lo > 0.0) || !(hi <= 4.0) || !(lo <= 1.0) || !(hi >= 1.0)) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf,
-                    "%s bounds %g..%g: expected 0 < min <= 1 <= max <= 4 (1 = unchanged)", name, lo,
-                    hi);
-      throw std::invalid_argument(buf);
-    }
-  };
-  bounds("contact time scale", o.timeScaleMin, o.timeScaleMax);
-  bounds("stride scale", o.strideScaleMin, o.strideScaleMax);
-  if (!(o.restHoldS >= 0.0 && o.restHoldS <= 10.0))
-    throw std::invalid_argument("rest hold " + std::to_string(o.restHoldS) +
-                                " s: expected a value in [0, 10] s");
-  validateStitchOptions(o.stitch);
-  for (double deg : {o.ranking.maxTravelVsFacingDeg, o.ranking.maxTurnDeg}) {
-    if (!(deg >= 0.0 && deg <= 180.0))
-      throw std::invalid_argument("clip ranking angle " + std::to_string(deg) +
-                                  " deg: expected a value in [0, 180]");
-  }
+  // The ranges are the option table's (synthesis rows): the scales' lower bounds in (0, 1], their
+  // upper in [1, 4] (1 = unchanged), the hold in [0, 10] s, the seam half-life in [0.001, 1] s,
+  // the ranking's angles in [0, 180] degrees.
+  checkSynthesisOptionRanges(o);
 }
 
 namespace {

@@ -39,6 +39,88 @@ TEST(FrontEnd, UnknownCommandIsNamedWithTheNearestOne) {
   EXPECT_NE(r.err.find("did you mean 'evaluate'?"), std::string::npos) << r.err;
 }
 
+// Issue 23: bare `stepgraph` answered "A subcommand is required" and listed nothing.
+TEST(FrontEnd, BareCommandListsTheCommands) {
+  CliResult r = runCli({});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.find("A subcommand is required"), std::string::npos) << r.err;
+  for (const char* command :
+       {"inspect", "analyze", "synth", "measure", "render", "evaluate", "annotate"}) {
+    EXPECT_NE(r.err.find(std::string("\n  ") + command + " "), std::string::npos)
+        << command << " is not listed:\n"
+        << r.err;
+  }
+  EXPECT_NE(r.err.find("Synthesise a transition"), std::string::npos) << r.err;  // what it does
+  // A command of commands does the same.
+  r = runCli({"annotate"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("\n  check "), std::string::npos) << r.err;
+  // --help is still help.
+  r = runCli({"--help"});
+  EXPECT_EQ(r.exitCode, 0);
+}
+
+// Issue 23: `--otu` was "not expected" (or, with a required option missing, never named).
+TEST(FrontEnd, UnknownOptionGetsTheNearestOne) {
+  CliResult r = runCli({"synth", "--otu", "x.bvh"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("stepgraph synth: unknown option '--otu'; did you mean '--out'?"),
+            std::string::npos)
+      << r.err;
+  r = runCli({"analyze", "x", "--treads", "2"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("did you mean '--threads'?"), std::string::npos) << r.err;
+  // A limit flag falls through from the top level: it is near for every command.
+  r = runCli({"inspect", "x.bvh", "--limt", "frames=5"});
+  EXPECT_NE(r.err.find("did you mean '--limit'?"), std::string::npos) << r.err;
+  // Nothing near: CLI11's own message, no guess.
+  r = runCli({"synth", "--zzzzzzzz"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.find("did you mean"), std::string::npos) << r.err;
+}
+
+// The synthesis flags come from the option table: its ranges are what they refuse.
+TEST(FrontEnd, SynthFlagsAreTheTablesRows) {
+  const CliResult help = runCli({"synth", "--help"});
+  ASSERT_EQ(help.exitCode, 0);
+  EXPECT_NE(help.out.find("--seam-halflife FLOAT:in [0.001, 1]"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("LO in (0, 1], HI in [1, 4] (default 0.9:1.1)"), std::string::npos)
+      << help.out;
+  const fs::path dir =
+      fs::temp_directory_path() / ("stepgraph-synthflags-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::vector<std::string> base = {"synth",
+                                         "--table",
+                                         dir.string(),
+                                         "--from",
+                                         "walk",
+                                         "--to",
+                                         "run",
+                                         "--v-from",
+                                         "1",
+                                         "--v-to",
+                                         "2",
+                                         "--out",
+                                         (dir / "o.bvh").string()};
+  auto with = [&base](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return runCli(args);
+  };
+  CliResult r = with({"--time-scale", "0.5:5"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("synthesis.time_scale_max: expected a number in [1, 4], got '5'"),
+            std::string::npos)
+      << r.err;
+  r = with({"--seam-halflife", "0"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("expected a number in [0.001, 1], got '0'"), std::string::npos) << r.err;
+  r = with({"--profile", "cubic"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("one of: endpoint, literal, linear"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
 #ifdef STEPGRAPH_HAVE_RENDERER
 TEST(FrontEnd, UnknownRenderFormIsNamedToo) {
   const CliResult r = runCli({"render", "bar", "--table", "t"});

@@ -6,3 +6,6 @@ if(TARGET stepgraph)
                      COMMAND ${CMAKE_SOURCE_DIR}/tests/tools/fetch-samples-test.sh
                              $<TARGET_FILE:stepgraph>)
 endif()
+# tools/gen-options.py (the option table generated at build time) refuses a bad row by its key.
+stepgraph_add_test(NAME tools.gen-options KIND command LABELS tools TIMEOUT 60
+                   COMMAND ${CMAKE_SOURCE_DIR}/tests/tools/gen-options-test.sh)

@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QVBoxLayout>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "stepgraph/analytics/AnalysisOptionTable.h"
@@ -118,9 +119,21 @@ void AnalysisDialog::fill(const AnalysisOptions& options) {
   resample_->setChecked(options.resample);
   targetFps_->setValue(options.targetFrameTimeS > 0.0 ? 1.0 / options.targetFrameTimeS : 60.0);
   targetFps_->setEnabled(options.resample);
+  // Numbers as people read them (0.0333333, not 0.03333333333333333); a field left as shown
+  // keeps the exact value it stands for (accept()), so opening and closing the dialog changes
+  // nothing.
+  exact_.clear();
   for (const auto& [key, value] : analysisOptionValues(options)) {
-    if (QLineEdit* edit = edits_.value(QString::fromStdString(key)))
-      edit->setText(QString::fromStdString(value));
+    const QString name = QString::fromStdString(key);
+    QLineEdit* edit = edits_.value(name);
+    if (!edit) continue;
+    const OptionSpec* spec = findAnalysisOption(key);
+    QString shown = QString::fromStdString(value);
+    if (spec && spec->type == OptionType::Number) {
+      shown = QString::fromStdString(readableNumber(std::strtod(value.c_str(), nullptr)));
+    }
+    edit->setText(shown);
+    exact_[name] = {shown, QString::fromStdString(value)};
   }
 }
 
@@ -162,7 +175,12 @@ bool AnalysisDialog::applyValues(const AnalysisOptions& base, const QMap<QString
 
 void AnalysisDialog::accept() {
   QMap<QString, QString> values;
-  for (auto it = edits_.cbegin(); it != edits_.cend(); ++it) values[it.key()] = it.value()->text();
+  for (auto it = edits_.cbegin(); it != edits_.cend(); ++it) {
+    const QString text = it.value()->text();
+    const auto exact = exact_.constFind(it.key());
+    const bool asShown = exact != exact_.cend() && text.trimmed() == exact->first;
+    values[it.key()] = asShown ? exact->second : text;
+  }
   QString error;
   AnalysisOptions edited;
   if (!applyValues(options_, values, mirror_->isChecked(), resample_->isChecked(),

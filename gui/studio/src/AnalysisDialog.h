@@ -6,6 +6,7 @@
 
 #include <QDialog>
 #include <QMap>
+#include <QPair>
 
 #include "stepgraph/analytics/Analysis.h"
 
@@ -39,6 +40,8 @@ class AnalysisDialog : public QDialog {
 
   AnalysisOptions options_;
   QMap<QString, QLineEdit*> edits_;
+  /// Per field: the text shown and the exact value it stands for.
+  QMap<QString, QPair<QString, QString>> exact_;
   QCheckBox* mirror_ = nullptr;
   QCheckBox* resample_ = nullptr;
   QDoubleSpinBox* targetFps_ = nullptr;

@@ -926,6 +926,13 @@ void StudioTest::analysisParametersRerun() {
   AnalysisDialog dialog(window->controller()->analysisOptions());
   QVERIFY(!dialog.findChild<QCheckBox*>("mirror")->isChecked());
   QVERIFY(dialog.findChild<QLineEdit*>("contact.on_speed_mps"));
+  // Numbers as people read them (issue 23: the dialog showed 0.0333333333333333), and a field
+  // left as shown keeps its exact value: accepting the dialog untouched changes no option.
+  QCOMPARE(dialog.findChild<QLineEdit*>("contact.speed_span_s")->text(), QString("0.0333333"));
+  dialog.accept();
+  QCOMPARE(dialog.result(), int(QDialog::Accepted));
+  QCOMPARE(dialog.options().steps.contact.speedSpanS, 1.0 / 30.0);
+  QCOMPARE(dialog.options().steps.contact.onSpeedMps, 0.5);
 }
 
 void StudioTest::loadingConfigRerunsOrReportsLine() {

@@ -167,7 +167,7 @@ TEST(AnalysisConfig, DocsReferenceIsGeneratedFromTheTable) {
   const auto to = doc.find(end);
   ASSERT_NE(from, std::string::npos);
   ASSERT_NE(to, std::string::npos);
-  EXPECT_EQ(doc.substr(from + begin.size(), to - from - begin.size()), analysisOptionsMarkdown())
+  EXPECT_EQ(doc.substr(from + begin.size(), to - from - begin.size()), optionsReferenceMarkdown())
       << "regenerate docs/config.md's reference: stepgraph analyze --list-options";
 }
 

@@ -1,9 +1,10 @@
 #pragma once
-// Every analysis option, once: key, type, default, range, unit and a line of documentation.
-// The config file (io/AnalysisConfig), the lookup table's provenance, `--print-config`,
-// `--list-options` (docs/config.md is generated from it), the studio's saved settings and its
-// analysis dialog all read and write options through this table, so an option added here is
-// known everywhere and validated the same way everywhere.
+// The analysis options: the "analysis" rows of the option table (OptionTable.h, from
+// resources/options/options.json) bound to AnalysisOptions and StepConfig. The config file
+// (io/AnalysisConfig), the lookup table's provenance, `--print-config`, `--list-options`
+// (docs/config.md is generated from it), the studio's saved settings and its analysis dialog all
+// read and write options through this table, so an option added as a row is known everywhere
+// and validated the same way everywhere.
 //
 // Keys are the config file's paths: "contact.on_speed_mps", "rest.min_s", "steps.min_flight_s",
 // "phases.major_cost", "analysis.mirror". Step-detector options also have a step key, the name
@@ -18,27 +19,11 @@
 #include <vector>
 
 #include "stepgraph/analytics/Analysis.h"
+#include "stepgraph/analytics/OptionTable.h"
 
 namespace stepgraph {
 
-enum class OptionType : unsigned char { Number, Integer, Boolean, Choice, Text };
-const char* optionTypeName(OptionType type);  ///< "number", "integer", "boolean", "choice", "text"
-
-struct OptionSpec {
-  std::string key;      ///< config path, e.g. "contact.on_speed_mps"
-  std::string stepKey;  ///< StepConfig key for step-detector options, else empty
-  OptionType type = OptionType::Number;
-  std::string unit;  ///< "m/s", "s", "m", "%", "fps" ... or empty
-  std::string doc;   ///< one line
-  /// Numbers and integers: the valid range; open ends exclude their bound.
-  double min = -1e300, max = 1e300;
-  bool minOpen = false, maxOpen = false;
-  std::vector<std::string> choices;  ///< Choice: the accepted values
-  /// The range (or choices) as a reader would write it: "> 0", "in [0, 100]", "one of: x, y, z".
-  std::string rangeText() const;
-};
-
-/// All options, in documentation order (step detector, phases, analysis).
+/// All analysis options, in documentation order (step detector, phases, analysis).
 const std::vector<OptionSpec>& analysisOptionSpecs();
 /// By config key, or nullptr.
 const OptionSpec* findAnalysisOption(std::string_view key);

@@ -1,28 +1,16 @@
 #pragma once
-// The limits on what stepgraph reads: one table, enforced by every reader (BVH, ASF/AMC, the
-// manifest, the config, the lookup table, io::readFileText) and by the resampler, so that no
-// input file, however hostile, can make a command allocate without bound, hang or overflow.
-//
-//   key               default      what it bounds
-//   file_bytes        256 MiB      size of any one input file (checked before reading)
-//   line_bytes        1 MiB        one line of a line-based format (BVH, ASF, AMC, manifest)
-//   min_frame_time_s  0.0001 s     a motion's frame time (the file's, --frame-time, a manifest
-//   max_frame_time_s  10 s           row's frame_time_s), i.e. 10 kHz down to 0.1 Hz
-//   frames            1,000,000    frames of one motion, as read and after resampling
-//   joints            10,000       joints of one skeleton, end sites included
-//   depth             1,000        nesting depth of a skeleton hierarchy
-//   motion_bytes      256 MiB      memory of one motion's frames (frames x joints x 56 bytes),
-//                                  as read and after resampling (checked before allocating)
-//   value_magnitude   1e9          |x| of any number in a motion file (offsets, positions,
-//                                  angles): beyond it speeds and positions stop being finite
-//   memory_bytes      8 GiB        memory of the whole run (resident), checked at each take and
-//                                  before a take is analysed (io/Memory.h); the machine's
-//                                  physical memory and ulimit -v bound it too
+// The limits on what stepgraph reads: one table, enforced by every reader (BVH, ASF/AMC, C3D,
+// the manifest, the JSON readers, clips.bin; every file through io::readFileText) and by the
+// resampler, so that no input file, however hostile, can make a command allocate without bound,
+// hang or overflow. Each limit's key, default and what it bounds are in the table itself
+// (Limits.cpp, `limitSpecs()`), which `--list-limits` prints and docs/reliability.md holds
+// (limitsMarkdown(), kept current by a test): sizes of a file and of a line, the frame time's
+// range, frames, joints and nesting depth (of a skeleton or a JSON document), the memory of one
+// motion's frames, the magnitude of a number in a motion file and the memory of the whole run.
 //
 // The shared takes use at most 2 MB, 2,752 frames, 38 joints and depth 9, so every default is a
 // factor of 100 or more above real data. A limit is raised for one run with the command-line
 // flag `--limit KEY=VALUE` (any stepgraph command); limitHint() says so in every message.
-// docs/reliability.md holds the same table (limitsMarkdown(), kept current by a test).
 //
 // The limits are process-wide: set them once at start-up (the CLI does, from its flags) before
 // any reader runs; reading them is then free of synchronisation. Tests use ScopedLimits.

@@ -54,9 +54,8 @@ struct SynthesisOptions {
   double restHoldS = 0.4;
 };
 
-/// Throws std::invalid_argument naming the first option out of range (time and stride bounds
-/// in (0, 4] with min <= 1 <= max, the hold in [0, 10] s, the seam half-life in (0, 1] s, the
-/// ranking's angles in [0, 180]).
+/// Throws std::invalid_argument naming the first option out of the range the option table gives
+/// it (SynthesisOptionTable.h, resources/options/options.json: synthesis rows).
 void validateSynthesisOptions(const SynthesisOptions& options);
 
 struct SynthesizedClip {

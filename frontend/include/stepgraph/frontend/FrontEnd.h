@@ -209,6 +209,122 @@ inline std::size_t editDistance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
+/// Optimal string alignment distance: Levenshtein with a swap of two neighbours as one edit, so
+/// that `--otu` is one edit from `--out`.
+inline std::size_t typoDistance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+/// The commands of `app`, one a line with what each does, as bare `stepgraph` lists them.
+inline std::string commandList(CLI::App& app) {
+  std::string out;
+  std::size_t width = 0;
+  const std::vector<CLI::App*> subs = app.get_subcommands([](CLI::App*) { return true; });
+  for (const CLI::App* sub : subs) width = std::max(width, sub->get_name().size());
+  for (const CLI::App* sub : subs) {
+    out += "  " + sub->get_name() + std::string(width + 2 - sub->get_name().size(), ' ') +
+           sub->get_description() + "\n";
+  }
+  return out;
+}
+
+/// The command the words of a command line choose (`app` itself, `annotate`, `annotate check`):
+/// the same walk as unknownSubcommandMessage's, stopping at the first word that is no command.
+inline CLI::App* chosenCommand(CLI::App& app, int argc, char** argv, std::string* path = nullptr) {
+  CLI::App* current = &app;
+  if (path) *path = app.get_name();
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view word = argv[i];
+    if (word == "--") break;
+    if (word == "--limit") {
+      ++i;
+      continue;
+    }
+    if (!word.empty() && word[0] == '-') continue;
+    CLI::App* chosen = nullptr;
+    for (CLI::App* sub : current->get_subcommands([](CLI::App*) { return true; })) {
+      if (sub->check_name(std::string(word))) chosen = sub;
+    }
+    if (chosen == nullptr) break;
+    current = chosen;
+    if (path) *path += " " + chosen->get_name();
+    if (chosen->get_prefix_command()) break;
+  }
+  return current;
+}
+
+/// The message for a command line that names a command which needs one of its own and gives
+/// none (bare `stepgraph`, `stepgraph annotate`), or "": the commands, each with what it does.
+/// CLI11 alone answers "A subcommand is required" and lists nothing.
+inline std::string missingSubcommandMessage(CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view word = argv[i];
+    if (word == "--help" || word == "-h" || word == "--version") return {};
+  }
+  std::string path;
+  CLI::App* current = chosenCommand(app, argc, argv, &path);
+  if (current->get_require_subcommand_min() == 0 || current->get_prefix_command()) return {};
+  for (int i = 1; i < argc; ++i) {
+    for (CLI::App* sub : current->get_subcommands([](CLI::App*) { return true; })) {
+      if (sub->check_name(argv[i])) return {};
+    }
+  }
+  std::string message = current->get_description();
+  if (!message.empty()) message += "\n";
+  return message + "Usage: " + path + " COMMAND [OPTIONS]; " + path +
+         " COMMAND --help for one command's options\nCommands:\n" + commandList(*current);
+}
+
+/// The message for a long option the chosen command does not know when one it knows is near
+/// ("stepgraph synth: unknown option '--otu'; did you mean '--out'?"), or "". Checked before
+/// CLI11 parses, which would first report a missing required option and never the typo. Near:
+/// a prefix, or at most a third of the letters away (a swap of two neighbours is one edit), of
+/// a long option of the command or of the levels above it (the limits fall through).
+inline std::string unknownOptionMessage(CLI::App& app, int argc, char** argv) {
+  std::string path;
+  CLI::App* command = chosenCommand(app, argc, argv, &path);
+  if (command->get_prefix_command()) return {};
+  std::vector<std::string> names;
+  for (CLI::App* level = command; level != nullptr; level = level->get_parent()) {
+    for (const CLI::Option* opt : level->get_options()) {
+      for (const std::string& l : opt->get_lnames()) names.push_back("--" + l);
+    }
+  }
+  for (int i = 1; i < argc; ++i) {
+    std::string word = argv[i];
+    if (word == "--") break;
+    if (word.size() < 3 || word.compare(0, 2, "--") != 0) continue;
+    word = word.substr(0, word.find('='));
+    if (std::find(names.begin(), names.end(), word) != names.end()) continue;
+    std::string nearest;
+    std::size_t best = std::string::npos;
+    for (const std::string& name : names) {
+      const bool prefix = name.rfind(word, 0) == 0;
+      const std::size_t d = prefix ? 0 : typoDistance(word.substr(2), name.substr(2));
+      if (d < best && (prefix || d * 3 <= name.size() - 2)) {
+        best = d;
+        nearest = name;
+      }
+    }
+    if (!nearest.empty()) {
+      return path + ": unknown option '" + word + "'; did you mean '" + nearest + "'? (" + path +
+             " --help lists the options)";
+    }
+  }
+  return {};
+}
+
 /// The message for a subcommand name the command line gives but `app` (or the subcommand the
 /// line has reached) does not know, or "" when every name is known. CLI11 alone would answer
 /// "A subcommand is required", which hides the typo; this names it, suggests the nearest
@@ -273,6 +389,14 @@ inline int parseAndRun(CLI::App& app, int argc, char** argv, const int& exitCode
     }
   }
   if (const std::string unknown = unknownSubcommandMessage(app, argc, argv); !unknown.empty()) {
+    std::cerr << unknown << "\n";
+    return 2;
+  }
+  if (const std::string missing = missingSubcommandMessage(app, argc, argv); !missing.empty()) {
+    std::cerr << missing;
+    return 2;
+  }
+  if (const std::string unknown = unknownOptionMessage(app, argc, argv); !unknown.empty()) {
     std::cerr << unknown << "\n";
     return 2;
   }
