@@ -26,9 +26,11 @@
 #include "stepgraph/frontend/AnalysisFlags.h"
 #include "stepgraph/frontend/FrontEnd.h"
 #include "stepgraph/frontend/Progress.h"
+#include "stepgraph/frontend/TableOptions.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/ParseError.h"
+#include "stepgraph/io/SynthesisReportReader.h"
 #include "stepgraph/pipeline/OutputSet.h"
 #include "stepgraph/pipeline/TakeContacts.h"
 #include "stepgraph/views/Display.h"
@@ -84,16 +86,12 @@ void addCommon(CLI::App* cmd, CommonArgs& args, const char* outHelp,
                   "Print preset: column (3.5 in, 300 dpi), page (7 in, 300 dpi) or slide "
                   "(13.33 in, 150 dpi, larger type); default " +
                       defaultSize);
-  cmd->add_option("--width-in", args.widthIn, "Figure width in inches (type stays in points)")
-      ->check(finiteNumber(1.0, 40.0));
-  cmd->add_option("--height-in", args.heightIn,
-                  "Figure height in inches (default: fits the figure)")
-      ->check(finiteNumber(1.0, 40.0));
-  cmd->add_option("--dpi", args.dpi, "PNG pixels per inch (default 300 for column/page)")
-      ->check(finiteNumber(36.0, 2400.0));
+  // The size flags are the option table's view rows (resources/options/options.json).
+  addTableOption(cmd, "view.width_in", args.widthIn);
+  addTableOption(cmd, "view.height_in", args.heightIn);
+  addTableOption(cmd, "view.dpi", args.dpi);
   cmd->add_option("--size", args.size, "Size WxH in pixels at 96 dpi (instead of inches)");
-  cmd->add_option("--scale", args.scale, "Multiplies the PNG's pixel density (PNG only)")
-      ->check(finiteNumber(0.1, 16.0));
+  addTableOption(cmd, "view.scale", args.scale);
 }
 
 /// The export options the size flags ask for; `fallback` when none is given.
@@ -302,12 +300,9 @@ void runBands(const ChartArgs& args) {
   if (!args.overlay.empty()) {
     setCurrentFile(args.overlay);
     try {
-      overlay = views::readSynthesisOverlay(args.overlay);
-    } catch (const views::OverlayError& e) {
+      overlay = io::readSynthesisOverlay(args.overlay);
+    } catch (const io::ParseError& e) {
       throw DataError(e.what());
-    } catch (const std::exception& e) {
-      // nlohmann's type and range errors (a number where a string belongs, 1e400).
-      throw DataError(args.overlay + ": not a synthesis report (" + e.what() + ")");
     }
     if (!views::overlayMatches(*overlay, graph.origin, graph.target)) {
       throw DataError("--overlay " + args.overlay + ": a " + overlay->origin + " > " +
@@ -472,9 +467,9 @@ void addRenderForms(CLI::App& render, int& exitCode) {
   auto bars = std::make_shared<ChartArgs>();
   auto* barsCmd = render.add_subcommand("bars", "Steps per take before/after alignment (Fig. 2)");
   addChartOptions(barsCmd, *bars);
-  barsCmd->add_option("--panels", bars->panels, "before, after or both (default both)");
-  barsCmd->add_option("--mirrors", bars->mirrors,
-                      "Mirrored copies: merge (one row per capture, default), show or hide");
+  addTableOption(barsCmd, "view.panels", bars->panels);
+  addTableOption(barsCmd, "view.mirrors", bars->mirrors,
+                 "Mirrored copies: merge (one row per capture), show or hide");
   barsCmd->add_option("--color-range", bars->colorRange,
                       "Velocity colour scale LO:HI in m/s (default the fixed 0:5)");
   addCommon(barsCmd, *bars, "Output .png, .svg or .pdf", "page; height from the rows");
@@ -487,8 +482,8 @@ void addRenderForms(CLI::App& render, int& exitCode) {
   bandsCmd->add_flag("--no-std", bands->noStd, "Hide the +-1 std band");
   bandsCmd->add_flag("--no-takes", bands->noTakes, "Hide the per-take lines");
   bandsCmd->add_flag("--no-minmax", bands->noMinMax, "Hide the min/max band");
-  bandsCmd->add_option("--mirrors", bands->mirrors,
-                       "Mirrored copies: merge (one line per capture, default), show or hide");
+  addTableOption(bandsCmd, "view.mirrors", bands->mirrors,
+                 "Mirrored copies: merge (one line per capture), show or hide");
   bandsCmd->add_option("--color-range", bands->colorRange,
                        "Velocity axis LO:HI in m/s (default the fixed 0:5)");
   addCommon(bandsCmd, *bands, "Output .png, .svg or .pdf", "page");
@@ -509,10 +504,8 @@ void addRenderForms(CLI::App& render, int& exitCode) {
   skelCmd->add_flag("--no-trail", skel->noTrail, "Hide the root trail");
   skelCmd->add_flag("--no-grid", skel->noGrid, "Hide the ground grid");
   skelCmd->add_flag("--fixed-camera", skel->fixedCamera, "Frame the whole path, do not follow");
-  skelCmd->add_option("--azimuth", skel->azimuthDeg, "Camera azimuth from the side view (deg)")
-      ->check(finiteNumber(-360.0, 360.0));
-  skelCmd->add_option("--lane", skel->laneM, "Spacing of side-by-side motions (m, default 1.2)")
-      ->check(finiteNumber(0.0, 100.0));
+  addTableOption(skelCmd, "view.azimuth_deg", skel->azimuthDeg);
+  addTableOption(skelCmd, "view.lane_m", skel->laneM);
   skelCmd->add_flag("--no-align", skel->noAlign,
                     "Keep each motion where it was captured (default: start them together)");
   addCommon(skelCmd, *skel, "Output .png (with --frame) or folder/ (with --frames)",

@@ -6,11 +6,10 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 file(GLOB STEPGRAPH_VIEWS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(stepgraph_views ${STEPGRAPH_VIEWS_SOURCES})
 target_include_directories(stepgraph_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# The views draw the analytics model; they read no file format of io (the synthesis overlay
-# parses its report JSON itself). Their files go through stepgraph_files, the one atomic writer
-# and checked reader (io/files/). Cairo draws the print figures (PNG and PDF with fonts
-# embedded).
+# The views draw the analytics model; they read no file format (the synthesis overlay comes
+# parsed, from io's SynthesisReportReader through the render and studio glue), so no JSON
+# library either. Their files go through stepgraph_files, the one atomic writer and checked
+# reader (io/files/). Cairo draws the print figures (PNG and PDF with fonts embedded).
 target_link_libraries(stepgraph_views PUBLIC stepgraph_analytics stepgraph_files ${VTK_LIBRARIES}
-                      X11::X11 PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO
-                      stepgraph_warnings)
+                      X11::X11 PRIVATE PkgConfig::CAIRO stepgraph_warnings)
 vtk_module_autoinit(TARGETS stepgraph_views MODULES ${VTK_LIBRARIES})

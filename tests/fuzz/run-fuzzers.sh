@@ -20,7 +20,7 @@ seconds="${1:-${FUZZ_SECONDS:-30}}"
 fuzzers=("$@")
 [ ${#fuzzers[@]} -gt 0 ] ||
   fuzzers=(fuzz_bvh fuzz_asfamc fuzz_manifest fuzz_config fuzz_lookup fuzz_clipdb fuzz_annotations
-    fuzz_c3d)
+    fuzz_c3d fuzz_synthesis_report)
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 work="${FUZZ_WORK_DIR:-$build/fuzz-work}"
@@ -46,7 +46,7 @@ cmake --build "$build" -j "$jobs" --target "${fuzzers[@]}"
 # whole; real takes cut to their header and a few frames (libFuzzer works best on inputs of a
 # few KiB) with the Frames: count fixed up, plus the cut-off originals. Only regular files are
 # taken (a FIFO in a seed folder would block libFuzzer).
-for kind in bvh asfamc manifest config lookup clipdb annotations c3d; do
+for kind in bvh asfamc manifest config lookup clipdb annotations c3d synthesis; do
   rm -rf "$work/seeds-$kind"
   mkdir -p "$work/seeds-$kind" "$work/corpus-$kind"
 done
@@ -101,6 +101,10 @@ fi
 # Annotations: the constructed files of tests/data/annotations.
 for f in "$root/tests/data/annotations/"*.json; do
   [ -f "$f" ] && cp "$f" "$work/seeds-annotations/"
+done
+# Synthesis reports: the constructed one of tests/data/synthesis.
+for f in "$root/tests/data/synthesis/"*.json; do
+  [ -f "$f" ] && cp "$f" "$work/seeds-synthesis/"
 done
 for f in "$root/resources/config/"*.json "$hostile/configs/"*.json; do
   n=$((n + 1))
@@ -165,6 +169,7 @@ for name in "${fuzzers[@]}"; do
     fuzz_clipdb) run fuzz_clipdb clipdb 300000 "" ;;
     fuzz_annotations) run fuzz_annotations annotations 16384 json.dict ;;
     fuzz_c3d) run fuzz_c3d c3d 40000 "" ;;
+    fuzz_synthesis_report) run fuzz_synthesis_report synthesis 16384 json.dict ;;
     *) echo "run-fuzzers: unknown fuzzer $name" >&2; exit 2 ;;
   esac
 done

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "GuiScenes.h"
+#include "stepgraph/io/ParseError.h"
+#include "stepgraph/io/SynthesisReportReader.h"
 #include "stepgraph/views/Export.h"
 #include "stepgraph/views/SynthesisOverlay.h"
 #include "stepgraph/views/Theme.h"
@@ -106,8 +108,8 @@ TEST(SynthesisOverlay, ReadsTheReportSchema) {
 TEST(SynthesisOverlay, RejectsBadReportsWithFileAndReason) {
   const auto message = [](const std::string& text) {
     try {
-      synthesisOverlayFromJson(text, "r.json");
-    } catch (const OverlayError& e) {
+      io::synthesisOverlayFromJson(text, "r.json");
+    } catch (const io::ParseError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
@@ -125,6 +127,18 @@ TEST(SynthesisOverlay, RejectsBadReportsWithFileAndReason) {
                 .find("achieved_mps"),
             std::string::npos);
   EXPECT_NE(message("[1, 2]").find("JSON object"), std::string::npos);
+  // Strict like io's other readers: a key twice, a speed that is no number, text that is no
+  // UTF-8 (the views' own parser took the last copy, skipped the speed, and read the bytes).
+  EXPECT_NE(message("{\"schema\": \"stepgraph.synthesis/1\", \"schema\": \"x\", \"steps\": []}")
+                .find("duplicate key"),
+            std::string::npos);
+  EXPECT_NE(message("{\"schema\": \"stepgraph.synthesis/1\", \"steps\": [{\"aligned_step\": 0, "
+                    "\"achieved_mps\": \"fast\"}]}")
+                .find("steps[0].achieved_mps: expected a speed"),
+            std::string::npos);
+  EXPECT_NE(message("{\"schema\": \"stepgraph.synthesis/1\", \"origin\": \"\xff\", \"steps\": []}")
+                .find("r.json"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "stepgraph/analytics/SynthesisSteps.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/SynthesisReport.h"
+#include "stepgraph/io/SynthesisReportReader.h"
 #include "stepgraph/pipeline/WrittenQuality.h"
 
 namespace stepgraph::studio {
@@ -24,7 +25,7 @@ std::shared_ptr<SynthesisOutcome> runSynthesis(std::shared_ptr<const Session> se
     outcome->reportJson = io::synthesisReportToJson(*outcome->result);
     // The band overlay comes from the report, exactly as `stepgraph render bands --overlay`
     // reads it, so the studio and the command line draw the same profile.
-    outcome->overlay = views::synthesisOverlayFromJson(outcome->reportJson, "synthesis preview");
+    outcome->overlay = io::synthesisOverlayFromJson(outcome->reportJson, "synthesis preview");
   } catch (const std::exception& e) {
     outcome->error = QString::fromStdString(e.what());
   }

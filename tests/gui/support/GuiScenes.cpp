@@ -9,6 +9,7 @@
 #include "TestData.h"
 #include "stepgraph/analytics/Alignment.h"
 #include "stepgraph/io/MotionIO.h"
+#include "stepgraph/io/SynthesisReportReader.h"
 
 namespace stepgraph::test {
 
@@ -124,7 +125,7 @@ std::string sampleSynthesisReportJson(const TransitionGraph& graph) {
 }
 
 views::SynthesisOverlay sampleOverlay(const TransitionGraph& graph) {
-  return views::synthesisOverlayFromJson(sampleSynthesisReportJson(graph), "sample_report.json");
+  return io::synthesisOverlayFromJson(sampleSynthesisReportJson(graph), "sample_report.json");
 }
 
 namespace {
