@@ -6,10 +6,17 @@
 //                         [--mirrors show|hide|merge] [--color-range LO:HI]
 //   stepgraph render bands --table ... --from A --to B [--overlay synth_report.json] --out F
 //                         [SIZE] [--highlight T] [--no-std] [--no-takes] [--mirrors ...]
+//   stepgraph render grid --table ... --transitions A>B,C>D,... [--of bands|bars] --out F
+//                         [SIZE] [LOOK]   (panels a, b, c ... sharing their axes)
 //   stepgraph render skeleton FILE... [--frame N | --frames A:B:STEP] --out F.png|DIR/
 //                         [SIZE] [--no-contacts] [--no-trail] [--fixed-camera] [--config C]
-// SIZE: --figure column|page|slide (charts default to page), --width-in W [--height-in H],
-//       --dpi D, --scale S (PNG density x S), or --size WxH (pixels at 96 dpi).
+// SIZE: --figure column|page|slide (charts default to page), --width-in W [--height-in H] or
+//       --width-mm W [--height-mm H], --dpi D, --scale S (PNG density x S), or --size WxH
+//       (pixels at 96 dpi). Charts write .png, .tif, .svg, .pdf or .eps.
+// LOOK (charts, addFigureLook): --title T | --no-title, --subtitle T | --no-subtitle,
+//       --labels FILE, --legend auto|above|below|right|inside|off, --font NAME,
+//       --panel-letter L, --y-range fixed|auto|LO:HI (bands; bars: --color-range), --csv.
+// The charts go through the figure model (stepgraph/views/Figure.h), as the studio's export.
 //
 // Exit codes: 0 written, 1 a data error (unreadable table, unknown transition, bad motion, an
 // overlay of another transition, a derived graph's bars), 2 a usage error (an output format
@@ -33,6 +40,7 @@
 #include "stepgraph/pipeline/TakeContacts.h"
 #include "stepgraph/views/Display.h"
 #include "stepgraph/views/Export.h"
+#include "stepgraph/views/Figure.h"
 #include "stepgraph/views/SkeletonView.h"
 #include "stepgraph/views/StepBarsView.h"
 #include "stepgraph/views/SynthesisOverlay.h"
@@ -60,10 +68,21 @@ struct CommonArgs {
   double widthIn = 0.0, heightIn = 0.0, dpi = 0.0;
 };
 
+/// The journal options of every chart form (addFigureLook): one place, so the option table
+/// that replaces these bindings finds them together.
+struct LookArgs {
+  std::string title, subtitle, labels, legend = "auto", font = "dejavu-sans", panelLetter;
+  std::string yRange;
+  bool noTitle = false, noSubtitle = false, csv = false;
+  double widthMm = 0.0, heightMm = 0.0;
+};
+
 struct ChartArgs : CommonArgs {
   std::string table, from, to, highlight, overlay, panels = "both", mirrors = "merge";
   std::string colorRange;
+  std::string transitions, of = "bands";  ///< grid
   bool noStd = false, noTakes = false, noMinMax = false;
+  LookArgs look;
 };
 
 struct SkeletonArgs : CommonArgs {
@@ -253,85 +272,233 @@ std::string unknownTakeMessage(const ChartArgs& args, const TransitionGraph& gra
   return message;
 }
 
-void runBars(const ChartArgs& args) {
-  checkFormat(args.out);
-  const views::ExportOptions exportOpts = exportOptions(args, chartDefault(), isVector(args.out));
-  views::StepBarsOptions options;
-  options.mirrors = mirrorMode(args.mirrors);
-  options.speedRange = speedRange(args.colorRange);
+/// A velocity range flag: fixed (the shared 0-5 m/s scale), auto (a nice range around the
+/// graph's values) or LO:HI.
+void readRange(const std::string& flag, const std::string& text, views::FigureOptions& o) {
+  if (text.empty() || text == "fixed") {
+    o.range = views::RangeMode::Fixed;
+    return;
+  }
+  if (text == "auto") {
+    o.range = views::RangeMode::Nice;
+    return;
+  }
+  std::optional<views::SpeedRange> range;
+  try {
+    range = speedRange(text);
+  } catch (const UsageError&) {
+    throw UsageError(flag + " '" + text + "': expected fixed, auto or LO:HI in m/s, e.g. 0:5");
+  }
+  o.range = views::RangeMode::Set;
+  o.rangeMinMps = range->minMps;
+  o.rangeMaxMps = range->maxMps;
+}
+
+/// The figure model a chart form's flags describe (sizes through exportOptions, which also
+/// checks them; `kind` bars, bands or grid).
+views::FigureOptions figureOptions(const ChartArgs& args, views::FigureKind kind,
+                                   views::FigureKind drawn) {
+  views::FigureOptions o;
+  o.kind = kind;
+  o.gridOf = drawn;
+  o.from = args.from;
+  o.to = args.to;
+  if (kind == views::FigureKind::Grid) {
+    std::string item;
+    for (size_t i = 0; i <= args.transitions.size(); ++i) {
+      if (i == args.transitions.size() || args.transitions[i] == ',') {
+        o.transitions.push_back(item);
+        item.clear();
+      } else {
+        item += args.transitions[i];
+      }
+    }
+  }
+  o.highlight = args.highlight;
+  o.mirrors = mirrorMode(args.mirrors);
+  o.showStd = !args.noStd;
+  o.showTakes = !args.noTakes;
+  o.showMinMax = !args.noMinMax;
   if (args.panels == "before") {
-    options.panels = views::StepPanels::Before;
+    o.panels = views::StepPanels::Before;
   } else if (args.panels == "after") {
-    options.panels = views::StepPanels::After;
+    o.panels = views::StepPanels::After;
   } else if (args.panels != "both") {
     throw UsageError("--panels '" + args.panels + "': expected before, after or both");
   }
-  // The inputs first: a bad table is reported (naming it) even where there is no display.
-  const TransitionGraph graph = findGraph(args);
-  if (graph.derived || graph.takes.empty()) {
-    // A derived graph is the inverse of a measured one: it has no steps of its own to draw,
-    // and a figure of a note is not a figure.
-    std::string source = graph.derivedFrom;
-    const auto gt = source.find('>');
-    const std::string hint = gt == std::string::npos
-                                 ? std::string()
-                                 : "; its source's steps: render bars --from " +
-                                       source.substr(0, gt) + " --to " + source.substr(gt + 1);
-    throw DataError(args.from + " > " + args.to +
-                    (graph.derived ? " is derived by inverting " + source +
-                                         " (Table I): it has no captured takes to draw" + hint
-                                   : " has no aligned takes to draw"));
+  o.format = views::exportFormatFor(args.out);
+  const LookArgs& l = args.look;
+  if ((args.widthIn > 0.0 || args.heightIn > 0.0) && (l.widthMm > 0.0 || l.heightMm > 0.0)) {
+    throw UsageError(
+        "--width-in/--height-in and --width-mm/--height-mm: give the size in one unit");
   }
-  checkDisplay();
-  views::StepBarsView view;
-  view.setGraph(graph);
-  view.setOptions(options);
-  if (!args.highlight.empty() && !view.setHighlightedTake(TakeRef::fromName(args.highlight))) {
-    throw DataError(unknownTakeMessage(args, graph));
+  o.preset = !args.figure.empty()                    ? args.figure
+             : args.widthIn > 0.0 || l.widthMm > 0.0 ? "custom"
+                                                     : "page";
+  if (l.widthMm > 0.0 || l.heightMm > 0.0) {
+    if (l.heightMm > 0.0 && l.widthMm <= 0.0 && args.figure.empty()) {
+      throw UsageError("--height-mm needs a width: --width-mm or --figure");
+    }
+    o.unit = views::LengthUnit::Millimetres;
+    o.width = l.widthMm;
+    o.height = l.heightMm;
+  } else {
+    o.width = args.widthIn;
+    o.height = args.heightIn;
   }
-  views::exportFigure(view, args.out, exportOpts);
-  std::cout << "wrote " << args.out << "\n";
+  o.dpi = args.dpi;
+  if (!l.title.empty() && l.noTitle) throw UsageError("--title and --no-title: give one");
+  if (!l.subtitle.empty() && l.noSubtitle) {
+    throw UsageError("--subtitle and --no-subtitle: give one");
+  }
+  o.look.showTitle = !l.noTitle;
+  o.look.title = l.title;
+  o.look.showSubtitle = !l.noSubtitle;
+  o.look.subtitle = l.subtitle;
+  o.look.panelLetter = l.panelLetter;
+  const auto legend = views::legendPlacementFromName(l.legend);
+  if (!legend) {
+    throw UsageError("--legend '" + l.legend +
+                     "': expected auto, above, below, right, inside or off");
+  }
+  o.look.legend = *legend;
+  o.font = l.font;
+  if (drawn == views::FigureKind::Bars) {
+    if (!l.yRange.empty()) {
+      throw UsageError(
+          "--y-range: the bars' rows are takes; their velocity scale is --color-range");
+    }
+    readRange("--color-range", args.colorRange, o);
+  } else {
+    if (!l.yRange.empty() && !args.colorRange.empty()) {
+      throw UsageError("--y-range and --color-range both set the velocity axis: give one");
+    }
+    readRange(l.yRange.empty() ? "--color-range" : "--y-range",
+              l.yRange.empty() ? args.colorRange : l.yRange, o);
+  }
+  o.csv = l.csv;
+  if (!l.labels.empty()) {
+    o.labelsFile = l.labels;
+    setCurrentFile(l.labels);
+    try {
+      o.look.takeLabels = views::readTakeLabels(l.labels);
+    } catch (const std::runtime_error& e) {
+      throw DataError(e.what());
+    }
+  }
+  try {
+    views::validateFigureOptions(o);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  return o;
 }
 
-void runBands(const ChartArgs& args) {
+/// The size override for what the figure model does not spell (--size, --scale); empty when
+/// the model's own size is the one asked for.
+std::optional<views::ExportOptions> sizeOverride(const ChartArgs& args) {
+  const views::ExportOptions checked = exportOptions(args, chartDefault(), isVector(args.out));
+  if (args.size.empty() && args.scale == 1.0) return std::nullopt;
+  return checked;
+}
+
+/// Refuses a derived graph (bars): it has no captured takes to draw.
+void requireSteps(const TransitionGraph& graph) {
+  if (!graph.derived && !graph.takes.empty()) return;
+  // A derived graph is the inverse of a measured one: it has no steps of its own to draw,
+  // and a figure of a note is not a figure.
+  std::string source = graph.derivedFrom;
+  const auto gt = source.find('>');
+  const std::string hint = gt == std::string::npos
+                               ? std::string()
+                               : "; its source's steps: render bars --from " +
+                                     source.substr(0, gt) + " --to " + source.substr(gt + 1);
+  throw DataError(graph.origin + " > " + graph.target +
+                  (graph.derived ? " is derived by inverting " + source +
+                                       " (Table I): it has no captured takes to draw" + hint
+                                 : " has no aligned takes to draw"));
+}
+
+std::optional<views::SynthesisOverlay> readOverlay(const ChartArgs& args) {
+  if (args.overlay.empty()) return std::nullopt;
+  setCurrentFile(args.overlay);
+  try {
+    return views::readSynthesisOverlay(args.overlay);
+  } catch (const views::OverlayError& e) {
+    throw DataError(e.what());
+  } catch (const std::exception& e) {
+    // nlohmann's type and range errors (a number where a string belongs, 1e400).
+    throw DataError(args.overlay + ": not a synthesis report (" + e.what() + ")");
+  }
+}
+
+void writeFigure(const views::FigureOptions& o, const ChartArgs& args,
+                 const std::vector<TransitionGraph>& graphs,
+                 const std::optional<views::SynthesisOverlay>& overlay) {
+  checkDisplay();
+  const std::optional<views::ExportOptions> size = sizeOverride(args);
+  try {
+    views::renderFigure(o, graphs, overlay, args.out, size ? &*size : nullptr);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  std::cout << "wrote " << args.out << "\n";
+  if (o.csv) std::cout << "wrote " << views::figureCsvPath(args.out).string() << "\n";
+}
+
+void runChart(const ChartArgs& args, views::FigureKind kind) {
   checkFormat(args.out);
-  const views::ExportOptions exportOpts = exportOptions(args, chartDefault(), isVector(args.out));
+  (void)exportOptions(args, chartDefault(), isVector(args.out));  // the size flags' checks
+  const views::FigureOptions o = figureOptions(args, kind, kind);
   // The inputs first: a bad table or overlay is reported (naming it) even without a display.
   const TransitionGraph graph = findGraph(args);
+  if (o.csv) refuseInputs(views::figureCsvPath(args.out).string(), {});
+  if (kind == views::FigureKind::Bars) requireSteps(graph);
   std::optional<views::SynthesisOverlay> overlay;
-  if (!args.overlay.empty()) {
-    setCurrentFile(args.overlay);
-    try {
-      overlay = views::readSynthesisOverlay(args.overlay);
-    } catch (const views::OverlayError& e) {
-      throw DataError(e.what());
-    } catch (const std::exception& e) {
-      // nlohmann's type and range errors (a number where a string belongs, 1e400).
-      throw DataError(args.overlay + ": not a synthesis report (" + e.what() + ")");
-    }
-    if (!views::overlayMatches(*overlay, graph.origin, graph.target)) {
+  if (kind == views::FigureKind::Bands) {
+    overlay = readOverlay(args);
+    if (overlay && !views::overlayMatches(*overlay, graph.origin, graph.target)) {
       throw DataError("--overlay " + args.overlay + ": a " + overlay->origin + " > " +
                       overlay->target + " synthesis, but the chart is " + graph.origin + " > " +
                       graph.target + " (draw it with --from " + overlay->origin + " --to " +
                       overlay->target + ")");
     }
   }
-  checkDisplay();
-  views::VelocityBandView view;
-  view.setGraph(graph);
-  views::VelocityBandOptions options;
-  options.mirrors = mirrorMode(args.mirrors);
-  options.speedRange = speedRange(args.colorRange);
-  options.showStd = !args.noStd;
-  options.showTakes = !args.noTakes;
-  options.showMinMax = !args.noMinMax;
-  view.setOptions(options);
-  if (overlay) view.setOverlay(*overlay);
-  if (!args.highlight.empty() && !view.setHighlightedTake(TakeRef::fromName(args.highlight))) {
+  if (!args.highlight.empty() && findTake(graph, TakeRef::fromName(args.highlight)) < 0) {
     throw DataError(unknownTakeMessage(args, graph));
   }
-  views::exportFigure(view, args.out, exportOpts);
-  std::cout << "wrote " << args.out << "\n";
+  writeFigure(o, args, {graph}, overlay);
+}
+
+void runGrid(const ChartArgs& args) {
+  checkFormat(args.out);
+  (void)exportOptions(args, chartDefault(), isVector(args.out));
+  if (args.of != "bands" && args.of != "bars") {
+    throw UsageError("--of '" + args.of + "': expected bands or bars");
+  }
+  const views::FigureKind drawn =
+      args.of == "bars" ? views::FigureKind::Bars : views::FigureKind::Bands;
+  const views::FigureOptions o = figureOptions(args, views::FigureKind::Grid, drawn);
+  std::vector<TransitionGraph> graphs;
+  for (const std::string& t : o.transitions) {
+    const auto at = t.find_first_of(">:");
+    ChartArgs one = args;
+    one.from = t.substr(0, at);
+    one.to = t.substr(at + 1);
+    graphs.push_back(findGraph(one));
+    if (drawn == views::FigureKind::Bars) requireSteps(graphs.back());
+  }
+  if (o.csv) refuseInputs(views::figureCsvPath(args.out).string(), {});
+  const std::optional<views::SynthesisOverlay> overlay =
+      drawn == views::FigureKind::Bands ? readOverlay(args) : std::nullopt;
+  if (!args.highlight.empty()) {
+    bool found = false;
+    for (const TransitionGraph& g : graphs)
+      found |= findTake(g, TakeRef::fromName(args.highlight)) >= 0;
+    if (!found)
+      throw DataError("--highlight '" + args.highlight + "': no such take in these transitions");
+  }
+  writeFigure(o, args, graphs, overlay);
 }
 
 void runSkeleton(const SkeletonArgs& args, CLI::App* cmd) {
@@ -460,6 +627,57 @@ void addChartOptions(CLI::App* cmd, ChartArgs& args) {
   cmd->add_option("--highlight", args.highlight, "Take to highlight (TakeAlignment name)");
 }
 
+constexpr const char* kChartOut = "Output .png, .tif, .svg, .pdf or .eps";
+
+void addBandOptions(CLI::App* cmd, ChartArgs& args) {
+  if (cmd->get_name() == "bands") {
+    cmd->add_option("--overlay", args.overlay, "Synthesis report JSON to draw over the graph");
+    cmd->add_option("--color-range", args.colorRange,
+                    "Velocity axis LO:HI in m/s (the older spelling of --y-range)");
+  } else {
+    cmd->add_option("--overlay", args.overlay,
+                    "Synthesis report JSON, drawn on the panel of its transition");
+  }
+  cmd->add_flag("--no-std", args.noStd, "Hide the +-1 std band");
+  cmd->add_flag("--no-takes", args.noTakes, "Hide the per-take lines");
+  cmd->add_flag("--no-minmax", args.noMinMax, "Hide the min/max band");
+  cmd->add_option("--mirrors", args.mirrors,
+                  "Mirrored copies: merge (one line per capture, default), show or hide");
+}
+
+/// The journal options of every chart form, in one place.
+void addFigureLook(CLI::App* cmd, ChartArgs& args) {
+  LookArgs& l = args.look;
+  const std::string group = "Figure (journal)";
+  const auto in = [&](CLI::Option* o) { o->group(group); };
+  in(cmd->add_option("--title", l.title, "Title text instead of the automatic one"));
+  in(cmd->add_flag("--no-title", l.noTitle, "No title (a caption says what the figure shows)"));
+  in(cmd->add_option("--subtitle", l.subtitle, "Subtitle text instead of the automatic one"));
+  in(cmd->add_flag("--no-subtitle", l.noSubtitle, "No subtitle"));
+  in(cmd->add_option("--labels", l.labels,
+                     "Take labels: a file of take<TAB>label lines (take: its name, path, file "
+                     "name or stem; a mirror without a line of its own gets \"(mirror)\")"));
+  in(cmd->add_option("--legend", l.legend,
+                     "Legend placement: auto (right from 5 in wide, else below), above, below, "
+                     "right, inside or off"));
+  std::string fonts;
+  for (const views::FigureFont& f : views::figureFonts()) {
+    fonts += (fonts.empty() ? "" : ", ") + f.name + " (" + f.package + ")";
+  }
+  in(cmd->add_option("--font", l.font, "Font: " + fonts + "; default dejavu-sans"));
+  in(cmd->add_option("--panel-letter", l.panelLetter, "Panel letter drawn bold at the top left"));
+  if (cmd->get_name() != "bars") {
+    in(cmd->add_option("--y-range", l.yRange,
+                       "Velocity axis: fixed (the shared 0:5 m/s, default), auto (a nice range "
+                       "around this graph) or LO:HI in m/s"));
+  }
+  in(cmd->add_option("--width-mm", l.widthMm, "Figure width in millimetres")
+         ->check(finiteNumber(25.4, 1016.0)));
+  in(cmd->add_option("--height-mm", l.heightMm, "Figure height in millimetres")
+         ->check(finiteNumber(25.4, 1016.0)));
+  in(cmd->add_flag("--csv", l.csv, "Also write the plotted values as F.csv beside the figure"));
+}
+
 }  // namespace
 
 void addRenderCommand(CLI::App& app, int& exitCode) {
@@ -476,24 +694,44 @@ void addRenderForms(CLI::App& render, int& exitCode) {
   barsCmd->add_option("--mirrors", bars->mirrors,
                       "Mirrored copies: merge (one row per capture, default), show or hide");
   barsCmd->add_option("--color-range", bars->colorRange,
-                      "Velocity colour scale LO:HI in m/s (default the fixed 0:5)");
-  addCommon(barsCmd, *bars, "Output .png, .svg or .pdf", "page; height from the rows");
-  barsCmd->callback([bars, &exitCode] { exitCode = guarded("bars", [&] { runBars(*bars); }); });
+                      "Velocity colour scale: fixed (the shared 0:5, default), auto (a nice "
+                      "range around this graph's steps) or LO:HI in m/s");
+  addCommon(barsCmd, *bars, kChartOut, "page; height from the rows");
+  addFigureLook(barsCmd, *bars);
+  barsCmd->callback([bars, &exitCode] {
+    exitCode = guarded("bars", [&] { runChart(*bars, views::FigureKind::Bars); });
+  });
 
   auto bands = std::make_shared<ChartArgs>();
   auto* bandsCmd = render.add_subcommand("bands", "Velocity graph with min/max band (Fig. 3)");
   addChartOptions(bandsCmd, *bands);
-  bandsCmd->add_option("--overlay", bands->overlay, "Synthesis report JSON to draw over the graph");
-  bandsCmd->add_flag("--no-std", bands->noStd, "Hide the +-1 std band");
-  bandsCmd->add_flag("--no-takes", bands->noTakes, "Hide the per-take lines");
-  bandsCmd->add_flag("--no-minmax", bands->noMinMax, "Hide the min/max band");
-  bandsCmd->add_option("--mirrors", bands->mirrors,
-                       "Mirrored copies: merge (one line per capture, default), show or hide");
-  bandsCmd->add_option("--color-range", bands->colorRange,
-                       "Velocity axis LO:HI in m/s (default the fixed 0:5)");
-  addCommon(bandsCmd, *bands, "Output .png, .svg or .pdf", "page");
-  bandsCmd->callback(
-      [bands, &exitCode] { exitCode = guarded("bands", [&] { runBands(*bands); }); });
+  addBandOptions(bandsCmd, *bands);
+  addCommon(bandsCmd, *bands, kChartOut, "page");
+  addFigureLook(bandsCmd, *bands);
+  bandsCmd->callback([bands, &exitCode] {
+    exitCode = guarded("bands", [&] { runChart(*bands, views::FigureKind::Bands); });
+  });
+
+  auto grid = std::make_shared<ChartArgs>();
+  auto* gridCmd = render.add_subcommand(
+      "grid", "Several transitions in one figure, panels a, b, c ... sharing their axes");
+  gridCmd
+      ->add_option("--table,-t", grid->table,
+                   "lookup.json, or the output folder of `stepgraph analyze`")
+      ->required();
+  gridCmd
+      ->add_option("--transitions", grid->transitions,
+                   "ORIGIN>TARGET,... (or ORIGIN:TARGET), one panel each, up to 12")
+      ->required();
+  gridCmd->add_option("--of", grid->of, "What each panel draws: bands (default) or bars");
+  gridCmd->add_option("--highlight", grid->highlight, "Take to highlight where it appears");
+  gridCmd->add_option("--panels", grid->panels, "bars: before, after or both (default both)");
+  gridCmd->add_option("--color-range", grid->colorRange,
+                      "bars: the shared colour scale, fixed, auto or LO:HI");
+  addBandOptions(gridCmd, *grid);
+  addCommon(gridCmd, *grid, kChartOut, "page");
+  addFigureLook(gridCmd, *grid);
+  gridCmd->callback([grid, &exitCode] { exitCode = guarded("grid", [&] { runGrid(*grid); }); });
 
   auto skel = std::make_shared<SkeletonArgs>();
   auto* skelCmd = render.add_subcommand("skeleton", "3D skeleton frames with contacts");

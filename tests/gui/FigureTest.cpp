@@ -519,7 +519,7 @@ TEST(FigureLegend, ListsOnlyWhatIsDrawn) {
   for (const std::string& l : other.legendLabels()) EXPECT_EQ(l.find("synthes"), std::string::npos);
 }
 
-TEST(FigureLegend, RequestedProfileIsDrawnAboveTheSynthesis) {
+TEST(FigureLegend, SynthesisIsDrawnAboveTheRequestedProfile) {
   VelocityBandView view;
   const TransitionGraph g = test::sampleWalkRunGraph();
   view.setGraph(g);
@@ -529,7 +529,10 @@ TEST(FigureLegend, RequestedProfileIsDrawnAboveTheSynthesis) {
   const auto requested = std::find(labels.begin(), labels.end(), "requested (scaled mean)");
   ASSERT_NE(achieved, labels.end());
   ASSERT_NE(requested, labels.end());
-  EXPECT_GT(requested - labels.begin(), achieved - labels.begin()) << "drawn in legend order";
+  // Issue 23: with no error the synthesised line hid under the requested one. It is drawn
+  // last (legend order is drawing order); the requested profile's hollow squares, larger than
+  // the synthesis's diamonds, stay visible around them.
+  EXPECT_GT(achieved - labels.begin(), requested - labels.begin()) << "drawn in legend order";
 }
 
 TEST(FigureSkeleton, FramesArePngAtEachPresetsDpi) {

@@ -4,8 +4,8 @@
 
 namespace stepgraph::views::figure {
 
-void selectFont(cairo_t* cr, double sizePt, bool bold) {
-  cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL,
+void selectFont(cairo_t* cr, const std::string& family, double sizePt, bool bold) {
+  cairo_select_font_face(cr, family.c_str(), CAIRO_FONT_SLANT_NORMAL,
                          bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, sizePt);
   // Hinted metrics snap advances to device pixels, so widths would change with the dpi and

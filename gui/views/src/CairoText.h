@@ -4,9 +4,12 @@
 
 #include <cairo.h>
 
+#include <string>
+
 namespace stepgraph::views::figure {
 
-/// Selects the figure font at `sizePt` user units on `cr`, with hinting of metrics off.
-void selectFont(cairo_t* cr, double sizePt, bool bold);
+/// Selects a figure font (a fontconfig family) at `sizePt` user units on `cr`, with hinting of
+/// metrics off.
+void selectFont(cairo_t* cr, const std::string& family, double sizePt, bool bold);
 
 }  // namespace stepgraph::views::figure

@@ -1,5 +1,6 @@
 // PNG and PDF through cairo (a dependency of Debian's VTK already; libcairo2-dev for headers).
 #include <cairo-pdf.h>
+#include <cairo-ps.h>
 #include <cairo.h>
 
 #include <algorithm>
@@ -112,7 +113,7 @@ void draw(cairo_t* cr, const Shape& shape) {
             cairo_rotate(cr, -M_PI / 2);
             cairo_translate(cr, -s.anchorX, -s.anchorY);
           }
-          selectFont(cr, s.sizePt, s.bold);
+          selectFont(cr, s.family, s.sizePt, s.bold);
           setColour(cr, s.colour);
           cairo_move_to(cr, s.baselineX, s.baselineY);
           cairo_show_text(cr, s.text.c_str());
@@ -249,6 +250,84 @@ std::string writePdf(const Canvas& canvas, const std::string& title) {
   cairo_surface_finish(surface.get());
   check(surface.get(), "PDF output");
   return pdf;
+}
+
+std::string writeEps(const Canvas& canvas, const std::string& title) {
+  std::string eps;
+  SurfacePtr surface(
+      cairo_ps_surface_create_for_stream(appendBytes, &eps, canvas.widthPt(), canvas.heightPt()));
+  check(surface.get(), "EPS output");
+  cairo_ps_surface_set_eps(surface.get(), 1);
+  cairo_ps_surface_restrict_to_level(surface.get(), CAIRO_PS_LEVEL_3);
+  const std::string dsc = "%%Title: " + title;
+  cairo_ps_surface_dsc_comment(surface.get(), dsc.c_str());
+  {
+    ContextPtr cr(cairo_create(surface.get()));
+    drawCanvas(cr.get(), canvas);
+    cairo_show_page(cr.get());
+  }
+  cairo_surface_finish(surface.get());
+  check(surface.get(), "EPS output");
+  return eps;
+}
+
+std::string encodeTiff(const Raster& raster, double dpi) {
+  // Little-endian baseline TIFF: header, the pixels in one strip, then the directory and the
+  // values that do not fit in an entry (bits per sample, the two resolutions).
+  std::string out;
+  const auto u16 = [&out](std::uint32_t v) {
+    out.push_back(static_cast<char>(v & 0xff));
+    out.push_back(static_cast<char>((v >> 8) & 0xff));
+  };
+  const auto u32 = [&](std::uint32_t v) {
+    u16(v & 0xffff);
+    u16(v >> 16);
+  };
+  const std::uint32_t pixels = static_cast<std::uint32_t>(raster.rgb.size());
+  const std::uint32_t dirOffset = 8 + pixels + (pixels % 2);
+  out += "II";
+  u16(42);
+  u32(dirOffset);
+  out.append(reinterpret_cast<const char*>(raster.rgb.data()), raster.rgb.size());
+  if (pixels % 2) out.push_back('\0');
+  constexpr int kEntries = 12;
+  const std::uint32_t extra = dirOffset + 2 + kEntries * 12 + 4;
+  const std::uint32_t bitsAt = extra, xResAt = extra + 6, yResAt = extra + 14;
+  u16(kEntries);
+  const auto entry = [&](std::uint32_t tag, std::uint32_t type, std::uint32_t count,
+                         std::uint32_t value) {
+    u16(tag);
+    u16(type);
+    u32(count);
+    if (type == 3 && count == 1) {
+      u16(value);
+      u16(0);
+    } else {
+      u32(value);
+    }
+  };
+  entry(256, 4, 1, static_cast<std::uint32_t>(raster.widthPx));   // ImageWidth
+  entry(257, 4, 1, static_cast<std::uint32_t>(raster.heightPx));  // ImageLength
+  entry(258, 3, 3, bitsAt);                                       // BitsPerSample 8,8,8
+  entry(259, 3, 1, 1);                                            // Compression: none
+  entry(262, 3, 1, 2);                                            // Photometric: RGB
+  entry(273, 4, 1, 8);                                            // StripOffsets
+  entry(277, 3, 1, 3);                                            // SamplesPerPixel
+  entry(278, 4, 1, static_cast<std::uint32_t>(raster.heightPx));  // RowsPerStrip
+  entry(279, 4, 1, pixels);                                       // StripByteCounts
+  entry(282, 5, 1, xResAt);                                       // XResolution
+  entry(283, 5, 1, yResAt);                                       // YResolution
+  entry(296, 3, 1, 2);                                            // ResolutionUnit: inch
+  u32(0);                                                         // no next directory
+  u16(8);
+  u16(8);
+  u16(8);
+  const auto density = static_cast<std::uint32_t>(std::lround(std::max(1.0, dpi) * 100.0));
+  u32(density);
+  u32(100);
+  u32(density);
+  u32(100);
+  return out;
 }
 
 }  // namespace stepgraph::views::figure

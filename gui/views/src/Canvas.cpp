@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <type_traits>
 
 #include "CairoText.h"
 
@@ -42,7 +43,21 @@ size_t utf8SequenceLength(const std::string& text, size_t i) {
   return n;
 }
 
+thread_local std::string tCurrentFont = kFontFamily;
+
 }  // namespace
+
+const std::string& currentFontFamily() {
+  return tCurrentFont;
+}
+
+FontScope::FontScope(const std::string& family) : saved_(tCurrentFont) {
+  tCurrentFont = family.empty() ? std::string(kFontFamily) : family;
+}
+
+FontScope::~FontScope() {
+  tCurrentFont = saved_;
+}
 
 std::string drawableText(const std::string& text) {
   std::string out;
@@ -71,7 +86,7 @@ TextExtent measureText(const std::string& rawText, double sizePt, bool bold) {
   static cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
   static cairo_t* cr = cairo_create(surface);
   const std::lock_guard<std::mutex> lock(mutex);
-  selectFont(cr, sizePt, bold);
+  selectFont(cr, currentFontFamily(), sizePt, bold);
   cairo_font_extents_t font;
   cairo_font_extents(cr, &font);
   TextExtent extent;
@@ -135,8 +150,8 @@ FigureBox Canvas::text(const std::string& rawText, double x, double y, const Tex
   const double top = style.v == VAlign::Top      ? y
                      : style.v == VAlign::Middle ? y - e.heightPt() / 2
                                                  : y - e.heightPt();
-  TextShape shape{text,       left,  top + e.ascentPt, x, y, style.sizePt,
-                  style.bold, false, style.colour};
+  TextShape shape{text,  left,         top + e.ascentPt,   x, y, style.sizePt, style.bold,
+                  false, style.colour, currentFontFamily()};
   shapes_.emplace_back(std::move(shape));
   FigureBox box{role, text, left, top, e.widthPt, e.heightPt(), style.sizePt};
   report_.texts.push_back(box);
@@ -148,14 +163,59 @@ FigureBox Canvas::verticalText(const std::string& rawText, double x, double y,
   const std::string text = drawableText(rawText);
   const TextExtent e = measureText(text, style.sizePt, style.bold);
   // Laid out horizontally centred on (x, y), then turned about (x, y).
-  TextShape shape{
-      text, x - e.widthPt / 2, y - e.heightPt() / 2 + e.ascentPt, x, y, style.sizePt, style.bold,
-      true, style.colour};
+  TextShape shape{text,
+                  x - e.widthPt / 2,
+                  y - e.heightPt() / 2 + e.ascentPt,
+                  x,
+                  y,
+                  style.sizePt,
+                  style.bold,
+                  true,
+                  style.colour,
+                  currentFontFamily()};
   shapes_.emplace_back(std::move(shape));
   FigureBox box{role,         text,      x - e.heightPt() / 2, y - e.widthPt / 2,
                 e.heightPt(), e.widthPt, style.sizePt};
   report_.texts.push_back(box);
   return box;
+}
+
+void Canvas::append(const Canvas& other, double dx, double dy) {
+  const auto move = [dx, dy](Point& p) {
+    p.x += dx;
+    p.y += dy;
+  };
+  for (Shape shape : other.shapes_) {
+    std::visit(
+        [&](auto& s) {
+          using T = std::decay_t<decltype(s)>;
+          if constexpr (std::is_same_v<T, RectShape> || std::is_same_v<T, ClipPush>) {
+            s.x += dx;
+            s.y += dy;
+          } else if constexpr (std::is_same_v<T, PathShape>) {
+            for (Point& p : s.points) move(p);
+          } else if constexpr (std::is_same_v<T, MarkerShape>) {
+            move(s.centre);
+          } else if constexpr (std::is_same_v<T, TextShape>) {
+            s.baselineX += dx;
+            s.baselineY += dy;
+            s.anchorX += dx;
+            s.anchorY += dy;
+          }
+        },
+        shape);
+    shapes_.push_back(std::move(shape));
+  }
+  for (FigureBox box : other.report_.texts) {
+    box.xPt += dx;
+    box.yPt += dy;
+    report_.texts.push_back(box);
+  }
+  for (FigureBox box : other.report_.elements) {
+    box.xPt += dx;
+    box.yPt += dy;
+    report_.elements.push_back(box);
+  }
 }
 
 void Canvas::pushClip(double x, double y, double w, double h) {

@@ -51,6 +51,25 @@ struct MarkerShape {
 enum class HAlign { Left, Centre, Right };
 enum class VAlign { Top, Middle, Bottom };
 
+/// The default font of the chart figures (DejaVu Sans: Debian's fonts-dejavu-core; the PDF
+/// embeds it, the SVG names it). A figure may ask for another (Theme::chartFont).
+constexpr const char* kFontFamily = "DejaVu Sans";
+
+/// The font measureText() and Canvas::text() use on this thread: the default, or the one a
+/// FontScope sets while a figure is laid out (the layout code measures text everywhere; one
+/// scope per figure keeps every measurement and every drawn text in the same face).
+const std::string& currentFontFamily();
+class FontScope {
+ public:
+  explicit FontScope(const std::string& family);
+  ~FontScope();
+  FontScope(const FontScope&) = delete;
+  FontScope& operator=(const FontScope&) = delete;
+
+ private:
+  std::string saved_;
+};
+
 struct TextShape {
   std::string text;                     ///< UTF-8
   double baselineX = 0, baselineY = 0;  ///< start of the baseline before rotation
@@ -59,6 +78,7 @@ struct TextShape {
   bool bold = false;
   bool rotated = false;  ///< 90 degrees counter-clockwise (a y-axis title)
   Rgb colour;
+  std::string family = kFontFamily;  ///< the figure's font (FontScope when it was placed)
 };
 
 struct ClipPush {
@@ -73,10 +93,6 @@ struct TextExtent {
   double widthPt = 0.0, ascentPt = 0.0, descentPt = 0.0;
   double heightPt() const { return ascentPt + descentPt; }
 };
-
-/// The one font of every chart figure (DejaVu Sans: Debian's fonts-dejavu-core; the PDF
-/// embeds it, the SVG names it).
-constexpr const char* kFontFamily = "DejaVu Sans";
 
 /// `text` with every byte that is not well-formed UTF-8 replaced by U+FFFD: what the figure
 /// draws and measures (cairo, SVG and PDF all need UTF-8).
@@ -120,6 +136,9 @@ class Canvas {
   /// A y-axis title: rotated 90 degrees, centred on (x, y).
   FigureBox verticalText(const std::string& text, double x, double y, const TextStyle& style,
                          const std::string& role);
+  /// Draws another canvas's shapes (and records its report) moved by (dx, dy): a panel of a
+  /// multi-panel figure.
+  void append(const Canvas& other, double dx, double dy);
   void pushClip(double x, double y, double w, double h);
   void popClip();
   /// Records a non-text element (plot area, swatch, key step) in the report.

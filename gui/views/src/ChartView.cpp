@@ -37,6 +37,7 @@ void ChartView::rebuild() {
 
 figure::Canvas ChartView::compose(double widthPt, double heightPt, double pxPerPt) {
   figure::Canvas canvas(widthPt, heightPt, theme().background);
+  const figure::FontScope font(theme().chartFont);
   draw(canvas);
   lastReport_ = canvas.report();
   lastPxPerPt_ = pxPerPt;

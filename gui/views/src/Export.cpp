@@ -231,8 +231,10 @@ ExportFormat exportFormatFor(const fs::path& path) {
   if (ext == ".png") return ExportFormat::Png;
   if (ext == ".svg") return ExportFormat::Svg;
   if (ext == ".pdf") return ExportFormat::Pdf;
+  if (ext == ".eps") return ExportFormat::Eps;
+  if (ext == ".tif" || ext == ".tiff") return ExportFormat::Tiff;
   throw std::invalid_argument(path.string() + ": unsupported output format '" + ext +
-                              "' (supported: .png, .svg, .pdf)");
+                              "' (supported: .png, .svg, .pdf, .eps, .tif)");
 }
 
 vtkSmartPointer<vtkImageData> renderImage(View& view, const ExportOptions& options) {
@@ -265,6 +267,15 @@ void writePng(vtkImageData* image, const fs::path& path) {
 }
 
 void exportPng(View& view, const fs::path& path, const ExportOptions& options) {
+  if (view.isChart() && exportFormatFor(path) == ExportFormat::Tiff) {
+    requireDisplay("render an image");
+    checkOptions(options);
+    PhysicalSize size;
+    const figure::Canvas canvas = composeChart(view, options, size);
+    io::writeFileAtomic(path,
+                        figure::encodeTiff(figure::rasterise(canvas, size.dpi / 72.0), size.dpi));
+    return;
+  }
   if (view.isChart()) {
     requireDisplay("render an image");
     checkOptions(options);
@@ -280,8 +291,9 @@ void exportPng(View& view, const fs::path& path, const ExportOptions& options) {
 
 void exportVector(View& view, const fs::path& path, const ExportOptions& options) {
   const ExportFormat format = exportFormatFor(path);
-  if (format == ExportFormat::Png) {
-    throw std::invalid_argument(path.string() + ": not a vector format (supported: .svg, .pdf)");
+  if (format == ExportFormat::Png || format == ExportFormat::Tiff) {
+    throw std::invalid_argument(path.string() +
+                                ": not a vector format (supported: .svg, .pdf, .eps)");
   }
   if (!view.isChart()) {
     throw std::invalid_argument(path.string() +
@@ -299,12 +311,14 @@ void exportVector(View& view, const fs::path& path, const ExportOptions& options
   vector.dpi = 72.0;  // layout only: vectors have no pixels
   const figure::Canvas canvas = composeChart(view, vector, size);
   const std::string title = path.filename().string();
-  io::writeFileAtomic(path, format == ExportFormat::Svg ? figure::writeSvg(canvas, title)
-                                                        : figure::writePdf(canvas, title));
+  io::writeFileAtomic(path, format == ExportFormat::Svg   ? figure::writeSvg(canvas, title)
+                            : format == ExportFormat::Eps ? figure::writeEps(canvas, title)
+                                                          : figure::writePdf(canvas, title));
 }
 
 void exportFigure(View& view, const fs::path& path, const ExportOptions& options) {
-  if (exportFormatFor(path) == ExportFormat::Png) {
+  const ExportFormat format = exportFormatFor(path);
+  if (format == ExportFormat::Png || format == ExportFormat::Tiff) {
     exportPng(view, path, options);
   } else {
     exportVector(view, path, options);

@@ -28,6 +28,22 @@ std::string formatNumber(double v, int decimals) {
   return s == "-0" ? "0" : s;
 }
 
+std::string tickNumber(double v, int decimals) {
+  std::string s = formatNumber(v, decimals);
+  if (!s.empty() && s.front() == '-') s = "\xe2\x88\x92" + s.substr(1);  // U+2212
+  return s;
+}
+
+std::pair<double, double> niceSpeedRange(double lo, double hi) {
+  if (!(hi > lo)) hi = lo + 1.0;
+  const double span = hi - lo;
+  const double step = span <= 1.0 ? 0.25 : span <= 2.0 ? 0.5 : span <= 8.0 ? 1.0 : 2.0;
+  double a = std::floor(lo / step + 1e-9) * step;
+  const double b = std::ceil(hi / step - 1e-9) * step;
+  if (a > 0.0 && a <= step) a = 0.0;
+  return {a, b > a ? b : a + step};
+}
+
 std::string ellipsize(const std::string& text, double maxWidthPt, double sizePt, bool bold) {
   if (width(text, sizePt, bold) <= maxWidthPt) return text;
   std::string s = text;
@@ -102,7 +118,7 @@ Axis integerAxis(int lo, int hi, double pad, int stride, const std::string& titl
   const long long first = static_cast<long long>(std::ceil(double(lo) / double(step))) * step;
   for (long long t = first; t <= hi; t += step) {
     axis.ticks.push_back(static_cast<double>(t));
-    axis.labels.push_back(std::to_string(t));
+    axis.labels.push_back(tickNumber(static_cast<double>(t), 0));
   }
   return axis;
 }
@@ -116,7 +132,7 @@ Axis numericAxis(double min, double max, double step, int decimals, const std::s
     const double v = std::ceil(min / step - 1e-9) * step + k * step;
     if (v > max + 1e-9) break;
     axis.ticks.push_back(v);
-    axis.labels.push_back(formatNumber(v, decimals));
+    axis.labels.push_back(tickNumber(v, decimals));
   }
   return axis;
 }
@@ -230,8 +246,22 @@ void drawAxes(Canvas& canvas, const Frame& f, const Axis& left, const Axis& bott
   }
 }
 
+double legendColumnWidth(const std::vector<LegendItem>& items, const Theme& theme) {
+  const Sizes s = theme.chartSizes();
+  double widest = 0.0;
+  for (const LegendItem& item : items) {
+    if (item.custom) {
+      widest = std::max(widest, item.customWidthPt);
+      continue;
+    }
+    const double symW = item.symbolWidthPt > 0 ? item.symbolWidthPt : 2.0 * s.legendPt;
+    widest = std::max(widest, symW + 0.45 * s.legendPt + width(item.label, s.legendPt, false));
+  }
+  return widest;
+}
+
 double layoutLegend(Canvas* canvas, const std::vector<LegendItem>& items, double x0, double top,
-                    double widthPt, const Theme& theme) {
+                    double widthPt, const Theme& theme, bool oneColumn) {
   if (items.empty()) return 0.0;
   const Sizes s = theme.chartSizes();
   const double textH = lineHeight(s.legendPt);
@@ -257,7 +287,7 @@ double layoutLegend(Canvas* canvas, const std::vector<LegendItem>& items, double
       p.w = symW + symbolGap + width(p.label, s.legendPt, false);
       p.h = textH;
     }
-    if (x > 0.0 && x + p.w > widthPt) {
+    if (x > 0.0 && (oneColumn || x + p.w > widthPt)) {
       rows.emplace_back();
       x = 0.0;
     }
@@ -311,8 +341,7 @@ LegendItem colourBarItem(double minMps, double maxMps, const Theme& theme) {
   const std::vector<double> ticks = speedTicks(minMps, maxMps);
   const int decimals = (maxMps - minMps) <= 2.0 ? 1 : 0;
   double widest = 0.0;
-  for (double t : ticks)
-    widest = std::max(widest, width(formatNumber(t, decimals), s.tickPt, false));
+  for (double t : ticks) widest = std::max(widest, width(tickNumber(t, decimals), s.tickPt, false));
   // Wide enough that neighbouring tick labels keep a gap.
   const double barW = std::max(8.0 * s.tickPt, (widest + 0.8 * s.tickPt) * (ticks.size() + 0.5));
   const double barH = 0.7 * textH;
@@ -328,9 +357,11 @@ LegendItem colourBarItem(double minMps, double maxMps, const Theme& theme) {
     const int pieces = 64;
     for (int i = 0; i < pieces; ++i) {
       const double t = (i + 0.5) / pieces;
-      // Overlap each piece a little so no seam shows when rasterised.
-      canvas.rect(barX + barW * i / pieces, y, barW / pieces + 0.15, barH,
-                  Theme::velocityColour(t));
+      // Each piece reaches into the next one, which paints over it: an anti-aliased edge
+      // then blends two neighbouring colours, never the background (pieces that only touch,
+      // or overlap by a fraction of a pixel, leave white hairlines in SVG renderers).
+      const double w = barW / pieces * (i + 1 < pieces ? 2.0 : 1.0);
+      canvas.rect(barX + barW * i / pieces, y, w, barH, Theme::velocityColour(t));
     }
     canvas.rect(barX, y, barW, barH, std::nullopt, Stroke{theme.axis, s.axisLinePt * 0.8});
     canvas.element("colour-bar", "velocity scale", barX, y, barW, barH);
@@ -338,7 +369,7 @@ LegendItem colourBarItem(double minMps, double maxMps, const Theme& theme) {
       const double tx = barX + (t - minMps) / (maxMps - minMps) * barW;
       canvas.line({tx, y + barH}, {tx, y + barH + s.tickLengthPt * 0.7},
                   Stroke{theme.axis, s.axisLinePt * 0.8});
-      canvas.text(formatNumber(t, decimals), tx, y + barH + s.tickLengthPt * 0.7 + 1.0,
+      canvas.text(tickNumber(t, decimals), tx, y + barH + s.tickLengthPt * 0.7 + 1.0,
                   {s.tickPt, false, theme.text, HAlign::Centre, VAlign::Top}, "tick");
     }
   };

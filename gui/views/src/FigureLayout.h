@@ -89,8 +89,11 @@ struct LegendItem {
 
 /// Lays legend items out in rows from (x, top) within `widthPt`; draws them when `canvas` is
 /// given. Returns the height used (0 without items).
+/// `oneColumn`: one item per row (a legend beside or inside the plot).
 double layoutLegend(Canvas* canvas, const std::vector<LegendItem>& items, double x, double top,
-                    double widthPt, const Theme& theme);
+                    double widthPt, const Theme& theme, bool oneColumn = false);
+/// The width of the widest item (symbol, gap and label): what a one-column legend needs.
+double legendColumnWidth(const std::vector<LegendItem>& items, const Theme& theme);
 
 /// The velocity colour bar as a legend item: "title [bar]" with ticks under the bar.
 LegendItem colourBarItem(double minMps, double maxMps, const Theme& theme);
@@ -99,5 +102,11 @@ Rgb speedColour(double speedMps, double minMps, double maxMps);
 /// Ticks of a velocity scale: whole m/s (or 0.5 for a narrow range).
 std::vector<double> speedTicks(double minMps, double maxMps);
 std::string formatNumber(double v, int decimals);
+/// A tick label: formatNumber with a true minus sign (U+2212) for negative values, as print
+/// typesetting has it (a hyphen is shorter and sits lower).
+std::string tickNumber(double v, int decimals);
+/// A "nice" velocity range around [lo, hi]: widened to the speedTicks step of its span, 0 kept
+/// as the floor when the data come within a step of it.
+std::pair<double, double> niceSpeedRange(double lo, double hi);
 
 }  // namespace stepgraph::views::figure

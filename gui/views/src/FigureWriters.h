@@ -21,6 +21,10 @@ struct Raster {
 Raster rasterise(const Canvas& canvas, double pxPerPt);
 /// PNG bytes of a raster, with its density (pHYs) so print software sizes it right.
 std::string encodePng(const Raster& raster, double dpi);
+/// Baseline TIFF bytes (RGB, 8 bits, uncompressed, one strip) with its density in dpi.
+std::string encodeTiff(const Raster& raster, double dpi);
+/// Encapsulated PostScript (level 3) of the canvas, fonts embedded.
+std::string writeEps(const Canvas& canvas, const std::string& title);
 /// A one-page PDF of the canvas's size in points, fonts embedded.
 std::string writePdf(const Canvas& canvas, const std::string& title);
 /// An SVG document of the canvas's physical size (width/height in inches, user unit = 1 pt).

@@ -4,6 +4,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 
@@ -138,6 +139,83 @@ std::string shortenMiddle(const std::string& text, double maxWidthPt, double siz
   return dots;
 }
 
+/// Row labels that fit `maxWidthPt` and stay apart: a long label first says "(m)" for
+/// "(mirror)", then loses its participant (the rows are grouped by participant, with a line
+/// between groups) unless another row then reads the same, in which case the participant is
+/// shortened instead; the take's name is shortened in the middle last. Labels that still read
+/// alike get a number, so no two rows carry one label.
+/// The label of a mirror's row right under its capture's: the row above names the take.
+const std::string kMirrorRow = "\xe2\x80\x83(mirror)";  // an em space, then "(mirror)"
+
+std::vector<std::string> fitRowLabels(const std::vector<std::string>& full, double maxWidthPt,
+                                      double sizePt) {
+  static const std::string kMirror = " (mirror)", kShortMirror = " (m)", kDot = " \xc2\xb7 ";
+  const auto widthOf = [&](const std::string& t) { return figure::measureText(t, sizePt).widthPt; };
+  const auto fits = [&](const std::string& t) { return widthOf(t) <= maxWidthPt; };
+  struct Parts {
+    std::string tag, stem, suffix;
+  };
+  std::vector<Parts> parts;
+  for (const std::string& label : full) {
+    Parts p;
+    std::string base = label;
+    if (base.size() > kMirror.size() &&
+        base.compare(base.size() - kMirror.size(), kMirror.size(), kMirror) == 0) {
+      base.resize(base.size() - kMirror.size());
+      p.suffix = kShortMirror;
+    }
+    if (const auto dot = base.find(kDot); dot != std::string::npos) {
+      p.tag = base.substr(0, dot);
+      base = base.substr(dot + kDot.size());
+    }
+    p.stem = base;
+    parts.push_back(p);
+  }
+  // Stems (with their mirror mark) that more than one row has: those keep a participant.
+  std::map<std::string, int> stems;
+  for (const Parts& p : parts) stems[p.stem + p.suffix] += 1;
+  std::vector<std::string> out;
+  for (size_t i = 0; i < full.size(); ++i) {
+    const Parts& p = parts[i];
+    if (fits(full[i]) || full[i] == kMirrorRow) {
+      out.push_back(full[i]);
+      continue;
+    }
+    const std::string withTag =
+        p.tag.empty() ? p.stem + p.suffix : p.tag + kDot + p.stem + p.suffix;
+    if (fits(withTag)) {
+      out.push_back(withTag);
+      continue;
+    }
+    const bool shared = stems[p.stem + p.suffix] > 1 && !p.tag.empty();
+    if (!shared && fits(p.stem + p.suffix)) {
+      out.push_back(p.stem + p.suffix);
+      continue;
+    }
+    if (shared) {
+      // Both halves shortened: the participant tells the rows apart, the take names the row.
+      const double room = maxWidthPt - widthOf(kDot + p.suffix);
+      // Participants differ at their ends as often as at their starts ("accad-female1",
+      // "accad-male1"): keep the head, where the two differ first.
+      const std::string tag =
+          figure::ellipsize(p.tag, std::min(widthOf(p.tag), 0.7 * room), sizePt, false);
+      out.push_back(tag + kDot + shortenMiddle(p.stem, room - widthOf(tag), sizePt) + p.suffix);
+      continue;
+    }
+    out.push_back(shortenMiddle(p.stem, std::max(0.0, maxWidthPt - widthOf(p.suffix)), sizePt) +
+                  p.suffix);
+  }
+  std::map<std::string, int> seen;
+  for (const std::string& l : out) seen[l] += 1;
+  std::map<std::string, int> numbered;
+  for (std::string& l : out) {
+    if (seen[l] < 2 || l == kMirrorRow) continue;
+    const int n = ++numbered[l];
+    l += " #" + std::to_string(n);
+  }
+  return out;
+}
+
 }  // namespace
 
 StepBarsView::StepBarsView() {
@@ -161,19 +239,26 @@ void StepBarsView::setOptions(const StepBarsOptions& options) {
 void StepBarsView::buildRows() const {
   if (rowsValid_) return;
   rows_.clear();
+  // The look's label map first; a capture's mirror row named as the capture, plus "(mirror)".
+  const auto labelOf = [this](const TakeAlignment& take, bool asMirror) {
+    TakeRef ref = take.take;
+    ref.mirrored = asMirror;
+    const std::string mapped = mappedLabel(ref);
+    return mapped.empty() ? rowLabel(take, asMirror) : mapped;
+  };
   std::map<std::string, size_t> rowOfCapture;
   for (size_t i = 0; i < graph_.takes.size(); ++i) {
     const TakeAlignment& take = graph_.takes[i];
     const int index = static_cast<int>(i);
     if (options_.mirrors == MirrorMode::Show) {
-      rows_.push_back({index, {index}, rowLabel(take, take.take.mirrored)});
+      rows_.push_back({index, {index}, labelOf(take, take.take.mirrored)});
       continue;
     }
     const std::string capture = take.take.id;
     const auto found = rowOfCapture.find(capture);
     if (found == rowOfCapture.end()) {
       rowOfCapture[capture] = rows_.size();
-      rows_.push_back({index, {index}, rowLabel(take, take.take.mirrored)});
+      rows_.push_back({index, {index}, labelOf(take, take.take.mirrored)});
       continue;
     }
     Row& row = rows_[found->second];
@@ -181,7 +266,7 @@ void StepBarsView::buildRows() const {
     // The captured (unmirrored) clip is the one a row draws.
     if (graph_.takes[static_cast<size_t>(row.take)].take.mirrored && !take.take.mirrored) {
       row.take = index;
-      row.label = rowLabel(take, false);
+      row.label = labelOf(take, false);
     }
   }
   if (options_.mirrors == MirrorMode::Hide) {
@@ -252,6 +337,19 @@ bool StepBarsView::anyEdited() const {
 SpeedRange StepBarsView::speedRange() const {
   if (options_.speedRange) return *options_.speedRange;
   SpeedRange range;
+  if (options_.niceRange) {
+    double lo = std::numeric_limits<double>::max(), hi = 0.0;
+    for (const TakeAlignment& take : graph_.takes)
+      for (const AlignedStep& step : take.steps)
+        if (std::isfinite(step.speedMps))
+          lo = std::min(lo, step.speedMps), hi = std::max(hi, step.speedMps);
+    if (lo <= hi) {
+      const auto [a, b] = figure::niceSpeedRange(std::max(0.0, lo), hi);
+      range.minMps = a;
+      range.maxMps = b;
+      return range;
+    }
+  }
   for (const TakeAlignment& take : graph_.takes) {
     for (const AlignedStep& step : take.steps) {
       // A step faster than the fixed scale widens it to the next whole m/s, rather than
@@ -272,9 +370,14 @@ double StepBarsView::preferredHeightIn(double widthIn, double fontScale) const {
   // Measure the header and axes with the type the figure will be drawn with.
   Theme t = theme();
   t.scale *= fontScale;
+  const figure::FontScope font(t.chartFont);
   const double widthPt = widthIn * 72.0;
   const Theme::ChartSizes s = t.chartSizes();
-  const double header = headerHeightPt(nullptr, widthPt, t);
+  double header = headerHeightPt(nullptr, widthPt, t);
+  if (barsLegend() == LegendPlacement::Below) {
+    const double h = figure::layoutLegend(nullptr, legendItems(t), 0, 0, widthPt - 2 * s.padPt, t);
+    if (h > 0) header += h + 0.8 * s.padPt;
+  }
   const double footer = s.tickLengthPt + s.tickGapPt * 2.2 + lineHeight(s.tickPt) +
                         lineHeight(s.axisTitlePt) + s.padPt;
   const int rowCount = std::max<int>(1, static_cast<int>(rows().size()));
@@ -288,18 +391,30 @@ double StepBarsView::headerHeightPt(Canvas* canvas, double widthPt, const Theme&
   const double inner = widthPt - 2 * pad;
   double y = pad;
   const int rowCount = static_cast<int>(rows().size());
-  std::string title = options_.title;
-  if (title.empty()) {
-    title = graph_.origin + " > " + graph_.target + ": steps per " +
-            (options_.mirrors == MirrorMode::Show ? "clip" : "capture");
+  const double letterPt = s.titlePt * 1.2;
+  const double titleX =
+      canvas ? drawPanelLetter(*canvas, pad, y)
+             : pad + (look_.panelLetter.empty()
+                          ? 0.0
+                          : figure::measureText(look_.panelLetter, letterPt, true).widthPt +
+                                0.5 * letterPt);
+  const double textW = widthPt - pad - titleX;
+  const double yText = y;
+  if (look_.showTitle) {
+    std::string title = !look_.title.empty() ? look_.title : options_.title;
+    if (title.empty()) {
+      title = graph_.origin + " > " + graph_.target + ": steps per " +
+              (options_.mirrors == MirrorMode::Show ? "clip" : "capture");
+    }
+    const auto titleLines = figure::wrapText(title, textW, s.titlePt, true, 2);
+    const TextStyle titleStyle{s.titlePt, true, t.text, HAlign::Left, VAlign::Top};
+    if (canvas) {
+      figure::drawLines(*canvas, titleLines, titleX, y, titleStyle, "title");
+    }
+    y += titleLines.size() * lineHeight(s.titlePt) * 1.05;
   }
-  const auto titleLines = figure::wrapText(title, inner, s.titlePt, true, 2);
-  const TextStyle titleStyle{s.titlePt, true, t.text, HAlign::Left, VAlign::Top};
-  if (canvas) {
-    figure::drawLines(*canvas, titleLines, pad, y, titleStyle, "title");
-  }
-  y += titleLines.size() * lineHeight(s.titlePt) * 1.05;
-  if (graph_.takes.empty()) return y;
+  if (graph_.takes.empty())
+    return std::max(y, look_.panelLetter.empty() ? y : y + lineHeight(letterPt));
 
   // Who the rows are: captures, and what happened to their mirrored copies.
   int captures = 0, mirrors = 0;
@@ -320,18 +435,63 @@ double StepBarsView::headerHeightPt(Canvas* canvas, double widthPt, const Theme&
   }
   sub += std::string("; key step: ") + (graph_.extreme == KeyExtreme::Max ? "maximum" : "minimum") +
          " root velocity";
-  const auto subLines = figure::wrapText(sub, inner, s.subtitlePt, false, 2);
-  const TextStyle subStyle{s.subtitlePt, false, t.text.mix(t.background, 0.25), HAlign::Left,
-                           VAlign::Top};
-  y += 0.15 * s.subtitlePt;
-  if (canvas) figure::drawLines(*canvas, subLines, pad, y, subStyle, "subtitle");
-  y += subLines.size() * lineHeight(s.subtitlePt) * 1.05 + 0.5 * pad;
+  if (!look_.subtitle.empty()) sub = look_.subtitle;
+  if (look_.showSubtitle) {
+    const auto subLines = figure::wrapText(sub, textW, s.subtitlePt, false, 2);
+    const TextStyle subStyle{s.subtitlePt, false, t.text.mix(t.background, 0.25), HAlign::Left,
+                             VAlign::Top};
+    if (look_.showTitle) y += 0.15 * s.subtitlePt;
+    if (canvas) figure::drawLines(*canvas, subLines, titleX, y, subStyle, "subtitle");
+    y += subLines.size() * lineHeight(s.subtitlePt) * 1.05;
+  }
+  if (!look_.panelLetter.empty()) y = std::max(y, yText + lineHeight(letterPt));
+  if (y > yText) y += 0.5 * pad;
 
   // Legend: only what the panels draw.
+  if (barsLegend() == LegendPlacement::Above) {
+    const double legendH = figure::layoutLegend(canvas, legendItems(t), pad, y, inner, t);
+    if (legendH > 0) y += legendH + 0.8 * pad;
+  }
+  // Panel titles.
+  y += lineHeight(s.axisTitlePt) + 0.4 * pad;
+  return y;
+}
+
+LegendPlacement StepBarsView::barsLegend() const {
+  switch (look_.legend) {
+    case LegendPlacement::Off:
+      return LegendPlacement::Off;
+    case LegendPlacement::Below:
+    case LegendPlacement::Right:
+    case LegendPlacement::Inside:
+      return LegendPlacement::Below;
+    default:
+      return LegendPlacement::Above;
+  }
+}
+
+std::vector<figure::LegendItem> StepBarsView::legendItems(const Theme& t) const {
   std::vector<figure::LegendItem> items;
+  if (graph_.takes.empty() || barsLegend() == LegendPlacement::Off) return items;
+  const Theme::ChartSizes s = t.chartSizes();
   const SpeedRange range = speedRange();
-  const Rgb sample =
-      options_.colourBySpeed ? Theme::velocityColour(0.62) : t.mean.mix(t.background, 0.35);
+  // The swatches in the colours the steps they stand for have: the median speed of the kept
+  // and of the dropped steps (dropped steps are the slow ends of a take, so a fixed sample
+  // colour showed them in a hue no dropped step has).
+  std::vector<double> keptSpeeds, droppedSpeeds;
+  for (const Row& row : rows()) {
+    for (const AlignedStep& st : graph_.takes[static_cast<size_t>(row.take)].steps) {
+      if (std::isfinite(st.speedMps)) (st.kept ? keptSpeeds : droppedSpeeds).push_back(st.speedMps);
+    }
+  }
+  const auto colourOf = [&](std::vector<double> speeds) {
+    if (!options_.colourBySpeed) return t.mean.mix(t.background, 0.35);
+    if (speeds.empty()) return Theme::velocityColour(0.62);
+    std::nth_element(speeds.begin(), speeds.begin() + speeds.size() / 2, speeds.end());
+    return figure::speedColour(speeds[speeds.size() / 2], range.minMps, range.maxMps);
+  };
+  const Rgb sample = colourOf(keptSpeeds);
+  const Rgb droppedSample = colourOf(droppedSpeeds);
   const Theme::ChartSizes sz = s;
   if (options_.showLegend) {
     items.push_back(
@@ -354,7 +514,7 @@ double StepBarsView::headerHeightPt(Canvas* canvas, double widthPt, const Theme&
       }
     }
     if (anyDropped) {
-      const Rgb faded = sample.mix(t.background, t.droppedFade);
+      const Rgb faded = droppedSample.mix(t.background, t.droppedFade);
       items.push_back(
           {"dropped step", 0, [t, sz, faded](Canvas& c, double x, double yy, double w, double h) {
              c.rect(x, yy, w, h, faded, Stroke{t.axis.mix(t.background, 0.55), sz.stepOutlinePt});
@@ -387,8 +547,10 @@ double StepBarsView::headerHeightPt(Canvas* canvas, double widthPt, const Theme&
            }});
     }
     if (highlighted_ >= 0) {
-      items.push_back({"selected: " + graph_.takes[static_cast<size_t>(highlighted_)].take.name(),
-                       0, [t, sz](Canvas& c, double x, double yy, double w, double h) {
+      const TakeRef& selected = graph_.takes[static_cast<size_t>(highlighted_)].take;
+      const std::string mapped = mappedLabel(selected);
+      items.push_back({"selected: " + (mapped.empty() ? selected.name() : mapped), 0,
+                       [t, sz](Canvas& c, double x, double yy, double w, double h) {
                          c.rect(x, yy, w, h, t.highlight.mix(t.background, 0.8),
                                 Stroke{t.highlight, sz.stepOutlinePt});
                        }});
@@ -397,11 +559,7 @@ double StepBarsView::headerHeightPt(Canvas* canvas, double widthPt, const Theme&
   if (options_.showSpeedScale && options_.colourBySpeed) {
     items.push_back(figure::colourBarItem(range.minMps, range.maxMps, t));
   }
-  const double legendH = figure::layoutLegend(canvas, items, pad, y, inner, t);
-  if (legendH > 0) y += legendH + 0.8 * pad;
-  // Panel titles.
-  y += lineHeight(s.axisTitlePt) + 0.4 * pad;
-  return y;
+  return items;
 }
 
 void StepBarsView::draw(Canvas& canvas) {
@@ -453,7 +611,15 @@ void StepBarsView::draw(Canvas& canvas) {
   // fit, only every n-th row is named.
   const double bottomAxisH =
       s.tickLengthPt + s.tickGapPt * 2.2 + lineHeight(s.tickPt) + lineHeight(s.axisTitlePt);
-  const double plotTop = top, plotBottom = H - pad - bottomAxisH;
+  double legendBelowH = 0.0;
+  const std::vector<figure::LegendItem> below =
+      barsLegend() == LegendPlacement::Below ? legendItems(t) : std::vector<figure::LegendItem>{};
+  if (!below.empty()) {
+    legendBelowH = figure::layoutLegend(nullptr, below, pad, 0, W - 2 * pad, t);
+    figure::layoutLegend(&canvas, below, pad, H - pad - legendBelowH, W - 2 * pad, t);
+    legendBelowH += 0.8 * pad;
+  }
+  const double plotTop = top, plotBottom = H - pad - legendBelowH - bottomAxisH;
   const double plotH = std::max(10.0, plotBottom - plotTop);
   const int rowCount = static_cast<int>(rowList.size());
   const double pitch = plotH / (rowCount + 0.2);  // the y range is rows + 0.2 rows tall
@@ -465,12 +631,19 @@ void StepBarsView::draw(Canvas& canvas) {
     labelEvery = static_cast<int>(std::ceil(labelPt * perPt / pitch));
   }
   double labelW = 0.0;
-  const double maxLabelW = 0.3 * W;
+  const double maxLabelW = 0.36 * W;
   std::vector<std::string> labels;
-  for (const Row& row : rowList) {
-    labels.push_back(shortenMiddle(row.label, maxLabelW, labelPt));
-    labelW = std::max(labelW, figure::measureText(labels.back(), labelPt).widthPt);
+  for (size_t r = 0; r < rowList.size(); ++r) {
+    // A mirror's row right under its capture's says only that: the take is named above it.
+    const TakeRef& take = graph_.takes[static_cast<size_t>(rowList[r].take)].take;
+    const bool underCapture =
+        r > 0 && take.mirrored &&
+        graph_.takes[static_cast<size_t>(rowList[r - 1].take)].take == take.counterpart();
+    labels.push_back(underCapture && mappedLabel(take).empty() ? kMirrorRow : rowList[r].label);
   }
+  labels = fitRowLabels(labels, maxLabelW, labelPt);
+  for (const std::string& l : labels)
+    labelW = std::max(labelW, figure::measureText(l, labelPt).widthPt);
   const double left = pad + labelW + s.tickLengthPt + s.tickGapPt;
   const double right = pad;
   const bool both = shown(StepPanel::Before) && shown(StepPanel::After);
@@ -683,6 +856,36 @@ std::optional<std::pair<float, float>> StepBarsView::stepCentreInScene(StepPanel
   float xPx = 0, yPx = 0;
   if (!pointsToScene(f.px(x), f.py(y), xPx, yPx)) return std::nullopt;
   return std::make_pair(xPx, yPx);
+}
+
+std::vector<figure::LegendItem> StepBarsView::figureLegend() const {
+  return legendItems(theme());
+}
+
+std::string StepBarsView::plottedCsv() const {
+  std::string out =
+      "take,label,mirrored,step_index,aligned_step,kept,key,speed_mps,start_s,duration_s\n";
+  const auto quoted = [](const std::string& text) {
+    std::string q = "\"";
+    for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  };
+  const auto number = [](double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", v);
+    return std::string(buffer);
+  };
+  for (const Row& row : rows()) {
+    const TakeAlignment& take = graph_.takes[static_cast<size_t>(row.take)];
+    for (const AlignedStep& step : take.steps) {
+      out += quoted(take.take.name()) + "," + quoted(row.label) + "," +
+             (take.take.mirrored ? "1" : "0") + "," + std::to_string(step.stepIndex) + "," +
+             std::to_string(step.alignedIndex) + "," + (step.kept ? "1" : "0") + "," +
+             (isKeyStep(take, step) ? "1" : "0") + "," + number(step.speedMps) + "," +
+             number(step.startS) + "," + number(step.durationS) + "\n";
+    }
+  }
+  return out;
 }
 
 }  // namespace stepgraph::views

@@ -112,7 +112,9 @@ std::string writeSvg(const Canvas& canvas, const std::string& title) {
             }
           } else if constexpr (std::is_same_v<T, TextShape>) {
             out << "<text x=\"" << num(s.baselineX) << "\" y=\"" << num(s.baselineY)
-                << "\" font-family=\"" << kFontFamily << "\" font-size=\"" << num(s.sizePt) << "\""
+                << "\" font-family=\"" << escape(s.family)
+                << (s.family.find("Serif") != std::string::npos ? ", serif" : ", sans-serif")
+                << "\" font-size=\"" << num(s.sizePt) << "\""
                 << (s.bold ? " font-weight=\"bold\"" : "") << " fill=\"" << s.colour.hex() << "\"";
             if (s.rotated)
               out << " transform=\"rotate(-90 " << num(s.anchorX) << " " << num(s.anchorY) << ")\"";

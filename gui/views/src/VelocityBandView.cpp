@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 
@@ -24,6 +25,21 @@ namespace {
 /// Half the width of the band drawn around a graph of one aligned step (a jump's single step):
 /// an area needs an extent along x, and a bar this wide reads as "this step's range".
 constexpr double kSinglePointHalfWidthSteps = 0.3;
+/// A data marker: filled, filled with a light edge (outlined), or hollow (the background
+/// inside a ring of the colour).
+void drawMarker(Canvas& canvas, Point at, Marker marker, double sizePt, const Rgb& colour,
+                bool hollow, bool outlined, const Rgb& background, double edgePt) {
+  if (hollow) {
+    canvas.marker(at, marker, sizePt, background, Stroke{colour, 1.6 * edgePt});
+  } else if (outlined) {
+    canvas.marker(at, marker, sizePt, colour, Stroke{background, edgePt});
+  } else {
+    canvas.marker(at, marker, sizePt, colour);
+  }
+}
+
+/// The std band is drawn only when it covers less than this share of the min/max band.
+constexpr double kStdBandMaxShare = 0.85;
 
 }  // namespace
 
@@ -36,6 +52,9 @@ struct VelocityBandView::Layer {
   Dash dash = Dash::Solid;
   std::optional<Marker> marker;
   double markerPt = 0.0;
+  std::string csvName;    ///< the CSV's layer column: take, mean, highlight, synthesised, ...
+  bool hollow = false;    ///< markers filled with the background, outlined in the colour
+  bool outlined = false;  ///< filled markers with a thin background-coloured edge
 };
 
 VelocityBandView::VelocityBandView() = default;
@@ -119,11 +138,8 @@ std::vector<VelocityBandView::Layer> VelocityBandView::layers() const {
   const Theme& t = theme();
   const Theme::ChartSizes s = t.chartSizes();
   std::vector<Layer> out;
-  bool bandHasArea = false, stdHasArea = false;
-  for (const GraphPoint& p : graph_.points) {
-    bandHasArea |= p.maxMps > p.minMps + 1e-9;
-    stdHasArea |= p.stdMps > 1e-9;
-  }
+  bool bandHasArea = false;
+  for (const GraphPoint& p : graph_.points) bandHasArea |= p.maxMps > p.minMps + 1e-9;
   const bool single = graph_.points.size() == 1;
   if (!graph_.points.empty() && options_.showMinMax && (bandHasArea || single)) {
     Layer l;
@@ -132,7 +148,7 @@ std::vector<VelocityBandView::Layer> VelocityBandView::layers() const {
     l.colour = t.band;
     out.push_back(l);
   }
-  if (!graph_.points.empty() && options_.showStd && stdHasArea) {
+  if (stdBandDrawn()) {
     Layer l;
     l.kind = Layer::Std;
     l.label = "mean \xc2\xb1 1 std";
@@ -146,7 +162,9 @@ std::vector<VelocityBandView::Layer> VelocityBandView::layers() const {
       const bool clips = options_.mirrors == MirrorMode::Show;
       const size_t n = l.profiles.size() + (highlighted_ >= 0 ? 1 : 0);
       l.label = std::to_string(n) + (clips ? " clips" : n == 1 ? " capture" : " captures");
+      if (!options_.countInLegend) l.label = clips ? "clips" : "captures";
       l.colour = t.takeLine;
+      l.csvName = "take";
       l.widthPt = s.takeLinePt;
       out.push_back(l);
     }
@@ -157,6 +175,7 @@ std::vector<VelocityBandView::Layer> VelocityBandView::layers() const {
     l.profiles = {overlay_->linear};
     l.label = overlay_->linear.label;
     l.colour = t.baseline;
+    l.csvName = "linear";
     l.widthPt = s.overlayLinePt;
     l.dash = Dash::Dashed;
     out.push_back(l);
@@ -171,6 +190,7 @@ std::vector<VelocityBandView::Layer> VelocityBandView::layers() const {
     l.profiles = {mean};
     l.label = "mean";
     l.colour = t.mean;
+    l.csvName = "mean";
     l.widthPt = s.meanLinePt;
     l.marker = Marker::Circle;
     l.markerPt = s.markerPt;
@@ -181,35 +201,43 @@ std::vector<VelocityBandView::Layer> VelocityBandView::layers() const {
     Layer l;
     l.profiles = {takeProfile(take)};
     if (!l.profiles.front().empty()) {
-      l.label = "take " + take.take.name();
+      const std::string mapped = mappedLabel(take.take);
+      l.label = "take " + (mapped.empty() ? take.take.name() : mapped);
       l.colour = t.highlight;
+      l.csvName = "highlight";
       l.widthPt = s.highlightLinePt;
       l.marker = Marker::Circle;
       l.markerPt = s.markerPt * 0.8;
       out.push_back(l);
     }
   }
-  if (overlay && options_.showSynthesis && !overlay_->achieved.empty()) {
-    Layer l;
-    l.profiles = {overlay_->achieved};
-    l.label = overlay_->achieved.label;
-    l.colour = t.synthesis;
-    l.widthPt = s.overlayLinePt;
-    l.marker = Marker::Diamond;
-    l.markerPt = s.markerPt * 1.15;
-    out.push_back(l);
-  }
-  // What the synthesis asked for lies on or near the achieved line: drawn last, as dots
-  // with gaps, so both stay visible.
+  // What the synthesis asked for lies on or near the achieved line: drawn under it, dotted,
+  // with hollow squares larger than the synthesis's diamonds, so that with no error at all
+  // each diamond sits inside a square and both read.
   if (overlay && options_.showRequested && !overlay_->requested.empty()) {
     Layer l;
     l.profiles = {overlay_->requested};
     l.label = overlay_->requested.label;
     l.colour = t.requested;
+    l.csvName = "requested";
     l.widthPt = s.requestedLinePt;
     l.dash = Dash::Dotted;
     l.marker = Marker::Square;
-    l.markerPt = s.markerPt * 0.55;
+    l.markerPt = s.markerPt * 1.45;
+    l.hollow = true;
+    out.push_back(l);
+  }
+  // The synthesised profile on top of everything: it is what the figure is about.
+  if (overlay && options_.showSynthesis && !overlay_->achieved.empty()) {
+    Layer l;
+    l.profiles = {overlay_->achieved};
+    l.label = overlay_->achieved.label;
+    l.colour = t.synthesis;
+    l.csvName = "synthesised";
+    l.widthPt = s.overlayLinePt;
+    l.marker = Marker::Diamond;
+    l.markerPt = s.markerPt * 1.15;
+    l.outlined = true;  // a light edge keeps it apart from the mean's dark line
     out.push_back(l);
   }
   return out;
@@ -231,28 +259,78 @@ std::vector<std::string> VelocityBandView::legendLabels() const {
   return labels;
 }
 
+bool VelocityBandView::stdBandDrawn() const {
+  if (graph_.points.empty() || !options_.showStd) return false;
+  // The std band is clipped to min/max: it tells something only where it is visibly narrower
+  // than that band. Compare their areas (sums of heights over the steps).
+  double bandArea = 0.0, stdArea = 0.0;
+  for (const GraphPoint& p : graph_.points) {
+    const double lo = std::clamp(p.meanMps - p.stdMps, p.minMps, p.maxMps);
+    const double hi = std::clamp(p.meanMps + p.stdMps, p.minMps, p.maxMps);
+    bandArea += p.maxMps - p.minMps;
+    stdArea += hi - lo;
+  }
+  return stdArea > 1e-9 && stdArea < kStdBandMaxShare * bandArea;
+}
+
 SpeedRange VelocityBandView::speedRange() const {
   if (options_.speedRange) return *options_.speedRange;
   SpeedRange range;
-  double top = 0.0;
-  for (const GraphPoint& p : graph_.points) top = std::max({top, p.maxMps, p.meanMps});
-  for (const TakeAlignment& take : graph_.takes)
-    for (const AlignedStep& s : take.steps) top = std::max(top, s.speedMps);
-  if (overlay_)
+  double top = 0.0, bottom = std::numeric_limits<double>::max();
+  const auto see = [&](double v) {
+    if (!std::isfinite(v)) return;
+    top = std::max(top, v);
+    bottom = std::min(bottom, v);
+  };
+  for (const GraphPoint& p : graph_.points) see(p.maxMps), see(p.minMps), see(p.meanMps);
+  if (options_.showTakes || highlighted_ >= 0)
+    for (const TakeAlignment& take : graph_.takes)
+      for (const AlignedStep& s : take.steps)
+        if (s.kept) see(s.speedMps);
+  if (overlayDrawn())
     for (const SpeedProfile* p : {&overlay_->achieved, &overlay_->requested, &overlay_->linear})
-      for (double v : p->speedMps) top = std::max(top, v);
+      for (double v : p->speedMps) see(v);
+  if (options_.niceRange && bottom <= top) {
+    const auto [lo, hi] = figure::niceSpeedRange(std::max(0.0, bottom), top);
+    range.minMps = lo;
+    range.maxMps = hi;
+    return range;
+  }
   if (top > range.maxMps) range.maxMps = std::ceil(top);
   return range;
 }
 
 double VelocityBandView::preferredHeightIn(double widthIn, double fontScale) const {
-  // Wide figures get relatively less height (a page-wide figure of column proportions would
-  // fill the page); the type scale adds room for its larger header.
-  const double h = 1.25 + 0.42 * widthIn;
-  return std::clamp(h, 2.4, 7.5) * (fontScale > 1.0 ? 1.0 + 0.15 * (fontScale - 1.0) : 1.0);
+  // The header and a legend above or below are measured; the plot gets a height of its own
+  // (about half the width, within 1.4-3.6 in) so that no header squeezes it at column width.
+  Theme t = theme();
+  t.scale *= fontScale;
+  VelocityBandView probe;
+  probe.setTheme(t);
+  probe.setGraph(graph_);
+  probe.setOptions(options_);
+  probe.setLook(look_);
+  probe.setOverlay(overlay_);
+  probe.highlighted_ = highlighted_;
+  const figure::FontScope font(t.chartFont);
+  const double widthPt = widthIn * 72.0;
+  const Theme::ChartSizes s = t.chartSizes();
+  double headerPt = probe.headerPt(nullptr, widthPt);
+  const LegendPlacement placement = probe.legendPlacement(widthPt);
+  if (options_.showLegend &&
+      (placement == LegendPlacement::Above || placement == LegendPlacement::Below)) {
+    const auto items = probe.legendItems(probe.layers());
+    const double h = figure::layoutLegend(nullptr, items, 0, 0, widthPt - 2 * s.padPt, t);
+    if (h > 0) headerPt += h + 0.8 * s.padPt;
+  }
+  headerPt += 0.6 * figure::measureText("0", s.tickPt).heightPt();
+  const double axisPt = s.tickLengthPt + s.tickGapPt * 2.2 + 1.2 * (s.tickPt + s.axisTitlePt);
+  const double plotPt = std::clamp(0.5 * widthIn, 1.4, 3.6) * 72.0 * (fontScale > 1.0 ? 1.1 : 1.0);
+  return std::min(40.0, (headerPt + plotPt + axisPt + s.padPt) / 72.0);
 }
 
 std::string VelocityBandView::subtitle() const {
+  if (!look_.subtitle.empty()) return look_.subtitle;
   std::string text;
   if (graph_.derived) {
     text = "derived by inverting " + graph_.derivedFrom + " (no captured takes)";
@@ -273,8 +351,8 @@ std::string VelocityBandView::subtitle() const {
   }
   text += ", aligned on the step of ";
   text += graph_.extreme == KeyExtreme::Max ? "maximum" : "minimum";
-  text += " root velocity; window " + std::to_string(-graph_.stepsBefore) + ".." +
-          std::to_string(graph_.stepsAfter);
+  text += " root velocity; window " + figure::tickNumber(-graph_.stepsBefore, 0) + ".." +
+          figure::tickNumber(graph_.stepsAfter, 0);
   if (overlay_ && !overlayDrawn()) {
     text += "; overlay " + overlay_->origin + " > " + overlay_->target +
             " not drawn: this chart is " + graph_.origin + " > " + graph_.target;
@@ -284,47 +362,90 @@ std::string VelocityBandView::subtitle() const {
   return text;
 }
 
+double VelocityBandView::headerPt(Canvas* canvas, double widthPt) const {
+  const Theme& t = theme();
+  const Theme::ChartSizes s = t.chartSizes();
+  const double pad = s.padPt;
+  double y = pad;
+  const double titleX =
+      canvas ? drawPanelLetter(*canvas, pad, y)
+             : pad + (look_.panelLetter.empty()
+                          ? 0.0
+                          : figure::measureText(look_.panelLetter, s.titlePt * 1.2, true).widthPt +
+                                0.6 * s.titlePt);
+  const double inner = widthPt - pad - titleX;
+  double textH = 0.0;
+  if (look_.showTitle) {
+    std::string title = !look_.title.empty() ? look_.title : options_.title;
+    if (title.empty())
+      title = graph_.origin + " > " + graph_.target + ": root velocity per aligned step";
+    const auto lines = figure::wrapText(title, inner, s.titlePt, true, 2);
+    const TextStyle style{s.titlePt, true, t.text, HAlign::Left, VAlign::Top};
+    textH += canvas ? figure::drawLines(*canvas, lines, titleX, y + textH, style, "title")
+                    : lines.size() * figure::measureText("Mg", s.titlePt, true).heightPt() * 1.05;
+    textH += 0.15 * s.subtitlePt;
+  }
+  if (look_.showSubtitle) {
+    const auto lines = figure::wrapText(subtitle(), inner, s.subtitlePt, false, 3);
+    const TextStyle style{s.subtitlePt, false, t.text.mix(t.background, 0.25), HAlign::Left,
+                          VAlign::Top};
+    textH += canvas ? figure::drawLines(*canvas, lines, titleX, y + textH, style, "subtitle")
+                    : lines.size() * figure::measureText("Mg", s.subtitlePt).heightPt() * 1.05;
+  }
+  if (textH == 0.0 && !look_.panelLetter.empty()) {
+    textH = figure::measureText("Mg", s.titlePt * 1.2, true).heightPt();
+  }
+  return textH > 0.0 ? y + textH + 0.5 * pad : y;
+}
+
+std::vector<figure::LegendItem> VelocityBandView::legendItems(
+    const std::vector<Layer>& drawn) const {
+  std::vector<figure::LegendItem> items;
+  const Rgb background = theme().background;
+  const double edgePt = theme().chartSizes().stepOutlinePt;
+  for (const Layer& l : drawn) {
+    if (l.label.empty()) continue;
+    figure::LegendItem item;
+    item.label = l.label;
+    if (l.kind != Layer::Line) {
+      item.symbol = [c = l.colour](Canvas& cv, double x, double yy, double w, double h) {
+        cv.rect(x, yy, w, h, c);
+      };
+    } else {
+      item.symbol = [l, background, edgePt](Canvas& cv, double x, double yy, double w, double h) {
+        cv.line({x, yy + h / 2}, {x + w, yy + h / 2}, Stroke{l.colour, l.widthPt, l.dash});
+        if (l.marker)
+          drawMarker(cv, {x + w / 2, yy + h / 2}, *l.marker, l.markerPt, l.colour, l.hollow,
+                     l.outlined, background, edgePt);
+      };
+    }
+    items.push_back(item);
+  }
+  return items;
+}
+
 void VelocityBandView::draw(Canvas& canvas) {
   const Theme& t = theme();
   const Theme::ChartSizes s = t.chartSizes();
   const double W = canvas.widthPt(), H = canvas.heightPt(), pad = s.padPt;
   const double inner = W - 2 * pad;
-  double y = pad;
-  std::string title = options_.title;
-  if (title.empty())
-    title = graph_.origin + " > " + graph_.target + ": root velocity per aligned step";
-  const auto titleLines = figure::wrapText(title, inner, s.titlePt, true, 2);
-  y += figure::drawLines(canvas, titleLines, pad, y,
-                         {s.titlePt, true, t.text, HAlign::Left, VAlign::Top}, "title");
-  y += 0.15 * s.subtitlePt;
-  const auto subLines = figure::wrapText(subtitle(), inner, s.subtitlePt, false, 3);
-  y += figure::drawLines(
-      canvas, subLines, pad, y,
-      {s.subtitlePt, false, t.text.mix(t.background, 0.25), HAlign::Left, VAlign::Top}, "subtitle");
-  y += 0.5 * pad;
+  double y = headerPt(&canvas, W);
 
   const std::vector<Layer> drawn = layers();
-  if (options_.showLegend) {
-    std::vector<figure::LegendItem> items;
-    for (const Layer& l : drawn) {
-      if (l.label.empty()) continue;
-      figure::LegendItem item;
-      item.label = l.label;
-      if (l.kind != Layer::Line) {
-        item.symbol = [c = l.colour](Canvas& cv, double x, double yy, double w, double h) {
-          cv.rect(x, yy, w, h, c);
-        };
-      } else {
-        item.symbol = [l](Canvas& cv, double x, double yy, double w, double h) {
-          cv.line({x, yy + h / 2}, {x + w, yy + h / 2}, Stroke{l.colour, l.widthPt, l.dash});
-          if (l.marker) cv.marker({x + w / 2, yy + h / 2}, *l.marker, l.markerPt, l.colour);
-        };
-      }
-      items.push_back(item);
-    }
+  const std::vector<figure::LegendItem> items =
+      options_.showLegend ? legendItems(drawn) : std::vector<figure::LegendItem>{};
+  LegendPlacement placement = items.empty() ? LegendPlacement::Off : legendPlacement(W);
+  double legendW = 0.0, legendBelowH = 0.0;
+  if (placement == LegendPlacement::Above) {
     const double h = figure::layoutLegend(&canvas, items, pad, y, inner, t);
     if (h > 0) y += h + 0.8 * pad;
+  } else if (placement == LegendPlacement::Right) {
+    legendW = std::min(figure::legendColumnWidth(items, t), 0.4 * inner);
+  } else if (placement == LegendPlacement::Below) {
+    legendBelowH = figure::layoutLegend(nullptr, items, pad, 0, inner, t);
   }
+  // The top tick label is centred on the plot's top edge: room for its upper half.
+  y += 0.6 * figure::measureText("0", s.tickPt).heightPt();
 
   // Axes.
   double xLo = std::numeric_limits<double>::max(), xHi = std::numeric_limits<double>::lowest();
@@ -334,6 +455,10 @@ void VelocityBandView::draw(Canvas& canvas) {
     for (const SpeedProfile& p : l.profiles)
       for (double x : p.alignedStep) xLo = std::min(xLo, x), xHi = std::max(xHi, x);
   if (xLo > xHi) xLo = -1, xHi = 1;
+  if (options_.stepRange) {
+    xLo = options_.stepRange->first;
+    xHi = options_.stepRange->second;
+  }
   const int lo = static_cast<int>(std::floor(xLo)), hi = static_cast<int>(std::ceil(xHi));
   const double xPad = graph_.points.size() == 1 && lo == hi ? 1.0 : 0.35;
   const SpeedRange range = speedRange();
@@ -341,10 +466,12 @@ void VelocityBandView::draw(Canvas& canvas) {
   bottom.grid = true;
   const auto ticks = figure::speedTicks(range.minMps, range.maxMps);
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
-  figure::Axis left = figure::numericAxis(range.minMps, range.maxMps, step, step < 1.0 ? 1 : 0,
-                                          "root velocity (m/s)");
+  const int decimals = step < 0.5 - 1e-9 ? 2 : step < 1.0 ? 1 : 0;
+  figure::Axis left =
+      figure::numericAxis(range.minMps, range.maxMps, step, decimals, "root velocity (m/s)");
   left.grid = true;
-  const double plotBottom = H - pad - figure::bottomAxisHeight(bottom, s);
+  const double legendBelowPt = legendBelowH > 0 ? legendBelowH + 0.8 * pad : 0.0;
+  const double plotBottom = H - pad - legendBelowPt - figure::bottomAxisHeight(bottom, s);
   const double plotH = std::max(10.0, plotBottom - y);
   // A short plot takes a shorter axis title rather than a cut one.
   for (const char* axisTitle : {"root velocity (m/s)", "velocity (m/s)", "m/s"}) {
@@ -353,7 +480,14 @@ void VelocityBandView::draw(Canvas& canvas) {
   }
   figure::thinTicks(left, plotH, true, s);
   const double plotX = pad + figure::leftAxisWidth(left, s);
-  const double plotW = std::max(10.0, W - pad - plotX);
+  const double legendGap = legendW > 0 ? 1.2 * pad : 0.0;
+  const double plotW = std::max(10.0, W - pad - legendW - legendGap - plotX);
+  // And a narrow one a shorter step title (--width-in 2).
+  for (const char* stepTitle :
+       {"aligned step (key step = 0)", "aligned step (key = 0)", "aligned step", "step"}) {
+    bottom.title = stepTitle;
+    if (figure::measureText(stepTitle, s.axisTitlePt).widthPt <= plotW) break;
+  }
   figure::thinTicks(bottom, plotW, false, s);
   const figure::Frame f{plotX, y, plotW, plotH, bottom.min, bottom.max, left.min, left.max};
   figure::drawGrid(canvas, f, left, bottom, t);
@@ -397,11 +531,69 @@ void VelocityBandView::draw(Canvas& canvas) {
       if (!markers) continue;
       const Marker m = l.marker.value_or(Marker::Circle);
       const double size = l.marker ? l.markerPt : s.markerPt * 0.7;
-      for (const Point& q : pts) canvas.marker(q, m, size, l.colour);
+      for (const Point& q : pts)
+        drawMarker(canvas, q, m, size, l.colour, l.hollow, l.outlined, t.background,
+                   s.stepOutlinePt);
     }
   }
   canvas.popClip();
   figure::drawAxes(canvas, f, left, bottom, t);
+
+  if (placement == LegendPlacement::Right) {
+    figure::layoutLegend(&canvas, items, W - pad - legendW, f.y, legendW, t, true);
+  } else if (placement == LegendPlacement::Below) {
+    figure::layoutLegend(&canvas, items, pad, H - pad - legendBelowH, inner, t);
+  } else if (placement == LegendPlacement::Inside) {
+    // One column on a white box in the top right corner of the plot.
+    const double boxPad = 0.4 * s.legendPt;
+    const double w = std::min(figure::legendColumnWidth(items, t), 0.6 * f.w - 2 * boxPad);
+    const double h = figure::layoutLegend(nullptr, items, 0, 0, w, t, true);
+    const double bx = f.x + f.w - w - 2 * boxPad - 0.5 * pad, by = f.y + 0.5 * pad;
+    canvas.rect(bx, by, w + 2 * boxPad, h + 2 * boxPad, t.background,
+                Stroke{t.axis.mix(t.background, 0.5), s.gridLinePt});
+    figure::layoutLegend(&canvas, items, bx + boxPad, by + boxPad, w, t, true);
+  }
+}
+
+std::vector<figure::LegendItem> VelocityBandView::figureLegend() const {
+  return legendItems(layers());
+}
+
+std::string VelocityBandView::plottedCsv() const {
+  std::string out = "layer,label,aligned_step,value_mps\n";
+  const auto quoted = [](const std::string& text) {
+    std::string q = "\"";
+    for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  };
+  const auto number = [](double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", v);
+    return std::string(buffer);
+  };
+  for (const Layer& l : layers()) {
+    if (l.kind == Layer::MinMax || l.kind == Layer::Std) {
+      const bool stdBand = l.kind == Layer::Std;
+      for (const GraphPoint& p : graph_.points) {
+        const double a = stdBand ? std::clamp(p.meanMps - p.stdMps, p.minMps, p.maxMps) : p.minMps;
+        const double b = stdBand ? std::clamp(p.meanMps + p.stdMps, p.minMps, p.maxMps) : p.maxMps;
+        const std::string name = stdBand ? "std" : "minmax";
+        out += name + "_low," + quoted(l.label) + "," + std::to_string(p.alignedStep) + "," +
+               number(a) + "\n";
+        out += name + "_high," + quoted(l.label) + "," + std::to_string(p.alignedStep) + "," +
+               number(b) + "\n";
+      }
+      continue;
+    }
+    for (const SpeedProfile& p : l.profiles) {
+      const std::string label = p.label.empty() ? l.label : p.label;
+      for (size_t k = 0; k < p.alignedStep.size(); ++k) {
+        out += l.csvName + "," + quoted(label) + "," + number(p.alignedStep[k]) + "," +
+               number(p.speedMps[k]) + "\n";
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace stepgraph::views

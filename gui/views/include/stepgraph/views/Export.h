@@ -33,9 +33,10 @@ struct ImageSize {
 /// "WxH" (e.g. "1280x720"), 16..16384 each; empty on anything else.
 std::optional<ImageSize> parseImageSize(std::string_view text);
 
-enum class ExportFormat { Png, Svg, Pdf };
-/// By extension (.png, .svg, .pdf, case-insensitive); throws std::invalid_argument naming the
-/// file and the supported extensions otherwise.
+enum class ExportFormat { Png, Svg, Pdf, Eps, Tiff };
+/// By extension (.png, .svg, .pdf, .eps, .tif/.tiff, case-insensitive); throws
+/// std::invalid_argument naming the file and the supported extensions otherwise. EPS (fonts
+/// embedded) and TIFF (RGB, uncompressed, with its density) are what some journals ask for.
 ExportFormat exportFormatFor(const std::filesystem::path& path);
 
 struct ExportOptions {
@@ -76,11 +77,11 @@ ExportOptions presetOptions(const FigurePreset& preset);
 vtkSmartPointer<vtkImageData> renderImage(View& view, const ExportOptions& options);
 /// PNG of any view.
 void exportPng(View& view, const std::filesystem::path& path, const ExportOptions& options);
-/// SVG or PDF of a chart view, by extension, at the figure's physical size (scale must be 1:
+/// SVG, PDF or EPS of a chart view, by extension, at the figure's physical size (scale must be 1:
 /// a vector has no pixel density). Text stays text; the PDF embeds its font.
 void exportVector(View& view, const std::filesystem::path& path, const ExportOptions& options);
-/// By extension: PNG for any view, SVG and PDF for charts (std::invalid_argument naming the
-/// supported extensions for a 3D view).
+/// By extension: PNG for any view, TIFF, SVG, PDF and EPS for charts (std::invalid_argument naming
+/// the supported extensions for a 3D view).
 void exportFigure(View& view, const std::filesystem::path& path, const ExportOptions& options);
 
 /// Writes an image as PNG, atomically.

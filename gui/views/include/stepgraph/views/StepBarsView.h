@@ -30,7 +30,8 @@ struct StepBarsOptions {
   bool showRestSteps = true;   ///< steps from or into standing drawn lighter, dashed
   /// Empty: the fixed scale (Theme::kSpeedScale*), widened only to hold a faster step.
   std::optional<SpeedRange> speedRange;
-  std::string title;  ///< empty: "<origin> > <target>: steps per capture"
+  bool niceRange = false;  ///< without speedRange: a nice range around this graph's steps
+  std::string title;       ///< empty: "<origin> > <target>: steps per capture"
 };
 
 /// What lies under a point of a panel.
@@ -97,6 +98,10 @@ class StepBarsView : public TransitionChartView {
   /// A size (pixels at 96 dpi) that gives every row room for its label (the studio's export).
   static std::pair<int, int> preferredSize(int takeCount, StepPanels panels);
   double preferredHeightIn(double widthIn, double fontScale) const override;
+  /// One line per drawn step: take,label,mirrored,step_index,aligned_step,kept,key,speed_mps,
+  /// start_s,duration_s.
+  std::string plottedCsv() const override;
+  std::vector<figure::LegendItem> figureLegend() const override;
 
  protected:
   void draw(figure::Canvas& canvas) override;
@@ -116,6 +121,10 @@ class StepBarsView : public TransitionChartView {
   }
   void buildRows() const;
   double headerHeightPt(figure::Canvas* canvas, double widthPt, const Theme& theme) const;
+  std::vector<figure::LegendItem> legendItems(const Theme& theme) const;
+  /// Where the legend goes: above (the default), below or off (right and inside are drawn
+  /// below: the rows need the width, and a legend inside would cover steps).
+  LegendPlacement barsLegend() const;
   void drawPanel(figure::Canvas& canvas, Panel& panel, double rowLabelPt, int labelEvery);
 
   StepBarsOptions options_;

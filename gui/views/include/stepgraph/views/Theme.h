@@ -31,6 +31,9 @@ struct Theme {
   double tickLabelFontPt = 12.0;
   double legendFontPt = 12.0;
   double annotationFontPt = 12.0;
+  /// The font of the chart figures (a fontconfig family: DejaVu Sans, Liberation Sans or
+  /// Liberation Serif, see FigureLook.h's figureFonts()).
+  std::string chartFont = "DejaVu Sans";
 
   // Lines and markers, in pixels at scale 1.
   double axisLineWidthPx = 1.2;
@@ -50,15 +53,19 @@ struct Theme {
   Rgb axis = Rgb::fromHex("#404040");
   Rgb grid = Rgb::fromHex("#e3e3e3");
 
-  // Charts (Okabe-Ito hues: distinct for the common colour-vision deficiencies).
+  // Charts (Okabe-Ito hues: distinct for the common colour-vision deficiencies). Lightness
+  // carries the layers apart where hue cannot (greyscale print, deuteranopia): the two bands
+  // are light fills, every line over them is dark, and the lines differ in style and marker
+  // too (mean solid with circles, synthesised solid with diamonds, requested dotted with
+  // hollow squares, baseline dashed). tests/gui/FigureTest.cpp checks the rasterised figure.
   Rgb mean = Rgb::fromHex("#0b3d91");       ///< mean velocity line
-  Rgb band = Rgb::fromHex("#9ec3e6");       ///< min/max band fill
-  Rgb stdBand = Rgb::fromHex("#5b9bd5");    ///< +-1 std band fill
+  Rgb band = Rgb::fromHex("#dce9f5");       ///< min/max band fill
+  Rgb stdBand = Rgb::fromHex("#a9c9e8");    ///< +-1 std band fill
   Rgb takeLine = Rgb::fromHex("#8c8c8c");   ///< thin per-take lines
   Rgb highlight = Rgb::fromHex("#d55e00");  ///< highlighted take, key steps (vermillion)
-  Rgb synthesis = Rgb::fromHex("#009e73");  ///< synthesised profile (bluish green)
-  Rgb requested = Rgb::fromHex("#000000");  ///< requested profile: black dots, drawn on top
-  Rgb baseline = Rgb::fromHex("#cc79a7");   ///< linear baseline (reddish purple)
+  Rgb synthesis = Rgb::fromHex("#006e50");  ///< synthesised profile (dark bluish green)
+  Rgb requested = Rgb::fromHex("#000000");  ///< requested profile: black dots, hollow squares
+  Rgb baseline = Rgb::fromHex("#9c3d74");   ///< linear baseline (dark reddish purple)
   Rgb window = Rgb::fromHex("#fff4d6");     ///< kept window behind the aligned panel
   Rgb stepOutline = Rgb::fromHex("#ffffff");
   double bandOpacity = 1.0;   ///< bands are drawn opaque (stacked) so print matches screen

@@ -5,13 +5,19 @@
 
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "stepgraph/analytics/TakeRef.h"
 #include "stepgraph/analytics/TransitionGraph.h"
 #include "stepgraph/views/ChartView.h"
+#include "stepgraph/views/FigureLook.h"
 #include "stepgraph/views/Theme.h"
 
 namespace stepgraph::views {
+
+namespace figure {
+struct LegendItem;
+}
 
 /// Whether mirrored copies of captures get rows and lines of their own.
 enum class MirrorMode {
@@ -43,13 +49,28 @@ class TransitionChartView : public ChartView {
   int highlightedTake() const { return highlighted_; }
   /// The highlighted take, if any.
   std::optional<TakeRef> highlightedTakeRef() const;
+  /// Title, subtitle, take labels, legend placement and panel letter (FigureLook.h).
+  void setLook(const FigureLook& look);
+  const FigureLook& look() const { return look_; }
+  /// The values the figure plots, as CSV (a header line, then one line per value).
+  virtual std::string plottedCsv() const = 0;
+  /// The legend's entries as drawn (a multi-panel figure draws one legend for its panels).
+  virtual std::vector<figure::LegendItem> figureLegend() const = 0;
+  /// A take's label from the look's map, or empty when the map has none for it.
+  std::string mappedLabel(const TakeRef& take) const;
 
  protected:
   /// After setGraph: what a chart derives from the graph is stale.
   virtual void graphChanged() {}
 
+  /// The legend placement Auto resolves to at a figure width.
+  LegendPlacement legendPlacement(double widthPt) const;
+  /// Draws the panel letter at the top left and returns the x where the title may start.
+  double drawPanelLetter(figure::Canvas& canvas, double x, double y) const;
+
   TransitionGraph graph_;
   int highlighted_ = -1;
+  FigureLook look_;
 };
 
 }  // namespace stepgraph::views

@@ -25,9 +25,14 @@ struct VelocityBandOptions {
   bool showLinear = true;     ///< overlay: linear baseline
   bool showLegend = true;
   MirrorMode mirrors = MirrorMode::Merge;
-  /// Empty: the fixed scale, widened only to hold a faster point.
+  /// Empty: the fixed scale, widened only to hold a faster point (or, with niceRange, a nice
+  /// range around this graph's values).
   std::optional<SpeedRange> speedRange;
-  std::string title;  ///< empty: "<origin> > <target>: root velocity per aligned step"
+  bool niceRange = false;
+  /// Aligned steps lo..hi on the x axis (empty: this graph's): panels of a grid share one.
+  std::optional<std::pair<int, int>> stepRange;
+  bool countInLegend = true;  ///< "8 captures" (false: "captures", for a grid's one legend)
+  std::string title;          ///< empty: "<origin> > <target>: root velocity per aligned step"
 };
 
 class VelocityBandView : public TransitionChartView {
@@ -55,6 +60,12 @@ class VelocityBandView : public TransitionChartView {
   static constexpr int kPreferredHeightPx = 620;
   static std::pair<int, int> preferredSize() { return {kPreferredWidthPx, kPreferredHeightPx}; }
   double preferredHeightIn(double widthIn, double fontScale) const override;
+  /// layer,label,aligned_step,value_mps: every value drawn (bands as their low and high edge).
+  std::string plottedCsv() const override;
+  std::vector<figure::LegendItem> figureLegend() const override;
+  /// Whether the +-1 std band is drawn: asked for, and narrower than the min/max band (with
+  /// two or three captures it covers it, and a fill nobody can see is not legend material).
+  bool stdBandDrawn() const;
 
  protected:
   void draw(figure::Canvas& canvas) override;
@@ -62,6 +73,10 @@ class VelocityBandView : public TransitionChartView {
  private:
   struct Layer;
   std::vector<Layer> layers() const;
+  std::vector<figure::LegendItem> legendItems(const std::vector<Layer>& drawn) const;
+  /// Draws (canvas) or measures (nullptr) the title, subtitle and panel letter; returns the
+  /// y below them.
+  double headerPt(figure::Canvas* canvas, double widthPt) const;
   std::vector<SpeedProfile> captureProfiles() const;
   bool overlayDrawn() const;
   std::string subtitle() const;
