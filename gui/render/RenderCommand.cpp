@@ -199,7 +199,7 @@ std::optional<views::SpeedRange> speedRange(const std::string& text) {
 
 bool isVector(const std::string& out) {
   const auto format = views::exportFormatFor(out);
-  return format != views::ExportFormat::Png;
+  return format != views::ExportFormat::Png && format != views::ExportFormat::Tiff;
 }
 
 void checkDisplay() {

@@ -25,3 +25,15 @@ if(TARGET stepgraph)
                      COMMAND ${CMAKE_SOURCE_DIR}/tests/hostile/crash-consistency.sh
                              $<TARGET_FILE:stepgraph> 30 60)
 endif()
+
+# The counts and the synthesis docs/user-guide.md quotes about the shared takes are the data's
+# (issue 23: they went stale while the screenshots were checked).
+if(TARGET stepgraph)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  stepgraph_add_test(NAME docs.guide-numbers-match-the-data KIND command NEEDS_DATA
+    LABELS cli docs TIMEOUT 300
+    COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/tests/docs/check-guide-numbers.py
+            --stepgraph $<TARGET_FILE:stepgraph> --data ${STEPGRAPH_DATA_DIR}
+            --guide ${CMAKE_SOURCE_DIR}/docs/user-guide.md
+            --scratch ${CMAKE_BINARY_DIR}/Testing/Temporary/guide-numbers)
+endif()

@@ -778,11 +778,11 @@ void StepBarsView::drawPanel(Canvas& canvas, Panel& p, double /*rowLabelPt*/, in
   left.max = p.yMax;
   left.showLabels = false;  // the take names are drawn by the caller
   const std::string title =
-      aligned
-          ? firstFitting({"aligned step (key step = 0)", "aligned step (key = 0)", "aligned step"},
-                         f.w, s.axisTitlePt, false)
-          : firstFitting({"step index in the take", "step index", "step"}, f.w, s.axisTitlePt,
-                         false);
+      aligned ? firstFitting({"aligned step (key step = 0)", "aligned step (key = 0)",
+                              "aligned step", "step"},
+                             f.w, s.axisTitlePt, false)
+              : firstFitting({"step index in the take", "step index", "step", "#"}, f.w,
+                             s.axisTitlePt, false);
   figure::Axis bottom = figure::integerAxis(p.lo, p.hi, 0.6, 1, title);
   figure::thinTicks(bottom, f.w, false, s);
   figure::drawAxes(canvas, f, left, bottom, t);
