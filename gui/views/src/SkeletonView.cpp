@@ -17,9 +17,11 @@
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
 #include <vtkUnsignedCharArray.h>
+#include "FontFiles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -122,7 +124,14 @@ void setColour(vtkActor* actor, const Rgb& c) {
 
 void styleTextActor(vtkTextActor* actor, const Theme& t, double pt, const Rgb& colour, bool bold) {
   vtkTextProperty* prop = actor->GetTextProperty();
-  prop->SetFontFamilyAsString(t.fontFamily.c_str());
+  // The charts' font, from its file (VTK's own families are Arial, Courier and Times only).
+  const std::string file = figure::fontFile(t.chartFont, bold);
+  if (file.empty()) {
+    prop->SetFontFamilyAsString(t.fontFamily.c_str());
+  } else {
+    prop->SetFontFamily(VTK_FONT_FILE);
+    prop->SetFontFile(file.c_str());
+  }
   prop->SetFontSize(t.fontPx(pt));
   prop->SetColor(colour.r, colour.g, colour.b);
   prop->SetBold(bold ? 1 : 0);
