@@ -46,7 +46,7 @@ TEST(FrontEnd, UnknownRenderFormIsNamedToo) {
   EXPECT_NE(r.err.find("stepgraph render: unknown command 'bar'; did you mean 'bars'?"),
             std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("commands: bars, bands, skeleton"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("commands: bars, bands, grid, skeleton"), std::string::npos) << r.err;
 }
 #endif
 

@@ -52,7 +52,9 @@ TEST(RenderLauncher, HelpStillListsRender) {
   const test::CliResult r = runCli({"--help"});
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("render"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("Render figures (PNG, SVG, PDF) and skeleton frames"), std::string::npos)
+  EXPECT_NE(r.out.find(
+                "Render figures (PNG, TIFF, SVG, PDF, EPS), multi-panel grids and skeleton frames"),
+            std::string::npos)
       << r.out;
 }
 

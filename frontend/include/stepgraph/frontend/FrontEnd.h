@@ -191,7 +191,7 @@ inline void addLimitOptions(CLI::App& app) {
 inline constexpr const char* kStepgraphDescription =
     "stepgraph: step-based analysis and synthesis of locomotion transitions";
 inline constexpr const char* kRenderDescription =
-    "Render figures (PNG, SVG, PDF) and skeleton frames";
+    "Render figures (PNG, TIFF, SVG, PDF, EPS), multi-panel grids and skeleton frames";
 
 /// Levenshtein distance, for "did you mean": a typo is one or two edits from the command.
 inline std::size_t editDistance(std::string_view a, std::string_view b) {
