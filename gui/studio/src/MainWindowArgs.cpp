@@ -79,10 +79,12 @@ void MainWindow::applyStartupArgs(const StudioArgs& args) {
   if (args.inputs.isEmpty()) return;
   controller_->setAnnotationsSource(args.annotationsPath, args.noAnnotations);
   controller_->openInputs(args.inputs);
-  // Selections apply once this session has loaded (a one-shot connection).
+  // Selections apply once this session has loaded and made its own first selection (a one-shot
+  // connection): applied on sessionChanged, the default pick that follows it replaced them in
+  // the charts and the synthesis panel while the tree and the 3D view kept the take.
   auto connection = std::make_shared<QMetaObject::Connection>();
   *connection =
-      connect(controller_, &StudioController::sessionChanged, this, [this, args, connection] {
+      connect(controller_, &StudioController::sessionReady, this, [this, args, connection] {
         disconnect(*connection);
         QString error;
         if (!applySelections(args, error)) {

@@ -159,14 +159,19 @@ void StudioController::onSessionLoaded(std::shared_ptr<Session> loaded) {
   origin_.clear(), target_.clear(), take_.reset();
   emit sessionChanged();
 
-  bool selected = false;
-  if (take) selected = selectTake(*take, origin, target);
-  if (!selected && !origin.isEmpty()) selected = selectTransition(origin, target);
-  if (!selected) {
+  // The transition first: a take the re-run left in no graph (excluded, dropped) keeps the
+  // transition it was shown under, rather than blanking the charts.
+  if (!origin.isEmpty() && session_->table().findGraph(origin.toStdString(), target.toStdString()))
+    origin_ = origin, target_ = target;
+  if (take) selectTake(*take, origin, target);
+  if (origin_.isEmpty() || !selectedGraph()) {
     for (const auto& [pair, graph] : session_->table().graphs) {
       if (!graph.derived && selectTransition(stdToQ(pair.first), stdToQ(pair.second))) break;
     }
+  } else if (!take || !take_) {
+    emit selectionChanged();
   }
+  emit sessionReady();
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -139,6 +139,10 @@ class StudioController : public QObject {
  signals:
   /// A new session (or a re-run of the same inputs, whose selection was kept).
   void sessionChanged();
+  /// After sessionChanged, once the new session's first selection is made (the kept one of a
+  /// re-run, or the first measured transition): what applies a selection of its own (--select,
+  /// --take) waits for this, or the default would replace it.
+  void sessionReady();
   void selectionChanged();
   void synthesisChanged();
   void synthesisStarted();

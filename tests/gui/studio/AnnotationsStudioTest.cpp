@@ -306,7 +306,9 @@ void AnnotationsStudioTest::removeDeletesTheSelectedContact() {
 void AnnotationsStudioTest::excludeLeavesATakeOutOfEveryGraph() {
   auto w = window(file("exclude.json"));
   QVERIFY(w);
-  QVERIFY(w->controller()->selectTransition("walk", "run"));
+  // The take selected under walk>run, as a click in the tree does.
+  QVERIFY(show(*w, kRun, "walk", "run"));
+  QCOMPARE(w->controller()->selectedOrigin(), QString("walk"));
   const size_t takesBefore = w->controller()->selectedGraph()->takes.size();
   // The session tree's context menu asks the reason.
   whenModal([](QWidget* modal) {
@@ -317,6 +319,26 @@ void AnnotationsStudioTest::excludeLeavesATakeOutOfEveryGraph() {
   });
   emit w->browser()->excludeRequested(kRun);
   QVERIFY(idle(*w));
+  QApplication::processEvents();
+  // The charts and the tree stay on walk>run (the take is in no graph now): neither blank
+  // charts ("Select a transition...") nor the take's row under another transition.
+  QCOMPARE(w->controller()->selectedOrigin() + ">" + w->controller()->selectedTarget(),
+           QString("walk>run"));
+  QVERIFY(w->stepBars()->hasGraph() && w->velocityBand()->hasGraph());
+  QCOMPARE(QString::fromStdString(w->stepBars()->view().graph().origin + ">" +
+                                  w->stepBars()->view().graph().target),
+           QString("walk>run"));
+  QCOMPARE(QString::fromStdString(w->velocityBand()->view().graph().origin + ">" +
+                                  w->velocityBand()->view().graph().target),
+           QString("walk>run"));
+  QCOMPARE(w->stepBars()->view().graph().takes.size(), takesBefore - 2);
+  QVERIFY(w->stepBars()->view().highlightedTake() < 0);  // out of the graph: no highlight
+  const QTreeWidgetItem* current = w->browser()->tree()->currentItem();
+  QVERIFY(current);
+  QCOMPARE(current->data(0, SessionBrowser::OriginRole).toString() + ">" +
+               current->data(0, SessionBrowser::TargetRole).toString(),
+           QString("walk>run"));
+  QVERIFY(w->controller()->selectedTake() == kRun);
   const TakeAnnotation* note = w->controller()->annotations()->take(kRun.id);
   QVERIFY(note && note->excludeReason);
   QCOMPARE(QString::fromStdString(*note->excludeReason), QString("walk phase of one step"));

@@ -148,6 +148,7 @@ class StudioTest : public QObject {
   void mirrorsMenuAndOptionDriveBothCharts();
   void helpMenuListsShortcutsAndFindsTheGuide();
   void stepBarRowsAreShortAndGroupedByParticipant();
+  void startupTakeAndSelectShowTheirTransitionEverywhere();
 };
 
 void StudioTest::parsesArguments() {
@@ -1298,6 +1299,75 @@ void StudioTest::stepBarRowsAreShortAndGroupedByParticipant() {
     }
   }
   QVERIFY(seen.size() >= 3);  // ACCAD, Bandai and CMU participants
+}
+
+namespace {
+
+/// What every panel of the window shows as the transition: "origin>target" per panel, so a
+/// failure names the panel that disagrees.
+QStringList panelTransitions(MainWindow& w) {
+  auto pair = [](const std::string& o, const std::string& t) {
+    return QString::fromStdString(o) + ">" + QString::fromStdString(t);
+  };
+  QStringList out;
+  out << "controller " + w.controller()->selectedOrigin() + ">" + w.controller()->selectedTarget();
+  out << "bars " + (w.stepBars()->hasGraph() ? pair(w.stepBars()->view().graph().origin,
+                                                    w.stepBars()->view().graph().target)
+                                             : QStringLiteral("(none)"));
+  out << "band " + (w.velocityBand()->hasGraph() ? pair(w.velocityBand()->view().graph().origin,
+                                                        w.velocityBand()->view().graph().target)
+                                                 : QStringLiteral("(none)"));
+  out << "synthesis " + w.synthesisPanel()->origin() + ">" + w.synthesisPanel()->target();
+  const QTreeWidgetItem* item = w.browser()->tree()->currentItem();
+  out << "tree " + (item ? item->data(0, SessionBrowser::OriginRole).toString() + ">" +
+                               item->data(0, SessionBrowser::TargetRole).toString()
+                         : QStringLiteral("(none)"));
+  return out;
+}
+
+QStringList expectedTransitions(const QString& transition) {
+  QStringList out;
+  for (const char* panel : {"controller", "bars", "band", "synthesis", "tree"})
+    out << QString::fromLatin1(panel) + " " + transition;
+  return out;
+}
+
+}  // namespace
+
+void StudioTest::startupTakeAndSelectShowTheirTransitionEverywhere() {
+  // As a user starts it (main(): show, then applyStartupArgs; no --screenshot, which waits
+  // synchronously and so never met the bug): the default first pick (the first measured
+  // transition, jog>stop on this corpus) must not replace the asked one in any panel.
+  const QString take = QStringLiteral("cmu_asfamc/127/127_05.amc");
+  for (const QStringList& extra :
+       {QStringList{"--take", take, "--frame", "129"},
+        QStringList{"--select", "run>stop", "--take", take, "--frame", "129"},
+        QStringList{"--select", "run>stop"}}) {
+    const ParsedArgs parsed = parseStudioArgs(
+        QStringList{"stepgraph-studio", "--no-settings", samplesManifest()} + extra);
+    QVERIFY2(!parsed.exit, qPrintable(parsed.message));
+    QVERIFY(parsed.args.screenshotPath.isEmpty());
+    MainWindow window(!parsed.args.noSettings);
+    window.resize(1280, 800);
+    window.show();
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.applyStartupArgs(parsed.args);
+    QVERIFY(window.controller()->waitForIdle(kLoadTimeoutMs));
+    QTRY_VERIFY_WITH_TIMEOUT(window.controller()->session() != nullptr, kLoadTimeoutMs);
+    QApplication::processEvents();
+    const QString what = extra.join(' ') + ": ";
+    QCOMPARE(panelTransitions(window), expectedTransitions("run>stop"));
+    if (!extra.contains("--take")) continue;
+    QCOMPARE(takeName(window.controller()->selectedTake()), take);
+    QVERIFY2(window.stepBars()->view().highlightedTake() >= 0, qPrintable(what + "bars"));
+    QVERIFY2(window.velocityBand()->view().highlightedTake() >= 0, qPrintable(what + "band"));
+    QCOMPARE(SessionBrowser::takeOf(window.browser()->tree()->currentItem()),
+             std::optional<TakeRef>(ref(take)));
+    QCOMPARE(window.playback()->timeline()->frame(), 129);
+    QCOMPARE(window.playback()->timeline()->frameCount(),
+             window.controller()->session()->prepared(ref(take))->frameCount());
+  }
 }
 
 int main(int argc, char** argv) {
