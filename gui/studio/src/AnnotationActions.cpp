@@ -60,12 +60,14 @@ AnnotationActions::AnnotationActions(QMainWindow* window, StudioController* cont
 void AnnotationActions::addFileActions(QMenu* file) {
   save_ = file->addAction(tr("Save &Annotations"), this, [this] { save(false); });
   save_->setObjectName("saveAnnotationsAction");
-  save_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  // Ctrl+S saves what the user edited (the lookup table is an export, without a shortcut).
+  save_->setShortcut(QKeySequence::Save);
   save_->setStatusTip(
       tr("Write the annotations (contact edits, excluded takes) to "
          "annotations.json beside the manifest"));
   saveAs_ = file->addAction(tr("Save Annotations As..."), this, [this] { save(true); });
   saveAs_->setObjectName("saveAnnotationsAsAction");
+  saveAs_->setShortcut(QKeySequence::SaveAs);
   reload_ = file->addAction(tr("Reload Annotations"), this, [this] {
     if (controller_->annotations()->modified() &&
         QMessageBox::question(window_, tr("Reload annotations"),

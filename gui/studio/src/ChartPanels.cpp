@@ -8,6 +8,8 @@
 #include <QStackedWidget>
 #include <QToolTip>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 
 #include "VtkHost.h"
 
@@ -32,6 +34,26 @@ ChartPanel::ChartPanel(std::unique_ptr<views::ChartView> view, const QString& pl
   stack_->addWidget(label);
   stack_->addWidget(host_);
   layout->addWidget(stack_, 1);
+  baseTheme_ = chart_->theme();
+}
+
+double ChartPanel::textScaleFor(QSize sizePx) {
+  // The chart's size in a 1280x800 window (the size its 9 px labels were laid out for).
+  constexpr double kReferenceWidthPx = 620.0, kReferenceHeightPx = 300.0;
+  constexpr double kMaxScale = 1.6;
+  const double grow = std::min(sizePx.width() / kReferenceWidthPx,  //
+                               sizePx.height() / kReferenceHeightPx);
+  return std::clamp(std::floor(grow * 20.0) / 20.0, 1.0, kMaxScale);
+}
+
+void ChartPanel::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  const double scale = textScaleFor(stack_->size());
+  if (scale == textScale_) return;
+  textScale_ = scale;
+  chart_->setTheme(baseTheme_.scaled(scale));
+  textScaleChanged();
+  refresh();
 }
 
 // The host widget detaches the view in its destructor: delete it before the view.
@@ -51,7 +73,16 @@ void ChartPanel::refresh() {
 
 void ChartPanel::exportFigure(const std::filesystem::path& path,
                               const views::ExportOptions& options) {
-  views::exportFigure(*chart_, path, options);
+  // The figure with the theme's type, not the screen's text scale (the export has its own).
+  const views::Theme shown = chart_->theme();
+  chart_->setTheme(baseTheme_);
+  try {
+    views::exportFigure(*chart_, path, options);
+  } catch (...) {
+    chart_->setTheme(shown);
+    throw;
+  }
+  chart_->setTheme(shown);
   refresh();  // export rendered the view at another scale: redraw the on-screen copy
 }
 
@@ -155,7 +186,8 @@ void StepBarsPanel::fitLegend() {
   // The view draws its legend swatches and its velocity scale on one row, and they collide in
   // a figure narrower than about 1000 px (both panels) or 620 px (one). On a narrow dock the
   // swatches give way: the colour scale is what reads the velocities.
-  const int needPx = view_->options().panels == views::StepPanels::Both ? 1000 : 620;
+  const int needPx = static_cast<int>(
+      (view_->options().panels == views::StepPanels::Both ? 1000 : 620) * textScale());
   const bool fits = host()->width() >= needPx;
   if (view_->options().showLegend == fits) return;
   views::StepBarsOptions options = view_->options();

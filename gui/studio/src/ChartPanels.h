@@ -10,6 +10,7 @@
 
 #include "stepgraph/views/Export.h"
 #include "stepgraph/views/StepBarsView.h"
+#include "stepgraph/views/Theme.h"
 #include "stepgraph/views/VelocityBandView.h"
 
 class QCheckBox;
@@ -35,11 +36,20 @@ class ChartPanel : public QWidget {
   virtual void exportFigure(const std::filesystem::path& path, const views::ExportOptions& options);
   /// The size `stepgraph render` would use for the current graph.
   virtual views::ImageSize defaultExportSize() const { return {}; }
+  /// How much larger than the theme's the chart's type is drawn: 1 up to the size the chart
+  /// has in a 1280x800 window, growing with the panel beyond it (up to 1.6), so that a large
+  /// window shows larger text rather than 9 px text on a wide canvas.
+  double textScale() const { return textScale_; }
+  /// The text scale for a chart of `sizePx` on screen (steps of 0.05).
+  static double textScaleFor(QSize sizePx);
 
  protected:
   QWidget* toolbar() const { return toolbar_; }
   void showChart(bool show);
   void refresh();
+  void resizeEvent(QResizeEvent* event) override;
+  /// After textScale() changed (the view's theme is already the new one).
+  virtual void textScaleChanged() {}
 
  private:
   std::unique_ptr<views::ChartView> chart_;
@@ -47,6 +57,8 @@ class ChartPanel : public QWidget {
   QStackedWidget* stack_ = nullptr;
   VtkHost* host_ = nullptr;
   bool hasGraph_ = false;
+  views::Theme baseTheme_;  ///< the view's theme before the text scale
+  double textScale_ = 1.0;
 };
 
 /// A ChartPanel over one view of the selected transition (the step bars or the velocity band):
@@ -115,6 +127,7 @@ class StepBarsPanel : public TransitionChartPanel<views::StepBarsView> {
   /// The tooltip of the row under a point: the take's path and participant ("" off the rows).
   QString rowToolTipAt(const QPoint& widgetPos) const;
   void fitLegend();
+  void textScaleChanged() override { fitLegend(); }
 
   QComboBox* panelsBox_ = nullptr;
   QCheckBox* colourBox_ = nullptr;

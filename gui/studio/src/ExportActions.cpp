@@ -4,6 +4,8 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QMenu>
 #include <stdexcept>
 
@@ -26,7 +28,6 @@ ExportActions::ExportActions(StudioController* controller, StudioSettings& setti
       playback_(playback),
       status_(status) {
   saveTable_ = new QAction(tr("&Save Lookup Table..."), this);
-  saveTable_->setShortcut(QKeySequence::Save);
   connect(saveTable_, &QAction::triggered, this, &ExportActions::exportTableDialog);
   exportBars_ = new QAction(tr("Step Bars Chart (PNG, SVG, PDF)..."), this);
   connect(exportBars_, &QAction::triggered, this, [this] { exportChartDialog(Chart::StepBars); });
@@ -68,10 +69,10 @@ void ExportActions::exportChart(Chart chart, const QString& path) const {
   panel->exportFigure(path.toStdString(), options);
 }
 
-void ExportActions::exportFrame(const QString& path) const {
+void ExportActions::exportFrame(const QString& path, std::optional<views::ImageSize> sizePx) const {
   if (!playback_->hasCharacters()) throw std::runtime_error("nothing shown in the 3D view");
   controller_->refuseOverwritingInputs(path);
-  playback_->exportFramePng(path.toStdString());
+  playback_->exportFramePng(path.toStdString(), sizePx);
 }
 
 QString ExportActions::askSavePath(const QString& title, const QString& key,
@@ -115,7 +116,25 @@ void ExportActions::exportFrameDialog() {
       QStringLiteral("frame_%1.png").arg(playback_->timeline()->frame(), 6, 10, QLatin1Char('0'));
   const QString path = askSavePath(tr("Export 3D frame"), "export", name, tr("PNG (*.png)"));
   if (path.isEmpty()) return;
-  run(tr("Export failed"), path, [&] { exportFrame(path); });
+  // Any size, not only the view's (a slide, a paper's column): the view's is the default.
+  const views::ImageSize shown = playback_->viewSizePx();
+  bool ok = false;
+  const QString text = QInputDialog::getText(
+      status_.window(), tr("Export 3D frame"),
+      tr("Size in pixels, WIDTHxHEIGHT (16 to 16384 each; the view is %1x%2):")
+          .arg(shown.widthPx)
+          .arg(shown.heightPx),
+      QLineEdit::Normal, QStringLiteral("%1x%2").arg(shown.widthPx).arg(shown.heightPx), &ok);
+  if (!ok) return;
+  const std::optional<views::ImageSize> size = views::parseImageSize(text.trimmed().toStdString());
+  if (!size) {
+    status_.error(tr("Export failed"),
+                  tr("'%1' is not a size (expected WIDTHxHEIGHT, e.g. 1920x1080, 16 to 16384 "
+                     "each)")
+                      .arg(text));
+    return;
+  }
+  run(tr("Export failed"), path, [&] { exportFrame(path, size); });
 }
 
 void ExportActions::exportBvhDialog() {

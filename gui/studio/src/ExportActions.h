@@ -10,7 +10,10 @@
 #include <QObject>
 #include <QString>
 
+#include <optional>
+
 #include "WindowStatus.h"
+#include "stepgraph/views/Export.h"
 
 class QAction;
 class QMenu;
@@ -45,7 +48,8 @@ class ExportActions : public QObject {
 
   /// Without a dialog (tests, the dialogs): throws on failure.
   void exportChart(Chart chart, const QString& path) const;
-  void exportFrame(const QString& path) const;
+  /// At `sizePx`, or at the 3D view's size on screen.
+  void exportFrame(const QString& path, std::optional<views::ImageSize> sizePx = {}) const;
 
   void exportChartDialog(Chart chart);
   void exportTableDialog();

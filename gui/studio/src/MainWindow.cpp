@@ -15,6 +15,7 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QStatusBar>
+#include <QTreeWidget>
 #include <QUrl>
 #include <algorithm>
 
@@ -222,7 +223,7 @@ void MainWindow::restoreLayout() {
   const QByteArray geometry = settings_.value("window/geometry").toByteArray();
   if (!geometry.isEmpty()) restoreGeometry(geometry);
   const QByteArray state = settings_.value("window/state").toByteArray();
-  if (!state.isEmpty()) restoreState(state, kLayoutVersion);
+  if (!state.isEmpty()) proportionalDocks_ = !restoreState(state, kLayoutVersion);
   playback_->setFollowRoot(settings_.value("playback/follow", true).toBool());
   playback_->timeline()->setLoop(settings_.value("playback/loop", true).toBool());
   playback_->timeline()->setSpeed(settings_.value("playback/speed", 1.0).toDouble());
@@ -249,6 +250,7 @@ void MainWindow::saveLayout() {
 
 void MainWindow::resetLayout() {
   restoreState(defaultState_, kLayoutVersion);
+  proportionalDocks_ = true;
   for (QDockWidget* d : {sessionDock_, barsDock_, bandDock_, synthDock_}) d->show();
 }
 
@@ -258,6 +260,18 @@ QDockWidget* MainWindow::dock(const QString& name) const {
   if (name == QLatin1String("band")) return bandDock_;
   if (name == QLatin1String("synthesis")) return synthDock_;
   return nullptr;
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  if (!proportionalDocks_) return;
+  // The charts grow with a tall window (in a 1920x1080 one they kept the 330 px of a small
+  // one, and the 3D view took the rest); up to 825 px they keep 330.
+  constexpr int kChartsMinHeightPx = 330;
+  constexpr double kChartsShare = 0.4;
+  resizeDocks({barsDock_},
+              {std::max(kChartsMinHeightPx, static_cast<int>(height() * kChartsShare))},
+              Qt::Vertical);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -347,8 +361,22 @@ void MainWindow::showSelection() {
   const std::optional<TakeRef> highlighted = controller_->highlightedTake();
   bars_->setHighlightedTake(highlighted);
   band_->setHighlightedTake(highlighted);
-  const bool takeInTree = take && browser_->selectTake(*take, origin, target);
-  if (!takeInTree && !origin.isEmpty()) browser_->selectTransition(origin, target);
+  // The tree moves only when its current row does not show the selection already (the row
+  // clicked stays, whichever participant's transition of that name it is): the take's row when
+  // the take is in the transition's graph, else that row or the transition's.
+  const QTreeWidgetItem* current = browser_->tree()->currentItem();
+  const bool currentIsTake = current && take && SessionBrowser::takeOf(current) == take;
+  const bool treeShows =
+      current && !origin.isEmpty() &&
+      current->data(0, SessionBrowser::OriginRole).toString() == origin &&
+      current->data(0, SessionBrowser::TargetRole).toString() == target &&
+      (highlighted ? currentIsTake
+                   : currentIsTake || current->data(0, SessionBrowser::KindRole).toInt() ==
+                                          SessionBrowser::TransitionItem);
+  if (!treeShows) {
+    const bool takeInTree = take && browser_->selectTake(*take, origin, target);
+    if (!takeInTree && !origin.isEmpty()) browser_->selectTransition(origin, target);
+  }
   // A newly selected take plays in the 3D view (a click on a step of the shown take seeks).
   if (take && (take != shownTake_ || showingSynthesis_)) showTakeInPlayback(*take);
   updateActions();
@@ -446,8 +474,8 @@ void MainWindow::exportChart(Chart chart, const QString& path) {
   exports_->exportChart(chart, path);
 }
 
-void MainWindow::exportFrame(const QString& path) {
-  exports_->exportFrame(path);
+void MainWindow::exportFrame(const QString& path, std::optional<views::ImageSize> sizePx) {
+  exports_->exportFrame(path, sizePx);
 }
 
 bool MainWindow::confirmUnsavedAnnotations() {

@@ -51,7 +51,8 @@ class MainWindow : public QMainWindow {
   // Exports that need a view (ExportActions; the controller has the others) --------------
   using Chart = ExportActions::Chart;
   void exportChart(Chart chart, const QString& path);
-  void exportFrame(const QString& path);
+  /// At `sizePx` (pixels), or at the 3D view's size on screen.
+  void exportFrame(const QString& path, std::optional<views::ImageSize> sizePx = {});
 
   // Parts (tests and --screenshot drive them) --------------------------------------------
   SessionBrowser* browser() const { return browser_; }
@@ -86,6 +87,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -126,6 +128,8 @@ class MainWindow : public QMainWindow {
   std::optional<TakeRef> shownTake_;  ///< the take in the 3D view (when not the synthesis)
   bool showingSynthesis_ = false;
   QByteArray defaultState_;
+  /// The default layout (no saved one restored): the chart docks keep a share of the height.
+  bool proportionalDocks_ = true;
 
   SessionBrowser* browser_ = nullptr;
   PlaybackPanel* playback_ = nullptr;

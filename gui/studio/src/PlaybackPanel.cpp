@@ -32,7 +32,7 @@ class ElidedLabel : public QLabel {
   void paintEvent(QPaintEvent*) override {
     QPainter painter(this);
     const QString shown = fontMetrics().elidedText(text(), Qt::ElideRight, contentsRect().width());
-    painter.drawText(contentsRect(), Qt::AlignVCenter | Qt::AlignRight, shown);
+    painter.drawText(contentsRect(), Qt::AlignVCenter | Qt::AlignLeft, shown);
   }
 };
 
@@ -64,11 +64,15 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   trail_ = addBox(tr("Root trail"), "showTrail", true);
   labels_ = addBox(tr("Labels"), "showLabels", true);
   barLayout->addStretch(1);
-  stepLabel_ = new ElidedLabel(bar);
+  layout->addWidget(bar);
+  // Its own row under the options: beside them it was cut to "step 4: left ..." in a 1024 px
+  // window.
+  stepLabel_ = new ElidedLabel(this);
   stepLabel_->setObjectName("stepReadout");
   stepLabel_->setToolTip(tr("The step of the first character at the current frame"));
-  barLayout->addWidget(stepLabel_);
-  layout->addWidget(bar);
+  stepLabel_->setContentsMargins(6, 0, 6, 2);
+  stepLabel_->setFixedHeight(stepLabel_->fontMetrics().height() + 2);  // the 3D view keeps its size
+  layout->addWidget(stepLabel_);
 
   stack_ = new QStackedWidget(this);
   auto* placeholder =
@@ -232,11 +236,16 @@ void PlaybackPanel::showFrame(int frame) {
   emit frameChanged(frame);
 }
 
-void PlaybackPanel::exportFramePng(const std::filesystem::path& path) {
-  views::ExportOptions options;
+views::ImageSize PlaybackPanel::viewSizePx() const {
   const double ratio = host_->devicePixelRatioF();
-  options.size = {std::max(16, static_cast<int>(host_->width() * ratio)),
-                  std::max(16, static_cast<int>(host_->height() * ratio))};
+  return {std::max(16, static_cast<int>(host_->width() * ratio)),
+          std::max(16, static_cast<int>(host_->height() * ratio))};
+}
+
+void PlaybackPanel::exportFramePng(const std::filesystem::path& path,
+                                   std::optional<views::ImageSize> sizePx) {
+  views::ExportOptions options;
+  options.size = sizePx ? *sizePx : viewSizePx();
   views::exportPng(*view_, path, options);
   host_->refresh();
 }

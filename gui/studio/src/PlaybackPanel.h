@@ -16,6 +16,7 @@
 #include "stepgraph/analytics/Contacts.h"
 #include "stepgraph/analytics/Motion.h"
 #include "stepgraph/analytics/Steps.h"
+#include "stepgraph/views/Export.h"
 #include "stepgraph/views/SkeletonView.h"
 
 class QCheckBox;
@@ -68,7 +69,11 @@ class PlaybackPanel : public QWidget {
   void setFollowRoot(bool follow);
   bool followRoot() const;
   /// PNG of the current frame as shown (through views::exportPng at the widget's size).
-  void exportFramePng(const std::filesystem::path& path);
+  /// At `sizePx` (pixels), or at the view's size on screen when none is given.
+  void exportFramePng(const std::filesystem::path& path,
+                      std::optional<views::ImageSize> sizePx = std::nullopt);
+  /// The view's size on screen, in device pixels (the default export size).
+  views::ImageSize viewSizePx() const;
 
  signals:
   void frameChanged(int frame);

@@ -2,11 +2,38 @@
 
 #include <QFileInfo>
 #include <QObject>
+#include <algorithm>
 #include <map>
+#include <string_view>
 
 namespace stepgraph::studio {
 
 namespace {
+
+/// "cmu09" < "cmu14" < "cmu127": runs of digits compare by value, the rest byte by byte.
+bool naturalLess(const std::string& a, const std::string& b) {
+  size_t i = 0, j = 0;
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  while (i < a.size() && j < b.size()) {
+    if (digit(a[i]) && digit(b[j])) {
+      size_t ei = i, ej = j;
+      while (ei < a.size() && digit(a[ei])) ++ei;
+      while (ej < b.size() && digit(b[ej])) ++ej;
+      // Leading zeros do not change the value: compare without them, then by length.
+      size_t si = i, sj = j;
+      while (si + 1 < ei && a[si] == '0') ++si;
+      while (sj + 1 < ej && b[sj] == '0') ++sj;
+      const std::string_view na(a.data() + si, ei - si), nb(b.data() + sj, ej - sj);
+      if (na.size() != nb.size()) return na.size() < nb.size();
+      if (na != nb) return na < nb;
+      i = ei, j = ej;
+      continue;
+    }
+    if (a[i] != b[j]) return a[i] < b[j];
+    ++i, ++j;
+  }
+  return a.size() - i < b.size() - j;
+}
 
 std::string countText(size_t n, const char* singular, const char* plural) {
   return std::to_string(n) + " " + (n == 1 ? singular : plural);
@@ -18,9 +45,13 @@ TakeRow takeRow(const TakeAnalysis& t, const TransitionWindow* window,
   row.take = t.take;
   // The participant groups the takes already: the file name says which take it is (the full
   // id is in the tooltip).
+  // Without the extension (the tooltip has the file): in a 230 px dock "127_05.amc (mirrored)"
+  // was cut to "127_05.a...", the same for the take and its copy.
   const size_t slash = t.take.id.find_last_of('/');
-  row.label = (slash == std::string::npos ? t.take.id : t.take.id.substr(slash + 1)) +
-              (t.take.mirrored ? " (mirrored)" : "");
+  std::string file = slash == std::string::npos ? t.take.id : t.take.id.substr(slash + 1);
+  if (const size_t dot = file.find_last_of('.'); dot != std::string::npos && dot > 0)
+    file.erase(dot);
+  row.label = file + (t.take.mirrored ? " (mirrored)" : "");
   row.stepCount = static_cast<int>(t.steps.steps.size());
   if (!t.labels.empty()) {
     std::string labels;
@@ -141,6 +172,8 @@ SessionTree sessionTree(const Session& session) {
     }
     if (!placed) participants[who].otherTakes.push_back(takeRow(t, nullptr, nullptr));
   }
+  // Participants in natural order (cmu09, cmu14, cmu127), not in the manifest's.
+  std::stable_sort(order.begin(), order.end(), naturalLess);
   for (const std::string& who : order) {
     ParticipantRow row = participants[who];
     for (auto& [key, transition] : transitions[who]) {

@@ -81,6 +81,8 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   tree_->setObjectName("sessionTree");
   tree_->setColumnCount(2);
   tree_->setIndentation(14);  // three levels deep in a 230 px dock
+  // A cut name keeps its end, so a take and its " (mirrored)" copy still differ.
+  tree_->setTextElideMode(Qt::ElideMiddle);
   tree_->setHeaderLabels({tr("Session"), tr("Status")});
   // Names first: the status column is a summary (its tooltip has the details).
   tree_->header()->setStretchLastSection(false);
@@ -334,6 +336,9 @@ void SessionBrowser::applyFilter(const QString& text) {
     const bool leaf = item->childCount() == 0;
     const bool show = leaf ? self : (anyChild || self);
     item->setHidden(!show);
+    // What matched is shown, not left inside a collapsed transition ("disagree" found takes
+    // whose rows stayed folded away).
+    if (!needle.isEmpty() && anyChild) item->setExpanded(true);
     return show;
   };
   for (int i = 0; i < tree_->topLevelItemCount(); ++i) visit(tree_->topLevelItem(i));

@@ -23,8 +23,14 @@ SynthesisPanel::SynthesisPanel(QWidget* parent) : QWidget(parent) {
   originBox_->setObjectName("originBox");
   targetBox_ = new QComboBox(this);
   targetBox_->setObjectName("targetBox");
-  form->addRow(tr("Origin action"), originBox_);
-  form->addRow(tr("Target action"), targetBox_);
+  // Origin and target on one row ("run -> stop"): a row less for a short window.
+  auto* pair = new QHBoxLayout();
+  pair->addWidget(originBox_, 1);
+  pair->addWidget(new QLabel(QStringLiteral("\u2192"), this));
+  pair->addWidget(targetBox_, 1);
+  originBox_->setToolTip(tr("Origin action"));
+  targetBox_->setToolTip(tr("Target action"));
+  form->addRow(tr("Transition"), pair);
   pairNote_ = new QLabel(this);
   pairNote_->setWordWrap(true);
   pairNote_->setEnabled(false);
@@ -38,6 +44,8 @@ SynthesisPanel::SynthesisPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(from_);
   layout->addWidget(to_);
 
+  // The request, then the button and the summary, then what is set once (the options, the
+  // exports): in a 1024x700 window the button and the summary were below the fold.
   auto* options = new QFormLayout();
   profileBox_ = new QComboBox(this);
   profileBox_->setObjectName("profileBox");
@@ -46,6 +54,18 @@ SynthesisPanel::SynthesisPanel(QWidget* parent) : QWidget(parent) {
   profileBox_->addItem(tr("linear (baseline ramp)"), "linear");
   options->addRow(tr("Profile"), profileBox_);
   layout->addLayout(options);
+
+  run_ = new QPushButton(tr("Synthesize"), this);
+  run_->setObjectName("synthesizeButton");
+  run_->setDefault(true);
+  layout->addWidget(run_);
+
+  summary_ = new QTextBrowser(this);
+  summary_->setObjectName("synthesisSummary");
+  summary_->setOpenLinks(false);
+  summary_->setMinimumHeight(56);  // three lines: the panel fits a 1024x700 window
+  layout->addWidget(summary_, 1);
+
   live_ = new QCheckBox(tr("Update the preview while dragging"), this);
   live_->setObjectName("liveUpdate");
   live_->setChecked(true);
@@ -53,11 +73,6 @@ SynthesisPanel::SynthesisPanel(QWidget* parent) : QWidget(parent) {
   beside_->setObjectName("besideNearest");
   layout->addWidget(live_);
   layout->addWidget(beside_);
-
-  run_ = new QPushButton(tr("Synthesize"), this);
-  run_->setObjectName("synthesizeButton");
-  run_->setDefault(true);
-  layout->addWidget(run_);
   auto* buttons = new QHBoxLayout();
   exportBvh_ = new QPushButton(tr("Export BVH..."), this);
   exportBvh_->setObjectName("exportBvhButton");
@@ -66,12 +81,6 @@ SynthesisPanel::SynthesisPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(exportBvh_);
   buttons->addWidget(exportReport_);
   layout->addLayout(buttons);
-
-  summary_ = new QTextBrowser(this);
-  summary_->setObjectName("synthesisSummary");
-  summary_->setOpenLinks(false);
-  summary_->setMinimumHeight(80);
-  layout->addWidget(summary_, 1);
 
   connect(originBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
     fillTargets();

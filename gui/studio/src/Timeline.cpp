@@ -8,6 +8,7 @@
 #include <QSlider>
 #include <QStyle>
 #include <QToolButton>
+#include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -30,9 +31,16 @@ int nearestSpeedIndex(double speed) {
 }  // namespace
 
 Timeline::Timeline(QWidget* parent) : QWidget(parent) {
-  auto* layout = new QHBoxLayout(this);
-  layout->setContentsMargins(4, 2, 4, 2);
+  // Two rows: the frame slider alone across the whole width (beside the buttons, the speed and
+  // the read-out it was about 15 px wide in a 1024 px window), the controls under it.
+  auto* rows = new QVBoxLayout(this);
+  rows->setContentsMargins(4, 2, 4, 2);
+  rows->setSpacing(0);
+  slider_ = new QSlider(Qt::Horizontal, this);
+  rows->addWidget(slider_);
+  auto* layout = new QHBoxLayout();
   layout->setSpacing(2);  // tool buttons side by side; the row must fit a 1024 px window
+  rows->addLayout(layout);
 
   auto makeButton = [this, layout](QStyle::StandardPixmap icon, const QString& tip) {
     auto* button = new QToolButton(this);
@@ -54,13 +62,11 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
   connect(forward, &QToolButton::clicked, this, &Timeline::stepForward);
   connect(last, &QToolButton::clicked, this, &Timeline::goLast);
 
-  slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setObjectName("frameSlider");
   slider_->setRange(0, 0);
   // Arrow keys belong to the window-wide frame-step shortcuts.
   slider_->setFocusPolicy(Qt::NoFocus);
-  slider_->setMinimumWidth(40);
-  layout->addWidget(slider_, 3);
+  slider_->setMinimumWidth(160);
   connect(slider_, &QSlider::valueChanged, this, [this](int value) {
     if (value != frame_) {
       pause();
@@ -89,6 +95,7 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
       readout_->fontMetrics().horizontalAdvance(QStringLiteral("0000 / 0000 \u00b7 00.000 s")));
 
   layout->addWidget(readout_);
+  layout->addStretch(1);
 
   timer_.setInterval(15);
   connect(&timer_, &QTimer::timeout, this, &Timeline::tick);

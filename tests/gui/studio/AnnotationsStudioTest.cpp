@@ -401,8 +401,17 @@ void AnnotationsStudioTest::saveWritesTheFileAndQuitAsksFirst() {
   whenModal([](QWidget* box) { clickButton(box, QMessageBox::Cancel); });
   QVERIFY(!w->close());
   QVERIFY(w->isVisible());
-  // File > Save Annotations writes the session's file in the schema.
-  action(*w, "saveAnnotationsAction")->trigger();
+  // Ctrl+S (File > Save Annotations) writes the session's file in the schema: the user's
+  // edits, not the lookup table (an export, in File > Export).
+  QCOMPARE(action(*w, "saveAnnotationsAction")->shortcut(), QKeySequence(QKeySequence::Save));
+  for (QAction* a : w->findChildren<QAction*>()) {
+    if (a != action(*w, "saveAnnotationsAction"))
+      QVERIFY2(a->shortcut() != QKeySequence(QKeySequence::Save), qPrintable(a->text()));
+  }
+  w->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(w.get()));
+  QTest::keyClick(w.get(), Qt::Key_S, Qt::ControlModifier);
+  QTRY_VERIFY(QFileInfo::exists(path));
   QVERIFY(!w->controller()->annotations()->modified());
   QVERIFY(!w->isWindowModified());
   const io::AnnotationsRead read = io::readAnnotations(path.toStdString());

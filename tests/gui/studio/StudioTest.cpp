@@ -22,6 +22,7 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QScrollBar>
+#include <QSet>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -98,6 +99,17 @@ QTreeWidgetItem* findItem(QTreeWidget* tree, const QString& text, int kind) {
 }
 
 const QString kWalkRun = QStringLiteral("walk \u2192 run");
+
+/// cmu127's walk > run (127_04 and its copy; other participants have one too).
+QTreeWidgetItem* cmu127WalkRun(QTreeWidget* tree) {
+  for (QTreeWidgetItemIterator it(tree); *it; ++it) {
+    if ((*it)->text(0) == kWalkRun &&
+        (*it)->data(0, SessionBrowser::KindRole).toInt() == SessionBrowser::TransitionItem &&
+        (*it)->parent() && (*it)->parent()->text(0) == QLatin1String("cmu127"))
+      return *it;
+  }
+  return nullptr;
+}
 const QString kTake = QStringLiteral("cmu_asfamc/127/127_04.amc");
 
 TakeRef ref(const QString& name) {
@@ -149,6 +161,7 @@ class StudioTest : public QObject {
   void helpMenuListsShortcutsAndFindsTheGuide();
   void stepBarRowsAreShortAndGroupedByParticipant();
   void startupTakeAndSelectShowTheirTransitionEverywhere();
+  void filterShowsAndExpandsWhatMatches();
 };
 
 void StudioTest::parsesArguments() {
@@ -213,7 +226,7 @@ void StudioTest::loadsSamplesAndBuildsTree() {
   for (const char* participant :
        {"cmu127", "cmu16", "cmu09", "cmu02", "accad-male1", "accad-female1"})
     QVERIFY2(findItem(tree, participant, SessionBrowser::ParticipantItem), participant);
-  QTreeWidgetItem* walkRun = findItem(tree, kWalkRun, SessionBrowser::TransitionItem);
+  QTreeWidgetItem* walkRun = cmu127WalkRun(tree);
   QVERIFY(walkRun);
   QCOMPARE(walkRun->parent()->text(0), QString("cmu127"));
   // Both the take and its mirrored copy, each with a status.
@@ -222,6 +235,19 @@ void StudioTest::loadsSamplesAndBuildsTree() {
     QVERIFY(!walkRun->child(i)->text(1).isEmpty());
     QVERIFY(walkRun->child(i)->data(0, SessionBrowser::TakeRole).toString().startsWith(kTake));
   }
+  // Participants in natural order: cmu09 before cmu14 before cmu127 (numbers by value).
+  QStringList cmu;
+  for (int i = 0; i < tree->topLevelItemCount(); ++i) {
+    const QString name = tree->topLevelItem(i)->text(0);
+    if (name.startsWith("cmu") &&
+        tree->topLevelItem(i)->data(0, SessionBrowser::KindRole) == SessionBrowser::ParticipantItem)
+      cmu << name;
+  }
+  QVERIFY(cmu.size() >= 3);
+  for (int i = 1; i < cmu.size(); ++i)
+    QVERIFY2(cmu[i - 1].mid(3).toInt() < cmu[i].mid(3).toInt(), qPrintable(cmu.join(", ")));
+  QVERIFY(cmu.indexOf("cmu09") < cmu.indexOf("cmu16") &&
+          cmu.indexOf("cmu16") < cmu.indexOf("cmu127"));
   // Derived transitions are listed too.
   QVERIFY(findItem(tree, "Derived transitions", SessionBrowser::GroupItem));
   QVERIFY(window->browser()->failureItems().isEmpty());
@@ -234,7 +260,7 @@ void StudioTest::selectingTransitionUpdatesChartsAndTree() {
   auto window = loadedWindow();
   QVERIFY(window);
   QTreeWidget* tree = window->browser()->tree();
-  QTreeWidgetItem* item = findItem(tree, kWalkRun, SessionBrowser::TransitionItem);
+  QTreeWidgetItem* item = cmu127WalkRun(tree);
   QVERIFY(item);
   QSignalSpy spy(window->controller(), &StudioController::selectionChanged);
   tree->setCurrentItem(item);  // as a click does
@@ -263,7 +289,7 @@ void StudioTest::selectingTakePlaysTenFrames() {
   auto window = loadedWindow();
   QVERIFY(window);
   QTreeWidget* tree = window->browser()->tree();
-  QTreeWidgetItem* walkRun = findItem(tree, kWalkRun, SessionBrowser::TransitionItem);
+  QTreeWidgetItem* walkRun = cmu127WalkRun(tree);
   QVERIFY(walkRun);
   QTreeWidgetItem* takeItem = nullptr;
   for (int i = 0; i < walkRun->childCount(); ++i) {
@@ -810,6 +836,16 @@ void StudioTest::exportsChartsTableFrameBvhAndReport() {
   QVERIFY(!frameImage.isNull());
   QCOMPARE(frameImage.size(),
            window->playback()->host()->size() * window->playback()->host()->devicePixelRatioF());
+  // At a chosen size (File > Export > Current 3D Frame asks for one), not only the view's.
+  const QString sized = dir.filePath("frame-1600x900.png");
+  window->exportFrame(sized, views::ImageSize{1600, 900});
+  const QImage sizedImage(sized);
+  QCOMPARE(sizedImage.size(), QSize(1600, 900));
+  // The skeleton is drawn, not only the background: many distinct colours.
+  QSet<QRgb> colours;
+  for (int y = 0; y < sizedImage.height(); y += 7)
+    for (int x = 0; x < sizedImage.width(); x += 7) colours.insert(sizedImage.pixel(x, y));
+  QVERIFY2(colours.size() > 50, qPrintable(QString::number(colours.size())));
 }
 
 void StudioTest::badFileIsListedOthersLoad() {
@@ -1203,6 +1239,58 @@ void StudioTest::layoutHoldsOnRealDataAtThreeSizes() {
       const int nameWidth =
           tree->fontMetrics().horizontalAdvance(item->text(0)) + tree->indentation() * 2;
       QVERIFY2(nameWidth <= tree->columnWidth(0), qPrintable(at + "transition name cut"));
+      // The band's plot area keeps a readable height (it was about 120 px at 1024x700).
+      double plotPx = 0.0;
+      for (const views::FigureBox& e : window->velocityBand()->view().lastReport().elements)
+        if (e.role == "plot")
+          plotPx = std::max(plotPx, e.heightPt * views::ChartView::kScreenPxPerPt);
+      QVERIFY2(plotPx >= 140.0, qPrintable(at + "band plot " + QString::number(plotPx) + " px"));
+    }
+    // A take and its step read-out, with the synthesis panel as a user meets it.
+    QVERIFY(window->controller()->selectTake(ref("cmu_asfamc/127/127_05.amc"), "run", "stop"));
+    QApplication::processEvents();
+    window->playback()->timeline()->setFrame(129);
+    QApplication::processEvents();
+    const QString at = QStringLiteral(" at %1x%2: ").arg(size.width()).arg(size.height());
+    // The frame slider has the width to be dragged (it was about 15 px beside the buttons).
+    auto* slider = window->playback()->findChild<QSlider*>("frameSlider");
+    QVERIFY(slider);
+    QVERIFY2(slider->width() >= 300, qPrintable(at + "slider " + QString::number(slider->width())));
+    // The step read-out is whole.
+    auto* readout = window->playback()->findChild<QLabel*>("stepReadout");
+    QVERIFY(readout && readout->text().startsWith("step "));
+    QVERIFY2(readout->fontMetrics().horizontalAdvance(readout->text()) <=
+                 readout->contentsRect().width(),
+             qPrintable(at + "step read-out cut: " + readout->text()));
+    // The take and its mirrored copy read differently in the tree, as drawn (elided).
+    QTreeWidget* tree = window->browser()->tree();
+    QStringList shown;
+    for (const TakeRef& take :
+         {ref("cmu_asfamc/127/127_05.amc"), ref("cmu_asfamc/127/127_05.amc#mirror")}) {
+      const QTreeWidgetItem* item = window->browser()->findTake(take, "run", "stop");
+      QVERIFY(item);
+      int depth = 0;
+      for (const QTreeWidgetItem* p = item->parent(); p; p = p->parent()) ++depth;
+      const int available = tree->columnWidth(0) - tree->indentation() * (depth + 1) - 8;
+      shown << tree->fontMetrics().elidedText(item->text(0), tree->textElideMode(), available);
+    }
+    QVERIFY2(shown[0] != shown[1], qPrintable(at + shown.join(" | ")));
+    // The Synthesize button whole on screen, and some lines of the summary under it.
+    auto* run = window->synthesisPanel()->findChild<QPushButton*>("synthesizeButton");
+    QVERIFY(run);
+    QCOMPARE(run->visibleRegion().boundingRect().size(), run->size());
+    auto* summary = window->synthesisPanel()->findChild<QWidget*>("synthesisSummary");
+    QVERIFY(summary);
+    QVERIFY2(summary->visibleRegion().boundingRect().height() >= 40,
+             qPrintable(at + "summary " +
+                        QString::number(summary->visibleRegion().boundingRect().height())));
+    // At 1920x1080 the charts' text grows with them (it stayed about 9 px).
+    const double scale = window->stepBars()->textScale();
+    if (size.width() >= 1920) {
+      QVERIFY2(scale >= 1.2, qPrintable(at + QString::number(scale)));
+      QVERIFY(window->velocityBand()->textScale() >= 1.2);
+    } else if (size.width() <= 1280) {
+      QCOMPARE(scale, 1.0);  // the screenshots' baselines are at 1280x800
     }
   }
   // Below the minimum the panels scroll: their contents keep their minimum size.
@@ -1368,6 +1456,38 @@ void StudioTest::startupTakeAndSelectShowTheirTransitionEverywhere() {
     QCOMPARE(window.playback()->timeline()->frameCount(),
              window.controller()->session()->prepared(ref(take))->frameCount());
   }
+}
+
+void StudioTest::filterShowsAndExpandsWhatMatches() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QTreeWidget* tree = window->browser()->tree();
+  tree->collapseAll();
+  auto* filter = window->browser()->findChild<QLineEdit*>("sessionFilter");
+  QVERIFY(filter);
+  filter->setText("disagree");
+  // Every take shown matches, and every row above a shown take is expanded: what the filter
+  // found is on screen, not folded inside its transition.
+  int shown = 0;
+  for (QTreeWidgetItemIterator it(tree); *it; ++it) {
+    QTreeWidgetItem* item = *it;
+    if (item->isHidden() || item->data(0, SessionBrowser::KindRole) != SessionBrowser::TakeItem)
+      continue;
+    bool ancestorsShown = true;
+    for (QTreeWidgetItem* p = item->parent(); p; p = p->parent()) ancestorsShown &= !p->isHidden();
+    if (!ancestorsShown) continue;
+    ++shown;
+    QVERIFY2(item->text(1).contains("disagree", Qt::CaseInsensitive), qPrintable(item->text(1)));
+    for (QTreeWidgetItem* p = item->parent(); p; p = p->parent())
+      QVERIFY2(p->isExpanded(), qPrintable(p->text(0) + " collapsed over " + item->text(0)));
+    QVERIFY(tree->visualItemRect(item).isValid());  // laid out: on screen once scrolled to
+  }
+  QVERIFY(shown >= 2);
+  // Cleared: every take is back.
+  filter->clear();
+  int hidden = 0;
+  for (QTreeWidgetItemIterator it(tree); *it; ++it) hidden += (*it)->isHidden() ? 1 : 0;
+  QCOMPARE(hidden, 0);
 }
 
 int main(int argc, char** argv) {
