@@ -71,21 +71,6 @@ void ChartPanel::refresh() {
   if (hasGraph_) host_->refresh();
 }
 
-void ChartPanel::exportFigure(const std::filesystem::path& path,
-                              const views::ExportOptions& options) {
-  // The figure with the theme's type, not the screen's text scale (the export has its own).
-  const views::Theme shown = chart_->theme();
-  chart_->setTheme(baseTheme_);
-  try {
-    views::exportFigure(*chart_, path, options);
-  } catch (...) {
-    chart_->setTheme(shown);
-    throw;
-  }
-  chart_->setTheme(shown);
-  refresh();  // export rendered the view at another scale: redraw the on-screen copy
-}
-
 // ---------------------------------------------------------------------------------------------
 
 StepBarsPanel::StepBarsPanel(QWidget* parent)
@@ -131,12 +116,6 @@ void StepBarsPanel::setPanels(views::StepPanels panels) {
   refresh();
 }
 
-views::ImageSize StepBarsPanel::defaultExportSize() const {
-  const auto [w, h] = views::StepBarsView::preferredSize(
-      static_cast<int>(view_->graph().takes.size()), view_->options().panels);
-  return {w, h};
-}
-
 namespace {
 
 /// Context scenes use pixels with the origin at the bottom left.
@@ -164,22 +143,6 @@ QString StepBarsPanel::rowToolTipAt(const QPoint& widgetPos) const {
   return tr("%1\nparticipant %2%3")
       .arg(QString::fromStdString(a.take.name()), QString::fromStdString(a.participant),
            withMirror ? tr("\nits mirrored copy folded in") : QString());
-}
-
-void StepBarsPanel::exportFigure(const std::filesystem::path& path,
-                                 const views::ExportOptions& options) {
-  const views::StepBarsOptions shown = view_->options();
-  views::StepBarsOptions full = shown;
-  full.showLegend = true;
-  view_->setOptions(full);
-  try {
-    ChartPanel::exportFigure(path, options);
-  } catch (...) {
-    view_->setOptions(shown);
-    throw;
-  }
-  view_->setOptions(shown);
-  refresh();
 }
 
 void StepBarsPanel::fitLegend() {
@@ -277,11 +240,6 @@ VelocityBandPanel::VelocityBandPanel(QWidget* parent)
 }
 
 VelocityBandPanel::~VelocityBandPanel() = default;
-
-views::ImageSize VelocityBandPanel::defaultExportSize() const {
-  const auto [w, h] = views::VelocityBandView::preferredSize();
-  return {w, h};
-}
 
 void VelocityBandPanel::applyOptions() {
   views::VelocityBandOptions options = view_->options();

@@ -32,10 +32,6 @@ class ChartPanel : public QWidget {
   VtkHost* host() const { return host_; }
   views::ChartView& chart() const { return *chart_; }
   bool hasGraph() const { return hasGraph_; }
-  /// PNG, SVG or PDF by extension, through views::exportFigure (same as `stepgraph render`).
-  virtual void exportFigure(const std::filesystem::path& path, const views::ExportOptions& options);
-  /// The size `stepgraph render` would use for the current graph.
-  virtual views::ImageSize defaultExportSize() const { return {}; }
   /// How much larger than the theme's the chart's type is drawn: 1 up to the size the chart
   /// has in a 1280x800 window, growing with the panel beyond it (up to 1.6), so that a large
   /// window shows larger text rather than 9 px text on a wide canvas.
@@ -110,10 +106,6 @@ class StepBarsPanel : public TransitionChartPanel<views::StepBarsView> {
 
   void setPanels(views::StepPanels panels);
   views::StepPanels panels() const { return view_->options().panels; }
-  views::ImageSize defaultExportSize() const override;
-  /// Exports with the full legend, as `stepgraph render bars` draws it, whatever the dock's size.
-  void exportFigure(const std::filesystem::path& path,
-                    const views::ExportOptions& options) override;
 
  signals:
   /// A step was clicked: the take (TakeAlignment::take) and the step's index in that take.
@@ -142,7 +134,6 @@ class VelocityBandPanel : public TransitionChartPanel<views::VelocityBandView> {
   ~VelocityBandPanel() override;
 
   void setOverlay(std::optional<views::SynthesisOverlay> overlay);
-  views::ImageSize defaultExportSize() const override;
 
  private:
   void applyOptions();

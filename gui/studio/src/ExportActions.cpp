@@ -29,9 +29,9 @@ ExportActions::ExportActions(StudioController* controller, StudioSettings& setti
       status_(status) {
   saveTable_ = new QAction(tr("&Save Lookup Table..."), this);
   connect(saveTable_, &QAction::triggered, this, &ExportActions::exportTableDialog);
-  exportBars_ = new QAction(tr("Step Bars Chart (PNG, SVG, PDF)..."), this);
+  exportBars_ = new QAction(tr("Step Bars Figure (PNG, TIFF, SVG, PDF, EPS)..."), this);
   connect(exportBars_, &QAction::triggered, this, [this] { exportChartDialog(Chart::StepBars); });
-  exportBand_ = new QAction(tr("Velocity Band Chart (PNG, SVG, PDF)..."), this);
+  exportBand_ = new QAction(tr("Velocity Band Figure (PNG, TIFF, SVG, PDF, EPS)..."), this);
   connect(exportBand_, &QAction::triggered, this,
           [this] { exportChartDialog(Chart::VelocityBand); });
   exportFrame_ = new QAction(tr("Current 3D Frame (PNG)..."), this);
@@ -59,14 +59,66 @@ QList<QAction*> ExportActions::sessionActions() const {
   return {saveTable_, exportBars_, exportBand_, exportFrame_, exportOutputs_};
 }
 
+views::FigureOptions ExportActions::figureOptions(Chart chart) const {
+  views::FigureOptions o;
+  o.from = controller_->selectedOrigin().toStdString();
+  o.to = controller_->selectedTarget().toStdString();
+  if (chart == Chart::StepBars) {
+    o.kind = views::FigureKind::Bars;
+    o.mirrors = bars_->view().options().mirrors;
+    o.panels = bars_->view().options().panels;
+  } else {
+    o.kind = views::FigureKind::Bands;
+    const views::VelocityBandOptions& shown = band_->view().options();
+    o.mirrors = shown.mirrors;
+    o.showStd = shown.showStd;
+    o.showTakes = shown.showTakes;
+    o.showMinMax = shown.showMinMax;
+  }
+  return o;
+}
+
 void ExportActions::exportChart(Chart chart, const QString& path) const {
-  ChartPanel* panel =
+  views::FigureOptions o = figureOptions(chart);
+  o.format = views::exportFormatFor(path.toStdString());
+  exportFigure(chart, o, path, false);
+}
+
+void ExportActions::exportFigure(Chart chart, const views::FigureOptions& options,
+                                 const QString& path, bool overlay) const {
+  const ChartPanel* panel =
       chart == Chart::StepBars ? static_cast<ChartPanel*>(bars_) : static_cast<ChartPanel*>(band_);
-  if (!panel->hasGraph()) throw std::runtime_error("no transition selected: nothing to export");
+  const TransitionGraph* graph = controller_->selectedGraph();
+  if (!panel->hasGraph() || !graph)
+    throw std::runtime_error("no transition selected: nothing to export");
   controller_->refuseOverwritingInputs(path);
-  views::ExportOptions options;
-  options.size = panel->defaultExportSize();
-  panel->exportFigure(path.toStdString(), options);
+  std::optional<views::SynthesisOverlay> drawn;
+  const std::shared_ptr<const SynthesisOutcome> synthesis = controller_->synthesis();
+  if (overlay && synthesis && synthesis->overlay && synthesis->request.origin == options.from &&
+      synthesis->request.target == options.to)
+    drawn = synthesis->overlay;
+  views::renderFigure(options, {*graph}, drawn, path.toStdString());
+}
+
+FigureExportDialog::Context ExportActions::figureContext(Chart chart) const {
+  FigureExportDialog::Context c;
+  c.options = figureOptions(chart);
+  if (const std::optional<TakeRef> take = controller_->highlightedTake())
+    c.selectedTake = QString::fromStdString(take->name());
+  const std::shared_ptr<const SynthesisOutcome> synthesis = controller_->synthesis();
+  c.haveOverlay = synthesis && synthesis->overlay && synthesis->request.origin == c.options.from &&
+                  synthesis->request.target == c.options.to;
+  c.tablePath = lastTablePath_.isEmpty() ? QStringLiteral("lookup.json") : lastTablePath_;
+  c.overlayPath = lastReportPath_.isEmpty() ? QStringLiteral("synth_%1_%2.json")
+                                                  .arg(QString::fromStdString(c.options.from),
+                                                       QString::fromStdString(c.options.to))
+                                            : lastReportPath_;
+  const QString dir = settings_.value("dirs/export", QDir::homePath()).toString();
+  c.outputPath =
+      QDir(dir).filePath(QStringLiteral("%1_%2_%3.pdf")
+                             .arg(chart == Chart::StepBars ? "bars" : "bands",
+                                  controller_->selectedOrigin(), controller_->selectedTarget()));
+  return c;
 }
 
 void ExportActions::exportFrame(const QString& path, std::optional<views::ImageSize> sizePx) const {
@@ -95,20 +147,25 @@ void ExportActions::run(const QString& failure, const QString& path, Fn&& write)
 }
 
 void ExportActions::exportChartDialog(Chart chart) {
-  const QString base = chart == Chart::StepBars ? "bars" : "bands";
-  const QString name = QStringLiteral("%1_%2_%3.svg")
-                           .arg(base, controller_->selectedOrigin(), controller_->selectedTarget());
-  const QString path =
-      askSavePath(tr("Export chart"), "export", name, tr("SVG (*.svg);;PDF (*.pdf);;PNG (*.png)"));
+  if (!controller_->selectedGraph()) return;
+  FigureExportDialog dialog(figureContext(chart), status_.window());
+  if (dialog.exec() != QDialog::Accepted) return;
+  const QString path = dialog.outputPath();
   if (path.isEmpty()) return;
-  run(tr("Export failed"), path, [&] { exportChart(chart, path); });
+  settings_.setValue("dirs/export", QFileInfo(path).absolutePath());
+  const views::FigureOptions options = dialog.options();
+  const bool overlay = dialog.includeOverlay();
+  run(tr("Export failed"), path, [&] { exportFigure(chart, options, path, overlay); });
 }
 
 void ExportActions::exportTableDialog() {
   const QString path =
       askSavePath(tr("Save lookup table"), "table", "lookup.json", tr("Lookup table (*.json)"));
   if (path.isEmpty()) return;
-  run(tr("Saving the lookup table failed"), path, [&] { controller_->exportLookupTable(path); });
+  run(tr("Saving the lookup table failed"), path, [&] {
+    controller_->exportLookupTable(path);
+    lastTablePath_ = path;
+  });
 }
 
 void ExportActions::exportFrameDialog() {
@@ -158,7 +215,10 @@ void ExportActions::exportReportDialog() {
   const QString path =
       askSavePath(tr("Export synthesis report"), "synthesis", name, tr("Report (*.json)"));
   if (path.isEmpty()) return;
-  run(tr("Export failed"), path, [&] { controller_->exportSynthesisReport(path); });
+  run(tr("Export failed"), path, [&] {
+    controller_->exportSynthesisReport(path);
+    lastReportPath_ = path;
+  });
 }
 
 void ExportActions::exportOutputsDialog() {

@@ -12,8 +12,10 @@
 
 #include <optional>
 
+#include "FigureExportDialog.h"
 #include "WindowStatus.h"
 #include "stepgraph/views/Export.h"
+#include "stepgraph/views/Figure.h"
 
 class QAction;
 class QMenu;
@@ -47,7 +49,18 @@ class ExportActions : public QObject {
   QList<QAction*> synthesisActions() const { return {exportBvh_, exportReport_}; }
 
   /// Without a dialog (tests, the dialogs): throws on failure.
+  /// The chart as `stepgraph render bars|bands` draws it by default (the page preset, the
+  /// format from the extension, no selection highlighted), with the chart's drawing options.
   void exportChart(Chart chart, const QString& path) const;
+  /// The figure model of a chart as the window shows it (kind, transition, mirrors, panels,
+  /// layers): the dialog's starting point. Nothing of the selection.
+  views::FigureOptions figureOptions(Chart chart) const;
+  /// Renders `options` through views::renderFigure (what `stepgraph render` calls), with the
+  /// synthesis overlay when `overlay` (and one of this transition exists).
+  void exportFigure(Chart chart, const views::FigureOptions& options, const QString& path,
+                    bool overlay) const;
+  /// The dialog's context for a chart: options, selection, the paths its command names.
+  FigureExportDialog::Context figureContext(Chart chart) const;
   /// At `sizePx`, or at the 3D view's size on screen.
   void exportFrame(const QString& path, std::optional<views::ImageSize> sizePx = {}) const;
 
@@ -78,6 +91,8 @@ class ExportActions : public QObject {
   QAction* exportBvh_ = nullptr;
   QAction* exportReport_ = nullptr;
   QAction* exportOutputs_ = nullptr;
+  QString lastTablePath_;   ///< the lookup table last saved (the figure command reads it)
+  QString lastReportPath_;  ///< the synthesis report last exported (the command's --overlay)
 };
 
 }  // namespace stepgraph::studio

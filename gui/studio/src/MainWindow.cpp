@@ -22,6 +22,7 @@
 #include "AnnotationActions.h"
 #include "ChartPanels.h"
 #include "ExportActions.h"
+#include "GaitPanel.h"
 #include "PlaybackPanel.h"
 #include "SessionBrowser.h"
 #include "SynthesisPanel.h"
@@ -135,6 +136,13 @@ void MainWindow::buildDocks() {
   synthDock_ = makeDock(tr("Synthesis"), "synthesisDock", synthScroll, this);
   addDockWidget(Qt::RightDockWidgetArea, synthDock_);
 
+  // The gait table of the take shown (View > Gait): hidden at first, so that the default
+  // layout (and its screenshots) stays as it was; it floats or docks where the user puts it.
+  gait_ = new GaitPanel(this);
+  gaitDock_ = makeDock(tr("Gait"), "gaitDock", gait_, this);
+  addDockWidget(Qt::RightDockWidgetArea, gaitDock_);
+  gaitDock_->hide();
+
   // The charts span the whole width (they need it more than the side panels need height),
   // the step bars (two panels) wider than the band.
   setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
@@ -150,6 +158,11 @@ void MainWindow::buildDocks() {
             controller_->selectTake(take, o, t);
           });
   connect(bars_, &StepBarsPanel::stepClicked, this, &MainWindow::seekToStep);
+  // A gait row seeks the 3D view and the timeline to its step; playing selects the row.
+  connect(gait_, &GaitPanel::stepClicked, this, [this](int stepIndex) {
+    if (shownTake_ && !showingSynthesis_) seekToStep(*shownTake_, stepIndex);
+  });
+  connect(playback_->timeline(), &Timeline::frameChanged, gait_, &GaitPanel::showFrame);
   connect(synthPanel_, &SynthesisPanel::synthesizeRequested, controller_,
           &StudioController::requestSynthesis);
   connect(synthPanel_, &SynthesisPanel::besideNearestChanged, this, [this] {
@@ -259,6 +272,7 @@ QDockWidget* MainWindow::dock(const QString& name) const {
   if (name == QLatin1String("bars")) return barsDock_;
   if (name == QLatin1String("band")) return bandDock_;
   if (name == QLatin1String("synthesis")) return synthDock_;
+  if (name == QLatin1String("gait")) return gaitDock_;
   return nullptr;
 }
 
@@ -336,6 +350,7 @@ void MainWindow::showSession() {
                                [](const auto& g) { return !g.second.derived; })));
   }
   playback_->clear();
+  gait_->clear(tr("Select a take: its steps' gait parameters show here."));
   bars_->setGraph(nullptr);
   band_->setGraph(nullptr);
   updateActions();
@@ -395,6 +410,8 @@ void MainWindow::showTakeInPlayback(const TakeRef& take) {
   showingSynthesis_ = false;
   shownTake_ = take;
   playback_->setCharacters({character});
+  if (const TakeAnalysis* analysis = controller_->session()->analysis(take))
+    gait_->setGait(analysis->gait, stdToQ(take.name()));
   if (restoreFrame_ && restoreFrame_->first == take)
     playback_->timeline()->setFrame(restoreFrame_->second);
   restoreFrame_.reset();
@@ -463,6 +480,7 @@ void MainWindow::showSynthesisInPlayback() {
   // A new preview of the same synthesis keeps the frame the user is looking at.
   const bool wasShowing = showingSynthesis_;
   showingSynthesis_ = true;
+  gait_->clear(tr("The 3D view plays a synthesis: the gait table follows the takes."));
   playback_->setCharacters(std::move(characters), wasShowing);
   annotations_->update();
 }
@@ -472,6 +490,15 @@ void MainWindow::showSynthesisInPlayback() {
 
 void MainWindow::exportChart(Chart chart, const QString& path) {
   exports_->exportChart(chart, path);
+}
+
+FigureExportDialog::Context MainWindow::figureContext(Chart chart) const {
+  return exports_->figureContext(chart);
+}
+
+void MainWindow::exportFigure(Chart chart, const views::FigureOptions& options, const QString& path,
+                              bool overlay) {
+  exports_->exportFigure(chart, options, path, overlay);
 }
 
 void MainWindow::exportFrame(const QString& path, std::optional<views::ImageSize> sizePx) {

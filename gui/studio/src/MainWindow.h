@@ -25,6 +25,7 @@ class QPushButton;
 namespace stepgraph::studio {
 
 class AnnotationActions;
+class GaitPanel;
 class PlaybackPanel;
 class SessionBrowser;
 class StepBarsPanel;
@@ -51,6 +52,10 @@ class MainWindow : public QMainWindow {
   // Exports that need a view (ExportActions; the controller has the others) --------------
   using Chart = ExportActions::Chart;
   void exportChart(Chart chart, const QString& path);
+  /// The export dialog's figure (File > Export > ... Figure) and its export, without the dialog.
+  FigureExportDialog::Context figureContext(Chart chart) const;
+  void exportFigure(Chart chart, const views::FigureOptions& options, const QString& path,
+                    bool overlay);
   /// At `sizePx` (pixels), or at the 3D view's size on screen.
   void exportFrame(const QString& path, std::optional<views::ImageSize> sizePx = {});
 
@@ -60,6 +65,7 @@ class MainWindow : public QMainWindow {
   StepBarsPanel* stepBars() const { return bars_; }
   VelocityBandPanel* velocityBand() const { return band_; }
   SynthesisPanel* synthesisPanel() const { return synthPanel_; }
+  GaitPanel* gaitPanel() const { return gait_; }
   QDockWidget* dock(const QString& name) const;
   /// Whether the 3D view shows the synthesis (rather than a take).
   bool showingSynthesis() const { return showingSynthesis_; }
@@ -136,6 +142,8 @@ class MainWindow : public QMainWindow {
   StepBarsPanel* bars_ = nullptr;
   VelocityBandPanel* band_ = nullptr;
   SynthesisPanel* synthPanel_ = nullptr;
+  GaitPanel* gait_ = nullptr;
+  QDockWidget* gaitDock_ = nullptr;
   QDockWidget* sessionDock_ = nullptr;
   QDockWidget* barsDock_ = nullptr;
   QDockWidget* bandDock_ = nullptr;

@@ -54,7 +54,7 @@ void MainWindow::buildActions() {
 
   annotations_->addEditMenu();
   viewMenu_ = menuBar()->addMenu(tr("&View"));
-  for (QDockWidget* d : {sessionDock_, barsDock_, bandDock_, synthDock_})
+  for (QDockWidget* d : {sessionDock_, barsDock_, bandDock_, synthDock_, gaitDock_})
     viewMenu_->addAction(d->toggleViewAction());
   viewMenu_->addSeparator();
   // One choice for both charts, as --mirrors is one flag for both figures of the CLI.

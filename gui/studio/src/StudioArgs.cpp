@@ -88,7 +88,7 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
                                   "Show the nearest real take beside the synthesis.");
   const QCommandLineOption raise("show",
                                  "Bring a panel to the front: session, bars, band, "
-                                 "synthesis.",
+                                 "synthesis, gait.",
                                  "PANEL");
   const QCommandLineOption noSettings("no-settings",
                                       "Neither read nor write saved layout and settings.");
@@ -199,8 +199,8 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
   args.besideNearest = parser.isSet(beside);
   args.raiseDock = parser.value(raise);
   if (!args.raiseDock.isEmpty() &&
-      !QStringList{"session", "bars", "band", "synthesis"}.contains(args.raiseDock))
-    return fail(QStringLiteral("--show expects session, bars, band or synthesis, got '%1'")
+      !QStringList{"session", "bars", "band", "synthesis", "gait"}.contains(args.raiseDock))
+    return fail(QStringLiteral("--show expects session, bars, band, synthesis or gait, got '%1'")
                     .arg(args.raiseDock));
   // Screenshots must not depend on (or disturb) the user's saved layout.
   args.noSettings = parser.isSet(noSettings) || !args.screenshotPath.isEmpty();

@@ -19,14 +19,17 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QPlainTextEdit>
 #include <QProcess>
 #include <QPushButton>
 #include <QScrollBar>
 #include <QSet>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBlock>
@@ -43,6 +46,8 @@
 
 #include "AnalysisDialog.h"
 #include "ChartPanels.h"
+#include "FigureExportDialog.h"
+#include "GaitPanel.h"
 #include "MainWindow.h"
 #include "PlaybackPanel.h"
 #include "SessionBrowser.h"
@@ -162,6 +167,8 @@ class StudioTest : public QObject {
   void stepBarRowsAreShortAndGroupedByParticipant();
   void startupTakeAndSelectShowTheirTransitionEverywhere();
   void filterShowsAndExpandsWhatMatches();
+  void figureDialogBuildsTheFigureItsCommandWrites();
+  void gaitPanelFollowsTheTakeAndSeeksToAStep();
 };
 
 void StudioTest::parsesArguments() {
@@ -792,10 +799,23 @@ void StudioTest::exportsChartsTableFrameBvhAndReport() {
   const QByteArray svgText = svgFile.readAll();
   QVERIFY(svgText.contains("<svg"));
   QVERIFY2(svgText.contains("aligned step"), "the axis title is text in the SVG");
-  // The size `stepgraph render bands` uses.
+  // Nothing of the selection in the figure unless asked: 127_04 is selected (and highlighted
+  // on screen), the exported band does not name it.
+  QVERIFY(window->velocityBand()->view().highlightedTake() >= 0);
+  QVERIFY2(!svgText.contains("127_04"), "the GUI's selection went into the figure");
+  // What `stepgraph render bands` writes by default, from the session's table: same size.
   const QString bandPng = dir.filePath("bands.png");
   window->exportChart(MainWindow::Chart::VelocityBand, bandPng);
-  QCOMPARE(QImage(bandPng).size(), QSize(1100, 620));
+  const QString cliTable = dir.filePath("cli-lookup.json");
+  window->controller()->exportLookupTable(cliTable);
+  const QString cliPng = dir.filePath("cli-bands.png");
+  QProcess cli;
+  cli.start(STEPGRAPH_CLI_PATH, {"render", "bands", "--table", cliTable, "--from", "walk", "--to",
+                                 "run", "--out", cliPng});
+  QVERIFY(cli.waitForFinished(120000));
+  QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+  QCOMPARE(QImage(bandPng).size(), QImage(cliPng).size());
+  QCOMPARE(QImage(bandPng).size().width(), 2100);  // the page preset: 7 in at 300 dpi
   const QString pdf = dir.filePath("bars.pdf");
   window->exportChart(MainWindow::Chart::StepBars, pdf);
   QFile pdfFile(pdf);
@@ -807,6 +827,16 @@ void StudioTest::exportsChartsTableFrameBvhAndReport() {
   QVERIFY(!barsImage.isNull());
   // The on-screen chart survives the export (it is re-attached to its widget).
   QCOMPARE(window->stepBars()->view().window(), window->stepBars()->host()->renderWindow());
+
+  // Asked for: the highlighted take goes into the figure.
+  views::FigureOptions highlighted = window->figureContext(MainWindow::Chart::VelocityBand).options;
+  highlighted.highlight = kTake.toStdString();
+  highlighted.format = views::ExportFormat::Svg;
+  const QString withTake = dir.filePath("bands-highlight.svg");
+  window->exportFigure(MainWindow::Chart::VelocityBand, highlighted, withTake, false);
+  QFile withTakeFile(withTake);
+  QVERIFY(withTakeFile.open(QIODevice::ReadOnly));
+  QVERIFY(withTakeFile.readAll().contains("127_04"));
 
   const QString bvh = dir.filePath("synth.bvh");
   window->controller()->exportSynthesisBvh(bvh);
@@ -1488,6 +1518,123 @@ void StudioTest::filterShowsAndExpandsWhatMatches() {
   int hidden = 0;
   for (QTreeWidgetItemIterator it(tree); *it; ++it) hidden += (*it)->isHidden() ? 1 : 0;
   QCOMPARE(hidden, 0);
+}
+
+void StudioTest::figureDialogBuildsTheFigureItsCommandWrites() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  QVERIFY(window->controller()->selectTake(ref(kTake), "walk", "run"));
+  QApplication::processEvents();
+  FigureExportDialog::Context context = window->figureContext(MainWindow::Chart::VelocityBand);
+  QCOMPARE(context.selectedTake, kTake);
+  QVERIFY(context.options.highlight.empty());  // the selection only when asked
+  const QString table = dir.filePath("lookup.json");
+  window->controller()->exportLookupTable(table);
+  context.tablePath = table;
+  context.outputPath = dir.filePath("figure.pdf");
+  FigureExportDialog dialog(context, window.get());
+  // Defaults: the page preset, PDF (from the suggested name), the render command shown.
+  QCOMPARE(dialog.options().format, views::ExportFormat::Pdf);
+  QCOMPARE(QString::fromStdString(dialog.options().preset), QString("page"));
+  auto* command = dialog.findChild<QPlainTextEdit*>("figureCommand");
+  QVERIFY(command);
+  QVERIFY2(command->toPlainText().startsWith("stepgraph render bands --table " + table),
+           qPrintable(command->toPlainText()));
+  QVERIFY(!command->toPlainText().contains("--highlight"));
+  // A custom 90 mm width at 600 dpi as a PNG, without a title, the legend below.
+  auto choose = [&](const char* name, const QVariant& data) {
+    auto* box = dialog.findChild<QComboBox*>(name);
+    QVERIFY(box);
+    const int index = box->findData(data);
+    QVERIFY2(index >= 0, name);
+    box->setCurrentIndex(index);
+  };
+  choose("figurePreset", "custom");
+  choose("figureUnit", static_cast<int>(views::LengthUnit::Millimetres));
+  dialog.findChild<QDoubleSpinBox*>("figureWidth")->setValue(90.0);
+  dialog.findChild<QDoubleSpinBox*>("figureHeight")->setValue(60.0);
+  choose("figureFormat", static_cast<int>(views::ExportFormat::Png));
+  dialog.findChild<QSpinBox*>("figureDpi")->setValue(600);
+  dialog.findChild<QCheckBox*>("figureTitle")->setChecked(false);
+  choose("figureLegend", static_cast<int>(views::LegendPlacement::Below));
+  const views::FigureOptions o = dialog.options();
+  QCOMPARE(o.width, 90.0);
+  QCOMPARE(o.unit, views::LengthUnit::Millimetres);
+  QCOMPARE(o.dpi, 600.0);
+  QVERIFY(!o.look.showTitle);
+  QCOMPARE(dialog.outputPath(), dir.filePath("figure.png"));
+  const QString text = command->toPlainText();
+  for (const char* part : {"--width-mm 90", "--height-mm 60", "--dpi 600", "--no-title",
+                           "--legend below", "figure.png"})
+    QVERIFY2(text.contains(part), qPrintable(text + " lacks " + part));
+  // The dialog's figure and the command's are the same file, pixel for pixel in size.
+  window->exportFigure(MainWindow::Chart::VelocityBand, o, dialog.outputPath(), false);
+  const QImage studio(dialog.outputPath());
+  QCOMPARE(studio.width(), qRound(90.0 / 25.4 * 600.0));
+  QCOMPARE(studio.height(), qRound(60.0 / 25.4 * 600.0));
+  views::FigureSources sources;
+  sources.table = table.toStdString();
+  const QString cliOut = dir.filePath("cli.png");
+  std::vector<std::string> args = views::figureCommandLine(o, sources, cliOut.toStdString());
+  QCOMPARE(QString::fromStdString(args.front()), QString("stepgraph"));
+  QStringList cliArgs;
+  for (size_t i = 1; i < args.size(); ++i) cliArgs << QString::fromStdString(args[i]);
+  QProcess cli;
+  cli.start(STEPGRAPH_CLI_PATH, cliArgs);
+  QVERIFY(cli.waitForFinished(120000));
+  QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+  const QImage fromCli(cliOut);
+  QCOMPARE(fromCli.size(), studio.size());
+  // Same drawing: the table written and read back holds the same graph, so nearly every pixel
+  // agrees (anti-aliasing aside).
+  int differ = 0;
+  for (int y = 0; y < studio.height(); y += 3)
+    for (int x = 0; x < studio.width(); x += 3) differ += studio.pixel(x, y) != fromCli.pixel(x, y);
+  const int sampled = ((studio.height() + 2) / 3) * ((studio.width() + 2) / 3);
+  QVERIFY2(differ <= sampled / 100, qPrintable(QString::number(differ) + " of " +
+                                               QString::number(sampled) + " pixels differ"));
+  // Highlight asked for: in the options and the command.
+  dialog.findChild<QCheckBox*>("figureHighlight")->setChecked(true);
+  QCOMPARE(QString::fromStdString(dialog.options().highlight), kTake);
+  QVERIFY(command->toPlainText().contains("--highlight " + kTake));
+}
+
+void StudioTest::gaitPanelFollowsTheTakeAndSeeksToAStep() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QDockWidget* dock = window->dock("gait");
+  QVERIFY(dock);
+  QVERIFY(!dock->isVisible());  // View > Gait: hidden in the default layout
+  dock->show();
+  GaitPanel* gait = window->gaitPanel();
+  QTableWidget* table = gait->table();
+  // Follows the selected take: one row per step of the analysis' gait.
+  QVERIFY(window->controller()->selectTake(ref(kTake), "walk", "run"));
+  QApplication::processEvents();
+  const TakeAnalysis* analysis = window->controller()->session()->analysis(ref(kTake));
+  QVERIFY(analysis && analysis->gait.steps.size() >= 4);
+  QCOMPARE(table->rowCount(), static_cast<int>(analysis->gait.steps.size()));
+  const GaitStep& third = analysis->gait.steps[2];
+  QCOMPARE(table->item(2, 0)->text(), QString::number(third.index));
+  QVERIFY(gait->findChild<QLabel*>("gaitTitle")->text().contains("127_04"));
+  // A click on a row seeks the timeline (and the 3D view) to that step.
+  table->selectRow(2);
+  QApplication::processEvents();
+  QCOMPARE(window->playback()->timeline()->frame(),
+           analysis->steps.steps[static_cast<size_t>(third.index)].startFrame);
+  // The timeline moving selects the row of the step it is in.
+  const GaitStep& fourth = analysis->gait.steps[3];
+  window->playback()->timeline()->setFrame((fourth.startFrame + fourth.endFrame) / 2);
+  QApplication::processEvents();
+  QCOMPARE(table->currentRow(), 3);
+  // Another take replaces the rows.
+  const TakeRef other = ref("cmu_asfamc/127/127_05.amc");
+  QVERIFY(window->controller()->selectTake(other, "run", "stop"));
+  QApplication::processEvents();
+  QCOMPARE(table->rowCount(),
+           static_cast<int>(window->controller()->session()->analysis(other)->gait.steps.size()));
 }
 
 int main(int argc, char** argv) {
