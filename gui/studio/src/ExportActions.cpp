@@ -79,6 +79,8 @@ views::FigureOptions ExportActions::figureOptions(Chart chart) const {
 }
 
 void ExportActions::exportChart(Chart chart, const QString& path) const {
+  // An input is refused as such, whatever its extension (report.md is no figure format either).
+  controller_->refuseOverwritingInputs(path);
   views::FigureOptions o = figureOptions(chart);
   o.format = views::exportFormatFor(path.toStdString());
   exportFigure(chart, o, path, false);
