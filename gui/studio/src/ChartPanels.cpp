@@ -8,6 +8,8 @@
 #include <QStackedWidget>
 #include <QToolTip>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 
 #include "VtkHost.h"
 
@@ -32,6 +34,26 @@ ChartPanel::ChartPanel(std::unique_ptr<views::ChartView> view, const QString& pl
   stack_->addWidget(label);
   stack_->addWidget(host_);
   layout->addWidget(stack_, 1);
+  baseTheme_ = chart_->theme();
+}
+
+double ChartPanel::textScaleFor(QSize sizePx) {
+  // The chart's size in a 1280x800 window (the size its 9 px labels were laid out for).
+  constexpr double kReferenceWidthPx = 620.0, kReferenceHeightPx = 300.0;
+  constexpr double kMaxScale = 1.6;
+  const double grow = std::min(sizePx.width() / kReferenceWidthPx,  //
+                               sizePx.height() / kReferenceHeightPx);
+  return std::clamp(std::floor(grow * 20.0) / 20.0, 1.0, kMaxScale);
+}
+
+void ChartPanel::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  const double scale = textScaleFor(stack_->size());
+  if (scale == textScale_) return;
+  textScale_ = scale;
+  chart_->setTheme(baseTheme_.scaled(scale));
+  textScaleChanged();
+  refresh();
 }
 
 // The host widget detaches the view in its destructor: delete it before the view.
@@ -47,12 +69,6 @@ void ChartPanel::showChart(bool show) {
 
 void ChartPanel::refresh() {
   if (hasGraph_) host_->refresh();
-}
-
-void ChartPanel::exportFigure(const std::filesystem::path& path,
-                              const views::ExportOptions& options) {
-  views::exportFigure(*chart_, path, options);
-  refresh();  // export rendered the view at another scale: redraw the on-screen copy
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -100,12 +116,6 @@ void StepBarsPanel::setPanels(views::StepPanels panels) {
   refresh();
 }
 
-views::ImageSize StepBarsPanel::defaultExportSize() const {
-  const auto [w, h] = views::StepBarsView::preferredSize(
-      static_cast<int>(view_->graph().takes.size()), view_->options().panels);
-  return {w, h};
-}
-
 namespace {
 
 /// Context scenes use pixels with the origin at the bottom left.
@@ -135,27 +145,12 @@ QString StepBarsPanel::rowToolTipAt(const QPoint& widgetPos) const {
            withMirror ? tr("\nits mirrored copy folded in") : QString());
 }
 
-void StepBarsPanel::exportFigure(const std::filesystem::path& path,
-                                 const views::ExportOptions& options) {
-  const views::StepBarsOptions shown = view_->options();
-  views::StepBarsOptions full = shown;
-  full.showLegend = true;
-  view_->setOptions(full);
-  try {
-    ChartPanel::exportFigure(path, options);
-  } catch (...) {
-    view_->setOptions(shown);
-    throw;
-  }
-  view_->setOptions(shown);
-  refresh();
-}
-
 void StepBarsPanel::fitLegend() {
   // The view draws its legend swatches and its velocity scale on one row, and they collide in
   // a figure narrower than about 1000 px (both panels) or 620 px (one). On a narrow dock the
   // swatches give way: the colour scale is what reads the velocities.
-  const int needPx = view_->options().panels == views::StepPanels::Both ? 1000 : 620;
+  const int needPx = static_cast<int>(
+      (view_->options().panels == views::StepPanels::Both ? 1000 : 620) * textScale());
   const bool fits = host()->width() >= needPx;
   if (view_->options().showLegend == fits) return;
   views::StepBarsOptions options = view_->options();
@@ -245,11 +240,6 @@ VelocityBandPanel::VelocityBandPanel(QWidget* parent)
 }
 
 VelocityBandPanel::~VelocityBandPanel() = default;
-
-views::ImageSize VelocityBandPanel::defaultExportSize() const {
-  const auto [w, h] = views::VelocityBandView::preferredSize();
-  return {w, h};
-}
 
 void VelocityBandPanel::applyOptions() {
   views::VelocityBandOptions options = view_->options();

@@ -15,12 +15,14 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QStatusBar>
+#include <QTreeWidget>
 #include <QUrl>
 #include <algorithm>
 
 #include "AnnotationActions.h"
 #include "ChartPanels.h"
 #include "ExportActions.h"
+#include "GaitPanel.h"
 #include "PlaybackPanel.h"
 #include "SessionBrowser.h"
 #include "SynthesisPanel.h"
@@ -134,6 +136,13 @@ void MainWindow::buildDocks() {
   synthDock_ = makeDock(tr("Synthesis"), "synthesisDock", synthScroll, this);
   addDockWidget(Qt::RightDockWidgetArea, synthDock_);
 
+  // The gait table of the take shown (View > Gait): hidden at first, so that the default
+  // layout (and its screenshots) stays as it was; it floats or docks where the user puts it.
+  gait_ = new GaitPanel(this);
+  gaitDock_ = makeDock(tr("Gait"), "gaitDock", gait_, this);
+  addDockWidget(Qt::RightDockWidgetArea, gaitDock_);
+  gaitDock_->hide();
+
   // The charts span the whole width (they need it more than the side panels need height),
   // the step bars (two panels) wider than the band.
   setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
@@ -149,6 +158,11 @@ void MainWindow::buildDocks() {
             controller_->selectTake(take, o, t);
           });
   connect(bars_, &StepBarsPanel::stepClicked, this, &MainWindow::seekToStep);
+  // A gait row seeks the 3D view and the timeline to its step; playing selects the row.
+  connect(gait_, &GaitPanel::stepClicked, this, [this](int stepIndex) {
+    if (shownTake_ && !showingSynthesis_) seekToStep(*shownTake_, stepIndex);
+  });
+  connect(playback_->timeline(), &Timeline::frameChanged, gait_, &GaitPanel::showFrame);
   connect(synthPanel_, &SynthesisPanel::synthesizeRequested, controller_,
           &StudioController::requestSynthesis);
   connect(synthPanel_, &SynthesisPanel::besideNearestChanged, this, [this] {
@@ -222,7 +236,7 @@ void MainWindow::restoreLayout() {
   const QByteArray geometry = settings_.value("window/geometry").toByteArray();
   if (!geometry.isEmpty()) restoreGeometry(geometry);
   const QByteArray state = settings_.value("window/state").toByteArray();
-  if (!state.isEmpty()) restoreState(state, kLayoutVersion);
+  if (!state.isEmpty()) proportionalDocks_ = !restoreState(state, kLayoutVersion);
   playback_->setFollowRoot(settings_.value("playback/follow", true).toBool());
   playback_->timeline()->setLoop(settings_.value("playback/loop", true).toBool());
   playback_->timeline()->setSpeed(settings_.value("playback/speed", 1.0).toDouble());
@@ -249,6 +263,7 @@ void MainWindow::saveLayout() {
 
 void MainWindow::resetLayout() {
   restoreState(defaultState_, kLayoutVersion);
+  proportionalDocks_ = true;
   for (QDockWidget* d : {sessionDock_, barsDock_, bandDock_, synthDock_}) d->show();
 }
 
@@ -257,7 +272,20 @@ QDockWidget* MainWindow::dock(const QString& name) const {
   if (name == QLatin1String("bars")) return barsDock_;
   if (name == QLatin1String("band")) return bandDock_;
   if (name == QLatin1String("synthesis")) return synthDock_;
+  if (name == QLatin1String("gait")) return gaitDock_;
   return nullptr;
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  if (!proportionalDocks_) return;
+  // The charts grow with a tall window (in a 1920x1080 one they kept the 330 px of a small
+  // one, and the 3D view took the rest); up to 825 px they keep 330.
+  constexpr int kChartsMinHeightPx = 330;
+  constexpr double kChartsShare = 0.4;
+  resizeDocks({barsDock_},
+              {std::max(kChartsMinHeightPx, static_cast<int>(height() * kChartsShare))},
+              Qt::Vertical);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -322,6 +350,7 @@ void MainWindow::showSession() {
                                [](const auto& g) { return !g.second.derived; })));
   }
   playback_->clear();
+  gait_->clear(tr("Select a take: its steps' gait parameters show here."));
   bars_->setGraph(nullptr);
   band_->setGraph(nullptr);
   updateActions();
@@ -347,8 +376,22 @@ void MainWindow::showSelection() {
   const std::optional<TakeRef> highlighted = controller_->highlightedTake();
   bars_->setHighlightedTake(highlighted);
   band_->setHighlightedTake(highlighted);
-  const bool takeInTree = take && browser_->selectTake(*take, origin, target);
-  if (!takeInTree && !origin.isEmpty()) browser_->selectTransition(origin, target);
+  // The tree moves only when its current row does not show the selection already (the row
+  // clicked stays, whichever participant's transition of that name it is): the take's row when
+  // the take is in the transition's graph, else that row or the transition's.
+  const QTreeWidgetItem* current = browser_->tree()->currentItem();
+  const bool currentIsTake = current && take && SessionBrowser::takeOf(current) == take;
+  const bool treeShows =
+      current && !origin.isEmpty() &&
+      current->data(0, SessionBrowser::OriginRole).toString() == origin &&
+      current->data(0, SessionBrowser::TargetRole).toString() == target &&
+      (highlighted ? currentIsTake
+                   : currentIsTake || current->data(0, SessionBrowser::KindRole).toInt() ==
+                                          SessionBrowser::TransitionItem);
+  if (!treeShows) {
+    const bool takeInTree = take && browser_->selectTake(*take, origin, target);
+    if (!takeInTree && !origin.isEmpty()) browser_->selectTransition(origin, target);
+  }
   // A newly selected take plays in the 3D view (a click on a step of the shown take seeks).
   if (take && (take != shownTake_ || showingSynthesis_)) showTakeInPlayback(*take);
   updateActions();
@@ -367,6 +410,8 @@ void MainWindow::showTakeInPlayback(const TakeRef& take) {
   showingSynthesis_ = false;
   shownTake_ = take;
   playback_->setCharacters({character});
+  if (const TakeAnalysis* analysis = controller_->session()->analysis(take))
+    gait_->setGait(analysis->gait, stdToQ(take.name()));
   if (restoreFrame_ && restoreFrame_->first == take)
     playback_->timeline()->setFrame(restoreFrame_->second);
   restoreFrame_.reset();
@@ -435,6 +480,7 @@ void MainWindow::showSynthesisInPlayback() {
   // A new preview of the same synthesis keeps the frame the user is looking at.
   const bool wasShowing = showingSynthesis_;
   showingSynthesis_ = true;
+  gait_->clear(tr("The 3D view plays a synthesis: the gait table follows the takes."));
   playback_->setCharacters(std::move(characters), wasShowing);
   annotations_->update();
 }
@@ -446,8 +492,17 @@ void MainWindow::exportChart(Chart chart, const QString& path) {
   exports_->exportChart(chart, path);
 }
 
-void MainWindow::exportFrame(const QString& path) {
-  exports_->exportFrame(path);
+FigureExportDialog::Context MainWindow::figureContext(Chart chart) const {
+  return exports_->figureContext(chart);
+}
+
+void MainWindow::exportFigure(Chart chart, const views::FigureOptions& options, const QString& path,
+                              bool overlay) {
+  exports_->exportFigure(chart, options, path, overlay);
+}
+
+void MainWindow::exportFrame(const QString& path, std::optional<views::ImageSize> sizePx) {
+  exports_->exportFrame(path, sizePx);
 }
 
 bool MainWindow::confirmUnsavedAnnotations() {

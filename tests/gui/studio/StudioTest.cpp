@@ -19,13 +19,17 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QPlainTextEdit>
 #include <QProcess>
 #include <QPushButton>
 #include <QScrollBar>
+#include <QSet>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBlock>
@@ -42,6 +46,8 @@
 
 #include "AnalysisDialog.h"
 #include "ChartPanels.h"
+#include "FigureExportDialog.h"
+#include "GaitPanel.h"
 #include "MainWindow.h"
 #include "PlaybackPanel.h"
 #include "SessionBrowser.h"
@@ -98,6 +104,17 @@ QTreeWidgetItem* findItem(QTreeWidget* tree, const QString& text, int kind) {
 }
 
 const QString kWalkRun = QStringLiteral("walk \u2192 run");
+
+/// cmu127's walk > run (127_04 and its copy; other participants have one too).
+QTreeWidgetItem* cmu127WalkRun(QTreeWidget* tree) {
+  for (QTreeWidgetItemIterator it(tree); *it; ++it) {
+    if ((*it)->text(0) == kWalkRun &&
+        (*it)->data(0, SessionBrowser::KindRole).toInt() == SessionBrowser::TransitionItem &&
+        (*it)->parent() && (*it)->parent()->text(0) == QLatin1String("cmu127"))
+      return *it;
+  }
+  return nullptr;
+}
 const QString kTake = QStringLiteral("cmu_asfamc/127/127_04.amc");
 
 TakeRef ref(const QString& name) {
@@ -148,6 +165,10 @@ class StudioTest : public QObject {
   void mirrorsMenuAndOptionDriveBothCharts();
   void helpMenuListsShortcutsAndFindsTheGuide();
   void stepBarRowsAreShortAndGroupedByParticipant();
+  void startupTakeAndSelectShowTheirTransitionEverywhere();
+  void filterShowsAndExpandsWhatMatches();
+  void figureDialogBuildsTheFigureItsCommandWrites();
+  void gaitPanelFollowsTheTakeAndSeeksToAStep();
 };
 
 void StudioTest::parsesArguments() {
@@ -212,7 +233,7 @@ void StudioTest::loadsSamplesAndBuildsTree() {
   for (const char* participant :
        {"cmu127", "cmu16", "cmu09", "cmu02", "accad-male1", "accad-female1"})
     QVERIFY2(findItem(tree, participant, SessionBrowser::ParticipantItem), participant);
-  QTreeWidgetItem* walkRun = findItem(tree, kWalkRun, SessionBrowser::TransitionItem);
+  QTreeWidgetItem* walkRun = cmu127WalkRun(tree);
   QVERIFY(walkRun);
   QCOMPARE(walkRun->parent()->text(0), QString("cmu127"));
   // Both the take and its mirrored copy, each with a status.
@@ -221,6 +242,19 @@ void StudioTest::loadsSamplesAndBuildsTree() {
     QVERIFY(!walkRun->child(i)->text(1).isEmpty());
     QVERIFY(walkRun->child(i)->data(0, SessionBrowser::TakeRole).toString().startsWith(kTake));
   }
+  // Participants in natural order: cmu09 before cmu14 before cmu127 (numbers by value).
+  QStringList cmu;
+  for (int i = 0; i < tree->topLevelItemCount(); ++i) {
+    const QString name = tree->topLevelItem(i)->text(0);
+    if (name.startsWith("cmu") &&
+        tree->topLevelItem(i)->data(0, SessionBrowser::KindRole) == SessionBrowser::ParticipantItem)
+      cmu << name;
+  }
+  QVERIFY(cmu.size() >= 3);
+  for (int i = 1; i < cmu.size(); ++i)
+    QVERIFY2(cmu[i - 1].mid(3).toInt() < cmu[i].mid(3).toInt(), qPrintable(cmu.join(", ")));
+  QVERIFY(cmu.indexOf("cmu09") < cmu.indexOf("cmu16") &&
+          cmu.indexOf("cmu16") < cmu.indexOf("cmu127"));
   // Derived transitions are listed too.
   QVERIFY(findItem(tree, "Derived transitions", SessionBrowser::GroupItem));
   QVERIFY(window->browser()->failureItems().isEmpty());
@@ -233,7 +267,7 @@ void StudioTest::selectingTransitionUpdatesChartsAndTree() {
   auto window = loadedWindow();
   QVERIFY(window);
   QTreeWidget* tree = window->browser()->tree();
-  QTreeWidgetItem* item = findItem(tree, kWalkRun, SessionBrowser::TransitionItem);
+  QTreeWidgetItem* item = cmu127WalkRun(tree);
   QVERIFY(item);
   QSignalSpy spy(window->controller(), &StudioController::selectionChanged);
   tree->setCurrentItem(item);  // as a click does
@@ -262,7 +296,7 @@ void StudioTest::selectingTakePlaysTenFrames() {
   auto window = loadedWindow();
   QVERIFY(window);
   QTreeWidget* tree = window->browser()->tree();
-  QTreeWidgetItem* walkRun = findItem(tree, kWalkRun, SessionBrowser::TransitionItem);
+  QTreeWidgetItem* walkRun = cmu127WalkRun(tree);
   QVERIFY(walkRun);
   QTreeWidgetItem* takeItem = nullptr;
   for (int i = 0; i < walkRun->childCount(); ++i) {
@@ -765,10 +799,23 @@ void StudioTest::exportsChartsTableFrameBvhAndReport() {
   const QByteArray svgText = svgFile.readAll();
   QVERIFY(svgText.contains("<svg"));
   QVERIFY2(svgText.contains("aligned step"), "the axis title is text in the SVG");
-  // The size `stepgraph render bands` uses.
+  // Nothing of the selection in the figure unless asked: 127_04 is selected (and highlighted
+  // on screen), the exported band does not name it.
+  QVERIFY(window->velocityBand()->view().highlightedTake() >= 0);
+  QVERIFY2(!svgText.contains("127_04"), "the GUI's selection went into the figure");
+  // What `stepgraph render bands` writes by default, from the session's table: same size.
   const QString bandPng = dir.filePath("bands.png");
   window->exportChart(MainWindow::Chart::VelocityBand, bandPng);
-  QCOMPARE(QImage(bandPng).size(), QSize(1100, 620));
+  const QString cliTable = dir.filePath("cli-lookup.json");
+  window->controller()->exportLookupTable(cliTable);
+  const QString cliPng = dir.filePath("cli-bands.png");
+  QProcess cli;
+  cli.start(STEPGRAPH_CLI_PATH, {"render", "bands", "--table", cliTable, "--from", "walk", "--to",
+                                 "run", "--out", cliPng});
+  QVERIFY(cli.waitForFinished(120000));
+  QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+  QCOMPARE(QImage(bandPng).size(), QImage(cliPng).size());
+  QCOMPARE(QImage(bandPng).size().width(), 2100);  // the page preset: 7 in at 300 dpi
   const QString pdf = dir.filePath("bars.pdf");
   window->exportChart(MainWindow::Chart::StepBars, pdf);
   QFile pdfFile(pdf);
@@ -780,6 +827,16 @@ void StudioTest::exportsChartsTableFrameBvhAndReport() {
   QVERIFY(!barsImage.isNull());
   // The on-screen chart survives the export (it is re-attached to its widget).
   QCOMPARE(window->stepBars()->view().window(), window->stepBars()->host()->renderWindow());
+
+  // Asked for: the highlighted take goes into the figure.
+  views::FigureOptions highlighted = window->figureContext(MainWindow::Chart::VelocityBand).options;
+  highlighted.highlight = kTake.toStdString();
+  highlighted.format = views::ExportFormat::Svg;
+  const QString withTake = dir.filePath("bands-highlight.svg");
+  window->exportFigure(MainWindow::Chart::VelocityBand, highlighted, withTake, false);
+  QFile withTakeFile(withTake);
+  QVERIFY(withTakeFile.open(QIODevice::ReadOnly));
+  QVERIFY(withTakeFile.readAll().contains("127_04"));
 
   const QString bvh = dir.filePath("synth.bvh");
   window->controller()->exportSynthesisBvh(bvh);
@@ -809,6 +866,16 @@ void StudioTest::exportsChartsTableFrameBvhAndReport() {
   QVERIFY(!frameImage.isNull());
   QCOMPARE(frameImage.size(),
            window->playback()->host()->size() * window->playback()->host()->devicePixelRatioF());
+  // At a chosen size (File > Export > Current 3D Frame asks for one), not only the view's.
+  const QString sized = dir.filePath("frame-1600x900.png");
+  window->exportFrame(sized, views::ImageSize{1600, 900});
+  const QImage sizedImage(sized);
+  QCOMPARE(sizedImage.size(), QSize(1600, 900));
+  // The skeleton is drawn, not only the background: many distinct colours.
+  QSet<QRgb> colours;
+  for (int y = 0; y < sizedImage.height(); y += 7)
+    for (int x = 0; x < sizedImage.width(); x += 7) colours.insert(sizedImage.pixel(x, y));
+  QVERIFY2(colours.size() > 50, qPrintable(QString::number(colours.size())));
 }
 
 void StudioTest::badFileIsListedOthersLoad() {
@@ -1209,6 +1276,58 @@ void StudioTest::layoutHoldsOnRealDataAtThreeSizes() {
       const int nameWidth =
           tree->fontMetrics().horizontalAdvance(item->text(0)) + tree->indentation() * 2;
       QVERIFY2(nameWidth <= tree->columnWidth(0), qPrintable(at + "transition name cut"));
+      // The band's plot area keeps a readable height (it was about 120 px at 1024x700).
+      double plotPx = 0.0;
+      for (const views::FigureBox& e : window->velocityBand()->view().lastReport().elements)
+        if (e.role == "plot")
+          plotPx = std::max(plotPx, e.heightPt * views::ChartView::kScreenPxPerPt);
+      QVERIFY2(plotPx >= 140.0, qPrintable(at + "band plot " + QString::number(plotPx) + " px"));
+    }
+    // A take and its step read-out, with the synthesis panel as a user meets it.
+    QVERIFY(window->controller()->selectTake(ref("cmu_asfamc/127/127_05.amc"), "run", "stop"));
+    QApplication::processEvents();
+    window->playback()->timeline()->setFrame(129);
+    QApplication::processEvents();
+    const QString at = QStringLiteral(" at %1x%2: ").arg(size.width()).arg(size.height());
+    // The frame slider has the width to be dragged (it was about 15 px beside the buttons).
+    auto* slider = window->playback()->findChild<QSlider*>("frameSlider");
+    QVERIFY(slider);
+    QVERIFY2(slider->width() >= 300, qPrintable(at + "slider " + QString::number(slider->width())));
+    // The step read-out is whole.
+    auto* readout = window->playback()->findChild<QLabel*>("stepReadout");
+    QVERIFY(readout && readout->text().startsWith("step "));
+    QVERIFY2(readout->fontMetrics().horizontalAdvance(readout->text()) <=
+                 readout->contentsRect().width(),
+             qPrintable(at + "step read-out cut: " + readout->text()));
+    // The take and its mirrored copy read differently in the tree, as drawn (elided).
+    QTreeWidget* tree = window->browser()->tree();
+    QStringList shown;
+    for (const TakeRef& take :
+         {ref("cmu_asfamc/127/127_05.amc"), ref("cmu_asfamc/127/127_05.amc#mirror")}) {
+      const QTreeWidgetItem* item = window->browser()->findTake(take, "run", "stop");
+      QVERIFY(item);
+      int depth = 0;
+      for (const QTreeWidgetItem* p = item->parent(); p; p = p->parent()) ++depth;
+      const int available = tree->columnWidth(0) - tree->indentation() * (depth + 1) - 8;
+      shown << tree->fontMetrics().elidedText(item->text(0), tree->textElideMode(), available);
+    }
+    QVERIFY2(shown[0] != shown[1], qPrintable(at + shown.join(" | ")));
+    // The Synthesize button whole on screen, and some lines of the summary under it.
+    auto* run = window->synthesisPanel()->findChild<QPushButton*>("synthesizeButton");
+    QVERIFY(run);
+    QCOMPARE(run->visibleRegion().boundingRect().size(), run->size());
+    auto* summary = window->synthesisPanel()->findChild<QWidget*>("synthesisSummary");
+    QVERIFY(summary);
+    QVERIFY2(summary->visibleRegion().boundingRect().height() >= 40,
+             qPrintable(at + "summary " +
+                        QString::number(summary->visibleRegion().boundingRect().height())));
+    // At 1920x1080 the charts' text grows with them (it stayed about 9 px).
+    const double scale = window->stepBars()->textScale();
+    if (size.width() >= 1920) {
+      QVERIFY2(scale >= 1.2, qPrintable(at + QString::number(scale)));
+      QVERIFY(window->velocityBand()->textScale() >= 1.2);
+    } else if (size.width() <= 1280) {
+      QCOMPARE(scale, 1.0);  // the screenshots' baselines are at 1280x800
     }
   }
   // Below the minimum the panels scroll: their contents keep their minimum size.
@@ -1305,6 +1424,224 @@ void StudioTest::stepBarRowsAreShortAndGroupedByParticipant() {
     }
   }
   QVERIFY(seen.size() >= 3);  // ACCAD, Bandai and CMU participants
+}
+
+namespace {
+
+/// What every panel of the window shows as the transition: "origin>target" per panel, so a
+/// failure names the panel that disagrees.
+QStringList panelTransitions(MainWindow& w) {
+  auto pair = [](const std::string& o, const std::string& t) {
+    return QString::fromStdString(o) + ">" + QString::fromStdString(t);
+  };
+  QStringList out;
+  out << "controller " + w.controller()->selectedOrigin() + ">" + w.controller()->selectedTarget();
+  out << "bars " + (w.stepBars()->hasGraph() ? pair(w.stepBars()->view().graph().origin,
+                                                    w.stepBars()->view().graph().target)
+                                             : QStringLiteral("(none)"));
+  out << "band " + (w.velocityBand()->hasGraph() ? pair(w.velocityBand()->view().graph().origin,
+                                                        w.velocityBand()->view().graph().target)
+                                                 : QStringLiteral("(none)"));
+  out << "synthesis " + w.synthesisPanel()->origin() + ">" + w.synthesisPanel()->target();
+  const QTreeWidgetItem* item = w.browser()->tree()->currentItem();
+  out << "tree " + (item ? item->data(0, SessionBrowser::OriginRole).toString() + ">" +
+                               item->data(0, SessionBrowser::TargetRole).toString()
+                         : QStringLiteral("(none)"));
+  return out;
+}
+
+QStringList expectedTransitions(const QString& transition) {
+  QStringList out;
+  for (const char* panel : {"controller", "bars", "band", "synthesis", "tree"})
+    out << QString::fromLatin1(panel) + " " + transition;
+  return out;
+}
+
+}  // namespace
+
+void StudioTest::startupTakeAndSelectShowTheirTransitionEverywhere() {
+  // As a user starts it (main(): show, then applyStartupArgs; no --screenshot, which waits
+  // synchronously and so never met the bug): the default first pick (the first measured
+  // transition, jog>stop on this corpus) must not replace the asked one in any panel.
+  const QString take = QStringLiteral("cmu_asfamc/127/127_05.amc");
+  for (const QStringList& extra :
+       {QStringList{"--take", take, "--frame", "129"},
+        QStringList{"--select", "run>stop", "--take", take, "--frame", "129"},
+        QStringList{"--select", "run>stop"}}) {
+    const ParsedArgs parsed = parseStudioArgs(
+        QStringList{"stepgraph-studio", "--no-settings", samplesManifest()} + extra);
+    QVERIFY2(!parsed.exit, qPrintable(parsed.message));
+    QVERIFY(parsed.args.screenshotPath.isEmpty());
+    MainWindow window(!parsed.args.noSettings);
+    window.resize(1280, 800);
+    window.show();
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.applyStartupArgs(parsed.args);
+    QVERIFY(window.controller()->waitForIdle(kLoadTimeoutMs));
+    QTRY_VERIFY_WITH_TIMEOUT(window.controller()->session() != nullptr, kLoadTimeoutMs);
+    QApplication::processEvents();
+    const QString what = extra.join(' ') + ": ";
+    QCOMPARE(panelTransitions(window), expectedTransitions("run>stop"));
+    if (!extra.contains("--take")) continue;
+    QCOMPARE(takeName(window.controller()->selectedTake()), take);
+    QVERIFY2(window.stepBars()->view().highlightedTake() >= 0, qPrintable(what + "bars"));
+    QVERIFY2(window.velocityBand()->view().highlightedTake() >= 0, qPrintable(what + "band"));
+    QCOMPARE(SessionBrowser::takeOf(window.browser()->tree()->currentItem()),
+             std::optional<TakeRef>(ref(take)));
+    QCOMPARE(window.playback()->timeline()->frame(), 129);
+    QCOMPARE(window.playback()->timeline()->frameCount(),
+             window.controller()->session()->prepared(ref(take))->frameCount());
+  }
+}
+
+void StudioTest::filterShowsAndExpandsWhatMatches() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QTreeWidget* tree = window->browser()->tree();
+  tree->collapseAll();
+  auto* filter = window->browser()->findChild<QLineEdit*>("sessionFilter");
+  QVERIFY(filter);
+  filter->setText("disagree");
+  // Every take shown matches, and every row above a shown take is expanded: what the filter
+  // found is on screen, not folded inside its transition.
+  int shown = 0;
+  for (QTreeWidgetItemIterator it(tree); *it; ++it) {
+    QTreeWidgetItem* item = *it;
+    if (item->isHidden() || item->data(0, SessionBrowser::KindRole) != SessionBrowser::TakeItem)
+      continue;
+    bool ancestorsShown = true;
+    for (QTreeWidgetItem* p = item->parent(); p; p = p->parent()) ancestorsShown &= !p->isHidden();
+    if (!ancestorsShown) continue;
+    ++shown;
+    QVERIFY2(item->text(1).contains("disagree", Qt::CaseInsensitive), qPrintable(item->text(1)));
+    for (QTreeWidgetItem* p = item->parent(); p; p = p->parent())
+      QVERIFY2(p->isExpanded(), qPrintable(p->text(0) + " collapsed over " + item->text(0)));
+    QVERIFY(tree->visualItemRect(item).isValid());  // laid out: on screen once scrolled to
+  }
+  QVERIFY(shown >= 2);
+  // Cleared: every take is back.
+  filter->clear();
+  int hidden = 0;
+  for (QTreeWidgetItemIterator it(tree); *it; ++it) hidden += (*it)->isHidden() ? 1 : 0;
+  QCOMPARE(hidden, 0);
+}
+
+void StudioTest::figureDialogBuildsTheFigureItsCommandWrites() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  QVERIFY(window->controller()->selectTake(ref(kTake), "walk", "run"));
+  QApplication::processEvents();
+  FigureExportDialog::Context context = window->figureContext(MainWindow::Chart::VelocityBand);
+  QCOMPARE(context.selectedTake, kTake);
+  QVERIFY(context.options.highlight.empty());  // the selection only when asked
+  const QString table = dir.filePath("lookup.json");
+  window->controller()->exportLookupTable(table);
+  context.tablePath = table;
+  context.outputPath = dir.filePath("figure.pdf");
+  FigureExportDialog dialog(context, window.get());
+  // Defaults: the page preset, PDF (from the suggested name), the render command shown.
+  QCOMPARE(dialog.options().format, views::ExportFormat::Pdf);
+  QCOMPARE(QString::fromStdString(dialog.options().preset), QString("page"));
+  auto* command = dialog.findChild<QPlainTextEdit*>("figureCommand");
+  QVERIFY(command);
+  QVERIFY2(command->toPlainText().startsWith("stepgraph render bands --table " + table),
+           qPrintable(command->toPlainText()));
+  QVERIFY(!command->toPlainText().contains("--highlight"));
+  // A custom 90 mm width at 600 dpi as a PNG, without a title, the legend below.
+  auto choose = [&](const char* name, const QVariant& data) {
+    auto* box = dialog.findChild<QComboBox*>(name);
+    QVERIFY(box);
+    const int index = box->findData(data);
+    QVERIFY2(index >= 0, name);
+    box->setCurrentIndex(index);
+  };
+  choose("figurePreset", "custom");
+  choose("figureUnit", static_cast<int>(views::LengthUnit::Millimetres));
+  dialog.findChild<QDoubleSpinBox*>("figureWidth")->setValue(90.0);
+  dialog.findChild<QDoubleSpinBox*>("figureHeight")->setValue(60.0);
+  choose("figureFormat", static_cast<int>(views::ExportFormat::Png));
+  dialog.findChild<QSpinBox*>("figureDpi")->setValue(600);
+  dialog.findChild<QCheckBox*>("figureTitle")->setChecked(false);
+  choose("figureLegend", static_cast<int>(views::LegendPlacement::Below));
+  const views::FigureOptions o = dialog.options();
+  QCOMPARE(o.width, 90.0);
+  QCOMPARE(o.unit, views::LengthUnit::Millimetres);
+  QCOMPARE(o.dpi, 600.0);
+  QVERIFY(!o.look.showTitle);
+  QCOMPARE(dialog.outputPath(), dir.filePath("figure.png"));
+  const QString text = command->toPlainText();
+  for (const char* part : {"--width-mm 90", "--height-mm 60", "--dpi 600", "--no-title",
+                           "--legend below", "figure.png"})
+    QVERIFY2(text.contains(part), qPrintable(text + " lacks " + part));
+  // The dialog's figure and the command's are the same file, pixel for pixel in size.
+  window->exportFigure(MainWindow::Chart::VelocityBand, o, dialog.outputPath(), false);
+  const QImage studio(dialog.outputPath());
+  QCOMPARE(studio.width(), qRound(90.0 / 25.4 * 600.0));
+  QCOMPARE(studio.height(), qRound(60.0 / 25.4 * 600.0));
+  views::FigureSources sources;
+  sources.table = table.toStdString();
+  const QString cliOut = dir.filePath("cli.png");
+  std::vector<std::string> args = views::figureCommandLine(o, sources, cliOut.toStdString());
+  QCOMPARE(QString::fromStdString(args.front()), QString("stepgraph"));
+  QStringList cliArgs;
+  for (size_t i = 1; i < args.size(); ++i) cliArgs << QString::fromStdString(args[i]);
+  QProcess cli;
+  cli.start(STEPGRAPH_CLI_PATH, cliArgs);
+  QVERIFY(cli.waitForFinished(120000));
+  QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+  const QImage fromCli(cliOut);
+  QCOMPARE(fromCli.size(), studio.size());
+  // Same drawing: the table written and read back holds the same graph, so nearly every pixel
+  // agrees (anti-aliasing aside).
+  int differ = 0;
+  for (int y = 0; y < studio.height(); y += 3)
+    for (int x = 0; x < studio.width(); x += 3) differ += studio.pixel(x, y) != fromCli.pixel(x, y);
+  const int sampled = ((studio.height() + 2) / 3) * ((studio.width() + 2) / 3);
+  QVERIFY2(differ <= sampled / 100, qPrintable(QString::number(differ) + " of " +
+                                               QString::number(sampled) + " pixels differ"));
+  // Highlight asked for: in the options and the command.
+  dialog.findChild<QCheckBox*>("figureHighlight")->setChecked(true);
+  QCOMPARE(QString::fromStdString(dialog.options().highlight), kTake);
+  QVERIFY(command->toPlainText().contains("--highlight " + kTake));
+}
+
+void StudioTest::gaitPanelFollowsTheTakeAndSeeksToAStep() {
+  auto window = loadedWindow();
+  QVERIFY(window);
+  QDockWidget* dock = window->dock("gait");
+  QVERIFY(dock);
+  QVERIFY(!dock->isVisible());  // View > Gait: hidden in the default layout
+  dock->show();
+  GaitPanel* gait = window->gaitPanel();
+  QTableWidget* table = gait->table();
+  // Follows the selected take: one row per step of the analysis' gait.
+  QVERIFY(window->controller()->selectTake(ref(kTake), "walk", "run"));
+  QApplication::processEvents();
+  const TakeAnalysis* analysis = window->controller()->session()->analysis(ref(kTake));
+  QVERIFY(analysis && analysis->gait.steps.size() >= 4);
+  QCOMPARE(table->rowCount(), static_cast<int>(analysis->gait.steps.size()));
+  const GaitStep& third = analysis->gait.steps[2];
+  QCOMPARE(table->item(2, 0)->text(), QString::number(third.index));
+  QVERIFY(gait->findChild<QLabel*>("gaitTitle")->text().contains("127_04"));
+  // A click on a row seeks the timeline (and the 3D view) to that step.
+  table->selectRow(2);
+  QApplication::processEvents();
+  QCOMPARE(window->playback()->timeline()->frame(),
+           analysis->steps.steps[static_cast<size_t>(third.index)].startFrame);
+  // The timeline moving selects the row of the step it is in.
+  const GaitStep& fourth = analysis->gait.steps[3];
+  window->playback()->timeline()->setFrame((fourth.startFrame + fourth.endFrame) / 2);
+  QApplication::processEvents();
+  QCOMPARE(table->currentRow(), 3);
+  // Another take replaces the rows.
+  const TakeRef other = ref("cmu_asfamc/127/127_05.amc");
+  QVERIFY(window->controller()->selectTake(other, "run", "stop"));
+  QApplication::processEvents();
+  QCOMPARE(table->rowCount(),
+           static_cast<int>(window->controller()->session()->analysis(other)->gait.steps.size()));
 }
 
 int main(int argc, char** argv) {
