@@ -30,6 +30,15 @@ LAYERS = {
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"][^>"]+[>"])')
 
+def generated_by(folder):
+    """The text of a layer folder's CMakeLists.txt, where its generated headers are named."""
+    path = os.path.join(root, folder, "CMakeLists.txt")
+    if not os.path.exists(path):
+        return ""
+    with open(path, encoding="utf-8") as f:
+        return "\n".join(l for l in f if "OUTPUT" in l or ".h" in l)
+
+
 problems = []
 for layer, (folders, forbidden) in LAYERS.items():
     patterns = [re.compile(p) for p in forbidden]
@@ -59,6 +68,10 @@ for layer, (folders, forbidden) in LAYERS.items():
                                     os.path.exists(os.path.join(root, fo, sub, target.strip('"')))
                                     for fo in folders for sub in ("src", "include", "")
                                 )
+                                # A header the layer's own build generates (OptionRows.h,
+                                # from resources/options/options.json) is its own too.
+                                found = found or any(
+                                    target.strip('"') in generated_by(fo) for fo in folders)
                                 if not found:
                                     problems.append(f"{rel}:{number}: {layer} includes {target}, "
                                                     "which is not in its own folder")

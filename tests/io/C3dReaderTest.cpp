@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "C3dTestWriter.h"
+#include "TestData.h"
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/C3d.h"
 #include "stepgraph/io/MotionIO.h"
@@ -569,13 +570,19 @@ TEST(C3dReader, TruncatedAndCorruptedFilesFailCleanly) {
   }
 }
 
-TEST(C3dReader, CommandsThatNeedASkeletonSaySo) {
+TEST(C3dReader, AMarkerSetNoPresetFitsIsRefusedListingItsLabels) {
+  // loadMotion turns a C3D file into a marker take's motion (pelvis root, heel and toe feet);
+  // a file whose labels fit no preset names the file, what is missing and what it holds.
+  C3dWriter w = walk();  // heel and toe markers, no pelvis
+  const auto path = test::tempDir() / "no-pelvis.c3d";
+  test::writeText(path, w.bytes());
   try {
-    io::loadMotion("take.c3d");
-    FAIL() << "loaded a C3D file as a motion";
+    io::loadMotion(path);
+    FAIL() << "loaded a marker take without pelvis markers";
   } catch (const io::ParseError& e) {
-    EXPECT_NE(std::string(e.what()).find("a C3D file holds marker trajectories, not a skeleton"),
-              std::string::npos);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("no-pelvis.c3d"), std::string::npos) << what;
+    EXPECT_NE(what.find("LHEE"), std::string::npos) << what;
   }
 }
 
