@@ -388,6 +388,61 @@ TEST(FigureFidelity, PdfAndSvgRasteriseToThePngAtEveryPreset) {
   EXPECT_EQ(compared, 4 * 3 * 2);
 }
 
+// The SVG colour bar was once drawn as separate rectangles whose anti-aliased edges left white
+// hairline seams at 150 dpi (issue 23, item 9). The velocity scale is viridis, whose lightness
+// rises monotonically: across the rasterised bar's middle row every pixel is opaque and no
+// lighter than the next one, beyond rounding. A seam is a light spike.
+TEST(FigureFidelity, SvgColourBarHasNoSeamsWhenRasterised) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  ASSERT_TRUE(haveTool("rsvg-convert")) << "./dev setup installs librsvg2-bin";
+  const fs::path dir = test::tempDir();
+  for (double dpi : {150.0, 300.0}) {
+    auto view = kinds().front().make();  // step bars: the colour bar sits above them
+    ExportOptions options;
+    options.widthIn = 3.5;
+    options.dpi = dpi;
+    const std::string stem = (dir / ("bars_" + std::to_string(static_cast<int>(dpi)))).string();
+    exportFigure(*view, stem + ".svg", options);
+    const FigureBox* bar = nullptr;
+    for (const FigureBox& e : view->lastReport().elements) {
+      if (e.role == "colour-bar") bar = &e;
+    }
+    ASSERT_NE(bar, nullptr) << "no colour bar in the layout report";
+    const std::string d = std::to_string(static_cast<int>(dpi));
+    ASSERT_EQ(
+        run("rsvg-convert -d " + d + " -p " + d + " '" + stem + ".svg' -o '" + stem + "_svg.png'")
+            .exitCode,
+        0);
+    const auto image = test::readPng(stem + "_svg.png");
+    int dims[3];
+    image->GetDimensions(dims);
+    const int components = image->GetNumberOfScalarComponents();
+    const double pxPerPt = dpi / 72.0;
+    const int row = static_cast<int>(std::lround((bar->yPt + bar->heightPt / 2.0) * pxPerPt));
+    const int first = static_cast<int>(std::ceil(bar->xPt * pxPerPt)) + 1;
+    const int last = static_cast<int>(std::floor((bar->xPt + bar->widthPt) * pxPerPt)) - 2;
+    ASSERT_GT(last - first, 50) << "the bar is " << last - first << " px wide";
+    ASSERT_LT(row, dims[1]);
+    const int y = dims[1] - 1 - row;  // VTK's rows run bottom-up
+    double previous = -1.0;
+    int seams = 0;
+    for (int x = first; x <= last; ++x) {
+      const auto* p = static_cast<const unsigned char*>(image->GetScalarPointer(x, y, 0));
+      if (components == 4 && p[3] != 255) ++seams;  // see-through: a gap between rectangles
+      const double luma = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+      if (previous >= 0.0 && luma > previous + 12.0) {
+        // Rising is the scale itself; a spike is lighter than both neighbours.
+        const auto* next = static_cast<const unsigned char*>(image->GetScalarPointer(x + 1, y, 0));
+        const double nextLuma = 0.2126 * next[0] + 0.7152 * next[1] + 0.0722 * next[2];
+        if (nextLuma + 12.0 < luma) ++seams;
+      }
+      previous = luma;
+    }
+    EXPECT_EQ(seams, 0) << "at " << dpi << " dpi, across " << last - first + 1 << " px of " << stem
+                        << "_svg.png";
+  }
+}
+
 /// Machado, Oliveira and Fernandes (2009), severity 1, on linear RGB.
 Rgb simulate(const Rgb& c, const std::array<double, 9>& m) {
   const auto lin = [](double v) {
