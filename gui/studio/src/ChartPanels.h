@@ -106,6 +106,11 @@ class StepBarsPanel : public TransitionChartPanel<views::StepBarsView> {
 
   void setPanels(views::StepPanels panels);
   views::StepPanels panels() const { return view_->options().panels; }
+  /// Outlines a step of the highlighted take (its index in the take; -1: none).
+  void setHighlightedStep(int stepIndex) {
+    view_->setHighlightedStep(stepIndex);
+    refresh();
+  }
 
  signals:
   /// A step was clicked: the take (TakeAlignment::take) and the step's index in that take.

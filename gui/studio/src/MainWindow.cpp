@@ -427,6 +427,8 @@ void MainWindow::seekToStep(const TakeRef& take, int stepIndex) {
     showTakeInPlayback(take);
   }
   playback_->seekToStep(stepIndex);
+  // The step bars outline the step the gait panel or a bar click chose.
+  bars_->setHighlightedStep(stepIndex);
 }
 
 // ---------------------------------------------------------------------------------------------

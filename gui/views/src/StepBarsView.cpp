@@ -227,7 +227,13 @@ StepBarsView::~StepBarsView() = default;
 
 void StepBarsView::graphChanged() {
   rowsValid_ = false;
+  highlightedStep_ = -1;
   before_.laidOut = after_.laidOut = false;
+}
+
+void StepBarsView::setHighlightedStep(int stepIndex) {
+  highlightedStep_ = stepIndex < 0 ? -1 : stepIndex;
+  markDirty();
 }
 
 void StepBarsView::setOptions(const StepBarsOptions& options) {
@@ -770,6 +776,22 @@ void StepBarsView::drawPanel(Canvas& canvas, Panel& p, double /*rowLabelPt*/, in
                          kEditedMarkHeight * r[3]);
         }
       }
+    }
+  }
+  // The chosen step of the highlighted take, outlined outside its bar in the highlight colour
+  // (over the neighbours' borders, so drawn last) in both panels.
+  if (highlightRow >= 0 && highlightedStep_ >= 0) {
+    const TakeAlignment& take =
+        graph_.takes[static_cast<size_t>(rowList[static_cast<size_t>(highlightRow)].take)];
+    const double y = rowCount - 1.0 - highlightRow;
+    for (const AlignedStep& step : take.steps) {
+      if (step.stepIndex != highlightedStep_) continue;
+      const double x = aligned ? step.alignedIndex : step.stepIndex;
+      const auto r = rectOf(x - kHalfWidth, y - kHalfHeight, x + kHalfWidth, y + kHalfHeight);
+      const double b = 2.0 * s.keyBorderPt;
+      canvas.rect(r[0] - b / 2, r[1] - b / 2, r[2] + b, r[3] + b, std::nullopt,
+                  Stroke{t.highlight, b});
+      canvas.element("highlighted-step", take.take.name(), r[0], r[1], r[2], r[3]);
     }
   }
   canvas.popClip();

@@ -1631,6 +1631,25 @@ void StudioTest::gaitPanelFollowsTheTakeAndSeeksToAStep() {
   QApplication::processEvents();
   QCOMPARE(window->playback()->timeline()->frame(),
            analysis->steps.steps[static_cast<size_t>(third.index)].startFrame);
+  // ... and the step bars outline that step of the take, in both panels (#21: the panel is
+  // linked to the timeline and the step bars).
+  views::StepBarsView& bars = window->stepBars()->view();
+  QCOMPARE(bars.highlightedStep(), third.index);
+  const auto outlinedSteps = [&bars] {
+    int outlined = 0;
+    for (const views::FigureBox& e : bars.layOut(500.0, 320.0, 1.0).elements)
+      if (e.role == "highlighted-step") ++outlined;
+    return outlined;
+  };
+  QCOMPARE(outlinedSteps(), 2);
+  bars.setHighlightedStep(-1);
+  QCOMPARE(outlinedSteps(), 0);
+  // (The seek above selected the row of the step its frame is in, quietly: start afresh.)
+  table->clearSelection();
+  table->selectRow(1);
+  QApplication::processEvents();
+  QCOMPARE(bars.highlightedStep(), analysis->gait.steps[1].index);
+  QCOMPARE(outlinedSteps(), 2);
   // The timeline moving selects the row of the step it is in.
   const GaitStep& fourth = analysis->gait.steps[3];
   window->playback()->timeline()->setFrame((fourth.startFrame + fourth.endFrame) / 2);

@@ -60,6 +60,12 @@ class StepBarsView : public TransitionChartView {
   void setOptions(const StepBarsOptions& options);
   const StepBarsOptions& options() const { return options_; }
 
+  /// Outlines one step of the highlighted take in both panels: the step the studio's gait panel
+  /// or a click on a bar chose (AlignedStep::stepIndex, its index in the take); -1: none. A new
+  /// graph clears it; without a highlighted take nothing is outlined.
+  void setHighlightedStep(int stepIndex);
+  int highlightedStep() const { return highlightedStep_; }
+
   /// The rows drawn, top to bottom, grouped by participant and in name order within a group:
   /// the take each row draws (index into graph().takes), the takes folded into it (itself and,
   /// merged, its mirrored copy) and its label (participant and take name).
@@ -128,6 +134,7 @@ class StepBarsView : public TransitionChartView {
   void drawPanel(figure::Canvas& canvas, Panel& panel, double rowLabelPt, int labelEvery);
 
   StepBarsOptions options_;
+  int highlightedStep_ = -1;
   mutable std::vector<Row> rows_;
   mutable bool rowsValid_ = false;
   Panel before_, after_;
