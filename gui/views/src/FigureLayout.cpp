@@ -376,4 +376,16 @@ LegendItem colourBarItem(double minMps, double maxMps, const Theme& theme) {
   return item;
 }
 
+std::string csvQuoted(const std::string& text) {
+  std::string q = "\"";
+  for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string csvNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return std::string(buffer);
+}
+
 }  // namespace stepgraph::views::figure

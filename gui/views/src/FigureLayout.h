@@ -25,6 +25,11 @@ std::vector<std::string> wrapText(const std::string& text, double maxWidthPt, do
 /// `text`, shortened with an ellipsis until it fits `maxWidthPt`.
 std::string ellipsize(const std::string& text, double maxWidthPt, double sizePt, bool bold);
 
+/// A CSV field of the plotted values beside a figure: quoted, inner quotes doubled (RFC 4180).
+std::string csvQuoted(const std::string& text);
+/// A plotted value as the CSV gives it: 6 significant digits.
+std::string csvNumber(double value);
+
 /// Draws wrapped lines from (x, top); returns the height used.
 double drawLines(Canvas& canvas, const std::vector<std::string>& lines, double x, double top,
                  const TextStyle& style, const std::string& role);

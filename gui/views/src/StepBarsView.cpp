@@ -887,16 +887,8 @@ std::vector<figure::LegendItem> StepBarsView::figureLegend() const {
 std::string StepBarsView::plottedCsv() const {
   std::string out =
       "take,label,mirrored,step_index,aligned_step,kept,key,speed_mps,start_s,duration_s\n";
-  const auto quoted = [](const std::string& text) {
-    std::string q = "\"";
-    for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-  };
-  const auto number = [](double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return std::string(buffer);
-  };
+  const auto quoted = [](const std::string& text) { return figure::csvQuoted(text); };
+  const auto number = [](double v) { return figure::csvNumber(v); };
   for (const Row& row : rows()) {
     const TakeAlignment& take = graph_.takes[static_cast<size_t>(row.take)];
     for (const AlignedStep& step : take.steps) {

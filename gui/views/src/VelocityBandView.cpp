@@ -561,16 +561,8 @@ std::vector<figure::LegendItem> VelocityBandView::figureLegend() const {
 
 std::string VelocityBandView::plottedCsv() const {
   std::string out = "layer,label,aligned_step,value_mps\n";
-  const auto quoted = [](const std::string& text) {
-    std::string q = "\"";
-    for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-  };
-  const auto number = [](double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return std::string(buffer);
-  };
+  const auto quoted = [](const std::string& text) { return figure::csvQuoted(text); };
+  const auto number = [](double v) { return figure::csvNumber(v); };
   for (const Layer& l : layers()) {
     if (l.kind == Layer::MinMax || l.kind == Layer::Std) {
       const bool stdBand = l.kind == Layer::Std;
