@@ -21,6 +21,7 @@
 #include <set>
 #include <sstream>
 
+#include "CliRun.h"
 #include "GuiScenes.h"
 #include "GuiTestSupport.h"
 #include "ImageCompare.h"
@@ -39,20 +40,10 @@ namespace fs = std::filesystem;
 const std::string kMinus = "\xe2\x88\x92";
 const std::string kEllipsis = "\xe2\x80\xa6";
 
-struct ShellRun {
-  int exitCode = -1;
-  std::string output;
-};
+using ShellRun = test::CliResult;
 
 ShellRun shell(const std::string& command) {
-  ShellRun r;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 512> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) r.output += buffer.data();
-  const int status = ::pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
+  return test::runShell(command);
 }
 
 std::string readText(const fs::path& path) {
@@ -435,7 +426,7 @@ TEST_F(FigureModel, TheCommandLineRendersWhatTheModelRenders) {
   ASSERT_EQ(command.rfind("stepgraph render bands ", 0), 0u) << command;
   command.replace(0, std::string("stepgraph").size(), std::string("'") + STEPGRAPH_CLI_PATH + "'");
   const ShellRun r = shell(command);
-  ASSERT_EQ(r.exitCode, 0) << command << "\n" << r.output;
+  ASSERT_EQ(r.exitCode, 0) << command << "\n" << r.out;
   const auto a = test::readPng(direct), b = test::readPng(dir_ / "cli.png");
   const test::ImageComparison diff = test::compareImages(b, a);
   EXPECT_TRUE(diff.sameSize);
@@ -458,14 +449,14 @@ TEST_F(FigureModel, JournalFlagsReachThePdfAndTheCsv) {
              "' --legend below --csv --figure column "
              "--out '" +
              (dir_ / "f.pdf").string() + "'");
-  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.out;
   const ShellRun fonts = shell("pdffonts '" + (dir_ / "f.pdf").string() + "'");
-  EXPECT_NE(fonts.output.find("LiberationSerif"), std::string::npos) << fonts.output;
-  EXPECT_EQ(fonts.output.find("DejaVu"), std::string::npos) << fonts.output;
+  EXPECT_NE(fonts.out.find("LiberationSerif"), std::string::npos) << fonts.out;
+  EXPECT_EQ(fonts.out.find("DejaVu"), std::string::npos) << fonts.out;
   const ShellRun text = shell("pdftotext '" + (dir_ / "f.pdf").string() + "' -");
-  EXPECT_NE(text.output.find("Participant A"), std::string::npos) << text.output;
-  EXPECT_EQ(text.output.find("root velocity per aligned step"), std::string::npos) << text.output;
-  EXPECT_NE(text.output.find(kMinus), std::string::npos) << "no minus sign in " << text.output;
+  EXPECT_NE(text.out.find("Participant A"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("root velocity per aligned step"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find(kMinus), std::string::npos) << "no minus sign in " << text.out;
   // The CSV: every value drawn, the mean equal to the graph's.
   const std::string csv = readText(dir_ / "f.csv");
   ASSERT_EQ(csv.rfind("layer,label,aligned_step,value_mps\n", 0), 0u) << csv;
@@ -487,14 +478,14 @@ TEST_F(FigureModel, JournalFlagsReachThePdfAndTheCsv) {
   // EPS and TIFF, as journals ask for them.
   r = render("bars " + table() + " --from walk --to run --figure column --out '" +
              (dir_ / "f.eps").string() + "'");
-  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_EQ(readText(dir_ / "f.eps").rfind("%!PS-Adobe-3.0 EPSF-3.0", 0), 0u);
   r = render("bars " + table() + " --from walk --to run --figure column --dpi 150 --out '" +
              (dir_ / "f.tif").string() + "'");
-  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.out;
   r = render("bars " + table() + " --from walk --to run --figure column --dpi 150 --out '" +
              (dir_ / "f.png").string() + "'");
-  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.out;
   vtkNew<vtkTIFFReader> tiff;
   tiff->SetFileName((dir_ / "f.tif").c_str());
   tiff->Update();
@@ -511,20 +502,20 @@ TEST_F(FigureModel, JournalFlagsReachThePdfAndTheCsv) {
   // Usage errors name the option and what it takes.
   r = render("bands " + table() + " --from walk --to run --legend top --out '" +
              (dir_ / "x.png").string() + "'");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("inside"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_NE(r.out.find("inside"), std::string::npos) << r.out;
   r = render("bands " + table() + " --from walk --to run --font Arial --out '" +
              (dir_ / "x.png").string() + "'");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("liberation-sans"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_NE(r.out.find("liberation-sans"), std::string::npos) << r.out;
   r = render("bands " + table() + " --from walk --to run --y-range 3:1 --out '" +
              (dir_ / "x.png").string() + "'");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_EQ(r.exitCode, 2) << r.out;
   std::ofstream(dir_ / "bad.tsv") << "16_35 no tab here\n";
   r = render("bands " + table() + " --from walk --to run --labels '" + (dir_ / "bad.tsv").string() +
              "' --out '" + (dir_ / "x.png").string() + "'");
-  EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_NE(r.output.find("bad.tsv:1:"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("bad.tsv:1:"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir_ / "x.png"));
 }
 
@@ -541,7 +532,7 @@ TEST_F(FigureModel, GridPanelsShareTheirAxes) {
                             " --transitions 'walk>run,stand:walk' --figure page "
                             "--y-range auto --csv --out '" +
                             (dir_ / "grid.svg").string() + "'");
-  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.out;
   const std::string svg = readText(dir_ / "grid.svg");
   EXPECT_NE(svg.find(">a</text>"), std::string::npos);
   EXPECT_NE(svg.find(">b</text>"), std::string::npos);
@@ -560,12 +551,12 @@ TEST_F(FigureModel, GridPanelsShareTheirAxes) {
   EXPECT_EQ(svg.find(">2.0</text>"), std::string::npos) << "a panel has an axis of its own";
   const ShellRun bad = render("grid " + table() + " --transitions 'walk>run,nowhere' --out '" +
                               (dir_ / "bad.png").string() + "'");
-  EXPECT_EQ(bad.exitCode, 2) << bad.output;
-  EXPECT_NE(bad.output.find("ORIGIN>TARGET"), std::string::npos) << bad.output;
+  EXPECT_EQ(bad.exitCode, 2) << bad.out;
+  EXPECT_NE(bad.out.find("ORIGIN>TARGET"), std::string::npos) << bad.out;
   const ShellRun missing = render("grid " + table() + " --transitions 'walk>run,run>jump' --out '" +
                                   (dir_ / "bad.png").string() + "'");
-  EXPECT_EQ(missing.exitCode, 1) << missing.output;
-  EXPECT_NE(missing.output.find("run > jump"), std::string::npos) << missing.output;
+  EXPECT_EQ(missing.exitCode, 1) << missing.out;
+  EXPECT_NE(missing.out.find("run > jump"), std::string::npos) << missing.out;
 }
 
 }  // namespace

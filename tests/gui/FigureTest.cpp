@@ -18,6 +18,7 @@
 #include <memory>
 #include <sstream>
 
+#include "CliRun.h"
 #include "GuiScenes.h"
 #include "GuiTestSupport.h"
 #include "ImageCompare.h"
@@ -35,20 +36,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exitCode = -1;
-  std::string output;
-};
+using CliRun = test::CliResult;
 
 CliRun run(const std::string& command) {
-  CliRun r;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 512> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) r.output += buffer.data();
-  const int status = ::pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
+  return test::runShell(command);
 }
 
 bool haveTool(const char* tool) {
@@ -374,7 +365,7 @@ TEST(FigureFidelity, PdfAndSvgRasteriseToThePngAtEveryPreset) {
       // Every font of the PDF is embedded: pdffonts' "emb" column says yes on every row.
       const CliRun fonts = run("pdffonts '" + stem + ".pdf'");
       ASSERT_EQ(fonts.exitCode, 0);
-      std::istringstream lines(fonts.output);
+      std::istringstream lines(fonts.out);
       std::string line;
       int rows = 0;
       for (int n = 0; std::getline(lines, line); ++n) {
@@ -382,7 +373,7 @@ TEST(FigureFidelity, PdfAndSvgRasteriseToThePngAtEveryPreset) {
         ++rows;
         EXPECT_NE(line.find(" yes "), std::string::npos) << "not embedded: " << line;
       }
-      EXPECT_GE(rows, 1) << fonts.output;
+      EXPECT_GE(rows, 1) << fonts.out;
     }
   }
   EXPECT_EQ(compared, 4 * 3 * 2);
@@ -631,51 +622,51 @@ TEST_F(FigureCli, RefusesWrongFigures) {
   // An overlay of walk > run on run > walk axes: exit 1, nothing written.
   CliRun r = render("bands " + table() + " --from run --to walk --overlay '" +
                     (dir_ / "walk_run.json").string() + "' " + out("wrong.png"));
-  EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_NE(r.output.find("walk > run synthesis"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("walk > run synthesis"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir_ / "wrong.png"));
   // The bars of a derived graph: no takes, so no figure, and the source named.
   r = render("bars " + table() + " --from run --to walk " + out("derived.png"));
-  EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_NE(r.output.find("--from walk --to run"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("--from walk --to run"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir_ / "derived.png"));
   // Formats the writer does not produce: usage errors that list the supported ones.
   r = render("bars " + table() + " --from walk --to run " + out("bars.jpg"));
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("supported: .png, .svg, .pdf"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_NE(r.out.find("supported: .png, .svg, .pdf"), std::string::npos) << r.out;
   r = render("skeleton '" + (test::sourceDir() / "tests/data/bvh/mixed_orders.bvh").string() +
              "' " + out("frame.svg"));
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("supported: .png"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_NE(r.out.find("supported: .png"), std::string::npos) << r.out;
   // A scale on a vector is refused, not ignored; so are two sizes at once.
   r = render("bands " + table() + " --from walk --to run --scale 3 " + out("bands.pdf"));
-  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_EQ(r.exitCode, 2) << r.out;
   r = render("bands " + table() + " --from walk --to run --size 800x450 --figure column " +
              out("bands.png"));
-  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_EQ(r.exitCode, 2) << r.out;
   r = render("bands " + table() + " --from walk --to run --figure poster " + out("bands.png"));
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("column, page, slide"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_NE(r.out.find("column, page, slide"), std::string::npos) << r.out;
   r = render("bars " + table() + " --from walk --to run --mirrors twice " + out("bars.png"));
-  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_EQ(r.exitCode, 2) << r.out;
 }
 
 TEST_F(FigureCli, PresetsSetThePhysicalSize) {
   STEPGRAPH_REQUIRE_DISPLAY();
   CliRun r = render("bands " + table() + " --from walk --to run --figure column " + out("c.png"));
-  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.out;
   int dims[3];
   test::readPng(dir_ / "c.png")->GetDimensions(dims);
   EXPECT_EQ(dims[0], 1050);
   r = render("bands " + table() + " --from walk --to run --figure column " + out("c.svg"));
-  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.out;
   std::ifstream svg(dir_ / "c.svg");
   std::stringstream text;
   text << svg.rdbuf();
   EXPECT_NE(text.str().find("width=\"3.5in\""), std::string::npos);
   r = render("bars " + table() + " --from walk --to run --width-in 5 --dpi 200 --color-range 0:6 " +
              out("w.png"));
-  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.out;
   test::readPng(dir_ / "w.png")->GetDimensions(dims);
   EXPECT_EQ(dims[0], 1000);
 }
@@ -686,10 +677,10 @@ TEST_F(FigureCli, UnknownHighlightListsTheTakes) {
   ASSERT_FALSE(graph.takes.empty());
   const CliRun r =
       render("bands " + table() + " --from walk --to run --highlight nobody " + out("h.png"));
-  EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_NE(r.output.find("--highlight 'nobody'"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("--highlight 'nobody'"), std::string::npos) << r.out;
   for (const TakeAlignment& a : graph.takes) {
-    EXPECT_NE(r.output.find(a.take.name()), std::string::npos) << a.take.name() << r.output;
+    EXPECT_NE(r.out.find(a.take.name()), std::string::npos) << a.take.name() << r.out;
   }
   EXPECT_FALSE(fs::exists(dir_ / "h.png"));
 }
@@ -704,16 +695,16 @@ TEST_F(FigureCli, FrameSequenceShowsProgressOnATerminalOnly) {
                               "' --frames 0:2:1 --size 320x240 --out '" + (dir_ / "tty").string() +
                               "/'";
   const CliRun onTerminal = run("script -qec \"" + command + "\" /dev/null");
-  ASSERT_EQ(onTerminal.exitCode, 0) << onTerminal.output;
-  EXPECT_NE(onTerminal.output.find("rendering frames ["), std::string::npos) << onTerminal.output;
-  EXPECT_NE(onTerminal.output.find("3/3"), std::string::npos) << onTerminal.output;
-  EXPECT_NE(onTerminal.output.find("wrote 3 frames"), std::string::npos) << onTerminal.output;
+  ASSERT_EQ(onTerminal.exitCode, 0) << onTerminal.out;
+  EXPECT_NE(onTerminal.out.find("rendering frames ["), std::string::npos) << onTerminal.out;
+  EXPECT_NE(onTerminal.out.find("3/3"), std::string::npos) << onTerminal.out;
+  EXPECT_NE(onTerminal.out.find("wrote 3 frames"), std::string::npos) << onTerminal.out;
   const CliRun inPipe =
       run(std::string("'") + STEPGRAPH_CLI_PATH + "' render skeleton '" + take +
           "' --frames 0:2:1 --size 320x240 --out '" + (dir_ / "pipe").string() + "/'");
-  ASSERT_EQ(inPipe.exitCode, 0) << inPipe.output;
-  EXPECT_EQ(inPipe.output.find('\r'), std::string::npos) << inPipe.output;
-  EXPECT_EQ(inPipe.output.find("rendering frames"), std::string::npos) << inPipe.output;
+  ASSERT_EQ(inPipe.exitCode, 0) << inPipe.out;
+  EXPECT_EQ(inPipe.out.find('\r'), std::string::npos) << inPipe.out;
+  EXPECT_EQ(inPipe.out.find("rendering frames"), std::string::npos) << inPipe.out;
 }
 
 // `render skeleton --frame` counts as the studio's timeline does: analysis frames of the take
@@ -728,12 +719,12 @@ TEST_F(FigureCli, SkeletonFramesCountAsTheStudioCounts) {
   ASSERT_LT(frames, io::loadMotion(file).frameCount());
   const std::string take = "skeleton '" + file.string() + "' --size 320x240 ";
   CliRun r = render(take + "--frame " + std::to_string(frames - 1) + " " + out("last.png"));
-  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.exitCode, 0) << r.out;
   r = render(take + "--frame " + std::to_string(frames) + " " + out("past.png"));
-  EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_NE(r.output.find("the timeline has frames 0.." + std::to_string(frames - 1)),
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("the timeline has frames 0.." + std::to_string(frames - 1)),
             std::string::npos)
-      << r.output;
+      << r.out;
 }
 
 }  // namespace

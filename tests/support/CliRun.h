@@ -33,6 +33,19 @@ inline std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
+/// Runs a shell command line (its arguments quoted by the caller, shellQuote), with its stderr
+/// folded into `out`: for tests that pipe or redirect, as the user guide's commands do.
+inline CliResult runShell(const std::string& command) {
+  CliResult result;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return result;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) result.out += buffer;
+  const int status = ::pclose(pipe);
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return result;
+}
+
 /// Runs `program args...` with the given working folder (empty: the current one).
 inline CliResult runProgram(const std::string& program, const std::vector<std::string>& args,
                             const std::filesystem::path& workDir = {}) {
