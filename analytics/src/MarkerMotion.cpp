@@ -90,6 +90,12 @@ std::string takeName(const MarkerTake& take) {
 }  // namespace
 
 Motion markerMotion(const MarkerTake& take, const MarkerMotionOptions& options) {
+  return markerMotion(std::make_shared<const MarkerTake>(take), options);
+}
+
+Motion markerMotion(std::shared_ptr<const MarkerTake> shared, const MarkerMotionOptions& options) {
+  if (!shared) throw std::invalid_argument("marker motion: no marker take");
+  const MarkerTake& take = *shared;
   const ResolvedMarkerSet set = resolveMarkerSet(take, options.names);
   const std::vector<int>* roles[] = {&set.pelvis, &set.leftHeel, &set.leftToe, &set.rightHeel,
                                      &set.rightToe};
@@ -120,6 +126,8 @@ Motion markerMotion(const MarkerTake& take, const MarkerMotionOptions& options) 
   source->c3dFirstFrame = take.firstFileFrame();
   source->events = take.events;
   if (take.subjects.size() == 1) source->subject = take.subjects.front();
+  source->take = shared;
+  source->set = set;
   const double dt = take.frameTimeS();
   const int maxGapFrames =
       dt > 0.0 ? static_cast<int>(std::floor(options.names.maxGapS / dt + 1e-9)) : 0;

@@ -2,6 +2,7 @@
 
 #include "MarkerTakeLoad.h"
 
+#include <memory>
 #include <stdexcept>
 
 #include "stepgraph/analytics/MarkerMotion.h"
@@ -13,7 +14,8 @@ Motion loadMarkerMotion(const std::filesystem::path& path, const LoadOptions& op
   C3dReadOptions read;
   read.unitScaleM = options.unitScaleM;
   read.readAnalog = false;  // the analysis reads markers and events only
-  const MarkerTake take = readC3d(path, read);
+  // Shared with the motion (MarkerSource::take): the studio draws every marker of it.
+  const auto take = std::make_shared<const MarkerTake>(readC3d(path, read));
   MarkerMotionOptions opts;
   opts.names = options.markers;
   opts.up = options.up;

@@ -21,6 +21,36 @@ constexpr int kHandlePx = 4;  // how near an end a press grabs it
 const QColor kContact(0xd5, 0x5e, 0x00);
 const QColor kEditedOutline(0x20, 0x20, 0x20);
 const QColor kSelection(0x00, 0x72, 0xb2);
+// Lab events: told apart by shape first (filled down / hollow up), colour second.
+const QColor kStrikeTick(0x1a, 0x1a, 0x1a);
+const QColor kOffTick(0x88, 0x22, 0x55);
+constexpr int kLegendPx = 13;
+constexpr int kTickHalfPx = 4;  // half the triangle's width, and how near a hover finds it
+
+bool onRow(const LabEventTick& t, Foot foot) {
+  return t.side == EventSide::None || (t.side == EventSide::Left) == (foot == Foot::Left);
+}
+
+// A triangle at x pointing down from `top` (a strike) or up from `bottom` (a foot off).
+QPolygon tickShape(int x, int top, int bottom, bool strike) {
+  const int h = kTickHalfPx + 1;
+  if (strike)
+    return QPolygon(
+        {QPoint(x - kTickHalfPx, top), QPoint(x + kTickHalfPx, top), QPoint(x, top + h)});
+  return QPolygon(
+      {QPoint(x - kTickHalfPx, bottom), QPoint(x + kTickHalfPx, bottom), QPoint(x, bottom - h)});
+}
+
+void drawTick(QPainter& p, int x, int top, int bottom, GaitEventKind kind) {
+  const bool strike = kind != GaitEventKind::FootOff;
+  const QColor colour = strike ? kStrikeTick : kOffTick;
+  p.setPen(QPen(colour, 1, strike ? Qt::SolidLine : Qt::DashLine));
+  p.drawLine(x, top, x, bottom);
+  p.setPen(QPen(colour, 1.2));
+  p.setBrush(strike ? QBrush(colour) : QBrush(Qt::white));
+  p.drawPolygon(tickShape(x, top, bottom, strike));
+  p.setBrush(Qt::NoBrush);
+}
 
 bool sameInterval(const ContactInterval& a, const ContactInterval& b) {
   return a.first == b.first && a.last == b.last;
@@ -44,7 +74,11 @@ ContactTrack::ContactTrack(QWidget* parent) : QWidget(parent) {
 }
 
 QSize ContactTrack::sizeHint() const {
-  return {400, 2 * kMarginPx + 2 * kRowPx + kGapPx};
+  return {400, 2 * kMarginPx + 2 * kRowPx + kGapPx + (showsLegend() ? kLegendPx : 0)};
+}
+
+bool ContactTrack::showsLegend() const {
+  return content_ && (!content_->events.empty() || content_->eventsOutside > 0);
 }
 
 QSize ContactTrack::minimumSizeHint() const {
@@ -56,6 +90,7 @@ void ContactTrack::setContent(std::optional<ContactTrackContent> content) {
   range_.reset();
   selected_.reset();
   drag_ = Drag::None;
+  updateGeometry();  // the legend row comes and goes with the lab events
   emit selectionChanged();
   update();
 }
@@ -213,10 +248,54 @@ void ContactTrack::mouseReleaseEvent(QMouseEvent* event) {
 bool ContactTrack::event(QEvent* event) {
   if (event->type() != QEvent::ToolTip || !content_) return QWidget::event(event);
   const auto* help = static_cast<QHelpEvent*>(event);
-  const std::optional<Foot> foot = footAt(help->pos().y());
+  QToolTip::showText(help->globalPos(), toolTipAt(help->pos()), this);
+  return true;
+}
+
+QString ContactTrack::eventText(const LabEventTick& tick, Foot row) const {
+  const bool strike = tick.kind == GaitEventKind::FootStrike;
+  const bool off = tick.kind == GaitEventKind::FootOff;
+  QString text = tr("lab event %1 (%2): %3 at %4 s, file frame %5, frame %6")
+                     .arg(strike ? tr("foot strike")
+                          : off  ? tr("foot off")
+                                 : tr("(other)"))
+                     .arg(QString::fromStdString(tick.label))
+                     .arg(QString::fromLatin1(
+                         tick.side == EventSide::None ? "no side" : eventSideName(tick.side)))
+                     .arg(tick.timeS, 0, 'f', 3)
+                     .arg(tick.fileFrame)
+                     .arg(tick.frame);
+  if (!strike && !off) return text;
+  // The detected event of the same foot nearest it: a contact's start for a strike, its end
+  // for a foot off (what inspect --events compares).
+  std::optional<int> nearest;
+  for (const ContactInterval& c : contacts(row)) {
+    const int at = strike ? c.first : c.last + 1;
+    if (!nearest || std::abs(at - tick.frame) < std::abs(*nearest - tick.frame)) nearest = at;
+  }
+  if (nearest) {
+    text += tr("; detected %1 nearest: frame %2 (%3%4 frames)")
+                .arg(strike ? tr("strike") : tr("contact end"))
+                .arg(*nearest)
+                .arg(*nearest >= tick.frame ? QStringLiteral("+") : QString())
+                .arg(*nearest - tick.frame);
+  }
+  return text;
+}
+
+QString ContactTrack::toolTipAt(const QPoint& pos) const {
+  if (!content_) return toolTip();
+  const std::optional<Foot> foot = footAt(pos.y());
   QString text;
   if (foot) {
-    const int x = help->pos().x();
+    const int x = pos.x();
+    // A lab event's tick first: it sits on top of the contacts.
+    for (const LabEventTick& t : content_->events) {
+      if (onRow(t, *foot) && std::abs(xForFrame(t.frame) - x) <= kTickHalfPx) {
+        text += (text.isEmpty() ? QString() : QStringLiteral("\n")) + eventText(t, *foot);
+      }
+    }
+    if (!text.isEmpty()) return text;
     std::optional<ContactInterval> c = contactAt(*foot, x, nullptr);
     QString kind;
     if (c) {
@@ -242,10 +321,14 @@ bool ContactTrack::event(QEvent* event) {
       }
       text += QStringLiteral(": ") + kind;
     }
+  } else if (showsLegend() && pos.y() > plotRect().bottom()) {
+    text = tr("Lab events from the file: a filled triangle from the top of a foot's row is a "
+              "foot strike, a hollow one from its bottom a foot off. %1 of the file's events "
+              "lie outside the analysed frames.")
+               .arg(content_->eventsOutside);
   }
   if (text.isEmpty()) text = toolTip();
-  QToolTip::showText(help->globalPos(), text, this);
-  return true;
+  return text;
 }
 
 void ContactTrack::paintEvent(QPaintEvent*) {
@@ -263,6 +346,7 @@ void ContactTrack::paintEvent(QPaintEvent*) {
     p.drawText(QRect(0, row.top(), kGutterPx - 4, kRowPx), Qt::AlignRight | Qt::AlignVCenter,
                foot == Foot::Left ? tr("left") : tr("right"));
   }
+  paintedTicks_ = 0;
   if (!content_) return;
   const int n = std::max(1, content_->frameCount);
   auto span = [&](Foot foot, int first, int last, int inset) {
@@ -304,6 +388,38 @@ void ContactTrack::paintEvent(QPaintEvent*) {
     p.setPen(QPen(kSelection, 1));
     p.drawRect(box);
   }
+  // The lab's events over the contacts, so that a strike reads against the detected start.
+  p.setRenderHint(QPainter::Antialiasing, true);
+  for (const Foot foot : {Foot::Left, Foot::Right}) {
+    const int top = rowY(foot) - kRowPx / 2, bottom = top + kRowPx - 1;
+    for (const LabEventTick& t : content_->events) {
+      if (!onRow(t, foot)) continue;
+      drawTick(p, xForFrame(std::clamp(t.frame, 0, n - 1)), top, bottom, t.kind);
+      ++paintedTicks_;
+    }
+  }
+  if (showsLegend()) {
+    const int y = r.bottom() + 2, h = kLegendPx - 2;
+    p.setPen(palette().color(QPalette::WindowText));
+    p.drawText(QRect(0, y, kGutterPx - 4, h), Qt::AlignRight | Qt::AlignVCenter, tr("lab"));
+    int x = r.left() + kTickHalfPx + 1;
+    const auto entry = [&](GaitEventKind kind, const QString& text) {
+      drawTick(p, x, y, y + h - 1, kind);
+      x += kTickHalfPx + 4;
+      p.setPen(palette().color(QPalette::WindowText));
+      const int w = p.fontMetrics().horizontalAdvance(text);
+      p.drawText(QRect(x, y, w + 2, h), Qt::AlignLeft | Qt::AlignVCenter, text);
+      x += w + 14;
+    };
+    entry(GaitEventKind::FootStrike, tr("foot strike"));
+    entry(GaitEventKind::FootOff, tr("foot off"));
+    if (content_->eventsOutside > 0) {
+      p.setPen(palette().color(QPalette::WindowText));
+      p.drawText(QRect(x, y, r.right() - x, h), Qt::AlignLeft | Qt::AlignVCenter,
+                 tr("(%1 outside the analysed frames)").arg(content_->eventsOutside));
+    }
+  }
+  p.setRenderHint(QPainter::Antialiasing, false);
   // The current frame.
   p.setPen(QPen(palette().color(QPalette::Highlight), 1));
   const int x = xForFrame(std::clamp(frame_, 0, n - 1));

@@ -6,8 +6,12 @@
 //   - click a contact to select it (then Edit > Remove Contact, key Delete);
 //   - a click anywhere seeks the 3D view there.
 // Contacts an edit set are outlined dark; detected contacts an edit removed are drawn as dashed
-// ghosts. The widget only reports what the user did (signals); the controller edits the
-// annotations and re-runs the analysis, which then comes back here as new contacts.
+// ghosts. A marker take's lab events are ticks on their foot's row (a side-less event on both):
+// a foot strike a filled triangle pointing down from the row's top, a foot off a hollow one
+// pointing up from its bottom, each with a line across the row; a legend row under the feet
+// names them, and a tick's tooltip gives the event, its frames and the detected one nearest. The
+// widget only reports what the user did (signals); the controller edits the annotations and re-runs
+// the analysis, which then comes back here as new contacts.
 
 #include <QWidget>
 #include <optional>
@@ -47,6 +51,10 @@ class ContactTrack : public QWidget {
   int xForFrame(int frame) const;  ///< the centre of the frame's column
   int frameAt(int x) const;
   int rowY(Foot foot) const;  ///< the centre of the foot's row
+  /// Lab event ticks drawn by the last paint (one per event and row it is drawn on).
+  int paintedEventTicks() const { return paintedTicks_; }
+  /// The tooltip text at a point (what hovering there shows).
+  QString toolTipAt(const QPoint& pos) const;
   /// Where a contact's first (last) end can be grabbed.
   QPoint endPoint(Foot foot, const ContactInterval& contact, bool last) const;
   QSize sizeHint() const override;
@@ -71,6 +79,8 @@ class ContactTrack : public QWidget {
   /// The contact of `foot` at x, and whether x is on one of its ends.
   std::optional<ContactInterval> contactAt(Foot foot, int x, Drag* end) const;
   QRect plotRect() const;
+  bool showsLegend() const;
+  QString eventText(const LabEventTick& tick, Foot row) const;
   int edgeX(int frame) const;  ///< the left edge of a frame's column
 
   std::optional<ContactTrackContent> content_;
@@ -85,6 +95,7 @@ class ContactTrack : public QWidget {
   int dragAnchor_ = 0;
   int dragFrame_ = 0;
   bool moved_ = false;
+  int paintedTicks_ = 0;
 };
 
 }  // namespace stepgraph::studio

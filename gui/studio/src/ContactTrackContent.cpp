@@ -1,8 +1,37 @@
 #include "ContactTrackContent.h"
 
+#include <algorithm>
+
 namespace stepgraph::studio {
 
-ContactTrackContent contactTrackContent(const TakeAnalysis& take) {
+std::vector<LabEventTick> labEventTicks(const MarkerSource& markers, const SourceFrames& frames,
+                                        bool mirrored, int* outside) {
+  std::vector<LabEventTick> ticks;
+  int out = 0;
+  for (const TakeEvent& e : markers.events) {
+    const int stored = markers.storedFrame(e);
+    if (!frames.holdsFileFrame(stored)) {
+      ++out;
+      continue;
+    }
+    LabEventTick t;
+    t.frame = frames.toAnalysis(stored);
+    t.fileFrame = e.fileFrame;
+    t.timeS = e.timeS;
+    t.side = e.side;
+    if (mirrored && e.side != EventSide::None)
+      t.side = e.side == EventSide::Left ? EventSide::Right : EventSide::Left;
+    t.kind = e.kind;
+    t.label = e.label;
+    ticks.push_back(std::move(t));
+  }
+  std::stable_sort(ticks.begin(), ticks.end(),
+                   [](const LabEventTick& a, const LabEventTick& b) { return a.frame < b.frame; });
+  if (outside) *outside = out;
+  return ticks;
+}
+
+ContactTrackContent contactTrackContent(const TakeAnalysis& take, const MarkerSource* markers) {
   ContactTrackContent c;
   c.left = take.steps.contacts.leftIntervals;
   c.right = take.steps.contacts.rightIntervals;
@@ -16,6 +45,9 @@ ContactTrackContent contactTrackContent(const TakeAnalysis& take) {
       for (const ContactInterval& r : e.replaced)
         (left ? c.removedLeft : c.removedRight).push_back(r);
     }
+  }
+  if (markers) {
+    c.events = labEventTicks(*markers, take.sourceFrames, take.take.mirrored, &c.eventsOutside);
   }
   return c;
 }

@@ -407,6 +407,7 @@ void MainWindow::showTakeInPlayback(const TakeRef& take) {
   character.stepActions = std::move(content->stepActions);
   character.label = content->label;
   character.track = std::move(content->track);
+  character.markers = std::move(content->markers);
   showingSynthesis_ = false;
   shownTake_ = take;
   playback_->setCharacters({character});

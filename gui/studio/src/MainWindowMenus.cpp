@@ -73,6 +73,13 @@ void MainWindow::buildActions() {
     connect(action, &QAction::triggered, this, [this, m = mode] { setMirrorMode(m); });
   }
   mirrorActions_ = mirrorGroup;
+  // A marker take's links between its set's markers (pelvis loop, leg chains) in the 3D view.
+  QAction* links = viewMenu_->addAction(tr("Marker &Links"));
+  links->setObjectName("markerLinksAction");
+  links->setCheckable(true);
+  links->setChecked(playback_->markerLinks());
+  links->setToolTip(tr("Lines between a lab capture's markers: the pelvis, thigh, shank and foot"));
+  connect(links, &QAction::toggled, playback_, &PlaybackPanel::setMarkerLinks);
   viewMenu_->addSeparator();
   viewMenu_->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
 
@@ -92,6 +99,13 @@ void MainWindow::buildActions() {
   addPlay(tr("Next Frame"), QKeySequence(Qt::Key_Right), [timeline] { timeline->stepForward(); });
   addPlay(tr("First Frame"), QKeySequence(Qt::Key_Home), [timeline] { timeline->goFirst(); });
   addPlay(tr("Last Frame"), QKeySequence(Qt::Key_End), [timeline] { timeline->goLast(); });
+  // A lab capture's events (Foot Strike, Foot Off), the ticks on the contact track.
+  addPlay(tr("Next Lab Event"), QKeySequence(Qt::ALT | Qt::Key_Right), [this] {
+    playback_->seekToEvent(true);
+  })->setObjectName("nextEventAction");
+  addPlay(tr("Previous Lab Event"), QKeySequence(Qt::ALT | Qt::Key_Left), [this] {
+    playback_->seekToEvent(false);
+  })->setObjectName("previousEventAction");
   play->addSeparator();
   addPlay(tr("Slower"), QKeySequence(Qt::Key_BracketLeft), [timeline] { timeline->slower(); });
   addPlay(tr("Faster"), QKeySequence(Qt::Key_BracketRight), [timeline] { timeline->faster(); });

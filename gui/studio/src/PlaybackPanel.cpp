@@ -173,6 +173,13 @@ void PlaybackPanel::setCharacters(std::vector<PlaybackCharacter> characters, boo
         character.contacts.reset();  // flags from another frame rate: show no contacts
       }
     }
+    if (character.markers) {
+      try {
+        view_->setMarkers(index, *character.markers);
+      } catch (const std::exception&) {
+        character.markers.reset();  // frames of another motion: show the marker skeleton
+      }
+    }
     characters_.push_back(std::move(character));
   }
   if (characters_.empty()) {
@@ -190,6 +197,37 @@ void PlaybackPanel::setCharacters(std::vector<PlaybackCharacter> characters, boo
   track_->setContent(characters_.front().track);
   showFrame(timeline_->frame());
   if (playing && keepFrame) timeline_->play();
+}
+
+bool PlaybackPanel::hasEvents() const {
+  return !characters_.empty() && characters_.front().track &&
+         !characters_.front().track->events.empty();
+}
+
+bool PlaybackPanel::seekToEvent(bool forward) {
+  if (!hasEvents()) return false;
+  // The first character is the timeline's clock: its analysis frames are timeline frames.
+  const int now = timeline_->frame();
+  std::optional<int> target;
+  for (const LabEventTick& e : characters_.front().track->events) {
+    if (forward && e.frame > now && (!target || e.frame < *target)) target = e.frame;
+    if (!forward && e.frame < now && (!target || e.frame > *target)) target = e.frame;
+  }
+  if (!target) return false;
+  timeline_->pause();
+  timeline_->setFrame(*target);
+  return true;
+}
+
+void PlaybackPanel::setMarkerLinks(bool on) {
+  if (on == markerLinks()) return;
+  views::SkeletonViewOptions options = view_->options();
+  options.showMarkerLinks = on;
+  keepingFreeCamera([&] {
+    view_->setOptions(options);
+    if (hasCharacters()) view_->update();
+  });
+  if (hasCharacters()) host_->refresh();
 }
 
 int PlaybackPanel::currentStep() const {

@@ -40,6 +40,8 @@ struct PlaybackCharacter {
   std::optional<ContactTrackContent> track;
   /// Drawn shifted (scene, Y up), after the start alignment and the lane.
   Eigen::Vector3d offsetM = Eigen::Vector3d::Zero();
+  /// A marker take's markers (drawn as points instead of bones); null for a skeleton.
+  std::shared_ptr<const MarkerCloud> markers;
 };
 
 class PlaybackPanel : public QWidget {
@@ -64,6 +66,14 @@ class PlaybackPanel : public QWidget {
 
   /// Seeks to the first frame of a step of the first character.
   void seekToStep(int stepIndex);
+  /// Seeks to the first character's next lab event after the current frame (forward) or the
+  /// previous one before it; false (nothing moves) when there is none.
+  bool seekToEvent(bool forward);
+  /// Whether the first character has lab events to step through.
+  bool hasEvents() const;
+  /// Links between a marker take's markers (View > Marker Links).
+  void setMarkerLinks(bool on);
+  bool markerLinks() const { return view_->options().showMarkerLinks; }
   /// Index of the first character's step at the current frame, -1 outside every step.
   int currentStep() const;
   void setFollowRoot(bool follow);

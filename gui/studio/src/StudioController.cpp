@@ -229,8 +229,16 @@ std::optional<PlaybackContent> StudioController::takePlayback(const TakeRef& tak
       stdToQ(take.name()) + (analysis->participant.empty()
                                  ? QString()
                                  : QStringLiteral("  (%1)").arg(stdToQ(analysis->participant)));
+  const MotionSource& source = content.motion->source();
+  if (source.markers && source.markers->take) {
+    // A lab capture: its markers at the frames of the motion shown (mirrored with the copy).
+    const std::optional<Axis> mirrored =
+        take.mirrored ? std::optional<Axis>(session_->options.mirrorLateralAxis) : std::nullopt;
+    content.markers = std::make_shared<const MarkerCloud>(
+        markerCloud(*source.markers, analysis->sourceFrames, source.fileUp, mirrored));
+  }
   if (!analysis->failed) {
-    content.track = contactTrackContent(*analysis);
+    content.track = contactTrackContent(*analysis, source.markers.get());
     content.contacts = analysis->steps.contacts;
     content.steps = analysis->steps.steps;
     for (const Step& s : content.steps) content.stepActions.push_back(analysis->phaseOf(s.index));

@@ -19,6 +19,7 @@
 #include "SynthesisRunner.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/Contacts.h"
+#include "stepgraph/analytics/MarkerCloud.h"
 #include "stepgraph/analytics/NearestTake.h"
 #include "stepgraph/analytics/TakeRef.h"
 #include "stepgraph/pipeline/OutputSet.h"
@@ -35,6 +36,8 @@ struct PlaybackContent {
   std::vector<std::string> stepActions;  ///< per step: the phase it belongs to (may be empty)
   QString label;
   std::optional<ContactTrackContent> track;  ///< a take's contacts for the contact track
+  /// A marker take's markers at the motion's frames (MarkerCloud.h); null for a skeleton.
+  std::shared_ptr<const MarkerCloud> markers;
 };
 
 class StudioController : public QObject {

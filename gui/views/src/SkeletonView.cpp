@@ -158,9 +158,12 @@ struct SkeletonView::Character {
   double floorM = 0.0;
   std::optional<FootContacts> contacts;
   std::vector<unsigned char> contactJoint;  ///< per joint: 1 left foot, 2 right foot
+  std::optional<MarkerCloud> markers;       ///< a lab capture's markers (setMarkers)
 
   vtkSmartPointer<vtkPolyData> jointData, boneData, contactData, trailData, pastData;
   vtkSmartPointer<vtkActor> jointActor, boneActor, contactActor, trailActor, pastActor;
+  vtkSmartPointer<vtkPolyData> markerData, linkData;
+  vtkSmartPointer<vtkActor> markerActor, linkActor;
   vtkSmartPointer<vtkTextActor> labelActor;
 
   const Eigen::Vector3d& raw(int frame, int joint) const {
@@ -272,6 +275,42 @@ void SkeletonView::setContacts(int character, const FootContacts& contacts) {
     if (j >= 0) c.contactJoint[static_cast<size_t>(j)] = 2;
   }
   markDirty();
+}
+
+void SkeletonView::setMarkers(int character, MarkerCloud cloud) {
+  if (character < 0 || character >= characterCount()) {
+    throw std::invalid_argument("skeleton view: no character " + std::to_string(character));
+  }
+  Character& c = characters_[static_cast<size_t>(character)];
+  if (cloud.frames != c.frames) {
+    throw std::invalid_argument("skeleton view: markers of '" + c.label + "' have " +
+                                std::to_string(cloud.frames) + " frames, expected " +
+                                std::to_string(c.frames));
+  }
+  c.markers = std::move(cloud);
+  markDirty();
+}
+
+int SkeletonView::markerPointCount(int character) const {
+  const Character& c = characters_.at(static_cast<size_t>(character));
+  return c.markerData ? static_cast<int>(c.markerData->GetNumberOfPoints()) : 0;
+}
+
+int SkeletonView::markerLinkCount(int character) const {
+  const Character& c = characters_.at(static_cast<size_t>(character));
+  // Links count only while drawn (View > Marker Links off removes them from the scene).
+  if (!c.linkData || !c.linkActor || !renderer()->HasViewProp(c.linkActor)) return 0;
+  return static_cast<int>(c.linkData->GetNumberOfLines());
+}
+
+Eigen::Vector3d SkeletonView::drawnMarkerM(int character, int index) const {
+  const Character& c = characters_.at(static_cast<size_t>(character));
+  if (!c.markerData || index < 0 || index >= c.markerData->GetNumberOfPoints()) {
+    throw std::out_of_range("skeleton view: no such marker drawn");
+  }
+  double p[3];
+  c.markerData->GetPoint(index, p);
+  return {p[0], p[1], p[2]};
 }
 
 void SkeletonView::setOptions(const SkeletonViewOptions& options) {
@@ -443,7 +482,23 @@ void SkeletonView::rebuild() {
     c.contactActor = makeGlyphActor(c.contactData, disc, false);
     c.contactActor->GetProperty()->SetLighting(false);
     ren->AddActor(c.jointActor);
-    ren->AddActor(c.boneActor);
+    // A marker take's skeleton is its pelvis centre and feet points, no body: no bones.
+    if (!c.markers) ren->AddActor(c.boneActor);
+    c.markerData = nullptr;
+    c.linkData = nullptr;
+    if (c.markers) {
+      c.markerData = makeGlyphInput(false);
+      c.markerActor = makeGlyphActor(c.markerData, sphere, false);
+      ren->AddActor(c.markerActor);
+      c.linkData = vtkSmartPointer<vtkPolyData>::New();
+      vtkNew<vtkPoints> linkPoints;
+      c.linkData->SetPoints(linkPoints);
+      c.linkData->SetLines(vtkSmartPointer<vtkCellArray>::New());
+      c.linkActor = makeLineActor(c.linkData);
+      setColour(c.linkActor, colour.mix(t.text, 0.35));
+      c.linkActor->GetProperty()->SetLineWidth(t.px(1.5));
+      if (options_.showMarkerLinks) ren->AddActor(c.linkActor);
+    }
     if (options_.showContacts && c.contacts) ren->AddActor(c.contactActor);
 
     if (options_.showTrail) {
@@ -595,6 +650,7 @@ void SkeletonView::updateFrame() {
     jc->Modified();
     js->Modified();
     c.jointData->Modified();
+    if (c.markers && c.markerData) updateMarkers(c, f, colour, leftDown, rightDown);
 
     vtkPoints* bp = c.boneData->GetPoints();
     auto* bc = vtkUnsignedCharArray::SafeDownCast(c.boneData->GetPointData()->GetArray("colour"));
@@ -698,6 +754,58 @@ void SkeletonView::updateFrame() {
     caption_->SetPosition(0.015, 0.02);
   }
   updateCamera();
+}
+
+void SkeletonView::updateMarkers(Character& c, int f, const Rgb& colour, bool leftDown,
+                                 bool rightDown) {
+  const Theme& t = theme();
+  const MarkerCloud& cloud = *c.markers;
+  vtkPoints* mp = c.markerData->GetPoints();
+  auto* mc = vtkUnsignedCharArray::SafeDownCast(c.markerData->GetPointData()->GetArray("colour"));
+  auto* ms = vtkFloatArray::SafeDownCast(c.markerData->GetPointData()->GetArray("scale"));
+  mp->SetNumberOfPoints(0);
+  mc->SetNumberOfTuples(0);
+  ms->SetNumberOfTuples(0);
+  // The markers the analysis reads stand out: the pelvis markers in the character's colour,
+  // each foot's heel and toe markers in it too, or in the contact colour while the foot is
+  // down; every other marker is smaller and paler. Size tells them apart without colour.
+  const Rgb other = colour.mix(Rgb{1, 1, 1}, 0.45);
+  const Rgb role = colour.mix(Rgb{0, 0, 0}, 0.2);
+  std::vector<vtkIdType> drawn(static_cast<size_t>(cloud.markerCount()), -1);
+  for (int m = 0; m < cloud.markerCount(); ++m) {
+    if (!cloud.isValid(f, m)) continue;  // a gap: nothing to draw, never the origin
+    const Eigen::Vector3d p = c.turn * (cloud.position(f, m) - c.pivot) + c.pivot + c.shift;
+    drawn[static_cast<size_t>(m)] = mp->InsertNextPoint(p.x(), p.y(), p.z());
+    const MarkerRoleKind kind = cloud.roles[static_cast<size_t>(m)];
+    const bool down = options_.showContacts && ((kind == MarkerRoleKind::LeftFoot && leftDown) ||
+                                                (kind == MarkerRoleKind::RightFoot && rightDown));
+    const Rgb& col = down ? t.contact : kind == MarkerRoleKind::Other ? other : role;
+    const unsigned char rgb[3] = {byte(col.r), byte(col.g), byte(col.b)};
+    mc->InsertNextTypedTuple(rgb);
+    const double radius = kind == MarkerRoleKind::Other ? 0.55 : (down ? 1.05 : 0.85);
+    ms->InsertNextValue(static_cast<float>(t.jointRadiusM * radius));
+  }
+  mp->Modified();
+  mc->Modified();
+  ms->Modified();
+  c.markerData->Modified();
+
+  vtkNew<vtkCellArray> lines;
+  vtkPoints* lp = c.linkData->GetPoints();
+  lp->SetNumberOfPoints(0);
+  for (const auto& [a, b] : cloud.links) {
+    const vtkIdType ia = drawn[static_cast<size_t>(a)], ib = drawn[static_cast<size_t>(b)];
+    if (ia < 0 || ib < 0) continue;  // a link to a gap is not drawn
+    double pa[3], pb[3];
+    mp->GetPoint(ia, pa);
+    mp->GetPoint(ib, pb);
+    lines->InsertNextCell(2);
+    lines->InsertCellPoint(lp->InsertNextPoint(pa));
+    lines->InsertCellPoint(lp->InsertNextPoint(pb));
+  }
+  lp->Modified();
+  c.linkData->SetLines(lines);
+  c.linkData->Modified();
 }
 
 void SkeletonView::updateCamera() {

@@ -29,6 +29,14 @@ target_compile_definitions(stepgraph_annotations_studio_tests PRIVATE
   STEPGRAPH_DATA_DIR="${STEPGRAPH_DATA_DIR}")
 vtk_module_autoinit(TARGETS stepgraph_annotations_studio_tests MODULES ${VTK_LIBRARIES})
 
+# Lab captures (C3D marker takes of ../shared/c3d) in the studio: markers drawn, lab event
+# ticks and keys, the contact editor on a marker take, sessions per participant.
+stepgraph_add_test(NAME stepgraph_marker_studio_tests KIND qtest
+                   TEST_PREFIX studio.markers.
+                   SOURCES MarkerStudioTest.cpp LIBS stepgraph_studio
+                   LABELS gui studio TIMEOUT 240)
+vtk_module_autoinit(TARGETS stepgraph_marker_studio_tests MODULES ${VTK_LIBRARIES})
+
 # The main window at a fixed size: walk > run selected, take 127_04 at frame 120.
 stepgraph_add_test(NAME studio-main KIND render
   NEEDS_DATA OPENS_WINDOW

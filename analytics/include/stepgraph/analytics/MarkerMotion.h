@@ -20,6 +20,7 @@
 //     are Z-up, BTS is Y-up), or is given, and the motion is turned +Y up (UpAxis.h).
 // Positions are metres (the reader converted the file's unit).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,11 @@ struct MarkerSource {
   /// The participant the file names (one subject prefix or SUBJECTS entry); empty when it
   /// names none or several.
   std::string subject;
+  /// The take as read (every marker, metres, the file's axes, every stored frame) and the
+  /// markers its roles use: what a view draws beside the marker skeleton (MarkerCloud.h).
+  /// Shared, never copied: the motion's copies (resampled, mirrored) point at one take.
+  std::shared_ptr<const MarkerTake> take;
+  ResolvedMarkerSet set;
 };
 
 struct MarkerMotionOptions {
@@ -69,5 +75,8 @@ inline constexpr const char* kMarkerRightToeJoint = "RightToe";
 /// .markers set). Throws MarkerSetError (no set fits: the labels found are listed) and
 /// std::invalid_argument (a role never visible, fewer than 2 frames where every role is).
 Motion markerMotion(const MarkerTake& take, const MarkerMotionOptions& options = {});
+/// The same, keeping `take` itself in MarkerSource::take rather than a copy of it.
+Motion markerMotion(std::shared_ptr<const MarkerTake> take,
+                    const MarkerMotionOptions& options = {});
 
 }  // namespace stepgraph

@@ -18,6 +18,7 @@
 #include <vtkSmartPointer.h>
 
 #include "stepgraph/analytics/Contacts.h"
+#include "stepgraph/analytics/MarkerCloud.h"
 #include "stepgraph/analytics/Motion.h"
 #include "stepgraph/views/View.h"
 
@@ -37,7 +38,9 @@ struct SkeletonViewOptions {
   bool showGrid = true;
   bool showContacts = true;
   bool showTrail = true;
-  bool showLabels = true;      ///< character labels and the frame/time caption
+  bool showLabels = true;  ///< character labels and the frame/time caption
+  /// A marker character's links between its set's markers (pelvis loop, leg chains).
+  bool showMarkerLinks = true;
   bool followRoot = true;      ///< false: a fixed camera framing every character's whole path
   double followWindowS = 0.5;  ///< half-width of the camera's root average
   double azimuthDeg = 30.0;    ///< camera around the up axis, from the side view (3/4 view)
@@ -69,6 +72,18 @@ class SkeletonView : public View {
   /// Contact flags per frame of that character's motion (from detectSteps/detectContacts).
   /// Throws std::invalid_argument when the flag counts differ from its frame count.
   void setContacts(int character, const FootContacts& contacts);
+  /// Draws the character as the markers of a lab capture (MarkerCloud.h): every valid marker a
+  /// sphere, the pelvis and foot markers larger (the feet's in the contact colour while in
+  /// contact), the links between them as lines, no bones (the marker skeleton is no body; its
+  /// pelvis centre, heel and toe points stay, as joints). Invalid samples are not drawn. The
+  /// cloud's frames are the character's motion's. Throws std::invalid_argument when they are
+  /// not.
+  void setMarkers(int character, MarkerCloud cloud);
+  /// Markers drawn at the current frame (the cloud's valid ones), and links drawn.
+  int markerPointCount(int character) const;
+  int markerLinkCount(int character) const;
+  /// Scene position of marker glyph `index` among those drawn at the current frame.
+  Eigen::Vector3d drawnMarkerM(int character, int index) const;
   void setOptions(const SkeletonViewOptions& options);
   const SkeletonViewOptions& options() const { return options_; }
 
@@ -95,6 +110,7 @@ class SkeletonView : public View {
  private:
   struct Character;
   void updateFrame();
+  void updateMarkers(Character& c, int frame, const Rgb& colour, bool leftDown, bool rightDown);
   void updateCamera();
   void buildGround();
   Eigen::Vector3d smoothedRoot(int character, int timelineFrame) const;

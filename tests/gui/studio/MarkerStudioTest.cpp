@@ -1,0 +1,385 @@
+// QTest of the studio on lab captures (C3D marker takes, docs/c3d.md, docs/user-guide.md "Lab
+// captures"): through the real MainWindow, on the shared files of ../shared/c3d (Qualisys and
+// OMCS walks, never copied into the repository). It checks what a lab user relies on: every
+// valid marker drawn as a point and no gap drawn, the pelvis and foot markers told apart, the
+// links toggled from the View menu, one tick per lab event on the contact track, the keys that
+// step from event to event, the contact editor on a marker take (the edit saved under the
+// take's identity and applied by the next analysis) and the sessions grouped per participant.
+#include <QVTKOpenGLNativeWidget.h>
+#include <QAction>
+#include <QApplication>
+#include <QFileInfo>
+#include <QMouseEvent>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTreeWidget>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "ContactTrack.h"
+#include "MainWindow.h"
+#include "PlaybackPanel.h"
+#include "Session.h"
+#include "SessionBrowser.h"
+#include "TestData.h"
+#include "Timeline.h"
+#include "stepgraph/io/AnnotationsFile.h"
+#include "stepgraph/io/C3d.h"
+#include "stepgraph/views/Display.h"
+
+using namespace stepgraph;
+using namespace stepgraph::studio;
+
+namespace {
+
+constexpr int kTimeoutMs = 180000;
+// Opened as files, a take's id is its file name.
+const TakeRef kQualisys{"Qualisys.c3d", false};
+const TakeRef kOmcs{"exampleOverground.c3d", false};
+
+QString c3d(const char* relative) {
+  return QString::fromStdString((test::c3dDir() / relative).string());
+}
+
+std::unique_ptr<MainWindow> window(const QStringList& inputs, const QString& annotations) {
+  auto w = std::make_unique<MainWindow>(false);
+  w->resize(1280, 800);
+  w->show();
+  w->activateWindow();
+  if (!QTest::qWaitForWindowActive(w.get())) return nullptr;
+  w->controller()->setAnnotationsSource(annotations, false);
+  w->controller()->openInputs(inputs);
+  if (!w->controller()->waitForIdle(kTimeoutMs) || !w->controller()->session()) return nullptr;
+  return w;
+}
+
+bool show(MainWindow& w, const TakeRef& take) {
+  if (!w.controller()->selectTake(take, {}, {})) return false;
+  QApplication::processEvents();
+  return w.playback()->hasCharacters() && w.playback()->contactTrack()->hasContent();
+}
+
+QAction* action(MainWindow& w, const char* name) {
+  return w.findChild<QAction*>(name);
+}
+
+// The analysis frame of a lab event, from the file's numbers alone: its stored frame (file
+// frame minus the file's first) less the frames loading cropped, at the analysis frame rate.
+int expectedFrame(const TakeEvent& e, const MarkerTake& file, const SourceFrames& frames) {
+  const int stored = e.fileFrame - file.firstFileFrame();
+  return static_cast<int>(std::lround((stored - frames.firstFileFrame) * frames.fileFrameTimeS /
+                                      frames.analysisFrameTimeS));
+}
+
+}  // namespace
+
+class MarkerStudioTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void markersAreDrawnAsPointsWithoutGaps();
+  void markerLinksFollowTheViewMenu();
+  void labEventsAreTicksOnTheContactTrack();
+  void eventKeysMoveToTheNextAndPreviousEvent();
+  void contactEditOnAMarkerTakeRoundTrips();
+  void markerTakesGroupPerParticipant();
+
+ private:
+  QTemporaryDir dir_;
+  QString file(const QString& name) const { return dir_.filePath(name); }
+};
+
+void MarkerStudioTest::markersAreDrawnAsPointsWithoutGaps() {
+  auto w =
+      window({c3d("ezc3d/Qualisys.c3d"), c3d("omcs/exampleOverground.c3d")}, file("none.json"));
+  QVERIFY(w);
+  for (const auto& [take, path] : {std::pair{kQualisys, "ezc3d/Qualisys.c3d"},
+                                   std::pair{kOmcs, "omcs/exampleOverground.c3d"}}) {
+    QVERIFY2(show(*w, take), take.id.c_str());
+    // The file read on its own: what the view must draw at each frame.
+    const MarkerTake read = io::readC3d(test::c3dDir() / path);
+    const SourceFrames& frames = w->controller()->session()->analysis(take)->sourceFrames;
+    const views::SkeletonView& view = w->playback()->view();
+    const PlaybackCharacter& shown = w->playback()->characters().front();
+    QVERIFY(shown.markers);
+    QCOMPARE(shown.markers->markerCount(), static_cast<int>(read.markerIndices().size()));
+    int framesWithGaps = 0;
+    for (int f = 0; f < view.frameCount(); f += 3) {
+      w->playback()->timeline()->setFrame(f);
+      const int stored = frames.toFile(f);
+      int valid = 0;
+      for (const int m : read.markerIndices()) valid += read.valid(stored, m) ? 1 : 0;
+      QCOMPARE(view.markerPointCount(0), valid);
+      framesWithGaps += valid < static_cast<int>(read.markerIndices().size()) ? 1 : 0;
+      // A gap is never drawn at the origin (the reader's (0, 0, 0) of an absent marker).
+      for (int i = 0; i < view.markerPointCount(0); ++i)
+        QVERIFY(view.drawnMarkerM(0, i).norm() > 1e-6);
+    }
+    // OMCS' markers have gaps (PELO 439 of 459 frames valid): some frames draw fewer points.
+    if (take == kOmcs) QVERIFY(framesWithGaps > 0);
+    // The markers the analysis reads are told apart: the pelvis and each foot's heel and toe.
+    const auto count = [&](MarkerRoleKind kind) {
+      return std::count(shown.markers->roles.begin(), shown.markers->roles.end(), kind);
+    };
+    QCOMPARE(count(MarkerRoleKind::Pelvis), 4);
+    QCOMPARE(count(MarkerRoleKind::LeftFoot), take == kQualisys ? 3 : 2);   // FCC, FM1, FM5
+    QCOMPARE(count(MarkerRoleKind::RightFoot), take == kQualisys ? 3 : 2);  // HEE, TOE
+  }
+  // The mirrored copy's markers are the take's reflected, its feet swapped.
+  QVERIFY(show(*w, TakeRef{kQualisys.id, true}));
+  const std::shared_ptr<const MarkerCloud> mirroredCloud =
+      w->playback()->characters().front().markers;
+  QVERIFY(show(*w, kQualisys));
+  const std::shared_ptr<const MarkerCloud> takeCloud = w->playback()->characters().front().markers;
+  QVERIFY(mirroredCloud && takeCloud);
+  const MarkerCloud& mirrored = *mirroredCloud;
+  const MarkerCloud& take = *takeCloud;
+  const int heel = static_cast<int>(std::find(take.names.begin(), take.names.end(), "L_FCC") -
+                                    take.names.begin());
+  QCOMPARE(take.roles[static_cast<size_t>(heel)], MarkerRoleKind::LeftFoot);
+  QCOMPARE(mirrored.roles[static_cast<size_t>(heel)], MarkerRoleKind::RightFoot);
+  const Eigen::Vector3d a = take.position(10, heel), b = mirrored.position(10, heel);
+  QCOMPARE(a.x(), -b.x());
+  QCOMPARE(a.y(), b.y());
+}
+
+void MarkerStudioTest::markerLinksFollowTheViewMenu() {
+  auto w = window({c3d("ezc3d/Qualisys.c3d")}, file("none.json"));
+  QVERIFY(w);
+  QVERIFY(show(*w, kQualisys));
+  w->playback()->timeline()->setFrame(20);
+  const views::SkeletonView& view = w->playback()->view();
+  QAction* links = action(*w, "markerLinksAction");
+  QVERIFY(links && links->isCheckable() && links->isChecked());
+  // The pelvis loop (4), per leg FTC-FLE-FAL-FCC-FM1-FM5-FAL (6), FLE-FME and FAL-TAM: 20,
+  // every marker of them valid in this file.
+  QCOMPARE(view.markerLinkCount(0), 20);
+  links->trigger();
+  QVERIFY(!w->playback()->markerLinks());
+  QCOMPARE(view.markerLinkCount(0), 0);
+  QVERIFY(view.markerPointCount(0) > 0);  // the markers stay
+  links->trigger();
+  QCOMPARE(view.markerLinkCount(0), 20);
+}
+
+void MarkerStudioTest::labEventsAreTicksOnTheContactTrack() {
+  auto w =
+      window({c3d("ezc3d/Qualisys.c3d"), c3d("omcs/exampleOverground.c3d")}, file("none.json"));
+  QVERIFY(w);
+  for (const auto& [take, path] : {std::pair{kQualisys, "ezc3d/Qualisys.c3d"},
+                                   std::pair{kOmcs, "omcs/exampleOverground.c3d"}}) {
+    QVERIFY(show(*w, take));
+    const MarkerTake read = io::readC3d(test::c3dDir() / path);
+    QVERIFY(!read.events.empty());  // 7 and 5
+    ContactTrack* track = w->playback()->contactTrack();
+    const ContactTrackContent content = *track->content();
+    // Every event of the file lies in the analysed frames of these two, and each is a tick.
+    QCOMPARE(content.events.size() + static_cast<size_t>(content.eventsOutside),
+             read.events.size());
+    QCOMPARE(content.eventsOutside, 0);
+    track->repaint();
+    QCOMPARE(track->paintedEventTicks(), static_cast<int>(read.events.size()));
+    // Each on its frame and foot, with its kind; its tooltip names it in words.
+    const SourceFrames& frames = w->controller()->session()->analysis(take)->sourceFrames;
+    int strikes = 0, offs = 0;
+    for (const TakeEvent& e : read.events) {
+      const int frame = expectedFrame(e, read, frames);
+      const auto tick =
+          std::find_if(content.events.begin(), content.events.end(), [&](const LabEventTick& t) {
+            return t.frame == frame && t.side == e.side && t.kind == e.kind;
+          });
+      QVERIFY2(tick != content.events.end(), e.label.c_str());
+      const Foot foot = e.side == EventSide::Left ? Foot::Left : Foot::Right;
+      const QString tip = track->toolTipAt({track->xForFrame(frame), track->rowY(foot)});
+      const bool strike = e.kind == GaitEventKind::FootStrike;
+      QVERIFY2(tip.contains(strike ? "foot strike" : "foot off"), qPrintable(tip));
+      QVERIFY2(tip.contains(QString::fromStdString(e.label)), qPrintable(tip));
+      QVERIFY2(tip.contains("detected"), qPrintable(tip));
+      (strike ? strikes : offs)++;
+    }
+    QVERIFY(strikes > 0 && offs > 0);
+  }
+  // The mirrored copy has its feet swapped, and so the events' sides.
+  QVERIFY(show(*w, TakeRef{kQualisys.id, true}));
+  const ContactTrackContent mirrored = *w->playback()->contactTrack()->content();
+  QVERIFY(show(*w, kQualisys));
+  const ContactTrackContent own = *w->playback()->contactTrack()->content();
+  QCOMPARE(mirrored.events.size(), own.events.size());
+  for (size_t i = 0; i < own.events.size(); ++i) {
+    QCOMPARE(mirrored.events[i].frame, own.events[i].frame);
+    QVERIFY(mirrored.events[i].side != own.events[i].side);
+  }
+}
+
+void MarkerStudioTest::eventKeysMoveToTheNextAndPreviousEvent() {
+  auto w = window({c3d("omcs/exampleOverground.c3d")}, file("none.json"));
+  QVERIFY(w);
+  QVERIFY(show(*w, kOmcs));
+  std::vector<int> frames;
+  for (const LabEventTick& t : w->playback()->contactTrack()->content()->events)
+    frames.push_back(t.frame);
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+  QVERIFY(frames.size() >= 3);
+  QCOMPARE(action(*w, "nextEventAction")->shortcut(), QKeySequence(Qt::ALT | Qt::Key_Right));
+  QCOMPARE(action(*w, "previousEventAction")->shortcut(), QKeySequence(Qt::ALT | Qt::Key_Left));
+  Timeline* timeline = w->playback()->timeline();
+  timeline->setFrame(0);
+  w->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(w.get()));
+  // The keys, as the user presses them, whichever panel has focus.
+  for (const int expected : frames) {
+    QTest::keyClick(w.get(), Qt::Key_Right, Qt::AltModifier);
+    QTRY_COMPARE(timeline->frame(), expected);
+  }
+  // Past the last event nothing moves; back, event by event.
+  QTest::keyClick(w.get(), Qt::Key_Right, Qt::AltModifier);
+  QApplication::processEvents();
+  QCOMPARE(timeline->frame(), frames.back());
+  for (auto it = frames.rbegin() + 1; it != frames.rend(); ++it) {
+    QTest::keyClick(w.get(), Qt::Key_Left, Qt::AltModifier);
+    QTRY_COMPARE(timeline->frame(), *it);
+  }
+  // From between two events, the previous key goes to the one before.
+  timeline->setFrame(frames[1] + 1);
+  QTest::keyClick(w.get(), Qt::Key_Left, Qt::AltModifier);
+  QTRY_COMPARE(timeline->frame(), frames[1]);
+  // The Keyboard Shortcuts help lists them (it reads the menus).
+  const QString help = w->shortcutsHtml();
+  QVERIFY(help.contains("Next Lab Event") && help.contains("Previous Lab Event"));
+}
+
+void MarkerStudioTest::contactEditOnAMarkerTakeRoundTrips() {
+  const QString path = file("markers.json");
+  QFile::remove(path);
+  const QStringList inputs{c3d("ezc3d/Qualisys.c3d")};
+  ContactInterval moved;
+  int fileOn = 0, fileOff = 0;
+  {
+    auto w = window(inputs, path);
+    QVERIFY(w);
+    QVERIFY(show(*w, kQualisys));
+    ContactTrack* track = w->playback()->contactTrack();
+    QVERIFY(track->editable());
+    const TakeAnalysis before = *w->controller()->session()->analysis(kQualisys);
+    // The right foot's middle contact: its strike two frames later, dragged on the track.
+    const auto& right = before.steps.contacts.rightIntervals;
+    QVERIFY(!right.empty());
+    const ContactInterval c = right[right.size() / 2];
+    QVERIFY(c.last - c.first > 6);
+    moved = {c.first + 2, c.last, 0.0};
+    const QPoint from = track->endPoint(Foot::Right, c, false);
+    const QPoint to = track->endPoint(Foot::Right, moved, false);
+    QTest::mousePress(track, Qt::LeftButton, {}, from);
+    QMouseEvent move(QEvent::MouseMove, to, track->mapToGlobal(to), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(track, &move);
+    QTest::mouseRelease(track, Qt::LeftButton, {}, to);
+    QVERIFY(w->controller()->waitForIdle(kTimeoutMs));
+    // The edit, in the file's own frames (200 Hz), under the take's identity.
+    const TakeAnnotation* note = w->controller()->annotations()->take(kQualisys.id);
+    QVERIFY(note);
+    QCOMPARE(note->contacts.size(), size_t(1));
+    fileOn = before.sourceFrames.toFile(moved.first);
+    fileOff = before.sourceFrames.toFile(moved.last);
+    QCOMPARE(note->contacts[0].onFrame, fileOn);
+    QCOMPARE(note->contacts[0].offFrame, fileOff);
+    // The analysis re-ran on the marker take: the contact starts later and its step is edited.
+    const TakeAnalysis& after = *w->controller()->session()->analysis(kQualisys);
+    const auto& now = after.steps.contacts.rightIntervals;
+    QVERIFY(std::any_of(now.begin(), now.end(), [&](const ContactInterval& x) {
+      return x.first == moved.first && x.last == moved.last;
+    }));
+    QVERIFY(std::any_of(after.steps.steps.begin(), after.steps.steps.end(),
+                        [](const Step& s) { return s.edited; }));
+    // The 3D view still draws the markers, and the track still its lab events.
+    QVERIFY(w->playback()->characters().front().markers);
+    QVERIFY(!track->content()->events.empty());
+    QString error;
+    QVERIFY2(w->controller()->saveAnnotations({}, error), qPrintable(error));
+    QVERIFY(w->controller()->waitForIdle(kTimeoutMs));
+    QVERIFY(w->close());
+  }
+  // The saved file names the take as the session does, with the edit in file frames.
+  const io::AnnotationsRead read = io::readAnnotations(path.toStdString());
+  QVERIFY(read.ok());
+  const TakeAnnotation* saved = read.annotations.find(kQualisys.id);
+  QVERIFY(saved);
+  QCOMPARE(saved->contacts.size(), size_t(1));
+  QCOMPARE(saved->contacts[0].foot, Foot::Right);
+  QCOMPARE(saved->contacts[0].onFrame, fileOn);
+  QCOMPARE(saved->contacts[0].offFrame, fileOff);
+  // A new session of the same file reads it: the analysis applies the edit, nothing unsaved.
+  auto w = window(inputs, path);
+  QVERIFY(w);
+  QVERIFY(w->controller()->annotationProblems().isEmpty());
+  QVERIFY(!w->controller()->annotations()->modified());
+  const TakeAnalysis& again = *w->controller()->session()->analysis(kQualisys);
+  const auto& now = again.steps.contacts.rightIntervals;
+  QVERIFY(std::any_of(now.begin(), now.end(), [&](const ContactInterval& x) {
+    return x.first == moved.first && x.last == moved.last;
+  }));
+  QVERIFY(show(*w, kQualisys));
+  QCOMPARE(w->playback()->contactTrack()->content()->editedRight.size(), size_t(1));
+}
+
+void MarkerStudioTest::markerTakesGroupPerParticipant() {
+  // OMCS names its subject (BObv), CMU 07_01 its labels' prefix (liu:), Qualisys none: the
+  // participant is then the folder, as for skeleton files opened on their own.
+  auto w = window(
+      {c3d("omcs/exampleOverground.c3d"), c3d("cmu/07/07_01.c3d"), c3d("ezc3d/Qualisys.c3d")},
+      file("none.json"));
+  QVERIFY(w);
+  const SessionTree tree = sessionTree(*w->controller()->session());
+  std::map<std::string, std::vector<std::string>> byParticipant;
+  for (const ParticipantRow& p : tree.participants) {
+    for (const TakeRow& t : p.otherTakes) byParticipant[p.name].push_back(t.take.name());
+    for (const TransitionRow& r : p.transitions)
+      for (const TakeRow& t : r.takes) byParticipant[p.name].push_back(t.take.name());
+  }
+  QCOMPARE(static_cast<int>(byParticipant.size()), 3);
+  const auto holds = [&](const std::string& participant, const std::string& take) {
+    const auto& takes = byParticipant[participant];
+    return std::find(takes.begin(), takes.end(), take) != takes.end();
+  };
+  QVERIFY(holds("BObv", "exampleOverground.c3d"));
+  QVERIFY(holds("BObv", "exampleOverground.c3d#mirror"));
+  QVERIFY(holds("liu", "07_01.c3d"));
+  QVERIFY(holds("ezc3d", "Qualisys.c3d"));
+  // The tree shows them so: a participant row per subject, the takes under it.
+  QTreeWidget* t = w->browser()->tree();
+  QStringList names;
+  for (int i = 0; i < t->topLevelItemCount(); ++i) names << t->topLevelItem(i)->text(0);
+  QVERIFY2(names.contains("BObv") && names.contains("liu") && names.contains("ezc3d"),
+           qPrintable(names.join(", ")));
+}
+
+int main(int argc, char** argv) {
+  std::string why;
+  if (!views::displayAvailable(&why)) {
+    std::cerr << "stepgraph_marker_studio_tests: skipped: " << why << "\n";
+    return 77;
+  }
+  if (test::c3dDir().empty()) {
+    const char* required = std::getenv("STEPGRAPH_REQUIRE_DATA");
+    const bool fail = required && *required && std::string(required) != "0";
+    std::cerr << "stepgraph_marker_studio_tests: " << test::missingC3dMessage()
+              << (fail ? "\n" : ": skipped\n");
+    return fail ? 1 : 77;
+  }
+  QTemporaryDir config;
+  qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("stepgraph");
+  QApplication::setApplicationName("stepgraph-studio-tests");
+  MarkerStudioTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "MarkerStudioTest.moc"
