@@ -7,7 +7,10 @@ written to a scratch folder) and compares the result with the committed docs/ima
 through stepgraph_render_check --compare (the render tests' metric and threshold).
 
   check-doc-screenshots.py --docs DOC.md... --studio PATH --compare PATH --data DIR
-                           --source DIR --scratch DIR [--threshold T] [--update]
+                           [--c3d DIR] --source DIR --scratch DIR [--threshold T] [--update]
+
+../shared/mocap in a command stands for --data, ../shared/c3d for --c3d (default: the c3d
+folder beside --data, as the tests find the lab captures).
 
 --update writes the images into docs/images instead (how docs/images are regenerated; look at
 each before committing). Exit 0 when every image matches, 1 otherwise, 2 on a usage error.
@@ -42,7 +45,7 @@ def resolve(arg, image, target, a):
         return target
     if arg.startswith("docs/"):
         return os.path.join(a.source, arg)
-    return arg.replace("../shared/mocap", a.data)
+    return arg.replace("../shared/mocap", a.data).replace("../shared/c3d", a.c3d)
 
 
 def main():
@@ -51,6 +54,7 @@ def main():
     p.add_argument("--studio", required=True)
     p.add_argument("--compare", required=True)
     p.add_argument("--data", required=True)
+    p.add_argument("--c3d")
     p.add_argument("--source", required=True)
     p.add_argument("--scratch", required=True)
     p.add_argument("--threshold", default="2")
@@ -60,6 +64,8 @@ def main():
         print(f"check-doc-screenshots: no {a.data}/MANIFEST.tsv: the shared takes are needed",
               file=sys.stderr)
         return 1
+    if a.c3d is None:
+        a.c3d = os.path.join(os.path.dirname(os.path.abspath(a.data)), "c3d")
     os.makedirs(a.scratch, exist_ok=True)
     failures, checked = [], 0
     for doc in a.docs:

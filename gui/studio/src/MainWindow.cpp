@@ -278,7 +278,18 @@ QDockWidget* MainWindow::dock(const QString& name) const {
 
 void MainWindow::resizeEvent(QResizeEvent* event) {
   QMainWindow::resizeEvent(event);
+  sizeChartDocks();
+}
+
+void MainWindow::sizeChartDocks() {
   if (!proportionalDocks_) return;
+  // A session without a transition graph (lab captures of steady walking) has no chart to
+  // show: the charts keep their minimum and the 3D view gets the room.
+  const std::shared_ptr<const Session> session = controller_->session();
+  if (session && session->table().graphs.empty()) {
+    resizeDocks({barsDock_}, {barsDock_->minimumSizeHint().height()}, Qt::Vertical);
+    return;
+  }
   // The charts grow with a tall window (in a 1920x1080 one they kept the 330 px of a small
   // one, and the 3D view took the rest); up to 825 px they keep 330.
   constexpr int kChartsMinHeightPx = 330;
@@ -349,6 +360,7 @@ void MainWindow::showSession() {
             .arg(std::count_if(session->table().graphs.begin(), session->table().graphs.end(),
                                [](const auto& g) { return !g.second.derived; })));
   }
+  sizeChartDocks();
   playback_->clear();
   gait_->clear(tr("Select a take: its steps' gait parameters show here."));
   bars_->setGraph(nullptr);

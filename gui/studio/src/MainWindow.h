@@ -94,6 +94,9 @@ class MainWindow : public QMainWindow {
  protected:
   void closeEvent(QCloseEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
+  /// The charts' share of the height in the default layout (kept while the user has not
+  /// moved the docks): 40 % (at least 330 px), or their minimum for a session without graphs.
+  void sizeChartDocks();
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 

@@ -825,7 +825,12 @@ void SkeletonView::updateCamera() {
       const double s = characters_[i].style.offsetM.dot(across);
       lo = std::min(lo, s), hi = std::max(hi, s);
     }
-    distance = 4.5 + 1.1 * (hi - lo);
+    // Lab captures alone come closer: their markers are centimetres apart, and a lab's
+    // walkway capture is a few strides long (a skeleton keeps the room for a stride).
+    const bool markersOnly = !characters_.empty() &&
+                             std::all_of(characters_.begin(), characters_.end(),
+                                         [](const Character& c) { return c.markers.has_value(); });
+    distance = (markersOnly ? 4.0 : 4.5) + 1.1 * (hi - lo);
     if (!options_.followRoot && !characters_.empty()) {
       double pathLo = std::numeric_limits<double>::max(),
              pathHi = std::numeric_limits<double>::lowest();

@@ -21,6 +21,7 @@
 #include <map>
 #include <memory>
 
+#include "ChartPanels.h"
 #include "ContactTrack.h"
 #include "MainWindow.h"
 #include "PlaybackPanel.h"
@@ -28,6 +29,7 @@
 #include "SessionBrowser.h"
 #include "TestData.h"
 #include "Timeline.h"
+#include "VtkHost.h"
 #include "stepgraph/io/AnnotationsFile.h"
 #include "stepgraph/io/C3d.h"
 #include "stepgraph/views/Display.h"
@@ -88,6 +90,7 @@ class MarkerStudioTest : public QObject {
   void eventKeysMoveToTheNextAndPreviousEvent();
   void contactEditOnAMarkerTakeRoundTrips();
   void markerTakesGroupPerParticipant();
+  void labSessionGivesTheRoomToThe3DView();
 
  private:
   QTemporaryDir dir_;
@@ -357,6 +360,24 @@ void MarkerStudioTest::markerTakesGroupPerParticipant() {
   for (int i = 0; i < t->topLevelItemCount(); ++i) names << t->topLevelItem(i)->text(0);
   QVERIFY2(names.contains("BObv") && names.contains("liu") && names.contains("ezc3d"),
            qPrintable(names.join(", ")));
+}
+
+void MarkerStudioTest::labSessionGivesTheRoomToThe3DView() {
+  // Lab captures of steady walking make no transition graph: the empty charts keep their
+  // minimum height and the 3D view takes the rest, at the smallest supported window too.
+  auto w = window({c3d("omcs/exampleOverground.c3d")}, file("none.json"));
+  QVERIFY(w);
+  QVERIFY(w->controller()->session()->table().graphs.empty());
+  QVERIFY(show(*w, kOmcs));
+  w->resize(1024, 700);
+  QTRY_VERIFY(w->width() == 1024 && w->height() == 700);
+  QApplication::processEvents();
+  QWidget* bars = w->stepBars();
+  QWidget* view = w->playback()->host();
+  QTRY_VERIFY2(
+      view->height() > 2 * bars->height(),
+      qPrintable(
+          QString("3D view %1 px, step bars %2 px").arg(view->height()).arg(bars->height())));
 }
 
 int main(int argc, char** argv) {
