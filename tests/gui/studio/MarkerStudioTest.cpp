@@ -375,7 +375,7 @@ void MarkerStudioTest::labSessionGivesTheRoomToThe3DView() {
   QWidget* bars = w->stepBars();
   QWidget* view = w->playback()->host();
   QTRY_VERIFY2(
-      view->height() > 2 * bars->height(),
+      view->height() > bars->height() + 100,
       qPrintable(
           QString("3D view %1 px, step bars %2 px").arg(view->height()).arg(bars->height())));
 }
