@@ -9,6 +9,8 @@
 #include "ImageCompare.h"
 #include "TestData.h"
 #include "stepgraph/analytics/Kinematics.h"
+#include "stepgraph/analytics/MarkerCloud.h"
+#include "stepgraph/analytics/MarkerMotion.h"
 #include "stepgraph/analytics/Resample.h"
 #include "stepgraph/views/Export.h"
 #include "stepgraph/views/SkeletonView.h"
@@ -187,6 +189,67 @@ TEST(SkeletonView, ChartFormatsAreRefused) {
   view.addCharacter(take().motion);
   EXPECT_THROW(exportFigure(view, test::tempDir() / "x.svg", ExportOptions{}),
                std::invalid_argument);
+}
+
+// A lab capture (constructed: Plug-in Gait pelvis and feet, an ankle, C7 with a gap): its
+// markers are drawn, not bones; a gap is not drawn, nor a link to it; links go with the option.
+TEST(SkeletonView, MarkersAreDrawnWhereTheyAreValid) {
+  const std::vector<std::string> labels = {"LASI", "RASI", "LPSI", "RPSI", "LHEE",
+                                           "LTOE", "LANK", "RHEE", "RTOE", "C7"};
+  std::vector<PointTrack> points;
+  for (const std::string& l : labels) {
+    PointTrack p;
+    p.label = p.name = l;
+    points.push_back(p);
+  }
+  const int frames = 40;
+  MarkerTake take(points, 0.01, frames, 1);
+  for (int f = 0; f < frames; ++f) {
+    for (int i = 0; i < take.pointCount(); ++i) {
+      const std::string& n = labels[static_cast<size_t>(i)];
+      const double z = n.size() == 4 && n[2] == 'S' ? 0.95 : n == "C7" ? 1.4 : 0.04;
+      const bool gap = (n == "C7" || n == "LANK") && f >= 10 && f < 20;
+      take.setSample(f, i, {0.01 * f + 0.002 * i, n[0] == 'L' ? 0.1 : -0.1, z}, !gap,
+                     gap ? -1.0f : 0.0f);
+    }
+  }
+  const Motion motion = markerMotion(take);
+  SourceFrames same;  // the analysis at the file's own rate
+  same.firstFileFrame = motion.source().fileFrameOffset;
+  same.loadedFrameCount = same.analysisFrameCount = motion.frameCount();
+  same.fileFrameTimeS = same.analysisFrameTimeS = motion.frameTimeS();
+  const MarkerCloud cloud =
+      markerCloud(*motion.source().markers, same, motion.source().fileUp, std::nullopt);
+  ASSERT_EQ(cloud.frames, motion.frameCount());
+
+  SkeletonView view;
+  view.addCharacter(motion);
+  MarkerCloud shorter = cloud;
+  shorter.frames -= 1;
+  EXPECT_THROW(view.setMarkers(0, shorter), std::invalid_argument);
+  view.setMarkers(0, cloud);
+  view.setFrame(5);
+  EXPECT_EQ(view.markerPointCount(0), 10);
+  // Pelvis loop 4, left foot ANK-HEE, HEE-TOE, TOE-ANK, right HEE-TOE: 8.
+  EXPECT_EQ(view.markerLinkCount(0), 8);
+  for (int i = 0; i < view.markerPointCount(0); ++i) {
+    const Eigen::Vector3d p = view.drawnMarkerM(0, i);
+    bool isMarker = false;
+    for (int m = 0; m < cloud.markerCount(); ++m)
+      isMarker |= (cloud.position(5, m) - p).norm() < 1e-9;
+    EXPECT_TRUE(isMarker) << "drawn point " << i << " is no marker of the frame";
+  }
+  view.setFrame(15);  // C7 and LANK in their gap: neither drawn, nor LANK's two links
+  EXPECT_EQ(view.markerPointCount(0), 8);
+  EXPECT_EQ(view.markerLinkCount(0), 6);
+  for (int i = 0; i < view.markerPointCount(0); ++i)
+    EXPECT_GT(view.drawnMarkerM(0, i).norm(), 0.1) << "a gap drawn at the origin";
+  SkeletonViewOptions options = view.options();
+  options.showMarkerLinks = false;
+  view.setOptions(options);
+  view.setFrame(5);
+  EXPECT_EQ(view.markerLinkCount(0), 0);
+  EXPECT_EQ(view.markerPointCount(0), 10);
 }
 
 }  // namespace
