@@ -11,7 +11,18 @@ foreach(source ${STEPGRAPH_BENCH_SOURCES})
   target_compile_definitions(${name} PRIVATE
     STEPGRAPH_DEFAULT_MOCAP_DIR="${STEPGRAPH_DATA_DIR}"
     STEPGRAPH_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  # The whole-process benchmarks (bench/ProcessRun.h) run the `stepgraph` built here.
+  target_compile_definitions(${name} PRIVATE STEPGRAPH_DEFAULT_CLI="$<TARGET_FILE:stepgraph>")
+  add_dependencies(${name} stepgraph)
 endforeach()
+
+# The ceiling of the BVH parse: fast_float's from_chars over the same numbers (Debian
+# libfast-float-dev, header-only).
+find_path(STEPGRAPH_FAST_FLOAT_INCLUDE fast_float/fast_float.h)
+if(STEPGRAPH_FAST_FLOAT_INCLUDE)
+  target_include_directories(bench_bvh_parse SYSTEM PRIVATE ${STEPGRAPH_FAST_FLOAT_INCLUDE})
+  target_compile_definitions(bench_bvh_parse PRIVATE STEPGRAPH_HAVE_FAST_FLOAT=1)
+endif()
 
 # --- bench_render (owner: helper "views"): needs the VTK views and a display (xvfb-run). ---
 if(TARGET stepgraph_views AND TARGET bench_render)

@@ -1,4 +1,4 @@
-// `stepgraph analyze` speed: the whole ../shared/mocap manifest (79 takes) loaded and analysed
+// `stepgraph analyze` speed: the whole ../shared/mocap manifest (97 takes) loaded and analysed
 // with the defaults (mirrored copies, resampling to 60 fps), including load, in wall time.
 // Target: under 1 s on the 2-core development machine. The 10x and 100x variants analyse a
 // manifest that lists every take 10 and 100 times (through symlinked copies of the data
@@ -12,6 +12,13 @@
 //   BM_LoadThenAnalyze/N       pipeline::loadDataset then analyze(): all motions held in memory
 //   BM_LoadOnly/N              pipeline::loadDataset alone
 //   BM_AnalyzeOnly             analyze() on takes already in memory
+//   BM_AnalyzeThreads/T        analyzeDataset on T threads (no outputs written)
+//   BM_AnalyzeAndWrite/T       the same and writeAnalysisOutputs: `stepgraph analyze` in process
+//   BM_AnalyzeProcess/T        `stepgraph analyze --threads T` as a whole process
+// Targets (issue 24): the process within 1.5x of its in-process figure, and 2 threads at least
+// 1.6x faster than 1. Measure them in one run, interleaved:
+//   bench_analyze --benchmark_filter='Threads|AndWrite|Process' --benchmark_repetitions=10
+//     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
 // Data: $STEPGRAPH_DATA (default: the configure-time ../shared/mocap); the benchmarks
 // report an error when it is absent.
 
@@ -24,9 +31,11 @@
 #include <sstream>
 #include <string>
 
+#include "ProcessRun.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/pipeline/Dataset.h"
+#include "stepgraph/pipeline/OutputSet.h"
 
 namespace {
 
@@ -126,6 +135,63 @@ BENCHMARK(BM_AnalyzeThreads)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
+
+// A scratch folder for outputs, removed at exit.
+fs::path scratchDir(const std::string& name) {
+  static const fs::path root =
+      fs::temp_directory_path() / ("stepgraph-bench-analyze-out-" + std::to_string(::getpid()));
+  static const struct Cleanup {
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(root, ec);
+    }
+  } cleanup;
+  fs::create_directories(root);
+  return root / name;
+}
+
+// What `stepgraph analyze MANIFEST --out DIR --threads N` does, in process: the analysis and the
+// output set written (lookup.json, clips.bin copied from the spool, the CSVs, report.md). The
+// in-process figure the whole process is compared with.
+void BM_AnalyzeAndWrite(benchmark::State& state) {
+  if (!haveData(state)) return;
+  const fs::path manifest = replicatedManifest(1);
+  const stepgraph::AnalysisOptions options;
+  stepgraph::pipeline::DatasetOptions load;
+  load.threads = static_cast<int>(state.range(0));
+  const fs::path out = scratchDir("in-process-" + std::to_string(load.threads));
+  for (auto _ : state) {
+    stepgraph::pipeline::DatasetAnalysis run =
+        stepgraph::pipeline::analyzeDataset(manifest, options, load);
+    stepgraph::pipeline::writeAnalysisOutputs(out, run, {});
+  }
+}
+BENCHMARK(BM_AnalyzeAndWrite)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+// `stepgraph analyze MANIFEST --out DIR --threads N` as a whole process (bench/ProcessRun.h):
+// wall time per iteration, the child's CPU and peak RSS as counters. Targets: within 1.5x of
+// BM_AnalyzeAndWrite/N and BM_AnalyzeThreads/N, and /2 at least 1.6x faster than /1 (wall).
+void BM_AnalyzeProcess(benchmark::State& state) {
+  if (!haveData(state) || !stepgraph::bench::haveCli(state)) return;
+  const std::string threads = std::to_string(state.range(0));
+  const std::vector<std::string> argv{stepgraph::bench::stepgraphCli(),
+                                      "analyze",
+                                      replicatedManifest(1).string(),
+                                      "--out",
+                                      scratchDir("process-" + threads).string(),
+                                      "--threads",
+                                      threads};
+  stepgraph::bench::ProcessBenchmark process(state);
+  for (auto _ : state) {
+    if (!process.run(argv)) return;
+  }
+}
+BENCHMARK(BM_AnalyzeProcess)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
 
 void BM_LoadThenAnalyze(benchmark::State& state) {
   if (!haveData(state)) return;

@@ -1,7 +1,9 @@
 // BVH parsing speed: every CMU BVH take of ../shared/mocap/cmu_bvh, loaded into memory first,
 // parsed by readBvhText (the full reader: numbers, Euler -> quaternions, units, anomaly
 // detection) and optionally followed by forward kinematics of every frame. Reports bytes of BVH
-// text per second. Target: >= 300 MB/s parsing on one core.
+// text per second. Targets: parse >= 0.6 of BM_FastFloatCeiling (fast_float over the same
+// numbers), parse + FK >= 300 MB/s with the default allocator; `inspect` of the same files as a
+// process >= 20x faster than node + three.js (BM_InspectProcess, BM_ThreeJsBvhLoaderProcess).
 //
 //   build-dir/bench/bench_bvh_parse [--benchmark_repetitions=5]
 // Data: $STEPGRAPH_DATA (default: the configure-time ../shared/mocap).
@@ -19,8 +21,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <system_error>
+#include <utility>
 #include <vector>
 
+#ifdef STEPGRAPH_HAVE_FAST_FLOAT
+#include <fast_float/fast_float.h>
+#endif
+
+#include "ProcessRun.h"
 #include "stepgraph/analytics/Kinematics.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/MotionIO.h"
@@ -115,6 +124,54 @@ void BM_ParseBvhAndForwardKinematics(benchmark::State& state) {
 }
 BENCHMARK(BM_ParseBvhAndForwardKinematics)->Unit(benchmark::kMillisecond);
 
+#ifdef STEPGRAPH_HAVE_FAST_FLOAT
+// The ceiling of the parse: the same files' motion sections (every number after the `Frame
+// Time:` line) read by a bare loop of fast_float::from_chars between blanks, summing the values,
+// with no channel mapping, rotations, units, checks or storage. Bytes per second are counted over
+// the same whole files as BM_ParseBvh, so the two rates divide to the parse's share of the
+// ceiling (target: BM_ParseBvh >= 0.6 of this).
+void BM_FastFloatCeiling(benchmark::State& state) {
+  const Corpus& corpus = bvhCorpus();
+  if (corpus.texts.empty()) {
+    state.SkipWithError("no BVH files found (set STEPGRAPH_DATA)");
+    return;
+  }
+  std::vector<std::pair<const char*, const char*>> sections;
+  for (const std::string& text : corpus.texts) {
+    const size_t frameTime = text.find("Frame Time:");
+    const size_t body = frameTime == std::string::npos ? text.size() : text.find('\n', frameTime);
+    const char* begin = text.data() + (body == std::string::npos ? text.size() : body);
+    sections.emplace_back(begin, text.data() + text.size());
+  }
+  int64_t numbers = 0;
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (const auto& [begin, end] : sections) {
+      const char* p = begin;
+      while (p < end) {
+        while (p < end && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')) ++p;
+        if (p == end) break;
+        double value = 0.0;
+        const auto result = fast_float::from_chars(p, end, value);
+        if (result.ec != std::errc()) {
+          state.SkipWithError("a motion section holds something other than numbers");
+          return;
+        }
+        p = result.ptr;
+        sum += value;
+        ++numbers;
+      }
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetBytesProcessed(state.iterations() * corpus.bytes);
+  state.counters["numbers/s"] =
+      benchmark::Counter(static_cast<double>(numbers), benchmark::Counter::kIsRate);
+  describe(state, corpus);
+}
+BENCHMARK(BM_FastFloatCeiling)->Unit(benchmark::kMillisecond);
+#endif
+
 // Forward kinematics alone on the parsed corpus, to split the combined figure.
 void BM_ForwardKinematicsOnly(benchmark::State& state) {
   const Corpus& corpus = bvhCorpus();
@@ -140,6 +197,50 @@ void BM_ForwardKinematicsOnly(benchmark::State& state) {
   describe(state, corpus);
 }
 BENCHMARK(BM_ForwardKinematicsOnly)->Unit(benchmark::kMillisecond);
+
+// `stepgraph inspect --json --frame 0` of every CMU BVH file as one whole process (start-up,
+// reading, the report on stdout), against its peer: node running three.js's BVHLoader over the
+// same files with the same report (tools/threejs-bvh/inspect.mjs: frames, joints, the root's
+// speed, every joint's position at frame 0). Target: inspect at least 20x faster. Run the two
+// interleaved (--benchmark_enable_random_interleaving=true) and compare the medians.
+void BM_InspectProcess(benchmark::State& state) {
+  if (bvhCorpus().texts.empty()) {
+    state.SkipWithError("no BVH files found (set STEPGRAPH_DATA)");
+    return;
+  }
+  if (!stepgraph::bench::haveCli(state)) return;
+  std::vector<std::string> argv{stepgraph::bench::stepgraphCli(), "inspect", "--json", "--frame",
+                                "0"};
+  argv.insert(argv.end(), bvhCorpus().names.begin(), bvhCorpus().names.end());
+  stepgraph::bench::ProcessBenchmark process(state);
+  for (auto _ : state) {
+    if (!process.run(argv)) return;
+  }
+  describe(state, bvhCorpus());
+}
+BENCHMARK(BM_InspectProcess)->Unit(benchmark::kMillisecond)->UseManualTime();
+
+void BM_ThreeJsBvhLoaderProcess(benchmark::State& state) {
+  if (bvhCorpus().texts.empty()) {
+    state.SkipWithError("no BVH files found (set STEPGRAPH_DATA)");
+    return;
+  }
+  const std::filesystem::path peer =
+      dataRoot("STEPGRAPH_SOURCE_DIR", STEPGRAPH_DEFAULT_SOURCE_DIR) / "tools" / "threejs-bvh";
+  std::error_code ec;
+  if (!std::filesystem::exists(peer / "node_modules" / "three" / "package.json", ec)) {
+    state.SkipWithError("three.js not installed: (cd tools/threejs-bvh && npm ci)");
+    return;
+  }
+  std::vector<std::string> argv{"node", (peer / "inspect.mjs").string()};
+  argv.insert(argv.end(), bvhCorpus().names.begin(), bvhCorpus().names.end());
+  stepgraph::bench::ProcessBenchmark process(state);
+  for (auto _ : state) {
+    if (!process.run(argv)) return;
+  }
+  describe(state, bvhCorpus());
+}
+BENCHMARK(BM_ThreeJsBvhLoaderProcess)->Unit(benchmark::kMillisecond)->UseManualTime();
 
 // The ASF/AMC reader on the CMU AMC takes (for reference; no target).
 void BM_ParseAsfAmc(benchmark::State& state) {

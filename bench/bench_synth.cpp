@@ -19,6 +19,7 @@
 #include <memory>
 #include <string>
 
+#include "ProcessRun.h"
 #include "stepgraph/analytics/Analysis.h"
 #include "stepgraph/analytics/Synthesis.h"
 #include "stepgraph/analytics/SynthesisSteps.h"
@@ -170,6 +171,64 @@ void BM_MeasureWritten(benchmark::State& state) {
   state.SetLabel("walk>run");
 }
 BENCHMARK(BM_MeasureWritten)->Unit(benchmark::kMillisecond);
+
+// What `stepgraph synth --table DIR/lookup.json --from walk --to run --v-from 1.2 --v-to 3.5
+// --out F.bvh --quiet` does, in process: the table read from disk, its clip database opened (the
+// clips the plan needs decoded from clips.bin), the synthesis, the BVH written and measured as
+// written (the file read back, contacts re-detected). Nothing cached between iterations.
+const std::vector<std::string> kSynthFlags{"--from",   "walk", "--to",   "run",
+                                           "--v-from", "1.2",  "--v-to", "3.5"};
+
+void BM_SynthCommandInProcess(benchmark::State& state) {
+  Loaded& l = loaded();
+  const fs::path out = l.tablePath.parent_path() / "in-process.bvh";
+  SynthesisRequest request;
+  request.origin = "walk";
+  request.target = "run";
+  request.vFromMps = 1.2;
+  request.vToMps = 3.5;
+  for (auto _ : state) {
+    fs::path setFolder;
+    const LookupTable table = io::readLookupTable(l.tablePath, &setFolder);
+    const std::unique_ptr<ClipProvider> clips =
+        pipeline::openClipDatabase(l.tablePath, table, setFolder);
+    const SynthesisResult result = synthesize(table, request, *clips);
+    io::writeBvh(result.motion, out.string());
+    QualityOptions quality;
+    quality.steps = pipeline::tableStepConfig(table);
+    const auto q =
+        pipeline::measureWrittenFile(out.string(), synthesisExpectations(result), quality);
+    benchmark::DoNotOptimize(q);
+  }
+  state.SetLabel("walk>run 1.2->3.5");
+}
+BENCHMARK(BM_SynthCommandInProcess)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same command as a whole process (bench/ProcessRun.h). Target: under 30 ms.
+void BM_SynthProcess(benchmark::State& state) {
+  if (!bench::haveCli(state)) return;
+  Loaded& l = loaded();
+  std::vector<std::string> argv{bench::stepgraphCli(), "synth", "--table", l.tablePath.string()};
+  argv.insert(argv.end(), kSynthFlags.begin(), kSynthFlags.end());
+  argv.insert(argv.end(),
+              {"--out", (l.tablePath.parent_path() / "process.bvh").string(), "--quiet"});
+  bench::ProcessBenchmark process(state);
+  for (auto _ : state) {
+    if (!process.run(argv)) return;
+  }
+  state.SetLabel("walk>run 1.2->3.5");
+}
+BENCHMARK(BM_SynthProcess)->Unit(benchmark::kMillisecond)->UseManualTime();
+
+// `stepgraph --version`: the start-up and exit every process above pays.
+void BM_CliStartProcess(benchmark::State& state) {
+  if (!bench::haveCli(state)) return;
+  bench::ProcessBenchmark process(state);
+  for (auto _ : state) {
+    if (!process.run({bench::stepgraphCli(), "--version"})) return;
+  }
+}
+BENCHMARK(BM_CliStartProcess)->Unit(benchmark::kMillisecond)->UseManualTime();
 
 BENCHMARK(BM_SynthWalkRun)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SynthWalkRun12Steps)->Unit(benchmark::kMillisecond);
