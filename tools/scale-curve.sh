@@ -29,7 +29,7 @@ run() {  # label manifest [analyze options...]
   local takes clips
   takes=$(sed -n 's/^analysed \([0-9]*\) takes.*/\1/p' "$scratch/summary")
   clips=$(stat -L -c %s "$scratch/out/clips.bin")
-  printf '%-10s %6d takes  wall %7.2f s  cpu %7.2f s  peak %6.0f MiB  clips.bin %6.0f MiB\n' \
+  printf '%-10s %6d takes  wall %7.2f s  cpu %7.2f s  peak %6.0f MiB  clips.bin %7.1f MiB\n' \
     "$label" "$takes" "$wall" "$(echo "$user + $sys" | bc)" "$(echo "$rss / 1024" | bc -l)" \
     "$(echo "$clips / 1048576" | bc -l)"
 }

@@ -18,7 +18,7 @@ trap 'rm -rf "$scratch"' EXIT
 
 # Prints "seconds kilobytes" of one run of the command.
 measure() {
-  /usr/bin/time -f "%e %M" -o "$scratch/time" "$@" >/dev/null 2>"$scratch/err" ||
+  /usr/bin/time -f "%e %M" -o "$scratch/time" "$@" >"$scratch/stdout" 2>"$scratch/err" ||
     { cat "$scratch/err" >&2; exit 1; }
   cat "$scratch/time"
 }
@@ -28,6 +28,7 @@ analyze=("$cli" analyze "$data/MANIFEST.tsv" --out "$scratch/table")
 synth=("$cli" synth --table "$scratch/table" --from walk --to run --v-from 1.2 --v-to 3.5
   --out "$scratch/s.bvh" --quiet)
 for i in $(seq "$runs"); do measure "${analyze[@]}"; done >"$scratch/analyze"
+takes="$(sed -n 's/^analysed \([0-9]*\) takes.*/\1/p' "$scratch/stdout")"
 for i in $(seq "$runs"); do measure "${synth[@]}"; done >"$scratch/synth"
 a_s="$(cut -d' ' -f1 "$scratch/analyze" | median)"
 a_kb="$(cut -d' ' -f2 "$scratch/analyze" | median)"
@@ -35,7 +36,7 @@ s_s="$(cut -d' ' -f1 "$scratch/synth" | median)"
 s_kb="$(cut -d' ' -f2 "$scratch/synth" | median)"
 bytes="$(stat -c %s "$scratch/table/clips.bin")"
 vtk="$(ldd "$cli" | grep -c vtk || true)"
-echo "analyze (88 takes, mirrors, 60 fps): median ${a_s} s, peak ${a_kb} KB over $runs runs"
+echo "analyze ($takes takes, mirrors, 60 fps): median ${a_s} s, peak ${a_kb} KB over $runs runs"
 echo "synth walk>run 1.2 -> 3.5 m/s from clips.bin: median ${s_s} s, peak ${s_kb} KB"
 awk -v a="$a_s" -v s="$s_s" 'BEGIN { if (s > 0) printf "synth is %.1fx faster than analyze\n", a / s }'
 echo "clips.bin: $bytes bytes; VTK libraries linked by stepgraph: $vtk"
