@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <future>
 #include <map>
 #include <set>
 #include <sstream>
@@ -618,13 +619,21 @@ std::string reportMarkdown(const AnalysisResult& result, const GaitOverview& gai
 std::vector<OutputFile> analysisOutputFiles(const std::filesystem::path& dir,
                                             const AnalysisResult& result, const GaitOverview& gait,
                                             const ReportContext& context) {
+  // This runs after the parallel per-take analysis, on the run's serial tail, and lookup.json is
+  // about 60 % of the formatting (callgrind, the shared corpus): it is built on a thread of its
+  // own while the CSVs and the report are built here. Both only read the result.
+  std::future<std::string> lookup = std::async(
+      std::launch::async, [&] { return lookupTableToJson(result.table, dir / "lookup.json"); });
+  std::string steps = stepsCsv(result);
+  std::string graphs = graphsCsv(result.table);
+  std::string gaitText = gaitCsv(gait);
+  std::string report = reportMarkdown(result, gait, context);
   std::vector<OutputFile> files;
-  files.push_back(
-      OutputFile::bytes("lookup.json", lookupTableToJson(result.table, dir / "lookup.json")));
-  files.push_back(OutputFile::bytes("steps.csv", stepsCsv(result)));
-  files.push_back(OutputFile::bytes("graphs.csv", graphsCsv(result.table)));
-  files.push_back(OutputFile::bytes("gait.csv", gaitCsv(gait)));
-  files.push_back(OutputFile::bytes("report.md", reportMarkdown(result, gait, context)));
+  files.push_back(OutputFile::bytes("lookup.json", lookup.get()));
+  files.push_back(OutputFile::bytes("steps.csv", std::move(steps)));
+  files.push_back(OutputFile::bytes("graphs.csv", std::move(graphs)));
+  files.push_back(OutputFile::bytes("gait.csv", std::move(gaitText)));
+  files.push_back(OutputFile::bytes("report.md", std::move(report)));
   return files;
 }
 
