@@ -1,6 +1,7 @@
 // The run's memory against its bound (Memory.h).
 #include "stepgraph/io/Memory.h"
 
+#include <fcntl.h>
 #include <malloc.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -32,16 +33,22 @@ void keepFreedMemory() {
 }
 
 MemoryUse memoryUse() {
+  // Called before every take and, by the ASF/AMC reader, at every frame line: a plain
+  // open/read/close (stdio's FILE adds an fstat and a buffer) of a line of two numbers.
   MemoryUse use;
-  FILE* statm = std::fopen("/proc/self/statm", "r");
-  if (!statm) return use;
+  const int fd = ::open("/proc/self/statm", O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return use;
+  char text[128];
+  const ssize_t n = ::read(fd, text, sizeof text - 1);
+  ::close(fd);
+  if (n <= 0) return use;
+  text[n] = '\0';
   unsigned long long size = 0, resident = 0;
-  if (std::fscanf(statm, "%llu %llu", &size, &resident) == 2) {
+  if (std::sscanf(text, "%llu %llu", &size, &resident) == 2) {
     const auto page = static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
     use.virtualBytes = size * page;
     use.residentBytes = resident * page;
   }
-  std::fclose(statm);
   return use;
 }
 
@@ -50,9 +57,15 @@ void checkMemory(std::uint64_t upcomingBytes, const std::string& what) {
   if (use.residentBytes == 0) return;  // no /proc: nothing to measure against
   std::uint64_t bound = limits().memoryBytes;
   std::string why = "memory_bytes";
-  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
-  if (pages > 0 && page > 0) {
-    const auto physical = static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page);
+  // The machine's memory does not change during a run: asked once (sysconf(_SC_PHYS_PAGES) is a
+  // sysinfo call each time).
+  static const std::uint64_t physical = [] {
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+    return pages > 0 && page > 0
+               ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page)
+               : std::uint64_t{0};
+  }();
+  if (physical > 0) {
     if (physical / 10 * 8 < bound) {
       bound = physical / 10 * 8;
       why = "80 % of the physical memory, " + mib(physical);
