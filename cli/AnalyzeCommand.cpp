@@ -1,5 +1,6 @@
 // stepgraph analyze MANIFEST_OR_FOLDER --out DIR [--config C] [--no-mirror] [--no-resample]
 //                   [--annotations A | --no-annotations] [--json] [--threads N] [--up AXIS]
+//                   [--shard I/N]
 //                   (or: stepgraph analyze --print-config [--config C])
 // The paper's measurement pipeline on a dataset: writes DIR/lookup.json, steps.csv, graphs.csv,
 // report.md and clips.bin as one set (outputs.json last). A bad take is reported and skipped.
@@ -7,7 +8,9 @@
 // manifest when there is one. Exit codes: 0 when at least one transition was analysed, 1
 // otherwise (nothing is written then: the previous set stays), or when nothing could be read or
 // written, or an annotation is wrong (nothing is written either), 2 for usage errors (bad
-// options, an unreadable or invalid config file).
+// options, an unreadable or invalid config file). With --shard I/N it analyses only its share of
+// the takes and writes a shard folder instead (shard.json, takes.bin, clips.bin; exit 0 once
+// written), which `stepgraph merge` assembles with the other shards (MergeCommand.cpp).
 #include <unistd.h>
 
 #include <chrono>
@@ -19,6 +22,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "AnalysisOutcome.h"
 #include "AnnotationsOption.h"
 #include "Commands.h"
 #include "stepgraph/analytics/Analysis.h"
@@ -30,6 +34,7 @@
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/pipeline/Dataset.h"
 #include "stepgraph/pipeline/OutputSet.h"
+#include "stepgraph/pipeline/Shard.h"
 
 namespace stepgraph::cli {
 
@@ -45,43 +50,68 @@ struct AnalyzeArgs {
   bool listOptions = false;
   int threads = -1;
   std::optional<UpDirection> up;  ///< --up: for takes whose manifest row gives none
+  /// --shard I/N: only the takes whose plan index is I modulo N, into a shard folder for
+  /// `stepgraph merge` (a command flag, not an analysis option: it changes no result).
+  std::optional<pipeline::ShardSpec> shard;
 };
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-int runAnalyze(const AnalyzeArgs& args) {
-  AnalysisOptions options;
-  if (!readAnalysisFlags("analyze", args.analysis, options)) return 2;
-  if (args.threads >= 0) options.threads = args.threads;
-  if (args.printConfig) {
-    std::cout << io::analysisConfigToJson(options);
-    return 0;
+// A shard writes its folder whatever it measured (one shard may hold no transition: the merge
+// decides what the run measured); its takes that failed are reported as analyze reports them.
+int finishShard(const AnalyzeArgs& args, const pipeline::ShardAnalysis& shard,
+                const std::filesystem::path& annotationsFile) {
+  const io::ShardManifest& m = shard.manifest;
+  std::vector<std::string> failures;
+  for (const io::LoadFailure& f : m.planFailures) failures.push_back(f.text());
+  std::vector<TakeSource> sources;
+  for (const io::TakeRecord& r : shard.takes.records) {
+    if (r.failure) failures.push_back(r.failure->text());
+    if (r.source) sources.push_back(*r.source);
   }
-  if (args.listOptions) {
-    std::cout << optionsReferenceMarkdown();
-    return 0;
-  }
-
-  // The annotations: given, or beside the manifest. A wrong one stops here, before any work.
-  const std::filesystem::path annotationsFile = chosenAnnotationsFile(args.annotations, args.input);
-  if (!annotationsFile.empty()) {
-    if (const int code = readAnnotationsFile("analyze", annotationsFile, options.annotations))
-      return code;
-  }
-
-  setCurrentFile(args.input);
-  TerminalProgress bar("analysing");
-  const auto t0 = std::chrono::steady_clock::now();
-  pipeline::DatasetAnalysis run;
+  for (const std::string& f : failures) std::cerr << "stepgraph analyze: skipped: " << f << "\n";
+  io::ProtectedInputs inputs;
+  pipeline::protectDataset(inputs, shard.takes.load, args.input);
+  inputs.addFile(args.analysis.config).addFile(annotationsFile).addTakes(sources);
+  setCurrentFile(args.out);
   try {
-    // Each take is loaded and analysed in one task (both cores busy, no motion kept).
-    pipeline::DatasetOptions load;
-    load.threads = options.threads;
-    load.up = args.up;
-    load.progress = [&bar](int done, int total) { bar.update(done, total); };
-    run = pipeline::analyzeDataset(args.input, options, load);
+    pipeline::writeShard(args.out, shard, inputs.list());
+  } catch (const std::exception& e) {
+    std::cerr << "stepgraph analyze: cannot write the shard: " << e.what() << "\n";
+    return 1;
+  }
+  const std::string shardName = std::to_string(m.index) + "/" + std::to_string(m.count);
+  if (args.json) {
+    nlohmann::ordered_json j;
+    j["input"] = args.input;
+    j["out"] = args.out;
+    j["shard"] = m.index;
+    j["of"] = m.count;
+    j["planned_takes"] = m.plannedTakes;
+    j["takes"] = m.takes.size();
+    j["takes_loaded"] = sources.size();
+    j["load_failures"] = failures;
+    j["seconds"] = m.seconds;
+    j["outputs"] = {io::kShardManifestFileName, io::kTakeRecordsFileName, "clips.bin"};
+    std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
+  } else {
+    std::cout << "shard " << shardName << ": analysed " << sources.size() << " of its "
+              << m.takes.size() << " takes (" << m.plannedTakes << " planned, "
+              << m.takes.size() - sources.size() << " not loaded); wrote " << args.out
+              << "/{shard.json,takes.bin,clips.bin} (`stepgraph merge` assembles the " << m.count
+              << " shards)\n";
+  }
+  return 0;
+}
+
+// Runs the analysis `work`, turning what it throws into the command's message and exit code
+// (nothing is written then); 0 when it returned.
+template <typename Work>
+int guardedAnalysis(const AnalyzeArgs& args, TerminalProgress& bar, Work work) {
+  try {
+    work();
   } catch (const io::ParseError& e) {
     bar.finish();
     std::cerr << "stepgraph analyze: " << e.what() << "\n";
@@ -112,120 +142,65 @@ int runAnalyze(const AnalyzeArgs& args) {
               << e.what() << "\n";
     return 2;
   }
+  return 0;
+}
+
+int runAnalyze(const AnalyzeArgs& args) {
+  AnalysisOptions options;
+  if (!readAnalysisFlags("analyze", args.analysis, options)) return 2;
+  if (args.threads >= 0) options.threads = args.threads;
+  if (args.printConfig) {
+    std::cout << io::analysisConfigToJson(options);
+    return 0;
+  }
+  if (args.listOptions) {
+    std::cout << optionsReferenceMarkdown();
+    return 0;
+  }
+
+  // The annotations: given, or beside the manifest. A wrong one stops here, before any work.
+  const std::filesystem::path annotationsFile = chosenAnnotationsFile(args.annotations, args.input);
+  if (!annotationsFile.empty()) {
+    if (const int code = readAnnotationsFile("analyze", annotationsFile, options.annotations))
+      return code;
+  }
+
+  setCurrentFile(args.input);
+  TerminalProgress bar("analysing");
+  const auto t0 = std::chrono::steady_clock::now();
+  // Each take is loaded and analysed in one task (both cores busy, no motion kept).
+  pipeline::DatasetOptions load;
+  load.threads = options.threads;
+  load.up = args.up;
+  load.progress = [&bar](int done, int total) { bar.update(done, total); };
+  if (args.shard) {
+    const pipeline::ShardRun how{args.input, args.analysis.config, annotationsFile, args.up};
+    std::optional<pipeline::ShardAnalysis> shard;
+    if (const int code = guardedAnalysis(args, bar, [&] {
+          shard = pipeline::analyzeShard(args.input, *args.shard, options, how, load);
+        }))
+      return code;
+    bar.finish();
+    return finishShard(args, *shard, annotationsFile);
+  }
+  pipeline::DatasetAnalysis run;
+  if (const int code = guardedAnalysis(
+          args, bar, [&] { run = pipeline::analyzeDataset(args.input, options, load); }))
+    return code;
   const double totalS = secondsSince(t0);
   bar.finish();
-  const pipeline::DatasetLoad& data = run.load;
-  AnalysisResult& result = run.result;
-  for (const io::LoadFailure& f : data.failures) {
-    std::cerr << "stepgraph analyze: skipped: " << f.text() << "\n";
-  }
-  for (const std::string& w : result.warnings) {
-    std::cerr << "stepgraph analyze: skipped: " << w << "\n";
-  }
-  if (!result.annotationErrors.empty())
-    return reportAnnotationErrors("analyze", result.annotations, result.annotationErrors);
-  // A run that measured nothing (a typo in the manifest, a dataset not mounted) writes nothing:
-  // the previous good set stays for synth, instead of an empty one in its place.
-  const bool written = result.transitionsAnalysed > 0;
-  if (written) {
-    io::ReportContext context;
-    context.input = args.input;
-    context.failures = data.failures;
-    context.ignoredRows = data.ignoredRows;
-    context.analysisSeconds = totalS;
-    context.configPath = args.analysis.config;
-    setCurrentFile(args.out);
-    try {
-      // No output of the set may replace an input (a take named report.md, --out on the data).
-      io::ProtectedInputs inputs;
-      pipeline::protectDataset(inputs, data, args.input);
-      inputs.addFile(args.analysis.config)
-          .addFile(annotationsFile)
-          .addTakes(result.table.provenance.takes);
-      pipeline::writeAnalysisOutputs(args.out, run, context, inputs.list());
-    } catch (const std::exception& e) {
-      std::cerr << "stepgraph analyze: cannot write the outputs: " << e.what() << "\n";
-      return 1;
-    }
-  }
-  int measured = 0, derived = 0, analysed = 0, failed = 0;
-  for (const auto& kv : result.table.graphs) (kv.second.derived ? derived : measured)++;
-  // A take and its mirrored copy are one capture: the report and the studio count captures,
-  // and so does the summary line (the JSON keeps both counts).
-  int capturesAnalysed = 0, capturesFailed = 0;
-  for (const TakeAnalysis& t : result.takes) {
-    (t.failed ? failed : analysed)++;
-    if (!t.take.mirrored) (t.failed ? capturesFailed : capturesAnalysed)++;
-  }
-  const int copiesAnalysed = analysed - capturesAnalysed;
-  if (args.json) {
-    nlohmann::ordered_json j;
-    j["input"] = args.input;
-    j["out"] = args.out;
-    j["takes_loaded"] = run.loadedTakes;
-    j["takes_analysed"] = analysed;             // copies included
-    j["captures_analysed"] = capturesAnalysed;  // copies not counted
-    j["captures_failed"] = capturesFailed;
-    j["load_failures"] = nlohmann::json::array();
-    for (const io::LoadFailure& f : data.failures) j["load_failures"].push_back(f.text());
-    j["analysis_failures"] = result.warnings;
-    j["transitions_analysed"] = result.transitionsAnalysed;
-    j["graphs"] = nlohmann::json::array();
-    for (const auto& kv : result.table.graphs) {
-      j["graphs"].push_back({{"origin", kv.second.origin},
-                             {"target", kv.second.target},
-                             {"extreme", keyExtremeName(kv.second.extreme)},
-                             {"derived", kv.second.derived},
-                             {"derived_from_rest", derivedFromRest(kv.second)},
-                             {"takes", kv.second.takes.size()},
-                             {"steps_before", kv.second.stepsBefore},
-                             {"steps_after", kv.second.stepsAfter}});
-    }
-    j["rest_aliases"] = nlohmann::json::object();
-    for (const auto& [pair, servedBy] : result.table.restAliases) {
-      j["rest_aliases"][pair.first + ">" + pair.second] = servedBy.first + ">" + servedBy.second;
-    }
-    j["bounds"] = nlohmann::json::object();
-    for (const auto& kv : result.table.bounds) {
-      j["bounds"][kv.first] = {kv.second.minMps, kv.second.maxMps};
-    }
-    j["clips"] = result.table.clips.size();
-    if (result.annotations.active()) j["annotations"] = io::annotationsSummaryJson(result);
-    j["seconds"] = totalS;
-    j["outputs"] = written ? nlohmann::ordered_json{"lookup.json", "steps.csv", "graphs.csv",
-                                                    "gait.csv",    "report.md", "clips.bin"}
-                           : nlohmann::ordered_json::array();
-    std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
-  } else {
-    std::cout << "analysed " << capturesAnalysed << " takes";
-    if (copiesAnalysed > 0) std::cout << " and their " << copiesAnalysed << " mirrored copies";
-    std::cout << " (" << capturesFailed << " failed, " << data.failures.size()
-              << " not loaded): " << result.transitionsAnalysed
-              << " take transitions measured (copies included), " << measured
-              << " measured graphs, " << derived << " derived"
-              << (result.table.restAliases.empty()
-                      ? std::string()
-                      : ", " + std::to_string(result.table.restAliases.size()) +
-                            " served under the other rest label")
-              << "; "
-              << (written ? "wrote " + args.out +
-                                "/{lookup.json,steps.csv,graphs.csv,gait.csv,report.md,"
-                                "clips.bin}"
-                          : std::string("nothing written"))
-              << "\n";
-    if (result.annotations.active()) {
-      std::cout << "annotations " << io::annotationsSummaryLine(result) << " (report.md, "
-                << "\"Annotations applied\")\n";
-    }
-  }
-  if (!written) {
-    std::cerr << "stepgraph analyze: no transition was analysed (takes need at least two phases, "
-                 "e.g. actions walk>run); nothing written"
-              << (std::filesystem::exists(args.out) ? ", " + args.out + " left as it was" : "")
-              << "\n";
-    return 1;
-  }
-  return 0;
+  io::ReportContext context;
+  context.input = args.input;
+  context.failures = run.load.failures;
+  context.ignoredRows = run.load.ignoredRows;
+  context.analysisSeconds = totalS;
+  context.configPath = args.analysis.config;
+  io::ProtectedInputs inputs;
+  pipeline::protectDataset(inputs, run.load, args.input);
+  inputs.addFile(args.analysis.config)
+      .addFile(annotationsFile)
+      .addTakes(run.result.table.provenance.takes);
+  return finishAnalysis({"analyze", args.input, args.out, args.json, totalS}, run, context, inputs);
 }
 
 }  // namespace
@@ -238,13 +213,30 @@ void addAnalyzeCommand(CLI::App& app, int& exitCode) {
   // input and --out are required unless --print-config (checked in the callback).
   cmd->add_option("input", args->input, "MANIFEST.tsv, or a folder (with or without a manifest)");
   cmd->add_option("--out,-o", args->out,
-                  "Output folder (lookup.json, steps.csv, graphs.csv, gait.csv, report.md)");
+                  "Output folder (lookup.json, steps.csv, graphs.csv, gait.csv, report.md; with "
+                  "--shard: shard.json, takes.bin, clips.bin)");
   addAnalysisFlags(cmd, args->analysis);
   addAnnotationsOptions(cmd, args->annotations);
   addUpOption(cmd, args->up,
               "The takes' up axis where the manifest's up column gives none (default auto: "
               "detected from each take's data, +Y when it does not tell)");
   cmd->add_flag("--json", args->json, "Print a JSON summary on stdout");
+  cmd->add_option_function<std::string>(
+         "--shard",
+         [args](const std::string& text) { args->shard = pipeline::parseShardSpec(text); },
+         "Analyse only shard I of N (0-based: the takes whose manifest row index is I modulo "
+         "N) into a shard folder for `stepgraph merge` (docs/sharding.md)")
+      ->type_name("I/N")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            try {
+              pipeline::parseShardSpec(text);
+              return {};
+            } catch (const std::invalid_argument& e) {
+              return e.what();
+            }
+          },
+          "I/N"));
   // Not given (-1): the config file's analysis.threads, else the table's default.
   const OptionSpec& threads = option("analysis.threads");
   cmd->add_option(threads.flag, args->threads, tableHelp(threads))

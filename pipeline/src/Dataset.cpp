@@ -316,19 +316,21 @@ void protectDataset(io::ProtectedInputs& inputs, const DatasetLoad& dataset,
   inputs.addTakes(takes);
 }
 
-DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisOptions& analysis,
-                               const DatasetOptions& options) {
+DatasetTakes analyzeDatasetTakes(const fs::path& manifestOrFolder, const AnalysisOptions& analysis,
+                                 const DatasetOptions& options,
+                                 const std::function<bool(int job)>& select) {
   validateAnalysisOptions(analysis);
-  DatasetAnalysis out;
-  const std::vector<Job> jobs = planJobs(manifestOrFolder, out.load);
+  DatasetTakes out;
+  const std::vector<Job> plan = planJobs(manifestOrFolder, out.load);
+  for (const Job& j : plan) out.ids.push_back(j.source.id);
   // A per-take override for a take the dataset does not have is a typo (docs/config.md): it
   // would silently leave the detector's defaults on the take that was meant.
   for (const auto& take : analysis.takeOverrides) {
-    const bool known = std::any_of(jobs.begin(), jobs.end(),
+    const bool known = std::any_of(plan.begin(), plan.end(),
                                    [&](const Job& j) { return j.source.id == take.first; });
     if (!known) {
       std::string ids;
-      for (size_t i = 0; i < jobs.size() && i < 3; ++i) ids += (i ? ", " : "") + jobs[i].source.id;
+      for (size_t i = 0; i < plan.size() && i < 3; ++i) ids += (i ? ", " : "") + plan[i].source.id;
       throw std::invalid_argument("takes." + shortened(take.first) + ": no take with this id in " +
                                   manifestOrFolder.string() +
                                   " (expected an id as the manifest's file column gives it, e.g. " +
@@ -336,15 +338,20 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
                                   ")");
     }
   }
+  // The takes this run analyses (a shard's share, or all), in plan order.
+  std::vector<int> planIndex;
+  std::vector<Job> jobs;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    if (select && !select(static_cast<int>(i))) continue;
+    planIndex.push_back(static_cast<int>(i));
+    jobs.push_back(plan[i]);
+  }
   const std::vector<int> order = largestFirst(jobs);
-  std::vector<std::vector<TakeAnalysis>> analysed(jobs.size());
-  std::vector<std::optional<TakeSource>> sources(jobs.size());
+  std::vector<io::TakeRecord> records(jobs.size());
   // The clip database grows as the takes are analysed: each task encodes its take into the
   // spool and keeps only the traits of its steps, so no motion outlives its task.
-  std::vector<std::vector<ClipPreference>> candidates(jobs.size());
   if (options.bakeClips)
     out.clipSpool = std::make_shared<io::ClipDatabaseSpool>(analysis.mirrorLateralAxis);
-  std::vector<std::optional<LoadFailure>> failed(jobs.size());
   std::mutex progressMutex;
   int done = 0;
   const int total = static_cast<int>(jobs.size());
@@ -361,6 +368,9 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
   parallelFor(total, options.threads > 0 ? options.threads : analysis.threads, [&](int k) {
     const size_t i = static_cast<size_t>(order[static_cast<size_t>(k)]);
     const Job& j = jobs[i];
+    io::TakeRecord& record = records[i];
+    record.job = planIndex[i];
+    record.id = j.source.id;
     try {
       if (memory.stopped() || spoolFailed) throw MemoryStop::Skipped{};
       const std::string id = shortened(j.source.id);
@@ -370,16 +380,17 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
       in.manifestLine = j.line;
       io::checkMemory(analysisBytes(in.motion, analysis), "analysing take " + id);
       Motion prepared;
-      analysed[i] = analyzeTakeCopies(in, 0, analysis, options.bakeClips ? &prepared : nullptr);
+      std::vector<TakeAnalysis> analysed =
+          analyzeTakeCopies(in, 0, analysis, options.bakeClips ? &prepared : nullptr);
       if (options.bakeClips) {
         std::vector<const TakeAnalysis*> copies;
-        for (const TakeAnalysis& t : analysed[i]) {
+        for (const TakeAnalysis& t : analysed) {
           // A marker take has no skeleton to blend: it gives the graphs no synthesis clip.
           if (!t.failed && !t.markerTake) copies.push_back(&t);
         }
         if (!copies.empty()) {
           const BakedTake take = bakeTake(std::move(prepared), copies);
-          candidates[i] = stepPreferences(take, copies, analysis.mirrorLateralAxis);
+          record.candidates = stepPreferences(take, copies, analysis.mirrorLateralAxis);
           try {
             out.clipSpool->add(take);
           } catch (const io::OutputError& e) {
@@ -392,23 +403,29 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
       // Of a copy's contacts the outputs read the flags and the intervals; the per-frame height
       // signals (three doubles a frame) served detection and went into the clip database with
       // the take. Kept for 10,000 takes they would be most of what the run holds.
-      for (TakeAnalysis& t : analysed[i]) {
+      for (TakeAnalysis& t : analysed) {
         FootContacts& c = t.steps.contacts;
         std::vector<double>().swap(c.leftHeightM);
         std::vector<double>().swap(c.rightHeightM);
         std::vector<double>().swap(c.supportHeightM);
       }
-      sources[i] = std::move(in.source);
+      record.copies = std::move(analysed);
+      record.source = std::move(in.source);
     } catch (const LimitError& e) {
       if (e.key() != "memory_bytes") {
-        failed[i] = failureOf(j, e, out.load.manifest);
+        record.failure = failureOf(j, e, out.load.manifest);
       } else {
         memory.record(e);
       }
     } catch (const MemoryStop::Skipped&) {
       // Not loaded: the run stops.
     } catch (const std::exception& e) {
-      failed[i] = failureOf(j, e, out.load.manifest);
+      record.failure = failureOf(j, e, out.load.manifest);
+    }
+    if (record.failure) {
+      record.copies.clear();
+      record.candidates.clear();
+      record.source.reset();
     }
     if (options.progress) {
       std::lock_guard<std::mutex> lock(progressMutex);
@@ -417,43 +434,56 @@ DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisO
   });
   memory.rethrow();
   if (spoolError) throw *spoolError;
-  std::vector<TakeAnalysis> takes;
+  for (io::TakeRecord& r : records) {
+    if (r.source || r.failure) out.records.push_back(std::move(r));
+  }
+  return out;
+}
+
+DatasetAnalysis assembleDataset(DatasetTakes takes, const AnalysisOptions& analysis) {
+  DatasetAnalysis out;
+  out.load = std::move(takes.load);
+  out.clipSpool = std::move(takes.clipSpool);
+  std::sort(takes.records.begin(), takes.records.end(),
+            [](const io::TakeRecord& a, const io::TakeRecord& b) { return a.job < b.job; });
+  std::vector<TakeAnalysis> analysed;
   std::vector<TakeSource> loaded;
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    if (failed[i]) out.load.failures.push_back(std::move(*failed[i]));
-    if (!sources[i]) continue;
-    for (TakeAnalysis& t : analysed[i]) {
+  std::vector<ClipPreference> candidates;
+  for (io::TakeRecord& r : takes.records) {
+    if (r.failure) out.load.failures.push_back(std::move(*r.failure));
+    if (!r.source) continue;
+    for (TakeAnalysis& t : r.copies) {
       t.sourceIndex = static_cast<int>(loaded.size());
-      takes.push_back(std::move(t));
+      analysed.push_back(std::move(t));
     }
-    loaded.push_back(std::move(*sources[i]));
+    loaded.push_back(std::move(*r.source));
+    candidates.insert(candidates.end(), std::make_move_iterator(r.candidates.begin()),
+                      std::make_move_iterator(r.candidates.end()));
+    std::vector<ClipPreference>().swap(r.candidates);
   }
   out.loadedTakes = static_cast<int>(loaded.size());
-  out.result = assembleAnalysis(std::move(takes), loaded, analysis);
+  out.result = assembleAnalysis(std::move(analysed), loaded, analysis);
   // The database holds the takes the clips index, nothing more (writeAnalysisOutputs copies
   // them from the spool), and one preference per clip of the table.
   out.clips.lateralAxis = analysis.mirrorLateralAxis;
-  if (options.bakeClips) {
-    std::vector<ClipPreference> all;
-    for (std::vector<ClipPreference>& c : candidates) {
-      all.insert(all.end(), std::make_move_iterator(c.begin()), std::make_move_iterator(c.end()));
-      std::vector<ClipPreference>().swap(c);
-    }
-    out.clips.preferences = clipPreferencesFor(out.result.table, std::move(all));
-  }
+  if (out.clipSpool)
+    out.clips.preferences = clipPreferencesFor(out.result.table, std::move(candidates));
   if (analysis.annotations.active()) {
     // Against every take of the dataset, loaded or not: a take that failed to load is
     // reported as such, not as unknown.
-    std::vector<std::string> ids;
-    for (const Job& j : jobs) ids.push_back(j.source.id);
     const fs::path dataset = out.load.manifest.empty() ? out.load.root : out.load.manifest;
     std::vector<AnnotationError> errors =
-        unknownAnnotatedTakes(analysis.annotations, ids, dataset.string());
+        unknownAnnotatedTakes(analysis.annotations, takes.ids, dataset.string());
     errors.insert(errors.end(), out.result.annotationErrors.begin(),
                   out.result.annotationErrors.end());
     out.result.annotationErrors = std::move(errors);
   }
   return out;
+}
+
+DatasetAnalysis analyzeDataset(const fs::path& manifestOrFolder, const AnalysisOptions& analysis,
+                               const DatasetOptions& options) {
+  return assembleDataset(analyzeDatasetTakes(manifestOrFolder, analysis, options), analysis);
 }
 
 }  // namespace stepgraph::pipeline

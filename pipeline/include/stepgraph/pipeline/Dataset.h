@@ -15,6 +15,7 @@
 #include "stepgraph/io/ClipDatabaseFile.h"
 #include "stepgraph/io/Manifest.h"
 #include "stepgraph/io/ProtectedInputs.h"
+#include "stepgraph/io/TakeRecords.h"
 
 namespace stepgraph::pipeline {
 
@@ -94,5 +95,26 @@ void protectDataset(io::ProtectedInputs& inputs, const DatasetLoad& dataset,
 
 DatasetAnalysis analyzeDataset(const std::filesystem::path& manifestOrFolder,
                                const AnalysisOptions& analysis, const DatasetOptions& options = {});
+
+/// analyzeDataset's two halves, for runs that analyse a dataset's takes apart (the shards of
+/// pipeline/Shard.h): the takes analysed as its tasks analyse them, before the table is
+/// assembled ...
+struct DatasetTakes {
+  DatasetLoad load;              ///< root, manifest, malformed rows, ignored rows (no takes)
+  std::vector<std::string> ids;  ///< every planned take's id, in plan order (all shards')
+  /// The takes analysed (loaded, or failed with the reason), in plan order.
+  std::vector<io::TakeRecord> records;
+  /// Every analysed take's clip block (options.bakeClips), as analyzeDataset spools them.
+  std::shared_ptr<io::ClipDatabaseSpool> clipSpool;
+};
+/// ... (only the plan indices `select` accepts, all without it; throws like analyzeDataset) ...
+DatasetTakes analyzeDatasetTakes(const std::filesystem::path& manifestOrFolder,
+                                 const AnalysisOptions& analysis,
+                                 const DatasetOptions& options = {},
+                                 const std::function<bool(int job)>& select = {});
+/// ... and the assembly of all of them: records in plan order (sorted here) give exactly the
+/// DatasetAnalysis analyzeDataset gives. The clip preferences are measured when `takes` has a
+/// spool.
+DatasetAnalysis assembleDataset(DatasetTakes takes, const AnalysisOptions& analysis);
 
 }  // namespace stepgraph::pipeline
