@@ -12,6 +12,7 @@
 
 #include "AnalysisOutcome.h"
 #include "Commands.h"
+#include "stepgraph/io/ClipDatabaseFile.h"
 #include "stepgraph/io/ParseError.h"
 #include "stepgraph/pipeline/Shard.h"
 
@@ -50,7 +51,13 @@ int runMerge(const MergeArgs& args) {
   inputs.addFile(merged.how.configPath)
       .addFile(merged.how.annotationsFile)
       .addTakes(merged.run.result.table.provenance.takes);
-  for (const std::filesystem::path& dir : dirs) inputs.addFile(dir);
+  // The shard folders' files by name: an --out on a shard folder would switch its set away.
+  for (const std::filesystem::path& dir : dirs) {
+    inputs.addFile(dir);
+    for (const char* name :
+         {io::kShardManifestFileName, io::kTakeRecordsFileName, io::kClipDatabaseFileName})
+      inputs.addFile(dir / name);
+  }
   return finishAnalysis(
       {"merge", merged.how.input, args.out, args.json, merged.context.analysisSeconds}, merged.run,
       merged.context, inputs);
