@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -101,6 +102,22 @@ TEST_F(ShardCli, ThreeShardsRunInParallelMergeIntoTheOneProcessOutputSet) {
     EXPECT_TRUE(fs::is_regular_file(folder / "clips.bin"));
   }
   EXPECT_EQ(held, 97);
+  // docs/sharding.md's GNU parallel form, where parallel is installed: the same shards.
+  if (runShell("command -v parallel").exitCode == 0) {
+    const CliResult gnu = runShell("parallel -j 3 " + shellQuote(cliPath()) + " analyze " +
+                                   shellQuote(manifest) + " --threads 1 --shard {}/3 --out " +
+                                   shellQuote((dir_ / "gnu-").string()) + "{} ::: 0 1 2");
+    ASSERT_EQ(gnu.exitCode, 0) << gnu.out;
+    for (int i = 0; i < 3; ++i) {
+      for (const char* name : {"takes.bin", "clips.bin"}) {
+        const fs::path a = dir_ / ("shard-" + std::to_string(i)) / name;
+        const fs::path b = dir_ / ("gnu-" + std::to_string(i)) / name;
+        EXPECT_TRUE(readText(a) == readText(b)) << a << " and " << b << " differ";
+      }
+    }
+  } else {
+    std::cout << "[ note ] GNU parallel is not installed: its form of the shards not run\n";
+  }
 
   // Given in another order than their numbers: the merge orders them itself.
   const CliResult merged =

@@ -201,6 +201,21 @@ for f in "${files[@]}"; do
   fi
 done
 
+# A shard folder (docs/sharding.md) whose records or manifest is each file: merge refuses it,
+# naming the file, whatever its bytes. The base shard is a real one of the base dataset.
+"$cli" analyze row-base.tsv --shard 0/1 --out shard-base >/dev/null 2>&1 ||
+  fail "analyze --shard 0/1 row-base.tsv: exit $?"
+for f in "${files[@]}"; do
+  [ -f "$f" ] && [ ! -L "$f" ] || continue
+  for part in takes.bin shard.json; do
+    rm -rf shard-x
+    cp -rL shard-base shard-x
+    rm -rf shard-x/.stepgraph shard-x/outputs.json
+    cp "$f" "shard-x/$part"
+    run "$f" "shard-x/$part" "merge-${part%%.*}" merge shard-x --out out/m
+  done
+done
+
 # Outputs that would destroy an input: refused, and the input left intact.
 cp tables/valid.json out/table.json
 before="$(cksum <out/table.json)"
