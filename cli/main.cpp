@@ -20,11 +20,11 @@ int main(int argc, char** argv) {
   int exitCode = 0;
   stepgraph::cli::addInspectCommand(app, exitCode);
   stepgraph::cli::addAnalyzeCommand(app, exitCode);
-  stepgraph::cli::addMergeCommand(app, exitCode);
   stepgraph::cli::addSynthCommand(app, exitCode);
   stepgraph::cli::addMeasureCommand(app, exitCode);
   stepgraph::cli::addRenderLauncher(app, exitCode);
   stepgraph::cli::addEvaluateCommand(app, exitCode);
   stepgraph::cli::addAnnotateCommand(app, exitCode);
+  stepgraph::cli::addMergeCommand(app, exitCode);
   return stepgraph::cli::parseAndRun(app, argc, argv, exitCode);
 }

@@ -15,6 +15,14 @@ namespace {
 
 constexpr char kMagic[8] = {'S', 'G', 'T', 'A', 'K', 'E', 'S', '1'};
 
+// Fuzz builds skip the checksum (as clips.bin's reader does): random bytes never match it, and
+// the decoder behind it must survive any bytes too.
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+constexpr bool kVerifyChecksum = false;
+#else
+constexpr bool kVerifyChecksum = true;
+#endif
+
 // A field added to one of these types must be added to its field list below (and
 // kTakeRecordsVersion raised), or merged shards would silently lose it: the sizes catch that
 // (on the build the project is checked on: libstdc++, 64-bit).
@@ -460,7 +468,7 @@ std::vector<TakeRecord> decodeTakeRecords(std::string_view bytes, const std::str
     r.fail("the take records of an `analyze --shard` folder (\"SGTAKES1\")");
   std::uint64_t stored;
   std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
-  if (fnv1a64(bytes.data(), bytes.size() - sizeof stored) != stored)
+  if (kVerifyChecksum && fnv1a64(bytes.data(), bytes.size() - sizeof stored) != stored)
     throw ParseError(file, 0,
                      "checksum mismatch: the shard's take records are damaged (run its "
                      "`stepgraph analyze --shard` again)");

@@ -248,6 +248,14 @@ TEST_F(ShardCli, MergeRefusesFoldersThatAreNotTheShardsOfOneRun) {
   // The corpus changed between the shards' runs: the manifest's bytes are in the fingerprint.
   writeText(manifest, readText(manifest) + "# a comment\n");
   expectRefused(merge({s0, shard("1/2", "later")}), "changed in between");
+  // The annotations the shards applied, changed before the merge.
+  const fs::path annotations = dir_ / "annotations.json";
+  writeText(annotations, R"({"schema": "stepgraph.annotations/1", "takes": {}})");
+  const std::string a0 = shard("0/2", "a0", {"--annotations", annotations.string()});
+  const std::string a1 = shard("1/2", "a1", {"--annotations", annotations.string()});
+  expectRefused(merge({a0, s1}), "run with other annotations");
+  writeText(annotations, R"({"schema": "stepgraph.annotations/1", "takes": {}} )");
+  expectRefused(merge({a0, a1}), "annotations " + annotations.string() + " changed since");
   // Not a shard folder at all, and a shard's records damaged.
   expectRefused(merge({s0, (dir_ / "data").string()}), "not a shard folder");
   const fs::path records = fs::read_symlink(fs::path(s1) / "takes.bin");

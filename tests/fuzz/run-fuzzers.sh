@@ -5,9 +5,9 @@
 # or STEPGRAPH_DATA), and runs each fuzzer for SECONDS, one after the other. Fails on any crash,
 # sanitizer report, leak, timeout or out-of-memory.
 #
-#   tests/fuzz/run-fuzzers.sh [SECONDS] [FUZZER...]     (default 30 s; all eight fuzzers)
+#   tests/fuzz/run-fuzzers.sh [SECONDS] [FUZZER...]     (default 30 s; all ten fuzzers)
 #     fuzzers: fuzz_bvh fuzz_asfamc fuzz_manifest fuzz_config fuzz_lookup fuzz_clipdb
-#              fuzz_annotations fuzz_c3d
+#              fuzz_annotations fuzz_c3d fuzz_synthesis_report fuzz_take_records
 # Environment: FUZZ_SECONDS (instead of the argument), FUZZ_BUILD_DIR (default build-fuzz),
 # FUZZ_WORK_DIR (corpus and crash artifacts, default $FUZZ_BUILD_DIR/fuzz-work; the corpora
 # grow from run to run), FUZZ_JOBS (build parallelism, default 2), STEPGRAPH_CLI (a stepgraph
@@ -20,7 +20,7 @@ seconds="${1:-${FUZZ_SECONDS:-30}}"
 fuzzers=("$@")
 [ ${#fuzzers[@]} -gt 0 ] ||
   fuzzers=(fuzz_bvh fuzz_asfamc fuzz_manifest fuzz_config fuzz_lookup fuzz_clipdb fuzz_annotations
-    fuzz_c3d fuzz_synthesis_report)
+    fuzz_c3d fuzz_synthesis_report fuzz_take_records)
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 work="${FUZZ_WORK_DIR:-$build/fuzz-work}"
@@ -46,7 +46,7 @@ cmake --build "$build" -j "$jobs" --target "${fuzzers[@]}"
 # whole; real takes cut to their header and a few frames (libFuzzer works best on inputs of a
 # few KiB) with the Frames: count fixed up, plus the cut-off originals. Only regular files are
 # taken (a FIFO in a seed folder would block libFuzzer).
-for kind in bvh asfamc manifest config lookup clipdb annotations c3d synthesis; do
+for kind in bvh asfamc manifest config lookup clipdb annotations c3d synthesis records; do
   rm -rf "$work/seeds-$kind"
   mkdir -p "$work/seeds-$kind" "$work/corpus-$kind"
 done
@@ -134,6 +134,12 @@ if [ -x "$cli" ] && [ -f "$data/MANIFEST.tsv" ]; then
     --out "$work/real-table/short" >/dev/null 2>&1; then
     cp "$work/real-table/short/clips.bin" "$work/seeds-clipdb/short.bin"
   fi
+  # A shard's per-take records of the same take (analyze --shard 0/1: docs/sharding.md).
+  mkdir -p "$work/seeds-records"
+  if "$cli" analyze --allow-outside-manifest --shard 0/1 "$work/real-table/MANIFEST.tsv" \
+    --out "$work/real-table/shard" >/dev/null 2>&1; then
+    cp "$work/real-table/shard/takes.bin" "$work/seeds-records/take.bin"
+  fi
 fi
 if [ ${#fuzzers[@]} -gt 0 ] && printf '%s\n' "${fuzzers[@]}" | grep -qx fuzz_clipdb &&
   [ -z "$(ls -A "$work/seeds-clipdb")" ]; then
@@ -170,6 +176,7 @@ for name in "${fuzzers[@]}"; do
     fuzz_annotations) run fuzz_annotations annotations 16384 json.dict ;;
     fuzz_c3d) run fuzz_c3d c3d 40000 "" ;;
     fuzz_synthesis_report) run fuzz_synthesis_report synthesis 16384 json.dict ;;
+    fuzz_take_records) run fuzz_take_records records 65536 "" ;;
     *) echo "run-fuzzers: unknown fuzzer $name" >&2; exit 2 ;;
   esac
 done
