@@ -25,5 +25,6 @@ int main(int argc, char** argv) {
   stepgraph::cli::addRenderLauncher(app, exitCode);
   stepgraph::cli::addEvaluateCommand(app, exitCode);
   stepgraph::cli::addAnnotateCommand(app, exitCode);
+  stepgraph::cli::addMergeCommand(app, exitCode);
   return stepgraph::cli::parseAndRun(app, argc, argv, exitCode);
 }
