@@ -16,10 +16,11 @@ import json
 import math
 import sys
 
-GROUPS = {"analysis", "synthesis", "view"}
+GROUPS = {"analysis", "synthesis", "view", "limits"}
 # Which struct a row's field is in: StepConfig (step detector), AnalysisOptions, SynthesisOptions,
-# SynthesisRequest; view rows bind to the front ends' own variables.
-SCOPES = {"step", "analysis", "synthesis", "request", "view"}
+# SynthesisRequest, Limits (the input limits, analytics/Limits.h); view rows bind to the front
+# ends' own variables.
+SCOPES = {"step", "analysis", "synthesis", "request", "view", "limits"}
 TYPES = {"number", "integer", "boolean", "choice", "text"}
 KNOWN = {
     "key", "group", "scope", "type", "field", "default", "unit", "min", "max", "min_open",
@@ -68,7 +69,7 @@ def check(rows):
                 raise RowError(f"{where}: \"{bound}\" must be a finite number")
         if "min" in row and "max" in row and row["min"] > row["max"]:
             raise RowError(f"{where}: min > max")
-        if row["scope"] in ("step", "analysis", "synthesis", "request") and kind != "choice":
+        if row["scope"] in ("step", "analysis", "synthesis", "request", "limits") and kind != "choice":
             if not isinstance(row.get("field"), str) or not row["field"]:
                 raise RowError(f"{where}: a {row['scope']} option names its C++ \"field\"")
         if "default" in row:

@@ -269,16 +269,17 @@ StepSegment blendStep(const std::vector<BlendInput>& inputs, const Skeleton& ske
           q0 = q0 * s.localRotation(0, pelvis[i]);
         }
         const Eigen::Vector3d rest = src.skeleton().joint(p).restOffsetM;
-        s.localTranslationM(0, 0) += q0 * (s.localTranslationM(0, p) - rest);
-        s.localTranslationM(0, p) = rest;
+        s.setLocalTranslationM(0, 0,
+                               s.localTranslationM(0, 0) + q0 * (s.localTranslationM(0, p) - rest));
+        s.setLocalTranslationM(0, p, rest);
       }
       // Into the step's ground frame, then retargeted (scaled about the anchor).
       const Normaliser& n = normalisers[c];
-      s.localTranslationM(0, 0) = n.unyaw * (s.localTranslationM(0, 0) - n.anchorM);
-      s.localRotation(0, 0) = n.unyaw * s.localRotation(0, 0);
+      s.setLocalTranslationM(0, 0, n.unyaw * (s.localTranslationM(0, 0) - n.anchorM));
+      s.setLocalRotation(0, 0, n.unyaw * s.localRotation(0, 0));
       if (in.retargetScale != 1.0) {
         const Eigen::Vector3d p = pelvisPosition(s, 0, pelvis);
-        s.localTranslationM(0, 0) += (in.retargetScale - 1.0) * p;
+        s.setLocalTranslationM(0, 0, s.localTranslationM(0, 0) + (in.retargetScale - 1.0) * p);
       }
       const int contactFrame =
           std::clamp(static_cast<int>(std::lround(srcFrame)), 0, src.frameCount() - 1);
@@ -293,13 +294,15 @@ StepSegment blendStep(const std::vector<BlendInput>& inputs, const Skeleton& ske
       accumulated += w;
       const double t = accumulated > 0.0 ? w / accumulated : 1.0;
       for (int j = 0; j < joints; ++j) {
-        Eigen::Quaterniond& q = segment.motion.localRotation(f, j);
-        const Eigen::Quaterniond& qs = s.localRotation(0, j);
-        q = c == 0 ? qs : interpolateRotation(q, qs, t);
+        const Eigen::Quaterniond q = segment.motion.localRotation(f, j);
+        const Eigen::Quaterniond qs = s.localRotation(0, j);
+        segment.motion.setLocalRotation(f, j, c == 0 ? qs : interpolateRotation(q, qs, t));
         if (j == 0 || positional[static_cast<size_t>(j)]) {
-          Eigen::Vector3d& p = segment.motion.localTranslationM(f, j);
-          p = c == 0 ? s.localTranslationM(0, j)
-                     : Eigen::Vector3d((1.0 - t) * p + t * s.localTranslationM(0, j));
+          const Eigen::Vector3d p = segment.motion.localTranslationM(f, j);
+          segment.motion.setLocalTranslationM(
+              f, j,
+              c == 0 ? s.localTranslationM(0, j)
+                     : Eigen::Vector3d((1.0 - t) * p + t * s.localTranslationM(0, j)));
         }
       }
     }
@@ -320,7 +323,8 @@ StepSegment blendStep(const std::vector<BlendInput>& inputs, const Skeleton& ske
     for (int f = 0; f < total; ++f) {
       Eigen::Vector3d d = pelvisPosition(segment.motion, f, pelvis) - origin;
       d[axes.up] = 0.0;
-      segment.motion.localTranslationM(f, 0) += (segment.speedScale - 1.0) * d;
+      segment.motion.setLocalTranslationM(
+          f, 0, segment.motion.localTranslationM(f, 0) + (segment.speedScale - 1.0) * d);
     }
   }
   segment.achievedMps = horizontalSpeedMps(segment.motion, pelvis, first, last, axes);

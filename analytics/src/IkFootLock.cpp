@@ -430,7 +430,9 @@ FootLockReport lockFeet(Motion& motion, const std::vector<Eigen::Vector3d>& posi
       pelvisDrop(positions, joints, legs, correction, active, leftContact, rightContact, up,
                  motion.frameTimeS(), options);
   for (int f = 0; f < frames; ++f) {
-    motion.localTranslationM(f, 0)[up] -= drop[static_cast<size_t>(f)];
+    Eigen::Vector3d root = motion.localTranslationM(f, 0);
+    root[up] -= drop[static_cast<size_t>(f)];
+    motion.setLocalTranslationM(f, 0, root);
     report.maxPelvisDropCm = std::max(report.maxPelvisDropCm, 100.0 * drop[static_cast<size_t>(f)]);
   }
 

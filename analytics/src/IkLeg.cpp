@@ -192,9 +192,9 @@ IkResult solveTwoBoneIk(Motion& motion, int frame, const Pose& pose, const LegCh
 
   const Eigen::Quaterniond hipWorldNew = hipTurn * hipWorld;
   const Eigen::Quaterniond kneeWorldNew = kneeTurn * hipTurn * kneeWorld;
-  motion.localRotation(frame, leg.hip) = (parentWorld.conjugate() * hipWorldNew).normalized();
-  motion.localRotation(frame, leg.knee) = (hipWorldNew.conjugate() * kneeWorldNew).normalized();
-  motion.localRotation(frame, leg.ankle) = (kneeWorldNew.conjugate() * ankleWorld).normalized();
+  motion.setLocalRotation(frame, leg.hip, (parentWorld.conjugate() * hipWorldNew).normalized());
+  motion.setLocalRotation(frame, leg.knee, (hipWorldNew.conjugate() * kneeWorldNew).normalized());
+  motion.setLocalRotation(frame, leg.ankle, (kneeWorldNew.conjugate() * ankleWorld).normalized());
   result.residualM = (ankle2 - ankleTargetM).norm();
   return result;
 }

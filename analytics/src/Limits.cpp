@@ -1,11 +1,15 @@
 // The table of input limits (Limits.h): values, parsing for --limit, messages and docs.
 #include "stepgraph/analytics/Limits.h"
 
+#include "OptionRows.h"
+#include "stepgraph/analytics/OptionTable.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
 
@@ -27,73 +31,54 @@ std::string numberText(double v) {
 
 struct Entry {
   LimitSpec spec;
+  const OptionSpec* row = nullptr;  ///< the option table's row ("limits.frames")
   std::function<std::string(const Limits&)> get;
   std::function<void(Limits&, double)> set;
   bool size = false;     ///< accepts K, M, G suffixes
   bool integer = false;  ///< whole numbers only
 };
 
-template <typename Field>
-Entry countEntry(const char* key, const char* unit, const char* doc, Field field, bool size) {
-  Entry e;
-  e.spec = {key, unit, doc};
-  e.get = [field](const Limits& l) { return std::to_string(field(l)); };
-  e.set = [field](Limits& l, double v) {
-    using Value = std::remove_reference_t<decltype(field(l))>;
-    field(l) = static_cast<Value>(v);
-  };
-  e.size = size;
-  e.integer = true;
-  return e;
-}
+constexpr std::string_view kRowPrefix = "limits.";
 
+// One row of the option table's "limits" group bound to its field of Limits.
 template <typename Field>
-Entry realEntry(const char* key, const char* unit, const char* doc, Field field) {
+Entry entryOf(std::string_view rowKey, Field field) {
+  const OptionSpec& row = option(rowKey);
   Entry e;
-  e.spec = {key, unit, doc};
-  e.get = [field](const Limits& l) { return numberText(field(l)); };
-  e.set = [field](Limits& l, double v) { field(l) = v; };
+  e.row = &row;
+  e.spec = {row.key.substr(kRowPrefix.size()), row.unit, row.doc};
+  e.integer = row.type == OptionType::Integer;
+  e.size = row.unit == "bytes";
+  if (e.integer) {
+    e.get = [field](const Limits& l) { return std::to_string(field(l)); };
+    e.set = [field](Limits& l, double v) {
+      using Value = std::remove_reference_t<decltype(field(l))>;
+      field(l) = static_cast<Value>(v);
+    };
+  } else {
+    e.get = [field](const Limits& l) { return numberText(static_cast<double>(field(l))); };
+    e.set = [field](Limits& l, double v) {
+      using Value = std::remove_reference_t<decltype(field(l))>;
+      field(l) = static_cast<Value>(v);
+    };
+  }
   return e;
 }
 
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> table = [] {
     std::vector<Entry> t;
-    t.push_back(countEntry(
-        "file_bytes", "bytes", "size of one input file, checked before reading it",
-        [](auto& l) -> auto& { return l.fileBytes; }, true));
-    t.push_back(countEntry(
-        "line_bytes", "bytes", "one line of a BVH, ASF, AMC or manifest file",
-        [](auto& l) -> auto& { return l.lineBytes; }, true));
-    t.push_back(realEntry(
-        "min_frame_time_s", "s",
-        "shortest frame time of a motion (the file's, --frame-time, frame_time_s)",
-        [](auto& l) -> auto& { return l.minFrameTimeS; }));
-    t.push_back(realEntry(
-        "max_frame_time_s", "s", "longest frame time of a motion",
-        [](auto& l) -> auto& { return l.maxFrameTimeS; }));
-    t.push_back(countEntry(
-        "frames", "frames", "frames of one motion, as read and after resampling",
-        [](auto& l) -> auto& { return l.frames; }, false));
-    t.push_back(countEntry(
-        "joints", "joints", "joints of one skeleton, end sites included",
-        [](auto& l) -> auto& { return l.joints; }, false));
-    t.push_back(countEntry(
-        "depth", "levels", "nesting depth of a skeleton hierarchy or a JSON document",
-        [](auto& l) -> auto& { return l.depth; }, false));
-    t.push_back(countEntry(
-        "motion_bytes", "bytes",
-        "memory of one motion's frames (frames x joints x 56 bytes), as read and resampled",
-        [](auto& l) -> auto& { return l.motionBytes; }, true));
-    t.push_back(realEntry(
-        "value_magnitude", "",
-        "largest absolute value of a number in a motion file (offsets, positions, angles)",
-        [](auto& l) -> auto& { return l.valueMagnitude; }));
-    t.push_back(countEntry(
-        "memory_bytes", "bytes",
-        "memory of the whole run (resident), checked at each take and before one is analysed; "
-        "physical memory and ulimit -v bound it too",
-        [](auto& l) -> auto& { return l.memoryBytes; }, true));
+#define STEPGRAPH_BIND_LIMIT(KEY, FIELD) \
+  t.push_back(entryOf(                   \
+      KEY, [](auto& l) -> auto& { return l.FIELD; }));
+    STEPGRAPH_OPTION_FIELDS_LIMITS(STEPGRAPH_BIND_LIMIT)
+#undef STEPGRAPH_BIND_LIMIT
+    // Every row of the group is bound (a row without a field would be a limit nobody checks).
+    size_t rows = 0;
+    for (const OptionSpec& spec : optionTable()) rows += spec.group == "limits" ? 1 : 0;
+    if (rows != t.size()) {
+      throw std::logic_error("option table: a \"limits\" row is bound to no field of Limits");
+    }
     return t;
   }();
   return table;
@@ -174,6 +159,10 @@ void setLimit(Limits& limits, std::string_view key, std::string_view value) {
       !(number > 0.0) || (e.integer && (number != std::floor(number) || number > 9.0e15))) {
     throw std::invalid_argument(expected);
   }
+  if (!e.row->inRange(number)) {
+    throw std::invalid_argument("limit " + e.spec.key + ": expected a number " +
+                                e.row->rangeText() + ", got '" + std::string(value) + "'");
+  }
   Limits changed = limits;
   e.set(changed, number);
   if (!(changed.minFrameTimeS <= changed.maxFrameTimeS)) {
@@ -205,14 +194,12 @@ std::string_view exceededMotionLimit(double frames, double joints) {
   constexpr double kIntMax = 2147483647.0;
   if (!(frames <= std::min(static_cast<double>(l.frames), kIntMax))) return "frames";
   if (!(joints <= std::min(static_cast<double>(l.joints), kIntMax))) return "joints";
-  if (frames * joints * static_cast<double>(kMotionBytesPerJointFrame) >
-      static_cast<double>(l.motionBytes))
-    return "motion_bytes";
+  if (motionBytes(frames, joints) > static_cast<double>(l.motionBytes)) return "motion_bytes";
   return {};
 }
 
 std::string motionSizeText(double frames, double joints) {
-  const double mib = frames * joints * static_cast<double>(kMotionBytesPerJointFrame) / 1048576.0;
+  const double mib = motionBytes(frames, joints) / 1048576.0;
   char buf[128];
   std::snprintf(buf, sizeof buf, "%.0f frames of %.0f joints (%.0f MiB)", frames, joints, mib);
   return buf;
@@ -228,6 +215,13 @@ std::string limitsMarkdown() {
     md += "| `" + e.spec.key + "` | " + valueWithUnit(e, defaults) + " | " + e.spec.doc + " |\n";
   }
   return md;
+}
+
+void copyLimits(Limits& into, const Limits& from, const std::vector<std::string>& keys) {
+  for (const std::string& key : keys) {
+    const Entry& e = entry(key);
+    e.set(into, std::strtod(e.get(from).c_str(), nullptr));
+  }
 }
 
 }  // namespace stepgraph

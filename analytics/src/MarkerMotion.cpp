@@ -149,11 +149,12 @@ Motion markerMotion(const MarkerTake& take, const MarkerMotionOptions& options) 
     const auto at = static_cast<size_t>(first + f);
     for (int j = 0; j < 5; ++j) {
       const Eigen::Vector3d& p = tracks[static_cast<size_t>(j)].position[at];
-      motion.localTranslationM(f, j) =
+      motion.setLocalTranslationM(
+          f, j,
           parentTrack[j] < 0
               ? p
-              : Eigen::Vector3d(p - tracks[static_cast<size_t>(parentTrack[j])].position[at]);
-      motion.localRotation(f, j) = Eigen::Quaterniond::Identity();
+              : Eigen::Vector3d(p - tracks[static_cast<size_t>(parentTrack[j])].position[at]));
+      motion.setLocalRotation(f, j, Eigen::Quaterniond::Identity());
     }
     up.root.push_back(tracks[0].position[at]);
     up.leftFoot.push_back(tracks[1].position[at]);

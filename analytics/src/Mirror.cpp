@@ -134,8 +134,8 @@ Motion mirror(const Motion& motion, Axis lateralAxis) {
   for (int f = 0; f < motion.frameCount(); ++f) {
     for (int j = 0; j < motion.jointCount(); ++j) {
       const int t = twin[static_cast<size_t>(j)];
-      out.localTranslationM(f, j) = reflectVector(motion.localTranslationM(f, t));
-      out.localRotation(f, j) = reflectRotation(motion.localRotation(f, t));
+      out.setLocalTranslationM(f, j, reflectVector(motion.localTranslationM(f, t)));
+      out.setLocalRotation(f, j, reflectRotation(motion.localRotation(f, t)));
     }
   }
   out.source() = motion.source();

@@ -215,7 +215,11 @@ std::string optionsReferenceMarkdown() {
          optionsMarkdown("synthesis") +
          "\n### Figure and view options\n\n`stepgraph render` (bars, bands, skeleton) and the "
          "studio's `--mirrors`.\n\n" +
-         optionsMarkdown("view");
+         optionsMarkdown("view") +
+         "\n### Input limits\n\nEvery command's `--limit KEY=N` (KEY without `limits.`; sizes take "
+         "K, M, G suffixes) and the config's `limits` section (the flag wins); docs/reliability.md "
+         "says what each bounds.\n\n" +
+         optionsMarkdown("limits");
 }
 
 }  // namespace stepgraph

@@ -18,16 +18,18 @@ void sampleFrame(const Motion& motion, double timeS, Motion& out, int outFrame,
   const int f1 = std::min(f0 + 1, last);
   const double alpha = position - f0;
   for (int j = 0; j < motion.jointCount(); ++j) {
-    out.localTranslationM(outFrame, j) =
-        (1.0 - alpha) * motion.localTranslationM(f0, j) + alpha * motion.localTranslationM(f1, j);
-    const Eigen::Quaterniond& q0 = motion.localRotation(f0, j);
-    const Eigen::Quaterniond& q1 = motion.localRotation(f1, j);
+    out.setLocalTranslationM(
+        outFrame, j,
+        (1.0 - alpha) * motion.localTranslationM(f0, j) + alpha * motion.localTranslationM(f1, j));
+    const Eigen::Quaterniond q0 = motion.localRotation(f0, j);
+    const Eigen::Quaterniond q1 = motion.localRotation(f1, j);
     // Both take the short way round (Eigen's slerp flips the sign of a negative dot product).
     if (alpha == 0.0) {
-      out.localRotation(outFrame, j) = q0;
+      out.setLocalRotation(outFrame, j, q0);
     } else {
-      out.localRotation(outFrame, j) =
-          blend == RotationBlend::Slerp ? q0.slerp(alpha, q1) : interpolateRotation(q0, q1, alpha);
+      out.setLocalRotation(
+          outFrame, j,
+          blend == RotationBlend::Slerp ? q0.slerp(alpha, q1) : interpolateRotation(q0, q1, alpha));
     }
   }
 }

@@ -233,13 +233,13 @@ StitchedMotion stitchSteps(const std::vector<StepSegment>& segments, const std::
     const int local = f - start[k];
     placedPose(piece, local, place[k], pose);
     for (int j = 0; j < joints; ++j) {
-      out.plain.localRotation(f, j) = pose.rotation[static_cast<size_t>(j)];
-      out.plain.localTranslationM(f, j) = pose.translationM[static_cast<size_t>(j)];
+      out.plain.setLocalRotation(f, j, pose.rotation[static_cast<size_t>(j)]);
+      out.plain.setLocalTranslationM(f, j, pose.translationM[static_cast<size_t>(j)]);
     }
     offsets.apply(pose, moving);
     for (int j = 0; j < joints; ++j) {
-      out.motion.localRotation(f, j) = pose.rotation[static_cast<size_t>(j)];
-      out.motion.localTranslationM(f, j) = pose.translationM[static_cast<size_t>(j)];
+      out.motion.setLocalRotation(f, j, pose.rotation[static_cast<size_t>(j)]);
+      out.motion.setLocalTranslationM(f, j, pose.translationM[static_cast<size_t>(j)]);
     }
     out.leftContact[static_cast<size_t>(f)] = piece.leftDown(local) ? 1 : 0;
     out.rightContact[static_cast<size_t>(f)] = piece.rightDown(local) ? 1 : 0;

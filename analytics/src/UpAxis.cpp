@@ -60,10 +60,10 @@ void turnMotion(Motion& motion, Turn turn) {
     skeleton.joint(j).restOffsetM = turn(skeleton.joint(j).restOffsetM);
   for (int f = 0; f < motion.frameCount(); ++f) {
     for (int j = 0; j < motion.jointCount(); ++j) {
-      Eigen::Vector3d& t = motion.localTranslationM(f, j);
-      t = turn(t);
-      Eigen::Quaterniond& q = motion.localRotation(f, j);
+      motion.setLocalTranslationM(f, j, turn(motion.localTranslationM(f, j)));
+      Eigen::Quaterniond q = motion.localRotation(f, j);
       q.vec() = turn(Eigen::Vector3d(q.vec()));
+      motion.setLocalRotation(f, j, q);
     }
   }
 }

@@ -9,6 +9,7 @@
 
 #include "JsonRead.h"
 #include "stepgraph/analytics/AnalysisOptionTable.h"
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/AtomicFile.h"
 
 namespace stepgraph::io {
@@ -185,7 +186,19 @@ AnalysisOptions analysisConfigFromJson(std::string_view text, const std::string&
       }
       continue;
     }
-    if (section == "table_i") {
+    if (section == "limits") {
+      // The input limits, as --limit takes them: a number, or a size as text ("8G").
+      for (const auto& kv : objectOf(value, file, section).items()) {
+        const std::string path = "limits." + kv.key();
+        if (!kv.value().is_number() && !kv.value().is_string())
+          fail(file, path, std::string("expected a number, found ") + kv.value().type_name());
+        try {
+          setLimit(options.limits, kv.key(), valueText(kv.value(), file, path));
+        } catch (const std::invalid_argument& e) {
+          fail(file, path, e.what());
+        }
+      }
+    } else if (section == "table_i") {
       for (const auto& kv : objectOf(value, file, section).items()) {
         options.tableI.set(tableCell(kv.key(), kv.value(), file, "table_i." + kv.key()));
       }
@@ -204,7 +217,7 @@ AnalysisOptions analysisConfigFromJson(std::string_view text, const std::string&
     } else {
       std::string known = "schema, description";
       for (const std::string& name : sections) known += ", " + name;
-      fail(file, section, "unknown section (expected " + known + ", table_i, takes)");
+      fail(file, section, "unknown section (expected " + known + ", limits, table_i, takes)");
     }
   }
   try {
@@ -255,6 +268,14 @@ std::string analysisConfigToJson(const AnalysisOptions& options) {
         break;
     }
     doc[section][name] = v;
+  }
+  for (const LimitSpec& limit : limitSpecs()) {
+    const std::string text = limitValue(options.limits, limit.key);
+    if (option("limits." + limit.key).type == OptionType::Integer) {
+      doc["limits"][limit.key] = std::stoull(text);
+    } else {
+      doc["limits"][limit.key] = std::strtod(text.c_str(), nullptr);
+    }
   }
   ordered_json table = ordered_json::object();
   for (const TableIEntry& e : options.tableI.entries()) {

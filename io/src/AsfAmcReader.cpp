@@ -605,7 +605,7 @@ void applyFrame(const AsfModel& model, const double* values, double angleToRad, 
       }
     }
     const int j = dofs.joint;
-    motion.localRotation(frame, j) = dofs.c * m * dofs.c.conjugate();
+    motion.setLocalRotation(frame, j, dofs.c * m * dofs.c.conjugate());
     const Eigen::Vector3d& rest = motion.skeleton().joint(j).restOffsetM;
     if (dofs.bone < 0) {
       // Root: absolute translation for the channels present, rest position for the others.
@@ -613,14 +613,15 @@ void applyFrame(const AsfModel& model, const double* values, double angleToRad, 
       for (size_t k = 0; k < dofs.dofs.size(); ++k) {
         if (isTranslationDof(dofs.dofs[k])) p[dofAxis(dofs.dofs[k])] = v[k] * scaleM;
       }
-      motion.localTranslationM(frame, j) = p;
+      motion.setLocalTranslationM(frame, j, p);
     } else if (translated) {
-      motion.localTranslationM(frame, j) = rest + dofs.c * (t * scaleM);
+      motion.setLocalTranslationM(frame, j, rest + dofs.c * (t * scaleM));
     }
     if (stretch != 0.0) {
       for (int child : dofs.childJoints) {
-        motion.localTranslationM(frame, child) =
-            motion.skeleton().joint(child).restOffsetM + dofs.direction * (stretch * scaleM);
+        motion.setLocalTranslationM(
+            frame, child,
+            motion.skeleton().joint(child).restOffsetM + dofs.direction * (stretch * scaleM));
       }
     }
   }

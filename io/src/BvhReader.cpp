@@ -513,6 +513,231 @@ struct ExtraLines {
   }
 };
 
+// The frame time to use (the file's or the override), checked.
+double chosenFrameTime(const BvhParser& parser, const Header& header,
+                       const std::string& displayName, const LoadOptions& options) {
+  if (options.frameTimeS > 0.0) return options.frameTimeS;  // checked by checkLoadOptions
+  if (!(header.frameTimeS > 0.0)) {
+    parser.fail(header.frameTimeLine, "Frame Time must be a positive number of seconds, found " +
+                                          std::to_string(header.frameTimeS) +
+                                          " (override with --frame-time)");
+  }
+  // A frame time beyond the limits makes resampling ask for millions of frames (50000 s per
+  // frame: 1.2 GB from a 300-byte file), or is a typo.
+  detail::checkFrameTime(displayName, header.frameTimeLine, header.frameTimeS,
+                         "'Frame Time: " + generalText(header.frameTimeS) + "'");
+  return header.frameTimeS;
+}
+
+// The MOTION block's lines, scanned in one piece (readBvhText) or piece by piece as the file is
+// read (readBvh): each frame line goes straight into the motion's compact storage. A piece
+// ends after a line end, so every line scan() sees is whole, except the file's last.
+class FrameScanner {
+ public:
+  FrameScanner(const BvhParser& parser, Header& header, std::vector<std::string> warnings,
+               const std::string& displayName, const LoadOptions& options, std::uint64_t inputBytes,
+               std::uint64_t dataBytes)
+      : parser_(parser),
+        header_(header),
+        warnings_(std::move(warnings)),
+        displayName_(displayName),
+        options_(options),
+        frameTimeS_(chosenFrameTime(parser, header, displayName, options)),
+        inputBytes_(inputBytes),
+        values_(static_cast<size_t>(header.channelCount)),
+        converter_(header),
+        line_(header.dataLine),
+        lastDataLine_(header.frameTimeLine) {
+    // Every frame line needs at least one character and one separator per value; a Frames:
+    // count beyond that cannot be right, so nothing is allocated for it (the scan still finds
+    // and reports the exact problem).
+    plausible_ = static_cast<std::uint64_t>(header.framesDeclared) <=
+                 dataBytes / (2 * static_cast<std::uint64_t>(header.channelCount)) + 1;
+  }
+
+  int line() const { return line_; }
+
+  // Scans the lines of [p, end); `end` is the end of the file's text, or of a piece that ends
+  // after a line end.
+  void scan(const char* p, const char* const end) {
+    const int n = header_.channelCount;
+    const int declared = header_.framesDeclared;
+    const double maxMagnitude = limits().valueMagnitude;
+    while (p < end) {
+      const char* q = p;
+      while (q < end && isBlank(*q)) ++q;
+      if (q == end) break;
+      if (isEol(*q)) {  // blank line
+        p = detail::skipEol(q, end);
+        ++line_;
+        continue;
+      }
+      if (frame_ >= declared) {
+        // Lines after the declared frames: one frame too many (an exporter's off-by-one), or
+        // what some tools append (Second Life keyframe rows of 8-11 numbers). The declared
+        // frames are the motion; the rest is counted for the warning, not read.
+        const char* e = q;
+        int tokens = 0;
+        while (e < end && !isEol(*e)) {
+          ++tokens;
+          while (e < end && !isBlank(*e) && !isEol(*e)) ++e;
+          while (e < end && isBlank(*e)) ++e;
+        }
+        extra_.add(line_, tokens);
+        p = e < end ? detail::skipEol(e, end) : e;
+        ++line_;
+        continue;
+      }
+      double* v = values_.data();
+      for (int c = 0; c < n; ++c) {
+        if (q == end || isEol(*q)) {
+          parser_.fail(line_, "expected " + std::to_string(n) + " values in frame line " +
+                                  std::to_string(frame_) + " (one per channel), found " +
+                                  std::to_string(c) +
+                                  (q == end ? " (the file ends mid-frame: truncated?)" : ""));
+        }
+        const char* after = detail::scanDecimal(q, end, v[c]);
+        if (!after || (after < end && !isBlank(*after) && !isEol(*after))) {
+          parser_.fail(line_, "expected a number for value " + std::to_string(c + 1) + " of " +
+                                  std::to_string(n) + " in frame line " + std::to_string(frame_) +
+                                  ", found " + tokenAt(q, end));
+        }
+        // One comparison rejects NaN, infinity and values beyond any plausible motion.
+        if (!(std::abs(v[c]) <= maxMagnitude)) {
+          parser_.fail(line_, "expected a finite number for value " + std::to_string(c + 1) +
+                                  " of " + std::to_string(n) + " in frame line " +
+                                  std::to_string(frame_) + ", found " + tokenAt(q, end) +
+                                  (std::isfinite(v[c]) ? " " + limitHint("value_magnitude")
+                                                       : std::string(" (NaN and infinity are not "
+                                                                     "allowed)")));
+        }
+        q = after;
+        while (q < end && isBlank(*q)) ++q;
+      }
+      if (q < end && !isEol(*q)) {
+        int more = 0;
+        while (q < end && !isEol(*q)) {
+          ++more;
+          while (q < end && !isBlank(*q) && !isEol(*q)) ++q;
+          while (q < end && isBlank(*q)) ++q;
+        }
+        parser_.fail(line_, "expected " + std::to_string(n) + " values in frame line " +
+                                std::to_string(frame_) + " (one per channel), found " +
+                                std::to_string(n + more));
+      }
+      if (frame_ == 0 && plausible_) start();
+      if (plausible_) {
+        converter_.convert(values_.data(), 1.0, frameTranslations_.data(), frameRotations_.data());
+        motion_.appendFrame(frameTranslations_.data(), frameRotations_.data());
+      }
+      ++frame_;
+      lastDataLine_ = line_;
+      if (q < end) {
+        p = detail::skipEol(q, end);
+        ++line_;
+      } else {
+        p = q;
+      }
+    }
+  }
+
+  // After the last line: the declared frames must all have been there.
+  Motion finish() {
+    const int declared = header_.framesDeclared;
+    if (frame_ < declared) {
+      parser_.fail(lastDataLine_, "the file ends after " + std::to_string(frame_) +
+                                      " frame lines, expected " + std::to_string(declared) +
+                                      " ('Frames: " + std::to_string(declared) + "' at line " +
+                                      std::to_string(header_.framesLine) + "): truncated file?");
+    }
+    if (extra_.count > 0) {
+      warnings_.push_back(extra_.warning(declared, header_.framesLine, header_.channelCount));
+    }
+    MotionSource& source = motion_.source();
+    source.fileFrameCount = declared;
+    source.path = displayName_;
+    source.format = "bvh";
+    source.warnings = std::move(warnings_);
+    detail::applyAxesAndUnit(motion_, detail::chooseAxesAndUnit(motion_, options_));
+    if (options_.frameTimeS > 0.0 && header_.frameTimeS > 0.0 &&
+        std::abs(options_.frameTimeS - header_.frameTimeS) > 1e-9) {
+      source.warnings.push_back("frame time " + std::to_string(options_.frameTimeS) +
+                                " s overrides the file's " + std::to_string(header_.frameTimeS) +
+                                " s");
+    }
+    detail::finishLoad(motion_, options_, displayName_);
+    return std::move(motion_);
+  }
+
+ private:
+  // At the first frame line: the motion's storage, once.
+  void start() {
+    const int jointCount = header_.skeleton.jointCount();
+    detail::checkMotionSize(displayName_, header_.framesLine, header_.framesDeclared, jointCount,
+                            static_cast<size_t>(inputBytes_));
+    // Read in file units and axes: the up axis and the unit are chosen from the whole motion
+    // once it is read (applyAxesAndUnit scales it: the same products as scaling here).
+    motion_ = Motion(header_.skeleton, frameTimeS_, 0);
+    motion_.reserveFrames(header_.framesDeclared);
+    // One frame in doubles, reused: the slots no channel writes keep the rest offset (or no
+    // rotation), and each frame goes straight into the motion's compact storage, written once
+    // (no default fill of the whole motion first).
+    frameTranslations_.resize(static_cast<size_t>(jointCount));
+    for (int j = 0; j < jointCount; ++j)
+      frameTranslations_[static_cast<size_t>(j)] = header_.skeleton.joint(j).restOffsetM;
+    frameRotations_.assign(static_cast<size_t>(jointCount), Eigen::Quaterniond::Identity());
+  }
+
+  const BvhParser& parser_;
+  Header& header_;
+  std::vector<std::string> warnings_;
+  const std::string& displayName_;
+  const LoadOptions& options_;
+  double frameTimeS_;
+  std::uint64_t inputBytes_;
+  bool plausible_ = false;
+  std::vector<double> values_;
+  FrameConverter converter_;
+  Motion motion_;
+  std::vector<Eigen::Vector3d> frameTranslations_;
+  std::vector<Eigen::Quaterniond> frameRotations_;
+  int line_;
+  int frame_ = 0;
+  int lastDataLine_;
+  ExtraLines extra_;
+};
+
+// Where a piece of text may be cut so that every line before the cut is whole: after its last
+// line end, but never between the '\r' and '\n' of a "\r\n" (a '\r' that ends the piece may be
+// the first half). 0 when the piece holds no whole line.
+size_t wholeLines(std::string_view piece) {
+  size_t i = piece.size();
+  while (i > 0) {
+    const char c = piece[i - 1];
+    if (c == '\n' || (c == '\r' && i < piece.size())) return i;
+    --i;
+  }
+  return 0;
+}
+
+// Whether a line is the header's last, "Frame Time: <seconds>" (any case, blanks before).
+bool isFrameTimeLine(std::string_view line) {
+  size_t i = 0;
+  while (i < line.size() && isBlank(line[i])) ++i;
+  line.remove_prefix(i);
+  if (line.size() < 6 || !detail::equalsIgnoreCase(line.substr(0, 5), "Frame") || !isBlank(line[5]))
+    return false;
+  i = 5;
+  while (i < line.size() && isBlank(line[i])) ++i;
+  return line.size() - i >= 4 && detail::equalsIgnoreCase(line.substr(i, 4), "Time");
+}
+
+[[noreturn]] void lineTooLong(const std::string& file, int line, size_t bytes) {
+  throw ParseError(
+      file, line,
+      "line of more than " + std::to_string(bytes) + " bytes " + limitHint("line_bytes"));
+}
+
 }  // namespace
 
 Motion readBvhText(std::string_view text, const std::string& displayName,
@@ -523,150 +748,83 @@ Motion readBvhText(std::string_view text, const std::string& displayName,
   Header header = parser.parseHeader();
   std::vector<std::string> warnings;
   makeNamesUnique(header.skeleton, warnings);
-
-  double frameTimeS = header.frameTimeS;
-  if (options.frameTimeS > 0.0) {
-    frameTimeS = options.frameTimeS;  // checked by checkLoadOptions
-  } else if (!(header.frameTimeS > 0.0)) {
-    parser.fail(header.frameTimeLine, "Frame Time must be a positive number of seconds, found " +
-                                          std::to_string(header.frameTimeS) +
-                                          " (override with --frame-time)");
-  } else {
-    // A frame time beyond the limits makes resampling ask for millions of frames (50000 s per
-    // frame: 1.2 GB from a 300-byte file), or is a typo.
-    detail::checkFrameTime(displayName, header.frameTimeLine, header.frameTimeS,
-                           "'Frame Time: " + generalText(header.frameTimeS) + "'");
-  }
-
-  const int n = header.channelCount;
-  const int declared = header.framesDeclared;
   const char* const end = text.data() + text.size();
-  // Every frame line needs at least one character and one separator per value; a Frames:
-  // count beyond that cannot be right, so nothing is allocated for it (the scan below still
-  // finds and reports the exact problem).
-  const auto remaining = static_cast<size_t>(end - header.data);
-  const bool plausible =
-      static_cast<size_t>(declared) <= remaining / (2 * static_cast<size_t>(n)) + 1;
-
-  std::vector<double> values(static_cast<size_t>(n));
-  FrameConverter converter(header);
-  Motion motion;
-  const int jointCount = header.skeleton.jointCount();
-
-  const double maxMagnitude = limits().valueMagnitude;
-  const char* p = header.data;
-  int line = header.dataLine;
-  int frame = 0;
-  int lastDataLine = header.frameTimeLine;
-  ExtraLines extra;
-  while (p < end) {
-    const char* q = p;
-    while (q < end && isBlank(*q)) ++q;
-    if (q == end) break;
-    if (isEol(*q)) {  // blank line
-      p = detail::skipEol(q, end);
-      ++line;
-      continue;
-    }
-    if (frame >= declared) {
-      // Lines after the declared frames: one frame too many (an exporter's off-by-one), or
-      // what some tools append (Second Life keyframe rows of 8-11 numbers). The declared frames
-      // are the motion; the rest is counted for the warning, not read.
-      const char* e = q;
-      int tokens = 0;
-      while (e < end && !isEol(*e)) {
-        ++tokens;
-        while (e < end && !isBlank(*e) && !isEol(*e)) ++e;
-        while (e < end && isBlank(*e)) ++e;
-      }
-      extra.add(line, tokens);
-      p = e < end ? detail::skipEol(e, end) : e;
-      ++line;
-      continue;
-    }
-    double* v = values.data();
-    for (int c = 0; c < n; ++c) {
-      if (q == end || isEol(*q)) {
-        parser.fail(line, "expected " + std::to_string(n) + " values in frame line " +
-                              std::to_string(frame) + " (one per channel), found " +
-                              std::to_string(c) +
-                              (q == end ? " (the file ends mid-frame: truncated?)" : ""));
-      }
-      const char* after = detail::scanDecimal(q, end, v[c]);
-      if (!after || (after < end && !isBlank(*after) && !isEol(*after))) {
-        parser.fail(line, "expected a number for value " + std::to_string(c + 1) + " of " +
-                              std::to_string(n) + " in frame line " + std::to_string(frame) +
-                              ", found " + tokenAt(q, end));
-      }
-      // One comparison rejects NaN, infinity and values beyond any plausible motion.
-      if (!(std::abs(v[c]) <= maxMagnitude)) {
-        parser.fail(line, "expected a finite number for value " + std::to_string(c + 1) + " of " +
-                              std::to_string(n) + " in frame line " + std::to_string(frame) +
-                              ", found " + tokenAt(q, end) +
-                              (std::isfinite(v[c]) ? " " + limitHint("value_magnitude")
-                                                   : std::string(" (NaN and infinity are not "
-                                                                 "allowed)")));
-      }
-      q = after;
-      while (q < end && isBlank(*q)) ++q;
-    }
-    if (q < end && !isEol(*q)) {
-      int more = 0;
-      while (q < end && !isEol(*q)) {
-        ++more;
-        while (q < end && !isBlank(*q) && !isEol(*q)) ++q;
-        while (q < end && isBlank(*q)) ++q;
-      }
-      parser.fail(line, "expected " + std::to_string(n) + " values in frame line " +
-                            std::to_string(frame) + " (one per channel), found " +
-                            std::to_string(n + more));
-    }
-
-    if (frame == 0 && plausible) {
-      detail::checkMotionSize(displayName, header.framesLine, declared, jointCount, text.size());
-      // Read in file units and axes: the up axis and the unit are chosen from the whole motion
-      // once it is read (applyAxesAndUnit scales it: the same products as scaling here).
-      motion = Motion(header.skeleton, frameTimeS, declared);
-    }
-    if (plausible) {
-      converter.convert(values.data(), 1.0, &motion.localTranslationM(frame, 0),
-                        &motion.localRotation(frame, 0));
-    }
-    ++frame;
-    lastDataLine = line;
-    if (q < end) {
-      p = detail::skipEol(q, end);
-      ++line;
-    } else {
-      p = q;
-    }
-  }
-  if (frame < declared) {
-    parser.fail(lastDataLine, "the file ends after " + std::to_string(frame) +
-                                  " frame lines, expected " + std::to_string(declared) +
-                                  " ('Frames: " + std::to_string(declared) + "' at line " +
-                                  std::to_string(header.framesLine) + "): truncated file?");
-  }
-  if (extra.count > 0) warnings.push_back(extra.warning(declared, header.framesLine, n));
-
-  MotionSource& source = motion.source();
-  source.path = displayName;
-  source.format = "bvh";
-  source.warnings = std::move(warnings);
-  detail::applyAxesAndUnit(motion, detail::chooseAxesAndUnit(motion, options));
-  if (options.frameTimeS > 0.0 && header.frameTimeS > 0.0 &&
-      std::abs(options.frameTimeS - header.frameTimeS) > 1e-9) {
-    source.warnings.push_back("frame time " + std::to_string(options.frameTimeS) +
-                              " s overrides the file's " + std::to_string(header.frameTimeS) +
-                              " s");
-  }
-  detail::finishLoad(motion, options, displayName);
-  return motion;
+  FrameScanner frames(parser, header, std::move(warnings), displayName, options, text.size(),
+                      static_cast<std::uint64_t>(end - header.data));
+  frames.scan(header.data, end);
+  return frames.finish();
 }
 
 Motion readBvh(const std::filesystem::path& path, const LoadOptions& options) {
-  const std::string text = readFileText(path);
-  return readBvhText(text, path.string(), options);
+  return readBvh(path, options, InputFile::kPieceBytes);
+}
+
+Motion readBvh(const std::filesystem::path& path, const LoadOptions& options,
+               std::size_t pieceBytes) {
+  const std::string displayName = path.string();
+  detail::checkLoadOptions(options, displayName);
+  pieceBytes = std::clamp<std::size_t>(pieceBytes, 1, InputFile::kPieceBytes);
+  const std::uint64_t lineCap = limits().lineBytes;
+  InputFile file(path);
+  // The header, up to and including its "Frame Time:" line, read piece by piece; its lines are
+  // checked against the line limit as they come, so that a file without line ends is refused
+  // after line_bytes, not read whole.
+  std::string head;
+  size_t scanned = 0, headerEnd = std::string::npos;
+  int line = 1;
+  bool atEnd = false;
+  while (headerEnd == std::string::npos && !atEnd) {
+    atEnd = file.appendTo(head, pieceBytes) == 0;
+    const size_t whole = atEnd ? head.size() : wholeLines(head);
+    while (scanned < whole) {
+      size_t e = scanned;
+      while (e < whole && !isEol(head[e])) ++e;
+      if (e - scanned > lineCap) lineTooLong(displayName, line, static_cast<size_t>(lineCap));
+      const bool frameTime = isFrameTimeLine(std::string_view(head).substr(scanned, e - scanned));
+      scanned = e < whole ? static_cast<size_t>(
+                                detail::skipEol(head.data() + e, head.data() + whole) - head.data())
+                          : e;
+      ++line;
+      if (frameTime) {
+        headerEnd = scanned;
+        break;
+      }
+    }
+    if (headerEnd == std::string::npos && head.size() - scanned > lineCap)
+      lineTooLong(displayName, line, static_cast<size_t>(lineCap));
+  }
+  // No "Frame Time:" line: the whole file is in `head`; the text reader says what is wrong.
+  if (headerEnd == std::string::npos) return readBvhText(head, displayName, options);
+
+  const std::string_view headerText(head.data(), headerEnd);
+  BvhParser parser(headerText, displayName);
+  Header header;
+  try {
+    header = parser.parseHeader();
+  } catch (const ParseError&) {
+    // A header the reader refuses: read as one text, for the very message readBvhText gives
+    // (files this small or this wrong are not worth a second way of failing).
+    return readBvhText(readFileText(path), displayName, options);
+  }
+  std::vector<std::string> warnings;
+  makeNamesUnique(header.skeleton, warnings);
+  FrameScanner frames(parser, header, std::move(warnings), displayName, options, file.size(),
+                      file.size() > headerEnd ? file.size() - headerEnd : 0);
+  // The frames: each piece scanned up to its last whole line, the rest carried to the next.
+  std::string data = head.substr(headerEnd);
+  head.clear();
+  head.shrink_to_fit();
+  for (;;) {
+    const size_t whole = atEnd ? data.size() : wholeLines(data);
+    detail::checkLineLengths(std::string_view(data).substr(0, whole), displayName, frames.line());
+    frames.scan(data.data(), data.data() + whole);
+    data.erase(0, whole);
+    if (atEnd) break;
+    if (data.size() > lineCap)
+      lineTooLong(displayName, frames.line(), static_cast<size_t>(lineCap));
+    atEnd = file.appendTo(data, pieceBytes) == 0;
+  }
+  return frames.finish();
 }
 
 }  // namespace stepgraph::io

@@ -112,7 +112,10 @@ std::string bvhToString(const Motion& motion, const BvhWriteOptions& options) {
     if (!plan.positions) {
       // A translation that moves away from the rest offset (ASF `l` or `t*` dofs, synthesised
       // motions) needs position channels to survive the round trip.
-      const double tolerance = 1e-12 * std::max(1.0, joint.restOffsetM.norm());
+      // Below the root a translation is stored in floats (Motion.h): within their rounding
+      // (2^-24 per component, with margin) it is the rest offset.
+      constexpr double kFloatRounding = 1.0 / (1 << 22);
+      const double tolerance = kFloatRounding * std::max(1.0, joint.restOffsetM.norm());
       for (int f = 0; f < motion.frameCount() && !plan.positions; ++f) {
         plan.positions = (motion.localTranslationM(f, j) - joint.restOffsetM).norm() > tolerance;
       }

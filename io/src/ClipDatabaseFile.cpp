@@ -338,6 +338,13 @@ BakedTake readTake(ByteReader& r, Skeleton skeleton) {
     r.failLimit("a take of " + std::to_string(joints) + " joints is too large", "joints");
   if (const std::string_view exceeded = exceededMotionLimit(frames, joints); !exceeded.empty())
     r.failLimit("a motion of " + motionSizeText(frames, joints) + " is too large", exceeded);
+  // Within the limits, which admit long captures, a crafted block could still ask for
+  // gigabytes from a few kilobytes. A real block pays for its frames (the joints that move, the
+  // contacts of every frame): as a BVH's motion must fit its text (checkMotionSize), the motion
+  // a block declares must fit 64 times its bytes, plus 64 MiB.
+  if (motionBytes(frames, joints) > 64.0 * static_cast<double>(r.size()) + 64.0 * 1048576.0)
+    r.fail("a motion that fits its block, found a motion of " + motionSizeText(frames, joints) +
+           ", which is too large for a block of " + std::to_string(r.size()) + " bytes");
 
   Motion m(std::move(skeleton), frameTimeS, static_cast<int>(frames));
   m.setUpAxis(static_cast<Axis>(up));
@@ -359,8 +366,10 @@ BakedTake readTake(ByteReader& r, Skeleton skeleton) {
     const std::size_t stored = rotationConstant[j] ? 1 : frames;
     const unsigned char* p = values(stored * 4, "rotation");
     for (int k = 0; k < f; ++k) {
-      std::memcpy(m.localRotation(k, joint).coeffs().data(),
-                  p + (rotationConstant[j] ? 0 : k) * 4 * sizeof(double), 4 * sizeof(double));
+      Eigen::Quaterniond q;
+      std::memcpy(q.coeffs().data(), p + (rotationConstant[j] ? 0 : k) * 4 * sizeof(double),
+                  4 * sizeof(double));
+      m.setLocalRotation(k, joint, q);
     }
   }
   for (std::uint32_t j = 0; j < joints && f > 0; ++j) {
@@ -368,8 +377,10 @@ BakedTake readTake(ByteReader& r, Skeleton skeleton) {
     const std::size_t stored = translationConstant[j] ? 1 : frames;
     const unsigned char* p = values(stored * 3, "translation");
     for (int k = 0; k < f; ++k) {
-      std::memcpy(m.localTranslationM(k, joint).data(),
-                  p + (translationConstant[j] ? 0 : k) * 3 * sizeof(double), 3 * sizeof(double));
+      Eigen::Vector3d t;
+      std::memcpy(t.data(), p + (translationConstant[j] ? 0 : k) * 3 * sizeof(double),
+                  3 * sizeof(double));
+      m.setLocalTranslationM(k, joint, t);
     }
   }
   take.prepared = std::move(m);

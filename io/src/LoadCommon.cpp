@@ -116,7 +116,8 @@ void applyAxesAndUnit(Motion& motion, const AxesAndUnit& choice, bool scale) {
     Skeleton& skeleton = motion.skeleton();
     for (int j = 0; j < skeleton.jointCount(); ++j) skeleton.joint(j).restOffsetM *= s;
     for (int f = 0; f < motion.frameCount(); ++f) {
-      for (int j = 0; j < motion.jointCount(); ++j) motion.localTranslationM(f, j) *= s;
+      for (int j = 0; j < motion.jointCount(); ++j)
+        motion.setLocalTranslationM(f, j, motion.localTranslationM(f, j) * s);
     }
   }
   turnToModelAxes(motion, choice.up);
@@ -138,9 +139,7 @@ void checkMotionSize(const std::string& file, int line, long long frames, long l
                          motionSizeText(static_cast<double>(frames), static_cast<double>(joints)) +
                          " is too large " + limitHint(exceeded));
   }
-  constexpr double kBytesPerElement = sizeof(Eigen::Vector3d) + sizeof(Eigen::Quaterniond);
-  const double needed =
-      static_cast<double>(frames) * static_cast<double>(joints) * kBytesPerElement;
+  const double needed = motionBytes(static_cast<double>(frames), static_cast<double>(joints));
   // The run as a whole must have room for it too (memory_bytes, Memory.h).
   try {
     checkMemory(
@@ -160,7 +159,7 @@ void checkMotionSize(const std::string& file, int line, long long frames, long l
   }
 }
 
-void checkLineLengths(std::string_view text, const std::string& file) {
+void checkLineLengths(std::string_view text, const std::string& file, int firstLine) {
   const std::uint64_t cap = limits().lineBytes;
   if (text.size() <= cap) return;
   const char* const begin = text.data();
@@ -175,7 +174,7 @@ void checkLineLengths(std::string_view text, const std::string& file) {
       for (const char* q = p; q <= eol; ++q) {
         if (q == eol || *q == '\r') {
           if (static_cast<std::uint64_t>(q - start) > cap) {
-            int line = 1;
+            int line = firstLine;
             for (const char* k = begin; k < start; ++k) {
               if (*k == '\n' || (*k == '\r' && (k + 1 == end || k[1] != '\n'))) ++line;
             }

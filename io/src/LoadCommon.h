@@ -55,7 +55,8 @@ void checkMotionSize(const std::string& file, int line, long long frames, long l
 
 /// Refuses a line longer than limits().lineBytes (line ends as in TextScan.h: \n, \r\n, \r),
 /// naming its number. Costs one memchr pass (real files are far below the limit).
-void checkLineLengths(std::string_view text, const std::string& file);
+/// `text` starting at line `firstLine` (a piece of a file read in pieces, cut after a line end).
+void checkLineLengths(std::string_view text, const std::string& file, int firstLine = 1);
 
 /// Refuses a skeleton of more than limits().joints joints or deeper than limits().depth.
 void checkSkeletonSize(const std::string& file, int line, long long joints, long long depth);

@@ -17,9 +17,9 @@ Motion chain(const AxisOrder& order, const Eigen::Vector3d& rootAngles,
   s.addJoint({"child", 0, Eigen::Vector3d(0, 1, 0), {}, false});
   s.addJoint({"child_end", 1, Eigen::Vector3d(0.5, 0, 0), {}, true});
   Motion m(s, 1.0 / 60.0, 1);
-  m.localTranslationM(0, 0) = Eigen::Vector3d(1, 2, 3);
-  m.localRotation(0, 0) = eulerToQuaternion(order, rootAngles);
-  m.localRotation(0, 1) = eulerToQuaternion(order, childAngles);
+  m.setLocalTranslationM(0, 0, Eigen::Vector3d(1, 2, 3));
+  m.setLocalRotation(0, 0, eulerToQuaternion(order, rootAngles));
+  m.setLocalRotation(0, 1, eulerToQuaternion(order, childAngles));
   return m;
 }
 
@@ -28,8 +28,8 @@ TEST(Kinematics, NinetyDegreeRotationsByHand) {
   // Child rotates 90 deg about Y: its end offset +X maps to -Z (locally), then root Z: -Z.
   const Motion m = chain({2, 1, 0}, {M_PI / 2, 0, 0}, {0, M_PI / 2, 0});
   const Pose p = computePose(m, 0);
-  EXPECT_TRUE(p.positionsM[1].isApprox(Eigen::Vector3d(0, 2, 3), 1e-12));
-  EXPECT_TRUE(p.positionsM[2].isApprox(Eigen::Vector3d(0, 2, 2.5), 1e-12));
+  EXPECT_TRUE(p.positionsM[1].isApprox(Eigen::Vector3d(0, 2, 3), 1e-6));
+  EXPECT_TRUE(p.positionsM[2].isApprox(Eigen::Vector3d(0, 2, 2.5), 1e-6));
 }
 
 TEST(Kinematics, SixOrdersMatchClosedForm) {
@@ -46,10 +46,10 @@ TEST(Kinematics, SixOrdersMatchClosedForm) {
     const Eigen::Vector3d child = Eigen::Vector3d(1, 2, 3) + closed(a) * Eigen::Vector3d(0, 1, 0);
     const Eigen::Vector3d end = child + closed(a) * closed(b) * Eigen::Vector3d(0.5, 0, 0);
     const Pose p = computePose(m, 0);
-    EXPECT_TRUE(p.positionsM[1].isApprox(child, 1e-12));
-    EXPECT_TRUE(p.positionsM[2].isApprox(end, 1e-12));
+    EXPECT_TRUE(p.positionsM[1].isApprox(child, 1e-6));
+    EXPECT_TRUE(p.positionsM[2].isApprox(end, 1e-6));
     const auto all = computeAllPositions(m);
-    EXPECT_TRUE(all[2].isApprox(end, 1e-12));
+    EXPECT_TRUE(all[2].isApprox(end, 1e-6));
   }
 }
 

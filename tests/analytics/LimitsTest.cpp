@@ -2,9 +2,11 @@
 // motion-size check, and the resampler refusing before it allocates.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "stepgraph/analytics/Limits.h"
+#include "stepgraph/analytics/OptionTable.h"
 #include "stepgraph/analytics/Resample.h"
 
 namespace stepgraph {
@@ -39,9 +41,9 @@ TEST(Limits, AssignmentsParseAndCheckTheirValues) {
 TEST(Limits, HintsNameTheLimitItsValueAndTheFlag) {
   const Limits defaults;
   const ScopedLimits scoped(defaults);
-  EXPECT_EQ(limitHint("frames"), "(limit frames = 1000000 frames; raise it with --limit frames=N)");
+  EXPECT_EQ(limitHint("frames"), "(limit frames = 4000000 frames; raise it with --limit frames=N)");
   EXPECT_EQ(limitHint("file_bytes"),
-            "(limit file_bytes = 256 MiB; raise it with --limit file_bytes=N)");
+            "(limit file_bytes = 8 GiB; raise it with --limit file_bytes=N)");
   const LimitError e("joints", "too many");
   EXPECT_EQ(e.key(), "joints");
   EXPECT_EQ(std::string(e.what()).rfind("too many (limit joints = 10000 joints", 0), 0u)
@@ -51,9 +53,9 @@ TEST(Limits, HintsNameTheLimitItsValueAndTheFlag) {
 TEST(Limits, MotionSizesAreCheckedWithoutOverflow) {
   const ScopedLimits scoped(Limits{});
   EXPECT_TRUE(exceededMotionLimit(2752, 38).empty());  // the largest shared take
-  EXPECT_EQ(exceededMotionLimit(1e6 + 1, 1), "frames");
+  EXPECT_EQ(exceededMotionLimit(4e6 + 1, 1), "frames");
   EXPECT_EQ(exceededMotionLimit(10, 10001), "joints");
-  EXPECT_EQ(exceededMotionLimit(1e6, 10000), "motion_bytes");  // 560 GB, no int overflow
+  EXPECT_EQ(exceededMotionLimit(1e6, 10000), "motion_bytes");  // 280 GB, no int overflow
   EXPECT_EQ(exceededMotionLimit(1e300, 1e300), "frames");
   Limits raised;
   raised.frames = 9'000'000'000'000LL;
@@ -75,9 +77,9 @@ Motion twoFrames(double frameTimeS, int joints = 2) {
 
 TEST(Limits, ResamplingRefusesBeforeAllocating) {
   const ScopedLimits scoped(Limits{});
-  // The reproducer: 2 frames 50000 s apart to 60 fps would be 3,000,001 frames (1.2 GB once).
+  // The reproducer: 2 frames 100000 s apart to 60 fps would be 6,000,001 frames.
   try {
-    (void)resample(twoFrames(50000.0), 1.0 / 60.0);
+    (void)resample(twoFrames(100000.0), 1.0 / 60.0);
     FAIL() << "expected a LimitError";
   } catch (const LimitError& e) {
     EXPECT_EQ(e.key(), "frames");
@@ -85,7 +87,7 @@ TEST(Limits, ResamplingRefusesBeforeAllocating) {
   }
   // A tiny target frame time (1e-7 s: ten million frames a second) is refused the same way.
   EXPECT_THROW((void)resample(twoFrames(1.0), 1e-7), LimitError);
-  // And a motion of many joints by its memory (600,001 frames of 1,000 joints: 31 GiB).
+  // And a motion of many joints by its memory (600,001 frames of 1,000 joints: 16 GiB).
   try {
     (void)resample(twoFrames(10.0, 1000), 1.0 / 60000.0);
     FAIL() << "expected a LimitError";
@@ -107,6 +109,45 @@ TEST(Limits, TheTableDocumentsEveryLimit) {
     EXPECT_NE(md.find("| `" + s.key + "` |"), std::string::npos) << s.key;
   }
   EXPECT_EQ(limitSpecs().size(), 10u);
+}
+
+// The limits are rows of the option table (group "limits"): the struct's initialisers are the
+// rows' defaults, the rows' ranges are enforced, and the docs' tables come from the rows.
+TEST(Limits, EveryLimitIsARowOfTheOptionTable) {
+  const Limits defaults;
+  size_t rows = 0;
+  for (const OptionSpec& spec : optionTable()) rows += spec.group == "limits" ? 1 : 0;
+  EXPECT_EQ(rows, limitSpecs().size());
+  for (const LimitSpec& limit : limitSpecs()) {
+    const OptionSpec* row = findOption("limits." + limit.key);
+    ASSERT_NE(row, nullptr) << limit.key;
+    EXPECT_EQ(row->doc, limit.doc);
+    EXPECT_EQ(row->unit, limit.unit);
+    ASSERT_TRUE(row->hasDefault) << limit.key;
+    EXPECT_EQ(std::strtod(row->defaultText.c_str(), nullptr),
+              std::strtod(limitValue(defaults, limit.key).c_str(), nullptr))
+        << limit.key << ": Limits' initialiser and the row's default differ";
+    EXPECT_TRUE(row->inRange(std::strtod(row->defaultText.c_str(), nullptr))) << limit.key;
+  }
+  // The row's range: above it is refused as below it is.
+  Limits l;
+  EXPECT_THROW(setLimit(l, "frames", "1e16"), std::invalid_argument);
+  EXPECT_NO_THROW(setLimit(l, "frames", "9000000000000000"));
+  EXPECT_NE(optionsReferenceMarkdown().find("| `limits.motion_bytes` | integer | `8589934592` |"),
+            std::string::npos);
+}
+
+// The defaults admit a 2-hour 240 Hz capture of 100 joints (docs/performance.md, "Long
+// captures") and still stop what no capture is.
+TEST(Limits, DefaultsAdmitALongCaptureAndStillBoundHostileSizes) {
+  const ScopedLimits scoped(Limits{});
+  const double frames = 2.0 * 3600.0 * 240.0 + 1.0;
+  EXPECT_TRUE(exceededMotionLimit(frames, 100).empty()) << motionSizeText(frames, 100);
+  EXPECT_LE(motionBytes(frames, 100), 4.6 * 1073741824.0);            // 4.5 GiB in floats
+  EXPECT_TRUE(exceededMotionLimit(20.0 * 60 * 120 + 1, 38).empty());  // issue 25's 20 minutes
+  EXPECT_EQ(exceededMotionLimit(1e7, 1), "frames");
+  EXPECT_EQ(exceededMotionLimit(3e6, 200), "motion_bytes");  // 16 GiB
+  EXPECT_EQ(exceededMotionLimit(10, 10001), "joints");
 }
 
 }  // namespace

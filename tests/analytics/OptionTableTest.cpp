@@ -53,7 +53,8 @@ TEST(OptionTable, KeysAndFlagsAreUniqueAndEveryGroupIsKnown) {
   std::set<std::string> flags;
   for (const OptionSpec& spec : optionTable()) {
     EXPECT_TRUE(keys.insert(spec.key).second) << spec.key;
-    EXPECT_TRUE(spec.group == "analysis" || spec.group == "synthesis" || spec.group == "view")
+    EXPECT_TRUE(spec.group == "analysis" || spec.group == "synthesis" || spec.group == "view" ||
+                spec.group == "limits")
         << spec.key << ": " << spec.group;
     if (!spec.flag.empty()) {
       EXPECT_TRUE(flags.insert(spec.flag).second) << spec.flag;

@@ -82,11 +82,11 @@ TEST(UpAxis, TurningAMotionKeepsItsWorldPositionsTurned) {
   skeleton.addJoint({"Leg", 0, {0.1, -0.4, 0.05}, {Channel::Zrotation}, false});
   skeleton.addJoint({"Foot", 1, {0.02, -0.45, 0.1}, {}, true});
   Motion m(skeleton, 0.01, 2);
-  m.localTranslationM(1, 0) = {0.3, 0.9, -0.2};
-  m.localRotation(1, 0) =
-      Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
-  m.localRotation(1, 1) =
-      Eigen::Quaterniond(Eigen::AngleAxisd(-0.4, Eigen::Vector3d(3, -1, 2).normalized()));
+  m.setLocalTranslationM(1, 0, Eigen::Vector3d{0.3, 0.9, -0.2});
+  m.setLocalRotation(
+      1, 0, Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())));
+  m.setLocalRotation(
+      1, 1, Eigen::Quaterniond(Eigen::AngleAxisd(-0.4, Eigen::Vector3d(3, -1, 2).normalized())));
   const auto before = computeAllPositions(m);
   for (const UpDirection& up : kAll) {
     SCOPED_TRACE(upDirectionName(up));

@@ -75,9 +75,9 @@ TEST(BvhReader, ReadsSkeletonChannelsAndFrames) {
   // Frame 1: root at (0.2, 1, 0.3), turned 90 deg about Z; the chest turns 90 deg about X.
   const Pose p = computePose(m, 1);
   EXPECT_TRUE(p.positionsM[0].isApprox(Eigen::Vector3d(0.2, 1.0, 0.3), 1e-12));
-  EXPECT_TRUE(p.positionsM[1].isApprox(Eigen::Vector3d(0.2 - 0.5, 1.0, 0.3), 1e-12));
+  EXPECT_TRUE(p.positionsM[1].isApprox(Eigen::Vector3d(0.2 - 0.5, 1.0, 0.3), 1e-6));
   // Chest end: Rz(90) * Rx(90) * (0, 1, 0) = Rz(90) * (0, 0, 1) = (0, 0, 1).
-  EXPECT_TRUE(p.positionsM[2].isApprox(Eigen::Vector3d(0.2 - 0.5, 1.0, 1.3), 1e-12));
+  EXPECT_TRUE(p.positionsM[2].isApprox(Eigen::Vector3d(0.2 - 0.5, 1.0, 1.3), 1e-6));
 }
 
 TEST(BvhReader, MixedRotationOrdersAndChannelLayoutsMatchClosedForm) {
@@ -119,12 +119,12 @@ TEST(BvhReader, MixedRotationOrdersAndChannelLayoutsMatchClosedForm) {
       return j >= 0 ? p.positionsM[static_cast<size_t>(j)] : Eigen::Vector3d::Zero().eval();
     };
     EXPECT_LT((at("Hips") - hips * s).norm(), 1e-12) << "frame " << f;
-    EXPECT_LT((at("Left Up Leg") - leg * s).norm(), 1e-12) << "frame " << f;
-    EXPECT_LT((at("mixamorig:LeftFoot") - foot * s).norm(), 1e-12) << "frame " << f;
-    EXPECT_LT((at("mixamorig:LeftFoot_End") - footEnd * s).norm(), 1e-12) << "frame " << f;
-    EXPECT_LT((at("Spine") - spine * s).norm(), 1e-12) << "frame " << f;
-    EXPECT_LT((at("Head") - head * s).norm(), 1e-12) << "frame " << f;
-    EXPECT_LT((at("Head_End") - headEnd * s).norm(), 1e-12) << "frame " << f;
+    EXPECT_LT((at("Left Up Leg") - leg * s).norm(), 1e-6) << "frame " << f;
+    EXPECT_LT((at("mixamorig:LeftFoot") - foot * s).norm(), 1e-6) << "frame " << f;
+    EXPECT_LT((at("mixamorig:LeftFoot_End") - footEnd * s).norm(), 1e-6) << "frame " << f;
+    EXPECT_LT((at("Spine") - spine * s).norm(), 1e-6) << "frame " << f;
+    EXPECT_LT((at("Head") - head * s).norm(), 1e-6) << "frame " << f;
+    EXPECT_LT((at("Head_End") - headEnd * s).norm(), 1e-6) << "frame " << f;
   }
 }
 

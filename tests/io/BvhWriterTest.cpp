@@ -95,12 +95,12 @@ TEST(BvhWriter, TranslationsOffTheRestOffsetGetPositionChannels) {
   s.addJoint({"arm_End", 1, Eigen::Vector3d(0.5, 0, 0), {}, true});
   Motion m(s, 0.01, 4);
   for (int f = 0; f < 4; ++f) {
-    m.localTranslationM(f, 0) = Eigen::Vector3d(0.1 * f, 0.9, 0);
-    m.localTranslationM(f, 1) = Eigen::Vector3d(0, 1.6 + 0.01 * f, 0);
+    m.setLocalTranslationM(f, 0, Eigen::Vector3d(0.1 * f, 0.9, 0));
+    m.setLocalTranslationM(f, 1, Eigen::Vector3d(0, 1.6 + 0.01 * f, 0));
     // Angles near gimbal lock of ZYX (pitch about Y close to 90 degrees).
-    m.localRotation(f, 0) =
-        eulerToQuaternion({2, 1, 0}, Eigen::Vector3d(0.3, M_PI / 2 - 1e-9 * f, 0.2));
-    m.localRotation(f, 1) = eulerToQuaternion({0, 1, 2}, Eigen::Vector3d(0.1 * f, -0.4, 2.9));
+    m.setLocalRotation(
+        f, 0, eulerToQuaternion({2, 1, 0}, Eigen::Vector3d(0.3, M_PI / 2 - 1e-9 * f, 0.2)));
+    m.setLocalRotation(f, 1, eulerToQuaternion({0, 1, 2}, Eigen::Vector3d(0.1 * f, -0.4, 2.9)));
   }
   m.source().unitScaleM = 1.0;
   Motion back;

@@ -44,13 +44,15 @@ BakedTake constructedTake(const std::string& id, int frames, bool withMirror) {
   take.prepared.source().format = "bvh";
   take.prepared.source().notes = {"file frame 0 skipped: synthetic T-pose"};
   for (int f = 0; f < frames; ++f) {
-    take.prepared.localTranslationM(f, 0) = {0.02 * f, 0.9 + 0.01 * std::sin(f), 1e-13 * f};
-    take.prepared.localRotation(f, 0) =
-        Eigen::Quaterniond(Eigen::AngleAxisd(0.01 * f, Eigen::Vector3d::UnitY()));
-    take.prepared.localRotation(f, 1) =
-        Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * std::sin(0.2 * f), Eigen::Vector3d::UnitX()));
-    take.prepared.localTranslationM(f, 1) = s.joint(1).restOffsetM;
-    take.prepared.localTranslationM(f, 2) = s.joint(2).restOffsetM;
+    take.prepared.setLocalTranslationM(
+        f, 0, Eigen::Vector3d{0.02 * f, 0.9 + 0.01 * std::sin(f), 1e-13 * f});
+    take.prepared.setLocalRotation(
+        f, 0, Eigen::Quaterniond(Eigen::AngleAxisd(0.01 * f, Eigen::Vector3d::UnitY())));
+    take.prepared.setLocalRotation(
+        f, 1,
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * std::sin(0.2 * f), Eigen::Vector3d::UnitX())));
+    take.prepared.setLocalTranslationM(f, 1, s.joint(1).restOffsetM);
+    take.prepared.setLocalTranslationM(f, 2, s.joint(2).restOffsetM);
   }
   take.original.left.assign(static_cast<size_t>(frames), 0);
   take.original.right.assign(static_cast<size_t>(frames), 1);
@@ -262,12 +264,14 @@ TEST(ClipDatabaseFile, FromMemoryChecksTheSameAsFromAFile) {
 // so its block holds two contact flags per frame and little else, with every checksum
 // recomputed (FNV-1a detects accidents, not tampering). The format is written out here from
 // its description (ClipDatabaseFile.h), starting from a real encoding of a two-frame take.
-std::string craftedDatabase(std::uint32_t frames) {
+// `contacts` false: the block ends after its stored values, as tests/hostile/craft-clipdb.py
+// crafts it (a decoder that allocates first never reaches the contacts).
+std::string craftedDatabase(std::uint32_t frames, bool contacts = true) {
   BakedClips clips;
   BakedTake take = constructedTake("crafted.bvh", 2, false);
   for (int j = 0; j < take.prepared.jointCount(); ++j) {  // every joint constant
-    take.prepared.localTranslationM(1, j) = take.prepared.localTranslationM(0, j);
-    take.prepared.localRotation(1, j) = take.prepared.localRotation(0, j);
+    take.prepared.setLocalTranslationM(1, j, take.prepared.localTranslationM(0, j));
+    take.prepared.setLocalRotation(1, j, take.prepared.localRotation(0, j));
   }
   take.original.supportHeightM.clear();
   clips.takes.push_back(take);
@@ -298,19 +302,21 @@ std::string craftedDatabase(std::uint32_t frames) {
   std::memcpy(block.data() + 4 + idBytes + 8, &frames, 4);  // the frame count
   auto append = [&block](const void* p, size_t n) { block.append(static_cast<const char*>(p), n); };
   auto align8 = [&block] { block.resize((block.size() + 7) / 8 * 8, '\0'); };
-  const std::uint8_t one = 1;
-  append(&one, 1);
-  align8();
-  for (int foot = 0; foot < 2; ++foot) {
-    append(&frames, 4);
-    block.append(frames, '\0');
+  if (contacts) {
+    const std::uint8_t one = 1;
+    append(&one, 1);
+    align8();
+    for (int foot = 0; foot < 2; ++foot) {
+      append(&frames, 4);
+      block.append(frames, '\0');
+    }
+    align8();
+    const std::uint32_t zero = 0;
+    append(&zero, 4);
+    append(&zero, 4);
+    const double floor = 0.0;
+    append(&floor, 8);
   }
-  align8();
-  const std::uint32_t zero = 0;
-  append(&zero, 4);
-  append(&zero, 4);
-  const double floor = 0.0;
-  append(&floor, 8);
   // Reassembled: header, the block, the index with the block's new size and checksum.
   std::string out = file.substr(0, blockOffset) + block;
   out.resize((out.size() + 7) / 8 * 8, '\0');
@@ -337,14 +343,15 @@ TEST(ClipDatabaseFile, ACraftedTakeIsHeldToTheLimitsBeforeItIsAllocated) {
   const BakedTake read = small.read("crafted.bvh");
   EXPECT_EQ(read.prepared.frameCount(), 1000);
   EXPECT_EQ(read.original.left.size(), 1000u);
-  // 1.6 million frames (beyond the frames limit) and 10 million (the format's own bound):
-  // refused, naming the limit and the flag, instead of allocating 2.4 GB and 17 GB (a bad_alloc).
+  // 1.6 million frames in a block without their contacts (within the frames limit, far beyond
+  // what its bytes hold) and 10 million (beyond the limit): refused, naming what is wrong,
+  // instead of allocating 2.4 GB and 17 GB.
   for (const std::uint32_t frames : {1'600'000u, 10'000'000u}) {
     SCOPED_TRACE(frames);
     const fs::path path = test::tempDir() / "clips.bin";
     {
       std::ofstream out(path, std::ios::binary);
-      const std::string bytes = craftedDatabase(frames);
+      const std::string bytes = craftedDatabase(frames, false);
       out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     }
     const ClipDatabaseFile file = ClipDatabaseFile::open(path);  // header, index: fine
@@ -353,18 +360,24 @@ TEST(ClipDatabaseFile, ACraftedTakeIsHeldToTheLimitsBeforeItIsAllocated) {
       ADD_FAILURE() << "decoded a crafted take of " << frames << " frames";
     } catch (const ParseError& e) {
       EXPECT_EQ(e.file(), path.string());
-      EXPECT_NE(e.message().find("a take of " + std::to_string(frames) +
-                                 " frames is too long (limit frames = 1000000 frames; raise it "
-                                 "with --limit frames=N)"),
-                std::string::npos)
-          << e.what();
+      // Beyond the frames limit: refused by it; within it (the limits admit a 2-hour 240 Hz
+      // capture), by the block's size, which a real take's frames pay for.
+      const std::string expected =
+          frames > Limits{}.frames
+              ? "a take of " + std::to_string(frames) +
+                    " frames is too long (limit frames = 4000000 frames; raise it with --limit "
+                    "frames=N)"
+              : "expected a motion that fits its block, found a motion of " +
+                    std::to_string(frames) + " frames";
+      EXPECT_NE(e.message().find(expected), std::string::npos) << e.what();
     }
   }
-  // With the frames limit raised, the memory limit holds it: 1.6 million frames of 3 joints
-  // are 269 MB of motion, above motion_bytes.
-  Limits raised;
-  raised.frames = 20'000'000;
-  const ScopedLimits scoped(raised);
+  // With its contacts, a block of 1.6 million frames of 3 joints pays for them (3.2 MB for
+  // 173 MB of motion, a long take's size, which the defaults admit); a lower motion_bytes holds
+  // it, as it holds a BVH's motion.
+  Limits lower;
+  lower.motionBytes = 128ull << 20;
+  const ScopedLimits scoped(lower);
   try {
     ClipDatabaseFile::fromBytes(craftedDatabase(1'600'000), "raised.bin").read("crafted.bvh");
     ADD_FAILURE() << "decoded beyond motion_bytes";

@@ -6,6 +6,7 @@
 #include <sys/statfs.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -19,6 +20,7 @@
 #include <optional>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/ParseError.h"
@@ -662,11 +664,10 @@ void refuseOverwritingInputs(const std::vector<NamedPath>& outputs, const InputL
   }
 }
 
-std::string readFileText(const fs::path& path) {
+InputFile::InputFile(const fs::path& path) : path_(path) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer; the fstat below then refuses it.
-  const Descriptor file(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC));
-  const int fd = file.get();
-  if (fd < 0) {
+  fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd_ < 0) {
     const int err = errno;
     struct stat st {};
     if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
@@ -674,52 +675,71 @@ std::string readFileText(const fs::path& path) {
     }
     throw ParseError(path.string(), 0, std::string("cannot open: ") + std::strerror(err));
   }
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) {
-    throw ParseError(path.string(), 0, std::string("cannot examine: ") + std::strerror(errno));
-  }
-  if (S_ISDIR(st.st_mode)) throw ParseError(path.string(), 0, "is a folder, expected a file");
-  refuseKernelFile(fd, path);
-  if (!S_ISREG(st.st_mode)) {
-    throw ParseError(path.string(), 0,
-                     "is " + kindOf(st.st_mode) +
-                         ", expected a regular file (only regular files "
-                         "are read: a FIFO can block forever and a device need never end)");
-  }
-  const auto size = static_cast<std::uint64_t>(st.st_size);
-  const std::uint64_t cap = limits().fileBytes;
-  if (size > cap) {
-    throw ParseError(path.string(), 0,
-                     "is " + std::to_string(size) + " bytes, more than an input may be " +
-                         limitHint("file_bytes"));
-  }
-  const int flags = ::fcntl(fd, F_GETFL);
-  if (flags >= 0) ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
-  // One allocation and one read loop (the parsers are fast enough that a chunked copy would
-  // show up in profiles). A file that grows while read is cut at the cap, and reported.
-  std::string text(static_cast<size_t>(size), '\0');
-  size_t got = 0;
-  while (got < text.size()) {
-    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw ParseError(path.string(), 0, std::string("read error: ") + std::strerror(errno));
+  try {
+    struct stat st {};
+    if (::fstat(fd_, &st) != 0) {
+      throw ParseError(path.string(), 0, std::string("cannot examine: ") + std::strerror(errno));
     }
-    if (n == 0) break;  // the file shrank
-    got += static_cast<size_t>(n);
+    if (S_ISDIR(st.st_mode)) throw ParseError(path.string(), 0, "is a folder, expected a file");
+    refuseKernelFile(fd_, path);
+    if (!S_ISREG(st.st_mode)) {
+      throw ParseError(path.string(), 0,
+                       "is " + kindOf(st.st_mode) +
+                           ", expected a regular file (only regular files "
+                           "are read: a FIFO can block forever and a device need never end)");
+    }
+    size_ = static_cast<std::uint64_t>(st.st_size);
+    cap_ = limits().fileBytes;
+    if (size_ > cap_) {
+      throw ParseError(path.string(), 0,
+                       "is " + std::to_string(size_) + " bytes, more than an input may be " +
+                           limitHint("file_bytes"));
+    }
+  } catch (...) {
+    ::close(fd_);
+    throw;
   }
-  text.resize(got);
-  char extra[4096];
+  const int flags = ::fcntl(fd_, F_GETFL);
+  if (flags >= 0) ::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK);
+}
+
+InputFile::~InputFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+size_t InputFile::appendTo(std::string& out, size_t maxBytes) {
+  // Read into a piece that stays in cache, then appended: the string grows by what was read,
+  // never zero-filled first.
+  if (piece_.empty()) piece_.resize(kPieceBytes);
+  const size_t want = std::min(maxBytes, piece_.size());
   for (;;) {
-    const ssize_t n = ::read(fd, extra, sizeof extra);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    if (text.size() + static_cast<size_t>(n) > cap) {
+    const ssize_t n = ::read(fd_, piece_.data(), want);
+    if (n < 0) {
+      const int err = errno;
+      if (err == EINTR) continue;
+      throw ParseError(path_.string(), 0,
+                       "read error at byte " + std::to_string(offset_) + ": " + std::strerror(err));
+    }
+    if (n == 0) return 0;  // the end (a file that shrank ends where it ends)
+    if (offset_ + static_cast<std::uint64_t>(n) > cap_) {
       throw ParseError(
-          path.string(), 0,
+          path_.string(), 0,
           "grew beyond the size an input may be while it was read " + limitHint("file_bytes"));
     }
-    text.append(extra, static_cast<size_t>(n));
+    out.append(piece_.data(), static_cast<size_t>(n));
+    offset_ += static_cast<std::uint64_t>(n);
+    return static_cast<size_t>(n);
+  }
+}
+
+std::string readFileText(const fs::path& path) {
+  InputFile file(path);
+  // Reserved once (the size fstat gave) and filled by appending what each read returns: no
+  // zero fill of the whole text first (one more pass over a long capture's gigabytes) and no
+  // reallocation. A file that grows while read is read on, up to the cap, and reported.
+  std::string text;
+  text.reserve(static_cast<size_t>(file.size()));
+  while (file.appendTo(text, InputFile::kPieceBytes) > 0) {
   }
   return text;
 }

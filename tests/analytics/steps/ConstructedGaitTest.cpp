@@ -506,9 +506,9 @@ TEST(ConstructedGait, BandaiStyleRootContainerAndNamesWork) {
   }
   Motion motion(skeleton, inner.frameTimeS(), inner.frameCount());
   for (int f = 0; f < inner.frameCount(); ++f) {
-    motion.localTranslationM(f, 0) = Eigen::Vector3d::Zero();
+    motion.setLocalTranslationM(f, 0, Eigen::Vector3d::Zero());
     for (int j = 0; j < inner.jointCount(); ++j) {
-      motion.localTranslationM(f, j + 1) = inner.localTranslationM(f, j);
+      motion.setLocalTranslationM(f, j + 1, inner.localTranslationM(f, j));
     }
   }
   const TakeSteps t = detectSteps(motion);

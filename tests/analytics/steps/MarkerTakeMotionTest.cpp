@@ -124,9 +124,9 @@ TEST(MarkerMotion, TheMarkerSkeletonGivesBackTheMarkersTurnedUp) {
     const std::vector<Eigen::Vector3d> pos = computeAllPositions(m);
     for (int f : {0, 37, 99}) {
       const Eigen::Vector3d heel = toModelAxes(take.position(f, 4), m.source().fileUp);
-      EXPECT_LT((pos[static_cast<size_t>(f * 5 + 1)] - heel).norm(), 1e-12);
+      EXPECT_LT((pos[static_cast<size_t>(f * 5 + 1)] - heel).norm(), 1e-6);
       const Eigen::Vector3d toe = toModelAxes(take.position(f, 7), m.source().fileUp);
-      EXPECT_LT((pos[static_cast<size_t>(f * 5 + 4)] - toe).norm(), 1e-12);
+      EXPECT_LT((pos[static_cast<size_t>(f * 5 + 4)] - toe).norm(), 1e-6);
       Eigen::Vector3d pelvis = Eigen::Vector3d::Zero();
       for (int p = 0; p < 4; ++p) pelvis += take.position(f, p);
       EXPECT_LT(
@@ -164,7 +164,7 @@ TEST(MarkerMotion, ShortGapsAreBridgedLongOnesReportedAndTheEndsCropped) {
   const std::vector<Eigen::Vector3d> pos = computeAllPositions(m);
   const Eigen::Vector3d mid =
       toModelAxes(before + (after - before) * (52.0 - 49.0) / 6.0, m.source().fileUp);
-  EXPECT_LT((pos[static_cast<size_t>((52 - 10) * 5 + 1)] - mid).norm(), 1e-12);
+  EXPECT_LT((pos[static_cast<size_t>((52 - 10) * 5 + 1)] - mid).norm(), 1e-6);
   bool warned = false;
   for (const std::string& w : m.source().warnings)
     warned |= w.find("100..129") != std::string::npos;

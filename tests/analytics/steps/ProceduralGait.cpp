@@ -82,11 +82,11 @@ Motion buildGait(const GaitSpec& spec) {
     const Eigen::Vector3d root = spec.rootM(f * spec.frameTimeS);
     const FootPose left = footPose(spec, spec.left, f);
     const FootPose right = footPose(spec, spec.right, f);
-    motion.localTranslationM(f, 0) = root;
-    motion.localTranslationM(f, 1) = left.ankle - root;
-    motion.localTranslationM(f, 2) = left.toe - left.ankle;
-    motion.localTranslationM(f, 3) = right.ankle - root;
-    motion.localTranslationM(f, 4) = right.toe - right.ankle;
+    motion.setLocalTranslationM(f, 0, root);
+    motion.setLocalTranslationM(f, 1, left.ankle - root);
+    motion.setLocalTranslationM(f, 2, left.toe - left.ankle);
+    motion.setLocalTranslationM(f, 3, right.ankle - root);
+    motion.setLocalTranslationM(f, 4, right.toe - right.ankle);
   }
   return motion;
 }
@@ -204,8 +204,8 @@ Gait makeHops(const HopParams& p) {
   for (int f = held; f < spec.frames; ++f) {
     const Eigen::Vector3d root = spec.rootM(f * dt);
     const Eigen::Vector3d ankle = root + Eigen::Vector3d(-0.1, -0.55, -0.25);
-    gait.motion.localTranslationM(f, 3) = ankle - root;
-    gait.motion.localTranslationM(f, 4) = spec.toeOffsetM;
+    gait.motion.setLocalTranslationM(f, 3, ankle - root);
+    gait.motion.setLocalTranslationM(f, 4, spec.toeOffsetM);
   }
   return gait;
 }

@@ -44,9 +44,9 @@ ClipSource handMade(double speedMps, int frames, double amplitudeRad) {
   src.motion = Motion(s, 1.0 / 60.0, total);
   for (int f = 0; f < total; ++f) {
     const double u = static_cast<double>(f - 10) / frames;
-    src.motion.localTranslationM(f, 0) = {0.0, 0.9, speedMps * f / 60.0};
-    src.motion.localRotation(f, 1) =
-        Eigen::Quaterniond(Eigen::AngleAxisd(amplitudeRad * u, Eigen::Vector3d::UnitX()));
+    src.motion.setLocalTranslationM(f, 0, Eigen::Vector3d{0.0, 0.9, speedMps * f / 60.0});
+    src.motion.setLocalRotation(
+        f, 1, Eigen::Quaterniond(Eigen::AngleAxisd(amplitudeRad * u, Eigen::Vector3d::UnitX())));
   }
   src.leftContact.assign(static_cast<size_t>(total), 1);  // planted throughout: no flight
   src.rightContact.assign(static_cast<size_t>(total), 0);
@@ -120,7 +120,9 @@ ClipSource handMadeRun(int contact, int flight) {
     src.leftContact[static_cast<size_t>(f)] = flying ? 0 : 1;
     if (flying) {
       const double t = (local - contact) / 60.0, span = flight / 60.0;
-      src.motion.localTranslationM(f, 0).y() = 0.9 + 0.5 * 9.81 * t * (span - t);
+      Eigen::Vector3d root = src.motion.localTranslationM(f, 0);
+      root.y() = 0.9 + 0.5 * 9.81 * t * (span - t);
+      src.motion.setLocalTranslationM(f, 0, root);
     }
   }
   return src;

@@ -41,8 +41,9 @@ test::ConstructedTake ballisticRun(double gravityMps2) {
     const double span = (b - a) * dt;
     for (int k = a; k <= b; ++k) {
       const double t = (k - a) * dt;
-      m.localTranslationM(k, 0).y() =
-          ya + (yb - ya) * t / span + 0.5 * gravityMps2 * t * (span - t);
+      Eigen::Vector3d root = m.localTranslationM(k, 0);
+      root.y() = ya + (yb - ya) * t / span + 0.5 * gravityMps2 * t * (span - t);
+      m.setLocalTranslationM(k, 0, root);
     }
     f = g + 1;
   }
@@ -105,8 +106,8 @@ TEST(MotionQuality, ATurnAndASidewaysWalkAreSeen) {
     for (int f = 0; f < frames; ++f) {
       const Eigen::Quaterniond yaw(
           Eigen::AngleAxisd(40.0 * kDegToRad * f / (frames - 1), Eigen::Vector3d::UnitY()));
-      m.localTranslationM(f, 0) = yaw * m.localTranslationM(f, 0);
-      m.localRotation(f, 0) = yaw * m.localRotation(f, 0);
+      m.setLocalTranslationM(f, 0, yaw * m.localTranslationM(f, 0));
+      m.setLocalRotation(f, 0, yaw * m.localRotation(f, 0));
     }
     const MotionQuality q = measureMotionQuality(m, {});
     EXPECT_NEAR(q.headingDriftDeg, 40.0 * (frames - 1 - 60.0) / (frames - 1), 4.0);
@@ -117,7 +118,7 @@ TEST(MotionQuality, ATurnAndASidewaysWalkAreSeen) {
     Motion m = test::makeGait(spec).source.motion;
     const Eigen::Quaterniond quarter(Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitY()));
     for (int f = 0; f < m.frameCount(); ++f)
-      m.localRotation(f, 0) = quarter * m.localRotation(f, 0);
+      m.setLocalRotation(f, 0, quarter * m.localRotation(f, 0));
     const MotionQuality q = measureMotionQuality(m, {});
     EXPECT_NEAR(q.maxFacingVsTravelDeg, 90.0, 2.0);
     EXPECT_LT(q.headingDriftDeg, 0.5);
@@ -140,7 +141,7 @@ TEST(MotionQuality, APopAtASeamIsCaughtAndAPlainFrameIsNot) {
   ASSERT_GE(spine, 0);
   const Eigen::Quaterniond bend(Eigen::AngleAxisd(8.0 * kDegToRad, Eigen::Vector3d::UnitX()));
   for (int f = seam; f < m.frameCount(); ++f)
-    m.localRotation(f, spine) = bend * m.localRotation(f, spine);
+    m.setLocalRotation(f, spine, bend * m.localRotation(f, spine));
   QualityExpectations at;
   at.seamFrames = {seam};
   const MotionQuality popped = measureMotionQuality(m, at);

@@ -18,9 +18,10 @@ ClipSource hinge(double amplitudeRad, double heightM) {
   ClipSource src;
   src.motion = Motion(s, 1.0 / 60.0, 51);
   for (int f = 0; f < 51; ++f) {
-    src.motion.localTranslationM(f, 0) = {0.0, heightM, f / 60.0};
-    src.motion.localRotation(f, 1) = Eigen::Quaterniond(
-        Eigen::AngleAxisd(amplitudeRad * (f - 10) / 30.0, Eigen::Vector3d::UnitX()));
+    src.motion.setLocalTranslationM(f, 0, Eigen::Vector3d{0.0, heightM, f / 60.0});
+    src.motion.setLocalRotation(f, 1,
+                                Eigen::Quaterniond(Eigen::AngleAxisd(amplitudeRad * (f - 10) / 30.0,
+                                                                     Eigen::Vector3d::UnitX())));
   }
   src.leftContact.assign(51, 1);
   src.rightContact.assign(51, 0);

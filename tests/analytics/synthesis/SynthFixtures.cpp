@@ -101,8 +101,8 @@ ConstructedTake makeGait(const GaitSpec& spec) {
     const double t = f * dt;
     const double bob = 0.015 * std::cos(2.0 * M_PI * t / spec.stepS);
     const Eigen::Vector3d pelvis(0.0, spec.pelvisHeightM + bob, spec.speedMps * t);
-    motion.localTranslationM(f, 0) = heading * pelvis;
-    motion.localRotation(f, 0) = heading;
+    motion.setLocalTranslationM(f, 0, heading * pelvis);
+    motion.setLocalRotation(f, 0, heading);
     for (int foot = 0; foot < 2; ++foot) {
       const auto [forward, planted] = ankleForward(foot, t);
       (foot == 0 ? take.source.leftContact : take.source.rightContact)[static_cast<size_t>(f)] =
@@ -123,10 +123,11 @@ ConstructedTake makeGait(const GaitSpec& spec) {
       const Eigen::Vector3d down(0, -1, 0);
       const Eigen::Quaterniond hipWorld = Eigen::Quaterniond::FromTwoVectors(down, knee - hip);
       const Eigen::Quaterniond kneeWorld = Eigen::Quaterniond::FromTwoVectors(down, ankle - knee);
-      const int upLeg = 1 + foot * 5;             // joint order of bipedSkeleton()
-      motion.localRotation(f, upLeg) = hipWorld;  // pelvis frame = heading; motion built unrotated
-      motion.localRotation(f, upLeg + 1) = hipWorld.conjugate() * kneeWorld;
-      motion.localRotation(f, upLeg + 2) = kneeWorld.conjugate();  // foot flat
+      const int upLeg = 1 + foot * 5;  // joint order of bipedSkeleton()
+      motion.setLocalRotation(f, upLeg,
+                              hipWorld);  // pelvis frame = heading; motion built unrotated
+      motion.setLocalRotation(f, upLeg + 1, hipWorld.conjugate() * kneeWorld);
+      motion.setLocalRotation(f, upLeg + 2, kneeWorld.conjugate());  // foot flat
     }
   }
   // The legs were solved in the walking frame; the heading only rotates the root, so the whole

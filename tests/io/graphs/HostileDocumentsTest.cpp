@@ -122,7 +122,7 @@ TEST(HostileLookupTable, AbsurdFrameAndStepValuesAreRefused) {
   t["graphs"][0]["steps_before"] = 2000000000;  // the chart's ticks overflowed
   refused(t, "graphs[0].steps_before");
   t = validTable();
-  t["graphs"][0]["takes"][0]["steps"][0]["start_frame"] = 1500000;
+  t["graphs"][0]["takes"][0]["steps"][0]["start_frame"] = 5000000;  // beyond the frames limit
   refused(t, "steps[0].start_frame");
 }
 

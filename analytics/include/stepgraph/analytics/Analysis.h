@@ -24,6 +24,7 @@
 #include "stepgraph/analytics/Graph.h"
 #include "stepgraph/analytics/GraphBounds.h"
 #include "stepgraph/analytics/LabEvents.h"
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/LookupTable.h"
 #include "stepgraph/analytics/Mirror.h"
 #include "stepgraph/analytics/Phases.h"
@@ -65,6 +66,10 @@ struct AnalysisOptions {
   /// detection and steps, label overrides. Data rather than an option, but like takeOverrides it
   /// changes how takes are analysed, and the provenance records it (its SHA-256 and the edits).
   Annotations annotations;
+  /// The input limits the config file's "limits" section asks for (Limits.h): the front ends
+  /// put them in force before any take is read, under those given with --limit. Not an analysis
+  /// parameter: no output records them.
+  Limits limits;
 };
 
 /// One transition of a take: phases i and i+1, over the take's steps [firstStep, lastStep].

@@ -142,6 +142,13 @@ inline CLI::Option* addUpOption(CLI::App* cmd, std::optional<UpDirection>& up,
           "AXIS"));
 }
 
+/// The keys of the limits given with --limit in this run ("frames", ...): they win over a config
+/// file's "limits" section (AnalysisFlags.h).
+inline std::vector<std::string>& commandLineLimitKeys() {
+  static std::vector<std::string> keys;
+  return keys;
+}
+
 /// --limit KEY=VALUE (repeatable), --list-limits and the file policy's flags
 /// (--write-through-foreign-links, --allow-outside-manifest) on `app`, which they also follow to
 /// its subcommands (stepgraph analyze ... --limit frames=2000000). Each is in force as soon as
@@ -155,6 +162,7 @@ inline void addLimitOptions(CLI::App& app) {
            for (const std::string& a : assignments) {
              try {
                setLimitAssignment(*limits, a);
+               commandLineLimitKeys().push_back(a.substr(0, a.find('=')));
              } catch (const std::invalid_argument& e) {
                throw CLI::ValidationError("--limit", e.what());
              }

@@ -12,6 +12,7 @@
 // before skipping; frame numbers are file frames), warnings (the anomalies still in the loaded
 // frames among them) and notes (the anomalies whose frames were skipped: handled).
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -54,7 +55,13 @@ bool isTakeFile(const std::filesystem::path& path);
 /// gaps), or a ParseError listing the labels found when no marker set fits.
 Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options = {});
 
+/// Reads a BVH file piece by piece (1 MiB at a time): the frames go straight into the motion's
+/// compact storage and the file's text is never held whole (a long capture's peak memory is its
+/// motion). Reads, refuses and reports exactly as readBvhText of the file's text does.
 Motion readBvh(const std::filesystem::path& path, const LoadOptions& options = {});
+/// The same in pieces of `pieceBytes` (at most 1 MiB): tests cut the text everywhere.
+Motion readBvh(const std::filesystem::path& path, const LoadOptions& options,
+               std::size_t pieceBytes);
 /// Parses BVH text held in memory; `displayName` is used in errors and source().path.
 Motion readBvhText(std::string_view text, const std::string& displayName,
                    const LoadOptions& options = {});

@@ -17,6 +17,7 @@
 //     on one file system), which is fsynced, renamed over the target, and the folder fsynced.
 // A replaced file that had other hard links stops sharing them (rename gives it a new inode).
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -204,9 +205,38 @@ void refuseOverwritingInputs(const std::vector<NamedPath>& outputs, const InputL
 void refuseOverwritingInputs(const std::vector<NamedPath>& outputs,
                              const std::vector<std::filesystem::path>& inputs);
 
-/// Reads a whole file into memory. Only regular files are read (a FIFO would block, a device
-/// such as /dev/zero never ends), none of /proc, /sys and the like (refuseKernelFile), and their
-/// size must be within limits().fileBytes, checked before reading. Throws ParseError(path, 0,
+/// An input file read in pieces, with readFileText's checks: opened without waiting (a FIFO),
+/// refused unless a regular file outside /proc, /sys and the like, its size within
+/// limits().fileBytes before anything is read. Throws ParseError(path, 0, ...) naming what is
+/// wrong, a read error with the byte it failed at.
+class InputFile {
+ public:
+  static constexpr std::size_t kPieceBytes = std::size_t{1} << 20;
+  explicit InputFile(const std::filesystem::path& path);
+  ~InputFile();
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+
+  /// The size the file had when opened.
+  std::uint64_t size() const { return size_; }
+  /// Bytes read so far.
+  std::uint64_t offset() const { return offset_; }
+  const std::filesystem::path& path() const { return path_; }
+  /// Appends the next bytes, at most `maxBytes` (and kPieceBytes), to `out`: how many, 0 at
+  /// the end. A file that grows beyond the limit while read is refused.
+  std::size_t appendTo(std::string& out, std::size_t maxBytes);
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+  std::uint64_t size_ = 0, offset_ = 0, cap_ = 0;
+  std::vector<char> piece_;
+};
+
+/// Reads a whole file into memory (an InputFile read to its end). Only regular files are read (a
+/// FIFO would block, a device such as /dev/zero never ends), none of /proc, /sys and the like
+/// (refuseKernelFile), and their size must be within limits().fileBytes, checked before reading.
+/// Throws ParseError(path, 0,
 /// ...) naming what is wrong.
 std::string readFileText(const std::filesystem::path& path);
 /// Throws ParseError(path, 0, ...) when the open descriptor `fd` is a file of /proc, /sys or
