@@ -839,12 +839,23 @@ Motion buildMotion(const Asf& asf, const AsfModel& model, const std::vector<doub
   for (int j = 0; j < scaled.jointCount(); ++j)
     scaled.joint(j).restOffsetM *= choice.unit.unitScaleM;
   const double frameTimeS = options.frameTimeS > 0.0 ? options.frameTimeS : kDefaultAmcFrameTimeS;
-  Motion motion(std::move(scaled), frameTimeS, frames);
+  // Each frame is built in a one-frame scratch reset to the rest pose (the joints without dofs,
+  // and the children of a bone that stretches only in some frames, keep it) and appended: the
+  // motion's frames are written once, with no default fill of the whole motion first.
+  Motion motion(std::move(scaled), frameTimeS, 0);
+  motion.reserveFrames(frames);
+  Motion scratch(motion.skeleton(), frameTimeS, 1);
   for (int f = 0; f < frames; ++f) {
+    for (int j = 0; j < scratch.jointCount(); ++j) {
+      scratch.setLocalTranslationM(0, j, scratch.skeleton().joint(j).restOffsetM);
+      scratch.setLocalRotation(0, j, Eigen::Quaterniond::Identity());
+    }
     applyFrame(model,
                values.data() + static_cast<size_t>(f) * static_cast<size_t>(model.valueCount),
-               angleToRad, choice.unit.unitScaleM, motion, f);
+               angleToRad, choice.unit.unitScaleM, scratch, 0);
+    motion.appendFrameFrom(scratch, 0);
   }
+  motion.source().fileFrameCount = frames;
   // Scaled here, frame by frame, as before: only the turn and the records are left.
   motion.source().warnings = warnings;
   detail::applyAxesAndUnit(motion, choice, /*scale=*/false);
