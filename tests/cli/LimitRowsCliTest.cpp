@@ -77,9 +77,13 @@ TEST(LimitRows, TheConfigSetsTheLimitsAndTheFlagWins) {
   EXPECT_EQ(printed["limits"]["motion_bytes"], 1073741824);
 
   // Sizes as --limit writes them; a bad key or value names its path in the config.
+  ASSERT_LT(fs::file_size(fixtureBvh()), 1024u);
   r = runCli({"inspect", "--config", writeConfig(dir, "{\"file_bytes\": \"1K\"}").string(), file});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  r = runCli(
+      {"inspect", "--config", writeConfig(dir, "{\"file_bytes\": \"0.5K\"}").string(), file});
   EXPECT_EQ(r.exitCode, 1) << r.err;
-  EXPECT_NE(r.err.find("(limit file_bytes = 1 KiB;"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(limit file_bytes = 512 bytes;"), std::string::npos) << r.err;
   r = runCli({"inspect", "--config", writeConfig(dir, "{\"frames\": -1}").string(), file});
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("limits.frames: limit frames: expected a positive whole number"),
