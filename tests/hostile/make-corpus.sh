@@ -92,12 +92,16 @@ awk 'BEGIN {
 printf ':FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\n' >"$work/asfamc/deep-chain_01.amc"
 
 # C3D (tests/hostile/make-c3d.py wrote the small ones): a header declaring 1.2 million frames
-# of one int16 point, padded to hold them (9.6 MB: beyond the frames limit, within the file
-# size limit); a sparse 300 MB file; a FIFO and a link to /dev/zero.
+# of one int16 point, padded to hold them (9.6 MB: a long take, within the limits since they
+# admit long captures, EXPECT.tsv); a sparse 300 MB file (within file_bytes now: its declared
+# frames read); a sparse 9 GB one (beyond file_bytes, refused before reading); a FIFO and a
+# link to /dev/zero. (c3d/c11-long-frames-4e9.c3d is beyond the frames limit.)
 cp "$work/c3d/c35-long-frames-1.2e6-header.c3d" "$g/c3d-1.2e6-frames.c3d"
 truncate -s 9700000 "$g/c3d-1.2e6-frames.c3d"
 cp "$work/c3d/c30-sgi-int16.c3d" "$g/sparse-300mb.c3d"
 truncate -s 300M "$g/sparse-300mb.c3d"
+cp "$work/c3d/c30-sgi-int16.c3d" "$g/sparse-9g.c3d"
+truncate -s 9G "$g/sparse-9g.c3d"
 mkfifo "$g/fifo.c3d"
 ln -s /dev/zero "$g/zero.c3d"
 
