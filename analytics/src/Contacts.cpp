@@ -440,6 +440,139 @@ FootContacts detectContacts(const Motion& motion, const ContactConfig& config,
   return detectContacts(motion, computeAllPositions(motion), joints, config);
 }
 
+namespace {
+
+// The track of one joint, frame by frame, out of the motion's positions (frame-major).
+std::vector<Eigen::Vector3d> jointTrack(const std::vector<Eigen::Vector3d>& positions, int frames,
+                                        int jointCount, int joint) {
+  std::vector<Eigen::Vector3d> track(static_cast<size_t>(frames));
+  for (int f = 0; f < frames; ++f) {
+    track[static_cast<size_t>(f)] =
+        positions[static_cast<size_t>(f) * static_cast<size_t>(jointCount) +
+                  static_cast<size_t>(joint)];
+  }
+  return track;
+}
+
+// What detection reads of the feet's joints: ankle and toe of each foot (left ankle, left toe,
+// right ankle, right toe) and, for HeelAnkleOrToe, each foot's heel.
+struct FootJointSignals {
+  std::array<JointData, 4> joints;
+  std::array<std::optional<JointData>, 2> heel;
+};
+
+// Step 1: every foot joint's track, velocity, planted height and still/height signals.
+FootJointSignals footJointSignals(const Motion& motion,
+                                  const std::vector<Eigen::Vector3d>& positions,
+                                  const FootJoints& joints, const ContactConfig& config) {
+  const int frames = motion.frameCount();
+  const int jointCount = motion.jointCount();
+  const double dt = motion.frameTimeS();
+  const int up = static_cast<int>(motion.upAxis());
+  const std::array<int, 4> slots = {joints.leftAnkle, joints.leftToe, joints.rightAnkle,
+                                    joints.rightToe};
+  const int halfSpan = std::max(1, static_cast<int>(std::lround(0.5 * config.speedSpanS / dt)));
+  FootJointSignals out;
+  for (size_t s = 0; s < slots.size(); ++s) {
+    // A heel joint standing in for the ankle does not roll over itself: no slide clause.
+    const bool heelJoint = (s == 0 && joints.leftHeel >= 0 && joints.leftHeel == slots[s]) ||
+                           (s == 2 && joints.rightHeel >= 0 && joints.rightHeel == slots[s]);
+    out.joints[s] = jointData(jointTrack(positions, frames, jointCount, slots[s]), dt, halfSpan, up,
+                              config, !heelJoint);
+  }
+  if (config.joints != ContactJoints::HeelAnkleOrToe) return out;
+  const std::array<int, 2> heelJoints = {joints.leftHeel, joints.rightHeel};
+  for (size_t side = 0; side < 2; ++side) {
+    // A heel joint (a marker take's heel marker) is the heel itself; else a point derived
+    // behind the ankle.
+    std::vector<Eigen::Vector3d> track =
+        heelJoints[side] >= 0 && heelJoints[side] < jointCount
+            ? jointTrack(positions, frames, jointCount, heelJoints[side])
+            : heelTrack(out.joints[2 * side], out.joints[2 * side + 1], up, config);
+    if (!track.empty()) out.heel[side] = jointData(std::move(track), dt, halfSpan, up, config);
+  }
+  return out;
+}
+
+// Step 3: the accepted frames of each foot filtered: median, gap closing and minimum contact
+// time, then contacts that never hold the foot still dropped as brushes, then each contact
+// started at its heel strike.
+void filterContactFrames(const Motion& motion, const FootJointSignals& signals,
+                         const std::array<FootSignal, 2>& foot, const ContactConfig& config,
+                         const std::array<std::vector<unsigned char>*, 2>& flags,
+                         FootContacts& out) {
+  const int frames = motion.frameCount();
+  const double dt = motion.frameTimeS();
+  const int up = static_cast<int>(motion.upAxis());
+  int window = detail::framesFor(config.medianWindowS, dt);
+  if (window > 1 && window % 2 == 0) ++window;
+  const int minGap = static_cast<int>(std::lround(config.minGapS / dt));
+  const int minContact = static_cast<int>(std::lround(config.minContactS / dt));
+  const int minSlideFrames = detail::framesFor(config.minSlideContactS, dt, 0);
+  for (int side = 0; side < 2; ++side) {
+    std::vector<unsigned char>& target = *flags[static_cast<size_t>(side)];
+    target = detail::medianFilter(target, window);
+    detail::cleanRuns(target, minGap, minContact);
+    // Stillness: a contact must hold the foot still somewhere (its stillest point slower than
+    // stillSpeedMps on some frame). A foot that only slides counts when it slides long enough
+    // to be braking under load (minSlideContactS); a brief slide is a brush of the swing foot,
+    // not a footfall (CMU 127_05's quick stop: 0.05 s slides at 0.6-1 m/s).
+    const auto& ankleV = signals.joints[static_cast<size_t>(2 * side)].velocity;
+    const auto& toeV = signals.joints[static_cast<size_t>(2 * side + 1)].velocity;
+    for (const Run& r : detail::runsOf(target)) {
+      // A contact cut by the take's end had no time to come to rest: it keeps its strike.
+      if (r.last == frames - 1) continue;
+      double stillest = std::numeric_limits<double>::infinity();
+      for (int f = r.first; f <= r.last; ++f) {
+        const auto uf = static_cast<size_t>(f);
+        stillest = std::min(stillest, detail::stillestPointSpeedMps(ankleV[uf], toeV[uf]));
+      }
+      if (stillest > config.stillSpeedMps && r.length() < minSlideFrames) {
+        std::fill(target.begin() + r.first, target.begin() + r.last + 1, 0);
+        out.brushes.push_back({r.first, r.last, 0.0});
+      }
+    }
+    if (signals.heel[static_cast<size_t>(side)]) {
+      extendToHeelStrike(target, *signals.heel[static_cast<size_t>(side)],
+                         foot[static_cast<size_t>(side)].heightM, up, dt, std::max(1, minGap),
+                         config);
+    }
+  }
+}
+
+// Step 4: each foot's contacts as intervals at their levels, and the per-frame local support
+// level they give.
+void contactIntervals(const std::array<FootSignal, 2>& foot, FootContacts& out) {
+  const std::array<const std::vector<unsigned char>*, 2> flags = {&out.left, &out.right};
+  std::array<std::vector<ContactInterval>*, 2> intervals = {&out.leftIntervals,
+                                                            &out.rightIntervals};
+  for (int side = 0; side < 2; ++side) {
+    const FootSignal& fs = foot[static_cast<size_t>(side)];
+    for (const Run& r : detail::runsOf(*flags[static_cast<size_t>(side)])) {
+      intervals[static_cast<size_t>(side)]->push_back({r.first, r.last, levelOf(r, fs.heightM)});
+    }
+  }
+  out.leftHeightM = foot[0].heightM;
+  out.rightHeightM = foot[1].heightM;
+  updateSupportHeights(out);
+}
+
+// A foot without a single contact is worth a warning that names the joints read: most often
+// the foot joints were guessed wrong (FootJointNames), not that the foot never lands.
+void warnOfContactlessFeet(const Motion& motion, const FootJoints& joints, FootContacts& out) {
+  if (!out.leftIntervals.empty() && !out.rightIntervals.empty()) return;
+  std::ostringstream msg;
+  msg << "no contacts found for the "
+      << (out.leftIntervals.empty() && out.rightIntervals.empty() ? "left and right feet"
+          : out.leftIntervals.empty()                             ? "left foot"
+                                                                  : "right foot")
+      << " (foot joints '" << motion.skeleton().joint(joints.leftAnkle).name << "', '"
+      << motion.skeleton().joint(joints.rightAnkle).name << "')";
+  out.warnings.push_back(msg.str());
+}
+
+}  // namespace
+
 FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vector3d>& positions,
                             const FootJoints& joints, const ContactConfig& config) {
   validateContactConfig(config);
@@ -450,7 +583,6 @@ FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vecto
   if (positions.size() != static_cast<size_t>(frames) * static_cast<size_t>(jointCount)) {
     throw std::invalid_argument("detectContacts: positions do not match the motion");
   }
-  const int up = static_cast<int>(motion.upAxis());
 
   FootContacts out;
   out.leftAnkle = joints.leftAnkle;
@@ -466,117 +598,25 @@ FootContacts detectContacts(const Motion& motion, const std::vector<Eigen::Vecto
     return out;
   }
 
-  // Joint signals: ankle and toe of each foot, and the heel points between them.
-  const std::array<int, 4> slots = {joints.leftAnkle, joints.leftToe, joints.rightAnkle,
-                                    joints.rightToe};
-  const int halfSpan = std::max(1, static_cast<int>(std::lround(0.5 * config.speedSpanS / dt)));
-  std::array<JointData, 4> data;
-  for (size_t s = 0; s < slots.size(); ++s) {
-    std::vector<Eigen::Vector3d> track(static_cast<size_t>(frames));
-    for (int f = 0; f < frames; ++f) {
-      track[static_cast<size_t>(f)] =
-          positions[static_cast<size_t>(f) * static_cast<size_t>(jointCount) +
-                    static_cast<size_t>(slots[s])];
-    }
-    const bool heelJoint = (s == 0 && joints.leftHeel >= 0 && joints.leftHeel == slots[s]) ||
-                           (s == 2 && joints.rightHeel >= 0 && joints.rightHeel == slots[s]);
-    data[s] = jointData(std::move(track), dt, halfSpan, up, config, !heelJoint);
-  }
-  std::array<std::optional<JointData>, 2> heel;
-  if (config.joints == ContactJoints::HeelAnkleOrToe) {
-    const std::array<int, 2> heelJoints = {joints.leftHeel, joints.rightHeel};
-    for (size_t side = 0; side < 2; ++side) {
-      // A heel joint (a marker take's heel marker) is the heel itself; else a point derived
-      // behind the ankle.
-      std::vector<Eigen::Vector3d> track;
-      if (heelJoints[side] >= 0 && heelJoints[side] < jointCount) {
-        track.resize(static_cast<size_t>(frames));
-        for (int f = 0; f < frames; ++f) {
-          track[static_cast<size_t>(f)] =
-              positions[static_cast<size_t>(f) * static_cast<size_t>(jointCount) +
-                        static_cast<size_t>(heelJoints[side])];
-        }
-      } else {
-        track = heelTrack(data[2 * side], data[2 * side + 1], up, config);
-      }
-      if (!track.empty()) heel[side] = jointData(std::move(track), dt, halfSpan, up, config);
-    }
-  }
-  std::array<std::vector<Eigen::Vector3d>, 4> velocity;
+  // Step 1: the joints' signals; the floor is the lowest planted joint, and each foot's signal
+  // combines its ankle and toe as config.joints says.
+  const FootJointSignals signals = footJointSignals(motion, positions, joints, config);
   std::array<double, 4> plantedM{};
-  for (size_t s = 0; s < slots.size(); ++s) {
-    velocity[s] = data[s].velocity;
-    plantedM[s] = data[s].plantedM;
-  }
+  for (size_t s = 0; s < plantedM.size(); ++s) plantedM[s] = signals.joints[s].plantedM;
   out.floorHeightM = *std::min_element(plantedM.begin(), plantedM.end());
-  const std::array<FootSignal, 2> foot = {combine(data[0].signal, data[1].signal, config.joints),
-                                          combine(data[2].signal, data[3].signal, config.joints)};
+  const std::array<FootSignal, 2> foot = {
+      combine(signals.joints[0].signal, signals.joints[1].signal, config.joints),
+      combine(signals.joints[2].signal, signals.joints[3].signal, config.joints)};
 
-  // Candidates, the support they stand on, and the frames each accepted one holds.
+  // Step 2: candidates, the support they stand on, and the frames each accepted one holds.
   std::vector<Candidate> candidates = candidateContacts(foot, config);
   acceptSupported(candidates, foot, freeFallFrames(motion, positions), config, dt);
-  std::array<std::vector<unsigned char>*, 2> flags = {&out.left, &out.right};
+  const std::array<std::vector<unsigned char>*, 2> flags = {&out.left, &out.right};
   markContactFrames(candidates, foot, config, flags);
 
-  // Filtering: median, gap closing, minimum contact time.
-  int window = detail::framesFor(config.medianWindowS, dt);
-  if (window > 1 && window % 2 == 0) ++window;
-  const int minGap = static_cast<int>(std::lround(config.minGapS / dt));
-  const int minContact = static_cast<int>(std::lround(config.minContactS / dt));
-  const int minSlideFrames = detail::framesFor(config.minSlideContactS, dt, 0);
-  for (int side = 0; side < 2; ++side) {
-    std::vector<unsigned char>& target = *flags[static_cast<size_t>(side)];
-    target = detail::medianFilter(target, window);
-    detail::cleanRuns(target, minGap, minContact);
-    // Stillness: a contact must hold the foot still somewhere (its stillest point slower than
-    // stillSpeedMps on some frame). A foot that only slides counts when it slides long enough
-    // to be braking under load (minSlideContactS); a brief slide is a brush of the swing foot,
-    // not a footfall (CMU 127_05's quick stop: 0.05 s slides at 0.6-1 m/s).
-    const auto& ankleV = velocity[static_cast<size_t>(2 * side)];
-    const auto& toeV = velocity[static_cast<size_t>(2 * side + 1)];
-    for (const Run& r : detail::runsOf(target)) {
-      // A contact cut by the take's end had no time to come to rest: it keeps its strike.
-      if (r.last == frames - 1) continue;
-      double stillest = std::numeric_limits<double>::infinity();
-      for (int f = r.first; f <= r.last; ++f) {
-        const auto uf = static_cast<size_t>(f);
-        stillest = std::min(stillest, detail::stillestPointSpeedMps(ankleV[uf], toeV[uf]));
-      }
-      if (stillest > config.stillSpeedMps && r.length() < minSlideFrames) {
-        std::fill(target.begin() + r.first, target.begin() + r.last + 1, 0);
-        out.brushes.push_back({r.first, r.last, 0.0});
-      }
-    }
-    if (heel[static_cast<size_t>(side)]) {
-      extendToHeelStrike(target, *heel[static_cast<size_t>(side)],
-                         foot[static_cast<size_t>(side)].heightM, up, dt, std::max(1, minGap),
-                         config);
-    }
-  }
-
-  // Intervals with their levels, then the per-frame local support level.
-  std::array<std::vector<ContactInterval>*, 2> intervals = {&out.leftIntervals,
-                                                            &out.rightIntervals};
-  for (int side = 0; side < 2; ++side) {
-    const FootSignal& fs = foot[static_cast<size_t>(side)];
-    for (const Run& r : detail::runsOf(*flags[static_cast<size_t>(side)])) {
-      intervals[static_cast<size_t>(side)]->push_back({r.first, r.last, levelOf(r, fs.heightM)});
-    }
-  }
-  out.leftHeightM = foot[0].heightM;
-  out.rightHeightM = foot[1].heightM;
-  updateSupportHeights(out);
-
-  if (out.leftIntervals.empty() || out.rightIntervals.empty()) {
-    std::ostringstream msg;
-    msg << "no contacts found for the "
-        << (out.leftIntervals.empty() && out.rightIntervals.empty() ? "left and right feet"
-            : out.leftIntervals.empty()                             ? "left foot"
-                                                                    : "right foot")
-        << " (foot joints '" << motion.skeleton().joint(joints.leftAnkle).name << "', '"
-        << motion.skeleton().joint(joints.rightAnkle).name << "')";
-    out.warnings.push_back(msg.str());
-  }
+  filterContactFrames(motion, signals, foot, config, flags, out);
+  contactIntervals(foot, out);
+  warnOfContactlessFeet(motion, joints, out);
   return out;
 }
 

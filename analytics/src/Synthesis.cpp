@@ -117,77 +117,114 @@ struct OutputFrame {
 // request is planned, every step's clips ranked within it, and the plan whose steps rank best
 // in all is kept (before, the family of the largest blend weight of an unconstrained plan
 // decided, however poorly its clips then fitted). Its output skeleton is that of the take
-// carrying most of the blend weight.
+// carrying most of the blend weight. planOnOneSkeleton runs the named steps below in order.
 double planCostMps(const SynthesisPlan& plan) {
   double cost = 0.0;
   for (const PlannedStep& step : plan.steps) cost += step.ranking.choiceCostMps;
   return cost;
 }
 
-SynthesisPlan planOnOneSkeleton(const LookupTable& table, const SynthesisRequest& request,
-                                ClipProvider& clips, const SynthesisOptions& options,
-                                Compatibility& compatible, SynthesisResult& result) {
+// The takes of the table's usable clips, numbered, and each clip's take number (-1: none), so
+// that a family's filter is a lookup, not a comparison of take names.
+struct ClipTakes {
+  std::vector<TakeKey> takes;  ///< sorted, distinct
+  std::vector<int> ofClip;     ///< per clip of the table
+};
+
+ClipTakes clipTakes(const LookupTable& table) {
+  std::set<TakeKey> distinct;
+  for (const StepClip& clip : table.clips)
+    if (usableClip(clip)) distinct.insert(clip.take);
+  ClipTakes out;
+  out.takes.assign(distinct.begin(), distinct.end());
+  out.ofClip.assign(table.clips.size(), -1);
+  for (size_t c = 0; c < table.clips.size(); ++c) {
+    const auto it = std::lower_bound(out.takes.begin(), out.takes.end(), table.clips[c].take);
+    if (it != out.takes.end() && *it == table.clips[c].take)
+      out.ofClip[c] = static_cast<int>(it - out.takes.begin());
+  }
+  return out;
+}
+
+// A clip of `family`: accepted by the caller's filter (options.accept) and of a take whose
+// skeleton is compatible with the family's representative. Compatibility is decided once per
+// take here, not per clip in the ranking's loops.
+ClipFilter familyFilter(const LookupTable& table, const ClipTakes& takes, const TakeKey& family,
+                        Compatibility& compatible, const SynthesisOptions& options) {
+  auto fits = std::make_shared<std::vector<unsigned char>>(takes.takes.size(), 0);
+  for (size_t t = 0; t < takes.takes.size(); ++t)
+    (*fits)[t] = compatible(family, takes.takes[t]) ? 1 : 0;
+  const StepClip* first = table.clips.data();
+  const ClipFilter* accept = &options.accept;
+  const std::vector<int>* ofClip = &takes.ofClip;
+  return ClipFilter([first, accept, ofClip, fits](const StepClip& clip) {
+    if (*accept && !(*accept)(clip)) return false;
+    const int t = (*ofClip)[static_cast<size_t>(&clip - first)];
+    return t >= 0 && (*fits)[static_cast<size_t>(t)] == 1;
+  });
+}
+
+// One representative take per family: the asked reference take's (--skeleton) alone, or one
+// take per distinct skeleton, then one per family of compatible skeletons.
+std::vector<TakeKey> skeletonFamilies(const ClipTakes& takes, ClipProvider& clips,
+                                      const SynthesisOptions& options, Compatibility& compatible) {
+  std::vector<TakeKey> families;
+  if (options.referenceTake) {
+    clips.source(*options.referenceTake);  // fails clearly if absent
+    families.push_back(*options.referenceTake);
+    return families;
+  }
+  std::map<std::uint64_t, TakeKey> distinct;
+  for (const TakeKey& take : takes.takes) distinct.emplace(clips.skeletonFingerprint(take), take);
+  for (const auto& entry : distinct) {
+    if (std::none_of(families.begin(), families.end(),
+                     [&](const TakeKey& r) { return compatible(r, entry.second); }))
+      families.push_back(entry.second);
+  }
+  return families;
+}
+
+// The plan options every family shares: the ranking and its scale bounds, the clips' traits
+// (looked up once per clip for all the plans: the provider keys them by take and frames), the
+// first foot and the table's index. `traitsCache` (one slot per clip) and `index` must outlive
+// the options.
+PlanOptions sharedPlanOptions(const LookupTable& table, ClipProvider& clips,
+                              const SynthesisOptions& options, const PlanIndex& index,
+                              std::vector<const ClipTraits*>& traitsCache) {
   PlanOptions planOptions;
   planOptions.ranking = options.ranking;
   planOptions.ranking.timeScaleMin = options.timeScaleMin;
   planOptions.ranking.timeScaleMax = options.timeScaleMax;
   planOptions.ranking.strideScaleMin = options.strideScaleMin;
   planOptions.ranking.strideScaleMax = options.strideScaleMax;
-  // Looked up once per clip for all the plans below (the provider keys them by take and frames).
-  std::vector<const ClipTraits*> traitsCache(table.clips.size(), nullptr);
-  planOptions.traits = [&](const StepClip& clip) -> const ClipTraits& {
-    const ClipTraits*& cached = traitsCache[static_cast<size_t>(&clip - table.clips.data())];
+  traitsCache.assign(table.clips.size(), nullptr);
+  const StepClip* first = table.clips.data();
+  planOptions.traits = [&clips, &traitsCache, first](const StepClip& clip) -> const ClipTraits& {
+    const ClipTraits*& cached = traitsCache[static_cast<size_t>(&clip - first)];
     if (!cached) cached = &clips.traits(clip);
     return *cached;
   };
   planOptions.firstFoot = options.firstFoot;
-  const PlanIndex index = planIndex(table);
   planOptions.index = &index;
+  return planOptions;
+}
 
-  // One representative take per family (--skeleton: that take's family only).
-  std::vector<TakeKey> families;
-  std::set<TakeKey> takes;
-  for (const StepClip& clip : table.clips)
-    if (usableClip(clip)) takes.insert(clip.take);
-  // Every clip's take as a number, so that a family's filter is a lookup, not a comparison of
-  // take names.
-  const std::vector<TakeKey> takeList(takes.begin(), takes.end());
-  std::vector<int> takeOfClip(table.clips.size(), -1);
-  for (size_t c = 0; c < table.clips.size(); ++c) {
-    const auto it = std::lower_bound(takeList.begin(), takeList.end(), table.clips[c].take);
-    if (it != takeList.end() && *it == table.clips[c].take)
-      takeOfClip[c] = static_cast<int>(it - takeList.begin());
-  }
-  const auto familyFilter = [&](const TakeKey& family) {
-    auto fits = std::make_shared<std::vector<unsigned char>>(takeList.size(), 0);
-    for (size_t t = 0; t < takeList.size(); ++t)
-      (*fits)[t] = compatible(family, takeList[t]) ? 1 : 0;
-    return ClipFilter([&, fits](const StepClip& clip) {
-      if (options.accept && !options.accept(clip)) return false;
-      const int t = takeOfClip[static_cast<size_t>(&clip - table.clips.data())];
-      return t >= 0 && (*fits)[static_cast<size_t>(t)] == 1;
-    });
-  };
-  if (options.referenceTake) {
-    clips.source(*options.referenceTake);  // fails clearly if absent
-    families.push_back(*options.referenceTake);
-  } else {
-    // One take per distinct skeleton, then one per family of compatible skeletons.
-    std::map<std::uint64_t, TakeKey> distinct;
-    for (const TakeKey& take : takes) distinct.emplace(clips.skeletonFingerprint(take), take);
-    for (const auto& entry : distinct) {
-      if (std::none_of(families.begin(), families.end(),
-                       [&](const TakeKey& r) { return compatible(r, entry.second); }))
-        families.push_back(entry.second);
-    }
-  }
+// The best family's plan: every family planned, the lowest summed ranking cost kept (ties to
+// the first). A request the table cannot serve in any family throws the last family's reason.
+struct FamilyPlan {
+  SynthesisPlan plan;
+  TakeKey family;
+};
 
+FamilyPlan bestFamilyPlan(const LookupTable& table, const SynthesisRequest& request,
+                          const std::vector<TakeKey>& families, PlanOptions& planOptions,
+                          const std::function<ClipFilter(const TakeKey&)>& filterOf) {
   std::optional<SynthesisPlan> best;
   TakeKey bestFamily;
   double bestCost = std::numeric_limits<double>::infinity();
   std::optional<SynthesisError> lastError;
   for (const TakeKey& family : families) {
-    planOptions.accept = familyFilter(family);
+    planOptions.accept = filterOf(family);
     try {
       SynthesisPlan plan = planSynthesis(table, request, planOptions);
       const double cost = planCostMps(plan);
@@ -206,56 +243,87 @@ SynthesisPlan planOnOneSkeleton(const LookupTable& table, const SynthesisRequest
     if (lastError) throw *lastError;
     throw SynthesisError(SynthesisError::Kind::NoClips, "the table has no usable step clips");
   }
-  SynthesisPlan plan = std::move(*best);
-  // The output skeleton: the family's take carrying most of the blend weight.
+  return {std::move(*best), bestFamily};
+}
+
+// The output skeleton's take: the asked one (--skeleton), else the family's take carrying most
+// of the plan's blend weight (ties to the first in take order).
+TakeKey outputReferenceTake(const LookupTable& table, const FamilyPlan& chosen,
+                            const SynthesisOptions& options) {
+  if (options.referenceTake) return *options.referenceTake;
   std::map<TakeKey, double> byTake;
-  for (const PlannedStep& step : plan.steps) {
+  for (const PlannedStep& step : chosen.plan.steps) {
     for (const auto& [clip, w] : weightedClips(step))
       byTake[table.clips[static_cast<size_t>(clip)].take] += w;
   }
-  TakeKey reference = options.referenceTake ? *options.referenceTake : bestFamily;
-  if (!options.referenceTake) {
-    double most = -1.0;
-    for (const auto& [take, w] : byTake) {
-      if (w > most + 1e-12) {
-        most = w;
-        reference = take;
-      }
+  TakeKey reference = chosen.family;
+  double most = -1.0;
+  for (const auto& [take, w] : byTake) {
+    if (w > most + 1e-12) {
+      most = w;
+      reference = take;
     }
   }
-  // Planned again with every clip's speed as it will be on that skeleton: retargeting scales a
-  // stride by the leg-length ratio (a clip of a shorter subject runs slower on a taller one).
-  {
-    const double referenceLegM = legLengthM(clips.source(reference).motion);
-    std::map<TakeKey, double> factors;
-    planOptions.speedFactor = [&](const StepClip& clip) {
-      auto it = factors.find(clip.take);
-      if (it == factors.end()) {
-        const std::optional<LegChains> legs = findLegChains(clips.skeleton(clip.take));
-        const double leg = legs ? 0.5 * (legs->left.lengthM + legs->right.lengthM) : 0.0;
-        it = factors.emplace(clip.take, leg > 1e-6 ? referenceLegM / leg : 1.0).first;
-      }
-      return it->second;
-    };
-    planOptions.accept = familyFilter(bestFamily);
-    plan = planSynthesis(table, request, planOptions);
-  }
-  result.referenceTake = reference;
+  return reference;
+}
+
+// What a clip's speed becomes on the reference take's skeleton: retargeting scales a stride by
+// the leg-length ratio (a clip of a shorter subject runs slower on a taller one). Memoised per
+// take.
+std::function<double(const StepClip&)> retargetSpeedFactor(ClipProvider& clips,
+                                                           const TakeKey& reference) {
+  const double referenceLegM = legLengthM(clips.source(reference).motion);
+  auto factors = std::make_shared<std::map<TakeKey, double>>();
+  return [&clips, referenceLegM, factors](const StepClip& clip) {
+    auto it = factors->find(clip.take);
+    if (it == factors->end()) {
+      const std::optional<LegChains> legs = findLegChains(clips.skeleton(clip.take));
+      const double leg = legs ? 0.5 * (legs->left.lengthM + legs->right.lengthM) : 0.0;
+      it = factors->emplace(clip.take, leg > 1e-6 ? referenceLegM / leg : 1.0).first;
+    }
+    return it->second;
+  };
+}
+
+// The takes left out because their skeleton is not of the chosen family: listed in the result
+// and, the first three named, in a warning (a user who expected them blended learns why not).
+void noteExcludedTakes(const ClipTakes& takes, const TakeKey& family, const TakeKey& reference,
+                       Compatibility& compatible, SynthesisPlan& plan, SynthesisResult& result) {
   std::set<std::string> excluded;
-  for (const TakeKey& take : takes)
-    if (!compatible(bestFamily, take)) excluded.insert(takeLabel(take));
-  if (!excluded.empty()) {
-    result.excludedLayouts.assign(excluded.begin(), excluded.end());
-    std::string list;
-    for (auto it = excluded.begin();
-         it != excluded.end() && std::distance(excluded.begin(), it) < 3; ++it) {
-      list += (list.empty() ? "" : ", ") + *it;
-    }
-    if (excluded.size() > 3) list += ", ...";
-    plan.warnings.push_back(std::to_string(excluded.size()) +
-                            " take(s) whose skeleton does not match " + takeLabel(reference) +
-                            " were not blended (" + list + ")");
+  for (const TakeKey& take : takes.takes)
+    if (!compatible(family, take)) excluded.insert(takeLabel(take));
+  if (excluded.empty()) return;
+  result.excludedLayouts.assign(excluded.begin(), excluded.end());
+  std::string list;
+  for (auto it = excluded.begin(); it != excluded.end() && std::distance(excluded.begin(), it) < 3;
+       ++it) {
+    list += (list.empty() ? "" : ", ") + *it;
   }
+  if (excluded.size() > 3) list += ", ...";
+  plan.warnings.push_back(std::to_string(excluded.size()) +
+                          " take(s) whose skeleton does not match " + takeLabel(reference) +
+                          " were not blended (" + list + ")");
+}
+
+SynthesisPlan planOnOneSkeleton(const LookupTable& table, const SynthesisRequest& request,
+                                ClipProvider& clips, const SynthesisOptions& options,
+                                Compatibility& compatible, SynthesisResult& result) {
+  const PlanIndex index = planIndex(table);
+  std::vector<const ClipTraits*> traitsCache;
+  PlanOptions planOptions = sharedPlanOptions(table, clips, options, index, traitsCache);
+  const ClipTakes takes = clipTakes(table);
+  const auto filterOf = [&](const TakeKey& family) {
+    return familyFilter(table, takes, family, compatible, options);
+  };
+  const std::vector<TakeKey> families = skeletonFamilies(takes, clips, options, compatible);
+  const FamilyPlan chosen = bestFamilyPlan(table, request, families, planOptions, filterOf);
+  const TakeKey reference = outputReferenceTake(table, chosen, options);
+  // Planned again with every clip's speed as it will be on that skeleton.
+  planOptions.speedFactor = retargetSpeedFactor(clips, reference);
+  planOptions.accept = filterOf(chosen.family);
+  SynthesisPlan plan = planSynthesis(table, request, planOptions);
+  result.referenceTake = reference;
+  noteExcludedTakes(takes, chosen.family, reference, compatible, plan, result);
   return plan;
 }
 

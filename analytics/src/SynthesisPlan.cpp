@@ -173,6 +173,230 @@ std::string stepAction(const LookupTable& table, const TransitionGraph& graph, i
   return alignedStep < 0 ? graph.origin : graph.target;
 }
 
+namespace {
+
+// The graph's steps inside the chosen window: their aligned indices and mean velocities.
+struct WindowSteps {
+  std::vector<double> meansMps;
+  std::vector<int> aligned;
+};
+
+// Step 1: how many steps, and which: the window a recorded take of the transition spans at the
+// target speed (chooseStepWindow), the graph's points inside it.
+WindowSteps chooseSteps(const LookupTable& table, const TransitionGraph& graph,
+                        SynthesisPlan& plan) {
+  plan.window = chooseStepWindow(table, graph, plan.request.vToMps);
+  if (!plan.window.fromTakes) {
+    plan.warnings.push_back("no recorded take of " + graph.origin + ">" + graph.target +
+                            " decides the step count; using the whole graph window");
+  }
+  WindowSteps steps;
+  for (const GraphPoint& point : graph.points) {
+    if (point.alignedStep < plan.window.firstAligned || point.alignedStep > plan.window.lastAligned)
+      continue;
+    steps.meansMps.push_back(point.meanMps);
+    steps.aligned.push_back(point.alignedStep);
+  }
+  if (steps.meansMps.empty()) {
+    throw SynthesisError(
+        SynthesisError::Kind::UnknownPair,
+        "the graph " + graph.origin + ">" + graph.target + " has no steps inside its window");
+  }
+  return steps;
+}
+
+// Step 2: the wanted speed of every step: the graph's mean velocities scaled onto the requested
+// endpoints by the profile (the paper's lambda), and the linear profile beside it for the
+// report. From or to rest, the rest actions' velocities are those of the rest around the
+// transition, not of its first or last step (ProfileAnchors).
+void scaleGraphToRequest(const LookupTable& table, const TransitionGraph& graph,
+                         const WindowSteps& window, SynthesisPlan& plan) {
+  ProfileAnchors anchors;
+  anchors.restBefore = isRestAction(graph.origin) &&
+                       stepRest(table, graph, window.aligned.front()) == RestKind::From;
+  anchors.restAfter =
+      isRestAction(graph.target) && stepRest(table, graph, window.aligned.back()) == RestKind::To;
+  plan.anchors = anchors;
+  plan.profile = computeVelocityProfile(window.meansMps, plan.request.vFromMps, plan.request.vToMps,
+                                        plan.request.profile, anchors);
+  for (const auto& w : plan.profile.warnings) plan.warnings.push_back(w);
+  const VelocityProfile linear = computeVelocityProfile(
+      window.meansMps, plan.request.vFromMps, plan.request.vToMps, ProfileKind::Linear, anchors);
+
+  plan.steps.resize(window.meansMps.size());
+  for (size_t s = 0; s < window.meansMps.size(); ++s) {
+    PlannedStep& step = plan.steps[s];
+    step.step = static_cast<int>(s);
+    step.alignedStep = window.aligned[s];
+    step.action = stepAction(table, graph, window.aligned[s]);
+    step.rest = stepRest(table, graph, window.aligned[s]);
+    step.graphMeanMps = window.meansMps[s];
+    step.wantedMps = plan.profile.speedsMps[s];
+    step.linearMps = linear.speedsMps[s];
+  }
+}
+
+// The first foot: the foot of the clip nearest the first velocity, so the first step is the
+// best available one; feet alternate from there (gait).
+Foot chooseFirstFoot(const LookupTable& table, const PlannedStep& first,
+                     const PlanOptions& options) {
+  if (options.firstFoot) return *options.firstFoot;
+  // Nearest first, so the filter (which may load takes) is asked as little as possible.
+  std::vector<const StepClip*> candidates;
+  for (const StepClip& clip : table.clips) {
+    if (clip.action == first.action && restKindOf(clip) == first.rest && usableClip(clip))
+      candidates.push_back(&clip);
+  }
+  const double v0 = first.wantedMps;
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [v0](const StepClip* a, const StepClip* b) {
+                     return std::abs(a->speedMps - v0) < std::abs(b->speedMps - v0);
+                   });
+  for (const StepClip* clip : candidates) {
+    if (!options.accept || options.accept(*clip)) return clip->foot;
+  }
+  return Foot::Left;
+}
+
+// The clips one step may choose from, and the action and rest kind they are of: where the table
+// has none of the step's own, the nearest it has (any clip of the action instead of a rest one,
+// the transition's other phase), each fallback named in a warning.
+struct StepPool {
+  std::string action;
+  RestKind rest = RestKind::None;
+  std::vector<int> clips;
+};
+
+StepPool clipPoolOfStep(const LookupTable& table, const TransitionGraph& graph,
+                        const ClipPools& pools, const PlannedStep& step, Foot foot,
+                        const ClipFilter& accept, std::vector<std::string>& warnings) {
+  StepPool out{step.action, step.rest, {}};
+  if (out.rest != RestKind::None && !hasClips(table, pools, out.action, foot, out.rest, accept)) {
+    warnings.push_back("step " + std::to_string(step.step) + ": no " + out.action +
+                       " clip of the " + footName(foot) + " foot " +
+                       (out.rest == RestKind::From ? "leaving" : "coming to") +
+                       " rest; using other " + out.action + " clips");
+    out.rest = RestKind::None;
+  }
+  if (!hasClips(table, pools, out.action, foot, out.rest, accept)) {
+    // Fall back to the neighbouring phase of the transition before giving up.
+    const std::string alternative = step.alignedStep < 0 ? graph.origin : graph.target;
+    const std::string second = alternative == graph.origin ? graph.target : graph.origin;
+    for (const std::string& a : {alternative, second}) {
+      if (a != out.action && hasClips(table, pools, a, foot, out.rest, accept)) {
+        warnings.push_back("step " + std::to_string(step.step) + ": no " + out.action +
+                           " clips of the " + footName(foot) + " foot; using " + a + " clips");
+        out.action = a;
+        break;
+      }
+    }
+  }
+  if (out.rest != RestKind::None) out.clips = restClipPool(table, graph, foot, out.rest, accept);
+  if (out.clips.empty()) {
+    out.clips = poolOf(pools, out.action, foot, out.rest);
+    // Run and jog are one gait: a run step may be a jog clip near its speed (and back).
+    for (const char* related : {"run", "jog"}) {
+      if (related != out.action && relatedActions(out.action, related)) {
+        const std::vector<int>& more = poolOf(pools, related, foot, out.rest);
+        out.clips.insert(out.clips.end(), more.begin(), more.end());
+      }
+    }
+  }
+  return out;
+}
+
+// What the previous step ended with, which the ranking continues from (its clips, its stance,
+// where its feet were).
+struct PreviousStep {
+  std::vector<int> clips;
+  std::optional<bool> stanceDown;
+  std::optional<std::array<std::array<double, 2>, 2>> feet;
+};
+
+// What the ranking is asked for one step: its action, foot and speed, the change of speed
+// around it (central where it has neighbours), the measured transition behind the graph for the
+// same-transition bonus (a derived graph plays its captures backwards: their steps are not what
+// its steps are) and the step before it.
+RankingStep rankingStepOf(const TransitionGraph& graph, const SynthesisPlan& plan,
+                          const PlannedStep& step, const StepPool& pool, Foot foot,
+                          const PreviousStep& previous) {
+  RankingStep want;
+  want.action = pool.action;
+  want.foot = foot;
+  want.wantedMps = step.wantedMps;
+  const size_t s = static_cast<size_t>(step.step);
+  const auto& v = plan.profile.speedsMps;
+  if (v.size() >= 2) {
+    want.wantedChangeMps = s == 0              ? v[1] - v[0]
+                           : s + 1 == v.size() ? v[s] - v[s - 1]
+                                               : 0.5 * (v[s + 1] - v[s - 1]);
+  }
+  if (!graph.derived) {
+    want.transitionOrigin = graph.origin;
+    want.transitionTarget = graph.target;
+    want.measuredAlignedStep = step.alignedStep;
+  }
+  want.previousClips = previous.clips;
+  want.previousStanceDownAtEnd = previous.stanceDown;
+  want.previousFeetAtEnd = previous.feet;
+  return want;
+}
+
+// Step 3: the clips of every step, feet alternating: each step's pool ranked (rankClips) and
+// its best primary and secondary clip and blend weight kept.
+void pickClipsPerStep(const LookupTable& table, const PlanOptions& options, SynthesisPlan& plan) {
+  const TransitionGraph& graph = *plan.graph;
+  const ClipFilter& accept = options.accept;
+  std::optional<PlanIndex> built;
+  if (!options.index) built = planIndex(table);
+  const PlanIndex& index = options.index ? *options.index : *built;
+  static const ClipTraits kDefaultTraits;
+  const TraitsOf traitsOf = [&](int c) -> const ClipTraits& {
+    return options.traits ? options.traits(table.clips[static_cast<size_t>(c)]) : kDefaultTraits;
+  };
+  const std::function<double(int)> factor =
+      options.speedFactor ? std::function<double(int)>([&](int c) {
+        return options.speedFactor(table.clips[static_cast<size_t>(c)]);
+      })
+                          : std::function<double(int)>();
+  Foot foot = chooseFirstFoot(table, plan.steps[0], options);
+  PreviousStep previous;
+  for (PlannedStep& step : plan.steps) {
+    step.foot = foot;
+    const StepPool pool =
+        clipPoolOfStep(table, graph, index.pools, step, foot, accept, plan.warnings);
+    const RankingStep want = rankingStepOf(graph, plan, step, pool, foot, previous);
+    const auto ranked = rankClips(table.clips, index.neighbours, pool.clips, want, traitsOf, accept,
+                                  options.ranking, factor);
+    if (!ranked) {
+      throw SynthesisError(SynthesisError::Kind::NoClips,
+                           "step " + std::to_string(step.step) + " (aligned " +
+                               std::to_string(step.alignedStep) + "): the table has no usable '" +
+                               step.action + "' step clip of the " + footName(foot) + " foot" +
+                               (accept ? " on a compatible skeleton" : ""));
+    }
+    step.action = pool.action;
+    step.rest = pool.rest;
+    step.clips = ranked->choice;
+    step.ranking = ranked->ranking;
+    if (step.ranking.rulesRelaxed) {
+      plan.warnings.push_back("step " + std::to_string(step.step) + ": every candidate clip " +
+                              "turns or travels off its facing (" + step.ranking.best.front().rule +
+                              "); using the least bad");
+    }
+    previous.clips = {step.clips.primary, step.clips.secondary};
+    if (options.traits) {
+      const ClipTraits& t = traitsOf(step.clips.primary);
+      previous.stanceDown = t.stanceDownAtEnd;
+      previous.feet = std::array<std::array<double, 2>, 2>{
+          {{t.feet[1][0][0], t.feet[1][0][1]}, {t.feet[1][1][0], t.feet[1][1][1]}}};
+    }
+    foot = otherFoot(foot);
+  }
+}
+
+}  // namespace
+
 SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& request,
                             const PlanOptions& options) {
   ValidatedRequest validated = validateRequest(table, request);
@@ -182,50 +406,11 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
   plan.warnings = std::move(validated.warnings);
   const TransitionGraph& graph = *plan.graph;
 
-  plan.window = chooseStepWindow(table, graph, plan.request.vToMps);
-  if (!plan.window.fromTakes) {
-    plan.warnings.push_back("no recorded take of " + graph.origin + ">" + graph.target +
-                            " decides the step count; using the whole graph window");
-  }
-  std::vector<double> means;
-  std::vector<int> aligned;
-  for (const GraphPoint& point : graph.points) {
-    if (point.alignedStep < plan.window.firstAligned || point.alignedStep > plan.window.lastAligned)
-      continue;
-    means.push_back(point.meanMps);
-    aligned.push_back(point.alignedStep);
-  }
-  if (means.empty()) {
-    throw SynthesisError(
-        SynthesisError::Kind::UnknownPair,
-        "the graph " + graph.origin + ">" + graph.target + " has no steps inside its window");
-  }
-  // From or to rest: the rest actions' velocities are those of the rest around the
-  // transition, not of its first or last step (ProfileAnchors).
-  ProfileAnchors anchors;
-  anchors.restBefore =
-      isRestAction(graph.origin) && stepRest(table, graph, aligned.front()) == RestKind::From;
-  anchors.restAfter =
-      isRestAction(graph.target) && stepRest(table, graph, aligned.back()) == RestKind::To;
-  plan.anchors = anchors;
-  plan.profile = computeVelocityProfile(means, plan.request.vFromMps, plan.request.vToMps,
-                                        plan.request.profile, anchors);
-  for (const auto& w : plan.profile.warnings) plan.warnings.push_back(w);
-  const VelocityProfile linear = computeVelocityProfile(
-      means, plan.request.vFromMps, plan.request.vToMps, ProfileKind::Linear, anchors);
-
-  plan.steps.resize(means.size());
-  for (size_t s = 0; s < means.size(); ++s) {
-    PlannedStep& step = plan.steps[s];
-    step.step = static_cast<int>(s);
-    step.alignedStep = aligned[s];
-    step.action = stepAction(table, graph, aligned[s]);
-    step.rest = stepRest(table, graph, aligned[s]);
-    step.graphMeanMps = means[s];
-    step.wantedMps = plan.profile.speedsMps[s];
-    step.linearMps = linear.speedsMps[s];
-  }
+  const WindowSteps window = chooseSteps(table, graph, plan);
+  scaleGraphToRequest(table, graph, window, plan);
   if (!options.selectClips) {
+    // The speeds alone (PlanOptions::selectClips): feet alternate from the asked one, no clip
+    // is ranked.
     Foot foot = options.firstFoot.value_or(Foot::Left);
     for (PlannedStep& step : plan.steps) {
       step.foot = foot;
@@ -233,135 +418,7 @@ SynthesisPlan planSynthesis(const LookupTable& table, const SynthesisRequest& re
     }
     return plan;
   }
-
-  const ClipFilter& accept = options.accept;
-  std::optional<PlanIndex> built;
-  if (!options.index) built = planIndex(table);
-  const PlanIndex& index = options.index ? *options.index : *built;
-  const ClipPools& pools = index.pools;
-  const ClipNeighbours& neighbours = index.neighbours;
-  static const ClipTraits kDefaultTraits;
-  const TraitsOf traitsOf = [&](int c) -> const ClipTraits& {
-    return options.traits ? options.traits(table.clips[static_cast<size_t>(c)]) : kDefaultTraits;
-  };
-  // First foot: the foot of the clip nearest the first velocity, so the first step is the best
-  // available one; feet alternate from there (gait).
-  Foot foot = Foot::Left;
-  if (options.firstFoot) {
-    foot = *options.firstFoot;
-  } else {
-    // Nearest first, so the filter (which may load takes) is asked as little as possible.
-    std::vector<const StepClip*> candidates;
-    for (const StepClip& clip : table.clips) {
-      if (clip.action == plan.steps[0].action && restKindOf(clip) == plan.steps[0].rest &&
-          usableClip(clip))
-        candidates.push_back(&clip);
-    }
-    const double v0 = plan.steps[0].wantedMps;
-    std::stable_sort(candidates.begin(), candidates.end(),
-                     [v0](const StepClip* a, const StepClip* b) {
-                       return std::abs(a->speedMps - v0) < std::abs(b->speedMps - v0);
-                     });
-    for (const StepClip* clip : candidates) {
-      if (!accept || accept(*clip)) {
-        foot = clip->foot;
-        break;
-      }
-    }
-  }
-  // The measured transition behind the graph, for the ranking's same-transition bonus. A
-  // derived graph plays its captures backwards: their steps are not what its steps are.
-  std::vector<int> previous;
-  std::optional<bool> previousStanceDown;
-  std::optional<std::array<std::array<double, 2>, 2>> previousFeet;
-  for (PlannedStep& step : plan.steps) {
-    step.foot = foot;
-    std::string action = step.action;
-    RestKind rest = step.rest;
-    if (rest != RestKind::None && !hasClips(table, pools, action, foot, rest, accept)) {
-      plan.warnings.push_back("step " + std::to_string(step.step) + ": no " + action +
-                              " clip of the " + footName(foot) + " foot " +
-                              (rest == RestKind::From ? "leaving" : "coming to") +
-                              " rest; using other " + action + " clips");
-      rest = RestKind::None;
-    }
-    if (!hasClips(table, pools, action, foot, rest, accept)) {
-      // Fall back to the neighbouring phase of the transition before giving up.
-      const std::string alternative = step.alignedStep < 0 ? graph.origin : graph.target;
-      const std::string second = alternative == graph.origin ? graph.target : graph.origin;
-      for (const std::string& a : {alternative, second}) {
-        if (a != action && hasClips(table, pools, a, foot, rest, accept)) {
-          plan.warnings.push_back("step " + std::to_string(step.step) + ": no " + action +
-                                  " clips of the " + footName(foot) + " foot; using " + a +
-                                  " clips");
-          action = a;
-          break;
-        }
-      }
-    }
-    std::vector<int> pool = rest == RestKind::None ? std::vector<int>{}
-                                                   : restClipPool(table, graph, foot, rest, accept);
-    if (pool.empty()) {
-      pool = poolOf(pools, action, foot, rest);
-      // Run and jog are one gait: a run step may be a jog clip near its speed (and back).
-      for (const char* related : {"run", "jog"}) {
-        if (related != action && relatedActions(action, related)) {
-          const std::vector<int>& more = poolOf(pools, related, foot, rest);
-          pool.insert(pool.end(), more.begin(), more.end());
-        }
-      }
-    }
-    RankingStep want;
-    want.action = action;
-    want.foot = foot;
-    want.wantedMps = step.wantedMps;
-    const size_t s = static_cast<size_t>(step.step);
-    const auto& v = plan.profile.speedsMps;
-    if (v.size() >= 2) {
-      want.wantedChangeMps = s == 0              ? v[1] - v[0]
-                             : s + 1 == v.size() ? v[s] - v[s - 1]
-                                                 : 0.5 * (v[s + 1] - v[s - 1]);
-    }
-    if (!graph.derived) {
-      want.transitionOrigin = graph.origin;
-      want.transitionTarget = graph.target;
-      want.measuredAlignedStep = step.alignedStep;
-    }
-    want.previousClips = previous;
-    want.previousStanceDownAtEnd = previousStanceDown;
-    want.previousFeetAtEnd = previousFeet;
-    const std::function<double(int)> factor =
-        options.speedFactor ? std::function<double(int)>([&](int c) {
-          return options.speedFactor(table.clips[static_cast<size_t>(c)]);
-        })
-                            : std::function<double(int)>();
-    const auto ranked =
-        rankClips(table.clips, neighbours, pool, want, traitsOf, accept, options.ranking, factor);
-    if (!ranked) {
-      throw SynthesisError(SynthesisError::Kind::NoClips,
-                           "step " + std::to_string(step.step) + " (aligned " +
-                               std::to_string(step.alignedStep) + "): the table has no usable '" +
-                               step.action + "' step clip of the " + footName(foot) + " foot" +
-                               (accept ? " on a compatible skeleton" : ""));
-    }
-    step.action = action;
-    step.rest = rest;
-    step.clips = ranked->choice;
-    step.ranking = ranked->ranking;
-    if (step.ranking.rulesRelaxed) {
-      plan.warnings.push_back("step " + std::to_string(step.step) + ": every candidate clip " +
-                              "turns or travels off its facing (" + step.ranking.best.front().rule +
-                              "); using the least bad");
-    }
-    previous = {step.clips.primary, step.clips.secondary};
-    if (options.traits) {
-      const ClipTraits& t = traitsOf(step.clips.primary);
-      previousStanceDown = t.stanceDownAtEnd;
-      previousFeet = std::array<std::array<double, 2>, 2>{
-          {{t.feet[1][0][0], t.feet[1][0][1]}, {t.feet[1][1][0], t.feet[1][1][1]}}};
-    }
-    foot = otherFoot(foot);
-  }
+  pickClipsPerStep(table, options, plan);
   return plan;
 }
 
