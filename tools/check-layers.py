@@ -26,7 +26,9 @@ LAYERS = {
     "cli": (["cli"], [r"stepgraph/(views|render|studio)/", VTK, QT]),
     "views": (["gui/views"], [r"stepgraph/(frontend|render|studio)/", QT, r"<CLI/"]),
     "render": (["gui/render"], [r"stepgraph/studio/", QT]),
-    "studio": (["gui/studio"], [r"stepgraph/(frontend|render)/", r"<CLI/"]),
+    # The studio parses its command line as the front ends do (frontend/TableOptions.h: the
+    # option table's view rows), but never reaches into the renderer.
+    "studio": (["gui/studio"], [r"stepgraph/render/"]),
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"][^>"]+[>"])')
 

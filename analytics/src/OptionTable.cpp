@@ -213,8 +213,8 @@ std::string optionsReferenceMarkdown() {
          "\n### Synthesis options\n\n`stepgraph synth` takes those with a flag; the studio's "
          "synthesis uses the defaults.\n\n" +
          optionsMarkdown("synthesis") +
-         "\n### Figure and view options\n\n`stepgraph render` (bars, bands, skeleton) and the "
-         "studio's `--mirrors`.\n\n" +
+         "\n### Figure and view options\n\n`stepgraph render` (bars, bands, grid, skeleton) and "
+         "the studio's `--mirrors`, `--panels` (or `--bars`) and `--frame`.\n\n" +
          optionsMarkdown("view");
 }
 

@@ -41,6 +41,11 @@ bool splitPair(const std::string& text, std::string& lo, std::string& hi) {
   return true;
 }
 
+// The row's flag, and the front end's other spelling of it.
+std::string flagNames(const OptionSpec& spec, const std::string& alsoAs) {
+  return alsoAs.empty() ? spec.flag : spec.flag + "," + alsoAs;
+}
+
 }  // namespace
 
 std::string tableHelp(const OptionSpec& spec, const std::string& help) {
@@ -78,28 +83,28 @@ CLI::Validator tableCheck(const OptionSpec& spec) {
 }
 
 CLI::Option* addTableOption(CLI::App* cmd, std::string_view key, double& value,
-                            const std::string& help) {
+                            const std::string& help, const std::string& alsoAs) {
   const OptionSpec& spec = row(key, OptionType::Number, OptionType::Number);
   if (spec.hasDefault) value = parseOptionNumber(spec, spec.defaultText);
-  return cmd->add_option(spec.flag, value, tableHelp(spec, help))
+  return cmd->add_option(flagNames(spec, alsoAs), value, tableHelp(spec, help))
       ->type_name(typeName(spec))
       ->check(tableCheck(spec));
 }
 
 CLI::Option* addTableOption(CLI::App* cmd, std::string_view key, int& value,
-                            const std::string& help) {
+                            const std::string& help, const std::string& alsoAs) {
   const OptionSpec& spec = row(key, OptionType::Integer, OptionType::Integer);
   if (spec.hasDefault) value = parseOptionInteger(spec, spec.defaultText);
-  return cmd->add_option(spec.flag, value, tableHelp(spec, help))
+  return cmd->add_option(flagNames(spec, alsoAs), value, tableHelp(spec, help))
       ->type_name(typeName(spec))
       ->check(tableCheck(spec));
 }
 
 CLI::Option* addTableOption(CLI::App* cmd, std::string_view key, std::string& value,
-                            const std::string& help) {
+                            const std::string& help, const std::string& alsoAs) {
   const OptionSpec& spec = row(key, OptionType::Choice, OptionType::Text);
   if (spec.hasDefault) value = spec.defaultText;
-  return cmd->add_option(spec.flag, value, tableHelp(spec, help))
+  return cmd->add_option(flagNames(spec, alsoAs), value, tableHelp(spec, help))
       ->type_name(typeName(spec))
       ->check(tableCheck(spec));
 }

@@ -733,9 +733,9 @@ void addRenderForms(CLI::App& render, int& exitCode) {
   skelCmd->add_option("files", skel->files, "Motion files (BVH, AMC); several play side by side")
       ->required()
       ->check(CLI::ExistingFile);
-  skelCmd->add_option("--frame", skel->frame,
-                      "Timeline frame to render (default 0), counted as the studio's timeline "
-                      "counts: analysis frames, 60 per second (leading T-pose frames skipped)");
+  addTableOption(skelCmd, "view.frame", skel->frame,
+                 "Timeline frame to render, counted as the studio's --frame and timeline count: "
+                 "analysis frames, 60 per second, the leading T-pose frames skipped");
   skelCmd->add_option("--frames", skel->frames,
                       "A:B:STEP, a PNG sequence into the --out folder (frames as for --frame)");
   skelCmd->add_flag("--no-contacts", skel->noContacts, "Do not detect and show foot contacts");

@@ -1,7 +1,12 @@
 #include "StudioArgs.h"
 
-#include <QCommandLineParser>
-#include <QCoreApplication>
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "stepgraph/frontend/AnalysisFlags.h"
+#include "stepgraph/frontend/FrontEnd.h"
+#include "stepgraph/frontend/TableOptions.h"
 
 namespace stepgraph::studio {
 
@@ -48,171 +53,146 @@ std::optional<SynthRequest> parseSynth(const QString& text, QString& error) {
 
 ParsedArgs parseStudioArgs(const QStringList& arguments) {
   ParsedArgs parsed;
-  QCommandLineParser parser;
-  parser.setApplicationDescription(QStringLiteral(
+  CLI::App app(
       "stepgraph-studio: load captures participant by participant, check every step, see the "
-      "transition graphs form and preview synthesised transitions."));
-  parser.addPositionalArgument(QStringLiteral("inputs"),
-                               QStringLiteral("A MANIFEST.tsv, a folder, or motion files."),
-                               QStringLiteral("[MANIFEST|FOLDER|FILES...]"));
-  const QCommandLineOption help(QStringList{"h", "help"}, "Show this help.");
-  const QCommandLineOption version(QStringList{"version"}, "Show the version.");
-  const QCommandLineOption screenshot(
-      "screenshot", "Load, wait for the analysis, grab the main window to FILE.png and exit.",
-      "FILE.png");
-  const QCommandLineOption config("config", "Analysis config (JSON, docs/config.md).", "FILE");
-  const QCommandLineOption annotations(
-      "annotations",
-      "Annotations file (docs/annotations.md) instead of annotations.json beside the manifest.",
-      "FILE");
-  const QCommandLineOption noAnnotations("no-annotations",
-                                         "Ignore annotations.json beside the manifest.");
-  const QCommandLineOption size("size", "Window size, e.g. 1280x800.", "WxH");
-  const QCommandLineOption select("select", "Select a transition.", "ORIGIN>TARGET");
-  const QCommandLineOption take("take", "Select a take (manifest file value).", "NAME");
-  const QCommandLineOption frame(
-      "frame",
-      "Show frame N of the selected take, counted on the studio's timeline: the analysed motion "
-      "at 60 fps (render skeleton --frame counts at the file's own rate).",
-      "N");
-  const QCommandLineOption bars("bars", "Step bars panel: before, after or both.", "MODE");
-  const QCommandLineOption follow("follow", "Camera follows the root: on or off.", "on|off");
-  const QCommandLineOption mirrors(
-      "mirrors",
-      "Mirrored copies in both charts: merge (folded into their captures, the default), show "
-      "or hide.",
-      "merge|show|hide");
-  const QCommandLineOption synth("synthesize", "Run a synthesis, e.g. walk>run:1.2:3.8:endpoint.",
-                                 "ORIGIN>TARGET[:V_FROM:V_TO[:PROFILE]]");
-  const QCommandLineOption beside("beside-nearest",
-                                  "Show the nearest real take beside the synthesis.");
-  const QCommandLineOption raise("show",
-                                 "Bring a panel to the front: session, bars, band, "
-                                 "synthesis, gait.",
-                                 "PANEL");
-  const QCommandLineOption noSettings("no-settings",
-                                      "Neither read nor write saved layout and settings.");
-  const QCommandLineOption timeout("timeout", "Give up a --screenshot after S seconds.", "S");
-  const QCommandLineOption outside("allow-outside-manifest",
-                                   "Read manifest rows that name files outside the manifest's "
-                                   "folder (refused by default, docs/reliability.md).");
-  parser.addOptions({help, version, config, annotations, noAnnotations, screenshot, size, select,
-                     take, frame, bars, follow, mirrors, synth, beside, raise, noSettings, timeout,
-                     outside});
+      "transition graphs form and preview synthesised transitions.",
+      "stepgraph-studio");
+  app.set_help_flag("-h,--help", "Show this help");
+  app.footer(
+      "Without an X display the studio exits with code 2; run headless under\n"
+      "  xvfb-run -a -s \"-screen 0 1280x1024x24\" stepgraph-studio ...");
+  bool version = false;
+  app.add_flag("--version", version, "Show the version");
 
-  auto fail = [&](const QString& message) {
+  std::vector<std::string> inputs;
+  app.add_option("inputs", inputs, "A MANIFEST.tsv, a folder of .bvh/.amc files, or motion files")
+      ->type_name("MANIFEST|FOLDER|FILES...");
+  // The command line's own flags where the studio does what a command does: the analysis config
+  // of every command that analyses, the view rows of the option table that `stepgraph render`
+  // binds too (one key, help, range and error for both).
+  cli::AnalysisFlags analysis;
+  cli::addAnalysisFlags(&app, analysis, cli::kConfigFlag,
+                        ", applied before loading as File > Load Analysis Config... does");
+  std::string mirrors, panels;
+  int frame = 0;
+  CLI::Option* mirrorsOption = cli::addTableOption(
+      &app, "view.mirrors", mirrors,
+      "Mirrored copies in both charts: merge (folded into their captures, the default), show "
+      "or hide");
+  // --bars is the studio's older spelling of the table's --panels.
+  CLI::Option* panelsOption = cli::addTableOption(
+      &app, "view.panels", panels, "Step bars panels: before alignment, after, or both", "--bars");
+  CLI::Option* frameOption = cli::addTableOption(
+      &app, "view.frame", frame,
+      "Show frame N of the selected take (or the synthesis), counted on the studio's timeline "
+      "as `stepgraph render skeleton --frame` counts: analysis frames, 60 per second, the "
+      "leading T-pose frames skipped");
+
+  std::string annotations, screenshot, size, select, take, follow, synth, raise;
+  bool noAnnotations = false, besideNearest = false, noSettings = false, outside = false;
+  int timeoutS = 300;
+  app.add_option("--annotations", annotations,
+                 "Annotations file (docs/annotations.md) instead of annotations.json beside the "
+                 "manifest");
+  app.add_flag("--no-annotations", noAnnotations, "Ignore annotations.json beside the manifest");
+  app.add_option("--screenshot", screenshot,
+                 "Load, wait for the analysis, grab the main window to FILE.png and exit")
+      ->type_name("FILE.png");
+  app.add_option("--size", size, "Window size, 320x240 to 8192x8192, e.g. 1280x800")
+      ->type_name("WxH");
+  app.add_option("--select", select, "Select a transition")->type_name("ORIGIN>TARGET");
+  app.add_option("--take", take,
+                 "Select a take (manifest file value; #mirror for the mirrored copy)")
+      ->type_name("NAME");
+  app.add_option("--follow", follow, "Camera follows the root: on or off")
+      ->type_name("on|off")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--synthesize", synth, "Run a synthesis, e.g. walk>run:1.2:3.8:endpoint")
+      ->type_name("ORIGIN>TARGET[:V_FROM:V_TO[:PROFILE]]");
+  app.add_flag("--beside-nearest", besideNearest,
+               "Show the nearest real take beside the synthesis");
+  app.add_option("--show", raise, "Bring a panel to the front")
+      ->type_name("session|bars|band|synthesis|gait")
+      ->check(CLI::IsMember({"session", "bars", "band", "synthesis", "gait"}));
+  app.add_flag("--no-settings", noSettings, "Neither read nor write saved layout and settings");
+  app.add_option("--timeout", timeoutS, "Give up a --screenshot after S seconds (default 300)")
+      ->type_name("S")
+      ->check(cli::wholeNumber(1));
+  app.add_flag("--allow-outside-manifest", outside,
+               "Read manifest rows that name files outside the manifest's folder (refused by "
+               "default, docs/reliability.md)");
+
+  auto fail = [&](const std::string& message) {
     parsed.exit = true;
     parsed.exitCode = 2;
-    parsed.message = message + QStringLiteral("\nTry 'stepgraph-studio --help'.");
+    parsed.message =
+        QString::fromStdString(message) + QStringLiteral("\nTry 'stepgraph-studio --help'.");
     return parsed;
   };
-  if (!parser.parse(arguments)) return fail(parser.errorText());
-  if (parser.isSet(help)) {
-    // QCommandLineParser::helpText() needs a QCoreApplication, which must not exist yet (the
-    // display check comes first): format the same text here.
-    QString text =
-        QStringLiteral("Usage: stepgraph-studio [options] [MANIFEST|FOLDER|FILES...]\n") +
-        parser.applicationDescription() + QStringLiteral("\n\nOptions:\n");
-    for (const QCommandLineOption& option :
-         {help, version, config, annotations, noAnnotations, screenshot, size, select, take, frame,
-          bars, follow, mirrors, synth, beside, raise, noSettings, timeout, outside}) {
-      QStringList names;
-      for (const QString& name : option.names())
-        names << (name.size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) + name;
-      QString left = QStringLiteral("  ") + names.join(QStringLiteral(", "));
-      if (!option.valueName().isEmpty()) left += QStringLiteral(" ") + option.valueName();
-      text += left.leftJustified(44) + QStringLiteral(" ") + option.description() +
-              QStringLiteral("\n");
-    }
-    text += QStringLiteral(
-        "\nArguments:\n  MANIFEST|FOLDER|FILES  a MANIFEST.tsv, a folder of .bvh/.amc files, or "
-        "motion files\n\nWithout an X display the studio exits with code 2; run headless under\n"
-        "  xvfb-run -a -s \"-screen 0 1280x1024x24\" stepgraph-studio ...\n");
+  // CLI11 reads the words last first; the program's name is not one of them.
+  std::vector<std::string> words;
+  for (int i = arguments.size() - 1; i >= 1; --i) words.push_back(arguments[i].toStdString());
+  try {
+    app.parse(words);
+  } catch (const CLI::CallForHelp&) {
     parsed.exit = true;
-    parsed.message = text;
+    parsed.message = QString::fromStdString(app.help());
     return parsed;
+  } catch (const CLI::ParseError& e) {
+    return fail(e.what());
   }
-  if (parser.isSet(version)) {
+  if (version) {
     parsed.exit = true;
     parsed.message = QStringLiteral("stepgraph-studio " STEPGRAPH_VERSION);
     return parsed;
   }
 
   StudioArgs& args = parsed.args;
-  args.inputs = parser.positionalArguments();
-  args.configPath = parser.value(config);
-  args.annotationsPath = parser.value(annotations);
-  args.noAnnotations = parser.isSet(noAnnotations);
-  args.allowOutsideManifest = parser.isSet(outside);
+  for (const std::string& input : inputs) args.inputs << QString::fromStdString(input);
+  args.configPath = QString::fromStdString(analysis.config);
+  args.annotationsPath = QString::fromStdString(annotations);
+  args.noAnnotations = noAnnotations;
+  args.allowOutsideManifest = outside;
   if (!args.annotationsPath.isEmpty() && args.noAnnotations)
-    return fail(QStringLiteral("--annotations and --no-annotations exclude each other"));
-  args.screenshotPath = parser.value(screenshot);
-  if (parser.isSet(screenshot) &&
+    return fail("--annotations and --no-annotations exclude each other");
+  args.screenshotPath = QString::fromStdString(screenshot);
+  if (app.count("--screenshot") &&
       !args.screenshotPath.endsWith(QStringLiteral(".png"), Qt::CaseInsensitive))
-    return fail(QStringLiteral("--screenshot '%1': the studio writes PNG only (supported: .png)")
-                    .arg(args.screenshotPath));
-  if (parser.isSet(size)) {
-    const QStringList wh = parser.value(size).split(QLatin1Char('x'));
+    return fail("--screenshot '" + screenshot + "': the studio writes PNG only (supported: .png)");
+  if (app.count("--size")) {
+    const QStringList wh = QString::fromStdString(size).split(QLatin1Char('x'));
     bool okW = false, okH = false;
     const int w = wh.size() == 2 ? wh[0].toInt(&okW) : 0;
     const int h = wh.size() == 2 ? wh[1].toInt(&okH) : 0;
     if (!okW || !okH || w < 320 || h < 240 || w > 8192 || h > 8192)
-      return fail(QStringLiteral("--size expects WxH between 320x240 and 8192x8192, got '%1'")
-                      .arg(parser.value(size)));
+      return fail("--size expects WxH between 320x240 and 8192x8192, got '" + size + "'");
     args.windowSize = QSize(w, h);
   }
-  args.select = parser.value(select);
+  args.select = QString::fromStdString(select);
   if (!args.select.isEmpty()) {
     QString o, t;
     if (!parseTransition(args.select, o, t))
-      return fail(QStringLiteral("--select expects ORIGIN>TARGET, got '%1'").arg(args.select));
+      return fail("--select expects ORIGIN>TARGET, got '" + select + "'");
   }
   // Read back from its spelling once, here; the studio passes the TakeRef from now on.
-  if (parser.isSet(take)) args.take = TakeRef::fromName(parser.value(take).toStdString());
-  if (parser.isSet(frame)) {
-    bool ok = false;
-    const int n = parser.value(frame).toInt(&ok);
-    if (!ok || n < 0)
-      return fail(
-          QStringLiteral("--frame expects a frame number >= 0, got '%1'").arg(parser.value(frame)));
-    args.frame = n;
-  }
-  args.barsMode = parser.value(bars);
-  if (!args.barsMode.isEmpty() && args.barsMode != "before" && args.barsMode != "after" &&
-      args.barsMode != "both")
-    return fail(
-        QStringLiteral("--bars expects before, after or both, got '%1'").arg(args.barsMode));
-  if (parser.isSet(mirrors)) {
-    args.mirrors = views::mirrorModeFromName(parser.value(mirrors).toStdString());
-    if (!args.mirrors)
-      return fail(QStringLiteral("--mirrors expects merge, show or hide, got '%1'")
-                      .arg(parser.value(mirrors)));
-  }
-  args.follow = parser.value(follow);
-  if (!args.follow.isEmpty() && args.follow != "on" && args.follow != "off")
-    return fail(QStringLiteral("--follow expects on or off, got '%1'").arg(args.follow));
-  if (parser.isSet(synth)) {
+  if (app.count("--take")) args.take = TakeRef::fromName(take);
+  if (frameOption->count()) args.frame = frame;
+  // Unset, the panels stay as the studio last showed them (the table's default is render's).
+  if (panelsOption->count()) args.barsMode = QString::fromStdString(panels);
+  if (mirrorsOption->count()) args.mirrors = views::mirrorModeFromName(mirrors);
+  args.follow = QString::fromStdString(follow);
+  if (app.count("--synthesize")) {
     QString error;
-    args.synth = parseSynth(parser.value(synth), error);
-    if (!args.synth) return fail(error);
+    args.synth = parseSynth(QString::fromStdString(synth), error);
+    if (!args.synth) return fail(error.toStdString());
   }
-  args.besideNearest = parser.isSet(beside);
-  args.raiseDock = parser.value(raise);
-  if (!args.raiseDock.isEmpty() &&
-      !QStringList{"session", "bars", "band", "synthesis", "gait"}.contains(args.raiseDock))
-    return fail(QStringLiteral("--show expects session, bars, band, synthesis or gait, got '%1'")
-                    .arg(args.raiseDock));
+  args.besideNearest = besideNearest;
+  args.raiseDock = QString::fromStdString(raise);
   // Screenshots must not depend on (or disturb) the user's saved layout.
-  args.noSettings = parser.isSet(noSettings) || !args.screenshotPath.isEmpty();
-  if (parser.isSet(timeout)) {
-    bool ok = false;
-    args.timeoutS = parser.value(timeout).toInt(&ok);
-    if (!ok || args.timeoutS <= 0)
-      return fail(
-          QStringLiteral("--timeout expects seconds > 0, got '%1'").arg(parser.value(timeout)));
-  }
+  args.noSettings = noSettings || !args.screenshotPath.isEmpty();
+  args.timeoutS = timeoutS;
   if (!args.screenshotPath.isEmpty() && args.inputs.isEmpty())
-    return fail(QStringLiteral("--screenshot needs a session to load (MANIFEST, FOLDER or FILES)"));
+    return fail("--screenshot needs a session to load (MANIFEST, FOLDER or FILES)");
   return parsed;
 }
 

@@ -58,6 +58,7 @@
 #include "VelocityControl.h"
 #include "VtkHost.h"
 #include "stepgraph/analytics/AnalysisOptionTable.h"
+#include "stepgraph/frontend/TableOptions.h"
 #include "stepgraph/io/AnalysisOutputs.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/Manifest.h"
@@ -137,6 +138,7 @@ class StudioTest : public QObject {
 
  private slots:
   void parsesArguments();
+  void viewFlagsAreTheOptionTablesRows();
   void loadsSamplesAndBuildsTree();
   void selectingTransitionUpdatesChartsAndTree();
   void selectingTakePlaysTenFrames();
@@ -207,6 +209,57 @@ void StudioTest::parsesArguments() {
   QVERIFY(help.exit);
   QCOMPARE(help.exitCode, 0);
   QVERIFY(help.message.contains("--screenshot"));
+}
+
+namespace {
+// What a command-line front end that binds row `key` (as `stepgraph render` does) says of
+// `flag value`: CLI11's error through the table's own check.
+std::string tableError(const char* key, const char* value) {
+  CLI::App app;
+  std::string bound;
+  int number = 0;
+  if (option(key).type == OptionType::Integer)
+    stepgraph::cli::addTableOption(&app, key, number);
+  else
+    stepgraph::cli::addTableOption(&app, key, bound);
+  try {
+    app.parse(std::vector<std::string>{value, option(key).flag});
+  } catch (const CLI::ParseError& e) {
+    return e.what();
+  }
+  return {};
+}
+}  // namespace
+
+void StudioTest::viewFlagsAreTheOptionTablesRows() {
+  // The flags the studio shares with `stepgraph render` are the option table's view rows: the
+  // row's flag (--panels, with the studio's older --bars), its choices and its range, and the
+  // very error a render command gives for the same bad value.
+  QCOMPARE(parseStudioArgs({"s", "--panels", "after"}).args.barsMode, QString("after"));
+  QCOMPARE(parseStudioArgs({"s", "--bars", "before"}).args.barsMode, QString("before"));
+  QVERIFY(parseStudioArgs({"s"}).args.barsMode.isEmpty());  // unset: as the panel last was
+  QVERIFY(parseStudioArgs({"s", "--mirrors", "hide"}).args.mirrors == views::MirrorMode::Hide);
+  QCOMPARE(*parseStudioArgs({"s", "--frame", "0"}).args.frame, 0);
+  struct Bad {
+    QStringList args;
+    const char* key;
+    const char* value;
+  };
+  for (const Bad& bad : {Bad{{"s", "--mirrors", "twice"}, "view.mirrors", "twice"},
+                         Bad{{"s", "--panels", "sideways"}, "view.panels", "sideways"},
+                         Bad{{"s", "--frame", "-3"}, "view.frame", "-3"},
+                         Bad{{"s", "--frame", "1.5"}, "view.frame", "1.5"}}) {
+    const ParsedArgs e = parseStudioArgs(bad.args);
+    QVERIFY2(e.exit && e.exitCode == 2, qPrintable(bad.args.join(' ')));
+    const std::string expected = tableError(bad.key, bad.value);
+    QVERIFY(!expected.empty());
+    QCOMPARE(e.message.split('\n').first(), QString::fromStdString(expected));
+  }
+  // --help lists the rows' flags with the table's choices.
+  const QString help = parseStudioArgs({"s", "--help"}).message;
+  for (const char* text : {"--panels", "--bars", "--mirrors", "merge|show|hide",
+                           "before|after|both", "--frame", "--config"})
+    QVERIFY2(help.contains(text), text);
 }
 
 void StudioTest::loadsSamplesAndBuildsTree() {

@@ -23,15 +23,17 @@ std::string tableHelp(const OptionSpec& spec, const std::string& help = {});
 CLI::Validator tableCheck(const OptionSpec& spec);
 
 /// Binds row `key` to `value` under the row's flag. A row with a default sets `value` to it;
-/// one without leaves `value` as the caller set it (0: "not given"). Throws std::logic_error for
-/// a key the table lacks or a row of another type.
+/// one without leaves `value` as the caller set it (0: "not given"). `alsoAs` adds another
+/// spelling of the flag that a front end kept from before the row ("--bars" beside the row's
+/// "--panels" in the studio). Throws std::logic_error for a key the table lacks or a row of
+/// another type.
 CLI::Option* addTableOption(CLI::App* cmd, std::string_view key, double& value,
-                            const std::string& help = {});
+                            const std::string& help = {}, const std::string& alsoAs = {});
 CLI::Option* addTableOption(CLI::App* cmd, std::string_view key, int& value,
-                            const std::string& help = {});
+                            const std::string& help = {}, const std::string& alsoAs = {});
 /// A choice (or text) row.
 CLI::Option* addTableOption(CLI::App* cmd, std::string_view key, std::string& value,
-                            const std::string& help = {});
+                            const std::string& help = {}, const std::string& alsoAs = {});
 
 /// Every synthesis row with a flag, bound into `settings` (its defaults are the table's):
 /// --profile, --clamp, --seam-halflife, --time-scale LO:HI, --stride-scale LO:HI,
