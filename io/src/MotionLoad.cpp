@@ -69,10 +69,15 @@ std::vector<std::filesystem::path> motionFiles(const std::filesystem::path& path
   return files;
 }
 
-bool isTakeFile(const std::filesystem::path& path) {
-  const std::string extension = toLower(path.extension().string());
+const std::vector<std::string>& takeFileExtensions() {
   // C3D too: a lab capture is a marker take (loadMotion), or a load failure that says why.
-  return extension == ".bvh" || extension == ".amc" || extension == ".c3d";
+  static const std::vector<std::string> extensions = {".bvh", ".amc", ".c3d"};
+  return extensions;
+}
+
+bool isTakeFile(const std::filesystem::path& path) {
+  const std::vector<std::string>& known = takeFileExtensions();
+  return std::find(known.begin(), known.end(), toLower(path.extension().string())) != known.end();
 }
 
 Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options) {
@@ -87,7 +92,7 @@ Motion loadMotion(const std::filesystem::path& path, const LoadOptions& options)
   if (extension == ".c3d") return detail::loadMarkerMotion(path, options);
   throw ParseError(path.string(), 0,
                    "unknown motion file type '" + path.extension().string() +
-                       "': expected .bvh, .amc (with its .asf) or .asf");
+                       "': expected .bvh, .amc (with its .asf), .asf or .c3d");
 }
 
 }  // namespace stepgraph::io

@@ -22,6 +22,7 @@
 #include "MainWindow.h"
 #include "PlaybackPanel.h"
 #include "Timeline.h"
+#include "stepgraph/io/MotionIO.h"
 
 namespace stepgraph::studio {
 
@@ -204,10 +205,14 @@ void MainWindow::updateRecentMenu() {
 
 void MainWindow::openDialog() {
   const QString dir = settings_.value("dirs/open", QDir::homePath()).toString();
+  // The motions are those a session opens as takes (io::isTakeFile), C3D lab files too.
+  QString motions;
+  for (const std::string& extension : io::takeFileExtensions())
+    motions += (motions.isEmpty() ? "*" : " *") + QString::fromStdString(extension);
   const QStringList paths = QFileDialog::getOpenFileNames(
       this, tr("Open session"), dir,
-      tr("Sessions and motions (*.tsv *.bvh *.amc);;Manifests (*.tsv);;Motions (*.bvh *.amc);;"
-         "All files (*)"));
+      tr("Sessions and motions (*.tsv %1);;Manifests (*.tsv);;Motions (%1);;All files (*)")
+          .arg(motions));
   if (paths.isEmpty()) return;
   settings_.setValue("dirs/open", QFileInfo(paths.front()).absolutePath());
   openInputs(paths);

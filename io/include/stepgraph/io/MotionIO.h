@@ -47,6 +47,9 @@ constexpr double kDefaultAmcFrameTimeS = 1.0 / 120.0;
 /// any case), rather than a manifest or a folder. The one answer to "is this a motion file?":
 /// folder listing, the studio's inputs and its annotations lookup all ask here.
 bool isTakeFile(const std::filesystem::path& path);
+/// The extensions isTakeFile accepts, lower case with their dot (".bvh", ".amc", ".c3d"): for
+/// what lists them to a user (the studio's open dialog's filter).
+const std::vector<std::string>& takeFileExtensions();
 
 /// Loads by extension: .bvh; .amc (skeleton from options.skeletonPath or findAsfForAmc);
 /// .asf alone gives the skeleton as a one-frame rest-pose motion; .c3d gives the marker skeleton
