@@ -1,22 +1,18 @@
 #include "stepgraph/analytics/SynthesisAcceptance.h"
 
 #include <cmath>
-#include <cstdio>
+#include <string>
+
+#include "stepgraph/analytics/Text.h"
 
 namespace stepgraph {
 
 namespace {
 
-std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
-  return buf;
-}
-
 AcceptanceCheck flights(const MotionQuality& q, const AcceptanceThresholds& t) {
   AcceptanceCheck c{"flights", true, "", ""};
-  c.limit = format("every fitted flight falls at %.1f-%.1f m/s^2", t.flightGravityMinMps2,
-                   t.flightGravityMaxMps2);
+  c.limit = "every fitted flight falls at " + fixedText(t.flightGravityMinMps2, 1) + "-" +
+            fixedText(t.flightGravityMaxMps2, 1) + " m/s^2";
   int fitted = 0;
   for (const FlightQuality& f : q.flights) {
     if (!f.gravityMps2) continue;
@@ -25,14 +21,20 @@ AcceptanceCheck flights(const MotionQuality& q, const AcceptanceThresholds& t) {
       c.met = false;
   }
   if (fitted == 0) {
-    c.measured = q.flights.empty() ? "no flight"
-                                   : format("%.0f flight(s), none long enough to fit",
-                                            static_cast<double>(q.flights.size()));
+    c.measured = q.flights.empty()
+                     ? "no flight"
+                     : std::to_string(q.flights.size()) + " flight(s), none long enough to fit";
   } else {
-    c.measured = format("%.0f fitted flight(s) fall at %.1f-%.1f m/s^2", fitted,
-                        *q.minFlightGravityMps2(), *q.maxFlightGravityMps2());
+    c.measured = std::to_string(fitted) + " fitted flight(s) fall at " +
+                 fixedText(*q.minFlightGravityMps2(), 1) + "-" +
+                 fixedText(*q.maxFlightGravityMps2(), 1) + " m/s^2";
   }
   return c;
+}
+
+std::string movingEndLimit(const AcceptanceThresholds& t, double askedMps) {
+  return "the step at that end within " + fixedText(t.movingEndToleranceMps, 2) + " m/s of " +
+         fixedText(askedMps, 2) + " m/s";
 }
 
 AcceptanceCheck end(const MotionQuality& q, const QualityExpectations& e,
@@ -45,31 +47,28 @@ AcceptanceCheck end(const MotionQuality& q, const QualityExpectations& e,
     const bool still = w.maxSpeedMps < t.restEndMaxSpeedMps && w.bothFeetDown;
     const bool speed = std::abs(w.meanSpeedMps - asked) <= t.movingEndToleranceMps;
     c.met = still && speed;
-    c.limit = format(
-        "at rest: the root under %.2f m/s over the %.1f s at that end, both feet "
-        "down, at the asked %.2f m/s",
-        t.restEndMaxSpeedMps, w.windowS, asked);
-    c.measured =
-        format("root at %.2f m/s (fastest frame %.2f m/s)", w.meanSpeedMps, w.maxSpeedMps) +
-        (w.bothFeetDown ? ", both feet down" : ", not both feet down");
+    c.limit = "at rest: the root under " + fixedText(t.restEndMaxSpeedMps, 2) + " m/s over the " +
+              fixedText(w.windowS, 1) + " s at that end, both feet down, at the asked " +
+              fixedText(asked, 2) + " m/s";
+    c.measured = "root at " + fixedText(w.meanSpeedMps, 2) + " m/s (fastest frame " +
+                 fixedText(w.maxSpeedMps, 2) + " m/s)" +
+                 (w.bothFeetDown ? ", both feet down" : ", not both feet down");
     if (still && !speed)
-      c.measured += format("; a rest is still, so %.2f m/s cannot be met at rest", asked);
+      c.measured += "; a rest is still, so " + fixedText(asked, 2) + " m/s cannot be met at rest";
     return c;
   }
   // A moving end: the first (last) intended step's achieved speed.
   if (q.steps.empty()) {
     c.met = false;
     c.measured = "no steps to measure";
-    c.limit =
-        format("the step at that end within %.2f m/s of %.2f m/s", t.movingEndToleranceMps, asked);
+    c.limit = movingEndLimit(t, asked);
     return c;
   }
   const StepSpeedQuality& s = atStart ? q.steps.front() : q.steps.back();
   c.met = std::abs(s.achievedMps - asked) <= t.movingEndToleranceMps;
-  c.limit =
-      format("the step at that end within %.2f m/s of %.2f m/s", t.movingEndToleranceMps, asked);
-  c.measured = format("step %.0f reaches %.2f m/s", static_cast<double>(s.index), s.achievedMps) +
-               (s.redetected ? "" : " (over its frames: no re-detected step matches it)");
+  c.limit = movingEndLimit(t, asked);
+  c.measured = "step " + std::to_string(s.index) + " reaches " + fixedText(s.achievedMps, 2) +
+               " m/s" + (s.redetected ? "" : " (over its frames: no re-detected step matches it)");
   return c;
 }
 

@@ -1,20 +1,12 @@
 #include "stepgraph/analytics/SynthesisProfile.h"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
+#include <string>
+
+#include "stepgraph/analytics/Text.h"
 
 namespace stepgraph {
-
-namespace {
-
-std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
-  return buf;
-}
-
-}  // namespace
 
 const char* profileKindName(ProfileKind kind) {
   switch (kind) {
@@ -56,10 +48,9 @@ VelocityProfile computeVelocityProfile(const std::vector<double>& meanMps, doubl
   };
 
   if (n == 1 && vnMps != v1Mps) {
-    profile.warnings.push_back(
-        format("the transition has a single step: only the origin velocity %.3f m/s can be met "
-               "(target %.3f m/s ignored)",
-               v1Mps, vnMps));
+    profile.warnings.push_back("the transition has a single step: only the origin velocity " +
+                               fixedText(v1Mps, 3) + " m/s can be met (target " +
+                               fixedText(vnMps, 3) + " m/s ignored)");
   }
 
   switch (kind) {
@@ -69,18 +60,19 @@ VelocityProfile computeVelocityProfile(const std::vector<double>& meanMps, doubl
         // Eq. (1) is undefined; the closest pure scale matches the mean of the endpoints.
         profile.lambda = (m1 + mn) > 1e-9 ? (v1Mps + vnMps) / (m1 + mn) : 1.0;
         profile.warnings.push_back(
-            format("literal profile: |v1_mean - vn_mean| = 0, equation (1) is undefined; using "
-                   "lambda = (v1 + vn) / (v1_mean + vn_mean) = %.4f",
-                   profile.lambda));
+            "literal profile: |v1_mean - vn_mean| = 0, equation (1) is undefined; using "
+            "lambda = (v1 + vn) / (v1_mean + vn_mean) = " +
+            fixedText(profile.lambda, 4));
       } else {
         profile.lambda = std::abs(v1Mps - vnMps) / denominator;
       }
       for (size_t s = 0; s < n; ++s) profile.speedsMps[s] = profile.lambda * meanMps[s];
       if (profile.lambda > 2.0 || profile.lambda < 0.5) {
         profile.warnings.push_back(
-            format("literal profile: lambda = %.3f scales every step of the graph (|v1 - vn| = "
-                   "%.3f m/s against |v1_mean - vn_mean| = %.3f m/s)",
-                   profile.lambda, std::abs(v1Mps - vnMps), denominator));
+            "literal profile: lambda = " + fixedText(profile.lambda, 3) +
+            " scales every step of the graph (|v1 - vn| = " +
+            fixedText(std::abs(v1Mps - vnMps), 3) +
+            " m/s against |v1_mean - vn_mean| = " + fixedText(denominator, 3) + " m/s)");
       }
       break;
     }
@@ -90,9 +82,9 @@ VelocityProfile computeVelocityProfile(const std::vector<double>& meanMps, doubl
         profile.lambda = (vnMps - v1Mps) / denominator;
         if (profile.lambda < 0.0) {
           profile.warnings.push_back(
-              format("endpoint profile: the requested change (%.3f m/s) opposes the graph's "
-                     "(%.3f m/s): lambda' = %.4f mirrors the graph's shape",
-                     vnMps - v1Mps, denominator, profile.lambda));
+              "endpoint profile: the requested change (" + fixedText(vnMps - v1Mps, 3) +
+              " m/s) opposes the graph's (" + fixedText(denominator, 3) +
+              " m/s): lambda' = " + fixedText(profile.lambda, 4) + " mirrors the graph's shape");
         }
         for (size_t s = 0; s < n; ++s) {
           profile.speedsMps[s] = v1Mps + profile.lambda * (meanMps[s] - m1);
@@ -104,10 +96,10 @@ VelocityProfile computeVelocityProfile(const std::vector<double>& meanMps, doubl
         profile.lambda = 1.0;
         if (n > 1) {
           profile.warnings.push_back(
-              format("endpoint profile: |vn_mean - v1_mean| = %.4f m/s is below %.2f m/s, so "
-                     "lambda' is unstable; using the offset form v(s) = v_mean(s) + a ramp of "
-                     "offsets",
-                     std::abs(denominator), kProfileDenominatorEpsMps));
+              "endpoint profile: |vn_mean - v1_mean| = " + fixedText(std::abs(denominator), 4) +
+              " m/s is below " + fixedText(kProfileDenominatorEpsMps, 2) +
+              " m/s, so lambda' is unstable; using the offset form v(s) = v_mean(s) + a ramp of "
+              "offsets");
         }
         for (size_t s = 0; s < n; ++s) {
           profile.speedsMps[s] = meanMps[s] + (1.0 - t(s)) * (v1Mps - m1) + t(s) * (vnMps - mn);
@@ -126,8 +118,8 @@ VelocityProfile computeVelocityProfile(const std::vector<double>& meanMps, doubl
 
   for (size_t s = 0; s < n; ++s) {
     if (profile.speedsMps[s] < 0.0) {
-      profile.warnings.push_back(format("step %.0f: the profile gives %.3f m/s; clamped to 0",
-                                        static_cast<double>(s), profile.speedsMps[s]));
+      profile.warnings.push_back("step " + std::to_string(s) + ": the profile gives " +
+                                 fixedText(profile.speedsMps[s], 3) + " m/s; clamped to 0");
       profile.speedsMps[s] = 0.0;
     }
   }

@@ -2,17 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <set>
+
+#include "stepgraph/analytics/Text.h"
 
 namespace stepgraph {
 
 namespace {
 
 std::string mps(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  return buf;
+  return fixedText(v, 3);
 }
 
 std::set<std::string> knownActions(const LookupTable& table) {

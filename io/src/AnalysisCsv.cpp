@@ -1,7 +1,7 @@
 // steps.csv and graphs.csv (AnalysisOutputs.h).
-#include <cstdio>
 #include <string>
 
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AnalysisOutputs.h"
 
 namespace stepgraph::io {
@@ -23,9 +23,7 @@ void field(std::string& out, const std::string& value) {
 }
 
 void number(std::string& out, double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.6f", v);
-  out += buf;
+  out += fixedText(v, 6);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/ParseError.h"
 
 namespace stepgraph::io {
@@ -59,9 +60,7 @@ void text(std::string& out, const std::string& value) {
 
 void number(std::string& out, double v) {
   if (!std::isfinite(v)) return;  // not measured: an empty field
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.6f", v);
-  out += buf;
+  out += fixedText(v, 6);
 }
 
 // One row being written: fields separated by commas.

@@ -9,39 +9,11 @@
 #include <type_traits>
 
 #include "CairoText.h"
+#include "stepgraph/io/SafeText.h"
 
 namespace stepgraph::views::figure {
 
 namespace {
-
-/// The length of the well-formed UTF-8 sequence at text[i], or 0 (RFC 3629: no overlong forms,
-/// surrogates or code points past U+10FFFF).
-size_t utf8SequenceLength(const std::string& text, size_t i) {
-  const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char b0 = byte(i);
-  if (b0 < 0x80) return 1;
-  size_t n = 0;
-  unsigned char lo = 0x80, hi = 0xbf;
-  if (b0 >= 0xc2 && b0 <= 0xdf) {
-    n = 2;
-  } else if (b0 >= 0xe0 && b0 <= 0xef) {
-    n = 3;
-    if (b0 == 0xe0) lo = 0xa0;
-    if (b0 == 0xed) hi = 0x9f;
-  } else if (b0 >= 0xf0 && b0 <= 0xf4) {
-    n = 4;
-    if (b0 == 0xf0) lo = 0x90;
-    if (b0 == 0xf4) hi = 0x8f;
-  } else {
-    return 0;
-  }
-  if (i + n > text.size()) return 0;
-  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
-  for (size_t k = 2; k < n; ++k) {
-    if ((byte(i + k) & 0xc0) != 0x80) return 0;
-  }
-  return n;
-}
 
 thread_local std::string tCurrentFont = kFontFamily;
 
@@ -60,19 +32,8 @@ FontScope::~FontScope() {
 }
 
 std::string drawableText(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (size_t i = 0; i < text.size();) {
-    const size_t n = utf8SequenceLength(text, i);
-    if (n == 0) {
-      out += "\xef\xbf\xbd";  // U+FFFD REPLACEMENT CHARACTER
-      ++i;
-    } else {
-      out.append(text, i, n);
-      i += n;
-    }
-  }
-  return out;
+  // The file layer's one UTF-8 check (SafeText.h): every ill-formed byte becomes U+FFFD.
+  return io::validUtf8(text);
 }
 
 TextExtent measureText(const std::string& rawText, double sizePt, bool bold) {

@@ -22,9 +22,8 @@ double lineHeight(double sizePt) {
 }  // namespace
 
 std::string formatNumber(double v, int decimals) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  std::string s = buffer;
+  // The numbers' one fixed-point spelling (analytics/Text.h), without the sign of a rounded -0.
+  const std::string s = fixedText(v, decimals);
   return s == "-0" ? "0" : s;
 }
 
