@@ -13,6 +13,7 @@
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/SynthesisReport.h"
+#include "stepgraph/pipeline/OutputSet.h"
 #include "stepgraph/pipeline/WrittenQuality.h"
 
 namespace stepgraph::cli {
@@ -26,10 +27,12 @@ struct MeasureArgs {
 int runMeasure(const MeasureArgs& args) {
   try {
     if (!args.json.empty()) {
-      std::vector<std::filesystem::path> inputs{args.motion};
-      if (!args.report.empty()) inputs.push_back(args.report);
-      if (!args.table.empty()) inputs.push_back(args.table);
-      io::refuseOverwritingInputs({{"--json", args.json}}, inputs);
+      // The one list of what no output may replace: the motion's files (an .amc's .asf too),
+      // the report and the table.
+      pipeline::ProtectedInputs inputs;
+      for (const std::filesystem::path& file : io::motionFiles(args.motion)) inputs.file(file);
+      inputs.file(args.report).file(args.table);
+      inputs.refuse({{"--json", args.json}});
     }
     QualityExpectations expectations;
     if (!args.report.empty()) {
@@ -43,8 +46,7 @@ int runMeasure(const MeasureArgs& args) {
           pipeline::tableStepConfig(io::readLookupTable(io::lookupTableFile(args.table)));
     }
     setCurrentFile(args.motion);
-    const MotionQuality quality =
-        measureMotionQuality(io::loadMotion(args.motion), expectations, options);
+    const MotionQuality quality = pipeline::measureMotionFile(args.motion, expectations, options);
     printQualitySummary(quality, expectations, args.motion, std::cout);
     if (!args.json.empty()) {
       io::writeFileAtomic(args.json,

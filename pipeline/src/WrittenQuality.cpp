@@ -21,4 +21,10 @@ MotionQuality measureWrittenFile(const std::filesystem::path& bvh,
   return measureMotionQuality(io::readBvh(bvh), expectations, options);
 }
 
+MotionQuality measureMotionFile(const std::filesystem::path& motion,
+                                const QualityExpectations& expectations,
+                                const QualityOptions& options) {
+  return measureMotionQuality(io::loadMotion(motion), expectations, options);
+}
+
 }  // namespace stepgraph::pipeline

@@ -26,5 +26,10 @@ MotionQuality measureWrittenBvh(std::string_view bvhText, const std::string& dis
 MotionQuality measureWrittenFile(const std::filesystem::path& bvh,
                                  const QualityExpectations& expectations,
                                  const QualityOptions& options = {});
+/// The same for any motion file io loads (BVH, ASF/AMC, C3D: io::loadMotion), a capture as
+/// well as a synthesis: `stepgraph measure`.
+MotionQuality measureMotionFile(const std::filesystem::path& motion,
+                                const QualityExpectations& expectations,
+                                const QualityOptions& options = {});
 
 }  // namespace stepgraph::pipeline
