@@ -186,16 +186,10 @@ TEST(Reliability, AFullDiskDuringAnalyzeLeavesThePreviousSetUnchanged) {
   const std::string command = "ulimit -f 64; trap '' XFSZ; exec " +
                               test::shellQuote(test::cliPath()) + " analyze --no-mirror " +
                               test::shellQuote(manifest) + " --out " +
-                              test::shellQuote(out.string()) + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buffer[4096];
-  size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status)) << output;
-  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
+                              test::shellQuote(out.string());
+  const test::CliResult ran = test::runShell(command);
+  const std::string& output = ran.out;
+  EXPECT_EQ(ran.exitCode, 1) << output;
   EXPECT_NE(output.find("cannot write the outputs"), std::string::npos) << output;
   std::map<std::string, std::string> after;
   for (const auto& e : fs::recursive_directory_iterator(out)) {

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "CliRun.h"
 #include "TestData.h"
 #include "stepgraph/io/AtomicFile.h"
 
@@ -23,37 +24,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The CLI: STEPGRAPH_CLI_PATH (compile definition) or $STEPGRAPH_CLI, else the build tree's
-// cli/stepgraph next to this test's folder (<build>/tests/cli/<test> -> <build>/cli/stepgraph).
+// The CLI, run through the shell with stderr folded into the output (tests/support/CliRun.h).
 fs::path cliPath() {
-#ifdef STEPGRAPH_CLI_PATH
-  return STEPGRAPH_CLI_PATH;
-#else
-  if (const char* env = std::getenv("STEPGRAPH_CLI"); env && *env) return env;
-  std::array<char, 4096> buf{};
-  const ssize_t n = ::readlink("/proc/self/exe", buf.data(), buf.size() - 1);
-  if (n <= 0) return {};
-  return fs::path(std::string(buf.data(), static_cast<size_t>(n))).parent_path() / ".." / ".." /
-         "cli" / "stepgraph";
-#endif
+  return stepgraph::test::cliPath();
 }
 
-struct CliRun {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr
-};
-
-CliRun run(const std::string& args) {
-  const std::string command = "\"" + cliPath().string() + "\" " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  size_t got;
-  while ((got = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), got);
-  const int status = ::pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+stepgraph::test::CliResult run(const std::string& args) {
+  return stepgraph::test::runShell(stepgraph::test::shellQuote(cliPath().string()) + " " + args);
 }
 
 class SynthCommand : public ::testing::Test {
@@ -63,11 +40,11 @@ class SynthCommand : public ::testing::Test {
     dir_ = std::make_unique<fs::path>(fs::temp_directory_path() /
                                       ("stepgraph-synthcli-" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
-    const CliRun analysed =
+    const stepgraph::test::CliResult analysed =
         run("analyze \"" + (stepgraph::test::mocapDir() / "MANIFEST.tsv").string() + "\" --out \"" +
             (*dir_ / "table").string() + "\"");
     tableOk_ = analysed.exitCode == 0;
-    if (!tableOk_) std::fprintf(stderr, "analyze failed:\n%s\n", analysed.output.c_str());
+    if (!tableOk_) std::fprintf(stderr, "analyze failed:\n%s\n", analysed.out.c_str());
   }
   static void TearDownTestSuite() {
     if (dir_) fs::remove_all(*dir_);
@@ -94,10 +71,10 @@ bool SynthCommand::tableOk_ = false;
 TEST_F(SynthCommand, SuccessWritesABvhThatInspectLoads) {
   const fs::path bvh = out("walk_run.bvh");
   const fs::path report = out("walk_run.json");
-  const CliRun r =
+  const stepgraph::test::CliResult r =
       run("synth " + table() + " --from walk --to run --v-from 1.2 --v-to 3.8 --out \"" +
           bvh.string() + "\" --report \"" + report.string() + "\"");
-  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.out;
   ASSERT_TRUE(fs::exists(bvh));
   ASSERT_TRUE(fs::exists(report));
   std::ifstream in(report);
@@ -105,10 +82,10 @@ TEST_F(SynthCommand, SuccessWritesABvhThatInspectLoads) {
   EXPECT_EQ(json["schema"], "stepgraph.synthesis/1");
   EXPECT_DOUBLE_EQ(json["steps"].front()["wanted_mps"].get<double>(), 1.2);
   EXPECT_DOUBLE_EQ(json["steps"].back()["wanted_mps"].get<double>(), 3.8);
-  const CliRun inspect = run("inspect \"" + bvh.string() + "\"");
-  EXPECT_EQ(inspect.exitCode, 0) << inspect.output;
-  EXPECT_NE(inspect.output.find(std::to_string(json["frames"].get<int>())), std::string::npos)
-      << inspect.output;
+  const stepgraph::test::CliResult inspect = run("inspect \"" + bvh.string() + "\"");
+  EXPECT_EQ(inspect.exitCode, 0) << inspect.out;
+  EXPECT_NE(inspect.out.find(std::to_string(json["frames"].get<int>())), std::string::npos)
+      << inspect.out;
 }
 
 // The report's quality is the written file's, read back: `stepgraph measure` on the same file
@@ -116,23 +93,22 @@ TEST_F(SynthCommand, SuccessWritesABvhThatInspectLoads) {
 TEST_F(SynthCommand, TheReportsQualityIsMeasuredOnTheWrittenFile) {
   const fs::path bvh = out("walk_stop.bvh");
   const fs::path report = out("walk_stop.json");
-  const CliRun r =
+  const stepgraph::test::CliResult r =
       run("synth " + table() + " --from walk --to stop --v-from 1.2 --v-to 0 --out \"" +
           bvh.string() + "\" --report \"" + report.string() + "\"");
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find("quality of " + bvh.string() + " (read back"), std::string::npos)
-      << r.output;
-  EXPECT_NE(r.output.find("met      end"), std::string::npos) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("quality of " + bvh.string() + " (read back"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("met      end"), std::string::npos) << r.out;
   std::ifstream in(report);
   const auto json = nlohmann::json::parse(in);
   const auto& q = json["quality"];
   EXPECT_EQ(q["measured_on"], "the BVH as written: " + bvh.string());
   EXPECT_TRUE(q["end"]["both_feet_down"].get<bool>());
   EXPECT_LT(q["end"]["max_speed_mps"].get<double>(), 0.1);
-  const CliRun measured =
+  const stepgraph::test::CliResult measured =
       run("measure \"" + bvh.string() + "\" --synthesis-report \"" + report.string() + "\" " +
           table() + " --json \"" + out("walk_stop.quality.json").string() + "\"");
-  ASSERT_EQ(measured.exitCode, 0) << measured.output;
+  ASSERT_EQ(measured.exitCode, 0) << measured.out;
   std::ifstream again(out("walk_stop.quality.json"));
   const auto second = nlohmann::json::parse(again);
   EXPECT_DOUBLE_EQ(second["heading_drift_deg"].get<double>(), q["heading_drift_deg"].get<double>());
@@ -140,8 +116,9 @@ TEST_F(SynthCommand, TheReportsQualityIsMeasuredOnTheWrittenFile) {
                    q["max_seam_acceleration_ratio"].get<double>());
   EXPECT_EQ(second["foot_lock"]["missed_frames"], q["foot_lock"]["missed_frames"]);
   // The measurement never replaces its input.
-  const CliRun clobber = run("measure \"" + bvh.string() + "\" --json \"" + bvh.string() + "\"");
-  EXPECT_EQ(clobber.exitCode, 1) << clobber.output;
+  const stepgraph::test::CliResult clobber =
+      run("measure \"" + bvh.string() + "\" --json \"" + bvh.string() + "\"");
+  EXPECT_EQ(clobber.exitCode, 1) << clobber.out;
   EXPECT_TRUE(fs::exists(bvh));
 }
 
@@ -152,56 +129,57 @@ TEST_F(SynthCommand, TableMayBeTheAnalyzeFolder) {
     return nlohmann::json::parse(in)["frames"].get<int>();
   };
   const std::string request = " --from walk --to run --v-from 1.2 --v-to 3.8 -q --out \"";
-  const CliRun byFile = run("synth " + table() + request + out("file.bvh").string() +
-                            "\" --report \"" + out("file.json").string() + "\"");
-  ASSERT_EQ(byFile.exitCode, 0) << byFile.output;
-  const CliRun byFolder =
+  const stepgraph::test::CliResult byFile =
+      run("synth " + table() + request + out("file.bvh").string() + "\" --report \"" +
+          out("file.json").string() + "\"");
+  ASSERT_EQ(byFile.exitCode, 0) << byFile.out;
+  const stepgraph::test::CliResult byFolder =
       run("synth --table \"" + (*dir_ / "table").string() + "\"" + request +
           out("folder.bvh").string() + "\" --report \"" + out("folder.json").string() + "\"");
-  ASSERT_EQ(byFolder.exitCode, 0) << byFolder.output;
+  ASSERT_EQ(byFolder.exitCode, 0) << byFolder.out;
   EXPECT_EQ(frames(out("folder.json")), frames(out("file.json")));
 
   const fs::path empty = out("empty_folder");
   fs::create_directories(empty);
-  const CliRun missing =
+  const stepgraph::test::CliResult missing =
       run("synth --table \"" + empty.string() + "\"" + request + out("x.bvh").string() + "\"");
-  EXPECT_EQ(missing.exitCode, 1) << missing.output;
-  EXPECT_NE(missing.output.find("has no lookup.json"), std::string::npos) << missing.output;
+  EXPECT_EQ(missing.exitCode, 1) << missing.out;
+  EXPECT_NE(missing.out.find("has no lookup.json"), std::string::npos) << missing.out;
 }
 
 TEST_F(SynthCommand, ProfilesAreSelectable) {
   for (const char* profile : {"endpoint", "literal", "linear"}) {
-    const CliRun r =
+    const stepgraph::test::CliResult r =
         run("synth " + table() + " --from walk --to run --v-from 1.2 --v-to 3.8 --out \"" +
             out(std::string(profile) + ".bvh").string() + "\" --profile " + profile + " -q");
-    EXPECT_EQ(r.exitCode, 0) << profile << ": " << r.output;
+    EXPECT_EQ(r.exitCode, 0) << profile << ": " << r.out;
   }
 }
 
 TEST_F(SynthCommand, OutOfRangeIsAValidationError) {
-  const CliRun r =
+  const stepgraph::test::CliResult r =
       run("synth " + table() + " --from walk --to run --v-from 6.0 --v-to 3.8 --out \"" +
           out("x.bvh").string() + "\"");
-  EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_NE(r.output.find("outside the 'walk' range ["), std::string::npos) << r.output;
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("outside the 'walk' range ["), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(out("x.bvh")));
 }
 
 TEST_F(SynthCommand, ClampTurnsTheErrorIntoAWarning) {
-  const CliRun r =
+  const stepgraph::test::CliResult r =
       run("synth " + table() + " --from walk --to run --v-from 6.0 --v-to 3.8 --out \"" +
           out("clamped.bvh").string() + "\" --clamp");
-  EXPECT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find("warning: --v-from 6.000 m/s is outside"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("clamped to"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("warning: --v-from 6.000 m/s is outside"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("clamped to"), std::string::npos) << r.out;
 }
 
 TEST_F(SynthCommand, UnknownPairListsThePairs) {
-  const CliRun r =
+  const stepgraph::test::CliResult r =
       run("synth " + table() + " --from walk --to jump --v-from 1.2 --v-to 2.0 --out \"" +
           out("y.bvh").string() + "\"");
-  EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_NE(r.output.find("walk>run"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("walk>run"), std::string::npos) << r.out;
 }
 
 TEST_F(SynthCommand, UsageErrorsExitWithTwo) {
@@ -223,12 +201,12 @@ TEST_F(SynthCommand, UsageErrorsExitWithTwo) {
 TEST_F(SynthCommand, CorruptTableIsADataError) {
   const fs::path bad = out("bad.json");
   std::ofstream(bad) << "{\"schema\": \"stepgraph.lookup/1\", \"graphs\": [";
-  const CliRun r = run("synth --table \"" + bad.string() +
-                       "\" --from walk --to run --v-from 1.2 "
-                       "--v-to 3.8 --out \"" +
-                       out("w.bvh").string() + "\"");
-  EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_NE(r.output.find(bad.string()), std::string::npos) << r.output;
+  const stepgraph::test::CliResult r = run("synth --table \"" + bad.string() +
+                                           "\" --from walk --to run --v-from 1.2 "
+                                           "--v-to 3.8 --out \"" +
+                                           out("w.bvh").string() + "\"");
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find(bad.string()), std::string::npos) << r.out;
 }
 
 // Synthesis reads the clip database beside the table, never the captures: a copy of some real
@@ -248,19 +226,21 @@ TEST_F(SynthCommand, ReadsTheClipDatabaseNotTheTakes) {
   fs::copy_file(mocap / "cmu_asfamc" / "127" / "127.asf", data / "127.asf");
   manifest.close();
   const fs::path analysed = out("analysed");
-  const CliRun a = run("analyze \"" + (data / "MANIFEST.tsv").string() + "\" --out \"" +
-                       analysed.string() + "\"");
-  ASSERT_EQ(a.exitCode, 0) << a.output;
+  const stepgraph::test::CliResult a = run("analyze \"" + (data / "MANIFEST.tsv").string() +
+                                           "\" --out \"" + analysed.string() + "\"");
+  ASSERT_EQ(a.exitCode, 0) << a.out;
   ASSERT_TRUE(fs::exists(analysed / "clips.bin"));
   const std::string request = " --from walk --to run --v-from 1.3 --v-to 3.8 --clamp -q";
-  const CliRun before = run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
-                            out("before.bvh").string() + "\"");
-  ASSERT_EQ(before.exitCode, 0) << before.output;
+  const stepgraph::test::CliResult before =
+      run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
+          out("before.bvh").string() + "\"");
+  ASSERT_EQ(before.exitCode, 0) << before.out;
 
   fs::rename(data, out("data-moved-away"));
-  const CliRun after = run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
-                           out("after.bvh").string() + "\"");
-  ASSERT_EQ(after.exitCode, 0) << after.output;
+  const stepgraph::test::CliResult after =
+      run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
+          out("after.bvh").string() + "\"");
+  ASSERT_EQ(after.exitCode, 0) << after.out;
   auto bytes = [](const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
@@ -270,19 +250,21 @@ TEST_F(SynthCommand, ReadsTheClipDatabaseNotTheTakes) {
   // The set's own clips.bin (analysed/clips.bin is a link through the current set).
   const fs::path set = stepgraph::io::outputSetFolderOf(analysed / "lookup.json");
   fs::rename(set / "clips.bin", set / "clips.bin.old");
-  const CliRun missing = run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
-                             out("missing.bvh").string() + "\"");
-  EXPECT_EQ(missing.exitCode, 1) << missing.output;
-  EXPECT_NE(missing.output.find("clips.bin is missing"), std::string::npos) << missing.output;
-  EXPECT_NE(missing.output.find("stepgraph analyze"), std::string::npos) << missing.output;
+  const stepgraph::test::CliResult missing =
+      run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
+          out("missing.bvh").string() + "\"");
+  EXPECT_EQ(missing.exitCode, 1) << missing.out;
+  EXPECT_NE(missing.out.find("clips.bin is missing"), std::string::npos) << missing.out;
+  EXPECT_NE(missing.out.find("stepgraph analyze"), std::string::npos) << missing.out;
   EXPECT_FALSE(fs::exists(out("missing.bvh")));
 
   // Another analysis' database in its place is stale.
   fs::copy_file(*dir_ / "table" / "clips.bin", set / "clips.bin");
-  const CliRun stale = run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
-                           out("stale.bvh").string() + "\"");
-  EXPECT_EQ(stale.exitCode, 1) << stale.output;
-  EXPECT_NE(stale.output.find("stale"), std::string::npos) << stale.output;
+  const stepgraph::test::CliResult stale =
+      run("synth --table \"" + analysed.string() + "\"" + request + " --out \"" +
+          out("stale.bvh").string() + "\"");
+  EXPECT_EQ(stale.exitCode, 1) << stale.out;
+  EXPECT_NE(stale.out.find("stale"), std::string::npos) << stale.out;
 }
 
 }  // namespace
@@ -301,9 +283,10 @@ TEST(SynthData, RunsWithTheDataFoldersUnreadable) {
   for (const char* f : {"127.asf", "127_04.amc"})
     fs::copy_file(stepgraph::test::mocapDir() / "cmu_asfamc/127" / f, dir / "data/127" / f);
   std::ofstream(dir / "data/MANIFEST.tsv") << "file\tactions\n127/127_04.amc\tstand>walk>run\n";
-  const CliRun analysed = run("analyze \"" + (dir / "data/MANIFEST.tsv").string() + "\" --out \"" +
-                              (dir / "table").string() + "\"");
-  ASSERT_EQ(analysed.exitCode, 0) << analysed.output;
+  const stepgraph::test::CliResult analysed =
+      run("analyze \"" + (dir / "data/MANIFEST.tsv").string() + "\" --out \"" +
+          (dir / "table").string() + "\"");
+  ASSERT_EQ(analysed.exitCode, 0) << analysed.out;
   // Everything the synthesis may touch is open to all; the data is open to nobody.
   fs::permissions(dir, fs::perms::all);
   for (const auto& e : fs::recursive_directory_iterator(dir / "table"))
@@ -316,17 +299,12 @@ TEST(SynthData, RunsWithTheDataFoldersUnreadable) {
   const fs::path bvh = dir / "walk_run.bvh";
   const std::string command =
       as + "\"" + cliPath().string() + "\" synth --table \"" + (dir / "table").string() +
-      "\" --from walk --to run --v-from 1.2 --v-to 3.5 --clamp --out \"" + bvh.string() + "\" 2>&1";
-  std::string output;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::array<char, 4096> buf{};
-  size_t got;
-  while ((got = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) output.append(buf.data(), got);
-  const int status = ::pclose(pipe);
+      "\" --from walk --to run --v-from 1.2 --v-to 3.5 --clamp --out \"" + bvh.string() + "\"";
+  const stepgraph::test::CliResult ran = stepgraph::test::runShell(command);
+  const std::string& output = ran.out;
   fs::permissions(dir / "data", fs::perms::owner_all);
   fs::permissions(dir / "data/127", fs::perms::owner_all);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command << "\n" << output;
+  EXPECT_EQ(ran.exitCode, 0) << command << "\n" << output;
   EXPECT_TRUE(fs::exists(bvh)) << output;
   // The data really was closed to it: the same user cannot list the folder.
   fs::permissions(dir / "data", fs::perms::none);

@@ -46,12 +46,7 @@ ShellRun shell(const std::string& command) {
   return test::runShell(command);
 }
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::readText;
 
 /// The sample graph with a mirrored copy of every take, and two participants whose takes have
 /// the same name (as accad-female1 and accad-male1 both have C05_WalkToRun).

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "CliRun.h"
 #include "GuiScenes.h"
 #include "TestData.h"
 #include "stepgraph/io/LookupTableJson.h"
@@ -39,21 +40,8 @@ class NoDisplay {
   bool had_ = false;
 };
 
-struct CliRun {
-  int exitCode = -1;
-  std::string output;
-};
-
-CliRun runWithoutDisplay(const std::string& arguments) {
-  const std::string command = "env -u DISPLAY '" STEPGRAPH_CLI_PATH "' " + arguments + " 2>&1";
-  CliRun run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 512> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) run.output += buffer.data();
-  const int status = ::pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return run;
+test::CliResult runWithoutDisplay(const std::string& arguments) {
+  return test::runShell("env -u DISPLAY " + test::shellQuote(STEPGRAPH_CLI_PATH) + " " + arguments);
 }
 
 TEST(NoDisplay, EntryPointsThrowWithTheRecipe) {
@@ -91,10 +79,10 @@ TEST(NoDisplay, CliExitsWithCode2AndSaysWhy) {
         std::string("render skeleton '") +
             (test::sourceDir() / "tests/data/bvh/mixed_orders.bvh").string() +
             "' --frame 10 --out '" + (dir / "skeleton.png").string() + "'"}) {
-    const CliRun run = runWithoutDisplay(form);
-    EXPECT_EQ(run.exitCode, 2) << form << "\n" << run.output;
-    EXPECT_NE(run.output.find("DISPLAY is not set"), std::string::npos) << run.output;
-    EXPECT_NE(run.output.find("xvfb-run"), std::string::npos) << run.output;
+    const test::CliResult run = runWithoutDisplay(form);
+    EXPECT_EQ(run.exitCode, 2) << form << "\n" << run.out;
+    EXPECT_NE(run.out.find("DISPLAY is not set"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("xvfb-run"), std::string::npos) << run.out;
   }
   for (const char* f : {"bars.png", "bands.svg", "skeleton.png"}) EXPECT_FALSE(fs::exists(dir / f));
 }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "CliRun.h"
 #include "TestData.h"
 
 namespace stepgraph {
@@ -21,19 +22,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct PipeCloser {
-  void operator()(FILE* f) const { pclose(f); }
-};
-
 // Tracked files, relative to the source tree; nullopt-like empty + ok=false when git fails.
 bool trackedFiles(const fs::path& root, std::vector<std::string>& out) {
-  const std::string cmd = "git -C '" + root.string() + "' ls-files -z 2>/dev/null";
-  std::unique_ptr<FILE, PipeCloser> pipe(popen(cmd.c_str(), "r"));
-  if (!pipe) return false;
-  std::string all;
-  char buf[4096];
-  size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, pipe.get())) > 0) all.append(buf, n);
+  const test::CliResult git = test::runProgram("git", {"-C", root.string(), "ls-files", "-z"});
+  if (git.exitCode != 0) return false;
+  const std::string& all = git.out;
   size_t start = 0;
   for (size_t i = 0; i < all.size(); ++i) {
     if (all[i] == '\0') {

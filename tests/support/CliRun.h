@@ -22,9 +22,15 @@ struct CliResult {
   std::string err;
 };
 
+/// The executable: $STEPGRAPH_CLI_PATH, else the compiled-in path (suites that run it define
+/// STEPGRAPH_CLI_PATH; one that only runs other programs, runProgram, need not).
 inline std::string cliPath() {
   const char* env = std::getenv("STEPGRAPH_CLI_PATH");
+#ifdef STEPGRAPH_CLI_PATH
   return (env && *env) ? env : STEPGRAPH_CLI_PATH;
+#else
+  return (env && *env) ? env : "";
+#endif
 }
 
 inline std::string shellQuote(const std::string& s) {
@@ -39,8 +45,9 @@ inline CliResult runShell(const std::string& command) {
   CliResult result;
   FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
   if (pipe == nullptr) return result;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) result.out += buffer;
+  char buffer[65536];
+  size_t n = 0;  // fread, not fgets: the output may hold NUL bytes (git ls-files -z)
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, n);
   const int status = ::pclose(pipe);
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return result;
