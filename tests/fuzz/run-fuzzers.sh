@@ -5,9 +5,9 @@
 # or STEPGRAPH_DATA), and runs each fuzzer for SECONDS, one after the other. Fails on any crash,
 # sanitizer report, leak, timeout or out-of-memory.
 #
-#   tests/fuzz/run-fuzzers.sh [SECONDS] [FUZZER...]     (default 30 s; all eight fuzzers)
+#   tests/fuzz/run-fuzzers.sh [SECONDS] [FUZZER...]     (default 30 s; all nine fuzzers)
 #     fuzzers: fuzz_bvh fuzz_asfamc fuzz_manifest fuzz_config fuzz_lookup fuzz_clipdb
-#              fuzz_annotations fuzz_c3d
+#              fuzz_annotations fuzz_c3d fuzz_synthesis_report
 # Environment: FUZZ_SECONDS (instead of the argument), FUZZ_BUILD_DIR (default build-fuzz),
 # FUZZ_WORK_DIR (corpus and crash artifacts, default $FUZZ_BUILD_DIR/fuzz-work; the corpora
 # grow from run to run), FUZZ_JOBS (build parallelism, default 2), STEPGRAPH_CLI (a stepgraph

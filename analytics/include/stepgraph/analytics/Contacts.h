@@ -50,7 +50,7 @@
 
 namespace stepgraph {
 
-/// Joint names of the feet. Empty = find automatically (FootJoints.h lists the names tried).
+/// Joint names of the feet. Empty = find automatically (findFootJoints lists the names tried).
 /// Filled from a mapping file by io; names must match the skeleton exactly.
 struct FootJointNames {
   std::string leftAnkle, leftToe, rightAnkle, rightToe;
@@ -97,9 +97,10 @@ const char* contactJointsName(ContactJoints joints);
 /// std::invalid_argument.
 ContactJoints contactJointsFromName(const std::string& name);
 
-/// Contact thresholds. Defaults were tuned on the 79 real takes of ../shared/mocap (CMU at
-/// 120 Hz and resampled to 60 fps, Bandai Namco at 30 fps); the reasoning is given per field.
-/// A take can override any of them (StepConfig values, see StepConfigParams.h).
+/// Contact thresholds. Defaults were tuned on the real takes of ../shared/mocap (CMU at 120 Hz
+/// and resampled to 60 fps, Bandai Namco at 30 fps; docs/step-detection.md says which takes);
+/// the reasoning is given per field. A take can override any of them (the config file's
+/// `takes` section, AnalysisOptions::takeOverrides).
 struct ContactConfig {
   /// A planted joint moves only by marker noise and the roll of the foot (0.05-0.3 m/s in the
   /// CMU and Bandai takes), while a swinging foot moves at 2-5 m/s. Tuned on the corpus: at
