@@ -79,31 +79,31 @@ std::vector<AcceptanceCheck> checkAcceptance(const MotionQuality& q, const Quali
   std::vector<AcceptanceCheck> out;
   out.push_back(flights(q, t));
   out.push_back({"heading_drift", q.headingDriftDeg <= t.maxHeadingDriftDeg,
-                 format("the pelvis heading drifts %.1f deg (the path turns %.1f deg)",
-                        q.headingDriftDeg, q.pathTurnDeg),
-                 format("at most %.0f deg", t.maxHeadingDriftDeg)});
-  out.push_back(
-      {"facing_vs_travel", q.maxFacingVsTravelDeg <= t.maxFacingVsTravelDeg,
-       format("the pelvis faces up to %.1f deg away from its travel", q.maxFacingVsTravelDeg),
-       format("at most %.0f deg", t.maxFacingVsTravelDeg)});
+                 "the pelvis heading drifts " + fixedText(q.headingDriftDeg, 1) +
+                     " deg (the path turns " + fixedText(q.pathTurnDeg, 1) + " deg)",
+                 "at most " + fixedText(t.maxHeadingDriftDeg, 0) + " deg"});
+  out.push_back({"facing_vs_travel", q.maxFacingVsTravelDeg <= t.maxFacingVsTravelDeg,
+                 "the pelvis faces up to " + fixedText(q.maxFacingVsTravelDeg, 1) +
+                     " deg away from its travel",
+                 "at most " + fixedText(t.maxFacingVsTravelDeg, 0) + " deg"});
   AcceptanceCheck seams{"seams", q.maxSeamAccelerationRatio <= t.maxSeamAccelerationRatio, "",
-                        format("every seam at most %.2f x the interior's 99th percentile",
-                               t.maxSeamAccelerationRatio)};
-  seams.measured = q.seams.empty()
-                       ? std::string("no seam")
-                       : format("roughest seam %.2f x the interior's 99th percentile (%.0f m/s^2)",
-                                q.maxSeamAccelerationRatio, q.interiorAccelerationP99Mps2);
+                        "every seam at most " + fixedText(t.maxSeamAccelerationRatio, 2) +
+                            " x the interior's 99th percentile"};
+  seams.measured = q.seams.empty() ? std::string("no seam")
+                                   : "roughest seam " + fixedText(q.maxSeamAccelerationRatio, 2) +
+                                         " x the interior's 99th percentile (" +
+                                         fixedText(q.interiorAccelerationP99Mps2, 0) + " m/s^2)";
   out.push_back(seams);
   if (e.vFromMps) out.push_back(end(q, e, t, true));
   if (e.vToMps) out.push_back(end(q, e, t, false));
   const double share = q.lock.plantedFrames > 0
                            ? static_cast<double>(q.lock.missedFrames) / q.lock.plantedFrames
                            : 0.0;
-  out.push_back({"foot_lock", share <= t.maxLockMissShare,
-                 format("%.0f of %.0f planted frames missed (%.1f %%)",
-                        static_cast<double>(q.lock.missedFrames),
-                        static_cast<double>(q.lock.plantedFrames), 100.0 * share),
-                 format("at most %.0f %% of the planted frames", 100.0 * t.maxLockMissShare)});
+  out.push_back(
+      {"foot_lock", share <= t.maxLockMissShare,
+       fixedText(q.lock.missedFrames, 0) + " of " + fixedText(q.lock.plantedFrames, 0) +
+           " planted frames missed (" + fixedText(100.0 * share, 1) + " %)",
+       "at most " + fixedText(100.0 * t.maxLockMissShare, 0) + " % of the planted frames"});
   return out;
 }
 

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "stepgraph/analytics/Text.h"
+
 namespace stepgraph::views::figure {
 
 namespace {
