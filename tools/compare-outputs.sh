@@ -3,24 +3,32 @@
 # evaluate and render, run the same way from the same relative paths. Used to show that a
 # refactoring changes no output (docs/architecture.md, "Proving a refactoring").
 #
-#   tools/compare-outputs.sh BASE_REV [NEW_BUILD_DIR]
+#   tools/compare-outputs.sh BASE_REV|BASE_BUILD_DIR [NEW_BUILD_DIR]
 #
 # BASE_REV is built once in a git worktree under ${COMPARE_WORK:-/tmp/stepgraph-compare}
-# (Release, no tests or benchmarks); NEW_BUILD_DIR defaults to ./build. Volatile fields are
+# (Release, no tests or benchmarks); a BASE_BUILD_DIR (a build folder holding cli/stepgraph,
+# e.g. of a worktree at the base commit) is used as it is. NEW_BUILD_DIR defaults to ./build.
+# A build without stepgraph-render (-DSTEPGRAPH_BUILD_GUI=OFF) writes no figures: the render
+# outputs are then listed as only in the other build. Volatile fields are
 # normalised before comparing (creation times, durations, the command's own timing lines), and
 # the fields the comparison is told to ignore with IGNORE_JSON_KEYS (comma-separated, default:
 # the lookup table's provenance parameters and the clip database reference, which a refactoring
 # may rename or add). Exit 0 when every output matches.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-base_rev="${1:?usage: tools/compare-outputs.sh BASE_REV [NEW_BUILD_DIR]}"
+base_rev="${1:?usage: tools/compare-outputs.sh BASE_REV|BASE_BUILD_DIR [NEW_BUILD_DIR]}"
 new_build="$(realpath "${2:-$here/build}")"
 work="${COMPARE_WORK:-/tmp/stepgraph-compare}"
 data="$(realpath "${STEPGRAPH_DATA:-$here/../shared/mocap}")"
 ignore="${IGNORE_JSON_KEYS:-provenance.parameters,provenance.clip_database,clip_database}"
-sha="$(git -C "$here" rev-parse "$base_rev")"
-base_src="$work/src-$sha"
-base_build="$work/build-$sha"
+mkdir -p "$work"
+if [ -x "$base_rev/cli/stepgraph" ]; then
+  base_build="$(realpath "$base_rev")"
+else
+  sha="$(git -C "$here" rev-parse "$base_rev")"
+  base_src="$work/src-$sha"
+  base_build="$work/build-$sha"
+fi
 if [ ! -x "$base_build/cli/stepgraph" ]; then
   rm -rf "$base_src"
   git -C "$here" worktree add --detach "$base_src" "$sha" >/dev/null
@@ -50,12 +58,16 @@ run_all() {
       --out "synth_$1_$2.bvh" --report "synth_$1_$2.json" >"synth_$1_$2.out" 2>&1 || true
   done
   "$cli" evaluate mocap/MANIFEST.tsv --out evaluation.md --json evaluation.json >evaluate.out 2>&1
-  "${display[@]}" "$cli" render bars --table analysis --from walk --to run --out bars.png >render.out 2>&1
-  "${display[@]}" "$cli" render bands --table analysis --from run --to stop --out bands.svg >>render.out 2>&1
+  # A build without the renderer (-DSTEPGRAPH_BUILD_GUI=OFF) fails these and writes no figure:
+  # the comparison then lists the figures as only in the other build.
+  "${display[@]}" "$cli" render bars --table analysis --from walk --to run --out bars.png \
+    >render.out 2>&1 || true
+  "${display[@]}" "$cli" render bands --table analysis --from run --to stop --out bands.svg \
+    >>render.out 2>&1 || true
   "${display[@]}" "$cli" render bands --table analysis --from walk --to run \
-    --overlay synth_walk_run.json --out bands_overlay.png >>render.out 2>&1
+    --overlay synth_walk_run.json --out bands_overlay.png >>render.out 2>&1 || true
   "${display[@]}" "$cli" render skeleton mocap/cmu_asfamc/127/127_04.amc --frame 220 \
-    --out skeleton.png >>render.out 2>&1
+    --out skeleton.png >>render.out 2>&1 || true
   cd - >/dev/null
 }
 
@@ -71,7 +83,7 @@ python3 - "$work/out-base" "$work/out-new" "$ignore" <<'PY'
 import json, os, re, sys
 base, new, ignore = sys.argv[1], sys.argv[2], [k for k in sys.argv[3].split(',') if k]
 volatile_lines = re.compile(r'^(- software: .*created|- analysis time|- load time|Generated |'
-                            r'counted \d+ of \d+ folds .* in [0-9.]+ s|analysed \d+ takes)')
+                            r'counted \d+ of \d+ .* in [0-9.]+ s|analysed \d+ takes)')
 volatile_keys = {'created_utc', 'milliseconds', 'seconds', 'generated_utc'}
 def drop(obj, path=''):
     if isinstance(obj, dict):

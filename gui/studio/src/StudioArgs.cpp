@@ -66,7 +66,7 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
 
   std::vector<std::string> inputs;
   app.add_option("inputs", inputs, "A MANIFEST.tsv, a folder of .bvh/.amc files, or motion files")
-      ->type_name("MANIFEST|FOLDER|FILES...");
+      ->type_name("MANIFEST|FOLDER|FILES");
   // The command line's own flags where the studio does what a command does: the analysis config
   // of every command that analyses, the view rows of the option table that `stepgraph render`
   // binds too (one key, help, range and error for both).
@@ -106,14 +106,14 @@ ParsedArgs parseStudioArgs(const QStringList& arguments) {
       ->type_name("NAME");
   app.add_option("--follow", follow, "Camera follows the root: on or off")
       ->type_name("on|off")
-      ->check(CLI::IsMember({"on", "off"}));
+      ->check(CLI::IsMember({"on", "off"}).description(""));
   app.add_option("--synthesize", synth, "Run a synthesis, e.g. walk>run:1.2:3.8:endpoint")
       ->type_name("ORIGIN>TARGET[:V_FROM:V_TO[:PROFILE]]");
   app.add_flag("--beside-nearest", besideNearest,
                "Show the nearest real take beside the synthesis");
   app.add_option("--show", raise, "Bring a panel to the front")
       ->type_name("session|bars|band|synthesis|gait")
-      ->check(CLI::IsMember({"session", "bars", "band", "synthesis", "gait"}));
+      ->check(CLI::IsMember({"session", "bars", "band", "synthesis", "gait"}).description(""));
   app.add_flag("--no-settings", noSettings, "Neither read nor write saved layout and settings");
   app.add_option("--timeout", timeoutS, "Give up a --screenshot after S seconds (default 300)")
       ->type_name("S")
