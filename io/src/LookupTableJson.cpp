@@ -6,6 +6,7 @@
 #include <set>
 
 #include "JsonRead.h"
+#include "JsonTree.h"
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/analytics/UpAxis.h"
 #include "stepgraph/io/AtomicFile.h"
@@ -96,6 +97,8 @@ json graphToJson(const TransitionGraph& g) {
           {"takes", std::move(takes)}};
 }
 
+using Value = detail::JsonTree::Value;
+
 // Validating reader: every accessor names the JSON path of what it reads, so a corrupted
 // table reports e.g. "graphs[2].points[0].mean_mps: expected a number, found string".
 class Reader {
@@ -106,50 +109,48 @@ class Reader {
     throw ParseError(file_, 0, path + ": " + what);
   }
 
-  static std::string typeName(const json& v) { return std::string(v.type_name()); }
+  static std::string typeName(Value v) { return std::string(v.type_name()); }
 
-  const json& member(const json& obj, const std::string& path, const char* key) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) fail(path, std::string("missing member \"") + key + "\"");
-    return *it;
+  Value member(Value obj, const std::string& path, const char* key) const {
+    const std::optional<Value> v = obj.find(key);
+    if (!v) fail(path, std::string("missing member \"") + key + "\"");
+    return *v;
   }
-  const json& object(const json& obj, const std::string& path, const char* key) const {
-    const json& v = member(obj, path, key);
+  Value object(Value obj, const std::string& path, const char* key) const {
+    Value v = member(obj, path, key);
     if (!v.is_object()) fail(join(path, key), "expected an object, found " + typeName(v));
     return v;
   }
-  const json& array(const json& obj, const std::string& path, const char* key) const {
-    const json& v = member(obj, path, key);
+  Value array(Value obj, const std::string& path, const char* key) const {
+    Value v = member(obj, path, key);
     if (!v.is_array()) fail(join(path, key), "expected an array, found " + typeName(v));
     return v;
   }
-  std::string string(const json& obj, const std::string& path, const char* key,
+  std::string string(Value obj, const std::string& path, const char* key,
                      bool nonEmpty = false) const {
-    const json& v = member(obj, path, key);
+    Value v = member(obj, path, key);
     if (!v.is_string()) fail(join(path, key), "expected a string, found " + typeName(v));
-    std::string s = v.get<std::string>();
+    std::string s = v.string();
     if (nonEmpty && s.empty()) fail(join(path, key), "expected a non-empty string");
     return s;
   }
-  bool boolean(const json& obj, const std::string& path, const char* key) const {
-    const json& v = member(obj, path, key);
+  bool boolean(Value obj, const std::string& path, const char* key) const {
+    Value v = member(obj, path, key);
     if (!v.is_boolean()) fail(join(path, key), "expected true or false, found " + typeName(v));
-    return v.get<bool>();
+    return v.boolean();
   }
-  double number(const json& obj, const std::string& path, const char* key,
-                double min = -HUGE_VAL) const {
-    const json& v = member(obj, path, key);
+  double number(Value obj, const std::string& path, const char* key, double min = -HUGE_VAL) const {
+    Value v = member(obj, path, key);
     if (!v.is_number()) fail(join(path, key), "expected a number, found " + typeName(v));
-    const double d = v.get<double>();
+    const double d = v.number();
     if (!std::isfinite(d)) fail(join(path, key), "expected a finite number");
     if (d < min) fail(join(path, key), "expected a number >= " + fmt(min) + ", found " + fmt(d));
     return d;
   }
-  int integer(const json& obj, const std::string& path, const char* key,
-              int min = -2147483647) const {
-    const json& v = member(obj, path, key);
+  int integer(Value obj, const std::string& path, const char* key, int min = -2147483647) const {
+    Value v = member(obj, path, key);
     if (!v.is_number_integer()) fail(join(path, key), "expected an integer, found " + typeName(v));
-    const auto i = v.get<long long>();
+    const auto i = v.integer();
     if (i < min || i > 2147483647LL) {
       fail(join(path, key),
            "expected an integer >= " + std::to_string(min) + ", found " + std::to_string(i));
@@ -158,7 +159,7 @@ class Reader {
   }
   /// A frame number or a step index: within limits().frames, so that no code reading the table
   /// (synthesis, the charts) computes with absurd values (end_frame 2147483647 + 2 overflows).
-  int frameValue(const json& obj, const std::string& path, const char* key, int min = 0) const {
+  int frameValue(Value obj, const std::string& path, const char* key, int min = 0) const {
     const int v = integer(obj, path, key, min);
     if (std::abs(static_cast<long long>(v)) > limits().frames) {
       fail(join(path, key), "expected at most " + std::to_string(limits().frames) +
@@ -178,14 +179,14 @@ class Reader {
                      fmt(seconds) + " " + limitHint("max_frame_time_s"));
     }
   }
-  Foot foot(const json& obj, const std::string& path, const char* key) const {
+  Foot foot(Value obj, const std::string& path, const char* key) const {
     const std::string s = string(obj, path, key);
     if (s == "left") return Foot::Left;
     if (s == "right") return Foot::Right;
     fail(join(path, key), "expected \"left\" or \"right\", found \"" + s + "\"");
   }
 
-  void rest(const json& obj, const std::string& path, bool& fromRest, bool& toRest) const {
+  void rest(Value obj, const std::string& path, bool& fromRest, bool& toRest) const {
     const std::string s = string(obj, path, "rest");
     fromRest = s == "from";
     toRest = s == "to";
@@ -209,18 +210,18 @@ class Reader {
   std::string file_;
 };
 
-TakeSource readTakeSource(const Reader& r, const json& j, const std::string& p) {
+TakeSource readTakeSource(const Reader& r, Value j, const std::string& p) {
   if (!j.is_object()) r.fail(p, "expected an object, found " + Reader::typeName(j));
   TakeSource t;
   t.id = r.string(j, p, "id", true);
   t.path = r.string(j, p, "path", true);
   t.participant = r.string(j, p, "participant");
-  const json& actions = r.array(j, p, "actions");
+  Value actions = r.array(j, p, "actions");
   for (size_t i = 0; i < actions.size(); ++i) {
-    if (!actions[i].is_string() || actions[i].get<std::string>().empty()) {
+    if (!actions[i].is_string() || actions[i].stringView().empty()) {
       r.fail(Reader::index(p, "actions", i), "expected a non-empty string");
     }
-    t.actions.push_back(actions[i].get<std::string>());
+    t.actions.push_back(actions[i].string());
   }
   auto positive = [](double v) { return v > 0.0 ? std::optional<double>(v) : std::nullopt; };
   auto frame = [](int v) { return v >= 0 ? std::optional<int>(v) : std::nullopt; };
@@ -231,11 +232,11 @@ TakeSource readTakeSource(const Reader& r, const json& j, const std::string& p) 
   t.lastFrame = frame(r.frameValue(j, p, "last_frame", -1));
   t.repetition = r.string(j, p, "repetition");
   if (j.contains("file_ids")) {  // tables before they were recorded have none
-    const json& ids = r.array(j, p, "file_ids");
+    Value ids = r.array(j, p, "file_ids");
     for (size_t i = 0; i < ids.size(); ++i) {
-      if (!ids[i].is_string() || !FileIdentity::parse(ids[i].get<std::string>()))
+      if (!ids[i].is_string() || !FileIdentity::parse(ids[i].stringView()))
         r.fail(Reader::index(p, "file_ids", i), "expected \"DEVICE:INODE\"");
-      t.fileIds.push_back(ids[i].get<std::string>());
+      t.fileIds.push_back(ids[i].string());
     }
   }
   if (j.contains("up")) {
@@ -250,7 +251,7 @@ TakeSource readTakeSource(const Reader& r, const json& j, const std::string& p) 
   return t;
 }
 
-TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) {
+TransitionGraph readGraph(const Reader& r, Value j, const std::string& p) {
   if (!j.is_object()) r.fail(p, "expected an object, found " + Reader::typeName(j));
   TransitionGraph g;
   g.origin = r.string(j, p, "origin", true);
@@ -282,11 +283,11 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
   g.stepsAfter = r.frameValue(j, p, "steps_after", 0);
   g.meanStepsBefore = r.number(j, p, "mean_steps_before", 0.0);
   g.meanStepsAfter = r.number(j, p, "mean_steps_after", 0.0);
-  const json& points = r.array(j, p, "points");
+  Value points = r.array(j, p, "points");
   if (points.empty()) r.fail(Reader::join(p, "points"), "expected at least one point");
   for (size_t i = 0; i < points.size(); ++i) {
     const std::string pp = Reader::index(p, "points", i);
-    const json& pj = points[i];
+    Value pj = points[i];
     if (!pj.is_object()) r.fail(pp, "expected an object, found " + Reader::typeName(pj));
     GraphPoint pt;
     pt.alignedStep = r.frameValue(pj, pp, "aligned_step", -2147483647);
@@ -313,7 +314,7 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
     }
     g.points.push_back(pt);
   }
-  const json& takes = r.array(j, p, "takes");
+  Value takes = r.array(j, p, "takes");
   if (g.derived && !takes.empty()) {
     r.fail(Reader::join(p, "takes"), "a derived graph has no take alignments");
   }
@@ -322,7 +323,7 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
   }
   for (size_t i = 0; i < takes.size(); ++i) {
     const std::string tp = Reader::index(p, "takes", i);
-    const json& tj = takes[i];
+    Value tj = takes[i];
     if (!tj.is_object()) r.fail(tp, "expected an object, found " + Reader::typeName(tj));
     TakeAlignment t;
     // "take" names the copy ("<id>#mirror"); "capture" (the id) and "mirrored" are written
@@ -345,11 +346,11 @@ TransitionGraph readGraph(const Reader& r, const json& j, const std::string& p) 
                                                      std::to_string(t.windowFirstStep) + ".." +
                                                      std::to_string(t.windowLastStep));
     }
-    const json& steps = r.array(tj, tp, "steps");
+    Value steps = r.array(tj, tp, "steps");
     if (steps.empty()) r.fail(Reader::join(tp, "steps"), "expected at least the key step");
     for (size_t k = 0; k < steps.size(); ++k) {
       const std::string sp = Reader::index(tp, "steps", k);
-      const json& sj = steps[k];
+      Value sj = steps[k];
       if (!sj.is_object()) r.fail(sp, "expected an object, found " + Reader::typeName(sj));
       AlignedStep s;
       s.stepIndex = r.frameValue(sj, sp, "step_index", 0);
@@ -435,17 +436,18 @@ std::string lookupTableToJson(const LookupTable& table) {
   return doc.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
-LookupTable lookupTableFromJson(std::string_view text, const std::string& displayName) {
-  const json doc = detail::parseJsonStrict<json>(text, displayName, /*comments=*/false);
+namespace {
+
+LookupTable tableFromDocument(Value doc, const std::string& displayName) {
   const Reader r(displayName);
   if (!doc.is_object())
     r.fail("(document)", "expected a JSON object, found " + Reader::typeName(doc));
-  const json* schema = doc.contains("schema") ? &doc["schema"] : nullptr;
+  const std::optional<Value> schema = doc.find("schema");
   if (!schema || !schema->is_string()) {
     r.fail("schema", std::string("missing; not a stepgraph lookup table (expected \"") +
                          kLookupSchema + "\")");
   }
-  const std::string s = schema->get<std::string>();
+  const std::string s = schema->string();
   if (s != kLookupSchema) {
     const std::string prefix = "stepgraph.lookup/";
     if (s.rfind(prefix, 0) == 0) {
@@ -459,18 +461,20 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
   t.analysisFrameTimeS = r.number(doc, "", "analysis_frame_time_s", 0.0);
   if (t.analysisFrameTimeS > 0.0) r.frameTime("analysis_frame_time_s", t.analysisFrameTimeS);
 
-  const json& prov = r.object(doc, "", "provenance");
+  const Value prov = r.object(doc, "", "provenance");
   t.provenance.softwareVersion = r.string(prov, "provenance", "software_version", true);
   t.provenance.createdUtc = r.string(prov, "provenance", "created_utc");
-  const json& params = r.object(prov, "provenance", "parameters");
-  for (const auto& kv : params.items()) {
-    if (!kv.value().is_string()) {
-      r.fail("provenance.parameters." + kv.key(),
-             std::string("expected a string, found ") + kv.value().type_name());
+  const Value params = r.object(prov, "provenance", "parameters");
+  for (size_t i = 0; i < params.size(); ++i) {
+    const Value v = params[i];
+    const std::string key(v.key());
+    if (!v.is_string()) {
+      r.fail("provenance.parameters." + key,
+             std::string("expected a string, found ") + v.type_name());
     }
-    t.provenance.parameters[kv.key()] = kv.value().get<std::string>();
+    t.provenance.parameters[key] = v.string();
   }
-  const json& takes = r.array(prov, "provenance", "takes");
+  const Value takes = r.array(prov, "provenance", "takes");
   std::set<std::string> takeIds;
   for (size_t i = 0; i < takes.size(); ++i) {
     const std::string p = Reader::index("provenance", "takes", i);
@@ -480,17 +484,17 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
   }
 
   if (doc.contains("clip_database")) {
-    const json& db = r.object(doc, "", "clip_database");
+    const Value db = r.object(doc, "", "clip_database");
     ClipDatabaseRef ref;
     ref.file = r.string(db, "clip_database", "file", true);
     // A file beside the table, never a path: a table must not point readers elsewhere.
     if (ref.file.find('/') != std::string::npos || ref.file == "." || ref.file == "..")
       r.fail("clip_database.file",
              "expected a file name in the table's folder, found \"" + ref.file + "\"");
-    const json& bytes = r.member(db, "clip_database", "bytes");
+    const Value bytes = r.member(db, "clip_database", "bytes");
     if (!bytes.is_number_unsigned())
       r.fail("clip_database.bytes", "expected a byte count, found " + Reader::typeName(bytes));
-    ref.bytes = bytes.get<std::uint64_t>();
+    ref.bytes = bytes.unsignedInteger();
     ref.digest = r.string(db, "clip_database", "digest", true);
     if (ref.digest.size() != 16 ||
         ref.digest.find_first_not_of("0123456789abcdef") != std::string::npos)
@@ -498,20 +502,21 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
     t.clipDatabase = std::move(ref);
   }
 
-  const json& bounds = r.object(doc, "", "bounds");
-  for (const auto& kv : bounds.items()) {
-    const std::string p = "bounds." + kv.key();
-    if (!kv.value().is_object())
-      r.fail(p, std::string("expected an object, found ") + Reader::typeName(kv.value()));
+  const Value bounds = r.object(doc, "", "bounds");
+  for (size_t i = 0; i < bounds.size(); ++i) {
+    const Value v = bounds[i];
+    const std::string key(v.key());
+    const std::string p = "bounds." + key;
+    if (!v.is_object()) r.fail(p, std::string("expected an object, found ") + Reader::typeName(v));
     VelocityBounds b;
-    b.minMps = r.number(kv.value(), p, "min_mps", 0.0);
-    b.maxMps = r.number(kv.value(), p, "max_mps", 0.0);
-    b.stepCount = r.integer(kv.value(), p, "step_count", 0);
+    b.minMps = r.number(v, p, "min_mps", 0.0);
+    b.maxMps = r.number(v, p, "max_mps", 0.0);
+    b.stepCount = r.integer(v, p, "step_count", 0);
     if (b.minMps > b.maxMps) r.fail(p, "expected min_mps <= max_mps");
-    t.bounds[kv.key()] = b;
+    t.bounds[key] = b;
   }
 
-  const json& graphs = r.array(doc, "", "graphs");
+  const Value graphs = r.array(doc, "", "graphs");
   for (size_t i = 0; i < graphs.size(); ++i) {
     const std::string p = Reader::index("", "graphs", i);
     TransitionGraph g = readGraph(r, graphs[i], p);
@@ -541,10 +546,10 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
 
   // Tables written before the rest aliases have none: their pairs keep their derived graphs.
   if (doc.contains("rest_aliases")) {
-    const json& aliases = r.array(doc, "", "rest_aliases");
+    const Value aliases = r.array(doc, "", "rest_aliases");
     for (size_t i = 0; i < aliases.size(); ++i) {
       const std::string p = Reader::index("", "rest_aliases", i);
-      const json& a = aliases[i];
+      const Value a = aliases[i];
       if (!a.is_object()) {
         r.fail(p, std::string("expected an object, found ") + Reader::typeName(a));
       }
@@ -564,18 +569,18 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
       if (t.graphs.count(pair)) {
         r.fail(p, pair.first + ">" + pair.second + " has a graph of its own");
       }
+      const std::string name = pair.first + ">" + pair.second;
       if (!t.restAliases.emplace(std::move(pair), *other).second) {
-        r.fail(p, "duplicate rest alias " + a["origin"].get<std::string>() + ">" +
-                      a["target"].get<std::string>());
+        r.fail(p, "duplicate rest alias " + name);
       }
     }
   }
 
-  const json& clips = r.array(doc, "", "clips");
+  const Value clips = r.array(doc, "", "clips");
   t.clips.reserve(clips.size());
   for (size_t i = 0; i < clips.size(); ++i) {
     const std::string p = Reader::index("", "clips", i);
-    const json& c = clips[i];
+    const Value c = clips[i];
     if (!c.is_object()) r.fail(p, std::string("expected an object, found ") + Reader::typeName(c));
     StepClip clip;
     clip.take.id = r.string(c, p, "take", true);
@@ -605,6 +610,28 @@ LookupTable lookupTableFromJson(std::string_view text, const std::string& displa
     t.clips.push_back(std::move(clip));
   }
   return t;
+}
+
+}  // namespace
+
+LookupTable lookupTableFromJson(std::string_view text, const std::string& displayName) {
+  // The fast parse reads a well-formed table (JsonTree.h). What it declines, and a table it
+  // reads that is then refused, is read again through nlohmann's strict parser, so that every
+  // message is that reader's: the line of a syntax error, the first problem in nlohmann's
+  // (sorted) member order.
+  {
+    detail::JsonTree tree;
+    if (tree.parse(text)) {
+      try {
+        return tableFromDocument(tree.root(), displayName);
+      } catch (const ParseError&) {
+      }
+    }
+  }
+  const json doc = detail::parseJsonStrict<json>(text, displayName, /*comments=*/false);
+  detail::JsonTree tree;
+  tree.fromJson(doc);
+  return tableFromDocument(tree.root(), displayName);
 }
 
 std::string lookupTableToJson(const LookupTable& table, const fs::path& tablePath) {

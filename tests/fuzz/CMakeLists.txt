@@ -24,3 +24,5 @@ foreach(source ${STEPGRAPH_FUZZ_SOURCES})
                                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,${STEPGRAPH_FUZZ_SANITIZERS})
 endforeach()
+# fuzz_lookup also compares the readers' internal fast JSON parser with nlohmann's.
+target_include_directories(fuzz_lookup PRIVATE ${CMAKE_SOURCE_DIR}/io/src)

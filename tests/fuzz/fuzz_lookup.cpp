@@ -2,7 +2,8 @@
 // expected outcome for most inputs; anything else (crash, sanitizer report, leak, hang, another
 // exception type) is a bug. A table that reads is written back and must read again to the same
 // text, and no frame or step value it holds may exceed the frames limit (downstream code
-// computes with them: end_frame + 2 overflowed at 2147483647).
+// computes with them: end_frame + 2 overflowed at 2147483647). The fast parser the reader tries
+// first (io/src/JsonTree.h) must accept only what nlohmann accepts, with the same values.
 
 #include <cstddef>
 #include <cstdint>
@@ -11,6 +12,9 @@
 #include <string>
 #include <string_view>
 
+#include <nlohmann/json.hpp>
+
+#include "JsonTree.h"
 #include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/ParseError.h"
@@ -28,6 +32,22 @@ void checkFrame(long long v, const char* what) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
+  {
+    stepgraph::io::detail::JsonTree tree;
+    if (tree.parse(text)) {
+      nlohmann::json slow;
+      try {
+        slow = nlohmann::json::parse(text);
+      } catch (const nlohmann::json::exception& e) {
+        std::fprintf(stderr, "the fast parser read what nlohmann refuses: %s\n", e.what());
+        std::abort();
+      }
+      if (stepgraph::io::detail::JsonTree::toJson(tree.root()).dump() != slow.dump()) {
+        std::fprintf(stderr, "the fast parser read another document than nlohmann\n");
+        std::abort();
+      }
+    }
+  }
   stepgraph::LookupTable table;
   try {
     table = stepgraph::io::lookupTableFromJson(text, "fuzz.json");

@@ -282,6 +282,30 @@ TEST(LookupTableJson, SyntaxErrorsNameTheLine) {
   }
 }
 
+TEST(LookupTableJson, TablesTheFastParserDeclinesReadTheSame) {
+  // Escapes and a byte-order mark are left to nlohmann's parser (io/src/JsonTree.h): the table
+  // reads the same either way, and so does a table with its members in another order.
+  LookupTable t = sampleTable();
+  t.provenance.takes[0].participant = "a \"quoted\" \\ name\t";
+  t.provenance.parameters["note"] = "Jos\xC3\xA9";
+  const std::string text = lookupTableToJson(t);
+  ASSERT_NE(text.find("\\\""), std::string::npos);
+  const LookupTable back = lookupTableFromJson(text, "escaped.json");
+  EXPECT_EQ(back.provenance.takes[0].participant, t.provenance.takes[0].participant);
+  EXPECT_EQ(lookupTableToJson(back), text);
+  EXPECT_EQ(lookupTableToJson(lookupTableFromJson("\xEF\xBB\xBF" + text, "bom.json")), text);
+  // Members in reverse order: the fast parser keeps the document's order, the table is the same.
+  const nlohmann::json doc = nlohmann::json::parse(lookupTableToJson(sampleTable()));
+  std::string reversed = "{";
+  for (auto it = doc.rbegin(); it != doc.rend(); ++it) {
+    if (reversed.size() > 1) reversed += ",";
+    reversed += nlohmann::json(it.key()).dump() + ":" + it.value().dump();
+  }
+  reversed += "}";
+  EXPECT_EQ(lookupTableToJson(lookupTableFromJson(reversed, "reversed.json")),
+            lookupTableToJson(sampleTable()));
+}
+
 TEST(LookupTableJson, ReadingAMissingFileIsAParseError) {
   const auto dir = test::tempDir();
   EXPECT_THROW(readLookupTable(dir / "nope.json"), ParseError);
