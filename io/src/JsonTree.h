@@ -37,19 +37,34 @@ class JsonTree {
  public:
   enum class Type : std::uint8_t { Null, Boolean, Integer, Unsigned, Float, String, Array, Object };
 
+  // 32 bytes: the tree of a table is about twice its text (the DOM took 20 times).
   struct Node {
-    std::string_view key;   // the member's name in an object
-    std::string_view text;  // a string's value
+    const char* keyData = nullptr;  // the member's name in an object
     union {
       bool b;
       std::int64_t i;
       std::uint64_t u;
       double d;
       std::uint32_t first;  // a container's first child in nodes_
+      const char* text;     // a string's value
     } v{};
-    std::uint32_t count = 0;  // a container's children
+    std::uint32_t keySize = 0;
+    std::uint32_t count = 0;  // a container's children, a string's bytes
     Type type = Type::Null;
+
+    std::string_view key() const { return {keyData, keySize}; }
+    void setKey(std::string_view k) {
+      keyData = k.data();
+      keySize = static_cast<std::uint32_t>(k.size());
+    }
+    std::string_view text() const { return {v.text, count}; }
+    void setText(std::string_view t) {
+      v.text = t.data();
+      count = static_cast<std::uint32_t>(t.size());
+    }
   };
+
+  static_assert(sizeof(Node) == 32, "a node is meant to stay small");
 
   /// A value of the tree, with the subset of nlohmann::json's interface the readers use (the
   /// same names, the same conversions: get<double>() of an integer, get<long long>() of an
@@ -92,20 +107,20 @@ class JsonTree {
     /// The i-th child of a container (i < size()).
     Value operator[](size_t i) const { return {tree_, &tree_->nodes_[node_->v.first + i]}; }
     /// An object's member's name.
-    std::string_view key() const { return node_->key; }
+    std::string_view key() const { return node_->key(); }
     /// The member `key` of an object, if it has one.
     std::optional<Value> find(std::string_view key) const {
       if (!is_object()) return std::nullopt;
       for (std::uint32_t i = 0; i < node_->count; ++i) {
         const Node& child = tree_->nodes_[node_->v.first + i];
-        if (child.key == key) return Value(tree_, &child);
+        if (child.key() == key) return Value(tree_, &child);
       }
       return std::nullopt;
     }
     bool contains(std::string_view key) const { return find(key).has_value(); }
 
-    std::string string() const { return std::string(node_->text); }
-    std::string_view stringView() const { return node_->text; }
+    std::string string() const { return std::string(node_->text()); }
+    std::string_view stringView() const { return node_->text(); }
     bool boolean() const { return node_->v.b; }
     double number() const {
       switch (type()) {
@@ -156,6 +171,11 @@ class JsonTree {
     nodes_.clear();
     pending_.clear();
     frames_.clear();
+    // One allocation for the tree of a table (about 25 bytes of text a value): no copies as
+    // it grows. Capped, so that a hostile text reserves no more than 2^20 nodes (32 MiB)
+    // before the memory checks see the tree grow.
+    if (text.size() > UINT32_MAX) return false;
+    nodes_.reserve(std::min<size_t>(text.size() / 16 + 16, size_t{1} << 20));
     Scan s{text.data(), text.data() + text.size()};
     std::string_view key;
     std::uint64_t values = 0;
@@ -165,14 +185,14 @@ class JsonTree {
     if (s.p == s.end) return false;
     {
       Node node;
-      node.key = key;
+      node.setKey(key);
       key = {};
       // The run's memory is checked as the tree grows, as the DOM builder does.
       if ((++values & 0xFFFF) == 0 && !memoryAvailable()) return false;
       const char c = *s.p;
       if (c == '{' || c == '[') {
         if (frames_.size() >= maxDepth) return false;
-        frames_.push_back({c == '{', pending_.size(), node.key});
+        frames_.push_back({c == '{', pending_.size(), node.key()});
         ++s.p;
         skipBlanks(s);
         if (s.p < s.end && *s.p == (c == '{' ? '}' : ']')) {
@@ -184,8 +204,10 @@ class JsonTree {
         goto member;
       }
       if (c == '"') {
+        std::string_view value;
+        if (!scanString(s, value) || value.size() > UINT32_MAX) return false;
         node.type = Type::String;
-        if (!scanString(s, node.text)) return false;
+        node.setText(value);
       } else if (c == 't' || c == 'f' || c == 'n') {
         const std::string_view word = c == 't' ? "true" : c == 'f' ? "false" : "null";
         if (static_cast<size_t>(s.end - s.p) < word.size() ||
@@ -367,7 +389,7 @@ class JsonTree {
     const Frame frame = frames_.back();
     frames_.pop_back();
     Node node;
-    node.key = frame.key;
+    node.setKey(frame.key);
     node.type = frame.object ? Type::Object : Type::Array;
     node.count = static_cast<std::uint32_t>(pending_.size() - frame.base);
     node.v.first = static_cast<std::uint32_t>(nodes_.size());
@@ -385,13 +407,13 @@ class JsonTree {
     if (object.count <= 16) {
       for (std::uint32_t i = 1; i < object.count; ++i) {
         for (std::uint32_t k = 0; k < i; ++k) {
-          if (members[i].key == members[k].key) return true;
+          if (members[i].key() == members[k].key()) return true;
         }
       }
       return false;
     }
     keys_.clear();
-    for (std::uint32_t i = 0; i < object.count; ++i) keys_.push_back(members[i].key);
+    for (std::uint32_t i = 0; i < object.count; ++i) keys_.push_back(members[i].key());
     std::sort(keys_.begin(), keys_.end());
     return std::adjacent_find(keys_.begin(), keys_.end()) != keys_.end();
   }
@@ -399,7 +421,7 @@ class JsonTree {
   // Children first, so that they lie contiguous in nodes_ before their container.
   Node nodeOf(const nlohmann::json& j, std::string_view key) {
     Node node;
-    node.key = key;
+    node.setKey(key);
     switch (j.type()) {
       case nlohmann::json::value_t::boolean:
         node.type = Type::Boolean;
@@ -419,7 +441,7 @@ class JsonTree {
         break;
       case nlohmann::json::value_t::string:
         node.type = Type::String;
-        node.text = *j.get_ptr<const std::string*>();
+        node.setText(*j.get_ptr<const std::string*>());
         break;
       case nlohmann::json::value_t::array:
       case nlohmann::json::value_t::object: {
