@@ -18,6 +18,7 @@
 #include "stepgraph/analytics/Text.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
+#include "stepgraph/io/Memory.h"
 #include "stepgraph/io/MotionIO.h"
 #include "stepgraph/io/ProtectedInputs.h"
 #include "stepgraph/io/SynthesisReport.h"
@@ -78,6 +79,9 @@ void printSummary(const SynthesisResult& r, std::ostream& out) {
 }
 
 int runSynth(const SynthArgs& input) {
+  // The table, its tree and the decoded takes of the shared corpus' synthesis take about 6
+  // MiB of heap (Memory.h): taken in one call instead of a fault per page.
+  io::populateHeap(std::size_t{8} << 20);
   SynthArgs args = input;
   LookupTable table;
   std::filesystem::path setFolder;  // the table's own set: its clips.bin is read from there

@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <malloc.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -30,6 +31,23 @@ void keepFreedMemory() {
   if (std::getenv("GLIBC_TUNABLES")) return;  // the user's choice
   mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+}
+
+void populateHeap(std::size_t bytes) {
+#ifdef MADV_POPULATE_WRITE
+  if (std::getenv("GLIBC_TUNABLES")) return;
+  void* block = std::malloc(bytes);
+  if (!block) return;
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const auto start = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t begin = (start + page - 1) & ~(page - 1);
+  const std::uintptr_t end = (start + bytes) & ~(page - 1);
+  // Failure (an older kernel, memory refused) leaves the pages to be faulted in as touched.
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+  std::free(block);
+#else
+  (void)bytes;
+#endif
 }
 
 MemoryUse memoryUse() {

@@ -9,6 +9,7 @@
 // (resident bytes) and 90 % of ulimit -v (the address space, where one is set: glibc reserves
 // address space well beyond what it touches). Both are read from /proc/self/statm.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -32,5 +33,13 @@ void checkMemory(std::uint64_t upcomingBytes, const std::string& what);
 /// Blocks up to 32 MiB (glibc's ceiling) come from the heap, and the heap is not trimmed; the
 /// peak stays what the largest takes in flight need. GLIBC_TUNABLES set by the user win.
 void keepFreedMemory();
+
+/// Gives the heap `bytes` of memory in one system call (MADV_POPULATE_WRITE) that stays with
+/// the process (keepFreedMemory) for what it allocates next. Each page a process first touches
+/// otherwise costs a fault (7 us on the project's virtual machines): a short command that
+/// knows its working set (`synth`: about 6 MiB, 1,500 faults, a quarter of its time) takes it
+/// at once. Does nothing when GLIBC_TUNABLES is set (the heap may then be trimmed) or when the
+/// kernel does not populate (before Linux 5.14).
+void populateHeap(std::size_t bytes);
 
 }  // namespace stepgraph::io
