@@ -605,7 +605,7 @@ void applyFrame(const AsfModel& model, const double* values, double angleToRad, 
       }
     }
     const int j = dofs.joint;
-    motion.localRotation(frame, j) = dofs.c * m * dofs.c.conjugate();
+    motion.setLocalRotation(frame, j, dofs.c * m * dofs.c.conjugate());
     const Eigen::Vector3d& rest = motion.skeleton().joint(j).restOffsetM;
     if (dofs.bone < 0) {
       // Root: absolute translation for the channels present, rest position for the others.
@@ -613,14 +613,15 @@ void applyFrame(const AsfModel& model, const double* values, double angleToRad, 
       for (size_t k = 0; k < dofs.dofs.size(); ++k) {
         if (isTranslationDof(dofs.dofs[k])) p[dofAxis(dofs.dofs[k])] = v[k] * scaleM;
       }
-      motion.localTranslationM(frame, j) = p;
+      motion.setLocalTranslationM(frame, j, p);
     } else if (translated) {
-      motion.localTranslationM(frame, j) = rest + dofs.c * (t * scaleM);
+      motion.setLocalTranslationM(frame, j, rest + dofs.c * (t * scaleM));
     }
     if (stretch != 0.0) {
       for (int child : dofs.childJoints) {
-        motion.localTranslationM(frame, child) =
-            motion.skeleton().joint(child).restOffsetM + dofs.direction * (stretch * scaleM);
+        motion.setLocalTranslationM(
+            frame, child,
+            motion.skeleton().joint(child).restOffsetM + dofs.direction * (stretch * scaleM));
       }
     }
   }
@@ -838,12 +839,23 @@ Motion buildMotion(const Asf& asf, const AsfModel& model, const std::vector<doub
   for (int j = 0; j < scaled.jointCount(); ++j)
     scaled.joint(j).restOffsetM *= choice.unit.unitScaleM;
   const double frameTimeS = options.frameTimeS > 0.0 ? options.frameTimeS : kDefaultAmcFrameTimeS;
-  Motion motion(std::move(scaled), frameTimeS, frames);
+  // Each frame is built in a one-frame scratch reset to the rest pose (the joints without dofs,
+  // and the children of a bone that stretches only in some frames, keep it) and appended: the
+  // motion's frames are written once, with no default fill of the whole motion first.
+  Motion motion(std::move(scaled), frameTimeS, 0);
+  motion.reserveFrames(frames);
+  Motion scratch(motion.skeleton(), frameTimeS, 1);
   for (int f = 0; f < frames; ++f) {
+    for (int j = 0; j < scratch.jointCount(); ++j) {
+      scratch.setLocalTranslationM(0, j, scratch.skeleton().joint(j).restOffsetM);
+      scratch.setLocalRotation(0, j, Eigen::Quaterniond::Identity());
+    }
     applyFrame(model,
                values.data() + static_cast<size_t>(f) * static_cast<size_t>(model.valueCount),
-               angleToRad, choice.unit.unitScaleM, motion, f);
+               angleToRad, choice.unit.unitScaleM, scratch, 0);
+    motion.appendFrameFrom(scratch, 0);
   }
+  motion.source().fileFrameCount = frames;
   // Scaled here, frame by frame, as before: only the turn and the records are left.
   motion.source().warnings = warnings;
   detail::applyAxesAndUnit(motion, choice, /*scale=*/false);
