@@ -247,12 +247,14 @@ class JsonTree {
     goto value;
   }
 
-  /// The tree of a document nlohmann parsed (members in its sorted order). `doc` must outlive
-  /// the tree.
-  void fromJson(const nlohmann::json& doc) {
+  /// The tree of a document nlohmann parsed (members in its sorted order), down to `depth`
+  /// levels: deeper containers are kept empty, so that a document nested as deep as a raised
+  /// `depth` limit allows converts without recursing as deep (the readers look a few levels
+  /// down, never past `depth`). `doc` must outlive the tree.
+  void fromJson(const nlohmann::json& doc, int depth = 64) {
     nodes_.clear();
     pending_.clear();
-    pending_.push_back(nodeOf(doc, {}));
+    pending_.push_back(nodeOf(doc, {}, depth));
     nodes_.push_back(pending_.back());
   }
 
@@ -419,7 +421,7 @@ class JsonTree {
   }
 
   // Children first, so that they lie contiguous in nodes_ before their container.
-  Node nodeOf(const nlohmann::json& j, std::string_view key) {
+  Node nodeOf(const nlohmann::json& j, std::string_view key, int depth) {
     Node node;
     node.setKey(key);
     switch (j.type()) {
@@ -446,10 +448,11 @@ class JsonTree {
       case nlohmann::json::value_t::array:
       case nlohmann::json::value_t::object: {
         const size_t base = pending_.size();
-        if (j.is_object()) {
-          for (auto it = j.begin(); it != j.end(); ++it) pending_.push_back(nodeOf(*it, it.key()));
-        } else {
-          for (const auto& child : j) pending_.push_back(nodeOf(child, {}));
+        if (depth > 0 && j.is_object()) {
+          for (auto it = j.begin(); it != j.end(); ++it)
+            pending_.push_back(nodeOf(*it, it.key(), depth - 1));
+        } else if (depth > 0) {
+          for (const auto& child : j) pending_.push_back(nodeOf(child, {}, depth - 1));
         }
         node.type = j.is_object() ? Type::Object : Type::Array;
         node.count = static_cast<std::uint32_t>(pending_.size() - base);

@@ -9,6 +9,7 @@
 #include "TestData.h"
 #include "stepgraph/analytics/Alignment.h"
 #include "stepgraph/analytics/Graph.h"
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/TakeLoad.h"
@@ -304,6 +305,25 @@ TEST(LookupTableJson, TablesTheFastParserDeclinesReadTheSame) {
   reversed += "}";
   EXPECT_EQ(lookupTableToJson(lookupTableFromJson(reversed, "reversed.json")),
             lookupTableToJson(sampleTable()));
+}
+
+TEST(LookupTableJson, ADocumentNestedAsDeepAsARaisedLimitIsRefusedWithoutACrash) {
+  // 300,000 levels within a raised depth limit: the fast parser reads it, the checks refuse
+  // it, and the slow reader's tree (JsonTree::fromJson) stops descending long before the
+  // stack would run out.
+  Limits raised = limits();
+  raised.depth = 1'000'000;
+  const ScopedLimits scoped(raised);
+  const std::string deep = "{\"schema\": \"stepgraph.lookup/2\", \"analysis_frame_time_s\": " +
+                           std::string(300'000, '[') + std::string(300'000, ']') + "}";
+  try {
+    lookupTableFromJson(deep, "deep.json");
+    ADD_FAILURE() << "accepted an array as the frame time";
+  } catch (const ParseError& e) {
+    EXPECT_NE(e.message().find("analysis_frame_time_s: expected a number, found array"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(LookupTableJson, ReadingAMissingFileIsAParseError) {
