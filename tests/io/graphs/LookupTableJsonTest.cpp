@@ -9,6 +9,7 @@
 #include "TestData.h"
 #include "stepgraph/analytics/Alignment.h"
 #include "stepgraph/analytics/Graph.h"
+#include "stepgraph/analytics/Limits.h"
 #include "stepgraph/io/AtomicFile.h"
 #include "stepgraph/io/LookupTableJson.h"
 #include "stepgraph/io/TakeLoad.h"
@@ -279,6 +280,49 @@ TEST(LookupTableJson, SyntaxErrorsNameTheLine) {
     EXPECT_EQ(e.file(), "huge.json");
     EXPECT_EQ(e.line(), hugeLine) << e.what();
     EXPECT_NE(e.message().find("expected numbers within +-1.8e308"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LookupTableJson, TablesTheFastParserDeclinesReadTheSame) {
+  // Escapes and a byte-order mark are left to nlohmann's parser (io/src/JsonTree.h): the table
+  // reads the same either way, and so does a table with its members in another order.
+  LookupTable t = sampleTable();
+  t.provenance.takes[0].participant = "a \"quoted\" \\ name\t";
+  t.provenance.parameters["note"] = "Jos\xC3\xA9";
+  const std::string text = lookupTableToJson(t);
+  ASSERT_NE(text.find("\\\""), std::string::npos);
+  const LookupTable back = lookupTableFromJson(text, "escaped.json");
+  EXPECT_EQ(back.provenance.takes[0].participant, t.provenance.takes[0].participant);
+  EXPECT_EQ(lookupTableToJson(back), text);
+  EXPECT_EQ(lookupTableToJson(lookupTableFromJson("\xEF\xBB\xBF" + text, "bom.json")), text);
+  // Members in reverse order: the fast parser keeps the document's order, the table is the same.
+  const nlohmann::json doc = nlohmann::json::parse(lookupTableToJson(sampleTable()));
+  std::string reversed = "{";
+  for (auto it = doc.rbegin(); it != doc.rend(); ++it) {
+    if (reversed.size() > 1) reversed += ",";
+    reversed += nlohmann::json(it.key()).dump() + ":" + it.value().dump();
+  }
+  reversed += "}";
+  EXPECT_EQ(lookupTableToJson(lookupTableFromJson(reversed, "reversed.json")),
+            lookupTableToJson(sampleTable()));
+}
+
+TEST(LookupTableJson, ADocumentNestedAsDeepAsARaisedLimitIsRefusedWithoutACrash) {
+  // 300,000 levels within a raised depth limit: the fast parser reads it, the checks refuse
+  // it, and the slow reader's tree (JsonTree::fromJson) stops descending long before the
+  // stack would run out.
+  Limits raised = limits();
+  raised.depth = 1'000'000;
+  const ScopedLimits scoped(raised);
+  const std::string deep = "{\"schema\": \"stepgraph.lookup/2\", \"analysis_frame_time_s\": " +
+                           std::string(300'000, '[') + std::string(300'000, ']') + "}";
+  try {
+    lookupTableFromJson(deep, "deep.json");
+    ADD_FAILURE() << "accepted an array as the frame time";
+  } catch (const ParseError& e) {
+    EXPECT_NE(e.message().find("analysis_frame_time_s: expected a number, found array"),
+              std::string::npos)
+        << e.what();
   }
 }
 
