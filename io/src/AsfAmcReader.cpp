@@ -649,6 +649,9 @@ AmcData parseAmc(std::string_view text, const std::string& file, const AsfModel&
   std::vector<double> previous(static_cast<size_t>(n), 0.0);
   bool warnedMissing = false;
   bool warnedGap = false;
+  // Frames up to this count are known to fit every bound (checkMotionSize): checking each frame
+  // line costs system calls (the run's memory) and made the AMC read 5 times slower.
+  long long framesKnownToFit = 0;
   int bonesWithDofs = 0;
   for (const JointDofs& d : model.joints) bonesWithDofs += d.dofs.empty() ? 0 : 1;
 
@@ -728,7 +731,18 @@ AmcData parseAmc(std::string_view text, const std::string& file, const AsfModel&
       ++data.frames;
       // Frames without bone lines are legal (values carry over), so a small file can declare
       // very many: bound the memory by the input size.
-      detail::checkMotionSize(file, line, data.frames, model.skeleton.jointCount(), inputBytes);
+      if (data.frames > framesKnownToFit) {
+        // Every bound grows with the frame count, so room for twice the frames now covers the
+        // frames until then; near a bound, check this frame alone so that the error names the
+        // first frame line over it.
+        try {
+          detail::checkMotionSize(file, line, 2 * data.frames, model.skeleton.jointCount(),
+                                  inputBytes);
+          framesKnownToFit = 2 * data.frames;
+        } catch (const ParseError&) {
+          detail::checkMotionSize(file, line, data.frames, model.skeleton.jointCount(), inputBytes);
+        }
+      }
       data.values.resize(static_cast<size_t>(data.frames) * static_cast<size_t>(n), 0.0);
       std::fill(seenLine.begin(), seenLine.end(), 0);
       continue;

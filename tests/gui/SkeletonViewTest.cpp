@@ -35,7 +35,9 @@ TEST(SkeletonView, ShowsTheMotionsPosesWithTheOffset) {
   const Pose pose = computePose(take().motion, 123);
   for (int j = 0; j < take().motion.jointCount(); ++j) {
     const Eigen::Vector3d expected = pose.positionsM[static_cast<size_t>(j)] + style.offsetM;
-    EXPECT_LT((view.jointPositionM(0, j) - expected).norm(), 1e-9) << "joint " << j;
+    // Rotations are stored in floats (docs/method.md, "How motion is stored"): the view's
+    // matrix chain and the pose's quaternion chain round them apart by about 1e-7 m.
+    EXPECT_LT((view.jointPositionM(0, j) - expected).norm(), 1e-6) << "joint " << j;
   }
   EXPECT_EQ(view.frameCount(), take().motion.frameCount());
   view.setFrame(100000);
