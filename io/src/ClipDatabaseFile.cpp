@@ -346,12 +346,10 @@ BakedTake readTake(ByteReader& r, Skeleton skeleton) {
     r.fail("a motion that fits its block, found a motion of " + motionSizeText(frames, joints) +
            ", which is too large for a block of " + std::to_string(r.size()) + " bytes");
 
-  Motion m(std::move(skeleton), frameTimeS, static_cast<int>(frames));
-  m.setUpAxis(static_cast<Axis>(up));
-  m.source() = std::move(src);
   const int f = static_cast<int>(frames);
   // Each joint's values are contiguous in the block (joint-major), the motion keeps them
-  // frame-major: one bounds check per joint, then a copy per frame.
+  // frame-major: one bounds check per joint, then the frames appended one by one (no rest
+  // pose filled in first only to be overwritten: it was 12 % of synth's time).
   auto values = [&](std::size_t count, const char* what) {
     const auto* p = reinterpret_cast<const unsigned char*>(r.take(count * sizeof(double), what));
     for (std::size_t i = 0; i < count; ++i) {
@@ -361,28 +359,29 @@ BakedTake readTake(ByteReader& r, Skeleton skeleton) {
     }
     return p;
   };
-  for (std::uint32_t j = 0; j < joints && f > 0; ++j) {
-    const int joint = static_cast<int>(j);
-    const std::size_t stored = rotationConstant[j] ? 1 : frames;
-    const unsigned char* p = values(stored * 4, "rotation");
-    for (int k = 0; k < f; ++k) {
-      Eigen::Quaterniond q;
-      std::memcpy(q.coeffs().data(), p + (rotationConstant[j] ? 0 : k) * 4 * sizeof(double),
-                  4 * sizeof(double));
-      m.setLocalRotation(k, joint, q);
+  std::vector<const unsigned char*> rotationValuesOf(joints), translationValuesOf(joints);
+  for (std::uint32_t j = 0; j < joints && f > 0; ++j)
+    rotationValuesOf[j] = values((rotationConstant[j] ? 1 : frames) * 4, "rotation");
+  for (std::uint32_t j = 0; j < joints && f > 0; ++j)
+    translationValuesOf[j] = values((translationConstant[j] ? 1 : frames) * 3, "translation");
+
+  Motion m(std::move(skeleton), frameTimeS, 0);
+  m.setUpAxis(static_cast<Axis>(up));
+  m.reserveFrames(f);
+  std::vector<Eigen::Quaterniond> rotations(joints);
+  std::vector<Eigen::Vector3d> translations(joints);
+  for (int k = 0; k < f; ++k) {
+    for (std::uint32_t j = 0; j < joints; ++j) {
+      const std::size_t rotationAt = rotationConstant[j] ? 0 : static_cast<std::size_t>(k);
+      std::memcpy(rotations[j].coeffs().data(),
+                  rotationValuesOf[j] + rotationAt * 4 * sizeof(double), 4 * sizeof(double));
+      const std::size_t translationAt = translationConstant[j] ? 0 : static_cast<std::size_t>(k);
+      std::memcpy(translations[j].data(),
+                  translationValuesOf[j] + translationAt * 3 * sizeof(double), 3 * sizeof(double));
     }
+    m.appendFrame(translations.data(), rotations.data());
   }
-  for (std::uint32_t j = 0; j < joints && f > 0; ++j) {
-    const int joint = static_cast<int>(j);
-    const std::size_t stored = translationConstant[j] ? 1 : frames;
-    const unsigned char* p = values(stored * 3, "translation");
-    for (int k = 0; k < f; ++k) {
-      Eigen::Vector3d t;
-      std::memcpy(t.data(), p + (translationConstant[j] ? 0 : k) * 3 * sizeof(double),
-                  3 * sizeof(double));
-      m.setLocalTranslationM(k, joint, t);
-    }
-  }
+  m.source() = std::move(src);
   take.prepared = std::move(m);
   const std::uint8_t copies = r.u8("copy count");
   if (copies != 1 && copies != 2) r.fail("1 or 2 copies");
