@@ -35,6 +35,7 @@
 #include "PlaybackPanel.h"
 #include "SessionBrowser.h"
 #include "StudioArgs.h"
+#include "StudioTestMain.h"
 #include "Timeline.h"
 #include "stepgraph/io/AnnotationsFile.h"
 #include "stepgraph/io/AtomicFile.h"
@@ -522,26 +523,10 @@ void AnnotationsStudioTest::exportsNeverReplaceTheAnnotationsFile() {
 }
 
 int main(int argc, char** argv) {
-  std::string why;
-  if (!views::displayAvailable(&why)) {
-    std::cerr << "stepgraph_annotations_studio_tests: skipped: " << why << "\n";
-    return 77;
-  }
-  if (!QFileInfo::exists(samplesManifest())) {
-    const char* required = std::getenv("STEPGRAPH_REQUIRE_DATA");
-    const bool fail = required && *required && std::string(required) != "0";
-    std::cerr << "stepgraph_annotations_studio_tests: the shared real takes are missing: no "
-              << samplesManifest().toStdString() << (fail ? "\n" : ": skipped\n");
-    return fail ? 1 : 77;
-  }
-  QTemporaryDir config;
-  qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("stepgraph");
-  QApplication::setApplicationName("stepgraph-studio-tests");
-  AnnotationsStudioTest test;
-  return QTest::qExec(&test, argc, argv);
+  using namespace stepgraph;
+  return test::runStudioTests<AnnotationsStudioTest>(
+      argc, argv, "stepgraph_annotations_studio_tests",
+      QFileInfo::exists(samplesManifest()) ? std::string() : test::missingDataMessage());
 }
 
 #include "AnnotationsStudioTest.moc"

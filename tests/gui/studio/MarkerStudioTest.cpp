@@ -27,6 +27,7 @@
 #include "PlaybackPanel.h"
 #include "Session.h"
 #include "SessionBrowser.h"
+#include "StudioTestMain.h"
 #include "TestData.h"
 #include "Timeline.h"
 #include "VtkHost.h"
@@ -381,26 +382,9 @@ void MarkerStudioTest::labSessionGivesTheRoomToThe3DView() {
 }
 
 int main(int argc, char** argv) {
-  std::string why;
-  if (!views::displayAvailable(&why)) {
-    std::cerr << "stepgraph_marker_studio_tests: skipped: " << why << "\n";
-    return 77;
-  }
-  if (test::c3dDir().empty()) {
-    const char* required = std::getenv("STEPGRAPH_REQUIRE_DATA");
-    const bool fail = required && *required && std::string(required) != "0";
-    std::cerr << "stepgraph_marker_studio_tests: " << test::missingC3dMessage()
-              << (fail ? "\n" : ": skipped\n");
-    return fail ? 1 : 77;
-  }
-  QTemporaryDir config;
-  qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("stepgraph");
-  QApplication::setApplicationName("stepgraph-studio-tests");
-  MarkerStudioTest test;
-  return QTest::qExec(&test, argc, argv);
+  return stepgraph::test::runStudioTests<MarkerStudioTest>(
+      argc, argv, "stepgraph_marker_studio_tests",
+      test::c3dDir().empty() ? test::missingC3dMessage() : std::string());
 }
 
 #include "MarkerStudioTest.moc"

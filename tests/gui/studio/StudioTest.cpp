@@ -52,6 +52,7 @@
 #include "PlaybackPanel.h"
 #include "SessionBrowser.h"
 #include "StudioArgs.h"
+#include "StudioTestMain.h"
 #include "SynthesisPanel.h"
 #include "SynthesisRunner.h"
 #include "Timeline.h"
@@ -1717,29 +1718,10 @@ void StudioTest::gaitPanelFollowsTheTakeAndSeeksToAStep() {
 }
 
 int main(int argc, char** argv) {
-  std::string why;
-  if (!views::displayAvailable(&why)) {
-    std::cerr << "stepgraph_studio_tests: skipped: " << why << "\n";
-    return 77;  // CTest SKIP_RETURN_CODE
-  }
-  if (!QFileInfo::exists(samplesManifest())) {
-    const char* required = std::getenv("STEPGRAPH_REQUIRE_DATA");
-    const bool fail = required && *required && std::string(required) != "0";
-    std::cerr << "stepgraph_studio_tests: the shared real takes are missing: no "
-              << samplesManifest().toStdString()
-              << " (set STEPGRAPH_DATA=DIR to the folder of ../shared/mocap)"
-              << (fail ? "; STEPGRAPH_REQUIRE_DATA is set, so this is a failure\n" : ": skipped\n");
-    return fail ? 1 : 77;
-  }
-  // Saved settings go to a private folder (settingsPersistLayoutAndRecentSessions).
-  QTemporaryDir config;
-  qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("stepgraph");
-  QApplication::setApplicationName("stepgraph-studio-tests");
-  StudioTest test;
-  return QTest::qExec(&test, argc, argv);
+  using namespace stepgraph;
+  return test::runStudioTests<StudioTest>(
+      argc, argv, "stepgraph_studio_tests",
+      QFileInfo::exists(samplesManifest()) ? std::string() : test::missingDataMessage());
 }
 
 #include "StudioTest.moc"
