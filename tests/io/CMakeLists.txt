@@ -6,3 +6,4 @@ stepgraph_add_test(NAME io_tests KIND gtest SOURCES ${IO_TESTS}
 target_include_directories(io_tests PRIVATE ${CMAKE_SOURCE_DIR}/io/src)
 
 add_subdirectory(graphs)
+add_subdirectory(flush)

@@ -15,10 +15,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <future>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -372,14 +374,14 @@ void AtomicFile::finish() {
   finished_ = true;
 }
 
-void AtomicFile::commit() {
+void AtomicFile::commit(FolderFlush folder) {
   if (committed_) return;
   finish();
   if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
     throw OutputError(systemError("rename " + temporary_.string() + " to", target_, errno));
   }
   committed_ = true;
-  syncFolder(target_.parent_path());
+  if (folder == FolderFlush::now) syncFolder(target_.parent_path());
 }
 
 void writeFileAtomic(const fs::path& path, std::string_view content) {
@@ -453,6 +455,53 @@ struct StagedSet {
   }
 };
 
+// The flushes of a set's staged files, each started on a thread of its own as soon as its file
+// is written (an fsync is mostly waiting for the disk and a journal commit: several at once
+// share commits and overlap with writing the next file), at most kMaxFlushes at a time. Joined
+// before the files they flush are destroyed (declared after them).
+class StagedFlushes {
+ public:
+  StagedFlushes() = default;
+  StagedFlushes(const StagedFlushes&) = delete;
+  StagedFlushes& operator=(const StagedFlushes&) = delete;
+  ~StagedFlushes() {
+    for (std::future<void>& f : flushes_) {
+      if (f.valid()) f.wait();  // an exception is on its way out: only joined
+    }
+  }
+
+  // Starts `flush` (a file's finish(), a folder's fsync); what it flushes is not touched by the
+  // caller until wait().
+  void start(const std::function<void()>& flush) {
+    if (flushes_.size() >= kMaxFlushes) flushes_[flushes_.size() - kMaxFlushes].wait();
+    try {
+      flushes_.push_back(std::async(std::launch::async, flush));
+    } catch (const std::system_error&) {
+      // No thread to be had (a process at its thread limit): flushed here instead.
+      std::promise<void> done;
+      try {
+        flush();
+        done.set_value();
+      } catch (...) {
+        done.set_exception(std::current_exception());
+      }
+      flushes_.push_back(done.get_future());
+    }
+  }
+
+  // Waits for every flush; throws the failure of the first file (in the order started) that
+  // failed.
+  void wait() {
+    for (std::future<void>& f : flushes_) f.wait();
+    for (std::future<void>& f : flushes_) f.get();
+    flushes_.clear();
+  }
+
+ private:
+  static constexpr size_t kMaxFlushes = 16;
+  std::vector<std::future<void>> flushes_;
+};
+
 }  // namespace
 
 void writeFileSet(const fs::path& dir, const std::vector<OutputFile>& files,
@@ -500,26 +549,36 @@ void writeFileSet(const fs::path& dir, const std::vector<OutputFile>& files,
   StagedSet staged{base / "sets" / id};
   if (::mkdir(staged.path.c_str(), 0777) != 0)
     throw OutputError(systemError("create folder", staged.path, errno));
+  // Written here one after another (the write functions need not be thread-safe), each file
+  // flushed on a thread of its own from the moment it is written. Nothing is renamed before
+  // every flush is done, and the staged folder is flushed once for all the renames (no reader
+  // sees it before the switch below).
+  std::vector<std::unique_ptr<AtomicFile>> staging;
+  StagedFlushes flushes;  // after `staging`: joined before the files are destroyed
+  // The new folder's name in sets/ is made durable too (the switch will point at it), while
+  // the files are written.
+  flushes.start([sets = base / "sets"] { syncFolder(sets); });
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const OutputFile& f : files) {
-    AtomicFile file(staged.path / f.name);
+    staging.push_back(std::make_unique<AtomicFile>(staged.path / f.name));
+    AtomicFile& file = *staging.back();
     f.write(file);
-    file.finish();
     // Hashed as written; read back (in blocks, never through the input reader) only when a
     // library filled the temporary file itself.
     const auto [bytes, hash] = file.writtenThroughWrite()
                                    ? std::pair(file.writtenBytes(), file.writtenHash())
                                    : hashFile(file.temporaryPath());
-    file.commit();
+    flushes.start([&file] { file.finish(); });
     list.push_back({{"name", f.name}, {"bytes", bytes}, {"hash", hexHash(hash)}});
   }
   const nlohmann::ordered_json manifest = {
       {"schema", kOutputSetSchema}, {"hash", "fnv1a64"}, {"files", std::move(list)}};
-  {
-    AtomicFile file(staged.path / kOutputSetManifest);
-    file.write(manifest.dump(1) + "\n");
-    file.commit();
-  }
+  staging.push_back(std::make_unique<AtomicFile>(staged.path / kOutputSetManifest));
+  staging.back()->write(manifest.dump(1) + "\n");
+  flushes.start([&file = *staging.back()] { file.finish(); });
+  flushes.wait();
+  for (const std::unique_ptr<AtomicFile>& file : staging)
+    file->commit(AtomicFile::FolderFlush::byCaller);
   syncFolder(staged.path);
 
   // The switch: one link, renamed over the last (atomic): a reader sees the old set or the new
@@ -531,11 +590,16 @@ void writeFileSet(const fs::path& dir, const std::vector<OutputFile>& files,
   // stepgraph, or a link someone planted, is replaced by the link, not written through).
   std::vector<std::string> linked(names.begin(), names.end());
   linked.push_back(kOutputSetManifest);
+  bool placed = false;
   for (const std::string& name : linked) {
-    if (!isSetLink(dir / name))
+    if (!isSetLink(dir / name)) {
       placeLink(fs::path(kOutputSetFolder) / "current" / name, dir / name);
+      placed = true;
+    }
   }
-  syncFolder(dir);
+  // DIR changed only where a link was placed (a set written over the last one with the same
+  // names changes nothing there: the switch was the link in DIR/.stepgraph).
+  if (placed) syncFolder(dir);
   // The previous set stays until the next write (a reader that opened it may still be reading);
   // older ones go.
   pruneSets(base, id, previous);

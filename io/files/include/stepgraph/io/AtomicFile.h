@@ -69,11 +69,17 @@ class AtomicFile {
   /// handed out: a library may have written the file itself).
   bool writtenThroughWrite() const { return !pathHandedOut_; }
   /// Flushes the temporary file to disk with the target's mode, without renaming it yet
-  /// (writeFileSet stages every file of a set before renaming any). Throws OutputError.
+  /// (writeFileSet stages every file of a set before renaming any, flushing them on threads of
+  /// their own: finish() may run on another thread than the one that wrote the file, once the
+  /// writing is done). Throws OutputError.
   void finish();
-  /// Renames the finished temporary file over the target and fsyncs the folder (finish()
-  /// first if not done). Throws OutputError.
-  void commit();
+  /// Who makes the rename durable: commit() itself (fsync of the folder), or the caller, which
+  /// renames several files into one folder and fsyncs it once after the last (writeFileSet's
+  /// staged set, which no reader sees until the caller publishes it).
+  enum class FolderFlush { now, byCaller };
+  /// Renames the finished temporary file over the target and, by default, fsyncs the folder
+  /// (finish() first if not done). Throws OutputError.
+  void commit(FolderFlush folder = FolderFlush::now);
 
  private:
   std::filesystem::path destination_, target_, temporary_;
@@ -137,8 +143,12 @@ inline constexpr const char* kOutputSetFolder = ".stepgraph";
 /// failure before the switch removes the new folder and leaves the previous set as it was. The
 /// previous set is kept until the next write (a reader may still be reading it); older ones,
 /// and what writers that died left (sets, `.NAME.tmp-PID-N` files of processes that no longer
-/// run), are removed. Before anything is written, no file of the set may be one of `inputs`
-/// (refuseOverwritingInputs), and no link in `dir` another user owns is followed
+/// run), are removed. The files' write functions are called one after another on the calling
+/// thread, in order; each file is flushed (fsync) on a thread of its own as soon as it is
+/// written, so the flushes overlap each other and the writing of the next files, and the set
+/// waits for all of them (a failed one fails the set, naming the first file in the set's order
+/// that failed) before anything is renamed. Before anything is written, no file of the set may be
+/// one of `inputs` (refuseOverwritingInputs), and no link in `dir` another user owns is followed
 /// (FilePolicy). Throws OutputError naming the file that failed.
 void writeFileSet(const std::filesystem::path& dir, const std::vector<OutputFile>& files,
                   const InputList& inputs = {});
