@@ -637,4 +637,23 @@ std::vector<OutputFile> analysisOutputFiles(const std::filesystem::path& dir,
   return files;
 }
 
+std::vector<OutputFile> analysisOutputFilesFormattedAsWritten(
+    const std::filesystem::path& dir, const AnalysisResult& result,
+    std::shared_ptr<const GaitOverview> gait, const ReportContext& context) {
+  // Each file formats its own bytes on the thread writeFileSet writes it on: the five
+  // formatters and the clip database's copy run side by side instead of one after another on
+  // the run's serial tail. They only read the result.
+  std::vector<OutputFile> files;
+  files.push_back({"lookup.json", [&result, dir](AtomicFile& f) {
+                     f.write(lookupTableToJson(result.table, dir / "lookup.json"));
+                   }});
+  files.push_back({"steps.csv", [&result](AtomicFile& f) { f.write(stepsCsv(result)); }});
+  files.push_back({"graphs.csv", [&result](AtomicFile& f) { f.write(graphsCsv(result.table)); }});
+  files.push_back({"gait.csv", [gait](AtomicFile& f) { f.write(gaitCsv(*gait)); }});
+  files.push_back({"report.md", [&result, gait, &context](AtomicFile& f) {
+                     f.write(reportMarkdown(result, *gait, context));
+                   }});
+  return files;
+}
+
 }  // namespace stepgraph::io

@@ -62,9 +62,10 @@ void writeAnalysisOutputs(const fs::path& dir, AnalysisResult& result, const Bak
   io::EncodedClipDatabase database =
       io::encodeClipDatabase(clips, clipTableDigest(result.table), io::kClipDatabaseFileName);
   result.table.clipDatabase = database.ref;
-  // The gait overview is measured once, for gait.csv and report.md's Gait section.
-  std::vector<io::OutputFile> files =
-      io::analysisOutputFiles(dir, result, gaitOverview(result), context);
+  // Formatted as written, beside the clip database (writeFileSet writes the files side by
+  // side); the gait overview is measured once, for gait.csv and report.md's Gait section.
+  std::vector<io::OutputFile> files = io::analysisOutputFilesFormattedAsWritten(
+      dir, result, std::make_shared<const GaitOverview>(gaitOverview(result)), context);
   files.push_back(io::OutputFile::bytes(io::kClipDatabaseFileName, std::move(database.bytes)));
   io::writeFileSet(dir, files, inputs);
 }
@@ -86,8 +87,10 @@ void writeAnalysisOutputs(const fs::path& dir, DatasetAnalysis& run,
       run.clipSpool->database(clipTakeIds(result.table), run.clips.preferences,
                               clipTableDigest(result.table), io::kClipDatabaseFileName));
   result.table.clipDatabase = database->ref;
-  std::vector<io::OutputFile> files =
-      io::analysisOutputFiles(dir, result, gaitOverview(result), context);
+  // Formatted as written, beside the clip database (writeFileSet writes the files side by
+  // side); the gait overview is measured once, for gait.csv and report.md's Gait section.
+  std::vector<io::OutputFile> files = io::analysisOutputFilesFormattedAsWritten(
+      dir, result, std::make_shared<const GaitOverview>(gaitOverview(result)), context);
   files.push_back(
       {io::kClipDatabaseFileName,
        [spool = run.clipSpool, database](io::AtomicFile& file) { spool->write(*database, file); }});

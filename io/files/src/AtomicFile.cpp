@@ -15,12 +15,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <functional>
 #include <future>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <system_error>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -455,51 +457,56 @@ struct StagedSet {
   }
 };
 
-// The flushes of a set's staged files, each started on a thread of its own as soon as its file
-// is written (an fsync is mostly waiting for the disk and a journal commit: several at once
-// share commits and overlap with writing the next file), at most kMaxFlushes at a time. Joined
-// before the files they flush are destroyed (declared after them).
-class StagedFlushes {
+// The work of staging a set: each file written, hashed and flushed (fsync: mostly waiting for
+// the disk and a journal commit, which several at once share) on a thread of its own, in the
+// set's order, at most kMaxTasks at a time; the pruning of older sets beside them. Joined
+// before the files they write are destroyed (declared after them).
+class StagingTasks {
  public:
-  StagedFlushes() = default;
-  StagedFlushes(const StagedFlushes&) = delete;
-  StagedFlushes& operator=(const StagedFlushes&) = delete;
-  ~StagedFlushes() {
-    for (std::future<void>& f : flushes_) {
-      if (f.valid()) f.wait();  // an exception is on its way out: only joined
+  StagingTasks() = default;
+  StagingTasks(const StagingTasks&) = delete;
+  StagingTasks& operator=(const StagingTasks&) = delete;
+  ~StagingTasks() {
+    for (std::future<void>& t : tasks_) {
+      if (t.valid()) t.wait();  // an exception is on its way out: only joined
     }
   }
 
-  // Starts `flush` (a file's finish(), a folder's fsync); what it flushes is not touched by the
-  // caller until wait().
-  void start(const std::function<void()>& flush) {
-    if (flushes_.size() >= kMaxFlushes) flushes_[flushes_.size() - kMaxFlushes].wait();
+  // Starts `task`; what it works on is not touched by the caller until wait().
+  void start(std::function<void()> task) {
+    if (tasks_.size() >= kMaxTasks) tasks_[tasks_.size() - kMaxTasks].wait();
     try {
-      flushes_.push_back(std::async(std::launch::async, flush));
+      tasks_.push_back(std::async(std::launch::async, task));
     } catch (const std::system_error&) {
-      // No thread to be had (a process at its thread limit): flushed here instead.
+      // No thread to be had (a process at its thread limit): done here instead.
       std::promise<void> done;
       try {
-        flush();
+        task();
         done.set_value();
       } catch (...) {
         done.set_exception(std::current_exception());
       }
-      flushes_.push_back(done.get_future());
+      tasks_.push_back(done.get_future());
     }
   }
 
-  // Waits for every flush; throws the failure of the first file (in the order started) that
+  // Waits for every task; throws the failure of the first one (in the order started) that
   // failed.
   void wait() {
-    for (std::future<void>& f : flushes_) f.wait();
-    for (std::future<void>& f : flushes_) f.get();
-    flushes_.clear();
+    for (std::future<void>& t : tasks_) t.wait();
+    for (std::future<void>& t : tasks_) t.get();
+    tasks_.clear();
   }
 
  private:
-  static constexpr size_t kMaxFlushes = 16;
-  std::vector<std::future<void>> flushes_;
+  static constexpr size_t kMaxTasks = 8;
+  std::vector<std::future<void>> tasks_;
+};
+
+// A staged file and what the manifest lists of it.
+struct StagedFile {
+  std::unique_ptr<AtomicFile> file;
+  std::uint64_t bytes = 0, hash = 0;
 };
 
 }  // namespace
@@ -534,7 +541,6 @@ void writeFileSet(const fs::path& dir, const std::vector<OutputFile>& files,
   if (ec)
     throw OutputError("cannot create folder " + (base / "sets").string() + ": " + ec.message());
   const std::string previous = currentSet(base);
-  pruneSets(base, previous, "");
   removeStaleTemporaries(dir);
 
   // The new set, in a folder of its own (named by time and writer): written, flushed and
@@ -549,38 +555,47 @@ void writeFileSet(const fs::path& dir, const std::vector<OutputFile>& files,
   StagedSet staged{base / "sets" / id};
   if (::mkdir(staged.path.c_str(), 0777) != 0)
     throw OutputError(systemError("create folder", staged.path, errno));
-  // Written here one after another (the write functions need not be thread-safe), each file
-  // flushed on a thread of its own from the moment it is written. Nothing is renamed before
-  // every flush is done, and the staged folder is flushed once for all the renames (no reader
-  // sees it before the switch below).
-  std::vector<std::unique_ptr<AtomicFile>> staging;
-  StagedFlushes flushes;  // after `staging`: joined before the files are destroyed
-  // The new folder's name in sets/ is made durable too (the switch will point at it), while
-  // the files are written.
-  flushes.start([sets = base / "sets"] { syncFolder(sets); });
+  // Each file is written, hashed and flushed on a thread of its own (the write functions run
+  // concurrently: a file's bytes may be formatted by its function while another is copied),
+  // and older sets are pruned beside them. Nothing is renamed before every file is flushed,
+  // and the staged folder is flushed once for all the renames (no reader sees it before the
+  // switch below).
+  std::vector<StagedFile> staging(files.size());
+  for (size_t i = 0; i < files.size(); ++i)
+    staging[i].file = std::make_unique<AtomicFile>(staged.path / files[i].name);
+  StagingTasks tasks;  // after `staging`: joined before the files are destroyed
+  StagingTasks pruning;
+  pruning.start([&base, &previous, &id] { pruneSets(base, previous, id); });
+  // The new folder's name in sets/ is made durable too (the switch will point at it).
+  tasks.start([sets = base / "sets"] { syncFolder(sets); });
+  for (size_t i = 0; i < files.size(); ++i) {
+    tasks.start([&f = files[i], &staged = staging[i]] {
+      AtomicFile& file = *staged.file;
+      f.write(file);
+      // Hashed as written; read back (in blocks, never through the input reader) only when a
+      // library filled the temporary file itself.
+      std::tie(staged.bytes, staged.hash) = file.writtenThroughWrite()
+                                                ? std::pair(file.writtenBytes(), file.writtenHash())
+                                                : hashFile(file.temporaryPath());
+      file.finish();
+    });
+  }
+  tasks.wait();
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const OutputFile& f : files) {
-    staging.push_back(std::make_unique<AtomicFile>(staged.path / f.name));
-    AtomicFile& file = *staging.back();
-    f.write(file);
-    // Hashed as written; read back (in blocks, never through the input reader) only when a
-    // library filled the temporary file itself.
-    const auto [bytes, hash] = file.writtenThroughWrite()
-                                   ? std::pair(file.writtenBytes(), file.writtenHash())
-                                   : hashFile(file.temporaryPath());
-    flushes.start([&file] { file.finish(); });
-    list.push_back({{"name", f.name}, {"bytes", bytes}, {"hash", hexHash(hash)}});
+  for (size_t i = 0; i < files.size(); ++i) {
+    list.push_back(
+        {{"name", files[i].name}, {"bytes", staging[i].bytes}, {"hash", hexHash(staging[i].hash)}});
   }
   const nlohmann::ordered_json manifest = {
       {"schema", kOutputSetSchema}, {"hash", "fnv1a64"}, {"files", std::move(list)}};
-  staging.push_back(std::make_unique<AtomicFile>(staged.path / kOutputSetManifest));
-  staging.back()->write(manifest.dump(1) + "\n");
-  flushes.start([&file = *staging.back()] { file.finish(); });
-  flushes.wait();
-  for (const std::unique_ptr<AtomicFile>& file : staging)
-    file->commit(AtomicFile::FolderFlush::byCaller);
+  AtomicFile manifestFile(staged.path / kOutputSetManifest);
+  manifestFile.write(manifest.dump(1) + "\n");
+  manifestFile.finish();
+  for (const StagedFile& f : staging) f.file->commit(AtomicFile::FolderFlush::byCaller);
+  manifestFile.commit(AtomicFile::FolderFlush::byCaller);
   syncFolder(staged.path);
 
+  pruning.wait();
   // The switch: one link, renamed over the last (atomic): a reader sees the old set or the new
   // one, whatever happens from here (kill -9 included).
   placeLink(fs::path("sets") / id, base / "current");

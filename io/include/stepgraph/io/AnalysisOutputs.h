@@ -7,6 +7,7 @@
 // The files are written as one set (writeFileSet in AtomicFile.h).
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -62,5 +63,12 @@ std::string reportMarkdown(const AnalysisResult& result, const GaitOverview& gai
 std::vector<OutputFile> analysisOutputFiles(const std::filesystem::path& dir,
                                             const AnalysisResult& result, const GaitOverview& gait,
                                             const ReportContext& context);
+/// The same files, each formatted by its write function when writeFileSet writes it (the files
+/// side by side, each on a thread of its own): the same bytes, without building them all
+/// first. `result` and `context` are referred to, not copied: they must outlive the
+/// writeFileSet call; the files share the gait overview.
+std::vector<OutputFile> analysisOutputFilesFormattedAsWritten(
+    const std::filesystem::path& dir, const AnalysisResult& result,
+    std::shared_ptr<const GaitOverview> gait, const ReportContext& context);
 
 }  // namespace stepgraph::io

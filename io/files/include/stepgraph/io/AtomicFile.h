@@ -69,9 +69,8 @@ class AtomicFile {
   /// handed out: a library may have written the file itself).
   bool writtenThroughWrite() const { return !pathHandedOut_; }
   /// Flushes the temporary file to disk with the target's mode, without renaming it yet
-  /// (writeFileSet stages every file of a set before renaming any, flushing them on threads of
-  /// their own: finish() may run on another thread than the one that wrote the file, once the
-  /// writing is done). Throws OutputError.
+  /// (writeFileSet stages every file of a set before renaming any, each written and flushed
+  /// on a thread of its own). Throws OutputError.
   void finish();
   /// Who makes the rename durable: commit() itself (fsync of the folder), or the caller, which
   /// renames several files into one folder and fsyncs it once after the last (writeFileSet's
@@ -100,7 +99,9 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view content
 /// One file of an output set: its name inside the set's folder and how to write it.
 struct OutputFile {
   std::string name;
-  std::function<void(AtomicFile&)> write;  ///< write() the bytes, or fill temporaryPath()
+  /// write() the bytes, or fill temporaryPath(); called on a thread of its own, beside the
+  /// other files' (writeFileSet)
+  std::function<void(AtomicFile&)> write;
   static OutputFile bytes(std::string name, std::string content);
 };
 
@@ -143,13 +144,13 @@ inline constexpr const char* kOutputSetFolder = ".stepgraph";
 /// failure before the switch removes the new folder and leaves the previous set as it was. The
 /// previous set is kept until the next write (a reader may still be reading it); older ones,
 /// and what writers that died left (sets, `.NAME.tmp-PID-N` files of processes that no longer
-/// run), are removed. The files' write functions are called one after another on the calling
-/// thread, in order; each file is flushed (fsync) on a thread of its own as soon as it is
-/// written, so the flushes overlap each other and the writing of the next files, and the set
-/// waits for all of them (a failed one fails the set, naming the first file in the set's order
-/// that failed) before anything is renamed. Before anything is written, no file of the set may be
-/// one of `inputs` (refuseOverwritingInputs), and no link in `dir` another user owns is followed
-/// (FilePolicy). Throws OutputError naming the file that failed.
+/// run), are removed. Each file is written by its write function, hashed and flushed (fsync)
+/// on a thread of its own, the files concurrently (their write functions must not share state
+/// without a lock), and the set waits for all of them (a failed one fails the set, naming the
+/// first file in the set's order that failed) before anything is renamed. Before anything is
+/// written, no file of the set may be one of `inputs` (refuseOverwritingInputs), and no link in
+/// `dir` another user owns is followed (FilePolicy). Throws OutputError naming the file that
+/// failed.
 void writeFileSet(const std::filesystem::path& dir, const std::vector<OutputFile>& files,
                   const InputList& inputs = {});
 
