@@ -11,6 +11,7 @@
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -233,7 +234,14 @@ TEST(FileSet, AFullDiskLeavesThePreviousSetUnchanged) {
     writeFileSet(dir, files);
     FAIL() << "256 KiB cannot fit a 64 KiB file system";
   } catch (const OutputError& e) {
-    EXPECT_NE(std::string(e.what()).find("clips.bin"), std::string::npos) << e.what();
+    // The files are written side by side (writeFileSet): the one the disk refused first is
+    // named, clips.bin or a small file written while clips.bin filled the disk.
+    const std::string what = e.what();
+    EXPECT_NE(what.find("No space left on device"), std::string::npos) << what;
+    const bool named = std::any_of(files.begin(), files.end(), [&](const OutputFile& f) {
+      return what.find("/" + f.name + ":") != std::string::npos;
+    });
+    EXPECT_TRUE(named) << what;
   }
   EXPECT_EQ(readText(dir / "lookup.json"), "{\"first\": 1}");
   EXPECT_EQ(readText(dir / "steps.csv"), "first steps");
