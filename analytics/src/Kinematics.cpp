@@ -32,6 +32,45 @@ Pose computePose(const Motion& motion, int frame) {
   return pose;
 }
 
+std::vector<int> jointChains(const Skeleton& skeleton, const std::vector<int>& targets) {
+  const int n = skeleton.jointCount();
+  std::vector<char> needed(static_cast<size_t>(n), 0);
+  for (int j : targets) {
+    // Walk up until a joint already marked: every chain is marked once.
+    while (j >= 0 && j < n && !needed[static_cast<size_t>(j)]) {
+      needed[static_cast<size_t>(j)] = 1;
+      j = skeleton.joint(j).parent;
+    }
+  }
+  std::vector<int> joints;
+  for (int j = 0; j < n; ++j) {
+    if (needed[static_cast<size_t>(j)]) joints.push_back(j);
+  }
+  return joints;
+}
+
+void computePoseOf(const Motion& motion, int frame, const std::vector<int>& joints, Pose& out) {
+  const auto n = static_cast<size_t>(motion.jointCount());
+  out.positionsM.resize(n);
+  out.orientations.resize(n);
+  const Skeleton& skeleton = motion.skeleton();
+  // The same operations in the same order as computePose, so the same values.
+  for (const int j : joints) {
+    const int parent = skeleton.joint(j).parent;
+    const Eigen::Vector3d& t = motion.localTranslationM(frame, j);
+    const Eigen::Quaterniond& r = motion.localRotation(frame, j);
+    const auto uj = static_cast<size_t>(j);
+    if (parent < 0) {
+      out.positionsM[uj] = t;
+      out.orientations[uj] = r;
+    } else {
+      const auto up = static_cast<size_t>(parent);
+      out.positionsM[uj] = out.positionsM[up] + out.orientations[up] * t;
+      out.orientations[uj] = out.orientations[up] * r;
+    }
+  }
+}
+
 std::vector<Eigen::Vector3d> computeAllPositions(const Motion& motion) {
   const int n = motion.jointCount();
   const int frames = motion.frameCount();

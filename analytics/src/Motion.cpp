@@ -27,6 +27,11 @@ void Motion::reserveFrames(int frames) {
   rotations_.reserve(n * joints * 4);
 }
 
+void Motion::scaleTranslations(double factor) {
+  for (Eigen::Vector3d& t : rootTranslations_) t *= factor;
+  for (float& t : translations_) t = static_cast<float>(static_cast<double>(t) * factor);
+}
+
 void Motion::appendFrame(const Eigen::Vector3d* translations, const Eigen::Quaterniond* rotations) {
   const int joints = skeleton_.jointCount();
   ++frameCount_;

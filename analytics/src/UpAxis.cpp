@@ -300,23 +300,31 @@ UpAxisTracks upAxisTracks(const Motion& motion, int maxFrames) {
   }
   const int head = findHead(motion.skeleton());
   const int joints = motion.jointCount();
-  // Two passes over the sampled frames, keeping O(joints) memory (a 10,000-joint skeleton):
-  // first each joint's range, to find the pelvis, then the tracks.
+  // The pelvis: joint 0, or below a root that never moves (Bandai's joint_Root at the origin):
+  // the child that moves most, as locomotionRootJoint follows it. Joint 0's world position is
+  // its local translation, so whether it moves is known without any kinematics; only a root
+  // that stays put needs the ranges of the joints below it (two passes over the sampled frames
+  // then, keeping O(joints) memory for a 10,000-joint skeleton).
   Pose pose;
   std::vector<Eigen::Vector3d> lo(static_cast<size_t>(joints)), hi(static_cast<size_t>(joints));
   for (size_t k = 0; k < sampled.size(); ++k) {
-    computePose(motion, sampled[k], pose);
-    for (int j = 0; j < joints; ++j) {
-      const auto u = static_cast<size_t>(j);
-      lo[u] = k == 0 ? pose.positionsM[u] : lo[u].cwiseMin(pose.positionsM[u]);
-      hi[u] = k == 0 ? pose.positionsM[u] : hi[u].cwiseMax(pose.positionsM[u]);
-    }
+    const Eigen::Vector3d& p = motion.rootTranslationM(sampled[k]);
+    lo[0] = k == 0 ? p : lo[0].cwiseMin(p);
+    hi[0] = k == 0 ? p : hi[0].cwiseMax(p);
   }
-  // The pelvis: joint 0, or below a root that never moves (Bandai's joint_Root at the origin):
-  // the child that moves most, as locomotionRootJoint follows it.
   auto range = [&](int joint) {
     return (hi[static_cast<size_t>(joint)] - lo[static_cast<size_t>(joint)]).maxCoeff();
   };
+  if (sampled.size() > 1 && range(0) == 0.0) {
+    for (size_t k = 0; k < sampled.size(); ++k) {
+      computePose(motion, sampled[k], pose);
+      for (int j = 0; j < joints; ++j) {
+        const auto u = static_cast<size_t>(j);
+        lo[u] = k == 0 ? pose.positionsM[u] : lo[u].cwiseMin(pose.positionsM[u]);
+        hi[u] = k == 0 ? pose.positionsM[u] : hi[u].cwiseMax(pose.positionsM[u]);
+      }
+    }
+  }
   int root = 0;
   while (sampled.size() > 1 && range(root) == 0.0) {
     const std::vector<int> children = motion.skeleton().children(root);
@@ -327,8 +335,11 @@ UpAxisTracks upAxisTracks(const Motion& motion, int maxFrames) {
     }
     root = next;
   }
+  // The tracks: only the chains from the root to the pelvis, the feet and the head.
+  const std::vector<int> chains =
+      jointChains(motion.skeleton(), {root, leftAnkle, rightAnkle, head});
   for (const int f : sampled) {
-    computePose(motion, f, pose);
+    computePoseOf(motion, f, chains, pose);
     tracks.root.push_back(pose.positionsM[static_cast<size_t>(root)]);
     if (leftAnkle >= 0) tracks.leftFoot.push_back(pose.positionsM[static_cast<size_t>(leftAnkle)]);
     if (rightAnkle >= 0)

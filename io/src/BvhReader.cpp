@@ -545,6 +545,8 @@ class FrameScanner {
         frameTimeS_(chosenFrameTime(parser, header, displayName, options)),
         inputBytes_(inputBytes),
         values_(static_cast<size_t>(header.channelCount)),
+        tokenStarts_(static_cast<size_t>(header.channelCount)),
+        tokenEnds_(static_cast<size_t>(header.channelCount)),
         converter_(header),
         line_(header.dataLine),
         lastDataLine_(header.frameTimeLine) {
@@ -588,43 +590,41 @@ class FrameScanner {
         ++line_;
         continue;
       }
+      // Where the line's values are first, then each value (lineTokens: the values are then
+      // read independently of each other); the checks in the order of the values.
       double* v = values_.data();
+      const char* eol = end;
+      const int tokens = detail::lineTokens(q, end, n, tokenStarts_.data(), tokenEnds_.data(), eol);
       for (int c = 0; c < n; ++c) {
-        if (q == end || isEol(*q)) {
+        if (c >= tokens) {
           parser_.fail(line_, "expected " + std::to_string(n) + " values in frame line " +
                                   std::to_string(frame_) + " (one per channel), found " +
                                   std::to_string(c) +
-                                  (q == end ? " (the file ends mid-frame: truncated?)" : ""));
+                                  (eol == end ? " (the file ends mid-frame: truncated?)" : ""));
         }
-        const char* after = detail::scanDecimal(q, end, v[c]);
-        if (!after || (after < end && !isBlank(*after) && !isEol(*after))) {
+        const char* token = tokenStarts_[static_cast<size_t>(c)];
+        const char* after = detail::scanDecimal(token, end, v[c]);
+        if (after != tokenEnds_[static_cast<size_t>(c)]) {
           parser_.fail(line_, "expected a number for value " + std::to_string(c + 1) + " of " +
                                   std::to_string(n) + " in frame line " + std::to_string(frame_) +
-                                  ", found " + tokenAt(q, end));
+                                  ", found " + tokenAt(token, end));
         }
         // One comparison rejects NaN, infinity and values beyond any plausible motion.
         if (!(std::abs(v[c]) <= maxMagnitude)) {
           parser_.fail(line_, "expected a finite number for value " + std::to_string(c + 1) +
                                   " of " + std::to_string(n) + " in frame line " +
-                                  std::to_string(frame_) + ", found " + tokenAt(q, end) +
+                                  std::to_string(frame_) + ", found " + tokenAt(token, end) +
                                   (std::isfinite(v[c]) ? " " + limitHint("value_magnitude")
                                                        : std::string(" (NaN and infinity are not "
                                                                      "allowed)")));
         }
-        q = after;
-        while (q < end && isBlank(*q)) ++q;
       }
-      if (q < end && !isEol(*q)) {
-        int more = 0;
-        while (q < end && !isEol(*q)) {
-          ++more;
-          while (q < end && !isBlank(*q) && !isEol(*q)) ++q;
-          while (q < end && isBlank(*q)) ++q;
-        }
+      if (tokens > n) {
         parser_.fail(line_, "expected " + std::to_string(n) + " values in frame line " +
                                 std::to_string(frame_) + " (one per channel), found " +
-                                std::to_string(n + more));
+                                std::to_string(tokens));
       }
+      q = eol;
       if (frame_ == 0 && plausible_) start();
       if (plausible_) {
         converter_.convert(values_.data(), 1.0, frameTranslations_.data(), frameRotations_.data());
@@ -697,6 +697,7 @@ class FrameScanner {
   std::uint64_t inputBytes_;
   bool plausible_ = false;
   std::vector<double> values_;
+  std::vector<const char*> tokenStarts_, tokenEnds_;  // of the frame line being read
   FrameConverter converter_;
   Motion motion_;
   std::vector<Eigen::Vector3d> frameTranslations_;

@@ -115,10 +115,7 @@ void applyAxesAndUnit(Motion& motion, const AxesAndUnit& choice, bool scale) {
   if (scale && s != 1.0) {
     Skeleton& skeleton = motion.skeleton();
     for (int j = 0; j < skeleton.jointCount(); ++j) skeleton.joint(j).restOffsetM *= s;
-    for (int f = 0; f < motion.frameCount(); ++f) {
-      for (int j = 0; j < motion.jointCount(); ++j)
-        motion.setLocalTranslationM(f, j, motion.localTranslationM(f, j) * s);
-    }
+    motion.scaleTranslations(s);
   }
   turnToModelAxes(motion, choice.up);
   MotionSource& source = motion.source();

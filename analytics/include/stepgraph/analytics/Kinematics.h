@@ -18,6 +18,16 @@ struct Pose {
 void computePose(const Motion& motion, int frame, Pose& out);
 Pose computePose(const Motion& motion, int frame);
 
+/// The joints whose world pose `targets` depend on: each target (indices < 0 are ignored) and
+/// its ancestors, parents first. For computePoseOf.
+std::vector<int> jointChains(const Skeleton& skeleton, const std::vector<int>& targets);
+
+/// World pose of `joints` only (a parents-first list that holds every listed joint's parent,
+/// as jointChains gives): the very values computePose gives those joints, at the cost of the
+/// few chains a caller needs (the feet, the head) instead of the whole skeleton. `out` is sized
+/// for every joint; the entries of joints not listed are left as they were.
+void computePoseOf(const Motion& motion, int frame, const std::vector<int>& joints, Pose& out);
+
 /// World positions of all joints for all frames, frame-major: [frame * jointCount + joint].
 /// The workhorse of the analytics; uses rotation matrices for speed.
 std::vector<Eigen::Vector3d> computeAllPositions(const Motion& motion);

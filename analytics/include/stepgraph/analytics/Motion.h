@@ -114,6 +114,10 @@ class Motion {
     return rootTranslations_[static_cast<size_t>(frame)];
   }
 
+  /// Multiplies every frame's translations by `factor` (a unit change): the same values as
+  /// setLocalTranslationM(f, j, localTranslationM(f, j) * factor) for each, in one pass.
+  void scaleTranslations(double factor);
+
   /// Room for `frames` frames in all, so that appending them allocates once.
   void reserveFrames(int frames);
   /// Appends one frame: `translations` and `rotations` hold one value per joint. Written once,
