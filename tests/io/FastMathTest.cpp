@@ -101,5 +101,69 @@ TEST(FastMath, BatchedHalfAngleSinCosMatchesTheLibrary) {
   }
 }
 
+TEST(FastMath, BatchedHalfAngleSinCosGivesTheScalarKernelsBits) {
+  // The SSE2 and AVX2 paths repeat the scalar kernel's operations lane by lane: every count
+  // (so every mix of 4-, 2- and 1-wide steps) must give the scalar result bit for bit.
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> angle(-5000.0, 5000.0);
+  for (int count = 0; count < 40; ++count) {
+    std::vector<double> degrees;
+    for (int i = 0; i < count; ++i) degrees.push_back(i % 7 == 0 ? 90.0 * i : angle(rng));
+    std::vector<double> s(degrees.size()), c(degrees.size());
+    sinCosHalfDegrees(degrees.data(), count, s.data(), c.data());
+    for (int i = 0; i < count; ++i) {
+      double s1 = 0.0, c1 = 0.0;
+      sinCosHalfDegree(degrees[static_cast<size_t>(i)], s1, c1);
+      ASSERT_EQ(s[static_cast<size_t>(i)], s1) << degrees[static_cast<size_t>(i)];
+      ASSERT_EQ(c[static_cast<size_t>(i)], c1) << degrees[static_cast<size_t>(i)];
+    }
+  }
+}
+
+TEST(FastMath, LineTokensFindsEveryTokenOfALine) {
+  // Against a plain split, for lines around the 16-byte steps, every blank and line end.
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<int> pick(0, 99);
+  const char blanks[] = {' ', '\t', '\f', '\v'};
+  for (int i = 0; i < 20000; ++i) {
+    std::string line;
+    const int tokens = pick(rng) % 12;
+    for (int t = 0; t < tokens; ++t) {
+      for (int b = pick(rng) % 3; b > 0; --b) line += blanks[pick(rng) % 4];
+      if (t > 0 && line.back() != ' ') line += ' ';
+      for (int k = 1 + pick(rng) % 20; k > 0; --k) line += static_cast<char>('0' + pick(rng) % 10);
+    }
+    for (int b = pick(rng) % 3; b > 0; --b) line += blanks[pick(rng) % 4];
+    const char* const ends[] = {"", "\n", "\r\n", "\r", "\n9 9 9 9 9 9 9 9 9 9 9 9"};
+    const std::string end = ends[pick(rng) % 5];
+    // What follows a line end (more lines, or bytes enough for a 16-byte step) is not read.
+    const std::string text =
+        line + end + (!end.empty() && pick(rng) < 50 ? std::string(20, '7') : "");
+    std::vector<std::pair<size_t, size_t>> expected;
+    size_t k = 0;
+    while (k < line.size()) {
+      while (k < line.size() && isBlank(line[k])) ++k;
+      if (k == line.size()) break;
+      const size_t start = k;
+      while (k < line.size() && !isBlank(line[k])) ++k;
+      expected.emplace_back(start, k);
+    }
+    const int cap = pick(rng) % 14;
+    std::vector<const char*> starts(static_cast<size_t>(cap) + 1),
+        stops(static_cast<size_t>(cap) + 1);
+    const char* eol = nullptr;
+    const int found =
+        lineTokens(text.data(), text.data() + text.size(), cap, starts.data(), stops.data(), eol);
+    ASSERT_EQ(found, static_cast<int>(expected.size())) << "[" << text << "]";
+    ASSERT_EQ(eol, text.data() + line.size()) << "[" << text << "]";
+    for (int t = 0; t < std::min(found, cap); ++t) {
+      ASSERT_EQ(starts[static_cast<size_t>(t)] - text.data(),
+                static_cast<std::ptrdiff_t>(expected[static_cast<size_t>(t)].first));
+      ASSERT_EQ(stops[static_cast<size_t>(t)] - text.data(),
+                static_cast<std::ptrdiff_t>(expected[static_cast<size_t>(t)].second));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace stepgraph::io::detail
