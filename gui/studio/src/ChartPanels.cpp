@@ -26,12 +26,14 @@ ChartPanel::ChartPanel(std::unique_ptr<views::ChartView> view, const QString& pl
   bar->setContentsMargins(4, 2, 4, 2);
   layout->addWidget(toolbar_);
   stack_ = new QStackedWidget(this);
-  auto* label = new QLabel(placeholder, stack_);
-  label->setAlignment(Qt::AlignCenter);
-  label->setWordWrap(true);
-  label->setObjectName("placeholder");
+  placeholder_ = new QLabel(placeholder, stack_);
+  placeholder_->setAlignment(Qt::AlignCenter);
+  placeholder_->setWordWrap(true);
+  placeholder_->setMargin(8);
+  placeholder_->setObjectName("placeholder");
+  defaultPlaceholder_ = placeholder;
   host_ = new VtkHost(*chart_, stack_);
-  stack_->addWidget(label);
+  stack_->addWidget(placeholder_);
   stack_->addWidget(host_);
   layout->addWidget(stack_, 1);
   baseTheme_ = chart_->theme();
@@ -65,6 +67,14 @@ void ChartPanel::showChart(bool show) {
   hasGraph_ = show;
   stack_->setCurrentIndex(show ? 1 : 0);
   toolbar_->setEnabled(show);
+}
+
+void ChartPanel::setPlaceholder(const QString& text) {
+  placeholder_->setText(text);
+}
+
+QString ChartPanel::placeholder() const {
+  return placeholder_->text();
 }
 
 void ChartPanel::refresh() {
@@ -105,6 +115,29 @@ StepBarsPanel::StepBarsPanel(QWidget* parent)
 }
 
 StepBarsPanel::~StepBarsPanel() = default;
+
+void StepBarsPanel::graphChanging(const TransitionGraph* /*graph*/) {
+  views::StepBarsOptions options = view_->options();
+  if (!options.unaligned) return;
+  options.unaligned = false;
+  options.title.clear();
+  view_->setOptions(options);
+  panelsBox_->setEnabled(true);
+  fitLegend();
+}
+
+void StepBarsPanel::showTakeSteps(const TransitionGraph& steps) {
+  views::StepBarsOptions options = view_->options();
+  options.unaligned = true;
+  options.title = tr("Steps per take (no transition graph)").toStdString();
+  view_->setOptions(options);
+  // One panel only: before or after alignment mean nothing without a transition.
+  panelsBox_->setEnabled(false);
+  view_->setGraph(steps);
+  fitLegend();
+  showChart(true);
+  refresh();
+}
 
 void StepBarsPanel::setPanels(views::StepPanels panels) {
   views::StepBarsOptions options = view_->options();

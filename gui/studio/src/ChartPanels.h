@@ -32,6 +32,11 @@ class ChartPanel : public QWidget {
   VtkHost* host() const { return host_; }
   views::ChartView& chart() const { return *chart_; }
   bool hasGraph() const { return hasGraph_; }
+  /// What the panel says while it draws nothing (the constructor's text by default; a session
+  /// without a transition graph says why there is nothing to draw).
+  void setPlaceholder(const QString& text);
+  QString placeholder() const;
+  void resetPlaceholder() { setPlaceholder(defaultPlaceholder_); }
   /// How much larger than the theme's the chart's type is drawn: 1 up to the size the chart
   /// has in a 1280x800 window, growing with the panel beyond it (up to 1.6), so that a large
   /// window shows larger text rather than 9 px text on a wide canvas.
@@ -51,6 +56,8 @@ class ChartPanel : public QWidget {
   std::unique_ptr<views::ChartView> chart_;
   QWidget* toolbar_ = nullptr;
   QStackedWidget* stack_ = nullptr;
+  QLabel* placeholder_ = nullptr;
+  QString defaultPlaceholder_;
   VtkHost* host_ = nullptr;
   bool hasGraph_ = false;
   views::Theme baseTheme_;  ///< the view's theme before the text scale
@@ -65,6 +72,7 @@ class TransitionChartPanel : public ChartPanel {
   View& view() const { return *view_; }
   /// nullptr: nothing selected (the placeholder shows).
   void setGraph(const TransitionGraph* graph) {
+    graphChanging(graph);
     if (graph == nullptr) {
       showChart(false);
       return;
@@ -94,6 +102,8 @@ class TransitionChartPanel : public ChartPanel {
  protected:
   TransitionChartPanel(std::unique_ptr<View> view, const QString& placeholder, QWidget* parent)
       : ChartPanel(std::move(view), placeholder, parent), view_(static_cast<View*>(&chart())) {}
+  /// Before setGraph shows a graph (or none): what a panel resets for a transition's graph.
+  virtual void graphChanging(const TransitionGraph* /*graph*/) {}
 
   View* view_;  ///< owned by ChartPanel
 };
@@ -106,6 +116,11 @@ class StepBarsPanel : public TransitionChartPanel<views::StepBarsView> {
 
   void setPanels(views::StepPanels panels);
   views::StepPanels panels() const { return view_->options().panels; }
+  /// A session without a transition graph: every take's steps in take order (takeStepsGraph),
+  /// unaligned (StepBarsOptions::unaligned; the panels box is off). setGraph returns to a
+  /// transition's graph, aligned.
+  void showTakeSteps(const TransitionGraph& steps);
+  bool showsTakeSteps() const { return hasGraph() && view_->options().unaligned; }
   /// Outlines a step of the highlighted take (its index in the take; -1: none).
   void setHighlightedStep(int stepIndex) {
     view_->setHighlightedStep(stepIndex);
@@ -125,6 +140,7 @@ class StepBarsPanel : public TransitionChartPanel<views::StepBarsView> {
   QString rowToolTipAt(const QPoint& widgetPos) const;
   void fitLegend();
   void textScaleChanged() override { fitLegend(); }
+  void graphChanging(const TransitionGraph* graph) override;
 
   QComboBox* panelsBox_ = nullptr;
   QCheckBox* colourBox_ = nullptr;

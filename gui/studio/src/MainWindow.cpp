@@ -27,6 +27,7 @@
 #include "SessionBrowser.h"
 #include "SynthesisPanel.h"
 #include "SynthesisSummary.h"
+#include "TakeStepsGraph.h"
 #include "Timeline.h"
 #include "VtkHost.h"
 
@@ -365,7 +366,27 @@ void MainWindow::showSession() {
   gait_->clear(tr("Select a take: its steps' gait parameters show here."));
   bars_->setGraph(nullptr);
   band_->setGraph(nullptr);
+  bars_->resetPlaceholder();
+  band_->resetPlaceholder();
+  if (session->table().graphs.empty()) showWithoutGraphs(*session);
   updateActions();
+}
+
+void MainWindow::showWithoutGraphs(const Session& session) {
+  // No transition graph (lab captures of steady walking, takes no label puts in a transition):
+  // the step bars still show each take's steps, and the band says why it is empty rather than
+  // leaving a blank panel.
+  const TransitionGraph steps = takeStepsGraph(session);
+  if (!steps.takes.empty())
+    bars_->showTakeSteps(steps);
+  else
+    bars_->setPlaceholder(
+        tr("No steps to show: no take of this session was analysed with a "
+           "step (see the session tree for why)."));
+  band_->setPlaceholder(
+      tr("No transition graph: these takes are not labelled with a transition (a steady walk "
+         "has none), so there is no velocity band across aligned steps. The step bars show "
+         "each take's steps; View > Gait gives their parameters."));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -386,7 +407,8 @@ void MainWindow::showSelection() {
     synthPanel_->setTransition(origin, target);
   }
   const std::optional<TakeRef> highlighted = controller_->highlightedTake();
-  bars_->setHighlightedTake(highlighted);
+  // The take steps of a session without graphs hold every take: the selected one is marked.
+  bars_->setHighlightedTake(bars_->showsTakeSteps() ? take : highlighted);
   band_->setHighlightedTake(highlighted);
   // The tree moves only when its current row does not show the selection already (the row
   // clicked stays, whichever participant's transition of that name it is): the take's row when

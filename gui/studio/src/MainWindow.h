@@ -116,6 +116,8 @@ class MainWindow : public QMainWindow {
 
   // What the controller's signals change.
   void showSession();
+  /// The chart docks of a session without a transition graph.
+  void showWithoutGraphs(const Session& session);
   void showSelection();
   void showSynthesis();
   void showTakeInPlayback(const TakeRef& take);

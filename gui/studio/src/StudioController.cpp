@@ -10,6 +10,7 @@
 
 #include "AnnotationEditing.h"
 #include "SessionJob.h"
+#include "TakeStepsGraph.h"
 #include "stepgraph/analytics/SynthesisSteps.h"
 #include "stepgraph/io/AnalysisConfig.h"
 #include "stepgraph/io/AnalysisOutputs.h"
@@ -170,6 +171,12 @@ void StudioController::onSessionLoaded(std::shared_ptr<Session> loaded) {
     }
   } else if (!take || !take_) {
     emit selectionChanged();
+  }
+  // No transition to start on (a lab session of steady walks, takes in no graph): the first
+  // take plays, so that the 3D view, the contact track and the gait table start on a take, as
+  // they do once a transition's take is clicked.
+  if (!take_ && !selectedGraph()) {
+    if (const std::optional<TakeRef> first = firstShownTake(*session_)) selectTake(*first);
   }
   emit sessionReady();
 }

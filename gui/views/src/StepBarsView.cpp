@@ -321,6 +321,7 @@ int StepBarsView::rowOfTake(int takeIndex) const {
 
 bool StepBarsView::shown(StepPanel which) const {
   if (graph_.takes.empty()) return false;
+  if (options_.unaligned) return which == StepPanel::Before;
   return options_.panels == StepPanels::Both ||
          (options_.panels == StepPanels::Before) == (which == StepPanel::Before);
 }
@@ -439,8 +440,10 @@ double StepBarsView::headerHeightPt(Canvas* canvas, double widthPt, const Theme&
                ? " (mirrored copies hidden)"
                : ", " + std::to_string(rowCount) + " rows with the mirrored copies";
   }
-  sub += std::string("; key step: ") + (graph_.extreme == KeyExtreme::Max ? "maximum" : "minimum") +
-         " root velocity";
+  sub += options_.unaligned
+             ? std::string("; not aligned (no transition graph)")
+             : std::string("; key step: ") +
+                   (graph_.extreme == KeyExtreme::Max ? "maximum" : "minimum") + " root velocity";
   if (!look_.subtitle.empty()) sub = look_.subtitle;
   if (look_.showSubtitle) {
     const auto subLines = figure::wrapText(sub, textW, s.subtitlePt, false, 2);
@@ -500,13 +503,14 @@ std::vector<figure::LegendItem> StepBarsView::legendItems(const Theme& t) const 
   const Rgb droppedSample = colourOf(droppedSpeeds);
   const Theme::ChartSizes sz = s;
   if (options_.showLegend) {
-    items.push_back(
-        {"key step", 0, [t, sz, sample](Canvas& c, double x, double yy, double w, double h) {
-           c.rect(x, yy, w, h, sample);
-           c.hatch(x, yy, w, h, sz.hatchSpacingPt, {Rgb{0, 0, 0}, sz.hatchLinePt});
-           const double b = sz.keyBorderPt;
-           c.rect(x + b / 2, yy + b / 2, w - b, h - b, std::nullopt, Stroke{Rgb{0, 0, 0}, b});
-         }});
+    if (!options_.unaligned)
+      items.push_back(
+          {"key step", 0, [t, sz, sample](Canvas& c, double x, double yy, double w, double h) {
+             c.rect(x, yy, w, h, sample);
+             c.hatch(x, yy, w, h, sz.hatchSpacingPt, {Rgb{0, 0, 0}, sz.hatchLinePt});
+             const double b = sz.keyBorderPt;
+             c.rect(x + b / 2, yy + b / 2, w - b, h - b, std::nullopt, Stroke{Rgb{0, 0, 0}, b});
+           }});
     items.push_back(
         {"kept step", 0, [t, sz, sample](Canvas& c, double x, double yy, double w, double h) {
            c.rect(x, yy, w, h, sample, Stroke{t.axis.mix(t.background, 0.5), sz.stepOutlinePt});
@@ -673,7 +677,9 @@ void StepBarsView::draw(Canvas& canvas) {
     p->laidOut = true;
     const std::string label =
         p->which == StepPanel::Before
-            ? firstFitting({"Before alignment", "Before"}, p->wPt, s.axisTitlePt, true)
+            ? (options_.unaligned
+                   ? firstFitting({"Steps in take order", "Steps"}, p->wPt, s.axisTitlePt, true)
+                   : firstFitting({"Before alignment", "Before"}, p->wPt, s.axisTitlePt, true))
             : firstFitting({"After alignment on the key step", "After alignment", "After"}, p->wPt,
                            s.axisTitlePt, true);
     canvas.text(label, p->xPt, plotTop - 0.4 * pad, panelTitle, "panel-title");

@@ -8,9 +8,13 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QFileInfo>
+#include <QLabel>
 #include <QMouseEvent>
+#include <QSignalSpy>
 #include <QSurfaceFormat>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTreeWidget>
@@ -23,6 +27,7 @@
 
 #include "ChartPanels.h"
 #include "ContactTrack.h"
+#include "GaitPanel.h"
 #include "MainWindow.h"
 #include "PlaybackPanel.h"
 #include "Session.h"
@@ -71,6 +76,50 @@ QAction* action(MainWindow& w, const char* name) {
   return w.findChild<QAction*>(name);
 }
 
+// Clicks the centre of a drawn step of the step bars (a take's row, its step slot).
+bool clickStep(MainWindow& w, int takeIndex, int slot) {
+  VtkHost* host = w.stepBars()->host();
+  host->refresh();
+  QApplication::processEvents();
+  const auto centre =
+      w.stepBars()->view().stepCentreInScene(views::StepPanel::Before, takeIndex, slot);
+  if (!centre) return false;
+  const double ratio = host->devicePixelRatioF();
+  const QPoint pos(static_cast<int>(centre->first / ratio),
+                   host->height() - 1 - static_cast<int>(centre->second / ratio));
+  QTest::mouseClick(host, Qt::LeftButton, Qt::NoModifier, pos);
+  return true;
+}
+
+// Every analysed take (and mirrored copy) with steps is a row of the unaligned step bars,
+// with all its steps in take order, none a key step; the others are not.
+void checkTakeSteps(const Session& session, const views::StepBarsView& view) {
+  int rows = 0;
+  for (const TakeAnalysis& t : session.result.takes) {
+    const int i = findTake(view.graph(), t.take);
+    if (t.failed || t.steps.steps.empty()) {
+      QCOMPARE(i, -1);
+      continue;
+    }
+    QVERIFY2(i >= 0, t.take.name().c_str());
+    ++rows;
+    const TakeAlignment& a = view.graph().takes[static_cast<size_t>(i)];
+    QCOMPARE(a.keyStepIndex, -1);
+    QCOMPARE(a.participant, t.participant);
+    QCOMPARE(a.steps.size(), t.steps.steps.size());
+    for (size_t k = 0; k < a.steps.size(); ++k) {
+      const Step& step = t.steps.steps[k];
+      QCOMPARE(a.steps[k].stepIndex, step.index);
+      QCOMPARE(a.steps[k].alignedIndex, step.index);
+      QCOMPARE(a.steps[k].startFrame, step.startFrame);
+      QCOMPARE(a.steps[k].speedMps, step.speedMps);
+      QCOMPARE(a.steps[k].foot, step.foot);
+      QVERIFY(a.steps[k].kept);
+    }
+  }
+  QCOMPARE(static_cast<size_t>(rows), view.graph().takes.size());
+}
+
 // The analysis frame of a lab event, from the file's numbers alone: its stored frame (file
 // frame minus the file's first) less the frames loading cropped, at the analysis frame rate.
 int expectedFrame(const TakeEvent& e, const MarkerTake& file, const SourceFrames& frames) {
@@ -92,6 +141,10 @@ class MarkerStudioTest : public QObject {
   void contactEditOnAMarkerTakeRoundTrips();
   void markerTakesGroupPerParticipant();
   void labSessionGivesTheRoomToThe3DView();
+  void labSessionShowsItsFirstTake();
+  void labSessionStepBarsShowEveryTakesSteps();
+  void mixedSessionShowsMarkerAndSkeletonTakes();
+  void badC3dFileFailsAloneAndTheRestLoad();
 
  private:
   QTemporaryDir dir_;
@@ -379,6 +432,179 @@ void MarkerStudioTest::labSessionGivesTheRoomToThe3DView() {
       view->height() > bars->height() + 100,
       qPrintable(
           QString("3D view %1 px, step bars %2 px").arg(view->height()).arg(bars->height())));
+}
+
+void MarkerStudioTest::labSessionShowsItsFirstTake() {
+  // No transition to select: the session's first take plays at once (as a click on it would),
+  // so the 3D view, the contact track and the gait table do not start empty.
+  auto w =
+      window({c3d("ezc3d/Qualisys.c3d"), c3d("omcs/exampleOverground.c3d")}, file("none.json"));
+  QVERIFY(w);
+  const std::shared_ptr<const Session> session = w->controller()->session();
+  QVERIFY(session->table().graphs.empty());
+  const std::optional<TakeRef> selected = w->controller()->selectedTake();
+  QVERIFY(selected);
+  // The session tree's first row of a take, the original rather than its mirrored copy.
+  const SessionTree tree = sessionTree(*session);
+  QVERIFY(!tree.participants.empty() && !tree.participants.front().otherTakes.empty());
+  QCOMPARE(*selected, tree.participants.front().otherTakes.front().take);
+  QVERIFY(!selected->mirrored);
+  const QTreeWidgetItem* current = w->browser()->tree()->currentItem();
+  QVERIFY(current && SessionBrowser::takeOf(current) == selected);
+  // The 3D view plays its markers, the track has its contacts and lab events, the gait table
+  // its steps.
+  QVERIFY(w->playback()->hasCharacters());
+  QVERIFY(w->playback()->characters().front().markers);
+  QVERIFY(w->playback()->contactTrack()->hasContent());
+  QVERIFY(!w->playback()->contactTrack()->content()->events.empty());
+  QVERIFY(w->gaitPanel()->table()->rowCount() > 0);
+  // A take chosen after loading replaces it.
+  const TakeRef other = selected->id == kQualisys.id ? kOmcs : kQualisys;
+  QVERIFY(show(*w, other));
+  QCOMPARE(*w->controller()->selectedTake(), other);
+}
+
+void MarkerStudioTest::labSessionStepBarsShowEveryTakesSteps() {
+  auto w =
+      window({c3d("ezc3d/Qualisys.c3d"), c3d("omcs/exampleOverground.c3d")}, file("none.json"));
+  QVERIFY(w);
+  const std::shared_ptr<const Session> session = w->controller()->session();
+  StepBarsPanel* bars = w->stepBars();
+  QVERIFY(bars->hasGraph());
+  QVERIFY(bars->showsTakeSteps());
+  const views::StepBarsView& view = bars->view();
+  checkTakeSteps(*session, view);
+  // Both files and their mirrored copies have steps; merged, one row per capture.
+  QCOMPARE(view.graph().takes.size(), size_t(4));
+  QCOMPARE(view.rows().size(), size_t(2));
+  // One panel, the steps in take order: no aligned panel, no key step, the panels box off.
+  bars->host()->refresh();
+  QApplication::processEvents();
+  QVERIFY(view.stepCentreInScene(views::StepPanel::Before, 0, 0));
+  QVERIFY(!view.stepCentreInScene(views::StepPanel::After, 0, 0));
+  const std::string csv = view.plottedCsv();
+  // take,label,mirrored,step_index,aligned_step,kept,key,...: every step kept, none the key.
+  const QStringList lines = QString::fromStdString(csv).split('\n', Qt::SkipEmptyParts);
+  QVERIFY(lines.size() > 1);
+  for (int i = 1; i < lines.size(); ++i) {
+    const QStringList cols = lines[i].split(',');
+    QVERIFY2(cols.size() >= 7 && cols[5] == "1" && cols[6] == "0", qPrintable(lines[i]));
+  }
+  QComboBox* panels = bars->findChild<QComboBox*>("panelsBox");
+  QVERIFY(panels && !panels->isEnabled());
+  // The selected take's row is marked.
+  QCOMPARE(view.highlightedTakeRef(), w->controller()->selectedTake());
+  // The velocity band has nothing to draw without a transition and says so.
+  VelocityBandPanel* band = w->velocityBand();
+  QVERIFY(!band->hasGraph());
+  QVERIFY2(band->placeholder().contains("No transition graph"), qPrintable(band->placeholder()));
+  QLabel* note = band->findChild<QLabel*>("placeholder");
+  QVERIFY(note && note->isVisible());
+
+  // A click on a step of the other take seeks the 3D view to it.
+  const TakeRef other = w->controller()->selectedTake()->id == kQualisys.id ? kOmcs : kQualisys;
+  const int row = findTake(view.graph(), other);
+  QVERIFY(row >= 0);
+  QSignalSpy spy(bars, &StepBarsPanel::stepClicked);
+  QVERIFY(clickStep(*w, row, 2));
+  QCOMPARE(spy.count(), 1);
+  QTRY_COMPARE(*w->controller()->selectedTake(), other);
+  const TakeAnalysis* analysis = session->analysis(other);
+  QCOMPARE(w->playback()->timeline()->frame(), analysis->steps.steps[2].startFrame);
+  QCOMPARE(view.highlightedTakeRef(), std::optional<TakeRef>(other));
+  QCOMPARE(view.highlightedStep(), 2);
+
+  // A transition's graph is drawn aligned again, both panels (the session's own graph, its
+  // first take made the key step: what setGraph gets for a transition).
+  TransitionGraph aligned = view.graph();
+  aligned.origin = "walk", aligned.target = "run";
+  for (TakeAlignment& a : aligned.takes) a.keyStepIndex = a.steps.front().stepIndex;
+  bars->setGraph(&aligned);
+  QVERIFY(bars->hasGraph() && !bars->showsTakeSteps());
+  QVERIFY(!view.options().unaligned && view.options().title.empty());
+  QVERIFY(panels->isEnabled());
+  bars->setPanels(views::StepPanels::Both);
+  bars->host()->refresh();
+  QApplication::processEvents();
+  QVERIFY(view.stepCentreInScene(views::StepPanel::After, 0, 0));
+}
+
+void MarkerStudioTest::mixedSessionShowsMarkerAndSkeletonTakes() {
+  // The same performance as markers (C3D) and as a skeleton (BVH): CMU 07_01 "walk".
+  if (test::mocapDir().empty()) {
+    if (test::dataRequired()) QFAIL(test::missingDataMessage().c_str());
+    QSKIP("the shared mocap takes are absent");
+  }
+  const QString bvh = QString::fromStdString((test::mocapDir() / "cmu_bvh/07/07_01.bvh").string());
+  auto w = window({c3d("cmu/07/07_01.c3d"), bvh}, file("none.json"));
+  QVERIFY(w);
+  const std::shared_ptr<const Session> session = w->controller()->session();
+  QCOMPARE(session->takes.size(), size_t(2));
+  QVERIFY(session->failures.empty());
+  QVERIFY(session->table().graphs.empty());  // two steady walks
+  const TakeRef markers{"07_01.c3d", false}, skeleton{"07_01.bvh", false};
+  // Both kinds in the step bars, each with its own steps.
+  QVERIFY(w->stepBars()->showsTakeSteps());
+  checkTakeSteps(*session, w->stepBars()->view());
+  const views::StepBarsView& view = w->stepBars()->view();
+  QVERIFY(findTake(view.graph(), markers) >= 0 && findTake(view.graph(), skeleton) >= 0);
+  // The same walk: as many steps within one, at the same pace within 0.1 m/s (median).
+  const auto medianSpeed = [&](const TakeRef& take) {
+    std::vector<double> v;
+    for (const Step& s : session->analysis(take)->steps.steps) v.push_back(s.speedMps);
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const int markerSteps = static_cast<int>(session->analysis(markers)->steps.steps.size());
+  const int skeletonSteps = static_cast<int>(session->analysis(skeleton)->steps.steps.size());
+  QVERIFY2(std::abs(markerSteps - skeletonSteps) <= 1,
+           qPrintable(QString("%1 vs %2 steps").arg(markerSteps).arg(skeletonSteps)));
+  QVERIFY2(
+      std::abs(medianSpeed(markers) - medianSpeed(skeleton)) < 0.1,
+      qPrintable(QString("%1 vs %2 m/s").arg(medianSpeed(markers)).arg(medianSpeed(skeleton))));
+  // A take plays at once; each kind shows as itself: markers, or a skeleton without them.
+  QVERIFY(w->controller()->selectedTake());
+  QVERIFY(show(*w, markers));
+  QVERIFY(w->playback()->characters().front().markers);
+  QVERIFY(show(*w, skeleton));
+  QVERIFY(!w->playback()->characters().front().markers);
+  QCOMPARE(view.highlightedTakeRef(), std::optional<TakeRef>(skeleton));
+}
+
+void MarkerStudioTest::badC3dFileFailsAloneAndTheRestLoad() {
+  // A file named .c3d that holds no C3D: its header says the parameters start in block 2, but
+  // the file ends within block 1.
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  const QString broken = dir.filePath("broken.c3d");
+  {
+    QFile f(broken);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    QByteArray bytes(300, '\0');
+    bytes[0] = 2;
+    bytes[1] = 0x50;
+    f.write(bytes);
+  }
+  auto w = window({broken, c3d("ezc3d/Qualisys.c3d")}, file("none.json"));
+  QVERIFY(w);
+  const std::shared_ptr<const Session> session = w->controller()->session();
+  QCOMPARE(session->takes.size(), size_t(1));
+  QCOMPARE(session->failures.size(), size_t(1));
+  // The error is in the tree, naming the file; the status bar counts it.
+  const QList<QTreeWidgetItem*> failures = w->browser()->failureItems();
+  QCOMPARE(failures.size(), 1);
+  QVERIFY(failures.front()->text(0).contains("broken.c3d"));
+  QVERIFY2(!failures.front()->text(1).isEmpty(), "the error is shown");
+  QVERIFY2(failures.front()->toolTip(1).contains("broken.c3d"),
+           qPrintable(failures.front()->toolTip(1)));
+  const QLabel* status = w->findChild<QLabel*>("statusText");
+  QVERIFY2(status && status->text().contains("1 failed"), qPrintable(status->text()));
+  // The rest is shown as in a session without the bad file.
+  QCOMPARE(*w->controller()->selectedTake(), kQualisys);
+  QVERIFY(w->playback()->characters().front().markers);
+  QVERIFY(w->stepBars()->showsTakeSteps());
+  checkTakeSteps(*session, w->stepBars()->view());
+  QCOMPARE(w->stepBars()->view().graph().takes.size(), size_t(2));
 }
 
 int main(int argc, char** argv) {

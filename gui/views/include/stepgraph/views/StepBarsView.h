@@ -28,6 +28,10 @@ struct StepBarsOptions {
   bool showWindow = true;      ///< shade the kept window behind the aligned panel
   bool showLegend = true;      ///< key / kept / dropped swatches (only those drawn)
   bool showRestSteps = true;   ///< steps from or into standing drawn lighter, dashed
+  /// The takes are not aligned on a transition (takeStepsGraph: a session without a transition
+  /// graph, e.g. lab captures of steady walking): only the panel of the steps in take order is
+  /// drawn, with no key step and no kept window, whatever `panels` says.
+  bool unaligned = false;
   /// Empty: the fixed scale (Theme::kSpeedScale*), widened only to hold a faster step.
   std::optional<SpeedRange> speedRange;
   bool niceRange = false;  ///< without speedRange: a nice range around this graph's steps
