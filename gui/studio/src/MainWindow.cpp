@@ -250,6 +250,8 @@ void MainWindow::restoreLayout() {
 
 void MainWindow::saveLayout() {
   if (!settings_.enabled()) return;
+  // The layout the user chose: what a session without graphs hid is not part of it.
+  showGraphDocks(true);
   settings_.setValue("window/geometry", saveGeometry());
   settings_.setValue("window/state", saveState(kLayoutVersion));
   settings_.setValue("playback/follow", playback_->followRoot());
@@ -266,6 +268,22 @@ void MainWindow::resetLayout() {
   restoreState(defaultState_, kLayoutVersion);
   proportionalDocks_ = true;
   for (QDockWidget* d : {sessionDock_, barsDock_, bandDock_, synthDock_}) d->show();
+  hiddenWithoutGraphs_.clear();
+}
+
+void MainWindow::showGraphDocks(bool haveGraphs) {
+  if (haveGraphs) {
+    for (QDockWidget* d : hiddenWithoutGraphs_) d->show();
+    hiddenWithoutGraphs_.clear();
+    return;
+  }
+  // Neither has anything to do without a transition graph: their room goes to the 3D view
+  // and the takes' steps (View > Velocity Band shows the band's note on why it is empty).
+  for (QDockWidget* d : {bandDock_, synthDock_}) {
+    if (d->isHidden()) continue;
+    d->hide();
+    hiddenWithoutGraphs_.push_back(d);
+  }
 }
 
 QDockWidget* MainWindow::dock(const QString& name) const {
@@ -284,11 +302,20 @@ void MainWindow::resizeEvent(QResizeEvent* event) {
 
 void MainWindow::sizeChartDocks() {
   if (!proportionalDocks_) return;
-  // A session without a transition graph (lab captures of steady walking) has no chart to
-  // show: the charts keep their minimum and the 3D view gets the room.
+  // A session without a transition graph (lab captures of steady walking) has one chart, the
+  // takes' steps (none when no take has a step). The 3D view, what a lab session is looked at
+  // for, keeps the larger share: the steps get 30 % of the height (from 200 px; in a short
+  // window their panel scrolls rather than squeezing its rows), nothing but the dock's minimum
+  // when there are none.
   const std::shared_ptr<const Session> session = controller_->session();
   if (session && session->table().graphs.empty()) {
-    resizeDocks({barsDock_}, {barsDock_->minimumSizeHint().height()}, Qt::Vertical);
+    constexpr int kTakeStepsMinHeightPx = 200;
+    constexpr double kTakeStepsShare = 0.3;
+    resizeDocks({barsDock_},
+                {bars_->showsTakeSteps()
+                     ? std::max(kTakeStepsMinHeightPx, static_cast<int>(height() * kTakeStepsShare))
+                     : barsDock_->minimumSizeHint().height()},
+                Qt::Vertical);
     return;
   }
   // The charts grow with a tall window (in a 1920x1080 one they kept the 330 px of a small
@@ -361,7 +388,6 @@ void MainWindow::showSession() {
             .arg(std::count_if(session->table().graphs.begin(), session->table().graphs.end(),
                                [](const auto& g) { return !g.second.derived; })));
   }
-  sizeChartDocks();
   playback_->clear();
   gait_->clear(tr("Select a take: its steps' gait parameters show here."));
   bars_->setGraph(nullptr);
@@ -369,6 +395,8 @@ void MainWindow::showSession() {
   bars_->resetPlaceholder();
   band_->resetPlaceholder();
   if (session->table().graphs.empty()) showWithoutGraphs(*session);
+  showGraphDocks(!session->table().graphs.empty());
+  sizeChartDocks();
   updateActions();
 }
 

@@ -7,6 +7,7 @@
 
 #include <QMainWindow>
 #include <memory>
+#include <vector>
 
 #include "ExportActions.h"
 #include "StudioArgs.h"
@@ -118,6 +119,8 @@ class MainWindow : public QMainWindow {
   void showSession();
   /// The chart docks of a session without a transition graph.
   void showWithoutGraphs(const Session& session);
+  /// Hides (a session without graphs) or shows again the docks that need a graph.
+  void showGraphDocks(bool haveGraphs);
   void showSelection();
   void showSynthesis();
   void showTakeInPlayback(const TakeRef& take);
@@ -141,6 +144,9 @@ class MainWindow : public QMainWindow {
   QByteArray defaultState_;
   /// The default layout (no saved one restored): the chart docks keep a share of the height.
   bool proportionalDocks_ = true;
+  /// The docks a session without a transition graph hid (the velocity band, the synthesis):
+  /// shown again by the next session that has one, and in the layout saved on close.
+  std::vector<QDockWidget*> hiddenWithoutGraphs_;
 
   SessionBrowser* browser_ = nullptr;
   PlaybackPanel* playback_ = nullptr;

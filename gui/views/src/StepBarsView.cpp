@@ -441,7 +441,7 @@ double StepBarsView::headerHeightPt(Canvas* canvas, double widthPt, const Theme&
                : ", " + std::to_string(rowCount) + " rows with the mirrored copies";
   }
   sub += options_.unaligned
-             ? std::string("; not aligned (no transition graph)")
+             ? std::string("; the detected steps in take order, not aligned")
              : std::string("; key step: ") +
                    (graph_.extreme == KeyExtreme::Max ? "maximum" : "minimum") + " root velocity";
   if (!look_.subtitle.empty()) sub = look_.subtitle;

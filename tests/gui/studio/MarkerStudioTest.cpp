@@ -9,9 +9,11 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMouseEvent>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QTableWidget>
@@ -144,6 +146,7 @@ class MarkerStudioTest : public QObject {
   void labSessionShowsItsFirstTake();
   void labSessionStepBarsShowEveryTakesSteps();
   void mixedSessionShowsMarkerAndSkeletonTakes();
+  void graphDocksReturnWithASessionThatHasGraphs();
   void badC3dFileFailsAloneAndTheRestLoad();
 
  private:
@@ -417,21 +420,36 @@ void MarkerStudioTest::markerTakesGroupPerParticipant() {
 }
 
 void MarkerStudioTest::labSessionGivesTheRoomToThe3DView() {
-  // Lab captures of steady walking make no transition graph: the empty charts keep their
-  // minimum height and the 3D view takes the rest, at the smallest supported window too.
-  auto w = window({c3d("omcs/exampleOverground.c3d")}, file("none.json"));
+  // Lab captures of steady walking make no transition graph: the one chart, the takes' steps,
+  // is shown whole in a large window (it scrolls in a short one), and the 3D view keeps the
+  // larger share, from the smallest supported window to a large one.
+  auto w =
+      window({c3d("omcs/exampleOverground.c3d"), c3d("ezc3d/Qualisys.c3d")}, file("none.json"));
   QVERIFY(w);
   QVERIFY(w->controller()->session()->table().graphs.empty());
-  QVERIFY(show(*w, kOmcs));
-  w->resize(1024, 700);
-  QTRY_VERIFY(w->width() == 1024 && w->height() == 700);
-  QApplication::processEvents();
+  QVERIFY(w->stepBars()->showsTakeSteps());
   QWidget* bars = w->stepBars();
+  QWidget* barsDock = w->dock("bars");
+  auto* scroll = qobject_cast<QScrollArea*>(w->dock("bars")->widget());
+  QVERIFY(scroll);
   QWidget* view = w->playback()->host();
-  QTRY_VERIFY2(
-      view->height() > bars->height() + 100,
-      qPrintable(
-          QString("3D view %1 px, step bars %2 px").arg(view->height()).arg(bars->height())));
+  for (const QSize size : {QSize(1024, 700), QSize(1920, 1080)}) {
+    w->resize(size);
+    QTRY_VERIFY(w->size() == size);
+    QApplication::processEvents();
+    const QString sizes = QString("%1x%2: 3D view %3 px, step bars dock %4 px, shown %5 of %6 px")
+                              .arg(size.width())
+                              .arg(size.height())
+                              .arg(view->height())
+                              .arg(barsDock->height())
+                              .arg(scroll->viewport()->height())
+                              .arg(bars->minimumHeight());
+    QTRY_VERIFY2(view->height() > barsDock->height(), qPrintable(sizes));
+    // From 1080 px up the steps' panel is shown whole; below, it scrolls.
+    if (size.height() >= 1080)
+      QTRY_VERIFY2(scroll->viewport()->height() >= bars->minimumHeight(), qPrintable(sizes));
+    qInfo("%s", qPrintable(sizes));
+  }
 }
 
 void MarkerStudioTest::labSessionShowsItsFirstTake() {
@@ -494,17 +512,24 @@ void MarkerStudioTest::labSessionStepBarsShowEveryTakesSteps() {
   QVERIFY(panels && !panels->isEnabled());
   // The selected take's row is marked.
   QCOMPARE(view.highlightedTakeRef(), w->controller()->selectedTake());
-  // The velocity band has nothing to draw without a transition and says so.
+  // The velocity band and the synthesis have nothing to do without a transition: their docks
+  // give their room to the 3D view and the steps. Shown from the View menu, the band says why
+  // it is empty.
   VelocityBandPanel* band = w->velocityBand();
   QVERIFY(!band->hasGraph());
+  QVERIFY(w->dock("band")->isHidden() && w->dock("synthesis")->isHidden());
+  QVERIFY(!w->dock("bars")->isHidden() && !w->dock("session")->isHidden());
+  w->dock("band")->toggleViewAction()->trigger();
+  QVERIFY(!w->dock("band")->isHidden());
   QVERIFY2(band->placeholder().contains("No transition graph"), qPrintable(band->placeholder()));
   QLabel* note = band->findChild<QLabel*>("placeholder");
-  QVERIFY(note && note->isVisible());
+  QTRY_VERIFY(note && note->isVisible());
 
   // A click on a step of the other take seeks the 3D view to it.
   const TakeRef other = w->controller()->selectedTake()->id == kQualisys.id ? kOmcs : kQualisys;
   const int row = findTake(view.graph(), other);
   QVERIFY(row >= 0);
+  w->dock("band")->toggleViewAction()->trigger();
   QSignalSpy spy(bars, &StepBarsPanel::stepClicked);
   QVERIFY(clickStep(*w, row, 2));
   QCOMPARE(spy.count(), 1);
@@ -527,6 +552,34 @@ void MarkerStudioTest::labSessionStepBarsShowEveryTakesSteps() {
   bars->host()->refresh();
   QApplication::processEvents();
   QVERIFY(view.stepCentreInScene(views::StepPanel::After, 0, 0));
+}
+
+void MarkerStudioTest::graphDocksReturnWithASessionThatHasGraphs() {
+  if (test::mocapDir().empty()) {
+    if (test::dataRequired()) QFAIL(test::missingDataMessage().c_str());
+    QSKIP("the shared mocap takes are absent");
+  }
+  auto w = window({c3d("omcs/exampleOverground.c3d")}, file("none.json"));
+  QVERIFY(w);
+  QVERIFY(w->dock("band")->isHidden() && w->dock("synthesis")->isHidden());
+  // A mixed session whose skeleton take makes transition graphs (127_04, opened alone, is
+  // labelled from its step classes): the docks are back, a transition is selected as in any
+  // session with graphs, and the lab take sits among the takes in no transition.
+  const QString amc =
+      QString::fromStdString((test::mocapDir() / "cmu_asfamc/127/127_04.amc").string());
+  w->controller()->openInputs({amc, c3d("omcs/exampleOverground.c3d")});
+  QVERIFY(w->controller()->waitForIdle(kTimeoutMs));
+  QVERIFY(!w->controller()->session()->table().graphs.empty());
+  QVERIFY(!w->dock("band")->isHidden() && !w->dock("synthesis")->isHidden());
+  QVERIFY(w->controller()->selectedGraph());
+  QVERIFY(w->stepBars()->hasGraph() && !w->stepBars()->showsTakeSteps());
+  QVERIFY(w->velocityBand()->hasGraph());
+  QVERIFY(!w->velocityBand()->placeholder().contains("No transition graph"));
+  // The marker take plays when clicked; the charts keep the transition, marking no take.
+  QVERIFY(show(*w, kOmcs));
+  QVERIFY(w->playback()->characters().front().markers);
+  QVERIFY(w->controller()->selectedGraph());
+  QCOMPARE(w->stepBars()->view().highlightedTake(), -1);
 }
 
 void MarkerStudioTest::mixedSessionShowsMarkerAndSkeletonTakes() {
