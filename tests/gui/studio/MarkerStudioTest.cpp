@@ -610,6 +610,8 @@ void MarkerStudioTest::mixedSessionShowsMarkerAndSkeletonTakes() {
   };
   const int markerSteps = static_cast<int>(session->analysis(markers)->steps.steps.size());
   const int skeletonSteps = static_cast<int>(session->analysis(skeleton)->steps.steps.size());
+  qInfo("07_01: %d steps at a median %.3f m/s from the markers, %d at %.3f m/s from the skeleton",
+        markerSteps, medianSpeed(markers), skeletonSteps, medianSpeed(skeleton));
   QVERIFY2(std::abs(markerSteps - skeletonSteps) <= 1,
            qPrintable(QString("%1 vs %2 steps").arg(markerSteps).arg(skeletonSteps)));
   QVERIFY2(
