@@ -106,6 +106,46 @@ TEST(StepBarsView, OnlyShownPanelsPick) {
   EXPECT_TRUE(view.pick(StepPanel::After, 0.0, view.rowY(0)));
 }
 
+// A session without a transition graph (the studio's takeStepsGraph): the takes' steps in
+// take order, no key step, whatever panels are asked for.
+TEST(StepBarsView, UnalignedDrawsTheStepsInTakeOrderWithoutAKeyStep) {
+  STEPGRAPH_REQUIRE_DISPLAY();
+  TransitionGraph steps = test::sampleWalkRunGraph();
+  for (TakeAlignment& take : steps.takes) {
+    take.keyStepIndex = -1;
+    for (AlignedStep& s : take.steps) s.alignedIndex = s.stepIndex;
+  }
+  StepBarsView view;
+  view.setGraph(steps);
+  StepBarsOptions options;
+  options.panels = StepPanels::Both;
+  options.unaligned = true;
+  options.title = "Steps per take";
+  view.setOptions(options);
+  view.update();
+  const AlignedStep& first = steps.takes[0].steps[0];
+  const auto pick = view.pick(StepPanel::Before, first.stepIndex, view.rowY(0));
+  ASSERT_TRUE(pick);
+  EXPECT_FALSE(pick->isKey);
+  EXPECT_FALSE(view.pick(StepPanel::After, first.stepIndex, view.rowY(0)));
+  const fs::path dir = test::tempDir();
+  exportFigure(view, dir / "steps.svg", ExportOptions{});
+  const std::vector<std::string> texts = svgTexts(dir / "steps.svg");
+  EXPECT_TRUE(contains(texts, "Steps in take order"));
+  EXPECT_TRUE(contains(texts, "not aligned"));
+  EXPECT_FALSE(contains(texts, "After alignment"));
+  EXPECT_FALSE(contains(texts, "key step"));
+  EXPECT_FALSE(contains(texts, "kept window"));
+  // The same graph aligned again draws both panels and its key steps' legend.
+  options.unaligned = false;
+  view.setOptions(options);
+  view.setGraph(test::sampleWalkRunGraph());
+  exportFigure(view, dir / "aligned.svg", ExportOptions{});
+  const std::vector<std::string> aligned = svgTexts(dir / "aligned.svg");
+  EXPECT_TRUE(contains(aligned, "After alignment"));
+  EXPECT_TRUE(contains(aligned, "key step"));
+}
+
 TEST(StepBarsView, HighlightByTake) {
   StepBarsView view;
   const TransitionGraph graph = test::sampleWalkRunGraph();
