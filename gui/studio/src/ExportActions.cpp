@@ -32,6 +32,11 @@ ExportActions::ExportActions(StudioController* controller, StudioSettings& setti
   exportBars_ = new QAction(tr("Step Bars Figure (PNG, TIFF, SVG, PDF, EPS)..."), this);
   connect(exportBars_, &QAction::triggered, this, [this] { exportChartDialog(Chart::StepBars); });
   exportBand_ = new QAction(tr("Velocity Band Figure (PNG, TIFF, SVG, PDF, EPS)..."), this);
+  // Figures of a transition's graph: off while none is selected (a session without graphs).
+  exportBars_->setObjectName("exportBarsAction");
+  exportBand_->setObjectName("exportBandAction");
+  for (QAction* a : {exportBars_, exportBand_})
+    a->setStatusTip(tr("A figure of the selected transition graph"));
   connect(exportBand_, &QAction::triggered, this,
           [this] { exportChartDialog(Chart::VelocityBand); });
   exportFrame_ = new QAction(tr("Current 3D Frame (PNG)..."), this);
@@ -57,6 +62,10 @@ void ExportActions::fillExportMenu(QMenu* menu) const {
 
 QList<QAction*> ExportActions::sessionActions() const {
   return {saveTable_, exportBars_, exportBand_, exportFrame_, exportOutputs_};
+}
+
+QList<QAction*> ExportActions::graphActions() const {
+  return {exportBars_, exportBand_};
 }
 
 views::FigureOptions ExportActions::figureOptions(Chart chart) const {

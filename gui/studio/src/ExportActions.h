@@ -46,6 +46,8 @@ class ExportActions : public QObject {
   QAction* exportReport() const { return exportReport_; }
   /// Actions that need a session, and those that need a synthesis.
   QList<QAction*> sessionActions() const;
+  /// Of sessionActions, those that also need a selected transition graph (the chart figures).
+  QList<QAction*> graphActions() const;
   QList<QAction*> synthesisActions() const { return {exportBvh_, exportReport_}; }
 
   /// Without a dialog (tests, the dialogs): throws on failure.

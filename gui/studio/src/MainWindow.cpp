@@ -228,6 +228,8 @@ void MainWindow::connectController() {
 void MainWindow::updateActions() {
   for (QAction* a : sessionActions_) a->setEnabled(controller_->haveTakes());
   for (QAction* a : exports_->sessionActions()) a->setEnabled(controller_->haveTakes());
+  for (QAction* a : exports_->graphActions())
+    a->setEnabled(controller_->haveTakes() && controller_->selectedGraph());
   for (QAction* a : exports_->synthesisActions()) a->setEnabled(controller_->haveSynthesis());
   annotations_->update();
 }

@@ -510,6 +510,9 @@ void MarkerStudioTest::labSessionStepBarsShowEveryTakesSteps() {
   }
   QComboBox* panels = bars->findChild<QComboBox*>("panelsBox");
   QVERIFY(panels && !panels->isEnabled());
+  // The figures of a transition graph cannot be exported: their actions are off.
+  QVERIFY(!action(*w, "exportBarsAction")->isEnabled());
+  QVERIFY(!action(*w, "exportBandAction")->isEnabled());
   // The selected take's row is marked.
   QCOMPARE(view.highlightedTakeRef(), w->controller()->selectedTake());
   // The velocity band and the synthesis have nothing to do without a transition: their docks
@@ -575,6 +578,8 @@ void MarkerStudioTest::graphDocksReturnWithASessionThatHasGraphs() {
   QVERIFY(w->stepBars()->hasGraph() && !w->stepBars()->showsTakeSteps());
   QVERIFY(w->velocityBand()->hasGraph());
   QVERIFY(!w->velocityBand()->placeholder().contains("No transition graph"));
+  QVERIFY(action(*w, "exportBarsAction")->isEnabled());
+  QVERIFY(action(*w, "exportBandAction")->isEnabled());
   // The marker take plays when clicked; the charts keep the transition, marking no take.
   QVERIFY(show(*w, kOmcs));
   QVERIFY(w->playback()->characters().front().markers);
@@ -610,7 +615,7 @@ void MarkerStudioTest::mixedSessionShowsMarkerAndSkeletonTakes() {
   };
   const int markerSteps = static_cast<int>(session->analysis(markers)->steps.steps.size());
   const int skeletonSteps = static_cast<int>(session->analysis(skeleton)->steps.steps.size());
-  qInfo("07_01: %d steps at a median %.3f m/s from the markers, %d at %.3f m/s from the skeleton",
+  qInfo("07_01: %d steps at a median %.5f m/s from the markers, %d at %.5f m/s from the skeleton",
         markerSteps, medianSpeed(markers), skeletonSteps, medianSpeed(skeleton));
   QVERIFY2(std::abs(markerSteps - skeletonSteps) <= 1,
            qPrintable(QString("%1 vs %2 steps").arg(markerSteps).arg(skeletonSteps)));
