@@ -632,8 +632,8 @@ void MarkerStudioTest::mixedSessionShowsMarkerAndSkeletonTakes() {
 }
 
 void MarkerStudioTest::badC3dFileFailsAloneAndTheRestLoad() {
-  // A file named .c3d that holds no C3D: its header says the parameters start in block 2, but
-  // the file ends within block 1.
+  // A file named .c3d that holds no C3D: the header's first two bytes, then 300 bytes in all
+  // (a header is 512).
   QTemporaryDir dir;
   QVERIFY(dir.isValid());
   const QString broken = dir.filePath("broken.c3d");
@@ -654,7 +654,9 @@ void MarkerStudioTest::badC3dFileFailsAloneAndTheRestLoad() {
   const QList<QTreeWidgetItem*> failures = w->browser()->failureItems();
   QCOMPARE(failures.size(), 1);
   QVERIFY(failures.front()->text(0).contains("broken.c3d"));
-  QVERIFY2(!failures.front()->text(1).isEmpty(), "the error is shown");
+  // The reader's error: where in the file, and what was expected.
+  const QString error = failures.front()->text(1);
+  QVERIFY2(error.contains("byte 0") && error.contains("expected"), qPrintable(error));
   QVERIFY2(failures.front()->toolTip(1).contains("broken.c3d"),
            qPrintable(failures.front()->toolTip(1)));
   const QLabel* status = w->findChild<QLabel*>("statusText");
