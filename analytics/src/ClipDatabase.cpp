@@ -48,10 +48,34 @@ const Skeleton& BakedClipProvider::skeleton(const TakeRef& take) {
   if (!fetchSkeleton_) return source(take).motion.skeleton();
   if (const auto it = skeletons_.find(take); it != skeletons_.end()) return it->second;
   Skeleton skeleton = fetchSkeleton_(take.id);
-  // The mirrored copy's skeleton is the mirror's: a motion without frames mirrors only it.
-  if (take.mirrored)
-    skeleton = mirror(Motion(std::move(skeleton), 1.0, 0), lateralAxis_).skeleton();
+  if (take.mirrored) skeleton = mirroredSkeleton(skeleton);
   return skeletons_.emplace(take, std::move(skeleton)).first->second;
+}
+
+namespace {
+
+bool sameSkeleton(const Skeleton& a, const Skeleton& b) {
+  if (a.jointCount() != b.jointCount()) return false;
+  for (int j = 0; j < a.jointCount(); ++j) {
+    const Joint &x = a.joint(j), &y = b.joint(j);
+    if (x.parent != y.parent || x.isEndSite != y.isEndSite || x.restOffsetM != y.restOffsetM ||
+        x.channels != y.channels || x.name != y.name)
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Skeleton BakedClipProvider::mirroredSkeleton(const Skeleton& original) {
+  // The mirror's skeleton is a function of the original's alone, and the takes of one subject
+  // share a skeleton exactly: mirrored once per distinct skeleton (mirroring every take's was
+  // 6 % of a `synth`'s instructions). A motion without frames mirrors only its skeleton.
+  for (const auto& [seen, mirrored] : mirroredSkeletons_)
+    if (sameSkeleton(seen, original)) return mirrored;
+  Skeleton mirrored = mirror(Motion(original, 1.0, 0), lateralAxis_).skeleton();
+  mirroredSkeletons_.emplace_back(original, mirrored);
+  return mirrored;
 }
 
 std::optional<ClipTraits> BakedClipProvider::storedTraits(const StepClip& clip) const {

@@ -399,6 +399,25 @@ struct IndexEntry {
 
 }  // namespace
 
+std::uint64_t clipChecksum64(const void* data, std::size_t bytes) {
+  constexpr std::uint64_t kPrime = 0x100000001b3ull;
+  static_assert(kByteOrderTag == 0x01020304u, "words are read in the file's byte order");
+  const auto* p = static_cast<const unsigned char*>(data);
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  std::size_t n = bytes;
+  for (; n >= 8; n -= 8, p += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, p, sizeof word);  // little-endian: the byte-order tag refuses the other
+    h = (h ^ word) * kPrime;
+  }
+  if (n > 0) {
+    std::uint64_t word = 0;
+    std::memcpy(&word, p, n);  // the low bytes, the rest zero
+    h = (h ^ word) * kPrime;
+  }
+  return (h ^ static_cast<std::uint64_t>(bytes)) * kPrime;
+}
+
 std::string hex64(std::uint64_t value) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(value));
@@ -478,10 +497,10 @@ Layout layOut(const std::vector<std::pair<std::string, const IndexEntry*>>& bloc
   header.u64(tableDigest);
   header.u64(out.indexOffset);
   header.u64(indexBytes.size());
-  header.u64(fnv1a64(indexBytes.bytes().data(), indexBytes.size()));
+  header.u64(clipChecksum64(indexBytes.bytes().data(), indexBytes.size()));
   // The database digest covers the header so far (and so the index checksum, which covers
   // every block's checksum).
-  const std::uint64_t digest = fnv1a64(header.bytes().data(), header.size());
+  const std::uint64_t digest = clipChecksum64(header.bytes().data(), header.size());
   header.u64(digest);
   out.digest = hex64(digest);
   out.header = std::move(header.bytes());
@@ -495,7 +514,7 @@ IndexEntry encodeBlock(const BakedTake& take, ByteWriter& block) {
   writeTake(block, take);
   IndexEntry e;
   e.size = block.size();
-  e.checksum = fnv1a64(block.bytes().data(), block.size());
+  e.checksum = clipChecksum64(block.bytes().data(), block.size());
   e.skeleton = take.prepared.skeleton();
   return e;
 }
@@ -546,6 +565,8 @@ struct ClipDatabaseSpool::Impl {
   ~Impl() {
     if (fd >= 0) ::close(fd);
   }
+  /// Appends a block (its entry made) under the lock.
+  void spool(const std::string& id, const std::string& bytes, IndexEntry entry);
   [[noreturn]] void fail(const std::string& what, int err) const {
     throw OutputError("the clip database's spool (an unnamed file in " +
                       fs::temp_directory_path().string() + "): cannot " + what + ": " +
@@ -588,21 +609,34 @@ Axis ClipDatabaseSpool::lateralAxis() const {
 void ClipDatabaseSpool::add(const BakedTake& take) {
   ByteWriter block;
   IndexEntry entry = encodeBlock(take, block);  // outside the lock: the encoding is the work
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  if (impl_->takes.count(take.id))
-    throw std::invalid_argument("clip database spool: take '" + take.id + "' added twice");
-  const std::uint64_t at = impl_->end;
-  const std::string& bytes = block.bytes();
+  impl_->spool(take.id, block.bytes(), std::move(entry));
+}
+
+void ClipDatabaseSpool::addBlock(const std::string& id, const std::string& block,
+                                 std::uint64_t checksum, const Skeleton& skeleton) {
+  IndexEntry entry;
+  entry.size = block.size();
+  entry.checksum = checksum;
+  entry.skeleton = skeleton;
+  impl_->spool(id, block, std::move(entry));
+}
+
+void ClipDatabaseSpool::Impl::spool(const std::string& id, const std::string& bytes,
+                                    IndexEntry entry) {
+  std::lock_guard<std::mutex> lock(mutex);
+  if (takes.count(id))
+    throw std::invalid_argument("clip database spool: take '" + id + "' added twice");
+  const std::uint64_t at = end;
   std::uint64_t done = 0;
   while (done < bytes.size()) {
-    const ssize_t n = ::pwrite(impl_->fd, bytes.data() + done, bytes.size() - done,
-                               static_cast<off_t>(at + done));
+    const ssize_t n =
+        ::pwrite(fd, bytes.data() + done, bytes.size() - done, static_cast<off_t>(at + done));
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) impl_->fail("write it", errno);
+    if (n < 0) fail("write it", errno);
     done += static_cast<std::uint64_t>(n);
   }
-  impl_->end += bytes.size();
-  impl_->takes.emplace(take.id, Impl::Spooled{at, std::move(entry)});
+  end += bytes.size();
+  takes.emplace(id, Spooled{at, std::move(entry)});
 }
 
 std::vector<std::string> ClipDatabaseSpool::takeIds() const {
@@ -693,6 +727,7 @@ struct ClipDatabaseFile::Impl {
   std::uint64_t bytes = 0;
   std::string owned;  ///< the whole database, when read from memory (fromBytes)
   std::uint64_t digest = 0, tableDigest = 0;
+  std::uint32_t version = kClipDatabaseVersion;
   Axis lateralAxis = Axis::X;
   std::map<std::string, IndexEntry> index;
   std::vector<ClipPreference> preferences;
@@ -715,16 +750,34 @@ struct ClipDatabaseFile::Impl {
         now.st_mtim.tv_nsec != opened.st_mtim.tv_nsec)
       changed();
   }
-  /// Bytes [offset, offset + n) of the database.
-  std::string range(std::uint64_t offset, std::uint64_t n) const {
+  /// The checksum of this file's format (byte-wise FNV-1a before format 3).
+  std::uint64_t checksum(const unsigned char* data, std::uint64_t n) const {
+    return version >= 3 ? clipChecksum64(data, static_cast<size_t>(n))
+                        : fnv1a64(data, static_cast<size_t>(n));
+  }
+  /// Bytes [offset, offset + n) of the database: read into memory that is not zero-filled
+  /// first (pread writes all of it), or, for a database in memory, where they are.
+  struct Range {
+    std::unique_ptr<unsigned char[]> held;
+    const unsigned char* data = nullptr;
+    std::uint64_t size = 0;
+  };
+  Range range(std::uint64_t offset, std::uint64_t n) const {
     if (offset > bytes || n > bytes - offset) fail("a range beyond the end of the file");
-    if (fd < 0) return owned.substr(static_cast<size_t>(offset), static_cast<size_t>(n));
+    Range out;
+    out.size = n;
+    if (fd < 0) {
+      out.data = reinterpret_cast<const unsigned char*>(owned.data()) + offset;
+      return out;
+    }
     checkUnchanged();
-    std::string out(static_cast<size_t>(n), '\0');
+    // new[] of a scalar type leaves the bytes uninitialised (make_unique would zero them).
+    out.held.reset(new unsigned char[std::max<std::uint64_t>(n, 1)]);
+    out.data = out.held.get();
     size_t got = 0;
-    while (got < out.size()) {
+    while (got < n) {
       const ssize_t k =
-          ::pread(fd, out.data() + got, out.size() - got, static_cast<off_t>(offset + got));
+          ::pread(fd, out.held.get() + got, n - got, static_cast<off_t>(offset + got));
       if (k < 0) {
         if (errno == EINTR) continue;
         fail(std::string("read error: ") + std::strerror(errno));
@@ -734,6 +787,19 @@ struct ClipDatabaseFile::Impl {
     }
     checkUnchanged();
     return out;
+  }
+  /// A take's block, read and checked against its checksum; `entry` is set to its index entry.
+  Range checkedBlock(const std::string& id, const IndexEntry*& entry) const {
+    const auto it = index.find(id);
+    if (it == index.end()) fail("holds no take '" + id + "'");
+    entry = &it->second;
+    Range block = range(entry->offset, entry->size);
+    if (kVerifyChecksums && checksum(block.data, block.size) != entry->checksum) {
+      fail("take '" + id +
+           "': its block does not match its checksum (damaged: re-run "
+           "`stepgraph analyze` to rebuild the clip database)");
+    }
+    return block;
   }
 };
 
@@ -773,16 +839,22 @@ ClipDatabaseFile ClipDatabaseFile::fromBytes(std::string bytes, const fs::path& 
 
 ClipDatabaseFile ClipDatabaseFile::checked(std::unique_ptr<Impl> impl) {
   const fs::path& path = impl->path;
-  const std::string header = impl->range(0, kHeaderBytes);
-  const auto* h0 = reinterpret_cast<const unsigned char*>(header.data());
+  const Impl::Range header = impl->range(0, kHeaderBytes);
+  const unsigned char* h0 = header.data;
   ByteReader h(h0, kHeaderBytes, 0, path.string(), "header");
   if (std::memcmp(h.take(8, "magic"), kMagic, 8) != 0)
     impl->fail("not a stepgraph clip database (expected the magic \"SGCLIPDB\")");
   const std::uint32_t version = h.u32("version");
-  if (version != kClipDatabaseVersion) {
+  if (version < kOldestClipDatabaseVersion || version > kClipDatabaseVersion) {
     impl->fail("clip database format " + std::to_string(version) + ", expected " +
-               std::to_string(kClipDatabaseVersion) + ": re-run `stepgraph analyze` to rebuild it");
+               std::to_string(kOldestClipDatabaseVersion) + " to " +
+               std::to_string(kClipDatabaseVersion) +
+               (version > kClipDatabaseVersion
+                    ? " (written by a newer stepgraph): use that version, or re-run `stepgraph "
+                      "analyze` with this one to rebuild it"
+                    : ": re-run `stepgraph analyze` to rebuild it"));
   }
+  impl->version = version;
   if (h.u32("byte-order tag") != kByteOrderTag)
     impl->fail("written with another byte order: re-run `stepgraph analyze` on this machine");
   const std::uint64_t fileSize = h.u64("file size");
@@ -800,7 +872,7 @@ ClipDatabaseFile ClipDatabaseFile::checked(std::unique_ptr<Impl> impl) {
   const std::uint64_t indexChecksum = h.u64("index checksum");
   const std::size_t digested = h.position();
   impl->digest = h.u64("digest");
-  if (kVerifyChecksums && fnv1a64(h0, digested) != impl->digest)
+  if (kVerifyChecksums && impl->checksum(h0, digested) != impl->digest)
     h.fail("a header matching its digest");
   if (indexOffset < kHeaderBytes || indexOffset > impl->bytes ||
       indexSize != impl->bytes - indexOffset)
@@ -813,9 +885,9 @@ ClipDatabaseFile ClipDatabaseFile::checked(std::unique_ptr<Impl> impl) {
                          "may be " +
                          limitHint("file_bytes"));
   }
-  const std::string indexBytes = impl->range(indexOffset, indexSize);
-  const auto* i0 = reinterpret_cast<const unsigned char*>(indexBytes.data());
-  if (kVerifyChecksums && fnv1a64(i0, indexSize) != indexChecksum)
+  const Impl::Range indexBytes = impl->range(indexOffset, indexSize);
+  const unsigned char* i0 = indexBytes.data;
+  if (kVerifyChecksums && impl->checksum(i0, indexSize) != indexChecksum)
     h.fail("an index matching its checksum");
 
   ByteReader r(i0, indexSize, indexOffset, path.string(), "index");
@@ -916,20 +988,29 @@ std::vector<ClipPreference> ClipDatabaseFile::preferences() const {
 }
 
 BakedTake ClipDatabaseFile::read(const std::string& id) const {
-  const auto it = impl_->index.find(id);
-  if (it == impl_->index.end()) impl_->fail("holds no take '" + id + "'");
-  const IndexEntry& e = it->second;
-  const std::string bytes = impl_->range(e.offset, e.size);
-  const auto* block = reinterpret_cast<const unsigned char*>(bytes.data());
-  if (kVerifyChecksums && fnv1a64(block, e.size) != e.checksum) {
-    impl_->fail("take '" + id +
-                "': its block does not match its checksum (damaged: re-run "
-                "`stepgraph analyze` to rebuild the clip database)");
-  }
-  ByteReader r(block, e.size, e.offset, impl_->path.string(), "take '" + id + "'");
-  BakedTake take = readTake(r, e.skeleton);
+  const IndexEntry* e = nullptr;
+  const Impl::Range bytes = impl_->checkedBlock(id, e);
+  ByteReader r(bytes.data, bytes.size, e->offset, impl_->path.string(), "take '" + id + "'");
+  BakedTake take = readTake(r, e->skeleton);
   if (take.id != id) r.fail("the block of take '" + id + "', found '" + take.id + "'");
   return take;
+}
+
+ClipDatabaseFile::Block ClipDatabaseFile::block(const std::string& id) const {
+  const IndexEntry* e = nullptr;
+  const Impl::Range bytes = impl_->checkedBlock(id, e);
+  ByteReader r(bytes.data, bytes.size, e->offset, impl_->path.string(), "take '" + id + "'");
+  const std::string stored = r.str("take id");
+  if (stored != id) r.fail("the block of take '" + id + "', found '" + stored + "'");
+  Block out;
+  out.bytes.assign(reinterpret_cast<const char*>(bytes.data), static_cast<size_t>(bytes.size));
+  out.checksum =
+      impl_->version == kClipDatabaseVersion ? e->checksum : clipChecksum64(bytes.data, bytes.size);
+  return out;
+}
+
+std::uint32_t ClipDatabaseFile::version() const {
+  return impl_->version;
 }
 
 }  // namespace stepgraph::io

@@ -265,8 +265,10 @@ MergedShards mergeShards(const std::vector<fs::path>& dirs) {
     if (jobs != f->m.takes)
       throw ShardError(recordsFile.string() + ": holds other takes than " +
                        io::kShardManifestFileName + " lists (a file of another shard?)");
-    // The clip blocks, decoded (checked as synth checks them) and spooled again: the same
-    // bytes as the one-process spool's.
+    // The clip blocks, copied as they are: each checked against its checksum (and its take id)
+    // and spooled with it, the same bytes as the one-process spool's (the encoding is
+    // deterministic). Decoding and encoding each take again was half the merge's work; synth
+    // decodes (and so checks) every block it blends, as from a one-process clips.bin.
     const fs::path clipsFile = f->dir / io::kClipDatabaseFileName;
     const io::ClipDatabaseFile clips = io::ClipDatabaseFile::open(clipsFile);
     if (clips.lateralAxis() != out.options.mirrorLateralAxis)
@@ -280,7 +282,10 @@ MergedShards mergeShards(const std::vector<fs::path>& dirs) {
     if (std::set<std::string>(held.begin(), held.end()) != expected)
       throw ShardError(clipsFile.string() + ": holds other takes than " + recordsFile.string() +
                        " analysed (a file of another shard?)");
-    for (const std::string& id : held) merged.clipSpool->add(clips.read(id));
+    for (const std::string& id : held) {
+      const io::ClipDatabaseFile::Block block = clips.block(id);
+      merged.clipSpool->addBlock(id, block.bytes, block.checksum, clips.skeleton(id));
+    }
     merged.records.insert(merged.records.end(), std::make_move_iterator(records.begin()),
                           std::make_move_iterator(records.end()));
   }

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Crafts the clips.bin an attacker would: the first take's block rewritten to declare FRAMES
 frames with every joint "constant" (stored once), so that a small block stands for a motion of
-FRAMES x joints x 56 bytes, and every checksum recomputed (FNV-1a detects accidents, not
+FRAMES x joints x 56 bytes, and every checksum recomputed (the checksums detect accidents, not
 tampering). The table beside it names the crafted database (its size and digest). The format is
 the one io/include/stepgraph/io/ClipDatabaseFile.h describes; the block ends after the stored
 values (a decoder that allocates the motion first never reaches its contacts).
@@ -17,10 +17,22 @@ FNV_OFFSET, FNV_PRIME, MASK = 0xCBF29CE484222325, 0x100000001B3, (1 << 64) - 1
 
 
 def fnv1a64(data):
+    """Format 2's checksum: FNV-1a byte by byte."""
     h = FNV_OFFSET
     for b in data:
         h = ((h ^ b) * FNV_PRIME) & MASK
     return h
+
+
+def checksum64(data):
+    """Format 3's (io::clipChecksum64): FNV-1a's step over little-endian 64-bit words, the last
+    one zero-extended, then over the byte count."""
+    h = FNV_OFFSET
+    data = bytes(data)
+    for at in range(0, len(data), 8):
+        word = int.from_bytes(data[at:at + 8], "little")
+        h = ((h ^ word) * FNV_PRIME) & MASK
+    return ((h ^ len(data)) * FNV_PRIME) & MASK
 
 
 class Reader:
@@ -56,6 +68,7 @@ class Reader:
 
 def main(source, dest, frames):
     data = open(os.path.join(source, "clips.bin"), "rb").read()
+    checksum = checksum64 if struct.unpack_from("<I", data, 8)[0] >= 3 else fnv1a64
     index_offset, index_size = struct.unpack_from("<QQ", data, 40)
     index = Reader(data, index_offset)
     takes = index.u32()
@@ -104,7 +117,7 @@ def main(source, dest, frames):
     rest = data[block_offset + block_size + (-block_size) % 8:index_offset]
     out += rest
     new_index = bytearray(data[index_offset:index_offset + index_size])
-    struct.pack_into("<QQ", new_index, entry - index_offset + 8, len(crafted), fnv1a64(crafted))
+    struct.pack_into("<QQ", new_index, entry - index_offset + 8, len(crafted), checksum(crafted))
     # Later blocks moved by `shift`: their offsets in the index follow.
     reader = Reader(bytes(new_index), 4)
     for i in range(takes):
@@ -119,8 +132,8 @@ def main(source, dest, frames):
     new_index_offset = len(out)
     out += new_index
     struct.pack_into("<Q", out, 16, len(out))
-    struct.pack_into("<QQQ", out, 40, new_index_offset, len(new_index), fnv1a64(new_index))
-    digest = fnv1a64(out[:64])
+    struct.pack_into("<QQQ", out, 40, new_index_offset, len(new_index), checksum(new_index))
+    digest = checksum(out[:64])
     struct.pack_into("<Q", out, 64, digest)
     os.makedirs(dest, exist_ok=True)
     open(os.path.join(dest, "clips.bin"), "wb").write(out)

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -227,7 +228,13 @@ TEST(ClipDatabaseFile, DamageIsAClearErrorNamingTheFile) {
   std::string version = bytes;
   version[8] = 9;
   writeBytes(dir / "version.bin", version);
-  expectRejected(dir / "version.bin", "expected " + std::to_string(kClipDatabaseVersion));
+  expectRejected(dir / "version.bin",
+                 "clip database format 9, expected " + std::to_string(kOldestClipDatabaseVersion) +
+                     " to " + std::to_string(kClipDatabaseVersion) + " (written by a newer");
+  version[8] = 1;
+  writeBytes(dir / "version1.bin", version);
+  expectRejected(dir / "version1.bin", "clip database format 1, expected");
+  expectRejected(dir / "version1.bin", "re-run `stepgraph analyze` to rebuild it");
   std::string header = bytes;
   header[40] ^= 1;  // inside the table digest
   writeBytes(dir / "header.bin", header);
@@ -262,7 +269,7 @@ TEST(ClipDatabaseFile, FromMemoryChecksTheSameAsFromAFile) {
 
 // A crafted database: one take of `frames` frames whose joints are all "constant" (stored once),
 // so its block holds two contact flags per frame and little else, with every checksum
-// recomputed (FNV-1a detects accidents, not tampering). The format is written out here from
+// recomputed (they detect accidents, not tampering). The format is written out here from
 // its description (ClipDatabaseFile.h), starting from a real encoding of a two-frame take.
 // `contacts` false: the block ends after its stored values, as tests/hostile/craft-clipdb.py
 // crafts it (a decoder that allocates first never reaches the contacts).
@@ -321,18 +328,18 @@ std::string craftedDatabase(std::uint32_t frames, bool contacts = true) {
   std::string out = file.substr(0, blockOffset) + block;
   out.resize((out.size() + 7) / 8 * 8, '\0');
   std::string newIndex = index;
-  const std::uint64_t size = block.size(), checksum = fnv1a64(block.data(), block.size());
+  const std::uint64_t size = block.size(), checksum = clipChecksum64(block.data(), block.size());
   std::memcpy(newIndex.data() + entry + 8, &size, 8);
   std::memcpy(newIndex.data() + entry + 16, &checksum, 8);
   const std::uint64_t newIndexOffset = out.size();
   out += newIndex;
   const std::uint64_t total = out.size(), newIndexSize = newIndex.size();
-  const std::uint64_t indexChecksum = fnv1a64(newIndex.data(), newIndex.size());
+  const std::uint64_t indexChecksum = clipChecksum64(newIndex.data(), newIndex.size());
   std::memcpy(out.data() + 16, &total, 8);
   std::memcpy(out.data() + 40, &newIndexOffset, 8);
   std::memcpy(out.data() + 48, &newIndexSize, 8);
   std::memcpy(out.data() + 56, &indexChecksum, 8);
-  const std::uint64_t digest = fnv1a64(out.data(), 64);
+  const std::uint64_t digest = clipChecksum64(out.data(), 64);
   std::memcpy(out.data() + 64, &digest, 8);
   return out;
 }
@@ -420,6 +427,186 @@ namespace {
 // The database analyze streams (takes spooled as their tasks bake them, in any order, with
 // takes the table does not index) is byte for byte the one encoded in memory from the takes it
 // indexes, and outputs.json's hash is the hash of those bytes.
+// The checksum's definition (ClipDatabaseFile.h), by values computed apart from the code (a
+// few lines of Python over the same definition, as tests/hostile/craft-clipdb.py has them).
+TEST(ClipChecksum, IsFnvOverLittleEndianWordsThenTheLength) {
+  auto sum = [](const std::string& s) { return hex64(clipChecksum64(s.data(), s.size())); };
+  EXPECT_EQ(sum(""), "af63bd4c8601b7df");
+  EXPECT_EQ(sum("a"), "089be307b544f397");
+  EXPECT_EQ(sum("abcdefgh"), "e8f7192949dab24c");
+  EXPECT_EQ(sum("abcdefghi"), "b7dbaa287fb4fa62");
+  // A trailing zero byte is a byte: the length tells it from its absence.
+  EXPECT_EQ(sum(std::string("abcdefgh\0", 9)), "b6ad46287eb41fb7");
+}
+
+// Every byte a checksum covers (the header up to its digest and the digest itself, each take's
+// block, the index), flipped in any bit, is refused: when the file is opened (header, index) or
+// when the take is read (its block). Only the zero padding between blocks is covered by none.
+TEST(ClipDatabaseFile, AFlippedByteInTheHeaderTheIndexOrAnyBlockIsRefused) {
+  const std::string bytes = encodeClipDatabase(sampleClips(), 7).bytes;
+  const ClipDatabaseFile good = ClipDatabaseFile::fromBytes(bytes, "good.bin");
+  std::uint64_t indexOffset = 0;
+  std::memcpy(&indexOffset, bytes.data() + 40, 8);
+  // Which bytes each kind of check covers.
+  std::vector<char> covered(bytes.size(), 0);
+  for (size_t i = 0; i < 72; ++i) covered[i] = 'h';
+  for (size_t i = indexOffset; i < bytes.size(); ++i) covered[i] = 'i';
+  // The blocks' offsets and sizes, from the index (id, offset, size, checksum, skeleton ...):
+  // found as each take's id string followed by an in-range offset.
+  int blocks = 0;
+  for (const std::string& id : good.takeIds()) {
+    const std::string key =
+        std::string(1, static_cast<char>(id.size())) + std::string(3, '\0') + id;
+    const size_t at = bytes.find(key, indexOffset);
+    ASSERT_NE(at, std::string::npos) << id;
+    std::uint64_t offset = 0, size = 0;
+    std::memcpy(&offset, bytes.data() + at + key.size(), 8);
+    std::memcpy(&size, bytes.data() + at + key.size() + 8, 8);
+    ASSERT_LE(offset + size, indexOffset);
+    for (size_t i = offset; i < offset + size; ++i) covered[i] = 'b';
+    ++blocks;
+  }
+  ASSERT_EQ(blocks, 2);
+  std::map<char, int> refused, flipped;
+  for (size_t i = 0; i < bytes.size(); ++i) {
+    if (!covered[i]) continue;
+    for (int bit : {0, 7}) {  // the lowest and the highest bit of the byte
+      std::string damaged = bytes;
+      damaged[i] = static_cast<char>(damaged[i] ^ (1 << bit));
+      ++flipped[covered[i]];
+      try {
+        const ClipDatabaseFile file = ClipDatabaseFile::fromBytes(damaged, "damaged.bin");
+        for (const std::string& id : file.takeIds()) file.read(id);
+        ADD_FAILURE() << "a flip of bit " << bit << " of byte " << i << " (" << covered[i]
+                      << ") was accepted";
+      } catch (const ParseError& e) {
+        EXPECT_EQ(e.file(), "damaged.bin");
+        ++refused[covered[i]];
+      }
+    }
+  }
+  EXPECT_EQ(refused, flipped);
+  EXPECT_GT(flipped['h'], 0);
+  EXPECT_GT(flipped['b'], 0);
+  EXPECT_GT(flipped['i'], 0);
+}
+
+// Format 2 (the same layout, its checksums byte-wise FNV-1a) is still read: the same takes, bit
+// for bit, as the format 3 file they were rewritten from; and its blocks copy into a spool with
+// format 3 checksums (ClipDatabaseFile::block), giving the format 3 file.
+std::string asFormat2(const std::string& file) {
+  std::string out = file;
+  const std::uint32_t two = 2;
+  std::memcpy(out.data() + 8, &two, 4);
+  std::uint64_t indexOffset = 0, indexSize = 0;
+  std::memcpy(&indexOffset, out.data() + 40, 8);
+  std::memcpy(&indexSize, out.data() + 48, 8);
+  size_t at = indexOffset;
+  auto u32 = [&out, &at] {
+    std::uint32_t v;
+    std::memcpy(&v, out.data() + at, 4);
+    at += 4;
+    return v;
+  };
+  const std::uint32_t takes = u32();
+  for (std::uint32_t t = 0; t < takes; ++t) {
+    at += u32();  // the id
+    std::uint64_t offset = 0, size = 0;
+    std::memcpy(&offset, out.data() + at, 8);
+    std::memcpy(&size, out.data() + at + 8, 8);
+    const std::uint64_t sum = fnv1a64(out.data() + offset, size);
+    std::memcpy(out.data() + at + 16, &sum, 8);
+    at += 24;
+    const std::uint32_t joints = u32();
+    for (std::uint32_t j = 0; j < joints; ++j) {
+      at += u32();       // name
+      at += 4 + 24 + 1;  // parent, offset, end site
+      at += u32();       // channels
+    }
+  }
+  const std::uint64_t indexSum = fnv1a64(out.data() + indexOffset, indexSize);
+  std::memcpy(out.data() + 56, &indexSum, 8);
+  const std::uint64_t digest = fnv1a64(out.data(), 64);
+  std::memcpy(out.data() + 64, &digest, 8);
+  return out;
+}
+
+TEST(ClipDatabaseFile, FormatTwoIsStillReadWithItsByteWiseChecksums) {
+  const BakedClips clips = sampleClips();
+  const EncodedClipDatabase encoded = encodeClipDatabase(clips, 7);
+  const ClipDatabaseFile current = ClipDatabaseFile::fromBytes(encoded.bytes, "v3.bin");
+  EXPECT_EQ(current.version(), kClipDatabaseVersion);
+  const std::string old = asFormat2(encoded.bytes);
+  ASSERT_NE(old, encoded.bytes);
+  const fs::path path = test::tempDir() / "v2.bin";
+  writeBytes(path, old);
+  const ClipDatabaseFile file = ClipDatabaseFile::open(path);
+  EXPECT_EQ(file.version(), 2u);
+  EXPECT_EQ(file.takeIds(), current.takeIds());
+  for (const std::string& id : file.takeIds()) {
+    const BakedTake a = file.read(id), b = current.read(id);
+    expectSameMotion(a.prepared, b.prepared);
+    EXPECT_EQ(a.original.left, b.original.left);
+    EXPECT_EQ(a.mirrored.has_value(), b.mirrored.has_value());
+  }
+  // Its checksums are format 2's: a format 3 reader of those bytes would refuse them, and a
+  // flipped block byte is still caught.
+  std::string damaged = old;
+  damaged[200] ^= 0x10;
+  const fs::path damagedPath = test::tempDir() / "v2-damaged.bin";
+  writeBytes(damagedPath, damaged);
+  expectRejected(damagedPath, "damaged", true);
+
+  // Copied block by block into a spool: the format 3 file, byte for byte.
+  ClipDatabaseSpool spool(clips.lateralAxis);
+  for (const std::string& id : file.takeIds()) {
+    const ClipDatabaseFile::Block block = file.block(id);
+    EXPECT_EQ(block.checksum, clipChecksum64(block.bytes.data(), block.bytes.size()));
+    spool.addBlock(id, block.bytes, block.checksum, file.skeleton(id));
+  }
+  const ClipDatabaseSpool::Database database =
+      spool.database(spool.takeIds(), clips.preferences, 7);
+  const fs::path copied = test::tempDir() / "copied.bin";
+  {
+    AtomicFile out(copied);
+    spool.write(database, out);
+    out.commit();
+  }
+  EXPECT_EQ(readBytes(copied), encoded.bytes);
+}
+
+TEST(ClipDatabaseSpool, CopiedBlocksGiveTheBytesOfTheDecodedTakes) {
+  const BakedClips clips = sampleClips();
+  const EncodedClipDatabase encoded = encodeClipDatabase(clips, 9);
+  const ClipDatabaseFile file = ClipDatabaseFile::fromBytes(encoded.bytes, "shard.bin");
+  ClipDatabaseSpool copied(clips.lateralAxis), decoded(clips.lateralAxis);
+  for (const std::string& id : file.takeIds()) {
+    const ClipDatabaseFile::Block block = file.block(id);
+    copied.addBlock(id, block.bytes, block.checksum, file.skeleton(id));
+    decoded.add(file.read(id));
+  }
+  EXPECT_THROW(copied.addBlock("a/walk.bvh", "x", 0, Skeleton{}), std::invalid_argument);
+  const auto a = copied.database(copied.takeIds(), clips.preferences, 9);
+  const auto b = decoded.database(decoded.takeIds(), clips.preferences, 9);
+  EXPECT_EQ(a.header, b.header);
+  EXPECT_EQ(a.index, b.index);
+  EXPECT_EQ(a.ref.digest, encoded.ref.digest);
+  // A block whose bytes do not match its checksum is not copied.
+  std::string damaged = encoded.bytes;
+  damaged[200] ^= 0x01;
+  const ClipDatabaseFile bad = ClipDatabaseFile::fromBytes(damaged, "bad.bin");
+  bool refused = false;
+  for (const std::string& id : bad.takeIds()) {
+    try {
+      bad.block(id);
+    } catch (const ParseError& e) {
+      refused = true;
+      EXPECT_NE(std::string(e.what()).find("does not match its checksum"), std::string::npos);
+    }
+  }
+  EXPECT_TRUE(refused);
+}
+
 TEST(ClipDatabaseSpool, WritesTheBytesTheInMemoryEncoderWrites) {
   const BakedClips clips = sampleClips();
   ClipDatabaseSpool spool(clips.lateralAxis);

@@ -710,10 +710,16 @@ InputFile::~InputFile() {
 size_t InputFile::appendTo(std::string& out, size_t maxBytes) {
   // Read into a piece that stays in cache, then appended: the string grows by what was read,
   // never zero-filled first.
-  if (piece_.empty()) piece_.resize(kPieceBytes);
-  const size_t want = std::min(maxBytes, piece_.size());
+  if (!piece_) {
+    // The size fstat gave, and one byte more to see the end (or growth) in the same read.
+    constexpr std::uint64_t kSmallestPiece = 4096;
+    pieceBytes_ = static_cast<size_t>(
+        std::min<std::uint64_t>(kPieceBytes, std::max(kSmallestPiece, size_ + 1)));
+    piece_.reset(new char[pieceBytes_]);  // not value-initialised: no zero fill
+  }
+  const size_t want = std::min(maxBytes, pieceBytes_);
   for (;;) {
-    const ssize_t n = ::read(fd_, piece_.data(), want);
+    const ssize_t n = ::read(fd_, piece_.get(), want);
     if (n < 0) {
       const int err = errno;
       if (err == EINTR) continue;
@@ -726,7 +732,7 @@ size_t InputFile::appendTo(std::string& out, size_t maxBytes) {
           path_.string(), 0,
           "grew beyond the size an input may be while it was read " + limitHint("file_bytes"));
     }
-    out.append(piece_.data(), static_cast<size_t>(n));
+    out.append(piece_.get(), static_cast<size_t>(n));
     offset_ += static_cast<std::uint64_t>(n);
     return static_cast<size_t>(n);
   }

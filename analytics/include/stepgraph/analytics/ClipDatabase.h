@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "stepgraph/analytics/LookupTable.h"
@@ -82,9 +83,13 @@ class BakedClipProvider : public ClipProvider {
 
  private:
   Axis lateralAxis_;
+  /// The mirrored copy's skeleton: the mirror of `original` (one per distinct skeleton).
+  Skeleton mirroredSkeleton(const Skeleton& original);
+
   Fetch fetch_;
   FetchSkeleton fetchSkeleton_;
   std::map<TakeRef, Skeleton> skeletons_;
+  std::vector<std::pair<Skeleton, Skeleton>> mirroredSkeletons_;  ///< original, its mirror
   std::map<std::string, std::unique_ptr<BakedTake>> takes_;
   std::map<TakeRef, std::unique_ptr<ClipSource>> sources_;
   using ClipKey = std::tuple<TakeRef, int, int, std::string>;

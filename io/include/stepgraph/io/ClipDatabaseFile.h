@@ -10,14 +10,17 @@
 //            and translations (a joint whose channel never changes is stored once), then
 //            the contacts of the take and of its mirrored copy; float64 throughout, so a
 //            synthesis from the file is bit-identical to one from the analysis in memory
-//   index    per take: id, block offset, size, FNV-1a checksum and skeleton (a synthesis
+//   index    per take: id, block offset, size, checksum and skeleton (a synthesis
 //            checks the skeletons of all the takes it considers); then per clip of the
 //            table its traits (ClipTraits: gait step, climb, travel against facing, turn,
 //            flight), so that a synthesis ranks candidates and decodes only the takes it blends
 //
 // Opening checks the header and the index (cheap); a take's block is checked against its
-// checksum when it is read, so a synthesis reads and verifies only the takes it blends.
+// checksum when it is read, so a synthesis reads and verifies only the takes it blends. The
+// checksums (of each block, of the index, and the header's digest) are clipChecksum64 from
+// format 3 on; format 2 files, whose checksums are byte-wise FNV-1a, are read as well.
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -32,8 +35,22 @@ namespace stepgraph::io {
 
 /// 2: per clip its traits (gait step, climb, travel against facing, turn, contacts at its ends,
 /// flight frames and gravity) instead of one preference flag.
-inline constexpr std::uint32_t kClipDatabaseVersion = 2;
+/// 3: the same layout, its checksums clipChecksum64 over 8-byte words instead of FNV-1a byte by
+/// byte (eight times fewer steps: the byte-wise hash was 4 % of `synth` and a third of `merge`).
+inline constexpr std::uint32_t kClipDatabaseVersion = 3;
+/// The oldest format still read (its checksums verified byte-wise); older ones are refused with
+/// a message saying to re-run `stepgraph analyze`.
+inline constexpr std::uint32_t kOldestClipDatabaseVersion = 2;
 inline constexpr const char* kClipDatabaseFileName = "clips.bin";
+
+/// The checksum of clips.bin from format 3 on: FNV-1a's step taken over 64-bit words. With
+/// P = 0x100000001b3 and h starting at 0xcbf29ce484222325, each 8 bytes of `data`, read as a
+/// little-endian 64-bit word w, give h = (h XOR w) * P (mod 2^64); the last 1-7 bytes, if any,
+/// are one more word zero-extended (they are its low bytes); then h = (h XOR bytes) * P, so that
+/// trailing zero bytes count. Each step is a bijection of h, so a change within one word (a
+/// flipped byte, any damage up to 8 aligned bytes) always changes the checksum. Not a
+/// cryptographic hash: it detects accidents, not tampering.
+std::uint64_t clipChecksum64(const void* data, std::size_t bytes);
 
 /// A clip database in memory and what the table records of it.
 struct EncodedClipDatabase {
@@ -65,6 +82,11 @@ class ClipDatabaseSpool {
   void add(const BakedTake& take);
   std::vector<std::string> takeIds() const;  ///< sorted
   std::uint64_t spooledBytes() const;
+  /// Spools a block as another database holds it (ClipDatabaseFile::block: checksum verified),
+  /// without decoding and encoding it again: `stepgraph merge` copies its shards' blocks so.
+  /// The same bytes as add() of the decoded take. Thread-safe; throws as add() does.
+  void addBlock(const std::string& id, const std::string& block, std::uint64_t checksum,
+                const Skeleton& skeleton);
   /// Decodes a spooled take (tests, and callers that want one take back).
   BakedTake read(const std::string& id) const;
 
@@ -124,6 +146,16 @@ class ClipDatabaseFile {
   /// Decodes one take, checking its block's checksum first, and the take against this run's
   /// limits (frames, joints, motion_bytes) before allocating it. Throws ParseError.
   BakedTake read(const std::string& id) const;
+  /// A take's block as stored, its checksum verified, and its checksum in the current format
+  /// (recomputed for an older file): what ClipDatabaseSpool::addBlock copies. The block's take id
+  /// is checked; the rest of it is not decoded (read() does that). Throws ParseError.
+  struct Block {
+    std::string bytes;
+    std::uint64_t checksum = 0;
+  };
+  Block block(const std::string& id) const;
+  /// The format version of the file (kOldestClipDatabaseVersion .. kClipDatabaseVersion).
+  std::uint32_t version() const;
 
  private:
   struct Impl;

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -230,7 +231,11 @@ class InputFile {
   std::filesystem::path path_;
   int fd_ = -1;
   std::uint64_t size_ = 0, offset_ = 0, cap_ = 0;
-  std::vector<char> piece_;
+  /// Allocated at the first read, never zero-filled (read() writes what it returns), and no
+  /// larger than the file needs: zeroing a 1 MiB piece per file read was 4 MiB of memset in a
+  /// `synth` that reads 0.7 MB.
+  std::unique_ptr<char[]> piece_;
+  std::size_t pieceBytes_ = 0;
 };
 
 /// Reads a whole file into memory (an InputFile read to its end). Only regular files are read (a
