@@ -27,6 +27,7 @@
 #include "SessionBrowser.h"
 #include "SynthesisPanel.h"
 #include "SynthesisSummary.h"
+#include "TakeStepsGraph.h"
 #include "Timeline.h"
 #include "VtkHost.h"
 
@@ -227,6 +228,8 @@ void MainWindow::connectController() {
 void MainWindow::updateActions() {
   for (QAction* a : sessionActions_) a->setEnabled(controller_->haveTakes());
   for (QAction* a : exports_->sessionActions()) a->setEnabled(controller_->haveTakes());
+  for (QAction* a : exports_->graphActions())
+    a->setEnabled(controller_->haveTakes() && controller_->selectedGraph());
   for (QAction* a : exports_->synthesisActions()) a->setEnabled(controller_->haveSynthesis());
   annotations_->update();
 }
@@ -249,6 +252,8 @@ void MainWindow::restoreLayout() {
 
 void MainWindow::saveLayout() {
   if (!settings_.enabled()) return;
+  // The layout the user chose: what a session without graphs hid is not part of it.
+  showGraphDocks(true);
   settings_.setValue("window/geometry", saveGeometry());
   settings_.setValue("window/state", saveState(kLayoutVersion));
   settings_.setValue("playback/follow", playback_->followRoot());
@@ -265,6 +270,22 @@ void MainWindow::resetLayout() {
   restoreState(defaultState_, kLayoutVersion);
   proportionalDocks_ = true;
   for (QDockWidget* d : {sessionDock_, barsDock_, bandDock_, synthDock_}) d->show();
+  hiddenWithoutGraphs_.clear();
+}
+
+void MainWindow::showGraphDocks(bool haveGraphs) {
+  if (haveGraphs) {
+    for (QDockWidget* d : hiddenWithoutGraphs_) d->show();
+    hiddenWithoutGraphs_.clear();
+    return;
+  }
+  // Neither has anything to do without a transition graph: their room goes to the 3D view
+  // and the takes' steps (View > Velocity Band shows the band's note on why it is empty).
+  for (QDockWidget* d : {bandDock_, synthDock_}) {
+    if (d->isHidden()) continue;
+    d->hide();
+    hiddenWithoutGraphs_.push_back(d);
+  }
 }
 
 QDockWidget* MainWindow::dock(const QString& name) const {
@@ -283,11 +304,20 @@ void MainWindow::resizeEvent(QResizeEvent* event) {
 
 void MainWindow::sizeChartDocks() {
   if (!proportionalDocks_) return;
-  // A session without a transition graph (lab captures of steady walking) has no chart to
-  // show: the charts keep their minimum and the 3D view gets the room.
+  // A session without a transition graph (lab captures of steady walking) has one chart, the
+  // takes' steps (none when no take has a step). The 3D view, what a lab session is looked at
+  // for, keeps the larger share: the steps get 30 % of the height (from 200 px; in a short
+  // window their panel scrolls rather than squeezing its rows), nothing but the dock's minimum
+  // when there are none.
   const std::shared_ptr<const Session> session = controller_->session();
   if (session && session->table().graphs.empty()) {
-    resizeDocks({barsDock_}, {barsDock_->minimumSizeHint().height()}, Qt::Vertical);
+    constexpr int kTakeStepsMinHeightPx = 200;
+    constexpr double kTakeStepsShare = 0.3;
+    resizeDocks({barsDock_},
+                {bars_->showsTakeSteps()
+                     ? std::max(kTakeStepsMinHeightPx, static_cast<int>(height() * kTakeStepsShare))
+                     : barsDock_->minimumSizeHint().height()},
+                Qt::Vertical);
     return;
   }
   // The charts grow with a tall window (in a 1920x1080 one they kept the 330 px of a small
@@ -360,12 +390,33 @@ void MainWindow::showSession() {
             .arg(std::count_if(session->table().graphs.begin(), session->table().graphs.end(),
                                [](const auto& g) { return !g.second.derived; })));
   }
-  sizeChartDocks();
   playback_->clear();
   gait_->clear(tr("Select a take: its steps' gait parameters show here."));
   bars_->setGraph(nullptr);
   band_->setGraph(nullptr);
+  bars_->resetPlaceholder();
+  band_->resetPlaceholder();
+  if (session->table().graphs.empty()) showWithoutGraphs(*session);
+  showGraphDocks(!session->table().graphs.empty());
+  sizeChartDocks();
   updateActions();
+}
+
+void MainWindow::showWithoutGraphs(const Session& session) {
+  // No transition graph (lab captures of steady walking, takes no label puts in a transition):
+  // the step bars still show each take's steps, and the band says why it is empty rather than
+  // leaving a blank panel.
+  const TransitionGraph steps = takeStepsGraph(session);
+  if (!steps.takes.empty())
+    bars_->showTakeSteps(steps);
+  else
+    bars_->setPlaceholder(
+        tr("No steps to show: no take of this session was analysed with a "
+           "step (see the session tree for why)."));
+  band_->setPlaceholder(
+      tr("No transition graph: these takes are not labelled with a transition (a steady walk "
+         "has none), so there is no velocity band across aligned steps. The step bars show "
+         "each take's steps; View > Gait gives their parameters."));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -386,7 +437,8 @@ void MainWindow::showSelection() {
     synthPanel_->setTransition(origin, target);
   }
   const std::optional<TakeRef> highlighted = controller_->highlightedTake();
-  bars_->setHighlightedTake(highlighted);
+  // The take steps of a session without graphs hold every take: the selected one is marked.
+  bars_->setHighlightedTake(bars_->showsTakeSteps() ? take : highlighted);
   band_->setHighlightedTake(highlighted);
   // The tree moves only when its current row does not show the selection already (the row
   // clicked stays, whichever participant's transition of that name it is): the take's row when
