@@ -5,25 +5,35 @@
 
 namespace stepgraph {
 
+namespace {
+
+// Joint j of a pose from its parent's, which must be composed already (parents come before
+// their children in a skeleton). computePose and computePoseOf share it so that a chain gives
+// the very values of the whole pose.
+inline void composeJoint(const Motion& motion, const Skeleton& skeleton, int frame, int j,
+                         Pose& out) {
+  const int parent = skeleton.joint(j).parent;
+  const Eigen::Vector3d& t = motion.localTranslationM(frame, j);
+  const Eigen::Quaterniond& r = motion.localRotation(frame, j);
+  const auto uj = static_cast<size_t>(j);
+  if (parent < 0) {
+    out.positionsM[uj] = t;
+    out.orientations[uj] = r;
+  } else {
+    const auto up = static_cast<size_t>(parent);
+    out.positionsM[uj] = out.positionsM[up] + out.orientations[up] * t;
+    out.orientations[uj] = out.orientations[up] * r;
+  }
+}
+
+}  // namespace
+
 void computePose(const Motion& motion, int frame, Pose& out) {
   const int n = motion.jointCount();
   out.positionsM.resize(static_cast<size_t>(n));
   out.orientations.resize(static_cast<size_t>(n));
   const Skeleton& skeleton = motion.skeleton();
-  for (int j = 0; j < n; ++j) {
-    const int parent = skeleton.joint(j).parent;
-    const Eigen::Vector3d& t = motion.localTranslationM(frame, j);
-    const Eigen::Quaterniond& r = motion.localRotation(frame, j);
-    const auto uj = static_cast<size_t>(j);
-    if (parent < 0) {
-      out.positionsM[uj] = t;
-      out.orientations[uj] = r;
-    } else {
-      const auto up = static_cast<size_t>(parent);
-      out.positionsM[uj] = out.positionsM[up] + out.orientations[up] * t;
-      out.orientations[uj] = out.orientations[up] * r;
-    }
-  }
+  for (int j = 0; j < n; ++j) composeJoint(motion, skeleton, frame, j, out);
 }
 
 Pose computePose(const Motion& motion, int frame) {
@@ -54,21 +64,7 @@ void computePoseOf(const Motion& motion, int frame, const std::vector<int>& join
   out.positionsM.resize(n);
   out.orientations.resize(n);
   const Skeleton& skeleton = motion.skeleton();
-  // The same operations in the same order as computePose, so the same values.
-  for (const int j : joints) {
-    const int parent = skeleton.joint(j).parent;
-    const Eigen::Vector3d& t = motion.localTranslationM(frame, j);
-    const Eigen::Quaterniond& r = motion.localRotation(frame, j);
-    const auto uj = static_cast<size_t>(j);
-    if (parent < 0) {
-      out.positionsM[uj] = t;
-      out.orientations[uj] = r;
-    } else {
-      const auto up = static_cast<size_t>(parent);
-      out.positionsM[uj] = out.positionsM[up] + out.orientations[up] * t;
-      out.orientations[uj] = out.orientations[up] * r;
-    }
-  }
+  for (const int j : joints) composeJoint(motion, skeleton, frame, j, out);
 }
 
 std::vector<Eigen::Vector3d> computeAllPositions(const Motion& motion) {

@@ -172,25 +172,36 @@ inline const char* scanDecimal(const char* p, const char* end, double& out) {
 }
 
 /// The minimax polynomials of sin(r) and cos(r) on [-pi/4, pi/4] (Cephes), with z = r * r:
-/// shared by the scalar and the batched sin/cos below.
+/// sin r = r + r z (s0 + z (s1 + ... + z s5)), cos r = 1 - z / 2 + z^2 (c0 + z (c1 + ... + z c5)).
+/// One table for the scalar and the batched sin/cos below, which evaluate them with the same
+/// operations in the same order (Horner, innermost first), so all give the same bits.
+constexpr double kSinPolynomial[6] = {-1.66666666666666307295e-1, 8.33333333332211858878e-3,
+                                      -1.98412698295895385996e-4, 2.75573136213857245213e-6,
+                                      -2.50507477628578072866e-8, 1.58962301576546568060e-10};
+constexpr double kCosPolynomial[6] = {4.16666666666665929218e-2, -1.38888888888730564116e-3,
+                                      2.48015872888517045348e-5, -2.75573141792967388112e-7,
+                                      2.08757008419747316778e-9, -1.13585365213876817300e-11};
+
 inline double sinKernel(double r, double z) {
-  return r +
-         r * z *
-             (-1.66666666666666307295e-1 +
-              z * (8.33333333332211858878e-3 +
-                   z * (-1.98412698295895385996e-4 +
-                        z * (2.75573136213857245213e-6 +
-                             z * (-2.50507477628578072866e-8 + z * 1.58962301576546568060e-10)))));
+  double p = z * kSinPolynomial[5];
+  for (int i = 4; i >= 1; --i) p = z * (kSinPolynomial[i] + p);
+  return r + r * z * (kSinPolynomial[0] + p);
 }
 inline double cosKernel(double z) {
-  return 1.0 - 0.5 * z +
-         z * z *
-             (4.16666666666665929218e-2 +
-              z * (-1.38888888888730564116e-3 +
-                   z * (2.48015872888517045348e-5 +
-                        z * (-2.75573141792967388112e-7 +
-                             z * (2.08757008419747316778e-9 + z * -1.13585365213876817300e-11)))));
+  double p = z * kCosPolynomial[5];
+  for (int i = 4; i >= 1; --i) p = z * (kCosPolynomial[i] + p);
+  return 1.0 - 0.5 * z + z * z * (kCosPolynomial[0] + p);
 }
+
+/// The argument reduction of every sin/cos below (Cody-Waite with fdlibm's split of pi/2).
+namespace sincos {
+constexpr double kHalfDegToRad = 0.5 * 0.017453292519943295;
+constexpr double kLimitRad = 1e5;
+constexpr double kShift = 0x1.8p52;  // adding it rounds to an integer kept in the low bits
+constexpr double kTwoOverPi = 0.63661977236758134308;
+constexpr double kPiOver2Hi = 1.57079632673412561417e+00;  // fdlibm pio2_1
+constexpr double kPiOver2Lo = 6.07710050650619224932e-11;  // fdlibm pio2_1t
+}  // namespace sincos
 
 /// sin and cos of x (radians), within about one ulp of std::sin/std::cos for |x| < 1e5
 /// (Cody-Waite reduction to [-pi/4, pi/4], Cephes minimax polynomials); larger arguments use
@@ -201,9 +212,7 @@ inline void sinCos(double x, double& s, double& c) {
     c = std::cos(x);
     return;
   }
-  constexpr double kTwoOverPi = 0.63661977236758134308;
-  constexpr double kPiOver2Hi = 1.57079632673412561417e+00;  // fdlibm pio2_1
-  constexpr double kPiOver2Lo = 6.07710050650619224932e-11;  // fdlibm pio2_1t
+  using sincos::kTwoOverPi, sincos::kPiOver2Hi, sincos::kPiOver2Lo;
   // Round to nearest by truncation (nearbyint is a libm call without SSE4.1).
   const double t = x * kTwoOverPi;
   const auto ki = static_cast<int64_t>(t + (t >= 0.0 ? 0.5 : -0.5));
@@ -231,15 +240,6 @@ inline void sinCos(double x, double& s, double& c) {
       break;
   }
 }
-
-namespace sincos {
-constexpr double kHalfDegToRad = 0.5 * 0.017453292519943295;
-constexpr double kLimitRad = 1e5;
-constexpr double kShift = 0x1.8p52;  // adding it rounds to an integer kept in the low bits
-constexpr double kTwoOverPi = 0.63661977236758134308;
-constexpr double kPiOver2Hi = 1.57079632673412561417e+00;
-constexpr double kPiOver2Lo = 6.07710050650619224932e-11;
-}  // namespace sincos
 
 /// One angle of sinCosHalfDegrees (the odd one left after the pairs, or every one without SSE2).
 inline void sinCosHalfDegree(double deg, double& S, double& C) {
@@ -283,21 +283,14 @@ inline void sinCosHalfDegree2(const double* deg, double* S, double* C) {
                                _mm_mul_pd(k, _mm_set1_pd(kPiOver2Lo)));
   const __m128d z = _mm_mul_pd(r, r);
   const auto c = [](double v) { return _mm_set1_pd(v); };
-  // sinKernel: r + r * z * (s0 + z * (s1 + ...)), innermost first.
-  __m128d ps = _mm_mul_pd(z, c(1.58962301576546568060e-10));
-  ps = _mm_mul_pd(z, _mm_add_pd(c(-2.50507477628578072866e-8), ps));
-  ps = _mm_mul_pd(z, _mm_add_pd(c(2.75573136213857245213e-6), ps));
-  ps = _mm_mul_pd(z, _mm_add_pd(c(-1.98412698295895385996e-4), ps));
-  ps = _mm_mul_pd(z, _mm_add_pd(c(8.33333333332211858878e-3), ps));
-  ps = _mm_add_pd(c(-1.66666666666666307295e-1), ps);
+  // sinKernel and cosKernel on both lanes.
+  __m128d ps = _mm_mul_pd(z, c(kSinPolynomial[5]));
+  for (int i = 4; i >= 1; --i) ps = _mm_mul_pd(z, _mm_add_pd(c(kSinPolynomial[i]), ps));
+  ps = _mm_add_pd(c(kSinPolynomial[0]), ps);
   const __m128d sr = _mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), ps));
-  // cosKernel: 1 - 0.5 * z + z * z * (c0 + z * (c1 + ...)).
-  __m128d pc = _mm_mul_pd(z, c(-1.13585365213876817300e-11));
-  pc = _mm_mul_pd(z, _mm_add_pd(c(2.08757008419747316778e-9), pc));
-  pc = _mm_mul_pd(z, _mm_add_pd(c(-2.75573141792967388112e-7), pc));
-  pc = _mm_mul_pd(z, _mm_add_pd(c(2.48015872888517045348e-5), pc));
-  pc = _mm_mul_pd(z, _mm_add_pd(c(-1.38888888888730564116e-3), pc));
-  pc = _mm_add_pd(c(4.16666666666665929218e-2), pc);
+  __m128d pc = _mm_mul_pd(z, c(kCosPolynomial[5]));
+  for (int i = 4; i >= 1; --i) pc = _mm_mul_pd(z, _mm_add_pd(c(kCosPolynomial[i]), pc));
+  pc = _mm_add_pd(c(kCosPolynomial[0]), pc);
   const __m128d cr =
       _mm_add_pd(_mm_sub_pd(c(1.0), _mm_mul_pd(c(0.5), z)), _mm_mul_pd(_mm_mul_pd(z, z), pc));
   const __m128i sinBits = _mm_castpd_si128(sr), cosBits = _mm_castpd_si128(cr);
@@ -331,19 +324,16 @@ __attribute__((target("avx2"))) inline void sinCosHalfDegreesAvx2(const double* 
     const __m256d r = _mm256_sub_pd(_mm256_sub_pd(x, _mm256_mul_pd(k, _mm256_set1_pd(kPiOver2Hi))),
                                     _mm256_mul_pd(k, _mm256_set1_pd(kPiOver2Lo)));
     const __m256d z = _mm256_mul_pd(r, r);
-    __m256d ps = _mm256_mul_pd(z, _mm256_set1_pd(1.58962301576546568060e-10));
-    ps = _mm256_mul_pd(z, _mm256_add_pd(_mm256_set1_pd(-2.50507477628578072866e-8), ps));
-    ps = _mm256_mul_pd(z, _mm256_add_pd(_mm256_set1_pd(2.75573136213857245213e-6), ps));
-    ps = _mm256_mul_pd(z, _mm256_add_pd(_mm256_set1_pd(-1.98412698295895385996e-4), ps));
-    ps = _mm256_mul_pd(z, _mm256_add_pd(_mm256_set1_pd(8.33333333332211858878e-3), ps));
-    ps = _mm256_add_pd(_mm256_set1_pd(-1.66666666666666307295e-1), ps);
+    // A lambda would not carry the function's avx2 target: _mm256_set1_pd spelt out.
+    __m256d ps = _mm256_mul_pd(z, _mm256_set1_pd(kSinPolynomial[5]));
+    for (int term = 4; term >= 1; --term)
+      ps = _mm256_mul_pd(z, _mm256_add_pd(_mm256_set1_pd(kSinPolynomial[term]), ps));
+    ps = _mm256_add_pd(_mm256_set1_pd(kSinPolynomial[0]), ps);
     const __m256d sr = _mm256_add_pd(r, _mm256_mul_pd(_mm256_mul_pd(r, z), ps));
-    __m256d pc = _mm256_mul_pd(z, _mm256_set1_pd(-1.13585365213876817300e-11));
-    pc = _mm256_mul_pd(z, _mm256_add_pd(_mm256_set1_pd(2.08757008419747316778e-9), pc));
-    pc = _mm256_mul_pd(z, _mm256_add_pd(_mm256_set1_pd(-2.75573141792967388112e-7), pc));
-    pc = _mm256_mul_pd(z, _mm256_add_pd(_mm256_set1_pd(2.48015872888517045348e-5), pc));
-    pc = _mm256_mul_pd(z, _mm256_add_pd(_mm256_set1_pd(-1.38888888888730564116e-3), pc));
-    pc = _mm256_add_pd(_mm256_set1_pd(4.16666666666665929218e-2), pc);
+    __m256d pc = _mm256_mul_pd(z, _mm256_set1_pd(kCosPolynomial[5]));
+    for (int term = 4; term >= 1; --term)
+      pc = _mm256_mul_pd(z, _mm256_add_pd(_mm256_set1_pd(kCosPolynomial[term]), pc));
+    pc = _mm256_add_pd(_mm256_set1_pd(kCosPolynomial[0]), pc);
     const __m256d cr =
         _mm256_add_pd(_mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_mul_pd(_mm256_set1_pd(0.5), z)),
                       _mm256_mul_pd(_mm256_mul_pd(z, z), pc));
